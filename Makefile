@@ -1,0 +1,33 @@
+# The two commands of the README: `make demo` and `make test`. Each sets up what it needs.
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+# WeasyPrint's libraries (HarfBuzz subsetting makes PDFs fast and reproducible), a font.
+RUNTIME_PACKAGES := libpango-1.0-0 libpangoft2-1.0-0 libharfbuzz-subset0 fonts-dejavu-core
+# The tests also open datasheets in a real browser and look at PDF pages.
+TEST_PACKAGES := $(RUNTIME_PACKAGES) chromium poppler-utils git
+
+.PHONY: demo test lint system-packages-runtime system-packages-test
+
+$(BIN)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	touch $@
+
+system-packages-runtime:
+	@sh .ci/system-packages $(RUNTIME_PACKAGES)
+
+system-packages-test:
+	@sh .ci/system-packages $(TEST_PACKAGES)
+
+demo: system-packages-runtime $(BIN)/.installed
+	$(BIN)/inertia modes motors/hunstig2013.yaml
+
+lint: $(BIN)/.installed
+	$(BIN)/ruff format --check .
+	$(BIN)/ruff check .
+	$(BIN)/mypy
+
+test: system-packages-test lint
+	$(BIN)/python -m pytest --cov --cov-report=term

@@ -1,0 +1,15 @@
+"""The `inertia` command: one module per group of commands, registered on one app."""
+
+from __future__ import annotations
+
+import typer
+
+from calc.cli import query as query
+from calc.cli.app import PROGRAM, app
+
+__all__ = ["app", "main"]
+
+
+def main() -> None:
+    """Entry point of the `inertia` console script and of `python -m calc`."""
+    typer.main.get_command(app).main(prog_name=PROGRAM)

@@ -1,0 +1,98 @@
+"""The typer application, and the one place user errors become exit code 2.
+
+Every user error prints as one line on stderr -- ``FILE:LINE:COL: field: message`` for
+a motor file, ``inertia CMD: --option: message`` for an option -- and exits with 2;
+stdout stays empty. Anything else is a bug and is not caught.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+import typer
+from typer.core import TyperGroup
+
+from calc import __version__
+from calc.errors import InputError
+
+try:  # newer typer vendors click
+    from typer._click.exceptions import ClickException
+except ImportError:  # pragma: no cover - older typer, with click as a dependency
+    from click.exceptions import ClickException  # type: ignore[no-redef,import-not-found]
+
+PROGRAM = "inertia"
+
+
+def _command_path(exc: ClickException) -> str:
+    ctx = getattr(exc, "ctx", None)
+    return ctx.command_path if ctx is not None else PROGRAM
+
+
+class Group(TyperGroup):
+    """The top-level group: one line per error, exit 2, never a traceback for users."""
+
+    def main(  # type: ignore[override]
+        self,
+        args: Sequence[str] | None = None,
+        prog_name: str | None = None,
+        complete_var: str | None = None,
+        standalone_mode: bool = True,
+        **extra: Any,
+    ) -> Any:
+        try:
+            code = super().main(
+                args, prog_name or PROGRAM, complete_var, standalone_mode=False, **extra
+            )
+        except InputError as exc:
+            for problem in exc.problems:
+                line = str(problem)
+                print(line if problem.file else f"{PROGRAM}: {line}", file=sys.stderr)
+            code = 2
+        except ClickException as exc:
+            path = _command_path(exc)
+            message = exc.format_message().strip().removesuffix(".").replace("Value error, ", "")
+            if message:  # empty when the help was shown for a bare `inertia`
+                print(f"{path}: {message} (see '{path} --help')", file=sys.stderr)
+            code = exc.exit_code
+        except typer.Abort:
+            print(f"{PROGRAM}: interrupted", file=sys.stderr)
+            code = 130
+        if not isinstance(code, int):
+            code = 0
+        if standalone_mode:
+            sys.exit(code)
+        return code
+
+
+def _version(value: bool) -> None:
+    if value:
+        print(f"inertia-calc {__version__}")
+        raise typer.Exit()
+
+
+app = typer.Typer(
+    cls=Group,
+    name=PROGRAM,
+    help="Design calculator for piezoelectric inertia motors (stick-slip drives): the four "
+    "ideal modes of Hunstig, Hemsel & Sextro, ranked, from a YAML motor file.",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(
+        False, "--version", callback=_version, is_eager=True, help="Print the version and exit."
+    ),
+) -> None:
+    """Design calculator for piezoelectric inertia motors (stick-slip drives)."""
+
+
+def print_json(data: Any) -> None:
+    """Write a JSON document to stdout (UTF-8, indented, finite numbers only)."""
+    sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False) + "\n")

@@ -1,0 +1,187 @@
+"""`inertia modes` and `inertia sweep`: the table-2 indicators from the command line."""
+
+from __future__ import annotations
+
+import math
+from enum import StrEnum
+from pathlib import Path
+
+import typer
+
+from calc.cli.app import app, print_json
+from calc.errors import InputError
+
+
+class DirectionChoice(StrEnum):
+    positive = "positive"
+    negative = "negative"
+
+
+class CriterionChoice(StrEnum):
+    paper = "paper"
+    exact = "exact"
+
+
+class RankChoice(StrEnum):
+    velocity = "velocity"
+    startup = "startup"
+    smoothness = "smoothness"
+
+
+class ModesFormat(StrEnum):
+    table = "table"
+    json = "json"
+    csv = "csv"
+    markdown = "markdown"
+
+
+class SweepFormat(StrEnum):
+    json = "json"
+    csv = "csv"
+
+
+MotorArgument = typer.Argument(
+    ..., help="Motor file (YAML).", show_default=False, metavar="MOTOR.yaml"
+)
+StickKappa = typer.Option(
+    None, "--stick-kappa", help="kappa of the stick-slip modes, 0 < K <= 1 (default: the file's)."
+)
+SlipKappa = typer.Option(
+    None, "--slip-kappa", help="kappa of the slip-slip modes, K > 1 (default: the file's)."
+)
+Q = typer.Option(0.99, "--q", help="Start-up threshold: p_q is the first period reaching q·v̄∞.")
+DirectionOption = typer.Option(
+    DirectionChoice.positive, "--direction", help="Direction of travel (negative: gamma -> -gamma)."
+)
+CriterionOption = typer.Option(
+    CriterionChoice.paper,
+    "--startup-criterion",
+    help="Mean velocity of a period for p_q: 'paper' (v_max+v_min)/2 as eq. (60), "
+    "'exact' displacement/T.",
+)
+
+RankByOption = typer.Option(
+    RankChoice.velocity, "--rank-by", help="Criterion that orders the table."
+)
+ModesFormatOption = typer.Option(ModesFormat.table, "--format", help="Output format.")
+SweepFormatOption = typer.Option(SweepFormat.csv, "--format", help="Output format.")
+
+MODES_EPILOG = """Examples:
+
+  inertia modes motors/hunstig2013.yaml
+
+  inertia modes motors/hunstig2013.yaml --slip-kappa 4 --rank-by startup
+
+  inertia modes motors/hunstig2013.yaml --format json | jq '.modes[0].velocity'
+
+Tables are in µs, µm and mm/s; JSON and CSV in SI base units. Ranks are shared by \
+modes whose values agree to 1e-9 (relative)."""
+
+
+@app.command(epilog=MODES_EPILOG)
+def modes(
+    motor: Path = MotorArgument,
+    stick_kappa: float | None = StickKappa,
+    slip_kappa: float | None = SlipKappa,
+    q: float = Q,
+    direction: DirectionChoice = DirectionOption,
+    startup_criterion: CriterionChoice = CriterionOption,
+    rank_by: RankChoice = RankByOption,
+    output_format: ModesFormat = ModesFormatOption,
+) -> None:
+    """The four ideal modes of a motor (table 2 of the paper), ranked."""
+    from calc.evaluation import check_kappa, check_q, evaluate
+    from calc.modes import Mode
+    from calc.motorfile import load_motor
+
+    check_q(q, "--q")
+    if stick_kappa is not None:
+        check_kappa(Mode.DISCRETE_STICK_SLIP, stick_kappa, "--stick-kappa")
+    if slip_kappa is not None:
+        check_kappa(Mode.DISCRETE_SLIP_SLIP, slip_kappa, "--slip-kappa")
+    result = evaluate(
+        load_motor(motor),
+        direction=direction.value,
+        q=q,
+        startup_criterion=startup_criterion.value,
+        stick_slip_kappa=stick_kappa,
+        slip_slip_kappa=slip_kappa,
+    )
+    if output_format is ModesFormat.json:
+        print_json(result.to_dict())
+        return
+    from calc.tables import render_csv, render_markdown, render_table
+
+    render = {
+        ModesFormat.table: render_table,
+        ModesFormat.csv: render_csv,
+        ModesFormat.markdown: render_markdown,
+    }[output_format]
+    typer.echo(render(result, rank_by.value), nl=False)
+
+
+SWEEP_EPILOG = """Examples:
+
+  inertia sweep motors/hunstig2013.yaml --kappa 0.05:4:80 > sweep.csv
+
+  inertia sweep motors/hunstig2013.yaml --kappa 1:10:10 --format json
+
+Each kappa gives a row for every mode valid at it: the stick-slip modes for \
+0 < kappa <= 1, the slip-slip modes for kappa > 1 (the data of figures 10-12)."""
+
+
+def parse_kappa_range(text: str) -> tuple[float, float, int]:
+    """'0.1:4:200' -> (0.1, 4.0, 200)."""
+    parts = text.split(":")
+    try:
+        if len(parts) != 3:
+            raise ValueError
+        start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
+    except ValueError:
+        raise InputError.single(
+            f"'{text}' is not START:STOP:N; write e.g. 0.1:4:200", field="--kappa"
+        ) from None
+    if not (math.isfinite(start) and math.isfinite(stop)) or count < 1:
+        raise InputError.single(
+            f"'{text}': START and STOP must be finite and N >= 1", field="--kappa"
+        )
+    if min(start, stop) <= 0:
+        raise InputError.single(
+            f"'{text}': kappa must be positive (stick-slip 0 < kappa <= 1, slip-slip kappa > 1)",
+            field="--kappa",
+        )
+    return start, stop, count
+
+
+@app.command(epilog=SWEEP_EPILOG)
+def sweep(
+    motor: Path = MotorArgument,
+    kappa: str = typer.Option(
+        ..., "--kappa", help="START:STOP:N, N kappas from START to STOP.", show_default=False
+    ),
+    q: float = Q,
+    direction: DirectionChoice = DirectionOption,
+    startup_criterion: CriterionChoice = CriterionOption,
+    output_format: SweepFormat = SweepFormatOption,
+) -> None:
+    """The indicators of every mode over a range of kappa."""
+    import numpy as np
+
+    from calc.evaluation import check_q
+    from calc.evaluation import sweep as run_sweep
+    from calc.motorfile import load_motor
+    from calc.tables import render_sweep_csv
+
+    start, stop, count = parse_kappa_range(kappa)
+    check_q(q, "--q")
+    result = run_sweep(
+        load_motor(motor),
+        np.linspace(start, stop, count),
+        direction=direction.value,
+        q=q,
+        startup_criterion=startup_criterion.value,
+    )
+    if output_format is SweepFormat.json:
+        print_json(result.to_dict())
+    else:
+        typer.echo(render_sweep_csv(result), nl=False)

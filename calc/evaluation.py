@@ -1,0 +1,360 @@
+"""A motor evaluated in the four modes: the result object every output reads.
+
+:func:`evaluate` gives the table-2 indicators at the motor's operating points with the
+ranking; :func:`sweep` gives them over many kappas (figures 10-12 of the paper).
+Results are frozen; ``to_dict`` gives the JSON contract (SI base units).
+
+Movement in the negative direction is the mirror image (gamma -> -gamma): results are
+reported in the frame of travel, so velocities and steps are positive both ways and the
+accelerations are those of the mirrored motor.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from calc.accelerations import Accelerations
+from calc.errors import InputError
+from calc.modes import Indicators, Mode, indicators, kappa_range
+from calc.motor import DIRECTIONS, Direction, Motor
+from calc.ranking import Ranking, rank
+from calc.startup import CRITERIA, Criterion
+
+MODES: tuple[Mode, ...] = tuple(Mode)
+DEFAULT_Q = 0.99
+
+
+@dataclass(frozen=True)
+class LimitCheck:
+    """An operating point against the actuator's limits; None where no limit is set.
+
+    The ideal pull-back is infinitely fast, so the acceleration compared is a_R of the
+    acceleration phase; a real drive signal needs more (see `inertia simulate`).
+    """
+
+    frequency_ok: bool | None
+    acceleration_ok: bool | None
+
+    @property
+    def ok(self) -> bool:
+        """True unless a limit is exceeded."""
+        return self.frequency_ok is not False and self.acceleration_ok is not False
+
+
+@dataclass(frozen=True)
+class ModeResult:
+    """The table-2 indicators of one mode at one operating point (SI units)."""
+
+    mode: Mode
+    kappa: float
+    rod_acceleration: float
+    period: float
+    step: float
+    velocity: float
+    startup_periods: int
+    startup_time: float
+    smoothness: float
+    limits: LimitCheck | None = None
+
+    @property
+    def frequency(self) -> float:
+        """Drive frequency 1/T [Hz]."""
+        return 1.0 / self.period
+
+    def to_dict(self) -> dict[str, Any]:
+        """The mode's entry of the JSON contract."""
+        return {
+            "mode": str(self.mode),
+            "kappa": self.kappa,
+            "rod_acceleration": self.rod_acceleration,
+            "period": self.period,
+            "frequency": self.frequency,
+            "step": self.step,
+            "velocity": self.velocity,
+            "startup_periods": self.startup_periods,
+            "startup_time": self.startup_time,
+            "smoothness": self.smoothness,
+        }
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """A motor in every mode at its operating points, ranked."""
+
+    motor: Motor
+    direction: Direction
+    q: float
+    startup_criterion: Criterion
+    contact_force: float
+    accelerations: Accelerations
+    modes: tuple[ModeResult, ...]
+    ranking: Ranking
+
+    def mode(self, mode: Mode | str) -> ModeResult:
+        """The result of one mode."""
+        wanted = Mode(mode)
+        return next(result for result in self.modes if result.mode is wanted)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON contract of `inertia modes --format json`."""
+        modes = []
+        for result in self.modes:
+            entry = result.to_dict()
+            entry["ranks"] = {c: self.ranking.ranks[c][result.mode] for c in self.ranking.ranks}
+            if result.limits is not None:
+                entry["within_limits"] = {
+                    "frequency": result.limits.frequency_ok,
+                    "acceleration": result.limits.acceleration_ok,
+                }
+            modes.append(entry)
+        return {
+            "motor": motor_summary(self.motor),
+            "direction": self.direction,
+            "q": self.q,
+            "startup_criterion": self.startup_criterion,
+            "contact_force": self.contact_force,
+            "accelerations": accelerations_dict(self.accelerations),
+            "modes": modes,
+            "ranking": self.ranking.to_dict(),
+        }
+
+
+def motor_summary(motor: Motor) -> dict[str, str | None]:
+    """{"name": ..., "file": ...}, the motor's entry in every JSON output."""
+    return {"name": motor.name, "file": motor.source.file if motor.source else None}
+
+
+def accelerations_dict(acc: Accelerations) -> dict[str, float]:
+    """The characteristic accelerations as JSON floats."""
+    return {name: float(value) for name, value in acc._asdict().items()}
+
+
+def check_q(q: float, field: str = "q") -> float:
+    """Raise InputError unless 0 < q < 1."""
+    if not (isinstance(q, (int, float)) and 0.0 < q < 1.0):
+        raise InputError.single(
+            f"{q} is out of range; the start-up threshold needs 0 < q < 1 (e.g. 0.99), since "
+            "continuous slip-slip only approaches its steady velocity",
+            field=field,
+        )
+    return float(q)
+
+
+def check_direction(direction: str, field: str = "direction") -> Direction:
+    """Raise InputError unless direction is 'positive' or 'negative'."""
+    for known in DIRECTIONS:
+        if direction == known:
+            return known
+    raise InputError.single(f"'{direction}' is not one of positive, negative", field=field)
+
+
+def check_criterion(criterion: str, field: str = "startup_criterion") -> Criterion:
+    """Raise InputError unless criterion is 'paper' or 'exact'."""
+    for known in CRITERIA:
+        if criterion == known:
+            return known
+    raise InputError.single(f"'{criterion}' is not one of paper, exact", field=field)
+
+
+def check_kappa(mode: Mode, kappa: float, field: str) -> float:
+    """Raise InputError unless kappa is admissible for ``mode``."""
+    admissible = kappa_range(mode)
+    if not bool(admissible.contains(kappa)):
+        family = "slip-slip" if mode.slip_slip else "stick-slip"
+        raise InputError.single(
+            f"{kappa:g} is out of range; {family} modes need {admissible.describe()}",
+            field=field,
+        )
+    return float(kappa)
+
+
+def _limits(motor: Motor, rod_acceleration: float, period: float) -> LimitCheck | None:
+    actuator = motor.actuator
+    if actuator is None:
+        return None
+    return LimitCheck(
+        frequency_ok=None
+        if actuator.max_frequency is None
+        else 1.0 / period <= actuator.max_frequency,
+        acceleration_ok=None
+        if actuator.max_acceleration is None
+        else rod_acceleration <= actuator.max_acceleration,
+    )
+
+
+def evaluate(
+    motor: Motor,
+    *,
+    direction: Direction = "positive",
+    q: float = DEFAULT_Q,
+    startup_criterion: Criterion = "paper",
+    stick_slip_kappa: float | None = None,
+    slip_slip_kappa: float | None = None,
+    modes: Iterable[Mode] = MODES,
+) -> Evaluation:
+    """Evaluate a motor in each mode at its operating point and rank the modes.
+
+    Parameters
+    ----------
+    motor : Motor
+        From :func:`calc.load_motor` or built in Python.
+    direction : {"positive", "negative"}
+        Direction of travel; negative is the mirror image, gamma -> -gamma.
+    q : float
+        Start-up threshold of p_q, 0 < q < 1.
+    startup_criterion : {"paper", "exact"}
+        Mean velocity of a period for p_q: (v_max + v_min)/2 as the paper's criterion
+        (60), or displacement/T.
+    stick_slip_kappa, slip_slip_kappa : float, optional
+        Operating points; default: the motor's ``drive`` section.
+    modes : iterable of Mode
+        Which modes to evaluate and rank; default all four.
+
+    Returns
+    -------
+    Evaluation
+
+    Raises
+    ------
+    InputError
+        For q, kappa, direction or criterion out of range.
+    """
+    direction = check_direction(direction)
+    q = check_q(q)
+    startup_criterion = check_criterion(startup_criterion)
+    kappas = {
+        False: check_kappa(Mode.DISCRETE_STICK_SLIP, motor.drive.stick_slip_kappa
+                           if stick_slip_kappa is None else stick_slip_kappa, "stick_slip_kappa"),
+        True: check_kappa(Mode.DISCRETE_SLIP_SLIP, motor.drive.slip_slip_kappa
+                          if slip_slip_kappa is None else slip_slip_kappa, "slip_slip_kappa"),
+    }  # fmt: skip
+    acc = motor.accelerations(direction)
+    results = []
+    for mode in modes:
+        kappa = kappas[mode.slip_slip]
+        a_r = kappa * float(acc.a0_plus)
+        ind = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, startup_criterion)
+        results.append(
+            ModeResult(
+                mode=mode,
+                kappa=kappa,
+                rod_acceleration=a_r,
+                period=float(ind.period),
+                step=float(ind.step),
+                velocity=float(ind.velocity),
+                startup_periods=int(ind.startup_periods),
+                startup_time=float(ind.startup_time),
+                smoothness=float(ind.smoothness),
+                limits=_limits(motor, a_r, float(ind.period)),
+            )
+        )
+    ranking = rank(
+        {
+            "velocity": {r.mode: r.velocity for r in results},
+            "startup": {r.mode: r.startup_time for r in results},
+            "smoothness": {r.mode: r.smoothness for r in results},
+        },
+        [r.mode for r in results],
+    )
+    return Evaluation(
+        motor=motor,
+        direction=direction,
+        q=q,
+        startup_criterion=startup_criterion,
+        contact_force=motor.normal_force,
+        accelerations=acc,
+        modes=tuple(results),
+        ranking=ranking,
+    )
+
+
+@dataclass(frozen=True)
+class Curve:
+    """One mode over the kappas where it is valid."""
+
+    mode: Mode
+    kappa: NDArray[np.float64]
+    rod_acceleration: NDArray[np.float64]
+    indicators: Indicators
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """The indicators of every mode over a range of kappa (figures 10-12 of the paper)."""
+
+    motor: Motor
+    direction: Direction
+    q: float
+    startup_criterion: Criterion
+    curves: tuple[Curve, ...]
+
+    def curve(self, mode: Mode | str) -> Curve:
+        """The curve of one mode."""
+        wanted = Mode(mode)
+        return next(c for c in self.curves if c.mode is wanted)
+
+    def points(self) -> Iterable[dict[str, Any]]:
+        """Rows of (kappa, mode, indicators), by kappa then mode, as in the JSON."""
+        columns = []
+        for curve in self.curves:
+            ind = curve.indicators
+            columns.append(
+                (curve, curve.kappa.tolist(), curve.rod_acceleration.tolist(),
+                 ind.period.tolist(), ind.step.tolist(), ind.velocity.tolist(),
+                 ind.startup_periods.tolist(), ind.startup_time.tolist(),
+                 ind.smoothness.tolist())
+            )  # fmt: skip
+        rows = []
+        for curve, kappa, a_r, period, step, velocity, p, t_up, smooth in columns:
+            mode = str(curve.mode)
+            for i, k in enumerate(kappa):
+                rows.append((k, MODES.index(curve.mode), {
+                    "kappa": k, "mode": mode, "rod_acceleration": a_r[i], "period": period[i],
+                    "frequency": 1.0 / period[i], "step": step[i], "velocity": velocity[i],
+                    "startup_periods": p[i], "startup_time": t_up[i], "smoothness": smooth[i],
+                }))  # fmt: skip
+        rows.sort(key=lambda row: (row[0], row[1]))
+        return (row[2] for row in rows)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON contract of `inertia sweep --format json`."""
+        return {
+            "motor": motor_summary(self.motor),
+            "direction": self.direction,
+            "q": self.q,
+            "startup_criterion": self.startup_criterion,
+            "points": list(self.points()),
+        }
+
+
+def sweep(
+    motor: Motor,
+    kappas: ArrayLike,
+    *,
+    direction: Direction = "positive",
+    q: float = DEFAULT_Q,
+    startup_criterion: Criterion = "paper",
+    modes: Sequence[Mode] = MODES,
+) -> Sweep:
+    """The indicators of each mode at every kappa where the mode is valid.
+
+    Stick-slip modes are valid for 0 < kappa <= 1, slip-slip modes for kappa > 1; a kappa
+    is left out of the modes it is not valid for. Vectorized: one numpy pass per mode.
+    """
+    direction = check_direction(direction)
+    q = check_q(q)
+    startup_criterion = check_criterion(startup_criterion)
+    k = np.asarray(kappas, dtype=float).ravel()
+    acc = motor.accelerations(direction)
+    curves = []
+    for mode in modes:
+        valid = k[kappa_range(mode).contains(k)]
+        a_r = valid * float(acc.a0_plus)
+        ind = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, startup_criterion)
+        curves.append(Curve(mode, valid, a_r, ind))
+    return Sweep(motor, direction, q, startup_criterion, tuple(curves))

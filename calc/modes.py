@@ -1,0 +1,418 @@
+"""The four ideal modes of operation of an inertia motor: the formulas of table 2 of [1].
+
+Each mode function takes the rod stroke, the rod acceleration a_R = kappa a_0^+ of the
+acceleration phase and the sliding accelerations a_d^+ and a_d^- (SI units, array_like,
+broadcast against each other) and returns the table-2 indicators as :class:`Indicators`.
+The four functions share one signature, so that a mode can be chosen by name; the
+stick-slip modes do not use ``ad_plus`` (the slider sticks while it is accelerated).
+
+References
+----------
+.. [1] M. Hunstig, T. Hemsel, W. Sextro, "Stick-slip and slip-slip operation of
+   piezoelectric inertia drives - Part I: Ideal excitation", Sensors and Actuators A.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from enum import StrEnum
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from calc.startup import Criterion, continuous_cycle, periods_to_reach, startup_periods
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+
+class Mode(StrEnum):
+    """Mode of operation, named by motion (discrete, continuous) and propulsion."""
+
+    DISCRETE_STICK_SLIP = "discrete-stick-slip"
+    CONTINUOUS_STICK_SLIP = "continuous-stick-slip"
+    DISCRETE_SLIP_SLIP = "discrete-slip-slip"
+    CONTINUOUS_SLIP_SLIP = "continuous-slip-slip"
+
+    @property
+    def label(self) -> str:
+        """Name as the paper writes it, e.g. 'continuous slip-slip'."""
+        motion, _, propulsion = self.value.partition("-")
+        return f"{motion} {propulsion}"
+
+    @property
+    def continuous(self) -> bool:
+        """True where the slider never comes to rest."""
+        return self.value.startswith("continuous")
+
+    @property
+    def slip_slip(self) -> bool:
+        """True where the slider is driven by sliding friction (kappa > 1)."""
+        return self.value.endswith("slip-slip")
+
+    @property
+    def section(self) -> str:
+        """Section of [1] that derives the mode."""
+        return SECTIONS[self]
+
+    @property
+    def equations(self) -> dict[str, str]:
+        """Equation numbers of [1] behind each indicator, as in table 2."""
+        return EQUATIONS[self]
+
+
+SECTIONS = {
+    Mode.DISCRETE_STICK_SLIP: "4.1",
+    Mode.CONTINUOUS_STICK_SLIP: "4.2",
+    Mode.DISCRETE_SLIP_SLIP: "4.4",
+    Mode.CONTINUOUS_SLIP_SLIP: "4.5",
+}
+
+EQUATIONS = {
+    Mode.DISCRETE_STICK_SLIP: {
+        "period": "19", "step": "18", "startup_time": "21", "velocity": "20", "smoothness": "22",
+    },
+    Mode.CONTINUOUS_STICK_SLIP: {
+        "period": "28", "step": "30", "startup_time": "31", "velocity": "29", "smoothness": "32",
+    },
+    Mode.DISCRETE_SLIP_SLIP: {
+        "period": "42", "step": "41", "startup_time": "44", "velocity": "43", "smoothness": "45",
+    },
+    Mode.CONTINUOUS_SLIP_SLIP: {
+        "period": "46", "step": "58", "startup_time": "55-56, 60", "velocity": "57",
+        "smoothness": "59",
+    },
+}  # fmt: skip
+
+
+class Interval(NamedTuple):
+    """An interval low < x (<=) high: the admissible kappa = a_R / a_0^+ of a mode."""
+
+    low: float
+    high: float
+    high_inclusive: bool
+
+    def contains(self, kappa: ArrayLike) -> NDArray[np.bool_]:
+        """Element-wise test low < kappa (<=) high, finite."""
+        k = np.asarray(kappa, dtype=float)
+        below_high = k <= self.high if self.high_inclusive else k < self.high
+        inside: NDArray[np.bool_] = np.isfinite(k) & (k > self.low) & below_high
+        return inside
+
+    def describe(self, symbol: str = "kappa") -> str:
+        """The range as a user reads it: '0 < kappa <= 1'."""
+        if np.isinf(self.high):
+            return f"{symbol} > {self.low:g}"
+        return f"{self.low:g} < {symbol} {'<=' if self.high_inclusive else '<'} {self.high:g}"
+
+
+STICK_SLIP_KAPPA = Interval(0.0, 1.0, high_inclusive=True)
+SLIP_SLIP_KAPPA = Interval(1.0, float("inf"), high_inclusive=False)
+
+
+def kappa_range(mode: Mode) -> Interval:
+    """Sections 4.1 and 4.4 of [1]: stiction holds for kappa <= 1, sliding beyond."""
+    return SLIP_SLIP_KAPPA if mode.slip_slip else STICK_SLIP_KAPPA
+
+
+class Indicators(NamedTuple):
+    """The table-2 performance indicators of a mode (arrays of one broadcast shape)."""
+
+    period: FloatArray
+    """Period T of the drive signal [s]."""
+    step: FloatArray
+    """Steady-state step x̄∞, the slider's travel per period [m]."""
+    velocity: FloatArray
+    """Steady-state velocity v̄∞ [m/s]."""
+    smoothness: FloatArray
+    """Steady-state smoothness indicator ς∞ of eq. (11) [-]."""
+    startup_periods: IntArray
+    """p_q, the first period whose mean velocity reaches q v̄∞ [-]."""
+    startup_time: FloatArray
+    """Start-up time T p_q [s]."""
+
+
+def _discrete_startup(
+    period: FloatArray, step: FloatArray, velocity: FloatArray, q: ArrayLike
+) -> IntArray:
+    """p_q of a discrete mode from its definition.
+
+    Every period starts and ends at rest and repeats the first, so the mean velocity of
+    period p is x̄∞/T for all p; the deficit of the first period is zero up to rounding.
+    """
+    return periods_to_reach(q, 1.0 - (step / period) / velocity, 0.0)
+
+
+def discrete_stick_slip(
+    stroke: ArrayLike,
+    rod_acceleration: ArrayLike,
+    ad_plus: ArrayLike,
+    ad_minus: ArrayLike,
+    q: ArrayLike = 0.99,
+    criterion: Criterion = "paper",
+) -> Indicators:
+    r"""Discrete ("stepping") stick-slip operation, section 4.1 of [1].
+
+    The rod accelerates with a_R <= a_0^+ over the stroke with the slider stuck to it,
+    jumps back, and rests while the slider slides to a stop.
+
+    .. math::
+        T = \sqrt{2 x_{R,max}} (1/\sqrt{a_R} - \sqrt{a_R}/a_d^-), \quad
+        \bar x_\infty = x_{R,max} (1 - a_R/a_d^-), \quad
+        \bar v_\infty = \sqrt{x_{R,max} a_R / 2}, \quad \varsigma_\infty = 1/2
+
+    Parameters
+    ----------
+    stroke : array_like
+        Rod stroke x_R,max [m].
+    rod_acceleration : array_like
+        Rod acceleration a_R = kappa a_0^+ [m/s^2], valid for 0 < kappa <= 1.
+    ad_plus : array_like
+        Sliding acceleration a_d^+ [m/s^2]; not used in this mode.
+    ad_minus : array_like
+        Sliding acceleration a_d^- [m/s^2], negative.
+    q : array_like, optional
+        Start-up threshold, 0 < q < 1.
+    criterion : {"paper", "exact"}, optional
+        Mean velocity of a period used for p_q; both agree in this mode.
+
+    Returns
+    -------
+    Indicators
+
+    Notes
+    -----
+    Eqs. (18)-(22) in [1].
+
+    Examples
+    --------
+    >>> from calc.accelerations import characteristic_accelerations
+    >>> acc = characteristic_accelerations(1.4e-3, 0.986266, 0.176, 0.16, 9.81, 0.0)  # table 1
+    >>> ind = discrete_stick_slip(25e-6, acc.a0_plus, acc.ad_plus, acc.ad_minus)
+    >>> round(float(ind.velocity) * 1e3, 4), int(ind.startup_periods)
+    (39.3681, 1)
+    """
+    x = np.asarray(stroke, dtype=float)
+    a_r = np.asarray(rod_acceleration, dtype=float)
+    ad_m = np.asarray(ad_minus, dtype=float)
+    period = np.sqrt(2.0 * x) * (1.0 / np.sqrt(a_r) - np.sqrt(a_r) / ad_m)  # eq. (19)
+    step = x * (1.0 - a_r / ad_m)  # eq. (18)
+    velocity = np.sqrt(x * a_r / 2.0)  # eq. (20)
+    smoothness = np.full_like(velocity, 0.5)  # eq. (22)
+    p = _discrete_startup(period, step, velocity, q)
+    return Indicators(period, step, velocity, smoothness, p, period * p)  # eq. (21)
+
+
+def continuous_stick_slip(
+    stroke: ArrayLike,
+    rod_acceleration: ArrayLike,
+    ad_plus: ArrayLike,
+    ad_minus: ArrayLike,
+    q: ArrayLike = 0.99,
+    criterion: Criterion = "paper",
+) -> Indicators:
+    r"""Continuous stick-slip operation, section 4.2 of [1].
+
+    The rod restarts with a_R right after the pull-back; the slider slides back until
+    the rod has caught up and then sticks to it for the rest of the period.
+
+    .. math::
+        T = \sqrt{2 x_{R,max}/a_R}, \quad
+        \bar v_\infty = \sqrt{x_{R,max} a_R/2}\,(1 + a_R/(a_R - a_d^-)), \quad
+        \varsigma_\infty = 1/2 - a_R/a_d^-
+
+    Parameters
+    ----------
+    stroke : array_like
+        Rod stroke x_R,max [m].
+    rod_acceleration : array_like
+        Rod acceleration a_R = kappa a_0^+ [m/s^2], valid for 0 < kappa <= 1.
+    ad_plus : array_like
+        Sliding acceleration a_d^+ [m/s^2]; not used in this mode.
+    ad_minus : array_like
+        Sliding acceleration a_d^- [m/s^2], negative.
+    q : array_like, optional
+        Start-up threshold, 0 < q < 1.
+    criterion : {"paper", "exact"}, optional
+        Mean velocity of a period used for p_q; both agree in this mode.
+
+    Returns
+    -------
+    Indicators
+
+    Notes
+    -----
+    Eqs. (28)-(32) in [1]. The paper states p_0.99 = 2 "for all relevant systems";
+    here p_q follows from its definition, and is 1 for very small kappa.
+
+    Examples
+    --------
+    >>> from calc.accelerations import characteristic_accelerations
+    >>> acc = characteristic_accelerations(1.4e-3, 0.986266, 0.176, 0.16, 9.81, 0.0)  # table 1
+    >>> ind = continuous_stick_slip(25e-6, acc.a0_plus, acc.ad_plus, acc.ad_minus)
+    >>> round(float(ind.velocity) * 1e3, 4), int(ind.startup_periods)
+    (59.9895, 2)
+    >>> round(float(ind.smoothness), 12)
+    1.6
+    """
+    x = np.asarray(stroke, dtype=float)
+    a_r = np.asarray(rod_acceleration, dtype=float)
+    ad_m = np.asarray(ad_minus, dtype=float)
+    gain = 1.0 + a_r / (a_r - ad_m)
+    period = np.sqrt(2.0 * x / a_r)  # eq. (28)
+    step = x * gain  # eq. (30)
+    velocity = np.sqrt(x * a_r / 2.0) * gain  # eq. (29)
+    smoothness = 0.5 - a_r / ad_m  # eq. (32)
+    p = startup_periods(q, continuous_cycle(x, a_r, a_r, ad_m), criterion)
+    return Indicators(period, step, velocity, smoothness, p, period * p)  # eq. (31)
+
+
+def discrete_slip_slip(
+    stroke: ArrayLike,
+    rod_acceleration: ArrayLike,
+    ad_plus: ArrayLike,
+    ad_minus: ArrayLike,
+    q: ArrayLike = 0.99,
+    criterion: Criterion = "paper",
+) -> Indicators:
+    r"""Discrete slip-slip operation, section 4.4 of [1].
+
+    As discrete stick-slip, but with a_R > a_0^+: the slider slides with a_d^+ while
+    the rod accelerates.
+
+    .. math::
+        T = (1 - a_d^+/a_d^-) \sqrt{2 x_{R,max}/a_R}, \quad
+        \bar v_\infty = a_d^+ \sqrt{x_{R,max}/(2 a_R)}, \quad \varsigma_\infty = 1/2
+
+    Parameters
+    ----------
+    stroke : array_like
+        Rod stroke x_R,max [m].
+    rod_acceleration : array_like
+        Rod acceleration a_R = kappa a_0^+ [m/s^2], valid for kappa > 1.
+    ad_plus : array_like
+        Sliding acceleration a_d^+ [m/s^2], positive.
+    ad_minus : array_like
+        Sliding acceleration a_d^- [m/s^2], negative.
+    q : array_like, optional
+        Start-up threshold, 0 < q < 1.
+    criterion : {"paper", "exact"}, optional
+        Mean velocity of a period used for p_q; both agree in this mode.
+
+    Returns
+    -------
+    Indicators
+
+    Notes
+    -----
+    Eqs. (41)-(45) in [1]. The velocity falls as kappa rises.
+
+    Examples
+    --------
+    >>> from calc.accelerations import characteristic_accelerations
+    >>> acc = characteristic_accelerations(1.4e-3, 0.986266, 0.176, 0.16, 9.81, 0.0)  # table 1
+    >>> ind = discrete_slip_slip(25e-6, 2 * acc.a0_plus, acc.ad_plus, acc.ad_minus)
+    >>> round(float(ind.velocity) * 1e3, 4), round(float(ind.step) * 1e6, 4)
+    (25.3068, 22.7273)
+    """
+    x = np.asarray(stroke, dtype=float)
+    a_r = np.asarray(rod_acceleration, dtype=float)
+    ad_p = np.asarray(ad_plus, dtype=float)
+    ad_m = np.asarray(ad_minus, dtype=float)
+    dwell = 1.0 - ad_p / ad_m
+    period = dwell * np.sqrt(2.0 * x / a_r)  # eq. (42)
+    step = x * ad_p / a_r * dwell  # eq. (41)
+    velocity = ad_p * np.sqrt(x / (2.0 * a_r))  # eq. (43)
+    smoothness = np.full_like(velocity, 0.5)  # eq. (45)
+    p = _discrete_startup(period, step, velocity, q)
+    return Indicators(period, step, velocity, smoothness, p, period * p)  # eq. (44)
+
+
+def continuous_slip_slip(
+    stroke: ArrayLike,
+    rod_acceleration: ArrayLike,
+    ad_plus: ArrayLike,
+    ad_minus: ArrayLike,
+    q: ArrayLike = 0.99,
+    criterion: Criterion = "paper",
+) -> Indicators:
+    r"""Continuous slip-slip operation, section 4.5 of [1].
+
+    As continuous stick-slip, but with a_R > a_0^+: the slider never sticks and its
+    mean velocity rises geometrically towards v̄∞ (:mod:`calc.startup`).
+
+    .. math::
+        T = \sqrt{2 x_{R,max}/a_R}, \quad
+        \bar v_\infty = \frac{a_d^+ (a_d^- - 2 a_R)}{a_d^- - a_d^+}
+                        \sqrt{\frac{x_{R,max}}{2 a_R}}, \quad
+        \varsigma_\infty = 1/2 - a_R/a_d^-
+
+    Parameters
+    ----------
+    stroke : array_like
+        Rod stroke x_R,max [m].
+    rod_acceleration : array_like
+        Rod acceleration a_R = kappa a_0^+ [m/s^2], valid for kappa > 1.
+    ad_plus : array_like
+        Sliding acceleration a_d^+ [m/s^2], positive.
+    ad_minus : array_like
+        Sliding acceleration a_d^- [m/s^2], negative.
+    q : array_like, optional
+        Start-up threshold, 0 < q < 1.
+    criterion : {"paper", "exact"}, optional
+        ``"paper"``: the mean (v_max,p + v_min,p)/2 of criterion (60); ``"exact"``: the
+        displacement of the period over T, which may need one period more.
+
+    Returns
+    -------
+    Indicators
+
+    Notes
+    -----
+    Eqs. (46), (57)-(60) in [1]. The paper gives no closed form for the start-up; the
+    one used here is derived in :mod:`calc.startup`.
+
+    Examples
+    --------
+    >>> from calc.accelerations import characteristic_accelerations
+    >>> acc = characteristic_accelerations(1.4e-3, 0.986266, 0.176, 0.16, 9.81, 0.0)  # table 1
+    >>> ind = continuous_slip_slip(25e-6, 4 * acc.a0_plus, acc.ad_plus, acc.ad_minus)
+    >>> round(float(ind.velocity) * 1e3, 4), int(ind.startup_periods)
+    (87.6835, 11)
+    """
+    x = np.asarray(stroke, dtype=float)
+    a_r = np.asarray(rod_acceleration, dtype=float)
+    ad_p = np.asarray(ad_plus, dtype=float)
+    ad_m = np.asarray(ad_minus, dtype=float)
+    period = np.sqrt(2.0 * x / a_r)  # eq. (46)
+    step = x * ad_p * (ad_m - 2.0 * a_r) / ((ad_m - ad_p) * a_r)  # eq. (58)
+    velocity = ad_p * (ad_m - 2.0 * a_r) / (ad_m - ad_p) * np.sqrt(x / (2.0 * a_r))  # eq. (57)
+    smoothness = 0.5 - a_r / ad_m  # eq. (59)
+    p = startup_periods(q, continuous_cycle(x, a_r, ad_p, ad_m), criterion)
+    return Indicators(period, step, velocity, smoothness, p, period * p)
+
+
+ModeFunction = Callable[
+    [ArrayLike, ArrayLike, ArrayLike, ArrayLike, ArrayLike, Criterion], Indicators
+]
+
+MODE_FUNCTIONS: dict[Mode, ModeFunction] = {
+    Mode.DISCRETE_STICK_SLIP: discrete_stick_slip,
+    Mode.CONTINUOUS_STICK_SLIP: continuous_stick_slip,
+    Mode.DISCRETE_SLIP_SLIP: discrete_slip_slip,
+    Mode.CONTINUOUS_SLIP_SLIP: continuous_slip_slip,
+}
+
+
+def indicators(
+    mode: Mode,
+    stroke: ArrayLike,
+    rod_acceleration: ArrayLike,
+    ad_plus: ArrayLike,
+    ad_minus: ArrayLike,
+    q: ArrayLike = 0.99,
+    criterion: Criterion = "paper",
+) -> Indicators:
+    """Table-2 indicators of ``mode``; see the mode functions for the parameters."""
+    return MODE_FUNCTIONS[mode](stroke, rod_acceleration, ad_plus, ad_minus, q, criterion)

@@ -1,0 +1,386 @@
+"""The motor definition: pydantic models of a motor file, in SI units once validated.
+
+Quantities are strings with units ('25 um'), checked for their dimension and converted
+to SI floats (:class:`calc.units.Measured`, which remembers the unit written).  Friction
+coefficients and kappa are plain numbers.  The physics is checked as the model is built:
+the slider must press on the rod (F_c > 0) and the motor must hold and drive the slider
+both ways (a0+ > 0 > a0-, ad+ > 0 > ad-, section 2.3 of the paper).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Annotated, Any, Literal
+
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    GetCoreSchemaHandler,
+    GetJsonSchemaHandler,
+    PrivateAttr,
+    model_validator,
+)
+from pydantic.json_schema import JsonSchemaValue
+from pydantic_core import PydanticCustomError, core_schema
+
+from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
+from calc.modes import SLIP_SLIP_KAPPA, STICK_SLIP_KAPPA, Interval, Mode
+from calc.units import KINDS, Measured, parse_quantity
+from calc.yamlfile import YamlDocument
+
+Direction = Literal["positive", "negative"]
+DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
+QUANTITY_PATTERN = r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?\s*\S.*$"
+
+
+def _fail(reason: str, field: str | None = None) -> PydanticCustomError:
+    context: dict[str, Any] = {"reason": reason}
+    if field is not None:
+        context["field"] = field
+    return PydanticCustomError("motor", "{reason}", context)
+
+
+class Quantity:
+    """Annotation for a quantity field: the kind it must be and its admissible range."""
+
+    def __init__(
+        self,
+        kind: str,
+        *,
+        minimum: float | None = None,
+        exclusive: bool = True,
+        maximum: float | None = None,
+        rule: str = "",
+    ) -> None:
+        self.kind = KINDS[kind]
+        self.kind_name = kind
+        self.minimum = minimum
+        self.exclusive = exclusive
+        self.maximum = maximum
+        self.rule = rule
+
+    def __get_pydantic_core_schema__(
+        self, source: Any, handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        return core_schema.no_info_plain_validator_function(
+            self.validate,
+            serialization=core_schema.plain_serializer_function_ser_schema(str, when_used="json"),
+        )
+
+    def __get_pydantic_json_schema__(
+        self, schema: core_schema.CoreSchema, handler: GetJsonSchemaHandler
+    ) -> JsonSchemaValue:
+        return {
+            "type": "string",
+            "pattern": QUANTITY_PATTERN,
+            "description": f"{self.kind.noun.split(' ', 1)[1]} with a unit, e.g. "
+            f"'{self.kind.example}'{'; ' + self.rule if self.rule else ''}",
+            "examples": [self.kind.example],
+        }
+
+    def validate(self, value: object) -> Measured:
+        measured = value if isinstance(value, Measured) else self._parse(value)
+        low, high = self.minimum, self.maximum
+        if low is not None and (measured < low or (self.exclusive and measured == low)):
+            raise _fail(f"'{measured}' is out of range: {self.rule}{self._unit_hint(measured)}")
+        if high is not None and measured > high:
+            raise _fail(f"'{measured}' is out of range: {self.rule}{self._unit_hint(measured)}")
+        return measured
+
+    def _unit_hint(self, measured: Measured) -> str:
+        """For an angle in radians that would fit in degrees: the likely slip."""
+        if self.kind_name == "angle" and measured.scale == 1.0:
+            degrees = float(measured)
+            if self.minimum is not None and self.minimum <= degrees * math.pi / 180 <= (
+                self.maximum or 0
+            ):
+                return f"; did you mean '{measured.number} deg'?"
+        return ""
+
+    def _parse(self, value: object) -> Measured:
+        try:
+            return parse_quantity(value, self.kind_name)
+        except ValueError as exc:
+            raise _fail(str(exc)) from None
+
+
+class Number:
+    """Annotation for a plain number (no unit), e.g. a friction coefficient or kappa."""
+
+    def __init__(self, noun: str, example: str, admissible: Interval, rule: str) -> None:
+        self.noun = noun
+        self.example = example
+        self.admissible = admissible
+        self.rule = rule
+
+    def __get_pydantic_core_schema__(
+        self, source: Any, handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        return core_schema.no_info_plain_validator_function(self.validate)
+
+    def __get_pydantic_json_schema__(
+        self, schema: core_schema.CoreSchema, handler: GetJsonSchemaHandler
+    ) -> JsonSchemaValue:
+        bounds: dict[str, float] = {"exclusiveMinimum": self.admissible.low}
+        if math.isfinite(self.admissible.high):
+            key = "maximum" if self.admissible.high_inclusive else "exclusiveMaximum"
+            bounds[key] = self.admissible.high
+        return {
+            "type": "number",
+            "description": f"{self.noun}, a plain number; {self.rule}",
+            "examples": [float(self.example)],
+            **bounds,
+        }
+
+    def validate(self, value: object) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            shown = f"'{value}'" if isinstance(value, str) else _describe(value)
+            raise _fail(f"{self.noun} is a plain number such as {self.example}, not {shown}")
+        number = float(value)
+        if not bool(self.admissible.contains(number)):
+            raise _fail(f"{number:g} is out of range: {self.rule}")
+        return number
+
+
+def _describe(value: object) -> str:
+    if value is None:
+        return "an empty value"
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    return repr(value)
+
+
+POSITIVE = Interval(0.0, math.inf, high_inclusive=False)
+
+Mass = Annotated[Measured, Quantity("mass", minimum=0.0, rule="a mass must be positive")]
+Length = Annotated[Measured, Quantity("length", minimum=0.0, rule="must be positive")]
+Velocity = Annotated[Measured, Quantity("velocity", minimum=0.0, rule="must be positive")]
+Time = Annotated[Measured, Quantity("time", minimum=0.0, rule="must be positive")]
+Frequency = Annotated[Measured, Quantity("frequency", minimum=0.0, rule="must be positive")]
+Acceleration = Annotated[Measured, Quantity("acceleration", minimum=0.0, rule="must be positive")]
+AdditionalForce = Annotated[
+    Measured,
+    Quantity(
+        "force", minimum=0.0, exclusive=False,
+        rule="F_M must not be negative (0 N only for a slider resting on the rod)",
+    ),
+]  # fmt: skip
+Gravity = Annotated[
+    Measured,
+    Quantity("acceleration", minimum=0.0, exclusive=False, rule="g must not be negative"),
+]
+Orientation = Annotated[
+    Measured,
+    Quantity(
+        "angle", minimum=-math.pi, exclusive=False, maximum=math.pi,
+        rule="the rod angle gamma lies within -180 deg .. 180 deg",
+    ),
+]  # fmt: skip
+Coefficient = Annotated[
+    float, Number("a friction coefficient", "0.16", POSITIVE, "must be positive")
+]
+StickSlipKappa = Annotated[
+    float,
+    Number(
+        "kappa", "1.0", STICK_SLIP_KAPPA, f"stick-slip modes need {STICK_SLIP_KAPPA.describe()}"
+    ),
+]
+SlipSlipKappa = Annotated[
+    float,
+    Number("kappa", "2.0", SLIP_SLIP_KAPPA, f"slip-slip modes need {SLIP_SLIP_KAPPA.describe()}"),
+]
+Smoothness = Annotated[float, Number("a smoothness", "1.0", POSITIVE, "must be positive")]
+
+
+@dataclass(frozen=True)
+class Source:
+    """Where a motor came from: the name messages give the file, its hash, its positions."""
+
+    file: str
+    sha256: str
+    document: YamlDocument
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Friction(_Model):
+    """Coulomb friction between rod and slider."""
+
+    dynamic: Coefficient = Field(
+        description="Coefficient of sliding friction mu_d.", examples=[0.16]
+    )
+    static: Coefficient = Field(
+        description="Coefficient of static friction mu_0 >= mu_d.", examples=[0.176]
+    )
+
+    @model_validator(mode="after")
+    def _stiction_not_below_sliding(self) -> Friction:
+        if self.static < self.dynamic:
+            raise _fail(
+                f"mu_0 = {self.static:g} is below mu_d = {self.dynamic:g}; static friction "
+                f"is at least the sliding friction (mu_0 >= mu_d)",
+                field="static",
+            )
+        return self
+
+
+class Drive(_Model):
+    """Operating points: the rod acceleration factor kappa = a_R / a_0^+ of each family."""
+
+    stick_slip_kappa: StickSlipKappa = Field(
+        1.0, description="kappa of the stick-slip modes, 0 < kappa <= 1."
+    )
+    slip_slip_kappa: SlipSlipKappa = Field(
+        2.0, description="kappa of the slip-slip modes, kappa > 1."
+    )
+
+    def kappa(self, mode: Mode) -> float:
+        """The operating point of ``mode``."""
+        return self.slip_slip_kappa if mode.slip_slip else self.stick_slip_kappa
+
+
+class Actuator(_Model):
+    """Limits of the actuator, reported against the operating points."""
+
+    max_frequency: Frequency | None = Field(None, description="Highest drive frequency.")
+    max_acceleration: Acceleration | None = Field(
+        None, description="Highest rod acceleration a_R in the acceleration phase."
+    )
+
+
+class Requirements(_Model):
+    """What the motor must achieve; checked by `inertia check`."""
+
+    min_velocity: Velocity | None = Field(None, description="Lowest steady-state velocity.")
+    max_startup_time: Time | None = Field(None, description="Longest start-up time T p_q.")
+    min_smoothness: Smoothness | None = Field(None, description="Lowest smoothness.")
+    max_frequency: Frequency | None = Field(None, description="Highest drive frequency.")
+    min_step: Length | None = Field(None, description="Smallest step per period.")
+    max_step: Length | None = Field(None, description="Largest step per period.")
+    mode: Mode | None = Field(
+        None, description="The mode that must meet them; default: any one mode."
+    )
+    direction: Literal["positive", "negative", "both"] = Field(
+        "positive", description="Direction(s) of travel that must meet them."
+    )
+
+    @model_validator(mode="after")
+    def _step_bounds_in_order(self) -> Requirements:
+        if (
+            self.min_step is not None
+            and self.max_step is not None
+            and self.min_step > self.max_step
+        ):
+            raise _fail(
+                f"min_step '{self.min_step}' exceeds max_step '{self.max_step}'", field="max_step"
+            )
+        return self
+
+
+Name = Annotated[
+    str,
+    Field(min_length=1, max_length=200, pattern=r"^[^\x00-\x1f\x7f]*\S[^\x00-\x1f\x7f]*$"),
+]
+
+
+class Motor(_Model):
+    """An inertia motor of the fixed-actuator type (table 1 of the paper), in SI units."""
+
+    name: Name = Field(
+        description="Name of the motor, shown on its datasheet.", examples=["My motor"]
+    )
+    description: str | None = Field(None, max_length=2000, description="Free text.")
+    rod_mass: Mass = Field(
+        description="Rod mass m_R (does not enter the ideal modes).", examples=["2.6 g"]
+    )
+    slider_mass: Mass = Field(description="Slider mass m_S.", examples=["1.4 g"])
+    stroke: Length = Field(description="Maximum rod displacement x_R,max.", examples=["25 um"])
+    contact_force: AdditionalForce = Field(
+        description="Additional contact force F_M pressing the slider on the rod.",
+        examples=["1 N"],
+    )
+    friction: Friction
+    orientation: Orientation = Field(
+        Measured(0.0, "deg", math.pi / 180, "0"),
+        description="Angle of rod orientation gamma; 0 deg is horizontal.",
+    )
+    gravity: Gravity = Field(
+        Measured(9.81, "m/s^2", 1.0, "9.81"), description="Gravitational acceleration g."
+    )
+    drive: Drive = Field(default_factory=Drive)
+    actuator: Actuator | None = None
+    requirements: Requirements | None = None
+    _source: Source | None = PrivateAttr(None)
+
+    @property
+    def source(self) -> Source | None:
+        """The file the motor was read from (set by the loader), or None."""
+        return self._source
+
+    @property
+    def normal_force(self) -> float:
+        """Normal contact force F_C = F_M - m_S g cos(gamma) [N]."""
+        return float(
+            contact_force(self.contact_force, self.slider_mass, self.gravity, self.orientation)
+        )
+
+    def accelerations(self, direction: Direction = "positive") -> Accelerations:
+        """a0+, a0-, ad+, ad- [m/s^2] for travel in ``direction``.
+
+        The negative direction is the mirror image of the positive one: gamma -> -gamma,
+        so every formula of the paper applies unchanged in the mirrored frame.
+        """
+        gamma = self.orientation if direction == "positive" else -self.orientation
+        return characteristic_accelerations(
+            self.slider_mass, self.normal_force, self.friction.static, self.friction.dynamic,
+            self.gravity, gamma,
+        )  # fmt: skip
+
+    def replace(self, **changes: Any) -> Motor:
+        """A validated copy with some fields changed (quantities as text or Measured).
+
+        The copy keeps the source of the original: it describes the same file.
+        """
+        copy = Motor.model_validate({**dict(self), **changes})
+        copy._source = self._source
+        return copy
+
+    @model_validator(mode="after")
+    def _physically_possible(self) -> Motor:
+        weight = self.slider_mass * self.gravity * math.cos(self.orientation)
+        if self.normal_force <= 0.0:
+            raise _fail(
+                f"the slider lifts off the rod: F_c = F_M - m_S g cos(gamma) = "
+                f"{self.normal_force:.4g} N; F_M must exceed {weight:.4g} N",
+                field="contact_force",
+            )
+        along = self.gravity * math.sin(self.orientation)
+        hold = self.friction.static * self.normal_force / self.slider_mass
+        drive = self.friction.dynamic * self.normal_force / self.slider_mass
+        where = "orientation"
+        if hold <= abs(along):
+            down = "negative" if along > 0 else "positive"
+            raise _fail(
+                f"stiction cannot hold the slider: mu_0 F_c / m_S = {hold:.4g} m/s^2 does not "
+                f"exceed the gravity along the rod, |g sin(gamma)| = {abs(along):.4g} m/s^2, so "
+                f"it slides off in the {down} direction; raise F_M or mu_0, or tilt the rod less",
+                field=where,
+            )
+        if drive <= abs(along):
+            up = "positive" if along > 0 else "negative"
+            raise _fail(
+                f"sliding friction cannot drive the slider in the {up} direction: "
+                f"mu_d F_c / m_S = {drive:.4g} m/s^2 does not exceed |g sin(gamma)| = "
+                f"{abs(along):.4g} m/s^2 (a_d{'+' if up == 'positive' else '-'} has the wrong "
+                f"sign); raise F_M or mu_d, or tilt the rod less",
+                field=where,
+            )
+        return self

@@ -1,0 +1,176 @@
+"""Loading motor files: YAML in, a validated :class:`~calc.motor.Motor` out, or every
+problem at once as ``FILE:LINE:COL: field.path: message``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import os
+import types
+import typing
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ValidationError
+from pydantic_core import ErrorDetails
+
+from calc.errors import InputError, Problem
+from calc.motor import Motor, Number, Quantity, Source
+from calc.yamlfile import Path_, YamlDocument, decode, dotted, parse_document, read_bytes
+
+# Names a user may reach for, from the paper's symbols, and where the value goes instead.
+HINTS = {
+    "mu_d": "friction.dynamic", "mu_0": "friction.static", "mu_s": "friction.static",
+    "x_r_max": "stroke", "x_rmax": "stroke", "gamma": "orientation", "angle": "orientation",
+    "f_m": "contact_force", "m_s": "slider_mass", "m_r": "rod_mass", "g": "gravity",
+    "kappa": "drive.stick_slip_kappa or drive.slip_slip_kappa", "mass": "slider_mass",
+}  # fmt: skip
+
+
+def load_motor(path: str | os.PathLike[str], *, shown: str | None = None) -> Motor:
+    """Read, parse and validate a motor file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The YAML file.
+    shown : str, optional
+        The name messages use for the file; default: ``path`` as given.
+
+    Returns
+    -------
+    Motor
+        Its ``source`` tells the file, its SHA-256 and the position of each key.
+
+    Raises
+    ------
+    InputError
+        With one :class:`~calc.errors.Problem` per thing wrong in the file.
+    """
+    shown = str(path) if shown is None else shown
+    data = read_bytes(Path(path), shown)
+    return _validated(parse_document(decode(data, shown), shown), data)
+
+
+def parse_motor(text: str, shown: str = "<motor>") -> Motor:
+    """Validate a motor definition given as YAML text; see :func:`load_motor`."""
+    return _validated(parse_document(text, shown), text.encode("utf-8"))
+
+
+def _validated(document: YamlDocument, data: bytes) -> Motor:
+    try:
+        motor = Motor.model_validate(document.data)
+    except ValidationError as exc:
+        problems = [_problem(error, document) for error in exc.errors()]
+        raise InputError(sorted(problems, key=lambda p: (p.line or 0, p.column or 0))) from None
+    motor._source = Source(document.file, hashlib.sha256(data).hexdigest(), document)
+    return motor
+
+
+def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
+    path: Path_ = tuple(error["loc"])
+    context = error.get("ctx") or {}
+    kind = error["type"]
+    if kind == "motor":
+        if "field" in context:
+            path = (*path, context["field"])
+        return document.problem(path, context["reason"])
+    if kind == "missing":
+        example = _example(path)
+        return document.problem(
+            path, f"required; add it, e.g. '{path[-1]}: {example}'" if example else "required",
+            key=True,
+        )  # fmt: skip
+    if kind == "extra_forbidden":
+        return document.problem(path, _unknown_key(path), key=True)
+    value = error.get("input")
+    if kind in ("model_type", "model_attributes_type", "dict_type"):
+        fields = ", ".join(_fields_at(path))
+        return document.problem(path, f"must be a mapping with keys {fields}, not {_what(value)}")
+    if kind == "string_type":
+        quote = "; quote it" if isinstance(value, (int, float)) else ""
+        return document.problem(path, f"must be text, not {_what(value)}{quote}")
+    if kind in ("string_too_short", "string_pattern_mismatch"):
+        return document.problem(path, "must be one line of text, not empty")
+    if kind == "string_too_long":
+        return document.problem(path, f"is longer than {context.get('max_length')} characters")
+    if kind in ("enum", "literal_error"):
+        expected = str(context.get("expected", "")).replace("'", "")
+        guess = difflib.get_close_matches(str(value), expected.replace(" or ", ", ").split(", "), 1)
+        hint = f"; did you mean '{guess[0]}'?" if guess else ""
+        return document.problem(path, f"{_what(value)} is not one of {expected}{hint}")
+    return document.problem(path, error["msg"])
+
+
+def _what(value: Any) -> str:
+    if value is None:
+        return "an empty value"
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, (int, float)):
+        return f"the number {value!r}"
+    return f"'{value}'"
+
+
+def _model_at(path: Path_) -> type[BaseModel] | None:
+    model: type[BaseModel] | None = Motor
+    for part in path:
+        if model is None or not isinstance(part, str) or part not in model.model_fields:
+            return None
+        model = _submodel(model.model_fields[part].annotation)
+    return model
+
+
+def _submodel(annotation: Any) -> type[BaseModel] | None:
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType):
+        for member in typing.get_args(annotation):
+            found = _submodel(member)
+            if found is not None:
+                return found
+    return None
+
+
+def _fields_at(path: Path_) -> list[str]:
+    model = _model_at(path)
+    return list(model.model_fields) if model else []
+
+
+def _unknown_key(path: Path_) -> str:
+    key = str(path[-1])
+    known = _fields_at(path[:-1])
+    guess = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+    if guess:
+        return f"unknown key; did you mean '{guess[0]}'?"
+    hint = HINTS.get(key.lower())
+    if hint:
+        return f"unknown key; this value goes under '{hint}'"
+    return f"unknown key; expected one of: {', '.join(known)}"
+
+
+def _example(path: Path_) -> str | None:
+    model = _model_at(path[:-1])
+    if model is None or path[-1] not in model.model_fields:
+        return None
+    field = model.model_fields[str(path[-1])]
+    if field.examples:
+        return str(field.examples[0])
+    for item in field.metadata:
+        if isinstance(item, Quantity):
+            return item.kind.example
+        if isinstance(item, Number):
+            return item.example
+    sub = _submodel(field.annotation)
+    if sub is not None:
+        parts = (f"{name}: {_example((*path, name))}" for name in sub.model_fields)
+        return "{" + ", ".join(parts) + "}"
+    return None
+
+
+__all__ = ["Source", "dotted", "load_motor", "parse_motor"]

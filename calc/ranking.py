@@ -1,0 +1,77 @@
+"""Ranking the modes of operation by velocity, start-up time and smoothness."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+from calc.modes import Mode
+
+RankBy = Literal["velocity", "startup", "smoothness"]
+RANK_BY: tuple[RankBy, ...] = ("velocity", "startup", "smoothness")
+HIGHER_IS_BETTER: dict[RankBy, bool] = {"velocity": True, "startup": False, "smoothness": True}
+
+# Values closer than this (relative) count as equal and share a rank: far below the
+# precision of any motor parameter, far above the rounding of the formulas.
+TIE_TOLERANCE = 1e-9
+
+
+@dataclass(frozen=True)
+class Ranking:
+    """The modes in order of each criterion, best first, and each mode's rank.
+
+    Ranks are competition ranks: modes with equal values share a rank and the next
+    rank is skipped (1, 1, 3, 4). Equal modes keep the paper's order in the lists.
+    """
+
+    order: Mapping[RankBy, tuple[Mode, ...]]
+    ranks: Mapping[RankBy, Mapping[Mode, int]]
+
+    def to_dict(self) -> dict[str, list[str]]:
+        """{"velocity": ["continuous-slip-slip", ...], ...}"""
+        return {criterion: [str(m) for m in self.order[criterion]] for criterion in RANK_BY}
+
+
+def _better(a: float, b: float, higher: bool) -> bool:
+    margin = TIE_TOLERANCE * max(abs(a), abs(b))
+    return a > b + margin if higher else a < b - margin
+
+
+def rank(values: Mapping[RankBy, Mapping[Mode, float]], modes: Sequence[Mode]) -> Ranking:
+    """Rank ``modes`` by each criterion.
+
+    Parameters
+    ----------
+    values : mapping
+        For each criterion, the value of each mode (velocity [m/s], start-up time [s],
+        smoothness [-]).
+    modes : sequence of Mode
+        The modes to rank, in the order ties are listed.
+
+    Returns
+    -------
+    Ranking
+
+    Examples
+    --------
+    >>> m = list(Mode)
+    >>> r = rank({"velocity": dict(zip(m, [1, 3, 2, 3])), "startup": dict(zip(m, [1, 2, 3, 4])),
+    ...           "smoothness": dict(zip(m, [0.5, 1.6, 0.5, 2.7]))}, m)
+    >>> [str(x) for x in r.order["velocity"]]
+    ['continuous-stick-slip', 'continuous-slip-slip', 'discrete-slip-slip', 'discrete-stick-slip']
+    >>> [r.ranks["smoothness"][x] for x in m]
+    [3, 2, 3, 1]
+    """
+    order: dict[RankBy, tuple[Mode, ...]] = {}
+    ranks: dict[RankBy, dict[Mode, int]] = {}
+    for criterion in RANK_BY:
+        higher = HIGHER_IS_BETTER[criterion]
+        of = values[criterion]
+        ranks[criterion] = {
+            mode: 1 + sum(_better(of[other], of[mode], higher) for other in modes) for mode in modes
+        }
+        order[criterion] = tuple(
+            sorted(modes, key=lambda mode: (ranks[criterion][mode], modes.index(mode)))
+        )
+    return Ranking(order, ranks)

@@ -1,0 +1,167 @@
+"""Text renderings of evaluations and sweeps: terminal table, Markdown, CSV.
+
+Tables show engineering units (us, um, mm/s); CSV keeps the SI base units and full
+precision of the JSON output, with the same column names.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import itertools
+from collections.abc import Callable, Iterable
+from typing import Any
+
+from calc.evaluation import Evaluation, ModeResult, Sweep
+from calc.ranking import HIGHER_IS_BETTER, RANK_BY, RankBy
+from calc.templating import significant as _significant
+
+SI_COLUMNS = (
+    "mode", "kappa", "rod_acceleration", "period", "frequency", "step", "velocity",
+    "startup_periods", "startup_time", "smoothness",
+)  # fmt: skip
+
+
+def _columns(q: float) -> list[tuple[str, Callable[[ModeResult], str]]]:
+    return [
+        ("mode", lambda r: str(r.mode)),
+        ("κ", lambda r: f"{r.kappa:g}"),
+        ("a_R [m/s²]", lambda r: _significant(r.rod_acceleration)),
+        ("T [µs]", lambda r: _significant(r.period * 1e6)),
+        ("f [Hz]", lambda r: _significant(r.frequency)),
+        ("x̄∞ [µm]", lambda r: _significant(r.step * 1e6)),
+        ("v̄∞ [mm/s]", lambda r: _significant(r.velocity * 1e3)),
+        (f"p_{q:g}", lambda r: str(r.startup_periods)),
+        (f"T·p_{q:g} [µs]", lambda r: _significant(r.startup_time * 1e6)),
+        ("ς∞", lambda r: f"{r.smoothness:.6g}"),
+    ]
+
+
+def _ordered(evaluation: Evaluation, rank_by: RankBy) -> list[ModeResult]:
+    return [evaluation.mode(mode) for mode in evaluation.ranking.order[rank_by]]
+
+
+def _rank_cells(evaluation: Evaluation, result: ModeResult) -> list[str]:
+    return [str(evaluation.ranking.ranks[c][result.mode]) for c in RANK_BY]
+
+
+_CRITERION_TEXT = {"paper": "(v_max + v_min)/2, eq. (60)", "exact": "displacement / T"}
+
+
+def _header_lines(evaluation: Evaluation) -> list[str]:
+    acc = evaluation.accelerations
+    source = evaluation.motor.source
+    lines = [f"{evaluation.motor.name}" + (f" ({source.file})" if source else "")]
+    lines.append(
+        f"F_c = {evaluation.contact_force:.6g} N   "
+        f"a0± = {float(acc.a0_plus):.6g} / {float(acc.a0_minus):.6g} m/s²   "
+        f"ad± = {float(acc.ad_plus):.6g} / {float(acc.ad_minus):.6g} m/s²"
+    )
+    lines.append(
+        f"{evaluation.direction} direction; start-up to {evaluation.q:g}·v̄∞ by "
+        f"{_CRITERION_TEXT[evaluation.startup_criterion]}"
+    )
+    return lines
+
+
+def _ranking_lines(evaluation: Evaluation) -> list[str]:
+    lines = []
+    names = {"velocity": "velocity  ", "startup": "start-up  ", "smoothness": "smoothness"}
+    for criterion in RANK_BY:
+        order = evaluation.ranking.order[criterion]
+        ranks = evaluation.ranking.ranks[criterion]
+        text = str(order[0])
+        for before, mode in itertools.pairwise(order):
+            text += (" = " if ranks[mode] == ranks[before] else " > ") + str(mode)
+        best = "highest" if HIGHER_IS_BETTER[criterion] else "shortest"
+        lines.append(f"{names[criterion]} ({best} first): {text}")
+    return lines
+
+
+def render_table(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str:
+    """The terminal table of `inertia modes`: indicators as rows, modes as columns (as in
+    table 2 of the paper), the modes ordered by ``rank_by``. Nothing is ever cut short.
+    """
+    from rich import box
+    from rich.console import Console
+    from rich.table import Table
+    from rich.text import Text
+
+    ordered = _ordered(evaluation, rank_by)
+    table = Table(box=box.SIMPLE_HEAD, pad_edge=False)
+    table.add_column(Text(""), no_wrap=True)
+    for result in ordered:
+        motion, propulsion = result.mode.label.split(" ")
+        table.add_column(Text(f"{motion}\n{propulsion}"), justify="right", no_wrap=True)
+    for title, cell in _columns(evaluation.q)[1:]:
+        table.add_row(Text(title), *(Text(cell(r)) for r in ordered))
+    ranks = evaluation.ranking.ranks
+    for criterion, title in _RANK_TITLES.items():
+        table.add_row(Text(title), *(Text(str(ranks[criterion][r.mode])) for r in ordered))
+    buffer = io.StringIO()
+    Console(file=buffer, width=200, color_system=None, legacy_windows=False).print(table)
+    body = "\n".join(line.rstrip() for line in buffer.getvalue().splitlines())
+    return "\n".join([*_header_lines(evaluation), body, *_best_lines(evaluation)]) + "\n"
+
+
+_RANK_TITLES: dict[RankBy, str] = {
+    "velocity": "rank: velocity",
+    "startup": "rank: start-up",
+    "smoothness": "rank: smoothness",
+}
+_BEST = {"velocity": "fastest:", "startup": "quickest start-up:", "smoothness": "smoothest:"}
+
+
+def _best_lines(evaluation: Evaluation) -> list[str]:
+    """'fastest: continuous slip-slip', with every mode tied for first."""
+    lines = []
+    for criterion in RANK_BY:
+        ranks = evaluation.ranking.ranks[criterion]
+        best = [m.label for m in evaluation.ranking.order[criterion] if ranks[m] == 1]
+        tied = " (tied)" if len(best) > 1 else ""
+        lines.append(f"{_BEST[criterion]:<19}{', '.join(best)}{tied}")
+    return lines
+
+
+def render_markdown(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str:
+    """A GitHub-flavoured Markdown table of `inertia modes` (templates/modes.md.j2)."""
+    from calc.templating import render
+
+    columns = _columns(evaluation.q)
+    rows = [
+        [cell(result) for _, cell in columns] + ["/".join(_rank_cells(evaluation, result))]
+        for result in _ordered(evaluation, rank_by)
+    ]
+    return render(
+        "modes.md.j2",
+        name=evaluation.motor.name,
+        header=_header_lines(evaluation)[1:],
+        titles=[title for title, _ in columns] + ["rank v/t/ς"],
+        rows=rows,
+        ranking=_ranking_lines(evaluation),
+    )
+
+
+def _csv(rows: Iterable[dict[str, Any]], columns: tuple[str, ...]) -> str:
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(
+        {k: repr(v) if isinstance(v, float) else v for k, v in row.items()} for row in rows
+    )
+    return buffer.getvalue()
+
+
+def render_csv(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str:
+    """CSV of `inertia modes` in SI base units, with each mode's ranks."""
+    rows = []
+    for result in _ordered(evaluation, rank_by):
+        row = result.to_dict()
+        row.update({f"rank_{c}": evaluation.ranking.ranks[c][result.mode] for c in RANK_BY})
+        rows.append(row)
+    return _csv(rows, SI_COLUMNS + tuple(f"rank_{c}" for c in RANK_BY))
+
+
+def render_sweep_csv(result: Sweep) -> str:
+    """CSV of `inertia sweep`: one row per kappa and valid mode, SI base units."""
+    return _csv(result.points(), ("kappa", *SI_COLUMNS[:1], *SI_COLUMNS[2:]))

@@ -1,0 +1,47 @@
+"""The Jinja2 environment of every report: templates from ``templates/`` (installed as
+``calc.templates``), autoescaping for HTML, undefined names as errors, and the one
+number-formatting filter.
+"""
+
+from __future__ import annotations
+
+import functools
+from importlib import resources
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    import jinja2
+
+
+def significant(value: float, digits: int = 6) -> str:
+    """A number to ``digits`` significant digits, trailing zeros kept: 52.5000, 1333.57.
+
+    Examples
+    --------
+    >>> significant(52.5), significant(1333.5673), significant(0.5, 3)
+    ('52.5000', '1333.57', '0.500')
+    """
+    return f"{value:#.{digits}g}".rstrip(".")
+
+
+@functools.cache
+def environment() -> jinja2.Environment:
+    """The shared template environment."""
+    import jinja2
+
+    folder = resources.files("calc.templates")
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(folder)),
+        autoescape=jinja2.select_autoescape(["html", "html.j2", "svg", "xml"]),
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+        trim_blocks=True,
+        lstrip_blocks=True,
+    )
+    env.filters["sig"] = significant
+    return env
+
+
+def render(template: str, **context: Any) -> str:
+    """Render ``templates/<template>`` with ``context``."""
+    return environment().get_template(template).render(**context)

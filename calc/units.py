@@ -1,0 +1,281 @@
+"""Quantities with units, as motor files write them: '25 um', '9.81 m/s^2', '5 kHz'.
+
+pint does the units; this module checks the dimension, converts to SI once, and keeps
+the unit the user wrote so that results can be shown back in it.  What pint says of a
+unit expression is remembered between runs (:class:`_UnitMemo`), because building pint's
+registry costs more than the rest of a query.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib.util
+import json
+import math
+import os
+import re
+from dataclasses import dataclass
+from decimal import Decimal
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    import pint
+
+
+@dataclass(frozen=True)
+class Kind:
+    """A physical kind of quantity a motor file asks for."""
+
+    dimension: str
+    """pint dimensionality, e.g. '[length]'; 'angle' for angles (pint: dimensionless)."""
+    noun: str
+    """How a message names it: 'a length'."""
+    example: str
+    """A value a user could write: '25 um'."""
+    si_unit: str
+    """The SI unit values are converted to."""
+
+
+KINDS: dict[str, Kind] = {
+    "length": Kind("[length]", "a length", "25 um", "m"),
+    "mass": Kind("[mass]", "a mass", "1.4 g", "kg"),
+    "force": Kind("[force]", "a force", "1 N", "N"),
+    "acceleration": Kind("[acceleration]", "an acceleration", "9.81 m/s^2", "m/s^2"),
+    "angle": Kind("angle", "an angle", "0 deg", "rad"),
+    "frequency": Kind("[frequency]", "a frequency", "5 kHz", "Hz"),
+    "time": Kind("[time]", "a time", "2 ms", "s"),
+    "velocity": Kind("[velocity]", "a velocity", "30 mm/s", "m/s"),
+}
+
+MAX_LENGTH = 100
+_NUMBER = re.compile(r"\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*\Z", re.S)
+# A unit expression: names, products, quotients and small integer powers. Anything else
+# (a second number, a chain of powers such as 9**9**9) is refused before pint sees it.
+_UNIT_TOKEN = re.compile(
+    r"\s*(?:(?P<power>(?:\*\*|\^)\s*\(?\s*[-+]?\d{1,2}\s*\)?|[²³¹⁰⁴-⁹⁻]+)|[^\W\d]\w*|°|%|[*/·⋅()])"
+)
+
+
+class Measured(float):
+    """A value in SI units that remembers the unit the user wrote it in.
+
+    It is a float, so physics code uses it as one; ``unit`` and ``scale`` (the SI value
+    of one ``unit``) let reports show a result back in the user's unit.
+    """
+
+    unit: str
+    scale: float
+    number: str
+
+    def __new__(
+        cls, si_value: float, unit: str, scale: float, number: str | None = None
+    ) -> Measured:
+        obj = super().__new__(cls, si_value)
+        obj.unit = unit
+        obj.scale = scale
+        obj.number = repr(si_value / scale) if number is None else number
+        return obj
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (Measured, (float(self), self.unit, self.scale, self.number))
+
+    def __repr__(self) -> str:
+        return f"Measured({float(self)!r}, {self.unit!r}, {self.scale!r}, {self.number!r})"
+
+    def __str__(self) -> str:
+        """As written in the file: '25 um'."""
+        return f"{self.number} {self.unit}"
+
+    def in_own_unit(self, si_value: float) -> float:
+        """Express an SI value of the same kind in this quantity's unit."""
+        return si_value / self.scale
+
+
+@functools.cache
+def registry() -> pint.UnitRegistry[Any]:
+    """The unit registry, with pint's definition cache where the user's cache is writable."""
+    import pint
+
+    try:
+        return pint.UnitRegistry(cache_folder=":auto:")
+    except Exception:  # an unwritable or corrupt cache only costs time
+        return pint.UnitRegistry()
+
+
+@dataclass(frozen=True)
+class UnitFacts:
+    """What pint says of a unit expression."""
+
+    kind: str | None
+    """The key of :data:`KINDS` it is a unit of, or None."""
+    dimension: str
+    """pint's dimensionality, for messages: '[mass]', 'dimensionless'."""
+    scale: float
+    """SI value of one unit of it; nan without a kind."""
+
+
+def facts_from_pint(unit_text: str) -> UnitFacts:
+    """Ask pint what ``unit_text`` is; raises whatever pint raises for bad text."""
+    reg = registry()
+    quantity = reg.Quantity(1.0, reg.parse_units(unit_text))
+    dimension = quantity.dimensionality
+    if not dimension:
+        root = quantity.to_root_units()
+        if root.units == reg.radian:
+            return UnitFacts("angle", "angle", float(root.magnitude))
+        return UnitFacts(None, "dimensionless", math.nan)
+    for name, kind in KINDS.items():
+        if kind.dimension != "angle" and dimension == reg.get_dimensionality(kind.dimension):
+            return UnitFacts(name, str(dimension), float(quantity.to(kind.si_unit).magnitude))
+    return UnitFacts(None, str(dimension), math.nan)
+
+
+class _UnitMemo:
+    """pint's answers for the unit expressions seen before, kept between runs.
+
+    Stored in ``$XDG_CACHE_HOME/inertia-calc/units.json`` (default ``~/.cache``) and
+    stamped with the installed pint, so that another pint version asks again. A missing,
+    unreadable or stale memo only means asking pint; an unwritable one is not written.
+    """
+
+    def __init__(self) -> None:
+        self.entries: dict[str, UnitFacts] = {}
+        self.path: Path | None = None
+        self.stamp = ""
+        self.loaded = False
+
+    def facts(self, unit_text: str) -> UnitFacts:
+        if not self.loaded:
+            self._load()
+        found = self.entries.get(unit_text)
+        if found is None:
+            found = facts_from_pint(unit_text)
+            self.entries[unit_text] = found
+            self._save()
+        return found
+
+    def _load(self) -> None:
+        self.loaded = True
+        spec = importlib.util.find_spec("pint")
+        if spec is None or spec.origin is None:
+            return
+        try:
+            info = os.stat(spec.origin)
+            base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+        except (OSError, RuntimeError):
+            return
+        self.stamp = f"{MEMO_VERSION}:{spec.origin}:{info.st_mtime_ns}:{info.st_size}"
+        self.path = base / "inertia-calc" / "units.json"
+        try:
+            stored = json.loads(self.path.read_text(encoding="utf-8"))
+            if stored["stamp"] == self.stamp:
+                self.entries = {k: UnitFacts(*v) for k, v in stored["units"].items()}
+        except (OSError, ValueError, TypeError, KeyError):
+            self.entries = {}
+
+    def _save(self) -> None:
+        if self.path is None or len(self.entries) > MEMO_SIZE:
+            return
+        units = {k: [v.kind, v.dimension, v.scale] for k, v in self.entries.items()}
+        text = json.dumps({"stamp": self.stamp, "units": units})
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            temporary = self.path.with_name(f".units.{os.getpid()}.json")
+            temporary.write_text(text, encoding="utf-8")
+            os.replace(temporary, self.path)
+        except OSError:
+            pass
+
+
+MEMO_VERSION = 1
+MEMO_SIZE = 2000
+_memo = _UnitMemo()
+
+
+def parse_quantity(value: object, kind_name: str) -> Measured:
+    """Parse '25 um' into SI metres, checking that it is the kind of quantity asked for.
+
+    Parameters
+    ----------
+    value : object
+        What the motor file holds: a string of a number and a unit.
+    kind_name : str
+        A key of :data:`KINDS`.
+
+    Returns
+    -------
+    Measured
+        The value in SI units, with the user's unit.
+
+    Raises
+    ------
+    ValueError
+        With a message that says what is wrong and what would be right.
+
+    Examples
+    --------
+    >>> q = parse_quantity("2.6 g", "mass")
+    >>> float(q), q.unit
+    (0.0026, 'g')
+    """
+    kind = KINDS[kind_name]
+    hint = f"expected {kind.noun} such as '{kind.example}'"
+    if isinstance(value, bool) or not isinstance(value, (str, int, float)):
+        raise ValueError(f"{hint}, got {_describe(value)}")
+    unit_example = kind.example.split(" ", 1)[1]
+    if not isinstance(value, str):
+        raise ValueError(f"{value!r} has no unit; write it with one, e.g. '{value} {unit_example}'")
+    if len(value) > MAX_LENGTH:
+        raise ValueError(f"{len(value)} characters is too long for a quantity; {hint}")
+    match = _NUMBER.match(value)
+    if match is None:
+        raise ValueError(f"'{value}' does not start with a number; {hint}")
+    number, unit_text = match.groups()
+    if not unit_text:
+        raise ValueError(
+            f"'{value}' has no unit; write it with one, e.g. '{number} {unit_example}'"
+        )
+    facts = _unit_facts(unit_text, value, hint)
+    if facts.kind != kind_name:
+        if kind_name == "angle":
+            raise ValueError(f"'{value}' is not an angle; {hint}")
+        found = KINDS[facts.kind].noun if facts.kind else f"of dimension {facts.dimension}"
+        raise ValueError(f"'{value}' is {found}; {hint}")
+    scale = facts.scale
+    # Decimal arithmetic keeps '2.6 g' at 0.0026 kg rather than 0.0026000000000000003.
+    si_value = float(Decimal(number) * Decimal(repr(scale)))
+    if not math.isfinite(si_value):
+        raise ValueError(f"'{value}' is not a finite number; {hint}")
+    return Measured(si_value, unit_text, scale, number)
+
+
+def _unit_facts(unit_text: str, value: str, hint: str) -> UnitFacts:
+    position, after_power = 0, False
+    while position < len(unit_text):
+        token = _UNIT_TOKEN.match(unit_text, position)
+        if token is None or token.end() == position or (after_power and token["power"]):
+            raise ValueError(f"'{value}': cannot read the unit '{unit_text}'; {hint}")
+        position, after_power = token.end(), bool(token["power"])
+    try:
+        return _memo.facts(unit_text)
+    except Exception as exc:  # pint raises many types for text it cannot read
+        detail = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ValueError(f"'{value}': unknown unit '{unit_text}' ({detail}); {hint}") from None
+
+
+def _describe(value: object) -> str:
+    if value is None:
+        return "nothing"
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    return repr(value)
+
+
+def format_in(si_value: float, quantity: Measured) -> str:
+    """An SI value in the unit of ``quantity``: '39.4 mm/s'."""
+    return f"{quantity.in_own_unit(si_value):.4g} {quantity.unit}"

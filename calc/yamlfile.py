@@ -1,0 +1,311 @@
+"""Reading a motor file: bytes to plain Python data, with the line and column of every key.
+
+YAML 1.2 through ruamel.yaml (its C parser where installed), read event by event so that
+each key and value keeps its position.  A motor file is one mapping; aliases, anchors and
+explicit tags are refused (a datasheet must show what the file says, not a reference to
+it), as are duplicate keys, keys that are not names, files over 1 MiB and text that is
+not UTF-8.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from calc.errors import InputError, Problem
+
+MAX_BYTES = 1 << 20
+MAX_DEPTH = 32
+
+Path_ = tuple[str | int, ...]
+
+
+@dataclass(frozen=True)
+class Location:
+    """A position in the file, 1-based."""
+
+    line: int
+    column: int
+
+
+@dataclass
+class YamlDocument:
+    """The data of a motor file and where each part of it was written."""
+
+    data: dict[str, Any]
+    file: str
+    keys: dict[Path_, Location] = field(default_factory=dict)
+    values: dict[Path_, Location] = field(default_factory=dict)
+
+    def locate(self, path: Path_, *, key: bool = False) -> Location:
+        """Where to point for ``path``: its value (or its key), else the nearest parent."""
+        for depth in range(len(path), 0, -1):
+            part = path[:depth]
+            first, second = (self.keys, self.values) if key else (self.values, self.keys)
+            found = first.get(part) or second.get(part)
+            if found:
+                return found
+        return Location(1, 1)
+
+    def problem(self, path: Path_, message: str, *, key: bool = False) -> Problem:
+        """A problem at ``path``, with its location and its dotted field name."""
+        where = self.locate(path, key=key)
+        return Problem(message, self.file, where.line, where.column, dotted(path))
+
+
+def dotted(path: Path_) -> str:
+    """('friction', 'static') -> 'friction.static'; list items as 'points[2]'."""
+    text = ""
+    for part in path:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else part)
+    return text
+
+
+def read_bytes(path: Path, shown: str) -> bytes:
+    """The file's bytes, or an :class:`InputError` that says why it cannot be read."""
+    try:
+        info = path.stat()
+    except FileNotFoundError:
+        if path.is_symlink():
+            raise InputError.single(
+                f"broken symbolic link to '{os.readlink(path)}'", file=shown
+            ) from None
+        raise InputError.single("no such file", file=shown) from None
+    except OSError as exc:
+        raise InputError.single(f"cannot read: {exc.strerror}", file=shown) from None
+    if stat.S_ISDIR(info.st_mode):
+        raise InputError.single("is a directory, not a motor file", file=shown)
+    if not stat.S_ISREG(info.st_mode):
+        raise InputError.single("is not a regular file", file=shown)
+    if info.st_size > MAX_BYTES:
+        raise InputError.single(
+            f"is {info.st_size} bytes; motor files are limited to {MAX_BYTES} bytes (1 MiB)",
+            file=shown,
+        )
+    try:
+        with path.open("rb") as stream:
+            data = stream.read(MAX_BYTES + 1)
+    except OSError as exc:
+        raise InputError.single(f"cannot read: {exc.strerror}", file=shown) from None
+    if len(data) > MAX_BYTES:
+        raise InputError.single(f"is larger than {MAX_BYTES} bytes (1 MiB)", file=shown)
+    return data
+
+
+def decode(data: bytes, shown: str) -> str:
+    """UTF-8 text (a byte-order mark is allowed), or an error at the first bad byte."""
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise InputError.single(
+            f"byte 0x{data[exc.start]:02x} is not UTF-8; save the file as UTF-8",
+            file=shown,
+            line=line,
+            column=column,
+        ) from None
+    return text.removeprefix("\ufeff")
+
+
+def _yaml() -> Any:
+    from ruamel.yaml import YAML
+
+    yaml = YAML(typ="safe")
+    yaml.version = (1, 2)
+    return yaml
+
+
+class _Frame:
+    __slots__ = ("container", "discard", "path", "pending")
+
+    def __init__(self, container: dict[str, Any] | list[Any], path: Path_, discard: bool) -> None:
+        self.container = container
+        self.path = path
+        self.pending: str | None = None
+        self.discard = discard
+
+
+def parse_document(text: str, shown: str) -> YamlDocument:
+    """Parse YAML text into a :class:`YamlDocument`; every problem raises one InputError."""
+    from ruamel.yaml import events
+    from ruamel.yaml.error import YAMLError
+    from ruamel.yaml.nodes import ScalarNode
+
+    yaml = _yaml()
+    document = YamlDocument({}, shown)
+    problems: list[Problem] = []
+    stack: list[_Frame] = []
+    root: Any = None
+    documents = 0
+
+    def at(mark: Any) -> tuple[int, int]:
+        return mark.line + 1, mark.column + 1
+
+    def complain(mark: Any, message: str, path: Path_ = ()) -> None:
+        line, column = at(mark)
+        problems.append(Problem(message, shown, line, column, dotted(path) or None))
+
+    def place(value: Any, mark: Any, *, container: bool) -> _Frame | None:
+        """Put a value (scalar or new container) where the parser is; None if discarded."""
+        nonlocal root
+        if stack and stack[-1].discard:  # inside a refused key: keep only the nesting
+            return _Frame(_empty_like(value), stack[-1].path, True) if container else None
+        if not stack:
+            root = value
+            document.values[()] = Location(*at(mark))
+            return _Frame(value, (), False) if container else None
+        top = stack[-1]
+        if isinstance(top.container, dict):
+            if top.pending is None:  # this is a key
+                if not (isinstance(value, str) and not container):
+                    complain(mark, f"keys must be names, not {_kind(value)}", top.path)
+                    top.pending = "\0discard"
+                    return _Frame(_empty_like(value), top.path, True) if container else None
+                path = (*top.path, value)
+                if value in top.container:
+                    first = document.keys[path]
+                    complain(mark, f"duplicate key (first written at line {first.line})", path)
+                    top.pending = "\0discard"
+                else:
+                    top.pending = value
+                    document.keys[path] = Location(*at(mark))
+                return None
+            key, top.pending = top.pending, None
+            discard = key == "\0discard"
+            path = (*top.path, key)
+            if not discard:
+                top.container[key] = value
+                document.values[path] = Location(*at(mark))
+        else:
+            discard = False
+            path = (*top.path, len(top.container))
+            top.container.append(value)
+            document.values[path] = Location(*at(mark))
+        return _Frame(value, path, discard) if container else None
+
+    try:
+        for event in yaml.parse(text):
+            if isinstance(event, events.DocumentStartEvent):
+                documents += 1
+                if documents > 1:
+                    complain(event.start_mark, "a motor file holds one YAML document; "
+                             "a second one starts here")  # fmt: skip
+                    break
+                continue
+            if isinstance(event, events.AliasEvent):
+                complain(event.start_mark, f"aliases (*{event.anchor}) are not allowed; "
+                         "write the value out", _current_path(stack))  # fmt: skip
+                place(None, event.start_mark, container=False)
+                continue
+            if isinstance(event, (events.ScalarEvent, events.CollectionStartEvent)):
+                if event.anchor is not None:
+                    complain(event.start_mark, f"anchors (&{event.anchor}) are not allowed; "
+                             "write the value out", _current_path(stack))  # fmt: skip
+                if event.tag is not None:
+                    complain(event.start_mark, f"tags ({event.tag}) are not allowed; "
+                             "write the plain value", _current_path(stack))  # fmt: skip
+            if isinstance(event, events.ScalarEvent):
+                tag = yaml.resolver.resolve(ScalarNode, event.value, event.implicit)
+                value = _construct(yaml, ScalarNode(tag, event.value))
+                if value is _TOO_BIG:
+                    complain(event.start_mark, "number too large", _current_path(stack))
+                    value = None
+                place(value, event.start_mark, container=False)
+            elif isinstance(event, events.MappingStartEvent):
+                frame = place({}, event.start_mark, container=True)
+                if frame is not None:
+                    stack.append(frame)
+            elif isinstance(event, events.SequenceStartEvent):
+                frame = place([], event.start_mark, container=True)
+                if frame is not None:
+                    stack.append(frame)
+            elif isinstance(event, events.CollectionEndEvent):
+                stack.pop()
+            if len(stack) > MAX_DEPTH:
+                complain(event.start_mark, f"nested deeper than {MAX_DEPTH} levels")
+                break
+    except YAMLError as exc:
+        problems.append(_yaml_problem(exc, text, shown))
+    if problems:
+        raise InputError(problems)
+    if root is None:
+        raise InputError.single(
+            "the file is empty; a motor file is a mapping such as 'name: My motor'",
+            file=shown, line=1, column=1,
+        )  # fmt: skip
+    if not isinstance(root, dict):
+        where = document.values[()]
+        raise InputError.single(
+            f"a motor file is a mapping of keys such as 'name: My motor', not {_kind(root)}",
+            file=shown, line=where.line, column=where.column,
+        )  # fmt: skip
+    document.data = root
+    return document
+
+
+def _current_path(stack: list[_Frame]) -> Path_:
+    if not stack:
+        return ()
+    top = stack[-1]
+    if isinstance(top.container, dict) and top.pending and not top.pending.startswith("\0"):
+        return (*top.path, top.pending)
+    return top.path
+
+
+_TOO_BIG = object()
+
+
+def _construct(yaml: Any, node: Any) -> Any:
+    try:
+        return yaml.constructor.construct_object(node, deep=True)
+    except ValueError:  # an integer beyond Python's digit limit
+        return _TOO_BIG
+
+
+def _empty_like(value: Any) -> Any:
+    return {} if isinstance(value, dict) else []
+
+
+def _kind(value: Any) -> str:
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if value is None:
+        return "an empty value"
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, (int, float)):
+        return f"the number {value!r}"
+    return f"the text {value!r}"
+
+
+def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
+    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+    problem = getattr(exc, "problem", None)
+    context = getattr(exc, "context", None)
+    if problem:
+        message = str(problem)
+        if context:
+            message += f" ({context})"
+    else:
+        message = str(exc).splitlines()[0]
+    if mark is not None:
+        return Problem(f"invalid YAML: {message}", shown, mark.line + 1, mark.column + 1)
+    position = getattr(exc, "position", None)
+    if isinstance(position, int):
+        line = text.count("\n", 0, position) + 1
+        column = position - (text.rfind("\n", 0, position) + 1) + 1
+        reason = getattr(exc, "reason", None) or message
+        return Problem(f"invalid YAML: {reason}", shown, line, column)
+    return Problem(f"invalid YAML: {message}", shown)
+
+
+def read_document(path: str | os.PathLike[str], shown: str | None = None) -> YamlDocument:
+    """Read and parse a motor file; ``shown`` is the name used in messages."""
+    shown = str(path) if shown is None else shown
+    return parse_document(decode(read_bytes(Path(path), shown), shown), shown)

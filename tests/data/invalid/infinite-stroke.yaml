@@ -1,0 +1,7 @@
+# expect: 5:9: stroke: '1e999 um' is not a finite number; expected a length such as '25 um'
+name: infinite stroke
+rod_mass: 2.6 g
+slider_mass: 1.4 g
+stroke: 1e999 um
+contact_force: 1 N
+friction: {dynamic: 0.16, static: 0.176}

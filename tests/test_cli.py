@@ -1,0 +1,197 @@
+"""The `inertia` command: through typer's CliRunner and as a real installed subprocess."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import subprocess
+import sys
+
+import pytest
+from conftest import PAPER_MOTOR, ROOT
+from typer.testing import CliRunner
+
+from calc import __version__
+from calc.cli import app
+
+MOTOR = str(PAPER_MOTOR)
+runner = CliRunner()
+
+
+def invoke(*args: str):  # type: ignore[no-untyped-def]
+    return runner.invoke(app, list(args))
+
+
+def test_modes_json_is_the_evaluation() -> None:
+    from calc.evaluation import evaluate
+    from calc.motorfile import load_motor
+
+    result = invoke("modes", MOTOR, "--format", "json")
+    assert result.exit_code == 0
+    assert json.loads(result.stdout) == json.loads(
+        json.dumps(evaluate(load_motor(MOTOR)).to_dict())
+    )
+
+
+def _rows(table: str) -> dict[str, list[str]]:
+    """The table's rows by their title; the two header lines as 'motion' and 'propulsion'."""
+    rows: dict[str, list[str]] = {}
+    for line in table.splitlines():
+        title, cells = line[:18].strip(), line[18:].split()
+        if not title and cells:
+            title = "propulsion" if "motion" in rows else "motion"
+        rows.setdefault(title, cells)
+    return rows
+
+
+def test_modes_table_in_engineering_units() -> None:
+    result = invoke("modes", MOTOR)
+    assert result.exit_code == 0
+    rows = _rows(result.stdout)
+    assert rows["motion"] == ["continuous", "continuous", "discrete", "discrete"]
+    assert rows["v̄∞ [mm/s]"] == ["68.3283", "59.9895", "39.3681", "25.3068"]
+    assert rows["T [µs]"] == ["449.035", "635.032", "1333.57", "898.071"]
+    assert rows["x̄∞ [µm]"] == ["30.6818", "38.0952", "52.5000", "22.7273"]
+    assert rows["p_0.99"] == ["6", "2", "1", "1"]
+    assert rows["rank: smoothness"] == ["1", "2", "3", "3"]  # the discrete modes tie
+    assert "quickest start-up: discrete slip-slip" in result.stdout
+    assert max(len(line) for line in result.stdout.splitlines()) <= 80
+
+
+def test_rank_by_orders_the_table() -> None:
+    out = invoke("modes", MOTOR, "--rank-by", "startup").stdout
+    rows = _rows(out)
+    assert rows["rank: start-up"] == ["1", "2", "3", "4"]
+    assert rows["motion"] == ["discrete", "continuous", "discrete", "continuous"]
+
+
+def test_modes_options() -> None:
+    data = json.loads(
+        invoke(
+            "modes",
+            MOTOR,
+            "--format",
+            "json",
+            "--slip-kappa",
+            "4",
+            "--stick-kappa",
+            "0.5",
+            "--q",
+            "0.9",
+            "--startup-criterion",
+            "exact",
+            "--direction",
+            "negative",
+        ).stdout
+    )
+    assert data["q"] == 0.9
+    assert data["startup_criterion"] == "exact"
+    assert data["direction"] == "negative"
+    assert {m["kappa"] for m in data["modes"]} == {0.5, 4.0}
+
+
+def test_csv_and_markdown() -> None:
+    rows = list(csv.DictReader(io.StringIO(invoke("modes", MOTOR, "--format", "csv").stdout)))
+    assert rows[0]["mode"] == "continuous-slip-slip"
+    assert float(rows[0]["velocity"]) == pytest.approx(0.0683283, rel=1e-6)
+    md = invoke("modes", MOTOR, "--format", "markdown").stdout
+    assert md.startswith("**Hunstig 2013 test motor**")
+    assert "| continuous-slip-slip | 2 | 247.975 |" in md
+
+
+def test_sweep_csv_and_json() -> None:
+    rows = list(csv.DictReader(io.StringIO(invoke("sweep", MOTOR, "--kappa", "0.5:2:4").stdout)))
+    assert [(r["kappa"], r["mode"]) for r in rows][:2] == [
+        ("0.5", "discrete-stick-slip"),
+        ("0.5", "continuous-stick-slip"),
+    ]
+    data = json.loads(invoke("sweep", MOTOR, "--kappa", "1:3:3", "--format", "json").stdout)
+    # kappa = 1 belongs to the stick-slip modes only
+    assert [(p["kappa"], p["mode"]) for p in data["points"]][:2] == [
+        (1.0, "discrete-stick-slip"),
+        (1.0, "continuous-stick-slip"),
+    ]
+    assert len(data["points"]) == 6
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["modes", MOTOR, "--q", "1.5"], "inertia: --q: 1.5 is out of range"),
+        (
+            ["modes", MOTOR, "--slip-kappa", "0.5"],
+            "inertia: --slip-kappa: 0.5 is out of range; slip-slip",
+        ),
+        (
+            ["modes", MOTOR, "--stick-kappa", "2"],
+            "inertia: --stick-kappa: 2 is out of range; stick-slip",
+        ),
+        (["modes", MOTOR, "--direction", "up"], "inertia modes: Invalid value for '--direction'"),
+        (["modes", MOTOR, "--format", "xml"], "inertia modes: Invalid value for '--format'"),
+        (["modes", "missing.yaml"], "missing.yaml: no such file"),
+        (["modes"], "inertia modes: Missing argument 'MOTOR.yaml'"),
+        (["sweep", MOTOR, "--kappa", "1:2"], "inertia: --kappa: '1:2' is not START:STOP:N"),
+        (["sweep", MOTOR, "--kappa", "0:2:5"], "inertia: --kappa: '0:2:5': kappa must be positive"),
+        (["mdoes", MOTOR], "No such command 'mdoes'. Did you mean 'modes'?"),
+    ],
+)
+def test_bad_input_is_one_line_exit_2(args: list[str], message: str) -> None:
+    result = invoke(*args)
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1, result.stderr
+    assert message in lines[0]
+    assert "Traceback" not in result.stderr
+
+
+def test_bad_file_prints_every_problem() -> None:
+    bad = ROOT / "tests" / "data" / "invalid" / "many-problems.yaml"
+    result = invoke("modes", str(bad))
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert len(result.stderr.splitlines()) == 4
+    assert all(line.startswith(f"{bad}:") for line in result.stderr.splitlines())
+
+
+def test_version_and_help() -> None:
+    assert invoke("--version").stdout == f"inertia-calc {__version__}\n"
+    for command in ("modes", "sweep"):
+        result = invoke(command, "--help")
+        assert result.exit_code == 0
+        assert "Examples" in result.stdout
+
+
+def test_installed_command_runs(inertia_command: str) -> None:
+    done = subprocess.run(
+        [inertia_command, "modes", MOTOR, "--format", "json"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["modes"][3]["startup_periods"] == 6
+    module = subprocess.run(
+        [sys.executable, "-m", "calc", "modes", MOTOR, "--format", "json"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert module.stdout == done.stdout
+
+
+def test_installed_command_errors(inertia_command: str, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nstroke: 25 g\n")
+    done = subprocess.run(
+        [inertia_command, "modes", str(bad)], capture_output=True, text=True, check=False
+    )
+    assert done.returncode == 2
+    assert done.stdout == ""
+    assert f"{bad}:2:9: stroke: '25 g' is a mass; expected a length such as '25 um'" in done.stderr
+    assert "Traceback" not in done.stderr
+    bare = subprocess.run([inertia_command], capture_output=True, text=True, check=False)
+    assert "modes" in bare.stdout
+    assert bare.returncode == 2
+    assert bare.stderr == ""

@@ -1,0 +1,110 @@
+"""calc.evaluation: the JSON contract, the mirror image, limits, the sweep."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from strategies import motors
+
+from calc.errors import InputError
+from calc.evaluation import evaluate, sweep
+from calc.modes import Mode
+from calc.motor import Motor
+from calc.motorfile import parse_motor
+from calc.units import Measured
+
+MODE_KEYS = [
+    "mode",
+    "kappa",
+    "rod_acceleration",
+    "period",
+    "frequency",
+    "step",
+    "velocity",
+    "startup_periods",
+    "startup_time",
+    "smoothness",
+]
+
+
+def test_json_contract(paper_motor: Motor) -> None:
+    data = json.loads(json.dumps(evaluate(paper_motor).to_dict()))
+    assert data["motor"] == {
+        "name": "Hunstig 2013 test motor",
+        "file": str(paper_motor.source.file),
+    }  # type: ignore[union-attr]
+    assert data["direction"] == "positive"
+    assert data["q"] == 0.99
+    assert data["contact_force"] == pytest.approx(0.986266, rel=1e-12)
+    assert list(data["accelerations"]) == ["a0_plus", "a0_minus", "ad_plus", "ad_minus"]
+    assert [m["mode"] for m in data["modes"]] == [m.value for m in Mode]
+    for entry in data["modes"]:
+        assert list(entry)[: len(MODE_KEYS)] == MODE_KEYS
+        assert entry["frequency"] == pytest.approx(1 / entry["period"], rel=1e-15)
+    assert data["ranking"]["velocity"][0] == "continuous-slip-slip"
+    assert data["ranking"]["startup"][0] == "discrete-slip-slip"
+    assert sorted(data["ranking"]) == ["smoothness", "startup", "velocity"]
+
+
+def test_operating_points_from_file_and_overrides(paper_motor: Motor) -> None:
+    result = evaluate(paper_motor, stick_slip_kappa=0.5, slip_slip_kappa=4.0)
+    assert result.mode("discrete-stick-slip").kappa == 0.5
+    assert result.mode(Mode.CONTINUOUS_SLIP_SLIP).startup_periods == 11
+    with pytest.raises(InputError, match=r"stick_slip_kappa: 1\.5 is out of range"):
+        evaluate(paper_motor, stick_slip_kappa=1.5)
+    with pytest.raises(InputError, match="slip_slip_kappa: 1 is out of range; slip-slip"):
+        evaluate(paper_motor, slip_slip_kappa=1.0)
+    for q in (0.0, 1.0, -1.0, float("nan")):
+        with pytest.raises(InputError, match="0 < q < 1"):
+            evaluate(paper_motor, q=q)
+
+
+@settings(max_examples=50, deadline=None)
+@given(motor=motors())
+def test_negative_direction_is_the_mirror_image(motor: Motor) -> None:
+    mirrored = motor.replace(orientation=Measured(-float(motor.orientation), "rad", 1.0))
+    backward = evaluate(motor, direction="negative").to_dict()
+    forward = evaluate(mirrored, direction="positive").to_dict()
+    for a, b in zip(backward["modes"], forward["modes"], strict=True):
+        for key in MODE_KEYS[1:]:
+            assert a[key] == pytest.approx(b[key], rel=1e-12)
+
+
+def test_an_incline_slows_the_climb(paper_motor: Motor) -> None:
+    tilted = paper_motor.replace(orientation="30 deg")
+    up = evaluate(tilted, direction="positive").mode("continuous-slip-slip").velocity
+    down = evaluate(tilted, direction="negative").mode("continuous-slip-slip").velocity
+    level = evaluate(paper_motor).mode("continuous-slip-slip").velocity
+    assert up < level < down
+
+
+def test_actuator_limits() -> None:
+    motor = parse_motor(
+        "name: limited\nrod_mass: 2.6 g\nslider_mass: 1.4 g\nstroke: 25 um\n"
+        "contact_force: 1 N\nfriction: {dynamic: 0.16, static: 0.176}\n"
+        "actuator: {max_frequency: 2 kHz, max_acceleration: 200 m/s^2}\n"
+    )
+    data = evaluate(motor).to_dict()
+    limits = {m["mode"]: m["within_limits"] for m in data["modes"]}
+    assert limits["discrete-stick-slip"] == {"frequency": True, "acceleration": True}
+    assert limits["continuous-slip-slip"] == {"frequency": False, "acceleration": False}
+    assert "within_limits" not in evaluate(motor.replace(actuator=None)).to_dict()["modes"][0]
+
+
+def test_sweep_matches_evaluate(paper_motor: Motor) -> None:
+    kappas = np.array([0.25, 0.5, 1.0, 1.5, 2.0, 4.0])
+    result = sweep(paper_motor, kappas)
+    points = list(result.points())
+    assert [(p["kappa"], p["mode"]) for p in points[:2]] == [
+        (0.25, "discrete-stick-slip"),
+        (0.25, "continuous-stick-slip"),
+    ]
+    assert len(points) == 2 * len(kappas)
+    single = evaluate(paper_motor, slip_slip_kappa=4.0).mode("continuous-slip-slip").to_dict()
+    swept = next(p for p in points if p["kappa"] == 4.0 and p["mode"] == "continuous-slip-slip")
+    assert swept == {**single, "kappa": 4.0}
+    assert result.curve("discrete-slip-slip").kappa.tolist() == [1.5, 2.0, 4.0]
+    assert list(result.to_dict()) == ["motor", "direction", "q", "startup_criterion", "points"]

@@ -1,0 +1,219 @@
+"""calc.modes: table 2 against published/reference values, exact fractions, an
+independent simulation of eqs. (2)-(3), and properties over random motors."""
+
+from __future__ import annotations
+
+import csv
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from conftest import DATA
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from reference_sim import simulate
+from strategies import motors, qs, slip_kappas, stick_kappas
+
+from calc.modes import (
+    MODE_FUNCTIONS,
+    SLIP_SLIP_KAPPA,
+    STICK_SLIP_KAPPA,
+    Mode,
+    indicators,
+    kappa_range,
+)
+
+
+def _reference_rows() -> list[dict[str, str]]:
+    with open(DATA / "reference_modes.csv", encoding="utf-8") as stream:
+        return list(csv.DictReader(line for line in stream if not line.startswith("#")))
+
+
+def _at(motor, mode: Mode, kappa: float, q: float = 0.99, criterion: str = "paper"):  # type: ignore[no-untyped-def]
+    acc = motor.accelerations()
+    a_r = kappa * float(acc.a0_plus)
+    return indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, criterion)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("row", _reference_rows(), ids=lambda r: f"{r['mode']}@{r['kappa']}")
+def test_reference_table(paper_motor, row) -> None:  # type: ignore[no-untyped-def]
+    ind = _at(paper_motor, Mode(row["mode"]), float(row["kappa"]))
+    computed = {
+        "period_us": float(ind.period) * 1e6,
+        "step_um": float(ind.step) * 1e6,
+        "velocity_mm_s": float(ind.velocity) * 1e3,
+        "startup_time_us": float(ind.startup_time) * 1e6,
+        "smoothness": float(ind.smoothness),
+    }
+    for key, value in computed.items():
+        printed = row[key]
+        # 1e-6 relative, as asked; where the table's 4 decimals are coarser than that
+        # (e.g. 22.7273 um), half a unit of the last printed digit is the limit.
+        decimals = len(printed.partition(".")[2])
+        tolerance = max(1e-6 * abs(float(printed)), 0.5 * 10.0**-decimals)
+        assert value == pytest.approx(float(printed), abs=tolerance), key
+    assert int(ind.startup_periods) == int(row["startup_periods"])
+
+
+# With gamma = 0, a0+/ad+ = mu_0/mu_d = 11/10 and ad- = -ad+, so the steps and smoothness of
+# table 2 are exact rationals in kappa (derived by hand from eqs. 18, 30, 41, 58, 32, 59):
+EXACT_STEP_OVER_STROKE = {
+    Mode.DISCRETE_STICK_SLIP: lambda k: 1 + Fraction(11, 10) * k,
+    Mode.CONTINUOUS_STICK_SLIP: lambda k: 1 + Fraction(11, 10) * k / (Fraction(11, 10) * k + 1),
+    Mode.DISCRETE_SLIP_SLIP: lambda k: 2 / (Fraction(11, 10) * k),
+    Mode.CONTINUOUS_SLIP_SLIP: lambda k: 1 + 1 / (Fraction(22, 10) * k),
+}
+
+
+KAPPAS = [Fraction(1, 4), Fraction(1, 2), Fraction(1), Fraction(3, 2), Fraction(2), Fraction(10)]
+
+
+@pytest.mark.parametrize(
+    ("mode", "kappa"),
+    [(m, k) for m in Mode for k in KAPPAS if kappa_range(m).contains(float(k))],
+)
+def test_exact_fractions_of_the_paper_motor(paper_motor, mode: Mode, kappa: Fraction) -> None:  # type: ignore[no-untyped-def]
+    ind = _at(paper_motor, mode, float(kappa))
+    # a few ulp of the float arithmetic on mu = 0.176 and 0.16
+    assert float(ind.step) / 25e-6 == pytest.approx(
+        float(EXACT_STEP_OVER_STROKE[mode](kappa)), rel=1e-13
+    )
+    smooth = Fraction(1, 2) + (Fraction(11, 10) * kappa if mode.continuous else 0)
+    assert float(ind.smoothness) == pytest.approx(float(smooth), rel=1e-13)
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@settings(max_examples=40, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas, q=qs)
+def test_closed_forms_match_exact_simulation(mode: Mode, motor, stick, slip, q) -> None:  # type: ignore[no-untyped-def]
+    kappa = slip if mode.slip_slip else stick
+    acc = motor.accelerations()
+    a_r = kappa * float(acc.a0_plus)
+    ind = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q)
+    exact = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, "exact")
+    # enough periods for r**p to vanish: r < 1 - 1/(kappa + 1) in every mode
+    count = int(min(40 * (kappa + 2), 3000))
+    periods = simulate(mode, float(motor.stroke), a_r, acc, count)
+    last = periods[-1]
+    # the simulation adds up a few thousand parabolas: 1e-9 leaves room for that rounding
+    assert last.duration == pytest.approx(float(ind.period), rel=1e-9)
+    assert last.displacement == pytest.approx(float(ind.step), rel=1e-9)
+    assert last.mean == pytest.approx(float(ind.velocity), rel=1e-9)
+    assert last.mean / (last.v_max - last.v_min) == pytest.approx(float(ind.smoothness), rel=1e-9)
+    v = float(ind.velocity)
+    # p_q from the definition, on the simulated periods; away from ties at the threshold
+    paper = next(n for n, p in enumerate(periods, 1) if p.paper_mean >= q * v)
+    true = next(n for n, p in enumerate(periods, 1) if p.mean >= q * v)
+    near_tie = any(
+        abs(p.paper_mean / (q * v) - 1) < 1e-9 or abs(p.mean / (q * v) - 1) < 1e-9
+        for p in periods[: true + 1]
+    )
+    if not near_tie:
+        assert int(ind.startup_periods) == paper
+        assert int(exact.startup_periods) == true
+
+
+@settings(max_examples=200, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas, q=qs)
+def test_properties_of_table_2(motor, stick, slip, q) -> None:  # type: ignore[no-untyped-def]
+    for mode in Mode:
+        kappa = slip if mode.slip_slip else stick
+        ind = _at(motor, mode, kappa, q)
+        # two formulas of the paper for one quantity: v T = x (within float rounding)
+        assert float(ind.velocity * ind.period) == pytest.approx(float(ind.step), rel=1e-12)
+        assert float(ind.smoothness) >= 0.5
+        assert float(ind.startup_time) >= float(ind.period) * (1 - 1e-15)
+        assert int(ind.startup_periods) >= 1
+        exact = _at(motor, mode, kappa, q, "exact")
+        # the exact mean never exceeds criterion (60)'s, so it never needs fewer periods
+        assert int(exact.startup_periods) >= int(ind.startup_periods)
+        assert int(exact.startup_periods) <= int(ind.startup_periods) + 1
+
+
+@settings(max_examples=60, deadline=None)
+@given(motor=motors())
+def test_velocity_trends_with_kappa(motor) -> None:  # type: ignore[no-untyped-def]
+    stick = np.linspace(0.01, 1.0, 50)
+    slip = np.linspace(1.01, 20.0, 50)
+    for mode, kappas, trend in [
+        (Mode.DISCRETE_STICK_SLIP, stick, 1),
+        (Mode.CONTINUOUS_STICK_SLIP, stick, 1),
+        (Mode.DISCRETE_SLIP_SLIP, slip, -1),  # figure 10: falls with kappa
+    ]:
+        velocity = _at(motor, mode, kappas).velocity  # type: ignore[arg-type]
+        assert np.all(trend * np.diff(velocity) > 0), mode
+        smooth = _at(motor, mode, kappas).smoothness  # type: ignore[arg-type]
+        assert np.all(np.diff(smooth) > 0) if mode.continuous else np.all(smooth == 0.5)
+
+
+@settings(max_examples=100, deadline=None)
+@given(motor=motors())
+def test_continuous_slip_slip_velocity_rises_once_a_r_exceeds_half_ad_minus(motor) -> None:  # type: ignore[no-untyped-def]
+    # Eq. (57) goes as (2 a_R - a_d^-)/sqrt(a_R), whose slope has the sign of 2 a_R + a_d^-:
+    # it rises with kappa (figure 10) once a_R > |a_d^-|/2, always so for gamma = 0 since
+    # then a0+ >= |ad-|, but an uphill motor on a steep rod is slower at first.
+    acc = motor.accelerations()
+    kappas = np.linspace(1.001, 20.0, 400)
+    velocity = _at(motor, Mode.CONTINUOUS_SLIP_SLIP, kappas).velocity  # type: ignore[arg-type]
+    middle = 0.5 * (kappas[1:] + kappas[:-1]) * float(acc.a0_plus)
+    slope_sign = np.sign(2 * middle + float(acc.ad_minus))
+    clear = np.abs(2 * middle + float(acc.ad_minus)) > 1e-3 * abs(float(acc.ad_minus))
+    assert np.all(np.sign(np.diff(velocity))[clear] == slope_sign[clear])
+
+
+@settings(max_examples=30, deadline=None)
+@given(motor=motors(incline=False))
+def test_horizontal_motor_is_faster_with_kappa_in_every_continuous_mode(motor) -> None:  # type: ignore[no-untyped-def]
+    velocity = _at(motor, Mode.CONTINUOUS_SLIP_SLIP, np.linspace(1.001, 20.0, 100)).velocity  # type: ignore[arg-type]
+    assert np.all(np.diff(velocity) > 0)
+
+
+def test_jump_at_kappa_one(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    # Figure 10: the velocity jumps at kappa = 1 when mu_0 != mu_d, since the slider's
+    # acceleration drops from a0+ (stuck) to ad+ (sliding).
+    stick = _at(paper_motor, Mode.CONTINUOUS_STICK_SLIP, 1.0)
+    slip = _at(paper_motor, Mode.CONTINUOUS_SLIP_SLIP, 1.0 + 1e-12)
+    assert float(slip.velocity) < float(stick.velocity)
+
+
+def test_arrays_broadcast_like_scalars(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    kappas = np.array([1.5, 2.0, 4.0])
+    batch = _at(paper_motor, Mode.CONTINUOUS_SLIP_SLIP, kappas)  # type: ignore[arg-type]
+    for i, kappa in enumerate(kappas):
+        one = _at(paper_motor, Mode.CONTINUOUS_SLIP_SLIP, float(kappa))
+        for name in one._fields:
+            assert getattr(batch, name)[i] == getattr(one, name)
+    assert batch.startup_periods.dtype == np.int64
+
+
+def test_continuous_stick_slip_can_start_in_one_period(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    # The paper's p_0.99 = 2 holds for typical kappas only: the first period's mean is
+    # v1/2 = v̄∞/(1 + rho), within 1 % of v̄∞ once rho = aR/(aR - ad-) < 1/99.
+    tiny = _at(paper_motor, Mode.CONTINUOUS_STICK_SLIP, 0.005)
+    assert int(tiny.startup_periods) == 1
+    assert int(_at(paper_motor, Mode.CONTINUOUS_STICK_SLIP, 0.5).startup_periods) == 2
+
+
+def test_kappa_ranges() -> None:
+    assert STICK_SLIP_KAPPA.contains([0.0, 1e-9, 1.0, 1.0 + 1e-12]).tolist() == [
+        False,
+        True,
+        True,
+        False,
+    ]
+    assert SLIP_SLIP_KAPPA.contains([1.0, 1.0 + 1e-12, 1e9, np.inf]).tolist() == [
+        False,
+        True,
+        True,
+        False,
+    ]
+    assert STICK_SLIP_KAPPA.describe() == "0 < kappa <= 1"
+    assert SLIP_SLIP_KAPPA.describe() == "kappa > 1"
+    assert set(MODE_FUNCTIONS) == set(Mode)
+
+
+@given(st.sampled_from(list(Mode)))
+def test_mode_names(mode: Mode) -> None:
+    assert mode.label.replace(" ", "-") == mode.value
+    assert mode.continuous == ("continuous" in mode.value)
+    assert set(mode.equations) == {"period", "step", "startup_time", "velocity", "smoothness"}

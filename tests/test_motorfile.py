@@ -1,0 +1,171 @@
+"""calc.motorfile and calc.yamlfile: the bundled motor, and every class of bad input with
+the line each must print (the corpus in tests/data/invalid/, one file a case)."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+from conftest import DATA, MOTORS, PAPER_MOTOR
+
+from calc.errors import InputError
+from calc.motor import Motor
+from calc.motorfile import load_motor, parse_motor
+from calc.units import Measured
+from calc.yamlfile import MAX_BYTES
+
+CORPUS = sorted((DATA / "invalid").glob("*.yaml"))
+
+
+def _expectations(path: Path) -> tuple[list[str], int | None]:
+    expects, count = [], None
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line.startswith("# expect: "):
+            expects.append(line.removeprefix("# expect: "))
+        elif line.startswith("# problems: "):
+            count = int(line.removeprefix("# problems: "))
+    return expects, count
+
+
+def _problems(path: Path, shown: str | None = None) -> list[str]:
+    with pytest.raises(InputError) as caught:
+        load_motor(path, shown=shown or path.name)
+    return [str(p) for p in caught.value.problems]
+
+
+def test_the_corpus_is_large_enough() -> None:
+    assert len(CORPUS) >= 35
+
+
+@pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.stem)
+def test_bad_file_gives_its_message_and_line(path: Path) -> None:
+    expects, count = _expectations(path)
+    assert expects, f"{path.name} has no '# expect:' line"
+    lines = _problems(path)
+    text = "\n".join(lines)
+    for expect in expects:
+        prefixed = f"{path.name}:{expect}" if expect[0].isdigit() else expect
+        assert prefixed in text, f"{prefixed!r} not in:\n{text}"
+    if count is not None:
+        assert len(lines) == count, text
+    assert all("\n" not in line for line in lines)
+    assert all(line.startswith(f"{path.name}:") for line in lines)
+
+
+def test_paper_motor_loads_in_si(paper_motor: Motor) -> None:
+    assert paper_motor.slider_mass == 0.0014
+    assert paper_motor.stroke == 25e-6
+    assert paper_motor.rod_mass == 0.0026  # exact: '2.6 g' is read in decimal
+    assert paper_motor.friction.static == 0.176
+    assert paper_motor.orientation == 0.0
+    assert paper_motor.gravity == 9.81
+    assert paper_motor.drive.stick_slip_kappa == 1.0
+    assert paper_motor.drive.slip_slip_kappa == 2.0
+    assert isinstance(paper_motor.stroke, Measured)
+    assert paper_motor.stroke.unit == "um"
+    assert paper_motor.normal_force == pytest.approx(0.986266, rel=1e-12)
+    source = paper_motor.source
+    assert source is not None
+    assert source.file.endswith("hunstig2013.yaml")
+    assert len(source.sha256) == 64
+    assert source.document.keys[("friction", "static")].line == 10
+
+
+def test_every_bundled_motor_is_valid() -> None:
+    for path in MOTORS.glob("*.yaml"):
+        assert load_motor(path).name
+
+
+def test_defaults_and_units_written_differently() -> None:
+    motor = parse_motor(
+        "name: other units\nrod_mass: 0.0026 kg\nslider_mass: 1400 mg\nstroke: 0.025 mm\n"
+        "contact_force: 1000 mN\nfriction: {dynamic: 0.16, static: 0.176}\n"
+    )
+    assert motor.slider_mass == 0.0014
+    assert motor.stroke == 2.5e-5
+    assert motor.contact_force == 1.0
+    assert motor.orientation == 0
+    assert motor.gravity == 9.81
+    assert motor.actuator is None
+
+
+def test_python_api_checks_physics_too() -> None:
+    with pytest.raises(ValueError, match="lifts off"):
+        Motor(
+            name="x",
+            rod_mass="1 g",
+            slider_mass="1 kg",
+            stroke="1 um",  # type: ignore[arg-type]
+            contact_force="1 N",
+            friction={"dynamic": 0.1, "static": 0.1},
+        )  # type: ignore[arg-type]
+
+
+def test_replace_revalidates(paper_motor: Motor) -> None:
+    assert paper_motor.replace(stroke="50 um").stroke == 5e-5
+    with pytest.raises(ValueError, match="a length"):
+        paper_motor.replace(stroke="50 g")
+
+
+def test_non_utf8(tmp_path: Path) -> None:
+    path = tmp_path / "latin1.yaml"
+    path.write_bytes(b"name: caf\xe9\n")
+    assert _problems(path) == ["latin1.yaml:1:10: byte 0xe9 is not UTF-8; save the file as UTF-8"]
+
+
+def test_byte_order_mark_is_fine(tmp_path: Path) -> None:
+    path = tmp_path / "bom.yaml"
+    path.write_bytes(b"\xef\xbb\xbf" + PAPER_MOTOR.read_bytes())
+    assert load_motor(path).name == "Hunstig 2013 test motor"
+
+
+def test_too_large(tmp_path: Path) -> None:
+    path = tmp_path / "big.yaml"
+    path.write_bytes(b"# " + b"x" * MAX_BYTES + b"\n")
+    assert _problems(path) == [
+        f"big.yaml: is {MAX_BYTES + 3} bytes; motor files are limited to {MAX_BYTES} bytes (1 MiB)"
+    ]
+
+
+def test_unreadable_paths(tmp_path: Path) -> None:
+    assert _problems(tmp_path / "nope.yaml") == ["nope.yaml: no such file"]
+    folder = tmp_path / "folder.yaml"
+    folder.mkdir()
+    assert _problems(folder) == ["folder.yaml: is a directory, not a motor file"]
+    link = tmp_path / "link.yaml"
+    link.symlink_to(tmp_path / "gone.yaml")
+    assert _problems(link) == [f"link.yaml: broken symbolic link to '{tmp_path / 'gone.yaml'}'"]
+    fifo = tmp_path / "pipe.yaml"
+    os.mkfifo(fifo)
+    assert _problems(fifo) == ["pipe.yaml: is not a regular file"]
+
+
+def test_permission_denied(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    path = tmp_path / "secret.yaml"
+    path.write_text("name: x\n")
+
+    def refuse(self: Path, *args: object, **kwargs: object) -> None:
+        raise PermissionError(13, "Permission denied")
+
+    # CI runs as root, which reads every file whatever its mode: refuse the open instead
+    monkeypatch.setattr(Path, "open", refuse)
+    assert _problems(path) == ["secret.yaml: cannot read: Permission denied"]
+
+
+def test_control_character(tmp_path: Path) -> None:
+    path = tmp_path / "ctrl.yaml"
+    path.write_bytes(b"name: a\x01b\n")
+    lines = _problems(path)
+    assert len(lines) == 1
+    assert lines[0].startswith("ctrl.yaml:1:8: invalid YAML:")
+
+
+def test_deep_nesting_is_refused() -> None:
+    with pytest.raises(InputError, match="nested deeper than 32 levels"):
+        parse_motor("name: " + "[" * 200 + "]" * 200 + "\n", "deep.yaml")
+
+
+def test_huge_integer_is_refused() -> None:
+    with pytest.raises(InputError, match=r"2:26: drive\.slip_slip_kappa: number too large"):
+        parse_motor("name: x\ndrive: {slip_slip_kappa: " + "9" * 5000 + "}\n", "big.yaml")

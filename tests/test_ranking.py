@@ -1,0 +1,32 @@
+"""calc.ranking: order and competition ranks, ties within 1e-9 relative."""
+
+from __future__ import annotations
+
+from calc.modes import Mode
+from calc.ranking import TIE_TOLERANCE, rank
+
+MODES = list(Mode)
+
+
+def test_ties_share_a_rank_and_keep_the_paper_order() -> None:
+    values = {
+        "velocity": dict(zip(MODES, [1.0, 2.0, 2.0 * (1 + TIE_TOLERANCE / 10), 0.5], strict=True)),
+        "startup": dict(zip(MODES, [3.0, 1.0, 1.0, 2.0], strict=True)),
+        "smoothness": dict(zip(MODES, [0.5, 1.6, 0.5, 2.7], strict=True)),
+    }
+    ranking = rank(values, MODES)  # type: ignore[arg-type]
+    assert [ranking.ranks["velocity"][m] for m in MODES] == [3, 1, 1, 4]
+    assert ranking.order["velocity"][:2] == (Mode.CONTINUOUS_STICK_SLIP, Mode.DISCRETE_SLIP_SLIP)
+    assert [ranking.ranks["startup"][m] for m in MODES] == [4, 1, 1, 3]  # shortest first
+    assert ranking.order["smoothness"][0] is Mode.CONTINUOUS_SLIP_SLIP
+    assert ranking.to_dict()["smoothness"][-2:] == ["discrete-stick-slip", "discrete-slip-slip"]
+
+
+def test_values_apart_by_more_than_the_tolerance_are_ranked() -> None:
+    values = {
+        c: dict(zip(MODES, [1.0, 1.0 + 1e-6, 0.9, 0.8], strict=True))
+        for c in ("velocity", "startup", "smoothness")
+    }
+    ranking = rank(values, MODES)  # type: ignore[arg-type]
+    assert [ranking.ranks["velocity"][m] for m in MODES] == [2, 1, 3, 4]
+    assert [ranking.ranks["startup"][m] for m in MODES] == [3, 4, 2, 1]

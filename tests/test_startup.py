@@ -1,0 +1,97 @@
+"""calc.startup: the derived closed forms of the start-up against the paper's sequences."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from calc.startup import (
+    continuous_cycle,
+    mean_velocities,
+    peak_velocities,
+    periods_to_reach,
+    startup_periods,
+    trough_velocities,
+    velocity_sequences,
+)
+
+RNG = np.random.default_rng(20130101)
+COUNT = 5000  # random motors and kappas
+PERIODS = 400
+
+
+def _random_continuous_motors(slip: bool) -> tuple[np.ndarray, ...]:
+    """Strokes, rod and slider accelerations and ad- of random continuous-mode motors."""
+    stroke = 10 ** RNG.uniform(-7, -3, COUNT)
+    sliding = 10 ** RNG.uniform(0, 4, COUNT)  # mu_d F_c / m_S
+    incline = RNG.uniform(-0.95, 0.95, COUNT) * sliding  # -g sin(gamma), keeping ad+ > 0 > ad-
+    ad_plus, ad_minus = incline + sliding, incline - sliding
+    a0_plus = incline + sliding * RNG.uniform(1.0, 2.0, COUNT)
+    kappa = RNG.uniform(1.0 + 1e-9, 12.0, COUNT) if slip else RNG.uniform(1e-3, 1.0, COUNT)
+    rod = kappa * a0_plus
+    slider = ad_plus if slip else rod
+    return stroke, rod, slider, ad_minus, ad_plus
+
+
+@pytest.mark.parametrize("slip", [True, False], ids=["slip-slip", "stick-slip"])
+def test_closed_form_equals_sequences_55_56(slip: bool) -> None:
+    stroke, rod, slider, ad_minus, _ = _random_continuous_motors(slip)
+    v_min, v_max = velocity_sequences(PERIODS, stroke, rod, slider, ad_minus)
+    cycle = continuous_cycle(stroke, rod, slider, ad_minus)
+    p = np.arange(1, PERIODS + 1)[:, None]
+    # PERIODS steps of the recurrence each round once: a few hundred ulp at most
+    np.testing.assert_allclose(peak_velocities(p, cycle), v_max, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(trough_velocities(p, cycle), v_min, rtol=1e-12, atol=1e-300)
+    # and the limit is the steady state of table 2 (eq. 29 or eq. 57)
+    v_inf = 0.5 * (v_max[-1] + v_min[-1])
+    converged = cycle.ratio**PERIODS < 1e-14
+    np.testing.assert_allclose(cycle.steady_mean[converged], v_inf[converged], rtol=1e-12)
+
+
+@pytest.mark.parametrize("q", [0.5, 0.9, 0.99, 0.999])
+@pytest.mark.parametrize("slip", [True, False], ids=["slip-slip", "stick-slip"])
+def test_startup_periods_equal_a_scan_of_the_sequences(slip: bool, q: float) -> None:
+    stroke, rod, slider, ad_minus, _ = _random_continuous_motors(slip)
+    cycle = continuous_cycle(stroke, rod, slider, ad_minus)
+    v_min, v_max = velocity_sequences(PERIODS * 4, stroke, rod, slider, ad_minus)
+    target = q * cycle.steady_mean
+    reached = 0.5 * (v_min + v_max) >= target  # criterion (60)
+    scanned = np.argmax(reached, axis=0) + 1
+    found = reached.any(axis=0)
+    closed = startup_periods(q, cycle)
+    # where the mean of some period lies within 1e-12 of q v̄∞ the rounding of either
+    # side decides; such ties do not occur in random motors (the test says so)
+    assert found.mean() > 0.99
+    assert np.array_equal(closed[found], scanned[found])
+
+
+def test_exact_criterion_equals_integrated_displacement() -> None:
+    stroke, rod, slider, ad_minus, _ = _random_continuous_motors(True)
+    cycle = continuous_cycle(stroke, rod, slider, ad_minus)
+    dt1 = cycle.acceleration_time
+    v_min, v_max = velocity_sequences(60, stroke, rod, slider, ad_minus)
+    v_prev = np.vstack([np.zeros_like(v_max[:1]), v_max[:-1]])
+    dt2 = v_prev / (rod - ad_minus)  # eq. (51)
+    # area under the two linear pieces of the velocity, over T
+    integrated = (0.5 * (v_prev + v_min) * dt2 + 0.5 * (v_min + v_max) * (dt1 - dt2)) / dt1
+    np.testing.assert_allclose(
+        mean_velocities(np.arange(1, 61)[:, None], cycle, "exact"), integrated, rtol=1e-11
+    )
+    exact_p = startup_periods(0.99, cycle, "exact")
+    reached = integrated >= 0.99 * cycle.steady_mean
+    has = reached.any(axis=0)
+    assert np.array_equal(exact_p[has], (np.argmax(reached, axis=0) + 1)[has])
+    paper_p = startup_periods(0.99, cycle, "paper")
+    assert np.all(exact_p >= paper_p)
+    assert np.all(exact_p <= paper_p + 1)
+    assert np.any(exact_p > paper_p), "the criteria should differ for some motors"
+
+
+def test_periods_to_reach_edges() -> None:
+    assert periods_to_reach(0.99, 0.0, 0.0) == 1  # discrete: steady from the start
+    assert periods_to_reach(0.99, 0.5, 0.0) == 2  # continuous stick-slip
+    deficits = 0.5 * 0.5 ** np.arange(7)  # periods 1..7
+    assert deficits[6] <= 0.01 < deficits[5]
+    assert periods_to_reach(0.99, 0.5, 0.5) == 7
+    # arrays broadcast, and exact boundary cases land on the right side
+    assert periods_to_reach([0.5, 0.75], 0.5, 0.5).tolist() == [1, 2]

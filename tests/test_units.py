@@ -1,0 +1,118 @@
+"""calc.units: quantities with units, parsed by pint, converted to SI exactly."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from calc import units
+from calc.units import Measured, parse_quantity
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "si"),
+    [
+        ("25 um", "length", 25e-6),
+        ("25 µm", "length", 25e-6),  # micro sign
+        ("25 μm", "length", 25e-6),  # Greek mu
+        ("0.025 mm", "length", 25e-6),
+        ("0.001 in", "length", 2.54e-5),
+        ("2.6 g", "mass", 0.0026),  # decimal, not 0.0026000000000000003
+        ("1400 mg", "mass", 0.0014),
+        ("1 N", "force", 1.0),
+        ("1 kg*m/s^2", "force", 1.0),
+        ("9.81 m/s^2", "acceleration", 9.81),
+        ("9.81 m/s²", "acceleration", 9.81),
+        ("9.81 m s^-2", "acceleration", 9.81),
+        ("1 g0", "acceleration", 9.80665),
+        ("180 deg", "angle", math.pi),
+        ("0.5 rad", "angle", 0.5),
+        ("5 kHz", "frequency", 5000.0),
+        ("2 ms", "time", 0.002),
+        ("30 mm/s", "velocity", 0.03),
+        ("-1.5e-3 m", "length", -1.5e-3),
+    ],
+)
+def test_parse(text: str, kind: str, si: float) -> None:
+    value = parse_quantity(text, kind)
+    assert float(value) == si  # exact: the decimal literal times the unit's SI scale
+    assert str(value) == text.strip()
+
+
+def test_derived_units_to_the_last_digit_pint_gives() -> None:
+    # pint's own factor for lbf is 0.45359237 kg * 9.80665 m/s^2 rounded once
+    assert float(parse_quantity("1 lbf", "force")) == pytest.approx(4.4482216152605, rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("value", "kind", "message"),
+    [
+        ("25 g", "length", "'25 g' is a mass; expected a length such as '25 um'"),
+        ("5 m/m", "angle", "'5 m/m' is not an angle"),
+        ("5 %", "angle", "'5 %' is not an angle"),
+        ("3 s", "velocity", "'3 s' is a time; expected a velocity"),
+        ("3 m*s", "velocity", "'3 m*s' is of dimension [length] * [time]"),
+        (25, "length", "25 has no unit; write it with one, e.g. '25 um'"),
+        ("25", "length", "'25' has no unit"),
+        (True, "length", "got the boolean true"),
+        (None, "mass", "got nothing"),
+        ([1], "mass", "got a list"),
+        ("abc", "length", "'abc' does not start with a number"),
+        ("1 2 m", "length", "cannot read the unit '2 m'"),
+        ("1 m**9**9**9", "length", "cannot read the unit"),
+        ("1e400 m", "length", "is not a finite number"),
+        ("1 foo", "length", "unknown unit 'foo'"),
+        ("1 " + "m" * 200, "length", "too long for a quantity"),
+    ],
+)
+def test_refuse(value: object, kind: str, message: str) -> None:
+    with pytest.raises(ValueError, match="^.*" + __import__("re").escape(message)):
+        parse_quantity(value, kind)
+
+
+def test_measured_is_a_float_that_remembers_its_unit() -> None:
+    value = parse_quantity("30 mm/s", "velocity")
+    assert isinstance(value, float)
+    assert value * 2 == 0.06
+    assert value.in_own_unit(0.045) == pytest.approx(45.0)
+    assert units.format_in(0.0393681, value) == "39.37 mm/s"
+    clone = __import__("pickle").loads(__import__("pickle").dumps(value))
+    assert isinstance(clone, Measured)
+    assert clone.unit == "mm/s"
+    assert str(clone) == "30 mm/s"
+
+
+def test_unit_memo_round_trip(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    memo = units._UnitMemo()
+    monkeypatch.setattr(units, "_memo", memo)
+    first = float(parse_quantity("3 furlong", "length"))
+    assert first == pytest.approx(3 * 201.168, rel=1e-5)  # pint's survey furlong
+    stored = json.loads((tmp_path / "inertia-calc" / "units.json").read_text())
+    assert stored["units"]["furlong"][0] == "length"
+    # a fresh process reads it back and does not need pint for it
+    again = units._UnitMemo()
+    monkeypatch.setattr(units, "_memo", again)
+    monkeypatch.setattr(units, "facts_from_pint", lambda text: pytest.fail("pint was asked"))
+    assert float(parse_quantity("3 furlong", "length")) == first
+
+
+def test_unit_memo_survives_garbage(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    (tmp_path / "inertia-calc").mkdir()
+    (tmp_path / "inertia-calc" / "units.json").write_text("{not json")
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    assert float(parse_quantity("25 um", "length")) == 25e-6
+
+
+def test_unit_memo_is_optional_on_a_read_only_home(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(blocker))  # a file where a folder must be
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    assert float(parse_quantity("25 um", "length")) == 25e-6
