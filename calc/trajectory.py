@@ -152,7 +152,7 @@ def ideal_trajectory(
         slider_acceleration=a,
         stuck=np.asarray(stuck, dtype=bool),
         period=period,
-        pullbacks=(np.arange(periods) * period + dt1),
+        pullbacks=np.arange(periods, dtype=float) * period + dt1,
     )
 
 
