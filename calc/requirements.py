@@ -1,0 +1,170 @@
+"""Requirements of a motor file, checked against its evaluation.
+
+Every requirement of the file's ``requirements`` section is checked for every mode at its
+operating point, in each direction asked for (``direction: positive`` by default,
+``negative`` or ``both``); so are the actuator's limits (``actuator.max_frequency``,
+``actuator.max_acceleration``), since an operating point beyond them is not one the
+motor can run at. A mode *meets* the requirements when every check passes in every
+direction asked for. The motor passes when the mode named by ``requirements.mode`` meets
+them, or, without one, when at least one mode does.
+"""
+
+from __future__ import annotations
+
+import operator
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from calc.evaluation import Evaluation, ModeResult, evaluate
+from calc.modes import Mode
+from calc.motor import Direction, Motor
+from calc.units import Measured
+
+
+@dataclass(frozen=True)
+class Check:
+    """One requirement (or actuator limit) against one mode in one direction."""
+
+    field: str
+    """Where it is written: 'requirements.min_velocity', 'actuator.max_frequency'."""
+    quantity: str
+    """What is compared: 'velocity', 'startup_time', ... (keys of the JSON mode entry)."""
+    value: float
+    """The mode's value, SI."""
+    limit: float
+    """The limit, SI."""
+    bound: str
+    """'min' or 'max'."""
+    passed: bool
+    unit: str
+    """The unit the limit is written in ('' for plain numbers)."""
+    scale: float
+    """SI value of one ``unit``."""
+
+    def describe(self) -> str:
+        """'velocity 39.37 mm/s < min 50 mm/s', in the file's units."""
+        relation = (
+            ("≥" if self.bound == "min" else "≤")
+            if self.passed
+            else ("<" if self.bound == "min" else ">")
+        )
+        unit = f" {self.unit}" if self.unit else ""
+        value, limit = self.value / self.scale, self.limit / self.scale
+        return f"{self.quantity} {value:.4g}{unit} {relation} {self.bound} {limit:.4g}{unit}"
+
+
+@dataclass(frozen=True)
+class ModeVerdict:
+    """The checks of one mode in one direction."""
+
+    mode: Mode
+    direction: Direction
+    checks: tuple[Check, ...]
+
+    @property
+    def passed(self) -> bool:
+        return all(check.passed for check in self.checks)
+
+    @property
+    def failures(self) -> tuple[Check, ...]:
+        return tuple(check for check in self.checks if not check.passed)
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """The requirements of a motor, checked."""
+
+    motor: Motor
+    directions: tuple[Direction, ...]
+    required_mode: Mode | None
+    verdicts: tuple[ModeVerdict, ...]
+    evaluations: tuple[Evaluation, ...]
+
+    @property
+    def has_requirements(self) -> bool:
+        """False where the file states neither requirements nor actuator limits."""
+        return any(v.checks for v in self.verdicts)
+
+    def of(self, mode: Mode) -> tuple[ModeVerdict, ...]:
+        """The verdicts of one mode, one per direction."""
+        return tuple(v for v in self.verdicts if v.mode is mode)
+
+    @property
+    def meeting(self) -> tuple[Mode, ...]:
+        """The modes that meet every check in every direction, in the paper's order."""
+        candidates = [self.required_mode] if self.required_mode else list(Mode)
+        return tuple(m for m in candidates if all(v.passed for v in self.of(m)))
+
+    @property
+    def passed(self) -> bool:
+        return bool(self.meeting)
+
+    @property
+    def closest(self) -> Mode:
+        """The mode to report failures of: the required one, else the one failing the
+        fewest checks (the faster one on a tie)."""
+        if self.required_mode is not None:
+            return self.required_mode
+        speed = {r.mode: r.velocity for r in self.evaluations[0].modes}
+        return min(Mode, key=lambda m: (sum(len(v.failures) for v in self.of(m)), -speed[m]))
+
+
+# requirement field -> (quantity of the mode result, bound)
+REQUIREMENTS: dict[str, tuple[str, str]] = {
+    "min_velocity": ("velocity", "min"),
+    "max_startup_time": ("startup_time", "max"),
+    "min_smoothness": ("smoothness", "min"),
+    "max_frequency": ("frequency", "max"),
+    "min_step": ("step", "min"),
+    "max_step": ("step", "max"),
+}
+LIMITS: dict[str, tuple[str, str]] = {
+    "max_frequency": ("frequency", "max"),
+    "max_acceleration": ("rod_acceleration", "max"),
+}
+_COMPARE: dict[str, Callable[[float, float], bool]] = {"min": operator.ge, "max": operator.le}
+
+
+def _checks(motor: Motor, result: ModeResult) -> tuple[Check, ...]:
+    checks = []
+    sections = (("requirements", motor.requirements, REQUIREMENTS),
+                ("actuator", motor.actuator, LIMITS))  # fmt: skip
+    for section, model, fields in sections:
+        if model is None:
+            continue
+        for name, (quantity, bound) in fields.items():
+            limit = getattr(model, name)
+            if limit is None:
+                continue
+            value = getattr(result, quantity)
+            unit, scale = (limit.unit, limit.scale) if isinstance(limit, Measured) else ("", 1.0)
+            checks.append(
+                Check(f"{section}.{name}", quantity, value, float(limit), bound,
+                      _COMPARE[bound](value, float(limit)), unit, scale)
+            )  # fmt: skip
+    return tuple(checks)
+
+
+def check_requirements(motor: Motor, *, q: float = 0.99) -> Verdict:
+    """Check the motor's requirements and actuator limits in every mode.
+
+    Parameters
+    ----------
+    motor : Motor
+    q : float
+        Start-up threshold for ``max_startup_time`` (the paper's T p_0.99 by default).
+
+    Returns
+    -------
+    Verdict
+    """
+    wanted = motor.requirements.direction if motor.requirements else "positive"
+    directions: tuple[Direction, ...] = ("positive", "negative") if wanted == "both" else (wanted,)
+    evaluations = tuple(evaluate(motor, direction=d, q=q) for d in directions)
+    verdicts = tuple(
+        ModeVerdict(result.mode, evaluation.direction, _checks(motor, result))
+        for evaluation in evaluations
+        for result in evaluation.modes
+    )
+    required = motor.requirements.mode if motor.requirements else None
+    return Verdict(motor, directions, required, verdicts, evaluations)

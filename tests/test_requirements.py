@@ -1,0 +1,75 @@
+"""calc.requirements: requirements and actuator limits against the modes."""
+
+from __future__ import annotations
+
+import pytest
+
+from calc.modes import Mode
+from calc.motorfile import parse_motor
+from calc.requirements import check_requirements
+
+BASE = (
+    "name: m\nrod_mass: 2.6 g\nslider_mass: 1.4 g\nstroke: 25 um\ncontact_force: 1 N\n"
+    "friction: {dynamic: 0.16, static: 0.176}\n"
+)
+
+
+def _verdict(extra: str):  # type: ignore[no-untyped-def]
+    return check_requirements(parse_motor(BASE + extra))
+
+
+def test_no_requirements_pass_trivially() -> None:
+    verdict = _verdict("")
+    assert verdict.passed
+    assert not verdict.has_requirements
+    assert verdict.meeting == tuple(Mode)
+
+
+def test_velocity_met_by_some_modes() -> None:
+    verdict = _verdict("requirements: {min_velocity: 50 mm/s}\n")
+    # table 2 at the default kappas: 39.4, 60.0, 25.3, 68.3 mm/s
+    assert verdict.meeting == (Mode.CONTINUOUS_STICK_SLIP, Mode.CONTINUOUS_SLIP_SLIP)
+    fail = verdict.of(Mode.DISCRETE_STICK_SLIP)[0].failures[0]
+    assert fail.describe() == "velocity 39.37 mm/s < min 50 mm/s"
+    assert fail.field == "requirements.min_velocity"
+
+
+def test_required_mode_and_closest() -> None:
+    verdict = _verdict("requirements: {min_velocity: 50 mm/s, mode: discrete-slip-slip}\n")
+    assert not verdict.passed
+    assert verdict.closest is Mode.DISCRETE_SLIP_SLIP
+    nobody = _verdict("requirements: {min_velocity: 1 m/s, max_startup_time: 1.5 ms}\n")
+    assert not nobody.passed
+    # continuous slip-slip (2.69 ms) fails both; of the three failing only the velocity,
+    # continuous stick-slip is the fastest
+    assert nobody.closest is Mode.CONTINUOUS_STICK_SLIP
+
+
+def test_actuator_limits_are_violations() -> None:
+    verdict = _verdict("actuator: {max_frequency: 1 kHz}\n")
+    assert verdict.meeting == (Mode.DISCRETE_STICK_SLIP,)  # 750 Hz; the others are faster
+    check = verdict.of(Mode.CONTINUOUS_SLIP_SLIP)[0].failures[0]
+    assert check.describe() == "frequency 2.227 kHz > max 1 kHz"
+
+
+def test_both_directions_need_the_same_mode() -> None:
+    text = "orientation: 30 deg\nrequirements: {min_velocity: 60 mm/s, direction: both}\n"
+    verdict = _verdict(text)
+    assert verdict.directions == ("positive", "negative")
+    up, down = verdict.of(Mode.CONTINUOUS_SLIP_SLIP)
+    assert (up.direction, down.direction) == ("positive", "negative")
+    assert down.checks[0].value > up.checks[0].value  # faster downhill
+    assert verdict.passed == all(v.passed for v in verdict.of(verdict.meeting[0]))
+
+
+@pytest.mark.parametrize(
+    ("text", "passed"),
+    [
+        ("requirements: {min_smoothness: 2.5}\n", True),  # continuous slip-slip: 2.7
+        ("requirements: {min_smoothness: 3}\n", False),
+        ("requirements: {min_step: 50 um, max_step: 60 um}\n", True),  # discrete stick-slip: 52.5
+        ("requirements: {max_frequency: 500 Hz}\n", False),
+    ],
+)
+def test_each_requirement(text: str, passed: bool) -> None:
+    assert _verdict(text).passed is passed
