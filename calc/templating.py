@@ -13,14 +13,17 @@ if TYPE_CHECKING:
     import jinja2
 
 
-def significant(value: float, digits: int = 6) -> str:
-    """A number to ``digits`` significant digits, trailing zeros kept: 52.5000, 1333.57.
+def significant(value: float, digits: int = 6, trim: bool = False) -> str:
+    """A number to ``digits`` significant digits, trailing zeros kept: 52.5000, 1333.57;
+    with ``trim``, trailing zeros dropped as by ``:g`` (0.5, 4.9).
 
     Examples
     --------
-    >>> significant(52.5), significant(1333.5673), significant(0.5, 3)
-    ('52.5000', '1333.57', '0.500')
+    >>> significant(52.5), significant(1333.5673), significant(0.5, 3), significant(4.9, trim=True)
+    ('52.5000', '1333.57', '0.500', '4.9')
     """
+    if trim:
+        return f"{value:.{digits}g}"
     return f"{value:#.{digits}g}".rstrip(".")
 
 

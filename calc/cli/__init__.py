@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import typer
 
+from calc.cli import datasheet as datasheet
 from calc.cli import query as query
 from calc.cli.app import PROGRAM, app
 

@@ -1,0 +1,399 @@
+"""Datasheets of many motors at once: `inertia datasheet MOTOR.yaml|DIR ...`.
+
+- Inputs are motor files and directories in any mix; a directory stands for the
+  ``*.yaml`` and ``*.yml`` files directly in it, in name order. A file named twice is
+  made once.
+- Every motor file is read first; a bad one is reported (``FILE:LINE:COL: field:
+  message``, on stderr) and skipped, the others are still made, and the exit code is 2
+  at the end.
+- The datasheets are made by worker processes (default: one per core); a progress bar
+  is shown on a terminal only.
+- Output names are slugs of the motor names (``Hunstig 2013 test motor`` ->
+  ``hunstig-2013-test-motor.html``): letters, digits and hyphens only, so nothing taken
+  from a motor file can name a path outside OUTDIR. Names that collide get ``-2``,
+  ``-3`` in input order; ``index`` is kept for the index.
+- Every file is written atomically: to a temporary file in OUTDIR, then renamed, so an
+  interrupted run leaves no partial file.
+- ``index.html`` compares the motors and links their datasheets; it is written when the
+  inputs name more than one motor file or a directory.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import functools
+import os
+import re
+import signal
+import sys
+import tempfile
+import unicodedata
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from contextlib import contextmanager, suppress
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, TextIO
+
+from calc.errors import InputError, Problem
+
+FORMATS = ("html", "pdf")
+MOTOR_SUFFIXES = (".yaml", ".yml")
+RESERVED = frozenset({"index"})
+SLUG_LENGTH = 80
+
+
+def default_jobs() -> int:
+    """The number of cores this process may use."""
+    if hasattr(os, "process_cpu_count"):  # Python >= 3.13
+        return os.process_cpu_count() or 1
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0)) or 1
+    return os.cpu_count() or 1
+
+
+def parse_formats(text: str, field: str = "--format") -> tuple[str, ...]:
+    """'html,pdf' -> ('html', 'pdf'); InputError for anything else."""
+    wanted = [part.strip().lower() for part in text.split(",") if part.strip()]
+    unknown = [part for part in wanted if part not in FORMATS]
+    if unknown or not wanted:
+        shown = ", ".join(f"'{u}'" for u in unknown) or "nothing"
+        raise InputError.single(
+            f"{shown} is not a datasheet format; give html, pdf or html,pdf", field=field
+        )
+    return tuple(f for f in FORMATS if f in wanted)
+
+
+def check_jobs(jobs: int, field: str = "--jobs") -> int:
+    """Raise InputError unless jobs >= 1."""
+    if jobs < 1:
+        raise InputError.single(
+            f"{jobs} is not a number of worker processes; give 1 or more "
+            f"(default: all {default_jobs()} cores)",
+            field=field,
+        )
+    return jobs
+
+
+def slugify(text: str) -> str:
+    """A file name from a motor name: ASCII letters, digits and hyphens.
+
+    Examples
+    --------
+    >>> slugify("Hunstig 2013 test motor"), slugify("../../etc/passwd"), slugify("Ångström µ-5")
+    ('hunstig-2013-test-motor', 'etc-passwd', 'angstrom-5')
+    """
+    ascii_text = unicodedata.normalize("NFKD", text).encode("ascii", "ignore").decode()
+    slug = re.sub(r"[^a-z0-9]+", "-", ascii_text.lower()).strip("-")
+    if len(slug) > SLUG_LENGTH:
+        cut = slug[:SLUG_LENGTH]
+        slug = cut.rsplit("-", 1)[0] if "-" in cut else cut
+    return slug
+
+
+@dataclass(frozen=True)
+class Job:
+    """One motor file to make datasheets of, and where they go."""
+
+    file: str
+    """The path as shown in messages and in the datasheet."""
+    stem: str
+    outputs: tuple[tuple[str, str], ...]
+    """(format, path) of each file to write."""
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a job gave: its index row, or the problems that stopped it."""
+
+    entry: Any = None
+    problems: tuple[Problem, ...] = ()
+
+
+def motor_files(inputs: Sequence[str]) -> tuple[list[str], list[Problem]]:
+    """The motor files the inputs name, in order, each once; problems of directories.
+
+    A path that does not exist or is not a regular file is passed on, so that reading
+    it reports why.
+    """
+    files: list[str] = []
+    problems: list[Problem] = []
+    seen: set[str] = set()
+
+    def add(shown: str) -> None:
+        key = os.path.realpath(shown)
+        if key not in seen:
+            seen.add(key)
+            files.append(shown)
+
+    for given in inputs:
+        if os.path.isdir(given):
+            try:
+                names = sorted(
+                    entry.name
+                    for entry in os.scandir(given)
+                    if entry.name.lower().endswith(MOTOR_SUFFIXES) and entry.is_file()
+                )
+            except OSError as exc:
+                problems.append(Problem(f"cannot read the directory: {exc.strerror}", given))
+                continue
+            if not names:
+                problems.append(Problem("no motor files (*.yaml, *.yml) in this directory", given))
+            for name in names:
+                add(os.path.join(given, name))
+        else:
+            add(given)
+    return files, problems
+
+
+def plan(named: Sequence[tuple[str, str]], outdir: Path, formats: Sequence[str]) -> list[Job]:
+    """Jobs for (file, motor name) pairs: unique slug names inside ``outdir``.
+
+    A name that gives no slug (no Latin letters or digits) falls back to the file's
+    stem, then to 'motor'.
+    """
+    taken: set[str] = set(RESERVED)
+    jobs = []
+    for file, name in named:
+        base = slugify(name) or slugify(Path(file).stem) or "motor"
+        stem, count = base, 1
+        while stem in taken:
+            count += 1
+            stem = f"{base}-{count}"
+        taken.add(stem)
+        outputs = tuple((f, str(_inside(outdir, f"{stem}.{f}"))) for f in formats)
+        jobs.append(Job(file, stem, outputs))
+    return jobs
+
+
+def _inside(outdir: Path, name: str) -> Path:
+    """``outdir / name``, checked to be a file directly in ``outdir``."""
+    path = outdir / name
+    if os.path.dirname(os.path.normpath(path)) != os.path.normpath(outdir):
+        raise AssertionError(f"output name {name!r} leaves the output directory")  # a bug
+    return path
+
+
+@functools.cache
+def _file_mode() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+def write_atomic(path: str | Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file in the same directory and an
+    atomic rename: readers see the old file or the new one, never a part."""
+    target = Path(path)
+    handle, temporary = tempfile.mkstemp(
+        dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"
+    )
+    try:
+        with os.fdopen(handle, "wb") as stream:
+            stream.write(data)
+        os.chmod(temporary, _file_mode())
+        os.replace(temporary, target)
+    except BaseException:
+        with suppress(FileNotFoundError):
+            os.unlink(temporary)
+        raise
+
+
+def make_job(job: Job, date: dt.date) -> Outcome:
+    """Make the datasheets of one motor file (in a worker process or not)."""
+    from calc.motorfile import load_motor
+    from calc.report.context import build_datasheet, index_entry
+    from calc.report.render import render_html, render_pdf
+
+    try:
+        motor = load_motor(job.file)
+    except InputError as exc:  # changed since it was read first
+        return Outcome(problems=exc.problems)
+    sheet = build_datasheet(motor, date=date)
+    html = render_html(sheet)
+    written = {}
+    for fmt, path in job.outputs:
+        data = html.encode("utf-8") if fmt == "html" else render_pdf(html)
+        write_atomic(path, data)
+        written[fmt] = os.path.basename(path)
+    return Outcome(entry=index_entry(sheet, written.get("html"), written.get("pdf")))
+
+
+def _worker_setup() -> None:
+    """Workers leave Ctrl-C to the parent, which lets them finish the datasheet in hand;
+    a termination cleans up their temporary file."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _exit_on_signal)
+    import calc.report.context
+    import calc.report.render  # noqa: F401
+
+
+def _exit_on_signal(signum: int, frame: Any) -> None:
+    raise SystemExit(128 + signum)
+
+
+@contextmanager
+def _terminate_as_exit() -> Iterator[None]:
+    previous = signal.signal(signal.SIGTERM, _exit_on_signal)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _report(problems: Sequence[Problem], say: Callable[[str], None]) -> None:
+    for problem in problems:
+        say(str(problem))
+
+
+def make_datasheets(
+    inputs: Sequence[str],
+    outdir: str | Path,
+    *,
+    formats: Sequence[str] = FORMATS,
+    jobs: int | None = None,
+    progress: bool | None = None,
+    stderr: TextIO | None = None,
+) -> int:
+    """Make the datasheets of every motor the inputs name; the exit code.
+
+    Parameters
+    ----------
+    inputs : sequence of str
+        Motor files and directories.
+    outdir : path
+        Where the files go; created if missing.
+    formats : sequence of {"html", "pdf"}
+    jobs : int, optional
+        Worker processes; default one per core.
+    progress : bool, optional
+        Show a progress bar; default: when stderr is a terminal.
+    stderr : text stream, optional
+        Where problems and progress go; default sys.stderr.
+
+    Returns
+    -------
+    int
+        0, or 2 when a file was bad (reported and skipped).
+
+    Raises
+    ------
+    InputError
+        If OUTDIR cannot be used or SOURCE_DATE_EPOCH is malformed.
+    """
+    from calc.motorfile import load_motor
+    from calc.report.context import build_date
+
+    err = sys.stderr if stderr is None else stderr
+    show_progress = err.isatty() if progress is None else progress
+    date = build_date()
+    workers = default_jobs() if jobs is None else check_jobs(jobs)
+    out = _output_directory(Path(outdir))
+    files, problems = motor_files(inputs)
+    _report(problems, lambda line: print(line, file=err))
+    named: list[tuple[str, str]] = []
+    for file in files:
+        try:
+            named.append((file, load_motor(file).name))
+        except InputError as exc:
+            _report(exc.problems, lambda line: print(line, file=err))
+            problems.extend(exc.problems)
+    todo = plan(named, out, formats)
+    with _terminate_as_exit():
+        outcomes = _run(todo, date, workers, show_progress, err)
+    entries = []
+    for outcome in outcomes:
+        problems.extend(outcome.problems)
+        if outcome.entry is not None:
+            entries.append(outcome.entry)
+    if len(files) > 1 or any(os.path.isdir(given) for given in inputs):
+        _write_index(out, entries, problems, date)
+    if show_progress:
+        skipped = len({p.file for p in problems})
+        print(
+            f"{len(entries)} of {len(files)} motor files made into datasheets in {out}"
+            + (f"; {skipped} skipped" if skipped else ""),
+            file=err,
+        )
+    return 2 if problems else 0
+
+
+def _output_directory(path: Path) -> Path:
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except FileExistsError:
+        raise InputError.single(f"'{path}' is not a directory", field="-o") from None
+    except OSError as exc:
+        raise InputError.single(f"cannot create '{path}': {exc.strerror}", field="-o") from None
+    if not os.access(path, os.W_OK | os.X_OK):
+        raise InputError.single(f"cannot write to '{path}'", field="-o")
+    return path
+
+
+def _run(
+    todo: Sequence[Job], date: dt.date, workers: int, show: bool, err: TextIO
+) -> list[Outcome]:
+    """Make every job, in parallel where there is more than one; outcomes in job order."""
+    outcomes: list[Outcome | None] = [None] * len(todo)
+    with _progress(len(todo), show, err) as advance:
+        if workers == 1 or len(todo) <= 1:
+            for index, job in enumerate(todo):
+                outcomes[index] = make_job(job, date)
+                advance(outcomes[index], err)
+            return [o for o in outcomes if o is not None]
+        pool = ProcessPoolExecutor(max_workers=min(workers, len(todo)), initializer=_worker_setup)
+        try:
+            futures: dict[Future[Outcome], int] = {
+                pool.submit(make_job, job, date): index for index, job in enumerate(todo)
+            }
+            for future in as_completed(futures):
+                outcomes[futures[future]] = future.result()
+                advance(outcomes[futures[future]], err)
+        except BaseException:
+            pool.shutdown(wait=True, cancel_futures=True)  # the running ones finish cleanly
+            raise
+        pool.shutdown()
+    return [o for o in outcomes if o is not None]
+
+
+@contextmanager
+def _progress(
+    total: int, show: bool, err: TextIO
+) -> Iterator[Callable[[Outcome | None, TextIO], None]]:
+    """A progress bar on ``err`` (rich) when ``show``; problems print above it."""
+    if not show or total == 0:
+        yield lambda outcome, stream: _report(
+            outcome.problems if outcome else (), lambda line: print(line, file=stream)
+        )
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+    console = Console(file=err, highlight=False)
+    with Progress(
+        "datasheets",
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=console,
+        transient=True,
+    ) as bar:
+        task = bar.add_task("datasheets", total=total)
+
+        def advance(outcome: Outcome | None, stream: TextIO) -> None:
+            _report(
+                outcome.problems if outcome else (), lambda line: console.print(line, markup=False)
+            )
+            bar.advance(task)
+
+        yield advance
+
+
+def _write_index(
+    out: Path, entries: Sequence[Any], problems: Sequence[Problem], date: dt.date
+) -> None:
+    from calc.report.context import Stamp
+    from calc.report.render import render_index
+
+    html = render_index(entries, problems, Stamp.of(date))
+    write_atomic(_inside(out, "index.html"), html.encode("utf-8"))

@@ -1,0 +1,724 @@
+"""The datasheet of a motor as one frozen object: everything its templates show.
+
+:func:`build_datasheet` evaluates the motor (:func:`calc.evaluation.evaluate`, in both
+directions where they differ), sweeps kappa for figures 10-12
+(:func:`calc.evaluation.sweep`), checks its requirements and actuator limits
+(:func:`calc.requirements.check_requirements`), samples the motion of each mode at its
+operating point for figures 6-9 (:func:`calc.trajectory.ideal_trajectory`) and picks
+the recommended mode. Numbers are kept as floats in the units the datasheet shows them
+in (µs, µm, mm/s, as `inertia modes` prints them); the templates only format them.
+
+The recommendation: among the modes that meet every requirement and actuator limit of
+the file (all four when it states none), the fastest -- the steady-state velocity
+v̄∞ is the paper's primary design goal -- counting, where both directions are
+required, the slower of the two; a mode the file requires is recommended whatever it
+meets; when no mode meets everything, the one failing the fewest checks.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import math
+import os
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from calc import __version__
+from calc.errors import InputError
+from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
+from calc.modes import Mode
+from calc.motor import Direction, Motor
+from calc.report.plots import Plot, kappa_plot, motion_plot
+from calc.requirements import Check, Verdict, check_requirements
+from calc.trajectory import Trajectory, ideal_trajectory
+from calc.units import Measured
+
+Format = Literal["sig", "trim", "count"]
+DIGITS = 6  # as `inertia modes` prints its table
+MOTION_PERIODS_MAX = 40  # periods of the fastest mode in figures 6-9
+SAMPLES_PER_PERIOD = 36  # phase boundaries are added, so kinks stay sharp
+KAPPA_POINTS = 241
+FIGURE_OF_MODE = {
+    Mode.DISCRETE_STICK_SLIP: "Figure 6",
+    Mode.CONTINUOUS_STICK_SLIP: "Figure 7",
+    Mode.DISCRETE_SLIP_SLIP: "Figure 8",
+    Mode.CONTINUOUS_SLIP_SLIP: "Figure 9",
+}
+CRITERION_TEXT = {
+    "paper": "mean velocity of a period as (v_max,p + v_min,p)/2, criterion (60)",
+    "exact": "mean velocity of a period as its displacement over T",
+}
+
+
+@dataclass(frozen=True)
+class Symbol:
+    """A symbol as the paper writes it: base, subscript, superscript (x_R,max; a_0^+)."""
+
+    base: str
+    sub: str = ""
+    sup: str = ""
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A row of the parameter table (table 1 of the paper): the value as written."""
+
+    name: str
+    symbol: Symbol
+    value: str
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Derived:
+    """A derived quantity, one value per direction shown."""
+
+    name: str
+    symbol: Symbol
+    equation: str
+    values: tuple[float, ...]
+    unit: str
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One mode's value in a row; ``best`` where it ranks first."""
+
+    value: float
+    equation: str = ""
+    best: bool = False
+
+
+@dataclass(frozen=True)
+class Row:
+    """A row of the mode table: a quantity in every mode."""
+
+    name: str
+    symbol: Symbol
+    unit: str
+    format: Format
+    cells: tuple[Cell, ...]
+
+
+@dataclass(frozen=True)
+class Column:
+    """A mode, as a column of the mode table."""
+
+    mode: str
+    motion: str
+    propulsion: str
+    section: str
+    figure: str
+    recommended: bool
+
+
+@dataclass(frozen=True)
+class CheckCell:
+    """A mode's value against a limit, in the limit's unit."""
+
+    value: float
+    passed: bool
+
+
+@dataclass(frozen=True)
+class CheckRow:
+    """A requirement or actuator limit of the file, against every mode."""
+
+    field: str
+    name: str
+    relation: str
+    limit: float
+    unit: str
+    cells: tuple[CheckCell, ...]
+
+
+@dataclass(frozen=True)
+class DirectionSheet:
+    """Everything of one direction of travel."""
+
+    direction: Direction
+    heading: str
+    columns: tuple[Column, ...]
+    rows: tuple[Row, ...]
+    ranks: tuple[Row, ...]
+    checks: tuple[CheckRow, ...]
+    checked: bool
+    """True where the file's requirements and limits were checked in this direction."""
+    meeting: tuple[str, ...]
+    """Labels of the modes that pass every check in this direction."""
+    motion: Plot
+    motion_caption: str
+
+
+@dataclass(frozen=True)
+class Highlight:
+    """A key number of the recommended mode."""
+
+    name: str
+    symbol: Symbol
+    value: float
+    unit: str
+    format: Format
+
+
+@dataclass(frozen=True)
+class Recommendation:
+    """The recommended mode, why, and its key numbers."""
+
+    mode: str
+    label: str
+    reason: str
+    highlights: tuple[Highlight, ...]
+
+
+@dataclass(frozen=True)
+class Requirements:
+    """The file's requirements and limits, in summary."""
+
+    stated: bool
+    passed: bool
+    summary: str
+
+
+@dataclass(frozen=True)
+class Stamp:
+    """Tool version and date: the footer of every page (templates/base.html.j2)."""
+
+    version: str
+    date: str
+
+    @classmethod
+    def of(cls, date: dt.date) -> Stamp:
+        """This version of inertia-calc on ``date``."""
+        return cls(__version__, date.isoformat())
+
+
+@dataclass(frozen=True)
+class Provenance:
+    """Where the datasheet came from."""
+
+    version: str
+    file: str
+    sha256: str
+    date: str
+    q: float
+    criterion: str
+
+
+@dataclass(frozen=True)
+class Datasheet:
+    """The datasheet of one motor; what templates/datasheet.html.j2 reads."""
+
+    name: str
+    description: str | None
+    parameters: tuple[Parameter, ...]
+    operating_points: tuple[Parameter, ...]
+    derived_directions: tuple[str, ...]
+    derived: tuple[Derived, ...]
+    symmetric: bool
+    """True where the negative direction mirrors the positive one exactly (g sin gamma = 0)."""
+    sheets: tuple[DirectionSheet, ...]
+    kappa: Plot
+    kappa_caption: str
+    recommendation: Recommendation
+    requirements: Requirements
+    provenance: Provenance
+
+
+@dataclass(frozen=True)
+class IndexEntry:
+    """A motor's row of the batch index (templates/index.html.j2)."""
+
+    name: str
+    file: str
+    html: str | None
+    pdf: str | None
+    mode: str
+    frequency: float
+    velocity: float
+    startup_time: float
+    smoothness: float
+    requirements: str
+
+
+# --- dates ----------------------------------------------------------------------------
+
+
+def build_date(environ: dict[str, str] | None = None) -> dt.date:
+    """Today (UTC), or the date of SOURCE_DATE_EPOCH where it is set (reproducible builds).
+
+    Raises
+    ------
+    InputError
+        If SOURCE_DATE_EPOCH is not a whole number of seconds.
+    """
+    value = (os.environ if environ is None else environ).get("SOURCE_DATE_EPOCH")
+    if value is None or value == "":
+        return dt.datetime.now(dt.UTC).date()
+    try:
+        seconds = int(value.strip())
+        return dt.datetime.fromtimestamp(seconds, dt.UTC).date()
+    except (ValueError, OverflowError, OSError):
+        raise InputError.single(
+            f"'{value}' is not a date; SOURCE_DATE_EPOCH is a whole number of seconds since "
+            "1970-01-01 00:00 UTC, e.g. 1700000000",
+            field="SOURCE_DATE_EPOCH",
+        ) from None
+
+
+# --- units as the datasheet shows them ------------------------------------------------
+
+_SUPERSCRIPTS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def pretty_unit(unit: str) -> str:
+    """A unit as typeset: 'um' -> 'µm', 'm/s^2' -> 'm/s²', 'deg' -> '°', 'g*cm' -> 'g·cm'.
+
+    Examples
+    --------
+    >>> pretty_unit("um"), pretty_unit("m/s^2"), pretty_unit("m/s**2"), pretty_unit("deg")
+    ('µm', 'm/s²', 'm/s²', '°')
+    """
+    text = re.sub(r"(\*\*|\^)\(?(-?\d+)\)?", lambda m: m.group(2).translate(_SUPERSCRIPTS), unit)
+    text = re.sub(r"\bu(?=[a-zA-Z]+\b)", "µ", text)
+    text = re.sub(r"\s*\*\s*", "·", text)
+    return "°" if text.strip() in ("deg", "degree", "degrees") else text
+
+
+def _written(value: Measured) -> str:
+    unit = pretty_unit(value.unit)
+    return f"{value.number}{unit}" if unit == "°" else f"{value.number} {unit}"
+
+
+# --- the pieces -----------------------------------------------------------------------
+
+
+def _parameters(motor: Motor) -> tuple[Parameter, ...]:
+    keys = motor.source.document.keys if motor.source else {}
+
+    def note(key: str, text: str = "") -> str:
+        default = "default" if motor.source and (key,) not in keys else ""
+        return "; ".join(part for part in (default, text) if part)
+
+    return (
+        Parameter(
+            "rod mass",
+            Symbol("m", "R"),
+            _written(motor.rod_mass),
+            note("rod_mass", "not in the ideal modes"),
+        ),
+        Parameter("slider mass", Symbol("m", "S"), _written(motor.slider_mass)),
+        Parameter("maximum rod displacement", Symbol("x", "R,max"), _written(motor.stroke)),
+        Parameter("additional contact force", Symbol("F", "M"), _written(motor.contact_force)),
+        Parameter(
+            "coefficient of sliding friction", Symbol("μ", "d"), f"{motor.friction.dynamic:g}"
+        ),
+        Parameter("coefficient of static friction", Symbol("μ", "0"), f"{motor.friction.static:g}"),
+        Parameter(
+            "angle of rod orientation",
+            Symbol("γ"),
+            _written(motor.orientation),
+            note("orientation", "0°: horizontal"),
+        ),
+        Parameter(
+            "gravitational acceleration", Symbol("g"), _written(motor.gravity), note("gravity")
+        ),
+    )
+
+
+def _operating_points(motor: Motor) -> tuple[Parameter, ...]:
+    keys = motor.source.document.keys if motor.source else {}
+
+    def note(key: str, rule: str) -> str:
+        default = motor.source is not None and ("drive", key) not in keys
+        return f"default; {rule}" if default else rule
+
+    return (
+        Parameter(
+            "stick-slip modes",
+            Symbol("κ"),
+            f"{motor.drive.stick_slip_kappa:g}",
+            note("stick_slip_kappa", "0 < κ ≤ 1"),
+        ),
+        Parameter(
+            "slip-slip modes",
+            Symbol("κ"),
+            f"{motor.drive.slip_slip_kappa:g}",
+            note("slip_slip_kappa", "κ > 1"),
+        ),
+    )
+
+
+def _derived(evaluations: Sequence[Evaluation]) -> tuple[Derived, ...]:
+    def of(name: str, symbol: Symbol, equation: str, field: str) -> Derived:
+        values = tuple(float(getattr(e.accelerations, field)) for e in evaluations)
+        return Derived(name, symbol, equation, values, "m/s²")
+
+    contact = evaluations[0].contact_force
+    return (
+        Derived(
+            "contact force", Symbol("F", "c"), "sec. 2.2", tuple(contact for _ in evaluations), "N"
+        ),
+        of("break-away acceleration", Symbol("a", "0", "+"), "(6)", "a0_plus"),
+        of("break-away acceleration", Symbol("a", "0", "−"), "(7)", "a0_minus"),
+        of("sliding acceleration", Symbol("a", "d", "+"), "(8)", "ad_plus"),
+        of("sliding acceleration", Symbol("a", "d", "−"), "(9)", "ad_minus"),
+    )
+
+
+def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
+    results = evaluation.modes
+    ranks = evaluation.ranking.ranks
+    q = f"{evaluation.q:g}"
+
+    def row(
+        name: str,
+        symbol: Symbol,
+        unit: str,
+        field: str,
+        scale: float = 1.0,
+        fmt: Format = "sig",
+        rank: str | None = None,
+    ) -> Row:
+        cells = tuple(
+            Cell(
+                getattr(r, field) / scale if scale != 1.0 else getattr(r, field),
+                r.mode.equations.get(field, ""),
+                rank is not None and ranks[rank][r.mode] == 1,  # type: ignore[index]
+            )
+            for r in results
+        )
+        return Row(name, symbol, unit, fmt, cells)
+
+    return (
+        row("rod acceleration factor", Symbol("κ"), "", "kappa", fmt="trim"),
+        row("rod acceleration", Symbol("a", "R"), "m/s²", "rod_acceleration"),
+        row("period", Symbol("T"), "µs", "period", 1e-6),
+        row("drive frequency", Symbol("f"), "Hz", "frequency"),
+        row("steady-state step", Symbol("x̄", "∞"), "µm", "step", 1e-6),
+        row("steady-state velocity", Symbol("v̄", "∞"), "mm/s", "velocity", 1e-3, rank="velocity"),
+        row("start-up periods", Symbol("p", q), "", "startup_periods", fmt="count"),
+        row("start-up time", Symbol("T·p", q), "µs", "startup_time", 1e-6, rank="startup"),
+        row("smoothness", Symbol("ς", "∞"), "", "smoothness", fmt="trim", rank="smoothness"),
+    )
+
+
+def _ranks(evaluation: Evaluation) -> tuple[Row, ...]:
+    ranks = evaluation.ranking.ranks
+    names = {
+        "velocity": "by velocity",
+        "startup": "by start-up time",
+        "smoothness": "by smoothness",
+    }
+    return tuple(
+        Row(
+            f"rank {title}",
+            Symbol(""),
+            "",
+            "count",
+            tuple(Cell(ranks[c][r.mode], best=ranks[c][r.mode] == 1) for r in evaluation.modes),  # type: ignore[index]
+        )
+        for c, title in names.items()
+    )
+
+
+CHECK_NAMES = {
+    "requirements.min_velocity": "minimum velocity",
+    "requirements.max_startup_time": "maximum start-up time",
+    "requirements.min_smoothness": "minimum smoothness",
+    "requirements.max_frequency": "maximum drive frequency",
+    "requirements.min_step": "minimum step",
+    "requirements.max_step": "maximum step",
+    "actuator.max_frequency": "actuator: maximum frequency",
+    "actuator.max_acceleration": "actuator: maximum rod acceleration",
+}
+
+
+def _checks(verdict: Verdict, direction: Direction) -> tuple[CheckRow, ...]:
+    per_mode = [v.checks for v in verdict.verdicts if v.direction == direction]
+    if not per_mode or not per_mode[0]:
+        return ()
+    rows = []
+    for index, first in enumerate(per_mode[0]):
+        checks: list[Check] = [checks[index] for checks in per_mode]
+        rows.append(
+            CheckRow(
+                field=first.field,
+                name=CHECK_NAMES.get(first.field, first.field),
+                relation="≥" if first.bound == "min" else "≤",
+                limit=first.limit / first.scale,
+                unit=pretty_unit(first.unit),
+                cells=tuple(CheckCell(c.value / c.scale, c.passed) for c in checks),
+            )
+        )
+    return tuple(rows)
+
+
+def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], list[str]]:
+    """The trajectories of figures 6-9: every mode from rest over one common time span.
+
+    The span shows three periods of a discrete mode and a continuous one through its
+    start-up (p_q periods and one more), at most MOTION_PERIODS_MAX of the fastest mode.
+    """
+    results = evaluation.modes
+    wanted = max(
+        (max(3, r.startup_periods + 1) if r.mode.continuous else 3) * r.period for r in results
+    )
+    span = min(wanted, MOTION_PERIODS_MAX * min(r.period for r in results))
+    acc = evaluation.accelerations
+    trajectories = [
+        ideal_trajectory(
+            r.mode,
+            motor.stroke,
+            r.rod_acceleration,
+            float(acc.ad_plus),
+            float(acc.ad_minus),
+            max(1, math.ceil(span / r.period - 1e-9)),
+            SAMPLES_PER_PERIOD,
+        )
+        for r in results
+    ]
+    titles = [f"{FIGURE_OF_MODE[r.mode]} · {r.mode.label}, κ = {r.kappa:g}" for r in results]
+    return trajectories, titles
+
+
+def _kappas(motor: Motor) -> np.ndarray:
+    """The kappas of figures 10-12: from near 0 to beyond the slip-slip operating point."""
+    low = min(0.05, motor.drive.stick_slip_kappa / 2)
+    high = max(4.0, math.ceil(1.25 * motor.drive.slip_slip_kappa))
+    stick = np.linspace(low, 1.0, KAPPA_POINTS // 3)
+    slip = np.linspace(1.0, high, KAPPA_POINTS - KAPPA_POINTS // 3)[1:]
+    return np.concatenate([stick, slip])
+
+
+def _sheet(
+    evaluation: Evaluation, verdict: Verdict, motor: Motor, recommended: Mode, both: bool
+) -> DirectionSheet:
+    direction = evaluation.direction
+    columns = tuple(
+        Column(
+            str(r.mode),
+            "continuous" if r.mode.continuous else "discrete",
+            "slip-slip" if r.mode.slip_slip else "stick-slip",
+            r.mode.section,
+            FIGURE_OF_MODE[r.mode],
+            r.mode is recommended,
+        )
+        for r in evaluation.modes
+    )
+    trajectories, titles = _motion(evaluation, motor)
+    where = f"{direction} direction" if both else "positive direction"
+    alt = (
+        f"Displacement, velocity and acceleration of rod and slider over time in the four "
+        f"modes at their operating points, {where}, from rest."
+    )
+    checked = direction in verdict.directions
+    return DirectionSheet(
+        direction=direction,
+        heading=f"{direction.capitalize()} direction",
+        columns=columns,
+        rows=_rows(evaluation),
+        ranks=_ranks(evaluation),
+        checks=_checks(verdict, direction),
+        checked=checked,
+        meeting=tuple(
+            v.mode.label for v in verdict.verdicts if v.direction == direction and v.passed
+        ),
+        motion=motion_plot(trajectories, titles, alt, salt=f"motion-{direction}"),
+        motion_caption=(
+            f"Motion of rod (R) and slider (S) from rest in each mode at its operating point, "
+            f"{where} (figures 6-9 of the paper for this motor; equal scales throughout). "
+            "Shaded: the slider sticks to the rod. Dotted: the pull-back, where the rod jumps "
+            "back to x = 0 and its velocity (▼ −∞) and acceleration (▼ −∞, then ▲ +∞) are "
+            "infinite."
+        ),
+    )
+
+
+def _sig(value: float, digits: int = 4) -> str:
+    """Numbers in sentences: 4 significant digits."""
+    return f"{value:.{digits}g}"
+
+
+def _recommend(verdict: Verdict) -> tuple[Mode, str]:
+    """The recommended mode and why (see the module docstring)."""
+    both = len(verdict.directions) > 1
+    where = " in both directions" if both else ""
+
+    def slowest(mode: Mode) -> tuple[ModeResult, Direction]:
+        """The mode in the direction it is slowest in (of those the file requires)."""
+        evaluation = min(verdict.evaluations, key=lambda e: e.mode(mode).velocity)
+        return evaluation.mode(mode), evaluation.direction
+
+    def failures(mode: Mode) -> str:
+        failed = [(v.direction, c) for v in verdict.of(mode) for c in v.failures]
+        listed = "; ".join(f"{d}: {c.describe()}" if both else c.describe() for d, c in failed)
+        return f"{len(failed)} check{'s' if len(failed) != 1 else ''} ({listed})"
+
+    if verdict.required_mode is not None:
+        mode = verdict.required_mode
+        if mode in verdict.meeting:
+            return mode, (
+                f"The motor file requires {mode.label} (requirements.mode); it meets "
+                f"every requirement and actuator limit{where}."
+            )
+        return mode, (
+            f"The motor file requires {mode.label} (requirements.mode), but it "
+            f"fails {failures(mode)}."
+        )
+    candidates = verdict.meeting
+    if not candidates:
+        mode = verdict.closest
+        return mode, (
+            f"No mode meets every requirement and actuator limit{where}; "
+            f"{mode.label} comes closest, failing {failures(mode)}."
+        )
+    ordered = sorted(candidates, key=lambda m: -slowest(m)[0].velocity)  # stable: paper order
+    mode = ordered[0]
+    best, direction = slowest(mode)
+    speed = f"v̄∞ = {_sig(best.velocity * 1e3)} mm/s" + (
+        f" (in the slower, {direction} direction)" if both else ""
+    )
+    meeting = f"every requirement and actuator limit{where}"
+    if not verdict.has_requirements:
+        reason = f"The fastest of the four modes: {speed}"
+    elif len(candidates) == 1:
+        reason = f"The only mode that meets {meeting}: {speed}"
+    elif len(candidates) < len(Mode):
+        reason = f"The fastest of the {len(candidates)} modes that meet {meeting}: {speed}"
+    else:
+        reason = f"All four modes meet {meeting}; this is the fastest: {speed}"
+    if len(ordered) > 1:
+        runner = slowest(ordered[1])[0]
+        reason += f", {best.velocity / runner.velocity - 1.0:.0%} above {ordered[1].label}"
+    plural = "s" if best.startup_periods != 1 else ""
+    return mode, reason + (
+        f". It reaches {verdict.evaluations[0].q:g}·v̄∞ after {best.startup_periods} "
+        f"period{plural} (T·p = {_sig(best.startup_time * 1e3)} ms) at f = "
+        f"{_sig(best.frequency)} Hz."
+    )
+
+
+def _requirements(verdict: Verdict) -> Requirements:
+    if not verdict.has_requirements:
+        return Requirements(
+            False, True, "The motor file states no requirements and no actuator limits."
+        )
+    directions = " and ".join(verdict.directions)
+    meeting = ", ".join(m.label for m in verdict.meeting)
+    if verdict.required_mode is not None:
+        subject = f"the required mode, {verdict.required_mode.label},"
+        summary = (
+            f"Met: {subject} passes every check ({directions} direction)."
+            if verdict.passed
+            else f"Not met: {subject} fails at least one check ({directions} direction)."
+        )
+    elif verdict.passed:
+        summary = f"Met by {meeting} ({directions} direction)."
+    else:
+        summary = f"Not met: no mode passes every check ({directions} direction)."
+    return Requirements(True, verdict.passed, summary)
+
+
+def _highlights(result: ModeResult, q: float) -> tuple[Highlight, ...]:
+    return (
+        Highlight("steady-state velocity", Symbol("v̄", "∞"), result.velocity * 1e3, "mm/s", "sig"),
+        Highlight("start-up time", Symbol("T·p", f"{q:g}"), result.startup_time * 1e6, "µs", "sig"),
+        Highlight("smoothness", Symbol("ς", "∞"), result.smoothness, "", "trim"),
+        Highlight("drive frequency", Symbol("f"), result.frequency, "Hz", "sig"),
+    )
+
+
+def is_symmetric(motor: Motor) -> bool:
+    """True where travel in the negative direction mirrors the positive one exactly."""
+    positive, negative = motor.accelerations("positive"), motor.accelerations("negative")
+    return all(float(a) == float(b) for a, b in zip(positive, negative, strict=True))
+
+
+def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
+    """Everything the datasheet of ``motor`` shows.
+
+    Parameters
+    ----------
+    motor : Motor
+        From :func:`calc.load_motor` (the provenance needs its source).
+    date : datetime.date, optional
+        The date printed; default :func:`build_date` (SOURCE_DATE_EPOCH or today).
+
+    Returns
+    -------
+    Datasheet
+    """
+    date = build_date() if date is None else date
+    verdict = check_requirements(motor)
+    symmetric = is_symmetric(motor)
+    directions: tuple[Direction, ...] = ("positive",) if symmetric else ("positive", "negative")
+    checked = {e.direction: e for e in verdict.evaluations}
+    evaluations = tuple(checked.get(d) or evaluate(motor, direction=d) for d in directions)
+    mode, reason = _recommend(verdict)
+    primary = checked[verdict.directions[0]]
+    kappas = _kappas(motor)
+    sweeps = [sweep(motor, kappas, direction=d) for d in directions]
+    both = not symmetric
+    source = motor.source
+    return Datasheet(
+        name=motor.name,
+        description=motor.description,
+        parameters=_parameters(motor),
+        operating_points=_operating_points(motor),
+        derived_directions=directions,
+        derived=_derived(evaluations),
+        symmetric=symmetric,
+        sheets=tuple(_sheet(e, verdict, motor, mode, both) for e in evaluations),
+        kappa=kappa_plot(
+            sweeps,
+            evaluations,
+            "Steady-state velocity, start-up time and smoothness of the discrete and "
+            "continuous modes against the rod acceleration factor kappa, with the operating "
+            "points marked.",
+        ),
+        kappa_caption=(
+            "Steady-state velocity v̄∞, start-up time T·p and smoothness ς∞ against the rod "
+            "acceleration factor κ = a_R/a₀⁺ (figures 10-12 of the paper for this motor). "
+            "Shaded: stick-slip (κ ≤ 1); beyond: slip-slip. Circles: the operating points."
+            + ("" if symmetric else " Dashed: negative direction.")
+        ),
+        recommendation=Recommendation(
+            str(mode), mode.label, reason, _highlights(primary.mode(mode), primary.q)
+        ),
+        requirements=_requirements(verdict),
+        provenance=Provenance(
+            version=__version__,
+            file=source.file if source else "",
+            sha256=source.sha256 if source else "",
+            date=date.isoformat(),
+            q=primary.q,
+            criterion=CRITERION_TEXT[primary.startup_criterion],
+        ),
+    )
+
+
+def index_entry(sheet: Datasheet, html: str | None, pdf: str | None) -> IndexEntry:
+    """The datasheet's row of the batch index, linking its files."""
+    mode = sheet.recommendation
+    values = {h.name: h.value for h in mode.highlights}
+    if not sheet.requirements.stated:
+        status = "none stated"
+    else:
+        status = "met" if sheet.requirements.passed else "not met"
+    return IndexEntry(
+        name=sheet.name,
+        file=sheet.provenance.file,
+        html=html,
+        pdf=pdf,
+        mode=mode.label,
+        frequency=values["drive frequency"],
+        velocity=values["steady-state velocity"],
+        startup_time=values["start-up time"],
+        smoothness=values["smoothness"],
+        requirements=status,
+    )

@@ -1,0 +1,547 @@
+"""The datasheet's figures: matplotlib figures written as SVG, embedded as data: URLs.
+
+- :func:`kappa_plot`: v̄∞, T·p_q and ς∞ against kappa, the paper's figures 10-12, for
+  one motor, with the stick-slip (kappa <= 1) and slip-slip (kappa > 1) regions marked
+  and the operating points highlighted; both directions where they differ.
+- :func:`motion_plot`: displacement, velocity and acceleration of rod and slider over
+  time, one block of three plots per :class:`~calc.trajectory.Trajectory` (figures 6-9),
+  with the pull-backs marked (arrows where velocity and acceleration are infinite, as in
+  the paper) and the stick phases shaded. All blocks share their scales, as in the paper.
+
+Figures are :class:`matplotlib.figure.Figure` objects, never registered with pyplot,
+closed (cleared) as soon as they are written. The layout is fixed in millimetres for
+the A4 page rather than computed per figure (which would cost more than the drawing).
+The SVG is reproducible: a fixed ``svg.hashsalt`` per figure and no date in its
+metadata. Text stays text (``svg.fonttype: none``, no mathtext) in the page's font
+family, so that it is searchable in the PDF and cheap for WeasyPrint to draw.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from calc.evaluation import Evaluation, Sweep
+from calc.trajectory import Trajectory
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+
+FloatArray = NDArray[np.float64]
+MM = 1 / 25.4  # inch
+ROD = "#555555"
+SLIDER = "#1565c0"
+STICK = "#a5d6a7"
+PULLBACK = "#9e9e9e"
+FAMILY_COLOURS = {False: "#1565c0", True: "#d84315"}  # discrete, continuous
+STICK_REGION = "#eef2f7"
+DIRECTION_STYLE: dict[str, Any] = {"positive": "-", "negative": (0, (4, 2))}
+STYLE: dict[str, Any] = {
+    "font.family": "sans-serif",
+    "font.sans-serif": ["DejaVu Sans"],
+    "font.size": 7.5,
+    "axes.linewidth": 0.6,
+    "axes.edgecolor": "#444444",
+    "axes.labelcolor": "#222222",
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "axes.grid": True,
+    "grid.color": "#e3e3e3",
+    "grid.linewidth": 0.5,
+    "xtick.major.width": 0.6,
+    "ytick.major.width": 0.6,
+    "xtick.major.size": 2.5,
+    "ytick.major.size": 2.5,
+    "xtick.color": "#444444",
+    "ytick.color": "#444444",
+    "legend.frameon": False,
+    "legend.fontsize": 7,
+    "lines.linewidth": 1.1,
+    "svg.fonttype": "none",
+    "figure.dpi": 72,
+}
+
+
+@dataclass(frozen=True)
+class Plot:
+    """A figure ready for a template: an SVG data: URL and its text alternative."""
+
+    src: str
+    alt: str
+    width_mm: float
+    height_mm: float
+
+    @property
+    def width_px(self) -> int:
+        """Width in CSS pixels (96 per inch), for the img element."""
+        return round(self.width_mm * MM * 96)
+
+    @property
+    def height_px(self) -> int:
+        """Height in CSS pixels."""
+        return round(self.height_mm * MM * 96)
+
+
+@contextmanager
+def _figure(width_mm: float, height_mm: float, salt: str) -> Iterator[Figure]:
+    """A figure in the datasheet's style, for the duration of the block.
+
+    It is not registered with pyplot, so there is nothing global to close: the figure is
+    gone with the last reference to it. (Clearing it would cost a third of the drawing.)
+    """
+    import matplotlib
+    from matplotlib.figure import Figure
+
+    style: Any = {**STYLE, "svg.hashsalt": f"inertia-calc:{salt}"}
+    with matplotlib.rc_context(style):
+        yield Figure(figsize=(width_mm * MM, height_mm * MM))
+
+
+def to_plot(figure: Figure, alt: str) -> Plot:
+    """Write ``figure`` as SVG and return it as a :class:`Plot`."""
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="svg", metadata={"Date": None})
+    width, height = figure.get_size_inches()
+    src = "data:image/svg+xml;base64," + base64.b64encode(buffer.getvalue()).decode("ascii")
+    return Plot(src, alt, round(width / MM, 1), round(height / MM, 1))
+
+
+def _axes(
+    figure: Figure, left: float, top: float, width: float, height: float, **shared: Any
+) -> Axes:
+    """Axes at a place given in mm from the figure's top-left corner."""
+    fig_w, fig_h = (v / MM for v in figure.get_size_inches())
+    rect = (left / fig_w, 1 - (top + height) / fig_h, width / fig_w, height / fig_h)
+    return figure.add_axes(rect, **shared)
+
+
+def _title(axes: Axes, text: str) -> None:
+    axes.text(
+        0,
+        1.04,
+        text,
+        transform=axes.transAxes,
+        fontsize=8,
+        fontweight="bold",
+        va="bottom",
+        ha="left",
+    )
+
+
+@dataclass(frozen=True)
+class _Scale:
+    """A display unit: SI value / factor, shown as ``unit``."""
+
+    factor: float
+    unit: str
+
+
+def _scale(largest: float, units: Sequence[_Scale]) -> _Scale:
+    """The first of ``units`` (smallest first) in which ``largest`` is below 1000."""
+    for unit in units:
+        if abs(largest) / unit.factor < 1000:
+            return unit
+    return units[-1]
+
+
+TIME_UNITS = (_Scale(1e-6, "µs"), _Scale(1e-3, "ms"), _Scale(1.0, "s"))
+LENGTH_UNITS = (_Scale(1e-6, "µm"), _Scale(1e-3, "mm"), _Scale(1.0, "m"))
+VELOCITY_UNITS = (_Scale(1e-3, "mm/s"), _Scale(1.0, "m/s"))
+
+
+def _time_scale(span: float) -> _Scale:
+    """ms for spans from 1 ms, µs below (ticks read 0-999)."""
+    return _scale(span * 0.999, TIME_UNITS)
+
+
+def _few_ticks(axes: Axes, x: int, y: int) -> None:
+    from matplotlib.ticker import MaxNLocator
+
+    axes.xaxis.set_major_locator(MaxNLocator(x))
+    axes.yaxis.set_major_locator(MaxNLocator(y))
+
+
+# --- figures 10-12 --------------------------------------------------------------------
+
+KAPPA_SIZE = (178.0, 143.0)  # mm
+
+
+def kappa_plot(sweeps: Sequence[Sweep], evaluations: Sequence[Evaluation], alt: str) -> Plot:
+    """Figures 10-12 of the paper for one motor: v̄∞, T·p_q and ς∞ against kappa.
+
+    Parameters
+    ----------
+    sweeps : sequence of Sweep
+        One per direction, over the kappas to draw.
+    evaluations : sequence of Evaluation
+        The operating points, one per direction (same order as ``sweeps``).
+    alt : str
+        The figure's text alternative.
+
+    Returns
+    -------
+    Plot
+        Three plots stacked, sharing the kappa axis.
+    """
+    with _figure(*KAPPA_SIZE, "kappa") as figure:
+        draw_kappa(figure, sweeps, evaluations)
+        return to_plot(figure, alt)
+
+
+def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Evaluation]) -> None:
+    """Draw figures 10-12 into ``figure`` (of :data:`KAPPA_SIZE`); see :func:`kappa_plot`."""
+    curves = [c for s in sweeps for c in s.curves if c.kappa.size]
+    largest_kappa = max(float(c.kappa.max()) for c in curves)
+    v_unit = _scale(max(float(c.indicators.velocity.max()) for c in curves), VELOCITY_UNITS)
+    t_unit = _time_scale(max(float(c.indicators.startup_time.max()) for c in curves))
+    q = f"{sweeps[0].q:g}"
+    rows = (
+        (
+            "velocity",
+            v_unit.factor,
+            f"velocity [{v_unit.unit}]",
+            "Figure 10 · steady-state velocity",
+        ),
+        (
+            "startup_time",
+            t_unit.factor,
+            f"start-up time [{t_unit.unit}]",
+            f"Figure 11 · start-up time T·p (q = {q})",
+        ),
+        ("smoothness", 1.0, "smoothness", "Figure 12 · smoothness ς∞"),
+    )
+    first: Axes | None = None
+    for index, (field, factor, label, title) in enumerate(rows):
+        ax = _axes(figure, 15, 9 + index * 42, 160, 33, sharex=first)
+        first = first or ax
+        ax.axvspan(0.0, 1.0, color=STICK_REGION, zorder=0, lw=0)
+        ax.axvline(1.0, color="#9aa5b1", lw=0.6, zorder=1)
+        for sweep, evaluation in zip(sweeps, evaluations, strict=True):
+            style = DIRECTION_STYLE[sweep.direction]
+            for curve in sweep.curves:
+                values = getattr(curve.indicators, field)
+                ax.plot(
+                    curve.kappa,
+                    values / factor,
+                    color=FAMILY_COLOURS[curve.mode.continuous],
+                    ls=style,
+                    lw=1.2,
+                    zorder=3,
+                )
+            for result in evaluation.modes:
+                ax.plot(
+                    result.kappa,
+                    getattr(result, field) / factor,
+                    ls="none",
+                    marker="o",
+                    ms=4.5,
+                    mfc="white",
+                    mew=1.2,
+                    mec=FAMILY_COLOURS[result.mode.continuous],
+                    zorder=4,
+                )
+        ax.set_ylabel(label)
+        _title(ax, title)
+        ax.set_ylim(bottom=0)
+        _few_ticks(ax, 6, 4)
+        if index < len(rows) - 1:
+            ax.tick_params(labelbottom=False)
+        if index == len(rows) - 1:  # where the curves leave the top free, whatever the motor
+            for x, text in (
+                (0.5, "stick-slip (κ ≤ 1)"),
+                ((1.0 + largest_kappa) / 2, "slip-slip (κ > 1)"),
+            ):
+                ax.text(
+                    x,
+                    0.9,
+                    text,
+                    transform=ax.get_xaxis_transform(),
+                    ha="center",
+                    va="top",
+                    color="#52606d",
+                )
+    assert first is not None
+    first.set_xlim(0, largest_kappa)
+    last = figure.axes[-1]
+    last.set_xlabel("rod acceleration factor κ")
+    last.legend(
+        handles=_kappa_legend(len(sweeps) > 1),
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.3),
+        ncols=5,
+        handlelength=2.2,
+        columnspacing=1.6,
+        borderaxespad=0,
+    )
+
+
+def _kappa_legend(both: bool) -> list[Line2D]:
+    from matplotlib.lines import Line2D
+
+    handles = [
+        Line2D([], [], color=FAMILY_COLOURS[False], label="discrete"),
+        Line2D([], [], color=FAMILY_COLOURS[True], label="continuous"),
+    ]
+    if both:
+        handles += [
+            Line2D([], [], color="#333333", label="positive direction"),
+            Line2D(
+                [], [], color="#333333", ls=DIRECTION_STYLE["negative"], label="negative direction"
+            ),
+        ]
+    handles.append(
+        Line2D([], [], ls="none", marker="o", mfc="white", mec="#333333", label="operating point")
+    )
+    return handles
+
+
+# --- figures 6-9 ----------------------------------------------------------------------
+
+MOTION_SIZE = (178.0, 182.0)  # mm
+
+
+@dataclass(frozen=True)
+class _MotionScales:
+    time: _Scale
+    length: _Scale
+    velocity: _Scale
+    span: float
+    limits: tuple[tuple[float, float], tuple[float, float], tuple[float, float]]
+    data: tuple[tuple[float, float], tuple[float, float], tuple[float, float]]
+
+
+def _inner_ticks(data: tuple[float, float]) -> list[float]:
+    """About three round ticks inside the data range (none in the padding, where a
+    label would run into the plot above)."""
+    from matplotlib.ticker import MaxNLocator
+
+    ticks = MaxNLocator(3).tick_values(*data)
+    low, high = data
+    margin = 1e-9 * (high - low)
+    return [float(t) for t in ticks if low - margin <= t <= high + margin]
+
+
+def _padded(low: float, high: float, pad: float = 0.16) -> tuple[float, float]:
+    """Room for the arrows and the legend; none below a quantity that starts at zero."""
+    span = (high - low) or 1.0
+    return (low - pad * span if low < 0 else low, high + pad * span)
+
+
+def _motion_scales(trajectories: Sequence[Trajectory]) -> _MotionScales:
+    """One scale per kind of quantity for all blocks, as in the paper's figures 6-9.
+
+    The time axis ends where the shortest trajectory ends, so that every block is filled.
+    """
+    span = min(float(t.time[-1]) for t in trajectories)
+    shown = [t.time <= span for t in trajectories]
+
+    def extreme(pick: Any, *fields: str) -> float:
+        return float(
+            pick(
+                [
+                    pick(getattr(t, f)[m])
+                    for t, m in zip(trajectories, shown, strict=True)
+                    for f in fields
+                ]
+            )
+        )
+
+    x_top = extreme(np.max, "rod_position", "slider_position")
+    v_max = extreme(np.max, "rod_velocity", "slider_velocity")
+    v_min = extreme(np.min, "rod_velocity", "slider_velocity")
+    a_max = extreme(np.max, "rod_acceleration", "slider_acceleration")
+    a_min = extreme(np.min, "rod_acceleration", "slider_acceleration")
+    length = _scale(x_top, LENGTH_UNITS)
+    velocity = _scale(max(abs(v_max), abs(v_min)), VELOCITY_UNITS)
+    data = (
+        (0.0, x_top / length.factor),
+        (min(v_min, 0.0) / velocity.factor, v_max / velocity.factor),
+        (min(a_min, 0.0), max(a_max, 0.0)),
+    )
+    return _MotionScales(
+        time=_time_scale(span),
+        length=length,
+        velocity=velocity,
+        span=span,
+        limits=tuple(_padded(*d) for d in data),  # type: ignore[arg-type]
+        data=data,
+    )
+
+
+def _broken_at_jumps(
+    trajectory: Trajectory, time: FloatArray, *series: FloatArray
+) -> list[FloatArray]:
+    """``time`` and ``series`` with a gap (NaN) wherever the rod jumps back.
+
+    An instantaneous pull-back shows as the rod position falling by more than half the
+    stroke from one sample to the next; there velocity and acceleration are infinite
+    and the lines must not join the samples either side. A pull-back of finite speed
+    (a simulated actuator) has no such jump and is drawn as sampled.
+    """
+    position = trajectory.rod_position
+    at = np.flatnonzero(np.diff(position) < -0.5 * float(np.max(position))) + 1
+    return [np.insert(s, at, np.nan) for s in (time, *series)]
+
+
+def _corners(time: FloatArray, *series: FloatArray) -> list[FloatArray]:
+    """The samples where some series changes slope, with the first and the last.
+
+    Velocity and acceleration of the ideal modes are piecewise linear and constant; the
+    samples inside a straight piece add nothing to the drawing but its size (WeasyPrint
+    draws every point of an SVG path). Gaps (NaN) are kept.
+    """
+    keep = np.zeros(time.size, dtype=bool)
+    keep[[0, -1]] = True
+    with np.errstate(invalid="ignore", divide="ignore"):
+        for values in series:
+            slope = np.diff(values) / np.diff(time)
+            scale = np.nanmax(np.abs(values)) / max(
+                float(np.nanmax(time) - np.nanmin(time)), 1e-300
+            )
+            bend = ~(np.abs(np.diff(slope)) <= 1e-6 * scale)  # NaN counts as a bend
+            keep[1:-1] |= bend
+    keep |= np.isnan(time)
+    return [s[keep] for s in (time, *series)]
+
+
+def _runs(flags: NDArray[np.bool_], time: FloatArray) -> list[tuple[float, float]]:
+    """(start, width) of each run of True in ``flags``, in the units of ``time``."""
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], flags.astype(np.int8), [0]])))
+    starts, ends = edges[::2], edges[1::2] - 1
+    return [(float(time[a]), float(time[b] - time[a])) for a, b in zip(starts, ends, strict=True)]
+
+
+def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionScales) -> None:
+    """Draw one trajectory into three plots: displacement, velocity, acceleration.
+
+    Rod and slider share each plot. The rod's pull-back is instantaneous: its position
+    jumps back to zero, its velocity is -inf and its acceleration -inf then +inf there,
+    drawn as arrows at the edge of the plot as in the paper; the stick phases (the slider
+    moving with the rod) are shaded.
+    """
+    t = trajectory.time / scales.time.factor
+    pullbacks = trajectory.pullbacks[trajectory.pullbacks <= scales.span] / scales.time.factor
+    x_axes, v_axes, a_axes = axes
+    x_unit, v_unit = scales.length.factor, scales.velocity.factor
+    x_axes.plot(t, trajectory.rod_position / x_unit, color=ROD, label="rod (R)")
+    x_axes.plot(t, trajectory.slider_position / x_unit, color=SLIDER, label="slider (S)")
+    tb, rod_v, rod_a = _broken_at_jumps(
+        trajectory, t, trajectory.rod_velocity / v_unit, trajectory.rod_acceleration
+    )
+    v_axes.plot(*_corners(tb, rod_v), color=ROD)
+    v_axes.plot(*_corners(t, trajectory.slider_velocity / v_unit), color=SLIDER)
+    a_axes.plot(*_corners(tb, rod_a), color=ROD)
+    a_axes.plot(*_corners(t, trajectory.slider_acceleration), color=SLIDER)
+    stuck = _runs(trajectory.stuck, t)
+    from matplotlib.ticker import FixedLocator
+
+    for ax, limits, data in zip(axes, scales.limits, scales.data, strict=True):
+        ax.set_ylim(*limits)
+        edge = ax.get_xaxis_transform()
+        ax.vlines(
+            pullbacks,
+            0,
+            1,
+            transform=edge,
+            colors=PULLBACK,
+            lw=0.5,
+            linestyles=(0, (2, 2)),
+            zorder=1,
+        )
+        if stuck:
+            ax.broken_barh(stuck, (0, 1), transform=edge, color=STICK, alpha=0.45, lw=0, zorder=0)
+        ax.grid(False)
+        ax.yaxis.set_major_locator(FixedLocator(_inner_ticks(data)))
+    arrows: dict[str, Any] = {"ls": "none", "color": ROD, "ms": 4, "zorder": 5}
+    for ax, markers in ((v_axes, (("v", 0.05),)), (a_axes, (("v", 0.05), ("^", 0.95)))):
+        for marker, y in markers:
+            ax.plot(
+                pullbacks,
+                np.full_like(pullbacks, y),
+                marker=marker,
+                transform=ax.get_xaxis_transform(),
+                **arrows,
+            )
+    x_axes.set_xlim(0, scales.span / scales.time.factor)
+
+
+def motion_plot(
+    trajectories: Sequence[Trajectory], titles: Sequence[str], alt: str, salt: str = "motion"
+) -> Plot:
+    """Figures 6-9: each trajectory as a block of three plots, two blocks a row.
+
+    Parameters
+    ----------
+    trajectories : sequence of Trajectory
+        From :func:`calc.trajectory.ideal_trajectory` or a simulation; one to four.
+    titles : sequence of str
+        The title of each block.
+    alt : str
+        The figure's text alternative.
+    salt : str
+        Names the figure in its SVG ids.
+
+    Returns
+    -------
+    Plot
+    """
+    with _figure(*MOTION_SIZE, salt) as figure:
+        draw_motion_blocks(figure, trajectories, titles)
+        return to_plot(figure, alt)
+
+
+def draw_motion_blocks(
+    figure: Figure, trajectories: Sequence[Trajectory], titles: Sequence[str]
+) -> None:
+    """Draw up to four trajectories, 2 x 2 blocks of three plots, into ``figure`` (of
+    :data:`MOTION_SIZE`); see :func:`motion_plot`.
+
+    All plots of a quantity share their scales, so only the left blocks carry the
+    y labels and only the lowest block of each column the time axis.
+    """
+    scales = _motion_scales(trajectories)
+    labels = (
+        f"displacement [{scales.length.unit}]",
+        f"velocity [{scales.velocity.unit}]",
+        "acceleration [m/s²]",
+    )
+    rows: list[list[Axes]] = [[], [], []]  # the axes of each quantity, sharing y
+    first: Axes | None = None  # every axes shares the time axis
+    for index, (trajectory, title) in enumerate(zip(trajectories, titles, strict=True)):
+        left, top = 15 + (index % 2) * 83, 7 + (index // 2) * 88
+        lowest = index + 2 >= len(trajectories)
+        axes: list[Axes] = []
+        for row, label in enumerate(labels):
+            ax = _axes(
+                figure,
+                left,
+                top + row * 25,
+                78,
+                23.5,
+                sharex=first,
+                sharey=rows[row][0] if rows[row] else None,
+            )
+            first = first or ax
+            if index % 2 == 0:
+                ax.set_ylabel(label, fontsize=6.5)
+            else:
+                ax.tick_params(labelleft=False)
+            if row < 2 or not lowest:
+                ax.tick_params(bottom=False, labelbottom=False)
+            axes.append(ax)
+            rows[row].append(ax)
+        draw_motion(axes, trajectory, scales)
+        _title(axes[0], title)
+        if lowest:
+            axes[-1].set_xlabel(f"time t [{scales.time.unit}]")
+        if index == 0:
+            axes[0].legend(loc="upper left", ncols=2, handlelength=1.6, borderaxespad=0.2)

@@ -1,0 +1,63 @@
+"""Datasheets as HTML (Jinja2, templates/) and as PDF (WeasyPrint).
+
+The HTML is self-contained: the stylesheet is inlined, the figures are SVG data: URLs,
+and a Content-Security-Policy forbids every other resource. WeasyPrint renders the PDF
+from that same HTML with :class:`DataOnlyFetcher`, which fetches data: URLs and nothing
+else, so no text of a motor file can make it read a local file or the network.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Sequence
+from typing import Any
+
+from calc.errors import Problem
+from calc.report.context import Datasheet, IndexEntry, Stamp
+from calc.templating import render
+
+
+def render_html(sheet: Datasheet) -> str:
+    """The datasheet as one HTML document (templates/datasheet.html.j2)."""
+    return render("datasheet.html.j2", sheet=sheet)
+
+
+def render_index(entries: Sequence[IndexEntry], problems: Sequence[Problem], stamp: Stamp) -> str:
+    """The batch index: a table comparing the motors, linking their datasheets, and the
+    files that were skipped, with why."""
+    return render("index.html.j2", entries=entries, problems=problems, stamp=stamp)
+
+
+@functools.cache
+def _fetcher_class() -> type[Any]:
+    from weasyprint.urls import URLFetcher  # type: ignore[import-untyped]
+
+    class DataOnlyFetcher(URLFetcher):  # type: ignore[misc]
+        """A WeasyPrint URL fetcher that fetches data: URLs and refuses everything else."""
+
+        def __init__(self) -> None:
+            super().__init__(allowed_protocols=("data",), allow_redirects=False)
+
+        def fetch(self, url: str, headers: Any = None) -> Any:
+            if not url.lower().startswith("data:"):
+                raise ValueError(f"refused to fetch {url[:80]!r}: datasheets load data: URLs only")
+            return super().fetch(url, headers)
+
+    return DataOnlyFetcher
+
+
+def data_only_fetcher() -> Any:
+    """A new :class:`DataOnlyFetcher` (a ``weasyprint.urls.URLFetcher``)."""
+    return _fetcher_class()()
+
+
+def render_pdf(html: str) -> bytes:
+    """The PDF of an HTML datasheet (A4, as laid out by the print rules of its CSS).
+
+    Reproducible: WeasyPrint adds no timestamp of its own; the creation date is the
+    document's ``dcterms.created``, the datasheet's date (SOURCE_DATE_EPOCH where set).
+    """
+    from weasyprint import HTML  # type: ignore[import-untyped]
+
+    pdf: bytes = HTML(string=html, url_fetcher=data_only_fetcher()).write_pdf()
+    return pdf

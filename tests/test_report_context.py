@@ -1,0 +1,217 @@
+"""calc.report.context: the datasheet's numbers, recommendation and provenance."""
+
+from __future__ import annotations
+
+import datetime as dt
+import hashlib
+
+import pytest
+from conftest import PAPER_MOTOR
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from test_datasheet_motors import INCLINED
+
+from calc import __version__
+from calc.errors import InputError
+from calc.evaluation import evaluate
+from calc.modes import Mode
+from calc.motorfile import parse_motor
+from calc.report.context import build_datasheet, build_date, index_entry, is_symmetric
+from calc.requirements import check_requirements
+
+DATE = dt.date(2023, 11, 14)
+# display unit of each row (the table of `inertia modes`): value shown = SI / scale
+ROWS = {
+    "rod acceleration factor": ("kappa", 1.0),
+    "rod acceleration": ("rod_acceleration", 1.0),
+    "period": ("period", 1e-6),
+    "drive frequency": ("frequency", 1.0),
+    "steady-state step": ("step", 1e-6),
+    "steady-state velocity": ("velocity", 1e-3),
+    "start-up periods": ("startup_periods", 1.0),
+    "start-up time": ("startup_time", 1e-6),
+    "smoothness": ("smoothness", 1.0),
+}
+
+
+@pytest.fixture(scope="module")
+def paper_sheet(paper_motor):  # type: ignore[no-untyped-def]
+    return build_datasheet(paper_motor, date=DATE)
+
+
+@pytest.fixture(scope="module")
+def inclined():  # type: ignore[no-untyped-def]
+    return parse_motor(INCLINED, "inclined.yaml")
+
+
+def test_table_two_values_are_the_evaluation(paper_motor, paper_sheet) -> None:  # type: ignore[no-untyped-def]
+    (sheet,) = paper_sheet.sheets  # gamma = 0: one direction
+    expected = evaluate(paper_motor)
+    assert [c.mode for c in sheet.columns] == [str(m) for m in Mode]  # the paper's order
+    assert {row.name for row in sheet.rows} == set(ROWS)
+    for row in sheet.rows:
+        field, scale = ROWS[row.name]
+        for cell, result in zip(row.cells, expected.modes, strict=True):
+            # the same float divided by the display unit: exact but for the division
+            assert cell.value == pytest.approx(getattr(result, field) / scale, rel=1e-15)
+            assert cell.equation == result.mode.equations.get(field, "")
+    # table 2 of the paper: every indicator of every mode carries its equation number
+    for row in sheet.rows:
+        if row.name in ("period", "steady-state step", "start-up time", "steady-state velocity"):
+            assert all(cell.equation for cell in row.cells)
+    assert next(r.mode for r in expected.modes) is Mode.DISCRETE_STICK_SLIP
+    ranks = {row.name: [c.value for c in row.cells] for row in sheet.ranks}
+    assert ranks["rank by velocity"] == [expected.ranking.ranks["velocity"][m] for m in Mode]
+
+
+def test_best_cells_and_recommended_column(paper_sheet) -> None:  # type: ignore[no-untyped-def]
+    (sheet,) = paper_sheet.sheets
+    rows = {row.name: row for row in sheet.rows}
+    best = [c.best for c in rows["steady-state velocity"].cells]
+    assert best == [False, False, False, True]  # continuous slip-slip is fastest at kappa 2
+    assert [c.best for c in rows["start-up time"].cells] == [False, False, True, False]
+    assert [c.recommended for c in sheet.columns] == [False, False, False, True]
+
+
+def test_derived_quantities_of_section_2_3(paper_sheet) -> None:  # type: ignore[no-untyped-def]
+    derived = {(d.symbol.base, d.symbol.sub, d.symbol.sup): d.values for d in paper_sheet.derived}
+    # F_c = F_M - m_S g = 1 - 1.4e-3 * 9.81; a0+ = mu_0 F_c / m_S (table 1 of the paper)
+    assert derived[("F", "c", "")] == pytest.approx((0.986266,), rel=1e-12)
+    assert derived[("a", "0", "+")] == pytest.approx((0.176 * 0.986266 / 1.4e-3,), rel=1e-12)
+    assert derived[("a", "d", "−")] == pytest.approx((-0.16 * 0.986266 / 1.4e-3,), rel=1e-12)
+    assert paper_sheet.symmetric
+
+
+def test_parameters_as_written(paper_sheet) -> None:  # type: ignore[no-untyped-def]
+    values = {p.name: p.value for p in paper_sheet.parameters}
+    assert values["maximum rod displacement"] == "25 µm"
+    assert values["gravitational acceleration"] == "9.81 m/s²"
+    assert values["angle of rod orientation"] == "0°"
+    assert values["coefficient of static friction"] == "0.176"
+    notes = {p.name: p.note for p in paper_sheet.parameters}
+    assert notes["gravitational acceleration"] == ""  # written in the file
+
+
+def test_defaults_are_marked() -> None:
+    motor = parse_motor(INCLINED.replace("orientation: 30 deg\n", ""), "x.yaml")
+    notes = {p.name: p.note for p in build_datasheet(motor, date=DATE).parameters}
+    assert notes["gravitational acceleration"] == "default"
+    assert notes["angle of rod orientation"].startswith("default")
+
+
+def test_negative_direction_for_an_inclined_rod(inclined) -> None:  # type: ignore[no-untyped-def]
+    sheet = build_datasheet(inclined, date=DATE)
+    assert not sheet.symmetric
+    assert [s.direction for s in sheet.sheets] == ["positive", "negative"]
+    negative = evaluate(inclined, direction="negative")
+    rows = {row.name: row for row in sheet.sheets[1].rows}
+    for cell, result in zip(rows["steady-state velocity"].cells, negative.modes, strict=True):
+        assert cell.value == pytest.approx(result.velocity * 1e3, rel=1e-15)
+    # climbing is slower than descending in every mode
+    positive = evaluate(inclined)
+    assert all(n.velocity > p.velocity for n, p in zip(negative.modes, positive.modes, strict=True))
+    assert [d.values for d in sheet.derived][1] == pytest.approx(
+        (float(positive.accelerations.a0_plus), float(negative.accelerations.a0_plus))
+    )
+
+
+def test_no_gravity_along_the_rod_is_symmetric() -> None:
+    flat = parse_motor(INCLINED.replace("orientation: 30 deg", "orientation: 0 deg"))
+    weightless = parse_motor(INCLINED + "gravity: 0 m/s^2\n")
+    assert is_symmetric(flat)
+    assert is_symmetric(weightless)
+    assert not is_symmetric(parse_motor(INCLINED))
+
+
+def test_checks_are_those_of_check_requirements(inclined) -> None:  # type: ignore[no-untyped-def]
+    sheet = build_datasheet(inclined, date=DATE)
+    verdict = check_requirements(inclined)
+    for direction_sheet in sheet.sheets:
+        expected = [v for v in verdict.verdicts if v.direction == direction_sheet.direction]
+        assert direction_sheet.checked
+        fields = [row.field for row in direction_sheet.checks]
+        assert fields == [c.field for c in expected[0].checks]
+        for index, row in enumerate(direction_sheet.checks):
+            assert [c.passed for c in row.cells] == [v.checks[index].passed for v in expected]
+    assert sheet.requirements.stated
+    assert sheet.requirements.passed == verdict.passed
+
+
+def _with(extra: str) -> str:
+    return PAPER_MOTOR.read_text(encoding="utf-8") + extra
+
+
+@pytest.mark.parametrize(
+    ("extra", "mode", "phrase"),
+    [
+        ("", Mode.CONTINUOUS_SLIP_SLIP, "The fastest of the four modes"),
+        # 2227 Hz of continuous slip-slip exceeds 2 kHz: the next fastest
+        ("actuator:\n  max_frequency: 2 kHz\n", Mode.CONTINUOUS_STICK_SLIP, "of the 3 modes"),
+        ("requirements:\n  mode: discrete-slip-slip\n", Mode.DISCRETE_SLIP_SLIP, "requires"),
+        ("requirements:\n  min_velocity: 1 m/s\n", Mode.CONTINUOUS_SLIP_SLIP, "No mode meets"),
+        ("requirements:\n  min_velocity: 10 mm/s\n", Mode.CONTINUOUS_SLIP_SLIP, "All four"),
+    ],
+)
+def test_recommendation(extra: str, mode: Mode, phrase: str) -> None:
+    sheet = build_datasheet(parse_motor(_with(extra)), date=DATE)
+    assert sheet.recommendation.mode == str(mode)
+    assert phrase in sheet.recommendation.reason
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    velocity=st.floats(20, 90),
+    frequency=st.floats(500, 4000),
+    slip=st.floats(1.05, 6),
+    stick=st.floats(0.1, 1),
+)
+def test_recommendation_is_the_fastest_mode_within_the_limits(
+    velocity: float, frequency: float, slip: float, stick: float
+) -> None:
+    """Against the evaluation compared by hand, not against check_requirements."""
+    text = _with(
+        f"requirements:\n  min_velocity: {velocity:.3f} mm/s\n"
+        f"actuator:\n  max_frequency: {frequency:.1f} Hz\n"
+    ).replace("stick_slip_kappa: 1.0", f"stick_slip_kappa: {stick:.3f}")
+    text = text.replace("slip_slip_kappa: 2.0", f"slip_slip_kappa: {slip:.3f}")
+    motor = parse_motor(text)
+    results = evaluate(motor).modes
+    ok = [
+        r
+        for r in results
+        if r.velocity >= round(velocity, 3) * 1e-3 and r.frequency <= round(frequency, 1)
+    ]
+    from calc.report import context
+
+    mode, reason = context._recommend(check_requirements(motor))
+    if ok:
+        assert mode is max(ok, key=lambda r: r.velocity).mode
+    else:
+        assert reason.startswith("No mode meets")
+
+
+def test_provenance(paper_motor, paper_sheet) -> None:  # type: ignore[no-untyped-def]
+    provenance = paper_sheet.provenance
+    assert provenance.version == __version__
+    assert provenance.sha256 == hashlib.sha256(PAPER_MOTOR.read_bytes()).hexdigest()
+    assert provenance.file == paper_motor.source.file
+    assert provenance.date == "2023-11-14"
+    assert provenance.q == 0.99
+
+
+def test_build_date_honours_source_date_epoch() -> None:
+    assert build_date({"SOURCE_DATE_EPOCH": "1700000000"}) == dt.date(2023, 11, 14)
+    assert build_date({"SOURCE_DATE_EPOCH": "0"}) == dt.date(1970, 1, 1)
+    today = dt.datetime.now(dt.UTC).date()
+    assert build_date({}) in (today, today + dt.timedelta(days=1))  # midnight in between
+    assert build_date({"SOURCE_DATE_EPOCH": ""}) in (today, today + dt.timedelta(days=1))
+    with pytest.raises(InputError, match="SOURCE_DATE_EPOCH: 'yesterday' is not a date"):
+        build_date({"SOURCE_DATE_EPOCH": "yesterday"})
+
+
+def test_index_entry(paper_sheet) -> None:  # type: ignore[no-untyped-def]
+    entry = index_entry(paper_sheet, "a.html", None)
+    assert (entry.name, entry.html, entry.pdf) == ("Hunstig 2013 test motor", "a.html", None)
+    assert entry.mode == "continuous slip-slip"
+    assert entry.velocity == pytest.approx(68.3283, rel=1e-6)  # mm/s, `inertia modes` table
+    assert entry.requirements == "none stated"

@@ -1,0 +1,149 @@
+"""calc.report.plots: figures 6-12 for a motor, reproducible SVG, drawn from Trajectory."""
+
+from __future__ import annotations
+
+import base64
+import re
+
+import numpy as np
+import pytest
+
+from calc.evaluation import evaluate, sweep
+from calc.modes import Mode
+from calc.report import plots
+from calc.report.context import _kappas, _motion
+from calc.trajectory import Trajectory, ideal_trajectory
+
+
+def svg_of(plot: plots.Plot) -> str:
+    prefix = "data:image/svg+xml;base64,"
+    assert plot.src.startswith(prefix)
+    return base64.b64decode(plot.src[len(prefix) :]).decode("utf-8")
+
+
+@pytest.fixture(scope="module")
+def motion(paper_motor):  # type: ignore[no-untyped-def]
+    return _motion(evaluate(paper_motor), paper_motor)
+
+
+def test_svg_is_reproducible_and_undated(paper_motor, motion) -> None:  # type: ignore[no-untyped-def]
+    trajectories, titles = motion
+    first = plots.motion_plot(trajectories, titles, "alt")
+    again = plots.motion_plot(trajectories, titles, "alt")
+    assert first.src == again.src
+    svg = svg_of(first)
+    assert "<dc:date>" not in svg
+    assert not re.search(r"\b20\d\d-\d\d-\d\d", svg)  # no date anywhere
+    # the ids come from the fixed salt, not from chance: another salt, other ids
+    other = svg_of(plots.motion_plot(trajectories, titles, "alt", salt="other"))
+    assert re.findall(r'id="(p[0-9a-f]+)"', svg) != re.findall(r'id="(p[0-9a-f]+)"', other)
+    assert (first.width_mm, first.height_mm) == plots.MOTION_SIZE
+    evaluation = evaluate(paper_motor)
+    kappa = plots.kappa_plot([sweep(paper_motor, _kappas(paper_motor))], [evaluation], "k")
+    assert (
+        kappa.src
+        == plots.kappa_plot([sweep(paper_motor, _kappas(paper_motor))], [evaluation], "k").src
+    )
+
+
+def test_no_figure_is_left_open(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    import matplotlib.pyplot as plt
+
+    from calc.report.context import build_datasheet
+
+    build_datasheet(paper_motor)
+    assert plt.get_fignums() == []
+
+
+def _figure():  # type: ignore[no-untyped-def]
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=(plots.MOTION_SIZE[0] * plots.MM, plots.MOTION_SIZE[1] * plots.MM))
+
+
+def test_pullbacks_and_stick_phases_are_marked(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    acc = paper_motor.accelerations()
+    a_r = float(acc.a0_plus)
+    path = ideal_trajectory(Mode.CONTINUOUS_STICK_SLIP, 25e-6, a_r, acc.ad_plus, acc.ad_minus, 4)
+    figure = _figure()
+    plots.draw_motion_blocks(figure, [path], ["Figure 7"])
+    x_axes, v_axes, a_axes = figure.axes
+    ms = 1e-3  # the time axis is in ms for a span of 2.5 ms
+    from matplotlib.collections import LineCollection, PolyCollection
+
+    for ax in figure.axes:
+        (dotted,) = [c for c in ax.collections if isinstance(c, LineCollection)]
+        starts = sorted(float(segment[0][0]) for segment in dotted.get_segments())
+        np.testing.assert_allclose(starts, path.pullbacks[path.pullbacks <= path.time[-1]] / ms)
+    # one shaded interval per stick phase: the first acceleration phase and one per period
+    (shading,) = [c for c in x_axes.collections if isinstance(c, PolyCollection)]
+    runs = np.flatnonzero(np.diff(np.concatenate([[0], path.stuck.astype(int), [0]])))
+    assert len(shading.get_paths()) == len(runs) // 2 == 4
+    # arrows: rod velocity -inf at each pull-back, rod acceleration -inf and +inf
+    markers = [line.get_marker() for line in v_axes.lines + a_axes.lines if line.get_marker()]
+    assert sorted(str(m) for m in markers if m != "None") == ["^", "v", "v"]
+
+
+def test_the_rod_lines_break_at_the_pullbacks_only(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    acc = paper_motor.accelerations()
+    path = ideal_trajectory(
+        Mode.DISCRETE_STICK_SLIP, 25e-6, float(acc.a0_plus), acc.ad_plus, acc.ad_minus, 3
+    )
+    figure = _figure()
+    plots.draw_motion_blocks(figure, [path], ["Figure 6"])
+    _, v_axes, _ = figure.axes
+    rod_velocity = v_axes.lines[0].get_ydata()
+    assert np.count_nonzero(np.isnan(rod_velocity)) == 3
+    # the drawn line, corners only, still passes through every sample of the trajectory
+    t = np.asarray(v_axes.lines[1].get_xdata(), dtype=float)
+    v = np.asarray(v_axes.lines[1].get_ydata(), dtype=float)
+    np.testing.assert_allclose(
+        np.interp(path.time / 1e-3, t, v), path.slider_velocity / 1e-3, atol=1e-9
+    )
+    assert len(t) < len(path.time) / 5
+
+
+def test_a_finite_pullback_is_drawn_as_sampled() -> None:
+    """A simulated actuator pulls back in finite time: no jump, no gap, no stick shading."""
+    time = np.linspace(0.0, 2e-3, 401)
+    phase = (time % 1e-3) / 1e-3
+    rod = np.where(phase < 0.8, 25e-6 * (phase / 0.8) ** 2, 25e-6 * (1 - (phase - 0.8) / 0.2))
+    slider = 20e-6 * time / 1e-3
+    zeros = np.zeros_like(time)
+    path = Trajectory(
+        mode=Mode.DISCRETE_SLIP_SLIP, time=time, rod_position=rod,
+        rod_velocity=np.gradient(rod, time), rod_acceleration=zeros, slider_position=slider,
+        slider_velocity=np.gradient(slider, time), slider_acceleration=zeros,
+        stuck=np.zeros_like(time, dtype=bool), period=1e-3, pullbacks=np.array([0.9e-3, 1.9e-3]),
+    )  # fmt: skip
+    figure = _figure()
+    plots.draw_motion_blocks(figure, [path], ["simulated"])
+    x_axes, v_axes, _ = figure.axes
+    assert not np.isnan(v_axes.lines[0].get_ydata()).any()
+    from matplotlib.collections import PolyCollection
+
+    assert not [c for c in x_axes.collections if isinstance(c, PolyCollection)]
+
+
+def test_kappa_figure_regions_and_operating_points(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    from matplotlib.figure import Figure
+
+    positive = evaluate(paper_motor, slip_slip_kappa=3.0)
+    negative = evaluate(paper_motor, direction="negative", slip_slip_kappa=3.0)
+    kappas = np.linspace(0.05, 4, 50)
+    sweeps = [sweep(paper_motor, kappas), sweep(paper_motor, kappas, direction="negative")]
+    figure = Figure(figsize=(7, 6))
+    plots.draw_kappa(figure, sweeps, [positive, negative])
+    velocity_axes = figure.axes[0]
+    (region,) = list(velocity_axes.patches)
+    assert region.get_x() == 0
+    assert region.get_width() == 1
+    points = [line for line in velocity_axes.lines if line.get_marker() == "o"]
+    shown = sorted((float(p.get_xdata()[0]), float(p.get_ydata()[0])) for p in points)
+    expected = sorted((r.kappa, r.velocity / 1e-3) for e in (positive, negative) for r in e.modes)
+    np.testing.assert_allclose(shown, expected)
+    dashed = [line for line in velocity_axes.lines if line.get_linestyle() == "--"]
+    assert len(dashed) == 4  # the four modes in the negative direction
+    texts = [t.get_text() for ax in figure.axes for t in ax.texts]
+    assert "stick-slip (κ ≤ 1)" in texts
+    assert "slip-slip (κ > 1)" in texts

@@ -1,0 +1,166 @@
+"""calc.report.render: self-contained HTML, A4 PDF, user text inert in both."""
+
+from __future__ import annotations
+
+import datetime as dt
+import io
+import logging
+import re
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+from pypdf import PdfReader
+from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED
+
+from calc.motorfile import parse_motor
+from calc.report.context import build_datasheet
+from calc.report.render import data_only_fetcher, render_html, render_pdf
+
+DATE = dt.date(2023, 11, 14)
+A4 = (210 / 25.4 * 72, 297 / 25.4 * 72)  # 210 mm x 297 mm in pt
+
+
+class Elements(HTMLParser):
+    """Every start tag with its attributes, and the text of each element kind."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.tags: list[tuple[str, dict[str, str | None]]] = []
+        self.text: dict[str, str] = {}
+        self._open: list[str] = []
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        self.tags.append((tag, dict(attrs)))
+        self._open.append(tag)
+
+    def handle_endtag(self, tag: str) -> None:
+        if tag in self._open:
+            while self._open.pop() != tag:
+                pass
+
+    def handle_data(self, data: str) -> None:
+        if self._open:
+            self.text[self._open[-1]] = self.text.get(self._open[-1], "") + data
+
+
+def elements(html: str) -> Elements:
+    parser = Elements()
+    parser.feed(html)
+    return parser
+
+
+@pytest.fixture(scope="module")
+def hostile() -> tuple[str, bytes]:
+    html = render_html(build_datasheet(parse_motor(HOSTILE, "hostile.yaml"), date=DATE))
+    return html, render_pdf(html)
+
+
+@pytest.fixture(scope="module")
+def paper_html(paper_motor) -> str:  # type: ignore[no-untyped-def]
+    return render_html(build_datasheet(paper_motor, date=DATE))
+
+
+def pdf_text(pdf: bytes) -> list[str]:
+    return [page.extract_text() for page in PdfReader(io.BytesIO(pdf)).pages]
+
+
+def test_the_html_is_self_contained(paper_html: str) -> None:
+    parsed = elements(paper_html)
+    tags = {tag for tag, _ in parsed.tags}
+    assert "script" not in tags
+    assert "link" not in tags  # the stylesheet is inline
+    assert "style" in tags
+    for tag, attrs in parsed.tags:
+        for name in ("src", "href", "srcset", "action", "data", "poster"):
+            value = attrs.get(name)
+            assert value is None or value.startswith("data:"), (tag, name, value)
+    images = [attrs for tag, attrs in parsed.tags if tag == "img"]
+    assert len(images) == 2  # figures 10-12 and figures 6-9
+    assert all(a["src"].startswith("data:image/svg+xml;base64,") for a in images)  # type: ignore[union-attr]
+    assert all(a.get("alt") for a in images)
+    policy = [a for tag, a in parsed.tags if tag == "meta" and a.get("http-equiv")]
+    assert policy[0]["content"].startswith("default-src 'none'")  # type: ignore[union-attr]
+    assert not re.search(r"url\(|@import", paper_html)  # no fetch from the CSS either
+
+
+def test_user_text_stays_text_in_the_html(hostile: tuple[str, bytes]) -> None:
+    html, _ = hostile
+    parsed = elements(html)
+    tags = [tag for tag, _ in parsed.tags]
+    assert "script" not in tags
+    assert "a" not in tags
+    assert [a["src"][:5] for tag, a in parsed.tags if tag == "img"] == ["data:"] * 2  # type: ignore[index]
+    assert parsed.text["h1"] == HOSTILE_NAME
+    assert parsed.text["title"].startswith(HOSTILE_NAME)
+    assert "&lt;script&gt;alert(1)&lt;/script&gt;" in html
+    assert "</style><script>" not in html
+
+
+def test_user_text_stays_text_in_the_pdf(hostile: tuple[str, bytes]) -> None:
+    _, pdf = hostile
+    text = pdf_text(pdf)
+    assert HOSTILE_NAME in text[0].replace("\n", "")
+    reader = PdfReader(io.BytesIO(pdf))
+    assert "/JavaScript" not in pdf.decode("latin-1")
+    assert "/JS" not in reader.trailer["/Root"]
+    for page in reader.pages:  # the figures are vector drawings, no image was loaded
+        xobjects = page["/Resources"].get("/XObject", {})
+        assert all(x.get_object().get("/Subtype") != "/Image" for x in xobjects.values())
+
+
+def test_the_fetcher_fetches_data_urls_only(tmp_path: Path) -> None:
+    fetcher = data_only_fetcher()
+    assert fetcher.fetch("data:text/plain,inert").read() == b"inert"
+    secret = tmp_path / "secret.txt"
+    secret.write_text("secret")
+    for url in (secret.as_uri(), "http://127.0.0.1:9/x.png", "ftp://127.0.0.1/x"):
+        with pytest.raises(ValueError, match="data: URLs only"):
+            fetcher.fetch(url)
+    # and WeasyPrint really goes through it: a local image is not embedded
+    from PIL import Image
+
+    picture = tmp_path / "picture.png"
+    Image.new("RGB", (8, 8), "red").save(picture)
+    html = f'<html><body><img src="{picture.as_uri()}"><p>x</p></body></html>'
+
+    def images(pdf: bytes) -> int:
+        resources = PdfReader(io.BytesIO(pdf)).pages[0]["/Resources"]
+        return len(resources.get("/XObject", {}))
+
+    from weasyprint import HTML
+
+    assert images(HTML(string=html).write_pdf()) == 1  # WeasyPrint alone would embed it
+    assert images(render_pdf(html)) == 0
+
+
+def test_the_same_input_gives_the_same_html(paper_motor, paper_html: str) -> None:  # type: ignore[no-untyped-def]
+    again = render_html(build_datasheet(paper_motor, date=DATE))
+    assert again == paper_html
+
+
+def test_pdf_pages(paper_html: str, caplog: pytest.LogCaptureFixture) -> None:
+    with caplog.at_level(logging.WARNING, logger="weasyprint"):
+        pdf = render_pdf(paper_html)
+    assert not caplog.records, [r.getMessage() for r in caplog.records]  # all CSS understood
+    reader = PdfReader(io.BytesIO(pdf))
+    pages = len(reader.pages)
+    assert 2 <= pages <= 4
+    for number, page in enumerate(reader.pages, start=1):
+        assert (float(page.mediabox.width), float(page.mediabox.height)) == pytest.approx(A4)
+        text = page.extract_text()
+        assert f"page {number} of {pages}" in text
+        assert "Hunstig 2013 test motor" in text  # the running header
+        assert "inertia-calc" in text  # the footer
+    assert reader.metadata["/CreationDate"] == "D:20231114"
+    assert reader.metadata["/Title"].startswith("Hunstig 2013 test motor")
+
+
+def test_an_inclined_motor_shows_both_directions() -> None:
+    html = render_html(build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE))
+    assert "The four ideal modes, positive direction" in html
+    assert "The four ideal modes, negative direction" in html
+    assert html.count("<img ") == 3  # figures 10-12, figures 6-9 in each direction
+    assert "Not met" not in html  # continuous stick-slip meets them both ways
+    assert html.count(">fail<") > 0
+    assert html.count(">pass<") > 0
