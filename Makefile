@@ -22,7 +22,7 @@ system-packages-test:
 	@sh .ci/system-packages $(TEST_PACKAGES)
 
 demo: system-packages-runtime $(BIN)/.installed
-	$(BIN)/inertia modes motors/hunstig2013.yaml
+	$(BIN)/inertia datasheet motors/hunstig2013.yaml -o out
 
 lint: $(BIN)/.installed
 	$(BIN)/ruff format --check .

@@ -48,10 +48,6 @@ FIGURE_OF_MODE = {
     Mode.DISCRETE_SLIP_SLIP: "Figure 8",
     Mode.CONTINUOUS_SLIP_SLIP: "Figure 9",
 }
-CRITERION_TEXT = {
-    "paper": "mean velocity of a period as (v_max,p + v_min,p)/2, criterion (60)",
-    "exact": "mean velocity of a period as its displacement over T",
-}
 
 
 @dataclass(frozen=True)
@@ -151,7 +147,6 @@ class DirectionSheet:
     meeting: tuple[str, ...]
     """Labels of the modes that pass every check in this direction."""
     motion: Plot
-    motion_caption: str
 
 
 @dataclass(frozen=True)
@@ -207,6 +202,7 @@ class Provenance:
     date: str
     q: float
     criterion: str
+    """The start-up criterion of p_q: 'paper' (criterion (60)) or 'exact'."""
 
 
 @dataclass(frozen=True)
@@ -223,7 +219,6 @@ class Datasheet:
     """True where the negative direction mirrors the positive one exactly (g sin gamma = 0)."""
     sheets: tuple[DirectionSheet, ...]
     kappa: Plot
-    kappa_caption: str
     recommendation: Recommendation
     requirements: Requirements
     provenance: Provenance
@@ -529,13 +524,6 @@ def _sheet(
             v.mode.label for v in verdict.verdicts if v.direction == direction and v.passed
         ),
         motion=motion_plot(trajectories, titles, alt, salt=f"motion-{direction}"),
-        motion_caption=(
-            f"Motion of rod (R) and slider (S) from rest in each mode at its operating point, "
-            f"{where} (figures 6-9 of the paper for this motor; equal scales throughout). "
-            "Shaded: the slider sticks to the rod. Dotted: the pull-back, where the rod jumps "
-            "back to x = 0 and its velocity (▼ −∞) and acceleration (▼ −∞, then ▲ +∞) are "
-            "infinite."
-        ),
     )
 
 
@@ -681,12 +669,6 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
             "continuous modes against the rod acceleration factor kappa, with the operating "
             "points marked.",
         ),
-        kappa_caption=(
-            "Steady-state velocity v̄∞, start-up time T·p and smoothness ς∞ against the rod "
-            "acceleration factor κ = a_R/a₀⁺ (figures 10-12 of the paper for this motor). "
-            "Shaded: stick-slip (κ ≤ 1); beyond: slip-slip. Circles: the operating points."
-            + ("" if symmetric else " Dashed: negative direction.")
-        ),
         recommendation=Recommendation(
             str(mode), mode.label, reason, _highlights(primary.mode(mode), primary.q)
         ),
@@ -697,7 +679,7 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
             sha256=source.sha256 if source else "",
             date=date.isoformat(),
             q=primary.q,
-            criterion=CRITERION_TEXT[primary.startup_criterion],
+            criterion=primary.startup_criterion,
         ),
     )
 

@@ -164,10 +164,11 @@ def _time_scale(span: float) -> _Scale:
 
 
 def _few_ticks(axes: Axes, x: int, y: int) -> None:
+    """At most ``x`` and ``y`` intervals, in round steps (1, 2, 5; 2.5 for values)."""
     from matplotlib.ticker import MaxNLocator
 
-    axes.xaxis.set_major_locator(MaxNLocator(x))
-    axes.yaxis.set_major_locator(MaxNLocator(y))
+    axes.xaxis.set_major_locator(MaxNLocator(x, steps=[1, 2, 5, 10]))
+    axes.yaxis.set_major_locator(MaxNLocator(y, steps=[1, 2, 2.5, 5, 10]))
 
 
 # --- figures 10-12 --------------------------------------------------------------------
@@ -252,7 +253,7 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
         ax.set_ylabel(label)
         _title(ax, title)
         ax.set_ylim(bottom=0)
-        _few_ticks(ax, 6, 4)
+        _few_ticks(ax, 6, 5)
         if index < len(rows) - 1:
             ax.tick_params(labelbottom=False)
         if index == len(rows) - 1:  # where the curves leave the top free, whatever the motor
@@ -306,7 +307,7 @@ def _kappa_legend(both: bool) -> list[Line2D]:
 
 # --- figures 6-9 ----------------------------------------------------------------------
 
-MOTION_SIZE = (178.0, 182.0)  # mm
+MOTION_SIZE = (178.0, 190.0)  # mm
 
 
 @dataclass(frozen=True)
@@ -324,7 +325,7 @@ def _inner_ticks(data: tuple[float, float]) -> list[float]:
     label would run into the plot above)."""
     from matplotlib.ticker import MaxNLocator
 
-    ticks = MaxNLocator(3).tick_values(*data)
+    ticks = MaxNLocator(3, steps=[1, 2, 5, 10]).tick_values(*data)
     low, high = data
     margin = 1e-9 * (high - low)
     return [float(t) for t in ticks if low - margin <= t <= high + margin]
@@ -517,16 +518,16 @@ def draw_motion_blocks(
     rows: list[list[Axes]] = [[], [], []]  # the axes of each quantity, sharing y
     first: Axes | None = None  # every axes shares the time axis
     for index, (trajectory, title) in enumerate(zip(trajectories, titles, strict=True)):
-        left, top = 15 + (index % 2) * 83, 7 + (index // 2) * 88
+        left, top = 15 + (index % 2) * 85, 7 + (index // 2) * 91.5
         lowest = index + 2 >= len(trajectories)
         axes: list[Axes] = []
         for row, label in enumerate(labels):
             ax = _axes(
                 figure,
                 left,
-                top + row * 25,
-                78,
-                23.5,
+                top + row * 27.5,
+                77,
+                26,
                 sharex=first,
                 sharey=rows[row][0] if rows[row] else None,
             )
@@ -545,3 +546,7 @@ def draw_motion_blocks(
             axes[-1].set_xlabel(f"time t [{scales.time.unit}]")
         if index == 0:
             axes[0].legend(loc="upper left", ncols=2, handlelength=1.6, borderaxespad=0.2)
+    if first is not None:
+        from matplotlib.ticker import MaxNLocator
+
+        first.xaxis.set_major_locator(MaxNLocator(5, steps=[1, 2, 5, 10]))

@@ -1,0 +1,257 @@
+"""Batches: files and directories, bad files skipped, workers, atomic writes, slug names."""
+
+from __future__ import annotations
+
+import io
+import os
+import pty
+import re
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+from conftest import PAPER_MOTOR
+from test_datasheet_motors import INCLINED, motor_text, write
+
+from calc.errors import InputError
+from calc.report import batch
+from calc.report.batch import make_datasheets, plan, slugify, write_atomic
+
+EPOCH = {"SOURCE_DATE_EPOCH": "1700000000"}
+
+
+def files_in(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.iterdir())
+
+
+def test_files_and_directories_in_any_mix(tmp_path: Path) -> None:
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    write(motors, "a.yaml", motor_text("Motor A"))
+    write(motors, "b.yml", motor_text("Motor B", "30 um"))
+    write(motors, "notes.txt", "not a motor file")
+    bad = write(tmp_path, "bad.yaml", motor_text("Bad").replace("25 um", "25 g"))
+    out = tmp_path / "out"
+    err = io.StringIO()
+    code = make_datasheets(
+        [str(motors), str(PAPER_MOTOR), str(bad), str(tmp_path / "missing.yaml"),
+         str(motors / "a.yaml")],
+        out, formats=("html",), jobs=1, stderr=err,
+    )  # fmt: skip
+    assert code == 2
+    lines = err.getvalue().splitlines()
+    assert lines == [
+        f"{bad}:5:9: stroke: '25 g' is a mass; expected a length such as '25 um'",
+        f"{tmp_path / 'missing.yaml'}: no such file",
+    ]
+    assert files_in(out) == [
+        "hunstig-2013-test-motor.html", "index.html", "motor-a.html", "motor-b.html",
+    ]  # fmt: skip
+    index = (out / "index.html").read_text(encoding="utf-8")
+    for name in ("motor-a.html", "motor-b.html", "hunstig-2013-test-motor.html"):
+        assert f'href="{name}"' in index
+    assert "is a mass" in index  # the skipped files, with why
+    assert index.index("Motor A") < index.index("Motor B") < index.index("Hunstig")
+
+
+def test_an_empty_directory_is_reported(tmp_path: Path) -> None:
+    err = io.StringIO()
+    assert make_datasheets([str(tmp_path)], tmp_path / "out", stderr=err) == 2
+    assert err.getvalue() == f"{tmp_path}: no motor files (*.yaml, *.yml) in this directory\n"
+
+
+def test_one_motor_file_writes_no_index(tmp_path: Path) -> None:
+    assert make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("html",), jobs=1) == 0
+    assert files_in(tmp_path) == ["hunstig-2013-test-motor.html"]
+
+
+@pytest.mark.parametrize(
+    ("name", "slug"),
+    [
+        ("Hunstig 2013 test motor", "hunstig-2013-test-motor"),
+        ("../../etc/passwd", "etc-passwd"),
+        ("/absolute/path", "absolute-path"),
+        ("C:\\Windows\\system32", "c-windows-system32"),
+        ("...", ""),
+        ("Ångström µ-drive №5", "angstrom-drive-no5"),
+        ("压电马达", ""),
+        ("x" * 300, "x" * 80),
+        ("word " * 40, ("word-" * 16).rstrip("-")),
+    ],
+)
+def test_slugs(name: str, slug: str) -> None:
+    assert slugify(name) == slug
+    assert re.fullmatch(r"[a-z0-9]+(-[a-z0-9]+)*|", slug)
+
+
+def test_names_are_made_unique_and_stay_inside_outdir(tmp_path: Path) -> None:
+    named = [
+        ("a.yaml", "Motor"), ("b.yaml", "motor"), ("c.yaml", "MOTOR!"), ("index.yaml", "Index"),
+        ("../x/压电.yaml", "压电"), ("y.yaml", "..."), ("z.yaml", "../../../tmp/evil"),
+    ]  # fmt: skip
+    jobs = plan(named, tmp_path, ("html", "pdf"))
+    stems = [job.stem for job in jobs]
+    assert stems == ["motor", "motor-2", "motor-3", "index-2", "motor-4", "y", "tmp-evil"]
+    for job in jobs:
+        for _, path in job.outputs:
+            assert Path(path).parent == tmp_path
+
+
+def test_bad_names_in_a_real_batch(tmp_path: Path) -> None:
+    motors = tmp_path / "in"
+    motors.mkdir()
+    for index, name in enumerate(["../../escape", "Index", "Same", "same"]):
+        write(motors, f"m{index}.yaml", motor_text(name))
+    out = tmp_path / "out"
+    assert make_datasheets([str(motors)], out, formats=("html",), jobs=2) == 0
+    assert files_in(out) == ["escape.html", "index-2.html", "index.html", "same-2.html",
+                             "same.html"]  # fmt: skip
+    assert files_in(tmp_path) == ["in", "out"]
+
+
+def test_atomic_write_keeps_the_old_file_on_failure(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    target = tmp_path / "sheet.pdf"
+    write_atomic(target, b"old")
+    assert target.read_bytes() == b"old"
+    assert oct(target.stat().st_mode & 0o777) == oct(0o666 & ~_umask())
+
+    def interrupted(source: str, destination: str) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(os, "replace", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        write_atomic(target, b"new")
+    assert target.read_bytes() == b"old"
+    assert files_in(tmp_path) == ["sheet.pdf"]  # no temporary file left
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def test_an_interrupted_datasheet_leaves_no_file(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    from calc.report import render
+
+    def interrupted(html: str) -> bytes:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(render, "render_pdf", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("pdf",), jobs=1)
+    assert files_in(tmp_path) == []
+
+
+def test_same_bytes_with_one_or_two_workers(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH["SOURCE_DATE_EPOCH"])
+    inclined = write(tmp_path, "inclined.yaml", INCLINED)
+    inputs = [str(PAPER_MOTOR), str(inclined)]
+    assert make_datasheets(inputs, tmp_path / "one", formats=("html",), jobs=1) == 0
+    assert make_datasheets(inputs, tmp_path / "two", formats=("html",), jobs=2) == 0
+    names = files_in(tmp_path / "one")
+    assert names == files_in(tmp_path / "two")
+    for name in names:
+        assert (tmp_path / "one" / name).read_bytes() == (tmp_path / "two" / name).read_bytes()
+
+
+def test_options_are_checked() -> None:
+    assert batch.parse_formats("pdf, HTML") == ("html", "pdf")
+    with pytest.raises(InputError, match=r"--format: 'docx' is not a datasheet format"):
+        batch.parse_formats("html,docx")
+    with pytest.raises(InputError, match=r"--format: nothing is not a datasheet format"):
+        batch.parse_formats(",")
+    with pytest.raises(InputError, match=r"--jobs: 0 is not a number of worker processes"):
+        batch.check_jobs(0)
+    assert batch.default_jobs() >= 1
+
+
+def run(inertia: str, *args: str, **env: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [inertia, "datasheet", *args], capture_output=True, text=True, check=False,
+        env={**os.environ, **env},
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--format", "docx"], "inertia: --format: 'docx' is not a datasheet format; give html, "
+         "pdf or html,pdf"),
+        (["--jobs", "0"], "inertia: --jobs: 0 is not a number of worker processes"),
+        (["-o", str(PAPER_MOTOR)], f"inertia: -o: '{PAPER_MOTOR}' is not a directory"),
+    ],
+)  # fmt: skip
+def test_option_errors_are_one_line(inertia_command: str, args: list[str], message: str) -> None:
+    done = run(inertia_command, str(PAPER_MOTOR), *args)
+    assert done.returncode == 2
+    assert done.stdout == ""
+    assert done.stderr.startswith(message)
+    assert len(done.stderr.splitlines()) == 1
+
+
+def test_a_bad_source_date_epoch_is_one_line(inertia_command: str, tmp_path: Path) -> None:
+    done = run(inertia_command, str(PAPER_MOTOR), "-o", str(tmp_path), SOURCE_DATE_EPOCH="soon")
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr.startswith("inertia: SOURCE_DATE_EPOCH: 'soon' is not a date")
+    assert files_in(tmp_path) == []
+
+
+def test_quiet_when_not_a_terminal(inertia_command: str, tmp_path: Path) -> None:
+    done = run(inertia_command, str(PAPER_MOTOR), "-o", str(tmp_path), "--format", "pdf")
+    assert (done.returncode, done.stdout, done.stderr) == (0, "", "")
+    assert files_in(tmp_path) == ["hunstig-2013-test-motor.pdf"]
+    assert (tmp_path / "hunstig-2013-test-motor.pdf").read_bytes().startswith(b"%PDF-")
+
+
+@pytest.mark.slow
+def test_progress_on_a_terminal(inertia_command: str, tmp_path: Path) -> None:
+    leader, follower = pty.openpty()
+    inclined = write(tmp_path, "inclined.yaml", INCLINED)
+    process = subprocess.Popen(
+        [inertia_command, "datasheet", str(PAPER_MOTOR), str(inclined), "-o",
+         str(tmp_path / "out"), "--format", "html"],
+        stdin=follower, stdout=follower, stderr=follower, close_fds=True,
+    )  # fmt: skip
+    os.close(follower)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(leader, 4096)
+        except OSError:  # the terminal closed with the process
+            break
+        if not chunk:
+            break
+        shown += chunk
+    assert process.wait(timeout=120) == 0
+    os.close(leader)
+    text = shown.decode("utf-8", "replace")
+    assert "2 of 2 motor files made into datasheets" in text
+    assert "datasheets" in text
+
+
+@pytest.mark.slow
+def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) -> None:
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for index in range(8):
+        write(motors, f"m{index}.yaml", motor_text(f"Motor {index}", f"{20 + index} um"))
+    out = tmp_path / "out"
+    process = subprocess.Popen(
+        [inertia_command, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    deadline = time.monotonic() + 120
+    while not (out.exists() and any(out.glob("*.html"))) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    process.send_signal(signal.SIGINT)
+    stdout, stderr = process.communicate(timeout=120)
+    assert process.returncode in (130, 0), stderr  # 0: it was done before the signal
+    assert stdout == ""
+    assert "Traceback" not in stderr
+    for path in out.iterdir():
+        assert not path.name.startswith("."), path  # no temporary file left behind
+        data = path.read_bytes()
+        assert data.endswith(b"</html>\n") if path.suffix == ".html" else data.endswith(b"%%EOF\n")

@@ -1,0 +1,149 @@
+"""The HTML datasheets in a real browser: Debian's headless Chromium, driven by Playwright
+(never a browser of its own)."""
+
+from __future__ import annotations
+
+import datetime as dt
+import io
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+from conftest import PAPER_MOTOR, require_tool
+from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED, write
+
+from calc.motorfile import load_motor
+from calc.report.batch import make_datasheets
+from calc.report.context import build_datasheet
+from calc.report.render import render_html
+
+pytestmark = pytest.mark.slow
+A4_WIDTH = 794  # CSS px: 210 mm at 96 px per inch
+FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+
+
+@pytest.fixture(scope="module")
+def browser() -> Iterator[Any]:
+    chromium = require_tool("chromium")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        launched = playwright.chromium.launch(executable_path=chromium, args=FLAGS)
+        yield launched
+        launched.close()
+
+
+@pytest.fixture(scope="module")
+def pages(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    folder = tmp_path_factory.mktemp("html")
+    date = dt.date(2023, 11, 14)
+    out = {}
+    for key, text in (("inclined", INCLINED), ("hostile", HOSTILE)):
+        motor = load_motor(write(folder, f"{key}.yaml", text))
+        out[key] = write(folder, f"{key}.html", render_html(build_datasheet(motor, date=date)))
+    batch = folder / "batch"
+    assert make_datasheets([str(PAPER_MOTOR), str(out["inclined"].with_suffix(".yaml"))],
+                           batch, formats=("html",), progress=False) == 0  # fmt: skip
+    out["paper"] = batch / "hunstig-2013-test-motor.html"
+    out["index"] = batch / "index.html"
+    return out
+
+
+class Visit:
+    """A page opened at A4 width, with everything the browser said and asked for."""
+
+    def __init__(self, browser: Any, path: Path, width: int = A4_WIDTH) -> None:
+        self.messages: list[str] = []
+        self.requests: list[str] = []
+        self.dialogs: list[str] = []
+        self.page = browser.new_page(viewport={"width": width, "height": 1123})
+        self.page.on("console", lambda m: self.messages.append(f"{m.type}: {m.text}"))
+        self.page.on("pageerror", lambda e: self.messages.append(f"error: {e}"))
+        self.page.on("request", lambda r: self.requests.append(r.url))
+        self.page.on("dialog", lambda d: (self.dialogs.append(d.message), d.dismiss()))
+        self.url = path.as_uri()
+        self.page.goto(self.url, wait_until="load")
+
+    def overflow(self) -> list[str]:
+        """Elements whose right edge is beyond the window's."""
+        return list(
+            self.page.evaluate(
+                """() => { const width = document.documentElement.clientWidth;
+                   return [...document.querySelectorAll('body *')]
+                     .filter(e => e.getBoundingClientRect().right > width + 0.5)
+                     .map(e => e.tagName + '.' + e.className); }"""
+            )
+        )
+
+
+def not_blank(png: bytes) -> tuple[float, int]:
+    """The share of pixels that are not white, and how many colours there are."""
+    from PIL import Image
+
+    image = Image.open(io.BytesIO(png)).convert("RGB")
+    colours = image.getcolors(maxcolors=image.width * image.height) or []
+    inked = sum(count for count, pixel in colours if min(pixel) < 230)
+    return inked / (image.width * image.height), len(colours)
+
+
+@pytest.mark.parametrize("key", ["paper", "inclined", "hostile", "index"])
+def test_opens_cleanly_at_a4_width(browser: Any, pages: dict[str, Path], key: str) -> None:
+    visit = Visit(browser, pages[key])
+    assert visit.messages == []  # no console errors, no policy violations, no page errors
+    assert visit.dialogs == []
+    assert set(visit.requests) <= {visit.url}, visit.requests  # data: URLs are not fetched
+    width = visit.page.evaluate("document.documentElement.scrollWidth")
+    assert width <= A4_WIDTH
+    assert visit.overflow() == []
+    visit.page.close()
+
+
+@pytest.mark.parametrize("key", ["paper", "inclined"])
+def test_every_plot_is_drawn(browser: Any, pages: dict[str, Path], key: str) -> None:
+    visit = Visit(browser, pages[key])
+    plots = visit.page.locator("img.plot")
+    count = plots.count()
+    assert count == (2 if key == "paper" else 3)
+    for index in range(count):
+        plot = plots.nth(index)
+        plot.scroll_into_view_if_needed()
+        size = plot.evaluate("i => [i.complete, i.naturalWidth, i.getBoundingClientRect().width]")
+        assert size[0]
+        assert size[1] > 0
+        assert size[2] > 600  # the width of the sheet
+        inked, colours = not_blank(plot.screenshot())
+        # lines, labels and shading: a fair share of ink and many colours (a broken or
+        # empty image is white, or one flat colour)
+        assert inked > 0.03, inked
+        assert colours > 50, colours
+    visit.page.close()
+
+
+def test_hostile_name_is_inert_text(browser: Any, pages: dict[str, Path]) -> None:
+    visit = Visit(browser, pages["hostile"])
+    assert visit.dialogs == []
+    assert visit.page.evaluate("document.scripts.length") == 0
+    assert visit.page.locator("h1").text_content() == HOSTILE_NAME
+    sources = visit.page.evaluate("[...document.images].map(i => i.src.slice(0, 5))")
+    assert sources == ["data:", "data:"]
+    assert visit.page.evaluate("document.querySelectorAll('a').length") == 0
+    visit.page.close()
+
+
+def test_index_links_the_datasheets(browser: Any, pages: dict[str, Path]) -> None:
+    visit = Visit(browser, pages["index"])
+    links = visit.page.evaluate("[...document.links].map(a => a.href)")
+    assert links
+    for link in links:
+        assert link.startswith(pages["index"].parent.as_uri())
+        assert Path(link.removeprefix("file://")).is_file()
+    visit.page.close()
