@@ -255,3 +255,16 @@ def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) ->
         assert not path.name.startswith("."), path  # no temporary file left behind
         data = path.read_bytes()
         assert data.endswith(b"</html>\n") if path.suffix == ".html" else data.endswith(b"%%EOF\n")
+
+
+def test_a_file_broken_after_the_first_reading_is_reported(tmp_path: Path) -> None:
+    import datetime as dt
+
+    path = write(tmp_path, "m.yaml", motor_text("Motor"))
+    (job,) = plan([(str(path), "Motor")], tmp_path, ("html",))
+    path.write_text("name: [", encoding="utf-8")
+    outcome = batch.make_job(job, dt.date(2023, 11, 14))
+    assert outcome.entry is None
+    assert outcome.problems
+    assert str(outcome.problems[0]).startswith(f"{path}:")
+    assert files_in(tmp_path) == ["m.yaml"]

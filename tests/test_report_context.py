@@ -215,3 +215,11 @@ def test_index_entry(paper_sheet) -> None:  # type: ignore[no-untyped-def]
     assert entry.mode == "continuous slip-slip"
     assert entry.velocity == pytest.approx(68.3283, rel=1e-6)  # mm/s, `inertia modes` table
     assert entry.requirements == "none stated"
+
+
+def test_a_symmetric_motor_checked_in_the_negative_direction_only() -> None:
+    motor = parse_motor(_with("requirements:\n  min_velocity: 30 mm/s\n  direction: negative\n"))
+    (sheet,) = build_datasheet(motor, date=DATE).sheets
+    assert sheet.direction == "negative"
+    assert sheet.checked
+    assert [row.field for row in sheet.checks] == ["requirements.min_velocity"]

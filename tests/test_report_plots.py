@@ -118,8 +118,10 @@ def test_a_finite_pullback_is_drawn_as_sampled() -> None:
     )  # fmt: skip
     figure = _figure()
     plots.draw_motion_blocks(figure, [path], ["simulated"])
-    x_axes, v_axes, _ = figure.axes
+    x_axes, v_axes, a_axes = figure.axes
     assert not np.isnan(v_axes.lines[0].get_ydata()).any()
+    arrows = [line for line in v_axes.lines + a_axes.lines if line.get_marker() in ("v", "^")]
+    assert arrows == []  # nothing is infinite
     from matplotlib.collections import PolyCollection
 
     assert not [c for c in x_axes.collections if isinstance(c, PolyCollection)]

@@ -33,9 +33,12 @@ from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from contextlib import contextmanager, suppress
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
 
 from calc.errors import InputError, Problem
+
+if TYPE_CHECKING:
+    from calc.report.context import IndexEntry
 
 FORMATS = ("html", "pdf")
 MOTOR_SUFFIXES = (".yaml", ".yml")
@@ -106,7 +109,7 @@ class Job:
 class Outcome:
     """What a job gave: its index row, or the problems that stopped it."""
 
-    entry: Any = None
+    entry: IndexEntry | None = None
     problems: tuple[Problem, ...] = ()
 
 
@@ -338,8 +341,8 @@ def _run(
     with _progress(len(todo), show, err) as advance:
         if workers == 1 or len(todo) <= 1:
             for index, job in enumerate(todo):
-                outcomes[index] = make_job(job, date)
-                advance(outcomes[index], err)
+                outcomes[index] = outcome = make_job(job, date)
+                advance(outcome)
             return [o for o in outcomes if o is not None]
         pool = ProcessPoolExecutor(max_workers=min(workers, len(todo)), initializer=_worker_setup)
         try:
@@ -347,8 +350,8 @@ def _run(
                 pool.submit(make_job, job, date): index for index, job in enumerate(todo)
             }
             for future in as_completed(futures):
-                outcomes[futures[future]] = future.result()
-                advance(outcomes[futures[future]], err)
+                outcomes[futures[future]] = outcome = future.result()
+                advance(outcome)
         except BaseException:
             pool.shutdown(wait=True, cancel_futures=True)  # the running ones finish cleanly
             raise
@@ -357,40 +360,29 @@ def _run(
 
 
 @contextmanager
-def _progress(
-    total: int, show: bool, err: TextIO
-) -> Iterator[Callable[[Outcome | None, TextIO], None]]:
-    """A progress bar on ``err`` (rich) when ``show``; problems print above it."""
+def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome], None]]:
+    """A function to call as each job ends: it reports the job's problems and, when
+    ``show``, advances a progress bar on ``err`` (rich), above which they print."""
     if not show or total == 0:
-        yield lambda outcome, stream: _report(
-            outcome.problems if outcome else (), lambda line: print(line, file=stream)
-        )
+        yield lambda outcome: _report(outcome.problems, lambda line: print(line, file=err))
         return
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
     console = Console(file=err, highlight=False)
-    with Progress(
-        "datasheets",
-        BarColumn(),
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        console=console,
-        transient=True,
-    ) as bar:
+    columns = ("datasheets", BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    with Progress(*columns, console=console, transient=True) as bar:
         task = bar.add_task("datasheets", total=total)
 
-        def advance(outcome: Outcome | None, stream: TextIO) -> None:
-            _report(
-                outcome.problems if outcome else (), lambda line: console.print(line, markup=False)
-            )
+        def advance(outcome: Outcome) -> None:
+            _report(outcome.problems, lambda line: console.print(line, markup=False))
             bar.advance(task)
 
         yield advance
 
 
 def _write_index(
-    out: Path, entries: Sequence[Any], problems: Sequence[Problem], date: dt.date
+    out: Path, entries: Sequence[IndexEntry], problems: Sequence[Problem], date: dt.date
 ) -> None:
     from calc.report.context import Stamp
     from calc.report.render import render_index

@@ -32,13 +32,13 @@ from calc.errors import InputError
 from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
 from calc.modes import Mode
 from calc.motor import Direction, Motor
+from calc.ranking import RankBy
 from calc.report.plots import Plot, kappa_plot, motion_plot
 from calc.requirements import Check, Verdict, check_requirements
 from calc.trajectory import Trajectory, ideal_trajectory
 from calc.units import Measured
 
 Format = Literal["sig", "trim", "count"]
-DIGITS = 6  # as `inertia modes` prints its table
 MOTION_PERIODS_MAX = 40  # periods of the fastest mode in figures 6-9
 SAMPLES_PER_PERIOD = 36  # phase boundaries are added, so kinks stay sharp
 KAPPA_POINTS = 241
@@ -108,7 +108,6 @@ class Column:
     motion: str
     propulsion: str
     section: str
-    figure: str
     recommended: bool
 
 
@@ -377,13 +376,13 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
         field: str,
         scale: float = 1.0,
         fmt: Format = "sig",
-        rank: str | None = None,
+        rank: RankBy | None = None,
     ) -> Row:
         cells = tuple(
             Cell(
                 getattr(r, field) / scale if scale != 1.0 else getattr(r, field),
                 r.mode.equations.get(field, ""),
-                rank is not None and ranks[rank][r.mode] == 1,  # type: ignore[index]
+                rank is not None and ranks[rank][r.mode] == 1,
             )
             for r in results
         )
@@ -404,7 +403,7 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
 
 def _ranks(evaluation: Evaluation) -> tuple[Row, ...]:
     ranks = evaluation.ranking.ranks
-    names = {
+    names: dict[RankBy, str] = {
         "velocity": "by velocity",
         "startup": "by start-up time",
         "smoothness": "by smoothness",
@@ -415,7 +414,7 @@ def _ranks(evaluation: Evaluation) -> tuple[Row, ...]:
             Symbol(""),
             "",
             "count",
-            tuple(Cell(ranks[c][r.mode], best=ranks[c][r.mode] == 1) for r in evaluation.modes),  # type: ignore[index]
+            tuple(Cell(ranks[c][r.mode], best=ranks[c][r.mode] == 1) for r in evaluation.modes),
         )
         for c, title in names.items()
     )
@@ -500,7 +499,6 @@ def _sheet(
             "continuous" if r.mode.continuous else "discrete",
             "slip-slip" if r.mode.slip_slip else "stick-slip",
             r.mode.section,
-            FIGURE_OF_MODE[r.mode],
             r.mode is recommended,
         )
         for r in evaluation.modes
@@ -622,9 +620,10 @@ def _highlights(result: ModeResult, q: float) -> tuple[Highlight, ...]:
 
 
 def is_symmetric(motor: Motor) -> bool:
-    """True where travel in the negative direction mirrors the positive one exactly."""
+    """True where travel in the negative direction mirrors the positive one: g sin(gamma)
+    is zero, up to the rounding of sin (gamma = 180 deg gives 1e-16)."""
     positive, negative = motor.accelerations("positive"), motor.accelerations("negative")
-    return all(float(a) == float(b) for a, b in zip(positive, negative, strict=True))
+    return bool(np.allclose(positive, negative, rtol=1e-12, atol=0.0))
 
 
 def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
@@ -644,7 +643,10 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
     date = build_date() if date is None else date
     verdict = check_requirements(motor)
     symmetric = is_symmetric(motor)
-    directions: tuple[Direction, ...] = ("positive",) if symmetric else ("positive", "negative")
+    # a mirror-symmetric motor has one set of values: that of the direction checked first
+    directions: tuple[Direction, ...] = (
+        (verdict.directions[0],) if symmetric else ("positive", "negative")
+    )
     checked = {e.direction: e for e in verdict.evaluations}
     evaluations = tuple(checked.get(d) or evaluate(motor, direction=d) for d in directions)
     mode, reason = _recommend(verdict)

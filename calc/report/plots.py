@@ -8,9 +8,10 @@
   with the pull-backs marked (arrows where velocity and acceleration are infinite, as in
   the paper) and the stick phases shaded. All blocks share their scales, as in the paper.
 
-Figures are :class:`matplotlib.figure.Figure` objects, never registered with pyplot,
-closed (cleared) as soon as they are written. The layout is fixed in millimetres for
-the A4 page rather than computed per figure (which would cost more than the drawing).
+Figures are :class:`matplotlib.figure.Figure` objects, never registered with pyplot
+(so no figure is ever left open), dropped as soon as they are written. The layout is
+fixed in millimetres for the A4 page rather than computed per figure (which would cost
+more than the drawing).
 The SVG is reproducible: a fixed ``svg.hashsalt`` per figure and no date in its
 metadata. Text stays text (``svg.fonttype: none``, no mathtext) in the page's font
 family, so that it is searchable in the PDF and cheap for WeasyPrint to draw.
@@ -346,15 +347,10 @@ def _motion_scales(trajectories: Sequence[Trajectory]) -> _MotionScales:
     shown = [t.time <= span for t in trajectories]
 
     def extreme(pick: Any, *fields: str) -> float:
-        return float(
-            pick(
-                [
-                    pick(getattr(t, f)[m])
-                    for t, m in zip(trajectories, shown, strict=True)
-                    for f in fields
-                ]
-            )
-        )
+        """np.max or np.min of the shown samples of ``fields`` in every trajectory."""
+        each = [pick(getattr(t, f)[m]) for t, m in zip(trajectories, shown, strict=True)
+                for f in fields]  # fmt: skip
+        return float(pick(each))
 
     x_top = extreme(np.max, "rod_position", "slider_position")
     v_max = extreme(np.max, "rod_velocity", "slider_velocity")
@@ -373,24 +369,21 @@ def _motion_scales(trajectories: Sequence[Trajectory]) -> _MotionScales:
         length=length,
         velocity=velocity,
         span=span,
-        limits=tuple(_padded(*d) for d in data),  # type: ignore[arg-type]
+        limits=(_padded(*data[0]), _padded(*data[1]), _padded(*data[2])),
         data=data,
     )
 
 
-def _broken_at_jumps(
-    trajectory: Trajectory, time: FloatArray, *series: FloatArray
-) -> list[FloatArray]:
-    """``time`` and ``series`` with a gap (NaN) wherever the rod jumps back.
+def _jumps(trajectory: Trajectory) -> NDArray[np.intp]:
+    """Indices of the samples just after an instantaneous pull-back.
 
-    An instantaneous pull-back shows as the rod position falling by more than half the
-    stroke from one sample to the next; there velocity and acceleration are infinite
-    and the lines must not join the samples either side. A pull-back of finite speed
-    (a simulated actuator) has no such jump and is drawn as sampled.
+    It shows as the rod position falling by more than half the stroke from one sample
+    to the next: there velocity and acceleration are infinite, drawn as arrows, and the
+    lines must not join the samples either side. A pull-back of finite speed (a
+    simulated actuator) has no such jump and is drawn as sampled, without arrows.
     """
     position = trajectory.rod_position
-    at = np.flatnonzero(np.diff(position) < -0.5 * float(np.max(position))) + 1
-    return [np.insert(s, at, np.nan) for s in (time, *series)]
+    return np.flatnonzero(np.diff(position) < -0.5 * float(np.max(position))) + 1
 
 
 def _corners(time: FloatArray, *series: FloatArray) -> list[FloatArray]:
@@ -426,25 +419,30 @@ def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionSca
 
     Rod and slider share each plot. The rod's pull-back is instantaneous: its position
     jumps back to zero, its velocity is -inf and its acceleration -inf then +inf there,
-    drawn as arrows at the edge of the plot as in the paper; the stick phases (the slider
-    moving with the rod) are shaded.
+    drawn as arrows at the edges of the plots as in the paper; the stick phases (the
+    slider moving with the rod) are shaded.
     """
+    from matplotlib.ticker import FixedLocator
+
     t = trajectory.time / scales.time.factor
-    pullbacks = trajectory.pullbacks[trajectory.pullbacks <= scales.span] / scales.time.factor
+    end = scales.span / scales.time.factor
+    pullbacks = trajectory.pullbacks / scales.time.factor
+    pullbacks = pullbacks[pullbacks <= end]
+    jumps = _jumps(trajectory)
+    infinite = t[jumps - 1][t[jumps - 1] <= end]  # where the arrows go
     x_axes, v_axes, a_axes = axes
     x_unit, v_unit = scales.length.factor, scales.velocity.factor
     x_axes.plot(t, trajectory.rod_position / x_unit, color=ROD, label="rod (R)")
     x_axes.plot(t, trajectory.slider_position / x_unit, color=SLIDER, label="slider (S)")
-    tb, rod_v, rod_a = _broken_at_jumps(
-        trajectory, t, trajectory.rod_velocity / v_unit, trajectory.rod_acceleration
+    tb, rod_v, rod_a = (
+        np.insert(s, jumps, np.nan)
+        for s in (t, trajectory.rod_velocity / v_unit, trajectory.rod_acceleration)
     )
     v_axes.plot(*_corners(tb, rod_v), color=ROD)
     v_axes.plot(*_corners(t, trajectory.slider_velocity / v_unit), color=SLIDER)
     a_axes.plot(*_corners(tb, rod_a), color=ROD)
     a_axes.plot(*_corners(t, trajectory.slider_acceleration), color=SLIDER)
     stuck = _runs(trajectory.stuck, t)
-    from matplotlib.ticker import FixedLocator
-
     for ax, limits, data in zip(axes, scales.limits, scales.data, strict=True):
         ax.set_ylim(*limits)
         edge = ax.get_xaxis_transform()
@@ -464,15 +462,15 @@ def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionSca
         ax.yaxis.set_major_locator(FixedLocator(_inner_ticks(data)))
     arrows: dict[str, Any] = {"ls": "none", "color": ROD, "ms": 4, "zorder": 5}
     for ax, markers in ((v_axes, (("v", 0.05),)), (a_axes, (("v", 0.05), ("^", 0.95)))):
-        for marker, y in markers:
+        for marker, y in markers if infinite.size else ():
             ax.plot(
-                pullbacks,
-                np.full_like(pullbacks, y),
+                infinite,
+                np.full_like(infinite, y),
                 marker=marker,
                 transform=ax.get_xaxis_transform(),
                 **arrows,
             )
-    x_axes.set_xlim(0, scales.span / scales.time.factor)
+    x_axes.set_xlim(0, end)
 
 
 def motion_plot(
