@@ -69,16 +69,21 @@ def test_pullbacks_and_stick_phases_are_marked(paper_motor) -> None:  # type: ig
     plots.draw_motion_blocks(figure, [path], ["Figure 7"])
     x_axes, v_axes, a_axes = figure.axes
     ms = 1e-3  # the time axis is in ms for a span of 2.5 ms
-    from matplotlib.collections import LineCollection, PolyCollection
+    from matplotlib.patches import PathPatch
 
+    def dotted(ax):  # type: ignore[no-untyped-def]
+        (line,) = [line for line in ax.lines if line.get_color() == plots.PULLBACK]
+        return line
+
+    expected = path.pullbacks[path.pullbacks <= path.time[-1]] / ms
     for ax in figure.axes:
-        (dotted,) = [c for c in ax.collections if isinstance(c, LineCollection)]
-        starts = sorted(float(segment[0][0]) for segment in dotted.get_segments())
-        np.testing.assert_allclose(starts, path.pullbacks[path.pullbacks <= path.time[-1]] / ms)
+        x = np.asarray(dotted(ax).get_xdata(), dtype=float)
+        np.testing.assert_allclose(np.unique(x[~np.isnan(x)]), expected)
     # one shaded interval per stick phase: the first acceleration phase and one per period
-    (shading,) = [c for c in x_axes.collections if isinstance(c, PolyCollection)]
+    (shading,) = [p for p in x_axes.patches if isinstance(p, PathPatch)]
     runs = np.flatnonzero(np.diff(np.concatenate([[0], path.stuck.astype(int), [0]])))
-    assert len(shading.get_paths()) == len(runs) // 2 == 4
+    closed = shading.get_path().codes.tolist().count(shading.get_path().CLOSEPOLY)
+    assert closed == len(runs) // 2 == 4
     # arrows: rod velocity -inf at each pull-back, rod acceleration -inf and +inf
     markers = [line.get_marker() for line in v_axes.lines + a_axes.lines if line.get_marker()]
     assert sorted(str(m) for m in markers if m != "None") == ["^", "v", "v"]
@@ -122,9 +127,7 @@ def test_a_finite_pullback_is_drawn_as_sampled() -> None:
     assert not np.isnan(v_axes.lines[0].get_ydata()).any()
     arrows = [line for line in v_axes.lines + a_axes.lines if line.get_marker() in ("v", "^")]
     assert arrows == []  # nothing is infinite
-    from matplotlib.collections import PolyCollection
-
-    assert not [c for c in x_axes.collections if isinstance(c, PolyCollection)]
+    assert not x_axes.patches  # no stick phase
 
 
 def test_kappa_figure_regions_and_operating_points(paper_motor) -> None:  # type: ignore[no-untyped-def]

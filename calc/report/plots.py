@@ -408,10 +408,31 @@ def _corners(time: FloatArray, *series: FloatArray) -> list[FloatArray]:
 
 
 def _runs(flags: NDArray[np.bool_], time: FloatArray) -> list[tuple[float, float]]:
-    """(start, width) of each run of True in ``flags``, in the units of ``time``."""
+    """(start, end) of each run of True in ``flags``, in the units of ``time``."""
     edges = np.flatnonzero(np.diff(np.concatenate([[0], flags.astype(np.int8), [0]])))
     starts, ends = edges[::2], edges[1::2] - 1
-    return [(float(time[a]), float(time[b] - time[a])) for a, b in zip(starts, ends, strict=True)]
+    return [(float(time[a]), float(time[b])) for a, b in zip(starts, ends, strict=True)]
+
+
+def _bands(runs: Sequence[tuple[float, float]]) -> Any:
+    """One path of full-height rectangles over ``runs`` (x in data, y in axes units).
+
+    One path rather than a rectangle each: every element of an SVG costs WeasyPrint as
+    much to draw as a long path does.
+    """
+    from matplotlib.path import Path
+
+    vertices = [v for a, b in runs for v in ((a, 0), (b, 0), (b, 1), (a, 1), (a, 0))]
+    codes = [Path.MOVETO, Path.LINETO, Path.LINETO, Path.LINETO, Path.CLOSEPOLY] * len(runs)
+    return Path(vertices, codes)
+
+
+def _verticals(xs: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """x and y of one line of full-height verticals at ``xs``, split by NaN."""
+    x = np.repeat(xs, 3)
+    y = np.tile([0.0, 1.0, np.nan], xs.size)
+    x[2::3] = np.nan
+    return x, y
 
 
 def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionScales) -> None:
@@ -422,6 +443,7 @@ def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionSca
     drawn as arrows at the edges of the plots as in the paper; the stick phases (the
     slider moving with the rod) are shaded.
     """
+    from matplotlib.patches import PathPatch
     from matplotlib.ticker import FixedLocator
 
     t = trajectory.time / scales.time.factor
@@ -446,19 +468,13 @@ def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionSca
     for ax, limits, data in zip(axes, scales.limits, scales.data, strict=True):
         ax.set_ylim(*limits)
         edge = ax.get_xaxis_transform()
-        ax.vlines(
-            pullbacks,
-            0,
-            1,
-            transform=edge,
-            colors=PULLBACK,
-            lw=0.5,
-            linestyles=(0, (2, 2)),
-            zorder=1,
-        )
+        ax.plot(*_verticals(pullbacks), transform=edge, color=PULLBACK, lw=0.5, ls=(0, (2, 2)),
+                zorder=1)  # fmt: skip
         if stuck:
-            ax.broken_barh(stuck, (0, 1), transform=edge, color=STICK, alpha=0.45, lw=0, zorder=0)
+            ax.add_patch(PathPatch(_bands(stuck), transform=edge, color=STICK, alpha=0.45, lw=0,
+                                   zorder=0))  # fmt: skip
         ax.grid(False)
+        ax.patch.set_visible(False)  # the figure is white already
         ax.yaxis.set_major_locator(FixedLocator(_inner_ticks(data)))
     arrows: dict[str, Any] = {"ls": "none", "color": ROD, "ms": 4, "zorder": 5}
     for ax, markers in ((v_axes, (("v", 0.05),)), (a_axes, (("v", 0.05), ("^", 0.95)))):
