@@ -268,3 +268,54 @@ def test_a_file_broken_after_the_first_reading_is_reported(tmp_path: Path) -> No
     assert outcome.problems
     assert str(outcome.problems[0]).startswith(f"{path}:")
     assert files_in(tmp_path) == ["m.yaml"]
+
+
+def test_heavy_modules_load_only_when_a_datasheet_is_made() -> None:
+    import sys
+
+    code = (
+        "import sys, calc.cli, calc.report.batch; "
+        "print(' '.join(m for m in ('matplotlib', 'weasyprint', 'jinja2', 'rich') "
+        "if m in sys.modules))"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == ""
+
+
+def test_help_names_every_option() -> None:
+    from typer.testing import CliRunner
+
+    from calc.cli import app
+
+    result = CliRunner().invoke(app, ["datasheet", "--help"])
+    assert result.exit_code == 0
+    for option in ("--output", "--format", "--jobs", "Examples:", "SOURCE_DATE_EPOCH"):
+        assert option in result.stdout
+
+
+def test_the_progress_bar_reports_problems_above_it(tmp_path: Path) -> None:
+    bad = write(tmp_path, "bad.yaml", motor_text("Bad").replace("1 N", "1 kg"))
+    good = write(tmp_path, "good.yaml", motor_text("Good"))
+    err = io.StringIO()
+    code = make_datasheets(
+        [str(good), str(bad)], tmp_path / "out", formats=("html",), progress=True, stderr=err
+    )
+    assert code == 2
+    shown = err.getvalue()
+    assert f"{bad}:" in shown
+    assert "1 of 2 motor files made into datasheets" in shown
+    assert "1 skipped" in shown
+
+
+def test_the_command_in_process(tmp_path: Path) -> None:
+    from typer.testing import CliRunner
+
+    from calc.cli import app
+
+    result = CliRunner().invoke(
+        app, ["datasheet", str(PAPER_MOTOR), "-o", str(tmp_path), "--format", "html", "-j", "1"]
+    )
+    assert result.exit_code == 0, result.output
+    assert files_in(tmp_path) == ["hunstig-2013-test-motor.html"]
+    bad = write(tmp_path, "bad.yaml", "name: x\n")
+    assert CliRunner().invoke(app, ["datasheet", str(bad), "-o", str(tmp_path)]).exit_code == 2
