@@ -1,0 +1,669 @@
+r"""Drive signals: the rod displacement x_R(t), with its velocity and acceleration in closed
+form, for the simulator of :mod:`calc.simulation`.
+
+Every signal is periodic with period T, starts at rest at x_R = 0 (t = 0 is the start of
+the acceleration phase, or the minimum of a trigonometric signal) and stays within the
+stroke, 0 <= x_R <= x_R,max (eq. (1) of [1]). There are two kinds:
+
+:class:`PiecewiseSignal`
+    Pieces of constant rod acceleration (parabolas), with jumps of position or velocity
+    allowed where a piece starts. The four ideal signals of section 4 of [1]
+    (:func:`ideal_signal`: the acceleration phase x_R = a_R t^2/2 over
+    Delta t_1 = sqrt(2 x_R,max/a_R), eq. (13), the instantaneous pull-back, and in the
+    discrete modes the dwell at rest, Delta t_2 of eqs. (17) and (40)); and the same with a
+    finite pull-back (:func:`pullback_signal`).
+:class:`TrigSignal`
+    A trigonometric polynomial x_R = c_0 + Re sum_k C_k exp(i k omega t): the truncated
+    Fourier series of an ideal signal (:func:`fourier_signal`) and the two-sine signal
+    A_1 sin(omega t) + A_2 sin(2 omega t + phi) (:func:`two_sine_signal`), both shifted and
+    scaled into the stroke.
+
+The numbers are SI throughout (s, m, m/s, m/s^2); this module uses numpy only.
+
+References
+----------
+.. [1] M. Hunstig, T. Hemsel, W. Sextro, "Stick-slip and slip-slip operation of
+   piezoelectric inertia drives - Part I: Ideal excitation", Sensors and Actuators A.
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+from abc import ABC, abstractmethod
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from calc.modes import Mode
+
+FloatArray = NDArray[np.float64]
+ComplexArray = NDArray[np.complex128]
+State = tuple[FloatArray, FloatArray, FloatArray]
+
+# Grid points per period of the highest harmonic where a trigonometric signal is searched
+# for the roots of its derivatives: closer roots than that come in pairs where the curve
+# nearly touches the level, and a pair missed changes it by < 0.2 % of its amplitude (the
+# curvature bound (2 pi/64)^2/8).
+ROOT_POINTS_PER_HARMONIC = 64
+# Uniform grid points per period of the highest harmonic in the simulator's search grid
+# (which also holds every crossing, so that no phase can be missed): a cubic through the
+# ends of such an interval starts the root refinement within about 1e-5 of the root.
+SEARCH_POINTS_PER_HARMONIC = 16
+
+
+class DriveSignal(ABC):
+    """A periodic rod displacement with its first two derivatives in closed form.
+
+    Time inside a period is ``tau`` in [0, T]. The signal is made of pieces starting at
+    :attr:`breakpoints`; values at a breakpoint are those of the piece that starts there
+    (right limits), :meth:`left_state` gives the limits from before.
+    """
+
+    period: float
+    """T [s]."""
+    kind: str
+    """'ideal', 'pullback', 'fourier' or 'two-sine'."""
+    mode: Mode | None
+    """The ideal mode the signal is derived from (None for the two-sine signal)."""
+    parameters: dict[str, Any]
+    """What defines the signal, for reports (SI)."""
+
+    @property
+    @abstractmethod
+    def breakpoints(self) -> FloatArray:
+        """Start times of the pieces within a period, from 0 [s]."""
+
+    @abstractmethod
+    def evaluate(self, tau: ArrayLike) -> State:
+        """x_R, x_R', x_R'' at times ``tau`` within a period (right limits) [m, m/s, m/s^2]."""
+
+    @abstractmethod
+    def left_state(self) -> State:
+        """x_R, x_R', x_R'' just before each breakpoint (the first: at the period's end)."""
+
+    @abstractmethod
+    def state_in(self, tau: float, piece: int) -> tuple[float, float, float]:
+        """x_R, x_R', x_R'' at ``tau`` in ``piece`` (scalar, fast): the simulator's call."""
+
+    @abstractmethod
+    def motion_in(self, tau: float, piece: int) -> tuple[float, float]:
+        """x_R', x_R'' at ``tau`` in ``piece`` (scalar, fastest): for root refinement."""
+
+    @abstractmethod
+    def acceleration_crossings(self, level: float) -> FloatArray:
+        """Times inside the pieces where x_R'' crosses ``level`` (not the breakpoints)."""
+
+    @property
+    @abstractmethod
+    def grid_points(self) -> int:
+        """Uniform points per period of the simulator's search grid, which resolve the
+        shortest feature (0: the breakpoints suffice)."""
+
+    @property
+    @abstractmethod
+    def highest_frequency(self) -> float:
+        """Frequency of the highest harmonic [Hz]; inf for a signal with kinks or jumps."""
+
+    def evaluate_at(self, time: ArrayLike) -> State:
+        """x_R, x_R', x_R'' at absolute times ``time`` >= 0 (periodic continuation)."""
+        t = np.asarray(time, dtype=float)
+        return self.evaluate(np.mod(t, self.period))
+
+    def jumps(self) -> FloatArray:
+        """Breakpoints where x_R jumps: the pull-backs, with infinite rod velocity."""
+        x_after = self.evaluate(self.breakpoints)[0]
+        x_before = self.left_state()[0]
+        scale = max(float(np.max(np.abs(x_after))), float(np.max(np.abs(x_before))), 1e-300)
+        jumped: FloatArray = self.breakpoints[np.abs(x_after - x_before) > 1e-12 * scale]
+        return jumped
+
+    def peak_acceleration(self) -> float:
+        """The largest |x_R''| [m/s^2] (of the pieces; a jump's is infinite)."""
+        inside = self.evaluate(np.concatenate([self.breakpoints, self._peaks()]))[2]
+        return float(np.max(np.abs(np.concatenate([inside, self.left_state()[2]]))))
+
+    def _peaks(self) -> FloatArray:
+        """Times inside the pieces where |x_R''| may peak (none for parabolas)."""
+        return np.empty(0)
+
+    def describe(self) -> dict[str, Any]:
+        """The signal for reports and JSON: kind, period, frequencies, parameters (SI)."""
+        highest = self.highest_frequency
+        return {
+            "type": self.kind,
+            "period": self.period,
+            "frequency": 1.0 / self.period,
+            "highest_frequency": highest if math.isfinite(highest) else None,
+            "peak_acceleration": self.peak_acceleration(),
+            **self.parameters,
+        }
+
+
+@dataclass(frozen=True, eq=False)
+class PiecewiseSignal(DriveSignal):
+    """Pieces of constant acceleration: x_R = x_i + v_i s + a_i s^2/2, s = tau - t_i."""
+
+    period: float
+    starts: FloatArray
+    """t_i: start of each piece, increasing from 0 and below T [s]."""
+    position: FloatArray
+    """x_i [m]."""
+    velocity: FloatArray
+    """v_i [m/s]."""
+    acceleration: FloatArray
+    """a_i [m/s^2]."""
+    kind: str = "ideal"
+    mode: Mode | None = None
+    parameters: dict[str, Any] = field(default_factory=dict)
+    _pieces: list[tuple[float, float, float, float]] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        pieces = list(zip(*(a.tolist() for a in (self.starts, self.position, self.velocity,
+                                                  self.acceleration)), strict=True))  # fmt: skip
+        object.__setattr__(self, "_pieces", pieces)
+
+    @property
+    def breakpoints(self) -> FloatArray:
+        return self.starts
+
+    def _piece(self, tau: FloatArray) -> NDArray[np.intp]:
+        return np.clip(np.searchsorted(self.starts, tau, side="right") - 1, 0, len(self.starts) - 1)
+
+    def evaluate(self, tau: ArrayLike) -> State:
+        t = np.asarray(tau, dtype=float)
+        i = self._piece(t)
+        s = t - self.starts[i]
+        a = self.acceleration[i]
+        v = self.velocity[i] + a * s
+        x = self.position[i] + self.velocity[i] * s + 0.5 * a * s * s
+        return x, v, a + 0.0 * s
+
+    def left_state(self) -> State:
+        ends = np.append(self.starts[1:], self.period)
+        s = ends - self.starts
+        a = self.acceleration
+        x = self.position + self.velocity * s + 0.5 * a * s * s
+        v = self.velocity + a * s
+        # the piece before breakpoint i is piece i - 1; before 0, the last one
+        return np.roll(x, 1), np.roll(v, 1), np.roll(a, 1)
+
+    def state_in(self, tau: float, piece: int) -> tuple[float, float, float]:
+        t0, x0, v0, a = self._pieces[piece]
+        s = tau - t0
+        return x0 + v0 * s + 0.5 * a * s * s, v0 + a * s, a
+
+    def motion_in(self, tau: float, piece: int) -> tuple[float, float]:
+        t0, _, v0, a = self._pieces[piece]
+        return v0 + a * (tau - t0), a
+
+    def acceleration_crossings(self, level: float) -> FloatArray:
+        return np.empty(0)
+
+    @property
+    def grid_points(self) -> int:
+        return 0
+
+    @property
+    def highest_frequency(self) -> float:
+        return math.inf
+
+    def fourier_coefficients(self, harmonics: int) -> tuple[float, ComplexArray]:
+        r"""The mean c_0 and the coefficients c_k, k = 1..N, of the complex Fourier series.
+
+        .. math:: c_k = \frac1T \int_0^T x_R(t)\, e^{-i k \omega t} dt, \qquad
+                  \int_0^L p(s) e^{b s} ds = \Big[e^{b s} (p/b - p'/b^2 + p''/b^3)\Big]_0^L
+
+        exactly for each parabolic piece p(s), with b = -i k omega (integration by parts).
+        """
+        k = np.arange(1, harmonics + 1)
+        b = -1j * k * (2.0 * math.pi / self.period)
+        lengths = np.append(self.starts[1:], self.period) - self.starts
+        total: ComplexArray = np.zeros(harmonics, dtype=complex)
+        mean = 0.0
+        for t0, length, x0, v0, a in zip(
+            self.starts, lengths, self.position, self.velocity, self.acceleration, strict=True
+        ):
+            x1, v1 = x0 + v0 * length + 0.5 * a * length**2, v0 + a * length
+            at_end = np.exp(b * length) * (x1 / b - v1 / b**2 + a / b**3)
+            at_start = x0 / b - v0 / b**2 + a / b**3
+            total += np.exp(b * t0) * (at_end - at_start)
+            mean += x0 * length + v0 * length**2 / 2.0 + a * length**3 / 6.0
+        return mean / self.period, total / self.period
+
+
+@dataclass(frozen=True, eq=False)
+class TrigSignal(DriveSignal):
+    """x_R = c_0 + Re sum_{k=1}^N C_k exp(i k omega tau), omega = 2 pi / T."""
+
+    period: float
+    offset: float
+    """c_0 [m]."""
+    coefficients: ComplexArray
+    """C_k, k = 1..N [m]."""
+    kind: str = "fourier"
+    mode: Mode | None = None
+    parameters: dict[str, Any] = field(default_factory=dict)
+    _derived: list[ComplexArray] = field(init=False, repr=False)
+    _horner: list[tuple[complex, complex, complex]] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        omega = 2.0 * math.pi / self.period
+        k = np.arange(1, len(self.coefficients) + 1)
+        # C_k (i k omega)^n: the coefficients of the n-th derivative; as Python complexes,
+        # highest harmonic first, for Horner's scheme in the simulator's inner loop
+        derived = [self.coefficients * (1j * k * omega) ** n for n in range(5)]
+        object.__setattr__(self, "_derived", derived)
+        horner = list(zip(*(d.tolist()[::-1] for d in derived[:3]), strict=True))
+        object.__setattr__(self, "_horner", horner)
+
+    @property
+    def harmonics(self) -> int:
+        """N."""
+        return len(self.coefficients)
+
+    @property
+    def breakpoints(self) -> FloatArray:
+        return np.zeros(1)
+
+    def derivative(self, tau: ArrayLike, order: int) -> FloatArray:
+        """The ``order``-th derivative (0..4) at ``tau``."""
+        t = np.asarray(tau, dtype=float)
+        k = np.arange(1, self.harmonics + 1)
+        phase = np.exp(1j * (2.0 * math.pi / self.period) * np.multiply.outer(t, k))
+        value: FloatArray = (phase @ self._derived[order]).real
+        return value + self.offset if order == 0 else value
+
+    def evaluate(self, tau: ArrayLike) -> State:
+        return self.derivative(tau, 0), self.derivative(tau, 1), self.derivative(tau, 2)
+
+    def left_state(self) -> State:
+        return self.evaluate(np.full(1, self.period))
+
+    def state_in(self, tau: float, piece: int) -> tuple[float, float, float]:
+        z = cmath.exp(2j * math.pi / self.period * tau)
+        x = v = a = 0j
+        for c0, c1, c2 in self._horner:  # sum_k c_k z^k = z (c_1 + z (c_2 + ...))
+            x = (x + c0) * z
+            v = (v + c1) * z
+            a = (a + c2) * z
+        return self.offset + x.real, v.real, a.real
+
+    def motion_in(self, tau: float, piece: int) -> tuple[float, float]:
+        z = cmath.exp(2j * math.pi / self.period * tau)
+        v = a = 0j
+        for _, c1, c2 in self._horner:
+            v = (v + c1) * z
+            a = (a + c2) * z
+        return v.real, a.real
+
+    def acceleration_crossings(self, level: float) -> FloatArray:
+        return self._roots(2, level)
+
+    def _peaks(self) -> FloatArray:
+        return self._roots(3, 0.0)
+
+    def _roots(self, order: int, level: float) -> FloatArray:
+        """Times in (0, T) where the ``order``-th derivative crosses ``level``."""
+        grid = np.linspace(0.0, self.period, ROOT_POINTS_PER_HARMONIC * self.harmonics + 1)
+        return find_crossings(
+            lambda t: self.derivative(t, order) - level,
+            lambda t: self.derivative(t, order + 1),
+            grid,
+        )
+
+    @property
+    def grid_points(self) -> int:
+        return SEARCH_POINTS_PER_HARMONIC * self.harmonics
+
+    @property
+    def highest_frequency(self) -> float:
+        return self.harmonics / self.period
+
+
+def find_crossings(
+    f: Callable[[FloatArray], FloatArray],
+    df: Callable[[FloatArray], FloatArray],
+    grid: FloatArray,
+) -> FloatArray:
+    """Every sign change of ``f`` between the points of ``grid``, refined to rounding.
+
+    Vectorized Newton steps from the secant point, kept inside each bracket by bisection;
+    a root stops being refined once its step is below the rounding of the time.
+    """
+    values = f(grid)
+    sign = np.sign(values)
+    brackets = np.nonzero(sign[:-1] * sign[1:] < 0)[0]
+    exact = grid[1:-1][values[1:-1] == 0.0]
+    lo, hi = grid[brackets].copy(), grid[brackets + 1].copy()
+    f_lo, f_hi = values[brackets], values[brackets + 1]
+    t = lo - f_lo * (hi - lo) / (f_hi - f_lo)
+    active = np.arange(len(t))
+    resolution = 4e-16 * float(grid[-1])
+    for _ in range(100):
+        if not len(active):
+            break
+        now = t[active]
+        value = f(now)
+        same = np.sign(value) == np.sign(f_lo[active])
+        lo[active] = np.where(same, now, lo[active])
+        hi[active] = np.where(same, hi[active], now)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = now - value / df(now)
+        low, high = lo[active], hi[active]
+        step = np.where((newton > low) & (newton < high), newton, 0.5 * (low + high))
+        finished = (value == 0.0) | (np.abs(step - now) <= resolution)
+        t[active] = np.where(value == 0.0, now, step)
+        active = active[~finished]
+    return np.sort(np.concatenate([t, exact]))
+
+
+def _acceleration_phase(stroke: float, rod_acceleration: float) -> float:
+    return math.sqrt(2.0 * stroke / rod_acceleration)  # eq. (13)
+
+
+def ideal_signal(
+    mode: Mode, stroke: float, rod_acceleration: float, ad_plus: float, ad_minus: float
+) -> PiecewiseSignal:
+    """The ideal drive signal of ``mode`` (section 4 of [1]).
+
+    The acceleration phase x_R = a_R t^2/2 up to x_R,max, then the instantaneous
+    pull-back to 0; in the discrete modes the rod then rests for Delta t_2 = -v_1/a_d^-,
+    the time the slider needs to stop (eqs. (17), (40)), so that T is that of eq. (19) or
+    (42).
+
+    Parameters
+    ----------
+    mode : Mode
+    stroke : float
+        x_R,max [m].
+    rod_acceleration : float
+        a_R = kappa a_0^+ [m/s^2].
+    ad_plus, ad_minus : float
+        a_d^+ > 0 > a_d^- [m/s^2]; they set the dwell of the discrete modes.
+
+    Returns
+    -------
+    PiecewiseSignal
+
+    Examples
+    --------
+    >>> s = ideal_signal(Mode.DISCRETE_STICK_SLIP, 25e-6, 123.98773, 112.71611, -112.71611)
+    >>> round(s.period * 1e6, 2), [round(float(t) * 1e6, 2) for t in s.breakpoints]
+    (1333.57, [0.0, 635.03])
+    """
+    dt1 = _acceleration_phase(stroke, rod_acceleration)
+    parameters = {"kappa_acceleration": rod_acceleration}
+    if mode.continuous:
+        return PiecewiseSignal(
+            dt1, np.zeros(1), np.zeros(1), np.zeros(1), np.full(1, float(rod_acceleration)),
+            kind="ideal", mode=mode, parameters=parameters,
+        )  # fmt: skip
+    slider_peak = (ad_plus if mode.slip_slip else rod_acceleration) * dt1  # eqs. (14), (36)
+    dwell = -slider_peak / ad_minus  # eqs. (17), (40)
+    return PiecewiseSignal(
+        dt1 + dwell,
+        np.array([0.0, dt1]),
+        np.zeros(2),
+        np.zeros(2),
+        np.array([float(rod_acceleration), 0.0]),
+        kind="ideal",
+        mode=mode,
+        parameters=parameters,
+    )
+
+
+def pullback_acceleration(stroke: float, rod_acceleration: float, pullback_time: float) -> float:
+    r"""The rod acceleration A of a pull-back that takes ``pullback_time``.
+
+    The pull-back brakes the rod with -A from the end of the acceleration phase (x_a, v_a)
+    to rest at x_R,max, and brings it back to rest at 0 with -A then +A for
+    u = sqrt(x_R,max/A) each. Reaching x_R,max at rest needs x_a = x_R,max A/(A + a_R), so
+
+    .. math:: \tau_b = \sqrt{x_{R,max}/A}\,\big(2 + \sqrt{2 a_R/(A + a_R)}\big),
+
+    which falls monotonically from infinity to 0 as A grows: solved for A by bisection on
+    u, to rounding.
+
+    Examples
+    --------
+    >>> a = pullback_acceleration(25e-6, 123.98773, 20e-6)
+    >>> round(a)
+    257812
+    """
+    if pullback_time <= 0.0:
+        raise ValueError("the pull-back time must be positive")
+
+    def duration(u: float) -> float:
+        return u * (
+            2.0 + u * math.sqrt(2.0 * rod_acceleration / (stroke + rod_acceleration * u * u))
+        )
+
+    low, high = 0.0, 0.5 * pullback_time  # duration(high) > pullback_time
+    for _ in range(200):
+        middle = 0.5 * (low + high)
+        if middle in (low, high):
+            break
+        low, high = (middle, high) if duration(middle) < pullback_time else (low, middle)
+    u = 0.5 * (low + high)
+    return stroke / (u * u)
+
+
+def pullback_signal(
+    mode: Mode, stroke: float, rod_acceleration: float, pullback_time: float, dwell: float = 0.0
+) -> PiecewiseSignal:
+    """An ideal signal whose pull-back takes ``pullback_time`` with a bounded acceleration.
+
+    The acceleration phase (a_R from rest) ends at x_a = x_R,max A/(A + a_R) < x_R,max so
+    that the rod, braked with -A, turns at x_R,max; it returns with -A and comes to rest at
+    0 with +A (:func:`pullback_acceleration`). Position and velocity are continuous; the
+    ideal signal is the limit of a vanishing pull-back time. The discrete modes rest for
+    ``dwell`` afterwards (:func:`calc.simulation.discrete_dwell` finds the time the
+    slider needs to stop).
+
+    Parameters
+    ----------
+    mode : Mode
+    stroke : float
+        x_R,max [m].
+    rod_acceleration : float
+        a_R of the acceleration phase [m/s^2].
+    pullback_time : float
+        Duration of the pull-back [s], > 0.
+    dwell : float
+        Rest at x_R = 0 after the pull-back [s]; ignored in the continuous modes.
+
+    Returns
+    -------
+    PiecewiseSignal
+
+    Examples
+    --------
+    >>> s = pullback_signal(Mode.CONTINUOUS_STICK_SLIP, 25e-6, 123.98773, 20e-6)
+    >>> round(s.period * 1e6, 3), round(float(s.evaluate(s.period)[0]), 15)
+    (654.879, 0.0)
+    """
+    big = pullback_acceleration(stroke, rod_acceleration, pullback_time)
+    x_a = stroke * big / (big + rod_acceleration)
+    v_a = math.sqrt(2.0 * rod_acceleration * x_a)
+    t_a = v_a / rod_acceleration
+    u = math.sqrt(stroke / big)
+    braking = v_a / big + u  # to the turn at x_R,max, then back for u
+    starts = [0.0, t_a, t_a + braking]
+    position = [0.0, x_a, 0.5 * stroke]
+    velocity = [0.0, v_a, -big * u]
+    acceleration = [rod_acceleration, -big, big]
+    end = t_a + braking + u
+    if not mode.continuous and dwell > 0.0:
+        starts.append(end)
+        position.append(0.0)
+        velocity.append(0.0)
+        acceleration.append(0.0)
+        end += dwell
+    return PiecewiseSignal(
+        end, np.array(starts), np.array(position), np.array(velocity), np.array(acceleration),
+        kind="pullback", mode=mode,
+        parameters={"pullback_time": pullback_time, "pullback_acceleration": big,
+                    "dwell": dwell if not mode.continuous else 0.0},
+    )  # fmt: skip
+
+
+def _fit_to_stroke(
+    period: float, offset: float, coefficients: ComplexArray, stroke: float, scale: bool
+) -> tuple[float, ComplexArray, float]:
+    """Shift a trigonometric polynomial to start at its minimum, and lift it to 0 there.
+
+    With ``scale`` it is stretched to span exactly the stroke. Returns the new offset and
+    coefficients, and the span before stretching.
+    """
+    draft = TrigSignal(period, offset, coefficients)
+    extremes = np.concatenate([[0.0], draft._roots(1, 0.0)])
+    values = draft.derivative(extremes, 0)
+    t_min = float(extremes[np.argmin(values)])
+    low, high = float(np.min(values)), float(np.max(values))
+    span = high - low
+    factor = stroke / span if scale else 1.0
+    k = np.arange(1, len(coefficients) + 1)
+    shifted = coefficients * np.exp(1j * k * (2.0 * math.pi / period) * t_min) * factor
+    return (offset - low) * factor, shifted, span
+
+
+def fourier_signal(ideal: PiecewiseSignal, harmonics: int, stroke: float) -> TrigSignal:
+    """The Fourier series of an ideal signal truncated after ``harmonics`` harmonics.
+
+    The truncated series overshoots near the pull-back (Gibbs), so it is scaled and
+    lifted to span 0..x_R,max, and shifted in time to start at its minimum (at rest, as
+    the ideal signal does). Its period is the ideal signal's; the highest harmonic is at
+    N/T.
+
+    Parameters
+    ----------
+    ideal : PiecewiseSignal
+        From :func:`ideal_signal` (any piecewise signal works).
+    harmonics : int
+        N >= 1.
+    stroke : float
+        x_R,max [m].
+
+    Returns
+    -------
+    TrigSignal
+
+    Examples
+    --------
+    >>> ideal = ideal_signal(Mode.CONTINUOUS_SLIP_SLIP, 25e-6, 247.9755, 112.71611, -112.71611)
+    >>> s = fourier_signal(ideal, 5, 25e-6)
+    >>> x, v, a = s.evaluate(0.0)
+    >>> round(s.highest_frequency), abs(float(x)) < 1e-18, abs(float(v)) < 1e-12
+    (11135, True, True)
+    """
+    if harmonics < 1:
+        raise ValueError("the Fourier series needs at least 1 harmonic")
+    c0, c = ideal.fourier_coefficients(harmonics)
+    offset, coefficients, _ = _fit_to_stroke(ideal.period, c0, 2.0 * c, stroke, scale=True)
+    return TrigSignal(
+        ideal.period, offset, coefficients, kind="fourier", mode=ideal.mode,
+        parameters={"harmonics": harmonics},
+    )  # fmt: skip
+
+
+def two_sine_signal(
+    stroke: float,
+    frequency: float,
+    ratio: float,
+    phase: float,
+    amplitude: float | None = None,
+    mode: Mode | None = None,
+) -> TrigSignal:
+    """x_R = A_1 sin(omega t) + A_2 sin(2 omega t + phi) + offset, within the stroke.
+
+    The offset lifts the minimum to 0, and t = 0 is moved to the minimum (at rest).
+    Without ``amplitude`` A_1 is chosen so that the signal spans the whole stroke.
+
+    Parameters
+    ----------
+    stroke : float
+        x_R,max [m].
+    frequency : float
+        omega / 2 pi [Hz]; the second harmonic is at twice this.
+    ratio : float
+        A_2 / A_1 >= 0.
+    phase : float
+        phi [rad].
+    amplitude : float, optional
+        A_1 [m]; the signal must then fit the stroke.
+    mode : Mode, optional
+        Recorded on the signal only.
+
+    Returns
+    -------
+    TrigSignal
+
+    Raises
+    ------
+    ValueError
+        If the signal with ``amplitude`` spans more than the stroke.
+
+    Examples
+    --------
+    The first two terms of a sawtooth's series, slow rise and quick fall:
+
+    >>> s = two_sine_signal(25e-6, 2000.0, 0.5, math.pi)
+    >>> round(float(s.parameters["amplitude"]) * 1e6, 4), round(s.highest_frequency)
+    (9.6225, 4000)
+    """
+    a1 = 1.0 if amplitude is None else float(amplitude)
+    coefficients = np.array([-1j * a1, -1j * ratio * a1 * cmath.exp(1j * phase)])
+    offset, shifted, span = _fit_to_stroke(
+        1.0 / frequency, 0.0, coefficients, stroke, scale=amplitude is None
+    )
+    if amplitude is not None and span > stroke * (1.0 + 1e-12):
+        raise ValueError(
+            f"spans {span * 1e6:.6g} um peak to peak with A_1 = {a1 * 1e6:.6g} um, more than "
+            f"the stroke of {stroke * 1e6:.6g} um; the largest A_1 that fits is "
+            f"{a1 * stroke / span * 1e6:.6g} um"
+        )
+    scaled = a1 * (stroke / span if amplitude is None else 1.0)
+    return TrigSignal(
+        1.0 / frequency, offset, shifted, kind="two-sine", mode=mode,
+        parameters={"ratio": ratio, "phase": phase, "amplitude": scaled,
+                    "second_amplitude": ratio * scaled},
+    )  # fmt: skip
+
+
+def ideal_rod_acceleration(
+    mode: Mode, period: float, stroke: float, a0_plus: float, ad_plus: float, ad_minus: float
+) -> float:
+    """a_R of the ideal signal of ``mode`` with period ``period``; nan if the mode has none.
+
+    The inverse of T in table 2 of [1], within the mode's kappa range (stick-slip
+    a_R <= a_0^+, slip-slip a_R > a_0^+): eqs. (28), (46) give a_R = 2 x_R,max/T^2; eq.
+    (42) gives a_R = 2 x_R,max (1 - a_d^+/a_d^-)^2/T^2. Eq. (19),
+    T = sqrt(2 x_R,max)(1/sqrt(a_R) - sqrt(a_R)/a_d^-), is a quadratic in sqrt(a_R)
+    with two roots above its minimum T = 2 sqrt(-2 x_R,max/a_d^-): the larger admissible
+    one is taken, as it is the faster signal (eq. (20)).
+
+    Examples
+    --------
+    >>> a = ideal_rod_acceleration(
+    ...     Mode.DISCRETE_STICK_SLIP, 1333.5673e-6, 25e-6, 123.98773, 112.71611, -112.71611)
+    >>> round(a, 2)
+    123.99
+    """
+    if mode is Mode.DISCRETE_STICK_SLIP:
+        beta = period / math.sqrt(2.0 * stroke)
+        discriminant = beta * beta + 4.0 / ad_minus
+        if discriminant < 0.0:
+            return math.nan
+        # 1/s + s/|a_d^-| = beta for s = sqrt(a_R): the roots multiply to |a_d^-|
+        small = 2.0 / (beta + math.sqrt(discriminant))
+        roots = [(-ad_minus / small) ** 2, small * small]
+        admissible = [a for a in roots if a <= a0_plus]
+        return admissible[0] if admissible else math.nan
+    dwell = (1.0 - ad_plus / ad_minus) if mode is Mode.DISCRETE_SLIP_SLIP else 1.0
+    a_r = 2.0 * stroke * dwell * dwell / (period * period)
+    inside = a_r > a0_plus if mode.slip_slip else a_r <= a0_plus
+    return a_r if inside else math.nan

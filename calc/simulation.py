@@ -1,0 +1,933 @@
+r"""The exact, event-driven simulation of eqs. (2)-(3) of [1] for a prescribed rod motion.
+
+The slider (mass m_S, Coulomb friction with stiction mu_0 and sliding mu_d, incline
+gamma) is driven by a rod whose displacement x_R(t) is a :class:`calc.signals.DriveSignal`.
+Between events the slider's acceleration is constant or the rod's own, so its motion is
+known in closed form:
+
+* **stuck** (x_S' = x_R'): it follows the rod while x_R'' stays within [a_0^-, a_0^+]
+  (eqs. 4, 6, 7);
+* **sliding** (x_S' != x_R'): x_S'' = a_d^+ while the rod is faster, a_d^- while it is
+  slower (eqs. 5, 8, 9).
+
+The events are the relative velocity x_R' - x_S' reaching zero (the slider sticks if
+x_R'' lies within [a_0^-, a_0^+] there, else it slides on the other way), break-away
+when x_R'' leaves [a_0^-, a_0^+] while stuck, and the signal's own breakpoints and jumps
+(a pull-back: the rod jumps in no time and the slider, sliding for no time, keeps its
+velocity). No step size is involved. Each period is searched on a grid that contains
+the signal's breakpoints and every time where x_R'' crosses a_d^+, a_d^-, a_0^+, a_0^- or
+0, plus a uniform grid finer than its highest harmonic: between two grid points the
+relative velocity is monotone, so a sign check at the grid points cannot miss a zero
+however short the phase, and the zero is refined by safeguarded Newton steps on the
+closed-form expressions, to rounding.
+
+The slider's velocity at the start of a period is the whole state that matters (friction
+depends on the relative velocity only, and the rod repeats every period), so the
+periodic steady state is the fixed point of the period map v_S(start) -> v_S(end).
+This map is monotone and never expanding (two sliders driven by the same rod can meet
+but not cross), so the fixed point is found reliably by Brent's method on a bracket
+from the periods simulated from rest (extrapolated by Aitken's method): v̄∞ is the mean
+velocity of that periodic motion, to rounding.
+
+Results are in the frame of travel: for the negative direction pass the accelerations
+of the mirrored motor (``motor.accelerations("negative")``, gamma -> -gamma).
+
+References
+----------
+.. [1] M. Hunstig, T. Hemsel, W. Sextro, "Stick-slip and slip-slip operation of
+   piezoelectric inertia drives - Part I: Ideal excitation", Sensors and Actuators A.
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from calc.accelerations import Accelerations
+from calc.modes import Mode
+from calc.signals import DriveSignal, pullback_signal
+from calc.startup import Criterion
+from calc.trajectory import Trajectory
+
+if TYPE_CHECKING:
+    from calc.motor import Direction, Motor
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+STUCK = 0
+JUMP = 2
+# The simulated periods count as converged from the first whose mean velocity is within
+# this fraction of the steady peak slider speed of v̄∞.
+CONVERGENCE = 1e-9
+MAX_PERIODS = 100_000
+# Relative velocities below this fraction of the rod's peak velocity are contact: far
+# above the rounding of the closed forms (1e-16), far below any physical slip.
+CONTACT = 1e-13
+
+
+class Friction(NamedTuple):
+    """The characteristic accelerations a0+, a0-, ad+, ad- as floats [m/s^2]."""
+
+    a0_plus: float
+    a0_minus: float
+    ad_plus: float
+    ad_minus: float
+
+    @classmethod
+    def of(cls, accelerations: Accelerations | tuple[float, float, float, float]) -> Friction:
+        """From :class:`calc.accelerations.Accelerations` or four numbers."""
+        a0p, a0m, adp, adm = (float(a) for a in accelerations)
+        if not (a0p >= adp > 0.0 > adm >= a0m):
+            raise ValueError(
+                "the accelerations must satisfy a0+ >= ad+ > 0 > ad- >= a0- (section 2.3)"
+            )
+        return cls(a0p, a0m, adp, adm)
+
+
+class PeriodStats(NamedTuple):
+    """Period-by-period summary of a simulation (arrays over the periods, SI)."""
+
+    start_velocity: FloatArray
+    """x_S' at the start of the period [m/s]."""
+    displacement: FloatArray
+    """Slider travel in the period [m]."""
+    v_min: FloatArray
+    v_max: FloatArray
+    stuck_time: FloatArray
+    """Time stuck to the rod [s]."""
+
+
+class Segments(NamedTuple):
+    """The exact motion: one row per phase between events (arrays, SI)."""
+
+    period: IntArray
+    """Index of the period, from 0."""
+    start: FloatArray
+    """tau_0, time of the start within the period [s]."""
+    end: FloatArray
+    position: FloatArray
+    """x_S at the start [m]."""
+    velocity: FloatArray
+    """x_S' at the start [m/s]."""
+    acceleration: FloatArray
+    """x_S'' while sliding [m/s^2]; nan while stuck."""
+    rod_position: FloatArray
+    """x_R at the start (right limit), for the stuck phases [m]."""
+
+    @property
+    def stuck(self) -> NDArray[np.bool_]:
+        result: NDArray[np.bool_] = np.isnan(self.acceleration)
+        return result
+
+
+class _Run:
+    """What one call of :meth:`Simulator.run` collects."""
+
+    def __init__(self, record: bool) -> None:
+        self.record = record
+        self.rows: list[tuple[int, float, float, float, float, float, float]] = []
+        self.repeated: list[FloatArray] = []
+        self.starts: list[float] = []
+        self.displacement: list[float] = []
+        self.v_min: list[float] = []
+        self.v_max: list[float] = []
+        self.stuck_time: list[float] = []
+
+    def stats(self) -> PeriodStats:
+        return PeriodStats(
+            np.array(self.starts), np.array(self.displacement), np.array(self.v_min),
+            np.array(self.v_max), np.array(self.stuck_time),
+        )  # fmt: skip
+
+    def table(self) -> FloatArray:
+        rows: FloatArray = np.array(self.rows, dtype=float).reshape(-1, 7)
+        return rows
+
+    def segments(self) -> Segments:
+        table = np.concatenate([self.table(), *self.repeated])
+        return Segments(table[:, 0].astype(np.int64), *table[:, 1:].T)
+
+    def repeat(self, first: int, cycle: int, count: int, shift: float) -> None:
+        """Append ``count`` periods repeating the ``cycle`` periods from ``first`` on, each
+        lap ``shift`` further (the slider's travel in the cycle)."""
+        for name in ("starts", "displacement", "v_min", "v_max", "stuck_time"):
+            values = getattr(self, name)
+            source = values[first : first + cycle]
+            values.extend((source * (count // cycle + 1))[:count])
+        if not self.record or count == 0:
+            return
+        table = self.table()
+        base = table[0, 0] if len(table) else 0.0
+        rows = table[(table[:, 0] >= base + first) & (table[:, 0] < base + first + cycle)]
+        laps = np.arange(1, count // cycle + 2)
+        copies = np.repeat(rows[None, :, :], len(laps), axis=0)
+        copies[:, :, 0] += cycle * laps[:, None]
+        copies[:, :, 3] += shift * laps[:, None]
+        flat = copies.reshape(-1, 7)
+        self.repeated.append(flat[flat[:, 0] < base + first + cycle + count])
+
+
+class Simulator:
+    """The event-driven simulation of one drive signal on one motor (module docstring).
+
+    Parameters
+    ----------
+    signal : DriveSignal
+    accelerations : Accelerations or (a0+, a0-, ad+, ad-)
+        The motor's characteristic accelerations in the frame of travel [m/s^2].
+
+    Examples
+    --------
+    The paper's motor in discrete stick-slip at kappa = 1: one period makes a step of
+    x_R,max (1 - a_R/a_d^-), eq. (18).
+
+    >>> from calc.signals import ideal_signal
+    >>> acc = (123.98773, -123.98773, 112.71611, -112.71611)
+    >>> signal = ideal_signal(Mode.DISCRETE_STICK_SLIP, 25e-6, 123.98773, *acc[2:])
+    >>> stats = Simulator(signal, acc).run(1)[0]
+    >>> round(float(stats.displacement[0]) * 1e6, 4)
+    52.5
+    """
+
+    def __init__(
+        self, signal: DriveSignal, accelerations: Accelerations | tuple[float, float, float, float]
+    ) -> None:
+        self.signal = signal
+        self.friction = f = Friction.of(accelerations)
+        period = signal.period
+        breaks = signal.breakpoints
+        uniform = np.linspace(0.0, period, signal.grid_points + 1)
+        levels = (f.a0_plus, f.a0_minus, f.ad_plus, f.ad_minus, 0.0)
+        crossings = [signal.acceleration_crossings(level) for level in levels]
+        grid = np.unique(np.concatenate([breaks, [period], uniform, *crossings]))
+        grid = grid[(grid >= 0.0) & (grid <= period)]
+        last = len(grid) - 1
+        piece = np.clip(np.searchsorted(breaks, grid, side="right") - 1, 0, len(breaks) - 1)
+        x_right, v_right, a_right = signal.evaluate(grid)
+        # at T, the right limits are those of the next period's start
+        x_right[last], v_right[last], a_right[last] = (q[0] for q in signal.evaluate(breaks[:1]))
+        x_left, v_left, a_left = signal.evaluate(grid)
+        before = signal.left_state()
+        at_break = np.searchsorted(grid, breaks)
+        x_left[at_break], v_left[at_break], a_left[at_break] = before
+        x_left[last], v_left[last], a_left[last] = (q[0] for q in before)
+        x_left[0], v_left[0], a_left[0] = x_right[0], v_right[0], a_right[0]
+        self.v_scale = max(float(np.max(np.abs(v_right))), float(np.max(np.abs(v_left))), 1e-300)
+        x_scale = max(float(np.max(np.abs(x_right))), 1e-300)
+        jump = (np.abs(x_right - x_left) > 1e-12 * x_scale) | (
+            np.abs(v_right - v_left) > 1e-12 * self.v_scale
+        )
+        jump[0] = jump[last] = bool(jump[last])
+        self.last = last
+        self.tau: list[float] = grid.tolist()
+        self.piece: list[int] = piece.tolist()
+        self.jump: list[bool] = jump.tolist()
+        self.x_right, self.v_right, self.a_right = (q.tolist() for q in (x_right, v_right, a_right))
+        self.x_left, self.v_left, self.a_left = (q.tolist() for q in (x_left, v_left, a_left))
+        # h_s = x_R'(tau^-) - a_s tau: the relative velocity of a slider sliding with a_s
+        # since tau_0 is h_s - (x_S'(tau_0) - a_s tau_0) at the grid points
+        self.h_plus: list[float] = (v_left - f.ad_plus * grid).tolist()
+        self.h_minus: list[float] = (v_left - f.ad_minus * grid).tolist()
+        stops = [j for j in range(1, last + 1) if jump[j] or j == last]
+        self.next_stop = [stops[bisect.bisect_right(stops, j)] for j in range(last)] + [last]
+        self.exits = self._cone_exits(grid, a_right, jump, crossings[0], crossings[1])
+        self.exit_tau = [e[0] for e in self.exits]
+        self.contact = CONTACT * self.v_scale
+
+    def _cone_exits(
+        self,
+        grid: FloatArray,
+        a_right: FloatArray,
+        jump: NDArray[np.bool_],
+        above: FloatArray,
+        below: FloatArray,
+    ) -> list[tuple[float, int, int]]:
+        """Where a stuck slider breaks away inside a period: (tau, kind, grid index).
+
+        The kind is +1 or -1 where x_R'' leaves [a_0^-, a_0^+] upwards or downwards (at a
+        breakpoint, or at one of its crossings ``above`` of a_0^+ rising or ``below`` of
+        a_0^- falling), JUMP at a jump.
+        """
+        f = self.friction
+        exits: dict[int, int] = {}
+        for j in range(1, self.last):
+            if jump[j]:
+                exits[j] = JUMP
+            elif a_right[j] > f.a0_plus or a_right[j] < f.a0_minus:
+                exits[j] = 1 if a_right[j] > f.a0_plus else -1
+        step = 1e-9 * self.signal.period
+        for crossings, direction in ((above, 1), (below, -1)):
+            after = self.signal.evaluate(crossings + step)[2]
+            before = self.signal.evaluate(crossings - step)[2]
+            for tau in crossings[np.sign(after - before) == direction]:
+                exits[int(np.searchsorted(grid, tau))] = direction
+        return sorted((float(grid[j]), kind, j) for j, kind in exits.items())
+
+    # -- the event loop --------------------------------------------------------------
+
+    def _mode_at(self, w: float, a: float) -> int:
+        """Stuck (0) or the sign of sliding, for relative velocity w and rod acceleration a."""
+        if abs(w) <= self.contact:
+            f = self.friction
+            if f.a0_minus <= a <= f.a0_plus:
+                return STUCK
+            return 1 if a > f.a0_plus else -1
+        return 1 if w > 0.0 else -1
+
+    def _root(
+        self, v: float, a_s: float, tau0: float, lo: float, hi: float, w_lo: float, w_hi: float,
+        d_lo: float, d_hi: float, piece: int,
+    ) -> tuple[float, float, float]:  # fmt: skip
+        """The zero t of w = x_R'(t) - v - a_s (t - tau0) in (lo, hi], where w is monotone
+        with values w_lo, w_hi and slopes d_lo, d_hi at the ends; returns t, x_R'(t),
+        x_R''(t).
+
+        The cubic through the ends gives the start (exact for a parabolic piece, where w
+        is linear; within about 1e-6 of the interval otherwise). Newton steps on the closed
+        form, kept inside the bracket by bisection, refine it; a step below 1e-7 of the
+        interval is taken without checking, as Newton's error after it is of the order of
+        its square (1e-14 of the interval, far below the rounding of t).
+        """
+        h = hi - lo
+        m0, m1 = h * d_lo, h * d_hi
+        c2 = 3.0 * (w_hi - w_lo) - 2.0 * m0 - m1
+        c3 = 2.0 * (w_lo - w_hi) + m0 + m1
+        s = w_lo / (w_lo - w_hi)
+        for _ in range(4):
+            slope = m0 + s * (2.0 * c2 + 3.0 * s * c3)
+            if slope == 0.0:
+                break
+            s_new = s - (w_lo + s * (m0 + s * (c2 + s * c3))) / slope
+            if not 0.0 < s_new < 1.0:
+                break
+            s = s_new
+        t = lo + s * h
+        motion = self.signal.motion_in
+        rising = w_lo < 0.0
+        small, trusted = 1e-15 * self.v_scale, 1e-7 * h  # the rounding of x_R'
+        v_rod = a_rod = 0.0
+        for _ in range(60):
+            v_rod, a_rod = motion(t, piece)
+            w = v_rod - v - a_s * (t - tau0)
+            if abs(w) <= small:
+                break
+            if (w < 0.0) == rising:
+                lo = t
+            else:
+                hi = t
+            slope = a_rod - a_s
+            if slope != 0.0 and lo < t - w / slope < hi:
+                step = -w / slope
+                if abs(step) <= trusted:
+                    return t + step, v_rod + a_rod * step, a_rod
+                t += step
+            else:
+                t = 0.5 * (lo + hi)
+        return t, v_rod, a_rod
+
+    def run(
+        self,
+        periods: int,
+        velocity: float = 0.0,
+        *,
+        mode: int | None = None,
+        record: bool = True,
+        first_period: int = 0,
+        position: float = 0.0,
+        repeat: bool = True,
+    ) -> tuple[PeriodStats, Segments, tuple[float, int, float]]:
+        """Simulate ``periods`` periods from slider velocity ``velocity`` at t = 0.
+
+        A period that starts in exactly the state (velocity and stuck or sliding) of an
+        earlier one repeats it and all that followed it, since the computation is
+        deterministic; such periods are copied rather than computed again.
+
+        Parameters
+        ----------
+        periods : int
+        velocity : float
+            x_S' at the start [m/s]; 0: from rest.
+        mode : int, optional
+            The state carried over from a previous run (0 stuck, +1/-1 sliding); None
+            decides it from the velocities, as for a start.
+        record : bool
+            Keep the segments (for trajectories).
+        first_period, position : int, float
+            Numbering and slider position of the first period, to continue a run.
+        repeat : bool
+            Copy repeated periods (False: compute every one, to measure the event loop).
+
+        Returns
+        -------
+        (PeriodStats, Segments, (velocity, mode, position) at the end)
+        """
+        out = _Run(record)
+        f = self.friction
+        v, x = float(velocity), float(position)
+        seen: dict[tuple[float, int], int] = {}
+        states: list[tuple[float, int]] = []
+        positions: list[float] = []
+        k = 0
+        while k < periods:
+            if mode is None or self.jump[0]:
+                mode = self._mode_at(self.v_right[0] - v, self.a_right[0])
+            elif mode == STUCK and not (f.a0_minus <= self.a_right[0] <= f.a0_plus):
+                mode = 1 if self.a_right[0] > f.a0_plus else -1
+            key = (v, mode)
+            if repeat and key in seen:
+                first = seen[key]
+                cycle, count = k - first, periods - k
+                out.repeat(first, cycle, count, x - positions[first])
+                laps, rest = divmod(k + count - first, cycle)
+                v, mode = states[first + rest]
+                x = positions[first + rest] + laps * (x - positions[first])
+                break
+            seen[key] = k
+            states.append(key)
+            positions.append(x)
+            v, mode, x = self._period(first_period + k, v, mode, x, out)
+            k += 1
+        assert mode is not None
+        return out.stats(), out.segments(), (v, mode, x)
+
+    def _period(self, k: int, v: float, mode: int, x: float, out: _Run) -> tuple[float, int, float]:
+        """One period from tau = 0 with the slider's state decided; appends its figures."""
+        ad_plus, ad_minus = self.friction.ad_plus, self.friction.ad_minus
+        tau_grid, piece_of, last, period = self.tau, self.piece, self.last, self.signal.period
+        v_left, v_right, a_right, a_left = self.v_left, self.v_right, self.a_right, self.a_left
+        x_right, x_left, jump, next_stop = self.x_right, self.x_left, self.jump, self.next_stop
+        h_plus, h_minus, contact_limit = self.h_plus, self.h_minus, self.contact
+        exit_tau, exits, n_exits = self.exit_tau, self.exits, len(self.exits)
+        state, motion, mode_at = self.signal.state_in, self.signal.motion_in, self._mode_at
+        rows = out.rows if out.record else None
+        out.starts.append(v)
+        low = high = v
+        stuck_time = travel = 0.0
+        tau, j = 0.0, 0
+        contact = mode != STUCK and abs(v_right[0] - v) <= contact_limit
+        for _ in range(1_000_000):
+            if mode == STUCK:
+                e = bisect.bisect_right(exit_tau, tau)
+                end, kind, je = exits[e] if e < n_exits else (period, JUMP, last)
+                x_start = state(tau, piece_of[j])[0] if tau > tau_grid[j] else x_right[j]
+                v_end = v_left[je]
+                if je > j + 1:
+                    inside = v_right[j + 1 : je]
+                    low, high = min(low, v_end, min(inside)), max(high, v_end, max(inside))
+                else:
+                    low, high = min(low, v_end), max(high, v_end)
+                if rows is not None:
+                    rows.append((k, tau, end, x, v, math.nan, x_start))
+                travel += x_left[je] - x_start
+                x += x_left[je] - x_start
+                stuck_time += end - tau
+                tau, j, v = end, je, v_end
+                if je == last:
+                    break
+                if kind == JUMP:  # decide from the velocities after it
+                    mode = mode_at(v_right[je] - v, a_right[je])
+                    contact = mode != STUCK and abs(v_right[je] - v) <= contact_limit
+                else:
+                    mode, contact = kind, True
+                continue
+            # sliding: the first grid point where w = h_s - c has changed sign
+            rising = mode > 0
+            a_s = ad_plus if rising else ad_minus
+            c = v - a_s * tau
+            stop = next_stop[j]
+            jj = j + 2 if contact else j + 1
+            if rising:
+                while jj <= stop and h_plus[jj] > c:
+                    jj += 1
+            else:
+                while jj <= stop and h_minus[jj] < c:
+                    jj += 1
+            hit = jj <= stop
+            if hit:
+                lo = tau_grid[jj - 1]
+                if lo <= tau:
+                    lo = tau
+                    if tau > tau_grid[j]:
+                        v_lo, a_lo = motion(tau, piece_of[j])
+                    else:
+                        v_lo, a_lo = v_right[j], a_right[j]
+                    w_lo = v_lo - v
+                else:
+                    w_lo, a_lo = v_right[jj - 1] - v - a_s * (lo - tau), a_right[jj - 1]
+                w_hi = (h_plus[jj] if rising else h_minus[jj]) - c
+                if (w_lo > 0.0) != rising:  # already there at lo (rounding)
+                    end, (v_rod, a_rod) = lo, motion(lo, piece_of[jj - 1])
+                elif w_hi == 0.0:
+                    end, v_rod, a_rod = tau_grid[jj], v_left[jj], a_left[jj]
+                else:
+                    end, v_rod, a_rod = self._root(
+                        v, a_s, tau, lo, tau_grid[jj], w_lo, w_hi, a_lo - a_s, a_left[jj] - a_s,
+                        piece_of[jj - 1],
+                    )  # fmt: skip
+                j_end = jj if end >= tau_grid[jj] else jj - 1
+            else:
+                end, j_end = tau_grid[stop], stop
+            dt = end - tau
+            v_end = v + a_s * dt
+            if rows is not None:
+                rows.append((k, tau, end, x, v, a_s, math.nan))
+            dx = v * dt + 0.5 * a_s * dt * dt
+            travel += dx
+            x += dx
+            if v_end < low:
+                low = v_end
+            elif v_end > high:
+                high = v_end
+            tau, j = end, j_end
+            if hit:  # the relative velocity is zero: stick, or slide on the other way
+                v = v_rod
+                mode = mode_at(0.0, a_rod)
+                contact = mode != STUCK
+                if j == last:
+                    break
+                if not (jump[j] and end == tau_grid[j]):
+                    continue
+            else:
+                v = v_end
+                if stop == last:
+                    break
+            mode = mode_at(v_right[j] - v, a_right[j])  # at a jump
+            contact = mode != STUCK and abs(v_right[j] - v) <= contact_limit
+        else:  # pragma: no cover - a guard against a loop that makes no progress
+            raise RuntimeError(f"no progress simulating period {k + 1}")
+        out.displacement.append(travel)
+        out.v_min.append(low)
+        out.v_max.append(high)
+        out.stuck_time.append(stuck_time)
+        return v, mode, x
+
+    def period_map(self, velocity: float) -> float:
+        """x_S' at the end of one period started with ``velocity`` [m/s]."""
+        return self.run(1, velocity, record=False)[2][0]
+
+
+class Steady(NamedTuple):
+    """The periodic steady state: the fixed point of the period map and its period."""
+
+    start_velocity: float
+    """x_S' at the start of every steady period [m/s]."""
+    step: float
+    """x̄∞, the slider's travel per period [m]."""
+    velocity: float
+    """v̄∞ = x̄∞/T [m/s]."""
+    v_min: float
+    v_max: float
+    stick_fraction: float
+    """Fraction of the period the slider sticks to the rod [-]."""
+
+    @property
+    def smoothness(self) -> float:
+        """ς∞ of eq. (11) [-]; 0 where the slider does not move."""
+        spread = self.v_max - self.v_min
+        return abs(self.velocity) / spread if spread > 0.0 else 0.0
+
+    @property
+    def paper_mean(self) -> float:
+        """(v_max + v_min)/2, the steady value of criterion (60) [m/s]."""
+        return 0.5 * (self.v_min + self.v_max)
+
+
+def steady_state(simulator: Simulator, starts: ArrayLike, end: float) -> Steady:
+    """The periodic steady state, from the start velocities of periods simulated from rest.
+
+    Parameters
+    ----------
+    simulator : Simulator
+    starts : array_like
+        x_S' at the start of periods 1..n simulated from rest [m/s].
+    end : float
+        x_S' at the end of period n [m/s].
+
+    Returns
+    -------
+    Steady
+    """
+    v = np.append(np.asarray(starts, dtype=float), end)
+    scale = simulator.v_scale
+    tolerance = 1e-16 * scale
+
+    def gain(velocity: float) -> float:
+        return simulator.period_map(velocity) - velocity
+
+    v_n, g_n = float(v[-2]), float(v[-1] - v[-2])
+    fixed = float(v[-1])
+    if abs(g_n) > tolerance:
+        guess = v[-1] + g_n  # one more period, if the sequence is too short to extrapolate
+        if len(v) >= 3:
+            d1, d2 = v[-2] - v[-3], v[-1] - v[-2]
+            if d2 != d1 and abs(d2) < abs(d1):
+                guess = v[-1] - d2 * d2 / (d2 - d1)  # Aitken's extrapolation
+        far, g_far = float(guess), gain(float(guess))
+        reach = far - v_n
+        for _ in range(200):
+            if abs(g_far) <= tolerance or (g_far > 0.0) != (g_n > 0.0):
+                break
+            v_n, g_n = far, g_far  # not far enough yet: the map moves on
+            reach *= 2.0
+            far = v_n + reach
+            g_far = gain(far)
+        else:  # pragma: no cover - the map is never expanding, so this cannot be reached
+            raise RuntimeError("no periodic steady state found")
+        fixed = far if abs(g_far) <= tolerance else brent(gain, v_n, far, g_n, g_far, 1e-15 * scale)
+    stats = simulator.run(1, fixed, record=False)[0]
+    period = simulator.signal.period
+    return Steady(
+        start_velocity=fixed,
+        step=float(stats.displacement[0]),
+        velocity=float(stats.displacement[0]) / period,
+        v_min=float(stats.v_min[0]),
+        v_max=float(stats.v_max[0]),
+        stick_fraction=float(stats.stuck_time[0]) / period,
+    )
+
+
+def brent(
+    f: Callable[[float], float], a: float, b: float, fa: float, fb: float, tolerance: float
+) -> float:
+    """A zero of ``f`` between a and b, where f(a) and f(b) differ in sign (Brent-Dekker:
+    inverse quadratic interpolation and secant steps, safeguarded by bisection).
+
+    Written out because importing scipy.optimize costs a second, more than a simulation.
+
+    Examples
+    --------
+    >>> round(brent(lambda x: x * x - 2.0, 0.0, 2.0, -2.0, 2.0, 1e-15), 15)
+    1.414213562373095
+    """
+    c, fc = a, fa
+    d = e = b - a
+    for _ in range(200):
+        if (fb > 0.0) == (fc > 0.0):
+            c, fc = a, fa
+            d = e = b - a
+        if abs(fc) < abs(fb):
+            a, b, c = b, c, b
+            fa, fb, fc = fb, fc, fb
+        tol = 2.0 * 2.2e-16 * abs(b) + 0.5 * tolerance
+        half = 0.5 * (c - b)
+        if abs(half) <= tol or fb == 0.0:
+            return b
+        if abs(e) >= tol and abs(fa) > abs(fb):
+            s = fb / fa
+            if a == c:  # secant
+                p, q = 2.0 * half * s, 1.0 - s
+            else:  # inverse quadratic interpolation
+                q, r = fa / fc, fb / fc
+                p = s * (2.0 * half * q * (q - r) - (b - a) * (r - 1.0))
+                q = (q - 1.0) * (r - 1.0) * (s - 1.0)
+            if p > 0.0:
+                q = -q
+            p = abs(p)
+            if 2.0 * p < min(3.0 * half * q - abs(tol * q), abs(e * q)):
+                e, d = d, p / q
+            else:
+                d = e = half
+        else:
+            d = e = half
+        a, fa = b, fb
+        b += d if abs(d) > tol else math.copysign(tol, half)
+        fb = f(b)
+    return b
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """A drive signal simulated from rest, period by period, and its steady state (SI)."""
+
+    signal: DriveSignal
+    friction: Friction
+    q: float
+    stats: PeriodStats
+    """Every simulated period, from rest."""
+    segments: Segments
+    """The exact motion of those periods."""
+    steady: Steady
+    requested_periods: int | None
+    """The number of periods asked for (None: until converged)."""
+
+    @property
+    def period(self) -> float:
+        """T [s]."""
+        return self.signal.period
+
+    @property
+    def simulated_periods(self) -> int:
+        return len(self.stats.displacement)
+
+    @property
+    def mean_velocity(self) -> FloatArray:
+        """v̄_p = displacement / T of each period [m/s]."""
+        result: FloatArray = self.stats.displacement / self.period
+        return result
+
+    @property
+    def paper_mean_velocity(self) -> FloatArray:
+        """(v_max,p + v_min,p)/2 of each period, as in criterion (60) [m/s]."""
+        result: FloatArray = 0.5 * (self.stats.v_min + self.stats.v_max)
+        return result
+
+    @property
+    def stick_fraction(self) -> FloatArray:
+        """Fraction of each period stuck to the rod [-]."""
+        result: FloatArray = self.stats.stuck_time / self.period
+        return result
+
+    @property
+    def velocity(self) -> float:
+        """v̄∞ [m/s]."""
+        return self.steady.velocity
+
+    @property
+    def smoothness(self) -> float:
+        """ς∞ [-]."""
+        return self.steady.smoothness
+
+    @property
+    def moves(self) -> bool:
+        """False where the slider makes no headway in steady state."""
+        peak = max(abs(self.steady.v_min), abs(self.steady.v_max))
+        return abs(self.steady.velocity) > CONVERGENCE * max(peak, 1e-300)
+
+    def startup_periods(self, criterion: Criterion = "paper") -> int | None:
+        """p_q: the first period whose mean velocity reaches q times its steady value.
+
+        ``"paper"`` takes the mean as (v_max,p + v_min,p)/2 and its steady value as
+        (v_max,∞ + v_min,∞)/2, criterion (60); ``"exact"`` takes displacement/T and
+        v̄∞. None where the slider makes no headway (v̄∞ = 0).
+        """
+        if not self.moves:
+            return None
+        if criterion == "paper":
+            means, limit = self.paper_mean_velocity, self.steady.paper_mean
+        else:
+            means, limit = self.mean_velocity, self.steady.velocity
+        sign = 1.0 if limit > 0.0 else -1.0
+        reached = np.flatnonzero(sign * means >= self.q * sign * limit)
+        return int(reached[0]) + 1 if len(reached) else None
+
+    def startup_time(self, criterion: Criterion = "paper") -> float | None:
+        """T p_q [s]."""
+        p = self.startup_periods(criterion)
+        return None if p is None else p * self.period
+
+    @property
+    def converged_period(self) -> int | None:
+        """The first period whose mean is within CONVERGENCE of v̄∞ (times the steady
+        peak slider speed), and every later simulated one too; None if none is."""
+        peak = max(abs(self.steady.v_min), abs(self.steady.v_max), 1e-300)
+        off = np.abs(self.mean_velocity - self.steady.velocity) > CONVERGENCE * peak
+        if off[-1]:
+            return None
+        outside = np.flatnonzero(off)
+        return int(outside[-1]) + 2 if len(outside) else 1
+
+    @property
+    def observed_mode(self) -> Mode:
+        """The mode of operation of the steady motion: continuous if the slider never
+        stops or turns back in a period, stick-slip if it sticks for part of it."""
+        peak = max(abs(self.steady.v_min), abs(self.steady.v_max), 1e-300)
+        continuous = self.steady.v_min > CONVERGENCE * peak
+        sticks = self.steady.stick_fraction > CONVERGENCE
+        return {
+            (False, True): Mode.DISCRETE_STICK_SLIP, (True, True): Mode.CONTINUOUS_STICK_SLIP,
+            (False, False): Mode.DISCRETE_SLIP_SLIP, (True, False): Mode.CONTINUOUS_SLIP_SLIP,
+        }[(continuous, sticks)]  # fmt: skip
+
+    @property
+    def shown_periods(self) -> int:
+        """The periods outputs show: those asked for, else up to convergence (>= 3)."""
+        if self.requested_periods is not None:
+            return self.requested_periods
+        return min(self.simulated_periods, max(3, self.converged_period or 3))
+
+    def sample(self, time: ArrayLike) -> Trajectory:
+        """Rod and slider at absolute times ``time`` (sorted, within the simulated span)."""
+        t = np.asarray(time, dtype=float)
+        seg = self.segments
+        begin = seg.period * self.period + seg.start
+        i = np.clip(np.searchsorted(begin, t, side="right") - 1, 0, len(begin) - 1)
+        tau = t - seg.period[i] * self.period
+        rod_x, rod_v, rod_a = self.signal.evaluate(np.minimum(tau, self.period))
+        s = tau - seg.start[i]
+        stuck = seg.stuck[i]
+        a = np.where(stuck, rod_a, seg.acceleration[i])
+        slide_a = np.nan_to_num(seg.acceleration[i])
+        slider_x = np.where(
+            stuck,
+            seg.position[i] + rod_x - seg.rod_position[i],
+            seg.position[i] + seg.velocity[i] * s + 0.5 * slide_a * s * s,
+        )
+        slider_v = np.where(stuck, rod_v, seg.velocity[i] + slide_a * s)
+        # the jumps in the periods sampled, up to the end of the last (ideal_trajectory's)
+        count = math.ceil(float(t[-1]) / self.period - 1e-9) if len(t) else 0
+        laps = np.arange(count + 1)[:, None] * self.period
+        pullbacks = np.sort((laps + self.signal.jumps()[None, :]).ravel())
+        pullbacks = pullbacks[(pullbacks > 0.0) & (pullbacks <= count * self.period)]
+        return Trajectory(
+            mode=self.signal.mode or self.observed_mode,
+            time=t,
+            rod_position=rod_x,
+            rod_velocity=rod_v,
+            rod_acceleration=rod_a,
+            slider_position=slider_x,
+            slider_velocity=slider_v,
+            slider_acceleration=a,
+            stuck=np.asarray(stuck, dtype=bool),
+            period=self.period,
+            pullbacks=pullbacks.astype(np.float64),
+        )
+
+    def trajectory(self, periods: int | None = None, samples_per_period: int = 200) -> Trajectory:
+        """The motion of the first ``periods`` periods (default: :attr:`shown_periods`),
+        sampled evenly and at every event, where kinks and steps are drawn sharp: each
+        event is sampled on both sides, 1e-9 T apart."""
+        count = min(periods or self.shown_periods, self.simulated_periods)
+        seg = self.segments
+        keep = seg.period < count
+        begin = (seg.period * self.period + seg.start)[keep]
+        finish = (seg.period * self.period + seg.end)[keep]
+        nudge = 1e-9 * self.period
+        even = np.linspace(0.0, count * self.period, count * samples_per_period + 1)
+        times = np.concatenate([even[:-1], begin, finish - nudge, [count * self.period - nudge]])
+        times = np.unique(times[(times >= 0.0) & (times < count * self.period)])
+        return self.sample(times)
+
+
+def simulate(
+    signal: DriveSignal,
+    accelerations: Accelerations | tuple[float, float, float, float],
+    *,
+    q: float = 0.99,
+    periods: int | None = None,
+    max_periods: int = MAX_PERIODS,
+) -> Simulation:
+    """Simulate a drive signal from rest until the start-up is over.
+
+    The periods are simulated until both start-up criteria have been met and the mean
+    velocity has converged to v̄∞ (:attr:`Simulation.converged_period`), and at least
+    ``periods`` of them; at most ``max_periods``.
+
+    Parameters
+    ----------
+    signal : DriveSignal
+    accelerations : Accelerations or (a0+, a0-, ad+, ad-)
+        In the frame of travel [m/s^2].
+    q : float
+        Start-up threshold, 0 < q < 1.
+    periods : int, optional
+        Periods to show; default: until converged.
+    max_periods : int
+        The most periods simulated.
+
+    Returns
+    -------
+    Simulation
+
+    Examples
+    --------
+    Continuous slip-slip at kappa = 4 on the paper's motor: v̄∞ of eq. (57) and p_0.99 = 11.
+
+    >>> from calc.signals import ideal_signal
+    >>> acc = (123.9877257142857, -123.9877257142857, 112.7161142857143, -112.7161142857143)
+    >>> signal = ideal_signal(Mode.CONTINUOUS_SLIP_SLIP, 25e-6, 4 * acc[0], *acc[2:])
+    >>> result = simulate(signal, acc)
+    >>> round(result.velocity * 1e3, 4), result.startup_periods(), round(result.smoothness, 3)
+    (87.6835, 11, 4.9)
+    """
+    simulator = Simulator(signal, accelerations)
+    wanted = max(periods or 0, 1)
+    chunk = max(wanted, 8)
+    stats_parts: list[PeriodStats] = []
+    segment_parts: list[Segments] = []
+    velocity, mode, position = 0.0, None, 0.0
+    done = 0
+    steady: Steady | None = None
+    result: Simulation | None = None
+    while done < max_periods:
+        count = min(chunk, max_periods - done)
+        stats, segments, (velocity, carried, position) = simulator.run(
+            count, velocity, mode=mode, first_period=done, position=position
+        )
+        mode = carried
+        stats_parts.append(stats)
+        segment_parts.append(segments)
+        done += count
+        all_stats = PeriodStats(
+            *(np.concatenate(parts) for parts in zip(*stats_parts, strict=True))
+        )
+        if steady is None:
+            steady = steady_state(simulator, all_stats.start_velocity, velocity)
+        result = Simulation(
+            signal, simulator.friction, q, all_stats,
+            Segments(*(np.concatenate(parts) for parts in zip(*segment_parts, strict=True))),
+            steady, periods,
+        )  # fmt: skip
+        finished = result.converged_period is not None and (
+            not result.moves
+            or (result.startup_periods("paper") is not None
+                and result.startup_periods("exact") is not None)
+        )  # fmt: skip
+        if finished and done >= wanted:
+            break
+        chunk *= 2
+    assert result is not None
+    return result
+
+
+def simulate_motor(
+    motor: Motor,
+    signal: DriveSignal,
+    direction: Direction = "positive",
+    *,
+    q: float = 0.99,
+    periods: int | None = None,
+) -> Simulation:
+    """:func:`simulate` with the characteristic accelerations of a validated motor in the
+    frame of travel (negative: the mirror image, gamma -> -gamma)."""
+    return simulate(signal, motor.accelerations(direction), q=q, periods=periods)
+
+
+def discrete_dwell(
+    mode: Mode,
+    stroke: float,
+    rod_acceleration: float,
+    pullback_time: float,
+    accelerations: Accelerations | tuple[float, float, float, float],
+) -> float:
+    """The rest after a finite pull-back that lets the slider, started from rest, stop.
+
+    The discrete modes wait for the slider to come to rest before the next acceleration
+    phase (sections 4.1 and 4.4 of [1]); with a finite pull-back the time it needs is
+    not in closed form, so one period is simulated with a rest long enough for any
+    slider (its speed never exceeds the rod's peak velocity v_a, and a_d^- stops it
+    within v_a/|a_d^-|), and the rest is cut where it stops.
+
+    Returns
+    -------
+    float
+        The dwell [s], 0 if the slider is at rest when the pull-back ends.
+    """
+    f = Friction.of(accelerations)
+    draft = pullback_signal(mode, stroke, rod_acceleration, pullback_time)
+    v_a = float(np.max(np.abs(draft.velocity)))
+    longest = 2.0 * (v_a / -f.ad_minus + pullback_time)
+    trial = pullback_signal(mode, stroke, rod_acceleration, pullback_time, dwell=longest)
+    segments = Simulator(trial, f).run(1)[1]
+    active = draft.period
+    moving = segments.end[~segments.stuck | (segments.end <= active)]
+    stop = float(np.max(moving)) if len(moving) else active
+    if stop >= trial.period * (1 - 1e-12):
+        raise RuntimeError("the slider does not come to rest after the pull-back")
+    return max(stop - active, 0.0)
