@@ -144,6 +144,39 @@ class Number:
         return number
 
 
+class WholeNumber:
+    """Annotation for a count (no unit), e.g. the number of harmonics."""
+
+    def __init__(self, noun: str, example: int, minimum: int, rule: str) -> None:
+        self.noun = noun
+        self.example = example
+        self.minimum = minimum
+        self.rule = rule
+
+    def __get_pydantic_core_schema__(
+        self, source: Any, handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        return core_schema.no_info_plain_validator_function(self.validate)
+
+    def __get_pydantic_json_schema__(
+        self, schema: core_schema.CoreSchema, handler: GetJsonSchemaHandler
+    ) -> JsonSchemaValue:
+        return {
+            "type": "integer",
+            "minimum": self.minimum,
+            "description": f"{self.noun}, a whole number; {self.rule}",
+            "examples": [self.example],
+        }
+
+    def validate(self, value: object) -> int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            shown = f"'{value}'" if isinstance(value, str) else _describe(value)
+            raise _fail(f"{self.noun} is a whole number such as {self.example}, not {shown}")
+        if value < self.minimum:
+            raise _fail(f"{value} is out of range: {self.rule}")
+        return value
+
+
 def _describe(value: object) -> str:
     if value is None:
         return "an empty value"
@@ -196,6 +229,14 @@ SlipSlipKappa = Annotated[
     Number("kappa", "2.0", SLIP_SLIP_KAPPA, f"slip-slip modes need {SLIP_SLIP_KAPPA.describe()}"),
 ]
 Smoothness = Annotated[float, Number("a smoothness", "1.0", POSITIVE, "must be positive")]
+Harmonics = Annotated[
+    int,
+    WholeNumber("the number of harmonics", 5, 1, "the Fourier series needs at least 1 harmonic"),
+]
+AmplitudeRatio = Annotated[
+    float, Number("the amplitude ratio A_2/A_1", "0.5", POSITIVE, "must be positive")
+]
+Phase = Annotated[Measured, Quantity("angle")]
 
 
 @dataclass(frozen=True)
@@ -232,6 +273,67 @@ class Friction(_Model):
         return self
 
 
+SignalType = Literal["ideal", "pullback", "fourier", "two-sine"]
+SIGNAL_TYPES: tuple[SignalType, ...] = ("ideal", "pullback", "fourier", "two-sine")
+# The keys each type of drive signal takes, and those it needs.
+SIGNAL_KEYS: dict[str, tuple[str, ...]] = {
+    "ideal": (),
+    "pullback": ("pullback_time",),
+    "fourier": ("harmonics",),
+    "two-sine": ("ratio", "phase", "frequency", "amplitude"),
+}
+SIGNAL_NEEDS: dict[str, tuple[str, ...]] = {
+    "pullback": ("pullback_time",),
+    "fourier": ("harmonics",),
+}
+
+
+class Signal(_Model):
+    """The drive signal `inertia simulate` uses: the mode's ideal signal or a real one."""
+
+    type: SignalType = Field(
+        description="ideal (section 4 of the paper), pullback (the same with a finite "
+        "pull-back), fourier (its Fourier series) or two-sine.",
+        examples=["fourier"],
+    )
+    harmonics: Harmonics | None = Field(
+        None, description="fourier: the number of harmonics N >= 1.", examples=[5]
+    )
+    pullback_time: Time | None = Field(
+        None, description="pullback: the duration of the pull-back.", examples=["20 us"]
+    )
+    ratio: AmplitudeRatio | None = Field(
+        None, description="two-sine: A_2/A_1 (default 0.5).", examples=[0.5]
+    )
+    phase: Phase | None = Field(
+        None, description="two-sine: the phase phi of the second harmonic (default 180 deg).",
+        examples=["180 deg"],
+    )  # fmt: skip
+    frequency: Frequency | None = Field(
+        None, description="two-sine: the fundamental frequency (default: the mode's 1/T).",
+        examples=["2 kHz"],
+    )  # fmt: skip
+    amplitude: Length | None = Field(
+        None, description="two-sine: A_1 (default: the largest that fits the stroke).",
+        examples=["10 um"],
+    )  # fmt: skip
+
+    @model_validator(mode="after")
+    def _keys_of_the_type(self) -> Signal:
+        for key in ("harmonics", "pullback_time", "ratio", "phase", "frequency", "amplitude"):
+            if getattr(self, key) is not None and key not in SIGNAL_KEYS[self.type]:
+                owner = next(t for t, keys in SIGNAL_KEYS.items() if key in keys)
+                raise _fail(f"applies to the {owner} signal, not to {self.type}", field=key)
+        for key in SIGNAL_NEEDS.get(self.type, ()):
+            if getattr(self, key) is None:
+                example = Signal.model_fields[key].examples or [""]
+                raise _fail(
+                    f"the {self.type} signal needs {key}; add e.g. '{key}: {example[0]}'",
+                    field="type",
+                )
+        return self
+
+
 class Drive(_Model):
     """Operating points: the rod acceleration factor kappa = a_R / a_0^+ of each family."""
 
@@ -240,6 +342,9 @@ class Drive(_Model):
     )
     slip_slip_kappa: SlipSlipKappa = Field(
         2.0, description="kappa of the slip-slip modes, kappa > 1."
+    )
+    signal: Signal | None = Field(
+        None, description="The drive signal of `inertia simulate`; default: ideal."
     )
 
     def kappa(self, mode: Mode) -> float:

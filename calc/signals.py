@@ -117,8 +117,10 @@ class DriveSignal(ABC):
         """Breakpoints where x_R jumps: the pull-backs, with infinite rod velocity."""
         x_after = self.evaluate(self.breakpoints)[0]
         x_before = self.left_state()[0]
-        scale = max(float(np.max(np.abs(x_after))), float(np.max(np.abs(x_before))), 1e-300)
-        jumped: FloatArray = self.breakpoints[np.abs(x_after - x_before) > 1e-12 * scale]
+        size = np.abs(
+            np.concatenate([x_after, x_before, self.evaluate(np.linspace(0.0, self.period, 65))[0]])
+        )
+        jumped: FloatArray = self.breakpoints[np.abs(x_after - x_before) > 1e-12 * np.max(size)]
         return jumped
 
     def peak_acceleration(self) -> float:
@@ -249,6 +251,8 @@ class TrigSignal(DriveSignal):
     parameters: dict[str, Any] = field(default_factory=dict)
     _derived: list[ComplexArray] = field(init=False, repr=False)
     _horner: list[tuple[complex, complex, complex]] = field(init=False, repr=False)
+    _root_grid: FloatArray = field(init=False, repr=False)
+    _on_grid: dict[int, FloatArray] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         omega = 2.0 * math.pi / self.period
@@ -259,6 +263,9 @@ class TrigSignal(DriveSignal):
         object.__setattr__(self, "_derived", derived)
         horner = list(zip(*(d.tolist()[::-1] for d in derived[:3]), strict=True))
         object.__setattr__(self, "_horner", horner)
+        points = ROOT_POINTS_PER_HARMONIC * len(self.coefficients)
+        object.__setattr__(self, "_root_grid", np.linspace(0.0, self.period, points + 1))
+        object.__setattr__(self, "_on_grid", {})  # derivatives on it, as they are asked for
 
     @property
     def harmonics(self) -> int:
@@ -308,11 +315,13 @@ class TrigSignal(DriveSignal):
 
     def _roots(self, order: int, level: float) -> FloatArray:
         """Times in (0, T) where the ``order``-th derivative crosses ``level``."""
-        grid = np.linspace(0.0, self.period, ROOT_POINTS_PER_HARMONIC * self.harmonics + 1)
+        if order not in self._on_grid:
+            self._on_grid[order] = self.derivative(self._root_grid, order)
         return find_crossings(
             lambda t: self.derivative(t, order) - level,
             lambda t: self.derivative(t, order + 1),
-            grid,
+            self._root_grid,
+            self._on_grid[order] - level,
         )
 
     @property
@@ -328,13 +337,15 @@ def find_crossings(
     f: Callable[[FloatArray], FloatArray],
     df: Callable[[FloatArray], FloatArray],
     grid: FloatArray,
+    values: FloatArray | None = None,
 ) -> FloatArray:
     """Every sign change of ``f`` between the points of ``grid``, refined to rounding.
 
     Vectorized Newton steps from the secant point, kept inside each bracket by bisection;
     a root stops being refined once its step is below the rounding of the time.
+    ``values`` are those of ``f`` on the grid, if known.
     """
-    values = f(grid)
+    values = f(grid) if values is None else values
     sign = np.sign(values)
     brackets = np.nonzero(sign[:-1] * sign[1:] < 0)[0]
     exact = grid[1:-1][values[1:-1] == 0.0]
@@ -354,8 +365,11 @@ def find_crossings(
         with np.errstate(divide="ignore", invalid="ignore"):
             newton = now - value / df(now)
         low, high = lo[active], hi[active]
-        step = np.where((newton > low) & (newton < high), newton, 0.5 * (low + high))
-        finished = (value == 0.0) | (np.abs(step - now) <= resolution)
+        # converged before the bracket is asked: near the root, rounding puts the step
+        # on either side
+        settled = np.abs(newton - now) <= resolution
+        step = np.where((newton > low) & (newton < high) | settled, newton, 0.5 * (low + high))
+        finished = (value == 0.0) | settled
         t[active] = np.where(value == 0.0, now, step)
         active = active[~finished]
     return np.sort(np.concatenate([t, exact]))
@@ -396,7 +410,7 @@ def ideal_signal(
     (1333.57, [0.0, 635.03])
     """
     dt1 = _acceleration_phase(stroke, rod_acceleration)
-    parameters = {"kappa_acceleration": rod_acceleration}
+    parameters = {"rod_acceleration": rod_acceleration}
     if mode.continuous:
         return PiecewiseSignal(
             dt1, np.zeros(1), np.zeros(1), np.zeros(1), np.full(1, float(rod_acceleration)),
@@ -506,8 +520,8 @@ def pullback_signal(
     return PiecewiseSignal(
         end, np.array(starts), np.array(position), np.array(velocity), np.array(acceleration),
         kind="pullback", mode=mode,
-        parameters={"pullback_time": pullback_time, "pullback_acceleration": big,
-                    "dwell": dwell if not mode.continuous else 0.0},
+        parameters={"rod_acceleration": rod_acceleration, "pullback_time": pullback_time,
+                    "pullback_acceleration": big, "dwell": dwell if not mode.continuous else 0.0},
     )  # fmt: skip
 
 
@@ -566,7 +580,7 @@ def fourier_signal(ideal: PiecewiseSignal, harmonics: int, stroke: float) -> Tri
     offset, coefficients, _ = _fit_to_stroke(ideal.period, c0, 2.0 * c, stroke, scale=True)
     return TrigSignal(
         ideal.period, offset, coefficients, kind="fourier", mode=ideal.mode,
-        parameters={"harmonics": harmonics},
+        parameters={**ideal.parameters, "harmonics": harmonics},
     )  # fmt: skip
 
 

@@ -593,6 +593,16 @@ def steady_state(simulator: Simulator, starts: ArrayLike, end: float) -> Steady:
     )
 
 
+def periodic_motion(
+    signal: DriveSignal, accelerations: Accelerations | tuple[float, float, float, float]
+) -> Steady:
+    """The steady state of a drive signal alone, from a few periods simulated from rest
+    (no start-up figures): what an optimiser of the signal needs."""
+    simulator = Simulator(signal, accelerations)
+    stats, _, (end, _, _) = simulator.run(4, record=False)
+    return steady_state(simulator, stats.start_velocity, end)
+
+
 def brent(
     f: Callable[[float], float], a: float, b: float, fa: float, fb: float, tolerance: float
 ) -> float:
@@ -686,13 +696,13 @@ class Simulation:
 
     @property
     def velocity(self) -> float:
-        """v̄∞ [m/s]."""
-        return self.steady.velocity
+        """v̄∞ [m/s]; exactly 0 where the slider makes no headway (:attr:`moves`)."""
+        return self.steady.velocity if self.moves else 0.0
 
     @property
     def smoothness(self) -> float:
-        """ς∞ [-]."""
-        return self.steady.smoothness
+        """ς∞ [-]; 0 where the slider makes no headway."""
+        return self.steady.smoothness if self.moves else 0.0
 
     @property
     def moves(self) -> bool:
@@ -758,8 +768,10 @@ class Simulation:
         seg = self.segments
         begin = seg.period * self.period + seg.start
         i = np.clip(np.searchsorted(begin, t, side="right") - 1, 0, len(begin) - 1)
-        tau = t - seg.period[i] * self.period
-        rod_x, rod_v, rod_a = self.signal.evaluate(np.minimum(tau, self.period))
+        # within the segment's own span, so that rounding cannot put a sample at a jump on
+        # the other side of it
+        tau = np.clip(t - seg.period[i] * self.period, seg.start[i], seg.end[i])
+        rod_x, rod_v, rod_a = self.signal.evaluate(tau)
         s = tau - seg.start[i]
         stuck = seg.stuck[i]
         a = np.where(stuck, rod_a, seg.acceleration[i])

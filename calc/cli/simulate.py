@@ -1,0 +1,256 @@
+"""`inertia simulate` and `inertia study`: the motor driven by a prescribed rod motion,
+simulated exactly (calc.simulation), and the drive signals compared under a frequency
+limit (calc.study)."""
+
+from __future__ import annotations
+
+import math
+from enum import StrEnum
+from pathlib import Path
+from typing import Any
+
+import typer
+
+from calc.cli.app import app, print_json
+from calc.cli.query import (
+    CriterionChoice,
+    CriterionOption,
+    DirectionChoice,
+    DirectionOption,
+    MotorArgument,
+    Q,
+)
+from calc.errors import InputError
+
+
+class ModeChoice(StrEnum):  # the values of calc.modes.Mode, without importing numpy here
+    discrete_stick_slip = "discrete-stick-slip"
+    continuous_stick_slip = "continuous-stick-slip"
+    discrete_slip_slip = "discrete-slip-slip"
+    continuous_slip_slip = "continuous-slip-slip"
+
+
+class SignalChoice(StrEnum):
+    ideal = "ideal"
+    pullback = "pullback"
+    fourier = "fourier"
+    two_sine = "two-sine"
+
+
+class SimulateFormat(StrEnum):
+    table = "table"
+    json = "json"
+    csv = "csv"
+
+
+PLOT_FORMATS = (".svg", ".png", ".pdf")
+PlotOption = typer.Option(
+    None, "--plot", metavar="FILE.svg|png|pdf", help="Also draw the result into this file."
+)
+FormatOption = typer.Option(SimulateFormat.table, "--format", help="Output format.")
+ModeOption = typer.Option(
+    ..., "--mode", help="The mode of operation whose signal drives the rod.", show_default=False
+)
+SignalOption = typer.Option(
+    None, "--signal", help="Drive signal (default: the file's drive.signal, else ideal)."
+)
+
+SIMULATE_EPILOG = """Examples:
+
+  inertia simulate motors/hunstig2013.yaml --mode continuous-slip-slip --kappa 4
+
+  inertia simulate motors/hunstig2013.yaml --mode discrete-stick-slip --signal pullback \
+--pullback-time 20us --plot steps.png
+
+  inertia simulate motors/hunstig2013.yaml --mode continuous-slip-slip --signal fourier \
+--harmonics 5 --format json
+
+  inertia simulate motors/hunstig2013.yaml --mode continuous-slip-slip --signal two-sine \
+--frequency 2.5kHz --ratio 0.25 --phase -175deg --format csv > motion.csv
+
+Signals: 'ideal' is the mode's signal of section 4 (parabola, instantaneous pull-back, \
+the discrete modes' rest) and is compared with table 2; 'pullback' returns the rod in \
+--pullback-time with a bounded acceleration (the discrete modes rest until the slider \
+stops); 'fourier' is the series of the ideal signal cut after --harmonics terms, scaled \
+into the stroke; 'two-sine' is A_1 sin(wt) + A_2 sin(2wt + phi) with A_2/A_1 = --ratio \
+(default 0.5), phi = --phase (default 180 deg), at --frequency (default: the mode's 1/T), \
+with A_1 = --amplitude (default: the largest that fits the stroke). Options override the \
+motor file's drive.signal. The simulation is exact (no time step); v̄∞ is the mean \
+velocity of the periodic motion the slider converges to. JSON and CSV are in SI units."""
+
+
+def quantity_option(
+    text: str | None, kind: str, option: str, positive: bool = True
+) -> float | None:
+    """An option written as a quantity ('20us', '2.5 kHz'), in SI; InputError if bad."""
+    if text is None:
+        return None
+    from calc.units import parse_quantity
+
+    try:
+        value = float(parse_quantity(text, kind))
+    except ValueError as exc:
+        raise InputError.single(str(exc), field=option) from None
+    if positive and not value > 0.0:
+        raise InputError.single(f"'{text}' is out of range: must be positive", field=option)
+    return value
+
+
+def _check_count(value: int | None, option: str, least: int, what: str) -> None:
+    if value is not None and value < least:
+        raise InputError.single(f"{value} is out of range; {what}", field=option)
+
+
+def _check_plot(plot: Path | None) -> None:
+    if plot is not None and plot.suffix.lower() not in PLOT_FORMATS:
+        raise InputError.single(
+            f"'{plot}': the file name must end in .svg, .png or .pdf", field="--plot"
+        )
+
+
+def _save(figure: Any, plot: Path) -> None:
+    try:
+        figure.savefig(plot)
+    except OSError as exc:
+        raise InputError.single(f"cannot write '{plot}': {exc.strerror}", field="--plot") from None
+
+
+@app.command(epilog=SIMULATE_EPILOG)
+def simulate(
+    motor: Path = MotorArgument,
+    mode: ModeChoice = ModeOption,
+    kappa: float | None = typer.Option(
+        None, "--kappa", help="a_R/a_0^+ of the mode's ideal signal (default: the file's)."
+    ),
+    signal: SignalChoice | None = SignalOption,
+    harmonics: int | None = typer.Option(None, "--harmonics", help="fourier: N >= 1 terms."),
+    pullback_time: str | None = typer.Option(
+        None, "--pullback-time", metavar="TIME", help="pullback: its duration, e.g. 20us."
+    ),
+    ratio: float | None = typer.Option(None, "--ratio", help="two-sine: A_2/A_1 > 0."),
+    phase: str | None = typer.Option(
+        None, "--phase", metavar="ANGLE", help="two-sine: phi, e.g. 180deg."
+    ),
+    frequency: str | None = typer.Option(
+        None, "--frequency", metavar="FREQUENCY", help="two-sine: fundamental, e.g. 2.5kHz."
+    ),
+    amplitude: str | None = typer.Option(
+        None, "--amplitude", metavar="LENGTH", help="two-sine: A_1, e.g. 10um."
+    ),
+    periods: int | None = typer.Option(
+        None, "--periods", help="Periods to show (default: until converged, at least 3)."
+    ),
+    samples: int = typer.Option(200, "--samples", help="Samples per period of --format csv."),
+    q: float = Q,
+    direction: DirectionChoice = DirectionOption,
+    startup_criterion: CriterionChoice = CriterionOption,
+    output_format: SimulateFormat = FormatOption,
+    plot: Path | None = PlotOption,
+) -> None:
+    """Simulate the motor driven by a mode's signal, ideal or real, exactly."""
+    from calc.evaluation import check_kappa, check_q
+    from calc.modes import Mode
+    from calc.motorfile import load_motor
+    from calc.study import render_simulation_table, render_timeseries_csv, signal_spec
+    from calc.study import simulate_drive as run
+
+    chosen = Mode(mode.value)
+    check_q(q, "--q")
+    if kappa is not None:
+        check_kappa(chosen, kappa, "--kappa")
+    _check_count(harmonics, "--harmonics", 1, "the Fourier series needs at least 1 harmonic")
+    _check_count(periods, "--periods", 1, "at least 1 period")
+    _check_count(samples, "--samples", 2, "at least 2 samples per period")
+    if ratio is not None and not (math.isfinite(ratio) and ratio > 0.0):
+        raise InputError.single(f"{ratio:g} is out of range: must be positive", field="--ratio")
+    _check_plot(plot)
+    values = {
+        "harmonics": harmonics,
+        "pullback_time": quantity_option(pullback_time, "time", "--pullback-time"),
+        "ratio": ratio,
+        "phase": quantity_option(phase, "angle", "--phase", positive=False),
+        "frequency": quantity_option(frequency, "frequency", "--frequency"),
+        "amplitude": quantity_option(amplitude, "length", "--amplitude"),
+    }
+    loaded = load_motor(motor)
+    spec = signal_spec(loaded, signal.value if signal else None, **values)
+    report = run(
+        loaded, chosen, kappa=kappa, signal=spec, direction=direction.value, q=q,
+        startup_criterion=startup_criterion.value, periods=periods,
+    )  # fmt: skip
+    if plot is not None:
+        from calc.simulation_plots import simulation_figure
+
+        _save(simulation_figure(report), plot)
+    if output_format is SimulateFormat.json:
+        print_json(report.to_dict())
+    elif output_format is SimulateFormat.csv:
+        typer.echo(render_timeseries_csv(report, samples), nl=False)
+    else:
+        typer.echo(render_simulation_table(report), nl=False)
+
+
+STUDY_EPILOG = """Examples:
+
+  inertia study motors/hunstig2013.yaml --max-frequency 5kHz
+
+  inertia study motors/hunstig2013.yaml --max-frequency 5kHz --plot study.svg --format json
+
+With a limit F on the highest harmonic, a signal of N harmonics has its fundamental at \
+F/N. For each mode and N the Fourier series of the mode's ideal signal of period N/F \
+is simulated (a mode has such a signal where the kappa of that period lies in its range, \
+so each mode covers a range of N), and the two-sine signal at F/2 is searched for its \
+fastest ratio and phase. Best: the highest v̄∞ (ties, within 1e-9: the shorter start-up, \
+then the smoother); likewise the quickest start-up and the smoothest. Default F: \
+actuator.max_frequency of the motor file."""
+
+
+@app.command(epilog=STUDY_EPILOG)
+def study(
+    motor: Path = MotorArgument,
+    max_frequency: str | None = typer.Option(
+        None,
+        "--max-frequency",
+        metavar="FREQUENCY",
+        help="Highest harmonic allowed, e.g. 5kHz (default: the file's actuator.max_frequency).",
+    ),
+    max_harmonics: int = typer.Option(10, "--max-harmonics", help="The most harmonics tried."),
+    q: float = Q,
+    direction: DirectionChoice = DirectionOption,
+    startup_criterion: CriterionChoice = CriterionOption,
+    output_format: SimulateFormat = FormatOption,
+    plot: Path | None = PlotOption,
+) -> None:
+    """Compare band-limited drive signals for a drive-frequency limit (Part II's question)."""
+    from calc.evaluation import check_q
+    from calc.motorfile import load_motor
+    from calc.study import render_study_csv, render_study_table
+    from calc.study import study as run
+
+    check_q(q, "--q")
+    _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic")
+    _check_plot(plot)
+    limit = quantity_option(max_frequency, "frequency", "--max-frequency")
+    loaded = load_motor(motor)
+    if limit is None:
+        if loaded.actuator is None or loaded.actuator.max_frequency is None:
+            raise InputError.single(
+                "give the drive-frequency limit, e.g. --max-frequency 5kHz, or set "
+                "actuator.max_frequency in the motor file",
+                field="--max-frequency",
+            )
+        limit = float(loaded.actuator.max_frequency)
+    result = run(
+        loaded, limit, direction=direction.value, q=q,
+        startup_criterion=startup_criterion.value, max_harmonics=max_harmonics,
+    )  # fmt: skip
+    if plot is not None:
+        from calc.simulation_plots import study_figure
+
+        _save(study_figure(result), plot)
+    if output_format is SimulateFormat.json:
+        print_json(result.to_dict())
+    elif output_format is SimulateFormat.csv:
+        typer.echo(render_study_csv(result), nl=False)
+    else:
+        typer.echo(render_study_table(result), nl=False)

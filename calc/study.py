@@ -1,0 +1,774 @@
+"""Simulations of a motor: one drive signal in detail (`inertia simulate`), and the signal
+families compared under a drive-frequency limit (`inertia study`, the question of Part II
+of the paper).
+
+The drive signal comes from the motor file's ``drive.signal`` section, overridden by
+options (:func:`signal_spec`); :func:`simulate_drive` builds it for a mode and kappa,
+simulates it (:mod:`calc.simulation`) and puts it next to the closed form of table 2
+when the signal is the ideal one. :func:`study` answers, for one motor and a limit F on
+the highest harmonic, which Fourier signal derived from which ideal one (and which
+two-sine signal) is fastest, starts quickest and runs smoothest. Results are frozen;
+``to_dict`` gives the JSON (SI base units).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import unicodedata
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from calc.errors import InputError, Problem
+from calc.evaluation import (
+    DEFAULT_Q,
+    ModeResult,
+    accelerations_dict,
+    check_criterion,
+    check_direction,
+    check_kappa,
+    check_q,
+    evaluate,
+    motor_summary,
+)
+from calc.modes import Mode, indicators
+from calc.motor import SIGNAL_KEYS, SIGNAL_TYPES, Direction, Motor, SignalType
+from calc.signals import (
+    DriveSignal,
+    fourier_signal,
+    ideal_rod_acceleration,
+    ideal_signal,
+    pullback_signal,
+    two_sine_signal,
+)
+from calc.simulation import Simulation, discrete_dwell, periodic_motion, simulate
+from calc.startup import Criterion
+
+MODES: tuple[Mode, ...] = tuple(Mode)
+# The two-sine signal without ratio and phase: the first two terms of a sawtooth's
+# Fourier series (a slow rise and a quick fall, as the ideal signals).
+DEFAULT_RATIO = 0.5
+DEFAULT_PHASE = math.pi
+# Option names of the signal parameters, for messages.
+OPTIONS = {
+    "harmonics": "--harmonics",
+    "pullback_time": "--pullback-time",
+    "ratio": "--ratio",
+    "phase": "--phase",
+    "frequency": "--frequency",
+    "amplitude": "--amplitude",
+}
+
+
+@dataclass(frozen=True)
+class SignalSpec:
+    """Which drive signal to simulate, and its parameters (SI; None: the default)."""
+
+    kind: SignalType = "ideal"
+    harmonics: int | None = None
+    pullback_time: float | None = None
+    ratio: float | None = None
+    phase: float | None = None
+    frequency: float | None = None
+    amplitude: float | None = None
+    origins: dict[str, Problem] = field(default_factory=dict, compare=False)
+    """Where each parameter was given: a problem at that place, for messages."""
+
+    def fail(self, key: str, message: str) -> InputError:
+        """An error about parameter ``key``, pointing where it was given."""
+        where = self.origins.get(key, Problem("", field=OPTIONS.get(key, key)))
+        return InputError([Problem(message, where.file, where.line, where.column, where.field)])
+
+
+def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | None) -> SignalSpec:
+    """The drive signal of the motor file's ``drive.signal``, with options on top.
+
+    An option given for another kind of signal than the one chosen is an error, as is a
+    missing number of harmonics or pull-back time.
+
+    Parameters
+    ----------
+    motor : Motor
+    kind : {"ideal", "pullback", "fourier", "two-sine"}, optional
+        Overrides the file's type; the file's parameters apply only if it is the same.
+    **options
+        harmonics, pullback_time [s], ratio, phase [rad], frequency [Hz], amplitude [m].
+
+    Raises
+    ------
+    InputError
+        With the option as the field (``--harmonics``) or the place in the file.
+    """
+    written = motor.drive.signal
+    chosen = kind if kind is not None else (written.type if written else "ideal")
+    if chosen not in SIGNAL_TYPES:
+        raise InputError.single(f"'{chosen}' is not one of {', '.join(SIGNAL_TYPES)}",
+                                field="--signal")  # fmt: skip
+    values: dict[str, Any] = {}
+    origins: dict[str, Problem] = {}
+    if written is not None and written.type == chosen:
+        document = motor.source.document if motor.source else None
+        for key in SIGNAL_KEYS[chosen]:
+            value = getattr(written, key)
+            if value is not None:
+                values[key] = float(value) if key != "harmonics" else int(value)
+                path = ("drive", "signal", key)
+                origins[key] = (document.problem(path, "") if document else
+                                Problem("", field="drive.signal." + key))  # fmt: skip
+    for key, value in options.items():
+        if value is None:
+            continue
+        if key not in SIGNAL_KEYS[chosen]:
+            owner = next(t for t, keys in SIGNAL_KEYS.items() if key in keys)
+            raise InputError.single(
+                f"applies to the {owner} signal, not to {chosen}; add --signal {owner}",
+                field=OPTIONS[key],
+            )
+        values[key] = value
+        origins[key] = Problem("", field=OPTIONS[key])
+    spec = SignalSpec(chosen, origins=origins, **values)
+    if chosen == "fourier" and spec.harmonics is None:
+        raise InputError.single(
+            "the fourier signal needs the number of harmonics, e.g. --harmonics 5",
+            field="--harmonics",
+        )
+    if chosen == "pullback" and spec.pullback_time is None:
+        raise InputError.single(
+            "the pullback signal needs the pull-back time, e.g. --pullback-time 20us",
+            field="--pullback-time",
+        )
+    if spec.harmonics is not None and spec.harmonics < 1:
+        raise spec.fail(
+            "harmonics", f"{spec.harmonics} is out of range; the Fourier series needs at least "
+            "1 harmonic",
+        )  # fmt: skip
+    return spec
+
+
+def drive_signal(
+    motor: Motor, mode: Mode, kappa: float, spec: SignalSpec, direction: Direction = "positive"
+) -> DriveSignal:
+    """The drive signal of ``spec`` for ``mode`` at ``kappa`` (a_R = kappa a_0^+).
+
+    The ideal, pull-back and Fourier signals derive from the mode's ideal signal; the
+    two-sine signal takes the mode's period unless it has a frequency of its own.
+
+    Raises
+    ------
+    InputError
+        If a two-sine signal with its amplitude leaves the stroke.
+    """
+    acc = motor.accelerations(direction)
+    stroke, a_r = float(motor.stroke), kappa * float(acc.a0_plus)
+    ad_plus, ad_minus = float(acc.ad_plus), float(acc.ad_minus)
+    ideal = ideal_signal(mode, stroke, a_r, ad_plus, ad_minus)
+    if spec.kind == "ideal":
+        return ideal
+    if spec.kind == "fourier":
+        assert spec.harmonics is not None
+        return fourier_signal(ideal, spec.harmonics, stroke)
+    if spec.kind == "pullback":
+        assert spec.pullback_time is not None
+        dwell = (
+            0.0 if mode.continuous else discrete_dwell(mode, stroke, a_r, spec.pullback_time, acc)
+        )
+        return pullback_signal(mode, stroke, a_r, spec.pullback_time, dwell)
+    try:
+        return two_sine_signal(
+            stroke,
+            spec.frequency if spec.frequency is not None else 1.0 / ideal.period,
+            spec.ratio if spec.ratio is not None else DEFAULT_RATIO,
+            spec.phase if spec.phase is not None else DEFAULT_PHASE,
+            spec.amplitude,
+            mode,
+        )
+    except ValueError as exc:
+        raise spec.fail("amplitude", f"the two-sine signal leaves the stroke: it {exc}") from None
+
+
+@dataclass(frozen=True)
+class SimulationReport:
+    """A motor driven with one signal in one mode: the simulation and the closed form."""
+
+    motor: Motor
+    mode: Mode
+    kappa: float
+    direction: Direction
+    q: float
+    startup_criterion: Criterion
+    spec: SignalSpec
+    simulation: Simulation
+    closed_form: ModeResult | None
+    """Table 2 for the ideal signal; None for the others."""
+
+    @property
+    def signal(self) -> DriveSignal:
+        return self.simulation.signal
+
+    def periods(self) -> list[dict[str, Any]]:
+        """The shown periods: index, mean velocity (displacement/T), extremes, sticking."""
+        sim, count = self.simulation, self.simulation.shown_periods
+        columns = (sim.mean_velocity, sim.stats.v_min, sim.stats.v_max, sim.stick_fraction)
+        return [
+            {"index": i + 1, "mean_velocity": m, "v_min": lo, "v_max": hi, "stick_fraction": s}
+            for i, (m, lo, hi, s) in enumerate(zip(*(c[:count].tolist() for c in columns),
+                                                   strict=True))
+        ]  # fmt: skip
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON of `inertia simulate --format json`."""
+        sim = self.simulation
+        steady = sim.steady
+        return {
+            "motor": motor_summary(self.motor),
+            "mode": str(self.mode),
+            "kappa": self.kappa,
+            "direction": self.direction,
+            "q": self.q,
+            "startup_criterion": self.startup_criterion,
+            "accelerations": accelerations_dict(self.motor.accelerations(self.direction)),
+            "signal": self.signal.describe(),
+            "periods": self.periods(),
+            "velocity": sim.velocity,
+            "startup_periods": sim.startup_periods(self.startup_criterion),
+            "startup_time": sim.startup_time(self.startup_criterion),
+            "smoothness": sim.smoothness,
+            "closed_form": self.closed_form.to_dict() if self.closed_form else None,
+            "period": sim.period,
+            "step": steady.step,
+            "steady": {
+                "v_min": steady.v_min,
+                "v_max": steady.v_max,
+                "stick_fraction": steady.stick_fraction,
+            },
+            "startup": {
+                c: {"periods": sim.startup_periods(c), "time": sim.startup_time(c)}
+                for c in ("paper", "exact")
+            },
+            "converged_period": sim.converged_period,
+            "simulated_periods": sim.simulated_periods,
+            "observed_mode": str(sim.observed_mode),
+        }
+
+
+def simulate_drive(
+    motor: Motor,
+    mode: Mode | str,
+    *,
+    kappa: float | None = None,
+    signal: SignalSpec | None = None,
+    direction: Direction = "positive",
+    q: float = DEFAULT_Q,
+    startup_criterion: Criterion = "paper",
+    periods: int | None = None,
+) -> SimulationReport:
+    """Simulate ``motor`` in ``mode`` driven with ``signal`` (default: the file's).
+
+    Parameters
+    ----------
+    motor : Motor
+    mode : Mode or str
+    kappa : float, optional
+        a_R / a_0^+ of the mode's ideal signal; default: the file's operating point.
+    signal : SignalSpec, optional
+        From :func:`signal_spec`; default: the motor file's ``drive.signal``.
+    direction, q, startup_criterion
+        As for :func:`calc.evaluation.evaluate`.
+    periods : int, optional
+        Periods shown (simulation goes on until converged in any case).
+
+    Returns
+    -------
+    SimulationReport
+
+    Examples
+    --------
+    >>> from calc.motorfile import load_motor
+    >>> report = simulate_drive(load_motor("motors/hunstig2013.yaml"), "discrete-stick-slip")
+    >>> round(report.simulation.velocity * 1e3, 4), round(report.closed_form.velocity * 1e3, 4)
+    (39.3681, 39.3681)
+    """
+    mode = Mode(mode)
+    direction = check_direction(direction)
+    q = check_q(q)
+    startup_criterion = check_criterion(startup_criterion)
+    kappa = check_kappa(mode, motor.drive.kappa(mode) if kappa is None else kappa, "kappa")
+    spec = signal if signal is not None else signal_spec(motor)
+    result = simulate(
+        drive_signal(motor, mode, kappa, spec, direction),
+        motor.accelerations(direction),
+        q=q,
+        periods=periods,
+    )
+    closed = None
+    if spec.kind == "ideal":
+        closed = evaluate(
+            motor, direction=direction, q=q, startup_criterion=startup_criterion,
+            modes=[mode], **{"slip_slip_kappa" if mode.slip_slip else "stick_slip_kappa": kappa},
+        ).mode(mode)  # fmt: skip
+    return SimulationReport(motor, mode, kappa, direction, q, startup_criterion, spec, result,
+                            closed)  # fmt: skip
+
+
+# -- the study ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One band-limited drive signal of the study and what it achieves (SI)."""
+
+    signal: str
+    """'fourier' or 'two-sine'."""
+    mode: Mode | None
+    """The ideal signal a Fourier series derives from; None for the two-sine signal."""
+    harmonics: int
+    frequency: float
+    """Fundamental frequency 1/T [Hz]; the highest harmonic is at harmonics/T."""
+    kappa: float | None
+    """a_R/a_0^+ of the ideal signal of the same period."""
+    velocity: float
+    startup_periods: int | None
+    startup_time: float | None
+    smoothness: float
+    stick_fraction: float
+    observed_mode: Mode
+    ideal_velocity: float | None
+    """v̄∞ of that ideal signal (table 2), the bound a band limit costs against."""
+    ratio: float | None = None
+    phase: float | None = None
+
+    @property
+    def label(self) -> str:
+        """'Fourier series of continuous slip-slip, N = 2' or 'two-sine'."""
+        if self.mode is None:
+            return f"two-sine at {self.frequency:g} Hz"
+        return f"Fourier series of {self.mode.label}, N = {self.harmonics}"
+
+    def to_dict(self) -> dict[str, Any]:
+        entry: dict[str, Any] = {
+            "signal": self.signal,
+            "mode": str(self.mode) if self.mode else None,
+            "harmonics": self.harmonics,
+            "frequency": self.frequency,
+            "highest_frequency": self.harmonics * self.frequency,
+            "kappa": self.kappa,
+            "velocity": self.velocity,
+            "startup_periods": self.startup_periods,
+            "startup_time": self.startup_time,
+            "smoothness": self.smoothness,
+            "stick_fraction": self.stick_fraction,
+            "observed_mode": str(self.observed_mode),
+            "ideal_velocity": self.ideal_velocity,
+        }
+        if self.signal == "two-sine":
+            entry.update(ratio=self.ratio, phase=self.phase)
+        return entry
+
+
+# Candidates closer than this (relative) tie; the next criterion decides.
+TIE = 1e-9
+CRITERIA = ("velocity", "startup", "smoothness")
+
+
+def _key(candidate: Candidate, criterion: str) -> float:
+    if criterion == "velocity":
+        return candidate.velocity
+    if criterion == "smoothness":
+        return candidate.smoothness
+    return -(candidate.startup_time if candidate.startup_time is not None else math.inf)
+
+
+def best(candidates: Sequence[Candidate], criterion: str) -> Candidate | None:
+    """The best candidate by ``criterion`` (velocity, startup, smoothness) among those that
+    drive the slider forward; ties (1e-9 relative) go to the next criteria in turn."""
+    moving = [c for c in candidates if c.velocity > 0.0]
+    order = [criterion] + [c for c in CRITERIA if c != criterion]
+    for name in order:
+        if len(moving) <= 1:
+            break
+        top = max(_key(c, name) for c in moving)
+        margin = TIE * abs(top) if math.isfinite(top) else 0.0
+        moving = [c for c in moving if _key(c, name) >= top - margin]
+    return moving[0] if moving else None
+
+
+@dataclass(frozen=True)
+class Study:
+    """The signal families of one motor under a limit F on the highest harmonic."""
+
+    motor: Motor
+    max_frequency: float
+    direction: Direction
+    q: float
+    startup_criterion: Criterion
+    fourier: tuple[Candidate, ...]
+    """Every mode's Fourier signal for N = 1, 2, ... harmonics at fundamental F/N."""
+    two_sine: Candidate | None
+    """The two-sine signal at F/2 with the ratio and phase that give the most velocity."""
+
+    @property
+    def candidates(self) -> tuple[Candidate, ...]:
+        return self.fourier + ((self.two_sine,) if self.two_sine else ())
+
+    def best(self, criterion: str = "velocity") -> Candidate | None:
+        return best(self.candidates, criterion)
+
+    def of(self, mode: Mode) -> tuple[Candidate, ...]:
+        return tuple(c for c in self.fourier if c.mode is mode)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON of `inertia study --format json`."""
+        index = {id(c): i for i, c in enumerate(self.candidates)}
+        winners = {}
+        for criterion in CRITERIA:
+            found = self.best(criterion)
+            winners[criterion] = None if found is None else index[id(found)]
+        return {
+            "motor": motor_summary(self.motor),
+            "max_frequency": self.max_frequency,
+            "direction": self.direction,
+            "q": self.q,
+            "startup_criterion": self.startup_criterion,
+            "candidates": [c.to_dict() for c in self.candidates],
+            "best": winners,
+        }
+
+
+def _candidate(
+    drive: DriveSignal, acc: Any, q: float, criterion: Criterion, **known: Any
+) -> Candidate:
+    result = simulate(drive, acc, q=q)
+    return Candidate(
+        harmonics=round(drive.highest_frequency * drive.period),
+        frequency=1.0 / drive.period,
+        velocity=result.velocity,
+        startup_periods=result.startup_periods(criterion),
+        startup_time=result.startup_time(criterion),
+        smoothness=result.smoothness,
+        stick_fraction=result.steady.stick_fraction,
+        observed_mode=result.observed_mode,
+        **known,
+    )
+
+
+def best_two_sine(
+    stroke: float,
+    frequency: float,
+    accelerations: Any,
+    ratios: Iterable[float] = (0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 1.0, 1.5),
+    phases: int = 16,
+) -> tuple[float, float, float]:
+    """The amplitude ratio and phase of the fastest two-sine signal at ``frequency``.
+
+    A grid of ``ratios`` x ``phases`` (over 0..360 deg) locates the best region, and a
+    compass search (steps halved down to 1e-3 in ratio and 0.1 deg) refines it; v̄∞ of
+    each signal is its exact steady state (:func:`calc.simulation.periodic_motion`).
+
+    Returns
+    -------
+    (ratio, phase [rad], v̄∞ [m/s])
+    """
+
+    known: dict[tuple[float, float], float] = {}
+
+    def speed(ratio: float, phase: float) -> float:
+        if ratio <= 0.0:
+            return -math.inf
+        if (ratio, phase) not in known:
+            signal = two_sine_signal(stroke, frequency, ratio, phase)
+            known[ratio, phase] = periodic_motion(signal, accelerations).velocity
+        return known[ratio, phase]
+
+    grid = [(r, 2.0 * math.pi * k / phases) for r in ratios for k in range(phases)]
+    ratio, phase = max(grid, key=lambda point: speed(*point))
+    value = speed(ratio, phase)
+    step_r, step_p = 0.0625, math.pi / phases
+    while step_r > 1e-3 or step_p > math.radians(0.1):
+        moves = [(ratio + step_r, phase), (ratio - step_r, phase),
+                 (ratio, phase + step_p), (ratio, phase - step_p)]  # fmt: skip
+        trial = max(moves, key=lambda point: speed(*point))
+        trial_value = speed(*trial)
+        if trial_value > value:
+            (ratio, phase), value = trial, trial_value
+        else:
+            step_r, step_p = 0.5 * step_r, 0.5 * step_p
+    return ratio, math.remainder(phase, 2.0 * math.pi), value
+
+
+def study(
+    motor: Motor,
+    max_frequency: float,
+    *,
+    direction: Direction = "positive",
+    q: float = DEFAULT_Q,
+    startup_criterion: Criterion = "paper",
+    max_harmonics: int = 10,
+    two_sine: bool = True,
+) -> Study:
+    """Compare band-limited drive signals of a motor whose drive frequency is limited.
+
+    For N = 1..``max_harmonics`` harmonics the highest one may reach F, so the
+    fundamental is F/N and the period N/F. For each mode, the Fourier series (N terms)
+    of the mode's ideal signal of that period is simulated; the mode has such a signal
+    where the kappa that gives that period lies in its range (table 2, inverted by
+    :func:`calc.signals.ideal_rod_acceleration`), so each mode covers a range of N. The
+    two-sine signal at F/2 is searched for the ratio and phase of highest velocity.
+
+    Parameters
+    ----------
+    motor : Motor
+    max_frequency : float
+        F [Hz]: no harmonic above it.
+    direction, q, startup_criterion
+        As for :func:`calc.evaluation.evaluate`.
+    max_harmonics : int
+        The most harmonics tried.
+    two_sine : bool
+        Include the two-sine search.
+
+    Returns
+    -------
+    Study
+    """
+    direction = check_direction(direction)
+    q = check_q(q)
+    startup_criterion = check_criterion(startup_criterion)
+    if not (math.isfinite(max_frequency) and max_frequency > 0.0):
+        raise InputError.single(f"{max_frequency:g} Hz: must be positive", field="max_frequency")
+    if max_harmonics < 1:
+        raise InputError.single(
+            f"{max_harmonics} is out of range; at least 1", field="max_harmonics"
+        )
+    acc = motor.accelerations(direction)
+    a0p, adp, adm = float(acc.a0_plus), float(acc.ad_plus), float(acc.ad_minus)
+    stroke = float(motor.stroke)
+    found = []
+    for mode in MODES:
+        for n in range(1, max_harmonics + 1):
+            period = n / max_frequency
+            a_r = ideal_rod_acceleration(mode, period, stroke, a0p, adp, adm)
+            if math.isnan(a_r):
+                continue
+            ideal = ideal_signal(mode, stroke, a_r, adp, adm)
+            bound = float(indicators(mode, stroke, a_r, adp, adm).velocity)
+            signal = fourier_signal(ideal, n, stroke)
+            found.append(_candidate(signal, acc, q, startup_criterion, signal="fourier",
+                                    mode=mode, kappa=a_r / a0p, ideal_velocity=bound))  # fmt: skip
+    pair = None
+    if two_sine:
+        f1 = 0.5 * max_frequency
+        ratio, phase, _ = best_two_sine(stroke, f1, acc)
+        pair = _candidate(two_sine_signal(stroke, f1, ratio, phase), acc, q, startup_criterion,
+                          signal="two-sine", mode=None, kappa=None, ideal_velocity=None,
+                          ratio=ratio, phase=phase)  # fmt: skip
+    return Study(motor, max_frequency, direction, q, startup_criterion, tuple(found), pair)
+
+
+# -- text renderings ------------------------------------------------------------------
+
+_CRITERION_TEXT = {"paper": "(v_max + v_min)/2, eq. (60)", "exact": "displacement / T"}
+TIMESERIES_COLUMNS = (
+    "time", "period", "rod_position", "rod_velocity", "rod_acceleration", "slider_position",
+    "slider_velocity", "slider_acceleration", "stuck",
+)  # fmt: skip
+STUDY_COLUMNS = (
+    "signal", "mode", "harmonics", "frequency", "highest_frequency", "kappa", "velocity",
+    "startup_periods", "startup_time", "smoothness", "stick_fraction", "observed_mode",
+    "ideal_velocity", "ratio", "phase",
+)  # fmt: skip
+
+
+def _number(value: float | None, scale: float = 1.0) -> str:
+    from calc.templating import significant
+
+    return "-" if value is None else significant(value * scale)
+
+
+def _rich_table(titles: Sequence[str], rows: Iterable[Sequence[str]]) -> str:
+    from rich import box
+    from rich.console import Console
+    from rich.table import Table
+    from rich.text import Text
+
+    table = Table(box=box.SIMPLE_HEAD, pad_edge=False)
+    for i, title in enumerate(titles):
+        table.add_column(Text(title), justify="left" if i == 0 else "right", no_wrap=True)
+    for row in rows:
+        table.add_row(*(Text(cell) for cell in row))
+    buffer = io.StringIO()
+    Console(file=buffer, width=200, color_system=None, legacy_windows=False).print(table)
+    return "\n".join(line.rstrip() for line in buffer.getvalue().splitlines()).strip("\n")
+
+
+def describe_signal(signal: DriveSignal) -> str:
+    """'fourier signal, 5 harmonics': a signal in words."""
+    p = signal.parameters
+    text = f"{signal.kind} signal"
+    if signal.kind == "fourier":
+        text += f", {p['harmonics']} harmonic{'s' if p['harmonics'] > 1 else ''}"
+    elif signal.kind == "pullback":
+        text += (f", pull-back in {p['pullback_time'] * 1e6:.4g} µs at "
+                 f"±{p['pullback_acceleration']:.4g} m/s²")  # fmt: skip
+        if p["dwell"]:
+            text += f", rest {p['dwell'] * 1e6:.4g} µs"
+    elif signal.kind == "two-sine":
+        text += (f", A_1 = {p['amplitude'] * 1e6:.4g} µm, A_2/A_1 = {p['ratio']:.4g}, "
+                 f"φ = {math.degrees(p['phase']):.4g}°")  # fmt: skip
+    return text
+
+
+def _indicator_rows(report: SimulationReport) -> list[list[str]]:
+    """(title, simulated[, table 2]) rows of the simulate table."""
+    sim, steady = report.simulation, report.simulation.steady
+    q, criterion = f"{report.q:g}", report.startup_criterion
+    rows = [
+        ["v̄∞ [mm/s]", _number(steady.velocity, 1e3)],
+        ["x̄∞ [µm]", _number(steady.step, 1e6)],
+        ["v_min … v_max [mm/s]", f"{_number(steady.v_min, 1e3)} … {_number(steady.v_max, 1e3)}"],
+        [f"p_{q} (paper)", str(sim.startup_periods("paper") or "-")],
+        [f"p_{q} (exact)", str(sim.startup_periods("exact") or "-")],
+        [f"T·p_{q} [µs] ({criterion})", _number(sim.startup_time(criterion), 1e6)],
+        ["ς∞", f"{steady.smoothness:.6g}"],
+        ["stuck [% of T]", f"{100 * steady.stick_fraction:.4g}"],
+        ["mode observed", sim.observed_mode.label],
+    ]
+    closed = report.closed_form
+    if closed is not None:
+        table = [
+            _number(closed.velocity, 1e3), _number(closed.step, 1e6), "-",
+            str(closed.startup_periods) if criterion == "paper" else "-",
+            str(closed.startup_periods) if criterion == "exact" else "-",
+            _number(closed.startup_time, 1e6), f"{closed.smoothness:.6g}", "-",
+            closed.mode.label,
+        ]  # fmt: skip
+        for row, value in zip(rows, table, strict=True):
+            row.append(value)
+    return rows
+
+
+def render_simulation_table(report: SimulationReport) -> str:
+    """The terminal output of `inertia simulate`: the indicators, simulated and (for the
+    ideal signal) from table 2, and the periods from rest."""
+    sim, signal, source = report.simulation, report.signal, report.motor.source
+    highest = signal.highest_frequency
+    titles = ["", "simulated"] + (["table 2"] if report.closed_form else [])
+    lines = [
+        f"{report.motor.name}" + (f" ({source.file})" if source else ""),
+        f"{report.mode.label}, κ = {report.kappa:g}, {report.direction} direction; "
+        f"{describe_signal(signal)}",
+        f"T = {_number(sim.period, 1e6)} µs ({_number(1.0 / sim.period)} Hz), highest "
+        f"harmonic {'unbounded' if math.isinf(highest) else _number(highest) + ' Hz'}, "
+        f"peak rod acceleration {_number(signal.peak_acceleration())} m/s²",
+        f"v̄∞: the periodic motion; the periods from rest reach it to 1e-9 in period "
+        f"{sim.converged_period or '-'}",
+        "",
+        _rich_table(titles, _indicator_rows(report)),
+        "",
+    ]
+    periods = report.periods()
+    rows = []
+    for i, entry in enumerate(periods):
+        if len(periods) > 20 and 10 <= i < len(periods) - 5:
+            if i == 10:
+                rows.append(["…"] * 5)
+            continue
+        rows.append([
+            str(entry["index"]), _number(entry["mean_velocity"], 1e3),
+            _number(0.5 * (entry["v_min"] + entry["v_max"]), 1e3),
+            f"{_number(entry['v_min'], 1e3)} … {_number(entry['v_max'], 1e3)}",
+            f"{100 * entry['stick_fraction']:.4g}",
+        ])  # fmt: skip
+    lines.append(_rich_table(["period", "v̄_p [mm/s]", "(v_max+v_min)/2", "v_S [mm/s]",
+                              "stuck [%]"], rows))  # fmt: skip
+    if len(periods) > 20:
+        lines.append(f"({len(periods)} periods; all of them with --format json)")
+    return "\n".join(lines) + "\n"
+
+
+def render_timeseries_csv(report: SimulationReport, samples_per_period: int = 200) -> str:
+    """The time series of `inertia simulate --format csv`: rod and slider, SI units."""
+    path = report.simulation.trajectory(samples_per_period=samples_per_period)
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(TIMESERIES_COLUMNS)
+    index = (path.time // path.period).astype(int) + 1
+    columns = (path.time, index, path.rod_position, path.rod_velocity, path.rod_acceleration,
+               path.slider_position, path.slider_velocity, path.slider_acceleration,
+               path.stuck.astype(int))  # fmt: skip
+    for values in zip(*(c.tolist() for c in columns), strict=True):
+        writer.writerow([repr(v) if isinstance(v, float) else v for v in values])
+    return buffer.getvalue()
+
+
+def _width(text: str) -> int:
+    """Columns ``text`` takes on a terminal (combining marks, as in v̄, take none)."""
+    return sum(not unicodedata.combining(character) for character in text)
+
+
+def _columns(rows: Sequence[Sequence[str]]) -> list[str]:
+    """Rows as lines of right-aligned columns, two spaces apart."""
+    widths = [max(_width(row[i]) for row in rows) for i in range(len(rows[0]))]
+    return ["  ".join(" " * (w - _width(cell)) + cell for cell, w in zip(row, widths, strict=True))
+            for row in rows]  # fmt: skip
+
+
+def render_study_table(result: Study) -> str:
+    """The terminal output of `inertia study`: the candidates by the ideal signal they
+    derive from, then the best of them."""
+    source = result.motor.source
+    q = f"{result.q:g}"
+    lines = [
+        f"{result.motor.name}" + (f" ({source.file})" if source else ""),
+        f"highest harmonic at most F = {_number(result.max_frequency)} Hz, so N harmonics at F/N;",
+        f"{result.direction} direction; start-up to {q}·v̄∞ by "
+        f"{_CRITERION_TEXT[result.startup_criterion]};",
+        "ideal: v̄∞ of the ideal signal of the same period (table 2, an upper bound)",
+    ]
+    header = ["N", "κ", "v̄∞ [mm/s]", "ideal", f"p_{q}", "T·p [µs]", "ς∞", "motion observed"]
+    rows: list[list[str]] = [header]
+    groups: dict[int, str] = {}
+    for mode in MODES:
+        points = result.of(mode)
+        if points:
+            groups[len(rows)] = f"Fourier series of the {mode.label} signal:"
+        for c in points:
+            rows.append([
+                str(c.harmonics), f"{c.kappa:.4g}", _number(c.velocity, 1e3),
+                _number(c.ideal_velocity, 1e3), str(c.startup_periods or "-"),
+                _number(c.startup_time, 1e6), f"{c.smoothness:.4g}", c.observed_mode.label,
+            ])  # fmt: skip
+    pair = result.two_sine
+    if pair is not None and pair.ratio is not None and pair.phase is not None:
+        phase = math.degrees(pair.phase)
+        groups[len(rows)] = (f"two-sine signal at F/2, A_2/A_1 = {pair.ratio:.4g}, "
+                             f"φ = {phase:.4g}°, the fastest found:")  # fmt: skip
+        rows.append([
+            "2", "-", _number(pair.velocity, 1e3), "-", str(pair.startup_periods or "-"),
+            _number(pair.startup_time, 1e6), f"{pair.smoothness:.4g}", pair.observed_mode.label,
+        ])  # fmt: skip
+    body = _columns(rows)
+    lines += ["", body[0], "─" * max(_width(line) for line in body)]
+    for at, line in enumerate(body[1:], start=1):
+        if at in groups:
+            lines.append(groups[at])
+        lines.append(line)
+    lines.append("")
+    for criterion, title in (("velocity", "fastest:"), ("startup", "quickest start-up:"),
+                             ("smoothness", "smoothest:")):  # fmt: skip
+        found = result.best(criterion)
+        lines.append(f"{title:<19}{found.label if found else 'none drives the slider'}")
+    return "\n".join(lines) + "\n"
+
+
+def render_study_csv(result: Study) -> str:
+    """CSV of `inertia study`: one row per candidate, SI units."""
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=STUDY_COLUMNS, lineterminator="\n",
+                            restval="")  # fmt: skip
+    writer.writeheader()
+    for c in result.candidates:
+        writer.writerow({k: ("" if v is None else repr(v) if isinstance(v, float) else v)
+                         for k, v in c.to_dict().items()})  # fmt: skip
+    return buffer.getvalue()

@@ -1,0 +1,11 @@
+# expect: 11:16: drive.signal.harmonics: the number of harmonics is a whole number such as 5, not 2.5
+name: signal case
+rod_mass: 2.6 g
+slider_mass: 1.4 g
+stroke: 25 um
+contact_force: 1 N
+friction: {dynamic: 0.16, static: 0.176}
+drive:
+  signal:
+    type: fourier
+    harmonics: 2.5
