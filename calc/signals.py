@@ -45,9 +45,8 @@ ComplexArray = NDArray[np.complex128]
 State = tuple[FloatArray, FloatArray, FloatArray]
 
 # Grid points per period of the highest harmonic where a trigonometric signal is searched
-# for the roots of its derivatives: closer roots than that come in pairs where the curve
-# nearly touches the level, and a pair missed changes it by < 0.2 % of its amplitude (the
-# curvature bound (2 pi/64)^2/8).
+# for the crossings of its derivatives; it is refined where a crossing may hide
+# (:func:`find_crossings`), which this spacing keeps rare.
 ROOT_POINTS_PER_HARMONIC = 64
 # Uniform grid points per period of the highest harmonic in the simulator's search grid
 # (which also holds every crossing, so that no phase can be missed): a cubic through the
@@ -265,7 +264,7 @@ class TrigSignal(DriveSignal):
         object.__setattr__(self, "_horner", horner)
         points = ROOT_POINTS_PER_HARMONIC * len(self.coefficients)
         object.__setattr__(self, "_root_grid", np.linspace(0.0, self.period, points + 1))
-        object.__setattr__(self, "_on_grid", {})  # derivatives on it, as they are asked for
+        object.__setattr__(self, "_on_grid", {})  # derivatives there, as they are asked for
 
     @property
     def harmonics(self) -> int:
@@ -315,13 +314,17 @@ class TrigSignal(DriveSignal):
 
     def _roots(self, order: int, level: float) -> FloatArray:
         """Times in (0, T) where the ``order``-th derivative crosses ``level``."""
-        if order not in self._on_grid:
-            self._on_grid[order] = self.derivative(self._root_grid, order)
+        for n in (order, order + 1):  # on the root grid, shared by every level
+            if n not in self._on_grid:
+                self._on_grid[n] = self.derivative(self._root_grid, n)
+        k = np.arange(1, self.harmonics + 1) * (2.0 * math.pi / self.period)
+        curvature = float(np.sum(np.abs(self.coefficients) * k ** (order + 2)))
         return find_crossings(
             lambda t: self.derivative(t, order) - level,
             lambda t: self.derivative(t, order + 1),
             self._root_grid,
-            self._on_grid[order] - level,
+            curvature * (1.0 + 1e-12),
+            (self._on_grid[order] - level, self._on_grid[order + 1]),
         )
 
     @property
@@ -337,23 +340,53 @@ def find_crossings(
     f: Callable[[FloatArray], FloatArray],
     df: Callable[[FloatArray], FloatArray],
     grid: FloatArray,
-    values: FloatArray | None = None,
+    curvature: float,
+    on_grid: tuple[FloatArray, FloatArray] | None = None,
 ) -> FloatArray:
-    """Every sign change of ``f`` between the points of ``grid``, refined to rounding.
+    """Every sign change of ``f`` on ``grid[0] .. grid[-1]``, none missed, refined to rounding.
 
-    Vectorized Newton steps from the secant point, kept inside each bracket by bisection;
-    a root stops being refined once its step is below the rounding of the time.
-    ``values`` are those of ``f`` on the grid, if known.
+    ``curvature`` bounds |f''| everywhere. On an interval of width h starting where f and
+    f' are f_0 and d_0, |f - f_0 - d_0 s| <= curvature s^2/2; so the interval holds no
+    zero if |f_0| > |d_0| h + curvature h^2/2 (checked from both ends), and at most one if
+    |d_0| > curvature h (f is monotone there). Intervals neither test settles are halved,
+    so the grid is refined where f comes close to zero, down to 1e-13 of the span: a
+    crossing that close to a touch is found if f changes sign across it. The single
+    zeros are then refined by Newton steps kept inside their bracket by bisection.
+    ``on_grid`` are f and f' on the grid, if known.
     """
-    values = f(grid) if values is None else values
-    sign = np.sign(values)
-    brackets = np.nonzero(sign[:-1] * sign[1:] < 0)[0]
-    exact = grid[1:-1][values[1:-1] == 0.0]
-    lo, hi = grid[brackets].copy(), grid[brackets + 1].copy()
-    f_lo, f_hi = values[brackets], values[brackets + 1]
+    values, slopes = (f(grid), df(grid)) if on_grid is None else on_grid
+    lo, hi = grid[:-1], grid[1:]
+    f_lo, f_hi, d_lo, d_hi = values[:-1], values[1:], slopes[:-1], slopes[1:]
+    span = float(grid[-1] - grid[0])
+    brackets: list[tuple[FloatArray, FloatArray, FloatArray]] = []
+    exact = [lo[f_lo == 0.0]]
+    for _ in range(64):
+        if not len(lo):
+            break
+        h = hi - lo
+        reach = curvature * h * h / 2.0
+        empty = ((np.abs(f_lo) > np.abs(d_lo) * h + reach) |
+                 (np.abs(f_hi) > np.abs(d_hi) * h + reach))  # fmt: skip
+        single = (
+            (np.abs(d_lo) > curvature * h) | (np.abs(d_hi) > curvature * h) | (h < 1e-13 * span)
+        )
+        change = f_lo * f_hi < 0.0
+        done = empty | single
+        take = done & change & ~empty
+        brackets.append((lo[take], hi[take], f_lo[take]))
+        open_ = ~done
+        lo, hi, f_lo, f_hi, d_lo, d_hi = (v[open_] for v in (lo, hi, f_lo, f_hi, d_lo, d_hi))
+        middle = 0.5 * (lo + hi)
+        f_mid, d_mid = f(middle), df(middle)
+        exact.append(middle[f_mid == 0.0])
+        lo, hi = np.concatenate([lo, middle]), np.concatenate([middle, hi])
+        f_lo, f_hi = np.concatenate([f_lo, f_mid]), np.concatenate([f_mid, f_hi])
+        d_lo, d_hi = np.concatenate([d_lo, d_mid]), np.concatenate([d_mid, d_hi])
+    lo, hi, f_lo = (np.concatenate(parts) for parts in zip(*brackets, strict=True))
+    f_hi = f(hi)
     t = lo - f_lo * (hi - lo) / (f_hi - f_lo)
     active = np.arange(len(t))
-    resolution = 4e-16 * float(grid[-1])
+    resolution = 4e-16 * span
     for _ in range(100):
         if not len(active):
             break
@@ -372,7 +405,8 @@ def find_crossings(
         finished = (value == 0.0) | settled
         t[active] = np.where(value == 0.0, now, step)
         active = active[~finished]
-    return np.sort(np.concatenate([t, exact]))
+    inside = np.concatenate([t, *exact])
+    return np.unique(inside[(inside > grid[0]) & (inside < grid[-1])])
 
 
 def _acceleration_phase(stroke: float, rod_acceleration: float) -> float:

@@ -67,6 +67,9 @@ JUMP = 2
 # this fraction of the steady peak slider speed of v̄∞.
 CONVERGENCE = 1e-9
 MAX_PERIODS = 100_000
+# Once both start-up criteria are met, the periods are followed until converged, but not
+# beyond FOLLOW times p_q (and MIN_FOLLOW periods).
+FOLLOW, MIN_FOLLOW = 10, 1000
 # Relative velocities below this fraction of the rod's peak velocity are contact: far
 # above the rounding of the closed forms (1e-16), far below any physical slip.
 CONTACT = 1e-13
@@ -376,8 +379,11 @@ class Simulator:
         positions: list[float] = []
         k = 0
         while k < periods:
-            if mode is None or self.jump[0]:
-                mode = self._mode_at(self.v_right[0] - v, self.a_right[0])
+            # decided afresh at a start, a jump, or where the slider has reached the rod's
+            # velocity just at the boundary (the event then falls on either side of it)
+            w = self.v_right[0] - v
+            if mode is None or self.jump[0] or abs(w) <= self.contact:
+                mode = self._mode_at(w, self.a_right[0])
             elif mode == STUCK and not (f.a0_minus <= self.a_right[0] <= f.a0_plus):
                 mode = 1 if self.a_right[0] > f.a0_plus else -1
             key = (v, mode)
@@ -828,8 +834,9 @@ def simulate(
     """Simulate a drive signal from rest until the start-up is over.
 
     The periods are simulated until both start-up criteria have been met and the mean
-    velocity has converged to v̄∞ (:attr:`Simulation.converged_period`), and at least
-    ``periods`` of them; at most ``max_periods``.
+    velocity has converged to v̄∞ (:attr:`Simulation.converged_period`), but no further
+    than max(1000, 10 p_q) periods, and at least ``periods`` of them; at most
+    ``max_periods``.
 
     Parameters
     ----------
@@ -886,13 +893,12 @@ def simulate(
             Segments(*(np.concatenate(parts) for parts in zip(*segment_parts, strict=True))),
             steady, periods,
         )  # fmt: skip
-        finished = result.converged_period is not None and (
-            not result.moves
-            or (result.startup_periods("paper") is not None
-                and result.startup_periods("exact") is not None)
-        )  # fmt: skip
-        if finished and done >= wanted:
-            break
+        started = [result.startup_periods(c) for c in ("paper", "exact")]
+        if not result.moves or None not in started:
+            # a slow approach is not followed to 1e-9 for ever: converged_period says
+            longest = max(MIN_FOLLOW, FOLLOW * max(p or 1 for p in started))
+            if (result.converged_period is not None or done >= longest) and done >= wanted:
+                break
         chunk *= 2
     assert result is not None
     return result

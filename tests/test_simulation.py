@@ -1,0 +1,356 @@
+"""calc.simulation: the exact simulation against table 2 (calc.modes), the start-up
+sequences (calc.startup), the phase equations (calc.trajectory), the independent
+reference simulation, and analytic motions with very short phases."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from reference_sim import simulate as reference
+from strategies import motors, qs, slip_kappas, stick_kappas
+
+from calc.modes import Mode, indicators
+from calc.signals import (
+    PiecewiseSignal,
+    TrigSignal,
+    fourier_signal,
+    ideal_signal,
+    pullback_signal,
+    two_sine_signal,
+)
+from calc.simulation import (
+    Friction,
+    Simulator,
+    discrete_dwell,
+    periodic_motion,
+    simulate,
+    simulate_motor,
+)
+from calc.startup import continuous_cycle, mean_velocities, velocity_sequences
+from calc.trajectory import ideal_trajectory
+
+# The simulation is exact to rounding (1e-15); the contract is 1e-9 relative, far above
+# what the accumulated rounding of a few hundred periods of parabolas can reach.
+REL = 1e-9
+PAPER = (123.9877257142857, -123.9877257142857, 112.7161142857143, -112.7161142857143)
+
+
+def _setup(motor, mode: Mode, stick: float, slip: float, direction: str):  # type: ignore[no-untyped-def]
+    acc = motor.accelerations(direction)
+    a_r = (slip if mode.slip_slip else stick) * float(acc.a0_plus)
+    signal = ideal_signal(mode, float(motor.stroke), a_r, float(acc.ad_plus), float(acc.ad_minus))
+    return acc, a_r, signal
+
+
+def _clear_of_the_threshold(mode: Mode, motor, a_r, acc, q: float, last: int) -> bool:  # type: ignore[no-untyped-def]
+    """False where a period's mean meets q·v̄∞ to within rounding, so that either p_q is
+    right: there, the closed form and the simulation may honestly differ by one."""
+    if not mode.continuous:
+        return True
+    slider = acc.ad_plus if mode.slip_slip else a_r
+    cycle = continuous_cycle(motor.stroke, a_r, slider, acc.ad_minus)
+    p = np.arange(1, last + 2)
+    limit = float(cycle.steady_mean)
+    return all(
+        bool(np.all(np.abs(mean_velocities(p, cycle, c) - q * limit) > 1e-9 * limit))
+        for c in ("paper", "exact")
+    )
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@pytest.mark.parametrize("direction", ["positive", "negative"])
+@settings(max_examples=30, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas, q=qs)
+def test_ideal_signals_give_table_2(mode: Mode, direction: str, motor, stick, slip, q) -> None:  # type: ignore[no-untyped-def]
+    acc, a_r, signal = _setup(motor, mode, stick, slip, direction)
+    result = simulate(signal, acc, q=q)
+    for criterion in ("paper", "exact"):
+        table = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, criterion)  # type: ignore[arg-type]
+        assert result.period == pytest.approx(float(table.period), rel=1e-12)
+        assert result.velocity == pytest.approx(float(table.velocity), rel=REL)
+        assert result.steady.step == pytest.approx(float(table.step), rel=REL)
+        assert result.smoothness == pytest.approx(float(table.smoothness), rel=REL)
+        simulated = result.startup_periods(criterion)  # type: ignore[arg-type]
+        assert simulated is not None
+        if _clear_of_the_threshold(
+            mode, motor, a_r, acc, q, max(simulated, int(table.startup_periods))
+        ):
+            assert simulated == int(table.startup_periods), criterion
+            assert result.startup_time(criterion) == pytest.approx(float(table.startup_time))  # type: ignore[arg-type]
+    assert result.observed_mode is mode
+
+
+@pytest.mark.parametrize("mode", [Mode.CONTINUOUS_STICK_SLIP, Mode.CONTINUOUS_SLIP_SLIP])
+@settings(max_examples=25, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas)
+def test_periods_follow_the_paper_sequences(mode: Mode, motor, stick, slip) -> None:  # type: ignore[no-untyped-def]
+    """v_min,p and v_max,p of eqs. (55)-(56), iterated period by period."""
+    acc, a_r, signal = _setup(motor, mode, stick, slip, "positive")
+    result = simulate(signal, acc, periods=12)
+    slider = acc.ad_plus if mode.slip_slip else a_r
+    v_min, v_max = velocity_sequences(12, motor.stroke, a_r, slider, acc.ad_minus)
+    scale = float(np.max(v_max))
+    np.testing.assert_allclose(result.stats.v_min[:12], v_min, rtol=0, atol=REL * scale)
+    np.testing.assert_allclose(result.stats.v_max[:12], v_max, rtol=0, atol=REL * scale)
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@settings(max_examples=20, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas)
+def test_periods_follow_the_reference_simulation(mode: Mode, motor, stick, slip) -> None:  # type: ignore[no-untyped-def]
+    acc, a_r, signal = _setup(motor, mode, stick, slip, "positive")
+    result = simulate(signal, acc, periods=6)
+    periods = reference(str(mode), float(motor.stroke), a_r, acc, 6)
+    for i, period in enumerate(periods):
+        scale = max(abs(period.v_max), abs(period.v_min))
+        assert result.stats.displacement[i] == pytest.approx(period.displacement, rel=REL)
+        assert result.stats.v_max[i] == pytest.approx(period.v_max, rel=REL)
+        assert result.stats.v_min[i] == pytest.approx(period.v_min, abs=REL * scale)
+        assert result.period == pytest.approx(period.duration, rel=1e-12)
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@settings(max_examples=15, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas)
+def test_motion_is_that_of_the_phase_equations(mode: Mode, motor, stick, slip) -> None:  # type: ignore[no-untyped-def]
+    """Sampled at the times of calc.trajectory.ideal_trajectory, away from the events
+    (where a sample may fall on either side of the event within rounding)."""
+    acc, a_r, signal = _setup(motor, mode, stick, slip, "positive")
+    count = 4
+    path = ideal_trajectory(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, count)
+    result = simulate(signal, acc, periods=count)
+    mine = result.sample(path.time)
+    seg = result.segments
+    events = np.concatenate([seg.period * result.period + seg.start, [count * result.period]])
+    gap = np.min(np.abs(path.time[:, None] - events[None, :]), axis=1)
+    clear = gap > 1e-9 * result.period
+    assert clear.mean() > 0.9
+    x_scale = float(np.max(np.abs(path.slider_position)))
+    v_scale = float(np.max(np.abs(path.slider_velocity)))
+    a_scale = float(np.max(np.abs(path.slider_acceleration)))
+    scales = {
+        "rod_position": motor.stroke, "slider_position": x_scale, "rod_velocity": v_scale,
+        "slider_velocity": v_scale, "rod_acceleration": a_scale, "slider_acceleration": a_scale,
+    }  # fmt: skip
+    for name, scale in scales.items():
+        np.testing.assert_allclose(
+            getattr(mine, name)[clear], getattr(path, name)[clear], rtol=0, atol=REL * scale,
+            err_msg=name,
+        )  # fmt: skip
+    np.testing.assert_array_equal(mine.stuck[clear], path.stuck[clear])
+    np.testing.assert_allclose(mine.pullbacks, path.pullbacks, rtol=1e-12)
+    assert mine.mode is mode
+    assert mine.period == pytest.approx(path.period, rel=1e-12)
+
+
+def _check_segments(result, dense: int = 200) -> None:  # type: ignore[no-untyped-def]
+    """Every phase of the simulated motion obeys eq. (3) on a grid far finer than the
+    simulator's: a sliding phase keeps the sign of its relative velocity, a stuck one its
+    rod acceleration within [a0-, a0+]; and the slider's motion is continuous."""
+    f = result.friction
+    seg = result.segments
+    v_scale = float(np.max(np.abs(result.signal.evaluate(np.linspace(0, result.period, 999))[1])))
+    long = seg.end - seg.start > 2e-9 * result.period
+    fraction = np.linspace(0.0, 1.0, dense)[1:-1]
+    inner = seg.start[long, None] + (seg.end - seg.start)[long, None] * fraction[None, :]
+    _, v_rod, a_rod = result.signal.evaluate(inner.ravel())
+    v_rod, a_rod = v_rod.reshape(inner.shape), a_rod.reshape(inner.shape)
+    stuck = seg.stuck[long]
+    held = a_rod[stuck]
+    assert np.all(held <= f.a0_plus * (1 + 1e-9))
+    assert np.all(held >= f.a0_minus * (1 + 1e-9))
+    slide = seg.acceleration[long][~stuck, None]
+    v_slider = seg.velocity[long][~stuck, None] + slide * (
+        inner[~stuck] - seg.start[long][~stuck, None]
+    )
+    w = np.sign(slide) * (v_rod[~stuck] - v_slider)
+    assert np.all(w > -1e-12 * v_scale), "a sliding phase crosses zero relative velocity"
+    # continuity from one phase to the next (in the same period, or across a boundary)
+    starts = seg.period * result.period + seg.start
+    before = result.sample(starts[1:] - 1e-12 * result.period)
+    after = result.sample(starts[1:])
+    np.testing.assert_allclose(before.slider_velocity, after.slider_velocity, atol=1e-9 * v_scale)
+
+
+SIGNALS = {
+    "fourier-5": lambda m: fourier_signal(
+        ideal_signal(m, 25e-6, 2.2 * PAPER[0], *PAPER[2:]), 5, 25e-6
+    ),
+    "fourier-20": lambda m: fourier_signal(
+        ideal_signal(m, 25e-6, 0.7 * PAPER[0], *PAPER[2:]), 20, 25e-6
+    ),
+    "pullback": lambda m: pullback_signal(m, 25e-6, 0.9 * PAPER[0], 30e-6),
+}
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@pytest.mark.parametrize("name", list(SIGNALS))
+def test_no_phase_is_missed(mode: Mode, name: str) -> None:
+    result = simulate(SIGNALS[name](mode), PAPER, periods=6)
+    _check_segments(result)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    motor=motors(),
+    ratio=st.floats(0.05, 3.0),
+    phase=st.floats(-math.pi, math.pi),
+    drive=st.floats(0.1, 100.0),
+)
+def test_no_phase_is_missed_for_two_sines(motor, ratio, phase, drive) -> None:  # type: ignore[no-untyped-def]
+    """Two-sine signals whose peak rod acceleration is 0.1 to 100 times a0+."""
+    stroke, a0 = float(motor.stroke), float(motor.accelerations().a0_plus)
+    frequency = math.sqrt(drive * a0 / stroke) / (2.0 * math.pi)
+    signal = two_sine_signal(stroke, frequency, ratio, phase)
+    _check_segments(simulate(signal, motor.accelerations(), periods=4))
+
+
+@pytest.mark.parametrize("excess", [1e-3, 1e-6, 1e-9])
+def test_a_break_away_far_shorter_than_the_grid(excess: float) -> None:
+    """x_R = A (1 - cos wt) with A w^2 = a0+ (1 + excess): stiction fails only for
+    |t| < acos(1/(1 + excess))/w around t = 0 (mod T), 7e-6 T for 1e-9, against a search
+    grid of T/16; the slider must break away at the analytic instant."""
+    amplitude = 12.5e-6
+    omega = math.sqrt(PAPER[0] * (1 + excess) / amplitude)
+    signal = TrigSignal(2 * math.pi / omega, amplitude, np.array([-amplitude + 0j]))
+    result = simulate(signal, PAPER, periods=2)
+    seg = result.segments
+    window = math.acos(1.0 / (1.0 + excess)) / omega
+    first_stick = int(np.flatnonzero(seg.stuck)[0])
+    # the slider sticks after its first slip, then breaks away where a_R passes a0+ again
+    breaks = seg.end[first_stick + 2]  # stuck, slides back, stuck again up to here
+    assert seg.stuck[first_stick + 2]
+    assert breaks == pytest.approx(signal.period - window, abs=1e-12 * signal.period)
+    assert not seg.stuck[first_stick + 3]
+
+
+def test_a_pulse_a_ten_millionth_of_the_period() -> None:
+    """A rod at rest kicked by +A then -A for delta each: the slider breaks away, is
+    overtaken and slides back, then slides to rest; every phase in closed form."""
+    a0p, _, adp, adm = PAPER
+    big, delta, t1 = 50.0 * a0p, 2.0**-23, 0.25  # 1.2e-7 s in 1 s, sums exact in binary
+    starts = np.array([0.0, t1, t1 + delta, t1 + 2 * delta])
+    position = np.array([0.0, 0.0, 0.5 * big * delta**2, big * delta**2])
+    signal = PiecewiseSignal(1.0, starts, position, np.array([0.0, 0.0, big * delta, 0.0]),
+                             np.array([0.0, big, -big, 0.0]))  # fmt: skip
+    result = simulate(signal, PAPER, periods=1)
+    # the slider: a_d+ until the rod (at -A after its peak) comes back to its velocity
+    meet = (big - adp) * delta / (big + adp)  # after the peak
+    v_meet = adp * (delta + meet)
+    travel = 0.5 * adp * (delta + meet) ** 2
+    # then a_d- (the rod decelerates harder than stiction allows) until it stops
+    stop = -v_meet / adm
+    travel += v_meet * stop + 0.5 * adm * stop**2
+    assert result.stats.displacement[0] == pytest.approx(travel, rel=1e-12)
+    first = result.segments.period == 0
+    sliding = result.segments.start[first & ~result.segments.stuck]
+    np.testing.assert_allclose(sliding, [t1, t1 + delta + meet], rtol=1e-12)
+    assert result.segments.end[first & ~result.segments.stuck][-1] == pytest.approx(
+        t1 + delta + meet + stop, rel=1e-12
+    )
+
+
+@pytest.mark.parametrize("kappa", [1.5, 4.0, 12.0])
+def test_converged_is_where_the_closed_form_sequence_is_within_1e_9(kappa: float) -> None:
+    mode, (a0p, _, adp, adm) = Mode.CONTINUOUS_SLIP_SLIP, PAPER
+    result = simulate(ideal_signal(mode, 25e-6, kappa * a0p, adp, adm), PAPER)
+    cycle = continuous_cycle(25e-6, kappa * a0p, adp, adm)
+    p = np.arange(1, 5000)
+    off = np.abs(mean_velocities(p, cycle, "exact") - cycle.steady_mean)
+    expected = int(np.flatnonzero(off > 1e-9 * result.steady.v_max)[-1]) + 2
+    assert result.converged_period == expected
+
+
+def test_a_slow_start_up_is_not_followed_for_ever() -> None:
+    """r = 0.991 at kappa = 200: 1e-9 takes 2281 periods, p_0.5 about 80; the periods
+    are followed to max(1000, 10 p_q), not to convergence."""
+    mode, (a0p, _, adp, adm) = Mode.CONTINUOUS_SLIP_SLIP, PAPER
+    result = simulate(ideal_signal(mode, 25e-6, 200 * a0p, adp, adm), PAPER, q=0.5)
+    assert result.converged_period is None
+    assert 1000 <= result.simulated_periods < 2100
+    table = indicators(mode, 25e-6, 200 * a0p, adp, adm, q=0.5)
+    assert result.startup_periods() == int(table.startup_periods)
+    assert result.velocity == pytest.approx(float(table.velocity), rel=REL)
+
+
+def test_repeated_periods_are_copied_exactly() -> None:
+    signal = SIGNALS["fourier-5"](Mode.CONTINUOUS_SLIP_SLIP)
+    simulator = Simulator(signal, PAPER)
+    copied = simulator.run(300)
+    computed = simulator.run(300, repeat=False)
+    for a, b in zip(copied[0], computed[0], strict=True):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_allclose(copied[1].position, computed[1].position, rtol=1e-12)
+    np.testing.assert_array_equal(copied[1].start, computed[1].start)
+    assert copied[2][:2] == computed[2][:2]
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+def test_the_fixed_point_is_where_the_periods_go(mode: Mode) -> None:
+    signal = SIGNALS["fourier-5"](mode)
+    stats = Simulator(signal, PAPER).run(2000, record=False)[0]
+    steady = periodic_motion(signal, PAPER)
+    assert stats.displacement[-1] == pytest.approx(steady.step, rel=REL)
+    assert stats.start_velocity[-1] == pytest.approx(steady.start_velocity, abs=REL * 0.1)
+
+
+def test_a_finite_pullback_approaches_the_ideal_signal() -> None:
+    mode = Mode.DISCRETE_STICK_SLIP
+    ideal = simulate(ideal_signal(mode, 25e-6, PAPER[0], *PAPER[2:]), PAPER)
+    errors = []
+    for pullback in (1e-5, 1e-6, 1e-7):
+        dwell = discrete_dwell(mode, 25e-6, PAPER[0], pullback, PAPER)
+        result = simulate(pullback_signal(mode, 25e-6, PAPER[0], pullback, dwell), PAPER)
+        # the discrete signal rests until the slider stops: each period starts at rest
+        assert result.stats.start_velocity[-1] == pytest.approx(0.0, abs=1e-12)
+        assert result.steady.v_min == pytest.approx(0.0, abs=1e-12)
+        errors.append(abs(result.velocity / ideal.velocity - 1.0))
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 1e-3
+
+
+def test_a_discrete_dwell_cut_short_leaves_the_slider_moving() -> None:
+    mode = Mode.DISCRETE_SLIP_SLIP
+    dwell = discrete_dwell(mode, 25e-6, 2 * PAPER[0], 20e-6, PAPER)
+    assert dwell > 0
+    short = pullback_signal(mode, 25e-6, 2 * PAPER[0], 20e-6, 0.5 * dwell)
+    assert Simulator(short, PAPER).run(1)[2][0] > 0.0
+
+
+def test_negative_direction_is_the_mirror_image(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    tilted = paper_motor.replace(orientation="20 deg")
+    signal = ideal_signal(Mode.CONTINUOUS_STICK_SLIP, 25e-6, 60.0, 50.0, -100.0)
+    up = simulate_motor(tilted, signal, "positive")
+    down = simulate_motor(tilted, signal, "negative")
+    mirrored = simulate(signal, tilted.replace(orientation="-20 deg").accelerations())
+    assert down.velocity == pytest.approx(mirrored.velocity, rel=1e-12)
+    assert down.velocity > up.velocity > 0  # downhill is faster, in the frame of travel
+
+
+def test_a_symmetric_signal_makes_no_headway() -> None:
+    signal = TrigSignal(1e-3, 12.5e-6, np.array([-12.5e-6 + 0j]))
+    result = simulate(signal, (500.0, -500.0, 400.0, -400.0))
+    assert not result.moves
+    assert result.velocity == 0.0
+    assert result.startup_periods() is None
+    assert result.smoothness == 0.0
+
+
+def test_friction_must_be_ordered() -> None:
+    with pytest.raises(ValueError, match="a0\\+ >= ad\\+ > 0"):
+        Friction.of((1.0, -1.0, 2.0, -1.0))
+
+
+def test_trajectory_draws_both_sides_of_every_event() -> None:
+    result = simulate(ideal_signal(Mode.CONTINUOUS_STICK_SLIP, 25e-6, PAPER[0], *PAPER[2:]), PAPER)
+    path = result.trajectory(3, samples_per_period=50)
+    assert np.all(np.diff(path.time) > 0)
+    assert path.time[-1] < 3 * result.period
+    jump = np.searchsorted(path.time, path.pullbacks[0])
+    assert path.rod_position[jump - 1] == pytest.approx(25e-6, rel=1e-6)
+    assert path.rod_position[jump] == 0.0
+    assert len(path.pullbacks) == 3
