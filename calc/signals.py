@@ -52,6 +52,9 @@ ROOT_POINTS_PER_HARMONIC = 64
 # (which also holds every crossing, so that no phase can be missed): a cubic through the
 # ends of such an interval starts the root refinement within about 1e-5 of the root.
 SEARCH_POINTS_PER_HARMONIC = 16
+# A step in x_R or x_R' smaller than this fraction of the signal's range is rounding (the
+# pieces of a short pull-back meet to 1e-12 only), not a jump.
+JUMP_TOLERANCE = 1e-9
 
 
 class DriveSignal(ABC):
@@ -116,10 +119,9 @@ class DriveSignal(ABC):
         """Breakpoints where x_R jumps: the pull-backs, with infinite rod velocity."""
         x_after = self.evaluate(self.breakpoints)[0]
         x_before = self.left_state()[0]
-        size = np.abs(
-            np.concatenate([x_after, x_before, self.evaluate(np.linspace(0.0, self.period, 65))[0]])
-        )
-        jumped: FloatArray = self.breakpoints[np.abs(x_after - x_before) > 1e-12 * np.max(size)]
+        sampled = self.evaluate(np.linspace(0.0, self.period, 65))[0]
+        size = float(np.max(np.abs(np.concatenate([x_after, x_before, sampled]))))
+        jumped: FloatArray = self.breakpoints[np.abs(x_after - x_before) > JUMP_TOLERANCE * size]
         return jumped
 
     def peak_acceleration(self) -> float:
@@ -682,6 +684,10 @@ def two_sine_signal(
     )  # fmt: skip
 
 
+# A period computed from kappa = 1 may give back a_R a rounding above a_0^+.
+EDGE = 1e-12
+
+
 def ideal_rod_acceleration(
     mode: Mode, period: float, stroke: float, a0_plus: float, ad_plus: float, ad_minus: float
 ) -> float:
@@ -704,14 +710,16 @@ def ideal_rod_acceleration(
     if mode is Mode.DISCRETE_STICK_SLIP:
         beta = period / math.sqrt(2.0 * stroke)
         discriminant = beta * beta + 4.0 / ad_minus
-        if discriminant < 0.0:
+        if discriminant < -EDGE * beta * beta:  # below the shortest period of eq. (19)
             return math.nan
+        discriminant = max(discriminant, 0.0)
         # 1/s + s/|a_d^-| = beta for s = sqrt(a_R): the roots multiply to |a_d^-|
         small = 2.0 / (beta + math.sqrt(discriminant))
         roots = [(-ad_minus / small) ** 2, small * small]
-        admissible = [a for a in roots if a <= a0_plus]
+        admissible = [min(a, a0_plus) for a in roots if a <= a0_plus * (1.0 + EDGE)]
         return admissible[0] if admissible else math.nan
     dwell = (1.0 - ad_plus / ad_minus) if mode is Mode.DISCRETE_SLIP_SLIP else 1.0
     a_r = 2.0 * stroke * dwell * dwell / (period * period)
-    inside = a_r > a0_plus if mode.slip_slip else a_r <= a0_plus
-    return a_r if inside else math.nan
+    if mode.slip_slip:
+        return a_r if a_r > a0_plus else math.nan
+    return min(a_r, a0_plus) if a_r <= a0_plus * (1.0 + EDGE) else math.nan

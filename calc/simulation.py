@@ -51,7 +51,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from calc.accelerations import Accelerations
 from calc.modes import Mode
-from calc.signals import DriveSignal, pullback_signal
+from calc.signals import JUMP_TOLERANCE, DriveSignal, pullback_signal
 from calc.startup import Criterion
 from calc.trajectory import Trajectory
 
@@ -224,8 +224,8 @@ class Simulator:
         x_left[0], v_left[0], a_left[0] = x_right[0], v_right[0], a_right[0]
         self.v_scale = max(float(np.max(np.abs(v_right))), float(np.max(np.abs(v_left))), 1e-300)
         x_scale = max(float(np.max(np.abs(x_right))), 1e-300)
-        jump = (np.abs(x_right - x_left) > 1e-12 * x_scale) | (
-            np.abs(v_right - v_left) > 1e-12 * self.v_scale
+        jump = (np.abs(x_right - x_left) > JUMP_TOLERANCE * x_scale) | (
+            np.abs(v_right - v_left) > JUMP_TOLERANCE * self.v_scale
         )
         jump[0] = jump[last] = bool(jump[last])
         self.last = last

@@ -1,0 +1,243 @@
+"""calc.signals: the drive signals against quadrature, finite differences, table 2 and
+their own definitions (stroke, rest at the start, pull-back time, two-sine form)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import quad
+from strategies import motors, slip_kappas, stick_kappas
+
+from calc.modes import Mode, indicators
+from calc.signals import (
+    DriveSignal,
+    TrigSignal,
+    find_crossings,
+    fourier_signal,
+    ideal_rod_acceleration,
+    ideal_signal,
+    pullback_acceleration,
+    pullback_signal,
+    two_sine_signal,
+)
+
+PAPER = (123.9877257142857, -123.9877257142857, 112.7161142857143, -112.7161142857143)
+STROKE = 25e-6
+
+
+def _ideal(mode: Mode, kappa: float = 1.7) -> DriveSignal:
+    kappa = min(kappa, 1.0) if not mode.slip_slip else max(kappa, 1.1)
+    return ideal_signal(mode, STROKE, kappa * PAPER[0], *PAPER[2:])
+
+
+SIGNALS = {
+    **{f"ideal {m}": (lambda m=m: _ideal(m)) for m in Mode},
+    "pullback": lambda: pullback_signal(Mode.DISCRETE_SLIP_SLIP, STROKE, 300.0, 40e-6, 200e-6),
+    "fourier": lambda: fourier_signal(_ideal(Mode.DISCRETE_STICK_SLIP), 7, STROKE),
+    "two-sine": lambda: two_sine_signal(STROKE, 1500.0, 0.4, 2.0),
+}
+
+
+@pytest.mark.parametrize("name", list(SIGNALS))
+def test_derivatives_are_those_of_the_position(name: str) -> None:
+    """Central differences of x_R and x_R' away from the breakpoints; the scalar calls of
+    the simulator agree with the vectorized ones."""
+    signal = SIGNALS[name]()
+    t = np.linspace(0.013, 0.987, 37) * signal.period
+    t = t[np.min(np.abs(t[:, None] - signal.breakpoints[None, :]), axis=1) > 1e-3 * signal.period]
+    h = 1e-7 * signal.period
+    x, v, a = signal.evaluate(t)
+    v_scale, a_scale = np.max(np.abs(v)), np.max(np.abs(a))
+    # central differences: truncation h^2 x'''/6 and rounding eps x/h, both < 1e-6 here
+    np.testing.assert_allclose((signal.evaluate(t + h)[0] - signal.evaluate(t - h)[0]) / (2 * h), v,
+                               atol=1e-6 * v_scale)  # fmt: skip
+    np.testing.assert_allclose((signal.evaluate(t + h)[1] - signal.evaluate(t - h)[1]) / (2 * h), a,
+                               atol=1e-6 * a_scale)  # fmt: skip
+    pieces = np.searchsorted(signal.breakpoints, t, side="right") - 1
+    for tau, piece, xi, vi, ai in zip(t, pieces, x, v, a, strict=True):
+        sx, sv, sa = signal.state_in(float(tau), int(piece))
+        mv, ma = signal.motion_in(float(tau), int(piece))
+        assert (sx, sv, sa) == pytest.approx((xi, vi, ai), rel=1e-12, abs=1e-15 * a_scale)
+        assert (mv, ma) == pytest.approx((sv, sa), rel=1e-12, abs=1e-15 * a_scale)
+
+
+@pytest.mark.parametrize("name", list(SIGNALS))
+def test_every_signal_starts_at_rest_within_the_stroke(name: str) -> None:
+    signal = SIGNALS[name]()
+    x, v, _ = signal.evaluate(np.linspace(0.0, signal.period, 20001))
+    x = np.concatenate([x, signal.left_state()[0]])  # the ends of the pieces, before a jump
+    assert float(signal.evaluate(0.0)[0]) == pytest.approx(0.0, abs=1e-15 * STROKE)
+    assert float(signal.evaluate(0.0)[1]) == pytest.approx(0.0, abs=1e-9 * np.max(np.abs(v)))
+    assert np.min(x) >= -1e-15 * STROKE
+    assert np.max(x) <= STROKE * (1 + 1e-12)
+    assert np.max(x) == pytest.approx(STROKE, rel=1e-6)  # the whole stroke is used
+    description = signal.describe()
+    assert description["type"] == signal.kind
+    assert description["period"] == signal.period
+
+
+@pytest.mark.parametrize("name", ["pullback", *(f"ideal {m}" for m in Mode)])
+def test_fourier_coefficients_are_the_integrals(name: str) -> None:
+    signal = SIGNALS[name]()
+    c0, c = signal.fourier_coefficients(6)  # type: ignore[attr-defined]
+    period = signal.period
+    points = list(signal.breakpoints[1:])
+
+    def integral(g) -> float:  # type: ignore[no-untyped-def]
+        return float(quad(g, 0.0, period, points=points, limit=400, epsabs=1e-22)[0]) / period
+
+    assert c0 == pytest.approx(integral(lambda t: signal.evaluate(t)[0]), rel=1e-12)
+    for k in range(1, 7):
+        w = 2 * math.pi * k / period
+        re = integral(lambda t, w=w: float(signal.evaluate(t)[0]) * math.cos(w * t))
+        im = integral(lambda t, w=w: -float(signal.evaluate(t)[0]) * math.sin(w * t))
+        # quad to 1e-22 m on coefficients of order 1e-6 m: 1e-13 of the stroke
+        assert abs(c[k - 1] - complex(re, im)) < 1e-13 * STROKE
+
+
+def test_the_fourier_series_converges_to_the_ideal_signal() -> None:
+    """Away from the pull-back the truncated series approaches the parabola (the scaling
+    into the stroke shrinks as the overshoot settles to Gibbs' 9 %)."""
+    ideal = _ideal(Mode.CONTINUOUS_SLIP_SLIP)
+    t = np.linspace(0.2, 0.8, 61) * ideal.period
+    errors = []
+    for n in (4, 16, 64):
+        c0, c = ideal.fourier_coefficients(n)
+        k = np.arange(1, n + 1)
+        series = c0 + (np.exp(2j * math.pi * np.outer(t, k) / ideal.period) @ (2 * c)).real
+        errors.append(np.max(np.abs(series - ideal.evaluate(t)[0])))
+        assert fourier_signal(ideal, n, STROKE).highest_frequency == pytest.approx(n / ideal.period)
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 1e-2 * STROKE
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@settings(max_examples=30, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas)
+def test_ideal_signals_have_the_periods_of_table_2(mode: Mode, motor, stick, slip) -> None:  # type: ignore[no-untyped-def]
+    acc = motor.accelerations()
+    a0p, adp, adm = float(acc.a0_plus), float(acc.ad_plus), float(acc.ad_minus)
+    a_r = (slip if mode.slip_slip else stick) * a0p
+    signal = ideal_signal(mode, float(motor.stroke), a_r, adp, adm)
+    period = float(indicators(mode, motor.stroke, a_r, adp, adm).period)
+    assert signal.period == pytest.approx(period, rel=1e-12)
+    dt1 = math.sqrt(2 * motor.stroke / a_r)  # eq. (13)
+    assert signal.left_state()[0][-1 if not mode.continuous else 0] == pytest.approx(motor.stroke)
+    np.testing.assert_allclose(signal.jumps(), [0.0] if mode.continuous else [dt1], rtol=1e-12)
+    # and the period gives back the rod acceleration, within the mode's kappa range
+    back = ideal_rod_acceleration(mode, signal.period, float(motor.stroke), a0p, adp, adm)
+    if mode is Mode.DISCRETE_STICK_SLIP:  # two kappas may share a period: the faster one
+        # where they meet (the shortest period of eq. 19, a double root) T fixes a_R only
+        # to the square root of its rounding, 1e-8
+        assert back >= a_r * (1 - 1e-7)
+        assert back <= a0p * (1 + 1e-12)
+        again = ideal_signal(mode, float(motor.stroke), back, adp, adm)
+        assert again.period == pytest.approx(signal.period, rel=1e-9)
+    else:
+        assert back == pytest.approx(a_r, rel=1e-9)
+
+
+def test_a_period_no_ideal_signal_of_the_mode_has() -> None:
+    a0p, _, adp, adm = PAPER
+    t1 = math.sqrt(2 * STROKE / a0p)  # continuous, kappa = 1
+    assert math.isnan(
+        ideal_rod_acceleration(Mode.CONTINUOUS_SLIP_SLIP, 1.01 * t1, STROKE, a0p, adp, adm)
+    )
+    assert math.isnan(
+        ideal_rod_acceleration(Mode.CONTINUOUS_STICK_SLIP, 0.99 * t1, STROKE, a0p, adp, adm)
+    )
+    shortest = 2 * math.sqrt(-2 * STROKE / adm)  # eq. (19) at a_R = -a_d^-
+    assert math.isnan(
+        ideal_rod_acceleration(Mode.DISCRETE_STICK_SLIP, 0.99 * shortest, STROKE, a0p, adp, adm)
+    )
+
+
+@settings(max_examples=50, deadline=None)
+@given(a_r=st.floats(1.0, 1e5), share=st.floats(1e-4, 0.9))
+def test_a_pullback_takes_its_time_within_the_stroke(a_r: float, share: float) -> None:
+    """The pull-back brakes, turns at x_R,max, returns and stops at 0 in pullback_time,
+    with one acceleration magnitude, position and velocity continuous."""
+    pullback = share * math.sqrt(2 * STROKE / a_r)
+    signal = pullback_signal(Mode.CONTINUOUS_STICK_SLIP, STROKE, a_r, pullback)
+    big = pullback_acceleration(STROKE, a_r, pullback)
+    assert signal.period - signal.breakpoints[1] == pytest.approx(pullback, rel=1e-12)
+    np.testing.assert_allclose(np.abs(signal.acceleration[1:]), big, rtol=1e-12)
+    x_before, v_before, _ = signal.left_state()
+    x_after, v_after, _ = signal.evaluate(signal.breakpoints)
+    np.testing.assert_allclose(x_before, x_after, atol=1e-12 * STROKE)
+    np.testing.assert_allclose(
+        v_before, v_after, atol=1e-9 * float(np.max(np.abs(signal.velocity)))
+    )
+    turn = signal.breakpoints[1] + signal.velocity[1] / big  # where x_R' = 0
+    assert float(signal.evaluate(turn)[0]) == pytest.approx(STROKE, rel=1e-12)
+    assert len(signal.jumps()) == 0
+
+
+def test_a_discrete_pullback_rests_afterwards() -> None:
+    signal = pullback_signal(Mode.DISCRETE_STICK_SLIP, STROKE, 100.0, 20e-6, dwell=300e-6)
+    active = pullback_signal(Mode.DISCRETE_STICK_SLIP, STROKE, 100.0, 20e-6).period
+    assert signal.period == pytest.approx(active + 300e-6, rel=1e-12)
+    x, v, a = signal.evaluate(np.linspace(active, signal.period, 11))
+    assert np.all(x == 0.0)
+    assert np.all(v == 0.0)
+    assert np.all(a == 0.0)
+    with pytest.raises(ValueError, match="positive"):
+        pullback_acceleration(STROKE, 100.0, 0.0)
+
+
+@settings(max_examples=40, deadline=None)
+@given(ratio=st.floats(0.01, 5.0), phase=st.floats(-math.pi, math.pi), f=st.floats(10.0, 1e5))
+def test_two_sines_are_what_they_say(ratio: float, phase: float, f: float) -> None:
+    """x_R = A1 sin(wt') + A2 sin(2wt' + phi) + c with t' = t + t0: C_1 = -i A1 e^{iwt0},
+    C_2 = -i A2 e^{i phi} e^{2iwt0}, so C_2/C_1^2 = i (A2/A1^2) e^{i phi}."""
+    signal = two_sine_signal(STROKE, f, ratio, phase)
+    c1, c2 = signal.coefficients
+    a1 = signal.parameters["amplitude"]
+    assert abs(c1) == pytest.approx(a1, rel=1e-12)
+    assert abs(c2) == pytest.approx(ratio * a1, rel=1e-12)
+    turn = c2 / c1**2 / (1j * abs(c2) / abs(c1) ** 2)
+    assert cmath_phase(turn) == pytest.approx(math.remainder(phase, 2 * math.pi), abs=1e-9)
+    x = signal.evaluate(np.linspace(0.0, signal.period, 40001))[0]
+    assert np.max(x) - np.min(x) == pytest.approx(STROKE, rel=1e-8)
+    assert signal.highest_frequency == pytest.approx(2 * f)
+
+
+def cmath_phase(z: complex) -> float:
+    return math.atan2(z.imag, z.real)
+
+
+def test_a_two_sine_signal_must_fit_the_stroke() -> None:
+    fits = two_sine_signal(STROKE, 1000.0, 0.5, math.pi, amplitude=5e-6)
+    x = fits.evaluate(np.linspace(0.0, fits.period, 20001))[0]
+    assert np.max(x) == pytest.approx(5e-6 * 3 * math.sqrt(3) / 4 * 2, rel=1e-6)  # 2.598 A1
+    with pytest.raises(
+        ValueError, match=r"spans 25\.98.* um peak to peak.*largest A_1 that fits is 9\.62"
+    ):
+        two_sine_signal(STROKE, 1000.0, 0.5, math.pi, amplitude=10e-6)
+
+
+def test_crossings_close_to_a_touch_are_found() -> None:
+    """cos has crossings of 1 - eps at +-acos(1 - eps), 2.8e-5 apart for eps = 1e-10,
+    against a grid spacing of 0.1: the interval bound must split down to them."""
+    grid = np.linspace(-1.0, 1.0, 21)
+    for eps in (1e-2, 1e-6, 1e-10):
+        level = 1 - eps
+        found = find_crossings(lambda t, c=level: np.cos(t) - c, lambda t: -np.sin(t), grid, 1.0)
+        np.testing.assert_allclose(found, [-math.acos(1 - eps), math.acos(1 - eps)], rtol=1e-6)
+    assert len(find_crossings(lambda t: np.cos(t) - 1.01, lambda t: -np.sin(t), grid, 1.0)) == 0
+
+
+def test_peak_acceleration_and_crossings_of_a_trig_signal() -> None:
+    signal = TrigSignal(1.0, 1.0, np.array([-1.0 + 0j, 0.1j]))  # 1 - cos(wt) - 0.1 sin(2wt)
+    t = np.linspace(0.0, 1.0, 200001)
+    a = signal.evaluate(t)[2]
+    assert signal.peak_acceleration() == pytest.approx(np.max(np.abs(a)), rel=1e-9)
+    level = 0.3 * float(np.max(a))
+    found = signal.acceleration_crossings(level)
+    sampled = t[1:][np.diff(np.sign(a - level)) != 0]
+    np.testing.assert_allclose(found, sampled, atol=2e-5)
+    assert signal.jumps().size == 0
