@@ -672,9 +672,9 @@ def two_sine_signal(
     )
     if amplitude is not None and span > stroke * (1.0 + 1e-12):
         raise ValueError(
-            f"spans {span * 1e6:.6g} um peak to peak with A_1 = {a1 * 1e6:.6g} um, more than "
-            f"the stroke of {stroke * 1e6:.6g} um; the largest A_1 that fits is "
-            f"{a1 * stroke / span * 1e6:.6g} um"
+            f"spans {span * 1e6:.6g} µm peak to peak with A_1 = {a1 * 1e6:.6g} µm, more than "
+            f"the stroke of {stroke * 1e6:.6g} µm; the largest A_1 that fits is "
+            f"{a1 * stroke / span * 1e6:.6g} µm"
         )
     scaled = a1 * (stroke / span if amplitude is None else 1.0)
     return TrigSignal(

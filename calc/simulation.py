@@ -307,10 +307,12 @@ class Simulator:
             slope = m0 + s * (2.0 * c2 + 3.0 * s * c3)
             if slope == 0.0:
                 break
-            s_new = s - (w_lo + s * (m0 + s * (c2 + s * c3))) / slope
-            if not 0.0 < s_new < 1.0:
+            step = (w_lo + s * (m0 + s * (c2 + s * c3))) / slope
+            if not 0.0 < s - step < 1.0:
                 break
-            s = s_new
+            s -= step
+            if abs(step) < 1e-12:
+                break
         t = lo + s * h
         motion = self.signal.motion_in
         rising = w_lo < 0.0

@@ -215,7 +215,7 @@ def test_a_two_sine_signal_must_fit_the_stroke() -> None:
     x = fits.evaluate(np.linspace(0.0, fits.period, 20001))[0]
     assert np.max(x) == pytest.approx(5e-6 * 3 * math.sqrt(3) / 4 * 2, rel=1e-6)  # 2.598 A1
     with pytest.raises(
-        ValueError, match=r"spans 25\.98.* um peak to peak.*largest A_1 that fits is 9\.62"
+        ValueError, match=r"spans 25\.98.* µm peak to peak.*largest A_1 that fits is 9\.62"
     ):
         two_sine_signal(STROKE, 1000.0, 0.5, math.pi, amplitude=10e-6)
 

@@ -102,10 +102,14 @@ def _check_count(value: int | None, option: str, least: int, what: str) -> None:
 
 
 def _check_plot(plot: Path | None) -> None:
-    if plot is not None and plot.suffix.lower() not in PLOT_FORMATS:
+    if plot is None:
+        return
+    if plot.suffix.lower() not in PLOT_FORMATS:
         raise InputError.single(
             f"'{plot}': the file name must end in .svg, .png or .pdf", field="--plot"
         )
+    if not plot.parent.is_dir():
+        raise InputError.single(f"cannot write '{plot}': no folder '{plot.parent}'", field="--plot")
 
 
 def _save(figure: Any, plot: Path) -> None:

@@ -1,0 +1,214 @@
+"""`inertia simulate` and `inertia study`: through typer's CliRunner and as the installed
+command in a real subprocess."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import subprocess
+
+import pytest
+from conftest import PAPER_MOTOR
+from typer.testing import CliRunner
+
+from calc.cli import app
+from calc.evaluation import evaluate
+from calc.motorfile import load_motor
+
+MOTOR = str(PAPER_MOTOR)
+runner = CliRunner()
+
+
+def invoke(*args: str):  # type: ignore[no-untyped-def]
+    return runner.invoke(app, list(args))
+
+
+def test_json_of_an_ideal_signal_holds_the_closed_form() -> None:
+    result = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "4",
+                    "--format", "json")  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    for key in ("motor", "mode", "signal", "periods", "velocity", "startup_periods",
+                "startup_time", "smoothness", "closed_form"):  # fmt: skip
+        assert key in data
+    closed = evaluate(load_motor(MOTOR), slip_slip_kappa=4.0).mode("continuous-slip-slip")
+    assert data["closed_form"] == json.loads(json.dumps(closed.to_dict()))
+    assert data["velocity"] == pytest.approx(closed.velocity, rel=1e-9)
+    assert data["startup_periods"] == closed.startup_periods == 11
+    assert set(data["periods"][0]) == {"index", "mean_velocity", "v_min", "v_max", "stick_fraction"}
+
+
+def test_options_choose_and_shape_the_signal() -> None:
+    data = json.loads(invoke(
+        "simulate", MOTOR, "--mode", "continuous-slip-slip", "--signal", "two-sine",
+        "--frequency", "2.5kHz", "--ratio", "0.25", "--phase", "-175 deg", "--amplitude", "9um",
+        "--periods", "4", "--format", "json", "--direction", "negative", "--q", "0.9",
+    ).stdout)  # fmt: skip
+    signal = data["signal"]
+    assert signal["type"] == "two-sine"
+    assert signal["frequency"] == pytest.approx(2500.0)
+    assert signal["ratio"] == 0.25
+    assert signal["amplitude"] == pytest.approx(9e-6)
+    assert data["closed_form"] is None
+    assert len(data["periods"]) == 4
+    assert data["direction"] == "negative"
+    pull = json.loads(invoke(
+        "simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "pullback",
+        "--pullback-time", "20 us", "--format", "json",
+    ).stdout)  # fmt: skip
+    assert pull["signal"]["pullback_time"] == pytest.approx(20e-6)
+    assert pull["signal"]["dwell"] > 0
+
+
+def test_the_motor_files_signal_unless_overridden(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace(
+        "\ndrive:\n", "\ndrive:\n  signal: {type: fourier, harmonics: 4}\n", 1
+    )
+    path = tmp_path / "fourier.yaml"
+    path.write_text(text, encoding="utf-8")
+    mine = json.loads(invoke("simulate", str(path), "--mode", "discrete-slip-slip", "--format",
+                             "json").stdout)  # fmt: skip
+    assert mine["signal"]["type"] == "fourier"
+    assert mine["signal"]["harmonics"] == 4
+    more = json.loads(invoke("simulate", str(path), "--mode", "discrete-slip-slip",
+                             "--harmonics", "6", "--format", "json").stdout)  # fmt: skip
+    assert more["signal"]["harmonics"] == 6
+    ideal = json.loads(invoke("simulate", str(path), "--mode", "discrete-slip-slip",
+                              "--signal", "ideal", "--format", "json").stdout)  # fmt: skip
+    assert ideal["closed_form"] is not None
+
+
+def test_csv_is_the_time_series() -> None:
+    result = invoke("simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "2",
+                    "--samples", "50", "--format", "csv")  # fmt: skip
+    rows = list(csv.DictReader(io.StringIO(result.stdout)))
+    assert list(rows[0]) == ["time", "period", "rod_position", "rod_velocity", "rod_acceleration",
+                             "slider_position", "slider_velocity", "slider_acceleration", "stuck"]  # fmt: skip
+    times = [float(r["time"]) for r in rows]
+    assert times == sorted(times)
+    assert {r["period"] for r in rows} == {"1", "2"}
+    assert len(rows) >= 100
+    assert {r["stuck"] for r in rows} == {"0", "1"}
+    assert max(float(r["rod_position"]) for r in rows) == pytest.approx(25e-6, rel=1e-6)
+
+
+def test_table_output() -> None:
+    out = invoke("simulate", MOTOR, "--mode", "continuous-stick-slip").stdout
+    assert "continuous stick-slip, κ = 1, positive direction; ideal signal" in out
+    assert "simulated" in out
+    assert "table 2" in out
+    assert "p_0.99 (paper)" in out
+    line = next(row for row in out.splitlines() if row.lstrip().startswith("v̄∞ [mm/s]"))
+    assert line.split()[-2:] == ["59.9895", "59.9895"]
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--mode", "stepping"], "inertia simulate: Invalid value for '--mode'"),
+        (["--mode", "discrete-slip-slip", "--kappa", "0.5"],
+         "inertia: --kappa: 0.5 is out of range; slip-slip modes need kappa > 1"),
+        (["--mode", "discrete-slip-slip", "--signal", "fourier", "--harmonics", "0"],
+         "inertia: --harmonics: 0 is out of range; the Fourier series needs at least 1 harmonic"),
+        (["--mode", "discrete-slip-slip", "--signal", "fourier"],
+         "inertia: --harmonics: the fourier signal needs the number of harmonics"),
+        (["--mode", "discrete-slip-slip", "--harmonics", "3"],
+         "inertia: --harmonics: applies to the fourier signal, not to ideal; add --signal fourier"),
+        (["--mode", "continuous-slip-slip", "--signal", "two-sine", "--amplitude", "10 um"],
+         "inertia: --amplitude: the two-sine signal leaves the stroke: it spans 25.9808 µm"),
+        (["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "20 um"],
+         "inertia: --pullback-time: '20 um' is a length; expected a time such as '2 ms'"),
+        (["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "-2 us"],
+         "inertia: --pullback-time: '-2 us' is out of range: must be positive"),
+        (["--mode", "discrete-slip-slip", "--signal", "two-sine", "--ratio", "-1"],
+         "inertia: --ratio: -1 is out of range: must be positive"),
+        (["--mode", "discrete-slip-slip", "--signal", "two-sine", "--phase", "90"],
+         "inertia: --phase: '90' has no unit; write it with one, e.g. '90 deg'"),
+        (["--mode", "discrete-slip-slip", "--periods", "0"], "inertia: --periods: 0 is out of range"),
+        (["--mode", "discrete-slip-slip", "--plot", "a.jpg"],
+         "inertia: --plot: 'a.jpg': the file name must end in .svg, .png or .pdf"),
+        (["--mode", "discrete-slip-slip", "--plot", "/nonexistent/dir/a.png"],
+         "inertia: --plot: cannot write '/nonexistent/dir/a.png'"),
+    ],
+)  # fmt: skip
+def test_bad_options_are_one_line_exit_2(args: list[str], message: str) -> None:
+    result = invoke("simulate", MOTOR, *args)
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1, result.stderr
+    assert message in lines[0]
+    assert "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        ([], "inertia: --max-frequency: give the drive-frequency limit"),
+        (["--max-frequency", "5000"], "inertia: --max-frequency: '5000' has no unit"),
+        (
+            ["--max-frequency", "5 kHz", "--max-harmonics", "0"],
+            "inertia: --max-harmonics: 0 is out",
+        ),
+    ],
+)
+def test_bad_study_options(args: list[str], message: str) -> None:
+    result = invoke("study", MOTOR, *args)
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert message in result.stderr
+    assert len(result.stderr.splitlines()) == 1
+
+
+def test_study_table_takes_the_actuator_limit_by_default(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    text = PAPER_MOTOR.read_text(encoding="utf-8") + "actuator:\n  max_frequency: 4 kHz\n"
+    if "\nactuator:" in PAPER_MOTOR.read_text(encoding="utf-8"):
+        pytest.skip("the bundled motor already has an actuator section")
+    path = tmp_path / "limited.yaml"
+    path.write_text(text, encoding="utf-8")
+    result = invoke("study", str(path), "--max-harmonics", "3")
+    assert result.exit_code == 0, result.stderr
+    assert "highest harmonic at most F = 4000.00 Hz" in result.stdout
+    assert "fastest:" in result.stdout
+
+
+def test_help_has_examples() -> None:
+    for command in ("simulate", "study"):
+        result = invoke(command, "--help")
+        assert result.exit_code == 0
+        assert "Examples" in result.stdout
+
+
+@pytest.mark.slow
+def test_installed_command_draws_and_prints(inertia_command: str, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    figures = {suffix: tmp_path / f"motion.{suffix}" for suffix in ("png", "svg", "pdf")}
+    for suffix, path in figures.items():
+        done = subprocess.run(
+            [inertia_command, "simulate", MOTOR, "--mode", "discrete-slip-slip", "--signal",
+             "fourier", "--harmonics", "3", "--plot", str(path), "--format", "json"],
+            capture_output=True, text=True, check=False,
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        assert json.loads(done.stdout)["signal"]["harmonics"] == 3
+        start = path.read_bytes()[:8]
+        assert start.startswith({"png": b"\x89PNG", "svg": b"<?xml", "pdf": b"%PDF"}[suffix])
+    study_plot = tmp_path / "study.png"
+    done = subprocess.run(
+        [inertia_command, "study", MOTOR, "--max-frequency", "5kHz", "--max-harmonics", "4",
+         "--plot", str(study_plot), "--format", "csv"],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("signal,mode,harmonics")
+    assert study_plot.read_bytes().startswith(b"\x89PNG")
+    bad = subprocess.run(
+        [inertia_command, "simulate", MOTOR, "--mode", "discrete-slip-slip", "--kappa", "0.5"],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert bad.returncode == 2
+    assert bad.stdout == ""
+    assert (
+        bad.stderr.strip()
+        == "inertia: --kappa: 0.5 is out of range; slip-slip modes need kappa > 1"
+    )

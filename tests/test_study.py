@@ -1,0 +1,230 @@
+"""calc.study: the drive signal from file and options, the simulate report and its JSON,
+and the comparison of band-limited signals under a frequency limit."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+from conftest import PAPER_MOTOR
+
+from calc.errors import InputError
+from calc.evaluation import evaluate
+from calc.modes import Mode, indicators
+from calc.motorfile import load_motor, parse_motor
+from calc.signals import ideal_signal, two_sine_signal
+from calc.simulation import periodic_motion
+from calc.study import (
+    Candidate,
+    SignalSpec,
+    best,
+    best_two_sine,
+    render_study_csv,
+    render_study_table,
+    signal_spec,
+    simulate_drive,
+    study,
+)
+
+PAPER_TEXT = PAPER_MOTOR.read_text(encoding="utf-8")
+
+
+def _with_signal(text: str) -> str:
+    """The paper's motor with a drive.signal section, on the line after 'drive:'."""
+    assert "\ndrive:\n" in PAPER_TEXT
+    return PAPER_TEXT.replace("\ndrive:\n", f"\ndrive:\n  signal: {text}\n", 1)
+
+
+def test_the_file_signal_is_used_and_options_override_it() -> None:
+    motor = parse_motor(_with_signal("{type: fourier, harmonics: 5}"), "m.yaml")
+    assert signal_spec(motor) == SignalSpec("fourier", harmonics=5)
+    assert signal_spec(motor, harmonics=7).harmonics == 7
+    assert signal_spec(motor, "ideal") == SignalSpec("ideal")
+    # the file's parameters belong to its type only
+    assert signal_spec(motor, "two-sine", ratio=0.3) == SignalSpec("two-sine", ratio=0.3)
+    assert signal_spec(load_motor(PAPER_MOTOR)) == SignalSpec("ideal")
+
+
+@pytest.mark.parametrize(
+    ("kind", "options", "message"),
+    [
+        (
+            "two-sine",
+            {"harmonics": 3},
+            "--harmonics: applies to the fourier signal, not to two-sine",
+        ),
+        ("fourier", {}, "--harmonics: the fourier signal needs the number of harmonics"),
+        ("pullback", {}, "--pullback-time: the pullback signal needs the pull-back time"),
+        ("fourier", {"harmonics": 0}, "--harmonics: 0 is out of range"),
+        ("ideal", {"ratio": 0.5}, "--ratio: applies to the two-sine signal, not to ideal"),
+    ],
+)
+def test_options_that_do_not_fit_the_signal(kind: str, options: dict, message: str) -> None:  # type: ignore[type-arg]
+    with pytest.raises(InputError) as caught:
+        signal_spec(load_motor(PAPER_MOTOR), kind, **options)
+    assert message in str(caught.value)
+
+
+def test_a_two_sine_leaving_the_stroke_is_an_error_where_its_amplitude_is() -> None:
+    motor = parse_motor(_with_signal("{type: two-sine, amplitude: 12 um}"), "m.yaml")
+    with pytest.raises(InputError) as caught:
+        simulate_drive(motor, "continuous-slip-slip")
+    (problem,) = caught.value.problems
+    assert str(problem).startswith("m.yaml:")
+    assert problem.field == "drive.signal.amplitude"
+    assert problem.line == PAPER_TEXT.splitlines().index("drive:") + 2
+    assert "leaves the stroke: it spans 31.1769 µm peak to peak with A_1 = 12 µm" in problem.message
+    spec = signal_spec(motor, amplitude=14e-6)
+    with pytest.raises(InputError, match=r"--amplitude: the two-sine signal leaves the stroke"):
+        simulate_drive(motor, "continuous-slip-slip", signal=spec)
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+def test_the_ideal_report_carries_table_2(paper_motor, mode: Mode) -> None:  # type: ignore[no-untyped-def]
+    kappa = 3.0 if mode.slip_slip else 0.6
+    report = simulate_drive(paper_motor, mode, kappa=kappa, direction="negative", q=0.9)
+    expected = evaluate(
+        paper_motor, direction="negative", q=0.9, modes=[mode],
+        **{"slip_slip_kappa" if mode.slip_slip else "stick_slip_kappa": kappa},
+    ).mode(mode)  # fmt: skip
+    data = json.loads(json.dumps(report.to_dict()))
+    assert data["closed_form"] == json.loads(json.dumps(expected.to_dict()))
+    assert data["velocity"] == pytest.approx(expected.velocity, rel=1e-9)
+    assert data["startup_periods"] == expected.startup_periods
+    assert data["smoothness"] == pytest.approx(expected.smoothness, rel=1e-9)
+    assert data["startup_time"] == pytest.approx(expected.startup_time, rel=1e-9)
+    assert data["mode"] == str(mode)
+    assert data["observed_mode"] == str(mode)
+    assert data["direction"] == "negative"
+    assert data["signal"]["type"] == "ideal"
+    assert data["signal"]["period"] == pytest.approx(expected.period, rel=1e-12)
+    assert data["signal"]["highest_frequency"] is None
+    assert data["motor"] == {"name": paper_motor.name, "file": str(PAPER_MOTOR)}
+    first = data["periods"][0]
+    assert set(first) == {"index", "mean_velocity", "v_min", "v_max", "stick_fraction"}
+    assert [p["index"] for p in data["periods"]] == list(range(1, len(data["periods"]) + 1))
+    assert data["startup"]["paper"]["periods"] == data["startup_periods"]
+
+
+def test_the_report_of_a_real_signal_has_no_closed_form(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    spec = signal_spec(paper_motor, "fourier", harmonics=3)
+    report = simulate_drive(paper_motor, "continuous-slip-slip", signal=spec, periods=5)
+    data = report.to_dict()
+    assert data["closed_form"] is None
+    assert len(data["periods"]) == 5
+    assert data["signal"]["harmonics"] == 3
+    assert data["signal"]["highest_frequency"] == pytest.approx(3 / data["period"])
+    # a band-limited signal cannot reach the ideal one it derives from, at kappa = 2
+    ideal = evaluate(paper_motor).mode("continuous-slip-slip")
+    assert 0 < data["velocity"] < ideal.velocity
+
+
+def test_a_two_sine_at_the_modes_period_by_default(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    spec = signal_spec(paper_motor, "two-sine")
+    report = simulate_drive(paper_motor, "discrete-stick-slip", signal=spec)
+    period = evaluate(paper_motor).mode("discrete-stick-slip").period
+    assert report.simulation.period == pytest.approx(period, rel=1e-12)
+    assert report.signal.parameters["ratio"] == 0.5
+    assert report.signal.parameters["phase"] == pytest.approx(math.pi)
+
+
+@pytest.fixture(scope="module")
+def paper_study():  # type: ignore[no-untyped-def]
+    return study(load_motor(PAPER_MOTOR), 5000.0, max_harmonics=8)
+
+
+def test_each_fourier_candidate_derives_from_an_ideal_signal_of_period_n_over_f(
+    paper_study,
+) -> None:  # type: ignore[no-untyped-def]
+    motor = paper_study.motor
+    acc = motor.accelerations()
+    for c in paper_study.fourier:
+        assert c.frequency == pytest.approx(5000.0 / c.harmonics, rel=1e-12)
+        assert bool(c.mode.slip_slip) == (c.kappa > 1)  # the mode's own kappa range
+        a_r = c.kappa * float(acc.a0_plus)
+        table = indicators(c.mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus)
+        assert float(table.period) == pytest.approx(c.harmonics / 5000.0, rel=1e-9)
+        assert c.ideal_velocity == pytest.approx(float(table.velocity), rel=1e-12)
+    # each N is covered by one continuous and at least one discrete mode
+    for n in range(1, 9):
+        continuous = [c for c in paper_study.fourier if c.harmonics == n and c.mode.continuous]
+        assert len(continuous) == 1
+
+
+def test_a_study_point_is_what_simulate_gives(paper_study) -> None:  # type: ignore[no-untyped-def]
+    point = next(
+        c for c in paper_study.fourier if c.mode is Mode.CONTINUOUS_SLIP_SLIP and c.harmonics == 2
+    )
+    spec = signal_spec(paper_study.motor, "fourier", harmonics=2)
+    report = simulate_drive(paper_study.motor, point.mode, kappa=point.kappa, signal=spec)
+    assert report.simulation.velocity == pytest.approx(point.velocity, rel=1e-12)
+    assert report.simulation.startup_periods() == point.startup_periods
+
+
+def test_the_part_ii_findings_for_the_paper_motor(paper_study) -> None:  # type: ignore[no-untyped-def]
+    """Part II of the paper reports that band-limited signals reach high velocity in
+    slip-slip operation, and that two superposed sinusoids were fastest."""
+    fastest = paper_study.best("velocity")
+    assert fastest is paper_study.two_sine
+    fourier = best(paper_study.fourier, "velocity")
+    assert fourier is not None
+    assert fourier.observed_mode.slip_slip
+    # a pure sine (N = 1) is symmetric: no headway on a level rod
+    assert all(c.velocity == 0.0 for c in paper_study.fourier if c.harmonics == 1)
+
+
+def test_the_two_sine_found_is_a_local_optimum(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    acc = paper_motor.accelerations()
+    ratio, phase, speed = best_two_sine(25e-6, 2500.0, acc)
+    for dr, dp in ((0.01, 0), (-0.01, 0), (0, 0.01), (0, -0.01)):
+        neighbour = periodic_motion(two_sine_signal(25e-6, 2500.0, ratio + dr, phase + dp), acc)
+        assert neighbour.velocity <= speed * (1 + 1e-12)
+
+
+def _candidate(velocity: float, startup: float | None, smoothness: float) -> Candidate:
+    return Candidate("fourier", Mode.CONTINUOUS_SLIP_SLIP, 2, 1000.0, 2.0, velocity,
+                     None if startup is None else 1, startup, smoothness, 0.0,
+                     Mode.CONTINUOUS_SLIP_SLIP, 1.0)  # fmt: skip
+
+
+def test_best_breaks_ties_by_the_next_criteria() -> None:
+    a, b, c = (
+        _candidate(1.0, 3e-3, 2.0),
+        _candidate(1.0 + 1e-12, 2e-3, 1.0),
+        _candidate(0.5, 1e-3, 9.0),
+    )
+    assert best([a, b, c], "velocity") is b  # a tie on velocity: the quicker start-up
+    assert best([a, b, c], "startup") is c
+    assert best([a, b, c], "smoothness") is c
+    assert best([_candidate(0.0, None, 0.0)], "velocity") is None  # no headway, no winner
+
+
+def test_study_json_csv_and_table(paper_study) -> None:  # type: ignore[no-untyped-def]
+    data = json.loads(json.dumps(paper_study.to_dict()))
+    assert data["max_frequency"] == 5000.0
+    assert data["candidates"][data["best"]["velocity"]]["signal"] == "two-sine"
+    assert len(data["candidates"]) == len(paper_study.candidates)
+    csv_lines = render_study_csv(paper_study).splitlines()
+    assert csv_lines[0].startswith("signal,mode,harmonics,frequency")
+    assert len(csv_lines) == 1 + len(paper_study.candidates)
+    table = render_study_table(paper_study)
+    assert "Fourier series of the continuous slip-slip signal:" in table
+    assert "fastest:           two-sine at 2500 Hz" in table
+    assert max(len(line) for line in table.splitlines()) <= 80
+
+
+def test_bad_study_arguments(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(InputError, match="must be positive"):
+        study(paper_motor, -1.0)
+    with pytest.raises(InputError, match="at least 1"):
+        study(paper_motor, 5000.0, max_harmonics=0)
+
+
+def test_the_mode_signal_follows_the_direction(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    tilted = paper_motor.replace(orientation="30 deg")
+    report = simulate_drive(tilted, "continuous-stick-slip", direction="negative")
+    acc = tilted.accelerations("negative")
+    expected = ideal_signal(Mode.CONTINUOUS_STICK_SLIP, 25e-6, float(acc.a0_plus), float(acc.ad_plus),
+                            float(acc.ad_minus))  # fmt: skip
+    assert report.simulation.period == pytest.approx(expected.period, rel=1e-12)
