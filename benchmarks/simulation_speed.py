@@ -127,8 +127,15 @@ def solve_ivp_signal(signal: Any, acc: Any, periods: int, rtol: float, atol: flo
 
                 above.terminal, above.direction = True, 1  # type: ignore[attr-defined]
                 below.terminal, below.direction = True, -1  # type: ignore[attr-defined]
-                sol = solve_ivp(carried, (t, end), [x, v], events=[above, below], rtol=rtol,
-                                atol=atol, max_step=max_step)  # fmt: skip
+                sol = solve_ivp(
+                    carried,
+                    (t, end),
+                    [x, v],
+                    events=[above, below],
+                    rtol=rtol,
+                    atol=atol,
+                    max_step=max_step,
+                )
                 x, v, t = float(sol.y[0, -1]), float(sol.y[1, -1]), float(sol.t[-1])
                 if sol.status == 1:
                     stuck, sign = False, 1 if len(sol.t_events[0]) else -1
@@ -142,8 +149,9 @@ def solve_ivp_signal(signal: Any, acc: Any, periods: int, rtol: float, atol: flo
                 return rod(t)[0] - y[1]
 
             relative.terminal, relative.direction = True, -sign  # type: ignore[attr-defined]
-            sol = solve_ivp(slide, (t, end), [x, v], events=relative, rtol=rtol, atol=atol,
-                            max_step=max_step)  # fmt: skip
+            sol = solve_ivp(
+                slide, (t, end), [x, v], events=relative, rtol=rtol, atol=atol, max_step=max_step
+            )
             x, v, t = float(sol.y[0, -1]), float(sol.y[1, -1]), float(sol.t[-1])
             if sol.status == 1:
                 _, a = rod(t)
@@ -189,22 +197,30 @@ def main() -> None:
 
     ours, means = best_of(args.repeat, event_driven)
     whole, velocity = best_of(args.repeat, full)
-    print(f"continuous slip-slip, kappa = {kappa:g}, {args.periods} periods from rest "
-          f"(v̄∞ = {closed * 1e3:.6f} mm/s, table 2)")  # fmt: skip
-    print(f"  calc.simulation: {ours * 1e3:8.2f} ms, largest error of a period's mean "
-          f"{np.max(np.abs(means / exact - 1)):.1e}, last period against v̄∞ "
-          f"{abs(means[-1] / closed - 1):.1e}")  # fmt: skip
-    print(f"  calc.simulation.simulate (start-up, convergence, fixed point): {whole * 1e3:.2f} ms, "
-          f"v̄∞ error {abs(velocity / closed - 1):.1e}")  # fmt: skip
+    print(
+        f"continuous slip-slip, kappa = {kappa:g}, {args.periods} periods from rest "
+        f"(v̄∞ = {closed * 1e3:.6f} mm/s, table 2)"
+    )
+    print(
+        f"  calc.simulation: {ours * 1e3:8.2f} ms, largest error of a period's mean "
+        f"{np.max(np.abs(means / exact - 1)):.1e}, last period against v̄∞ "
+        f"{abs(means[-1] / closed - 1):.1e}"
+    )
+    print(
+        f"  calc.simulation.simulate (start-up, convergence, fixed point): {whole * 1e3:.2f} ms, "
+        f"v̄∞ error {abs(velocity / closed - 1):.1e}"
+    )
     for rtol, atol in ((1e-6, 1e-12), (1e-10, 1e-15), (1e-13, 1e-18)):
         theirs, reference = best_of(
             max(1, args.repeat // 2),
             lambda r=rtol, a=atol: solve_ivp_simulation(stroke, a_r, acc, args.periods, r, a),
         )
-        print(f"  solve_ivp rtol={rtol:g}, atol={atol:g}: {theirs * 1e3:8.1f} ms "
-              f"({theirs / ours:5.0f}x), largest error of a period's mean "
-              f"{np.max(np.abs(reference / exact - 1)):.1e}, last period against v̄∞ "
-              f"{abs(reference[-1] / closed - 1):.1e}")  # fmt: skip
+        print(
+            f"  solve_ivp rtol={rtol:g}, atol={atol:g}: {theirs * 1e3:8.1f} ms "
+            f"({theirs / ours:5.0f}x), largest error of a period's mean "
+            f"{np.max(np.abs(reference / exact - 1)):.1e}, last period against v̄∞ "
+            f"{abs(reference[-1] / closed - 1):.1e}"
+        )
     fourier = fourier_signal(ideal_signal(mode, stroke, a_r, adp, adm), 5, stroke)
     count = 20
     ours, stats = best_of(args.repeat, lambda: Simulator(fourier, acc).run(count, record=False)[0])
@@ -215,9 +231,11 @@ def main() -> None:
         theirs, reference = best_of(
             1, lambda r=rtol, a=atol: solve_ivp_signal(fourier, acc, count, r, a)
         )
-        print(f"  solve_ivp rtol={rtol:g}, atol={atol:g}, steps of T/80: {theirs * 1e3:8.1f} ms "
-              f"({theirs / ours:5.0f}x), largest difference of a period's mean from "
-              f"calc.simulation {np.max(np.abs(reference / means - 1)):.1e}")  # fmt: skip
+        print(
+            f"  solve_ivp rtol={rtol:g}, atol={atol:g}, steps of T/80: {theirs * 1e3:8.1f} ms "
+            f"({theirs / ours:5.0f}x), largest difference of a period's mean from "
+            f"calc.simulation {np.max(np.abs(reference / means - 1)):.1e}"
+        )
     print("1000 periods of the 5-harmonic Fourier series (goal: under 50 ms)")
     for each in Mode:
         ideal = ideal_signal(each, stroke, (4.0 if each.slip_slip else 1.0) * a0p, adp, adm)
@@ -234,9 +252,11 @@ def main() -> None:
         starts = computed.start_velocity.tolist()
         fresh = next((i for i, v in enumerate(starts) if v in starts[:i]), len(starts))
         phases = len(simulator.run(100, repeat=False)[1].start) / 100
-        print(f"  {each.label:22} {total * 1e3:6.1f} ms in all ({fresh:4d} periods computed, then "
-              f"they repeat); every period computed {loop * 1e3:6.1f} ms ({phases:.1f} phases a "
-              f"period, {loop / (1000 * phases) * 1e6:.1f} µs a phase)")  # fmt: skip
+        print(
+            f"  {each.label:22} {total * 1e3:6.1f} ms in all ({fresh:4d} periods computed, then "
+            f"they repeat); every period computed {loop * 1e3:6.1f} ms ({phases:.1f} phases a "
+            f"period, {loop / (1000 * phases) * 1e6:.1f} µs a phase)"
+        )
 
 
 if __name__ == "__main__":

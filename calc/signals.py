@@ -165,8 +165,15 @@ class PiecewiseSignal(DriveSignal):
     _pieces: list[tuple[float, float, float, float]] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
-        pieces = list(zip(*(a.tolist() for a in (self.starts, self.position, self.velocity,
-                                                  self.acceleration)), strict=True))  # fmt: skip
+        pieces = list(
+            zip(
+                *(
+                    a.tolist()
+                    for a in (self.starts, self.position, self.velocity, self.acceleration)
+                ),
+                strict=True,
+            )
+        )
         object.__setattr__(self, "_pieces", pieces)
 
     @property
@@ -367,8 +374,9 @@ def find_crossings(
             break
         h = hi - lo
         reach = curvature * h * h / 2.0
-        empty = ((np.abs(f_lo) > np.abs(d_lo) * h + reach) |
-                 (np.abs(f_hi) > np.abs(d_hi) * h + reach))  # fmt: skip
+        empty = (np.abs(f_lo) > np.abs(d_lo) * h + reach) | (
+            np.abs(f_hi) > np.abs(d_hi) * h + reach
+        )
         single = (
             (np.abs(d_lo) > curvature * h) | (np.abs(d_hi) > curvature * h) | (h < 1e-13 * span)
         )
@@ -449,9 +457,15 @@ def ideal_signal(
     parameters = {"rod_acceleration": rod_acceleration}
     if mode.continuous:
         return PiecewiseSignal(
-            dt1, np.zeros(1), np.zeros(1), np.zeros(1), np.full(1, float(rod_acceleration)),
-            kind="ideal", mode=mode, parameters=parameters,
-        )  # fmt: skip
+            dt1,
+            np.zeros(1),
+            np.zeros(1),
+            np.zeros(1),
+            np.full(1, float(rod_acceleration)),
+            kind="ideal",
+            mode=mode,
+            parameters=parameters,
+        )
     slider_peak = (ad_plus if mode.slip_slip else rod_acceleration) * dt1  # eqs. (14), (36)
     dwell = -slider_peak / ad_minus  # eqs. (17), (40)
     return PiecewiseSignal(
@@ -554,11 +568,20 @@ def pullback_signal(
         acceleration.append(0.0)
         end += dwell
     return PiecewiseSignal(
-        end, np.array(starts), np.array(position), np.array(velocity), np.array(acceleration),
-        kind="pullback", mode=mode,
-        parameters={"rod_acceleration": rod_acceleration, "pullback_time": pullback_time,
-                    "pullback_acceleration": big, "dwell": dwell if not mode.continuous else 0.0},
-    )  # fmt: skip
+        end,
+        np.array(starts),
+        np.array(position),
+        np.array(velocity),
+        np.array(acceleration),
+        kind="pullback",
+        mode=mode,
+        parameters={
+            "rod_acceleration": rod_acceleration,
+            "pullback_time": pullback_time,
+            "pullback_acceleration": big,
+            "dwell": dwell if not mode.continuous else 0.0,
+        },
+    )
 
 
 def _fit_to_stroke(
@@ -615,9 +638,13 @@ def fourier_signal(ideal: PiecewiseSignal, harmonics: int, stroke: float) -> Tri
     c0, c = ideal.fourier_coefficients(harmonics)
     offset, coefficients, _ = _fit_to_stroke(ideal.period, c0, 2.0 * c, stroke, scale=True)
     return TrigSignal(
-        ideal.period, offset, coefficients, kind="fourier", mode=ideal.mode,
+        ideal.period,
+        offset,
+        coefficients,
+        kind="fourier",
+        mode=ideal.mode,
         parameters={**ideal.parameters, "harmonics": harmonics},
-    )  # fmt: skip
+    )
 
 
 def two_sine_signal(
@@ -678,10 +705,18 @@ def two_sine_signal(
         )
     scaled = a1 * (stroke / span if amplitude is None else 1.0)
     return TrigSignal(
-        1.0 / frequency, offset, shifted, kind="two-sine", mode=mode,
-        parameters={"ratio": ratio, "phase": phase, "amplitude": scaled,
-                    "second_amplitude": ratio * scaled},
-    )  # fmt: skip
+        1.0 / frequency,
+        offset,
+        shifted,
+        kind="two-sine",
+        mode=mode,
+        parameters={
+            "ratio": ratio,
+            "phase": phase,
+            "amplitude": scaled,
+            "second_amplitude": ratio * scaled,
+        },
+    )
 
 
 # A period computed from kappa = 1 may give back a_R a rounding above a_0^+.

@@ -145,9 +145,12 @@ class _Run:
 
     def stats(self) -> PeriodStats:
         return PeriodStats(
-            np.array(self.starts), np.array(self.displacement), np.array(self.v_min),
-            np.array(self.v_max), np.array(self.stuck_time),
-        )  # fmt: skip
+            np.array(self.starts),
+            np.array(self.displacement),
+            np.array(self.v_min),
+            np.array(self.v_max),
+            np.array(self.stuck_time),
+        )
 
     def table(self) -> FloatArray:
         rows: FloatArray = np.array(self.rows, dtype=float).reshape(-1, 7)
@@ -214,9 +217,9 @@ class Simulator:
         last = len(grid) - 1
         piece = np.clip(np.searchsorted(breaks, grid, side="right") - 1, 0, len(breaks) - 1)
         x_right, v_right, a_right = signal.evaluate(grid)
+        x_left, v_left, a_left = x_right.copy(), v_right.copy(), a_right.copy()
         # at T, the right limits are those of the next period's start
         x_right[last], v_right[last], a_right[last] = (q[0] for q in signal.evaluate(breaks[:1]))
-        x_left, v_left, a_left = signal.evaluate(grid)
         before = signal.left_state()
         at_break = np.searchsorted(grid, breaks)
         x_left[at_break], v_left[at_break], a_left[at_break] = before
@@ -267,6 +270,8 @@ class Simulator:
                 exits[j] = 1 if a_right[j] > f.a0_plus else -1
         step = 1e-9 * self.signal.period
         for crossings, direction in ((above, 1), (below, -1)):
+            if not len(crossings):
+                continue
             after = self.signal.evaluate(crossings + step)[2]
             before = self.signal.evaluate(crossings - step)[2]
             for tau in crossings[np.sign(after - before) == direction]:
@@ -285,9 +290,18 @@ class Simulator:
         return 1 if w > 0.0 else -1
 
     def _root(
-        self, v: float, a_s: float, tau0: float, lo: float, hi: float, w_lo: float, w_hi: float,
-        d_lo: float, d_hi: float, piece: int,
-    ) -> tuple[float, float, float]:  # fmt: skip
+        self,
+        v: float,
+        a_s: float,
+        tau0: float,
+        lo: float,
+        hi: float,
+        w_lo: float,
+        w_hi: float,
+        d_lo: float,
+        d_hi: float,
+        piece: int,
+    ) -> tuple[float, float, float]:
         """The zero t of w = x_R'(t) - v - a_s (t - tau0) in (lo, hi], where w is monotone
         with values w_lo, w_hi and slopes d_lo, d_hi at the ends; returns t, x_R'(t),
         x_R''(t).
@@ -476,9 +490,17 @@ class Simulator:
                     end, v_rod, a_rod = tau_grid[jj], v_left[jj], a_left[jj]
                 else:
                     end, v_rod, a_rod = self._root(
-                        v, a_s, tau, lo, tau_grid[jj], w_lo, w_hi, a_lo - a_s, a_left[jj] - a_s,
+                        v,
+                        a_s,
+                        tau,
+                        lo,
+                        tau_grid[jj],
+                        w_lo,
+                        w_hi,
+                        a_lo - a_s,
+                        a_left[jj] - a_s,
                         piece_of[jj - 1],
-                    )  # fmt: skip
+                    )
                 j_end = jj if end >= tau_grid[jj] else jj - 1
             else:
                 end, j_end = tau_grid[stop], stop
@@ -759,9 +781,11 @@ class Simulation:
         continuous = self.steady.v_min > CONVERGENCE * peak
         sticks = self.steady.stick_fraction > CONVERGENCE
         return {
-            (False, True): Mode.DISCRETE_STICK_SLIP, (True, True): Mode.CONTINUOUS_STICK_SLIP,
-            (False, False): Mode.DISCRETE_SLIP_SLIP, (True, False): Mode.CONTINUOUS_SLIP_SLIP,
-        }[(continuous, sticks)]  # fmt: skip
+            (False, True): Mode.DISCRETE_STICK_SLIP,
+            (True, True): Mode.CONTINUOUS_STICK_SLIP,
+            (False, False): Mode.DISCRETE_SLIP_SLIP,
+            (True, False): Mode.CONTINUOUS_SLIP_SLIP,
+        }[(continuous, sticks)]
 
     @property
     def shown_periods(self) -> int:
@@ -891,10 +915,14 @@ def simulate(
         if steady is None:
             steady = steady_state(simulator, all_stats.start_velocity, velocity)
         result = Simulation(
-            signal, simulator.friction, q, all_stats,
+            signal,
+            simulator.friction,
+            q,
+            all_stats,
             Segments(*(np.concatenate(parts) for parts in zip(*segment_parts, strict=True))),
-            steady, periods,
-        )  # fmt: skip
+            steady,
+            periods,
+        )
         started = [result.startup_periods(c) for c in ("paper", "exact")]
         if not result.moves or None not in started:
             # a slow approach is not followed to 1e-9 for ever: converged_period says

@@ -61,9 +61,12 @@ def _arrows(
             at = instant + (k - 0.5 * (len(directions) - 1)) * gap
             tip, tail = (0.98, 0.8) if direction > 0 else (0.02, 0.2)
             axes.annotate(
-                "", xy=(at, tip), xytext=(at, tail), xycoords=("data", "axes fraction"),
+                "",
+                xy=(at, tip),
+                xytext=(at, tail),
+                xycoords=("data", "axes fraction"),
                 arrowprops={"arrowstyle": "-|>", "color": ROD, "lw": 1.2},
-            )  # fmt: skip
+            )
 
 
 def simulation_figure(report: SimulationReport, periods: int | None = None) -> Figure:
@@ -140,11 +143,13 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
     paper = sim.paper_mean_velocity[:shown] * 1e3
     size = 4 if shown <= 60 else 2
     axes.plot(p, exact, "o-", color=SLIDER, ms=size, lw=0.8, label="v̄_p = displacement / T")
-    axes.plot(p, paper, "s:", color="#777777", ms=size, lw=0.8, mfc="none",
-              label="(v_max + v_min)/2")  # fmt: skip
+    axes.plot(
+        p, paper, "s:", color="#777777", ms=size, lw=0.8, mfc="none", label="(v_max + v_min)/2"
+    )
     axes.axhline(sim.velocity * 1e3, color="black", lw=0.9, label="v̄∞")
-    axes.axhline(report.q * sim.velocity * 1e3, color="black", lw=0.7, ls="--",
-                 label=f"{report.q:g}·v̄∞")  # fmt: skip
+    axes.axhline(
+        report.q * sim.velocity * 1e3, color="black", lw=0.7, ls="--", label=f"{report.q:g}·v̄∞"
+    )
     start = sim.startup_periods(report.startup_criterion)
     if start is not None and start <= shown:
         axes.axvline(start, color="#555555", lw=0.8, ls="-.")
@@ -172,10 +177,22 @@ def study_figure(result: Study) -> Figure:
             continue
         n = [c.harmonics for c in points]
         colour = MODE_COLOURS[mode]
-        axes.plot(n, [c.velocity * 1e3 for c in points], "o-", color=colour, lw=1.6,
-                  label=f"Fourier series of {mode.label}")  # fmt: skip
-        axes.plot(n, [(c.ideal_velocity or math.nan) * 1e3 for c in points], "--", color=colour,
-                  lw=0.9, alpha=0.7)  # fmt: skip
+        axes.plot(
+            n,
+            [c.velocity * 1e3 for c in points],
+            "o-",
+            color=colour,
+            lw=1.6,
+            label=f"Fourier series of {mode.label}",
+        )
+        axes.plot(
+            n,
+            [(c.ideal_velocity or math.nan) * 1e3 for c in points],
+            "--",
+            color=colour,
+            lw=0.9,
+            alpha=0.7,
+        )
     axes.plot([], [], "--", color="#777777", lw=0.9, label="ideal signal of the same period")
     pair = result.two_sine
     if pair is not None:
@@ -183,8 +200,16 @@ def study_figure(result: Study) -> Figure:
         axes.plot([pair.harmonics], [pair.velocity * 1e3], "*", color="black", ms=13, label=label)
     winner = result.best("velocity")
     if winner is not None:
-        axes.plot([winner.harmonics], [winner.velocity * 1e3], "o", ms=16, mfc="none",
-                  mec="black", lw=1.2, label="fastest")  # fmt: skip
+        axes.plot(
+            [winner.harmonics],
+            [winner.velocity * 1e3],
+            "o",
+            ms=16,
+            mfc="none",
+            mec="black",
+            lw=1.2,
+            label="fastest",
+        )
     axes.set_xlabel(f"number of harmonics N (fundamental F/N, F = {result.max_frequency:g} Hz)")
     axes.set_ylabel("v̄∞ [mm/s]")
     axes.set_xticks(range(1, max((c.harmonics for c in result.candidates), default=1) + 1))

@@ -104,8 +104,9 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
     written = motor.drive.signal
     chosen = kind if kind is not None else (written.type if written else "ideal")
     if chosen not in SIGNAL_TYPES:
-        raise InputError.single(f"'{chosen}' is not one of {', '.join(SIGNAL_TYPES)}",
-                                field="--signal")  # fmt: skip
+        raise InputError.single(
+            f"'{chosen}' is not one of {', '.join(SIGNAL_TYPES)}", field="--signal"
+        )
     values: dict[str, Any] = {}
     origins: dict[str, Problem] = {}
     if written is not None and written.type == chosen:
@@ -115,8 +116,11 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
             if value is not None:
                 values[key] = float(value) if key != "harmonics" else int(value)
                 path = ("drive", "signal", key)
-                origins[key] = (document.problem(path, "") if document else
-                                Problem("", field="drive.signal." + key))  # fmt: skip
+                origins[key] = (
+                    document.problem(path, "")
+                    if document
+                    else Problem("", field="drive.signal." + key)
+                )
     for key, value in options.items():
         if value is None:
             continue
@@ -141,9 +145,9 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
         )
     if spec.harmonics is not None and spec.harmonics < 1:
         raise spec.fail(
-            "harmonics", f"{spec.harmonics} is out of range; the Fourier series needs at least "
-            "1 harmonic",
-        )  # fmt: skip
+            "harmonics",
+            f"{spec.harmonics} is out of range; the Fourier series needs at least 1 harmonic",
+        )
     return spec
 
 
@@ -213,9 +217,10 @@ class SimulationReport:
         columns = (sim.mean_velocity, sim.stats.v_min, sim.stats.v_max, sim.stick_fraction)
         return [
             {"index": i + 1, "mean_velocity": m, "v_min": lo, "v_max": hi, "stick_fraction": s}
-            for i, (m, lo, hi, s) in enumerate(zip(*(c[:count].tolist() for c in columns),
-                                                   strict=True))
-        ]  # fmt: skip
+            for i, (m, lo, hi, s) in enumerate(
+                zip(*(c[:count].tolist() for c in columns), strict=True)
+            )
+        ]
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON of `inertia simulate --format json`."""
@@ -305,11 +310,16 @@ def simulate_drive(
     closed = None
     if spec.kind == "ideal":
         closed = evaluate(
-            motor, direction=direction, q=q, startup_criterion=startup_criterion,
-            modes=[mode], **{"slip_slip_kappa" if mode.slip_slip else "stick_slip_kappa": kappa},
-        ).mode(mode)  # fmt: skip
-    return SimulationReport(motor, mode, kappa, direction, q, startup_criterion, spec, result,
-                            closed)  # fmt: skip
+            motor,
+            direction=direction,
+            q=q,
+            startup_criterion=startup_criterion,
+            modes=[mode],
+            **{"slip_slip_kappa" if mode.slip_slip else "stick_slip_kappa": kappa},
+        ).mode(mode)
+    return SimulationReport(
+        motor, mode, kappa, direction, q, startup_criterion, spec, result, closed
+    )
 
 
 # -- the study ------------------------------------------------------------------------
@@ -486,8 +496,12 @@ def best_two_sine(
     value = speed(ratio, phase)
     step_r, step_p = 0.0625, math.pi / phases
     while step_r > 1e-3 or step_p > math.radians(0.1):
-        moves = [(ratio + step_r, phase), (ratio - step_r, phase),
-                 (ratio, phase + step_p), (ratio, phase - step_p)]  # fmt: skip
+        moves = [
+            (ratio + step_r, phase),
+            (ratio - step_r, phase),
+            (ratio, phase + step_p),
+            (ratio, phase - step_p),
+        ]
         trial = max(moves, key=lambda point: speed(*point))
         trial_value = speed(*trial)
         if trial_value > value:
@@ -554,15 +568,34 @@ def study(
             ideal = ideal_signal(mode, stroke, a_r, adp, adm)
             bound = float(indicators(mode, stroke, a_r, adp, adm).velocity)
             signal = fourier_signal(ideal, n, stroke)
-            found.append(_candidate(signal, acc, q, startup_criterion, signal="fourier",
-                                    mode=mode, kappa=a_r / a0p, ideal_velocity=bound))  # fmt: skip
+            found.append(
+                _candidate(
+                    signal,
+                    acc,
+                    q,
+                    startup_criterion,
+                    signal="fourier",
+                    mode=mode,
+                    kappa=a_r / a0p,
+                    ideal_velocity=bound,
+                )
+            )
     pair = None
     if two_sine:
         f1 = 0.5 * max_frequency
         ratio, phase, _ = best_two_sine(stroke, f1, acc)
-        pair = _candidate(two_sine_signal(stroke, f1, ratio, phase), acc, q, startup_criterion,
-                          signal="two-sine", mode=None, kappa=None, ideal_velocity=None,
-                          ratio=ratio, phase=phase)  # fmt: skip
+        pair = _candidate(
+            two_sine_signal(stroke, f1, ratio, phase),
+            acc,
+            q,
+            startup_criterion,
+            signal="two-sine",
+            mode=None,
+            kappa=None,
+            ideal_velocity=None,
+            ratio=ratio,
+            phase=phase,
+        )
     return Study(motor, max_frequency, direction, q, startup_criterion, tuple(found), pair)
 
 
@@ -570,14 +603,33 @@ def study(
 
 _CRITERION_TEXT = {"paper": "(v_max + v_min)/2, eq. (60)", "exact": "displacement / T"}
 TIMESERIES_COLUMNS = (
-    "time", "period", "rod_position", "rod_velocity", "rod_acceleration", "slider_position",
-    "slider_velocity", "slider_acceleration", "stuck",
-)  # fmt: skip
+    "time",
+    "period",
+    "rod_position",
+    "rod_velocity",
+    "rod_acceleration",
+    "slider_position",
+    "slider_velocity",
+    "slider_acceleration",
+    "stuck",
+)
 STUDY_COLUMNS = (
-    "signal", "mode", "harmonics", "frequency", "highest_frequency", "kappa", "velocity",
-    "startup_periods", "startup_time", "smoothness", "stick_fraction", "observed_mode",
-    "ideal_velocity", "ratio", "phase",
-)  # fmt: skip
+    "signal",
+    "mode",
+    "harmonics",
+    "frequency",
+    "highest_frequency",
+    "kappa",
+    "velocity",
+    "startup_periods",
+    "startup_time",
+    "smoothness",
+    "stick_fraction",
+    "observed_mode",
+    "ideal_velocity",
+    "ratio",
+    "phase",
+)
 
 
 def _number(value: float | None, scale: float = 1.0) -> str:
@@ -609,13 +661,17 @@ def describe_signal(signal: DriveSignal) -> str:
     if signal.kind == "fourier":
         text += f", {p['harmonics']} harmonic{'s' if p['harmonics'] > 1 else ''}"
     elif signal.kind == "pullback":
-        text += (f", pull-back in {p['pullback_time'] * 1e6:.4g} µs at "
-                 f"±{p['pullback_acceleration']:.4g} m/s²")  # fmt: skip
+        text += (
+            f", pull-back in {p['pullback_time'] * 1e6:.4g} µs at "
+            f"±{p['pullback_acceleration']:.4g} m/s²"
+        )
         if p["dwell"]:
             text += f", rest {p['dwell'] * 1e6:.4g} µs"
     elif signal.kind == "two-sine":
-        text += (f", A_1 = {p['amplitude'] * 1e6:.4g} µm, A_2/A_1 = {p['ratio']:.4g}, "
-                 f"φ = {math.degrees(p['phase']):.4g}°")  # fmt: skip
+        text += (
+            f", A_1 = {p['amplitude'] * 1e6:.4g} µm, A_2/A_1 = {p['ratio']:.4g}, "
+            f"φ = {math.degrees(p['phase']):.4g}°"
+        )
     return text
 
 
@@ -637,12 +693,16 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
     closed = report.closed_form
     if closed is not None:
         table = [
-            _number(closed.velocity, 1e3), _number(closed.step, 1e6), "-",
+            _number(closed.velocity, 1e3),
+            _number(closed.step, 1e6),
+            "-",
             str(closed.startup_periods) if criterion == "paper" else "-",
             str(closed.startup_periods) if criterion == "exact" else "-",
-            _number(closed.startup_time, 1e6), f"{closed.smoothness:.6g}", "-",
+            _number(closed.startup_time, 1e6),
+            f"{closed.smoothness:.6g}",
+            "-",
             closed.mode.label,
-        ]  # fmt: skip
+        ]
         for row, value in zip(rows, table, strict=True):
             row.append(value)
     return rows
@@ -660,9 +720,14 @@ def render_simulation_table(report: SimulationReport) -> str:
         f"{describe_signal(signal)}",
         f"T = {_number(sim.period, 1e6)} µs ({_number(1.0 / sim.period)} Hz), highest "
         f"harmonic {'unbounded' if math.isinf(highest) else _number(highest) + ' Hz'}, "
-        f"peak rod acceleration {_number(signal.peak_acceleration())} m/s²",
-        f"v̄∞: the periodic motion; the periods from rest reach it to 1e-9 in period "
-        f"{sim.converged_period or '-'}",
+        f"peak rod acceleration {_number(signal.peak_acceleration())} m/s²"
+        + (" (pull-back: infinite)" if len(signal.jumps()) else ""),
+        "v̄∞ is the mean velocity of the periodic motion; the periods from rest are "
+        + (
+            f"within 1e-9 of it from period {sim.converged_period}"
+            if sim.converged_period
+            else f"not yet within 1e-9 of it after {sim.simulated_periods}"
+        ),
         "",
         _rich_table(titles, _indicator_rows(report)),
         "",
@@ -674,14 +739,18 @@ def render_simulation_table(report: SimulationReport) -> str:
             if i == 10:
                 rows.append(["…"] * 5)
             continue
-        rows.append([
-            str(entry["index"]), _number(entry["mean_velocity"], 1e3),
-            _number(0.5 * (entry["v_min"] + entry["v_max"]), 1e3),
-            f"{_number(entry['v_min'], 1e3)} … {_number(entry['v_max'], 1e3)}",
-            f"{100 * entry['stick_fraction']:.4g}",
-        ])  # fmt: skip
-    lines.append(_rich_table(["period", "v̄_p [mm/s]", "(v_max+v_min)/2", "v_S [mm/s]",
-                              "stuck [%]"], rows))  # fmt: skip
+        rows.append(
+            [
+                str(entry["index"]),
+                _number(entry["mean_velocity"], 1e3),
+                _number(0.5 * (entry["v_min"] + entry["v_max"]), 1e3),
+                f"{_number(entry['v_min'], 1e3)} … {_number(entry['v_max'], 1e3)}",
+                f"{100 * entry['stick_fraction']:.4g}",
+            ]
+        )
+    lines.append(
+        _rich_table(["period", "v̄_p [mm/s]", "(v_max+v_min)/2", "v_S [mm/s]", "stuck [%]"], rows)
+    )
     if len(periods) > 20:
         lines.append(f"({len(periods)} periods; all of them with --format json)")
     return "\n".join(lines) + "\n"
@@ -694,9 +763,17 @@ def render_timeseries_csv(report: SimulationReport, samples_per_period: int = 20
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(TIMESERIES_COLUMNS)
     index = (path.time // path.period).astype(int) + 1
-    columns = (path.time, index, path.rod_position, path.rod_velocity, path.rod_acceleration,
-               path.slider_position, path.slider_velocity, path.slider_acceleration,
-               path.stuck.astype(int))  # fmt: skip
+    columns = (
+        path.time,
+        index,
+        path.rod_position,
+        path.rod_velocity,
+        path.rod_acceleration,
+        path.slider_position,
+        path.slider_velocity,
+        path.slider_acceleration,
+        path.stuck.astype(int),
+    )
     for values in zip(*(c.tolist() for c in columns), strict=True):
         writer.writerow([repr(v) if isinstance(v, float) else v for v in values])
     return buffer.getvalue()
@@ -710,8 +787,10 @@ def _width(text: str) -> int:
 def _columns(rows: Sequence[Sequence[str]]) -> list[str]:
     """Rows as lines of right-aligned columns, two spaces apart."""
     widths = [max(_width(row[i]) for row in rows) for i in range(len(rows[0]))]
-    return ["  ".join(" " * (w - _width(cell)) + cell for cell, w in zip(row, widths, strict=True))
-            for row in rows]  # fmt: skip
+    return [
+        "  ".join(" " * (w - _width(cell)) + cell for cell, w in zip(row, widths, strict=True))
+        for row in rows
+    ]
 
 
 def render_study_table(result: Study) -> str:
@@ -734,20 +813,37 @@ def render_study_table(result: Study) -> str:
         if points:
             groups[len(rows)] = f"Fourier series of the {mode.label} signal:"
         for c in points:
-            rows.append([
-                str(c.harmonics), f"{c.kappa:.4g}", _number(c.velocity, 1e3),
-                _number(c.ideal_velocity, 1e3), str(c.startup_periods or "-"),
-                _number(c.startup_time, 1e6), f"{c.smoothness:.4g}", c.observed_mode.label,
-            ])  # fmt: skip
+            rows.append(
+                [
+                    str(c.harmonics),
+                    f"{c.kappa:.4g}",
+                    _number(c.velocity, 1e3),
+                    _number(c.ideal_velocity, 1e3),
+                    str(c.startup_periods or "-"),
+                    _number(c.startup_time, 1e6),
+                    f"{c.smoothness:.4g}",
+                    c.observed_mode.label,
+                ]
+            )
     pair = result.two_sine
     if pair is not None and pair.ratio is not None and pair.phase is not None:
         phase = math.degrees(pair.phase)
-        groups[len(rows)] = (f"two-sine signal at F/2, A_2/A_1 = {pair.ratio:.4g}, "
-                             f"φ = {phase:.4g}°, the fastest found:")  # fmt: skip
-        rows.append([
-            "2", "-", _number(pair.velocity, 1e3), "-", str(pair.startup_periods or "-"),
-            _number(pair.startup_time, 1e6), f"{pair.smoothness:.4g}", pair.observed_mode.label,
-        ])  # fmt: skip
+        groups[len(rows)] = (
+            f"two-sine signal at F/2, A_2/A_1 = {pair.ratio:.4g}, "
+            f"φ = {phase:.4g}°, the fastest found:"
+        )
+        rows.append(
+            [
+                "2",
+                "-",
+                _number(pair.velocity, 1e3),
+                "-",
+                str(pair.startup_periods or "-"),
+                _number(pair.startup_time, 1e6),
+                f"{pair.smoothness:.4g}",
+                pair.observed_mode.label,
+            ]
+        )
     body = _columns(rows)
     lines += ["", body[0], "─" * max(_width(line) for line in body)]
     for at, line in enumerate(body[1:], start=1):
@@ -755,8 +851,11 @@ def render_study_table(result: Study) -> str:
             lines.append(groups[at])
         lines.append(line)
     lines.append("")
-    for criterion, title in (("velocity", "fastest:"), ("startup", "quickest start-up:"),
-                             ("smoothness", "smoothest:")):  # fmt: skip
+    for criterion, title in (
+        ("velocity", "fastest:"),
+        ("startup", "quickest start-up:"),
+        ("smoothness", "smoothest:"),
+    ):
         found = result.best(criterion)
         lines.append(f"{title:<19}{found.label if found else 'none drives the slider'}")
     return "\n".join(lines) + "\n"
@@ -765,10 +864,13 @@ def render_study_table(result: Study) -> str:
 def render_study_csv(result: Study) -> str:
     """CSV of `inertia study`: one row per candidate, SI units."""
     buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=STUDY_COLUMNS, lineterminator="\n",
-                            restval="")  # fmt: skip
+    writer = csv.DictWriter(buffer, fieldnames=STUDY_COLUMNS, lineterminator="\n", restval="")
     writer.writeheader()
     for c in result.candidates:
-        writer.writerow({k: ("" if v is None else repr(v) if isinstance(v, float) else v)
-                         for k, v in c.to_dict().items()})  # fmt: skip
+        writer.writerow(
+            {
+                k: ("" if v is None else repr(v) if isinstance(v, float) else v)
+                for k, v in c.to_dict().items()
+            }
+        )
     return buffer.getvalue()

@@ -25,12 +25,22 @@ def invoke(*args: str):  # type: ignore[no-untyped-def]
 
 
 def test_json_of_an_ideal_signal_holds_the_closed_form() -> None:
-    result = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "4",
-                    "--format", "json")  # fmt: skip
+    result = invoke(
+        "simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "4", "--format", "json"
+    )
     assert result.exit_code == 0, result.stderr
     data = json.loads(result.stdout)
-    for key in ("motor", "mode", "signal", "periods", "velocity", "startup_periods",
-                "startup_time", "smoothness", "closed_form"):  # fmt: skip
+    for key in (
+        "motor",
+        "mode",
+        "signal",
+        "periods",
+        "velocity",
+        "startup_periods",
+        "startup_time",
+        "smoothness",
+        "closed_form",
+    ):
         assert key in data
     closed = evaluate(load_motor(MOTOR), slip_slip_kappa=4.0).mode("continuous-slip-slip")
     assert data["closed_form"] == json.loads(json.dumps(closed.to_dict()))
@@ -40,11 +50,32 @@ def test_json_of_an_ideal_signal_holds_the_closed_form() -> None:
 
 
 def test_options_choose_and_shape_the_signal() -> None:
-    data = json.loads(invoke(
-        "simulate", MOTOR, "--mode", "continuous-slip-slip", "--signal", "two-sine",
-        "--frequency", "2.5kHz", "--ratio", "0.25", "--phase", "-175 deg", "--amplitude", "9um",
-        "--periods", "4", "--format", "json", "--direction", "negative", "--q", "0.9",
-    ).stdout)  # fmt: skip
+    data = json.loads(
+        invoke(
+            "simulate",
+            MOTOR,
+            "--mode",
+            "continuous-slip-slip",
+            "--signal",
+            "two-sine",
+            "--frequency",
+            "2.5kHz",
+            "--ratio",
+            "0.25",
+            "--phase",
+            "-175 deg",
+            "--amplitude",
+            "9um",
+            "--periods",
+            "4",
+            "--format",
+            "json",
+            "--direction",
+            "negative",
+            "--q",
+            "0.9",
+        ).stdout
+    )
     signal = data["signal"]
     assert signal["type"] == "two-sine"
     assert signal["frequency"] == pytest.approx(2500.0)
@@ -53,10 +84,20 @@ def test_options_choose_and_shape_the_signal() -> None:
     assert data["closed_form"] is None
     assert len(data["periods"]) == 4
     assert data["direction"] == "negative"
-    pull = json.loads(invoke(
-        "simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "pullback",
-        "--pullback-time", "20 us", "--format", "json",
-    ).stdout)  # fmt: skip
+    pull = json.loads(
+        invoke(
+            "simulate",
+            MOTOR,
+            "--mode",
+            "discrete-stick-slip",
+            "--signal",
+            "pullback",
+            "--pullback-time",
+            "20 us",
+            "--format",
+            "json",
+        ).stdout
+    )
     assert pull["signal"]["pullback_time"] == pytest.approx(20e-6)
     assert pull["signal"]["dwell"] > 0
 
@@ -67,24 +108,64 @@ def test_the_motor_files_signal_unless_overridden(tmp_path) -> None:  # type: ig
     )
     path = tmp_path / "fourier.yaml"
     path.write_text(text, encoding="utf-8")
-    mine = json.loads(invoke("simulate", str(path), "--mode", "discrete-slip-slip", "--format",
-                             "json").stdout)  # fmt: skip
+    mine = json.loads(
+        invoke("simulate", str(path), "--mode", "discrete-slip-slip", "--format", "json").stdout
+    )
     assert mine["signal"]["type"] == "fourier"
     assert mine["signal"]["harmonics"] == 4
-    more = json.loads(invoke("simulate", str(path), "--mode", "discrete-slip-slip",
-                             "--harmonics", "6", "--format", "json").stdout)  # fmt: skip
+    more = json.loads(
+        invoke(
+            "simulate",
+            str(path),
+            "--mode",
+            "discrete-slip-slip",
+            "--harmonics",
+            "6",
+            "--format",
+            "json",
+        ).stdout
+    )
     assert more["signal"]["harmonics"] == 6
-    ideal = json.loads(invoke("simulate", str(path), "--mode", "discrete-slip-slip",
-                              "--signal", "ideal", "--format", "json").stdout)  # fmt: skip
+    ideal = json.loads(
+        invoke(
+            "simulate",
+            str(path),
+            "--mode",
+            "discrete-slip-slip",
+            "--signal",
+            "ideal",
+            "--format",
+            "json",
+        ).stdout
+    )
     assert ideal["closed_form"] is not None
 
 
 def test_csv_is_the_time_series() -> None:
-    result = invoke("simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "2",
-                    "--samples", "50", "--format", "csv")  # fmt: skip
+    result = invoke(
+        "simulate",
+        MOTOR,
+        "--mode",
+        "discrete-stick-slip",
+        "--periods",
+        "2",
+        "--samples",
+        "50",
+        "--format",
+        "csv",
+    )
     rows = list(csv.DictReader(io.StringIO(result.stdout)))
-    assert list(rows[0]) == ["time", "period", "rod_position", "rod_velocity", "rod_acceleration",
-                             "slider_position", "slider_velocity", "slider_acceleration", "stuck"]  # fmt: skip
+    assert list(rows[0]) == [
+        "time",
+        "period",
+        "rod_position",
+        "rod_velocity",
+        "rod_acceleration",
+        "slider_position",
+        "slider_velocity",
+        "slider_acceleration",
+        "stuck",
+    ]
     times = [float(r["time"]) for r in rows]
     assert times == sorted(times)
     assert {r["period"] for r in rows} == {"1", "2"}
@@ -107,31 +188,57 @@ def test_table_output() -> None:
     ("args", "message"),
     [
         (["--mode", "stepping"], "inertia simulate: Invalid value for '--mode'"),
-        (["--mode", "discrete-slip-slip", "--kappa", "0.5"],
-         "inertia: --kappa: 0.5 is out of range; slip-slip modes need kappa > 1"),
-        (["--mode", "discrete-slip-slip", "--signal", "fourier", "--harmonics", "0"],
-         "inertia: --harmonics: 0 is out of range; the Fourier series needs at least 1 harmonic"),
-        (["--mode", "discrete-slip-slip", "--signal", "fourier"],
-         "inertia: --harmonics: the fourier signal needs the number of harmonics"),
-        (["--mode", "discrete-slip-slip", "--harmonics", "3"],
-         "inertia: --harmonics: applies to the fourier signal, not to ideal; add --signal fourier"),
-        (["--mode", "continuous-slip-slip", "--signal", "two-sine", "--amplitude", "10 um"],
-         "inertia: --amplitude: the two-sine signal leaves the stroke: it spans 25.9808 µm"),
-        (["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "20 um"],
-         "inertia: --pullback-time: '20 um' is a length; expected a time such as '2 ms'"),
-        (["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "-2 us"],
-         "inertia: --pullback-time: '-2 us' is out of range: must be positive"),
-        (["--mode", "discrete-slip-slip", "--signal", "two-sine", "--ratio", "-1"],
-         "inertia: --ratio: -1 is out of range: must be positive"),
-        (["--mode", "discrete-slip-slip", "--signal", "two-sine", "--phase", "90"],
-         "inertia: --phase: '90' has no unit; write it with one, e.g. '90 deg'"),
-        (["--mode", "discrete-slip-slip", "--periods", "0"], "inertia: --periods: 0 is out of range"),
-        (["--mode", "discrete-slip-slip", "--plot", "a.jpg"],
-         "inertia: --plot: 'a.jpg': the file name must end in .svg, .png or .pdf"),
-        (["--mode", "discrete-slip-slip", "--plot", "/nonexistent/dir/a.png"],
-         "inertia: --plot: cannot write '/nonexistent/dir/a.png'"),
+        (
+            ["--mode", "discrete-slip-slip", "--kappa", "0.5"],
+            "inertia: --kappa: 0.5 is out of range; slip-slip modes need kappa > 1",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--signal", "fourier", "--harmonics", "0"],
+            "inertia: --harmonics: 0 is out of range; the Fourier series needs at least 1 harmonic",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--signal", "fourier"],
+            "inertia: --harmonics: the fourier signal needs the number of harmonics",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--harmonics", "3"],
+            "inertia: --harmonics: applies to the fourier signal, not to ideal; add --signal "
+            "fourier",
+        ),
+        (
+            ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--amplitude", "10 um"],
+            "inertia: --amplitude: the two-sine signal leaves the stroke: it spans 25.9808 µm",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "20 um"],
+            "inertia: --pullback-time: '20 um' is a length; expected a time such as '2 ms'",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "-2 us"],
+            "inertia: --pullback-time: '-2 us' is out of range: must be positive",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--signal", "two-sine", "--ratio", "-1"],
+            "inertia: --ratio: -1 is out of range: must be positive",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--signal", "two-sine", "--phase", "90"],
+            "inertia: --phase: '90' has no unit; write it with one, e.g. '90 deg'",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--periods", "0"],
+            "inertia: --periods: 0 is out of range",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--plot", "a.jpg"],
+            "inertia: --plot: 'a.jpg': the file name must end in .svg, .png or .pdf",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--plot", "/nonexistent/dir/a.png"],
+            "inertia: --plot: cannot write '/nonexistent/dir/a.png'",
+        ),
     ],
-)  # fmt: skip
+)
 def test_bad_options_are_one_line_exit_2(args: list[str], message: str) -> None:
     result = invoke("simulate", MOTOR, *args)
     assert result.exit_code == 2
@@ -185,27 +292,57 @@ def test_installed_command_draws_and_prints(inertia_command: str, tmp_path) -> N
     figures = {suffix: tmp_path / f"motion.{suffix}" for suffix in ("png", "svg", "pdf")}
     for suffix, path in figures.items():
         done = subprocess.run(
-            [inertia_command, "simulate", MOTOR, "--mode", "discrete-slip-slip", "--signal",
-             "fourier", "--harmonics", "3", "--plot", str(path), "--format", "json"],
-            capture_output=True, text=True, check=False,
-        )  # fmt: skip
+            [
+                inertia_command,
+                "simulate",
+                MOTOR,
+                "--mode",
+                "discrete-slip-slip",
+                "--signal",
+                "fourier",
+                "--harmonics",
+                "3",
+                "--plot",
+                str(path),
+                "--format",
+                "json",
+            ],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
         assert done.returncode == 0, done.stderr
         assert json.loads(done.stdout)["signal"]["harmonics"] == 3
         start = path.read_bytes()[:8]
         assert start.startswith({"png": b"\x89PNG", "svg": b"<?xml", "pdf": b"%PDF"}[suffix])
     study_plot = tmp_path / "study.png"
     done = subprocess.run(
-        [inertia_command, "study", MOTOR, "--max-frequency", "5kHz", "--max-harmonics", "4",
-         "--plot", str(study_plot), "--format", "csv"],
-        capture_output=True, text=True, check=False,
-    )  # fmt: skip
+        [
+            inertia_command,
+            "study",
+            MOTOR,
+            "--max-frequency",
+            "5kHz",
+            "--max-harmonics",
+            "4",
+            "--plot",
+            str(study_plot),
+            "--format",
+            "csv",
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith("signal,mode,harmonics")
     assert study_plot.read_bytes().startswith(b"\x89PNG")
     bad = subprocess.run(
         [inertia_command, "simulate", MOTOR, "--mode", "discrete-slip-slip", "--kappa", "0.5"],
-        capture_output=True, text=True, check=False,
-    )  # fmt: skip
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert bad.returncode == 2
     assert bad.stdout == ""
     assert (

@@ -53,10 +53,12 @@ def test_derivatives_are_those_of_the_position(name: str) -> None:
     x, v, a = signal.evaluate(t)
     v_scale, a_scale = np.max(np.abs(v)), np.max(np.abs(a))
     # central differences: truncation h^2 x'''/6 and rounding eps x/h, both < 1e-6 here
-    np.testing.assert_allclose((signal.evaluate(t + h)[0] - signal.evaluate(t - h)[0]) / (2 * h), v,
-                               atol=1e-6 * v_scale)  # fmt: skip
-    np.testing.assert_allclose((signal.evaluate(t + h)[1] - signal.evaluate(t - h)[1]) / (2 * h), a,
-                               atol=1e-6 * a_scale)  # fmt: skip
+    np.testing.assert_allclose(
+        (signal.evaluate(t + h)[0] - signal.evaluate(t - h)[0]) / (2 * h), v, atol=1e-6 * v_scale
+    )
+    np.testing.assert_allclose(
+        (signal.evaluate(t + h)[1] - signal.evaluate(t - h)[1]) / (2 * h), a, atol=1e-6 * a_scale
+    )
     pieces = np.searchsorted(signal.breakpoints, t, side="right") - 1
     for tau, piece, xi, vi, ai in zip(t, pieces, x, v, a, strict=True):
         sx, sv, sa = signal.state_in(float(tau), int(piece))

@@ -133,14 +133,21 @@ def test_motion_is_that_of_the_phase_equations(mode: Mode, motor, stick, slip) -
     v_scale = float(np.max(np.abs(path.slider_velocity)))
     a_scale = float(np.max(np.abs(path.slider_acceleration)))
     scales = {
-        "rod_position": motor.stroke, "slider_position": x_scale, "rod_velocity": v_scale,
-        "slider_velocity": v_scale, "rod_acceleration": a_scale, "slider_acceleration": a_scale,
-    }  # fmt: skip
+        "rod_position": motor.stroke,
+        "slider_position": x_scale,
+        "rod_velocity": v_scale,
+        "slider_velocity": v_scale,
+        "rod_acceleration": a_scale,
+        "slider_acceleration": a_scale,
+    }
     for name, scale in scales.items():
         np.testing.assert_allclose(
-            getattr(mine, name)[clear], getattr(path, name)[clear], rtol=0, atol=REL * scale,
+            getattr(mine, name)[clear],
+            getattr(path, name)[clear],
+            rtol=0,
+            atol=REL * scale,
             err_msg=name,
-        )  # fmt: skip
+        )
     np.testing.assert_array_equal(mine.stuck[clear], path.stuck[clear])
     np.testing.assert_allclose(mine.pullbacks, path.pullbacks, rtol=1e-12)
     assert mine.mode is mode
@@ -235,8 +242,13 @@ def test_a_pulse_a_ten_millionth_of_the_period() -> None:
     big, delta, t1 = 50.0 * a0p, 2.0**-23, 0.25  # 1.2e-7 s in 1 s, sums exact in binary
     starts = np.array([0.0, t1, t1 + delta, t1 + 2 * delta])
     position = np.array([0.0, 0.0, 0.5 * big * delta**2, big * delta**2])
-    signal = PiecewiseSignal(1.0, starts, position, np.array([0.0, 0.0, big * delta, 0.0]),
-                             np.array([0.0, big, -big, 0.0]))  # fmt: skip
+    signal = PiecewiseSignal(
+        1.0,
+        starts,
+        position,
+        np.array([0.0, 0.0, big * delta, 0.0]),
+        np.array([0.0, big, -big, 0.0]),
+    )
     result = simulate(signal, PAPER, periods=1)
     # the slider: a_d+ until the rod (at -A after its peak) comes back to its velocity
     meet = (big - adp) * delta / (big + adp)  # after the peak

@@ -85,9 +85,12 @@ def test_the_ideal_report_carries_table_2(paper_motor, mode: Mode) -> None:  # t
     kappa = 3.0 if mode.slip_slip else 0.6
     report = simulate_drive(paper_motor, mode, kappa=kappa, direction="negative", q=0.9)
     expected = evaluate(
-        paper_motor, direction="negative", q=0.9, modes=[mode],
+        paper_motor,
+        direction="negative",
+        q=0.9,
+        modes=[mode],
         **{"slip_slip_kappa" if mode.slip_slip else "stick_slip_kappa": kappa},
-    ).mode(mode)  # fmt: skip
+    ).mode(mode)
     data = json.loads(json.dumps(report.to_dict()))
     assert data["closed_form"] == json.loads(json.dumps(expected.to_dict()))
     assert data["velocity"] == pytest.approx(expected.velocity, rel=1e-9)
@@ -183,9 +186,20 @@ def test_the_two_sine_found_is_a_local_optimum(paper_motor) -> None:  # type: ig
 
 
 def _candidate(velocity: float, startup: float | None, smoothness: float) -> Candidate:
-    return Candidate("fourier", Mode.CONTINUOUS_SLIP_SLIP, 2, 1000.0, 2.0, velocity,
-                     None if startup is None else 1, startup, smoothness, 0.0,
-                     Mode.CONTINUOUS_SLIP_SLIP, 1.0)  # fmt: skip
+    return Candidate(
+        "fourier",
+        Mode.CONTINUOUS_SLIP_SLIP,
+        2,
+        1000.0,
+        2.0,
+        velocity,
+        None if startup is None else 1,
+        startup,
+        smoothness,
+        0.0,
+        Mode.CONTINUOUS_SLIP_SLIP,
+        1.0,
+    )
 
 
 def test_best_breaks_ties_by_the_next_criteria() -> None:
@@ -225,6 +239,11 @@ def test_the_mode_signal_follows_the_direction(paper_motor) -> None:  # type: ig
     tilted = paper_motor.replace(orientation="30 deg")
     report = simulate_drive(tilted, "continuous-stick-slip", direction="negative")
     acc = tilted.accelerations("negative")
-    expected = ideal_signal(Mode.CONTINUOUS_STICK_SLIP, 25e-6, float(acc.a0_plus), float(acc.ad_plus),
-                            float(acc.ad_minus))  # fmt: skip
+    expected = ideal_signal(
+        Mode.CONTINUOUS_STICK_SLIP,
+        25e-6,
+        float(acc.a0_plus),
+        float(acc.ad_plus),
+        float(acc.ad_minus),
+    )
     assert report.simulation.period == pytest.approx(expected.period, rel=1e-12)

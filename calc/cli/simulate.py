@@ -179,9 +179,15 @@ def simulate(
     loaded = load_motor(motor)
     spec = signal_spec(loaded, signal.value if signal else None, **values)
     report = run(
-        loaded, chosen, kappa=kappa, signal=spec, direction=direction.value, q=q,
-        startup_criterion=startup_criterion.value, periods=periods,
-    )  # fmt: skip
+        loaded,
+        chosen,
+        kappa=kappa,
+        signal=spec,
+        direction=direction.value,
+        q=q,
+        startup_criterion=startup_criterion.value,
+        periods=periods,
+    )
     if plot is not None:
         from calc.simulation_plots import simulation_figure
 
@@ -245,9 +251,13 @@ def study(
             )
         limit = float(loaded.actuator.max_frequency)
     result = run(
-        loaded, limit, direction=direction.value, q=q,
-        startup_criterion=startup_criterion.value, max_harmonics=max_harmonics,
-    )  # fmt: skip
+        loaded,
+        limit,
+        direction=direction.value,
+        q=q,
+        startup_criterion=startup_criterion.value,
+        max_harmonics=max_harmonics,
+    )
     if plot is not None:
         from calc.simulation_plots import study_figure
 
