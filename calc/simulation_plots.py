@@ -69,6 +69,50 @@ def _arrows(
             )
 
 
+def _clip_spikes(
+    axes: Axes,
+    time: NDArray[np.float64],
+    rod: NDArray[np.float64],
+    slider: NDArray[np.float64],
+    unit: str,
+) -> None:
+    """Keep the scale to the bulk of the curves where brief rod excursions (a finite
+    pull-back) would flatten everything else; mark each clipped excursion with an arrow
+    and the first with its peak value."""
+    finite = rod[np.isfinite(rod)]
+    low, high = np.percentile(finite, [2.0, 98.0])
+    low, high = min(low, float(np.nanmin(slider))), max(high, float(np.nanmax(slider)))
+    span = max(high - low, 1e-300)
+    if float(np.max(finite) - np.min(finite)) <= 4.0 * span:
+        return
+    low, high = low - 0.15 * span, high + 0.15 * span
+    axes.set_ylim(low, high)
+    beyond = np.where(rod > high, 1, np.where(rod < low, -1, 0))
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], beyond != 0, [0]]).astype(int)))
+    for k, (start, end) in enumerate(zip(edges[::2], edges[1::2], strict=True)):
+        run = slice(start, end)
+        peak = start + int(np.nanargmax(np.abs(rod[run])))
+        direction = int(beyond[peak])
+        tip, tail = (0.98, 0.8) if direction > 0 else (0.02, 0.2)
+        where = ("data", "axes fraction")
+        axes.annotate(
+            "",
+            xy=(time[peak], tip),
+            xytext=(time[peak], tail),
+            xycoords=where,
+            arrowprops={"arrowstyle": "-|>", "color": ROD, "lw": 1.2},
+        )
+        if k == 0:
+            axes.annotate(
+                f" rod to {rod[peak]:.4g} {unit}",
+                xy=(time[peak], tail),
+                xycoords=where,
+                fontsize=7,
+                color=ROD,
+                va="center",
+            )
+
+
 def simulation_figure(report: SimulationReport, periods: int | None = None) -> Figure:
     """Rod and slider over the first periods (at most five), and v̄_p over p.
 
@@ -92,11 +136,11 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
     t = path.time * scale
     pull = path.pullbacks * scale
     quantities = (
-        ("x [µm]", path.rod_position * 1e6, path.slider_position * 1e6, ()),
-        ("ẋ [mm/s]", path.rod_velocity * 1e3, path.slider_velocity * 1e3, (-1,)),
-        ("ẍ [m/s²]", path.rod_acceleration, path.slider_acceleration, (-1, 1)),
+        ("x [µm]", "µm", path.rod_position * 1e6, path.slider_position * 1e6, ()),
+        ("ẋ [mm/s]", "mm/s", path.rod_velocity * 1e3, path.slider_velocity * 1e3, (-1,)),
+        ("ẍ [m/s²]", "m/s²", path.rod_acceleration, path.slider_acceleration, (-1, 1)),
     )
-    for axes, (label, rod, slider, arrows) in zip(panels, quantities, strict=True):
+    for axes, (label, units, rod, slider, arrows) in zip(panels, quantities, strict=True):
         for start, end in _stick_spans(t, path.stuck):
             axes.axvspan(start, end, color=STUCK, lw=0, zorder=0)
         if arrows and len(pull):
@@ -106,6 +150,8 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
         else:
             axes.plot(t, rod, color=ROD, lw=1.6, label="rod")
         axes.plot(t, slider, color=SLIDER, lw=1.6, ls="--", label="slider")
+        if arrows:
+            _clip_spikes(axes, t, rod, slider, units)
         axes.set_ylabel(label)
         axes.grid(True, color="#eeeeee", lw=0.6)
         axes.margins(x=0)

@@ -349,3 +349,28 @@ def test_installed_command_draws_and_prints(inertia_command: str, tmp_path) -> N
         bad.stderr.strip()
         == "inertia: --kappa: 0.5 is out of range; slip-slip modes need kappa > 1"
     )
+
+
+def test_the_figures_show_what_they_say() -> None:
+    from calc.simulation_plots import simulation_figure, study_figure
+    from calc.study import signal_spec, simulate_drive, study
+
+    motor = load_motor(MOTOR)
+    spec = signal_spec(motor, "pullback", pullback_time=20e-6)
+    figure = simulation_figure(simulate_drive(motor, "discrete-stick-slip", signal=spec))
+    position, velocity, acceleration, means = figure.axes
+    assert position.get_xlabel() == ""
+    assert acceleration.get_xlabel() == "t [ms]"
+    assert means.get_xlabel() == "period p"
+    # the rod's pull-back at -2.1 m/s is off the scale, marked with its value; the
+    # slider's velocities (up to 79 mm/s) are not
+    low, high = velocity.get_ylim()
+    assert -100 < low < 0 < 79 < high < 100
+    assert any("rod to -21" in text.get_text() for text in velocity.texts)
+    ideal = simulation_figure(simulate_drive(motor, "continuous-stick-slip", periods=3))
+    arrows = [a for a in ideal.axes[1].texts if a.get_text() == ""]
+    assert len(arrows) == 3  # one per pull-back: the rod's velocity is infinite there
+    assert ideal.axes[2].get_xlabel() == "t [µs]"
+    drawn = study_figure(study(motor, 5000.0, max_harmonics=3, two_sine=False))
+    lines = [line.get_label() for line in drawn.axes[0].get_lines()]
+    assert "Fourier series of continuous slip-slip" in lines
