@@ -374,3 +374,28 @@ def test_the_figures_show_what_they_say() -> None:
     drawn = study_figure(study(motor, 5000.0, max_harmonics=3, two_sine=False))
     lines = [line.get_label() for line in drawn.axes[0].get_lines()]
     assert "Fourier series of continuous slip-slip" in lines
+
+
+def test_study_json_and_a_plot_that_cannot_be_written(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    result = invoke(
+        "study",
+        MOTOR,
+        "--max-frequency",
+        "5kHz",
+        "--max-harmonics",
+        "2",
+        "--format",
+        "json",
+        "--plot",
+        str(tmp_path / "study.svg"),
+    )
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["candidates"][data["best"]["velocity"]]["signal"] == "two-sine"
+    assert (tmp_path / "study.svg").read_text(encoding="utf-8").startswith("<?xml")
+    folder = tmp_path / "taken.png"
+    folder.mkdir()  # a folder where the figure should go
+    result = invoke("simulate", MOTOR, "--mode", "discrete-stick-slip", "--plot", str(folder))
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr.startswith(f"inertia: --plot: cannot write '{folder}'")
