@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from calc.cli import query as query
+from calc.cli import size as size
 from calc.cli.app import PROGRAM, app
 
 __all__ = ["app", "main"]

@@ -1,0 +1,156 @@
+"""`inertia size`: from targets to the drive or the motor (calc.design)."""
+
+from __future__ import annotations
+
+from enum import StrEnum
+from pathlib import Path
+
+import typer
+
+from calc.cli.app import app, print_json
+from calc.cli.query import (
+    CriterionChoice,
+    CriterionOption,
+    DirectionChoice,
+    DirectionOption,
+    MotorArgument,
+    Q,
+    SlipKappa,
+    StickKappa,
+)
+from calc.errors import InputError
+
+
+class VaryChoice(StrEnum):
+    kappa = "kappa"
+    stroke = "stroke"
+    contact_force = "contact_force"
+    slider_mass = "slider_mass"
+
+
+class ModeChoice(StrEnum):
+    all = "all"
+    discrete_stick_slip = "discrete-stick-slip"
+    continuous_stick_slip = "continuous-stick-slip"
+    discrete_slip_slip = "discrete-slip-slip"
+    continuous_slip_slip = "continuous-slip-slip"
+
+
+class SizeFormat(StrEnum):
+    table = "table"
+    json = "json"
+
+
+SIZE_EPILOG = """Examples:
+
+  inertia size motors/hunstig2013.yaml --target-velocity 50mm/s
+
+  inertia size motors/hunstig2013.yaml --target-velocity 100mm/s --max-startup-time 2ms
+
+  inertia size motors/hunstig2013.yaml --target-velocity 50mm/s --vary stroke --format json
+
+For each mode: the least demanding value of the varied parameter that meets every target \
+-- the smallest kappa (drive acceleration), stroke or contact force, or the heaviest \
+slider -- and the motor's indicators there, or a plain statement why no value can. \
+kappa is sized within each mode's range (stick-slip 0 < kappa <= 1, slip-slip \
+kappa > 1); the other parameters at the file's kappas (or --stick-kappa, --slip-kappa). \
+Targets met over a whole range say so; an answer at an open end (just above kappa = 1) \
+is shown as '> 1'. With an actuator section: the fastest point within its limits and \
+whether the targets fit under them. Quantities take units as in motor files ('50 mm/s', \
+'2 ms'); JSON is in SI units."""
+
+
+TargetVelocity = typer.Option(
+    ...,
+    "--target-velocity",
+    help="Least steady-state velocity v̄∞, e.g. '50 mm/s'.",
+    show_default=False,
+)
+MaxStartupTime = typer.Option(
+    None,
+    "--max-startup-time",
+    help="Longest start-up time T·p_q, e.g. '2 ms'.",
+    show_default=False,
+)
+MinSmoothness = typer.Option(
+    None, "--min-smoothness", help="Least smoothness ς∞, a plain number.", show_default=False
+)
+VaryOption = typer.Option(VaryChoice.kappa, "--vary", help="The parameter to size.")
+ModeOption = typer.Option(ModeChoice.all, "--mode", help="The mode to size, or all.")
+SizeFormatOption = typer.Option(SizeFormat.table, "--format", help="Output format.")
+
+
+def _quantity(text: str | None, kind: str, option: str) -> float | None:
+    from calc.units import parse_quantity
+
+    if text is None:
+        return None
+    try:
+        value = parse_quantity(text, kind)
+    except ValueError as exc:
+        raise InputError.single(str(exc), field=option) from None
+    if not value > 0:
+        raise InputError.single(f"'{text}' is out of range: it must be positive", field=option)
+    return value
+
+
+@app.command(epilog=SIZE_EPILOG)
+def size(
+    motor: Path = MotorArgument,
+    target_velocity: str = TargetVelocity,
+    max_startup_time: str | None = MaxStartupTime,
+    min_smoothness: float | None = MinSmoothness,
+    vary: VaryChoice = VaryOption,
+    mode: ModeChoice = ModeOption,
+    direction: DirectionChoice = DirectionOption,
+    q: float = Q,
+    startup_criterion: CriterionChoice = CriterionOption,
+    stick_kappa: float | None = StickKappa,
+    slip_kappa: float | None = SlipKappa,
+    output_format: SizeFormat = SizeFormatOption,
+) -> None:
+    """Size the drive or the motor for targets: the least demanding value in each mode."""
+    from calc.design import MODES, Targets, check_vary, render_table
+    from calc.design import size as run_size
+    from calc.evaluation import check_kappa, check_q
+    from calc.modes import Mode
+    from calc.motorfile import load_motor
+
+    velocity = _quantity(target_velocity, "velocity", "--target-velocity")
+    assert velocity is not None
+    startup = _quantity(max_startup_time, "time", "--max-startup-time")
+    if min_smoothness is not None and not min_smoothness > 0:
+        raise InputError.single(
+            f"{min_smoothness:g} is out of range: it must be positive", field="--min-smoothness"
+        )
+    check_q(q, "--q")
+    for kappa, option, family in (
+        (stick_kappa, "--stick-kappa", Mode.DISCRETE_STICK_SLIP),
+        (slip_kappa, "--slip-kappa", Mode.DISCRETE_SLIP_SLIP),
+    ):
+        if kappa is None:
+            continue
+        if vary is VaryChoice.kappa:
+            raise InputError.single(
+                "has no effect with --vary kappa, which sizes kappa itself; use it with "
+                "--vary stroke, contact_force or slider_mass",
+                field=option,
+            )
+        check_kappa(family, kappa, option)
+    loaded = load_motor(motor)
+    check_vary(loaded, vary.value, "--vary")
+    result = run_size(
+        loaded,
+        Targets(velocity, startup, min_smoothness),
+        vary=vary.value,
+        modes=MODES if mode is ModeChoice.all else (Mode(mode.value),),
+        direction=direction.value,
+        q=q,
+        startup_criterion=startup_criterion.value,
+        stick_slip_kappa=stick_kappa,
+        slip_slip_kappa=slip_kappa,
+    )
+    if output_format is SizeFormat.json:
+        print_json(result.to_dict())
+    else:
+        typer.echo(render_table(result), nl=False)

@@ -1,0 +1,774 @@
+"""Sizing a motor file for targets: the result object, JSON and table of `inertia size`.
+
+:func:`size` asks :mod:`calc.sizing` where each mode meets the targets as one parameter
+varies (kappa, the stroke, the contact force or the slider mass), then evaluates the motor
+at each answer with :func:`calc.evaluation.evaluate`: the indicators reported are the
+core's own, so every answer is checked by construction. With an ``actuator`` section it
+also gives, per mode, the fastest operating point over kappa within the limits and
+whether the targets fit under them.
+
+Where a mode cannot meet the targets the answer says why in one plain sentence: the
+target no admissible value reaches on its own (with the best value there is, where, and
+the equation that limits it), or, where each is reachable alone, where each holds.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import re
+import textwrap
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from calc.errors import InputError
+from calc.evaluation import (
+    DEFAULT_Q,
+    LimitCheck,
+    ModeResult,
+    check_criterion,
+    check_direction,
+    check_kappa,
+    check_q,
+    evaluate,
+    motor_summary,
+)
+from calc.modes import Mode
+from calc.motor import Direction, Motor
+from calc.sizing import (
+    VARIES,
+    Bound,
+    Extreme,
+    Indicator,
+    ModeSizing,
+    MotorParameters,
+    Sense,
+    Span,
+    Vary,
+    actuator_force,
+    fastest_within,
+    peak_rod_velocity,
+    size_mode,
+)
+from calc.startup import Criterion
+from calc.templating import significant
+from calc.units import Measured
+
+MODES: tuple[Mode, ...] = tuple(Mode)
+
+# target -> (indicator, sense)
+TARGETS: dict[str, tuple[Indicator, Sense]] = {
+    "velocity": ("velocity", "min"),
+    "startup_time": ("startup_time", "max"),
+    "smoothness": ("smoothness", "min"),
+}
+UNITS: dict[Vary, str] = {"kappa": "", "stroke": "m", "contact_force": "N", "slider_mass": "kg"}
+_NAMES: dict[Vary, str] = {
+    "kappa": "kappa", "stroke": "stroke", "contact_force": "contact force",
+    "slider_mass": "slider mass",
+}  # fmt: skip
+_LEAST: dict[Vary, str] = {
+    "kappa": "least kappa", "stroke": "least stroke", "contact_force": "least contact force",
+    "slider_mass": "heaviest slider",
+}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Targets:
+    """What a mode must achieve (SI units; a :class:`Measured` keeps the unit written)."""
+
+    velocity: float
+    """v̄∞ at least [m/s]."""
+    startup_time: float | None = None
+    """T p_q at most [s]."""
+    smoothness: float | None = None
+    """ς∞ at least [-]."""
+
+    def bounds(self) -> list[Bound]:
+        found = []
+        for name, (indicator, sense) in TARGETS.items():
+            level = getattr(self, name)
+            if level is not None:
+                found.append(Bound(indicator, sense, float(level)))
+        return found
+
+    def to_dict(self) -> dict[str, float | None]:
+        return {n: None if getattr(self, n) is None else float(getattr(self, n)) for n in TARGETS}
+
+
+def check_targets(targets: Targets) -> Targets:
+    """Raise InputError unless every target is a positive finite number."""
+    for name in TARGETS:
+        level = getattr(targets, name)
+        if level is not None and not (math.isfinite(level) and level > 0):
+            raise InputError.single(
+                f"{level:g} is out of range: a target must be positive", field=name
+            )
+    return targets
+
+
+def check_vary(motor: Motor, vary: str, field: str = "vary") -> Vary:
+    """Raise InputError unless ``vary`` names a parameter that can be sized for ``motor``."""
+    for known in VARIES:
+        if vary == known:
+            if known == "slider_mass" and motor.contact_force == 0.0:
+                raise InputError.single(
+                    "with contact_force 0 N the slider mass cancels out of every acceleration "
+                    "(F_c / m_S = -g cos(gamma)); vary kappa, stroke or contact_force",
+                    field=field,
+                )
+            return known
+    raise InputError.single(f"'{vary}' is not one of {', '.join(VARIES)}", field=field)
+
+
+@dataclass(frozen=True)
+class Figures:
+    """What the drive must deliver at an answer (SI units)."""
+
+    frequency: float
+    """Drive frequency 1/T [Hz]."""
+    peak_rod_velocity: float
+    """sqrt(2 x_R,max a_R) at the end of the acceleration phase [m/s]."""
+    actuator_force: float
+    """Largest force on the rod in the acceleration phase [N]
+    (:func:`calc.sizing.actuator_force`)."""
+    actuator_force_min: float
+    """Smallest force there, steady state [N]; negative: the actuator must pull."""
+
+    def to_dict(self) -> dict[str, float]:
+        return {
+            "frequency": self.frequency,
+            "peak_rod_velocity": self.peak_rod_velocity,
+            "actuator_force": self.actuator_force,
+            "actuator_force_min": self.actuator_force_min,
+        }
+
+
+@dataclass(frozen=True)
+class LimitSizing:
+    """A mode against the actuator's limits."""
+
+    max_frequency: float | None
+    max_acceleration: float | None
+    fastest: ModeResult | None
+    """The highest-velocity operating point over kappa within the limits, for the motor
+    as written; None where no kappa keeps within them."""
+    fastest_attained: bool
+    """False where that point is an open end (kappa -> 1+): ``fastest`` is just inside."""
+    fit: ModeSizing
+    """The sizing with the limits as further bounds: where the targets fit under them."""
+    reason: str | None
+    """Why the targets do not fit under the limits, or None."""
+    statement: str
+    """Both in one sentence."""
+
+    def to_dict(self, within: LimitCheck | None) -> dict[str, Any]:
+        fastest = self.fastest
+        return {
+            "max_frequency": self.max_frequency,
+            "max_acceleration": self.max_acceleration,
+            "within_limits": None if within is None else {
+                "frequency": within.frequency_ok, "acceleration": within.acceleration_ok,
+            },
+            "fastest": None if fastest is None else {
+                "kappa": fastest.kappa, "attained": self.fastest_attained,
+                "frequency": fastest.frequency, "velocity": fastest.velocity,
+                "rod_acceleration": fastest.rod_acceleration,
+            },
+            "targets_fit": self.fit.feasible,
+            "value": _finite(self.fit.value),
+            "attained": self.fit.attained if self.fit.feasible else None,
+            "reason": self.reason,
+        }  # fmt: skip
+
+
+@dataclass(frozen=True)
+class ModeAnswer:
+    """One mode sized for the targets."""
+
+    mode: Mode
+    sizing: ModeSizing
+    result: ModeResult | None
+    """The core's indicators at the answer (at ``sizing.evaluation_point``), or None."""
+    figures: Figures | None
+    limits: LimitSizing | None
+    reason: str | None
+    """Why no value of the parameter meets the targets, or None."""
+    statement: str
+    """The answer in one sentence: the least demanding value and where the targets hold,
+    or the reason."""
+
+    @property
+    def feasible(self) -> bool:
+        return self.sizing.feasible
+
+    def to_dict(self, vary: Vary) -> dict[str, Any]:
+        sizing, top = self.sizing, self.sizing.max_velocity
+        return {
+            "mode": str(self.mode),
+            "feasible": sizing.feasible,
+            "value": _finite(sizing.value),
+            "unit": UNITS[vary],
+            "indicators": None if self.result is None else self.result.to_dict(),
+            "reason": self.reason,
+            "attained": sizing.attained if sizing.feasible else None,
+            "evaluated_at": _finite(sizing.evaluation_point),
+            "ranges": [
+                {"low": _finite(s.low), "high": _finite(s.high), "low_included": s.low_closed,
+                 "high_included": s.high_closed}
+                for s in sizing.spans
+            ],
+            "figures": None if self.figures is None else self.figures.to_dict(),
+            "max_velocity": {
+                "value": _finite(top.value), "at": _finite(top.at), "attained": top.attained,
+            },
+            "unreachable": [b.indicator for b in sizing.unreachable],
+            "statement": self.statement,
+            "limits": None if self.limits is None else self.limits.to_dict(
+                None if self.result is None else self.result.limits
+            ),
+        }  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Sizing:
+    """Every mode asked for, sized for the targets."""
+
+    motor: Motor
+    targets: Targets
+    vary: Vary
+    direction: Direction
+    q: float
+    startup_criterion: Criterion
+    stick_slip_kappa: float
+    slip_slip_kappa: float
+    """The operating points where kappa is not varied."""
+    answers: tuple[ModeAnswer, ...]
+    conclusion: str | None
+    """What the velocity limits over kappa say (the paper's central result), or None."""
+
+    def answer(self, mode: Mode | str) -> ModeAnswer:
+        wanted = Mode(mode)
+        return next(a for a in self.answers if a.mode is wanted)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON of `inertia size --format json` (SI units; null where unbounded)."""
+        return {
+            "motor": motor_summary(self.motor),
+            "targets": self.targets.to_dict(),
+            "vary": self.vary,
+            "direction": self.direction,
+            "q": self.q,
+            "startup_criterion": self.startup_criterion,
+            "modes": [answer.to_dict(self.vary) for answer in self.answers],
+            "conclusion": self.conclusion,
+        }
+
+
+def _finite(value: float | None) -> float | None:
+    return None if value is None or not math.isfinite(value) else float(value)
+
+
+# -- sizing ------------------------------------------------------------------------------
+
+
+def _parameters(motor: Motor, direction: Direction, stick: float, slip: float) -> MotorParameters:
+    gamma = float(motor.orientation) if direction == "positive" else -float(motor.orientation)
+    return MotorParameters(
+        stroke=float(motor.stroke), rod_mass=float(motor.rod_mass),
+        slider_mass=float(motor.slider_mass), contact_force=float(motor.contact_force),
+        static_friction=motor.friction.static, dynamic_friction=motor.friction.dynamic,
+        gravity=float(motor.gravity), orientation=gamma, stick_slip_kappa=stick,
+        slip_slip_kappa=slip,
+    )  # fmt: skip
+
+
+def _limit_bounds(motor: Motor) -> list[Bound]:
+    """The actuator's limits as bounds: f <= f_max as T >= 1/f_max, and a_R <= a_max."""
+    actuator = motor.actuator
+    bounds = []
+    if actuator is not None and actuator.max_frequency is not None:
+        bounds.append(Bound("period", "min", 1.0 / float(actuator.max_frequency)))
+    if actuator is not None and actuator.max_acceleration is not None:
+        bounds.append(Bound("rod_acceleration", "max", float(actuator.max_acceleration)))
+    return bounds
+
+
+def size(
+    motor: Motor,
+    targets: Targets,
+    *,
+    vary: str = "kappa",
+    modes: Sequence[Mode] = MODES,
+    direction: str = "positive",
+    q: float = DEFAULT_Q,
+    startup_criterion: str = "paper",
+    stick_slip_kappa: float | None = None,
+    slip_slip_kappa: float | None = None,
+) -> Sizing:
+    """Size each mode of ``motor`` for ``targets`` by varying one parameter.
+
+    Parameters
+    ----------
+    motor : Motor
+    targets : Targets
+        v̄∞ at least, and optionally T p_q at most and ς∞ at least.
+    vary : {"kappa", "stroke", "contact_force", "slider_mass"}
+        The parameter sized; least demanding is the smallest kappa (drive acceleration),
+        stroke or contact force, or the heaviest slider.
+    modes : sequence of Mode
+    direction : {"positive", "negative"}
+    q, startup_criterion
+        Start-up threshold and criterion of T p_q, as for :func:`calc.evaluate`.
+    stick_slip_kappa, slip_slip_kappa : float, optional
+        Operating points where kappa is not varied; default: the motor's ``drive``.
+
+    Returns
+    -------
+    Sizing
+
+    Raises
+    ------
+    InputError
+        For an option out of range.
+    """
+    direction_ = check_direction(direction)
+    q = check_q(q)
+    criterion = check_criterion(startup_criterion)
+    vary_ = check_vary(motor, vary)
+    check_targets(targets)
+    stick = check_kappa(
+        Mode.DISCRETE_STICK_SLIP,
+        motor.drive.stick_slip_kappa if stick_slip_kappa is None else stick_slip_kappa,
+        "stick_slip_kappa",
+    )
+    slip = check_kappa(
+        Mode.DISCRETE_SLIP_SLIP,
+        motor.drive.slip_slip_kappa if slip_slip_kappa is None else slip_slip_kappa,
+        "slip_slip_kappa",
+    )
+    context = _Context(
+        motor, targets, vary_, direction_, q, criterion, stick, slip,
+        _parameters(motor, direction_, stick, slip),
+    )  # fmt: skip
+    answers = tuple(context.answer(mode) for mode in modes)
+    conclusion = _conclusion(answers, targets) if vary_ == "kappa" else None
+    return Sizing(motor, targets, vary_, direction_, q, criterion, stick, slip, answers, conclusion)
+
+
+@dataclass(frozen=True)
+class _Context:
+    """What every mode's answer is computed from."""
+
+    motor: Motor
+    targets: Targets
+    vary: Vary
+    direction: Direction
+    q: float
+    criterion: Criterion
+    stick: float
+    slip: float
+    parameters: MotorParameters
+
+    def answer(self, mode: Mode) -> ModeAnswer:
+        sizing = size_mode(
+            mode, self.vary, self.parameters, self.targets.bounds(), q=self.q,
+            criterion=self.criterion,
+        )  # fmt: skip
+        words = _Words(self, mode, sizing.domain)
+        result = figures = None
+        point = sizing.evaluation_point
+        if point is not None and math.isfinite(point):
+            motor, result = self.evaluate(mode, point, self.vary)
+            figures = _figures(mode, motor, result, self.direction)
+        reason = None if sizing.feasible else words.reason(sizing)
+        statement = reason if reason is not None else words.statement(sizing, result)
+        limits = self.limits(mode, words, sizing)
+        return ModeAnswer(mode, sizing, result, figures, limits, reason, statement)
+
+    def evaluate(self, mode: Mode, value: float, vary: Vary) -> tuple[Motor, ModeResult]:
+        """The motor with the parameter at ``value``, and the core's indicators there."""
+        motor, stick, slip = self.motor, self.stick, self.slip
+        if vary == "kappa":
+            stick, slip = (stick, value) if mode.slip_slip else (value, slip)
+        else:
+            written = getattr(motor, vary)
+            motor = motor.replace(**{vary: Measured(value, written.unit, written.scale)})
+        evaluation = evaluate(
+            motor, direction=self.direction, q=self.q, startup_criterion=self.criterion,
+            stick_slip_kappa=stick, slip_slip_kappa=slip, modes=[mode],
+        )  # fmt: skip
+        return motor, evaluation.modes[0]
+
+    def limits(self, mode: Mode, words: _Words, free: ModeSizing) -> LimitSizing | None:
+        """The mode against the actuator's limits; ``free`` is its sizing without them."""
+        bounds = _limit_bounds(self.motor)
+        actuator = self.motor.actuator
+        if actuator is None or not bounds:
+            return None
+        best = fastest_within(mode, self.parameters, bounds, q=self.q, criterion=self.criterion)
+        fastest = None
+        if best is not None and math.isfinite(best.at):
+            point = best.at if best.attained else best.at * (1.0 + 1e-9)
+            fastest = self.evaluate(mode, point, "kappa")[1]
+        fit = size_mode(
+            mode, self.vary, self.parameters, [*self.targets.bounds(), *bounds], q=self.q,
+            criterion=self.criterion,
+        )  # fmt: skip
+        reason = None if fit.feasible else words.reason(fit)
+        attained = best is not None and best.attained
+        return LimitSizing(
+            None if actuator.max_frequency is None else float(actuator.max_frequency),
+            None if actuator.max_acceleration is None else float(actuator.max_acceleration),
+            fastest, attained, fit, reason, words.limits(fastest, attained, fit, free),
+        )  # fmt: skip
+
+
+def _figures(mode: Mode, motor: Motor, result: ModeResult, direction: Direction) -> Figures:
+    acc = motor.accelerations(direction)
+    force = actuator_force(
+        mode, motor.rod_mass, motor.slider_mass, result.rod_acceleration, acc.ad_plus,
+        acc.ad_minus,
+    )  # fmt: skip
+    return Figures(
+        frequency=result.frequency,
+        peak_rod_velocity=float(peak_rod_velocity(motor.stroke, result.rod_acceleration)),
+        actuator_force=float(force.peak),
+        actuator_force_min=float(force.least),
+    )
+
+
+# -- words ---------------------------------------------------------------------------------
+
+_WHAT = {
+    "velocity": "velocity",
+    "smoothness": "smoothness",
+    "startup_time": "start-up time",
+    "period": "drive frequency",
+    "rod_acceleration": "rod acceleration",
+}
+
+
+def _sig(value: float, digits: int = 4) -> str:
+    return f"{value:.{digits}g}"
+
+
+def _in_unit(value: float, like: Any, unit: str, scale: float) -> str:
+    """'39.4 mm/s': three digits in the unit of ``like`` where it is a :class:`Measured`
+    (``like`` itself as written)."""
+    if isinstance(like, Measured):
+        if value == float(like):
+            return str(like)
+        unit, scale = like.unit, like.scale
+    return f"{significant(value / scale, 3)} {unit}"
+
+
+@dataclass(frozen=True)
+class _Words:
+    """The sentences of one mode's answer, in the units of the file and the options."""
+
+    context: _Context
+    mode: Mode
+    domain: Span
+    """The admissible values of the parameter."""
+
+    @property
+    def name(self) -> str:
+        return _NAMES[self.context.vary]
+
+    def value(self, value: float) -> str:
+        """A value of the varied parameter in the file's unit: '40.33 um', '0.7612'."""
+        vary = self.context.vary
+        if vary == "kappa":
+            return _sig(value)
+        written = getattr(self.context.motor, vary)
+        return f"{_sig(value / written.scale)} {written.unit}"
+
+    def quantity(self, indicator: str, value: float) -> str:
+        """A value of an indicator, in the unit its target or limit is written in."""
+        actuator, targets = self.context.motor.actuator, self.context.targets
+        if indicator == "smoothness":
+            return _sig(value, 3)
+        if indicator == "period":  # a bound on T is a limit on the frequency 1/T
+            like = None if actuator is None else actuator.max_frequency
+            return _in_unit(1.0 / value, like, "kHz", 1e3)
+        if indicator == "rod_acceleration":
+            like = None if actuator is None else actuator.max_acceleration
+            return _in_unit(value, like, "m/s^2", 1.0)
+        if indicator == "velocity":
+            return _in_unit(value, targets.velocity, "mm/s", 1e-3)
+        return _in_unit(value, targets.startup_time, "ms", 1e-3)
+
+    def admissible(self) -> str:
+        """'kappa <= 1', 'kappa > 1', 'stroke', 'slider mass'."""
+        if self.context.vary == "kappa":
+            return "kappa > 1" if self.mode.slip_slip else "kappa <= 1"
+        return self.name
+
+    def where(self, best: Extreme) -> str:
+        """'at kappa = 1', 'just above kappa = 1', 'as the stroke grows'."""
+        the = "" if self.context.vary == "kappa" else "the "
+        if math.isinf(best.at):
+            return f"as {the}{self.name} grows"
+        if best.at == 0.0:
+            return f"as {the}{self.name} tends to 0"
+        if best.attained:
+            return f"at {self.name} = {self.value(best.at)}"
+        side = "above" if best.at <= self.domain.low else "below"
+        return f"just {side} {self.name} = {self.value(best.at)}"
+
+    def span(self, span: Span) -> str:
+        """'0.7612 <= kappa <= 1', 'kappa > 1', 'stroke >= 40.33 um'."""
+        low = f"{self.value(span.low)} {'<=' if span.low_closed else '<'} " if span.low > 0 else ""
+        high = f" {'<=' if span.high_closed else '<'} {self.value(span.high)}"
+        if not math.isfinite(span.high):
+            return f"{self.name} {'>=' if span.low_closed else '>'} {self.value(span.low)}"
+        return f"{low}{self.name}{high}"
+
+    def spans(self, spans: Sequence[Span]) -> str:
+        shown = " or ".join(self.span(s) for s in spans[:3])
+        more = len(spans) - 3
+        return shown + (f" or {more} more ranges" if more > 0 else "")
+
+    def target(self, bound: Bound) -> str:
+        """'v̄∞ >= 50 mm/s', 'start-up within 2 ms', 'f <= 5 kHz'."""
+        level = self.quantity(bound.indicator, bound.level)
+        return {
+            "velocity": f"v̄∞ >= {level}",
+            "startup_time": f"start-up within {level}",
+            "smoothness": f"smoothness >= {level}",
+            "period": f"f <= {level}",
+            "rod_acceleration": f"a_R <= {level}",
+        }[bound.indicator]
+
+    def reason(self, sizing: ModeSizing) -> str:
+        """Why no value meets the bounds: the bounds no value meets alone, with the best
+        their indicator does; else where each bound holds."""
+        missed = [s for s in sizing.solutions if not s.spans]
+        if not missed:
+            needs = "; ".join(
+                f"{self.target(s.bound)} needs {self.spans(s.spans)}" for s in sizing.solutions
+            )
+            return f"no {self.admissible()} meets all targets at once: {needs}"
+        parts = [self.missed(s.bound, s.best) for s in missed if s.best is not None]
+        return f"{self.mode.label} " + "; ".join(parts)
+
+    def missed(self, bound: Bound, best: Extreme) -> str:
+        """'velocity is limited to 39.4 mm/s at kappa = 1 (eq. 20); no kappa <= 1 reaches
+        50 mm/s'."""
+        indicator = bound.indicator
+        equation = self.mode.equations.get(indicator)
+        cite = ""
+        if equation:
+            cite = f" (eq{'s' if any(c in equation for c in ',-') else ''}. {equation})"
+        what, shown = _WHAT[indicator], self.quantity(indicator, best.value)
+        level = self.quantity(indicator, bound.level)
+        if indicator in ("velocity", "smoothness"):
+            tail = f"no {self.admissible()} reaches {level}"
+        elif indicator == "startup_time":
+            tail = f"no {self.admissible()} starts up within {level}"
+        else:
+            tail = f"no {self.admissible()} keeps within {level}"
+        if best.trend == "constant":
+            return f"{what} is {shown} at every {self.name}{cite}; {tail}"
+        # what a lower bound on T limits is the frequency, from below
+        upward = bound.sense == "min" and indicator != "period"
+        limited = "is limited to" if upward else "is at least"
+        trend = ""
+        if best.trend is not None and upward == (best.trend == "falls"):
+            trend = f"{'falls' if best.trend == 'falls' else 'rises'} as {self.name} rises: it "
+        return f"{what} {trend}{limited} {shown} {self.where(best)}{cite}; {tail}"
+
+    def statement(self, sizing: ModeSizing, result: ModeResult | None) -> str:
+        """The least demanding value and where the targets hold, least demanding first."""
+        assert sizing.value is not None
+        spans = sizing.spans[::-1] if self.context.vary == "slider_mass" else sizing.spans
+        whole = spans[0] == sizing.domain
+        held = f"every {self.admissible()}" if whole else self.spans(spans)
+        if math.isinf(sizing.value):
+            return f"the targets hold for {held}: any {self.name} meets them"
+        if sizing.attained:
+            least = f"{_LEAST[self.context.vary]}: {self.value(sizing.value)}"
+            return f"{least}; the targets hold for {held}"
+        side = "below" if self.context.vary == "slider_mass" else "above"
+        there = "" if result is None else f" ({self.quantity('velocity', result.velocity)})"
+        return (
+            f"the targets hold for {held}, so already just {side} "
+            f"{self.name} = {self.value(sizing.value)}{there}"
+        )
+
+    def limits(
+        self, fastest: ModeResult | None, attained: bool, fit: ModeSizing, free: ModeSizing
+    ) -> str:
+        """'fastest within the limits: kappa = 10.08, 5 kHz, 131 mm/s; the targets fit
+        from kappa = 1.2', with ``free`` the sizing without the limits."""
+        if fastest is None:
+            text = "no kappa keeps within the actuator limits"
+        else:
+            near = "" if attained else "just above "
+            text = (
+                f"fastest within the limits: {near}kappa = {_sig(fastest.kappa)}, "
+                f"{self.quantity('period', fastest.period)}, "
+                f"{self.quantity('velocity', fastest.velocity)}"
+            )
+        if not free.feasible:
+            return f"{text}; the targets cannot be met even without the limits"
+        if fit.value is None:
+            return f"{text}; the targets do not fit under them: {self.reason(fit)}"
+        side = "below " if self.context.vary == "slider_mass" else "above "
+        near = "" if fit.attained else f"just {side}"
+        return f"{text}; the targets fit, from {near}{self.name} = {self.value(fit.value)}"
+
+
+def _conclusion(answers: Sequence[ModeAnswer], targets: Targets) -> str | None:
+    """The paper's central result where the answers show it: stick-slip velocity is
+    limited over kappa, continuous slip-slip velocity is not."""
+    tops = {a.mode: a.sizing.max_velocity for a in answers}
+    sliding = tops.get(Mode.CONTINUOUS_SLIP_SLIP)
+    stick = [m for m in tops if not m.slip_slip]
+    if sliding is None or math.isfinite(sliding.value) or not stick:
+        return None
+    if not all(math.isfinite(tops[m].value) for m in stick):
+        return None  # pragma: no cover - stick-slip kappa is at most 1
+    fastest = max(stick, key=lambda m: tops[m].value)
+    shown = _in_unit(tops[fastest].value, targets.velocity, "mm/s", 1e-3)
+    text = (
+        f"Stick-slip velocity is limited in principle, here to {shown} ({fastest.label} at "
+        f"kappa = {_sig(tops[fastest].at)}); continuous slip-slip velocity is not: it grows "
+        "without bound with kappa (eq. 57)."
+    )
+    discrete = tops.get(Mode.DISCRETE_SLIP_SLIP)
+    if discrete is not None:
+        text += (
+            " Discrete slip-slip velocity is limited too, to "
+            f"{_in_unit(discrete.value, targets.velocity, 'mm/s', 1e-3)} just above kappa = 1."
+        )
+    return text
+
+
+# -- the table -------------------------------------------------------------------------------
+
+_CRITERION_TEXT = {"paper": "(v_max + v_min)/2, eq. (60)", "exact": "displacement / T"}
+
+
+def render_table(sizing: Sizing) -> str:
+    """The terminal table of `inertia size`: the answer and the core's indicators there,
+    modes as columns (— where a mode cannot), then the answer of each mode in a sentence."""
+    from rich import box
+    from rich.console import Console
+    from rich.table import Table
+    from rich.text import Text
+
+    table = Table(box=box.SIMPLE_HEAD, pad_edge=False)
+    table.add_column(Text(""), no_wrap=True)
+    for answer in sizing.answers:
+        motion, propulsion = answer.mode.label.split(" ")
+        table.add_column(Text(f"{motion}\n{propulsion}"), justify="right", no_wrap=True)
+    q = f"{sizing.q:g}"
+    rows: list[tuple[str, Any]] = [
+        (_value_title(sizing), lambda a: _value_cell(sizing, a)),
+        ("a_R [m/s²]", lambda a: significant(a.result.rod_acceleration)),
+        ("f [Hz]", lambda a: significant(a.result.frequency)),
+        ("v̄∞ [mm/s]", lambda a: significant(a.result.velocity * 1e3)),
+        ("x̄∞ [µm]", lambda a: significant(a.result.step * 1e6)),
+        (f"p_{q}", lambda a: str(a.result.startup_periods)),
+        (f"T·p_{q} [µs]", lambda a: significant(a.result.startup_time * 1e6)),
+        ("ς∞", lambda a: f"{a.result.smoothness:.6g}"),
+        ("v_R,max [mm/s]", lambda a: significant(a.figures.peak_rod_velocity * 1e3)),
+        ("F_A,max [N]", lambda a: significant(a.figures.actuator_force)),
+        ("F_A,min [N]", lambda a: significant(a.figures.actuator_force_min)),
+    ]
+    if sizing.motor.actuator is not None:
+        rows.append(("within limits", lambda a: _within_cell(a.result.limits)))
+    for title, cell in rows:
+        cells = [Text("—" if a.result is None else cell(a)) for a in sizing.answers]
+        table.add_row(Text(title), *cells)
+    buffer = io.StringIO()
+    Console(file=buffer, width=200, color_system=None, legacy_windows=False).print(table)
+    lines = [*_header(sizing), *(line.rstrip() for line in buffer.getvalue().splitlines())]
+    for answer in sizing.answers:
+        lines += _wrap(_labelled(answer.mode, answer.statement))
+    limited = [a for a in sizing.answers if a.limits is not None]
+    if limited:
+        lines += ["", *_wrap(_limits_title(sizing.motor), indent="")]
+        for answer in limited:
+            assert answer.limits is not None
+            lines += _wrap(_labelled(answer.mode, answer.limits.statement))
+    if sizing.conclusion:
+        lines += ["", *_wrap(sizing.conclusion, indent="")]
+    return "\n".join(lines) + "\n"
+
+
+def _labelled(mode: Mode, text: str) -> str:
+    return (text if text.startswith(mode.label) else f"{mode.label}: {text}") + "."
+
+
+# a number and its unit, and comparisons, stay on one line
+_UNBROKEN = re.compile(r"(?<=\d) (?=[^\W\d])|(?<=[<>=]) | (?=[<>=])")
+
+
+def _wrap(text: str, indent: str = "  ") -> list[str]:
+    kept = _UNBROKEN.sub("\u00a0", text)
+    lines = textwrap.wrap(kept, width=80, subsequent_indent=indent, break_on_hyphens=False)
+    return [line.replace("\u00a0", " ") for line in lines]
+
+
+def _header(sizing: Sizing) -> list[str]:
+    motor, targets, q = sizing.motor, sizing.targets, f"{sizing.q:g}"
+    wanted = [f"v̄∞ ≥ {_in_unit(targets.velocity, targets.velocity, 'mm/s', 1e-3)}"]
+    if targets.startup_time is not None:
+        wanted.append(
+            f"T·p_{q} ≤ {_in_unit(targets.startup_time, targets.startup_time, 'ms', 1e-3)}"
+        )
+    if targets.smoothness is not None:
+        wanted.append(f"ς∞ ≥ {targets.smoothness:g}")
+    at = ""
+    if sizing.vary != "kappa":
+        stick, slip = sizing.stick_slip_kappa, sizing.slip_slip_kappa
+        at = f" at κ = {stick:g} (stick-slip), {slip:g} (slip-slip)"
+    return [
+        motor.name + (f" ({motor.source.file})" if motor.source else ""),
+        f"sizing {_NAMES[sizing.vary]} for {', '.join(wanted)}{at}",
+        f"{sizing.direction} direction; start-up to {q}·v̄∞ by "
+        f"{_CRITERION_TEXT[sizing.startup_criterion]}",
+    ]
+
+
+def _limits_title(motor: Motor) -> str:
+    actuator = motor.actuator
+    assert actuator is not None
+    named = [
+        f"{name} {getattr(actuator, name)}"
+        for name in ("max_frequency", "max_acceleration")
+        if getattr(actuator, name) is not None
+    ]
+    return f"actuator limits ({', '.join(named)}), over kappa for the motor as written:"
+
+
+def _value_title(sizing: Sizing) -> str:
+    if sizing.vary == "kappa":
+        return "κ"
+    symbol = {"stroke": "x_R,max", "contact_force": "F_M", "slider_mass": "m_S"}[sizing.vary]
+    return f"{symbol} [{getattr(sizing.motor, sizing.vary).unit}]"
+
+
+def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
+    value = answer.sizing.value
+    assert value is not None
+    if math.isinf(value):
+        return "any"
+    scale = 1.0 if sizing.vary == "kappa" else getattr(sizing.motor, sizing.vary).scale
+    shown = f"{value:g}" if sizing.vary == "kappa" else significant(value / scale)
+    if answer.sizing.attained:
+        return shown
+    return ("< " if sizing.vary == "slider_mass" else "> ") + shown
+
+
+def _within_cell(check: LimitCheck | None) -> str:
+    if check is None or check.ok:
+        return "yes"
+    over = [
+        n for n, ok in (("f", check.frequency_ok), ("a_R", check.acceleration_ok)) if ok is False
+    ]
+    return "no: " + ", ".join(over)

@@ -1,0 +1,253 @@
+"""`inertia size`: the JSON contract, the table, one-line errors, the installed command."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+from conftest import PAPER_MOTOR
+from typer.testing import CliRunner
+
+from calc.cli import app
+from calc.evaluation import evaluate
+from calc.modes import Mode
+from calc.motorfile import load_motor
+
+MOTOR = str(PAPER_MOTOR)
+runner = CliRunner()
+CONTRACT = ["mode", "feasible", "value", "unit", "indicators", "reason"]
+A0 = 0.176 * 0.986266 / 1.4e-3  # eq. (6), table 1
+
+
+def invoke(*args: str):  # type: ignore[no-untyped-def]
+    return runner.invoke(app, ["size", *args])
+
+
+def _json(*args: str):  # type: ignore[no-untyped-def]
+    result = invoke(*args, "--format", "json")
+    assert result.exit_code == 0, result.stderr
+    return json.loads(result.stdout)
+
+
+def test_json_contract() -> None:
+    data = _json(MOTOR, "--target-velocity", "50 mm/s")
+    assert {"motor", "targets", "vary", "modes"} <= set(data)
+    assert data["motor"] == {"name": "Hunstig 2013 test motor", "file": MOTOR}
+    assert data["targets"] == {"velocity": 0.05, "startup_time": None, "smoothness": None}
+    assert data["vary"] == "kappa"
+    assert [entry["mode"] for entry in data["modes"]] == [m.value for m in Mode]
+    for entry in data["modes"]:
+        assert list(entry)[: len(CONTRACT)] == CONTRACT
+        assert entry["unit"] == ""
+    stepping, carried, sliding = data["modes"][0], data["modes"][1], data["modes"][3]
+    assert (stepping["feasible"], stepping["value"], stepping["indicators"]) == (False, None, None)
+    assert stepping["reason"] == (
+        "discrete stick-slip velocity is limited to 39.4 mm/s at kappa = 1 (eq. 20); "
+        "no kappa <= 1 reaches 50 mm/s"
+    )
+    assert stepping["unreachable"] == ["velocity"]
+    assert stepping["max_velocity"]["at"] == 1.0
+    assert carried["feasible"]
+    assert carried["reason"] is None
+    assert carried["attained"]
+    core = evaluate(load_motor(MOTOR), stick_slip_kappa=carried["value"]).mode(
+        Mode(carried["mode"])
+    )
+    assert carried["indicators"] == json.loads(json.dumps(core.to_dict()))
+    assert carried["indicators"]["velocity"] == pytest.approx(0.05, rel=1e-12)
+    # continuous slip-slip meets 50 mm/s over the whole range kappa > 1
+    assert (sliding["value"], sliding["attained"]) == (1.0, False)
+    assert sliding["ranges"] == [
+        {"low": 1.0, "high": None, "low_included": False, "high_included": False}
+    ]
+    assert sliding["evaluated_at"] == pytest.approx(1 + 1e-9, rel=1e-15)
+    assert sliding["max_velocity"] == {"value": None, "at": None, "attained": False}
+    assert set(sliding["figures"]) == {
+        "frequency", "peak_rod_velocity", "actuator_force", "actuator_force_min",
+    }  # fmt: skip
+    assert sliding["limits"] is None
+    assert "continuous slip-slip velocity is not" in data["conclusion"]
+
+
+def test_table_for_the_bundled_motor() -> None:
+    result = invoke(MOTOR, "--target-velocity", "50 mm/s")
+    assert result.exit_code == 0
+    out = result.stdout
+    assert max(len(line) for line in out.splitlines()) <= 80
+    assert out.startswith("Hunstig 2013 test motor")
+    flat = " ".join(out.split())
+    assert (
+        "discrete stick-slip velocity is limited to 39.4 mm/s at kappa = 1 (eq. 20); "
+        "no kappa <= 1 reaches 50 mm/s." in flat
+    )
+    assert "continuous stick-slip: least kappa: 0.7612; the targets hold for" in flat
+    assert "Stick-slip velocity is limited in principle" in flat
+    rows = {line[:18].strip(): line[18:].split() for line in out.splitlines()}
+    assert rows["κ"] == ["—", "0.761189", "—", ">", "1"]
+    assert rows["v̄∞ [mm/s]"] == ["—", "50.0000", "—", "57.2627"]
+
+
+def test_other_parameters() -> None:
+    data = _json(MOTOR, "--target-velocity", "50 mm/s", "--vary", "stroke", "--stick-kappa", "0.5")
+    assert data["vary"] == "stroke"
+    stepping = data["modes"][0]
+    assert stepping["unit"] == "m"
+    # eq. (20): v̄∞ = sqrt(x a_R / 2) at kappa = 0.5
+    assert stepping["value"] == pytest.approx(2 * 0.05**2 / (0.5 * A0), rel=1e-12)
+    assert stepping["indicators"]["kappa"] == 0.5
+    mass = _json(MOTOR, "--target-velocity", "50 mm/s", "--vary", "slider_mass")
+    assert all(entry["unit"] == "kg" and entry["feasible"] for entry in mass["modes"])
+    table = invoke(MOTOR, "--target-velocity", "50 mm/s", "--vary", "contact_force").stdout
+    assert "sizing contact force for v̄∞ ≥ 50 mm/s at κ = 1 (stick-slip), 2 (slip-slip)" in table
+    assert "F_M [N]" in table
+
+
+def test_mode_direction_and_startup_options() -> None:
+    data = _json(
+        MOTOR, "--target-velocity", "0.1 m/s", "--max-startup-time", "2ms",
+        "--mode", "continuous-slip-slip", "--direction", "negative", "--q", "0.9",
+        "--startup-criterion", "exact",
+    )  # fmt: skip
+    assert [entry["mode"] for entry in data["modes"]] == ["continuous-slip-slip"]
+    assert (data["direction"], data["q"], data["startup_criterion"]) == ("negative", 0.9, "exact")
+    assert data["targets"]["startup_time"] == 0.002
+    (entry,) = data["modes"]
+    assert entry["feasible"] is False
+    assert entry["unreachable"] == []
+    assert entry["reason"].startswith("no kappa > 1 meets all targets at once: v̄∞ >= 0.1 m/s")
+
+
+def test_actuator_limits(tmp_path: Path) -> None:
+    motor = tmp_path / "limited.yaml"
+    motor.write_text(
+        PAPER_MOTOR.read_text(encoding="utf-8")
+        + "actuator:\n  max_frequency: 5 kHz\n  max_acceleration: 3000 m/s^2\n",
+        encoding="utf-8",
+    )
+    data = _json(str(motor), "--target-velocity", "100 mm/s")
+    sliding = data["modes"][3]["limits"]
+    assert sliding["max_frequency"] == 5000.0
+    assert sliding["max_acceleration"] == 3000.0
+    # the fastest within 5 kHz: T = sqrt(2 x / a_R) = 0.2 ms, eq. (46)
+    assert sliding["fastest"]["kappa"] == pytest.approx(2 * 25e-6 * 5e3**2 / A0, rel=1e-12)
+    assert sliding["fastest"]["frequency"] == pytest.approx(5e3, rel=1e-12)
+    assert sliding["targets_fit"]
+    assert sliding["attained"]
+    assert sliding["within_limits"] == {"frequency": True, "acceleration": True}
+    stepping = data["modes"][0]["limits"]
+    assert stepping["targets_fit"] is False
+    assert stepping["within_limits"] is None
+    slow = _json(str(motor), "--target-velocity", "140 mm/s")["modes"][3]
+    assert slow["feasible"]
+    assert slow["limits"]["within_limits"]["frequency"] is False
+    assert slow["limits"]["targets_fit"] is False
+    assert "f <= 5 kHz needs 1 < kappa <= 10.08" in slow["limits"]["reason"]
+    table = invoke(str(motor), "--target-velocity", "140 mm/s").stdout
+    assert "within limits" in table
+    assert "no: f" in table
+    assert "actuator limits (max_frequency 5 kHz, max_acceleration 3000 m/s^2)" in table
+    rows = {line[:18].strip(): line[18:].split() for line in table.splitlines()}
+    assert rows["within limits"] == ["—", "—", "—", "no:", "f"]
+    fits = invoke(str(motor), "--target-velocity", "100 mm/s").stdout
+    assert " ".join(fits.split()).count("the targets fit, from kappa = 5.506") == 1
+
+
+def test_limits_no_operating_point(tmp_path: Path) -> None:
+    """Below a0+ = 124 m/s², no slip-slip kappa keeps within the acceleration limit."""
+    motor = tmp_path / "weak.yaml"
+    motor.write_text(
+        PAPER_MOTOR.read_text(encoding="utf-8") + "actuator:\n  max_acceleration: 100 m/s^2\n",
+        encoding="utf-8",
+    )
+    data = _json(str(motor), "--target-velocity", "10 mm/s")
+    stuck, sliding = data["modes"][1], data["modes"][3]
+    assert stuck["limits"]["fastest"]["kappa"] == pytest.approx(100 / A0, rel=1e-14)
+    assert stuck["limits"]["targets_fit"]
+    assert stuck["limits"]["within_limits"] == {"frequency": None, "acceleration": True}
+    assert sliding["feasible"]
+    assert sliding["limits"]["fastest"] is None
+    assert sliding["limits"]["reason"] == (
+        "continuous slip-slip rod acceleration rises as kappa rises: it is at least "
+        "124 m/s^2 just above kappa = 1; no kappa > 1 keeps within 100 m/s^2"
+    )
+    flat = " ".join(invoke(str(motor), "--target-velocity", "10 mm/s").stdout.split())
+    assert "continuous slip-slip: no kappa keeps within the actuator limits; the targets do" in flat
+    assert "within limits yes yes no: a_R no: a_R" in flat
+
+
+def test_table_header_names_every_target() -> None:
+    out = invoke(
+        MOTOR, "--target-velocity", "50 mm/s", "--max-startup-time", "2 ms",
+        "--min-smoothness", "1.5",
+    ).stdout  # fmt: skip
+    assert "sizing kappa for v̄∞ ≥ 50 mm/s, T·p_0.99 ≤ 2 ms, ς∞ ≥ 1.5" in out
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--target-velocity", "50"], "inertia: --target-velocity: '50' has no unit"),
+        (["--target-velocity", "50 g"], "inertia: --target-velocity: '50 g' is a mass"),
+        (["--target-velocity", "-5 mm/s"], "inertia: --target-velocity: '-5 mm/s' is out of"),
+        (["--target-velocity", "5 mm/s", "--max-startup-time", "2"], "--max-startup-time: '2'"),
+        (["--target-velocity", "5 mm/s", "--min-smoothness", "0"], "inertia: --min-smoothness: 0"),
+        (["--target-velocity", "5 mm/s", "--q", "1"], "inertia: --q: 1.0 is out of range"),
+        (["--target-velocity", "5 mm/s", "--stick-kappa", "0.5"], "--stick-kappa: has no effect"),
+        (
+            ["--target-velocity", "5 mm/s", "--vary", "stroke", "--slip-kappa", "1"],
+            "inertia: --slip-kappa: 1 is out of range; slip-slip modes need kappa > 1",
+        ),
+        (["--target-velocity", "5 mm/s", "--vary", "mass"], "Invalid value for '--vary'"),
+        (["--target-velocity", "5 mm/s", "--mode", "fast"], "Invalid value for '--mode'"),
+        ([], "inertia size: Missing option '--target-velocity'"),
+    ],
+)
+def test_bad_options_are_one_line_exit_2(args: list[str], message: str) -> None:
+    result = invoke(MOTOR, *args)
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1, result.stderr
+    assert message in lines[0]
+
+
+def test_slider_mass_without_contact_force(tmp_path: Path) -> None:
+    motor = tmp_path / "resting.yaml"
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace(
+        "contact_force: 1 N", "contact_force: 0 N"
+    )
+    motor.write_text(text.replace("orientation: 0 deg", "orientation: 180 deg"), encoding="utf-8")
+    result = invoke(str(motor), "--target-velocity", "5 mm/s", "--vary", "slider_mass")
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr.startswith("inertia: --vary: with contact_force 0 N the slider mass")
+
+
+def test_help_has_examples() -> None:
+    result = invoke("--help")
+    assert result.exit_code == 0
+    assert "Examples" in result.stdout
+    assert "--target-velocity" in result.stdout
+
+
+def test_installed_command(inertia_command: str) -> None:
+    done = subprocess.run(
+        [inertia_command, "size", MOTOR, "--target-velocity", "100 mm/s", "--format", "json"],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    modes = json.loads(done.stdout)["modes"]
+    assert [m["feasible"] for m in modes] == [False, False, False, True]
+    assert modes[1]["reason"].startswith("continuous stick-slip velocity is limited to 60.0 mm/s")
+    bad = subprocess.run(
+        [inertia_command, "size", MOTOR, "--target-velocity", "fast"],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert bad.returncode == 2
+    assert bad.stdout == ""
+    assert bad.stderr == (
+        "inertia: --target-velocity: 'fast' does not start with a number; expected a "
+        "velocity such as '30 mm/s'\n"
+    )

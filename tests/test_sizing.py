@@ -1,0 +1,475 @@
+"""calc.sizing and calc.design: the inverse design against dense sampling, the closed
+forms, the round trip through calc.evaluation, and the actuator force against the
+momentum balance of the phase equations."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+from strategies import motors, qs, slip_kappas, stick_kappas
+
+from calc.design import Targets, size
+from calc.errors import InputError
+from calc.evaluation import evaluate
+from calc.modes import Mode, indicators
+from calc.motor import Motor
+from calc.sizing import (
+    VARIES,
+    Bound,
+    MotorParameters,
+    Span,
+    _family,
+    _pieces,
+    actuator_force,
+    fastest_within,
+    intersect_spans,
+    peak_rod_velocity,
+    size_mode,
+)
+from calc.trajectory import ideal_trajectory
+from calc.units import Measured
+
+# table 1 of the paper at the bundled file's operating points (kappa 1 and 2)
+PAPER = MotorParameters(25e-6, 2.6e-3, 1.4e-3, 1.0, 0.176, 0.16, 9.81, 0.0, 1.0, 2.0)
+A0 = 0.176 * 0.986266 / 1.4e-3  # eq. (6)
+AD = 0.16 * 0.986266 / 1.4e-3  # eqs. (8)-(9), level rod
+# A steep rod driven uphill (gamma = 66.5 deg, F_M = 0.1455 N): 2 a0+ < |ad-|, so the
+# continuous slip-slip velocity of eq. (57) falls just above kappa = 1.
+STEEP = MotorParameters(
+    25e-6, 2.6e-3, 1.4e-3, 0.1455, 0.176, 0.16, 9.81, math.radians(66.5), 1.0, 2.0
+)
+
+
+def _parameters(motor: Motor, stick: float = 1.0, slip: float = 2.0) -> MotorParameters:
+    return MotorParameters(
+        float(motor.stroke), float(motor.rod_mass), float(motor.slider_mass),
+        float(motor.contact_force), motor.friction.static, motor.friction.dynamic,
+        float(motor.gravity), float(motor.orientation), stick, slip,
+    )  # fmt: skip
+
+
+# -- spans -----------------------------------------------------------------------------
+
+
+def test_spans_intersect_and_merge() -> None:
+    a = [Span(0.0, 1.0, False, True), Span(2.0, math.inf, True, False)]
+    b = [Span(0.5, 2.0, True, True)]
+    assert intersect_spans(a, b) == [Span(0.5, 1.0), Span(2.0, 2.0)]
+    # touching spans join where one of them holds the common end
+    assert intersect_spans([Span(0, 1), Span(1, 2, False, True)], [Span(0, 5)]) == [Span(0, 2)]
+    assert intersect_spans([Span(0, 1, True, False)], [Span(1, 2, False, True)]) == []
+    assert Span(1.0, 1.0, True, False).empty
+    assert Span(1.0, 2.0, False, True).inner_point() == pytest.approx(1.0 + 1e-9, rel=1e-15)
+
+
+# -- the paper's motor ----------------------------------------------------------------------
+
+
+def test_velocity_limits_of_the_paper_motor() -> None:
+    """Figure 10: stick-slip and discrete velocity limited, continuous slip-slip not."""
+    fifty = [Bound("velocity", "min", 0.05)]
+    tops = {m: size_mode(m, "kappa", PAPER, fifty).max_velocity for m in Mode}
+    # the paper motor's v̄∞ of the README's `inertia modes` table, to its 6 digits
+    assert tops[Mode.DISCRETE_STICK_SLIP].value == pytest.approx(39.3681e-3, rel=2e-6)
+    assert tops[Mode.CONTINUOUS_STICK_SLIP].value == pytest.approx(59.9895e-3, rel=2e-6)
+    assert (tops[Mode.DISCRETE_STICK_SLIP].at, tops[Mode.DISCRETE_STICK_SLIP].attained) == (1, True)
+    # discrete slip-slip: a_d^+ sqrt(x / 2 a0+) (eq. 43), approached as kappa -> 1+ only
+    sup = tops[Mode.DISCRETE_SLIP_SLIP]
+    assert sup.value == pytest.approx(AD * math.sqrt(25e-6 / (2 * A0)), rel=1e-9)
+    assert (sup.at, sup.attained, sup.trend) == (1.0, False, "falls")
+    assert math.isinf(tops[Mode.CONTINUOUS_SLIP_SLIP].value)
+
+
+def test_eq20_inverted_in_closed_form() -> None:
+    answer = size_mode(Mode.DISCRETE_STICK_SLIP, "kappa", PAPER, [Bound("velocity", "min", 0.03)])
+    # a_R = 2 v̄∞² / x_R,max, to the rounding of the two divisions
+    assert answer.value == pytest.approx(2 * 0.03**2 / (25e-6 * A0), rel=1e-15)
+    assert answer.attained
+    assert answer.spans == (Span(answer.value, 1.0),)
+
+
+def test_the_jump_at_kappa_one() -> None:
+    """Stick-slip ends at kappa = 1 with a0+; slip-slip starts above with ad+ < a0+."""
+    target = [Bound("velocity", "min", 0.058)]
+    stick = size_mode(Mode.CONTINUOUS_STICK_SLIP, "kappa", PAPER, target)
+    slip = size_mode(Mode.CONTINUOUS_SLIP_SLIP, "kappa", PAPER, target)
+    # 60.0 mm/s at kappa = 1 in stick-slip, but only 57.3 mm/s just above it in slip-slip
+    assert stick.value is not None
+    assert stick.value < 1.0
+    assert slip.value is not None
+    assert slip.value > 1.05
+    assert slip.attained
+    v = indicators(Mode.CONTINUOUS_SLIP_SLIP, 25e-6, slip.value * A0, AD, -AD).velocity
+    assert float(v) == pytest.approx(0.058, rel=1e-12)
+    # met over the whole slip-slip range: the least demanding is an open end
+    whole = size_mode(Mode.CONTINUOUS_SLIP_SLIP, "kappa", PAPER, [Bound("velocity", "min", 0.05)])
+    assert (whole.value, whole.attained, whole.spans) == (1.0, False, (whole.domain,))
+    assert whole.evaluation_point == pytest.approx(1.0 + 1e-9, rel=1e-15)
+
+
+def test_velocity_falling_with_kappa_on_a_steep_rod() -> None:
+    """Eq. (57) goes as (2 a_R - a_d^-)/sqrt(a_R): it falls while 2 a_R < |a_d^-|."""
+    acc = STEEP.accelerations()
+    turning = float(-acc.ad_minus / (2 * acc.a0_plus))
+    assert turning > 1.2
+    at = [1.0 + 1e-9, turning, 3.0]
+    v = indicators(Mode.CONTINUOUS_SLIP_SLIP, 25e-6, np.multiply(at, acc.a0_plus),
+                   acc.ad_plus, acc.ad_minus).velocity  # fmt: skip
+    assert v[0] > v[1] < v[2]
+    level = 0.5 * (v[0] + v[1])
+    answer = size_mode(Mode.CONTINUOUS_SLIP_SLIP, "kappa", STEEP, [Bound("velocity", "min", level)])
+    low, high = answer.spans
+    assert (answer.value, answer.attained) == (1.0, False)
+    assert 1.0 < low.high < turning < high.low
+    assert math.isinf(high.high)
+
+
+def test_startup_is_a_stair() -> None:
+    """T p_q: a step function (p_q) times a falling one (T), met on several pieces."""
+    bound = Bound("startup_time", "max", 3.2e-3)
+    answer = size_mode(Mode.CONTINUOUS_SLIP_SLIP, "kappa", PAPER, [bound])
+    assert len(answer.spans) >= 2
+    kappas = np.geomspace(1.0 + 1e-9, 10.0, 20001)
+    times = indicators(Mode.CONTINUOUS_SLIP_SLIP, 25e-6, kappas * A0, AD, -AD).startup_time
+    claimed = np.array([any(s.contains(k) for s in answer.spans) for k in kappas])
+    np.testing.assert_array_equal(claimed, times <= bound.level)
+
+
+def test_stroke_scales_as_its_square_root() -> None:
+    """All four velocities go as sqrt(x_R,max) at a fixed a_R (eq. 62, corrected)."""
+    for mode in Mode:
+        kappa = PAPER.kappa(mode)
+        v = float(indicators(mode, 25e-6, kappa * A0, AD, -AD).velocity)
+        answer = size_mode(mode, "stroke", PAPER, [Bound("velocity", "min", 2 * v)])
+        assert answer.value == pytest.approx(4 * 25e-6, rel=1e-14)
+
+
+def test_fastest_within_a_frequency_limit() -> None:
+    # continuous slip-slip: T = sqrt(2 x / a_R) = 1/f_max, eq. (46)
+    best = fastest_within(Mode.CONTINUOUS_SLIP_SLIP, PAPER, [Bound("period", "min", 1 / 5e3)])
+    assert best is not None
+    assert best.at == pytest.approx(2 * 25e-6 * 5e3**2 / A0, rel=1e-12)
+    # an acceleration limit below that point wins
+    both = [Bound("period", "min", 1 / 5e3), Bound("rod_acceleration", "max", 600.0)]
+    best = fastest_within(Mode.CONTINUOUS_SLIP_SLIP, PAPER, both)
+    assert best is not None
+    assert best.at == pytest.approx(600.0 / A0, rel=1e-14)
+
+
+def test_fastest_within_where_the_frequency_peaks() -> None:
+    """Discrete stick-slip: f = 1/T of eq. (19) peaks at a_R = |a_d^-| (kappa = 1/1.1), so
+    a limit below the peak cuts kappa into two pieces."""
+    peak = math.sqrt(AD) / (2 * math.sqrt(2 * 25e-6))  # 1/T at a_R = |a_d^-|
+    at_one = 1 / float(indicators(Mode.DISCRETE_STICK_SLIP, 25e-6, A0, AD, -AD).period)
+    assert at_one < peak
+    limit = 0.5 * (at_one + peak)  # the piece above the peak reaches kappa = 1
+    best = fastest_within(Mode.DISCRETE_STICK_SLIP, PAPER, [Bound("period", "min", 1 / limit)])
+    assert best is not None
+    assert (best.at, best.attained) == (1.0, True)
+    lower = at_one * (1 - 1e-4)  # now kappa = 1 is over the limit: the lower piece
+    best = fastest_within(Mode.DISCRETE_STICK_SLIP, PAPER, [Bound("period", "min", 1 / lower)])
+    assert best is not None
+    assert best.at < 1 / 1.1
+    period = float(indicators(Mode.DISCRETE_STICK_SLIP, 25e-6, best.at * A0, AD, -AD).period)
+    assert 1 / period == pytest.approx(lower, rel=1e-12)
+    assert (
+        fastest_within(Mode.DISCRETE_SLIP_SLIP, PAPER, [Bound("rod_acceleration", "max", 100)])
+        is None
+    )
+
+
+# -- against dense sampling ---------------------------------------------------------------
+
+
+@st.composite
+def _problems(draw: st.DrawFn):  # type: ignore[no-untyped-def]
+    """A motor, a mode, a parameter, and targets drawn from the values it takes."""
+    motor = draw(motors())
+    mode = draw(st.sampled_from(list(Mode)))
+    vary = draw(st.sampled_from(VARIES))
+    q = draw(qs)
+    criterion = draw(st.sampled_from(["paper", "exact"]))
+    parameters = _parameters(motor, draw(stick_kappas), draw(slip_kappas))
+    family = _family(vary, mode, parameters, q, criterion)
+    low, high = family.domain.low, family.domain.high
+    if math.isinf(high):
+        z = (low if low > 0 else family.reference * 1e-6) * np.geomspace(1 + 1e-7, 1e7, 20001)
+    else:
+        z = np.geomspace(max(low, high * 1e-6) * (1 + 1e-9), high, 20001)
+    ind = family.indicators(z)
+    level = float(np.quantile(ind.velocity, draw(st.floats(0.05, 0.95))))
+    assume(level > 0)  # targets are positive (calc.design.check_targets)
+    bounds = [Bound("velocity", "min", level)]
+    if draw(st.booleans()):
+        level = float(np.quantile(ind.startup_time, draw(st.floats(0.05, 0.95))))
+        bounds.append(Bound("startup_time", "max", level))
+    if draw(st.booleans()):
+        level = float(np.quantile(ind.smoothness, draw(st.floats(0.05, 0.95))))
+        bounds.append(Bound("smoothness", "min", level))
+    return parameters, mode, vary, q, criterion, family, z, ind, bounds
+
+
+@settings(max_examples=60, deadline=None)
+@given(problem=_problems())
+def test_spans_agree_with_dense_sampling(problem) -> None:  # type: ignore[no-untyped-def]
+    """Every sampled value meets all bounds if and only if it lies in a reported span,
+    except within 1e-6 (relative) of a span's end, where the two sides of a crossing or
+    step are decided by the last digits of the arithmetic."""
+    parameters, mode, vary, q, criterion, family, z, ind, bounds = problem
+    answer = size_mode(mode, vary, parameters, bounds, q=q, criterion=criterion)
+    met = np.ones(z.shape, dtype=bool)
+    for bound in bounds:
+        value = getattr(ind, bound.indicator)
+        met &= value >= bound.level if bound.sense == "min" else value <= bound.level
+    ends = [e for s in answer.spans for e in (s.low, s.high) if math.isfinite(e)]
+    for bound_spans in answer.solutions:
+        ends += [e for s in bound_spans.spans for e in (s.low, s.high) if math.isfinite(e)]
+    for z_i, met_i in zip(z, met, strict=True):
+        value = family.to_parameter(float(z_i))
+        claimed = any(s.contains(value) for s in answer.spans)
+        if claimed != met_i:
+            assert any(abs(value - e) <= 1e-6 * abs(e) for e in ends), (value, met_i, answer)
+    if answer.value is not None:
+        assert any(s.contains(answer.evaluation_point) for s in answer.spans)  # type: ignore[arg-type]
+
+
+@settings(max_examples=40, deadline=None)
+@given(motor=motors(), mode=st.sampled_from(list(Mode)), data=st.data())
+def test_closed_forms_invert_the_indicators(motor, mode, data) -> None:  # type: ignore[no-untyped-def]
+    """Each closed-form inversion gives back the value an indicator was taken at."""
+    for vary in ("kappa", "contact_force"):
+        family = _family(vary, mode, _parameters(motor), 0.99, "paper")
+        for name in ("velocity", "period", "smoothness", "rod_acceleration"):
+            for piece in _pieces(family, name, family.domain):
+                low, high = piece.low, piece.high
+                low = low * (1 + 1e-6) if low > 0 else min(high, family.reference) * 1e-3
+                high = high if math.isfinite(high) else max(low, family.reference) * 1e3
+                z = math.exp(data.draw(st.floats(math.log(low), math.log(high))))
+                level = family.value(name, z)
+                if family.value(name, z * 1.001) == pytest.approx(level, rel=1e-6):
+                    continue  # flat here (ς∞ over F_M on a nearly level rod): ill-posed
+                inverse = family.inverse(name, level, piece)
+                if inverse is None:
+                    continue
+                # the root of the right branch: on the piece, with the indicator at the
+                # level to the rounding of its formula (1e-6 away from a singular end,
+                # where a_d^- -> 0, the formula itself keeps ~10 digits)
+                assert piece.low * (1 - 1e-6) <= inverse <= piece.high * (1 + 1e-6)
+                assert family.value(name, inverse) == pytest.approx(level, rel=1e-9)
+
+
+# -- the round trip through the core --------------------------------------------------------
+
+
+def _at(motor: Motor, vary: str, mode: Mode, value: float, stick: float, slip: float):  # type: ignore[no-untyped-def]
+    """The core's indicators of ``mode`` with the parameter at ``value``."""
+    if vary == "kappa":
+        stick, slip = (stick, value) if mode.slip_slip else (value, slip)
+    else:
+        written = getattr(motor, vary)
+        motor = motor.replace(**{vary: Measured(value, written.unit, written.scale)})
+    return evaluate(motor, stick_slip_kappa=stick, slip_slip_kappa=slip, modes=[mode]).modes[0]
+
+
+def _meets(result, targets: Targets, slack: float) -> bool:  # type: ignore[no-untyped-def]
+    ok = result.velocity >= targets.velocity * (1 - slack)
+    if targets.startup_time is not None:
+        ok &= result.startup_time <= targets.startup_time * (1 + slack)
+    if targets.smoothness is not None:
+        ok &= result.smoothness >= targets.smoothness * (1 - slack)
+    return bool(ok)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    motor=motors(),
+    vary=st.sampled_from(VARIES),
+    data=st.data(),
+)
+def test_round_trip(motor: Motor, vary: str, data: st.DataObject) -> None:
+    """Sizing, then evaluating the motor at the answer with calc.evaluation.evaluate,
+    meets every target within 1e-9 (relative); a value 1e-6 less demanding does not."""
+    reference = evaluate(motor, slip_slip_kappa=data.draw(slip_kappas, "kappa"))
+    picked = data.draw(st.sampled_from(reference.modes), "reference mode")
+    targets = Targets(
+        velocity=picked.velocity * data.draw(st.floats(0.3, 3.0), "velocity factor"),
+        startup_time=data.draw(st.sampled_from([None, picked.startup_time * 1.5]), "t_max"),
+        smoothness=data.draw(st.sampled_from([None, 0.5, picked.smoothness]), "ς"),
+    )
+    stick, slip = motor.drive.stick_slip_kappa, motor.drive.slip_slip_kappa
+    sizing = size(motor, targets, vary=vary)
+    for answer in sizing.answers:
+        if not answer.feasible:
+            continue
+        point = answer.sizing.evaluation_point
+        assert point is not None
+        if math.isinf(point):
+            continue
+        result = _at(motor, vary, answer.mode, point, stick, slip)
+        assert answer.result == result
+        assert _meets(result, targets, 1e-9), (answer.mode, answer.statement)
+        value = answer.sizing.value
+        assert value is not None
+        if answer.sizing.attained:
+            easier = value * (1 + 1e-6) if vary == "slider_mass" else value * (1 - 1e-6)
+            if answer.sizing.domain.contains(easier):
+                assert not _meets(_at(motor, vary, answer.mode, easier, stick, slip), targets, 0)
+
+
+# -- the drive at an answer -----------------------------------------------------------------
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@settings(max_examples=25, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas)
+def test_actuator_force_is_the_momentum_balance(mode: Mode, motor, stick, slip) -> None:  # type: ignore[no-untyped-def]
+    """F_A = d/dt (m_R ẋ_R + m_S ẋ_S) + (m_R + m_S) g sin(gamma), from the sampled phase
+    equations: an independent route to the Newton's-law derivation (the slider's friction
+    never appears). The velocities are piecewise linear, so the differences are exact but
+    for rounding, and a difference across a kink lies between its two slopes."""
+    acc = motor.accelerations()
+    a_r = (slip if mode.slip_slip else stick) * float(acc.a0_plus)
+    path = ideal_trajectory(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, 4, 400)
+    m_r, m_s = float(motor.rod_mass), float(motor.slider_mass)
+    momentum = m_r * path.rod_velocity + m_s * path.slider_velocity
+    # pairs of samples in the acceleration phase after the first period: the rod speeds
+    # up, no pull-back between; and not the phase boundaries the sampling inserts right
+    # next to a sample (a difference over 1e-6 T rounds to ~1e-10 of the slope)
+    dt = np.diff(path.time)
+    pushing = (
+        (np.diff(path.rod_velocity) > 0)
+        & (path.time[:-1] >= path.period)
+        & (dt > 1e-6 * path.period)
+    )
+    gravity = (m_r + m_s) * motor.gravity * math.sin(motor.orientation)
+    force = np.diff(momentum)[pushing] / dt[pushing] + gravity
+    expected = actuator_force(mode, m_r, m_s, a_r, acc.ad_plus, acc.ad_minus)
+    scale = float(np.max(np.abs(force)))
+    assert float(np.max(force)) == pytest.approx(float(expected.peak), abs=1e-8 * scale)
+    assert float(np.min(force)) == pytest.approx(float(expected.least), abs=1e-8 * scale)
+    # the peak rod velocity is the rod's at the end of the stroke
+    top = float(peak_rod_velocity(motor.stroke, a_r))
+    assert float(path.rod_velocity.max()) == pytest.approx(top, rel=1e-9)
+
+
+def test_actuator_force_of_the_paper_motor() -> None:
+    """Stuck, the actuator drives the whole assembly: (m_R + m_S) a_R at kappa = 1."""
+    force = actuator_force(Mode.DISCRETE_STICK_SLIP, 2.6e-3, 1.4e-3, A0, AD, -AD)
+    assert float(force.peak) == float(force.least) == pytest.approx(4.0e-3 * A0, rel=1e-15)
+    # sliding, the rod and the friction mu_d F_c; pushed forward by it in the catch-up
+    force = actuator_force(Mode.CONTINUOUS_SLIP_SLIP, 2.6e-3, 1.4e-3, 2 * A0, AD, -AD)
+    friction = 0.16 * 0.986266
+    assert float(force.peak) == pytest.approx(2.6e-3 * 2 * A0 + friction, rel=1e-14)
+    assert float(force.least) == pytest.approx(2.6e-3 * 2 * A0 - friction, rel=1e-14)
+
+
+# -- the motor parameters -------------------------------------------------------------------
+
+
+def test_load_parameters(paper_motor: Motor) -> None:
+    """The contact force and the slider mass act through F_c / m_S alone."""
+    target = Targets(velocity=Measured(0.05, "mm/s", 1e-3))
+    force = size(paper_motor, target, vary="contact_force").answer("continuous-slip-slip")
+    mass = size(paper_motor, target, vary="slider_mass").answer("continuous-slip-slip")
+    assert force.result is not None
+    assert mass.result is not None
+    assert force.result.velocity == pytest.approx(0.05, rel=1e-9)
+    assert mass.result.velocity == pytest.approx(0.05, rel=1e-9)
+    # the same F_c / m_S: F_M / m_S - g = (F_M* / m_S*) - g at both answers
+    assert force.sizing.value is not None
+    assert mass.sizing.value is not None
+    assert force.sizing.value / 1.4e-3 == pytest.approx(1.0 / mass.sizing.value, rel=1e-9)
+    assert "heaviest slider: 2.584 g" in mass.statement
+
+
+def test_slider_on_top_carries_any_mass() -> None:
+    """Slider resting on the rod (gamma = 180 deg): its weight presses it on, so as m_S
+    grows F_c / m_S tends to g, not to 0 -- a low enough target is met by any mass."""
+    from calc.motorfile import parse_motor
+
+    motor = parse_motor(
+        "name: on top\nrod_mass: 2.6 g\nslider_mass: 1.4 g\nstroke: 25 um\n"
+        "contact_force: 0.01 N\nfriction: {dynamic: 0.16, static: 0.176}\n"
+        "orientation: 180 deg\n"
+    )
+    answer = size(motor, Targets(velocity=1e-4), vary="slider_mass").answer("discrete-stick-slip")
+    assert answer.feasible
+    assert answer.sizing.value == math.inf
+    assert "any slider mass meets them" in answer.statement
+    floor = size(motor, Targets(velocity=1e-4), vary="contact_force").answer("discrete-stick-slip")
+    assert (floor.sizing.value, floor.sizing.attained) == (0.0, True)  # F_M = 0 is enough
+
+
+def test_smoothness_constant_over_the_load() -> None:
+    """On a level rod every acceleration scales with F_c / m_S: ς∞ does not change."""
+    answer = size_mode(
+        Mode.CONTINUOUS_SLIP_SLIP, "contact_force", PAPER, [Bound("smoothness", "min", 3.0)]
+    )
+    (solution,) = answer.solutions
+    assert solution.best is not None
+    assert solution.best.trend == "constant"
+    assert solution.best.value == pytest.approx(0.5 + 2 * 0.176 / 0.16, rel=1e-12)  # eq. (59)
+    with pytest.raises(ValueError, match="slider mass cancels out"):
+        size_mode(Mode.DISCRETE_STICK_SLIP, "slider_mass", replace(PAPER, contact_force=0.0), [])
+
+
+def test_options_are_checked(paper_motor: Motor) -> None:
+    with pytest.raises(InputError, match="vary: 'mass' is not one of kappa, stroke"):
+        size(paper_motor, Targets(0.05), vary="mass")
+    with pytest.raises(InputError, match="velocity: -1 is out of range"):
+        size(paper_motor, Targets(-1.0))
+    free = paper_motor.replace(contact_force="0 N", orientation="180 deg")
+    with pytest.raises(InputError, match="slider mass cancels out"):
+        size(free, Targets(0.05), vary="slider_mass")
+    with pytest.raises(InputError, match=r"slip_slip_kappa: 0\.5 is out of range"):
+        size(paper_motor, Targets(0.05), vary="stroke", slip_slip_kappa=0.5)
+
+
+def test_reasons_in_plain_words(paper_motor: Motor) -> None:
+    target = Targets(velocity=Measured(0.05, "mm/s", 1e-3, "50"))
+    sizing = size(paper_motor, target)
+    assert sizing.answer("discrete-stick-slip").reason == (
+        "discrete stick-slip velocity is limited to 39.4 mm/s at kappa = 1 (eq. 20); "
+        "no kappa <= 1 reaches 50 mm/s"
+    )
+    assert sizing.answer("discrete-slip-slip").reason == (
+        "discrete slip-slip velocity falls as kappa rises: it is limited to 35.8 mm/s just "
+        "above kappa = 1 (eq. 43); no kappa > 1 reaches 50 mm/s"
+    )
+    assert sizing.answer("continuous-slip-slip").statement == (
+        "the targets hold for every kappa > 1, so already just above kappa = 1 (57.3 mm/s)"
+    )
+    assert sizing.conclusion is not None
+    assert sizing.conclusion.startswith(
+        "Stick-slip velocity is limited in principle, here to 60.0 mm/s (continuous "
+        "stick-slip at kappa = 1); continuous slip-slip velocity is not"
+    )
+    both = size(paper_motor, Targets(velocity=0.1, startup_time=Measured(2e-3, "ms", 1e-3, "2")))
+    assert both.answer("continuous-slip-slip").reason == (
+        "no kappa > 1 meets all targets at once: v̄∞ >= 100 mm/s needs kappa >= 5.506; "
+        "start-up within 2 ms needs 1 < kappa <= 1.224"
+    )
+    smooth = size(paper_motor, Targets(velocity=0.01, smoothness=1.0))
+    assert smooth.answer("discrete-stick-slip").reason == (
+        "discrete stick-slip smoothness is 0.5 at every kappa (eq. 22); no kappa <= 1 reaches 1"
+    )
+
+
+def test_direction_is_the_mirror_image() -> None:
+    from calc.motorfile import parse_motor
+
+    motor = parse_motor(
+        "name: tilted\nrod_mass: 2.6 g\nslider_mass: 1.4 g\nstroke: 25 um\n"
+        "contact_force: 1 N\nfriction: {dynamic: 0.16, static: 0.176}\norientation: 30 deg\n"
+    )
+    mirrored = motor.replace(orientation="-30 deg")
+    up = size(motor, Targets(0.05), direction="negative").answer("continuous-stick-slip")
+    down = size(mirrored, Targets(0.05)).answer("continuous-stick-slip")
+    assert up.sizing.value == down.sizing.value
+    assert up.result is not None
+    assert up.result.velocity == pytest.approx(0.05, rel=1e-9)
