@@ -577,7 +577,7 @@ class _Words:
         limited = "is limited to" if upward else "is at least"
         trend = ""
         if best.trend is not None and upward == (best.trend == "falls"):
-            trend = f"{'falls' if best.trend == 'falls' else 'rises'} as {self.name} rises: it "
+            trend = f"{best.trend} as {self.name} rises: it "
         return f"{what} {trend}{limited} {shown} {self.where(best)}{cite}; {tail}"
 
     def statement(self, sizing: ModeSizing, result: ModeResult | None) -> str:
