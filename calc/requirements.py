@@ -50,7 +50,11 @@ class Check:
         )
         unit = f" {self.unit}" if self.unit else ""
         value, limit = self.value / self.scale, self.limit / self.scale
-        return f"{self.quantity} {value:.4g}{unit} {relation} {self.bound} {limit:.4g}{unit}"
+        digits = 4  # more where 4 would print a failing value equal to its limit
+        while digits < 17 and value != limit and f"{value:.{digits}g}" == f"{limit:.{digits}g}":
+            digits += 1
+        shown, bound = f"{value:.{digits}g}", f"{limit:.{digits}g}"
+        return f"{self.quantity} {shown}{unit} {relation} {self.bound} {bound}{unit}"
 
 
 @dataclass(frozen=True)

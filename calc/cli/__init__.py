@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import typer
 
+from calc.cli import check as check
 from calc.cli import query as query
 from calc.cli.app import PROGRAM, app
 

@@ -1,0 +1,356 @@
+"""`inertia check`: every motor file below some paths, validated and held to its requirements.
+
+A file is
+
+- **OK** when it is valid and a mode meets its requirements and actuator limits (the mode
+  of ``requirements.mode`` where one is named), or when it states none;
+- **FAIL** when it is valid but no mode (or not the required one) meets them;
+- **INVALID** when it cannot be read, parsed or validated (schema, units, physics).
+
+The whole check exits with 0 when every file is OK, 1 when any fails and none is invalid,
+2 when any is invalid. The requirements themselves are checked by
+:func:`calc.requirements.check_requirements`; this module finds the files, runs it on
+each, and renders the results as text, JSON, JUnit XML or GitHub workflow annotations.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from enum import StrEnum
+from pathlib import Path
+from typing import Any
+
+from calc.errors import InputError, Problem
+from calc.modes import Mode
+from calc.motor import Direction, Motor
+from calc.motorfile import load_motor
+from calc.requirements import Check, Verdict, check_requirements
+from calc.yamlfile import Location
+
+SUFFIXES = (".yaml", ".yml")
+DEFAULT_PATHS = ("motors",)
+
+
+class Status(StrEnum):
+    """The outcome of one file, from best to worst."""
+
+    OK = "ok"
+    FAIL = "fail"
+    INVALID = "invalid"
+
+    @property
+    def exit_code(self) -> int:
+        return {"ok": 0, "fail": 1, "invalid": 2}[self.value]
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One check of the reported mode, with where its limit is written."""
+
+    direction: Direction
+    check: Check
+    location: Location | None
+
+
+@dataclass(frozen=True)
+class FileResult:
+    """One motor file, checked."""
+
+    file: str
+    """The file as shown in messages (as found below the path given)."""
+    status: Status
+    seconds: float
+    verdict: Verdict | None = None
+    problems: tuple[Problem, ...] = ()
+
+    @property
+    def motor(self) -> Motor | None:
+        return self.verdict.motor if self.verdict else None
+
+    @property
+    def meeting(self) -> tuple[Mode, ...]:
+        """The modes that meet every check, fastest first (positive direction)."""
+        if self.verdict is None:
+            return ()
+        speed = {r.mode: r.velocity for r in self.verdict.evaluations[0].modes}
+        return tuple(sorted(self.verdict.meeting, key=lambda m: -speed[m]))
+
+    @property
+    def mode(self) -> Mode | None:
+        """The mode reported: the fastest that meets the checks, else the closest."""
+        if self.verdict is None or not self.verdict.has_requirements:
+            return None
+        return self.meeting[0] if self.meeting else self.verdict.closest
+
+    @property
+    def findings(self) -> tuple[Finding, ...]:
+        """Every check of the reported mode, in each direction checked."""
+        if self.verdict is None or self.mode is None:
+            return ()
+        source = self.verdict.motor.source
+        keys = source.document.keys if source else {}
+        return tuple(
+            Finding(v.direction, c, keys.get(tuple(c.field.split("."))))
+            for v in self.verdict.of(self.mode)
+            for c in v.checks
+        )
+
+    @property
+    def failures(self) -> tuple[Finding, ...]:
+        return tuple(f for f in self.findings if not f.check.passed)
+
+
+def discover(path: str) -> list[str]:
+    """The motor files a path names: itself, or those below it when it is a directory.
+
+    A path that is not a directory is taken as a file, whatever its name (a missing one
+    gives its INVALID line when checked). Below a directory every entry named *.yaml or
+    *.yml is taken, in sorted order -- a directory or a broken link so named too, so that
+    it is reported rather than skipped. Names starting with a dot (editor lock files,
+    .git) are skipped; symbolic links to directories are not followed.
+    """
+    if not os.path.isdir(path):
+        return [path]
+    found = []
+    for folder, folders, files in os.walk(path):
+        folders[:] = sorted(f for f in folders if not f.startswith("."))
+        for name in sorted([*files, *folders]):
+            if not name.startswith(".") and name.lower().endswith(SUFFIXES):
+                found.append(os.path.join(folder, name))
+    return found
+
+
+def check_file(path: str) -> FileResult:
+    """Load one motor file and check its requirements; never raises for a bad file."""
+    start = time.perf_counter()
+    try:
+        motor = load_motor(Path(path), shown=path)
+    except InputError as exc:
+        return FileResult(path, Status.INVALID, time.perf_counter() - start, None, exc.problems)
+    verdict = check_requirements(motor)
+    status = Status.OK if verdict.passed else Status.FAIL
+    return FileResult(path, status, time.perf_counter() - start, verdict)
+
+
+def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileResult]:
+    """Check every motor file below ``paths``, each once. A directory without one is
+    INVALID, as is a path that does not exist."""
+    results = []
+    seen: set[str] = set()
+    for given in (os.fspath(p) for p in paths):
+        files = discover(given)
+        if not files:
+            message = f"no motor files ({', '.join('*' + s for s in SUFFIXES)}) below this folder"
+            results.append(FileResult(given, Status.INVALID, 0.0, None, (Problem(message, given),)))
+        for file in files:
+            key = os.path.normcase(os.path.abspath(file))
+            if key not in seen:  # a file below two of the paths is checked once
+                seen.add(key)
+                results.append(check_file(file))
+    return results
+
+
+def exit_code(results: Iterable[FileResult]) -> int:
+    """0 when every file is OK, 1 when one fails, 2 when one is invalid."""
+    return max((r.status.exit_code for r in results), default=0)
+
+
+# --- renderings ---------------------------------------------------------------------------
+
+
+def _direction_tag(result: FileResult, finding: Finding) -> str:
+    both = result.verdict is not None and len(result.verdict.directions) > 1
+    return f" ({finding.direction})" if both else ""
+
+
+def _failure_text(result: FileResult, finding: Finding) -> str:
+    return f"{finding.check.field}{_direction_tag(result, finding)}: {finding.check.describe()}"
+
+
+def summary(results: Sequence[FileResult]) -> str:
+    """'3 files: 1 OK, 1 FAIL, 1 INVALID'."""
+    counts = ", ".join(f"{sum(r.status is s for r in results)} {s.name}" for s in Status)
+    return f"{len(results)} file{'' if len(results) == 1 else 's'}: {counts}"
+
+
+def render_text(results: Sequence[FileResult]) -> str:
+    """A line per file, then a summary line.
+
+    ``OK      FILE: MODE meets the requirements``, ``FAIL    FILE: ...`` with every failing
+    check and its value and limit in the file's units, ``INVALID FILE:LINE:COL: message``
+    (further problems of the same file follow on indented lines).
+    """
+    lines = []
+    for result in results:
+        tag = f"{result.status.name:<7} "
+        if result.status is Status.INVALID:
+            first, *rest = result.problems
+            lines.append(f"{tag}{first}")
+            lines.extend(f"{' ' * len(tag)}{problem}" for problem in rest)
+            continue
+        mode = result.mode
+        if mode is None:
+            text = "valid; it states no requirements or actuator limits"
+        elif result.status is Status.OK:
+            others = [str(m) for m in result.meeting[1:]]
+            also = f" (also met by {', '.join(others)})" if others else ""
+            text = f"{mode} meets the requirements{also}"
+        else:
+            required = result.verdict is not None and result.verdict.required_mode is not None
+            who = f"{mode} (required)" if required else f"no mode meets them; closest {mode}"
+            text = f"{who}: " + "; ".join(_failure_text(result, f) for f in result.failures)
+        lines.append(f"{tag}{result.file}: {text}")
+    lines.append(summary(results))
+    return "\n".join(lines) + "\n"
+
+
+def _problem_dict(problem: Problem) -> dict[str, Any]:
+    return {
+        "file": problem.file,
+        "line": problem.line,
+        "column": problem.column,
+        "field": problem.field,
+        "message": problem.message,
+        "text": str(problem),
+    }
+
+
+def _file_dict(result: FileResult) -> dict[str, Any]:
+    motor = result.motor
+    entry: dict[str, Any] = {
+        "file": result.file,
+        "status": str(result.status),
+        "name": motor.name if motor else None,
+        "mode": str(result.mode) if result.mode else None,
+        "required_mode": str(result.verdict.required_mode)
+        if result.verdict and result.verdict.required_mode
+        else None,
+        "meeting": [str(m) for m in result.meeting],
+        "directions": list(result.verdict.directions) if result.verdict else [],
+        "checks": [
+            {
+                "field": f.check.field,
+                "line": f.location.line if f.location else None,
+                "column": f.location.column if f.location else None,
+                "direction": f.direction,
+                "quantity": f.check.quantity,
+                "bound": f.check.bound,
+                "value": f.check.value,
+                "limit": f.check.limit,
+                "unit": f.check.unit,
+                "passed": f.check.passed,
+                "message": f.check.describe(),
+            }
+            for f in result.findings
+        ],
+        "problems": [_problem_dict(p) for p in result.problems],
+    }
+    return entry
+
+
+def to_dict(results: Sequence[FileResult]) -> dict[str, Any]:
+    """The JSON of `inertia check --format json` (values and limits in SI base units)."""
+    return {
+        "files": [_file_dict(r) for r in results],
+        "summary": {
+            "files": len(results),
+            **{str(s): sum(r.status is s for r in results) for s in Status},
+        },
+        "exit_code": exit_code(results),
+    }
+
+
+def render_junit(results: Sequence[FileResult]) -> str:
+    """JUnit XML: a test suite per file; in it a test case 'valid' (an <error> when the
+    file is invalid) and one per requirement or actuator limit (a <failure> when the
+    reported mode does not meet it)."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.Element("testsuites", name="inertia check")
+    totals = {"tests": 0, "failures": 0, "errors": 0}
+    for result in results:
+        suite = ET.SubElement(root, "testsuite", name=result.file, file=result.file)
+        counts = {"tests": 1, "failures": 0, "errors": 0}
+        valid = ET.SubElement(
+            suite, "testcase", name="valid", classname=result.file, file=result.file,
+            time=f"{result.seconds:.6f}",
+        )  # fmt: skip
+        if result.status is Status.INVALID:
+            counts["errors"] += 1
+            first = result.problems[0]
+            error = ET.SubElement(valid, "error", message=str(first), type="invalid")
+            error.text = "\n".join(str(p) for p in result.problems)
+            if first.line is not None:
+                valid.set("line", str(first.line))
+        by_field: dict[str, list[Finding]] = {}
+        for finding in result.findings:
+            by_field.setdefault(finding.check.field, []).append(finding)
+        for field, findings in by_field.items():
+            counts["tests"] += 1
+            case = ET.SubElement(
+                suite, "testcase", name=field, classname=result.file, file=result.file,
+                time="0",
+            )  # fmt: skip
+            if findings[0].location is not None:
+                case.set("line", str(findings[0].location.line))
+            failed = [f for f in findings if not f.check.passed]
+            if failed:
+                counts["failures"] += 1
+                texts = [f"{result.mode}{_direction_tag(result, f)}: {f.check.describe()}"
+                         for f in failed]  # fmt: skip
+                failure = ET.SubElement(case, "failure", message=texts[0], type="requirement")
+                failure.text = "\n".join(texts)
+        for key, value in counts.items():
+            suite.set(key, str(value))
+            totals[key] += value
+        suite.set("skipped", "0")
+        suite.set("time", f"{result.seconds:.6f}")
+    for key, value in totals.items():
+        root.set(key, str(value))
+    root.set("time", f"{sum(r.seconds for r in results):.6f}")
+    ET.indent(root)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, "unicode") + "\n"
+
+
+def _escape_data(text: str) -> str:
+    return text.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+
+
+def _escape_property(text: str) -> str:
+    return _escape_data(text).replace(":", "%3A").replace(",", "%2C")
+
+
+def _annotation(title: str, message: str, file: str, line: int | None, col: int | None) -> str:
+    properties = [f"file={_escape_property(file)}"]
+    if line is not None:
+        properties.append(f"line={line}")
+        if col is not None:
+            properties.append(f"col={col}")
+    properties.append(f"title={_escape_property(title)}")
+    return f"::error {','.join(properties)}::{_escape_data(message)}"
+
+
+def render_github(results: Sequence[FileResult]) -> str:
+    """GitHub workflow commands: an ``::error`` per failing requirement, at its line, and
+    per problem of an invalid file; then the summary as a plain log line."""
+    lines = []
+    for result in results:
+        if result.status is Status.INVALID:
+            for p in result.problems:
+                message = f"{p.field}: {p.message}" if p.field else p.message
+                lines.append(
+                    _annotation("invalid motor file", message, p.file or result.file,
+                                p.line, p.column)
+                )  # fmt: skip
+        for finding in result.failures:
+            where = finding.location
+            message = f"{result.mode}: {_failure_text(result, finding)}"
+            lines.append(
+                _annotation("requirement not met", message, result.file,
+                            where.line if where else None, where.column if where else None)
+            )  # fmt: skip
+    lines.append(f"inertia check: {summary(results)}")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,124 @@
+"""`inertia check`, `inertia schema` and `inertia new`: motor files kept in a repository."""
+
+from __future__ import annotations
+
+from enum import StrEnum
+from pathlib import Path
+
+import typer
+
+from calc.cli.app import app, print_json
+
+
+class CheckFormat(StrEnum):
+    text = "text"
+    json = "json"
+    junit = "junit"
+    github = "github"
+
+
+CHECK_EPILOG = """Examples:
+
+  inertia check                                  # every motor file below motors/
+
+  inertia check motors/ lab/stage.yaml --format junit > inertia-check.xml
+
+  inertia check --format github                  # annotations in a GitHub Actions log
+
+A line per file: OK (and the fastest mode that meets the requirements and actuator \
+limits), FAIL (each failing requirement, value and limit in the file's units, of the \
+required mode or else of the mode closest to meeting them) or INVALID (FILE:LINE:COL: \
+message; further problems of the file on indented lines). Below a directory every \
+*.yaml and *.yml is checked; names starting with a dot are skipped and links to \
+directories are not followed. The report goes to stdout, for invalid files too.
+
+Exit status: 0 when every file is OK, 1 when a requirement fails, 2 when a file is \
+invalid (or no motor file is found)."""
+
+
+PathsArgument = typer.Argument(
+    None,
+    help="Motor files, or directories to search (default: motors/).",
+    show_default=False,
+    metavar="[PATHS]...",
+)
+CheckFormatOption = typer.Option(
+    CheckFormat.text, "--format", help="text, json (SI units), junit (XML) or github."
+)
+
+
+@app.command(epilog=CHECK_EPILOG)
+def check(
+    paths: list[Path] | None = PathsArgument, output_format: CheckFormat = CheckFormatOption
+) -> None:
+    """Validate motor files and check the requirements written in them (a CI gate)."""
+    from calc import check as checking
+
+    results = checking.check([str(p) for p in paths] if paths else checking.DEFAULT_PATHS)
+    if output_format is CheckFormat.json:
+        print_json(checking.to_dict(results))
+    else:
+        render = {
+            CheckFormat.text: checking.render_text,
+            CheckFormat.junit: checking.render_junit,
+            CheckFormat.github: checking.render_github,
+        }[output_format]
+        typer.echo(render(results), nl=False)
+    raise typer.Exit(checking.exit_code(results))
+
+
+SCHEMA_EPILOG = """Examples:
+
+  inertia schema > schema/motor.schema.json      # regenerate the stored copy
+
+Editors that use the YAML language server (VS Code's YAML extension, Neovim, Helix, \
+...) read it when a motor file starts with the line \
+'# yaml-language-server: $schema=PATH-OR-URL'. The schema checks keys, types and that \
+quantities carry a unit; units and physics are checked by `inertia check`."""
+
+
+@app.command(epilog=SCHEMA_EPILOG)
+def schema() -> None:
+    """Print the JSON Schema (draft-07) of the motor file."""
+    from calc.schema import schema_text
+
+    typer.echo(schema_text(), nl=False)
+
+
+NEW_EPILOG = """Examples:
+
+  inertia new "Lab stage"                        # writes lab-stage.yaml
+
+  inertia new "Lab stage" -o motors/             # writes motors/lab-stage.yaml
+
+  inertia new "Lab stage" -o - | less
+
+The file holds the paper's test motor with a comment on every key, and requirements it \
+meets: it passes `inertia check` as written. Its first line points editors at the \
+nearest schema/motor.schema.json in its folder or above (or at --schema)."""
+
+
+@app.command(epilog=NEW_EPILOG)
+def new(
+    name: str = typer.Argument(..., help="The motor's name.", show_default=False),
+    output: str | None = typer.Option(
+        None, "-o", "--output", show_default=False,
+        help="File to write, a directory to write NAME.yaml into, or - for stdout "
+        "(default: NAME.yaml here, the name in lower case with dashes).",
+    ),
+    force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
+    schema_ref: str | None = typer.Option(
+        None, "--schema", show_default=False,
+        help="Path or URL of the schema for the first line (default: the nearest "
+        "schema/motor.schema.json).",
+    ),
+) -> None:  # fmt: skip
+    """Write a commented starter motor file that passes `inertia check`."""
+    from calc.starter import schema_reference, starter_text, write_starter
+
+    if output == "-":
+        schema_ref = schema_ref or schema_reference(Path.cwd())
+        typer.echo(starter_text(name, schema=schema_ref, file="FILE"), nl=False)
+        return
+    path = write_starter(name, output, force=force, schema=schema_ref)
+    typer.echo(f"wrote {path}; check it with: inertia check {path}", err=True)
