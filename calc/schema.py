@@ -1,0 +1,101 @@
+"""The JSON Schema (draft-07) of a motor file, derived from the pydantic models.
+
+Editors read it through a first line ``# yaml-language-server: $schema=...`` to complete
+keys and flag mistakes as they are typed. It checks what a schema can: keys, types,
+ranges of plain numbers, that a quantity is a number followed by a unit. Units, their
+dimension and the physics are checked by `inertia check` alone.
+
+pydantic writes draft 2020-12; :func:`to_draft7` converts its output (``$defs`` become
+``definitions``, ``$ref`` beside other keywords goes into ``allOf``, since draft-07 ignores
+siblings of ``$ref``) and refuses keywords that draft-07 lacks, so that a model change
+that needs one fails loudly here instead of giving editors a schema they misread.
+
+The stored copy is ``schema/motor.schema.json``; regenerate it after a change of the
+file format with ``inertia schema > schema/motor.schema.json``.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from pydantic.json_schema import GenerateJsonSchema
+
+from calc.motor import Motor
+from calc.units import Measured
+
+DRAFT_07 = "http://json-schema.org/draft-07/schema#"
+STORED = "schema/motor.schema.json"
+REGENERATE = f"inertia schema > {STORED}"
+
+# Keywords of draft 2019-09 / 2020-12 with no draft-07 equivalent that we translate.
+UNSUPPORTED = frozenset(
+    {"$anchor", "$dynamicRef", "$dynamicAnchor", "$recursiveRef", "$recursiveAnchor",
+     "$vocabulary", "unevaluatedProperties", "unevaluatedItems", "minContains",
+     "maxContains", "dependentSchemas", "dependentRequired", "contentSchema"}
+)  # fmt: skip
+# Keywords whose value is a schema, a list of schemas or a mapping of name -> schema:
+# only those are walked, so that a property *named* like a keyword is left alone.
+SCHEMA = ("additionalProperties", "additionalItems", "items", "not", "if", "then", "else",
+          "contains", "propertyNames")  # fmt: skip
+SCHEMA_LISTS = ("allOf", "anyOf", "oneOf", "prefixItems")
+SCHEMA_MAPS = ("properties", "patternProperties", "$defs", "definitions")
+
+
+class _Generator(GenerateJsonSchema):
+    """pydantic's generator, with quantity defaults written as in a file: '0 deg'."""
+
+    def encode_default(self, dft: Any) -> Any:
+        if isinstance(dft, Measured):
+            return str(dft)
+        return super().encode_default(dft)
+
+
+def to_draft7(schema: dict[str, Any]) -> dict[str, Any]:
+    """Convert a draft 2020-12 schema as pydantic writes it to draft-07.
+
+    Examples
+    --------
+    >>> to_draft7({"$ref": "#/$defs/Friction", "description": "Coulomb friction"})
+    {'description': 'Coulomb friction', 'allOf': [{'$ref': '#/definitions/Friction'}]}
+    """
+    out: dict[str, Any] = {}
+    for key, value in schema.items():
+        if key in UNSUPPORTED:
+            raise ValueError(f"the JSON Schema keyword {key!r} has no draft-07 equivalent")
+        if key == "$defs":
+            key = "definitions"
+        if key == "$ref":
+            value = value.replace("#/$defs/", "#/definitions/")
+        elif key in SCHEMA and isinstance(value, dict):
+            value = to_draft7(value)
+        elif key in SCHEMA_LISTS:
+            value = [to_draft7(item) for item in value]
+        elif key in SCHEMA_MAPS:
+            value = {name: to_draft7(item) for name, item in value.items()}
+        out[key] = value
+    if "prefixItems" in out:  # tuples: draft-07 writes them as a list of items
+        rest = out.pop("items", None)
+        out["items"] = out.pop("prefixItems")
+        if rest is not None:
+            out["additionalItems"] = rest
+    if "$ref" in out and len(out) > 1:  # draft-07 ignores every sibling of $ref
+        out["allOf"] = [{"$ref": out.pop("$ref")}, *out.get("allOf", [])]
+    return out
+
+
+def motor_schema() -> dict[str, Any]:
+    """The draft-07 JSON Schema of a motor file."""
+    generated = Motor.model_json_schema(schema_generator=_Generator)
+    schema = {
+        "$schema": DRAFT_07,
+        "$comment": f"Generated from inertia-calc's motor model; regenerate with `{REGENERATE}`.",
+        **to_draft7(generated),
+    }
+    schema["title"] = "inertia-calc motor file"
+    return schema
+
+
+def schema_text() -> str:
+    """The schema as `inertia schema` prints it and the stored copy holds it."""
+    return json.dumps(motor_schema(), indent=2, ensure_ascii=False) + "\n"

@@ -1,0 +1,101 @@
+"""Starter motor files, as `inertia new` writes them: commented, and passing `inertia check`.
+
+The file is ``templates/motor.yaml.j2`` with the motor's name filled in. Its first line
+points editors at the schema (``# yaml-language-server: $schema=...``): at the nearest
+``schema/motor.schema.json`` in the file's folder or above it, or at a reference given.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+from pathlib import Path
+
+from calc.errors import InputError, Problem
+from calc.motorfile import parse_motor
+from calc.schema import STORED
+
+MAX_SLUG = 64
+# A name that YAML reads back as the same text without quotes: starts with a letter,
+# holds no ':', '#', quotes or brackets that YAML gives a meaning; not true/false/null.
+_PLAIN = re.compile(r"[^\W\d_][\w .,()/+-]*", re.UNICODE)
+_RESERVED = {"true", "false", "null"}
+
+
+def yaml_text(text: str) -> str:
+    """``text`` as a YAML scalar: plain where that reads back the same, else quoted.
+
+    Examples
+    --------
+    >>> yaml_text("Lab stage"), yaml_text("2013"), yaml_text("a: b"), yaml_text("null")
+    ('Lab stage', '"2013"', '"a: b"', '"null"')
+    """
+    plain = _PLAIN.fullmatch(text) and text == text.strip() and text.lower() not in _RESERVED
+    return text if plain else json.dumps(text, ensure_ascii=False)
+
+
+def file_stem(name: str) -> str:
+    """The file name a motor name gives, without '.yaml': 'Lab stage #2' -> 'lab-stage-2'.
+
+    Empty where the name has no letter or digit to make one of.
+    """
+    return re.sub(r"\W+", "-", name.casefold()).strip("-_")[:MAX_SLUG].rstrip("-_")
+
+
+def schema_reference(folder: Path) -> str | None:
+    """The relative path from ``folder`` to the nearest schema/motor.schema.json, or None."""
+    start = folder.resolve()
+    for candidate in (start, *start.parents):
+        if (candidate / STORED).is_file():
+            return Path(os.path.relpath(candidate / STORED, start)).as_posix()
+    return None
+
+
+def starter_text(name: str, *, schema: str | None, file: str) -> str:
+    """The starter file of a motor called ``name``; an InputError (field NAME) when the
+    name is not one a motor file can have."""
+    from calc.templating import render
+
+    text = render("motor.yaml.j2", name=yaml_text(name), schema=schema, file=file)
+    try:
+        parse_motor(text, "<new>")
+    except InputError as exc:
+        if all(p.field == "name" for p in exc.problems):
+            raise InputError(Problem(p.message, field="NAME") for p in exc.problems) from None
+        raise  # anything else is a bug of the template
+    return text
+
+
+def write_starter(
+    name: str, output: str | None = None, *, force: bool = False, schema: str | None = None
+) -> Path:
+    """Write the starter file of ``name``; return its path.
+
+    ``output`` is the file to write or a directory to write ``<name>.yaml`` into; by
+    default ``<name>.yaml`` in the current directory. An existing file is overwritten
+    only with ``force``.
+    """
+    starter_text(name, schema=None, file="")  # refuses a name no motor file can have
+    path = Path(output) if output is not None else None
+    if path is None or path.is_dir():
+        stem = file_stem(name)
+        if not stem:
+            raise InputError.single(
+                f"{name!r} makes no file name; name the file with -o FILE", field="NAME"
+            )
+        path = (path or Path()) / f"{stem}.yaml"
+    shown = str(path)
+    if schema is None:
+        schema = schema_reference(path.parent)
+    text = starter_text(name, schema=schema, file=shown)
+    if path.exists() and not force:
+        raise InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
+    try:
+        with path.open("w" if force else "x", encoding="utf-8") as stream:
+            stream.write(text)
+    except FileExistsError:
+        raise InputError.single("exists; overwrite it with --force", file=shown) from None
+    except OSError as exc:
+        raise InputError.single(f"cannot write: {exc.strerror}", file=shown) from None
+    return path
