@@ -1,0 +1,10 @@
+# expect: 10:13: requirements.direction: an empty value is not one of positive, negative or both
+name: requirement-direction-empty
+rod_mass: 2.6 g
+slider_mass: 1.4 g
+stroke: 25 um
+contact_force: 1 N
+friction: {dynamic: 0.16, static: 0.176}
+requirements:
+  min_velocity: 30 mm/s
+  direction:

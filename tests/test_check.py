@@ -1,0 +1,354 @@
+"""calc.check and `inertia check`: finding motor files, the verdict of each, the text report
+and the exit status; unreadable files; the bundled motors and the bad-file corpus."""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+from conftest import DATA, MOTORS, ROOT
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from calc.check import Status, check, check_file, discover, exit_code, render_text
+from calc.cli import app
+from calc.evaluation import evaluate
+from calc.modes import Mode
+from calc.motorfile import parse_motor
+
+CORPUS = sorted((DATA / "invalid").glob("*.yaml"))
+SLOW_LIFT = DATA / "check" / "slow-lift.yaml"
+BASE = (
+    "name: m\nrod_mass: 2.6 g\nslider_mass: 1.4 g\nstroke: 25 um\ncontact_force: 1 N\n"
+    "friction: {dynamic: 0.16, static: 0.176}\n"
+)
+runner = CliRunner()
+
+
+def write(folder: Path, name: str, text: str) -> Path:
+    path = folder / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def statuses(results: list) -> dict[str, Status]:  # type: ignore[type-arg]
+    return {Path(r.file).name: r.status for r in results}
+
+
+# --- discovery -----------------------------------------------------------------------------
+
+
+def test_discover_finds_yaml_below_a_folder_in_order(tmp_path: Path) -> None:
+    for name in ("b.yaml", "a.yml", "sub/c.YAML", "notes.txt", ".hidden.yaml", ".git/x.yaml"):
+        write(tmp_path, name, BASE)
+    (tmp_path / "dir.yaml").mkdir()
+    (tmp_path / "broken.yaml").symlink_to(tmp_path / "gone.yaml")
+    found = [Path(f).relative_to(tmp_path).as_posix() for f in discover(str(tmp_path))]
+    assert found == ["a.yml", "b.yaml", "broken.yaml", "dir.yaml", "sub/c.YAML"]
+
+
+def test_discover_takes_a_file_whatever_its_name(tmp_path: Path) -> None:
+    path = write(tmp_path, "motor.txt", BASE)
+    assert discover(str(path)) == [str(path)]
+    assert discover("no/such/file.yaml") == ["no/such/file.yaml"]
+
+
+def test_links_to_folders_are_not_followed(tmp_path: Path) -> None:
+    write(tmp_path, "real/a.yaml", BASE)
+    (tmp_path / "top").mkdir()
+    (tmp_path / "top" / "loop").symlink_to(tmp_path / "top")  # would never end
+    (tmp_path / "top" / "real").symlink_to(tmp_path / "real")
+    assert discover(str(tmp_path / "top")) == []
+
+
+def test_a_file_reached_twice_is_checked_once(tmp_path: Path) -> None:
+    path = write(tmp_path, "m.yaml", BASE)
+    results = check([tmp_path, path, tmp_path / "." / "m.yaml"])
+    assert [r.file for r in results] == [str(path)]
+
+
+def test_an_empty_folder_is_invalid(tmp_path: Path) -> None:
+    (results,) = check([tmp_path])
+    assert results.status is Status.INVALID
+    assert str(results.problems[0]) == f"{tmp_path}: no motor files (*.yaml, *.yml) below this folder"
+
+
+# --- verdicts ------------------------------------------------------------------------------
+
+
+def test_each_status_and_exit_code(tmp_path: Path) -> None:
+    write(tmp_path, "ok.yaml", BASE + "requirements: {min_velocity: 50 mm/s}\n")
+    write(tmp_path, "plain.yaml", BASE)
+    results = check([tmp_path])
+    assert statuses(results) == {"ok.yaml": Status.OK, "plain.yaml": Status.OK}
+    assert exit_code(results) == 0
+    write(tmp_path, "slow.yaml", BASE + "requirements: {min_velocity: 1 m/s}\n")
+    assert exit_code(check([tmp_path])) == 1
+    write(tmp_path, "bad.yaml", BASE + "stroke: 3\n")
+    results = check([tmp_path])
+    assert statuses(results)["bad.yaml"] is Status.INVALID
+    assert exit_code(results) == 2
+    assert exit_code([]) == 0
+
+
+def test_ok_names_the_fastest_mode_that_meets_them(tmp_path: Path) -> None:
+    # table 2 at the default kappas: 68.3 (cont. slip-slip), 60.0 (cont. stick-slip),
+    # 39.4, 25.3 mm/s; start-up 2.69, 1.27, 1.33, 0.90 ms
+    path = write(tmp_path, "m.yaml", BASE + "requirements: {min_velocity: 30 mm/s, "
+                 "max_startup_time: 2 ms}\n")  # fmt: skip
+    result = check_file(str(path))
+    assert result.status is Status.OK
+    assert result.meeting == (Mode.CONTINUOUS_STICK_SLIP, Mode.DISCRETE_STICK_SLIP)
+    assert result.mode is Mode.CONTINUOUS_STICK_SLIP
+    assert render_text([result]).splitlines()[0] == (
+        f"OK      {path}: continuous-stick-slip meets the requirements "
+        "(also met by discrete-stick-slip)"
+    )
+
+
+def test_no_requirements_is_ok_and_says_so(tmp_path: Path) -> None:
+    result = check_file(str(write(tmp_path, "m.yaml", BASE)))
+    assert result.status is Status.OK
+    assert result.mode is None
+    assert result.findings == ()
+    assert render_text([result]).startswith(f"OK      {result.file}: valid; it states no ")
+
+
+def test_fail_lists_each_failing_requirement_in_the_files_units(tmp_path: Path) -> None:
+    text = BASE + "actuator: {max_frequency: 1 kHz}\nrequirements: {min_velocity: 0.05 m/s}\n"
+    result = check_file(str(write(tmp_path, "m.yaml", text)))
+    assert result.status is Status.FAIL
+    # only discrete stick-slip (750 Hz) is within 1 kHz and it runs at 39.4 mm/s; the others
+    # fail the frequency only: continuous slip-slip is the fastest of them
+    assert result.mode is Mode.CONTINUOUS_SLIP_SLIP
+    line = render_text([result]).splitlines()[0]
+    assert line == (
+        f"FAIL    {result.file}: no mode meets them; closest continuous-slip-slip: "
+        "actuator.max_frequency: frequency 2.227 kHz > max 1 kHz"
+    )
+
+
+def test_required_mode_and_both_directions() -> None:
+    result = check_file(str(SLOW_LIFT))
+    assert result.status is Status.FAIL
+    assert result.mode is Mode.CONTINUOUS_SLIP_SLIP
+    failures = [(f.direction, f.check.field, f.location) for f in result.failures]
+    text = SLOW_LIFT.read_text().splitlines()
+    assert [(d, field) for d, field, _ in failures] == [
+        ("positive", "requirements.min_velocity"),  # 43.2 mm/s climbing
+        ("negative", "actuator.max_acceleration"),  # a_R = 2.5 a0- = 174.5 m/s^2 going down
+    ]
+    for _, field, location in failures:
+        assert location is not None
+        assert text[location.line - 1][location.column - 1 :].startswith(field.split(".")[1])
+    assert "continuous-slip-slip (required): requirements.min_velocity (positive): " in (
+        render_text([result])
+    )
+
+
+def test_invalid_lists_every_problem_under_one_status(tmp_path: Path) -> None:
+    result = check_file(str(DATA / "invalid" / "many-problems.yaml"))
+    lines = render_text([result]).splitlines()
+    assert lines[0].startswith(f"INVALID {result.file}:7:11: rod_mass: ")
+    assert [line[:8] for line in lines[1:4]] == [" " * 8] * 3
+    assert lines[3].endswith("colour: unknown key; expected one of: name, description, "
+                             "rod_mass, slider_mass, stroke, contact_force, friction, "
+                             "orientation, gravity, drive, actuator, requirements")  # fmt: skip
+    assert lines[4] == "1 file: 0 OK, 0 FAIL, 1 INVALID"
+
+
+REQUIREMENT_VALUES = {
+    "min_velocity": ("mm/s", 1e-3, st.floats(5, 120)),
+    "max_startup_time": ("ms", 1e-3, st.floats(0.3, 5)),
+    "min_smoothness": ("", 1.0, st.floats(0.3, 5)),
+    "max_frequency": ("kHz", 1e3, st.floats(0.3, 5)),
+}
+QUANTITY = {"min_velocity": "velocity", "max_startup_time": "startup_time",
+            "min_smoothness": "smoothness", "max_frequency": "frequency"}  # fmt: skip
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    chosen=st.dictionaries(
+        st.sampled_from(sorted(REQUIREMENT_VALUES)),
+        st.floats(0, 1),
+        min_size=1,
+    ),
+    data=st.data(),
+    gamma=st.floats(-30, 30),
+    direction=st.sampled_from(["positive", "negative", "both"]),
+    required=st.none() | st.sampled_from(list(Mode)),
+)
+def test_verdict_against_the_evaluation(chosen, data, gamma, direction, required) -> None:  # type: ignore[no-untyped-def]
+    """The status and the reported mode, recomputed from `evaluate` directly."""
+    limits = {name: data.draw(REQUIREMENT_VALUES[name][2], label=name) for name in chosen}
+    lines = [f"  {n}: {v!r} {REQUIREMENT_VALUES[n][0]}".rstrip() for n, v in limits.items()]
+    lines.append(f"  direction: {direction}")
+    if required is not None:
+        lines.append(f"  mode: {required}")
+    text = BASE + f"orientation: {gamma!r} deg\nrequirements:\n" + "\n".join(lines) + "\n"
+    motor = parse_motor(text)
+    directions = ["positive", "negative"] if direction == "both" else [direction]
+    results = {d: evaluate(motor, direction=d) for d in directions}  # type: ignore[arg-type]
+
+    def meets(mode: Mode) -> bool:
+        for d in directions:
+            r = results[d].mode(mode)
+            for name, number in limits.items():
+                value, limit = getattr(r, QUANTITY[name]), number * REQUIREMENT_VALUES[name][1]
+                if (value < limit) if name.startswith("min") else (value > limit):
+                    return False
+        return True
+
+    candidates = [required] if required else list(Mode)
+    meeting = [m for m in candidates if meets(m)]
+    result = check([_write_temp(text)])[0]
+    assert result.status is (Status.OK if meeting else Status.FAIL)
+    if meeting:
+        fastest = max(meeting, key=lambda m: results[directions[0]].mode(m).velocity)
+        assert result.mode is fastest
+    elif required:
+        assert result.mode is required
+    assert all(not f.check.passed for f in result.failures)
+    assert bool(result.failures) is (not meeting)
+
+
+def _write_temp(text: str) -> str:
+    import tempfile
+
+    handle, name = tempfile.mkstemp(suffix=".yaml")
+    with os.fdopen(handle, "w", encoding="utf-8") as stream:
+        stream.write(text)
+    return name
+
+
+# --- unreadable files ----------------------------------------------------------------------
+
+
+def test_unreadable_files_are_invalid_and_the_check_goes_on(tmp_path: Path) -> None:
+    write(tmp_path, "a-good.yaml", BASE)
+    (tmp_path / "b-folder.yaml").mkdir()
+    (tmp_path / "c-broken.yaml").symlink_to(tmp_path / "gone.yaml")
+    write(tmp_path, "d-good.yaml", BASE)
+    results = check([tmp_path])
+    assert [r.status for r in results] == [
+        Status.OK, Status.INVALID, Status.INVALID, Status.OK,
+    ]  # fmt: skip
+    lines = render_text(results).splitlines()
+    assert lines[1] == f"INVALID {tmp_path}/b-folder.yaml: is a directory, not a motor file"
+    assert lines[2] == (
+        f"INVALID {tmp_path}/c-broken.yaml: broken symbolic link to '{tmp_path}/gone.yaml'"
+    )
+    assert lines[4] == "4 files: 2 OK, 0 FAIL, 2 INVALID"
+
+
+def test_permission_denied_is_invalid_and_the_check_goes_on(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    secret = write(tmp_path, "a-secret.yaml", BASE)
+    write(tmp_path, "b-good.yaml", BASE)
+    real_open = Path.open
+
+    def refuse(self: Path, *args: object, **kwargs: object):  # type: ignore[no-untyped-def]
+        if self.name == secret.name:
+            raise PermissionError(13, "Permission denied")
+        return real_open(self, *args, **kwargs)  # type: ignore[call-overload]
+
+    # CI runs as root, which reads every file whatever its mode: refuse the open instead
+    monkeypatch.setattr(Path, "open", refuse)
+    results = check([tmp_path])
+    assert [r.status for r in results] == [Status.INVALID, Status.OK]
+    assert str(results[0].problems[0]) == f"{secret}: cannot read: Permission denied"
+
+
+# --- the bundled motors and the corpus -----------------------------------------------------
+
+
+def test_every_bundled_motor_passes() -> None:
+    results = check([MOTORS])
+    assert len(results) >= 4
+    assert {r.status for r in results} == {Status.OK}, render_text(results)
+    # the examples state requirements and actuator limits, and one needs a climbing rod
+    examples = [r for r in results if r.motor and r.motor.requirements]
+    assert len(examples) >= 3
+    assert all(r.motor and r.motor.actuator for r in examples)
+    assert any(r.motor and r.motor.orientation > 0 for r in examples)
+    assert any(r.verdict and r.verdict.required_mode for r in examples)
+
+
+def test_the_corpus_is_large_enough() -> None:
+    assert len(CORPUS) >= 40
+
+
+def test_the_whole_corpus_is_invalid_with_its_expected_lines() -> None:
+    results = check([DATA / "invalid"])
+    assert [Path(r.file) for r in results] == CORPUS
+    for result in results:
+        assert result.status is Status.INVALID, result.file
+        shown = "\n".join(str(p) for p in result.problems)
+        for line in Path(result.file).read_text(encoding="utf-8").splitlines():
+            if line.startswith("# expect: "):
+                expect = line.removeprefix("# expect: ")
+                assert (f"{result.file}:{expect}" if expect[0].isdigit() else expect) in shown
+
+
+# --- the command ---------------------------------------------------------------------------
+
+
+def test_readme_example_is_what_the_command_prints() -> None:
+    """The console block of the README's 'Checking motor specs in CI', run for real."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = readme.split("### `inertia check [PATHS...]`", 1)[1]
+    block = re.search(r"```console\n\$ (inertia check [^\n]*)\n(.*?)```", section, re.S)
+    assert block is not None
+    args = block.group(1).split()[2:]
+    old = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        result = runner.invoke(app, ["check", *args])
+    finally:
+        os.chdir(old)
+    assert result.stdout == block.group(2)
+    assert result.exit_code == 2
+
+
+def test_default_path_is_motors(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, ["check"])
+    assert result.exit_code == 2
+    assert result.stdout.splitlines()[0] == "INVALID motors: no such file"
+    write(tmp_path, "motors/m.yaml", BASE)
+    result = runner.invoke(app, ["check"])
+    assert result.exit_code == 0
+    assert result.stdout.startswith("OK      motors/m.yaml: ")
+
+
+def test_bad_option_is_one_line_on_stderr() -> None:
+    result = runner.invoke(app, ["check", "--format", "xml"])
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert "inertia check: Invalid value for '--format'" in result.stderr
+    assert len(result.stderr.splitlines()) == 1
+
+
+@pytest.mark.parametrize(
+    ("files", "code"),
+    [(["motors"], 0), (["motors", str(SLOW_LIFT)], 1), ([str(SLOW_LIFT), str(CORPUS[0])], 2)],
+)
+def test_installed_command_exit_codes(inertia_command: str, files: list[str], code: int) -> None:
+    done = subprocess.run(
+        [inertia_command, "check", *files], capture_output=True, text=True, check=False, cwd=ROOT
+    )
+    assert done.returncode == code, done.stdout + done.stderr
+    assert done.stderr == ""
+    assert "Traceback" not in done.stdout
+    assert done.stdout.splitlines()[-1].startswith(f"{len(discover_all(files))} file")
+
+
+def discover_all(files: list[str]) -> list[str]:
+    return [f for given in files for f in discover(str(ROOT / given))]
