@@ -32,7 +32,8 @@ from calc.yamlfile import YamlDocument
 
 Direction = Literal["positive", "negative"]
 DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
-QUANTITY_PATTERN = r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?\s*\S.*$"
+# a number, then a unit; the look-ahead keeps '25' from reading as the number 2, unit '5'
+QUANTITY_PATTERN = r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(?![\d.]|[eE][-+]?\d)\s*\S.*$"
 
 
 def _fail(reason: str, field: str | None = None) -> PydanticCustomError:

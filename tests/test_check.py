@@ -75,7 +75,9 @@ def test_a_file_reached_twice_is_checked_once(tmp_path: Path) -> None:
 def test_an_empty_folder_is_invalid(tmp_path: Path) -> None:
     (results,) = check([tmp_path])
     assert results.status is Status.INVALID
-    assert str(results.problems[0]) == f"{tmp_path}: no motor files (*.yaml, *.yml) below this folder"
+    assert (
+        str(results.problems[0]) == f"{tmp_path}: no motor files (*.yaml, *.yml) below this folder"
+    )
 
 
 # --- verdicts ------------------------------------------------------------------------------

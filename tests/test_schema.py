@@ -1,0 +1,152 @@
+"""calc.schema and `inertia schema`: a valid draft-07 schema, the stored copy current, and
+what it accepts and refuses compared with the loader."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import jsonschema
+import pytest
+from conftest import DATA, MOTORS, ROOT
+
+from calc.schema import DRAFT_07, REGENERATE, STORED, motor_schema, schema_text, to_draft7
+from calc.starter import starter_text
+from calc.yamlfile import read_document
+
+SCHEMA_FILE = ROOT / STORED
+MODELINE = "# yaml-language-server: $schema="
+
+
+@pytest.fixture(scope="module")
+def validator() -> jsonschema.Draft7Validator:
+    schema = motor_schema()
+    jsonschema.Draft7Validator.check_schema(schema)
+    return jsonschema.Draft7Validator(schema, format_checker=jsonschema.FormatChecker())
+
+
+def _errors(validator: jsonschema.Draft7Validator, path: Path) -> list[str]:
+    return [e.message for e in validator.iter_errors(read_document(path).data)]
+
+
+def test_stored_schema_is_current() -> None:
+    stored = SCHEMA_FILE.read_text(encoding="utf-8") if SCHEMA_FILE.exists() else ""
+    assert stored == schema_text(), (
+        f"{STORED} is stale: the motor file format changed; regenerate it with `{REGENERATE}`"
+    )
+
+
+def test_it_is_draft_07_throughout() -> None:
+    schema = motor_schema()
+    assert schema["$schema"] == DRAFT_07
+    text = json.dumps(schema)
+    assert "$defs" not in text
+    assert "#/definitions/" in text
+
+    def walk(node: object) -> None:
+        if isinstance(node, dict):
+            if "$ref" in node:  # draft-07 ignores every sibling of $ref
+                assert set(node) == {"$ref"}, node
+                assert node["$ref"].removeprefix("#/definitions/") in schema["definitions"]
+            for value in node.values():
+                walk(value)
+        elif isinstance(node, list):
+            for value in node:
+                walk(value)
+
+    walk(schema)
+
+
+def test_quantity_defaults_are_written_as_in_a_file() -> None:
+    properties = motor_schema()["properties"]
+    assert properties["orientation"]["default"] == "0 deg"
+    assert properties["gravity"]["default"] == "9.81 m/s^2"
+
+
+def test_to_draft7_conversions() -> None:
+    converted = to_draft7(
+        {
+            "$defs": {"P": {"prefixItems": [{"type": "number"}], "items": False}},
+            "properties": {
+                "p": {"$ref": "#/$defs/P", "description": "a pair"},
+                "$defs": {"type": "string"},  # a property of that name is left alone
+            },
+        }
+    )
+    assert converted == {
+        "definitions": {"P": {"items": [{"type": "number"}], "additionalItems": False}},
+        "properties": {
+            "p": {"description": "a pair", "allOf": [{"$ref": "#/definitions/P"}]},
+            "$defs": {"type": "string"},
+        },
+    }
+    with pytest.raises(ValueError, match="unevaluatedProperties"):
+        to_draft7({"unevaluatedProperties": False})
+
+
+def test_command_prints_it(inertia_command: str) -> None:
+    done = subprocess.run([inertia_command, "schema"], capture_output=True, text=True, check=False)
+    assert done.returncode == 0
+    assert done.stdout == schema_text()
+    assert json.loads(done.stdout)["title"] == "inertia-calc motor file"
+
+
+def test_every_motor_file_points_at_the_schema() -> None:
+    paths = sorted(MOTORS.glob("*.yaml"))
+    assert paths
+    for path in paths:
+        first = path.read_text(encoding="utf-8").splitlines()[0]
+        assert first.startswith(MODELINE), path.name
+        target = (path.parent / first.removeprefix(MODELINE)).resolve()
+        assert target == SCHEMA_FILE.resolve(), path.name
+
+
+def test_valid_files_pass_the_schema(validator: jsonschema.Draft7Validator) -> None:
+    for path in [*MOTORS.glob("*.yaml"), *(DATA / "check").glob("*.yaml")]:
+        assert _errors(validator, path) == [], path.name
+    starter = starter_text("Any motor", schema=None, file="x.yaml")
+    assert list(validator.iter_errors(read_document_text(starter))) == []
+
+
+def read_document_text(text: str) -> object:
+    from calc.yamlfile import parse_document
+
+    return parse_document(text, "<starter>").data
+
+
+@pytest.mark.parametrize(
+    "name",
+    [
+        "unknown-key",  # additionalProperties: false, and stroke required
+        "unknown-nested-key",
+        "bare-number",  # a quantity must be text with a unit
+        "name-number",
+        "kappa-text",
+        "kappa-stick-range",  # plain numbers have their ranges
+        "kappa-zero",
+        "mu-with-unit",
+        "friction-not-mapping",
+        "missing-nested",
+        "requirement-mode-typo",
+        "requirement-direction-typo",
+        "requirement-key-typo",
+        "requirements-not-mapping",
+        "actuator-unknown-key",
+        "quoted-bare-number",
+        "nan-force",
+        "name-empty-text",
+    ],
+)
+def test_schema_refuses_what_it_can_see(validator: jsonschema.Draft7Validator, name: str) -> None:
+    assert _errors(validator, DATA / "invalid" / f"{name}.yaml")
+
+
+@pytest.mark.parametrize(
+    "name", ["stroke-in-grams", "lift-off", "static-below-dynamic", "unknown-unit"]
+)
+def test_units_and_physics_are_left_to_the_check(
+    validator: jsonschema.Draft7Validator, name: str
+) -> None:
+    """The schema cannot tell a mass from a length, nor compute F_c: the loader does."""
+    assert _errors(validator, DATA / "invalid" / f"{name}.yaml") == []
