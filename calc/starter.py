@@ -21,6 +21,7 @@ MAX_SLUG = 64
 # holds no ':', '#', quotes or brackets that YAML gives a meaning; not true/false/null.
 _PLAIN = re.compile(r"[^\W\d_][\w .,()/+-]*", re.UNICODE)
 _RESERVED = {"true", "false", "null"}
+_UNPRINTABLE = re.compile(r"[\x80-\x9f\u2028\u2029\ufffe\uffff]")
 
 
 def yaml_text(text: str) -> str:
@@ -32,7 +33,11 @@ def yaml_text(text: str) -> str:
     ('Lab stage', '"2013"', '"a: b"', '"null"')
     """
     plain = _PLAIN.fullmatch(text) and text == text.strip() and text.lower() not in _RESERVED
-    return text if plain else json.dumps(text, ensure_ascii=False)
+    if plain:
+        return text
+    # JSON's escapes are YAML's; YAML also breaks lines at NEL, LS, PS and refuses C1 controls
+    quoted = json.dumps(text, ensure_ascii=False)
+    return _UNPRINTABLE.sub(lambda found: f"\\u{ord(found.group()):04x}", quoted)
 
 
 def file_stem(name: str) -> str:

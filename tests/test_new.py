@@ -1,0 +1,172 @@
+"""calc.starter and `inertia new`: the starter file passes `inertia check`, names become file
+names or are refused, existing files are kept, the schema line points at the schema."""
+
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import pytest
+from conftest import MOTORS, ROOT
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from calc.check import Status, check_file
+from calc.cli import app
+from calc.motorfile import parse_motor
+from calc.starter import file_stem, schema_reference, starter_text, yaml_text
+
+runner = CliRunner()
+
+
+def test_installed_command_writes_a_file_that_passes_the_check(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    done = subprocess.run(
+        [inertia_command, "new", "Lab stage #2"], capture_output=True, text=True, check=False,
+        cwd=tmp_path,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == ""
+    assert done.stderr == "wrote lab-stage-2.yaml; check it with: inertia check lab-stage-2.yaml\n"
+    checked = subprocess.run(
+        [inertia_command, "check", "lab-stage-2.yaml"], capture_output=True, text=True,
+        check=False, cwd=tmp_path,
+    )  # fmt: skip
+    assert checked.returncode == 0, checked.stdout
+    assert checked.stdout.startswith("OK      lab-stage-2.yaml: continuous-stick-slip meets")
+    text = (tmp_path / "lab-stage-2.yaml").read_text(encoding="utf-8")
+    assert 'name: "Lab stage #2"' in text
+    # commented: every key of the file has a comment on its line
+    keys = [line for line in text.splitlines() if line and not line.lstrip().startswith("#")]
+    assert all("#" in line for line in keys if not line.startswith("name:"))
+
+
+def test_starter_states_requirements_and_limits() -> None:
+    motor = parse_motor(starter_text("x", schema=None, file="x.yaml"))
+    assert motor.requirements is not None
+    assert motor.requirements.min_velocity is not None
+    assert motor.actuator is not None
+    assert motor.actuator.max_frequency is not None
+
+
+def test_existing_file_is_kept_unless_forced(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "m.yaml").write_text("mine\n")
+    result = runner.invoke(app, ["new", "M"])
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr == "m.yaml: exists; overwrite it with --force, or choose -o FILE\n"
+    assert (tmp_path / "m.yaml").read_text() == "mine\n"
+    result = runner.invoke(app, ["new", "M", "--force"])
+    assert result.exit_code == 0
+    assert check_file("m.yaml").status is Status.OK
+
+
+def test_broken_link_in_the_way_is_not_followed(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "m.yaml").symlink_to(tmp_path / "elsewhere.yaml")
+    result = runner.invoke(app, ["new", "M"])
+    assert result.exit_code == 2
+    assert result.stderr.startswith("m.yaml: exists; overwrite it with --force")
+    assert not (tmp_path / "elsewhere.yaml").exists()
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [
+        ("***", "inertia: NAME: '***' makes no file name; name the file with -o FILE"),
+        ("../..", "inertia: NAME: '../..' makes no file name; name the file with -o FILE"),
+        ("   ", "inertia: NAME: must be one line of text, not empty"),
+        ("a\nb", "inertia: NAME: must be one line of text, not empty"),
+        ("x" * 201, "inertia: NAME: is longer than 200 characters"),
+    ],
+)
+def test_bad_names_are_refused(
+    name: str, message: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, ["new", name])
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr == message + "\n"
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_name_without_file_name_is_fine_with_output(tmp_path: Path) -> None:
+    target = tmp_path / "stars.yaml"
+    result = runner.invoke(app, ["new", "***", "-o", str(target)])
+    assert result.exit_code == 0, result.stderr
+    assert check_file(str(target)).motor.name == "***"  # type: ignore[union-attr]
+
+
+def test_output_folder_and_stdout(tmp_path: Path) -> None:
+    result = runner.invoke(app, ["new", "Focus Drive", "-o", str(tmp_path)])
+    assert result.exit_code == 0
+    assert (tmp_path / "focus-drive.yaml").is_file()
+    result = runner.invoke(app, ["new", "Focus Drive", "-o", "-"])
+    assert result.exit_code == 0
+    assert result.stderr == ""
+    assert parse_motor(result.stdout).name == "Focus Drive"
+
+
+def test_cannot_write(tmp_path: Path) -> None:
+    result = runner.invoke(app, ["new", "m", "-o", str(tmp_path / "no" / "m.yaml")])
+    assert result.exit_code == 2
+    assert result.stderr == f"{tmp_path}/no/m.yaml: cannot write: No such file or directory\n"
+
+
+def test_schema_line_points_at_the_nearest_schema(tmp_path: Path) -> None:
+    assert schema_reference(MOTORS) == "../schema/motor.schema.json"
+    assert (
+        schema_reference(ROOT / "tests" / "data" / "check") == "../../../schema/motor.schema.json"
+    )
+    result = runner.invoke(app, ["new", "m", "-o", str(tmp_path / "m.yaml")])
+    assert result.exit_code == 0
+    first = (tmp_path / "m.yaml").read_text().splitlines()[0]
+    if schema_reference(tmp_path) is None:  # no schema/ above the temporary folder
+        assert first.startswith("# For completion and checking in your editor")
+    (tmp_path / "schema").mkdir()
+    (tmp_path / "schema" / "motor.schema.json").write_text("{}")
+    (tmp_path / "motors").mkdir()
+    result = runner.invoke(app, ["new", "m", "-o", str(tmp_path / "motors")])
+    assert result.exit_code == 0
+    text = (tmp_path / "motors" / "m.yaml").read_text()
+    assert text.splitlines()[0] == "# yaml-language-server: $schema=../schema/motor.schema.json"
+    result = runner.invoke(app, ["new", "m", "-o", "-", "--schema", "https://example.org/s.json"])
+    assert (
+        result.stdout.splitlines()[0]
+        == "# yaml-language-server: $schema=https://example.org/s.json"
+    )
+
+
+@pytest.mark.parametrize(
+    ("name", "stem"),
+    [("Lab stage #2", "lab-stage-2"), ("Motor für Tests", "motor-für-tests"), ("__a__", "a"),
+     ("Ω-drive", "ω-drive"), ("x" * 100, "x" * 64)],
+)  # fmt: skip
+def test_file_stem(name: str, stem: str) -> None:
+    assert file_stem(name) == stem
+
+
+# what a motor name may hold: one line, so no C0 controls nor DEL; C1 controls, NEL and the
+# Unicode line separators are allowed and must survive the quoting
+NAMES = st.text(
+    st.characters(blacklist_categories=("Cs",), blacklist_characters="".join(
+        map(chr, [*range(32), 127]))) | st.sampled_from("\x85\u2028\u2029\x80\x9f"),
+    min_size=1, max_size=60,
+).filter(lambda s: s.strip())  # fmt: skip
+
+
+@settings(max_examples=300, deadline=None)
+@given(name=NAMES)
+def test_any_valid_name_reads_back_unchanged(name: str) -> None:
+    """Plain or quoted, the name in the starter file is the name given."""
+    text = starter_text(name, schema=None, file="x.yaml")
+    assert parse_motor(text).name == name
+    assert f"name: {yaml_text(name)}\n" in text
