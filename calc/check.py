@@ -28,7 +28,7 @@ from calc.modes import Mode
 from calc.motor import Direction, Motor
 from calc.motorfile import load_motor
 from calc.requirements import Check, Verdict, check_requirements
-from calc.yamlfile import Location
+from calc.yamlfile import Location, one_line
 
 SUFFIXES = (".yaml", ".yml")
 DEFAULT_PATHS = ("motors",)
@@ -126,13 +126,14 @@ def discover(path: str) -> list[str]:
 def check_file(path: str) -> FileResult:
     """Load one motor file and check its requirements; never raises for a bad file."""
     start = time.perf_counter()
+    shown = one_line(path)  # a file name with a line break must not break the report
     try:
-        motor = load_motor(Path(path), shown=path)
+        motor = load_motor(Path(path), shown=shown)
     except InputError as exc:
-        return FileResult(path, Status.INVALID, time.perf_counter() - start, None, exc.problems)
+        return FileResult(shown, Status.INVALID, time.perf_counter() - start, None, exc.problems)
     verdict = check_requirements(motor)
     status = Status.OK if verdict.passed else Status.FAIL
-    return FileResult(path, status, time.perf_counter() - start, verdict)
+    return FileResult(shown, status, time.perf_counter() - start, verdict)
 
 
 def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileResult]:
@@ -144,7 +145,8 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
         files = discover(given)
         if not files:
             message = f"no motor files ({', '.join('*' + s for s in SUFFIXES)}) below this folder"
-            results.append(FileResult(given, Status.INVALID, 0.0, None, (Problem(message, given),)))
+            shown = one_line(given)
+            results.append(FileResult(shown, Status.INVALID, 0.0, None, (Problem(message, shown),)))
         for file in files:
             key = os.path.normcase(os.path.abspath(file))
             if key not in seen:  # a file below two of the paths is checked once

@@ -17,7 +17,15 @@ from pydantic_core import ErrorDetails
 
 from calc.errors import InputError, Problem
 from calc.motor import Motor, Number, Quantity, Source
-from calc.yamlfile import Path_, YamlDocument, decode, dotted, parse_document, read_bytes
+from calc.yamlfile import (
+    Path_,
+    YamlDocument,
+    decode,
+    dotted,
+    one_line,
+    parse_document,
+    read_bytes,
+)
 
 # Names a user may reach for, from the paper's symbols, and where the value goes instead.
 HINTS = {
@@ -48,14 +56,14 @@ def load_motor(path: str | os.PathLike[str], *, shown: str | None = None) -> Mot
     InputError
         With one :class:`~calc.errors.Problem` per thing wrong in the file.
     """
-    shown = str(path) if shown is None else shown
+    shown = one_line(str(path) if shown is None else shown)
     data = read_bytes(Path(path), shown)
     return _validated(parse_document(decode(data, shown), shown), data)
 
 
 def parse_motor(text: str, shown: str = "<motor>") -> Motor:
     """Validate a motor definition given as YAML text; see :func:`load_motor`."""
-    return _validated(parse_document(text, shown), text.encode("utf-8"))
+    return _validated(parse_document(text, one_line(shown)), text.encode("utf-8"))
 
 
 def _validated(document: YamlDocument, data: bytes) -> Motor:
@@ -97,7 +105,8 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         return document.problem(path, f"is longer than {context.get('max_length')} characters")
     if kind in ("enum", "literal_error"):
         expected = str(context.get("expected", "")).replace("'", "")
-        guess = difflib.get_close_matches(str(value), expected.replace(" or ", ", ").split(", "), 1)
+        choices = expected.replace(" or ", ", ").split(", ")
+        guess = difflib.get_close_matches(value, choices, 1) if isinstance(value, str) else []
         hint = f"; did you mean '{guess[0]}'?" if guess else ""
         return document.problem(path, f"{_what(value)} is not one of {expected}{hint}")
     return document.problem(path, error["msg"])

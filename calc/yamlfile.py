@@ -10,6 +10,7 @@ not UTF-8.
 from __future__ import annotations
 
 import os
+import re
 import stat
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,6 +22,7 @@ MAX_BYTES = 1 << 20
 MAX_DEPTH = 32
 
 Path_ = tuple[str | int, ...]
+_LINE_BREAKING = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
 
 
 @dataclass(frozen=True)
@@ -53,7 +55,7 @@ class YamlDocument:
     def problem(self, path: Path_, message: str, *, key: bool = False) -> Problem:
         """A problem at ``path``, with its location and its dotted field name."""
         where = self.locate(path, key=key)
-        return Problem(message, self.file, where.line, where.column, dotted(path))
+        return Problem(one_line(message), self.file, where.line, where.column, dotted(path))
 
 
 def dotted(path: Path_) -> str:
@@ -61,7 +63,19 @@ def dotted(path: Path_) -> str:
     text = ""
     for part in path:
         text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else part)
-    return text
+    return one_line(text)
+
+
+def one_line(text: str) -> str:
+    """``text`` with line breaks and control characters escaped, so that a message stays
+    one line.
+
+    Examples
+    --------
+    >>> print(one_line("25\\n um"))
+    25\\n um
+    """
+    return _LINE_BREAKING.sub(lambda found: repr(found.group())[1:-1], text)
 
 
 def read_bytes(path: Path, shown: str) -> bytes:
@@ -71,7 +85,7 @@ def read_bytes(path: Path, shown: str) -> bytes:
     except FileNotFoundError:
         if path.is_symlink():
             raise InputError.single(
-                f"broken symbolic link to '{os.readlink(path)}'", file=shown
+                f"broken symbolic link to '{one_line(os.readlink(path))}'", file=shown
             ) from None
         raise InputError.single("no such file", file=shown) from None
     except OSError as exc:
@@ -147,7 +161,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
 
     def complain(mark: Any, message: str, path: Path_ = ()) -> None:
         line, column = at(mark)
-        problems.append(Problem(message, shown, line, column, dotted(path) or None))
+        problems.append(Problem(one_line(message), shown, line, column, dotted(path) or None))
 
     def place(value: Any, mark: Any, *, container: bool) -> _Frame | None:
         """Put a value (scalar or new container) where the parser is; None if discarded."""
@@ -294,6 +308,7 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
             message += f" ({context})"
     else:
         message = str(exc).splitlines()[0]
+    message = one_line(message)
     if mark is not None:
         return Problem(f"invalid YAML: {message}", shown, mark.line + 1, mark.column + 1)
     position = getattr(exc, "position", None)

@@ -14,7 +14,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from calc.check import Status, check, check_file, discover, exit_code, render_text
+from calc.check import FileResult, Status, check, check_file, discover, exit_code, render_text
 from calc.cli import app
 from calc.evaluation import evaluate
 from calc.modes import Mode
@@ -209,7 +209,7 @@ def test_verdict_against_the_evaluation(chosen, data, gamma, direction, required
 
     candidates = [required] if required else list(Mode)
     meeting = [m for m in candidates if meets(m)]
-    result = check([_write_temp(text)])[0]
+    result = _check_text(text)
     assert result.status is (Status.OK if meeting else Status.FAIL)
     if meeting:
         fastest = max(meeting, key=lambda m: results[directions[0]].mode(m).velocity)
@@ -220,13 +220,14 @@ def test_verdict_against_the_evaluation(chosen, data, gamma, direction, required
     assert bool(result.failures) is (not meeting)
 
 
-def _write_temp(text: str) -> str:
+def _check_text(text: str) -> FileResult:
+    """The check of a file holding ``text`` (hypothesis runs many: no fixture folder)."""
     import tempfile
 
-    handle, name = tempfile.mkstemp(suffix=".yaml")
-    with os.fdopen(handle, "w", encoding="utf-8") as stream:
-        stream.write(text)
-    return name
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "motor.yaml"
+        path.write_text(text, encoding="utf-8")
+        return check_file(str(path))
 
 
 # --- unreadable files ----------------------------------------------------------------------
@@ -354,3 +355,38 @@ def test_installed_command_exit_codes(inertia_command: str, files: list[str], co
 
 def discover_all(files: list[str]) -> list[str]:
     return [f for given in files for f in discover(str(ROOT / given))]
+
+
+def _exponent(unit: str) -> st.SearchStrategy[str]:
+    return st.builds(lambda m, e: f"{m!r}e{e} {unit}", st.floats(1, 9.9), st.integers(-30, 30))
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    slider=_exponent("kg"), stroke=_exponent("m"), force=_exponent("N"),
+    gamma=st.floats(-179.9, 179.9), gravity=_exponent("m/s^2"),
+    stick=st.floats(1e-9, 1.0), slip=st.floats(1.0 + 1e-9, 1e9),
+)  # fmt: skip
+def test_extreme_motors_never_break_the_check(  # type: ignore[no-untyped-def]
+    slider, stroke, force, gamma, gravity, stick, slip
+) -> None:
+    """Any file the loader takes is checked without an exception, and its JSON is finite."""
+    import json
+    import warnings
+
+    from calc.check import render_github, render_junit, to_dict
+
+    text = (
+        f"name: x\nrod_mass: 1 g\nslider_mass: {slider}\nstroke: {stroke}\n"
+        f"contact_force: {force}\nfriction: {{dynamic: 0.16, static: 0.176}}\n"
+        f"orientation: {gamma!r} deg\ngravity: {gravity}\n"
+        f"drive: {{stick_slip_kappa: {stick!r}, slip_slip_kappa: {slip!r}}}\n"
+        "actuator: {max_frequency: 5 kHz, max_acceleration: 3000 m/s^2}\n"
+        "requirements: {min_velocity: 30 mm/s, max_startup_time: 2 ms, min_smoothness: 1,\n"
+        "  min_step: 1 um, max_step: 1 m, direction: both}\n"
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no overflow or invalid-value warnings either
+        results = [_check_text(text)]
+        json.dumps(to_dict(results), allow_nan=False)
+        render_text(results), render_junit(results), render_github(results)
