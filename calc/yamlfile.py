@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import re
 import stat
+import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -125,11 +126,18 @@ def decode(data: bytes, shown: str) -> str:
     return text.removeprefix("\ufeff")
 
 
-def _yaml() -> Any:
-    from ruamel.yaml import YAML
+_readers = threading.local()
 
-    yaml = YAML(typ="safe")
-    yaml.version = (1, 2)
+
+def _yaml() -> Any:
+    """This thread's YAML 1.2 reader: ruamel looks for plug-ins and builds a loader class
+    for every instance, which costs more than reading a motor file."""
+    yaml = getattr(_readers, "yaml", None)
+    if yaml is None:
+        from ruamel.yaml import YAML
+
+        yaml = _readers.yaml = YAML(typ="safe")
+        yaml.version = (1, 2)
     return yaml
 
 
@@ -147,7 +155,6 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     """Parse YAML text into a :class:`YamlDocument`; every problem raises one InputError."""
     from ruamel.yaml import events
     from ruamel.yaml.error import YAMLError
-    from ruamel.yaml.nodes import ScalarNode
 
     yaml = _yaml()
     document = YamlDocument({}, shown)
@@ -155,6 +162,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     stack: list[_Frame] = []
     root: Any = None
     documents = 0
+    version = None
 
     def at(mark: Any) -> tuple[int, int]:
         return mark.line + 1, mark.column + 1
@@ -205,6 +213,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         for event in yaml.parse(text):
             if isinstance(event, events.DocumentStartEvent):
                 documents += 1
+                version = event.version  # of a %YAML directive, or None
                 if documents > 1:
                     complain(event.start_mark, "a motor file holds one YAML document; "
                              "a second one starts here")  # fmt: skip
@@ -223,8 +232,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     complain(event.start_mark, f"tags ({event.tag}) are not allowed; "
                              "write the plain value", _current_path(stack))  # fmt: skip
             if isinstance(event, events.ScalarEvent):
-                tag = yaml.resolver.resolve(ScalarNode, event.value, event.implicit)
-                value = _construct(yaml, ScalarNode(tag, event.value))
+                value = _scalar(yaml, event.value, (event.implicit, version))
                 if value is _TOO_BIG:
                     complain(event.start_mark, "number too large", _current_path(stack))
                     value = None
@@ -244,6 +252,8 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 break
     except YAMLError as exc:
         problems.append(_yaml_problem(exc, text, shown))
+    finally:
+        del yaml.doc_infos[:]  # ruamel adds one per stream read; the reader is kept
     if problems:
         raise InputError(problems)
     if root is None:
@@ -273,11 +283,27 @@ def _current_path(stack: list[_Frame]) -> Path_:
 _TOO_BIG = object()
 
 
-def _construct(yaml: Any, node: Any) -> Any:
+# What a scalar's text reads as, by its text, plainness and the document's YAML version:
+# keys and many values recur from file to file, and resolving them took most of the time
+# of a file. All are immutable.
+_SCALARS: dict[tuple[str, Any], Any] = {}
+MAX_SCALARS = 4096
+
+
+def _scalar(yaml: Any, text: str, context: tuple[Any, Any]) -> Any:
+    key = (text, context)
+    if key in _SCALARS:
+        return _SCALARS[key]
+    from ruamel.yaml.nodes import ScalarNode
+
+    tag = yaml.resolver.resolve(ScalarNode, text, context[0])
     try:
-        return yaml.constructor.construct_object(node, deep=True)
+        value = yaml.constructor.construct_object(ScalarNode(tag, text), deep=True)
     except ValueError:  # an integer beyond Python's digit limit
-        return _TOO_BIG
+        value = _TOO_BIG
+    if len(_SCALARS) < MAX_SCALARS and len(text) <= 200:
+        _SCALARS[key] = value
+    return value
 
 
 def _empty_like(value: Any) -> Any:

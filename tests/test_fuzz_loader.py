@@ -5,6 +5,7 @@ prints as one line. Then the cases the fuzzing found, pinned down one by one."""
 from __future__ import annotations
 
 import io
+import json
 import math
 from pathlib import Path
 from typing import Any
@@ -194,3 +195,45 @@ def test_a_file_name_with_a_line_break(tmp_path: Path) -> None:
     report = render_text([result]).splitlines()
     assert report[0].startswith(f"INVALID {tmp_path}/two\\nlines.yaml:1:1: rod_mass: required")
     assert len(report) == 1 + len(result.problems)
+
+
+# --- the reader kept between files ---------------------------------------------------------
+
+
+def test_the_kept_reader_forgets_each_file_and_is_one_per_thread() -> None:
+    """calc.yamlfile keeps one YAML reader per thread (building one costs more than a file):
+    files read after a broken one, and files read at once in threads, read as alone."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from calc.yamlfile import _yaml
+
+    broken = ["name: [", "%YAML 1.1\n---\nname: x\n", "a: 1\n---\nb: 2\n", "name: &a x\n"]
+    for text in broken:
+        loads_or_refuses(text)
+    assert parse_motor(VALID).name == "Hunstig 2013 test motor"
+    assert _yaml().doc_infos == []
+    texts = [VALID.replace("25 um", f"{n} um") for n in range(1, 41)]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        strokes = list(pool.map(lambda text: parse_motor(text).stroke, texts * 5))
+    assert strokes == [float(f"{n}e-6") for n in range(1, 41)] * 5  # read in decimal
+
+
+@settings(max_examples=200, deadline=None)
+@given(value=scalars)
+def test_remembered_scalars_read_as_fresh_ones(value: Any) -> None:
+    """calc.yamlfile remembers what a scalar's text reads as; a warm read equals a cold one,
+    plain or quoted."""
+    from calc import yamlfile
+
+    texts = [dump({"k": value}, flow=False)]
+    if isinstance(value, str):
+        texts.append(f"k: {json.dumps(value, ensure_ascii=False)}\n")  # JSON's quoting is YAML's
+    for text in texts:
+        yamlfile._SCALARS.clear()
+        try:
+            cold = yamlfile.parse_document(text, "x").data
+        except InputError:  # characters YAML refuses, as a loader rightly says
+            continue
+        warm = yamlfile.parse_document(text, "x").data
+        assert repr(warm) == repr(cold)
+        assert type(warm["k"]) is type(cold["k"])
