@@ -15,6 +15,7 @@ each, and renders the results as text, JSON, JUnit XML or GitHub workflow annota
 
 from __future__ import annotations
 
+import functools
 import os
 import time
 from collections.abc import Iterable, Sequence
@@ -70,7 +71,7 @@ class FileResult:
     def motor(self) -> Motor | None:
         return self.verdict.motor if self.verdict else None
 
-    @property
+    @functools.cached_property
     def meeting(self) -> tuple[Mode, ...]:
         """The modes that meet every check, fastest first (positive direction)."""
         if self.verdict is None:
@@ -78,14 +79,14 @@ class FileResult:
         speed = {r.mode: r.velocity for r in self.verdict.evaluations[0].modes}
         return tuple(sorted(self.verdict.meeting, key=lambda m: -speed[m]))
 
-    @property
+    @functools.cached_property
     def mode(self) -> Mode | None:
         """The mode reported: the fastest that meets the checks, else the closest."""
         if self.verdict is None or not self.verdict.has_requirements:
             return None
         return self.meeting[0] if self.meeting else self.verdict.closest
 
-    @property
+    @functools.cached_property
     def findings(self) -> tuple[Finding, ...]:
         """Every check of the reported mode, in each direction checked."""
         if self.verdict is None or self.mode is None:
@@ -222,7 +223,7 @@ def _problem_dict(problem: Problem) -> dict[str, Any]:
 
 def _file_dict(result: FileResult) -> dict[str, Any]:
     motor = result.motor
-    entry: dict[str, Any] = {
+    return {
         "file": result.file,
         "status": str(result.status),
         "name": motor.name if motor else None,
@@ -250,7 +251,6 @@ def _file_dict(result: FileResult) -> dict[str, Any]:
         ],
         "problems": [_problem_dict(p) for p in result.problems],
     }
-    return entry
 
 
 def to_dict(results: Sequence[FileResult]) -> dict[str, Any]:
