@@ -9,6 +9,8 @@ import typer
 
 from calc.cli.app import app, print_json
 
+PANEL = "Motor files kept in a repository"
+
 
 class CheckFormat(StrEnum):
     text = "text"
@@ -19,11 +21,11 @@ class CheckFormat(StrEnum):
 
 CHECK_EPILOG = """Examples:
 
-  inertia check                                  # every motor file below motors/
+  inertia check
 
   inertia check motors/ lab/stage.yaml --format junit > inertia-check.xml
 
-  inertia check --format github                  # annotations in a GitHub Actions log
+  inertia check --format github
 
 A line per file: OK (and the fastest mode that meets the requirements and actuator \
 limits), FAIL (each failing requirement, value and limit in the file's units, of the \
@@ -32,22 +34,22 @@ message; further problems of the file on indented lines). Below a directory ever
 *.yaml and *.yml is checked; names starting with a dot are skipped and links to \
 directories are not followed. The report goes to stdout, for invalid files too.
 
-Exit status: 0 when every file is OK, 1 when a requirement fails, 2 when a file is \
-invalid (or no motor file is found)."""
+Without PATHS, motors/ is checked. Exit status: 0 when every file is OK, 1 when a \
+requirement fails, 2 when a file is invalid (or no motor file is found)."""
 
 
 PathsArgument = typer.Argument(
     None,
     help="Motor files, or directories to search (default: motors/).",
     show_default=False,
-    metavar="[PATHS]...",
+    metavar="PATHS",
 )
 CheckFormatOption = typer.Option(
     CheckFormat.text, "--format", help="text, json (SI units), junit (XML) or github."
 )
 
 
-@app.command(epilog=CHECK_EPILOG)
+@app.command(epilog=CHECK_EPILOG, rich_help_panel=PANEL)
 def check(
     paths: list[Path] | None = PathsArgument, output_format: CheckFormat = CheckFormatOption
 ) -> None:
@@ -69,15 +71,16 @@ def check(
 
 SCHEMA_EPILOG = """Examples:
 
-  inertia schema > schema/motor.schema.json      # regenerate the stored copy
+  inertia schema > schema/motor.schema.json
 
-Editors that use the YAML language server (VS Code's YAML extension, Neovim, Helix, \
+The stored copy in schema/ is regenerated so after a change of the file format. Editors \
+that use the YAML language server (VS Code's YAML extension, Neovim, Helix, \
 ...) read it when a motor file starts with the line \
 '# yaml-language-server: $schema=PATH-OR-URL'. The schema checks keys, types and that \
 quantities carry a unit; units and physics are checked by `inertia check`."""
 
 
-@app.command(epilog=SCHEMA_EPILOG)
+@app.command(epilog=SCHEMA_EPILOG, rich_help_panel=PANEL)
 def schema() -> None:
     """Print the JSON Schema (draft-07) of the motor file."""
     from calc.schema import schema_text
@@ -87,18 +90,19 @@ def schema() -> None:
 
 NEW_EPILOG = """Examples:
 
-  inertia new "Lab stage"                        # writes lab-stage.yaml
+  inertia new "Lab stage"
 
-  inertia new "Lab stage" -o motors/             # writes motors/lab-stage.yaml
+  inertia new "Lab stage" -o motors/
 
   inertia new "Lab stage" -o - | less
 
-The file holds the paper's test motor with a comment on every key, and requirements it \
+The first writes lab-stage.yaml, the second motors/lab-stage.yaml. The file holds the \
+paper's test motor with a comment on every key, and requirements it \
 meets: it passes `inertia check` as written. Its first line points editors at the \
 nearest schema/motor.schema.json in its folder or above (or at --schema)."""
 
 
-@app.command(epilog=NEW_EPILOG)
+@app.command(epilog=NEW_EPILOG, rich_help_panel=PANEL)
 def new(
     name: str = typer.Argument(..., help="The motor's name.", show_default=False),
     output: str | None = typer.Option(
