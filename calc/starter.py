@@ -15,6 +15,7 @@ from pathlib import Path
 from calc.errors import InputError, Problem
 from calc.motorfile import parse_motor
 from calc.schema import STORED
+from calc.yamlfile import one_line
 
 MAX_SLUG = 64
 # A name that YAML reads back as the same text without quotes: starts with a letter,
@@ -62,6 +63,8 @@ def starter_text(name: str, *, schema: str | None, file: str) -> str:
     name is not one a motor file can have."""
     from calc.templating import render
 
+    if schema is not None and (not schema.strip() or one_line(schema) != schema):
+        raise InputError.single("must be one line: a path or URL of the schema", field="--schema")
     text = render("motor.yaml.j2", name=yaml_text(name), schema=schema, file=file)
     try:
         parse_motor(text, "<new>")

@@ -145,6 +145,13 @@ def test_schema_line_points_at_the_nearest_schema(tmp_path: Path) -> None:
     )
 
 
+def test_schema_reference_must_be_one_line() -> None:
+    result = runner.invoke(app, ["new", "m", "-o", "-", "--schema", "a.json\nname: other"])
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr == "inertia: --schema: must be one line: a path or URL of the schema\n"
+
+
 @pytest.mark.parametrize(
     ("name", "stem"),
     [("Lab stage #2", "lab-stage-2"), ("Motor für Tests", "motor-für-tests"), ("__a__", "a"),
