@@ -3,7 +3,6 @@ and the exit status; unreadable files; the bundled motors and the bad-file corpu
 
 from __future__ import annotations
 
-import os
 import re
 import subprocess
 from pathlib import Path
@@ -303,19 +302,15 @@ def test_the_whole_corpus_is_invalid_with_its_expected_lines() -> None:
 # --- the command ---------------------------------------------------------------------------
 
 
-def test_readme_example_is_what_the_command_prints() -> None:
+def test_readme_example_is_what_the_command_prints(monkeypatch: pytest.MonkeyPatch) -> None:
     """The console block of the README's 'Checking motor specs in CI', run for real."""
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     section = readme.split("### `inertia check [PATHS...]`", 1)[1]
     block = re.search(r"```console\n\$ (inertia check [^\n]*)\n(.*?)```", section, re.S)
     assert block is not None
     args = block.group(1).split()[2:]
-    old = os.getcwd()
-    os.chdir(ROOT)
-    try:
-        result = runner.invoke(app, ["check", *args])
-    finally:
-        os.chdir(old)
+    monkeypatch.chdir(ROOT)
+    result = runner.invoke(app, ["check", *args])
     assert result.stdout == block.group(2)
     assert result.exit_code == 2
 
