@@ -92,6 +92,16 @@ def test_command_prints_it(inertia_command: str) -> None:
     assert json.loads(done.stdout)["title"] == "inertia-calc motor file"
 
 
+def test_command_through_the_runner() -> None:
+    from typer.testing import CliRunner
+
+    from calc.cli import app
+
+    result = CliRunner().invoke(app, ["schema"])
+    assert result.exit_code == 0
+    assert result.stdout == SCHEMA_FILE.read_text(encoding="utf-8")
+
+
 def test_every_motor_file_points_at_the_schema() -> None:
     paths = sorted(MOTORS.glob("*.yaml"))
     assert paths
