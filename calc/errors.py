@@ -35,6 +35,21 @@ class Problem:
         return ": ".join(parts)
 
 
+def describe(value: object) -> str:
+    """How a message names a value the user wrote: 'the number 5', 'a list', "'text'"."""
+    if value is None:
+        return "an empty value"
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, (int, float)):
+        return f"the number {value!r}"
+    return f"'{value}'"
+
+
 class InputError(Exception):
     """A user error: bad input file, bad option. Carries every problem found at once."""
 

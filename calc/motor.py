@@ -26,6 +26,7 @@ from pydantic.json_schema import JsonSchemaValue
 from pydantic_core import PydanticCustomError, core_schema
 
 from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
+from calc.errors import describe
 from calc.modes import SLIP_SLIP_KAPPA, STICK_SLIP_KAPPA, Interval, Mode
 from calc.units import KINDS, Measured, parse_quantity
 from calc.yamlfile import YamlDocument
@@ -137,24 +138,12 @@ class Number:
 
     def validate(self, value: object) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            shown = f"'{value}'" if isinstance(value, str) else _describe(value)
+            shown = describe(value)
             raise _fail(f"{self.noun} is a plain number such as {self.example}, not {shown}")
         number = float(value)
         if not bool(self.admissible.contains(number)):
             raise _fail(f"{number:g} is out of range: {self.rule}")
         return number
-
-
-def _describe(value: object) -> str:
-    if value is None:
-        return "an empty value"
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, list):
-        return "a list"
-    return repr(value)
 
 
 POSITIVE = Interval(0.0, math.inf, high_inclusive=False)

@@ -15,7 +15,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from calc.errors import InputError, Problem
+from calc.errors import InputError, Problem, describe
 from calc.motor import Motor, Number, Quantity, Source
 from calc.yamlfile import (
     Path_,
@@ -95,10 +95,12 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     value = error.get("input")
     if kind in ("model_type", "model_attributes_type", "dict_type"):
         fields = ", ".join(_fields_at(path))
-        return document.problem(path, f"must be a mapping with keys {fields}, not {_what(value)}")
+        return document.problem(
+            path, f"must be a mapping with keys {fields}, not {describe(value)}"
+        )
     if kind == "string_type":
         quote = "; quote it" if isinstance(value, (int, float)) else ""
-        return document.problem(path, f"must be text, not {_what(value)}{quote}")
+        return document.problem(path, f"must be text, not {describe(value)}{quote}")
     if kind in ("string_too_short", "string_pattern_mismatch"):
         return document.problem(path, "must be one line of text, not empty")
     if kind == "string_too_long":
@@ -108,22 +110,8 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         choices = expected.replace(" or ", ", ").split(", ")
         guess = difflib.get_close_matches(value, choices, 1) if isinstance(value, str) else []
         hint = f"; did you mean '{guess[0]}'?" if guess else ""
-        return document.problem(path, f"{_what(value)} is not one of {expected}{hint}")
+        return document.problem(path, f"{describe(value)} is not one of {expected}{hint}")
     return document.problem(path, error["msg"])
-
-
-def _what(value: Any) -> str:
-    if value is None:
-        return "an empty value"
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, list):
-        return "a list"
-    if isinstance(value, (int, float)):
-        return f"the number {value!r}"
-    return f"'{value}'"
 
 
 def _model_at(path: Path_) -> type[BaseModel] | None:

@@ -19,6 +19,8 @@ from decimal import Decimal
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from calc.errors import describe
+
 if TYPE_CHECKING:
     import pint
 
@@ -222,7 +224,7 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     kind = KINDS[kind_name]
     hint = f"expected {kind.noun} such as '{kind.example}'"
     if isinstance(value, bool) or not isinstance(value, (str, int, float)):
-        raise ValueError(f"{hint}, got {_describe(value)}")
+        raise ValueError(f"{hint}, got {describe(value)}")
     unit_example = kind.example.split(" ", 1)[1]
     if not isinstance(value, str):
         raise ValueError(f"{value!r} has no unit; write it with one, e.g. '{value} {unit_example}'")
@@ -262,18 +264,6 @@ def _unit_facts(unit_text: str, value: str, hint: str) -> UnitFacts:
     except Exception as exc:  # pint raises many types for text it cannot read
         detail = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise ValueError(f"'{value}': unknown unit '{unit_text}' ({detail}); {hint}") from None
-
-
-def _describe(value: object) -> str:
-    if value is None:
-        return "nothing"
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, list):
-        return "a list"
-    return repr(value)
 
 
 def format_in(si_value: float, quantity: Measured) -> str:

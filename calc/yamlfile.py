@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from calc.errors import InputError, Problem
+from calc.errors import InputError, Problem, describe
 
 MAX_BYTES = 1 << 20
 MAX_DEPTH = 32
@@ -184,7 +184,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         if isinstance(top.container, dict):
             if top.pending is None:  # this is a key
                 if not (isinstance(value, str) and not container):
-                    complain(mark, f"keys must be names, not {_kind(value)}", top.path)
+                    complain(mark, f"keys must be names, not {describe(value)}", top.path)
                     top.pending = "\0discard"
                     return _Frame(_empty_like(value), top.path, True) if container else None
                 path = (*top.path, value)
@@ -264,7 +264,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     if not isinstance(root, dict):
         where = document.values[()]
         raise InputError.single(
-            f"a motor file is a mapping of keys such as 'name: My motor', not {_kind(root)}",
+            f"a motor file is a mapping of keys such as 'name: My motor', not {describe(root)}",
             file=shown, line=where.line, column=where.column,
         )  # fmt: skip
     document.data = root
@@ -308,20 +308,6 @@ def _scalar(yaml: Any, text: str, context: tuple[Any, Any]) -> Any:
 
 def _empty_like(value: Any) -> Any:
     return {} if isinstance(value, dict) else []
-
-
-def _kind(value: Any) -> str:
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, list):
-        return "a list"
-    if value is None:
-        return "an empty value"
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if isinstance(value, (int, float)):
-        return f"the number {value!r}"
-    return f"the text {value!r}"
 
 
 def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:

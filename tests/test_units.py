@@ -58,7 +58,7 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         (25, "length", "25 has no unit; write it with one, e.g. '25 um'"),
         ("25", "length", "'25' has no unit"),
         (True, "length", "got the boolean true"),
-        (None, "mass", "got nothing"),
+        (None, "mass", "got an empty value"),
         ([1], "mass", "got a list"),
         ("abc", "length", "'abc' does not start with a number"),
         ("1 2 m", "length", "cannot read the unit '2 m'"),
