@@ -52,6 +52,7 @@ from calc.sizing import (
     size_mode,
 )
 from calc.startup import Criterion
+from calc.tables import CRITERION_TEXT
 from calc.templating import significant
 from calc.units import Measured
 
@@ -649,8 +650,6 @@ def _conclusion(answers: Sequence[ModeAnswer], targets: Targets) -> str | None:
 
 # -- the table -------------------------------------------------------------------------------
 
-_CRITERION_TEXT = {"paper": "(v_max + v_min)/2, eq. (60)", "exact": "displacement / T"}
-
 
 def render_table(sizing: Sizing) -> str:
     """The terminal table of `inertia size`: the answer and the core's indicators there,
@@ -731,7 +730,7 @@ def _header(sizing: Sizing) -> list[str]:
         motor.name + (f" ({motor.source.file})" if motor.source else ""),
         f"sizing {_NAMES[sizing.vary]} for {', '.join(wanted)}{at}",
         f"{sizing.direction} direction; start-up to {q}·v̄∞ by "
-        f"{_CRITERION_TEXT[sizing.startup_criterion]}",
+        f"{CRITERION_TEXT[sizing.startup_criterion]}",
     ]
 
 

@@ -45,7 +45,10 @@ def _rank_cells(evaluation: Evaluation, result: ModeResult) -> list[str]:
     return [str(evaluation.ranking.ranks[c][result.mode]) for c in RANK_BY]
 
 
-_CRITERION_TEXT = {"paper": "(v_max + v_min)/2, eq. (60)", "exact": "displacement / T"}
+CRITERION_TEXT: dict[str, str] = {
+    "paper": "(v_max + v_min)/2, eq. (60)",
+    "exact": "displacement / T",
+}
 
 
 def _header_lines(evaluation: Evaluation) -> list[str]:
@@ -59,7 +62,7 @@ def _header_lines(evaluation: Evaluation) -> list[str]:
     )
     lines.append(
         f"{evaluation.direction} direction; start-up to {evaluation.q:g}·v̄∞ by "
-        f"{_CRITERION_TEXT[evaluation.startup_criterion]}"
+        f"{CRITERION_TEXT[evaluation.startup_criterion]}"
     )
     return lines
 
