@@ -26,13 +26,15 @@ from pydantic.json_schema import JsonSchemaValue
 from pydantic_core import PydanticCustomError, core_schema
 
 from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
+from calc.errors import describe
 from calc.modes import SLIP_SLIP_KAPPA, STICK_SLIP_KAPPA, Interval, Mode
 from calc.units import KINDS, Measured, parse_quantity
 from calc.yamlfile import YamlDocument
 
 Direction = Literal["positive", "negative"]
 DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
-QUANTITY_PATTERN = r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?\s*\S.*$"
+# a number, then a unit; the look-ahead keeps '25' from reading as the number 2, unit '5'
+QUANTITY_PATTERN = r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(?![\d.]|[eE][-+]?\d)\s*\S.*$"
 
 
 def _fail(reason: str, field: str | None = None) -> PydanticCustomError:
@@ -136,7 +138,7 @@ class Number:
 
     def validate(self, value: object) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            shown = f"'{value}'" if isinstance(value, str) else _describe(value)
+            shown = describe(value)
             raise _fail(f"{self.noun} is a plain number such as {self.example}, not {shown}")
         number = float(value)
         if not bool(self.admissible.contains(number)):
@@ -170,23 +172,11 @@ class WholeNumber:
 
     def validate(self, value: object) -> int:
         if isinstance(value, bool) or not isinstance(value, int):
-            shown = f"'{value}'" if isinstance(value, str) else _describe(value)
+            shown = describe(value)
             raise _fail(f"{self.noun} is a whole number such as {self.example}, not {shown}")
         if value < self.minimum:
             raise _fail(f"{value} is out of range: {self.rule}")
         return value
-
-
-def _describe(value: object) -> str:
-    if value is None:
-        return "an empty value"
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, list):
-        return "a list"
-    return repr(value)
 
 
 POSITIVE = Interval(0.0, math.inf, high_inclusive=False)
@@ -306,17 +296,20 @@ class Signal(_Model):
         None, description="two-sine: A_2/A_1 (default 0.5).", examples=[0.5]
     )
     phase: Phase | None = Field(
-        None, description="two-sine: the phase phi of the second harmonic (default 180 deg).",
+        None,
+        description="two-sine: the phase phi of the second harmonic (default 180 deg).",
         examples=["180 deg"],
-    )  # fmt: skip
+    )
     frequency: Frequency | None = Field(
-        None, description="two-sine: the fundamental frequency (default: the mode's 1/T).",
+        None,
+        description="two-sine: the fundamental frequency (default: the mode's 1/T).",
         examples=["2 kHz"],
-    )  # fmt: skip
+    )
     amplitude: Length | None = Field(
-        None, description="two-sine: A_1 (default: the largest that fits the stroke).",
+        None,
+        description="two-sine: A_1 (default: the largest that fits the stroke).",
         examples=["10 um"],
-    )  # fmt: skip
+    )
 
     @model_validator(mode="after")
     def _keys_of_the_type(self) -> Signal:

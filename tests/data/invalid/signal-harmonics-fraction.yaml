@@ -1,4 +1,4 @@
-# expect: 11:16: drive.signal.harmonics: the number of harmonics is a whole number such as 5, not 2.5
+# expect: 11:16: drive.signal.harmonics: the number of harmonics is a whole number such as 5, not the number 2.5
 name: signal case
 rod_mass: 2.6 g
 slider_mass: 1.4 g
