@@ -313,8 +313,12 @@ class Signal(_Model):
 
     @model_validator(mode="after")
     def _keys_of_the_type(self) -> Signal:
-        for key in ("harmonics", "pullback_time", "ratio", "phase", "frequency", "amplitude"):
-            if getattr(self, key) is not None and key not in SIGNAL_KEYS[self.type]:
+        for key in Signal.model_fields:
+            if (
+                key != "type"
+                and getattr(self, key) is not None
+                and key not in SIGNAL_KEYS[self.type]
+            ):
                 owner = next(t for t, keys in SIGNAL_KEYS.items() if key in keys)
                 raise _fail(f"applies to the {owner} signal, not to {self.type}", field=key)
         for key in SIGNAL_NEEDS.get(self.type, ()):

@@ -110,11 +110,6 @@ class DriveSignal(ABC):
     def highest_frequency(self) -> float:
         """Frequency of the highest harmonic [Hz]; inf for a signal with kinks or jumps."""
 
-    def evaluate_at(self, time: ArrayLike) -> State:
-        """x_R, x_R', x_R'' at absolute times ``time`` >= 0 (periodic continuation)."""
-        t = np.asarray(time, dtype=float)
-        return self.evaluate(np.mod(t, self.period))
-
     def jumps(self) -> FloatArray:
         """Breakpoints where x_R jumps: the pull-backs, with infinite rod velocity."""
         x_after = self.evaluate(self.breakpoints)[0]
@@ -419,10 +414,6 @@ def find_crossings(
     return np.unique(inside[(inside > grid[0]) & (inside < grid[-1])])
 
 
-def _acceleration_phase(stroke: float, rod_acceleration: float) -> float:
-    return math.sqrt(2.0 * stroke / rod_acceleration)  # eq. (13)
-
-
 def ideal_signal(
     mode: Mode, stroke: float, rod_acceleration: float, ad_plus: float, ad_minus: float
 ) -> PiecewiseSignal:
@@ -453,7 +444,7 @@ def ideal_signal(
     >>> round(s.period * 1e6, 2), [round(float(t) * 1e6, 2) for t in s.breakpoints]
     (1333.57, [0.0, 635.03])
     """
-    dt1 = _acceleration_phase(stroke, rod_acceleration)
+    dt1 = math.sqrt(2.0 * stroke / rod_acceleration)  # eq. (13)
     parameters = {"rod_acceleration": rod_acceleration}
     if mode.continuous:
         return PiecewiseSignal(
