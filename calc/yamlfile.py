@@ -10,17 +10,20 @@ not UTF-8.
 from __future__ import annotations
 
 import os
+import re
 import stat
+import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from calc.errors import InputError, Problem
+from calc.errors import InputError, Problem, describe
 
 MAX_BYTES = 1 << 20
 MAX_DEPTH = 32
 
 Path_ = tuple[str | int, ...]
+_LINE_BREAKING = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
 
 
 @dataclass(frozen=True)
@@ -53,7 +56,7 @@ class YamlDocument:
     def problem(self, path: Path_, message: str, *, key: bool = False) -> Problem:
         """A problem at ``path``, with its location and its dotted field name."""
         where = self.locate(path, key=key)
-        return Problem(message, self.file, where.line, where.column, dotted(path))
+        return Problem(one_line(message), self.file, where.line, where.column, dotted(path))
 
 
 def dotted(path: Path_) -> str:
@@ -61,7 +64,19 @@ def dotted(path: Path_) -> str:
     text = ""
     for part in path:
         text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else part)
-    return text
+    return one_line(text)
+
+
+def one_line(text: str) -> str:
+    """``text`` with line breaks and control characters escaped, so that a message stays
+    one line.
+
+    Examples
+    --------
+    >>> print(one_line("25\\n um"))
+    25\\n um
+    """
+    return _LINE_BREAKING.sub(lambda found: repr(found.group())[1:-1], text)
 
 
 def read_bytes(path: Path, shown: str) -> bytes:
@@ -71,7 +86,7 @@ def read_bytes(path: Path, shown: str) -> bytes:
     except FileNotFoundError:
         if path.is_symlink():
             raise InputError.single(
-                f"broken symbolic link to '{os.readlink(path)}'", file=shown
+                f"broken symbolic link to '{one_line(os.readlink(path))}'", file=shown
             ) from None
         raise InputError.single("no such file", file=shown) from None
     except OSError as exc:
@@ -111,11 +126,18 @@ def decode(data: bytes, shown: str) -> str:
     return text.removeprefix("\ufeff")
 
 
-def _yaml() -> Any:
-    from ruamel.yaml import YAML
+_readers = threading.local()
 
-    yaml = YAML(typ="safe")
-    yaml.version = (1, 2)
+
+def _yaml() -> Any:
+    """This thread's YAML 1.2 reader: ruamel looks for plug-ins and builds a loader class
+    for every instance, which costs more than reading a motor file."""
+    yaml = getattr(_readers, "yaml", None)
+    if yaml is None:
+        from ruamel.yaml import YAML
+
+        yaml = _readers.yaml = YAML(typ="safe")
+        yaml.version = (1, 2)
     return yaml
 
 
@@ -133,7 +155,6 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     """Parse YAML text into a :class:`YamlDocument`; every problem raises one InputError."""
     from ruamel.yaml import events
     from ruamel.yaml.error import YAMLError
-    from ruamel.yaml.nodes import ScalarNode
 
     yaml = _yaml()
     document = YamlDocument({}, shown)
@@ -141,13 +162,14 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     stack: list[_Frame] = []
     root: Any = None
     documents = 0
+    version = None
 
     def at(mark: Any) -> tuple[int, int]:
         return mark.line + 1, mark.column + 1
 
     def complain(mark: Any, message: str, path: Path_ = ()) -> None:
         line, column = at(mark)
-        problems.append(Problem(message, shown, line, column, dotted(path) or None))
+        problems.append(Problem(one_line(message), shown, line, column, dotted(path) or None))
 
     def place(value: Any, mark: Any, *, container: bool) -> _Frame | None:
         """Put a value (scalar or new container) where the parser is; None if discarded."""
@@ -162,7 +184,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         if isinstance(top.container, dict):
             if top.pending is None:  # this is a key
                 if not (isinstance(value, str) and not container):
-                    complain(mark, f"keys must be names, not {_kind(value)}", top.path)
+                    complain(mark, f"keys must be names, not {describe(value)}", top.path)
                     top.pending = "\0discard"
                     return _Frame(_empty_like(value), top.path, True) if container else None
                 path = (*top.path, value)
@@ -191,6 +213,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         for event in yaml.parse(text):
             if isinstance(event, events.DocumentStartEvent):
                 documents += 1
+                version = event.version  # of a %YAML directive, or None
                 if documents > 1:
                     complain(event.start_mark, "a motor file holds one YAML document; "
                              "a second one starts here")  # fmt: skip
@@ -209,8 +232,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     complain(event.start_mark, f"tags ({event.tag}) are not allowed; "
                              "write the plain value", _current_path(stack))  # fmt: skip
             if isinstance(event, events.ScalarEvent):
-                tag = yaml.resolver.resolve(ScalarNode, event.value, event.implicit)
-                value = _construct(yaml, ScalarNode(tag, event.value))
+                value = _scalar(yaml, event.value, (event.implicit, version))
                 if value is _TOO_BIG:
                     complain(event.start_mark, "number too large", _current_path(stack))
                     value = None
@@ -230,6 +252,8 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 break
     except YAMLError as exc:
         problems.append(_yaml_problem(exc, text, shown))
+    finally:
+        del yaml.doc_infos[:]  # ruamel adds one per stream read; the reader is kept
     if problems:
         raise InputError(problems)
     if root is None:
@@ -240,7 +264,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     if not isinstance(root, dict):
         where = document.values[()]
         raise InputError.single(
-            f"a motor file is a mapping of keys such as 'name: My motor', not {_kind(root)}",
+            f"a motor file is a mapping of keys such as 'name: My motor', not {describe(root)}",
             file=shown, line=where.line, column=where.column,
         )  # fmt: skip
     document.data = root
@@ -259,29 +283,31 @@ def _current_path(stack: list[_Frame]) -> Path_:
 _TOO_BIG = object()
 
 
-def _construct(yaml: Any, node: Any) -> Any:
+# What a scalar's text reads as, by its text, plainness and the document's YAML version:
+# keys and many values recur from file to file, and resolving them took most of the time
+# of a file. All are immutable.
+_SCALARS: dict[tuple[str, Any], Any] = {}
+MAX_SCALARS = 4096
+
+
+def _scalar(yaml: Any, text: str, context: tuple[Any, Any]) -> Any:
+    key = (text, context)
+    if key in _SCALARS:
+        return _SCALARS[key]
+    from ruamel.yaml.nodes import ScalarNode
+
+    tag = yaml.resolver.resolve(ScalarNode, text, context[0])
     try:
-        return yaml.constructor.construct_object(node, deep=True)
+        value = yaml.constructor.construct_object(ScalarNode(tag, text), deep=True)
     except ValueError:  # an integer beyond Python's digit limit
-        return _TOO_BIG
+        value = _TOO_BIG
+    if len(_SCALARS) < MAX_SCALARS and len(text) <= 200:
+        _SCALARS[key] = value
+    return value
 
 
 def _empty_like(value: Any) -> Any:
     return {} if isinstance(value, dict) else []
-
-
-def _kind(value: Any) -> str:
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, list):
-        return "a list"
-    if value is None:
-        return "an empty value"
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if isinstance(value, (int, float)):
-        return f"the number {value!r}"
-    return f"the text {value!r}"
 
 
 def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
@@ -294,6 +320,7 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
             message += f" ({context})"
     else:
         message = str(exc).splitlines()[0]
+    message = one_line(message)
     if mark is not None:
         return Problem(f"invalid YAML: {message}", shown, mark.line + 1, mark.column + 1)
     position = getattr(exc, "position", None)

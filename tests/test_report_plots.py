@@ -152,3 +152,32 @@ def test_kappa_figure_regions_and_operating_points(paper_motor) -> None:  # type
     texts = [t.get_text() for ax in figure.axes for t in ax.texts]
     assert "stick-slip (κ ≤ 1)" in texts
     assert "slip-slip (κ > 1)" in texts
+
+
+@pytest.mark.parametrize("pullback_time", [0.0, 50e-6])
+def test_a_simulated_trajectory_is_drawn(paper_motor, pullback_time: float) -> None:  # type: ignore[no-untyped-def]
+    """The simulator's Trajectory: an ideal pull-back breaks the rod's lines and gets its
+    arrows; a pull-back of 50 us is a steep but finite slope, drawn as simulated."""
+    from calc.signals import ideal_signal, pullback_signal
+    from calc.simulation import simulate
+
+    acc = paper_motor.accelerations()
+    a_r = 2 * float(acc.a0_plus)
+    mode = Mode.CONTINUOUS_SLIP_SLIP
+    signal = (
+        pullback_signal(mode, 25e-6, a_r, pullback_time)
+        if pullback_time
+        else ideal_signal(mode, 25e-6, a_r, float(acc.ad_plus), float(acc.ad_minus))
+    )
+    path = simulate(signal, acc).trajectory(periods=4, samples_per_period=40)
+    figure = _figure()
+    plots.draw_motion_blocks(figure, [path], ["simulated"])
+    _, v_axes, a_axes = figure.axes
+    gaps = int(np.count_nonzero(np.isnan(v_axes.lines[0].get_ydata())))
+    arrows = [line for line in v_axes.lines + a_axes.lines if line.get_marker() in ("v", "^")]
+    if pullback_time:
+        assert (gaps, arrows) == (0, [])
+    else:
+        inside = int(np.count_nonzero(path.pullbacks < path.time[-1]))
+        assert gaps == inside == 3
+        assert len(arrows) == 3

@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import typer
 
+from calc.cli import check as check
 from calc.cli import datasheet as datasheet
 from calc.cli import query as query
+from calc.cli import simulate as simulate
+from calc.cli import size as size
 from calc.cli.app import PROGRAM, app
 
 __all__ = ["app", "main"]
