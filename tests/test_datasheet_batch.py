@@ -229,7 +229,7 @@ def test_progress_on_a_terminal(inertia_command: str, tmp_path: Path) -> None:
     os.close(leader)
     text = shown.decode("utf-8", "replace")
     assert "2 of 2 motor files made into datasheets" in text
-    assert "datasheets" in text
+    assert re.search(r"datasheets .*[0-2]/2", text)  # the bar, with its count
 
 
 @pytest.mark.slow
