@@ -24,12 +24,12 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
-from calc.errors import InputError, Problem
+from calc.errors import InputError, Problem, one_line
 from calc.modes import Mode
 from calc.motor import Direction, Motor
 from calc.motorfile import load_motor
 from calc.requirements import Check, Verdict, check_requirements
-from calc.yamlfile import Location, one_line
+from calc.yamlfile import Location
 
 SUFFIXES = (".yaml", ".yml")
 DEFAULT_PATHS = ("motors",)

@@ -2,8 +2,23 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass
+
+_LINE_BREAKING = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
+
+
+def one_line(text: str) -> str:
+    """``text`` with line breaks and control characters escaped, so that a message stays
+    one line.
+
+    Examples
+    --------
+    >>> print(one_line("25\\n um"))
+    25\\n um
+    """
+    return _LINE_BREAKING.sub(lambda found: repr(found.group())[1:-1], text)
 
 
 @dataclass(frozen=True)
@@ -19,6 +34,14 @@ class Problem:
     line: int | None = None
     column: int | None = None
     field: str | None = None
+
+    def __post_init__(self) -> None:
+        # whatever the user wrote (a key, a value, a file name) may hold a line break;
+        # a problem is one line wherever it is printed
+        for name in ("message", "file", "field"):
+            text = getattr(self, name)
+            if text is not None:
+                object.__setattr__(self, name, one_line(text))
 
     def __str__(self) -> str:
         parts = []

@@ -15,14 +15,13 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from calc.errors import InputError, Problem, describe
+from calc.errors import InputError, Problem, describe, one_line
 from calc.motor import Motor, Number, Quantity, Source
 from calc.yamlfile import (
     Path_,
     YamlDocument,
     decode,
     dotted,
-    one_line,
     parse_document,
     read_bytes,
 )

@@ -12,10 +12,9 @@ import os
 import re
 from pathlib import Path
 
-from calc.errors import InputError, Problem
+from calc.errors import InputError, Problem, one_line
 from calc.motorfile import parse_motor
 from calc.schema import STORED
-from calc.yamlfile import one_line
 
 MAX_SLUG = 64
 # A name that YAML reads back as the same text without quotes: starts with a letter,

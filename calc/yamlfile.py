@@ -10,20 +10,18 @@ not UTF-8.
 from __future__ import annotations
 
 import os
-import re
 import stat
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from calc.errors import InputError, Problem, describe
+from calc.errors import InputError, Problem, describe, one_line
 
 MAX_BYTES = 1 << 20
 MAX_DEPTH = 32
 
 Path_ = tuple[str | int, ...]
-_LINE_BREAKING = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
 
 
 @dataclass(frozen=True)
@@ -56,7 +54,7 @@ class YamlDocument:
     def problem(self, path: Path_, message: str, *, key: bool = False) -> Problem:
         """A problem at ``path``, with its location and its dotted field name."""
         where = self.locate(path, key=key)
-        return Problem(one_line(message), self.file, where.line, where.column, dotted(path))
+        return Problem(message, self.file, where.line, where.column, dotted(path))
 
 
 def dotted(path: Path_) -> str:
@@ -65,18 +63,6 @@ def dotted(path: Path_) -> str:
     for part in path:
         text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else part)
     return one_line(text)
-
-
-def one_line(text: str) -> str:
-    """``text`` with line breaks and control characters escaped, so that a message stays
-    one line.
-
-    Examples
-    --------
-    >>> print(one_line("25\\n um"))
-    25\\n um
-    """
-    return _LINE_BREAKING.sub(lambda found: repr(found.group())[1:-1], text)
 
 
 def read_bytes(path: Path, shown: str) -> bytes:
@@ -169,7 +155,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
 
     def complain(mark: Any, message: str, path: Path_ = ()) -> None:
         line, column = at(mark)
-        problems.append(Problem(one_line(message), shown, line, column, dotted(path) or None))
+        problems.append(Problem(message, shown, line, column, dotted(path) or None))
 
     def place(value: Any, mark: Any, *, container: bool) -> _Frame | None:
         """Put a value (scalar or new container) where the parser is; None if discarded."""

@@ -1,0 +1,32 @@
+"""calc.errors: a problem is one line, whatever the user wrote."""
+
+from __future__ import annotations
+
+import pytest
+
+from calc.errors import InputError, Problem, describe
+from calc.motorfile import parse_motor
+
+
+def test_problem_is_one_line_whatever_it_holds() -> None:
+    problem = Problem("value 'a\rb' is bad", "dir\nname.yaml", 3, 4, "key\u2028x")
+    assert str(problem) == "dir\\nname.yaml:3:4: key\\u2028x: value 'a\\rb' is bad"
+    assert "\r" not in problem.message
+
+
+def test_a_text_root_with_a_carriage_return() -> None:
+    # found by the fuzz test: the document "\r" is a text, named in the message
+    with pytest.raises(InputError) as caught:
+        parse_motor('"\\r"', "x.yaml")
+    assert str(caught.value) == (
+        "x.yaml:1:1: a motor file is a mapping of keys such as 'name: My motor', not '\\r'"
+    )
+
+
+@pytest.mark.parametrize(
+    ("value", "text"),
+    [(None, "an empty value"), (True, "the boolean true"), ({}, "a mapping"), ([], "a list"),
+     (5, "the number 5"), (2.5, "the number 2.5"), ("x", "'x'")],
+)  # fmt: skip
+def test_describe(value: object, text: str) -> None:
+    assert describe(value) == text
