@@ -249,6 +249,8 @@ def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) ->
     process.send_signal(signal.SIGINT)
     stdout, stderr = process.communicate(timeout=120)
     assert process.returncode in (130, 0), stderr  # 0: it was done before the signal
+    if process.returncode == 130:
+        assert stderr.endswith("inertia: interrupted\n"), stderr
     assert stdout == ""
     assert "Traceback" not in stderr
     for path in out.iterdir():

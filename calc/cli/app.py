@@ -57,11 +57,13 @@ class Group(TyperGroup):
             if message:  # empty when the help was shown for a bare `inertia`
                 print(f"{path}: {message} (see '{path} --help')", file=sys.stderr)
             code = exc.exit_code
-        except typer.Abort:
-            print(f"{PROGRAM}: interrupted", file=sys.stderr)
-            code = 130
+        except typer.Abort:  # end of input where a prompt waited
+            print(f"{PROGRAM}: aborted", file=sys.stderr)
+            code = 1
         if not isinstance(code, int):
             code = 0
+        if code == 130:  # typer turns Ctrl-C into exit code 130
+            print(f"{PROGRAM}: interrupted", file=sys.stderr)
         if standalone_mode:
             sys.exit(code)
         return code
