@@ -8,7 +8,8 @@ The Python API::
     result.mode("continuous-slip-slip").velocity   # m/s
 
 The names below are imported on first use, so that ``import calc.modes`` (pure numpy)
-does not pull in pydantic, pint or ruamel.yaml.
+does not pull in pydantic, pint or ruamel.yaml. (The study of band-limited signals is
+``calc.study.study``: a function of the package's own name would be hidden by its module.)
 """
 
 from __future__ import annotations
@@ -29,14 +30,23 @@ _EXPORTS = {
     "Sweep": "calc.evaluation",
     "Mode": "calc.modes",
     "InputError": "calc.errors",
+    "check_requirements": "calc.requirements",
+    "simulate_drive": "calc.study",
+    "size": "calc.design",
+    "Targets": "calc.design",
+    "build_datasheet": "calc.report.context",
 }
 
 if TYPE_CHECKING:
+    from calc.design import Targets, size
     from calc.errors import InputError
     from calc.evaluation import Evaluation, ModeResult, Sweep, evaluate, sweep
     from calc.modes import Mode
     from calc.motor import Motor
     from calc.motorfile import load_motor, parse_motor
+    from calc.report.context import build_datasheet
+    from calc.requirements import check_requirements
+    from calc.study import simulate_drive
 
 __all__ = [
     "Evaluation",
@@ -45,10 +55,15 @@ __all__ = [
     "ModeResult",
     "Motor",
     "Sweep",
+    "Targets",
     "__version__",
+    "build_datasheet",
+    "check_requirements",
     "evaluate",
     "load_motor",
     "parse_motor",
+    "simulate_drive",
+    "size",
     "sweep",
 ]
 
