@@ -109,13 +109,17 @@ class Quantity:
 
 
 class Number:
-    """Annotation for a plain number (no unit), e.g. a friction coefficient or kappa."""
+    """Annotation for a plain number (no unit), e.g. a friction coefficient or kappa, or
+    with ``integer`` a count such as the number of harmonics."""
 
-    def __init__(self, noun: str, example: str, admissible: Interval, rule: str) -> None:
+    def __init__(
+        self, noun: str, example: str, admissible: Interval, rule: str, *, integer: bool = False
+    ) -> None:
         self.noun = noun
         self.example = example
         self.admissible = admissible
         self.rule = rule
+        self.integer = integer
 
     def __get_pydantic_core_schema__(
         self, source: Any, handler: GetCoreSchemaHandler
@@ -125,58 +129,29 @@ class Number:
     def __get_pydantic_json_schema__(
         self, schema: core_schema.CoreSchema, handler: GetJsonSchemaHandler
     ) -> JsonSchemaValue:
-        bounds: dict[str, float] = {"exclusiveMinimum": self.admissible.low}
+        low = self.admissible.low
+        bounds: dict[str, float] = (
+            {"minimum": math.floor(low) + 1} if self.integer else {"exclusiveMinimum": low}
+        )
         if math.isfinite(self.admissible.high):
             key = "maximum" if self.admissible.high_inclusive else "exclusiveMaximum"
             bounds[key] = self.admissible.high
+        kind = "a whole number" if self.integer else "a plain number"
         return {
-            "type": "number",
-            "description": f"{self.noun}, a plain number; {self.rule}",
-            "examples": [float(self.example)],
+            "type": "integer" if self.integer else "number",
+            "description": f"{self.noun}, {kind}; {self.rule}",
+            "examples": [int(self.example) if self.integer else float(self.example)],
             **bounds,
         }
 
     def validate(self, value: object) -> float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            shown = describe(value)
-            raise _fail(f"{self.noun} is a plain number such as {self.example}, not {shown}")
-        number = float(value)
-        if not bool(self.admissible.contains(number)):
-            raise _fail(f"{number:g} is out of range: {self.rule}")
-        return number
-
-
-class WholeNumber:
-    """Annotation for a count (no unit), e.g. the number of harmonics."""
-
-    def __init__(self, noun: str, example: int, minimum: int, rule: str) -> None:
-        self.noun = noun
-        self.example = example
-        self.minimum = minimum
-        self.rule = rule
-
-    def __get_pydantic_core_schema__(
-        self, source: Any, handler: GetCoreSchemaHandler
-    ) -> core_schema.CoreSchema:
-        return core_schema.no_info_plain_validator_function(self.validate)
-
-    def __get_pydantic_json_schema__(
-        self, schema: core_schema.CoreSchema, handler: GetJsonSchemaHandler
-    ) -> JsonSchemaValue:
-        return {
-            "type": "integer",
-            "minimum": self.minimum,
-            "description": f"{self.noun}, a whole number; {self.rule}",
-            "examples": [self.example],
-        }
-
-    def validate(self, value: object) -> int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            shown = describe(value)
-            raise _fail(f"{self.noun} is a whole number such as {self.example}, not {shown}")
-        if value < self.minimum:
-            raise _fail(f"{value} is out of range: {self.rule}")
-        return value
+        accepted = (int,) if self.integer else (int, float)
+        if isinstance(value, bool) or not isinstance(value, accepted):
+            kind = "a whole number" if self.integer else "a plain number"
+            raise _fail(f"{self.noun} is {kind} such as {self.example}, not {describe(value)}")
+        if not bool(self.admissible.contains(float(value))):
+            raise _fail(f"{value:g} is out of range: {self.rule}")
+        return value if self.integer else float(value)
 
 
 POSITIVE = Interval(0.0, math.inf, high_inclusive=False)
@@ -221,7 +196,13 @@ SlipSlipKappa = Annotated[
 Smoothness = Annotated[float, Number("a smoothness", "1.0", POSITIVE, "must be positive")]
 Harmonics = Annotated[
     int,
-    WholeNumber("the number of harmonics", 5, 1, "the Fourier series needs at least 1 harmonic"),
+    Number(
+        "the number of harmonics",
+        "5",
+        POSITIVE,
+        "the Fourier series needs at least 1 harmonic",
+        integer=True,
+    ),
 ]
 AmplitudeRatio = Annotated[
     float, Number("the amplitude ratio A_2/A_1", "0.5", POSITIVE, "must be positive")

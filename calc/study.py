@@ -45,6 +45,7 @@ from calc.signals import (
 )
 from calc.simulation import Simulation, discrete_dwell, periodic_motion, simulate
 from calc.startup import Criterion
+from calc.tables import CRITERION_TEXT
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 # The two-sine signal without ratio and phase: the first two terms of a sawtooth's
@@ -601,7 +602,6 @@ def study(
 
 # -- text renderings ------------------------------------------------------------------
 
-_CRITERION_TEXT = {"paper": "(v_max + v_min)/2, eq. (60)", "exact": "displacement / T"}
 TIMESERIES_COLUMNS = (
     "time",
     "period",
@@ -802,7 +802,7 @@ def render_study_table(result: Study) -> str:
         f"{result.motor.name}" + (f" ({source.file})" if source else ""),
         f"highest harmonic at most F = {_number(result.max_frequency)} Hz, so N harmonics at F/N;",
         f"{result.direction} direction; start-up to {q}·v̄∞ by "
-        f"{_CRITERION_TEXT[result.startup_criterion]};",
+        f"{CRITERION_TEXT[result.startup_criterion]};",
         "ideal: v̄∞ of the ideal signal of the same period (table 2, an upper bound)",
     ]
     header = ["N", "κ", "v̄∞ [mm/s]", "ideal", f"p_{q}", "T·p [µs]", "ς∞", "motion observed"]
