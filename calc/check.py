@@ -16,6 +16,7 @@ each, and renders the results as text, JSON, JUnit XML or GitHub workflow annota
 from __future__ import annotations
 
 import functools
+import gc
 import os
 import time
 from collections.abc import Iterable, Sequence
@@ -140,6 +141,10 @@ def check_file(path: str) -> FileResult:
 def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileResult]:
     """Check every motor file below ``paths``, each once. A directory without one is
     INVALID, as is a path that does not exist."""
+    # The libraries' objects from start-up (pydantic's schemas, numpy, ruamel) never
+    # become garbage; frozen, the cyclic collector stops walking them again and again,
+    # which cost a fifth of the time of a large check.
+    gc.freeze()
     results = []
     seen: set[str] = set()
     for given in (os.fspath(p) for p in paths):

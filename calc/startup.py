@@ -246,12 +246,12 @@ def periods_to_reach(q: ArrayLike, first_deficit: ArrayLike, ratio: ArrayLike) -
     slack = 1.0 - np.asarray(q, dtype=float)
     d1 = np.asarray(first_deficit, dtype=float)
     r = np.asarray(ratio, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", under="ignore"):
         more = np.ceil(np.log(slack / d1) / np.log(r))
-    guess = np.where(d1 <= slack, 1, 1 + np.maximum(1, np.nan_to_num(more, nan=1.0)))
-    # The logarithms can land one period off where the criterion is met to rounding;
-    # the deficit itself, evaluated at the guess and its neighbour, decides.
-    with np.errstate(under="ignore"):
+        # where d1 <= slack (nan in `more` only there) the first period suffices
+        guess = np.where(d1 <= slack, 1.0, 1.0 + np.maximum(1.0, more))
+        # The logarithms can land one period off where the criterion is met to rounding;
+        # the deficit itself, evaluated at the guess and its neighbour, decides.
         if_earlier = d1 * r ** np.maximum(guess - 2, 0) <= slack
         if_now = d1 * r ** (guess - 1) <= slack
     p = np.where((guess > 1) & if_earlier, guess - 1, np.where(if_now, guess, guess + 1))
@@ -296,7 +296,7 @@ def startup_periods(
     with np.errstate(divide="ignore", invalid="ignore"):  # c <= 0 (p = 1) is masked below
         s_star = 2.0 * c / (2.0 * r + np.sqrt(4.0 * r**2 + 4.0 * a * np.maximum(c, 0.0)))
         more = np.ceil(np.log1p(-s_star / v_peak) / np.log(r))
-    guess = np.where(c <= 0.0, 1, 1 + np.maximum(1, np.nan_to_num(more, nan=1.0)))
+        guess = np.where(c <= 0.0, 1.0, 1.0 + np.maximum(1.0, more))  # nan only where c <= 0
     reached = mean_velocities(guess, cycle, "exact") >= target
     reached_earlier = mean_velocities(np.maximum(guess - 1, 1), cycle, "exact") >= target
     p = np.where((guess > 1) & reached_earlier, guess - 1, np.where(reached, guess, guess + 1))

@@ -17,7 +17,9 @@ def motors(draw: st.DrawFn, incline: bool = True) -> Motor:
     force = draw(st.floats(1e-3, 50.0))  # N
     mu_d = draw(st.floats(0.02, 1.0))
     mu_0 = mu_d * draw(st.floats(1.0, 2.0))
-    gamma = draw(st.floats(-80.0, 80.0)) if incline else 0.0  # deg
+    # subnormal angles (1e-310 deg) are a level rod in every digit but ill-condition the
+    # inversions of sizing near a_d^- -> 0; they say nothing a level rod does not
+    gamma = draw(st.floats(-80.0, 80.0, allow_subnormal=False)) if incline else 0.0  # deg
     stroke = draw(st.floats(1e-7, 1e-3))  # m
     g = 9.81
     normal = force - slider * g * math.cos(math.radians(gamma))

@@ -249,6 +249,8 @@ def test_closed_forms_invert_the_indicators(motor, mode, data) -> None:  # type:
                 low, high = piece.low, piece.high
                 low = low * (1 + 1e-6) if low > 0 else min(high, family.reference) * 1e-3
                 high = high if math.isfinite(high) else max(low, family.reference) * 1e3
+                if not math.log(low) < math.log(high):
+                    continue  # a piece narrower than the 1e-6 kept off its end
                 z = math.exp(data.draw(st.floats(math.log(low), math.log(high))))
                 level = family.value(name, z)
                 if family.value(name, z * 1.001) == pytest.approx(level, rel=1e-6):
