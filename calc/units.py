@@ -264,8 +264,3 @@ def _unit_facts(unit_text: str, value: str, hint: str) -> UnitFacts:
     except Exception as exc:  # pint raises many types for text it cannot read
         detail = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise ValueError(f"'{value}': unknown unit '{unit_text}' ({detail}); {hint}") from None
-
-
-def format_in(si_value: float, quantity: Measured) -> str:
-    """An SI value in the unit of ``quantity``: '39.4 mm/s'."""
-    return f"{quantity.in_own_unit(si_value):.4g} {quantity.unit}"

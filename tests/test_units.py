@@ -78,7 +78,6 @@ def test_measured_is_a_float_that_remembers_its_unit() -> None:
     assert isinstance(value, float)
     assert value * 2 == 0.06
     assert value.in_own_unit(0.045) == pytest.approx(45.0)
-    assert units.format_in(0.0393681, value) == "39.37 mm/s"
     clone = __import__("pickle").loads(__import__("pickle").dumps(value))
     assert isinstance(clone, Measured)
     assert clone.unit == "mm/s"
