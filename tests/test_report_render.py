@@ -14,6 +14,7 @@ from pypdf import PdfReader
 from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED
 
 from calc.motorfile import parse_motor
+from calc.report import render
 from calc.report.context import build_datasheet
 from calc.report.render import data_only_fetcher, render_html, render_pdf
 
@@ -140,6 +141,7 @@ def test_the_same_input_gives_the_same_html(paper_motor, paper_html: str) -> Non
 
 
 def test_pdf_pages(paper_html: str, caplog: pytest.LogCaptureFixture) -> None:
+    render._print_setup.cache_clear()  # the stylesheet is parsed again, under caplog
     with caplog.at_level(logging.WARNING, logger="weasyprint"):
         pdf = render_pdf(paper_html)
     assert not caplog.records, [r.getMessage() for r in caplog.records]  # all CSS understood
@@ -164,3 +166,17 @@ def test_an_inclined_motor_shows_both_directions() -> None:
     assert "Not met" not in html  # continuous stick-slip meets them both ways
     assert html.count(">fail<") > 0
     assert html.count(">pass<") > 0
+
+
+def test_the_shared_stylesheet_and_fonts_change_nothing(
+    paper_html: str, hostile: tuple[str, bytes]
+) -> None:
+    """The PDF is byte for byte what WeasyPrint makes of the HTML on its own, with the
+    stylesheet inlined and fonts set up afresh, also after other datasheets."""
+    from weasyprint import HTML
+
+    render_pdf(hostile[0])  # the shared parts have served another datasheet
+    inlined = render._print_setup()[0]
+    assert paper_html.count(inlined) == 1  # what render_pdf takes out
+    alone = HTML(string=paper_html, url_fetcher=data_only_fetcher()).write_pdf()
+    assert render_pdf(paper_html) == alone

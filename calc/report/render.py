@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
+from importlib import resources
 from typing import Any
 
 from calc.errors import Problem
@@ -51,13 +52,43 @@ def data_only_fetcher() -> Any:
     return _fetcher_class()()
 
 
+def import_weasyprint() -> None:
+    """Import WeasyPrint and set up what every PDF shares (ahead of the first PDF)."""
+    _print_setup()
+
+
+@functools.cache
+def _print_setup() -> tuple[str, Any, Any]:
+    """What every PDF of this process shares: the inlined stylesheet as it appears in the
+    HTML, that stylesheet parsed, and the font configuration (fonts found and loaded).
+
+    Parsing the stylesheet and setting up the fonts cost WeasyPrint about a fifth of a
+    datasheet's PDF when done afresh for each.
+    """
+    from weasyprint import CSS  # type: ignore[import-untyped]
+    from weasyprint.text.fonts import FontConfiguration  # type: ignore[import-untyped]
+
+    text = resources.files("calc.templates").joinpath("datasheet.css").read_text("utf-8")
+    fonts = FontConfiguration()
+    return f"<style>\n{text}</style>", CSS(string=text, font_config=fonts), fonts
+
+
 def render_pdf(html: str) -> bytes:
     """The PDF of an HTML datasheet (A4, as laid out by the print rules of its CSS).
+
+    The datasheet stylesheet inlined in ``html`` (templates/base.html.j2) is taken out and
+    given to WeasyPrint parsed once per process instead; the result is the same.
 
     Reproducible: WeasyPrint adds no timestamp of its own; the creation date is the
     document's ``dcterms.created``, the datasheet's date (SOURCE_DATE_EPOCH where set).
     """
-    from weasyprint import HTML  # type: ignore[import-untyped]
+    from weasyprint import HTML
 
-    pdf: bytes = HTML(string=html, url_fetcher=data_only_fetcher()).write_pdf()
+    inlined, stylesheet, fonts = _print_setup()
+    stylesheets = []
+    if inlined in html:
+        html = html.replace(inlined, "", 1)
+        stylesheets.append(stylesheet)
+    document = HTML(string=html, url_fetcher=data_only_fetcher())
+    pdf: bytes = document.write_pdf(stylesheets=stylesheets, font_config=fonts)
     return pdf
