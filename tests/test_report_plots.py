@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import base64
+import io
 import re
 
 import numpy as np
@@ -181,3 +182,35 @@ def test_a_simulated_trajectory_is_drawn(paper_motor, pullback_time: float) -> N
         inside = int(np.count_nonzero(path.pullbacks < path.time[-1]))
         assert gaps == inside == 3
         assert len(arrows) == 3
+
+
+def test_bare_groups_are_dropped_and_nothing_else(motion) -> None:  # type: ignore[no-untyped-def]
+    """The drawing elements, their attributes and their order are those matplotlib wrote;
+    only the groups that carry nothing but an id are gone."""
+    from xml.etree import ElementTree
+
+    from matplotlib.figure import Figure
+
+    trajectories, titles = motion
+    with plots._figure(*plots.MOTION_SIZE, "test") as figure:
+        assert isinstance(figure, Figure)
+        plots.draw_motion_blocks(figure, trajectories, titles)
+        buffer = io.BytesIO()
+        figure.savefig(buffer, format="svg", metadata={"Date": None})
+    written = buffer.getvalue()
+    lean = plots.without_bare_groups(written)
+
+    def drawn(svg: bytes) -> list[tuple[str, dict[str, str], str]]:
+        return [
+            (e.tag, e.attrib, (e.text or "").strip())
+            for e in ElementTree.fromstring(svg).iter()
+            if not (e.tag.endswith("}g") and e.attrib.keys() <= {"id"})
+        ]
+
+    groups = [e for e in ElementTree.fromstring(written).iter() if e.tag.endswith("}g")]
+    assert len(groups) > 100  # matplotlib's wrappers: what there is to drop
+    assert drawn(lean) == drawn(written)
+    kept = [e for e in ElementTree.fromstring(lean).iter() if e.tag.endswith("}g")]
+    assert kept
+    assert all(e.attrib.keys() - {"id"} for e in kept)  # the groups that do something
+    assert b'xmlns:xlink="http://www.w3.org/1999/xlink"' in lean  # the <use> references resolve

@@ -92,17 +92,31 @@ class Plot:
         return round(self.height_mm * MM * 96)
 
 
+def import_matplotlib() -> None:
+    """Import the parts of matplotlib the figures use (ahead of the first figure)."""
+    import matplotlib.backends.backend_svg
+    import matplotlib.figure  # noqa: F401
+
+
 @contextmanager
-def _figure(width_mm: float, height_mm: float, salt: str) -> Iterator[Figure]:
-    """A figure in the datasheet's style, for the duration of the block.
+def _figure(width_mm: float, height_mm: float, salt: str, **extra: Any) -> Iterator[Figure]:
+    """A figure in the datasheet's style (and the rc settings ``extra``), for the
+    duration of the block.
 
     It is not registered with pyplot, so there is nothing global to close: the figure is
     gone with the last reference to it. (Clearing it would cost a third of the drawing.)
     """
     import matplotlib
+    from cycler import cycler
     from matplotlib.figure import Figure
 
-    style: Any = {**STYLE, "svg.hashsalt": f"inertia-calc:{salt}"}
+    style: Any = {
+        **STYLE,
+        **extra,
+        # every line has its colour set: a cycle of one costs each new axes less
+        "axes.prop_cycle": cycler(color=[SLIDER]),
+        "svg.hashsalt": f"inertia-calc:{salt}",
+    }
     with matplotlib.rc_context(style):
         yield Figure(figsize=(width_mm * MM, height_mm * MM))
 
@@ -112,17 +126,82 @@ def to_plot(figure: Figure, alt: str) -> Plot:
     buffer = io.BytesIO()
     figure.savefig(buffer, format="svg", metadata={"Date": None})
     width, height = figure.get_size_inches()
-    src = "data:image/svg+xml;base64," + base64.b64encode(buffer.getvalue()).decode("ascii")
-    return Plot(src, alt, round(width / MM, 1), round(height / MM, 1))
+    svg = base64.b64encode(without_bare_groups(buffer.getvalue())).decode("ascii")
+    return Plot(
+        "data:image/svg+xml;base64," + svg, alt, round(width / MM, 1), round(height / MM, 1)
+    )
+
+
+SVG_NAMESPACES = {
+    "": "http://www.w3.org/2000/svg",
+    "xlink": "http://www.w3.org/1999/xlink",
+    "rdf": "http://www.w3.org/1999/02/22-rdf-syntax-ns#",
+    "cc": "http://creativecommons.org/ns#",
+    "dc": "http://purl.org/dc/elements/1.1/",
+}
+
+
+def without_bare_groups(svg: bytes) -> bytes:
+    """The SVG with every ``<g>`` that has no attribute but its id replaced by its
+    children.
+
+    matplotlib wraps each artist, tick and label in such a group (over half of the
+    elements of a figure); they change nothing in the drawing, but WeasyPrint spends as
+    long on each as on a path, about a fifth of the time it takes to draw a figure.
+    """
+    from xml.etree import ElementTree
+
+    for prefix, uri in SVG_NAMESPACES.items():
+        ElementTree.register_namespace(prefix, uri)
+    group = f"{{{SVG_NAMESPACES['']}}}g"
+    root = ElementTree.fromstring(svg)
+
+    def flatten(element: ElementTree.Element) -> list[ElementTree.Element]:
+        """The element's children, flattened (bare groups replaced by what they hold)."""
+        children: list[ElementTree.Element] = []
+        for child in element:
+            inner = flatten(child)
+            if child.tag == group and child.attrib.keys() <= {"id"}:
+                children.extend(inner)
+            else:
+                child[:] = inner
+                children.append(child)
+        return children
+
+    root[:] = flatten(root)
+    lean: bytes = ElementTree.tostring(root, encoding="utf-8", xml_declaration=True)
+    return lean
 
 
 def _axes(
-    figure: Figure, left: float, top: float, width: float, height: float, **shared: Any
+    figure: Figure,
+    left: float,
+    top: float,
+    width: float,
+    height: float,
+    *,
+    bottom: bool = True,
+    labelbottom: bool = True,
+    labelleft: bool = True,
+    **shared: Any,
 ) -> Axes:
-    """Axes at a place given in mm from the figure's top-left corner."""
+    """Axes at a place given in mm from the figure's top-left corner, with or without
+    the bottom ticks and their labels and the left tick labels.
+
+    The ticks are set through the rc settings the axes start from: changing them
+    afterwards with ``tick_params`` would cost as much again as making the ticks.
+    """
+    import matplotlib
+
     fig_w, fig_h = (v / MM for v in figure.get_size_inches())
     rect = (left / fig_w, 1 - (top + height) / fig_h, width / fig_w, height / fig_h)
-    return figure.add_axes(rect, **shared)
+    ticks: Any = {
+        "xtick.bottom": bottom,
+        "xtick.labelbottom": labelbottom,
+        "ytick.labelleft": labelleft,
+    }
+    with matplotlib.rc_context(ticks):
+        return figure.add_axes(rect, **shared)
 
 
 def _title(axes: Axes, text: str) -> None:
@@ -223,7 +302,9 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
     )
     first: Axes | None = None
     for index, (field, factor, label, title) in enumerate(rows):
-        ax = _axes(figure, 15, 9 + index * 42, 160, 33, sharex=first)
+        ax = _axes(
+            figure, 15, 9 + index * 42, 160, 33, labelbottom=index == len(rows) - 1, sharex=first
+        )
         first = first or ax
         ax.axvspan(0.0, 1.0, color=STICK_REGION, zorder=0, lw=0)
         ax.axvline(1.0, color="#9aa5b1", lw=0.6, zorder=1)
@@ -255,8 +336,6 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
         _title(ax, title)
         ax.set_ylim(bottom=0)
         _few_ticks(ax, 6, 5)
-        if index < len(rows) - 1:
-            ax.tick_params(labelbottom=False)
         if index == len(rows) - 1:  # where the curves leave the top free, whatever the motor
             for x, text in (
                 (0.5, "stick-slip (κ ≤ 1)"),
@@ -473,7 +552,6 @@ def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionSca
         if stuck:
             ax.add_patch(PathPatch(_bands(stuck), transform=edge, color=STICK, alpha=0.45, lw=0,
                                    zorder=0))  # fmt: skip
-        ax.grid(False)
         ax.patch.set_visible(False)  # the figure is white already
         ax.yaxis.set_major_locator(FixedLocator(_inner_ticks(data)))
     arrows: dict[str, Any] = {"ls": "none", "color": ROD, "ms": 4, "zorder": 5}
@@ -486,7 +564,8 @@ def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionSca
                 transform=ax.get_xaxis_transform(),
                 **arrows,
             )
-    x_axes.set_xlim(0, end)
+    for ax in axes:
+        ax.set_xlim(0, end)
 
 
 def motion_plot(
@@ -509,7 +588,7 @@ def motion_plot(
     -------
     Plot
     """
-    with _figure(*MOTION_SIZE, salt) as figure:
+    with _figure(*MOTION_SIZE, salt, **{"axes.grid": False}) as figure:
         draw_motion_blocks(figure, trajectories, titles)
         return to_plot(figure, alt)
 
@@ -521,8 +600,12 @@ def draw_motion_blocks(
     :data:`MOTION_SIZE`); see :func:`motion_plot`.
 
     All plots of a quantity share their scales, so only the left blocks carry the
-    y labels and only the lowest block of each column the time axis.
+    y labels and only the lowest block of each column the time axis. The time axes are
+    not shared but set alike: the plots above the lowest have no time ticks at all,
+    which matplotlib would otherwise make (and hide) for every one of them.
     """
+    from matplotlib.ticker import MaxNLocator, NullLocator
+
     scales = _motion_scales(trajectories)
     labels = (
         f"displacement [{scales.length.unit}]",
@@ -530,28 +613,28 @@ def draw_motion_blocks(
         "acceleration [m/s²]",
     )
     rows: list[list[Axes]] = [[], [], []]  # the axes of each quantity, sharing y
-    first: Axes | None = None  # every axes shares the time axis
     for index, (trajectory, title) in enumerate(zip(trajectories, titles, strict=True)):
         left, top = 15 + (index % 2) * 85, 7 + (index // 2) * 91.5
         lowest = index + 2 >= len(trajectories)
         axes: list[Axes] = []
         for row, label in enumerate(labels):
+            bottom = row == 2 and lowest
             ax = _axes(
                 figure,
                 left,
                 top + row * 27.5,
                 77,
                 26,
-                sharex=first,
+                bottom=bottom,
+                labelbottom=bottom,
+                labelleft=index % 2 == 0,
                 sharey=rows[row][0] if rows[row] else None,
             )
-            first = first or ax
+            ax.xaxis.set_major_locator(
+                MaxNLocator(5, steps=[1, 2, 5, 10]) if bottom else NullLocator()
+            )
             if index % 2 == 0:
                 ax.set_ylabel(label, fontsize=6.5)
-            else:
-                ax.tick_params(labelleft=False)
-            if row < 2 or not lowest:
-                ax.tick_params(bottom=False, labelbottom=False)
             axes.append(ax)
             rows[row].append(ax)
         draw_motion(axes, trajectory, scales)
@@ -560,7 +643,3 @@ def draw_motion_blocks(
             axes[-1].set_xlabel(f"time t [{scales.time.unit}]")
         if index == 0:
             axes[0].legend(loc="upper left", ncols=2, handlelength=1.6, borderaxespad=0.2)
-    if first is not None:
-        from matplotlib.ticker import MaxNLocator
-
-        first.xaxis.set_major_locator(MaxNLocator(5, steps=[1, 2, 5, 10]))
