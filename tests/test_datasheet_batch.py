@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import io
 import os
 import pty
@@ -321,3 +322,11 @@ def test_the_command_in_process(tmp_path: Path) -> None:
     assert files_in(tmp_path) == ["hunstig-2013-test-motor.html"]
     bad = write(tmp_path, "bad.yaml", "name: x\n")
     assert CliRunner().invoke(app, ["datasheet", str(bad), "-o", str(tmp_path)]).exit_code == 2
+
+
+def test_the_garbage_collector_is_set_back() -> None:
+    before, frozen = gc.get_threshold(), gc.get_freeze_count()
+    with batch._fewer_collections(frozenset({"html"})):
+        assert gc.get_threshold() == batch.COLLECTION_THRESHOLDS
+        assert gc.get_freeze_count() > frozen
+    assert (gc.get_threshold(), gc.get_freeze_count()) == (before, frozen)

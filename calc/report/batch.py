@@ -222,13 +222,54 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     return Outcome(entry=index_entry(sheet, written.get("html"), written.get("pdf")))
 
 
-def _worker_setup() -> None:
+def _worker_setup(formats: frozenset[str]) -> None:
     """Workers leave Ctrl-C to the parent, which lets them finish the datasheet in hand;
-    a termination cleans up their temporary file."""
+    a termination cleans up their temporary file. They collect garbage less often (see
+    :func:`_collect_less`) for as long as they live."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _exit_on_signal)
-    import calc.report.context
-    import calc.report.render  # noqa: F401
+    _collect_less(formats)
+
+
+# The youngest generation is collected every 20 000 allocations instead of 700.
+COLLECTION_THRESHOLDS = (20_000, 20, 100)
+
+
+def _collect_less(formats: frozenset[str]) -> tuple[int, int, int]:
+    """Import what makes the datasheets, then make Python's cyclic garbage collector run
+    less often; the thresholds it had.
+
+    matplotlib and WeasyPrint allocate millions of short-lived objects for each
+    datasheet. With the default thresholds the collector runs about 700 times a
+    datasheet and walks all the objects of both libraries in each full collection: a
+    tenth of the time. Here the libraries' objects are frozen out of its view and the
+    thresholds raised (:data:`COLLECTION_THRESHOLDS`); a datasheet's figures, which are
+    reference cycles, are still freed within a few datasheets.
+    """
+    import gc
+
+    from calc.report import plots, render
+
+    plots.import_matplotlib()
+    if "pdf" in formats:
+        render.import_weasyprint()
+    thresholds = gc.get_threshold()
+    gc.freeze()
+    gc.set_threshold(*COLLECTION_THRESHOLDS)
+    return thresholds
+
+
+@contextmanager
+def _fewer_collections(formats: frozenset[str]) -> Iterator[None]:
+    """:func:`_collect_less` for the duration of the block."""
+    import gc
+
+    thresholds = _collect_less(formats)
+    try:
+        yield
+    finally:
+        gc.set_threshold(*thresholds)
+        gc.unfreeze()
 
 
 def _exit_on_signal(signum: int, frame: Any) -> None:
@@ -338,13 +379,17 @@ def _run(
 ) -> list[Outcome]:
     """Make every job, in parallel where there is more than one; outcomes in job order."""
     outcomes: list[Outcome | None] = [None] * len(todo)
+    formats = frozenset(f for job in todo for f, _ in job.outputs)
     with _progress(len(todo), show, err) as advance:
         if workers == 1 or len(todo) <= 1:
-            for index, job in enumerate(todo):
-                outcomes[index] = outcome = make_job(job, date)
-                advance(outcome)
+            with _fewer_collections(formats):
+                for index, job in enumerate(todo):
+                    outcomes[index] = outcome = make_job(job, date)
+                    advance(outcome)
             return [o for o in outcomes if o is not None]
-        pool = ProcessPoolExecutor(max_workers=min(workers, len(todo)), initializer=_worker_setup)
+        pool = ProcessPoolExecutor(
+            max_workers=min(workers, len(todo)), initializer=_worker_setup, initargs=(formats,)
+        )
         try:
             futures: dict[Future[Outcome], int] = {
                 pool.submit(make_job, job, date): index for index, job in enumerate(todo)
