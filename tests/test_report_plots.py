@@ -214,3 +214,33 @@ def test_bare_groups_are_dropped_and_nothing_else(motion) -> None:  # type: igno
     assert kept
     assert all(e.attrib.keys() - {"id"} for e in kept)  # the groups that do something
     assert b'xmlns:xlink="http://www.w3.org/1999/xlink"' in lean  # the <use> references resolve
+
+
+def test_a_figure_drawn_again_is_as_new(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    """Kept figures drawn for one motor, then another (other scales and units, one or
+    both directions, three or four blocks), give the SVG of new figures."""
+    from test_datasheet_motors import INCLINED
+
+    from calc.motorfile import parse_motor
+
+    other = parse_motor(INCLINED.replace("stroke: 20 um", "stroke: 3 mm"), "inclined.yaml")
+
+    def figures(motor, directions) -> list[str]:  # type: ignore[no-untyped-def]
+        evaluations = [evaluate(motor, direction=d) for d in directions]
+        sweeps = [sweep(motor, _kappas(motor), direction=d) for d in directions]
+        srcs = [plots.kappa_plot(sweeps, evaluations, "k").src]
+        for evaluation in evaluations:
+            trajectories, titles = _motion(evaluation, motor)
+            srcs.append(plots.motion_plot(trajectories, titles, "m").src)
+            srcs.append(plots.motion_plot(trajectories[:3], titles[:3], "m").src)
+        return srcs
+
+    plots._DRAWN.clear()
+    new_other = figures(other, ("positive", "negative"))
+    plots._DRAWN.clear()
+    new_paper = figures(paper_motor, ("positive",))
+    kept = dict(plots._DRAWN)
+    assert len(kept) == 3  # figures 10-12, figures 6-9 in four blocks and in three
+    assert figures(other, ("positive", "negative")) == new_other
+    assert figures(paper_motor, ("positive",)) == new_paper
+    assert all(plots._DRAWN[key] is figure for key, figure in kept.items())  # drawn again

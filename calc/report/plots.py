@@ -9,9 +9,10 @@
   the paper) and the stick phases shaded. All blocks share their scales, as in the paper.
 
 Figures are :class:`matplotlib.figure.Figure` objects, never registered with pyplot
-(so no figure is ever left open), dropped as soon as they are written. The layout is
-fixed in millimetres for the A4 page rather than computed per figure (which would cost
-more than the drawing).
+(so no figure is ever left open). Each layout's figure is kept and drawn again for the
+next datasheet, with the axes it has (see :func:`_figure`). The layout is fixed in
+millimetres for the A4 page rather than computed per figure (which would cost more than
+the drawing).
 The SVG is reproducible: a fixed ``svg.hashsalt`` per figure and no date in its
 metadata. Text stays text (``svg.fonttype: none``, no mathtext) in the page's font
 family, so that it is searchable in the PDF and cheap for WeasyPrint to draw.
@@ -98,13 +99,23 @@ def import_matplotlib() -> None:
     import matplotlib.figure  # noqa: F401
 
 
+# Figures drawn before, by layout, ready to be drawn again (see _figure); one process
+# draws one figure at a time.
+_DRAWN: dict[tuple[Any, ...], Figure] = {}
+
+
 @contextmanager
-def _figure(width_mm: float, height_mm: float, salt: str, **extra: Any) -> Iterator[Figure]:
+def _figure(
+    width_mm: float, height_mm: float, salt: str, layout: tuple[Any, ...] = (), **extra: Any
+) -> Iterator[Figure]:
     """A figure in the datasheet's style (and the rc settings ``extra``), for the
     duration of the block.
 
-    It is not registered with pyplot, so there is nothing global to close: the figure is
-    gone with the last reference to it. (Clearing it would cost a third of the drawing.)
+    It is not registered with pyplot, so there is nothing global to close. A figure with
+    a ``layout`` (a key naming its axes) is kept when the block ends and given out again
+    for the same layout, its axes emptied by :func:`_emptied`: making the axes and their
+    ticks is half the cost of a figure, and the drawing functions set everything else
+    afresh, so the SVG is the same as from a new figure (which a test checks).
     """
     import matplotlib
     from cycler import cycler
@@ -117,8 +128,34 @@ def _figure(width_mm: float, height_mm: float, salt: str, **extra: Any) -> Itera
         "axes.prop_cycle": cycler(color=[SLIDER]),
         "svg.hashsalt": f"inertia-calc:{salt}",
     }
+    key = (width_mm, height_mm, *layout, *sorted(extra.items()))
     with matplotlib.rc_context(style):
-        yield Figure(figsize=(width_mm * MM, height_mm * MM))
+        figure = _DRAWN.pop(key, None) if layout else None
+        if figure is None:
+            figure = Figure(figsize=(width_mm * MM, height_mm * MM))
+        yield figure
+    if layout:
+        _DRAWN[key] = figure
+
+
+def _emptied(figure: Figure) -> list[Axes]:
+    """The axes of a figure drawn before, emptied for the next drawing.
+
+    What the drawing functions add goes (lines, patches, texts, legends, axis labels),
+    and the limits follow the data again; what was set when the axes were made stays:
+    their place, their tick settings and the scales they share.
+    """
+    axes = list(figure.axes)
+    for ax in axes:
+        for artist in (*ax.lines, *ax.patches, *ax.texts):
+            artist.remove()
+        if ax.legend_ is not None:
+            ax.legend_.remove()
+        ax.set_xlabel("")
+        ax.set_ylabel("")
+        ax.relim()
+        ax.set_autoscale_on(True)
+    return axes
 
 
 def to_plot(figure: Figure, alt: str) -> Plot:
@@ -273,7 +310,7 @@ def kappa_plot(sweeps: Sequence[Sweep], evaluations: Sequence[Evaluation], alt: 
     Plot
         Three plots stacked, sharing the kappa axis.
     """
-    with _figure(*KAPPA_SIZE, "kappa") as figure:
+    with _figure(*KAPPA_SIZE, "kappa", layout=("kappa",)) as figure:
         draw_kappa(figure, sweeps, evaluations)
         return to_plot(figure, alt)
 
@@ -300,12 +337,8 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
         ),
         ("smoothness", 1.0, "smoothness", "Figure 12 · smoothness ς∞"),
     )
-    first: Axes | None = None
-    for index, (field, factor, label, title) in enumerate(rows):
-        ax = _axes(
-            figure, 15, 9 + index * 42, 160, 33, labelbottom=index == len(rows) - 1, sharex=first
-        )
-        first = first or ax
+    plots = _kappa_axes(figure, len(rows))
+    for index, (ax, (field, factor, label, title)) in enumerate(zip(plots, rows, strict=True)):
         ax.axvspan(0.0, 1.0, color=STICK_REGION, zorder=0, lw=0)
         ax.axvline(1.0, color="#9aa5b1", lw=0.6, zorder=1)
         for sweep, evaluation in zip(sweeps, evaluations, strict=True):
@@ -350,9 +383,8 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
                     va="top",
                     color="#52606d",
                 )
-    assert first is not None
-    first.set_xlim(0, largest_kappa)
-    last = figure.axes[-1]
+    plots[0].set_xlim(0, largest_kappa)
+    last = plots[-1]
     last.set_xlabel("rod acceleration factor κ")
     last.legend(
         handles=_kappa_legend(len(sweeps) > 1),
@@ -363,6 +395,20 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
         columnspacing=1.6,
         borderaxespad=0,
     )
+
+
+def _kappa_axes(figure: Figure, count: int) -> list[Axes]:
+    """The plots of :func:`draw_kappa`, stacked and sharing the kappa axis; those of the
+    figure, emptied, where it has them already."""
+    if figure.axes:
+        return _emptied(figure)
+    plots: list[Axes] = []
+    for index in range(count):
+        shared: dict[str, Any] = {"sharex": plots[0]} if plots else {}
+        plots.append(
+            _axes(figure, 15, 9 + index * 42, 160, 33, labelbottom=index == count - 1, **shared)
+        )
+    return plots
 
 
 def _kappa_legend(both: bool) -> list[Line2D]:
@@ -588,7 +634,8 @@ def motion_plot(
     -------
     Plot
     """
-    with _figure(*MOTION_SIZE, salt, **{"axes.grid": False}) as figure:
+    layout = ("motion", len(trajectories))
+    with _figure(*MOTION_SIZE, salt, layout, **{"axes.grid": False}) as figure:
         draw_motion_blocks(figure, trajectories, titles)
         return to_plot(figure, alt)
 
@@ -604,21 +651,48 @@ def draw_motion_blocks(
     not shared but set alike: the plots above the lowest have no time ticks at all,
     which matplotlib would otherwise make (and hide) for every one of them.
     """
-    from matplotlib.ticker import MaxNLocator, NullLocator
-
     scales = _motion_scales(trajectories)
     labels = (
         f"displacement [{scales.length.unit}]",
         f"velocity [{scales.velocity.unit}]",
         "acceleration [m/s²]",
     )
-    rows: list[list[Axes]] = [[], [], []]  # the axes of each quantity, sharing y
-    for index, (trajectory, title) in enumerate(zip(trajectories, titles, strict=True)):
-        left, top = 15 + (index % 2) * 85, 7 + (index // 2) * 91.5
+    blocks = _motion_axes(figure, len(trajectories))
+    for index, (axes, trajectory, title) in enumerate(
+        zip(blocks, trajectories, titles, strict=True)
+    ):
         lowest = index + 2 >= len(trajectories)
+        if index % 2 == 0:
+            for ax, label in zip(axes, labels, strict=True):
+                ax.set_ylabel(label, fontsize=6.5)
+        draw_motion(axes, trajectory, scales)
+        _title(axes[0], title)
+        if lowest:
+            axes[-1].set_xlabel(f"time t [{scales.time.unit}]")
+        if index == 0:
+            axes[0].legend(loc="upper left", ncols=2, handlelength=1.6, borderaxespad=0.2)
+
+
+def _motion_axes(figure: Figure, count: int) -> list[list[Axes]]:
+    """The blocks of three plots of :func:`draw_motion_blocks`, two blocks a row; those
+    of the figure, emptied, where it has them already.
+
+    Only the left blocks carry tick labels on y, only the lowest plot of each column has
+    time ticks; the plots of a quantity share their y scale.
+    """
+    from matplotlib.ticker import MaxNLocator, NullLocator
+
+    if figure.axes:
+        emptied = _emptied(figure)
+        return [emptied[i : i + 3] for i in range(0, len(emptied), 3)]
+    blocks: list[list[Axes]] = []
+    for index in range(count):
+        left, top = 15 + (index % 2) * 85, 7 + (index // 2) * 91.5
+        lowest = index + 2 >= count
         axes: list[Axes] = []
-        for row, label in enumerate(labels):
+        for row in range(3):
             bottom = row == 2 and lowest
+            shared: dict[str, Any] = {"sharey": blocks[0][row]} if blocks else {}
             ax = _axes(
                 figure,
                 left,
@@ -628,18 +702,11 @@ def draw_motion_blocks(
                 bottom=bottom,
                 labelbottom=bottom,
                 labelleft=index % 2 == 0,
-                sharey=rows[row][0] if rows[row] else None,
+                **shared,
             )
             ax.xaxis.set_major_locator(
                 MaxNLocator(5, steps=[1, 2, 5, 10]) if bottom else NullLocator()
             )
-            if index % 2 == 0:
-                ax.set_ylabel(label, fontsize=6.5)
             axes.append(ax)
-            rows[row].append(ax)
-        draw_motion(axes, trajectory, scales)
-        _title(axes[0], title)
-        if lowest:
-            axes[-1].set_xlabel(f"time t [{scales.time.unit}]")
-        if index == 0:
-            axes[0].legend(loc="upper left", ncols=2, handlelength=1.6, borderaxespad=0.2)
+        blocks.append(axes)
+    return blocks
