@@ -147,3 +147,29 @@ def test_index_links_the_datasheets(browser: Any, pages: dict[str, Path]) -> Non
         assert link.startswith(pages["index"].parent.as_uri())
         assert Path(link.removeprefix("file://")).is_file()
     visit.page.close()
+
+
+def test_chromium_draws_the_lean_svg_pixel_for_pixel(browser: Any) -> None:
+    """Figures 6-9 as matplotlib wrote them and as the datasheet has them
+    (calc.report.plots.lean_svg), in Chromium at twice the resolution."""
+    import base64
+
+    from PIL import Image, ImageChops
+    from test_report_plots import matplotlib_svg
+
+    from calc.evaluation import evaluate
+    from calc.report.context import _motion
+    from calc.report.plots import lean_svg
+
+    motor = load_motor(PAPER_MOTOR)
+    written = matplotlib_svg(*_motion(evaluate(motor), motor))
+    page = browser.new_page(viewport={"width": 700, "height": 760}, device_scale_factor=2)
+    shots = []
+    for svg in (written, lean_svg(written)):
+        src = "data:image/svg+xml;base64," + base64.b64encode(svg).decode("ascii")
+        page.set_content(f'<body style="margin: 0"><img src="{src}" style="width: 672px">')
+        page.wait_for_function("document.images[0].complete")
+        shots.append(Image.open(io.BytesIO(page.screenshot())).convert("RGB"))
+    page.close()
+    assert ImageChops.difference(shots[0], Image.new("RGB", shots[0].size, "white")).getbbox()
+    assert ImageChops.difference(*shots).getbbox() is None

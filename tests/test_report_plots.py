@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import io
 import re
+import subprocess
 
 import numpy as np
 import pytest
@@ -184,36 +185,87 @@ def test_a_simulated_trajectory_is_drawn(paper_motor, pullback_time: float) -> N
         assert len(arrows) == 3
 
 
-def test_bare_groups_are_dropped_and_nothing_else(motion) -> None:  # type: ignore[no-untyped-def]
-    """The drawing elements, their attributes and their order are those matplotlib wrote;
-    only the groups that carry nothing but an id are gone."""
-    from xml.etree import ElementTree
-
-    from matplotlib.figure import Figure
-
-    trajectories, titles = motion
+def matplotlib_svg(trajectories, titles) -> bytes:  # type: ignore[no-untyped-def]
+    """Figures 6-9 as matplotlib writes them, before :func:`plots.lean_svg`."""
     with plots._figure(*plots.MOTION_SIZE, "test") as figure:
-        assert isinstance(figure, Figure)
         plots.draw_motion_blocks(figure, trajectories, titles)
         buffer = io.BytesIO()
         figure.savefig(buffer, format="svg", metadata={"Date": None})
-    written = buffer.getvalue()
-    lean = plots.without_bare_groups(written)
+    return buffer.getvalue()
 
-    def drawn(svg: bytes) -> list[tuple[str, dict[str, str], str]]:
-        return [
-            (e.tag, e.attrib, (e.text or "").strip())
-            for e in ElementTree.fromstring(svg).iter()
-            if not (e.tag.endswith("}g") and e.attrib.keys() <= {"id"})
-        ]
 
-    groups = [e for e in ElementTree.fromstring(written).iter() if e.tag.endswith("}g")]
-    assert len(groups) > 100  # matplotlib's wrappers: what there is to drop
-    assert drawn(lean) == drawn(written)
-    kept = [e for e in ElementTree.fromstring(lean).iter() if e.tag.endswith("}g")]
+def resolved(svg: bytes) -> list[tuple[str, dict[str, str], str]]:
+    """Each SVG element but the bare groups and the stylesheet, with the attributes it
+    ends up with: its own, those of a ``*`` rule over them, its style attribute over
+    both (split here by hand, independently of calc.report.plots)."""
+    from xml.etree import ElementTree
+
+    def split(text: str) -> dict[str, str]:
+        pairs = (d.split(":", 1) for d in text.split(";") if d.strip())
+        return {name.strip(): value.strip() for name, value in pairs}
+
+    root = ElementTree.fromstring(svg)
+    sheets = [e.text or "" for e in root.iter() if e.tag.endswith("}style")]
+    universal = {k: v for t in sheets for k, v in split(t.strip()[2:-1]).items()}
+    return [
+        (e.tag, {**{k: v for k, v in e.attrib.items() if k != "style"}, **universal,
+                 **split(e.get("style", ""))}, (e.text or "").strip())
+        for e in root.iter()
+        if e.tag.startswith("{http://www.w3.org/2000/svg}")
+        and not e.tag.endswith("}style")
+        and not (e.tag.endswith("}g") and e.attrib.keys() <= {"id"})
+    ]  # fmt: skip
+
+
+def test_the_lean_svg_has_the_same_drawing(motion) -> None:  # type: ignore[no-untyped-def]
+    """The drawing elements, the values they end up with and their order are those
+    matplotlib wrote; only the groups that carry nothing but an id, the stylesheet and
+    the style attributes are gone."""
+    from xml.etree import ElementTree
+
+    written = matplotlib_svg(*motion)
+    lean = plots.lean_svg(written)
+    before, after = ElementTree.fromstring(written), ElementTree.fromstring(lean)
+    assert b"*{stroke-linejoin: round; stroke-linecap: butt}" in written  # what is replaced
+    assert sum(e.tag.endswith("}g") for e in before.iter()) > 100  # matplotlib's wrappers
+    assert resolved(lean) == resolved(written)
+    kept = [e for e in after.iter() if e.tag.endswith("}g")]
     assert kept
     assert all(e.attrib.keys() - {"id"} for e in kept)  # the groups that do something
+    assert not [e for e in after.iter() if e.tag.endswith("}style") or "style" in e.attrib]
     assert b'xmlns:xlink="http://www.w3.org/1999/xlink"' in lean  # the <use> references resolve
+
+
+def test_an_svg_of_another_form_keeps_its_styles() -> None:
+    svg = (
+        b'<svg xmlns="http://www.w3.org/2000/svg"><defs><style>path{fill: red}</style></defs>'
+        b'<g id="a"><path d="M 0 0 L 1 1" style="stroke: blue"/></g></svg>'
+    )
+    lean = plots.lean_svg(svg)
+    assert b"<style>path{fill: red}</style>" in lean
+    assert b'style="stroke: blue"' in lean
+    assert b'<g id="a">' not in lean  # still flattened
+
+
+def test_weasyprint_draws_the_lean_svg_pixel_for_pixel(motion, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """Both SVGs made into PDF pages by WeasyPrint and rasterised by pdftoppm."""
+    from conftest import require_tool
+    from PIL import Image, ImageChops
+    from weasyprint import HTML
+
+    pdftoppm = require_tool("pdftoppm")
+    written = matplotlib_svg(*motion)
+    pictures = []
+    for name, svg in (("written", written), ("lean", plots.lean_svg(written))):
+        src = "data:image/svg+xml;base64," + base64.b64encode(svg).decode("ascii")
+        (tmp_path / f"{name}.pdf").write_bytes(
+            HTML(string=f'<img src="{src}" style="width: 178mm">').write_pdf()
+        )
+        subprocess.run([pdftoppm, "-r", "110", "-png", "-singlefile", tmp_path / f"{name}.pdf",
+                        tmp_path / name], check=True)  # fmt: skip
+        pictures.append(Image.open(tmp_path / f"{name}.png").convert("RGB"))
+    assert pictures[0].getbbox() is not None  # something is drawn
+    assert ImageChops.difference(*pictures).getbbox() is None
 
 
 def test_a_figure_drawn_again_is_as_new(paper_motor) -> None:  # type: ignore[no-untyped-def]

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import base64
 import io
+import re
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -163,7 +164,7 @@ def to_plot(figure: Figure, alt: str) -> Plot:
     buffer = io.BytesIO()
     figure.savefig(buffer, format="svg", metadata={"Date": None})
     width, height = figure.get_size_inches()
-    svg = base64.b64encode(without_bare_groups(buffer.getvalue())).decode("ascii")
+    svg = base64.b64encode(lean_svg(buffer.getvalue())).decode("ascii")
     return Plot(
         "data:image/svg+xml;base64," + svg, alt, round(width / MM, 1), round(height / MM, 1)
     )
@@ -178,19 +179,27 @@ SVG_NAMESPACES = {
 }
 
 
-def without_bare_groups(svg: bytes) -> bytes:
-    """The SVG with every ``<g>`` that has no attribute but its id replaced by its
-    children.
+def lean_svg(svg: bytes) -> bytes:
+    """matplotlib's SVG, drawn the same with fewer elements and no CSS to parse.
 
-    matplotlib wraps each artist, tick and label in such a group (over half of the
-    elements of a figure); they change nothing in the drawing, but WeasyPrint spends as
-    long on each as on a path, about a fifth of the time it takes to draw a figure.
+    - Every ``<g>`` that has no attribute but its id is replaced by its children.
+      matplotlib wraps each artist, tick and label in such a group, over half of the
+      elements of a figure; they change nothing in the drawing.
+    - The ``style`` attributes become presentation attributes, and the one stylesheet
+      matplotlib writes (``*{stroke-linejoin: round; stroke-linecap: butt}``) becomes
+      attributes of every element that does not set those itself: the values each
+      element ends up with are the same.
+
+    WeasyPrint spends as long on each element as on a long path and parses every style
+    attribute with its CSS parser: together about a third of drawing a figure. An SVG of
+    another form (several stylesheets, other rules, declarations it cannot split) keeps
+    its styles.
     """
     from xml.etree import ElementTree
 
     for prefix, uri in SVG_NAMESPACES.items():
         ElementTree.register_namespace(prefix, uri)
-    group = f"{{{SVG_NAMESPACES['']}}}g"
+    svg_ns = f"{{{SVG_NAMESPACES['']}}}"
     root = ElementTree.fromstring(svg)
 
     def flatten(element: ElementTree.Element) -> list[ElementTree.Element]:
@@ -198,7 +207,7 @@ def without_bare_groups(svg: bytes) -> bytes:
         children: list[ElementTree.Element] = []
         for child in element:
             inner = flatten(child)
-            if child.tag == group and child.attrib.keys() <= {"id"}:
+            if child.tag == f"{svg_ns}g" and child.attrib.keys() <= {"id"}:
                 children.extend(inner)
             else:
                 child[:] = inner
@@ -206,8 +215,38 @@ def without_bare_groups(svg: bytes) -> bytes:
         return children
 
     root[:] = flatten(root)
+    _styles_as_attributes(root, svg_ns)
     lean: bytes = ElementTree.tostring(root, encoding="utf-8", xml_declaration=True)
     return lean
+
+
+def _declarations(text: str) -> dict[str, str] | None:
+    """``name: value; ...`` as a dict; None if a declaration is not that simple."""
+    declarations = {}
+    for part in filter(str.strip, text.split(";")):
+        name, colon, value = part.partition(":")
+        if not colon or not name.strip() or not value.strip() or "!" in value:
+            return None
+        declarations[name.strip()] = value.strip()
+    return declarations
+
+
+def _styles_as_attributes(root: Any, svg_ns: str) -> None:
+    """Replace the stylesheet and style attributes of ``root`` (see :func:`lean_svg`)."""
+    sheets = [(parent, e) for parent in root.iter() for e in parent if e.tag == f"{svg_ns}style"]
+    if len(sheets) != 1:
+        return
+    rule = re.fullmatch(r"\s*\*\s*\{([^{}]*)\}\s*", sheets[0][1].text or "")
+    universal = _declarations(rule.group(1)) if rule else None
+    elements = [e for e in root.iter() if e.tag.startswith(svg_ns) and e.tag != f"{svg_ns}style"]
+    styles = [_declarations(e.get("style", "")) for e in elements]
+    if universal is None or any(style is None for style in styles):
+        return
+    parent, sheet = sheets[0]
+    parent.remove(sheet)
+    for element, style in zip(elements, styles, strict=True):
+        element.attrib.pop("style", None)
+        element.attrib.update({**universal, **(style or {})})
 
 
 def _axes(
