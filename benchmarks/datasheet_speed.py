@@ -4,7 +4,8 @@ Writes N motor files (default 50: the paper's motor varied in stroke, masses, fr
 contact force and operating points; every third on an inclined rod, so with both
 directions, every fourth with requirements and actuator limits), then
 
-1. makes their datasheets one after the other in this process, timing each stage:
+1. makes their datasheets one after the other in this process (with the garbage
+   collector set as in the workers), timing each stage:
    evaluation (evaluate, sweep, requirements, trajectories), plots (matplotlib to SVG),
    templating (Jinja2) and PDF (WeasyPrint), in CPU seconds of this process;
 2. runs `make_datasheets` on the folder with 1 worker and with all workers (wall time,
@@ -76,6 +77,7 @@ def stages(paths: list[Path]) -> tuple[dict[str, float], list[str]]:
     """CPU seconds per datasheet of each stage, made in this process; and the HTML."""
     from calc.motorfile import load_motor
     from calc.report import context
+    from calc.report.batch import _fewer_collections
     from calc.report.render import render_html, render_pdf
 
     spent: dict[str, float] = defaultdict(float)
@@ -95,12 +97,13 @@ def stages(paths: list[Path]) -> tuple[dict[str, float], list[str]]:
     build = timed("evaluation + plots", context.build_datasheet)
     html_of, pdf_of = timed("templating", render_html), timed("PDF", render_pdf)
     pages = []
-    build(load_motor(paths[0]))  # imports and first-use caches, not counted
-    spent.clear()
-    for path in paths:
-        html = html_of(build(load_motor(path)))
-        pdf_of(html)
-        pages.append(html)
+    with _fewer_collections(frozenset({"html", "pdf"})):  # as in the workers
+        pdf_of(html_of(build(load_motor(paths[0]))))  # first-use caches, not counted
+        spent.clear()
+        for path in paths:
+            html = html_of(build(load_motor(path)))
+            pdf_of(html)
+            pages.append(html)
     spent["evaluation"] = spent.pop("evaluation + plots") - spent["plots"]
     return {k: v / len(paths) for k, v in spent.items()}, pages
 
