@@ -89,7 +89,10 @@ class DriveSignal(ABC):
 
     @abstractmethod
     def state_in(self, tau: float, piece: int) -> tuple[float, float, float]:
-        """x_R, x_R', x_R'' at ``tau`` in ``piece`` (scalar, fast): the simulator's call."""
+        """x_R, x_R', x_R'' at ``tau`` in ``piece`` (scalar, fast): the simulator's call.
+
+        At the end of a piece (the next breakpoint, or T) these are the left limits there.
+        """
 
     @abstractmethod
     def motion_in(self, tau: float, piece: int) -> tuple[float, float]:

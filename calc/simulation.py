@@ -205,78 +205,84 @@ class Simulator:
     def __init__(
         self, signal: DriveSignal, accelerations: Accelerations | tuple[float, float, float, float]
     ) -> None:
+        # plain floats and lists throughout: the grid of an ideal signal has a handful of
+        # points, where numpy's overhead per call would cost more than the periods
         self.signal = signal
         self.friction = f = Friction.of(accelerations)
         period = signal.period
-        breaks = signal.breakpoints
-        uniform = np.linspace(0.0, period, signal.grid_points + 1)
+        self.breaks = breaks = signal.breakpoints.tolist()
+        n = signal.grid_points
+        step = period / n if n else 0.0  # np.linspace's points, to the bit
         levels = (f.a0_plus, f.a0_minus, f.ad_plus, f.ad_minus, 0.0)
-        crossings = [signal.acceleration_crossings(level) for level in levels]
-        grid = np.unique(np.concatenate([breaks, [period], uniform, *crossings]))
-        grid = grid[(grid >= 0.0) & (grid <= period)]
+        crossings = [signal.acceleration_crossings(level).tolist() for level in levels]
+        times = {*breaks, period, *(i * step for i in range(n))}
+        for inside in crossings:
+            times.update(inside)
+        grid = sorted(t for t in times if 0.0 <= t <= period)
         last = len(grid) - 1
-        piece = np.clip(np.searchsorted(breaks, grid, side="right") - 1, 0, len(breaks) - 1)
-        x_right, v_right, a_right = signal.evaluate(grid)
-        x_left, v_left, a_left = x_right.copy(), v_right.copy(), a_right.copy()
+        piece = [self._piece_at(t) for t in grid]
+        state = signal.state_in
+        right = [state(t, p) for t, p in zip(grid, piece, strict=True)]
         # at T, the right limits are those of the next period's start
-        x_right[last], v_right[last], a_right[last] = (q[0] for q in signal.evaluate(breaks[:1]))
-        before = signal.left_state()
-        at_break = np.searchsorted(grid, breaks)
-        x_left[at_break], v_left[at_break], a_left[at_break] = before
-        x_left[last], v_left[last], a_left[last] = (q[0] for q in before)
-        x_left[0], v_left[0], a_left[0] = x_right[0], v_right[0], a_right[0]
-        self.v_scale = max(float(np.max(np.abs(v_right))), float(np.max(np.abs(v_left))), 1e-300)
-        x_scale = max(float(np.max(np.abs(x_right))), 1e-300)
-        jump = (np.abs(x_right - x_left) > JUMP_TOLERANCE * x_scale) | (
-            np.abs(v_right - v_left) > JUMP_TOLERANCE * self.v_scale
-        )
-        jump[0] = jump[last] = bool(jump[last])
+        right[last] = state(breaks[0], 0)
+        # the left limits differ at the breakpoints and at T: the end of the piece before
+        left = right.copy()
+        for i, t in enumerate(breaks[1:], 1):
+            left[bisect.bisect_left(grid, t)] = state(t, i - 1)
+        left[last] = state(period, len(breaks) - 1)
+        x_right, v_right, a_right = (list(q) for q in zip(*right, strict=True))
+        x_left, v_left, a_left = (list(q) for q in zip(*left, strict=True))
+        self.v_scale = max(max(map(abs, v_right)), max(map(abs, v_left)), 1e-300)
+        x_scale = max(max(map(abs, x_right)), 1e-300)
+        x_tolerance, v_tolerance = JUMP_TOLERANCE * x_scale, JUMP_TOLERANCE * self.v_scale
+        jump = [
+            abs(xr - xl) > x_tolerance or abs(vr - vl) > v_tolerance
+            for xr, xl, vr, vl in zip(x_right, x_left, v_right, v_left, strict=True)
+        ]
+        jump[0] = jump[last]
         self.last = last
-        self.tau: list[float] = grid.tolist()
-        self.piece: list[int] = piece.tolist()
-        self.jump: list[bool] = jump.tolist()
-        self.x_right, self.v_right, self.a_right = (q.tolist() for q in (x_right, v_right, a_right))
-        self.x_left, self.v_left, self.a_left = (q.tolist() for q in (x_left, v_left, a_left))
+        self.tau = grid
+        self.piece = piece
+        self.jump = jump
+        self.x_right, self.v_right, self.a_right = x_right, v_right, a_right
+        self.x_left, self.v_left, self.a_left = x_left, v_left, a_left
         # h_s = x_R'(tau^-) - a_s tau: the relative velocity of a slider sliding with a_s
         # since tau_0 is h_s - (x_S'(tau_0) - a_s tau_0) at the grid points
-        self.h_plus: list[float] = (v_left - f.ad_plus * grid).tolist()
-        self.h_minus: list[float] = (v_left - f.ad_minus * grid).tolist()
+        self.h_plus = [v - f.ad_plus * t for v, t in zip(v_left, grid, strict=True)]
+        self.h_minus = [v - f.ad_minus * t for v, t in zip(v_left, grid, strict=True)]
         stops = [j for j in range(1, last + 1) if jump[j] or j == last]
         self.next_stop = [stops[bisect.bisect_right(stops, j)] for j in range(last)] + [last]
-        self.exits = self._cone_exits(grid, a_right, jump, crossings[0], crossings[1])
+        self.exits = self._cone_exits(crossings[0], crossings[1])
         self.exit_tau = [e[0] for e in self.exits]
         self.contact = CONTACT * self.v_scale
 
-    def _cone_exits(
-        self,
-        grid: FloatArray,
-        a_right: FloatArray,
-        jump: NDArray[np.bool_],
-        above: FloatArray,
-        below: FloatArray,
-    ) -> list[tuple[float, int, int]]:
+    def _piece_at(self, tau: float) -> int:
+        """The piece of the signal that holds ``tau`` (the one starting there at a breakpoint)."""
+        return max(bisect.bisect_right(self.breaks, tau) - 1, 0)
+
+    def _cone_exits(self, above: list[float], below: list[float]) -> list[tuple[float, int, int]]:
         """Where a stuck slider breaks away inside a period: (tau, kind, grid index).
 
         The kind is +1 or -1 where x_R'' leaves [a_0^-, a_0^+] upwards or downwards (at a
-        breakpoint, or at one of its crossings ``above`` of a_0^+ rising or ``below`` of
+        grid point, or at one of its crossings ``above`` of a_0^+ rising or ``below`` of
         a_0^- falling), JUMP at a jump.
         """
         f = self.friction
         exits: dict[int, int] = {}
         for j in range(1, self.last):
-            if jump[j]:
+            if self.jump[j]:
                 exits[j] = JUMP
-            elif a_right[j] > f.a0_plus or a_right[j] < f.a0_minus:
-                exits[j] = 1 if a_right[j] > f.a0_plus else -1
+            elif self.a_right[j] > f.a0_plus or self.a_right[j] < f.a0_minus:
+                exits[j] = 1 if self.a_right[j] > f.a0_plus else -1
         step = 1e-9 * self.signal.period
+        state = self.signal.state_in
         for crossings, direction in ((above, 1), (below, -1)):
-            if not len(crossings):
-                continue
-            after = self.signal.evaluate(crossings + step)[2]
-            before = self.signal.evaluate(crossings - step)[2]
-            for tau in crossings[np.sign(after - before) == direction]:
-                exits[int(np.searchsorted(grid, tau))] = direction
-        return sorted((float(grid[j]), kind, j) for j, kind in exits.items())
+            for tau in crossings:
+                after = state(tau + step, self._piece_at(tau + step))[2]
+                before = state(tau - step, self._piece_at(tau - step))[2]
+                if (after - before) * direction > 0.0:
+                    exits[bisect.bisect_left(self.tau, tau)] = direction
+        return sorted((self.tau[j], kind, j) for j, kind in exits.items())
 
     # -- the event loop --------------------------------------------------------------
 

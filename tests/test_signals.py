@@ -68,6 +68,22 @@ def test_derivatives_are_those_of_the_position(name: str) -> None:
 
 
 @pytest.mark.parametrize("name", list(SIGNALS))
+def test_a_piece_at_its_end_gives_the_left_limits(name: str) -> None:
+    """The simulator takes the left limits at the breakpoints from the scalar call."""
+    signal = SIGNALS[name]()
+    ends = [*signal.breakpoints[1:].tolist(), signal.period]
+    scalar = np.array([signal.state_in(t, i) for i, t in enumerate(ends)])
+    # the piece before breakpoint i is piece i - 1; before 0, the last one
+    sampled = signal.evaluate(np.linspace(0.0, signal.period, 257))
+    for limit, vectorized, values in zip(
+        np.roll(scalar, 1, axis=0).T, signal.left_state(), sampled, strict=True
+    ):
+        # the same closed form for the pieces; Horner against the summed series for the
+        # trigonometric signals, both to rounding (1e-16) of the signal's range
+        np.testing.assert_allclose(limit, vectorized, rtol=0, atol=1e-14 * np.max(np.abs(values)))
+
+
+@pytest.mark.parametrize("name", list(SIGNALS))
 def test_every_signal_starts_at_rest_within_the_stroke(name: str) -> None:
     signal = SIGNALS[name]()
     x, v, _ = signal.evaluate(np.linspace(0.0, signal.period, 20001))
