@@ -19,7 +19,9 @@ the signal's breakpoints and every time where x_R'' crosses a_d^+, a_d^-, a_0^+,
 0, plus a uniform grid finer than its highest harmonic: between two grid points the
 relative velocity is monotone, so a sign check at the grid points cannot miss a zero
 however short the phase, and the zero is refined by safeguarded Newton steps on the
-closed-form expressions, to rounding.
+closed-form expressions, to rounding. There the slider carries on with its own velocity
+x_S' + a_s Δt, exact to rounding; the rod's x_R' at the rounded time would be off by x_R''
+times the rounding of t, which on a steep pull-back is far more.
 
 The slider's velocity at the start of a period is the whole state that matters (friction
 depends on the relative velocity only, and the rod repeats every period), so the
@@ -307,10 +309,9 @@ class Simulator:
         d_lo: float,
         d_hi: float,
         piece: int,
-    ) -> tuple[float, float, float]:
+    ) -> tuple[float, float]:
         """The zero t of w = x_R'(t) - v - a_s (t - tau0) in (lo, hi], where w is monotone
-        with values w_lo, w_hi and slopes d_lo, d_hi at the ends; returns t, x_R'(t),
-        x_R''(t).
+        with values w_lo, w_hi and slopes d_lo, d_hi at the ends; returns t and x_R''(t).
 
         The cubic through the ends gives the start (exact for a parabolic piece, where w
         is linear; within about 1e-6 of the interval otherwise). Newton steps on the closed
@@ -337,7 +338,7 @@ class Simulator:
         motion = self.signal.motion_in
         rising = w_lo < 0.0
         small, trusted = 1e-15 * self.v_scale, 1e-7 * h  # the rounding of x_R'
-        v_rod = a_rod = 0.0
+        a_rod = 0.0
         for _ in range(60):
             v_rod, a_rod = motion(t, piece)
             w = v_rod - v - a_s * (t - tau0)
@@ -351,11 +352,11 @@ class Simulator:
             if slope != 0.0 and lo < t - w / slope < hi:
                 step = -w / slope
                 if abs(step) <= trusted:
-                    return t + step, v_rod + a_rod * step, a_rod
+                    return t + step, a_rod
                 t += step
             else:
                 t = 0.5 * (lo + hi)
-        return t, v_rod, a_rod
+        return t, a_rod
 
     def run(
         self,
@@ -491,11 +492,11 @@ class Simulator:
                     w_lo, a_lo = v_right[jj - 1] - v - a_s * (lo - tau), a_right[jj - 1]
                 w_hi = (h_plus[jj] if rising else h_minus[jj]) - c
                 if (w_lo > 0.0) != rising:  # already there at lo (rounding)
-                    end, (v_rod, a_rod) = lo, motion(lo, piece_of[jj - 1])
+                    end, a_rod = lo, motion(lo, piece_of[jj - 1])[1]
                 elif w_hi == 0.0:
-                    end, v_rod, a_rod = tau_grid[jj], v_left[jj], a_left[jj]
+                    end, a_rod = tau_grid[jj], a_left[jj]
                 else:
-                    end, v_rod, a_rod = self._root(
+                    end, a_rod = self._root(
                         v,
                         a_s,
                         tau,
@@ -523,7 +524,7 @@ class Simulator:
                 high = v_end
             tau, j = end, j_end
             if hit:  # the relative velocity is zero: stick, or slide on the other way
-                v = v_rod
+                v = v_end  # the slider's own: x_R' may be steep in time
                 mode = mode_at(0.0, a_rod)
                 contact = mode != STUCK
                 if j == last:

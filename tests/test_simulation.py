@@ -5,6 +5,7 @@ reference simulation, and analytic motions with very short phases."""
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -214,6 +215,63 @@ def test_no_phase_is_missed_for_two_sines(motor, ratio, phase, drive) -> None:  
     frequency = math.sqrt(drive * a0 / stroke) / (2.0 * math.pi)
     signal = two_sine_signal(stroke, frequency, ratio, phase)
     _check_segments(simulate(signal, motor.accelerations(), periods=4))
+
+
+def _exact_displacements(signal: PiecewiseSignal, acc: Friction, periods: int) -> list[float]:
+    """The slider's travel in each period, in rational arithmetic on the signal's pieces
+    (as stored): an independent check of the rounding. Between events every
+    acceleration is constant, so each event is a rational function of the pieces. For
+    signals without jumps inside the period."""
+    a0p, a0m, adp, adm = (Fraction(a) for a in acc)
+    pieces = [tuple(Fraction(float(q)) for q in piece) for piece in signal._pieces]
+    ends = [piece[0] for piece in pieces[1:]] + [Fraction(signal.period)]
+
+    def cone(a: Fraction) -> int:
+        return 0 if a0m <= a <= a0p else (1 if a > a0p else -1)
+
+    v, travels = Fraction(0), []
+    for _ in range(periods):
+        w = pieces[0][2] - v
+        mode, tau, travel = (
+            cone(pieces[0][3]) if w == 0 else (1 if w > 0 else -1),
+            Fraction(0),
+            Fraction(0),
+        )
+        for (t0, _, v0, a), end in zip(pieces, ends, strict=True):
+            while tau < end:
+                if mode == 0:
+                    if cone(a) != 0:
+                        mode = cone(a)
+                        continue
+                    travel += (v0 + a * ((tau + end) / 2 - t0)) * (end - tau)  # the rod's
+                    v, tau = v0 + a * (end - t0), end
+                    continue
+                a_s = adp if mode > 0 else adm
+                # w = v0 + a (t - t0) - v - a_s (t - tau) reaches zero at t_z
+                t_z = tau - (v0 + a * (tau - t0) - v) / (a - a_s) if a != a_s else end + 1
+                t = t_z if tau < t_z <= end else end
+                travel += (v + a_s * (t - tau) / 2) * (t - tau)
+                v, tau = v + a_s * (t - tau), t
+                if t == t_z:
+                    mode = cone(a)
+        travels.append(float(travel))
+    return travels
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@settings(max_examples=15, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas, pullback=st.floats(1e-3, 0.3))
+def test_periods_are_exact_to_rounding(mode: Mode, motor, stick, slip, pullback) -> None:  # type: ignore[no-untyped-def]
+    """Against rational arithmetic on the same pieces: finite pull-backs (with a rest in
+    the discrete modes), whose steep pieces make x_R'(t) sensitive to the rounding of t."""
+    acc, a_r, ideal = _setup(motor, mode, stick, slip, "positive")
+    rest = 0.0 if mode.continuous else 0.5 * ideal.period
+    signal = pullback_signal(mode, float(motor.stroke), a_r, pullback * ideal.period, rest)
+    exact = np.array(_exact_displacements(signal, Friction.of(acc), 10))
+    ours = Simulator(signal, acc).run(10, repeat=False)[0].displacement
+    # a few phases a period, each exact to the rounding of the rod's positions and the
+    # slider's steps (1e-16 of the stroke): far inside 1e-14 of the stroke
+    np.testing.assert_allclose(ours, exact, rtol=0, atol=1e-14 * float(motor.stroke))
 
 
 @pytest.mark.parametrize("excess", [1e-3, 1e-6, 1e-9])
