@@ -33,7 +33,7 @@ import math
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -73,6 +73,8 @@ class DriveSignal(ABC):
     """The ideal mode the signal is derived from (None for the two-sine signal)."""
     parameters: dict[str, Any]
     """What defines the signal, for reports (SI)."""
+    parabolic: ClassVar[bool] = False
+    """Whether x_R'' is constant in every piece."""
 
     @property
     @abstractmethod
@@ -160,6 +162,7 @@ class PiecewiseSignal(DriveSignal):
     kind: str = "ideal"
     mode: Mode | None = None
     parameters: dict[str, Any] = field(default_factory=dict)
+    parabolic: ClassVar[bool] = True
     _pieces: list[tuple[float, float, float, float]] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:

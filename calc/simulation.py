@@ -19,9 +19,11 @@ the signal's breakpoints and every time where x_R'' crosses a_d^+, a_d^-, a_0^+,
 0, plus a uniform grid finer than its highest harmonic: between two grid points the
 relative velocity is monotone, so a sign check at the grid points cannot miss a zero
 however short the phase, and the zero is refined by safeguarded Newton steps on the
-closed-form expressions, to rounding. There the slider carries on with its own velocity
-x_S' + a_s Δt, exact to rounding; the rod's x_R' at the rounded time would be off by x_R''
-times the rounding of t, which on a steep pull-back is far more.
+closed-form expressions, to rounding; where x_R'' is constant between two grid points (the
+piecewise signals) the relative velocity is linear there and its zero is one division.
+At the zero the slider carries on with its own velocity x_S' + a_s Δt, exact to
+rounding; the rod's x_R' at the rounded time would be off by x_R'' times the rounding of
+t, which on a steep pull-back is far more.
 
 The slider's velocity at the start of a period is the whole state that matters (friction
 depends on the relative velocity only, and the rod repeats every period), so the
@@ -133,42 +135,34 @@ class Segments(NamedTuple):
 
 
 class _Run:
-    """What one call of :meth:`Simulator.run` collects."""
+    """What one call of :meth:`Simulator.run` collects, in flat lists (numpy converts
+    those fastest)."""
 
     def __init__(self, record: bool) -> None:
         self.record = record
-        self.rows: list[tuple[int, float, float, float, float, float, float]] = []
+        # per phase: period, start, end, x_S, x_S', x_S'' (nan: stuck), x_R (Segments)
+        self.rows: list[float] = []
         self.repeated: list[FloatArray] = []
-        self.starts: list[float] = []
-        self.displacement: list[float] = []
-        self.v_min: list[float] = []
-        self.v_max: list[float] = []
-        self.stuck_time: list[float] = []
+        # per period: start velocity, displacement, v_min, v_max, stuck time (PeriodStats)
+        self.figures: list[float] = []
 
     def stats(self) -> PeriodStats:
-        return PeriodStats(
-            np.array(self.starts),
-            np.array(self.displacement),
-            np.array(self.v_min),
-            np.array(self.v_max),
-            np.array(self.stuck_time),
-        )
+        table = np.fromiter(self.figures, float, len(self.figures)).reshape(-1, 5)
+        return PeriodStats(*table.T.copy())
 
     def table(self) -> FloatArray:
-        rows: FloatArray = np.array(self.rows, dtype=float).reshape(-1, 7)
+        rows: FloatArray = np.fromiter(self.rows, float, len(self.rows)).reshape(-1, 7)
         return rows
 
     def segments(self) -> Segments:
-        table = np.concatenate([self.table(), *self.repeated])
+        table = np.concatenate([self.table(), *self.repeated]) if self.repeated else self.table()
         return Segments(table[:, 0].astype(np.int64), *table[:, 1:].T)
 
     def repeat(self, first: int, cycle: int, count: int, shift: float) -> None:
         """Append ``count`` periods repeating the ``cycle`` periods from ``first`` on, each
         lap ``shift`` further (the slider's travel in the cycle)."""
-        for name in ("starts", "displacement", "v_min", "v_max", "stuck_time"):
-            values = getattr(self, name)
-            source = values[first : first + cycle]
-            values.extend((source * (count // cycle + 1))[:count])
+        source = self.figures[5 * first : 5 * (first + cycle)]
+        self.figures.extend((source * (count // cycle + 1))[: 5 * count])
         if not self.record or count == 0:
             return
         table = self.table()
@@ -257,6 +251,9 @@ class Simulator:
         self.exits = self._cone_exits(crossings[0], crossings[1])
         self.exit_tau = [e[0] for e in self.exits]
         self.contact = CONTACT * self.v_scale
+        # x_R'' constant between grid points: the relative velocity of a sliding slider is
+        # linear there, and its zero is found in one division
+        self.parabolic = signal.parabolic
 
     def _piece_at(self, tau: float) -> int:
         """The piece of the signal that holds ``tau`` (the one starting there at a breakpoint)."""
@@ -395,159 +392,173 @@ class Simulator:
         (PeriodStats, Segments, (velocity, mode, position) at the end)
         """
         out = _Run(record)
-        f = self.friction
-        v, x = float(velocity), float(position)
-        seen: dict[tuple[float, int], int] = {}
-        states: list[tuple[float, int]] = []
-        positions: list[float] = []
-        k = 0
-        while k < periods:
-            # decided afresh at a start, a jump, or where the slider has reached the rod's
-            # velocity just at the boundary (the event then falls on either side of it)
-            w = self.v_right[0] - v
-            if mode is None or self.jump[0] or abs(w) <= self.contact:
-                mode = self._mode_at(w, self.a_right[0])
-            elif mode == STUCK and not (f.a0_minus <= self.a_right[0] <= f.a0_plus):
-                mode = 1 if self.a_right[0] > f.a0_plus else -1
-            key = (v, mode)
-            if repeat and key in seen:
-                first = seen[key]
-                cycle, count = k - first, periods - k
-                out.repeat(first, cycle, count, x - positions[first])
-                laps, rest = divmod(k + count - first, cycle)
-                v, mode = states[first + rest]
-                x = positions[first + rest] + laps * (x - positions[first])
-                break
-            seen[key] = k
-            states.append(key)
-            positions.append(x)
-            v, mode, x = self._period(first_period + k, v, mode, x, out)
-            k += 1
-        assert mode is not None
-        return out.stats(), out.segments(), (v, mode, x)
+        end = self._walk(out, periods, float(velocity), mode, float(position), first_period, repeat)
+        return out.stats(), out.segments(), end
 
-    def _period(self, k: int, v: float, mode: int, x: float, out: _Run) -> tuple[float, int, float]:
-        """One period from tau = 0 with the slider's state decided; appends its figures."""
-        ad_plus, ad_minus = self.friction.ad_plus, self.friction.ad_minus
+    def period_map(self, velocity: float) -> float:
+        """x_S' at the end of one period started with ``velocity`` [m/s]."""
+        return self._walk(_Run(False), 1, float(velocity), None, 0.0, 0, False)[0]
+
+    def _walk(
+        self,
+        out: _Run,
+        periods: int,
+        v: float,
+        mode: int | None,
+        x: float,
+        first_period: int,
+        repeat: bool,
+    ) -> tuple[float, int, float]:
+        """The event loop of :meth:`run`: appends each period's figures to ``out`` and
+        returns the slider's velocity, mode and position at the end."""
+        a0_plus, a0_minus, ad_plus, ad_minus = self.friction
         tau_grid, piece_of, last, period = self.tau, self.piece, self.last, self.signal.period
         v_left, v_right, a_right, a_left = self.v_left, self.v_right, self.a_right, self.a_left
         x_right, x_left, jump, next_stop = self.x_right, self.x_left, self.jump, self.next_stop
         h_plus, h_minus, contact_limit = self.h_plus, self.h_minus, self.contact
         exit_tau, exits, n_exits = self.exit_tau, self.exits, len(self.exits)
         state, motion, mode_at = self.signal.state_in, self.signal.motion_in, self._mode_at
+        parabolic = self.parabolic
         rows = out.rows if out.record else None
-        out.starts.append(v)
-        low = high = v
-        stuck_time = travel = 0.0
-        tau, j = 0.0, 0
-        contact = mode != STUCK and abs(v_right[0] - v) <= contact_limit
-        for _ in range(1_000_000):
-            if mode == STUCK:
-                e = bisect.bisect_right(exit_tau, tau)
-                end, kind, je = exits[e] if e < n_exits else (period, JUMP, last)
-                x_start = state(tau, piece_of[j])[0] if tau > tau_grid[j] else x_right[j]
-                v_end = v_left[je]
-                if je > j + 1:
-                    inside = v_right[j + 1 : je]
-                    low, high = min(low, v_end, min(inside)), max(high, v_end, max(inside))
-                else:
-                    low, high = min(low, v_end), max(high, v_end)
-                if rows is not None:
-                    rows.append((k, tau, end, x, v, math.nan, x_start))
-                travel += x_left[je] - x_start
-                x += x_left[je] - x_start
-                stuck_time += end - tau
-                tau, j, v = end, je, v_end
-                if je == last:
+        figures = out.figures
+        seen: dict[tuple[float, int], int] = {}
+        starts: list[tuple[float, int, float]] = []
+        v_start, jump_start, cone_start = v_right[0], jump[0], mode_at(0.0, a_right[0])
+        guard = range(1_000_000)  # events in a period: more is a loop without progress
+        for k in range(periods):
+            # decided afresh at a start, a jump, or where the slider has reached the rod's
+            # velocity just at the boundary (the event then falls on either side of it)
+            w = v_start - v
+            touch = abs(w) <= contact_limit
+            if mode is None or jump_start or touch:
+                mode = cone_start if touch else (1 if w > 0.0 else -1)
+            elif mode == STUCK:  # it breaks away if x_R'' starts outside [a_0^-, a_0^+]
+                mode = cone_start
+            if repeat:
+                first = seen.setdefault((v, mode), k)
+                if first < k:
+                    cycle, shift = k - first, x - starts[first][2]
+                    out.repeat(first, cycle, periods - k, shift)
+                    laps, rest = divmod(periods - first, cycle)
+                    v, mode, x = starts[first + rest]
+                    x += laps * shift
                     break
-                if kind == JUMP:  # decide from the velocities after it
-                    mode = mode_at(v_right[je] - v, a_right[je])
-                    contact = mode != STUCK and abs(v_right[je] - v) <= contact_limit
-                else:
-                    mode, contact = kind, True
-                continue
-            # sliding: the first grid point where w = h_s - c has changed sign
-            rising = mode > 0
-            a_s = ad_plus if rising else ad_minus
-            c = v - a_s * tau
-            stop = next_stop[j]
-            jj = j + 2 if contact else j + 1
-            if rising:
-                while jj <= stop and h_plus[jj] > c:
-                    jj += 1
-            else:
-                while jj <= stop and h_minus[jj] < c:
-                    jj += 1
-            hit = jj <= stop
-            if hit:
-                lo = tau_grid[jj - 1]
-                if lo <= tau:
-                    lo = tau
-                    if tau > tau_grid[j]:
-                        v_lo, a_lo = motion(tau, piece_of[j])
+                starts.append((v, mode, x))
+            number = first_period + k
+            v_first = low = high = v
+            stuck_time = travel = 0.0
+            tau, j = 0.0, 0
+            contact = mode != STUCK and touch
+            for _ in guard:
+                if mode == STUCK:
+                    e = bisect.bisect_right(exit_tau, tau)
+                    end, kind, je = exits[e] if e < n_exits else (period, JUMP, last)
+                    x_start = state(tau, piece_of[j])[0] if tau > tau_grid[j] else x_right[j]
+                    v_end = v_left[je]
+                    if je > j + 1:
+                        inside = v_right[j + 1 : je]
+                        low, high = min(low, v_end, min(inside)), max(high, v_end, max(inside))
                     else:
-                        v_lo, a_lo = v_right[j], a_right[j]
-                    w_lo = v_lo - v
-                else:
-                    w_lo, a_lo = v_right[jj - 1] - v - a_s * (lo - tau), a_right[jj - 1]
-                w_hi = (h_plus[jj] if rising else h_minus[jj]) - c
-                if (w_lo > 0.0) != rising:  # already there at lo (rounding)
-                    end, a_rod = lo, motion(lo, piece_of[jj - 1])[1]
-                elif w_hi == 0.0:
-                    end, a_rod = tau_grid[jj], a_left[jj]
-                else:
-                    end, a_rod = self._root(
-                        v,
-                        a_s,
-                        tau,
-                        lo,
-                        tau_grid[jj],
-                        w_lo,
-                        w_hi,
-                        a_lo - a_s,
-                        a_left[jj] - a_s,
-                        piece_of[jj - 1],
-                    )
-                j_end = jj if end >= tau_grid[jj] else jj - 1
-            else:
-                end, j_end = tau_grid[stop], stop
-            dt = end - tau
-            v_end = v + a_s * dt
-            if rows is not None:
-                rows.append((k, tau, end, x, v, a_s, math.nan))
-            dx = v * dt + 0.5 * a_s * dt * dt
-            travel += dx
-            x += dx
-            if v_end < low:
-                low = v_end
-            elif v_end > high:
-                high = v_end
-            tau, j = end, j_end
-            if hit:  # the relative velocity is zero: stick, or slide on the other way
-                v = v_end  # the slider's own: x_R' may be steep in time
-                mode = mode_at(0.0, a_rod)
-                contact = mode != STUCK
-                if j == last:
-                    break
-                if not (jump[j] and end == tau_grid[j]):
+                        low, high = min(low, v_end), max(high, v_end)
+                    if rows is not None:
+                        rows.extend((number, tau, end, x, v, math.nan, x_start))
+                    travel += x_left[je] - x_start
+                    x += x_left[je] - x_start
+                    stuck_time += end - tau
+                    tau, j, v = end, je, v_end
+                    if je == last:
+                        break
+                    if kind == JUMP:  # decide from the velocities after it
+                        mode = mode_at(v_right[je] - v, a_right[je])
+                        contact = mode != STUCK and abs(v_right[je] - v) <= contact_limit
+                    else:
+                        mode, contact = kind, True
                     continue
-            else:
-                v = v_end
-                if stop == last:
+                # sliding: the first grid point where w = h_s - c has changed sign
+                stop = next_stop[j]
+                jj = j + 2 if contact else j + 1
+                if mode > 0:
+                    rising, a_s, h = True, ad_plus, h_plus
+                    c = v - a_s * tau
+                    while jj <= stop and h[jj] > c:
+                        jj += 1
+                else:
+                    rising, a_s, h = False, ad_minus, h_minus
+                    c = v - a_s * tau
+                    while jj <= stop and h[jj] < c:
+                        jj += 1
+                hit = jj <= stop
+                if hit:
+                    lo, hi = tau_grid[jj - 1], tau_grid[jj]
+                    if lo <= tau:
+                        lo = tau
+                        if tau > tau_grid[j]:
+                            v_lo, a_lo = motion(tau, piece_of[j])
+                        else:
+                            v_lo, a_lo = v_right[j], a_right[j]
+                        w_lo = v_lo - v
+                    else:
+                        v_lo, a_lo = v_right[jj - 1], a_right[jj - 1]
+                        w_lo = v_lo - v - a_s * (lo - tau)
+                    w_hi = h[jj] - c
+                    if (w_lo > 0.0) != rising:  # already there at lo (rounding)
+                        end, a_rod = lo, motion(lo, piece_of[jj - 1])[1]
+                    elif w_hi == 0.0:
+                        end, a_rod = hi, a_left[jj]
+                    elif parabolic and a_lo != a_s:
+                        # w is linear in t: its zero in one division, kept in the bracket
+                        end = lo - w_lo / (a_lo - a_s)
+                        if end > hi:
+                            end = hi
+                        elif end < lo:
+                            end = lo
+                        a_rod = a_lo
+                    else:
+                        end, a_rod = self._root(
+                            v,
+                            a_s,
+                            tau,
+                            lo,
+                            hi,
+                            w_lo,
+                            w_hi,
+                            a_lo - a_s,
+                            a_left[jj] - a_s,
+                            piece_of[jj - 1],
+                        )
+                    j_end = jj if end >= hi else jj - 1
+                else:
+                    end, j_end = tau_grid[stop], stop
+                dt = end - tau
+                v_end = v + a_s * dt
+                if rows is not None:
+                    rows.extend((number, tau, end, x, v, a_s, math.nan))
+                dx = v * dt + 0.5 * a_s * dt * dt
+                travel += dx
+                x += dx
+                if v_end < low:
+                    low = v_end
+                elif v_end > high:
+                    high = v_end
+                tau, j, v = end, j_end, v_end
+                if hit:  # the relative velocity is zero: stick, or slide on the other way
+                    if a0_minus <= a_rod <= a0_plus:  # mode_at(0.0, a_rod), inline
+                        mode, contact = STUCK, False
+                    else:
+                        mode, contact = (1 if a_rod > a0_plus else -1), True
+                    if j == last:
+                        break
+                    if not (jump[j] and end == tau_grid[j]):
+                        continue
+                elif stop == last:
                     break
-            mode = mode_at(v_right[j] - v, a_right[j])  # at a jump
-            contact = mode != STUCK and abs(v_right[j] - v) <= contact_limit
-        else:  # pragma: no cover - a guard against a loop that makes no progress
-            raise RuntimeError(f"no progress simulating period {k + 1}")
-        out.displacement.append(travel)
-        out.v_min.append(low)
-        out.v_max.append(high)
-        out.stuck_time.append(stuck_time)
+                mode = mode_at(v_right[j] - v, a_right[j])  # at a jump
+                contact = mode != STUCK and abs(v_right[j] - v) <= contact_limit
+            else:  # pragma: no cover - a guard against a loop that makes no progress
+                raise RuntimeError(f"no progress simulating period {number + 1}")
+            figures.extend((v_first, travel, low, high, stuck_time))
+        assert mode is not None
         return v, mode, x
-
-    def period_map(self, velocity: float) -> float:
-        """x_S' at the end of one period started with ``velocity`` [m/s]."""
-        return self.run(1, velocity, record=False)[2][0]
 
 
 class Steady(NamedTuple):

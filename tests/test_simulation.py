@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
+from unittest import mock
 
 import numpy as np
 import pytest
@@ -215,6 +216,63 @@ def test_no_phase_is_missed_for_two_sines(motor, ratio, phase, drive) -> None:  
     frequency = math.sqrt(drive * a0 / stroke) / (2.0 * math.pi)
     signal = two_sine_signal(stroke, frequency, ratio, phase)
     _check_segments(simulate(signal, motor.accelerations(), periods=4))
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@settings(max_examples=20, deadline=None)
+@given(motor=motors(), stick=stick_kappas, slip=slip_kappas, pullback=st.floats(1e-3, 0.3))
+def test_the_zero_in_one_division_is_that_of_the_refinement(  # type: ignore[no-untyped-def]
+    mode: Mode, motor, stick, slip, pullback
+) -> None:
+    """On pieces of constant rod acceleration the relative velocity is linear and its zero
+    is one division; the general refinement (cubic start, Newton steps on the closed form)
+    must find the same events, for the ideal signal and one with a finite pull-back."""
+    acc, a_r, ideal = _setup(motor, mode, stick, slip, "positive")
+    finite = pullback_signal(mode, float(motor.stroke), a_r, pullback * ideal.period)
+    refined = {"fast": 0, "general": 0}
+    for signal in (ideal, finite):
+        fast, general = Simulator(signal, acc), Simulator(signal, acc)
+        assert fast.parabolic
+        general.parabolic = False
+        with (
+            mock.patch.object(fast, "_root", wraps=fast._root) as fast_root,
+            mock.patch.object(general, "_root", wraps=general._root) as general_root,
+        ):
+            a, b = fast.run(8, repeat=False), general.run(8, repeat=False)
+        refined["fast"] += fast_root.call_count
+        refined["general"] += general_root.call_count
+        # the refinement stops within 1e-15 x_R,max' of the zero (1e-7 of its interval),
+        # the division is exact to rounding: both far inside 1e-12
+        v_scale, x_scale = fast.v_scale, float(motor.stroke)
+        np.testing.assert_allclose(a[2][0], b[2][0], rtol=0, atol=1e-12 * v_scale)
+        for name, scale in (
+            ("start_velocity", v_scale),
+            ("displacement", x_scale),
+            ("v_min", v_scale),
+            ("v_max", v_scale),
+            ("stuck_time", signal.period),
+        ):
+            np.testing.assert_allclose(
+                getattr(a[0], name), getattr(b[0], name), rtol=0, atol=1e-12 * scale, err_msg=name
+            )
+    # the division does not apply only where x_R'' equals the slider's (w is constant)
+    assert refined["fast"] <= refined["general"]
+
+
+def test_parabolic_pieces_need_no_refinement() -> None:
+    """Continuous slip-slip at kappa = 4: w reaches zero once a period, in the rod's
+    acceleration phase (not in the first from rest, where the rod pulls ahead at once);
+    the division finds it, the general refinement is not called."""
+    signal = ideal_signal(Mode.CONTINUOUS_SLIP_SLIP, 25e-6, 4 * PAPER[0], *PAPER[2:])
+    fast, general = Simulator(signal, PAPER), Simulator(signal, PAPER)
+    general.parabolic = False
+    with (
+        mock.patch.object(fast, "_root", wraps=fast._root) as fast_root,
+        mock.patch.object(general, "_root", wraps=general._root) as general_root,
+    ):
+        fast.run(10, repeat=False)
+        general.run(10, repeat=False)
+    assert (fast_root.call_count, general_root.call_count) == (0, 9)
 
 
 def _exact_displacements(signal: PiecewiseSignal, acc: Friction, periods: int) -> list[float]:
