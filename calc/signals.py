@@ -33,7 +33,7 @@ import math
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -73,6 +73,8 @@ class DriveSignal(ABC):
     """The ideal mode the signal is derived from (None for the two-sine signal)."""
     parameters: dict[str, Any]
     """What defines the signal, for reports (SI)."""
+    parabolic: ClassVar[bool] = False
+    """Whether x_R'' is constant in every piece."""
 
     @property
     @abstractmethod
@@ -89,7 +91,10 @@ class DriveSignal(ABC):
 
     @abstractmethod
     def state_in(self, tau: float, piece: int) -> tuple[float, float, float]:
-        """x_R, x_R', x_R'' at ``tau`` in ``piece`` (scalar, fast): the simulator's call."""
+        """x_R, x_R', x_R'' at ``tau`` in ``piece`` (scalar, fast): the simulator's call.
+
+        At the end of a piece (the next breakpoint, or T) these are the left limits there.
+        """
 
     @abstractmethod
     def motion_in(self, tau: float, piece: int) -> tuple[float, float]:
@@ -157,6 +162,7 @@ class PiecewiseSignal(DriveSignal):
     kind: str = "ideal"
     mode: Mode | None = None
     parameters: dict[str, Any] = field(default_factory=dict)
+    parabolic: ClassVar[bool] = True
     _pieces: list[tuple[float, float, float, float]] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
