@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import datetime as dt
 import functools
+import gc
 import os
 import re
 import signal
@@ -219,7 +220,9 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         data = html.encode("utf-8") if fmt == "html" else render_pdf(html)
         write_atomic(path, data)
         written[fmt] = os.path.basename(path)
-    return Outcome(entry=index_entry(sheet, written.get("html"), written.get("pdf")))
+    outcome = Outcome(entry=index_entry(sheet, written.get("html"), written.get("pdf")))
+    gc.collect()  # the datasheet's reference cycles, now: memory stays that of one datasheet
+    return outcome
 
 
 def _worker_setup(formats: frozenset[str]) -> None:
@@ -243,11 +246,9 @@ def _collect_less(formats: frozenset[str]) -> tuple[int, int, int]:
     datasheet. With the default thresholds the collector runs about 700 times a
     datasheet and walks all the objects of both libraries in each full collection: a
     tenth of the time. Here the libraries' objects are frozen out of its view and the
-    thresholds raised (:data:`COLLECTION_THRESHOLDS`); a datasheet's figures, which are
-    reference cycles, are still freed within a few datasheets.
+    thresholds raised (:data:`COLLECTION_THRESHOLDS`); :func:`make_job` ends with a
+    full collection, which frees the reference cycles a datasheet leaves (about 50 ms).
     """
-    import gc
-
     from calc.report import plots, render
 
     plots.import_matplotlib()
@@ -262,8 +263,6 @@ def _collect_less(formats: frozenset[str]) -> tuple[int, int, int]:
 @contextmanager
 def _fewer_collections(formats: frozenset[str]) -> Iterator[None]:
     """:func:`_collect_less` for the duration of the block."""
-    import gc
-
     thresholds = _collect_less(formats)
     try:
         yield
