@@ -219,17 +219,21 @@ def _problems(draw: st.DrawFn):  # type: ignore[no-untyped-def]
 def test_spans_agree_with_dense_sampling(problem) -> None:  # type: ignore[no-untyped-def]
     """Every sampled value meets all bounds if and only if it lies in a reported span,
     except within 1e-6 (relative) of a span's end, where the two sides of a crossing or
-    step are decided by the last digits of the arithmetic."""
+    step are decided by the last digits of the arithmetic, and where an indicator equals
+    its bound to rounding (1e-12): ς∞ is constant in some modes, and a bound drawn from
+    its values is then met or missed by the last digit all along."""
     parameters, mode, vary, q, criterion, family, z, ind, bounds = problem
     answer = size_mode(mode, vary, parameters, bounds, q=q, criterion=criterion)
     met = np.ones(z.shape, dtype=bool)
+    tie = np.zeros(z.shape, dtype=bool)
     for bound in bounds:
         value = getattr(ind, bound.indicator)
         met &= value >= bound.level if bound.sense == "min" else value <= bound.level
+        tie |= np.isclose(value, bound.level, rtol=1e-12, atol=0.0)
     ends = [e for s in answer.spans for e in (s.low, s.high) if math.isfinite(e)]
     for bound_spans in answer.solutions:
         ends += [e for s in bound_spans.spans for e in (s.low, s.high) if math.isfinite(e)]
-    for z_i, met_i in zip(z, met, strict=True):
+    for z_i, met_i in zip(z[~tie], met[~tie], strict=True):
         value = family.to_parameter(float(z_i))
         claimed = any(s.contains(value) for s in answer.spans)
         if claimed != met_i:
