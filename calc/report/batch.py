@@ -31,7 +31,7 @@ import tempfile
 import unicodedata
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor, as_completed
-from contextlib import contextmanager, suppress
+from contextlib import contextmanager, nullcontext, suppress
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
@@ -381,7 +381,7 @@ def _run(
     formats = frozenset(f for job in todo for f, _ in job.outputs)
     with _progress(len(todo), show, err) as advance:
         if workers == 1 or len(todo) <= 1:
-            with _fewer_collections(formats):
+            with _fewer_collections(formats) if todo else nullcontext():  # nothing to import
                 for index, job in enumerate(todo):
                     outcomes[index] = outcome = make_job(job, date)
                     advance(outcome)
