@@ -328,8 +328,11 @@ def test_periods_are_exact_to_rounding(mode: Mode, motor, stick, slip, pullback)
     exact = np.array(_exact_displacements(signal, Friction.of(acc), 10))
     ours = Simulator(signal, acc).run(10, repeat=False)[0].displacement
     # a few phases a period, each exact to the rounding of the rod's positions and the
-    # slider's steps (1e-16 of the stroke): far inside 1e-14 of the stroke
-    np.testing.assert_allclose(ours, exact, rtol=0, atol=1e-14 * float(motor.stroke))
+    # slider's steps (1e-16 of the larger of the stroke and the slider's travel, which
+    # on a steep incline with little friction is many strokes a period): far inside
+    # 1e-14 of it
+    scale = max(float(motor.stroke), float(np.max(np.abs(exact))))
+    np.testing.assert_allclose(ours, exact, rtol=0, atol=1e-14 * scale)
 
 
 @pytest.mark.parametrize("excess", [1e-3, 1e-6, 1e-9])
