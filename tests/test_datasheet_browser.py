@@ -9,6 +9,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 from conftest import PAPER_MOTOR, require_tool
 from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED, write
@@ -149,9 +150,10 @@ def test_index_links_the_datasheets(browser: Any, pages: dict[str, Path]) -> Non
     visit.page.close()
 
 
-def test_chromium_draws_the_lean_svg_pixel_for_pixel(browser: Any) -> None:
+def test_chromium_draws_the_lean_svg_alike(browser: Any) -> None:
     """Figures 6-9 as matplotlib wrote them and as the datasheet has them
-    (calc.report.plots.lean_svg), in Chromium at twice the resolution."""
+    (calc.report.plots.lean_svg), in Chromium at twice the resolution: the same but
+    for the shading of some edge pixels of the marks."""
     import base64
 
     from PIL import Image, ImageChops
@@ -171,5 +173,12 @@ def test_chromium_draws_the_lean_svg_pixel_for_pixel(browser: Any) -> None:
         page.wait_for_function("document.images[0].complete")
         shots.append(Image.open(io.BytesIO(page.screenshot())).convert("RGB"))
     page.close()
-    assert ImageChops.difference(shots[0], Image.new("RGB", shots[0].size, "white")).getbbox()
-    assert ImageChops.difference(*shots).getbbox() is None
+    inked = ImageChops.difference(shots[0], Image.new("RGB", shots[0].size, "white"))
+    assert inked.getbbox()
+    # Skia rounds an outline drawn by a translated <use> and the same outline at its
+    # place in a merged path differently by a fraction of a pixel, so the edges of the
+    # ticks and arrows may shade differently, by a few levels (23 of 255 seen); anything
+    # missing, added or moved would differ by far more, over more pixels.
+    changed = np.asarray(ImageChops.difference(*shots).convert("L"))
+    assert changed.max() <= 40
+    assert np.count_nonzero(changed) < np.count_nonzero(np.asarray(inked.convert("L"))) / 100

@@ -185,13 +185,27 @@ def test_a_simulated_trajectory_is_drawn(paper_motor, pullback_time: float) -> N
         assert len(arrows) == 3
 
 
-def matplotlib_svg(trajectories, titles) -> bytes:  # type: ignore[no-untyped-def]
-    """Figures 6-9 as matplotlib writes them, before :func:`plots.lean_svg`."""
-    with plots._figure(*plots.MOTION_SIZE, "test") as figure:
+def matplotlib_svg(trajectories, titles, *, grid: bool = False) -> bytes:  # type: ignore[no-untyped-def]
+    """Figures 6-9 as matplotlib writes them for the datasheet (or with grid lines,
+    which come between the ticks), before :func:`plots.lean_svg`."""
+    with plots._figure(*plots.MOTION_SIZE, "test", **{"axes.grid": grid}) as figure:
         plots.draw_motion_blocks(figure, trajectories, titles)
         buffer = io.BytesIO()
         figure.savefig(buffer, format="svg", metadata={"Date": None})
     return buffer.getvalue()
+
+
+@pytest.fixture(scope="module", params=["figures 6-9", "figures 6-9 on a grid", "figures 10-12"])
+def written(request, paper_motor, motion) -> bytes:  # type: ignore[no-untyped-def]
+    """A datasheet figure as matplotlib writes it, before :func:`plots.lean_svg`."""
+    if request.param == "figures 10-12":
+        with pytest.MonkeyPatch.context() as patch:
+            patch.setattr(plots, "lean_svg", lambda svg: svg)
+            plot = plots.kappa_plot(
+                [sweep(paper_motor, _kappas(paper_motor))], [evaluate(paper_motor)], "k"
+            )
+        return base64.b64decode(plot.src.split(",", 1)[1])
+    return matplotlib_svg(*motion, grid=request.param.endswith("grid"))
 
 
 def resolved(svg: bytes) -> list[tuple[str, dict[str, str], str]]:
@@ -217,23 +231,123 @@ def resolved(svg: bytes) -> list[tuple[str, dict[str, str], str]]:
     ]  # fmt: skip
 
 
-def test_the_lean_svg_has_the_same_drawing(motion) -> None:  # type: ignore[no-untyped-def]
+USE = "{http://www.w3.org/2000/svg}use"
+HREF = "{http://www.w3.org/1999/xlink}href"
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def test_the_lean_svg_has_the_same_drawing(written: bytes) -> None:
     """The drawing elements, the values they end up with and their order are those
     matplotlib wrote; only the groups that carry nothing but an id, the stylesheet and
-    the style attributes are gone."""
+    the style attributes are gone, and the <use> of markers are paths (next test)."""
     from xml.etree import ElementTree
 
-    written = matplotlib_svg(*motion)
     lean = plots.lean_svg(written)
     before, after = ElementTree.fromstring(written), ElementTree.fromstring(lean)
     assert b"*{stroke-linejoin: round; stroke-linecap: butt}" in written  # what is replaced
     assert sum(e.tag.endswith("}g") for e in before.iter()) > 100  # matplotlib's wrappers
-    assert resolved(lean) == resolved(written)
-    kept = [e for e in after.iter() if e.tag.endswith("}g")]
-    assert kept
-    assert all(e.attrib.keys() - {"id"} for e in kept)  # the groups that do something
+    kept = [e for e in resolved(written) if e[0] != USE]
+    inserted = list(resolved(lean))
+    for element in kept:  # kept is inserted, in order, with the marks' paths in between
+        while inserted and inserted[0] != element:
+            assert inserted.pop(0)[0].endswith("}path")
+        assert inserted.pop(0) == element
+    groups = [e for e in after.iter() if e.tag.endswith("}g")]
+    assert groups
+    assert all(e.attrib.keys() - {"id"} for e in groups)  # the groups that do something
     assert not [e for e in after.iter() if e.tag.endswith("}style") or "style" in e.attrib]
-    assert b'xmlns:xlink="http://www.w3.org/1999/xlink"' in lean  # the <use> references resolve
+
+
+def marks(svg: bytes) -> list[tuple[tuple[tuple[str, str], ...], str, tuple[float, ...]]]:
+    """Every mark drawn by a <use> of a marker, or by a path that is not in the other
+    SVG: (attributes but d, the commands of its path, its coordinates) in a sorted list,
+    with the marker moved by the use's x, y (computed here from the numbers alone)."""
+    elements = resolved(svg)
+    defs = {a["id"]: a for tag, a, _ in elements if tag.endswith("}path") and "id" in a}
+    found = []
+    for tag, attrib, _ in elements:
+        if tag == USE:
+            marker = defs[attrib[HREF].removeprefix("#")]
+            offset = float(attrib.get("x", 0)), float(attrib.get("y", 0))
+            numbers = [float(n) for n in NUMBER.findall(marker["d"])]
+            moved = tuple(round(v + offset[i % 2], 6) + 0.0 for i, v in enumerate(numbers))
+            shared = {k: v for k, v in attrib.items() if k not in (HREF, "x", "y")}
+            shared |= {k: v for k, v in marker.items() if k not in ("id", "d")}
+            commands = "".join(re.findall(r"[A-Za-z]", marker["d"]))
+            found.append((tuple(sorted(shared.items())), commands, moved))
+    return sorted(found)
+
+
+def test_markers_are_drawn_as_one_path_per_run(written: bytes) -> None:
+    """Ticks and arrows: every <use> matplotlib wrote is a copy of its marker, moved to
+    its place, in a path of the lean SVG with the same attributes."""
+    lean = plots.lean_svg(written)
+    expected = marks(written)
+    assert len(expected) > 30  # ticks of every axes, arrows at the pull-backs, circles
+    assert b"<use" not in lean
+    before = resolved(written)
+    paths = [(a, t) for tag, a, t in resolved(lean) if tag.endswith("}path") and "id" not in a
+             and (tag, a, t) not in before]  # fmt: skip
+    assert 0 < len(paths) <= len(expected)
+    if b"stroke: #e3e3e3" not in written:  # no grid lines between the ticks
+        assert len(paths) < len(expected) / 4  # runs, not one path per mark
+    drawn = []
+    for attrib, _ in paths:  # split each merged path into marks of its marker's length
+        shared = tuple(sorted((k, v) for k, v in attrib.items() if k != "d"))
+        marker = next(e for e in expected if e[0] == shared)
+        numbers = [float(n) + 0.0 for n in NUMBER.findall(attrib["d"])]
+        commands = "".join(re.findall(r"[A-Za-z]", attrib["d"]))
+        size, letters = len(marker[2]), len(marker[1])
+        assert commands == marker[1] * (len(numbers) // size)
+        drawn += [(shared, commands[:letters], tuple(numbers[i : i + size]))
+                  for i in range(0, len(numbers), size)]  # fmt: skip
+    assert sorted(drawn) == expected
+
+
+@pytest.mark.parametrize(
+    ("between", "merged"),
+    [
+        ("", True),
+        ('<text x="0" y="9">1</text>', True),  # a tick label between two ticks
+        ('<path d="M 0 0 L 9 9"/>', False),  # a line drawn over the first mark
+        ('<g clip-path="url(#c)"/>', False),
+    ],
+)
+def test_a_run_of_marks_is_broken_by_anything_but_text(between: str, merged: bool) -> None:
+    use = '<use xlink:href="#m" x="{x}" y="2" fill="#000"/>'
+    svg = (
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink">'
+        '<defs><path id="m" d="M 0 0 L -2.5 0.5" stroke="#000"/></defs>'
+        f"{use.format(x=1)}{between}{use.format(x=-3.25)}</svg>"
+    ).encode()
+    lean = plots.lean_svg(svg).decode()
+    assert "<use" not in lean
+    if merged:
+        assert '<path d="M 1 2 L -1.5 2.5 M -3.25 2 L -5.75 2.5" fill="#000" stroke="#000"' in lean
+    else:
+        assert '<path d="M 1 2 L -1.5 2.5" fill="#000" stroke="#000"' in lean
+        assert '<path d="M -3.25 2 L -5.75 2.5" fill="#000" stroke="#000"' in lean
+
+
+@pytest.mark.parametrize(
+    ("marker", "use"),
+    [
+        ('d="M 0 0 l 1 1"', 'x="1"'),  # relative coordinates
+        ('d="M 0 0 H 3"', 'x="1"'),  # a command with one number
+        ('d="M 0 0 L 1 1" transform="scale(2)"', 'x="1"'),
+        ('d="M 0 0 L 1 1"', 'x="1" opacity="0.5"'),  # would change where marks overlap
+        ('d="M 0 0 L 1 1"', 'x="1" stroke-dasharray="1,1"'),
+        ('d="M 0 0 L 1 1"', 'x="1" transform="rotate(9)"'),
+        ('d="M 0 0 L 1 1"', 'x="1mm"'),
+    ],
+)
+def test_a_marker_of_another_form_stays_a_use(marker: str, use: str) -> None:
+    svg = (
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink">'
+        f'<defs><path id="m" {marker}/></defs><use xlink:href="#m" {use}/>'
+        f'<use xlink:href="#m" {use}/></svg>'
+    ).encode()
+    assert plots.lean_svg(svg).count(b"<use") == 2
 
 
 def test_an_svg_of_another_form_keeps_its_styles() -> None:
@@ -247,14 +361,13 @@ def test_an_svg_of_another_form_keeps_its_styles() -> None:
     assert b'<g id="a">' not in lean  # still flattened
 
 
-def test_weasyprint_draws_the_lean_svg_pixel_for_pixel(motion, tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_weasyprint_draws_the_lean_svg_pixel_for_pixel(written: bytes, tmp_path) -> None:  # type: ignore[no-untyped-def]
     """Both SVGs made into PDF pages by WeasyPrint and rasterised by pdftoppm."""
     from conftest import require_tool
     from PIL import Image, ImageChops
     from weasyprint import HTML
 
     pdftoppm = require_tool("pdftoppm")
-    written = matplotlib_svg(*motion)
     pictures = []
     for name, svg in (("written", written), ("lean", plots.lean_svg(written))):
         src = "data:image/svg+xml;base64," + base64.b64encode(svg).decode("ascii")

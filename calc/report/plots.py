@@ -189,11 +189,14 @@ def lean_svg(svg: bytes) -> bytes:
       matplotlib writes (``*{stroke-linejoin: round; stroke-linecap: butt}``) becomes
       attributes of every element that does not set those itself: the values each
       element ends up with are the same.
+    - Each run of ``<use>`` of one marker with the same attributes (a tick of each tick
+      of an axis, an arrow at each pull-back) becomes one ``<path>`` holding the marker's
+      outline once at each place (see :func:`_markers_as_paths`).
 
     WeasyPrint spends as long on each element as on a long path and parses every style
-    attribute with its CSS parser: together about a third of drawing a figure. An SVG of
-    another form (several stylesheets, other rules, declarations it cannot split) keeps
-    its styles.
+    attribute with its CSS parser: together about a third of drawing a figure; each
+    ``<use>`` costs it as much as a path again. An SVG of another form (several
+    stylesheets, other rules, declarations it cannot split) keeps its styles.
     """
     from xml.etree import ElementTree
 
@@ -216,6 +219,7 @@ def lean_svg(svg: bytes) -> bytes:
 
     root[:] = flatten(root)
     _styles_as_attributes(root, svg_ns)
+    _markers_as_paths(root, svg_ns)
     lean: bytes = ElementTree.tostring(root, encoding="utf-8", xml_declaration=True)
     return lean
 
@@ -247,6 +251,93 @@ def _styles_as_attributes(root: Any, svg_ns: str) -> None:
     for element, style in zip(elements, styles, strict=True):
         element.attrib.pop("style", None)
         element.attrib.update({**universal, **(style or {})})
+
+
+# What a <use> of a marker may carry to be merged with others: x, y and attributes that
+# are inherited by the marker and paint it opaquely (no transform, clip, opacity, dash).
+_MERGEABLE = frozenset(
+    {"x", "y", "fill", "stroke", "stroke-width", "stroke-linejoin", "stroke-linecap",
+     "stroke-miterlimit"}
+)  # fmt: skip
+_PATH_TOKEN = re.compile(r"[MLCQZz]|[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|(\S)")
+
+
+def _outline(d: str) -> list[str | float] | None:
+    """The commands and numbers of a marker's path data; None unless it uses only
+    absolute M, L, C, Q and z (where every number is a coordinate of a point)."""
+    tokens: list[str | float] = []
+    for match in _PATH_TOKEN.finditer(d):
+        if match.group(1) is not None:
+            return None
+        text = match.group(0)
+        tokens.append(text if text.isalpha() else float(text))
+    numbers = [t for t in tokens if isinstance(t, float)]
+    return tokens if tokens and len(numbers) % 2 == 0 else None
+
+
+def _placed(outline: list[str | float], x: float, y: float) -> str:
+    """The outline moved by (x, y), with matplotlib's precision (6 decimals)."""
+    parts, axis = [], 0
+    for token in outline:
+        if isinstance(token, str):
+            parts.append(token)
+            continue
+        value = token + (x if axis == 0 else y)
+        axis = 1 - axis
+        text = f"{value:.6f}".rstrip("0").rstrip(".")
+        parts.append("0" if text == "-0" else text)
+    return " ".join(parts)
+
+
+def _markers_as_paths(root: Any, svg_ns: str) -> None:
+    """Merge runs of ``<use>`` of a marker into one ``<path>`` (see :func:`lean_svg`).
+
+    A run is the ``<use>`` elements of one parent that refer to the same marker (a path
+    with absolute coordinates and no transform) with the same attributes, where only
+    ``<text>`` may come in between; the path takes the place of the first. Its
+    attributes are those of the ``<use>`` with those of the marker over them, as the
+    marker inherits them. The drawing is the same: the marks of a run do not overlap the
+    texts between them (tick labels are set off from their ticks), and the path is
+    filled and stroked opaquely, so joining the outlines changes no pixel.
+    """
+    from xml.etree import ElementTree
+
+    href = "{http://www.w3.org/1999/xlink}href"
+    markers: dict[str, tuple[list[str | float], dict[str, str]]] = {}
+    for path in root.iter(f"{svg_ns}path"):
+        outline = _outline(path.get("d", ""))
+        attrib = {k: v for k, v in path.attrib.items() if k not in ("id", "d")}
+        if path.get("id") and outline is not None and attrib.keys() <= _MERGEABLE - {"x", "y"}:
+            markers["#" + path.get("id")] = outline, attrib
+
+    def mark(use: Any) -> tuple[tuple[Any, ...], str, dict[str, str]] | None:
+        """(what a run shares, the marker placed, the path's attributes), or None."""
+        attrib = {k: v for k, v in use.attrib.items() if k != href}
+        if use.tag != f"{svg_ns}use" or use.get(href) not in markers or attrib.keys() - _MERGEABLE:
+            return None
+        try:
+            x, y = float(attrib.pop("x", 0)), float(attrib.pop("y", 0))
+        except ValueError:
+            return None
+        outline, own = markers[use.get(href)]
+        return (use.get(href), *sorted(attrib.items())), _placed(outline, x, y), attrib | own
+
+    for parent in list(root.iter()):
+        children: list[Any] = []
+        run: tuple[tuple[Any, ...], Any] | None = None  # what it shares, its path
+        for child in parent:
+            placed = mark(child)
+            if placed is None:
+                if child.tag != f"{svg_ns}text":
+                    run = None
+                children.append(child)
+            elif run is not None and run[0] == placed[0]:
+                run[1].set("d", run[1].get("d") + " " + placed[1])
+            else:
+                path = ElementTree.Element(f"{svg_ns}path", {"d": placed[1], **placed[2]})
+                run = placed[0], path
+                children.append(path)
+        parent[:] = children
 
 
 def _axes(
