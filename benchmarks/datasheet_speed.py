@@ -9,7 +9,9 @@ directions, every fourth with requirements and actuator limits), then
    evaluation (evaluate, sweep, requirements, trajectories), plots (matplotlib to SVG),
    templating (Jinja2) and PDF (WeasyPrint), in CPU seconds of this process;
 2. runs `make_datasheets` on the folder with 1 worker and with all workers (wall time,
-   worker start-up included), as `inertia datasheet DIR -o OUT` does;
+   worker start-up included), as `inertia datasheet DIR -o OUT` does, and the CPU
+   seconds of the parent and its workers: on a machine shared with other work the wall
+   time says more of the machine than of the code, the CPU time less so;
 3. with --without-harfbuzz-subset, makes the PDFs again with WeasyPrint's fontTools
    fallback, as on a machine without libharfbuzz-subset0 (time and size).
 
@@ -21,6 +23,7 @@ from __future__ import annotations
 import argparse
 import os
 import random
+import resource
 import statistics
 import tempfile
 import time
@@ -108,15 +111,21 @@ def stages(paths: list[Path]) -> tuple[dict[str, float], list[str]]:
     return {k: v / len(paths) for k, v in spent.items()}, pages
 
 
-def batch_wall(folder: Path, jobs: int) -> float:
+def batch_times(folder: Path, jobs: int) -> tuple[float, float]:
+    """(wall seconds, CPU seconds of this process and its workers) of a batch."""
     from calc.report.batch import make_datasheets
 
+    def cpu() -> float:
+        own, workers = (resource.getrusage(w) for w in (resource.RUSAGE_SELF,
+                                                        resource.RUSAGE_CHILDREN))  # fmt: skip
+        return own.ru_utime + own.ru_stime + workers.ru_utime + workers.ru_stime
+
     with tempfile.TemporaryDirectory() as out:
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), cpu()
         code = make_datasheets([str(folder)], out, jobs=jobs, progress=False)
-        elapsed = time.perf_counter() - start
+        elapsed, spent = time.perf_counter() - start, cpu() - start_cpu
     assert code == 0, "the benchmark motors must all be valid"
-    return elapsed
+    return elapsed, spent
 
 
 def without_subsetting(pages: list[str]) -> tuple[float, float, float, float]:
@@ -153,16 +162,17 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         paths = write_motors(Path(folder), args.motors)
         per_stage, pages = stages(paths)
-        one = batch_wall(Path(folder), 1) / args.motors
-        every = batch_wall(Path(folder), cores) / args.motors
+        one, one_cpu = (t / args.motors for t in batch_times(Path(folder), 1))
+        every, every_cpu = (t / args.motors for t in batch_times(Path(folder), cores))
     total = sum(per_stage.values())
     print(f"{args.motors} motors (every third inclined: both directions), HTML and PDF each")
     print(f"in-process, CPU seconds per datasheet: {total:.3f}")
     for stage in ("evaluation", "plots", "templating", "PDF"):
         print(f"  {stage:<11} {per_stage[stage]:.3f} s  {per_stage[stage] / total:5.1%}")
-    print(f"inertia datasheet DIR, 1 worker:   {one:.3f} s per datasheet (wall)")
+    print(f"inertia datasheet DIR, 1 worker:   {one:.3f} s per datasheet (wall), "
+          f"{one_cpu:.3f} CPU s")  # fmt: skip
     print(f"inertia datasheet DIR, {cores} workers: {every:.3f} s per datasheet (wall; "
-          f"goal <= 0.5 s on 2 cores)")  # fmt: skip
+          f"goal <= 0.5 s on 2 cores), {every_cpu:.3f} CPU s")  # fmt: skip
     if args.without_harfbuzz_subset:
         t_with, s_with, t_without, s_without = without_subsetting(pages)
         print(f"PDF with HarfBuzz subsetting:    {t_with:.3f} s, {s_with / 1024:.0f} KiB each")
