@@ -68,6 +68,95 @@ def test_one_motor_file_writes_no_index(tmp_path: Path) -> None:
     assert files_in(tmp_path) == ["hunstig-2013-test-motor.html"]
 
 
+def a_pdf_of_someone_else() -> bytes:
+    from pypdf import PdfWriter
+
+    writer = PdfWriter()
+    writer.add_blank_page(width=595, height=842)
+    writer.add_metadata({"/Creator": "a drawing program"})
+    stream = io.BytesIO()
+    writer.write(stream)
+    return stream.getvalue()
+
+
+def test_files_it_did_not_make_are_kept(tmp_path: Path) -> None:
+    """A page or PDF in OUTDIR that inertia-calc did not make is not replaced: its
+    motor is reported and skipped (the index likewise); what it made before is."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("A", "B", "C"):
+        write(motors, f"{name.lower()}.yaml", motor_text(f"Motor {name}"))
+    out = tmp_path / "out"
+    assert make_datasheets([str(motors / "b.yaml")], out, jobs=1) == 0
+    made = {name: (out / name).read_bytes() for name in files_in(out)}
+    (out / "motor-b.yaml").write_text("a note")  # not a name the datasheets take
+    theirs = {
+        "index.html": b"<h1>my own site</h1>",
+        "motor-a.pdf": a_pdf_of_someone_else(),
+    }
+    for name, data in theirs.items():
+        (out / name).write_bytes(data)
+    (out / "motor-c.html").symlink_to(out / "motor-b.html")  # a link is the user's
+    err = io.StringIO()
+    assert make_datasheets([str(motors)], out, jobs=1, stderr=err) == 2
+    kept = "exists and was not made by inertia-calc; not replaced (move it away, choose " \
+        "another -o, or give --force to replace it)"  # fmt: skip
+    assert err.getvalue().splitlines() == [
+        f"{out / 'motor-a.pdf'}: {kept}", f"{out / 'motor-c.html'}: {kept}",
+        f"{out / 'index.html'}: {kept}",
+    ]  # fmt: skip
+    for name, data in theirs.items():
+        assert (out / name).read_bytes() == data
+    assert (out / "motor-c.html").is_symlink()
+    assert not (out / "motor-a.html").exists()  # a motor is made whole or not at all
+    assert (out / "motor-b.yaml").read_text() == "a note"
+    assert {n: (out / n).read_bytes() for n in made} == made  # made again, the same
+    assert make_datasheets([str(motors)], out, jobs=1, stderr=io.StringIO(), force=True) == 0
+    assert all(batch.made_here(str(out / name)) for name in theirs)
+    assert not (out / "motor-c.html").is_symlink()
+
+
+def test_what_it_made_is_recognised(tmp_path: Path) -> None:
+    from calc.motorfile import load_motor
+    from calc.report.context import build_datasheet
+    from calc.report.render import render_html, render_pdf
+
+    html = render_html(build_datasheet(load_motor(PAPER_MOTOR)))
+    pdf = render_pdf(html)
+    cases = {
+        "ours.html": (html.encode("utf-8"), True),
+        "ours.pdf": (pdf, True),
+        "cut.pdf": (pdf[: len(pdf) // 2], False),  # no trailer, no metadata to read
+        "text.pdf": (b"not a PDF", False),
+        "other.pdf": (a_pdf_of_someone_else(), False),
+        "other.html": (html.replace("inertia-calc", "another-tool").encode("utf-8"), False),
+    }
+    for name, (data, ours) in cases.items():
+        (tmp_path / name).write_bytes(data)
+        assert batch.made_here(str(tmp_path / name)) is ours, name
+    (tmp_path / "folder.html").mkdir()
+    assert not batch.made_here(str(tmp_path / "folder.html"))
+
+
+def test_nothing_is_created_when_no_file_is_good(tmp_path: Path) -> None:
+    bad = write(tmp_path, "bad.yaml", motor_text("Bad").replace("25 um", "25 g"))
+    err = io.StringIO()
+    assert make_datasheets([str(bad), str(tmp_path / "missing.yaml")], tmp_path / "new" / "out",
+                           stderr=err) == 2  # fmt: skip
+    assert len(err.getvalue().splitlines()) == 2
+    assert not (tmp_path / "new").exists()
+    folder = tmp_path / "motors"
+    folder.mkdir()
+    write(folder, "bad.yaml", motor_text("Bad").replace("25 um", "25 g"))
+    assert make_datasheets([str(folder)], tmp_path / "out2", stderr=io.StringIO()) == 2
+    assert not (tmp_path / "out2").exists()  # no index of no datasheets either
+
+
+def test_an_outdir_under_a_file_is_refused(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match=rf"-o: '{re.escape(str(PAPER_MOTOR))}' is not a dir"):
+        make_datasheets([str(PAPER_MOTOR)], PAPER_MOTOR / "out")
+
+
 @pytest.mark.parametrize(
     ("name", "slug"),
     [
@@ -292,7 +381,7 @@ def test_help_names_every_option() -> None:
 
     result = CliRunner().invoke(app, ["datasheet", "--help"])
     assert result.exit_code == 0
-    for option in ("--output", "--format", "--jobs", "Examples:", "SOURCE_DATE_EPOCH"):
+    for option in ("--output", "--format", "--jobs", "--force", "Examples:", "SOURCE_DATE_EPOCH"):
         assert option in result.stdout
 
 

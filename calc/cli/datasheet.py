@@ -20,7 +20,9 @@ Each motor gives OUTDIR/<slug of its name>.html (self-contained: styles and plot
 inline, nothing fetched) and .pdf (A4). A directory stands for the *.yaml and *.yml \
 files directly in it. With more than one motor file, OUTDIR/index.html compares them \
 and links their datasheets. A bad file is reported and skipped; the exit code is then \
-2. Files are written atomically (temporary file, then rename). The date printed is \
+2. Files are written atomically (temporary file, then rename). A file in OUTDIR \
+is replaced only if inertia-calc made it (or with --force); OUTDIR is created only \
+when there is a datasheet to write. The date printed is \
 today's (UTC), or that of SOURCE_DATE_EPOCH: the same input then gives byte-identical \
 files. The recommended mode is the fastest one that meets the file's requirements and \
 actuator limits."""
@@ -51,12 +53,21 @@ Jobs = typer.Option(
 )
 
 
+Force = typer.Option(
+    False,
+    "--force",
+    help="Replace files in OUTDIR that inertia-calc did not make (by default such a "
+    "file is kept and its motor skipped).",
+)
+
+
 @app.command(epilog=DATASHEET_EPILOG)
 def datasheet(
     inputs: list[Path] = Inputs,
     outdir: Path = OutDir,
     formats: str = Formats,
     jobs: int | None = Jobs,
+    force: bool = Force,
 ) -> None:
     """Datasheets of motors: parameters, table-2 values, ranking, recommendation, plots."""
     from calc.report.batch import check_jobs, make_datasheets, parse_formats
@@ -64,6 +75,6 @@ def datasheet(
     wanted = parse_formats(formats)
     if jobs is not None:
         check_jobs(jobs)
-    code = make_datasheets([str(p) for p in inputs], outdir, formats=wanted, jobs=jobs)
+    code = make_datasheets([str(p) for p in inputs], outdir, formats=wanted, jobs=jobs, force=force)
     if code:
         raise typer.Exit(code)

@@ -14,6 +14,10 @@
   ``-3`` in input order; ``index`` is kept for the index.
 - Every file is written atomically: to a temporary file in OUTDIR, then renamed, so an
   interrupted run leaves no partial file.
+- A file in OUTDIR is replaced only if inertia-calc made it (an HTML page that says so
+  in its generator meta tag, a PDF whose Creator says so), or with ``force``; otherwise
+  its motor is reported and skipped. OUTDIR is created only when there is something to
+  write in it.
 - ``index.html`` compares the motors and links their datasheets; it is written when the
   inputs name more than one motor file or a directory.
 """
@@ -29,7 +33,7 @@ import signal
 import sys
 import tempfile
 import unicodedata
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from contextlib import contextmanager, nullcontext, suppress
 from dataclasses import dataclass
@@ -297,6 +301,7 @@ def make_datasheets(
     jobs: int | None = None,
     progress: bool | None = None,
     stderr: TextIO | None = None,
+    force: bool = False,
 ) -> int:
     """Make the datasheets of every motor the inputs name; the exit code.
 
@@ -313,6 +318,8 @@ def make_datasheets(
         Show a progress bar; default: when stderr is a terminal.
     stderr : text stream, optional
         Where problems and progress go; default sys.stderr.
+    force : bool, optional
+        Replace files in ``outdir`` that inertia-calc did not make.
 
     Returns
     -------
@@ -331,7 +338,7 @@ def make_datasheets(
     show_progress = err.isatty() if progress is None else progress
     date = build_date()
     workers = default_jobs() if jobs is None else check_jobs(jobs)
-    out = _output_directory(Path(outdir))
+    out = _usable_directory(Path(outdir))
     files, problems = motor_files(inputs)
     _report(problems, lambda line: print(line, file=err))
     named: list[tuple[str, str]] = []
@@ -341,7 +348,21 @@ def make_datasheets(
         except InputError as exc:
             _report(exc.problems, lambda line: print(line, file=err))
             problems.extend(exc.problems)
-    todo = plan(named, out, formats)
+    todo = []
+    for job in plan(named, out, formats):
+        kept = [] if force else _not_to_replace(path for _, path in job.outputs)
+        _report(kept, lambda line: print(line, file=err))
+        problems.extend(kept)
+        if not kept:
+            todo.append(job)
+    index = _inside(out, "index.html")
+    indexed = len(files) > 1 or any(os.path.isdir(given) for given in inputs)
+    if indexed and not force and (kept := _not_to_replace([str(index)])):
+        _report(kept, lambda line: print(line, file=err))
+        problems.extend(kept)
+        indexed = False
+    if todo:
+        _create(out)
     with _terminate_as_exit():
         outcomes = _run(todo, date, workers, show_progress, err)
     entries = []
@@ -349,7 +370,7 @@ def make_datasheets(
         problems.extend(outcome.problems)
         if outcome.entry is not None:
             entries.append(outcome.entry)
-    if len(files) > 1 or any(os.path.isdir(given) for given in inputs):
+    if indexed and todo:
         _write_index(out, entries, problems, date)
     if show_progress:
         skipped = len({p.file for p in problems})
@@ -361,16 +382,60 @@ def make_datasheets(
     return 2 if problems else 0
 
 
-def _output_directory(path: Path) -> Path:
+def _usable_directory(path: Path) -> Path:
+    """``path``, checked to be a directory this process can write in, or to be one it
+    can create (the nearest existing parent is a writable directory)."""
+    existing = path
+    while not os.path.lexists(existing) and existing.parent != existing:
+        existing = existing.parent
+    if not existing.is_dir():
+        shown = path if existing == path else existing
+        raise InputError.single(f"'{shown}' is not a directory", field="-o")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        verb = "write to" if existing == path else f"create '{path}' in"
+        raise InputError.single(f"cannot {verb} '{existing}'", field="-o")
+    return path
+
+
+def _create(path: Path) -> None:
     try:
         path.mkdir(parents=True, exist_ok=True)
-    except FileExistsError:
-        raise InputError.single(f"'{path}' is not a directory", field="-o") from None
     except OSError as exc:
         raise InputError.single(f"cannot create '{path}': {exc.strerror}", field="-o") from None
-    if not os.access(path, os.W_OK | os.X_OK):
-        raise InputError.single(f"cannot write to '{path}'", field="-o")
-    return path
+
+
+GENERATOR = b'<meta name="generator" content="inertia-calc '
+
+
+def made_here(path: str) -> bool:
+    """Whether the regular file at ``path`` is a datasheet or index of inertia-calc: an
+    HTML page with its generator meta tag near the top, or a PDF whose Creator it is."""
+    if os.path.islink(path) or not os.path.isfile(path):
+        return False
+    try:
+        if path.endswith(".html"):
+            with open(path, "rb") as stream:
+                return GENERATOR in stream.read(4096)
+        from pypdf import PdfReader
+
+        metadata = PdfReader(path).metadata
+    except Exception:  # unreadable, or not a PDF pypdf can read: not ours to replace
+        return False
+    creator = metadata.get("/Creator") if metadata else None
+    return isinstance(creator, str) and creator.startswith("inertia-calc ")
+
+
+def _not_to_replace(paths: Iterable[str]) -> list[Problem]:
+    """A problem for each path that holds something inertia-calc did not make."""
+    return [
+        Problem(
+            "exists and was not made by inertia-calc; not replaced (move it away, choose "
+            "another -o, or give --force to replace it)",
+            path,
+        )
+        for path in paths
+        if os.path.lexists(path) and not made_here(path)
+    ]
 
 
 def _run(
