@@ -9,6 +9,7 @@ import hashlib
 import os
 import types
 import typing
+import unicodedata
 from pathlib import Path
 from typing import Any
 
@@ -101,7 +102,7 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         quote = "; quote it" if isinstance(value, (int, float)) else ""
         return document.problem(path, f"must be text, not {describe(value)}{quote}")
     if kind in ("string_too_short", "string_pattern_mismatch"):
-        return document.problem(path, "must be one line of text, not empty")
+        return document.problem(path, _not_one_line(value))
     if kind == "string_too_long":
         return document.problem(path, f"is longer than {context.get('max_length')} characters")
     if kind in ("enum", "literal_error"):
@@ -136,6 +137,16 @@ def _submodel(annotation: Any) -> type[BaseModel] | None:
 def _fields_at(path: Path_) -> list[str]:
     model = _model_at(path)
     return list(model.model_fields) if model else []
+
+
+def _not_one_line(value: object) -> str:
+    """Why a text that must be one line of printable text is not."""
+    text = value if isinstance(value, str) else ""
+    if any(c in text for c in "\n\r"):
+        return "must be one line of text; it holds a line break (join the lines)"
+    if any(unicodedata.category(c) == "Cc" for c in text):
+        return "must be one line of printable text; it holds a tab or control character"
+    return "must be one line of text, not empty" if not text else "must not be blank"
 
 
 def _unknown_key(path: Path_) -> str:

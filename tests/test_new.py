@@ -82,8 +82,8 @@ def test_broken_link_in_the_way_is_not_followed(
     [
         ("***", "inertia: NAME: '***' makes no file name; name the file with -o FILE"),
         ("../..", "inertia: NAME: '../..' makes no file name; name the file with -o FILE"),
-        ("   ", "inertia: NAME: must be one line of text, not empty"),
-        ("a\nb", "inertia: NAME: must be one line of text, not empty"),
+        ("   ", "inertia: NAME: must not be blank"),
+        ("a\nb", "inertia: NAME: must be one line of text; it holds a line break (join the lines)"),
         ("x" * 201, "inertia: NAME: is longer than 200 characters"),
     ],
 )
