@@ -803,7 +803,8 @@ def render_study_table(result: Study) -> str:
         f"highest harmonic at most F = {_number(result.max_frequency)} Hz, so N harmonics at F/N;",
         f"{result.direction} direction; start-up to {q}·v̄∞ by "
         f"{CRITERION_TEXT[result.startup_criterion]};",
-        "ideal: v̄∞ of the ideal signal of the same period (table 2, an upper bound)",
+        "ideal: v̄∞ of the ideal signal of the same period (table 2), for comparison;",
+        "it bounds v̄∞ only while the motion keeps the ideal signal's mode",
     ]
     header = ["N", "κ", "v̄∞ [mm/s]", "ideal", f"p_{q}", "T·p [µs]", "ς∞", "motion observed"]
     rows: list[list[str]] = [header]
