@@ -133,6 +133,10 @@ def test_sweep_csv_and_json() -> None:
         (["modes"], "inertia modes: Missing argument 'MOTOR.yaml'"),
         (["sweep", MOTOR, "--kappa", "1:2"], "inertia: --kappa: '1:2' is not START:STOP:N"),
         (["sweep", MOTOR, "--kappa", "0:2:5"], "inertia: --kappa: '0:2:5': kappa must be positive"),
+        (
+            ["sweep", MOTOR, "--kappa", "0.1:2:100000000000"],
+            "inertia: --kappa: '0.1:2:100000000000': N is at most 100000",
+        ),
         (["mdoes", MOTOR], "No such command 'mdoes'. Did you mean 'modes'?"),
     ],
 )

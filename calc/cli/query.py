@@ -130,6 +130,11 @@ Each kappa gives a row for every mode valid at it: the stick-slip modes for \
 0 < kappa <= 1, the slip-slip modes for kappa > 1 (the data of figures 10-12)."""
 
 
+# The most kappas `inertia sweep` takes: 10^5 take about 250 MB and 5 s as CSV, 10^6
+# took 1.7 GB and 47 s, 3·10^6 as JSON 17 GB.
+MAX_SWEEP_KAPPAS = 100_000
+
+
 def parse_kappa_range(text: str) -> tuple[float, float, int]:
     """'0.1:4:200' -> (0.1, 4.0, 200)."""
     parts = text.split(":")
@@ -144,6 +149,12 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
     if not (math.isfinite(start) and math.isfinite(stop)) or count < 1:
         raise InputError.single(
             f"'{text}': START and STOP must be finite and N >= 1", field="--kappa"
+        )
+    if count > MAX_SWEEP_KAPPAS:
+        raise InputError.single(
+            f"'{text}': N is at most {MAX_SWEEP_KAPPAS} (about 250 MB and 5 s as CSV); "
+            "sweep a narrower range, or call calc.sweep from Python",
+            field="--kappa",
         )
     if min(start, stop) <= 0:
         raise InputError.single(
