@@ -249,6 +249,8 @@ def _file_dict(result: FileResult) -> dict[str, Any]:
                 "value": f.check.value,
                 "limit": f.check.limit,
                 "unit": f.check.unit,
+                "value_in_unit": f.check.value / f.check.scale,
+                "limit_in_unit": f.check.limit / f.check.scale,
                 "passed": f.check.passed,
                 "message": f.check.describe(),
             }
@@ -259,7 +261,8 @@ def _file_dict(result: FileResult) -> dict[str, Any]:
 
 
 def to_dict(results: Sequence[FileResult]) -> dict[str, Any]:
-    """The JSON of `inertia check --format json` (values and limits in SI base units)."""
+    """The JSON of `inertia check --format json`: values and limits in SI base units, and
+    again in the unit the file wrote the limit in (``unit``, ``*_in_unit``)."""
     return {
         "files": [_file_dict(r) for r in results],
         "summary": {

@@ -46,6 +46,10 @@ def test_json_holds_every_check_in_si(results: list[FileResult]) -> None:
     assert (velocity["field"], velocity["unit"], velocity["limit"]) == (
         "requirements.min_velocity", "mm/s", 0.04,
     )  # fmt: skip
+    # the same in the unit the file wrote (40 mm/s); SI / 1e-3, to rounding
+    assert velocity["limit_in_unit"] == pytest.approx(40, rel=1e-15)
+    assert velocity["value_in_unit"] == pytest.approx(velocity["value"] * 1e3, rel=1e-15)
+    assert velocity["value_in_unit"] > 40
     lines = (MOTORS / "vertical-lift.yaml").read_text().splitlines()
     assert lines[velocity["line"] - 1].strip().startswith("min_velocity:")
     assert [c["field"] for c in fail["checks"] if not c["passed"]] == [
