@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from calc.accelerations import Accelerations
 from calc.errors import InputError
-from calc.modes import Indicators, Mode, indicators, kappa_range
+from calc.modes import Indicators, Mode, indicators, input_kappa_range, kappa_range
 from calc.motor import DIRECTIONS, Direction, Motor
 from calc.ranking import Ranking, rank
 from calc.startup import CRITERIA, Criterion
@@ -163,7 +163,7 @@ def check_criterion(criterion: str, field: str = "startup_criterion") -> Criteri
 
 def check_kappa(mode: Mode, kappa: float, field: str) -> float:
     """Raise InputError unless kappa is admissible for ``mode``."""
-    admissible = kappa_range(mode)
+    admissible = input_kappa_range(mode)
     if not bool(admissible.contains(kappa)):
         family = "slip-slip" if mode.slip_slip else "stick-slip"
         raise InputError.single(

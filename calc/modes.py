@@ -102,18 +102,30 @@ class Interval(NamedTuple):
 
     def describe(self, symbol: str = "kappa") -> str:
         """The range as a user reads it: '0 < kappa <= 1'."""
+        low, high = (f"{v:g}".replace("e+", "e") for v in (self.low, self.high))
         if np.isinf(self.high):
-            return f"{symbol} > {self.low:g}"
-        return f"{self.low:g} < {symbol} {'<=' if self.high_inclusive else '<'} {self.high:g}"
+            return f"{symbol} > {low}"
+        return f"{low} < {symbol} {'<=' if self.high_inclusive else '<'} {high}"
 
 
 STICK_SLIP_KAPPA = Interval(0.0, 1.0, high_inclusive=True)
 SLIP_SLIP_KAPPA = Interval(1.0, float("inf"), high_inclusive=False)
+# The largest kappa taken from a motor file or an option. The formulas hold for any
+# kappa > 1, but in double precision p_q is exact to the period only up to kappa ~ 1e14
+# (it is then ~2.5e14 periods for the paper's motor), and from ~3e18 on it no longer
+# fits an int64; a real drive stays far below either.
+MAX_KAPPA = 1e12
+SLIP_SLIP_KAPPA_INPUT = Interval(1.0, MAX_KAPPA, high_inclusive=True)
 
 
 def kappa_range(mode: Mode) -> Interval:
     """Sections 4.1 and 4.4 of [1]: stiction holds for kappa <= 1, sliding beyond."""
     return SLIP_SLIP_KAPPA if mode.slip_slip else STICK_SLIP_KAPPA
+
+
+def input_kappa_range(mode: Mode) -> Interval:
+    """The kappa a user may give for ``mode``: :func:`kappa_range`, up to MAX_KAPPA."""
+    return SLIP_SLIP_KAPPA_INPUT if mode.slip_slip else STICK_SLIP_KAPPA
 
 
 class Indicators(NamedTuple):

@@ -27,7 +27,7 @@ from pydantic_core import PydanticCustomError, core_schema
 
 from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
 from calc.errors import describe
-from calc.modes import SLIP_SLIP_KAPPA, STICK_SLIP_KAPPA, Interval, Mode
+from calc.modes import SLIP_SLIP_KAPPA_INPUT, STICK_SLIP_KAPPA, Interval, Mode
 from calc.units import KINDS, Measured, parse_quantity
 from calc.yamlfile import YamlDocument
 
@@ -191,7 +191,12 @@ StickSlipKappa = Annotated[
 ]
 SlipSlipKappa = Annotated[
     float,
-    Number("kappa", "2.0", SLIP_SLIP_KAPPA, f"slip-slip modes need {SLIP_SLIP_KAPPA.describe()}"),
+    Number(
+        "kappa",
+        "2.0",
+        SLIP_SLIP_KAPPA_INPUT,
+        f"slip-slip modes need {SLIP_SLIP_KAPPA_INPUT.describe()}",
+    ),
 ]
 Smoothness = Annotated[float, Number("a smoothness", "1.0", POSITIVE, "must be positive")]
 Harmonics = Annotated[
@@ -319,7 +324,7 @@ class Drive(_Model):
         1.0, description="kappa of the stick-slip modes, 0 < kappa <= 1."
     )
     slip_slip_kappa: SlipSlipKappa = Field(
-        2.0, description="kappa of the slip-slip modes, kappa > 1."
+        2.0, description="kappa of the slip-slip modes, 1 < kappa <= 1e12."
     )
     signal: Signal | None = Field(
         None, description="The drive signal of `inertia simulate`; default: ideal."

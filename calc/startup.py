@@ -43,6 +43,11 @@ increasing in s and never above criterion (60)'s value (they differ by
 V∞ (1 - r^{p-1}) >= s*.
 
 Both closed forms are checked against the iterated sequences in the tests.
+
+For large kappa r comes close to 1 and r^p, 1 - r^p and ln r lose their digits when
+taken from r itself (at kappa = 10^8 p_q was one period off, at 10^16 it was 3 instead of
+2.5·10^16). They are taken from 1 - r = (a_S - a_d^-)/(a_R - a_d^-) instead, which is
+free of cancellation: ln r = log1p(-(1 - r)), r^p = exp(p ln r), 1 - r^p = -expm1(p ln r).
 """
 
 from __future__ import annotations
@@ -71,6 +76,10 @@ class ContinuousCycle(NamedTuple):
     """rho = a_R/(a_R - a_d^-), with v_min,p = rho V_{p-1} [-]."""
     peak_limit: FloatArray
     """V_inf = u/(1 - r), the steady-state peak velocity [m/s]."""
+    ratio_complement: FloatArray
+    """1 - r = (a_S - a_d^-)/(a_R - a_d^-), free of cancellation [-]."""
+    rise_ratio: FloatArray
+    """rho - r = a_S/(a_R - a_d^-), free of cancellation [-]."""
 
     @property
     def steady_mean(self) -> FloatArray:
@@ -113,7 +122,8 @@ def continuous_cycle(
     x = np.asarray(stroke, dtype=float)
     a_r = np.asarray(rod_acceleration, dtype=float)
     a_s = np.asarray(slider_acceleration, dtype=float)
-    catch_up = a_r - np.asarray(ad_minus, dtype=float)
+    ad_m = np.asarray(ad_minus, dtype=float)
+    catch_up = a_r - ad_m
     dt1 = np.sqrt(2.0 * x / a_r)  # eq. (13)
     u = a_s * dt1  # eq. (47)
     return ContinuousCycle(
@@ -121,9 +131,28 @@ def continuous_cycle(
         first_peak=u,
         ratio=(a_r - a_s) / catch_up,
         trough_ratio=a_r / catch_up,  # eq. (52)
-        # u/(1 - r) with 1 - r = (a_S - a_d^-)/(a_R - a_d^-) free of cancellation
-        peak_limit=u * catch_up / (a_s - np.asarray(ad_minus, dtype=float)),
+        peak_limit=u * catch_up / (a_s - ad_m),  # u/(1 - r)
+        ratio_complement=(a_s - ad_m) / catch_up,
+        rise_ratio=a_s / catch_up,
     )
+
+
+def _powers(cycle: ContinuousCycle, periods: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    """(r^p, 1 - r^p), to full precision also where r is close to 1 (module docstring)."""
+    p = np.asarray(periods, dtype=float)
+    r, complement = cycle.ratio, cycle.ratio_complement
+    near_one = complement < 0.5  # there r itself holds fewer digits than 1 - r
+    with np.errstate(divide="ignore", invalid="ignore", under="ignore"):
+        exponent = np.where(near_one, p * np.log1p(-np.where(near_one, complement, 0.0)), 0.0)
+        power = np.where(near_one, np.exp(exponent), r**p)
+        rest = np.where(near_one, -np.expm1(exponent), 1.0 - r**p)
+    return power, rest
+
+
+def _log_ratio(cycle: ContinuousCycle) -> FloatArray:
+    """ln r, from 1 - r (-inf where r = 0)."""
+    with np.errstate(divide="ignore"):
+        return np.asarray(np.log1p(-cycle.ratio_complement), dtype=float)
 
 
 def peak_velocities(periods: ArrayLike, cycle: ContinuousCycle) -> FloatArray:
@@ -142,8 +171,7 @@ def peak_velocities(periods: ArrayLike, cycle: ContinuousCycle) -> FloatArray:
     numpy.ndarray
         V_p [m/s].
     """
-    with np.errstate(under="ignore"):
-        peaks: FloatArray = cycle.peak_limit * (1.0 - cycle.ratio ** np.asarray(periods))
+    peaks: FloatArray = cycle.peak_limit * _powers(cycle, periods)[1]
     return peaks
 
 
@@ -223,10 +251,15 @@ def mean_velocities(
 
 def _exact_mean_curvature(cycle: ContinuousCycle) -> FloatArray:
     """(1 - r) k of the exact mean, with k = 1/((a_R - a_d^-) Delta t_1) = (rho - r)/u."""
-    return (cycle.trough_ratio - cycle.ratio) / cycle.peak_limit
+    return cycle.rise_ratio / cycle.peak_limit
 
 
-def periods_to_reach(q: ArrayLike, first_deficit: ArrayLike, ratio: ArrayLike) -> IntArray:
+def periods_to_reach(
+    q: ArrayLike,
+    first_deficit: ArrayLike,
+    ratio: ArrayLike,
+    cycle: ContinuousCycle | None = None,
+) -> IntArray:
     """First period p whose relative velocity deficit delta_1 r^(p-1) is at most 1 - q.
 
     Parameters
@@ -237,6 +270,9 @@ def periods_to_reach(q: ArrayLike, first_deficit: ArrayLike, ratio: ArrayLike) -
         delta_1 = 1 - v̄_1/v̄∞, the relative deficit of the first period.
     ratio : array_like
         Ratio r of successive deficits, 0 <= r < 1 (0: steady from the second period).
+    cycle : ContinuousCycle, optional
+        The cycle r is the ratio of; its powers are then taken from 1 - r, to full
+        precision where r is close to 1.
 
     Returns
     -------
@@ -246,14 +282,19 @@ def periods_to_reach(q: ArrayLike, first_deficit: ArrayLike, ratio: ArrayLike) -
     slack = 1.0 - np.asarray(q, dtype=float)
     d1 = np.asarray(first_deficit, dtype=float)
     r = np.asarray(ratio, dtype=float)
+
+    def power(n: FloatArray) -> FloatArray:
+        return _powers(cycle, n)[0] if cycle is not None else np.asarray(r**n, dtype=float)
+
     with np.errstate(divide="ignore", invalid="ignore", under="ignore"):
-        more = np.ceil(np.log(slack / d1) / np.log(r))
+        log_r = _log_ratio(cycle) if cycle is not None else np.log(r)
+        more = np.ceil(np.log(slack / d1) / log_r)
         # where d1 <= slack (nan in `more` only there) the first period suffices
         guess = np.where(d1 <= slack, 1.0, 1.0 + np.maximum(1.0, more))
         # The logarithms can land one period off where the criterion is met to rounding;
         # the deficit itself, evaluated at the guess and its neighbour, decides.
-        if_earlier = d1 * r ** np.maximum(guess - 2, 0) <= slack
-        if_now = d1 * r ** (guess - 1) <= slack
+        if_earlier = d1 * power(np.maximum(guess - 2, 0)) <= slack
+        if_now = d1 * power(guess - 1) <= slack
     p = np.where((guess > 1) & if_earlier, guess - 1, np.where(if_now, guess, guess + 1))
     return p.astype(np.int64)
 
@@ -287,7 +328,7 @@ def startup_periods(
     """
     r, rho = cycle.ratio, cycle.trough_ratio
     if criterion == "paper":
-        return periods_to_reach(q, (r + rho) / (1.0 + rho), r)
+        return periods_to_reach(q, (r + rho) / (1.0 + rho), r, cycle)
     u, v_peak = cycle.first_peak, cycle.peak_limit
     target = np.asarray(q, dtype=float) * cycle.steady_mean
     # Root s* of (1 - r) k s^2 + 2 r s + u = 2 q v̄∞, in the cancellation-free form.
@@ -295,7 +336,7 @@ def startup_periods(
     c = 2.0 * target - u
     with np.errstate(divide="ignore", invalid="ignore"):  # c <= 0 (p = 1) is masked below
         s_star = 2.0 * c / (2.0 * r + np.sqrt(4.0 * r**2 + 4.0 * a * np.maximum(c, 0.0)))
-        more = np.ceil(np.log1p(-s_star / v_peak) / np.log(r))
+        more = np.ceil(np.log1p(-s_star / v_peak) / _log_ratio(cycle))
         guess = np.where(c <= 0.0, 1.0, 1.0 + np.maximum(1.0, more))  # nan only where c <= 0
     reached = mean_velocities(guess, cycle, "exact") >= target
     reached_earlier = mean_velocities(np.maximum(guess - 1, 1), cycle, "exact") >= target

@@ -190,7 +190,7 @@ def test_table_output() -> None:
         (["--mode", "stepping"], "inertia simulate: Invalid value for '--mode'"),
         (
             ["--mode", "discrete-slip-slip", "--kappa", "0.5"],
-            "inertia: --kappa: 0.5 is out of range; slip-slip modes need kappa > 1",
+            "inertia: --kappa: 0.5 is out of range; slip-slip modes need 1 < kappa <= 1e12",
         ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "fourier", "--harmonics", "0"],
@@ -347,7 +347,7 @@ def test_installed_command_draws_and_prints(inertia_command: str, tmp_path) -> N
     assert bad.stdout == ""
     assert (
         bad.stderr.strip()
-        == "inertia: --kappa: 0.5 is out of range; slip-slip modes need kappa > 1"
+        == "inertia: --kappa: 0.5 is out of range; slip-slip modes need 1 < kappa <= 1e12"
     )
 
 

@@ -197,7 +197,7 @@ def test_table_header_names_every_target() -> None:
         (["--target-velocity", "5 mm/s", "--stick-kappa", "0.5"], "--stick-kappa: has no effect"),
         (
             ["--target-velocity", "5 mm/s", "--vary", "stroke", "--slip-kappa", "1"],
-            "inertia: --slip-kappa: 1 is out of range; slip-slip modes need kappa > 1",
+            "inertia: --slip-kappa: 1 is out of range; slip-slip modes need 1 < kappa <= 1e12",
         ),
         (["--target-velocity", "5 mm/s", "--vary", "mass"], "Invalid value for '--vary'"),
         (["--target-velocity", "5 mm/s", "--mode", "fast"], "Invalid value for '--mode'"),

@@ -95,3 +95,60 @@ def test_periods_to_reach_edges() -> None:
     assert periods_to_reach(0.99, 0.5, 0.5) == 7
     # arrays broadcast, and exact boundary cases land on the right side
     assert periods_to_reach([0.5, 0.75], 0.5, 0.5).tolist() == [1, 2]
+
+
+@pytest.mark.parametrize("kappa", [1e3, 1e6, 1e8, 1e10, 1e12, 1e14])
+@pytest.mark.parametrize("criterion", ["paper", "exact"])
+def test_large_kappa_start_up_to_the_period(kappa: float, criterion: str) -> None:
+    """p_q of continuous slip-slip where r is within 1e-14 of 1, against the same
+    closed forms in 60-digit decimal arithmetic; taken from r in double precision it
+    was one period off at kappa = 1e8 and 3 instead of 2.5e16 at 1e16."""
+    import math
+    from decimal import Decimal, getcontext
+
+    from calc.accelerations import characteristic_accelerations
+    from calc.modes import continuous_slip_slip
+
+    getcontext().prec = 60
+    acc = characteristic_accelerations(1.4e-3, 0.986266, 0.176, 0.16, 9.81, 0.0)
+    a_r = kappa * acc.a0_plus
+    stroke = 25e-6
+    p = int(continuous_slip_slip(stroke, a_r, acc.ad_plus, acc.ad_minus, 0.99, criterion)
+            .startup_periods)  # fmt: skip
+    ar, a_s, ad_m = (Decimal(float(v)) for v in (a_r, acc.ad_plus, acc.ad_minus))
+    r, rho = (ar - a_s) / (ar - ad_m), ar / (ar - ad_m)
+    u = a_s * (2 * Decimal(stroke) / ar).sqrt()  # the double the code is given
+    v_peak = u / (1 - r)
+    target = Decimal("0.99") * v_peak * (1 + rho) / 2
+
+    def mean(n: int) -> Decimal:  # of period n, by the criterion
+        previous = v_peak * (1 - r ** (n - 1))
+        if criterion == "paper":
+            return (v_peak * (1 - r**n) + rho * previous) / 2
+        return ((rho - r) / v_peak * previous**2 + 2 * r * previous + u) / 2
+
+    # the first n with mean(n) >= target, from a guess by logarithms checked both ways
+    deficit = 1 - Decimal("0.99")
+    guess = 1 + math.ceil((deficit * (1 + rho) / (r + rho)).ln() / r.ln())
+    expected = next(n for n in range(max(guess - 3, 1), guess + 4) if mean(n) >= target)
+    assert mean(expected - 1) < target or expected == 1
+    assert p == expected
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["modes", "--slip-kappa", "1e13"], "--slip-kappa: 1e+13 is out of range; slip-slip "
+         "modes need 1 < kappa <= 1e12"),
+        (["sweep", "--kappa", "1:1e13:5"], "--kappa: '1:1e13:5': kappa is at most 1e+12"),
+    ],
+)  # fmt: skip
+def test_kappa_beyond_exact_start_up_is_refused(args: list[str], message: str) -> None:
+    from conftest import PAPER_MOTOR
+    from typer.testing import CliRunner
+
+    from calc.cli import app
+
+    result = CliRunner().invoke(app, [args[0], str(PAPER_MOTOR), *args[1:]])
+    assert result.exit_code == 2
+    assert message in result.stderr

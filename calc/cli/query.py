@@ -156,6 +156,14 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
             "sweep a narrower range, or call calc.sweep from Python",
             field="--kappa",
         )
+    from calc.modes import MAX_KAPPA
+
+    if max(start, stop) > MAX_KAPPA:
+        raise InputError.single(
+            f"'{text}': kappa is at most {MAX_KAPPA:g} (beyond, p_q is no longer exact "
+            "in double precision)",
+            field="--kappa",
+        )
     if min(start, stop) <= 0:
         raise InputError.single(
             f"'{text}': kappa must be positive (stick-slip 0 < kappa <= 1, slip-slip kappa > 1)",
