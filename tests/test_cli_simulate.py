@@ -230,6 +230,10 @@ def test_table_output() -> None:
             "inertia: --periods: 0 is out of range",
         ),
         (
+            ["--mode", "discrete-slip-slip", "--periods", "100001"],
+            "inertia: --periods: 100001 is out of range; at most 100000 periods are simulated",
+        ),
+        (
             ["--mode", "discrete-slip-slip", "--plot", "a.jpg"],
             "inertia: --plot: 'a.jpg': the file name must end in .svg, .png or .pdf",
         ),
@@ -399,3 +403,10 @@ def test_study_json_and_a_plot_that_cannot_be_written(tmp_path) -> None:  # type
     assert result.exit_code == 2
     assert result.stdout == ""
     assert result.stderr.startswith(f"inertia: --plot: cannot write '{folder}'")
+
+
+def test_the_command_line_knows_the_simulators_period_limit() -> None:
+    from calc import simulation
+    from calc.cli import simulate
+
+    assert simulate.MAX_PERIODS == simulation.MAX_PERIODS

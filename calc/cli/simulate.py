@@ -22,6 +22,8 @@ from calc.cli.query import (
 )
 from calc.errors import InputError
 
+MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
+
 
 class ModeChoice(StrEnum):  # the values of calc.modes.Mode, without importing numpy here
     discrete_stick_slip = "discrete-stick-slip"
@@ -142,7 +144,9 @@ def simulate(
         None, "--amplitude", metavar="LENGTH", help="two-sine: A_1, e.g. 10um."
     ),
     periods: int | None = typer.Option(
-        None, "--periods", help="Periods to show (default: until converged, at least 3)."
+        None,
+        "--periods",
+        help=f"Periods to show, at most {MAX_PERIODS} (default: until converged, at least 3).",
     ),
     samples: int = typer.Option(200, "--samples", help="Samples per period of --format csv."),
     q: float = Q,
@@ -164,6 +168,11 @@ def simulate(
         check_kappa(chosen, kappa, "--kappa")
     _check_count(harmonics, "--harmonics", 1, "the Fourier series needs at least 1 harmonic")
     _check_count(periods, "--periods", 1, "at least 1 period")
+    if periods is not None and periods > MAX_PERIODS:
+        raise InputError.single(
+            f"{periods} is out of range; at most {MAX_PERIODS} periods are simulated",
+            field="--periods",
+        )
     _check_count(samples, "--samples", 2, "at least 2 samples per period")
     if ratio is not None and not (math.isfinite(ratio) and ratio > 0.0):
         raise InputError.single(f"{ratio:g} is out of range: must be positive", field="--ratio")
