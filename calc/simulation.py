@@ -48,7 +48,7 @@ import bisect
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -58,9 +58,6 @@ from calc.modes import Mode
 from calc.signals import JUMP_TOLERANCE, DriveSignal, pullback_signal
 from calc.startup import Criterion
 from calc.trajectory import Trajectory
-
-if TYPE_CHECKING:
-    from calc.motor import Direction, Motor
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -950,19 +947,6 @@ def simulate(
         chunk *= 2
     assert result is not None
     return result
-
-
-def simulate_motor(
-    motor: Motor,
-    signal: DriveSignal,
-    direction: Direction = "positive",
-    *,
-    q: float = 0.99,
-    periods: int | None = None,
-) -> Simulation:
-    """:func:`simulate` with the characteristic accelerations of a validated motor in the
-    frame of travel (negative: the mirror image, gamma -> -gamma)."""
-    return simulate(signal, motor.accelerations(direction), q=q, periods=periods)
 
 
 def discrete_dwell(

@@ -89,10 +89,6 @@ class Measured(float):
         """As written in the file: '25 um'."""
         return f"{self.number} {self.unit}"
 
-    def in_own_unit(self, si_value: float) -> float:
-        """Express an SI value of the same kind in this quantity's unit."""
-        return si_value / self.scale
-
 
 @functools.cache
 def registry() -> pint.UnitRegistry[Any]:

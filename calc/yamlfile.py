@@ -316,9 +316,3 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
         reason = getattr(exc, "reason", None) or message
         return Problem(f"invalid YAML: {reason}", shown, line, column)
     return Problem(f"invalid YAML: {message}", shown)
-
-
-def read_document(path: str | os.PathLike[str], shown: str | None = None) -> YamlDocument:
-    """Read and parse a motor file; ``shown`` is the name used in messages."""
-    shown = str(path) if shown is None else shown
-    return parse_document(decode(read_bytes(Path(path), shown), shown), shown)

@@ -13,7 +13,7 @@ from conftest import DATA, MOTORS, ROOT
 
 from calc.schema import DRAFT_07, REGENERATE, STORED, motor_schema, schema_text, to_draft7
 from calc.starter import starter_text
-from calc.yamlfile import read_document
+from calc.yamlfile import YamlDocument, decode, parse_document, read_bytes
 
 SCHEMA_FILE = ROOT / STORED
 MODELINE = "# yaml-language-server: $schema="
@@ -24,6 +24,10 @@ def validator() -> jsonschema.Draft7Validator:
     schema = motor_schema()
     jsonschema.Draft7Validator.check_schema(schema)
     return jsonschema.Draft7Validator(schema, format_checker=jsonschema.FormatChecker())
+
+
+def read_document(path: Path) -> YamlDocument:
+    return parse_document(decode(read_bytes(path, str(path)), str(path)), str(path))
 
 
 def _errors(validator: jsonschema.Draft7Validator, path: Path) -> list[str]:

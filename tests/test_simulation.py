@@ -30,7 +30,6 @@ from calc.simulation import (
     discrete_dwell,
     periodic_motion,
     simulate,
-    simulate_motor,
 )
 from calc.startup import continuous_cycle, mean_velocities, velocity_sequences
 from calc.trajectory import ideal_trajectory
@@ -455,8 +454,8 @@ def test_a_discrete_dwell_cut_short_leaves_the_slider_moving() -> None:
 def test_negative_direction_is_the_mirror_image(paper_motor) -> None:  # type: ignore[no-untyped-def]
     tilted = paper_motor.replace(orientation="20 deg")
     signal = ideal_signal(Mode.CONTINUOUS_STICK_SLIP, 25e-6, 60.0, 50.0, -100.0)
-    up = simulate_motor(tilted, signal, "positive")
-    down = simulate_motor(tilted, signal, "negative")
+    up = simulate(signal, tilted.accelerations("positive"))
+    down = simulate(signal, tilted.accelerations("negative"))
     mirrored = simulate(signal, tilted.replace(orientation="-20 deg").accelerations())
     assert down.velocity == pytest.approx(mirrored.velocity, rel=1e-12)
     assert down.velocity > up.velocity > 0  # downhill is faster, in the frame of travel

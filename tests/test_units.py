@@ -77,7 +77,7 @@ def test_measured_is_a_float_that_remembers_its_unit() -> None:
     value = parse_quantity("30 mm/s", "velocity")
     assert isinstance(value, float)
     assert value * 2 == 0.06
-    assert value.in_own_unit(0.045) == pytest.approx(45.0)
+    assert (value.unit, value.scale) == ("mm/s", pytest.approx(1e-3))
     clone = __import__("pickle").loads(__import__("pickle").dumps(value))
     assert isinstance(clone, Measured)
     assert clone.unit == "mm/s"
