@@ -433,11 +433,14 @@ class Motor(_Model):
         )  # fmt: skip
 
     def replace(self, **changes: Any) -> Motor:
-        """A validated copy with some fields changed (quantities as text or Measured).
+        """A validated copy with some fields changed (quantities as text or Measured);
+        :class:`~calc.errors.InputError` for a change that is not valid.
 
         The copy keeps the source of the original: it describes the same file.
         """
-        copy = Motor.model_validate({**dict(self), **changes})
+        from calc.motorfile import validated_variant
+
+        copy = validated_variant({**dict(self), **changes})
         copy._source = self._source
         return copy
 

@@ -76,6 +76,17 @@ def _validated(document: YamlDocument, data: bytes) -> Motor:
     return motor
 
 
+def validated_variant(data: dict[str, Any]) -> Motor:
+    """A motor from fields given in Python (:meth:`Motor.replace`); an InputError that
+    names the fields, with the messages of a motor file but no place in one."""
+    try:
+        return Motor.model_validate(data)
+    except ValidationError as exc:
+        document = YamlDocument(data, "")
+        problems = [_problem(error, document) for error in exc.errors()]
+        raise InputError([Problem(p.message, field=p.field) for p in problems]) from None
+
+
 def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     path: Path_ = tuple(error["loc"])
     context = error.get("ctx") or {}

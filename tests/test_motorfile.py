@@ -104,8 +104,13 @@ def test_python_api_checks_physics_too() -> None:
 
 def test_replace_revalidates(paper_motor: Motor) -> None:
     assert paper_motor.replace(stroke="50 um").stroke == 5e-5
-    with pytest.raises(ValueError, match="a length"):
-        paper_motor.replace(stroke="50 g")
+    with pytest.raises(InputError) as caught:
+        paper_motor.replace(stroke="50 g", colour="red")
+    assert [str(p) for p in caught.value.problems] == [
+        "stroke: '50 g' is a mass; expected a length such as '25 um'",
+        "colour: unknown key; expected one of: name, description, rod_mass, slider_mass, "
+        "stroke, contact_force, friction, orientation, gravity, drive, actuator, requirements",
+    ]  # the fields, as in a motor file, but no place in one
 
 
 def test_non_utf8(tmp_path: Path) -> None:
