@@ -54,7 +54,7 @@ from calc.sizing import (
 from calc.startup import Criterion
 from calc.tables import CRITERION_TEXT
 from calc.templating import significant
-from calc.units import Measured
+from calc.units import Measured, pretty_unit
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 
@@ -749,7 +749,7 @@ def _value_title(sizing: Sizing) -> str:
     if sizing.vary == "kappa":
         return "κ"
     symbol = {"stroke": "x_R,max", "contact_force": "F_M", "slider_mass": "m_S"}[sizing.vary]
-    return f"{symbol} [{getattr(sizing.motor, sizing.vary).unit}]"
+    return f"{symbol} [{pretty_unit(getattr(sizing.motor, sizing.vary).unit)}]"
 
 
 def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:

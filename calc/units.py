@@ -260,3 +260,20 @@ def _unit_facts(unit_text: str, value: str, hint: str) -> UnitFacts:
     except Exception as exc:  # pint raises many types for text it cannot read
         detail = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise ValueError(f"'{value}': unknown unit '{unit_text}' ({detail}); {hint}") from None
+
+
+_SUPERSCRIPTS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def pretty_unit(unit: str) -> str:
+    """A unit as typeset: 'um' -> 'µm', 'm/s^2' -> 'm/s²', 'deg' -> '°', 'g*cm' -> 'g·cm'.
+
+    Examples
+    --------
+    >>> pretty_unit("um"), pretty_unit("m/s^2"), pretty_unit("m/s**2"), pretty_unit("deg")
+    ('µm', 'm/s²', 'm/s²', '°')
+    """
+    text = re.sub(r"(\*\*|\^)\(?(-?\d+)\)?", lambda m: m.group(2).translate(_SUPERSCRIPTS), unit)
+    text = re.sub(r"\bu(?=[a-zA-Z]+\b)", "µ", text)
+    text = re.sub(r"\s*\*\s*", "·", text)
+    return "°" if text.strip() in ("deg", "degree", "degrees") else text

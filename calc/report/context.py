@@ -20,7 +20,6 @@ from __future__ import annotations
 import datetime as dt
 import math
 import os
-import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -36,7 +35,7 @@ from calc.ranking import RankBy
 from calc.report.plots import Plot, kappa_plot, motion_plot
 from calc.requirements import Check, Verdict, check_requirements
 from calc.trajectory import Trajectory, ideal_trajectory
-from calc.units import Measured
+from calc.units import Measured, pretty_unit
 
 Format = Literal["sig", "trim", "count"]
 MOTION_PERIODS_MAX = 40  # periods of the fastest mode in figures 6-9
@@ -265,22 +264,6 @@ def build_date(environ: dict[str, str] | None = None) -> dt.date:
 
 
 # --- units as the datasheet shows them ------------------------------------------------
-
-_SUPERSCRIPTS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
-
-
-def pretty_unit(unit: str) -> str:
-    """A unit as typeset: 'um' -> 'µm', 'm/s^2' -> 'm/s²', 'deg' -> '°', 'g*cm' -> 'g·cm'.
-
-    Examples
-    --------
-    >>> pretty_unit("um"), pretty_unit("m/s^2"), pretty_unit("m/s**2"), pretty_unit("deg")
-    ('µm', 'm/s²', 'm/s²', '°')
-    """
-    text = re.sub(r"(\*\*|\^)\(?(-?\d+)\)?", lambda m: m.group(2).translate(_SUPERSCRIPTS), unit)
-    text = re.sub(r"\bu(?=[a-zA-Z]+\b)", "µ", text)
-    text = re.sub(r"\s*\*\s*", "·", text)
-    return "°" if text.strip() in ("deg", "degree", "degrees") else text
 
 
 def _written(value: Measured) -> str:
