@@ -148,10 +148,24 @@ class Number:
         accepted = (int,) if self.integer else (int, float)
         if isinstance(value, bool) or not isinstance(value, accepted):
             kind = "a whole number" if self.integer else "a plain number"
-            raise _fail(f"{self.noun} is {kind} such as {self.example}, not {describe(value)}")
+            hint = "; write it without quotes" if _quoted_number(value) else ""
+            raise _fail(
+                f"{self.noun} is {kind} such as {self.example}, not {describe(value)}{hint}"
+            )
         if not bool(self.admissible.contains(float(value))):
             raise _fail(f"{value:g} is out of range: {self.rule}")
         return value if self.integer else float(value)
+
+
+def _quoted_number(value: object) -> bool:
+    """Whether ``value`` is text that reads as a number: '0.16' where 0.16 was meant."""
+    if not isinstance(value, str):
+        return False
+    try:
+        float(value)
+    except ValueError:
+        return False
+    return True
 
 
 POSITIVE = Interval(0.0, math.inf, high_inclusive=False)
