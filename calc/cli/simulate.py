@@ -4,6 +4,7 @@ limit (calc.study)."""
 
 from __future__ import annotations
 
+import io
 import math
 from enum import StrEnum
 from pathlib import Path
@@ -47,7 +48,10 @@ class SimulateFormat(StrEnum):
 
 PLOT_FORMATS = (".svg", ".png", ".pdf")
 PlotOption = typer.Option(
-    None, "--plot", metavar="FILE.svg|png|pdf", help="Also draw the result into this file."
+    None,
+    "--plot",
+    metavar="FILE.svg|png|pdf",
+    help="Also draw the result into this file (replaced whole if it exists).",
 )
 FormatOption = typer.Option(SimulateFormat.table, "--format", help="Output format.")
 ModeOption = typer.Option(
@@ -115,8 +119,14 @@ def _check_plot(plot: Path | None) -> None:
 
 
 def _save(figure: Any, plot: Path) -> None:
+    """Draw into memory, then write the file atomically: it is replaced whole or not at
+    all."""
+    from calc.report.batch import write_atomic
+
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format=plot.suffix.lower().lstrip("."))
     try:
-        figure.savefig(plot)
+        write_atomic(plot, buffer.getvalue())
     except OSError as exc:
         raise InputError.single(f"cannot write '{plot}': {exc.strerror}", field="--plot") from None
 
