@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import PAPER_MOTOR
+from conftest import MOTORS, PAPER_MOTOR
 from test_datasheet_motors import INCLINED, motor_text, write
 
 from calc.errors import InputError
@@ -411,6 +411,26 @@ def test_the_command_in_process(tmp_path: Path) -> None:
     assert files_in(tmp_path) == ["hunstig-2013-test-motor.html"]
     bad = write(tmp_path, "bad.yaml", "name: x\n")
     assert CliRunner().invoke(app, ["datasheet", str(bad), "-o", str(tmp_path)]).exit_code == 2
+
+
+@pytest.mark.parametrize("outdir", [None, ".", "", "./", "sub/.."])
+def test_the_current_directory_by_default_or_named(
+    outdir: str | None, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """OUTDIR defaults to the current directory, and any name of it will do."""
+    from typer.testing import CliRunner
+
+    from calc.cli import app
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "sub").mkdir()
+    named = [] if outdir is None else ["-o", outdir]
+    args = ["datasheet", str(PAPER_MOTOR), str(MOTORS / "focus-drive.yaml"), *named]
+    result = CliRunner().invoke(app, [*args, "--format", "html", "-j", "1"])
+    assert result.exit_code == 0, result.output
+    assert files_in(tmp_path) == [
+        "hunstig-2013-test-motor.html", "inclined-lens-focus-drive.html", "index.html", "sub",
+    ]  # fmt: skip
 
 
 def test_the_garbage_collector_is_set_back() -> None:

@@ -177,7 +177,7 @@ def plan(named: Sequence[tuple[str, str]], outdir: Path, formats: Sequence[str])
 def _inside(outdir: Path, name: str) -> Path:
     """``outdir / name``, checked to be a file directly in ``outdir``."""
     path = outdir / name
-    if os.path.dirname(os.path.normpath(path)) != os.path.normpath(outdir):
+    if (os.path.dirname(os.path.normpath(path)) or ".") != os.path.normpath(outdir):
         raise AssertionError(f"output name {name!r} leaves the output directory")  # a bug
     return path
 
