@@ -81,10 +81,11 @@ def a_pdf_of_someone_else() -> bytes:
 
 def test_files_it_did_not_make_are_kept(tmp_path: Path) -> None:
     """A page or PDF in OUTDIR that inertia-calc did not make is not replaced: its
-    motor is reported and skipped (the index likewise); what it made before is."""
+    motor is reported and skipped (the index likewise); what it made before is. A
+    directory in the way is reported even with --force."""
     motors = tmp_path / "motors"
     motors.mkdir()
-    for name in ("A", "B", "C"):
+    for name in ("A", "B", "C", "D"):
         write(motors, f"{name.lower()}.yaml", motor_text(f"Motor {name}"))
     out = tmp_path / "out"
     assert make_datasheets([str(motors / "b.yaml")], out, jobs=1) == 0
@@ -93,27 +94,50 @@ def test_files_it_did_not_make_are_kept(tmp_path: Path) -> None:
     theirs = {
         "index.html": b"<h1>my own site</h1>",
         "motor-a.pdf": a_pdf_of_someone_else(),
+        "motor-b.pdf": b"x\n",  # not a PDF
     }
     for name, data in theirs.items():
         (out / name).write_bytes(data)
     (out / "motor-c.html").symlink_to(out / "motor-b.html")  # a link is the user's
+    (out / "motor-d.pdf").mkdir()
+    (out / "motor-d.pdf" / "kept.txt").write_text("mine")
     err = io.StringIO()
     assert make_datasheets([str(motors)], out, jobs=1, stderr=err) == 2
     kept = "exists and was not made by inertia-calc; not replaced (move it away, choose " \
         "another -o, or give --force to replace it)"  # fmt: skip
+    folder = "is a directory; move it away or choose another -o"
     assert err.getvalue().splitlines() == [
-        f"{out / 'motor-a.pdf'}: {kept}", f"{out / 'motor-c.html'}: {kept}",
+        f"{motors / 'a.yaml'}: '{out / 'motor-a.pdf'}' {kept}",
+        f"{motors / 'b.yaml'}: '{out / 'motor-b.pdf'}' {kept}",
+        f"{motors / 'c.yaml'}: '{out / 'motor-c.html'}' {kept}",
+        f"{motors / 'd.yaml'}: '{out / 'motor-d.pdf'}' {folder}",
         f"{out / 'index.html'}: {kept}",
     ]  # fmt: skip
     for name, data in theirs.items():
         assert (out / name).read_bytes() == data
     assert (out / "motor-c.html").is_symlink()
     assert not (out / "motor-a.html").exists()  # a motor is made whole or not at all
+    assert not (out / "motor-d.html").exists()
     assert (out / "motor-b.yaml").read_text() == "a note"
-    assert {n: (out / n).read_bytes() for n in made} == made  # made again, the same
-    assert make_datasheets([str(motors)], out, jobs=1, stderr=io.StringIO(), force=True) == 0
+    assert (out / "motor-b.html").read_bytes() == made["motor-b.html"]  # not made again
+    err = io.StringIO()
+    assert make_datasheets([str(motors)], out, jobs=1, stderr=err, force=True) == 2
+    assert err.getvalue().splitlines() == [f"{motors / 'd.yaml'}: '{out / 'motor-d.pdf'}' {folder}"]
     assert all(batch.made_here(str(out / name)) for name in theirs)
     assert not (out / "motor-c.html").is_symlink()
+    assert (out / "motor-d.pdf" / "kept.txt").read_text() == "mine"
+
+
+def test_a_file_in_the_way_is_one_line(inertia_command: str, tmp_path: Path) -> None:
+    """pypdf logs what is wrong with a file that is not a PDF; none of it is printed."""
+    (tmp_path / "hunstig-2013-test-motor.pdf").write_bytes(b"x\n")
+    done = run(inertia_command, str(PAPER_MOTOR), "-o", str(tmp_path))
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr.splitlines() == [
+        f"{PAPER_MOTOR}: '{tmp_path / 'hunstig-2013-test-motor.pdf'}' exists and was not made "
+        "by inertia-calc; not replaced (move it away, choose another -o, or give --force to "
+        "replace it)"
+    ]
 
 
 def test_what_it_made_is_recognised(tmp_path: Path) -> None:

@@ -350,14 +350,14 @@ def make_datasheets(
             problems.extend(exc.problems)
     todo = []
     for job in plan(named, out, formats):
-        kept = [] if force else _not_to_replace(path for _, path in job.outputs)
+        kept = _in_the_way((path for _, path in job.outputs), force, job.file)
         _report(kept, lambda line: print(line, file=err))
         problems.extend(kept)
         if not kept:
             todo.append(job)
     index = _inside(out, "index.html")
     indexed = len(files) > 1 or any(os.path.isdir(given) for given in inputs)
-    if indexed and not force and (kept := _not_to_replace([str(index)])):
+    if indexed and (kept := _in_the_way([str(index)], force)):
         _report(kept, lambda line: print(line, file=err))
         problems.extend(kept)
         indexed = False
@@ -416,26 +416,48 @@ def made_here(path: str) -> bool:
         if path.endswith(".html"):
             with open(path, "rb") as stream:
                 return GENERATOR in stream.read(4096)
-        from pypdf import PdfReader
-
-        metadata = PdfReader(path).metadata
+        metadata = _pdf_metadata(path)
     except Exception:  # unreadable, or not a PDF pypdf can read: not ours to replace
         return False
     creator = metadata.get("/Creator") if metadata else None
     return isinstance(creator, str) and creator.startswith("inertia-calc ")
 
 
-def _not_to_replace(paths: Iterable[str]) -> list[Problem]:
-    """A problem for each path that holds something inertia-calc did not make."""
-    return [
-        Problem(
-            "exists and was not made by inertia-calc; not replaced (move it away, choose "
-            "another -o, or give --force to replace it)",
-            path,
-        )
-        for path in paths
-        if os.path.lexists(path) and not made_here(path)
-    ]
+def _pdf_metadata(path: str) -> Any:
+    """The document information of a PDF, read by pypdf without a word on stderr (it
+    logs what it finds wrong with a file that is not a good PDF)."""
+    import logging
+    import warnings
+
+    from pypdf import PdfReader
+
+    pypdf_log = logging.getLogger("pypdf")
+    level = pypdf_log.level
+    pypdf_log.setLevel(logging.CRITICAL)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return PdfReader(path).metadata
+    finally:
+        pypdf_log.setLevel(level)
+
+
+def _in_the_way(paths: Iterable[str], force: bool, owner: str | None = None) -> list[Problem]:
+    """A problem for each path where a file cannot go: a directory, or (unless ``force``)
+    anything inertia-calc did not make; reported for ``owner``, the motor file, if given."""
+    problems = []
+    for path in paths:
+        if os.path.isdir(path) and not os.path.islink(path):
+            reason = "is a directory; move it away or choose another -o"
+        elif force or not os.path.lexists(path) or made_here(path):
+            continue
+        else:
+            reason = (
+                "exists and was not made by inertia-calc; not replaced (move it away, choose "
+                "another -o, or give --force to replace it)"
+            )
+        problems.append(Problem(f"'{path}' {reason}", owner) if owner else Problem(reason, path))
+    return problems
 
 
 def _run(
