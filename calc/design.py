@@ -34,7 +34,7 @@ from calc.evaluation import (
     evaluate,
     motor_summary,
 )
-from calc.modes import Mode
+from calc.modes import MAX_KAPPA, Mode, short_number
 from calc.motor import Direction, Motor
 from calc.sizing import (
     VARIES,
@@ -380,10 +380,16 @@ class _Context:
         words = _Words(self, mode, sizing.domain)
         result = figures = None
         point = sizing.evaluation_point
-        if point is not None and math.isfinite(point):
+        beyond = self.vary == "kappa" and point is not None and point > MAX_KAPPA
+        if point is not None and math.isfinite(point) and not beyond:
             motor, result = self.evaluate(mode, point, self.vary)
             figures = _figures(mode, motor, result, self.direction)
         reason = None if sizing.feasible else words.reason(sizing)
+        if beyond and reason is None:
+            reason = (
+                f"the targets need kappa >= {point:.4g}".replace("e+", "e")
+                + f", beyond the largest kappa this tool takes ({short_number(MAX_KAPPA)})"
+            )
         statement = reason if reason is not None else words.statement(sizing, result)
         limits = self.limits(mode, words, sizing)
         return ModeAnswer(mode, sizing, result, figures, limits, reason, statement)

@@ -20,7 +20,14 @@ from numpy.typing import ArrayLike, NDArray
 
 from calc.accelerations import Accelerations
 from calc.errors import InputError
-from calc.modes import Indicators, Mode, indicators, input_kappa_range, kappa_range
+from calc.modes import (
+    Indicators,
+    Mode,
+    indicators,
+    input_kappa_range,
+    kappa_range,
+    short_number,
+)
 from calc.motor import DIRECTIONS, Direction, Motor
 from calc.ranking import Ranking, rank
 from calc.startup import CRITERIA, Criterion
@@ -167,7 +174,7 @@ def check_kappa(mode: Mode, kappa: float, field: str) -> float:
     if not bool(admissible.contains(kappa)):
         family = "slip-slip" if mode.slip_slip else "stick-slip"
         raise InputError.single(
-            f"{kappa:g} is out of range; {family} modes need {admissible.describe()}",
+            f"{short_number(kappa)} is out of range; {family} modes need {admissible.describe()}",
             field=field,
         )
     return float(kappa)

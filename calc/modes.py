@@ -86,6 +86,11 @@ EQUATIONS = {
 }  # fmt: skip
 
 
+def short_number(value: float) -> str:
+    """A number as in a message: '%g', with 1e12 rather than 1e+12."""
+    return f"{value:g}".replace("e+", "e")
+
+
 class Interval(NamedTuple):
     """An interval low < x (<=) high: the admissible kappa = a_R / a_0^+ of a mode."""
 
@@ -102,7 +107,7 @@ class Interval(NamedTuple):
 
     def describe(self, symbol: str = "kappa") -> str:
         """The range as a user reads it: '0 < kappa <= 1'."""
-        low, high = (f"{v:g}".replace("e+", "e") for v in (self.low, self.high))
+        low, high = short_number(self.low), short_number(self.high)
         if np.isinf(self.high):
             return f"{symbol} > {low}"
         return f"{low} < {symbol} {'<=' if self.high_inclusive else '<'} {high}"

@@ -251,3 +251,19 @@ def test_installed_command(inertia_command: str) -> None:
         "inertia: --target-velocity: 'fast' does not start with a number; expected a "
         "velocity such as '30 mm/s'\n"
     )
+
+
+def test_a_kappa_beyond_the_largest_taken_is_an_answer_not_an_error() -> None:
+    """50 km/s needs kappa = 1.6e12 in continuous slip-slip: above MAX_KAPPA, so it is
+    said, not evaluated (where the motor file or --slip-kappa could not take it)."""
+    result = CliRunner().invoke(
+        app, ["size", str(PAPER_MOTOR), "--target-velocity", "50000 m/s",
+              "--mode", "continuous-slip-slip", "--format", "json"],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    (answer,) = json.loads(result.stdout)["modes"]
+    assert answer["value"] == pytest.approx(1.613e12, rel=1e-3)
+    assert answer["indicators"] is None
+    assert answer["reason"] == (
+        "the targets need kappa >= 1.613e12, beyond the largest kappa this tool takes (1e12)"
+    )

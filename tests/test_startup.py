@@ -138,9 +138,9 @@ def test_large_kappa_start_up_to_the_period(kappa: float, criterion: str) -> Non
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["modes", "--slip-kappa", "1e13"], "--slip-kappa: 1e+13 is out of range; slip-slip "
+        (["modes", "--slip-kappa", "1e13"], "--slip-kappa: 1e13 is out of range; slip-slip "
          "modes need 1 < kappa <= 1e12"),
-        (["sweep", "--kappa", "1:1e13:5"], "--kappa: '1:1e13:5': kappa is at most 1e+12"),
+        (["sweep", "--kappa", "1:1e13:5"], "--kappa: '1:1e13:5': kappa is at most 1e12"),
     ],
 )  # fmt: skip
 def test_kappa_beyond_exact_start_up_is_refused(args: list[str], message: str) -> None:

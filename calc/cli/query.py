@@ -47,7 +47,7 @@ StickKappa = typer.Option(
     None, "--stick-kappa", help="kappa of the stick-slip modes, 0 < K <= 1 (default: the file's)."
 )
 SlipKappa = typer.Option(
-    None, "--slip-kappa", help="kappa of the slip-slip modes, K > 1 (default: the file's)."
+    None, "--slip-kappa", help="kappa of the slip-slip modes, 1 < K <= 1e12 (default: the file's)."
 )
 Q = typer.Option(0.99, "--q", help="Start-up threshold: p_q is the first period reaching q·v̄∞.")
 DirectionOption = typer.Option(
@@ -156,12 +156,12 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
             "sweep a narrower range, or call calc.sweep from Python",
             field="--kappa",
         )
-    from calc.modes import MAX_KAPPA
+    from calc.modes import MAX_KAPPA, short_number
 
     if max(start, stop) > MAX_KAPPA:
         raise InputError.single(
-            f"'{text}': kappa is at most {MAX_KAPPA:g} (beyond, p_q is no longer exact "
-            "in double precision)",
+            f"'{text}': kappa is at most {short_number(MAX_KAPPA)} (far beyond, p_q is no "
+            "longer exact in double precision)",
             field="--kappa",
         )
     if min(start, stop) <= 0:
