@@ -304,29 +304,73 @@ def test_markers_are_drawn_as_one_path_per_run(written: bytes) -> None:
     assert sorted(drawn) == expected
 
 
+def two_marks(
+    between: str = "",
+    *,
+    second: str = 'x="20"',
+    use: str = 'fill="#000"',
+    marker: str = 'stroke="#000"',
+    wrap: str = "",
+) -> str:
+    """An SVG of two <use> of one marker (a 2.5 long stroke), ``between`` them."""
+    marks = (f'<use xlink:href="#m" x="1" y="2" {use}/>{between}'
+             f'<use xlink:href="#m" {second} y="2" {use}/>')  # fmt: skip
+    return plots.lean_svg((
+        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink">'
+        f'<defs><path id="m" d="M 0 0 L -2.5 0.5" {marker}/></defs>'
+        + (f"<g {wrap}>{marks}</g>" if wrap else marks) + "</svg>"
+    ).encode()).decode()  # fmt: skip
+
+
+MERGED = '<path d="M 1 2 L -1.5 2.5 M 20 2 L 17.5 2.5" fill="#000" stroke="#000"'
+FIRST, SECOND = (
+    '<path d="M 1 2 L -1.5 2.5" fill="#000" stroke="#000"',
+    '<path d="M 20 2 L 17.5 2.5"',
+)
+
+
 @pytest.mark.parametrize(
     ("between", "merged"),
     [
         ("", True),
-        ('<text x="0" y="9">1</text>', True),  # a tick label between two ticks
+        ('<text x="9" y="30" font-size="5px">1</text>', True),  # a tick label, set off
+        ('<text x="9" y="30" font-size="5px" transform="rotate(-0 9 30)">1</text>', True),
+        ('<text x="12" y="6" font-size="5px">10</text>', False),  # over the second mark
+        ('<text x="9" y="30">1</text>', False),  # no font size: no telling where it is
+        ('<text x="9" y="30" font-size="5px" transform="rotate(90 9 30)">1</text>', False),
         ('<path d="M 0 0 L 9 9"/>', False),  # a line drawn over the first mark
         ('<g clip-path="url(#c)"/>', False),
     ],
 )
-def test_a_run_of_marks_is_broken_by_anything_but_text(between: str, merged: bool) -> None:
-    use = '<use xlink:href="#m" x="{x}" y="2" fill="#000"/>'
-    svg = (
-        '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink">'
-        '<defs><path id="m" d="M 0 0 L -2.5 0.5" stroke="#000"/></defs>'
-        f"{use.format(x=1)}{between}{use.format(x=-3.25)}</svg>"
-    ).encode()
-    lean = plots.lean_svg(svg).decode()
+def test_a_run_of_marks_ends_where_the_drawing_could_change(between: str, merged: bool) -> None:
+    lean = two_marks(between)
     assert "<use" not in lean
     if merged:
-        assert '<path d="M 1 2 L -1.5 2.5 M -3.25 2 L -5.75 2.5" fill="#000" stroke="#000"' in lean
+        assert MERGED in lean
     else:
-        assert '<path d="M 1 2 L -1.5 2.5" fill="#000" stroke="#000"' in lean
-        assert '<path d="M -3.25 2 L -5.75 2.5" fill="#000" stroke="#000"' in lean
+        assert FIRST in lean
+        assert SECOND in lean
+
+
+@pytest.mark.parametrize(
+    "case",
+    [
+        {"second": 'x="3"'},  # the two marks overlap: paint order and fill rule would tell
+        {"wrap": 'fill-rule="evenodd"'},  # inherited: an overlap would be a hole
+        {"wrap": 'fill-opacity="0.5"'},
+        {"between": "<style>use {fill: red}</style>"},  # a stylesheet that stays
+    ],
+)
+def test_marks_are_not_merged_where_they_could_draw_otherwise(case: dict[str, str]) -> None:
+    lean = two_marks(**case)
+    assert MERGED.split(" fill=")[0] not in lean
+
+
+def test_the_markers_attributes_win_over_the_uses() -> None:
+    """A marker's own attributes override those it inherits from the <use>."""
+    lean = two_marks(use='fill="#000" stroke="#f00" stroke-width="0.5"')
+    assert '<path d="M 1 2 L -1.5 2.5 M 20 2 L 17.5 2.5" fill="#000" stroke="#000" ' \
+        'stroke-width="0.5"' in lean  # fmt: skip
 
 
 @pytest.mark.parametrize(
@@ -339,6 +383,8 @@ def test_a_run_of_marks_is_broken_by_anything_but_text(between: str, merged: boo
         ('d="M 0 0 L 1 1"', 'x="1" stroke-dasharray="1,1"'),
         ('d="M 0 0 L 1 1"', 'x="1" transform="rotate(9)"'),
         ('d="M 0 0 L 1 1"', 'x="1mm"'),
+        ('d="M 0 0 L 1 1"', 'x="nan"'),
+        ('d="M 0 0 L 1 1"', 'x="1_0"'),
     ],
 )
 def test_a_marker_of_another_form_stays_a_use(marker: str, use: str) -> None:

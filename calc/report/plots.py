@@ -254,12 +254,27 @@ def _styles_as_attributes(root: Any, svg_ns: str) -> None:
 
 
 # What a <use> of a marker may carry to be merged with others: x, y and attributes that
-# are inherited by the marker and paint it opaquely (no transform, clip, opacity, dash).
+# are inherited by the marker and paint it opaquely (no transform, clip, opacity, dash,
+# fill rule).
 _MERGEABLE = frozenset(
     {"x", "y", "fill", "stroke", "stroke-width", "stroke-linejoin", "stroke-linecap",
      "stroke-miterlimit"}
 )  # fmt: skip
-_PATH_TOKEN = re.compile(r"[MLCQZz]|[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|(\S)")
+# Inherited from a parent, these make overlapping outlines in one path draw otherwise.
+_INHERITED_PAINT = ("fill-rule", "fill-opacity", "stroke-opacity", "style")
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+_PATH_TOKEN = re.compile(rf"[MLCQZz]|{_NUMBER.pattern}|(\S)")
+_NO_ROTATION = re.compile(rf"\s*rotate\(\s*[-+]?0*\.?0*(?:[\s,]+{_NUMBER.pattern}){{0,2}}\s*\)\s*")
+
+Box = tuple[float, float, float, float]
+"""x0, y0, x1, y1."""
+
+
+def _number(text: str) -> float:
+    """An SVG number (finite); ValueError for anything else ('1mm', 'nan', '1_0')."""
+    if not _NUMBER.fullmatch(text.strip()):
+        raise ValueError(text)
+    return float(text)
 
 
 def _outline(d: str) -> list[str | float] | None:
@@ -275,18 +290,54 @@ def _outline(d: str) -> list[str | float] | None:
     return tokens if tokens and len(numbers) % 2 == 0 else None
 
 
-def _placed(outline: list[str | float], x: float, y: float) -> str:
-    """The outline moved by (x, y), with matplotlib's precision (6 decimals)."""
-    parts, axis = [], 0
+def _placed(outline: list[str | float], x: float, y: float) -> tuple[str, Box]:
+    """The outline moved by (x, y), with matplotlib's precision (6 decimals), and the box
+    of its points (which holds the curves too: they stay within their control points)."""
+    parts: list[str] = []
+    xs: list[float] = []
+    ys: list[float] = []
     for token in outline:
         if isinstance(token, str):
             parts.append(token)
             continue
-        value = token + (x if axis == 0 else y)
-        axis = 1 - axis
+        along_x = len(xs) == len(ys)
+        value = token + (x if along_x else y)
+        (xs if along_x else ys).append(value)
         text = f"{value:.6f}".rstrip("0").rstrip(".")
         parts.append("0" if text == "-0" else text)
-    return " ".join(parts)
+    return " ".join(parts), (min(xs), min(ys), max(xs), max(ys))
+
+
+def _overlap(a: Box, b: Box) -> bool:
+    return a[0] <= b[2] and b[0] <= a[2] and a[1] <= b[3] and b[1] <= a[3]
+
+
+def _text_box(text: Any) -> Box | None:
+    """A box a ``<text>`` surely stays within (an em a letter on either side of x, an em
+    above and below y), or None where that is not known (no font size in px or plain,
+    a rotation, per-letter positions, child elements)."""
+    if len(text) or text.attrib.keys() & {"dx", "dy", "rotate", "textLength", "style"}:
+        return None
+    transform = text.get("transform")
+    if transform is not None and not _NO_ROTATION.fullmatch(transform):
+        return None
+    try:
+        x, y = _number(text.get("x", "0")), _number(text.get("y", "0"))
+        size = _number(text.get("font-size", "").removesuffix("px"))
+    except ValueError:
+        return None
+    width = size * len(text.text or "")
+    return x - width, y - size, x + width, y + size
+
+
+@dataclass
+class _Run:
+    """Marks being merged into one path, and the texts they now come before."""
+
+    shares: tuple[Any, ...]
+    path: Any
+    marks: list[Box]
+    texts: list[Box]
 
 
 def _markers_as_paths(root: Any, svg_ns: str) -> None:
@@ -296,12 +347,16 @@ def _markers_as_paths(root: Any, svg_ns: str) -> None:
     with absolute coordinates and no transform) with the same attributes, where only
     ``<text>`` may come in between; the path takes the place of the first. Its
     attributes are those of the ``<use>`` with those of the marker over them, as the
-    marker inherits them. The drawing is the same: the marks of a run do not overlap the
-    texts between them (tick labels are set off from their ticks), and the path is
-    filled and stroked opaquely, so joining the outlines changes no pixel.
+    marker inherits them. The drawing is the same because the run is ended where it
+    might not be: at a mark that comes near another mark of the run, or near a text it
+    now comes before (boxes padded by twice the stroke width, which holds miter joins
+    and square caps), and nothing is merged under a parent that sets a fill rule or an
+    opacity of fill or stroke, or in an SVG that keeps a stylesheet.
     """
     from xml.etree import ElementTree
 
+    if any(e.tag == f"{svg_ns}style" for e in root.iter()):
+        return
     href = "{http://www.w3.org/1999/xlink}href"
     markers: dict[str, tuple[list[str | float], dict[str, str]]] = {}
     for path in root.iter(f"{svg_ns}path"):
@@ -310,34 +365,51 @@ def _markers_as_paths(root: Any, svg_ns: str) -> None:
         if path.get("id") and outline is not None and attrib.keys() <= _MERGEABLE - {"x", "y"}:
             markers["#" + path.get("id")] = outline, attrib
 
-    def mark(use: Any) -> tuple[tuple[Any, ...], str, dict[str, str]] | None:
-        """(what a run shares, the marker placed, the path's attributes), or None."""
+    def mark(use: Any) -> tuple[tuple[Any, ...], str, Box, dict[str, str]] | None:
+        """(what a run shares, the marker placed, its box, the path's attributes)."""
         attrib = {k: v for k, v in use.attrib.items() if k != href}
         if use.tag != f"{svg_ns}use" or use.get(href) not in markers or attrib.keys() - _MERGEABLE:
             return None
+        outline, own = markers[use.get(href)]
+        merged = attrib | own
         try:
-            x, y = float(attrib.pop("x", 0)), float(attrib.pop("y", 0))
+            x, y = _number(merged.pop("x", "0")), _number(merged.pop("y", "0"))
+            pad = 2.0 * _number(merged.get("stroke-width", "1"))
         except ValueError:
             return None
-        outline, own = markers[use.get(href)]
-        return (use.get(href), *sorted(attrib.items())), _placed(outline, x, y), attrib | own
+        d, (x0, y0, x1, y1) = _placed(outline, x, y)
+        shares = (use.get(href), *sorted((k, v) for k, v in attrib.items() if k not in ("x", "y")))
+        return shares, d, (x0 - pad, y0 - pad, x1 + pad, y1 + pad), merged
 
-    for parent in list(root.iter()):
+    def merge(parent: Any, plain: bool) -> None:
         children: list[Any] = []
-        run: tuple[tuple[Any, ...], Any] | None = None  # what it shares, its path
+        run: _Run | None = None
         for child in parent:
-            placed = mark(child)
+            merge(child, plain and not any(a in child.attrib for a in _INHERITED_PAINT))
+            placed = mark(child) if plain else None
             if placed is None:
-                if child.tag != f"{svg_ns}text":
+                box = _text_box(child) if child.tag == f"{svg_ns}text" else None
+                if run is not None and box is not None:
+                    run.texts.append(box)
+                else:
                     run = None
                 children.append(child)
-            elif run is not None and run[0] == placed[0]:
-                run[1].set("d", run[1].get("d") + " " + placed[1])
+                continue
+            shares, d, box, attrib = placed
+            if (
+                run is not None
+                and run.shares == shares
+                and not any(_overlap(box, other) for other in run.marks + run.texts)
+            ):
+                run.path.set("d", run.path.get("d") + " " + d)
+                run.marks.append(box)
             else:
-                path = ElementTree.Element(f"{svg_ns}path", {"d": placed[1], **placed[2]})
-                run = placed[0], path
+                path = ElementTree.Element(f"{svg_ns}path", {"d": d, **attrib})
+                run = _Run(shares, path, [box], [])
                 children.append(path)
         parent[:] = children
+
+    merge(root, not any(a in root.attrib for a in _INHERITED_PAINT))
 
 
 def _axes(
