@@ -10,6 +10,7 @@ both ways (a0+ > 0 > a0-, ad+ > 0 > ad-, section 2.3 of the paper).
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from typing import Annotated, Any, Literal
 
@@ -157,15 +158,14 @@ class Number:
         return value if self.integer else float(value)
 
 
+# YAML 1.2's plain number: text that reads as one was written in quotes.
+_YAML_NUMBER = re.compile(r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?")
+
+
 def _quoted_number(value: object) -> bool:
-    """Whether ``value`` is text that reads as a number: '0.16' where 0.16 was meant."""
-    if not isinstance(value, str):
-        return False
-    try:
-        float(value)
-    except ValueError:
-        return False
-    return True
+    """Whether ``value`` is text that YAML would have read as a number without quotes:
+    '0.16' where 0.16 was meant (not 'inf', 'nan' or '1_0', which are text either way)."""
+    return isinstance(value, str) and _YAML_NUMBER.fullmatch(value) is not None
 
 
 POSITIVE = Interval(0.0, math.inf, high_inclusive=False)

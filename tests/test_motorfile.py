@@ -174,3 +174,18 @@ def test_deep_nesting_is_refused() -> None:
 def test_huge_integer_is_refused() -> None:
     with pytest.raises(InputError, match=r"2:26: drive\.slip_slip_kappa: number too large"):
         parse_motor("name: x\ndrive: {slip_slip_kappa: " + "9" * 5000 + "}\n", "big.yaml")
+
+
+@pytest.mark.parametrize(
+    ("written", "hint"),
+    [('"0.16"', True), ("'-.5'", True), ('"2e-1"', True), ("inf", False), ('"1_0"', False),
+     ('"0.16 N"', False), ("'.5e1x'", False)],
+)  # fmt: skip
+def test_a_number_in_quotes_is_told_to_lose_them(written: str, hint: bool) -> None:
+    text = (PAPER_MOTOR.read_text(encoding="utf-8")
+            .replace("dynamic: 0.16 ", f"dynamic: {written} "))  # fmt: skip
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    (message,) = [str(p) for p in caught.value.problems]
+    assert "friction.dynamic: a friction coefficient is a plain number" in message
+    assert message.endswith("; write it without quotes") is hint
