@@ -389,7 +389,14 @@ class Requirements(_Model):
 
 Name = Annotated[
     str,
-    Field(min_length=1, max_length=200, pattern=r"^[^\x00-\x1f\x7f]*\S[^\x00-\x1f\x7f]*$"),
+    Field(
+        min_length=1,
+        max_length=200,
+        # one line of printable text, not blank: no control characters (C0, DEL, NEL)
+        # and no Unicode line or paragraph separator anywhere, something not blank once
+        pattern=r"^[^\x00-\x1f\x7f-\x9f\u2028\u2029]*"
+        r"[^\s\x00-\x1f\x7f-\x9f\u2028\u2029][^\x00-\x1f\x7f-\x9f\u2028\u2029]*$",
+    ),
 ]
 
 

@@ -153,7 +153,7 @@ def _fields_at(path: Path_) -> list[str]:
 def _not_one_line(value: object) -> str:
     """Why a text that must be one line of printable text is not."""
     text = value if isinstance(value, str) else ""
-    if any(c in text for c in "\n\r"):
+    if any(c in text for c in "\n\r\x85\u2028\u2029"):
         return "must be one line of text; it holds a line break (join the lines)"
     if any(unicodedata.category(c) == "Cc" for c in text):
         return "must be one line of printable text; it holds a tab or control character"

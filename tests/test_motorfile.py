@@ -189,3 +189,23 @@ def test_a_number_in_quotes_is_told_to_lose_them(written: str, hint: bool) -> No
     (message,) = [str(p) for p in caught.value.problems]
     assert "friction.dynamic: a friction coefficient is a plain number" in message
     assert message.endswith("; write it without quotes") is hint
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [
+        ("\x1b[31mred", "must be one line of printable text; it holds a tab or control character"),
+        ("a\x01b", "must be one line of printable text; it holds a tab or control character"),
+        ("a\x9bb", "must be one line of printable text; it holds a tab or control character"),
+        ("a\u2028b", "must be one line of text; it holds a line break (join the lines)"),
+        ("a\x85b", "must be one line of text; it holds a line break (join the lines)"),
+        ("  ", "must not be blank"),
+    ],
+)
+def test_a_name_is_one_line_of_printable_text(paper_motor: Motor, name: str, message: str) -> None:
+    """One control character or separator is as wrong as two (the pattern once let a
+    single one through)."""
+    with pytest.raises(InputError) as caught:
+        paper_motor.replace(name=name)
+    assert [str(p) for p in caught.value.problems] == [f"name: {message}"]
+    assert paper_motor.replace(name="Ångström µ-drive №5 压电").name == "Ångström µ-drive №5 压电"

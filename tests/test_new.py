@@ -161,11 +161,12 @@ def test_file_stem(name: str, stem: str) -> None:
     assert file_stem(name) == stem
 
 
-# what a motor name may hold: one line, so no C0 controls nor DEL; C1 controls, NEL and the
-# Unicode line separators are allowed and must survive the quoting
+# what a motor name may hold: one line of printable text, so no C0 or C1 controls, DEL or
+# Unicode line separators; what YAML gives a meaning to must survive the quoting
 NAMES = st.text(
     st.characters(blacklist_categories=("Cs",), blacklist_characters="".join(
-        map(chr, [*range(32), 127]))) | st.sampled_from("\x85\u2028\u2029\x80\x9f"),
+        map(chr, [*range(32), *range(127, 160), 0x2028, 0x2029])))
+    | st.sampled_from(":#'\"-?{}[],&*!|>%@`\\ "),
     min_size=1, max_size=60,
 ).filter(lambda s: s.strip())  # fmt: skip
 
