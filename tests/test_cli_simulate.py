@@ -7,6 +7,7 @@ import csv
 import io
 import json
 import subprocess
+from pathlib import Path
 
 import pytest
 from conftest import PAPER_MOTOR
@@ -410,3 +411,20 @@ def test_the_command_line_knows_the_simulators_period_limit() -> None:
     from calc.cli import simulate
 
     assert simulate.MAX_PERIODS == simulation.MAX_PERIODS
+
+
+def test_a_plot_is_written_through_a_link_and_keeps_its_mode(tmp_path: Path) -> None:
+    """--plot replaces its file whole: through a symbolic link to it, with the file's
+    permissions, and only once the drawing is done."""
+    target = tmp_path / "kept" / "motion.svg"
+    target.parent.mkdir()
+    target.write_text("old")
+    target.chmod(0o640)
+    link = tmp_path / "motion.svg"
+    link.symlink_to(target)
+    result = invoke("simulate", MOTOR, "--mode", "discrete-slip-slip", "--plot", str(link))
+    assert result.exit_code == 0, result.output
+    assert link.is_symlink()
+    assert target.read_bytes().startswith(b"<?xml")
+    assert oct(target.stat().st_mode & 0o777) == oct(0o640)
+    assert sorted(p.name for p in target.parent.iterdir()) == ["motion.svg"]

@@ -234,10 +234,21 @@ def test_atomic_write_keeps_the_old_file_on_failure(tmp_path: Path, monkeypatch)
     def interrupted(source: str, destination: str) -> None:
         raise KeyboardInterrupt
 
+    target.chmod(0o600)
+    write_atomic(target, b"older")
+    assert oct(target.stat().st_mode & 0o777) == oct(0o600)  # a replaced file keeps its mode
+    link = tmp_path / "link.pdf"
+    link.symlink_to(target)
+    write_atomic(link, b"a file")  # replaces the link itself, with a file of the umask's mode
+    assert not link.is_symlink()
+    assert oct(link.stat().st_mode & 0o777) == oct(0o666 & ~_umask())
+    assert target.read_bytes() == b"older"
+    link.unlink()
+
     monkeypatch.setattr(os, "replace", interrupted)
     with pytest.raises(KeyboardInterrupt):
         write_atomic(target, b"new")
-    assert target.read_bytes() == b"old"
+    assert target.read_bytes() == b"older"
     assert files_in(tmp_path) == ["sheet.pdf"]  # no temporary file left
 
 

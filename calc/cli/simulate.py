@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import io
 import math
+import os
 from enum import StrEnum
 from pathlib import Path
 from typing import Any
@@ -126,7 +127,7 @@ def _save(figure: Any, plot: Path) -> None:
     buffer = io.BytesIO()
     figure.savefig(buffer, format=plot.suffix.lower().lstrip("."))
     try:
-        write_atomic(plot, buffer.getvalue())
+        write_atomic(os.path.realpath(plot), buffer.getvalue())  # through a link to its file
     except OSError as exc:
         raise InputError.single(f"cannot write '{plot}': {exc.strerror}", field="--plot") from None
 

@@ -30,6 +30,7 @@ import gc
 import os
 import re
 import signal
+import stat
 import sys
 import tempfile
 import unicodedata
@@ -191,15 +192,22 @@ def _file_mode() -> int:
 
 def write_atomic(path: str | Path, data: bytes) -> None:
     """Write ``data`` to ``path`` through a temporary file in the same directory and an
-    atomic rename: readers see the old file or the new one, never a part."""
+    atomic rename: readers see the old file or the new one, never a part. A file that is
+    replaced keeps its permissions; a new one gets those the umask leaves."""
     target = Path(path)
+    try:
+        found = os.lstat(target)
+    except OSError:
+        found = None
+    kept = found is not None and stat.S_ISREG(found.st_mode)
+    mode = stat.S_IMODE(found.st_mode) if found is not None and kept else _file_mode()
     handle, temporary = tempfile.mkstemp(
         dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"
     )
     try:
         with os.fdopen(handle, "wb") as stream:
             stream.write(data)
-        os.chmod(temporary, _file_mode())
+        os.chmod(temporary, mode)
         os.replace(temporary, target)
     except BaseException:
         with suppress(FileNotFoundError):
