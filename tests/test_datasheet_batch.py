@@ -432,6 +432,18 @@ def test_the_progress_bar_reports_problems_above_it(tmp_path: Path) -> None:
     assert f"{bad}:" in shown
     assert "1 of 2 motor files made into datasheets" in shown
     assert "1 skipped" in shown
+    # motor files not made, not problems: an index in the way and an empty directory
+    # are no motor files skipped
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    out = tmp_path / "out2"
+    out.mkdir()
+    (out / "index.html").write_text("mine")
+    err = io.StringIO()
+    make_datasheets([str(good), str(bad), str(empty)], out, formats=("html",), progress=True,
+                    stderr=err)  # fmt: skip
+    assert err.getvalue().splitlines()[-1].endswith(f"1 of 2 motor files made into datasheets "
+                                                    f"in {out}; 1 skipped")  # fmt: skip
 
 
 def test_the_command_in_process(tmp_path: Path) -> None:

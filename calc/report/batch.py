@@ -381,7 +381,7 @@ def make_datasheets(
     if indexed and todo:
         _write_index(out, entries, problems, date)
     if show_progress:
-        skipped = len({p.file for p in problems})
+        skipped = len(files) - len(entries)
         print(
             f"{len(entries)} of {len(files)} motor files made into datasheets in {out}"
             + (f"; {skipped} skipped" if skipped else ""),
