@@ -196,11 +196,10 @@ def write_atomic(path: str | Path, data: bytes) -> None:
     replaced keeps its permissions; a new one gets those the umask leaves."""
     target = Path(path)
     try:
-        found = os.lstat(target)
-    except OSError:
-        found = None
-    kept = found is not None and stat.S_ISREG(found.st_mode)
-    mode = stat.S_IMODE(found.st_mode) if found is not None and kept else _file_mode()
+        found = os.lstat(target).st_mode
+        mode = stat.S_IMODE(found) if stat.S_ISREG(found) else _file_mode()
+    except OSError:  # nothing there yet
+        mode = _file_mode()
     handle, temporary = tempfile.mkstemp(
         dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"
     )
@@ -347,27 +346,29 @@ def make_datasheets(
     date = build_date()
     workers = default_jobs() if jobs is None else check_jobs(jobs)
     out = _usable_directory(Path(outdir))
-    files, problems = motor_files(inputs)
-    _report(problems, lambda line: print(line, file=err))
+    problems: list[Problem] = []
+
+    def refuse(found: Sequence[Problem]) -> bool:
+        """Report and keep ``found``; whether there was anything."""
+        _report(found, lambda line: print(line, file=err))
+        problems.extend(found)
+        return bool(found)
+
+    files, unread = motor_files(inputs)
+    refuse(unread)
     named: list[tuple[str, str]] = []
     for file in files:
         try:
             named.append((file, load_motor(file).name))
         except InputError as exc:
-            _report(exc.problems, lambda line: print(line, file=err))
-            problems.extend(exc.problems)
-    todo = []
-    for job in plan(named, out, formats):
-        kept = _in_the_way((path for _, path in job.outputs), force, job.file)
-        _report(kept, lambda line: print(line, file=err))
-        problems.extend(kept)
-        if not kept:
-            todo.append(job)
-    index = _inside(out, "index.html")
+            refuse(exc.problems)
+    todo = [
+        job
+        for job in plan(named, out, formats)
+        if not refuse(_in_the_way((path for _, path in job.outputs), force, job.file))
+    ]
     indexed = len(files) > 1 or any(os.path.isdir(given) for given in inputs)
-    if indexed and (kept := _in_the_way([str(index)], force)):
-        _report(kept, lambda line: print(line, file=err))
-        problems.extend(kept)
+    if indexed and refuse(_in_the_way([str(_inside(out, "index.html"))], force)):
         indexed = False
     if todo:
         _create(out)
