@@ -380,15 +380,19 @@ class _Context:
         words = _Words(self, mode, sizing.domain)
         result = figures = None
         point = sizing.evaluation_point
-        beyond = self.vary == "kappa" and point is not None and point > MAX_KAPPA
-        if point is not None and math.isfinite(point) and not beyond:
-            motor, result = self.evaluate(mode, point, self.vary)
+        finite = point if point is not None and math.isfinite(point) else None
+        # a kappa above those the tool takes is said, not evaluated
+        beyond = (
+            finite if finite is not None and self.vary == "kappa" and finite > MAX_KAPPA else None
+        )
+        if finite is not None and beyond is None:
+            motor, result = self.evaluate(mode, finite, self.vary)
             figures = _figures(mode, motor, result, self.direction)
         reason = None if sizing.feasible else words.reason(sizing)
-        if beyond and reason is None:
+        if beyond is not None and reason is None:
             reason = (
-                f"the targets need kappa >= {point:.4g}".replace("e+", "e")
-                + f", beyond the largest kappa this tool takes ({short_number(MAX_KAPPA)})"
+                f"the targets need kappa >= {short_number(beyond, 4)}, beyond the largest "
+                f"kappa this tool takes ({short_number(MAX_KAPPA)})"
             )
         statement = reason if reason is not None else words.statement(sizing, result)
         limits = self.limits(mode, words, sizing)

@@ -86,9 +86,9 @@ EQUATIONS = {
 }  # fmt: skip
 
 
-def short_number(value: float) -> str:
-    """A number as in a message: '%g', with 1e12 rather than 1e+12."""
-    return f"{value:g}".replace("e+", "e")
+def short_number(value: float, digits: int = 6) -> str:
+    """A number as in a message: '%g' to ``digits`` digits, with 1e12 rather than 1e+12."""
+    return f"{value:.{digits}g}".replace("e+", "e")
 
 
 class Interval(NamedTuple):
