@@ -103,9 +103,15 @@ def quantity_option(
     return value
 
 
-def _check_count(value: int | None, option: str, least: int, what: str) -> None:
+def _check_count(
+    value: int | None, option: str, least: int, what: str, most: tuple[int, str] | None = None
+) -> None:
+    """InputError unless value is None or ``least <= value``, and ``<= most[0]`` where
+    ``most`` is given (with what its message says)."""
     if value is not None and value < least:
         raise InputError.single(f"{value} is out of range; {what}", field=option)
+    if value is not None and most is not None and value > most[0]:
+        raise InputError.single(f"{value} is out of range; {most[1]}", field=option)
 
 
 def _check_plot(plot: Path | None) -> None:
@@ -178,12 +184,8 @@ def simulate(
     if kappa is not None:
         check_kappa(chosen, kappa, "--kappa")
     _check_count(harmonics, "--harmonics", 1, "the Fourier series needs at least 1 harmonic")
-    _check_count(periods, "--periods", 1, "at least 1 period")
-    if periods is not None and periods > MAX_PERIODS:
-        raise InputError.single(
-            f"{periods} is out of range; at most {MAX_PERIODS} periods are simulated",
-            field="--periods",
-        )
+    _check_count(periods, "--periods", 1, "at least 1 period",
+                 most=(MAX_PERIODS, f"at most {MAX_PERIODS} periods are simulated"))  # fmt: skip
     _check_count(samples, "--samples", 2, "at least 2 samples per period")
     if ratio is not None and not (math.isfinite(ratio) and ratio > 0.0):
         raise InputError.single(f"{ratio:g} is out of range: must be positive", field="--ratio")
