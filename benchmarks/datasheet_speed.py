@@ -12,10 +12,12 @@ directions, every fourth with requirements and actuator limits), then
    worker start-up included), as `inertia datasheet DIR -o OUT` does, and the CPU
    seconds of the parent and its workers: on a machine shared with other work the wall
    time says more of the machine than of the code, the CPU time less so;
+   With --runs K each batch is run K times, alternately, and the median is shown
+   with every run's figure: the load of a shared machine changes from minute to minute;
 3. with --without-harfbuzz-subset, makes the PDFs again with WeasyPrint's fontTools
    fallback, as on a machine without libharfbuzz-subset0 (time and size).
 
-    python benchmarks/datasheet_speed.py [--motors N] [--without-harfbuzz-subset]
+    python benchmarks/datasheet_speed.py [--motors N] [--runs K] [--without-harfbuzz-subset]
 """
 
 from __future__ import annotations
@@ -153,8 +155,11 @@ def without_subsetting(pages: list[str]) -> tuple[float, float, float, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--motors", type=int, default=50)
+    parser.add_argument("--runs", type=int, default=1, help="runs of each batch (median shown)")
     parser.add_argument("--without-harfbuzz-subset", action="store_true")
     args = parser.parse_args()
+    if args.runs < 1:
+        parser.error("--runs must be 1 or more")
     os.environ.setdefault("SOURCE_DATE_EPOCH", "1700000000")
     from calc.report.batch import default_jobs
 
@@ -162,17 +167,25 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         paths = write_motors(Path(folder), args.motors)
         per_stage, pages = stages(paths)
-        one, one_cpu = (t / args.motors for t in batch_times(Path(folder), 1))
-        every, every_cpu = (t / args.motors for t in batch_times(Path(folder), cores))
+        runs: dict[int, list[tuple[float, float]]] = {1: [], cores: []}
+        for _ in range(args.runs):
+            for jobs, figures in runs.items():
+                wall, cpu = batch_times(Path(folder), jobs)
+                figures.append((wall / args.motors, cpu / args.motors))
     total = sum(per_stage.values())
     print(f"{args.motors} motors (every third inclined: both directions), HTML and PDF each")
     print(f"in-process, CPU seconds per datasheet: {total:.3f}")
     for stage in ("evaluation", "plots", "templating", "PDF"):
         print(f"  {stage:<11} {per_stage[stage]:.3f} s  {per_stage[stage] / total:5.1%}")
-    print(f"inertia datasheet DIR, 1 worker:   {one:.3f} s per datasheet (wall), "
-          f"{one_cpu:.3f} CPU s")  # fmt: skip
-    print(f"inertia datasheet DIR, {cores} workers: {every:.3f} s per datasheet (wall; "
-          f"goal <= 0.5 s on 2 cores), {every_cpu:.3f} CPU s")  # fmt: skip
+    for jobs, figures in runs.items():
+        walls, cpus = zip(*figures, strict=True)
+        label = f"inertia datasheet DIR, {jobs} worker{'s' if jobs > 1 else ''}:"
+        goal = "; goal <= 0.5 s on 2 cores" if jobs > 1 else ""
+        print(f"{label:<34}{statistics.median(walls):.3f} s per datasheet (wall{goal}), "
+              f"{statistics.median(cpus):.3f} CPU s")  # fmt: skip
+        if len(figures) > 1:
+            print(f"  median of {len(figures)} runs; wall of each: "
+                  + ", ".join(f"{w:.3f}" for w in walls))  # fmt: skip
     if args.without_harfbuzz_subset:
         t_with, s_with, t_without, s_without = without_subsetting(pages)
         print(f"PDF with HarfBuzz subsetting:    {t_with:.3f} s, {s_with / 1024:.0f} KiB each")
