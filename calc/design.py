@@ -3,7 +3,11 @@
 :func:`size` asks :mod:`calc.sizing` where each mode meets the targets as one parameter
 varies (kappa, the stroke, the contact force or the slider mass), then evaluates the motor
 at each answer with :func:`calc.evaluation.evaluate`: the indicators reported are the
-core's own, so every answer is checked by construction. With an ``actuator`` section it
+core's own, so every answer is checked by construction. Each closed end of a range is
+moved inward by the few units in the last place that the root finding may leave it
+outside, to where the core's evaluation meets every target; in words and tables the ends
+are rounded inward too (a least kappa of 0.28454429 is said as 0.2846), so that a value
+copied from the output meets the targets. With an ``actuator`` section it
 also gives, per mode, the fastest operating point over kappa within the limits and
 whether the targets fit under them.
 
@@ -14,13 +18,15 @@ the equation that limits it), or, where each is reachable alone, where each hold
 
 from __future__ import annotations
 
+import functools
 import io
 import math
 import re
 import textwrap
-from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Any
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
+from typing import Any, Literal
 
 from calc.errors import InputError
 from calc.evaluation import (
@@ -57,6 +63,8 @@ from calc.templating import significant
 from calc.units import Measured, pretty_unit
 
 MODES: tuple[Mode, ...] = tuple(Mode)
+CONFIRM_STEPS = 64
+"""Units in the last place an end of a range may be moved to where the targets hold."""
 
 # target -> (indicator, sense)
 TARGETS: dict[str, tuple[Indicator, Sense]] = {
@@ -377,6 +385,8 @@ class _Context:
             mode, self.vary, self.parameters, self.targets.bounds(), q=self.q,
             criterion=self.criterion,
         )  # fmt: skip
+        if sizing.feasible:
+            sizing = self.confirm(mode, sizing)
         words = _Words(self, mode, sizing.domain)
         result = figures = None
         point = sizing.evaluation_point
@@ -412,6 +422,52 @@ class _Context:
         )  # fmt: skip
         return motor, evaluation.modes[0]
 
+    def meets(
+        self, mode: Mode, value: float, vary: Vary, bounds: Sequence[Bound], limits: bool
+    ) -> bool:
+        """Whether the core's evaluation with the parameter at ``value`` meets every bound
+        and, with ``limits``, keeps within the actuator's limits as the core checks them."""
+        try:
+            result = self.evaluate(mode, value, vary)[1]
+        except InputError:  # not a value the motor file takes: nothing to confirm
+            return True
+        if limits and result.limits is not None and not result.limits.ok:
+            return False
+        return all(b.holds(getattr(result, b.indicator)) for b in bounds)
+
+    def confirm(self, mode: Mode, sizing: ModeSizing, limits: bool = False) -> ModeSizing:
+        """``sizing`` with every closed end of its ranges (other than an end of the
+        admissible domain) where the core's evaluation meets the targets (and, with
+        ``limits``, the actuator's limits): moved inward where the root finding left it a
+        few units in the last place outside."""
+        bounds = self.targets.bounds()
+
+        def inward(end: float, closed: bool, towards: float) -> float:
+            domain = sizing.domain
+            if not closed or end in (domain.low, domain.high) or not 0.0 < end < math.inf:
+                return end
+            if self.vary == "kappa" and end > MAX_KAPPA:
+                return end  # said, not evaluated
+            meets = functools.partial(
+                self.meets, mode, vary=self.vary, bounds=bounds, limits=limits
+            )
+            return _nudged(end, meets, [towards])
+
+        moved: dict[float, float] = {}
+        spans = []
+        for span in sizing.spans:
+            low = inward(span.low, span.low_closed, span.high)
+            high = inward(span.high, span.high_closed, span.low)
+            moved |= {span.low: low, span.high: high}
+            spans.append(Span(low, high, span.low_closed, span.high_closed))
+        value, point = sizing.value, sizing.evaluation_point
+        return replace(
+            sizing,
+            spans=tuple(spans),
+            value=None if value is None else moved.get(value, value),
+            evaluation_point=None if point is None else moved.get(point, point),
+        )
+
     def limits(self, mode: Mode, words: _Words, free: ModeSizing) -> LimitSizing | None:
         """The mode against the actuator's limits; ``free`` is its sizing without them."""
         bounds = _limit_bounds(self.motor)
@@ -422,11 +478,14 @@ class _Context:
         fastest = None
         if best is not None and math.isfinite(best.at):
             point = best.at if best.attained else best.at * (1.0 + 1e-9)
+            if best.attained:  # at a limit: where the core's evaluation keeps within it
+                within = functools.partial(self.meets, mode, vary="kappa", bounds=(), limits=True)
+                point = _nudged(point, within, [0.0, math.inf])
             fastest = self.evaluate(mode, point, "kappa")[1]
-        fit = size_mode(
-            mode, self.vary, self.parameters, [*self.targets.bounds(), *bounds], q=self.q,
-            criterion=self.criterion,
-        )  # fmt: skip
+        both = [*self.targets.bounds(), *bounds]
+        fit = size_mode(mode, self.vary, self.parameters, both, q=self.q, criterion=self.criterion)
+        if fit.feasible:
+            fit = self.confirm(mode, fit, limits=True)
         reason = None if fit.feasible else words.reason(fit)
         attained = best is not None and best.attained
         return LimitSizing(
@@ -465,6 +524,40 @@ def _sig(value: float, digits: int = 4) -> str:
     return f"{value:.{digits}g}"
 
 
+def _nudged(value: float, meets: Callable[[float], bool], towards: Sequence[float]) -> float:
+    """``value``, or where it does not ``meets``, the nearest float that does towards the
+    first of ``towards`` that has one within :data:`CONFIRM_STEPS` units in the last
+    place; ``value`` itself where none has."""
+    for target in towards:
+        moved = value
+        for _ in range(CONFIRM_STEPS + 1):
+            if meets(moved):
+                return moved
+            moved = math.nextafter(moved, target)
+    return value
+
+
+Toward = Literal["up", "down"]
+
+
+def _toward(value: float, digits: int, toward: Toward) -> float:
+    """``value`` to ``digits`` significant digits, rounded up or down rather than to the
+    nearest: an end of a range shown so that the number shown is still inside.
+
+    Examples
+    --------
+    >>> _toward(0.28454429498366934, 4, "up"), _toward(2.90445563506788, 4, "down")
+    (0.2846, 2.904)
+    >>> _toward(0.3, 4, "down"), _toward(1.0, 4, "up")
+    (0.3, 1.0)
+    """
+    if value == 0.0 or not math.isfinite(value):
+        return value
+    exact = Decimal(repr(value))  # the shortest text that reads back as value
+    unit = Decimal(1).scaleb(exact.adjusted() - digits + 1)
+    return float(exact.quantize(unit, rounding=ROUND_CEILING if toward == "up" else ROUND_FLOOR))
+
+
 def _in_unit(value: float, like: Any, unit: str, scale: float) -> str:
     """'39.4 mm/s': three digits in the unit of ``like`` where it is a :class:`Measured`
     (``like`` itself as written)."""
@@ -488,13 +581,20 @@ class _Words:
     def name(self) -> str:
         return _NAMES[self.context.vary]
 
-    def value(self, value: float) -> str:
-        """A value of the varied parameter in the file's unit: '40.33 um', '0.7612'."""
+    def value(self, value: float, toward: Toward | None = None, digits: int = 4) -> str:
+        """A value of the varied parameter in the file's unit: '40.33 um', '0.7612';
+        rounded ``toward`` up or down where it is an end of a range."""
         vary = self.context.vary
-        if vary == "kappa":
-            return _sig(value)
-        written = getattr(self.context.motor, vary)
-        return f"{_sig(value / written.scale)} {written.unit}"
+        written = None if vary == "kappa" else getattr(self.context.motor, vary)
+        shown = value if written is None else value / written.scale
+        if toward is not None:
+            shown = _toward(shown, digits, toward)
+        return _sig(shown, digits) if written is None else f"{_sig(shown, digits)} {written.unit}"
+
+    def least(self, value: float) -> str:
+        """The least demanding value, rounded towards the range it ends (the heaviest
+        slider mass down, every other parameter up)."""
+        return self.value(value, "down" if self.context.vary == "slider_mass" else "up")
 
     def quantity(self, indicator: str, value: float) -> str:
         """A value of an indicator, in the unit its target or limit is written in."""
@@ -530,12 +630,21 @@ class _Words:
         return f"just {side} {self.name} = {self.value(best.at)}"
 
     def span(self, span: Span) -> str:
-        """'0.7612 <= kappa <= 1', 'kappa > 1', 'stroke >= 40.33 um'."""
-        low = f"{self.value(span.low)} {'<=' if span.low_closed else '<'} " if span.low > 0 else ""
-        high = f" {'<=' if span.high_closed else '<'} {self.value(span.high)}"
+        """'0.7612 <= kappa <= 1', 'kappa > 1', 'stroke >= 40.33 um': the ends rounded
+        inward, with as many digits as keep them apart."""
+        digits = 4
+        while digits < 17 and math.isfinite(span.high) and span.low < span.high:
+            if _toward(span.low, digits, "up") <= _toward(span.high, digits, "down"):
+                break
+            digits += 1
+        low_text, high_text = (
+            self.value(span.low, "up", digits),
+            self.value(span.high, "down", digits),
+        )
         if not math.isfinite(span.high):
-            return f"{self.name} {'>=' if span.low_closed else '>'} {self.value(span.low)}"
-        return f"{low}{self.name}{high}"
+            return f"{self.name} {'>=' if span.low_closed else '>'} {low_text}"
+        low = f"{low_text} {'<=' if span.low_closed else '<'} " if span.low > 0 else ""
+        return f"{low}{self.name} {'<=' if span.high_closed else '<'} {high_text}"
 
     def spans(self, spans: Sequence[Span]) -> str:
         shown = " or ".join(self.span(s) for s in spans[:3])
@@ -600,7 +709,7 @@ class _Words:
         if math.isinf(sizing.value):
             return f"the targets hold for {held}: any {self.name} meets them"
         if sizing.attained:
-            least = f"{_LEAST[self.context.vary]}: {self.value(sizing.value)}"
+            least = f"{_LEAST[self.context.vary]}: {self.least(sizing.value)}"
             return f"{least}; the targets hold for {held}"
         side = "below" if self.context.vary == "slider_mass" else "above"
         there = "" if result is None else f" ({self.quantity('velocity', result.velocity)})"
@@ -629,7 +738,7 @@ class _Words:
             return f"{text}; the targets do not fit under them: {self.reason(fit)}"
         side = "below " if self.context.vary == "slider_mass" else "above "
         near = "" if fit.attained else f"just {side}"
-        return f"{text}; the targets fit, from {near}{self.name} = {self.value(fit.value)}"
+        return f"{text}; the targets fit, from {near}{self.name} = {self.least(fit.value)}"
 
 
 def _conclusion(answers: Sequence[ModeAnswer], targets: Targets) -> str | None:
@@ -768,7 +877,8 @@ def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
     if math.isinf(value):
         return "any"
     scale = 1.0 if sizing.vary == "kappa" else getattr(sizing.motor, sizing.vary).scale
-    shown = f"{value:g}" if sizing.vary == "kappa" else significant(value / scale)
+    rounded = _toward(value / scale, 6, "down" if sizing.vary == "slider_mass" else "up")
+    shown = f"{rounded:g}" if sizing.vary == "kappa" else significant(rounded)
     if answer.sizing.attained:
         return shown
     return ("< " if sizing.vary == "slider_mass" else "> ") + shown

@@ -7,7 +7,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import PAPER_MOTOR
+from conftest import MOTORS, PAPER_MOTOR
 from typer.testing import CliRunner
 
 from calc.cli import app
@@ -267,3 +267,59 @@ def test_a_kappa_beyond_the_largest_taken_is_an_answer_not_an_error() -> None:
     assert answer["reason"] == (
         "the targets need kappa >= 1.613e12, beyond the largest kappa this tool takes (1e12)"
     )
+
+
+def test_range_ends_are_shown_rounded_inward() -> None:
+    """The least kappa for 21 mm/s in discrete stick-slip is 0.2845443 (eq. 20). Rounded
+    to the nearest it would read 0.2845 and 0.284544, at which the motor misses 21 mm/s;
+    it is said as 0.2846 and shown as 0.284545, which meet it, as does the JSON value."""
+    motor = load_motor(MOTOR)
+
+    def velocity(kappa: float) -> float:
+        modes = [Mode.DISCRETE_STICK_SLIP]
+        return evaluate(motor, stick_slip_kappa=kappa, modes=modes).modes[0].velocity
+
+    out = invoke(MOTOR, "--target-velocity", "21mm/s").stdout
+    flat = " ".join(out.split())
+    assert "discrete stick-slip: least kappa: 0.2846; the targets hold for 0.2846 <= kappa" in flat
+    rows = {line[:18].strip(): line[18:].split() for line in out.splitlines()}
+    assert rows["κ"][0] == "0.284545"
+    value = _json(MOTOR, "--target-velocity", "21mm/s")["modes"][0]["value"]
+    assert value == pytest.approx(2 * 0.021**2 / (25e-6 * A0), rel=1e-15)  # eq. (20)
+    assert velocity(value) >= 0.021
+    assert velocity(0.2846) >= 0.021
+    assert velocity(0.284545) >= 0.021
+    assert velocity(0.2845) < 0.021
+    assert velocity(0.284544) < 0.021
+
+
+# Actuator limits where the fastest point within them used to come out one unit in the
+# last place outside (found by sampling f_max and a_max for the bundled focus drive).
+@pytest.mark.parametrize(
+    ("max_frequency", "max_acceleration", "direction"),
+    [
+        (19747.469499596507, 3924.366859860409, "positive"),
+        (9947.725090943633, 4928.265737637699, "negative"),
+        (7876.40677561241, 4852.806980814642, "positive"),
+        (13919.701256930395, 3326.0804229329788, "negative"),
+    ],
+)
+def test_fastest_within_limits_keeps_within_them(
+    tmp_path: Path, max_frequency: float, max_acceleration: float, direction: str
+) -> None:
+    """As the core checks them: 1/T <= f_max and a_R <= a_max, with no rounding slack."""
+    import re
+
+    text = (MOTORS / "focus-drive.yaml").read_text(encoding="utf-8")
+    text = re.sub(r"max_frequency:.*", f"max_frequency: {max_frequency!r} Hz", text)
+    text = re.sub(r"max_acceleration:.*", f"max_acceleration: {max_acceleration!r} m/s^2", text)
+    motor = tmp_path / "limited.yaml"
+    motor.write_text(text, encoding="utf-8")
+    data = _json(str(motor), "--target-velocity", "10 mm/s", "--direction", direction)
+    sliding = data["modes"][3]["limits"]["fastest"]
+    assert sliding["frequency"] <= max_frequency
+    assert sliding["rod_acceleration"] <= max_acceleration
+    # and at the limit: one unit in the last place of kappa further is outside
+    assert sliding["frequency"] == pytest.approx(max_frequency, rel=1e-12) or sliding[
+        "rod_acceleration"
+    ] == pytest.approx(max_acceleration, rel=1e-12)

@@ -299,7 +299,9 @@ def _meets(result, targets: Targets, slack: float) -> bool:  # type: ignore[no-u
 )
 def test_round_trip(motor: Motor, vary: str, data: st.DataObject) -> None:
     """Sizing, then evaluating the motor at the answer with calc.evaluation.evaluate,
-    meets every target within 1e-9 (relative); a value 1e-6 less demanding does not."""
+    meets every target exactly, as does every closed end of every range reported (the
+    root finding leaves them a few units in the last place either side; design.confirm
+    moves them inside); a value 1e-6 less demanding than the answer does not."""
     reference = evaluate(motor, slip_slip_kappa=data.draw(slip_kappas, "kappa"))
     picked = data.draw(st.sampled_from(reference.modes), "reference mode")
     targets = Targets(
@@ -318,7 +320,13 @@ def test_round_trip(motor: Motor, vary: str, data: st.DataObject) -> None:
             continue
         result = _at(motor, vary, answer.mode, point, stick, slip)
         assert answer.result == result
-        assert _meets(result, targets, 1e-9), (answer.mode, answer.statement)
+        assert _meets(result, targets, 0), (answer.mode, answer.statement)
+        for span in answer.sizing.spans:
+            for end, closed in ((span.low, span.low_closed), (span.high, span.high_closed)):
+                inner = end not in (answer.sizing.domain.low, answer.sizing.domain.high)
+                if closed and inner and 0 < end < math.inf and not (vary == "kappa" and end > 1e12):
+                    at_end = _at(motor, vary, answer.mode, end, stick, slip)
+                    assert _meets(at_end, targets, 0), (answer.mode, span)
         value = answer.sizing.value
         assert value is not None
         if answer.sizing.attained:
@@ -390,7 +398,8 @@ def test_load_parameters(paper_motor: Motor) -> None:
     assert force.sizing.value is not None
     assert mass.sizing.value is not None
     assert force.sizing.value / 1.4e-3 == pytest.approx(1.0 / mass.sizing.value, rel=1e-9)
-    assert "heaviest slider: 2.584 g" in mass.statement
+    # 2.58372 g, said rounded down: a slider of 2.584 g would miss the target
+    assert "heaviest slider: 2.583 g" in mass.statement
 
 
 def test_slider_on_top_carries_any_mass() -> None:
@@ -479,3 +488,19 @@ def test_direction_is_the_mirror_image() -> None:
     assert up.sizing.value == down.sizing.value
     assert up.result is not None
     assert up.result.velocity == pytest.approx(0.05, rel=1e-9)
+
+
+def test_a_narrow_range_is_said_with_the_digits_that_keep_its_ends_apart() -> None:
+    """Ends are rounded inward (low up, high down) to 4 digits, or more where 4 would
+    swap them; a range that is one value stays that value."""
+    from types import SimpleNamespace
+
+    from calc.design import _Words
+
+    words = _Words(SimpleNamespace(vary="kappa"), Mode.DISCRETE_STICK_SLIP, Span(0.0, 1.0))  # type: ignore[arg-type]
+    assert words.span(Span(0.28454429, 2.9044556)) == "0.2846 <= kappa <= 2.904"
+    assert words.span(Span(0.28454, 0.28456)) == "0.28454 <= kappa <= 0.28456"
+    assert words.span(Span(0.284541, 0.284549)) == "0.284541 <= kappa <= 0.284549"
+    assert words.span(Span(0.3, 0.3)) == "0.3 <= kappa <= 0.3"
+    assert words.span(Span(1.0, math.inf, False, False)) == "kappa > 1"
+    assert words.span(Span(1.2703, math.inf)) == "kappa >= 1.271"
