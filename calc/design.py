@@ -40,7 +40,7 @@ from calc.evaluation import (
     evaluate,
     motor_summary,
 )
-from calc.modes import MAX_KAPPA, Mode, short_number
+from calc.modes import MAX_KAPPA, Mode, exact_number, short_number
 from calc.motor import Direction, Motor
 from calc.sizing import (
     VARIES,
@@ -783,7 +783,7 @@ def render_table(sizing: Sizing) -> str:
     for answer in sizing.answers:
         motion, propulsion = answer.mode.label.split(" ")
         table.add_column(Text(f"{motion}\n{propulsion}"), justify="right", no_wrap=True)
-    q = f"{sizing.q:g}"
+    q = exact_number(sizing.q)
     rows: list[tuple[str, Any]] = [
         (_value_title(sizing), lambda a: _value_cell(sizing, a)),
         ("a_R [m/s²]", lambda a: significant(a.result.rod_acceleration)),
@@ -833,7 +833,7 @@ def _wrap(text: str, indent: str = "  ") -> list[str]:
 
 
 def _header(sizing: Sizing) -> list[str]:
-    motor, targets, q = sizing.motor, sizing.targets, f"{sizing.q:g}"
+    motor, targets, q = sizing.motor, sizing.targets, exact_number(sizing.q)
     wanted = [f"v̄∞ ≥ {_in_unit(targets.velocity, targets.velocity, 'mm/s', 1e-3)}"]
     if targets.startup_time is not None:
         wanted.append(

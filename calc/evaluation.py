@@ -23,10 +23,10 @@ from calc.errors import InputError
 from calc.modes import (
     Indicators,
     Mode,
+    exact_number,
     indicators,
     input_kappa_range,
     kappa_range,
-    short_number,
 )
 from calc.motor import DIRECTIONS, Direction, Motor
 from calc.ranking import Ranking, rank
@@ -174,7 +174,7 @@ def check_kappa(mode: Mode, kappa: float, field: str) -> float:
     if not bool(admissible.contains(kappa)):
         family = "slip-slip" if mode.slip_slip else "stick-slip"
         raise InputError.single(
-            f"{short_number(kappa)} is out of range; {family} modes need {admissible.describe()}",
+            f"{exact_number(kappa)} is out of range; {family} modes need {admissible.describe()}",
             field=field,
         )
     return float(kappa)

@@ -91,6 +91,21 @@ def short_number(value: float, digits: int = 6) -> str:
     return f"{value:.{digits}g}".replace("e+", "e")
 
 
+def exact_number(value: float) -> str:
+    """A number as in a message or a label, as short as '%g' makes it where that reads back
+    as the same number, else with the digits that do.
+
+    Examples
+    --------
+    >>> exact_number(0.99), exact_number(0.9999999), exact_number(1.0000000001), exact_number(1e12)
+    ('0.99', '0.9999999', '1.0000000001', '1e12')
+    """
+    text = f"{value:g}"
+    if float(text) != value:
+        text = repr(float(value))
+    return text.replace("e+", "e")
+
+
 class Interval(NamedTuple):
     """An interval low < x (<=) high: the admissible kappa = a_R / a_0^+ of a mode."""
 

@@ -38,6 +38,18 @@ DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
 QUANTITY_PATTERN = r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(?![\d.]|[eE][-+]?\d)\s*\S.*$"
 
 
+def _apart(first: float, second: float) -> tuple[str, str]:
+    """Two numbers to 4 significant digits, or to as many more as tell them apart.
+
+    >>> _apart(9.6, 9.81), _apart(8.96241, 8.96212), _apart(2.0, 2.0)
+    (('9.6', '9.81'), ('8.9624', '8.9621'), ('2', '2'))
+    """
+    digits = 4
+    while first != second and digits < 17 and f"{first:.{digits}g}" == f"{second:.{digits}g}":
+        digits += 1
+    return f"{first:.{digits}g}", f"{second:.{digits}g}"
+
+
 def _fail(reason: str, field: str | None = None) -> PydanticCustomError:
     context: dict[str, Any] = {"reason": reason}
     if field is not None:
@@ -478,21 +490,22 @@ class Motor(_Model):
         hold = self.friction.static * self.normal_force / self.slider_mass
         drive = self.friction.dynamic * self.normal_force / self.slider_mass
         where = "orientation"
+        up, down = ("positive", "negative") if along > 0 else ("negative", "positive")
         if hold <= abs(along):
-            down = "negative" if along > 0 else "positive"
+            held, pull = _apart(hold, abs(along))
             raise _fail(
-                f"stiction cannot hold the slider: mu_0 F_c / m_S = {hold:.4g} m/s^2 does not "
-                f"exceed the gravity along the rod, |g sin(gamma)| = {abs(along):.4g} m/s^2, so "
+                f"stiction cannot hold the slider: mu_0 F_c / m_S = {held} m/s^2 does not "
+                f"exceed the gravity along the rod, |g sin(gamma)| = {pull} m/s^2, so "
                 f"it slides off in the {down} direction; raise F_M or mu_0, or tilt the rod less",
                 field=where,
             )
         if drive <= abs(along):
-            up = "positive" if along > 0 else "negative"
+            driven, pull = _apart(drive, abs(along))
             raise _fail(
-                f"sliding friction cannot drive the slider in the {up} direction: "
-                f"mu_d F_c / m_S = {drive:.4g} m/s^2 does not exceed |g sin(gamma)| = "
-                f"{abs(along):.4g} m/s^2 (a_d{'+' if up == 'positive' else '-'} has the wrong "
-                f"sign); raise F_M or mu_d, or tilt the rod less",
+                f"sliding friction cannot drive the slider in the {up} direction, nor hold it "
+                f"back in the {down} one: mu_d F_c / m_S = {driven} m/s^2 does not exceed "
+                f"|g sin(gamma)| = {pull} m/s^2 (a_d+ and a_d- have the same sign); raise F_M "
+                f"or mu_d, or tilt the rod less",
                 field=where,
             )
         return self

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from calc.modes import Mode
+from calc.modes import Mode, exact_number
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -194,13 +194,19 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
     )
     axes.axhline(sim.velocity * 1e3, color="black", lw=0.9, label="v̄∞")
     axes.axhline(
-        report.q * sim.velocity * 1e3, color="black", lw=0.7, ls="--", label=f"{report.q:g}·v̄∞"
+        report.q * sim.velocity * 1e3,
+        color="black",
+        lw=0.7,
+        ls="--",
+        label=f"{exact_number(report.q)}·v̄∞",
     )
     start = sim.startup_periods(report.startup_criterion)
     if start is not None and start <= shown:
         axes.axvline(start, color="#555555", lw=0.8, ls="-.")
         where = ("data", "axes fraction")
-        axes.annotate(f" p_{report.q:g} = {start}", (start, 0.05), xycoords=where, fontsize=8)
+        axes.annotate(
+            f" p_{exact_number(report.q)} = {start}", (start, 0.05), xycoords=where, fontsize=8
+        )
     axes.set_xlabel("period p")
     axes.set_ylabel("mean velocity [mm/s]")
     axes.set_xlim(0.5, shown + 0.5)

@@ -33,7 +33,7 @@ from calc.evaluation import (
     evaluate,
     motor_summary,
 )
-from calc.modes import Mode, indicators
+from calc.modes import Mode, exact_number, indicators
 from calc.motor import SIGNAL_KEYS, SIGNAL_TYPES, Direction, Motor, SignalType
 from calc.signals import (
     DriveSignal,
@@ -678,7 +678,7 @@ def describe_signal(signal: DriveSignal) -> str:
 def _indicator_rows(report: SimulationReport) -> list[list[str]]:
     """(title, simulated[, table 2]) rows of the simulate table."""
     sim, steady = report.simulation, report.simulation.steady
-    q, criterion = f"{report.q:g}", report.startup_criterion
+    q, criterion = exact_number(report.q), report.startup_criterion
     rows = [
         ["v̄∞ [mm/s]", _number(steady.velocity, 1e3)],
         ["x̄∞ [µm]", _number(steady.step, 1e6)],
@@ -797,7 +797,7 @@ def render_study_table(result: Study) -> str:
     """The terminal output of `inertia study`: the candidates by the ideal signal they
     derive from, then the best of them."""
     source = result.motor.source
-    q = f"{result.q:g}"
+    q = exact_number(result.q)
     lines = [
         f"{result.motor.name}" + (f" ({source.file})" if source else ""),
         f"highest harmonic at most F = {_number(result.max_frequency)} Hz, so N harmonics at F/N;",

@@ -13,6 +13,7 @@ from collections.abc import Callable, Iterable
 from typing import Any
 
 from calc.evaluation import Evaluation, ModeResult, Sweep
+from calc.modes import exact_number
 from calc.ranking import HIGHER_IS_BETTER, RANK_BY, RankBy
 from calc.templating import significant as _significant
 
@@ -31,8 +32,8 @@ def _columns(q: float) -> list[tuple[str, Callable[[ModeResult], str]]]:
         ("f [Hz]", lambda r: _significant(r.frequency)),
         ("x̄∞ [µm]", lambda r: _significant(r.step * 1e6)),
         ("v̄∞ [mm/s]", lambda r: _significant(r.velocity * 1e3)),
-        (f"p_{q:g}", lambda r: str(r.startup_periods)),
-        (f"T·p_{q:g} [µs]", lambda r: _significant(r.startup_time * 1e6)),
+        (f"p_{exact_number(q)}", lambda r: str(r.startup_periods)),
+        (f"T·p_{exact_number(q)} [µs]", lambda r: _significant(r.startup_time * 1e6)),
         ("ς∞", lambda r: f"{r.smoothness:.6g}"),
     ]
 
@@ -61,7 +62,7 @@ def _header_lines(evaluation: Evaluation) -> list[str]:
         f"ad± = {float(acc.ad_plus):.6g} / {float(acc.ad_minus):.6g} m/s²"
     )
     lines.append(
-        f"{evaluation.direction} direction; start-up to {evaluation.q:g}·v̄∞ by "
+        f"{evaluation.direction} direction; start-up to {exact_number(evaluation.q)}·v̄∞ by "
         f"{CRITERION_TEXT[evaluation.startup_criterion]}"
     )
     return lines

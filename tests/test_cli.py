@@ -127,6 +127,10 @@ def test_sweep_csv_and_json() -> None:
             ["modes", MOTOR, "--stick-kappa", "2"],
             "inertia: --stick-kappa: 2 is out of range; stick-slip",
         ),
+        (  # not '1 is out of range': the digits that make it more than 1
+            ["modes", MOTOR, "--stick-kappa", "1.0000000001"],
+            "inertia: --stick-kappa: 1.0000000001 is out of range; stick-slip",
+        ),
         (["modes", MOTOR, "--direction", "up"], "inertia modes: Invalid value for '--direction'"),
         (["modes", MOTOR, "--format", "xml"], "inertia modes: Invalid value for '--format'"),
         (["modes", "missing.yaml"], "missing.yaml: no such file"),
@@ -199,3 +203,12 @@ def test_installed_command_errors(inertia_command: str, tmp_path) -> None:  # ty
     assert "modes" in bare.stdout
     assert bare.returncode == 2
     assert bare.stderr == ""
+
+
+def test_a_threshold_near_one_keeps_its_digits_in_the_labels() -> None:
+    """q = 0.9999999 is not 1 (which no start-up reaches): the labels say so."""
+    result = invoke("modes", MOTOR, "--q", "0.9999999")
+    assert result.exit_code == 0
+    assert "start-up to 0.9999999·v̄∞" in result.stdout
+    assert "p_0.9999999" in _rows(result.stdout)
+    assert "p_0.99" in _rows(invoke("modes", MOTOR).stdout)

@@ -29,7 +29,7 @@ import numpy as np
 from calc import __version__
 from calc.errors import InputError
 from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
-from calc.modes import Mode
+from calc.modes import Mode, exact_number
 from calc.motor import Direction, Motor
 from calc.ranking import RankBy
 from calc.report.plots import Plot, kappa_plot, motion_plot
@@ -350,7 +350,7 @@ def _derived(evaluations: Sequence[Evaluation]) -> tuple[Derived, ...]:
 def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
     results = evaluation.modes
     ranks = evaluation.ranking.ranks
-    q = f"{evaluation.q:g}"
+    q = exact_number(evaluation.q)
 
     def row(
         name: str,
@@ -566,7 +566,7 @@ def _recommend(verdict: Verdict) -> tuple[Mode, str]:
         reason += f", {best.velocity / runner.velocity - 1.0:.0%} above {ordered[1].label}"
     plural = "s" if best.startup_periods != 1 else ""
     return mode, reason + (
-        f". It reaches {verdict.evaluations[0].q:g}·v̄∞ after {best.startup_periods} "
+        f". It reaches {exact_number(verdict.evaluations[0].q)}·v̄∞ after {best.startup_periods} "
         f"period{plural} (T·p = {_sig(best.startup_time * 1e3)} ms) at f = "
         f"{_sig(best.frequency)} Hz."
     )
@@ -596,7 +596,9 @@ def _requirements(verdict: Verdict) -> Requirements:
 def _highlights(result: ModeResult, q: float) -> tuple[Highlight, ...]:
     return (
         Highlight("steady-state velocity", Symbol("v̄", "∞"), result.velocity * 1e3, "mm/s", "sig"),
-        Highlight("start-up time", Symbol("T·p", f"{q:g}"), result.startup_time * 1e6, "µs", "sig"),
+        Highlight(
+            "start-up time", Symbol("T·p", exact_number(q)), result.startup_time * 1e6, "µs", "sig"
+        ),
         Highlight("smoothness", Symbol("ς", "∞"), result.smoothness, "", "trim"),
         Highlight("drive frequency", Symbol("f"), result.frequency, "Hz", "sig"),
     )

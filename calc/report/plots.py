@@ -32,6 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from calc.evaluation import Evaluation, Sweep
+from calc.modes import exact_number
 from calc.trajectory import Trajectory
 
 if TYPE_CHECKING:
@@ -523,7 +524,7 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
     largest_kappa = max(float(c.kappa.max()) for c in curves)
     v_unit = _scale(max(float(c.indicators.velocity.max()) for c in curves), VELOCITY_UNITS)
     t_unit = _time_scale(max(float(c.indicators.startup_time.max()) for c in curves))
-    q = f"{sweeps[0].q:g}"
+    q = exact_number(sweeps[0].q)
     rows = (
         (
             "velocity",
