@@ -85,6 +85,11 @@ def write_starter(
     """
     starter_text(name, schema=None, file="")  # refuses a name no motor file can have
     path = Path(output) if output is not None else None
+    if output is not None and output.endswith(("/", os.sep)) and not Path(output).is_dir():
+        raise InputError.single(
+            f"there is no folder '{output}'; create it first, or give -o a file name",
+            field="-o",
+        )
     if path is None or path.is_dir():
         stem = file_stem(name)
         if not stem:
@@ -96,13 +101,14 @@ def write_starter(
     if schema is None:
         schema = schema_reference(path.parent)
     text = starter_text(name, schema=schema, file=shown)
-    if path.exists() and not force:
+    if os.path.lexists(path) and not force:
         raise InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
-    try:
-        with path.open("w" if force else "x", encoding="utf-8") as stream:
-            stream.write(text)
-    except FileExistsError:
-        raise InputError.single("exists; overwrite it with --force", file=shown) from None
+    if path.is_dir():
+        raise InputError.single("is a directory; choose -o FILE", file=shown)
+    from calc.report.batch import write_atomic
+
+    try:  # a file replaced is the old one or the new one, never a part (a full disk)
+        write_atomic(os.path.realpath(path), text.encode("utf-8"))
     except OSError as exc:
-        raise InputError.single(f"cannot write: {exc.strerror}", file=shown) from None
+        raise InputError.single(f"cannot write: {exc.strerror}; not written", file=shown) from None
     return path

@@ -140,6 +140,35 @@ def test_a_file_in_the_way_is_one_line(inertia_command: str, tmp_path: Path) -> 
     ]
 
 
+def test_a_failed_write_is_one_line_and_keeps_the_file(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """A full disk, here a file size limit of 50 kB (the HTML is about 160 kB): the motor
+    is reported with why, the datasheet it would have replaced is kept whole, and no
+    temporary file is left."""
+    import resource
+
+    first = run(inertia_command, str(PAPER_MOTOR), "-o", str(tmp_path), "--format", "html")
+    assert first.returncode == 0, first.stderr
+    page = tmp_path / "hunstig-2013-test-motor.html"
+    before = page.read_bytes()
+
+    def small_files() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (50_000, 50_000))
+
+    done = subprocess.run(
+        [inertia_command, "datasheet", str(PAPER_MOTOR), "-o", str(tmp_path), "--format",
+         "html"],
+        capture_output=True, text=True, check=False, preexec_fn=small_files,
+    )  # fmt: skip
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr.splitlines() == [
+        f"{PAPER_MOTOR}: cannot write '{page}': File too large; not written"
+    ]
+    assert page.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == [page.name]
+
+
 def test_what_it_made_is_recognised(tmp_path: Path) -> None:
     from calc.motorfile import load_motor
     from calc.report.context import build_datasheet

@@ -118,7 +118,42 @@ def test_output_folder_and_stdout(tmp_path: Path) -> None:
 def test_cannot_write(tmp_path: Path) -> None:
     result = runner.invoke(app, ["new", "m", "-o", str(tmp_path / "no" / "m.yaml")])
     assert result.exit_code == 2
-    assert result.stderr == f"{tmp_path}/no/m.yaml: cannot write: No such file or directory\n"
+    assert result.stderr == (
+        f"{tmp_path}/no/m.yaml: cannot write: No such file or directory; not written\n"
+    )
+
+
+def test_a_folder_that_is_not_there_is_not_made_a_file(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, ["new", "Lab", "-o", "newdir/"])
+    assert result.exit_code == 2
+    assert result.stderr == (
+        "inertia: -o: there is no folder 'newdir/'; create it first, or give -o a file name\n"
+    )
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_forced_write_that_fails_keeps_the_file(inertia_command: str, tmp_path: Path) -> None:
+    """--force under a file size limit of 1 kB (the starter is about 2 kB; a full disk):
+    the file it would replace is kept whole, and no temporary file is left."""
+    import resource
+
+    kept = tmp_path / "keep.yaml"
+    kept.write_bytes((MOTORS / "vertical-lift.yaml").read_bytes())
+
+    def small_files() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (1024, 1024))
+
+    done = subprocess.run(
+        [inertia_command, "new", "X", "-o", str(kept), "--force"], capture_output=True,
+        text=True, check=False, preexec_fn=small_files,
+    )  # fmt: skip
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr == f"{kept}: cannot write: File too large; not written\n"
+    assert kept.read_bytes() == (MOTORS / "vertical-lift.yaml").read_bytes()
+    assert [p.name for p in tmp_path.iterdir()] == ["keep.yaml"]
 
 
 def test_schema_line_points_at_the_nearest_schema(tmp_path: Path) -> None:

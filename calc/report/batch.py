@@ -214,6 +214,11 @@ def write_atomic(path: str | Path, data: bytes) -> None:
         raise
 
 
+def _unwritable(path: str | Path, exc: OSError, owner: str | None = None) -> Problem:
+    reason = f"cannot write '{path}': {exc.strerror or exc}; not written"
+    return Problem(reason, owner) if owner else Problem(reason, field="-o")
+
+
 def make_job(job: Job, date: dt.date) -> Outcome:
     """Make the datasheets of one motor file (in a worker process or not)."""
     from calc.motorfile import load_motor
@@ -229,7 +234,10 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     written = {}
     for fmt, path in job.outputs:
         data = html.encode("utf-8") if fmt == "html" else render_pdf(html)
-        write_atomic(path, data)
+        try:
+            write_atomic(path, data)
+        except OSError as exc:  # a full disk, a quota, a file system that refuses
+            return Outcome(problems=(_unwritable(path, exc, job.file),))
         written[fmt] = os.path.basename(path)
     outcome = Outcome(entry=index_entry(sheet, written.get("html"), written.get("pdf")))
     gc.collect()  # the datasheet's reference cycles, now: memory stays that of one datasheet
@@ -380,7 +388,10 @@ def make_datasheets(
         if outcome.entry is not None:
             entries.append(outcome.entry)
     if indexed and todo:
-        _write_index(out, entries, problems, date)
+        try:
+            _write_index(out, entries, problems, date)
+        except OSError as exc:
+            refuse([_unwritable(_inside(out, "index.html"), exc)])
     if show_progress:
         skipped = len(files) - len(entries)
         print(
