@@ -41,7 +41,7 @@ from calc.evaluation import (
     motor_summary,
 )
 from calc.modes import MAX_KAPPA, Mode, exact_number, short_number
-from calc.motor import Direction, Motor
+from calc.motor import MAX_FORCE, MAX_LENGTH, MAX_MASS, Direction, Motor
 from calc.sizing import (
     VARIES,
     Bound,
@@ -64,6 +64,7 @@ from calc.units import Measured, pretty_unit
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
+_LARGEST = {"stroke": MAX_LENGTH, "contact_force": MAX_FORCE, "slider_mass": MAX_MASS}
 """Units in the last place an end of a range may be moved to where the targets hold."""
 
 # target -> (indicator, sense)
@@ -395,14 +396,30 @@ class _Context:
         beyond = (
             finite if finite is not None and self.vary == "kappa" and finite > MAX_KAPPA else None
         )
+        refused = None
         if finite is not None and beyond is None:
-            motor, result = self.evaluate(mode, finite, self.vary)
-            figures = _figures(mode, motor, result, self.direction)
+            try:
+                motor, result = self.evaluate(mode, finite, self.vary)
+            except InputError as exc:  # beyond what a motor file takes (1000 kg, 1 MN, 1 m)
+                refused = exc.problems[0].message
+                cap = _LARGEST.get(self.vary)
+                every = sizing.value is not None and math.isinf(sizing.value)
+                if every and cap is not None and sizing.spans[-1].contains(cap):
+                    sizing = replace(sizing, evaluation_point=cap)  # any value: the largest
+                    motor, result = self.evaluate(mode, cap, self.vary)
+                    refused = None
+            if result is not None:
+                figures = _figures(mode, motor, result, self.direction)
         reason = None if sizing.feasible else words.reason(sizing)
         if beyond is not None and reason is None:
             reason = (
                 f"the targets need kappa >= {short_number(beyond, 4)}, beyond the largest "
                 f"kappa this tool takes ({short_number(MAX_KAPPA)})"
+            )
+        if refused is not None and reason is None and sizing.value is not None:
+            reason = (
+                f"the targets need {words.name} = {words.least(sizing.value)}, which a motor "
+                f"file does not take: {refused}"
             )
         statement = reason if reason is not None else words.statement(sizing, result)
         limits = self.limits(mode, words, sizing)

@@ -100,9 +100,9 @@ def exact_number(value: float) -> str:
     >>> exact_number(0.99), exact_number(0.9999999), exact_number(1.0000000001), exact_number(1e12)
     ('0.99', '0.9999999', '1.0000000001', '1e12')
     """
-    text = f"{value:g}"
-    if float(text) != value:
-        text = repr(float(value))
+    text, exact = f"{value:g}", repr(float(value))
+    if float(text) != value or len(exact) < len(text):
+        text = exact
     return text.replace("e+", "e")
 
 
@@ -130,6 +130,10 @@ class Interval(NamedTuple):
 
 STICK_SLIP_KAPPA = Interval(0.0, 1.0, high_inclusive=True)
 SLIP_SLIP_KAPPA = Interval(1.0, float("inf"), high_inclusive=False)
+# The smallest kappa taken from a motor file or an option: far below it the period
+# sqrt(2 x / a_R) and the start-up time overflow to inf (kappa = 1e-320).
+MIN_KAPPA = 1e-12
+STICK_SLIP_KAPPA_INPUT = Interval(MIN_KAPPA, 1.0, high_inclusive=True)
 # The largest kappa taken from a motor file or an option. The formulas hold for any
 # kappa > 1, but in double precision p_q is exact to the period only up to kappa ~ 1e14
 # (it is then ~2.5e14 periods for the paper's motor), and from ~3e18 on it no longer
@@ -144,8 +148,9 @@ def kappa_range(mode: Mode) -> Interval:
 
 
 def input_kappa_range(mode: Mode) -> Interval:
-    """The kappa a user may give for ``mode``: :func:`kappa_range`, up to MAX_KAPPA."""
-    return SLIP_SLIP_KAPPA_INPUT if mode.slip_slip else STICK_SLIP_KAPPA
+    """The kappa a user may give for ``mode``: :func:`kappa_range`, from MIN_KAPPA up to
+    MAX_KAPPA."""
+    return SLIP_SLIP_KAPPA_INPUT if mode.slip_slip else STICK_SLIP_KAPPA_INPUT
 
 
 class Indicators(NamedTuple):

@@ -28,7 +28,7 @@ from pydantic_core import PydanticCustomError, core_schema
 
 from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
 from calc.errors import describe
-from calc.modes import SLIP_SLIP_KAPPA_INPUT, STICK_SLIP_KAPPA, Interval, Mode
+from calc.modes import SLIP_SLIP_KAPPA_INPUT, STICK_SLIP_KAPPA_INPUT, Interval, Mode, short_number
 from calc.units import KINDS, Measured, parse_quantity
 from calc.yamlfile import YamlDocument
 
@@ -182,8 +182,21 @@ def _quoted_number(value: object) -> bool:
 
 POSITIVE = Interval(0.0, math.inf, high_inclusive=False)
 
-Mass = Annotated[Measured, Quantity("mass", minimum=0.0, rule="a mass must be positive")]
-Length = Annotated[Measured, Quantity("length", minimum=0.0, rule="must be positive")]
+# Upper bounds far above any inertia motor, below which no result overflows.
+MAX_MASS, MAX_LENGTH, MAX_FORCE, MAX_GRAVITY = 1e3, 1.0, 1e6, 1e6  # kg, m, N, m/s^2
+# mu_0 F_c / m_S at most: with kappa <= 1e12, a_R stays below 1e24 m/s^2
+MAX_SPECIFIC_FRICTION = 1e12  # m/s^2
+
+Mass = Annotated[
+    Measured,
+    Quantity(
+        "mass", minimum=0.0, maximum=MAX_MASS, rule="a mass must be positive, at most 1000 kg"
+    ),
+]
+Length = Annotated[
+    Measured,
+    Quantity("length", minimum=0.0, maximum=MAX_LENGTH, rule="must be positive, at most 1 m"),
+]
 Velocity = Annotated[Measured, Quantity("velocity", minimum=0.0, rule="must be positive")]
 Time = Annotated[Measured, Quantity("time", minimum=0.0, rule="must be positive")]
 Frequency = Annotated[Measured, Quantity("frequency", minimum=0.0, rule="must be positive")]
@@ -191,13 +204,19 @@ Acceleration = Annotated[Measured, Quantity("acceleration", minimum=0.0, rule="m
 AdditionalForce = Annotated[
     Measured,
     Quantity(
-        "force", minimum=0.0, exclusive=False,
-        rule="F_M must not be negative (0 N only for a slider resting on the rod)",
+        "force", minimum=0.0, exclusive=False, maximum=MAX_FORCE,
+        rule="F_M must not be negative (0 N only for a slider resting on the rod), at most 1 MN",
     ),
 ]  # fmt: skip
 Gravity = Annotated[
     Measured,
-    Quantity("acceleration", minimum=0.0, exclusive=False, rule="g must not be negative"),
+    Quantity(
+        "acceleration",
+        minimum=0.0,
+        exclusive=False,
+        maximum=MAX_GRAVITY,
+        rule="g must not be negative, at most 1e6 m/s^2",
+    ),
 ]
 Orientation = Annotated[
     Measured,
@@ -212,7 +231,10 @@ Coefficient = Annotated[
 StickSlipKappa = Annotated[
     float,
     Number(
-        "kappa", "1.0", STICK_SLIP_KAPPA, f"stick-slip modes need {STICK_SLIP_KAPPA.describe()}"
+        "kappa",
+        "1.0",
+        STICK_SLIP_KAPPA_INPUT,
+        f"stick-slip modes need {STICK_SLIP_KAPPA_INPUT.describe()}",
     ),
 ]
 SlipSlipKappa = Annotated[
@@ -491,6 +513,13 @@ class Motor(_Model):
         drive = self.friction.dynamic * self.normal_force / self.slider_mass
         where = "orientation"
         up, down = ("positive", "negative") if along > 0 else ("negative", "positive")
+        if hold > MAX_SPECIFIC_FRICTION:
+            raise _fail(
+                f"mu_0 F_c / m_S = {short_number(hold, 4)} m/s^2 is beyond the accelerations "
+                f"this tool computes with (at most {short_number(MAX_SPECIFIC_FRICTION)} "
+                "m/s^2); check the units of contact_force and slider_mass",
+                field="contact_force",
+            )
         if hold <= abs(along):
             held, pull = _apart(hold, abs(along))
             raise _fail(

@@ -323,3 +323,16 @@ def test_fastest_within_limits_keeps_within_them(
     assert sliding["frequency"] == pytest.approx(max_frequency, rel=1e-12) or sliding[
         "rod_acceleration"
     ] == pytest.approx(max_acceleration, rel=1e-12)
+
+
+def test_an_answer_beyond_what_a_motor_file_takes_is_said() -> None:
+    """50 m/s needs a stroke of kilometres (v̄∞ goes as its square root): said, not an
+    error about a field the user did not write."""
+    result = invoke(MOTOR, "--target-velocity", "50m/s", "--vary", "stroke")
+    assert result.exit_code == 0, result.stderr
+    flat = " ".join(result.stdout.split())
+    assert (
+        "continuous stick-slip: the targets need stroke = 1.737e+07 um, which a motor file "
+        "does not take: '17367205.504374355 um' is out of range: must be positive, at most 1 m"
+        in flat
+    )

@@ -156,7 +156,7 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
             "sweep a narrower range, or call calc.sweep from Python",
             field="--kappa",
         )
-    from calc.modes import MAX_KAPPA, short_number
+    from calc.modes import MAX_KAPPA, MIN_KAPPA, short_number
 
     if max(start, stop) > MAX_KAPPA:
         raise InputError.single(
@@ -167,6 +167,12 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
     if min(start, stop) <= 0:
         raise InputError.single(
             f"'{text}': kappa must be positive (stick-slip 0 < kappa <= 1, slip-slip kappa > 1)",
+            field="--kappa",
+        )
+    if min(start, stop) <= MIN_KAPPA:
+        raise InputError.single(
+            f"'{text}': kappa is more than {short_number(MIN_KAPPA)} (far below, the period "
+            "and the start-up time overflow)",
             field="--kappa",
         )
     return start, stop, count
