@@ -154,8 +154,8 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
             shown = one_line(given)
             results.append(FileResult(shown, Status.INVALID, 0.0, None, (Problem(message, shown),)))
         for file in files:
-            key = os.path.normcase(os.path.abspath(file))
-            if key not in seen:  # a file below two of the paths is checked once
+            key = os.path.normcase(os.path.realpath(file))
+            if key not in seen:  # a file below two of the paths, or linked to, is checked once
                 seen.add(key)
                 results.append(check_file(file))
     return results

@@ -165,6 +165,8 @@ class Number:
             raise _fail(
                 f"{self.noun} is {kind} such as {self.example}, not {describe(value)}{hint}"
             )
+        if not math.isfinite(value):
+            raise _fail(f"{self.noun} must be a finite number such as {self.example}, not {value}")
         if not bool(self.admissible.contains(float(value))):
             raise _fail(f"{value:g} is out of range: {self.rule}")
         return value if self.integer else float(value)

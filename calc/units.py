@@ -168,8 +168,10 @@ class _UnitMemo:
         try:
             stored = json.loads(self.path.read_text(encoding="utf-8"))
             if stored["stamp"] == self.stamp:
-                self.entries = {k: UnitFacts(*v) for k, v in stored["units"].items()}
-        except (OSError, ValueError, TypeError, KeyError):
+                entries = {k: UnitFacts(*v) for k, v in stored["units"].items()}
+                if all(map(_plausible, entries.values())):  # else edited or damaged: unused
+                    self.entries = entries
+        except (OSError, ValueError, TypeError, KeyError, AttributeError):
             self.entries = {}
 
     def _save(self) -> None:
@@ -184,6 +186,16 @@ class _UnitMemo:
             os.replace(temporary, self.path)
         except OSError:
             pass
+
+
+def _plausible(facts: UnitFacts) -> bool:
+    """Whether remembered facts are such as pint gives: a known kind and a positive finite
+    scale, or no kind (and a nan scale)."""
+    if not isinstance(facts.dimension, str) or not isinstance(facts.scale, (int, float)):
+        return False
+    if facts.kind is None:
+        return True
+    return facts.kind in KINDS and math.isfinite(facts.scale) and facts.scale > 0
 
 
 MEMO_VERSION = 1

@@ -69,6 +69,8 @@ def test_a_file_reached_twice_is_checked_once(tmp_path: Path) -> None:
     path = write(tmp_path, "m.yaml", BASE)
     results = check([tmp_path, path, tmp_path / "." / "m.yaml"])
     assert [r.file for r in results] == [str(path)]
+    (tmp_path / "link.yaml").symlink_to("m.yaml")  # as datasheet does: one file, one result
+    assert len(check([tmp_path])) == 1
 
 
 def test_an_empty_folder_is_invalid(tmp_path: Path) -> None:

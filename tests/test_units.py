@@ -107,6 +107,23 @@ def test_unit_memo_survives_garbage(tmp_path: Path, monkeypatch: pytest.MonkeyPa
     assert float(parse_quantity("25 um", "length")) == 25e-6
 
 
+@pytest.mark.parametrize(
+    "units_entry",
+    [{"g": ["bogus", "[mass]", 0.001]}, {"g": ["mass", "[mass]", "0.001"]}, [], {"g": 1}],
+    ids=["unknown kind", "scale as text", "a list", "not a triple"],
+)
+def test_a_damaged_memo_with_the_right_stamp_is_not_used(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, units_entry: object
+) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    stamp = units._UnitMemo().stamp
+    (tmp_path / "inertia-calc").mkdir()
+    memo = {"stamp": stamp, "units": units_entry}
+    (tmp_path / "inertia-calc" / "units.json").write_text(json.dumps(memo))
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    assert float(parse_quantity("2.6 g", "mass")) == 0.0026
+
+
 def test_unit_memo_is_optional_on_a_read_only_home(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

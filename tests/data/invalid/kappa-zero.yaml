@@ -1,4 +1,4 @@
-# expect: 9:21: drive.stick_slip_kappa: 0 is out of range: stick-slip modes need 0 < kappa <= 1
+# expect: 9:21: drive.stick_slip_kappa: 0 is out of range: stick-slip modes need 1e-12 < kappa <= 1
 name: kappa-zero
 rod_mass: 2.6 g
 slider_mass: 1.4 g
