@@ -87,8 +87,14 @@ EQUATIONS = {
 
 
 def short_number(value: float, digits: int = 6) -> str:
-    """A number as in a message: '%g' to ``digits`` digits, with 1e12 rather than 1e+12."""
-    return f"{value:.{digits}g}".replace("e+", "e")
+    """A number as in a message: '%g' to ``digits`` digits, with 1e12 rather than 1e+12
+    and 1e-6 rather than 1e-06."""
+    return _plain_exponent(f"{value:.{digits}g}")
+
+
+def _plain_exponent(text: str) -> str:
+    mantissa, e, exponent = text.partition("e")
+    return f"{mantissa}e{int(exponent)}" if e else text
 
 
 def exact_number(value: float) -> str:
@@ -103,7 +109,7 @@ def exact_number(value: float) -> str:
     text, exact = f"{value:g}", repr(float(value))
     if float(text) != value or len(exact) < len(text):
         text = exact
-    return text.replace("e+", "e")
+    return _plain_exponent(text)
 
 
 class Interval(NamedTuple):

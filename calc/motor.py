@@ -249,18 +249,28 @@ SlipSlipKappa = Annotated[
     ),
 ]
 Smoothness = Annotated[float, Number("a smoothness", "1.0", POSITIVE, "must be positive")]
+# The most harmonics of a Fourier signal (100 take about 2 s and 80 MB to simulate; the
+# cost grows faster than their number), and the largest two-sine amplitude ratio (far
+# beyond, A_1 is lost in the rounding of A_2).
+MAX_HARMONICS, MAX_RATIO = 100, 1e6
 Harmonics = Annotated[
     int,
     Number(
         "the number of harmonics",
         "5",
-        POSITIVE,
-        "the Fourier series needs at least 1 harmonic",
+        Interval(0.0, MAX_HARMONICS, high_inclusive=True),
+        f"the Fourier series needs at least 1 harmonic, and at most {MAX_HARMONICS}",
         integer=True,
     ),
 ]
 AmplitudeRatio = Annotated[
-    float, Number("the amplitude ratio A_2/A_1", "0.5", POSITIVE, "must be positive")
+    float,
+    Number(
+        "the amplitude ratio A_2/A_1",
+        "0.5",
+        Interval(0.0, MAX_RATIO, high_inclusive=True),
+        "must be positive, at most 1e6",
+    ),
 ]
 Phase = Annotated[Measured, Quantity("angle")]
 

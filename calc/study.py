@@ -33,8 +33,16 @@ from calc.evaluation import (
     evaluate,
     motor_summary,
 )
-from calc.modes import Mode, exact_number, indicators
-from calc.motor import SIGNAL_KEYS, SIGNAL_TYPES, Direction, Motor, SignalType
+from calc.modes import MAX_KAPPA, MIN_KAPPA, Mode, exact_number, indicators, short_number
+from calc.motor import (
+    MAX_HARMONICS,
+    MAX_RATIO,
+    SIGNAL_KEYS,
+    SIGNAL_TYPES,
+    Direction,
+    Motor,
+    SignalType,
+)
 from calc.signals import (
     DriveSignal,
     fourier_signal,
@@ -51,6 +59,11 @@ MODES: tuple[Mode, ...] = tuple(Mode)
 # The two-sine signal without ratio and phase: the first two terms of a sawtooth's
 # Fourier series (a slow rise and a quick fall, as the ideal signals).
 DEFAULT_RATIO = 0.5
+# What the simulator resolves: a two-sine fundamental from 1 uHz to 1 GHz (at 1e100 Hz it
+# ran out of memory), a pull-back from 1e-9 to 1000 ideal periods (at 1e-15 T the slider
+# came out at 5 m/s instead of 0.07)
+MIN_FREQUENCY, MAX_FREQUENCY = 1e-6, 1e9
+PULLBACK_RANGE = (1e-9, 1e3)
 DEFAULT_PHASE = math.pi
 # Option names of the signal parameters, for messages.
 OPTIONS = {
@@ -144,10 +157,19 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
             "the pullback signal needs the pull-back time, e.g. --pullback-time 20us",
             field="--pullback-time",
         )
-    if spec.harmonics is not None and spec.harmonics < 1:
+    if spec.harmonics is not None and not 1 <= spec.harmonics <= MAX_HARMONICS:
         raise spec.fail(
             "harmonics",
-            f"{spec.harmonics} is out of range; the Fourier series needs at least 1 harmonic",
+            f"{spec.harmonics} is out of range; the Fourier series needs at least 1 harmonic, "
+            f"and at most {MAX_HARMONICS}",
+        )
+    if spec.ratio is not None and not (0.0 < spec.ratio <= MAX_RATIO):
+        raise spec.fail("ratio", f"{spec.ratio:g} is out of range: must be positive, at most 1e6")
+    if spec.frequency is not None and not (MIN_FREQUENCY <= spec.frequency <= MAX_FREQUENCY):
+        raise spec.fail(
+            "frequency",
+            f"{short_number(spec.frequency)} Hz is out of range: the two-sine signal is "
+            f"simulated from {short_number(MIN_FREQUENCY)} Hz to {short_number(MAX_FREQUENCY)} Hz",
         )
     return spec
 
@@ -176,6 +198,14 @@ def drive_signal(
         return fourier_signal(ideal, spec.harmonics, stroke)
     if spec.kind == "pullback":
         assert spec.pullback_time is not None
+        low, high = PULLBACK_RANGE
+        if not low * ideal.period <= spec.pullback_time <= high * ideal.period:
+            raise spec.fail(
+                "pullback_time",
+                f"{spec.pullback_time:g} s is out of range for {mode.label} at kappa = "
+                f"{kappa:g}: the pull-back is simulated from {low:g} to {high:g} times the "
+                f"ideal period T = {ideal.period:.4g} s",
+            )
         dwell = (
             0.0 if mode.continuous else discrete_dwell(mode, stroke, a_r, spec.pullback_time, acc)
         )
@@ -257,6 +287,20 @@ class SimulationReport:
             "simulated_periods": sim.simulated_periods,
             "observed_mode": str(sim.observed_mode),
         }
+
+
+def check_max_frequency(value: float, field: str = "max_frequency") -> float:
+    """Raise InputError unless ``value`` [Hz] is a frequency limit the study simulates:
+    its two-sine fundamental, half of it, within MIN_FREQUENCY .. MAX_FREQUENCY."""
+    if not (math.isfinite(value) and value > 0.0):
+        raise InputError.single(f"{value:g} Hz: must be positive", field=field)
+    if not 2 * MIN_FREQUENCY <= value <= MAX_FREQUENCY:
+        raise InputError.single(
+            f"{short_number(value)} Hz is out of range: the signals are simulated for limits "
+            f"from {short_number(2 * MIN_FREQUENCY)} Hz to {short_number(MAX_FREQUENCY)} Hz",
+            field=field,
+        )
+    return value
 
 
 def simulate_drive(
@@ -550,8 +594,7 @@ def study(
     direction = check_direction(direction)
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
-    if not (math.isfinite(max_frequency) and max_frequency > 0.0):
-        raise InputError.single(f"{max_frequency:g} Hz: must be positive", field="max_frequency")
+    check_max_frequency(max_frequency)
     if max_harmonics < 1:
         raise InputError.single(
             f"{max_harmonics} is out of range; at least 1", field="max_harmonics"
@@ -564,8 +607,8 @@ def study(
         for n in range(1, max_harmonics + 1):
             period = n / max_frequency
             a_r = ideal_rod_acceleration(mode, period, stroke, a0p, adp, adm)
-            if math.isnan(a_r):
-                continue
+            if math.isnan(a_r) or not MIN_KAPPA < a_r / a0p <= MAX_KAPPA:
+                continue  # not this mode at this period, or beyond the kappa the tool takes
             ideal = ideal_signal(mode, stroke, a_r, adp, adm)
             bound = float(indicators(mode, stroke, a_r, adp, adm).velocity)
             signal = fourier_signal(ideal, n, stroke)

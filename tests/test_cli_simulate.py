@@ -234,6 +234,49 @@ def test_table_output() -> None:
             ["--mode", "discrete-slip-slip", "--periods", "100001"],
             "inertia: --periods: 100001 is out of range; at most 100000 periods are simulated",
         ),
+        (  # far beyond what the simulation resolves or memory holds: refused, not run
+            ["--mode", "continuous-slip-slip", "--signal", "fourier", "--harmonics", "5000"],
+            "inertia: --harmonics: 5000 is out of range; at most 100 harmonics",
+        ),
+        (
+            ["--mode", "continuous-slip-slip", "--format", "csv", "--samples", "1000000"],
+            "inertia: --samples: 1000000 is out of range; at most 10000 samples per period",
+        ),
+        (
+            [
+                "--mode",
+                "continuous-slip-slip",
+                "--format",
+                "csv",
+                "--samples",
+                "5000",
+                "--periods",
+                "5000",
+            ],
+            "inertia: --samples: 5000 samples per period for 5000 periods is more than "
+            "10,000,000 rows of CSV",
+        ),
+        (
+            ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--ratio", "1e300"],
+            "inertia: --ratio: 1e+300 is out of range: must be positive, at most 1e6",
+        ),
+        (
+            ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--frequency", "1e100 Hz"],
+            "inertia: --frequency: 1e100 Hz is out of range: the two-sine signal is simulated "
+            "from 1e-6 Hz to 1e9 Hz",
+        ),
+        (  # at 1e-18 s the slider came out at 5 m/s instead of 0.068
+            [
+                "--mode",
+                "continuous-slip-slip",
+                "--signal",
+                "pullback",
+                "--pullback-time",
+                "1e-18 s",
+            ],
+            "inertia: --pullback-time: 1e-18 s is out of range for continuous slip-slip at kappa "
+            "= 2: the pull-back is simulated from 1e-09 to 1000 times the ideal period",
+        ),
         (
             ["--mode", "discrete-slip-slip", "--plot", "a.jpg"],
             "inertia: --plot: 'a.jpg': the file name must end in .svg, .png or .pdf",
@@ -262,6 +305,15 @@ def test_bad_options_are_one_line_exit_2(args: list[str], message: str) -> None:
         (
             ["--max-frequency", "5 kHz", "--max-harmonics", "0"],
             "inertia: --max-harmonics: 0 is out",
+        ),
+        (
+            ["--max-frequency", "5 kHz", "--max-harmonics", "101"],
+            "inertia: --max-harmonics: 101 is out of range; at most 100 harmonics",
+        ),
+        (
+            ["--max-frequency", "1e-300 Hz"],
+            "inertia: --max-frequency: 1e-300 Hz is out of range: the signals are simulated for "
+            "limits from 2e-6 Hz to 1e9 Hz",
         ),
     ],
 )

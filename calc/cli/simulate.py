@@ -25,6 +25,9 @@ from calc.cli.query import (
 from calc.errors import InputError
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
+MAX_SAMPLES = 10_000  # per period of --format csv
+MAX_STUDY_HARMONICS = 100  # calc.motor.MAX_HARMONICS: the study simulates every count up to it
+MAX_ROWS = 10_000_000  # of --format csv, about 1 GB
 
 
 class ModeChoice(StrEnum):  # the values of calc.modes.Mode, without importing numpy here
@@ -114,6 +117,16 @@ def _check_count(
         raise InputError.single(f"{value} is out of range; {most[1]}", field=option)
 
 
+def _check_rows(samples: int, periods: int | None) -> None:
+    """InputError where --format csv would write more than MAX_ROWS rows."""
+    if periods is not None and samples * periods > MAX_ROWS:
+        raise InputError.single(
+            f"{samples} samples per period for {periods} periods is more than {MAX_ROWS:,} "
+            "rows of CSV (about 1 GB); give fewer --samples or --periods",
+            field="--samples",
+        )
+
+
 def _check_plot(plot: Path | None) -> None:
     if plot is None:
         return
@@ -175,6 +188,7 @@ def simulate(
     """Simulate the motor driven by a mode's signal, ideal or real, exactly."""
     from calc.evaluation import check_kappa, check_q
     from calc.modes import Mode
+    from calc.motor import MAX_HARMONICS, MAX_RATIO
     from calc.motorfile import load_motor
     from calc.study import render_simulation_table, render_timeseries_csv, signal_spec
     from calc.study import simulate_drive as run
@@ -183,12 +197,18 @@ def simulate(
     check_q(q, "--q")
     if kappa is not None:
         check_kappa(chosen, kappa, "--kappa")
-    _check_count(harmonics, "--harmonics", 1, "the Fourier series needs at least 1 harmonic")
+    _check_count(harmonics, "--harmonics", 1, "the Fourier series needs at least 1 harmonic",
+                 most=(MAX_HARMONICS, f"at most {MAX_HARMONICS} harmonics"))  # fmt: skip
     _check_count(periods, "--periods", 1, "at least 1 period",
                  most=(MAX_PERIODS, f"at most {MAX_PERIODS} periods are simulated"))  # fmt: skip
-    _check_count(samples, "--samples", 2, "at least 2 samples per period")
-    if ratio is not None and not (math.isfinite(ratio) and ratio > 0.0):
-        raise InputError.single(f"{ratio:g} is out of range: must be positive", field="--ratio")
+    _check_count(samples, "--samples", 2, "at least 2 samples per period",
+                 most=(MAX_SAMPLES, f"at most {MAX_SAMPLES} samples per period"))  # fmt: skip
+    if output_format is SimulateFormat.csv:
+        _check_rows(samples, periods)
+    if ratio is not None and not (math.isfinite(ratio) and 0.0 < ratio <= MAX_RATIO):
+        raise InputError.single(
+            f"{ratio:g} is out of range: must be positive, at most 1e6", field="--ratio"
+        )
     _check_plot(plot)
     values = {
         "harmonics": harmonics,
@@ -217,6 +237,7 @@ def simulate(
     if output_format is SimulateFormat.json:
         print_json(report.to_dict())
     elif output_format is SimulateFormat.csv:
+        _check_rows(samples, report.simulation.simulated_periods)
         typer.echo(render_timeseries_csv(report, samples), nl=False)
     else:
         typer.echo(render_simulation_table(report), nl=False)
@@ -256,11 +277,12 @@ def study(
     """Compare band-limited drive signals for a drive-frequency limit (Part II's question)."""
     from calc.evaluation import check_q
     from calc.motorfile import load_motor
-    from calc.study import render_study_csv, render_study_table
+    from calc.study import check_max_frequency, render_study_csv, render_study_table
     from calc.study import study as run
 
     check_q(q, "--q")
-    _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic")
+    _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic",
+                 most=(MAX_STUDY_HARMONICS, f"at most {MAX_STUDY_HARMONICS} harmonics"))  # fmt: skip
     _check_plot(plot)
     limit = quantity_option(max_frequency, "frequency", "--max-frequency")
     loaded = load_motor(motor)
@@ -272,6 +294,7 @@ def study(
                 field="--max-frequency",
             )
         limit = float(loaded.actuator.max_frequency)
+    check_max_frequency(limit, "--max-frequency")
     result = run(
         loaded,
         limit,
