@@ -281,8 +281,8 @@ def study(
     from calc.study import study as run
 
     check_q(q, "--q")
-    _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic",
-                 most=(MAX_STUDY_HARMONICS, f"at most {MAX_STUDY_HARMONICS} harmonics"))  # fmt: skip
+    most = (MAX_STUDY_HARMONICS, f"at most {MAX_STUDY_HARMONICS} harmonics")
+    _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic", most=most)
     _check_plot(plot)
     limit = quantity_option(max_frequency, "frequency", "--max-frequency")
     loaded = load_motor(motor)
