@@ -64,6 +64,7 @@ from calc.units import Measured, pretty_unit
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
+STARTUP_TARGETS = (1e-12, 1e6)  # s; far outside, the start-up search over- or underflows
 _LARGEST = {"stroke": MAX_LENGTH, "contact_force": MAX_FORCE, "slider_mass": MAX_MASS}
 """Units in the last place an end of a range may be moved to where the targets hold."""
 
@@ -107,14 +108,25 @@ class Targets:
         return {n: None if getattr(self, n) is None else float(getattr(self, n)) for n in TARGETS}
 
 
-def check_targets(targets: Targets) -> Targets:
-    """Raise InputError unless every target is a positive finite number."""
+def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Targets:
+    """Raise InputError unless every target is a positive finite number, and a start-up
+    time one that can be sized; ``fields`` names the targets in messages (default: as
+    :class:`Targets` does)."""
+    named = fields or {}
     for name in TARGETS:
         level = getattr(targets, name)
         if level is not None and not (math.isfinite(level) and level > 0):
             raise InputError.single(
-                f"{level:g} is out of range: a target must be positive", field=name
+                f"{level:g} is out of range: a target must be positive",
+                field=named.get(name, name),
             )
+    low, high = STARTUP_TARGETS
+    if targets.startup_time is not None and not low <= targets.startup_time <= high:
+        raise InputError.single(
+            f"{short_number(float(targets.startup_time))} s is out of range: a start-up time is "
+            f"sized from {short_number(low)} s to {short_number(high)} s",
+            field=named.get("startup_time", "startup_time"),
+        )
     return targets
 
 

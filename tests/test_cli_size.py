@@ -193,6 +193,15 @@ def test_table_header_names_every_target() -> None:
         (["--target-velocity", "-5 mm/s"], "inertia: --target-velocity: '-5 mm/s' is out of"),
         (["--target-velocity", "5 mm/s", "--max-startup-time", "2"], "--max-startup-time: '2'"),
         (["--target-velocity", "5 mm/s", "--min-smoothness", "0"], "inertia: --min-smoothness: 0"),
+        (  # far outside, the start-up search divided by zero or overflowed
+            ["--target-velocity", "5 mm/s", "--max-startup-time", "1e-300 s"],
+            "inertia: --max-startup-time: 1e-300 s is out of range: a start-up time is sized "
+            "from 1e-12 s to 1e6 s",
+        ),
+        (
+            ["--target-velocity", "5 mm/s", "--max-startup-time", "1e300 s"],
+            "inertia: --max-startup-time: 1e300 s is out of range",
+        ),
         (["--target-velocity", "5 mm/s", "--q", "1"], "inertia: --q: 1.0 is out of range"),
         (["--target-velocity", "5 mm/s", "--stick-kappa", "0.5"], "--stick-kappa: has no effect"),
         (

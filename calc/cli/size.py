@@ -110,7 +110,7 @@ def size(
     output_format: SizeFormat = SizeFormatOption,
 ) -> None:
     """Size the drive or the motor for targets: the least demanding value in each mode."""
-    from calc.design import MODES, Targets, check_vary, render_table
+    from calc.design import MODES, Targets, check_targets, check_vary, render_table
     from calc.design import size as run_size
     from calc.evaluation import check_kappa, check_q
     from calc.modes import Mode
@@ -139,9 +139,12 @@ def size(
         check_kappa(family, kappa, option)
     loaded = load_motor(motor)
     check_vary(loaded, vary.value, "--vary")
+    targets = Targets(velocity, startup, min_smoothness)
+    check_targets(targets, {"velocity": "--target-velocity", "startup_time": "--max-startup-time",
+                            "smoothness": "--min-smoothness"})  # fmt: skip
     result = run_size(
         loaded,
-        Targets(velocity, startup, min_smoothness),
+        targets,
         vary=vary.value,
         modes=MODES if mode is ModeChoice.all else (Mode(mode.value),),
         direction=direction.value,
