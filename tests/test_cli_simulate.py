@@ -480,3 +480,15 @@ def test_a_plot_is_written_through_a_link_and_keeps_its_mode(tmp_path: Path) -> 
     assert target.read_bytes().startswith(b"<?xml")
     assert oct(target.stat().st_mode & 0o777) == oct(0o640)
     assert sorted(p.name for p in target.parent.iterdir()) == ["motion.svg"]
+
+
+def test_the_plot_does_not_replace_the_motor_file(tmp_path: Path) -> None:
+    motor = tmp_path / "m.svg"  # a motor file with an unusual name
+    motor.write_bytes(Path(MOTOR).read_bytes())
+    result = invoke("simulate", str(motor), "--mode", "discrete-stick-slip", "--plot", str(motor))
+    assert result.exit_code == 2
+    assert (
+        result.stderr
+        == f"inertia: --plot: '{motor}' is the motor file; give the plot another name\n"
+    )
+    assert motor.read_bytes() == Path(MOTOR).read_bytes()

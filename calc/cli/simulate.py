@@ -127,9 +127,13 @@ def _check_rows(samples: int, periods: int | None) -> None:
         )
 
 
-def _check_plot(plot: Path | None) -> None:
+def _check_plot(plot: Path | None, motor: Path) -> None:
     if plot is None:
         return
+    if os.path.exists(plot) and os.path.exists(motor) and os.path.samefile(plot, motor):
+        raise InputError.single(
+            f"'{plot}' is the motor file; give the plot another name", field="--plot"
+        )
     if plot.suffix.lower() not in PLOT_FORMATS:
         raise InputError.single(
             f"'{plot}': the file name must end in .svg, .png or .pdf", field="--plot"
@@ -209,7 +213,7 @@ def simulate(
         raise InputError.single(
             f"{ratio:g} is out of range: must be positive, at most 1e6", field="--ratio"
         )
-    _check_plot(plot)
+    _check_plot(plot, motor)
     values = {
         "harmonics": harmonics,
         "pullback_time": quantity_option(pullback_time, "time", "--pullback-time"),
@@ -283,7 +287,7 @@ def study(
     check_q(q, "--q")
     most = (MAX_STUDY_HARMONICS, f"at most {MAX_STUDY_HARMONICS} harmonics")
     _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic", most=most)
-    _check_plot(plot)
+    _check_plot(plot, motor)
     limit = quantity_option(max_frequency, "frequency", "--max-frequency")
     loaded = load_motor(motor)
     if limit is None:
