@@ -17,7 +17,14 @@ def one_line(text: str) -> str:
     --------
     >>> print(one_line("25\\n um"))
     25\\n um
+
+    Bytes of a file name that are not UTF-8 (``surrogateescape``, as Python reads them
+    from the command line) become U+FFFD, so that the text can be written as UTF-8.
     """
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        text = text.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
     return _LINE_BREAKING.sub(lambda found: repr(found.group())[1:-1], text)
 
 

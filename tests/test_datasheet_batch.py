@@ -515,3 +515,16 @@ def test_the_garbage_collector_is_set_back() -> None:
         assert gc.get_threshold() == batch.COLLECTION_THRESHOLDS
         assert gc.get_freeze_count() > frozen
     assert (gc.get_threshold(), gc.get_freeze_count()) == (before, frozen)
+
+
+def test_a_file_name_that_is_not_utf8(inertia_command: str, tmp_path: Path) -> None:
+    """A motor file named with a byte that is not UTF-8 (as Linux allows): its datasheet
+    shows the name with U+FFFD, and is made like any other."""
+    folder = tmp_path / "in"
+    folder.mkdir()
+    with open(os.path.join(os.fsencode(folder), b"\xff.yaml"), "wb") as stream:
+        stream.write(PAPER_MOTOR.read_bytes())
+    done = run(inertia_command, str(folder), "-o", str(tmp_path / "out"), "--format", "html")
+    assert (done.returncode, done.stderr) == (0, "")
+    page = (tmp_path / "out" / "hunstig-2013-test-motor.html").read_text(encoding="utf-8")
+    assert "\ufffd.yaml" in page

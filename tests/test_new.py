@@ -3,6 +3,7 @@ names or are refused, existing files are kept, the schema line points at the sch
 
 from __future__ import annotations
 
+import os
 import subprocess
 from pathlib import Path
 
@@ -213,3 +214,15 @@ def test_any_valid_name_reads_back_unchanged(name: str) -> None:
     text = starter_text(name, schema=None, file="x.yaml")
     assert parse_motor(text).name == name
     assert f"name: {yaml_text(name)}\n" in text
+
+
+def test_a_name_that_is_not_utf8_is_refused(inertia_command: str, tmp_path: Path) -> None:
+    done = subprocess.run(
+        [os.fsencode(inertia_command), b"new", b"Lab\xff"], capture_output=True, check=False,
+        cwd=tmp_path,
+    )  # fmt: skip
+    assert done.returncode == 2
+    assert done.stderr.decode() == (
+        "inertia: NAME: holds bytes that are not UTF-8 (shown as \ufffd); write the name in UTF-8\n"
+    )
+    assert list(tmp_path.iterdir()) == []
