@@ -282,9 +282,13 @@ def _scalar(yaml: Any, text: str, context: tuple[Any, Any]) -> Any:
         return _SCALARS[key]
     from ruamel.yaml.nodes import ScalarNode
 
+    from ruamel.yaml.constructor import ConstructorError
+
     tag = yaml.resolver.resolve(ScalarNode, text, context[0])
     try:
         value = yaml.constructor.construct_object(ScalarNode(tag, text), deep=True)
+    except ConstructorError:  # '=' (the value key) or '<<' (the merge key): text, as in YAML 1.2
+        value = text
     except ValueError:  # an integer beyond Python's digit limit
         value = _TOO_BIG
     if len(_SCALARS) < MAX_SCALARS and len(text) <= 200:
