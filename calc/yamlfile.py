@@ -280,9 +280,8 @@ def _scalar(yaml: Any, text: str, context: tuple[Any, Any]) -> Any:
     key = (text, context)
     if key in _SCALARS:
         return _SCALARS[key]
-    from ruamel.yaml.nodes import ScalarNode
-
     from ruamel.yaml.constructor import ConstructorError
+    from ruamel.yaml.nodes import ScalarNode
 
     tag = yaml.resolver.resolve(ScalarNode, text, context[0])
     try:
