@@ -64,9 +64,10 @@ from calc.units import Measured, pretty_unit
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
-STARTUP_TARGETS = (1e-12, 1e6)  # s; far outside, the start-up search over- or underflows
-_LARGEST = {"stroke": MAX_LENGTH, "contact_force": MAX_FORCE, "slider_mass": MAX_MASS}
 """Units in the last place an end of a range may be moved to where the targets hold."""
+STARTUP_TARGETS = (1e-12, 1e6)  # s; far outside, the start-up search over- or underflows
+# the largest value of a parameter a motor file takes (calc.motor)
+_LARGEST = {"stroke": MAX_LENGTH, "contact_force": MAX_FORCE, "slider_mass": MAX_MASS}
 
 # target -> (indicator, sense)
 TARGETS: dict[str, tuple[Indicator, Sense]] = {
