@@ -413,6 +413,28 @@ def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) ->
         assert data.endswith(b"</html>\n") if path.suffix == ".html" else data.endswith(b"%%EOF\n")
 
 
+@pytest.mark.slow
+def test_ctrl_c_finishes_only_the_datasheets_in_hand(inertia_command: str, tmp_path: Path) -> None:
+    """Interrupted before any worker can have finished one (the imports alone take longer
+    than 0.5 s), 2 workers make 2 datasheets: one job in flight per worker, none queued
+    ahead (the pool used to run the 3 it had queued as well)."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for index in range(6):
+        write(motors, f"m{index}.yaml", motor_text(f"Motor {index}", f"{20 + index} um"))
+    out = tmp_path / "out"
+    process = subprocess.Popen(
+        [inertia_command, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    time.sleep(0.5)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=120)
+    assert process.returncode == 130, stderr
+    made = sorted(p.stem for p in out.glob("*.html")) if out.exists() else []
+    assert len(made) <= 2, made
+
+
 def test_a_file_broken_after_the_first_reading_is_reported(tmp_path: Path) -> None:
     import datetime as dt
 

@@ -35,7 +35,7 @@ import sys
 import tempfile
 import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from contextlib import contextmanager, nullcontext, suppress
 from dataclasses import dataclass
 from pathlib import Path
@@ -493,16 +493,28 @@ def _run(
                     outcomes[index] = outcome = make_job(job, date)
                     advance(outcome)
             return [o for o in outcomes if o is not None]
-        pool = ProcessPoolExecutor(
-            max_workers=min(workers, len(todo)), initializer=_worker_setup, initargs=(formats,)
-        )
+        size = min(workers, len(todo))
+        pool = ProcessPoolExecutor(max_workers=size, initializer=_worker_setup, initargs=(formats,))
+        # one job in flight per worker: the pool queues what it is given ahead of the
+        # workers, and an interrupt would still make every queued datasheet
+        waiting = iter(enumerate(todo))
+        running: dict[Future[Outcome], int] = {}
+
+        def submit_next() -> None:
+            following = next(waiting, None)
+            if following is not None:
+                index, job = following
+                running[pool.submit(make_job, job, date)] = index
+
         try:
-            futures: dict[Future[Outcome], int] = {
-                pool.submit(make_job, job, date): index for index, job in enumerate(todo)
-            }
-            for future in as_completed(futures):
-                outcomes[futures[future]] = outcome = future.result()
-                advance(outcome)
+            for _ in range(size):
+                submit_next()
+            while running:
+                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                for future in done:
+                    outcomes[running.pop(future)] = outcome = future.result()
+                    submit_next()
+                    advance(outcome)
         except BaseException:
             pool.shutdown(wait=True, cancel_futures=True)  # the running ones finish cleanly
             raise
