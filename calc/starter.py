@@ -64,11 +64,13 @@ def starter_text(name: str, *, schema: str | None, file: str) -> str:
 
     if schema is not None and (not schema.strip() or one_line(schema) != schema):
         raise InputError.single("must be one line: a path or URL of the schema", field="--schema")
-    if one_line(name) != name and "\ufffd" in one_line(name):
+    try:
+        name.encode("utf-8")
+    except UnicodeEncodeError:  # bytes of the command line that are not UTF-8
         raise InputError.single(
             "holds bytes that are not UTF-8 (shown as \ufffd); write the name in UTF-8",
             field="NAME",
-        )
+        ) from None
     text = render("motor.yaml.j2", name=yaml_text(name), schema=schema, file=one_line(file))
     try:
         parse_motor(text, "<new>")

@@ -5,7 +5,6 @@ limit (calc.study)."""
 from __future__ import annotations
 
 import io
-import math
 import os
 from enum import StrEnum
 from pathlib import Path
@@ -26,7 +25,6 @@ from calc.errors import InputError
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
 MAX_SAMPLES = 10_000  # per period of --format csv
-MAX_STUDY_HARMONICS = 100  # calc.motor.MAX_HARMONICS: the study simulates every count up to it
 MAX_ROWS = 10_000_000  # of --format csv, about 1 GB
 
 
@@ -192,7 +190,7 @@ def simulate(
     """Simulate the motor driven by a mode's signal, ideal or real, exactly."""
     from calc.evaluation import check_kappa, check_q
     from calc.modes import Mode
-    from calc.motor import MAX_HARMONICS, MAX_RATIO
+    from calc.motor import MAX_HARMONICS
     from calc.motorfile import load_motor
     from calc.study import render_simulation_table, render_timeseries_csv, signal_spec
     from calc.study import simulate_drive as run
@@ -209,10 +207,6 @@ def simulate(
                  most=(MAX_SAMPLES, f"at most {MAX_SAMPLES} samples per period"))  # fmt: skip
     if output_format is SimulateFormat.csv:
         _check_rows(samples, periods)
-    if ratio is not None and not (math.isfinite(ratio) and 0.0 < ratio <= MAX_RATIO):
-        raise InputError.single(
-            f"{ratio:g} is out of range: must be positive, at most 1e6", field="--ratio"
-        )
     _check_plot(plot, motor)
     values = {
         "harmonics": harmonics,
@@ -280,12 +274,13 @@ def study(
 ) -> None:
     """Compare band-limited drive signals for a drive-frequency limit (Part II's question)."""
     from calc.evaluation import check_q
+    from calc.motor import MAX_HARMONICS
     from calc.motorfile import load_motor
     from calc.study import check_max_frequency, render_study_csv, render_study_table
     from calc.study import study as run
 
     check_q(q, "--q")
-    most = (MAX_STUDY_HARMONICS, f"at most {MAX_STUDY_HARMONICS} harmonics")
+    most = (MAX_HARMONICS, f"at most {MAX_HARMONICS} harmonics")
     _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic", most=most)
     _check_plot(plot, motor)
     limit = quantity_option(max_frequency, "frequency", "--max-frequency")
