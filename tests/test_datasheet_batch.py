@@ -386,17 +386,23 @@ def test_progress_on_a_terminal(inertia_command: str, tmp_path: Path) -> None:
     assert re.search(r"datasheets .*[0-2]/2", text)  # the bar, with its count
 
 
-@pytest.mark.slow
-def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) -> None:
+def _batch_of(inertia: str, tmp_path: Path, count: int) -> tuple[subprocess.Popen[str], Path]:
+    """`inertia datasheet` of ``count`` motors with 2 workers, started; and its OUTDIR."""
     motors = tmp_path / "motors"
     motors.mkdir()
-    for index in range(8):
+    for index in range(count):
         write(motors, f"m{index}.yaml", motor_text(f"Motor {index}", f"{20 + index} um"))
     out = tmp_path / "out"
     process = subprocess.Popen(
-        [inertia_command, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
+        [inertia, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )  # fmt: skip
+    return process, out
+
+
+@pytest.mark.slow
+def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) -> None:
+    process, out = _batch_of(inertia_command, tmp_path, 8)
     deadline = time.monotonic() + 120
     while not (out.exists() and any(out.glob("*.html"))) and time.monotonic() < deadline:
         time.sleep(0.05)
@@ -418,15 +424,7 @@ def test_ctrl_c_finishes_only_the_datasheets_in_hand(inertia_command: str, tmp_p
     """Interrupted before any worker can have finished one (the imports alone take longer
     than 0.5 s), 2 workers make 2 datasheets: one job in flight per worker, none queued
     ahead (the pool used to run the 3 it had queued as well)."""
-    motors = tmp_path / "motors"
-    motors.mkdir()
-    for index in range(6):
-        write(motors, f"m{index}.yaml", motor_text(f"Motor {index}", f"{20 + index} um"))
-    out = tmp_path / "out"
-    process = subprocess.Popen(
-        [inertia_command, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-    )  # fmt: skip
+    process, out = _batch_of(inertia_command, tmp_path, 6)
     time.sleep(0.5)
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=120)
