@@ -381,7 +381,7 @@ class Drive(_Model):
     """Operating points: the rod acceleration factor kappa = a_R / a_0^+ of each family."""
 
     stick_slip_kappa: StickSlipKappa = Field(
-        1.0, description="kappa of the stick-slip modes, 0 < kappa <= 1."
+        1.0, description="kappa of the stick-slip modes, 1e-12 < kappa <= 1."
     )
     slip_slip_kappa: SlipSlipKappa = Field(
         2.0, description="kappa of the slip-slip modes, 1 < kappa <= 1e12."

@@ -44,7 +44,9 @@ MotorArgument = typer.Argument(
     ..., help="Motor file (YAML).", show_default=False, metavar="MOTOR.yaml"
 )
 StickKappa = typer.Option(
-    None, "--stick-kappa", help="kappa of the stick-slip modes, 0 < K <= 1 (default: the file's)."
+    None,
+    "--stick-kappa",
+    help="kappa of the stick-slip modes, 1e-12 < K <= 1 (default: the file's).",
 )
 SlipKappa = typer.Option(
     None, "--slip-kappa", help="kappa of the slip-slip modes, 1 < K <= 1e12 (default: the file's)."
