@@ -297,6 +297,11 @@ def test_an_interrupted_datasheet_leaves_no_file(tmp_path: Path, monkeypatch) ->
     with pytest.raises(KeyboardInterrupt):
         make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("pdf",), jobs=1)
     assert files_in(tmp_path) == []
+    # With both formats the HTML is made first but written only with its PDF: an
+    # interrupt while the PDF is made leaves neither, not an HTML without its PDF.
+    with pytest.raises(KeyboardInterrupt):
+        make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("html", "pdf"), jobs=1)
+    assert files_in(tmp_path) == []
 
 
 def test_same_bytes_with_one_or_two_workers(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]

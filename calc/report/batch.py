@@ -13,7 +13,8 @@
   from a motor file can name a path outside OUTDIR. Names that collide get ``-2``,
   ``-3`` in input order; ``index`` is kept for the index.
 - Every file is written atomically: to a temporary file in OUTDIR, then renamed, so an
-  interrupted run leaves no partial file.
+  interrupted run leaves no partial file. A motor's formats are all made before any is
+  written.
 - A file in OUTDIR is replaced only if inertia-calc made it (an HTML page that says so
   in its generator meta tag, a PDF whose Creator says so), or with ``force``; otherwise
   its motor is reported and skipped. OUTDIR is created only when there is something to
@@ -231,9 +232,14 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         return Outcome(problems=exc.problems)
     sheet = build_datasheet(motor, date=date)
     html = render_html(sheet)
+    # Every format is made before any is written: an interrupt while the PDF is made
+    # leaves neither new file, not a new HTML beside an old PDF.
+    made = [
+        (fmt, path, html.encode("utf-8") if fmt == "html" else render_pdf(html))
+        for fmt, path in job.outputs
+    ]
     written = {}
-    for fmt, path in job.outputs:
-        data = html.encode("utf-8") if fmt == "html" else render_pdf(html)
+    for fmt, path, data in made:
         try:
             write_atomic(path, data)
         except OSError as exc:  # a full disk, a quota, a file system that refuses
