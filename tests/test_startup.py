@@ -140,7 +140,9 @@ def test_large_kappa_start_up_to_the_period(kappa: float, criterion: str) -> Non
     [
         (["modes", "--slip-kappa", "1e13"], "--slip-kappa: 1e13 is out of range; slip-slip "
          "modes need 1 < kappa <= 1e12"),
-        (["sweep", "--kappa", "1:1e13:5"], "--kappa: '1:1e13:5': kappa is at most 1e12"),
+        (["sweep", "--kappa", "1:1e13:5"], "--kappa: '1:1e13:5': kappa must be at most 1e12"),
+        (["sweep", "--kappa", "1e-13:1:5"], "--kappa: '1e-13:1:5': kappa must be more than "
+         "1e-12"),
     ],
 )  # fmt: skip
 def test_kappa_beyond_exact_start_up_is_refused(args: list[str], message: str) -> None:

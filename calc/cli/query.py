@@ -162,7 +162,7 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
 
     if max(start, stop) > MAX_KAPPA:
         raise InputError.single(
-            f"'{text}': kappa is at most {short_number(MAX_KAPPA)} (far beyond, p_q is no "
+            f"'{text}': kappa must be at most {short_number(MAX_KAPPA)} (far beyond, p_q is no "
             "longer exact in double precision)",
             field="--kappa",
         )
@@ -173,7 +173,7 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
         )
     if min(start, stop) <= MIN_KAPPA:
         raise InputError.single(
-            f"'{text}': kappa is more than {short_number(MIN_KAPPA)} (far below, the period "
+            f"'{text}': kappa must be more than {short_number(MIN_KAPPA)} (far below, the period "
             "and the start-up time overflow)",
             field="--kappa",
         )
