@@ -3,8 +3,8 @@
 YAML 1.2 through ruamel.yaml (its C parser where installed), read event by event so that
 each key and value keeps its position.  A motor file is one mapping; aliases, anchors and
 explicit tags are refused (a datasheet must show what the file says, not a reference to
-it), as are duplicate keys, keys that are not names, files over 1 MiB and text that is
-not UTF-8.
+it), as are a %YAML directive for another version, duplicate keys, keys that are not
+names, files over 1 MiB and text that is not UTF-8.
 """
 
 from __future__ import annotations
@@ -204,6 +204,9 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     complain(event.start_mark, "a motor file holds one YAML document; "
                              "a second one starts here")  # fmt: skip
                     break
+                if version not in (None, (1, 2)):
+                    complain(event.start_mark, _other_version(".".join(map(str, version))))
+                    break
                 continue
             if isinstance(event, events.AliasEvent):
                 complain(event.start_mark, f"aliases (*{event.anchor}) are not allowed; "
@@ -299,6 +302,13 @@ def _empty_like(value: Any) -> Any:
     return {} if isinstance(value, dict) else []
 
 
+def _other_version(version: str) -> str:
+    return (
+        f"%YAML {version}: motor files are read as YAML 1.2 (where yes and no are text and "
+        "010 is ten); remove the directive or write '%YAML 1.2'"
+    )
+
+
 def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
     mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
     problem = getattr(exc, "problem", None)
@@ -310,6 +320,10 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
     else:
         message = str(exc).splitlines()[0]
     message = one_line(message)
+    if mark is not None and message.startswith("found incompatible YAML document"):
+        directive = text.splitlines()[mark.line].split()  # the parser refuses 2.0, 1.3, ...
+        if len(directive) > 1 and directive[0] == "%YAML":
+            return Problem(_other_version(one_line(directive[1])), shown, mark.line + 1, 1)
     if mark is not None:
         return Problem(f"invalid YAML: {message}", shown, mark.line + 1, mark.column + 1)
     position = getattr(exc, "position", None)
