@@ -321,7 +321,8 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
         message = str(exc).splitlines()[0]
     message = one_line(message)
     if mark is not None and message.startswith("found incompatible YAML document"):
-        directive = text.splitlines()[mark.line].split()  # the parser refuses 2.0, 1.3, ...
+        lines = text.split("\n")  # the parser refuses 2.0, 1.3, ... at their directive
+        directive = lines[mark.line].split() if mark.line < len(lines) else []
         if len(directive) > 1 and directive[0] == "%YAML":
             return Problem(_other_version(one_line(directive[1])), shown, mark.line + 1, 1)
     if mark is not None:
