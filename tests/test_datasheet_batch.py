@@ -391,6 +391,12 @@ def test_progress_on_a_terminal(inertia_command: str, tmp_path: Path) -> None:
     assert re.search(r"datasheets .*[0-2]/2", text)  # the bar, with its count
 
 
+def _interruptible() -> None:
+    """Ctrl-C as at a terminal: a test run started in the background by a shell without
+    job control ignores SIGINT, and so would the command, which keeps what it inherits."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _batch_of(inertia: str, tmp_path: Path, count: int) -> tuple[subprocess.Popen[str], Path]:
     """`inertia datasheet` of ``count`` motors with 2 workers, started; and its OUTDIR."""
     motors = tmp_path / "motors"
@@ -400,7 +406,7 @@ def _batch_of(inertia: str, tmp_path: Path, count: int) -> tuple[subprocess.Pope
     out = tmp_path / "out"
     process = subprocess.Popen(
         [inertia, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=_interruptible,
     )  # fmt: skip
     return process, out
 
