@@ -123,6 +123,15 @@ def facts_from_pint(unit_text: str) -> UnitFacts:
         if root.units == reg.radian:
             return UnitFacts("angle", "angle", float(root.magnitude))
         return UnitFacts(None, "dimensionless", math.nan)
+    # pint counts radians as dimensionless, so 'rpm' would be 2*pi/60 Hz and 'rad/s' 1 Hz.
+    # A rotational rate is a frequency of whole turns: 60 rpm = 1 rps = 1 Hz, and an
+    # angular frequency omega in rad/s is 2*pi*f. An angle in any other unit is refused.
+    radians = dict(quantity.to_root_units().unit_items()).get("radian", 0)
+    if radians:
+        if radians == 1 and dimension == reg.get_dimensionality("[frequency]"):
+            turns = float(quantity.to("radian/second").magnitude) / (2.0 * math.pi)
+            return UnitFacts("frequency", str(dimension), turns)
+        return UnitFacts(None, f"{dimension} times an angle", math.nan)
     for name, kind in KINDS.items():
         if kind.dimension != "angle" and dimension == reg.get_dimensionality(kind.dimension):
             return UnitFacts(name, str(dimension), float(quantity.to(kind.si_unit).magnitude))
@@ -198,7 +207,7 @@ def _plausible(facts: UnitFacts) -> bool:
     return facts.kind in KINDS and math.isfinite(facts.scale) and facts.scale > 0
 
 
-MEMO_VERSION = 1
+MEMO_VERSION = 2  # 2: rotational rates are frequencies of turns
 MEMO_SIZE = 2000
 _memo = _UnitMemo()
 

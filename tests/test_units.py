@@ -42,6 +42,25 @@ def test_parse(text: str, kind: str, si: float) -> None:
     assert str(value) == text.strip()
 
 
+@pytest.mark.parametrize(
+    ("text", "hertz"),
+    [
+        ("48000 rpm", 800.0),
+        ("1 rps", 1.0),
+        ("1 cycle/s", 1.0),
+        ("1 turn/s", 1.0),
+        ("3 revolution/minute", 0.05),
+        ("360 deg/s", 1.0),
+        ("1000 rad/s", 1000 / (2 * math.pi)),  # an angular frequency: omega = 2 pi f
+        ("2.5 kHz", 2500.0),
+    ],
+)
+def test_rotational_rates_are_frequencies_of_whole_turns(text: str, hertz: float) -> None:
+    # pint counts the radian as dimensionless, so on its own it reads 1 rps as 2 pi Hz;
+    # relative 1e-15: the decimal literal times a scale that went through one division
+    assert float(parse_quantity(text, "frequency")) == pytest.approx(hertz, rel=1e-15)
+
+
 def test_derived_units_to_the_last_digit_pint_gives() -> None:
     # pint's own factor for lbf is 0.45359237 kg * 9.80665 m/s^2 rounded once
     assert float(parse_quantity("1 lbf", "force")) == pytest.approx(4.4482216152605, rel=1e-15)
@@ -55,6 +74,9 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("5 %", "angle", "'5 %' is not an angle"),
         ("3 s", "velocity", "'3 s' is a time; expected a velocity"),
         ("3 m*s", "velocity", "'3 m*s' is of dimension [length] * [time]"),
+        ("5 rad/s^2", "frequency", "'5 rad/s^2' is of dimension 1 / [time] ** 2 times an angle"),
+        ("5 deg*m/s", "velocity", "'5 deg*m/s' is of dimension [length] / [time] times an angle"),
+        ("5 rpm", "time", "'5 rpm' is a frequency; expected a time"),
         (25, "length", "25 has no unit; write it with one, e.g. '25 um'"),
         ("25", "length", "'25' has no unit"),
         (True, "length", "got the boolean true"),
