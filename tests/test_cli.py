@@ -7,6 +7,7 @@ import io
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import PAPER_MOTOR, ROOT
@@ -203,6 +204,24 @@ def test_installed_command_errors(inertia_command: str, tmp_path) -> None:  # ty
     assert "modes" in bare.stdout
     assert bare.returncode == 2
     assert bare.stderr == ""
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs Linux's /dev/full")
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["check", str(ROOT / "motors")],  # 1 would say that a requirement failed
+        ["modes", MOTOR, "--format", "json"],
+        ["new", "X", "-o", "-"],
+    ],
+)
+def test_output_that_cannot_be_written_is_one_line(inertia_command: str, args: list[str]) -> None:
+    with open("/dev/full", "w") as full:  # every write fails: no space left on device
+        done = subprocess.run(
+            [inertia_command, *args], stdout=full, stderr=subprocess.PIPE, text=True, check=False
+        )
+    assert done.returncode == 74, done.stderr
+    assert done.stderr == "inertia: cannot write the output: No space left on device\n"
 
 
 def test_a_threshold_near_one_keeps_its_digits_in_the_labels() -> None:

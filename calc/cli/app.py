@@ -2,12 +2,15 @@
 
 Every user error prints as one line on stderr -- ``FILE:LINE:COL: field: message`` for
 a motor file, ``inertia CMD: --option: message`` for an option -- and exits with 2;
-stdout stays empty. Anything else is a bug and is not caught.
+stdout stays empty. Output that cannot be written (a full disk) is one line too, with
+exit code 74. Anything else is a bug and is not caught.
 """
 
 from __future__ import annotations
 
+import errno
 import json
+import os
 import sys
 from collections.abc import Sequence
 from typing import Any
@@ -24,6 +27,22 @@ except ImportError:  # pragma: no cover - older typer, with click as a dependenc
     from click.exceptions import ClickException  # type: ignore[no-redef,import-not-found]
 
 PROGRAM = "inertia"
+# Writing stdout failed (a full disk, a quota, an I/O error): a status of its own
+# (sysexits' EX_IOERR), not 1, which `inertia check` gives for a failed requirement.
+# Files the commands write report their own failures; a closed pipe is typer's, exit 1.
+EXIT_OUTPUT = 74
+OUTPUT_ERRORS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO})
+
+
+def _discard_stdout() -> None:
+    """Point stdout at /dev/null, so that the text still buffered for it does not fail
+    again when the interpreter flushes it on exit."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):  # no file descriptor behind stdout (a test's buffer)
+        pass
 
 
 def _command_path(exc: ClickException) -> str:
@@ -60,6 +79,12 @@ class Group(TyperGroup):
         except typer.Abort:  # end of input where a prompt waited
             print(f"{PROGRAM}: aborted", file=sys.stderr)
             code = 1
+        except OSError as exc:
+            if exc.errno not in OUTPUT_ERRORS:
+                raise
+            _discard_stdout()
+            print(f"{PROGRAM}: cannot write the output: {exc.strerror}", file=sys.stderr)
+            code = EXIT_OUTPUT
         if not isinstance(code, int):
             code = 0
         if code == 130:  # typer turns Ctrl-C into exit code 130

@@ -35,7 +35,8 @@ message; further problems of the file on indented lines). Below a directory ever
 directories are not followed. The report goes to stdout, for invalid files too.
 
 Without PATHS, motors/ is checked. Exit status: 0 when every file is OK, 1 when a \
-requirement fails, 2 when a file is invalid (or no motor file is found)."""
+requirement fails, 2 when a file is invalid (or no motor file is found), 74 when the \
+report cannot be written."""
 
 
 PathsArgument = typer.Argument(
