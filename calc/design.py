@@ -224,18 +224,20 @@ class ModeAnswer:
 
     @property
     def feasible(self) -> bool:
-        return self.sizing.feasible
+        """Whether a value meets the targets and is one the tool takes: one the targets
+        need beyond a motor file's bounds or the largest kappa has a reason instead."""
+        return self.sizing.feasible and self.reason is None
 
     def to_dict(self, vary: Vary) -> dict[str, Any]:
         sizing, top = self.sizing, self.sizing.max_velocity
         return {
             "mode": str(self.mode),
-            "feasible": sizing.feasible,
+            "feasible": self.feasible,
             "value": _finite(sizing.value),
             "unit": UNITS[vary],
             "indicators": None if self.result is None else self.result.to_dict(),
             "reason": self.reason,
-            "attained": sizing.attained if sizing.feasible else None,
+            "attained": sizing.attained if self.feasible else None,
             "evaluated_at": _finite(sizing.evaluation_point),
             "ranges": [
                 {"low": _finite(s.low), "high": _finite(s.high), "low_included": s.low_closed,

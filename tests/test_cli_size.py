@@ -271,8 +271,8 @@ def test_a_kappa_beyond_the_largest_taken_is_an_answer_not_an_error() -> None:
     )  # fmt: skip
     assert result.exit_code == 0, result.output
     (answer,) = json.loads(result.stdout)["modes"]
-    assert answer["value"] == pytest.approx(1.613e12, rel=1e-3)
-    assert answer["indicators"] is None
+    assert answer["value"] == pytest.approx(1.613e12, rel=1e-3)  # what the targets need
+    assert (answer["feasible"], answer["attained"], answer["indicators"]) == (False, None, None)
     assert answer["reason"] == (
         "the targets need kappa >= 1.613e12, beyond the largest kappa this tool takes (1e12)"
     )
@@ -345,3 +345,9 @@ def test_an_answer_beyond_what_a_motor_file_takes_is_said() -> None:
         "does not take: '17367205.504374355 um' is out of range: must be positive, at most 1 m"
         in flat
     )
+    data = json.loads(invoke(MOTOR, "--target-velocity", "50m/s", "--vary", "stroke",
+                             "--format", "json").stdout)  # fmt: skip
+    beyond = next(m for m in data["modes"] if m["mode"] == "continuous-stick-slip")
+    assert (beyond["feasible"], beyond["attained"]) == (False, None)
+    assert beyond["value"] == pytest.approx(17.367205504374355, rel=1e-12)
+    assert beyond["reason"].startswith("the targets need stroke = 1.737e+07 um")
