@@ -188,6 +188,9 @@ POSITIVE = Interval(0.0, math.inf, high_inclusive=False)
 MAX_MASS, MAX_LENGTH, MAX_FORCE, MAX_GRAVITY = 1e3, 1.0, 1e6, 1e6  # kg, m, N, m/s^2
 # mu_0 F_c / m_S at most: with kappa <= 1e12, a_R stays below 1e24 m/s^2
 MAX_SPECIFIC_FRICTION = 1e12  # m/s^2
+# mu_d F_c / m_S at least: with kappa > 1e-12 no product of accelerations underflows (at
+# 1e-300 the step of continuous slip-slip was 0/0) and no period overflows
+MIN_SPECIFIC_FRICTION = 1e-6  # m/s^2
 
 Mass = Annotated[
     Measured,
@@ -530,6 +533,13 @@ class Motor(_Model):
                 f"mu_0 F_c / m_S = {short_number(hold, 4)} m/s^2 is beyond the accelerations "
                 f"this tool computes with (at most {short_number(MAX_SPECIFIC_FRICTION)} "
                 "m/s^2); check the units of contact_force and slider_mass",
+                field="contact_force",
+            )
+        if drive < MIN_SPECIFIC_FRICTION:
+            raise _fail(
+                f"mu_d F_c / m_S = {short_number(drive, 4)} m/s^2 is below the accelerations "
+                f"this tool computes with (at least {short_number(MIN_SPECIFIC_FRICTION)} "
+                "m/s^2); check contact_force, slider_mass and friction.dynamic",
                 field="contact_force",
             )
         if hold <= abs(along):
