@@ -560,3 +560,17 @@ class Motor(_Model):
                 field=where,
             )
         return self
+
+    @model_validator(mode="after")
+    def _signal_fits_the_stroke(self) -> Motor:
+        """A two-sine signal with its own A_1 must fit the stroke, whatever the mode."""
+        signal = self.drive.signal
+        if signal is not None and signal.type == "two-sine" and signal.amplitude is not None:
+            from calc.signals import two_sine_misfit
+
+            misfit = two_sine_misfit(
+                float(self.stroke), float(signal.amplitude), signal.ratio, signal.phase
+            )
+            if misfit is not None:
+                raise _fail(misfit, field="drive.signal.amplitude")
+        return self

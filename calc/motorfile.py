@@ -93,7 +93,7 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     kind = error["type"]
     if kind == "motor":
         if "field" in context:
-            path = (*path, context["field"])
+            path = (*path, *context["field"].split("."))
         return document.problem(path, context["reason"])
     if kind == "missing":
         example = _example(path)

@@ -644,6 +644,31 @@ def fourier_signal(ideal: PiecewiseSignal, harmonics: int, stroke: float) -> Tri
     )
 
 
+# The two-sine signal without ratio and phase: the first two terms of a sawtooth's
+# Fourier series (a slow rise and a quick fall, as the ideal signals).
+DEFAULT_RATIO = 0.5
+DEFAULT_PHASE = math.pi
+
+
+def two_sine_misfit(
+    stroke: float, amplitude: float, ratio: float | None, phase: float | None
+) -> str | None:
+    """Why a two-sine signal with A_1 = ``amplitude`` leaves the stroke, or None where it
+    fits; its span does not depend on its frequency, so neither does the answer.
+    ``ratio`` and ``phase`` default to :data:`DEFAULT_RATIO` and :data:`DEFAULT_PHASE`."""
+    try:
+        two_sine_signal(
+            stroke,
+            1.0,
+            DEFAULT_RATIO if ratio is None else ratio,
+            DEFAULT_PHASE if phase is None else phase,
+            amplitude,
+        )
+    except ValueError as exc:
+        return f"the two-sine signal leaves the stroke: it {exc}"
+    return None
+
+
 def two_sine_signal(
     stroke: float,
     frequency: float,

@@ -44,11 +44,14 @@ from calc.motor import (
     SignalType,
 )
 from calc.signals import (
+    DEFAULT_PHASE,
+    DEFAULT_RATIO,
     DriveSignal,
     fourier_signal,
     ideal_rod_acceleration,
     ideal_signal,
     pullback_signal,
+    two_sine_misfit,
     two_sine_signal,
 )
 from calc.simulation import Simulation, discrete_dwell, periodic_motion, simulate
@@ -56,15 +59,11 @@ from calc.startup import Criterion
 from calc.tables import CRITERION_TEXT
 
 MODES: tuple[Mode, ...] = tuple(Mode)
-# The two-sine signal without ratio and phase: the first two terms of a sawtooth's
-# Fourier series (a slow rise and a quick fall, as the ideal signals).
-DEFAULT_RATIO = 0.5
 # What the simulator resolves: a two-sine fundamental from 1 uHz to 1 GHz (at 1e100 Hz it
 # ran out of memory), a pull-back from 1e-9 to 1000 ideal periods (at 1e-15 T the slider
 # came out at 5 m/s instead of 0.07)
 MIN_FREQUENCY, MAX_FREQUENCY = 1e-6, 1e9
 PULLBACK_RANGE = (1e-9, 1e3)
-DEFAULT_PHASE = math.pi
 # Option names of the signal parameters, for messages.
 OPTIONS = {
     "harmonics": "--harmonics",
@@ -210,17 +209,18 @@ def drive_signal(
             0.0 if mode.continuous else discrete_dwell(mode, stroke, a_r, spec.pullback_time, acc)
         )
         return pullback_signal(mode, stroke, a_r, spec.pullback_time, dwell)
-    try:
-        return two_sine_signal(
-            stroke,
-            spec.frequency if spec.frequency is not None else 1.0 / ideal.period,
-            spec.ratio if spec.ratio is not None else DEFAULT_RATIO,
-            spec.phase if spec.phase is not None else DEFAULT_PHASE,
-            spec.amplitude,
-            mode,
-        )
-    except ValueError as exc:
-        raise spec.fail("amplitude", f"the two-sine signal leaves the stroke: it {exc}") from None
+    if spec.amplitude is not None:
+        misfit = two_sine_misfit(stroke, spec.amplitude, spec.ratio, spec.phase)
+        if misfit is not None:
+            raise spec.fail("amplitude", misfit)
+    return two_sine_signal(
+        stroke,
+        spec.frequency if spec.frequency is not None else 1.0 / ideal.period,
+        spec.ratio if spec.ratio is not None else DEFAULT_RATIO,
+        spec.phase if spec.phase is not None else DEFAULT_PHASE,
+        spec.amplitude,
+        mode,
+    )
 
 
 @dataclass(frozen=True)

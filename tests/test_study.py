@@ -67,14 +67,17 @@ def test_options_that_do_not_fit_the_signal(kind: str, options: dict, message: s
 
 
 def test_a_two_sine_leaving_the_stroke_is_an_error_where_its_amplitude_is() -> None:
-    motor = parse_motor(_with_signal("{type: two-sine, amplitude: 12 um}"), "m.yaml")
+    """Refused as the file is read (its span does not depend on the mode or the
+    frequency, so `inertia check` refuses it too), and where --amplitude gives it."""
     with pytest.raises(InputError) as caught:
-        simulate_drive(motor, "continuous-slip-slip")
+        parse_motor(_with_signal("{type: two-sine, amplitude: 12 um}"), "m.yaml")
     (problem,) = caught.value.problems
     assert str(problem).startswith("m.yaml:")
     assert problem.field == "drive.signal.amplitude"
     assert problem.line == PAPER_TEXT.splitlines().index("drive:") + 2
     assert "leaves the stroke: it spans 31.1769 µm peak to peak with A_1 = 12 µm" in problem.message
+    assert "the largest A_1 that fits is 9.6225 µm" in problem.message
+    motor = parse_motor(_with_signal("{type: two-sine, amplitude: 9.6 um}"), "m.yaml")
     spec = signal_spec(motor, amplitude=14e-6)
     with pytest.raises(InputError, match=r"--amplitude: the two-sine signal leaves the stroke"):
         simulate_drive(motor, "continuous-slip-slip", signal=spec)
