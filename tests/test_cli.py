@@ -119,28 +119,31 @@ def test_sweep_csv_and_json() -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["modes", MOTOR, "--q", "1.5"], "inertia: --q: 1.5 is out of range"),
+        (["modes", MOTOR, "--q", "1.5"], "inertia modes: --q: 1.5 is out of range"),
         (
             ["modes", MOTOR, "--slip-kappa", "0.5"],
-            "inertia: --slip-kappa: 0.5 is out of range; slip-slip",
+            "inertia modes: --slip-kappa: 0.5 is out of range; slip-slip",
         ),
         (
             ["modes", MOTOR, "--stick-kappa", "2"],
-            "inertia: --stick-kappa: 2 is out of range; stick-slip",
+            "inertia modes: --stick-kappa: 2 is out of range; stick-slip",
         ),
         (  # not '1 is out of range': the digits that make it more than 1
             ["modes", MOTOR, "--stick-kappa", "1.0000000001"],
-            "inertia: --stick-kappa: 1.0000000001 is out of range; stick-slip",
+            "inertia modes: --stick-kappa: 1.0000000001 is out of range; stick-slip",
         ),
         (["modes", MOTOR, "--direction", "up"], "inertia modes: Invalid value for '--direction'"),
         (["modes", MOTOR, "--format", "xml"], "inertia modes: Invalid value for '--format'"),
         (["modes", "missing.yaml"], "missing.yaml: no such file"),
         (["modes"], "inertia modes: Missing argument 'MOTOR.yaml'"),
-        (["sweep", MOTOR, "--kappa", "1:2"], "inertia: --kappa: '1:2' is not START:STOP:N"),
-        (["sweep", MOTOR, "--kappa", "0:2:5"], "inertia: --kappa: '0:2:5': kappa must be positive"),
+        (["sweep", MOTOR, "--kappa", "1:2"], "inertia sweep: --kappa: '1:2' is not START:STOP:N"),
+        (
+            ["sweep", MOTOR, "--kappa", "0:2:5"],
+            "inertia sweep: --kappa: '0:2:5': kappa must be positive",
+        ),
         (
             ["sweep", MOTOR, "--kappa", "0.1:2:100000000000"],
-            "inertia: --kappa: '0.1:2:100000000000': N is at most 100000",
+            "inertia sweep: --kappa: '0.1:2:100000000000': N is at most 100000",
         ),
         (["mdoes", MOTOR], "No such command 'mdoes'. Did you mean 'modes'?"),
     ],

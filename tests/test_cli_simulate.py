@@ -191,56 +191,63 @@ def test_table_output() -> None:
         (["--mode", "stepping"], "inertia simulate: Invalid value for '--mode'"),
         (
             ["--mode", "discrete-slip-slip", "--kappa", "0.5"],
-            "inertia: --kappa: 0.5 is out of range; slip-slip modes need 1 < kappa <= 1e12",
+            "inertia simulate: --kappa: "
+            "0.5 is out of range; slip-slip modes need 1 < kappa <= 1e12",
         ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "fourier", "--harmonics", "0"],
-            "inertia: --harmonics: 0 is out of range; the Fourier series needs at least 1 harmonic",
+            "inertia simulate: --harmonics: "
+            "0 is out of range; the Fourier series needs at least 1 harmonic",
         ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "fourier"],
-            "inertia: --harmonics: the fourier signal needs the number of harmonics",
+            "inertia simulate: --harmonics: the fourier signal needs the number of harmonics",
         ),
         (
             ["--mode", "discrete-slip-slip", "--harmonics", "3"],
-            "inertia: --harmonics: applies to the fourier signal, not to ideal; add --signal "
+            "inertia simulate: --harmonics: "
+            "applies to the fourier signal, not to ideal; add --signal "
             "fourier",
         ),
         (
             ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--amplitude", "10 um"],
-            "inertia: --amplitude: the two-sine signal leaves the stroke: it spans 25.9808 µm",
+            "inertia simulate: --amplitude: "
+            "the two-sine signal leaves the stroke: it spans 25.9808 µm",
         ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "20 um"],
-            "inertia: --pullback-time: '20 um' is a length; expected a time such as '2 ms'",
+            "inertia simulate: --pullback-time: "
+            "'20 um' is a length; expected a time such as '2 ms'",
         ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "-2 us"],
-            "inertia: --pullback-time: '-2 us' is out of range: must be positive",
+            "inertia simulate: --pullback-time: '-2 us' is out of range: must be positive",
         ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "two-sine", "--ratio", "-1"],
-            "inertia: --ratio: -1 is out of range: must be positive",
+            "inertia simulate: --ratio: -1 is out of range: must be positive",
         ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "two-sine", "--phase", "90"],
-            "inertia: --phase: '90' has no unit; write it with one, e.g. '90 deg'",
+            "inertia simulate: --phase: '90' has no unit; write it with one, e.g. '90 deg'",
         ),
         (
             ["--mode", "discrete-slip-slip", "--periods", "0"],
-            "inertia: --periods: 0 is out of range",
+            "inertia simulate: --periods: 0 is out of range",
         ),
         (
             ["--mode", "discrete-slip-slip", "--periods", "100001"],
-            "inertia: --periods: 100001 is out of range; at most 100000 periods are simulated",
+            "inertia simulate: --periods: "
+            "100001 is out of range; at most 100000 periods are simulated",
         ),
         (  # far beyond what the simulation resolves or memory holds: refused, not run
             ["--mode", "continuous-slip-slip", "--signal", "fourier", "--harmonics", "5000"],
-            "inertia: --harmonics: 5000 is out of range; at most 100 harmonics",
+            "inertia simulate: --harmonics: 5000 is out of range; at most 100 harmonics",
         ),
         (
             ["--mode", "continuous-slip-slip", "--format", "csv", "--samples", "1000000"],
-            "inertia: --samples: 1000000 is out of range; at most 10000 samples per period",
+            "inertia simulate: --samples: "
+            "1000000 is out of range; at most 10000 samples per period",
         ),
         (
             [
@@ -253,16 +260,17 @@ def test_table_output() -> None:
                 "--periods",
                 "5000",
             ],
-            "inertia: --samples: 5000 samples per period for 5000 periods is more than "
+            "inertia simulate: --samples: 5000 samples per period for 5000 periods is more than "
             "10,000,000 rows of CSV",
         ),
         (
             ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--ratio", "1e300"],
-            "inertia: --ratio: 1e+300 is out of range: must be positive, at most 1e6",
+            "inertia simulate: --ratio: 1e+300 is out of range: must be positive, at most 1e6",
         ),
         (
             ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--frequency", "1e100 Hz"],
-            "inertia: --frequency: 1e100 Hz is out of range: the two-sine signal is simulated "
+            "inertia simulate: --frequency: "
+            "1e100 Hz is out of range: the two-sine signal is simulated "
             "from 1e-6 Hz to 1e9 Hz",
         ),
         (  # at 1e-18 s the slider came out at 5 m/s instead of 0.068
@@ -274,16 +282,17 @@ def test_table_output() -> None:
                 "--pullback-time",
                 "1e-18 s",
             ],
-            "inertia: --pullback-time: 1e-18 s is out of range for continuous slip-slip at kappa "
+            "inertia simulate: --pullback-time: "
+            "1e-18 s is out of range for continuous slip-slip at kappa "
             "= 2: the pull-back is simulated from 1e-09 to 1000 times the ideal period",
         ),
         (
             ["--mode", "discrete-slip-slip", "--plot", "a.jpg"],
-            "inertia: --plot: 'a.jpg': the file name must end in .svg, .png or .pdf",
+            "inertia simulate: --plot: 'a.jpg': the file name must end in .svg, .png or .pdf",
         ),
         (
             ["--mode", "discrete-slip-slip", "--plot", "/nonexistent/dir/a.png"],
-            "inertia: --plot: cannot write '/nonexistent/dir/a.png'",
+            "inertia simulate: --plot: cannot write '/nonexistent/dir/a.png'",
         ),
     ],
 )
@@ -300,19 +309,20 @@ def test_bad_options_are_one_line_exit_2(args: list[str], message: str) -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        ([], "inertia: --max-frequency: give the drive-frequency limit"),
-        (["--max-frequency", "5000"], "inertia: --max-frequency: '5000' has no unit"),
+        ([], "inertia study: --max-frequency: give the drive-frequency limit"),
+        (["--max-frequency", "5000"], "inertia study: --max-frequency: '5000' has no unit"),
         (
             ["--max-frequency", "5 kHz", "--max-harmonics", "0"],
-            "inertia: --max-harmonics: 0 is out",
+            "inertia study: --max-harmonics: 0 is out",
         ),
         (
             ["--max-frequency", "5 kHz", "--max-harmonics", "101"],
-            "inertia: --max-harmonics: 101 is out of range; at most 100 harmonics",
+            "inertia study: --max-harmonics: 101 is out of range; at most 100 harmonics",
         ),
         (
             ["--max-frequency", "1e-300 Hz"],
-            "inertia: --max-frequency: 1e-300 Hz is out of range: the signals are simulated for "
+            "inertia study: --max-frequency: "
+            "1e-300 Hz is out of range: the signals are simulated for "
             "limits from 2e-6 Hz to 1e9 Hz",
         ),
     ],
@@ -404,7 +414,7 @@ def test_installed_command_draws_and_prints(inertia_command: str, tmp_path) -> N
     assert bad.stdout == ""
     assert (
         bad.stderr.strip()
-        == "inertia: --kappa: 0.5 is out of range; slip-slip modes need 1 < kappa <= 1e12"
+        == "inertia simulate: --kappa: 0.5 is out of range; slip-slip modes need 1 < kappa <= 1e12"
     )
 
 
@@ -455,7 +465,7 @@ def test_study_json_and_a_plot_that_cannot_be_written(tmp_path) -> None:  # type
     result = invoke("simulate", MOTOR, "--mode", "discrete-stick-slip", "--plot", str(folder))
     assert result.exit_code == 2
     assert result.stdout == ""
-    assert result.stderr.startswith(f"inertia: --plot: cannot write '{folder}'")
+    assert result.stderr.startswith(f"inertia simulate: --plot: cannot write '{folder}'")
 
 
 def test_the_command_line_knows_the_simulators_period_limit() -> None:
@@ -489,6 +499,6 @@ def test_the_plot_does_not_replace_the_motor_file(tmp_path: Path) -> None:
     assert result.exit_code == 2
     assert (
         result.stderr
-        == f"inertia: --plot: '{motor}' is the motor file; give the plot another name\n"
+        == f"inertia simulate: --plot: '{motor}' is the motor file; give the plot another name\n"
     )
     assert motor.read_bytes() == Path(MOTOR).read_bytes()

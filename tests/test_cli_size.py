@@ -188,25 +188,28 @@ def test_table_header_names_every_target() -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--target-velocity", "50"], "inertia: --target-velocity: '50' has no unit"),
-        (["--target-velocity", "50 g"], "inertia: --target-velocity: '50 g' is a mass"),
-        (["--target-velocity", "-5 mm/s"], "inertia: --target-velocity: '-5 mm/s' is out of"),
+        (["--target-velocity", "50"], "inertia size: --target-velocity: '50' has no unit"),
+        (["--target-velocity", "50 g"], "inertia size: --target-velocity: '50 g' is a mass"),
+        (["--target-velocity", "-5 mm/s"], "inertia size: --target-velocity: '-5 mm/s' is out of"),
         (["--target-velocity", "5 mm/s", "--max-startup-time", "2"], "--max-startup-time: '2'"),
-        (["--target-velocity", "5 mm/s", "--min-smoothness", "0"], "inertia: --min-smoothness: 0"),
+        (
+            ["--target-velocity", "5 mm/s", "--min-smoothness", "0"],
+            "inertia size: --min-smoothness: 0",
+        ),
         (  # far outside, the start-up search divided by zero or overflowed
             ["--target-velocity", "5 mm/s", "--max-startup-time", "1e-300 s"],
-            "inertia: --max-startup-time: 1e-300 s is out of range: a start-up time is sized "
+            "inertia size: --max-startup-time: 1e-300 s is out of range: a start-up time is sized "
             "from 1e-12 s to 1e6 s",
         ),
         (
             ["--target-velocity", "5 mm/s", "--max-startup-time", "1e300 s"],
-            "inertia: --max-startup-time: 1e300 s is out of range",
+            "inertia size: --max-startup-time: 1e300 s is out of range",
         ),
-        (["--target-velocity", "5 mm/s", "--q", "1"], "inertia: --q: 1.0 is out of range"),
+        (["--target-velocity", "5 mm/s", "--q", "1"], "inertia size: --q: 1.0 is out of range"),
         (["--target-velocity", "5 mm/s", "--stick-kappa", "0.5"], "--stick-kappa: has no effect"),
         (
             ["--target-velocity", "5 mm/s", "--vary", "stroke", "--slip-kappa", "1"],
-            "inertia: --slip-kappa: 1 is out of range; slip-slip modes need 1 < kappa <= 1e12",
+            "inertia size: --slip-kappa: 1 is out of range; slip-slip modes need 1 < kappa <= 1e12",
         ),
         (["--target-velocity", "5 mm/s", "--vary", "mass"], "Invalid value for '--vary'"),
         (["--target-velocity", "5 mm/s", "--mode", "fast"], "Invalid value for '--mode'"),
@@ -231,7 +234,7 @@ def test_slider_mass_without_contact_force(tmp_path: Path) -> None:
     result = invoke(str(motor), "--target-velocity", "5 mm/s", "--vary", "slider_mass")
     assert result.exit_code == 2
     assert result.stdout == ""
-    assert result.stderr.startswith("inertia: --vary: with contact_force 0 N the slider mass")
+    assert result.stderr.startswith("inertia size: --vary: with contact_force 0 N the slider mass")
 
 
 def test_help_has_examples() -> None:
@@ -257,7 +260,7 @@ def test_installed_command(inertia_command: str) -> None:
     assert bad.returncode == 2
     assert bad.stdout == ""
     assert bad.stderr == (
-        "inertia: --target-velocity: 'fast' does not start with a number; expected a "
+        "inertia size: --target-velocity: 'fast' does not start with a number; expected a "
         "velocity such as '30 mm/s'\n"
     )
 

@@ -337,10 +337,10 @@ def run(inertia: str, *args: str, **env: str) -> subprocess.CompletedProcess[str
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--format", "docx"], "inertia: --format: 'docx' is not a datasheet format; give html, "
-         "pdf or html,pdf"),
-        (["--jobs", "0"], "inertia: --jobs: 0 is not a number of worker processes"),
-        (["-o", str(PAPER_MOTOR)], f"inertia: -o: '{PAPER_MOTOR}' is not a directory"),
+        (["--format", "docx"], "inertia datasheet: --format: 'docx' is not a datasheet format; "
+         "give html, pdf or html,pdf"),
+        (["--jobs", "0"], "inertia datasheet: --jobs: 0 is not a number of worker processes"),
+        (["-o", str(PAPER_MOTOR)], f"inertia datasheet: -o: '{PAPER_MOTOR}' is not a directory"),
     ],
 )  # fmt: skip
 def test_option_errors_are_one_line(inertia_command: str, args: list[str], message: str) -> None:
@@ -354,7 +354,7 @@ def test_option_errors_are_one_line(inertia_command: str, args: list[str], messa
 def test_a_bad_source_date_epoch_is_one_line(inertia_command: str, tmp_path: Path) -> None:
     done = run(inertia_command, str(PAPER_MOTOR), "-o", str(tmp_path), SOURCE_DATE_EPOCH="soon")
     assert (done.returncode, done.stdout) == (2, "")
-    assert done.stderr.startswith("inertia: SOURCE_DATE_EPOCH: 'soon' is not a date")
+    assert done.stderr.startswith("inertia datasheet: SOURCE_DATE_EPOCH: 'soon' is not a date")
     assert files_in(tmp_path) == []
 
 

@@ -81,11 +81,14 @@ def test_broken_link_in_the_way_is_not_followed(
 @pytest.mark.parametrize(
     ("name", "message"),
     [
-        ("***", "inertia: NAME: '***' makes no file name; name the file with -o FILE"),
-        ("../..", "inertia: NAME: '../..' makes no file name; name the file with -o FILE"),
-        ("   ", "inertia: NAME: must not be blank"),
-        ("a\nb", "inertia: NAME: must be one line of text; it holds a line break (join the lines)"),
-        ("x" * 201, "inertia: NAME: is longer than 200 characters"),
+        ("***", "inertia new: NAME: '***' makes no file name; name the file with -o FILE"),
+        ("../..", "inertia new: NAME: '../..' makes no file name; name the file with -o FILE"),
+        ("   ", "inertia new: NAME: must not be blank"),
+        (
+            "a\nb",
+            "inertia new: NAME: must be one line of text; it holds a line break (join the lines)",
+        ),
+        ("x" * 201, "inertia new: NAME: is longer than 200 characters"),
     ],
 )
 def test_bad_names_are_refused(
@@ -131,7 +134,7 @@ def test_a_folder_that_is_not_there_is_not_made_a_file(
     result = runner.invoke(app, ["new", "Lab", "-o", "newdir/"])
     assert result.exit_code == 2
     assert result.stderr == (
-        "inertia: -o: there is no folder 'newdir/'; create it first, or give -o a file name\n"
+        "inertia new: -o: there is no folder 'newdir/'; create it first, or give -o a file name\n"
     )
     assert list(tmp_path.iterdir()) == []
 
@@ -185,7 +188,7 @@ def test_schema_reference_must_be_one_line() -> None:
     result = runner.invoke(app, ["new", "m", "-o", "-", "--schema", "a.json\nname: other"])
     assert result.exit_code == 2
     assert result.stdout == ""
-    assert result.stderr == "inertia: --schema: must be one line: a path or URL of the schema\n"
+    assert result.stderr == "inertia new: --schema: must be one line: a path or URL of the schema\n"
 
 
 @pytest.mark.parametrize(
@@ -223,6 +226,7 @@ def test_a_name_that_is_not_utf8_is_refused(inertia_command: str, tmp_path: Path
     )  # fmt: skip
     assert done.returncode == 2
     assert done.stderr.decode() == (
-        "inertia: NAME: holds bytes that are not UTF-8 (shown as \ufffd); write the name in UTF-8\n"
+        "inertia new: NAME: "
+        "holds bytes that are not UTF-8 (shown as \ufffd); write the name in UTF-8\n"
     )
     assert list(tmp_path.iterdir()) == []

@@ -53,6 +53,16 @@ def _command_path(exc: ClickException) -> str:
 class Group(TyperGroup):
     """The top-level group: one line per error, exit 2, never a traceback for users."""
 
+    def _command_named(self, args: Sequence[str]) -> str:
+        """'inertia modes' for the arguments of `inertia modes ...`, as click names the
+        command in its own errors; 'inertia' where no command is named first."""
+        for word in args:
+            if word in self.commands:
+                return f"{PROGRAM} {word}"
+            if not word.startswith("-"):
+                break
+        return PROGRAM
+
     def main(  # type: ignore[override]
         self,
         args: Sequence[str] | None = None,
@@ -66,9 +76,10 @@ class Group(TyperGroup):
                 args, prog_name or PROGRAM, complete_var, standalone_mode=False, **extra
             )
         except InputError as exc:
+            where = self._command_named(sys.argv[1:] if args is None else args)
             for problem in exc.problems:
                 line = str(problem)
-                print(line if problem.file else f"{PROGRAM}: {line}", file=sys.stderr)
+                print(line if problem.file else f"{where}: {line}", file=sys.stderr)
             code = 2
         except ClickException as exc:
             path = _command_path(exc)
