@@ -6,6 +6,7 @@ number-formatting filter.
 from __future__ import annotations
 
 import functools
+import re
 from importlib import resources
 from typing import TYPE_CHECKING, Any
 
@@ -42,7 +43,21 @@ def environment() -> jinja2.Environment:
         lstrip_blocks=True,
     )
     env.filters["sig"] = significant
+    env.filters["md"] = markdown_text
     return env
+
+
+_MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>()#+!|~&])")
+
+
+def markdown_text(text: str) -> str:
+    r"""``text`` as literal Markdown: its punctuation that Markdown reads (emphasis, code,
+    links, HTML, table cells) backslash-escaped, as CommonMark allows for any.
+
+    >>> print(markdown_text("**Bold** <b>x</b> | y"))
+    \*\*Bold\*\* \<b\>x\</b\> \| y
+    """
+    return _MARKDOWN_SPECIAL.sub(r"\\\1", text)
 
 
 def render(template: str, **context: Any) -> str:

@@ -101,6 +101,23 @@ def test_csv_and_markdown() -> None:
     assert "| continuous-slip-slip | 2 | 247.975 |" in md
 
 
+def test_markdown_shows_the_name_as_written(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """A name with Markdown and HTML in it stays text: rendered by a CommonMark parser
+    (markdown-it, which rich brings), only the tool's own bold is markup."""
+    from markdown_it import MarkdownIt
+
+    name = "**Bold** <b>html</b> | pipe [link](x) a_b_c \\ `code`"
+    motor = tmp_path / "m.yaml"
+    text = Path(MOTOR).read_text(encoding="utf-8")
+    motor.write_text(text.replace("name: Hunstig 2013 test motor", f"name: {json.dumps(name)}"))
+    markdown = invoke("modes", str(motor), "--format", "markdown").stdout
+    html = MarkdownIt("commonmark").enable("table").render(markdown)
+    first = html.split("\n", 1)[0]
+    escaped = name.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+    assert first == f"<p><strong>{escaped}</strong></p>"
+    assert "<table>" in html  # the table is still a table
+
+
 def test_sweep_csv_and_json() -> None:
     rows = list(csv.DictReader(io.StringIO(invoke("sweep", MOTOR, "--kappa", "0.5:2:4").stdout)))
     assert [(r["kappa"], r["mode"]) for r in rows][:2] == [
