@@ -64,6 +64,15 @@ MODES: tuple[Mode, ...] = tuple(Mode)
 # came out at 5 m/s instead of 0.07)
 MIN_FREQUENCY, MAX_FREQUENCY = 1e-6, 1e9
 PULLBACK_RANGE = (1e-9, 1e3)
+# Above this kappa the rod's swing dwarfs the slider's change within a period and double
+# precision rounding shows. The largest relative difference of v̄∞, ς∞ and x̄∞ from table 2
+# over the motors in motors/, both slip-slip modes and both directions: 1.2e-10 at
+# kappa = 1e6, 1e-9 at 1e7, 2.3e-8 at 1e8, 1.3e-7 at 1e9, 7.7e-7 at 1e10, 2.4e-4 at 1e12.
+PRECISE_KAPPA = 1e6
+ROUNDING_NOTE = (
+    "κ above 1e6: rounding grows with κ; for the bundled motors the simulation differs "
+    "from table 2 by up to 1e-9 at κ = 1e7, 1e-7 at 1e9 and 2e-4 at 1e12"
+)
 # Option names of the signal parameters, for messages.
 OPTIONS = {
     "harmonics": "--harmonics",
@@ -771,6 +780,7 @@ def render_simulation_table(report: SimulationReport) -> str:
             if sim.converged_period
             else f"not yet within 1e-9 of it after {sim.simulated_periods}"
         ),
+        *([ROUNDING_NOTE] if report.kappa > PRECISE_KAPPA else []),
         "",
         _rich_table(titles, _indicator_rows(report)),
         "",

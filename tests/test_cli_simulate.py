@@ -502,3 +502,27 @@ def test_the_plot_does_not_replace_the_motor_file(tmp_path: Path) -> None:
         == f"inertia simulate: --plot: '{motor}' is the motor file; give the plot another name\n"
     )
     assert motor.read_bytes() == Path(MOTOR).read_bytes()
+
+
+def test_beyond_a_kappa_of_1e6_the_table_says_that_rounding_grows() -> None:
+    """Up to kappa = 1e6 the simulation keeps to table 2 within 1e-9, for every bundled
+    motor, slip-slip mode and direction (measured: 1.2e-10; 1e-9 at 1e7, 2.4e-4 at 1e12);
+    beyond, the table says so."""
+    from conftest import MOTORS
+
+    from calc.motorfile import load_motor
+    from calc.study import PRECISE_KAPPA, simulate_drive
+
+    for path in sorted(MOTORS.glob("*.yaml")):
+        motor = load_motor(path)
+        for mode in ("discrete-slip-slip", "continuous-slip-slip"):
+            for direction in ("positive", "negative"):
+                data = simulate_drive(
+                    motor, mode, kappa=PRECISE_KAPPA, direction=direction
+                ).to_dict()
+                for key in ("velocity", "smoothness"):
+                    assert data[key] == pytest.approx(data["closed_form"][key], rel=1e-9)
+    note = "κ above 1e6: rounding grows with κ"
+    args = ("simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa")
+    assert note in invoke(*args, "1e12").stdout
+    assert note not in invoke(*args, "1e6").stdout
