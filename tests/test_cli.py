@@ -163,8 +163,16 @@ def test_sweep_csv_and_json() -> None:
             "inertia sweep: --kappa: '0.1:2:100000000000': N is at most 100000",
         ),
         (["mdoes", MOTOR], "No such command 'mdoes'. Did you mean 'modes'?"),
+        (["modes", MOTOR, "--q", "abc"], "inertia modes: Invalid value for '--q': expected a "
+         "number"),
+        (["modes", MOTOR, "--q"], "inertia modes: Option '--q' requires an argument (see 'inertia "
+         "modes --help')"),
+        (["simulate", MOTOR], "inertia simulate: Missing option '--mode'. Choose from: "
+         "discrete-stick-slip, continuous-stick-slip, discrete-slip-slip, continuous-slip-slip"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "x"],
+         "inertia simulate: Invalid value for '--periods': expected a whole number"),
     ],
-)
+)  # fmt: skip
 def test_bad_input_is_one_line_exit_2(args: list[str], message: str) -> None:
     result = invoke(*args)
     assert result.exit_code == 2

@@ -50,6 +50,24 @@ def _command_path(exc: ClickException) -> str:
     return ctx.command_path if ctx is not None else PROGRAM
 
 
+# typer's words for a value that is not a number, and what to say instead
+_NOT_A_NUMBER = {
+    "Input should be a valid number, unable to parse string as a number": "expected a number",
+    "Input should be a valid integer, unable to parse string as an integer": (
+        "expected a whole number"
+    ),
+}
+
+
+def _one_line_message(text: str) -> str:
+    """click's message in one line ('Choose from:' lists come one choice a line), in
+    the tool's words."""
+    message = " ".join(text.split()).removesuffix(".").replace("Value error, ", "")
+    for theirs, ours in _NOT_A_NUMBER.items():
+        message = message.replace(theirs, ours)
+    return message
+
+
 class Group(TyperGroup):
     """The top-level group: one line per error, exit 2, never a traceback for users."""
 
@@ -83,7 +101,9 @@ class Group(TyperGroup):
             code = 2
         except ClickException as exc:
             path = _command_path(exc)
-            message = exc.format_message().strip().removesuffix(".").replace("Value error, ", "")
+            if path == PROGRAM:  # an error in a command's arguments before its context
+                path = self._command_named(sys.argv[1:] if args is None else args)
+            message = _one_line_message(exc.format_message())
             if message:  # empty when the help was shown for a bare `inertia`
                 print(f"{path}: {message} (see '{path} --help')", file=sys.stderr)
             code = exc.exit_code
