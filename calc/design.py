@@ -681,7 +681,7 @@ class _Words:
     def spans(self, spans: Sequence[Span]) -> str:
         shown = " or ".join(self.span(s) for s in spans[:3])
         more = len(spans) - 3
-        return shown + (f" or {more} more ranges" if more > 0 else "")
+        return shown + (f" or {more} more range{'s' if more > 1 else ''}" if more > 0 else "")
 
     def target(self, bound: Bound) -> str:
         """'v̄∞ >= 50 mm/s', 'start-up within 2 ms', 'f <= 5 kHz'."""

@@ -28,7 +28,14 @@ from pydantic_core import PydanticCustomError, core_schema
 
 from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
 from calc.errors import describe
-from calc.modes import SLIP_SLIP_KAPPA_INPUT, STICK_SLIP_KAPPA_INPUT, Interval, Mode, short_number
+from calc.modes import (
+    SLIP_SLIP_KAPPA_INPUT,
+    STICK_SLIP_KAPPA_INPUT,
+    Interval,
+    Mode,
+    exact_number,
+    short_number,
+)
 from calc.units import KINDS, Measured, parse_quantity
 from calc.yamlfile import YamlDocument
 
@@ -168,7 +175,7 @@ class Number:
         if not math.isfinite(value):
             raise _fail(f"{self.noun} must be a finite number such as {self.example}, not {value}")
         if not bool(self.admissible.contains(float(value))):
-            raise _fail(f"{value:g} is out of range: {self.rule}")
+            raise _fail(f"{exact_number(value)} is out of range: {self.rule}")
         return value if self.integer else float(value)
 
 

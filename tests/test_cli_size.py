@@ -354,3 +354,15 @@ def test_an_answer_beyond_what_a_motor_file_takes_is_said() -> None:
     assert (beyond["feasible"], beyond["attained"]) == (False, None)
     assert beyond["value"] == pytest.approx(17.367205504374355, rel=1e-12)
     assert beyond["reason"].startswith("the targets need stroke = 1.737e+07 um")
+
+
+def test_one_more_range_is_one_range() -> None:
+    """Continuous slip-slip meets 1 mm/s within 1 ms (q = 0.5, exact) in four ranges of
+    kappa: three are written out, and the fourth is '1 more range'."""
+    result = invoke(MOTOR, "--target-velocity", "1mm/s", "--max-startup-time", "1ms", "--q",
+                    "0.5", "--startup-criterion", "exact", "--format", "json")  # fmt: skip
+    answer = next(
+        m for m in json.loads(result.stdout)["modes"] if m["mode"] == "continuous-slip-slip"
+    )
+    assert len(answer["ranges"]) == 4
+    assert "<= 8.895 or 1 more range, so already" in answer["statement"]
