@@ -525,9 +525,16 @@ class Motor(_Model):
     def _physically_possible(self) -> Motor:
         weight = self.slider_mass * self.gravity * math.cos(self.orientation)
         if self.normal_force <= 0.0:
+            least = _apart(float(self.contact_force), weight)[1]
+            if abs(self.normal_force) <= 1e-12 * abs(weight):  # equal but for rounding
+                raise _fail(
+                    f"the slider does not press on the rod: F_M = {weight:.6g} N only balances "
+                    f"m_S g cos(gamma), so F_c = 0; F_M must exceed it",
+                    field="contact_force",
+                )
             raise _fail(
                 f"the slider lifts off the rod: F_c = F_M - m_S g cos(gamma) = "
-                f"{self.normal_force:.4g} N; F_M must exceed {weight:.4g} N",
+                f"{self.normal_force:.4g} N; F_M must exceed {least} N",
                 field="contact_force",
             )
         along = self.gravity * math.sin(self.orientation)
