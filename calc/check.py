@@ -201,7 +201,10 @@ def render_text(results: Sequence[FileResult]) -> str:
             continue
         mode = result.mode
         if mode is None:
-            text = "valid; it states no requirements or actuator limits"
+            named = result.verdict.required_mode if result.verdict else None
+            text = "valid; it states no requirements or actuator limits" + (
+                f" to hold {named} (requirements.mode) to" if named else ""
+            )
         elif result.status is Status.OK:
             others = [str(m) for m in result.meeting[1:]]
             also = f" (also met by {', '.join(others)})" if others else ""

@@ -17,7 +17,7 @@ from calc.check import FileResult, Status, check, check_file, discover, exit_cod
 from calc.cli import app
 from calc.evaluation import evaluate
 from calc.modes import Mode
-from calc.motorfile import parse_motor
+from calc.motorfile import load_motor, parse_motor
 
 CORPUS = sorted((DATA / "invalid").glob("*.yaml"))
 SLOW_LIFT = DATA / "check" / "slow-lift.yaml"
@@ -97,6 +97,25 @@ def test_each_status_and_exit_code(tmp_path: Path) -> None:
     assert statuses(results)["bad.yaml"] is Status.INVALID
     assert exit_code(results) == 2
     assert exit_code([]) == 0
+
+
+def test_a_required_mode_without_requirements_is_named(tmp_path: Path) -> None:
+    """requirements.mode alone: valid and OK, and the line says that nothing holds the
+    named mode to anything, rather than that the file states no requirements at all."""
+    from calc.report.context import build_datasheet
+
+    path = write(tmp_path, "m.yaml", BASE + "requirements: {mode: discrete-slip-slip}\n")
+    (result,) = check([path])
+    assert result.status is Status.OK
+    assert render_text([result]).splitlines()[0] == (
+        f"OK      {path}: valid; it states no requirements or actuator limits to hold "
+        "discrete-slip-slip (requirements.mode) to"
+    )
+    sheet = build_datasheet(load_motor(path))
+    assert sheet.requirements.summary == (
+        "The motor file states no requirements and no actuator limits to hold discrete "
+        "slip-slip (requirements.mode) to."
+    )
 
 
 def test_ok_names_the_fastest_mode_that_meets_them(tmp_path: Path) -> None:

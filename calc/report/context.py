@@ -574,8 +574,12 @@ def _recommend(verdict: Verdict) -> tuple[Mode, str]:
 
 def _requirements(verdict: Verdict) -> Requirements:
     if not verdict.has_requirements:
+        named = verdict.required_mode
         return Requirements(
-            False, True, "The motor file states no requirements and no actuator limits."
+            False,
+            True,
+            "The motor file states no requirements and no actuator limits"
+            + (f" to hold {named.label} (requirements.mode) to." if named else "."),
         )
     directions = " and ".join(verdict.directions)
     meeting = ", ".join(m.label for m in verdict.meeting)
