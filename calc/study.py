@@ -69,6 +69,8 @@ PULLBACK_RANGE = (1e-9, 1e3)
 # over the motors in motors/, both slip-slip modes and both directions: 1.2e-10 at
 # kappa = 1e6, 1e-9 at 1e7, 2.3e-8 at 1e8, 1.3e-7 at 1e9, 7.7e-7 at 1e10, 2.4e-4 at 1e12.
 PRECISE_KAPPA = 1e6
+# Relative to the values beside it, what is rounding: shown as 0 in tables.
+ROUNDING = 1e-12
 ROUNDING_NOTE = (
     "κ above 1e6: rounding grows with κ; for the bundled motors the simulation differs "
     "from table 2 by up to 1e-9 at κ = 1e7, 1e-7 at 1e9 and 2e-4 at 1e12"
@@ -690,6 +692,14 @@ def _number(value: float | None, scale: float = 1.0) -> str:
     return "-" if value is None else significant(value * scale)
 
 
+def _extremes(low: float, high: float, scale: float) -> str:
+    """'v_min … v_max' as shown: an extreme within rounding of 0 beside the other (the
+    slider at rest, -1.4e-17 m/s beside 0.079 m/s) is shown as 0; JSON keeps it."""
+    tiny = ROUNDING * max(abs(low), abs(high))
+    low, high = (0.0 if abs(v) < tiny else v for v in (low, high))
+    return f"{_number(low, scale)} … {_number(high, scale)}"
+
+
 def _rich_table(titles: Sequence[str], rows: Iterable[Sequence[str]]) -> str:
     from rich import box
     from rich.console import Console
@@ -734,7 +744,7 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
     rows = [
         ["v̄∞ [mm/s]", _number(steady.velocity, 1e3)],
         ["x̄∞ [µm]", _number(steady.step, 1e6)],
-        ["v_min … v_max [mm/s]", f"{_number(steady.v_min, 1e3)} … {_number(steady.v_max, 1e3)}"],
+        ["v_min … v_max [mm/s]", _extremes(steady.v_min, steady.v_max, 1e3)],
         [f"p_{q} (paper)", str(sim.startup_periods("paper") or "-")],
         [f"p_{q} (exact)", str(sim.startup_periods("exact") or "-")],
         [f"T·p_{q} [µs] ({criterion})", _number(sim.startup_time(criterion), 1e6)],
@@ -797,7 +807,7 @@ def render_simulation_table(report: SimulationReport) -> str:
                 str(entry["index"]),
                 _number(entry["mean_velocity"], 1e3),
                 _number(0.5 * (entry["v_min"] + entry["v_max"]), 1e3),
-                f"{_number(entry['v_min'], 1e3)} … {_number(entry['v_max'], 1e3)}",
+                _extremes(entry["v_min"], entry["v_max"], 1e3),
                 f"{100 * entry['stick_fraction']:.4g}",
             ]
         )

@@ -526,3 +526,12 @@ def test_beyond_a_kappa_of_1e6_the_table_says_that_rounding_grows() -> None:
     args = ("simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa")
     assert note in invoke(*args, "1e12").stdout
     assert note not in invoke(*args, "1e6").stdout
+
+
+def test_an_extreme_within_rounding_of_zero_is_shown_as_zero() -> None:
+    """Discrete stick-slip: the slider comes to rest each period; v_min is computed as
+    -1.4e-17 m/s beside v_max = 0.0787 m/s, which the table shows as 0 (JSON as computed)."""
+    args = ("simulate", MOTOR, "--mode", "discrete-stick-slip")
+    steady = json.loads(invoke(*args, "--format", "json").stdout)["steady"]
+    assert abs(steady["v_min"]) < 1e-12 * steady["v_max"]
+    assert "0.00000 … 78.7362" in invoke(*args).stdout
