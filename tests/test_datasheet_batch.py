@@ -57,6 +57,26 @@ def test_files_and_directories_in_any_mix(tmp_path: Path) -> None:
     assert index.index("Motor A") < index.index("Motor B") < index.index("Hunstig")
 
 
+def test_in_a_directory_what_check_reports_is_reported(tmp_path: Path) -> None:
+    """A directory or a broken link named *.yaml is reported, as `inertia check` reports
+    it, not skipped in silence; a name starting with a dot (an editor's lock file) is
+    skipped, as there."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    write(motors, "a.yaml", motor_text("Motor A"))
+    write(motors, ".a.yaml", motor_text("Lock file"))
+    (motors / "folder.yaml").mkdir()
+    (motors / "gone.yaml").symlink_to(tmp_path / "nowhere.yaml")
+    err = io.StringIO()
+    code = make_datasheets([str(motors)], tmp_path / "out", formats=("html",), jobs=1, stderr=err)
+    assert code == 2
+    assert err.getvalue().splitlines() == [
+        f"{motors / 'folder.yaml'}: is a directory, not a motor file",
+        f"{motors / 'gone.yaml'}: broken symbolic link to '{tmp_path / 'nowhere.yaml'}'",
+    ]
+    assert files_in(tmp_path / "out") == ["index.html", "motor-a.html"]
+
+
 def test_an_empty_directory_is_reported(tmp_path: Path) -> None:
     err = io.StringIO()
     assert make_datasheets([str(tmp_path)], tmp_path / "out", stderr=err) == 2

@@ -18,7 +18,8 @@ DATASHEET_EPILOG = """Examples:
 
 Each motor gives OUTDIR/<slug of its name>.html (self-contained: styles and plots \
 inline, nothing fetched) and .pdf (A4). A directory stands for the *.yaml and *.yml \
-files directly in it. With more than one motor file, OUTDIR/index.html compares them \
+files directly in it (not those whose names start with a dot). With more than one \
+motor file, OUTDIR/index.html compares them \
 and links their datasheets. A bad file is reported and skipped; the exit code is then \
 2. Files are written atomically (temporary file, then rename). A file in OUTDIR \
 is replaced only if inertia-calc made it (or with --force); OUTDIR is created only \

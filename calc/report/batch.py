@@ -124,7 +124,9 @@ def motor_files(inputs: Sequence[str]) -> tuple[list[str], list[Problem]]:
     """The motor files the inputs name, in order, each once; problems of directories.
 
     A path that does not exist or is not a regular file is passed on, so that reading
-    it reports why.
+    it reports why; in a directory, so is every entry named *.yaml or *.yml (a directory,
+    a broken link), as `inertia check` reports them. Names starting with a dot (editor
+    lock files) are skipped.
     """
     files: list[str] = []
     problems: list[Problem] = []
@@ -139,10 +141,10 @@ def motor_files(inputs: Sequence[str]) -> tuple[list[str], list[Problem]]:
     for given in inputs:
         if os.path.isdir(given):
             try:
-                names = sorted(
+                names = sorted(  # a directory or broken link so named too, to be reported
                     entry.name
                     for entry in os.scandir(given)
-                    if entry.name.lower().endswith(MOTOR_SUFFIXES) and entry.is_file()
+                    if entry.name.lower().endswith(MOTOR_SUFFIXES) and entry.name[0] != "."
                 )
             except OSError as exc:
                 problems.append(Problem(f"cannot read the directory: {exc.strerror}", given))
