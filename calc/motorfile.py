@@ -67,13 +67,28 @@ def parse_motor(text: str, shown: str = "<motor>") -> Motor:
 
 
 def _validated(document: YamlDocument, data: bytes) -> Motor:
+    read = document.problems  # of the YAML itself, where the rest could be read
     try:
         motor = Motor.model_validate(document.data)
     except ValidationError as exc:
-        problems = [_problem(error, document) for error in exc.errors()]
-        raise InputError(sorted(problems, key=lambda p: (p.line or 0, p.column or 0))) from None
-    motor._source = Source(document.file, hashlib.sha256(data).hexdigest(), document)
-    return motor
+        found = [_problem(error, document) for error in exc.errors()]
+        # an alias or a number too large was read as no value: said once, not twice
+        problems = [*read, *(p for p in found if not _under(p.field, document.unread))]
+    else:
+        if read:
+            problems = list(read)
+        else:
+            motor._source = Source(document.file, hashlib.sha256(data).hexdigest(), document)
+            return motor
+    raise InputError(sorted(problems, key=lambda p: (p.line or 0, p.column or 0))) from None
+
+
+def _under(field: str | None, fields: set[str]) -> bool:
+    """Whether ``field`` is one of ``fields`` or lies inside one ('drive.signal.type' in
+    'drive', 'points[2]' in 'points')."""
+    return field is not None and any(
+        field == f or field.startswith((f + ".", f + "[")) for f in fields
+    )
 
 
 def validated_variant(data: dict[str, Any]) -> Motor:

@@ -40,6 +40,13 @@ class YamlDocument:
     file: str
     keys: dict[Path_, Location] = field(default_factory=dict)
     values: dict[Path_, Location] = field(default_factory=dict)
+    problems: list[Problem] = field(default_factory=list)
+    """What the file writes that a motor file may not (duplicate keys, keys that are not
+    names, anchors, aliases, tags) where the rest could still be read: each is reported
+    with the problems of validating the rest, all at once."""
+    unread: set[str] = field(default_factory=set)
+    """The dotted fields read as no value because of one of ``problems`` (an alias, a
+    number too large): their problem is said, not also that they are empty."""
 
     def locate(self, path: Path_, *, key: bool = False) -> Location:
         """Where to point for ``path``: its value (or its key), else the nearest parent."""
@@ -138,7 +145,9 @@ class _Frame:
 
 
 def parse_document(text: str, shown: str) -> YamlDocument:
-    """Parse YAML text into a :class:`YamlDocument`; every problem raises one InputError."""
+    """Parse YAML text into a :class:`YamlDocument`. Problems that leave the rest unread
+    raise one InputError; the others are in ``problems``, for the caller to report with
+    its own."""
     from ruamel.yaml import events
     from ruamel.yaml.error import YAMLError
 
@@ -147,6 +156,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     problems: list[Problem] = []
     stack: list[_Frame] = []
     root: Any = None
+    fatal = False  # the rest of the file cannot be read (syntax, depth, YAML version)
     documents = 0
     version = None
 
@@ -203,14 +213,17 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 if documents > 1:
                     complain(event.start_mark, "a motor file holds one YAML document; "
                              "a second one starts here")  # fmt: skip
+                    fatal = True  # what it holds may be what the first one misses
                     break
                 if version not in (None, (1, 2)):
                     complain(event.start_mark, _other_version(".".join(map(str, version))))
+                    fatal = True
                     break
                 continue
             if isinstance(event, events.AliasEvent):
                 complain(event.start_mark, f"aliases (*{event.anchor}) are not allowed; "
                          "write the value out", _current_path(stack))  # fmt: skip
+                document.unread.add(dotted(_current_path(stack)))
                 place(None, event.start_mark, container=False)
                 continue
             if isinstance(event, (events.ScalarEvent, events.CollectionStartEvent)):
@@ -224,6 +237,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 value = _scalar(yaml, event.value, (event.implicit, version))
                 if value is _TOO_BIG:
                     complain(event.start_mark, "number too large", _current_path(stack))
+                    document.unread.add(dotted(_current_path(stack)))
                     value = None
                 place(value, event.start_mark, container=False)
             elif isinstance(event, events.MappingStartEvent):
@@ -238,13 +252,16 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 stack.pop()
             if len(stack) > MAX_DEPTH:
                 complain(event.start_mark, f"nested deeper than {MAX_DEPTH} levels")
+                fatal = True
                 break
     except YAMLError as exc:
         problems.append(_yaml_problem(exc, text, shown))
+        fatal = True
     finally:
         del yaml.doc_infos[:]  # ruamel adds one per stream read; the reader is kept
-    if problems:
+    if problems and (fatal or not isinstance(root, dict)):
         raise InputError(problems)
+    document.problems = problems
     if root is None:
         raise InputError.single(
             "the file is empty; a motor file is a mapping such as 'name: My motor'",
