@@ -343,6 +343,10 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
         if len(directive) > 1 and directive[0] == "%YAML":
             return Problem(_other_version(one_line(directive[1])), shown, mark.line + 1, 1)
     if mark is not None:
+        lines = text.split("\n")
+        line = lines[mark.line] if mark.line < len(lines) else ""
+        if line[mark.column : mark.column + 1] == "\t" and not line[: mark.column].strip():
+            message = "a tab indents this line; YAML indents with spaces only"
         return Problem(f"invalid YAML: {message}", shown, mark.line + 1, mark.column + 1)
     position = getattr(exc, "position", None)
     if isinstance(position, int):

@@ -1,4 +1,4 @@
-# expect: 4:1: invalid YAML: found character that cannot start any token
+# expect: 4:1: invalid YAML: a tab indents this line; YAML indents with spaces only
 name: tabs
 friction:
 	dynamic: 0.16
