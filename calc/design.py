@@ -768,9 +768,10 @@ class _Words:
             return f"{text}; the targets cannot be met even without the limits"
         if fit.value is None:
             return f"{text}; the targets do not fit under them: {self.reason(fit)}"
-        side = "below " if self.context.vary == "slider_mass" else "above "
-        near = "" if fit.attained else f"just {side}"
-        return f"{text}; the targets fit, from {near}{self.name} = {self.least(fit.value)}"
+        heaviest = self.context.vary == "slider_mass"  # the least demanding is the largest
+        near = "" if fit.attained else f"just {'below' if heaviest else 'above'} "
+        reach = "up to" if heaviest else "from"
+        return f"{text}; the targets fit, {reach} {near}{self.name} = {self.least(fit.value)}"
 
 
 def _conclusion(answers: Sequence[ModeAnswer], targets: Targets) -> str | None:

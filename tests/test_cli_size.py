@@ -366,3 +366,18 @@ def test_one_more_range_is_one_range() -> None:
     )
     assert len(answer["ranges"]) == 4
     assert "<= 8.895 or 1 more range, so already" in answer["statement"]
+
+
+def test_a_slider_mass_under_the_limits_fits_up_to_the_heaviest(tmp_path: Path) -> None:
+    """Sizing the slider mass, the least demanding value is the heaviest slider: the
+    targets fit up to it, not from it."""
+    motor = tmp_path / "m.yaml"
+    motor.write_text(
+        Path(MOTOR).read_text(encoding="utf-8")
+        + "actuator: {max_frequency: 1 kHz, max_acceleration: 200 m/s^2}\n",
+        encoding="utf-8",
+    )
+    result = invoke(str(motor), "--target-velocity", "30mm/s", "--vary", "slider_mass")
+    flat = " ".join(result.stdout.split())
+    assert "the targets fit, up to slider mass = 2.387 g" in flat
+    assert "the targets fit, from slider mass" not in flat
