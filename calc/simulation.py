@@ -789,9 +789,13 @@ class Simulation:
         return int(outside[-1]) + 2 if len(outside) else 1
 
     @property
-    def observed_mode(self) -> Mode:
+    def observed_mode(self) -> Mode | None:
         """The mode of operation of the steady motion: continuous if the slider never
-        stops or turns back in a period, stick-slip if it sticks for part of it."""
+        stops or turns back in a period, stick-slip if it sticks for part of it; None
+        where it sticks all period (it never slips, it moves with the rod and gets
+        nowhere), which is no mode of operation."""
+        if self.steady.stick_fraction >= 1.0 - CONVERGENCE:
+            return None
         peak = max(abs(self.steady.v_min), abs(self.steady.v_max), 1e-300)
         continuous = self.steady.v_min > CONVERGENCE * peak
         sticks = self.steady.stick_fraction > CONVERGENCE
@@ -835,7 +839,7 @@ class Simulation:
         pullbacks = np.sort((laps + self.signal.jumps()[None, :]).ravel())
         pullbacks = pullbacks[(pullbacks > 0.0) & (pullbacks <= count * self.period)]
         return Trajectory(
-            mode=self.signal.mode or self.observed_mode,
+            mode=self.signal.mode or self.observed_mode,  # None: it never slips
             time=t,
             rod_position=rod_x,
             rod_velocity=rod_v,

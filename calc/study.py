@@ -296,7 +296,7 @@ class SimulationReport:
             },
             "converged_period": sim.converged_period,
             "simulated_periods": sim.simulated_periods,
-            "observed_mode": str(sim.observed_mode),
+            "observed_mode": _mode_name(sim.observed_mode),
         }
 
 
@@ -399,7 +399,8 @@ class Candidate:
     startup_time: float | None
     smoothness: float
     stick_fraction: float
-    observed_mode: Mode
+    observed_mode: Mode | None
+    """None where the slider never slips."""
     ideal_velocity: float | None
     """v̄∞ of that ideal signal (table 2), the bound a band limit costs against."""
     ratio: float | None = None
@@ -425,7 +426,7 @@ class Candidate:
             "startup_time": self.startup_time,
             "smoothness": self.smoothness,
             "stick_fraction": self.stick_fraction,
-            "observed_mode": str(self.observed_mode),
+            "observed_mode": _mode_name(self.observed_mode),
             "ideal_velocity": self.ideal_velocity,
         }
         if self.signal == "two-sine":
@@ -686,6 +687,14 @@ STUDY_COLUMNS = (
 )
 
 
+def _mode_name(mode: Mode | None) -> str | None:
+    return None if mode is None else str(mode)
+
+
+def _mode_label(mode: Mode | None) -> str:
+    return "none: it never slips" if mode is None else mode.label
+
+
 def _number(value: float | None, scale: float = 1.0) -> str:
     from calc.templating import significant
 
@@ -750,7 +759,7 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
         [f"T·p_{q} [µs] ({criterion})", _number(sim.startup_time(criterion), 1e6)],
         ["ς∞", f"{steady.smoothness:.6g}"],
         ["stuck [% of T]", f"{100 * steady.stick_fraction:.4g}"],
-        ["mode observed", sim.observed_mode.label],
+        ["mode observed", _mode_label(sim.observed_mode)],
     ]
     closed = report.closed_form
     if closed is not None:
@@ -886,7 +895,7 @@ def render_study_table(result: Study) -> str:
                     str(c.startup_periods or "-"),
                     _number(c.startup_time, 1e6),
                     f"{c.smoothness:.4g}",
-                    c.observed_mode.label,
+                    _mode_label(c.observed_mode),
                 ]
             )
     pair = result.two_sine
@@ -905,7 +914,7 @@ def render_study_table(result: Study) -> str:
                 str(pair.startup_periods or "-"),
                 _number(pair.startup_time, 1e6),
                 f"{pair.smoothness:.4g}",
-                pair.observed_mode.label,
+                _mode_label(pair.observed_mode),
             ]
         )
     body = _columns(rows)

@@ -34,7 +34,8 @@ FloatArray = NDArray[np.float64]
 class Trajectory:
     """Rod and slider sampled at ``time`` [s] (SI units, positions from the start)."""
 
-    mode: Mode
+    mode: Mode | None
+    """The mode driven or observed; None for a slider that never slips."""
     time: FloatArray
     rod_position: FloatArray
     rod_velocity: FloatArray

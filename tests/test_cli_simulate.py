@@ -535,3 +535,16 @@ def test_an_extreme_within_rounding_of_zero_is_shown_as_zero() -> None:
     steady = json.loads(invoke(*args, "--format", "json").stdout)["steady"]
     assert abs(steady["v_min"]) < 1e-12 * steady["v_max"]
     assert "0.00000 … 78.7362" in invoke(*args).stdout
+
+
+def test_a_slider_that_never_slips_is_in_no_mode() -> None:
+    """One harmonic at kappa = 0.1323: the rod never accelerates past what stiction holds,
+    the slider moves with it all period and gets nowhere. That is no mode of operation
+    (the README: stick-slip sticks for part of a period), not discrete stick-slip."""
+    args = ("simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "fourier",
+            "--harmonics", "1", "--kappa", "0.1323")  # fmt: skip
+    data = json.loads(invoke(*args, "--format", "json").stdout)
+    assert data["steady"]["stick_fraction"] == 1.0
+    assert data["velocity"] == 0.0
+    assert data["observed_mode"] is None
+    assert "mode observed           none: it never slips" in invoke(*args).stdout
