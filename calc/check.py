@@ -253,7 +253,7 @@ def _file_dict(result: FileResult) -> dict[str, Any]:
                 "limit": f.check.limit,
                 "unit": f.check.unit,
                 "value_in_unit": f.check.value / f.check.scale,
-                "limit_in_unit": f.check.limit / f.check.scale,
+                "limit_in_unit": f.check.limit_in_unit,
                 "passed": f.check.passed,
                 "message": f.check.describe(),
             }

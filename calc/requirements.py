@@ -40,6 +40,13 @@ class Check:
     """The unit the limit is written in ('' for plain numbers)."""
     scale: float
     """SI value of one ``unit``."""
+    written: float | None = None
+    """The limit as the file writes it, in ``unit`` ('10 g0': 10, where limit / scale
+    gives 10.000000000000002); None for plain numbers."""
+
+    @property
+    def limit_in_unit(self) -> float:
+        return self.written if self.written is not None else self.limit / self.scale
 
     def describe(self) -> str:
         """'velocity 39.37 mm/s < min 50 mm/s', in the file's units."""
@@ -49,7 +56,7 @@ class Check:
             else ("<" if self.bound == "min" else ">")
         )
         unit = f" {self.unit}" if self.unit else ""
-        value, limit = self.value / self.scale, self.limit / self.scale
+        value, limit = self.value / self.scale, self.limit_in_unit
         digits = 4  # more where 4 would print a failing value equal to its limit
         while digits < 17 and value != limit and f"{value:.{digits}g}" == f"{limit:.{digits}g}":
             digits += 1
@@ -141,10 +148,12 @@ def _checks(motor: Motor, result: ModeResult) -> tuple[Check, ...]:
             if limit is None:
                 continue
             value = getattr(result, quantity)
-            unit, scale = (limit.unit, limit.scale) if isinstance(limit, Measured) else ("", 1.0)
+            measured = isinstance(limit, Measured)
+            unit, scale = (limit.unit, limit.scale) if measured else ("", 1.0)
+            written = float(limit.number) if measured else None
             checks.append(
                 Check(f"{section}.{name}", quantity, value, float(limit), bound,
-                      _COMPARE[bound](value, float(limit)), unit, scale)
+                      _COMPARE[bound](value, float(limit)), unit, scale, written)
             )  # fmt: skip
     return tuple(checks)
 

@@ -46,8 +46,8 @@ def test_json_holds_every_check_in_si(results: list[FileResult]) -> None:
     assert (velocity["field"], velocity["unit"], velocity["limit"]) == (
         "requirements.min_velocity", "mm/s", 0.04,
     )  # fmt: skip
-    # the same in the unit the file wrote (40 mm/s); SI / 1e-3, to rounding
-    assert velocity["limit_in_unit"] == pytest.approx(40, rel=1e-15)
+    # the same in the unit the file wrote: 40 mm/s, as written (not SI / 1e-3)
+    assert velocity["limit_in_unit"] == 40.0
     assert velocity["value_in_unit"] == pytest.approx(velocity["value"] * 1e3, rel=1e-15)
     assert velocity["value_in_unit"] > 40
     lines = (MOTORS / "vertical-lift.yaml").read_text().splitlines()
@@ -202,3 +202,17 @@ def test_installed_command_formats(inertia_command: str) -> None:
         assert done.returncode == 0, done.stdout + done.stderr
         assert done.stderr == ""
     assert done.stdout.startswith("inertia check: ")  # github: no annotation for OK files
+
+
+def test_a_limit_in_its_unit_is_the_number_written(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """10 g0 is 98.0665 m/s^2, which divided back by g0 gives 10.000000000000002: the JSON
+    gives the 10 the file wrote, and the message says 10 g0."""
+    from calc.check import check
+
+    motor = tmp_path / "m.yaml"
+    motor.write_text((MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
+                     + "actuator: {max_acceleration: 10 g0}\n", encoding="utf-8")  # fmt: skip
+    (entry,) = to_dict(check([motor]))["files"]
+    (limit, *_) = entry["checks"]
+    assert (limit["limit"], limit["limit_in_unit"], limit["unit"]) == (98.0665, 10.0, "g0")
+    assert limit["message"].endswith(" 10 g0")
