@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -241,15 +242,20 @@ def test_installed_command_errors(inertia_command: str, tmp_path) -> None:  # ty
         ["check", str(ROOT / "motors")],  # 1 would say that a requirement failed
         ["modes", MOTOR, "--format", "json"],
         ["new", "X", "-o", "-"],
+        ["--version"],
+        ["size", MOTOR, "--target-velocity", "10mm/s", "--format", "json"],
     ],
 )
 def test_output_that_cannot_be_written_is_one_line(inertia_command: str, args: list[str]) -> None:
+    buffered = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
     with open("/dev/full", "w") as full:  # every write fails: no space left on device
-        done = subprocess.run(
-            [inertia_command, *args], stdout=full, stderr=subprocess.PIPE, text=True, check=False
-        )
-    assert done.returncode == 74, done.stderr
-    assert done.stderr == "inertia: cannot write the output: No space left on device\n"
+        for env in (buffered, {**buffered, "PYTHONUNBUFFERED": "1"}):  # fails at exit, at once
+            done = subprocess.run(
+                [inertia_command, *args], stdout=full, stderr=subprocess.PIPE, text=True,
+                check=False, env=env,
+            )  # fmt: skip
+            assert done.returncode == 74, done.stderr
+            assert done.stderr == "inertia: cannot write the output: No space left on device\n"
 
 
 def test_a_threshold_near_one_keeps_its_digits_in_the_labels() -> None:

@@ -93,6 +93,7 @@ class Group(TyperGroup):
             code = super().main(
                 args, prog_name or PROGRAM, complete_var, standalone_mode=False, **extra
             )
+            sys.stdout.flush()  # here, where a failure is reported, not at exit
         except InputError as exc:
             where = self._command_named(sys.argv[1:] if args is None else args)
             for problem in exc.problems:
