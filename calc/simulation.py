@@ -793,10 +793,12 @@ class Simulation:
         """The mode of operation of the steady motion: continuous if the slider never
         stops or turns back in a period, stick-slip if it sticks for part of it; None
         where it sticks all period (it never slips, it moves with the rod and gets
-        nowhere), which is no mode of operation."""
-        if self.steady.stick_fraction >= 1.0 - CONVERGENCE:
-            return None
+        nowhere), which is no mode of operation. A slider that slips for the least part
+        of a period and steps (discrete stick-slip at kappa = 1e-10) is in its mode."""
         peak = max(abs(self.steady.v_min), abs(self.steady.v_max), 1e-300)
+        stuck = self.steady.stick_fraction >= 1.0 - CONVERGENCE
+        if stuck and abs(self.steady.velocity) <= CONVERGENCE * peak:
+            return None
         continuous = self.steady.v_min > CONVERGENCE * peak
         sticks = self.steady.stick_fraction > CONVERGENCE
         return {

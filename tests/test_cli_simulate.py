@@ -548,3 +548,9 @@ def test_a_slider_that_never_slips_is_in_no_mode() -> None:
     assert data["velocity"] == 0.0
     assert data["observed_mode"] is None
     assert "mode observed           none: it never slips" in invoke(*args).stdout
+    # at kappa = 1e-10 the slider sticks for all but 1.1e-10 of a period, and steps
+    tiny = json.loads(invoke("simulate", MOTOR, "--mode", "discrete-stick-slip", "--kappa",
+                             "1e-10", "--format", "json").stdout)  # fmt: skip
+    assert tiny["steady"]["stick_fraction"] > 1.0 - 1e-9
+    assert tiny["observed_mode"] == "discrete-stick-slip"
+    assert tiny["step"] == pytest.approx(25e-6, rel=1e-9)
