@@ -447,7 +447,11 @@ class _Context:
             stick, slip = (stick, value) if mode.slip_slip else (value, slip)
         else:
             written = getattr(motor, vary)
-            motor = motor.replace(**{vary: Measured(value, written.unit, written.scale)})
+            changes: dict[str, Any] = {vary: Measured(value, written.unit, written.scale)}
+            if motor.drive.signal is not None:  # sized for the ideal signals; a two-sine
+                # amplitude that fits the file's stroke need not fit another
+                changes["drive"] = motor.drive.model_copy(update={"signal": None})
+            motor = motor.replace(**changes)
         evaluation = evaluate(
             motor, direction=self.direction, q=self.q, startup_criterion=self.criterion,
             stick_slip_kappa=stick, slip_slip_kappa=slip, modes=[mode],

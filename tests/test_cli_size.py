@@ -381,3 +381,18 @@ def test_a_slider_mass_under_the_limits_fits_up_to_the_heaviest(tmp_path: Path) 
     flat = " ".join(result.stdout.split())
     assert "the targets fit, up to slider mass = 2.387 g" in flat
     assert "the targets fit, from slider mass" not in flat
+
+
+def test_a_two_sine_signal_in_the_file_does_not_bound_the_stroke(tmp_path: Path) -> None:
+    """Sizing uses the ideal signals: a two-sine amplitude that fits the file's 25 um does
+    not make the smaller strokes sized for 10 mm/s invalid."""
+    motor = tmp_path / "m.yaml"
+    text = Path(MOTOR).read_text(encoding="utf-8")
+    signal = "drive:\n  signal: {type: two-sine, amplitude: 9 um}\n"
+    motor.write_text(text.replace("drive:\n", signal, 1), encoding="utf-8")
+    plain = json.loads(invoke(MOTOR, "--target-velocity", "10mm/s", "--vary", "stroke",
+                              "--format", "json").stdout)  # fmt: skip
+    sized = json.loads(invoke(str(motor), "--target-velocity", "10mm/s", "--vary", "stroke",
+                              "--format", "json").stdout)  # fmt: skip
+    assert [m["value"] for m in sized["modes"]] == [m["value"] for m in plain["modes"]]
+    assert all(m["feasible"] for m in sized["modes"])
