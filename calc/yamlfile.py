@@ -167,6 +167,16 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         line, column = at(mark)
         problems.append(Problem(message, shown, line, column, dotted(path) or None))
 
+    def unread(stack: list[_Frame]) -> None:
+        """The value about to be placed was not read as written: its problem is said."""
+        if not stack:
+            return
+        top = stack[-1]
+        if isinstance(top.container, list):
+            document.unread.add(dotted((*top.path, len(top.container))))
+        elif top.pending is not None and not top.pending.startswith("\0"):  # not a key
+            document.unread.add(dotted((*top.path, top.pending)))
+
     def place(value: Any, mark: Any, *, container: bool) -> _Frame | None:
         """Put a value (scalar or new container) where the parser is; None if discarded."""
         nonlocal root
@@ -223,8 +233,12 @@ def parse_document(text: str, shown: str) -> YamlDocument:
             if isinstance(event, events.AliasEvent):
                 complain(event.start_mark, f"aliases (*{event.anchor}) are not allowed; "
                          "write the value out", _current_path(stack))  # fmt: skip
-                document.unread.add(dotted(_current_path(stack)))
-                place(None, event.start_mark, container=False)
+                unread(stack)
+                top = stack[-1] if stack else None
+                if top is not None and isinstance(top.container, dict) and top.pending is None:
+                    top.pending = "\0discard"  # an alias as a key: said, and its value dropped
+                else:
+                    place(None, event.start_mark, container=False)
                 continue
             if isinstance(event, (events.ScalarEvent, events.CollectionStartEvent)):
                 if event.anchor is not None:
@@ -233,11 +247,13 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 if event.tag is not None:
                     complain(event.start_mark, f"tags ({event.tag}) are not allowed; "
                              "write the plain value", _current_path(stack))  # fmt: skip
+                    if isinstance(event, events.ScalarEvent):  # read otherwise than it asks
+                        unread(stack)
             if isinstance(event, events.ScalarEvent):
                 value = _scalar(yaml, event.value, (event.implicit, version))
                 if value is _TOO_BIG:
                     complain(event.start_mark, "number too large", _current_path(stack))
-                    document.unread.add(dotted(_current_path(stack)))
+                    unread(stack)
                     value = None
                 place(value, event.start_mark, container=False)
             elif isinstance(event, events.MappingStartEvent):
