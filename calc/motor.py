@@ -524,14 +524,17 @@ class Motor(_Model):
     @model_validator(mode="after")
     def _physically_possible(self) -> Motor:
         weight = self.slider_mass * self.gravity * math.cos(self.orientation)
+        pressed = float(self.contact_force)
+        rounding = 1e-12 * max(abs(weight), pressed, self.slider_mass * self.gravity)
+        if abs(self.normal_force) <= rounding:  # F_c = 0 but for rounding, of either sign
+            balanced = 0.0 if abs(weight) <= rounding else weight  # cos(90 deg) is 6e-17
+            raise _fail(
+                f"the slider does not press on the rod: F_M = {pressed:.6g} N balances "
+                f"m_S g cos(gamma) = {balanced:.6g} N, so F_c = 0; F_M must be larger",
+                field="contact_force",
+            )
         if self.normal_force <= 0.0:
-            least = _apart(float(self.contact_force), weight)[1]
-            if abs(self.normal_force) <= 1e-12 * abs(weight):  # equal but for rounding
-                raise _fail(
-                    f"the slider does not press on the rod: F_M = {weight:.6g} N only balances "
-                    f"m_S g cos(gamma), so F_c = 0; F_M must exceed it",
-                    field="contact_force",
-                )
+            least = _apart(pressed, weight)[1]
             raise _fail(
                 f"the slider lifts off the rod: F_c = F_M - m_S g cos(gamma) = "
                 f"{self.normal_force:.4g} N; F_M must exceed {least} N",
