@@ -172,6 +172,7 @@ def test_sweep_csv_and_json() -> None:
          "discrete-stick-slip, continuous-stick-slip, discrete-slip-slip, continuous-slip-slip"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "x"],
          "inertia simulate: Invalid value for '--periods': expected a whole number"),
+        (["--versio", "modes", MOTOR], "inertia: No such option: --versio"),  # the root's
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(args: list[str], message: str) -> None:

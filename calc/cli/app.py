@@ -73,12 +73,10 @@ class Group(TyperGroup):
 
     def _command_named(self, args: Sequence[str]) -> str:
         """'inertia modes' for the arguments of `inertia modes ...`, as click names the
-        command in its own errors; 'inertia' where no command is named first."""
-        for word in args:
-            if word in self.commands:
-                return f"{PROGRAM} {word}"
-            if not word.startswith("-"):
-                break
+        command in its own errors; 'inertia' where the arguments do not start with a
+        command (an error in the options of `inertia` itself)."""
+        if args and args[0] in self.commands:
+            return f"{PROGRAM} {args[0]}"
         return PROGRAM
 
     def main(  # type: ignore[override]
