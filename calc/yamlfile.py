@@ -10,6 +10,7 @@ names, files over 1 MiB and text that is not UTF-8.
 from __future__ import annotations
 
 import os
+import re
 import stat
 import threading
 from dataclasses import dataclass, field
@@ -335,6 +336,15 @@ def _empty_like(value: Any) -> Any:
     return {} if isinstance(value, dict) else []
 
 
+# The line breaks the parser counts in its marks (YAML 1.1's, which ruamel keeps).
+_LINE_BREAK = re.compile("\r\n|[\r\n\x85\u2028\u2029]")
+
+
+def _lines(text: str) -> list[str]:
+    """The lines of ``text`` as the parser numbers them."""
+    return _LINE_BREAK.split(text)
+
+
 def _other_version(version: str) -> str:
     return (
         f"%YAML {version}: motor files are read as YAML 1.2 (where yes and no are text and "
@@ -354,12 +364,12 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
         message = str(exc).splitlines()[0]
     message = one_line(message)
     if mark is not None and message.startswith("found incompatible YAML document"):
-        lines = text.split("\n")  # the parser refuses 2.0, 1.3, ... at their directive
+        lines = _lines(text)  # the parser refuses 2.0, 1.3, ... at their directive
         directive = lines[mark.line].split() if mark.line < len(lines) else []
         if len(directive) > 1 and directive[0] == "%YAML":
             return Problem(_other_version(one_line(directive[1])), shown, mark.line + 1, 1)
     if mark is not None:
-        lines = text.split("\n")
+        lines = _lines(text)
         line = lines[mark.line] if mark.line < len(lines) else ""
         if line[mark.column : mark.column + 1] == "\t" and not line[: mark.column].strip():
             message = "a tab indents this line; YAML indents with spaces only"

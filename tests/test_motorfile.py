@@ -209,3 +209,17 @@ def test_a_name_is_one_line_of_printable_text(paper_motor: Motor, name: str, mes
         paper_motor.replace(name=name)
     assert [str(p) for p in caught.value.problems] == [f"name: {message}"]
     assert paper_motor.replace(name="Ångström µ-drive №5 压电").name == "Ångström µ-drive №5 压电"
+
+
+@pytest.mark.parametrize("newline", ["\n", "\r\n", "\r", "\u2028"])
+def test_messages_that_read_the_line_find_it_with_any_line_break(newline: str) -> None:
+    """The parser counts CR, CRLF, NEL and the Unicode separators as line breaks; the
+    messages that look at the line (a tab indent, a %YAML directive) count alike."""
+    cases = {
+        ("%YAML 2.0", "---", "name: x"): "m.yaml:1:1: %YAML 2.0: motor files are read as YAML 1.2",
+        ("name: x", "friction:", "\tdynamic: 0.1"): "m.yaml:3:1: invalid YAML: a tab indents",
+    }
+    for lines, expected in cases.items():
+        with pytest.raises(InputError) as caught:
+            parse_motor(newline.join(lines) + newline, "m.yaml")
+        assert str(caught.value.problems[0]).startswith(expected)
