@@ -57,6 +57,8 @@ class Check:
         )
         unit = f" {self.unit}" if self.unit else ""
         value, limit = self.value / self.scale, self.limit_in_unit
+        if value == limit and self.value != self.limit:  # apart in SI, equal in the unit
+            limit = self.limit / self.scale  # divided alike, so that digits can tell them
         digits = 4  # more where 4 would print a failing value equal to its limit
         while digits < 17 and value != limit and f"{value:.{digits}g}" == f"{limit:.{digits}g}":
             digits += 1

@@ -73,3 +73,22 @@ def test_both_directions_need_the_same_mode() -> None:
 )
 def test_each_requirement(text: str, passed: bool) -> None:
     assert _verdict(text).passed is passed
+
+
+def test_a_failing_check_never_reads_as_equal() -> None:
+    """One ulp under 10 g0 (98.0665 m/s^2) divides back to exactly 10: the limit as written
+    would print '10 g0 < min 10 g0'; the digits then come from the SI values alike."""
+    import math
+
+    from calc.requirements import Check
+
+    limit = 98.0665
+    value = math.nextafter(limit, 0.0)
+    assert value / 9.80665 == 10.0
+    check = Check("requirements.x", "rod_acceleration", value, limit, "min", False, "g0",
+                  9.80665, 10.0)  # fmt: skip
+    shown, bound = check.describe().removeprefix("rod_acceleration ").split(" < min ")
+    assert shown != bound
+    passing = Check("requirements.x", "rod_acceleration", 2 * limit, limit, "min", True, "g0",
+                    9.80665, 10.0)  # fmt: skip
+    assert passing.describe() == "rod_acceleration 20 g0 ≥ min 10 g0"
