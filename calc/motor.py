@@ -172,10 +172,16 @@ class Number:
             raise _fail(
                 f"{self.noun} is {kind} such as {self.example}, not {describe(value)}{hint}"
             )
+        shown = str(value) if isinstance(value, int) else exact_number(value)
+        if isinstance(value, int) and abs(value) > 1e300:  # beyond a float
+            huge = f"a number of {len(shown.lstrip('-'))} digits"
+            if self.integer:
+                raise _fail(f"{huge} is out of range: {self.rule}")
+            raise _fail(f"{self.noun} must be a finite number such as {self.example}, not {huge}")
         if not math.isfinite(value):
             raise _fail(f"{self.noun} must be a finite number such as {self.example}, not {value}")
         if not bool(self.admissible.contains(float(value))):
-            raise _fail(f"{exact_number(value)} is out of range: {self.rule}")
+            raise _fail(f"{shown} is out of range: {self.rule}")
         return value if self.integer else float(value)
 
 
