@@ -73,7 +73,7 @@ PRECISE_KAPPA = 1e6
 ROUNDING = 1e-12
 ROUNDING_NOTE = (
     "κ above 1e6: rounding grows with κ; for the bundled motors the simulation differs "
-    "from table 2 by up to 1e-9 at κ = 1e7, 1e-7 at 1e9 and 2e-4 at 1e12"
+    "from table 2 by up to 1e-9 at κ = 1e7, 1.3e-7 at 1e9 and 2.4e-4 at 1e12"
 )
 # Option names of the signal parameters, for messages.
 OPTIONS = {

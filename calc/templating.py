@@ -47,12 +47,13 @@ def environment() -> jinja2.Environment:
     return env
 
 
-_MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>()#+!|~&])")
+_MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>()#+!|~&$])")  # $: GitHub's math
 
 
 def markdown_text(text: str) -> str:
     r"""``text`` as literal Markdown: its punctuation that Markdown reads (emphasis, code,
-    links, HTML, table cells) backslash-escaped, as CommonMark allows for any.
+    links, HTML, table cells, GitHub's $math$) backslash-escaped, as CommonMark allows
+    for any.
 
     >>> print(markdown_text("**Bold** <b>x</b> | y"))
     \*\*Bold\*\* \<b\>x\</b\> \| y

@@ -107,7 +107,7 @@ def test_markdown_shows_the_name_as_written(tmp_path) -> None:  # type: ignore[n
     (markdown-it, which rich brings), only the tool's own bold is markup."""
     from markdown_it import MarkdownIt
 
-    name = "**Bold** <b>html</b> | pipe [link](x) a_b_c \\ `code`"
+    name = "**Bold** <b>html</b> | pipe [link](x) a_b_c \\ `code` $x$"
     motor = tmp_path / "m.yaml"
     text = Path(MOTOR).read_text(encoding="utf-8")
     motor.write_text(text.replace("name: Hunstig 2013 test motor", f"name: {json.dumps(name)}"))

@@ -505,9 +505,9 @@ def test_the_plot_does_not_replace_the_motor_file(tmp_path: Path) -> None:
 
 
 def test_beyond_a_kappa_of_1e6_the_table_says_that_rounding_grows() -> None:
-    """Up to kappa = 1e6 the simulation keeps to table 2 within 1e-9, for every bundled
-    motor, slip-slip mode and direction (measured: 1.2e-10; 1e-9 at 1e7, 2.4e-4 at 1e12);
-    beyond, the table says so."""
+    """Up to kappa = 1e6 the simulation keeps to table 2 within 1e-9 (v̄∞, ς∞, x̄∞), for
+    every bundled motor, slip-slip mode and direction (measured: 1.2e-10; the larger
+    figures of the note were measured alike, by hand); beyond, the table says so."""
     from conftest import MOTORS
 
     from calc.motorfile import load_motor
@@ -520,7 +520,7 @@ def test_beyond_a_kappa_of_1e6_the_table_says_that_rounding_grows() -> None:
                 data = simulate_drive(
                     motor, mode, kappa=PRECISE_KAPPA, direction=direction
                 ).to_dict()
-                for key in ("velocity", "smoothness"):
+                for key in ("velocity", "smoothness", "step"):
                     assert data[key] == pytest.approx(data["closed_form"][key], rel=1e-9)
     note = "κ above 1e6: rounding grows with κ"
     args = ("simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa")
