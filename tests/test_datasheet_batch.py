@@ -540,7 +540,7 @@ def test_the_command_in_process(tmp_path: Path) -> None:
     assert CliRunner().invoke(app, ["datasheet", str(bad), "-o", str(tmp_path)]).exit_code == 2
 
 
-@pytest.mark.parametrize("outdir", [None, ".", "", "./", "sub/.."])
+@pytest.mark.parametrize("outdir", [None, ".", "./", "sub/.."])
 def test_the_current_directory_by_default_or_named(
     outdir: str | None, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -579,3 +579,33 @@ def test_a_file_name_that_is_not_utf8(inertia_command: str, tmp_path: Path) -> N
     assert (done.returncode, done.stderr) == (0, "")
     page = (tmp_path / "out" / "hunstig-2013-test-motor.html").read_text(encoding="utf-8")
     assert "\ufffd.yaml" in page
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["datasheet", str(PAPER_MOTOR), "-o", ""], "inertia datasheet: -o: is empty"),
+        (["datasheet", str(PAPER_MOTOR), "--output="], "inertia datasheet: --output: is empty"),
+        (["datasheet", "", "--force"], "inertia datasheet: MOTOR.yaml|DIR ...: is empty"),
+        (["check", ""], "inertia check: PATHS: is empty"),
+        (["new", "Lab stage", "-o", ""], "inertia new: -o: is empty"),
+        (["new", "Lab stage", "--schema", ""], "inertia new: --schema: is empty"),
+    ],
+)
+def test_an_empty_value_is_refused_not_taken_for_here(
+    args: list[str], message: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """'-o "$OUT"' with OUT unset: click reads '' as the current directory, where nothing
+    was asked to go. It is one line, exit 2, and nothing is written."""
+    from typer.testing import CliRunner
+
+    from calc.cli import app
+
+    monkeypatch.chdir(tmp_path)
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2
+    assert (
+        result.stderr == f"{message}; give a value (an empty text is no file, folder or number)\n"
+    )
+    assert result.stdout == ""
+    assert files_in(tmp_path) == []

@@ -71,6 +71,35 @@ def _one_line_message(text: str) -> str:
 class Group(TyperGroup):
     """The top-level group: one line per error, exit 2, never a traceback for users."""
 
+    def _refuse_empty(self, args: Sequence[str]) -> None:
+        """An empty value ('-o ""', an unset shell variable) is an error: click would take
+        '' for a path as the current directory, which the user did not write."""
+        command = self.commands.get(args[0]) if args else None
+        if command is None:
+            return
+        valued = {
+            name
+            for p in command.params
+            if p.param_type_name == "option" and not getattr(p, "is_flag", False)
+            for name in p.opts
+        }
+        positional = next(  # its one argument, as its help names it: 'MOTOR.yaml|DIR ...'
+            (p.metavar or (p.name or "").upper() for p in command.params
+             if p.param_type_name == "argument"), "argument",
+        )  # fmt: skip
+        previous = ""
+        for word in args[1:]:
+            if word == "--":
+                return
+            option, equals, value = word.partition("=")
+            if word == "" or (equals and not value and option in valued):
+                name = option if equals else previous if previous in valued else positional
+                raise InputError.single(
+                    "is empty; give a value (an empty text is no file, folder or number)",
+                    field=name,
+                )
+            previous = word
+
     def _command_named(self, args: Sequence[str]) -> str:
         """'inertia modes' for the arguments of `inertia modes ...`, as click names the
         command in its own errors; 'inertia' where the arguments do not start with a
@@ -88,6 +117,7 @@ class Group(TyperGroup):
         **extra: Any,
     ) -> Any:
         try:
+            self._refuse_empty(sys.argv[1:] if args is None else args)
             code = super().main(
                 args, prog_name or PROGRAM, complete_var, standalone_mode=False, **extra
             )
