@@ -105,6 +105,11 @@ class Quantity:
     def validate(self, value: object) -> Measured:
         measured = value if isinstance(value, Measured) else self._parse(value)
         low, high = self.minimum, self.maximum
+        # a value beyond an inclusive bound by the rounding of its unit's scale is the
+        # bound: '200 grad' is pi + 1 ulp, which is 180 deg
+        for bound, beyond in ((high, 1.0), (None if self.exclusive else low, -1.0)):
+            if bound is not None and 0 < beyond * (measured - bound) <= 4 * math.ulp(bound):
+                measured = Measured(bound, measured.unit, measured.scale, measured.number)
         if low is not None and (measured < low or (self.exclusive and measured == low)):
             raise _fail(f"'{measured}' is out of range: {self.rule}{self._unit_hint(measured)}")
         if high is not None and measured > high:

@@ -3,6 +3,7 @@ the line each must print (the corpus in tests/data/invalid/, one file a case).""
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
 
@@ -223,3 +224,18 @@ def test_messages_that_read_the_line_find_it_with_any_line_break(newline: str) -
         with pytest.raises(InputError) as caught:
             parse_motor(newline.join(lines) + newline, "m.yaml")
         assert str(caught.value.problems[0]).startswith(expected)
+
+
+@pytest.mark.parametrize(("angle", "gamma"), [("200 grad", math.pi), ("-200 grad", -math.pi),
+                                              ("0.5 turn", math.pi)])  # fmt: skip
+def test_an_angle_on_its_bound_but_for_rounding_is_the_bound(angle: str, gamma: float) -> None:
+    """200 grad converts to pi + 1 ulp (the grad's scale is rounded): it is 180 deg, the
+    bound, not beyond it; 180.0001 deg still is."""
+    paper = PAPER_MOTOR.read_text(encoding="utf-8")
+    text = paper.replace("orientation: 0 deg", f"orientation: {angle}")
+    assert f"orientation: {angle}" in text
+    motor = parse_motor(text, "m.yaml")
+    assert float(motor.orientation) == gamma
+    assert str(motor.orientation) == angle
+    with pytest.raises(InputError, match=r"'180\.0001 deg' is out of range"):
+        parse_motor(paper.replace("orientation: 0 deg", "orientation: 180.0001 deg"))
