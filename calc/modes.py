@@ -112,6 +112,18 @@ def exact_number(value: float) -> str:
     return _plain_exponent(text)
 
 
+def numbers_apart(first: float, second: float) -> tuple[str, str]:
+    """Two numbers to 4 significant digits, or to as many more as tell them apart.
+
+    >>> numbers_apart(9.6, 9.81), numbers_apart(8.96241, 8.96212), numbers_apart(2.0, 2.0)
+    (('9.6', '9.81'), ('8.9624', '8.9621'), ('2', '2'))
+    """
+    digits = 4
+    while first != second and digits < 17 and f"{first:.{digits}g}" == f"{second:.{digits}g}":
+        digits += 1
+    return f"{first:.{digits}g}", f"{second:.{digits}g}"
+
+
 class Interval(NamedTuple):
     """An interval low < x (<=) high: the admissible kappa = a_R / a_0^+ of a mode."""
 

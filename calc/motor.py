@@ -34,6 +34,7 @@ from calc.modes import (
     Interval,
     Mode,
     exact_number,
+    numbers_apart,
     short_number,
 )
 from calc.units import KINDS, Measured, parse_quantity
@@ -43,18 +44,6 @@ Direction = Literal["positive", "negative"]
 DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
 # a number, then a unit; the look-ahead keeps '25' from reading as the number 2, unit '5'
 QUANTITY_PATTERN = r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(?![\d.]|[eE][-+]?\d)\s*\S.*$"
-
-
-def _apart(first: float, second: float) -> tuple[str, str]:
-    """Two numbers to 4 significant digits, or to as many more as tell them apart.
-
-    >>> _apart(9.6, 9.81), _apart(8.96241, 8.96212), _apart(2.0, 2.0)
-    (('9.6', '9.81'), ('8.9624', '8.9621'), ('2', '2'))
-    """
-    digits = 4
-    while first != second and digits < 17 and f"{first:.{digits}g}" == f"{second:.{digits}g}":
-        digits += 1
-    return f"{first:.{digits}g}", f"{second:.{digits}g}"
 
 
 def _fail(reason: str, field: str | None = None) -> PydanticCustomError:
@@ -545,7 +534,7 @@ class Motor(_Model):
                 field="contact_force",
             )
         if self.normal_force <= 0.0:
-            least = _apart(pressed, weight)[1]
+            least = numbers_apart(pressed, weight)[1]
             raise _fail(
                 f"the slider lifts off the rod: F_c = F_M - m_S g cos(gamma) = "
                 f"{self.normal_force:.4g} N; F_M must exceed {least} N",
@@ -571,7 +560,7 @@ class Motor(_Model):
                 field="contact_force",
             )
         if hold <= abs(along):
-            held, pull = _apart(hold, abs(along))
+            held, pull = numbers_apart(hold, abs(along))
             raise _fail(
                 f"stiction cannot hold the slider: mu_0 F_c / m_S = {held} m/s^2 does not "
                 f"exceed the gravity along the rod, |g sin(gamma)| = {pull} m/s^2, so "
@@ -579,7 +568,7 @@ class Motor(_Model):
                 field=where,
             )
         if drive <= abs(along):
-            driven, pull = _apart(drive, abs(along))
+            driven, pull = numbers_apart(drive, abs(along))
             raise _fail(
                 f"sliding friction cannot drive the slider in the {up} direction, nor hold it "
                 f"back in the {down} one: mu_d F_c / m_S = {driven} m/s^2 does not exceed "

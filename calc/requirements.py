@@ -16,7 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from calc.evaluation import Evaluation, ModeResult, evaluate
-from calc.modes import Mode
+from calc.modes import Mode, numbers_apart
 from calc.motor import Direction, Motor
 from calc.units import Measured
 
@@ -59,10 +59,7 @@ class Check:
         value, limit = self.value / self.scale, self.limit_in_unit
         if value == limit and self.value != self.limit:  # apart in SI, equal in the unit
             limit = self.limit / self.scale  # divided alike, so that digits can tell them
-        digits = 4  # more where 4 would print a failing value equal to its limit
-        while digits < 17 and value != limit and f"{value:.{digits}g}" == f"{limit:.{digits}g}":
-            digits += 1
-        shown, bound = f"{value:.{digits}g}", f"{limit:.{digits}g}"
+        shown, bound = numbers_apart(value, limit)  # a failing value never reads as its limit
         return f"{self.quantity} {shown}{unit} {relation} {self.bound} {bound}{unit}"
 
 
