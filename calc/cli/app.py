@@ -116,14 +116,15 @@ class Group(TyperGroup):
         standalone_mode: bool = True,
         **extra: Any,
     ) -> Any:
+        given = sys.argv[1:] if args is None else args
         try:
-            self._refuse_empty(sys.argv[1:] if args is None else args)
+            self._refuse_empty(given)
             code = super().main(
                 args, prog_name or PROGRAM, complete_var, standalone_mode=False, **extra
             )
             sys.stdout.flush()  # here, where a failure is reported, not at exit
         except InputError as exc:
-            where = self._command_named(sys.argv[1:] if args is None else args)
+            where = self._command_named(given)
             for problem in exc.problems:
                 line = str(problem)
                 print(line if problem.file else f"{where}: {line}", file=sys.stderr)
@@ -131,7 +132,7 @@ class Group(TyperGroup):
         except ClickException as exc:
             path = _command_path(exc)
             if path == PROGRAM:  # an error in a command's arguments before its context
-                path = self._command_named(sys.argv[1:] if args is None else args)
+                path = self._command_named(given)
             message = _one_line_message(exc.format_message())
             if message:  # empty when the help was shown for a bare `inertia`
                 print(f"{path}: {message} (see '{path} --help')", file=sys.stderr)
