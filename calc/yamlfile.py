@@ -363,14 +363,13 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
     else:
         message = str(exc).splitlines()[0]
     message = one_line(message)
-    if mark is not None and message.startswith("found incompatible YAML document"):
-        lines = _lines(text)  # the parser refuses 2.0, 1.3, ... at their directive
-        directive = lines[mark.line].split() if mark.line < len(lines) else []
-        if len(directive) > 1 and directive[0] == "%YAML":
-            return Problem(_other_version(one_line(directive[1])), shown, mark.line + 1, 1)
     if mark is not None:
         lines = _lines(text)
         line = lines[mark.line] if mark.line < len(lines) else ""
+        words = line.split()  # the parser refuses 2.0, 1.3, ... at their directive
+        incompatible = message.startswith("found incompatible YAML document")
+        if incompatible and len(words) > 1 and words[0] == "%YAML":
+            return Problem(_other_version(one_line(words[1])), shown, mark.line + 1, 1)
         if line[mark.column : mark.column + 1] == "\t" and not line[: mark.column].strip():
             message = "a tab indents this line; YAML indents with spaces only"
         return Problem(f"invalid YAML: {message}", shown, mark.line + 1, mark.column + 1)
