@@ -594,6 +594,12 @@ def _toward(value: float, digits: int, toward: Toward) -> float:
     return float(exact.quantize(unit, rounding=ROUND_CEILING if toward == "up" else ROUND_FLOOR))
 
 
+def _least_toward(vary: Vary) -> Toward:
+    """Which way the least demanding value of ``vary`` is rounded to stay in its range:
+    down for the heaviest slider mass, up for every other parameter."""
+    return "down" if vary == "slider_mass" else "up"
+
+
 def _in_unit(value: float, like: Any, unit: str, scale: float) -> str:
     """'39.4 mm/s': three digits in the unit of ``like`` where it is a :class:`Measured`
     (``like`` itself as written)."""
@@ -630,7 +636,7 @@ class _Words:
     def least(self, value: float) -> str:
         """The least demanding value, rounded towards the range it ends (the heaviest
         slider mass down, every other parameter up)."""
-        return self.value(value, "down" if self.context.vary == "slider_mass" else "up")
+        return self.value(value, _least_toward(self.context.vary))
 
     def quantity(self, indicator: str, value: float) -> str:
         """A value of an indicator, in the unit its target or limit is written in."""
@@ -914,7 +920,7 @@ def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
     if math.isinf(value):
         return "any"
     scale = 1.0 if sizing.vary == "kappa" else getattr(sizing.motor, sizing.vary).scale
-    rounded = _toward(value / scale, 6, "down" if sizing.vary == "slider_mass" else "up")
+    rounded = _toward(value / scale, 6, _least_toward(sizing.vary))
     shown = f"{rounded:g}" if sizing.vary == "kappa" else significant(rounded)
     if answer.sizing.attained:
         return shown
