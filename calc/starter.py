@@ -112,7 +112,7 @@ def write_starter(
         raise InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
     if path.is_dir():
         raise InputError.single("is a directory; choose -o FILE", file=shown)
-    from calc.report.batch import write_atomic
+    from calc.files import write_atomic
 
     try:  # a file replaced is the old one or the new one, never a part (a full disk)
         write_atomic(os.path.realpath(path), text.encode("utf-8"))

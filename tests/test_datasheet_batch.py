@@ -17,8 +17,9 @@ from conftest import MOTORS, PAPER_MOTOR
 from test_datasheet_motors import INCLINED, motor_text, write
 
 from calc.errors import InputError
+from calc.files import write_atomic
 from calc.report import batch
-from calc.report.batch import make_datasheets, plan, slugify, write_atomic
+from calc.report.batch import make_datasheets, plan, slugify
 
 EPOCH = {"SOURCE_DATE_EPOCH": "1700000000"}
 

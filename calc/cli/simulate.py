@@ -143,7 +143,7 @@ def _check_plot(plot: Path | None, motor: Path) -> None:
 def _save(figure: Any, plot: Path) -> None:
     """Draw into memory, then write the file atomically: it is replaced whole or not at
     all."""
-    from calc.report.batch import write_atomic
+    from calc.files import write_atomic
 
     buffer = io.BytesIO()
     figure.savefig(buffer, format=plot.suffix.lower().lstrip("."))

@@ -26,23 +26,21 @@
 from __future__ import annotations
 
 import datetime as dt
-import functools
 import gc
 import os
 import re
 import signal
-import stat
 import sys
-import tempfile
 import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from contextlib import contextmanager, nullcontext, suppress
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from calc.errors import InputError, Problem
+from calc.files import write_atomic
 
 if TYPE_CHECKING:
     from calc.report.context import IndexEntry
@@ -184,37 +182,6 @@ def _inside(outdir: Path, name: str) -> Path:
     if (os.path.dirname(os.path.normpath(path)) or ".") != os.path.normpath(outdir):
         raise AssertionError(f"output name {name!r} leaves the output directory")  # a bug
     return path
-
-
-@functools.cache
-def _file_mode() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return 0o666 & ~mask
-
-
-def write_atomic(path: str | Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same directory and an
-    atomic rename: readers see the old file or the new one, never a part. A file that is
-    replaced keeps its permissions; a new one gets those the umask leaves."""
-    target = Path(path)
-    try:
-        found = os.lstat(target).st_mode
-        mode = stat.S_IMODE(found) if stat.S_ISREG(found) else _file_mode()
-    except OSError:  # nothing there yet
-        mode = _file_mode()
-    handle, temporary = tempfile.mkstemp(
-        dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"
-    )
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-        os.chmod(temporary, mode)
-        os.replace(temporary, target)
-    except BaseException:
-        with suppress(FileNotFoundError):
-            os.unlink(temporary)
-        raise
 
 
 def _unwritable(path: str | Path, exc: OSError, owner: str | None = None) -> Problem:
