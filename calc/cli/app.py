@@ -83,16 +83,16 @@ class Group(TyperGroup):
             if p.param_type_name == "option" and not getattr(p, "is_flag", False)
             for name in p.opts
         }
-        positional = next(  # its one argument, as its help names it: 'MOTOR.yaml|DIR ...'
-            (p.metavar or (p.name or "").upper() for p in command.params
-             if p.param_type_name == "argument"), "argument",
-        )  # fmt: skip
         previous = ""
         for word in args[1:]:
             if word == "--":
                 return
             option, equals, value = word.partition("=")
             if word == "" or (equals and not value and option in valued):
+                positional = next(  # its one argument, as its help names it: 'MOTOR.yaml|DIR ...'
+                    (p.metavar or (p.name or "").upper() for p in command.params
+                     if p.param_type_name == "argument"), "argument",
+                )  # fmt: skip
                 name = option if equals else previous if previous in valued else positional
                 raise InputError.single(
                     "is empty; give a value (an empty text is no file, folder or number)",
