@@ -594,10 +594,16 @@ def _toward(value: float, digits: int, toward: Toward) -> float:
     return float(exact.quantize(unit, rounding=ROUND_CEILING if toward == "up" else ROUND_FLOOR))
 
 
+def _least_is_largest(vary: Vary) -> bool:
+    """Whether the least demanding value of ``vary`` is the upper end of the values that
+    meet the targets: for the slider mass (the heaviest slider), not for the others."""
+    return vary == "slider_mass"
+
+
 def _least_toward(vary: Vary) -> Toward:
     """Which way the least demanding value of ``vary`` is rounded to stay in its range:
     down for the heaviest slider mass, up for every other parameter."""
-    return "down" if vary == "slider_mass" else "up"
+    return "down" if _least_is_largest(vary) else "up"
 
 
 def _in_unit(value: float, like: Any, unit: str, scale: float) -> str:
@@ -745,7 +751,7 @@ class _Words:
     def statement(self, sizing: ModeSizing, result: ModeResult | None) -> str:
         """The least demanding value and where the targets hold, least demanding first."""
         assert sizing.value is not None
-        spans = sizing.spans[::-1] if self.context.vary == "slider_mass" else sizing.spans
+        spans = sizing.spans[::-1] if _least_is_largest(self.context.vary) else sizing.spans
         whole = spans[0] == sizing.domain
         held = f"every {self.admissible()}" if whole else self.spans(spans)
         if math.isinf(sizing.value):
@@ -753,7 +759,7 @@ class _Words:
         if sizing.attained:
             least = f"{_LEAST[self.context.vary]}: {self.least(sizing.value)}"
             return f"{least}; the targets hold for {held}"
-        side = "below" if self.context.vary == "slider_mass" else "above"
+        side = "below" if _least_is_largest(self.context.vary) else "above"
         there = "" if result is None else f" ({self.quantity('velocity', result.velocity)})"
         return (
             f"the targets hold for {held}, so already just {side} "
@@ -778,7 +784,7 @@ class _Words:
             return f"{text}; the targets cannot be met even without the limits"
         if fit.value is None:
             return f"{text}; the targets do not fit under them: {self.reason(fit)}"
-        heaviest = self.context.vary == "slider_mass"  # the least demanding is the largest
+        heaviest = _least_is_largest(self.context.vary)
         near = "" if fit.attained else f"just {'below' if heaviest else 'above'} "
         reach = "up to" if heaviest else "from"
         return f"{text}; the targets fit, {reach} {near}{self.name} = {self.least(fit.value)}"
@@ -924,7 +930,7 @@ def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
     shown = f"{rounded:g}" if sizing.vary == "kappa" else significant(rounded)
     if answer.sizing.attained:
         return shown
-    return ("< " if sizing.vary == "slider_mass" else "> ") + shown
+    return ("< " if _least_is_largest(sizing.vary) else "> ") + shown
 
 
 def _within_cell(check: LimitCheck | None) -> str:

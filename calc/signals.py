@@ -665,8 +665,13 @@ def two_sine_misfit(
             amplitude,
         )
     except ValueError as exc:
-        return f"the two-sine signal leaves the stroke: it {exc}"
+        return leaves_the_stroke(exc)
     return None
+
+
+def leaves_the_stroke(error: ValueError) -> str:
+    """What :func:`two_sine_signal` raised, as the problem of the signal."""
+    return f"the two-sine signal leaves the stroke: it {error}"
 
 
 def two_sine_signal(

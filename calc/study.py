@@ -50,8 +50,8 @@ from calc.signals import (
     fourier_signal,
     ideal_rod_acceleration,
     ideal_signal,
+    leaves_the_stroke,
     pullback_signal,
-    two_sine_misfit,
     two_sine_signal,
 )
 from calc.simulation import Simulation, discrete_dwell, periodic_motion, simulate
@@ -220,18 +220,17 @@ def drive_signal(
             0.0 if mode.continuous else discrete_dwell(mode, stroke, a_r, spec.pullback_time, acc)
         )
         return pullback_signal(mode, stroke, a_r, spec.pullback_time, dwell)
-    if spec.amplitude is not None:
-        misfit = two_sine_misfit(stroke, spec.amplitude, spec.ratio, spec.phase)
-        if misfit is not None:
-            raise spec.fail("amplitude", misfit)
-    return two_sine_signal(
-        stroke,
-        spec.frequency if spec.frequency is not None else 1.0 / ideal.period,
-        spec.ratio if spec.ratio is not None else DEFAULT_RATIO,
-        spec.phase if spec.phase is not None else DEFAULT_PHASE,
-        spec.amplitude,
-        mode,
-    )
+    try:
+        return two_sine_signal(
+            stroke,
+            spec.frequency if spec.frequency is not None else 1.0 / ideal.period,
+            spec.ratio if spec.ratio is not None else DEFAULT_RATIO,
+            spec.phase if spec.phase is not None else DEFAULT_PHASE,
+            spec.amplitude,
+            mode,
+        )
+    except ValueError as exc:  # only with an amplitude of its own
+        raise spec.fail("amplitude", leaves_the_stroke(exc)) from None
 
 
 @dataclass(frozen=True)
