@@ -259,6 +259,32 @@ def test_output_that_cannot_be_written_is_one_line(inertia_command: str, args: l
             assert done.stderr == "inertia: cannot write the output: No space left on device\n"
 
 
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["check", str(ROOT / "motors")],  # 1 would say that a requirement failed
+        ["modes", MOTOR],
+        ["sweep", MOTOR, "--kappa", "0.1:10:1000"],
+        ["--version"],
+    ],
+)
+def test_a_reader_that_has_gone_ends_the_run_quietly(inertia_command: str, args: list[str]) -> None:
+    """`inertia check | head`: 141, as a shell reports a program that SIGPIPE ended, not
+    click's 1, and no traceback or 'Exception ignored' at exit."""
+    buffered = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    read, write = os.pipe()
+    os.close(read)  # every write fails: the reader has gone
+    try:
+        for env in (buffered, {**buffered, "PYTHONUNBUFFERED": "1"}):  # fails at exit, at once
+            done = subprocess.run(
+                [inertia_command, *args], stdout=write, stderr=subprocess.PIPE, text=True,
+                check=False, env=env,
+            )  # fmt: skip
+            assert (done.returncode, done.stderr) == (141, "")
+    finally:
+        os.close(write)
+
+
 def test_a_threshold_near_one_keeps_its_digits_in_the_labels() -> None:
     """q = 0.9999999 is not 1 (which no start-up reaches): the labels say so."""
     result = invoke("modes", MOTOR, "--q", "0.9999999")

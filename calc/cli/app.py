@@ -3,7 +3,9 @@
 Every user error prints as one line on stderr -- ``FILE:LINE:COL: field: message`` for
 a motor file, ``inertia CMD: --option: message`` for an option -- and exits with 2;
 stdout stays empty. Output that cannot be written (a full disk) is one line too, with
-exit code 74. Anything else is a bug and is not caught.
+exit code 74; a reader of stdout that has gone (``inertia check | head``) ends the run
+quietly with 141, as a shell reports a program that SIGPIPE ended. Anything else is a
+bug and is not caught.
 """
 
 from __future__ import annotations
@@ -12,7 +14,8 @@ import errno
 import json
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from typing import Any
 
 import typer
@@ -29,9 +32,25 @@ except ImportError:  # pragma: no cover - older typer, with click as a dependenc
 PROGRAM = "inertia"
 # Writing stdout failed (a full disk, a quota, an I/O error): a status of its own
 # (sysexits' EX_IOERR), not 1, which `inertia check` gives for a failed requirement.
-# Files the commands write report their own failures; a closed pipe is typer's, exit 1.
+# Files the commands write report their own failures.
 EXIT_OUTPUT = 74
 OUTPUT_ERRORS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO})
+# The reader of stdout has gone: 128 + SIGPIPE, what a shell reports for `cat` there.
+# click exits 1 instead, which `inertia check` gives for a failed requirement.
+EXIT_CLOSED_PIPE = 128 + 13
+
+
+class _ClosedPipeError(Exception):
+    """Writing stdout failed because its reader has gone (EPIPE)."""
+
+
+@contextmanager
+def _closed_pipe_as_own() -> Iterator[None]:
+    """Raise :class:`_ClosedPipeError` for a BrokenPipeError, which click would turn into exit 1."""
+    try:
+        yield
+    except BrokenPipeError as exc:
+        raise _ClosedPipeError from exc
 
 
 def _discard_stdout() -> None:
@@ -100,6 +119,14 @@ class Group(TyperGroup):
                 )
             previous = word
 
+    def make_context(self, *args: Any, **kwargs: Any) -> Any:
+        with _closed_pipe_as_own():  # --version prints here
+            return super().make_context(*args, **kwargs)
+
+    def invoke(self, ctx: Any) -> Any:
+        with _closed_pipe_as_own():
+            return super().invoke(ctx)
+
     def _command_named(self, args: Sequence[str]) -> str:
         """'inertia modes' for the arguments of `inertia modes ...`, as click names the
         command in its own errors; 'inertia' where the arguments do not start with a
@@ -140,6 +167,9 @@ class Group(TyperGroup):
         except typer.Abort:  # end of input where a prompt waited
             print(f"{PROGRAM}: aborted", file=sys.stderr)
             code = 1
+        except (_ClosedPipeError, BrokenPipeError):  # nobody reads on: nothing to say
+            _discard_stdout()
+            code = EXIT_CLOSED_PIPE
         except OSError as exc:
             if exc.errno not in OUTPUT_ERRORS:
                 raise

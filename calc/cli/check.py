@@ -36,7 +36,7 @@ directories are not followed. The report goes to stdout, for invalid files too.
 
 Without PATHS, motors/ is checked. Exit status: 0 when every file is OK, 1 when a \
 requirement fails, 2 when a file is invalid (or no motor file is found), 74 when the \
-report cannot be written."""
+report cannot be written, 141 when its reader has gone (`inertia check | head`)."""
 
 
 PathsArgument = typer.Argument(
