@@ -48,18 +48,24 @@ class Check:
     def limit_in_unit(self) -> float:
         return self.written if self.written is not None else self.limit / self.scale
 
-    def describe(self) -> str:
-        """'velocity 39.37 mm/s < min 50 mm/s', in the file's units."""
+    def compared(self) -> tuple[str, str, str]:
+        """('39.37', '<', '50'): the value, how it compares and the limit, in the file's
+        unit; a failing value never reads as its limit."""
         relation = (
             ("≥" if self.bound == "min" else "≤")
             if self.passed
             else ("<" if self.bound == "min" else ">")
         )
-        unit = f" {self.unit}" if self.unit else ""
         value, limit = self.value / self.scale, self.limit_in_unit
         if value == limit and self.value != self.limit:  # apart in SI, equal in the unit
             limit = self.limit / self.scale  # divided alike, so that digits can tell them
-        shown, bound = numbers_apart(value, limit)  # a failing value never reads as its limit
+        shown, bound = numbers_apart(value, limit)
+        return shown, relation, bound
+
+    def describe(self) -> str:
+        """'velocity 39.37 mm/s < min 50 mm/s', in the file's units."""
+        shown, relation, bound = self.compared()
+        unit = f" {self.unit}" if self.unit else ""
         return f"{self.quantity} {shown}{unit} {relation} {self.bound} {bound}{unit}"
 
 

@@ -6,7 +6,7 @@ import datetime as dt
 import hashlib
 
 import pytest
-from conftest import PAPER_MOTOR
+from conftest import PAPER_MOTOR, ROOT
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from test_datasheet_motors import INCLINED
@@ -20,6 +20,7 @@ from calc.report.context import build_datasheet, build_date, index_entry, is_sym
 from calc.requirements import check_requirements
 
 DATE = dt.date(2023, 11, 14)
+DIRECTIONS = ("positive", "negative")
 # display unit of each row (the table of `inertia modes`): value shown = SI / scale
 ROWS = {
     "rod acceleration factor": ("kappa", 1.0),
@@ -223,3 +224,47 @@ def test_a_symmetric_motor_checked_in_the_negative_direction_only() -> None:
     assert sheet.direction == "negative"
     assert sheet.checked
     assert [row.field for row in sheet.checks] == ["requirements.min_velocity"]
+
+
+@pytest.mark.parametrize("gamma", ["30 deg", "-30 deg"])
+def test_the_highlights_are_of_the_direction_the_reason_names(gamma: str) -> None:
+    """Both directions required: the reason counts the slower one, and so do the figures
+    below it and the index row, whichever direction that is."""
+    text = (ROOT / "motors" / "focus-drive.yaml").read_text(encoding="utf-8")
+    motor = parse_motor(text.replace("orientation: 30 deg", f"orientation: {gamma}"))
+    sheet = build_datasheet(motor, date=DATE)
+    mode = Mode(sheet.recommendation.mode)
+    velocity = {d: evaluate(motor, direction=d).mode(mode).velocity for d in DIRECTIONS}
+    slower = min(DIRECTIONS, key=lambda d: velocity[d])
+    assert velocity["positive"] != velocity["negative"]
+    assert sheet.recommendation.direction == slower
+    assert (
+        sheet.recommendation.where == f"{slower} direction, the slower of the two the file requires"
+    )
+    shown = {h.name: h.value for h in sheet.recommendation.highlights}
+    assert shown["steady-state velocity"] == velocity[slower] * 1e3
+    assert f"v̄∞ = {velocity[slower] * 1e3:.4g} mm/s (in the slower, {slower} direction)" in (
+        sheet.recommendation.reason
+    )
+    entry = index_entry(sheet, "a.html", None)
+    assert (entry.velocity, entry.direction) == (velocity[slower] * 1e3, slower)
+
+
+def test_a_symmetric_motor_required_both_ways_is_described_once() -> None:
+    """gamma = 0: both directions are the same motor, so each failure is listed once and
+    no direction is called the slower."""
+    motor = parse_motor(
+        _with(
+            "actuator:\n  max_frequency: 100 Hz\nrequirements:\n  min_velocity: 1 m/s\n"
+            "  direction: both\n"
+        )
+    )
+    assert check_requirements(motor).directions == ("positive", "negative")
+    sheet = build_datasheet(motor, date=DATE)
+    reason = sheet.recommendation.reason
+    assert "failing 2 checks (minimum velocity: 0.06833 m/s < 1 m/s; actuator: maximum " in reason
+    assert "positive" not in reason
+    assert "negative" not in reason
+    assert (sheet.recommendation.where, index_entry(sheet, None, None).direction) == ("", "")
+    free = build_datasheet(parse_motor(_with("requirements:\n  direction: both\n")), date=DATE)
+    assert "slower" not in free.recommendation.reason

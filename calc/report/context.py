@@ -166,6 +166,12 @@ class Recommendation:
     label: str
     reason: str
     highlights: tuple[Highlight, ...]
+    direction: Direction
+    """The direction of the highlights (and of the index row): the slower of those the
+    file requires."""
+    where: str
+    """That direction in words ('negative direction, the slower of the two the file
+    requires'); empty where the motor is mirror-symmetric."""
 
 
 @dataclass(frozen=True)
@@ -231,6 +237,8 @@ class IndexEntry:
     html: str | None
     pdf: str | None
     mode: str
+    direction: str
+    """The direction of the values; empty where the motor is mirror-symmetric."""
     frequency: float
     velocity: float
     startup_time: float
@@ -513,19 +521,40 @@ def _sig(value: float, digits: int = 4) -> str:
     return f"{value:.{digits}g}"
 
 
-def _recommend(verdict: Verdict) -> tuple[Mode, str]:
-    """The recommended mode and why (see the module docstring)."""
-    both = len(verdict.directions) > 1
-    where = " in both directions" if both else ""
+def slowest(verdict: Verdict, mode: Mode) -> tuple[ModeResult, Direction]:
+    """``mode`` in the direction it is slowest in, of those the file requires (the first
+    of them where it is as fast in both)."""
+    evaluation = min(verdict.evaluations, key=lambda e: e.mode(mode).velocity)
+    return evaluation.mode(mode), evaluation.direction
 
-    def slowest(mode: Mode) -> tuple[ModeResult, Direction]:
-        """The mode in the direction it is slowest in (of those the file requires)."""
-        evaluation = min(verdict.evaluations, key=lambda e: e.mode(mode).velocity)
-        return evaluation.mode(mode), evaluation.direction
+
+def _failure(check: Check) -> str:
+    """'minimum velocity: 68.33 mm/s < 100 mm/s', in the file's unit, as the checks table
+    names the check and writes the unit."""
+    shown, relation, bound = check.compared()
+    unit = f" {pretty_unit(check.unit)}" if check.unit else ""
+    return f"{CHECK_NAMES.get(check.field, check.field)}: {shown}{unit} {relation} {bound}{unit}"
+
+
+def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
+    """The recommended mode and why (see the module docstring). A ``symmetric`` motor
+    (see :func:`is_symmetric`) is the same in both directions, so its sentence names
+    neither and its failures are those of one."""
+    required = len(verdict.directions) > 1
+    both = required and not symmetric
+    where = " in both directions" if required else ""
+
+    def slowest_of(mode: Mode) -> tuple[ModeResult, Direction]:
+        return slowest(verdict, mode)
 
     def failures(mode: Mode) -> str:
-        failed = [(v.direction, c) for v in verdict.of(mode) for c in v.failures]
-        listed = "; ".join(f"{d}: {c.describe()}" if both else c.describe() for d, c in failed)
+        failed = [
+            (v.direction, c)
+            for v in verdict.of(mode)
+            if both or v.direction == verdict.directions[0]
+            for c in v.failures
+        ]
+        listed = "; ".join(f"{d}: {_failure(c)}" if both else _failure(c) for d, c in failed)
         return f"{len(failed)} check{'s' if len(failed) != 1 else ''} ({listed})"
 
     if verdict.required_mode is not None:
@@ -546,9 +575,9 @@ def _recommend(verdict: Verdict) -> tuple[Mode, str]:
             f"No mode meets every requirement and actuator limit{where}; "
             f"{mode.label} comes closest, failing {failures(mode)}."
         )
-    ordered = sorted(candidates, key=lambda m: -slowest(m)[0].velocity)  # stable: paper order
+    ordered = sorted(candidates, key=lambda m: -slowest_of(m)[0].velocity)  # stable: paper order
     mode = ordered[0]
-    best, direction = slowest(mode)
+    best, direction = slowest_of(mode)
     speed = f"v̄∞ = {_sig(best.velocity * 1e3)} mm/s" + (
         f" (in the slower, {direction} direction)" if both else ""
     )
@@ -562,7 +591,7 @@ def _recommend(verdict: Verdict) -> tuple[Mode, str]:
     else:
         reason = f"All four modes meet {meeting}; this is the fastest: {speed}"
     if len(ordered) > 1:
-        runner = slowest(ordered[1])[0]
+        runner = slowest_of(ordered[1])[0]
         reason += f", {best.velocity / runner.velocity - 1.0:.0%} above {ordered[1].label}"
     plural = "s" if best.startup_periods != 1 else ""
     return mode, reason + (
@@ -595,6 +624,16 @@ def _requirements(verdict: Verdict) -> Requirements:
     else:
         summary = f"Not met: no mode passes every check ({directions} direction)."
     return Requirements(True, verdict.passed, summary)
+
+
+def _where(direction: Direction, symmetric: bool, both_required: bool) -> str:
+    """The direction of the recommendation's figures in words; empty for a mirror-symmetric
+    motor, the same in both."""
+    if symmetric:
+        return ""
+    if both_required:
+        return f"{direction} direction, the slower of the two the file requires"
+    return f"{direction} direction"
 
 
 def _highlights(result: ModeResult, q: float) -> tuple[Highlight, ...]:
@@ -638,8 +677,9 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
     )
     checked = {e.direction: e for e in verdict.evaluations}
     evaluations = tuple(checked.get(d) or evaluate(motor, direction=d) for d in directions)
-    mode, reason = _recommend(verdict)
+    mode, reason = _recommend(verdict, symmetric)
     primary = checked[verdict.directions[0]]
+    shown, shown_direction = slowest(verdict, mode)
     kappas = _kappas(motor)
     sweeps = [sweep(motor, kappas, direction=d) for d in directions]
     both = not symmetric
@@ -661,7 +701,12 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
             "points marked.",
         ),
         recommendation=Recommendation(
-            str(mode), mode.label, reason, _highlights(primary.mode(mode), primary.q)
+            str(mode),
+            mode.label,
+            reason,
+            _highlights(shown, primary.q),
+            shown_direction,
+            _where(shown_direction, symmetric, len(verdict.directions) > 1),
         ),
         requirements=_requirements(verdict),
         provenance=Provenance(
@@ -689,6 +734,7 @@ def index_entry(sheet: Datasheet, html: str | None, pdf: str | None) -> IndexEnt
         html=html,
         pdf=pdf,
         mode=mode.label,
+        direction="" if sheet.symmetric else mode.direction,
         frequency=values["drive frequency"],
         velocity=values["steady-state velocity"],
         startup_time=values["start-up time"],
