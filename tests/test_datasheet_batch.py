@@ -46,7 +46,7 @@ def test_files_and_directories_in_any_mix(tmp_path: Path) -> None:
     lines = err.getvalue().splitlines()
     assert lines == [
         f"{bad}:5:9: stroke: '25 g' is a mass; expected a length such as '25 um'",
-        f"{tmp_path / 'missing.yaml'}: no such file",
+        f"{tmp_path / 'missing.yaml'}: no such file; check the path",
     ]
     assert files_in(out) == [
         "hunstig-2013-test-motor.html", "index.html", "motor-a.html", "motor-b.html",
@@ -243,6 +243,8 @@ def test_an_outdir_under_a_file_is_refused(tmp_path: Path) -> None:
         ("压电马达", ""),
         ("x" * 300, "x" * 80),
         ("word " * 40, ("word-" * 16).rstrip("-")),
+        ("Straße Øresund Æther Łódź", "strasse-oresund-aether-lodz"),  # no decomposition
+        ("Ünïcødé Motör", "unicode-motor"),
     ],
 )
 def test_slugs(name: str, slug: str) -> None:
@@ -261,6 +263,15 @@ def test_names_are_made_unique_and_stay_inside_outdir(tmp_path: Path) -> None:
     for job in jobs:
         for _, path in job.outputs:
             assert Path(path).parent == tmp_path
+
+
+def test_a_suffix_keeps_a_long_name_within_the_slug_length(tmp_path: Path) -> None:
+    named = [(f"{i}.yaml", "W" * 190) for i in range(12)]
+    stems = [job.stem for job in plan(named, tmp_path, ("html",))]
+    assert stems[:2] == ["w" * 80, "w" * 78 + "-2"]
+    assert stems[-1] == "w" * 77 + "-12"
+    assert len(set(stems)) == len(stems)
+    assert max(map(len, stems)) == 80
 
 
 def test_bad_names_in_a_real_batch(tmp_path: Path) -> None:

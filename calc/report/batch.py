@@ -83,6 +83,16 @@ def check_jobs(jobs: int, field: str = "--jobs") -> int:
     return jobs
 
 
+# Latin letters without a decomposition (NFKD leaves them whole, so they would be lost)
+_SPELT_OUT = str.maketrans(
+    {
+        "ß": "ss", "ẞ": "SS", "æ": "ae", "Æ": "AE", "œ": "oe", "Œ": "OE", "ø": "o", "Ø": "O",
+        "ł": "l", "Ł": "L", "đ": "d", "Đ": "D", "ð": "d", "Ð": "D", "þ": "th", "Þ": "Th",
+        "ħ": "h", "Ħ": "H", "ı": "i", "ŀ": "l", "Ŀ": "L", "ŧ": "t", "Ŧ": "T",
+    }
+)  # fmt: skip
+
+
 def slugify(text: str) -> str:
     """A file name from a motor name: ASCII letters, digits and hyphens.
 
@@ -90,8 +100,14 @@ def slugify(text: str) -> str:
     --------
     >>> slugify("Hunstig 2013 test motor"), slugify("../../etc/passwd"), slugify("Ångström µ-5")
     ('hunstig-2013-test-motor', 'etc-passwd', 'angstrom-5')
+
+    Latin letters that do not decompose into a letter and marks are spelt out:
+
+    >>> slugify("Straße Øresund Æther Łódź Þór")
+    'strasse-oresund-aether-lodz-thor'
     """
-    ascii_text = unicodedata.normalize("NFKD", text).encode("ascii", "ignore").decode()
+    spelt = text.translate(_SPELT_OUT)
+    ascii_text = unicodedata.normalize("NFKD", spelt).encode("ascii", "ignore").decode()
     slug = re.sub(r"[^a-z0-9]+", "-", ascii_text.lower()).strip("-")
     if len(slug) > SLUG_LENGTH:
         cut = slug[:SLUG_LENGTH]
@@ -169,7 +185,8 @@ def plan(named: Sequence[tuple[str, str]], outdir: Path, formats: Sequence[str])
         stem, count = base, 1
         while stem in taken:
             count += 1
-            stem = f"{base}-{count}"
+            suffix = f"-{count}"  # within SLUG_LENGTH with it
+            stem = base[: SLUG_LENGTH - len(suffix)].rstrip("-") + suffix
         taken.add(stem)
         outputs = tuple((f, str(_inside(outdir, f"{stem}.{f}"))) for f in formats)
         jobs.append(Job(file, stem, outputs))
@@ -385,7 +402,11 @@ def _usable_directory(path: Path) -> Path:
         existing = existing.parent
     if not existing.is_dir():
         shown = path if existing == path else existing
-        raise InputError.single(f"'{shown}' is not a directory", field="-o")
+        raise InputError.single(
+            f"'{shown}' is not a directory; give a directory for the datasheets (a new one "
+            "is made)",
+            field="-o",
+        )
     if not os.access(existing, os.W_OK | os.X_OK):
         verb = "write to" if existing == path else f"create '{path}' in"
         raise InputError.single(f"cannot {verb} '{existing}'", field="-o")
