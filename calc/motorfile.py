@@ -130,7 +130,8 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     if kind in ("string_too_short", "string_pattern_mismatch"):
         return document.problem(path, _not_one_line(value))
     if kind == "string_too_long":
-        return document.problem(path, f"is longer than {context.get('max_length')} characters")
+        limit = context.get("max_length")
+        return document.problem(path, f"is longer than {limit} characters; shorten it to {limit}")
     if kind in ("enum", "literal_error"):
         expected = str(context.get("expected", "")).replace("'", "")
         choices = expected.replace(" or ", ", ").split(", ")

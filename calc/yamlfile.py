@@ -82,7 +82,7 @@ def read_bytes(path: Path, shown: str) -> bytes:
             raise InputError.single(
                 f"broken symbolic link to '{one_line(os.readlink(path))}'", file=shown
             ) from None
-        raise InputError.single("no such file", file=shown) from None
+        raise InputError.single("no such file; check the path", file=shown) from None
     except OSError as exc:
         raise InputError.single(f"cannot read: {exc.strerror}", file=shown) from None
     if stat.S_ISDIR(info.st_mode):

@@ -340,7 +340,7 @@ def test_default_path_is_motors(tmp_path: Path, monkeypatch: pytest.MonkeyPatch)
     monkeypatch.chdir(tmp_path)
     result = runner.invoke(app, ["check"])
     assert result.exit_code == 2
-    assert result.stdout.splitlines()[0] == "INVALID motors: no such file"
+    assert result.stdout.splitlines()[0] == "INVALID motors: no such file; check the path"
     write(tmp_path, "motors/m.yaml", BASE)
     result = runner.invoke(app, ["check"])
     assert result.exit_code == 0

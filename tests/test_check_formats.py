@@ -190,7 +190,8 @@ def test_github_escapes_properties_and_data(tmp_path: Path) -> None:
 
 def test_github_without_position(tmp_path: Path) -> None:
     (line, _) = render_github(check([tmp_path / "gone.yaml"])).splitlines()
-    assert line == f"::error file={tmp_path}/gone.yaml,title=invalid motor file::no such file"
+    title = "title=invalid motor file"
+    assert line == f"::error file={tmp_path}/gone.yaml,{title}::no such file; check the path"
 
 
 def test_installed_command_formats(inertia_command: str) -> None:

@@ -152,7 +152,7 @@ def test_sweep_csv_and_json() -> None:
         ),
         (["modes", MOTOR, "--direction", "up"], "inertia modes: Invalid value for '--direction'"),
         (["modes", MOTOR, "--format", "xml"], "inertia modes: Invalid value for '--format'"),
-        (["modes", "missing.yaml"], "missing.yaml: no such file"),
+        (["modes", "missing.yaml"], "missing.yaml: no such file; check the path"),
         (["modes"], "inertia modes: Missing argument 'MOTOR.yaml'"),
         (["sweep", MOTOR, "--kappa", "1:2"], "inertia sweep: --kappa: '1:2' is not START:STOP:N"),
         (
@@ -283,6 +283,48 @@ def test_a_reader_that_has_gone_ends_the_run_quietly(inertia_command: str, args:
             assert (done.returncode, done.stderr) == (141, "")
     finally:
         os.close(write)
+
+
+def test_a_closed_stdout_fails_where_output_is_written(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """Started with stdout closed (`>&-`): a command with output says it cannot write it
+    (74, as for a full disk); `datasheet`, which writes files only, is not hindered."""
+
+    def run(*args: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(
+            [inertia_command, *args], stderr=subprocess.PIPE, text=True, check=False,
+            preexec_fn=lambda: os.close(1),
+        )  # fmt: skip
+
+    done = run("modes", MOTOR)
+    assert (done.returncode, done.stderr) == (
+        74,
+        "inertia: cannot write the output: Bad file descriptor\n",
+    )
+    done = run("datasheet", MOTOR, "-o", str(tmp_path), "--format", "html")
+    assert (done.returncode, done.stderr) == (0, "")
+    assert [p.suffix for p in tmp_path.iterdir()] == [".html"]
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs Linux's /dev/full")
+def test_an_error_that_cannot_be_shown_keeps_its_exit_code(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """stderr full or closed: the message is lost, but a bad file still exits 2 (not 1,
+    a failed requirement) and nothing is written."""
+    empty = tmp_path / "empty.yaml"
+    empty.write_text("", encoding="utf-8")
+    out = tmp_path / "out"
+    with open("/dev/full", "w") as full:
+        for stderr, closing in ((full, None), (None, lambda: os.close(2))):
+            for args in (["datasheet", str(empty), "-o", str(out)], ["modes", str(empty)]):
+                done = subprocess.run(
+                    [inertia_command, *args], stdout=subprocess.PIPE, stderr=stderr, text=True,
+                    check=False, preexec_fn=closing,
+                )  # fmt: skip
+                assert (done.returncode, done.stdout) == (2, "")
+    assert not out.exists()
 
 
 def test_a_threshold_near_one_keeps_its_digits_in_the_labels() -> None:

@@ -135,7 +135,7 @@ def test_too_large(tmp_path: Path) -> None:
 
 
 def test_unreadable_paths(tmp_path: Path) -> None:
-    assert _problems(tmp_path / "nope.yaml") == ["nope.yaml: no such file"]
+    assert _problems(tmp_path / "nope.yaml") == ["nope.yaml: no such file; check the path"]
     folder = tmp_path / "folder.yaml"
     folder.mkdir()
     assert _problems(folder) == ["folder.yaml: is a directory, not a motor file"]

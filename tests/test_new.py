@@ -88,7 +88,7 @@ def test_broken_link_in_the_way_is_not_followed(
             "a\nb",
             "inertia new: NAME: must be one line of text; it holds a line break (join the lines)",
         ),
-        ("x" * 201, "inertia new: NAME: is longer than 200 characters"),
+        ("x" * 201, "inertia new: NAME: is longer than 200 characters; shorten it to 200"),
     ],
 )
 def test_bad_names_are_refused(

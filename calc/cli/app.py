@@ -4,19 +4,21 @@ Every user error prints as one line on stderr -- ``FILE:LINE:COL: field: message
 a motor file, ``inertia CMD: --option: message`` for an option -- and exits with 2;
 stdout stays empty. Output that cannot be written (a full disk) is one line too, with
 exit code 74; a reader of stdout that has gone (``inertia check | head``) ends the run
-quietly with 141, as a shell reports a program that SIGPIPE ended. Anything else is a
-bug and is not caught.
+quietly with 141, as a shell reports a program that SIGPIPE ended. A line that cannot
+be written to stderr is dropped and the exit code kept. Anything else is a bug and is not
+caught.
 """
 
 from __future__ import annotations
 
 import errno
+import io
 import json
 import os
 import sys
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
-from typing import Any
+from typing import Any, TextIO
 
 import typer
 from typer.core import TyperGroup
@@ -34,7 +36,7 @@ PROGRAM = "inertia"
 # (sysexits' EX_IOERR), not 1, which `inertia check` gives for a failed requirement.
 # Files the commands write report their own failures.
 EXIT_OUTPUT = 74
-OUTPUT_ERRORS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO})
+OUTPUT_ERRORS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO, errno.EBADF})
 # The reader of stdout has gone: 128 + SIGPIPE, what a shell reports for `cat` there.
 # click exits 1 instead, which `inertia check` gives for a failed requirement.
 EXIT_CLOSED_PIPE = 128 + 13
@@ -51,6 +53,62 @@ def _closed_pipe_as_own() -> Iterator[None]:
         yield
     except BrokenPipeError as exc:
         raise _ClosedPipeError from exc
+
+
+class _ClosedStdout(io.TextIOBase):
+    """stdout of a process started without one (``inertia modes M.yaml >&-``): writing
+    to it fails as writing to a closed descriptor does; writing nothing is fine."""
+
+    def writable(self) -> bool:
+        return True
+
+    def write(self, text: str) -> int:
+        if text:
+            raise OSError(errno.EBADF, os.strerror(errno.EBADF))
+        return 0
+
+
+class _BestEffort(io.TextIOBase):
+    """stderr where it may fail (full, closed): what cannot be written is dropped, so that
+    the exit code is still the one the run earned."""
+
+    def __init__(self, stream: TextIO | None) -> None:
+        self.stream = stream
+
+    def writable(self) -> bool:
+        return True
+
+    def isatty(self) -> bool:
+        return self.stream is not None and self.stream.isatty()
+
+    def write(self, text: str) -> int:
+        try:
+            if self.stream is not None:
+                self.stream.write(text)
+        except (OSError, ValueError):
+            pass
+        return len(text)
+
+    def flush(self) -> None:
+        try:
+            if self.stream is not None:
+                self.stream.flush()
+        except (OSError, ValueError):
+            pass
+
+
+@contextmanager
+def _streams_that_cannot_break() -> Iterator[None]:
+    """For the duration of a run: stdout that was closed at start fails where it is
+    written (exit 74), and stderr never fails (a full or closed one loses its lines)."""
+    saved = sys.stdout, sys.stderr
+    if sys.stdout is None:
+        sys.stdout = _ClosedStdout()
+    sys.stderr = _BestEffort(sys.stderr)
+    try:
+        yield
+    finally:
+        sys.stdout, sys.stderr = saved
 
 
 def _discard_stdout() -> None:
@@ -143,7 +201,22 @@ class Group(TyperGroup):
         standalone_mode: bool = True,
         **extra: Any,
     ) -> Any:
-        given = sys.argv[1:] if args is None else args
+        with _streams_that_cannot_break():
+            given = sys.argv[1:] if args is None else args
+            code = self._run(given, args, prog_name, complete_var, extra)
+        if standalone_mode:
+            sys.exit(code)
+        return code
+
+    def _run(
+        self,
+        given: Sequence[str],
+        args: Sequence[str] | None,
+        prog_name: str | None,
+        complete_var: str | None,
+        extra: dict[str, Any],
+    ) -> int:
+        """The run of :meth:`main`, with its errors as lines on stderr; the exit code."""
         try:
             self._refuse_empty(given)
             code = super().main(
@@ -180,8 +253,6 @@ class Group(TyperGroup):
             code = 0
         if code == 130:  # typer turns Ctrl-C into exit code 130
             print(f"{PROGRAM}: interrupted", file=sys.stderr)
-        if standalone_mode:
-            sys.exit(code)
         return code
 
 
