@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import datetime as dt
 import gc
 import io
 import os
@@ -188,6 +189,39 @@ def test_a_failed_write_is_one_line_and_keeps_the_file(
     ]
     assert page.read_bytes() == before
     assert sorted(p.name for p in tmp_path.iterdir()) == [page.name]
+
+
+def test_a_motor_is_written_whole_or_not_at_all(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The disk is full when the PDF is written, after the HTML was: neither is new, the
+    old pair is kept, no temporary file is left, and the PDF is named in the message."""
+    import errno
+
+    from calc import files
+    from calc.report.batch import make_job
+
+    (job,) = plan([(str(PAPER_MOTOR), "Paper motor")], tmp_path, ("html", "pdf"))
+    for _, path in job.outputs:
+        Path(path).write_bytes(b"old")
+    staged = files._staged
+
+    def full_at_the_pdf(target: Path, data: bytes) -> str:
+        if target.suffix == ".pdf":
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        return staged(target, data)
+
+    monkeypatch.setattr(files, "_staged", full_at_the_pdf)
+    outcome = make_job(job, dt.date(2023, 11, 14))
+    assert outcome.entry is None
+    assert [str(p) for p in outcome.problems] == [
+        f"{PAPER_MOTOR}: cannot write '{tmp_path / 'paper-motor.pdf'}': No space left on "
+        "device; not written"
+    ]
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == {
+        "paper-motor.html": b"old",
+        "paper-motor.pdf": b"old",
+    }
 
 
 def test_what_it_made_is_recognised(tmp_path: Path) -> None:

@@ -40,7 +40,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from calc.errors import InputError, Problem
-from calc.files import write_atomic
+from calc.files import write_all_atomic, write_atomic
 
 if TYPE_CHECKING:
     from calc.report.context import IndexEntry
@@ -224,13 +224,11 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         (fmt, path, html.encode("utf-8") if fmt == "html" else render_pdf(html))
         for fmt, path in job.outputs
     ]
-    written = {}
-    for fmt, path, data in made:
-        try:
-            write_atomic(path, data)
-        except OSError as exc:  # a full disk, a quota, a file system that refuses
-            return Outcome(problems=(_unwritable(path, exc, job.file),))
-        written[fmt] = os.path.basename(path)
+    try:  # all or none: a full disk at the PDF leaves no new HTML either
+        write_all_atomic([(path, data) for _, path, data in made])
+    except OSError as exc:  # a full disk, a quota, a file system that refuses
+        return Outcome(problems=(_unwritable(exc.filename, exc, job.file),))
+    written = {fmt: os.path.basename(path) for fmt, path, _ in made}
     outcome = Outcome(entry=index_entry(sheet, written.get("html"), written.get("pdf")))
     gc.collect()  # the datasheet's reference cycles, now: memory stays that of one datasheet
     return outcome
