@@ -307,7 +307,10 @@ def test_a_closed_stdout_fails_where_output_is_written(
     assert [p.suffix for p in tmp_path.iterdir()] == [".html"]
 
 
-@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs Linux's /dev/full")
+FULL = "/dev/full"
+
+
+@pytest.mark.skipif(not Path(FULL).exists(), reason="needs Linux's /dev/full")
 def test_an_error_that_cannot_be_shown_keeps_its_exit_code(
     inertia_command: str, tmp_path: Path
 ) -> None:
@@ -316,14 +319,21 @@ def test_an_error_that_cannot_be_shown_keeps_its_exit_code(
     empty = tmp_path / "empty.yaml"
     empty.write_text("", encoding="utf-8")
     out = tmp_path / "out"
+    buffered = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    runs = [
+        (stderr, closing, env)
+        for stderr, closing in ((FULL, None), (None, lambda: os.close(2)))
+        for env in (buffered, {**buffered, "PYTHONUNBUFFERED": "1"})  # fails at exit, at once
+    ]
     with open("/dev/full", "w") as full:
-        for stderr, closing in ((full, None), (None, lambda: os.close(2))):
+        for stderr, closing, env in runs:
             for args in (["datasheet", str(empty), "-o", str(out)], ["modes", str(empty)]):
                 done = subprocess.run(
-                    [inertia_command, *args], stdout=subprocess.PIPE, stderr=stderr, text=True,
-                    check=False, preexec_fn=closing,
+                    [inertia_command, *args], stdout=subprocess.PIPE,
+                    stderr=full if stderr is FULL else stderr, text=True, check=False,
+                    preexec_fn=closing, env=env,
                 )  # fmt: skip
-                assert (done.returncode, done.stdout) == (2, "")
+                assert (done.returncode, done.stdout) == (2, ""), (stderr, env == buffered)
     assert not out.exists()
 
 

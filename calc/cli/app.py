@@ -86,7 +86,7 @@ class _BestEffort(io.TextIOBase):
             if self.stream is not None:
                 self.stream.write(text)
         except (OSError, ValueError):
-            pass
+            self._give_up()
         return len(text)
 
     def flush(self) -> None:
@@ -94,7 +94,13 @@ class _BestEffort(io.TextIOBase):
             if self.stream is not None:
                 self.stream.flush()
         except (OSError, ValueError):
-            pass
+            self._give_up()
+
+    def _give_up(self) -> None:
+        """Write no more, and let what is still buffered go to /dev/null at exit, where
+        the interpreter would otherwise fail to flush it and exit 120."""
+        _discard(self.stream)
+        self.stream = None
 
 
 @contextmanager
@@ -114,11 +120,16 @@ def _streams_that_cannot_break() -> Iterator[None]:
 def _discard_stdout() -> None:
     """Point stdout at /dev/null, so that the text still buffered for it does not fail
     again when the interpreter flushes it on exit."""
+    _discard(sys.stdout)
+
+
+def _discard(stream: TextIO | None) -> None:
+    """Point the file descriptor of ``stream`` at /dev/null (see :func:`_discard_stdout`)."""
     try:
         devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
+        os.dup2(devnull, stream.fileno())  # type: ignore[union-attr]
         os.close(devnull)
-    except (OSError, ValueError):  # no file descriptor behind stdout (a test's buffer)
+    except (OSError, ValueError, AttributeError):  # no descriptor behind it (a test's buffer)
         pass
 
 
