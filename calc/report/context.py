@@ -544,9 +544,6 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     both = required and not symmetric
     where = " in both directions" if required else ""
 
-    def slowest_of(mode: Mode) -> tuple[ModeResult, Direction]:
-        return slowest(verdict, mode)
-
     def failures(mode: Mode) -> str:
         failed = [
             (v.direction, c)
@@ -575,9 +572,11 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
             f"No mode meets every requirement and actuator limit{where}; "
             f"{mode.label} comes closest, failing {failures(mode)}."
         )
-    ordered = sorted(candidates, key=lambda m: -slowest_of(m)[0].velocity)  # stable: paper order
+    ordered = sorted(
+        candidates, key=lambda m: -slowest(verdict, m)[0].velocity
+    )  # stable: paper order
     mode = ordered[0]
-    best, direction = slowest_of(mode)
+    best, direction = slowest(verdict, mode)
     speed = f"v̄∞ = {_sig(best.velocity * 1e3)} mm/s" + (
         f" (in the slower, {direction} direction)" if both else ""
     )
@@ -591,7 +590,7 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     else:
         reason = f"All four modes meet {meeting}; this is the fastest: {speed}"
     if len(ordered) > 1:
-        runner = slowest_of(ordered[1])[0]
+        runner = slowest(verdict, ordered[1])[0]
         reason += f", {best.velocity / runner.velocity - 1.0:.0%} above {ordered[1].label}"
     plural = "s" if best.startup_periods != 1 else ""
     return mode, reason + (
