@@ -125,11 +125,13 @@ def _discard_stdout() -> None:
 
 def _discard(stream: TextIO | None) -> None:
     """Point the file descriptor of ``stream`` at /dev/null (see :func:`_discard_stdout`)."""
+    if stream is None:  # closed at start: nothing is buffered for it
+        return
     try:
         devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, stream.fileno())  # type: ignore[union-attr]
+        os.dup2(devnull, stream.fileno())
         os.close(devnull)
-    except (OSError, ValueError, AttributeError):  # no descriptor behind it (a test's buffer)
+    except (OSError, ValueError):  # no descriptor behind it (a test's buffer)
         pass
 
 
