@@ -40,7 +40,7 @@ from calc.evaluation import (
     evaluate,
     motor_summary,
 )
-from calc.modes import MAX_KAPPA, Mode, exact_number, short_number
+from calc.modes import MAX_KAPPA, Mode, exact_number, kappa_text, short_number
 from calc.motor import MAX_FORCE, MAX_LENGTH, MAX_MASS, Direction, Motor
 from calc.sizing import (
     VARIES,
@@ -893,7 +893,7 @@ def _header(sizing: Sizing) -> list[str]:
     at = ""
     if sizing.vary != "kappa":
         stick, slip = sizing.stick_slip_kappa, sizing.slip_slip_kappa
-        at = f" at κ = {stick:g} (stick-slip), {slip:g} (slip-slip)"
+        at = f" at κ = {kappa_text(stick)} (stick-slip), {kappa_text(slip)} (slip-slip)"
     return [
         motor.name + (f" ({motor.source.file})" if motor.source else ""),
         f"sizing {_NAMES[sizing.vary]} for {', '.join(wanted)}{at}",

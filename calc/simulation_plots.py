@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from calc.modes import Mode, exact_number
+from calc.modes import Mode, exact_number, kappa_text
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -174,7 +174,7 @@ def _title(report: SimulationReport) -> str:
     from calc.study import describe_signal
 
     return (
-        f"{report.motor.name}: {report.mode.label}, κ = {report.kappa:g}, "
+        f"{report.motor.name}: {report.mode.label}, κ = {kappa_text(report.kappa)}, "
         f"{report.direction} direction\n{describe_signal(report.signal)}, "
         f"T = {report.simulation.period * 1e6:.4g} µs"
     )

@@ -33,7 +33,15 @@ from calc.evaluation import (
     evaluate,
     motor_summary,
 )
-from calc.modes import MAX_KAPPA, MIN_KAPPA, Mode, exact_number, indicators, short_number
+from calc.modes import (
+    MAX_KAPPA,
+    MIN_KAPPA,
+    Mode,
+    exact_number,
+    indicators,
+    kappa_text,
+    short_number,
+)
 from calc.motor import (
     MAX_HARMONICS,
     MAX_RATIO,
@@ -213,8 +221,8 @@ def drive_signal(
             raise spec.fail(
                 "pullback_time",
                 f"{spec.pullback_time:g} s is out of range for {mode.label} at kappa = "
-                f"{kappa:g}: the pull-back is simulated from {low:g} to {high:g} times the "
-                f"ideal period T = {ideal.period:.4g} s",
+                f"{kappa_text(kappa)}: the pull-back is simulated from {low:g} to {high:g} "
+                f"times the ideal period T = {ideal.period:.4g} s",
             )
         dwell = (
             0.0 if mode.continuous else discrete_dwell(mode, stroke, a_r, spec.pullback_time, acc)
@@ -786,7 +794,7 @@ def render_simulation_table(report: SimulationReport) -> str:
     titles = ["", "simulated"] + (["table 2"] if report.closed_form else [])
     lines = [
         f"{report.motor.name}" + (f" ({source.file})" if source else ""),
-        f"{report.mode.label}, κ = {report.kappa:g}, {report.direction} direction; "
+        f"{report.mode.label}, κ = {kappa_text(report.kappa)}, {report.direction} direction; "
         f"{describe_signal(signal)}",
         f"T = {_number(sim.period, 1e6)} µs ({_number(1.0 / sim.period)} Hz), highest "
         f"harmonic {'unbounded' if math.isinf(highest) else _number(highest) + ' Hz'}, "
@@ -888,7 +896,7 @@ def render_study_table(result: Study) -> str:
             rows.append(
                 [
                     str(c.harmonics),
-                    f"{c.kappa:.4g}",
+                    kappa_text(c.kappa, 4),
                     _number(c.velocity, 1e3),
                     _number(c.ideal_velocity, 1e3),
                     str(c.startup_periods or "-"),

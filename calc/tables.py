@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterable
 from typing import Any
 
 from calc.evaluation import Evaluation, ModeResult, Sweep
-from calc.modes import exact_number
+from calc.modes import exact_number, kappa_text
 from calc.ranking import HIGHER_IS_BETTER, RANK_BY, RankBy
 from calc.templating import significant as _significant
 
@@ -26,7 +26,7 @@ SI_COLUMNS = (
 def _columns(q: float) -> list[tuple[str, Callable[[ModeResult], str]]]:
     return [
         ("mode", lambda r: str(r.mode)),
-        ("κ", lambda r: f"{r.kappa:g}"),
+        ("κ", lambda r: kappa_text(r.kappa)),
         ("a_R [m/s²]", lambda r: _significant(r.rod_acceleration)),
         ("T [µs]", lambda r: _significant(r.period * 1e6)),
         ("f [Hz]", lambda r: _significant(r.frequency)),

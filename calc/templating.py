@@ -10,6 +10,8 @@ import re
 from importlib import resources
 from typing import TYPE_CHECKING, Any
 
+from calc.modes import kappa_text
+
 if TYPE_CHECKING:
     import jinja2
 
@@ -43,6 +45,7 @@ def environment() -> jinja2.Environment:
         lstrip_blocks=True,
     )
     env.filters["sig"] = significant
+    env.filters["kappa"] = kappa_text
     env.filters["md"] = markdown_text
     return env
 

@@ -61,6 +61,14 @@ def test_modes_table_in_engineering_units() -> None:
     assert max(len(line) for line in result.stdout.splitlines()) <= 80
 
 
+def test_modes_table_shows_kappa_on_its_side_of_one() -> None:
+    # 6 digits would show both as 1: the border of the two families, which neither is
+    out = invoke("modes", MOTOR, "--stick-kappa", "0.9999999", "--slip-kappa", "1.000001").stdout
+    assert _rows(out)["κ"] == ["0.9999999", "1.000001", "0.9999999", "1.000001"]
+    markdown = invoke("modes", MOTOR, "--slip-kappa", "1.0000000001", "--format", "markdown")
+    assert "| continuous-slip-slip | 1.0000000001 |" in markdown.stdout
+
+
 def test_rank_by_orders_the_table() -> None:
     out = invoke("modes", MOTOR, "--rank-by", "startup").stdout
     rows = _rows(out)

@@ -21,6 +21,7 @@ from calc.modes import (
     Mode,
     indicators,
     kappa_range,
+    kappa_text,
 )
 
 
@@ -217,3 +218,26 @@ def test_mode_names(mode: Mode) -> None:
     assert mode.label.replace(" ", "-") == mode.value
     assert mode.continuous == ("continuous" in mode.value)
     assert set(mode.equations) == {"period", "step", "startup_time", "velocity", "smoothness"}
+
+
+@given(st.floats(1e-12, 1e12) | st.floats(1 - 1e-9, 1 + 1e-9))
+def test_kappa_text_stays_on_its_side_of_one(kappa: float) -> None:
+    text = kappa_text(kappa)
+    shown = float(text)
+    assert (shown > 1, shown < 1) == (kappa > 1, kappa < 1)
+    # no digit more than that needs: %g where it already stays on its side
+    plain = f"{kappa:g}"
+    if (float(plain) > 1, float(plain) < 1) == (kappa > 1, kappa < 1):
+        assert text == plain
+    else:
+        assert len(text) > len(plain)
+        assert abs(shown - kappa) <= abs(float(plain) - kappa)
+        # one digit fewer would not do
+        fewer = f"{kappa:.{len(text.replace('.', '').lstrip('0')) - 1}g}"
+        assert (float(fewer) > 1, float(fewer) < 1) != (kappa > 1, kappa < 1)
+
+
+def test_kappa_text_near_one() -> None:
+    assert [kappa_text(k) for k in (1.0, 1.000001, 0.9999999, 1 + 2**-52, 1 - 2**-53)] == [
+        "1", "1.000001", "0.9999999", "1.0000000000000002", "0.9999999999999999",
+    ]  # fmt: skip

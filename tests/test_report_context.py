@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import base64
 import datetime as dt
 import hashlib
+import re
 
 import pytest
 from conftest import PAPER_MOTOR, ROOT
@@ -17,6 +19,7 @@ from calc.evaluation import evaluate
 from calc.modes import Mode
 from calc.motorfile import parse_motor
 from calc.report.context import build_datasheet, build_date, index_entry, is_symmetric
+from calc.report.render import render_html
 from calc.requirements import check_requirements
 
 DATE = dt.date(2023, 11, 14)
@@ -268,3 +271,20 @@ def test_a_symmetric_motor_required_both_ways_is_described_once() -> None:
     assert (sheet.recommendation.where, index_entry(sheet, None, None).direction) == ("", "")
     free = build_datasheet(parse_motor(_with("requirements:\n  direction: both\n")), date=DATE)
     assert "slower" not in free.recommendation.reason
+
+
+def test_kappas_near_one_are_shown_on_their_side_of_one() -> None:
+    near = INCLINED.replace("stick_slip_kappa: 0.8", "stick_slip_kappa: 0.99999999").replace(
+        "slip_slip_kappa: 3", "slip_slip_kappa: 1.0000001"
+    )
+    sheet = build_datasheet(parse_motor(near, "near.yaml"), date=DATE)
+    assert [p.value for p in sheet.operating_points] == ["0.99999999", "1.0000001"]
+    row = sheet.sheets[0].rows[0]
+    assert row.name == "rod acceleration factor" and row.format == "kappa"
+    html = render_html(sheet)
+    # the operating point, and the two stick-slip modes of table 2 in each direction
+    assert len(re.findall(r'<td class="num[^"]*">0.99999999</td>', html)) == 1 + 2 * 2
+    assert len(re.findall(r'<td class="num[^"]*">1.0000001</td>', html)) == 1 + 2 * 2
+    svg = base64.b64decode(sheet.sheets[0].motion.src.partition(",")[2]).decode()
+    assert "Figure 6 · discrete stick-slip, κ = 0.99999999" in svg
+    assert "Figure 9 · continuous slip-slip, κ = 1.0000001" in svg

@@ -29,7 +29,7 @@ import numpy as np
 from calc import __version__
 from calc.errors import InputError
 from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
-from calc.modes import Mode, exact_number
+from calc.modes import Mode, exact_number, kappa_text
 from calc.motor import Direction, Motor
 from calc.ranking import RankBy
 from calc.report.plots import Plot, kappa_plot, motion_plot
@@ -37,7 +37,9 @@ from calc.requirements import Check, Verdict, check_requirements
 from calc.trajectory import Trajectory, ideal_trajectory
 from calc.units import Measured, pretty_unit
 
-Format = Literal["sig", "trim", "count"]
+Format = Literal["sig", "trim", "count", "kappa"]
+"""How a row's values are printed: 6 significant digits, the same with trailing zeros
+dropped, an integer, or a kappa (:func:`calc.modes.kappa_text`)."""
 MOTION_PERIODS_MAX = 40  # periods of the fastest mode in figures 6-9
 SAMPLES_PER_PERIOD = 36  # phase boundaries are added, so kinks stay sharp
 KAPPA_POINTS = 241
@@ -326,13 +328,13 @@ def _operating_points(motor: Motor) -> tuple[Parameter, ...]:
         Parameter(
             "stick-slip modes",
             Symbol("κ"),
-            f"{motor.drive.stick_slip_kappa:g}",
+            kappa_text(motor.drive.stick_slip_kappa),
             note("stick_slip_kappa", "0 < κ ≤ 1"),
         ),
         Parameter(
             "slip-slip modes",
             Symbol("κ"),
-            f"{motor.drive.slip_slip_kappa:g}",
+            kappa_text(motor.drive.slip_slip_kappa),
             note("slip_slip_kappa", "κ > 1"),
         ),
     )
@@ -380,7 +382,7 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
         return Row(name, symbol, unit, fmt, cells)
 
     return (
-        row("rod acceleration factor", Symbol("κ"), "", "kappa", fmt="trim"),
+        row("rod acceleration factor", Symbol("κ"), "", "kappa", fmt="kappa"),
         row("rod acceleration", Symbol("a", "R"), "m/s²", "rod_acceleration"),
         row("period", Symbol("T"), "µs", "period", 1e-6),
         row("drive frequency", Symbol("f"), "Hz", "frequency"),
@@ -467,7 +469,9 @@ def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], lis
         )
         for r in results
     ]
-    titles = [f"{FIGURE_OF_MODE[r.mode]} · {r.mode.label}, κ = {r.kappa:g}" for r in results]
+    titles = [
+        f"{FIGURE_OF_MODE[r.mode]} · {r.mode.label}, κ = {kappa_text(r.kappa)}" for r in results
+    ]
     return trajectories, titles
 
 
