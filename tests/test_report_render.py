@@ -158,6 +158,20 @@ def test_pdf_pages(paper_html: str, caplog: pytest.LogCaptureFixture) -> None:
     assert reader.metadata["/Title"].startswith("Hunstig 2013 test motor")
 
 
+def test_a_long_name_is_cut_in_the_running_header_only() -> None:
+    name = " ".join(["Piezoelectric inertia drive prototype"] * 5)  # 194 letters
+    motor = parse_motor(INCLINED.replace("Inclined prototype P-2", name), "long.yaml")
+    html = render_html(build_datasheet(motor, date=DATE))
+    running = "Piezoelectric inertia drive prototype " * 2 + "Piezoelectric…"  # cut at a word
+    assert f'data-running="{running}"' in html
+    assert f"<h1 data-running=\"{running}\">{name}</h1>" in html  # the page shows it whole
+    pages = pdf_text(render_pdf(html))
+    for text in pages:
+        assert running in text
+        # the header's other half is not squeezed onto two lines any more
+        assert "Inertia motor datasheet" in text
+
+
 def test_an_inclined_motor_shows_both_directions() -> None:
     html = render_html(build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE))
     assert "The four ideal modes, positive direction" in html
