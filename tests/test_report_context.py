@@ -280,7 +280,8 @@ def test_kappas_near_one_are_shown_on_their_side_of_one() -> None:
     sheet = build_datasheet(parse_motor(near, "near.yaml"), date=DATE)
     assert [p.value for p in sheet.operating_points] == ["0.99999999", "1.0000001"]
     row = sheet.sheets[0].rows[0]
-    assert row.name == "rod acceleration factor" and row.format == "kappa"
+    assert row.name == "rod acceleration factor"
+    assert row.format == "kappa"
     html = render_html(sheet)
     # the operating point, and the two stick-slip modes of table 2 in each direction
     assert len(re.findall(r'<td class="num[^"]*">0.99999999</td>', html)) == 1 + 2 * 2
@@ -288,3 +289,28 @@ def test_kappas_near_one_are_shown_on_their_side_of_one() -> None:
     svg = base64.b64decode(sheet.sheets[0].motion.src.partition(",")[2]).decode()
     assert "Figure 6 · discrete stick-slip, κ = 0.99999999" in svg
     assert "Figure 9 · continuous slip-slip, κ = 1.0000001" in svg
+
+
+@pytest.mark.parametrize(
+    ("signal", "shown"),
+    [
+        ("", ""),
+        ("  signal:\n    type: fourier\n    harmonics: 5\n", "fourier, N = 5"),
+        (
+            "  signal:\n    type: pullback\n    pullback_time: 20 us\n",
+            "pullback, pull-back in 20 µs",
+        ),
+        (
+            "  signal:\n    type: two-sine\n    ratio: 0.4\n    phase: 170 deg\n"
+            "    amplitude: 0.005 mm\n    frequency: 2 kHz\n",
+            "two-sine, A₁ = 0.005 mm, A₂/A₁ = 0.4, φ = 170°, f = 2 kHz",
+        ),
+    ],
+)
+def test_the_drive_signal_is_shown_as_written(signal: str, shown: str) -> None:
+    text = INCLINED.replace("drive:\n", "drive:\n" + signal)
+    sheet = build_datasheet(parse_motor(text, "signal.yaml"), date=DATE)
+    assert sheet.signal == shown
+    html = render_html(sheet)
+    assert ("Drive signal of the file" in html) == bool(shown)
+    assert f"for <code>inertia simulate</code>: {shown}. Table 2" in html or not shown

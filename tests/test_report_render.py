@@ -164,7 +164,7 @@ def test_a_long_name_is_cut_in_the_running_header_only() -> None:
     html = render_html(build_datasheet(motor, date=DATE))
     running = "Piezoelectric inertia drive prototype " * 2 + "Piezoelectric…"  # cut at a word
     assert f'data-running="{running}"' in html
-    assert f"<h1 data-running=\"{running}\">{name}</h1>" in html  # the page shows it whole
+    assert f'<h1 data-running="{running}">{name}</h1>' in html  # the page shows it whole
     pages = pdf_text(render_pdf(html))
     for text in pages:
         assert running in text

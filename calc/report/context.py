@@ -219,6 +219,8 @@ class Datasheet:
     description: str | None
     parameters: tuple[Parameter, ...]
     operating_points: tuple[Parameter, ...]
+    signal: str
+    """The drive signal of the file, for `inertia simulate` ('fourier, N = 5'); '' if none."""
     derived_directions: tuple[str, ...]
     derived: tuple[Derived, ...]
     symmetric: bool
@@ -338,6 +340,32 @@ def _operating_points(motor: Motor) -> tuple[Parameter, ...]:
             note("slip_slip_kappa", "κ > 1"),
         ),
     )
+
+
+# the keys of drive.signal as the datasheet names them, in the order shown
+SIGNAL_LABELS = {
+    "harmonics": "N",
+    "pullback_time": "pull-back in",
+    "amplitude": "A₁",
+    "ratio": "A₂/A₁",
+    "phase": "φ",
+    "frequency": "f",
+}
+
+
+def _signal(motor: Motor) -> str:
+    """The file's drive signal as written ('fourier, N = 5'); '' where it has none. It is
+    that of `inertia simulate`: the datasheet's modes have their ideal signals."""
+    signal = motor.drive.signal
+    if signal is None:
+        return ""
+    parts = [signal.type]
+    for key, label in SIGNAL_LABELS.items():
+        value = getattr(signal, key)
+        if value is not None:
+            shown = _written(value) if isinstance(value, Measured) else f"{value:g}"
+            parts.append(f"{label} {shown}" if key == "pullback_time" else f"{label} = {shown}")
+    return ", ".join(parts)
 
 
 def _derived(evaluations: Sequence[Evaluation]) -> tuple[Derived, ...]:
@@ -692,6 +720,7 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
         description=motor.description,
         parameters=_parameters(motor),
         operating_points=_operating_points(motor),
+        signal=_signal(motor),
         derived_directions=directions,
         derived=_derived(evaluations),
         symmetric=symmetric,
