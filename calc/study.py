@@ -896,7 +896,7 @@ def render_study_table(result: Study) -> str:
             rows.append(
                 [
                     str(c.harmonics),
-                    kappa_text(c.kappa, 4),
+                    "-" if c.kappa is None else kappa_text(c.kappa, 4),
                     _number(c.velocity, 1e3),
                     _number(c.ideal_velocity, 1e3),
                     str(c.startup_periods or "-"),

@@ -359,7 +359,7 @@ def _signal(motor: Motor) -> str:
     signal = motor.drive.signal
     if signal is None:
         return ""
-    parts = [signal.type]
+    parts: list[str] = [signal.type]
     for key, label in SIGNAL_LABELS.items():
         value = getattr(signal, key)
         if value is not None:
