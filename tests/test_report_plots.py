@@ -156,6 +156,76 @@ def test_kappa_figure_regions_and_operating_points(paper_motor) -> None:  # type
     assert "slip-slip (κ > 1)" in texts
 
 
+def test_decades_hold_the_border_of_the_families() -> None:
+    assert plots._decades(0.025, 1.25e9) == [1, 100, 1e4, 1e6, 1e8]
+    assert plots._decades(5e-10, 4) == [1e-8, 1e-6, 1e-4, 0.01, 1]
+    assert plots._decades(0.05, 63) == [0.1, 1, 10]
+    for low, high in ((1e-12, 1e12), (0.01, 1e5), (3e-7, 2.0)):
+        decades = plots._decades(low, high)
+        assert 1.0 in decades
+        assert len(decades) <= 9
+        assert low <= decades[0]
+        assert decades[-1] <= high
+
+
+def test_decade_labels_are_text() -> None:
+    labels = [plots._decade(10.0**e) for e in (-9, -3, -2, 0, 3, 4, 9)]
+    assert labels == ["10⁻⁹", "10⁻³", "0.01", "1", "1000", "10⁴", "10⁹"]
+    assert plots._decade(10.0**-5 * (1 + 1e-12)) == "10⁻⁵"  # a decade off by rounding
+
+
+@pytest.mark.parametrize(
+    ("drive", "log", "log_values"),
+    [
+        ("", False, (False, False, False)),  # the paper's motor: as in the paper
+        ("drive:\n  slip_slip_kappa: 16\n", False, (False, False, False)),  # 0.05 to 20
+        ("drive:\n  slip_slip_kappa: 50\n", True, (False, False, False)),
+        ("drive:\n  slip_slip_kappa: 1e9\n", True, (True, True, True)),
+        ("drive:\n  stick_slip_kappa: 1e-9\n", True, (True, True, False)),
+    ],
+)
+def test_a_log_kappa_axis_where_kappas_span_decades(
+    drive: str, log: bool, log_values: tuple[bool, bool, bool]
+) -> None:
+    from conftest import PAPER_MOTOR
+    from matplotlib.figure import Figure
+
+    from calc.motorfile import parse_motor
+
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    motor = parse_motor(re.sub(r"(?ms)^drive:.*?(?=^\S|\Z)", "", text) + drive, "m.yaml")
+    kappas = _kappas(motor)
+    assert kappas.min() <= min(motor.drive.stick_slip_kappa, 0.05)
+    assert kappas.max() >= motor.drive.slip_slip_kappa
+    steps = np.diff(np.log(kappas) if log else kappas)
+    stick = kappas[1:] <= 1.0  # evenly spaced on the axis drawn, in each region
+    np.testing.assert_allclose(steps[stick], steps[stick][0], rtol=1e-9)
+    np.testing.assert_allclose(steps[~stick], steps[~stick][-1], rtol=1e-9)
+    figure = Figure(figsize=(7, 6))
+    evaluation = evaluate(motor)
+    plots.draw_kappa(figure, [sweep(motor, kappas)], [evaluation])
+    assert [ax.get_xscale() for ax in figure.axes] == ["log" if log else "linear"] * 3
+    assert [ax.get_yscale() == "log" for ax in figure.axes] == list(log_values)
+    (region,) = figure.axes[0].patches  # the stick-slip region, from the left edge to 1
+    corners = region.get_path().transformed(region.get_patch_transform()).vertices
+    left, right = float(corners[:, 0].min()), float(corners[:, 0].max())
+    assert (left, right) == pytest.approx((kappas.min() if log else 0.0, 1.0))
+    assert figure.axes[0].get_xlim() == pytest.approx((kappas.min() if log else 0.0, kappas.max()))
+    figure.canvas.draw()  # the tick labels are made in drawing
+    labels = [
+        t.get_text() for ax in figure.axes for t in ax.get_xticklabels() + ax.get_yticklabels()
+    ]
+    assert not any("$" in label for label in labels)  # text, never mathtext
+    if log:
+        assert "1" in [t.get_text() for t in figure.axes[-1].get_xticklabels()]
+    regions = [t for t in figure.axes[-1].texts if "κ" in t.get_text()]
+    assert [t.get_text() for t in regions] == ["stick-slip (κ ≤ 1)", "slip-slip (κ > 1)"]
+    if log:  # in axes units, clear of the edges
+        assert all(0.09 <= t.get_position()[0] <= 0.91 for t in regions)
+    else:  # in the middle of each region
+        assert [t.get_position()[0] for t in regions] == [0.5, (1 + kappas.max()) / 2]
+
+
 @pytest.mark.parametrize("pullback_time", [0.0, 50e-6])
 def test_a_simulated_trajectory_is_drawn(paper_motor, pullback_time: float) -> None:  # type: ignore[no-untyped-def]
     """The simulator's Trajectory: an ideal pull-back breaks the rod's lines and gets its
@@ -455,3 +525,28 @@ def test_a_figure_drawn_again_is_as_new(paper_motor) -> None:  # type: ignore[no
     assert figures(other, ("positive", "negative")) == new_other
     assert figures(paper_motor, ("positive",)) == new_paper
     assert all(plots._DRAWN[key] is figure for key, figure in kept.items())  # drawn again
+
+
+def test_a_log_kappa_figure_drawn_again_is_as_new() -> None:
+    """The figure kept for a log kappa axis, drawn for a motor with log value axes and
+    then for one with linear ones (and back), gives the SVG of a new figure each time."""
+    from test_datasheet_motors import INCLINED
+
+    from calc.motorfile import parse_motor
+
+    wide, wider = (
+        parse_motor(INCLINED.replace("slip_slip_kappa: 3", f"slip_slip_kappa: {k}"), "m.yaml")
+        for k in (50, "1e9")
+    )
+
+    def figure(motor):  # type: ignore[no-untyped-def]
+        return plots.kappa_plot([sweep(motor, _kappas(motor))], [evaluate(motor)], "k").src
+
+    plots._DRAWN.clear()
+    new_wide = figure(wide)
+    plots._DRAWN.clear()
+    new_wider = figure(wider)
+    assert list(plots._DRAWN) == [(*plots.KAPPA_SIZE, "kappa", True)]
+    assert figure(wide) == new_wide
+    assert figure(wider) == new_wider
+    assert figure(wide) == new_wide

@@ -32,7 +32,7 @@ from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
 from calc.modes import Mode, exact_number, kappa_text
 from calc.motor import Direction, Motor
 from calc.ranking import RankBy
-from calc.report.plots import Plot, kappa_plot, motion_plot
+from calc.report.plots import Plot, kappa_plot, log_kappa, motion_plot
 from calc.requirements import Check, Verdict, check_requirements
 from calc.trajectory import Trajectory, ideal_trajectory
 from calc.units import Measured, pretty_unit
@@ -504,11 +504,14 @@ def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], lis
 
 
 def _kappas(motor: Motor) -> np.ndarray:
-    """The kappas of figures 10-12: from near 0 to beyond the slip-slip operating point."""
+    """The kappas of figures 10-12: from near 0 to beyond the slip-slip operating point,
+    evenly spaced on the axis they are drawn on (linear or log, see
+    :func:`calc.report.plots.log_kappa`)."""
     low = min(0.05, motor.drive.stick_slip_kappa / 2)
     high = max(4.0, math.ceil(1.25 * motor.drive.slip_slip_kappa))
-    stick = np.linspace(low, 1.0, KAPPA_POINTS // 3)
-    slip = np.linspace(1.0, high, KAPPA_POINTS - KAPPA_POINTS // 3)[1:]
+    space = np.geomspace if log_kappa(low, high) else np.linspace
+    stick = space(low, 1.0, KAPPA_POINTS // 3)
+    slip = space(1.0, high, KAPPA_POINTS - KAPPA_POINTS // 3)[1:]
     return np.concatenate([stick, slip])
 
 

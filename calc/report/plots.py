@@ -22,6 +22,8 @@ from __future__ import annotations
 
 import base64
 import io
+import itertools
+import math
 import re
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -483,17 +485,45 @@ def _time_scale(span: float) -> _Scale:
     return _scale(span * 0.999, TIME_UNITS)
 
 
-def _few_ticks(axes: Axes, x: int, y: int) -> None:
-    """At most ``x`` and ``y`` intervals, in round steps (1, 2, 5; 2.5 for values)."""
+def _few_ticks(axes: Axes, x: int | None, y: int) -> None:
+    """At most ``x`` and ``y`` intervals, in round steps (1, 2, 5; 2.5 for values); the
+    x ticks as they are where ``x`` is None."""
     from matplotlib.ticker import MaxNLocator
 
-    axes.xaxis.set_major_locator(MaxNLocator(x, steps=[1, 2, 5, 10]))
+    if x is not None:
+        axes.xaxis.set_major_locator(MaxNLocator(x, steps=[1, 2, 5, 10]))
     axes.yaxis.set_major_locator(MaxNLocator(y, steps=[1, 2, 2.5, 5, 10]))
 
 
 # --- figures 10-12 --------------------------------------------------------------------
 
 KAPPA_SIZE = (178.0, 143.0)  # mm
+LOG_KAPPA_RATIO = 400.0
+"""Figures 10-12 have a log kappa axis where the kappas drawn span more than this ratio
+(a slip-slip operating point above about 16, or a stick-slip one below 0.02): on a
+linear axis the stick-slip region, kappa <= 1, would be too narrow to read."""
+SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def log_kappa(low: float, high: float) -> bool:
+    """True where kappas from ``low`` to ``high`` are drawn on a log axis."""
+    return high > LOG_KAPPA_RATIO * low
+
+
+def _decades(low: float, high: float, most: int = 9) -> list[float]:
+    """At most ``most`` decades from ``low`` to ``high``, evenly spaced and with 1 (the
+    border of stick-slip and slip-slip) among them."""
+    first, last = math.ceil(math.log10(low) - 1e-9), math.floor(math.log10(high) + 1e-9)
+    step = max(1, math.ceil((last - first + 1) / most))
+    return [10.0**e for e in range(first, last + 1) if e % step == 0]
+
+
+def _decade(value: float, position: Any = None) -> str:
+    """A label of a log axis's tick, as text (no mathtext): 0.01, 1, 1000, 10⁻⁹, 10⁶."""
+    exponent = round(math.log10(value))
+    if -2 <= exponent <= 3:
+        return f"{10.0**exponent:g}"
+    return "10" + str(exponent).translate(SUPERSCRIPTS)
 
 
 def kappa_plot(sweeps: Sequence[Sweep], evaluations: Sequence[Evaluation], alt: str) -> Plot:
@@ -513,15 +543,30 @@ def kappa_plot(sweeps: Sequence[Sweep], evaluations: Sequence[Evaluation], alt: 
     Plot
         Three plots stacked, sharing the kappa axis.
     """
-    with _figure(*KAPPA_SIZE, "kappa", layout=("kappa",)) as figure:
+    log = log_kappa(*_kappa_span(sweeps))
+    with _figure(*KAPPA_SIZE, "kappa", layout=("kappa", log)) as figure:
         draw_kappa(figure, sweeps, evaluations)
         return to_plot(figure, alt)
 
 
+def _kappa_span(sweeps: Sequence[Sweep]) -> tuple[float, float]:
+    """The least and the largest kappa of the sweeps' curves."""
+    kappas = [c.kappa for s in sweeps for c in s.curves if c.kappa.size]
+    return min(float(k.min()) for k in kappas), max(float(k.max()) for k in kappas)
+
+
 def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Evaluation]) -> None:
-    """Draw figures 10-12 into ``figure`` (of :data:`KAPPA_SIZE`); see :func:`kappa_plot`."""
+    """Draw figures 10-12 into ``figure`` (of :data:`KAPPA_SIZE`); see :func:`kappa_plot`.
+
+    The kappa axis is linear from 0, or logarithmic from the least kappa drawn where
+    :func:`log_kappa` says so.
+    """
+    from matplotlib.ticker import FixedLocator
+
     curves = [c for s in sweeps for c in s.curves if c.kappa.size]
-    largest_kappa = max(float(c.kappa.max()) for c in curves)
+    least_kappa, largest_kappa = _kappa_span(sweeps)
+    log = log_kappa(least_kappa, largest_kappa)
+    left = least_kappa if log else 0.0
     v_unit = _scale(max(float(c.indicators.velocity.max()) for c in curves), VELOCITY_UNITS)
     t_unit = _time_scale(max(float(c.indicators.startup_time.max()) for c in curves))
     q = exact_number(sweeps[0].q)
@@ -540,9 +585,9 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
         ),
         ("smoothness", 1.0, "smoothness", "Figure 12 · smoothness ς∞"),
     )
-    plots = _kappa_axes(figure, len(rows))
+    plots = _kappa_axes(figure, len(rows), log)
     for index, (ax, (field, factor, label, title)) in enumerate(zip(plots, rows, strict=True)):
-        ax.axvspan(0.0, 1.0, color=STICK_REGION, zorder=0, lw=0)
+        ax.axvspan(left, 1.0, color=STICK_REGION, zorder=0, lw=0)
         ax.axvline(1.0, color="#9aa5b1", lw=0.6, zorder=1)
         for sweep, evaluation in zip(sweeps, evaluations, strict=True):
             style = DIRECTION_STYLE[sweep.direction]
@@ -570,23 +615,26 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
                 )
         ax.set_ylabel(label)
         _title(ax, title)
-        ax.set_ylim(bottom=0)
-        _few_ticks(ax, 6, 5)
+        if log:  # and the values too where they span decades
+            values = np.concatenate([getattr(c.indicators, field) for c in curves])
+            _value_scale(ax, float(values.max()) > LOG_KAPPA_RATIO * float(values.min()))
+        if ax.get_yscale() == "linear":
+            ax.set_ylim(bottom=0)
+            _few_ticks(ax, None if log else 6, 5)
         if index == len(rows) - 1:  # where the curves leave the top free, whatever the motor
-            for x, text in (
-                (0.5, "stick-slip (κ ≤ 1)"),
-                ((1.0 + largest_kappa) / 2, "slip-slip (κ > 1)"),
-            ):
-                ax.text(
-                    x,
-                    0.9,
-                    text,
-                    transform=ax.get_xaxis_transform(),
-                    ha="center",
-                    va="top",
-                    color="#52606d",
-                )
-    plots[0].set_xlim(0, largest_kappa)
+            labels = ("stick-slip (κ ≤ 1)", "slip-slip (κ > 1)")
+            if log:  # in the middle of each region, but never past the plot's edges
+                decades = math.log10(largest_kappa / least_kappa)
+                ends = (0.0, math.log10(1.0 / least_kappa) / decades, 1.0)
+                middles = [min(max((a + b) / 2, 0.09), 0.91) for a, b in itertools.pairwise(ends)]
+                place = ax.transAxes
+            else:
+                middles, place = [0.5, (1.0 + largest_kappa) / 2], ax.get_xaxis_transform()
+            for x, text in zip(middles, labels, strict=True):
+                ax.text(x, 0.9, text, transform=place, ha="center", va="top", color="#52606d")
+    plots[0].set_xlim(left, largest_kappa)
+    if log:
+        plots[0].xaxis.set_major_locator(FixedLocator(_decades(left, largest_kappa)))
     last = plots[-1]
     last.set_xlabel("rod acceleration factor κ")
     last.legend(
@@ -600,9 +648,23 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
     )
 
 
-def _kappa_axes(figure: Figure, count: int) -> list[Axes]:
-    """The plots of :func:`draw_kappa`, stacked and sharing the kappa axis; those of the
-    figure, emptied, where it has them already."""
+def _value_scale(axes: Axes, log: bool) -> None:
+    """A log or a linear value axis (set afresh: a kept figure may have had the other)."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    axes.set_yscale("log" if log else "linear")
+    if log:
+        axes.yaxis.set_major_locator(LogLocator(numticks=6))
+        axes.yaxis.set_major_formatter(FuncFormatter(_decade))
+        axes.yaxis.set_minor_formatter(NullFormatter())
+
+
+def _kappa_axes(figure: Figure, count: int, log: bool = False) -> list[Axes]:
+    """The plots of :func:`draw_kappa`, stacked and sharing the kappa axis (logarithmic
+    with ``log``, labelled at its decades); those of the figure, emptied, where it has
+    them already (a figure is kept for one kind of axis: see :func:`kappa_plot`)."""
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+
     if figure.axes:
         return _emptied(figure)
     plots: list[Axes] = []
@@ -611,6 +673,11 @@ def _kappa_axes(figure: Figure, count: int) -> list[Axes]:
         plots.append(
             _axes(figure, 15, 9 + index * 42, 160, 33, labelbottom=index == count - 1, **shared)
         )
+    if log:
+        axis = plots[0].xaxis  # the others share its scale and ticks
+        plots[0].set_xscale("log")
+        axis.set_major_formatter(FuncFormatter(_decade))
+        axis.set_minor_formatter(NullFormatter())
     return plots
 
 
