@@ -164,7 +164,7 @@ def test_chromium_draws_the_lean_svg_alike(browser: Any) -> None:
     from calc.report.plots import lean_svg
 
     motor = load_motor(PAPER_MOTOR)
-    written = matplotlib_svg(*_motion(evaluate(motor), motor))
+    written = matplotlib_svg(*_motion(evaluate(motor), motor)[:2])
     page = browser.new_page(viewport={"width": 700, "height": 760}, device_scale_factor=2)
     shots = []
     for svg in (written, lean_svg(written)):

@@ -314,3 +314,14 @@ def test_the_drive_signal_is_shown_as_written(signal: str, shown: str) -> None:
     html = render_html(sheet)
     assert ("Drive signal of the file" in html) == bool(shown)
     assert f"for <code>inertia simulate</code>: {shown}. Table 2" in html or not shown
+
+
+def test_the_caption_says_where_rows_have_scales_of_their_own() -> None:
+    far = INCLINED.replace("slip_slip_kappa: 3", "slip_slip_kappa: 1e6")
+    sheet = build_datasheet(parse_motor(far, "far.yaml"), date=DATE)
+    assert [s.motion_rows_apart for s in sheet.sheets] == [True, True]
+    html = render_html(sheet)
+    assert html.count("the two rows have scales of their own") == 2
+    near = build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE)
+    assert [s.motion_rows_apart for s in near.sheets] == [False, False]
+    assert render_html(near).count("with equal scales throughout") == 2

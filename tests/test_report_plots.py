@@ -25,7 +25,9 @@ def svg_of(plot: plots.Plot) -> str:
 
 @pytest.fixture(scope="module")
 def motion(paper_motor):  # type: ignore[no-untyped-def]
-    return _motion(evaluate(paper_motor), paper_motor)
+    trajectories, titles, apart = _motion(evaluate(paper_motor), paper_motor)
+    assert not apart
+    return trajectories, titles
 
 
 def test_svg_is_reproducible_and_undated(paper_motor, motion) -> None:  # type: ignore[no-untyped-def]
@@ -511,7 +513,7 @@ def test_a_figure_drawn_again_is_as_new(paper_motor) -> None:  # type: ignore[no
         sweeps = [sweep(motor, _kappas(motor), direction=d) for d in directions]
         srcs = [plots.kappa_plot(sweeps, evaluations, "k").src]
         for evaluation in evaluations:
-            trajectories, titles = _motion(evaluation, motor)
+            trajectories, titles, _ = _motion(evaluation, motor)
             srcs.append(plots.motion_plot(trajectories, titles, "m").src)
             srcs.append(plots.motion_plot(trajectories[:3], titles[:3], "m").src)
         return srcs
@@ -550,3 +552,73 @@ def test_a_log_kappa_figure_drawn_again_is_as_new() -> None:
     assert figure(wide) == new_wide
     assert figure(wider) == new_wider
     assert figure(wide) == new_wide
+
+
+@pytest.fixture(scope="module")
+def far_apart():  # type: ignore[no-untyped-def]
+    """A motor whose slip-slip periods are some 10⁴ times shorter than its stick-slip
+    ones (kappa = 1 and 1e9), its evaluation and figures 6-9's trajectories."""
+    from test_datasheet_motors import INCLINED
+
+    from calc.motorfile import parse_motor
+
+    text = INCLINED.replace("stick_slip_kappa: 0.8", "stick_slip_kappa: 1")
+    motor = parse_motor(text.replace("slip_slip_kappa: 3", "slip_slip_kappa: 1e9"), "far.yaml")
+    evaluation = evaluate(motor)
+    return motor, evaluation, _motion(evaluation, motor)
+
+
+def test_rows_get_spans_of_their_own_where_periods_are_far_apart(far_apart) -> None:  # type: ignore[no-untyped-def]
+    _, evaluation, (trajectories, titles, apart) = far_apart
+    assert apart
+    assert titles[3] == "Figure 9 · continuous slip-slip, κ = 1e+09"
+    for result, path in zip(evaluation.modes, trajectories, strict=True):
+        assert path.time[-1] >= result.period * (1 - 1e-9)  # a whole period at least
+    # within a family, one span: the shorter trajectory of each row sets it
+    stick, slip = (min(p.time[-1] for p in row) for row in (trajectories[:2], trajectories[2:]))
+    assert stick > 1000 * slip
+
+
+def test_rows_apart_have_scales_and_time_axes_of_their_own(far_apart) -> None:  # type: ignore[no-untyped-def]
+    _, _, (trajectories, titles, _) = far_apart
+    with plots._figure(*plots.MOTION_APART_SIZE, "test") as figure:
+        plots.draw_motion_blocks(figure, trajectories, titles, rows_apart=True)
+        figure.canvas.draw()
+    blocks = [figure.axes[i : i + 3] for i in range(0, 12, 3)]
+    time_labels = [block[-1].get_xlabel() for block in blocks]
+    assert time_labels == ["time t [ms]", "time t [ms]", "time t [ns]", "time t [ns]"]
+    for block in blocks:  # every block has time ticks under its lowest plot
+        assert any(t.get_text() for t in block[-1].get_xticklabels())
+    units = [blocks[i][2].get_ylabel() for i in (0, 2)]
+    assert units == ["acceleration [m/s²]", "acceleration [10⁹ m/s²]"]
+    for row in range(3):  # each row of blocks shares its y scales, and only within itself
+        assert blocks[0][row].get_ylim() == blocks[1][row].get_ylim()
+        assert blocks[2][row].get_ylim() == blocks[3][row].get_ylim()
+        assert blocks[0][row].get_ylim() != blocks[2][row].get_ylim()
+    # the upper row's time axis stays clear of the lower row's titles
+    upper = blocks[0][-1].get_tightbbox().transformed(figure.transFigure.inverted())
+    title = next(t for t in blocks[2][0].texts if t.get_text().startswith("Figure 8"))
+    lower = title.get_window_extent().transformed(figure.transFigure.inverted())
+    assert upper.y0 > lower.y1
+
+
+def test_a_figure_with_rows_apart_drawn_again_is_as_new(far_apart, motion) -> None:  # type: ignore[no-untyped-def]
+    _, _, (trajectories, titles, _) = far_apart
+    plots._DRAWN.clear()
+    new = plots.motion_plot(trajectories, titles, "m", rows_apart=True).src
+    again = plots.motion_plot(trajectories, titles, "m", rows_apart=True).src
+    assert again == new
+    plots.motion_plot(*motion, "m")  # a figure of the other layout, kept beside it
+    assert len(plots._DRAWN) == 2
+    assert plots.motion_plot(trajectories, titles, "m", rows_apart=True).src == new
+
+
+def test_units_of_extreme_values() -> None:
+    assert plots._acceleration_scale(999_999.0) == plots._Scale(1.0, "m/s²")
+    assert plots._acceleration_scale(-2.5e11) == plots._Scale(1e9, "10⁹ m/s²")
+    assert plots._acceleration_scale(1e6) == plots._Scale(1e6, "10⁶ m/s²")
+    assert plots._scale(2e-6, plots.VELOCITY_UNITS).unit == "µm/s"
+    assert plots._scale(0.05, plots.VELOCITY_UNITS).unit == "mm/s"  # the paper's
+    assert plots._scale(2450.0, plots.VELOCITY_UNITS).unit == "km/s"
+    assert plots._time_scale(8e-7).unit == "ns"
+    assert plots._time_scale(3e-6).unit == "µs"

@@ -147,6 +147,8 @@ class DirectionSheet:
     meeting: tuple[str, ...]
     """Labels of the modes that pass every check in this direction."""
     motion: Plot
+    motion_rows_apart: bool
+    """True where each row of figures 6-9 has scales of its own (see ``_motion``)."""
 
 
 @dataclass(frozen=True)
@@ -473,17 +475,32 @@ def _checks(verdict: Verdict, direction: Direction) -> tuple[CheckRow, ...]:
     return tuple(rows)
 
 
-def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], list[str]]:
-    """The trajectories of figures 6-9: every mode from rest over one common time span.
+def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], list[str], bool]:
+    """The trajectories of figures 6-9: every mode from rest over one common time span,
+    their titles, and whether the rows (stick-slip, slip-slip) have spans of their own.
 
     The span shows three periods of a discrete mode and a continuous one through its
     start-up (p_q periods and one more), at most MOTION_PERIODS_MAX of the fastest mode.
+    Where that would show less than one period of some mode (the families' operating
+    points far apart, such as kappa = 0.001 and 1000), each family gets a span of its
+    own, by the same rule.
     """
     results = evaluation.modes
-    wanted = max(
-        (max(3, r.startup_periods + 1) if r.mode.continuous else 3) * r.period for r in results
-    )
-    span = min(wanted, MOTION_PERIODS_MAX * min(r.period for r in results))
+
+    def span_of(modes: Sequence[ModeResult]) -> float:
+        wanted = max(
+            (max(3, r.startup_periods + 1) if r.mode.continuous else 3) * r.period for r in modes
+        )
+        return min(wanted, MOTION_PERIODS_MAX * min(r.period for r in modes))
+
+    common = span_of(results)
+    apart = common < max(r.period for r in results)
+    spans = {
+        r.mode: span_of([o for o in results if o.mode.slip_slip == r.mode.slip_slip])
+        if apart
+        else common
+        for r in results
+    }
     acc = evaluation.accelerations
     trajectories = [
         ideal_trajectory(
@@ -492,7 +509,7 @@ def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], lis
             r.rod_acceleration,
             float(acc.ad_plus),
             float(acc.ad_minus),
-            max(1, math.ceil(span / r.period - 1e-9)),
+            max(1, math.ceil(spans[r.mode] / r.period - 1e-9)),
             SAMPLES_PER_PERIOD,
         )
         for r in results
@@ -500,7 +517,7 @@ def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], lis
     titles = [
         f"{FIGURE_OF_MODE[r.mode]} · {r.mode.label}, κ = {kappa_text(r.kappa)}" for r in results
     ]
-    return trajectories, titles
+    return trajectories, titles, apart
 
 
 def _kappas(motor: Motor) -> np.ndarray:
@@ -529,7 +546,7 @@ def _sheet(
         )
         for r in evaluation.modes
     )
-    trajectories, titles = _motion(evaluation, motor)
+    trajectories, titles, apart = _motion(evaluation, motor)
     where = f"{direction} direction" if both else "positive direction"
     alt = (
         f"Displacement, velocity and acceleration of rod and slider over time in the four "
@@ -547,7 +564,8 @@ def _sheet(
         meeting=tuple(
             v.mode.label for v in verdict.verdicts if v.direction == direction and v.passed
         ),
-        motion=motion_plot(trajectories, titles, alt, salt=f"motion-{direction}"),
+        motion=motion_plot(trajectories, titles, alt, salt=f"motion-{direction}", rows_apart=apart),
+        motion_rows_apart=apart,
     )
 
 

@@ -51,6 +51,7 @@ PULLBACK = "#9e9e9e"
 FAMILY_COLOURS = {False: "#1565c0", True: "#d84315"}  # discrete, continuous
 STICK_REGION = "#eef2f7"
 DIRECTION_STYLE: dict[str, Any] = {"positive": "-", "negative": (0, (4, 2))}
+SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 STYLE: dict[str, Any] = {
     "font.family": "sans-serif",
     "font.sans-serif": ["DejaVu Sans"],
@@ -475,9 +476,24 @@ def _scale(largest: float, units: Sequence[_Scale]) -> _Scale:
     return units[-1]
 
 
-TIME_UNITS = (_Scale(1e-6, "µs"), _Scale(1e-3, "ms"), _Scale(1.0, "s"))
+TIME_UNITS = (_Scale(1e-9, "ns"), _Scale(1e-6, "µs"), _Scale(1e-3, "ms"), _Scale(1.0, "s"))
 LENGTH_UNITS = (_Scale(1e-6, "µm"), _Scale(1e-3, "mm"), _Scale(1.0, "m"))
-VELOCITY_UNITS = (_Scale(1e-3, "mm/s"), _Scale(1.0, "m/s"))
+VELOCITY_UNITS = (
+    _Scale(1e-6, "µm/s"),
+    _Scale(1e-3, "mm/s"),
+    _Scale(1.0, "m/s"),
+    _Scale(1e3, "km/s"),
+)
+
+
+def _acceleration_scale(largest: float) -> _Scale:
+    """m/s² below a million (which matplotlib writes out in full), beyond in 10⁶ m/s²,
+    10⁹ m/s² ... so that ticks read 0-999 (where matplotlib would put a multiplier at
+    the top of the axis, away from the unit)."""
+    if abs(largest) < 1e6:
+        return _Scale(1.0, "m/s²")
+    exponent = 3 * math.floor(math.log10(abs(largest)) / 3)
+    return _Scale(10.0**exponent, f"10{str(exponent).translate(SUPERSCRIPTS)} m/s²")
 
 
 def _time_scale(span: float) -> _Scale:
@@ -502,7 +518,6 @@ LOG_KAPPA_RATIO = 400.0
 """Figures 10-12 have a log kappa axis where the kappas drawn span more than this ratio
 (a slip-slip operating point above about 16, or a stick-slip one below 0.02): on a
 linear axis the stick-slip region, kappa <= 1, would be too narrow to read."""
-SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
 def log_kappa(low: float, high: float) -> bool:
@@ -704,6 +719,8 @@ def _kappa_legend(both: bool) -> list[Line2D]:
 # --- figures 6-9 ----------------------------------------------------------------------
 
 MOTION_SIZE = (178.0, 190.0)  # mm
+ROW_GAP = 9.0  # mm between the rows where each has a time axis of its own
+MOTION_APART_SIZE = (MOTION_SIZE[0], MOTION_SIZE[1] + ROW_GAP)
 
 
 @dataclass(frozen=True)
@@ -711,6 +728,7 @@ class _MotionScales:
     time: _Scale
     length: _Scale
     velocity: _Scale
+    acceleration: _Scale
     span: float
     limits: tuple[tuple[float, float], tuple[float, float], tuple[float, float]]
     data: tuple[tuple[float, float], tuple[float, float], tuple[float, float]]
@@ -754,15 +772,17 @@ def _motion_scales(trajectories: Sequence[Trajectory]) -> _MotionScales:
     a_min = extreme(np.min, "rod_acceleration", "slider_acceleration")
     length = _scale(x_top, LENGTH_UNITS)
     velocity = _scale(max(abs(v_max), abs(v_min)), VELOCITY_UNITS)
+    acceleration = _acceleration_scale(max(abs(a_max), abs(a_min)))
     data = (
         (0.0, x_top / length.factor),
         (min(v_min, 0.0) / velocity.factor, v_max / velocity.factor),
-        (min(a_min, 0.0), max(a_max, 0.0)),
+        (min(a_min, 0.0) / acceleration.factor, max(a_max, 0.0) / acceleration.factor),
     )
     return _MotionScales(
         time=_time_scale(span),
         length=length,
         velocity=velocity,
+        acceleration=acceleration,
         span=span,
         limits=(_padded(*data[0]), _padded(*data[1]), _padded(*data[2])),
         data=data,
@@ -848,17 +868,21 @@ def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionSca
     jumps = _jumps(trajectory)
     infinite = t[jumps - 1][t[jumps - 1] <= end]  # where the arrows go
     x_axes, v_axes, a_axes = axes
-    x_unit, v_unit = scales.length.factor, scales.velocity.factor
+    x_unit, v_unit, a_unit = (
+        scales.length.factor,
+        scales.velocity.factor,
+        scales.acceleration.factor,
+    )
     x_axes.plot(t, trajectory.rod_position / x_unit, color=ROD, label="rod (R)")
     x_axes.plot(t, trajectory.slider_position / x_unit, color=SLIDER, label="slider (S)")
     tb, rod_v, rod_a = (
         np.insert(s, jumps, np.nan)
-        for s in (t, trajectory.rod_velocity / v_unit, trajectory.rod_acceleration)
+        for s in (t, trajectory.rod_velocity / v_unit, trajectory.rod_acceleration / a_unit)
     )
     v_axes.plot(*_corners(tb, rod_v), color=ROD)
     v_axes.plot(*_corners(t, trajectory.slider_velocity / v_unit), color=SLIDER)
     a_axes.plot(*_corners(tb, rod_a), color=ROD)
-    a_axes.plot(*_corners(t, trajectory.slider_acceleration), color=SLIDER)
+    a_axes.plot(*_corners(t, trajectory.slider_acceleration / a_unit), color=SLIDER)
     stuck = _runs(trajectory.stuck, t)
     for ax, limits, data in zip(axes, scales.limits, scales.data, strict=True):
         ax.set_ylim(*limits)
@@ -885,7 +909,12 @@ def draw_motion(axes: Sequence[Axes], trajectory: Trajectory, scales: _MotionSca
 
 
 def motion_plot(
-    trajectories: Sequence[Trajectory], titles: Sequence[str], alt: str, salt: str = "motion"
+    trajectories: Sequence[Trajectory],
+    titles: Sequence[str],
+    alt: str,
+    salt: str = "motion",
+    *,
+    rows_apart: bool = False,
 ) -> Plot:
     """Figures 6-9: each trajectory as a block of three plots, two blocks a row.
 
@@ -899,39 +928,55 @@ def motion_plot(
         The figure's text alternative.
     salt : str
         Names the figure in its SVG ids.
+    rows_apart : bool
+        Each row of two blocks with scales of its own (for trajectories whose periods
+        are too far apart to share a time axis), rather than one scale for all.
 
     Returns
     -------
     Plot
     """
-    layout = ("motion", len(trajectories))
-    with _figure(*MOTION_SIZE, salt, layout, **{"axes.grid": False}) as figure:
-        draw_motion_blocks(figure, trajectories, titles)
+    layout = ("motion", len(trajectories), rows_apart)
+    size = MOTION_APART_SIZE if rows_apart else MOTION_SIZE
+    with _figure(*size, salt, layout, **{"axes.grid": False}) as figure:
+        draw_motion_blocks(figure, trajectories, titles, rows_apart=rows_apart)
         return to_plot(figure, alt)
 
 
 def draw_motion_blocks(
-    figure: Figure, trajectories: Sequence[Trajectory], titles: Sequence[str]
+    figure: Figure,
+    trajectories: Sequence[Trajectory],
+    titles: Sequence[str],
+    *,
+    rows_apart: bool = False,
 ) -> None:
     """Draw up to four trajectories, 2 x 2 blocks of three plots, into ``figure`` (of
-    :data:`MOTION_SIZE`); see :func:`motion_plot`.
+    :data:`MOTION_SIZE`, or :data:`MOTION_APART_SIZE` with ``rows_apart``); see
+    :func:`motion_plot`.
 
     All plots of a quantity share their scales, so only the left blocks carry the
     y labels and only the lowest block of each column the time axis. The time axes are
     not shared but set alike: the plots above the lowest have no time ticks at all,
-    which matplotlib would otherwise make (and hide) for every one of them.
+    which matplotlib would otherwise make (and hide) for every one of them. With
+    ``rows_apart``, each row of two blocks has scales of its own, and its time axis.
     """
-    scales = _motion_scales(trajectories)
-    labels = (
-        f"displacement [{scales.length.unit}]",
-        f"velocity [{scales.velocity.unit}]",
-        "acceleration [m/s²]",
+    rows = (
+        [trajectories[i : i + 2] for i in range(0, len(trajectories), 2)]
+        if rows_apart
+        else [trajectories]
     )
-    blocks = _motion_axes(figure, len(trajectories))
+    row_scales = [_motion_scales(row) for row in rows]
+    blocks = _motion_axes(figure, len(trajectories), rows_apart)
     for index, (axes, trajectory, title) in enumerate(
         zip(blocks, trajectories, titles, strict=True)
     ):
-        lowest = index + 2 >= len(trajectories)
+        scales = row_scales[index // 2 if rows_apart else 0]
+        labels = (
+            f"displacement [{scales.length.unit}]",
+            f"velocity [{scales.velocity.unit}]",
+            f"acceleration [{scales.acceleration.unit}]",
+        )
+        lowest = rows_apart or index + 2 >= len(trajectories)
         if index % 2 == 0:
             for ax, label in zip(axes, labels, strict=True):
                 ax.set_ylabel(label, fontsize=6.5)
@@ -943,12 +988,13 @@ def draw_motion_blocks(
             axes[0].legend(loc="upper left", ncols=2, handlelength=1.6, borderaxespad=0.2)
 
 
-def _motion_axes(figure: Figure, count: int) -> list[list[Axes]]:
+def _motion_axes(figure: Figure, count: int, rows_apart: bool = False) -> list[list[Axes]]:
     """The blocks of three plots of :func:`draw_motion_blocks`, two blocks a row; those
     of the figure, emptied, where it has them already.
 
     Only the left blocks carry tick labels on y, only the lowest plot of each column has
-    time ticks; the plots of a quantity share their y scale.
+    time ticks; the plots of a quantity share their y scale. With ``rows_apart``, those
+    of each row: every block has time ticks, and the rows are :data:`ROW_GAP` apart.
     """
     from matplotlib.ticker import MaxNLocator, NullLocator
 
@@ -957,12 +1003,14 @@ def _motion_axes(figure: Figure, count: int) -> list[list[Axes]]:
         return [emptied[i : i + 3] for i in range(0, len(emptied), 3)]
     blocks: list[list[Axes]] = []
     for index in range(count):
-        left, top = 15 + (index % 2) * 85, 7 + (index // 2) * 91.5
-        lowest = index + 2 >= count
+        left = 15 + (index % 2) * 85
+        top = 7 + (index // 2) * (91.5 + (ROW_GAP if rows_apart else 0.0))
+        lowest = rows_apart or index + 2 >= count
+        first = index - index % 2 if rows_apart else 0  # the block the others share y with
         axes: list[Axes] = []
         for row in range(3):
             bottom = row == 2 and lowest
-            shared: dict[str, Any] = {"sharey": blocks[0][row]} if blocks else {}
+            shared: dict[str, Any] = {"sharey": blocks[first][row]} if index > first else {}
             ax = _axes(
                 figure,
                 left,
