@@ -748,6 +748,7 @@ def two_sine_signal(
 
 # A period computed from kappa = 1 may give back a_R a rounding above a_0^+.
 EDGE = 1e-12
+EPSILON = float(np.finfo(float).eps)
 
 
 def ideal_rod_acceleration(
@@ -778,7 +779,12 @@ def ideal_rod_acceleration(
         # 1/s + s/|a_d^-| = beta for s = sqrt(a_R): the roots multiply to |a_d^-|
         small = 2.0 / (beta + math.sqrt(discriminant))
         roots = [(-ad_minus / small) ** 2, small * small]
-        admissible = [min(a, a0_plus) for a in roots if a <= a0_plus * (1.0 + EDGE)]
+        # Near the double root (a_0^+ close to the shortest period's a_R, as where
+        # mu_0 = mu_d) a rounding of T moves the roots by about eps/sqrt(discriminant),
+        # relative: from kappa = 1, a_R can come back that far above a_0^+.
+        relative = discriminant / (beta * beta)
+        slack = EDGE + 8.0 * EPSILON / math.sqrt(relative) if relative > 0.0 else math.inf
+        admissible = [min(a, a0_plus) for a in roots if a <= a0_plus * (1.0 + slack)]
         return admissible[0] if admissible else math.nan
     dwell = (1.0 - ad_plus / ad_minus) if mode is Mode.DISCRETE_SLIP_SLIP else 1.0
     a_r = 2.0 * stroke * dwell * dwell / (period * period)

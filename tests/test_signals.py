@@ -133,6 +133,29 @@ def test_the_fourier_series_converges_to_the_ideal_signal() -> None:
     assert errors[2] < 1e-2 * STROKE
 
 
+def test_the_period_at_kappa_one_gives_back_a0_near_the_double_root() -> None:
+    """mu_0 = mu_d puts a_0^+ within 0.1 % of the a_R of the shortest period of eq. (19),
+    where the two roots meet: the period of kappa = 1 came back 1.2e-12 above a_0^+, past the
+    rounding allowed, and gave nan (found by the property test below)."""
+    from calc.motorfile import parse_motor
+
+    motor = parse_motor(
+        "name: r\nrod_mass: 1 g\nslider_mass: 0.03125 kg\nstroke: 1e-07 m\n"
+        "contact_force: 1.0 N\nfriction:\n  dynamic: 1.0\n  static: 1.0\n"
+        "orientation: 0.0625 deg\n"
+    )
+    acc = motor.accelerations()
+    a0p, adp, adm = float(acc.a0_plus), float(acc.ad_plus), float(acc.ad_minus)
+    mode = Mode.DISCRETE_STICK_SLIP
+    period = ideal_signal(mode, float(motor.stroke), a0p, adp, adm).period
+    assert ideal_rod_acceleration(mode, period, float(motor.stroke), a0p, adp, adm) == a0p
+    # a period shorter than eq. (19) allows has no a_R still
+    shortest = 2 * math.sqrt(-2 * float(motor.stroke) / adm)
+    assert math.isnan(
+        ideal_rod_acceleration(mode, shortest * (1 - 1e-6), float(motor.stroke), a0p, adp, adm)
+    )
+
+
 @pytest.mark.parametrize("mode", list(Mode))
 @settings(max_examples=30, deadline=None)
 @given(motor=motors(), stick=stick_kappas, slip=slip_kappas)

@@ -2,11 +2,13 @@
 
 - :func:`kappa_plot`: v̄∞, T·p_q and ς∞ against kappa, the paper's figures 10-12, for
   one motor, with the stick-slip (kappa <= 1) and slip-slip (kappa > 1) regions marked
-  and the operating points highlighted; both directions where they differ.
+  and the operating points highlighted; both directions where they differ. The kappa
+  axis is linear from 0 as in the paper, or logarithmic where kappas span decades.
 - :func:`motion_plot`: displacement, velocity and acceleration of rod and slider over
   time, one block of three plots per :class:`~calc.trajectory.Trajectory` (figures 6-9),
   with the pull-backs marked (arrows where velocity and acceleration are infinite, as in
-  the paper) and the stick phases shaded. All blocks share their scales, as in the paper.
+  the paper) and the stick phases shaded. All blocks share their scales, as in the paper,
+  unless periods are too far apart for one time axis: then each row has its own.
 
 Figures are :class:`matplotlib.figure.Figure` objects, never registered with pyplot
 (so no figure is ever left open). Each layout's figure is kept and drawn again for the
@@ -632,7 +634,8 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
         _title(ax, title)
         if log:  # and the values too where they span decades
             values = np.concatenate([getattr(c.indicators, field) for c in curves])
-            _value_scale(ax, float(values.max()) > LOG_KAPPA_RATIO * float(values.min()))
+            low, high = float(values.min()), float(values.max())
+            _value_scale(ax, low > 0 and high > LOG_KAPPA_RATIO * low)
         if ax.get_yscale() == "linear":
             ax.set_ylim(bottom=0)
             _few_ticks(ax, None if log else 6, 5)
