@@ -7,6 +7,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 _LINE_BREAKING = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
+ABRIDGE_AT = 80
+"""Quoted values longer than this are shortened in messages (see :func:`abridged`)."""
 
 
 def one_line(text: str) -> str:
@@ -48,7 +50,8 @@ class Problem:
         for name in ("message", "file", "field"):
             text = getattr(self, name)
             if text is not None:
-                object.__setattr__(self, name, one_line(text))
+                text = one_line(text)
+                object.__setattr__(self, name, abridged(text) if name == "message" else text)
 
     def __str__(self) -> str:
         parts = []
@@ -63,6 +66,25 @@ class Problem:
             parts.append(self.field)
         parts.append(self.message)
         return ": ".join(parts)
+
+
+QUOTED = re.compile(rf"'([^'\n]{{{ABRIDGE_AT + 1},}})'")
+
+
+def abridged(message: str) -> str:
+    """``message`` with every quoted value longer than :data:`ABRIDGE_AT` characters
+    shortened to its start and end: a message stays one readable line, whatever was
+    given ('0.1:111…111' (5006 characters)).
+
+    >>> abridged("'" + "1" * 500 + "' is not a format")
+    "'11111111111111111111111111111111111111111…1111111111' (500 characters) is not a format"
+    """
+
+    def shorten(match: re.Match[str]) -> str:
+        text = match.group(1)
+        return f"'{text[:41]}…{text[-10:]}' ({len(text)} characters)"
+
+    return QUOTED.sub(shorten, message)
 
 
 def describe(value: object) -> str:

@@ -69,6 +69,29 @@ def test_modes_table_shows_kappa_on_its_side_of_one() -> None:
     assert "| continuous-slip-slip | 1.0000000001 |" in markdown.stdout
 
 
+SWEEP_HUGE = ["sweep", MOTOR, "--kappa", "0.1:" + "1" * 5000 + ":10"]
+MODES_HUGE = ["modes", MOTOR, "--format", "t" * 5000]
+
+
+@pytest.mark.parametrize(
+    ("args", "start", "end"),
+    [
+        (SWEEP_HUGE, "inertia sweep: --kappa: '0.1:111",
+         "' (5007 characters): START and STOP must be finite and N >= 1"),
+        (MODES_HUGE, "inertia modes: Invalid value for '--format': 'ttt",
+         "' (5000 characters) is not one of 'table', 'json', 'csv', 'markdown' "
+         "(see 'inertia modes --help')"),
+    ],
+)  # fmt: skip
+def test_a_huge_value_is_abridged_in_its_message(args: list[str], start: str, end: str) -> None:
+    result = invoke(*args)
+    assert result.exit_code == 2
+    (line,) = result.stderr.splitlines()
+    assert line.startswith(start)
+    assert line.endswith(end)
+    assert len(line) < 250
+
+
 def test_rank_by_orders_the_table() -> None:
     out = invoke("modes", MOTOR, "--rank-by", "startup").stdout
     rows = _rows(out)

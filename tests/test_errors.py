@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from calc.errors import InputError, Problem, describe
+from calc.errors import ABRIDGE_AT, InputError, Problem, abridged, describe
 from calc.motorfile import parse_motor
 
 
@@ -30,3 +30,16 @@ def test_a_text_root_with_a_carriage_return() -> None:
 )  # fmt: skip
 def test_describe(value: object, text: str) -> None:
     assert describe(value) == text
+
+
+def test_long_quoted_values_are_abridged() -> None:
+    kept = "'" + "x" * ABRIDGE_AT + "' is wrong"
+    assert abridged(kept) == kept
+    long = "y" * 30 + "z" * (ABRIDGE_AT - 29)  # one character more
+    shown = abridged(f"--kappa: '{long}': START and STOP must be finite")
+    start, end = "y" * 30 + "z" * 11, "z" * 10  # 41 and 10 characters of the 81
+    assert shown == f"--kappa: '{start}…{end}' (81 characters): START and STOP must be finite"
+    assert str(Problem(f"'{'1' * 5000}' is not a format", field="--format")).endswith(
+        "' (5000 characters) is not a format"
+    )
+    assert abridged("'a' and 'b'") == "'a' and 'b'"  # quotes that pair up short stay

@@ -24,7 +24,7 @@ import typer
 from typer.core import TyperGroup
 
 from calc import __version__
-from calc.errors import InputError
+from calc.errors import InputError, abridged
 
 try:  # newer typer vendors click
     from typer._click.exceptions import ClickException
@@ -155,7 +155,7 @@ def _one_line_message(text: str) -> str:
     message = " ".join(text.split()).removesuffix(".").replace("Value error, ", "")
     for theirs, ours in _NOT_A_NUMBER.items():
         message = message.replace(theirs, ours)
-    return message
+    return abridged(message)
 
 
 class Group(TyperGroup):
