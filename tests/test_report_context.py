@@ -96,6 +96,15 @@ def test_parameters_as_written(paper_sheet) -> None:  # type: ignore[no-untyped-
     assert notes["gravitational acceleration"] == ""  # written in the file
 
 
+def test_friction_coefficients_keep_every_digit_written() -> None:
+    text = INCLINED.replace("dynamic: 0.2", "dynamic: 0.1234567").replace(
+        "static: 0.24", "static: 0.12345678"
+    )
+    values = {p.name: p.value for p in build_datasheet(parse_motor(text), date=DATE).parameters}
+    assert values["coefficient of sliding friction"] == "0.1234567"  # not 0.123457
+    assert values["coefficient of static friction"] == "0.12345678"
+
+
 def test_defaults_are_marked() -> None:
     motor = parse_motor(INCLINED.replace("orientation: 30 deg\n", ""), "x.yaml")
     notes = {p.name: p.note for p in build_datasheet(motor, date=DATE).parameters}

@@ -306,9 +306,13 @@ def _parameters(motor: Motor) -> tuple[Parameter, ...]:
         Parameter("maximum rod displacement", Symbol("x", "R,max"), _written(motor.stroke)),
         Parameter("additional contact force", Symbol("F", "M"), _written(motor.contact_force)),
         Parameter(
-            "coefficient of sliding friction", Symbol("μ", "d"), f"{motor.friction.dynamic:g}"
+            "coefficient of sliding friction",
+            Symbol("μ", "d"),
+            exact_number(motor.friction.dynamic),
         ),
-        Parameter("coefficient of static friction", Symbol("μ", "0"), f"{motor.friction.static:g}"),
+        Parameter(
+            "coefficient of static friction", Symbol("μ", "0"), exact_number(motor.friction.static)
+        ),
         Parameter(
             "angle of rod orientation",
             Symbol("γ"),
@@ -365,7 +369,7 @@ def _signal(motor: Motor) -> str:
     for key, label in SIGNAL_LABELS.items():
         value = getattr(signal, key)
         if value is not None:
-            shown = _written(value) if isinstance(value, Measured) else f"{value:g}"
+            shown = _written(value) if isinstance(value, Measured) else exact_number(value)
             parts.append(f"{label} {shown}" if key == "pullback_time" else f"{label} = {shown}")
     return ", ".join(parts)
 
