@@ -104,6 +104,10 @@ def test_friction_coefficients_keep_every_digit_written() -> None:
     assert values["coefficient of sliding friction"] == "0.1234567"  # not 0.123457
     assert values["coefficient of static friction"] == "0.12345678"
 
+    text = INCLINED.replace("stick_slip_kappa: 0.8", "stick_slip_kappa: 0.61234567")
+    points = build_datasheet(parse_motor(text), date=DATE).operating_points
+    assert [p.value for p in points] == ["0.61234567", "3"]  # as written, not to 6 digits
+
 
 def test_defaults_are_marked() -> None:
     motor = parse_motor(INCLINED.replace("orientation: 30 deg\n", ""), "x.yaml")

@@ -336,13 +336,13 @@ def _operating_points(motor: Motor) -> tuple[Parameter, ...]:
         Parameter(
             "stick-slip modes",
             Symbol("κ"),
-            kappa_text(motor.drive.stick_slip_kappa),
+            exact_number(motor.drive.stick_slip_kappa),
             note("stick_slip_kappa", "0 < κ ≤ 1"),
         ),
         Parameter(
             "slip-slip modes",
             Symbol("κ"),
-            kappa_text(motor.drive.slip_slip_kappa),
+            exact_number(motor.drive.slip_slip_kappa),
             note("slip_slip_kappa", "κ > 1"),
         ),
     )
