@@ -783,7 +783,9 @@ def ideal_rod_acceleration(
         # mu_0 = mu_d) a rounding of T moves the roots by about eps/sqrt(discriminant),
         # relative: from kappa = 1, a_R can come back that far above a_0^+.
         relative = discriminant / (beta * beta)
-        slack = EDGE + 8.0 * EPSILON / math.sqrt(relative) if relative > 0.0 else math.inf
+        # (at most 8 sqrt(eps), 1.2e-7: a period at or just below the double root has no
+        # a_R up to a_0^+ unless a_0^+ is that close to it)
+        slack = EDGE + 8.0 * EPSILON / math.sqrt(max(relative, EPSILON))
         admissible = [min(a, a0_plus) for a in roots if a <= a0_plus * (1.0 + slack)]
         return admissible[0] if admissible else math.nan
     dwell = (1.0 - ad_plus / ad_minus) if mode is Mode.DISCRETE_SLIP_SLIP else 1.0

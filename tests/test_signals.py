@@ -154,6 +154,13 @@ def test_the_period_at_kappa_one_gives_back_a0_near_the_double_root() -> None:
     assert math.isnan(
         ideal_rod_acceleration(mode, shortest * (1 - 1e-6), float(motor.stroke), a0p, adp, adm)
     )
+    # nor has the shortest period itself where a_0^+ is well below its a_R = |a_d^-|: the
+    # roots meet there, out of range (the slack near the double root is bounded)
+    for factor in (1.0, 1 - 1e-13, 1 + 1e-15):
+        period = shortest * factor
+        assert math.isnan(
+            ideal_rod_acceleration(mode, period, float(motor.stroke), -0.5 * adm, adp, adm)
+        )
 
 
 @pytest.mark.parametrize("mode", list(Mode))
@@ -241,7 +248,8 @@ def test_two_sines_are_what_they_say(ratio: float, phase: float, f: float) -> No
     assert abs(c1) == pytest.approx(a1, rel=1e-12)
     assert abs(c2) == pytest.approx(ratio * a1, rel=1e-12)
     turn = c2 / c1**2 / (1j * abs(c2) / abs(c1) ** 2)
-    assert cmath_phase(turn) == pytest.approx(math.remainder(phase, 2 * math.pi), abs=1e-9)
+    # angles compared around the circle: -pi and pi are the same phase
+    assert abs(math.remainder(cmath_phase(turn) - phase, 2 * math.pi)) <= 1e-9
     x = signal.evaluate(np.linspace(0.0, signal.period, 40001))[0]
     assert np.max(x) - np.min(x) == pytest.approx(STROKE, rel=1e-8)
     assert signal.highest_frequency == pytest.approx(2 * f)
