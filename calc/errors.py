@@ -68,23 +68,28 @@ class Problem:
         return ": ".join(parts)
 
 
-QUOTED = re.compile(rf"'([^'\n]{{{ABRIDGE_AT + 1},}})'")
+# a quoted value: quotes with no letter or digit outside them (not the apostrophe of
+# "the rod's", nor the closing quote of one value and the opening one of the next)
+QUOTED = re.compile(rf"(?<!\w)'([^'\n]{{{ABRIDGE_AT + 1},}})'(?!\w)")
+
+
+def _short(text: str) -> str:
+    """``text`` quoted, its middle left out where it is longer than :data:`ABRIDGE_AT`."""
+    if len(text) <= ABRIDGE_AT:
+        return f"'{text}'"
+    return f"'{text[:41]}…{text[-10:]}' ({len(text)} characters)"
 
 
 def abridged(message: str) -> str:
     """``message`` with every quoted value longer than :data:`ABRIDGE_AT` characters
     shortened to its start and end: a message stays one readable line, whatever was
-    given ('0.1:111…111' (5006 characters)).
+    given ('0.1:111…111' (5006 characters)). For messages of other code (click's); the
+    tool's own quote values through :func:`describe`, which does the same.
 
     >>> abridged("'" + "1" * 500 + "' is not a format")
     "'11111111111111111111111111111111111111111…1111111111' (500 characters) is not a format"
     """
-
-    def shorten(match: re.Match[str]) -> str:
-        text = match.group(1)
-        return f"'{text[:41]}…{text[-10:]}' ({len(text)} characters)"
-
-    return QUOTED.sub(shorten, message)
+    return QUOTED.sub(lambda match: _short(match.group(1)), message)
 
 
 def describe(value: object) -> str:
@@ -99,7 +104,7 @@ def describe(value: object) -> str:
         return "a list"
     if isinstance(value, (int, float)):
         return f"the number {value!r}"
-    return f"'{value}'"
+    return _short(str(value))
 
 
 class InputError(Exception):

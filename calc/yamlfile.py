@@ -253,7 +253,10 @@ def parse_document(text: str, shown: str) -> YamlDocument:
             if isinstance(event, events.ScalarEvent):
                 value = _scalar(yaml, event.value, (event.implicit, version))
                 if value is _TOO_BIG:
-                    complain(event.start_mark, "number too large", _current_path(stack))
+                    digits = sum(c.isdigit() for c in event.value)
+                    complain(event.start_mark, f"a number of {digits} digits is too long to "
+                             "read; write it with an exponent, such as 1e300",
+                             _current_path(stack))  # fmt: skip
                     unread(stack)
                     value = None
                 place(value, event.start_mark, container=False)

@@ -43,3 +43,16 @@ def test_long_quoted_values_are_abridged() -> None:
         "' (5000 characters) is not a format"
     )
     assert abridged("'a' and 'b'") == "'a' and 'b'"  # quotes that pair up short stay
+    # the prose between two quoted values is not a value, nor is what follows an apostrophe
+    prose = "'a' is not allowed: it must be a length of at least 1 mm and at most 1 m, not 'b'"
+    assert abridged(prose.replace("at most", "at most " + "really " * 5)) == prose.replace(
+        "at most", "at most " + "really " * 5
+    )
+    apostrophe = "rod_mass: 'the rod's mass " + "is not yet known " * 6 + "' is not a mass"
+    assert abridged(apostrophe) == apostrophe  # left whole rather than cut wrongly
+
+
+def test_describe_shortens_a_long_value() -> None:
+    value = "the rod's mass " + "is not yet known, " * 10
+    assert describe(value) == f"'{value[:41]}…{value[-10:]}' ({len(value)} characters)"
+    assert describe("25 um") == "'25 um'"

@@ -173,8 +173,12 @@ def test_deep_nesting_is_refused() -> None:
 
 
 def test_huge_integer_is_refused() -> None:
-    with pytest.raises(InputError, match=r"2:26: drive\.slip_slip_kappa: number too large"):
-        parse_motor("name: x\ndrive: {slip_slip_kappa: " + "9" * 5000 + "}\n", "big.yaml")
+    expected = (
+        r"2:26: drive\.slip_slip_kappa: a number of 5000 digits is too long to read; "
+        r"write it with an exponent, such as 1e300$"
+    )
+    with pytest.raises(InputError, match=expected):
+        parse_motor("name: x\ndrive: {slip_slip_kappa: -" + "9" * 5000 + "}\n", "big.yaml")
 
 
 @pytest.mark.parametrize(
