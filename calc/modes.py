@@ -113,22 +113,23 @@ def exact_number(value: float) -> str:
 
 
 def kappa_text(kappa: float, digits: int = 6) -> str:
-    """A rod acceleration factor as text: to ``digits`` significant digits (as ``%g``), or
-    to as many more as keep it on its side of 1, the border between stick-slip (kappa <= 1) and
-    slip-slip (kappa > 1): 1.000001 is not shown as 1, nor 0.9999999.
+    """A rod acceleration factor as text: to ``digits`` significant digits (as ``%g``, with
+    1e9 rather than 1e+09), or to as many more as keep it on its side of 1, the border
+    between stick-slip (kappa <= 1) and slip-slip (kappa > 1): 1.000001 is not shown as
+    1, nor 0.9999999.
 
     Examples
     --------
     >>> kappa_text(0.61), kappa_text(1.0), kappa_text(1.000001), kappa_text(0.99999999)
     ('0.61', '1', '1.000001', '0.99999999')
-    >>> kappa_text(1.23456789), kappa_text(2e-7), kappa_text(1 + 2**-52)
-    ('1.23457', '2e-07', '1.0000000000000002')
+    >>> kappa_text(1.23456789), kappa_text(2e-7), kappa_text(1e9), kappa_text(1 + 2**-52)
+    ('1.23457', '2e-7', '1e9', '1.0000000000000002')
     """
     text = f"{kappa:.{digits}g}"
     while digits < 17 and (float(text) > 1, float(text) < 1) != (kappa > 1, kappa < 1):
         digits += 1
         text = f"{kappa:.{digits}g}"
-    return text
+    return _plain_exponent(text)
 
 
 def numbers_apart(first: float, second: float) -> tuple[str, str]:

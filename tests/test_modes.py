@@ -22,6 +22,7 @@ from calc.modes import (
     indicators,
     kappa_range,
     kappa_text,
+    short_number,
 )
 
 
@@ -225,15 +226,15 @@ def test_kappa_text_stays_on_its_side_of_one(kappa: float) -> None:
     text = kappa_text(kappa)
     shown = float(text)
     assert (shown > 1, shown < 1) == (kappa > 1, kappa < 1)
-    # no digit more than that needs: %g where it already stays on its side
-    plain = f"{kappa:g}"
+    # no digit more than that needs: as in messages (%g, 1e9) where that stays on its side
+    plain = short_number(kappa)
     if (float(plain) > 1, float(plain) < 1) == (kappa > 1, kappa < 1):
         assert text == plain
     else:
         assert len(text) > len(plain)
         assert abs(shown - kappa) <= abs(float(plain) - kappa)
         # one digit fewer would not do
-        fewer = f"{kappa:.{len(text.replace('.', '').lstrip('0')) - 1}g}"
+        fewer = f"{kappa:.{len(text.replace('.', '').lstrip('0')) - 1}g}"  # no exponent near 1
         assert (float(fewer) > 1, float(fewer) < 1) != (kappa > 1, kappa < 1)
 
 
