@@ -308,15 +308,16 @@ def test_kappas_near_one_are_shown_on_their_side_of_one() -> None:
     ("signal", "shown"),
     [
         ("", ""),
-        ("  signal:\n    type: fourier\n    harmonics: 5\n", "fourier, N = 5"),
+        ("  signal:\n    type: two-sine\n", "two-sine"),
+        ("  signal:\n    type: fourier\n    harmonics: 5\n", "fourier (N = 5)"),
         (
             "  signal:\n    type: pullback\n    pullback_time: 20 us\n",
-            "pullback, pull-back in 20 µs",
+            "pullback (pull-back in 20 µs)",
         ),
         (
             "  signal:\n    type: two-sine\n    ratio: 0.4\n    phase: 170 deg\n"
             "    amplitude: 0.005 mm\n    frequency: 2 kHz\n",
-            "two-sine, A₁ = 0.005 mm, A₂/A₁ = 0.4, φ = 170°, f = 2 kHz",
+            "two-sine (A₁ = 0.005 mm, A₂/A₁ = 0.4, φ = 170°, f = 2 kHz)",
         ),
     ],
 )

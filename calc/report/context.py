@@ -222,7 +222,7 @@ class Datasheet:
     parameters: tuple[Parameter, ...]
     operating_points: tuple[Parameter, ...]
     signal: str
-    """The drive signal of the file, for `inertia simulate` ('fourier, N = 5'); '' if none."""
+    """The drive signal of the file, for `inertia simulate` ('fourier (N = 5)'); '' if none."""
     derived_directions: tuple[str, ...]
     derived: tuple[Derived, ...]
     symmetric: bool
@@ -360,18 +360,18 @@ SIGNAL_LABELS = {
 
 
 def _signal(motor: Motor) -> str:
-    """The file's drive signal as written ('fourier, N = 5'); '' where it has none. It is
+    """The file's drive signal as written ('fourier (N = 5)'); '' where it has none. It is
     that of `inertia simulate`: the datasheet's modes have their ideal signals."""
     signal = motor.drive.signal
     if signal is None:
         return ""
-    parts: list[str] = [signal.type]
+    parts: list[str] = []
     for key, label in SIGNAL_LABELS.items():
         value = getattr(signal, key)
         if value is not None:
             shown = _written(value) if isinstance(value, Measured) else exact_number(value)
             parts.append(f"{label} {shown}" if key == "pullback_time" else f"{label} = {shown}")
-    return ", ".join(parts)
+    return f"{signal.type} ({', '.join(parts)})" if parts else signal.type
 
 
 def _derived(evaluations: Sequence[Evaluation]) -> tuple[Derived, ...]:
