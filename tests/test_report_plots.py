@@ -220,12 +220,20 @@ def test_a_log_kappa_axis_where_kappas_span_decades(
     assert not any("$" in label for label in labels)  # text, never mathtext
     if log:
         assert "1" in [t.get_text() for t in figure.axes[-1].get_xticklabels()]
-    regions = [t for t in figure.axes[-1].texts if "κ" in t.get_text()]
-    assert [t.get_text() for t in regions] == ["stick-slip (κ ≤ 1)", "slip-slip (κ > 1)"]
-    if log:  # in axes units, clear of the edges
-        assert all(0.09 <= t.get_position()[0] <= 0.91 for t in regions)
-    else:  # in the middle of each region
-        assert [t.get_position()[0] for t in regions] == [0.5, (1 + kappas.max()) / 2]
+    # each region's label lies within the region (to 1 mm), or is left out where the
+    # region is narrower than the label
+    ax = figure.axes[-1]
+    left, right = ax.get_window_extent().x0, ax.get_window_extent().x1
+    border = ax.transData.transform((1.0, 0.0))[0]
+    mm = figure.dpi / 25.4
+    labels = {t.get_text(): t.get_window_extent() for t in ax.texts if "κ" in t.get_text()}
+    for text, (a, b) in zip(plots.REGION_LABELS, ((left, border), (border, right)), strict=True):
+        if text in labels:
+            assert a - mm <= labels[text].x0 < labels[text].x1 <= b + mm, text
+        else:
+            assert b - a < 1.2 * plots.REGION_LABEL_WIDTH * (right - left), text
+    expected = {"": 2, "16": 1, "50": 2, "1e9": 1, "1e-9": 1}[drive.rpartition(" ")[2].strip()]
+    assert len(labels) == expected
 
 
 @pytest.mark.parametrize("pullback_time", [0.0, 50e-6])
@@ -571,7 +579,7 @@ def far_apart():  # type: ignore[no-untyped-def]
 def test_rows_get_spans_of_their_own_where_periods_are_far_apart(far_apart) -> None:  # type: ignore[no-untyped-def]
     _, evaluation, (trajectories, titles, apart) = far_apart
     assert apart
-    assert titles[3] == "Figure 9 · continuous slip-slip, κ = 1e+09"
+    assert titles[3] == "Figure 9 · continuous slip-slip, κ = 1e9"
     for result, path in zip(evaluation.modes, trajectories, strict=True):
         assert path.time[-1] >= result.period * (1 - 1e-9)  # a whole period at least
     # within a family, one span: the shorter trajectory of each row sets it
@@ -614,7 +622,9 @@ def test_a_figure_with_rows_apart_drawn_again_is_as_new(far_apart, motion) -> No
 
 
 def test_units_of_extreme_values() -> None:
-    assert plots._acceleration_scale(999_999.0) == plots._Scale(1.0, "m/s²")
+    assert plots._acceleration_scale(9999.0) == plots._Scale(1.0, "m/s²")  # 4 digits
+    assert plots._acceleration_scale(1e4) == plots._Scale(1e3, "10³ m/s²")
+    assert plots._acceleration_scale(999_999.0) == plots._Scale(1e3, "10³ m/s²")
     assert plots._acceleration_scale(-2.5e11) == plots._Scale(1e9, "10⁹ m/s²")
     assert plots._acceleration_scale(1e6) == plots._Scale(1e6, "10⁶ m/s²")
     assert plots._scale(2e-6, plots.VELOCITY_UNITS).unit == "µm/s"

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import base64
 import io
-import itertools
 import math
 import re
 from collections.abc import Iterator, Sequence
@@ -54,6 +53,8 @@ FAMILY_COLOURS = {False: "#1565c0", True: "#d84315"}  # discrete, continuous
 STICK_REGION = "#eef2f7"
 DIRECTION_STYLE: dict[str, Any] = {"positive": "-", "negative": (0, (4, 2))}
 SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+REGION_LABELS = ("stick-slip (κ ≤ 1)", "slip-slip (κ > 1)")
+REGION_LABEL_WIDTH = 0.14  # of the plot width of figures 10-12; the labels take 0.135 and 0.146
 STYLE: dict[str, Any] = {
     "font.family": "sans-serif",
     "font.sans-serif": ["DejaVu Sans"],
@@ -489,10 +490,11 @@ VELOCITY_UNITS = (
 
 
 def _acceleration_scale(largest: float) -> _Scale:
-    """m/s² below a million (which matplotlib writes out in full), beyond in 10⁶ m/s²,
-    10⁹ m/s² ... so that ticks read 0-999 (where matplotlib would put a multiplier at
-    the top of the axis, away from the unit)."""
-    if abs(largest) < 1e6:
+    """m/s² below 10 000 (ticks of at most four digits), beyond in 10³ m/s², 10⁶ m/s²
+    ... so that ticks read 0-999: six-digit ticks push the axis label out of the figure,
+    and from 10⁶ matplotlib would put a multiplier at the top of the axis, away from the
+    unit."""
+    if abs(largest) < 1e4:
         return _Scale(1.0, "m/s²")
     exponent = 3 * math.floor(math.log10(abs(largest)) / 3)
     return _Scale(10.0**exponent, f"10{str(exponent).translate(SUPERSCRIPTS)} m/s²")
@@ -640,16 +642,20 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
             ax.set_ylim(bottom=0)
             _few_ticks(ax, None if log else 6, 5)
         if index == len(rows) - 1:  # where the curves leave the top free, whatever the motor
-            labels = ("stick-slip (κ ≤ 1)", "slip-slip (κ > 1)")
-            if log:  # in the middle of each region, but never past the plot's edges
-                decades = math.log10(largest_kappa / least_kappa)
-                ends = (0.0, math.log10(1.0 / least_kappa) / decades, 1.0)
-                middles = [min(max((a + b) / 2, 0.09), 0.91) for a, b in itertools.pairwise(ends)]
+            # each in the middle of its region, where the region is wide enough for it
+            # (the shading and the caption tell the regions apart all the same)
+            if log:
+                border = math.log10(1.0 / least_kappa) / math.log10(largest_kappa / least_kappa)
                 place = ax.transAxes
+                regions = ((0.0, border), (border, 1.0))
             else:
-                middles, place = [0.5, (1.0 + largest_kappa) / 2], ax.get_xaxis_transform()
-            for x, text in zip(middles, labels, strict=True):
-                ax.text(x, 0.9, text, transform=place, ha="center", va="top", color="#52606d")
+                border, place = 1.0 / largest_kappa, ax.get_xaxis_transform()
+                regions = ((0.0, 1.0), (1.0, largest_kappa))
+            widths = (border, 1.0 - border)  # in parts of the plot's width
+            for (a, b), width, text in zip(regions, widths, REGION_LABELS, strict=True):
+                if width >= REGION_LABEL_WIDTH:
+                    ax.text((a + b) / 2, 0.9, text, transform=place, ha="center", va="top",
+                            color="#52606d")  # fmt: skip
     plots[0].set_xlim(left, largest_kappa)
     if log:
         plots[0].xaxis.set_major_locator(FixedLocator(_decades(left, largest_kappa)))
@@ -721,7 +727,7 @@ def _kappa_legend(both: bool) -> list[Line2D]:
 
 # --- figures 6-9 ----------------------------------------------------------------------
 
-MOTION_SIZE = (178.0, 190.0)  # mm
+MOTION_SIZE = (181.0, 190.0)  # mm: 4 mm right of the plots, for half the last time label
 ROW_GAP = 9.0  # mm between the rows where each has a time axis of its own
 MOTION_APART_SIZE = (MOTION_SIZE[0], MOTION_SIZE[1] + ROW_GAP)
 
