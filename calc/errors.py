@@ -7,8 +7,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 _LINE_BREAKING = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
-ABRIDGE_AT = 80
-"""Quoted values longer than this are shortened in messages (see :func:`abridged`)."""
+ABRIDGE_AT = 240
+"""Quoted values longer than this are shortened in messages (see :func:`abridged`):
+longer than any path a message names whole, far shorter than a value pasted by mistake."""
 
 
 def one_line(text: str) -> str:

@@ -37,22 +37,22 @@ def test_long_quoted_values_are_abridged() -> None:
     assert abridged(kept) == kept
     long = "y" * 30 + "z" * (ABRIDGE_AT - 29)  # one character more
     shown = abridged(f"--kappa: '{long}': START and STOP must be finite")
-    start, end = "y" * 30 + "z" * 11, "z" * 10  # 41 and 10 characters of the 81
-    assert shown == f"--kappa: '{start}…{end}' (81 characters): START and STOP must be finite"
+    start, end = "y" * 30 + "z" * 11, "z" * 10  # the first 41 characters and the last 10
+    count = ABRIDGE_AT + 1
+    assert shown == f"--kappa: '{start}…{end}' ({count} characters): START and STOP must be finite"
     assert str(Problem(f"'{'1' * 5000}' is not a format", field="--format")).endswith(
         "' (5000 characters) is not a format"
     )
     assert abridged("'a' and 'b'") == "'a' and 'b'"  # quotes that pair up short stay
     # the prose between two quoted values is not a value, nor is what follows an apostrophe
     prose = "'a' is not allowed: it must be a length of at least 1 mm and at most 1 m, not 'b'"
-    assert abridged(prose.replace("at most", "at most " + "really " * 5)) == prose.replace(
-        "at most", "at most " + "really " * 5
-    )
-    apostrophe = "rod_mass: 'the rod's mass " + "is not yet known " * 6 + "' is not a mass"
+    prose = prose.replace("at most", "at most " + "really " * 40)  # longer than ABRIDGE_AT
+    assert abridged(prose) == prose
+    apostrophe = "rod_mass: 'the rod's mass " + "is not yet known " * 20 + "' is not a mass"
     assert abridged(apostrophe) == apostrophe  # left whole rather than cut wrongly
 
 
 def test_describe_shortens_a_long_value() -> None:
-    value = "the rod's mass " + "is not yet known, " * 10
+    value = "the rod's mass " + "is not yet known, " * (ABRIDGE_AT // 10)
     assert describe(value) == f"'{value[:41]}…{value[-10:]}' ({len(value)} characters)"
     assert describe("25 um") == "'25 um'"
