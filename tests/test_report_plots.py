@@ -208,6 +208,11 @@ def test_a_log_kappa_axis_where_kappas_span_decades(
     plots.draw_kappa(figure, [sweep(motor, kappas)], [evaluation])
     assert [ax.get_xscale() for ax in figure.axes] == ["log" if log else "linear"] * 3
     assert [ax.get_yscale() == "log" for ax in figure.axes] == list(log_values)
+    units = [ax.get_ylabel() for ax in figure.axes[:2]]
+    if log_values[0]:  # a log value axis is in SI units, whatever the largest value
+        assert units[0] == "velocity [m/s]"
+    if log_values[1]:
+        assert units[1] == "start-up time [s]"
     (region,) = figure.axes[0].patches  # the stick-slip region, from the left edge to 1
     corners = region.get_path().transformed(region.get_patch_transform()).vertices
     left, right = float(corners[:, 0].min()), float(corners[:, 0].max())

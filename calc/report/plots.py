@@ -586,8 +586,21 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
     least_kappa, largest_kappa = _kappa_span(sweeps)
     log = log_kappa(least_kappa, largest_kappa)
     left = least_kappa if log else 0.0
-    v_unit = _scale(max(float(c.indicators.velocity.max()) for c in curves), VELOCITY_UNITS)
-    t_unit = _time_scale(max(float(c.indicators.startup_time.max()) for c in curves))
+    # on a log kappa axis, values that span decades get a log axis too, in SI units
+    spread = {
+        field: log and _spans_decades([getattr(c.indicators, field) for c in curves])
+        for field in ("velocity", "startup_time", "smoothness")
+    }
+    v_unit = (
+        _Scale(1.0, "m/s")
+        if spread["velocity"]
+        else _scale(max(float(c.indicators.velocity.max()) for c in curves), VELOCITY_UNITS)
+    )
+    t_unit = (
+        _Scale(1.0, "s")
+        if spread["startup_time"]
+        else _time_scale(max(float(c.indicators.startup_time.max()) for c in curves))
+    )
     q = exact_number(sweeps[0].q)
     rows = (
         (
@@ -634,10 +647,8 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
                 )
         ax.set_ylabel(label)
         _title(ax, title)
-        if log:  # and the values too where they span decades
-            values = np.concatenate([getattr(c.indicators, field) for c in curves])
-            low, high = float(values.min()), float(values.max())
-            _value_scale(ax, low > 0 and high > LOG_KAPPA_RATIO * low)
+        if log:
+            _value_scale(ax, spread[field])
         if ax.get_yscale() == "linear":
             ax.set_ylim(bottom=0)
             _few_ticks(ax, None if log else 6, 5)
@@ -670,6 +681,13 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
         columnspacing=1.6,
         borderaxespad=0,
     )
+
+
+def _spans_decades(series: Sequence[FloatArray]) -> bool:
+    """True where the values are all positive and span more than LOG_KAPPA_RATIO."""
+    values = np.concatenate(series)
+    low, high = float(values.min()), float(values.max())
+    return low > 0 and high > LOG_KAPPA_RATIO * low
 
 
 def _value_scale(axes: Axes, log: bool) -> None:
