@@ -781,10 +781,10 @@ def ideal_rod_acceleration(
         roots = [(-ad_minus / small) ** 2, small * small]
         # Near the double root (a_0^+ close to the shortest period's a_R, as where
         # mu_0 = mu_d) a rounding of T moves the roots by about eps/sqrt(discriminant),
-        # relative: from kappa = 1, a_R can come back that far above a_0^+.
+        # relative: from kappa = 1, a_R can come back that far above a_0^+. The slack is
+        # at most 8 sqrt(eps), 1.2e-7, so that a period at the double root has no a_R
+        # unless a_0^+ is that close to it.
         relative = discriminant / (beta * beta)
-        # (at most 8 sqrt(eps), 1.2e-7: a period at or just below the double root has no
-        # a_R up to a_0^+ unless a_0^+ is that close to it)
         slack = EDGE + 8.0 * EPSILON / math.sqrt(max(relative, EPSILON))
         admissible = [min(a, a0_plus) for a in roots if a <= a0_plus * (1.0 + slack)]
         return admissible[0] if admissible else math.nan

@@ -499,12 +499,8 @@ def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], lis
 
     common = span_of(results)
     apart = common < max(r.period for r in results)
-    spans = {
-        r.mode: span_of([o for o in results if o.mode.slip_slip == r.mode.slip_slip])
-        if apart
-        else common
-        for r in results
-    }
+    family = {r.mode: [o for o in results if o.mode.slip_slip == r.mode.slip_slip] for r in results}
+    spans = {mode: span_of(modes) if apart else common for mode, modes in family.items()}
     acc = evaluation.accelerations
     trajectories = [
         ideal_trajectory(
