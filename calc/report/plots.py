@@ -497,7 +497,12 @@ def _acceleration_scale(largest: float) -> _Scale:
     if abs(largest) < 1e4:
         return _Scale(1.0, "m/s²")
     exponent = 3 * math.floor(math.log10(abs(largest)) / 3)
-    return _Scale(10.0**exponent, f"10{str(exponent).translate(SUPERSCRIPTS)} m/s²")
+    return _Scale(10.0**exponent, f"{_power_of_ten(exponent)} m/s²")
+
+
+def _power_of_ten(exponent: int) -> str:
+    """10 to ``exponent`` as text, the exponent raised: 10⁶, 10⁻⁹."""
+    return "10" + str(exponent).translate(SUPERSCRIPTS)
 
 
 def _time_scale(span: float) -> _Scale:
@@ -542,7 +547,7 @@ def _decade(value: float, position: Any = None) -> str:
     exponent = round(math.log10(value))
     if -2 <= exponent <= 3:
         return f"{10.0**exponent:g}"
-    return "10" + str(exponent).translate(SUPERSCRIPTS)
+    return _power_of_ten(exponent)
 
 
 def kappa_plot(sweeps: Sequence[Sweep], evaluations: Sequence[Evaluation], alt: str) -> Plot:
