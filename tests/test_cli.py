@@ -71,6 +71,8 @@ def test_modes_table_shows_kappa_on_its_side_of_one() -> None:
 
 SWEEP_HUGE = ["sweep", MOTOR, "--kappa", "0.1:" + "1" * 5000 + ":10"]
 MODES_HUGE = ["modes", MOTOR, "--format", "t" * 5000]
+# an apostrophe inside: a value the message pattern of abridged() would leave whole
+SWEEP_APOSTROPHE = ["sweep", MOTOR, "--kappa", "the rod's " + "1" * 5000]
 
 
 @pytest.mark.parametrize(
@@ -81,6 +83,8 @@ MODES_HUGE = ["modes", MOTOR, "--format", "t" * 5000]
         (MODES_HUGE, "inertia modes: Invalid value for '--format': 'ttt",
          "' (5000 characters) is not one of 'table', 'json', 'csv', 'markdown' "
          "(see 'inertia modes --help')"),
+        (SWEEP_APOSTROPHE, "inertia sweep: --kappa: 'the rod's 111",
+         "' (5010 characters) is not START:STOP:N; write e.g. 0.1:4:200"),
     ],
 )  # fmt: skip
 def test_a_huge_value_is_abridged_in_its_message(args: list[str], start: str, end: str) -> None:

@@ -9,7 +9,7 @@ from pathlib import Path
 import typer
 
 from calc.cli.app import app, print_json
-from calc.errors import InputError
+from calc.errors import InputError, describe
 
 
 class DirectionChoice(StrEnum):
@@ -140,21 +140,22 @@ MAX_SWEEP_KAPPAS = 100_000
 def parse_kappa_range(text: str) -> tuple[float, float, int]:
     """'0.1:4:200' -> (0.1, 4.0, 200)."""
     parts = text.split(":")
+    given = describe(text)
     try:
         if len(parts) != 3:
             raise ValueError
         start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
     except ValueError:
         raise InputError.single(
-            f"'{text}' is not START:STOP:N; write e.g. 0.1:4:200", field="--kappa"
+            f"{given} is not START:STOP:N; write e.g. 0.1:4:200", field="--kappa"
         ) from None
     if not (math.isfinite(start) and math.isfinite(stop)) or count < 1:
         raise InputError.single(
-            f"'{text}': START and STOP must be finite and N >= 1", field="--kappa"
+            f"{given}: START and STOP must be finite and N >= 1", field="--kappa"
         )
     if count > MAX_SWEEP_KAPPAS:
         raise InputError.single(
-            f"'{text}': N is at most {MAX_SWEEP_KAPPAS} (about 250 MB and 5 s as CSV); "
+            f"{given}: N is at most {MAX_SWEEP_KAPPAS} (about 250 MB and 5 s as CSV); "
             "sweep a narrower range, or call calc.sweep from Python",
             field="--kappa",
         )
@@ -162,18 +163,18 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
 
     if max(start, stop) > MAX_KAPPA:
         raise InputError.single(
-            f"'{text}': kappa must be at most {short_number(MAX_KAPPA)} (far beyond, p_q is no "
+            f"{given}: kappa must be at most {short_number(MAX_KAPPA)} (far beyond, p_q is no "
             "longer exact in double precision)",
             field="--kappa",
         )
     if min(start, stop) <= 0:
         raise InputError.single(
-            f"'{text}': kappa must be positive (stick-slip 0 < kappa <= 1, slip-slip kappa > 1)",
+            f"{given}: kappa must be positive (stick-slip 0 < kappa <= 1, slip-slip kappa > 1)",
             field="--kappa",
         )
     if min(start, stop) <= MIN_KAPPA:
         raise InputError.single(
-            f"'{text}': kappa must be more than {short_number(MIN_KAPPA)} (far below, the period "
+            f"{given}: kappa must be more than {short_number(MIN_KAPPA)} (far below, the period "
             "and the start-up time overflow)",
             field="--kappa",
         )

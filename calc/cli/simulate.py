@@ -21,7 +21,7 @@ from calc.cli.query import (
     MotorArgument,
     Q,
 )
-from calc.errors import InputError
+from calc.errors import InputError, describe
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
 MAX_SAMPLES = 10_000  # per period of --format csv
@@ -100,7 +100,7 @@ def quantity_option(
     except ValueError as exc:
         raise InputError.single(str(exc), field=option) from None
     if positive and not value > 0.0:
-        raise InputError.single(f"'{text}' is out of range: must be positive", field=option)
+        raise InputError.single(f"{describe(text)} is out of range: must be positive", field=option)
     return value
 
 
@@ -130,14 +130,16 @@ def _check_plot(plot: Path | None, motor: Path) -> None:
         return
     if os.path.exists(plot) and os.path.exists(motor) and os.path.samefile(plot, motor):
         raise InputError.single(
-            f"'{plot}' is the motor file; give the plot another name", field="--plot"
+            f"{describe(plot)} is the motor file; give the plot another name", field="--plot"
         )
     if plot.suffix.lower() not in PLOT_FORMATS:
         raise InputError.single(
-            f"'{plot}': the file name must end in .svg, .png or .pdf", field="--plot"
+            f"{describe(plot)}: the file name must end in .svg, .png or .pdf", field="--plot"
         )
     if not plot.parent.is_dir():
-        raise InputError.single(f"cannot write '{plot}': no folder '{plot.parent}'", field="--plot")
+        raise InputError.single(
+            f"cannot write {describe(plot)}: no folder {describe(plot.parent)}", field="--plot"
+        )
 
 
 def _save(figure: Any, plot: Path) -> None:

@@ -18,7 +18,7 @@ from calc.cli.query import (
     SlipKappa,
     StickKappa,
 )
-from calc.errors import InputError
+from calc.errors import InputError, describe
 
 
 class VaryChoice(StrEnum):
@@ -90,7 +90,9 @@ def _quantity(text: str | None, kind: str, option: str) -> float | None:
     except ValueError as exc:
         raise InputError.single(str(exc), field=option) from None
     if not value > 0:
-        raise InputError.single(f"'{text}' is out of range: it must be positive", field=option)
+        raise InputError.single(
+            f"{describe(text)} is out of range: it must be positive", field=option
+        )
     return value
 
 
