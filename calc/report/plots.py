@@ -1003,13 +1003,13 @@ def draw_motion_blocks(
         zip(blocks, trajectories, titles, strict=True)
     ):
         scales = row_scales[index // 2 if rows_apart else 0]
-        labels = (
-            f"displacement [{scales.length.unit}]",
-            f"velocity [{scales.velocity.unit}]",
-            f"acceleration [{scales.acceleration.unit}]",
-        )
         lowest = rows_apart or index + 2 >= len(trajectories)
         if index % 2 == 0:
+            labels = (
+                f"displacement [{scales.length.unit}]",
+                f"velocity [{scales.velocity.unit}]",
+                f"acceleration [{scales.acceleration.unit}]",
+            )
             for ax, label in zip(axes, labels, strict=True):
                 ax.set_ylabel(label, fontsize=6.5)
         draw_motion(axes, trajectory, scales)
