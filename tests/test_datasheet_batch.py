@@ -634,6 +634,12 @@ def test_a_file_name_that_is_not_utf8(inertia_command: str, tmp_path: Path) -> N
         (["datasheet", str(PAPER_MOTOR), "--output="], "inertia datasheet: --output: is empty"),
         (["datasheet", "", "--force"], "inertia datasheet: MOTOR.yaml|DIR ...: is empty"),
         (["check", ""], "inertia check: PATHS: is empty"),
+        # after '--' every word is an argument: 'inertia check -- "$FILES"' with FILES unset
+        (["check", "--", ""], "inertia check: PATHS: is empty"),
+        (
+            ["datasheet", "-o", "out", "--", str(PAPER_MOTOR), ""],
+            "inertia datasheet: MOTOR.yaml|DIR ...: is empty",
+        ),
         (["new", "Lab stage", "-o", ""], "inertia new: -o: is empty"),
         (["new", "Lab stage", "--schema", ""], "inertia new: --schema: is empty"),
     ],

@@ -158,6 +158,9 @@ def _one_line_message(text: str) -> str:
     return abridged(message)
 
 
+EMPTY_VALUE = "is empty; give a value (an empty text is no file, folder or number)"
+
+
 class Group(TyperGroup):
     """The top-level group: one line per error, exit 2, never a traceback for users."""
 
@@ -173,21 +176,21 @@ class Group(TyperGroup):
             if p.param_type_name == "option" and not getattr(p, "is_flag", False)
             for name in p.opts
         }
+        positional = next(  # its one argument, as its help names it: 'MOTOR.yaml|DIR ...'
+            (p.metavar or (p.name or "").upper() for p in command.params
+             if p.param_type_name == "argument"), "argument",
+        )  # fmt: skip
         previous = ""
-        for word in args[1:]:
-            if word == "--":
+        words = iter(args[1:])
+        for word in words:
+            if word == "--":  # only arguments follow, whatever they look like
+                if "" in words:
+                    raise InputError.single(EMPTY_VALUE, field=positional)
                 return
             option, equals, value = word.partition("=")
             if word == "" or (equals and not value and option in valued):
-                positional = next(  # its one argument, as its help names it: 'MOTOR.yaml|DIR ...'
-                    (p.metavar or (p.name or "").upper() for p in command.params
-                     if p.param_type_name == "argument"), "argument",
-                )  # fmt: skip
                 name = option if equals else previous if previous in valued else positional
-                raise InputError.single(
-                    "is empty; give a value (an empty text is no file, folder or number)",
-                    field=name,
-                )
+                raise InputError.single(EMPTY_VALUE, field=name)
             previous = word
 
     def make_context(self, *args: Any, **kwargs: Any) -> Any:
