@@ -1,14 +1,28 @@
-"""Writing files whole: through a temporary file and an atomic rename."""
+"""Writing files whole: through a temporary file and an atomic rename; and telling the
+files inertia-calc made from those it did not, which it replaces only when asked."""
 
 from __future__ import annotations
 
 import functools
 import os
+import re
 import stat
 import tempfile
 from collections.abc import Sequence
 from contextlib import suppress
 from pathlib import Path
+from typing import Any
+
+CREATOR = "inertia-calc"
+"""How the files of inertia-calc name their maker: an HTML page in its generator meta
+tag, a PDF in its Creator, an SVG figure in its dc:creator, a PNG in its Software text;
+followed by a space and the version."""
+# where each kind of file says so, near its start
+_MAKER = {
+    ".html": re.compile(rb'<meta name="generator" content="inertia-calc '),
+    ".svg": re.compile(rb"<dc:creator>\s*<cc:Agent>\s*<dc:title>inertia-calc "),
+    ".png": re.compile(rb"tEXtSoftware\x00inertia-calc "),
+}
 
 
 @functools.cache
@@ -71,3 +85,41 @@ def _staged(target: Path, data: bytes) -> str:
             os.unlink(temporary)
         raise
     return temporary
+
+
+def made_here(path: str | Path) -> bool:
+    """Whether the regular file at ``path`` (not a link) was made by inertia-calc, as it
+    says (see :data:`CREATOR`): what inertia-calc may replace without being told to."""
+    path = os.fspath(path)
+    if os.path.islink(path) or not os.path.isfile(path):
+        return False
+    suffix = os.path.splitext(path)[1].lower()
+    try:
+        if suffix == ".pdf":
+            metadata = _pdf_metadata(path)
+            creator = metadata.get("/Creator") if metadata else None
+            return isinstance(creator, str) and creator.startswith(f"{CREATOR} ")
+        marker = _MAKER.get(suffix)
+        with open(path, "rb") as stream:
+            return marker is not None and marker.search(stream.read(4096)) is not None
+    except Exception:  # unreadable, or not a PDF pypdf can read: not ours to replace
+        return False
+
+
+def _pdf_metadata(path: str) -> Any:
+    """The document information of a PDF, read by pypdf without a word on stderr (it
+    logs what it finds wrong with a file that is not a good PDF)."""
+    import logging
+    import warnings
+
+    from pypdf import PdfReader
+
+    pypdf_log = logging.getLogger("pypdf")
+    level = pypdf_log.level
+    pypdf_log.setLevel(logging.CRITICAL)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return PdfReader(path).metadata
+    finally:
+        pypdf_log.setLevel(level)

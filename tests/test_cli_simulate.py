@@ -15,6 +15,7 @@ from typer.testing import CliRunner
 
 from calc.cli import app
 from calc.evaluation import evaluate
+from calc.files import made_here
 from calc.motorfile import load_motor
 
 MOTOR = str(PAPER_MOTOR)
@@ -476,20 +477,76 @@ def test_the_command_line_knows_the_simulators_period_limit() -> None:
 
 
 def test_a_plot_is_written_through_a_link_and_keeps_its_mode(tmp_path: Path) -> None:
-    """--plot replaces its file whole: through a symbolic link to it, with the file's
-    permissions, and only once the drawing is done."""
+    """--plot replaces a figure it drew whole: through a symbolic link to it, with the
+    file's permissions, and only once the drawing is done."""
     target = tmp_path / "kept" / "motion.svg"
     target.parent.mkdir()
-    target.write_text("old")
+    drawn = invoke("simulate", MOTOR, "--mode", "discrete-slip-slip", "--plot", str(target))
+    assert drawn.exit_code == 0, drawn.output
+    first = target.read_bytes()
     target.chmod(0o640)
     link = tmp_path / "motion.svg"
     link.symlink_to(target)
-    result = invoke("simulate", MOTOR, "--mode", "discrete-slip-slip", "--plot", str(link))
+    result = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", "--plot", str(link))
     assert result.exit_code == 0, result.output
     assert link.is_symlink()
-    assert target.read_bytes().startswith(b"<?xml")
+    assert target.read_bytes() not in (first, b"")  # the new figure
     assert oct(target.stat().st_mode & 0o777) == oct(0o640)
     assert sorted(p.name for p in target.parent.iterdir()) == ["motion.svg"]
+
+
+@pytest.mark.parametrize("suffix", [".svg", ".png", ".pdf"])
+def test_a_plot_it_drew_is_replaced_without_being_asked(tmp_path: Path, suffix: str) -> None:
+    plot = tmp_path / f"motion{suffix}"
+    for mode in ("discrete-slip-slip", "continuous-slip-slip"):
+        result = invoke("simulate", MOTOR, "--mode", mode, "--plot", str(plot))
+        assert result.exit_code == 0, result.output
+        assert made_here(plot)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [plot.name]
+
+
+@pytest.mark.parametrize("kind", ["file", "link", "dangling link"])
+def test_a_plot_keeps_what_it_did_not_draw_unless_forced(tmp_path: Path, kind: str) -> None:
+    """A file of the user's (a figure drawn otherwise, notes), or a link to one, or a
+    link to nothing, is kept; --force replaces the link itself, never what it points to."""
+    notes = tmp_path / "notes.svg"
+    plot = tmp_path / "plot.svg"
+    if kind == "file":
+        plot.write_text("my figure")
+    else:
+        if kind == "link":
+            notes.write_text("precious notes")
+        plot.symlink_to(notes)
+    before = sorted(p.name for p in tmp_path.iterdir())
+    args = ("simulate", MOTOR, "--mode", "discrete-slip-slip", "--plot", str(plot))
+    refused = invoke(*args)
+    assert refused.exit_code == 2
+    assert refused.stdout == ""
+    assert refused.stderr == (
+        f"inertia simulate: --plot: '{plot}' exists and was not drawn by inertia-calc; not "
+        "replaced (move it away, give the plot another name, or give --force to replace it)\n"
+    )
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+    if kind == "file":
+        assert plot.read_text() == "my figure"
+    forced = invoke(*args, "--force")
+    assert forced.exit_code == 0, forced.output
+    assert not plot.is_symlink()
+    assert made_here(plot)
+    if kind == "link":
+        assert notes.read_text() == "precious notes"
+    else:
+        assert not notes.exists()
+
+
+def test_study_keeps_a_plot_it_did_not_draw(tmp_path: Path) -> None:
+    plot = tmp_path / "study.png"
+    plot.write_bytes(b"my picture")
+    args = ("study", MOTOR, "--max-frequency", "5kHz", "--max-harmonics", "1", "--plot", str(plot))
+    assert invoke(*args).exit_code == 2
+    assert plot.read_bytes() == b"my picture"
+    assert invoke(*args, "--force").exit_code == 0
+    assert made_here(plot)
 
 
 def test_the_plot_does_not_replace_the_motor_file(tmp_path: Path) -> None:

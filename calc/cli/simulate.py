@@ -12,6 +12,7 @@ from typing import Any
 
 import typer
 
+from calc import __version__
 from calc.cli.app import app, print_json
 from calc.cli.query import (
     CriterionChoice,
@@ -22,6 +23,7 @@ from calc.cli.query import (
     Q,
 )
 from calc.errors import InputError, describe
+from calc.files import CREATOR
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
 MAX_SAMPLES = 10_000  # per period of --format csv
@@ -53,7 +55,14 @@ PlotOption = typer.Option(
     None,
     "--plot",
     metavar="FILE.svg|png|pdf",
-    help="Also draw the result into this file (replaced whole if it exists).",
+    help="Also draw the result into this file; a file of that name is replaced only if "
+    "inertia-calc drew it, or with --force.",
+)
+PlotForce = typer.Option(
+    False,
+    "--force",
+    help="Replace the --plot file even if inertia-calc did not draw it (a link is "
+    "replaced, not the file it points to).",
 )
 FormatOption = typer.Option(SimulateFormat.table, "--format", help="Output format.")
 ModeOption = typer.Option(
@@ -125,7 +134,8 @@ def _check_rows(samples: int, periods: int | None) -> None:
         )
 
 
-def _check_plot(plot: Path | None, motor: Path) -> None:
+def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
+    """InputError where ``--plot`` names a file that cannot or must not be replaced."""
     if plot is None:
         return
     if os.path.exists(plot) and os.path.exists(motor) and os.path.samefile(plot, motor):
@@ -140,19 +150,51 @@ def _check_plot(plot: Path | None, motor: Path) -> None:
         raise InputError.single(
             f"cannot write {describe(plot)}: no folder {describe(plot.parent)}", field="--plot"
         )
+    if os.path.isdir(plot):
+        raise InputError.single(
+            f"cannot write {describe(plot)}: it is a folder; give the plot another name",
+            field="--plot",
+        )
+    if not force and os.path.lexists(plot) and not _drawn_here(plot):
+        raise InputError.single(
+            f"{describe(plot)} exists and was not drawn by inertia-calc; not replaced (move "
+            "it away, give the plot another name, or give --force to replace it)",
+            field="--plot",
+        )
+
+
+def _drawn_here(plot: Path) -> bool:
+    """Whether ``plot`` is a figure inertia-calc drew, or a link to one."""
+    from calc.files import made_here
+
+    return made_here(os.path.realpath(plot))
+
+
+# what the figures say of their maker, which the next run reads (calc.files.made_here);
+# no date, so that the same result draws the same file
+PLOT_METADATA: dict[str, dict[str, str | None]] = {
+    "svg": {"Creator": f"{CREATOR} {__version__}", "Date": None},
+    "pdf": {"Creator": f"{CREATOR} {__version__}", "CreationDate": None},
+    "png": {"Software": f"{CREATOR} {__version__}"},
+}
 
 
 def _save(figure: Any, plot: Path) -> None:
     """Draw into memory, then write the file atomically: it is replaced whole or not at
-    all."""
+    all. A link to a figure inertia-calc drew is followed, one to anything else (which
+    only --force lets through) is replaced itself."""
     from calc.files import write_atomic
 
+    kind = plot.suffix.lower().lstrip(".")
     buffer = io.BytesIO()
-    figure.savefig(buffer, format=plot.suffix.lower().lstrip("."))
+    figure.savefig(buffer, format=kind, metadata=PLOT_METADATA[kind])
+    target = os.path.realpath(plot) if _drawn_here(plot) else plot
     try:
-        write_atomic(os.path.realpath(plot), buffer.getvalue())  # through a link to its file
+        write_atomic(target, buffer.getvalue())
     except OSError as exc:
-        raise InputError.single(f"cannot write '{plot}': {exc.strerror}", field="--plot") from None
+        raise InputError.single(
+            f"cannot write {describe(plot)}: {exc.strerror}", field="--plot"
+        ) from None
 
 
 @app.command(epilog=SIMULATE_EPILOG)
@@ -188,6 +230,7 @@ def simulate(
     startup_criterion: CriterionChoice = CriterionOption,
     output_format: SimulateFormat = FormatOption,
     plot: Path | None = PlotOption,
+    force: bool = PlotForce,
 ) -> None:
     """Simulate the motor driven by a mode's signal, ideal or real, exactly."""
     from calc.evaluation import check_kappa, check_q
@@ -209,7 +252,7 @@ def simulate(
                  most=(MAX_SAMPLES, f"at most {MAX_SAMPLES} samples per period"))  # fmt: skip
     if output_format is SimulateFormat.csv:
         _check_rows(samples, periods)
-    _check_plot(plot, motor)
+    _check_plot(plot, motor, force)
     values = {
         "harmonics": harmonics,
         "pullback_time": quantity_option(pullback_time, "time", "--pullback-time"),
@@ -273,6 +316,7 @@ def study(
     startup_criterion: CriterionChoice = CriterionOption,
     output_format: SimulateFormat = FormatOption,
     plot: Path | None = PlotOption,
+    force: bool = PlotForce,
 ) -> None:
     """Compare band-limited drive signals for a drive-frequency limit (Part II's question)."""
     from calc.evaluation import check_q
@@ -284,7 +328,7 @@ def study(
     check_q(q, "--q")
     most = (MAX_HARMONICS, f"at most {MAX_HARMONICS} harmonics")
     _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic", most=most)
-    _check_plot(plot, motor)
+    _check_plot(plot, motor, force)
     limit = quantity_option(max_frequency, "frequency", "--max-frequency")
     loaded = load_motor(motor)
     if limit is None:

@@ -40,7 +40,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from calc.errors import InputError, Problem
-from calc.files import write_all_atomic, write_atomic
+from calc.files import made_here, write_all_atomic, write_atomic
 
 if TYPE_CHECKING:
     from calc.report.context import IndexEntry
@@ -416,44 +416,6 @@ def _create(path: Path) -> None:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise InputError.single(f"cannot create '{path}': {exc.strerror}", field="-o") from None
-
-
-GENERATOR = b'<meta name="generator" content="inertia-calc '
-
-
-def made_here(path: str) -> bool:
-    """Whether the regular file at ``path`` is a datasheet or index of inertia-calc: an
-    HTML page with its generator meta tag near the top, or a PDF whose Creator it is."""
-    if os.path.islink(path) or not os.path.isfile(path):
-        return False
-    try:
-        if path.endswith(".html"):
-            with open(path, "rb") as stream:
-                return GENERATOR in stream.read(4096)
-        metadata = _pdf_metadata(path)
-    except Exception:  # unreadable, or not a PDF pypdf can read: not ours to replace
-        return False
-    creator = metadata.get("/Creator") if metadata else None
-    return isinstance(creator, str) and creator.startswith("inertia-calc ")
-
-
-def _pdf_metadata(path: str) -> Any:
-    """The document information of a PDF, read by pypdf without a word on stderr (it
-    logs what it finds wrong with a file that is not a good PDF)."""
-    import logging
-    import warnings
-
-    from pypdf import PdfReader
-
-    pypdf_log = logging.getLogger("pypdf")
-    level = pypdf_log.level
-    pypdf_log.setLevel(logging.CRITICAL)
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            return PdfReader(path).metadata
-    finally:
-        pypdf_log.setLevel(level)
 
 
 def _in_the_way(paths: Iterable[str], force: bool, owner: str | None = None) -> list[Problem]:
