@@ -351,7 +351,7 @@ def test_bad_option_is_one_line_on_stderr() -> None:
     result = runner.invoke(app, ["check", "--format", "xml"])
     assert result.exit_code == 2
     assert result.stdout == ""
-    assert "inertia check: Invalid value for '--format'" in result.stderr
+    assert "inertia check: --format: " in result.stderr
     assert len(result.stderr.splitlines()) == 1
 
 

@@ -80,7 +80,7 @@ SWEEP_APOSTROPHE = ["sweep", MOTOR, "--kappa", "the rod's " + "1" * 5000]
     [
         (SWEEP_HUGE, "inertia sweep: --kappa: '0.1:111",
          "' (5007 characters): START and STOP must be finite and N >= 1"),
-        (MODES_HUGE, "inertia modes: Invalid value for '--format': 'ttt",
+        (MODES_HUGE, "inertia modes: --format: 'ttt",
          "' (5000 characters) is not one of 'table', 'json', 'csv', 'markdown' "
          "(see 'inertia modes --help')"),
         (SWEEP_APOSTROPHE, "inertia sweep: --kappa: 'the rod's 111",
@@ -185,10 +185,10 @@ def test_sweep_csv_and_json() -> None:
             ["modes", MOTOR, "--stick-kappa", "1.0000000001"],
             "inertia modes: --stick-kappa: 1.0000000001 is out of range; stick-slip",
         ),
-        (["modes", MOTOR, "--direction", "up"], "inertia modes: Invalid value for '--direction'"),
-        (["modes", MOTOR, "--format", "xml"], "inertia modes: Invalid value for '--format'"),
+        (["modes", MOTOR, "--direction", "up"], "inertia modes: --direction: 'up' is not one of"),
+        (["modes", MOTOR, "--format", "xml"], "inertia modes: --format: 'xml' is not one of"),
         (["modes", "missing.yaml"], "missing.yaml: no such file; check the path"),
-        (["modes"], "inertia modes: Missing argument 'MOTOR.yaml'"),
+        (["modes"], "inertia modes: MOTOR.yaml: is required"),
         (["sweep", MOTOR, "--kappa", "1:2"], "inertia sweep: --kappa: '1:2' is not START:STOP:N"),
         (
             ["sweep", MOTOR, "--kappa", "0:2:5"],
@@ -199,15 +199,14 @@ def test_sweep_csv_and_json() -> None:
             "inertia sweep: --kappa: '0.1:2:100000000000': N is at most 100000",
         ),
         (["mdoes", MOTOR], "No such command 'mdoes'. Did you mean 'modes'?"),
-        (["modes", MOTOR, "--q", "abc"], "inertia modes: Invalid value for '--q': expected a "
-         "number"),
-        (["modes", MOTOR, "--q"], "inertia modes: Option '--q' requires an argument (see 'inertia "
-         "modes --help')"),
-        (["simulate", MOTOR], "inertia simulate: Missing option '--mode'. Choose from: "
+        (["modes", MOTOR, "--q", "abc"], "inertia modes: --q: expected a number"),
+        (["modes", MOTOR, "--q"], "inertia modes: --q: needs a value (see 'inertia modes --help')"),
+        (["simulate", MOTOR], "inertia simulate: --mode: is required; one of "
          "discrete-stick-slip, continuous-stick-slip, discrete-slip-slip, continuous-slip-slip"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "x"],
-         "inertia simulate: Invalid value for '--periods': expected a whole number"),
-        (["--versio", "modes", MOTOR], "inertia: No such option: --versio"),  # the root's
+         "inertia simulate: --periods: expected a whole number"),
+        (["--versio", "modes", MOTOR],  # the root's
+         "inertia: --versio: no such option; did you mean --version?"),
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(args: list[str], message: str) -> None:

@@ -189,7 +189,7 @@ def test_table_output() -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--mode", "stepping"], "inertia simulate: Invalid value for '--mode'"),
+        (["--mode", "stepping"], "inertia simulate: --mode: 'stepping' is not one of"),
         (
             ["--mode", "discrete-slip-slip", "--kappa", "0.5"],
             "inertia simulate: --kappa: "

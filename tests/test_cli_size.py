@@ -211,9 +211,15 @@ def test_table_header_names_every_target() -> None:
             ["--target-velocity", "5 mm/s", "--vary", "stroke", "--slip-kappa", "1"],
             "inertia size: --slip-kappa: 1 is out of range; slip-slip modes need 1 < kappa <= 1e12",
         ),
-        (["--target-velocity", "5 mm/s", "--vary", "mass"], "Invalid value for '--vary'"),
-        (["--target-velocity", "5 mm/s", "--mode", "fast"], "Invalid value for '--mode'"),
-        ([], "inertia size: Missing option '--target-velocity'"),
+        (
+            ["--target-velocity", "5 mm/s", "--vary", "mass"],
+            "inertia size: --vary: 'mass' is not one of",
+        ),
+        (
+            ["--target-velocity", "5 mm/s", "--mode", "fast"],
+            "inertia size: --mode: 'fast' is not one of",
+        ),
+        ([], "inertia size: --target-velocity: is required"),
     ],
 )
 def test_bad_options_are_one_line_exit_2(args: list[str], message: str) -> None:

@@ -15,6 +15,7 @@ import errno
 import io
 import json
 import os
+import re
 import sys
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -149,12 +150,33 @@ _NOT_A_NUMBER = {
 }
 
 
+# click's sentences about an option or argument, as 'NAME: what is wrong' like every
+# other message of the tool (the first name of an option with several)
+_NAME = r"'([^']+)'(?: / '[^']+')*"
+_CLICK_FORMS = [
+    (re.compile(pattern), form)
+    for pattern, form in (
+        (rf"^Invalid value for {_NAME}: ", r"\1: "),
+        (rf"^Missing (?:option|argument) {_NAME}\. Choose from: ", r"\1: is required; one of "),
+        (rf"^Missing (?:option|argument) {_NAME}$", r"\1: is required"),
+        (rf"^Option {_NAME} requires an argument$", r"\1: needs a value"),
+        (
+            r"^No such option: (\S+) \(Possible options: (.*)\)$",
+            r"\1: no such option; did you mean \2?",
+        ),
+        (r"^No such option: (\S+)$", r"\1: no such option"),
+    )
+]
+
+
 def _one_line_message(text: str) -> str:
     """click's message in one line ('Choose from:' lists come one choice a line), in
-    the tool's words."""
+    the tool's words and form ('--q: expected a number')."""
     message = " ".join(text.split()).removesuffix(".").replace("Value error, ", "")
     for theirs, ours in _NOT_A_NUMBER.items():
         message = message.replace(theirs, ours)
+    for pattern, form in _CLICK_FORMS:
+        message = pattern.sub(form, message)
     return abridged(message)
 
 
