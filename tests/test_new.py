@@ -4,6 +4,7 @@ names or are refused, existing files are kept, the schema line points at the sch
 from __future__ import annotations
 
 import os
+import shlex
 import subprocess
 from pathlib import Path
 
@@ -42,6 +43,24 @@ def test_installed_command_writes_a_file_that_passes_the_check(
     # commented: every key of the file has a comment on its line
     keys = [line for line in text.splitlines() if line and not line.lstrip().startswith("#")]
     assert all("#" in line for line in keys if not line.startswith("name:"))
+
+
+def test_the_command_it_suggests_runs_in_a_shell(inertia_command: str, tmp_path: Path) -> None:
+    (tmp_path / "my motors").mkdir()
+    done = subprocess.run(
+        [inertia_command, "new", "Lab stage", "-o", "my motors"], capture_output=True,
+        text=True, check=False, cwd=tmp_path,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    wrote, suggested = done.stderr.rstrip("\n").split("; check it with: ")
+    assert wrote == "wrote my motors/lab-stage.yaml"
+    assert suggested == "inertia check 'my motors/lab-stage.yaml'"
+    command = shlex.quote(inertia_command) + suggested.removeprefix("inertia")
+    checked = subprocess.run(
+        command, shell=True, capture_output=True, text=True, check=False, cwd=tmp_path
+    )
+    assert checked.returncode == 0, checked.stdout + checked.stderr
+    assert checked.stdout.startswith("OK      my motors/lab-stage.yaml:")
 
 
 def test_starter_states_requirements_and_limits() -> None:

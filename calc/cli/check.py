@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shlex
 from enum import StrEnum
 from pathlib import Path
 
@@ -126,4 +127,5 @@ def new(
         typer.echo(starter_text(name, schema=schema_ref, file="FILE"), nl=False)
         return
     path = write_starter(name, output, force=force, schema=schema_ref)
-    typer.echo(f"wrote {path}; check it with: inertia check {path}", err=True)
+    # the command as it can be pasted into a shell, whatever the name ('my motors/a.yaml')
+    typer.echo(f"wrote {path}; check it with: inertia check {shlex.quote(str(path))}", err=True)
