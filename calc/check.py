@@ -169,13 +169,34 @@ def exit_code(results: Iterable[FileResult]) -> int:
 # --- renderings ---------------------------------------------------------------------------
 
 
-def _direction_tag(result: FileResult, finding: Finding) -> str:
-    both = result.verdict is not None and len(result.verdict.directions) > 1
-    return f" ({finding.direction})" if both else ""
+def _failures_shown(
+    result: FileResult, findings: Iterable[Finding]
+) -> list[tuple[Finding, str, str]]:
+    """The failing ``findings`` as (finding, direction tag, what failed): where the file
+    asks for both directions, a failure tagged with its direction, or once as ' (both
+    directions)' where it is the same in both (a level rod, g·sin γ = 0)."""
+    groups: dict[tuple[str, str], list[Finding]] = {}
+    for finding in findings:
+        groups.setdefault((finding.check.field, finding.check.describe()), []).append(finding)
+    asked = len(result.verdict.directions) if result.verdict is not None else 1
+    shown = []
+    for (_, described), group in groups.items():
+        if asked == 1:
+            tag = ""
+        elif len(group) == asked:
+            tag = " (both directions)"
+        else:
+            tag = f" ({group[0].direction})"
+        shown.append((group[0], tag, described))
+    return shown
 
 
-def _failure_text(result: FileResult, finding: Finding) -> str:
-    return f"{finding.check.field}{_direction_tag(result, finding)}: {finding.check.describe()}"
+def _failure_texts(result: FileResult) -> list[tuple[Finding, str]]:
+    """Each failure of ``result`` as 'field (direction): what failed', with its finding."""
+    return [
+        (finding, f"{finding.check.field}{tag}: {described}")
+        for finding, tag, described in _failures_shown(result, result.failures)
+    ]
 
 
 def summary(results: Sequence[FileResult]) -> str:
@@ -212,7 +233,7 @@ def render_text(results: Sequence[FileResult]) -> str:
         else:
             required = result.verdict is not None and result.verdict.required_mode is not None
             who = f"{mode} (required)" if required else f"no mode meets them; closest {mode}"
-            text = f"{who}: " + "; ".join(_failure_text(result, f) for f in result.failures)
+            text = f"{who}: " + "; ".join(text for _, text in _failure_texts(result))
         lines.append(f"{tag}{result.file}: {text}")
     lines.append(summary(results))
     return "\n".join(lines) + "\n"
@@ -312,8 +333,8 @@ def render_junit(results: Sequence[FileResult]) -> str:
             failed = [f for f in findings if not f.check.passed]
             if failed:
                 counts["failures"] += 1
-                texts = [f"{result.mode}{_direction_tag(result, f)}: {f.check.describe()}"
-                         for f in failed]  # fmt: skip
+                texts = [f"{result.mode}{tag}: {described}"
+                         for _, tag, described in _failures_shown(result, failed)]  # fmt: skip
                 failure = ET.SubElement(case, "failure", message=texts[0], type="requirement")
                 failure.text = "\n".join(texts)
         for key, value in counts.items():
@@ -358,9 +379,9 @@ def render_github(results: Sequence[FileResult]) -> str:
                     _annotation("invalid motor file", message, p.file or result.file,
                                 p.line, p.column)
                 )  # fmt: skip
-        for finding in result.failures:
+        for finding, text in _failure_texts(result):
             where = finding.location
-            message = f"{result.mode}: {_failure_text(result, finding)}"
+            message = f"{result.mode}: {text}"
             lines.append(
                 _annotation("requirement not met", message, result.file,
                             where.line if where else None, where.column if where else None)

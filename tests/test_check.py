@@ -13,7 +13,17 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from calc.check import FileResult, Status, check, check_file, discover, exit_code, render_text
+from calc.check import (
+    FileResult,
+    Status,
+    check,
+    check_file,
+    discover,
+    exit_code,
+    render_github,
+    render_junit,
+    render_text,
+)
 from calc.cli import app
 from calc.evaluation import evaluate
 from calc.modes import Mode
@@ -171,6 +181,31 @@ def test_required_mode_and_both_directions() -> None:
     assert "continuous-slip-slip (required): requirements.min_velocity (positive): " in (
         render_text([result])
     )
+
+
+def test_a_failure_alike_in_both_directions_is_listed_once(tmp_path: Path) -> None:
+    """On a level rod (g·sin γ = 0) the negative direction is the mirror image of the
+    positive one: its failures are the same, and are said once for both, in every
+    format; on an inclined rod they differ and are said each with its direction."""
+    level = tmp_path / "level.yaml"
+    level.write_text(
+        (MOTORS / "hunstig2013.yaml").read_text()
+        + "requirements:\n  min_velocity: 300 mm/s\n  direction: both\n"
+    )
+    (result,) = check([level])
+    assert [f.direction for f in result.failures] == ["positive", "negative"]
+    once = "requirements.min_velocity (both directions): velocity 68.33 mm/s < min 300 mm/s"
+    assert render_text([result]).splitlines()[0].endswith(f"closest continuous-slip-slip: {once}")
+    (annotation,) = render_github([result]).splitlines()[:-1]
+    assert annotation.endswith(f"::continuous-slip-slip: {once}")
+    assert render_junit([result]).count("(both directions)") == 2  # message and text
+    inclined = tmp_path / "inclined.yaml"
+    inclined.write_text(level.read_text().replace("orientation: 0 deg", "orientation: 10 deg"))
+    (result,) = check([inclined])
+    text = render_text([result])
+    assert "(both directions)" not in text
+    assert "requirements.min_velocity (positive): " in text
+    assert "requirements.min_velocity (negative): " in text
 
 
 def test_invalid_lists_every_problem_under_one_status(tmp_path: Path) -> None:
