@@ -513,6 +513,24 @@ def pullback_acceleration(stroke: float, rod_acceleration: float, pullback_time:
     return stroke / (u * u)
 
 
+MAX_PULLBACK_RATIO = 1e9
+"""The most a pull-back's acceleration A may exceed a_R: the breakpoints of the pull-back
+are rounded to the time of the acceleration phase, t_a, so the rod's velocity is off by
+about A·eps·t_a, eps·A/a_R of the velocities of the acceleration phase. At 1e9 that is
+2e-7; at 5e13 (a pull-back of 4 ps at kappa 1000 for the paper's motor) the slider of a
+discrete mode did not come to rest."""
+
+
+def shortest_pullback(stroke: float, rod_acceleration: float) -> float:
+    """The shortest pull-back simulated: the one whose acceleration A is
+    :data:`MAX_PULLBACK_RATIO` times a_R (the duration of :func:`pullback_acceleration`
+    in closed form)."""
+    big = MAX_PULLBACK_RATIO * rod_acceleration
+    return math.sqrt(stroke / big) * (
+        2.0 + math.sqrt(2.0 * rod_acceleration / (big + rod_acceleration))
+    )
+
+
 def pullback_signal(
     mode: Mode, stroke: float, rod_acceleration: float, pullback_time: float, dwell: float = 0.0
 ) -> PiecewiseSignal:

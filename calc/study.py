@@ -54,12 +54,14 @@ from calc.motor import (
 from calc.signals import (
     DEFAULT_PHASE,
     DEFAULT_RATIO,
+    MAX_PULLBACK_RATIO,
     DriveSignal,
     fourier_signal,
     ideal_rod_acceleration,
     ideal_signal,
     leaves_the_stroke,
     pullback_signal,
+    shortest_pullback,
     two_sine_signal,
 )
 from calc.simulation import Simulation, discrete_dwell, periodic_motion, simulate
@@ -68,10 +70,10 @@ from calc.tables import CRITERION_TEXT
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 # What the simulator resolves: a two-sine fundamental from 1 uHz to 1 GHz (at 1e100 Hz it
-# ran out of memory), a pull-back from 1e-9 to 1000 ideal periods (at 1e-15 T the slider
-# came out at 5 m/s instead of 0.07)
+# ran out of memory), a pull-back of at most 1000 ideal periods, and at least
+# calc.signals.shortest_pullback (at 1e-15 T the slider came out at 5 m/s instead of 0.07)
 MIN_FREQUENCY, MAX_FREQUENCY = 1e-6, 1e9
-PULLBACK_RANGE = (1e-9, 1e3)
+MAX_PULLBACK_PERIODS = 1e3
 # Above this kappa the rod's swing dwarfs the slider's change within a period and double
 # precision rounding shows. The largest relative difference of v̄∞, ς∞ and x̄∞ from table 2
 # over the motors in motors/, both slip-slip modes and both directions: 1.2e-10 at
@@ -112,6 +114,13 @@ class SignalSpec:
         """An error about parameter ``key``, pointing where it was given."""
         where = self.origins.get(key, Problem("", field=OPTIONS.get(key, key)))
         return InputError([Problem(message, where.file, where.line, where.column, where.field)])
+
+
+def _rounded_up(value: float, digits: int = 3) -> str:
+    """``value`` to ``digits`` significant digits, rounded up: a bound given back to the
+    user that is itself within it (0.000123456 -> '0.000124')."""
+    scale = 10.0 ** (math.floor(math.log10(value)) - digits + 1)
+    return f"{math.ceil(value / scale) * scale:.{digits}g}"
 
 
 def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | None) -> SignalSpec:
@@ -216,17 +225,37 @@ def drive_signal(
         return fourier_signal(ideal, spec.harmonics, stroke)
     if spec.kind == "pullback":
         assert spec.pullback_time is not None
-        low, high = PULLBACK_RANGE
-        if not low * ideal.period <= spec.pullback_time <= high * ideal.period:
+        if spec.pullback_time > MAX_PULLBACK_PERIODS * ideal.period:
             raise spec.fail(
                 "pullback_time",
                 f"{spec.pullback_time:g} s is out of range for {mode.label} at kappa = "
-                f"{kappa_text(kappa)}: the pull-back is simulated from {low:g} to {high:g} "
-                f"times the ideal period T = {ideal.period:.4g} s",
+                f"{kappa_text(kappa)}: the pull-back is simulated up to "
+                f"{MAX_PULLBACK_PERIODS:g} times the ideal period T = {ideal.period:.4g} s",
             )
-        dwell = (
-            0.0 if mode.continuous else discrete_dwell(mode, stroke, a_r, spec.pullback_time, acc)
-        )
+        shortest = shortest_pullback(stroke, a_r)
+        if spec.pullback_time < shortest:
+            raise spec.fail(
+                "pullback_time",
+                f"{spec.pullback_time:g} s is too short for {mode.label} at kappa = "
+                f"{kappa_text(kappa)}: the rod would brake at more than "
+                f"{short_number(MAX_PULLBACK_RATIO)} times a_R, beyond what the simulation "
+                f"resolves; give at least {_rounded_up(shortest)} s, or the ideal signal "
+                "for an instantaneous pull-back",
+            )
+        try:
+            dwell = (
+                0.0
+                if mode.continuous
+                else discrete_dwell(mode, stroke, a_r, spec.pullback_time, acc)
+            )
+        except RuntimeError:  # seen only far beyond PRECISE_KAPPA, where rounding rules
+            raise spec.fail(
+                "pullback_time",
+                f"after a pull-back of {spec.pullback_time:g} s the simulated slider of "
+                f"{mode.label} does not come to rest at kappa = {kappa_text(kappa)}, where "
+                "double precision no longer resolves the motion; give a smaller kappa or "
+                "a longer pull-back",
+            ) from None
         return pullback_signal(mode, stroke, a_r, spec.pullback_time, dwell)
     try:
         return two_sine_signal(
@@ -804,7 +833,7 @@ def render_simulation_table(report: SimulationReport) -> str:
         + (
             f"within 1e-9 of it from period {sim.converged_period}"
             if sim.converged_period
-            else f"not yet within 1e-9 of it after {sim.simulated_periods}"
+            else f"not yet within 1e-9 of it after {sim.simulated_periods} periods"
         ),
         *([ROUNDING_NOTE] if report.kappa > PRECISE_KAPPA else []),
         "",

@@ -283,9 +283,16 @@ def test_table_output() -> None:
                 "--pullback-time",
                 "1e-18 s",
             ],
-            "inertia simulate: --pullback-time: "
-            "1e-18 s is out of range for continuous slip-slip at kappa "
-            "= 2: the pull-back is simulated from 1e-09 to 1000 times the ideal period",
+            "inertia simulate: --pullback-time: 1e-18 s is too short for continuous "
+            "slip-slip at kappa = 2: the rod would brake at more than 1e9 times a_R, beyond "
+            "what the simulation resolves; give at least 2.01e-08 s, or the ideal signal for "
+            "an instantaneous pull-back",
+        ),
+        (
+            ["--mode", "continuous-slip-slip", "--signal", "pullback", "--pullback-time", "1s"],
+            "inertia simulate: --pullback-time: 1 s is out of range for continuous slip-slip "
+            "at kappa = 2: the pull-back is simulated up to 1000 times the ideal period "
+            "T = 0.000449 s",
         ),
         (
             ["--mode", "discrete-slip-slip", "--plot", "a.jpg"],

@@ -13,13 +13,14 @@ from calc.errors import InputError
 from calc.evaluation import evaluate
 from calc.modes import Mode, indicators
 from calc.motorfile import load_motor, parse_motor
-from calc.signals import ideal_signal, two_sine_signal
+from calc.signals import ideal_signal, shortest_pullback, two_sine_signal
 from calc.simulation import periodic_motion
 from calc.study import (
     Candidate,
     SignalSpec,
     best,
     best_two_sine,
+    render_simulation_table,
     render_study_csv,
     render_study_table,
     signal_spec,
@@ -250,3 +251,52 @@ def test_the_mode_signal_follows_the_direction(paper_motor) -> None:  # type: ig
         float(acc.ad_minus),
     )
     assert report.simulation.period == pytest.approx(expected.period, rel=1e-12)
+
+
+MOTOR_FILES = sorted(PAPER_MOTOR.parent.glob("*.yaml"))
+SHORTEST_CASES = [
+    (path, mode, kappa)
+    for path in MOTOR_FILES
+    for mode in Mode
+    for kappa in ((0.01, 1.0) if not mode.slip_slip else (1.5, 1e3, 1e6))
+]
+
+
+@pytest.mark.parametrize(("path", "mode", "kappa"), SHORTEST_CASES)
+def test_the_shortest_pullback_is_resolved(path, mode: Mode, kappa: float) -> None:  # type: ignore[no-untyped-def]
+    """At the shortest pull-back the motion is still resolved: the signal has no jumps
+    (rounding taken for a pull-back made 50 ps one 'infinite'), a discrete mode's slider
+    comes to rest (at 4 ps it did not: a traceback), and v̄∞ is near table 2's, which
+    the pull-back approaches as it shortens: by 1e-4 at most (measured up to 6.7e-5
+    over these cases, the difference of a braking at 1e9 a_R from an instantaneous
+    one). Shorter is refused."""
+    motor = load_motor(path)
+    acc = motor.accelerations("positive")
+    shortest = shortest_pullback(float(motor.stroke), kappa * float(acc.a0_plus))
+    spec = signal_spec(motor, "pullback", pullback_time=shortest)
+    report = simulate_drive(motor, mode, kappa=kappa, signal=spec)
+    assert len(report.signal.jumps()) == 0
+    assert "(pull-back: infinite)" not in render_simulation_table(report)
+    a_r = kappa * float(acc.a0_plus)
+    table = indicators(mode, float(motor.stroke), a_r, float(acc.ad_plus), float(acc.ad_minus))
+    assert report.simulation.velocity == pytest.approx(float(table.velocity), rel=1e-4)
+    too_short = signal_spec(motor, "pullback", pullback_time=shortest * (1 - 1e-9))
+    with pytest.raises(InputError, match=r"is too short for .* give at least"):
+        simulate_drive(motor, mode, kappa=kappa, signal=too_short)
+
+
+def test_a_slider_that_does_not_come_to_rest_is_a_clear_error(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Far beyond PRECISE_KAPPA (kappa 1e9), the dwell of a discrete mode was seen not to
+    end in a few cases; that is said, not raised as a RuntimeError."""
+    import calc.study
+
+    def no_rest(*args: object) -> float:
+        raise RuntimeError("the slider does not come to rest after the pull-back")
+
+    monkeypatch.setattr(calc.study, "discrete_dwell", no_rest)
+    motor = load_motor(PAPER_MOTOR)
+    spec = signal_spec(motor, "pullback", pullback_time=20e-6)
+    with pytest.raises(InputError, match="does not come to rest at kappa = 2, where double"):
+        simulate_drive(motor, Mode.DISCRETE_SLIP_SLIP, kappa=2.0, signal=spec)
