@@ -40,9 +40,18 @@ from calc.evaluation import (
     evaluate,
     motor_summary,
 )
-from calc.modes import MAX_KAPPA, Mode, exact_number, kappa_text, short_number
-from calc.motor import MAX_FORCE, MAX_LENGTH, MAX_MASS, Direction, Motor
+from calc.modes import MAX_KAPPA, MIN_KAPPA, Mode, exact_number, kappa_text, short_number
+from calc.motor import (
+    MAX_FORCE,
+    MAX_LENGTH,
+    MAX_MASS,
+    MAX_SPECIFIC_FRICTION,
+    MIN_SPECIFIC_FRICTION,
+    Direction,
+    Motor,
+)
 from calc.sizing import (
+    _NUDGE,
     VARIES,
     Bound,
     Extreme,
@@ -54,6 +63,7 @@ from calc.sizing import (
     Vary,
     actuator_force,
     fastest_within,
+    intersect_spans,
     peak_rod_velocity,
     size_mode,
 )
@@ -66,8 +76,6 @@ MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
 """Units in the last place an end of a range may be moved to where the targets hold."""
 STARTUP_TARGETS = (1e-12, 1e6)  # s; far outside, the start-up search over- or underflows
-# the largest value of a parameter a motor file takes (calc.motor)
-_LARGEST = {"stroke": MAX_LENGTH, "contact_force": MAX_FORCE, "slider_mass": MAX_MASS}
 
 # target -> (indicator, sense)
 TARGETS: dict[str, tuple[Indicator, Sense]] = {
@@ -401,9 +409,10 @@ class _Context:
             mode, self.vary, self.parameters, self.targets.bounds(), q=self.q,
             criterion=self.criterion,
         )  # fmt: skip
+        sizing, clipped = self.accepted(mode, sizing)
         if sizing.feasible:
             sizing = self.confirm(mode, sizing)
-        words = _Words(self, mode, sizing.domain)
+        words = _Words(self, mode, sizing.domain, clipped)
         result = figures = None
         point = sizing.evaluation_point
         finite = point if point is not None and math.isfinite(point) else None
@@ -417,11 +426,12 @@ class _Context:
                 motor, result = self.evaluate(mode, finite, self.vary)
             except InputError as exc:  # beyond what a motor file takes (1000 kg, 1 MN, 1 m)
                 refused = exc.problems[0].message
-                cap = _LARGEST.get(self.vary)
+                heaviest = self.accepted_limit(mode, high=True)
                 every = sizing.value is not None and math.isinf(sizing.value)
-                if every and cap is not None and sizing.spans[-1].contains(cap):
-                    sizing = replace(sizing, evaluation_point=cap)  # any value: the largest
-                    motor, result = self.evaluate(mode, cap, self.vary)
+                if every and heaviest is not None and sizing.spans[-1].contains(heaviest[0]):
+                    # any value: the heaviest slider a motor file takes
+                    sizing = replace(sizing, evaluation_point=heaviest[0])
+                    motor, result = self.evaluate(mode, heaviest[0], self.vary)
                     refused = None
             if result is not None:
                 figures = _figures(mode, motor, result, self.direction)
@@ -440,14 +450,20 @@ class _Context:
         limits = self.limits(mode, words, sizing)
         return ModeAnswer(mode, sizing, result, figures, limits, reason, statement)
 
-    def evaluate(self, mode: Mode, value: float, vary: Vary) -> tuple[Motor, ModeResult]:
-        """The motor with the parameter at ``value``, and the core's indicators there."""
+    def evaluate(self, mode: Mode, value: float | str, vary: Vary) -> tuple[Motor, ModeResult]:
+        """The motor with the parameter at ``value`` (SI units, or text as in a motor
+        file), and the core's indicators there."""
         motor, stick, slip = self.motor, self.stick, self.slip
         if vary == "kappa":
-            stick, slip = (stick, value) if mode.slip_slip else (value, slip)
+            kappa = float(value)
+            stick, slip = (stick, kappa) if mode.slip_slip else (kappa, slip)
         else:
             written = getattr(motor, vary)
-            changes: dict[str, Any] = {vary: Measured(value, written.unit, written.scale)}
+            changes: dict[str, Any] = {
+                vary: value if isinstance(value, str) else Measured(
+                    value, written.unit, written.scale
+                )
+            }  # fmt: skip
             if motor.drive.signal is not None:  # sized for the ideal signals; a two-sine
                 # amplitude that fits the file's stroke need not fit another
                 changes["drive"] = motor.drive.model_copy(update={"signal": None})
@@ -457,6 +473,90 @@ class _Context:
             stick_slip_kappa=stick, slip_slip_kappa=slip, modes=[mode],
         )  # fmt: skip
         return motor, evaluation.modes[0]
+
+    def takes(self, mode: Mode, value: float | str) -> bool:
+        """Whether a motor file (or an option) takes the varied parameter at ``value``: a
+        number in SI units, or as text in the file's unit."""
+        try:
+            self.evaluate(mode, value, self.vary)
+        except InputError:
+            return False
+        return True
+
+    def accepted_limit(self, mode: Mode, *, high: bool) -> tuple[float, bool] | None:
+        """The largest (``high``) or smallest value of the varied parameter that a motor
+        file takes for ``mode``, where it is short of the mode's own range, and whether
+        it is taken itself; None where the mode's range ends first (or at 0).
+
+        The bounds are those of :mod:`calc.motor`: 1e-12 < kappa <= 1e12, strokes up to
+        1 m, F_M from 0 to 1 MN, masses up to 1000 kg, and mu_d F_c / m_S >= 1e-6 m/s^2,
+        mu_0 F_c / m_S <= 1e12 m/s^2, where F_c / m_S = F_M / m_S - g cos(gamma). An end
+        computed so is moved inward by the units in the last place the loader's own
+        arithmetic may put it outside."""
+        motor = self.parameters
+        if self.vary == "kappa":
+            if mode.slip_slip:
+                return (MAX_KAPPA, True) if high else None
+            return None if high else (MIN_KAPPA, False)
+        if self.vary == "stroke":
+            return (MAX_LENGTH, True) if high else None
+        across = motor.gravity * math.cos(motor.orientation)
+        least_w = MIN_SPECIFIC_FRICTION / motor.dynamic_friction  # F_c / m_S at least
+        most_w = MAX_SPECIFIC_FRICTION / motor.static_friction  # and at most
+        if self.vary == "contact_force":  # F_M = m_S (w + g cos(gamma))
+            end = (
+                min(MAX_FORCE, motor.slider_mass * (most_w + across)) if high
+                else max(0.0, motor.slider_mass * (least_w + across))
+            )  # fmt: skip
+        elif high:  # the heaviest slider: m_S = F_M / (w + g cos(gamma)) at the least w
+            end = MAX_MASS if least_w + across <= 0.0 else min(
+                MAX_MASS, motor.contact_force / (least_w + across)
+            )  # fmt: skip
+        else:  # the lightest
+            end = motor.contact_force / (most_w + across)
+        inward = 0.0 if high else math.inf
+        return _nudged(end, functools.partial(self.takes, mode), [inward]), True
+
+    def accepted(self, mode: Mode, sizing: ModeSizing) -> tuple[ModeSizing, bool]:
+        """``sizing`` with its ranges cut where the least demanding values are ones a
+        motor file does not take (kappa <= 1e-12, mu_d F_c / m_S below 1e-6 m/s^2, a
+        slider above 1000 kg): the least demanding value is then the end of what it
+        takes, which meets the targets too. True with it where so cut.
+
+        Where the targets hold for every value, and the least demanding one is an open
+        end at 0 with none taken to stand for it (a stroke: any stroke > 0 meets a
+        target the root of which underflows), the motor is evaluated at the file's value.
+        A slider mass that any mass meets (value inf) is left as it is."""
+        value = sizing.value
+        if value is None or math.isinf(value):
+            return sizing, False
+        largest = _least_is_largest(self.vary)
+        limit = self.accepted_limit(mode, high=largest)
+        if limit is None:
+            if value == 0.0 and not sizing.attained:
+                first = sizing.spans[0]
+                written = float(getattr(self.motor, self.vary))
+                if first.contains(written):
+                    return replace(sizing, evaluation_point=written), False
+            return sizing, False
+        end, closed = limit
+        taken = Span(0.0, end, False, closed) if largest else Span(end, math.inf, closed, False)
+        spans = intersect_spans(sizing.spans, [taken])
+        if not spans or spans == list(sizing.spans):
+            return sizing, False  # nothing taken meets them, or nothing cut: said as is
+        if largest:
+            last = spans[-1]
+            value, attained = last.high, last.high_closed
+            point = value if attained else value * (1.0 - _NUDGE)
+            if not point > last.low:
+                point = math.sqrt(last.low * last.high)
+        else:
+            value, attained, point = spans[0].low, spans[0].low_closed, spans[0].inner_point()
+        cut = replace(
+            sizing, domain=sizing.domain.intersect(taken), spans=tuple(spans), value=value,
+            attained=attained, evaluation_point=point,
+        )  # fmt: skip
+        return cut, True
 
     def meets(
         self, mode: Mode, value: float, vary: Vary, bounds: Sequence[Bound], limits: bool
@@ -520,6 +620,7 @@ class _Context:
             fastest = self.evaluate(mode, point, "kappa")[1]
         both = [*self.targets.bounds(), *bounds]
         fit = size_mode(mode, self.vary, self.parameters, both, q=self.q, criterion=self.criterion)
+        fit = self.accepted(mode, fit)[0]
         if fit.feasible:
             fit = self.confirm(mode, fit, limits=True)
         reason = None if fit.feasible else words.reason(fit)
@@ -594,6 +695,19 @@ def _toward(value: float, digits: int, toward: Toward) -> float:
     return float(exact.quantize(unit, rounding=ROUND_CEILING if toward == "up" else ROUND_FLOOR))
 
 
+def _digits_within(
+    value: float, within: Span | None, scale: float, digits: int, toward: Toward
+) -> int:
+    """The fewest digits, from ``digits``, with which ``value`` rounded ``toward`` in units
+    of ``scale`` stays ``within`` a range (of which it is an end), so that a value copied
+    from the output meets what the range does; ``digits`` without a range."""
+    if within is None or not math.isfinite(value):
+        return digits
+    while digits < 17 and not within.contains(_toward(value / scale, digits, toward) * scale):
+        digits += 1
+    return digits
+
+
 def _least_is_largest(vary: Vary) -> bool:
     """Whether the least demanding value of ``vary`` is the upper end of the values that
     meet the targets: for the slider mass (the heaviest slider), not for the others."""
@@ -624,6 +738,9 @@ class _Words:
     mode: Mode
     domain: Span
     """The admissible values of the parameter."""
+    cut: bool = False
+    """Whether ``domain`` ends where a motor file stops taking values, short of the
+    mode's own range (:meth:`_Context.accepted`)."""
 
     @property
     def name(self) -> str:
@@ -639,10 +756,40 @@ class _Words:
             shown = _toward(shown, digits, toward)
         return _sig(shown, digits) if written is None else f"{_sig(shown, digits)} {written.unit}"
 
-    def least(self, value: float) -> str:
+    def least(self, value: float, within: Span | None = None) -> str:
         """The least demanding value, rounded towards the range it ends (the heaviest
-        slider mass down, every other parameter up)."""
-        return self.value(value, _least_toward(self.context.vary))
+        slider mass down, every other parameter up), with as many digits as keep it
+        ``within`` that range."""
+        return self.value(value, _least_toward(self.context.vary), _digits_within(
+            value, within, self.scale, 4, _least_toward(self.context.vary)
+        ))  # fmt: skip
+
+    @property
+    def scale(self) -> float:
+        """The SI value of one unit of the parameter as the file writes it."""
+        vary = self.context.vary
+        return 1.0 if vary == "kappa" else float(getattr(self.context.motor, vary).scale)
+
+    def fastest_kappa(self, kappa: float) -> str:
+        """The kappa of the fastest point within the actuator limits, rounded to the
+        nearest where that keeps within them as `inertia check` checks them, else the
+        other way, with more digits where neither does."""
+        context = self.context
+
+        def within(text: str) -> bool:
+            try:
+                result = context.evaluate(self.mode, text, "kappa")[1]
+            except InputError:
+                return False
+            return result.limits is None or result.limits.ok
+
+        for digits in range(4, 18):
+            nearest = _sig(kappa, digits)
+            other = _toward(kappa, digits, "down" if float(nearest) > kappa else "up")
+            for text in (nearest, _sig(other, digits)):
+                if within(text):
+                    return text
+        return repr(kappa)
 
     def quantity(self, indicator: str, value: float) -> str:
         """A value of an indicator, in the unit its target or limit is written in."""
@@ -730,6 +877,8 @@ class _Words:
         cite = ""
         if equation:
             cite = f" (eq{'s' if any(c in equation for c in ',-') else ''}. {equation})"
+        if math.isinf(best.value):
+            return self.unbounded(bound, best, cite)
         what, shown = _WHAT[indicator], self.quantity(indicator, best.value)
         level = self.quantity(indicator, bound.level)
         if indicator in ("velocity", "smoothness"):
@@ -748,22 +897,68 @@ class _Words:
             trend = f"{best.trend} as {self.name} rises: it "
         return f"{what} {trend}{limited} {shown} {self.where(best)}{cite}; {tail}"
 
+    def unbounded(self, bound: Bound, best: Extreme, cite: str) -> str:
+        """'velocity grows without bound as kappa rises (eq. 57), but is 4.4e4 m/s at the
+        largest kappa this tool takes (1e12); 1e17 m/s needs a kappa beyond it': a target
+        beyond the reach of any value the tool takes, where the indicator is unbounded."""
+        indicator, vary = bound.indicator, self.context.vary
+        rises = best.at > 0.0  # towards infinity, or else towards 0 (the lightest slider)
+        the = "" if vary == "kappa" else "the "
+        limit = self.context.accepted_limit(self.mode, high=rises)
+        level = self.quantity(indicator, bound.level)
+        grows = f"{_WHAT[indicator]} grows without bound as {the}{self.name} " + (
+            f"{'grows' if rises else 'falls'}{cite}"
+        )
+        extreme = "largest" if rises else "smallest"
+        if vary == "slider_mass":
+            extreme = "heaviest" if rises else "lightest"
+        reached = ""
+        if limit is not None:
+            try:
+                result = self.context.evaluate(self.mode, limit[0], vary)[1]
+            except InputError:  # pragma: no cover - the limit is one the loader takes
+                pass
+            else:
+                written = None if vary == "kappa" else getattr(self.context.motor, vary)
+                value = short_number(limit[0] / self.scale, 4)
+                value += "" if written is None else f" {written.unit}"
+                reached = (
+                    f", but is {self.quantity(indicator, getattr(result, indicator))} at "
+                    f"the {extreme} {self.name} this tool takes ({value})"
+                )
+        beyond = "a lighter slider" if vary == "slider_mass" else f"a {self.name} beyond it"
+        return f"{grows}{reached}; {level} needs {beyond}"
+
     def statement(self, sizing: ModeSizing, result: ModeResult | None) -> str:
         """The least demanding value and where the targets hold, least demanding first."""
         assert sizing.value is not None
         spans = sizing.spans[::-1] if _least_is_largest(self.context.vary) else sizing.spans
         whole = spans[0] == sizing.domain
         held = f"every {self.admissible()}" if whole else self.spans(spans)
-        if math.isinf(sizing.value):
-            return f"the targets hold for {held}: any {self.name} meets them"
+        point = sizing.evaluation_point
+        if math.isinf(sizing.value) or (sizing.value == 0.0 and not sizing.attained):
+            # no least demanding value (the slider any mass, a stroke down to 0): the
+            # indicators are those of a value that stands for them, said
+            there = ""
+            if result is not None and point is not None:
+                there = (
+                    f" (at {self.name} = {self.value(point)}: "
+                    f"{self.quantity('velocity', result.velocity)})"
+                )
+            return f"the targets hold for {held}: any {self.name} meets them{there}"
+        heaviest = _least_is_largest(self.context.vary)
+        first = spans[0]
         if sizing.attained:
-            least = f"{_LEAST[self.context.vary]}: {self.least(sizing.value)}"
+            least = f"{_LEAST[self.context.vary]}: {self.least(sizing.value, first)}"
+            if self.cut:
+                least += f", the {'heaviest' if heaviest else 'least'} this tool takes"
             return f"{least}; the targets hold for {held}"
-        side = "below" if _least_is_largest(self.context.vary) else "above"
+        side = "below" if heaviest else "above"
         there = "" if result is None else f" ({self.quantity('velocity', result.velocity)})"
+        taken = f", the {'heaviest' if heaviest else 'least'} this tool takes" if self.cut else ""
         return (
             f"the targets hold for {held}, so already just {side} "
-            f"{self.name} = {self.value(sizing.value)}{there}"
+            f"{self.name} = {self.least(sizing.value)}{taken}{there}"
         )
 
     def limits(
@@ -775,8 +970,9 @@ class _Words:
             text = "no kappa keeps within the actuator limits"
         else:
             near = "" if attained else "just above "
+            shown = _sig(fastest.kappa) if not attained else self.fastest_kappa(fastest.kappa)
             text = (
-                f"fastest within the limits: {near}kappa = {_sig(fastest.kappa)}, "
+                f"fastest within the limits: {near}kappa = {shown}, "
                 f"{self.quantity('period', fastest.period)}, "
                 f"{self.quantity('velocity', fastest.velocity)}"
             )
@@ -787,7 +983,9 @@ class _Words:
         heaviest = _least_is_largest(self.context.vary)
         near = "" if fit.attained else f"just {'below' if heaviest else 'above'} "
         reach = "up to" if heaviest else "from"
-        return f"{text}; the targets fit, {reach} {near}{self.name} = {self.least(fit.value)}"
+        first = fit.spans[-1] if heaviest else fit.spans[0]
+        shown = self.least(fit.value, first if fit.attained else None)
+        return f"{text}; the targets fit, {reach} {near}{self.name} = {shown}"
 
 
 def _conclusion(answers: Sequence[ModeAnswer], targets: Targets) -> str | None:
@@ -925,8 +1123,14 @@ def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
     assert value is not None
     if math.isinf(value):
         return "any"
-    scale = 1.0 if sizing.vary == "kappa" else getattr(sizing.motor, sizing.vary).scale
-    rounded = _toward(value / scale, 6, _least_toward(sizing.vary))
+    scale = 1.0 if sizing.vary == "kappa" else float(getattr(sizing.motor, sizing.vary).scale)
+    spans = answer.sizing.spans
+    toward = _least_toward(sizing.vary)
+    if value == 0.0 and not answer.sizing.attained:
+        return "any"  # down to 0: no least value (calc.design._Context.accepted)
+    first = (spans[-1] if _least_is_largest(sizing.vary) else spans[0]) if spans else None
+    within = first if answer.sizing.attained else None
+    rounded = _toward(value / scale, _digits_within(value, within, scale, 6, toward), toward)
     shown = f"{rounded:g}" if sizing.vary == "kappa" else significant(rounded)
     if answer.sizing.attained:
         return shown

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 from pathlib import Path
+from typing import Any
 
 import pytest
 from conftest import MOTORS, PAPER_MOTOR
@@ -14,6 +16,7 @@ from calc.cli import app
 from calc.evaluation import evaluate
 from calc.modes import Mode
 from calc.motorfile import load_motor
+from calc.templating import significant
 
 MOTOR = str(PAPER_MOTOR)
 runner = CliRunner()
@@ -402,3 +405,219 @@ def test_a_two_sine_signal_in_the_file_does_not_bound_the_stroke(tmp_path: Path)
                               "--format", "json").stdout)  # fmt: skip
     assert [m["value"] for m in sized["modes"]] == [m["value"] for m in plain["modes"]]
     assert all(m["feasible"] for m in sized["modes"])
+
+
+# -- values copied from the output into a motor file -----------------------------------------
+
+
+def _write_motor(path: Path, source: Path, **changes: Any) -> Path:
+    """``source`` with top-level fields (or ``drive.*``, ``actuator``, ``requirements``)
+    replaced; written as JSON, which is YAML."""
+    from ruamel.yaml import YAML
+
+    data = YAML(typ="safe").load(source.read_text(encoding="utf-8"))
+    for key, value in changes.items():
+        if key.startswith("drive."):
+            data.setdefault("drive", {})[key.removeprefix("drive.")] = value
+        elif value is None:
+            data.pop(key, None)
+        else:
+            data[key] = value
+    path.write_text(json.dumps(data), encoding="utf-8")
+    return path
+
+
+def _passes_check(path: Path) -> bool:
+    from calc.check import Status, check_file
+
+    result = check_file(str(path))
+    assert result.status is not Status.INVALID, result.findings
+    return result.status is Status.OK
+
+
+_KAPPA_FIELD = {True: "drive.slip_slip_kappa", False: "drive.stick_slip_kappa"}
+_COPIED = [
+    # (motor, actuator, target, vary, direction); the first two are where the fastest
+    # kappa was said rounded outward (3.438 for 3.43790..., 0.8067 for 0.80667...)
+    ("vertical-lift.yaml", None, "40mm/s", "kappa", "negative"),
+    ("hunstig2013.yaml", {"max_acceleration": "100.0183 m/s^2"}, "10mm/s", "kappa", "positive"),
+    ("hunstig2013.yaml", {"max_frequency": "5 kHz", "max_acceleration": "3000 m/s^2"},
+     "100mm/s", "kappa", "positive"),
+    ("focus-drive.yaml", {"max_frequency": "9947.725090943633 Hz",
+                          "max_acceleration": "4928.265737637699 m/s^2"},
+     "10mm/s", "kappa", "negative"),
+    ("positioning-stage.yaml", None, "25mm/s", "stroke", "positive"),
+    ("positioning-stage.yaml", None, "1 um/s", "contact_force", "positive"),
+    ("positioning-stage.yaml", None, "20mm/s", "slider_mass", "positive"),
+    ("hunstig2013.yaml", {"max_frequency": "1 kHz", "max_acceleration": "200 m/s^2"},
+     "30mm/s", "slider_mass", "positive"),
+    ("vertical-lift.yaml", None, "21mm/s", "contact_force", "negative"),
+    ("hunstig2013.yaml", None, "21mm/s", "kappa", "positive"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("name", "actuator", "target", "vary", "direction"), _COPIED)
+def test_every_printed_value_copied_into_the_file_passes_check(
+    tmp_path: Path, name: str, actuator: Any, target: str, vary: str, direction: str
+) -> None:
+    """Whatever the table and the sentences print for a value a motor file takes (the
+    least demanding value, where the targets fit under the limits, the fastest kappa
+    within them), written into the file as printed, passes `inertia check` with the
+    targets as requirements: every such value is rounded towards its feasible side."""
+    import re
+
+    source = MOTORS / name
+    if actuator is not None:
+        source = _write_motor(tmp_path / "source.yaml", source, actuator=actuator)
+    args = [str(source), "--target-velocity", target, "--vary", vary, "--direction", direction]
+    out = invoke(*args).stdout
+    flat = " ".join(out.split())
+    answers = _json(*args)["modes"]
+    loaded = load_motor(source)
+    written, limited = getattr(loaded, vary, None), loaded.actuator is not None
+    rows = {line[:18].strip(): re.split(r"\s{2,}", line[18:].strip()) for line in out.splitlines()}
+    value_row = next(v for k, v in rows.items() if k.startswith(("κ", "x_R", "F_M", "m_S")))
+    copied = 0
+    for column, answer in enumerate(answers):
+        mode = Mode(answer["mode"])
+        wanted = {"min_velocity": target, "mode": mode.value, "direction": direction}
+
+        def passes(
+            text: str, limits: bool, requirements: dict[str, str], mode: Mode = mode
+        ) -> bool:
+            field = _KAPPA_FIELD[mode.slip_slip] if vary == "kappa" else vary
+            value: Any = float(text) if field.startswith("drive.") else text
+            dropped = {} if limits else {"actuator": None}
+            path = _write_motor(
+                tmp_path / f"{mode.value}.yaml", source, requirements=requirements,
+                **dropped, **{field: value},
+            )  # fmt: skip
+            return _passes_check(path)
+
+        def in_file_unit(number: str) -> str:
+            return number if written is None else f"{number} {written.unit}"
+
+        label = re.escape(mode.label)
+        fastest = re.search(rf"{label}: fastest within the limits: kappa = ([\d.e+-]+),", flat)
+        if fastest and limited:
+            kappa_field = _KAPPA_FIELD[mode.slip_slip]
+            path = _write_motor(
+                tmp_path / "fastest.yaml", source,
+                requirements={"mode": mode.value, "direction": direction},
+                **{kappa_field: float(fastest[1])},
+            )  # fmt: skip
+            assert _passes_check(path), (mode, fastest[1])
+            copied += 1
+        if not answer["feasible"] or not answer["attained"]:
+            continue
+        least = re.search(rf"{label}: (?:least|heaviest) [\w ]+: ([\d.e+-]+)", flat)
+        assert least, flat
+        for text in (least[1], value_row[column]):
+            assert passes(in_file_unit(text), False, wanted), (mode, text)
+            copied += 1
+        fit = re.search(rf"{label}: fastest [^.]*?the targets fit, (?:from|up to) [\w ]+ = "
+                        r"([\d.e+-]+)", flat)  # fmt: skip
+        if fit and answer["limits"]["attained"]:
+            assert passes(in_file_unit(fit[1]), True, wanted), (mode, fit[1])
+            copied += 1
+    assert copied > 0
+
+
+# -- the ends of what a motor file takes ---------------------------------------------------
+
+STAGE = str(MOTORS / "positioning-stage.yaml")  # level rod: m_S 12 g, F_M 3 N, mu_d 0.18
+G = 9.81
+
+
+def test_a_target_below_the_least_value_taken_is_met_there() -> None:
+    """1 um/s needs less friction than mu_d F_c / m_S = 1e-6 m/s^2, the least a motor file
+    takes: the answer is that least value (F_M = m_S (1e-6 / mu_d + g), or the heaviest
+    slider F_M / (1e-6 / mu_d + g)), which meets the target; for kappa, just above 1e-12."""
+    slow = ["--target-velocity", "1 um/s"]
+    least_force = 0.012 * (1e-6 / 0.18 + G)  # F_c / m_S = F_M / m_S - g on a level rod
+    (force,) = _json(STAGE, *slow, "--vary", "contact_force", "--mode",
+                     "continuous-stick-slip")["modes"]  # fmt: skip
+    # the loader's own arithmetic may put the computed end a few units in the last place
+    # outside, and the answer is moved inward by as many: 1e-14 relative covers 64 ulp
+    assert (force["feasible"], force["attained"]) == (True, True)
+    assert force["value"] == pytest.approx(least_force, rel=1e-14)
+    assert force["evaluated_at"] == force["value"]
+    assert force["indicators"]["velocity"] >= 1e-6
+    assert force["ranges"][0]["low"] == force["value"]
+    flat = " ".join(invoke(STAGE, *slow, "--vary", "contact_force").stdout.split())
+    assert "does not take" not in flat
+    assert "continuous stick-slip: least contact force: 0.1178 N, the least this tool" in flat
+    heaviest = 3.0 / (1e-6 / 0.18 + G)
+    for mass in _json(STAGE, *slow, "--vary", "slider_mass")["modes"]:
+        assert mass["feasible"], mass["reason"]
+        assert mass["value"] == pytest.approx(heaviest, rel=1e-14)
+        assert mass["indicators"]["velocity"] >= 1e-6
+    (kappa,) = _json(STAGE, "--target-velocity", "4e-9 m/s", "--mode",
+                     "discrete-stick-slip")["modes"]  # fmt: skip
+    assert (kappa["feasible"], kappa["value"], kappa["attained"]) == (True, 1e-12, False)
+    assert kappa["evaluated_at"] == pytest.approx(1e-12 * (1 + 1e-9), rel=1e-15)
+    # eq. (20): v̄∞ = sqrt(x a_R / 2), a_R = kappa mu_0 F_c / m_S
+    a0 = 0.22 * (3.0 - 0.012 * G) / 0.012
+    assert kappa["indicators"]["velocity"] == pytest.approx(
+        math.sqrt(15e-6 * kappa["evaluated_at"] * a0 / 2), rel=1e-12
+    )
+    assert "just above kappa = 1e-12, the least this tool takes" in kappa["statement"]
+
+
+def test_open_ends_are_evaluated_where_they_are_named() -> None:
+    """An answer 'just above' an end is evaluated 1e-9 inside it, at the value taken
+    nearest it; a stroke that any stroke beats (the root underflows) at the file's."""
+    tiny = ["--target-velocity", "1e-300 m/s"]
+    (stroke,) = _json(MOTOR, *tiny, "--vary", "stroke", "--mode", "continuous-slip-slip")["modes"]
+    assert (stroke["value"], stroke["attained"], stroke["evaluated_at"]) == (0.0, False, 25e-6)
+    core = evaluate(load_motor(MOTOR), modes=[Mode.CONTINUOUS_SLIP_SLIP]).modes[0]
+    assert stroke["indicators"] == json.loads(json.dumps(core.to_dict()))
+    assert stroke["statement"] == (
+        "the targets hold for every stroke: any stroke meets them (at stroke = 25 um: 0.0683 m/s)"
+    )
+    table = invoke(MOTOR, *tiny, "--vary", "stroke").stdout
+    rows = {line[:18].strip(): line[18:].split() for line in table.splitlines()}
+    assert rows["x_R,max [µm]"] == ["any"] * 4
+    for force in _json(MOTOR, *tiny, "--vary", "contact_force")["modes"]:
+        least = 1.4e-3 * (1e-6 / 0.16 + G)
+        assert force["value"] == pytest.approx(least, rel=1e-14)  # as above
+        assert force["evaluated_at"] == force["value"]
+    for answer in _json(MOTOR, "--target-velocity", "50 mm/s")["modes"]:
+        if answer["feasible"] and not answer["attained"]:
+            assert answer["evaluated_at"] == pytest.approx(answer["value"] * (1 + 1e-9), rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("args", "said"),
+    [
+        (["--target-velocity", "1e17 m/s", "--mode", "continuous-slip-slip"],
+         "at the largest kappa this tool takes (1e12); 1e17 m/s needs a kappa beyond it"),
+        (["--target-velocity", "1e300 m/s", "--vary", "stroke"],
+         "at the largest stroke this tool takes (1e6 um); 1e300 m/s needs a stroke beyond it"),
+        (["--target-velocity", "1e300 m/s", "--vary", "contact_force"],
+         "at the largest contact force this tool takes (1e6 N); 1e300 m/s needs a contact "
+         "force beyond it"),
+    ],
+)  # fmt: skip
+def test_a_target_beyond_an_unbounded_velocity_names_the_largest_value_taken(
+    args: list[str], said: str
+) -> None:
+    """Velocity grows without bound with kappa (eq. 57), the stroke and the contact force,
+    but not beyond the largest the tool takes: the answer says what is reached there,
+    the core's v̄∞ at that value, never 'inf'."""
+    table, data = invoke(MOTOR, *args).stdout, _json(MOTOR, *args)
+    assert "inf" not in table
+    assert "inf" not in json.dumps(data)
+    motor = load_motor(MOTOR)
+    beyond = [a for a in data["modes"] if a["reason"] and a["reason"].endswith(said[-40:])]
+    assert beyond
+    for answer in beyond:
+        mode = Mode(answer["mode"])
+        assert said in answer["reason"]
+        if "kappa" in said:
+            top = evaluate(motor, slip_slip_kappa=1e12, modes=[mode]).modes[0].velocity
+        else:
+            field = "stroke: 1 m" if "stroke" in said else "contact_force: 1000000 N"
+            top = evaluate(motor.replace(**dict([field.split(": ")])), modes=[mode])
+            top = top.modes[0].velocity
+        assert f"but is {significant(top, 3)} m/s at the largest" in answer["reason"]
