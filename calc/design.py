@@ -1130,8 +1130,12 @@ def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
         return "any"  # down to 0: no least value (calc.design._Context.accepted)
     first = (spans[-1] if _least_is_largest(sizing.vary) else spans[0]) if spans else None
     within = first if answer.sizing.attained else None
-    rounded = _toward(value / scale, _digits_within(value, within, scale, 6, toward), toward)
-    shown = f"{rounded:g}" if sizing.vary == "kappa" else significant(rounded)
+    digits = _digits_within(value, within, scale, 6, toward)
+    rounded = _toward(value / scale, digits, toward)
+    if digits > 6:  # a narrow range: the digits that keep the value inside it
+        shown = _sig(rounded, digits)
+    else:
+        shown = f"{rounded:g}" if sizing.vary == "kappa" else significant(rounded)
     if answer.sizing.attained:
         return shown
     return ("< " if _least_is_largest(sizing.vary) else "> ") + shown

@@ -504,3 +504,15 @@ def test_a_narrow_range_is_said_with_the_digits_that_keep_its_ends_apart() -> No
     assert words.span(Span(0.3, 0.3)) == "0.3 <= kappa <= 0.3"
     assert words.span(Span(1.0, math.inf, False, False)) == "kappa > 1"
     assert words.span(Span(1.2703, math.inf)) == "kappa >= 1.271"
+
+
+def test_a_least_value_in_a_narrow_range_takes_the_digits_that_keep_it_inside() -> None:
+    """Rounded up to 6 digits, 0.28454431 would be 0.284545, outside [.., 0.2845444]: the
+    table (6 digits) and the sentences (4) then take as many as keep it inside."""
+    from calc.design import _digits_within
+
+    narrow = Span(0.28454431, 0.2845444)
+    assert _digits_within(0.28454431, narrow, 1.0, 6, "up") == 7  # 0.2845444, its end
+    assert _digits_within(0.28454431, Span(0.28454431, 1.0), 1.0, 4, "up") == 4
+    # the heaviest slider, rounded down, in grams (scale 1e-3 kg)
+    assert _digits_within(2.58372e-3, Span(2.5837e-3, 2.58372e-3), 1e-3, 4, "down") == 5
