@@ -51,7 +51,7 @@ from calc.motor import (
     Motor,
 )
 from calc.sizing import (
-    _NUDGE,
+    NUDGE,
     VARIES,
     Bound,
     Extreme,
@@ -547,7 +547,7 @@ class _Context:
         if largest:
             last = spans[-1]
             value, attained = last.high, last.high_closed
-            point = value if attained else value * (1.0 - _NUDGE)
+            point = value if attained else value * (1.0 - NUDGE)
             if not point > last.low:
                 point = math.sqrt(last.low * last.high)
         else:

@@ -88,7 +88,7 @@ Sense = Literal["min", "max"]
 
 _WALK = 8.0  # factor per step when looking for a bracket towards 0 or infinity
 _WALK_STEPS = 40  # 8^40 ~ 1e36: beyond that a crossing is taken not to exist
-_NUDGE = 1e-9  # relative step inside an open end, where its limit is not attained
+NUDGE = 1e-9  # relative step inside an open end, where its limit is not attained
 _MAX_NODES = 20000  # start-up search: spans visited at most
 
 
@@ -142,8 +142,8 @@ class Span:
         if self.low_closed:
             return self.low
         if self.low == 0.0:
-            return self.high * _NUDGE if math.isfinite(self.high) else 1.0
-        nudged = self.low * (1.0 + _NUDGE)
+            return self.high * NUDGE if math.isfinite(self.high) else 1.0
+        nudged = self.low * (1.0 + NUDGE)
         return nudged if nudged < self.high else math.sqrt(self.low * self.high)
 
 
