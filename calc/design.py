@@ -658,7 +658,7 @@ _WHAT = {
 
 
 def _sig(value: float, digits: int = 4) -> str:
-    return f"{value:.{digits}g}"
+    return short_number(value, digits)
 
 
 def _nudged(value: float, meets: Callable[[float], bool], towards: Sequence[float]) -> float:

@@ -353,7 +353,7 @@ def test_an_answer_beyond_what_a_motor_file_takes_is_said() -> None:
     assert result.exit_code == 0, result.stderr
     flat = " ".join(result.stdout.split())
     assert (
-        "continuous stick-slip: the targets need stroke = 1.737e+07 um, which a motor file "
+        "continuous stick-slip: the targets need stroke = 1.737e7 um, which a motor file "
         "does not take: '17367205.504374355 um' is out of range: must be positive, at most 1 m"
         in flat
     )
@@ -362,7 +362,7 @@ def test_an_answer_beyond_what_a_motor_file_takes_is_said() -> None:
     beyond = next(m for m in data["modes"] if m["mode"] == "continuous-stick-slip")
     assert (beyond["feasible"], beyond["attained"]) == (False, None)
     assert beyond["value"] == pytest.approx(17.367205504374355, rel=1e-12)
-    assert beyond["reason"].startswith("the targets need stroke = 1.737e+07 um")
+    assert beyond["reason"].startswith("the targets need stroke = 1.737e7 um")
 
 
 def test_one_more_range_is_one_range() -> None:
