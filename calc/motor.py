@@ -38,7 +38,7 @@ from calc.modes import (
     short_number,
 )
 from calc.units import KINDS, Measured, parse_quantity
-from calc.yamlfile import YamlDocument
+from calc.yamlfile import YamlDocument, yaml11_number
 
 Direction = Literal["positive", "negative"]
 DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
@@ -163,6 +163,9 @@ class Number:
         if isinstance(value, bool) or not isinstance(value, accepted):
             kind = "a whole number" if self.integer else "a plain number"
             hint = "; write it without quotes" if _quoted_number(value) else ""
+            older = yaml11_number(value) if isinstance(value, str) and not hint else None
+            if older is not None:
+                hint = f"; write {older[0]} ({older[1]})"
             raise _fail(
                 f"{self.noun} is {kind} such as {self.example}, not {describe(value)}{hint}"
             )

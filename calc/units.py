@@ -52,6 +52,7 @@ KINDS: dict[str, Kind] = {
 
 MAX_LENGTH = 100
 _NUMBER = re.compile(r"\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*\Z", re.S)
+_GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
 # A unit expression: names, products, quotients and small integer powers. Anything else
 # (a second number, a chain of powers such as 9**9**9) is refused before pint sees it.
 _UNIT_TOKEN = re.compile(
@@ -251,6 +252,11 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if match is None:
         raise ValueError(f"'{value}' does not start with a number; {hint}")
     number, unit_text = match.groups()
+    grouped = _GROUPED_DIGITS.match(unit_text)
+    if grouped:  # 25_000 nm
+        fixed = f"{number}{grouped[0]}".replace("_", "").rstrip()
+        unit = unit_text[grouped.end() :] or unit_example
+        raise ValueError(f"'{value}': a number has no underscores; write '{fixed} {unit}'")
     if not unit_text:
         raise ValueError(
             f"'{value}' has no unit; write it with one, e.g. '{number} {unit_example}'"

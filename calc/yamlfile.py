@@ -1,14 +1,16 @@
 """Reading a motor file: bytes to plain Python data, with the line and column of every key.
 
 YAML 1.2 through ruamel.yaml (its C parser where installed), read event by event so that
-each key and value keeps its position.  A motor file is one mapping; aliases, anchors and
-explicit tags are refused (a datasheet must show what the file says, not a reference to
-it), as are a %YAML directive for another version, duplicate keys, keys that are not
-names, files over 1 MiB and text that is not UTF-8.
+each key and value keeps its position, and plain scalars read by the core schema of YAML
+1.2 (:data:`CORE_SCHEMA`): 1_0, 0b1 and 2024-01-01 are text.  A motor file is one
+mapping; aliases, anchors and explicit tags are refused (a datasheet must show what the
+file says, not a reference to it), as are a %YAML directive for another version,
+duplicate keys, keys that are not names, files over 1 MiB and text that is not UTF-8.
 """
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 import stat
@@ -122,6 +124,70 @@ def decode(data: bytes, shown: str) -> str:
 
 _readers = threading.local()
 
+# The YAML 1.2 core schema (section 10.3.2 of the YAML 1.2.2 specification): what a plain
+# scalar reads as, tried in this order; all else is text. ruamel's own 1.2 rules keep
+# some of YAML 1.1 -- underscores in numbers (1_0 is 10), binary 0b1, timestamps (a name
+# 2024-01-01 read as a date) -- and miss some floats of the core schema (.5e1).
+CORE_SCHEMA = (
+    ("tag:yaml.org,2002:null", r"~|null|Null|NULL|", ["~", "n", "N", ""]),
+    ("tag:yaml.org,2002:bool", r"true|True|TRUE|false|False|FALSE", list("tTfF")),
+    ("tag:yaml.org,2002:int", r"[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+", list("-+0123456789")),
+    ("tag:yaml.org,2002:float",
+     r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+     r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN)", list("-+0123456789.")),
+)  # fmt: skip
+
+
+@functools.cache
+def _core_schema_resolver() -> type:
+    """A ruamel resolver class that reads plain scalars by :data:`CORE_SCHEMA` (an
+    integer before a float: 1 is both)."""
+    from ruamel.yaml.resolver import BaseResolver
+
+    class CoreSchemaResolver(BaseResolver):
+        def __init__(self, version: Any = None, loader: Any = None, loadumper: Any = None):
+            super().__init__(loadumper if loader is None else loader)  # as ruamel's own
+            self._loader_version = version  # ruamel builds a new one when this differs
+
+        @property
+        def processing_version(self) -> tuple[int, int]:
+            return (1, 2)  # for the constructor: 010 is ten, not YAML 1.1's eight
+
+    for tag, pattern, first in CORE_SCHEMA:
+        CoreSchemaResolver.add_implicit_resolver_base(tag, re.compile(f"^(?:{pattern})$"), first)
+    return CoreSchemaResolver
+
+
+_CORE_NUMBER = re.compile("|".join(pattern for _, pattern, _ in CORE_SCHEMA[2:]))
+_PREFIXED = re.compile(r"([-+]?)0([box])([0-9a-fA-F]+)")
+_BASES = {"b": 2, "o": 8, "x": 16}
+
+
+def yaml11_number(text: str) -> tuple[str, str] | None:
+    """For text that YAML 1.1 read as a number and the core schema of YAML 1.2 reads as
+    text: the number as YAML 1.2 writes it, and why; else None.
+
+    Examples
+    --------
+    >>> yaml11_number("1_000"), yaml11_number("1000")
+    (('1000', 'a YAML 1.2 number has no underscores'), None)
+    >>> yaml11_number("0b11"), yaml11_number("-0x1F")
+    (('3', 'YAML 1.2 has no binary numbers'), ('-31', 'YAML 1.2 writes 0x and 0o without a sign'))
+    """
+    digits = text.replace("_", "")
+    if "_" in text and _CORE_NUMBER.fullmatch(digits) and text.lstrip("+-.")[:1].isdigit():
+        return digits, "a YAML 1.2 number has no underscores"
+    prefixed = _PREFIXED.fullmatch(digits)
+    if prefixed is None or not (prefixed[1] or prefixed[2] == "b"):
+        return None
+    try:
+        number = int(prefixed[1] + prefixed[3], _BASES[prefixed[2]])
+    except ValueError:  # not digits of its base: 0b12
+        return None
+    if prefixed[2] == "b":
+        return str(number), "YAML 1.2 has no binary numbers"
+    return str(number), "YAML 1.2 writes 0x and 0o without a sign"
+
 
 def _yaml() -> Any:
     """This thread's YAML 1.2 reader: ruamel looks for plug-ins and builds a loader class
@@ -132,6 +198,7 @@ def _yaml() -> Any:
 
         yaml = _readers.yaml = YAML(typ="safe")
         yaml.version = (1, 2)
+        yaml.Resolver = _core_schema_resolver()
     return yaml
 
 
@@ -320,14 +387,11 @@ def _scalar(yaml: Any, text: str, context: tuple[Any, Any]) -> Any:
     key = (text, context)
     if key in _SCALARS:
         return _SCALARS[key]
-    from ruamel.yaml.constructor import ConstructorError
     from ruamel.yaml.nodes import ScalarNode
 
     tag = yaml.resolver.resolve(ScalarNode, text, context[0])
     try:
         value = yaml.constructor.construct_object(ScalarNode(tag, text), deep=True)
-    except ConstructorError:  # '=' (the value key) or '<<' (the merge key): text, as in YAML 1.2
-        value = text
     except ValueError:  # an integer beyond Python's digit limit
         value = _TOO_BIG
     if len(_SCALARS) < MAX_SCALARS and len(text) <= 200:

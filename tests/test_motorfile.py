@@ -243,3 +243,29 @@ def test_an_angle_on_its_bound_but_for_rounding_is_the_bound(angle: str, gamma: 
     assert str(motor.orientation) == angle
     with pytest.raises(InputError, match=r"'180\.0001 deg' is out of range"):
         parse_motor(paper.replace("orientation: 0 deg", "orientation: 180.0001 deg"))
+
+
+@pytest.mark.parametrize(
+    ("written", "value"),
+    [("10", 10), ("-7", -7), ("+7", 7), ("010", 10), ("0o10", 8), ("0x1F", 31),
+     ("1.5", 1.5), (".5", 0.5), ("1.", 1.0), ("1e3", 1000.0), (".5e1", 5.0), ("-.inf", -math.inf),
+     ("true", True), ("FALSE", False), ("~", None), ("Null", None), ("", None),
+     ("1_0", "1_0"), ("0b1", "0b1"), ("-0x1F", "-0x1F"), ("+0o7", "+0o7"), ("0o8", "0o8"),
+     ("2024-01-01", "2024-01-01"), ("2001-12-14t21:59:43.10-05:00", "2001-12-14t21:59:43.10-05:00"),
+     ("yes", "yes"), ("on", "on"), ("NaN", "NaN"), ("1e", "1e"), ("<<", "<<"), ("=", "=")],
+)  # fmt: skip
+def test_plain_scalars_read_by_the_yaml_1_2_core_schema(written: str, value: object) -> None:
+    """Integers [-+]?[0-9]+, 0o and 0x; floats; true/false; null; all else is text, where
+    ruamel's own rules read 1_0 as 10, 0b1 as 1 and 2024-01-01 as a date, as in YAML 1.1."""
+    from calc.yamlfile import parse_document
+
+    read = parse_document(f"k: {written}\n", "x").data["k"]
+    assert type(read) is type(value)
+    assert read == value
+
+
+@pytest.mark.parametrize("key", ["name", "description"])
+def test_a_date_is_text(key: str) -> None:
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    motor = parse_motor(text.replace(f"{key}: ", f"{key}: 2024-01-01  # "))
+    assert getattr(motor, key) == "2024-01-01"
