@@ -16,6 +16,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import (
     BaseModel,
+    BeforeValidator,
     ConfigDict,
     Field,
     GetCoreSchemaHandler,
@@ -446,6 +447,12 @@ class Requirements(_Model):
         return self
 
 
+def _defaults_if_empty(value: object) -> object:
+    """A section written with nothing under it (``drive:``) holds its defaults, as an
+    empty ``actuator:`` or ``requirements:`` holds none."""
+    return {} if value is None else value
+
+
 Name = Annotated[
     str,
     Field(
@@ -483,7 +490,9 @@ class Motor(_Model):
     gravity: Gravity = Field(
         Measured(9.81, "m/s^2", 1.0, "9.81"), description="Gravitational acceleration g."
     )
-    drive: Drive = Field(default_factory=Drive)
+    drive: Annotated[
+        Drive, BeforeValidator(_defaults_if_empty, json_schema_input_type=Drive | None)
+    ] = Field(default_factory=Drive)
     actuator: Actuator | None = None
     requirements: Requirements | None = None
     _source: Source | None = PrivateAttr(None)

@@ -269,3 +269,15 @@ def test_a_date_is_text(key: str) -> None:
     text = PAPER_MOTOR.read_text(encoding="utf-8")
     motor = parse_motor(text.replace(f"{key}: ", f"{key}: 2024-01-01  # "))
     assert getattr(motor, key) == "2024-01-01"
+
+
+@pytest.mark.parametrize("section", ["drive", "actuator", "requirements"])
+def test_an_empty_optional_section_holds_its_defaults(section: str) -> None:
+    """`drive:` with nothing under it was refused as not a mapping, where an empty
+    `actuator:` or `requirements:` was read as none."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").split("drive:")[0] + f"{section}:\n"
+    motor = parse_motor(text)
+    assert motor.drive.stick_slip_kappa == 1.0
+    assert motor.drive.slip_slip_kappa == 2.0
+    assert motor.drive.signal is None
+    assert getattr(motor, section) == (motor.drive if section == "drive" else None)

@@ -164,3 +164,22 @@ def test_units_and_physics_are_left_to_the_check(
 ) -> None:
     """The schema cannot tell a mass from a length, nor compute F_c: the loader does."""
     assert _errors(validator, DATA / "invalid" / f"{name}.yaml") == []
+
+
+@pytest.mark.parametrize("section", ["drive", "actuator", "requirements"])
+@pytest.mark.parametrize(("written", "valid"), [("", True), ("{}", True), ("[]", False)])
+def test_schema_and_loader_agree_on_an_empty_section(
+    validator: jsonschema.Draft7Validator, section: str, written: str, valid: bool
+) -> None:
+    from calc.errors import InputError
+    from calc.motorfile import parse_motor
+
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8").split("drive:")[0]
+    text += f"{section}: {written}\n"
+    assert (list(validator.iter_errors(read_document_text(text))) == []) is valid
+    loads = True
+    try:
+        parse_motor(text)
+    except InputError:
+        loads = False
+    assert loads is valid
