@@ -53,11 +53,15 @@ KINDS: dict[str, Kind] = {
 MAX_LENGTH = 100
 _NUMBER = re.compile(r"\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*\Z", re.S)
 _GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
-# A unit expression: names, products, quotients and small integer powers. Anything else
-# (a second number, a chain of powers such as 9**9**9) is refused before pint sees it.
+# A unit expression: names, products, quotients, parentheses and small whole powers.
+# Anything else (a second number, a chain of powers such as 9**9**9, a power of 1e400) is
+# refused before pint sees it, with a message of ours: pint's own are of its parser.
 _UNIT_TOKEN = re.compile(
-    r"\s*(?:(?P<power>(?:\*\*|\^)\s*\(?\s*[-+]?\d{1,2}\s*\)?|[²³¹⁰⁴-⁹⁻]+)|[^\W\d]\w*|°|%|[*/·⋅()])"
+    r"\s*(?:(?P<power>(?:\*\*|\^)\s*(?:\(\s*[-+]?\d{1,2}\s*\)|[-+]?\d{1,2})(?![\d.]|[eE][-+]?\d))"
+    r"|(?P<raise>\*\*|\^)|(?P<superscript>[²³¹⁰⁴-⁹⁻]+)|(?P<name>[^\W\d](?:(?![²³¹⁰⁴-⁹])\w)*|°|%)"
+    r"|(?P<operator>[*/·⋅])|(?P<open>\()|(?P<close>\)))"
 )
+_SUPERSCRIPT_DIGITS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
 
 
 class Measured(float):
@@ -276,17 +280,67 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
 
 
 def _unit_facts(unit_text: str, value: str, hint: str) -> UnitFacts:
-    position, after_power = 0, False
-    while position < len(unit_text):
-        token = _UNIT_TOKEN.match(unit_text, position)
-        if token is None or token.end() == position or (after_power and token["power"]):
-            raise ValueError(f"'{value}': cannot read the unit '{unit_text}'; {hint}")
-        position, after_power = token.end(), bool(token["power"])
+    flaw = _flaw(unit_text)
+    if flaw == "":
+        raise ValueError(f"'{value}': cannot read the unit '{unit_text}'; {hint}")
+    if flaw is not None:
+        raise ValueError(f"'{value}': the unit '{unit_text}' has {flaw}; {hint}")
     try:
         return _memo.facts(unit_text)
     except Exception as exc:  # pint raises many types for text it cannot read
-        detail = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        raise ValueError(f"'{value}': unknown unit '{unit_text}' ({detail}); {hint}") from None
+        names = getattr(exc, "unit_names", None)  # of pint's UndefinedUnitError
+        name = names[0] if isinstance(names, (tuple, list)) and names else names
+        if not isinstance(name, str):
+            raise ValueError(f"'{value}': cannot read the unit '{unit_text}'; {hint}") from None
+        inside = "" if name == unit_text else f" in '{unit_text}'"
+        raise ValueError(f"'{value}': unknown unit '{name}'{inside}; {hint}") from None
+
+
+def _flaw(unit_text: str) -> str | None:
+    """What makes ``unit_text`` no unit expression (names, ``*``, ``/``, parentheses, one
+    whole power after a name or a parenthesis): '' for a character that starts no token
+    of :data:`_UNIT_TOKEN`, None if it is one."""
+    position, depth = 0, 0
+    last, before = "", "start"  # the last token, and what it was: start, unit, power, ...
+    while position < len(unit_text):
+        token = _UNIT_TOKEN.match(unit_text, position)
+        if token is None or token.end() == position:
+            return "" if unit_text[position:].strip() else None
+        position, kind, text = token.end(), token.lastgroup, token[0].strip()
+        if kind == "raise":
+            return f"'{text}' without a whole power from -99 to 99 after it, such as 2"
+        if kind in ("power", "superscript"):
+            exponent = re.sub(r"[^-+\d]", "", text.translate(_SUPERSCRIPT_DIGITS))
+            if not re.fullmatch(r"[-+]?\d{1,2}", exponent):
+                return f"'{text}', which is not a whole power such as ² or ⁻¹"
+            if before == "power":
+                return "a power of a power"
+            if before != "unit":
+                return f"the power '{text}' without a unit before it"
+            if int(exponent) == 0:
+                return f"the power '{text}', which leaves no unit"
+            kind = "power"
+        elif kind == "operator":
+            if before in ("start", "operator", "open"):
+                return f"'{text}' without a unit before it"
+        elif kind == "open":
+            depth += 1
+        elif kind == "close":
+            if depth == 0:
+                return "a ')' without a '(' before it"
+            if before == "open":
+                return "'()' with no unit inside"
+            if before == "operator":
+                return f"'{last}' without a unit after it"
+            depth, kind = depth - 1, "unit"
+        else:
+            kind = "unit"
+        last, before = text, str(kind)
+    if depth:
+        return "a '(' without a ')' after it"
+    if before == "operator":
+        return f"'{last}' without a unit after it"
+    return None
 
 
 _SUPERSCRIPTS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -84,7 +85,7 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ([1], "mass", "got a list"),
         ("abc", "length", "'abc' does not start with a number"),
         ("1 2 m", "length", "cannot read the unit '2 m'"),
-        ("1 m**9**9**9", "length", "cannot read the unit"),
+        ("1 m**9**9**9", "length", "the unit 'm**9**9**9' has a power of a power"),
         ("1e400 m", "length", "is not a finite number"),
         ("1 foo", "length", "unknown unit 'foo'"),
         ("1 " + "m" * 200, "length", "too long for a quantity"),
@@ -154,3 +155,46 @@ def test_unit_memo_is_optional_on_a_read_only_home(
     monkeypatch.setenv("XDG_CACHE_HOME", str(blocker))  # a file where a folder must be
     monkeypatch.setattr(units, "_memo", units._UnitMemo())
     assert float(parse_quantity("25 um", "length")) == 25e-6
+
+
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        ("25 um)", "'25 um)': the unit 'um)' has a ')' without a '(' before it"),
+        ("25 um)(", "'25 um)(': the unit 'um)(' has a ')' without a '(' before it"),
+        ("25 (um", "'25 (um': the unit '(um' has a '(' without a ')' after it"),
+        ("25 ()um", "'25 ()um': the unit '()um' has '()' with no unit inside"),
+        ("25 um**", "'25 um**': the unit 'um**' has '**' without a whole power from -99 to 99 "
+                    "after it, such as 2"),
+        ("25 um**one", "'25 um**one': the unit 'um**one' has '**' without a whole power"),
+        ("1 m**1e400", "'1 m**1e400': the unit 'm**1e400' has '**' without a whole power"),
+        ("1 m**1.5", "'1 m**1.5': the unit 'm**1.5' has '**' without a whole power"),
+        ("1 m**100", "'1 m**100': the unit 'm**100' has '**' without a whole power"),
+        ("1 m**-0", "'1 m**-0': the unit 'm**-0' has the power '**-0', which leaves no unit"),
+        ("1 m⁰", "'1 m⁰': the unit 'm⁰' has the power '⁰', which leaves no unit"),
+        ("1 m⁻", "'1 m⁻': the unit 'm⁻' has '⁻', which is not a whole power such as ² or ⁻¹"),
+        ("1 ^2", "'1 ^2': the unit '^2' has the power '^2' without a unit before it"),
+        ("1 m*", "'1 m*': the unit 'm*' has '*' without a unit after it"),
+        ("1 m/(s*)", "'1 m/(s*)': the unit 'm/(s*)' has '*' without a unit after it"),
+        ("1 /m", "'1 /m': the unit '/m' has '/' without a unit before it"),
+        ("1 m//s", "'1 m//s': the unit 'm//s' has '/' without a unit before it"),
+        ("1 m*foo", "'1 m*foo': unknown unit 'foo' in 'm*foo'"),
+    ],
+)  # fmt: skip
+def test_an_unreadable_unit_is_said_plainly(value: str, message: str) -> None:
+    """Each once gave pint's parser's own words (a tokenizer's 'EOF in multi-line
+    statement', 'AssertionError', a 'ParserHelper') or, for 1e400, a dimension
+    '[length] ** inf'; the message names what is wrong and ends with what is right."""
+    expected = re.escape(message) + ".*; expected a length such as '25 um'$"
+    with pytest.raises(ValueError, match=f"^{expected}"):
+        parse_quantity(value, "length")
+
+
+@pytest.mark.parametrize(
+    ("value", "kind", "si"),
+    [("1 (m/s)^2/m", "acceleration", 1.0), ("1 m^(-2)*m^3", "length", 1.0),
+     ("1 m/(s s)", "acceleration", 1.0), ("1 m ** 2 / m", "length", 1.0),
+     ("1 m**+2/m", "length", 1.0), ("1 m³/m²", "length", 1.0), ("1 s⁻¹", "frequency", 1.0)],
+)  # fmt: skip
+def test_unit_expressions_that_are_read(value: str, kind: str, si: float) -> None:
+    assert float(parse_quantity(value, kind)) == si
