@@ -47,8 +47,8 @@ DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
 QUANTITY_PATTERN = r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(?![\d.]|[eE][-+]?\d)\s*\S.*$"
 
 
-def _fail(reason: str, field: str | None = None) -> PydanticCustomError:
-    context: dict[str, Any] = {"reason": reason}
+def _fail(reason: str, field: str | None = None, **more: str) -> PydanticCustomError:
+    context: dict[str, Any] = {"reason": reason, **more}
     if field is not None:
         context["field"] = field
     return PydanticCustomError("motor", "{reason}", context)
@@ -120,6 +120,9 @@ class Quantity:
         try:
             return parse_quantity(value, self.kind_name)
         except ValueError as exc:
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                # the loader says it again with the number as the file writes it
+                raise _fail(str(exc), no_unit=self.kind_name) from None
             raise _fail(str(exc)) from None
 
 

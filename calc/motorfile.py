@@ -18,6 +18,7 @@ from pydantic_core import ErrorDetails
 
 from calc.errors import InputError, Problem, describe, one_line
 from calc.motor import Motor, Number, Quantity, Source
+from calc.units import no_unit
 from calc.yamlfile import (
     Path_,
     YamlDocument,
@@ -109,6 +110,9 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     if kind == "motor":
         if "field" in context:
             path = (*path, *context["field"].split("."))
+        if "no_unit" in context and path in document.numbers:
+            written = document.numbers[path]
+            return document.problem(path, no_unit(error["input"], context["no_unit"], written))
         return document.problem(path, context["reason"])
     if kind == "missing":
         example = _example(path)

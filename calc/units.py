@@ -52,6 +52,7 @@ KINDS: dict[str, Kind] = {
 
 MAX_LENGTH = 100
 _NUMBER = re.compile(r"\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*\Z", re.S)
+_DECIMAL = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
 _GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
 # A unit expression: names, products, quotients, parentheses and small whole powers.
 # Anything else (a second number, a chain of powers such as 9**9**9, a power of 1e400) is
@@ -249,7 +250,7 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(f"{hint}, got {describe(value)}")
     unit_example = kind.example.split(" ", 1)[1]
     if not isinstance(value, str):
-        raise ValueError(f"{value!r} has no unit; write it with one, e.g. '{value} {unit_example}'")
+        raise ValueError(no_unit(value, kind_name))
     if len(value) > MAX_LENGTH:
         raise ValueError(f"{len(value)} characters is too long for a quantity; {hint}")
     match = _NUMBER.match(value)
@@ -277,6 +278,32 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if not math.isfinite(si_value):
         raise ValueError(f"'{value}' is not a finite number; {hint}")
     return Measured(si_value, unit_text, scale, number)
+
+
+def no_unit(value: float, kind_name: str, written: str = "") -> str:
+    """What to say of a plain number where a quantity of ``kind_name`` belongs: the number
+    as written (``written``, else its repr) with the SI unit, and that quantity in the
+    kind's usual unit -- not the number with a unit guessed, which is as likely wrong by
+    orders of magnitude as right: 25e-6 meant in metres, 25 in micrometres.
+
+    Examples
+    --------
+    >>> no_unit(2.5e-05, "length", "25e-6")
+    "25e-6 has no unit; write it with one, such as '25e-6 m' or '25 um'"
+    >>> no_unit(1, "force")
+    "1 has no unit; write it with one, such as '1 N'"
+    """
+    kind = KINDS[kind_name]
+    number = written if _DECIMAL.fullmatch(written) else repr(value)
+    if not math.isfinite(value):
+        return f"{number} has no unit; write a finite number with one, such as '{kind.example}'"
+    usual = kind.example.split(" ", 1)[1]
+    readings = [f"'{number} {kind.si_unit}'"]
+    if usual != kind.si_unit:
+        converted = float(Decimal(repr(float(value))) / Decimal(repr(_memo.facts(usual).scale)))
+        if math.isfinite(converted):
+            readings.append(f"'{converted:.6g} {usual}'")
+    return f"{number} has no unit; write it with one, such as {' or '.join(readings)}"
 
 
 def _unit_facts(unit_text: str, value: str, hint: str) -> UnitFacts:

@@ -50,6 +50,8 @@ class YamlDocument:
     unread: set[str] = field(default_factory=set)
     """The dotted fields read as no value because of one of ``problems`` (an alias, a
     number too large): their problem is said, not also that they are empty."""
+    numbers: dict[Path_, str] = field(default_factory=dict)
+    """The text of each number as the file writes it: 25e-6 where the value is 2.5e-05."""
 
     def locate(self, path: Path_, *, key: bool = False) -> Location:
         """Where to point for ``path``: its value (or its key), else the nearest parent."""
@@ -245,8 +247,9 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         elif top.pending is not None and not top.pending.startswith("\0"):  # not a key
             document.unread.add(dotted((*top.path, top.pending)))
 
-    def place(value: Any, mark: Any, *, container: bool) -> _Frame | None:
-        """Put a value (scalar or new container) where the parser is; None if discarded."""
+    def place(value: Any, mark: Any, *, container: bool, written: str = "") -> _Frame | None:
+        """Put a value (scalar or new container) where the parser is; None if discarded.
+        ``written``: the text of a number, as the file writes it."""
         nonlocal root
         if stack and stack[-1].discard:  # inside a refused key: keep only the nesting
             return _Frame(_empty_like(value), stack[-1].path, True) if container else None
@@ -281,6 +284,8 @@ def parse_document(text: str, shown: str) -> YamlDocument:
             path = (*top.path, len(top.container))
             top.container.append(value)
             document.values[path] = Location(*at(mark))
+        if written and not discard:
+            document.numbers[path] = written
         return _Frame(value, path, discard) if container else None
 
     try:
@@ -326,7 +331,9 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                              _current_path(stack))  # fmt: skip
                     unread(stack)
                     value = None
-                place(value, event.start_mark, container=False)
+                number = isinstance(value, (int, float)) and not isinstance(value, bool)
+                written = event.value if number else ""
+                place(value, event.start_mark, container=False, written=written)
             elif isinstance(event, events.MappingStartEvent):
                 frame = place({}, event.start_mark, container=True)
                 if frame is not None:
