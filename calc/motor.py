@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass
+from decimal import Decimal, InvalidOperation
 from typing import Annotated, Any, Literal
 
 from pydantic import (
@@ -107,8 +108,16 @@ class Quantity:
         return measured
 
     def _unit_hint(self, measured: Measured) -> str:
-        """For an angle in radians that would fit in degrees: the likely slip."""
+        """For an angle in radians beyond a bound of pi by less than the rounding of its
+        last digit (3.1416 rad): the bound; for one that would fit in degrees: the likely
+        slip."""
         if self.kind_name == "angle" and measured.scale == 1.0:
+            sign = "-" if measured < 0 else ""
+            if abs(abs(measured) - math.pi) <= _half_last_digit(measured.number):
+                return (
+                    f"; {measured.number} rad is {sign}pi rounded, just beyond {sign}180 deg: "
+                    f"write '{sign}180 deg'"
+                )
             degrees = float(measured)
             if self.minimum is not None and self.minimum <= degrees * math.pi / 180 <= (
                 self.maximum or 0
@@ -124,6 +133,16 @@ class Quantity:
                 # the loader says it again with the number as the file writes it
                 raise _fail(str(exc), no_unit=self.kind_name) from None
             raise _fail(str(exc)) from None
+
+
+def _half_last_digit(number: str) -> float:
+    """Half a unit of the last digit written: 5e-05 for '3.1416', 0.5 for '3'; 0 for
+    text that is no decimal number."""
+    try:
+        exponent = Decimal(number).as_tuple().exponent
+    except InvalidOperation:
+        return 0.0
+    return 0.5 * 10.0**exponent if isinstance(exponent, int) else 0.0
 
 
 class Number:

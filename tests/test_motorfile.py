@@ -281,3 +281,21 @@ def test_an_empty_optional_section_holds_its_defaults(section: str) -> None:
     assert motor.drive.slip_slip_kappa == 2.0
     assert motor.drive.signal is None
     assert getattr(motor, section) == (motor.drive if section == "drive" else None)
+
+
+@pytest.mark.parametrize(
+    ("angle", "hint"),
+    [("3.1416 rad", "3.1416 rad is pi rounded, just beyond 180 deg: write '180 deg'"),
+     ("-3.142 rad", "-3.142 rad is -pi rounded, just beyond -180 deg: write '-180 deg'"),
+     ("3.15 rad", "did you mean '3.15 deg'?"), ("30 rad", "did you mean '30 deg'?")],
+)  # fmt: skip
+def test_an_angle_in_radians_just_beyond_pi_is_pi_rounded(angle: str, hint: str) -> None:
+    """pi rounded up to the digits written (3.1416 is 7e-6 beyond, within half of its last
+    digit) was told 'did you mean 3.1416 deg'; 3.15 is beyond pi by more than that."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace(
+        "orientation: 0 deg", f"orientation: {angle}"
+    )
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    (problem,) = caught.value.problems
+    assert problem.message.endswith(f"lies within -180 deg .. 180 deg; {hint}")
