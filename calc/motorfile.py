@@ -180,9 +180,38 @@ def _not_one_line(value: object) -> str:
     return "must be one line of text, not empty" if not text else "must not be blank"
 
 
+def _sections(model: type[BaseModel] = Motor, path: Path_ = ()) -> dict[Path_, list[str]]:
+    """The keys of each section of a motor file: () for the top level, ('drive', 'signal')."""
+    found = {path: list(model.model_fields)}
+    for name, field in model.model_fields.items():
+        sub = _submodel(field.annotation)
+        if sub is not None:
+            found.update(_sections(sub, (*path, name)))
+    return found
+
+
 def _unknown_key(path: Path_) -> str:
     key = str(path[-1])
-    known = _fields_at(path[:-1])
+    section = path[:-1]
+    known = _fields_at(section)
+    same = [name for name in known if name.lower() == key.lower()]
+    if same:  # ROD_MASS
+        return f"unknown key; did you mean '{same[0]}'?"
+    homes = {
+        where: name
+        for where, names in _sections().items()
+        for name in names
+        if where != section and name.lower() == key.lower()
+    }
+    if homes:  # a key of another section: min_velocity at the top level
+        here = f"under '{dotted(section)}'" if section else "at the top level"
+        there = []
+        if () in homes:
+            there.append("at the top level")
+        if any(homes):
+            there.append("under " + " or ".join(f"'{dotted(where)}'" for where in homes if where))
+        named = next(iter(homes.values()))
+        return f"unknown key {here}; '{named}' goes {' or '.join(there)}"
     guess = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
     if guess:
         return f"unknown key; did you mean '{guess[0]}'?"

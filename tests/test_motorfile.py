@@ -299,3 +299,33 @@ def test_an_angle_in_radians_just_beyond_pi_is_pi_rounded(angle: str, hint: str)
         parse_motor(text, "m.yaml")
     (problem,) = caught.value.problems
     assert problem.message.endswith(f"lies within -180 deg .. 180 deg; {hint}")
+
+
+@pytest.mark.parametrize(
+    ("key", "section", "message"),
+    [
+        ("stick_slip_kappa: 1.0", None,
+         "unknown key at the top level; 'stick_slip_kappa' goes under 'drive'"),
+        ("signal: {type: ideal}", None,
+         "unknown key at the top level; 'signal' goes under 'drive'"),
+        ("max_frequency: 5 kHz", None,
+         "unknown key at the top level; 'max_frequency' goes under 'actuator' or 'requirements'"),
+        ("Min_Velocity: 30 mm/s", None,
+         "unknown key at the top level; 'min_velocity' goes under 'requirements'"),
+        ("harmonics: 5", "drive",
+         "unknown key under 'drive'; 'harmonics' goes under 'drive.signal'"),
+        ("stroke: 25 um", "drive", "unknown key under 'drive'; 'stroke' goes at the top level"),
+        ("Slip_Slip_Kappa: 2.0", "drive", "unknown key; did you mean 'slip_slip_kappa'?"),
+        ("mu_0: 0.2", None, "unknown key; this value goes under 'friction.static'"),
+    ],
+)  # fmt: skip
+def test_a_key_of_another_section_is_told_where_it_goes(
+    key: str, section: str | None, message: str
+) -> None:
+    """Only the paper's symbols (m_R, mu_0) were told where they go; a key of another
+    section got the list of this one's keys, and a key in other case no guess."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").split("drive:")[0]  # its last section
+    text += f"{key}\n" if section is None else f"{section}:\n  {key}\n"
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    assert message in [p.message for p in caught.value.problems]
