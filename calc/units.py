@@ -295,12 +295,13 @@ def no_unit(value: float, kind_name: str, written: str = "") -> str:
     """
     kind = KINDS[kind_name]
     number = written if _DECIMAL.fullmatch(written) else repr(value)
-    if not math.isfinite(value):
+    amount = Decimal(number) if _DECIMAL.fullmatch(number) else Decimal(value)  # inf, nan
+    if not amount.is_finite():
         return f"{number} has no unit; write a finite number with one, such as '{kind.example}'"
     usual = kind.example.split(" ", 1)[1]
     readings = [f"'{number} {kind.si_unit}'"]
     if usual != kind.si_unit:
-        converted = float(Decimal(repr(float(value))) / Decimal(repr(_memo.facts(usual).scale)))
+        converted = float(amount / Decimal(repr(_memo.facts(usual).scale)))
         if math.isfinite(converted):
             readings.append(f"'{converted:.6g} {usual}'")
     return f"{number} has no unit; write it with one, such as {' or '.join(readings)}"

@@ -329,3 +329,12 @@ def test_a_key_of_another_section_is_told_where_it_goes(
     with pytest.raises(InputError) as caught:
         parse_motor(text, "m.yaml")
     assert message in [p.message for p in caught.value.problems]
+
+
+@pytest.mark.parametrize("written", ["1" + "0" * 400, ".nan", "-.inf"])
+def test_a_number_beyond_a_float_without_a_unit_is_refused(written: str) -> None:
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("stroke: 25 um", f"stroke: {written}")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    (problem,) = caught.value.problems
+    assert " has no unit; write " in problem.message
