@@ -264,7 +264,7 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(f"'{value}': a number has no underscores; write '{fixed} {unit}'")
     if not unit_text:
         raise ValueError(
-            f"'{value}' has no unit; write it with one, e.g. '{number} {unit_example}'"
+            f"'{value}' has no unit; write it with one, such as {_readings(number, kind)}"
         )
     facts = _unit_facts(unit_text, value, hint)
     if facts.kind != kind_name:
@@ -282,14 +282,16 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
 
 def no_unit(value: float, kind_name: str, written: str = "") -> str:
     """What to say of a plain number where a quantity of ``kind_name`` belongs: the number
-    as written (``written``, else its repr) with the SI unit, and that quantity in the
-    kind's usual unit -- not the number with a unit guessed, which is as likely wrong by
-    orders of magnitude as right: 25e-6 meant in metres, 25 in micrometres.
+    as written (``written``, else its repr) with the SI unit and with the kind's usual
+    unit, the readings it most likely had -- not one unit guessed, which is as likely
+    wrong by orders of magnitude as right: 25e-6 meant in metres, 25 in micrometres.
 
     Examples
     --------
     >>> no_unit(2.5e-05, "length", "25e-6")
-    "25e-6 has no unit; write it with one, such as '25e-6 m' or '25 um'"
+    "25e-6 has no unit; write it with one, such as '25e-6 m' or '25e-6 um'"
+    >>> no_unit(90, "angle")
+    "90 has no unit; write it with one, such as '90 rad' or '90 deg'"
     >>> no_unit(1, "force")
     "1 has no unit; write it with one, such as '1 N'"
     """
@@ -298,13 +300,13 @@ def no_unit(value: float, kind_name: str, written: str = "") -> str:
     amount = Decimal(number) if _DECIMAL.fullmatch(number) else Decimal(value)  # inf, nan
     if not amount.is_finite():
         return f"{number} has no unit; write a finite number with one, such as '{kind.example}'"
-    usual = kind.example.split(" ", 1)[1]
-    readings = [f"'{number} {kind.si_unit}'"]
-    if usual != kind.si_unit:
-        converted = float(amount / Decimal(repr(_memo.facts(usual).scale)))
-        if math.isfinite(converted):
-            readings.append(f"'{converted:.6g} {usual}'")
-    return f"{number} has no unit; write it with one, such as {' or '.join(readings)}"
+    return f"{number} has no unit; write it with one, such as {_readings(number, kind)}"
+
+
+def _readings(number: str, kind: Kind) -> str:
+    """'25 m' or '25 um': ``number`` in the SI unit of ``kind`` and in its usual unit."""
+    units = dict.fromkeys([kind.si_unit, kind.example.split(" ", 1)[1]])
+    return " or ".join(f"'{number} {unit}'" for unit in units)
 
 
 def _unit_facts(unit_text: str, value: str, hint: str) -> UnitFacts:

@@ -230,7 +230,8 @@ def test_table_output() -> None:
         ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "two-sine", "--phase", "90"],
-            "inertia simulate: --phase: '90' has no unit; write it with one, e.g. '90 deg'",
+            "inertia simulate: --phase: '90' has no unit; write it with one, such as '90 rad' "
+            "or '90 deg'",
         ),
         (
             ["--mode", "discrete-slip-slip", "--periods", "0"],

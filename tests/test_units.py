@@ -78,11 +78,11 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("5 rad/s^2", "frequency", "'5 rad/s^2' is of dimension 1 / [time] ** 2 times an angle"),
         ("5 deg*m/s", "velocity", "'5 deg*m/s' is of dimension [length] / [time] times an angle"),
         ("5 rpm", "time", "'5 rpm' is a frequency; expected a time"),
-        (25, "length", "25 has no unit; write it with one, such as '25 m' or '2.5e+07 um'"),
+        (25, "length", "25 has no unit; write it with one, such as '25 m' or '25 um'"),
         (
             2.5e-05,
             "length",
-            "2.5e-05 has no unit; write it with one, such as '2.5e-05 m' or '25 um'",
+            "2.5e-05 has no unit; write it with one, such as '2.5e-05 m' or '2.5e-05 um'",
         ),
         ("25", "length", "'25' has no unit"),
         (True, "length", "got the boolean true"),

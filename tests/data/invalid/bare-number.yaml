@@ -1,4 +1,4 @@
-# expect: 4:14: slider_mass: 1.4 has no unit; write it with one, such as '1.4 kg' or '1400 g'
+# expect: 4:14: slider_mass: 1.4 has no unit; write it with one, such as '1.4 kg' or '1.4 g'
 name: no unit
 rod_mass: 2.6 g
 slider_mass: 1.4

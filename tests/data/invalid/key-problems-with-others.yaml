@@ -1,5 +1,5 @@
 # problems: 4
-# expect: 7:11: rod_mass: 2.6 has no unit; write it with one, such as '2.6 kg' or '2600 g'
+# expect: 7:11: rod_mass: 2.6 has no unit; write it with one, such as '2.6 kg' or '2.6 g'
 # expect: 8:14: slider_mass: aliases (*mass) are not allowed; write the value out
 # expect: 10:3: keys must be names, not a list
 # expect: 12:1: stroke: duplicate key (first written at line 9)

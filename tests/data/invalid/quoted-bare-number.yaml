@@ -1,4 +1,4 @@
-# expect: 5:9: stroke: '25' has no unit; write it with one, e.g. '25 um'
+# expect: 5:9: stroke: '25' has no unit; write it with one, such as '25 m' or '25 um'
 name: quoted number
 rod_mass: 2.6 g
 slider_mass: 1.4 g

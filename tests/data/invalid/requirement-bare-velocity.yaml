@@ -1,4 +1,4 @@
-# expect: 9:17: requirements.min_velocity: 30 has no unit; write it with one, such as '30 m/s' or '30000 mm/s'
+# expect: 9:17: requirements.min_velocity: 30 has no unit; write it with one, such as '30 m/s' or '30 mm/s'
 name: requirement-bare-velocity
 rod_mass: 2.6 g
 slider_mass: 1.4 g

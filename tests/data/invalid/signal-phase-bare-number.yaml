@@ -1,4 +1,4 @@
-# expect: 13:12: drive.signal.phase: 90 has no unit; write it with one, such as '90 rad' or '5156.62 deg'
+# expect: 13:12: drive.signal.phase: 90 has no unit; write it with one, such as '90 rad' or '90 deg'
 # problems: 1
 name: signal case
 rod_mass: 2.6 g
