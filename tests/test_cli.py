@@ -319,6 +319,26 @@ def test_a_reader_that_has_gone_ends_the_run_quietly(inertia_command: str, args:
         os.close(write)
 
 
+def test_a_reader_that_goes_during_a_large_output_ends_the_run_quietly(
+    inertia_command: str,
+) -> None:
+    """`inertia sweep ... | head -c 100` of 35 MB of CSV: the reader goes while the output
+    is being written, which cut one large write short without an error (exit 0)."""
+    buffered = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    args = ["sweep", MOTOR, "--kappa", "0.1:4:100000", "--format", "csv"]
+    # unbuffered, Python's text stream writes through and passes over a short write
+    for env in (buffered, {**buffered, "PYTHONUNBUFFERED": "1"}):
+        with subprocess.Popen(
+            [inertia_command, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env
+        ) as process:
+            assert process.stdout is not None
+            assert process.stderr is not None
+            assert len(process.stdout.read(100)) == 100
+            process.stdout.close()  # the reader goes, with most of the output still to come
+            stderr = process.stderr.read()
+            assert (process.wait(), stderr) == (141, b"")
+
+
 def test_a_closed_stdout_fails_where_output_is_written(
     inertia_command: str, tmp_path: Path
 ) -> None:

@@ -322,4 +322,18 @@ def _root(
 
 def print_json(data: Any) -> None:
     """Write a JSON document to stdout (UTF-8, indented, finite numbers only)."""
-    sys.stdout.write(json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False) + "\n")
+    emit(json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False) + "\n")
+
+
+EMIT_CHUNK = 1 << 16  # characters, a pipe's buffer in bytes at most
+
+
+def emit(text: str) -> None:
+    """Write ``text`` to stdout a pipe's buffer at a time. A reader that goes while one
+    large write is under way cuts it short without an error, which Python's text stream
+    passes over where it writes through (PYTHONUNBUFFERED): 35 MB of CSV into `| head -1`
+    ended with exit 0. The next piece fails with EPIPE, so the run ends with 141 as it
+    does for short output."""
+    for start in range(0, len(text), EMIT_CHUNK):
+        sys.stdout.write(text[start : start + EMIT_CHUNK])
+        sys.stdout.flush()

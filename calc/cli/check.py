@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from calc.cli.app import app, print_json
+from calc.cli.app import app, emit, print_json
 
 PANEL = "Motor files kept in a repository"
 
@@ -67,7 +67,7 @@ def check(
             CheckFormat.junit: checking.render_junit,
             CheckFormat.github: checking.render_github,
         }[output_format]
-        typer.echo(render(results), nl=False)
+        emit(render(results))
     raise typer.Exit(checking.exit_code(results))
 
 
@@ -87,7 +87,7 @@ def schema() -> None:
     """Print the JSON Schema (draft-07) of the motor file."""
     from calc.schema import schema_text
 
-    typer.echo(schema_text(), nl=False)
+    emit(schema_text())
 
 
 NEW_EPILOG = """Examples:
@@ -124,7 +124,7 @@ def new(
 
     if output == "-":
         schema_ref = schema_ref or schema_reference(Path.cwd())
-        typer.echo(starter_text(name, schema=schema_ref, file="FILE"), nl=False)
+        emit(starter_text(name, schema=schema_ref, file="FILE"))
         return
     path = write_starter(name, output, force=force, schema=schema_ref)
     # the command as it can be pasted into a shell, whatever the name ('my motors/a.yaml')

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from calc.cli.app import app, print_json
+from calc.cli.app import app, emit, print_json
 from calc.errors import InputError, describe
 
 
@@ -119,7 +119,7 @@ def modes(
         ModesFormat.csv: render_csv,
         ModesFormat.markdown: render_markdown,
     }[output_format]
-    typer.echo(render(result, rank_by.value), nl=False)
+    emit(render(result, rank_by.value))
 
 
 SWEEP_EPILOG = """Examples:
@@ -212,4 +212,4 @@ def sweep(
     if output_format is SweepFormat.json:
         print_json(result.to_dict())
     else:
-        typer.echo(render_sweep_csv(result), nl=False)
+        emit(render_sweep_csv(result))

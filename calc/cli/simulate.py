@@ -13,7 +13,7 @@ from typing import Any
 import typer
 
 from calc import __version__
-from calc.cli.app import app, print_json
+from calc.cli.app import app, emit, print_json
 from calc.cli.query import (
     CriterionChoice,
     CriterionOption,
@@ -281,9 +281,9 @@ def simulate(
         print_json(report.to_dict())
     elif output_format is SimulateFormat.csv:
         _check_rows(samples, report.simulation.simulated_periods)
-        typer.echo(render_timeseries_csv(report, samples), nl=False)
+        emit(render_timeseries_csv(report, samples))
     else:
-        typer.echo(render_simulation_table(report), nl=False)
+        emit(render_simulation_table(report))
 
 
 STUDY_EPILOG = """Examples:
@@ -355,6 +355,6 @@ def study(
     if output_format is SimulateFormat.json:
         print_json(result.to_dict())
     elif output_format is SimulateFormat.csv:
-        typer.echo(render_study_csv(result), nl=False)
+        emit(render_study_csv(result))
     else:
-        typer.echo(render_study_table(result), nl=False)
+        emit(render_study_table(result))

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from calc.cli.app import app, print_json
+from calc.cli.app import app, emit, print_json
 from calc.cli.query import (
     CriterionChoice,
     CriterionOption,
@@ -161,4 +161,4 @@ def size(
     if output_format is SizeFormat.json:
         print_json(result.to_dict())
     else:
-        typer.echo(render_table(result), nl=False)
+        emit(render_table(result))
