@@ -319,6 +319,22 @@ def test_a_reader_that_has_gone_ends_the_run_quietly(inertia_command: str, args:
         os.close(write)
 
 
+@pytest.mark.parametrize(
+    "env",
+    [{"PYTHONIOENCODING": "ascii"}, {"LC_ALL": "C", "PYTHONUTF8": "0", "PYTHONCOERCECLOCALE": "0"}],
+)
+def test_output_is_utf8_where_stdout_is_set_up_for_ascii(
+    inertia_command: str, env: dict[str, str]
+) -> None:
+    """κ, v̄∞ and µs are written as UTF-8 even where Python would encode stdout as ASCII."""
+    done = subprocess.run(
+        [inertia_command, "modes", MOTOR], capture_output=True, check=False,
+        env={**os.environ, **env},
+    )  # fmt: skip
+    assert (done.returncode, done.stderr) == (0, b"")
+    assert "v̄∞ [mm/s]" in done.stdout.decode("utf-8")
+
+
 def test_a_reader_that_goes_during_a_large_output_ends_the_run_quietly(
     inertia_command: str,
 ) -> None:

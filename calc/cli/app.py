@@ -335,5 +335,5 @@ def emit(text: str) -> None:
     ended with exit 0. The next piece fails with EPIPE, so the run ends with 141 as it
     does for short output."""
     for start in range(0, len(text), EMIT_CHUNK):
-        sys.stdout.write(text[start : start + EMIT_CHUNK])
-        sys.stdout.flush()
+        # typer.echo flushes, and writes UTF-8 where stdout is set up for ASCII (LC_ALL=C)
+        typer.echo(text[start : start + EMIT_CHUNK], nl=False)
