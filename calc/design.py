@@ -40,7 +40,15 @@ from calc.evaluation import (
     evaluate,
     motor_summary,
 )
-from calc.modes import MAX_KAPPA, MIN_KAPPA, Mode, exact_number, kappa_text, short_number
+from calc.modes import (
+    MAX_KAPPA,
+    MIN_KAPPA,
+    Mode,
+    exact_number,
+    kappa_text,
+    plain_exponent,
+    short_number,
+)
 from calc.motor import (
     MAX_FORCE,
     MAX_LENGTH,
@@ -727,7 +735,7 @@ def _in_unit(value: float, like: Any, unit: str, scale: float) -> str:
         if value == float(like):
             return str(like)
         unit, scale = like.unit, like.scale
-    return f"{significant(value / scale, 3)} {unit}"
+    return f"{plain_exponent(significant(value / scale, 3))} {unit}"
 
 
 @dataclass(frozen=True)

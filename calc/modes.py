@@ -89,10 +89,11 @@ EQUATIONS = {
 def short_number(value: float, digits: int = 6) -> str:
     """A number as in a message: '%g' to ``digits`` digits, with 1e12 rather than 1e+12
     and 1e-6 rather than 1e-06."""
-    return _plain_exponent(f"{value:.{digits}g}")
+    return plain_exponent(f"{value:.{digits}g}")
 
 
-def _plain_exponent(text: str) -> str:
+def plain_exponent(text: str) -> str:
+    """A formatted number with its exponent as written by hand: 3.94e+04 -> 3.94e4."""
     mantissa, e, exponent = text.partition("e")
     return f"{mantissa}e{int(exponent)}" if e else text
 
@@ -109,7 +110,7 @@ def exact_number(value: float) -> str:
     text, exact = f"{value:g}", repr(float(value))
     if float(text) != value or len(exact) < len(text):
         text = exact
-    return _plain_exponent(text)
+    return plain_exponent(text)
 
 
 def kappa_text(kappa: float, digits: int = 6) -> str:
@@ -129,7 +130,7 @@ def kappa_text(kappa: float, digits: int = 6) -> str:
     while digits < 17 and (float(text) > 1, float(text) < 1) != (kappa > 1, kappa < 1):
         digits += 1
         text = f"{kappa:.{digits}g}"
-    return _plain_exponent(text)
+    return plain_exponent(text)
 
 
 def numbers_apart(first: float, second: float) -> tuple[str, str]:

@@ -120,7 +120,7 @@ def _rounded_up(value: float, digits: int = 3) -> str:
     """``value`` to ``digits`` significant digits, rounded up: a bound given back to the
     user that is itself within it (0.000123456 -> '0.000124')."""
     scale = 10.0 ** (math.floor(math.log10(value)) - digits + 1)
-    return f"{math.ceil(value / scale) * scale:.{digits}g}"
+    return short_number(math.ceil(value / scale) * scale, digits)
 
 
 def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | None) -> SignalSpec:
@@ -236,7 +236,7 @@ def drive_signal(
         if spec.pullback_time < shortest:
             raise spec.fail(
                 "pullback_time",
-                f"{spec.pullback_time:g} s is too short for {mode.label} at kappa = "
+                f"{short_number(spec.pullback_time)} s is too short for {mode.label} at kappa = "
                 f"{kappa_text(kappa)}: the rod would brake at more than "
                 f"{short_number(MAX_PULLBACK_RATIO)} times a_R, beyond what the simulation "
                 f"resolves; give at least {_rounded_up(shortest)} s, or the ideal signal "

@@ -286,7 +286,7 @@ def test_table_output() -> None:
             ],
             "inertia simulate: --pullback-time: 1e-18 s is too short for continuous "
             "slip-slip at kappa = 2: the rod would brake at more than 1e9 times a_R, beyond "
-            "what the simulation resolves; give at least 2.01e-08 s, or the ideal signal for "
+            "what the simulation resolves; give at least 2.01e-8 s, or the ideal signal for "
             "an instantaneous pull-back",
         ),
         (
@@ -531,8 +531,9 @@ def test_a_plot_keeps_what_it_did_not_draw_unless_forced(tmp_path: Path, kind: s
     assert refused.exit_code == 2
     assert refused.stdout == ""
     assert refused.stderr == (
-        f"inertia simulate: --plot: '{plot}' exists and was not drawn by inertia-calc; not "
-        "replaced (move it away, give the plot another name, or give --force to replace it)\n"
+        f"inertia simulate: --plot: '{plot}' exists and is not marked as drawn by "
+        "inertia-calc; not replaced (move it away, give the plot another name, or give "
+        "--force to replace it)\n"
     )
     assert sorted(p.name for p in tmp_path.iterdir()) == before
     if kind == "file":

@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 
 from calc.cli import app
 from calc.evaluation import evaluate
-from calc.modes import Mode
+from calc.modes import Mode, plain_exponent
 from calc.motorfile import load_motor
 from calc.templating import significant
 
@@ -620,4 +620,6 @@ def test_a_target_beyond_an_unbounded_velocity_names_the_largest_value_taken(
             field = "stroke: 1 m" if "stroke" in said else "contact_force: 1000000 N"
             top = evaluate(motor.replace(**dict([field.split(": ")])), modes=[mode])
             top = top.modes[0].velocity
-        assert f"but is {significant(top, 3)} m/s at the largest" in answer["reason"]
+        assert (
+            f"but is {plain_exponent(significant(top, 3))} m/s at the largest" in (answer["reason"])
+        )

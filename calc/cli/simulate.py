@@ -157,8 +157,9 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
         )
     if not force and os.path.lexists(plot) and not _drawn_here(plot):
         raise InputError.single(
-            f"{describe(plot)} exists and was not drawn by inertia-calc; not replaced (move "
-            "it away, give the plot another name, or give --force to replace it)",
+            f"{describe(plot)} exists and is not marked as drawn by inertia-calc; not "
+            "replaced (move it away, give the plot another name, or give --force to "
+            "replace it)",
             field="--plot",
         )
 
