@@ -81,6 +81,18 @@ def _short(text: str) -> str:
     return f"'{text[:41]}…{text[-10:]}' ({len(text)} characters)"
 
 
+def shortened(text: str) -> str:
+    """``text`` as a message shows it unquoted (a number): its middle left out where it
+    is longer than :data:`ABRIDGE_AT` characters, as :func:`abridged` does quoted values.
+
+    >>> shortened("1" * 300)
+    '11111111111111111111111111111111111111111…1111111111 (300 digits)'
+    """
+    if len(text) <= ABRIDGE_AT:
+        return text
+    return f"{text[:41]}…{text[-10:]} ({len(text)} {'digits' if text.isdigit() else 'characters'})"
+
+
 def abridged(message: str) -> str:
     """``message`` with every quoted value longer than :data:`ABRIDGE_AT` characters
     shortened to its start and end: a message stays one readable line, whatever was

@@ -29,7 +29,7 @@ from pydantic.json_schema import JsonSchemaValue
 from pydantic_core import PydanticCustomError, core_schema
 
 from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
-from calc.errors import describe
+from calc.errors import describe, shortened
 from calc.modes import (
     SLIP_SLIP_KAPPA_INPUT,
     STICK_SLIP_KAPPA_INPUT,
@@ -188,7 +188,7 @@ class Number:
             hint = "; write it without quotes" if _quoted_number(value) else ""
             older = yaml11_number(value) if isinstance(value, str) and not hint else None
             if older is not None:
-                hint = f"; write {older[0]} ({older[1]})"
+                hint = f"; write {shortened(older[0])} ({older[1]})"
             raise _fail(
                 f"{self.noun} is {kind} such as {self.example}, not {describe(value)}{hint}"
             )

@@ -19,7 +19,7 @@ from decimal import Decimal
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from calc.errors import describe
+from calc.errors import describe, shortened
 
 if TYPE_CHECKING:
     import pint
@@ -54,6 +54,8 @@ MAX_LENGTH = 100
 _NUMBER = re.compile(r"\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*\Z", re.S)
 _DECIMAL = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
 _GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
+# a number in another base than ten, as YAML writes integers (0x1F, 0o17) or 1.1 did (0b1)
+_PREFIXED = re.compile(r"\s*([-+]?0(?:[xX][0-9a-fA-F]+|[oO][0-7]+|[bB][01]+))(?![0-9a-zA-Z.])")
 # A unit expression: names, products, quotients, parentheses and small whole powers.
 # Anything else (a second number, a chain of powers such as 9**9**9, a power of 1e400) is
 # refused before pint sees it, with a message of ours: pint's own are of its parser.
@@ -248,11 +250,20 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     hint = f"expected {kind.noun} such as '{kind.example}'"
     if isinstance(value, bool) or not isinstance(value, (str, int, float)):
         raise ValueError(f"{hint}, got {describe(value)}")
-    unit_example = kind.example.split(" ", 1)[1]
     if not isinstance(value, str):
         raise ValueError(no_unit(value, kind_name))
     if len(value) > MAX_LENGTH:
         raise ValueError(f"{len(value)} characters is too long for a quantity; {hint}")
+    prefixed = _PREFIXED.match(value)
+    if prefixed:  # 0x1F um, 0b1
+        decimal = str(int(prefixed[1], 0))
+        unit_text = value[prefixed.end() :].strip()
+        fix = (
+            f"'{decimal} {unit_text}'"
+            if unit_text
+            else f"it with a unit, such as {_readings(decimal, kind)}"
+        )
+        raise ValueError(f"'{value}': the number of a quantity is decimal; write {fix}")
     match = _NUMBER.match(value)
     if match is None:
         raise ValueError(f"'{value}' does not start with a number; {hint}")
@@ -260,8 +271,9 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     grouped = _GROUPED_DIGITS.match(unit_text)
     if grouped:  # 25_000 nm
         fixed = f"{number}{grouped[0]}".replace("_", "").rstrip()
-        unit = unit_text[grouped.end() :] or unit_example
-        raise ValueError(f"'{value}': a number has no underscores; write '{fixed} {unit}'")
+        unit = unit_text[grouped.end() :]
+        fix = f"'{fixed} {unit}'" if unit else f"it with a unit, such as {_readings(fixed, kind)}"
+        raise ValueError(f"'{value}': a number has no underscores; write {fix}")
     if not unit_text:
         raise ValueError(
             f"'{value}' has no unit; write it with one, such as {_readings(number, kind)}"
@@ -298,9 +310,12 @@ def no_unit(value: float, kind_name: str, written: str = "") -> str:
     kind = KINDS[kind_name]
     number = written if _DECIMAL.fullmatch(written) else repr(value)
     amount = Decimal(number) if _DECIMAL.fullmatch(number) else Decimal(value)  # inf, nan
+    shown = shortened(number)
     if not amount.is_finite():
-        return f"{number} has no unit; write a finite number with one, such as '{kind.example}'"
-    return f"{number} has no unit; write it with one, such as {_readings(number, kind)}"
+        return f"{shown} has no unit; write a finite number with one, such as '{kind.example}'"
+    if shown != number:  # thousands of digits: no number to write it with
+        return f"{shown} has no unit; write a number with one, such as '{kind.example}'"
+    return f"{shown} has no unit; write it with one, such as {_readings(number, kind)}"
 
 
 def _readings(number: str, kind: Kind) -> str:

@@ -181,6 +181,19 @@ def test_huge_integer_is_refused() -> None:
         parse_motor("name: x\ndrive: {slip_slip_kappa: -" + "9" * 5000 + "}\n", "big.yaml")
 
 
+def test_the_hint_for_a_long_number_with_underscores_is_shortened() -> None:
+    """The value and the number its hint writes are each shortened, as every long value
+    a message quotes: the line stays readable (it was 611 characters)."""
+    with pytest.raises(InputError) as caught:
+        parse_motor("name: x\ndrive: {slip_slip_kappa: 1_" + "0" * 400 + "}\n", "big.yaml")
+    (problem,) = [p for p in caught.value.problems if p.field == "drive.slip_slip_kappa"]
+    assert problem.message.endswith(
+        "; write 10000000000000000000000000000000000000000…0000000000 (401 digits) "
+        "(a YAML 1.2 number has no underscores)"
+    )
+    assert len(str(problem)) < 300  # two shortened values of 65 characters, and the words
+
+
 @pytest.mark.parametrize(
     ("written", "hint"),
     [('"0.16"', True), ("'-.5'", True), ('"2e-1"', True), ("inf", False), ('"1_0"', False),

@@ -94,8 +94,20 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("1e400 m", "length", "is not a finite number"),
         ("1 foo", "length", "unknown unit 'foo'"),
         ("1 " + "m" * 200, "length", "too long for a quantity"),
+        # numbers as YAML 1.1 wrote them, or in another base: said in decimal, and where
+        # no unit was written, with the SI and the usual one rather than one guessed
+        ("25_000", "length", "'25_000': a number has no underscores; write it with a unit, "
+         "such as '25000 m' or '25000 um'"),
+        ("25_000 nm", "length", "'25_000 nm': a number has no underscores; write '25000 nm'"),
+        ("0b1", "length", "'0b1': the number of a quantity is decimal; write it with a unit, "
+         "such as '1 m' or '1 um'"),
+        ("-0x1F", "angle", "'-0x1F': the number of a quantity is decimal; write it with a "
+         "unit, such as '-31 rad' or '-31 deg'"),
+        ("0o17 um", "length", "'0o17 um': the number of a quantity is decimal; write '15 um'"),
+        (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
+         "digits) has no unit; write a number with one, such as '25 um'"),
     ],
-)
+)  # fmt: skip
 def test_refuse(value: object, kind: str, message: str) -> None:
     with pytest.raises(ValueError, match="^.*" + __import__("re").escape(message)):
         parse_quantity(value, kind)
