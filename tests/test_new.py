@@ -45,22 +45,30 @@ def test_installed_command_writes_a_file_that_passes_the_check(
     assert all("#" in line for line in keys if not line.startswith("name:"))
 
 
-def test_the_command_it_suggests_runs_in_a_shell(inertia_command: str, tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    ("output", "written", "suggested"),
+    [
+        ("my motors", "my motors/lab-stage.yaml", "'my motors/lab-stage.yaml'"),
+        ("-stage.yaml", "-stage.yaml", "./-stage.yaml"),  # not an option
+    ],
+)
+def test_the_command_it_suggests_runs_in_a_shell(
+    inertia_command: str, tmp_path: Path, output: str, written: str, suggested: str
+) -> None:
     (tmp_path / "my motors").mkdir()
     done = subprocess.run(
-        [inertia_command, "new", "Lab stage", "-o", "my motors"], capture_output=True,
+        [inertia_command, "new", "Lab stage", "-o", output], capture_output=True,
         text=True, check=False, cwd=tmp_path,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr
-    wrote, suggested = done.stderr.rstrip("\n").split("; check it with: ")
-    assert wrote == "wrote my motors/lab-stage.yaml"
-    assert suggested == "inertia check 'my motors/lab-stage.yaml'"
-    command = shlex.quote(inertia_command) + suggested.removeprefix("inertia")
+    wrote, command = done.stderr.rstrip("\n").split("; check it with: ")
+    assert (wrote, command) == (f"wrote {written}", f"inertia check {suggested}")
+    command = shlex.quote(inertia_command) + command.removeprefix("inertia")
     checked = subprocess.run(
         command, shell=True, capture_output=True, text=True, check=False, cwd=tmp_path
     )
     assert checked.returncode == 0, checked.stdout + checked.stderr
-    assert checked.stdout.startswith("OK      my motors/lab-stage.yaml:")
+    assert checked.stdout.startswith("OK      ")
 
 
 def test_starter_states_requirements_and_limits() -> None:

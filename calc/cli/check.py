@@ -127,5 +127,7 @@ def new(
         emit(starter_text(name, schema=schema_ref, file="FILE"))
         return
     path = write_starter(name, output, force=force, schema=schema_ref)
-    # the command as it can be pasted into a shell, whatever the name ('my motors/a.yaml')
-    typer.echo(f"wrote {path}; check it with: inertia check {shlex.quote(str(path))}", err=True)
+    # the command as it can be pasted into a shell, whatever the name ('my motors/a.yaml',
+    # ./-a.yaml, which is no option)
+    shown = f"./{path}" if str(path).startswith("-") else str(path)
+    typer.echo(f"wrote {path}; check it with: inertia check {shlex.quote(shown)}", err=True)
