@@ -198,7 +198,10 @@ def test_sweep_csv_and_json() -> None:
             ["sweep", MOTOR, "--kappa", "0.1:2:100000000000"],
             "inertia sweep: --kappa: '0.1:2:100000000000': N is at most 100000",
         ),
-        (["mdoes", MOTOR], "No such command 'mdoes'. Did you mean 'modes'?"),
+        (["mdoes", MOTOR], "inertia: mdoes: no such command; did you mean 'modes'?"),
+        (["bogus"], "inertia: bogus: no such command (see 'inertia --help')"),
+        (["modes", MOTOR, "a", "b"], "inertia modes: a b: more arguments than the command takes"),
+        (["datasheet", MOTOR, "--force=yes"], "inertia datasheet: --force: takes no value"),
         (["modes", MOTOR, "--q", "abc"], "inertia modes: --q: expected a number"),
         (["modes", MOTOR, "--q"], "inertia modes: --q: needs a value (see 'inertia modes --help')"),
         (["simulate", MOTOR], "inertia simulate: --mode: is required; one of "

@@ -165,6 +165,16 @@ _CLICK_FORMS = [
             r"\1: no such option; did you mean \2?",
         ),
         (r"^No such option: (\S+)$", r"\1: no such option"),
+        (rf"^Option {_NAME} does not take a value$", r"\1: takes no value (it is a switch)"),
+        (
+            r"^Got unexpected extra argument\(s\) \((.*)\)$",
+            r"\1: more arguments than the command takes",
+        ),
+        (
+            r"^No such command '([^']+)'\. Did you mean (.*)\?$",
+            r"\1: no such command; did you mean \2?",
+        ),
+        (r"^No such command '([^']+)'$", r"\1: no such command"),
     )
 ]
 
