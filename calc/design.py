@@ -450,7 +450,7 @@ class _Context:
                 f"kappa this tool takes ({short_number(MAX_KAPPA)})"
             )
         if refused is not None and reason is None and sizing.value is not None:
-            reason = (
+            reason = words.beyond_taken(sizing.value) or (
                 f"the targets need {words.name} = {words.least(sizing.value)}, which a motor "
                 f"file does not take: {refused}"
             )
@@ -912,30 +912,48 @@ class _Words:
         indicator, vary = bound.indicator, self.context.vary
         rises = best.at > 0.0  # towards infinity, or else towards 0 (the lightest slider)
         the = "" if vary == "kappa" else "the "
-        limit = self.context.accepted_limit(self.mode, high=rises)
         level = self.quantity(indicator, bound.level)
         grows = f"{_WHAT[indicator]} grows without bound as {the}{self.name} " + (
             f"{'grows' if rises else 'falls'}{cite}"
         )
-        extreme = "largest" if rises else "smallest"
-        if vary == "slider_mass":
-            extreme = "heaviest" if rises else "lightest"
-        reached = ""
-        if limit is not None:
-            try:
-                result = self.context.evaluate(self.mode, limit[0], vary)[1]
-            except InputError:  # pragma: no cover - the limit is one the loader takes
-                pass
-            else:
-                written = None if vary == "kappa" else getattr(self.context.motor, vary)
-                value = short_number(limit[0] / self.scale, 4)
-                value += "" if written is None else f" {written.unit}"
-                reached = (
-                    f", but is {self.quantity(indicator, getattr(result, indicator))} at "
-                    f"the {extreme} {self.name} this tool takes ({value})"
-                )
+        reached = self.at_limit(indicator, rises)
+        reached = f", but is {reached}" if reached else ""
         beyond = "a lighter slider" if vary == "slider_mass" else f"a {self.name} beyond it"
         return f"{grows}{reached}; {level} needs {beyond}"
+
+    def at_limit(self, indicator: str, high: bool) -> str:
+        """'3.94e4 m/s at the largest kappa this tool takes (1e12)': ``indicator`` at the
+        largest (``high``) or smallest value a motor file takes, '' where the mode's own
+        range ends first."""
+        vary = self.context.vary
+        limit = self.context.accepted_limit(self.mode, high=high)
+        if limit is None:
+            return ""
+        try:
+            result = self.context.evaluate(self.mode, limit[0], vary)[1]
+        except InputError:  # pragma: no cover - the limit is one the loader takes
+            return ""
+        extreme = "largest" if high else "smallest"
+        if vary == "slider_mass":
+            extreme = "heaviest" if high else "lightest"
+        written = None if vary == "kappa" else getattr(self.context.motor, vary)
+        value = short_number(limit[0] / self.scale, 4)
+        value += "" if written is None else f" {written.unit}"
+        shown = self.quantity(indicator, getattr(result, indicator))
+        return f"{shown} at the {extreme} {self.name} this tool takes ({value})"
+
+    def beyond_taken(self, value: float) -> str | None:
+        """'the targets need stroke = 1.614e14 um, beyond what a motor file takes: the
+        velocity is 0.0123 m/s at the largest stroke this tool takes (1e6 um)'; None where
+        ``value`` is not beyond an end of what a motor file takes."""
+        for high in (True, False):
+            limit = self.context.accepted_limit(self.mode, high=high)
+            if limit is not None and (value > limit[0] if high else value < limit[0]):
+                return (
+                    f"the targets need {self.name} = {self.least(value)}, beyond what a "
+                    f"motor file takes: the velocity is {self.at_limit('velocity', high)}"
+                )
+        return None
 
     def statement(self, sizing: ModeSizing, result: ModeResult | None) -> str:
         """The least demanding value and where the targets hold, least demanding first."""

@@ -352,9 +352,14 @@ def test_an_answer_beyond_what_a_motor_file_takes_is_said() -> None:
     result = invoke(MOTOR, "--target-velocity", "50m/s", "--vary", "stroke")
     assert result.exit_code == 0, result.stderr
     flat = " ".join(result.stdout.split())
+    # what it reaches at the longest stroke taken, 1 m: v̄∞ grows as the square root of
+    # the stroke (NOTES.md on eq. 62), from the paper's motor's 25 um
+    at_25_um = evaluate(load_motor(MOTOR)).mode("continuous-stick-slip").velocity
+    at_1_m = f"{at_25_um * math.sqrt(1.0 / 25e-6):.3g}"
+    assert at_1_m == "12"
     assert (
-        "continuous stick-slip: the targets need stroke = 1.737e7 um, which a motor file "
-        "does not take: '17367205.504374355 um' is out of range: must be positive, at most 1 m"
+        "continuous stick-slip: the targets need stroke = 1.737e7 um, beyond what a motor "
+        "file takes: the velocity is 12.0 m/s at the largest stroke this tool takes (1e6 um)"
         in flat
     )
     data = json.loads(invoke(MOTOR, "--target-velocity", "50m/s", "--vary", "stroke",
