@@ -115,8 +115,8 @@ class Quantity:
             sign = "-" if measured < 0 else ""
             if abs(abs(measured) - math.pi) <= _half_last_digit(measured.number):
                 return (
-                    f"; {measured.number} rad is {sign}pi rounded, just beyond {sign}180 deg: "
-                    f"write '{sign}180 deg'"
+                    f"; {measured.number} {measured.unit} is {sign}pi rounded, just beyond "
+                    f"{sign}180 deg: write '{sign}180 deg'"
                 )
             degrees = float(measured)
             if self.minimum is not None and self.minimum <= degrees * math.pi / 180 <= (

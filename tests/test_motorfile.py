@@ -300,6 +300,7 @@ def test_an_empty_optional_section_holds_its_defaults(section: str) -> None:
     ("angle", "hint"),
     [("3.1416 rad", "3.1416 rad is pi rounded, just beyond 180 deg: write '180 deg'"),
      ("-3.142 rad", "-3.142 rad is -pi rounded, just beyond -180 deg: write '-180 deg'"),
+     ("3.1416 radian", "3.1416 radian is pi rounded, just beyond 180 deg: write '180 deg'"),
      ("3.15 rad", "did you mean '3.15 deg'?"), ("30 rad", "did you mean '30 deg'?")],
 )  # fmt: skip
 def test_an_angle_in_radians_just_beyond_pi_is_pi_rounded(angle: str, hint: str) -> None:
