@@ -364,6 +364,8 @@ def _flaw(unit_text: str) -> str | None:
                 return f"the power '{text}' without a unit before it"
             if int(exponent) == 0:
                 return f"the power '{text}', which leaves no unit"
+            if re.fullmatch(r"[-+]?0\d", exponent):  # pint cannot read 01
+                return f"the power '{text}' with a leading zero; write the power as {int(exponent)}"
             kind = "power"
         elif kind == "operator":
             if before in ("start", "operator", "open"):

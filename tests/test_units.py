@@ -91,6 +91,8 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("abc", "length", "'abc' does not start with a number"),
         ("1 2 m", "length", "cannot read the unit '2 m'"),
         ("1 m**9**9**9", "length", "the unit 'm**9**9**9' has a power of a power"),
+        ("1 m^01", "length", "the unit 'm^01' has the power '^01' with a leading zero; write "
+         "the power as 1"),
         ("1e400 m", "length", "is not a finite number"),
         ("1 foo", "length", "unknown unit 'foo'"),
         ("1 " + "m" * 200, "length", "too long for a quantity"),
