@@ -325,7 +325,8 @@ def parse_document(text: str, shown: str) -> YamlDocument:
             if isinstance(event, events.ScalarEvent):
                 value = _scalar(yaml, event.value, (event.implicit, version))
                 if value is _TOO_BIG:
-                    digits = sum(c.isdigit() for c in event.value)
+                    body = re.sub(r"^[-+]?0[xXoO]", "", event.value)  # 0x: its hex digits
+                    digits = sum(c.isalnum() for c in body)
                     complain(event.start_mark, f"a number of {digits} digits is too long to "
                              "read; write it with an exponent, such as 1e300",
                              _current_path(stack))  # fmt: skip
@@ -399,6 +400,8 @@ def _scalar(yaml: Any, text: str, context: tuple[Any, Any]) -> Any:
     tag = yaml.resolver.resolve(ScalarNode, text, context[0])
     try:
         value = yaml.constructor.construct_object(ScalarNode(tag, text), deep=True)
+        if isinstance(value, int) and value.bit_length() > 1000:
+            str(value)  # a hexadecimal one is read, but beyond the limit not written
     except ValueError:  # an integer beyond Python's digit limit
         value = _TOO_BIG
     if len(_SCALARS) < MAX_SCALARS and len(text) <= 200:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from pathlib import Path
 
 import pytest
@@ -179,6 +180,26 @@ def test_huge_integer_is_refused() -> None:
     )
     with pytest.raises(InputError, match=expected):
         parse_motor("name: x\ndrive: {slip_slip_kappa: -" + "9" * 5000 + "}\n", "big.yaml")
+
+
+@pytest.mark.parametrize("field", ["stroke", "friction.dynamic", "drive.slip_slip_kappa"])
+def test_a_hexadecimal_number_beyond_the_digit_limit_is_too_long(field: str) -> None:
+    """0x and 4000 F: read by YAML, but beyond what Python writes in decimal (a traceback
+    for the stroke, Python's own words for the others)."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8") + "\n"
+    section, _, key = field.rpartition(".")
+    huge = "0x" + "F" * 4000
+    if section:
+        text = re.sub(rf"(?m)^  {key}: .*$", f"  {key}: {huge}", text)
+    else:
+        text = re.sub(rf"(?m)^{key}: .*$", f"{key}: {huge}", text)
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    (problem,) = caught.value.problems
+    assert (problem.field, problem.message) == (
+        field,
+        "a number of 4000 digits is too long to read; write it with an exponent, such as 1e300",
+    )
 
 
 def test_the_hint_for_a_long_number_with_underscores_is_shortened() -> None:
