@@ -944,15 +944,27 @@ class _Words:
 
     def beyond_taken(self, value: float) -> str | None:
         """'the targets need stroke = 1.614e14 um, beyond what a motor file takes: the
-        velocity is 0.0123 m/s at the largest stroke this tool takes (1e6 um)'; None where
-        ``value`` is not beyond an end of what a motor file takes."""
+        velocity is 0.0123 m/s at the largest stroke this tool takes (1e6 um)', with the
+        first target that fails there; None where ``value`` is not beyond an end of what
+        a motor file takes."""
         for high in (True, False):
             limit = self.context.accepted_limit(self.mode, high=high)
-            if limit is not None and (value > limit[0] if high else value < limit[0]):
-                return (
-                    f"the targets need {self.name} = {self.least(value)}, beyond what a "
-                    f"motor file takes: the velocity is {self.at_limit('velocity', high)}"
-                )
+            if limit is None or not (value > limit[0] if high else value < limit[0]):
+                continue
+            try:
+                there = self.context.evaluate(self.mode, limit[0], self.context.vary)[1]
+            except InputError:  # pragma: no cover - the limit is one the loader takes
+                return None
+            failing = [
+                bound.indicator
+                for bound in self.context.targets.bounds()
+                if not bound.holds(getattr(there, bound.indicator))
+            ]
+            indicator = failing[0] if failing else "velocity"
+            return (
+                f"the targets need {self.name} = {self.least(value)}, beyond what a motor "
+                f"file takes: the {_WHAT[indicator]} is {self.at_limit(indicator, high)}"
+            )
         return None
 
     def statement(self, sizing: ModeSizing, result: ModeResult | None) -> str:

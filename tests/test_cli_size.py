@@ -15,7 +15,7 @@ from typer.testing import CliRunner
 from calc.cli import app
 from calc.evaluation import evaluate
 from calc.modes import Mode, plain_exponent
-from calc.motorfile import load_motor
+from calc.motorfile import load_motor, parse_motor
 from calc.templating import significant
 
 MOTOR = str(PAPER_MOTOR)
@@ -368,6 +368,27 @@ def test_an_answer_beyond_what_a_motor_file_takes_is_said() -> None:
     assert (beyond["feasible"], beyond["attained"]) == (False, None)
     assert beyond["value"] == pytest.approx(17.367205504374355, rel=1e-12)
     assert beyond["reason"].startswith("the targets need stroke = 1.737e7 um")
+
+
+def test_a_value_beyond_what_a_file_takes_names_the_target_that_fails_there() -> None:
+    """A start-up time of 1 us needs a contact force above 1 MN: what is said is the
+    start-up time at 1 MN, which misses it, not the velocity, which meets its target."""
+    result = invoke(MOTOR, "--target-velocity", "1mm/s", "--max-startup-time", "1us",
+                    "--vary", "contact_force", "--mode", "discrete-stick-slip")  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    flat = " ".join(result.stdout.split())
+    text = (
+        Path(MOTOR)
+        .read_text(encoding="utf-8")
+        .replace("contact_force: 1 N", "contact_force: 1e6 N")
+    )
+    at_1_mn = evaluate(parse_motor(text, "m.yaml")).mode("discrete-stick-slip")
+    assert at_1_mn.startup_time > 1e-6
+    assert (
+        "the targets need contact force = 1.754e6 N, beyond what a motor file takes: the "
+        f"start-up time is {at_1_mn.startup_time * 1e6:.3g} us at the largest contact force "
+        "this tool takes (1e6 N)" in flat
+    )
 
 
 def test_one_more_range_is_one_range() -> None:
