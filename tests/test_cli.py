@@ -324,17 +324,26 @@ def test_a_reader_that_has_gone_ends_the_run_quietly(inertia_command: str, args:
 
 @pytest.mark.parametrize(
     "env",
-    [{"PYTHONIOENCODING": "ascii"}, {"LC_ALL": "C", "PYTHONUTF8": "0", "PYTHONCOERCECLOCALE": "0"}],
-)
-def test_output_is_utf8_where_stdout_is_set_up_for_ascii(
+    [{"PYTHONIOENCODING": "ascii"}, {"PYTHONIOENCODING": "latin-1"},
+     {"PYTHONIOENCODING": "cp1252"},
+     {"LC_ALL": "C", "PYTHONUTF8": "0", "PYTHONCOERCECLOCALE": "0"}],
+)  # fmt: skip
+def test_output_is_utf8_whatever_stdout_is_set_up_for(
     inertia_command: str, env: dict[str, str]
 ) -> None:
-    """κ, v̄∞ and µs are written as UTF-8 even where Python would encode stdout as ASCII."""
+    """κ, v̄∞ and µs are written as UTF-8 where Python would encode stdout otherwise (a
+    UnicodeEncodeError), in the tables, the help and the messages."""
+    for args in (["modes", MOTOR], ["modes", "--help"], ["modes", MOTOR, "--q", "2"]):
+        done = subprocess.run(
+            [inertia_command, *args], capture_output=True, check=False,
+            env={**os.environ, **env},
+        )  # fmt: skip
+        assert b"Traceback" not in done.stderr, done.stderr.decode("utf-8", "replace")
+        assert done.returncode == (2 if "--q" in args else 0)
     done = subprocess.run(
         [inertia_command, "modes", MOTOR], capture_output=True, check=False,
         env={**os.environ, **env},
     )  # fmt: skip
-    assert (done.returncode, done.stderr) == (0, b"")
     assert "v̄∞ [mm/s]" in done.stdout.decode("utf-8")
 
 

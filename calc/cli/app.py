@@ -11,6 +11,7 @@ caught.
 
 from __future__ import annotations
 
+import codecs
 import errno
 import io
 import json
@@ -111,11 +112,23 @@ def _streams_that_cannot_break() -> Iterator[None]:
     saved = sys.stdout, sys.stderr
     if sys.stdout is None:
         sys.stdout = _ClosedStdout()
+    for stream in (sys.stdout, sys.stderr):
+        _in_utf8(stream)
     sys.stderr = _BestEffort(sys.stderr)
     try:
         yield
     finally:
         sys.stdout, sys.stderr = saved
+
+
+def _in_utf8(stream: object) -> None:
+    """Make ``stream`` write UTF-8 whatever the locale asks for (latin-1, cp1252 of a
+    redirected Windows console): κ, v̄∞ and µs are in every table, and an encoding
+    without them raised UnicodeEncodeError (click mends ASCII only)."""
+    encoding = getattr(stream, "encoding", None) or ""
+    reconfigure = getattr(stream, "reconfigure", None)
+    if reconfigure is not None and codecs.lookup(encoding).name != "utf-8":
+        reconfigure(encoding="utf-8")
 
 
 def _discard_stdout() -> None:
