@@ -134,7 +134,7 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
         level = getattr(targets, name)
         if level is not None and not (math.isfinite(level) and level > 0):
             raise InputError.single(
-                f"{level:g} is out of range: a target must be positive",
+                f"{short_number(level)} is out of range: a target must be positive",
                 field=named.get(name, name),
             )
     low, high = STARTUP_TARGETS
@@ -1125,7 +1125,7 @@ def _header(sizing: Sizing) -> list[str]:
             f"T·p_{q} ≤ {_in_unit(targets.startup_time, targets.startup_time, 'ms', 1e-3)}"
         )
     if targets.smoothness is not None:
-        wanted.append(f"ς∞ ≥ {targets.smoothness:g}")
+        wanted.append(f"ς∞ ≥ {short_number(targets.smoothness)}")
     at = ""
     if sizing.vary != "kappa":
         stick, slip = sizing.stick_slip_kappa, sizing.slip_slip_kappa

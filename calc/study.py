@@ -191,7 +191,9 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
             f"and at most {MAX_HARMONICS}",
         )
     if spec.ratio is not None and not (0.0 < spec.ratio <= MAX_RATIO):
-        raise spec.fail("ratio", f"{spec.ratio:g} is out of range: must be positive, at most 1e6")
+        raise spec.fail(
+            "ratio", f"{short_number(spec.ratio)} is out of range: must be positive, at most 1e6"
+        )
     if spec.frequency is not None and not (MIN_FREQUENCY <= spec.frequency <= MAX_FREQUENCY):
         raise spec.fail(
             "frequency",
@@ -228,9 +230,10 @@ def drive_signal(
         if spec.pullback_time > MAX_PULLBACK_PERIODS * ideal.period:
             raise spec.fail(
                 "pullback_time",
-                f"{spec.pullback_time:g} s is out of range for {mode.label} at kappa = "
-                f"{kappa_text(kappa)}: the pull-back is simulated up to "
-                f"{MAX_PULLBACK_PERIODS:g} times the ideal period T = {ideal.period:.4g} s",
+                f"{short_number(spec.pullback_time)} s is out of range for {mode.label} at "
+                f"kappa = {kappa_text(kappa)}: the pull-back is simulated up to "
+                f"{short_number(MAX_PULLBACK_PERIODS)} times the ideal period "
+                f"T = {short_number(ideal.period, 4)} s",
             )
         shortest = shortest_pullback(stroke, a_r)
         if spec.pullback_time < shortest:
@@ -251,8 +254,9 @@ def drive_signal(
         except RuntimeError:  # seen only far beyond PRECISE_KAPPA, where rounding rules
             raise spec.fail(
                 "pullback_time",
-                f"after a pull-back of {spec.pullback_time:g} s the simulated slider of "
-                f"{mode.label} does not come to rest at kappa = {kappa_text(kappa)}, where "
+                f"after a pull-back of {short_number(spec.pullback_time)} s the simulated "
+                f"slider of {mode.label} does not come to rest at kappa = {kappa_text(kappa)}, "
+                "where "
                 "double precision no longer resolves the motion; give a smaller kappa or "
                 "a longer pull-back",
             ) from None
@@ -340,7 +344,7 @@ def check_max_frequency(value: float, field: str = "max_frequency") -> float:
     """Raise InputError unless ``value`` [Hz] is a frequency limit the study simulates:
     its two-sine fundamental, half of it, within MIN_FREQUENCY .. MAX_FREQUENCY."""
     if not (math.isfinite(value) and value > 0.0):
-        raise InputError.single(f"{value:g} Hz: must be positive", field=field)
+        raise InputError.single(f"{short_number(value)} Hz: must be positive", field=field)
     if not 2 * MIN_FREQUENCY <= value <= MAX_FREQUENCY:
         raise InputError.single(
             f"{short_number(value)} Hz is out of range: the signals are simulated for limits "
@@ -769,11 +773,11 @@ def describe_signal(signal: DriveSignal) -> str:
         text += f", {p['harmonics']} harmonic{'s' if p['harmonics'] > 1 else ''}"
     elif signal.kind == "pullback":
         text += (
-            f", pull-back in {p['pullback_time'] * 1e6:.4g} µs at "
-            f"±{p['pullback_acceleration']:.4g} m/s²"
+            f", pull-back in {short_number(p['pullback_time'] * 1e6, 4)} µs at "
+            f"±{short_number(p['pullback_acceleration'], 4)} m/s²"
         )
         if p["dwell"]:
-            text += f", rest {p['dwell'] * 1e6:.4g} µs"
+            text += f", rest {short_number(p['dwell'] * 1e6, 4)} µs"
     elif signal.kind == "two-sine":
         text += (
             f", A_1 = {p['amplitude'] * 1e6:.4g} µm, A_2/A_1 = {p['ratio']:.4g}, "

@@ -83,6 +83,8 @@ SWEEP_APOSTROPHE = ["sweep", MOTOR, "--kappa", "the rod's " + "1" * 5000]
         (MODES_HUGE, "inertia modes: --format: 'ttt",
          "' (5000 characters) is not one of 'table', 'json', 'csv', 'markdown' "
          "(see 'inertia modes --help')"),
+        (["z" * 500], "inertia: No such command 'zzz",  # a name the forms would unquote
+         "' (500 characters) (see 'inertia --help')"),
         (SWEEP_APOSTROPHE, "inertia sweep: --kappa: 'the rod's 111",
          "' (5010 characters) is not START:STOP:N; write e.g. 0.1:4:200"),
     ],

@@ -267,7 +267,7 @@ def test_table_output() -> None:
         ),
         (
             ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--ratio", "1e300"],
-            "inertia simulate: --ratio: 1e+300 is out of range: must be positive, at most 1e6",
+            "inertia simulate: --ratio: 1e300 is out of range: must be positive, at most 1e6",
         ),
         (
             ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--frequency", "1e100 Hz"],

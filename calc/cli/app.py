@@ -180,7 +180,7 @@ _CLICK_FORMS = [
         (r"^No such option: (\S+)$", r"\1: no such option"),
         (rf"^Option {_NAME} does not take a value$", r"\1: takes no value (it is a switch)"),
         (
-            r"^Got unexpected extra argument\(s\) \((.*)\)$",
+            r"^Got unexpected extra argument(?:s|\(s\))? \((.*)\)$",
             r"\1: more arguments than the command takes",
         ),
         (
@@ -198,9 +198,10 @@ def _one_line_message(text: str) -> str:
     message = " ".join(text.split()).removesuffix(".").replace("Value error, ", "")
     for theirs, ours in _NOT_A_NUMBER.items():
         message = message.replace(theirs, ours)
+    message = abridged(message)  # first: a name the forms unquote is still shortened
     for pattern, form in _CLICK_FORMS:
         message = pattern.sub(form, message)
-    return abridged(message)
+    return message
 
 
 EMPTY_VALUE = "is empty; give a value (an empty text is no file, folder or number)"
