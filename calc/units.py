@@ -55,7 +55,9 @@ _NUMBER = re.compile(r"\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?
 _DECIMAL = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
 _GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
 # a number in another base than ten, as YAML writes integers (0x1F, 0o17) or 1.1 did (0b1)
-_PREFIXED = re.compile(r"\s*([-+]?0(?:[xX][0-9a-fA-F]+|[oO][0-7]+|[bB][01]+))(?![0-9a-zA-Z.])")
+_PREFIXED = re.compile(
+    r"\s*([-+]?0(?:[xX][0-9a-fA-F_]+(?![0-9a-fA-F_.])|[oO][0-7_]+(?![0-9_.])|[bB][01_]+(?![0-9_.])))"
+)
 # A unit expression: names, products, quotients, parentheses and small whole powers.
 # Anything else (a second number, a chain of powers such as 9**9**9, a power of 1e400) is
 # refused before pint sees it, with a message of ours: pint's own are of its parser.
@@ -255,8 +257,8 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if len(value) > MAX_LENGTH:
         raise ValueError(f"{len(value)} characters is too long for a quantity; {hint}")
     prefixed = _PREFIXED.match(value)
-    if prefixed:  # 0x1F um, 0b1
-        decimal = str(int(prefixed[1], 0))
+    decimal = _decimal(prefixed[1]) if prefixed else None
+    if prefixed and decimal is not None:  # 0x1F um, 0b1, 0o17um
         unit_text = value[prefixed.end() :].strip()
         fix = (
             f"'{decimal} {unit_text}'"
@@ -290,6 +292,14 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if not math.isfinite(si_value):
         raise ValueError(f"'{value}' is not a finite number; {hint}")
     return Measured(si_value, unit_text, scale, number)
+
+
+def _decimal(prefixed: str) -> str | None:
+    """'0x1F_FF' -> '8191'; None where it is no number Python reads (0x__1)."""
+    try:
+        return str(int(prefixed, 0))
+    except ValueError:
+        return None
 
 
 def no_unit(value: float, kind_name: str, written: str = "") -> str:

@@ -106,6 +106,11 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("-0x1F", "angle", "'-0x1F': the number of a quantity is decimal; write it with a "
          "unit, such as '-31 rad' or '-31 deg'"),
         ("0o17 um", "length", "'0o17 um': the number of a quantity is decimal; write '15 um'"),
+        ("0o17um", "length", "'0o17um': the number of a quantity is decimal; write '15 um'"),
+        ("0x10us", "time", "'0x10us': the number of a quantity is decimal; write '16 us'"),
+        ("0x1F_FF Hz", "frequency", "'0x1F_FF Hz': the number of a quantity is decimal; "
+         "write '8191 Hz'"),
+        ("0x__1 Hz", "frequency", "unknown unit 'x__1'"),  # no number at all: as before
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
     ],
