@@ -188,7 +188,9 @@ class Number:
             hint = "; write it without quotes" if _quoted_number(value) else ""
             older = yaml11_number(value) if isinstance(value, str) and not hint else None
             if older is not None:
-                hint = f"; write {shortened(older[0])} ({older[1]})"
+                number = shortened(older[0])
+                fix = "it with an exponent" if number != older[0] else number  # 1e400
+                hint = f"; write {fix} ({older[1]})"
             raise _fail(
                 f"{self.noun} is {kind} such as {self.example}, not {describe(value)}{hint}"
             )
@@ -201,7 +203,7 @@ class Number:
         if not math.isfinite(value):
             raise _fail(f"{self.noun} must be a finite number such as {self.example}, not {value}")
         if not bool(self.admissible.contains(float(value))):
-            raise _fail(f"{shown} is out of range: {self.rule}")
+            raise _fail(f"{shortened(shown)} is out of range: {self.rule}")
         return value if self.integer else float(value)
 
 

@@ -209,10 +209,18 @@ def test_the_hint_for_a_long_number_with_underscores_is_shortened() -> None:
         parse_motor("name: x\ndrive: {slip_slip_kappa: 1_" + "0" * 400 + "}\n", "big.yaml")
     (problem,) = [p for p in caught.value.problems if p.field == "drive.slip_slip_kappa"]
     assert problem.message.endswith(
-        "; write 10000000000000000000000000000000000000000…0000000000 (401 digits) "
-        "(a YAML 1.2 number has no underscores)"
+        "; write it with an exponent (a YAML 1.2 number has no underscores)"
+    )  # no number of 401 digits that could be written
+    assert len(str(problem)) < 250
+
+
+def test_an_integer_out_of_range_is_shortened() -> None:
+    with pytest.raises(InputError) as caught:
+        parse_motor("name: x\ndrive: {slip_slip_kappa: " + "9" * 300 + "}\n", "big.yaml")
+    (problem,) = [p for p in caught.value.problems if p.field == "drive.slip_slip_kappa"]
+    assert problem.message.startswith(
+        "99999999999999999999999999999999999999999…9999999999 (300 digits) is out of range"
     )
-    assert len(str(problem)) < 300  # two shortened values of 65 characters, and the words
 
 
 @pytest.mark.parametrize(
