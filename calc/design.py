@@ -134,7 +134,7 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
         level = getattr(targets, name)
         if level is not None and not (math.isfinite(level) and level > 0):
             raise InputError.single(
-                f"{short_number(level)} is out of range: a target must be positive",
+                f"{short_number(level)} is out of range: a target must be positive and finite",
                 field=named.get(name, name),
             )
     low, high = STARTUP_TARGETS

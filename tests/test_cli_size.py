@@ -199,6 +199,11 @@ def test_table_header_names_every_target() -> None:
             ["--target-velocity", "5 mm/s", "--min-smoothness", "0"],
             "inertia size: --min-smoothness: 0",
         ),
+        (  # inf is positive: what it is not is finite
+            ["--target-velocity", "5 mm/s", "--min-smoothness", "inf"],
+            "inertia size: --min-smoothness: inf is out of range: a target must be positive "
+            "and finite",
+        ),
         (  # far outside, the start-up search divided by zero or overflowed
             ["--target-velocity", "5 mm/s", "--max-startup-time", "1e-300 s"],
             "inertia size: --max-startup-time: 1e-300 s is out of range: a start-up time is sized "
