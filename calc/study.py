@@ -256,9 +256,8 @@ def drive_signal(
                 "pullback_time",
                 f"after a pull-back of {short_number(spec.pullback_time)} s the simulated "
                 f"slider of {mode.label} does not come to rest at kappa = {kappa_text(kappa)}, "
-                "where "
-                "double precision no longer resolves the motion; give a smaller kappa or "
-                "a longer pull-back",
+                "where double precision no longer resolves the motion; give a smaller kappa "
+                "or a longer pull-back",
             ) from None
         return pullback_signal(mode, stroke, a_r, spec.pullback_time, dwell)
     try:

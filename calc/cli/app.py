@@ -125,9 +125,11 @@ def _in_utf8(stream: object) -> None:
     """Make ``stream`` write UTF-8 whatever the locale asks for (latin-1, cp1252 of a
     redirected Windows console): κ, v̄∞ and µs are in every table, and an encoding
     without them raised UnicodeEncodeError (click mends ASCII only)."""
-    encoding = getattr(stream, "encoding", None) or ""
+    encoding = getattr(stream, "encoding", None)
     reconfigure = getattr(stream, "reconfigure", None)
-    if reconfigure is not None and codecs.lookup(encoding).name != "utf-8":
+    if reconfigure is None or not encoding:  # not a text file of the system's
+        return
+    if codecs.lookup(encoding).name != "utf-8":
         reconfigure(encoding="utf-8")
 
 
