@@ -200,6 +200,14 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
             f"{short_number(spec.frequency)} Hz is out of range: the two-sine signal is "
             f"simulated from {short_number(MIN_FREQUENCY)} Hz to {short_number(MAX_FREQUENCY)} Hz",
         )
+    # A signal within 0..x_R,max has a fundamental of amplitude at most 2/pi x_R,max; far
+    # above the stroke, sampling the signal overflowed (1e300 m took all the memory).
+    if spec.amplitude is not None and spec.amplitude > float(motor.stroke):
+        raise spec.fail(
+            "amplitude",
+            f"the two-sine signal leaves the stroke: A_1 = {short_number(spec.amplitude * 1e6)} "
+            f"µm is more than the stroke of {short_number(float(motor.stroke) * 1e6)} µm",
+        )
     return spec
 
 

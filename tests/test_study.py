@@ -300,3 +300,15 @@ def test_a_slider_that_does_not_come_to_rest_is_a_clear_error(
     spec = signal_spec(motor, "pullback", pullback_time=20e-6)
     with pytest.raises(InputError, match="does not come to rest at kappa = 2, where double"):
         simulate_drive(motor, Mode.DISCRETE_SLIP_SLIP, kappa=2.0, signal=spec)
+
+
+@pytest.mark.parametrize("amplitude", [30e-6, 1e300])
+def test_an_amplitude_above_the_stroke_leaves_it(amplitude: float) -> None:
+    """A_1 above the stroke cannot fit (a signal within 0..x_R,max has a fundamental of
+    at most 2/pi x_R,max); at 1e300 m sampling the signal overflowed and took all the
+    memory."""
+    motor = load_motor(PAPER_MOTOR)
+    with pytest.raises(
+        InputError, match=r"leaves the stroke: A_1 = .* µm is more than the stroke of 25 µm"
+    ):
+        signal_spec(motor, "two-sine", amplitude=amplitude)
