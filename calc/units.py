@@ -55,8 +55,9 @@ _NUMBER = re.compile(r"\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?
 _DECIMAL = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
 _GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
 # a number in another base than ten, as YAML writes integers (0x1F, 0o17) or 1.1 did (0b1)
+# (a hexadecimal one needs a space before its unit: in 0x10cm the c could be either)
 _PREFIXED = re.compile(
-    r"\s*([-+]?0(?:[xX][0-9a-fA-F_]+(?![0-9a-fA-F_.])|[oO][0-7_]+(?![0-9_.])|[bB][01_]+(?![0-9_.])))"
+    r"\s*([-+]?0(?:[xX][0-9a-fA-F_]+(?=\s|$)|[oO][0-7_]+(?![0-9_.])|[bB][01_]+(?![0-9_.])))"
 )
 # A unit expression: names, products, quotients, parentheses and small whole powers.
 # Anything else (a second number, a chain of powers such as 9**9**9, a power of 1e400) is

@@ -183,12 +183,12 @@ def yaml11_number(text: str) -> tuple[str, str] | None:
     if prefixed is None or not (prefixed[1] or prefixed[2] == "b"):
         return None
     try:
-        number = int(prefixed[1] + prefixed[3], _BASES[prefixed[2]])
-    except ValueError:  # not digits of its base: 0b12
+        number = str(int(prefixed[1] + prefixed[3], _BASES[prefixed[2]]))
+    except ValueError:  # not digits of its base (0b12), or beyond Python's digit limit
         return None
     if prefixed[2] == "b":
-        return str(number), "YAML 1.2 has no binary numbers"
-    return str(number), "YAML 1.2 writes 0x and 0o without a sign"
+        return number, "YAML 1.2 has no binary numbers"
+    return number, "YAML 1.2 writes 0x and 0o without a sign"
 
 
 def _yaml() -> Any:

@@ -202,6 +202,18 @@ def test_a_hexadecimal_number_beyond_the_digit_limit_is_too_long(field: str) -> 
     )
 
 
+@pytest.mark.parametrize("huge", ["-0x" + "f" * 5000, "0b" + "1" * 20000, "-0o" + "7" * 6000])
+def test_a_yaml11_number_beyond_the_digit_limit_is_text_without_a_hint(huge: str) -> None:
+    """Signed hexadecimal and binary are text under YAML 1.2; beyond Python's digit limit
+    the hint that writes them in decimal has no number to write (Python's own 'Exceeds
+    the limit (4300 digits)' was the message)."""
+    with pytest.raises(InputError) as caught:
+        parse_motor(f"name: x\ndrive: {{slip_slip_kappa: {huge}}}\n", "big.yaml")
+    (problem,) = [p for p in caught.value.problems if p.field == "drive.slip_slip_kappa"]
+    assert problem.message.startswith("kappa is a plain number such as 2.0, not '")
+    assert problem.message.endswith(f"' ({len(huge)} characters)")
+
+
 def test_the_hint_for_a_long_number_with_underscores_is_shortened() -> None:
     """The value and the number its hint writes are each shortened, as every long value
     a message quotes: the line stays readable (it was 611 characters)."""

@@ -107,7 +107,7 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "unit, such as '-31 rad' or '-31 deg'"),
         ("0o17 um", "length", "'0o17 um': the number of a quantity is decimal; write '15 um'"),
         ("0o17um", "length", "'0o17um': the number of a quantity is decimal; write '15 um'"),
-        ("0x10us", "time", "'0x10us': the number of a quantity is decimal; write '16 us'"),
+        ("0x10cm", "length", "unknown unit 'x10cm'"),  # 16 cm, or 268 m: not guessed
         ("0x1F_FF Hz", "frequency", "'0x1F_FF Hz': the number of a quantity is decimal; "
          "write '8191 Hz'"),
         ("0x__1 Hz", "frequency", "unknown unit 'x__1'"),  # no number at all: as before
