@@ -83,8 +83,10 @@ SWEEP_APOSTROPHE = ["sweep", MOTOR, "--kappa", "the rod's " + "1" * 5000]
         (MODES_HUGE, "inertia modes: --format: 'ttt",
          "' (5000 characters) is not one of 'table', 'json', 'csv', 'markdown' "
          "(see 'inertia modes --help')"),
-        (["z" * 500], "inertia: No such command 'zzz",  # a name the forms would unquote
-         "' (500 characters) (see 'inertia --help')"),
+        (["z" * 500], "inertia: zzz",  # names that the tool's form takes out of quotes
+         "zzz (500 characters): no such command (see 'inertia --help')"),
+        (["modes", MOTOR, "--" + "z" * 500], "inertia modes: --zzz",
+         "zzz (502 characters): no such option (see 'inertia modes --help')"),
         (SWEEP_APOSTROPHE, "inertia sweep: --kappa: 'the rod's 111",
          "' (5010 characters) is not START:STOP:N; write e.g. 0.1:4:200"),
     ],

@@ -26,7 +26,7 @@ import typer
 from typer.core import TyperGroup
 
 from calc import __version__
-from calc.errors import InputError, abridged
+from calc.errors import InputError, abridged, shortened
 
 try:  # newer typer vendors click
     from typer._click.exceptions import ClickException
@@ -200,10 +200,12 @@ def _one_line_message(text: str) -> str:
     message = " ".join(text.split()).removesuffix(".").replace("Value error, ", "")
     for theirs, ours in _NOT_A_NUMBER.items():
         message = message.replace(theirs, ours)
-    message = abridged(message)  # first: a name the forms unquote is still shortened
     for pattern, form in _CLICK_FORMS:
         message = pattern.sub(form, message)
-    return message
+    name, colon, rest = message.partition(": ")  # a name the forms took out of its quotes
+    if colon and " " not in name.strip("'"):
+        message = f"{shortened(name)}{colon}{rest}"
+    return abridged(message)
 
 
 EMPTY_VALUE = "is empty; give a value (an empty text is no file, folder or number)"
