@@ -116,7 +116,10 @@ def describe(value: object) -> str:
     if isinstance(value, list):
         return "a list"
     if isinstance(value, (int, float)):
-        return f"the number {value!r}"
+        try:
+            return f"the number {shortened(repr(value))}"
+        except ValueError:  # beyond Python's digit limit (4300)
+            return "a number of thousands of digits"
     return _short(str(value))
 
 

@@ -56,3 +56,10 @@ def test_describe_shortens_a_long_value() -> None:
     value = "the rod's mass " + "is not yet known, " * (ABRIDGE_AT // 10)
     assert describe(value) == f"'{value[:41]}…{value[-10:]}' ({len(value)} characters)"
     assert describe("25 um") == "'25 um'"
+
+
+def test_a_huge_number_is_described_shortly() -> None:
+    assert describe(10**400) == (
+        "the number 10000000000000000000000000000000000000000…0000000000 (401 digits)"
+    )
+    assert describe(10**5000) == "a number of thousands of digits"  # repr() would raise

@@ -162,6 +162,9 @@ _NOT_A_NUMBER = {
     "Input should be a valid integer, unable to parse string as an integer": (
         "expected a whole number"
     ),
+    "Unable to parse input string as an integer, exceeded maximum size": (
+        "a whole number of thousands of digits is out of range"
+    ),
 }
 
 

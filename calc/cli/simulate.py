@@ -22,7 +22,7 @@ from calc.cli.query import (
     MotorArgument,
     Q,
 )
-from calc.errors import InputError, describe
+from calc.errors import InputError, describe, shortened
 from calc.files import CREATOR
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
@@ -119,9 +119,9 @@ def _check_count(
     """InputError unless value is None or ``least <= value``, and ``<= most[0]`` where
     ``most`` is given (with what its message says)."""
     if value is not None and value < least:
-        raise InputError.single(f"{value} is out of range; {what}", field=option)
+        raise InputError.single(f"{shortened(str(value))} is out of range; {what}", field=option)
     if value is not None and most is not None and value > most[0]:
-        raise InputError.single(f"{value} is out of range; {most[1]}", field=option)
+        raise InputError.single(f"{shortened(str(value))} is out of range; {most[1]}", field=option)
 
 
 def _check_rows(samples: int, periods: int | None) -> None:
