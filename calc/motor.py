@@ -340,7 +340,8 @@ class Friction(_Model):
     def _stiction_not_below_sliding(self) -> Friction:
         if self.static < self.dynamic:
             raise _fail(
-                f"mu_0 = {self.static:g} is below mu_d = {self.dynamic:g}; static friction "
+                f"mu_0 = {short_number(self.static)} is below mu_d = "
+                f"{short_number(self.dynamic)}; static friction "
                 f"is at least the sliding friction (mu_0 >= mu_d)",
                 field="static",
             )
@@ -566,14 +567,14 @@ class Motor(_Model):
             balanced = 0.0 if abs(weight) <= rounding else weight  # cos(90 deg) is 6e-17
             raise _fail(
                 f"the slider does not press on the rod: F_M = {pressed:.6g} N balances "
-                f"m_S g cos(gamma) = {balanced:.6g} N, so F_c = 0; F_M must be larger",
+                f"m_S g cos(gamma) = {short_number(balanced)} N, so F_c = 0; F_M must be larger",
                 field="contact_force",
             )
         if self.normal_force <= 0.0:
             least = numbers_apart(pressed, weight)[1]
             raise _fail(
                 f"the slider lifts off the rod: F_c = F_M - m_S g cos(gamma) = "
-                f"{self.normal_force:.4g} N; F_M must exceed {least} N",
+                f"{short_number(self.normal_force, 4)} N; F_M must exceed {least} N",
                 field="contact_force",
             )
         along = self.gravity * math.sin(self.orientation)

@@ -38,7 +38,7 @@ from typing import Any, ClassVar
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from calc.modes import Mode
+from calc.modes import Mode, short_number
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -744,9 +744,9 @@ def two_sine_signal(
     )
     if amplitude is not None and span > stroke * (1.0 + 1e-12):
         raise ValueError(
-            f"spans {span * 1e6:.6g} µm peak to peak with A_1 = {a1 * 1e6:.6g} µm, more than "
-            f"the stroke of {stroke * 1e6:.6g} µm; the largest A_1 that fits is "
-            f"{a1 * stroke / span * 1e6:.6g} µm"
+            f"spans {short_number(span * 1e6)} µm peak to peak with A_1 = "
+            f"{short_number(a1 * 1e6)} µm, more than the stroke of {short_number(stroke * 1e6)} "
+            f"µm; the largest A_1 that fits is {short_number(a1 * stroke / span * 1e6)} µm"
         )
     scaled = a1 * (stroke / span if amplitude is None else 1.0)
     return TrigSignal(

@@ -787,8 +787,8 @@ def describe_signal(signal: DriveSignal) -> str:
             text += f", rest {short_number(p['dwell'] * 1e6, 4)} µs"
     elif signal.kind == "two-sine":
         text += (
-            f", A_1 = {p['amplitude'] * 1e6:.4g} µm, A_2/A_1 = {p['ratio']:.4g}, "
-            f"φ = {math.degrees(p['phase']):.4g}°"
+            f", A_1 = {short_number(p['amplitude'] * 1e6, 4)} µm, A_2/A_1 = "
+            f"{short_number(p['ratio'], 4)}, φ = {short_number(math.degrees(p['phase']), 4)}°"
         )
     return text
 

@@ -1,4 +1,4 @@
-# expect: 7:16: contact_force: the slider lifts off the rod: F_c = F_M - m_S g cos(gamma) = -4e-06 N; F_M must exceed 0.013734 N
+# expect: 7:16: contact_force: the slider lifts off the rod: F_c = F_M - m_S g cos(gamma) = -4e-6 N; F_M must exceed 0.013734 N
 # (the limit with the digits that tell it from the 13.73 mN written)
 name: Weak magnet, almost
 rod_mass: 2.6 g
