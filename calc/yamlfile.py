@@ -235,7 +235,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
 
     def complain(mark: Any, message: str, path: Path_ = ()) -> None:
         line, column = at(mark)
-        problems.append(Problem(message, shown, line, column, dotted(path) or None))
+        problems.append(Problem(message, shown, line, column, dotted(_named(path)) or None))
 
     def unread(stack: list[_Frame]) -> None:
         """The value about to be placed was not read as written: its problem is said."""
@@ -268,13 +268,13 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 if value in top.container:
                     first = document.keys[path]
                     complain(mark, f"duplicate key (first written at line {first.line})", path)
-                    top.pending = "\0discard"
+                    top.pending = f"\0{value}"  # dropped, but its name kept for messages
                 else:
                     top.pending = value
                     document.keys[path] = Location(*at(mark))
                 return None
             key, top.pending = top.pending, None
-            discard = key == "\0discard"
+            discard = key.startswith("\0")
             path = (*top.path, key)
             if not discard:
                 top.container[key] = value
@@ -372,12 +372,25 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     return document
 
 
+def _named(path: Path_) -> Path_:
+    """``path`` as a message names it: a dropped duplicate key by its name, and nothing
+    from a key that is no name on."""
+    named: list[str | int] = []
+    for part in path:
+        if isinstance(part, str) and part.startswith("\0"):
+            if part == "\0discard":
+                break
+            part = part[1:]
+        named.append(part)
+    return tuple(named)
+
+
 def _current_path(stack: list[_Frame]) -> Path_:
     if not stack:
         return ()
     top = stack[-1]
-    if isinstance(top.container, dict) and top.pending and not top.pending.startswith("\0"):
-        return (*top.path, top.pending)
+    if isinstance(top.container, dict) and top.pending and top.pending != "\0discard":
+        return (*top.path, top.pending)  # a dropped duplicate key too, named by _named
     return top.path
 
 

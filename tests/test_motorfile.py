@@ -214,6 +214,22 @@ def test_a_yaml11_number_beyond_the_digit_limit_is_text_without_a_hint(huge: str
     assert problem.message.endswith(f"' ({len(huge)} characters)")
 
 
+def test_a_problem_inside_a_duplicate_key_is_named_by_that_key() -> None:
+    """The value of a duplicate key is dropped, but what is wrong in it is said where it
+    is: it was put under the reader's own marker, printed as '\\x00discard'."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    huge = "1" + "0" * 5000
+    with pytest.raises(InputError) as caught:
+        parse_motor(f"{text}drive: {{stick_slip_kappa: {huge}}}\ngravity: {huge}\n", "m.yaml")
+    fields = [(p.field, p.message.split(";")[0]) for p in caught.value.problems]
+    assert fields == [
+        ("drive", "duplicate key (first written at line 13)"),
+        ("drive", "a number of 5001 digits is too long to read"),
+        ("gravity", "duplicate key (first written at line 12)"),
+        ("gravity", "a number of 5001 digits is too long to read"),
+    ]
+
+
 def test_the_hint_for_a_long_number_with_underscores_is_shortened() -> None:
     """The value and the number its hint writes are each shortened, as every long value
     a message quotes: the line stays readable (it was 611 characters)."""
