@@ -25,8 +25,7 @@ import re
 import textwrap
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
-from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
-from typing import Any, Literal
+from typing import Any
 
 from calc.errors import InputError
 from calc.evaluation import (
@@ -44,9 +43,11 @@ from calc.modes import (
     MAX_KAPPA,
     MIN_KAPPA,
     Mode,
+    Toward,
     exact_number,
     kappa_text,
     plain_exponent,
+    rounded_toward,
     short_number,
 )
 from calc.motor import (
@@ -682,27 +683,6 @@ def _nudged(value: float, meets: Callable[[float], bool], towards: Sequence[floa
     return value
 
 
-Toward = Literal["up", "down"]
-
-
-def _toward(value: float, digits: int, toward: Toward) -> float:
-    """``value`` to ``digits`` significant digits, rounded up or down rather than to the
-    nearest: an end of a range shown so that the number shown is still inside.
-
-    Examples
-    --------
-    >>> _toward(0.28454429498366934, 4, "up"), _toward(2.90445563506788, 4, "down")
-    (0.2846, 2.904)
-    >>> _toward(0.3, 4, "down"), _toward(1.0, 4, "up")
-    (0.3, 1.0)
-    """
-    if value == 0.0 or not math.isfinite(value):
-        return value
-    exact = Decimal(repr(value))  # the shortest text that reads back as value
-    unit = Decimal(1).scaleb(exact.adjusted() - digits + 1)
-    return float(exact.quantize(unit, rounding=ROUND_CEILING if toward == "up" else ROUND_FLOOR))
-
-
 def _digits_within(
     value: float, within: Span | None, scale: float, digits: int, toward: Toward
 ) -> int:
@@ -711,7 +691,9 @@ def _digits_within(
     from the output meets what the range does; ``digits`` without a range."""
     if within is None or not math.isfinite(value):
         return digits
-    while digits < 17 and not within.contains(_toward(value / scale, digits, toward) * scale):
+    while digits < 17 and not within.contains(
+        rounded_toward(value / scale, digits, toward) * scale
+    ):
         digits += 1
     return digits
 
@@ -761,7 +743,7 @@ class _Words:
         written = None if vary == "kappa" else getattr(self.context.motor, vary)
         shown = value if written is None else value / written.scale
         if toward is not None:
-            shown = _toward(shown, digits, toward)
+            shown = rounded_toward(shown, digits, toward)
         return _sig(shown, digits) if written is None else f"{_sig(shown, digits)} {written.unit}"
 
     def least(self, value: float, within: Span | None = None) -> str:
@@ -793,7 +775,7 @@ class _Words:
 
         for digits in range(4, 18):
             nearest = _sig(kappa, digits)
-            other = _toward(kappa, digits, "down" if float(nearest) > kappa else "up")
+            other = rounded_toward(kappa, digits, "down" if float(nearest) > kappa else "up")
             for text in (nearest, _sig(other, digits)):
                 if within(text):
                     return text
@@ -837,7 +819,7 @@ class _Words:
         inward, with as many digits as keep them apart."""
         digits = 4
         while digits < 17 and math.isfinite(span.high) and span.low < span.high:
-            if _toward(span.low, digits, "up") <= _toward(span.high, digits, "down"):
+            if rounded_toward(span.low, digits, "up") <= rounded_toward(span.high, digits, "down"):
                 break
             digits += 1
         low_text, high_text = (
@@ -1169,7 +1151,7 @@ def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
     first = (spans[-1] if _least_is_largest(sizing.vary) else spans[0]) if spans else None
     within = first if answer.sizing.attained else None
     digits = _digits_within(value, within, scale, 6, toward)
-    rounded = _toward(value / scale, digits, toward)
+    rounded = rounded_toward(value / scale, digits, toward)
     if digits > 6:  # a narrow range: the digits that keep the value inside it
         shown = _sig(rounded, digits)
     else:

@@ -14,9 +14,11 @@ References
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
+from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
 from enum import StrEnum
-from typing import NamedTuple
+from typing import Literal, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -111,6 +113,27 @@ def exact_number(value: float) -> str:
     if float(text) != value or len(exact) < len(text):
         text = exact
     return plain_exponent(text)
+
+
+Toward = Literal["up", "down"]
+
+
+def rounded_toward(value: float, digits: int, toward: Toward) -> float:
+    """``value`` to ``digits`` significant digits, rounded up or down rather than to the
+    nearest: a bound shown so that the number shown is still within it.
+
+    Examples
+    --------
+    >>> rounded_toward(0.28454429498366934, 4, "up"), rounded_toward(2.90445563506788, 4, "down")
+    (0.2846, 2.904)
+    >>> rounded_toward(0.3, 4, "down"), rounded_toward(1.0, 4, "up")
+    (0.3, 1.0)
+    """
+    if value == 0.0 or not math.isfinite(value):
+        return value
+    exact = Decimal(repr(value))  # the shortest text that reads back as value
+    unit = Decimal(1).scaleb(exact.adjusted() - digits + 1)
+    return float(exact.quantize(unit, rounding=ROUND_CEILING if toward == "up" else ROUND_FLOOR))
 
 
 def kappa_text(kappa: float, digits: int = 6) -> str:

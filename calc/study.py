@@ -40,6 +40,7 @@ from calc.modes import (
     exact_number,
     indicators,
     kappa_text,
+    rounded_toward,
     short_number,
 )
 from calc.motor import (
@@ -114,13 +115,6 @@ class SignalSpec:
         """An error about parameter ``key``, pointing where it was given."""
         where = self.origins.get(key, Problem("", field=OPTIONS.get(key, key)))
         return InputError([Problem(message, where.file, where.line, where.column, where.field)])
-
-
-def _rounded_up(value: float, digits: int = 3) -> str:
-    """``value`` to ``digits`` significant digits, rounded up: a bound given back to the
-    user that is itself within it (0.000123456 -> '0.000124')."""
-    scale = 10.0 ** (math.floor(math.log10(value)) - digits + 1)
-    return short_number(math.ceil(value / scale) * scale, digits)
 
 
 def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | None) -> SignalSpec:
@@ -245,13 +239,14 @@ def drive_signal(
             )
         shortest = shortest_pullback(stroke, a_r)
         if spec.pullback_time < shortest:
+            least = short_number(rounded_toward(shortest, 3, "up"))  # long enough itself
             raise spec.fail(
                 "pullback_time",
                 f"{short_number(spec.pullback_time)} s is too short for {mode.label} at kappa = "
                 f"{kappa_text(kappa)}: the rod would brake at more than "
                 f"{short_number(MAX_PULLBACK_RATIO)} times a_R, beyond what the simulation "
-                f"resolves; give at least {_rounded_up(shortest)} s, or the ideal signal "
-                "for an instantaneous pull-back",
+                f"resolves; give at least {least} s, or the ideal signal for an "
+                "instantaneous pull-back",
             )
         try:
             dwell = (
