@@ -498,19 +498,20 @@ def pullback_acceleration(stroke: float, rod_acceleration: float, pullback_time:
     if pullback_time <= 0.0:
         raise ValueError("the pull-back time must be positive")
 
-    def duration(u: float) -> float:
-        return u * (
-            2.0 + u * math.sqrt(2.0 * rod_acceleration / (stroke + rod_acceleration * u * u))
-        )
-
-    low, high = 0.0, 0.5 * pullback_time  # duration(high) > pullback_time
+    low, high = 0.0, 0.5 * pullback_time  # its duration is more than pullback_time
     for _ in range(200):
         middle = 0.5 * (low + high)
         if middle in (low, high):
             break
-        low, high = (middle, high) if duration(middle) < pullback_time else (low, middle)
+        shorter = _pullback_duration(stroke, rod_acceleration, middle) < pullback_time
+        low, high = (middle, high) if shorter else (low, middle)
     u = 0.5 * (low + high)
     return stroke / (u * u)
+
+
+def _pullback_duration(stroke: float, rod_acceleration: float, u: float) -> float:
+    """tau_b of :func:`pullback_acceleration` for u = sqrt(x_R,max/A)."""
+    return u * (2.0 + u * math.sqrt(2.0 * rod_acceleration / (stroke + rod_acceleration * u * u)))
 
 
 MAX_PULLBACK_RATIO = 1e9
@@ -525,9 +526,8 @@ def shortest_pullback(stroke: float, rod_acceleration: float) -> float:
     """The shortest pull-back simulated: the one whose acceleration A is
     :data:`MAX_PULLBACK_RATIO` times a_R (the duration of :func:`pullback_acceleration`
     in closed form)."""
-    big = MAX_PULLBACK_RATIO * rod_acceleration
-    return math.sqrt(stroke / big) * (
-        2.0 + math.sqrt(2.0 * rod_acceleration / (big + rod_acceleration))
+    return _pullback_duration(
+        stroke, rod_acceleration, math.sqrt(stroke / (MAX_PULLBACK_RATIO * rod_acceleration))
     )
 
 
