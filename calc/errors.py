@@ -74,11 +74,16 @@ class Problem:
 QUOTED = re.compile(rf"(?<!\w)'([^'\n]{{{ABRIDGE_AT + 1},}})'(?!\w)")
 
 
+def _ends(text: str) -> str:
+    """The start and the end of ``text``, its middle left out."""
+    return f"{text[:41]}…{text[-10:]}"
+
+
 def _short(text: str) -> str:
     """``text`` quoted, its middle left out where it is longer than :data:`ABRIDGE_AT`."""
     if len(text) <= ABRIDGE_AT:
         return f"'{text}'"
-    return f"'{text[:41]}…{text[-10:]}' ({len(text)} characters)"
+    return f"'{_ends(text)}' ({len(text)} characters)"
 
 
 def shortened(text: str) -> str:
@@ -90,7 +95,7 @@ def shortened(text: str) -> str:
     """
     if len(text) <= ABRIDGE_AT:
         return text
-    return f"{text[:41]}…{text[-10:]} ({len(text)} {'digits' if text.isdigit() else 'characters'})"
+    return f"{_ends(text)} ({len(text)} {'digits' if text.isdigit() else 'characters'})"
 
 
 def abridged(message: str) -> str:

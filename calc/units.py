@@ -51,8 +51,8 @@ KINDS: dict[str, Kind] = {
 }
 
 MAX_LENGTH = 100
-_NUMBER = re.compile(r"\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*\Z", re.S)
 _DECIMAL = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
+_NUMBER = re.compile(rf"\s*({_DECIMAL.pattern})\s*(.*?)\s*\Z", re.S)  # and the unit after it
 _GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
 # a number in another base than ten, as YAML writes integers (0x1F, 0o17) or 1.1 did (0b1)
 # (a hexadecimal one needs a space before its unit: in 0x10cm the c could be either)
