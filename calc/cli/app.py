@@ -366,5 +366,5 @@ def emit(text: str) -> None:
     ended with exit 0. The next piece fails with EPIPE, so the run ends with 141 as it
     does for short output."""
     for start in range(0, len(text), EMIT_CHUNK):
-        # typer.echo flushes, and writes UTF-8 where stdout is set up for ASCII (LC_ALL=C)
+        # typer.echo flushes each piece, so that a reader that has gone is seen at once
         typer.echo(text[start : start + EMIT_CHUNK], nl=False)
