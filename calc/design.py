@@ -903,23 +903,33 @@ class _Words:
         beyond = "a lighter slider" if vary == "slider_mass" else f"a {self.name} beyond it"
         return f"{grows}{reached}; {level} needs {beyond}"
 
-    def at_limit(self, indicator: str, high: bool) -> str:
-        """'3.94e4 m/s at the largest kappa this tool takes (1e12)': ``indicator`` at the
-        largest (``high``) or smallest value a motor file takes, '' where the mode's own
-        range ends first."""
-        vary = self.context.vary
+    def at_accepted(self, high: bool) -> tuple[float, ModeResult] | None:
+        """The largest (``high``) or smallest value a motor file takes, and the indicators
+        there; None where the mode's own range ends first."""
         limit = self.context.accepted_limit(self.mode, high=high)
         if limit is None:
-            return ""
+            return None
         try:
-            result = self.context.evaluate(self.mode, limit[0], vary)[1]
+            return limit[0], self.context.evaluate(self.mode, limit[0], self.context.vary)[1]
         except InputError:  # pragma: no cover - the limit is one the loader takes
+            return None
+
+    def at_limit(
+        self, indicator: str, high: bool, there: tuple[float, ModeResult] | None = None
+    ) -> str:
+        """'3.94e4 m/s at the largest kappa this tool takes (1e12)': ``indicator`` at the
+        largest (``high``) or smallest value a motor file takes (``there``, where already
+        known: :meth:`at_accepted`), '' where the mode's own range ends first."""
+        there = there or self.at_accepted(high)
+        if there is None:
             return ""
+        end, result = there
+        vary = self.context.vary
         extreme = "largest" if high else "smallest"
         if vary == "slider_mass":
             extreme = "heaviest" if high else "lightest"
         written = None if vary == "kappa" else getattr(self.context.motor, vary)
-        value = short_number(limit[0] / self.scale, 4)
+        value = short_number(end / self.scale, 4)
         value += "" if written is None else f" {written.unit}"
         shown = self.quantity(indicator, getattr(result, indicator))
         return f"{shown} at the {extreme} {self.name} this tool takes ({value})"
@@ -930,22 +940,18 @@ class _Words:
         first target that fails there; None where ``value`` is not beyond an end of what
         a motor file takes."""
         for high in (True, False):
-            limit = self.context.accepted_limit(self.mode, high=high)
-            if limit is None or not (value > limit[0] if high else value < limit[0]):
+            there = self.at_accepted(high)
+            if there is None or not (value > there[0] if high else value < there[0]):
                 continue
-            try:
-                there = self.context.evaluate(self.mode, limit[0], self.context.vary)[1]
-            except InputError:  # pragma: no cover - the limit is one the loader takes
-                return None
             failing = [
                 bound.indicator
                 for bound in self.context.targets.bounds()
-                if not bound.holds(getattr(there, bound.indicator))
+                if not bound.holds(getattr(there[1], bound.indicator))
             ]
             indicator = failing[0] if failing else "velocity"
             return (
                 f"the targets need {self.name} = {self.least(value)}, beyond what a motor "
-                f"file takes: the {_WHAT[indicator]} is {self.at_limit(indicator, high)}"
+                f"file takes: the {_WHAT[indicator]} is {self.at_limit(indicator, high, there)}"
             )
         return None
 
