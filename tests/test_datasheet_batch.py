@@ -370,6 +370,41 @@ def test_an_interrupted_datasheet_leaves_no_file(tmp_path: Path, monkeypatch) ->
     assert files_in(tmp_path) == []
 
 
+def test_ctrl_c_while_the_pool_starts(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """Ctrl-C between making the pool's feeding thread and starting it (as it once came
+    in CI) is an interrupt like any other, not "cannot join thread before it is started"
+    from the pool's shutdown; the datasheets in hand are still made whole."""
+    from concurrent.futures import process
+
+    start = process._ExecutorManagerThread.start
+
+    def interrupted_start(thread: object) -> None:
+        os.kill(os.getpid(), signal.SIGINT)  # Python runs the handler before the next line
+        start(thread)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(process._ExecutorManagerThread, "start", interrupted_start)
+    inclined = write(tmp_path, "inclined.yaml", INCLINED)
+    out = tmp_path / "out"
+    with pytest.raises(KeyboardInterrupt):
+        make_datasheets([str(PAPER_MOTOR), str(inclined)], out, formats=("html",), jobs=2)
+    for path in out.iterdir() if out.exists() else ():
+        assert path.read_bytes().endswith(b"</html>\n"), path
+
+
+def test_an_interrupt_held_is_raised_after_the_block() -> None:
+    reached = []
+
+    def interrupted_block() -> None:
+        with batch._interrupts_held():
+            os.kill(os.getpid(), signal.SIGINT)
+            reached.append("end of the block")
+
+    with pytest.raises(KeyboardInterrupt):
+        interrupted_block()
+    assert reached == ["end of the block"]
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
 def test_same_bytes_with_one_or_two_workers(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH["SOURCE_DATE_EPOCH"])
     inclined = write(tmp_path, "inclined.yaml", INCLINED)
