@@ -6,8 +6,10 @@ import csv
 import io
 import json
 import os
+import signal
 import subprocess
 import sys
+import weakref
 from pathlib import Path
 
 import pytest
@@ -436,3 +438,44 @@ def test_a_threshold_near_one_keeps_its_digits_in_the_labels() -> None:
     assert "start-up to 0.9999999·v̄∞" in result.stdout
     assert "p_0.9999999" in _rows(result.stdout)
     assert "p_0.99" in _rows(invoke("modes", MOTOR).stdout)
+
+
+@pytest.mark.parametrize("interrupt", ["raised", "signalled"])
+def test_ctrl_c_while_the_command_loads_is_one_line(
+    interrupt: str, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Ctrl-C in the first tenth of a second, while typer and the commands are imported,
+    ends as one later would: "inertia: interrupted", exit code 130, no traceback. Held
+    back until the imports are done, it cannot be lost in the import system's weak
+    reference callbacks, which print a KeyboardInterrupt and carry on."""
+    import importlib.abc
+
+    import calc.__main__
+
+    class Interrupted(importlib.abc.MetaPathFinder):
+        def find_spec(self, name: str, path: object, target: object = None) -> None:
+            if name == "calc.cli":
+                if interrupt == "raised":
+                    raise KeyboardInterrupt
+                interrupt_in_a_callback()  # and the import goes on
+
+    def interrupt_in_a_callback() -> None:
+        def callback(ref: object) -> None:
+            os.kill(os.getpid(), signal.SIGINT)
+            for _ in range(10):  # the handler runs here, at the loop's first turn
+                pass
+
+        target = Interrupted()
+        ref = weakref.ref(target, callback)
+        del target  # calls back
+        assert ref() is None
+
+    ran: list[str] = []
+    monkeypatch.setattr("calc.cli.main", lambda: ran.append("the command"))
+    monkeypatch.delitem(sys.modules, "calc.cli")
+    monkeypatch.setattr(sys, "meta_path", [Interrupted(), *sys.meta_path])
+    with pytest.raises(SystemExit) as exited:
+        calc.__main__.main()
+    assert exited.value.code == 130
+    assert capsys.readouterr().err == "inertia: interrupted\n"
+    assert ran == []

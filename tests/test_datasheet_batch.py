@@ -391,20 +391,6 @@ def test_ctrl_c_while_the_pool_starts(tmp_path: Path, monkeypatch) -> None:  # t
         assert path.read_bytes().endswith(b"</html>\n"), path
 
 
-def test_an_interrupt_held_is_raised_after_the_block() -> None:
-    reached = []
-
-    def interrupted_block() -> None:
-        with batch._interrupts_held():
-            os.kill(os.getpid(), signal.SIGINT)
-            reached.append("end of the block")
-
-    with pytest.raises(KeyboardInterrupt):
-        interrupted_block()
-    assert reached == ["end of the block"]
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
-
-
 def test_same_bytes_with_one_or_two_workers(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH["SOURCE_DATE_EPOCH"])
     inclined = write(tmp_path, "inclined.yaml", INCLINED)

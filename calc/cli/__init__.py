@@ -15,5 +15,5 @@ __all__ = ["app", "main"]
 
 
 def main() -> None:
-    """Entry point of the `inertia` console script and of `python -m calc`."""
+    """The command, run: what `calc.__main__.main`, its entry point, calls."""
     typer.main.get_command(app).main(prog_name=PROGRAM)

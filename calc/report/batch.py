@@ -31,7 +31,6 @@ import os
 import re
 import signal
 import sys
-import threading
 import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -40,6 +39,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
+from calc import interrupts
 from calc.errors import InputError, Problem
 from calc.files import made_here, write_all_atomic, write_atomic
 
@@ -294,28 +294,6 @@ def _terminate_as_exit() -> Iterator[None]:
         signal.signal(signal.SIGTERM, previous)
 
 
-@contextmanager
-def _interrupts_held() -> Iterator[None]:
-    """Ctrl-C waits until the block is done, then raises KeyboardInterrupt as usual.
-
-    The first ``submit`` starts the pool: it forks the workers and a thread that feeds
-    them. Interrupted between making that thread and starting it, the pool cannot be
-    shut down any more ("cannot join thread before it is started"). Signal handlers
-    can be set in the main thread only; elsewhere the block runs as it is.
-    """
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    held: list[int] = []
-    previous = signal.signal(signal.SIGINT, lambda signum, frame: held.append(signum))
-    try:
-        yield
-    finally:  # None: a handler not set from Python, which cannot be set back
-        signal.signal(signal.SIGINT, signal.SIG_DFL if previous is None else previous)
-    if held:
-        signal.raise_signal(signal.SIGINT)  # through the handler there was before
-
-
 def _report(problems: Sequence[Problem], say: Callable[[str], None]) -> None:
     for problem in problems:
         say(str(problem))
@@ -473,7 +451,7 @@ def _run(
                     advance(outcome)
             return [o for o in outcomes if o is not None]
         size = min(workers, len(todo))
-        with _interrupts_held():
+        with interrupts.held_back():
             pool = ProcessPoolExecutor(size, initializer=_worker_setup, initargs=(formats,))
         # one job in flight per worker: the pool queues what it is given ahead of the
         # workers, and an interrupt would still make every queued datasheet
@@ -484,7 +462,7 @@ def _run(
             following = next(waiting, None)
             if following is not None:
                 index, job = following
-                with _interrupts_held():  # a pool interrupted in submit cannot shut down
+                with interrupts.held_back():  # the first submit starts the pool
                     running[pool.submit(make_job, job, date)] = index
 
         try:

@@ -1,0 +1,49 @@
+"""Ctrl-C held back over a block: it takes effect at the end, through the handler there was."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+
+import pytest
+
+from calc import interrupts
+
+
+def interrupted_block(reached: list[str]) -> None:
+    with interrupts.held_back():
+        os.kill(os.getpid(), signal.SIGINT)  # Python runs the handler before the next line
+        reached.append("end of the block")
+
+
+def test_an_interrupt_is_raised_after_the_block() -> None:
+    reached: list[str] = []
+    with pytest.raises(KeyboardInterrupt):
+        interrupted_block(reached)
+    assert reached == ["end of the block"]
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_where_ctrl_c_is_ignored_it_stays_ignored() -> None:
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        reached: list[str] = []
+        interrupted_block(reached)
+        assert reached == ["end of the block"]
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def test_outside_the_main_thread_the_block_just_runs() -> None:
+    outcome: list[object] = []
+
+    def block() -> None:
+        with interrupts.held_back():
+            outcome.append(signal.getsignal(signal.SIGINT))
+
+    thread = threading.Thread(target=block)
+    thread.start()
+    thread.join()
+    assert outcome == [signal.default_int_handler]
