@@ -315,6 +315,8 @@ def test_output_that_cannot_be_written_is_one_line(inertia_command: str, args: l
         ["modes", MOTOR],
         ["sweep", MOTOR, "--kappa", "0.1:10:1000"],
         ["--version"],
+        ["--help"],  # rich writes the help, and exits with 1 on a broken pipe
+        ["datasheet", "--help"],
     ],
 )
 def test_a_reader_that_has_gone_ends_the_run_quietly(inertia_command: str, args: list[str]) -> None:

@@ -312,6 +312,10 @@ class Group(TyperGroup):
         except (_ClosedPipeError, BrokenPipeError):  # nobody reads on: nothing to say
             _discard_stdout()
             code = EXIT_CLOSED_PIPE
+        except SystemExit as exc:  # rich, which writes the help, on a broken pipe
+            if not isinstance(exc.__context__, BrokenPipeError):
+                raise
+            code = EXIT_CLOSED_PIPE  # rich has pointed stdout at /dev/null itself
         except OSError as exc:
             if exc.errno not in OUTPUT_ERRORS:
                 raise
