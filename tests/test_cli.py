@@ -6,6 +6,7 @@ import csv
 import io
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -249,6 +250,20 @@ def test_version_and_help() -> None:
         result = invoke(command, "--help")
         assert result.exit_code == 0
         assert "Examples" in result.stdout
+
+
+def test_the_help_shows_no_type_for_a_switch() -> None:
+    """`--force` takes no value; typer would show it as `--force <bool>`."""
+    import typer
+
+    commands = typer.main.get_command(app).commands  # type: ignore[attr-defined]
+    assert len(commands) >= 9
+    for command in (None, *commands):
+        result = invoke(*([command] if command else []), "--help")
+        assert result.exit_code == 0
+        assert "<bool>" not in result.stdout, command
+        assert re.search(r"--help +-h +Show this message", result.stdout), command
+    assert re.search(r"--force +Replace files", invoke("datasheet", "--help").stdout)
 
 
 def test_installed_command_runs(inertia_command: str) -> None:

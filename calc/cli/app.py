@@ -214,6 +214,15 @@ def _one_line_message(text: str) -> str:
 EMPTY_VALUE = "is empty; give a value (an empty text is no file, folder or number)"
 
 
+def _untyped_flags(params: list[Any]) -> list[Any]:
+    """``params``, with no type shown in the help for a flag (typer shows ``<bool>``, as
+    if it took a value: ``--force <bool>``)."""
+    for param in params:
+        if getattr(param, "is_flag", False) and param.metavar is None:
+            param.metavar = ""
+    return params
+
+
 class Group(TyperGroup):
     """The top-level group: one line per error, exit 2, never a traceback for users."""
 
@@ -245,6 +254,15 @@ class Group(TyperGroup):
                 name = option if equals else previous if previous in valued else positional
                 raise InputError.single(EMPTY_VALUE, field=name)
             previous = word
+
+    def get_params(self, ctx: Any) -> Any:
+        return _untyped_flags(super().get_params(ctx))
+
+    def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        command = super().get_command(ctx, cmd_name)
+        if command is not None:
+            _untyped_flags(command.get_params(ctx))  # its --help is made here, once
+        return command
 
     def make_context(self, *args: Any, **kwargs: Any) -> Any:
         with _closed_pipe_as_own():  # --version prints here
