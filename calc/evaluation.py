@@ -144,8 +144,10 @@ def accelerations_dict(acc: Accelerations) -> dict[str, float]:
 def check_q(q: float, field: str = "q") -> float:
     """Raise InputError unless 0 < q < 1."""
     if not (isinstance(q, (int, float)) and 0.0 < q < 1.0):
+        number = isinstance(q, (int, float))
+        flaw = f"{exact_number(q)} is out of range" if number else f"{q!r} is not a number"
         raise InputError.single(
-            f"{q} is out of range; the start-up threshold needs 0 < q < 1 (e.g. 0.99), since "
+            f"{flaw}; the start-up threshold needs 0 < q < 1 (e.g. 0.99), since "
             "continuous slip-slip only approaches its steady velocity",
             field=field,
         )

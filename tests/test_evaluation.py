@@ -57,9 +57,11 @@ def test_operating_points_from_file_and_overrides(paper_motor: Motor) -> None:
         evaluate(paper_motor, stick_slip_kappa=1.5)
     with pytest.raises(InputError, match="slip_slip_kappa: 1 is out of range; slip-slip"):
         evaluate(paper_motor, slip_slip_kappa=1.0)
-    for q in (0.0, 1.0, -1.0, float("nan")):
-        with pytest.raises(InputError, match="0 < q < 1"):
+    for q, shown in ((0.0, "0"), (-0.0, "-0"), (1.0, "1"), (-1.0, "-1"), (float("nan"), "nan")):
+        with pytest.raises(InputError, match=f"^q: {shown} is out of range; .* 0 < q < 1"):
             evaluate(paper_motor, q=q)
+    with pytest.raises(InputError, match=r"^q: '0\.9' is not a number; .* 0 < q < 1"):
+        evaluate(paper_motor, q="0.9")  # type: ignore[arg-type]
 
 
 @settings(max_examples=50, deadline=None)
