@@ -62,8 +62,9 @@ _PREFIXED = re.compile(
 # A unit expression: names, products, quotients, parentheses and small whole powers.
 # Anything else (a second number, a chain of powers such as 9**9**9, a power of 1e400) is
 # refused before pint sees it, with a message of ours: pint's own are of its parser.
+MAX_POWER = 99  # of a unit: m^99 is far beyond any quantity, m^100 a slip of the finger
 _UNIT_TOKEN = re.compile(
-    r"\s*(?:(?P<power>(?:\*\*|\^)\s*(?:\(\s*[-+]?\d{1,2}\s*\)|[-+]?\d{1,2})(?![\d.]|[eE][-+]?\d))"
+    r"\s*(?:(?P<power>(?:\*\*|\^)\s*(?:\(\s*[-+]?\d+\s*\)|[-+]?\d+)(?![\d.]|[eE][-+]?\d))"
     r"|(?P<raise>\*\*|\^)|(?P<superscript>[²³¹⁰⁴-⁹⁻]+)|(?P<name>[^\W\d](?:(?![²³¹⁰⁴-⁹])\w)*|°|%)"
     r"|(?P<operator>[*/·⋅])|(?P<open>\()|(?P<close>\)))"
 )
@@ -367,15 +368,18 @@ def _flaw(unit_text: str) -> str | None:
             return f"'{text}' without a whole power from -99 to 99 after it, such as 2"
         if kind in ("power", "superscript"):
             exponent = re.sub(r"[^-+\d]", "", text.translate(_SUPERSCRIPT_DIGITS))
-            if not re.fullmatch(r"[-+]?\d{1,2}", exponent):
+            if not re.fullmatch(r"[-+]?\d+", exponent):
                 return f"'{text}', which is not a whole power such as ² or ⁻¹"
+            magnitude = exponent.lstrip("+-").lstrip("0")  # int() reads 4300 digits at most
+            if len(magnitude) > len(str(MAX_POWER)) or int(magnitude or 0) > MAX_POWER:
+                return f"the power '{text}', out of range; a power is from -99 to 99"
             if before == "power":
                 return "a power of a power"
             if before != "unit":
                 return f"the power '{text}' without a unit before it"
             if int(exponent) == 0:
                 return f"the power '{text}', which leaves no unit"
-            if re.fullmatch(r"[-+]?0\d", exponent):  # pint cannot read 01
+            if re.fullmatch(r"[-+]?0\d+", exponent):  # pint cannot read 01
                 return f"the power '{text}' with a leading zero; write the power as {int(exponent)}"
             kind = "power"
         elif kind == "operator":

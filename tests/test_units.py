@@ -193,7 +193,18 @@ def test_unit_memo_is_optional_on_a_read_only_home(
         ("25 um**one", "'25 um**one': the unit 'um**one' has '**' without a whole power"),
         ("1 m**1e400", "'1 m**1e400': the unit 'm**1e400' has '**' without a whole power"),
         ("1 m**1.5", "'1 m**1.5': the unit 'm**1.5' has '**' without a whole power"),
-        ("1 m**100", "'1 m**100': the unit 'm**100' has '**' without a whole power"),
+        ("1 m**100", "'1 m**100': the unit 'm**100' has the power '**100', out of range; a "
+                     "power is from -99 to 99"),
+        ("1 m^-(100)", "'1 m^-(100)': the unit 'm^-(100)' has '^' without a whole power"),
+        ("1 m^(-100)", "'1 m^(-100)': the unit 'm^(-100)' has the power '^(-100)', out of range"),
+        ("1 m⁻¹⁰⁰", "'1 m⁻¹⁰⁰': the unit 'm⁻¹⁰⁰' has the power '⁻¹⁰⁰', out of range"),
+        ("1 m^" + "9" * 80, f"'1 m^{'9' * 80}': the unit 'm^{'9' * 80}' has the power "
+                            f"'^{'9' * 80}', out of range"),
+        ("1 m^001", "'1 m^001': the unit 'm^001' has the power '^001' with a leading zero; "
+                    "write the power as 1"),
+        ("1 m^-0099", "'1 m^-0099': the unit 'm^-0099' has the power '^-0099' with a leading "
+                      "zero; write the power as -99"),
+        ("1 m^000", "'1 m^000': the unit 'm^000' has the power '^000', which leaves no unit"),
         ("1 m**-0", "'1 m**-0': the unit 'm**-0' has the power '**-0', which leaves no unit"),
         ("1 m⁰", "'1 m⁰': the unit 'm⁰' has the power '⁰', which leaves no unit"),
         ("1 m⁻", "'1 m⁻': the unit 'm⁻' has '⁻', which is not a whole power such as ² or ⁻¹"),
