@@ -197,7 +197,8 @@ class Number:
         shown = str(value) if isinstance(value, int) else exact_number(value)
         if isinstance(value, int) and abs(value) > 1e300:  # beyond a float
             huge = f"a number of {len(shown.lstrip('-'))} digits"
-            if self.integer:
+            bound = self.admissible.high if value > 0 else self.admissible.low
+            if self.integer or math.isfinite(bound):  # beyond the bound, too
                 raise _fail(f"{huge} is out of range: {self.rule}")
             raise _fail(f"{self.noun} must be a finite number such as {self.example}, not {huge}")
         if not math.isfinite(value):

@@ -182,6 +182,21 @@ def test_huge_integer_is_refused() -> None:
         parse_motor("name: x\ndrive: {slip_slip_kappa: -" + "9" * 5000 + "}\n", "big.yaml")
 
 
+@pytest.mark.parametrize(
+    ("field", "number", "message"),
+    [
+        ("stick_slip_kappa", "0x" + "f" * 300, "a number of 362 digits is out of range: "
+         "stick-slip modes need 1e-12 < kappa <= 1$"),
+        ("slip_slip_kappa", "9" * 400, "a number of 400 digits is out of range: "
+         "slip-slip modes need 1 < kappa <= 1e12$"),
+    ],
+)  # fmt: skip
+def test_an_integer_beyond_a_float_is_out_of_range(field: str, number: str, message: str) -> None:
+    """Finite, but beyond the largest float: out of the range, rather than 'not finite'."""
+    with pytest.raises(InputError, match=rf"2:\d+: drive\.{field}: {message}"):
+        parse_motor(f"name: x\ndrive: {{{field}: {number}}}\n", "big.yaml")
+
+
 @pytest.mark.parametrize("field", ["stroke", "friction.dynamic", "drive.slip_slip_kappa"])
 def test_a_hexadecimal_number_beyond_the_digit_limit_is_too_long(field: str) -> None:
     """0x and 4000 F: read by YAML, but beyond what Python writes in decimal (a traceback
