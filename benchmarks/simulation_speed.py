@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from calc import signals
 from calc.modes import Mode, indicators
 from calc.motorfile import load_motor
 from calc.signals import fourier_signal, ideal_signal
@@ -257,6 +258,29 @@ def main() -> None:
             f"they repeat); every period computed {loop * 1e3:6.1f} ms ({phases:.1f} phases a "
             f"period, {loop / (1000 * phases) * 1e6:.1f} µs a phase)"
         )
+    many_harmonics(stroke, a0p, adp, adm, acc, args.repeat)
+
+
+def many_harmonics(
+    stroke: float, a0p: float, adp: float, adm: float, acc: Any, repeat: int
+) -> None:
+    """A 100-harmonic series at kappa = 1000, whose start-up takes some 23 000 periods:
+    its value at a time summed by numpy, against Horner's scheme in Python."""
+    ideal = ideal_signal(Mode.CONTINUOUS_SLIP_SLIP, stroke, 1000.0 * a0p, adp, adm)
+    count = 200
+    print(f"{count} periods of a 100-harmonic Fourier series, continuous slip-slip, kappa = 1000")
+    default = signals.NUMPY_HARMONICS
+    for label, threshold in (("numpy sum", default), ("Horner", 10**9)):
+        signals.NUMPY_HARMONICS = threshold  # read as the signal is made
+        fourier = fourier_signal(ideal, 100, stroke)
+        simulator = Simulator(fourier, acc)
+        took, (stats, segments, _) = best_of(repeat, lambda s=simulator: s.run(count))
+        phases, last = len(segments.start) / count, stats.displacement[-1] / fourier.period
+        print(
+            f"  {label:9}: {took * 1e3:7.1f} ms, {took / count * 1e3:.2f} ms a period "
+            f"({phases:.0f} phases), last period's mean {last:.12e} m/s"
+        )
+    signals.NUMPY_HARMONICS = default
 
 
 if __name__ == "__main__":

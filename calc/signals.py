@@ -52,6 +52,10 @@ ROOT_POINTS_PER_HARMONIC = 64
 # (which also holds every crossing, so that no phase can be missed): a cubic through the
 # ends of such an interval starts the root refinement within about 1e-5 of the root.
 SEARCH_POINTS_PER_HARMONIC = 16
+# From this many harmonics on, a trigonometric signal's value at one time is summed by
+# numpy (N complex exponentials, one product); below it Horner's scheme in Python costs
+# less: about 0.12 us a harmonic, against 2.3 us + 0.02 us a harmonic (3x less at 100).
+NUMPY_HARMONICS = 16
 # A step in x_R or x_R' smaller than this fraction of the signal's range is rounding (the
 # pieces of a short pull-back meet to 1e-12 only), not a jump.
 JUMP_TOLERANCE = 1e-9
@@ -260,6 +264,9 @@ class TrigSignal(DriveSignal):
     parameters: dict[str, Any] = field(default_factory=dict)
     _derived: list[ComplexArray] = field(init=False, repr=False)
     _horner: list[tuple[complex, complex, complex]] = field(init=False, repr=False)
+    _phases: ComplexArray | None = field(init=False, repr=False)
+    _columns: ComplexArray = field(init=False, repr=False)
+    _motion_columns: ComplexArray = field(init=False, repr=False)
     _root_grid: FloatArray = field(init=False, repr=False)
     _on_grid: dict[int, FloatArray] = field(init=False, repr=False)
 
@@ -272,6 +279,11 @@ class TrigSignal(DriveSignal):
         object.__setattr__(self, "_derived", derived)
         horner = list(zip(*(d.tolist()[::-1] for d in derived[:3]), strict=True))
         object.__setattr__(self, "_horner", horner)
+        # for numpy: i k omega, and x, v, a as the columns of one matrix
+        many = len(self.coefficients) >= NUMPY_HARMONICS
+        object.__setattr__(self, "_phases", 1j * omega * k if many else None)
+        object.__setattr__(self, "_columns", np.stack(derived[:3], axis=1))
+        object.__setattr__(self, "_motion_columns", np.stack(derived[1:3], axis=1))
         points = ROOT_POINTS_PER_HARMONIC * len(self.coefficients)
         object.__setattr__(self, "_root_grid", np.linspace(0.0, self.period, points + 1))
         object.__setattr__(self, "_on_grid", {})  # derivatives there, as they are asked for
@@ -300,6 +312,9 @@ class TrigSignal(DriveSignal):
         return self.evaluate(np.full(1, self.period))
 
     def state_in(self, tau: float, piece: int) -> tuple[float, float, float]:
+        if self._phases is not None:
+            x, v, a = (np.exp(self._phases * tau) @ self._columns).tolist()
+            return self.offset + x.real, v.real, a.real
         z = cmath.exp(2j * math.pi / self.period * tau)
         x = v = a = 0j
         for c0, c1, c2 in self._horner:  # sum_k c_k z^k = z (c_1 + z (c_2 + ...))
@@ -309,6 +324,9 @@ class TrigSignal(DriveSignal):
         return self.offset + x.real, v.real, a.real
 
     def motion_in(self, tau: float, piece: int) -> tuple[float, float]:
+        if self._phases is not None:
+            v, a = (np.exp(self._phases * tau) @ self._motion_columns).tolist()
+            return v.real, a.real
         z = cmath.exp(2j * math.pi / self.period * tau)
         v = a = 0j
         for _, c1, c2 in self._horner:

@@ -38,6 +38,8 @@ SIGNALS = {
     **{f"ideal {m}": (lambda m=m: _ideal(m)) for m in Mode},
     "pullback": lambda: pullback_signal(Mode.DISCRETE_SLIP_SLIP, STROKE, 300.0, 40e-6, 200e-6),
     "fourier": lambda: fourier_signal(_ideal(Mode.DISCRETE_STICK_SLIP), 7, STROKE),
+    # summed by numpy rather than by Horner's scheme (NUMPY_HARMONICS)
+    "fourier-60": lambda: fourier_signal(_ideal(Mode.CONTINUOUS_SLIP_SLIP), 60, STROKE),
     "two-sine": lambda: two_sine_signal(STROKE, 1500.0, 0.4, 2.0),
 }
 
@@ -60,11 +62,17 @@ def test_derivatives_are_those_of_the_position(name: str) -> None:
         (signal.evaluate(t + h)[1] - signal.evaluate(t - h)[1]) / (2 * h), a, atol=1e-6 * a_scale
     )
     pieces = np.searchsorted(signal.breakpoints, t, side="right") - 1
+    # a sum of N terms, in another order: rounding of about N eps of each one's range
+    x_rounding, v_rounding, a_rounding = (
+        1e-15 * getattr(signal, "harmonics", 1) * scale
+        for scale in (np.max(np.abs(x)), v_scale, a_scale)
+    )
     for tau, piece, xi, vi, ai in zip(t, pieces, x, v, a, strict=True):
         sx, sv, sa = signal.state_in(float(tau), int(piece))
         mv, ma = signal.motion_in(float(tau), int(piece))
-        assert (sx, sv, sa) == pytest.approx((xi, vi, ai), rel=1e-12, abs=1e-15 * a_scale)
-        assert (mv, ma) == pytest.approx((sv, sa), rel=1e-12, abs=1e-15 * a_scale)
+        assert sx == pytest.approx(xi, rel=1e-12, abs=x_rounding)
+        assert (sv, mv) == pytest.approx((vi, sv), rel=1e-12, abs=v_rounding)
+        assert (sa, ma) == pytest.approx((ai, sa), rel=1e-12, abs=a_rounding)
 
 
 @pytest.mark.parametrize("name", list(SIGNALS))
@@ -78,8 +86,9 @@ def test_a_piece_at_its_end_gives_the_left_limits(name: str) -> None:
     for limit, vectorized, values in zip(
         np.roll(scalar, 1, axis=0).T, signal.left_state(), sampled, strict=True
     ):
-        # the same closed form for the pieces; Horner against the summed series for the
-        # trigonometric signals, both to rounding (1e-16) of the signal's range
+        # the same closed form for the pieces; Horner's scheme or numpy's sum of N terms
+        # against the summed series for the trigonometric signals, both to rounding
+        # (1e-16, times N) of the signal's range
         np.testing.assert_allclose(limit, vectorized, rtol=0, atol=1e-14 * np.max(np.abs(values)))
 
 
