@@ -71,6 +71,9 @@ MAX_PERIODS = 100_000
 # Once both start-up criteria are met, the periods are followed until converged, but not
 # beyond FOLLOW times p_q (and MIN_FOLLOW periods).
 FOLLOW, MIN_FOLLOW = 10, 1000
+# Periods are simulated in chunks that double from 8 up to this many, between which the
+# start-up and the convergence are checked (and progress is reported).
+MAX_CHUNK = 2048
 # Relative velocities below this fraction of the rod's peak velocity are contact: far
 # above the rounding of the closed forms (1e-16), far below any physical slip.
 CONTACT = 1e-13
@@ -877,6 +880,7 @@ def simulate(
     q: float = 0.99,
     periods: int | None = None,
     max_periods: int = MAX_PERIODS,
+    progress: Callable[[int, float], None] | None = None,
 ) -> Simulation:
     """Simulate a drive signal from rest until the start-up is over.
 
@@ -896,6 +900,9 @@ def simulate(
         Periods to show; default: until converged.
     max_periods : int
         The most periods simulated.
+    progress : callable, optional
+        Called with the periods simulated so far and the last one's mean velocity
+        [m/s] after each chunk of at most :data:`MAX_CHUNK` periods.
 
     Returns
     -------
@@ -944,13 +951,15 @@ def simulate(
             steady,
             periods,
         )
+        if progress is not None:
+            progress(done, float(stats.displacement[-1]) / signal.period)
         started = [result.startup_periods(c) for c in ("paper", "exact")]
         if not result.moves or None not in started:
             # a slow approach is not followed to 1e-9 for ever: converged_period says
             longest = max(MIN_FOLLOW, FOLLOW * max(p or 1 for p in started))
             if (result.converged_period is not None or done >= longest) and done >= wanted:
                 break
-        chunk *= 2
+        chunk = min(2 * chunk, max(wanted, MAX_CHUNK))
     assert result is not None
     return result
 

@@ -17,7 +17,7 @@ import csv
 import io
 import math
 import unicodedata
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -366,6 +366,7 @@ def simulate_drive(
     q: float = DEFAULT_Q,
     startup_criterion: Criterion = "paper",
     periods: int | None = None,
+    progress: Callable[[int, float], None] | None = None,
 ) -> SimulationReport:
     """Simulate ``motor`` in ``mode`` driven with ``signal`` (default: the file's).
 
@@ -381,6 +382,8 @@ def simulate_drive(
         As for :func:`calc.evaluation.evaluate`.
     periods : int, optional
         Periods shown (simulation goes on until converged in any case).
+    progress : callable, optional
+        As for :func:`calc.simulation.simulate`.
 
     Returns
     -------
@@ -404,6 +407,7 @@ def simulate_drive(
         motor.accelerations(direction),
         q=q,
         periods=periods,
+        progress=progress,
     )
     closed = None
     if spec.kind == "ideal":
@@ -619,6 +623,7 @@ def study(
     startup_criterion: Criterion = "paper",
     max_harmonics: int = 10,
     two_sine: bool = True,
+    progress: Callable[[str], None] | None = None,
 ) -> Study:
     """Compare band-limited drive signals of a motor whose drive frequency is limited.
 
@@ -640,6 +645,9 @@ def study(
         The most harmonics tried.
     two_sine : bool
         Include the two-sine search.
+    progress : callable, optional
+        Called with what is simulated next: 'discrete stick-slip, 3 of 10 harmonics',
+        'the two-sine search'.
 
     Returns
     -------
@@ -663,6 +671,8 @@ def study(
             a_r = ideal_rod_acceleration(mode, period, stroke, a0p, adp, adm)
             if math.isnan(a_r) or not MIN_KAPPA < a_r / a0p <= MAX_KAPPA:
                 continue  # not this mode at this period, or beyond the kappa the tool takes
+            if progress is not None:
+                progress(f"{mode.label}, {n} of {max_harmonics} harmonics")
             ideal = ideal_signal(mode, stroke, a_r, adp, adm)
             bound = float(indicators(mode, stroke, a_r, adp, adm).velocity)
             signal = fourier_signal(ideal, n, stroke)
@@ -680,6 +690,8 @@ def study(
             )
     pair = None
     if two_sine:
+        if progress is not None:
+            progress("the two-sine search")
         f1 = 0.5 * max_frequency
         ratio, phase, _ = best_two_sine(stroke, f1, acc)
         pair = _candidate(

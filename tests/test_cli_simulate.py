@@ -6,7 +6,10 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
+import pty
 import subprocess
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -620,3 +623,51 @@ def test_a_slider_that_never_slips_is_in_no_mode() -> None:
     assert tiny["steady"]["stick_fraction"] > 1.0 - 1e-9
     assert tiny["observed_mode"] == "discrete-stick-slip"
     assert tiny["step"] == pytest.approx(25e-6, rel=1e-9)
+
+
+def _on_a_terminal(inertia: str, *args: str) -> tuple[str, str, str]:
+    """`inertia ARGS` with stderr on a terminal (a pty) and stdout in a file; its stdout,
+    what the terminal showed, and the stderr of the same run with no terminal."""
+    leader, follower = pty.openpty()
+    # stdout to a file, not a pipe, which would fill while the terminal is read
+    with tempfile.TemporaryFile() as output:
+        process = subprocess.Popen(
+            [inertia, *args], stdout=output, stderr=follower, stdin=subprocess.DEVNULL,
+            close_fds=True,
+        )  # fmt: skip
+        os.close(follower)
+        shown = b""
+        while True:
+            try:
+                chunk = os.read(leader, 4096)
+            except OSError:  # the terminal closed with the process
+                break
+            if not chunk:
+                break
+            shown += chunk
+        assert process.wait(timeout=120) == 0
+        os.close(leader)
+        output.seek(0)
+        stdout = output.read().decode("utf-8")
+    piped = subprocess.run([inertia, *args], capture_output=True, text=True, check=True)
+    assert piped.stdout == stdout
+    return stdout, shown.decode("utf-8", "replace"), piped.stderr
+
+
+@pytest.mark.slow
+def test_a_long_run_says_how_far_it_has_come_on_a_terminal(inertia_command: str) -> None:
+    """A line on stderr, rewritten as the run goes and gone at its end, on a terminal
+    only; stdout is the same either way."""
+    stdout, shown, stderr = _on_a_terminal(
+        inertia_command, "simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "1000",
+        "--format", "json",
+    )  # fmt: skip
+    assert json.loads(stdout)["simulated_periods"] == 12280
+    assert "simulating: 12,280 periods, the last one at " in shown
+    assert stderr == ""
+    stdout, shown, stderr = _on_a_terminal(
+        inertia_command, "study", MOTOR, "--max-frequency", "5kHz", "--max-harmonics", "3"
+    )
+    assert "simulating: the two-sine search" in shown
+    assert "fastest:" in stdout
+    assert stderr == ""

@@ -407,6 +407,26 @@ def test_a_slow_start_up_is_not_followed_for_ever() -> None:
     assert result.velocity == pytest.approx(float(table.velocity), rel=REL)
 
 
+def test_progress_is_told_after_each_chunk() -> None:
+    """Chunks double from 8 to MAX_CHUNK periods, then stay: a start-up of some 1200
+    periods (kappa = 1000), followed to 10 p_q, is told of at 8, 24, 56, ..., 2040,
+    4088, 6136, ... periods; the last call is the end."""
+    from calc.simulation import MAX_CHUNK
+
+    mode, (a0p, _, adp, adm) = Mode.CONTINUOUS_SLIP_SLIP, PAPER
+    told: list[tuple[int, float]] = []
+    signal = ideal_signal(mode, 25e-6, 1000 * a0p, adp, adm)
+    result = simulate(signal, PAPER, progress=lambda *args: told.append(args))
+    expected, chunk = [8], 8
+    while expected[-1] < result.simulated_periods:
+        chunk = min(2 * chunk, MAX_CHUNK)
+        expected.append(expected[-1] + chunk)
+    assert [count for count, _ in told] == expected
+    assert len(expected) > 10  # beyond the doubling
+    velocities = result.mean_velocity[np.array(expected) - 1]
+    assert [velocity for _, velocity in told] == velocities.tolist()
+
+
 def test_repeated_periods_are_copied_exactly() -> None:
     signal = SIGNALS["fourier-5"](Mode.CONTINUOUS_SLIP_SLIP)
     simulator = Simulator(signal, PAPER)

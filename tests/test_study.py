@@ -159,6 +159,14 @@ def test_each_fourier_candidate_derives_from_an_ideal_signal_of_period_n_over_f(
         assert len(continuous) == 1
 
 
+def test_progress_names_each_candidate_before_it_is_simulated(paper_study) -> None:  # type: ignore[no-untyped-def]
+    told: list[str] = []
+    again = study(paper_study.motor, 5000.0, max_harmonics=8, progress=told.append)
+    expected = [f"{c.mode.label}, {c.harmonics} of 8 harmonics" for c in paper_study.fourier]
+    assert told == [*expected, "the two-sine search"]
+    assert again.to_dict() == paper_study.to_dict()
+
+
 def test_a_study_point_is_what_simulate_gives(paper_study) -> None:  # type: ignore[no-untyped-def]
     point = next(
         c for c in paper_study.fourier if c.mode is Mode.CONTINUOUS_SLIP_SLIP and c.harmonics == 2

@@ -6,6 +6,9 @@ from __future__ import annotations
 
 import io
 import os
+import sys
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from enum import StrEnum
 from pathlib import Path
 from typing import Any
@@ -180,6 +183,28 @@ PLOT_METADATA: dict[str, dict[str, str | None]] = {
 }
 
 
+@contextmanager
+def _status_line() -> Iterator[Callable[[str], None] | None]:
+    """On a terminal, a function that shows a line on stderr of how far a long run has
+    come (rich; the line goes when the run ends). Elsewhere None: nothing is shown."""
+    if not sys.stderr.isatty():
+        yield None
+        return
+    from rich.console import Console
+
+    with Console(stderr=True, highlight=False).status("") as status:
+        yield status.update
+
+
+def _periods_done(say: Callable[[str], None] | None) -> Callable[[int, float], None] | None:
+    """The ``progress`` of a simulation, said with ``say``."""
+    if say is None:
+        return None
+    return lambda done, velocity: say(
+        f"simulating: {done:,} periods, the last one at {velocity * 1e3:.6g} mm/s"
+    )
+
+
 def _save(figure: Any, plot: Path) -> None:
     """Draw into memory, then write the file atomically: it is replaced whole or not at
     all. A link to a figure inertia-calc drew is followed, one to anything else (which
@@ -264,16 +289,18 @@ def simulate(
     }
     loaded = load_motor(motor)
     spec = signal_spec(loaded, signal.value if signal else None, **values)
-    report = run(
-        loaded,
-        chosen,
-        kappa=kappa,
-        signal=spec,
-        direction=direction.value,
-        q=q,
-        startup_criterion=startup_criterion.value,
-        periods=periods,
-    )
+    with _status_line() as say:
+        report = run(
+            loaded,
+            chosen,
+            kappa=kappa,
+            signal=spec,
+            direction=direction.value,
+            q=q,
+            startup_criterion=startup_criterion.value,
+            periods=periods,
+            progress=_periods_done(say),
+        )
     if plot is not None:
         from calc.simulation_plots import simulation_figure
 
@@ -341,14 +368,16 @@ def study(
             )
         limit = float(loaded.actuator.max_frequency)
     check_max_frequency(limit, "--max-frequency")
-    result = run(
-        loaded,
-        limit,
-        direction=direction.value,
-        q=q,
-        startup_criterion=startup_criterion.value,
-        max_harmonics=max_harmonics,
-    )
+    with _status_line() as say:
+        result = run(
+            loaded,
+            limit,
+            direction=direction.value,
+            q=q,
+            startup_criterion=startup_criterion.value,
+            max_harmonics=max_harmonics,
+            progress=None if say is None else lambda step: say(f"simulating: {step}"),
+        )
     if plot is not None:
         from calc.simulation_plots import study_figure
 
