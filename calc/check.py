@@ -16,7 +16,6 @@ each, and renders the results as text, JSON, JUnit XML or GitHub workflow annota
 from __future__ import annotations
 
 import functools
-import gc
 import os
 import time
 from collections.abc import Iterable, Sequence
@@ -25,6 +24,7 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
+from calc import heap
 from calc.errors import InputError, Problem, one_line
 from calc.modes import Mode
 from calc.motor import Direction, Motor
@@ -144,21 +144,23 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
     # The libraries' objects from start-up (pydantic's schemas, numpy, ruamel) never
     # become garbage; frozen, the cyclic collector stops walking them again and again,
     # which cost a fifth of the time of a large check.
-    gc.freeze()
-    results = []
-    seen: set[str] = set()
-    for given in (os.fspath(p) for p in paths):
-        files = discover(given)
-        if not files:
-            message = f"no motor files ({', '.join('*' + s for s in SUFFIXES)}) below this folder"
-            shown = one_line(given)
-            results.append(FileResult(shown, Status.INVALID, 0.0, None, (Problem(message, shown),)))
-        for file in files:
-            key = os.path.normcase(os.path.realpath(file))
-            if key not in seen:  # a file below two of the paths, or linked to, is checked once
-                seen.add(key)
-                results.append(check_file(file))
-    return results
+    with heap.frozen():
+        results = []
+        seen: set[str] = set()
+        for given in (os.fspath(p) for p in paths):
+            files = discover(given)
+            if not files:
+                shown = one_line(given)
+                suffixes = ", ".join("*" + s for s in SUFFIXES)
+                problem = Problem(f"no motor files ({suffixes}) below this folder", shown)
+                results.append(FileResult(shown, Status.INVALID, 0.0, None, (problem,)))
+            for file in files:
+                # a file below two of the paths, or linked to, is checked once
+                key = os.path.normcase(os.path.realpath(file))
+                if key not in seen:
+                    seen.add(key)
+                    results.append(check_file(file))
+        return results
 
 
 def exit_code(results: Iterable[FileResult]) -> int:

@@ -628,11 +628,29 @@ def test_the_current_directory_by_default_or_named(
 
 
 def test_the_garbage_collector_is_set_back() -> None:
-    before, frozen = gc.get_threshold(), gc.get_freeze_count()
+    """As it was, whatever the tests before froze; what a caller froze stays frozen."""
+    gc.unfreeze()
+    before = gc.get_threshold()
     with batch._fewer_collections(frozenset({"html"})):
         assert gc.get_threshold() == batch.COLLECTION_THRESHOLDS
-        assert gc.get_freeze_count() > frozen
-    assert (gc.get_threshold(), gc.get_freeze_count()) == (before, frozen)
+        assert gc.get_freeze_count() > 0
+    assert (gc.get_threshold(), gc.get_freeze_count()) == (before, 0)
+    gc.freeze()
+    frozen = gc.get_freeze_count()
+    try:
+        with batch._fewer_collections(frozenset({"html"})):
+            pass
+        assert gc.get_freeze_count() >= frozen
+    finally:
+        gc.unfreeze()
+
+
+def test_a_check_leaves_the_heap_as_it_was() -> None:
+    from calc.check import check
+
+    gc.unfreeze()
+    assert check([str(PAPER_MOTOR)])[0].status.name == "OK"
+    assert gc.get_freeze_count() == 0
 
 
 def test_a_file_name_that_is_not_utf8(inertia_command: str, tmp_path: Path) -> None:

@@ -39,7 +39,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
-from calc import interrupts
+from calc import heap, interrupts
 from calc.errors import InputError, Problem
 from calc.files import made_here, write_all_atomic, write_atomic
 
@@ -242,6 +242,7 @@ def _worker_setup(formats: frozenset[str]) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _exit_on_signal)
     _collect_less(formats)
+    gc.freeze()  # the libraries' objects, for as long as the worker lives
 
 
 # The youngest generation is collected every 20 000 allocations instead of 700.
@@ -255,9 +256,10 @@ def _collect_less(formats: frozenset[str]) -> tuple[int, int, int]:
     matplotlib and WeasyPrint allocate millions of short-lived objects for each
     datasheet. With the default thresholds the collector runs about 700 times a
     datasheet and walks all the objects of both libraries in each full collection: a
-    tenth of the time. Here the libraries' objects are frozen out of its view and the
-    thresholds raised (:data:`COLLECTION_THRESHOLDS`); :func:`make_job` ends with a
-    full collection, which frees the reference cycles a datasheet leaves (about 50 ms).
+    tenth of the time. Here the thresholds are raised (:data:`COLLECTION_THRESHOLDS`);
+    the callers freeze the libraries' objects out of its view. :func:`make_job` ends
+    with a full collection, which frees the reference cycles a datasheet leaves (about
+    50 ms).
     """
     from calc.report import plots, render
 
@@ -265,20 +267,19 @@ def _collect_less(formats: frozenset[str]) -> tuple[int, int, int]:
     if "pdf" in formats:
         render.import_weasyprint()
     thresholds = gc.get_threshold()
-    gc.freeze()
     gc.set_threshold(*COLLECTION_THRESHOLDS)
     return thresholds
 
 
 @contextmanager
 def _fewer_collections(formats: frozenset[str]) -> Iterator[None]:
-    """:func:`_collect_less` for the duration of the block."""
+    """:func:`_collect_less`, with the libraries frozen, for the duration of the block."""
     thresholds = _collect_less(formats)
     try:
-        yield
+        with heap.frozen():
+            yield
     finally:
         gc.set_threshold(*thresholds)
-        gc.unfreeze()
 
 
 def _exit_on_signal(signum: int, frame: Any) -> None:
