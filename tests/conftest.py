@@ -4,11 +4,22 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 
-import pytest
-from hypothesis import settings
+# What the tests assume of the environment, whatever the machine sets: help and tables
+# at rich's width for output that is not a terminal, no colours forced on (typer would
+# then write ANSI codes into the help), a terminal type on which rich draws its
+# progress lines (not 'dumb'). Set before typer and rich are imported.
+for _forcing in ("FORCE_COLOR", "PY_COLORS", "CLICOLOR_FORCE", "TTY_COMPATIBLE",
+                 "TTY_INTERACTIVE", "GITHUB_ACTIONS", "NO_COLOR"):  # fmt: skip
+    os.environ.pop(_forcing, None)
+os.environ.update(COLUMNS="80", LINES="25", TERM="xterm-256color")
+
+import pytest  # noqa: E402
+from hypothesis import settings  # noqa: E402
 
 # CI runs the same examples every time (a failure there is reproducible, never chance);
 # elsewhere every run explores new ones.
@@ -21,6 +32,16 @@ MOTORS = ROOT / "motors"
 PAPER_MOTOR = MOTORS / "hunstig2013.yaml"
 DATA = Path(__file__).resolve().parent / "data"
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _ctrl_c_as_at_a_terminal() -> Iterator[None]:
+    """Ctrl-C raises KeyboardInterrupt, as Python sets it up, even where the test run
+    was started with SIGINT ignored (a background job of a shell, nohup), which the
+    tests of Ctrl-C assume."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
 
 
 def require_tool(name: str) -> str:

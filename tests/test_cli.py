@@ -61,7 +61,8 @@ def test_modes_table_in_engineering_units() -> None:
     assert rows["p_0.99"] == ["6", "2", "1", "1"]
     assert rows["rank: smoothness"] == ["1", "2", "3", "3"]  # the discrete modes tie
     assert "quickest start-up: discrete slip-slip" in result.stdout
-    assert max(len(line) for line in result.stdout.splitlines()) <= 80
+    # 80 columns, but for the first line, which names the file by its path
+    assert max(len(line) for line in result.stdout.splitlines()[1:]) <= 80
 
 
 def test_modes_table_shows_kappa_on_its_side_of_one() -> None:

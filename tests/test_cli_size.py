@@ -78,7 +78,8 @@ def test_table_for_the_bundled_motor() -> None:
     result = invoke(MOTOR, "--target-velocity", "50 mm/s")
     assert result.exit_code == 0
     out = result.stdout
-    assert max(len(line) for line in out.splitlines()) <= 80
+    # 80 columns, but for the first line, which names the file by its path
+    assert max(len(line) for line in out.splitlines()[1:]) <= 80
     assert out.startswith("Hunstig 2013 test motor")
     flat = " ".join(out.split())
     assert (

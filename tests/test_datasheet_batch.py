@@ -484,6 +484,18 @@ def _interruptible() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
+def _has_children(pid: int) -> bool:
+    """Whether process ``pid`` has started another (Linux: the parent is in /proc/*/stat)."""
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rpartition(")")[2].split()  # after '(command name)'
+        except OSError:  # the process has ended
+            continue
+        if fields[1] == str(pid):  # state, then the parent's pid
+            return True
+    return False
+
+
 def _batch_of(inertia: str, tmp_path: Path, count: int) -> tuple[subprocess.Popen[str], Path]:
     """`inertia datasheet` of ``count`` motors with 2 workers, started; and its OUTDIR."""
     motors = tmp_path / "motors"
@@ -519,11 +531,14 @@ def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) ->
 
 @pytest.mark.slow
 def test_ctrl_c_finishes_only_the_datasheets_in_hand(inertia_command: str, tmp_path: Path) -> None:
-    """Interrupted before any worker can have finished one (the imports alone take longer
-    than 0.5 s), 2 workers make 2 datasheets: one job in flight per worker, none queued
-    ahead (the pool used to run the 3 it had queued as well)."""
+    """Interrupted as soon as the workers are there, before any can have finished one
+    (their imports alone take longer than 0.5 s), 2 workers make 2 datasheets: one job
+    in flight per worker, none queued ahead (the pool used to run the 3 it had queued
+    as well)."""
     process, out = _batch_of(inertia_command, tmp_path, 6)
-    time.sleep(0.5)
+    deadline = time.monotonic() + 120
+    while not _has_children(process.pid) and time.monotonic() < deadline:
+        time.sleep(0.01)
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=120)
     assert process.returncode == 130, stderr

@@ -58,8 +58,14 @@ def new_repository(path: Path) -> Path:
 def source(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A clean git repository of this working tree: the hook's source, as try-repo wants
     one (of a working tree with changes it would take the tracked files only)."""
-    listed = run("git", "ls-files", "--cached", "--others", "--exclude-standard", "-z", cwd=ROOT)
+    # safe.directory: a clone owned by another user (as on some CI machines) is still read
+    listed = run(
+        "git", "-c", f"safe.directory={ROOT}", "ls-files", "--cached", "--others",
+        "--exclude-standard", "-z", cwd=ROOT,
+    )  # fmt: skip
     if listed.returncode != 0:
+        if os.environ.get("CI"):
+            pytest.fail(f"the project is not a git checkout: {listed.stderr.strip()}")
         pytest.skip("the project is not a git checkout")
     repo = new_repository(tmp_path_factory.mktemp("inertia-calc"))
     for name in filter(None, listed.stdout.split("\0")):

@@ -237,7 +237,8 @@ def test_study_json_csv_and_table(paper_study) -> None:  # type: ignore[no-untyp
     table = render_study_table(paper_study)
     assert "Fourier series of the continuous slip-slip signal:" in table
     assert "fastest:           two-sine at 2500 Hz" in table
-    assert max(len(line) for line in table.splitlines()) <= 80
+    # 80 columns, but for the first line, which names the file by its path
+    assert max(len(line) for line in table.splitlines()[1:]) <= 80
 
 
 def test_bad_study_arguments(paper_motor) -> None:  # type: ignore[no-untyped-def]
