@@ -44,6 +44,21 @@ def _ctrl_c_as_at_a_terminal() -> Iterator[None]:
     signal.signal(signal.SIGINT, previous)
 
 
+def read_terminal(leader: int) -> bytes:
+    """Everything shown on the pty of which ``leader`` is the leading end, until the
+    processes on it have ended; the caller closes it."""
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(leader, 4096)
+        except OSError:  # the terminal closed with the process
+            break
+        if not chunk:
+            break
+        shown += chunk
+    return shown
+
+
 def require_tool(name: str) -> str:
     """Path of an external program; skip without it, but fail under CI=1."""
     found = shutil.which(name)

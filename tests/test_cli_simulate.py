@@ -13,7 +13,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from conftest import PAPER_MOTOR
+from conftest import PAPER_MOTOR, read_terminal
 from typer.testing import CliRunner
 
 from calc.cli import app
@@ -636,15 +636,7 @@ def _on_a_terminal(inertia: str, *args: str) -> tuple[str, str, str]:
             close_fds=True,
         )  # fmt: skip
         os.close(follower)
-        shown = b""
-        while True:
-            try:
-                chunk = os.read(leader, 4096)
-            except OSError:  # the terminal closed with the process
-                break
-            if not chunk:
-                break
-            shown += chunk
+        shown = read_terminal(leader)
         assert process.wait(timeout=120) == 0
         os.close(leader)
         output.seek(0)

@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import MOTORS, PAPER_MOTOR
+from conftest import MOTORS, PAPER_MOTOR, read_terminal
 from test_datasheet_motors import INCLINED, motor_text, write
 
 from calc.errors import InputError
@@ -462,15 +462,7 @@ def test_progress_on_a_terminal(inertia_command: str, tmp_path: Path) -> None:
         stdin=follower, stdout=follower, stderr=follower, close_fds=True,
     )  # fmt: skip
     os.close(follower)
-    shown = b""
-    while True:
-        try:
-            chunk = os.read(leader, 4096)
-        except OSError:  # the terminal closed with the process
-            break
-        if not chunk:
-            break
-        shown += chunk
+    shown = read_terminal(leader)
     assert process.wait(timeout=120) == 0
     os.close(leader)
     text = shown.decode("utf-8", "replace")
