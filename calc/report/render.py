@@ -63,10 +63,15 @@ def _print_setup() -> tuple[str, Any, Any]:
     HTML, that stylesheet parsed, and the font configuration (fonts found and loaded).
 
     Parsing the stylesheet and setting up the fonts cost WeasyPrint about a fifth of a
-    datasheet's PDF when done afresh for each.
+    datasheet's PDF when done afresh for each. The figures' texts are drawn whole from
+    here on (:mod:`calc.report.svgtext`).
     """
     from weasyprint import CSS  # type: ignore[import-untyped]
     from weasyprint.text.fonts import FontConfiguration  # type: ignore[import-untyped]
+
+    from calc.report import svgtext
+
+    svgtext.install()
 
     text = resources.files("calc.templates").joinpath("datasheet.css").read_text("utf-8")
     fonts = FontConfiguration()

@@ -1,0 +1,161 @@
+"""calc.report.svgtext: the figures' texts drawn whole, where WeasyPrint puts their letters."""
+
+from __future__ import annotations
+
+import base64
+import datetime as dt
+import subprocess
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from PIL import Image, ImageFilter
+
+from calc.report import svgtext
+from calc.report.context import build_datasheet
+from calc.report.render import render_html, render_pdf
+
+DPI = 200  # a pixel is 0.36 pt
+# How far a glyph may move: placed by the whole string's advances instead of those of
+# one-letter layouts, each glyph lands within a fraction of a pixel of its place.
+# Measured on the paper's datasheet: 0.014-0.017 % of the pixels of a page with figures
+# differ at all, and after allowing each pixel a move of one pixel at most 11 of 255
+# levels are left (on glyph edges that moved by a fraction of a pixel). With kerning
+# between the letters, which moves glyphs further, it is 0.05 % and 23 levels: the
+# bounds below lie between.
+NEIGHBOURHOOD_LEVELS = 16
+DIFFERING_AT_MOST = 0.0003  # of the pixels of a page
+
+
+@contextmanager
+def letter_by_letter() -> Iterator[None]:
+    """WeasyPrint's own drawing of SVG texts, for the duration of the block."""
+    svgtext.uninstall()
+    try:
+        yield
+    finally:
+        assert svgtext.install()
+
+
+@contextmanager
+def handed_on() -> Iterator[list[str]]:
+    """The texts :func:`svgtext.draw_text` hands to WeasyPrint's own function."""
+    original = svgtext._original
+    texts: list[str] = []
+
+    def spy(svg: Any, node: Any, font_size: float) -> None:
+        texts.append(node.text or "")
+        original(svg, node, font_size)
+
+    svgtext._original = spy
+    try:
+        yield texts
+    finally:
+        svgtext._original = original
+
+
+def pages(pdf: bytes, folder: Path, name: str) -> list[np.ndarray[Any, Any]]:
+    """The PDF's pages rasterised by pdftoppm, grey, as arrays."""
+    from conftest import require_tool
+
+    (folder / f"{name}.pdf").write_bytes(pdf)
+    subprocess.run([require_tool("pdftoppm"), "-r", str(DPI), "-png",
+                    folder / f"{name}.pdf", folder / name], check=True)  # fmt: skip
+    found = sorted(folder.glob(f"{name}-*.png"))
+    return [np.asarray(Image.open(p).convert("L"), dtype=int) for p in found]
+
+
+def beyond_a_pixel(a: np.ndarray[Any, Any], b: np.ndarray[Any, Any]) -> int:
+    """How many levels a pixel of ``a`` lies outside the range of the 3x3 neighbourhood of
+    its place in ``b``, at most."""
+    picture = Image.fromarray(b.astype(np.uint8))
+    high = np.asarray(picture.filter(ImageFilter.MaxFilter(3)), dtype=int)
+    low = np.asarray(picture.filter(ImageFilter.MinFilter(3)), dtype=int)
+    return int(max((a - high).max(), (low - a).max()))
+
+
+@pytest.fixture(scope="module")
+def installed() -> None:
+    render_pdf("<p>x</p>")  # the first PDF of the process installs it
+    assert svgtext._original is not None, "WeasyPrint is not the release draw_text follows"
+
+
+@pytest.mark.usefixtures("installed")
+def test_the_datasheet_pages_are_those_of_letters_laid_out_one_by_one(
+    paper_motor: Any, tmp_path: Path
+) -> None:
+    html = render_html(build_datasheet(paper_motor, date=dt.date(2023, 11, 14)))
+    with handed_on() as others:
+        whole = render_pdf(html)
+    assert others == []  # every text of the figures is drawn whole
+    with letter_by_letter():
+        by_letter = render_pdf(html)
+    assert whole != by_letter  # so the comparison below compares two drawings
+    new, old = pages(whole, tmp_path, "whole"), pages(by_letter, tmp_path, "letters")
+    assert len(new) == len(old) >= 2
+    for a, b in zip(new, old, strict=True):
+        assert a.shape == b.shape
+        assert (a < 128).any()  # something is drawn
+        assert np.count_nonzero(a != b) <= DIFFERING_AT_MOST * a.size
+        assert beyond_a_pixel(a, b) <= NEIGHBOURHOOD_LEVELS
+        assert beyond_a_pixel(b, a) <= NEIGHBOURHOOD_LEVELS
+
+
+OTHER_TEXTS = {
+    "one x a letter": '<text x="10 20 30" y="40">abc</text>',
+    "a shift": '<text x="10" y="40" dx="3">abc</text>',
+    "turned letters": '<text x="10" y="40" rotate="30">abc</text>',
+    "letter spacing": '<text x="10" y="40" letter-spacing="4">abc</text>',
+    "a length to fill": '<text x="10" y="40" textLength="80">abc</text>',
+    "a baseline": '<text x="10" y="40" dominant-baseline="middle">abc</text>',
+    "a right-to-left run": '<text x="10" y="40" direction="rtl">abc</text>',
+    "a tspan": '<text x="10" y="40">ab<tspan fill="red">c</tspan></text>',
+}
+
+
+@pytest.mark.usefixtures("installed")
+@pytest.mark.parametrize("element", OTHER_TEXTS.values(), ids=OTHER_TEXTS.keys())
+def test_other_texts_are_drawn_by_weasyprint(element: str) -> None:
+    """Texts that place, turn or space their letters one by one go to WeasyPrint's own
+    function, and the PDF is byte for byte what WeasyPrint makes of them alone."""
+    svg = f'<svg xmlns="http://www.w3.org/2000/svg" width="200" height="60">{element}</svg>'
+    src = "data:image/svg+xml;base64," + base64.b64encode(svg.encode()).decode("ascii")
+    html = f'<img src="{src}" style="width: 100mm">'
+    with handed_on() as others:
+        pdf = render_pdf(html)
+    assert "".join(others).startswith("ab")
+    with letter_by_letter():
+        assert render_pdf(html) == pdf
+
+
+@pytest.mark.usefixtures("installed")
+def test_a_plain_text_is_drawn_whole() -> None:
+    svg = (
+        '<svg xmlns="http://www.w3.org/2000/svg" width="200" height="60">'
+        '<text x="10" y="40" transform="rotate(-90 10 40)" font-weight="bold"'
+        ' text-anchor="end" fill="#444444">κ = 0.61</text></svg>'
+    )
+    src = "data:image/svg+xml;base64," + base64.b64encode(svg.encode()).decode("ascii")
+    with handed_on() as others:
+        render_pdf(f'<img src="{src}" style="width: 100mm">')
+    assert others == []
+
+
+def test_it_stays_out_of_another_release(monkeypatch: pytest.MonkeyPatch) -> None:
+    """draw_text follows a function WeasyPrint does not publish: with another release of
+    WeasyPrint it is not put in, and texts are drawn letter by letter."""
+    import weasyprint
+    import weasyprint.svg
+
+    render_pdf("<p>x</p>")
+    with letter_by_letter():
+        own = weasyprint.svg.text
+        monkeypatch.setattr(weasyprint, "__version__", "71.0")
+        assert not svgtext.install()
+        assert weasyprint.svg.text is own
+        assert svgtext.draw_text not in weasyprint.svg.TAGS.values()
+        monkeypatch.undo()
+    assert weasyprint.svg.TAGS["text"] is svgtext.draw_text
