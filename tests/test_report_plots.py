@@ -293,10 +293,11 @@ def written(request, paper_motor, motion) -> bytes:  # type: ignore[no-untyped-d
     return matplotlib_svg(*motion, grid=request.param.endswith("grid"))
 
 
-def resolved(svg: bytes) -> list[tuple[str, dict[str, str], str]]:
+def resolved(svg: bytes, part: str = "all") -> list[tuple[str, dict[str, str], str]]:
     """Each SVG element but the bare groups and the stylesheet, with the attributes it
     ends up with: its own, those of a ``*`` rule over them, its style attribute over
-    both (split here by hand, independently of calc.report.plots)."""
+    both (split here by hand, independently of calc.report.plots). ``part``: "all",
+    "defs" (the elements within a <defs>) or "drawn" (the others)."""
     from xml.etree import ElementTree
 
     def split(text: str) -> dict[str, str]:
@@ -306,6 +307,7 @@ def resolved(svg: bytes) -> list[tuple[str, dict[str, str], str]]:
     root = ElementTree.fromstring(svg)
     sheets = [e.text or "" for e in root.iter() if e.tag.endswith("}style")]
     universal = {k: v for t in sheets for k, v in split(t.strip()[2:-1]).items()}
+    defined = {id(e) for d in root.iter() if d.tag.endswith("}defs") for e in d.iter()}
     return [
         (e.tag, {**{k: v for k, v in e.attrib.items() if k != "style"}, **universal,
                  **split(e.get("style", ""))}, (e.text or "").strip())
@@ -313,7 +315,16 @@ def resolved(svg: bytes) -> list[tuple[str, dict[str, str], str]]:
         if e.tag.startswith("{http://www.w3.org/2000/svg}")
         and not e.tag.endswith("}style")
         and not (e.tag.endswith("}g") and e.attrib.keys() <= {"id"})
+        and (part == "all" or (id(e) in defined) == (part == "defs"))
     ]  # fmt: skip
+
+
+def unturned(element: tuple[str, dict[str, str], str]) -> tuple[str, dict[str, str], str]:
+    """The element without a turn by 0 degrees, matplotlib's transform of a level text."""
+    tag, attrib, text = element
+    if re.fullmatch(r"rotate\(-?0 [-\d.]+ [-\d.]+\)", attrib.get("transform", "")):
+        attrib = {k: v for k, v in attrib.items() if k != "transform"}
+    return tag, attrib, text
 
 
 USE = "{http://www.w3.org/2000/svg}use"
@@ -323,20 +334,28 @@ NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 def test_the_lean_svg_has_the_same_drawing(written: bytes) -> None:
     """The drawing elements, the values they end up with and their order are those
-    matplotlib wrote; only the groups that carry nothing but an id, the stylesheet and
-    the style attributes are gone, and the <use> of markers are paths (next test)."""
+    matplotlib wrote, and so are the definitions, now ahead of them; only the groups
+    that carry nothing but an id, the stylesheet, the style attributes and the turns of
+    texts by 0 degrees are gone, and the <use> of markers are paths (next test)."""
     from xml.etree import ElementTree
 
     lean = plots.lean_svg(written)
     before, after = ElementTree.fromstring(written), ElementTree.fromstring(lean)
     assert b"*{stroke-linejoin: round; stroke-linecap: butt}" in written  # what is replaced
     assert sum(e.tag.endswith("}g") for e in before.iter()) > 100  # matplotlib's wrappers
-    kept = [e for e in resolved(written) if e[0] != USE]
-    inserted = list(resolved(lean))
-    for element in kept:  # kept is inserted, in order, with the marks' paths in between
-        while inserted and inserted[0] != element:
-            assert inserted.pop(0)[0].endswith("}path")
-        assert inserted.pop(0) == element
+    assert b'transform="rotate(-0 ' in written  # what goes from the texts
+    assert b"rotate(-0 " not in lean
+    assert b"rotate(-90 " in lean  # the turned ones keep their turn
+    for part in ("defs", "drawn"):
+        kept = [unturned(e) for e in resolved(written, part) if e[0] != USE]
+        inserted = list(resolved(lean, part))
+        assert len(kept) > 10
+        for element in kept:  # kept is inserted, in order, with the marks' paths in between
+            while inserted and inserted[0] != element:
+                assert inserted.pop(0)[0].endswith("}path")
+            assert inserted.pop(0) == element
+    tags = [e.tag.rpartition("}")[2] for e in after]
+    assert tags.index("path") > max(i for i, tag in enumerate(tags) if tag == "defs")
     groups = [e for e in after.iter() if e.tag.endswith("}g")]
     assert groups
     assert all(e.attrib.keys() - {"id"} for e in groups)  # the groups that do something

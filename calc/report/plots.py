@@ -199,11 +199,15 @@ def lean_svg(svg: bytes) -> bytes:
     - Each run of ``<use>`` of one marker with the same attributes (a tick of each tick
       of an axis, an arrow at each pull-back) becomes one ``<path>`` holding the marker's
       outline once at each place (see :func:`_markers_as_paths`).
+    - A text loses its turn by 0 degrees (``rotate(-0 x y)``, on every text that is not
+      turned), and the ``<defs>`` come first, before what is drawn.
 
     WeasyPrint spends as long on each element as on a long path and parses every style
     attribute with its CSS parser: together about a third of drawing a figure; each
-    ``<use>`` costs it as much as a path again. An SVG of another form (several
-    stylesheets, other rules, declarations it cannot split) keeps its styles.
+    ``<use>`` costs it as much as a path again. It looks for an element referred to by
+    id (each clip path) through the elements in order, so matplotlib's clip paths, at
+    the end, cost it a search through the whole figure each. An SVG of another form
+    (several stylesheets, other rules, declarations it cannot split) keeps its styles.
     """
     from xml.etree import ElementTree
 
@@ -224,9 +228,15 @@ def lean_svg(svg: bytes) -> bytes:
                 children.append(child)
         return children
 
-    root[:] = flatten(root)
+    children = flatten(root)
+    root[:] = [e for e in children if e.tag == f"{svg_ns}defs"] + [
+        e for e in children if e.tag != f"{svg_ns}defs"
+    ]
     _styles_as_attributes(root, svg_ns)
     _markers_as_paths(root, svg_ns)
+    for text in root.iter(f"{svg_ns}text"):
+        if _NO_ROTATION.fullmatch(text.get("transform", "-")):
+            del text.attrib["transform"]
     lean: bytes = ElementTree.tostring(root, encoding="utf-8", xml_declaration=True)
     return lean
 
@@ -367,9 +377,11 @@ def _markers_as_paths(root: Any, svg_ns: str) -> None:
     href = "{http://www.w3.org/1999/xlink}href"
     markers: dict[str, tuple[list[str | float], dict[str, str]]] = {}
     for path in root.iter(f"{svg_ns}path"):
-        outline = _outline(path.get("d", ""))
+        if not path.get("id"):  # only a marker is referred to (and lines are long to parse)
+            continue
         attrib = {k: v for k, v in path.attrib.items() if k not in ("id", "d")}
-        if path.get("id") and outline is not None and attrib.keys() <= _MERGEABLE - {"x", "y"}:
+        outline = _outline(path.get("d", ""))
+        if outline is not None and attrib.keys() <= _MERGEABLE - {"x", "y"}:
             markers["#" + path.get("id")] = outline, attrib
 
     def mark(use: Any) -> tuple[tuple[Any, ...], str, Box, dict[str, str]] | None:
