@@ -707,3 +707,32 @@ def test_an_empty_value_is_refused_not_taken_for_here(
     )
     assert result.stdout == ""
     assert files_in(tmp_path) == []
+
+
+def test_a_worker_freezes_what_its_first_datasheet_leaves(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """In a worker, what the first datasheet leaves alive is frozen after it, once; a
+    datasheet made in the caller's process freezes nothing."""
+    named = [(str(PAPER_MOTOR), "paper"), (str(MOTORS / "focus-drive.yaml"), "focus")]
+    first, second = batch.plan(named, tmp_path, ("html",))
+    date = dt.date(2023, 11, 14)
+    freezes = []
+    freeze = gc.freeze
+    monkeypatch.setattr(gc, "freeze", lambda: freezes.append(freeze()))
+    gc.unfreeze()
+    try:
+        assert batch.make_job(first, date).entry is not None
+        assert (freezes, gc.get_freeze_count()) == ([], 0)  # not in a worker
+        monkeypatch.setattr(batch._Worker, "active", True)
+        monkeypatch.setattr(batch._Worker, "settled", False)
+        batch.make_job(first, date)
+        assert len(freezes) == 1
+        frozen = gc.get_freeze_count()
+        assert frozen > 10_000  # the kept figures and the caches
+        batch.make_job(second, date)
+        assert len(freezes) == 1
+        # the first datasheet's artists, taken off the kept figures, are freed all the same
+        assert gc.get_freeze_count() < frozen
+    finally:
+        gc.unfreeze()

@@ -232,7 +232,22 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     written = {fmt: os.path.basename(path) for fmt, path, _ in made}
     outcome = Outcome(entry=index_entry(sheet, written.get("html"), written.get("pdf")))
     gc.collect()  # the datasheet's reference cycles, now: memory stays that of one datasheet
+    if _Worker.active and not _Worker.settled:
+        # What the first datasheet leaves alive (the figures kept for the next, the
+        # libraries' caches: some 40 000 objects) would be walked again by every later
+        # collection, a third of its cost. A frozen object is still freed when nothing
+        # refers to it any more; only frozen reference cycles stay, those of one datasheet.
+        gc.freeze()
+        _Worker.settled = True
     return outcome
+
+
+class _Worker:
+    """What a worker process knows of itself (set by :func:`_worker_setup`): its heap is
+    its own, to freeze for as long as it lives."""
+
+    active = False
+    settled = False  # what its first datasheet left alive is frozen
 
 
 def _worker_setup(formats: frozenset[str]) -> None:
@@ -243,6 +258,7 @@ def _worker_setup(formats: frozenset[str]) -> None:
     signal.signal(signal.SIGTERM, _exit_on_signal)
     _collect_less(formats)
     gc.freeze()  # the libraries' objects, for as long as the worker lives
+    _Worker.active = True
 
 
 # The youngest generation is collected every 20 000 allocations instead of 700.
