@@ -97,11 +97,16 @@ def test_the_datasheet_pages_are_those_of_letters_laid_out_one_by_one(
     new, old = pages(whole, tmp_path, "whole"), pages(by_letter, tmp_path, "letters")
     assert len(new) == len(old) >= 2
     for a, b in zip(new, old, strict=True):
-        assert a.shape == b.shape
         assert (a < 128).any()  # something is drawn
-        assert np.count_nonzero(a != b) <= DIFFERING_AT_MOST * a.size
-        assert beyond_a_pixel(a, b) <= NEIGHBOURHOOD_LEVELS
-        assert beyond_a_pixel(b, a) <= NEIGHBOURHOOD_LEVELS
+        assert_alike(a, b)
+
+
+def assert_alike(a: np.ndarray[Any, Any], b: np.ndarray[Any, Any]) -> None:
+    """Two rasterised pages differ by glyphs moved a fraction of a pixel at most."""
+    assert a.shape == b.shape
+    assert np.count_nonzero(a != b) <= DIFFERING_AT_MOST * a.size
+    assert beyond_a_pixel(a, b) <= NEIGHBOURHOOD_LEVELS
+    assert beyond_a_pixel(b, a) <= NEIGHBOURHOOD_LEVELS
 
 
 OTHER_TEXTS = {
@@ -113,6 +118,14 @@ OTHER_TEXTS = {
     "a baseline": '<text x="10" y="40" dominant-baseline="middle">abc</text>',
     "a right-to-left run": '<text x="10" y="40" direction="rtl">abc</text>',
     "a tspan": '<text x="10" y="40">ab<tspan fill="red">c</tspan></text>',
+    # strings a whole layout would shape, join, reorder or cut
+    "a line separator": '<text x="10" y="40">ab\u2028cd</text>',
+    "Hebrew": '<text x="10" y="40">ab שלום</text>',
+    "Arabic": '<text x="10" y="40">ab مرحبا</text>',
+    "a combining accent": '<text x="10" y="40">abe\u0301</text>',
+    "an emoji sequence": '<text x="10" y="40">ab\u2764\ufe0f</text>',
+    "a joiner": '<text x="10" y="40">ab\u200dc</text>',
+    "flags": '<text x="10" y="40">ab\U0001f1e9\U0001f1ea</text>',
 }
 
 
@@ -129,6 +142,38 @@ def test_other_texts_are_drawn_by_weasyprint(element: str) -> None:
     assert "".join(others).startswith("ab")
     with letter_by_letter():
         assert render_pdf(html) == pdf
+
+
+PLAIN_TEXTS = (
+    '<text x="4" y="12">AVATAR office To Wa ffi fl Ty</text>',  # kerning and ligatures
+    '<text x="196" y="24" text-anchor="end" font-weight="bold">AVATAR office</text>',
+    '<text x="100" y="36" text-anchor="middle" font-size="9px">Figure 6 · κ = 0.61</text>',
+    '<text x="50%" y="4em" font-family="DejaVu Serif" font-style="italic">x [µm/s²]</text>',
+    '<text y="58" fill="#1565c0" stroke="#d84315" stroke-width="0.3">no x −1000 ς∞</text>',
+)
+
+
+@pytest.mark.usefixtures("installed")
+def test_plain_texts_are_where_weasyprint_puts_them(tmp_path: Path) -> None:
+    """Strings that kerning or ligatures would change, anchored at their start, middle
+    and end, in other fonts, sizes, units and paints, at the figures' scale (a user unit
+    a point): as letter by letter (measured: 0.008 % of the pixels differ, none beyond a
+    pixel's move; with kerning 0.15 % and 255 levels, with ligatures 0.07 % and 255)."""
+    svg = (
+        '<svg xmlns="http://www.w3.org/2000/svg" width="200" height="64" font-size="8px">'
+        + "".join(PLAIN_TEXTS)
+        + "</svg>"
+    )
+    src = "data:image/svg+xml;base64," + base64.b64encode(svg.encode()).decode("ascii")
+    html = f'<img src="{src}" style="width: 200pt">'
+    with handed_on() as others:
+        whole = render_pdf(html)
+    assert others == []
+    with letter_by_letter():
+        by_letter = render_pdf(html)
+    (new,), (old,) = pages(whole, tmp_path, "whole"), pages(by_letter, tmp_path, "letters")
+    assert np.count_nonzero(new < 128) > 2000  # the texts are drawn
+    assert_alike(new, old)
 
 
 @pytest.mark.usefixtures("installed")
@@ -153,9 +198,10 @@ def test_it_stays_out_of_another_release(monkeypatch: pytest.MonkeyPatch) -> Non
     render_pdf("<p>x</p>")
     with letter_by_letter():
         own = weasyprint.svg.text
-        monkeypatch.setattr(weasyprint, "__version__", "71.0")
-        assert not svgtext.install()
-        assert weasyprint.svg.text is own
-        assert svgtext.draw_text not in weasyprint.svg.TAGS.values()
+        for other in ("71.0", "70.1"):
+            monkeypatch.setattr(weasyprint, "__version__", other)
+            assert not svgtext.install()
+            assert weasyprint.svg.text is own
+            assert svgtext.draw_text not in weasyprint.svg.TAGS.values()
         monkeypatch.undo()
     assert weasyprint.svg.TAGS["text"] is svgtext.draw_text

@@ -11,8 +11,9 @@ text (see :func:`is_plain`) is laid out once, whole, with the font, size, weight
 and stroke WeasyPrint's function gives it, at the same point, with the same box for
 its anchoring; every other text goes to WeasyPrint's function. Kerning and ligatures
 are off in the whole string, as they are between letters laid out one by one, so each
-glyph lands where WeasyPrint would have put it: the PDF pages are the same, pixel for
-pixel (tested).
+glyph lands where WeasyPrint would have put it, within a fraction of a pixel (tested).
+A string whose letters a whole layout would shape, join or reorder (marks, right-to-left
+scripts, emoji sequences, line separators; see :func:`simple_letters`) is not plain.
 
 The function it stands in for is not a public part of WeasyPrint, so :func:`install`
 changes nothing unless the installed WeasyPrint is the release it was written against
@@ -22,11 +23,12 @@ changes nothing unless the installed WeasyPrint is the release it was written ag
 from __future__ import annotations
 
 import sys
+import unicodedata
 from math import inf
 from typing import Any
 
-# the major release of WeasyPrint whose SVG text drawing draw_text follows
-WRITTEN_FOR = "70"
+# the release of WeasyPrint whose SVG text drawing draw_text follows
+WRITTEN_FOR = "70.0"
 # attributes that place or space the letters of a text one by one
 PER_LETTER = frozenset(
     {"dx", "dy", "rotate", "textLength", "lengthAdjust", "letter-spacing", "display-anchor",
@@ -45,7 +47,7 @@ def install() -> bool:
 
     if _original is not None:
         return True
-    if weasyprint.__version__.split(".")[0] != WRITTEN_FOR:
+    if weasyprint.__version__ != WRITTEN_FOR:
         return False
     _original = svg.text
     # draw_node tells texts from other elements by this function, under either name
@@ -79,9 +81,39 @@ def is_plain(node: Any) -> bool:
     return (
         node.tag == "text"
         and bool(node.text)
+        and simple_letters(node.text)
         and not attrib.keys() & PER_LETTER
         and all(len(normalize(attrib.get(axis, "0")).split(" ")) == 1 for axis in ("x", "y"))
         and not list(node)
+    )
+
+
+# Letters, digits, punctuation, symbols and spaces: what a layout of the whole string
+# places one after the other, each as on its own. Not marks (a layout composes them with
+# the letter before), format characters (joiners, bidi controls), line and paragraph
+# separators (a layout ends its first line there), controls, surrogates, private use.
+_SIMPLE_CATEGORIES = frozenset(
+    {"Lu", "Ll", "Lt", "Lm", "Lo", "Nd", "Nl", "No", "Pc", "Pd", "Ps", "Pe", "Pi", "Pf", "Po",
+     "Sm", "Sc", "Sk", "So", "Zs"}
+)  # fmt: skip
+# Right-to-left letters and Arabic digits: a whole layout orders (and joins) them.
+_REORDERED = frozenset({"R", "AL", "AN"})
+# From here on, regional indicators, emoji modifiers and other emoji that combine in
+# sequences.
+_EMOJI_PLANE = 0x1F000
+
+
+def simple_letters(text: str) -> bool:
+    """Whether a layout of the whole string draws each character as a layout of it
+    alone does, side by side: no character in it is shaped, joined, reordered or ends
+    the line in a layout of the whole."""
+    if text.isascii():
+        return text.isprintable()
+    return all(
+        unicodedata.category(c) in _SIMPLE_CATEGORIES
+        and unicodedata.bidirectional(c) not in _REORDERED
+        and ord(c) < _EMOJI_PLANE
+        for c in text
     )
 
 
