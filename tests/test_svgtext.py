@@ -79,8 +79,12 @@ def beyond_a_pixel(a: np.ndarray[Any, Any], b: np.ndarray[Any, Any]) -> int:
 
 @pytest.fixture(scope="module")
 def installed() -> None:
+    import weasyprint
+
+    if weasyprint.__version__ != svgtext.WRITTEN_FOR:  # then draw_text is never put in
+        pytest.skip(f"WeasyPrint {weasyprint.__version__}: texts are drawn letter by letter")
     render_pdf("<p>x</p>")  # the first PDF of the process installs it
-    assert svgtext._original is not None, "WeasyPrint is not the release draw_text follows"
+    assert svgtext._original is not None
 
 
 @pytest.mark.usefixtures("installed")
@@ -195,6 +199,8 @@ def test_it_stays_out_of_another_release(monkeypatch: pytest.MonkeyPatch) -> Non
     import weasyprint
     import weasyprint.svg
 
+    if weasyprint.__version__ != svgtext.WRITTEN_FOR:
+        pytest.skip(f"WeasyPrint {weasyprint.__version__} is another release already")
     render_pdf("<p>x</p>")
     with letter_by_letter():
         own = weasyprint.svg.text

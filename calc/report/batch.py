@@ -234,7 +234,7 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     gc.collect()  # the datasheet's reference cycles, now: memory stays that of one datasheet
     if _Worker.active and not _Worker.settled:
         # What the first datasheet leaves alive (the figures kept for the next, the
-        # libraries' caches: some 40 000 objects) would be walked again by every later
+        # libraries' caches: some 30 000 objects) would be walked again by every later
         # collection, a third of its cost. A frozen object is still freed when nothing
         # refers to it any more; only frozen reference cycles stay, those of one datasheet.
         gc.freeze()
