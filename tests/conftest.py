@@ -5,9 +5,11 @@ from __future__ import annotations
 import os
 import shutil
 import signal
+import subprocess
 import sys
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 # What the tests assume of the environment, whatever the machine sets: help and tables
 # at rich's width for output that is not a terminal, no colours forced on (typer would
@@ -68,6 +70,17 @@ def require_tool(name: str) -> str:
             pytest.fail(message)
         pytest.skip(message)
     return found
+
+
+def rasterised(pdf: bytes, folder: Path, name: str, dpi: int) -> list[Any]:
+    """The pages of a PDF as pdftoppm draws them at ``dpi``, as RGB images
+    (``folder/name.pdf`` and ``folder/name-N.png`` are written)."""
+    from PIL import Image
+
+    (folder / f"{name}.pdf").write_bytes(pdf)
+    subprocess.run([require_tool("pdftoppm"), "-r", str(dpi), "-png", folder / f"{name}.pdf",
+                    folder / name], check=True)  # fmt: skip
+    return [Image.open(p).convert("RGB") for p in sorted(folder.glob(f"{name}-*.png"))]
 
 
 @pytest.fixture(scope="session")

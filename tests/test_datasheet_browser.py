@@ -154,21 +154,19 @@ def test_chromium_draws_the_lean_svg_alike(browser: Any) -> None:
     """Figures 6-9 as matplotlib wrote them and as the datasheet has them
     (calc.report.plots.lean_svg), in Chromium at twice the resolution: the same but
     for the shading of some edge pixels of the marks."""
-    import base64
-
     from PIL import Image, ImageChops
     from test_report_plots import matplotlib_svg
 
     from calc.evaluation import evaluate
     from calc.report.context import _motion
-    from calc.report.plots import lean_svg
+    from calc.report.plots import lean_svg, svg_data_url
 
     motor = load_motor(PAPER_MOTOR)
     written = matplotlib_svg(*_motion(evaluate(motor), motor)[:2])
     page = browser.new_page(viewport={"width": 700, "height": 760}, device_scale_factor=2)
     shots = []
     for svg in (written, lean_svg(written)):
-        src = "data:image/svg+xml;base64," + base64.b64encode(svg).decode("ascii")
+        src = svg_data_url(svg)
         page.set_content(f'<body style="margin: 0"><img src="{src}" style="width: 672px">')
         page.wait_for_function("document.images[0].complete")
         shots.append(Image.open(io.BytesIO(page.screenshot())).convert("RGB"))

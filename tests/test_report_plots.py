@@ -5,7 +5,6 @@ from __future__ import annotations
 import base64
 import io
 import re
-import subprocess
 
 import numpy as np
 import pytest
@@ -513,20 +512,15 @@ def test_an_svg_of_another_form_keeps_its_styles() -> None:
 
 def test_weasyprint_draws_the_lean_svg_pixel_for_pixel(written: bytes, tmp_path) -> None:  # type: ignore[no-untyped-def]
     """Both SVGs made into PDF pages by WeasyPrint and rasterised by pdftoppm."""
-    from conftest import require_tool
-    from PIL import Image, ImageChops
+    from conftest import rasterised
+    from PIL import ImageChops
     from weasyprint import HTML
 
-    pdftoppm = require_tool("pdftoppm")
     pictures = []
     for name, svg in (("written", written), ("lean", plots.lean_svg(written))):
-        src = "data:image/svg+xml;base64," + base64.b64encode(svg).decode("ascii")
-        (tmp_path / f"{name}.pdf").write_bytes(
-            HTML(string=f'<img src="{src}" style="width: 178mm">').write_pdf()
-        )
-        subprocess.run([pdftoppm, "-r", "110", "-png", "-singlefile", tmp_path / f"{name}.pdf",
-                        tmp_path / name], check=True)  # fmt: skip
-        pictures.append(Image.open(tmp_path / f"{name}.png").convert("RGB"))
+        html = f'<img src="{plots.svg_data_url(svg)}" style="width: 178mm">'
+        (page,) = rasterised(HTML(string=html).write_pdf(), tmp_path, name, 110)
+        pictures.append(page)
     assert pictures[0].getbbox() is not None  # something is drawn
     assert ImageChops.difference(*pictures).getbbox() is None
 

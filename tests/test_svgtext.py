@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import base64
 import datetime as dt
-import subprocess
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -16,6 +14,7 @@ from PIL import Image, ImageFilter
 
 from calc.report import svgtext
 from calc.report.context import build_datasheet
+from calc.report.plots import svg_data_url
 from calc.report.render import render_html, render_pdf
 
 DPI = 200  # a pixel is 0.36 pt
@@ -59,21 +58,22 @@ def handed_on() -> Iterator[list[str]]:
 
 def pages(pdf: bytes, folder: Path, name: str) -> list[np.ndarray[Any, Any]]:
     """The PDF's pages rasterised by pdftoppm, grey, as arrays."""
-    from conftest import require_tool
+    from conftest import rasterised
 
-    (folder / f"{name}.pdf").write_bytes(pdf)
-    subprocess.run([require_tool("pdftoppm"), "-r", str(DPI), "-png",
-                    folder / f"{name}.pdf", folder / name], check=True)  # fmt: skip
-    found = sorted(folder.glob(f"{name}-*.png"))
-    return [np.asarray(Image.open(p).convert("L"), dtype=int) for p in found]
+    return [np.asarray(p.convert("L"), dtype=int) for p in rasterised(pdf, folder, name, DPI)]
+
+
+def picture(svg: str, width: str) -> str:
+    """An HTML page of nothing but the SVG, ``width`` wide."""
+    return f'<img src="{svg_data_url(svg.encode())}" style="width: {width}">'
 
 
 def beyond_a_pixel(a: np.ndarray[Any, Any], b: np.ndarray[Any, Any]) -> int:
     """How many levels a pixel of ``a`` lies outside the range of the 3x3 neighbourhood of
     its place in ``b``, at most."""
-    picture = Image.fromarray(b.astype(np.uint8))
-    high = np.asarray(picture.filter(ImageFilter.MaxFilter(3)), dtype=int)
-    low = np.asarray(picture.filter(ImageFilter.MinFilter(3)), dtype=int)
+    image = Image.fromarray(b.astype(np.uint8))
+    high = np.asarray(image.filter(ImageFilter.MaxFilter(3)), dtype=int)
+    low = np.asarray(image.filter(ImageFilter.MinFilter(3)), dtype=int)
     return int(max((a - high).max(), (low - a).max()))
 
 
@@ -139,8 +139,7 @@ def test_other_texts_are_drawn_by_weasyprint(element: str) -> None:
     """Texts that place, turn or space their letters one by one go to WeasyPrint's own
     function, and the PDF is byte for byte what WeasyPrint makes of them alone."""
     svg = f'<svg xmlns="http://www.w3.org/2000/svg" width="200" height="60">{element}</svg>'
-    src = "data:image/svg+xml;base64," + base64.b64encode(svg.encode()).decode("ascii")
-    html = f'<img src="{src}" style="width: 100mm">'
+    html = picture(svg, "100mm")
     with handed_on() as others:
         pdf = render_pdf(html)
     assert "".join(others).startswith("ab")
@@ -168,8 +167,7 @@ def test_plain_texts_are_where_weasyprint_puts_them(tmp_path: Path) -> None:
         + "".join(PLAIN_TEXTS)
         + "</svg>"
     )
-    src = "data:image/svg+xml;base64," + base64.b64encode(svg.encode()).decode("ascii")
-    html = f'<img src="{src}" style="width: 200pt">'
+    html = picture(svg, "200pt")
     with handed_on() as others:
         whole = render_pdf(html)
     assert others == []
@@ -187,9 +185,8 @@ def test_a_plain_text_is_drawn_whole() -> None:
         '<text x="10" y="40" transform="rotate(-90 10 40)" font-weight="bold"'
         ' text-anchor="end" fill="#444444">κ = 0.61</text></svg>'
     )
-    src = "data:image/svg+xml;base64," + base64.b64encode(svg.encode()).decode("ascii")
     with handed_on() as others:
-        render_pdf(f'<img src="{src}" style="width: 100mm">')
+        render_pdf(picture(svg, "100mm"))
     assert others == []
 
 

@@ -171,10 +171,13 @@ def to_plot(figure: Figure, alt: str) -> Plot:
     buffer = io.BytesIO()
     figure.savefig(buffer, format="svg", metadata={"Date": None})
     width, height = figure.get_size_inches()
-    svg = base64.b64encode(lean_svg(buffer.getvalue())).decode("ascii")
-    return Plot(
-        "data:image/svg+xml;base64," + svg, alt, round(width / MM, 1), round(height / MM, 1)
-    )
+    src = svg_data_url(lean_svg(buffer.getvalue()))
+    return Plot(src, alt, round(width / MM, 1), round(height / MM, 1))
+
+
+def svg_data_url(svg: bytes) -> str:
+    """An SVG as a data: URL, the form in which the datasheet holds its figures."""
+    return "data:image/svg+xml;base64," + base64.b64encode(svg).decode("ascii")
 
 
 SVG_NAMESPACES = {
