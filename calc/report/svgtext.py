@@ -50,26 +50,27 @@ def install() -> bool:
     if weasyprint.__version__ != WRITTEN_FOR:
         return False
     _original = svg.text
-    # draw_node tells texts from other elements by this function, under either name
-    for tag, function in list(svg.TAGS.items()):
-        if function is _original:
-            svg.TAGS[tag] = draw_text
-    svg.text = draw_text
+    _replace(_original, draw_text)
     return True
 
 
 def uninstall() -> None:
     """Give WeasyPrint its own function back (for comparisons)."""
     global _original
+    if _original is not None:
+        _replace(draw_text, _original)
+        _original = None
+
+
+def _replace(old: Any, new: Any) -> None:
+    """Draw texts with ``new`` instead of ``old``: draw_node tells texts from other
+    elements by this function, under either name (the tags' table, the module's)."""
     import weasyprint.svg as svg
 
-    if _original is None:
-        return
     for tag, function in list(svg.TAGS.items()):
-        if function is draw_text:
-            svg.TAGS[tag] = _original
-    svg.text = _original
-    _original = None
+        if function is old:
+            svg.TAGS[tag] = new
+    svg.text = new
 
 
 def is_plain(node: Any) -> bool:
