@@ -143,8 +143,8 @@ def accelerations_dict(acc: Accelerations) -> dict[str, float]:
 
 def check_q(q: float, field: str = "q") -> float:
     """Raise InputError unless 0 < q < 1."""
-    if not (isinstance(q, (int, float)) and 0.0 < q < 1.0):
-        number = isinstance(q, (int, float))
+    number = isinstance(q, (int, float))
+    if not (number and 0.0 < q < 1.0):
         flaw = f"{exact_number(q)} is out of range" if number else f"{q!r} is not a number"
         raise InputError.single(
             f"{flaw}; the start-up threshold needs 0 < q < 1 (e.g. 0.99), since "
