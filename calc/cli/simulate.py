@@ -196,13 +196,19 @@ def _status_line() -> Iterator[Callable[[str], None] | None]:
         yield status.update
 
 
-def _periods_done(say: Callable[[str], None] | None) -> Callable[[int, float], None] | None:
-    """The ``progress`` of a simulation, said with ``say``."""
+def _told(
+    say: Callable[[str], None] | None, words: Callable[..., str]
+) -> Callable[..., None] | None:
+    """A ``progress`` function that says ``words(*what it is called with)`` with
+    ``say``; None where nothing is shown."""
     if say is None:
         return None
-    return lambda done, velocity: say(
-        f"simulating: {done:,} periods, the last one at {velocity * 1e3:.6g} mm/s"
-    )
+    return lambda *progress: say("simulating: " + words(*progress))
+
+
+def _periods_done(done: int, velocity: float) -> str:
+    """The progress of a simulation, in words."""
+    return f"{done:,} periods, the last one at {velocity * 1e3:.6g} mm/s"
 
 
 def _save(figure: Any, plot: Path) -> None:
@@ -299,7 +305,7 @@ def simulate(
             q=q,
             startup_criterion=startup_criterion.value,
             periods=periods,
-            progress=_periods_done(say),
+            progress=_told(say, _periods_done),
         )
     if plot is not None:
         from calc.simulation_plots import simulation_figure
@@ -376,7 +382,7 @@ def study(
             q=q,
             startup_criterion=startup_criterion.value,
             max_harmonics=max_harmonics,
-            progress=None if say is None else lambda step: say(f"simulating: {step}"),
+            progress=_told(say, str),
         )
     if plot is not None:
         from calc.simulation_plots import study_figure
