@@ -14,7 +14,11 @@ directions, every fourth with requirements and actuator limits), then
    time says more of the machine than of the code, the CPU time less so;
    With --runs K each batch is run K times, alternately, and the median is shown
    with every run's figure: the load of a shared machine changes from minute to minute;
-3. with --without-harfbuzz-subset, makes the PDFs again with WeasyPrint's fontTools
+3. times a fixed pure-Python workload (dicts, strings, small objects, as WeasyPrint's
+   layout) before each batch: the machine's speed at that moment. The CPU seconds a
+   datasheet divided by that probe's seconds vary far less from hour to hour than
+   either does alone;
+4. with --without-harfbuzz-subset, makes the PDFs again with WeasyPrint's fontTools
    fallback, as on a machine without libharfbuzz-subset0 (time and size).
 
     python benchmarks/datasheet_speed.py [--motors N] [--runs K] [--without-harfbuzz-subset]
@@ -130,6 +134,21 @@ def batch_times(folder: Path, jobs: int) -> tuple[float, float]:
     return elapsed, spent
 
 
+def probe() -> float:
+    """CPU seconds of a fixed pure-Python workload (median of 5): the machine's speed."""
+
+    def once() -> float:
+        start = time.process_time()
+        words: list[str] = []
+        for i in range(100_000):
+            box = {"width": i * 0.5, "height": i % 7, "name": f"box-{i}"}
+            words.append(box["name"].upper() + str(box["width"] + box["height"]))
+        words.sort()
+        return time.process_time() - start
+
+    return statistics.median(once() for _ in range(5))
+
+
 def without_subsetting(pages: list[str]) -> tuple[float, float, float, float]:
     """(seconds, bytes) per PDF with and without HarfBuzz subsetting."""
     import weasyprint.pdf.fonts as fonts
@@ -168,10 +187,12 @@ def main() -> None:
         paths = write_motors(Path(folder), args.motors)
         per_stage, pages = stages(paths)
         runs: dict[int, list[tuple[float, float]]] = {1: [], cores: []}
+        probes = [probe()]
         for _ in range(args.runs):
             for jobs, figures in runs.items():
                 wall, cpu = batch_times(Path(folder), jobs)
                 figures.append((wall / args.motors, cpu / args.motors))
+                probes.append(probe())
     total = sum(per_stage.values())
     print(f"{args.motors} motors (every third inclined: both directions), HTML and PDF each")
     print(f"in-process, CPU seconds per datasheet: {total:.3f}")
@@ -186,6 +207,10 @@ def main() -> None:
         if len(figures) > 1:
             print(f"  median of {len(figures)} runs; wall of each: "
                   + ", ".join(f"{w:.3f}" for w in walls))  # fmt: skip
+    cpus = [cpu for figures in runs.values() for _, cpu in figures]
+    print(f"machine: the probe took {statistics.median(probes):.3f} s (before and after "
+          f"each batch: {', '.join(f'{p:.3f}' for p in probes)}); CPU s per datasheet / "
+          f"probe s: {statistics.median(cpus) / statistics.median(probes):.1f}")  # fmt: skip
     if args.without_harfbuzz_subset:
         t_with, s_with, t_without, s_without = without_subsetting(pages)
         print(f"PDF with HarfBuzz subsetting:    {t_with:.3f} s, {s_with / 1024:.0f} KiB each")

@@ -266,6 +266,15 @@ def test_the_highlights_are_of_the_direction_the_reason_names(gamma: str) -> Non
     assert (entry.velocity, entry.direction) == (velocity[slower] * 1e3, slower)
 
 
+def test_the_reason_gives_the_start_up_time_in_the_unit_of_the_highlights(paper_sheet) -> None:  # type: ignore[no-untyped-def]
+    """The sentence and the box below it show one start-up time, in one unit (µs, as every
+    table of the datasheet), the sentence to 4 significant digits."""
+    shown = {h.name: h for h in paper_sheet.recommendation.highlights}["start-up time"]
+    assert shown.unit == "µs"
+    assert f"(T·p = {shown.value:.4g} µs) at f = " in paper_sheet.recommendation.reason
+    assert " ms)" not in paper_sheet.recommendation.reason
+
+
 def test_a_symmetric_motor_required_both_ways_is_described_once() -> None:
     """gamma = 0: both directions are the same motor, so each failure is listed once and
     no direction is called the slower."""

@@ -648,7 +648,7 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     plural = "s" if best.startup_periods != 1 else ""
     return mode, reason + (
         f". It reaches {exact_number(verdict.evaluations[0].q)}·v̄∞ after {best.startup_periods} "
-        f"period{plural} (T·p = {_sig(best.startup_time * 1e3)} ms) at f = "
+        f"period{plural} (T·p = {_sig(best.startup_time * 1e6)} µs) at f = "
         f"{_sig(best.frequency)} Hz."
     )
 
