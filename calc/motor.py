@@ -234,10 +234,16 @@ Mass = Annotated[
         "mass", minimum=0.0, maximum=MAX_MASS, rule="a mass must be positive, at most 1000 kg"
     ),
 ]
+# Below a picometre no inertia motor moves, and at a subnormal stroke (5e-324 m) the
+# formulas divide by zero.
+MIN_LENGTH = 1e-12  # m
 Length = Annotated[
     Measured,
-    Quantity("length", minimum=0.0, maximum=MAX_LENGTH, rule="must be positive, at most 1 m"),
-]
+    Quantity(
+        "length", minimum=MIN_LENGTH, exclusive=False, maximum=MAX_LENGTH,
+        rule="must be at least 1 pm (1e-12 m), at most 1 m",
+    ),
+]  # fmt: skip
 Velocity = Annotated[Measured, Quantity("velocity", minimum=0.0, rule="must be positive")]
 Time = Annotated[Measured, Quantity("time", minimum=0.0, rule="must be positive")]
 Frequency = Annotated[Measured, Quantity("frequency", minimum=0.0, rule="must be positive")]

@@ -290,7 +290,10 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(f"'{value}' is {found}; {hint}")
     scale = facts.scale
     # Decimal arithmetic keeps '2.6 g' at 0.0026 kg rather than 0.0026000000000000003.
-    si_value = float(Decimal(number) * Decimal(repr(scale)))
+    try:
+        si_value = float(Decimal(number) * Decimal(repr(scale)))
+    except ArithmeticError:  # an exponent past Decimal's (1e999999 km): inf or 0
+        si_value = float(number) * scale
     if not math.isfinite(si_value):
         raise ValueError(f"'{value}' is not a finite number; {hint}")
     return Measured(si_value, unit_text, scale, number)

@@ -1,4 +1,4 @@
-# expect: 5:9: stroke: '0 um' is out of range: must be positive
+# expect: 5:9: stroke: '0 um' is out of range: must be at least 1 pm (1e-12 m), at most 1 m
 name: zero-stroke
 rod_mass: 2.6 g
 slider_mass: 1.4 g
