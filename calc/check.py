@@ -105,19 +105,22 @@ class FileResult:
         return tuple(f for f in self.findings if not f.check.passed)
 
 
-def discover(path: str) -> list[str]:
+def discover(path: str, unreadable: list[OSError] | None = None) -> list[str]:
     """The motor files a path names: itself, or those below it when it is a directory.
 
     A path that is not a directory is taken as a file, whatever its name (a missing one
     gives its INVALID line when checked). Below a directory every entry named *.yaml or
     *.yml is taken, in sorted order -- a directory or a broken link so named too, so that
     it is reported rather than skipped. Names starting with a dot (editor lock files,
-    .git) are skipped; symbolic links to directories are not followed.
+    .git) are skipped; symbolic links to directories are not followed. A directory that
+    cannot be read (``path`` or one below it) is added to ``unreadable``.
     """
     if not os.path.isdir(path):
         return [path]
     found = []
-    for folder, folders, files in os.walk(path):
+    for folder, folders, files in os.walk(
+        path, onerror=None if unreadable is None else unreadable.append
+    ):
         folders[:] = sorted(f for f in folders if not f.startswith("."))
         for name in sorted([*files, *folders]):
             if not name.startswith(".") and name.lower().endswith(SUFFIXES):
@@ -140,7 +143,7 @@ def check_file(path: str) -> FileResult:
 
 def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileResult]:
     """Check every motor file below ``paths``, each once. A directory without one is
-    INVALID, as is a path that does not exist."""
+    INVALID, as are a directory that cannot be read and a path that does not exist."""
     # The libraries' objects from start-up (pydantic's schemas, numpy, ruamel) never
     # become garbage; frozen, the cyclic collector stops walking them again and again,
     # which cost a fifth of the time of a large check.
@@ -148,8 +151,13 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
         results = []
         seen: set[str] = set()
         for given in (os.fspath(p) for p in paths):
-            files = discover(given)
-            if not files:
+            unreadable: list[OSError] = []
+            files = discover(given, unreadable)
+            for exc in unreadable:
+                shown = one_line(str(exc.filename))
+                problem = Problem(f"cannot read the directory: {exc.strerror}", shown)
+                results.append(FileResult(shown, Status.INVALID, 0.0, None, (problem,)))
+            if not files and not unreadable:
                 shown = one_line(given)
                 suffixes = ", ".join("*" + s for s in SUFFIXES)
                 problem = Problem(f"no motor files ({suffixes}) below this folder", shown)

@@ -3,7 +3,9 @@ and the exit status; unreadable files; the bundled motors and the bad-file corpu
 
 from __future__ import annotations
 
+import os
 import re
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -322,6 +324,63 @@ def test_permission_denied_is_invalid_and_the_check_goes_on(
     results = check([tmp_path])
     assert [r.status for r in results] == [Status.INVALID, Status.OK]
     assert str(results[0].problems[0]) == f"{secret}: cannot read: Permission denied"
+
+
+def _as_an_unprivileged_reader(command: list[str]) -> list[str]:
+    """``command`` run so that file modes hold: as root (CI), without the capabilities
+    that let root read any file (setpriv, util-linux); skip where that cannot be done."""
+    if os.geteuid() != 0:
+        return command
+    drop = "-dac_override,-dac_read_search"
+    setpriv = shutil.which("setpriv")
+    if setpriv is None:
+        pytest.skip("running as root without setpriv: every file is readable")
+    wrapped = [setpriv, f"--inh-caps={drop}", f"--bounding-set={drop}", *command]
+    probe = subprocess.run([*wrapped[:3], "true"], capture_output=True, check=False)
+    if probe.returncode != 0:  # a container that may not change its capabilities
+        pytest.skip(f"setpriv cannot drop capabilities here: {probe.stderr!r}")
+    return wrapped
+
+
+def test_files_and_folders_named_or_found_that_cannot_be_read(
+    tmp_path: Path, inertia_command: str
+) -> None:
+    """Real permissions, through the installed command: a file named on the command line
+    that cannot be read is INVALID like one found in a folder, and so is a folder that
+    cannot be read (os.walk passes over it unless asked); the others are still checked."""
+    good = write(tmp_path, "good.yaml", BASE)
+    secret = write(tmp_path, "secret.yaml", BASE)
+    locked = tmp_path / "tree" / "locked"
+    locked.mkdir(parents=True)
+    write(locked, "hidden.yaml", BASE)
+    write(tmp_path / "tree", "seen.yaml", BASE)
+    secret.chmod(0)
+    locked.chmod(0)
+    try:
+        command = [inertia_command, "check", "secret.yaml", "good.yaml", "tree"]
+        done = subprocess.run(_as_an_unprivileged_reader(command), capture_output=True,
+                              text=True, check=False, cwd=tmp_path)  # fmt: skip
+        made = subprocess.run(
+            _as_an_unprivileged_reader(
+                [inertia_command, "datasheet", "secret.yaml", "good.yaml", "-o", "out",
+                 "--format", "html"]
+            ),
+            capture_output=True, text=True, check=False, cwd=tmp_path,
+        )  # fmt: skip
+    finally:
+        secret.chmod(0o644)
+        locked.chmod(0o755)
+    assert done.returncode == 2, done.stderr
+    assert done.stdout.splitlines() == [
+        "INVALID secret.yaml: cannot read: Permission denied",
+        f"OK      {good.name}: valid; it states no requirements or actuator limits",
+        "INVALID tree/locked: cannot read the directory: Permission denied",
+        "OK      tree/seen.yaml: valid; it states no requirements or actuator limits",
+        "4 files: 2 OK, 0 FAIL, 2 INVALID",
+    ]
+    assert made.returncode == 2
+    assert made.stderr.splitlines()[-1] == "secret.yaml: cannot read: Permission denied"
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["index.html", "m.html"]
 
 
 # --- the bundled motors and the corpus -----------------------------------------------------

@@ -45,6 +45,7 @@ PathsArgument = typer.Argument(
     help="Motor files, or directories to search (default: motors/).",
     show_default=False,
     metavar="PATHS",
+    readable=False,  # an unreadable file is INVALID, and the others are still checked
 )
 CheckFormatOption = typer.Option(
     CheckFormat.text, "--format", help="text, json (SI units), junit (XML) or github."

@@ -33,6 +33,7 @@ Inputs = typer.Argument(
     help="Motor files (YAML) and directories of them.",
     show_default=False,
     metavar="MOTOR.yaml|DIR ...",
+    readable=False,  # an unreadable file is reported and skipped, as any bad file
 )
 OutDir = typer.Option(
     Path("."),

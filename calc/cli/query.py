@@ -40,8 +40,10 @@ class SweepFormat(StrEnum):
     csv = "csv"
 
 
+# readable=False: a file that cannot be read is reported by the loader, as FILE: cannot
+# read: why, like any other bad file (click's own check stops at the first).
 MotorArgument = typer.Argument(
-    ..., help="Motor file (YAML).", show_default=False, metavar="MOTOR.yaml"
+    ..., help="Motor file (YAML).", show_default=False, metavar="MOTOR.yaml", readable=False
 )
 StickKappa = typer.Option(
     None,
