@@ -318,6 +318,16 @@ AmplitudeRatio = Annotated[
     ),
 ]
 Phase = Annotated[Measured, Quantity("angle")]
+# What the simulator resolves of a two-sine fundamental (at 1e100 Hz it ran out of memory).
+MIN_SIGNAL_FREQUENCY, MAX_SIGNAL_FREQUENCY = 1e-6, 1e9  # Hz
+SignalFrequency = Annotated[
+    Measured,
+    Quantity(
+        "frequency", minimum=MIN_SIGNAL_FREQUENCY, exclusive=False, maximum=MAX_SIGNAL_FREQUENCY,
+        rule=f"the two-sine signal is simulated from {short_number(MIN_SIGNAL_FREQUENCY)} Hz "
+        f"to {short_number(MAX_SIGNAL_FREQUENCY)} Hz",
+    ),
+]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -392,7 +402,7 @@ class Signal(_Model):
         description="two-sine: the phase phi of the second harmonic (default 180 deg).",
         examples=["180 deg"],
     )
-    frequency: Frequency | None = Field(
+    frequency: SignalFrequency | None = Field(
         None,
         description="two-sine: the fundamental frequency (default: the mode's 1/T).",
         examples=["2 kHz"],

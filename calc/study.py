@@ -46,6 +46,8 @@ from calc.modes import (
 from calc.motor import (
     MAX_HARMONICS,
     MAX_RATIO,
+    MAX_SIGNAL_FREQUENCY,
+    MIN_SIGNAL_FREQUENCY,
     SIGNAL_KEYS,
     SIGNAL_TYPES,
     Direction,
@@ -70,10 +72,10 @@ from calc.startup import Criterion
 from calc.tables import CRITERION_TEXT
 
 MODES: tuple[Mode, ...] = tuple(Mode)
-# What the simulator resolves: a two-sine fundamental from 1 uHz to 1 GHz (at 1e100 Hz it
-# ran out of memory), a pull-back of at most 1000 ideal periods, and at least
+# What the simulator resolves: a two-sine fundamental from 1 uHz to 1 GHz (the motor
+# file's bound, for options too), a pull-back of at most 1000 ideal periods, and at least
 # calc.signals.shortest_pullback (at 1e-15 T the slider came out at 5 m/s instead of 0.07)
-MIN_FREQUENCY, MAX_FREQUENCY = 1e-6, 1e9
+MIN_FREQUENCY, MAX_FREQUENCY = MIN_SIGNAL_FREQUENCY, MAX_SIGNAL_FREQUENCY
 MAX_PULLBACK_PERIODS = 1e3
 # Above this kappa the rod's swing dwarfs the slider's change within a period and double
 # precision rounding shows. The largest relative difference of v̄∞, ς∞ and x̄∞ from table 2

@@ -347,6 +347,27 @@ def test_bad_study_options(args: list[str], message: str) -> None:
     assert len(result.stderr.splitlines()) == 1
 
 
+def test_a_study_limit_from_the_file_is_blamed_on_the_file(tmp_path: Path) -> None:
+    """Beyond what is simulated, a limit the file gives is an error at its line, not of an
+    option the user never gave; the same limit as the option is the option's error."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8") + "actuator:\n  max_frequency: 5 GHz\n"
+    path = tmp_path / "fast.yaml"
+    path.write_text(text, encoding="utf-8")
+    line = text.splitlines().index("  max_frequency: 5 GHz") + 1
+    result = invoke("study", str(path))
+    assert result.exit_code == 2
+    assert result.stderr.splitlines() == [
+        f"{path}:{line}:18: actuator.max_frequency: 5e9 Hz is out of range: the signals are "
+        "simulated for limits from 2e-6 Hz to 1e9 Hz"
+    ]
+    given = invoke("study", str(path), "--max-frequency", "5 GHz")
+    assert given.stderr.startswith("inertia study: --max-frequency: 5e9 Hz is out of range")
+    assert (
+        invoke("study", str(path), "--max-frequency", "4 kHz", "--max-harmonics", "1").exit_code
+        == 0
+    )
+
+
 def test_study_table_takes_the_actuator_limit_by_default(tmp_path) -> None:  # type: ignore[no-untyped-def]
     text = PAPER_MOTOR.read_text(encoding="utf-8") + "actuator:\n  max_frequency: 4 kHz\n"
     if "\nactuator:" in PAPER_MOTOR.read_text(encoding="utf-8"):

@@ -373,7 +373,16 @@ def study(
                 field="--max-frequency",
             )
         limit = float(loaded.actuator.max_frequency)
-    check_max_frequency(limit, "--max-frequency")
+        try:
+            check_max_frequency(limit, "actuator.max_frequency")
+        except InputError as exc:  # said where the file writes it
+            at = ("actuator", "max_frequency")
+            document = loaded.source.document if loaded.source else None
+            if document is None:
+                raise
+            raise InputError([document.problem(at, exc.problems[0].message)]) from None
+    else:
+        check_max_frequency(limit, "--max-frequency")
     with _status_line() as say:
         result = run(
             loaded,
