@@ -199,10 +199,14 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
     # A signal within 0..x_R,max has a fundamental of amplitude at most 2/pi x_R,max; far
     # above the stroke, sampling the signal overflowed (1e300 m took all the memory).
     if spec.amplitude is not None and spec.amplitude > float(motor.stroke):
+        ratio = DEFAULT_RATIO if spec.ratio is None else spec.ratio
+        phase = DEFAULT_PHASE if spec.phase is None else spec.phase
+        fits = two_sine_signal(float(motor.stroke), 1.0, ratio, phase).parameters["amplitude"]
         raise spec.fail(
             "amplitude",
             f"the two-sine signal leaves the stroke: A_1 = {short_number(spec.amplitude * 1e6)} "
-            f"µm is more than the stroke of {short_number(float(motor.stroke) * 1e6)} µm",
+            f"µm is more than the stroke of {short_number(float(motor.stroke) * 1e6)} µm; the "
+            f"largest A_1 that fits is {short_number(float(fits) * 1e6)} µm",
         )
     return spec
 

@@ -72,6 +72,23 @@ def require_tool(name: str) -> str:
     return found
 
 
+def unprivileged(command: list[str]) -> list[str]:
+    """``command`` run so that file modes hold: as root (CI), without the capabilities
+    that let root read and write any file (setpriv, util-linux); skip where that cannot
+    be done."""
+    if os.geteuid() != 0:
+        return command
+    drop = "-dac_override,-dac_read_search"
+    setpriv = shutil.which("setpriv")
+    if setpriv is None:
+        pytest.skip("running as root without setpriv: every file is readable")
+    wrapped = [setpriv, f"--inh-caps={drop}", f"--bounding-set={drop}", *command]
+    probe = subprocess.run([*wrapped[:3], "true"], capture_output=True, check=False)
+    if probe.returncode != 0:  # a container that may not change its capabilities
+        pytest.skip(f"setpriv cannot drop capabilities here: {probe.stderr!r}")
+    return wrapped
+
+
 def rasterised(pdf: bytes, folder: Path, name: str, dpi: int) -> list[Any]:
     """The pages of a PDF as pdftoppm draws them at ``dpi``, as RGB images
     (``folder/name.pdf`` and ``folder/name-N.png`` are written)."""

@@ -3,14 +3,12 @@ and the exit status; unreadable files; the bundled motors and the bad-file corpu
 
 from __future__ import annotations
 
-import os
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import DATA, MOTORS, ROOT
+from conftest import DATA, MOTORS, ROOT, unprivileged
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
@@ -326,22 +324,6 @@ def test_permission_denied_is_invalid_and_the_check_goes_on(
     assert str(results[0].problems[0]) == f"{secret}: cannot read: Permission denied"
 
 
-def _as_an_unprivileged_reader(command: list[str]) -> list[str]:
-    """``command`` run so that file modes hold: as root (CI), without the capabilities
-    that let root read any file (setpriv, util-linux); skip where that cannot be done."""
-    if os.geteuid() != 0:
-        return command
-    drop = "-dac_override,-dac_read_search"
-    setpriv = shutil.which("setpriv")
-    if setpriv is None:
-        pytest.skip("running as root without setpriv: every file is readable")
-    wrapped = [setpriv, f"--inh-caps={drop}", f"--bounding-set={drop}", *command]
-    probe = subprocess.run([*wrapped[:3], "true"], capture_output=True, check=False)
-    if probe.returncode != 0:  # a container that may not change its capabilities
-        pytest.skip(f"setpriv cannot drop capabilities here: {probe.stderr!r}")
-    return wrapped
-
-
 def test_files_and_folders_named_or_found_that_cannot_be_read(
     tmp_path: Path, inertia_command: str
 ) -> None:
@@ -358,10 +340,10 @@ def test_files_and_folders_named_or_found_that_cannot_be_read(
     locked.chmod(0)
     try:
         command = [inertia_command, "check", "secret.yaml", "good.yaml", "tree"]
-        done = subprocess.run(_as_an_unprivileged_reader(command), capture_output=True,
+        done = subprocess.run(unprivileged(command), capture_output=True,
                               text=True, check=False, cwd=tmp_path)  # fmt: skip
         made = subprocess.run(
-            _as_an_unprivileged_reader(
+            unprivileged(
                 [inertia_command, "datasheet", "secret.yaml", "good.yaml", "-o", "out",
                  "--format", "html"]
             ),

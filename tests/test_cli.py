@@ -224,6 +224,11 @@ def test_sweep_csv_and_json() -> None:
          "inertia simulate: --periods: expected a whole number"),
         (["--versio", "modes", MOTOR],  # the root's
          "inertia: --versio: no such option; did you mean --version?"),
+        (["modes", MOTOR, "--q x"],  # a space within the option's name
+         "inertia modes: --q x: no such option; did you mean --q?"),
+        (["modes", MOTOR, "--- x"], "inertia modes: --- x: no such option (see 'inertia"),
+        (["datasheet", MOTOR, "--format", ","],
+         "inertia datasheet: --format: ',' names no format; give html, pdf or html,pdf"),
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(args: list[str], message: str) -> None:

@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import MOTORS, PAPER_MOTOR, read_terminal
+from conftest import MOTORS, PAPER_MOTOR, read_terminal, unprivileged
 from test_datasheet_motors import INCLINED, motor_text, write
 
 from calc.errors import InputError
@@ -407,7 +407,7 @@ def test_options_are_checked() -> None:
     assert batch.parse_formats("pdf, HTML") == ("html", "pdf")
     with pytest.raises(InputError, match=r"--format: 'docx' is not a datasheet format"):
         batch.parse_formats("html,docx")
-    with pytest.raises(InputError, match=r"--format: nothing is not a datasheet format"):
+    with pytest.raises(InputError, match=r"--format: ',' names no format; give html, pdf or"):
         batch.parse_formats(",")
     with pytest.raises(InputError, match=r"--jobs: 0 is not a number of worker processes"):
         batch.check_jobs(0)
@@ -436,6 +436,35 @@ def test_option_errors_are_one_line(inertia_command: str, args: list[str], messa
     assert done.stdout == ""
     assert done.stderr.startswith(message)
     assert len(done.stderr.splitlines()) == 1
+
+
+def test_an_outdir_that_cannot_be_written_says_why(inertia_command: str, tmp_path: Path) -> None:
+    """Real permissions (see conftest.unprivileged): a read-only OUTDIR, or one that cannot
+    be made in a read-only parent, is refused before any datasheet is made, with the
+    reason."""
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    locked.chmod(0o555)
+    try:
+        done = [
+            subprocess.run(
+                unprivileged([inertia_command, "datasheet", str(PAPER_MOTOR), "-o", str(out)]),
+                capture_output=True,
+                text=True,
+                check=False,
+            )
+            for out in (locked, locked / "new")
+        ]
+    finally:
+        locked.chmod(0o755)
+    assert [d.returncode for d in done] == [2, 2]
+    assert [d.stderr for d in done] == [
+        f"inertia datasheet: -o: cannot write to '{locked}': no permission to write in it; "
+        "give another directory\n",
+        f"inertia datasheet: -o: cannot create '{locked / 'new'}' in '{locked}': no permission "
+        "to write in it; give another directory\n",
+    ]
+    assert files_in(locked) == []
 
 
 def test_a_bad_source_date_epoch_is_one_line(inertia_command: str, tmp_path: Path) -> None:

@@ -318,6 +318,13 @@ def test_an_amplitude_above_the_stroke_leaves_it(amplitude: float) -> None:
     memory."""
     motor = load_motor(PAPER_MOTOR)
     with pytest.raises(
-        InputError, match=r"leaves the stroke: A_1 = .* µm is more than the stroke of 25 µm"
+        InputError,
+        match=r"leaves the stroke: A_1 = .* µm is more than the stroke of 25 µm; the largest "
+        r"A_1 that fits is 9\.6225 µm$",
     ):
         signal_spec(motor, "two-sine", amplitude=amplitude)
+    # the same largest A_1 as for an amplitude below the stroke that leaves it
+    with pytest.raises(InputError, match=r"the largest A_1 that fits is 9\.6225 µm$"):
+        simulate_drive(
+            motor, Mode.CONTINUOUS_SLIP_SLIP, signal=signal_spec(motor, "two-sine", amplitude=20e-6)
+        )

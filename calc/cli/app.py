@@ -179,10 +179,10 @@ _CLICK_FORMS = [
         (rf"^Missing (?:option|argument) {_NAME}$", r"\1: is required"),
         (rf"^Option {_NAME} requires an argument$", r"\1: needs a value"),
         (
-            r"^No such option: (\S+) \(Possible options: (.*)\)$",
+            r"^No such option: (.+?) \(Possible options: (.*)\)$",
             r"\1: no such option; did you mean \2?",
         ),
-        (r"^No such option: (\S+)$", r"\1: no such option"),
+        (r"^No such option: (.+)$", r"\1: no such option"),
         (rf"^Option {_NAME} does not take a value$", r"\1: takes no value (it is a switch)"),
         (
             r"^Got unexpected extra argument(?:s|\(s\))? \((.*)\)$",

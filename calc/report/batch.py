@@ -65,8 +65,12 @@ def parse_formats(text: str, field: str = "--format") -> tuple[str, ...]:
     """'html,pdf' -> ('html', 'pdf'); InputError for anything else."""
     wanted = [part.strip().lower() for part in text.split(",") if part.strip()]
     unknown = [part for part in wanted if part not in FORMATS]
-    if unknown or not wanted:
-        shown = ", ".join(f"'{u}'" for u in unknown) or "nothing"
+    if not wanted:
+        raise InputError.single(
+            f"'{text}' names no format; give html, pdf or html,pdf", field=field
+        )
+    if unknown:
+        shown = ", ".join(f"'{u}'" for u in unknown)
         raise InputError.single(
             f"{shown} is not a datasheet format; give html, pdf or html,pdf", field=field
         )
@@ -425,7 +429,11 @@ def _usable_directory(path: Path) -> Path:
         )
     if not os.access(existing, os.W_OK | os.X_OK):
         verb = "write to" if existing == path else f"create '{path}' in"
-        raise InputError.single(f"cannot {verb} '{existing}'", field="-o")
+        read_only = os.statvfs(existing).f_flag & os.ST_RDONLY
+        why = "it is on a read-only file system" if read_only else "no permission to write in it"
+        raise InputError.single(
+            f"cannot {verb} '{existing}': {why}; give another directory", field="-o"
+        )
     return path
 
 
