@@ -816,9 +816,10 @@ class _Words:
 
     def span(self, span: Span) -> str:
         """'0.7612 <= kappa <= 1', 'kappa > 1', 'stroke >= 40.33 um': the ends rounded
-        inward, with as many digits as keep them apart."""
+        inward, with as many digits as keep them apart (a range of one value: as many as
+        say that value)."""
         digits = 4
-        while digits < 17 and math.isfinite(span.high) and span.low < span.high:
+        while digits < 17 and math.isfinite(span.high) and span.low <= span.high:
             if rounded_toward(span.low, digits, "up") <= rounded_toward(span.high, digits, "down"):
                 break
             digits += 1

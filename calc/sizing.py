@@ -55,9 +55,12 @@ The start-up time T p_q is a step function times a smooth one: p_q is a non-decr
 integer in kappa (and monotonic in w), T falls. On each step t = n T is solved as the
 bound T <= t_max / n; steps are found by bisection on p_q, and runs of steps that are
 wholly met (max p · max T <= t_max) or wholly missed (min p · min T > t_max) are settled
-without visiting each step. Continuous slip-slip has no last step: there the search ends
-where even the slider's fastest possible start, q v̄∞ / a_d^+ (it never accelerates faster
-than a_d^+), exceeds t_max.
+without visiting each step. A cut falls between neighbouring floats, both sides closed,
+so that every piece is probed at its own ends. Past kappa ~ 1e15 in continuous slip-slip
+p_q (~ 2.5 kappa there) steps by more than one from one float to the next: a piece of two
+neighbouring floats is then two steps of one value each. Continuous slip-slip has no last
+step: there the search ends where even the slider's fastest possible start, q v̄∞ / a_d^+
+(it never accelerates faster than a_d^+), exceeds t_max.
 
 References
 ----------
@@ -147,14 +150,25 @@ class Span:
         return nudged if nudged < self.high else math.sqrt(self.low * self.high)
 
 
+def _above(z: float) -> float:
+    """The next float above ``z``. The start-up search cuts a piece into [low, z] and
+    [_above(z), high], both closed, so that each is probed at its ends: an open end would
+    be probed 1e-12 (relative) inside (:meth:`Span.ends`), and a step of p_q there missed
+    (at kappa ~ 1e11 in continuous slip-slip the steps are about that narrow)."""
+    return math.nextafter(z, math.inf)
+
+
 def _merge(spans: Sequence[Span]) -> list[Span]:
-    """Sorted, non-empty, with touching spans joined."""
+    """Sorted, non-empty, with touching spans joined: overlapping, meeting at an end one
+    of them holds, or closed at neighbouring floats (no float lies between)."""
     out: list[Span] = []
     for span in sorted((s for s in spans if not s.empty), key=lambda s: (s.low, not s.low_closed)):
         if out:
             last = out[-1]
-            touching = last.high > span.low or (
-                last.high == span.low and (last.high_closed or span.low_closed)
+            touching = (
+                last.high > span.low
+                or (last.high == span.low and (last.high_closed or span.low_closed))
+                or (last.high_closed and span.low_closed and _above(last.high) == span.low)
             )
             if touching:
                 if (span.high, span.high_closed) > (last.high, last.high_closed):
@@ -664,10 +678,21 @@ def _steps(family: _Family, window: Span, settle: _Settle) -> Iterator[_Step]:
         elif math.isfinite(high) and abs(p_high - p_low) == 1:
             edge = _step_edge(family, low, high)
             yield _Step(Span(low, edge, piece.low_closed, True), p_low, None)
-            yield _Step(Span(edge, high, False, piece.high_closed), p_high, None)
+            yield _Step(Span(_above(edge), high, True, piece.high_closed), p_high, None)
+        elif _above(low) >= high:
+            # No float lies between the ends: p_q steps by more than one from one float to
+            # the next (continuous slip-slip past kappa ~ 1e15, where p_q ~ 2.5 kappa), so
+            # the piece cannot be split and each end is a step of its own.
+            if piece.low_closed:
+                yield _Step(Span(low, low), p_low, None)
+            if piece.high_closed:
+                yield _Step(Span(high, high), p_high, None)
         else:
-            middle = math.sqrt(low * high) if math.isfinite(high) else low * _WALK
-            stack.append(Span(middle, high, False, piece.high_closed))
+            if math.isfinite(high):  # low <= middle < high: each half is smaller
+                middle = min(math.sqrt(low * high), math.nextafter(high, 0.0))
+            else:
+                middle = low * _WALK
+            stack.append(Span(_above(middle), high, True, piece.high_closed))
             stack.append(Span(low, middle, piece.low_closed, True))
     raise RuntimeError("start-up search did not settle")  # pragma: no cover
 

@@ -296,6 +296,16 @@ def test_a_kappa_beyond_the_largest_taken_is_an_answer_not_an_error() -> None:
     )
 
 
+def test_a_startup_limit_met_far_out_is_an_answer_not_a_traceback() -> None:
+    """2.132e5 s: T p_q crosses it at kappa = 1.757e16 in continuous slip-slip, where
+    p_q steps by ~5 from one float to the next; the search used to stall there."""
+    result = invoke(MOTOR, "--target-velocity", "50mm/s", "--max-startup-time", "2.132e5s")
+    assert result.exit_code == 0, result.output
+    flat = " ".join(result.stdout.split())
+    assert "continuous slip-slip: the targets hold for 1 < kappa <= 1.756e16" in flat
+    assert "so already just above kappa = 1 (57.3 mm/s)" in flat
+
+
 def test_range_ends_are_shown_rounded_inward() -> None:
     """The least kappa for 21 mm/s in discrete stick-slip is 0.2845443 (eq. 20). Rounded
     to the nearest it would read 0.2845 and 0.284544, at which the motor misses 21 mm/s;

@@ -9,6 +9,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from conftest import MOTORS
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from strategies import motors, qs, slip_kappas, stick_kappas
@@ -335,6 +336,89 @@ def test_round_trip(motor: Motor, vary: str, data: st.DataObject) -> None:
                 assert not _meets(_at(motor, vary, answer.mode, easier, stick, slip), targets, 0)
 
 
+# -- start-up targets over the whole range -------------------------------------------------
+
+# Start-up limits at which the search over kappa stalled ("start-up search did not
+# settle"): in continuous slip-slip p_q grows as ~2.5 kappa, and past kappa ~ 1e15, where
+# the limit crosses T p_q, it steps by more than one from one float to the next.
+STALLED = [
+    ("hunstig2013.yaml", 2.132e5), ("hunstig2013.yaml", 1.149e5),
+    ("hunstig2013.yaml", 1.383e5), ("hunstig2013.yaml", 4.209e5),
+    ("vertical-lift.yaml", 1e5), ("positioning-stage.yaml", 1.1e5),
+    ("focus-drive.yaml", 3.49e5),
+]  # fmt: skip
+
+
+def _startup_answer_is_right(motor: Motor, mode: Mode, t_max: float) -> None:
+    """Size kappa for 50 mm/s and T p_q <= t_max, and check the answer forwards: the core
+    (calc.evaluation.evaluate) meets both targets at it, and no kappa of the mode below it
+    (sampled, with the mode functions of calc.modes) meets them; where there is no answer,
+    a reason, and no sampled kappa up to the largest taken (1e12) meets them."""
+    targets = Targets(velocity=0.05, startup_time=t_max)
+    answer = size(motor, targets, modes=[mode]).answers[0]
+    acc = motor.accelerations()
+    stick, slip = motor.drive.stick_slip_kappa, motor.drive.slip_slip_kappa
+    low, high = (1.0, 1e12) if mode.slip_slip else (1e-12, 1.0)
+    if answer.feasible:
+        value, point = answer.sizing.value, answer.sizing.evaluation_point
+        assert value is not None
+        assert point is not None
+        assert _meets(_at(motor, "kappa", mode, point, stick, slip), targets, 0)
+        easier = value * (1 - 1e-6)
+        if answer.sizing.attained and answer.sizing.domain.contains(easier):
+            assert not _meets(_at(motor, "kappa", mode, easier, stick, slip), targets, 0)
+        high = value * (1 - 1e-9)  # the last digits of a crossing are design.confirm's
+    else:
+        assert answer.reason
+    if not low * (1 + 1e-9) < high:
+        return
+    kappas = np.geomspace(low * (1 + 1e-9), high, 4001)
+    ind = indicators(mode, float(motor.stroke), kappas * acc.a0_plus, acc.ad_plus, acc.ad_minus)
+    met = (ind.velocity >= targets.velocity) & (ind.startup_time <= t_max)
+    assert not met.any(), (answer.statement, kappas[met][:3])
+
+
+@pytest.mark.parametrize(("file", "t_max"), STALLED)
+def test_startup_targets_where_the_search_stalled(file: str, t_max: float) -> None:
+    from calc.motorfile import load_motor
+
+    motor = load_motor(MOTORS / file)
+    _startup_answer_is_right(motor, Mode.CONTINUOUS_SLIP_SLIP, t_max)
+    answer = size(motor, Targets(0.05, t_max), modes=[Mode.CONTINUOUS_SLIP_SLIP]).answers[0]
+    # the ranges reach past kappa = 1e15, where the stair is resolved to single floats
+    assert answer.sizing.spans[-1].high > 1e15
+
+
+def test_startup_steps_narrower_than_the_probe_of_an_open_end() -> None:
+    """At kappa ~ 6e10 a step of p_q is ~0.3 wide, 5e-12 relative: a step that begins
+    just above a cut of the search is probed at its own end, not 1e-12 inside, which
+    here would have claimed kappa = 59488581721.7725 (T p_q 9e-14 over the limit)."""
+    limit = 392.3022839523364
+    answer = size_mode(
+        Mode.CONTINUOUS_SLIP_SLIP, "kappa", PAPER, [Bound("startup_time", "max", limit)]
+    )
+    kappas = 59488581721.7725 * (1 + np.linspace(-2e-11, 2e-11, 2001))
+    times = indicators(Mode.CONTINUOUS_SLIP_SLIP, 25e-6, kappas * A0, AD, -AD).startup_time
+    claimed = np.array([any(s.contains(k) for s in answer.spans) for k in kappas])
+    # a claim T p_q does not meet is the last digit of a crossing (design.confirm's)
+    assert not (claimed & (times > limit * (1 + 4e-16))).any()
+    assert not (~claimed & (times <= limit * (1 - 4e-16))).any()
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    file=st.sampled_from(sorted(p.name for p in MOTORS.glob("*.yaml"))),
+    mode=st.sampled_from(list(Mode)),
+    exponent=st.floats(-12.0, 6.0),
+)
+def test_startup_targets_over_the_documented_range(file: str, mode: Mode, exponent: float) -> None:
+    """Any T p_q limit from 1e-12 s to 1e6 s (--max-startup-time), any mode: an answer
+    the forward evaluation confirms as meeting the targets and least, or a reason."""
+    from calc.motorfile import load_motor
+
+    _startup_answer_is_right(load_motor(MOTORS / file), mode, 10.0**exponent)
+
+
 # -- the drive at an answer -----------------------------------------------------------------
 
 
@@ -502,6 +586,9 @@ def test_a_narrow_range_is_said_with_the_digits_that_keep_its_ends_apart() -> No
     assert words.span(Span(0.28454, 0.28456)) == "0.28454 <= kappa <= 0.28456"
     assert words.span(Span(0.284541, 0.284549)) == "0.284541 <= kappa <= 0.284549"
     assert words.span(Span(0.3, 0.3)) == "0.3 <= kappa <= 0.3"
+    # one float (a step of the start-up stair past kappa ~ 1e15): all its digits
+    one = 1.7569780769935668e16
+    assert words.span(Span(one, one)) == "17569780769935668 <= kappa <= 17569780769935668"
     assert words.span(Span(1.0, math.inf, False, False)) == "kappa > 1"
     assert words.span(Span(1.2703, math.inf)) == "kappa >= 1.271"
 
