@@ -2,7 +2,9 @@
 
 The command's modules (typer, click, rich) are imported here, with Ctrl-C held back
 until they are loaded (see :func:`calc.interrupts.held_back`): interrupted that early,
-the command says so in one line, as it does later.
+the command says so in one line, as it does later. Only the first Ctrl-C interrupts
+(:func:`calc.interrupts.only_once`): later ones do not cut short what the command
+does as it ends, nor make it say so twice.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ EXIT_INTERRUPTED = 130  # 128 + SIGINT, as typer and the shells have it
 
 
 def main() -> None:
+    interrupts.only_once()
     try:
         with interrupts.held_back():
             from calc.cli import main as run

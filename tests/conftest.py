@@ -36,11 +36,12 @@ DATA = Path(__file__).resolve().parent / "data"
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 
-@pytest.fixture(autouse=True, scope="session")
+@pytest.fixture(autouse=True)
 def _ctrl_c_as_at_a_terminal() -> Iterator[None]:
     """Ctrl-C raises KeyboardInterrupt, as Python sets it up, even where the test run
     was started with SIGINT ignored (a background job of a shell, nohup), which the
-    tests of Ctrl-C assume."""
+    tests of Ctrl-C assume; and again after a test of the command's entry point, which
+    leaves it ignored once it has been interrupted (calc.interrupts.only_once)."""
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     yield
     signal.signal(signal.SIGINT, previous)

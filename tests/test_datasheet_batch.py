@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import datetime as dt
 import gc
 import io
@@ -11,6 +12,7 @@ import re
 import signal
 import subprocess
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -505,20 +507,33 @@ def _interruptible() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
-def _has_children(pid: int) -> bool:
-    """Whether process ``pid`` has started another (Linux: the parent is in /proc/*/stat)."""
+def _processes() -> Iterator[tuple[str, list[str]]]:
+    """(pid, the fields of /proc/PID/stat after the command name) of every process that
+    has not ended (Linux); an ended one awaiting its parent, a zombie, holds nothing."""
     for stat in Path("/proc").glob("[0-9]*/stat"):
         try:
             fields = stat.read_text().rpartition(")")[2].split()  # after '(command name)'
         except OSError:  # the process has ended
             continue
-        if fields[1] == str(pid):  # state, then the parent's pid
-            return True
-    return False
+        if fields[0] != "Z":  # state, parent, process group, session, ...
+            yield stat.parent.name, fields
 
 
-def _batch_of(inertia: str, tmp_path: Path, count: int) -> tuple[subprocess.Popen[str], Path]:
-    """`inertia datasheet` of ``count`` motors with 2 workers, started; and its OUTDIR."""
+def _has_children(pid: int) -> bool:
+    """Whether process ``pid`` has started another."""
+    return any(fields[1] == str(pid) for _, fields in _processes())
+
+
+def _in_session(sid: int) -> list[str]:
+    """The processes of session ``sid``."""
+    return [pid for pid, fields in _processes() if fields[3] == str(sid)]
+
+
+def _batch_of(
+    inertia: str, tmp_path: Path, count: int, *, session: bool = False
+) -> tuple[subprocess.Popen[str], Path]:
+    """`inertia datasheet` of ``count`` motors with 2 workers, started (in a session of
+    its own if ``session``, as a terminal has it); and its OUTDIR."""
     motors = tmp_path / "motors"
     motors.mkdir()
     for index in range(count):
@@ -527,8 +542,16 @@ def _batch_of(inertia: str, tmp_path: Path, count: int) -> tuple[subprocess.Pope
     process = subprocess.Popen(
         [inertia, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=_interruptible,
+        start_new_session=session,
     )  # fmt: skip
     return process, out
+
+
+def _only_whole_files(out: Path) -> None:
+    for path in out.iterdir() if out.exists() else ():
+        assert not path.name.startswith("."), path  # no temporary file left behind
+        data = path.read_bytes()
+        assert data.endswith(b"</html>\n") if path.suffix == ".html" else data.endswith(b"%%EOF\n")
 
 
 @pytest.mark.slow
@@ -544,10 +567,7 @@ def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) ->
         assert stderr.endswith("inertia: interrupted\n"), stderr
     assert stdout == ""
     assert "Traceback" not in stderr
-    for path in out.iterdir():
-        assert not path.name.startswith("."), path  # no temporary file left behind
-        data = path.read_bytes()
-        assert data.endswith(b"</html>\n") if path.suffix == ".html" else data.endswith(b"%%EOF\n")
+    _only_whole_files(out)
 
 
 @pytest.mark.slow
@@ -565,6 +585,42 @@ def test_ctrl_c_finishes_only_the_datasheets_in_hand(inertia_command: str, tmp_p
     assert process.returncode == 130, stderr
     made = sorted(p.stem for p in out.glob("*.html")) if out.exists() else []
     assert len(made) <= 2, made
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("presses", [2, 3])
+def test_ctrl_c_pressed_again_ends_the_batch(
+    inertia_command: str, tmp_path: Path, presses: int
+) -> None:
+    """Ctrl-C two or three times, to the process group as a terminal sends it (the
+    workers too), while datasheets are being made: the first lets the workers finish
+    the datasheets in hand, the next stops them. Exit code 130, one line, no process of
+    the command left, only whole files, each motor's HTML with its PDF. The second used
+    to hang the command, the third to leave its workers behind, blocked for ever."""
+    process, out = _batch_of(inertia_command, tmp_path, 12, session=True)
+    try:
+        deadline = time.monotonic() + 120  # the first datasheet, on a slow machine
+        while not (out.exists() and any(out.glob("*.pdf"))) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.5)  # into the next datasheets, which take seconds (elsewhere: as good)
+        for _ in range(presses):
+            with contextlib.suppress(ProcessLookupError):  # ended already: as good
+                os.killpg(process.pid, signal.SIGINT)
+            time.sleep(0.2)  # as quick as a hand; any interval would do
+        # It ends within a second or so of the last Ctrl-C (each worker stops its
+        # datasheet at once); a minute only tells a hang from a slow machine.
+        stdout, stderr = process.communicate(timeout=60)
+        left = _in_session(process.pid)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
+        process.wait()
+    assert (process.returncode, stdout, stderr) == (130, "", "inertia: interrupted\n")
+    assert left == []
+    _only_whole_files(out)
+    made = sorted(p.stem for p in out.glob("*.pdf"))
+    assert sorted(p.stem for p in out.glob("*.html")) == made
+    assert 0 < len(made) < 12  # cut short, not done before the signals
 
 
 def test_a_file_broken_after_the_first_reading_is_reported(tmp_path: Path) -> None:

@@ -15,6 +15,8 @@
 - Every file is written atomically: to a temporary file in OUTDIR, then renamed, so an
   interrupted run leaves no partial file. A motor's formats are all made before any is
   written.
+- Ctrl-C lets the workers finish the datasheets in hand and starts no other; a second
+  one stops them at once (see :func:`_stoppable`).
 - A file in OUTDIR is replaced only if inertia-calc made it (an HTML page that says so
   in its generator meta tag, a PDF whose Creator says so), or with ``force``; otherwise
   its motor is reported and skipped. OUTDIR is created only when there is something to
@@ -31,6 +33,7 @@ import os
 import re
 import signal
 import sys
+import threading
 import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -50,6 +53,8 @@ FORMATS = ("html", "pdf")
 MOTOR_SUFFIXES = (".yaml", ".yml")
 RESERVED = frozenset({"index"})
 SLUG_LENGTH = 80
+STOPPING: tuple[int, ...] = (signal.SIGINT, signal.SIGTERM)
+"""The signals that stop a batch: Ctrl-C, and a termination, which ends it as an error."""
 
 
 def default_jobs() -> int:
@@ -230,7 +235,8 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         for fmt, path in job.outputs
     ]
     try:  # all or none: a full disk at the PDF leaves no new HTML either
-        write_all_atomic([(path, data) for _, path, data in made])
+        with interrupts.held_back(*STOPPING):  # nor an interrupt between the renames
+            write_all_atomic([(path, data) for _, path, data in made])
     except OSError as exc:  # a full disk, a quota, a file system that refuses
         return Outcome(problems=(_unwritable(exc.filename, exc, job.file),))
     written = {fmt: os.path.basename(path) for fmt, path, _ in made}
@@ -248,21 +254,65 @@ def make_job(job: Job, date: dt.date) -> Outcome:
 
 class _Worker:
     """What a worker process knows of itself (set by :func:`_worker_setup`): its heap is
-    its own, to freeze for as long as it lives."""
+    its own, to freeze for as long as it lives; whether it is making a datasheet, and
+    whether it has been told to stop."""
 
     active = False
     settled = False  # what its first datasheet left alive is frozen
+    busy = False
+    stopped = False
 
 
 def _worker_setup(formats: frozenset[str]) -> None:
-    """Workers leave Ctrl-C to the parent, which lets them finish the datasheet in hand;
-    a termination cleans up their temporary file. They collect garbage less often (see
-    :func:`_collect_less`) for as long as they live."""
+    """Workers leave Ctrl-C to the parent, which lets them finish the datasheet in hand
+    or, at a second Ctrl-C, terminates them (see :func:`_stop_worker`). They collect
+    garbage less often (see :func:`_collect_less`) for as long as they live."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, _exit_on_signal)
+    signal.signal(signal.SIGTERM, _stop_worker)
+    sys.unraisablehook = _unraisable_unless_stopped
     _collect_less(formats)
     gc.freeze()  # the libraries' objects, for as long as the worker lives
     _Worker.active = True
+
+
+class _Stopped(SystemExit):
+    """A worker's datasheet, stopped by a termination."""
+
+
+def _stop_worker(signum: int, frame: Any) -> None:
+    """A worker's SIGTERM: it stops the datasheet in hand and makes no other; the pool
+    then ends the worker as at any shutdown. Its files are written with SIGTERM held
+    back (see :func:`make_job`), so it leaves no temporary file.
+
+    Outside a datasheet, in the pool's own code (waiting for a job, sending a result
+    back, holding a lock the other workers share), an exception or an exit would leave
+    the pool's queues in a state in which the parent waits for ever: there it is only
+    noted, and :func:`_make_in_worker` refuses the next job. Within one, an exception
+    raised where a weak reference's callback or a finalizer runs is lost, and the
+    datasheet goes on; so the parent terminates its workers again and again until they
+    are gone (see :func:`_stoppable`), and the lost ones go unreported
+    (:func:`_unraisable_unless_stopped`).
+    """
+    _Worker.stopped = True
+    if _Worker.busy:
+        raise _Stopped(128 + signum)
+
+
+def _unraisable_unless_stopped(unraisable: Any) -> None:
+    """A worker's ``sys.unraisablehook``: Python's, but silent on a lost :class:`_Stopped`."""
+    if not isinstance(unraisable.exc_value, _Stopped):
+        sys.__unraisablehook__(unraisable)
+
+
+def _make_in_worker(job: Job, date: dt.date) -> Outcome:
+    """:func:`make_job` in a worker process, unless it has been told to stop."""
+    _Worker.busy = True
+    try:
+        if _Worker.stopped:
+            raise _Stopped(128 + signal.SIGTERM)
+        return make_job(job, date)
+    finally:
+        _Worker.busy = False
 
 
 # The youngest generation is collected every 20 000 allocations instead of 700.
@@ -476,7 +526,7 @@ def _run(
                     advance(outcome)
             return [o for o in outcomes if o is not None]
         size = min(workers, len(todo))
-        with interrupts.held_back():
+        with interrupts.held_back(*STOPPING):
             pool = ProcessPoolExecutor(size, initializer=_worker_setup, initargs=(formats,))
         # one job in flight per worker: the pool queues what it is given ahead of the
         # workers, and an interrupt would still make every queued datasheet
@@ -487,23 +537,90 @@ def _run(
             following = next(waiting, None)
             if following is not None:
                 index, job = following
-                with interrupts.held_back():  # the first submit starts the pool
-                    running[pool.submit(make_job, job, date)] = index
+                with interrupts.held_back(*STOPPING):  # the first submit starts the pool
+                    running[pool.submit(_make_in_worker, job, date)] = index
 
-        try:
-            for _ in range(size):
-                submit_next()
-            while running:
-                done, _ = wait(running, return_when=FIRST_COMPLETED)
-                for future in done:
-                    outcomes[running.pop(future)] = outcome = future.result()
+        with _stoppable(pool) as winding_down:
+            try:
+                for _ in range(size):
                     submit_next()
-                    advance(outcome)
-        except BaseException:
-            pool.shutdown(wait=True, cancel_futures=True)  # the running ones finish cleanly
-            raise
-        pool.shutdown()
+                while running:
+                    done, _ = wait(running, return_when=FIRST_COMPLETED)
+                    for future in done:
+                        outcomes[running.pop(future)] = outcome = future.result()
+                        submit_next()
+                        advance(outcome)
+            except BaseException:
+                winding_down()
+                pool.shutdown(wait=True, cancel_futures=True)  # the running ones finish
+                raise
+            with interrupts.held_back(*STOPPING):
+                pool.shutdown()
     return [o for o in outcomes if o is not None]
+
+
+@contextmanager
+def _stoppable(pool: ProcessPoolExecutor) -> Iterator[Callable[[], None]]:
+    """Ctrl-C and SIGTERM while ``pool`` works: the first goes to the handler there was
+    (KeyboardInterrupt, SystemExit); from then on, and once the function given has been
+    called (the pool winds down after another error), each terminates the workers, which
+    stop the datasheet in hand (see :func:`_stop_worker`), again every
+    :data:`TERMINATION_INTERVAL` until the pool is shut down. Nothing is raised any more:
+    an exception in the middle of the pool's shutdown leaves its threads and workers
+    waiting for each other for ever. An ignored signal stays ignored; the handlers there
+    were (or those they set in their place) are set back at the end."""
+    ended = threading.Event()
+    terminating = threading.Thread(target=_terminate_until, args=(pool, ended), daemon=True)
+
+    def stop(signum: int, frame: Any) -> None:
+        if terminating.ident is None:  # not started yet
+            terminating.start()
+
+    previous = {signum: signal.getsignal(signum) for signum in STOPPING}
+    handled = [signum for signum, handler in previous.items() if callable(handler)]
+
+    def winding_down() -> None:
+        for signum in handled:
+            signal.signal(signum, stop)
+
+    def first(signum: int, frame: Any) -> None:
+        handler = previous[signum]
+        try:
+            if callable(handler):
+                handler(signum, frame)
+        finally:
+            left = signal.getsignal(signum)
+            if left is not first:  # what the handler set in its place is set back at the end
+                previous[signum] = left  # (calc.interrupts.only_once: ignored)
+            winding_down()
+
+    for signum in handled:
+        signal.signal(signum, first)
+    try:
+        yield winding_down
+    finally:
+        for signum in handled:
+            restored = previous[signum]
+            signal.signal(signum, signal.SIG_DFL if restored is None else restored)
+        ended.set()
+        if terminating.ident is not None:
+            terminating.join()
+
+
+# How often the workers are terminated once Ctrl-C has been pressed a second time (a
+# termination can be lost, see _stop_worker) [s]: little beside the time a worker takes
+# to end, and ten signals a second to each while they end.
+TERMINATION_INTERVAL = 0.1
+
+
+def _terminate_until(pool: ProcessPoolExecutor, ended: threading.Event) -> None:
+    """Terminate the workers of ``pool``, every :data:`TERMINATION_INTERVAL`, until
+    ``ended`` is set."""
+    while True:
+        for process in list((pool._processes or {}).values()):  # the pool's own workers
+            process.terminate()  # nothing once it has ended
+        if ended.wait(TERMINATION_INTERVAL):
+            return
 
 
 @contextmanager
