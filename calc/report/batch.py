@@ -479,7 +479,7 @@ def _usable_directory(path: Path) -> Path:
         )
     if not os.access(existing, os.W_OK | os.X_OK):
         verb = "write to" if existing == path else f"create '{path}' in"
-        read_only = os.statvfs(existing).f_flag & os.ST_RDONLY
+        read_only = hasattr(os, "statvfs") and os.statvfs(existing).f_flag & os.ST_RDONLY
         why = "it is on a read-only file system" if read_only else "no permission to write in it"
         raise InputError.single(
             f"cannot {verb} '{existing}': {why}; give another directory", field="-o"
