@@ -320,12 +320,15 @@ AmplitudeRatio = Annotated[
 Phase = Annotated[Measured, Quantity("angle")]
 # What the simulator resolves of a two-sine fundamental (at 1e100 Hz it ran out of memory).
 MIN_SIGNAL_FREQUENCY, MAX_SIGNAL_FREQUENCY = 1e-6, 1e9  # Hz
+SIGNAL_FREQUENCY_RULE = (
+    f"the two-sine signal is simulated from {short_number(MIN_SIGNAL_FREQUENCY)} Hz to "
+    f"{short_number(MAX_SIGNAL_FREQUENCY)} Hz"
+)  # in the file and for --frequency (calc.study.signal_spec)
 SignalFrequency = Annotated[
     Measured,
     Quantity(
         "frequency", minimum=MIN_SIGNAL_FREQUENCY, exclusive=False, maximum=MAX_SIGNAL_FREQUENCY,
-        rule=f"the two-sine signal is simulated from {short_number(MIN_SIGNAL_FREQUENCY)} Hz "
-        f"to {short_number(MAX_SIGNAL_FREQUENCY)} Hz",
+        rule=SIGNAL_FREQUENCY_RULE,
     ),
 ]  # fmt: skip
 

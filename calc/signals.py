@@ -686,23 +686,30 @@ DEFAULT_RATIO = 0.5
 DEFAULT_PHASE = math.pi
 
 
+def two_sine_shape(ratio: float | None, phase: float | None) -> tuple[float, float]:
+    """(A_2/A_1, phi): those given, else :data:`DEFAULT_RATIO` and :data:`DEFAULT_PHASE`."""
+    return (DEFAULT_RATIO if ratio is None else ratio, DEFAULT_PHASE if phase is None else phase)
+
+
 def two_sine_misfit(
     stroke: float, amplitude: float, ratio: float | None, phase: float | None
 ) -> str | None:
     """Why a two-sine signal with A_1 = ``amplitude`` leaves the stroke, or None where it
     fits; its span does not depend on its frequency, so neither does the answer.
-    ``ratio`` and ``phase`` default to :data:`DEFAULT_RATIO` and :data:`DEFAULT_PHASE`."""
+    ``ratio`` and ``phase`` default as in :func:`two_sine_shape`."""
     try:
-        two_sine_signal(
-            stroke,
-            1.0,
-            DEFAULT_RATIO if ratio is None else ratio,
-            DEFAULT_PHASE if phase is None else phase,
-            amplitude,
-        )
+        two_sine_signal(stroke, 1.0, *two_sine_shape(ratio, phase), amplitude)
     except ValueError as exc:
         return leaves_the_stroke(exc)
     return None
+
+
+def two_sine_fit(stroke: float, ratio: float | None, phase: float | None) -> float:
+    """The largest A_1 [m] with which a two-sine signal stays within the stroke (it then
+    spans it); ``ratio`` and ``phase`` default as in :func:`two_sine_shape`."""
+    return float(
+        two_sine_signal(stroke, 1.0, *two_sine_shape(ratio, phase)).parameters["amplitude"]
+    )
 
 
 def leaves_the_stroke(error: ValueError) -> str:

@@ -48,6 +48,7 @@ from calc.motor import (
     MAX_RATIO,
     MAX_SIGNAL_FREQUENCY,
     MIN_SIGNAL_FREQUENCY,
+    SIGNAL_FREQUENCY_RULE,
     SIGNAL_KEYS,
     SIGNAL_TYPES,
     Direction,
@@ -55,8 +56,6 @@ from calc.motor import (
     SignalType,
 )
 from calc.signals import (
-    DEFAULT_PHASE,
-    DEFAULT_RATIO,
     MAX_PULLBACK_RATIO,
     DriveSignal,
     fourier_signal,
@@ -65,6 +64,8 @@ from calc.signals import (
     leaves_the_stroke,
     pullback_signal,
     shortest_pullback,
+    two_sine_fit,
+    two_sine_shape,
     two_sine_signal,
 )
 from calc.simulation import Simulation, discrete_dwell, periodic_motion, simulate
@@ -73,9 +74,9 @@ from calc.tables import CRITERION_TEXT
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 # What the simulator resolves: a two-sine fundamental from 1 uHz to 1 GHz (the motor
-# file's bound, for options too), a pull-back of at most 1000 ideal periods, and at least
-# calc.signals.shortest_pullback (at 1e-15 T the slider came out at 5 m/s instead of 0.07)
-MIN_FREQUENCY, MAX_FREQUENCY = MIN_SIGNAL_FREQUENCY, MAX_SIGNAL_FREQUENCY
+# file's bound, calc.motor.MIN/MAX_SIGNAL_FREQUENCY, for options too), a pull-back of at
+# most 1000 ideal periods, and at least calc.signals.shortest_pullback (at 1e-15 T the
+# slider came out at 5 m/s instead of 0.07)
 MAX_PULLBACK_PERIODS = 1e3
 # Above this kappa the rod's swing dwarfs the slider's change within a period and double
 # precision rounding shows. The largest relative difference of v̄∞, ς∞ and x̄∞ from table 2
@@ -190,23 +191,22 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
         raise spec.fail(
             "ratio", f"{short_number(spec.ratio)} is out of range: must be positive, at most 1e6"
         )
-    if spec.frequency is not None and not (MIN_FREQUENCY <= spec.frequency <= MAX_FREQUENCY):
+    if spec.frequency is not None and not (
+        MIN_SIGNAL_FREQUENCY <= spec.frequency <= MAX_SIGNAL_FREQUENCY
+    ):
         raise spec.fail(
             "frequency",
-            f"{short_number(spec.frequency)} Hz is out of range: the two-sine signal is "
-            f"simulated from {short_number(MIN_FREQUENCY)} Hz to {short_number(MAX_FREQUENCY)} Hz",
+            f"{short_number(spec.frequency)} Hz is out of range: {SIGNAL_FREQUENCY_RULE}",
         )
     # A signal within 0..x_R,max has a fundamental of amplitude at most 2/pi x_R,max; far
     # above the stroke, sampling the signal overflowed (1e300 m took all the memory).
     if spec.amplitude is not None and spec.amplitude > float(motor.stroke):
-        ratio = DEFAULT_RATIO if spec.ratio is None else spec.ratio
-        phase = DEFAULT_PHASE if spec.phase is None else spec.phase
-        fits = two_sine_signal(float(motor.stroke), 1.0, ratio, phase).parameters["amplitude"]
+        fits = two_sine_fit(float(motor.stroke), spec.ratio, spec.phase)
         raise spec.fail(
             "amplitude",
             f"the two-sine signal leaves the stroke: A_1 = {short_number(spec.amplitude * 1e6)} "
             f"µm is more than the stroke of {short_number(float(motor.stroke) * 1e6)} µm; the "
-            f"largest A_1 that fits is {short_number(float(fits) * 1e6)} µm",
+            f"largest A_1 that fits is {short_number(fits * 1e6)} µm",
         )
     return spec
 
@@ -273,8 +273,7 @@ def drive_signal(
         return two_sine_signal(
             stroke,
             spec.frequency if spec.frequency is not None else 1.0 / ideal.period,
-            spec.ratio if spec.ratio is not None else DEFAULT_RATIO,
-            spec.phase if spec.phase is not None else DEFAULT_PHASE,
+            *two_sine_shape(spec.ratio, spec.phase),
             spec.amplitude,
             mode,
         )
@@ -350,13 +349,15 @@ class SimulationReport:
 
 def check_max_frequency(value: float, field: str = "max_frequency") -> float:
     """Raise InputError unless ``value`` [Hz] is a frequency limit the study simulates:
-    its two-sine fundamental, half of it, within MIN_FREQUENCY .. MAX_FREQUENCY."""
+    its two-sine fundamental, half of it, within MIN_SIGNAL_FREQUENCY ..
+    MAX_SIGNAL_FREQUENCY."""
     if not (math.isfinite(value) and value > 0.0):
         raise InputError.single(f"{short_number(value)} Hz: must be positive", field=field)
-    if not 2 * MIN_FREQUENCY <= value <= MAX_FREQUENCY:
+    if not 2 * MIN_SIGNAL_FREQUENCY <= value <= MAX_SIGNAL_FREQUENCY:
         raise InputError.single(
             f"{short_number(value)} Hz is out of range: the signals are simulated for limits "
-            f"from {short_number(2 * MIN_FREQUENCY)} Hz to {short_number(MAX_FREQUENCY)} Hz",
+            f"from {short_number(2 * MIN_SIGNAL_FREQUENCY)} Hz to "
+            f"{short_number(MAX_SIGNAL_FREQUENCY)} Hz",
             field=field,
         )
     return value
