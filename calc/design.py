@@ -419,9 +419,10 @@ class _Context:
             criterion=self.criterion,
         )  # fmt: skip
         sizing, clipped = self.accepted(mode, sizing)
+        sizing, far = self.short_of_far_end(mode, sizing)
         if sizing.feasible:
             sizing = self.confirm(mode, sizing)
-        words = _Words(self, mode, sizing.domain, clipped)
+        words = _Words(self, mode, sizing.domain, clipped, far)
         result = figures = None
         point = sizing.evaluation_point
         finite = point if point is not None and math.isfinite(point) else None
@@ -566,6 +567,35 @@ class _Context:
             attained=attained, evaluation_point=point,
         )  # fmt: skip
         return cut, True
+
+    def short_of_far_end(self, mode: Mode, sizing: ModeSizing) -> tuple[ModeSizing, bool]:
+        """``sizing`` with each range that ends beyond the values a motor file takes, on
+        the side away from the least demanding value (kappa above 1e12, a stroke above 1 m),
+        ended where the file's values end, and a range wholly beyond them dropped; True with
+        it where so cut. A range without end on that side (kappa > 1, slider mass below
+        97 g) is left so: every value the file takes there meets the targets.
+
+        Where the least demanding value itself lies beyond, nothing is cut: that is said
+        (:meth:`answer`)."""
+        largest = _least_is_largest(self.vary)
+        limit = self.accepted_limit(mode, high=not largest)
+        point = sizing.evaluation_point
+        if limit is None or point is None:
+            return sizing, False
+        end, closed = limit
+        taken = Span(end, math.inf, closed, False) if largest else Span(0.0, end, False, closed)
+        if not taken.contains(point):
+            return sizing, False
+        spans = []
+        for span in sizing.spans:
+            edge = span.low if largest else span.high
+            if edge in (0.0, math.inf) or taken.contains(edge):
+                spans.append(span)
+            elif not (cut := span.intersect(taken)).empty:
+                spans.append(cut)
+        if spans == list(sizing.spans):
+            return sizing, False
+        return replace(sizing, spans=tuple(spans)), True
 
     def meets(
         self, mode: Mode, value: float, vary: Vary, bounds: Sequence[Bound], limits: bool
@@ -731,6 +761,9 @@ class _Words:
     cut: bool = False
     """Whether ``domain`` ends where a motor file stops taking values, short of the
     mode's own range (:meth:`_Context.accepted`)."""
+    far_cut: bool = False
+    """Whether a range was ended where a motor file stops taking values on the far side
+    (:meth:`_Context.short_of_far_end`)."""
 
     @property
     def name(self) -> str:
@@ -819,18 +852,34 @@ class _Words:
         inward, with as many digits as keep them apart (a range of one value: as many as
         say that value)."""
         digits = 4
-        while digits < 17 and math.isfinite(span.high) and span.low <= span.high:
-            if rounded_toward(span.low, digits, "up") <= rounded_toward(span.high, digits, "down"):
+        while digits < 17 and math.isfinite(span.high) and span.low < span.high:
+            if rounded_toward(span.low, digits, "up") < rounded_toward(span.high, digits, "down"):
                 break
             digits += 1
         low_text, high_text = (
             self.value(span.low, "up", digits),
             self.value(span.high, "down", digits),
         )
+        if span.low == span.high:  # as many digits as say that value
+            shown = span.low / self.scale
+            digits = next(d for d in range(1, 18) if float(_sig(shown, d)) == shown)
+            return f"{self.name} = {self.value(span.low, None, digits)}"
         if not math.isfinite(span.high):
             return f"{self.name} {'>=' if span.low_closed else '>'} {low_text}"
         low = f"{low_text} {'<=' if span.low_closed else '<'} " if span.low > 0 else ""
-        return f"{low}{self.name} {'<=' if span.high_closed else '<'} {high_text}"
+        text = f"{low}{self.name} {'<=' if span.high_closed else '<'} {high_text}"
+        return text + self.far_end(span)
+
+    def far_end(self, span: Span) -> str:
+        """' (the largest this tool takes)' where ``span`` was ended there
+        (:meth:`_Context.short_of_far_end`)."""
+        if not self.far_cut:
+            return ""
+        lightest = _least_is_largest(self.context.vary)
+        limit = self.context.accepted_limit(self.mode, high=not lightest)
+        if limit is None or (span.low if lightest else span.high) != limit[0]:
+            return ""
+        return f" (the {'least' if lightest else 'largest'} this tool takes)"
 
     def spans(self, spans: Sequence[Span]) -> str:
         shown = " or ".join(self.span(s) for s in spans[:3])

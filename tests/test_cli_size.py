@@ -298,12 +298,42 @@ def test_a_kappa_beyond_the_largest_taken_is_an_answer_not_an_error() -> None:
 
 def test_a_startup_limit_met_far_out_is_an_answer_not_a_traceback() -> None:
     """2.132e5 s: T p_q crosses it at kappa = 1.757e16 in continuous slip-slip, where
-    p_q steps by ~5 from one float to the next; the search used to stall there."""
-    result = invoke(MOTOR, "--target-velocity", "50mm/s", "--max-startup-time", "2.132e5s")
+    p_q steps by ~5 from one float to the next; the search used to stall there. The
+    range is said up to the largest kappa a motor file takes, and so is the JSON's."""
+    args = (MOTOR, "--target-velocity", "50mm/s", "--max-startup-time", "2.132e5s")
+    result = invoke(*args)
     assert result.exit_code == 0, result.output
     flat = " ".join(result.stdout.split())
-    assert "continuous slip-slip: the targets hold for 1 < kappa <= 1.756e16" in flat
-    assert "so already just above kappa = 1 (57.3 mm/s)" in flat
+    assert (
+        "continuous slip-slip: the targets hold for 1 < kappa <= 1e12 (the largest this tool "
+        "takes), so already just above kappa = 1 (57.3 mm/s)"
+    ) in flat
+    answer = json.loads(invoke(*args, "--format", "json").stdout)["modes"][3]
+    assert answer["ranges"] == [
+        {"low": 1.0, "high": 1e12, "low_included": False, "high_included": True}
+    ]
+
+
+def test_ranges_end_where_a_motor_file_stops_taking_values() -> None:
+    """A 1 mm/s target with 10 s to start up holds, by the closed forms, for strokes up
+    to 1405 m in discrete stick-slip; a motor file takes strokes up to 1 m, so the range
+    ends there, said as such. kappa > 1 in continuous slip-slip has no end and is left
+    so. A range narrower than four digits is said with the digits that keep its ends
+    apart (38653776.73 to .88, where the start-up time dips below 10 s again)."""
+    stroke = invoke(
+        MOTOR, "--target-velocity", "1mm/s", "--max-startup-time", "10s", "--vary", "stroke"
+    )
+    flat = " ".join(stroke.stdout.split())
+    assert (
+        "least stroke: 0.01614 um; the targets hold for 0.01614 um <= stroke <= 1e6 um "
+        "(the largest this tool takes)."
+    ) in flat
+    assert "kappa > 1" in " ".join(invoke(MOTOR, "--target-velocity", "1mm/s").stdout.split())
+    kappa = invoke(MOTOR, "--target-velocity", "1mm/s", "--max-startup-time", "10s")
+    flat = " ".join(kappa.stdout.split())
+    assert (
+        "the targets hold for 1 < kappa <= 3.865e7 or 38653776.73 <= kappa <= 38653776.88,"
+    ) in flat
 
 
 def test_range_ends_are_shown_rounded_inward() -> None:

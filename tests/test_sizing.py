@@ -384,9 +384,14 @@ def test_startup_targets_where_the_search_stalled(file: str, t_max: float) -> No
 
     motor = load_motor(MOTORS / file)
     _startup_answer_is_right(motor, Mode.CONTINUOUS_SLIP_SLIP, t_max)
-    answer = size(motor, Targets(0.05, t_max), modes=[Mode.CONTINUOUS_SLIP_SLIP]).answers[0]
-    # the ranges reach past kappa = 1e15, where the stair is resolved to single floats
-    assert answer.sizing.spans[-1].high > 1e15
+    targets = Targets(0.05, t_max)
+    sizing = size_mode(Mode.CONTINUOUS_SLIP_SLIP, "kappa", _parameters(motor), targets.bounds())
+    # the search's ranges reach past kappa = 1e15, where the stair is resolved to single
+    # floats; the answer's end at the largest kappa a motor file takes
+    assert sizing.spans[-1].high > 1e15
+    answer = size(motor, targets, modes=[Mode.CONTINUOUS_SLIP_SLIP]).answers[0]
+    assert (answer.sizing.spans[-1].high, answer.sizing.spans[-1].high_closed) == (1e12, True)
+    assert all(s.high <= 1e12 for s in answer.sizing.spans)
 
 
 def test_startup_steps_narrower_than_the_probe_of_an_open_end() -> None:
@@ -576,7 +581,7 @@ def test_direction_is_the_mirror_image() -> None:
 
 def test_a_narrow_range_is_said_with_the_digits_that_keep_its_ends_apart() -> None:
     """Ends are rounded inward (low up, high down) to 4 digits, or more where 4 would
-    swap them; a range that is one value stays that value."""
+    swap them or make them one; a range that is one value is said as that value."""
     from types import SimpleNamespace
 
     from calc.design import _Words
@@ -585,10 +590,11 @@ def test_a_narrow_range_is_said_with_the_digits_that_keep_its_ends_apart() -> No
     assert words.span(Span(0.28454429, 2.9044556)) == "0.2846 <= kappa <= 2.904"
     assert words.span(Span(0.28454, 0.28456)) == "0.28454 <= kappa <= 0.28456"
     assert words.span(Span(0.284541, 0.284549)) == "0.284541 <= kappa <= 0.284549"
-    assert words.span(Span(0.3, 0.3)) == "0.3 <= kappa <= 0.3"
+    assert words.span(Span(0.2845411, 0.2845419)) == "0.2845411 <= kappa <= 0.2845419"
+    assert words.span(Span(0.3, 0.3)) == "kappa = 0.3"
     # one float (a step of the start-up stair past kappa ~ 1e15): all its digits
     one = 1.7569780769935668e16
-    assert words.span(Span(one, one)) == "17569780769935668 <= kappa <= 17569780769935668"
+    assert words.span(Span(one, one)) == "kappa = 17569780769935668"
     assert words.span(Span(1.0, math.inf, False, False)) == "kappa > 1"
     assert words.span(Span(1.2703, math.inf)) == "kappa >= 1.271"
 
