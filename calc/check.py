@@ -26,13 +26,13 @@ from typing import Any
 
 from calc import heap
 from calc.errors import InputError, Problem, one_line
+from calc.files import MOTOR_SUFFIXES
 from calc.modes import Mode
 from calc.motor import Direction, Motor
 from calc.motorfile import load_motor
 from calc.requirements import Check, Verdict, check_requirements
 from calc.yamlfile import Location
 
-SUFFIXES = (".yaml", ".yml")
 DEFAULT_PATHS = ("motors",)
 
 
@@ -123,7 +123,7 @@ def discover(path: str, unreadable: list[OSError] | None = None) -> list[str]:
     ):
         folders[:] = sorted(f for f in folders if not f.startswith("."))
         for name in sorted([*files, *folders]):
-            if not name.startswith(".") and name.lower().endswith(SUFFIXES):
+            if not name.startswith(".") and name.lower().endswith(MOTOR_SUFFIXES):
                 found.append(os.path.join(folder, name))
     return found
 
@@ -159,7 +159,7 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
                 results.append(FileResult(shown, Status.INVALID, 0.0, None, (problem,)))
             if not files and not unreadable:
                 shown = one_line(given)
-                suffixes = ", ".join("*" + s for s in SUFFIXES)
+                suffixes = ", ".join("*" + s for s in MOTOR_SUFFIXES)
                 problem = Problem(f"no motor files ({suffixes}) below this folder", shown)
                 results.append(FileResult(shown, Status.INVALID, 0.0, None, (problem,)))
             for file in files:

@@ -13,6 +13,9 @@ from contextlib import suppress
 from pathlib import Path
 from typing import Any
 
+MOTOR_SUFFIXES = (".yaml", ".yml")
+"""The names of motor files that a directory given to a command stands for."""
+
 CREATOR = "inertia-calc"
 """How the files of inertia-calc name their maker: an HTML page in its generator meta
 tag, a PDF in its Creator, an SVG figure in its dc:creator, a PNG in its Software text;

@@ -44,13 +44,12 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 from calc import heap, interrupts
 from calc.errors import InputError, Problem
-from calc.files import made_here, write_all_atomic, write_atomic
+from calc.files import MOTOR_SUFFIXES, made_here, write_all_atomic, write_atomic
 
 if TYPE_CHECKING:
     from calc.report.context import IndexEntry
 
 FORMATS = ("html", "pdf")
-MOTOR_SUFFIXES = (".yaml", ".yml")
 RESERVED = frozenset({"index"})
 SLUG_LENGTH = 80
 STOPPING: tuple[int, ...] = (signal.SIGINT, signal.SIGTERM)
