@@ -572,8 +572,8 @@ class _Context:
         """``sizing`` with each range that ends beyond the values a motor file takes, on
         the side away from the least demanding value (kappa above 1e12, a stroke above 1 m),
         ended where the file's values end, and a range wholly beyond them dropped; True with
-        it where so cut. A range without end on that side (kappa > 1, slider mass below
-        97 g) is left so: every value the file takes there meets the targets.
+        it where so cut. A range without end on that side (kappa > 1, a slider mass down
+        to 0) is left so: every value the file takes there meets the targets.
 
         Where the least demanding value itself lies beyond, nothing is cut: that is said
         (:meth:`answer`)."""
@@ -849,10 +849,14 @@ class _Words:
 
     def span(self, span: Span) -> str:
         """'0.7612 <= kappa <= 1', 'kappa > 1', 'stroke >= 40.33 um': the ends rounded
-        inward, with as many digits as keep them apart (a range of one value: as many as
-        say that value)."""
+        inward, with as many digits as keep them apart; a range of one value as that value,
+        'kappa = 0.3', with as many digits as say it."""
+        if span.low == span.high:
+            shown = span.low / self.scale
+            digits = next(d for d in range(1, 18) if float(_sig(shown, d)) == shown)
+            return f"{self.name} = {self.value(span.low, None, digits)}"
         digits = 4
-        while digits < 17 and math.isfinite(span.high) and span.low < span.high:
+        while digits < 17 and math.isfinite(span.high):
             if rounded_toward(span.low, digits, "up") < rounded_toward(span.high, digits, "down"):
                 break
             digits += 1
@@ -860,10 +864,6 @@ class _Words:
             self.value(span.low, "up", digits),
             self.value(span.high, "down", digits),
         )
-        if span.low == span.high:  # as many digits as say that value
-            shown = span.low / self.scale
-            digits = next(d for d in range(1, 18) if float(_sig(shown, d)) == shown)
-            return f"{self.name} = {self.value(span.low, None, digits)}"
         if not math.isfinite(span.high):
             return f"{self.name} {'>=' if span.low_closed else '>'} {low_text}"
         low = f"{low_text} {'<=' if span.low_closed else '<'} " if span.low > 0 else ""
