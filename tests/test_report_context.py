@@ -175,6 +175,20 @@ def test_recommendation(extra: str, mode: Mode, phrase: str) -> None:
     assert phrase in sheet.recommendation.reason
 
 
+def test_a_narrow_lead_is_not_called_zero_percent() -> None:
+    """Continuous slip-slip at kappa = 1.253 is 0.1 % faster than continuous stick-slip:
+    the reason says so, rather than '0% above'."""
+    text = _with("").replace("slip_slip_kappa: 2.0", "slip_slip_kappa: 1.253")
+    reason = build_datasheet(parse_motor(text), date=DATE).recommendation.reason
+    assert ", 0.1% above continuous stick-slip." in reason
+    from calc.report.context import _margin
+
+    assert _margin(68.33, 59.99) == "14% above"
+    assert _margin(31.51, 31.25) == "0.8% above"
+    assert _margin(1.0001, 1.0) == "less than 0.1% above"
+    assert _margin(1.0 + 1e-12, 1.0) == "as fast as"
+
+
 @settings(max_examples=30, deadline=None)
 @given(
     velocity=st.floats(20, 90),

@@ -31,7 +31,7 @@ from calc.errors import InputError
 from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
 from calc.modes import Mode, exact_number, kappa_text
 from calc.motor import Direction, Motor
-from calc.ranking import RankBy
+from calc.ranking import TIE_TOLERANCE, RankBy
 from calc.report.plots import Plot, kappa_plot, log_kappa, motion_plot
 from calc.requirements import Check, Verdict, check_requirements
 from calc.trajectory import Trajectory, ideal_trajectory
@@ -589,6 +589,20 @@ def _failure(check: Check) -> str:
     return f"{CHECK_NAMES.get(check.field, check.field)}: {shown}{unit} {relation} {bound}{unit}"
 
 
+def _margin(fastest: float, runner: float) -> str:
+    """How much faster ``fastest`` is than ``runner``, the next: '14% above', '0.8% above'
+    (a whole percent only from 1 % on, so that no margin reads as 0 %), 'less than 0.1%
+    above', or 'as fast as' where the two tie (share a velocity rank)."""
+    if fastest - runner <= TIE_TOLERANCE * max(abs(fastest), abs(runner)):
+        return "as fast as"
+    excess = fastest / runner - 1.0
+    if excess >= 0.0095:  # 1% and more
+        return f"{excess:.0%} above"
+    if excess >= 0.00095:  # 0.1% to 0.9%
+        return f"{excess:.1%} above"
+    return "less than 0.1% above"
+
+
 def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     """The recommended mode and why (see the module docstring). A ``symmetric`` motor
     (see :func:`is_symmetric`) is the same in both directions, so its sentence names
@@ -644,7 +658,7 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
         reason = f"All four modes meet {meeting}; this is the fastest: {speed}"
     if len(ordered) > 1:
         runner = slowest(verdict, ordered[1])[0]
-        reason += f", {best.velocity / runner.velocity - 1.0:.0%} above {ordered[1].label}"
+        reason += f", {_margin(best.velocity, runner.velocity)} {ordered[1].label}"
     plural = "s" if best.startup_periods != 1 else ""
     return mode, reason + (
         f". It reaches {exact_number(verdict.evaluations[0].q)}·v̄∞ after {best.startup_periods} "
