@@ -23,6 +23,7 @@ from calc.report.render import render_html
 from calc.requirements import check_requirements
 
 DATE = dt.date(2023, 11, 14)
+NBSP = "\u00a0"
 DIRECTIONS = ("positive", "negative")
 # display unit of each row (the table of `inertia modes`): value shown = SI / scale
 ROWS = {
@@ -175,6 +176,20 @@ def test_recommendation(extra: str, mode: Mode, phrase: str) -> None:
     assert phrase in sheet.recommendation.reason
 
 
+def test_no_line_break_inside_a_quantity_of_the_reason(inclined) -> None:  # type: ignore[no-untyped-def]
+    """'962.3 µs', 'f = 2078 Hz' and '21.93 mm/s < 40 mm/s' keep number and unit (and
+    symbol and '=') on one line: the reason's spaces there do not break."""
+    reason = build_datasheet(inclined, date=DATE).recommendation.reason
+    quantities = re.findall(r"(?:v̄∞|T·p|f)\W+=\W+[\d.]+\W+(?:mm/s|µs|Hz)", reason)
+    assert len(quantities) == 3, reason
+    for quantity in quantities:
+        assert " " not in quantity, quantity
+    failing = build_datasheet(
+        parse_motor(_with("requirements:\n  min_velocity: 1 m/s\n")), date=DATE
+    ).recommendation.reason
+    assert f"0.06833{NBSP}m/s < 1{NBSP}m/s" in failing
+
+
 def test_a_narrow_lead_is_not_called_zero_percent() -> None:
     """Continuous slip-slip at kappa = 1.253 is 0.1 % faster than continuous stick-slip:
     the reason says so, rather than '0% above'."""
@@ -273,9 +288,8 @@ def test_the_highlights_are_of_the_direction_the_reason_names(gamma: str) -> Non
     )
     shown = {h.name: h.value for h in sheet.recommendation.highlights}
     assert shown["steady-state velocity"] == velocity[slower] * 1e3
-    assert f"v̄∞ = {velocity[slower] * 1e3:.4g} mm/s (in the slower, {slower} direction)" in (
-        sheet.recommendation.reason
-    )
+    speed = f"v̄∞ = {velocity[slower] * 1e3:.4g} mm/s (in the slower, {slower} direction)"
+    assert speed in sheet.recommendation.reason.replace(NBSP, " ")
     entry = index_entry(sheet, "a.html", None)
     assert (entry.velocity, entry.direction) == (velocity[slower] * 1e3, slower)
 
@@ -285,7 +299,9 @@ def test_the_reason_gives_the_start_up_time_in_the_unit_of_the_highlights(paper_
     table of the datasheet), the sentence to 4 significant digits."""
     shown = {h.name: h for h in paper_sheet.recommendation.highlights}["start-up time"]
     assert shown.unit == "µs"
-    assert f"(T·p = {shown.value:.4g} µs) at f = " in paper_sheet.recommendation.reason
+    assert f"(T·p = {shown.value:.4g} µs) at f = " in paper_sheet.recommendation.reason.replace(
+        NBSP, " "
+    )
     assert " ms)" not in paper_sheet.recommendation.reason
 
 
@@ -300,7 +316,7 @@ def test_a_symmetric_motor_required_both_ways_is_described_once() -> None:
     )
     assert check_requirements(motor).directions == ("positive", "negative")
     sheet = build_datasheet(motor, date=DATE)
-    reason = sheet.recommendation.reason
+    reason = sheet.recommendation.reason.replace(NBSP, " ")
     assert "failing 2 checks (minimum velocity: 0.06833 m/s < 1 m/s; actuator: maximum " in reason
     assert "positive" not in reason
     assert "negative" not in reason

@@ -569,6 +569,11 @@ def _sheet(
     )
 
 
+NBSP = "\u00a0"
+"""Between a number and its unit, and around the '=' of a quantity, in the sentences of
+the datasheet: no line breaks there ('962.3' at the end of a line and 'µs' on the next)."""
+
+
 def _sig(value: float, digits: int = 4) -> str:
     """Numbers in sentences: 4 significant digits."""
     return f"{value:.{digits}g}"
@@ -585,7 +590,7 @@ def _failure(check: Check) -> str:
     """'minimum velocity: 68.33 mm/s < 100 mm/s', in the file's unit, as the checks table
     names the check and writes the unit."""
     shown, relation, bound = check.compared()
-    unit = f" {pretty_unit(check.unit)}" if check.unit else ""
+    unit = f"{NBSP}{pretty_unit(check.unit)}" if check.unit else ""
     return f"{CHECK_NAMES.get(check.field, check.field)}: {shown}{unit} {relation} {bound}{unit}"
 
 
@@ -644,7 +649,7 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     )  # stable: paper order
     mode = ordered[0]
     best, direction = slowest(verdict, mode)
-    speed = f"v̄∞ = {_sig(best.velocity * 1e3)} mm/s" + (
+    speed = f"v̄∞{NBSP}={NBSP}{_sig(best.velocity * 1e3)}{NBSP}mm/s" + (
         f" (in the slower, {direction} direction)" if both else ""
     )
     meeting = f"every requirement and actuator limit{where}"
@@ -662,8 +667,8 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     plural = "s" if best.startup_periods != 1 else ""
     return mode, reason + (
         f". It reaches {exact_number(verdict.evaluations[0].q)}·v̄∞ after {best.startup_periods} "
-        f"period{plural} (T·p = {_sig(best.startup_time * 1e6)} µs) at f = "
-        f"{_sig(best.frequency)} Hz."
+        f"period{plural} (T·p{NBSP}={NBSP}{_sig(best.startup_time * 1e6)}{NBSP}µs) at "
+        f"f{NBSP}={NBSP}{_sig(best.frequency)}{NBSP}Hz."
     )
 
 
