@@ -164,7 +164,9 @@ def _with(extra: str) -> str:
     [
         ("", Mode.CONTINUOUS_SLIP_SLIP, "The fastest of the four modes"),
         # 2227 Hz of continuous slip-slip exceeds 2 kHz: the next fastest
-        ("actuator:\n  max_frequency: 2 kHz\n", Mode.CONTINUOUS_STICK_SLIP, "of the 3 modes"),
+        ("actuator:\n  max_frequency: 2 kHz\n", Mode.CONTINUOUS_STICK_SLIP, "of the three modes"),
+        # only the two continuous modes reach 50 mm/s
+        ("requirements:\n  min_velocity: 50 mm/s\n", Mode.CONTINUOUS_SLIP_SLIP, "of the two modes"),
         ("requirements:\n  mode: discrete-slip-slip\n", Mode.DISCRETE_SLIP_SLIP, "requires"),
         ("requirements:\n  min_velocity: 1 m/s\n", Mode.CONTINUOUS_SLIP_SLIP, "No mode meets"),
         ("requirements:\n  min_velocity: 10 mm/s\n", Mode.CONTINUOUS_SLIP_SLIP, "All four"),

@@ -658,7 +658,8 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     elif len(candidates) == 1:
         reason = f"The only mode that meets {meeting}: {speed}"
     elif len(candidates) < len(Mode):
-        reason = f"The fastest of the {len(candidates)} modes that meet {meeting}: {speed}"
+        count = {2: "two", 3: "three"}[len(candidates)]  # as "the four modes"
+        reason = f"The fastest of the {count} modes that meet {meeting}: {speed}"
     else:
         reason = f"All four modes meet {meeting}; this is the fastest: {speed}"
     if len(ordered) > 1:
