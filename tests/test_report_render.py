@@ -194,3 +194,24 @@ def test_the_shared_stylesheet_and_fonts_change_nothing(
     assert paper_html.count(inlined) == 1  # what render_pdf takes out
     alone = HTML(string=paper_html, url_fetcher=data_only_fetcher()).write_pdf()
     assert render_pdf(paper_html) == alone
+
+
+def test_the_checks_heading_is_not_left_at_the_foot_of_a_page() -> None:
+    """Only the negative direction required of an inclined motor: the heading, the verdict
+    and "Positive direction: not checked" go to the page of the negative direction's
+    table, where they would otherwise be left alone at the foot of the page before it."""
+    text = (
+        INCLINED.replace("direction: both", "direction: negative")
+        .replace("rod_mass: 3 g", "rod_mass: 0.4 g")
+        .replace("slider_mass: 2 g", "slider_mass: 0.9 g")
+        .replace("stroke: 20 um", "stroke: 10 um")
+        .replace("contact_force: 1.5 N", "contact_force: 0.35 N")
+        .replace("stick_slip_kappa: 0.8", "stick_slip_kappa: 1")
+        .replace("slip_slip_kappa: 3", "slip_slip_kappa: 1.5")
+    )
+    html = render_html(build_datasheet(parse_motor(text, "climber.yaml"), date=DATE))
+    assert "Positive direction: not checked" in html
+    pages = pdf_text(render_pdf(html))
+    (heading,) = [n for n, page in enumerate(pages) if "Actuator limits and requirements" in page]
+    (table,) = [n for n, page in enumerate(pages) if "requirements.min_velocity" in page]
+    assert heading == table
