@@ -177,6 +177,9 @@ def test_an_inclined_motor_shows_both_directions() -> None:
     assert "The four ideal modes, positive direction" in html
     assert "The four ideal modes, negative direction" in html
     assert html.count("<img ") == 3  # figures 10-12, figures 6-9 in each direction
+    # the negative direction's displacements are plotted along its travel, as its values
+    assert "negative direction in its own frame of travel (<var>x</var> counted along" in html
+    assert "positive direction in its own frame" not in html
     assert "Not met" not in html  # continuous stick-slip meets them both ways
     assert html.count(">fail<") > 0
     assert html.count(">pass<") > 0
