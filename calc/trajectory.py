@@ -160,10 +160,17 @@ def ideal_trajectory(
 def _local_times(
     mode: Mode, dt1: float, period: float, catch_up: ArrayLike, samples: int
 ) -> list[FloatArray]:
-    """Sample times within each period, with its phase boundaries included."""
+    """Sample times within each period, with its phase boundaries included, and a sample
+    1e-12 (relative) to the other side of each where something jumps: the slider's
+    acceleration, and in the discrete modes the rod at its pull-back. Drawn, a jump is
+    then a vertical line, as the next period's start is to the end of the last; joining
+    the samples either side would draw it as a slope over one sample."""
     base = np.linspace(0.0, period, samples + 1)
     out = []
     for t2 in np.asarray(catch_up, dtype=float):
-        edges = [dt1] if not mode.continuous else ([t2] if t2 > 0 else [])
+        if not mode.continuous:
+            edges = [dt1, dt1 * (1 + 1e-12)]  # the pull-back, then the rod at rest
+        else:
+            edges = [t2 * (1 - 1e-12), t2] if t2 > 0 else []  # caught up
         out.append(np.unique(np.concatenate([base[:-1], edges, [period * (1 - 1e-12)]])))
     return out

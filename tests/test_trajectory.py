@@ -51,3 +51,21 @@ def test_sticking_and_the_rod(paper_motor) -> None:  # type: ignore[no-untyped-d
         Mode.CONTINUOUS_SLIP_SLIP, 25e-6, 2 * a0, acc.ad_plus, acc.ad_minus, 3
     )
     assert not slipping.stuck.any()
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+def test_jumps_are_sampled_on_both_sides(mode: Mode, paper_motor) -> None:  # type: ignore[no-untyped-def]
+    """The slider's acceleration jumps (at the pull-back, at the catch-up, at the start of
+    a period) and the rod's pull-back fall between two samples 1e-12 of a period apart,
+    so that a plot draws them vertical, not as a slope over one sample (T/200)."""
+    acc = paper_motor.accelerations()
+    a_r = (2.0 if mode.slip_slip else 1.0) * float(acc.a0_plus)
+    path = ideal_trajectory(mode, 25e-6, a_r, acc.ad_plus, acc.ad_minus, 4)
+    gaps = np.diff(path.time) / path.period
+    jumps = [
+        np.diff(path.slider_acceleration) != 0.0,
+        np.diff(path.rod_position) < -0.5 * 25e-6,
+    ]
+    for jumped in jumps:
+        assert jumped.sum() >= 3  # every period has them (the last pull-back may end it)
+        assert gaps[jumped].max() <= 2e-12, gaps[jumped].max()
