@@ -59,11 +59,14 @@ def test_table_two_values_are_the_evaluation(paper_motor, paper_sheet) -> None: 
         for cell, result in zip(row.cells, expected.modes, strict=True):
             # the same float divided by the display unit: exact but for the division
             assert cell.value == pytest.approx(getattr(result, field) / scale, rel=1e-15)
-            assert cell.equation == result.mode.equations.get(field, "")
+            # a range of equations with an en dash, as the sheet's 'figures 6–9'
+            assert cell.equation == result.mode.equations.get(field, "").replace("-", "–")
     # table 2 of the paper: every indicator of every mode carries its equation number
     for row in sheet.rows:
         if row.name in ("period", "steady-state step", "start-up time", "steady-state velocity"):
             assert all(cell.equation for cell in row.cells)
+    startup = next(row for row in sheet.rows if row.name == "start-up time")
+    assert startup.cells[3].equation == "55–56, 60"  # continuous slip-slip
     assert next(r.mode for r in expected.modes) is Mode.DISCRETE_STICK_SLIP
     ranks = {row.name: [c.value for c in row.cells] for row in sheet.ranks}
     assert ranks["rank by velocity"] == [expected.ranking.ranks["velocity"][m] for m in Mode]

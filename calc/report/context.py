@@ -408,7 +408,7 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
         cells = tuple(
             Cell(
                 getattr(r, field) / scale if scale != 1.0 else getattr(r, field),
-                r.mode.equations.get(field, ""),
+                r.mode.equations.get(field, "").replace("-", "\u2013"),  # 55–56, as 6–9
                 rank is not None and ranks[rank][r.mode] == 1,
             )
             for r in results
