@@ -237,11 +237,11 @@ Mass = Annotated[
 # Below a picometre no inertia motor moves, and at a subnormal stroke (5e-324 m) the
 # formulas divide by zero.
 MIN_LENGTH = 1e-12  # m
+LENGTH_RULE = "must be at least 1 pm (1e-12 m), at most 1 m"  # in the file and --amplitude
 Length = Annotated[
     Measured,
     Quantity(
-        "length", minimum=MIN_LENGTH, exclusive=False, maximum=MAX_LENGTH,
-        rule="must be at least 1 pm (1e-12 m), at most 1 m",
+        "length", minimum=MIN_LENGTH, exclusive=False, maximum=MAX_LENGTH, rule=LENGTH_RULE
     ),
 ]  # fmt: skip
 Velocity = Annotated[Measured, Quantity("velocity", minimum=0.0, rule="must be positive")]

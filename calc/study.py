@@ -44,9 +44,11 @@ from calc.modes import (
     short_number,
 )
 from calc.motor import (
+    LENGTH_RULE,
     MAX_HARMONICS,
     MAX_RATIO,
     MAX_SIGNAL_FREQUENCY,
+    MIN_LENGTH,
     MIN_SIGNAL_FREQUENCY,
     SIGNAL_FREQUENCY_RULE,
     SIGNAL_KEYS,
@@ -197,6 +199,10 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
         raise spec.fail(
             "frequency",
             f"{short_number(spec.frequency)} Hz is out of range: {SIGNAL_FREQUENCY_RULE}",
+        )
+    if spec.amplitude is not None and spec.amplitude < MIN_LENGTH:
+        raise spec.fail(
+            "amplitude", f"{short_number(spec.amplitude)} m is out of range: {LENGTH_RULE}"
         )
     # A signal within 0..x_R,max has a fundamental of amplitude at most 2/pi x_R,max; far
     # above the stroke, sampling the signal overflowed (1e300 m took all the memory).

@@ -231,6 +231,11 @@ def test_table_output() -> None:
             ["--mode", "discrete-slip-slip", "--signal", "two-sine", "--ratio", "-1"],
             "inertia simulate: --ratio: -1 is out of range: must be positive",
         ),
+        (  # the file refuses an amplitude below 1 pm, as every length; the option too
+            ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--amplitude", "0.5pm"],
+            "inertia simulate: --amplitude: 5e-13 m is out of range: must be at least 1 pm "
+            "(1e-12 m), at most 1 m",
+        ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "two-sine", "--phase", "90"],
             "inertia simulate: --phase: '90' has no unit; write it with one, such as '90 rad' "
