@@ -16,6 +16,7 @@ from decimal import Decimal, InvalidOperation
 from typing import Annotated, Any, Literal
 
 from pydantic import (
+    AfterValidator,
     BaseModel,
     BeforeValidator,
     ConfigDict,
@@ -39,7 +40,7 @@ from calc.modes import (
     numbers_apart,
     short_number,
 )
-from calc.units import KINDS, Measured, parse_quantity
+from calc.units import KINDS, Measured, parse_quantity, within_a_turn
 from calc.yamlfile import YamlDocument, yaml11_number
 
 Direction = Literal["positive", "negative"]
@@ -317,7 +318,8 @@ AmplitudeRatio = Annotated[
         "must be positive, at most 1e6",
     ),
 ]
-Phase = Annotated[Measured, Quantity("angle")]
+# Whole turns are taken off as the phase is read, exactly: 1e20 deg is -80 deg.
+Phase = Annotated[Measured, Quantity("angle"), AfterValidator(within_a_turn)]
 # What the simulator resolves of a two-sine fundamental (at 1e100 Hz it ran out of memory).
 MIN_SIGNAL_FREQUENCY, MAX_SIGNAL_FREQUENCY = 1e-6, 1e9  # Hz
 SIGNAL_FREQUENCY_RULE = (

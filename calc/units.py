@@ -15,7 +15,7 @@ import math
 import os
 import re
 from dataclasses import dataclass
-from decimal import Decimal
+from decimal import Decimal, localcontext
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -297,6 +297,26 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if not math.isfinite(si_value):
         raise ValueError(f"'{value}' is not a finite number; {hint}")
     return Measured(si_value, unit_text, scale, number)
+
+
+def within_a_turn(angle: Measured) -> Measured:
+    """``angle`` less whole turns, within half a turn of 0, worked out exactly in the unit
+    it is written in where a turn is a whole number of that unit (360 deg, 400 grad):
+    '1e20 deg' is -80 deg, where 1e20·pi/180 rad has lost every digit of its phase to
+    rounding. An angle in radians is left as it is: its float is what was written, and
+    sin and cos reduce it exactly. The number and unit stay as written."""
+    turn = 2.0 * math.pi / angle.scale
+    whole = round(turn)
+    if whole < 1 or abs(turn - whole) > 1e-9 * whole:
+        return angle
+    number = Decimal(angle.number)
+    with localcontext() as context:
+        context.prec = max(context.prec, number.adjusted() + 30)
+        reduced = number.remainder_near(Decimal(whole))
+    if reduced == number:
+        return angle
+    si_value = float(reduced * Decimal(repr(angle.scale)))
+    return Measured(si_value, angle.unit, angle.scale, angle.number)
 
 
 def _decimal(prefixed: str) -> str | None:

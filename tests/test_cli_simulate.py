@@ -11,6 +11,7 @@ import pty
 import subprocess
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import pytest
 from conftest import PAPER_MOTOR, read_terminal
@@ -105,6 +106,31 @@ def test_options_choose_and_shape_the_signal() -> None:
     )
     assert pull["signal"]["pullback_time"] == pytest.approx(20e-6)
     assert pull["signal"]["dwell"] > 0
+
+
+def test_a_phase_of_many_turns_is_the_phase_it_comes_to(tmp_path: Path) -> None:
+    """1e20 deg is exactly 280 deg plus whole turns; in radians, 1e20·pi/180 has lost
+    every digit of that phase to rounding (the slider went at +31.7 mm/s, not -4.8)."""
+
+    def run(motor: str, *args: str) -> dict[str, Any]:
+        result = invoke("simulate", motor, "--mode", "continuous-slip-slip", "--signal",
+                        "two-sine", *args, "--format", "json")  # fmt: skip
+        assert result.exit_code == 0, result.stderr
+        data: dict[str, Any] = json.loads(result.stdout)
+        return data
+
+    plain = run(MOTOR, "--phase", "-80 deg")
+    for phase in ("1e20 deg", "1e16deg", "280 deg", "-440 deg"):
+        many = run(MOTOR, "--phase", phase)
+        assert many["signal"]["phase"] == pytest.approx(plain["signal"]["phase"], abs=1e-15)
+        assert many["velocity"] == pytest.approx(plain["velocity"], rel=1e-12)
+    assert run(MOTOR, "--phase", "3.6e17 deg")["signal"]["phase"] == 0.0
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace(
+        "\ndrive:\n", "\ndrive:\n  signal: {type: two-sine, phase: 1e20 deg}\n", 1
+    )
+    path = tmp_path / "two-sine.yaml"
+    path.write_text(text, encoding="utf-8")
+    assert run(str(path))["velocity"] == pytest.approx(plain["velocity"], rel=1e-12)
 
 
 def test_the_motor_files_signal_unless_overridden(tmp_path) -> None:  # type: ignore[no-untyped-def]

@@ -105,10 +105,11 @@ def quantity_option(
     """An option written as a quantity ('20us', '2.5 kHz'), in SI; InputError if bad."""
     if text is None:
         return None
-    from calc.units import parse_quantity
+    from calc.units import parse_quantity, within_a_turn
 
     try:
-        value = float(parse_quantity(text, kind))
+        measured = parse_quantity(text, kind)
+        value = float(within_a_turn(measured) if kind == "angle" else measured)
     except ValueError as exc:
         raise InputError.single(str(exc), field=option) from None
     if positive and not value > 0.0:
