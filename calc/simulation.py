@@ -748,6 +748,11 @@ class Simulation:
         return self.steady.velocity if self.moves else 0.0
 
     @property
+    def step(self) -> float:
+        """x̄∞ [m]; exactly 0 where the slider makes no headway."""
+        return self.steady.step if self.moves else 0.0
+
+    @property
     def smoothness(self) -> float:
         """ς∞ [-]; 0 where the slider makes no headway."""
         return self.steady.smoothness if self.moves else 0.0

@@ -337,7 +337,7 @@ class SimulationReport:
             "smoothness": sim.smoothness,
             "closed_form": self.closed_form.to_dict() if self.closed_form else None,
             "period": sim.period,
-            "step": steady.step,
+            "step": sim.step,
             "steady": {
                 "v_min": steady.v_min,
                 "v_max": steady.v_max,
@@ -818,13 +818,13 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
     sim, steady = report.simulation, report.simulation.steady
     q, criterion = exact_number(report.q), report.startup_criterion
     rows = [
-        ["v̄∞ [mm/s]", _number(steady.velocity, 1e3)],
-        ["x̄∞ [µm]", _number(steady.step, 1e6)],
+        ["v̄∞ [mm/s]", _number(sim.velocity, 1e3)],
+        ["x̄∞ [µm]", _number(sim.step, 1e6)],
         ["v_min … v_max [mm/s]", _extremes(steady.v_min, steady.v_max, 1e3)],
         [f"p_{q} (paper)", str(sim.startup_periods("paper") or "-")],
         [f"p_{q} (exact)", str(sim.startup_periods("exact") or "-")],
         [f"T·p_{q} [µs] ({criterion})", _number(sim.startup_time(criterion), 1e6)],
-        ["ς∞", f"{steady.smoothness:.6g}"],
+        ["ς∞", f"{sim.smoothness:.6g}"],
         ["stuck [% of T]", f"{100 * steady.stick_fraction:.4g}"],
         ["mode observed", _mode_label(sim.observed_mode)],
     ]

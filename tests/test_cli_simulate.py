@@ -658,6 +658,21 @@ def test_an_extreme_within_rounding_of_zero_is_shown_as_zero() -> None:
     assert "0.00000 … 78.7362" in invoke(*args).stdout
 
 
+def test_a_slider_that_gets_nowhere_is_at_rest_in_table_and_json() -> None:
+    """A pure sine (one harmonic) swings the slider by ±12.7 mm/s and gets it nowhere.
+    JSON gave v̄∞ = 0 and ς∞ = 0 but x̄∞ = -2.5e-21 m, and the table the rounding they
+    came from, v̄∞ = -5.57e-15 mm/s (backwards) and ς∞ = 2.2e-16."""
+    args = ("simulate", MOTOR, "--mode", "continuous-slip-slip", "--signal", "fourier",
+            "--harmonics", "1")  # fmt: skip
+    data = json.loads(invoke(*args, "--format", "json").stdout)
+    assert data["steady"]["v_max"] > 0.01
+    assert (data["velocity"], data["step"], data["smoothness"]) == (0.0, 0.0, 0.0)
+    rows = {line.split("  ")[0].strip(): line.split() for line in invoke(*args).stdout.splitlines()}
+    assert rows["v̄∞ [mm/s]"][-1] == "0.00000"
+    assert rows["x̄∞ [µm]"][-1] == "0.00000"
+    assert rows["ς∞"][-1] == "0"
+
+
 def test_a_slider_that_never_slips_is_in_no_mode() -> None:
     """One harmonic at kappa = 0.1323: the rod never accelerates past what stiction holds,
     the slider moves with it all period and gets nowhere. That is no mode of operation
