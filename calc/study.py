@@ -776,6 +776,12 @@ def _extremes(low: float, high: float, scale: float) -> str:
     return f"{_number(low, scale)} … {_number(high, scale)}"
 
 
+def _percent(fraction: float) -> str:
+    """A fraction of a period in per cent as shown: within rounding of 0 (discrete
+    slip-slip at rest for an instant, 2.1e-16 of T) it is 0; JSON keeps it."""
+    return f"{100 * (0.0 if fraction < ROUNDING else fraction):.4g}"
+
+
 def _rich_table(titles: Sequence[str], rows: Iterable[Sequence[str]]) -> str:
     from rich import box
     from rich.console import Console
@@ -825,7 +831,7 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
         [f"p_{q} (exact)", str(sim.startup_periods("exact") or "-")],
         [f"T·p_{q} [µs] ({criterion})", _number(sim.startup_time(criterion), 1e6)],
         ["ς∞", f"{sim.smoothness:.6g}"],
-        ["stuck [% of T]", f"{100 * steady.stick_fraction:.4g}"],
+        ["stuck [% of T]", _percent(steady.stick_fraction)],
         ["mode observed", _mode_label(sim.observed_mode)],
     ]
     closed = report.closed_form
@@ -884,7 +890,7 @@ def render_simulation_table(report: SimulationReport) -> str:
                 _number(entry["mean_velocity"], 1e3),
                 _number(0.5 * (entry["v_min"] + entry["v_max"]), 1e3),
                 _extremes(entry["v_min"], entry["v_max"], 1e3),
-                f"{100 * entry['stick_fraction']:.4g}",
+                _percent(entry["stick_fraction"]),
             ]
         )
     lines.append(

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import PAPER_MOTOR, read_terminal
+from conftest import MOTORS, PAPER_MOTOR, read_terminal
 from typer.testing import CliRunner
 
 from calc.cli import app
@@ -671,6 +671,18 @@ def test_a_slider_that_gets_nowhere_is_at_rest_in_table_and_json() -> None:
     assert rows["v̄∞ [mm/s]"][-1] == "0.00000"
     assert rows["x̄∞ [µm]"][-1] == "0.00000"
     assert rows["ς∞"][-1] == "0"
+
+
+def test_a_stick_within_rounding_of_none_is_shown_as_none() -> None:
+    """Discrete slip-slip on the lift: the slider is at rest for an instant at the end of
+    each period, computed as 2.1e-16 of T, which the table showed as 2.055e-14 % stuck
+    beside 0 in period 1 (JSON keeps it)."""
+    args = ("simulate", str(MOTORS / "vertical-lift.yaml"), "--mode", "discrete-slip-slip",
+            "--kappa", "3")  # fmt: skip
+    steady = json.loads(invoke(*args, "--format", "json").stdout)["steady"]
+    assert 0 < steady["stick_fraction"] < 1e-12
+    stuck = next(row for row in invoke(*args).stdout.splitlines() if "stuck [% of T]" in row)
+    assert stuck.split()[-2:] == ["0", "-"]
 
 
 def test_a_slider_that_never_slips_is_in_no_mode() -> None:
