@@ -181,6 +181,9 @@ def test_sweep_csv_and_json() -> None:
         (1.0, "continuous-stick-slip"),
     ]
     assert len(data["points"]) == 6
+    # START above STOP: the same kappas, the rows in ascending kappa all the same
+    down = csv.DictReader(io.StringIO(invoke("sweep", MOTOR, "--kappa", "2:0.5:4").stdout))
+    assert [(r["kappa"], r["mode"]) for r in down] == [(r["kappa"], r["mode"]) for r in rows]
 
 
 @pytest.mark.parametrize(

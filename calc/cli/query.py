@@ -187,7 +187,10 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
 def sweep(
     motor: Path = MotorArgument,
     kappa: str = typer.Option(
-        ..., "--kappa", help="START:STOP:N, N kappas from START to STOP.", show_default=False
+        ...,
+        "--kappa",
+        help="START:STOP:N, N kappas evenly spaced from START to STOP; rows in ascending kappa.",
+        show_default=False,
     ),
     q: float = Q,
     direction: DirectionChoice = DirectionOption,
