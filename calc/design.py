@@ -554,14 +554,7 @@ class _Context:
         spans = intersect_spans(sizing.spans, [taken])
         if not spans or spans == list(sizing.spans):
             return sizing, False  # nothing taken meets them, or nothing cut: said as is
-        if largest:
-            last = spans[-1]
-            value, attained = last.high, last.high_closed
-            point = value if attained else value * (1.0 - NUDGE)
-            if not point > last.low:
-                point = math.sqrt(last.low * last.high)
-        else:
-            value, attained, point = spans[0].low, spans[0].low_closed, spans[0].inner_point()
+        value, attained, point = _least_of(spans, largest)
         cut = replace(
             sizing, domain=sizing.domain.intersect(taken), spans=tuple(spans), value=value,
             attained=attained, evaluation_point=point,
@@ -614,7 +607,9 @@ class _Context:
         """``sizing`` with every closed end of its ranges (other than an end of the
         admissible domain) where the core's evaluation meets the targets (and, with
         ``limits``, the actuator's limits): moved inward where the root finding left it a
-        few units in the last place outside."""
+        few units in the last place outside. A range of one value that the core's
+        evaluation does not meet (two bounds that hold on either side of the same value,
+        e.g. T p_q <= 4 ms at p_q = 8 and f <= 2 kHz) is dropped."""
         bounds = self.targets.bounds()
 
         def inward(end: float, closed: bool, towards: float) -> float:
@@ -633,8 +628,16 @@ class _Context:
         for span in sizing.spans:
             low = inward(span.low, span.low_closed, span.high)
             high = inward(span.high, span.high_closed, span.low)
+            if low == high and not self.meets(mode, low, self.vary, bounds, limits):
+                continue  # one value, where bounds that meet there leave the core outside
             moved |= {span.low: low, span.high: high}
             spans.append(Span(low, high, span.low_closed, span.high_closed))
+        if len(spans) < len(sizing.spans):
+            value, attained, point = _least_of(spans, _least_is_largest(self.vary))
+            return replace(
+                sizing, spans=tuple(spans), value=value, attained=attained,
+                evaluation_point=point,
+            )  # fmt: skip
         value, point = sizing.value, sizing.evaluation_point
         return replace(
             sizing,
@@ -726,6 +729,22 @@ def _digits_within(
     ):
         digits += 1
     return digits
+
+
+def _least_of(spans: Sequence[Span], largest: bool) -> tuple[float | None, bool, float | None]:
+    """The least demanding value of ``spans`` (the upper end of the last where it is the
+    ``largest``, else the lower end of the first), whether it is attained, and where to
+    evaluate the motor for it; (None, False, None) without spans."""
+    if not spans:
+        return None, False, None
+    if largest:
+        last = spans[-1]
+        value, attained = last.high, last.high_closed
+        point = value if attained else value * (1.0 - NUDGE)
+        if not point > last.low:
+            point = math.sqrt(last.low * last.high)
+        return value, attained, point
+    return spans[0].low, spans[0].low_closed, spans[0].inner_point()
 
 
 def _least_is_largest(vary: Vary) -> bool:

@@ -695,3 +695,20 @@ def test_a_target_beyond_an_unbounded_velocity_names_the_largest_value_taken(
         assert (
             f"but is {plain_exponent(significant(top, 3))} m/s at the largest" in (answer["reason"])
         )
+
+
+LIFT = str(MOTORS / "vertical-lift.yaml")
+
+
+def test_a_fit_at_one_value_the_core_does_not_meet_is_no_fit() -> None:
+    """Lowering the lift in continuous slip-slip, 4 ms for p_q = 8 periods meets the
+    2 kHz limit at one contact force only, where the core's evaluation is a few units in
+    the last place over 2 kHz: the targets do not fit under the limits."""
+    data = _json(LIFT, "--target-velocity", "30mm/s", "--vary", "contact_force",
+                 "--direction", "negative", "--max-startup-time", "4ms", "--mode",
+                 "continuous-slip-slip")  # fmt: skip
+    limits = data["modes"][0]["limits"]
+    assert (limits["targets_fit"], limits["value"], limits["attained"]) == (False, None, None)
+    assert limits["reason"].startswith("no contact force meets all targets at once: ")
+    assert "start-up within 4 ms needs contact force >= 2.874 N" in limits["reason"]
+    assert "f <= 2 kHz needs 0.3924 N < contact force <= 2.873 N" in limits["reason"]
