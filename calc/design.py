@@ -1079,6 +1079,8 @@ class _Words:
         near = "" if fit.attained else f"just {'below' if heaviest else 'above'} "
         reach = "up to" if heaviest else "from"
         first = fit.spans[-1] if heaviest else fit.spans[0]
+        if first.low == first.high:  # one value: not a range from or up to it
+            return f"{text}; the targets fit only at {self.span(first)}"
         shown = self.least(fit.value, first if fit.attained else None)
         return f"{text}; the targets fit, {reach} {near}{self.name} = {shown}"
 

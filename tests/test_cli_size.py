@@ -700,6 +700,19 @@ def test_a_target_beyond_an_unbounded_velocity_names_the_largest_value_taken(
 LIFT = str(MOTORS / "vertical-lift.yaml")
 
 
+def test_a_fit_at_one_value_is_said_as_one_value() -> None:
+    """Lowering the lift in continuous stick-slip, 1 ms for p_q = 2 periods is T = 0.5 ms,
+    the period of the 2 kHz limit: the targets fit under it at one stroke only, not from
+    it upward (at 8.73 um the start-up takes longer than 1 ms)."""
+    result = invoke(LIFT, "--target-velocity", "20mm/s", "--vary", "stroke", "--direction",
+                    "negative", "--max-startup-time", "1ms", "--mode",
+                    "continuous-stick-slip")  # fmt: skip
+    assert result.exit_code == 0
+    flat = " ".join(result.stdout.split())
+    assert "the targets fit only at stroke = 8.72625 um." in flat
+    assert "the targets fit, from stroke" not in flat
+
+
 def test_a_fit_at_one_value_the_core_does_not_meet_is_no_fit() -> None:
     """Lowering the lift in continuous slip-slip, 4 ms for p_q = 8 periods meets the
     2 kHz limit at one contact force only, where the core's evaluation is a few units in
