@@ -55,6 +55,7 @@ from calc.motor import (
     MAX_LENGTH,
     MAX_MASS,
     MAX_SPECIFIC_FRICTION,
+    MIN_LENGTH,
     MIN_SPECIFIC_FRICTION,
     Direction,
     Motor,
@@ -498,8 +499,8 @@ class _Context:
         file takes for ``mode``, where it is short of the mode's own range, and whether
         it is taken itself; None where the mode's range ends first (or at 0).
 
-        The bounds are those of :mod:`calc.motor`: 1e-12 < kappa <= 1e12, strokes up to
-        1 m, F_M from 0 to 1 MN, masses up to 1000 kg, and mu_d F_c / m_S >= 1e-6 m/s^2,
+        The bounds are those of :mod:`calc.motor`: 1e-12 < kappa <= 1e12, strokes from
+        1 pm to 1 m, F_M from 0 to 1 MN, masses up to 1000 kg, and mu_d F_c / m_S >= 1e-6 m/s^2,
         mu_0 F_c / m_S <= 1e12 m/s^2, where F_c / m_S = F_M / m_S - g cos(gamma). An end
         computed so is moved inward by the units in the last place the loader's own
         arithmetic may put it outside."""
@@ -509,7 +510,7 @@ class _Context:
                 return (MAX_KAPPA, True) if high else None
             return None if high else (MIN_KAPPA, False)
         if self.vary == "stroke":
-            return (MAX_LENGTH, True) if high else None
+            return (MAX_LENGTH, True) if high else (MIN_LENGTH, True)
         across = motor.gravity * math.cos(motor.orientation)
         least_w = MIN_SPECIFIC_FRICTION / motor.dynamic_friction  # F_c / m_S at least
         most_w = MAX_SPECIFIC_FRICTION / motor.static_friction  # and at most
@@ -529,25 +530,24 @@ class _Context:
 
     def accepted(self, mode: Mode, sizing: ModeSizing) -> tuple[ModeSizing, bool]:
         """``sizing`` with its ranges cut where the least demanding values are ones a
-        motor file does not take (kappa <= 1e-12, mu_d F_c / m_S below 1e-6 m/s^2, a
-        slider above 1000 kg): the least demanding value is then the end of what it
-        takes, which meets the targets too. True with it where so cut.
+        motor file does not take (kappa <= 1e-12, a stroke below 1 pm, mu_d F_c / m_S
+        below 1e-6 m/s^2, a slider above 1000 kg): the least demanding value is then the
+        end of what it takes, which meets the targets too. True with it where so cut.
 
         Where the targets hold for every value, and the least demanding one is an open
-        end at 0 with none taken to stand for it (a stroke: any stroke > 0 meets a
-        target the root of which underflows), the motor is evaluated at the file's value.
+        end at 0 (a stroke: any stroke > 0 meets a target the root of which underflows),
+        the motor is evaluated at the file's value.
         A slider mass that any mass meets (value inf) is left as it is."""
         value = sizing.value
         if value is None or math.isinf(value):
             return sizing, False
         largest = _least_is_largest(self.vary)
+        whole = sizing.spans[0] == sizing.domain
+        if self.vary == "stroke" and value == 0.0 and not sizing.attained and whole:
+            written = float(self.motor.stroke)
+            return replace(sizing, evaluation_point=written), False
         limit = self.accepted_limit(mode, high=largest)
         if limit is None:
-            if value == 0.0 and not sizing.attained:
-                first = sizing.spans[0]
-                written = float(getattr(self.motor, self.vary))
-                if first.contains(written):
-                    return replace(sizing, evaluation_point=written), False
             return sizing, False
         end, closed = limit
         taken = Span(0.0, end, False, closed) if largest else Span(end, math.inf, closed, False)

@@ -725,3 +725,27 @@ def test_a_fit_at_one_value_the_core_does_not_meet_is_no_fit() -> None:
     assert limits["reason"].startswith("no contact force meets all targets at once: ")
     assert "start-up within 4 ms needs contact force >= 2.874 N" in limits["reason"]
     assert "f <= 2 kHz needs 0.3924 N < contact force <= 2.873 N" in limits["reason"]
+
+
+def test_a_stroke_below_what_a_motor_file_takes_gives_way_to_1_pm() -> None:
+    """A motor file takes strokes from 1 pm: where the least stroke is below it, or every
+    stroke up to a start-up limit meets the targets, the answer is 1 pm, the least this
+    tool takes, not a stroke the file refuses, nor 'any stroke'."""
+    for velocity in ("1e-9 m/s", "1e-300 m/s"):
+        data = _json(MOTOR, "--target-velocity", velocity, "--max-startup-time", "1ms",
+                     "--vary", "stroke")  # fmt: skip
+        for answer in data["modes"]:
+            assert answer["feasible"], answer["statement"]
+            assert (answer["value"], answer["attained"]) == (1e-12, True)
+            assert answer["statement"].startswith(
+                "least stroke: 1e-6 um, the least this tool takes; the targets hold for "
+                "1e-6 um <= stroke <= "
+            )
+            assert "any stroke" not in answer["statement"]
+            text = Path(MOTOR).read_text(encoding="utf-8")
+            least = parse_motor(text.replace("stroke: 25 um", "stroke: 1e-6 um"))
+            core = evaluate(least, modes=[Mode(answer["mode"])]).modes[0]
+            assert core.startup_time <= 1e-3
+            assert answer["indicators"] == json.loads(json.dumps(core.to_dict()))
+    for answer in _json(MOTOR, "--target-velocity", "5e-324 m/s")["modes"][:2]:  # kappa
+        assert "just above kappa = 1e-12, the least this tool takes" in answer["statement"]

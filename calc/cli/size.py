@@ -56,11 +56,11 @@ kappa is sized within each mode's range (stick-slip 0 < kappa <= 1, slip-slip \
 kappa > 1); the other parameters at the file's kappas (or --stick-kappa, --slip-kappa). \
 Targets met over a whole range say so; an answer at an open end (just above kappa = 1) \
 is shown as '> 1'. A least demanding value a motor file does not take (kappa <= 1e-12, \
-mu_d F_c / m_S below 1e-6 m/s^2, a slider over 1000 kg) gives way to the end of what it \
-takes. Values are printed rounded towards where they hold, so that one copied into the \
-motor file passes 'inertia check'. With an actuator section: the fastest point within \
-its limits and whether the targets fit under them. Quantities take units as in motor \
-files ('50 mm/s', '2 ms'); JSON is in SI units."""
+a stroke below 1 pm, mu_d F_c / m_S below 1e-6 m/s^2, a slider over 1000 kg) gives way to \
+the end of what it takes. Values are printed rounded towards where they hold, so that \
+one copied into the motor file passes 'inertia check'. With an actuator section: the \
+fastest point within its limits and whether the targets fit under them. Quantities take \
+units as in motor files ('50 mm/s', '2 ms'); JSON is in SI units."""
 
 
 TargetVelocity = typer.Option(
