@@ -759,14 +759,14 @@ def _least_toward(vary: Vary) -> Toward:
     return "down" if _least_is_largest(vary) else "up"
 
 
-def _in_unit(value: float, like: Any, unit: str, scale: float) -> str:
-    """'39.4 mm/s': three digits in the unit of ``like`` where it is a :class:`Measured`
-    (``like`` itself as written)."""
+def _in_unit(value: float, like: Any, unit: str, scale: float, digits: int = 3) -> str:
+    """'39.4 mm/s': three digits (or ``digits``) in the unit of ``like`` where it is a
+    :class:`Measured` (``like`` itself as written)."""
     if isinstance(like, Measured):
         if value == float(like):
             return str(like)
         unit, scale = like.unit, like.scale
-    return f"{plain_exponent(significant(value / scale, 3))} {unit}"
+    return f"{plain_exponent(significant(value / scale, digits))} {unit}"
 
 
 @dataclass(frozen=True)
@@ -833,20 +833,44 @@ class _Words:
                     return text
         return repr(kappa)
 
-    def quantity(self, indicator: str, value: float) -> str:
-        """A value of an indicator, in the unit its target or limit is written in."""
+    def quantity(self, indicator: str, value: float, digits: int = 3) -> str:
+        """A value of an indicator, in the unit its target or limit is written in, to
+        three digits (or ``digits``)."""
         actuator, targets = self.context.motor.actuator, self.context.targets
         if indicator == "smoothness":
-            return _sig(value, 3)
+            return _sig(value, digits)
         if indicator == "period":  # a bound on T is a limit on the frequency 1/T
             like = None if actuator is None else actuator.max_frequency
-            return _in_unit(1.0 / value, like, "kHz", 1e3)
+            return _in_unit(1.0 / value, like, "kHz", 1e3, digits)
         if indicator == "rod_acceleration":
             like = None if actuator is None else actuator.max_acceleration
-            return _in_unit(value, like, "m/s^2", 1.0)
+            return _in_unit(value, like, "m/s^2", 1.0, digits)
         if indicator == "velocity":
-            return _in_unit(value, targets.velocity, "mm/s", 1e-3)
-        return _in_unit(value, targets.startup_time, "ms", 1e-3)
+            return _in_unit(value, targets.velocity, "mm/s", 1e-3, digits)
+        return _in_unit(value, targets.startup_time, "ms", 1e-3, digits)
+
+    def target_level(self, indicator: str, level: float) -> str:
+        """A target or limit as given: a quantity as written, a smoothness with the
+        digits that say it (1.6001, not 1.6)."""
+        if indicator == "smoothness":
+            return exact_number(level)
+        return self.quantity(indicator, level)
+
+    def apart(self, indicator: str, best: float, level: float) -> tuple[str, str]:
+        """``best`` as a quantity, with as many more digits than three as show it apart
+        from the target or limit ``level`` (as given) and on its side: not 'limited to
+        60.0 mm/s; no kappa reaches 59.98949 mm/s' where the limit is 59.98947 mm/s."""
+
+        def number(text: str) -> float:
+            return float(text.split()[0])
+
+        wanted = self.target_level(indicator, level)
+        below = number(self.quantity(indicator, best, 17)) < number(wanted)
+        for digits in range(3, 18):
+            shown = self.quantity(indicator, best, digits)
+            if number(shown) != number(wanted) and (number(shown) < number(wanted)) == below:
+                break
+        return shown, wanted
 
     def admissible(self) -> str:
         """'kappa <= 1', 'kappa > 1', 'stroke', 'slider mass'."""
@@ -907,7 +931,7 @@ class _Words:
 
     def target(self, bound: Bound) -> str:
         """'v̄∞ >= 50 mm/s', 'start-up within 2 ms', 'f <= 5 kHz'."""
-        level = self.quantity(bound.indicator, bound.level)
+        level = self.target_level(bound.indicator, bound.level)
         return {
             "velocity": f"v̄∞ >= {level}",
             "startup_time": f"start-up within {level}",
@@ -938,8 +962,8 @@ class _Words:
             cite = f" (eq{'s' if any(c in equation for c in ',-') else ''}. {equation})"
         if math.isinf(best.value):
             return self.unbounded(bound, best, cite)
-        what, shown = _WHAT[indicator], self.quantity(indicator, best.value)
-        level = self.quantity(indicator, bound.level)
+        what = _WHAT[indicator]
+        shown, level = self.apart(indicator, best.value, bound.level)
         if indicator in ("velocity", "smoothness"):
             tail = f"no {self.admissible()} reaches {level}"
         elif indicator == "startup_time":
@@ -963,7 +987,7 @@ class _Words:
         indicator, vary = bound.indicator, self.context.vary
         rises = best.at > 0.0  # towards infinity, or else towards 0 (the lightest slider)
         the = "" if vary == "kappa" else "the "
-        level = self.quantity(indicator, bound.level)
+        level = self.target_level(indicator, bound.level)
         grows = f"{_WHAT[indicator]} grows without bound as {the}{self.name} " + (
             f"{'grows' if rises else 'falls'}{cite}"
         )

@@ -749,3 +749,26 @@ def test_a_stroke_below_what_a_motor_file_takes_gives_way_to_1_pm() -> None:
             assert answer["indicators"] == json.loads(json.dumps(core.to_dict()))
     for answer in _json(MOTOR, "--target-velocity", "5e-324 m/s")["modes"][:2]:  # kappa
         assert "just above kappa = 1e-12, the least this tool takes" in answer["statement"]
+
+
+@pytest.mark.parametrize(
+    ("options", "said"),
+    [
+        (["--target-velocity", "39.37mm/s", "--mode", "discrete-stick-slip"],
+         "velocity is limited to 39.368 mm/s at kappa = 1 (eq. 20); no kappa <= 1 reaches "
+         "39.37 mm/s"),
+        (["--target-velocity", "1mm/s", "--max-startup-time", "1.27ms", "--mode",
+          "continuous-stick-slip"],
+         "start-up time is at least 1.2701 ms at kappa = 1 (eq. 31); no kappa <= 1 starts up "
+         "within 1.27 ms"),
+        (["--target-velocity", "1mm/s", "--min-smoothness", "1.6001", "--mode",
+          "continuous-stick-slip"],
+         "smoothness is limited to 1.6 at kappa = 1 (eq. 32); no kappa <= 1 reaches 1.6001"),
+    ],
+)  # fmt: skip
+def test_a_missed_target_is_said_apart_from_the_best_value(options: list[str], said: str) -> None:
+    """The best value a mode reaches is said with the digits that show it short of the
+    target: not 'limited to 39.4 mm/s; no kappa <= 1 reaches 39.37 mm/s', nor a target of
+    1.6001 as 1.6."""
+    (answer,) = _json(MOTOR, *options)["modes"]
+    assert answer["statement"].endswith(said)
