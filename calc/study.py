@@ -464,6 +464,8 @@ class Candidate:
     """v̄∞ of that ideal signal (table 2), the bound a band limit costs against."""
     ratio: float | None = None
     phase: float | None = None
+    highest_frequency: float | None = None
+    """The highest harmonic [Hz], the limit it was designed to; None: harmonics/T."""
 
     @property
     def label(self) -> str:
@@ -478,7 +480,9 @@ class Candidate:
             "mode": str(self.mode) if self.mode else None,
             "harmonics": self.harmonics,
             "frequency": self.frequency,
-            "highest_frequency": self.harmonics * self.frequency,
+            "highest_frequency": self.harmonics * self.frequency
+            if self.highest_frequency is None
+            else self.highest_frequency,
             "kappa": self.kappa,
             "velocity": self.velocity,
             "startup_periods": self.startup_periods,
@@ -563,12 +567,21 @@ class Study:
 
 
 def _candidate(
-    drive: DriveSignal, acc: Any, q: float, criterion: Criterion, **known: Any
+    drive: DriveSignal,
+    acc: Any,
+    q: float,
+    criterion: Criterion,
+    max_frequency: float,
+    **known: Any,
 ) -> Candidate:
     result = simulate(drive, acc, q=q)
+    harmonics = round(drive.highest_frequency * drive.period)
+    # F/N and F as designed: 1/T of a period N/F is F/N only to rounding, and N times
+    # it came out above F (2 kHz, N = 5: 2000.0000000000002 Hz)
     return Candidate(
-        harmonics=round(drive.highest_frequency * drive.period),
-        frequency=1.0 / drive.period,
+        harmonics=harmonics,
+        frequency=max_frequency / harmonics,
+        highest_frequency=max_frequency,
         velocity=result.velocity,
         startup_periods=result.startup_periods(criterion),
         startup_time=result.startup_time(criterion),
@@ -699,6 +712,7 @@ def study(
                     mode=mode,
                     kappa=a_r / a0p,
                     ideal_velocity=bound,
+                    max_frequency=max_frequency,
                 )
             )
     pair = None
@@ -718,6 +732,7 @@ def study(
             ideal_velocity=None,
             ratio=ratio,
             phase=phase,
+            max_frequency=max_frequency,
         )
     return Study(motor, max_frequency, direction, q, startup_criterion, tuple(found), pair)
 

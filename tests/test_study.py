@@ -189,6 +189,19 @@ def test_the_part_ii_findings_for_the_paper_motor(paper_study) -> None:  # type:
     assert all(c.velocity == 0.0 for c in paper_study.fourier if c.harmonics == 1)
 
 
+def test_no_candidate_reports_a_harmonic_above_the_limit() -> None:
+    # 2 kHz / 5 as 1 / (5 / 2 kHz) is 400.00000000000006 Hz, and its fifth harmonic
+    # 2000.0000000000002 Hz, above the limit the study was asked to keep
+    motor = load_motor(PAPER_MOTOR.parent / "vertical-lift.yaml")
+    result = study(motor, 2000.0, direction="negative", max_harmonics=10, two_sine=False)
+    assert result.fourier
+    for entry in result.to_dict()["candidates"]:
+        assert entry["highest_frequency"] == 2000.0
+        assert entry["frequency"] == 2000.0 / entry["harmonics"]
+    rows = render_study_csv(result).splitlines()[1:]
+    assert all(row.split(",")[4] == "2000.0" for row in rows)
+
+
 def test_the_two_sine_found_is_a_local_optimum(paper_motor) -> None:  # type: ignore[no-untyped-def]
     acc = paper_motor.accelerations()
     ratio, phase, speed = best_two_sine(25e-6, 2500.0, acc)
