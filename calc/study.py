@@ -966,6 +966,8 @@ def render_study_table(result: Study) -> str:
         "ideal: v̄∞ of the ideal signal of the same period (table 2), for comparison;",
         "it bounds v̄∞ only while the motion keeps the ideal signal's mode",
     ]
+    if any(c.kappa is not None and c.kappa > PRECISE_KAPPA for c in result.candidates):
+        lines.append(ROUNDING_NOTE)
     header = ["N", "κ", "v̄∞ [mm/s]", "ideal", f"p_{q}", "T·p [µs]", "ς∞", "motion observed"]
     rows: list[list[str]] = [header]
     groups: dict[int, str] = {}

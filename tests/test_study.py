@@ -16,6 +16,8 @@ from calc.motorfile import load_motor, parse_motor
 from calc.signals import ideal_signal, shortest_pullback, two_sine_signal
 from calc.simulation import periodic_motion
 from calc.study import (
+    PRECISE_KAPPA,
+    ROUNDING_NOTE,
     Candidate,
     SignalSpec,
     best,
@@ -200,6 +202,14 @@ def test_no_candidate_reports_a_harmonic_above_the_limit() -> None:
         assert entry["frequency"] == 2000.0 / entry["harmonics"]
     rows = render_study_csv(result).splitlines()[1:]
     assert all(row.split(",")[4] == "2000.0" for row in rows)
+
+
+def test_the_study_table_says_where_kappa_is_past_what_rounding_allows(paper_study) -> None:  # type: ignore[no-untyped-def]
+    # at 1 MHz the pure sine's kappa is 1.6e6, where simulate says rounding grows
+    fast = study(load_motor(PAPER_MOTOR), 1e6, max_harmonics=1, two_sine=False)
+    assert max(c.kappa for c in fast.fourier if c.kappa is not None) > PRECISE_KAPPA
+    assert ROUNDING_NOTE in render_study_table(fast).splitlines()
+    assert ROUNDING_NOTE not in render_study_table(paper_study)
 
 
 def test_the_two_sine_found_is_a_local_optimum(paper_motor) -> None:  # type: ignore[no-untyped-def]
