@@ -5,6 +5,7 @@ problem at once as ``FILE:LINE:COL: field.path: message``.
 from __future__ import annotations
 
 import difflib
+import functools
 import hashlib
 import os
 import types
@@ -180,9 +181,10 @@ def _not_one_line(value: object) -> str:
     return "must be one line of text, not empty" if not text else "must not be blank"
 
 
-def _sections(model: type[BaseModel] = Motor, path: Path_ = ()) -> dict[Path_, list[str]]:
+@functools.cache  # asked once for every unknown key of a file
+def _sections(model: type[BaseModel] = Motor, path: Path_ = ()) -> dict[Path_, tuple[str, ...]]:
     """The keys of each section of a motor file: () for the top level, ('drive', 'signal')."""
-    found = {path: list(model.model_fields)}
+    found = {path: tuple(model.model_fields)}
     for name, field in model.model_fields.items():
         sub = _submodel(field.annotation)
         if sub is not None:
