@@ -549,8 +549,7 @@ class _Context:
         limit = self.accepted_limit(mode, high=largest)
         if limit is None:
             return sizing, False
-        end, closed = limit
-        taken = Span(0.0, end, False, closed) if largest else Span(end, math.inf, closed, False)
+        taken = _taken(*limit, below=largest)
         spans = intersect_spans(sizing.spans, [taken])
         if not spans or spans == list(sizing.spans):
             return sizing, False  # nothing taken meets them, or nothing cut: said as is
@@ -561,12 +560,12 @@ class _Context:
         )  # fmt: skip
         return cut, True
 
-    def short_of_far_end(self, mode: Mode, sizing: ModeSizing) -> tuple[ModeSizing, bool]:
+    def short_of_far_end(self, mode: Mode, sizing: ModeSizing) -> tuple[ModeSizing, float | None]:
         """``sizing`` with each range that ends beyond the values a motor file takes, on
         the side away from the least demanding value (kappa above 1e12, a stroke above 1 m),
-        ended where the file's values end, and a range wholly beyond them dropped; True with
-        it where so cut. A range without end on that side (kappa > 1, a slider mass down
-        to 0) is left so: every value the file takes there meets the targets.
+        ended where the file's values end, and a range wholly beyond them dropped; with it
+        that end where so cut, else None. A range without end on that side (kappa > 1, a
+        slider mass down to 0) is left so: every value the file takes there meets them.
 
         Where the least demanding value itself lies beyond, nothing is cut: that is said
         (:meth:`answer`)."""
@@ -574,11 +573,10 @@ class _Context:
         limit = self.accepted_limit(mode, high=not largest)
         point = sizing.evaluation_point
         if limit is None or point is None:
-            return sizing, False
-        end, closed = limit
-        taken = Span(end, math.inf, closed, False) if largest else Span(0.0, end, False, closed)
+            return sizing, None
+        taken = _taken(*limit, below=not largest)
         if not taken.contains(point):
-            return sizing, False
+            return sizing, None
         spans = []
         for span in sizing.spans:
             edge = span.low if largest else span.high
@@ -587,8 +585,8 @@ class _Context:
             elif not (cut := span.intersect(taken)).empty:
                 spans.append(cut)
         if spans == list(sizing.spans):
-            return sizing, False
-        return replace(sizing, spans=tuple(spans)), True
+            return sizing, None
+        return replace(sizing, spans=tuple(spans)), limit[0]
 
     def meets(
         self, mode: Mode, value: float, vary: Vary, bounds: Sequence[Bound], limits: bool
@@ -731,6 +729,12 @@ def _digits_within(
     return digits
 
 
+def _taken(end: float, closed: bool, *, below: bool) -> Span:
+    """The values on one side of a limit of what a motor file takes: up to ``end``
+    (``below``), or from it; ``end`` itself where ``closed``."""
+    return Span(0.0, end, False, closed) if below else Span(end, math.inf, closed, False)
+
+
 def _least_of(spans: Sequence[Span], largest: bool) -> tuple[float | None, bool, float | None]:
     """The least demanding value of ``spans`` (the upper end of the last where it is the
     ``largest``, else the lower end of the first), whether it is attained, and where to
@@ -780,9 +784,9 @@ class _Words:
     cut: bool = False
     """Whether ``domain`` ends where a motor file stops taking values, short of the
     mode's own range (:meth:`_Context.accepted`)."""
-    far_cut: bool = False
-    """Whether a range was ended where a motor file stops taking values on the far side
-    (:meth:`_Context.short_of_far_end`)."""
+    far: float | None = None
+    """Where a range was ended because a motor file stops taking values there, on the far
+    side from the least demanding value (:meth:`_Context.short_of_far_end`)."""
 
     @property
     def name(self) -> str:
@@ -916,11 +920,8 @@ class _Words:
     def far_end(self, span: Span) -> str:
         """' (the largest this tool takes)' where ``span`` was ended there
         (:meth:`_Context.short_of_far_end`)."""
-        if not self.far_cut:
-            return ""
         lightest = _least_is_largest(self.context.vary)
-        limit = self.context.accepted_limit(self.mode, high=not lightest)
-        if limit is None or (span.low if lightest else span.high) != limit[0]:
+        if self.far is None or (span.low if lightest else span.high) != self.far:
             return ""
         return f" (the {'least' if lightest else 'largest'} this tool takes)"
 
