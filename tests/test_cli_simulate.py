@@ -253,6 +253,11 @@ def test_table_output() -> None:
             ["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "-2 us"],
             "inertia simulate: --pullback-time: '-2 us' is out of range: must be positive",
         ),
+        (  # not "write it with one, such as '0 s'", which would be refused next
+            ["--mode", "discrete-slip-slip", "--signal", "pullback", "--pullback-time", "0"],
+            "inertia simulate: --pullback-time: '0' is out of range: must be positive, with a "
+            "unit, such as '2 ms'",
+        ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "two-sine", "--ratio", "-1"],
             "inertia simulate: --ratio: -1 is out of range: must be positive",

@@ -196,6 +196,11 @@ def test_table_header_names_every_target() -> None:
         (["--target-velocity", "50 g"], "inertia size: --target-velocity: '50 g' is a mass"),
         (["--target-velocity", "-5 mm/s"], "inertia size: --target-velocity: '-5 mm/s' is out of"),
         (["--target-velocity", "5 mm/s", "--max-startup-time", "2"], "--max-startup-time: '2'"),
+        (  # no unit makes 0 positive: not 'write it with one, such as 0 m/s'
+            ["--target-velocity", "0"],
+            "inertia size: --target-velocity: '0' is out of range: must be positive, with a "
+            "unit, such as '30 mm/s'",
+        ),
         (
             ["--target-velocity", "5 mm/s", "--min-smoothness", "0"],
             "inertia size: --min-smoothness: 0",

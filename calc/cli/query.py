@@ -5,11 +5,15 @@ from __future__ import annotations
 import math
 from enum import StrEnum
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
 from calc.cli.app import app, emit, print_json
 from calc.errors import InputError, describe
+
+if TYPE_CHECKING:
+    from calc.units import Measured
 
 
 class DirectionChoice(StrEnum):
@@ -137,6 +141,36 @@ Each kappa gives a row for every mode valid at it: the stick-slip modes for \
 # The most kappas `inertia sweep` takes: 10^5 take about 250 MB and 5 s as CSV, 10^6
 # took 1.7 GB and 47 s, 3·10^6 as JSON 17 GB.
 MAX_SWEEP_KAPPAS = 100_000
+
+
+def quantity_option(
+    text: str | None, kind: str, option: str, positive: bool = True
+) -> Measured | None:
+    """An option written as a quantity ('20us', '2.5 kHz'), as read; InputError if bad.
+    An angle comes less whole turns (:func:`calc.units.within_a_turn`). A plain number
+    that is not positive, where a positive quantity is asked for, is said to be out of
+    range rather than to lack a unit: '0 s' would be refused next."""
+    if text is None:
+        return None
+    from calc.units import KINDS, parse_quantity, within_a_turn
+
+    try:
+        measured = parse_quantity(text, kind)
+    except ValueError as exc:
+        try:
+            plain = float(text)
+        except ValueError:
+            plain = math.nan
+        if positive and math.isfinite(plain) and plain <= 0.0:
+            raise InputError.single(
+                f"{describe(text)} is out of range: must be positive, with a unit, such as "
+                f"'{KINDS[kind].example}'",
+                field=option,
+            ) from None
+        raise InputError.single(str(exc), field=option) from None
+    if positive and not measured > 0.0:
+        raise InputError.single(f"{describe(text)} is out of range: must be positive", field=option)
+    return within_a_turn(measured) if kind == "angle" else measured
 
 
 def parse_kappa_range(text: str) -> tuple[float, float, int]:

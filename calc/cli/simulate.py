@@ -24,6 +24,7 @@ from calc.cli.query import (
     DirectionOption,
     MotorArgument,
     Q,
+    quantity_option,
 )
 from calc.errors import InputError, describe, shortened
 from calc.files import CREATOR
@@ -99,22 +100,9 @@ motor file's drive.signal. The simulation is exact (no time step); v̄∞ is the
 velocity of the periodic motion the slider converges to. JSON and CSV are in SI units."""
 
 
-def quantity_option(
-    text: str | None, kind: str, option: str, positive: bool = True
-) -> float | None:
-    """An option written as a quantity ('20us', '2.5 kHz'), in SI; InputError if bad."""
-    if text is None:
-        return None
-    from calc.units import parse_quantity, within_a_turn
-
-    try:
-        measured = parse_quantity(text, kind)
-        value = float(within_a_turn(measured) if kind == "angle" else measured)
-    except ValueError as exc:
-        raise InputError.single(str(exc), field=option) from None
-    if positive and not value > 0.0:
-        raise InputError.single(f"{describe(text)} is out of range: must be positive", field=option)
-    return value
+def _si(value: float | None) -> float | None:
+    """A quantity option in SI units, as a plain float."""
+    return None if value is None else float(value)
 
 
 def _check_count(
@@ -288,11 +276,11 @@ def simulate(
     _check_plot(plot, motor, force)
     values = {
         "harmonics": harmonics,
-        "pullback_time": quantity_option(pullback_time, "time", "--pullback-time"),
+        "pullback_time": _si(quantity_option(pullback_time, "time", "--pullback-time")),
         "ratio": ratio,
-        "phase": quantity_option(phase, "angle", "--phase", positive=False),
-        "frequency": quantity_option(frequency, "frequency", "--frequency"),
-        "amplitude": quantity_option(amplitude, "length", "--amplitude"),
+        "phase": _si(quantity_option(phase, "angle", "--phase", positive=False)),
+        "frequency": _si(quantity_option(frequency, "frequency", "--frequency")),
+        "amplitude": _si(quantity_option(amplitude, "length", "--amplitude")),
     }
     loaded = load_motor(motor)
     spec = signal_spec(loaded, signal.value if signal else None, **values)
@@ -364,7 +352,7 @@ def study(
     most = (MAX_HARMONICS, f"at most {MAX_HARMONICS} harmonics")
     _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic", most=most)
     _check_plot(plot, motor, force)
-    limit = quantity_option(max_frequency, "frequency", "--max-frequency")
+    limit = _si(quantity_option(max_frequency, "frequency", "--max-frequency"))
     loaded = load_motor(motor)
     if limit is None:
         if loaded.actuator is None or loaded.actuator.max_frequency is None:

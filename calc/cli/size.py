@@ -17,8 +17,9 @@ from calc.cli.query import (
     Q,
     SlipKappa,
     StickKappa,
+    quantity_option,
 )
-from calc.errors import InputError, describe
+from calc.errors import InputError
 
 
 class VaryChoice(StrEnum):
@@ -83,22 +84,6 @@ ModeOption = typer.Option(ModeChoice.all, "--mode", help="The mode to size, or a
 SizeFormatOption = typer.Option(SizeFormat.table, "--format", help="Output format.")
 
 
-def _quantity(text: str | None, kind: str, option: str) -> float | None:
-    from calc.units import parse_quantity
-
-    if text is None:
-        return None
-    try:
-        value = parse_quantity(text, kind)
-    except ValueError as exc:
-        raise InputError.single(str(exc), field=option) from None
-    if not value > 0:
-        raise InputError.single(
-            f"{describe(text)} is out of range: it must be positive", field=option
-        )
-    return value
-
-
 @app.command(epilog=SIZE_EPILOG)
 def size(
     motor: Path = MotorArgument,
@@ -121,9 +106,9 @@ def size(
     from calc.modes import Mode
     from calc.motorfile import load_motor
 
-    velocity = _quantity(target_velocity, "velocity", "--target-velocity")
+    velocity = quantity_option(target_velocity, "velocity", "--target-velocity")
     assert velocity is not None
-    startup = _quantity(max_startup_time, "time", "--max-startup-time")
+    startup = quantity_option(max_startup_time, "time", "--max-startup-time")
     if min_smoothness is not None and not min_smoothness > 0:
         raise InputError.single(
             f"{min_smoothness:g} is out of range: it must be positive", field="--min-smoothness"
