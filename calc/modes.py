@@ -232,15 +232,15 @@ class Indicators(NamedTuple):
     """Start-up time T p_q [s]."""
 
 
-def _discrete_startup(
-    period: FloatArray, step: FloatArray, velocity: FloatArray, q: ArrayLike
-) -> IntArray:
-    """p_q of a discrete mode from its definition.
+def _discrete_startup(period: FloatArray, q: ArrayLike) -> IntArray:
+    """p_q of a discrete mode from its definition: 1.
 
     Every period starts and ends at rest and repeats the first, so the mean velocity of
-    period p is x̄∞/T for all p; the deficit of the first period is zero up to rounding.
+    every period is x̄∞/T = v̄∞ and the first reaches q v̄∞ for any q < 1. (Taken from
+    the rounded x̄∞/T and v̄∞, the first period fell short of q v̄∞ by a rounding error
+    where q was within a few units in the last place of 1, and p_q came out as 2.)
     """
-    return periods_to_reach(q, 1.0 - (step / period) / velocity, 0.0)
+    return periods_to_reach(q, np.zeros_like(period), 0.0)
 
 
 def discrete_stick_slip(
@@ -299,7 +299,7 @@ def discrete_stick_slip(
     step = x * (1.0 - a_r / ad_m)  # eq. (18)
     velocity = np.sqrt(x * a_r / 2.0)  # eq. (20)
     smoothness = np.full_like(velocity, 0.5)  # eq. (22)
-    p = _discrete_startup(period, step, velocity, q)
+    p = _discrete_startup(period, q)
     return Indicators(period, step, velocity, smoothness, p, period * p)  # eq. (21)
 
 
@@ -424,7 +424,7 @@ def discrete_slip_slip(
     step = x * ad_p / a_r * dwell  # eq. (41)
     velocity = ad_p * np.sqrt(x / (2.0 * a_r))  # eq. (43)
     smoothness = np.full_like(velocity, 0.5)  # eq. (45)
-    p = _discrete_startup(period, step, velocity, q)
+    p = _discrete_startup(period, q)
     return Indicators(period, step, velocity, smoothness, p, period * p)  # eq. (44)
 
 

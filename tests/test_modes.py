@@ -196,6 +196,21 @@ def test_continuous_stick_slip_can_start_in_one_period(paper_motor) -> None:  # 
     assert int(_at(paper_motor, Mode.CONTINUOUS_STICK_SLIP, 0.5).startup_periods) == 2
 
 
+@pytest.mark.parametrize("mode", [Mode.DISCRETE_STICK_SLIP, Mode.DISCRETE_SLIP_SLIP])
+def test_discrete_modes_start_in_one_period_for_any_q(paper_motor, mode: Mode) -> None:  # type: ignore[no-untyped-def]
+    # Every period repeats the first (eqs. 21, 44), also for the largest q below 1: the
+    # rounding of x̄∞/T against v̄∞ made p = 2 for 128 of these 1000 stick-slip kappas.
+    kappas = (
+        np.linspace(0.01, 1.0, 1000)
+        if mode is Mode.DISCRETE_STICK_SLIP
+        else np.linspace(1.01, 100.0, 1000)
+    )
+    q = np.nextafter(1.0, 0.0)
+    ind = _at(paper_motor, mode, kappas, q)  # type: ignore[arg-type]
+    assert ind.startup_periods.tolist() == [1] * len(kappas)
+    np.testing.assert_array_equal(ind.startup_time, ind.period)
+
+
 def test_kappa_ranges() -> None:
     assert STICK_SLIP_KAPPA.contains([0.0, 1e-9, 1.0, 1.0 + 1e-12]).tolist() == [
         False,
