@@ -39,8 +39,15 @@ it is
 .. math:: \bar v_p = \tfrac12 \left[(1 - r) k s^2 + 2 r s + u\right],
 
 increasing in s and never above criterion (60)'s value (they differ by
-(1 - r) k s (V∞ - s) / 2).  p_q follows from the root s* of \bar v_p = q v̄∞ and
-V∞ (1 - r^{p-1}) >= s*.
+(1 - r) k s (V∞ - s) / 2).  With s = V∞ (1 - \varepsilon), \varepsilon = r^{p-1}, it
+falls short of v̄∞ by
+
+.. math:: \bar v_\infty - \bar v_p = V_\infty \varepsilon (\rho - (\rho - r) \varepsilon / 2),
+
+increasing in \varepsilon on [0, 1]; p_q follows from the root \varepsilon^* where this
+shortfall is (1 - q) v̄∞, and r^{p-1} <= \varepsilon^*.  Taken as a shortfall rather than
+as the mean against q v̄∞, it holds its digits for q within rounding of 1, where the
+mean itself never reaches q v̄∞ in double precision.
 
 Both closed forms are checked against the iterated sequences in the tests.
 
@@ -329,16 +336,22 @@ def startup_periods(
     r, rho = cycle.ratio, cycle.trough_ratio
     if criterion == "paper":
         return periods_to_reach(q, (r + rho) / (1.0 + rho), r, cycle)
-    u, v_peak = cycle.first_peak, cycle.peak_limit
-    target = np.asarray(q, dtype=float) * cycle.steady_mean
-    # Root s* of (1 - r) k s^2 + 2 r s + u = 2 q v̄∞, in the cancellation-free form.
-    a = _exact_mean_curvature(cycle)
-    c = 2.0 * target - u
-    with np.errstate(divide="ignore", invalid="ignore"):  # c <= 0 (p = 1) is masked below
-        s_star = 2.0 * c / (2.0 * r + np.sqrt(4.0 * r**2 + 4.0 * a * np.maximum(c, 0.0)))
-        more = np.ceil(np.log1p(-s_star / v_peak) / _log_ratio(cycle))
-        guess = np.where(c <= 0.0, 1.0, 1.0 + np.maximum(1.0, more))  # nan only where c <= 0
-    reached = mean_velocities(guess, cycle, "exact") >= target
-    reached_earlier = mean_velocities(np.maximum(guess - 1, 1), cycle, "exact") >= target
-    p = np.where((guess > 1) & reached_earlier, guess - 1, np.where(reached, guess, guess + 1))
+    # The shortfall of period p over V∞ is f(eps) = eps (rho - (rho - r) eps / 2) with
+    # eps = r^(p-1) (module docstring); it may be at most (1 - q)(1 + rho)/2.
+    slack = 0.5 * (1.0 - np.asarray(q, dtype=float)) * (1.0 + rho)
+    rise = cycle.rise_ratio  # rho - r, free of cancellation
+
+    def within(eps: FloatArray) -> NDArray[np.bool_]:
+        return np.asarray(eps * (rho - 0.5 * rise * eps) <= slack)
+
+    with np.errstate(divide="ignore", invalid="ignore", under="ignore"):
+        # the smaller root of (rho - r)/2 eps^2 - rho eps + slack = 0, cancellation-free
+        root = 2.0 * slack / (rho + np.sqrt(np.maximum(rho**2 - 2.0 * rise * slack, 0.0)))
+        more = np.ceil(np.log(root) / _log_ratio(cycle))
+        first = within(np.ones_like(rho))  # eps = 1: the first period, from rest
+        guess = np.where(first, 1.0, 1.0 + np.maximum(1.0, more))
+        # as in periods_to_reach, the shortfall at the guess and its neighbour decides
+        if_earlier = within(_powers(cycle, np.maximum(guess - 2, 0))[0])
+        if_now = within(_powers(cycle, guess - 1)[0])
+    p = np.where((guess > 1) & if_earlier, guess - 1, np.where(if_now, guess, guess + 1))
     return p.astype(np.int64)

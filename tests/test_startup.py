@@ -135,6 +135,43 @@ def test_large_kappa_start_up_to_the_period(kappa: float, criterion: str) -> Non
     assert p == expected
 
 
+@pytest.mark.parametrize("kappa", [0.03, 0.5, 0.95, 1.0, 1.5, 2.0, 4.0, 8.0])
+@pytest.mark.parametrize("criterion", ["paper", "exact"])
+def test_q_within_rounding_of_one(kappa: float, criterion: str) -> None:
+    """p_q for the largest q below 1, against the means in 60-digit decimal arithmetic.
+    Compared as means in double precision, the exact criterion was rounding there: p_q
+    was -2**63 (a nan cast to an integer) for continuous stick-slip at kappa = 0.95 and
+    continuous slip-slip at kappa = 8, and one period short (80, not 81) at kappa = 4."""
+    from decimal import Decimal, getcontext
+
+    from calc.accelerations import characteristic_accelerations
+    from calc.modes import continuous_slip_slip, continuous_stick_slip
+
+    getcontext().prec = 60
+    acc = characteristic_accelerations(1.4e-3, 0.986266, 0.176, 0.16, 9.81, 0.0)
+    a_r, stroke, q = kappa * acc.a0_plus, 25e-6, np.nextafter(1.0, 0.0)
+    slip = kappa > 1.0
+    function = continuous_slip_slip if slip else continuous_stick_slip
+    p = int(function(stroke, a_r, acc.ad_plus, acc.ad_minus, q, criterion).startup_periods)
+    ar, ad_m = Decimal(float(a_r)), Decimal(float(acc.ad_minus))
+    a_s = Decimal(float(acc.ad_plus)) if slip else ar
+    r, rho = (ar - a_s) / (ar - ad_m), ar / (ar - ad_m)
+    u = a_s * (2 * Decimal(stroke) / ar).sqrt()
+    v_peak = u * (ar - ad_m) / (a_s - ad_m)
+    target = Decimal(float(q)) * v_peak * (1 + rho) / 2
+
+    def peak(n: int) -> Decimal:
+        return v_peak * (1 - r**n) if n else Decimal(0)
+
+    def mean(n: int) -> Decimal:
+        if criterion == "paper":
+            return (peak(n) + rho * peak(n - 1)) / 2
+        return ((rho - r) / v_peak * peak(n - 1) ** 2 + 2 * r * peak(n - 1) + u) / 2
+
+    expected = next(n for n in range(1, 10_000) if mean(n) >= target)
+    assert p == expected
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
