@@ -228,6 +228,10 @@ MAX_SPECIFIC_FRICTION = 1e12  # m/s^2
 # mu_d F_c / m_S at least: with kappa > 1e-12 no product of accelerations underflows (at
 # 1e-300 the step of continuous slip-slip was 0/0) and no period overflows
 MIN_SPECIFIC_FRICTION = 1e-6  # m/s^2
+# mu_0 / mu_d at most (real contacts: 1 to about 2): with kappa <= 1e12, continuous
+# slip-slip then starts up in at most ~2e14 periods, still exact to the period; at
+# mu_0 / mu_d = 1e12 p_q no longer fitted an int64 and came out negative
+MAX_FRICTION_RATIO = 100.0
 
 Mass = Annotated[
     Measured,
@@ -355,7 +359,7 @@ class Friction(_Model):
         description="Coefficient of sliding friction mu_d.", examples=[0.16]
     )
     static: Coefficient = Field(
-        description="Coefficient of static friction mu_0 >= mu_d.", examples=[0.176]
+        description="Coefficient of static friction, mu_d <= mu_0 <= 100 mu_d.", examples=[0.176]
     )
 
     @model_validator(mode="after")
@@ -365,6 +369,15 @@ class Friction(_Model):
                 f"mu_0 = {short_number(self.static)} is below mu_d = "
                 f"{short_number(self.dynamic)}; static friction "
                 f"is at least the sliding friction (mu_0 >= mu_d)",
+                field="static",
+            )
+        if self.static > MAX_FRICTION_RATIO * self.dynamic:
+            ratio = short_number(self.static / self.dynamic, 3)
+            raise _fail(
+                f"mu_0 = {short_number(self.static)} is {ratio} times mu_d = "
+                f"{short_number(self.dynamic)}; this tool takes static friction of at most "
+                f"{short_number(MAX_FRICTION_RATIO)} times the sliding friction (real "
+                "contacts: 1 to about 2), beyond which start-up times lose their digits",
                 field="static",
             )
         return self
