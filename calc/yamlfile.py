@@ -113,8 +113,10 @@ def decode(data: bytes, shown: str) -> str:
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        # counted in characters and line breaks as the parser counts them (an editor's
+        # column, after a 'ü' or a byte-order mark; lines ended by CR alone)
+        before = _lines(data[: exc.start].decode("utf-8").removeprefix("\ufeff"))
+        line, column = len(before), len(before[-1]) + 1
         raise InputError.single(
             f"byte 0x{data[exc.start]:02x} is not UTF-8; save the file as UTF-8",
             file=shown,

@@ -121,6 +121,24 @@ def test_non_utf8(tmp_path: Path) -> None:
     assert _problems(path) == ["latin1.yaml:1:10: byte 0xe9 is not UTF-8; save the file as UTF-8"]
 
 
+@pytest.mark.parametrize(
+    ("data", "where"),
+    [
+        ("name: Müller Ä \udcff\n".encode("utf-8", "surrogateescape"), "1:16"),  # characters
+        (b"\xef\xbb\xbfname: T\xff\n", "1:8"),  # after a byte-order mark
+        (b"name: T\rstroke: 25 um\r# caf\xe9\r", "3:6"),  # lines ended by CR alone
+    ],
+    ids=["after-umlauts", "after-a-bom", "cr-line-ends"],
+)
+def test_non_utf8_is_pointed_at_as_an_editor_counts(
+    tmp_path: Path, data: bytes, where: str
+) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(data)
+    [problem] = _problems(path)
+    assert problem.startswith(f"bad.yaml:{where}: byte 0x")
+
+
 def test_byte_order_mark_is_fine(tmp_path: Path) -> None:
     path = tmp_path / "bom.yaml"
     path.write_bytes(b"\xef\xbb\xbf" + PAPER_MOTOR.read_bytes())
