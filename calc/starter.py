@@ -108,10 +108,16 @@ def write_starter(
     if schema is None:
         schema = schema_reference(path.parent)
     text = starter_text(name, schema=schema, file=shown)
-    if os.path.lexists(path) and not force:
-        raise InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
     if path.is_dir():
         raise InputError.single("is a directory; choose -o FILE", file=shown)
+    if path.exists() and not path.is_file():  # --force would put a file in its place
+        raise InputError.single(
+            "is not a regular file (a device, a pipe, a socket); choose -o FILE, "
+            "or -o - for stdout",
+            file=shown,
+        )
+    if os.path.lexists(path) and not force:
+        raise InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
     from calc.files import write_atomic
 
     try:  # a file replaced is the old one or the new one, never a part (a full disk)

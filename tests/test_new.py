@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import shlex
+import stat
 import subprocess
 from pathlib import Path
 
@@ -103,6 +104,28 @@ def test_broken_link_in_the_way_is_not_followed(
     assert result.exit_code == 2
     assert result.stderr.startswith("m.yaml: exists; overwrite it with --force")
     assert not (tmp_path / "elsewhere.yaml").exists()
+
+
+@pytest.mark.parametrize("force", [[], ["--force"]])
+def test_what_is_no_regular_file_is_not_replaced(tmp_path: Path, force: list[str]) -> None:
+    """A pipe (or /dev/null) named by -o is left as it is, even with --force: a starter
+    written in its place would be a file where there was none, with or without --force."""
+    pipe = tmp_path / "m.yaml"
+    os.mkfifo(pipe)
+    result = runner.invoke(app, ["new", "M", "-o", str(pipe), *force])
+    assert result.exit_code == 2
+    assert result.stderr == (
+        f"{pipe}: is not a regular file (a device, a pipe, a socket); choose -o FILE, "
+        "or -o - for stdout\n"
+    )
+    assert stat.S_ISFIFO(pipe.lstat().st_mode)
+
+
+def test_a_folder_where_the_file_would_go_is_said_at_once(tmp_path: Path) -> None:
+    (tmp_path / "m.yaml").mkdir()
+    result = runner.invoke(app, ["new", "M", "-o", str(tmp_path)])
+    assert result.exit_code == 2
+    assert result.stderr == f"{tmp_path}/m.yaml: is a directory; choose -o FILE\n"
 
 
 @pytest.mark.parametrize(
