@@ -40,7 +40,7 @@ from calc.modes import (
     numbers_apart,
     short_number,
 )
-from calc.units import KINDS, Measured, parse_quantity, within_a_turn
+from calc.units import KINDS, Measured, comma_readings, parse_quantity, within_a_turn
 from calc.yamlfile import YamlDocument, yaml11_number
 
 Direction = Literal["positive", "negative"]
@@ -188,10 +188,17 @@ class Number:
             kind = "a whole number" if self.integer else "a plain number"
             hint = "; write it without quotes" if _quoted_number(value) else ""
             older = yaml11_number(value) if isinstance(value, str) and not hint else None
+            comma = (
+                comma_readings(value, whole=self.integer)
+                if isinstance(value, str) and not hint
+                else None
+            )
             if older is not None:
                 number = shortened(older[0])
                 fix = "it with an exponent" if number != older[0] else number  # 1e400
                 hint = f"; write {fix} ({older[1]})"
+            elif comma is not None:  # 0,16
+                hint = f"; write {' or '.join(comma[0])} ({comma[1]})"
             raise _fail(
                 f"{self.noun} is {kind} such as {self.example}, not {describe(value)}{hint}"
             )

@@ -54,6 +54,11 @@ MAX_LENGTH = 100
 _DECIMAL = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
 _NUMBER = re.compile(rf"\s*({_DECIMAL.pattern})\s*(.*?)\s*\Z", re.S)  # and the unit after it
 _GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
+# a number with a decimal comma (0,16) or commas between thousands (1,000,000)
+_COMMA_NUMBER = re.compile(r"([-+]?[0-9]+)((?:,[0-9]+)+)([eE][-+]?[0-9]+)?")
+_COMMA_QUANTITY = re.compile(
+    rf"\s*(?P<number>{_COMMA_NUMBER.pattern})(?![0-9.,])\s*(?P<unit>.*?)\s*\Z", re.S
+)
 # a number in another base than ten, as YAML writes integers (0x1F, 0o17) or 1.1 did (0b1)
 # (a hexadecimal one needs a space before its unit: in 0x10cm the c could be either)
 _PREFIXED = re.compile(
@@ -268,6 +273,17 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
             else f"it with a unit, such as {_readings(decimal, kind)}"
         )
         raise ValueError(f"'{value}': the number of a quantity is decimal; write {fix}")
+    comma = _COMMA_QUANTITY.match(value)
+    readings = comma_readings(comma["number"]) if comma else None
+    if comma and readings:  # 1,5 N: not the number 1 and a unit ',5 N'
+        numbers, why = readings
+        unit_text = comma["unit"]
+        fix = (
+            " or ".join(f"'{number} {unit_text}'" for number in numbers)
+            if unit_text
+            else f"{' or '.join(numbers)} with a unit, such as {_readings(numbers[0], kind)}"
+        )
+        raise ValueError(f"'{value}': a number has {why}; write {fix}")
     match = _NUMBER.match(value)
     if match is None:
         raise ValueError(f"'{value}' does not start with a number; {hint}")
@@ -297,6 +313,42 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if not math.isfinite(si_value):
         raise ValueError(f"'{value}' is not a finite number; {hint}")
     return Measured(si_value, unit_text, scale, number)
+
+
+def comma_readings(text: str, *, whole: bool = False) -> tuple[list[str], str] | None:
+    """For a number written with a comma, a decimal one (0,16) or one between thousands
+    (1,000): the numbers it may have been meant as, written as a motor file writes them,
+    and what it lacks; else None. Where it may be either (1,500), both, not one guessed;
+    with ``whole``, where a whole number is asked for, only the thousands.
+
+    Examples
+    --------
+    >>> comma_readings("0,16"), comma_readings("1,000,000"), comma_readings("0.16")
+    ((['0.16'], 'a decimal point, not a comma'), (['1000000'], 'no commas between thousands'), None)
+    >>> comma_readings("1,500")
+    (['1.500', '1500'], 'a decimal point, not a comma, and none between thousands')
+    """
+    found = _COMMA_NUMBER.fullmatch(text)
+    if found is None:
+        return None
+    integer, groups, exponent = found[1], found[2].split(",")[1:], found[3] or ""
+    decimal = f"{integer}.{groups[0]}{exponent}" if len(groups) == 1 and not whole else None
+    digits = integer.lstrip("+-")
+    thousands = (
+        integer + "".join(groups)
+        if not exponent
+        and len(digits) <= 3
+        and not digits.startswith("0")
+        and all(len(group) == 3 for group in groups)
+        else None
+    )
+    if decimal and thousands:
+        return [decimal, thousands], "a decimal point, not a comma, and none between thousands"
+    if decimal:
+        return [decimal], "a decimal point, not a comma"
+    if thousands:
+        return [thousands], "no commas between thousands"
+    return None
 
 
 def within_a_turn(angle: Measured) -> Measured:

@@ -263,6 +263,39 @@ def test_a_problem_inside_a_duplicate_key_is_named_by_that_key() -> None:
     ]
 
 
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("  dynamic: 0,16", "friction.dynamic: a friction coefficient is a plain number such "
+         "as 0.16, not '0,16'; write 0.16 (a decimal point, not a comma)"),
+        ("  dynamic: 1,000", "friction.dynamic: a friction coefficient is a plain number such "
+         "as 0.16, not '1,000'; write 1.000 or 1000 (a decimal point, not a comma, and none "
+         "between thousands)"),
+    ],
+)  # fmt: skip
+def test_a_decimal_comma_is_told_the_number_to_write(line: str, message: str) -> None:
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("  dynamic: 0.16", line)
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    assert [f"{p.field}: {p.message}" for p in caught.value.problems] == [message]
+
+
+def test_a_whole_number_is_not_told_a_decimal_one() -> None:
+    """harmonics: 1,5 is no whole number either way; 1,000 is a thousand."""
+    signal = "drive:\n  signal:\n    type: fourier\n    harmonics: {}\n"
+    base = PAPER_MOTOR.read_text(encoding="utf-8").split("drive:")[0]
+    messages = []
+    for written in ("1,5", "1,000"):
+        with pytest.raises(InputError) as caught:
+            parse_motor(base + signal.format(written))
+        messages += [p.message for p in caught.value.problems]
+    assert messages == [
+        "the number of harmonics is a whole number such as 5, not '1,5'",
+        "the number of harmonics is a whole number such as 5, not '1,000'; write 1000 (no "
+        "commas between thousands)",
+    ]
+
+
 def test_the_hint_for_a_long_number_with_underscores_is_shortened() -> None:
     """The value and the number its hint writes are each shortened, as every long value
     a message quotes: the line stays readable (it was 611 characters)."""

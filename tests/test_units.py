@@ -111,6 +111,16 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("0x1F_FF Hz", "frequency", "'0x1F_FF Hz': the number of a quantity is decimal; "
          "write '8191 Hz'"),
         ("0x__1 Hz", "frequency", "unknown unit 'x__1'"),  # no number at all: as before
+        # a decimal comma, or commas between thousands: not the number 1 and a unit ',5 N'
+        ("1,5 N", "force", "'1,5 N': a number has a decimal point, not a comma; write '1.5 N'"),
+        ("1,4g", "mass", "'1,4g': a number has a decimal point, not a comma; write '1.4 g'"),
+        ("1,500 N", "force", "'1,500 N': a number has a decimal point, not a comma, and none "
+         "between thousands; write '1.500 N' or '1500 N'"),
+        ("25,000,000 pm", "length", "'25,000,000 pm': a number has no commas between "
+         "thousands; write '25000000 pm'"),
+        ("2,5", "length", "'2,5': a number has a decimal point, not a comma; write 2.5 with a "
+         "unit, such as '2.5 m' or '2.5 um'"),
+        ("1,5,3 N", "force", "cannot read the unit ',5,3 N'"),  # no number it could be
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
     ],
