@@ -199,9 +199,10 @@ class Number:
                 hint = f"; write {fix} ({older[1]})"
             elif comma is not None:  # 0,16
                 hint = f"; write {' or '.join(comma[0])} ({comma[1]})"
-            raise _fail(
-                f"{self.noun} is {kind} such as {self.example}, not {describe(value)}{hint}"
-            )
+            message = f"{self.noun} is {kind} such as {self.example}, not "
+            if isinstance(value, float):  # where a whole number is asked for
+                raise _number_fail(message + "the number {number}" + hint, repr(value))
+            raise _fail(message + describe(value) + hint)
         shown = str(value) if isinstance(value, int) else exact_number(value)
         if isinstance(value, int) and abs(value) > 1e300:  # beyond a float
             huge = f"a number of {len(shown.lstrip('-'))} digits"
@@ -210,10 +211,20 @@ class Number:
                 raise _fail(f"{huge} is out of range: {self.rule}")
             raise _fail(f"{self.noun} must be a finite number such as {self.example}, not {huge}")
         if not math.isfinite(value):
-            raise _fail(f"{self.noun} must be a finite number such as {self.example}, not {value}")
+            raise _number_fail(
+                f"{self.noun} must be a finite number such as {self.example}, not {{number}}",
+                str(value),
+            )
         if not bool(self.admissible.contains(float(value))):
-            raise _fail(f"{shortened(shown)} is out of range: {self.rule}")
+            raise _number_fail(f"{{number}} is out of range: {self.rule}", shown)
         return value if self.integer else float(value)
+
+
+def _number_fail(template: str, number: str) -> PydanticCustomError:
+    """A problem that names a number: ``{number}`` in ``template``, which the loader fills
+    in with the number as the file writes it (1e400 and 1e-400, where the float is inf
+    and 0), else with ``number``."""
+    return _fail(template.replace("{number}", shortened(number)), number=template)
 
 
 # YAML 1.2's plain number: text that reads as one was written in quotes.

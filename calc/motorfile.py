@@ -17,7 +17,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from calc.errors import InputError, Problem, describe, one_line
+from calc.errors import InputError, Problem, describe, one_line, shortened
 from calc.motor import Motor, Number, Quantity, Source
 from calc.units import no_unit
 from calc.yamlfile import (
@@ -114,6 +114,9 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         if "no_unit" in context and path in document.numbers:
             written = document.numbers[path]
             return document.problem(path, no_unit(error["input"], context["no_unit"], written))
+        if "number" in context and path in document.numbers:
+            written = shortened(document.numbers[path])
+            return document.problem(path, context["number"].replace("{number}", written))
         return document.problem(path, context["reason"])
     if kind == "missing":
         example = _example(path)
@@ -124,14 +127,14 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     if kind == "extra_forbidden":
         return document.problem(path, _unknown_key(path), key=True)
     value = error.get("input")
+    number = document.numbers.get(path)
+    described = f"the number {shortened(number)}" if number else describe(value)  # 1e3
     if kind in ("model_type", "model_attributes_type", "dict_type"):
         fields = ", ".join(_fields_at(path))
-        return document.problem(
-            path, f"must be a mapping with keys {fields}, not {describe(value)}"
-        )
+        return document.problem(path, f"must be a mapping with keys {fields}, not {described}")
     if kind == "string_type":
         quote = "; quote it" if isinstance(value, (int, float)) else ""
-        return document.problem(path, f"must be text, not {describe(value)}{quote}")
+        return document.problem(path, f"must be text, not {described}{quote}")
     if kind in ("string_too_short", "string_pattern_mismatch"):
         return document.problem(path, _not_one_line(value))
     if kind == "string_too_long":
@@ -142,7 +145,7 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         choices = expected.replace(" or ", ", ").split(", ")
         guess = difflib.get_close_matches(value, choices, 1) if isinstance(value, str) else []
         hint = f"; did you mean '{guess[0]}'?" if guess else ""
-        return document.problem(path, f"{describe(value)} is not one of {expected}{hint}")
+        return document.problem(path, f"{described} is not one of {expected}{hint}")
     return document.problem(path, error["msg"])
 
 

@@ -280,6 +280,30 @@ def test_a_decimal_comma_is_told_the_number_to_write(line: str, message: str) ->
     assert [f"{p.field}: {p.message}" for p in caught.value.problems] == [message]
 
 
+@pytest.mark.parametrize(
+    ("line", "written", "message"),
+    [
+        ("  dynamic: 0.16", "  dynamic: 1e400", "friction.dynamic: a friction coefficient must "
+         "be a finite number such as 0.16, not 1e400"),  # the float is inf
+        ("  dynamic: 0.16", "  dynamic: 1e-400", "friction.dynamic: 1e-400 is out of range: "
+         "must be positive"),  # the float is 0
+        ("drive:", "drive: {stick_slip_kappa: 0.1e-11}\nx:", "drive.stick_slip_kappa: 0.1e-11 "
+         "is out of range: stick-slip modes need 1e-12 < kappa <= 1"),
+        ("drive:", "drive: {signal: {type: fourier, harmonics: 1e1}}\nx:",
+         "drive.signal.harmonics: the number of harmonics is a whole number such as 5, not the "
+         "number 1e1"),  # not 10.0
+        ("name: Hunstig 2013 test motor", "name: 1e3", "name: must be text, not the number "
+         "1e3; quote it"),  # not 1000.0
+    ],
+)  # fmt: skip
+def test_a_number_is_named_as_the_file_writes_it(line: str, written: str, message: str) -> None:
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace(line, written)
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    messages = [f"{p.field}: {p.message}" for p in caught.value.problems]
+    assert message in messages, messages
+
+
 def test_a_whole_number_is_not_told_a_decimal_one() -> None:
     """harmonics: 1,5 is no whole number either way; 1,000 is a thousand."""
     signal = "drive:\n  signal:\n    type: fourier\n    harmonics: {}\n"
