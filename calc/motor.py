@@ -200,6 +200,8 @@ class Number:
             elif comma is not None:  # 0,16
                 hint = f"; write {' or '.join(comma[0])} ({comma[1]})"
             message = f"{self.noun} is {kind} such as {self.example}, not "
+            if isinstance(value, float) and value.is_integer():  # 5.0, 1e1
+                hint = f"; write {int(value)}, without a decimal point or an exponent"
             if isinstance(value, float):  # where a whole number is asked for
                 raise _number_fail(message + "the number {number}" + hint, repr(value))
             raise _fail(message + describe(value) + hint)

@@ -291,7 +291,7 @@ def test_a_decimal_comma_is_told_the_number_to_write(line: str, message: str) ->
          "is out of range: stick-slip modes need 1e-12 < kappa <= 1"),
         ("drive:", "drive: {signal: {type: fourier, harmonics: 1e1}}\nx:",
          "drive.signal.harmonics: the number of harmonics is a whole number such as 5, not the "
-         "number 1e1"),  # not 10.0
+         "number 1e1; write 10, without a decimal point or an exponent"),  # not 10.0
         ("name: Hunstig 2013 test motor", "name: 1e3", "name: must be text, not the number "
          "1e3; quote it"),  # not 1000.0
     ],
