@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass
-from decimal import Decimal, InvalidOperation
+from decimal import Decimal, InvalidOperation, localcontext
 from typing import Annotated, Any, Literal
 
 from pydantic import (
@@ -193,12 +193,15 @@ class Number:
                 if isinstance(value, str) and not hint
                 else None
             )
+            percent = _PERCENT.fullmatch(value) if isinstance(value, str) else None
             if older is not None:
                 number = shortened(older[0])
                 fix = "it with an exponent" if number != older[0] else number  # 1e400
                 hint = f"; write {fix} ({older[1]})"
             elif comma is not None:  # 0,16
                 hint = f"; write {' or '.join(comma[0])} ({comma[1]})"
+            elif percent is not None and not self.integer:  # 16 %
+                hint = _percent_hint(percent[1], percent[0].strip())
             message = f"{self.noun} is {kind} such as {self.example}, not "
             if isinstance(value, float) and value.is_integer():  # 5.0, 1e1
                 hint = f"; write {int(value)}, without a decimal point or an exponent"
@@ -227,6 +230,24 @@ def _number_fail(template: str, number: str) -> PydanticCustomError:
     in with the number as the file writes it (1e400 and 1e-400, where the float is inf
     and 0), else with ``number``."""
     return _fail(template.replace("{number}", shortened(number)), number=template)
+
+
+# A percentage, where a fraction is asked for: 16 % is 0.16.
+_PERCENT = re.compile(
+    r"\s*([-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)\s*(?:%|percent)\s*"
+)
+
+
+def _percent_hint(number: str, written: str) -> str:
+    """'; write 0.16 for 16 %', every digit kept; nothing for a percentage far beyond any
+    coefficient (1e999999 %)."""
+    percentage = Decimal(number)
+    if abs(percentage.adjusted()) > 30:
+        return ""
+    with localcontext() as context:
+        context.prec = len(number) + 2  # exact: only the exponent changes
+        fraction = percentage.scaleb(-2).normalize()
+    return f"; write {shortened(f'{fraction:f}')} for {written}"
 
 
 # YAML 1.2's plain number: text that reads as one was written in quotes.

@@ -304,6 +304,19 @@ def test_a_number_is_named_as_the_file_writes_it(line: str, written: str, messag
     assert message in messages, messages
 
 
+@pytest.mark.parametrize(
+    ("written", "hint"),
+    [("16 %", "; write 0.16 for 16 %"), ("17.6percent", "; write 0.176 for 17.6percent")],
+)
+def test_a_percentage_is_told_the_fraction_to_write(written: str, hint: str) -> None:
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("dynamic: 0.16", f"dynamic: {written}")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    assert [p.message for p in caught.value.problems] == [
+        f"a friction coefficient is a plain number such as 0.16, not '{written}'{hint}"
+    ]
+
+
 def test_a_whole_number_is_not_told_a_decimal_one() -> None:
     """harmonics: 1,5 is no whole number either way; 1,000 is a thousand."""
     signal = "drive:\n  signal:\n    type: fourier\n    harmonics: {}\n"
