@@ -199,7 +199,7 @@ class Number:
                 fix = "it with an exponent" if number != older[0] else number  # 1e400
                 hint = f"; write {fix} ({older[1]})"
             elif comma is not None:  # 0,16
-                hint = f"; write {' or '.join(comma[0])} ({comma[1]})"
+                hint = f"; write {' or '.join(map(shortened, comma[0]))} ({comma[1]})"
             elif percent is not None and not self.integer:  # 16 %
                 hint = _percent_hint(percent[1], percent[0].strip())
             message = f"{self.noun} is {kind} such as {self.example}, not "

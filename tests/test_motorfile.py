@@ -317,6 +317,15 @@ def test_a_percentage_is_told_the_fraction_to_write(written: str, hint: str) -> 
     ]
 
 
+def test_the_number_for_a_long_one_with_a_comma_is_shortened() -> None:
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text.replace("dynamic: 0.16", "dynamic: 0," + "1" * 5000))
+    [problem] = caught.value.problems
+    assert len(str(problem)) < 400
+    assert problem.message.endswith("1111111111 (5002 characters) (a decimal point, not a comma)")
+
+
 def test_a_whole_number_is_not_told_a_decimal_one() -> None:
     """harmonics: 1,5 is no whole number either way; 1,000 is a thousand."""
     signal = "drive:\n  signal:\n    type: fourier\n    harmonics: {}\n"
