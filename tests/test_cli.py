@@ -202,6 +202,25 @@ def test_sweep_csv_and_json() -> None:
             ["modes", MOTOR, "--stick-kappa", "1.0000000001"],
             "inertia modes: --stick-kappa: 1.0000000001 is out of range; stick-slip",
         ),
+        (  # read as a motor file reads a number: not as the 0 it rounds to, nor as 25
+            ["modes", MOTOR, "--stick-kappa", "1e-1000"],
+            "inertia modes: --stick-kappa: '1e-1000' is too small to compute with (it is 0)",
+        ),
+        (
+            ["modes", MOTOR, "--slip-kappa", "2_5"],
+            "inertia modes: --slip-kappa: '2_5' is not a number; write 25 (a number has no "
+            "underscores)",
+        ),
+        (
+            ["size", MOTOR, "--target-velocity", "50 mm/s", "--min-smoothness", "0x10"],
+            "inertia size: --min-smoothness: expected a number in decimal, such as 0.99, not "
+            "'0x10'",
+        ),
+        (
+            ["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "two-sine",
+             "--ratio", "1e400"],
+            "inertia simulate: --ratio: '1e400' is too large to compute with (it is inf)",
+        ),
         (["modes", MOTOR, "--direction", "up"], "inertia modes: --direction: 'up' is not one of"),
         (["modes", MOTOR, "--format", "xml"], "inertia modes: --format: 'xml' is not one of"),
         (["modes", "missing.yaml"], "missing.yaml: no such file; check the path"),

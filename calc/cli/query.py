@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import re
+from decimal import Decimal
 from enum import StrEnum
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -44,6 +46,44 @@ class SweepFormat(StrEnum):
     csv = "csv"
 
 
+# A plain number as a motor file writes one, in decimal: digits, a point, an exponent.
+_PLAIN_NUMBER = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
+_NOT_FINITE = re.compile(r"[-+]?(?:inf|infinity|nan)", re.IGNORECASE)
+
+
+def plain_number(text: str) -> float:
+    """An option's plain number ('0.99', '2e3'), read as a motor file reads one: ``1_0``
+    and digits other than 0-9 are refused, where Python's float takes them; a number
+    that double precision cannot hold is refused, rather than taken as the 0 or inf it
+    rounds to ('1e-1000'). inf and nan are read, to be refused by the option's range.
+
+    Examples
+    --------
+    >>> plain_number("0.99"), plain_number(" 2e3 "), plain_number("-inf")
+    (0.99, 2000.0, -inf)
+    """
+    if isinstance(text, float):  # typer converts a default, and may convert again
+        return text
+    written = text.strip()
+    if _NOT_FINITE.fullmatch(written):
+        return float(written)
+    if not _PLAIN_NUMBER.fullmatch(written):
+        joined = written.replace("_", "")
+        if "_" in written and _PLAIN_NUMBER.fullmatch(joined):
+            raise typer.BadParameter(
+                f"{describe(text)} is not a number; write {joined} (a number has no underscores)"
+            )
+        raise typer.BadParameter(
+            f"expected a number in decimal, such as 0.99, not {describe(text)}"
+        )
+    value = float(written)
+    if math.isinf(value):
+        raise typer.BadParameter(f"{describe(text)} is too large to compute with (it is inf)")
+    if value == 0.0 and Decimal(written) != 0:
+        raise typer.BadParameter(f"{describe(text)} is too small to compute with (it is 0)")
+    return value
+
+
 # readable=False: a file that cannot be read is reported by the loader, as FILE: cannot
 # read: why, like any other bad file (click's own check stops at the first).
 MotorArgument = typer.Argument(
@@ -52,12 +92,24 @@ MotorArgument = typer.Argument(
 StickKappa = typer.Option(
     None,
     "--stick-kappa",
+    parser=plain_number,
+    metavar="K",
     help="kappa of the stick-slip modes, 1e-12 < K <= 1 (default: the file's).",
 )
 SlipKappa = typer.Option(
-    None, "--slip-kappa", help="kappa of the slip-slip modes, 1 < K <= 1e12 (default: the file's)."
+    None,
+    "--slip-kappa",
+    parser=plain_number,
+    metavar="K",
+    help="kappa of the slip-slip modes, 1 < K <= 1e12 (default: the file's).",
 )
-Q = typer.Option(0.99, "--q", help="Start-up threshold: p_q is the first period reaching q·v̄∞.")
+Q = typer.Option(
+    0.99,
+    "--q",
+    parser=plain_number,
+    metavar="Q",
+    help="Start-up threshold: p_q is the first period reaching q·v̄∞.",
+)
 DirectionOption = typer.Option(
     DirectionChoice.positive, "--direction", help="Direction of travel (negative: gamma -> -gamma)."
 )

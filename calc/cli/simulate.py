@@ -24,6 +24,7 @@ from calc.cli.query import (
     DirectionOption,
     MotorArgument,
     Q,
+    plain_number,
     quantity_option,
 )
 from calc.errors import InputError, describe, shortened
@@ -223,14 +224,20 @@ def simulate(
     motor: Path = MotorArgument,
     mode: ModeChoice = ModeOption,
     kappa: float | None = typer.Option(
-        None, "--kappa", help="a_R/a_0^+ of the mode's ideal signal (default: the file's)."
+        None,
+        "--kappa",
+        parser=plain_number,
+        metavar="K",
+        help="a_R/a_0^+ of the mode's ideal signal (default: the file's).",
     ),
     signal: SignalChoice | None = SignalOption,
     harmonics: int | None = typer.Option(None, "--harmonics", help="fourier: N >= 1 terms."),
     pullback_time: str | None = typer.Option(
         None, "--pullback-time", metavar="TIME", help="pullback: its duration, e.g. 20us."
     ),
-    ratio: float | None = typer.Option(None, "--ratio", help="two-sine: A_2/A_1 > 0."),
+    ratio: float | None = typer.Option(
+        None, "--ratio", parser=plain_number, metavar="RATIO", help="two-sine: A_2/A_1 > 0."
+    ),
     phase: str | None = typer.Option(
         None, "--phase", metavar="ANGLE", help="two-sine: phi, e.g. 180deg."
     ),

@@ -17,6 +17,7 @@ from calc.cli.query import (
     Q,
     SlipKappa,
     StickKappa,
+    plain_number,
     quantity_option,
 )
 from calc.errors import InputError
@@ -77,7 +78,12 @@ MaxStartupTime = typer.Option(
     show_default=False,
 )
 MinSmoothness = typer.Option(
-    None, "--min-smoothness", help="Least smoothness ς∞, a plain number.", show_default=False
+    None,
+    "--min-smoothness",
+    parser=plain_number,
+    metavar="S",
+    help="Least smoothness ς∞, a plain number.",
+    show_default=False,
 )
 VaryOption = typer.Option(VaryChoice.kappa, "--vary", help="The parameter to size.")
 ModeOption = typer.Option(ModeChoice.all, "--mode", help="The mode to size, or all.")
