@@ -46,6 +46,7 @@ from calc.modes import (
     Toward,
     exact_number,
     kappa_text,
+    of_mode,
     plain_exponent,
     rounded_toward,
     short_number,
@@ -292,8 +293,8 @@ class Sizing:
     """What the velocity limits over kappa say (the paper's central result), or None."""
 
     def answer(self, mode: Mode | str) -> ModeAnswer:
-        wanted = Mode(mode)
-        return next(a for a in self.answers if a.mode is wanted)
+        """The answer of one mode (:func:`calc.modes.of_mode`)."""
+        return of_mode(self.answers, mode)
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON of `inertia size --format json` (SI units; null where unbounded)."""

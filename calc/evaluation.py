@@ -27,6 +27,7 @@ from calc.modes import (
     indicators,
     input_kappa_range,
     kappa_range,
+    of_mode,
 )
 from calc.motor import DIRECTIONS, Direction, Motor
 from calc.ranking import Ranking, rank
@@ -103,9 +104,8 @@ class Evaluation:
     ranking: Ranking
 
     def mode(self, mode: Mode | str) -> ModeResult:
-        """The result of one mode."""
-        wanted = Mode(mode)
-        return next(result for result in self.modes if result.mode is wanted)
+        """The result of one mode (:func:`calc.modes.of_mode`)."""
+        return of_mode(self.modes, mode)
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON contract of `inertia modes --format json`."""
@@ -303,9 +303,8 @@ class Sweep:
     curves: tuple[Curve, ...]
 
     def curve(self, mode: Mode | str) -> Curve:
-        """The curve of one mode."""
-        wanted = Mode(mode)
-        return next(c for c in self.curves if c.mode is wanted)
+        """The curve of one mode (:func:`calc.modes.of_mode`)."""
+        return of_mode(self.curves, mode)
 
     def points(self) -> Iterable[dict[str, Any]]:
         """Rows of (kappa, mode, indicators), by kappa then mode, as in the JSON."""

@@ -15,10 +15,10 @@ References
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
 from enum import StrEnum
-from typing import Literal, NamedTuple
+from typing import Literal, NamedTuple, Protocol, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -62,6 +62,26 @@ class Mode(StrEnum):
     def equations(self) -> dict[str, str]:
         """Equation numbers of [1] behind each indicator, as in table 2."""
         return EQUATIONS[self]
+
+
+class _OfMode(Protocol):
+    @property
+    def mode(self) -> Mode: ...
+
+
+_Result = TypeVar("_Result", bound=_OfMode)
+
+
+def of_mode(results: Iterable[_Result], mode: Mode | str) -> _Result:
+    """The one of ``results`` for ``mode``; KeyError where there is none (a mode left
+    out of ``modes=``), ValueError for a name that is no mode."""
+    wanted = Mode(mode)
+    given = tuple(results)
+    for result in given:
+        if result.mode is wanted:
+            return result
+    there = ", ".join(str(result.mode) for result in given)
+    raise KeyError(f"there is no result for {wanted}; there are: {there}")
 
 
 SECTIONS = {

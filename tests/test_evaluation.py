@@ -110,3 +110,17 @@ def test_sweep_matches_evaluate(paper_motor: Motor) -> None:
     assert swept == {**single, "kappa": 4.0}
     assert result.curve("discrete-slip-slip").kappa.tolist() == [1.5, 2.0, 4.0]
     assert list(result.to_dict()) == ["motor", "direction", "q", "startup_criterion", "points"]
+
+
+def test_a_mode_not_evaluated_is_a_key_error(paper_motor: Motor) -> None:
+    # a bare StopIteration before, which a generator calling mode() turns into RuntimeError
+    some = evaluate(paper_motor, modes=[Mode.DISCRETE_STICK_SLIP, Mode.CONTINUOUS_SLIP_SLIP])
+    assert some.mode("continuous-slip-slip").kappa == 2.0
+    with pytest.raises(KeyError, match="no result for discrete-slip-slip; there are: "
+                       "discrete-stick-slip, continuous-slip-slip"):  # fmt: skip
+        some.mode("discrete-slip-slip")
+    with pytest.raises(ValueError, match="slip"):
+        some.mode("slip")
+    curves = sweep(paper_motor, [0.5], modes=[Mode.DISCRETE_STICK_SLIP])
+    with pytest.raises(KeyError, match="no result for continuous-slip-slip"):
+        curves.curve("continuous-slip-slip")
