@@ -54,6 +54,8 @@ MAX_LENGTH = 100
 _DECIMAL = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
 _NUMBER = re.compile(rf"\s*({_DECIMAL.pattern})\s*(.*?)\s*\Z", re.S)  # and the unit after it
 _GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
+# the rest of a whole number written with spaces between thousands, as SI does (25 000 nm)
+_SPACED_THOUSANDS = re.compile(r"[0-9]{3}(?:[ \u00a0\u2009\u202f][0-9]{3})*(?![0-9.,eE])\s*")
 # a number with a decimal comma (0,16) or commas between thousands (1,000,000)
 _COMMA_NUMBER = re.compile(r"([-+]?[0-9]+)((?:,[0-9]+)+)([eE][-+]?[0-9]+)?")
 _COMMA_QUANTITY = re.compile(
@@ -294,6 +296,12 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         unit = unit_text[grouped.end() :]
         fix = f"'{fixed} {unit}'" if unit else f"it with a unit, such as {_readings(fixed, kind)}"
         raise ValueError(f"'{value}': a number has no underscores; write {fix}")
+    spaced = _SPACED_THOUSANDS.match(unit_text) if re.fullmatch(r"[0-9]{1,3}", number) else None
+    if spaced:  # 25 000 nm: not 25 and a unit '000 nm'
+        fixed = number + re.sub(r"\D", "", spaced[0])
+        unit = unit_text[spaced.end() :]
+        fix = f"'{fixed} {unit}'" if unit else f"it with a unit, such as {_readings(fixed, kind)}"
+        raise ValueError(f"'{value}': a number has no spaces between thousands; write {fix}")
     if not unit_text:
         raise ValueError(
             f"'{value}' has no unit; write it with one, such as {_readings(number, kind)}"

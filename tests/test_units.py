@@ -121,6 +121,13 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("2,5", "length", "'2,5': a number has a decimal point, not a comma; write 2.5 with a "
          "unit, such as '2.5 m' or '2.5 um'"),
         ("1,5,3 N", "force", "cannot read the unit ',5,3 N'"),  # no number it could be
+        # spaces between thousands, as SI writes them: not 25 and a unit '000 nm'
+        ("25 000 nm", "length", "'25 000 nm': a number has no spaces between thousands; "
+         "write '25000 nm'"),
+        ("1\u202f500\u202f000 nm", "length", "no spaces between thousands; write '1500000 nm'"),
+        ("25 000", "length", "'25 000': a number has no spaces between thousands; write it "
+         "with a unit, such as '25000 m' or '25000 um'"),
+        ("25 00 nm", "length", "cannot read the unit '00 nm'"),  # no thousands
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
     ],
