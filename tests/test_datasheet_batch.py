@@ -372,6 +372,43 @@ def test_an_interrupted_datasheet_leaves_no_file(tmp_path: Path, monkeypatch) ->
     assert files_in(tmp_path) == []
 
 
+# A batch whose signal comes while the index is written: right after its temporary
+# file is made, the one moment at which an interrupt could leave that file behind.
+SIGNAL_AT_THE_INDEX = """
+import os, signal, sys, tempfile
+from calc.report.batch import make_datasheets
+made_temporary = tempfile.mkstemp
+def mkstemp(*args, **kwargs):
+    made = made_temporary(*args, **kwargs)
+    if made[1].startswith(os.path.join(sys.argv[2], ".index.html.")):
+        os.kill(os.getpid(), int(sys.argv[1]))
+    return made
+tempfile.mkstemp = mkstemp
+sys.exit(make_datasheets(sys.argv[3:], sys.argv[2], formats=("html",), jobs=1))
+"""
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_a_signal_while_the_index_is_written_leaves_no_temporary_file(
+    tmp_path: Path, signum: int
+) -> None:
+    """Ctrl-C or a termination while the index is written takes effect once it is
+    whole; a termination there used to kill the command at once, its temporary file left."""
+    import sys
+
+    inclined = write(tmp_path, "inclined.yaml", INCLINED)
+    out = tmp_path / "out"
+    done = subprocess.run(
+        [sys.executable, "-c", SIGNAL_AT_THE_INDEX, str(int(signum)), str(out),
+         str(PAPER_MOTOR), str(inclined)],
+        capture_output=True, text=True, check=False, env={**os.environ, **EPOCH},
+    )  # fmt: skip
+    assert done.returncode in (-signum, 128 + signum, 1), done.stderr  # 1: KeyboardInterrupt
+    assert files_in(out) == ["hunstig-2013-test-motor.html", "inclined-prototype-p-2.html",
+                             "index.html"]  # fmt: skip
+    _only_whole_files(out)
+
+
 def test_ctrl_c_while_the_pool_starts(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     """Ctrl-C between making the pool's feeding thread and starting it (as it once came
     in CI) is an interrupt like any other, not "cannot join thread before it is started"

@@ -651,4 +651,7 @@ def _write_index(
     from calc.report.render import render_index
 
     html = render_index(entries, problems, Stamp.of(date))
-    write_atomic(_inside(out, "index.html"), html.encode("utf-8"))
+    # held back, as for the datasheets: a termination here (past _terminate_as_exit)
+    # killed the process at once and left the temporary file behind
+    with interrupts.held_back(*STOPPING):
+        write_atomic(_inside(out, "index.html"), html.encode("utf-8"))
