@@ -258,6 +258,17 @@ def test_build_date_honours_source_date_epoch() -> None:
     assert build_date({"SOURCE_DATE_EPOCH": ""}) in (today, today + dt.timedelta(days=1))
     with pytest.raises(InputError, match="SOURCE_DATE_EPOCH: 'yesterday' is not a date"):
         build_date({"SOURCE_DATE_EPOCH": "yesterday"})
+    assert build_date({"SOURCE_DATE_EPOCH": " -86400\n"}) == dt.date(1969, 12, 31)
+    # an ASCII integer, as `date +%s` writes it: not what else int() would take
+    for odd in (
+        "1_700_000_000",
+        "\uff11\uff17\uff10\uff10\uff10\uff10\uff10\uff10\uff10\uff10",
+        "+1700000000",
+        "--1",
+        "-",
+    ):
+        with pytest.raises(InputError, match="is not a date"):
+            build_date({"SOURCE_DATE_EPOCH": odd})
 
 
 def test_index_entry(paper_sheet) -> None:  # type: ignore[no-untyped-def]

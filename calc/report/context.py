@@ -267,8 +267,11 @@ def build_date(environ: dict[str, str] | None = None) -> dt.date:
     if value is None or value == "":
         return dt.datetime.now(dt.UTC).date()
     try:
-        seconds = int(value.strip())
-        return dt.datetime.fromtimestamp(seconds, dt.UTC).date()
+        text = value.strip()
+        digits = text.removeprefix("-")  # as `date +%s` writes it; int() takes '1_7', '１７'
+        if not (digits.isascii() and digits.isdigit()):
+            raise ValueError(text)
+        return dt.datetime.fromtimestamp(int(text), dt.UTC).date()
     except (ValueError, OverflowError, OSError):
         raise InputError.single(
             f"'{value}' is not a date; SOURCE_DATE_EPOCH is a whole number of seconds since "
