@@ -430,6 +430,38 @@ def test_ctrl_c_while_the_pool_starts(tmp_path: Path, monkeypatch) -> None:  # t
         assert path.read_bytes().endswith(b"</html>\n"), path
 
 
+def test_a_worker_killed_is_reported_not_a_traceback(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """A worker that dies (the kernel's OOM killer, kill -9) breaks the pool: the motors
+    it took with it are reported, one line each, and the index is still written, instead
+    of a BrokenProcessPool traceback and no index."""
+    import multiprocessing
+
+    if multiprocessing.get_start_method() != "fork":
+        pytest.skip("the workers would not see the patched make_job")
+    make_job = batch.make_job
+
+    def killed_at_doomed(job: batch.Job, date: dt.date) -> batch.Outcome:
+        if job.file.endswith("doomed.yaml"):
+            os.kill(os.getpid(), signal.SIGKILL)
+        return make_job(job, date)
+
+    monkeypatch.setattr(batch, "make_job", killed_at_doomed)
+    folder = tmp_path / "motors"
+    folder.mkdir()
+    for name in ("a", "b", "doomed"):
+        write(folder, f"{name}.yaml", motor_text(f"Motor {name}"))
+    out = tmp_path / "out"
+    err = io.StringIO()
+    assert make_datasheets([str(folder)], out, formats=("html",), jobs=2, stderr=err) == 2
+    reported = {line.removesuffix(f": {batch.WORKER_LOST}") for line in err.getvalue().splitlines()}
+    assert str(folder / "doomed.yaml") in reported
+    for name in ("a", "b"):  # made, or lost with the pool (the result on its way back)
+        assert (out / f"motor-{name}.html").exists() or str(folder / f"{name}.yaml") in reported
+    assert not (out / "motor-doomed.html").exists()
+    assert "index.html" in files_in(out)
+    _only_whole_files(out)
+
+
 def test_same_bytes_with_one_or_two_workers(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH["SOURCE_DATE_EPOCH"])
     inclined = write(tmp_path, "inclined.yaml", INCLINED)

@@ -37,6 +37,7 @@ import threading
 import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
 from pathlib import Path
@@ -549,6 +550,19 @@ def _run(
                         outcomes[running.pop(future)] = outcome = future.result()
                         submit_next()
                         advance(outcome)
+            except BrokenProcessPool:  # a worker killed: by the kernel short of memory, kill -9
+                with interrupts.held_back(*STOPPING):
+                    pool.shutdown(wait=True, cancel_futures=True)
+                for future, index in running.items():  # those that ended with it
+                    if not future.cancelled() and future.exception() is None:
+                        outcomes[index] = outcome = future.result()
+                        advance(outcome)
+                for index, job in enumerate(todo):  # the pool takes no more
+                    if outcomes[index] is None:
+                        outcomes[index] = outcome = Outcome(
+                            problems=(Problem(WORKER_LOST, job.file),)
+                        )
+                        advance(outcome)
             except BaseException:
                 winding_down()
                 pool.shutdown(wait=True, cancel_futures=True)  # the running ones finish
@@ -556,6 +570,14 @@ def _run(
             with interrupts.held_back(*STOPPING):
                 pool.shutdown()
     return [o for o in outcomes if o is not None]
+
+
+WORKER_LOST = (
+    "a worker process ended abruptly (out of memory, or killed), so this datasheet may not "
+    "have been made; make it again, with fewer --jobs if memory is short"
+)
+"""The problem of each motor a broken pool took with it (those that were still to come
+too: a pool takes no job once a worker has died)."""
 
 
 @contextmanager
