@@ -1,13 +1,16 @@
-"""Ctrl-C once: held back while a block runs that must not be cut in the middle, and
-ignored after the first while the command ends."""
+"""Ctrl-C once: held back while a block runs that must not be cut in the middle, raised
+again where a block caught it and went on, and ignored after the first while the command
+ends."""
 
 from __future__ import annotations
 
 import signal
+import sys
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from types import FrameType
+from typing import Any
 
 
 def only_once() -> None:
@@ -62,3 +65,52 @@ def held_back(*signums: int) -> Iterator[None]:
             signal.signal(signum, signal.SIG_DFL if handler is None else handler)
     for signum in dict.fromkeys(held):
         signal.raise_signal(signum)
+
+
+@contextmanager
+def not_swallowed(*signums: int) -> Iterator[None]:
+    """What the handler of Ctrl-C (or of each of ``signums``, by default SIGINT alone)
+    raises during the block is raised again when the block ends, should the block have
+    caught it and gone on.
+
+    WeasyPrint catches every exception while it draws an SVG image, KeyboardInterrupt
+    and SystemExit too, logs an error and goes on without the rest of the figure; where a
+    weak reference's callback or a finalizer runs, Python prints the exception and goes
+    on. Either way the interrupt is lost, and what the block made is not whole; one that
+    is to be raised again is not printed as lost. A signal that is ignored or not handled
+    from Python is left as it is, and so is a handler that the handler sets in its place
+    (:func:`only_once`: ignored); signal handlers can be set in the main thread only,
+    elsewhere the block runs as it is.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    raised: list[BaseException] = []
+    previous: dict[int, Callable[[int, FrameType | None], Any]] = {}
+
+    def noting(signum: int, frame: FrameType | None) -> None:
+        try:
+            previous[signum](signum, frame)
+        except BaseException as exc:
+            raised.append(exc)
+            raise
+
+    def unless_raised_again(unraisable: Any) -> None:
+        if not any(unraisable.exc_value is exc for exc in raised):
+            printing(unraisable)
+
+    for signum in signums or (signal.SIGINT,):
+        handler = signal.getsignal(signum)
+        if callable(handler):
+            previous[signum] = handler
+            signal.signal(signum, noting)
+    printing, sys.unraisablehook = sys.unraisablehook, unless_raised_again
+    try:
+        yield
+    finally:
+        sys.unraisablehook = printing
+        for signum, handler in previous.items():
+            if signal.getsignal(signum) is noting:
+                signal.signal(signum, handler)
+    if raised:
+        raise raised[0]

@@ -372,6 +372,33 @@ def test_an_interrupted_datasheet_leaves_no_file(tmp_path: Path, monkeypatch) ->
     assert files_in(tmp_path) == []
 
 
+@pytest.mark.parametrize(
+    ("signum", "raised"), [(signal.SIGINT, KeyboardInterrupt), (signal.SIGTERM, SystemExit)]
+)
+def test_an_interrupt_weasyprint_catches_is_not_lost(  # type: ignore[no-untyped-def]
+    tmp_path: Path, monkeypatch, signum: int, raised: type[BaseException]
+) -> None:
+    """WeasyPrint catches every exception while it draws an SVG figure (KeyboardInterrupt
+    and SystemExit too) and goes on without the rest of it: Ctrl-C or a termination there
+    used to be lost, the batch ending with 0 and a PDF whose figures were missing."""
+    from weasyprint import svg  # type: ignore[import-untyped]
+
+    draw_markers = svg.SVG.draw_markers
+    sent: list[int] = []
+
+    def interrupted(self, *args):  # type: ignore[no-untyped-def]
+        if not sent:
+            sent.append(signum)
+            os.kill(os.getpid(), signum)  # Python runs the handler before the next line
+        return draw_markers(self, *args)
+
+    monkeypatch.setattr(svg.SVG, "draw_markers", interrupted)
+    with pytest.raises(raised):
+        make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("pdf",), jobs=1)
+    assert sent == [signum]
+    assert files_in(tmp_path) == []
+
+
 # A batch whose signal comes while the index is written: right after its temporary
 # file is made, the one moment at which an interrupt could leave that file behind.
 SIGNAL_AT_THE_INDEX = """

@@ -1,10 +1,12 @@
 """Ctrl-C held back over a block: it takes effect at the end, through the handler there was.
-Ctrl-C only once: ignored after the first."""
+Ctrl-C not swallowed by a block: raised again at its end. Ctrl-C only once: ignored after
+the first."""
 
 from __future__ import annotations
 
 import os
 import signal
+import sys
 import threading
 
 import pytest
@@ -77,3 +79,92 @@ def test_only_once_leaves_an_ignored_ctrl_c_ignored() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     interrupts.only_once()
     assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+
+
+def swallowing_block(reached: list[str], *signums: int) -> None:
+    """A block that catches what Ctrl-C raises and goes on, as WeasyPrint drawing an SVG."""
+    with interrupts.not_swallowed(*signums):
+        try:
+            os.kill(os.getpid(), signums[0] if signums else signal.SIGINT)
+        except BaseException:
+            reached.append("caught")
+        reached.append("end of the block")
+
+
+def test_an_interrupt_a_block_swallows_is_raised_at_its_end() -> None:
+    reached: list[str] = []
+    with pytest.raises(KeyboardInterrupt):
+        swallowing_block(reached)
+    assert reached == ["caught", "end of the block"]
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def interrupted_unswallowed(reached: list[str]) -> None:
+    with interrupts.not_swallowed():
+        os.kill(os.getpid(), signal.SIGINT)
+        reached.append("end of the block")
+
+
+def test_an_interrupt_a_block_does_not_swallow_is_raised_once() -> None:
+    reached: list[str] = []
+    with pytest.raises(KeyboardInterrupt):
+        interrupted_unswallowed(reached)
+    assert reached == []
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    with interrupts.not_swallowed():  # and nothing is left over for the next block
+        reached.append("quiet")
+    assert reached == ["quiet"]
+
+
+def test_a_signal_not_swallowed_keeps_what_its_handler_does() -> None:
+    seen: list[int] = []
+    previous = signal.signal(signal.SIGTERM, lambda signum, frame: seen.append(signum))
+    try:
+        reached: list[str] = []
+        swallowing_block(reached, signal.SIGTERM)  # a handler that raises nothing
+        assert (seen, reached) == ([signal.SIGTERM], ["end of the block"])
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        swallowing_block(reached, signal.SIGTERM)  # ignored, and left so
+        assert signal.getsignal(signal.SIGTERM) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def test_a_handler_set_by_the_handler_is_left_in_place() -> None:
+    """calc.interrupts.only_once: the first Ctrl-C is raised again, and Ctrl-C stays
+    ignored after it."""
+    previous = signal.signal(signal.SIGINT, interrupts._interrupt_once)
+    try:
+        reached: list[str] = []
+        with pytest.raises(KeyboardInterrupt):
+            swallowing_block(reached)
+        assert reached == ["caught", "end of the block"]
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def test_an_interrupt_lost_in_a_finalizer_is_raised_at_the_end_of_the_block(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Python prints an exception raised in a finalizer (sys.unraisablehook) and goes on;
+    here it is raised again instead, and not printed."""
+    printed: list[object] = []
+    monkeypatch.setattr(sys, "unraisablehook", printed.append)
+
+    class Finalized:
+        def __del__(self) -> None:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    reached: list[str] = []
+
+    def block() -> None:
+        with interrupts.not_swallowed():
+            Finalized()  # its finalizer runs at once, and the interrupt with it
+            reached.append("end of the block")
+
+    with pytest.raises(KeyboardInterrupt):
+        block()
+    assert reached == ["end of the block"]
+    assert printed == []
+    assert sys.unraisablehook == printed.append

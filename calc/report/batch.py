@@ -226,14 +226,18 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         motor = load_motor(job.file)
     except InputError as exc:  # changed since it was read first
         return Outcome(problems=exc.problems)
-    sheet = build_datasheet(motor, date=date)
-    html = render_html(sheet)
-    # Every format is made before any is written: an interrupt while the PDF is made
-    # leaves neither new file, not a new HTML beside an old PDF.
-    made = [
-        (fmt, path, html.encode("utf-8") if fmt == "html" else render_pdf(html))
-        for fmt, path in job.outputs
-    ]
+    # An interrupt that WeasyPrint catches while it draws a figure (it goes on without
+    # the rest of it), or that is lost in a finalizer, is raised again before anything
+    # is written: not a PDF with a figure missing, and a batch that ends as it was told.
+    with interrupts.not_swallowed(*STOPPING):
+        sheet = build_datasheet(motor, date=date)
+        html = render_html(sheet)
+        # Every format is made before any is written: an interrupt while the PDF is made
+        # leaves neither new file, not a new HTML beside an old PDF.
+        made = [
+            (fmt, path, html.encode("utf-8") if fmt == "html" else render_pdf(html))
+            for fmt, path in job.outputs
+        ]
     try:  # all or none: a full disk at the PDF leaves no new HTML either
         with interrupts.held_back(*STOPPING):  # nor an interrupt between the renames
             write_all_atomic([(path, data) for _, path, data in made])
@@ -241,7 +245,8 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         return Outcome(problems=(_unwritable(exc.filename, exc, job.file),))
     written = {fmt: os.path.basename(path) for fmt, path, _ in made}
     outcome = Outcome(entry=index_entry(sheet, written.get("html"), written.get("pdf")))
-    gc.collect()  # the datasheet's reference cycles, now: memory stays that of one datasheet
+    with interrupts.not_swallowed(*STOPPING):  # their finalizers run here
+        gc.collect()  # the datasheet's reference cycles, now: memory stays that of one datasheet
     if _Worker.active and not _Worker.settled:
         # What the first datasheet leaves alive (the figures kept for the next, the
         # libraries' caches: some 30 000 objects) would be walked again by every later
@@ -289,9 +294,9 @@ def _stop_worker(signum: int, frame: Any) -> None:
     the pool's queues in a state in which the parent waits for ever: there it is only
     noted, and :func:`_make_in_worker` refuses the next job. Within one, an exception
     raised where a weak reference's callback or a finalizer runs is lost, and the
-    datasheet goes on; so the parent terminates its workers again and again until they
-    are gone (see :func:`_stoppable`), and the lost ones go unreported
-    (:func:`_unraisable_unless_stopped`).
+    datasheet goes on (until it would be written, see :func:`make_job`); so the parent
+    terminates its workers again and again until they are gone (see :func:`_stoppable`),
+    and the lost ones go unreported (:func:`_unraisable_unless_stopped`).
     """
     _Worker.stopped = True
     if _Worker.busy:
