@@ -36,7 +36,7 @@ def worker(count: int) -> None:
     with tempfile.TemporaryDirectory() as folder, tempfile.TemporaryDirectory() as out:
         paths = write_motors(Path(folder), 1 + count)
         jobs = batch.plan([(str(p), p.stem) for p in paths], Path(out), ("html", "pdf"))
-        batch._worker_setup(frozenset({"html", "pdf"}))
+        batch._worker_setup(frozenset({"html", "pdf"}), os.getppid())
         for job in jobs:
             assert batch.make_job(job, dt.date(2023, 11, 14)).entry is not None
 

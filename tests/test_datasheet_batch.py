@@ -917,3 +917,29 @@ def test_a_worker_freezes_what_its_first_datasheet_leaves(
         assert gc.get_freeze_count() < frozen
     finally:
         gc.unfreeze()
+
+
+@pytest.mark.slow
+def test_the_workers_end_with_a_killed_parent(inertia_command: str, tmp_path: Path) -> None:
+    """The command killed with kill -9 (nothing it can catch): its workers stop the
+    datasheets in hand and end within a second or so, leaving only whole files. They
+    used to wait for jobs for ever, with the memory of two datasheets."""
+    process, out = _batch_of(inertia_command, tmp_path, 12, session=True)
+    try:
+        deadline = time.monotonic() + 120  # the first datasheet, on a slow machine
+        while not (out.exists() and any(out.glob("*.pdf"))) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        workers = [pid for pid, fields in _processes() if fields[1] == str(process.pid)]
+        assert len(workers) == 2, workers
+        process.kill()
+        process.wait()
+        # each stops its datasheet at once; a minute only tells a hang from a slow machine
+        deadline = time.monotonic() + 60
+        while _in_session(process.pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        left = _in_session(process.pid)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
+    assert left == []
+    _only_whole_files(out)

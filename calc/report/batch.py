@@ -34,6 +34,7 @@ import re
 import signal
 import sys
 import threading
+import time
 import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -268,16 +269,34 @@ class _Worker:
     stopped = False
 
 
-def _worker_setup(formats: frozenset[str]) -> None:
+def _worker_setup(formats: frozenset[str], parent: int) -> None:
     """Workers leave Ctrl-C to the parent, which lets them finish the datasheet in hand
-    or, at a second Ctrl-C, terminates them (see :func:`_stop_worker`). They collect
-    garbage less often (see :func:`_collect_less`) for as long as they live."""
+    or, at a second Ctrl-C, terminates them (see :func:`_stop_worker`); they end when
+    the parent is gone (see :func:`_watch_parent`). They collect garbage less often (see
+    :func:`_collect_less`) for as long as they live."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _stop_worker)
     sys.unraisablehook = _unraisable_unless_stopped
+    threading.Thread(target=_watch_parent, args=(parent,), daemon=True).start()
     _collect_less(formats)
     gc.freeze()  # the libraries' objects, for as long as the worker lives
     _Worker.active = True
+
+
+# How often a worker looks whether its parent is still there [s].
+PARENT_POLL = 0.5
+
+
+def _watch_parent(parent: int) -> None:
+    """A worker's thread: once the parent process is gone (kill -9: no job will come,
+    and no result be taken), the worker stops the datasheet in hand as at a termination,
+    which leaves no temporary file, and ends. Before, it waited for jobs for ever."""
+    while os.getppid() == parent:
+        time.sleep(PARENT_POLL)
+    os.kill(os.getpid(), signal.SIGTERM)  # _stop_worker, in the main thread
+    while _Worker.busy:
+        time.sleep(PARENT_POLL / 10)
+    os._exit(128 + signal.SIGTERM)
 
 
 class _Stopped(SystemExit):
@@ -532,7 +551,9 @@ def _run(
             return [o for o in outcomes if o is not None]
         size = min(workers, len(todo))
         with interrupts.held_back(*STOPPING):
-            pool = ProcessPoolExecutor(size, initializer=_worker_setup, initargs=(formats,))
+            pool = ProcessPoolExecutor(
+                size, initializer=_worker_setup, initargs=(formats, os.getpid())
+            )
         # one job in flight per worker: the pool queues what it is given ahead of the
         # workers, and an interrupt would still make every queued datasheet
         waiting = iter(enumerate(todo))
