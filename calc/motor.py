@@ -186,28 +186,10 @@ class Number:
         accepted = (int,) if self.integer else (int, float)
         if isinstance(value, bool) or not isinstance(value, accepted):
             kind = "a whole number" if self.integer else "a plain number"
-            hint = "; write it without quotes" if _quoted_number(value) else ""
-            older = yaml11_number(value) if isinstance(value, str) and not hint else None
-            comma = (
-                comma_readings(value, whole=self.integer)
-                if isinstance(value, str) and not hint
-                else None
-            )
-            percent = _PERCENT.fullmatch(value) if isinstance(value, str) else None
-            if older is not None:
-                number = shortened(older[0])
-                fix = "it with an exponent" if number != older[0] else number  # 1e400
-                hint = f"; write {fix} ({older[1]})"
-            elif comma is not None:  # 0,16
-                hint = f"; write {' or '.join(map(shortened, comma[0]))} ({comma[1]})"
-            elif percent is not None and not self.integer:  # 16 %
-                hint = _percent_hint(percent[1], percent[0].strip())
             message = f"{self.noun} is {kind} such as {self.example}, not "
-            if isinstance(value, float) and value.is_integer():  # 5.0, 1e1
-                hint = f"; write {int(value)}, without a decimal point or an exponent"
             if isinstance(value, float):  # where a whole number is asked for
-                raise _number_fail(message + "the number {number}" + hint, repr(value))
-            raise _fail(message + describe(value) + hint)
+                raise _number_fail(message + "the number {number}" + self._hint(value), repr(value))
+            raise _fail(message + describe(value) + self._hint(value))
         shown = str(value) if isinstance(value, int) else exact_number(value)
         if isinstance(value, int) and abs(value) > 1e300:  # beyond a float
             huge = f"a number of {len(shown.lstrip('-'))} digits"
@@ -224,6 +206,31 @@ class Number:
             raise _number_fail(f"{{number}} is out of range: {self.rule}", shown)
         return value if self.integer else float(value)
 
+    def _hint(self, value: object) -> str:
+        """What to write for ``value``, which is not a number of the kind asked for:
+        '; write ...', or '' where there is nothing to tell."""
+        if _quoted_number(value):
+            return "; write it without quotes"
+        if isinstance(value, float):
+            integral = value.is_integer()  # 5.0, 1e1
+            return (
+                f"; write {int(value)}, without a decimal point or an exponent" if integral else ""
+            )
+        if not isinstance(value, str):
+            return ""
+        older = yaml11_number(value)
+        if older is not None:
+            number = shortened(older[0])
+            fix = "it with an exponent" if number != older[0] else number  # 1e400
+            return f"; write {fix} ({older[1]})"
+        comma = comma_readings(value, whole=self.integer)
+        if comma is not None:  # 0,16
+            return f"; write {' or '.join(map(shortened, comma[0]))} ({comma[1]})"
+        percent = _PERCENT.fullmatch(value)
+        if percent is not None and not self.integer:  # 16 %
+            return _percent_hint(percent[1], percent[0].strip())
+        return ""
+
 
 def _number_fail(template: str, number: str) -> PydanticCustomError:
     """A problem that names a number: ``{number}`` in ``template``, which the loader fills
@@ -232,10 +239,11 @@ def _number_fail(template: str, number: str) -> PydanticCustomError:
     return _fail(template.replace("{number}", shortened(number)), number=template)
 
 
+# YAML 1.2's plain number in decimal, as motor files and plain-number options write one;
+# text that reads as one was written in quotes.
+YAML_NUMBER = re.compile(r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?")
 # A percentage, where a fraction is asked for: 16 % is 0.16.
-_PERCENT = re.compile(
-    r"\s*([-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)\s*(?:%|percent)\s*"
-)
+_PERCENT = re.compile(rf"\s*({YAML_NUMBER.pattern})\s*(?:%|percent)\s*")
 
 
 def _percent_hint(number: str, written: str) -> str:
@@ -250,14 +258,10 @@ def _percent_hint(number: str, written: str) -> str:
     return f"; write {shortened(f'{fraction:f}')} for {written}"
 
 
-# YAML 1.2's plain number: text that reads as one was written in quotes.
-_YAML_NUMBER = re.compile(r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?")
-
-
 def _quoted_number(value: object) -> bool:
     """Whether ``value`` is text that YAML would have read as a number without quotes:
     '0.16' where 0.16 was meant (not 'inf', 'nan' or '1_0', which are text either way)."""
-    return isinstance(value, str) and _YAML_NUMBER.fullmatch(value) is not None
+    return isinstance(value, str) and YAML_NUMBER.fullmatch(value) is not None
 
 
 POSITIVE = Interval(0.0, math.inf, high_inclusive=False)

@@ -46,8 +46,6 @@ class SweepFormat(StrEnum):
     csv = "csv"
 
 
-# A plain number as a motor file writes one, in decimal: digits, a point, an exponent.
-_PLAIN_NUMBER = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
 _NOT_FINITE = re.compile(r"[-+]?(?:inf|infinity|nan)", re.IGNORECASE)
 
 
@@ -64,12 +62,14 @@ def plain_number(text: str) -> float:
     """
     if isinstance(text, float):  # typer converts a default, and may convert again
         return text
+    from calc.motor import YAML_NUMBER
+
     written = text.strip()
     if _NOT_FINITE.fullmatch(written):
         return float(written)
-    if not _PLAIN_NUMBER.fullmatch(written):
+    if not YAML_NUMBER.fullmatch(written):
         joined = written.replace("_", "")
-        if "_" in written and _PLAIN_NUMBER.fullmatch(joined):
+        if "_" in written and YAML_NUMBER.fullmatch(joined):
             raise typer.BadParameter(
                 f"{describe(text)} is not a number; write {joined} (a number has no underscores)"
             )
