@@ -269,23 +269,12 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     decimal = _decimal(prefixed[1]) if prefixed else None
     if prefixed and decimal is not None:  # 0x1F um, 0b1, 0o17um
         unit_text = value[prefixed.end() :].strip()
-        fix = (
-            f"'{decimal} {unit_text}'"
-            if unit_text
-            else f"it with a unit, such as {_readings(decimal, kind)}"
-        )
-        raise ValueError(f"'{value}': the number of a quantity is decimal; write {fix}")
+        raise _miswritten(value, "the number of a quantity is decimal", [decimal], unit_text, kind)
     comma = _COMMA_QUANTITY.match(value)
     readings = comma_readings(comma["number"]) if comma else None
     if comma and readings:  # 1,5 N: not the number 1 and a unit ',5 N'
         numbers, why = readings
-        unit_text = comma["unit"]
-        fix = (
-            " or ".join(f"'{number} {unit_text}'" for number in numbers)
-            if unit_text
-            else f"{' or '.join(numbers)} with a unit, such as {_readings(numbers[0], kind)}"
-        )
-        raise ValueError(f"'{value}': a number has {why}; write {fix}")
+        raise _miswritten(value, f"a number has {why}", numbers, comma["unit"], kind)
     match = _NUMBER.match(value)
     if match is None:
         raise ValueError(f"'{value}' does not start with a number; {hint}")
@@ -294,14 +283,12 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if grouped:  # 25_000 nm
         fixed = f"{number}{grouped[0]}".replace("_", "").rstrip()
         unit = unit_text[grouped.end() :]
-        fix = f"'{fixed} {unit}'" if unit else f"it with a unit, such as {_readings(fixed, kind)}"
-        raise ValueError(f"'{value}': a number has no underscores; write {fix}")
+        raise _miswritten(value, "a number has no underscores", [fixed], unit, kind)
     spaced = _SPACED_THOUSANDS.match(unit_text) if re.fullmatch(r"[0-9]{1,3}", number) else None
     if spaced:  # 25 000 nm: not 25 and a unit '000 nm'
         fixed = number + re.sub(r"\D", "", spaced[0])
         unit = unit_text[spaced.end() :]
-        fix = f"'{fixed} {unit}'" if unit else f"it with a unit, such as {_readings(fixed, kind)}"
-        raise ValueError(f"'{value}': a number has no spaces between thousands; write {fix}")
+        raise _miswritten(value, "a number has no spaces between thousands", [fixed], unit, kind)
     if not unit_text:
         raise ValueError(
             f"'{value}' has no unit; write it with one, such as {_readings(number, kind)}"
@@ -321,6 +308,16 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if not math.isfinite(si_value):
         raise ValueError(f"'{value}' is not a finite number; {hint}")
     return Measured(si_value, unit_text, scale, number)
+
+
+def _miswritten(value: str, why: str, numbers: list[str], unit: str, kind: Kind) -> ValueError:
+    """ "'1,5 N': WHY; write '1.5 N'": the quantity as ``numbers`` (the readings it may
+    have been meant as) with its unit, or with a unit to give where it has none."""
+    if unit:
+        fix = " or ".join(f"'{number} {unit}'" for number in numbers)
+    else:
+        fix = f"{' or '.join(numbers)} with a unit, such as {_readings(numbers[0], kind)}"
+    return ValueError(f"'{value}': {why}; write {fix}")
 
 
 def comma_readings(text: str, *, whole: bool = False) -> tuple[list[str], str] | None:

@@ -98,12 +98,12 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("1 " + "m" * 200, "length", "too long for a quantity"),
         # numbers as YAML 1.1 wrote them, or in another base: said in decimal, and where
         # no unit was written, with the SI and the usual one rather than one guessed
-        ("25_000", "length", "'25_000': a number has no underscores; write it with a unit, "
+        ("25_000", "length", "'25_000': a number has no underscores; write 25000 with a unit, "
          "such as '25000 m' or '25000 um'"),
         ("25_000 nm", "length", "'25_000 nm': a number has no underscores; write '25000 nm'"),
-        ("0b1", "length", "'0b1': the number of a quantity is decimal; write it with a unit, "
+        ("0b1", "length", "'0b1': the number of a quantity is decimal; write 1 with a unit, "
          "such as '1 m' or '1 um'"),
-        ("-0x1F", "angle", "'-0x1F': the number of a quantity is decimal; write it with a "
+        ("-0x1F", "angle", "'-0x1F': the number of a quantity is decimal; write -31 with a "
          "unit, such as '-31 rad' or '-31 deg'"),
         ("0o17 um", "length", "'0o17 um': the number of a quantity is decimal; write '15 um'"),
         ("0o17um", "length", "'0o17um': the number of a quantity is decimal; write '15 um'"),
@@ -125,8 +125,8 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("25 000 nm", "length", "'25 000 nm': a number has no spaces between thousands; "
          "write '25000 nm'"),
         ("1\u202f500\u202f000 nm", "length", "no spaces between thousands; write '1500000 nm'"),
-        ("25 000", "length", "'25 000': a number has no spaces between thousands; write it "
-         "with a unit, such as '25000 m' or '25000 um'"),
+        ("25 000", "length", "'25 000': a number has no spaces between thousands; write "
+         "25000 with a unit, such as '25000 m' or '25000 um'"),
         ("25 00 nm", "length", "cannot read the unit '00 nm'"),  # no thousands
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
