@@ -40,7 +40,14 @@ from calc.modes import (
     numbers_apart,
     short_number,
 )
-from calc.units import KINDS, Measured, comma_readings, parse_quantity, within_a_turn
+from calc.units import (
+    KINDS,
+    Measured,
+    OverflowingError,
+    comma_readings,
+    parse_quantity,
+    within_a_turn,
+)
 from calc.yamlfile import YamlDocument, yaml11_number
 
 Direction = Literal["positive", "negative"]
@@ -129,6 +136,11 @@ class Quantity:
     def _parse(self, value: object) -> Measured:
         try:
             return parse_quantity(value, self.kind_name)
+        except OverflowingError as exc:  # 1e400 km: out of range like 1e300 km, if there is one
+            bound = self.maximum if exc.sign > 0 else self.minimum
+            raise _fail(
+                f"'{value}' is out of range: {self.rule}" if bound is not None else str(exc)
+            ) from None
         except ValueError as exc:
             if isinstance(value, (int, float)) and not isinstance(value, bool):
                 # the loader says it again with the number as the file writes it

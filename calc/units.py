@@ -305,9 +305,22 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         si_value = float(Decimal(number) * Decimal(repr(scale)))
     except ArithmeticError:  # an exponent past Decimal's (1e999999 km): inf or 0
         si_value = float(number) * scale
-    if not math.isfinite(si_value):
-        raise ValueError(f"'{value}' is not a finite number; {hint}")
+    if not math.isfinite(si_value):  # a decimal number, and so finite, as written
+        raise OverflowingError(
+            f"'{value}' is beyond the numbers this tool computes with (about 1e308 in SI "
+            f"units); {hint}",
+            si_value,
+        )
     return Measured(si_value, unit_text, scale, number)
+
+
+class OverflowingError(ValueError):
+    """A quantity whose SI value overflows a float ('1e400 km'): finite as written, but
+    beyond any bound. ``sign`` is that of the number written."""
+
+    def __init__(self, message: str, overflowed: float) -> None:
+        super().__init__(message)
+        self.sign = math.copysign(1.0, overflowed)
 
 
 def _miswritten(value: str, why: str, numbers: list[str], unit: str, kind: Kind) -> ValueError:

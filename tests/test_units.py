@@ -93,7 +93,8 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("1 m**9**9**9", "length", "the unit 'm**9**9**9' has a power of a power"),
         ("1 m^01", "length", "the unit 'm^01' has the power '^01' with a leading zero; write "
          "the power as 1"),
-        ("1e400 m", "length", "is not a finite number"),
+        ("1e400 m", "length", "'1e400 m' is beyond the numbers this tool computes with (about "
+         "1e308 in SI units); expected a length such as '25 um'"),
         ("1 foo", "length", "unknown unit 'foo'"),
         ("1 " + "m" * 200, "length", "too long for a quantity"),
         # numbers as YAML 1.1 wrote them, or in another base: said in decimal, and where

@@ -1,4 +1,4 @@
-# expect: 5:9: stroke: '1e999 um' is not a finite number; expected a length such as '25 um'
+# expect: 5:9: stroke: '1e999 um' is out of range: must be at least 1 pm (1e-12 m), at most 1 m
 name: infinite stroke
 rod_mass: 2.6 g
 slider_mass: 1.4 g
