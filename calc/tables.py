@@ -38,6 +38,36 @@ def _columns(q: float) -> list[tuple[str, Callable[[ModeResult], str]]]:
     ]
 
 
+def _limited(evaluation: Evaluation) -> bool:
+    """Whether the motor file sets actuator limits to hold the modes to."""
+    return any(result.limits is not None for result in evaluation.modes)
+
+
+def _limits_cell(result: ModeResult) -> str:
+    """'yes', or which limits the mode's operating point exceeds: 'no: f, a_R'."""
+    limits = result.limits
+    if limits is None or limits.ok:
+        return "yes"
+    beyond = [
+        name
+        for name, ok in (("f", limits.frequency_ok), ("a_R", limits.acceleration_ok))
+        if ok is False
+    ]
+    return "no: " + ", ".join(beyond)
+
+
+def _limits_line(evaluation: Evaluation) -> str:
+    """'actuator limits: f <= 4 kHz, a_R <= 1000 m/s^2 ...', as the file writes them."""
+    actuator = evaluation.motor.actuator
+    assert actuator is not None
+    limits = [
+        f"{symbol} ≤ {value}"
+        for symbol, value in (("f", actuator.max_frequency), ("a_R", actuator.max_acceleration))
+        if value is not None
+    ]
+    return f"actuator limits: {', '.join(limits)} (a_R: of the acceleration phase)"
+
+
 def _ordered(evaluation: Evaluation, rank_by: RankBy) -> list[ModeResult]:
     return [evaluation.mode(mode) for mode in evaluation.ranking.order[rank_by]]
 
@@ -65,6 +95,8 @@ def _header_lines(evaluation: Evaluation) -> list[str]:
         f"{evaluation.direction} direction; start-up to {exact_number(evaluation.q)}·v̄∞ by "
         f"{CRITERION_TEXT[evaluation.startup_criterion]}"
     )
+    if _limited(evaluation):
+        lines.append(_limits_line(evaluation))
     return lines
 
 
@@ -99,6 +131,8 @@ def render_table(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str:
         table.add_column(Text(f"{motion}\n{propulsion}"), justify="right", no_wrap=True)
     for title, cell in _columns(evaluation.q)[1:]:
         table.add_row(Text(title), *(Text(cell(r)) for r in ordered))
+    if _limited(evaluation):
+        table.add_row(Text("within limits"), *(Text(_limits_cell(r)) for r in ordered))
     ranks = evaluation.ranking.ranks
     for criterion, title in _RANK_TITLES.items():
         table.add_row(Text(title), *(Text(str(ranks[criterion][r.mode])) for r in ordered))
@@ -124,6 +158,13 @@ def _best_lines(evaluation: Evaluation) -> list[str]:
         best = [m.label for m in evaluation.ranking.order[criterion] if ranks[m] == 1]
         tied = " (tied)" if len(best) > 1 else ""
         lines.append(f"{_BEST[criterion]:<19}{', '.join(best)}{tied}")
+    if _limited(evaluation):  # where the fastest is not, the fastest that is
+        order = evaluation.ranking.order["velocity"]
+        within = [m for m in order if _limits_cell(evaluation.mode(m)) == "yes"]
+        if not within:
+            lines.append("no mode is within the actuator limits")
+        elif within[0] is not order[0]:
+            lines.append(f"fastest within the actuator limits: {within[0].label}")
     return lines
 
 
@@ -132,6 +173,8 @@ def render_markdown(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str
     from calc.templating import render
 
     columns = _columns(evaluation.q)
+    if _limited(evaluation):
+        columns.append(("within limits", _limits_cell))
     rows = [
         [cell(result) for _, cell in columns] + ["/".join(_rank_cells(evaluation, result))]
         for result in _ordered(evaluation, rank_by)

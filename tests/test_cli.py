@@ -142,6 +142,34 @@ def test_modes_options() -> None:
     assert {m["kappa"] for m in data["modes"]} == {0.5, 4.0}
 
 
+def test_modes_table_holds_the_modes_to_the_actuator_limits(tmp_path: Path) -> None:
+    """A file's actuator limits were only in the JSON: the table named a mode the
+    actuator cannot drive as the fastest, and said nothing."""
+    text = (ROOT / "motors" / "vertical-lift.yaml").read_text(encoding="utf-8")
+    motor = tmp_path / "lift.yaml"
+    # continuous slip-slip runs at 1446 Hz, the other modes at 915 Hz and below
+    motor.write_text(text.replace("max_frequency: 2 kHz", "max_frequency: 1200 Hz"))
+    table = invoke("modes", str(motor)).stdout
+    assert (
+        "actuator limits: f ≤ 1200 Hz, a_R ≤ 250 m/s^2 (a_R: of the acceleration phase)\n" in table
+    )
+    assert re.search(r"\n within limits +no: f +yes +yes +yes\n", table), table
+    assert "\nfastest:           continuous slip-slip\n" in table
+    assert table.endswith("\nfastest within the actuator limits: continuous stick-slip\n")
+    assert max(len(line) for line in table.splitlines()[1:]) <= 80
+    md = invoke("modes", str(motor), "--format", "markdown").stdout
+    assert "| within limits | rank v/t/ς |" in md
+    assert "| 1446.12 |" in md
+    assert "| no: f | 1/4/1 |" in md
+    motor.write_text(text.replace("max_frequency: 2 kHz", "max_frequency: 100 Hz"))
+    assert invoke("modes", str(motor)).stdout.endswith("\nno mode is within the actuator limits\n")
+    # within them all, the fastest is said once; without limits, nothing is said of them
+    assert "within" not in invoke("modes", MOTOR).stdout
+    full = invoke("modes", str(ROOT / "motors" / "vertical-lift.yaml")).stdout
+    assert "fastest within" not in full
+    assert re.search(r"within limits( +yes){4}\n", full)
+
+
 def test_csv_and_markdown() -> None:
     rows = list(csv.DictReader(io.StringIO(invoke("modes", MOTOR, "--format", "csv").stdout)))
     assert rows[0]["mode"] == "continuous-slip-slip"
