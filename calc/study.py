@@ -21,6 +21,8 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from calc.errors import InputError, Problem
 from calc.evaluation import (
     DEFAULT_Q,
@@ -922,7 +924,11 @@ def render_timeseries_csv(report: SimulationReport, samples_per_period: int = 20
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(TIMESERIES_COLUMNS)
-    index = (path.time // path.period).astype(int) + 1
+    # the period each sample was taken in, as Simulation.sample chose its phase: the
+    # number of period starts k T at or before it (time // T put a sample at a start that
+    # k T rounds below its exact value in period k, with the values of period k + 1)
+    count = int(path.time[-1] // path.period) + 2 if len(path.time) else 1
+    index = np.searchsorted(np.arange(count) * path.period, path.time, side="right")
     columns = (
         path.time,
         index,

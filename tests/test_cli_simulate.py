@@ -205,6 +205,41 @@ def test_csv_is_the_time_series() -> None:
     assert max(float(r["rod_position"]) for r in rows) == pytest.approx(25e-6, rel=1e-6)
 
 
+def test_csv_rows_at_a_period_start_are_of_the_period_that_starts() -> None:
+    # a sample at k T belongs to period k + 1, whose values it holds (the rod back at 0
+    # after the pull-back); time // T put some of them, where k T is rounded down, in
+    # period k
+    result = invoke(
+        "simulate",
+        MOTOR,
+        "--mode",
+        "continuous-slip-slip",
+        "--kappa",
+        "4",
+        "--periods",
+        "8",
+        "--samples",
+        "7",
+        "--format",
+        "csv",
+    )
+    assert result.exit_code == 0, result.stderr
+    rows = list(csv.DictReader(io.StringIO(result.stdout)))
+    period = json.loads(
+        invoke(
+            "simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "4", "--format", "json"
+        ).stdout
+    )["period"]
+    starts = 0
+    for row in rows:
+        time, index = float(row["time"]), int(row["period"])
+        assert (index - 1) * period <= time < index * period, row
+        if time == (index - 1) * period:
+            starts += 1
+            assert float(row["rod_position"]) == 0.0, row
+    assert starts == 8
+
+
 def test_table_output() -> None:
     out = invoke("simulate", MOTOR, "--mode", "continuous-stick-slip").stdout
     assert "continuous stick-slip, κ = 1, positive direction; ideal signal" in out
