@@ -38,7 +38,7 @@ from typing import Any, ClassVar
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from calc.modes import Mode, short_number
+from calc.modes import Mode, rounded_toward, short_number
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -717,6 +717,13 @@ def leaves_the_stroke(error: ValueError) -> str:
     return f"the two-sine signal leaves the stroke: it {error}"
 
 
+def largest_amplitude_text(amplitude: float) -> str:
+    """The largest A_1 [m] that fits the stroke as a message gives it, in µm: rounded
+    down, so that the number given fits itself (to the nearest, 12.27869 µm was 12.2787
+    µm, which left the stroke again)."""
+    return short_number(rounded_toward(amplitude * 1e6, 6, "down"))
+
+
 def two_sine_signal(
     stroke: float,
     frequency: float,
@@ -768,10 +775,13 @@ def two_sine_signal(
         1.0 / frequency, 0.0, coefficients, stroke, scale=amplitude is None
     )
     if amplitude is not None and span > stroke * (1.0 + 1e-12):
+        wider = short_number(span * 1e6)
+        if float(wider) <= stroke * 1e6:  # rounded onto the stroke: up, to say it is more
+            wider = short_number(rounded_toward(span * 1e6, 6, "up"))
         raise ValueError(
-            f"spans {short_number(span * 1e6)} µm peak to peak with A_1 = "
-            f"{short_number(a1 * 1e6)} µm, more than the stroke of {short_number(stroke * 1e6)} "
-            f"µm; the largest A_1 that fits is {short_number(a1 * stroke / span * 1e6)} µm"
+            f"spans {wider} µm peak to peak with A_1 = {short_number(a1 * 1e6)} µm, more than "
+            f"the stroke of {short_number(stroke * 1e6)} µm; the largest A_1 that fits is "
+            f"{largest_amplitude_text(a1 * stroke / span)} µm"
         )
     scaled = a1 * (stroke / span if amplitude is None else 1.0)
     return TrigSignal(

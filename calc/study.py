@@ -65,6 +65,7 @@ from calc.signals import (
     fourier_signal,
     ideal_rod_acceleration,
     ideal_signal,
+    largest_amplitude_text,
     leaves_the_stroke,
     pullback_signal,
     shortest_pullback,
@@ -214,7 +215,7 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
             "amplitude",
             f"the two-sine signal leaves the stroke: A_1 = {short_number(spec.amplitude * 1e6)} "
             f"µm is more than the stroke of {short_number(float(motor.stroke) * 1e6)} µm; the "
-            f"largest A_1 that fits is {short_number(fits * 1e6)} µm",
+            f"largest A_1 that fits is {largest_amplitude_text(fits)} µm",
         )
     return spec
 

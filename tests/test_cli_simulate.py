@@ -240,6 +240,22 @@ def test_csv_rows_at_a_period_start_are_of_the_period_that_starts() -> None:
     assert starts == 8
 
 
+@pytest.mark.parametrize("amplitude", ["12.28um", "30um"])
+def test_the_largest_two_sine_amplitude_said_is_taken(amplitude: str) -> None:
+    # A_2/A_1 = 0.1 at -165 deg fits up to A_1 = 12.27869 um: said to the nearest, as
+    # 12.2787 um, the amplitude advised was refused in turn
+    shape = ("--signal", "two-sine", "--ratio", "0.1", "--phase", "-165deg")
+    refused = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", *shape,
+                     "--amplitude", amplitude)  # fmt: skip
+    assert refused.exit_code == 2
+    words = " ".join(refused.stderr.split())
+    largest = words.split("the largest A_1 that fits is ")[1].split()[0]
+    assert largest == "12.2786"
+    taken = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", *shape,
+                   "--amplitude", largest + "um", "--periods", "1", "--format", "json")  # fmt: skip
+    assert taken.exit_code == 0, taken.stderr
+
+
 def test_table_output() -> None:
     out = invoke("simulate", MOTOR, "--mode", "continuous-stick-slip").stdout
     assert "continuous stick-slip, κ = 1, positive direction; ideal signal" in out

@@ -4,6 +4,7 @@ their own definitions (stroke, rest at the start, pull-back time, two-sine form)
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -276,6 +277,25 @@ def test_a_two_sine_signal_must_fit_the_stroke() -> None:
         ValueError, match=r"spans 25\.98.* µm peak to peak.*largest A_1 that fits is 9\.62"
     ):
         two_sine_signal(STROKE, 1000.0, 0.5, math.pi, amplitude=10e-6)
+
+
+def test_the_largest_amplitude_a_two_sine_message_gives_fits() -> None:
+    """The largest A_1 is rounded down, and a span rounded onto the stroke up: to the
+    nearest, A_2/A_1 = 0.1 at -165 deg (largest 12.27869 um) said 12.2787 um, which left
+    the stroke again, and a span of 25.0000025 um was 'spans 25 um ..., more than the
+    stroke of 25 um'."""
+    phase = math.radians(-165.0)
+    fit = float(two_sine_signal(STROKE, 1000.0, 0.1, phase).parameters["amplitude"])
+    with pytest.raises(ValueError, match="peak to peak") as raised:
+        two_sine_signal(STROKE, 1000.0, 0.1, phase, amplitude=fit * (1 + 1e-7))
+    message = str(raised.value)
+    spans = re.search(r"spans ([0-9.]+) µm", message)
+    largest = re.search(r"the largest A_1 that fits is ([0-9.]+) µm$", message)
+    assert spans is not None, message
+    assert largest is not None, message
+    assert float(spans.group(1)) > 25.0
+    assert float(largest.group(1)) <= fit * 1e6
+    two_sine_signal(STROKE, 1000.0, 0.1, phase, amplitude=float(largest.group(1)) * 1e-6)
 
 
 def test_crossings_close_to_a_touch_are_found() -> None:
