@@ -800,12 +800,12 @@ class Simulation:
     def observed_mode(self) -> Mode | None:
         """The mode of operation of the steady motion: continuous if the slider never
         stops or turns back in a period, stick-slip if it sticks for part of it; None
-        where it sticks all period (it never slips, it moves with the rod and gets
-        nowhere), which is no mode of operation. A slider that slips for the least part
-        of a period and steps (discrete stick-slip at kappa = 1e-10) is in its mode."""
+        where it gets nowhere, which is no mode of operation: it sticks all period,
+        moving with the rod, or slips back as far as forward (one harmonic, a pure sine).
+        A slider that slips for the least part of a period and steps (discrete
+        stick-slip at kappa = 1e-10) is in its mode."""
         peak = max(abs(self.steady.v_min), abs(self.steady.v_max), 1e-300)
-        stuck = self.steady.stick_fraction >= 1.0 - CONVERGENCE
-        if stuck and abs(self.steady.velocity) <= CONVERGENCE * peak:
+        if abs(self.steady.velocity) <= CONVERGENCE * peak:
             return None
         continuous = self.steady.v_min > CONVERGENCE * peak
         sticks = self.steady.stick_fraction > CONVERGENCE
@@ -849,7 +849,7 @@ class Simulation:
         pullbacks = np.sort((laps + self.signal.jumps()[None, :]).ravel())
         pullbacks = pullbacks[(pullbacks > 0.0) & (pullbacks <= count * self.period)]
         return Trajectory(
-            mode=self.signal.mode or self.observed_mode,  # None: it never slips
+            mode=self.signal.mode or self.observed_mode,  # None: it gets nowhere
             time=t,
             rod_position=rod_x,
             rod_velocity=rod_v,

@@ -462,7 +462,7 @@ class Candidate:
     smoothness: float
     stick_fraction: float
     observed_mode: Mode | None
-    """None where the slider never slips."""
+    """None where the slider gets nowhere (:attr:`Simulation.observed_mode`)."""
     ideal_velocity: float | None
     """v̄∞ of that ideal signal (table 2), the bound a band limit costs against."""
     ratio: float | None = None
@@ -777,7 +777,7 @@ def _mode_name(mode: Mode | None) -> str | None:
 
 
 def _mode_label(mode: Mode | None) -> str:
-    return "none: it never slips" if mode is None else mode.label
+    return "none: it gets nowhere" if mode is None else mode.label
 
 
 def _number(value: float | None, scale: float = 1.0) -> str:

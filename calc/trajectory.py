@@ -35,7 +35,7 @@ class Trajectory:
     """Rod and slider sampled at ``time`` [s] (SI units, positions from the start)."""
 
     mode: Mode | None
-    """The mode driven or observed; None for a slider that never slips."""
+    """The mode driven or observed; None for a slider that gets nowhere."""
     time: FloatArray
     rod_position: FloatArray
     rod_velocity: FloatArray

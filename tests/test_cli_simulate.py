@@ -751,7 +751,14 @@ def test_a_slider_that_never_slips_is_in_no_mode() -> None:
     assert data["steady"]["stick_fraction"] == 1.0
     assert data["velocity"] == 0.0
     assert data["observed_mode"] is None
-    assert "mode observed           none: it never slips" in invoke(*args).stdout
+    assert "mode observed           none: it gets nowhere" in invoke(*args).stdout
+    # one harmonic of continuous slip-slip: the slider slips back as far as forward, and
+    # gets nowhere too (it was said to be in discrete slip-slip)
+    sine = json.loads(invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", "--signal",
+                             "fourier", "--harmonics", "1", "--format", "json").stdout)  # fmt: skip
+    assert sine["steady"]["stick_fraction"] < 0.5
+    assert abs(sine["velocity"]) < 1e-15
+    assert sine["observed_mode"] is None
     # at kappa = 1e-10 the slider sticks for all but 1.1e-10 of a period, and steps
     tiny = json.loads(invoke("simulate", MOTOR, "--mode", "discrete-stick-slip", "--kappa",
                              "1e-10", "--format", "json").stdout)  # fmt: skip
