@@ -9,9 +9,14 @@ TEST_PACKAGES := $(RUNTIME_PACKAGES) chromium poppler-utils git
 
 .PHONY: demo test lint system-packages-runtime system-packages-test
 
+# inertia-calc alone for the demo; its test and lint tools besides for the tests
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e .
+	touch $@
+
+$(BIN)/.installed-test: $(BIN)/.installed
 	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $@
 
@@ -24,7 +29,7 @@ system-packages-test:
 demo: system-packages-runtime $(BIN)/.installed
 	$(BIN)/inertia datasheet motors/hunstig2013.yaml -o out
 
-lint: $(BIN)/.installed
+lint: $(BIN)/.installed-test
 	$(BIN)/ruff format --check .
 	$(BIN)/ruff check .
 	$(BIN)/mypy
