@@ -214,6 +214,10 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
     axes.legend(loc="lower right", fontsize=8, ncols=2, framealpha=0.9)
     if shown <= 20:
         axes.set_xticks(p)
+    else:  # whole periods only: not 2.5, 7.5, ... between them
+        from matplotlib.ticker import MaxNLocator
+
+        axes.xaxis.set_major_locator(MaxNLocator(integer=True))
 
 
 def study_figure(result: Study) -> Figure:

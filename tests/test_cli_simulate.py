@@ -805,3 +805,18 @@ def test_a_long_run_says_how_far_it_has_come_on_a_terminal(inertia_command: str)
     assert "simulating: the two-sine search" in shown
     assert "fastest:" in stdout
     assert stderr == ""
+
+
+def test_the_period_panel_ticks_whole_periods() -> None:
+    """Past 20 periods, each no longer ticked, the ticks are still whole periods (they
+    were 2.5, 7.5, ...)."""
+    from calc import load_motor, simulate_drive
+    from calc.simulation_plots import simulation_figure
+
+    report = simulate_drive(load_motor(MOTOR), "continuous-slip-slip", kappa=2.0)
+    assert report.simulation.shown_periods > 20
+    panel = simulation_figure(report).axes[-1]
+    assert panel.get_xlabel() == "period p"
+    ticks = [t for t in panel.get_xticks() if 0.5 <= t <= report.simulation.shown_periods]
+    assert len(ticks) >= 3
+    assert all(float(t).is_integer() for t in ticks), ticks
