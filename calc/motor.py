@@ -233,15 +233,25 @@ class Number:
         older = yaml11_number(value)
         if older is not None:
             number = shortened(older[0])
-            fix = "it with an exponent" if number != older[0] else number  # 1e400
-            return f"; write {fix} ({older[1]})"
+            if number != older[0]:  # too long to quote: 1e400
+                return f"; write it with an exponent ({older[1]})"
+            return f"; write {number} ({older[1]}){self._beyond([number])}"
         comma = comma_readings(value, whole=self.integer)
         if comma is not None:  # 0,16
-            return f"; write {' or '.join(map(shortened, comma[0]))} ({comma[1]})"
+            fix = " or ".join(map(shortened, comma[0]))
+            return f"; write {fix} ({comma[1]}){self._beyond(comma[0])}"
         percent = _PERCENT.fullmatch(value)
         if percent is not None and not self.integer:  # 16 %
             return _percent_hint(percent[1], percent[0].strip())
         return ""
+
+    def _beyond(self, numbers: list[str]) -> str:
+        """', though 10 is out of range: RULE' where every number a hint would have written
+        is out of range, so that it is not followed only to be refused next."""
+        if any(self.admissible.contains(float(number)) for number in numbers):
+            return ""
+        shown = " and ".join(map(shortened, numbers))
+        return f", though {shown} {'is' if len(numbers) == 1 else 'are'} out of range: {self.rule}"
 
 
 def _number_fail(template: str, number: str) -> PydanticCustomError:

@@ -338,7 +338,8 @@ def test_a_whole_number_is_not_told_a_decimal_one() -> None:
     assert messages == [
         "the number of harmonics is a whole number such as 5, not '1,5'",
         "the number of harmonics is a whole number such as 5, not '1,000'; write 1000 (no "
-        "commas between thousands)",
+        "commas between thousands), though 1000 is out of range: the Fourier series needs at "
+        "least 1 harmonic, and at most 100",
     ]
 
 
