@@ -603,6 +603,12 @@ def _interruptible() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
+def _interruptible_ignoring_hangups() -> None:
+    """As :func:`_interruptible`, and SIGHUP ignored, as `nohup` starts a command."""
+    _interruptible()
+    signal.signal(signal.SIGHUP, signal.SIG_IGN)
+
+
 def _processes() -> Iterator[tuple[str, list[str]]]:
     """(pid, the fields of /proc/PID/stat after the command name) of every process that
     has not ended (Linux); an ended one awaiting its parent, a zombie, holds nothing."""
@@ -626,10 +632,11 @@ def _in_session(sid: int) -> list[str]:
 
 
 def _batch_of(
-    inertia: str, tmp_path: Path, count: int, *, session: bool = False
+    inertia: str, tmp_path: Path, count: int, *, session: bool = False, nohup: bool = False
 ) -> tuple[subprocess.Popen[str], Path]:
     """`inertia datasheet` of ``count`` motors with 2 workers, started (in a session of
-    its own if ``session``, as a terminal has it); and its OUTDIR."""
+    its own if ``session``, as a terminal has it; with SIGHUP ignored if ``nohup``); and
+    its OUTDIR."""
     motors = tmp_path / "motors"
     motors.mkdir()
     for index in range(count):
@@ -637,7 +644,8 @@ def _batch_of(
     out = tmp_path / "out"
     process = subprocess.Popen(
         [inertia, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=_interruptible,
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        preexec_fn=_interruptible_ignoring_hangups if nohup else _interruptible,
         start_new_session=session,
     )  # fmt: skip
     return process, out
@@ -943,3 +951,39 @@ def test_the_workers_end_with_a_killed_parent(inertia_command: str, tmp_path: Pa
             os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
     assert left == []
     _only_whole_files(out)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("nohup", [False, True])
+def test_a_hang_up_ends_the_batch_unless_ignored(
+    inertia_command: str, tmp_path: Path, nohup: bool
+) -> None:
+    """SIGHUP to the process group, as a closed terminal or a lost ssh session sends it:
+    it ends the batch as a termination does (129), leaving only whole files and no
+    process; it killed the workers in the middle of a rename before, their temporary
+    files left. Under nohup, which ignores it, the batch runs to the end (the workers
+    took it as a termination, as they are forked while the parent holds it back)."""
+    process, out = _batch_of(inertia_command, tmp_path, 6, session=True, nohup=nohup)
+    try:
+        deadline = time.monotonic() + 120  # the first datasheet, on a slow machine
+        while not (out.exists() and any(out.glob("*.pdf"))) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        os.killpg(process.pid, signal.SIGHUP)
+        stdout, stderr = process.communicate(timeout=120)
+        assert stdout == ""
+        left = _in_session(process.pid)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
+        process.wait()
+    assert "Traceback" not in stderr
+    assert left == []
+    _only_whole_files(out)
+    made = sorted(p.stem for p in out.glob("*.pdf"))
+    if nohup:
+        assert process.returncode == 0, stderr
+        assert len(made) == 6
+        assert (out / "index.html").exists()
+    else:
+        assert process.returncode == 128 + signal.SIGHUP, stderr
+        assert 0 < len(made) < 6

@@ -54,8 +54,17 @@ if TYPE_CHECKING:
 FORMATS = ("html", "pdf")
 RESERVED = frozenset({"index"})
 SLUG_LENGTH = 80
-STOPPING: tuple[int, ...] = (signal.SIGINT, signal.SIGTERM)
-"""The signals that stop a batch: Ctrl-C, and a termination, which ends it as an error."""
+# (SIGHUP: where there is one; not on Windows)
+STOPPING: tuple[int, ...] = (
+    signal.SIGINT,
+    signal.SIGTERM,
+    *([signal.SIGHUP] if hasattr(signal, "SIGHUP") else []),
+)
+"""The signals that stop a batch: Ctrl-C, and a termination or a hang-up (the terminal
+closed, the ssh session lost), which end it as an error. A signal ignored when the
+command starts (``nohup``) stays ignored."""
+TERMINATING = STOPPING[1:]
+"""The signals of :data:`STOPPING` that end a batch as SIGTERM does."""
 
 
 def default_jobs() -> int:
@@ -269,13 +278,18 @@ class _Worker:
     stopped = False
 
 
-def _worker_setup(formats: frozenset[str], parent: int) -> None:
+def _worker_setup(
+    formats: frozenset[str], parent: int, ignored: frozenset[int] = frozenset()
+) -> None:
     """Workers leave Ctrl-C to the parent, which lets them finish the datasheet in hand
-    or, at a second Ctrl-C, terminates them (see :func:`_stop_worker`); they end when
-    the parent is gone (see :func:`_watch_parent`). They collect garbage less often (see
-    :func:`_collect_less`) for as long as they live."""
+    or, at a second Ctrl-C, terminates them (see :func:`_stop_worker`); a hang-up is a
+    termination too, unless the command ignores it (``ignored``: ``nohup``; a worker
+    cannot tell, as it is forked while the parent holds such signals back). They end
+    when the parent is gone (see :func:`_watch_parent`). They collect garbage less often
+    (see :func:`_collect_less`) for as long as they live."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, _stop_worker)
+    for signum in TERMINATING:
+        signal.signal(signum, signal.SIG_IGN if signum in ignored else _stop_worker)
     sys.unraisablehook = _unraisable_unless_stopped
     threading.Thread(target=_watch_parent, args=(parent,), daemon=True).start()
     _collect_less(formats)
@@ -376,17 +390,27 @@ def _fewer_collections(formats: frozenset[str]) -> Iterator[None]:
         gc.set_threshold(*thresholds)
 
 
+def _ignored() -> frozenset[int]:
+    """The signals of :data:`TERMINATING` this process ignores (``nohup``: SIGHUP)."""
+    return frozenset(s for s in TERMINATING if signal.getsignal(s) is signal.SIG_IGN)
+
+
 def _exit_on_signal(signum: int, frame: Any) -> None:
     raise SystemExit(128 + signum)
 
 
 @contextmanager
 def _terminate_as_exit() -> Iterator[None]:
-    previous = signal.signal(signal.SIGTERM, _exit_on_signal)
+    """SIGTERM and SIGHUP raise SystemExit (143, 129) during the block, unless ignored."""
+    previous = {signum: signal.getsignal(signum) for signum in TERMINATING}
+    for signum, handler in previous.items():
+        if handler is not signal.SIG_IGN:
+            signal.signal(signum, _exit_on_signal)
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for signum, handler in previous.items():
+            signal.signal(signum, signal.SIG_DFL if handler is None else handler)
 
 
 def _report(problems: Sequence[Problem], say: Callable[[str], None]) -> None:
@@ -550,10 +574,9 @@ def _run(
                     advance(outcome)
             return [o for o in outcomes if o is not None]
         size = min(workers, len(todo))
+        setup = (formats, os.getpid(), _ignored())  # before held_back() handles them all
         with interrupts.held_back(*STOPPING):
-            pool = ProcessPoolExecutor(
-                size, initializer=_worker_setup, initargs=(formats, os.getpid())
-            )
+            pool = ProcessPoolExecutor(size, initializer=_worker_setup, initargs=setup)
         # one job in flight per worker: the pool queues what it is given ahead of the
         # workers, and an interrupt would still make every queued datasheet
         waiting = iter(enumerate(todo))
