@@ -40,14 +40,20 @@ def _columns(q: float) -> list[tuple[str, Callable[[ModeResult], str]]]:
 
 def _limited(evaluation: Evaluation) -> bool:
     """Whether the motor file sets actuator limits to hold the modes to."""
-    return any(result.limits is not None for result in evaluation.modes)
+    return evaluation.motor.actuator is not None
+
+
+def _within(result: ModeResult) -> bool:
+    """Whether the mode's operating point is within the actuator limits (or there are none)."""
+    return result.limits is None or result.limits.ok
 
 
 def _limits_cell(result: ModeResult) -> str:
     """'yes', or which limits the mode's operating point exceeds: 'no: f, a_R'."""
-    limits = result.limits
-    if limits is None or limits.ok:
+    if _within(result):
         return "yes"
+    limits = result.limits
+    assert limits is not None  # not within: there are limits, and one is exceeded
     beyond = [
         name
         for name, ok in (("f", limits.frequency_ok), ("a_R", limits.acceleration_ok))
@@ -160,7 +166,7 @@ def _best_lines(evaluation: Evaluation) -> list[str]:
         lines.append(f"{_BEST[criterion]:<19}{', '.join(best)}{tied}")
     if _limited(evaluation):  # where the fastest is not, the fastest that is
         order = evaluation.ranking.order["velocity"]
-        within = [m for m in order if _limits_cell(evaluation.mode(m)) == "yes"]
+        within = [m for m in order if _within(evaluation.mode(m))]
         if not within:
             lines.append("no mode is within the actuator limits")
         elif within[0] is not order[0]:
