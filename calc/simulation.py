@@ -803,10 +803,10 @@ class Simulation:
         where it gets nowhere, which is no mode of operation: it sticks all period,
         moving with the rod, or slips back as far as forward (one harmonic, a pure sine).
         A slider that slips for the least part of a period and steps (discrete
-        stick-slip at kappa = 1e-10) is in its mode."""
-        peak = max(abs(self.steady.v_min), abs(self.steady.v_max), 1e-300)
-        if abs(self.steady.velocity) <= CONVERGENCE * peak:
+        stick-slip at kappa = 1e-10) is in its mode. Gets nowhere: not :attr:`moves`."""
+        if not self.moves:
             return None
+        peak = max(abs(self.steady.v_min), abs(self.steady.v_max), 1e-300)
         continuous = self.steady.v_min > CONVERGENCE * peak
         sticks = self.steady.stick_fraction > CONVERGENCE
         return {
