@@ -6,15 +6,17 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-_LINE_BREAKING = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
+# line breaks, control characters, and the bidirectional controls that would reorder the
+# rest of the line on a terminal (embeddings, overrides, isolates)
+_ESCAPED = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069]")
 ABRIDGE_AT = 240
 """Quoted values longer than this are shortened in messages (see :func:`abridged`):
 longer than any path a message names whole, far shorter than a value pasted by mistake."""
 
 
 def one_line(text: str) -> str:
-    """``text`` with line breaks and control characters escaped, so that a message stays
-    one line.
+    """``text`` with line breaks, control characters and bidirectional controls escaped,
+    so that a message stays one line, shown in the order it is written.
 
     Examples
     --------
@@ -28,7 +30,7 @@ def one_line(text: str) -> str:
         text.encode("utf-8")
     except UnicodeEncodeError:
         text = text.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
-    return _LINE_BREAKING.sub(lambda found: repr(found.group())[1:-1], text)
+    return _ESCAPED.sub(lambda found: repr(found.group())[1:-1], text)
 
 
 @dataclass(frozen=True)

@@ -580,15 +580,17 @@ def _defaults_if_empty(value: object) -> object:
     return {} if value is None else value
 
 
+_NOT_IN_NAMES = r"\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069"
 Name = Annotated[
     str,
     Field(
         min_length=1,
         max_length=200,
-        # one line of printable text, not blank: no control characters (C0, DEL, NEL)
-        # and no Unicode line or paragraph separator anywhere, something not blank once
-        pattern=r"^[^\x00-\x1f\x7f-\x9f\u2028\u2029]*"
-        r"[^\s\x00-\x1f\x7f-\x9f\u2028\u2029][^\x00-\x1f\x7f-\x9f\u2028\u2029]*$",
+        # one line of printable text, not blank: no control characters (C0, DEL, NEL),
+        # no Unicode line or paragraph separator and no bidirectional embedding, override
+        # or isolate (which would reorder what is printed after the name) anywhere,
+        # something not blank once
+        pattern=rf"^[^{_NOT_IN_NAMES}]*[^\s{_NOT_IN_NAMES}][^{_NOT_IN_NAMES}]*$",
     ),
 ]
 

@@ -174,6 +174,10 @@ def _fields_at(path: Path_) -> list[str]:
     return list(model.model_fields) if model else []
 
 
+# bidirectional classes of the embeddings, overrides and isolates (U+202A-E, U+2066-9)
+_REORDERING = frozenset({"LRE", "RLE", "LRO", "RLO", "PDF", "LRI", "RLI", "FSI", "PDI"})
+
+
 def _not_one_line(value: object) -> str:
     """Why a text that must be one line of printable text is not."""
     text = value if isinstance(value, str) else ""
@@ -181,6 +185,13 @@ def _not_one_line(value: object) -> str:
         return "must be one line of text; it holds a line break (join the lines)"
     if any(unicodedata.category(c) == "Cc" for c in text):
         return "must be one line of printable text; it holds a tab or control character"
+    bidi = next((c for c in text if unicodedata.bidirectional(c) in _REORDERING), None)
+    if bidi is not None:
+        return (
+            f"must be one line of printable text; it holds U+{ord(bidi):04X} "
+            f"{unicodedata.name(bidi)}, which would reorder the text shown after it "
+            "(leave it out)"
+        )
     return "must be one line of text, not empty" if not text else "must not be blank"
 
 

@@ -14,6 +14,16 @@ def test_problem_is_one_line_whatever_it_holds() -> None:
     assert "\r" not in problem.message
 
 
+def test_a_problem_is_shown_in_the_order_it_is_written() -> None:
+    """A bidirectional override or isolate quoted in a message would turn the rest of the
+    line around on a terminal (a file 'f\u202eg.yaml' shows as 'f' and then 'lmay.g'
+    backwards); they are escaped, as control characters are."""
+    problem = Problem("unknown key", "f\u202eg.yaml", 7, 1, "col\u2067our")
+    assert str(problem) == "f\\u202eg.yaml:7:1: col\\u2067our: unknown key"
+    # right-to-left letters and marks are left as they are
+    assert str(Problem("'\u05d0\u200f' is bad")) == "'\u05d0\u200f' is bad"
+
+
 def test_a_text_root_with_a_carriage_return() -> None:
     # found by the fuzz test: the document "\r" is a text, named in the message
     with pytest.raises(InputError) as caught:

@@ -387,6 +387,16 @@ def test_a_number_in_quotes_is_told_to_lose_them(written: str, hint: bool) -> No
         ("a\x9bb", "must be one line of printable text; it holds a tab or control character"),
         ("a\u2028b", "must be one line of text; it holds a line break (join the lines)"),
         ("a\x85b", "must be one line of text; it holds a line break (join the lines)"),
+        (
+            "Motor \u202eA 2",
+            "must be one line of printable text; it holds U+202E RIGHT-TO-LEFT "
+            "OVERRIDE, which would reorder the text shown after it (leave it out)",
+        ),
+        (
+            "\u2067x",
+            "must be one line of printable text; it holds U+2067 RIGHT-TO-LEFT "
+            "ISOLATE, which would reorder the text shown after it (leave it out)",
+        ),
         ("  ", "must not be blank"),
     ],
 )
@@ -397,6 +407,8 @@ def test_a_name_is_one_line_of_printable_text(paper_motor: Motor, name: str, mes
         paper_motor.replace(name=name)
     assert [str(p) for p in caught.value.problems] == [f"name: {message}"]
     assert paper_motor.replace(name="Ångström µ-drive №5 压电").name == "Ångström µ-drive №5 压电"
+    # right-to-left letters and the marks that go with them are text like any other
+    assert paper_motor.replace(name="מנוע \u200fא").name == "מנוע \u200fא"
 
 
 @pytest.mark.parametrize("newline", ["\n", "\r\n", "\r", "\u2028"])

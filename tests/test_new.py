@@ -250,11 +250,13 @@ def test_file_stem(name: str, stem: str) -> None:
     assert file_stem(name) == stem
 
 
-# what a motor name may hold: one line of printable text, so no C0 or C1 controls, DEL or
-# Unicode line separators; what YAML gives a meaning to must survive the quoting
+# what a motor name may hold: one line of printable text, so no C0 or C1 controls, DEL,
+# Unicode line separators or bidirectional controls that reorder text; what YAML gives a
+# meaning to must survive the quoting
 NAMES = st.text(
-    st.characters(blacklist_categories=("Cs",), blacklist_characters="".join(
-        map(chr, [*range(32), *range(127, 160), 0x2028, 0x2029])))
+    st.characters(blacklist_categories=("Cs",), blacklist_characters="".join(map(chr, [
+        *range(32), *range(127, 160), 0x2028, 0x2029, *range(0x202A, 0x202F),
+        *range(0x2066, 0x206A)])))
     | st.sampled_from(":#'\"-?{}[],&*!|>%@`\\ "),
     min_size=1, max_size=60,
 ).filter(lambda s: s.strip())  # fmt: skip
