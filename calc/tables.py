@@ -205,14 +205,24 @@ def _csv(rows: Iterable[dict[str, Any]], columns: tuple[str, ...]) -> str:
     return buffer.getvalue()
 
 
+LIMIT_COLUMNS = ("within_max_frequency", "within_max_acceleration")
+_CSV_TRUTH = {True: "true", False: "false", None: ""}  # as JSON writes them; None: no limit
+
+
 def render_csv(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str:
-    """CSV of `inertia modes` in SI base units, with each mode's ranks."""
+    """CSV of `inertia modes` in SI base units, with each mode's ranks and whether it is
+    within each actuator limit (true or false, as in the JSON; empty where the file sets
+    no such limit)."""
     rows = []
     for result in _ordered(evaluation, rank_by):
         row = result.to_dict()
         row.update({f"rank_{c}": evaluation.ranking.ranks[c][result.mode] for c in RANK_BY})
+        limits = result.limits
+        if limits is not None:  # without an actuator section both columns stay empty
+            row["within_max_frequency"] = _CSV_TRUTH[limits.frequency_ok]
+            row["within_max_acceleration"] = _CSV_TRUTH[limits.acceleration_ok]
         rows.append(row)
-    return _csv(rows, SI_COLUMNS + tuple(f"rank_{c}" for c in RANK_BY))
+    return _csv(rows, SI_COLUMNS + tuple(f"rank_{c}" for c in RANK_BY) + LIMIT_COLUMNS)
 
 
 def render_sweep_csv(result: Sweep) -> str:

@@ -161,6 +161,11 @@ def test_modes_table_holds_the_modes_to_the_actuator_limits(tmp_path: Path) -> N
     assert "| within limits | rank v/t/ς |" in md
     assert "| 1446.12 |" in md
     assert "| no: f | 1/4/1 |" in md
+    rows = csv.DictReader(io.StringIO(invoke("modes", str(motor), "--format", "csv").stdout))
+    assert [(r["mode"], r["within_max_frequency"], r["within_max_acceleration"]) for r in rows] == [
+        ("continuous-slip-slip", "false", "true"), ("continuous-stick-slip", "true", "true"),
+        ("discrete-stick-slip", "true", "true"), ("discrete-slip-slip", "true", "true"),
+    ]  # fmt: skip
     motor.write_text(text.replace("max_frequency: 2 kHz", "max_frequency: 100 Hz"))
     assert invoke("modes", str(motor)).stdout.endswith("\nno mode is within the actuator limits\n")
     # within them all, the fastest is said once; without limits, nothing is said of them
@@ -174,6 +179,8 @@ def test_csv_and_markdown() -> None:
     rows = list(csv.DictReader(io.StringIO(invoke("modes", MOTOR, "--format", "csv").stdout)))
     assert rows[0]["mode"] == "continuous-slip-slip"
     assert float(rows[0]["velocity"]) == pytest.approx(0.0683283, rel=1e-6)
+    # the paper's motor sets no actuator limits
+    assert {(r["within_max_frequency"], r["within_max_acceleration"]) for r in rows} == {("", "")}
     md = invoke("modes", MOTOR, "--format", "markdown").stdout
     assert md.startswith("**Hunstig 2013 test motor**")
     assert "| continuous-slip-slip | 2 | 247.975 |" in md
