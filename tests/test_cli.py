@@ -83,7 +83,10 @@ SWEEP_APOSTROPHE = ["sweep", MOTOR, "--kappa", "the rod's " + "1" * 5000]
     ("args", "start", "end"),
     [
         (SWEEP_HUGE, "inertia sweep: --kappa: '0.1:111",
-         "' (5007 characters): START and STOP must be finite and N >= 1"),
+         "' (5000 characters) is too large to compute with (it is inf)"),
+        (["sweep", MOTOR, "--kappa", "0.1:2:" + "1" * 5000], "inertia sweep: --kappa: '0.1:2:111",
+         "' (5006 characters): N is at most 100000 (about 250 MB and 5 s as CSV); sweep a "
+         "narrower range, or call calc.sweep from Python"),
         (MODES_HUGE, "inertia modes: --format: 'ttt",
          "' (5000 characters) is not one of 'table', 'json', 'csv', 'markdown' "
          "(see 'inertia modes --help')"),
@@ -261,6 +264,7 @@ def test_sweep_csv_and_json() -> None:
         (["modes", "missing.yaml"], "missing.yaml: no such file; check the path"),
         (["modes"], "inertia modes: MOTOR.yaml: is required"),
         (["sweep", MOTOR, "--kappa", "1:2"], "inertia sweep: --kappa: '1:2' is not START:STOP:N"),
+        (["sweep", MOTOR, "--kappa", "1::2"], "inertia sweep: --kappa: '1::2' is not START:STOP:N"),
         (
             ["sweep", MOTOR, "--kappa", "0:2:5"],
             "inertia sweep: --kappa: '0:2:5': kappa must be positive",
@@ -268,6 +272,25 @@ def test_sweep_csv_and_json() -> None:
         (
             ["sweep", MOTOR, "--kappa", "0.1:2:100000000000"],
             "inertia sweep: --kappa: '0.1:2:100000000000': N is at most 100000",
+        ),
+        (  # read as --stick-kappa reads a number: not as the sweep from 10, nor over 40
+            ["sweep", MOTOR, "--kappa", "1_0:2:3"],
+            "inertia sweep: --kappa: '1_0:2:3': '1_0' is not a number; write 10 (a number has "
+            "no underscores)",
+        ),
+        (
+            ["sweep", MOTOR, "--kappa", "0.5:2:4_0"],
+            "inertia sweep: --kappa: '0.5:2:4_0': N is a whole number in decimal, such as 200, "
+            "not '4_0'; write 40",
+        ),
+        (  # Arabic-Indic digits, which float() and int() take
+            ["sweep", MOTOR, "--kappa", "\u0661:2:\u0664"],
+            "inertia sweep: --kappa: '\u0661:2:\u0664': expected a number in decimal",
+        ),
+        (
+            ["sweep", MOTOR, "--kappa", "1e-1000:1:2"],
+            "inertia sweep: --kappa: '1e-1000:1:2': '1e-1000' is too small to compute with (it "
+            "is 0)",
         ),
         (["mdoes", MOTOR], "inertia: mdoes: no such command; did you mean 'modes'?"),
         (["bogus"], "inertia: bogus: no such command (see 'inertia --help')"),

@@ -225,18 +225,32 @@ def quantity_option(
     return within_a_turn(measured) if kind == "angle" else measured
 
 
+_WHOLE_NUMBER = re.compile(r"[-+]?[0-9]+")
+
+
 def parse_kappa_range(text: str) -> tuple[float, float, int]:
-    """'0.1:4:200' -> (0.1, 4.0, 200)."""
+    """'0.1:4:200' -> (0.1, 4.0, 200). START and STOP are read as :func:`plain_number`
+    reads a number, N as a whole number in decimal: '1_0' and digits other than 0-9 are
+    refused, where Python's float and int take them."""
     parts = text.split(":")
     given = describe(text)
-    try:
-        if len(parts) != 3:
-            raise ValueError
-        start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
-    except ValueError:
+    if len(parts) != 3 or not all(part.strip() for part in parts):
         raise InputError.single(
             f"{given} is not START:STOP:N; write e.g. 0.1:4:200", field="--kappa"
-        ) from None
+        )
+    try:
+        start, stop = plain_number(parts[0]), plain_number(parts[1])
+    except typer.BadParameter as exc:
+        raise InputError.single(f"{given}: {exc.message}", field="--kappa") from None
+    written = parts[2].strip()
+    if not _WHOLE_NUMBER.fullmatch(written):
+        joined = written.replace("_", "")
+        hint = f"; write {joined}" if _WHOLE_NUMBER.fullmatch(joined) else ""
+        raise InputError.single(
+            f"{given}: N is a whole number in decimal, such as 200, not {describe(parts[2])}{hint}",
+            field="--kappa",
+        )
+    count = Decimal(written)  # int() refuses more than 4300 digits
     if not (math.isfinite(start) and math.isfinite(stop)) or count < 1:
         raise InputError.single(
             f"{given}: START and STOP must be finite and N >= 1", field="--kappa"
@@ -266,7 +280,7 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
             "and the start-up time overflow)",
             field="--kappa",
         )
-    return start, stop, count
+    return start, stop, int(count)
 
 
 @app.command(epilog=SWEEP_EPILOG)
