@@ -142,8 +142,9 @@ def check_file(path: str) -> FileResult:
 
 
 def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileResult]:
-    """Check every motor file below ``paths``, each once. A directory without one is
-    INVALID, as are a directory that cannot be read and a path that does not exist."""
+    """Check every motor file below ``paths``, each once, and each directory once. A
+    directory without one is INVALID, as are a directory that cannot be read and a path
+    that does not exist."""
     # The libraries' objects from start-up (pydantic's schemas, numpy, ruamel) never
     # become garbage; frozen, the cyclic collector stops walking them again and again,
     # which cost a fifth of the time of a large check.
@@ -151,6 +152,11 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
         results = []
         seen: set[str] = set()
         for given in (os.fspath(p) for p in paths):
+            if os.path.isdir(given):  # a folder given twice ('motors motors/') is one
+                key = os.path.normcase(os.path.realpath(given))
+                if key in seen:
+                    continue
+                seen.add(key)
             unreadable: list[OSError] = []
             files = discover(given, unreadable)
             for exc in unreadable:

@@ -84,7 +84,7 @@ def test_a_file_reached_twice_is_checked_once(tmp_path: Path) -> None:
 
 
 def test_an_empty_folder_is_invalid(tmp_path: Path) -> None:
-    (results,) = check([tmp_path])
+    (results,) = check([tmp_path, tmp_path / "."])  # once, however often it is named
     assert results.status is Status.INVALID
     assert (
         str(results.problems[0]) == f"{tmp_path}: no motor files (*.yaml, *.yml) below this folder"
