@@ -142,7 +142,8 @@ def test_hooks_file_and_readme_config_are_what_pre_commit_accepts(
         "python",
     )
     files = re.compile(hook["files"])
-    taken = ["motors/a.yaml", "motors/sub/b.yml", "specs/motors/c.yaml"]
+    # as `inertia check motors/` takes them: .YAML too (a name from Windows)
+    taken = ["motors/a.yaml", "motors/sub/b.yml", "specs/motors/c.yaml", "motors/D.YAML"]
     for name in taken:
         assert files.search(name), name
     for name in ["a.yaml", "config/motors.yaml", "motors/notes.txt", "mymotors/a.yaml"]:
