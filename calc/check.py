@@ -313,6 +313,11 @@ def to_dict(results: Sequence[FileResult]) -> dict[str, Any]:
     }
 
 
+# U+FFFE and U+FFFF, which a file name may hold, are no characters of XML: ElementTree
+# writes them as they are, and a reader then refuses the whole report
+_NOT_XML = {code: f"\\u{code:04x}" for code in (0xFFFE, 0xFFFF)}
+
+
 def render_junit(results: Sequence[FileResult]) -> str:
     """JUnit XML: a test suite per file; in it a test case 'valid' (an <error> when the
     file is invalid) and one per requirement or actuator limit (a <failure> when the
@@ -362,7 +367,8 @@ def render_junit(results: Sequence[FileResult]) -> str:
         root.set(key, str(value))
     root.set("time", f"{sum(r.seconds for r in results):.6f}")
     ET.indent(root)
-    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, "unicode") + "\n"
+    text = ET.tostring(root, "unicode").translate(_NOT_XML)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + text + "\n"
 
 
 def _escape_data(text: str) -> str:

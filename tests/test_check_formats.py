@@ -150,6 +150,14 @@ def test_junit_escapes_what_xml_must(tmp_path: Path) -> None:
     assert "'1 <g>'" in error.text
 
 
+def test_junit_is_xml_whatever_the_file_name(tmp_path: Path) -> None:
+    path = tmp_path / "a\uffffb\ufffe.yaml"  # characters a file name may hold, XML not
+    path.write_text("name: x\n", encoding="utf-8")
+    suite = ET.fromstring(render_junit(check([path])).split("\n", 1)[1]).find("testsuite")
+    assert suite is not None
+    assert suite.get("name") == str(tmp_path / "a\\uffffb\\ufffe.yaml")
+
+
 # --- GitHub annotations --------------------------------------------------------------------
 
 ANNOTATION = re.compile(r"::error (?P<props>[^:]*)::(?P<message>.*)")
