@@ -141,10 +141,22 @@ def check_file(path: str) -> FileResult:
     return FileResult(shown, status, time.perf_counter() - start, verdict)
 
 
+_UNEXPANDED = (
+    "no such file; a pattern such as *.yaml is not expanded here: name the folder, and "
+    "every motor file below it is checked"
+)
+
+
+def _invalid(path: str, message: str) -> FileResult:
+    """A path given or found that is INVALID as a whole, not as a motor file."""
+    shown = one_line(path)
+    return FileResult(shown, Status.INVALID, 0.0, None, (Problem(message, shown),))
+
+
 def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileResult]:
     """Check every motor file below ``paths``, each once, and each directory once. A
     directory without one is INVALID, as are a directory that cannot be read and a path
-    that does not exist."""
+    that does not exist (a pattern such as ``*.yaml`` among them: none is expanded)."""
     # The libraries' objects from start-up (pydantic's schemas, numpy, ruamel) never
     # become garbage; frozen, the cyclic collector stops walking them again and again,
     # which cost a fifth of the time of a large check.
@@ -157,17 +169,18 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
                 if key in seen:
                     continue
                 seen.add(key)
+            elif not os.path.lexists(given) and any(c in given for c in "*?["):
+                # a pattern no shell expanded: cmd.exe's, one in quotes or in a CI job's list
+                results.append(_invalid(given, _UNEXPANDED))
+                continue
             unreadable: list[OSError] = []
             files = discover(given, unreadable)
             for exc in unreadable:
-                shown = one_line(str(exc.filename))
-                problem = Problem(f"cannot read the directory: {exc.strerror}", shown)
-                results.append(FileResult(shown, Status.INVALID, 0.0, None, (problem,)))
+                message = f"cannot read the directory: {exc.strerror}"
+                results.append(_invalid(str(exc.filename), message))
             if not files and not unreadable:
-                shown = one_line(given)
                 suffixes = ", ".join("*" + s for s in MOTOR_SUFFIXES)
-                problem = Problem(f"no motor files ({suffixes}) below this folder", shown)
-                results.append(FileResult(shown, Status.INVALID, 0.0, None, (problem,)))
+                results.append(_invalid(given, f"no motor files ({suffixes}) below this folder"))
             for file in files:
                 # a file below two of the paths, or linked to, is checked once
                 key = os.path.normcase(os.path.realpath(file))

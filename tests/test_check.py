@@ -91,6 +91,18 @@ def test_an_empty_folder_is_invalid(tmp_path: Path) -> None:
     )
 
 
+def test_a_pattern_no_shell_expanded_is_said_so(tmp_path: Path) -> None:
+    write(tmp_path, "m.yaml", BASE)
+    (result,) = check([tmp_path / "*.yaml"])  # as cmd.exe, or a quoted '*.yaml', passes it
+    assert result.status is Status.INVALID
+    assert str(result.problems[0]) == (
+        f"{tmp_path / '*.yaml'}: no such file; a pattern such as *.yaml is not expanded here: "
+        "name the folder, and every motor file below it is checked"
+    )
+    write(tmp_path, "[m].yaml", BASE)  # a file of that name is checked
+    assert [r.status for r in check([tmp_path / "[m].yaml"])] == [Status.OK]
+
+
 # --- verdicts ------------------------------------------------------------------------------
 
 
