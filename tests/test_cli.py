@@ -301,7 +301,20 @@ def test_sweep_csv_and_json() -> None:
         (["simulate", MOTOR], "inertia simulate: --mode: is required; one of "
          "discrete-stick-slip, continuous-stick-slip, discrete-slip-slip, continuous-slip-slip"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "x"],
-         "inertia simulate: --periods: expected a whole number"),
+         "inertia simulate: --periods: expected a whole number in decimal, such as 200, not 'x'"),
+        # whole numbers read as a file reads them, not as Python's int (10, 40) and typer (2)
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1_0"],
+         "--periods: expected a whole number in decimal, such as 200, not '1_0'; write 10 (a "
+         "number has no underscores)"),
+        (["datasheet", MOTOR, "--jobs", "0_2"], "--jobs: expected a whole number in decimal, "
+         "such as 200, not '0_2'; write 2 (a number has no underscores)"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--samples", "2.0"],
+         "--samples: expected a whole number in decimal, such as 200, not '2.0'; write 2 (see"),
+        (["study", MOTOR, "--max-frequency", "2kHz", "--max-harmonics", "1e1"],
+         "--max-harmonics: expected a whole number in decimal, such as 200, not '1e1'; write 10 "),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "fourier",
+          "--harmonics", "\u0665"],
+         "--harmonics: expected a whole number in decimal, such as 200, not '\u0665' (see"),
         (["--versio", "modes", MOTOR],  # the root's
          "inertia: --versio: no such option; did you mean --version?"),
         (["modes", MOTOR, "--q x"],  # a space within the option's name

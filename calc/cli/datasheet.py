@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from calc.cli.app import app
+from calc.cli.query import whole_number
 
 DATASHEET_EPILOG = """Examples:
 
@@ -51,6 +52,7 @@ Jobs = typer.Option(
     "-j",
     help="Worker processes (default: one per core).",
     show_default=False,
+    parser=whole_number,
     metavar="N",
 )
 

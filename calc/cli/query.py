@@ -84,6 +84,51 @@ def plain_number(text: str) -> float:
     return value
 
 
+_WHOLE_NUMBER = re.compile(r"[-+]?[0-9]+")
+
+
+def whole_number(text: str) -> int:
+    """An option's whole number ('200'), read as a motor file reads one: ``1_0``, ``2.0``
+    and digits other than 0-9 are refused with the number to write, where Python's int
+    and typer take them (as 10 and 2).
+
+    Examples
+    --------
+    >>> whole_number("200"), whole_number(" +3 ")
+    (200, 3)
+    """
+    if isinstance(text, int):  # typer converts a default, and may convert again
+        return text
+    written = text.strip()
+    if _WHOLE_NUMBER.fullmatch(written):
+        try:
+            return int(written)
+        except ValueError:  # int() refuses more than 4300 digits
+            raise typer.BadParameter(
+                "a whole number of thousands of digits is out of range"
+            ) from None
+    meant = whole_number_meant(written)
+    raise typer.BadParameter(
+        f"expected a whole number in decimal, such as 200, not {describe(text)}"
+        + ("" if meant is None else f"; write {meant}")
+    )
+
+
+def whole_number_meant(written: str) -> str | None:
+    """The whole number that ``written`` (no whole number in decimal) means, if any:
+    '4_0' -> '40 (a number has no underscores)', '2.0' -> '2', '1e3' -> '1000'."""
+    from calc.motor import YAML_NUMBER
+
+    joined = written.replace("_", "")
+    if "_" in written and _WHOLE_NUMBER.fullmatch(joined):
+        return f"{Decimal(joined)} (a number has no underscores)"
+    if YAML_NUMBER.fullmatch(written):
+        value = Decimal(written)
+        if value == value.to_integral_value() and value.adjusted() < 20:
+            return str(int(value))
+    return None
+
+
 # readable=False: a file that cannot be read is reported by the loader, as FILE: cannot
 # read: why, like any other bad file (click's own check stops at the first).
 MotorArgument = typer.Argument(
@@ -225,9 +270,6 @@ def quantity_option(
     return within_a_turn(measured) if kind == "angle" else measured
 
 
-_WHOLE_NUMBER = re.compile(r"[-+]?[0-9]+")
-
-
 def parse_kappa_range(text: str) -> tuple[float, float, int]:
     """'0.1:4:200' -> (0.1, 4.0, 200). START and STOP are read as :func:`plain_number`
     reads a number, N as a whole number in decimal: '1_0' and digits other than 0-9 are
@@ -244,8 +286,8 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
         raise InputError.single(f"{given}: {exc.message}", field="--kappa") from None
     written = parts[2].strip()
     if not _WHOLE_NUMBER.fullmatch(written):
-        joined = written.replace("_", "")
-        hint = f"; write {joined}" if _WHOLE_NUMBER.fullmatch(joined) else ""
+        meant = whole_number_meant(written)
+        hint = "" if meant is None else f"; write {meant}"
         raise InputError.single(
             f"{given}: N is a whole number in decimal, such as 200, not {describe(parts[2])}{hint}",
             field="--kappa",

@@ -26,6 +26,7 @@ from calc.cli.query import (
     Q,
     plain_number,
     quantity_option,
+    whole_number,
 )
 from calc.errors import InputError, describe, shortened
 from calc.files import CREATOR
@@ -231,7 +232,9 @@ def simulate(
         help="a_R/a_0^+ of the mode's ideal signal (default: the file's).",
     ),
     signal: SignalChoice | None = SignalOption,
-    harmonics: int | None = typer.Option(None, "--harmonics", help="fourier: N >= 1 terms."),
+    harmonics: int | None = typer.Option(
+        None, "--harmonics", parser=whole_number, metavar="N", help="fourier: N >= 1 terms."
+    ),
     pullback_time: str | None = typer.Option(
         None, "--pullback-time", metavar="TIME", help="pullback: its duration, e.g. 20us."
     ),
@@ -250,9 +253,17 @@ def simulate(
     periods: int | None = typer.Option(
         None,
         "--periods",
+        parser=whole_number,
+        metavar="N",
         help=f"Periods to show, at most {MAX_PERIODS} (default: until converged, at least 3).",
     ),
-    samples: int = typer.Option(200, "--samples", help="Samples per period of --format csv."),
+    samples: int = typer.Option(
+        200,
+        "--samples",
+        parser=whole_number,
+        metavar="N",
+        help="Samples per period of --format csv.",
+    ),
     q: float = Q,
     direction: DirectionChoice = DirectionOption,
     startup_criterion: CriterionChoice = CriterionOption,
@@ -340,7 +351,9 @@ def study(
         metavar="FREQUENCY",
         help="Highest harmonic allowed, e.g. 5kHz (default: the file's actuator.max_frequency).",
     ),
-    max_harmonics: int = typer.Option(10, "--max-harmonics", help="The most harmonics tried."),
+    max_harmonics: int = typer.Option(
+        10, "--max-harmonics", parser=whole_number, metavar="N", help="The most harmonics tried."
+    ),
     q: float = Q,
     direction: DirectionChoice = DirectionOption,
     startup_criterion: CriterionChoice = CriterionOption,
