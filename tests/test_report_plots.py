@@ -646,7 +646,27 @@ def test_units_of_extreme_values() -> None:
     assert plots._acceleration_scale(-2.5e11) == plots._Scale(1e9, "10⁹ m/s²")
     assert plots._acceleration_scale(1e6) == plots._Scale(1e6, "10⁶ m/s²")
     assert plots._scale(2e-6, plots.VELOCITY_UNITS).unit == "µm/s"
+    assert plots._scale(8e-8, plots.VELOCITY_UNITS).unit == "nm/s"  # kappa = 1e-12
     assert plots._scale(0.05, plots.VELOCITY_UNITS).unit == "mm/s"  # the paper's
     assert plots._scale(2450.0, plots.VELOCITY_UNITS).unit == "km/s"
     assert plots._time_scale(8e-7).unit == "ns"
     assert plots._time_scale(3e-6).unit == "µs"
+
+
+@pytest.mark.parametrize(("stroke", "unit"), [("1 pm", "pm"), ("1 nm", "nm"), ("25 um", "µm")])
+def test_displacement_is_shown_in_a_unit_of_its_size(stroke: str, unit: str) -> None:
+    """Strokes go down to 1 pm: in µm their ticks needed a multiplier (1e-6, drawn over
+    the figure's title) that the unit in the label does not show."""
+    from conftest import PAPER_MOTOR
+
+    from calc.motorfile import parse_motor
+
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("stroke: 25 um", f"stroke: {stroke}")
+    motor = parse_motor(text, "m.yaml")
+    trajectories, titles, _ = _motion(evaluate(motor), motor)
+    with plots._figure(*plots.MOTION_SIZE, "test") as figure:
+        plots.draw_motion_blocks(figure, trajectories, titles)
+        figure.canvas.draw()
+    assert figure.axes[0].get_ylabel() == f"displacement [{unit}]"
+    for ax in figure.axes:  # no multiplier beside the unit
+        assert ax.yaxis.get_offset_text().get_text() == ""

@@ -495,8 +495,15 @@ def _scale(largest: float, units: Sequence[_Scale]) -> _Scale:
 
 
 TIME_UNITS = (_Scale(1e-9, "ns"), _Scale(1e-6, "µs"), _Scale(1e-3, "ms"), _Scale(1.0, "s"))
-LENGTH_UNITS = (_Scale(1e-6, "µm"), _Scale(1e-3, "mm"), _Scale(1.0, "m"))
+LENGTH_UNITS = (
+    _Scale(1e-12, "pm"),  # strokes go down to 1 pm
+    _Scale(1e-9, "nm"),
+    _Scale(1e-6, "µm"),
+    _Scale(1e-3, "mm"),
+    _Scale(1.0, "m"),
+)
 VELOCITY_UNITS = (
+    _Scale(1e-9, "nm/s"),
     _Scale(1e-6, "µm/s"),
     _Scale(1e-3, "mm/s"),
     _Scale(1.0, "m/s"),
