@@ -394,3 +394,19 @@ def test_the_caption_says_where_rows_have_scales_of_their_own() -> None:
     near = build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE)
     assert [s.motion_rows_apart for s in near.sheets] == [False, False]
     assert render_html(near).count("with equal scales throughout") == 2
+
+
+def test_the_caption_says_where_each_figure_has_a_time_axis_of_its_own() -> None:
+    """On a steep rod that friction barely holds, the slider of a discrete mode slides
+    downhill for some 90 periods of the continuous one: rows of their own do not help."""
+    barely = INCLINED.replace("orientation: 30 deg", "orientation: 90 deg").replace(
+        "contact_force: 1.5 N", "contact_force: 0.1 N"
+    )
+    sheet = build_datasheet(parse_motor(barely, "barely.yaml"), date=DATE)
+    positive, negative = sheet.sheets
+    assert not positive.motion_figures_apart
+    assert negative.motion_rows_apart
+    assert negative.motion_figures_apart
+    html = render_html(sheet)
+    assert html.count("each figure has a time axis and a displacement scale of its own") == 1
+    assert "stick-slip and slip-slip are too far apart" not in html

@@ -12,7 +12,7 @@ import pytest
 from calc.evaluation import evaluate, sweep
 from calc.modes import Mode
 from calc.report import plots
-from calc.report.context import _kappas, _motion
+from calc.report.context import MOTION_PERIODS_MAX, _kappas, _motion
 from calc.trajectory import Trajectory, ideal_trajectory
 
 
@@ -24,8 +24,9 @@ def svg_of(plot: plots.Plot) -> str:
 
 @pytest.fixture(scope="module")
 def motion(paper_motor):  # type: ignore[no-untyped-def]
-    trajectories, titles, apart = _motion(evaluate(paper_motor), paper_motor)
+    trajectories, titles, apart, figures_apart = _motion(evaluate(paper_motor), paper_motor)
     assert not apart
+    assert not figures_apart
     return trajectories, titles
 
 
@@ -539,7 +540,7 @@ def test_a_figure_drawn_again_is_as_new(paper_motor) -> None:  # type: ignore[no
         sweeps = [sweep(motor, _kappas(motor), direction=d) for d in directions]
         srcs = [plots.kappa_plot(sweeps, evaluations, "k").src]
         for evaluation in evaluations:
-            trajectories, titles, _ = _motion(evaluation, motor)
+            trajectories, titles, _, _ = _motion(evaluation, motor)
             srcs.append(plots.motion_plot(trajectories, titles, "m").src)
             srcs.append(plots.motion_plot(trajectories[:3], titles[:3], "m").src)
         return srcs
@@ -595,8 +596,9 @@ def far_apart():  # type: ignore[no-untyped-def]
 
 
 def test_rows_get_spans_of_their_own_where_periods_are_far_apart(far_apart) -> None:  # type: ignore[no-untyped-def]
-    _, evaluation, (trajectories, titles, apart) = far_apart
+    _, evaluation, (trajectories, titles, apart, figures_apart) = far_apart
     assert apart
+    assert not figures_apart
     assert titles[3] == "Figure 9 · continuous slip-slip, κ = 1e9"
     for result, path in zip(evaluation.modes, trajectories, strict=True):
         assert path.time[-1] >= result.period * (1 - 1e-9)  # a whole period at least
@@ -606,7 +608,7 @@ def test_rows_get_spans_of_their_own_where_periods_are_far_apart(far_apart) -> N
 
 
 def test_rows_apart_have_scales_and_time_axes_of_their_own(far_apart) -> None:  # type: ignore[no-untyped-def]
-    _, _, (trajectories, titles, _) = far_apart
+    _, _, (trajectories, titles, _, _) = far_apart
     with plots._figure(*plots.MOTION_APART_SIZE, "test") as figure:
         plots.draw_motion_blocks(figure, trajectories, titles, rows_apart=True)
         figure.canvas.draw()
@@ -629,7 +631,7 @@ def test_rows_apart_have_scales_and_time_axes_of_their_own(far_apart) -> None:  
 
 
 def test_a_figure_with_rows_apart_drawn_again_is_as_new(far_apart, motion) -> None:  # type: ignore[no-untyped-def]
-    _, _, (trajectories, titles, _) = far_apart
+    _, _, (trajectories, titles, _, _) = far_apart
     plots._DRAWN.clear()
     new = plots.motion_plot(trajectories, titles, "m", rows_apart=True).src
     again = plots.motion_plot(trajectories, titles, "m", rows_apart=True).src
@@ -663,10 +665,61 @@ def test_displacement_is_shown_in_a_unit_of_its_size(stroke: str, unit: str) -> 
 
     text = PAPER_MOTOR.read_text(encoding="utf-8").replace("stroke: 25 um", f"stroke: {stroke}")
     motor = parse_motor(text, "m.yaml")
-    trajectories, titles, _ = _motion(evaluate(motor), motor)
+    trajectories, titles, _, _ = _motion(evaluate(motor), motor)
     with plots._figure(*plots.MOTION_SIZE, "test") as figure:
         plots.draw_motion_blocks(figure, trajectories, titles)
         figure.canvas.draw()
     assert figure.axes[0].get_ylabel() == f"displacement [{unit}]"
     for ax in figure.axes:  # no multiplier beside the unit
         assert ax.yaxis.get_offset_text().get_text() == ""
+
+
+@pytest.fixture(scope="module")
+def sliding_long():  # type: ignore[no-untyped-def]
+    """The paper's motor with mu_0 = 100 mu_d: discrete stick-slip's slider slides for
+    some 100 periods of continuous stick-slip, in the same row of figures 6-9."""
+    from conftest import PAPER_MOTOR
+
+    from calc.motorfile import parse_motor
+
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("static: 0.176", "static: 16")
+    motor = parse_motor(text, "sticky.yaml")
+    evaluation = evaluate(motor)
+    return evaluation, _motion(evaluation, motor)
+
+
+def test_each_figure_gets_a_span_of_its_own_where_a_row_cannot_share_one(sliding_long) -> None:  # type: ignore[no-untyped-def]
+    evaluation, (trajectories, titles, apart, figures_apart) = sliding_long
+    periods = [r.period for r in evaluation.modes]
+    assert periods[0] > MOTION_PERIODS_MAX * periods[1]  # the discrete one is that long
+    assert apart
+    assert figures_apart
+    with plots._figure(*plots.MOTION_APART_SIZE, "test") as figure:
+        plots.draw_motion_blocks(figure, trajectories, titles, figures_apart=True)
+        figure.canvas.draw()
+    blocks = [figure.axes[i : i + 3] for i in range(0, 12, 3)]
+    unit = {"ns": 1e-9, "µs": 1e-6, "ms": 1e-3, "s": 1.0}
+    for block, path, period in zip(blocks, trajectories, periods, strict=True):
+        shown = block[-1].get_xlim()[1] * unit[block[-1].get_xlabel()[8:-1]]
+        assert shown >= period * (1 - 1e-9)  # a whole period of every mode, from rest
+        assert shown == pytest.approx(float(path.time[-1]))
+        assert any(t.get_text() for t in block[-1].get_xticklabels())
+    for row in (1, 2):  # each row of blocks still shares its velocity and acceleration
+        assert blocks[0][row].get_ylim() == blocks[1][row].get_ylim()
+        assert blocks[2][row].get_ylim() == blocks[3][row].get_ylim()
+    # not its displacement, which grows with the time shown
+    assert blocks[0][0].get_ylim() != blocks[1][0].get_ylim()
+    assert [b[0].get_ylabel() for b in blocks] == [
+        "displacement [mm]", "displacement [µm]", "displacement [µm]", "displacement [µm]"
+    ]  # fmt: skip
+
+
+def test_a_figure_with_figures_apart_drawn_again_is_as_new(sliding_long, far_apart) -> None:  # type: ignore[no-untyped-def]
+    _, (trajectories, titles, _, _) = sliding_long
+    plots._DRAWN.clear()
+    new = plots.motion_plot(trajectories, titles, "m", figures_apart=True).src
+    assert plots.motion_plot(trajectories, titles, "m", figures_apart=True).src == new
+    _, _, (far, far_titles, _, _) = far_apart
+    plots.motion_plot(far, far_titles, "m", rows_apart=True)  # the other layout, kept beside it
+    assert len(plots._DRAWN) == 2
+    assert plots.motion_plot(trajectories, titles, "m", figures_apart=True).src == new

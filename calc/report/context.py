@@ -149,6 +149,8 @@ class DirectionSheet:
     motion: Plot
     motion_rows_apart: bool
     """True where each row of figures 6-9 has scales of its own (see ``_motion``)."""
+    motion_figures_apart: bool = False
+    """True where, moreover, each of figures 6-9 has a time axis of its own."""
 
 
 @dataclass(frozen=True)
@@ -482,15 +484,18 @@ def _checks(verdict: Verdict, direction: Direction) -> tuple[CheckRow, ...]:
     return tuple(rows)
 
 
-def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], list[str], bool]:
+def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], list[str], bool, bool]:
     """The trajectories of figures 6-9: every mode from rest over one common time span,
-    their titles, and whether the rows (stick-slip, slip-slip) have spans of their own.
+    their titles, whether the rows (stick-slip, slip-slip) have spans of their own, and
+    whether each figure has.
 
     The span shows three periods of a discrete mode and a continuous one through its
     start-up (p_q periods and one more), at most MOTION_PERIODS_MAX of the fastest mode.
     Where that would show less than one period of some mode (the families' operating
     points far apart, such as kappa = 0.001 and 1000), each family gets a span of its
-    own, by the same rule.
+    own, by the same rule; where even that would (a discrete mode whose slider slides
+    for more than MOTION_PERIODS_MAX periods of the continuous one: mu_0 >> mu_d, or a
+    slider that friction barely holds on a steep rod), each mode does.
     """
     results = evaluation.modes
 
@@ -500,10 +505,20 @@ def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], lis
         )
         return min(wanted, MOTION_PERIODS_MAX * min(r.period for r in modes))
 
+    def short(span: float, modes: Sequence[ModeResult]) -> bool:
+        """True where ``span`` shows less than a period of one of ``modes``."""
+        return span < max(r.period for r in modes)
+
     common = span_of(results)
-    apart = common < max(r.period for r in results)
     family = {r.mode: [o for o in results if o.mode.slip_slip == r.mode.slip_slip] for r in results}
-    spans = {mode: span_of(modes) if apart else common for mode, modes in family.items()}
+    rows_apart = short(common, results)
+    figures_apart = rows_apart and any(short(span_of(f), f) for f in family.values())
+    if figures_apart:
+        spans = {r.mode: span_of([r]) for r in results}
+    elif rows_apart:
+        spans = {r.mode: span_of(family[r.mode]) for r in results}
+    else:
+        spans = {r.mode: common for r in results}
     acc = evaluation.accelerations
     trajectories = [
         ideal_trajectory(
@@ -520,7 +535,7 @@ def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], lis
     titles = [
         f"{FIGURE_OF_MODE[r.mode]} · {r.mode.label}, κ = {kappa_text(r.kappa)}" for r in results
     ]
-    return trajectories, titles, apart
+    return trajectories, titles, rows_apart, figures_apart
 
 
 def _kappas(motor: Motor) -> np.ndarray:
@@ -549,7 +564,7 @@ def _sheet(
         )
         for r in evaluation.modes
     )
-    trajectories, titles, apart = _motion(evaluation, motor)
+    trajectories, titles, apart, figures_apart = _motion(evaluation, motor)
     where = f"{direction} direction" if both else "positive direction"
     alt = (
         f"Displacement, velocity and acceleration of rod and slider over time in the four "
@@ -567,8 +582,16 @@ def _sheet(
         meeting=tuple(
             v.mode.label for v in verdict.verdicts if v.direction == direction and v.passed
         ),
-        motion=motion_plot(trajectories, titles, alt, salt=f"motion-{direction}", rows_apart=apart),
+        motion=motion_plot(
+            trajectories,
+            titles,
+            alt,
+            salt=f"motion-{direction}",
+            rows_apart=apart,
+            figures_apart=figures_apart,
+        ),
         motion_rows_apart=apart,
+        motion_figures_apart=figures_apart,
     )
 
 

@@ -28,7 +28,7 @@ import math
 import re
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -805,13 +805,20 @@ def _padded(low: float, high: float, pad: float = 0.16) -> tuple[float, float]:
     return (low - pad * span if low < 0 else low, high + pad * span)
 
 
-def _motion_scales(trajectories: Sequence[Trajectory]) -> _MotionScales:
-    """One scale per kind of quantity for all blocks, as in the paper's figures 6-9.
+def _motion_scales(
+    trajectories: Sequence[Trajectory], *, own_time: bool = False
+) -> list[_MotionScales]:
+    """One scale per kind of quantity for all blocks, as in the paper's figures 6-9; the
+    scales of each block, in order.
 
-    The time axis ends where the shortest trajectory ends, so that every block is filled.
+    The time axis ends where the shortest trajectory ends, so that every block is filled;
+    with ``own_time``, that of each block where its trajectory ends, the other scales
+    holding all of every trajectory.
     """
-    span = min(float(t.time[-1]) for t in trajectories)
-    shown = [t.time <= span for t in trajectories]
+    ends = [float(t.time[-1]) for t in trajectories]
+    spans = ends if own_time else [min(ends)] * len(ends)
+    span = min(spans)
+    shown = [t.time <= end for t, end in zip(trajectories, spans, strict=True)]
 
     def extreme(pick: Any, *fields: str) -> float:
         """np.max or np.min of the shown samples of ``fields`` in every trajectory."""
@@ -832,7 +839,7 @@ def _motion_scales(trajectories: Sequence[Trajectory]) -> _MotionScales:
         (min(v_min, 0.0) / velocity.factor, v_max / velocity.factor),
         (min(a_min, 0.0) / acceleration.factor, max(a_max, 0.0) / acceleration.factor),
     )
-    return _MotionScales(
+    shared = _MotionScales(
         time=_time_scale(span),
         length=length,
         velocity=velocity,
@@ -841,6 +848,7 @@ def _motion_scales(trajectories: Sequence[Trajectory]) -> _MotionScales:
         limits=(_padded(*data[0]), _padded(*data[1]), _padded(*data[2])),
         data=data,
     )
+    return [replace(shared, span=end, time=_time_scale(end)) for end in spans]
 
 
 def _jumps(trajectory: Trajectory) -> NDArray[np.intp]:
@@ -969,6 +977,7 @@ def motion_plot(
     salt: str = "motion",
     *,
     rows_apart: bool = False,
+    figures_apart: bool = False,
 ) -> Plot:
     """Figures 6-9: each trajectory as a block of three plots, two blocks a row.
 
@@ -985,15 +994,21 @@ def motion_plot(
     rows_apart : bool
         Each row of two blocks with scales of its own (for trajectories whose periods
         are too far apart to share a time axis), rather than one scale for all.
+    figures_apart : bool
+        Moreover each block with a time axis of its own, ending where its trajectory
+        ends (for periods too far apart even within a row); implies ``rows_apart``.
 
     Returns
     -------
     Plot
     """
-    layout = ("motion", len(trajectories), rows_apart)
+    rows_apart = rows_apart or figures_apart
+    layout = ("motion", len(trajectories), rows_apart, figures_apart)
     size = MOTION_APART_SIZE if rows_apart else MOTION_SIZE
     with _figure(*size, salt, layout, **{"axes.grid": False}) as figure:
-        draw_motion_blocks(figure, trajectories, titles, rows_apart=rows_apart)
+        draw_motion_blocks(
+            figure, trajectories, titles, rows_apart=rows_apart, figures_apart=figures_apart
+        )
         return to_plot(figure, alt)
 
 
@@ -1003,28 +1018,38 @@ def draw_motion_blocks(
     titles: Sequence[str],
     *,
     rows_apart: bool = False,
+    figures_apart: bool = False,
 ) -> None:
     """Draw up to four trajectories, 2 x 2 blocks of three plots, into ``figure`` (of
-    :data:`MOTION_SIZE`, or :data:`MOTION_APART_SIZE` with ``rows_apart``); see
-    :func:`motion_plot`.
+    :data:`MOTION_SIZE`, or :data:`MOTION_APART_SIZE` with ``rows_apart`` or
+    ``figures_apart``); see :func:`motion_plot`.
 
     All plots of a quantity share their scales, so only the left blocks carry the
     y labels and only the lowest block of each column the time axis. The time axes are
     not shared but set alike: the plots above the lowest have no time ticks at all,
     which matplotlib would otherwise make (and hide) for every one of them. With
-    ``rows_apart``, each row of two blocks has scales of its own, and its time axis.
+    ``rows_apart``, each row of two blocks has scales of its own, and its time axis;
+    with ``figures_apart``, each block has a time axis of its own as well.
     """
+    rows_apart = rows_apart or figures_apart
     rows = (
         [trajectories[i : i + 2] for i in range(0, len(trajectories), 2)]
         if rows_apart
         else [trajectories]
     )
-    row_scales = [_motion_scales(row) for row in rows]
-    blocks = _motion_axes(figure, len(trajectories), rows_apart)
+    each = [s for row in rows for s in _motion_scales(row, own_time=figures_apart)]
+    if figures_apart:  # the displacement of each block on a scale of its own
+        each = [
+            replace(s, length=own.length, limits=(own.limits[0], *s.limits[1:]),
+                    data=(own.data[0], *s.data[1:]))
+            for s, t in zip(each, trajectories, strict=True)
+            for own in _motion_scales([t])
+        ]  # fmt: skip
+    blocks = _motion_axes(figure, len(trajectories), rows_apart, figures_apart)
     for index, (axes, trajectory, title) in enumerate(
         zip(blocks, trajectories, titles, strict=True)
     ):
-        scales = row_scales[index // 2 if rows_apart else 0]
+        scales = each[index]
         lowest = rows_apart or index + 2 >= len(trajectories)
         if index % 2 == 0:
             labels = (
@@ -1034,6 +1059,8 @@ def draw_motion_blocks(
             )
             for ax, label in zip(axes, labels, strict=True):
                 ax.set_ylabel(label, fontsize=6.5)
+        elif figures_apart:
+            axes[0].set_ylabel(f"displacement [{scales.length.unit}]", fontsize=6.5)
         draw_motion(axes, trajectory, scales)
         _title(axes[0], title)
         if lowest:
@@ -1042,13 +1069,17 @@ def draw_motion_blocks(
             axes[0].legend(loc="upper left", ncols=2, handlelength=1.6, borderaxespad=0.2)
 
 
-def _motion_axes(figure: Figure, count: int, rows_apart: bool = False) -> list[list[Axes]]:
+def _motion_axes(
+    figure: Figure, count: int, rows_apart: bool = False, figures_apart: bool = False
+) -> list[list[Axes]]:
     """The blocks of three plots of :func:`draw_motion_blocks`, two blocks a row; those
     of the figure, emptied, where it has them already.
 
     Only the left blocks carry tick labels on y, only the lowest plot of each column has
     time ticks; the plots of a quantity share their y scale. With ``rows_apart``, those
     of each row: every block has time ticks, and the rows are :data:`ROW_GAP` apart.
+    With ``figures_apart`` as well, the displacement plots share nothing (a displacement
+    grows with the time shown) and each has its tick labels.
     """
     from matplotlib.ticker import MaxNLocator, NullLocator
 
@@ -1064,7 +1095,10 @@ def _motion_axes(figure: Figure, count: int, rows_apart: bool = False) -> list[l
         axes: list[Axes] = []
         for row in range(3):
             bottom = row == 2 and lowest
-            shared: dict[str, Any] = {"sharey": blocks[first][row]} if index > first else {}
+            alone = figures_apart and row == 0
+            shared: dict[str, Any] = (
+                {"sharey": blocks[first][row]} if index > first and not alone else {}
+            )
             ax = _axes(
                 figure,
                 left,
@@ -1073,7 +1107,7 @@ def _motion_axes(figure: Figure, count: int, rows_apart: bool = False) -> list[l
                 26,
                 bottom=bottom,
                 labelbottom=bottom,
-                labelleft=index % 2 == 0,
+                labelleft=index % 2 == 0 or alone,
                 **shared,
             )
             ax.xaxis.set_major_locator(
