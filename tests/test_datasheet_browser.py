@@ -180,3 +180,24 @@ def test_chromium_draws_the_lean_svg_alike(browser: Any) -> None:
     changed = np.asarray(ImageChops.difference(*shots).convert("L"))
     assert changed.max() <= 40
     assert np.count_nonzero(changed) < np.count_nonzero(np.asarray(inked.convert("L"))) / 100
+
+
+def test_an_index_of_extreme_motors_fits_the_sheet(browser: Any, tmp_path: Path) -> None:
+    """Numbers in powers of ten take every column its widest; a name's long word (here
+    18 letters) is broken rather than push the table out of the A4 sheet."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    extreme = text.replace("slip_slip_kappa: 2.0", "slip_slip_kappa: 1e12")
+    files = [
+        write(tmp_path, "a.yaml", extreme.replace("Hunstig 2013", "Пьезоэлектрический")),
+        write(tmp_path, "b.yaml", text.replace("slider_mass: 1.4 g", "slider_mass: 1 ug")),
+    ]
+    batch = tmp_path / "batch"
+    assert make_datasheets([str(f) for f in files], batch, formats=("html",), progress=False) == 0
+    visit = Visit(browser, batch / "index.html")
+    assert visit.overflow() == []
+    sheet, table = (
+        visit.page.evaluate(f"document.querySelector('{s}').getBoundingClientRect().right")
+        for s in ("header.masthead", "table.index")
+    )
+    assert table <= sheet + 0.5  # within the sheet's margins, as the masthead's rule
+    visit.page.close()
