@@ -158,6 +158,20 @@ def test_checks_are_those_of_check_requirements(inclined) -> None:  # type: igno
     assert sheet.requirements.passed == verdict.passed
 
 
+def test_the_pull_back_is_explained_where_the_acceleration_is_checked() -> None:
+    """The note on the acceleration compared with the actuator's stood under tables
+    that compare none."""
+    note = "The acceleration compared with the actuator's is a<sub>R</sub> of the acceleration"
+    both = build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE)
+    assert both.checks_acceleration
+    assert note in render_html(both)
+    text = INCLINED.replace("  max_acceleration: 500 m/s^2\n", "")
+    frequency_only = build_datasheet(parse_motor(text, "inclined.yaml"), date=DATE)
+    assert not frequency_only.checks_acceleration
+    assert "Values in the unit of the limit." in render_html(frequency_only)
+    assert note not in render_html(frequency_only)
+
+
 def _with(extra: str) -> str:
     return PAPER_MOTOR.read_text(encoding="utf-8") + extra
 

@@ -235,6 +235,11 @@ class Datasheet:
     requirements: Requirements
     provenance: Provenance
 
+    @property
+    def checks_acceleration(self) -> bool:
+        """Whether the rod acceleration is checked against the actuator's limit."""
+        return any(c.field == "actuator.max_acceleration" for d in self.sheets for c in d.checks)
+
 
 @dataclass(frozen=True)
 class IndexEntry:
