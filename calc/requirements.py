@@ -118,10 +118,11 @@ class Verdict:
     @property
     def closest(self) -> Mode:
         """The mode to report failures of: the required one, else the one failing the
-        fewest checks (the faster one on a tie)."""
+        fewest checks (on a tie the faster one, each counted with its slower direction, as
+        the recommendation counts a mode)."""
         if self.required_mode is not None:
             return self.required_mode
-        speed = {r.mode: r.velocity for r in self.evaluations[0].modes}
+        speed = {m: min(e.mode(m).velocity for e in self.evaluations) for m in Mode}
         return min(Mode, key=lambda m: (sum(len(v.failures) for v in self.of(m)), -speed[m]))
 
 

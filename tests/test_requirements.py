@@ -45,6 +45,26 @@ def test_required_mode_and_closest() -> None:
     assert nobody.closest is Mode.CONTINUOUS_STICK_SLIP
 
 
+def test_the_closest_of_modes_failing_alike_is_the_faster_in_its_slower_direction() -> None:
+    """Every mode fails the velocity both ways; continuous slip-slip is the faster
+    downhill (67.4 against 58.3 mm/s), continuous stick-slip uphill (51.23 against 50.96
+    mm/s), and uphill is what the requirements hold each mode to. The closest was that of
+    the direction checked first."""
+    verdict = check_requirements(parse_motor(
+        "name: m\nrod_mass: 3 g\nslider_mass: 1.65 g\nstroke: 20 um\ncontact_force: 0.57 N\n"
+        "friction: {dynamic: 0.2, static: 0.347}\norientation: -60 deg\n"
+        "drive: {stick_slip_kappa: 0.96, slip_slip_kappa: 2.34}\n"
+        "requirements: {min_velocity: 10 m/s, direction: both}\n"
+    ))  # fmt: skip
+    downhill, uphill = verdict.evaluations
+    assert (downhill.direction, uphill.direction) == ("positive", "negative")
+    faster = max(Mode, key=lambda m: downhill.mode(m).velocity)
+    assert faster is Mode.CONTINUOUS_SLIP_SLIP
+    assert max(Mode, key=lambda m: uphill.mode(m).velocity) is Mode.CONTINUOUS_STICK_SLIP
+    assert {len(v.failures) for v in verdict.verdicts} == {1}
+    assert verdict.closest is Mode.CONTINUOUS_STICK_SLIP
+
+
 def test_actuator_limits_are_violations() -> None:
     verdict = _verdict("actuator: {max_frequency: 1 kHz}\n")
     assert verdict.meeting == (Mode.DISCRETE_STICK_SLIP,)  # 750 Hz; the others are faster
