@@ -283,6 +283,11 @@ def test_sweep_csv_and_json() -> None:
             "inertia sweep: --kappa: '0.5:2:4_0': N is a whole number in decimal, such as 200, "
             "not '4_0'; write 40",
         ),
+        (  # numpy would sweep START alone
+            ["sweep", MOTOR, "--kappa", "0.5:2:1"],
+            "inertia sweep: --kappa: '0.5:2:1': one kappa cannot span START to STOP; give N >= "
+            "2, or 0.5:0.5:1 for START alone",
+        ),
         (  # Arabic-Indic digits, which float() and int() take
             ["sweep", MOTOR, "--kappa", "\u0661:2:\u0664"],
             "inertia sweep: --kappa: '\u0661:2:\u0664': expected a number in decimal",

@@ -297,6 +297,12 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
         raise InputError.single(
             f"{given}: START and STOP must be finite and N >= 1", field="--kappa"
         )
+    if count == 1 and start != stop:  # numpy's linspace would give START alone
+        raise InputError.single(
+            f"{given}: one kappa cannot span START to STOP; give N >= 2, or "
+            f"{parts[0].strip()}:{parts[0].strip()}:1 for START alone",
+            field="--kappa",
+        )
     if count > MAX_SWEEP_KAPPAS:
         raise InputError.single(
             f"{given}: N is at most {MAX_SWEEP_KAPPAS} (about 250 MB and 5 s as CSV); "
