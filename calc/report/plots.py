@@ -1040,11 +1040,9 @@ def draw_motion_blocks(
     each = [s for row in rows for s in _motion_scales(row, own_time=figures_apart)]
     if figures_apart:  # the displacement of each block on a scale of its own
         each = [
-            replace(s, length=own.length, limits=(own.limits[0], *s.limits[1:]),
-                    data=(own.data[0], *s.data[1:]))
-            for s, t in zip(each, trajectories, strict=True)
-            for own in _motion_scales([t])
-        ]  # fmt: skip
+            _own_displacement(shared, _motion_scales([trajectory])[0])
+            for shared, trajectory in zip(each, trajectories, strict=True)
+        ]
     blocks = _motion_axes(figure, len(trajectories), rows_apart, figures_apart)
     for index, (axes, trajectory, title) in enumerate(
         zip(blocks, trajectories, titles, strict=True)
@@ -1067,6 +1065,16 @@ def draw_motion_blocks(
             axes[-1].set_xlabel(f"time t [{scales.time.unit}]")
         if index == 0:
             axes[0].legend(loc="upper left", ncols=2, handlelength=1.6, borderaxespad=0.2)
+
+
+def _own_displacement(shared: _MotionScales, alone: _MotionScales) -> _MotionScales:
+    """``shared`` with the displacement scale of ``alone`` (a block's own scales)."""
+    return replace(
+        shared,
+        length=alone.length,
+        limits=(alone.limits[0], *shared.limits[1:]),
+        data=(alone.data[0], *shared.data[1:]),
+    )
 
 
 def _motion_axes(
