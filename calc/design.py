@@ -70,6 +70,7 @@ from calc.sizing import (
     ModeSizing,
     MotorParameters,
     Sense,
+    Solution,
     Span,
     Vary,
     actuator_force,
@@ -420,6 +421,7 @@ class _Context:
             mode, self.vary, self.parameters, self.targets.bounds(), q=self.q,
             criterion=self.criterion,
         )  # fmt: skip
+        sizing = replace(sizing, max_velocity=self.core_extreme(mode, sizing.max_velocity))
         sizing, clipped = self.accepted(mode, sizing)
         sizing, far = self.short_of_far_end(mode, sizing)
         if sizing.feasible:
@@ -608,7 +610,9 @@ class _Context:
         ``limits``, the actuator's limits): moved inward where the root finding left it a
         few units in the last place outside. A range of one value that the core's
         evaluation does not meet (two bounds that hold on either side of the same value,
-        e.g. T p_q <= 4 ms at p_q = 8 and f <= 2 kHz) is dropped."""
+        e.g. T p_q <= 4 ms at p_q = 8 and f <= 2 kHz), or of a few values none of which the
+        core's evaluation meets, is dropped; a bound that held only there is then one that
+        no value meets, with the core's best there."""
         bounds = self.targets.bounds()
 
         def inward(end: float, closed: bool, towards: float) -> float:
@@ -624,18 +628,20 @@ class _Context:
 
         moved: dict[float, float] = {}
         spans = []
+        dropped: list[Span] = []
         for span in sizing.spans:
             low = inward(span.low, span.low_closed, span.high)
             high = inward(span.high, span.high_closed, span.low)
-            if low == high and not self.meets(mode, low, self.vary, bounds, limits):
-                continue  # one value, where bounds that meet there leave the core outside
+            if self.missed_throughout(mode, span, low, bounds, limits):
+                dropped.append(span)  # a few values, where bounds that meet there leave
+                continue  # the core outside at every one
             moved |= {span.low: low, span.high: high}
             spans.append(Span(low, high, span.low_closed, span.high_closed))
         if len(spans) < len(sizing.spans):
             value, attained, point = _least_of(spans, _least_is_largest(self.vary))
             return replace(
                 sizing, spans=tuple(spans), value=value, attained=attained,
-                evaluation_point=point,
+                evaluation_point=point, solutions=self.missed_at(mode, sizing, dropped),
             )  # fmt: skip
         value, point = sizing.value, sizing.evaluation_point
         return replace(
@@ -644,6 +650,63 @@ class _Context:
             value=None if value is None else moved.get(value, value),
             evaluation_point=None if point is None else moved.get(point, point),
         )
+
+    def missed_throughout(
+        self, mode: Mode, span: Span, low: float, bounds: Sequence[Bound], limits: bool
+    ) -> bool:
+        """Whether ``span`` (its low end moved inward to ``low``) holds no more than
+        2 :data:`CONFIRM_STEPS` floats and the core's evaluation meets the bounds at none
+        of them: a range of one value (two bounds that hold on either side of it), or a
+        velocity target equal to the limit at kappa = 1, which the core's arithmetic
+        misses by a unit in the last place."""
+        if self.meets(mode, low, self.vary, bounds, limits):
+            return False
+        values = _floats_of(span, 2 * CONFIRM_STEPS + 1)
+        if values is None:
+            return False
+        return not any(self.meets(mode, z, self.vary, bounds, limits) for z in values)
+
+    def missed_at(
+        self, mode: Mode, sizing: ModeSizing, dropped: Sequence[Span]
+    ) -> tuple[Solution, ...]:
+        """``sizing.solutions`` with each bound that holds only within ``dropped`` spans,
+        and that the core's evaluation misses throughout them, as one that no value meets,
+        its best the core's best there."""
+        solutions = []
+        for solution in sizing.solutions:
+            bound = solution.bound
+            inside = solution.spans and all(
+                any(d.contains(s.low) and d.contains(s.high) for d in dropped)
+                for s in solution.spans
+            )
+            reached: list[tuple[float, float]] = []
+            for span in solution.spans if inside else ():
+                for z in _floats_of(span, 2 * CONFIRM_STEPS + 1) or ():
+                    try:
+                        result = self.evaluate(mode, z, self.vary)[1]
+                    except InputError:  # pragma: no cover - values a file takes
+                        continue
+                    reached.append((float(getattr(result, bound.indicator)), z))
+            if not reached or any(bound.holds(value) for value, _ in reached):
+                solutions.append(solution)
+                continue
+            value, at = (max if bound.sense == "min" else min)(reached)
+            solutions.append(replace(solution, spans=(), best=Extreme(value, at, True, None)))
+        return tuple(solutions)
+
+    def core_extreme(self, mode: Mode, extreme: Extreme) -> Extreme:
+        """``extreme`` of the velocity with the core's value where it is attained at a
+        value a motor file takes: the sizing's own arithmetic can differ from it by a
+        few units in the last place, and a target copied from it would then be missed."""
+        if not (extreme.attained and 0.0 < extreme.at < math.inf):
+            return extreme
+        if self.vary == "kappa" and extreme.at > MAX_KAPPA:
+            return extreme
+        try:
+            result = self.evaluate(mode, extreme.at, self.vary)[1]
+        except InputError:
+            return extreme
+        return replace(extreme, value=float(result.velocity))
 
     def limits(self, mode: Mode, words: _Words, free: ModeSizing) -> LimitSizing | None:
         """The mode against the actuator's limits; ``free`` is its sizing without them."""
@@ -728,6 +791,22 @@ def _digits_within(
     ):
         digits += 1
     return digits
+
+
+def _floats_of(span: Span, most: int) -> list[float] | None:
+    """The floats in ``span`` (finite, positive ends), or None where there are more than
+    ``most``."""
+    if not 0.0 < span.low <= span.high < math.inf:
+        return None
+    values: list[float] = []
+    z = span.low
+    while z <= span.high:
+        if len(values) == most:
+            return None
+        if span.contains(z):
+            values.append(z)
+        z = math.nextafter(z, math.inf)
+    return values
 
 
 def _taken(end: float, closed: bool, *, below: bool) -> Span:

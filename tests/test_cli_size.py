@@ -777,3 +777,24 @@ def test_a_missed_target_is_said_apart_from_the_best_value(options: list[str], s
     1.6001 as 1.6."""
     (answer,) = _json(MOTOR, *options)["modes"]
     assert answer["statement"].endswith(said)
+
+
+@pytest.mark.parametrize("mode", ["discrete-stick-slip", "continuous-stick-slip"])
+def test_a_target_at_the_velocity_limit_is_told_the_limit(mode: str) -> None:
+    """The highest v̄∞ of a stick-slip mode, at kappa = 1, is the core's: a target copied
+    from it is met there. A target a unit in the last place above the core's value at
+    kappa = 1 (0.05998947166023807 m/s, which the sizing's own arithmetic gives there) is
+    missed by the core and said to be beyond the limit, not 'needs kappa = 1'."""
+    top = _json(MOTOR, "--target-velocity", "1mm/s", "--mode", mode)["modes"][0]
+    core = evaluate(load_motor(MOTOR), stick_slip_kappa=1.0).mode(Mode(mode)).velocity
+    assert top["max_velocity"] == {"value": core, "at": 1.0, "attained": True}
+    copied = _json(MOTOR, "--target-velocity", f"{core!r}m/s", "--mode", mode)["modes"][0]
+    assert copied["feasible"]
+    assert copied["ranges"][-1]["high"] == 1.0
+    above = math.nextafter(core, math.inf)
+    missed = _json(MOTOR, "--target-velocity", f"{above!r}m/s", "--mode", mode)["modes"][0]
+    assert not missed["feasible"]
+    assert missed["unreachable"] == ["velocity"]
+    assert "is limited to" in missed["reason"]
+    assert "at kappa = 1 (eq." in missed["reason"]
+    assert "meets all targets at once" not in missed["reason"]
