@@ -88,6 +88,9 @@ MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
 """Units in the last place an end of a range may be moved to where the targets hold."""
 STARTUP_TARGETS = (1e-12, 1e6)  # s; far outside, the start-up search over- or underflows
+AT_LEVEL = 1e-12
+"""Relative distance within which a value found at a target or limit (by root finding,
+some units in the last place off) is said to be at it."""
 
 # target -> (indicator, sense)
 TARGETS: dict[str, tuple[Indicator, Sense]] = {
@@ -956,6 +959,21 @@ class _Words:
                 break
         return shown, wanted
 
+    def beside_level(self, indicator: str, value: float) -> str:
+        """``value`` as a quantity, with the digits that show it on its side of the
+        target or limit on ``indicator``, where there is one: '749.87 Hz' within a limit of
+        749.9 Hz, not '750 Hz'; at the limit (within rounding), as the limit is written."""
+        levels = [b.level for b in self.context.targets.bounds() if b.indicator == indicator]
+        actuator = self.context.motor.actuator
+        if indicator == "period" and actuator is not None and actuator.max_frequency is not None:
+            levels.append(1.0 / float(actuator.max_frequency))
+        shown = [self.quantity(indicator, value)]
+        for level in levels:
+            if math.isclose(value, level, rel_tol=AT_LEVEL):
+                return self.target_level(indicator, level)
+            shown.append(self.apart(indicator, value, level)[0])
+        return max(shown, key=len)
+
     def admissible(self) -> str:
         """'kappa <= 1', 'kappa > 1', 'stroke', 'slider mass'."""
         if self.context.vary == "kappa":
@@ -1173,8 +1191,8 @@ class _Words:
             shown = _sig(fastest.kappa) if not attained else self.fastest_kappa(fastest.kappa)
             text = (
                 f"fastest within the limits: {near}kappa = {shown}, "
-                f"{self.quantity('period', fastest.period)}, "
-                f"{self.quantity('velocity', fastest.velocity)}"
+                f"{self.beside_level('period', fastest.period)}, "
+                f"{self.beside_level('velocity', fastest.velocity)}"
             )
         if not free.feasible:
             return f"{text}; the targets cannot be met even without the limits"

@@ -158,6 +158,28 @@ def test_actuator_limits(tmp_path: Path) -> None:
     assert " ".join(fits.split()).count("the targets fit, from kappa = 5.506") == 1
 
 
+def test_the_fastest_within_the_limits_is_shown_on_its_side_of_them(tmp_path: Path) -> None:
+    """Three digits put it beyond them: '750 Hz' within a limit of 749.9 Hz, '40.0 mm/s'
+    short of a target of 40 mm/s."""
+    motor = tmp_path / "limited.yaml"
+    motor.write_text(
+        PAPER_MOTOR.read_text(encoding="utf-8") + "actuator:\n  max_frequency: 749.9 Hz\n",
+        encoding="utf-8",
+    )
+    flat = " ".join(invoke(str(motor), "--target-velocity", "40 mm/s").stdout.split())
+    # discrete stick-slip at kappa = 1: f = 749.868 Hz, within the limit
+    assert "discrete stick-slip: fastest within the limits: kappa = 1, 749.87 Hz, 39.4" in flat
+    # continuous stick-slip up to the limit, found by root finding: at it, as written
+    assert "continuous stick-slip: fastest within the limits: kappa = 0.2267, 749.9 Hz," in flat
+    lift = " ".join(invoke(str(MOTORS / "vertical-lift.yaml"), "--target-velocity", "40 mm/s")
+                    .stdout.split())  # fmt: skip
+    # 39.9574 mm/s at kappa = 1, which reaches no 40 mm/s
+    assert (
+        "continuous stick-slip: fastest within the limits: kappa = 1, 0.915 kHz, 39.96 mm/s;"
+        in lift
+    )
+
+
 def test_limits_no_operating_point(tmp_path: Path) -> None:
     """Below a0+ = 124 m/s², no slip-slip kappa keeps within the acceleration limit."""
     motor = tmp_path / "weak.yaml"
