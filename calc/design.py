@@ -87,6 +87,9 @@ from calc.units import Measured, pretty_unit
 MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
 """Units in the last place an end of a range may be moved to where the targets hold."""
+FEW_FLOATS = 2 * CONFIRM_STEPS + 1
+"""The most floats of a range that the core's evaluation may meet at none of, the range
+then dropped (see ``_Context.confirm``)."""
 STARTUP_TARGETS = (1e-12, 1e6)  # s; far outside, the start-up search over- or underflows
 AT_LEVEL = 1e-12
 """Relative distance within which a value found at a target or limit (by root finding,
@@ -658,13 +661,13 @@ class _Context:
         self, mode: Mode, span: Span, low: float, bounds: Sequence[Bound], limits: bool
     ) -> bool:
         """Whether ``span`` (its low end moved inward to ``low``) holds no more than
-        2 :data:`CONFIRM_STEPS` floats and the core's evaluation meets the bounds at none
+        :data:`FEW_FLOATS` floats and the core's evaluation meets the bounds at none
         of them: a range of one value (two bounds that hold on either side of it), or a
         velocity target equal to the limit at kappa = 1, which the core's arithmetic
         misses by a unit in the last place."""
         if self.meets(mode, low, self.vary, bounds, limits):
             return False
-        values = _floats_of(span, 2 * CONFIRM_STEPS + 1)
+        values = _floats_of(span, FEW_FLOATS)
         if values is None:
             return False
         return not any(self.meets(mode, z, self.vary, bounds, limits) for z in values)
@@ -684,7 +687,7 @@ class _Context:
             )
             reached: list[tuple[float, float]] = []
             for span in solution.spans if inside else ():
-                for z in _floats_of(span, 2 * CONFIRM_STEPS + 1) or ():
+                for z in _floats_of(span, FEW_FLOATS) or ():
                     try:
                         result = self.evaluate(mode, z, self.vary)[1]
                     except InputError:  # pragma: no cover - values a file takes
