@@ -74,10 +74,11 @@ class FileResult:
 
     @functools.cached_property
     def meeting(self) -> tuple[Mode, ...]:
-        """The modes that meet every check, fastest first (positive direction)."""
+        """The modes that meet every check, fastest first, each counted with its slower
+        direction where both are checked (as the datasheet recommends a mode)."""
         if self.verdict is None:
             return ()
-        speed = {r.mode: r.velocity for r in self.verdict.evaluations[0].modes}
+        speed = {m: min(e.mode(m).velocity for e in self.verdict.evaluations) for m in Mode}
         return tuple(sorted(self.verdict.meeting, key=lambda m: -speed[m]))
 
     @functools.cached_property

@@ -23,6 +23,7 @@ from calc.check import (
     render_github,
     render_junit,
     render_text,
+    to_dict,
 )
 from calc.cli import app
 from calc.evaluation import evaluate
@@ -155,6 +156,27 @@ def test_ok_names_the_fastest_mode_that_meets_them(tmp_path: Path) -> None:
     )
 
 
+def test_ok_names_the_mode_fastest_in_its_slower_direction(tmp_path: Path) -> None:
+    """Continuous slip-slip is the faster downhill (67.4 against 58.3 mm/s), continuous
+    stick-slip uphill (51.23 against 50.96 mm/s); with both directions required a mode
+    counts with its slower one, as the datasheet recommends it. OK named the faster in
+    the direction checked first, and the datasheet of the same file another mode."""
+    from calc.report.context import build_datasheet
+
+    path = write(tmp_path, "m.yaml", (
+        "name: m\nrod_mass: 3 g\nslider_mass: 1.65 g\nstroke: 20 um\ncontact_force: 0.57 N\n"
+        "friction: {dynamic: 0.2, static: 0.347}\norientation: -60 deg\n"
+        "drive: {stick_slip_kappa: 0.96, slip_slip_kappa: 2.34}\n"
+        "requirements: {min_velocity: 10 mm/s, direction: both}\n"
+    ))  # fmt: skip
+    result = check_file(str(path))
+    assert result.status is Status.OK
+    assert result.meeting[:2] == (Mode.CONTINUOUS_STICK_SLIP, Mode.CONTINUOUS_SLIP_SLIP)
+    assert result.mode is Mode.CONTINUOUS_STICK_SLIP
+    assert build_datasheet(load_motor(path)).recommendation.mode == str(result.mode)
+    assert to_dict([result])["files"][0]["mode"] == "continuous-stick-slip"
+
+
 def test_no_requirements_is_ok_and_says_so(tmp_path: Path) -> None:
     result = check_file(str(write(tmp_path, "m.yaml", BASE)))
     assert result.status is Status.OK
@@ -279,7 +301,7 @@ def test_verdict_against_the_evaluation(chosen, data, gamma, direction, required
     result = _check_text(text)
     assert result.status is (Status.OK if meeting else Status.FAIL)
     if meeting:
-        fastest = max(meeting, key=lambda m: results[directions[0]].mode(m).velocity)
+        fastest = max(meeting, key=lambda m: min(results[d].mode(m).velocity for d in directions))
         assert result.mode is fastest
     elif required:
         assert result.mode is required
