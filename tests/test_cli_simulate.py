@@ -55,6 +55,57 @@ def test_json_of_an_ideal_signal_holds_the_closed_form() -> None:
     assert set(data["periods"][0]) == {"index", "mean_velocity", "v_min", "v_max", "stick_fraction"}
 
 
+README = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8")
+
+
+SIGNAL_KEYS = ["type", "period", "frequency", "highest_frequency", "peak_acceleration"]
+
+
+@pytest.mark.parametrize(
+    ("signal", "options", "own"),
+    [
+        ("ideal", (), ["rod_acceleration"]),
+        ("pullback", ("--pullback-time", "20us"),
+         ["rod_acceleration", "pullback_time", "pullback_acceleration", "dwell"]),
+        ("fourier", ("--harmonics", "3"), ["rod_acceleration", "harmonics"]),
+        ("two-sine", (), ["ratio", "phase", "amplitude", "second_amplitude"]),
+    ],
+)  # fmt: skip
+def test_json_signal_keys_are_those_the_readme_lists(
+    signal: str, options: tuple[str, ...], own: list[str]
+) -> None:
+    """The README listed the keys of a Fourier signal only, rod_acceleration among them,
+    which the two-sine signal does not have."""
+    data = json.loads(
+        invoke(
+            "simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", signal, *options,
+            "--format", "json",
+        ).stdout
+    )  # fmt: skip
+    assert list(data["signal"]) == SIGNAL_KEYS + own
+    start = README.index("`signal` holds")
+    said = README[start : README.index("\n\n", start)]
+    assert all(f"`{key}`" in said for key in SIGNAL_KEYS + own)
+    if signal == "two-sine":
+        assert "two-sine `ratio`, `phase` (in\nrad), `amplitude` and `second_amplitude`" in said
+        assert "and no `rod_acceleration`" in said
+
+
+def test_closed_form_has_the_keys_of_a_sweep_point() -> None:
+    """The README called it the mode's entry of `inertia modes`, which has ranks and, with
+    an actuator section, within_limits."""
+    assert "without its `ranks` and `within_limits` (the keys of a point of" in README
+    args = ("--mode", "continuous-stick-slip", "--format", "json")
+    data = json.loads(invoke("simulate", str(MOTORS / "focus-drive.yaml"), *args).stdout)
+    point = json.loads(
+        invoke(
+            "sweep", str(MOTORS / "focus-drive.yaml"), "--kappa", "1:1:1", "--format", "json"
+        ).stdout
+    )["points"][1]
+    assert point["mode"] == "continuous-stick-slip"
+    assert data["closed_form"] == point
+
+
 def test_options_choose_and_shape_the_signal() -> None:
     data = json.loads(
         invoke(
