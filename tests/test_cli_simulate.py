@@ -871,3 +871,31 @@ def test_the_period_panel_ticks_whole_periods() -> None:
     ticks = [t for t in panel.get_xticks() if 0.5 <= t <= report.simulation.shown_periods]
     assert len(ticks) >= 3
     assert all(float(t).is_integer() for t in ticks), ticks
+
+
+def test_nulls_of_simulate_and_study_are_those_the_readme_names() -> None:
+    """A pure sine on the level rod gets nowhere: no start-up, where the README showed
+    numbers only; the two-sine candidate of the study derives from no mode."""
+    data = json.loads(
+        invoke(
+            "simulate", MOTOR, "--mode", "continuous-slip-slip", "--signal", "fourier",
+            "--harmonics", "1", "--format", "json",
+        ).stdout
+    )  # fmt: skip
+    nulls = {k for k, v in data.items() if v is None}
+    assert nulls == {"startup_periods", "startup_time", "closed_form", "observed_mode"}
+    assert data["startup"] == {c: {"periods": None, "time": None} for c in ("paper", "exact")}
+    assert "`startup_periods` and `startup_time`, and those under\n`startup`, are `null`" in README
+    study = json.loads(
+        invoke(
+            "study", MOTOR, "--max-frequency", "5kHz", "--max-harmonics", "2", "--format", "json"
+        ).stdout
+    )
+    pure_sine, two_sine = study["candidates"][0], study["candidates"][-1]
+    assert pure_sine["harmonics"] == 1
+    assert {k for k, v in pure_sine.items() if v is None} == {
+        "startup_periods", "startup_time", "observed_mode",
+    }  # fmt: skip
+    assert {k for k, v in two_sine.items() if v is None} == {"mode", "kappa", "ideal_velocity"}
+    assert "`mode`, `kappa` and `ideal_velocity` are `null` for the two-sine" in README
+    assert "its `startup_periods` and `startup_time`, as in\n`inertia simulate`" in README
