@@ -8,6 +8,7 @@ import io
 import json
 import os
 import pty
+import re
 import subprocess
 import tempfile
 from pathlib import Path
@@ -899,3 +900,17 @@ def test_nulls_of_simulate_and_study_are_those_the_readme_names() -> None:
     assert {k for k, v in two_sine.items() if v is None} == {"mode", "kappa", "ideal_velocity"}
     assert "`mode`, `kappa` and `ideal_velocity` are `null` for the two-sine" in README
     assert "its `startup_periods` and `startup_time`, as in\n`inertia simulate`" in README
+
+
+def test_time_series_columns_are_those_the_readme_lists() -> None:
+    """The README named no column of the time series."""
+    text = invoke(
+        "simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "2", "--samples", "4",
+        "--format", "csv",
+    ).stdout  # fmt: skip
+    rows = list(csv.reader(io.StringIO(text)))
+    start = README.index("SI base units, the columns `time`")
+    listed = re.findall(r"`([a-z_]+)`", README[start : README.index("|", start)])
+    assert rows[0] == listed
+    assert {r[1] for r in rows[1:]} == {"1", "2"}
+    assert {r[-1] for r in rows[1:]} == {"0", "1"}
