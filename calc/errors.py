@@ -82,7 +82,14 @@ def _ends(text: str) -> str:
 
 
 def _short(text: str) -> str:
-    """``text`` quoted, its middle left out where it is longer than :data:`ABRIDGE_AT`."""
+    """``text`` quoted, its middle left out where it is longer than :data:`ABRIDGE_AT`,
+    its control characters escaped (:func:`one_line`): a message that does not become a
+    :class:`Problem` (click's, of an option's parser) shows them as a Problem does.
+
+    >>> print(_short("\\x1b[31m1"))
+    '\\x1b[31m1'
+    """
+    text = one_line(text)
     if len(text) <= ABRIDGE_AT:
         return f"'{text}'"
     return f"'{_ends(text)}' ({len(text)} characters)"

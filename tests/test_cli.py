@@ -325,6 +325,14 @@ def test_sweep_csv_and_json() -> None:
         (["modes", MOTOR, "--q x"],  # a space within the option's name
          "inertia modes: --q x: no such option; did you mean --q?"),
         (["modes", MOTOR, "--- x"], "inertia modes: --- x: no such option (see 'inertia"),
+        # what the user wrote is shown escaped, as in every message: an escape sequence
+        # would colour the terminal, U+202E reverse the line, a line break split it
+        (["modes", MOTOR, "--q", "\x1b[31m1"], "inertia modes: --q: expected a number in "
+         "decimal, such as 0.99, not '\\x1b[31m1' (see 'inertia modes --help')"),
+        (["modes", MOTOR, "--stick-kappa", "1\n2"], "--stick-kappa: expected a number in "
+         "decimal, such as 0.99, not '1\\n2' (see"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "3\u202e"],
+         "--periods: expected a whole number in decimal, such as 200, not '3\\u202e' (see"),
         (["datasheet", MOTOR, "--format", ","],
          "inertia datasheet: --format: ',' names no format; give html, pdf or html,pdf"),
     ],
