@@ -105,6 +105,13 @@ def write_starter(
             )
         path = (path or Path()) / f"{stem}.yaml"
     shown = str(path)
+    # said as for 'newdir/' above, not as the OS's 'No such file or directory'
+    if not path.parent.is_dir():
+        raise InputError.single(
+            f"there is no folder '{path.parent}'; create it first, or give -o a file in a "
+            "folder that exists",
+            field="-o",
+        )
     if schema is None:
         schema = schema_reference(path.parent)
     text = starter_text(name, schema=schema, file=shown)

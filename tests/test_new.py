@@ -169,12 +169,15 @@ def test_output_folder_and_stdout(tmp_path: Path) -> None:
     assert parse_motor(result.stdout).name == "Focus Drive"
 
 
-def test_cannot_write(tmp_path: Path) -> None:
+def test_a_file_in_a_folder_that_is_not_there_is_said_so(tmp_path: Path) -> None:
+    # not the OS's 'No such file or directory', which does not say which is missing
     result = runner.invoke(app, ["new", "m", "-o", str(tmp_path / "no" / "m.yaml")])
     assert result.exit_code == 2
     assert result.stderr == (
-        f"{tmp_path}/no/m.yaml: cannot write: No such file or directory; not written\n"
+        f"inertia new: -o: there is no folder '{tmp_path}/no'; create it first, or give -o a "
+        "file in a folder that exists\n"
     )
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_a_folder_that_is_not_there_is_not_made_a_file(
