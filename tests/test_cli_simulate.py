@@ -407,6 +407,15 @@ def test_table_output() -> None:
             "inertia simulate: --samples: 5000 samples per period for 5000 periods is more than "
             "10,000,000 rows of CSV",
         ),
+        (  # the table and JSON have no samples: not silently ignored
+            ["--mode", "continuous-slip-slip", "--samples", "50"],
+            "inertia simulate: --samples: applies to --format csv, the time series, not to "
+            "table; add --format csv",
+        ),
+        (
+            ["--mode", "continuous-slip-slip", "--format", "json", "--samples=50"],
+            "inertia simulate: --samples: applies to --format csv, the time series, not to json",
+        ),
         (
             ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--ratio", "1e300"],
             "inertia simulate: --ratio: 1e300 is out of range: must be positive, at most 1e6",

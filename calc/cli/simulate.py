@@ -33,6 +33,7 @@ from calc.files import CREATOR
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
 MAX_SAMPLES = 10_000  # per period of --format csv
+DEFAULT_SAMPLES = 200
 MAX_ROWS = 10_000_000  # of --format csv, about 1 GB
 
 
@@ -257,12 +258,13 @@ def simulate(
         metavar="N",
         help=f"Periods to show, at most {MAX_PERIODS} (default: until converged, at least 3).",
     ),
-    samples: int = typer.Option(
-        200,
+    samples: int | None = typer.Option(
+        None,
         "--samples",
         parser=whole_number,
         metavar="N",
-        help="Samples per period of --format csv.",
+        help=f"Samples per period of --format csv (default: {DEFAULT_SAMPLES}).",
+        show_default=False,
     ),
     q: float = Q,
     direction: DirectionChoice = DirectionOption,
@@ -289,6 +291,14 @@ def simulate(
                  most=(MAX_PERIODS, f"at most {MAX_PERIODS} periods are simulated"))  # fmt: skip
     _check_count(samples, "--samples", 2, "at least 2 samples per period",
                  most=(MAX_SAMPLES, f"at most {MAX_SAMPLES} samples per period"))  # fmt: skip
+    if samples is not None and output_format is not SimulateFormat.csv:
+        raise InputError.single(
+            f"applies to --format csv, the time series, not to {output_format.value}; add "
+            "--format csv",
+            field="--samples",
+        )
+    if samples is None:
+        samples = DEFAULT_SAMPLES
     if output_format is SimulateFormat.csv:
         _check_rows(samples, periods)
     _check_plot(plot, motor, force)
