@@ -299,6 +299,7 @@ def test_sweep_csv_and_json() -> None:
         ),
         (["mdoes", MOTOR], "inertia: mdoes: no such command; did you mean 'modes'?"),
         (["bogus"], "inertia: bogus: no such command (see 'inertia --help')"),
+        ([""], "inertia: COMMAND: is empty; give a value"),  # an unset "$CMD"
         (["modes", MOTOR, "a", "b"], "inertia modes: a b: more arguments than the command takes"),
         (["datasheet", MOTOR, "--force=yes"], "inertia datasheet: --force: takes no value"),
         (["modes", MOTOR, "--q", "abc"], "inertia modes: --q: expected a number"),

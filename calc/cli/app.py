@@ -229,6 +229,8 @@ class Group(TyperGroup):
     def _refuse_empty(self, args: Sequence[str]) -> None:
         """An empty value ('-o ""', an unset shell variable) is an error: click would take
         '' for a path as the current directory, which the user did not write."""
+        if args and args[0] == "":  # click: "No such command ''"
+            raise InputError.single(EMPTY_VALUE, field="COMMAND")
         command = self.commands.get(args[0]) if args else None
         if command is None:
             return
