@@ -92,7 +92,11 @@ def read_bytes(path: Path, shown: str) -> bytes:
     if stat.S_ISDIR(info.st_mode):
         raise InputError.single("is a directory, not a motor file", file=shown)
     if not stat.S_ISREG(info.st_mode):
-        raise InputError.single("is not a regular file", file=shown)
+        raise InputError.single(  # a pipe of `inertia modes <(...)`, /dev/stdin, a device
+            "is not a regular file (a device, a pipe, a socket); save the motor file and "
+            "give its path",
+            file=shown,
+        )
     if info.st_size > MAX_BYTES:
         raise InputError.single(
             f"is {info.st_size} bytes; motor files are limited to {MAX_BYTES} bytes (1 MiB)",

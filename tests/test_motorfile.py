@@ -163,7 +163,10 @@ def test_unreadable_paths(tmp_path: Path) -> None:
     assert _problems(link) == [f"link.yaml: broken symbolic link to '{tmp_path / 'gone.yaml'}'"]
     fifo = tmp_path / "pipe.yaml"
     os.mkfifo(fifo)
-    assert _problems(fifo) == ["pipe.yaml: is not a regular file"]
+    assert _problems(fifo) == [  # what `inertia modes <(...)` is given
+        "pipe.yaml: is not a regular file (a device, a pipe, a socket); save the motor file "
+        "and give its path"
+    ]
 
 
 def test_permission_denied(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
