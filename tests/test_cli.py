@@ -348,6 +348,28 @@ def test_bad_input_is_one_line_exit_2(args: list[str], message: str) -> None:
     assert "Traceback" not in result.stderr
 
 
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["datasheet", MOTOR, "-o=out"], "inertia datasheet: -o: a short option takes what "
+         "follows it, '=' included, as its value ('=out'); write -o out or --output=out"),
+        (["datasheet", MOTOR, "-j=2", "-o", "out"], "inertia datasheet: -j: a short option "
+         "takes what follows it, '=' included, as its value ('=2'); write -j 2 or --jobs=2"),
+        (["new", "Lab", "-o=my lab.yaml"], "inertia new: -o: a short option takes what follows "
+         "it, '=' included, as its value ('=my lab.yaml'); write -o 'my lab.yaml' or "
+         "--output='my lab.yaml'"),
+    ],
+)  # fmt: skip
+def test_a_short_option_joined_by_equals_is_refused(
+    args: list[str], message: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """click takes '=out' of '-o=out' as the value: a folder '=out', a file '=my lab.yaml'."""
+    monkeypatch.chdir(tmp_path)
+    result = invoke(*args)
+    assert (result.exit_code, result.stdout, result.stderr) == (2, "", message + "\n")
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_bad_file_prints_every_problem() -> None:
     bad = ROOT / "tests" / "data" / "invalid" / "many-problems.yaml"
     result = invoke("modes", str(bad))

@@ -17,6 +17,7 @@ import io
 import json
 import os
 import re
+import shlex
 import sys
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -26,7 +27,7 @@ import typer
 from typer.core import TyperGroup
 
 from calc import __version__
-from calc.errors import InputError, abridged, shortened
+from calc.errors import InputError, abridged, describe, shortened
 
 try:  # newer typer vendors click
     from typer._click.exceptions import ClickException
@@ -226,20 +227,22 @@ def _untyped_flags(params: list[Any]) -> list[Any]:
 class Group(TyperGroup):
     """The top-level group: one line per error, exit 2, never a traceback for users."""
 
-    def _refuse_empty(self, args: Sequence[str]) -> None:
+    def _refuse_misread(self, args: Sequence[str]) -> None:
         """An empty value ('-o ""', an unset shell variable) is an error: click would take
-        '' for a path as the current directory, which the user did not write."""
+        '' for a path as the current directory, which the user did not write. So is a
+        short option joined to its value by '=' ('-o=out'): click would take '=out'."""
         if args and args[0] == "":  # click: "No such command ''"
             raise InputError.single(EMPTY_VALUE, field="COMMAND")
         command = self.commands.get(args[0]) if args else None
         if command is None:
             return
-        valued = {
-            name
+        long_names = {  # each name of an option that takes a value, and its long name
+            name: next((o for o in p.opts if o.startswith("--")), name)
             for p in command.params
             if p.param_type_name == "option" and not getattr(p, "is_flag", False)
             for name in p.opts
         }
+        valued = set(long_names)
         positional = next(  # its one argument, as its help names it: 'MOTOR.yaml|DIR ...'
             (p.metavar or (p.name or "").upper() for p in command.params
              if p.param_type_name == "argument"), "argument",
@@ -255,6 +258,14 @@ class Group(TyperGroup):
             if word == "" or (equals and not value and option in valued):
                 name = option if equals else previous if previous in valued else positional
                 raise InputError.single(EMPTY_VALUE, field=name)
+            short = equals and option in valued and not option.startswith("--")
+            if short and previous not in valued:
+                raise InputError.single(
+                    "a short option takes what follows it, '=' included, as its value "
+                    f"({describe('=' + value)}); write {option} {shlex.quote(value)} or "
+                    f"{long_names[option]}={shlex.quote(value)}",
+                    field=option,
+                )
             previous = word
 
     def get_params(self, ctx: Any) -> Any:
@@ -307,7 +318,7 @@ class Group(TyperGroup):
     ) -> int:
         """The run of :meth:`main`, with its errors as lines on stderr; the exit code."""
         try:
-            self._refuse_empty(given)
+            self._refuse_misread(given)
             code = super().main(
                 args, prog_name or PROGRAM, complete_var, standalone_mode=False, **extra
             )
