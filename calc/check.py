@@ -76,10 +76,10 @@ class FileResult:
     def meeting(self) -> tuple[Mode, ...]:
         """The modes that meet every check, fastest first, each counted with its slower
         direction where both are checked (as the datasheet recommends a mode)."""
-        if self.verdict is None:
+        verdict = self.verdict
+        if verdict is None:
             return ()
-        speed = {m: min(e.mode(m).velocity for e in self.verdict.evaluations) for m in Mode}
-        return tuple(sorted(self.verdict.meeting, key=lambda m: -speed[m]))
+        return tuple(sorted(verdict.meeting, key=lambda m: -verdict.slower_velocity(m)))
 
     @functools.cached_property
     def mode(self) -> Mode | None:

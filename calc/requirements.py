@@ -122,8 +122,15 @@ class Verdict:
         the recommendation counts a mode)."""
         if self.required_mode is not None:
             return self.required_mode
-        speed = {m: min(e.mode(m).velocity for e in self.evaluations) for m in Mode}
-        return min(Mode, key=lambda m: (sum(len(v.failures) for v in self.of(m)), -speed[m]))
+        return min(
+            Mode,
+            key=lambda m: (sum(len(v.failures) for v in self.of(m)), -self.slower_velocity(m)),
+        )
+
+    def slower_velocity(self, mode: Mode) -> float:
+        """The velocity of ``mode`` in the slower of the directions checked, with which a
+        mode is counted where both are."""
+        return min(e.mode(mode).velocity for e in self.evaluations)
 
 
 # requirement field -> (quantity of the mode result, bound)
