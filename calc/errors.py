@@ -6,9 +6,12 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+BIDI_CONTROLS = r"\u202a-\u202e\u2066-\u2069"
+"""The bidirectional embeddings, overrides and isolates, as ranges of a regular
+expression's character class: each reorders the text shown after it."""
 # line breaks, control characters, and the bidirectional controls that would reorder the
-# rest of the line on a terminal (embeddings, overrides, isolates)
-_ESCAPED = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069]")
+# rest of the line on a terminal
+_ESCAPED = re.compile(rf"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029{BIDI_CONTROLS}]")
 ABRIDGE_AT = 240
 """Quoted values longer than this are shortened in messages (see :func:`abridged`):
 longer than any path a message names whole, far shorter than a value pasted by mistake."""

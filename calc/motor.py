@@ -30,7 +30,7 @@ from pydantic.json_schema import JsonSchemaValue
 from pydantic_core import PydanticCustomError, core_schema
 
 from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
-from calc.errors import describe, shortened
+from calc.errors import BIDI_CONTROLS, describe, shortened
 from calc.modes import (
     SLIP_SLIP_KAPPA_INPUT,
     STICK_SLIP_KAPPA_INPUT,
@@ -580,7 +580,7 @@ def _defaults_if_empty(value: object) -> object:
     return {} if value is None else value
 
 
-_NOT_IN_NAMES = r"\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069"
+_NOT_IN_NAMES = r"\x00-\x1f\x7f-\x9f\u2028\u2029" + BIDI_CONTROLS
 Name = Annotated[
     str,
     Field(

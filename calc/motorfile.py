@@ -8,6 +8,7 @@ import difflib
 import functools
 import hashlib
 import os
+import re
 import types
 import typing
 import unicodedata
@@ -17,7 +18,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from calc.errors import InputError, Problem, describe, one_line, shortened
+from calc.errors import BIDI_CONTROLS, InputError, Problem, describe, one_line, shortened
 from calc.motor import Motor, Number, Quantity, Source
 from calc.units import no_unit
 from calc.yamlfile import (
@@ -174,8 +175,7 @@ def _fields_at(path: Path_) -> list[str]:
     return list(model.model_fields) if model else []
 
 
-# bidirectional classes of the embeddings, overrides and isolates (U+202A-E, U+2066-9)
-_REORDERING = frozenset({"LRE", "RLE", "LRO", "RLO", "PDF", "LRI", "RLI", "FSI", "PDI"})
+_REORDERING = re.compile(f"[{BIDI_CONTROLS}]")
 
 
 def _not_one_line(value: object) -> str:
@@ -185,11 +185,11 @@ def _not_one_line(value: object) -> str:
         return "must be one line of text; it holds a line break (join the lines)"
     if any(unicodedata.category(c) == "Cc" for c in text):
         return "must be one line of printable text; it holds a tab or control character"
-    bidi = next((c for c in text if unicodedata.bidirectional(c) in _REORDERING), None)
+    bidi = _REORDERING.search(text)
     if bidi is not None:
         return (
-            f"must be one line of printable text; it holds U+{ord(bidi):04X} "
-            f"{unicodedata.name(bidi)}, which would reorder the text shown after it "
+            f"must be one line of printable text; it holds U+{ord(bidi.group()):04X} "
+            f"{unicodedata.name(bidi.group())}, which would reorder the text shown after it "
             "(leave it out)"
         )
     return "must be one line of text, not empty" if not text else "must not be blank"
