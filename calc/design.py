@@ -966,10 +966,8 @@ class _Words:
         """``value`` as a quantity, with the digits that show it on its side of the
         target or limit on ``indicator``, where there is one: '749.87 Hz' within a limit of
         749.9 Hz, not '750 Hz'; at the limit (within rounding), as the limit is written."""
-        levels = [b.level for b in self.context.targets.bounds() if b.indicator == indicator]
-        actuator = self.context.motor.actuator
-        if indicator == "period" and actuator is not None and actuator.max_frequency is not None:
-            levels.append(1.0 / float(actuator.max_frequency))
+        bounds = [*self.context.targets.bounds(), *_limit_bounds(self.context.motor)]
+        levels = [b.level for b in bounds if b.indicator == indicator]
         shown = [self.quantity(indicator, value)]
         for level in levels:
             if math.isclose(value, level, rel_tol=AT_LEVEL):
