@@ -157,18 +157,6 @@ def _command_path(exc: ClickException) -> str:
     return ctx.command_path if ctx is not None else PROGRAM
 
 
-# typer's words for a value that is not a number, and what to say instead
-_NOT_A_NUMBER = {
-    "Input should be a valid number, unable to parse string as a number": "expected a number",
-    "Input should be a valid integer, unable to parse string as an integer": (
-        "expected a whole number"
-    ),
-    "Unable to parse input string as an integer, exceeded maximum size": (
-        "a whole number of thousands of digits is out of range"
-    ),
-}
-
-
 # click's sentences about an option or argument, as 'NAME: what is wrong' like every
 # other message of the tool (the first name of an option with several)
 _NAME = r"'([^']+)'(?: / '[^']+')*"
@@ -202,8 +190,6 @@ def _one_line_message(text: str) -> str:
     """click's message in one line ('Choose from:' lists come one choice a line), in
     the tool's words and form ('--q: expected a number')."""
     message = " ".join(text.split()).removesuffix(".").replace("Value error, ", "")
-    for theirs, ours in _NOT_A_NUMBER.items():
-        message = message.replace(theirs, ours)
     for pattern, form in _CLICK_FORMS:
         message = pattern.sub(form, message)
     name, colon, rest = message.partition(": ")  # a name the forms took out of its quotes
