@@ -164,12 +164,18 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
     with heap.frozen():
         results = []
         seen: set[str] = set()
+
+        def first_time(path: str) -> bool:
+            """Whether ``path``, resolved, is met for the first time."""
+            key = os.path.normcase(os.path.realpath(path))
+            met = key in seen
+            seen.add(key)
+            return not met
+
         for given in (os.fspath(p) for p in paths):
-            if os.path.isdir(given):  # a folder given twice ('motors motors/') is one
-                key = os.path.normcase(os.path.realpath(given))
-                if key in seen:
+            if os.path.isdir(given):
+                if not first_time(given):  # a folder given twice ('motors motors/') is one
                     continue
-                seen.add(key)
             elif not os.path.lexists(given) and any(c in given for c in "*?["):
                 # a pattern no shell expanded: cmd.exe's, one in quotes or in a CI job's list
                 results.append(_invalid(given, _UNEXPANDED))
@@ -183,10 +189,7 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
                 suffixes = ", ".join("*" + s for s in MOTOR_SUFFIXES)
                 results.append(_invalid(given, f"no motor files ({suffixes}) below this folder"))
             for file in files:
-                # a file below two of the paths, or linked to, is checked once
-                key = os.path.normcase(os.path.realpath(file))
-                if key not in seen:
-                    seen.add(key)
+                if first_time(file):  # a file below two of the paths, or linked to, once
                     results.append(check_file(file))
         return results
 
