@@ -19,7 +19,7 @@ import pytest
 from conftest import MOTORS, PAPER_MOTOR, read_terminal, unprivileged
 from test_datasheet_motors import INCLINED, motor_text, write
 
-from calc.errors import InputError
+from calc.errors import InputError, Problem
 from calc.files import write_atomic
 from calc.report import batch
 from calc.report.batch import make_datasheets, plan, slugify
@@ -487,6 +487,16 @@ def test_a_worker_killed_is_reported_not_a_traceback(tmp_path: Path, monkeypatch
     assert not (out / "motor-doomed.html").exists()
     assert "index.html" in files_in(out)
     _only_whole_files(out)
+
+
+def test_the_progress_bar_prints_problems_as_written() -> None:
+    """Above the bar (rich) a line is printed as it is: no :emoji: code turned into a
+    picture, no [markup] taken, and not broken at the terminal's width."""
+    problem = Problem("':smile:' [bold]x[/bold] is not written" + " long" * 40, "m.yaml")
+    err = io.StringIO()
+    with batch._progress(1, True, err) as advance:
+        advance(batch.Outcome(problems=(problem,)))
+    assert err.getvalue().splitlines()[0] == str(problem)
 
 
 def test_same_bytes_with_one_or_two_workers(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]

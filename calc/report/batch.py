@@ -708,8 +708,12 @@ def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome
     with Progress(*columns, console=console, transient=True) as bar:
         task = bar.add_task("datasheets", total=total)
 
+        def say(line: str) -> None:
+            # as written: no markup, no :emoji: codes, not wrapped at the terminal's width
+            console.print(line, markup=False, emoji=False, soft_wrap=True)
+
         def advance(outcome: Outcome) -> None:
-            _report(outcome.problems, lambda line: console.print(line, markup=False))
+            _report(outcome.problems, say)
             bar.advance(task)
 
         yield advance
