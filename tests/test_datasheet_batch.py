@@ -489,6 +489,48 @@ def test_a_worker_killed_is_reported_not_a_traceback(tmp_path: Path, monkeypatch
     _only_whole_files(out)
 
 
+def _a_bug_at(name: str, message: str, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """build_datasheet fails, as a bug would, for the motor ``name`` (in workers too)."""
+    import multiprocessing
+
+    from calc.report import context
+
+    if multiprocessing.get_start_method() != "fork":
+        pytest.skip("the workers would not see the patched build_datasheet")
+    build = context.build_datasheet
+
+    def failing(motor, **kwargs):  # type: ignore[no-untyped-def]
+        if motor.name == name:
+            raise ZeroDivisionError(message)
+        return build(motor, **kwargs)
+
+    monkeypatch.setattr(context, "build_datasheet", failing)
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_a_bug_in_one_datasheet_leaves_the_others_made(  # type: ignore[no-untyped-def]
+    tmp_path: Path, monkeypatch, jobs: int
+) -> None:
+    """A motor that meets a bug is reported, with the traceback, and skipped; the batch
+    goes on and writes its index, and ends with exit code 1 (not 2: the file is fine)."""
+    _a_bug_at("Motor doomed", "float division by zero", monkeypatch)
+    folder = tmp_path / "motors"
+    folder.mkdir()
+    for name in ("a", "doomed", "b"):
+        write(folder, f"{name}.yaml", motor_text(f"Motor {name}"))
+    out = tmp_path / "out"
+    err = io.StringIO()
+    assert make_datasheets([str(folder)], out, formats=("html",), jobs=jobs, stderr=err) == 1
+    lines = err.getvalue().splitlines()
+    error = "ZeroDivisionError: float division by zero"
+    assert lines[0] == f"{folder / 'doomed.yaml'}: {batch.BUG.format(error=error)}"
+    assert lines[1] == "Traceback (most recent call last):"
+    assert lines[-1] == error
+    assert files_in(out) == ["index.html", "motor-a.html", "motor-b.html"]
+    index = (out / "index.html").read_text(encoding="utf-8")
+    assert "a bug in inertia-calc stopped this datasheet" in index
+
+
 def test_the_progress_bar_prints_problems_as_written() -> None:
     """Above the bar (rich) a line is printed as it is: no :emoji: code turned into a
     picture, no [markup] taken, and not broken at the terminal's width."""

@@ -22,7 +22,8 @@ inline, nothing fetched) and .pdf (A4). A directory stands for the *.yaml and *.
 files directly in it (not those whose names start with a dot). With more than one \
 motor file, OUTDIR/index.html compares them \
 and links their datasheets. A bad file is reported and skipped; the exit code is then \
-2. Files are written atomically (temporary file, then rename). A file in OUTDIR \
+2 (1 if a bug of inertia-calc stopped a datasheet: reported with its traceback). \
+Files are written atomically (temporary file, then rename). A file in OUTDIR \
 is replaced only if inertia-calc made it (or with --force); OUTDIR is created only \
 when there is a datasheet to write. The date printed is \
 today's (UTC), or that of SOURCE_DATE_EPOCH: the same input then gives byte-identical \

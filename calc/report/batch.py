@@ -35,6 +35,7 @@ import signal
 import sys
 import threading
 import time
+import traceback
 import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -152,6 +153,16 @@ class Outcome:
 
     entry: IndexEntry | None = None
     problems: tuple[Problem, ...] = ()
+    bug: str | None = None
+    """The traceback of an error of inertia-calc's own that stopped the job (see BUG)."""
+
+
+BUG = (
+    "a bug in inertia-calc stopped this datasheet ({error}); the other motors' are made; "
+    "please report it with this motor file and the traceback printed with this line"
+)
+"""The problem of a motor whose datasheet an exception other than a user error stopped:
+one such motor no longer ends a batch of fifty, and the traceback is still shown."""
 
 
 def motor_files(inputs: Sequence[str]) -> tuple[list[str], list[Problem]]:
@@ -239,22 +250,30 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     # An interrupt that WeasyPrint catches while it draws a figure (it goes on without
     # the rest of it), or that is lost in a finalizer, is raised again before anything
     # is written: not a PDF with a figure missing, and a batch that ends as it was told.
-    with interrupts.not_swallowed(*STOPPING):
-        sheet = build_datasheet(motor, date=date)
-        html = render_html(sheet)
-        # Every format is made before any is written: an interrupt while the PDF is made
-        # leaves neither new file, not a new HTML beside an old PDF.
-        made = [
-            (fmt, path, html.encode("utf-8") if fmt == "html" else render_pdf(html))
-            for fmt, path in job.outputs
-        ]
+    try:
+        with interrupts.not_swallowed(*STOPPING):
+            sheet = build_datasheet(motor, date=date)
+            html = render_html(sheet)
+            # Every format is made before any is written: an interrupt while the PDF is
+            # made leaves neither new file, not a new HTML beside an old PDF.
+            made = [
+                (fmt, path, html.encode("utf-8") if fmt == "html" else render_pdf(html))
+                for fmt, path in job.outputs
+            ]
+        written = {fmt: os.path.basename(path) for fmt, path, _ in made}
+        entry = index_entry(sheet, written.get("html"), written.get("pdf"))
+    except InputError as exc:
+        return Outcome(problems=exc.problems)
+    except Exception as exc:  # not an interrupt, nor a worker told to stop: those end the batch
+        error = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+        problem = Problem(BUG.format(error=error), job.file)
+        return Outcome(problems=(problem,), bug=traceback.format_exc())
     try:  # all or none: a full disk at the PDF leaves no new HTML either
         with interrupts.held_back(*STOPPING):  # nor an interrupt between the renames
             write_all_atomic([(path, data) for _, path, data in made])
     except OSError as exc:  # a full disk, a quota, a file system that refuses
         return Outcome(problems=(_unwritable(exc.filename, exc, job.file),))
-    written = {fmt: os.path.basename(path) for fmt, path, _ in made}
-    outcome = Outcome(entry=index_entry(sheet, written.get("html"), written.get("pdf")))
+    outcome = Outcome(entry=entry)
     with interrupts.not_swallowed(*STOPPING):  # their finalizers run here
         gc.collect()  # the datasheet's reference cycles, now: memory stays that of one datasheet
     if _Worker.active and not _Worker.settled:
@@ -413,9 +432,13 @@ def _terminate_as_exit() -> Iterator[None]:
             signal.signal(signum, signal.SIG_DFL if handler is None else handler)
 
 
-def _report(problems: Sequence[Problem], say: Callable[[str], None]) -> None:
+def _report(
+    problems: Sequence[Problem], say: Callable[[str], None], bug: str | None = None
+) -> None:
     for problem in problems:
         say(str(problem))
+    if bug is not None:
+        say(bug.rstrip("\n"))
 
 
 def make_datasheets(
@@ -449,7 +472,8 @@ def make_datasheets(
     Returns
     -------
     int
-        0, or 2 when a file was bad (reported and skipped).
+        0; 2 when a file was bad (reported and skipped); 1 when a bug of inertia-calc
+        stopped a datasheet (reported with its traceback; the others are made).
 
     Raises
     ------
@@ -493,8 +517,10 @@ def make_datasheets(
     with _terminate_as_exit():
         outcomes = _run(todo, date, workers, show_progress, err)
     entries = []
+    bugs = False
     for outcome in outcomes:
         problems.extend(outcome.problems)
+        bugs = bugs or outcome.bug is not None
         if outcome.entry is not None:
             entries.append(outcome.entry)
     if indexed and todo:
@@ -509,7 +535,7 @@ def make_datasheets(
             + (f"; {skipped} skipped" if skipped else ""),
             file=err,
         )
-    return 2 if problems else 0
+    return 1 if bugs else 2 if problems else 0
 
 
 def _usable_directory(path: Path) -> Path:
@@ -698,7 +724,9 @@ def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome
     """A function to call as each job ends: it reports the job's problems and, when
     ``show``, advances a progress bar on ``err`` (rich), above which they print."""
     if not show or total == 0:
-        yield lambda outcome: _report(outcome.problems, lambda line: print(line, file=err))
+        yield lambda outcome: _report(
+            outcome.problems, lambda line: print(line, file=err), outcome.bug
+        )
         return
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
@@ -713,7 +741,7 @@ def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome
             console.print(line, markup=False, emoji=False, soft_wrap=True)
 
         def advance(outcome: Outcome) -> None:
-            _report(outcome.problems, say)
+            _report(outcome.problems, say, outcome.bug)
             bar.advance(task)
 
         yield advance
