@@ -26,7 +26,7 @@ from typing import Any
 
 from calc import heap
 from calc.errors import InputError, Problem, one_line
-from calc.files import MOTOR_SUFFIXES
+from calc.files import MOTOR_SUFFIXES, identity
 from calc.modes import Mode
 from calc.motor import Direction, Motor
 from calc.motorfile import load_motor
@@ -163,11 +163,11 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
     # which cost a fifth of the time of a large check.
     with heap.frozen():
         results = []
-        seen: set[str] = set()
+        seen: set[tuple[int, int] | str] = set()
 
         def first_time(path: str) -> bool:
-            """Whether ``path``, resolved, is met for the first time."""
-            key = os.path.normcase(os.path.realpath(path))
+            """Whether the file or folder ``path`` names is met for the first time."""
+            key = identity(path)
             met = key in seen
             seen.add(key)
             return not met

@@ -28,6 +28,17 @@ _MAKER = {
 }
 
 
+def identity(path: str) -> tuple[int, int] | str:
+    """What tells the file ``path`` names from others: its device and inode where it
+    exists, so that two names of one file (a hard link, a symbolic link, another case of
+    the name on a file system that ignores case) are one; else its resolved path."""
+    try:
+        found = os.stat(path)
+    except (OSError, ValueError):  # missing, unreadable, a name the system refuses
+        return os.path.normcase(os.path.realpath(path))
+    return found.st_dev, found.st_ino
+
+
 @functools.cache
 def _file_mode() -> int:
     mask = os.umask(0)

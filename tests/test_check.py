@@ -3,6 +3,7 @@ and the exit status; unreadable files; the bundled motors and the bad-file corpu
 
 from __future__ import annotations
 
+import os
 import re
 import subprocess
 from pathlib import Path
@@ -82,6 +83,10 @@ def test_a_file_reached_twice_is_checked_once(tmp_path: Path) -> None:
     assert [r.file for r in results] == [str(path)]
     (tmp_path / "link.yaml").symlink_to("m.yaml")  # as datasheet does: one file, one result
     assert len(check([tmp_path])) == 1
+    os.link(path, tmp_path / "hard.yaml")  # another name of the same file: once as well
+    assert [r.file for r in check([tmp_path / "hard.yaml", tmp_path])] == [
+        str(tmp_path / "hard.yaml")
+    ]
 
 
 def test_an_empty_folder_is_invalid(tmp_path: Path) -> None:

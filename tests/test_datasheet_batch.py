@@ -61,6 +61,18 @@ def test_files_and_directories_in_any_mix(tmp_path: Path) -> None:
     assert index.index("Motor A") < index.index("Motor B") < index.index("Hunstig")
 
 
+def test_a_file_named_twice_is_made_once(tmp_path: Path) -> None:
+    """Two names of one file (a symbolic link, a hard link) make one datasheet, not a
+    second one named motor-a-2."""
+    a = write(tmp_path, "a.yaml", motor_text("Motor A"))
+    (tmp_path / "soft.yaml").symlink_to("a.yaml")
+    os.link(a, tmp_path / "hard.yaml")
+    out = tmp_path / "out"
+    inputs = [str(a), str(tmp_path / "hard.yaml"), str(tmp_path), str(tmp_path / "soft.yaml")]
+    assert make_datasheets(inputs, out, formats=("html",), jobs=1) == 0
+    assert files_in(out) == ["index.html", "motor-a.html"]  # an index: a folder was named
+
+
 def test_in_a_directory_what_check_reports_is_reported(tmp_path: Path) -> None:
     """A directory or a broken link named *.yaml is reported, as `inertia check` reports
     it, not skipped in silence; a name starting with a dot (an editor's lock file) is

@@ -47,7 +47,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 from calc import heap, interrupts
 from calc.errors import InputError, Problem
-from calc.files import MOTOR_SUFFIXES, made_here, write_all_atomic, write_atomic
+from calc.files import MOTOR_SUFFIXES, identity, made_here, write_all_atomic, write_atomic
 
 if TYPE_CHECKING:
     from calc.report.context import IndexEntry
@@ -175,10 +175,10 @@ def motor_files(inputs: Sequence[str]) -> tuple[list[str], list[Problem]]:
     """
     files: list[str] = []
     problems: list[Problem] = []
-    seen: set[str] = set()
+    seen: set[tuple[int, int] | str] = set()
 
     def add(shown: str) -> None:
-        key = os.path.realpath(shown)
+        key = identity(shown)
         if key not in seen:
             seen.add(key)
             files.append(shown)
