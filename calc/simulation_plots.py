@@ -23,6 +23,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
+    from calc.signals import DriveSignal
     from calc.study import SimulationReport, Study
     from calc.trajectory import Trajectory
 
@@ -69,18 +70,30 @@ def _arrows(
             )
 
 
+def _ordinary(path: Trajectory, signal: DriveSignal) -> NDArray[np.bool_]:
+    """The samples outside a finite pull-back, where the rod brakes and returns at ±A
+    (all of them for the other signals): the pull-back's velocity and acceleration are
+    brief excursions however much of the period it takes."""
+    if signal.kind != "pullback":
+        return np.ones(len(path.time), dtype=bool)
+    braking = float(signal.parameters["pullback_acceleration"])
+    return ~np.isclose(np.abs(path.rod_acceleration), braking, rtol=1e-9, atol=0.0)
+
+
 def _clip_spikes(
     axes: Axes,
     time: NDArray[np.float64],
     rod: NDArray[np.float64],
     slider: NDArray[np.float64],
     unit: str,
+    ordinary: NDArray[np.bool_],
 ) -> None:
     """Keep the scale to the bulk of the curves where brief rod excursions (a finite
-    pull-back) would flatten everything else; mark each clipped excursion with an arrow
-    and the first with its peak value."""
+    pull-back, the ``ordinary`` samples being those outside it) would flatten everything
+    else; mark each clipped excursion with an arrow and the first with its peak value."""
     finite = rod[np.isfinite(rod)]
-    low, high = np.percentile(finite, [2.0, 98.0])
+    bulk = rod[ordinary & np.isfinite(rod)]
+    low, high = np.percentile(bulk if len(bulk) else finite, [2.0, 98.0])
     low, high = min(low, float(np.nanmin(slider))), max(high, float(np.nanmax(slider)))
     span = max(high - low, 1e-300)
     if float(np.max(finite) - np.min(finite)) <= 4.0 * span:
@@ -135,6 +148,7 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
     panels = [top, figure.add_subplot(grid[1], sharex=top), figure.add_subplot(grid[2], sharex=top)]
     t = path.time * scale
     pull = path.pullbacks * scale
+    ordinary = _ordinary(path, report.signal)
     quantities = (
         ("x [µm]", "µm", path.rod_position * 1e6, path.slider_position * 1e6, ()),
         ("ẋ [mm/s]", "mm/s", path.rod_velocity * 1e3, path.slider_velocity * 1e3, (-1,)),
@@ -151,7 +165,7 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
             axes.plot(t, rod, color=ROD, lw=1.6, label="rod")
         axes.plot(t, slider, color=SLIDER, lw=1.6, ls="--", label="slider")
         if arrows:
-            _clip_spikes(axes, t, rod, slider, units)
+            _clip_spikes(axes, t, rod, slider, units, ordinary)
         axes.set_ylabel(label)
         axes.grid(True, color="#eeeeee", lw=0.6)
         axes.margins(x=0)

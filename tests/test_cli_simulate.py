@@ -923,3 +923,23 @@ def test_time_series_columns_are_those_the_readme_lists() -> None:
     assert rows[0] == listed
     assert {r[1] for r in rows[1:]} == {"1", "2"}
     assert {r[-1] for r in rows[1:]} == {"0", "1"}
+
+
+def test_a_pullback_longer_than_a_fiftieth_of_the_period_is_kept_off_the_scale() -> None:
+    """A 20 µs pull-back takes 4 % of the continuous slip-slip period: its -2.4 m/s and
+    ±2.6e5 m/s² were inside the percentiles that set the scale, and the slider's 80 mm/s
+    and ±113 m/s² were drawn flat along zero."""
+    from calc.simulation_plots import simulation_figure
+    from calc.study import signal_spec, simulate_drive
+
+    motor = load_motor(MOTOR)
+    spec = signal_spec(motor, "pullback", pullback_time=20e-6)
+    figure = simulation_figure(simulate_drive(motor, "continuous-slip-slip", signal=spec))
+    _, velocity, acceleration, _ = figure.axes
+    low, high = velocity.get_ylim()
+    assert -50 < low < 0
+    assert 112 < high < 200  # the rod's 112 mm/s, the slider's 80
+    low, high = acceleration.get_ylim()
+    assert -300 < low < -113  # the slider's -113 m/s²
+    assert 248 < high < 500  # a_R = 248 m/s²
+    assert any("rod to -24" in text.get_text() for text in velocity.texts)
