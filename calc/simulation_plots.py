@@ -80,25 +80,76 @@ def _ordinary(path: Trajectory, signal: DriveSignal) -> NDArray[np.bool_]:
     return ~np.isclose(np.abs(path.rod_acceleration), braking, rtol=1e-9, atol=0.0)
 
 
-def _clip_spikes(
-    axes: Axes,
-    time: NDArray[np.float64],
-    rod: NDArray[np.float64],
-    slider: NDArray[np.float64],
-    unit: str,
-    ordinary: NDArray[np.bool_],
-) -> None:
-    """Keep the scale to the bulk of the curves where brief rod excursions (a finite
-    pull-back, the ``ordinary`` samples being those outside it) would flatten everything
-    else; mark each clipped excursion with an arrow and the first with its peak value."""
+PREFIXES = {-15: "f", -12: "p", -9: "n", -6: "µ", -3: "m", 0: ""}
+SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def _unit(largest: float, unit: str) -> tuple[float, str]:
+    """The factor and name of the unit in which ``largest`` (SI, in ``unit``) reads
+    1-999: ``unit`` with an SI prefix (µm, mm/s, ns), beyond them 10ⁿ times it (10³ m/s²,
+    10⁶ s). The axes are labelled in it, so that matplotlib never puts a multiplier such
+    as 1e6 at the top of an axis, away from its label, where a reader misses it."""
+    if not math.isfinite(largest) or largest == 0.0:
+        return 1.0, unit
+    exponent = 3 * math.floor(math.log10(abs(largest)) / 3)
+    if exponent in PREFIXES:
+        return 10.0**exponent, PREFIXES[exponent] + unit
+    return 10.0**exponent, f"10{str(exponent).translate(SUPERSCRIPTS)} {unit}"
+
+
+def _quantity(value: float, unit: str) -> str:
+    """``value`` (SI) to four digits in the prefixed unit that reads 1-999, in SI with an
+    exponent beyond the prefixes: 449 µs, -2.447 m/s, -2.61e+05 m/s²."""
+    factor, name = _unit(value, unit)
+    if name.startswith("10"):
+        return f"{value:.4g} {unit}"
+    return f"{value / factor:.4g} {name}"
+
+
+def _peak(value: float, factor: float, unit: str) -> str:
+    """``value`` in the axis' unit (SI divided by ``factor``, as :func:`_unit` gives it)
+    to four digits: in that unit where it is a prefixed one, -2447 mm/s, else in SI with
+    an exponent, -2.61e+05 m/s²."""
+    name = _unit(factor, unit)[1]
+    if name.startswith("10"):
+        return f"{value * factor:.4g} {unit}"
+    return f"{value:.4g} {name}"
+
+
+def _largest(*values: NDArray[np.float64]) -> float:
+    """The largest magnitude among the finite ``values``; 0 where there are none."""
+    finite = np.concatenate([np.abs(v[np.isfinite(v)]) for v in values])
+    return float(finite.max()) if len(finite) else 0.0
+
+
+def _bulk(
+    rod: NDArray[np.float64], slider: NDArray[np.float64], ordinary: NDArray[np.bool_]
+) -> tuple[float, float] | None:
+    """The limits that keep the scale to the bulk of the curves where brief rod
+    excursions (a finite pull-back, the ``ordinary`` samples being those outside it)
+    would flatten everything else; None where all of the rod fits."""
     finite = rod[np.isfinite(rod)]
     bulk = rod[ordinary & np.isfinite(rod)]
     low, high = np.percentile(bulk if len(bulk) else finite, [2.0, 98.0])
     low, high = min(low, float(np.nanmin(slider))), max(high, float(np.nanmax(slider)))
     span = max(high - low, 1e-300)
     if float(np.max(finite) - np.min(finite)) <= 4.0 * span:
-        return
-    low, high = low - 0.15 * span, high + 0.15 * span
+        return None
+    return float(low - 0.15 * span), float(high + 0.15 * span)
+
+
+def _mark_spikes(
+    axes: Axes,
+    time: NDArray[np.float64],
+    rod: NDArray[np.float64],
+    limits: tuple[float, float],
+    factor: float,
+    unit: str,
+) -> None:
+    """Show ``limits`` only; mark each excursion of the rod beyond them with an arrow and
+    the first with its peak value (``rod`` and ``limits`` in the axis' unit of
+    :func:`_unit`: SI values divided by ``factor``; ``unit`` the SI unit)."""
+    low, high = limits
     axes.set_ylim(low, high)
     beyond = np.where(rod > high, 1, np.where(rod < low, -1, 0))
     edges = np.flatnonzero(np.diff(np.concatenate([[0], beyond != 0, [0]]).astype(int)))
@@ -117,7 +168,7 @@ def _clip_spikes(
         )
         if k == 0:
             axes.annotate(
-                f" rod to {rod[peak]:.4g} {unit}",
+                f" rod to {_peak(float(rod[peak]), factor, unit)}",
                 xy=(time[peak], tail),
                 xycoords=where,
                 fontsize=7,
@@ -141,36 +192,41 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
     count = periods or min(sim.shown_periods, TIME_PERIODS)
     path = sim.trajectory(count, samples_per_period=400)
     span = count * path.period
-    scale, unit = (1e3, "ms") if span > 2e-3 else (1e6, "µs")
+    scale, unit = _unit(0.999 * span, "s")
     figure = Figure(figsize=(8.0, 10.0), layout="constrained")
     grid = figure.add_gridspec(4, 1, height_ratios=(1.0, 1.0, 1.0, 0.9))
     top = figure.add_subplot(grid[0])
     panels = [top, figure.add_subplot(grid[1], sharex=top), figure.add_subplot(grid[2], sharex=top)]
-    t = path.time * scale
-    pull = path.pullbacks * scale
+    t = path.time / scale
+    pull = path.pullbacks / scale
     ordinary = _ordinary(path, report.signal)
     quantities = (
-        ("x [µm]", "µm", path.rod_position * 1e6, path.slider_position * 1e6, ()),
-        ("ẋ [mm/s]", "mm/s", path.rod_velocity * 1e3, path.slider_velocity * 1e3, (-1,)),
-        ("ẍ [m/s²]", "m/s²", path.rod_acceleration, path.slider_acceleration, (-1, 1)),
+        ("x", "m", path.rod_position, path.slider_position, ()),
+        ("ẋ", "m/s", path.rod_velocity, path.slider_velocity, (-1,)),
+        ("ẍ", "m/s²", path.rod_acceleration, path.slider_acceleration, (-1, 1)),
     )
-    for axes, (label, units, rod, slider, arrows) in zip(panels, quantities, strict=True):
+    for axes, (symbol, si, rod, slider, arrows) in zip(panels, quantities, strict=True):
+        limits = _bulk(rod, slider, ordinary) if arrows else None
+        largest = _largest(np.array(limits)) if limits else _largest(rod, slider)
+        factor, units = _unit(largest, si)
         for start, end in _stick_spans(t, path.stuck):
             axes.axvspan(start, end, color=STUCK, lw=0, zorder=0)
         if arrows and len(pull):
             rod_t, rod_v = _broken(path, rod)
-            axes.plot(rod_t * scale, rod_v, color=ROD, lw=1.6, label="rod")
-            _arrows(axes, pull, arrows, 0.008 * span * scale)
+            axes.plot(rod_t / scale, rod_v / factor, color=ROD, lw=1.6, label="rod")
+            _arrows(axes, pull, arrows, 0.008 * span / scale)
         else:
-            axes.plot(t, rod, color=ROD, lw=1.6, label="rod")
-        axes.plot(t, slider, color=SLIDER, lw=1.6, ls="--", label="slider")
-        if arrows:
-            _clip_spikes(axes, t, rod, slider, units, ordinary)
-        axes.set_ylabel(label)
+            axes.plot(t, rod / factor, color=ROD, lw=1.6, label="rod")
+        axes.plot(t, slider / factor, color=SLIDER, lw=1.6, ls="--", label="slider")
+        if limits is not None:
+            bounds = (limits[0] / factor, limits[1] / factor)
+            _mark_spikes(axes, t, rod / factor, bounds, factor, si)
+        axes.set_ylabel(f"{symbol} [{units}]")
+        _plain_ticks(axes)
         axes.grid(True, color="#eeeeee", lw=0.6)
         axes.margins(x=0)
         for k in range(1, count):
-            axes.axvline(k * path.period * scale, color="#999999", lw=0.6, ls=":")
+            axes.axvline(k * path.period / scale, color="#999999", lw=0.6, ls=":")
     from matplotlib.patches import Patch
 
     handles, _ = panels[0].get_legend_handles_labels()
@@ -184,13 +240,25 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
     return figure
 
 
+def _plain_ticks(axes: Axes) -> None:
+    """Tick labels as the numbers they are, with no offset added at the axis' end (the
+    values drawn read 1-999, in the unit of :func:`_unit`)."""
+    from matplotlib.ticker import ScalarFormatter
+
+    for axis in (axes.xaxis, axes.yaxis):
+        if isinstance(axis.get_major_formatter(), ScalarFormatter):
+            formatter = ScalarFormatter(useOffset=False)
+            formatter.set_scientific(False)
+            axis.set_major_formatter(formatter)
+
+
 def _title(report: SimulationReport) -> str:
     from calc.study import describe_signal
 
     return (
         f"{report.motor.name}: {report.mode.label}, κ = {kappa_text(report.kappa)}, "
         f"{report.direction} direction\n{describe_signal(report.signal)}, "
-        f"T = {report.simulation.period * 1e6:.4g} µs"
+        f"T = {_quantity(report.simulation.period, 's')}"
     )
 
 
@@ -199,16 +267,17 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
     sim = report.simulation
     shown = sim.shown_periods
     p = np.arange(1, shown + 1)
-    exact = sim.mean_velocity[:shown] * 1e3
-    paper = sim.paper_mean_velocity[:shown] * 1e3
+    exact, paper = sim.mean_velocity[:shown], sim.paper_mean_velocity[:shown]
+    factor, unit = _unit(_largest(exact, paper, np.array([sim.velocity])), "m/s")
+    exact, paper = exact / factor, paper / factor
     size = 4 if shown <= 60 else 2
     axes.plot(p, exact, "o-", color=SLIDER, ms=size, lw=0.8, label="v̄_p = displacement / T")
     axes.plot(
         p, paper, "s:", color="#777777", ms=size, lw=0.8, mfc="none", label="(v_max + v_min)/2"
     )
-    axes.axhline(sim.velocity * 1e3, color="black", lw=0.9, label="v̄∞")
+    axes.axhline(sim.velocity / factor, color="black", lw=0.9, label="v̄∞")
     axes.axhline(
-        report.q * sim.velocity * 1e3,
+        report.q * sim.velocity / factor,
         color="black",
         lw=0.7,
         ls="--",
@@ -222,7 +291,8 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
             f" p_{exact_number(report.q)} = {start}", (start, 0.05), xycoords=where, fontsize=8
         )
     axes.set_xlabel("period p")
-    axes.set_ylabel("mean velocity [mm/s]")
+    axes.set_ylabel(f"mean velocity [{unit}]")
+    _plain_ticks(axes)
     axes.set_xlim(0.5, shown + 0.5)
     axes.grid(True, color="#eeeeee", lw=0.6)
     axes.legend(loc="lower right", fontsize=8, ncols=2, framealpha=0.9)

@@ -618,7 +618,7 @@ def test_the_figures_show_what_they_say() -> None:
     ideal = simulation_figure(simulate_drive(motor, "continuous-stick-slip", periods=3))
     arrows = [a for a in ideal.axes[1].texts if a.get_text() == ""]
     assert len(arrows) == 3  # one per pull-back: the rod's velocity is infinite there
-    assert ideal.axes[2].get_xlabel() == "t [µs]"
+    assert ideal.axes[2].get_xlabel() == "t [ms]"  # 1.96 ms: ticks read 0-999
     drawn = study_figure(study(motor, 5000.0, max_harmonics=3, two_sine=False))
     lines = [line.get_label() for line in drawn.axes[0].get_lines()]
     assert "Fourier series of continuous slip-slip" in lines
@@ -943,3 +943,38 @@ def test_a_pullback_longer_than_a_fiftieth_of_the_period_is_kept_off_the_scale()
     assert -300 < low < -113  # the slider's -113 m/s²
     assert 248 < high < 500  # a_R = 248 m/s²
     assert any("rod to -24" in text.get_text() for text in velocity.texts)
+
+
+@pytest.mark.parametrize(
+    ("mode", "options", "labels"),
+    [
+        ("continuous-slip-slip", {"kappa": 1e9, "periods": 3},
+         ["x [µm]", "ẋ [10³ m/s]", "ẍ [10⁹ m/s²]", "mean velocity [10³ m/s]", "t [ns]"]),
+        ("continuous-slip-slip", {"signal": ("two-sine", {"frequency": 1e-6}), "periods": 3},
+         ["x [µm]", "ẋ [pm/s]", "ẍ [fm/s²]", "mean velocity [pm/s]", "t [10⁶ s]"]),
+    ],
+)  # fmt: skip
+def test_no_axis_of_the_figure_hides_a_multiplier(
+    mode: str, options: dict[str, Any], labels: list[str]
+) -> None:
+    """Axes went to 1.2e11 m/s² and 3e9 ms, to 1e-15 m/s² and 1e-7 mm/s: matplotlib put
+    "1e11" or "1e-15" at the top of the axis, away from its unit, where it is missed;
+    the unit is chosen instead so that the ticks read 1-999."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from calc.simulation_plots import simulation_figure
+    from calc.study import signal_spec, simulate_drive
+
+    motor = load_motor(MOTOR)
+    if "signal" in options:
+        kind, values = options.pop("signal")
+        options["signal"] = signal_spec(motor, kind, **values)
+    figure = simulation_figure(simulate_drive(motor, mode, **options))
+    FigureCanvasAgg(figure).draw()
+    drawn = [a.get_ylabel() for a in figure.axes] + [figure.axes[2].get_xlabel()]
+    assert drawn == labels
+    for axes in figure.axes:
+        for axis in (axes.xaxis, axes.yaxis):
+            assert axis.get_offset_text().get_text() == ""
+            ticks = [abs(t) for t in axis.get_majorticklocs() if t != 0.0]
+            assert all(1e-3 <= t < 1e5 for t in ticks), ticks
