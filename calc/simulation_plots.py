@@ -12,7 +12,7 @@ open once it is written.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -231,13 +231,27 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
 
     handles, _ = panels[0].get_legend_handles_labels()
     handles.append(Patch(color=STUCK, label="slider stuck"))
-    panels[0].legend(handles=handles, loc="upper left", fontsize=8, ncols=3, framealpha=0.9)
+    _legend_above(panels[0], handles)
     panels[-1].set_xlabel(f"t [{unit}]")
     for axes in panels[:-1]:
         axes.tick_params(labelbottom=False)
     _period_panel(figure.add_subplot(grid[3]), report)
     figure.suptitle(_title(report), fontsize=10)
     return figure
+
+
+def _legend_above(axes: Axes, handles: list[Any]) -> None:
+    """The legend in one row above ``axes``, outside it: inside, wherever it went, it
+    covered curves (the converged periods of a start-up from above, a rod's peak)."""
+    axes.legend(
+        handles=handles,
+        loc="lower left",
+        bbox_to_anchor=(0.0, 1.0),
+        ncols=len(handles),
+        fontsize=8,
+        frameon=False,
+        borderaxespad=0.2,
+    )
 
 
 def _plain_ticks(axes: Axes) -> None:
@@ -286,16 +300,24 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
     start = sim.startup_periods(report.startup_criterion)
     if start is not None and start <= shown:
         axes.axvline(start, color="#555555", lw=0.8, ls="-.")
-        where = ("data", "axes fraction")
+        low, high = axes.get_ylim()
+        steady_at = (sim.velocity / factor - low) / (high - low) if high > low else 1.0
+        height, align = (0.05, "bottom") if steady_at > 0.5 else (0.95, "top")
         axes.annotate(
-            f" p_{exact_number(report.q)} = {start}", (start, 0.05), xycoords=where, fontsize=8
-        )
+            f"p_{exact_number(report.q)} = {start}",
+            (start, height),
+            xycoords=("data", "axes fraction"),
+            xytext=(4, 0),
+            textcoords="offset points",
+            fontsize=8,
+            va=align,
+        )  # on the side away from v̄∞, which a start-up from above nears from the top
     axes.set_xlabel("period p")
     axes.set_ylabel(f"mean velocity [{unit}]")
     _plain_ticks(axes)
     axes.set_xlim(0.5, shown + 0.5)
     axes.grid(True, color="#eeeeee", lw=0.6)
-    axes.legend(loc="lower right", fontsize=8, ncols=2, framealpha=0.9)
+    _legend_above(axes, axes.get_legend_handles_labels()[0])
     if shown <= 20:
         axes.set_xticks(p)
     else:  # whole periods only: not 2.5, 7.5, ... between them

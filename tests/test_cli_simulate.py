@@ -978,3 +978,27 @@ def test_no_axis_of_the_figure_hides_a_multiplier(
             assert axis.get_offset_text().get_text() == ""
             ticks = [abs(t) for t in axis.get_majorticklocs() if t != 0.0]
             assert all(1e-3 <= t < 1e5 for t in ticks), ticks
+
+
+def test_the_legends_cover_no_curve() -> None:
+    """The period panel's legend sat in its lower right corner, over the converged
+    periods of a start-up from above (a two-sine signal in discrete stick-slip) and over
+    v̄∞; the first panel's in its upper left, over the rod's first peak. Both are above
+    their panels now, outside them."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from calc.simulation_plots import simulation_figure
+    from calc.study import signal_spec, simulate_drive
+
+    motor = load_motor(MOTOR)
+    spec = signal_spec(motor, "two-sine")
+    figure = simulation_figure(simulate_drive(motor, "discrete-stick-slip", signal=spec))
+    renderer = FigureCanvasAgg(figure).get_renderer()
+    figure.draw(renderer)
+    legends = [(axes, axes.get_legend()) for axes in figure.axes if axes.get_legend()]
+    assert [figure.axes.index(axes) for axes, _ in legends] == [0, 3]
+    for axes, legend in legends:
+        box, frame = legend.get_window_extent(renderer), axes.get_window_extent(renderer)
+        assert box.y0 >= frame.y1 - 0.5, (box, frame)
+        assert figure.bbox.contains(box.x0, box.y0)
+        assert figure.bbox.contains(box.x1, box.y1)
