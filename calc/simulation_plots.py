@@ -36,6 +36,8 @@ MODE_COLOURS = {
 }
 # Periods drawn over time at most; the period panel shows all of them.
 TIME_PERIODS = 5
+# Periods shown from which the period panel's axis is logarithmic.
+LOG_PERIODS = 200
 
 
 def _stick_spans(time: NDArray[np.float64], stuck: NDArray[np.bool_]) -> list[tuple[float, float]]:
@@ -315,14 +317,26 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
     axes.set_xlabel("period p")
     axes.set_ylabel(f"mean velocity [{unit}]")
     _plain_ticks(axes)
-    axes.set_xlim(0.5, shown + 0.5)
     axes.grid(True, color="#eeeeee", lw=0.6)
     _legend_above(axes, axes.get_legend_handles_labels()[0])
-    if shown <= 20:
-        axes.set_xticks(p)
-    else:  # whole periods only: not 2.5, 7.5, ... between them
-        from matplotlib.ticker import MaxNLocator
+    _period_axis(axes, shown)
 
+
+def _period_axis(axes: Axes, shown: int) -> None:
+    """Whole periods 1 to ``shown``; logarithmic beyond :data:`LOG_PERIODS`, where on a
+    linear axis a start-up of a few periods is squeezed against the left edge."""
+    from matplotlib.ticker import FuncFormatter, MaxNLocator
+
+    if shown > LOG_PERIODS:
+        axes.set_xscale("log")
+        axes.set_xlim(0.8, 1.25 * shown)
+        axes.xaxis.set_major_formatter(FuncFormatter(lambda p, _: f"{p:,.0f}"))
+        axes.set_xlabel("period p (logarithmic)")
+        return
+    axes.set_xlim(0.5, shown + 0.5)
+    if shown <= 20:
+        axes.set_xticks(np.arange(1, shown + 1))
+    else:  # whole periods only: not 2.5, 7.5, ... between them
         axes.xaxis.set_major_locator(MaxNLocator(integer=True))
 
 

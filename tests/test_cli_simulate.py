@@ -1002,3 +1002,20 @@ def test_the_legends_cover_no_curve() -> None:
         assert box.y0 >= frame.y1 - 0.5, (box, frame)
         assert figure.bbox.contains(box.x0, box.y0)
         assert figure.bbox.contains(box.x1, box.y1)
+
+
+def test_a_start_up_is_legible_among_many_periods() -> None:
+    """With 100 000 periods shown the start-up of 6 periods took the leftmost 0.006 % of
+    the period panel; past 200 periods its axis is logarithmic."""
+    from calc.simulation_plots import simulation_figure
+    from calc.study import simulate_drive
+
+    report = simulate_drive(load_motor(MOTOR), "continuous-slip-slip", kappa=2.0, periods=300)
+    panel = simulation_figure(report).axes[-1]
+    assert panel.get_xscale() == "log"
+    assert panel.get_xlabel() == "period p (logarithmic)"
+    to_fraction = panel.transData + panel.transAxes.inverted()
+    at = to_fraction.transform((report.simulation.startup_periods(), 0.0))[0]
+    assert 0.2 < at < 0.5
+    few = simulation_figure(simulate_drive(load_motor(MOTOR), "continuous-slip-slip", periods=200))
+    assert few.axes[-1].get_xscale() == "linear"
