@@ -16,6 +16,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import numbers
 import unicodedata
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
@@ -23,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from calc.errors import InputError, Problem
+from calc.errors import InputError, Problem, shortened
 from calc.evaluation import (
     DEFAULT_Q,
     ModeResult,
@@ -73,7 +74,13 @@ from calc.signals import (
     two_sine_shape,
     two_sine_signal,
 )
-from calc.simulation import Simulation, discrete_dwell, periodic_motion, simulate
+from calc.simulation import (
+    MAX_PERIODS,
+    Simulation,
+    discrete_dwell,
+    periodic_motion,
+    simulate,
+)
 from calc.startup import Criterion
 from calc.tables import CRITERION_TEXT
 
@@ -372,6 +379,20 @@ def check_max_frequency(value: float, field: str = "max_frequency") -> float:
     return value
 
 
+def check_count(value: object, field: str, least: int, most: int, what: str) -> int:
+    """Raise InputError unless ``value`` is a whole number from ``least`` to ``most``;
+    ``what`` says what counts ('the periods shown are')."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        flaw = "is not a whole number"
+    elif least <= int(value) <= most:
+        return int(value)
+    else:
+        flaw = "is out of range"
+    raise InputError.single(
+        f"{shortened(repr(value))} {flaw}; {what} from {least} to {most:,}", field=field
+    )
+
+
 def simulate_drive(
     motor: Motor,
     mode: Mode | str,
@@ -397,13 +418,21 @@ def simulate_drive(
     direction, q, startup_criterion
         As for :func:`calc.evaluation.evaluate`.
     periods : int, optional
-        Periods shown (simulation goes on until converged in any case).
+        Periods shown, 1 to :data:`calc.simulation.MAX_PERIODS` (simulation goes on until
+        converged in any case).
     progress : callable, optional
         As for :func:`calc.simulation.simulate`.
 
     Returns
     -------
     SimulationReport
+
+    Raises
+    ------
+    InputError
+        For kappa, q, direction, criterion or periods out of range.
+    ValueError
+        For a mode name that is no mode.
 
     Examples
     --------
@@ -417,6 +446,8 @@ def simulate_drive(
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
     kappa = check_kappa(mode, motor.drive.kappa(mode) if kappa is None else kappa, "kappa")
+    if periods is not None:
+        periods = check_count(periods, "periods", 1, MAX_PERIODS, "the periods shown are")
     spec = signal if signal is not None else signal_spec(motor)
     result = simulate(
         drive_signal(motor, mode, kappa, spec, direction),

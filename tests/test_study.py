@@ -351,3 +351,21 @@ def test_an_amplitude_above_the_stroke_leaves_it(amplitude: float) -> None:
         simulate_drive(
             motor, Mode.CONTINUOUS_SLIP_SLIP, signal=signal_spec(motor, "two-sine", amplitude=20e-6)
         )
+
+
+@pytest.mark.parametrize(
+    ("periods", "flaw"),
+    [(0, "0 is out of range"), (-1, "-1 is out of range"), (10**9, "1000000000 is out of range"),
+     (2.5, "2.5 is not a whole number"), ("3", "'3' is not a whole number")],
+)  # fmt: skip
+def test_periods_shown_out_of_range_are_an_input_error(paper_motor, periods, flaw: str) -> None:  # type: ignore[no-untyped-def]
+    """periods=0 showed no period, -1 all but the last (and its trajectory was a numpy
+    ValueError), 2.5 a TypeError from a slice, 10**9 claimed more than were simulated."""
+    with pytest.raises(
+        InputError, match=f"^periods: {flaw}; the periods shown are from 1 to 100,000$"
+    ):
+        simulate_drive(paper_motor, "continuous-slip-slip", periods=periods)
+    assert (
+        len(simulate_drive(paper_motor, "continuous-slip-slip", periods=3).to_dict()["periods"])
+        == 3
+    )
