@@ -366,9 +366,17 @@ class SimulationReport:
 def check_max_frequency(value: float, field: str = "max_frequency") -> float:
     """Raise InputError unless ``value`` [Hz] is a frequency limit the study simulates:
     its two-sine fundamental, half of it, within MIN_SIGNAL_FREQUENCY ..
-    MAX_SIGNAL_FREQUENCY."""
-    if not (math.isfinite(value) and value > 0.0):
+    MAX_SIGNAL_FREQUENCY; the limit as a float."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise InputError.single(
+            f"{shortened(repr(value))} is not a number; give the limit in Hz, e.g. 5000.0",
+            field=field,
+        )
+    value = float(value)  # a float32 would carry its 7 digits into every period
+    if math.isnan(value) or value <= 0.0:
         raise InputError.single(f"{short_number(value)} Hz: must be positive", field=field)
+    if math.isinf(value):
+        raise InputError.single("inf Hz: must be finite", field=field)
     if not 2 * MIN_SIGNAL_FREQUENCY <= value <= MAX_SIGNAL_FREQUENCY:
         raise InputError.single(
             f"{short_number(value)} Hz is out of range: the signals are simulated for limits "
@@ -379,18 +387,16 @@ def check_max_frequency(value: float, field: str = "max_frequency") -> float:
     return value
 
 
-def check_count(value: object, field: str, least: int, most: int, what: str) -> int:
+def check_count(value: object, field: str, least: int, most: int, rule: str) -> int:
     """Raise InputError unless ``value`` is a whole number from ``least`` to ``most``;
-    ``what`` says what counts ('the periods shown are')."""
+    ``rule`` says so in the message ('at least 1 and at most 100 harmonics')."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         flaw = "is not a whole number"
     elif least <= int(value) <= most:
         return int(value)
     else:
         flaw = "is out of range"
-    raise InputError.single(
-        f"{shortened(repr(value))} {flaw}; {what} from {least} to {most:,}", field=field
-    )
+    raise InputError.single(f"{shortened(repr(value))} {flaw}; {rule}", field=field)
 
 
 def simulate_drive(
@@ -447,7 +453,9 @@ def simulate_drive(
     startup_criterion = check_criterion(startup_criterion)
     kappa = check_kappa(mode, motor.drive.kappa(mode) if kappa is None else kappa, "kappa")
     if periods is not None:
-        periods = check_count(periods, "periods", 1, MAX_PERIODS, "the periods shown are")
+        periods = check_count(
+            periods, "periods", 1, MAX_PERIODS, f"at least 1 and at most {MAX_PERIODS:,} periods"
+        )
     spec = signal if signal is not None else signal_spec(motor)
     result = simulate(
         drive_signal(motor, mode, kappa, spec, direction),
@@ -698,11 +706,11 @@ def study(
     ----------
     motor : Motor
     max_frequency : float
-        F [Hz]: no harmonic above it.
+        F [Hz]: no harmonic above it; from 2e-6 Hz to 1e9 Hz.
     direction, q, startup_criterion
         As for :func:`calc.evaluation.evaluate`.
     max_harmonics : int
-        The most harmonics tried.
+        The most harmonics tried, 1 to 100.
     two_sine : bool
         Include the two-sine search.
     progress : callable, optional
@@ -712,15 +720,20 @@ def study(
     Returns
     -------
     Study
+
+    Raises
+    ------
+    InputError
+        For max_frequency, max_harmonics, q, direction or criterion out of range.
     """
     direction = check_direction(direction)
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
-    check_max_frequency(max_frequency)
-    if max_harmonics < 1:
-        raise InputError.single(
-            f"{max_harmonics} is out of range; at least 1", field="max_harmonics"
-        )
+    max_frequency = check_max_frequency(max_frequency)
+    max_harmonics = check_count(
+        max_harmonics, "max_harmonics", 1, MAX_HARMONICS,
+        f"at least 1 and at most {MAX_HARMONICS} harmonics",
+    )  # fmt: skip
     acc = motor.accelerations(direction)
     a0p, adp, adm = float(acc.a0_plus), float(acc.ad_plus), float(acc.ad_minus)
     stroke = float(motor.stroke)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
 from conftest import PAPER_MOTOR
 
@@ -362,10 +363,31 @@ def test_periods_shown_out_of_range_are_an_input_error(paper_motor, periods, fla
     """periods=0 showed no period, -1 all but the last (and its trajectory was a numpy
     ValueError), 2.5 a TypeError from a slice, 10**9 claimed more than were simulated."""
     with pytest.raises(
-        InputError, match=f"^periods: {flaw}; the periods shown are from 1 to 100,000$"
+        InputError, match=f"^periods: {flaw}; at least 1 and at most 100,000 periods$"
     ):
         simulate_drive(paper_motor, "continuous-slip-slip", periods=periods)
     assert (
         len(simulate_drive(paper_motor, "continuous-slip-slip", periods=3).to_dict()["periods"])
         == 3
     )
+
+
+def test_study_arguments_as_simulate_takes_them(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    """max_harmonics had no upper bound in Python (1000 ran for minutes, where the README
+    and --max-harmonics say at most 100) and 2.5 was a TypeError from range(); a float32
+    limit was computed in float32, 0.0904 m/s for the two-sine signal instead of 0.0889."""
+    with pytest.raises(
+        InputError,
+        match=r"^max_harmonics: 101 is out of range; at least 1 and at most 100 harmonics$",
+    ):
+        study(paper_motor, 5000.0, max_harmonics=101)
+    with pytest.raises(InputError, match=r"^max_harmonics: 2\.5 is not a whole number"):
+        study(paper_motor, 5000.0, max_harmonics=2.5)
+    with pytest.raises(InputError, match=r"^max_frequency: '5 kHz' is not a number"):
+        study(paper_motor, "5 kHz")
+    with pytest.raises(InputError, match=r"^max_frequency: inf Hz: must be finite$"):
+        study(paper_motor, math.inf)
+    single = study(paper_motor, np.float32(5000.0), max_harmonics=2)
+    double = study(paper_motor, 5000.0, max_harmonics=2)
+    assert single.to_dict() == double.to_dict()
+    assert type(single.best("velocity").frequency) is float
