@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from calc.accelerations import Accelerations
 from calc.errors import InputError
 from calc.modes import (
+    MAX_KAPPA,
     Indicators,
     Mode,
     exact_number,
@@ -353,11 +354,38 @@ def sweep(
 
     Stick-slip modes are valid for 0 < kappa <= 1, slip-slip modes for kappa > 1; a kappa
     is left out of the modes it is not valid for. Vectorized: one numpy pass per mode.
+
+    Parameters
+    ----------
+    motor : Motor
+    kappas : array_like
+        Rod acceleration factors a_R/a_0^+ [-], at most 1e12; any shape, read flat.
+    direction, q, startup_criterion
+        As for :func:`evaluate`.
+    modes : sequence of Mode
+        Which modes to sweep; default all four.
+
+    Returns
+    -------
+    Sweep
+
+    Raises
+    ------
+    InputError
+        For q, direction or criterion out of range, or a finite kappa above 1e12.
     """
     direction = check_direction(direction)
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
     k = np.asarray(kappas, dtype=float).ravel()
+    beyond = k[np.isfinite(k) & (k > MAX_KAPPA)]
+    if beyond.size:
+        raise InputError.single(
+            f"{exact_number(float(beyond.max()))} is out of range; kappa is at most "
+            f"{exact_number(MAX_KAPPA)} (far beyond, p_q is no longer exact in double "
+            "precision, and from about 3e18 on it no longer fits a 64-bit integer)",
+            field="kappas",
+        )
     acc = motor.accelerations(direction)
     curves = []
     for mode in modes:

@@ -124,3 +124,15 @@ def test_a_mode_not_evaluated_is_a_key_error(paper_motor: Motor) -> None:
     curves = sweep(paper_motor, [0.5], modes=[Mode.DISCRETE_STICK_SLIP])
     with pytest.raises(KeyError, match="no result for continuous-slip-slip"):
         curves.curve("continuous-slip-slip")
+
+
+def test_a_sweep_past_the_largest_kappa_is_an_input_error(paper_motor: Motor) -> None:
+    """Beyond 1e12 (the bound of files, options and `inertia sweep`) calc.sweep gave
+    continuous slip-slip p_q of -9223372036854775808 and negative start-up times from
+    kappa ~ 3.6e18 on, and nan steps at 1.7e308, with numpy warnings only."""
+    with pytest.raises(InputError, match=r"^kappas: 1e19 is out of range; kappa is at most 1e12 "):
+        sweep(paper_motor, [2.0, 1e19, 1e13])
+    at_most = sweep(paper_motor, [0.0, 1e12, np.inf, np.nan])  # those valid for no mode: left out
+    assert at_most.curve("continuous-slip-slip").indicators.startup_periods.tolist() == [
+        2532843602294
+    ]

@@ -424,3 +424,12 @@ def test_the_caption_says_where_each_figure_has_a_time_axis_of_its_own() -> None
     html = render_html(sheet)
     assert html.count("each figure has a time axis and a displacement scale of its own") == 1
     assert "stick-slip and slip-slip are too far apart" not in html
+
+
+def test_a_datasheet_at_the_largest_slip_slip_kappa() -> None:
+    """Figures 10-12 sweep to 1.25 times the slip-slip operating point, but no further
+    than the 1e12 that calc.sweep takes."""
+    motor = parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).replace(
+        drive={"slip_slip_kappa": 1e12}
+    )
+    assert build_datasheet(motor, date=DATE).name == "Hunstig 2013 test motor"
