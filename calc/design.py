@@ -35,6 +35,7 @@ from calc.evaluation import (
     check_criterion,
     check_direction,
     check_kappa,
+    check_modes,
     check_q,
     evaluate,
     motor_summary,
@@ -351,7 +352,7 @@ def size(
     targets: Targets,
     *,
     vary: str = "kappa",
-    modes: Sequence[Mode] = MODES,
+    modes: Sequence[Mode | str] = MODES,
     direction: str = "positive",
     q: float = DEFAULT_Q,
     startup_criterion: str = "paper",
@@ -368,7 +369,8 @@ def size(
     vary : {"kappa", "stroke", "contact_force", "slider_mass"}
         The parameter sized; least demanding is the smallest kappa (drive acceleration),
         stroke or contact force, or the heaviest slider.
-    modes : sequence of Mode
+    modes : sequence of Mode or str
+        The modes sized, as Mode or by id; default all four.
     direction : {"positive", "negative"}
     q, startup_criterion
         Start-up threshold and criterion of T p_q, as for :func:`calc.evaluate`.
@@ -383,12 +385,15 @@ def size(
     ------
     InputError
         For an option out of range.
+    ValueError
+        For a name in ``modes`` that is no mode.
     """
     direction_ = check_direction(direction)
     q = check_q(q)
     criterion = check_criterion(startup_criterion)
     vary_ = check_vary(motor, vary)
     check_targets(targets)
+    chosen = check_modes(modes)
     stick = check_kappa(
         Mode.DISCRETE_STICK_SLIP,
         motor.drive.stick_slip_kappa if stick_slip_kappa is None else stick_slip_kappa,
@@ -403,7 +408,7 @@ def size(
         motor, targets, vary_, direction_, q, criterion, stick, slip,
         _parameters(motor, direction_, stick, slip),
     )  # fmt: skip
-    answers = tuple(context.answer(mode) for mode in modes)
+    answers = tuple(context.answer(mode) for mode in chosen)
     conclusion = _conclusion(answers, targets) if vary_ == "kappa" else None
     return Sizing(motor, targets, vary_, direction_, q, criterion, stick, slip, answers, conclusion)
 

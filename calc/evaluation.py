@@ -183,6 +183,12 @@ def check_kappa(mode: Mode, kappa: float, field: str) -> float:
     return float(kappa)
 
 
+def check_modes(modes: Iterable[Mode | str]) -> tuple[Mode, ...]:
+    """The modes as :class:`Mode`, given as such or by their ids ('continuous-slip-slip');
+    ValueError for a name that is no mode, as :func:`calc.modes.of_mode`."""
+    return tuple(Mode(mode) for mode in modes)
+
+
 def _limits(motor: Motor, rod_acceleration: float, period: float) -> LimitCheck | None:
     actuator = motor.actuator
     if actuator is None:
@@ -205,7 +211,7 @@ def evaluate(
     startup_criterion: Criterion = "paper",
     stick_slip_kappa: float | None = None,
     slip_slip_kappa: float | None = None,
-    modes: Iterable[Mode] = MODES,
+    modes: Iterable[Mode | str] = MODES,
 ) -> Evaluation:
     """Evaluate a motor in each mode at its operating point and rank the modes.
 
@@ -222,8 +228,8 @@ def evaluate(
         (60), or displacement/T.
     stick_slip_kappa, slip_slip_kappa : float, optional
         Operating points; default: the motor's ``drive`` section.
-    modes : iterable of Mode
-        Which modes to evaluate and rank; default all four.
+    modes : iterable of Mode or str
+        Which modes to evaluate and rank, as Mode or by id; default all four.
 
     Returns
     -------
@@ -233,10 +239,13 @@ def evaluate(
     ------
     InputError
         For q, kappa, direction or criterion out of range.
+    ValueError
+        For a name in ``modes`` that is no mode.
     """
     direction = check_direction(direction)
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
+    chosen = check_modes(modes)
     kappas = {
         False: check_kappa(Mode.DISCRETE_STICK_SLIP, motor.drive.stick_slip_kappa
                            if stick_slip_kappa is None else stick_slip_kappa, "stick_slip_kappa"),
@@ -245,7 +254,7 @@ def evaluate(
     }  # fmt: skip
     acc = motor.accelerations(direction)
     results = []
-    for mode in modes:
+    for mode in chosen:
         kappa = kappas[mode.slip_slip]
         a_r = kappa * float(acc.a0_plus)
         ind = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, startup_criterion)
@@ -348,7 +357,7 @@ def sweep(
     direction: Direction = "positive",
     q: float = DEFAULT_Q,
     startup_criterion: Criterion = "paper",
-    modes: Sequence[Mode] = MODES,
+    modes: Sequence[Mode | str] = MODES,
 ) -> Sweep:
     """The indicators of each mode at every kappa where the mode is valid.
 
@@ -362,8 +371,8 @@ def sweep(
         Rod acceleration factors a_R/a_0^+ [-], at most 1e12; any shape, read flat.
     direction, q, startup_criterion
         As for :func:`evaluate`.
-    modes : sequence of Mode
-        Which modes to sweep; default all four.
+    modes : sequence of Mode or str
+        Which modes to sweep, as Mode or by id; default all four.
 
     Returns
     -------
@@ -373,10 +382,13 @@ def sweep(
     ------
     InputError
         For q, direction or criterion out of range, or a finite kappa above 1e12.
+    ValueError
+        For a name in ``modes`` that is no mode.
     """
     direction = check_direction(direction)
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
+    chosen = check_modes(modes)
     k = np.asarray(kappas, dtype=float).ravel()
     beyond = k[np.isfinite(k) & (k > MAX_KAPPA)]
     if beyond.size:
@@ -388,7 +400,7 @@ def sweep(
         )
     acc = motor.accelerations(direction)
     curves = []
-    for mode in modes:
+    for mode in chosen:
         valid = k[kappa_range(mode).contains(k)]
         a_r = valid * float(acc.a0_plus)
         ind = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, startup_criterion)

@@ -136,3 +136,23 @@ def test_a_sweep_past_the_largest_kappa_is_an_input_error(paper_motor: Motor) ->
     assert at_most.curve("continuous-slip-slip").indicators.startup_periods.tolist() == [
         2532843602294
     ]
+
+
+def test_modes_are_taken_by_their_ids_too(paper_motor: Motor) -> None:
+    """evaluate(modes=["continuous-slip-slip"]) was an AttributeError ('str' object has no
+    attribute 'slip_slip') from deep inside, as were sweep and size, where mode() and
+    simulate_drive take ids."""
+    from calc.design import Targets, size
+
+    by_id = evaluate(paper_motor, modes=["continuous-slip-slip", "discrete-stick-slip"])
+    assert by_id == evaluate(
+        paper_motor, modes=[Mode.CONTINUOUS_SLIP_SLIP, Mode.DISCRETE_STICK_SLIP]
+    )
+    assert (
+        sweep(paper_motor, [0.5, 2.0], modes=["discrete-slip-slip"]).to_dict()
+        == sweep(paper_motor, [0.5, 2.0], modes=[Mode.DISCRETE_SLIP_SLIP]).to_dict()
+    )
+    sized = size(paper_motor, Targets(velocity=0.05), modes=["continuous-stick-slip"])
+    assert sized.answer("continuous-stick-slip").sizing.value == pytest.approx(0.7611888, rel=1e-6)
+    with pytest.raises(ValueError, match="'fast' is not a valid Mode"):
+        evaluate(paper_motor, modes=["fast"])
