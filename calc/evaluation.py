@@ -11,15 +11,18 @@ accelerations are those of the mirrored motor.
 
 from __future__ import annotations
 
+import math
+import numbers
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from decimal import Decimal
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from calc.accelerations import Accelerations
-from calc.errors import InputError
+from calc.errors import InputError, shortened
 from calc.modes import (
     MAX_KAPPA,
     Indicators,
@@ -142,17 +145,37 @@ def accelerations_dict(acc: Accelerations) -> dict[str, float]:
     return {name: float(value) for name, value in acc._asdict().items()}
 
 
+def real_number(value: object) -> float | None:
+    """``value`` as a float where it is one real number (int, float, a numpy scalar or
+    0-d array, Fraction, Decimal), else None (text, a sequence, a complex number)."""
+    if isinstance(value, numbers.Integral):
+        whole = int(value)
+        try:
+            return float(whole)
+        except OverflowError:  # beyond double precision: 10**400
+            return math.inf if whole > 0 else -math.inf
+    if isinstance(value, (numbers.Real, Decimal)):
+        return float(value)
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "biuf":
+        return float(value)
+    return None
+
+
 def check_q(q: float, field: str = "q") -> float:
     """Raise InputError unless 0 < q < 1."""
-    number = isinstance(q, (int, float))
-    if not (number and 0.0 < q < 1.0):
-        flaw = f"{exact_number(q)} is out of range" if number else f"{q!r} is not a number"
+    number = real_number(q)
+    if number is None or not 0.0 < number < 1.0:
+        flaw = (
+            f"{shortened(repr(q))} is not a number"
+            if number is None
+            else f"{exact_number(number)} is out of range"
+        )
         raise InputError.single(
             f"{flaw}; the start-up threshold needs 0 < q < 1 (e.g. 0.99), since "
             "continuous slip-slip only approaches its steady velocity",
             field=field,
         )
-    return float(q)
+    return number
 
 
 def check_direction(direction: str, field: str = "direction") -> Direction:
@@ -174,13 +197,16 @@ def check_criterion(criterion: str, field: str = "startup_criterion") -> Criteri
 def check_kappa(mode: Mode, kappa: float, field: str) -> float:
     """Raise InputError unless kappa is admissible for ``mode``."""
     admissible = input_kappa_range(mode)
-    if not bool(admissible.contains(kappa)):
+    number = real_number(kappa)
+    if number is None or not bool(admissible.contains(number)):
         family = "slip-slip" if mode.slip_slip else "stick-slip"
-        raise InputError.single(
-            f"{exact_number(kappa)} is out of range; {family} modes need {admissible.describe()}",
-            field=field,
+        flaw = (
+            f"{shortened(repr(kappa))} is not a number"
+            if number is None
+            else f"{exact_number(number)} is out of range"
         )
-    return float(kappa)
+        raise InputError.single(f"{flaw}; {family} modes need {admissible.describe()}", field=field)
+    return number
 
 
 def check_modes(modes: Iterable[Mode | str]) -> tuple[Mode, ...]:

@@ -156,3 +156,33 @@ def test_modes_are_taken_by_their_ids_too(paper_motor: Motor) -> None:
     assert sized.answer("continuous-stick-slip").sizing.value == pytest.approx(0.7611888, rel=1e-6)
     with pytest.raises(ValueError, match="'fast' is not a valid Mode"):
         evaluate(paper_motor, modes=["fast"])
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [({"slip_slip_kappa": "abc"}, "slip_slip_kappa: 'abc' is not a number; slip-slip modes"),
+     ({"slip_slip_kappa": "4"}, "slip_slip_kappa: '4' is not a number; slip-slip modes"),
+     ({"slip_slip_kappa": [4.0]}, r"slip_slip_kappa: \[4.0\] is not a number; slip-slip"),
+     ({"slip_slip_kappa": 4 + 0j}, r"slip_slip_kappa: \(4\+0j\) is not a number; slip-slip"),
+     ({"slip_slip_kappa": 10**400}, "slip_slip_kappa: inf is out of range; slip-slip"),
+     ({"q": 10**400}, "q: inf is out of range; the start-up threshold"),
+     ({"q": np.int64(1)}, "q: 1 is out of range; the start-up threshold")],
+)  # fmt: skip
+def test_a_kappa_or_q_that_is_no_real_number_is_an_input_error(
+    paper_motor: Motor, options: dict[str, object], message: str
+) -> None:
+    """A kappa of 'abc' was a ValueError from numpy, [4.0] and 4+0j TypeErrors, while '4'
+    was read as 4; an int beyond double precision was an OverflowError."""
+    with pytest.raises(InputError, match=f"^{message}"):
+        evaluate(paper_motor, **options)  # type: ignore[arg-type]
+
+
+def test_a_q_of_any_real_type_is_taken(paper_motor: Motor) -> None:
+    """q as numpy.float32, a 0-d array or a Fraction was refused as 'not a number', where a
+    kappa of those types was taken."""
+    from fractions import Fraction
+
+    for q in (np.float32(0.9), np.array(0.9), Fraction(9, 10), np.float64(0.9)):
+        result = evaluate(paper_motor, q=q)  # type: ignore[arg-type]
+        assert type(result.q) is float
+        assert result.q == pytest.approx(0.9)
