@@ -27,6 +27,7 @@ from calc.startup import Criterion, continuous_cycle, periods_to_reach, startup_
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
+_Array = TypeVar("_Array", FloatArray, IntArray)
 
 
 class Mode(StrEnum):
@@ -252,6 +253,29 @@ class Indicators(NamedTuple):
     """Start-up time T p_q [s]."""
 
 
+def _broadcast(
+    inputs: tuple[ArrayLike, ...],
+    period: FloatArray,
+    step: FloatArray,
+    velocity: FloatArray,
+    smoothness: FloatArray,
+    startup_periods: IntArray,
+    startup_time: FloatArray,
+) -> Indicators:
+    """Indicators of the broadcast shape of the ``inputs``: each formula depends on some
+    of them only (p_q not on the stroke, ς∞ only on the accelerations), so an array of
+    strokes would otherwise give one p_q and one ς∞ for all of them."""
+    shape = np.broadcast_shapes(*(np.shape(value) for value in inputs))
+
+    def spread(field: _Array) -> _Array:
+        return field if np.shape(field) == shape else np.broadcast_to(field, shape).copy()
+
+    return Indicators(
+        spread(period), spread(step), spread(velocity), spread(smoothness),
+        spread(startup_periods), spread(startup_time),
+    )  # fmt: skip
+
+
 def _discrete_startup(period: FloatArray, q: ArrayLike) -> IntArray:
     """p_q of a discrete mode from its definition: 1.
 
@@ -320,7 +344,8 @@ def discrete_stick_slip(
     velocity = np.sqrt(x * a_r / 2.0)  # eq. (20)
     smoothness = np.full_like(velocity, 0.5)  # eq. (22)
     p = _discrete_startup(period, q)
-    return Indicators(period, step, velocity, smoothness, p, period * p)  # eq. (21)
+    inputs = (stroke, rod_acceleration, ad_plus, ad_minus, q)
+    return _broadcast(inputs, period, step, velocity, smoothness, p, period * p)  # eq. (21)
 
 
 def continuous_stick_slip(
@@ -384,7 +409,8 @@ def continuous_stick_slip(
     velocity = np.sqrt(x * a_r / 2.0) * gain  # eq. (29)
     smoothness = 0.5 - a_r / ad_m  # eq. (32)
     p = startup_periods(q, continuous_cycle(x, a_r, a_r, ad_m), criterion)
-    return Indicators(period, step, velocity, smoothness, p, period * p)  # eq. (31)
+    inputs = (stroke, rod_acceleration, ad_plus, ad_minus, q)
+    return _broadcast(inputs, period, step, velocity, smoothness, p, period * p)  # eq. (31)
 
 
 def discrete_slip_slip(
@@ -445,7 +471,8 @@ def discrete_slip_slip(
     velocity = ad_p * np.sqrt(x / (2.0 * a_r))  # eq. (43)
     smoothness = np.full_like(velocity, 0.5)  # eq. (45)
     p = _discrete_startup(period, q)
-    return Indicators(period, step, velocity, smoothness, p, period * p)  # eq. (44)
+    inputs = (stroke, rod_acceleration, ad_plus, ad_minus, q)
+    return _broadcast(inputs, period, step, velocity, smoothness, p, period * p)  # eq. (44)
 
 
 def continuous_slip_slip(
@@ -509,7 +536,8 @@ def continuous_slip_slip(
     velocity = ad_p * (ad_m - 2.0 * a_r) / (ad_m - ad_p) * np.sqrt(x / (2.0 * a_r))  # eq. (57)
     smoothness = 0.5 - a_r / ad_m  # eq. (59)
     p = startup_periods(q, continuous_cycle(x, a_r, ad_p, ad_m), criterion)
-    return Indicators(period, step, velocity, smoothness, p, period * p)
+    inputs = (stroke, rod_acceleration, ad_plus, ad_minus, q)
+    return _broadcast(inputs, period, step, velocity, smoothness, p, period * p)
 
 
 ModeFunction = Callable[

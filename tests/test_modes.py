@@ -257,3 +257,24 @@ def test_kappa_text_near_one() -> None:
     assert [kappa_text(k) for k in (1.0, 1.000001, 0.9999999, 1 + 2**-52, 1 - 2**-53)] == [
         "1", "1.000001", "0.9999999", "1.0000000000000002", "0.9999999999999999",
     ]  # fmt: skip
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@pytest.mark.parametrize("varied", [0, 1, 2, 3, 4])
+def test_every_indicator_has_the_broadcast_shape_of_the_inputs(mode: Mode, varied: int) -> None:
+    """An array of strokes gave the continuous modes one p_q and one ς∞ for all of them
+    (they do not depend on the stroke), an array of q one period for all: Indicators are
+    'arrays of one broadcast shape', and element i is the indicators of input i."""
+    a0, ad = 123.9877257142857, 112.7161142857143
+    inputs: list[float] = [25e-6, (2.0 if mode.slip_slip else 0.5) * a0, ad, -ad, 0.99]
+    values = [inputs[varied], inputs[varied] * (0.9 if varied == 4 else 1.3)]
+    swept = indicators(
+        mode, *[np.array(values) if i == varied else v for i, v in enumerate(inputs)]
+    )
+    for field in swept._fields:
+        assert np.shape(getattr(swept, field)) == (2,), field
+    for i, value in enumerate(values):
+        single = indicators(mode, *[value if j == varied else v for j, v in enumerate(inputs)])
+        assert [float(getattr(swept, f)[i]) for f in swept._fields] == [
+            float(getattr(single, f)) for f in single._fields
+        ]
