@@ -25,6 +25,7 @@ from calc.accelerations import Accelerations
 from calc.errors import InputError, shortened
 from calc.modes import (
     MAX_KAPPA,
+    MIN_KAPPA,
     Indicators,
     Mode,
     exact_number,
@@ -394,7 +395,8 @@ def sweep(
     ----------
     motor : Motor
     kappas : array_like
-        Rod acceleration factors a_R/a_0^+ [-], at most 1e12; any shape, read flat.
+        Rod acceleration factors a_R/a_0^+ [-], from 1e-12 (exclusive) to 1e12; any shape,
+        read flat.
     direction, q, startup_criterion
         As for :func:`evaluate`.
     modes : sequence of Mode or str
@@ -407,7 +409,8 @@ def sweep(
     Raises
     ------
     InputError
-        For q, direction or criterion out of range, or a finite kappa above 1e12.
+        For q, direction or criterion out of range, or a finite kappa above 1e12 or a
+        positive one at most 1e-12.
     ValueError
         For a name in ``modes`` that is no mode.
     """
@@ -422,6 +425,14 @@ def sweep(
             f"{exact_number(float(beyond.max()))} is out of range; kappa is at most "
             f"{exact_number(MAX_KAPPA)} (far beyond, p_q is no longer exact in double "
             "precision, and from about 3e18 on it no longer fits a 64-bit integer)",
+            field="kappas",
+        )
+    below = k[(k > 0.0) & (k <= MIN_KAPPA)]
+    if below.size:
+        raise InputError.single(
+            f"{exact_number(float(below.min()))} is out of range; a positive kappa is more "
+            f"than {exact_number(MIN_KAPPA)} (far below, the period and the start-up time "
+            "overflow)",
             field="kappas",
         )
     acc = motor.accelerations(direction)

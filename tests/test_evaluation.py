@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -136,6 +137,15 @@ def test_a_sweep_past_the_largest_kappa_is_an_input_error(paper_motor: Motor) ->
     assert at_most.curve("continuous-slip-slip").indicators.startup_periods.tolist() == [
         2532843602294
     ]
+
+
+def test_a_sweep_below_the_smallest_kappa_is_an_input_error(paper_motor: Motor) -> None:
+    """At or below 1e-12 (the bound of files, options and `inertia sweep`) calc.sweep gave
+    an infinite period at a subnormal kappa, and JSON with Infinity in it."""
+    with pytest.raises(InputError, match=r"^kappas: 1e-300 is out of range; a positive kappa "):
+        sweep(paper_motor, [0.5, 1e-13, 1e-300])
+    (period,) = sweep(paper_motor, [2e-12]).curve("discrete-stick-slip").indicators.period
+    assert math.isfinite(period)
 
 
 def test_modes_are_taken_by_their_ids_too(paper_motor: Motor) -> None:

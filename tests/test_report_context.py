@@ -426,10 +426,9 @@ def test_the_caption_says_where_each_figure_has_a_time_axis_of_its_own() -> None
     assert "stick-slip and slip-slip are too far apart" not in html
 
 
-def test_a_datasheet_at_the_largest_slip_slip_kappa() -> None:
-    """Figures 10-12 sweep to 1.25 times the slip-slip operating point, but no further
-    than the 1e12 that calc.sweep takes."""
-    motor = parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).replace(
-        drive={"slip_slip_kappa": 1e12}
-    )
+@pytest.mark.parametrize("drive", [{"slip_slip_kappa": 1e12}, {"stick_slip_kappa": 1.1e-12}])
+def test_a_datasheet_at_the_extreme_kappas(drive: dict[str, float]) -> None:
+    """Figures 10-12 sweep from half the stick-slip operating point to 1.25 times the
+    slip-slip one, but no further than the 1e-12 < kappa <= 1e12 that calc.sweep takes."""
+    motor = parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).replace(drive=drive)
     assert build_datasheet(motor, date=DATE).name == "Hunstig 2013 test motor"

@@ -29,7 +29,7 @@ import numpy as np
 from calc import __version__
 from calc.errors import InputError
 from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
-from calc.modes import MAX_KAPPA, Mode, exact_number, kappa_text
+from calc.modes import MAX_KAPPA, MIN_KAPPA, Mode, exact_number, kappa_text
 from calc.motor import Direction, Motor
 from calc.ranking import TIE_TOLERANCE, RankBy
 from calc.report.plots import Plot, kappa_plot, log_kappa, motion_plot
@@ -547,8 +547,8 @@ def _kappas(motor: Motor) -> np.ndarray:
     """The kappas of figures 10-12: from near 0 to beyond the slip-slip operating point,
     evenly spaced on the axis they are drawn on (linear or log, see
     :func:`calc.report.plots.log_kappa`)."""
-    low = min(0.05, motor.drive.stick_slip_kappa / 2)
-    # within what calc.sweep takes: a slip-slip operating point of 1e12 is the last kappa
+    # within what calc.sweep takes: operating points of 1e-12 and 1e12 are the end kappas
+    low = max(min(0.05, motor.drive.stick_slip_kappa / 2), MIN_KAPPA * (1 + 1e-9))
     high = min(max(4.0, math.ceil(1.25 * motor.drive.slip_slip_kappa)), MAX_KAPPA)
     space = np.geomspace if log_kappa(low, high) else np.linspace
     stick = space(low, 1.0, KAPPA_POINTS // 3)
