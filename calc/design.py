@@ -27,7 +27,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
-from calc.errors import InputError
+from calc.errors import InputError, shortened
 from calc.evaluation import (
     DEFAULT_Q,
     LimitCheck,
@@ -39,6 +39,7 @@ from calc.evaluation import (
     check_q,
     evaluate,
     motor_summary,
+    real_number,
 )
 from calc.modes import (
     MAX_KAPPA,
@@ -143,6 +144,12 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
     named = fields or {}
     for name in TARGETS:
         level = getattr(targets, name)
+        if level is not None and real_number(level) is None:
+            raise InputError.single(
+                f"{shortened(repr(level))} is not a number; a target is in SI units "
+                "(m/s, s), or a calc.units.Measured",
+                field=named.get(name, name),
+            )
         if level is not None and not (math.isfinite(level) and level > 0):
             raise InputError.single(
                 f"{short_number(level)} is out of range: a target must be positive and finite",
@@ -856,11 +863,14 @@ def _least_toward(vary: Vary) -> Toward:
 
 def _in_unit(value: float, like: Any, unit: str, scale: float, digits: int = 3) -> str:
     """'39.4 mm/s': three digits (or ``digits``) in the unit of ``like`` where it is a
-    :class:`Measured` (``like`` itself as written)."""
+    :class:`Measured` (``like`` itself as written; a plain number, as from Python, with
+    the digits that say it: 70 mm/s for 0.07, not 70.0 mm/s)."""
     if isinstance(like, Measured):
         if value == float(like):
             return str(like)
         unit, scale = like.unit, like.scale
+    elif like is not None and value == float(like):
+        return f"{short_number(value / scale, 12)} {unit}"
     return f"{plain_exponent(significant(value / scale, digits))} {unit}"
 
 

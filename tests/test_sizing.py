@@ -609,3 +609,20 @@ def test_a_least_value_in_a_narrow_range_takes_the_digits_that_keep_it_inside() 
     assert _digits_within(0.28454431, Span(0.28454431, 1.0), 1.0, 4, "up") == 4
     # the heaviest slider, rounded down, in grams (scale 1e-3 kg)
     assert _digits_within(2.58372e-3, Span(2.5837e-3, 2.58372e-3), 1e-3, 4, "down") == 5
+
+
+def test_targets_given_from_python_read_as_given(paper_motor: Motor) -> None:
+    """Plain numbers (as from Python, where the CLI gives each target with its unit) were
+    shown to three digits: 'no kappa <= 1 reaches 70.0 mm/s', 'within 0.300 ms'."""
+    answer = size(paper_motor, Targets(velocity=0.07, startup_time=3e-4)).answer(
+        Mode.DISCRETE_STICK_SLIP
+    )
+    assert answer.reason is not None
+    assert "no kappa <= 1 reaches 70 mm/s;" in answer.reason
+    assert answer.reason.endswith("no kappa <= 1 starts up within 0.3 ms")
+
+
+def test_a_target_that_is_no_number_is_an_input_error(paper_motor: Motor) -> None:
+    """Targets(velocity='50 mm/s') was a TypeError from math.isfinite."""
+    with pytest.raises(InputError, match=r"^velocity: '50 mm/s' is not a number; a target is in"):
+        size(paper_motor, Targets(velocity="50 mm/s"))  # type: ignore[arg-type]
