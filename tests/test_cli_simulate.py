@@ -730,6 +730,20 @@ def test_study_keeps_a_plot_it_did_not_draw(tmp_path: Path) -> None:
     assert made_here(plot)
 
 
+@pytest.mark.parametrize("command", [["simulate", "--mode", "discrete-slip-slip"],
+                                     ["study", "--max-frequency", "5kHz"]])  # fmt: skip
+def test_force_without_a_plot_is_refused(command: list[str]) -> None:
+    """--force alone did nothing, in silence, as --samples without --format csv did: a
+    user who meant --plot learns it before the run, not after it."""
+    result = invoke(command[0], MOTOR, *command[1:], "--force")
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr == (
+        f"inertia {command[0]}: --force: applies to the --plot file, and no --plot is given; "
+        "add --plot FILE or leave --force out\n"
+    )
+
+
 def test_the_plot_does_not_replace_the_motor_file(tmp_path: Path) -> None:
     motor = tmp_path / "m.svg"  # a motor file with an unusual name
     motor.write_bytes(Path(MOTOR).read_bytes())

@@ -69,7 +69,7 @@ PlotForce = typer.Option(
     False,
     "--force",
     help="Replace the --plot file even if inertia-calc did not draw it (a link is "
-    "replaced, not the file it points to).",
+    "replaced, not the file it points to); refused without --plot.",
 )
 FormatOption = typer.Option(SimulateFormat.table, "--format", help="Output format.")
 ModeOption = typer.Option(
@@ -130,8 +130,15 @@ def _check_rows(samples: int, periods: int | None) -> None:
 
 
 def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
-    """InputError where ``--plot`` names a file that cannot or must not be replaced."""
+    """InputError where ``--plot`` names a file that cannot or must not be replaced, or
+    where ``--force`` comes without a plot to replace."""
     if plot is None:
+        if force:  # as --samples without --format csv: an option that would do nothing
+            raise InputError.single(
+                "applies to the --plot file, and no --plot is given; add --plot FILE or "
+                "leave --force out",
+                field="--force",
+            )
         return
     if os.path.exists(plot) and os.path.exists(motor) and os.path.samefile(plot, motor):
         raise InputError.single(
