@@ -148,6 +148,12 @@ _UNEXPANDED = (
 )
 
 
+_NO_DEFAULT_FOLDER = (
+    "no such folder here; it is what is checked when no path is given: name the motor "
+    "files or folders to check, such as 'inertia check my-motor.yaml'"
+)
+
+
 def _invalid(path: str, message: str) -> FileResult:
     """A path given or found that is INVALID as a whole, not as a motor file."""
     shown = one_line(path)
@@ -172,7 +178,11 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
             seen.add(key)
             return not met
 
+        defaulted = paths is DEFAULT_PATHS  # no path given: 'motors' is the tool's guess
         for given in (os.fspath(p) for p in paths):
+            if defaulted and not os.path.lexists(given):
+                results.append(_invalid(given, _NO_DEFAULT_FOLDER))
+                continue
             if os.path.isdir(given):
                 if not first_time(given):  # a folder given twice ('motors motors/') is one
                     continue

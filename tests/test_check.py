@@ -455,7 +455,13 @@ def test_default_path_is_motors(tmp_path: Path, monkeypatch: pytest.MonkeyPatch)
     monkeypatch.chdir(tmp_path)
     result = runner.invoke(app, ["check"])
     assert result.exit_code == 2
-    assert result.stdout.splitlines()[0] == "INVALID motors: no such file; check the path"
+    # the folder checked by default, missing, is said to be the default, with what to give
+    assert result.stdout.splitlines()[0] == (
+        "INVALID motors: no such folder here; it is what is checked when no path is given: "
+        "name the motor files or folders to check, such as 'inertia check my-motor.yaml'"
+    )
+    named = runner.invoke(app, ["check", "motors"])  # named, it is a path like any other
+    assert named.stdout.splitlines()[0] == "INVALID motors: no such file; check the path"
     write(tmp_path, "motors/m.yaml", BASE)
     result = runner.invoke(app, ["check"])
     assert result.exit_code == 0
