@@ -1014,7 +1014,7 @@ def render_study_table(result: Study) -> str:
         f"highest harmonic at most F = {_number(result.max_frequency)} Hz, so N harmonics at F/N;",
         f"{result.direction} direction; start-up to {q}·v̄∞ by "
         f"{CRITERION_TEXT[result.startup_criterion]};",
-        "ideal: v̄∞ of the ideal signal of the same period (table 2), for comparison;",
+        "ideal: v̄∞ [mm/s] of the ideal signal of the same period (table 2), to compare;",
         "it bounds v̄∞ only while the motion keeps the ideal signal's mode",
     ]
     if any(c.kappa is not None and c.kappa > PRECISE_KAPPA for c in result.candidates):

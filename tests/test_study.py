@@ -261,6 +261,9 @@ def test_study_json_csv_and_table(paper_study) -> None:  # type: ignore[no-untyp
     table = render_study_table(paper_study)
     assert "Fourier series of the continuous slip-slip signal:" in table
     assert "fastest:           two-sine at 2500 Hz" in table
+    # the column 'ideal' has no room for a unit in its header: the line that explains it
+    # gives it, as the header of v̄∞ does
+    assert "ideal: v̄∞ [mm/s] of the ideal signal of the same period" in table
     # 80 columns, but for the first line, which names the file by its path
     assert max(len(line) for line in table.splitlines()[1:]) <= 80
 
