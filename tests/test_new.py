@@ -285,3 +285,16 @@ def test_a_name_that_is_not_utf8_is_refused(inertia_command: str, tmp_path: Path
         "holds bytes that are not UTF-8 (shown as \ufffd); write the name in UTF-8\n"
     )
     assert list(tmp_path.iterdir()) == []
+
+
+def test_help_says_what_the_first_lines_are_without_a_schema(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The help promises a first line pointing at the schema; with none in reach the
+    file starts with how to write one instead, and the help says so."""
+    monkeypatch.chdir(tmp_path)
+    text = starter_text("M", schema=schema_reference(tmp_path), file="m.yaml")
+    assert not text.startswith("# yaml-language-server:")
+    assert "inertia schema > motor.schema.json" in text.splitlines()[1]
+    help_text = " ".join(runner.invoke(app, ["new", "--help"]).stdout.split())
+    assert "without one, its first lines say how to write it" in help_text

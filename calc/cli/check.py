@@ -102,7 +102,8 @@ NEW_EPILOG = """Examples:
 The first writes lab-stage.yaml, the second motors/lab-stage.yaml. The file holds the \
 paper's test motor with a comment on every key, and requirements it \
 meets: it passes `inertia check` as written. Its first line points editors at the \
-nearest schema/motor.schema.json in its folder or above (or at --schema)."""
+nearest schema/motor.schema.json in its folder or above (or at --schema); without \
+one, its first lines say how to write it."""
 
 
 @app.command(epilog=NEW_EPILOG, rich_help_panel=PANEL)
