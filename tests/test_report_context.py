@@ -158,6 +158,37 @@ def test_checks_are_those_of_check_requirements(inclined) -> None:  # type: igno
     assert sheet.requirements.passed == verdict.passed
 
 
+def test_a_check_that_fails_never_shows_its_limit() -> None:
+    """Values close to their limits: each cell of the checks table has the digits that
+    tell it from the limit written beside it, so that 68.3283 mm/s against '≥ 68.33
+    mm/s' reads 68.328 FAIL, not 68.33 FAIL, and 2694.21 µs against '≤ 2694.2 µs'
+    not 2694 FAIL."""
+    sheet = build_datasheet(
+        parse_motor(
+            _with(
+                "actuator:\n  max_frequency: 2226.99 Hz\nrequirements:\n"
+                "  min_velocity: 68.33 mm/s\n  max_startup_time: 2694.2 us\n"
+            )
+        ),
+        date=DATE,
+    )
+    html = render_html(sheet)
+    table = html.partition('<table class="checks">')[2].partition("</table>")[0]
+    rows = re.findall(r'<tr><th scope="row">.*?</tr>', table, flags=re.S)
+    assert len(rows) == 3
+    cells = []
+    for row in rows:
+        relation, limit = re.findall(r'<td class="num">([≥≤]) ([\d.]+) ', row)[0]
+        for shown, mark in re.findall(r'>([\d.]+)<br><span class="mark">(pass|fail)<', row):
+            met = float(shown) >= float(limit) if relation == "≥" else float(shown) <= float(limit)
+            assert met == (mark == "pass"), (relation, limit, shown, mark)
+            cells.append(shown)
+    assert len(cells) == 3 * 4
+    assert '<td class="num">≥ 68.33 mm/s</td>' in html
+    assert '<td class="num">≤ 2694.2 µs</td>' in html
+    assert "68.328<br>" in html  # continuous slip-slip, 68.3283 mm/s
+
+
 def test_the_pull_back_is_explained_where_the_acceleration_is_checked() -> None:
     """The note on the acceleration compared with the actuator's stood under tables
     that compare none."""

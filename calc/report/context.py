@@ -118,6 +118,9 @@ class CheckCell:
 
     value: float
     passed: bool
+    text: str
+    """The value as shown: to as many digits as tell it from the limit, so that a value
+    that fails never reads as the limit (:meth:`calc.requirements.Check.compared`)."""
 
 
 @dataclass(frozen=True)
@@ -128,6 +131,8 @@ class CheckRow:
     name: str
     relation: str
     limit: float
+    limit_text: str
+    """The limit as the file writes it."""
     unit: str
     cells: tuple[CheckCell, ...]
 
@@ -482,8 +487,11 @@ def _checks(verdict: Verdict, direction: Direction) -> tuple[CheckRow, ...]:
                 name=CHECK_NAMES.get(first.field, first.field),
                 relation="≥" if first.bound == "min" else "≤",
                 limit=first.limit / first.scale,
+                limit_text=exact_number(first.limit_in_unit),
                 unit=pretty_unit(first.unit),
-                cells=tuple(CheckCell(c.value / c.scale, c.passed) for c in checks),
+                cells=tuple(
+                    CheckCell(c.value / c.scale, c.passed, c.compared()[0]) for c in checks
+                ),
             )
         )
     return tuple(rows)
