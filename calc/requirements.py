@@ -48,9 +48,10 @@ class Check:
     def limit_in_unit(self) -> float:
         return self.written if self.written is not None else self.limit / self.scale
 
-    def compared(self) -> tuple[str, str, str]:
+    def compared(self, whole: bool = False) -> tuple[str, str, str]:
         """('39.37', '<', '50'): the value, how it compares and the limit, in the file's
-        unit; a failing value never reads as its limit."""
+        unit; a failing value never reads as its limit. With ``whole``, large numbers are
+        written in full, without an exponent (:func:`calc.modes.whole_number`)."""
         relation = (
             ("≥" if self.bound == "min" else "≤")
             if self.passed
@@ -59,7 +60,7 @@ class Check:
         value, limit = self.value / self.scale, self.limit_in_unit
         if value == limit and self.value != self.limit:  # apart in SI, equal in the unit
             limit = self.limit / self.scale  # divided alike, so that digits can tell them
-        shown, bound = numbers_apart(value, limit)
+        shown, bound = numbers_apart(value, limit, whole)
         return shown, relation, bound
 
     def describe(self) -> str:

@@ -189,6 +189,32 @@ def test_a_check_that_fails_never_shows_its_limit() -> None:
     assert "68.328<br>" in html  # continuous slip-slip, 68.3283 mm/s
 
 
+def test_large_numbers_of_the_reason_and_the_checks_have_no_exponent() -> None:
+    """A 1 mm stroke: T·p of 17 ms and a frequency limit in rpm. The sentence and the
+    checks table write 17040 µs and 21127 rpm, as the box beside them does, not
+    1.704e+04 µs and 2.113e+04 rpm."""
+    text = _with(
+        "actuator:\n  max_frequency: 3000000 rpm\nrequirements:\n  max_startup_time: 20000 us\n"
+        "  min_velocity: 1 m/s\n"
+    ).replace("stroke: 25 um", "stroke: 1 mm")
+    sheet = build_datasheet(parse_motor(text), date=DATE)
+    shown = {h.name: h for h in sheet.recommendation.highlights}
+    startup = shown["start-up time"].value
+    assert startup > 1e4
+    reason = sheet.recommendation.reason.replace(NBSP, " ")
+    assert "e+" not in reason, reason
+    html = render_html(sheet)
+    table = html.partition('<table class="checks">')[2].partition("</table>")[0]
+    assert table
+    assert not re.search(r"\de[+-]?\d", table), table
+    assert "≤ 3000000 rpm" in table
+    frequency = {row.field: row for row in sheet.sheets[0].checks}["actuator.max_frequency"]
+    assert [c.text for c in frequency.cells] == [f"{c.value:.0f}" for c in frequency.cells]
+    sheet = build_datasheet(parse_motor(text.replace("  min_velocity: 1 m/s\n", "")), date=DATE)
+    reason = sheet.recommendation.reason.replace(NBSP, " ")
+    assert f"(T·p = {startup:.0f} µs)" in reason, reason
+
+
 def test_the_pull_back_is_explained_where_the_acceleration_is_checked() -> None:
     """The note on the acceleration compared with the actuator's stood under tables
     that compare none."""

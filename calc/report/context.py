@@ -29,7 +29,7 @@ import numpy as np
 from calc import __version__
 from calc.errors import InputError
 from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
-from calc.modes import MAX_KAPPA, MIN_KAPPA, Mode, exact_number, kappa_text
+from calc.modes import MAX_KAPPA, MIN_KAPPA, Mode, exact_number, kappa_text, whole_number
 from calc.motor import Direction, Motor
 from calc.ranking import TIE_TOLERANCE, RankBy
 from calc.report.plots import Plot, kappa_plot, log_kappa, motion_plot
@@ -487,10 +487,11 @@ def _checks(verdict: Verdict, direction: Direction) -> tuple[CheckRow, ...]:
                 name=CHECK_NAMES.get(first.field, first.field),
                 relation="≥" if first.bound == "min" else "≤",
                 limit=first.limit / first.scale,
-                limit_text=exact_number(first.limit_in_unit),
+                limit_text=_limit_text(first.limit_in_unit),
                 unit=pretty_unit(first.unit),
                 cells=tuple(
-                    CheckCell(c.value / c.scale, c.passed, c.compared()[0]) for c in checks
+                    CheckCell(c.value / c.scale, c.passed, c.compared(whole=True)[0])
+                    for c in checks
                 ),
             )
         )
@@ -615,8 +616,15 @@ the datasheet: no line breaks there ('962.3' at the end of a line and 'µs' on t
 
 
 def _sig(value: float, digits: int = 4) -> str:
-    """Numbers in sentences: 4 significant digits."""
-    return f"{value:.{digits}g}"
+    """Numbers in sentences: 4 significant digits, a larger number in full (T·p = 13958
+    µs, f = 352119 Hz: as in the box below the sentence, not 1.396e+04 µs)."""
+    return whole_number(value, digits)
+
+
+def _limit_text(value: float) -> str:
+    """A limit as written: every digit, a large whole number without exponent."""
+    text = exact_number(value)
+    return f"{value:.0f}" if "e" in text and value.is_integer() else text
 
 
 def slowest(verdict: Verdict, mode: Mode) -> tuple[ModeResult, Direction]:
@@ -629,7 +637,7 @@ def slowest(verdict: Verdict, mode: Mode) -> tuple[ModeResult, Direction]:
 def _failure(check: Check) -> str:
     """'minimum velocity: 68.33 mm/s < 100 mm/s', in the file's unit, as the checks table
     names the check and writes the unit."""
-    shown, relation, bound = check.compared()
+    shown, relation, bound = check.compared(whole=True)
     unit = f"{NBSP}{pretty_unit(check.unit)}" if check.unit else ""
     return f"{CHECK_NAMES.get(check.field, check.field)}: {shown}{unit} {relation} {bound}{unit}"
 
