@@ -187,6 +187,17 @@ def test_a_check_that_fails_never_shows_its_limit() -> None:
     assert '<td class="num">≥ 68.33 mm/s</td>' in html
     assert '<td class="num">≤ 2694.2 µs</td>' in html
     assert "68.328<br>" in html  # continuous slip-slip, 68.3283 mm/s
+    # and far from the limit, 4 significant digits with their trailing zeros
+    assert "1334<br>" in html  # discrete stick-slip, 1333.57 µs
+    steps = build_datasheet(parse_motor(_with("requirements:\n  min_step: 20 um\n")), date=DATE)
+    assert [c.text for c in steps.sheets[0].checks[0].cells] == ["52.50", "38.10", "22.73", "30.68"]
+    metres = build_datasheet(parse_motor(_with("requirements:\n  min_step: 1 m\n")), date=DATE)
+    assert [c.text for c in metres.sheets[0].checks[0].cells] == [
+        "5.250e-5",
+        "3.810e-5",
+        "2.273e-5",
+        "3.068e-5",
+    ]
 
 
 def test_large_numbers_of_the_reason_and_the_checks_have_no_exponent() -> None:

@@ -29,7 +29,15 @@ import numpy as np
 from calc import __version__
 from calc.errors import InputError
 from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
-from calc.modes import MAX_KAPPA, MIN_KAPPA, Mode, exact_number, kappa_text, whole_number
+from calc.modes import (
+    MAX_KAPPA,
+    MIN_KAPPA,
+    Mode,
+    exact_number,
+    kappa_text,
+    plain_exponent,
+    whole_number,
+)
 from calc.motor import Direction, Motor
 from calc.ranking import TIE_TOLERANCE, RankBy
 from calc.report.plots import Plot, kappa_plot, log_kappa, motion_plot
@@ -474,6 +482,17 @@ CHECK_NAMES = {
 }
 
 
+def _checked(check: Check) -> str:
+    """A value of the checks table: to the digits that tell it from its limit
+    (:meth:`calc.requirements.Check.compared`), at least 4 significant ones, trailing
+    zeros kept as in the other tables (77.10, not 77.1)."""
+    text = check.compared(whole=True)[0]
+    padded = f"{float(text):#.4g}"
+    if "e+" in padded or float(padded) != float(text):  # a whole number; more digits
+        return text
+    return plain_exponent(padded.replace(".e", "e").rstrip("."))
+
+
 def _checks(verdict: Verdict, direction: Direction) -> tuple[CheckRow, ...]:
     per_mode = [v.checks for v in verdict.verdicts if v.direction == direction]
     if not per_mode or not per_mode[0]:
@@ -489,10 +508,7 @@ def _checks(verdict: Verdict, direction: Direction) -> tuple[CheckRow, ...]:
                 limit=first.limit / first.scale,
                 limit_text=_limit_text(first.limit_in_unit),
                 unit=pretty_unit(first.unit),
-                cells=tuple(
-                    CheckCell(c.value / c.scale, c.passed, c.compared(whole=True)[0])
-                    for c in checks
-                ),
+                cells=tuple(CheckCell(c.value / c.scale, c.passed, _checked(c)) for c in checks),
             )
         )
     return tuple(rows)
