@@ -218,3 +218,32 @@ def test_the_checks_heading_is_not_left_at_the_foot_of_a_page() -> None:
     (heading,) = [n for n, page in enumerate(pages) if "Actuator limits and requirements" in page]
     (table,) = [n for n, page in enumerate(pages) if "requirements.min_velocity" in page]
     assert heading == table
+
+
+@pytest.mark.parametrize("lines", [29, 32])
+def test_the_parameter_tables_are_not_split_from_their_headings(paper_motor, lines: int) -> None:  # type: ignore[no-untyped-def]
+    """A description of a list of lines pushes the two tables side by side to the foot
+    of the first page: they go to the next page together, with their headings, rather
+    than leave "Motor parameters" above an empty column or the operating points
+    apart from the derived quantities."""
+    listed = "".join(f"  - item {i}\n" for i in range(lines))
+    text = (
+        Path(paper_motor.source.file)
+        .read_text(encoding="utf-8")
+        .replace(
+            "description: Fixed-actuator inertia motor, table 1 of the paper\n",
+            f"description: |\n{listed}",
+        )
+    )
+    html = render_html(build_datasheet(parse_motor(text, "listed.yaml"), date=DATE))
+    pages = pdf_text(render_pdf(html))
+
+    def page_of(text: str) -> int:
+        (page,) = [n for n, page in enumerate(pages) if text in page]
+        return page
+
+    heading = page_of("Motor parameters")
+    assert page_of("coefficient of static friction") == heading
+    assert page_of("Derived quantities") == heading
+    assert page_of("Operating points") == heading
+    assert page_of("slip-slip modes (") == heading
