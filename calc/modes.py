@@ -177,12 +177,12 @@ def kappa_text(kappa: float, digits: int = 6) -> str:
     return plain_exponent(text)
 
 
-def whole_number(value: float, digits: int = 4) -> str:
+def in_full(value: float, digits: int = 4) -> str:
     """``value`` to ``digits`` significant digits as '%g' writes it, except that a number
     with more whole digits than that is written in full rather than with an exponent:
     a reader of a table or a sentence counts on 13958 µs, not 1.396e+04 µs.
 
-    >>> whole_number(13957.93), whole_number(2694.214), whole_number(352119.4), whole_number(4e-5)
+    >>> in_full(13957.93), in_full(2694.214), in_full(352119.4), in_full(4e-5)
     ('13958', '2694', '352119', '4e-5')
     """
     text = f"{value:.{digits}g}"
@@ -191,7 +191,7 @@ def whole_number(value: float, digits: int = 4) -> str:
 
 def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str, str]:
     """Two numbers to 4 significant digits, or to as many more as tell them apart; with
-    ``whole``, as :func:`whole_number` writes them.
+    ``whole``, as :func:`in_full` writes them.
 
     >>> numbers_apart(9.6, 9.81), numbers_apart(8.96241, 8.96212), numbers_apart(2.0, 2.0)
     (('9.6', '9.81'), ('8.9624', '8.9621'), ('2', '2'))
@@ -200,7 +200,7 @@ def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str
     """
 
     def shown(value: float, digits: int) -> str:
-        return whole_number(value, digits) if whole else f"{value:.{digits}g}"
+        return in_full(value, digits) if whole else f"{value:.{digits}g}"
 
     digits = 4
     while first != second and digits < 17 and shown(first, digits) == shown(second, digits):

@@ -51,7 +51,7 @@ class Check:
     def compared(self, whole: bool = False) -> tuple[str, str, str]:
         """('39.37', '<', '50'): the value, how it compares and the limit, in the file's
         unit; a failing value never reads as its limit. With ``whole``, large numbers are
-        written in full, without an exponent (:func:`calc.modes.whole_number`)."""
+        written in full, without an exponent (:func:`calc.modes.in_full`)."""
         relation = (
             ("≥" if self.bound == "min" else "≤")
             if self.passed

@@ -34,9 +34,9 @@ from calc.modes import (
     MIN_KAPPA,
     Mode,
     exact_number,
+    in_full,
     kappa_text,
     plain_exponent,
-    whole_number,
 )
 from calc.motor import Direction, Motor
 from calc.ranking import TIE_TOLERANCE, RankBy
@@ -634,7 +634,7 @@ the datasheet: no line breaks there ('962.3' at the end of a line and 'µs' on t
 def _sig(value: float, digits: int = 4) -> str:
     """Numbers in sentences: 4 significant digits, a larger number in full (T·p = 13958
     µs, f = 352119 Hz: as in the box below the sentence, not 1.396e+04 µs)."""
-    return whole_number(value, digits)
+    return in_full(value, digits)
 
 
 def _limit_text(value: float) -> str:
