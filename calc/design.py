@@ -202,6 +202,15 @@ class Figures:
         }
 
 
+def _ranges(spans: Sequence[Span]) -> list[dict[str, Any]]:
+    """The ranges of the JSON answer: where the targets hold."""
+    return [
+        {"low": _finite(s.low), "high": _finite(s.high), "low_included": s.low_closed,
+         "high_included": s.high_closed}
+        for s in spans
+    ]  # fmt: skip
+
+
 @dataclass(frozen=True)
 class LimitSizing:
     """A mode against the actuator's limits."""
@@ -236,6 +245,7 @@ class LimitSizing:
             "targets_fit": self.fit.feasible,
             "value": _finite(self.fit.value),
             "attained": self.fit.attained if self.fit.feasible else None,
+            "ranges": _ranges(self.fit.spans) if self.fit.feasible else [],
             "reason": self.reason,
         }  # fmt: skip
 
@@ -273,11 +283,7 @@ class ModeAnswer:
             "reason": self.reason,
             "attained": sizing.attained if self.feasible else None,
             "evaluated_at": _finite(sizing.evaluation_point),
-            "ranges": [
-                {"low": _finite(s.low), "high": _finite(s.high), "low_included": s.low_closed,
-                 "high_included": s.high_closed}
-                for s in sizing.spans
-            ],
+            "ranges": _ranges(sizing.spans),
             "figures": None if self.figures is None else self.figures.to_dict(),
             "max_velocity": {
                 "value": _finite(top.value), "at": _finite(top.at), "attained": top.attained,
@@ -1221,7 +1227,12 @@ class _Words:
         if first.low == first.high:  # one value: not a range from or up to it
             return f"{text}; the targets fit only at {self.span(first)}"
         shown = self.least(fit.value, first if fit.attained else None)
-        return f"{text}; the targets fit, {reach} {near}{self.name} = {shown}"
+        text = f"{text}; the targets fit, {reach} {near}{self.name} = {shown}"
+        if fit.spans == free.spans:
+            return text
+        # the limits cut the ranges where the targets hold: where they still do
+        spans = fit.spans[::-1] if heaviest else fit.spans
+        return f"{text} (within the limits they hold for {self.spans(spans)})"
 
 
 def _conclusion(answers: Sequence[ModeAnswer], targets: Targets) -> str | None:

@@ -158,6 +158,42 @@ def test_actuator_limits(tmp_path: Path) -> None:
     assert " ".join(fits.split()).count("the targets fit, from kappa = 5.506") == 1
 
 
+def test_where_the_targets_fit_within_the_limits(tmp_path: Path) -> None:
+    """The limits end the range where the targets hold (at 5 kHz, kappa = 10.08): the
+    answer said only 'the targets fit, from kappa = 5.506', and a designer who took
+    kappa = 20 from 'the targets hold for kappa >= 5.506' above it failed the check."""
+    motor = tmp_path / "limited.yaml"
+    motor.write_text(
+        PAPER_MOTOR.read_text(encoding="utf-8")
+        + "actuator:\n  max_frequency: 5 kHz\n  max_acceleration: 3000 m/s^2\n",
+        encoding="utf-8",
+    )
+    flat = " ".join(invoke(str(motor), "--target-velocity", "100 mm/s").stdout.split())
+    assert (
+        "the targets fit, from kappa = 5.506 (within the limits they hold for "
+        "5.506 <= kappa <= 10.08)." in flat
+    )
+    sliding = _json(str(motor), "--target-velocity", "100 mm/s")["modes"][3]
+    assert sliding["ranges"][0]["high"] is None  # without the limits: no end
+    (fit,) = sliding["limits"]["ranges"]
+    assert fit["high"] == pytest.approx(sliding["limits"]["fastest"]["kappa"], rel=1e-12)
+    assert fit["low"] == sliding["ranges"][0]["low"]
+    requirements = {"mode": "continuous-slip-slip", "min_velocity": "100 mm/s"}
+    for kappa, passes in ((10.08, True), (10.09, False), (5.506, True)):  # the ends as shown
+        written = _write_motor(tmp_path / f"k{kappa}.yaml", motor, requirements=requirements,
+                               **{"drive.slip_slip_kappa": kappa})  # fmt: skip
+        assert _passes_check(written) is passes, kappa
+    # where the limits cut nothing (continuous stick-slip: 0.7612 <= kappa <= 1, at most
+    # 1.57 kHz), nothing more is said; continuous slip-slip's kappa > 1 ends at 10.08
+    free = " ".join(invoke(str(motor), "--target-velocity", "50 mm/s").stdout.split())
+    assert (
+        "continuous stick-slip: fastest within the limits: kappa = 1, 1.57 kHz, 60.0 mm/s; "
+        "the targets fit, from kappa = 0.7612. " in free
+    )
+    assert free.count("within the limits they hold") == 1
+    assert "(within the limits they hold for 1 < kappa <= 10.08)" in free
+
+
 def test_the_fastest_within_the_limits_is_shown_on_its_side_of_them(tmp_path: Path) -> None:
     """Three digits put it beyond them: '750 Hz' within a limit of 749.9 Hz, '40.0 mm/s'
     short of a target of 40 mm/s."""
