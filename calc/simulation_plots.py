@@ -389,7 +389,10 @@ def study_figure(result: Study) -> Figure:
     axes.set_xlabel(f"number of harmonics N (fundamental F/N, F = {result.max_frequency:g} Hz)")
     axes.set_ylabel("v̄∞ [mm/s]")
     axes.set_xticks(range(1, max((c.harmonics for c in result.candidates), default=1) + 1))
-    axes.set_ylim(bottom=0.0)
+    if all(c.velocity >= 0.0 for c in result.candidates):
+        axes.set_ylim(bottom=0.0)
+    else:  # a signal that drives the slider backwards (a sine on an inclined rod): shown
+        axes.axhline(0.0, color="#444444", lw=0.8)
     axes.grid(True, color="#eeeeee", lw=0.6)
     axes.legend(fontsize=8, loc="upper right", framealpha=0.9)
     figure.suptitle(

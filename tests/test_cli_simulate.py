@@ -624,6 +624,22 @@ def test_the_figures_show_what_they_say() -> None:
     assert "Fourier series of continuous slip-slip" in lines
 
 
+def test_the_study_figure_shows_a_signal_that_drives_backwards() -> None:
+    """A sine (N = 1) drives the slider down an inclined rod: -27 mm/s, which the axis,
+    starting at 0, cut off the figure."""
+    from calc.simulation_plots import study_figure
+    from calc.study import study
+
+    motor = load_motor(MOTOR).replace(orientation="30 deg")
+    result = study(motor, 5000.0, max_harmonics=2, two_sine=False)
+    slowest = min(c.velocity for c in result.candidates) * 1e3
+    assert slowest < -20
+    low, high = study_figure(result).axes[0].get_ylim()
+    assert low < slowest < 0 < high
+    level = study_figure(study(load_motor(MOTOR), 5000.0, max_harmonics=2, two_sine=False))
+    assert level.axes[0].get_ylim()[0] == 0.0  # nothing below 0: the axis starts there
+
+
 def test_study_json_and_a_plot_that_cannot_be_written(tmp_path) -> None:  # type: ignore[no-untyped-def]
     result = invoke(
         "study",
