@@ -914,6 +914,27 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
     return rows
 
 
+_STANDSTILL = 1e-12
+"""A mean velocity within this fraction of the slider's peak speed is none: rounding."""
+
+
+def _peak_speed(sim: Simulation) -> float:
+    """The slider's largest speed over the periods simulated [m/s]."""
+    return float(max(np.max(np.abs(sim.stats.v_min)), np.max(np.abs(sim.stats.v_max))))
+
+
+def _backwards(report: SimulationReport) -> str:
+    """The line that says a signal drives the slider nowhere, or the wrong way: the mode
+    observed describes how it moves, not that it moves the wrong way."""
+    sim = report.simulation
+    if abs(sim.velocity) <= _STANDSTILL * _peak_speed(sim):
+        return "v̄∞ = 0: this signal does not move the slider on average"
+    return (
+        f"v̄∞ < 0: this signal drives the slider backwards, against the {report.direction} "
+        "direction of travel"
+    )
+
+
 def render_simulation_table(report: SimulationReport) -> str:
     """The terminal output of `inertia simulate`: the indicators, simulated and (for the
     ideal signal) from table 2, and the periods from rest."""
@@ -934,6 +955,7 @@ def render_simulation_table(report: SimulationReport) -> str:
             if sim.converged_period
             else f"not yet within 1e-9 of it after {sim.simulated_periods} periods"
         ),
+        *([_backwards(report)] if sim.velocity <= _STANDSTILL * _peak_speed(sim) else []),
         *([ROUNDING_NOTE] if report.kappa > PRECISE_KAPPA else []),
         "",
         _rich_table(titles, _indicator_rows(report)),

@@ -640,6 +640,26 @@ def test_the_study_figure_shows_a_signal_that_drives_backwards() -> None:
     assert level.axes[0].get_ylim()[0] == 0.0  # nothing below 0: the axis starts there
 
 
+def test_a_signal_that_moves_the_slider_the_wrong_way_or_not_at_all_is_said_so(
+    tmp_path: Path,
+) -> None:
+    """A sine on an inclined rod drives the slider down it: the table gave v̄∞ = -11.7
+    mm/s and 'mode observed: discrete slip-slip', and nothing said it went backwards."""
+    inclined = tmp_path / "inclined.yaml"
+    text = Path(MOTOR).read_text(encoding="utf-8")
+    inclined.write_text(text.replace("orientation: 0 deg", "orientation: 30 deg"), encoding="utf-8")
+    args = ("--mode", "continuous-slip-slip", "--signal", "fourier", "--harmonics", "1")
+    down = invoke("simulate", str(inclined), *args)
+    assert down.exit_code == 0, down.output
+    assert down.stdout.splitlines()[4] == (
+        "v̄∞ < 0: this signal drives the slider backwards, against the positive direction of travel"
+    )
+    level = invoke("simulate", MOTOR, *args).stdout.splitlines()
+    assert level[4] == "v̄∞ = 0: this signal does not move the slider on average"
+    ideal = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip").stdout
+    assert "this signal" not in ideal
+
+
 def test_study_json_and_a_plot_that_cannot_be_written(tmp_path) -> None:  # type: ignore[no-untyped-def]
     result = invoke(
         "study",
