@@ -469,6 +469,15 @@ def test_ctrl_c_while_the_pool_starts(tmp_path: Path, monkeypatch) -> None:  # t
         assert path.read_bytes().endswith(b"</html>\n"), path
 
 
+def _motors(tmp_path: Path, *names: str) -> Path:
+    """A folder 'motors' of one file NAME.yaml for each name, of the motor 'Motor NAME'."""
+    folder = tmp_path / "motors"
+    folder.mkdir()
+    for name in names:
+        write(folder, f"{name}.yaml", motor_text(f"Motor {name}"))
+    return folder
+
+
 def test_a_worker_killed_is_reported_not_a_traceback(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     """A worker that dies (the kernel's OOM killer, kill -9) breaks the pool: the motors
     it took with it are reported, one line each, and the index is still written, instead
@@ -485,10 +494,7 @@ def test_a_worker_killed_is_reported_not_a_traceback(tmp_path: Path, monkeypatch
         return make_job(job, date)
 
     monkeypatch.setattr(batch, "make_job", killed_at_doomed)
-    folder = tmp_path / "motors"
-    folder.mkdir()
-    for name in ("a", "b", "doomed"):
-        write(folder, f"{name}.yaml", motor_text(f"Motor {name}"))
+    folder = _motors(tmp_path, "a", "b", "doomed")
     out = tmp_path / "out"
     err = io.StringIO()
     assert make_datasheets([str(folder)], out, formats=("html",), jobs=2, stderr=err) == 2
@@ -526,10 +532,7 @@ def test_a_bug_in_one_datasheet_leaves_the_others_made(  # type: ignore[no-untyp
     """A motor that meets a bug is reported, with the traceback, and skipped; the batch
     goes on and writes its index, and ends with exit code 1 (not 2: the file is fine)."""
     _a_bug_at("Motor doomed", "float division by zero", monkeypatch)
-    folder = tmp_path / "motors"
-    folder.mkdir()
-    for name in ("a", "doomed", "b"):
-        write(folder, f"{name}.yaml", motor_text(f"Motor {name}"))
+    folder = _motors(tmp_path, "a", "doomed", "b")
     out = tmp_path / "out"
     err = io.StringIO()
     assert make_datasheets([str(folder)], out, formats=("html",), jobs=jobs, stderr=err) == 1
