@@ -144,15 +144,18 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
     named = fields or {}
     for name in TARGETS:
         level = getattr(targets, name)
-        if level is not None and real_number(level) is None:
+        if level is None:
+            continue
+        number = real_number(level)
+        if number is None:
             raise InputError.single(
                 f"{shortened(repr(level))} is not a number; a target is in SI units "
                 "(m/s, s), or a calc.units.Measured",
                 field=named.get(name, name),
             )
-        if level is not None and not (math.isfinite(level) and level > 0):
+        if not (math.isfinite(number) and number > 0):  # an int past float, 10**400, reads as inf
             raise InputError.single(
-                f"{short_number(level)} is out of range: a target must be positive and finite",
+                f"{short_number(number)} is out of range: a target must be positive and finite",
                 field=named.get(name, name),
             )
     low, high = STARTUP_TARGETS

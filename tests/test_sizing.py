@@ -626,3 +626,10 @@ def test_a_target_that_is_no_number_is_an_input_error(paper_motor: Motor) -> Non
     """Targets(velocity='50 mm/s') was a TypeError from math.isfinite."""
     with pytest.raises(InputError, match=r"^velocity: '50 mm/s' is not a number; a target is in"):
         size(paper_motor, Targets(velocity="50 mm/s"))  # type: ignore[arg-type]
+
+
+def test_a_target_beyond_double_precision_is_an_input_error(paper_motor: Motor) -> None:
+    """An int such as 10**400 is a real number that no float holds: it was an
+    OverflowError from math.isfinite, where a kappa or q of it is 'inf is out of range'."""
+    with pytest.raises(InputError, match=r"^velocity: inf is out of range: a target must be"):
+        size(paper_motor, Targets(velocity=10**400))
