@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from decimal import Decimal
 
 import numpy as np
 import pytest
@@ -196,3 +197,20 @@ def test_a_q_of_any_real_type_is_taken(paper_motor: Motor) -> None:
         result = evaluate(paper_motor, q=q)  # type: ignore[arg-type]
         assert type(result.q) is float
         assert result.q == pytest.approx(0.9)
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [({"stick_slip_kappa": True}, "stick_slip_kappa: True is not a number; stick-slip"),
+     ({"stick_slip_kappa": np.array(True)}, r"stick_slip_kappa: array\(True\) is not a number"),
+     ({"stick_slip_kappa": np.True_}, r"stick_slip_kappa: np.True_ is not a number"),
+     ({"q": Decimal("sNaN")}, "q: nan is out of range; the start-up threshold")],
+)  # fmt: skip
+def test_a_truth_value_is_no_kappa(
+    paper_motor: Motor, options: dict[str, object], message: str
+) -> None:
+    """True was read as kappa = 1 (and a 0-d array of True too) where numpy.True_ was 'not
+    a number', as study and simulate_drive say of a bool; a signalling NaN, which float()
+    refuses, was a ValueError."""
+    with pytest.raises(InputError, match=f"^{message}"):
+        evaluate(paper_motor, **options)  # type: ignore[arg-type]
