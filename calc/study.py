@@ -35,6 +35,7 @@ from calc.evaluation import (
     check_q,
     evaluate,
     motor_summary,
+    real_number,
 )
 from calc.modes import (
     MAX_KAPPA,
@@ -367,12 +368,13 @@ def check_max_frequency(value: float, field: str = "max_frequency") -> float:
     """Raise InputError unless ``value`` [Hz] is a frequency limit the study simulates:
     its two-sine fundamental, half of it, within MIN_SIGNAL_FREQUENCY ..
     MAX_SIGNAL_FREQUENCY; the limit as a float."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+    number = real_number(value)  # a float: a float32 would carry its 7 digits into every period
+    if number is None:
         raise InputError.single(
             f"{shortened(repr(value))} is not a number; give the limit in Hz, e.g. 5000.0",
             field=field,
         )
-    value = float(value)  # a float32 would carry its 7 digits into every period
+    value = number
     if math.isnan(value) or value <= 0.0:
         raise InputError.single(f"{short_number(value)} Hz: must be positive", field=field)
     if math.isinf(value):

@@ -394,3 +394,16 @@ def test_study_arguments_as_simulate_takes_them(paper_motor) -> None:  # type: i
     double = study(paper_motor, 5000.0, max_harmonics=2)
     assert single.to_dict() == double.to_dict()
     assert type(single.best("velocity").frequency) is float
+
+
+def test_a_frequency_limit_of_any_real_type_is_taken(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    """max_frequency refused a Decimal and a 0-d array as 'not a number', where kappa and
+    q take them, and an int beyond double precision was an OverflowError."""
+    from decimal import Decimal
+
+    with pytest.raises(InputError, match=r"^max_frequency: inf Hz: must be finite$"):
+        study(paper_motor, 10**400)  # type: ignore[arg-type]
+    for limit in (Decimal("5000"), np.array(5000.0)):
+        found = study(paper_motor, limit, max_harmonics=1, two_sine=False)  # type: ignore[arg-type]
+        assert type(found.max_frequency) is float
+        assert found.max_frequency == 5000.0
