@@ -35,6 +35,8 @@ def identity(path: str) -> tuple[int, int] | str:
     try:
         found = os.stat(path)
     except (OSError, ValueError):  # missing, unreadable, a name the system refuses
+        found = None
+    if found is None or found.st_ino == 0:  # 0 identifies nothing (some Windows shares)
         return os.path.normcase(os.path.realpath(path))
     return found.st_dev, found.st_ino
 

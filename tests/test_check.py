@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import os
 import re
+import stat
 import subprocess
 from pathlib import Path
+from typing import Any
 
 import pytest
 from conftest import DATA, MOTORS, ROOT, unprivileged
@@ -87,6 +89,29 @@ def test_a_file_reached_twice_is_checked_once(tmp_path: Path) -> None:
     assert [r.file for r in check([tmp_path / "hard.yaml", tmp_path])] == [
         str(tmp_path / "hard.yaml")
     ]
+
+
+def test_files_without_an_inode_number_are_told_apart_by_path(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """st_ino identifies a file only where it is not 0 (os.stat_result): a file system
+    that gives 0 for every file (some Windows network shares) must not make every file
+    after the first one 'reached twice'."""
+    from calc import files
+
+    real_stat = os.stat
+
+    def without_inode(path: Any, **options: Any) -> os.stat_result:
+        found = list(real_stat(path, **options))
+        if str(path).startswith(str(tmp_path)):
+            found[stat.ST_INO], found[stat.ST_DEV] = 0, 0
+        return os.stat_result(found)
+
+    write(tmp_path, "a.yaml", BASE)
+    write(tmp_path, "b.yaml", BASE)
+    monkeypatch.setattr(files.os, "stat", without_inode)
+    assert [Path(r.file).name for r in check([tmp_path])] == ["a.yaml", "b.yaml"]
+    assert len(check([tmp_path / "a.yaml", tmp_path / "." / "a.yaml"])) == 1
 
 
 def test_an_empty_folder_is_invalid(tmp_path: Path) -> None:
