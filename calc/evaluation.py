@@ -217,7 +217,10 @@ def check_kappa(mode: Mode, kappa: float, field: str) -> float:
 
 def check_modes(modes: Iterable[Mode | str]) -> tuple[Mode, ...]:
     """The modes as :class:`Mode`, given as such or by their ids ('continuous-slip-slip');
-    ValueError for a name that is no mode, as :func:`calc.modes.of_mode`."""
+    ValueError for a name that is no mode, as :func:`calc.modes.of_mode`, and for one mode
+    given alone (a str, as a Mode is, would be read letter by letter)."""
+    if isinstance(modes, str):
+        raise ValueError(f"modes is a sequence of modes; for one, give [{str(modes)!r}]")
     return tuple(Mode(mode) for mode in modes)
 
 

@@ -214,3 +214,11 @@ def test_a_truth_value_is_no_kappa(
     refuses, was a ValueError."""
     with pytest.raises(InputError, match=f"^{message}"):
         evaluate(paper_motor, **options)  # type: ignore[arg-type]
+
+
+def test_one_mode_not_in_a_sequence_is_said_so(paper_motor: Motor) -> None:
+    """modes='continuous-slip-slip' (or a Mode, which is a str) was read letter by letter:
+    "'c' is not a valid Mode", which names no mode the caller gave."""
+    for one in ("continuous-slip-slip", Mode.CONTINUOUS_SLIP_SLIP):
+        with pytest.raises(ValueError, match=r"^modes is a sequence of modes; for one, give \["):
+            evaluate(paper_motor, modes=one)
