@@ -507,13 +507,13 @@ def test_a_worker_killed_is_reported_not_a_traceback(tmp_path: Path, monkeypatch
     _only_whole_files(out)
 
 
-def _a_bug_at(name: str, message: str, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+def _a_bug_at(name: str, message: str, monkeypatch, jobs: int) -> None:  # type: ignore[no-untyped-def]
     """build_datasheet fails, as a bug would, for the motor ``name`` (in workers too)."""
     import multiprocessing
 
     from calc.report import context
 
-    if multiprocessing.get_start_method() != "fork":
+    if jobs > 1 and multiprocessing.get_start_method() != "fork":
         pytest.skip("the workers would not see the patched build_datasheet")
     build = context.build_datasheet
 
@@ -531,7 +531,7 @@ def test_a_bug_in_one_datasheet_leaves_the_others_made(  # type: ignore[no-untyp
 ) -> None:
     """A motor that meets a bug is reported, with the traceback, and skipped; the batch
     goes on and writes its index, and ends with exit code 1 (not 2: the file is fine)."""
-    _a_bug_at("Motor doomed", "float division by zero", monkeypatch)
+    _a_bug_at("Motor doomed", "float division by zero", monkeypatch, jobs)
     folder = _motors(tmp_path, "a", "doomed", "b")
     out = tmp_path / "out"
     err = io.StringIO()
