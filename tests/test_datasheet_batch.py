@@ -546,6 +546,31 @@ def test_a_bug_in_one_datasheet_leaves_the_others_made(  # type: ignore[no-untyp
     assert "a bug in inertia-calc stopped this datasheet" in index
 
 
+def test_a_bug_in_reading_one_motor_leaves_the_others_made(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """A bug met while the motor files are read first, before any datasheet, stopped the
+    whole batch with no index; that file alone is skipped now, as at its datasheet."""
+    from calc import motorfile
+
+    load = motorfile.load_motor
+
+    def failing(path, *args, **kwargs):  # type: ignore[no-untyped-def]
+        if str(path).endswith("doomed.yaml"):
+            raise RecursionError("maximum recursion depth exceeded")
+        return load(path, *args, **kwargs)
+
+    monkeypatch.setattr(motorfile, "load_motor", failing)
+    folder = _motors(tmp_path, "a", "doomed")
+    out = tmp_path / "out"
+    err = io.StringIO()
+    assert make_datasheets([str(folder)], out, formats=("html",), jobs=1, stderr=err) == 1
+    lines = err.getvalue().splitlines()
+    error = "RecursionError: maximum recursion depth exceeded"
+    assert lines[0] == f"{folder / 'doomed.yaml'}: {batch.BUG.format(error=error)}"
+    assert lines[1] == "Traceback (most recent call last):"
+    assert lines[-1] == error
+    assert files_in(out) == ["index.html", "motor-a.html"]
+
+
 def test_the_progress_bar_prints_problems_as_written() -> None:
     """Above the bar (rich) a line is printed as it is: no :emoji: code turned into a
     picture, no [markup] taken, and not broken at the terminal's width."""

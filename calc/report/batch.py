@@ -5,7 +5,8 @@
   made once.
 - Every motor file is read first; a bad one is reported (``FILE:LINE:COL: field:
   message``, on stderr) and skipped, the others are still made, and the exit code is 2
-  at the end.
+  at the end. A motor that a bug of inertia-calc stops, in reading it or in making its
+  datasheet, is reported with the traceback and skipped too; the exit code is then 1.
 - The datasheets are made by worker processes (default: one per core); a progress bar
   is shown on a terminal only.
 - Output names are slugs of the motor names (``Hunstig 2013 test motor`` ->
@@ -265,9 +266,7 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     except InputError as exc:
         return Outcome(problems=exc.problems)
     except Exception as exc:  # not an interrupt, nor a worker told to stop: those end the batch
-        error = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
-        problem = Problem(BUG.format(error=error), job.file)
-        return Outcome(problems=(problem,), bug=traceback.format_exc())
+        return _bug(exc, job.file)
     try:  # all or none: a full disk at the PDF leaves no new HTML either
         with interrupts.held_back(*STOPPING):  # nor an interrupt between the renames
             write_all_atomic([(path, data) for _, path, data in made])
@@ -284,6 +283,13 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         gc.freeze()
         _Worker.settled = True
     return outcome
+
+
+def _bug(exc: Exception, file: str) -> Outcome:
+    """The outcome of a motor file whose datasheet ``exc``, being handled, stopped: a
+    bug, reported with its traceback (see BUG)."""
+    error = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+    return Outcome(problems=(Problem(BUG.format(error=error), file),), bug=traceback.format_exc())
 
 
 class _Worker:
@@ -489,11 +495,15 @@ def make_datasheets(
     workers = default_jobs() if jobs is None else check_jobs(jobs)
     out = _usable_directory(Path(outdir))
     problems: list[Problem] = []
+    bugs = False
 
-    def refuse(found: Sequence[Problem]) -> bool:
-        """Report and keep ``found``; whether there was anything."""
-        _report(found, lambda line: print(line, file=err))
+    def refuse(found: Sequence[Problem], bug: str | None = None) -> bool:
+        """Report and keep ``found`` (and the traceback of a bug); whether there was
+        anything."""
+        nonlocal bugs
+        _report(found, lambda line: print(line, file=err), bug)
         problems.extend(found)
+        bugs = bugs or bug is not None
         return bool(found)
 
     files, unread = motor_files(inputs)
@@ -504,6 +514,9 @@ def make_datasheets(
             named.append((file, load_motor(file).name))
         except InputError as exc:
             refuse(exc.problems)
+        except Exception as exc:  # a bug in reading it: this file alone is skipped
+            found = _bug(exc, file)
+            refuse(found.problems, found.bug)
     todo = [
         job
         for job in plan(named, out, formats)
@@ -517,7 +530,6 @@ def make_datasheets(
     with _terminate_as_exit():
         outcomes = _run(todo, date, workers, show_progress, err)
     entries = []
-    bugs = False
     for outcome in outcomes:
         problems.extend(outcome.problems)
         bugs = bugs or outcome.bug is not None
