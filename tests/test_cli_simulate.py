@@ -1026,8 +1026,11 @@ def test_no_axis_of_the_figure_hides_a_multiplier(
     for axes in figure.axes:
         for axis in (axes.xaxis, axes.yaxis):
             assert axis.get_offset_text().get_text() == ""
-            ticks = [abs(t) for t in axis.get_majorticklocs() if t != 0.0]
-            assert all(1e-3 <= t < 1e5 for t in ticks), ticks
+    for axes in figure.axes[:3]:  # the time panels: their largest ticks read 1-999
+        for axis in (axes.xaxis, axes.yaxis):
+            low, high = sorted(axis.get_view_interval())
+            largest = max(abs(t) for t in axis.get_majorticklocs() if low <= t <= high)
+            assert 1 <= largest < 1000, (axes.get_ylabel(), largest)
 
 
 def test_the_legends_cover_no_curve() -> None:

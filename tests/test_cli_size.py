@@ -176,6 +176,8 @@ def test_where_the_targets_fit_within_the_limits(tmp_path: Path) -> None:
     sliding = _json(str(motor), "--target-velocity", "100 mm/s")["modes"][3]
     assert sliding["ranges"][0]["high"] is None  # without the limits: no end
     (fit,) = sliding["limits"]["ranges"]
+    # the end is where f = 5 kHz, as the fastest kappa is: one root, found by two
+    # searches, each to a few units in the last place
     assert fit["high"] == pytest.approx(sliding["limits"]["fastest"]["kappa"], rel=1e-12)
     assert fit["low"] == sliding["ranges"][0]["low"]
     requirements = {"mode": "continuous-slip-slip", "min_velocity": "100 mm/s"}
