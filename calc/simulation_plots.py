@@ -99,23 +99,15 @@ def _unit(largest: float, unit: str) -> tuple[float, str]:
     return 10.0**exponent, f"10{str(exponent).translate(SUPERSCRIPTS)} {unit}"
 
 
-def _quantity(value: float, unit: str) -> str:
-    """``value`` (SI) to four digits in the prefixed unit that reads 1-999, in SI with an
-    exponent beyond the prefixes: 449 µs, -2.447 m/s, -2.61e+05 m/s²."""
-    factor, name = _unit(value, unit)
+def _quantity(value: float, unit: str, factor: float | None = None) -> str:
+    """``value`` (SI, in ``unit``) to four digits in the unit of ``factor`` (as
+    :func:`_unit` gives it; by default the one in which ``value`` reads 1-999), in SI
+    with an exponent where that unit is no prefixed one: 449 µs, -2447 mm/s on an axis
+    in mm/s, -2.61e+05 m/s²."""
+    factor, name = _unit(abs(value) if factor is None else factor, unit)
     if name.startswith("10"):
         return f"{value:.4g} {unit}"
     return f"{value / factor:.4g} {name}"
-
-
-def _peak(value: float, factor: float, unit: str) -> str:
-    """``value`` in the axis' unit (SI divided by ``factor``, as :func:`_unit` gives it)
-    to four digits: in that unit where it is a prefixed one, -2447 mm/s, else in SI with
-    an exponent, -2.61e+05 m/s²."""
-    name = _unit(factor, unit)[1]
-    if name.startswith("10"):
-        return f"{value * factor:.4g} {unit}"
-    return f"{value:.4g} {name}"
 
 
 def _largest(*values: NDArray[np.float64]) -> float:
@@ -170,7 +162,7 @@ def _mark_spikes(
         )
         if k == 0:
             axes.annotate(
-                f" rod to {_peak(float(rod[peak]), factor, unit)}",
+                f" rod to {_quantity(float(rod[peak]) * factor, unit, factor)}",
                 xy=(time[peak], tail),
                 xycoords=where,
                 fontsize=7,
