@@ -925,16 +925,20 @@ def _peak_speed(sim: Simulation) -> float:
     return float(max(np.max(np.abs(sim.stats.v_min)), np.max(np.abs(sim.stats.v_max))))
 
 
-def _backwards(report: SimulationReport) -> str:
-    """The line that says a signal drives the slider nowhere, or the wrong way: the mode
-    observed describes how it moves, not that it moves the wrong way."""
+def _backwards(report: SimulationReport) -> list[str]:
+    """The line that says a signal drives the slider nowhere, or the wrong way (none
+    where it drives it forward): the mode observed describes how it moves, not that it
+    moves the wrong way."""
     sim = report.simulation
-    if abs(sim.velocity) <= _STANDSTILL * _peak_speed(sim):
-        return "v̄∞ = 0: this signal does not move the slider on average"
-    return (
-        f"v̄∞ < 0: this signal drives the slider backwards, against the {report.direction} "
-        "direction of travel"
-    )
+    standstill = _STANDSTILL * _peak_speed(sim)
+    if abs(sim.velocity) <= standstill:
+        return ["v̄∞ = 0: this signal does not move the slider on average"]
+    if sim.velocity < 0.0:
+        return [
+            f"v̄∞ < 0: this signal drives the slider backwards, against the "
+            f"{report.direction} direction of travel"
+        ]
+    return []
 
 
 def render_simulation_table(report: SimulationReport) -> str:
@@ -957,7 +961,7 @@ def render_simulation_table(report: SimulationReport) -> str:
             if sim.converged_period
             else f"not yet within 1e-9 of it after {sim.simulated_periods} periods"
         ),
-        *([_backwards(report)] if sim.velocity <= _STANDSTILL * _peak_speed(sim) else []),
+        *_backwards(report),
         *([ROUNDING_NOTE] if report.kappa > PRECISE_KAPPA else []),
         "",
         _rich_table(titles, _indicator_rows(report)),
