@@ -167,17 +167,20 @@ def real_number(value: object) -> float | None:
     return None
 
 
+def _flaw(given: object, number: float | None) -> str:
+    """What is wrong with ``given``, read by :func:`real_number` as ``number``: "'abc' is
+    not a number", or "1.5 is out of range"."""
+    if number is None:
+        return f"{shortened(repr(given))} is not a number"
+    return f"{exact_number(number)} is out of range"
+
+
 def check_q(q: float, field: str = "q") -> float:
     """Raise InputError unless 0 < q < 1."""
     number = real_number(q)
     if number is None or not 0.0 < number < 1.0:
-        flaw = (
-            f"{shortened(repr(q))} is not a number"
-            if number is None
-            else f"{exact_number(number)} is out of range"
-        )
         raise InputError.single(
-            f"{flaw}; the start-up threshold needs 0 < q < 1 (e.g. 0.99), since "
+            f"{_flaw(q, number)}; the start-up threshold needs 0 < q < 1 (e.g. 0.99), since "
             "continuous slip-slip only approaches its steady velocity",
             field=field,
         )
@@ -206,12 +209,9 @@ def check_kappa(mode: Mode, kappa: float, field: str) -> float:
     number = real_number(kappa)
     if number is None or not bool(admissible.contains(number)):
         family = "slip-slip" if mode.slip_slip else "stick-slip"
-        flaw = (
-            f"{shortened(repr(kappa))} is not a number"
-            if number is None
-            else f"{exact_number(number)} is out of range"
+        raise InputError.single(
+            f"{_flaw(kappa, number)}; {family} modes need {admissible.describe()}", field=field
         )
-        raise InputError.single(f"{flaw}; {family} modes need {admissible.describe()}", field=field)
     return number
 
 
