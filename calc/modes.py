@@ -28,6 +28,7 @@ from calc.startup import Criterion, continuous_cycle, periods_to_reach, startup_
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 _Array = TypeVar("_Array", FloatArray, IntArray)
+_SCALARS = (float, int, np.floating, np.integer)
 
 
 class Mode(StrEnum):
@@ -284,6 +285,8 @@ def _broadcast(
     """Indicators of the broadcast shape of the ``inputs``: each formula depends on some
     of them only (p_q not on the stroke, ς∞ only on the accelerations), so an array of
     strokes would otherwise give one p_q and one ς∞ for all of them."""
+    if all(isinstance(value, _SCALARS) for value in inputs):  # as each is: the common call
+        return Indicators(period, step, velocity, smoothness, startup_periods, startup_time)
     shape = np.broadcast_shapes(*(np.shape(value) for value in inputs))
 
     def spread(field: _Array) -> _Array:
