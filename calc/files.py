@@ -75,6 +75,15 @@ def write_all_atomic(files: Sequence[tuple[str | Path, bytes]]) -> None:
         raise
 
 
+def check_writable(folder: str | Path) -> None:
+    """Raise the OSError that writing a new file into ``folder`` would raise, by making
+    and removing an empty temporary file there: permissions alone do not tell (root may
+    write anywhere they say, and /proc or a read-only mount refuse all the same)."""
+    handle, temporary = tempfile.mkstemp(dir=folder, prefix=".inertia-calc-", suffix=".tmp")
+    os.close(handle)
+    os.unlink(temporary)
+
+
 def _unstage(staged: Sequence[tuple[str, Path]]) -> None:
     for temporary, _ in staged:
         with suppress(FileNotFoundError):

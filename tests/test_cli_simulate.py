@@ -1072,3 +1072,27 @@ def test_a_start_up_is_legible_among_many_periods() -> None:
     assert 0.2 < at < 0.5
     few = simulation_figure(simulate_drive(load_motor(MOTOR), "continuous-slip-slip", periods=200))
     assert few.axes[-1].get_xscale() == "linear"
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs a /proc file system")
+@pytest.mark.parametrize("command", [["simulate", "--mode", "discrete-slip-slip"],
+                                     ["study", "--max-frequency", "5kHz"]])  # fmt: skip
+def test_a_folder_that_takes_no_file_is_refused_before_the_run(
+    command: list[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """/proc exists and, for root, every permission says it may be written; the plot
+    failed only after the whole run. Now it fails before anything is run."""
+    from calc import study
+
+    def never(*args: object, **kwargs: object) -> None:
+        raise AssertionError("ran before the plot was checked")
+
+    monkeypatch.setattr(study, "simulate_drive", never)
+    monkeypatch.setattr(study, "study", never)
+    result = invoke(command[0], MOTOR, *command[1:], "--plot", "/proc/figure.svg")
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr == (
+        f"inertia {command[0]}: --plot: cannot write '/proc/figure.svg': "
+        "No such file or directory\n"
+    )

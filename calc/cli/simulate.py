@@ -29,7 +29,7 @@ from calc.cli.query import (
     whole_number,
 )
 from calc.errors import InputError, describe, shortened
-from calc.files import CREATOR
+from calc.files import CREATOR, check_writable
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
 MAX_SAMPLES = 10_000  # per period of --format csv
@@ -157,6 +157,12 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
             f"cannot write {describe(plot)}: it is a folder; give the plot another name",
             field="--plot",
         )
+    try:  # found now, not after a long run
+        check_writable(plot.parent)
+    except OSError as exc:
+        raise InputError.single(
+            f"cannot write {describe(plot)}: {exc.strerror}", field="--plot"
+        ) from None
     if not force and os.path.lexists(plot) and not _drawn_here(plot):
         raise InputError.single(
             f"{describe(plot)} exists and is not marked as drawn by inertia-calc; not "
