@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shlex
 from pathlib import Path
 
 from calc.errors import InputError, Problem, one_line
@@ -71,6 +72,15 @@ def starter_text(name: str, *, schema: str | None, file: str) -> str:
             "holds bytes that are not UTF-8 (shown as \ufffd); write the name in UTF-8",
             field="NAME",
         ) from None
+    if name.strip().lower().endswith((".yaml", ".yml")):  # `inertia new lab.yaml`
+        given = name.strip()
+        stem = Path(given).stem
+        example = shlex.quote(stem if not stem.startswith(".") else "Lab stage")
+        raise InputError.single(
+            f"{given!r} is a file name, but NAME is the motor's name; name the file with "
+            f"-o, e.g. inertia new {example} -o {shlex.quote(given)}",
+            field="NAME",
+        )
     text = render("motor.yaml.j2", name=yaml_text(name), schema=schema, file=one_line(file))
     try:
         parse_motor(text, "<new>")

@@ -139,6 +139,21 @@ def test_a_folder_where_the_file_would_go_is_said_at_once(tmp_path: Path) -> Non
             "inertia new: NAME: must be one line of text; it holds a line break (join the lines)",
         ),
         ("x" * 201, "inertia new: NAME: is longer than 200 characters; shorten it to 200"),
+        (  # a file name where the motor's name goes: it wrote lab-yaml.yaml, named lab.yaml
+            "lab.yaml",
+            "inertia new: NAME: 'lab.yaml' is a file name, but NAME is the motor's name; name "
+            "the file with -o, e.g. inertia new lab -o lab.yaml",
+        ),
+        (
+            "motors/Lab stage.YML ",
+            "inertia new: NAME: 'motors/Lab stage.YML' is a file name, but NAME is the motor's "
+            "name; name the file with -o, e.g. inertia new 'Lab stage' -o 'motors/Lab stage.YML'",
+        ),
+        (
+            ".yaml",
+            "inertia new: NAME: '.yaml' is a file name, but NAME is the motor's name; name the "
+            "file with -o, e.g. inertia new 'Lab stage' -o .yaml",
+        ),
     ],
 )
 def test_bad_names_are_refused(
@@ -262,7 +277,7 @@ NAMES = st.text(
         *range(0x2066, 0x206A)])))
     | st.sampled_from(":#'\"-?{}[],&*!|>%@`\\ "),
     min_size=1, max_size=60,
-).filter(lambda s: s.strip())  # fmt: skip
+).filter(lambda s: s.strip() and not s.strip().lower().endswith((".yaml", ".yml")))  # fmt: skip
 
 
 @settings(max_examples=300, deadline=None)
