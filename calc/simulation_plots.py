@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from calc.modes import Mode, exact_number, kappa_text
+from calc.modes import Mode, exact_number, kappa_text, short_number
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -102,12 +102,12 @@ def _unit(largest: float, unit: str) -> tuple[float, str]:
 def _quantity(value: float, unit: str, factor: float | None = None) -> str:
     """``value`` (SI, in ``unit``) to four digits in the unit of ``factor`` (as
     :func:`_unit` gives it; by default the one in which ``value`` reads 1-999), in SI
-    with an exponent where that unit is no prefixed one: 449 µs, -2447 mm/s on an axis
-    in mm/s, -2.61e+05 m/s²."""
+    with an exponent where that unit is no prefixed one, written as in the figure's
+    title: 449 µs, -2447 mm/s on an axis in mm/s, -2.61e5 m/s²."""
     factor, name = _unit(abs(value) if factor is None else factor, unit)
     if name.startswith("10"):
-        return f"{value:.4g} {unit}"
-    return f"{value / factor:.4g} {name}"
+        return f"{short_number(value, 4)} {unit}"
+    return f"{short_number(value / factor, 4)} {name}"
 
 
 def _largest(*values: NDArray[np.float64]) -> float:
@@ -162,13 +162,17 @@ def _mark_spikes(
         )
         if k == 0:
             axes.annotate(
-                f" rod to {_quantity(float(rod[peak]) * factor, unit, factor)}",
+                f"rod to {_quantity(float(rod[peak]) * factor, unit, factor)}",
                 xy=(time[peak], tail),
                 xycoords=where,
+                xytext=(4, 0),  # clear of the arrow, on a ground that hides the lines
+                textcoords="offset points",
                 fontsize=7,
                 color=ROD,
                 va="center",
-            )
+                bbox={"boxstyle": "square,pad=0.15", "facecolor": "white", "edgecolor": "none",
+                      "alpha": 0.85},
+            )  # fmt: skip
 
 
 def simulation_figure(report: SimulationReport, periods: int | None = None) -> Figure:

@@ -992,7 +992,14 @@ def test_a_pullback_longer_than_a_fiftieth_of_the_period_is_kept_off_the_scale()
     low, high = acceleration.get_ylim()
     assert -300 < low < -113  # the slider's -113 m/s²
     assert 248 < high < 500  # a_R = 248 m/s²
-    assert any("rod to -24" in text.get_text() for text in velocity.texts)
+
+    def labels(axes: Any) -> list[str]:  # the arrows are annotations without text
+        return [text.get_text() for text in axes.texts if text.get_text()]
+
+    assert labels(velocity) == ["rod to -2447 mm/s"]
+    # written as in the title ("±2.61e5 m/s²"), not as -2.61e+05 beneath it
+    assert labels(acceleration) == ["rod to -2.61e5 m/s²"]
+    assert "±2.61e5 m/s²" in figure.get_suptitle()
 
 
 @pytest.mark.parametrize(
