@@ -225,6 +225,8 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
         axes.margins(x=0)
         for k in range(1, count):
             axes.axvline(k * path.period / scale, color="#999999", lw=0.6, ls=":")
+    if len(pull) and pull.max() > 0.98 * span / scale:  # the arrows of a pull-back that
+        top.set_xlim(0.0, 1.02 * span / scale)  # ends the last period, drawn whole
     from matplotlib.patches import Patch
 
     handles, _ = panels[0].get_legend_handles_labels()

@@ -1103,3 +1103,19 @@ def test_a_folder_that_takes_no_file_is_refused_before_the_run(
         f"inertia {command[0]}: --plot: cannot write '/proc/figure.svg': "
         "No such file or directory\n"
     )
+
+
+@pytest.mark.parametrize("mode", ["continuous-slip-slip", "continuous-stick-slip"])
+def test_the_arrows_of_the_last_pullback_are_drawn_whole(mode: str) -> None:
+    """The pull-back that ends the last period drawn sat on the axes' right edge, and its
+    arrows were cut in half there."""
+    from calc.simulation_plots import simulation_figure
+    from calc.study import simulate_drive
+
+    figure = simulation_figure(simulate_drive(load_motor(MOTOR), mode))
+    top = figure.axes[0]
+    low, high = top.get_xlim()
+    arrows = [a.xy[0] for ax in figure.axes[:3] for a in ax.texts if a.get_text() == ""]
+    assert arrows
+    assert max(arrows) < high - 0.01 * (high - low)  # a head spans about 0.4 % either side
+    assert low == 0.0
