@@ -18,16 +18,19 @@ if TYPE_CHECKING:
 
 def significant(value: float, digits: int = 6, trim: bool = False) -> str:
     """A number to ``digits`` significant digits, trailing zeros kept: 52.5000, 1333.57;
-    with ``trim``, trailing zeros dropped as by ``:g`` (0.5, 4.9).
+    with ``trim``, trailing zeros dropped as by ``:g`` (0.5, 4.9). A number with more
+    whole digits than that is written in full, as the sentences write it
+    (:func:`calc.modes.in_full`): 1244928, not 1.24493e+06.
 
     Examples
     --------
     >>> significant(52.5), significant(1333.5673), significant(0.5, 3), significant(4.9, trim=True)
     ('52.5000', '1333.57', '0.500', '4.9')
+    >>> significant(1244928.3), significant(-2.5e7, trim=True), significant(4e-5)
+    ('1244928', '-25000000', '4.00000e-05')
     """
-    if trim:
-        return f"{value:.{digits}g}"
-    return f"{value:#.{digits}g}".rstrip(".")
+    text = f"{value:.{digits}g}" if trim else f"{value:#.{digits}g}".rstrip(".")
+    return f"{value:.0f}" if "e+" in text else text
 
 
 @functools.cache

@@ -226,6 +226,26 @@ def test_large_numbers_of_the_reason_and_the_checks_have_no_exponent() -> None:
     assert f"(T·p = {startup:.0f} µs)" in reason, reason
 
 
+def test_large_numbers_of_the_tables_and_the_box_have_no_exponent() -> None:
+    """At kappa = 1e-7 the stick-slip period is 2 s: the modes table and the box read
+    2.00815e+06 µs, where the sentences write 2008148 µs."""
+    text = (
+        PAPER_MOTOR.read_text(encoding="utf-8").replace(
+            "stick_slip_kappa: 1.0", "stick_slip_kappa: 1e-7"
+        )
+        + "requirements:\n  mode: discrete-stick-slip\n"
+    )
+    sheet = build_datasheet(parse_motor(text), date=DATE)
+    html = render_html(sheet)
+    modes = html.partition('<table class="modes">')[2].partition("</table>")[0]
+    box = html.partition('<dl class="highlights"')[2].partition("</dl>")[0]
+    period = 2008148  # µs, the discrete stick-slip period: 635.032 µs at kappa = 1, ∝ 1/√κ
+    assert f">{period} <" in modes
+    assert f">{period} <" in box  # its start-up time, in one period
+    for part in (modes, box):
+        assert "e+" not in part, part
+
+
 def test_the_pull_back_is_explained_where_the_acceleration_is_checked() -> None:
     """The note on the acceleration compared with the actuator's stood under tables
     that compare none."""
