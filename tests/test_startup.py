@@ -48,6 +48,20 @@ def test_closed_form_equals_sequences_55_56(slip: bool) -> None:
     np.testing.assert_allclose(cycle.steady_mean[converged], v_inf[converged], rtol=1e-12)
 
 
+def test_the_shortfall_of_the_mean_is_that_of_the_readme() -> None:
+    """The README: in continuous slip-slip the mean of criterion (60) falls short of v̄∞
+    by r^(p-1)·(2a_R - a_d+)/(2a_R - a_d-), r = (a_R - a_d+)/(a_R - a_d-)."""
+    stroke, rod, slider, ad_minus, ad_plus = _random_continuous_motors(True)
+    v_min, v_max = velocity_sequences(PERIODS, stroke, rod, slider, ad_minus)
+    steady = continuous_cycle(stroke, rod, slider, ad_minus).steady_mean
+    p = np.arange(1, PERIODS + 1)[:, None]
+    r = (rod - ad_plus) / (rod - ad_minus)
+    fraction = r ** (p - 1) * (2 * rod - ad_plus) / (2 * rod - ad_minus)
+    shortfall = steady - 0.5 * (v_min + v_max)
+    # the sequences round at each of PERIODS steps: a few hundred ulp of v̄∞ at most
+    np.testing.assert_allclose(shortfall / steady, fraction, rtol=0, atol=1e-12)
+
+
 @pytest.mark.parametrize("q", [0.5, 0.9, 0.99, 0.999])
 @pytest.mark.parametrize("slip", [True, False], ids=["slip-slip", "stick-slip"])
 def test_startup_periods_equal_a_scan_of_the_sequences(slip: bool, q: float) -> None:
