@@ -14,6 +14,7 @@ import json
 import math
 import os
 import re
+import stat
 from dataclasses import dataclass
 from decimal import Decimal, localcontext
 from pathlib import Path
@@ -194,12 +195,17 @@ class _UnitMemo:
         self.stamp = f"{MEMO_VERSION}:{spec.origin}:{info.st_mtime_ns}:{info.st_size}"
         self.path = base / "inertia-calc" / "units.json"
         try:
+            # a regular file of a memo's size only: a FIFO would wait for a writer for ever
+            info = os.stat(self.path)
+            if not stat.S_ISREG(info.st_mode) or info.st_size > MEMO_BYTES:
+                return
             stored = json.loads(self.path.read_text(encoding="utf-8"))
             if stored["stamp"] == self.stamp:
                 entries = {k: UnitFacts(*v) for k, v in stored["units"].items()}
                 if all(map(_plausible, entries.values())):  # else edited or damaged: unused
                     self.entries = entries
-        except (OSError, ValueError, TypeError, KeyError, AttributeError):
+        # RecursionError: json's on nesting too deep, which is no ValueError
+        except (OSError, ValueError, TypeError, KeyError, AttributeError, RecursionError):
             self.entries = {}
 
     def _save(self) -> None:
@@ -228,6 +234,8 @@ def _plausible(facts: UnitFacts) -> bool:
 
 MEMO_VERSION = 2  # 2: rotational rates are frequencies of turns
 MEMO_SIZE = 2000
+MEMO_BYTES = 1 << 20
+"""A memo file larger than this is damaged (MEMO_SIZE entries take some 200 kB): unread."""
 _memo = _UnitMemo()
 
 

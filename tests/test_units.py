@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
+import threading
 from pathlib import Path
 
 import pytest
@@ -187,6 +189,41 @@ def test_a_damaged_memo_with_the_right_stamp_is_not_used(
     (tmp_path / "inertia-calc" / "units.json").write_text(json.dumps(memo))
     monkeypatch.setattr(units, "_memo", units._UnitMemo())
     assert float(parse_quantity("2.6 g", "mass")) == 0.0026
+
+
+@pytest.mark.parametrize(
+    "content",
+    ["[" * 100_000 + "]" * 100_000, '{"stamp": ' + "[" * 50_000 + "]" * 50_000 + "}"],
+    ids=["nested list", "nested stamp"],
+)
+def test_a_deeply_nested_memo_is_not_a_bad_unit(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, content: str
+) -> None:
+    """json.loads raises RecursionError, no ValueError, on nesting this deep: the memo is
+    then unused, not the first unit of the file refused ("cannot read the unit 'g'")."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    (tmp_path / "inertia-calc").mkdir()
+    (tmp_path / "inertia-calc" / "units.json").write_text(content)
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    assert float(parse_quantity("2.6 g", "mass")) == 0.0026
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs here")
+def test_a_memo_that_is_a_pipe_is_not_waited_for(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Reading a FIFO would wait for a writer for ever: only a regular file is read."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    (tmp_path / "inertia-calc").mkdir()
+    os.mkfifo(tmp_path / "inertia-calc" / "units.json")
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    found: list[float] = []
+    reading = threading.Thread(
+        target=lambda: found.append(float(parse_quantity("2.6 g", "mass"))), daemon=True
+    )
+    reading.start()
+    reading.join(timeout=30)
+    assert found == [0.0026], "the unit memo waited for a writer to its FIFO"
 
 
 def test_unit_memo_is_optional_on_a_read_only_home(
