@@ -3,6 +3,7 @@ files inertia-calc made from those it did not, which it replaces only when asked
 
 from __future__ import annotations
 
+import errno
 import functools
 import os
 import re
@@ -42,6 +43,20 @@ def identity(path: str) -> tuple[int, int] | str:
 
 
 @functools.cache
+def is_folder(path: str | Path) -> bool:
+    """Whether ``path`` is a directory (through links), as Path.is_dir() says: False where
+    nothing is there, a file stands on the way to it, or links go round in a loop. Raises
+    the OSError where the system cannot say -- a folder on the way one may not enter
+    (EACCES), a name longer than it takes (ENAMETOOLONG) -- as Path.is_dir() does too,
+    for the caller to put in a message."""
+    try:
+        return stat.S_ISDIR(os.stat(path).st_mode)
+    except OSError as exc:
+        if exc.errno in (errno.ENOENT, errno.ENOTDIR, errno.ELOOP):
+            return False
+        raise
+
+
 def _file_mode() -> int:
     mask = os.umask(0)
     os.umask(mask)

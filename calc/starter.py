@@ -13,7 +13,8 @@ import re
 import shlex
 from pathlib import Path
 
-from calc.errors import InputError, Problem, one_line
+from calc.errors import InputError, Problem, describe, one_line
+from calc.files import is_folder
 from calc.motorfile import parse_motor
 from calc.schema import STORED
 
@@ -53,7 +54,7 @@ def schema_reference(folder: Path) -> str | None:
     """The relative path from ``folder`` to the nearest schema/motor.schema.json, or None."""
     start = folder.resolve()
     for candidate in (start, *start.parents):
-        if (candidate / STORED).is_file():
+        if os.path.isfile(candidate / STORED):  # False where it cannot be read, too
             return Path(os.path.relpath(candidate / STORED, start)).as_posix()
     return None
 
@@ -101,13 +102,23 @@ def write_starter(
     only with ``force``.
     """
     starter_text(name, schema=None, file="")  # refuses a name no motor file can have
+    try:
+        return _write_starter(name, output, force=force, schema=schema)
+    except OSError as exc:  # a folder on the way one may not enter, a name too long
+        where = exc.filename if exc.filename is not None else output
+        raise InputError.single(
+            f"cannot write {describe(str(where))}: {exc.strerror}", field="-o"
+        ) from None
+
+
+def _write_starter(name: str, output: str | None, *, force: bool, schema: str | None) -> Path:
     path = Path(output) if output is not None else None
-    if output is not None and output.endswith(("/", os.sep)) and not Path(output).is_dir():
+    if output is not None and output.endswith(("/", os.sep)) and not is_folder(output):
         raise InputError.single(
             f"there is no folder '{output}'; create it first, or give -o a file name",
             field="-o",
         )
-    if path is None or path.is_dir():
+    if path is None or is_folder(path):
         stem = file_stem(name)
         if not stem:
             raise InputError.single(
@@ -116,7 +127,7 @@ def write_starter(
         path = (path or Path()) / f"{stem}.yaml"
     shown = str(path)
     # said as for 'newdir/' above, not as the OS's 'No such file or directory'
-    if not path.parent.is_dir():
+    if not is_folder(path.parent):
         raise InputError.single(
             f"there is no folder '{path.parent}'; create it first, or give -o a file in a "
             "folder that exists",
@@ -125,7 +136,7 @@ def write_starter(
     if schema is None:
         schema = schema_reference(path.parent)
     text = starter_text(name, schema=schema, file=shown)
-    if path.is_dir():
+    if is_folder(path):
         raise InputError.single("is a directory; choose -o FILE", file=shown)
     if path.exists() and not path.is_file():  # --force would put a file in its place
         raise InputError.single(

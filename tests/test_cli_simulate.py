@@ -1119,3 +1119,24 @@ def test_the_arrows_of_the_last_pullback_are_drawn_whole(mode: str) -> None:
     assert arrows
     assert max(arrows) < high - 0.01 * (high - low)  # a head spans about 0.4 % either side
     assert low == 0.0
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["simulate", MOTOR, "--mode", "continuous-slip-slip"],
+        ["study", MOTOR, "--max-frequency", "5kHz"],
+    ],
+)
+def test_a_plot_in_a_folder_the_system_refuses_is_said_so(
+    tmp_path: Path, command: list[str]
+) -> None:
+    """Path.is_dir() raises for ENAMETOOLONG (and EACCES), not only returns False."""
+    plot = tmp_path / ("x" * 300) / "plot.svg"
+    result = invoke(*command, "--plot", str(plot))
+    assert result.exit_code == 2, result.output
+    assert result.exception is None or isinstance(result.exception, SystemExit)
+    assert result.stderr.startswith("inertia ")
+    assert "--plot: cannot write" in result.stderr
+    assert "File name too long" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1

@@ -313,3 +313,18 @@ def test_help_says_what_the_first_lines_are_without_a_schema(
     assert "inertia schema > motor.schema.json" in text.splitlines()[1]
     help_text = " ".join(runner.invoke(app, ["new", "--help"]).stdout.split())
     assert "without one, its first lines say how to write it" in help_text
+
+
+LONG = "x" * 300  # longer than any file system takes for one name (255 bytes)
+
+
+@pytest.mark.parametrize("where", [LONG, f"{LONG}/", f"{LONG}/m.yaml"])
+def test_a_path_the_system_refuses_is_said_so(tmp_path: Path, where: str) -> None:
+    """Path.is_dir() raises for ENAMETOOLONG (and EACCES, a folder one may not enter),
+    where it returns False for a path that is not there: a message, not a traceback."""
+    result = runner.invoke(app, ["new", "M", "-o", str(tmp_path / where)])
+    assert result.exit_code == 2, result.output
+    assert result.exception is None or isinstance(result.exception, SystemExit)
+    assert "File name too long" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert list(tmp_path.iterdir()) == []

@@ -29,7 +29,7 @@ from calc.cli.query import (
     whole_number,
 )
 from calc.errors import InputError, describe, shortened
-from calc.files import CREATOR, check_writable
+from calc.files import CREATOR, check_writable, is_folder
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
 MAX_SAMPLES = 10_000  # per period of --format csv
@@ -148,7 +148,11 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
         raise InputError.single(
             f"{describe(plot)}: the file name must end in .svg, .png or .pdf", field="--plot"
         )
-    if not plot.parent.is_dir():
+    try:
+        folder = is_folder(plot.parent)
+    except OSError as exc:  # a folder on the way one may not enter, a name too long
+        raise _cannot_write(plot, exc) from None
+    if not folder:
         raise InputError.single(
             f"cannot write {describe(plot)}: no folder {describe(plot.parent)}", field="--plot"
         )
@@ -160,9 +164,7 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
     try:  # found now, not after a long run
         check_writable(plot.parent)
     except OSError as exc:
-        raise InputError.single(
-            f"cannot write {describe(plot)}: {exc.strerror}", field="--plot"
-        ) from None
+        raise _cannot_write(plot, exc) from None
     if not force and os.path.lexists(plot) and not _drawn_here(plot):
         raise InputError.single(
             f"{describe(plot)} exists and is not marked as drawn by inertia-calc; not "
@@ -170,6 +172,10 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
             "replace it)",
             field="--plot",
         )
+
+
+def _cannot_write(plot: Path, exc: OSError) -> InputError:
+    return InputError.single(f"cannot write {describe(plot)}: {exc.strerror}", field="--plot")
 
 
 def _drawn_here(plot: Path) -> bool:
@@ -229,9 +235,7 @@ def _save(figure: Any, plot: Path) -> None:
     try:
         write_atomic(target, buffer.getvalue())
     except OSError as exc:
-        raise InputError.single(
-            f"cannot write {describe(plot)}: {exc.strerror}", field="--plot"
-        ) from None
+        raise _cannot_write(plot, exc) from None
 
 
 @app.command(epilog=SIMULATE_EPILOG)
