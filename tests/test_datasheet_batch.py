@@ -1079,3 +1079,19 @@ def test_a_hang_up_ends_the_batch_unless_ignored(
     else:
         assert process.returncode == 128 + signal.SIGHUP, stderr
         assert 0 < len(made) < 6
+
+
+def test_an_outdir_through_a_link_the_system_refuses_says_why(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """-o a link whose target the system will not look at (a name over 255 bytes here; a
+    folder one may not enter, EACCES, alike): Path.is_dir() raises there, where it returns
+    False for a target that is not there. One line, exit code 2, not a traceback."""
+    link = tmp_path / "out"
+    link.symlink_to(tmp_path / ("x" * 300))
+    done = run(inertia_command, str(PAPER_MOTOR), "-o", str(link))
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr == (
+        f"inertia datasheet: -o: cannot use '{link}': File name too long; give another directory\n"
+    )
+    assert files_in(tmp_path) == ["out"]

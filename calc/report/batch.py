@@ -48,7 +48,14 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 from calc import heap, interrupts
 from calc.errors import InputError, Problem
-from calc.files import MOTOR_SUFFIXES, identity, made_here, write_all_atomic, write_atomic
+from calc.files import (
+    MOTOR_SUFFIXES,
+    identity,
+    is_folder,
+    made_here,
+    write_all_atomic,
+    write_atomic,
+)
 
 if TYPE_CHECKING:
     from calc.report.context import IndexEntry
@@ -556,7 +563,13 @@ def _usable_directory(path: Path) -> Path:
     existing = path
     while not os.path.lexists(existing) and existing.parent != existing:
         existing = existing.parent
-    if not existing.is_dir():
+    try:
+        folder = is_folder(existing)
+    except OSError as exc:  # a link into a folder one may not enter, a target's name too long
+        raise InputError.single(
+            f"cannot use '{existing}': {exc.strerror}; give another directory", field="-o"
+        ) from None
+    if not folder:
         shown = path if existing == path else existing
         raise InputError.single(
             f"'{shown}' is not a directory; give a directory for the datasheets (a new one "
