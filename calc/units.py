@@ -189,7 +189,9 @@ class _UnitMemo:
             return
         try:
             info = os.stat(spec.origin)
-            base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+            given = os.environ.get("XDG_CACHE_HOME", "")
+            # a relative one is invalid (the XDG spec): it would put the memo in any cwd
+            base = Path(given) if os.path.isabs(given) else Path.home() / ".cache"
         except (OSError, RuntimeError):
             return
         self.stamp = f"{MEMO_VERSION}:{spec.origin}:{info.st_mtime_ns}:{info.st_size}"

@@ -288,3 +288,19 @@ def test_an_unreadable_unit_is_said_plainly(value: str, message: str) -> None:
 )  # fmt: skip
 def test_unit_expressions_that_are_read(value: str, kind: str, si: float) -> None:
     assert float(parse_quantity(value, kind)) == si
+
+
+def test_a_relative_cache_home_is_ignored(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The XDG base directory spec: a relative $XDG_CACHE_HOME is invalid and ignored.
+    Taken as it is, it left a folder 'cache/inertia-calc/' in whatever folder a command
+    ran in (a repository of motor files, where git then shows it)."""
+    work, home = tmp_path / "work", tmp_path / "home"
+    work.mkdir()
+    home.mkdir()
+    monkeypatch.chdir(work)
+    monkeypatch.setenv("XDG_CACHE_HOME", "cache")
+    monkeypatch.setenv("HOME", str(home))
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    assert float(parse_quantity("3 furlong", "length")) == pytest.approx(603.5, rel=1e-4)
+    assert list(work.iterdir()) == []
+    assert (home / ".cache" / "inertia-calc" / "units.json").is_file()
