@@ -42,7 +42,6 @@ def identity(path: str) -> tuple[int, int] | str:
     return found.st_dev, found.st_ino
 
 
-@functools.cache
 def is_folder(path: str | Path) -> bool:
     """Whether ``path`` is a directory (through links), as Path.is_dir() says: False where
     nothing is there, a file stands on the way to it, or links go round in a loop. Raises
@@ -57,6 +56,7 @@ def is_folder(path: str | Path) -> bool:
         raise
 
 
+@functools.cache
 def _file_mode() -> int:
     mask = os.umask(0)
     os.umask(mask)

@@ -328,3 +328,17 @@ def test_a_path_the_system_refuses_is_said_so(tmp_path: Path, where: str) -> Non
     assert "File name too long" in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
     assert list(tmp_path.iterdir()) == []
+
+
+def test_is_folder_says_what_is_there_now(tmp_path: Path) -> None:
+    """Asked again after the folder is made, or after a file took its place."""
+    from calc.files import is_folder
+
+    folder = tmp_path / "made"
+    assert not is_folder(folder)
+    folder.mkdir()
+    assert is_folder(folder)
+    folder.rmdir()
+    folder.write_text("now a file")
+    assert not is_folder(folder)
+    assert not is_folder(folder / "below a file")
