@@ -336,9 +336,22 @@ def test_sweep_csv_and_json() -> None:
          "--periods: expected a whole number in decimal, such as 200, not '3\\u202e' (see"),
         (["datasheet", MOTOR, "--format", ","],
          "inertia datasheet: --format: ',' names no format; give html, pdf or html,pdf"),
+        # an option given twice: click kept the last alone, in silence (only the PDF, 60 mm/s)
+        (["datasheet", MOTOR, "--format", "html", "--format", "pdf"],
+         "inertia datasheet: --format: is given twice; give it once (the second would "
+         "silently replace the first)"),
+        (["size", MOTOR, "--target-velocity", "50mm/s", "--target-velocity=60mm/s"],
+         "inertia size: --target-velocity: is given twice; give it once"),
+        (["datasheet", MOTOR, "-o", "a", "--output", "b"], "inertia datasheet: --output: is "
+         "given twice"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--mode", "discrete-slip-slip"],
+         "inertia simulate: --mode: is given twice"),
     ],
 )  # fmt: skip
-def test_bad_input_is_one_line_exit_2(args: list[str], message: str) -> None:
+def test_bad_input_is_one_line_exit_2(
+    args: list[str], message: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)  # where a datasheet without -o would go
     result = invoke(*args)
     assert result.exit_code == 2
     assert result.stdout == ""
@@ -346,6 +359,7 @@ def test_bad_input_is_one_line_exit_2(args: list[str], message: str) -> None:
     assert len(lines) == 1, result.stderr
     assert message in lines[0]
     assert "Traceback" not in result.stderr
+    assert list(tmp_path.iterdir()) == []  # nothing written
 
 
 @pytest.mark.parametrize(
@@ -631,3 +645,14 @@ def test_ctrl_c_while_the_command_loads_is_one_line(
     assert exited.value.code == 130
     assert capsys.readouterr().err == "inertia: interrupted\n"
     assert ran == []
+
+
+def test_a_value_that_looks_like_an_option_is_no_repeat(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The word after an option that takes a value is that value, whatever it looks like:
+    '-o --output' names a file '--output', and is no second --output."""
+    monkeypatch.chdir(tmp_path)
+    result = invoke("new", "Lab", "-o", "--output")
+    assert result.exit_code == 0, result.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["--output"]

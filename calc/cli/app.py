@@ -216,7 +216,9 @@ class Group(TyperGroup):
     def _refuse_misread(self, args: Sequence[str]) -> None:
         """An empty value ('-o ""', an unset shell variable) is an error: click would take
         '' for a path as the current directory, which the user did not write. So is a
-        short option joined to its value by '=' ('-o=out'): click would take '=out'."""
+        short option joined to its value by '=' ('-o=out'): click would take '=out'. So is
+        an option given twice ('--format html --format pdf'): click would keep the last
+        alone, in silence."""
         if args and args[0] == "":  # click: "No such command ''"
             raise InputError.single(EMPTY_VALUE, field="COMMAND")
         command = self.commands.get(args[0]) if args else None
@@ -233,6 +235,7 @@ class Group(TyperGroup):
             (p.metavar or (p.name or "").upper() for p in command.params
              if p.param_type_name == "argument"), "argument",
         )  # fmt: skip
+        given: set[str] = set()  # the long names of the options given so far
         previous = ""
         words = iter(args[1:])
         for word in words:
@@ -252,6 +255,14 @@ class Group(TyperGroup):
                     f"{long_names[option]}={shlex.quote(value)}",
                     field=option,
                 )
+            if option in valued and previous not in valued:  # an option, not a value
+                if long_names[option] in given:
+                    raise InputError.single(
+                        "is given twice; give it once (the second would silently replace "
+                        "the first)",
+                        field=long_names[option],
+                    )
+                given.add(long_names[option])
             previous = word
 
     def get_params(self, ctx: Any) -> Any:
