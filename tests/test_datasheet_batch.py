@@ -164,6 +164,25 @@ def test_files_it_did_not_make_are_kept(tmp_path: Path) -> None:
     assert (out / "motor-d.pdf" / "kept.txt").read_text() == "mine"
 
 
+def test_a_motor_file_is_never_replaced_by_a_datasheet(tmp_path: Path) -> None:
+    """A motor file called motor.html (or index.html) where its own datasheet, or the
+    index, is to go: --force replaced the file being read with what it made of it."""
+    first = write(tmp_path, "motor.html", motor_text("Motor"))
+    second = write(tmp_path, "index.html", motor_text("Other"))
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    err = io.StringIO()
+    code = make_datasheets([str(first), str(second)], tmp_path, jobs=1, stderr=err, force=True)
+    assert code == 2
+    reason = "is a motor file this run reads; not replaced, even with --force (choose another -o)"
+    assert err.getvalue().splitlines() == [
+        f"{first}: '{first}' {reason}",
+        f"{tmp_path / 'index.html'}: {reason}",
+    ]
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.name in before} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["index.html", "motor.html",
+                                                          "other.html", "other.pdf"]  # fmt: skip
+
+
 def test_a_file_in_the_way_is_one_line(inertia_command: str, tmp_path: Path) -> None:
     """pypdf logs what is wrong with a file that is not a PDF; none of it is printed."""
     (tmp_path / "hunstig-2013-test-motor.pdf").write_bytes(b"x\n")

@@ -38,7 +38,7 @@ import threading
 import time
 import traceback
 import unicodedata
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence, Set
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager, nullcontext
@@ -524,13 +524,14 @@ def make_datasheets(
         except Exception as exc:  # a bug in reading it: this file alone is skipped
             found = _bug(exc, file)
             refuse(found.problems, found.bug)
+    read = {identity(file) for file in files}  # never replaced, not even with force
     todo = [
         job
         for job in plan(named, out, formats)
-        if not refuse(_in_the_way((path for _, path in job.outputs), force, job.file))
+        if not refuse(_in_the_way((path for _, path in job.outputs), force, read, job.file))
     ]
     indexed = len(files) > 1 or any(os.path.isdir(given) for given in inputs)
-    if indexed and refuse(_in_the_way([str(_inside(out, "index.html"))], force)):
+    if indexed and refuse(_in_the_way([str(_inside(out, "index.html"))], force, read)):
         indexed = False
     if todo:
         _create(out)
@@ -593,13 +594,21 @@ def _create(path: Path) -> None:
         raise InputError.single(f"cannot create '{path}': {exc.strerror}", field="-o") from None
 
 
-def _in_the_way(paths: Iterable[str], force: bool, owner: str | None = None) -> list[Problem]:
-    """A problem for each path where a file cannot go: a directory, or (unless ``force``)
+def _in_the_way(
+    paths: Iterable[str], force: bool, read: Set[tuple[int, int] | str], owner: str | None = None
+) -> list[Problem]:
+    """A problem for each path where a file cannot go: a directory, a motor file of the
+    run (``read``, as :func:`calc.files.identity` tells them), or (unless ``force``)
     anything inertia-calc did not make; reported for ``owner``, the motor file, if given."""
     problems = []
     for path in paths:
         if os.path.isdir(path) and not os.path.islink(path):
             reason = "is a directory; move it away or choose another -o"
+        elif os.path.lexists(path) and identity(path) in read:
+            reason = (
+                "is a motor file this run reads; not replaced, even with --force (choose "
+                "another -o)"
+            )
         elif force or not os.path.lexists(path) or made_here(path):
             continue
         else:
