@@ -275,6 +275,9 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(no_unit(value, kind_name))
     if len(value) > MAX_LENGTH:
         raise ValueError(f"{len(value)} characters is too long for a quantity; {hint}")
+    dash = _DASHES.search(value)
+    if dash:  # '−30 deg' pasted from a document
+        _refuse_dashes(value, dash[0], kind_name)
     prefixed = _PREFIXED.match(value)
     decimal = _decimal(prefixed[1]) if prefixed else None
     if prefixed and decimal is not None:  # 0x1F um, 0b1, 0o17um
@@ -331,6 +334,26 @@ class OverflowingError(ValueError):
     def __init__(self, message: str, overflowed: float) -> None:
         super().__init__(message)
         self.sign = math.copysign(1.0, overflowed)
+
+
+# what documents write for a minus: the minus sign, dashes, non-ASCII hyphens
+_DASHES = re.compile("[\u2212\u2010\u2011\u2012\u2013\u2014\ufe63\uff0d]")
+
+
+def _refuse_dashes(value: str, dash: str, kind_name: str) -> None:
+    """The ValueError for ``value`` where its dashes are what keeps it from reading:
+    "'−30 deg': a minus is the ASCII '-', not '−' (U+2212 MINUS SIGN); write '-30 deg'"."""
+    import unicodedata
+
+    fixed = _DASHES.sub("-", value)
+    try:
+        parse_quantity(fixed, kind_name)
+    except ValueError:
+        return  # wrong besides: said as it is
+    raise ValueError(
+        f"'{value}': a minus is the ASCII '-', not '{dash}' (U+{ord(dash):04X} "
+        f"{unicodedata.name(dash)}); write '{fixed}'"
+    )
 
 
 def _miswritten(value: str, why: str, numbers: list[str], unit: str, kind: Kind) -> ValueError:

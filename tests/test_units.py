@@ -131,6 +131,13 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("25 000", "length", "'25 000': a number has no spaces between thousands; write "
          "25000 with a unit, such as '25000 m' or '25000 um'"),
         ("25 00 nm", "length", "cannot read the unit '00 nm'"),  # no thousands
+        # a minus as documents write it, pasted: said as such, not as "no number"
+        ("\u221230 deg", "angle", "'\u221230 deg': a minus is the ASCII '-', not '\u2212' "
+         "(U+2212 MINUS SIGN); write '-30 deg'"),
+        ("2.5e\u20135 m", "length", "'2.5e\u20135 m': a minus is the ASCII '-', not '\u2013' "
+         "(U+2013 EN DASH); write '2.5e-5 m'"),
+        ("\u2212\u221230 deg", "angle", "'\u2212\u221230 deg' does not start with a number"),
+        ("30 m\u2212s", "length", "cannot read the unit 'm\u2212s'"),  # no minus makes it
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
     ],
