@@ -89,6 +89,8 @@ from calc.units import Measured, pretty_unit
 MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
 """Units in the last place an end of a range may be moved to where the targets hold."""
+NUDGE_REACH = 1e-9
+"""How far (relative) beyond them an end is looked for where a root is less precise."""
 FEW_FLOATS = 2 * CONFIRM_STEPS + 1
 """The most floats of a range that the core's evaluation may meet at none of, the range
 then dropped (see ``_Context.confirm``)."""
@@ -795,14 +797,44 @@ def _sig(value: float, digits: int = 4) -> str:
 def _nudged(value: float, meets: Callable[[float], bool], towards: Sequence[float]) -> float:
     """``value``, or where it does not ``meets``, the nearest float that does towards the
     first of ``towards`` that has one within :data:`CONFIRM_STEPS` units in the last
-    place; ``value`` itself where none has."""
+    place; failing that, towards the first that has one within :data:`NUDGE_REACH` of
+    ``value`` (:func:`_farther`); ``value`` itself where none has."""
     for target in towards:
         moved = value
         for _ in range(CONFIRM_STEPS + 1):
             if meets(moved):
                 return moved
             moved = math.nextafter(moved, target)
+    for target in towards:
+        found = _farther(value, meets, target)
+        if found is not None:
+            return found
     return value
+
+
+def _farther(value: float, meets: Callable[[float], bool], target: float) -> float | None:
+    """The float nearest ``value`` towards ``target`` that ``meets``, looked for beyond
+    :data:`CONFIRM_STEPS` units in the last place, where the root that gave ``value`` is
+    less precise than that (a_d+ near 0): the step is doubled until one meets, within
+    :data:`NUDGE_REACH` of ``value`` and short of ``target``, then halved back to the
+    nearest; None where none meets so near. ``meets`` is taken to change once there."""
+    if not 0.0 < abs(value) < math.inf:
+        return None
+    reach = min(abs(value) * NUDGE_REACH, abs(target - value))
+    sign = 1.0 if target > value else -1.0
+    missed, step = 0.0, math.ulp(value) * CONFIRM_STEPS
+    while not (step <= reach and meets(value + sign * step)):
+        if step > reach:
+            return None
+        missed, step = step, 2.0 * step
+    while True:  # missed < the distance to the nearest that meets <= step
+        middle = 0.5 * (missed + step)
+        if value + sign * middle in (value + sign * missed, value + sign * step):
+            return value + sign * step
+        if meets(value + sign * middle):
+            step = middle
+        else:
+            missed = middle
 
 
 def _digits_within(

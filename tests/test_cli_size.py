@@ -858,3 +858,41 @@ def test_a_target_at_the_velocity_limit_is_told_the_limit(mode: str) -> None:
     assert "is limited to" in missed["reason"]
     assert "at kappa = 1 (eq." in missed["reason"]
     assert "meets all targets at once" not in missed["reason"]
+
+
+NEAR_STALL = """\
+name: Barely climbing
+rod_mass: 0.007187 kg
+slider_mass: 0.000238 kg
+stroke: 6.715e-06 m
+contact_force: 0.00691875 N
+friction:
+  dynamic: 0.336
+  static: 0.484
+orientation: -51.5 deg
+drive:
+  stick_slip_kappa: 0.953
+  slip_slip_kappa: 26.666
+"""
+
+
+def test_an_end_found_less_precisely_still_meets_the_target_exactly(tmp_path: Path) -> None:
+    """With a_d+ near 0 (the slider barely climbs) the root of 9.24 mm/s lay more than 64
+    units in the last place outside: the JSON value gave 9.2399999999998 mm/s, and
+    `inertia check` failed it. The nearest kappa that meets it is found farther out."""
+    motor = tmp_path / "near-stall.yaml"
+    motor.write_text(NEAR_STALL, encoding="utf-8")
+    args = ("--target-velocity", "9.24mm/s", "--direction", "negative")
+    (sliding,) = _json(str(motor), *args, "--mode", "continuous-slip-slip")["modes"]
+    kappa = sliding["value"]
+    assert sliding["indicators"]["velocity"] >= 9.24e-3
+    requirements = {"mode": "continuous-slip-slip", "direction": "negative",
+                    "min_velocity": "9.24 mm/s"}  # fmt: skip
+    written = _write_motor(tmp_path / "sized.yaml", motor, requirements=requirements,
+                           **{"drive.slip_slip_kappa": kappa})  # fmt: skip
+    assert _passes_check(written)
+    # and it is the least: the float below misses (a few floats, as the search left it)
+    below = math.nextafter(kappa, 0.0)
+    result = evaluate(load_motor(written), direction="negative", slip_slip_kappa=below,
+                      modes=[Mode.CONTINUOUS_SLIP_SLIP])  # fmt: skip
+    assert result.modes[0].velocity < 9.24e-3
