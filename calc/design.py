@@ -234,6 +234,11 @@ class LimitSizing:
     statement: str
     """Both in one sentence."""
 
+    @property
+    def fits(self) -> bool:
+        """Whether the targets fit under the limits at values the tool takes."""
+        return self.fit.feasible and self.reason is None
+
     def to_dict(self, within: LimitCheck | None) -> dict[str, Any]:
         fastest = self.fastest
         return {
@@ -247,10 +252,10 @@ class LimitSizing:
                 "frequency": fastest.frequency, "velocity": fastest.velocity,
                 "rod_acceleration": fastest.rod_acceleration,
             },
-            "targets_fit": self.fit.feasible,
+            "targets_fit": self.fits,
             "value": _finite(self.fit.value),
-            "attained": self.fit.attained if self.fit.feasible else None,
-            "ranges": _ranges(self.fit.spans) if self.fit.feasible else [],
+            "attained": self.fit.attained if self.fits else None,
+            "ranges": _ranges(self.fit.spans) if self.fits else [],
             "reason": self.reason,
         }  # fmt: skip
 
@@ -490,7 +495,7 @@ class _Context:
                 f"file does not take: {refused}"
             )
         statement = reason if reason is not None else words.statement(sizing, result)
-        limits = self.limits(mode, words, sizing)
+        limits = self.limits(mode, words, sizing, free_met=reason is None)
         return ModeAnswer(mode, sizing, result, figures, limits, reason, statement)
 
     def evaluate(self, mode: Mode, value: float | str, vary: Vary) -> tuple[Motor, ModeResult]:
@@ -737,8 +742,11 @@ class _Context:
             return extreme
         return replace(extreme, value=float(result.velocity))
 
-    def limits(self, mode: Mode, words: _Words, free: ModeSizing) -> LimitSizing | None:
-        """The mode against the actuator's limits; ``free`` is its sizing without them."""
+    def limits(
+        self, mode: Mode, words: _Words, free: ModeSizing, free_met: bool = True
+    ) -> LimitSizing | None:
+        """The mode against the actuator's limits; ``free`` is its sizing without them,
+        and ``free_met`` whether its answer is one the tool takes (no reason given)."""
         bounds = _limit_bounds(self.motor)
         actuator = self.motor.actuator
         if actuator is None or not bounds:
@@ -754,14 +762,24 @@ class _Context:
         both = [*self.targets.bounds(), *bounds]
         fit = size_mode(mode, self.vary, self.parameters, both, q=self.q, criterion=self.criterion)
         fit = self.accepted(mode, fit)[0]
+        fit = self.short_of_far_end(mode, fit)[0]
         if fit.feasible:
             fit = self.confirm(mode, fit, limits=True)
         reason = None if fit.feasible else words.reason(fit)
+        at = fit.evaluation_point
+        beyond = at is not None and math.isfinite(at) and not self.takes(mode, at)
+        if reason is None and beyond:  # said as the answer without the limits says it
+            assert fit.value is not None
+            reason = words.beyond_taken(fit.value) or (
+                f"the targets need {words.name} = {words.least(fit.value)}, which a motor "
+                "file does not take"
+            )
         attained = best is not None and best.attained
+        text = words.limits(fastest, attained, fit, free, reason, free_met)
         return LimitSizing(
             None if actuator.max_frequency is None else float(actuator.max_frequency),
             None if actuator.max_acceleration is None else float(actuator.max_acceleration),
-            fastest, attained, fit, reason, words.limits(fastest, attained, fit, free),
+            fastest, attained, fit, reason, text,
         )  # fmt: skip
 
 
@@ -1237,10 +1255,18 @@ class _Words:
         )
 
     def limits(
-        self, fastest: ModeResult | None, attained: bool, fit: ModeSizing, free: ModeSizing
+        self,
+        fastest: ModeResult | None,
+        attained: bool,
+        fit: ModeSizing,
+        free: ModeSizing,
+        reason: str | None = None,
+        free_met: bool = True,
     ) -> str:
         """'fastest within the limits: kappa = 10.08, 5 kHz, 131 mm/s; the targets fit
-        from kappa = 1.2', with ``free`` the sizing without the limits."""
+        from kappa = 1.2', with ``free`` the sizing without the limits (``free_met``:
+        its answer one the tool takes), ``reason`` why the targets do not fit under the
+        limits where their sizing does not say it (a value beyond what a file takes)."""
         if fastest is None:
             text = "no kappa keeps within the actuator limits"
         else:
@@ -1251,10 +1277,10 @@ class _Words:
                 f"{self.beside_level('period', fastest.period)}, "
                 f"{self.beside_level('velocity', fastest.velocity)}"
             )
-        if not free.feasible:
+        if not (free.feasible and free_met):
             return f"{text}; the targets cannot be met even without the limits"
-        if fit.value is None:
-            return f"{text}; the targets do not fit under them: {self.reason(fit)}"
+        if fit.value is None or reason is not None:
+            return f"{text}; the targets do not fit under them: {reason or self.reason(fit)}"
         heaviest = _least_is_largest(self.context.vary)
         near = "" if fit.attained else f"just {'below' if heaviest else 'above'} "
         reach = "up to" if heaviest else "from"

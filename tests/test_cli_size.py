@@ -896,3 +896,41 @@ def test_an_end_found_less_precisely_still_meets_the_target_exactly(tmp_path: Pa
     result = evaluate(load_motor(written), direction="negative", slip_slip_kappa=below,
                       modes=[Mode.CONTINUOUS_SLIP_SLIP])  # fmt: skip
     assert result.modes[0].velocity < 9.24e-3
+
+
+def test_under_the_limits_a_stroke_beyond_a_meter_is_no_fit(tmp_path: Path) -> None:
+    """Without the limits the answer said the targets need 50.49 m, beyond what a motor
+    file takes; under them it said 'the targets fit, from stroke = 50.49 m' (and
+    targets_fit: true). And a range under the limits went on to 15.5 m, where the one
+    without them ended at 1 m, 'the largest this tool takes'."""
+    far = tmp_path / "far.yaml"
+    far.write_text(
+        NEAR_STALL.replace("orientation: -51.5 deg", "orientation: 34.2 deg")
+        .replace("0.000238 kg", "0.004732 kg").replace("0.007187 kg", "0.003048 kg")
+        .replace("6.715e-06 m", "1.6892e-05 m").replace("0.00691875 N", "0.12055 N")
+        .replace("0.336", "0.318").replace("0.484", "0.559").replace("0.953", "0.327")
+        .replace("26.666", "8.403")
+        + "actuator:\n  max_frequency: 74.85 Hz\n  max_acceleration: 79.37 m/s^2\n",
+        encoding="utf-8",
+    )  # fmt: skip
+    args = (str(far), "--target-velocity", "5.945253mm/s", "--vary", "stroke", "--mode",
+            "discrete-slip-slip")  # fmt: skip
+    (answer,) = _json(*args)["modes"]
+    assert not answer["feasible"]
+    assert "beyond what a motor file takes" in answer["reason"]
+    limits = answer["limits"]
+    assert (limits["targets_fit"], limits["attained"], limits["ranges"]) == (False, None, [])
+    flat = " ".join(invoke(*args).stdout.split())
+    assert "the targets cannot be met even without the limits." in flat
+    assert "the targets fit" not in flat
+    limited = tmp_path / "limited.yaml"
+    limited.write_text(
+        PAPER_MOTOR.read_text(encoding="utf-8") + "actuator:\n  max_frequency: 5 kHz\n",
+        encoding="utf-8",
+    )
+    args = (str(limited), "--target-velocity", "50mm/s", "--max-startup-time", "1s", "--vary",
+            "stroke", "--mode", "continuous-stick-slip")  # fmt: skip
+    (answer,) = _json(*args)["modes"]
+    assert answer["ranges"][-1]["high"] == 1.0  # 1 m, the largest stroke a file takes
+    assert answer["limits"]["ranges"] == answer["ranges"]
+    assert "1.549e7" not in invoke(*args).stdout
