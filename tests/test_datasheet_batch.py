@@ -1114,3 +1114,25 @@ def test_an_outdir_through_a_link_the_system_refuses_says_why(
         f"inertia datasheet: -o: cannot use '{link}': File name too long; give another directory\n"
     )
     assert files_in(tmp_path) == ["out"]
+
+
+def test_an_interrupted_run_leaves_no_empty_outdir(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A SIGTERM (or Ctrl-C) before the first datasheet was written left the OUTDIR it
+    had created, empty; one made earlier, or one written into, is kept."""
+
+    def interrupted(*args: object) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(batch, "_run", interrupted)
+    out = tmp_path / "new" / "out"
+    with pytest.raises(KeyboardInterrupt):
+        make_datasheets([str(PAPER_MOTOR)], out, jobs=1)
+    assert list(tmp_path.iterdir()) == []
+    kept = tmp_path / "kept"
+    kept.mkdir()
+    with pytest.raises(KeyboardInterrupt):
+        make_datasheets([str(PAPER_MOTOR)], kept / "out", jobs=1)
+    assert [p.name for p in tmp_path.iterdir()] == ["kept"]
+    assert list(kept.iterdir()) == []

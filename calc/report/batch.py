@@ -533,10 +533,13 @@ def make_datasheets(
     indexed = len(files) > 1 or any(os.path.isdir(given) for given in inputs)
     if indexed and refuse(_in_the_way([str(_inside(out, "index.html"))], force, read)):
         indexed = False
-    if todo:
-        _create(out)
-    with _terminate_as_exit():
-        outcomes = _run(todo, date, workers, show_progress, err)
+    made = _create(out) if todo else []
+    try:
+        with _terminate_as_exit():
+            outcomes = _run(todo, date, workers, show_progress, err)
+    except BaseException:  # interrupted before any datasheet: no empty OUTDIR is left
+        _remove_empty(made)
+        raise
     entries = []
     for outcome in outcomes:
         problems.extend(outcome.problems)
@@ -587,11 +590,24 @@ def _usable_directory(path: Path) -> Path:
     return path
 
 
-def _create(path: Path) -> None:
+def _create(path: Path) -> list[Path]:
+    """Create the directory ``path`` and those above it that are missing; those it made,
+    the deepest first."""
+    missing = [p for p in (path, *path.parents) if not os.path.lexists(p)]
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise InputError.single(f"cannot create '{path}': {exc.strerror}", field="-o") from None
+    return missing
+
+
+def _remove_empty(made: Sequence[Path]) -> None:
+    """Remove the directories ``made`` (the deepest first) while they are empty."""
+    for folder in made:
+        try:
+            folder.rmdir()
+        except OSError:  # something was written there, or went
+            return
 
 
 def _in_the_way(
