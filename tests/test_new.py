@@ -342,3 +342,24 @@ def test_is_folder_says_what_is_there_now(tmp_path: Path) -> None:
     folder.write_text("now a file")
     assert not is_folder(folder)
     assert not is_folder(folder / "below a file")
+
+
+@pytest.mark.parametrize(
+    ("output", "message"),
+    [
+        ("afile/m.yaml", "inertia new: -o: 'afile' is a file, not a folder; give -o a file "
+         "in a folder"),
+        ("afile/", "inertia new: -o: 'afile' is a file, not a folder; give -o a folder or a "
+         "file name"),
+    ],
+)  # fmt: skip
+def test_a_file_where_the_folder_should_be_is_said_so(
+    output: str, message: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """It said "there is no folder 'afile'", where there is a file of that name."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_text("mine")
+    result = runner.invoke(app, ["new", "M", "-o", output])
+    assert (result.exit_code, result.stderr) == (2, message + "\n")
+    assert (tmp_path / "afile").read_text() == "mine"
+    assert [p.name for p in tmp_path.iterdir()] == ["afile"]
