@@ -891,9 +891,9 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
         ["v̄∞ [mm/s]", _number(sim.velocity, 1e3)],
         ["x̄∞ [µm]", _number(sim.step, 1e6)],
         ["v_min … v_max [mm/s]", _extremes(steady.v_min, steady.v_max, 1e3)],
-        [f"p_{q} (paper)", str(sim.startup_periods("paper") or "-")],
-        [f"p_{q} (exact)", str(sim.startup_periods("exact") or "-")],
-        [f"T·p_{q} [µs] ({criterion})", _number(sim.startup_time(criterion), 1e6)],
+        [f"p_{q} (paper)", _startup(sim, "paper")],
+        [f"p_{q} (exact)", _startup(sim, "exact")],
+        [f"T·p_{q} [µs] ({criterion})", _startup(sim, criterion, 1e6)],
         ["ς∞", f"{sim.smoothness:.6g}"],
         ["stuck [% of T]", _percent(steady.stick_fraction)],
         ["mode observed", _mode_label(sim.observed_mode)],
@@ -914,6 +914,22 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
         for row, value in zip(rows, table, strict=True):
             row.append(value)
     return rows
+
+
+def _startup(sim: Simulation, criterion: Criterion, time_scale: float | None = None) -> str:
+    """p_q (or with ``time_scale``, T·p_q in that unit) as the table shows it: '> 100000'
+    where the periods simulated do not reach q·v̄∞, '-' where the slider does not move."""
+    p = sim.startup_periods(criterion)
+    if p is None:
+        if not sim.moves:
+            return "-"
+        periods = sim.simulated_periods
+        return (
+            f"> {periods}"
+            if time_scale is None
+            else f"> {_number(periods * sim.period, time_scale)}"
+        )
+    return str(p) if time_scale is None else _number(p * sim.period, time_scale)
 
 
 _STANDSTILL = 1e-12

@@ -1140,3 +1140,16 @@ def test_a_plot_in_a_folder_the_system_refuses_is_said_so(
     assert "--plot: cannot write" in result.stderr
     assert "File name too long" in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_a_start_up_beyond_the_periods_simulated_is_said_so() -> None:
+    """At kappa = 1e9 table 2 gives p_0.99 = 2532843603, far beyond the 100000 periods
+    simulated: the table showed '-', as it does for what it does not give at all."""
+    rows = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "1e9").stdout
+    assert "p_0.99 (paper)                      > 100000             2532843603" in rows
+    assert "p_0.99 (exact)                      > 100000                      -" in rows
+    assert "T·p_0.99 [µs] (paper)              > 2008.15               50863241" in rows
+    assert "T = 0.0200815 µs" in rows  # and 100000 of them are 2008.15 µs
+    still = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", "--signal", "fourier",
+                   "--harmonics", "1").stdout  # fmt: skip
+    assert "p_0.99 (paper)                              -" in still  # no headway: no p_q
