@@ -626,7 +626,10 @@ def _fit_to_stroke(
     coefficients, and the span before stretching.
     """
     draft = TrigSignal(period, offset, coefficients)
-    extremes = np.concatenate([[0.0], draft._roots(1, 0.0)])
+    # the extremes are where the velocity crosses 0, and, where it only touches 0 there,
+    # where the jerk does: a minimum as flat as (t - t0)^4 (A_2/A_1 = 1/4, phi = 3 pi/2)
+    # is a root of the velocity that rounding may hide, but a crossing of the jerk
+    extremes = np.concatenate([[0.0], draft._roots(1, 0.0), draft._peaks()])
     values = draft.derivative(extremes, 0)
     t_min = float(extremes[np.argmin(values)])
     low, high = float(np.min(values)), float(np.max(values))

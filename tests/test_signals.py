@@ -319,3 +319,23 @@ def test_peak_acceleration_and_crossings_of_a_trig_signal() -> None:
     sampled = t[1:][np.diff(np.sign(a - level)) != 0]
     np.testing.assert_allclose(found, sampled, atol=2e-5)
     assert signal.jumps().size == 0
+
+
+@pytest.mark.parametrize("phase", [3 * math.pi / 2, math.pi / 2, 4.71238898038469])
+def test_a_two_sine_with_a_flat_minimum_spans_the_stroke(phase: float) -> None:
+    """At A_2/A_1 = 1/4 and phi = 3 pi/2 the minimum of A_1 (sin wt - cos(2wt)/4) is as flat
+    as (t - t0)^4: the velocity there was computed a few ulps off 0 and its root missed,
+    so A_1 came out 10 µm for a 15 µm stroke, the signal spanning -5..15 µm and starting
+    in motion at 37.7 mm/s. (phi = pi/2 puts the flat extreme at the top.)"""
+    stroke, frequency = 15e-6, 600.2
+    signal = two_sine_signal(stroke, frequency, 0.25, phase)
+    t = np.linspace(0.0, 1.0 / frequency, 200_001)
+    x = signal.derivative(t, 0)
+    # the span is fitted to rounding: a few ulps of the stroke
+    assert x.min() >= -1e-15 * stroke
+    assert x.max() <= stroke * (1 + 1e-12)
+    assert x.max() - x.min() == pytest.approx(stroke, rel=1e-9)
+    assert float(signal.parameters["amplitude"]) == pytest.approx(stroke / 2, rel=1e-12)
+    position, velocity, _ = signal.evaluate(0.0)
+    assert abs(float(position)) <= 1e-15 * stroke
+    assert abs(float(velocity)) <= 1e-12 * 2 * math.pi * frequency * stroke  # at rest
