@@ -318,9 +318,6 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         si_value = float(Decimal(number) * Decimal(repr(scale)))
     except ArithmeticError:  # an exponent past Decimal's (1e999999 km): inf or 0
         si_value = float(number) * scale
-    nonzero = re.search(r"[1-9]", number.lower().partition("e")[0])
-    if si_value == 0.0 and nonzero:  # 1e-400 Hz: not the 0 it rounds to
-        raise ValueError(f"'{value}' is too small to compute with (it is 0 in SI units); {hint}")
     if not math.isfinite(si_value):  # a decimal number, and so finite, as written
         raise OverflowingError(
             f"'{value}' is beyond the numbers this tool computes with (about 1e308 in SI "

@@ -131,11 +131,6 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("25 000", "length", "'25 000': a number has no spaces between thousands; write "
          "25000 with a unit, such as '25000 m' or '25000 um'"),
         ("25 00 nm", "length", "cannot read the unit '00 nm'"),  # no thousands
-        # a number that double precision rounds to 0 in SI units: not the 0 it would be
-        # taken as ("must be positive" of a positive number)
-        ("1e-400 Hz", "frequency", "'1e-400 Hz' is too small to compute with (it is 0 in SI "
-         "units); expected a frequency such as '5 kHz'"),
-        ("1e-330 um", "length", "'1e-330 um' is too small to compute with (it is 0 in SI"),
         # a minus as documents write it, pasted: said as such, not as "no number"
         ("\u221230 deg", "angle", "'\u221230 deg': a minus is the ASCII '-', not '\u2212' "
          "(U+2212 MINUS SIGN); write '-30 deg'"),

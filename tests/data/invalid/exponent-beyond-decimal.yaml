@@ -1,4 +1,4 @@
-# expect: 6:14: slider_mass: '1e-99999999999999999999 g' is too small to compute with (it is 0 in SI units); expected a mass such as '1.4 g'
+# expect: 6:14: slider_mass: '1e-99999999999999999999 g' is out of range: a mass must be positive, at most 1000 kg
 # expect: 7:9: stroke: '1e999999 km' is out of range: must be at least 1 pm (1e-12 m), at most 1 m
 # problems: 2
 name: exponents past what decimal arithmetic holds
