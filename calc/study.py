@@ -920,16 +920,11 @@ def _startup(sim: Simulation, criterion: Criterion, time_scale: float | None = N
     """p_q (or with ``time_scale``, T·p_q in that unit) as the table shows it: '> 100000'
     where the periods simulated do not reach q·v̄∞, '-' where the slider does not move."""
     p = sim.startup_periods(criterion)
-    if p is None:
-        if not sim.moves:
-            return "-"
-        periods = sim.simulated_periods
-        return (
-            f"> {periods}"
-            if time_scale is None
-            else f"> {_number(periods * sim.period, time_scale)}"
-        )
-    return str(p) if time_scale is None else _number(p * sim.period, time_scale)
+    if p is None and not sim.moves:
+        return "-"
+    periods = p if p is not None else sim.simulated_periods
+    shown = str(periods) if time_scale is None else _number(periods * sim.period, time_scale)
+    return shown if p is not None else f"> {shown}"
 
 
 _STANDSTILL = 1e-12
