@@ -490,10 +490,7 @@ class _Context:
                 f"kappa this tool takes ({short_number(MAX_KAPPA)})"
             )
         if refused is not None and reason is None and sizing.value is not None:
-            reason = words.beyond_taken(sizing.value) or (
-                f"the targets need {words.name} = {words.least(sizing.value)}, which a motor "
-                f"file does not take: {refused}"
-            )
+            reason = words.not_taken(sizing.value, refused)
         statement = reason if reason is not None else words.statement(sizing, result)
         limits = self.limits(mode, words, sizing, free_met=reason is None)
         return ModeAnswer(mode, sizing, result, figures, limits, reason, statement)
@@ -770,10 +767,7 @@ class _Context:
         beyond = at is not None and math.isfinite(at) and not self.takes(mode, at)
         if reason is None and beyond:  # said as the answer without the limits says it
             assert fit.value is not None
-            reason = words.beyond_taken(fit.value) or (
-                f"the targets need {words.name} = {words.least(fit.value)}, which a motor "
-                "file does not take"
-            )
+            reason = words.not_taken(fit.value)
         attained = best is not None and best.attained
         text = words.limits(fastest, attained, fit, free, reason, free_met)
         return LimitSizing(
@@ -1221,6 +1215,16 @@ class _Words:
                 f"file takes: the {_WHAT[indicator]} is {self.at_limit(indicator, high, there)}"
             )
         return None
+
+    def not_taken(self, value: float, refused: str | None = None) -> str:
+        """Why ``value``, which the targets need, is no answer: beyond what a motor file
+        takes (:meth:`beyond_taken`), or else refused by the file's checks (``refused``,
+        their message, where known)."""
+        said = f": {refused}" if refused is not None else ""
+        return self.beyond_taken(value) or (
+            f"the targets need {self.name} = {self.least(value)}, which a motor file does "
+            f"not take{said}"
+        )
 
     def statement(self, sizing: ModeSizing, result: ModeResult | None) -> str:
         """The least demanding value and where the targets hold, least demanding first."""
