@@ -114,10 +114,10 @@ def write_starter(
 def _write_starter(name: str, output: str | None, *, force: bool, schema: str | None) -> Path:
     path = Path(output) if output is not None else None
     if output is not None and output.endswith(("/", os.sep)) and not is_folder(output):
-        if os.path.exists(output.rstrip("/" + os.sep)):
+        named = output.rstrip("/" + os.sep)
+        if os.path.exists(named):
             raise InputError.single(
-                f"'{output.rstrip('/' + os.sep)}' is a file, not a folder; give -o a folder "
-                "or a file name",
+                f"'{named}' is a file, not a folder; give -o a folder or a file name",
                 field="-o",
             )
         raise InputError.single(
@@ -133,11 +133,12 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
         path = (path or Path()) / f"{stem}.yaml"
     shown = str(path)
     # said as for 'newdir/' above, not as the OS's 'No such file or directory'
-    if not is_folder(path.parent) and os.path.exists(path.parent):
-        raise InputError.single(
-            f"'{path.parent}' is a file, not a folder; give -o a file in a folder", field="-o"
-        )
     if not is_folder(path.parent):
+        if os.path.exists(path.parent):
+            raise InputError.single(
+                f"'{path.parent}' is a file, not a folder; give -o a file in a folder",
+                field="-o",
+            )
         raise InputError.single(
             f"there is no folder '{path.parent}'; create it first, or give -o a file in a "
             "folder that exists",
