@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import datetime as dt
 import gc
+import itertools
 import os
 import re
 import signal
@@ -593,7 +594,7 @@ def _usable_directory(path: Path) -> Path:
 def _create(path: Path) -> list[Path]:
     """Create the directory ``path`` and those above it that are missing; those it made,
     the deepest first."""
-    missing = [p for p in (path, *path.parents) if not os.path.lexists(p)]
+    missing = list(itertools.takewhile(lambda p: not os.path.lexists(p), (path, *path.parents)))
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
