@@ -244,6 +244,17 @@ def test_sweep_csv_and_json() -> None:
             ["modes", MOTOR, "--stick-kappa", "1e-1000"],
             "inertia modes: --stick-kappa: '1e-1000' is too small to compute with (it is 0)",
         ),
+        (  # a quantity likewise: positive as written, 0 only in SI units (not 'must be
+            # positive', as it said)
+            ["study", MOTOR, "--max-frequency", "1e-400Hz"],
+            "inertia study: --max-frequency: '1e-400Hz' is too small to compute with (it is 0 "
+            "in SI units)",
+        ),
+        (
+            ["size", MOTOR, "--target-velocity", "1e-390 mm/s"],
+            "inertia size: --target-velocity: '1e-390 mm/s' is too small to compute with (it "
+            "is 0 in SI units)",
+        ),
         (
             ["modes", MOTOR, "--slip-kappa", "2_5"],
             "inertia modes: --slip-kappa: '2_5' is not a number; write 25 (a number has no "

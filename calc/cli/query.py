@@ -266,8 +266,20 @@ def quantity_option(
             ) from None
         raise InputError.single(str(exc), field=option) from None
     if positive and not measured > 0.0:
-        raise InputError.single(f"{describe(text)} is out of range: must be positive", field=option)
+        if measured == 0.0 and _written_positive(measured.number):  # '1e-400 Hz'
+            reason = "is too small to compute with (it is 0 in SI units)"
+        else:
+            reason = "is out of range: must be positive"
+        raise InputError.single(f"{describe(text)} {reason}", field=option)
     return within_a_turn(measured) if kind == "angle" else measured
+
+
+def _written_positive(number: str) -> bool:
+    """Whether a quantity's number as written ('1e-400') is above 0."""
+    try:
+        return Decimal(number) > 0
+    except ArithmeticError:  # decimal.InvalidOperation: not a decimal number
+        return False
 
 
 def parse_kappa_range(text: str) -> tuple[float, float, int]:
