@@ -357,6 +357,10 @@ def test_sweep_csv_and_json() -> None:
          "given twice"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--mode", "discrete-slip-slip"],
          "inertia simulate: --mode: is given twice"),
+        # a short option joined to its value, once or both times
+        (["datasheet", MOTOR, "-j2", "-j1"], "inertia datasheet: --jobs: is given twice"),
+        (["datasheet", MOTOR, "-oa", "--output=b"], "inertia datasheet: --output: is given "
+         "twice"),
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(

@@ -217,8 +217,8 @@ class Group(TyperGroup):
         """An empty value ('-o ""', an unset shell variable) is an error: click would take
         '' for a path as the current directory, which the user did not write. So is a
         short option joined to its value by '=' ('-o=out'): click would take '=out'. So is
-        an option given twice ('--format html --format pdf'): click would keep the last
-        alone, in silence."""
+        an option given twice ('--format html --format pdf', '-j2 --jobs 3'): click would
+        keep the last alone, in silence."""
         if args and args[0] == "":  # click: "No such command ''"
             raise InputError.single(EMPTY_VALUE, field="COMMAND")
         command = self.commands.get(args[0]) if args else None
@@ -255,6 +255,8 @@ class Group(TyperGroup):
                     f"{long_names[option]}={shlex.quote(value)}",
                     field=option,
                 )
+            if option not in valued and not word.startswith("--") and word[:2] in valued:
+                option = word[:2]  # '-j2': a short option joined to its value
             if option in valued and previous not in valued:  # an option, not a value
                 if long_names[option] in given:
                     raise InputError.single(
