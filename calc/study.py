@@ -636,52 +636,76 @@ def _candidate(
     )
 
 
+# The two-sine search: the grid that locates the best region, and the ratios the search
+# keeps to. At A_2/A_1 = 100 the signal is within 1 % of the sine at F, which is the
+# Fourier candidate N = 1; at 1e-3, of the sine at F/2, which is slower (a quarter of
+# the acceleration for the same stroke).
+TWO_SINE_RATIOS = (0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 1.0, 1.5, 3.0, 10.0)
+TWO_SINE_PHASES = 16
+TWO_SINE_RATIO_RANGE = (1e-3, 100.0)
+# Nelder-Mead stops where the simplex is this small in (atan(ratio), phase) [rad] and
+# v̄∞ differs over it by this much relative. Against a denser search over the bundled
+# motors, both directions and 300 Hz to 50 kHz (benchmarks/two_sine_search.py): short
+# by at most 6.3e-10 of v̄∞ (the table shows 6 digits) but where it found the other of
+# two maxima; a compass search along the axes fell short by up to 2 %.
+TWO_SINE_XATOL = 1e-6
+TWO_SINE_FATOL = 1e-12
+
+
 def best_two_sine(
     stroke: float,
     frequency: float,
     accelerations: Any,
-    ratios: Iterable[float] = (0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 1.0, 1.5),
-    phases: int = 16,
+    ratios: Iterable[float] = TWO_SINE_RATIOS,
+    phases: int = TWO_SINE_PHASES,
 ) -> tuple[float, float, float]:
     """The amplitude ratio and phase of the fastest two-sine signal at ``frequency``.
 
-    A grid of ``ratios`` x ``phases`` (over 0..360 deg) locates the best region, and a
-    compass search (steps halved down to 1e-3 in ratio and 0.1 deg) refines it; v̄∞ of
-    each signal is its exact steady state (:func:`calc.simulation.periodic_motion`).
+    A grid of ``ratios`` x ``phases`` (over 0..360 deg) locates the best region, and
+    Nelder-Mead (:func:`scipy.optimize.minimize`) refines it, then once more from where it
+    stopped with a fresh simplex (Nelder-Mead can stop short on a narrow ridge, and v̄∞
+    has diagonal ridges in ratio and phase). It searches in atan(ratio), so that ratios
+    are kept within :data:`TWO_SINE_RATIO_RANGE` without a penalty. v̄∞ of each signal
+    is its exact steady state (:func:`calc.simulation.periodic_motion`). The search is
+    local: where v̄∞ has several maxima, it finds the one the grid points to.
 
     Returns
     -------
     (ratio, phase [rad], v̄∞ [m/s])
     """
+    from scipy.optimize import minimize  # type: ignore[import-untyped]
 
     known: dict[tuple[float, float], float] = {}
 
-    def speed(ratio: float, phase: float) -> float:
-        if ratio <= 0.0:
-            return -math.inf
-        if (ratio, phase) not in known:
-            signal = two_sine_signal(stroke, frequency, ratio, phase)
-            known[ratio, phase] = periodic_motion(signal, accelerations).velocity
-        return known[ratio, phase]
+    def loss(point: Sequence[float]) -> float:
+        """-v̄∞ of the signal at (atan(ratio), phase)."""
+        key = float(point[0]), float(point[1])
+        if key not in known:
+            signal = two_sine_signal(stroke, frequency, math.tan(key[0]), key[1])
+            known[key] = -periodic_motion(signal, accelerations).velocity
+        return known[key]
 
-    grid = [(r, 2.0 * math.pi * k / phases) for r in ratios for k in range(phases)]
-    ratio, phase = max(grid, key=lambda point: speed(*point))
-    value = speed(ratio, phase)
-    step_r, step_p = 0.0625, math.pi / phases
-    while step_r > 1e-3 or step_p > math.radians(0.1):
-        moves = [
-            (ratio + step_r, phase),
-            (ratio - step_r, phase),
-            (ratio, phase + step_p),
-            (ratio, phase - step_p),
-        ]
-        trial = max(moves, key=lambda point: speed(*point))
-        trial_value = speed(*trial)
-        if trial_value > value:
-            (ratio, phase), value = trial, trial_value
-        else:
-            step_r, step_p = 0.5 * step_r, 0.5 * step_p
-    return ratio, math.remainder(phase, 2.0 * math.pi), value
+    low, high = (math.atan(r) for r in TWO_SINE_RATIO_RANGE)
+    grid = [(math.atan(r), 2.0 * math.pi * k / phases) for r in ratios for k in range(phases)]
+    point = min(grid, key=loss)
+    for step in ((0.04, math.pi / phases), (0.01, 0.02)):
+        angle, phase = point
+        side = step[0] if angle + step[0] <= high else -step[0]  # the simplex within the range
+        result = minimize(
+            loss,
+            point,
+            method="Nelder-Mead",
+            bounds=[(low, high), (None, None)],
+            options={
+                "initial_simplex": [point, (angle + side, phase), (angle, phase + step[1])],
+                "xatol": TWO_SINE_XATOL,
+                "fatol": TWO_SINE_FATOL * abs(loss(point)),
+                "maxfev": 2000,
+            },
+        )
+        point = float(result.x[0]), float(result.x[1])
+    angle, phase = point
+    return math.tan(angle), math.remainder(phase, 2.0 * math.pi), -loss(point)
 
 
 def study(

@@ -19,6 +19,7 @@ from calc.simulation import periodic_motion
 from calc.study import (
     PRECISE_KAPPA,
     ROUNDING_NOTE,
+    TWO_SINE_RATIO_RANGE,
     Candidate,
     SignalSpec,
     best,
@@ -216,9 +217,60 @@ def test_the_study_table_says_where_kappa_is_past_what_rounding_allows(paper_stu
 def test_the_two_sine_found_is_a_local_optimum(paper_motor) -> None:  # type: ignore[no-untyped-def]
     acc = paper_motor.accelerations()
     ratio, phase, speed = best_two_sine(25e-6, 2500.0, acc)
-    for dr, dp in ((0.01, 0), (-0.01, 0), (0, 0.01), (0, -0.01)):
-        neighbour = periodic_motion(two_sine_signal(25e-6, 2500.0, ratio + dr, phase + dp), acc)
-        assert neighbour.velocity <= speed * (1 + 1e-12)
+    # 16 directions, not only along the axes: v̄∞ has diagonal ridges in ratio and phase,
+    # on which a search moving along the axes stalls 0.2 % short (88.92 for 89.07 mm/s)
+    for k in range(16):
+        turn = 2.0 * math.pi * k / 16
+        for reach in (1e-3, 1e-2):
+            near = (ratio * (1 + reach * math.cos(turn)), phase + reach * math.sin(turn))
+            neighbour = periodic_motion(two_sine_signal(25e-6, 2500.0, *near), acc)
+            # 1e-10: the search stops where v̄∞ varies by 1e-12 relative over its simplex
+            assert neighbour.velocity <= speed * (1 + 1e-10), (k, reach)
+
+
+@pytest.mark.parametrize(
+    ("motor_name", "limit", "ratios", "phases"),
+    [
+        # the paper's motor at 5 kHz, the README's example: v̄∞ 89.07 mm/s
+        ("hunstig2013.yaml", 5000.0, (0.24, 0.26), (-176.0, -171.0)),
+        # an inclined motor, where a search along the axes fell 2 % short (18.05 for 18.42 mm/s)
+        ("vertical-lift.yaml", 1651.0, (0.33, 0.38), (-163.0, -156.0)),
+    ],
+)
+def test_the_two_sine_search_beats_a_dense_grid_around_its_optimum(
+    motor_name: str, limit: float, ratios: tuple[float, float], phases: tuple[float, float]
+) -> None:
+    # an independent computation: every signal of a 21 x 21 grid over the region of the
+    # optimum (found by a dense search over ratios 0.05..100 and all phases,
+    # benchmarks/two_sine_search.py) is simulated; none may be faster than what was found
+    motor = load_motor(PAPER_MOTOR.parent / motor_name)
+    acc, stroke = motor.accelerations(), float(motor.stroke)
+    ratio, phase, speed = best_two_sine(stroke, 0.5 * limit, acc)
+    dense = max(
+        periodic_motion(two_sine_signal(stroke, 0.5 * limit, r, math.radians(p)), acc).velocity
+        for r in np.linspace(*ratios, 21)
+        for p in np.linspace(*phases, 21)
+    )
+    assert ratios[0] < ratio < ratios[1]
+    assert phases[0] < math.degrees(phase) < phases[1]
+    assert dense <= speed * (1 + 1e-10)  # as above: what the search's tolerance allows
+    # the ridge is narrow: the grid's crest lies below it by 0.15 % (paper's motor), 0.09 %
+    assert speed <= dense * (1 + 1e-2)
+
+
+def test_the_two_sine_search_keeps_its_ratios_where_a_plain_sine_is_fastest() -> None:
+    # downhill, a sine at F beats every two-sine; the ratio rises towards it up to the
+    # search's bound of 100, where the search ended (it once walked to A_2/A_1 = 251 and
+    # on, for minutes)
+    motor = load_motor(PAPER_MOTOR.parent / "vertical-lift.yaml")
+    found = study(motor, 569.0, direction="negative", max_harmonics=1)
+    pair = found.two_sine
+    assert pair is not None
+    assert pair.ratio == pytest.approx(TWO_SINE_RATIO_RANGE[1], rel=1e-12)
+    sine = max(c.velocity for c in found.fourier if c.harmonics == 1)
+    # the fundamental at 1 % of the second harmonic's amplitude costs 0.6 % of v̄∞
+    assert 0.99 * sine < pair.velocity < sine
+    assert found.best() is not pair
 
 
 def _candidate(velocity: float, startup: float | None, smoothness: float) -> Candidate:

@@ -364,8 +364,9 @@ With a limit F on the highest harmonic, a signal of N harmonics has its fundamen
 F/N. For each mode and N the Fourier series of the mode's ideal signal of period N/F \
 is simulated (a mode has such a signal where the kappa of that period lies in its range, \
 so each mode covers a range of N), and the two-sine signal at F/2 is searched for its \
-fastest ratio and phase. Best: the highest v̄∞ (ties, within 1e-9: the shorter start-up, \
-then the smoother); likewise the quickest start-up and the smoothest. Default F: \
+fastest ratio (0.001 to 100) and phase, a local search from the best point of a grid. \
+Best: the highest v̄∞ (ties, within 1e-9: the shorter start-up, then the smoother); \
+likewise the quickest start-up and the smoothest. Default F: \
 actuator.max_frequency of the motor file."""
 
 
