@@ -5,11 +5,13 @@ from __future__ import annotations
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import ROOT
 
-BLOCKS = re.findall(r"```python\n(.*?)```", (ROOT / "README.md").read_text(encoding="utf-8"), re.S)
+README = (ROOT / "README.md").read_text(encoding="utf-8")
+BLOCKS = re.findall(r"```python\n(.*?)```", README, re.S)
 
 
 def test_there_are_examples() -> None:
@@ -31,9 +33,8 @@ def _named_after(text: str, lead: str, end: str) -> list[str]:
 def test_the_modes_csv_columns_are_those_the_readme_lists() -> None:
     """With the actuator section of motors/focus-drive.yaml too: the README said both that
     CSV ends with the limit columns and that it has none."""
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
     columns = _named_after(
-        readme, "(CSV: a row per mode in the order of `--rank-by`, the columns", ", the last two"
+        README, "(CSV: a row per mode in the order of `--rank-by`, the columns", ", the last two"
     )
     for motor in ("hunstig2013.yaml", "focus-drive.yaml"):
         csv = subprocess.run(
@@ -41,4 +42,38 @@ def test_the_modes_csv_columns_are_those_the_readme_lists() -> None:
             cwd=ROOT, capture_output=True, text=True, check=True,
         ).stdout  # fmt: skip
         assert csv.splitlines()[0].split(",") == columns
-    assert "no limit columns" not in readme
+    assert "no limit columns" not in README
+
+
+CONSOLE = re.findall(r"```console\n(.*?)```", README, re.S)
+
+
+def test_there_are_console_examples() -> None:
+    assert len(CONSOLE) >= 7
+
+
+@pytest.mark.parametrize("block", CONSOLE, ids=[f"console{i}" for i in range(len(CONSOLE))])
+def test_console_example_shows_what_the_command_prints(
+    block: str, inertia_command: str, tmp_path: Path
+) -> None:
+    """Each `$` line of a console block is run (by the installed command, from a folder
+    that sees the project's motors/ and tests/), and each line shown under it must be a
+    line it prints, in that order; `...` stands for lines left out. An example once kept
+    a result of the two-sine search that the search no longer gave."""
+    for name in ("motors", "tests"):
+        (tmp_path / name).symlink_to(ROOT / name)
+    for command in re.split(r"^(?=\$ )", block, flags=re.M):
+        if not command.strip():
+            continue
+        line, *shown = command.splitlines()
+        words = line.removeprefix("$ ").split()
+        if words[0] == "inertia":
+            words[0] = inertia_command
+        elif words[0] == "ls":
+            words.insert(1, "-C")  # in columns, as on a terminal, not one name a line
+        run = subprocess.run(words, cwd=tmp_path, capture_output=True, text=True, check=False)
+        printed = [text.rstrip() for text in (run.stdout + run.stderr).splitlines()]
+        at = 0
+        for expected in (text.rstrip() for text in shown if text.strip() not in ("", "...")):
+            assert expected in printed[at:], f"{line}: the README shows {expected!r}"
+            at = printed.index(expected, at) + 1
