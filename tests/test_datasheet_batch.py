@@ -306,7 +306,9 @@ def test_an_outdir_under_a_file_is_refused(tmp_path: Path) -> None:
         ("/absolute/path", "absolute-path"),
         ("C:\\Windows\\system32", "c-windows-system32"),
         ("...", ""),
-        ("Ångström µ-drive №5", "angstrom-drive-no5"),
+        # micro as in units, not dropped ('25 µm' gave '25-m', metres)
+        ("Ångström µ-drive №5", "angstrom-u-drive-no5"),
+        ("Stage 25 \u00b5m, 40 \u03bcm", "stage-25-um-40-um"),  # micro sign, Greek mu
         ("压电马达", ""),
         ("x" * 300, "x" * 80),
         ("word " * 40, ("word-" * 16).rstrip("-")),

@@ -119,6 +119,7 @@ _SPELT_OUT = str.maketrans(
         "ß": "ss", "ẞ": "SS", "æ": "ae", "Æ": "AE", "œ": "oe", "Œ": "OE", "ø": "o", "Ø": "O",
         "ł": "l", "Ł": "L", "đ": "d", "Đ": "D", "ð": "d", "Ð": "D", "þ": "th", "Þ": "Th",
         "ħ": "h", "Ħ": "H", "ı": "i", "ŀ": "l", "Ŀ": "L", "ŧ": "t", "Ŧ": "T",
+        "µ": "u", "μ": "u",  # micro sign, Greek mu: micro as in '25 um' (dropped, 25 m)
     }
 )  # fmt: skip
 
@@ -128,13 +129,14 @@ def slugify(text: str) -> str:
 
     Examples
     --------
-    >>> slugify("Hunstig 2013 test motor"), slugify("../../etc/passwd"), slugify("Ångström µ-5")
+    >>> slugify("Hunstig 2013 test motor"), slugify("../../etc/passwd"), slugify("Ångström 5")
     ('hunstig-2013-test-motor', 'etc-passwd', 'angstrom-5')
 
-    Latin letters that do not decompose into a letter and marks are spelt out:
+    Latin letters that do not decompose into a letter and marks are spelt out, and micro
+    as in units:
 
-    >>> slugify("Straße Øresund Æther Łódź Þór")
-    'strasse-oresund-aether-lodz-thor'
+    >>> slugify("Straße Øresund Æther Łódź Þór"), slugify("Stage 25 µm")
+    ('strasse-oresund-aether-lodz-thor', 'stage-25-um')
     """
     spelt = text.translate(_SPELT_OUT)
     ascii_text = unicodedata.normalize("NFKD", spelt).encode("ascii", "ignore").decode()
