@@ -250,6 +250,11 @@ def test_sweep_csv_and_json() -> None:
             "inertia study: --max-frequency: '1e-400Hz' is too small to compute with (it is 0 "
             "in SI units)",
         ),
+        (  # and without its unit: not 'must be positive' either, as 0 rounds, but what
+            # any positive number without a unit is told
+            ["study", MOTOR, "--max-frequency", "1e-400"],
+            "inertia study: --max-frequency: '1e-400' has no unit; write it with one",
+        ),
         (
             ["size", MOTOR, "--target-velocity", "1e-390 mm/s"],
             "inertia size: --target-velocity: '1e-390 mm/s' is too small to compute with (it "

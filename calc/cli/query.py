@@ -246,7 +246,8 @@ def quantity_option(
     """An option written as a quantity ('20us', '2.5 kHz'), as read; InputError if bad.
     An angle comes less whole turns (:func:`calc.units.within_a_turn`). A plain number
     that is not positive, where a positive quantity is asked for, is said to be out of
-    range rather than to lack a unit: '0 s' would be refused next."""
+    range rather than to lack a unit: '0 s' would be refused next; one positive as written
+    ('1e-400', 0 as a float) lacks a unit, as '5' does."""
     if text is None:
         return None
     from calc.units import KINDS, parse_quantity, within_a_turn
@@ -258,7 +259,7 @@ def quantity_option(
             plain = float(text)
         except ValueError:
             plain = math.nan
-        if positive and math.isfinite(plain) and plain <= 0.0:
+        if positive and math.isfinite(plain) and plain <= 0.0 and not _written_positive(text):
             raise InputError.single(
                 f"{describe(text)} is out of range: must be positive, with a unit, such as "
                 f"'{KINDS[kind].example}'",
