@@ -677,11 +677,15 @@ def best_two_sine(
 
     known: dict[tuple[float, float], float] = {}
 
+    def ratio_at(angle: float) -> float:
+        """tan(angle), within the range: tan(atan(100)) is 100.00000000000101."""
+        return min(max(math.tan(angle), TWO_SINE_RATIO_RANGE[0]), TWO_SINE_RATIO_RANGE[1])
+
     def loss(point: Sequence[float]) -> float:
         """-v̄∞ of the signal at (atan(ratio), phase)."""
         key = float(point[0]), float(point[1])
         if key not in known:
-            signal = two_sine_signal(stroke, frequency, math.tan(key[0]), key[1])
+            signal = two_sine_signal(stroke, frequency, ratio_at(key[0]), key[1])
             known[key] = -periodic_motion(signal, accelerations).velocity
         return known[key]
 
@@ -705,7 +709,7 @@ def best_two_sine(
         )
         point = float(result.x[0]), float(result.x[1])
     angle, phase = point
-    return math.tan(angle), math.remainder(phase, 2.0 * math.pi), -loss(point)
+    return ratio_at(angle), math.remainder(phase, 2.0 * math.pi), -loss(point)
 
 
 def study(

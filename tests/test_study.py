@@ -267,6 +267,8 @@ def test_the_two_sine_search_keeps_its_ratios_where_a_plain_sine_is_fastest() ->
     pair = found.two_sine
     assert pair is not None
     assert pair.ratio == pytest.approx(TWO_SINE_RATIO_RANGE[1], rel=1e-12)
+    # within the range itself, not above it by rounding (tan(atan(100)) is 100.000000000001)
+    assert TWO_SINE_RATIO_RANGE[0] <= pair.ratio <= TWO_SINE_RATIO_RANGE[1]
     sine = max(c.velocity for c in found.fourier if c.harmonics == 1)
     # the fundamental at 1 % of the second harmonic's amplitude costs 0.6 % of v̄∞
     assert 0.99 * sine < pair.velocity < sine
