@@ -364,6 +364,14 @@ def test_sweep_csv_and_json() -> None:
          "inertia simulate: --mode: is given twice"),
         # a short option joined to its value, once or both times
         (["datasheet", MOTOR, "-j2", "-j1"], "inertia datasheet: --jobs: is given twice"),
+        # after a value that looks like an option or like '--' ('-o -o' names a folder
+        # '-o', '-o --' one named '--'), what follows is read as options again
+        (["datasheet", MOTOR, "-o", "-o", "-j2", "-j1"], "inertia datasheet: --jobs: is "
+         "given twice"),
+        (["datasheet", MOTOR, "-o", "-o", "-o", "x"], "inertia datasheet: --output: is given "
+         "twice"),
+        (["datasheet", MOTOR, "-o", "--", "-j2", "-j1"], "inertia datasheet: --jobs: is given "
+         "twice"),
         (["datasheet", MOTOR, "-oa", "--output=b"], "inertia datasheet: --output: is given "
          "twice"),
     ],
@@ -676,3 +684,7 @@ def test_a_value_that_looks_like_an_option_is_no_repeat(
     result = invoke("new", "Lab", "-o", "--output")
     assert result.exit_code == 0, result.stderr
     assert [p.name for p in tmp_path.iterdir()] == ["--output"]
+    for value in ("-oa", "--", "-o"):  # joined to nothing: a value, not -o given again
+        result = invoke("new", "Lab", "-o", value)
+        assert result.exit_code == 0, (value, result.stderr)
+        assert (tmp_path / value).is_file()

@@ -236,19 +236,22 @@ class Group(TyperGroup):
              if p.param_type_name == "argument"), "argument",
         )  # fmt: skip
         given: set[str] = set()  # the long names of the options given so far
-        previous = ""
+        pending = ""  # the option whose value the next word is, whatever it looks like
         words = iter(args[1:])
         for word in words:
+            if pending:  # '-o -j2', '-o --', '-o -o': a value, not an option or the end
+                if word == "":
+                    raise InputError.single(EMPTY_VALUE, field=pending)
+                pending = ""
+                continue
             if word == "--":  # only arguments follow, whatever they look like
                 if "" in words:
                     raise InputError.single(EMPTY_VALUE, field=positional)
                 return
             option, equals, value = word.partition("=")
             if word == "" or (equals and not value and option in valued):
-                name = option if equals else previous if previous in valued else positional
-                raise InputError.single(EMPTY_VALUE, field=name)
-            short = equals and option in valued and not option.startswith("--")
-            if short and previous not in valued:
+                raise InputError.single(EMPTY_VALUE, field=option if equals else positional)
+            if equals and option in valued and not option.startswith("--"):
                 raise InputError.single(
                     "a short option takes what follows it, '=' included, as its value "
                     f"({describe('=' + value)}); write {option} {shlex.quote(value)} or "
@@ -257,7 +260,9 @@ class Group(TyperGroup):
                 )
             if option not in valued and not word.startswith("--") and word[:2] in valued:
                 option = word[:2]  # '-j2': a short option joined to its value
-            if option in valued and previous not in valued:  # an option, not a value
+            elif option in valued and not equals:
+                pending = option  # '-j 2', '--jobs 2': the value is the next word
+            if option in valued:
                 if long_names[option] in given:
                     raise InputError.single(
                         "is given twice; give it once (the second would silently replace "
@@ -265,7 +270,6 @@ class Group(TyperGroup):
                         field=long_names[option],
                     )
                 given.add(long_names[option])
-            previous = word
 
     def get_params(self, ctx: Any) -> Any:
         return _untyped_flags(super().get_params(ctx))
