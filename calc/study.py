@@ -1071,6 +1071,21 @@ def _columns(rows: Sequence[Sequence[str]]) -> list[str]:
     ]
 
 
+def _past_precise(result: Study) -> bool:
+    """Whether a candidate drives the rod past :data:`PRECISE_KAPPA`: a Fourier candidate
+    by its kappa, the two-sine by its peak rod acceleration over a0+ (the kappa of an
+    ideal signal with that acceleration). The two-sine alone may be past it, where every
+    Fourier candidate's kappa is beyond what the tool takes (1e12)."""
+    if any(c.kappa is not None and c.kappa > PRECISE_KAPPA for c in result.candidates):
+        return True
+    pair = result.two_sine
+    if pair is None or pair.ratio is None or pair.phase is None:
+        return False
+    signal = two_sine_signal(float(result.motor.stroke), pair.frequency, pair.ratio, pair.phase)
+    a0_plus = float(result.motor.accelerations(result.direction).a0_plus)
+    return signal.peak_acceleration() > PRECISE_KAPPA * a0_plus
+
+
 def render_study_table(result: Study) -> str:
     """The terminal output of `inertia study`: the candidates by the ideal signal they
     derive from, then the best of them."""
@@ -1084,7 +1099,7 @@ def render_study_table(result: Study) -> str:
         "ideal: v̄∞ [mm/s] of the ideal signal of the same period (table 2), to compare;",
         "it bounds v̄∞ only while the motion keeps the ideal signal's mode",
     ]
-    if any(c.kappa is not None and c.kappa > PRECISE_KAPPA for c in result.candidates):
+    if _past_precise(result):
         lines.append(ROUNDING_NOTE)
     header = ["N", "κ", "v̄∞ [mm/s]", "ideal", f"p_{q}", "T·p [µs]", "ς∞", "motion observed"]
     rows: list[list[str]] = [header]

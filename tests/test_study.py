@@ -214,6 +214,18 @@ def test_the_study_table_says_where_kappa_is_past_what_rounding_allows(paper_stu
     assert ROUNDING_NOTE not in render_study_table(paper_study)
 
 
+def test_the_study_table_says_so_where_the_two_sine_alone_is_past_it() -> None:
+    # a slider barely pressed (a0+ = 0.0083 m/s²): at 1 GHz every Fourier candidate's
+    # kappa is beyond the 1e12 the tool takes, and the two-sine's peak rod acceleration
+    # is 3e16 times a0+, where its v̄∞ is rounding (the search's own value was 1.8 times
+    # the one shown); the table said nothing of it
+    motor = parse_motor(PAPER_TEXT.replace("contact_force: 1 N", "contact_force: 0.0138 N"))
+    fast = study(motor, 1e9, max_harmonics=1)
+    assert not fast.fourier
+    assert fast.two_sine is not None
+    assert ROUNDING_NOTE in render_study_table(fast).splitlines()
+
+
 def test_the_two_sine_found_is_a_local_optimum(paper_motor) -> None:  # type: ignore[no-untyped-def]
     acc = paper_motor.accelerations()
     ratio, phase, speed = best_two_sine(25e-6, 2500.0, acc)
