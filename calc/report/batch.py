@@ -567,9 +567,8 @@ def make_datasheets(
 def _usable_directory(path: Path) -> Path:
     """``path``, checked to be a directory this process can write in, or to be one it
     can create (the nearest existing parent is a writable directory)."""
-    existing = path
-    while not os.path.lexists(existing) and existing.parent != existing:
-        existing = existing.parent
+    missing = _missing(path)
+    existing = missing[-1].parent if missing else path
     try:
         folder = is_folder(existing)
     except OSError as exc:  # a link into a folder one may not enter, a target's name too long
@@ -593,10 +592,16 @@ def _usable_directory(path: Path) -> Path:
     return path
 
 
+def _missing(path: Path) -> list[Path]:
+    """``path`` and the folders above it that do not exist, the deepest first, up to the
+    first that does."""
+    return list(itertools.takewhile(lambda p: not os.path.lexists(p), (path, *path.parents)))
+
+
 def _create(path: Path) -> list[Path]:
     """Create the directory ``path`` and those above it that are missing; those it made,
     the deepest first."""
-    missing = list(itertools.takewhile(lambda p: not os.path.lexists(p), (path, *path.parents)))
+    missing = _missing(path)
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
