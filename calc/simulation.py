@@ -47,7 +47,7 @@ from __future__ import annotations
 import bisect
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import NamedTuple
 
 import numpy as np
@@ -885,6 +885,7 @@ def simulate(
     q: float = 0.99,
     periods: int | None = None,
     max_periods: int = MAX_PERIODS,
+    record: bool = True,
     progress: Callable[[int, float], None] | None = None,
 ) -> Simulation:
     """Simulate a drive signal from rest until the start-up is over.
@@ -905,6 +906,10 @@ def simulate(
         Periods to show; default: until converged.
     max_periods : int
         The most periods simulated.
+    record : bool
+        Keep the exact motion (:attr:`Simulation.segments`, for trajectories); False
+        keeps the figures of each period only, which is all a comparison of signals
+        needs, and leaves the segments empty.
     progress : callable, optional
         Called with the periods simulated so far and the last one's mean velocity
         [m/s] after each chunk of at most :data:`MAX_CHUNK` periods.
@@ -936,7 +941,7 @@ def simulate(
     while done < max_periods:
         count = min(chunk, max_periods - done)
         stats, segments, (velocity, carried, position) = simulator.run(
-            count, velocity, mode=mode, first_period=done, position=position
+            count, velocity, mode=mode, record=record, first_period=done, position=position
         )
         mode = carried
         stats_parts.append(stats)
@@ -947,14 +952,10 @@ def simulate(
         )
         if steady is None:
             steady = steady_state(simulator, all_stats.start_velocity, velocity)
+        # the segments so far stand in until the end, where they are joined once: joining
+        # them after every chunk took a tenth of a run of 100 000 periods
         result = Simulation(
-            signal,
-            simulator.friction,
-            q,
-            all_stats,
-            Segments(*(np.concatenate(parts) for parts in zip(*segment_parts, strict=True))),
-            steady,
-            periods,
+            signal, simulator.friction, q, all_stats, segment_parts[0], steady, periods
         )
         if progress is not None:
             progress(done, float(stats.displacement[-1]) / signal.period)
@@ -966,7 +967,8 @@ def simulate(
                 break
         chunk = min(2 * chunk, max(wanted, MAX_CHUNK))
     assert result is not None
-    return result
+    joined = Segments(*(np.concatenate(parts) for parts in zip(*segment_parts, strict=True)))
+    return replace(result, segments=joined)
 
 
 def discrete_dwell(

@@ -618,7 +618,7 @@ def _candidate(
     max_frequency: float,
     **known: Any,
 ) -> Candidate:
-    result = simulate(drive, acc, q=q)
+    result = simulate(drive, acc, q=q, record=False)  # figures only: no trajectory
     harmonics = round(drive.highest_frequency * drive.period)
     # F/N and F as designed: 1/T of a period N/F is F/N only to rounding, and N times
     # it came out above F (2 kHz, N = 5: 2000.0000000000002 Hz)

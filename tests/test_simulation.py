@@ -427,6 +427,23 @@ def test_progress_is_told_after_each_chunk() -> None:
     assert [velocity for _, velocity in told] == velocities.tolist()
 
 
+def test_the_segments_of_every_chunk_are_kept_or_none() -> None:
+    """A start-up of 1500 periods is simulated in some ten chunks: their segments are
+    those of one run of as many periods; record=False keeps the same figures and no
+    segments (what the study needs)."""
+    mode, (a0p, _, adp, adm) = Mode.CONTINUOUS_SLIP_SLIP, PAPER
+    signal = ideal_signal(mode, 25e-6, 200 * a0p, adp, adm)
+    result = simulate(signal, PAPER, q=0.5)
+    alone = Simulator(signal, PAPER).run(result.simulated_periods)[1]
+    for joined, whole in zip(result.segments, alone, strict=True):
+        np.testing.assert_array_equal(joined, whole)
+    figures = simulate(signal, PAPER, q=0.5, record=False)
+    assert len(figures.segments.start) == 0
+    for kept, recorded in zip(figures.stats, result.stats, strict=True):
+        np.testing.assert_array_equal(kept, recorded)
+    assert figures.steady == result.steady
+
+
 def test_repeated_periods_are_copied_exactly() -> None:
     signal = SIGNALS["fourier-5"](Mode.CONTINUOUS_SLIP_SLIP)
     simulator = Simulator(signal, PAPER)
