@@ -119,6 +119,10 @@ class DriveSignal(ABC):
     def highest_frequency(self) -> float:
         """Frequency of the highest harmonic [Hz]; inf for a signal with kinks or jumps."""
 
+    @abstractmethod
+    def jerk(self, tau: ArrayLike) -> FloatArray:
+        """x_R''' at times ``tau`` within a period (right limits) [m/s^3]."""
+
     def jumps(self) -> FloatArray:
         """Breakpoints where x_R jumps: the pull-backs, with infinite rod velocity."""
         x_after = self.evaluate(self.breakpoints)[0]
@@ -215,6 +219,9 @@ class PiecewiseSignal(DriveSignal):
         t0, _, v0, a = self._pieces[piece]
         return v0 + a * (tau - t0), a
 
+    def jerk(self, tau: ArrayLike) -> FloatArray:
+        return np.zeros(np.shape(tau))
+
     def acceleration_crossings(self, level: float) -> FloatArray:
         return np.empty(0)
 
@@ -307,6 +314,9 @@ class TrigSignal(DriveSignal):
 
     def evaluate(self, tau: ArrayLike) -> State:
         return self.derivative(tau, 0), self.derivative(tau, 1), self.derivative(tau, 2)
+
+    def jerk(self, tau: ArrayLike) -> FloatArray:
+        return self.derivative(tau, 3)
 
     def left_state(self) -> State:
         return self.evaluate(np.full(1, self.period))

@@ -77,6 +77,9 @@ MAX_CHUNK = 2048
 # Relative velocities below this fraction of the rod's peak velocity are contact: far
 # above the rounding of the closed forms (1e-16), far below any physical slip.
 CONTACT = 1e-13
+# A Newton step on the zero of the relative velocity below this fraction of its grid
+# interval is taken without checking: the error after it is of the order of its square.
+TRUSTED_STEP = 1e-7
 
 
 class Friction(NamedTuple):
@@ -242,6 +245,9 @@ class Simulator:
         self.jump = jump
         self.x_right, self.v_right, self.a_right = x_right, v_right, a_right
         self.x_left, self.v_left, self.a_left = x_left, v_left, a_left
+        # x_R''' (the curvature of the relative velocity) for the start of a zero's search;
+        # the signals with jerk are smooth, so its limits from both sides are one
+        self.jerk = signal.jerk(np.asarray(grid)).tolist()
         # h_s = x_R'(tau^-) - a_s tau: the relative velocity of a slider sliding with a_s
         # since tau_0 is h_s - (x_S'(tau_0) - a_s tau_0) at the grid points
         self.h_plus = [v - f.ad_plus * t for v, t in zip(v_left, grid, strict=True)]
@@ -305,27 +311,42 @@ class Simulator:
         w_hi: float,
         d_lo: float,
         d_hi: float,
+        q_lo: float | None,
+        q_hi: float,
         piece: int,
     ) -> tuple[float, float]:
         """The zero t of w = x_R'(t) - v - a_s (t - tau0) in (lo, hi], where w is monotone
-        with values w_lo, w_hi and slopes d_lo, d_hi at the ends; returns t and x_R''(t).
+        with values w_lo, w_hi, slopes d_lo, d_hi and curvatures q_lo, q_hi (x_R''') at
+        the ends; returns t and x_R''(t).
 
-        The cubic through the ends gives the start (exact for a parabolic piece, where w
-        is linear; within about 1e-6 of the interval otherwise). Newton steps on the closed
-        form, kept inside the bracket by bisection, refine it; a step below 1e-7 of the
-        interval is taken without checking, as Newton's error after it is of the order of
-        its square (1e-14 of the interval, far below the rounding of t).
+        The quintic through the ends gives the start (exact for a parabolic piece, where w
+        is linear; within about 1e-9 of the interval for a Fourier series on its grid), or
+        the cubic where q_lo is not known (None: lo is not a grid point), within about
+        1e-6. Newton steps on the closed form, kept inside the bracket by bisection, refine
+        it; a step below 1e-7 of the interval is taken without checking, as Newton's error
+        after it is of the order of its square (1e-14 of the interval, far below the
+        rounding of t): from the quintic's start, that is the first step.
         """
         h = hi - lo
         m0, m1 = h * d_lo, h * d_hi
-        c2 = 3.0 * (w_hi - w_lo) - 2.0 * m0 - m1
-        c3 = 2.0 * (w_lo - w_hi) + m0 + m1
+        if q_lo is None:
+            c2 = 3.0 * (w_hi - w_lo) - 2.0 * m0 - m1
+            c3 = 2.0 * (w_lo - w_hi) + m0 + m1
+            c4 = c5 = 0.0
+        else:  # w = w_lo + m0 s + c2 s^2 + ... + c5 s^5 with w'' = h^2 q at both ends
+            c2 = 0.5 * h * h * q_lo
+            rest = w_hi - w_lo - m0 - c2
+            rise = m1 - m0 - 2.0 * c2
+            bend = h * h * q_hi - 2.0 * c2
+            c3 = 10.0 * rest - 4.0 * rise + 0.5 * bend
+            c4 = -15.0 * rest + 7.0 * rise - bend
+            c5 = 6.0 * rest - 3.0 * rise + 0.5 * bend
         s = w_lo / (w_lo - w_hi)
-        for _ in range(4):
-            slope = m0 + s * (2.0 * c2 + 3.0 * s * c3)
+        for _ in range(6):
+            slope = m0 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * 5.0 * c5)))
             if slope == 0.0:
                 break
-            step = (w_lo + s * (m0 + s * (c2 + s * c3))) / slope
+            step = (w_lo + s * (m0 + s * (c2 + s * (c3 + s * (c4 + s * c5))))) / slope
             if not 0.0 < s - step < 1.0:
                 break
             s -= step
@@ -334,7 +355,7 @@ class Simulator:
         t = lo + s * h
         motion = self.signal.motion_in
         rising = w_lo < 0.0
-        small, trusted = 1e-15 * self.v_scale, 1e-7 * h  # the rounding of x_R'
+        small, trusted = 1e-15 * self.v_scale, TRUSTED_STEP * h  # the rounding of x_R'
         a_rod = 0.0
         for _ in range(60):
             v_rod, a_rod = motion(t, piece)
@@ -415,7 +436,7 @@ class Simulator:
         tau_grid, piece_of, last, period = self.tau, self.piece, self.last, self.signal.period
         v_left, v_right, a_right, a_left = self.v_left, self.v_right, self.a_right, self.a_left
         x_right, x_left, jump, next_stop = self.x_right, self.x_left, self.jump, self.next_stop
-        h_plus, h_minus, contact_limit = self.h_plus, self.h_minus, self.contact
+        h_plus, h_minus, contact_limit, jerk = self.h_plus, self.h_minus, self.contact, self.jerk
         exit_tau, exits, n_exits = self.exit_tau, self.exits, len(self.exits)
         state, motion, mode_at = self.signal.state_in, self.signal.motion_in, self._mode_at
         parabolic = self.parabolic
@@ -494,11 +515,12 @@ class Simulator:
                         lo = tau
                         if tau > tau_grid[j]:
                             v_lo, a_lo = motion(tau, piece_of[j])
+                            q_lo = None
                         else:
-                            v_lo, a_lo = v_right[j], a_right[j]
+                            v_lo, a_lo, q_lo = v_right[j], a_right[j], jerk[j]
                         w_lo = v_lo - v
                     else:
-                        v_lo, a_lo = v_right[jj - 1], a_right[jj - 1]
+                        v_lo, a_lo, q_lo = v_right[jj - 1], a_right[jj - 1], jerk[jj - 1]
                         w_lo = v_lo - v - a_s * (lo - tau)
                     w_hi = h[jj] - c
                     if (w_lo > 0.0) != rising:  # already there at lo (rounding)
@@ -524,6 +546,8 @@ class Simulator:
                             w_hi,
                             a_lo - a_s,
                             a_left[jj] - a_s,
+                            q_lo,
+                            jerk[jj],
                             piece_of[jj - 1],
                         )
                     j_end = jj if end >= hi else jj - 1

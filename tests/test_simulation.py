@@ -224,7 +224,7 @@ def test_the_zero_in_one_division_is_that_of_the_refinement(  # type: ignore[no-
     mode: Mode, motor, stick, slip, pullback
 ) -> None:
     """On pieces of constant rod acceleration the relative velocity is linear and its zero
-    is one division; the general refinement (cubic start, Newton steps on the closed form)
+    is one division; the general refinement (polynomial start, Newton steps on the closed form)
     must find the same events, for the ideal signal and one with a finite pull-back."""
     acc, a_r, ideal = _setup(motor, mode, stick, slip, "positive")
     finite = pullback_signal(mode, float(motor.stroke), a_r, pullback * ideal.period)
@@ -256,6 +256,47 @@ def test_the_zero_in_one_division_is_that_of_the_refinement(  # type: ignore[no-
             )
     # the division does not apply only where x_R'' equals the slider's (w is constant)
     assert refined["fast"] <= refined["general"]
+
+
+SMOOTH = {
+    **{f"{name} {mode}": (name, mode) for name in ("fourier-5", "fourier-20") for mode in Mode},
+    "two-sine 1 kHz": (1e3, 0.4, -2.5),
+    "two-sine 5 kHz": (5e3, 0.25, -3.0),
+    "two-sine 20 kHz": (2e4, 2.0, 1.0),
+}
+
+
+@pytest.mark.parametrize("case", list(SMOOTH))
+def test_the_unchecked_newton_step_lands_on_the_zero(
+    case: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The quintic start lies so close to each zero of a smooth signal's relative velocity
+    that the first Newton step is taken unchecked, one evaluation of the signal a zero
+    (the cubic start took two); the periods are those of Newton steps checked until the
+    relative velocity is at its rounding, within 2e-15 of each figure's scale: the
+    rounding of a period's sum of some 20 phases (both agree to 4e-16 here)."""
+    spec = SMOOTH[case]
+    if isinstance(spec[0], str):
+        signal = SIGNALS[spec[0]](spec[1])
+    else:
+        signal = two_sine_signal(25e-6, *spec)
+    simulator = Simulator(signal, PAPER)
+    starts = np.linspace(-0.2, 1.0, 7) * 0.1 * simulator.v_scale
+    calls = mock.patch.object(
+        TrigSignal, "motion_in", autospec=True, side_effect=TrigSignal.motion_in
+    )
+    with calls as motion, mock.patch.object(simulator, "_root", wraps=simulator._root) as root:
+        fast = [simulator.run(1, v, record=False)[0] for v in starts]
+    assert root.call_count > len(starts)
+    # the event loop evaluates the signal too, where a phase starts between grid points
+    assert motion.call_count < 1.5 * root.call_count
+    monkeypatch.setattr("calc.simulation.TRUSTED_STEP", -1.0)
+    checked = [simulator.run(1, v, record=False)[0] for v in starts]
+    v, t = simulator.v_scale, signal.period  # a phase's travel is up to v t
+    scales = (v, v * t, v, v, t)
+    for a, b in zip(fast, checked, strict=True):
+        for name, x, y, scale in zip(a._fields, a, b, scales, strict=True):
+            assert abs(float(x[0]) - float(y[0])) <= 2e-15 * scale, name
 
 
 def test_parabolic_pieces_need_no_refinement() -> None:
