@@ -510,6 +510,8 @@ class Candidate:
     phase: float | None = None
     highest_frequency: float | None = None
     """The highest harmonic [Hz], the limit it was designed to; None: harmonics/T."""
+    simulated_periods: int | None = None
+    """The periods simulated from rest: a start-up they do not reach is longer."""
 
     @property
     def label(self) -> str:
@@ -626,6 +628,7 @@ def _candidate(
         harmonics=harmonics,
         frequency=max_frequency / harmonics,
         highest_frequency=max_frequency,
+        simulated_periods=result.simulated_periods,
         velocity=result.velocity,
         startup_periods=result.startup_periods(criterion),
         startup_time=result.startup_time(criterion),
@@ -944,6 +947,17 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
     return rows
 
 
+def _startup_cells(candidate: Candidate) -> tuple[str, str]:
+    """p_q and T·p_q [µs] as the study's table shows them: '> 100000' where the periods
+    simulated do not reach q·v̄∞, '-' where the slider does not move."""
+    p, simulated = candidate.startup_periods, candidate.simulated_periods
+    if p is not None and candidate.startup_time is not None:
+        return str(p), _number(candidate.startup_time, 1e6)
+    if candidate.velocity == 0.0 or simulated is None:
+        return "-", "-"
+    return f"> {simulated}", f"> {_number(simulated / candidate.frequency, 1e6)}"
+
+
 def _startup(sim: Simulation, criterion: Criterion, time_scale: float | None = None) -> str:
     """p_q (or with ``time_scale``, T·p_q in that unit) as the table shows it: '> 100000'
     where the periods simulated do not reach q·v̄∞, '-' where the slider does not move."""
@@ -1115,8 +1129,7 @@ def render_study_table(result: Study) -> str:
                     "-" if c.kappa is None else kappa_text(c.kappa, 4),
                     _number(c.velocity, 1e3),
                     _number(c.ideal_velocity, 1e3),
-                    str(c.startup_periods or "-"),
-                    _number(c.startup_time, 1e6),
+                    *_startup_cells(c),
                     f"{c.smoothness:.4g}",
                     _mode_label(c.observed_mode),
                 ]
@@ -1134,8 +1147,7 @@ def render_study_table(result: Study) -> str:
                 "-",
                 _number(pair.velocity, 1e3),
                 "-",
-                str(pair.startup_periods or "-"),
-                _number(pair.startup_time, 1e6),
+                *_startup_cells(pair),
                 f"{pair.smoothness:.4g}",
                 _mode_label(pair.observed_mode),
             ]

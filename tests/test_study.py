@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ from conftest import PAPER_MOTOR
 
 from calc.errors import InputError
 from calc.evaluation import evaluate
-from calc.modes import Mode, indicators
+from calc.modes import Mode, indicators, kappa_text
 from calc.motorfile import load_motor, parse_motor
 from calc.signals import ideal_signal, shortest_pullback, two_sine_signal
 from calc.simulation import periodic_motion
@@ -22,6 +23,7 @@ from calc.study import (
     TWO_SINE_RATIO_RANGE,
     Candidate,
     SignalSpec,
+    _startup_cells,
     best,
     best_two_sine,
     render_simulation_table,
@@ -31,6 +33,7 @@ from calc.study import (
     simulate_drive,
     study,
 )
+from calc.templating import significant
 
 PAPER_TEXT = PAPER_MOTOR.read_text(encoding="utf-8")
 
@@ -332,6 +335,45 @@ def test_study_json_csv_and_table(paper_study) -> None:  # type: ignore[no-untyp
     assert "ideal: v̄∞ [mm/s] of the ideal signal of the same period" in table
     # 80 columns, but for the first line, which names the file by its path
     assert max(len(line) for line in table.splitlines()[1:]) <= 80
+
+
+def _kappa_velocity(c: Candidate) -> list[str]:
+    """The table's κ and v̄∞ cells of a candidate."""
+    return ["-" if c.kappa is None else kappa_text(c.kappa, 4), significant(c.velocity * 1e3)]
+
+
+def test_a_start_up_longer_than_the_periods_simulated_is_said_so(  # type: ignore[no-untyped-def]
+    paper_motor, paper_study, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Simulated for 8 periods only, the candidates whose start-up takes longer show
+    '> 8' periods and '> 8 T' in the table (they showed '-', as a slider that does not
+    move does), and null in JSON; the rest show what the whole study does."""
+    from calc import simulation
+
+    def brief(*args, **kwargs):  # type: ignore[no-untyped-def]
+        return simulation.simulate(*args, **kwargs, max_periods=8)
+
+    monkeypatch.setattr("calc.study.simulate", brief)
+    short = study(paper_motor, 5000.0, max_harmonics=6)
+    whole = {(c.signal, c.mode, c.harmonics): c for c in paper_study.candidates}
+    table = render_study_table(short).splitlines()
+    longer = 0
+    for c in short.candidates:
+        full = whole[(c.signal, c.mode, c.harmonics)]
+        assert c.velocity == full.velocity  # the steady state needs no start-up
+        if full.startup_periods is None:
+            expected = ("-", "-")
+        elif full.startup_periods > 8:
+            assert c.to_dict()["startup_periods"] is None
+            expected = ("> 8", f"> {significant(8e6 / c.frequency)}")
+            longer += 1
+        else:
+            expected = (str(full.startup_periods), significant(full.startup_time * 1e6))
+        assert _startup_cells(c) == expected
+        cells = [re.split(r"\s{2,}", line.strip()) for line in table]  # two spaces apart
+        shown = [r[4:6] for r in cells if r[:3] == [str(c.harmonics), *_kappa_velocity(c)]]
+        assert shown == [list(expected)]
+    assert longer >= 3
 
 
 def test_bad_study_arguments(paper_motor) -> None:  # type: ignore[no-untyped-def]
