@@ -45,6 +45,18 @@ def test_the_modes_csv_columns_are_those_the_readme_lists() -> None:
     assert "no limit columns" not in README
 
 
+def _bundled_motors() -> list[Path]:
+    """The motor files of the project: those git tracks in motors/, or all of them
+    outside a git checkout."""
+    listed = subprocess.run(
+        ["git", "ls-files", "-z", "motors"], cwd=ROOT, capture_output=True, check=False
+    )
+    names = [name for name in listed.stdout.decode().split("\0") if name]
+    if listed.returncode != 0 or not names:
+        return sorted((ROOT / "motors").iterdir())
+    return [ROOT / name for name in names]
+
+
 CONSOLE = re.findall(r"```console\n(.*?)```", README, re.S)
 
 
@@ -60,8 +72,10 @@ def test_console_example_shows_what_the_command_prints(
     that sees the project's motors/ and tests/), and each line shown under it must be a
     line it prints, in that order; `...` stands for lines left out. An example once kept
     a result of the two-sine search that the search no longer gave."""
-    for name in ("motors", "tests"):
-        (tmp_path / name).symlink_to(ROOT / name)
+    (tmp_path / "tests").symlink_to(ROOT / "tests")
+    (tmp_path / "motors").mkdir()
+    for motor in _bundled_motors():  # not a developer's own files there (`check motors/`)
+        (tmp_path / "motors" / motor.name).symlink_to(motor)
     for command in re.split(r"^(?=\$ )", block, flags=re.M):
         if not command.strip():
             continue
