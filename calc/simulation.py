@@ -734,7 +734,7 @@ class Simulation:
     stats: PeriodStats
     """Every simulated period, from rest."""
     segments: Segments
-    """The exact motion of those periods."""
+    """The exact motion of those periods; empty where simulated with ``record=False``."""
     steady: Steady
     requested_periods: int | None
     """The number of periods asked for (None: until converged)."""
@@ -848,9 +848,17 @@ class Simulation:
         return min(self.simulated_periods, max(3, self.converged_period or 3))
 
     def sample(self, time: ArrayLike) -> Trajectory:
-        """Rod and slider at absolute times ``time`` (sorted, within the simulated span)."""
+        """Rod and slider at absolute times ``time`` (sorted, within the simulated span).
+
+        Raises
+        ------
+        ValueError
+            For a simulation that kept no segments (``simulate(..., record=False)``).
+        """
         t = np.asarray(time, dtype=float)
         seg = self.segments
+        if not len(seg.start):
+            raise ValueError("simulated with record=False: no motion kept to sample")
         begin = seg.period * self.period + seg.start
         i = np.clip(np.searchsorted(begin, t, side="right") - 1, 0, len(begin) - 1)
         # within the segment's own span, so that rounding cannot put a sample at a jump on

@@ -485,6 +485,16 @@ def test_the_segments_of_every_chunk_are_kept_or_none() -> None:
     assert figures.steady == result.steady
 
 
+def test_a_simulation_without_segments_says_it_has_no_trajectory() -> None:
+    """record=False keeps no motion to sample: asking for it is an error that says so,
+    not an IndexError of numpy's."""
+    signal = SIGNALS["fourier-5"](Mode.CONTINUOUS_SLIP_SLIP)
+    figures = simulate(signal, PAPER, record=False)
+    for ask in (figures.trajectory, lambda: figures.sample([0.0, 0.5 * signal.period])):
+        with pytest.raises(ValueError, match="record=False"):
+            ask()
+
+
 def test_repeated_periods_are_copied_exactly() -> None:
     signal = SIGNALS["fourier-5"](Mode.CONTINUOUS_SLIP_SLIP)
     simulator = Simulator(signal, PAPER)
