@@ -325,7 +325,9 @@ class Simulator:
         1e-6. Newton steps on the closed form, kept inside the bracket by bisection, refine
         it; a step below 1e-7 of the interval is taken without checking, as Newton's error
         after it is of the order of its square (1e-14 of the interval, far below the
-        rounding of t): from the quintic's start, that is the first step.
+        rounding of t): from the quintic's start, that is the first step. A step that
+        does not move t ends the search as well: t is then the float nearest the zero,
+        where |w| may be above 1e-15 of the rod's peak velocity if x_R'' - a_s is steep.
         """
         h = hi - lo
         m0, m1 = h * d_lo, h * d_hi
@@ -367,13 +369,16 @@ class Simulator:
             else:
                 hi = t
             slope = a_rod - a_s
-            if slope != 0.0 and lo < t - w / slope < hi:
+            if slope != 0.0:
                 step = -w / slope
-                if abs(step) <= trusted:
-                    return t + step, a_rod
-                t += step
-            else:
-                t = 0.5 * (lo + hi)
+                if t + step == t:  # the zero is within half an ulp of t, w above `small`
+                    return t, a_rod
+                if lo < t + step < hi:
+                    if abs(step) <= trusted:
+                        return t + step, a_rod
+                    t += step
+                    continue
+            t = 0.5 * (lo + hi)
         return t, a_rod
 
     def run(

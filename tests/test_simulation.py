@@ -299,6 +299,33 @@ def test_the_unchecked_newton_step_lands_on_the_zero(
             assert abs(float(x[0]) - float(y[0])) <= 2e-15 * scale, name
 
 
+def test_a_newton_step_below_an_ulp_ends_the_search() -> None:
+    """Where x_R'' - a_s is steep, the float nearest a zero of the relative velocity can
+    leave |w| above its threshold (1e-15 of the peak rod velocity) while the Newton step
+    from it is below half an ulp: t is the zero then. The search bisected the bracket
+    instead, to the end of its 60 evaluations of the signal."""
+    signal = two_sine_signal(25e-6, 2e4, 2.0, 1.0)
+    simulator = Simulator(signal, PAPER)
+    j = len(simulator.tau) // 2
+    lo, hi = simulator.tau[j], simulator.tau[j + 1]
+    slope, middle = 1e8, 0.5 * (lo + hi)  # the ends of a line through the middle
+    ends = (-slope * (middle - lo), slope * (hi - middle), slope, slope, 0.0, 0.0)
+    calls = mock.patch.object(
+        TrigSignal, "motion_in", autospec=True, side_effect=TrigSignal.motion_in
+    )
+    with calls as motion:
+        simulator._root(0.0, 0.0, lo, lo, hi, *ends, 0)
+    start = motion.call_args_list[0].args[1]  # the first evaluation: the line's zero
+    v_rod, a_rod = signal.motion_in(start, 0)
+    # w = 2e-15 v_scale at the start, rising with slope 1e8: its zero 6e-23 before it
+    w = 2e-15 * simulator.v_scale
+    assert w / slope < 0.5 * math.ulp(start)
+    with calls as motion:
+        t, _ = simulator._root(v_rod - w, a_rod - slope, start, lo, hi, *ends, 0)
+    assert t == start
+    assert motion.call_count == 1
+
+
 def test_parabolic_pieces_need_no_refinement() -> None:
     """Continuous slip-slip at kappa = 4: w reaches zero once a period, in the rod's
     acceleration phase (not in the first from rest, where the rod pulls ahead at once);
