@@ -311,7 +311,7 @@ class Simulator:
         w_hi: float,
         d_lo: float,
         d_hi: float,
-        q_lo: float | None,
+        q_lo: float,
         q_hi: float,
         piece: int,
     ) -> tuple[float, float]:
@@ -320,9 +320,8 @@ class Simulator:
         the ends; returns t and x_R''(t).
 
         The quintic through the ends gives the start (exact for a parabolic piece, where w
-        is linear; within about 1e-9 of the interval for a Fourier series on its grid), or
-        the cubic where q_lo is not known (None: lo is not a grid point), within about
-        1e-6. Newton steps on the closed form, kept inside the bracket by bisection, refine
+        is linear; within about 1e-9 of the interval for a Fourier series on its grid).
+        Newton steps on the closed form, kept inside the bracket by bisection, refine
         it; a step below 1e-7 of the interval is taken without checking, as Newton's error
         after it is of the order of its square (1e-14 of the interval, far below the
         rounding of t): from the quintic's start, that is the first step. A step that
@@ -331,18 +330,14 @@ class Simulator:
         """
         h = hi - lo
         m0, m1 = h * d_lo, h * d_hi
-        if q_lo is None:
-            c2 = 3.0 * (w_hi - w_lo) - 2.0 * m0 - m1
-            c3 = 2.0 * (w_lo - w_hi) + m0 + m1
-            c4 = c5 = 0.0
-        else:  # w = w_lo + m0 s + c2 s^2 + ... + c5 s^5 with w'' = h^2 q at both ends
-            c2 = 0.5 * h * h * q_lo
-            rest = w_hi - w_lo - m0 - c2
-            rise = m1 - m0 - 2.0 * c2
-            bend = h * h * q_hi - 2.0 * c2
-            c3 = 10.0 * rest - 4.0 * rise + 0.5 * bend
-            c4 = -15.0 * rest + 7.0 * rise - bend
-            c5 = 6.0 * rest - 3.0 * rise + 0.5 * bend
+        # w = w_lo + m0 s + c2 s^2 + ... + c5 s^5 with w'' = h^2 q at both ends
+        c2 = 0.5 * h * h * q_lo
+        rest = w_hi - w_lo - m0 - c2
+        rise = m1 - m0 - 2.0 * c2
+        bend = h * h * q_hi - 2.0 * c2
+        c3 = 10.0 * rest - 4.0 * rise + 0.5 * bend
+        c4 = -15.0 * rest + 7.0 * rise - bend
+        c5 = 6.0 * rest - 3.0 * rise + 0.5 * bend
         s = w_lo / (w_lo - w_hi)
         for _ in range(6):
             slope = m0 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * 5.0 * c5)))
@@ -518,9 +513,10 @@ class Simulator:
                     lo, hi = tau_grid[jj - 1], tau_grid[jj]
                     if lo <= tau:
                         lo = tau
-                        if tau > tau_grid[j]:
+                        if tau > tau_grid[j]:  # not reached: a slide starts between grid
+                            # points only after a zero, and contact skips to the next
                             v_lo, a_lo = motion(tau, piece_of[j])
-                            q_lo = None
+                            q_lo = float(self.signal.jerk(tau))
                         else:
                             v_lo, a_lo, q_lo = v_right[j], a_right[j], jerk[j]
                         w_lo = v_lo - v
