@@ -320,11 +320,12 @@ class Simulator:
         the ends; returns t and x_R''(t).
 
         The quintic through the ends gives the start (exact for a parabolic piece, where w
-        is linear; within about 1e-9 of the interval for a Fourier series on its grid).
-        Newton steps on the closed form, kept inside the bracket by bisection, refine
-        it; a step below 1e-7 of the interval is taken without checking, as Newton's error
-        after it is of the order of its square (1e-14 of the interval, far below the
-        rounding of t): from the quintic's start, that is the first step. A step that
+        is linear; for the study's signals within 2e-8 of the interval for half of the
+        zeros, 2e-7 for nine in ten). Newton steps on the closed form, kept inside the
+        bracket by bisection, refine it; a step below 1e-7 of the interval is taken without
+        checking, as Newton's error after it is of the order of its square (1e-14 of the
+        interval, far below the rounding of t): from the quintic's start, that is the first
+        step for four zeros in five, 1.2 evaluations of the signal a zero. A step that
         does not move t ends the search as well: t is then the float nearest the zero,
         where |w| may be above 1e-15 of the rod's peak velocity if x_R'' - a_s is steep.
         """
@@ -985,8 +986,9 @@ def simulate(
         )
         if steady is None:
             steady = steady_state(simulator, all_stats.start_velocity, velocity)
-        # the segments so far stand in until the end, where they are joined once: joining
-        # them after every chunk took a tenth of a run of 100 000 periods
+        # the first chunk's segments stand in (nothing reads them before the end, where
+        # they are joined once): joining them after every chunk took a tenth of a run of
+        # 100 000 periods
         result = Simulation(
             signal, simulator.friction, q, all_stats, segment_parts[0], steady, periods
         )

@@ -270,10 +270,11 @@ SMOOTH = {
 def test_the_unchecked_newton_step_lands_on_the_zero(
     case: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """The quintic start lies so close to each zero of a smooth signal's relative velocity
-    that the first Newton step is taken unchecked, one evaluation of the signal a zero
-    (the cubic start took two); the periods are those of Newton steps checked until the
-    relative velocity is at its rounding, within 2e-15 of each figure's scale: the
+    """The quintic start lies so close to most zeros of a smooth signal's relative velocity
+    that the first Newton step is taken unchecked: here 1.0 to 1.3 evaluations of the
+    signal a zero, the event loop's own included (the cubic start took two); the periods
+    are those of Newton steps checked until the relative velocity is at its rounding (or
+    a step is below an ulp), within 2e-15 of each figure's scale: the
     rounding of a period's sum of some 20 phases (both agree to 4e-16 here)."""
     spec = SMOOTH[case]
     if isinstance(spec[0], str):
