@@ -1136,10 +1136,11 @@ def render_study_table(result: Study) -> str:
             )
     pair = result.two_sine
     if pair is not None and pair.ratio is not None and pair.phase is not None:
-        phase = math.degrees(pair.phase)
+        phase = f"{math.degrees(pair.phase):.4g}"
+        if phase == "-180":  # one phase with 180°, which rounding picks as it falls
+            phase = "180"
         groups[len(rows)] = (
-            f"two-sine signal at F/2, A_2/A_1 = {pair.ratio:.4g}, "
-            f"φ = {phase:.4g}°, the fastest found:"
+            f"two-sine signal at F/2, A_2/A_1 = {pair.ratio:.4g}, φ = {phase}°, the fastest found:"
         )
         rows.append(
             [

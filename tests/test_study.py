@@ -3,6 +3,7 @@ and the comparison of band-limited signals under a frequency limit."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import re
@@ -515,3 +516,13 @@ def test_a_frequency_limit_of_any_real_type_is_taken(paper_motor) -> None:  # ty
         found = study(paper_motor, limit, max_harmonics=1, two_sine=False)  # type: ignore[arg-type]
         assert type(found.max_frequency) is float
         assert found.max_frequency == 5000.0
+
+
+@pytest.mark.parametrize("phase", [-math.pi, -math.pi + 1e-9, math.pi])
+def test_the_phase_of_a_half_turn_reads_180_degrees(paper_study, phase: float) -> None:  # type: ignore[no-untyped-def]
+    """-180° and 180° are one phase; the search's result fell on either by its last bits
+    (math.remainder gives both), and the table showed -180° for one version of the code
+    and 180° for the next."""
+    pair = dataclasses.replace(paper_study.two_sine, phase=phase)
+    table = render_study_table(dataclasses.replace(paper_study, two_sine=pair))
+    assert "φ = 180°, the fastest found:" in table
