@@ -1130,7 +1130,7 @@ def render_study_table(result: Study) -> str:
                     _number(c.velocity, 1e3),
                     _number(c.ideal_velocity, 1e3),
                     *_startup_cells(c),
-                    f"{c.smoothness:.4g}",
+                    short_number(c.smoothness, 4),
                     _mode_label(c.observed_mode),
                 ]
             )
@@ -1149,7 +1149,7 @@ def render_study_table(result: Study) -> str:
                 _number(pair.velocity, 1e3),
                 "-",
                 *_startup_cells(pair),
-                f"{pair.smoothness:.4g}",
+                short_number(pair.smoothness, 4),
                 _mode_label(pair.observed_mode),
             ]
         )

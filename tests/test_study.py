@@ -526,3 +526,12 @@ def test_the_phase_of_a_half_turn_reads_180_degrees(paper_study, phase: float) -
     pair = dataclasses.replace(paper_study.two_sine, phase=phase)
     table = render_study_table(dataclasses.replace(paper_study, two_sine=pair))
     assert "φ = 180°, the fastest found:" in table
+
+
+def test_large_smoothness_is_written_as_kappa_is(paper_study) -> None:  # type: ignore[no-untyped-def]
+    """ς∞ of 2e4 (slip-slip far above the motor's frequencies) reads 2.102e4 like the κ
+    beside it, not 2.102e+04: two columns fewer in a table that grows past 80 at 1 MHz."""
+    pair = dataclasses.replace(paper_study.two_sine, smoothness=21020.3)
+    table = render_study_table(dataclasses.replace(paper_study, two_sine=pair))
+    assert "2.102e4" in table.split()
+    assert "e+" not in table
