@@ -98,9 +98,9 @@ MAX_PULLBACK_PERIODS = 1e3
 PRECISE_KAPPA = 1e6
 # Relative to the values beside it, what is rounding: shown as 0 in tables.
 ROUNDING = 1e-12
-ROUNDING_NOTE = (
-    "κ above 1e6: rounding grows with κ; for the bundled motors the simulation differs "
-    "from table 2 by up to 1e-9 at κ = 1e7, 1.3e-7 at 1e9 and 2.4e-4 at 1e12"
+ROUNDING_NOTE = (  # two lines, within 80 columns as the study's table
+    "κ above 1e6: rounding grows with κ; for the bundled motors the simulation",
+    "differs from table 2 by up to 1e-9 at κ = 1e7, 1.3e-7 at 1e9 and 2.4e-4 at 1e12",
 )
 # Option names of the signal parameters, for messages.
 OPTIONS = {
@@ -1015,7 +1015,7 @@ def render_simulation_table(report: SimulationReport) -> str:
             else f"not yet within 1e-9 of it after {sim.simulated_periods} periods"
         ),
         *_backwards(report),
-        *([ROUNDING_NOTE] if report.kappa > PRECISE_KAPPA else []),
+        *(ROUNDING_NOTE if report.kappa > PRECISE_KAPPA else ()),
         "",
         _rich_table(titles, _indicator_rows(report)),
         "",
@@ -1114,7 +1114,7 @@ def render_study_table(result: Study) -> str:
         "it bounds v̄∞ only while the motion keeps the ideal signal's mode",
     ]
     if _past_precise(result):
-        lines.append(ROUNDING_NOTE)
+        lines.extend(ROUNDING_NOTE)
     header = ["N", "κ", "v̄∞ [mm/s]", "ideal", f"p_{q}", "T·p [µs]", "ς∞", "motion observed"]
     rows: list[list[str]] = [header]
     groups: dict[int, str] = {}

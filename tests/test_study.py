@@ -210,12 +210,23 @@ def test_no_candidate_reports_a_harmonic_above_the_limit() -> None:
     assert all(row.split(",")[4] == "2000.0" for row in rows)
 
 
+def _holds_the_rounding_note(table: str) -> bool:
+    """The rounding note's lines, in order, each within 80 columns."""
+    lines = table.splitlines()
+    at = lines.index(ROUNDING_NOTE[0]) if ROUNDING_NOTE[0] in lines else -1
+    return (
+        at >= 0
+        and lines[at : at + len(ROUNDING_NOTE)] == list(ROUNDING_NOTE)
+        and all(len(line) <= 80 for line in ROUNDING_NOTE)
+    )
+
+
 def test_the_study_table_says_where_kappa_is_past_what_rounding_allows(paper_study) -> None:  # type: ignore[no-untyped-def]
     # at 1 MHz the pure sine's kappa is 1.6e6, where simulate says rounding grows
     fast = study(load_motor(PAPER_MOTOR), 1e6, max_harmonics=1, two_sine=False)
     assert max(c.kappa for c in fast.fourier if c.kappa is not None) > PRECISE_KAPPA
-    assert ROUNDING_NOTE in render_study_table(fast).splitlines()
-    assert ROUNDING_NOTE not in render_study_table(paper_study)
+    assert _holds_the_rounding_note(render_study_table(fast))
+    assert ROUNDING_NOTE[0] not in render_study_table(paper_study)
 
 
 def test_the_study_table_says_so_where_the_two_sine_alone_is_past_it() -> None:
@@ -227,7 +238,7 @@ def test_the_study_table_says_so_where_the_two_sine_alone_is_past_it() -> None:
     fast = study(motor, 1e9, max_harmonics=1)
     assert not fast.fourier
     assert fast.two_sine is not None
-    assert ROUNDING_NOTE in render_study_table(fast).splitlines()
+    assert _holds_the_rounding_note(render_study_table(fast))
 
 
 def test_the_two_sine_found_is_a_local_optimum(paper_motor) -> None:  # type: ignore[no-untyped-def]
