@@ -49,6 +49,7 @@ from calc.modes import (
     exact_number,
     kappa_text,
     of_mode,
+    on_its_side,
     plain_exponent,
     rounded_toward,
     short_number,
@@ -162,8 +163,9 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
             )
     low, high = STARTUP_TARGETS
     if targets.startup_time is not None and not low <= targets.startup_time <= high:
+        given = on_its_side(targets.startup_time, high if targets.startup_time > high else low)
         raise InputError.single(
-            f"{short_number(float(targets.startup_time))} s is out of range: a start-up time is "
+            f"{given} s is out of range: a start-up time is "
             f"sized from {short_number(low)} s to {short_number(high)} s",
             field=named.get("startup_time", "startup_time"),
         )

@@ -171,10 +171,27 @@ def kappa_text(kappa: float, digits: int = 6) -> str:
     >>> kappa_text(1.23456789), kappa_text(2e-7), kappa_text(1e9), kappa_text(1 + 2**-52)
     ('1.23457', '2e-7', '1e9', '1.0000000000000002')
     """
-    text = f"{kappa:.{digits}g}"
-    while digits < 17 and (float(text) > 1, float(text) < 1) != (kappa > 1, kappa < 1):
+    return on_its_side(kappa, 1.0, digits)
+
+
+def on_its_side(value: float, border: float, digits: int = 6) -> str:
+    """``value`` as :func:`short_number` writes it, or with as many more digits as keep it
+    on its side of ``border``: for a kappa beside 1 (:func:`kappa_text`), or a value in a
+    message that says it lies beyond a limit.
+
+    Examples
+    --------
+    >>> short_number(1.0000001e9), on_its_side(1.0000001e9, 1e9), on_its_side(2e9, 1e9)
+    ('1e9', '1.0000001e9', '2e9')
+    """
+
+    def side(number: float) -> int:
+        return (number > border) - (number < border)
+
+    text = f"{value:.{digits}g}"
+    while digits < 17 and side(float(text)) != side(value):
         digits += 1
-        text = f"{kappa:.{digits}g}"
+        text = f"{value:.{digits}g}"
     return plain_exponent(text)
 
 

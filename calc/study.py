@@ -44,6 +44,7 @@ from calc.modes import (
     exact_number,
     indicators,
     kappa_text,
+    on_its_side,
     rounded_toward,
     short_number,
 )
@@ -202,18 +203,21 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
         )
     if spec.ratio is not None and not (0.0 < spec.ratio <= MAX_RATIO):
         raise spec.fail(
-            "ratio", f"{short_number(spec.ratio)} is out of range: must be positive, at most 1e6"
+            "ratio",
+            f"{on_its_side(spec.ratio, MAX_RATIO)} is out of range: must be positive, at most 1e6",
         )
     if spec.frequency is not None and not (
         MIN_SIGNAL_FREQUENCY <= spec.frequency <= MAX_SIGNAL_FREQUENCY
     ):
         raise spec.fail(
             "frequency",
-            f"{short_number(spec.frequency)} Hz is out of range: {SIGNAL_FREQUENCY_RULE}",
+            f"{on_its_side(spec.frequency, _nearest(spec.frequency, MIN_SIGNAL_FREQUENCY))} Hz is "
+            f"out of range: {SIGNAL_FREQUENCY_RULE}",
         )
     if spec.amplitude is not None and spec.amplitude < MIN_LENGTH:
         raise spec.fail(
-            "amplitude", f"{short_number(spec.amplitude)} m is out of range: {LENGTH_RULE}"
+            "amplitude",
+            f"{on_its_side(spec.amplitude, MIN_LENGTH)} m is out of range: {LENGTH_RULE}",
         )
     # A signal within 0..x_R,max has a fundamental of amplitude at most 2/pi x_R,max; far
     # above the stroke, sampling the signal overflowed (1e300 m took all the memory).
@@ -364,6 +368,11 @@ class SimulationReport:
         }
 
 
+def _nearest(frequency: float, low: float) -> float:
+    """The limit of ``low`` .. MAX_SIGNAL_FREQUENCY that ``frequency`` lies beyond."""
+    return MAX_SIGNAL_FREQUENCY if frequency > MAX_SIGNAL_FREQUENCY else low
+
+
 def check_max_frequency(value: float, field: str = "max_frequency") -> float:
     """Raise InputError unless ``value`` [Hz] is a frequency limit the study simulates:
     its two-sine fundamental, half of it, within MIN_SIGNAL_FREQUENCY ..
@@ -381,7 +390,8 @@ def check_max_frequency(value: float, field: str = "max_frequency") -> float:
         raise InputError.single("inf Hz: must be finite", field=field)
     if not 2 * MIN_SIGNAL_FREQUENCY <= value <= MAX_SIGNAL_FREQUENCY:
         raise InputError.single(
-            f"{short_number(value)} Hz is out of range: the signals are simulated for limits "
+            f"{on_its_side(value, _nearest(value, 2 * MIN_SIGNAL_FREQUENCY))} Hz is out of range: "
+            "the signals are simulated for limits "
             f"from {short_number(2 * MIN_SIGNAL_FREQUENCY)} Hz to "
             f"{short_number(MAX_SIGNAL_FREQUENCY)} Hz",
             field=field,

@@ -24,6 +24,7 @@ from calc.files import made_here
 from calc.motorfile import load_motor
 
 MOTOR = str(PAPER_MOTOR)
+TWO_SINE = ["--mode", "continuous-slip-slip", "--signal", "two-sine"]
 runner = CliRunner()
 
 
@@ -420,6 +421,19 @@ def test_table_output() -> None:
             ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--ratio", "1e300"],
             "inertia simulate: --ratio: 1e300 is out of range: must be positive, at most 1e6",
         ),
+        (  # just beyond a limit, with the digits that show it is beyond: not "1e6 ... at most 1e6"
+            [*TWO_SINE, "--ratio", "1000000.0001"],
+            "--ratio: 1000000.0001 is out of range: must be positive, at most 1e6",
+        ),
+        (
+            [*TWO_SINE, "--frequency", "0.9999999uHz"],
+            "inertia simulate: --frequency: 9.999999e-7 Hz is out of range: the two-sine signal is "
+            "simulated from 1e-6 Hz to 1e9 Hz",
+        ),
+        (
+            [*TWO_SINE, "--amplitude", "0.9999999pm"],
+            "inertia simulate: --amplitude: 9.999999e-13 m is out of range: must be at least 1 pm",
+        ),
         (
             ["--mode", "continuous-slip-slip", "--signal", "two-sine", "--frequency", "1e100 Hz"],
             "inertia simulate: --frequency: "
@@ -485,6 +499,11 @@ def test_bad_options_are_one_line_exit_2(args: list[str], message: str) -> None:
             "1e-300 Hz is out of range: the signals are simulated for "
             "limits from 2e-6 Hz to 1e9 Hz",
         ),
+        (  # 1e9 beside "to 1e9 Hz" would not say what is wrong
+            ["--max-frequency", "1000000.1kHz"],
+            "inertia study: --max-frequency: 1.0000001e9 Hz is out of range",
+        ),
+        (["--max-frequency", "1.9999999uHz"], "--max-frequency: 1.9999999e-6 Hz is out of range"),
     ],
 )
 def test_bad_study_options(args: list[str], message: str) -> None:

@@ -279,6 +279,10 @@ def test_table_header_names_every_target() -> None:
             ["--target-velocity", "5 mm/s", "--max-startup-time", "1e300 s"],
             "inertia size: --max-startup-time: 1e300 s is out of range",
         ),
+        (
+            ["--target-velocity", "5 mm/s", "--max-startup-time", "1000000.1 s"],
+            "inertia size: --max-startup-time: 1000000.1 s is out of range",  # not "1e6 s"
+        ),
         (["--target-velocity", "5 mm/s", "--q", "1"], "inertia size: --q: 1 is out of range"),
         (["--target-velocity", "5 mm/s", "--stick-kappa", "0.5"], "--stick-kappa: has no effect"),
         (

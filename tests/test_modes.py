@@ -22,6 +22,7 @@ from calc.modes import (
     indicators,
     kappa_range,
     kappa_text,
+    on_its_side,
     short_number,
 )
 
@@ -251,6 +252,21 @@ def test_kappa_text_stays_on_its_side_of_one(kappa: float) -> None:
         # one digit fewer would not do
         fewer = f"{kappa:.{len(text.replace('.', '').lstrip('0')) - 1}g}"  # no exponent near 1
         assert (float(fewer) > 1, float(fewer) < 1) != (kappa > 1, kappa < 1)
+
+
+@given(st.floats(-1e300, 1e300), st.sampled_from([1e-12, 2e-6, 1.0, 1e6, 1e9, -3.5]))
+def test_on_its_side_stays_on_its_side_with_no_digit_more(value: float, border: float) -> None:
+    text = on_its_side(value, border)
+
+    def side(number: float) -> int:
+        return (number > border) - (number < border)
+
+    assert side(float(text)) == side(value)
+    mantissa = text.partition("e")[0].lstrip("-").replace(".", "").lstrip("0")
+    if len(mantissa) > 6:  # more than short_number's digits: one fewer would cross
+        assert side(float(f"{value:.{len(mantissa) - 1}g}")) != side(value)
+    else:
+        assert text == short_number(value)
 
 
 def test_kappa_text_near_one() -> None:
