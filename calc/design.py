@@ -488,8 +488,8 @@ class _Context:
         reason = None if sizing.feasible else words.reason(sizing)
         if beyond is not None and reason is None:
             reason = (
-                f"the targets need kappa >= {short_number(beyond, 4)}, beyond the largest "
-                f"kappa this tool takes ({short_number(MAX_KAPPA)})"
+                f"the targets need kappa >= {words.least(beyond)}, beyond the largest kappa "
+                f"this tool takes ({short_number(MAX_KAPPA)})"
             )
         if refused is not None and reason is None and sizing.value is not None:
             reason = words.not_taken(sizing.value, refused)

@@ -360,8 +360,22 @@ def test_a_kappa_beyond_the_largest_taken_is_an_answer_not_an_error() -> None:
     (answer,) = json.loads(result.stdout)["modes"]
     assert answer["value"] == pytest.approx(1.613e12, rel=1e-3)  # what the targets need
     assert (answer["feasible"], answer["attained"], answer["indicators"]) == (False, None, None)
+    assert answer["reason"] == (  # rounded up, as every least value: 1.613e12 falls short
+        "the targets need kappa >= 1.614e12, beyond the largest kappa this tool takes (1e12)"
+    )
+
+
+def test_a_kappa_just_beyond_the_largest_taken_is_said_beyond_it() -> None:
+    """39368.2 m/s needs kappa = 1.0000055e12: not 'kappa >= 1e12, beyond ... (1e12)'."""
+    result = CliRunner().invoke(
+        app, ["size", str(PAPER_MOTOR), "--target-velocity", "39368.2 m/s",
+              "--mode", "continuous-slip-slip", "--format", "json"],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    (answer,) = json.loads(result.stdout)["modes"]
+    assert 1e12 < answer["value"] < 1.00001e12  # the velocity at 1e12 is 39368.09 m/s
     assert answer["reason"] == (
-        "the targets need kappa >= 1.613e12, beyond the largest kappa this tool takes (1e12)"
+        "the targets need kappa >= 1.001e12, beyond the largest kappa this tool takes (1e12)"
     )
 
 
