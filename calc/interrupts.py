@@ -13,6 +13,20 @@ from types import FrameType
 from typing import Any
 
 
+class Terminated(SystemExit):
+    """The end of a command by a termination or a hang-up (SIGTERM, SIGHUP), which it
+    catches where it has files to leave whole: exit code 128 + the signal's number."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(128 + signum)
+        self.signal = signal.Signals(signum)
+
+    def __str__(self) -> str:
+        """'terminated (SIGTERM)', 'hung up (SIGHUP)': what the command says as it ends."""
+        hangup = getattr(signal, "SIGHUP", None)  # not on Windows
+        return f"{'hung up' if self.signal == hangup else 'terminated'} ({self.signal.name})"
+
+
 def only_once() -> None:
     """From now on Ctrl-C raises KeyboardInterrupt the first time only; from then on
     SIGINT is ignored, for the rest of the process.

@@ -21,6 +21,7 @@ from test_datasheet_motors import INCLINED, motor_text, write
 
 from calc.errors import InputError, Problem
 from calc.files import write_atomic
+from calc.interrupts import Terminated
 from calc.report import batch
 from calc.report.batch import make_datasheets, plan, slugify
 
@@ -406,7 +407,7 @@ def test_an_interrupted_datasheet_leaves_no_file(tmp_path: Path, monkeypatch) ->
 
 
 @pytest.mark.parametrize(
-    ("signum", "raised"), [(signal.SIGINT, KeyboardInterrupt), (signal.SIGTERM, SystemExit)]
+    ("signum", "raised"), [(signal.SIGINT, KeyboardInterrupt), (signal.SIGTERM, Terminated)]
 )
 def test_an_interrupt_weasyprint_catches_is_not_lost(  # type: ignore[no-untyped-def]
     tmp_path: Path, monkeypatch, signum: int, raised: type[BaseException]
@@ -788,6 +789,25 @@ def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) ->
 
 
 @pytest.mark.slow
+def test_a_termination_leaves_only_whole_files_and_says_so(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """SIGTERM (a CI job's time-out, `kill`) ends the batch with 143 and one line, as
+    Ctrl-C ends it with 130 and 'inertia: interrupted'; it used to end without a word."""
+    process, out = _batch_of(inertia_command, tmp_path, 8)
+    deadline = time.monotonic() + 120
+    while not (out.exists() and any(out.glob("*.html"))) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    process.send_signal(signal.SIGTERM)
+    stdout, stderr = process.communicate(timeout=120)
+    assert process.returncode in (143, 0), stderr  # 0: it was done before the signal
+    if process.returncode == 143:
+        assert stderr == "inertia: terminated (SIGTERM)\n"
+    assert stdout == ""
+    _only_whole_files(out)
+
+
+@pytest.mark.slow
 def test_ctrl_c_finishes_only_the_datasheets_in_hand(inertia_command: str, tmp_path: Path) -> None:
     """Interrupted as soon as the workers are there, before any can have finished one
     (their imports alone take longer than 0.5 s), 2 workers make 2 datasheets: one job
@@ -1099,6 +1119,7 @@ def test_a_hang_up_ends_the_batch_unless_ignored(
         assert (out / "index.html").exists()
     else:
         assert process.returncode == 128 + signal.SIGHUP, stderr
+        assert stderr == "inertia: hung up (SIGHUP)\n"
         assert 0 < len(made) < 6
 
 

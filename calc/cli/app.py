@@ -28,6 +28,7 @@ from typer.core import TyperGroup
 
 from calc import __version__
 from calc.errors import InputError, abridged, describe, shortened
+from calc.interrupts import Terminated
 
 try:  # newer typer vendors click
     from typer._click.exceptions import ClickException
@@ -346,6 +347,9 @@ class Group(TyperGroup):
         except (_ClosedPipeError, BrokenPipeError):  # nobody reads on: nothing to say
             _discard_stdout()
             code = EXIT_CLOSED_PIPE
+        except Terminated as exc:  # datasheets ended by SIGTERM, SIGHUP: their files whole
+            print(f"{PROGRAM}: {exc}", file=sys.stderr)
+            code = 128 + exc.signal.value
         except SystemExit as exc:  # rich, which writes the help, on a broken pipe
             if not isinstance(exc.__context__, BrokenPipeError):
                 raise

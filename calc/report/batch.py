@@ -431,12 +431,13 @@ def _ignored() -> frozenset[int]:
 
 
 def _exit_on_signal(signum: int, frame: Any) -> None:
-    raise SystemExit(128 + signum)
+    raise interrupts.Terminated(signum)
 
 
 @contextmanager
 def _terminate_as_exit() -> Iterator[None]:
-    """SIGTERM and SIGHUP raise SystemExit (143, 129) during the block, unless ignored."""
+    """SIGTERM and SIGHUP raise :class:`~calc.interrupts.Terminated` (exit code 143,
+    129) during the block, unless ignored."""
     previous = {signum: signal.getsignal(signum) for signum in TERMINATING}
     for signum, handler in previous.items():
         if handler is not signal.SIG_IGN:
@@ -495,6 +496,10 @@ def make_datasheets(
     ------
     InputError
         If OUTDIR cannot be used or SOURCE_DATE_EPOCH is malformed.
+    calc.interrupts.Terminated
+        At SIGTERM or SIGHUP (a SystemExit with code 143 or 129), the files written whole.
+    KeyboardInterrupt
+        At Ctrl-C; no partial file is left.
     """
     from calc.motorfile import load_motor
     from calc.report.context import build_date
