@@ -349,33 +349,29 @@ def test_installed_command(inertia_command: str) -> None:
     )
 
 
-def test_a_kappa_beyond_the_largest_taken_is_an_answer_not_an_error() -> None:
-    """50 km/s needs kappa = 1.6e12 in continuous slip-slip: above MAX_KAPPA, so it is
-    said, not evaluated (where the motor file or --slip-kappa could not take it)."""
+@pytest.mark.parametrize(
+    ("velocity", "least", "said"),
+    [
+        ("50000 m/s", 1.613063e12, "1.614e12"),  # rounded up, as every least value
+        ("39368.2 m/s", 1.0000055e12, "1.001e12"),  # not 'kappa >= 1e12, beyond ... (1e12)'
+    ],
+)
+def test_a_kappa_beyond_the_largest_taken_is_an_answer_not_an_error(
+    velocity: str, least: float, said: str
+) -> None:
+    """50 km/s needs kappa = 1.6e12 in continuous slip-slip (39368.09 m/s at 1e12): above
+    MAX_KAPPA, so it is said, not evaluated (where the motor file or --slip-kappa could
+    not take it), rounded up so that it stays beyond."""
     result = CliRunner().invoke(
-        app, ["size", str(PAPER_MOTOR), "--target-velocity", "50000 m/s",
+        app, ["size", str(PAPER_MOTOR), "--target-velocity", velocity,
               "--mode", "continuous-slip-slip", "--format", "json"],
     )  # fmt: skip
     assert result.exit_code == 0, result.output
     (answer,) = json.loads(result.stdout)["modes"]
-    assert answer["value"] == pytest.approx(1.613e12, rel=1e-3)  # what the targets need
+    assert answer["value"] == pytest.approx(least, rel=1e-6)  # what they need, to 7 digits
     assert (answer["feasible"], answer["attained"], answer["indicators"]) == (False, None, None)
-    assert answer["reason"] == (  # rounded up, as every least value: 1.613e12 falls short
-        "the targets need kappa >= 1.614e12, beyond the largest kappa this tool takes (1e12)"
-    )
-
-
-def test_a_kappa_just_beyond_the_largest_taken_is_said_beyond_it() -> None:
-    """39368.2 m/s needs kappa = 1.0000055e12: not 'kappa >= 1e12, beyond ... (1e12)'."""
-    result = CliRunner().invoke(
-        app, ["size", str(PAPER_MOTOR), "--target-velocity", "39368.2 m/s",
-              "--mode", "continuous-slip-slip", "--format", "json"],
-    )  # fmt: skip
-    assert result.exit_code == 0, result.output
-    (answer,) = json.loads(result.stdout)["modes"]
-    assert 1e12 < answer["value"] < 1.00001e12  # the velocity at 1e12 is 39368.09 m/s
     assert answer["reason"] == (
-        "the targets need kappa >= 1.001e12, beyond the largest kappa this tool takes (1e12)"
+        f"the targets need kappa >= {said}, beyond the largest kappa this tool takes (1e12)"
     )
 
 

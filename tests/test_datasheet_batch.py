@@ -773,37 +773,28 @@ def _only_whole_files(out: Path) -> None:
 
 
 @pytest.mark.slow
-def test_ctrl_c_leaves_only_whole_files(inertia_command: str, tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    ("signum", "said"),
+    [
+        (signal.SIGINT, "inertia: interrupted\n"),
+        # a CI job's time-out, `kill`: the batch used to end without a word
+        (signal.SIGTERM, "inertia: terminated (SIGTERM)\n"),
+    ],
+)
+def test_ctrl_c_or_a_termination_leaves_only_whole_files_and_says_so(
+    inertia_command: str, tmp_path: Path, signum: int, said: str
+) -> None:
     process, out = _batch_of(inertia_command, tmp_path, 8)
     deadline = time.monotonic() + 120
     while not (out.exists() and any(out.glob("*.html"))) and time.monotonic() < deadline:
         time.sleep(0.05)
-    process.send_signal(signal.SIGINT)
+    process.send_signal(signum)
     stdout, stderr = process.communicate(timeout=120)
-    assert process.returncode in (130, 0), stderr  # 0: it was done before the signal
-    if process.returncode == 130:
-        assert stderr.endswith("inertia: interrupted\n"), stderr
+    assert process.returncode in (128 + signum, 0), stderr  # 0: it was done before the signal
+    if process.returncode == 128 + signum:
+        assert stderr.endswith(said), stderr
     assert stdout == ""
     assert "Traceback" not in stderr
-    _only_whole_files(out)
-
-
-@pytest.mark.slow
-def test_a_termination_leaves_only_whole_files_and_says_so(
-    inertia_command: str, tmp_path: Path
-) -> None:
-    """SIGTERM (a CI job's time-out, `kill`) ends the batch with 143 and one line, as
-    Ctrl-C ends it with 130 and 'inertia: interrupted'; it used to end without a word."""
-    process, out = _batch_of(inertia_command, tmp_path, 8)
-    deadline = time.monotonic() + 120
-    while not (out.exists() and any(out.glob("*.html"))) and time.monotonic() < deadline:
-        time.sleep(0.05)
-    process.send_signal(signal.SIGTERM)
-    stdout, stderr = process.communicate(timeout=120)
-    assert process.returncode in (143, 0), stderr  # 0: it was done before the signal
-    if process.returncode == 143:
-        assert stderr == "inertia: terminated (SIGTERM)\n"
-    assert stdout == ""
     _only_whole_files(out)
 
 
