@@ -1353,7 +1353,7 @@ def render_table(sizing: Sizing) -> str:
         ("x̄∞ [µm]", lambda a: significant(a.result.step * 1e6)),
         (f"p_{q}", lambda a: str(a.result.startup_periods)),
         (f"T·p_{q} [µs]", lambda a: significant(a.result.startup_time * 1e6)),
-        ("ς∞", lambda a: f"{a.result.smoothness:.6g}"),
+        ("ς∞", lambda a: significant(a.result.smoothness, trim=True)),
         ("v_R,max [mm/s]", lambda a: significant(a.figures.peak_rod_velocity * 1e3)),
         ("F_A,max [N]", lambda a: significant(a.figures.actuator_force)),
         ("F_A,min [N]", lambda a: significant(a.figures.actuator_force_min)),
@@ -1449,7 +1449,7 @@ def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
     if digits > 6:  # a narrow range: the digits that keep the value inside it
         shown = _sig(rounded, digits)
     else:
-        shown = f"{rounded:g}" if sizing.vary == "kappa" else significant(rounded)
+        shown = short_number(rounded) if sizing.vary == "kappa" else significant(rounded)
     if answer.sizing.attained:
         return shown
     return ("< " if _least_is_largest(sizing.vary) else "> ") + shown

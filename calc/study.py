@@ -873,6 +873,13 @@ def _number(value: float | None, scale: float = 1.0) -> str:
     return "-" if value is None else significant(value * scale)
 
 
+def _smoothness(value: float) -> str:
+    """ς∞ as the modes table and the datasheet write it: 1.6, 4.9, a large one in full."""
+    from calc.templating import significant
+
+    return significant(value, trim=True)
+
+
 def _extremes(low: float, high: float, scale: float) -> str:
     """'v_min … v_max' as shown: an extreme within rounding of 0 beside the other (the
     slider at rest, -1.4e-17 m/s beside 0.079 m/s) is shown as 0; JSON keeps it."""
@@ -935,7 +942,7 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
         [f"p_{q} (paper)", _startup(sim, "paper")],
         [f"p_{q} (exact)", _startup(sim, "exact")],
         [f"T·p_{q} [µs] ({criterion})", _startup(sim, criterion, 1e6)],
-        ["ς∞", f"{sim.smoothness:.6g}"],
+        ["ς∞", _smoothness(sim.smoothness)],
         ["stuck [% of T]", _percent(steady.stick_fraction)],
         ["mode observed", _mode_label(sim.observed_mode)],
     ]
@@ -948,7 +955,7 @@ def _indicator_rows(report: SimulationReport) -> list[list[str]]:
             str(closed.startup_periods) if criterion == "paper" else "-",
             str(closed.startup_periods) if criterion == "exact" else "-",
             _number(closed.startup_time, 1e6),
-            f"{closed.smoothness:.6g}",
+            _smoothness(closed.smoothness),
             "-",
             closed.mode.label,
         ]

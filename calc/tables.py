@@ -34,7 +34,7 @@ def _columns(q: float) -> list[tuple[str, Callable[[ModeResult], str]]]:
         ("v̄∞ [mm/s]", lambda r: _significant(r.velocity * 1e3)),
         (f"p_{exact_number(q)}", lambda r: str(r.startup_periods)),
         (f"T·p_{exact_number(q)} [µs]", lambda r: _significant(r.startup_time * 1e6)),
-        ("ς∞", lambda r: f"{r.smoothness:.6g}"),
+        ("ς∞", lambda r: _significant(r.smoothness, trim=True)),
     ]
 
 

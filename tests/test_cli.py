@@ -73,6 +73,18 @@ def test_modes_table_shows_kappa_on_its_side_of_one() -> None:
     assert "| continuous-slip-slip | 1.0000000001 |" in markdown.stdout
 
 
+def test_modes_table_writes_a_large_smoothness_in_full_as_the_datasheet_does() -> None:
+    """At kappa = 1e7, continuous slip-slip has ς∞ = 0.5 + 1e7·a0+/|ad-| = 11000000.5: the
+    table and the Markdown wrote 1.1e+07 beside a_R in full, where the datasheet, whose
+    table-2 values are those of `inertia modes` in the same digits, writes 11000000."""
+    out = invoke("modes", MOTOR, "--slip-kappa", "1e7").stdout
+    assert _rows(out)["ς∞"][0] == "11000000"  # continuous slip-slip, the fastest
+    assert "e+" not in out
+    markdown = invoke("modes", MOTOR, "--slip-kappa", "1e7", "--format", "markdown").stdout
+    assert "| 11000000 |" in markdown
+    assert "e+" not in markdown
+
+
 SWEEP_HUGE = ["sweep", MOTOR, "--kappa", "0.1:" + "1" * 5000 + ":10"]
 MODES_HUGE = ["modes", MOTOR, "--format", "t" * 5000]
 # an apostrophe inside: a value the message pattern of abridged() would leave whole

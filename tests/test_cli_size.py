@@ -948,3 +948,14 @@ def test_under_the_limits_a_stroke_beyond_a_meter_is_no_fit(tmp_path: Path) -> N
     assert answer["ranges"][-1]["high"] == 1.0  # 1 m, the largest stroke a file takes
     assert answer["limits"]["ranges"] == answer["ranges"]
     assert "1.549e7" not in invoke(*args).stdout
+
+
+def test_a_large_kappa_and_smoothness_are_written_as_modes_writes_them() -> None:
+    """40 m/s needs kappa = 1.03236e6 in continuous slip-slip, where ς∞ is 1135596: the
+    table wrote 1.03236e+06 and 1.1356e+06, where `inertia modes` writes the kappa with a
+    plain exponent and the sentence below says 1.033e6."""
+    out = invoke(MOTOR, "--target-velocity", "40 m/s", "--mode", "continuous-slip-slip").stdout
+    rows = {line[:18].strip(): line[18:].split() for line in out.splitlines()}
+    assert rows["κ"] == ["1.03236e6"]
+    assert rows["ς∞"] == ["1135596"]
+    assert "e+" not in out
