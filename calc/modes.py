@@ -208,17 +208,17 @@ def in_full(value: float, digits: int = 4) -> str:
 
 
 def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str, str]:
-    """Two numbers to 4 significant digits, or to as many more as tell them apart; with
-    ``whole``, as :func:`in_full` writes them.
+    """Two numbers to 4 significant digits, or to as many more as tell them apart, as
+    :func:`short_number` writes them; with ``whole``, as :func:`in_full` does.
 
     >>> numbers_apart(9.6, 9.81), numbers_apart(8.96241, 8.96212), numbers_apart(2.0, 2.0)
     (('9.6', '9.81'), ('8.9624', '8.9621'), ('2', '2'))
     >>> numbers_apart(91079.6, 1e5), numbers_apart(91079.6, 1e5, whole=True)
-    (('9.108e+04', '1e+05'), ('91080', '100000'))
+    (('9.108e4', '1e5'), ('91080', '100000'))
     """
 
     def shown(value: float, digits: int) -> str:
-        return in_full(value, digits) if whole else f"{value:.{digits}g}"
+        return in_full(value, digits) if whole else short_number(value, digits)
 
     digits = 4
     while first != second and digits < 17 and shown(first, digits) == shown(second, digits):

@@ -64,8 +64,9 @@ class Check:
         return shown, relation, bound
 
     def describe(self) -> str:
-        """'velocity 39.37 mm/s < min 50 mm/s', in the file's units."""
-        shown, relation, bound = self.compared()
+        """'velocity 39.37 mm/s < min 50 mm/s', in the file's units; a large number in
+        full, as the datasheet writes it ('frequency 133617 rpm > max 120000 rpm')."""
+        shown, relation, bound = self.compared(whole=True)
         unit = f" {self.unit}" if self.unit else ""
         return f"{self.quantity} {shown}{unit} {relation} {self.bound} {bound}{unit}"
 

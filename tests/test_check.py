@@ -171,6 +171,22 @@ def test_a_required_mode_without_requirements_is_named(tmp_path: Path) -> None:
     )
 
 
+def test_a_large_number_is_written_in_full_as_the_datasheet_writes_it(tmp_path: Path) -> None:
+    """A limit of 120000 rpm (2 kHz): the message wrote 'frequency 1.336e+05 rpm > max
+    1.2e+05 rpm', where the datasheet's checks table writes both in full."""
+    from calc.report.context import build_datasheet
+
+    limit = "actuator: {max_frequency: 120000 rpm}\nrequirements: {mode: continuous-slip-slip}\n"
+    path = write(tmp_path, "m.yaml", BASE + limit)
+    (result,) = check([path])
+    assert result.status is Status.FAIL
+    (line,) = render_text([result]).splitlines()[:1]
+    said = re.search(r"frequency (\d+) rpm > max 120000 rpm", line)
+    assert said is not None, line
+    sheet = build_datasheet(load_motor(path))
+    assert f"text='{said[1]}'" in repr(sheet)  # the same figure in its checks table
+
+
 def test_ok_names_the_fastest_mode_that_meets_them(tmp_path: Path) -> None:
     # table 2 at the default kappas: 68.3 (cont. slip-slip), 60.0 (cont. stick-slip),
     # 39.4, 25.3 mm/s; start-up 2.69, 1.27, 1.33, 0.90 ms
