@@ -77,6 +77,14 @@ _UNIT_TOKEN = re.compile(
     r"|(?P<operator>[*/·⋅])|(?P<open>\()|(?P<close>\)))"
 )
 _SUPERSCRIPT_DIGITS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
+# Units a motor file may well mean as another, with the kind where it is asked for:
+# what pint reads them as, and what to write.
+_MEANT_OTHERWISE = {
+    ("mil", "length"): "an angle, the angular mil; a thousandth of an inch is '{number} thou'",
+    ("G", "mass"): "the gauss, a magnetic flux density; a gram is '{number} g'",
+    ("ms", "velocity"): "a time, in milliseconds; metres per second are '{number} m/s'",
+}
+_RECIPROCAL = re.compile(r"1\s*/\s*([^\W\d]+)")  # '1/s', which reads as 1 and '/s'
 
 
 class Measured(float):
@@ -310,6 +318,9 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if facts.kind != kind_name:
         if kind_name == "angle":
             raise ValueError(f"'{value}' is not an angle; {hint}")
+        meant = _MEANT_OTHERWISE.get((unit_text, kind_name))
+        if meant is not None:
+            raise ValueError(f"'{value}' is {meant.format(number=number)}")
         found = KINDS[facts.kind].noun if facts.kind else f"of dimension {facts.dimension}"
         raise ValueError(f"'{value}' is {found}; {hint}")
     scale = facts.scale
@@ -464,6 +475,12 @@ def _readings(number: str, kind: Kind) -> str:
 
 def _unit_facts(unit_text: str, value: str, hint: str) -> UnitFacts:
     flaw = _flaw(unit_text)
+    reciprocal = _RECIPROCAL.fullmatch(unit_text)
+    if flaw == "" and reciprocal:
+        raise ValueError(
+            f"'{value}': cannot read the unit '{unit_text}'; write it as a power, "
+            f"'{reciprocal[1]}^-1'; {hint}"
+        )
     if flaw == "":
         raise ValueError(f"'{value}': cannot read the unit '{unit_text}'; {hint}")
     if flaw is not None:

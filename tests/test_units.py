@@ -138,6 +138,13 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "(U+2013 EN DASH); write '2.5e-5 m'"),
         ("\u2212\u221230 deg", "angle", "'\u2212\u221230 deg' does not start with a number"),
         ("30 m\u2212s", "length", "cannot read the unit 'm\u2212s'"),  # no minus makes it
+        # units that pint reads as another than the one a motor file may well mean
+        ("1 mil", "length", "'1 mil' is an angle, the angular mil; a thousandth of an inch is "
+         "'1 thou'"),
+        ("1.4 G", "mass", "'1.4 G' is the gauss, a magnetic flux density; a gram is '1.4 g'"),
+        ("30 ms", "velocity", "'30 ms' is a time, in milliseconds; metres per second are '30 m/s'"),
+        ("1000 1/s", "frequency", "'1000 1/s': cannot read the unit '1/s'; write it as a power, "
+         "'s^-1'; expected a frequency such as '5 kHz'"),
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
     ],
