@@ -124,16 +124,21 @@ def plain_exponent(text: str) -> str:
 
 def exact_number(value: float) -> str:
     """A number as in a message or a label, as short as '%g' makes it where that reads back
-    as the same number, else with the digits that do.
+    as the same number, else with the digits that do, as '%g' writes them (an exponent
+    where the number is large: 1.0000000001e12, not 1000000000100.0).
 
     Examples
     --------
     >>> exact_number(0.99), exact_number(0.9999999), exact_number(1.0000000001), exact_number(1e12)
     ('0.99', '0.9999999', '1.0000000001', '1e12')
+    >>> exact_number(1.0000000001e12), exact_number(123456789.0), exact_number(1 + 2**-52)
+    ('1.0000000001e12', '123456789', '1.0000000000000002')
     """
-    text, exact = f"{value:g}", repr(float(value))
-    if float(text) != value or len(exact) < len(text):
-        text = exact
+    value = float(value)
+    digits, text = 6, f"{value:g}"
+    while digits < 17 and math.isfinite(value) and float(text) != value:
+        digits += 1
+        text = f"{value:.{digits}g}"
     return plain_exponent(text)
 
 

@@ -4,6 +4,7 @@ independent simulation of eqs. (2)-(3), and properties over random motors."""
 from __future__ import annotations
 
 import csv
+import re
 from fractions import Fraction
 
 import numpy as np
@@ -19,6 +20,7 @@ from calc.modes import (
     SLIP_SLIP_KAPPA,
     STICK_SLIP_KAPPA,
     Mode,
+    exact_number,
     indicators,
     kappa_range,
     kappa_text,
@@ -267,6 +269,16 @@ def test_on_its_side_stays_on_its_side_with_no_digit_more(value: float, border: 
         assert side(float(f"{value:.{len(mantissa) - 1}g}")) != side(value)
     else:
         assert text == short_number(value)
+
+
+@given(st.floats(allow_nan=False, allow_infinity=False))
+def test_exact_number_reads_back_as_the_number_with_no_digit_more(value: float) -> None:
+    text = exact_number(value)
+    assert float(text) == value
+    assert re.search(r"e[-+]?0|e\+", text) is None  # 1e12 and 1e-7, not 1e+12 or 1e-07
+    mantissa = text.partition("e")[0].lstrip("-").replace(".", "").lstrip("0")
+    if len(mantissa) > 6:  # more than %g's digits: one fewer would not read back
+        assert float(f"{value:.{len(mantissa) - 1}g}") != value
 
 
 def test_kappa_text_near_one() -> None:
