@@ -342,6 +342,17 @@ def test_sweep_csv_and_json() -> None:
          "number has no underscores)"),
         (["datasheet", MOTOR, "--jobs", "0_2"], "--jobs: expected a whole number in decimal, "
          "such as 200, not '0_2'; write 2 (a number has no underscores)"),
+        # a comma, as a file is told of it
+        (["modes", MOTOR, "--q", "0,99"], "inertia modes: --q: expected a number in decimal, "
+         "such as 0.99, not '0,99'; write 0.99 (a decimal point, not a comma) (see"),
+        (["modes", MOTOR, "--slip-kappa", "1,500"], "--slip-kappa: expected a number in "
+         "decimal, such as 0.99, not '1,500'; write 1.500 or 1500 (a decimal point, not a "
+         "comma, and none between thousands) (see"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1,000"],
+         "--periods: expected a whole number in decimal, such as 200, not '1,000'; write 1000 "
+         "(no commas between thousands) (see"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1,5"],
+         "--periods: expected a whole number in decimal, such as 200, not '1,5' (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--samples", "2.0"],
          "--samples: expected a whole number in decimal, such as 200, not '2.0'; write 2 (see"),
         (["study", MOTOR, "--max-frequency", "2kHz", "--max-harmonics", "1e1"],

@@ -73,8 +73,12 @@ def plain_number(text: str) -> float:
             raise typer.BadParameter(
                 f"{describe(text)} is not a number; write {joined} (a number has no underscores)"
             )
+        from calc.units import comma_readings
+
+        comma = comma_readings(written)  # 0,99: as a file is told
         raise typer.BadParameter(
             f"expected a number in decimal, such as 0.99, not {describe(text)}"
+            + ("" if comma is None else f"; write {' or '.join(comma[0])} ({comma[1]})")
         )
     value = float(written)
     if math.isinf(value):
@@ -118,10 +122,14 @@ def whole_number_meant(written: str) -> str | None:
     """The whole number that ``written`` (no whole number in decimal) means, if any:
     '4_0' -> '40 (a number has no underscores)', '2.0' -> '2', '1e3' -> '1000'."""
     from calc.motor import YAML_NUMBER
+    from calc.units import comma_readings
 
     joined = written.replace("_", "")
     if "_" in written and _WHOLE_NUMBER.fullmatch(joined):
         return f"{Decimal(joined)} (a number has no underscores)"
+    comma = comma_readings(written, whole=True)
+    if comma is not None:  # 1,000
+        return f"{' or '.join(comma[0])} ({comma[1]})"
     if YAML_NUMBER.fullmatch(written):
         value = Decimal(written)
         if value == value.to_integral_value() and value.adjusted() < 20:
