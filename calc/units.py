@@ -15,6 +15,7 @@ import math
 import os
 import re
 import stat
+import unicodedata
 from dataclasses import dataclass
 from decimal import Decimal, localcontext
 from pathlib import Path
@@ -300,6 +301,9 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     if match is None:
         raise ValueError(f"'{value}' does not start with a number; {hint}")
     number, unit_text = match.groups()
+    in_ascii = ascii_digits(number)
+    if in_ascii is not None:  # '２５ um', '٢٥ um': digits that Decimal reads, a file does not
+        raise _miswritten(value, ASCII_DIGITS, [in_ascii], unit_text, kind)
     grouped = _GROUPED_DIGITS.match(unit_text)
     if grouped:  # 25_000 nm
         fixed = f"{number}{grouped[0]}".replace("_", "").rstrip()
@@ -375,6 +379,21 @@ def _miswritten(value: str, why: str, numbers: list[str], unit: str, kind: Kind)
     else:
         fix = f"{' or '.join(numbers)} with a unit, such as {_readings(numbers[0], kind)}"
     return ValueError(f"'{value}': {why}; write {fix}")
+
+
+ASCII_DIGITS = "a number is written in the digits 0-9"
+
+
+def ascii_digits(text: str) -> str | None:
+    """``text`` with its digits as 0-9 where it has others (full-width, Arabic-Indic:
+    digits that float() and Decimal read, and a motor file does not); else None.
+
+    >>> ascii_digits("２５"), ascii_digits("\u0662.\u0665"), ascii_digits("25")
+    ('25', '2.5', None)
+    """
+    if text.isascii():
+        return None
+    return "".join(str(unicodedata.decimal(c)) if c.isdecimal() else c for c in text)
 
 
 def comma_readings(text: str, *, whole: bool = False) -> tuple[list[str], str] | None:

@@ -359,7 +359,11 @@ def test_sweep_csv_and_json() -> None:
          "--max-harmonics: expected a whole number in decimal, such as 200, not '1e1'; write 10 "),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "fourier",
           "--harmonics", "\u0665"],
-         "--harmonics: expected a whole number in decimal, such as 200, not '\u0665' (see"),
+         "--harmonics: expected a whole number in decimal, such as 200, not '\u0665'; write 5 "
+         "(a number is written in the digits 0-9) (see"),
+        (["modes", MOTOR, "--slip-kappa", "\uff12.\uff15"], "--slip-kappa: expected a number "
+         "in decimal, such as 0.99, not '\uff12.\uff15'; write 2.5 (a number is written in the "
+         "digits 0-9) (see"),  # full-width digits
         (["--versio", "modes", MOTOR],  # the root's
          "inertia: --versio: no such option; did you mean --version?"),
         (["modes", MOTOR, "--q x"],  # a space within the option's name

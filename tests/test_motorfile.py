@@ -274,6 +274,10 @@ def test_a_problem_inside_a_duplicate_key_is_named_by_that_key() -> None:
         ("  dynamic: 1,000", "friction.dynamic: a friction coefficient is a plain number such "
          "as 0.16, not '1,000'; write 1.000 or 1000 (a decimal point, not a comma, and none "
          "between thousands)"),
+        # digits other than 0-9 (full-width, Arabic-Indic), which Python reads
+        ("  dynamic: \uff10.\uff11\uff16", "friction.dynamic: a friction coefficient is a "
+         "plain number such as 0.16, not '\uff10.\uff11\uff16'; write 0.16 (a number is "
+         "written in the digits 0-9)"),
     ],
 )  # fmt: skip
 def test_a_decimal_comma_is_told_the_number_to_write(line: str, message: str) -> None:

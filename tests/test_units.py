@@ -138,6 +138,10 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "(U+2013 EN DASH); write '2.5e-5 m'"),
         ("\u2212\u221230 deg", "angle", "'\u2212\u221230 deg' does not start with a number"),
         ("30 m\u2212s", "length", "cannot read the unit 'm\u2212s'"),  # no minus makes it
+        ("\uff12\uff15 um", "length", "'\uff12\uff15 um': a number is written in the digits "
+         "0-9; write '25 um'"),  # full-width digits, which Decimal reads
+        ("\u0662\u0660us", "time", "'\u0662\u0660us': a number is written in the digits 0-9; "
+         "write '20 us'"),  # Arabic-Indic
         # units that pint reads as another than the one a motor file may well mean
         ("1 mil", "length", "'1 mil' is an angle, the angular mil; a thousandth of an inch is "
          "'1 thou'"),
