@@ -10,6 +10,7 @@ duplicate keys, keys that are not names, files over 1 MiB and text that is not U
 
 from __future__ import annotations
 
+import codecs
 import functools
 import os
 import re
@@ -112,11 +113,28 @@ def read_bytes(path: Path, shown: str) -> bytes:
     return data
 
 
+def _encoding_marked(data: bytes) -> str | None:
+    """'UTF-16' or 'UTF-32' where ``data`` starts with the byte-order mark of either."""
+    if data.startswith((codecs.BOM_UTF32_LE, codecs.BOM_UTF32_BE)):
+        return "UTF-32"
+    if data.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
+        return "UTF-16"
+    return None
+
+
 def decode(data: bytes, shown: str) -> str:
     """UTF-8 text (a byte-order mark is allowed), or an error at the first bad byte."""
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
+        encoding = _encoding_marked(data)
+        if encoding is not None:  # what Windows' editors save as 'Unicode'
+            raise InputError.single(
+                f"the file is {encoding} (its byte-order mark says so); save it as UTF-8",
+                file=shown,
+                line=1,
+                column=1,
+            ) from None
         # counted in characters and line breaks as the parser counts them (an editor's
         # column, after a 'ü' or a byte-order mark; lines ended by CR alone)
         before = _lines(data[: exc.start].decode("utf-8").removeprefix("\ufeff"))

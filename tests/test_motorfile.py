@@ -122,6 +122,21 @@ def test_non_utf8(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize(
+    ("encoding", "named"),
+    [("utf-16", "UTF-16"), ("utf-16-be", "UTF-16"), ("utf-32", "UTF-32")],
+)
+def test_a_utf16_file_is_said_to_be_one(tmp_path: Path, encoding: str, named: str) -> None:
+    """What Windows' editors save as 'Unicode': it was said to hold a byte 0xff that is
+    not UTF-8, at its first byte, its byte-order mark."""
+    path = tmp_path / "m.yaml"
+    mark = "\ufeff" if encoding.endswith("-be") else ""  # the codec adds none of its own
+    path.write_bytes((mark + PAPER_MOTOR.read_text(encoding="utf-8")).encode(encoding))
+    assert _problems(path) == [
+        f"m.yaml:1:1: the file is {named} (its byte-order mark says so); save it as UTF-8"
+    ]
+
+
+@pytest.mark.parametrize(
     ("data", "where"),
     [
         ("name: Müller Ä \udcff\n".encode("utf-8", "surrogateescape"), "1:16"),  # characters
