@@ -15,6 +15,7 @@ References
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Callable, Iterable
 from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
 from enum import StrEnum
@@ -133,8 +134,12 @@ def exact_number(value: float) -> str:
     ('0.99', '0.9999999', '1.0000000001', '1e12')
     >>> exact_number(1.0000000001e12), exact_number(123456789.0), exact_number(1 + 2**-52)
     ('1.0000000001e12', '123456789', '1.0000000000000002')
+    >>> exact_number(1e-320)  # subnormal: fewer digits than %g's 9.99989e-321
+    '1e-320'
     """
     value = float(value)
+    if 0.0 < abs(value) < sys.float_info.min:  # subnormal: %g's 9.99989e-321 for 1e-320
+        return plain_exponent(repr(value))
     digits, text = 6, f"{value:g}"
     while digits < 17 and math.isfinite(value) and float(text) != value:
         digits += 1

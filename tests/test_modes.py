@@ -281,6 +281,16 @@ def test_exact_number_reads_back_as_the_number_with_no_digit_more(value: float) 
         assert float(f"{value:.{len(mantissa) - 1}g}") != value
 
 
+@pytest.mark.parametrize(
+    ("value", "said"), [(1e-320, "1e-320"), (5e-324, "5e-324"), (-2.5e-310, "-2.5e-310")]
+)
+def test_exact_number_writes_a_subnormal_as_short_as_it_reads_back(value: float, said: str) -> None:
+    """Below 2.2e-308 a float holds fewer digits than %g writes: '%g' of 1e-320 is
+    9.99989e-321, which reads back as 1e-320 too; `--stick-kappa 1e-320` was said to be
+    9.99989e-321 out of range."""
+    assert exact_number(value) == said
+
+
 def test_kappa_text_near_one() -> None:
     assert [kappa_text(k) for k in (1.0, 1.000001, 0.9999999, 1 + 2**-52, 1 - 2**-53)] == [
         "1", "1.000001", "0.9999999", "1.0000000000000002", "0.9999999999999999",
