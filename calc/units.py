@@ -302,7 +302,9 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(f"'{value}' does not start with a number; {hint}")
     number, unit_text = match.groups()
     in_ascii = ascii_digits(number)
-    if in_ascii is not None:  # '２５ um', '٢٥ um': digits that Decimal reads, a file does not
+    # '２５ um', '٢٥ um': digits that Decimal reads, a file does not; where the number in
+    # 0-9 would be refused too ('２５ g' for a length), what else is wrong is said first
+    if in_ascii is not None and (not unit_text or _reads(f"{in_ascii} {unit_text}", kind_name)):
         raise _miswritten(value, ASCII_DIGITS, [in_ascii], unit_text, kind)
     grouped = _GROUPED_DIGITS.match(unit_text)
     if grouped:  # 25_000 nm
@@ -318,13 +320,16 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(
             f"'{value}' has no unit; write it with one, such as {_readings(number, kind)}"
         )
-    facts = _unit_facts(unit_text, value, hint)
+    facts = _unit_facts(unit_text, value, hint, kind_name)
     if facts.kind != kind_name:
         if kind_name == "angle":
             raise ValueError(f"'{value}' is not an angle; {hint}")
         meant = _MEANT_OTHERWISE.get((unit_text, kind_name))
-        if meant is not None:
-            raise ValueError(f"'{value}' is {meant.format(number=number)}")
+        if meant is not None:  # with a number the field takes: they are positive
+            shown = in_ascii or number
+            if not _positive(shown):
+                shown = kind.example.split(" ", 1)[0]
+            raise ValueError(f"'{value}' is {meant.format(number=shown)}")
         found = KINDS[facts.kind].noun if facts.kind else f"of dimension {facts.dimension}"
         raise ValueError(f"'{value}' is {found}; {hint}")
     scale = facts.scale
@@ -492,13 +497,40 @@ def _readings(number: str, kind: Kind) -> str:
     return " or ".join(f"'{number} {unit}'" for unit in units)
 
 
-def _unit_facts(unit_text: str, value: str, hint: str) -> UnitFacts:
-    flaw = _flaw(unit_text)
+def _reads(text: str, kind_name: str) -> bool:
+    """Whether ``text`` is a quantity of ``kind_name``: a fix to suggest."""
+    try:
+        parse_quantity(text, kind_name)
+    except ValueError:
+        return False
+    return True
+
+
+def _positive(number: str) -> bool:
+    """Whether ``number``, in decimal as :data:`_DECIMAL` reads it, is more than 0."""
+    mantissa = re.split("[eE]", number, maxsplit=1)[0]
+    return not mantissa.startswith("-") and mantissa.strip("+0.") != ""
+
+
+def _as_power(unit_text: str, kind_name: str) -> str | None:
+    """'s^-1' for '1/s' (which reads as 1 and '/s') where that is a unit of ``kind_name``."""
     reciprocal = _RECIPROCAL.fullmatch(unit_text)
-    if flaw == "" and reciprocal:
+    if reciprocal is None:
+        return None
+    power = f"{reciprocal[1]}^-1"
+    try:
+        kind = _memo.facts(power).kind
+    except Exception:  # pint raises many types for text it cannot read
+        return None
+    return power if kind == kind_name else None
+
+
+def _unit_facts(unit_text: str, value: str, hint: str, kind_name: str) -> UnitFacts:
+    flaw = _flaw(unit_text)
+    power = _as_power(unit_text, kind_name) if flaw == "" else None
+    if power is not None:
         raise ValueError(
-            f"'{value}': cannot read the unit '{unit_text}'; write it as a power, "
-            f"'{reciprocal[1]}^-1'; {hint}"
+            f"'{value}': cannot read the unit '{unit_text}'; write it as a power, '{power}'; {hint}"
         )
     if flaw == "":
         raise ValueError(f"'{value}': cannot read the unit '{unit_text}'; {hint}")

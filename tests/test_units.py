@@ -149,6 +149,23 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("30 ms", "velocity", "'30 ms' is a time, in milliseconds; metres per second are '30 m/s'"),
         ("1000 1/s", "frequency", "'1000 1/s': cannot read the unit '1/s'; write it as a power, "
          "'s^-1'; expected a frequency such as '5 kHz'"),
+        # in 0-9 the number would be refused too: what else is wrong is said, not "write '25 g'"
+        ("\uff12\uff15 g", "length", "'\uff12\uff15 g' is a mass; expected a length such as "
+         "'25 um'"),
+        ("\uff12\uff15 mil", "length", "'\uff12\uff15 mil' is an angle, the angular mil; a "
+         "thousandth of an inch is '25 thou'"),
+        # a velocity, a mass, a length is positive: not "are '-5 m/s'", which is refused
+        ("-5 ms", "velocity", "'-5 ms' is a time, in milliseconds; metres per second are '30 m/s'"),
+        ("0 G", "mass", "'0 G' is the gauss, a magnetic flux density; a gram is '1.4 g'"),
+        ("-2 mil", "length", "'-2 mil' is an angle, the angular mil; a thousandth of an inch is "
+         "'25 thou'"),
+        # s^-1 is no length, m^-1 no frequency
+        ("1000 1/s", "length", "'1000 1/s': cannot read the unit '1/s'; expected a length such "
+         "as '25 um'"),
+        ("30 1/m", "frequency", "'30 1/m': cannot read the unit '1/m'; expected a frequency such "
+         "as '5 kHz'"),
+        ("30 1/min", "frequency", "'30 1/min': cannot read the unit '1/min'; write it as a power, "
+         "'min^-1'; expected a frequency such as '5 kHz'"),
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
     ],
