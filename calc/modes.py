@@ -212,9 +212,18 @@ def in_full(value: float, digits: int = 4) -> str:
 
     >>> in_full(13957.93), in_full(2694.214), in_full(352119.4), in_full(4e-5)
     ('13958', '2694', '352119', '4e-5')
+    >>> in_full(1.2345678e22)  # not the float's 12345678000000000327680
+    '12345678000000000000000'
     """
     text = f"{value:.{digits}g}"
-    return f"{value:.0f}" if "e+" in text else plain_exponent(text)
+    return whole_digits(value) if "e+" in text else plain_exponent(text)
+
+
+def whole_digits(value: float) -> str:
+    """``value`` rounded to a whole number and written in full, with the digits its
+    shortest text has and zeros after them: 1.2345678e22 as 12345678000000000000000,
+    not as the float's binary value, 12345678000000000327680."""
+    return format(Decimal(repr(float(value))), ".0f")
 
 
 def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str, str]:

@@ -10,7 +10,7 @@ import re
 from importlib import resources
 from typing import TYPE_CHECKING, Any
 
-from calc.modes import kappa_text
+from calc.modes import kappa_text, whole_digits
 
 if TYPE_CHECKING:
     import jinja2
@@ -28,9 +28,11 @@ def significant(value: float, digits: int = 6, trim: bool = False) -> str:
     ('52.5000', '1333.57', '0.500', '4.9')
     >>> significant(1244928.3), significant(-2.5e7, trim=True), significant(4e-5)
     ('1244928', '-25000000', '4.00000e-05')
+    >>> significant(1.2345678e22)
+    '12345678000000000000000'
     """
     text = f"{value:.{digits}g}" if trim else f"{value:#.{digits}g}".rstrip(".")
-    return f"{value:.0f}" if "e+" in text else text
+    return whole_digits(value) if "e+" in text else text
 
 
 @functools.cache

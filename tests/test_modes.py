@@ -21,6 +21,7 @@ from calc.modes import (
     STICK_SLIP_KAPPA,
     Mode,
     exact_number,
+    in_full,
     indicators,
     kappa_range,
     kappa_text,
@@ -289,6 +290,19 @@ def test_exact_number_writes_a_subnormal_as_short_as_it_reads_back(value: float,
     9.99989e-321, which reads back as 1e-320 too; `--stick-kappa 1e-320` was said to be
     9.99989e-321 out of range."""
     assert exact_number(value) == said
+
+
+@given(st.floats(1e16, 1e300) | st.floats(-1e300, -1e16))
+def test_a_large_number_in_full_reads_back_and_adds_only_zeros(value: float) -> None:
+    """in_full and significant write a large number in full: with the digits of its
+    shortest text and zeros, not the float's binary tail (12345678000000000327680)."""
+    from calc.templating import significant
+
+    text = in_full(value)
+    assert significant(value) == text
+    assert float(text) == value
+    digits = repr(value).lstrip("-").partition("e")[0].replace(".", "").strip("0")
+    assert text.lstrip("-").rstrip("0") == digits.rstrip("0")
 
 
 def test_kappa_text_near_one() -> None:
