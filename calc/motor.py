@@ -41,12 +41,10 @@ from calc.modes import (
     short_number,
 )
 from calc.units import (
-    ASCII_DIGITS,
     KINDS,
     Measured,
     OverflowingError,
-    ascii_digits,
-    comma_readings,
+    number_meant,
     parse_quantity,
     within_a_turn,
 )
@@ -238,14 +236,10 @@ class Number:
             if number != older[0]:  # too long to quote: 1e400
                 return f"; write it with an exponent ({older[1]})"
             return f"; write {number} ({older[1]}){self._beyond([number])}"
-        comma = comma_readings(value, whole=self.integer)
-        if comma is not None:  # 0,16
-            fix = " or ".join(map(shortened, comma[0]))
-            return f"; write {fix} ({comma[1]}){self._beyond(comma[0])}"
-        in_ascii = ascii_digits(value.strip())  # '２' (full-width); '٢٫٥' stays unread
-        pattern = _WHOLE_NUMBER if self.integer else YAML_NUMBER
-        if in_ascii is not None and pattern.fullmatch(in_ascii):
-            return f"; write {shortened(in_ascii)} ({ASCII_DIGITS}){self._beyond([in_ascii])}"
+        meant = number_meant(value, whole=self.integer)
+        if meant is not None:  # 0,16 and ２
+            fix = " or ".join(map(shortened, meant[0]))
+            return f"; write {fix} ({meant[1]}){self._beyond(meant[0])}"
         percent = _PERCENT.fullmatch(value)
         if percent is not None and not self.integer:  # 16 %
             return _percent_hint(percent[1], percent[0].strip())
@@ -270,7 +264,6 @@ def _number_fail(template: str, number: str) -> PydanticCustomError:
 # YAML 1.2's plain number in decimal, as motor files and plain-number options write one;
 # text that reads as one was written in quotes.
 YAML_NUMBER = re.compile(r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?")
-_WHOLE_NUMBER = re.compile(r"[-+]?[0-9]+")
 # A percentage, where a fraction is asked for: 16 % is 0.16.
 _PERCENT = re.compile(rf"\s*({YAML_NUMBER.pattern})\s*(?:%|percent)\s*")
 

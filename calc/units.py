@@ -401,6 +401,29 @@ def ascii_digits(text: str) -> str | None:
     return "".join(str(unicodedata.decimal(c)) if c.isdecimal() else c for c in text)
 
 
+WHOLE_NUMBER = re.compile(r"[-+]?[0-9]+")
+"""A whole number in decimal, as motor files and whole-number options write one."""
+
+
+def number_meant(text: str, *, whole: bool = False) -> tuple[list[str], str] | None:
+    """For ``text``, not a number as a motor file writes one: the numbers it may have been
+    meant as and what it lacks, those of :func:`comma_readings` (0,16) or ``text`` in the
+    digits 0-9 (２); else None. With ``whole``, where a whole number is asked for.
+
+    >>> number_meant("0,16")
+    (['0.16'], 'a decimal point, not a comma')
+    >>> number_meant("\uff12"), number_meant("\uff12.5", whole=True)
+    ((['2'], 'a number is written in the digits 0-9'), None)
+    """
+    comma = comma_readings(text, whole=whole)
+    if comma is not None:
+        return comma
+    in_ascii = ascii_digits(text.strip())  # '٢٫٥' stays unread: its point is no '.'
+    if in_ascii is not None and (WHOLE_NUMBER if whole else _DECIMAL).fullmatch(in_ascii):
+        return [in_ascii], ASCII_DIGITS
+    return None
+
+
 def comma_readings(text: str, *, whole: bool = False) -> tuple[list[str], str] | None:
     """For a number written with a comma, a decimal one (0,16) or one between thousands
     (1,000): the numbers it may have been meant as, written as a motor file writes them,

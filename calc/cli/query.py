@@ -73,12 +73,9 @@ def plain_number(text: str) -> float:
             raise typer.BadParameter(
                 f"{describe(text)} is not a number; write {joined} (a number has no underscores)"
             )
-        from calc.units import ASCII_DIGITS, ascii_digits, comma_readings
+        from calc.units import number_meant
 
-        meant = comma_readings(written)  # 0,99 and ２: as a file is told
-        in_ascii = ascii_digits(written)
-        if meant is None and in_ascii is not None and YAML_NUMBER.fullmatch(in_ascii):
-            meant = [in_ascii], ASCII_DIGITS
+        meant = number_meant(written)  # 0,99 and ２: as a file is told
         fix = (
             "" if meant is None else f"; write {' or '.join(map(shortened, meant[0]))} ({meant[1]})"
         )
@@ -127,17 +124,14 @@ def whole_number_meant(written: str) -> str | None:
     """The whole number that ``written`` (no whole number in decimal) means, if any:
     '4_0' -> '40 (a number has no underscores)', '2.0' -> '2', '1e3' -> '1000'."""
     from calc.motor import YAML_NUMBER
-    from calc.units import ASCII_DIGITS, ascii_digits, comma_readings
+    from calc.units import number_meant
 
     joined = written.replace("_", "")
     if "_" in written and _WHOLE_NUMBER.fullmatch(joined):
         return f"{shortened(str(Decimal(joined)))} (a number has no underscores)"
-    comma = comma_readings(written, whole=True)
-    if comma is not None:  # 1,000
-        return f"{' or '.join(map(shortened, comma[0]))} ({comma[1]})"
-    in_ascii = ascii_digits(written)
-    if in_ascii is not None and _WHOLE_NUMBER.fullmatch(in_ascii):  # ５
-        return f"{shortened(str(Decimal(in_ascii)))} ({ASCII_DIGITS})"
+    meant = number_meant(written, whole=True)
+    if meant is not None:  # 1,000 and ５
+        return f"{' or '.join(map(shortened, meant[0]))} ({meant[1]})"
     if YAML_NUMBER.fullmatch(written):
         value = Decimal(written)
         if value == value.to_integral_value() and value.adjusted() < 20:
