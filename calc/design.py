@@ -49,7 +49,7 @@ from calc.modes import (
     exact_number,
     kappa_text,
     of_mode,
-    on_its_side,
+    outside,
     plain_exponent,
     rounded_toward,
     short_number,
@@ -163,9 +163,8 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
             )
     low, high = STARTUP_TARGETS
     if targets.startup_time is not None and not low <= targets.startup_time <= high:
-        given = on_its_side(targets.startup_time, high if targets.startup_time > high else low)
         raise InputError.single(
-            f"{given} s is out of range: a start-up time is "
+            f"{outside(targets.startup_time, low, high)} s is out of range: a start-up time is "
             f"sized from {short_number(low)} s to {short_number(high)} s",
             field=named.get("startup_time", "startup_time"),
         )

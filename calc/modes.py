@@ -205,6 +205,12 @@ def on_its_side(value: float, border: float, digits: int = 6) -> str:
     return plain_exponent(text)
 
 
+def outside(value: float, low: float, high: float) -> str:
+    """``value``, which lies outside ``low`` .. ``high``, as a message says so: on its side
+    of the limit it crosses (:func:`on_its_side`)."""
+    return on_its_side(value, high if value > high else low)
+
+
 def in_full(value: float, digits: int = 4) -> str:
     """``value`` to ``digits`` significant digits as '%g' writes it, except that a number
     with more whole digits than that is written in full rather than with an exponent:

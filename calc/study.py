@@ -45,6 +45,7 @@ from calc.modes import (
     indicators,
     kappa_text,
     on_its_side,
+    outside,
     rounded_toward,
     short_number,
 )
@@ -211,8 +212,8 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
     ):
         raise spec.fail(
             "frequency",
-            f"{on_its_side(spec.frequency, _nearest(spec.frequency, MIN_SIGNAL_FREQUENCY))} Hz is "
-            f"out of range: {SIGNAL_FREQUENCY_RULE}",
+            f"{outside(spec.frequency, MIN_SIGNAL_FREQUENCY, MAX_SIGNAL_FREQUENCY)} Hz is out "
+            f"of range: {SIGNAL_FREQUENCY_RULE}",
         )
     if spec.amplitude is not None and spec.amplitude < MIN_LENGTH:
         raise spec.fail(
@@ -368,11 +369,6 @@ class SimulationReport:
         }
 
 
-def _nearest(frequency: float, low: float) -> float:
-    """The limit of ``low`` .. MAX_SIGNAL_FREQUENCY that ``frequency`` lies beyond."""
-    return MAX_SIGNAL_FREQUENCY if frequency > MAX_SIGNAL_FREQUENCY else low
-
-
 def check_max_frequency(value: float, field: str = "max_frequency") -> float:
     """Raise InputError unless ``value`` [Hz] is a frequency limit the study simulates:
     its two-sine fundamental, half of it, within MIN_SIGNAL_FREQUENCY ..
@@ -390,7 +386,7 @@ def check_max_frequency(value: float, field: str = "max_frequency") -> float:
         raise InputError.single("inf Hz: must be finite", field=field)
     if not 2 * MIN_SIGNAL_FREQUENCY <= value <= MAX_SIGNAL_FREQUENCY:
         raise InputError.single(
-            f"{on_its_side(value, _nearest(value, 2 * MIN_SIGNAL_FREQUENCY))} Hz is out of range: "
+            f"{outside(value, 2 * MIN_SIGNAL_FREQUENCY, MAX_SIGNAL_FREQUENCY)} Hz is out of range: "
             "the signals are simulated for limits "
             f"from {short_number(2 * MIN_SIGNAL_FREQUENCY)} Hz to "
             f"{short_number(MAX_SIGNAL_FREQUENCY)} Hz",
