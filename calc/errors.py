@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 BIDI_CONTROLS = r"\u202a-\u202e\u2066-\u2069"
@@ -108,6 +108,21 @@ def shortened(text: str) -> str:
     if len(text) <= ABRIDGE_AT:
         return text
     return f"{_ends(text)} ({len(text)} {'digits' if text.isdigit() else 'characters'})"
+
+
+def beyond_range(numbers: list[str], admits: Callable[[float], bool], rule: str) -> str:
+    """', though 10 is out of range: RULE' where a hint would write only ``numbers`` that
+    ``admits`` refuses, so that the hint is not followed only to be refused next; else ''.
+
+    >>> beyond_range(["1.5"], lambda x: x <= 1, "kappa <= 1")
+    ', though 1.5 is out of range: kappa <= 1'
+    >>> beyond_range(["1.500", "1500"], lambda x: x > 1, "kappa > 1")
+    ''
+    """
+    if any(admits(float(number)) for number in numbers):
+        return ""
+    shown = " and ".join(map(shortened, numbers))
+    return f", though {shown} {'is' if len(numbers) == 1 else 'are'} out of range: {rule}"
 
 
 def abridged(message: str) -> str:

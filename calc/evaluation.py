@@ -178,13 +178,20 @@ def _flaw(given: object, number: float | None) -> str:
 def check_q(q: float, field: str = "q") -> float:
     """Raise InputError unless 0 < q < 1."""
     number = real_number(q)
-    if number is None or not 0.0 < number < 1.0:
-        raise InputError.single(
-            f"{_flaw(q, number)}; the start-up threshold needs 0 < q < 1 (e.g. 0.99), since "
-            "continuous slip-slip only approaches its steady velocity",
-            field=field,
-        )
+    rule = q_broken(math.nan if number is None else number)
+    if number is None or rule is not None:
+        raise InputError.single(f"{_flaw(q, number)}; {rule}", field=field)
     return number
+
+
+def q_broken(q: float) -> str | None:
+    """The rule that q breaks, for a message; None where 0 < q < 1."""
+    if 0.0 < q < 1.0:
+        return None
+    return (
+        "the start-up threshold needs 0 < q < 1 (e.g. 0.99), since continuous slip-slip "
+        "only approaches its steady velocity"
+    )
 
 
 def check_direction(direction: str, field: str = "direction") -> Direction:
@@ -205,14 +212,21 @@ def check_criterion(criterion: str, field: str = "startup_criterion") -> Criteri
 
 def check_kappa(mode: Mode, kappa: float, field: str) -> float:
     """Raise InputError unless kappa is admissible for ``mode``."""
-    admissible = input_kappa_range(mode)
     number = real_number(kappa)
-    if number is None or not bool(admissible.contains(number)):
-        family = "slip-slip" if mode.slip_slip else "stick-slip"
-        raise InputError.single(
-            f"{_flaw(kappa, number)}; {family} modes need {admissible.describe()}", field=field
-        )
+    rule = kappa_broken(mode, math.nan if number is None else number)
+    if number is None or rule is not None:
+        raise InputError.single(f"{_flaw(kappa, number)}; {rule}", field=field)
     return number
+
+
+def kappa_broken(mode: Mode, kappa: float) -> str | None:
+    """The rule that ``kappa`` breaks for ``mode``, for a message ('stick-slip modes need
+    1e-12 < kappa <= 1'); None where it is admissible."""
+    admissible = input_kappa_range(mode)
+    if bool(admissible.contains(kappa)):
+        return None
+    family = "slip-slip" if mode.slip_slip else "stick-slip"
+    return f"{family} modes need {admissible.describe()}"
 
 
 def check_modes(modes: Iterable[Mode | str]) -> tuple[Mode, ...]:

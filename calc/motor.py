@@ -30,7 +30,7 @@ from pydantic.json_schema import JsonSchemaValue
 from pydantic_core import PydanticCustomError, core_schema
 
 from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
-from calc.errors import BIDI_CONTROLS, describe, shortened
+from calc.errors import BIDI_CONTROLS, beyond_range, describe, shortened
 from calc.modes import (
     SLIP_SLIP_KAPPA_INPUT,
     STICK_SLIP_KAPPA_INPUT,
@@ -248,10 +248,7 @@ class Number:
     def _beyond(self, numbers: list[str]) -> str:
         """', though 10 is out of range: RULE' where every number a hint would have written
         is out of range, so that it is not followed only to be refused next."""
-        if any(self.admissible.contains(float(number)) for number in numbers):
-            return ""
-        shown = " and ".join(map(shortened, numbers))
-        return f", though {shown} {'is' if len(numbers) == 1 else 'are'} out of range: {self.rule}"
+        return beyond_range(numbers, lambda x: bool(self.admissible.contains(x)), self.rule)
 
 
 def _number_fail(template: str, number: str) -> PydanticCustomError:

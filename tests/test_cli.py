@@ -364,6 +364,36 @@ def test_sweep_csv_and_json() -> None:
         (["modes", MOTOR, "--slip-kappa", "\uff12.\uff15"], "--slip-kappa: expected a number "
          "in decimal, such as 0.99, not '\uff12.\uff15'; write 2.5 (a number is written in the "
          "digits 0-9) (see"),  # full-width digits
+        # a number meant that the option's range refuses is said to be out of range, as a
+        # file's is, not written as the fix only to be refused next
+        (["modes", MOTOR, "--stick-kappa", "1,5"], "--stick-kappa: expected a number in "
+         "decimal, such as 0.99, not '1,5'; write 1.5 (a decimal point, not a comma), though "
+         "1.5 is out of range: stick-slip modes need 1e-12 < kappa <= 1 (see"),
+        (["size", MOTOR, "--target-velocity", "5mm/s", "--slip-kappa", "0,5"], "--slip-kappa: "
+         "expected a number in decimal, such as 0.99, not '0,5'; write 0.5 (a decimal point, "
+         "not a comma), though 0.5 is out of range: slip-slip modes need 1 < kappa <= 1e12 "
+         "(see"),
+        (["modes", MOTOR, "--q", "\uff15"], "--q: expected a number in decimal, such as 0.99, "
+         "not '\uff15'; write 5 (a number is written in the digits 0-9), though 5 is out of "
+         "range: the start-up threshold needs 0 < q < 1 (e.g. 0.99), since continuous "
+         "slip-slip only approaches its steady velocity (see"),
+        (["modes", MOTOR, "--q", "9_9"], "--q: '9_9' is not a number; write 99 (a number has "
+         "no underscores), though 99 is out of range: the start-up threshold needs 0 < q < 1"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1e6"],
+         "--periods: expected a whole number in decimal, such as 200, not '1e6'; write "
+         "1000000, though 1000000 is out of range: at most 100000 periods are simulated (see"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--samples", "1,000,000"],
+         "--samples: expected a whole number in decimal, such as 200, not '1,000,000'; write "
+         "1000000 (no commas between thousands), though 1000000 is out of range: at most "
+         "10000 samples per period (see"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "fourier",
+          "--harmonics", "\uff10"], "--harmonics: expected a whole number in decimal, such as "
+         "200, not '\uff10'; write 0 (a number is written in the digits 0-9), though 0 is out "
+         "of range: the Fourier series needs at least 1 harmonic (see"),
+        (["study", MOTOR, "--max-frequency", "2kHz", "--max-harmonics", "1_000"],
+         "--max-harmonics: expected a whole number in decimal, such as 200, not '1_000'; "
+         "write 1000 (a number has no underscores), though 1000 is out of range: at most 100 "
+         "harmonics (see"),
         (["--versio", "modes", MOTOR],  # the root's
          "inertia: --versio: no such option; did you mean --version?"),
         (["modes", MOTOR, "--q x"],  # a space within the option's name

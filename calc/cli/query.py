@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from decimal import Decimal
 from enum import StrEnum
 from pathlib import Path
@@ -12,7 +13,7 @@ from typing import TYPE_CHECKING
 import typer
 
 from calc.cli.app import app, emit, print_json
-from calc.errors import InputError, describe, shortened
+from calc.errors import InputError, beyond_range, describe, shortened
 
 if TYPE_CHECKING:
     from calc.units import Measured
@@ -49,11 +50,17 @@ class SweepFormat(StrEnum):
 _NOT_FINITE = re.compile(r"[-+]?(?:inf|infinity|nan)", re.IGNORECASE)
 
 
-def plain_number(text: str) -> float:
+Broken = Callable[[float], str | None]
+"""The rule an option's number breaks, for a message; None where it is in range."""
+
+
+def plain_number(text: str, broken: Broken | None = None) -> float:
     """An option's plain number ('0.99', '2e3'), read as a motor file reads one: ``1_0``
     and digits other than 0-9 are refused, where Python's float takes them; a number
     that double precision cannot hold is refused, rather than taken as the 0 or inf it
     rounds to ('1e-1000'). inf and nan are read, to be refused by the option's range.
+    A refusal that tells the number meant (0,99: write 0.99) tells too where that is
+    beyond the option's range, as ``broken`` has it.
 
     Examples
     --------
@@ -71,13 +78,17 @@ def plain_number(text: str) -> float:
         joined = written.replace("_", "")
         if "_" in written and YAML_NUMBER.fullmatch(joined):
             raise typer.BadParameter(
-                f"{describe(text)} is not a number; write {joined} (a number has no underscores)"
+                f"{describe(text)} is not a number; write {joined} (a number has no "
+                f"underscores){_beyond([joined], broken)}"
             )
         from calc.units import number_meant
 
         meant = number_meant(written)  # 0,99 and ２: as a file is told
         fix = (
-            "" if meant is None else f"; write {' or '.join(map(shortened, meant[0]))} ({meant[1]})"
+            ""
+            if meant is None
+            else f"; write {' or '.join(map(shortened, meant[0]))} ({meant[1]})"
+            + _beyond(meant[0], broken)
         )
         raise typer.BadParameter(
             f"expected a number in decimal, such as 0.99, not {describe(text)}{fix}"
@@ -90,13 +101,41 @@ def plain_number(text: str) -> float:
     return value
 
 
+def _beyond(numbers: list[str], broken: Broken | None) -> str:
+    """', though 5 is out of range: RULE' where a hint would write only ``numbers`` that
+    ``broken`` refuses; else ''."""
+    if broken is None:
+        return ""
+    rule = broken(float(numbers[0]))
+    return "" if rule is None else beyond_range(numbers, lambda x: broken(x) is None, rule)
+
+
+def number_within(broken: Broken) -> Callable[[str], float]:
+    """The parser of a plain-number option whose range ``broken`` tells."""
+
+    def parse(text: str) -> float:
+        return plain_number(text, broken)
+
+    return parse
+
+
 _WHOLE_NUMBER = re.compile(r"[-+]?[0-9]+")
 
 
-def whole_number(text: str) -> int:
+def whole_number_within(broken: Broken) -> Callable[[str], int]:
+    """The parser of a whole-number option whose range ``broken`` tells."""
+
+    def parse(text: str) -> int:
+        return whole_number(text, broken)
+
+    return parse
+
+
+def whole_number(text: str, broken: Broken | None = None) -> int:
     """An option's whole number ('200'), read as a motor file reads one: ``1_0``, ``2.0``
     and digits other than 0-9 are refused with the number to write, where Python's int
-    and typer take them (as 10 and 2).
+    and typer take them (as 10 and 2); that number, where ``broken`` refuses it, with
+    the rule it breaks.
 
     Examples
     --------
@@ -113,30 +152,53 @@ def whole_number(text: str) -> int:
             raise typer.BadParameter(
                 "a whole number of thousands of digits is out of range"
             ) from None
-    meant = whole_number_meant(written)
+    meant = whole_number_meant(written, broken)
     raise typer.BadParameter(
         f"expected a whole number in decimal, such as 200, not {describe(text)}"
         + ("" if meant is None else f"; write {meant}")
     )
 
 
-def whole_number_meant(written: str) -> str | None:
-    """The whole number that ``written`` (no whole number in decimal) means, if any:
-    '4_0' -> '40 (a number has no underscores)', '2.0' -> '2', '1e3' -> '1000'."""
+def whole_number_meant(written: str, broken: Broken | None = None) -> str | None:
+    """The whole number that ``written`` (no whole number in decimal) means, if any, and
+    the rule it breaks where ``broken`` refuses it: '4_0' -> '40 (a number has no
+    underscores)', '2.0' -> '2', '1e3' -> '1000'."""
     from calc.motor import YAML_NUMBER
     from calc.units import number_meant
 
     joined = written.replace("_", "")
     if "_" in written and _WHOLE_NUMBER.fullmatch(joined):
-        return f"{shortened(str(Decimal(joined)))} (a number has no underscores)"
+        number = str(Decimal(joined))
+        return f"{shortened(number)} (a number has no underscores){_beyond([number], broken)}"
     meant = number_meant(written, whole=True)
     if meant is not None:  # 1,000 and ５
-        return f"{' or '.join(map(shortened, meant[0]))} ({meant[1]})"
+        fix = " or ".join(map(shortened, meant[0]))
+        return f"{fix} ({meant[1]}){_beyond(meant[0], broken)}"
     if YAML_NUMBER.fullmatch(written):
         value = Decimal(written)
         if value == value.to_integral_value() and value.adjusted() < 20:
-            return str(int(value))
+            return f"{int(value)}{_beyond([str(int(value))], broken)}"
     return None
+
+
+def _q_broken(q: float) -> str | None:
+    from calc.evaluation import q_broken
+
+    return q_broken(q)
+
+
+def _stick_kappa_broken(kappa: float) -> str | None:
+    from calc.evaluation import kappa_broken
+    from calc.modes import Mode
+
+    return kappa_broken(Mode.DISCRETE_STICK_SLIP, kappa)
+
+
+def _slip_kappa_broken(kappa: float) -> str | None:
+    from calc.evaluation import kappa_broken
+    from calc.modes import Mode
+
+    return kappa_broken(Mode.DISCRETE_SLIP_SLIP, kappa)
 
 
 # readable=False: a file that cannot be read is reported by the loader, as FILE: cannot
@@ -147,21 +209,21 @@ MotorArgument = typer.Argument(
 StickKappa = typer.Option(
     None,
     "--stick-kappa",
-    parser=plain_number,
+    parser=number_within(_stick_kappa_broken),
     metavar="K",
     help="kappa of the stick-slip modes, 1e-12 < K <= 1 (default: the file's).",
 )
 SlipKappa = typer.Option(
     None,
     "--slip-kappa",
-    parser=plain_number,
+    parser=number_within(_slip_kappa_broken),
     metavar="K",
     help="kappa of the slip-slip modes, 1 < K <= 1e12 (default: the file's).",
 )
 Q = typer.Option(
     0.99,
     "--q",
-    parser=plain_number,
+    parser=number_within(_q_broken),
     metavar="Q",
     help="Start-up threshold: p_q is the first period reaching q·v̄∞.",
 )

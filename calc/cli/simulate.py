@@ -18,6 +18,7 @@ import typer
 from calc import __version__
 from calc.cli.app import app, emit, print_json
 from calc.cli.query import (
+    Broken,
     CriterionChoice,
     CriterionOption,
     DirectionChoice,
@@ -26,7 +27,7 @@ from calc.cli.query import (
     Q,
     plain_number,
     quantity_option,
-    whole_number,
+    whole_number_within,
 )
 from calc.errors import InputError, describe, shortened
 from calc.files import CREATOR, check_writable, is_folder
@@ -108,15 +109,39 @@ def _si(value: float | None) -> float | None:
     return None if value is None else float(value)
 
 
-def _check_count(
-    value: int | None, option: str, least: int, what: str, most: tuple[int, str] | None = None
-) -> None:
-    """InputError unless value is None or ``least <= value``, and ``<= most[0]`` where
-    ``most`` is given (with what its message says)."""
-    if value is not None and value < least:
-        raise InputError.single(f"{shortened(str(value))} is out of range; {what}", field=option)
-    if value is not None and most is not None and value > most[0]:
-        raise InputError.single(f"{shortened(str(value))} is out of range; {most[1]}", field=option)
+def _check_count(value: int | None, option: str, broken: Broken) -> None:
+    """InputError unless value is None or ``broken`` admits it."""
+    rule = None if value is None else broken(value)
+    if rule is not None:
+        raise InputError.single(f"{shortened(str(value))} is out of range; {rule}", field=option)
+
+
+def _count_broken(count: float, least: tuple[int, str], most: tuple[int, str]) -> str | None:
+    """``least[1]`` where ``count < least[0]``, ``most[1]`` where ``count > most[0]``."""
+    if count < least[0]:
+        return least[1]
+    return most[1] if count > most[0] else None
+
+
+def _harmonics_broken(count: float, fewest: str = "at least 1 harmonic") -> str | None:
+    from calc.motor import MAX_HARMONICS
+
+    too_many = (MAX_HARMONICS, f"at most {MAX_HARMONICS} harmonics")
+    return _count_broken(count, (1, fewest), too_many)
+
+
+def _fourier_harmonics_broken(count: float) -> str | None:
+    return _harmonics_broken(count, "the Fourier series needs at least 1 harmonic")
+
+
+def _periods_broken(count: float) -> str | None:
+    too_many = (MAX_PERIODS, f"at most {MAX_PERIODS} periods are simulated")
+    return _count_broken(count, (1, "at least 1 period"), too_many)
+
+
+def _samples_broken(count: float) -> str | None:
+    too_many = (MAX_SAMPLES, f"at most {MAX_SAMPLES} samples per period")
+    return _count_broken(count, (2, "at least 2 samples per period"), too_many)
 
 
 def _check_rows(samples: int, periods: int | None) -> None:
@@ -251,7 +276,11 @@ def simulate(
     ),
     signal: SignalChoice | None = SignalOption,
     harmonics: int | None = typer.Option(
-        None, "--harmonics", parser=whole_number, metavar="N", help="fourier: N >= 1 terms."
+        None,
+        "--harmonics",
+        parser=whole_number_within(_fourier_harmonics_broken),
+        metavar="N",
+        help="fourier: N >= 1 terms.",
     ),
     pullback_time: str | None = typer.Option(
         None, "--pullback-time", metavar="TIME", help="pullback: its duration, e.g. 20us."
@@ -271,14 +300,14 @@ def simulate(
     periods: int | None = typer.Option(
         None,
         "--periods",
-        parser=whole_number,
+        parser=whole_number_within(_periods_broken),
         metavar="N",
         help=f"Periods to show, at most {MAX_PERIODS} (default: until converged, at least 3).",
     ),
     samples: int | None = typer.Option(
         None,
         "--samples",
-        parser=whole_number,
+        parser=whole_number_within(_samples_broken),
         metavar="N",
         help=f"Samples per period of --format csv (default: {DEFAULT_SAMPLES}).",
         show_default=False,
@@ -293,7 +322,6 @@ def simulate(
     """Simulate the motor driven by a mode's signal, ideal or real, exactly."""
     from calc.evaluation import check_kappa, check_q
     from calc.modes import Mode
-    from calc.motor import MAX_HARMONICS
     from calc.motorfile import load_motor
     from calc.study import render_simulation_table, render_timeseries_csv, signal_spec
     from calc.study import simulate_drive as run
@@ -302,12 +330,9 @@ def simulate(
     check_q(q, "--q")
     if kappa is not None:
         check_kappa(chosen, kappa, "--kappa")
-    _check_count(harmonics, "--harmonics", 1, "the Fourier series needs at least 1 harmonic",
-                 most=(MAX_HARMONICS, f"at most {MAX_HARMONICS} harmonics"))  # fmt: skip
-    _check_count(periods, "--periods", 1, "at least 1 period",
-                 most=(MAX_PERIODS, f"at most {MAX_PERIODS} periods are simulated"))  # fmt: skip
-    _check_count(samples, "--samples", 2, "at least 2 samples per period",
-                 most=(MAX_SAMPLES, f"at most {MAX_SAMPLES} samples per period"))  # fmt: skip
+    _check_count(harmonics, "--harmonics", _fourier_harmonics_broken)
+    _check_count(periods, "--periods", _periods_broken)
+    _check_count(samples, "--samples", _samples_broken)
     if samples is not None and output_format is not SimulateFormat.csv:
         raise InputError.single(
             f"applies to --format csv, the time series, not to {output_format.value}; add "
@@ -380,7 +405,11 @@ def study(
         help="Highest harmonic allowed, e.g. 5kHz (default: the file's actuator.max_frequency).",
     ),
     max_harmonics: int = typer.Option(
-        10, "--max-harmonics", parser=whole_number, metavar="N", help="The most harmonics tried."
+        10,
+        "--max-harmonics",
+        parser=whole_number_within(_harmonics_broken),
+        metavar="N",
+        help="The most harmonics tried.",
     ),
     q: float = Q,
     direction: DirectionChoice = DirectionOption,
@@ -391,14 +420,12 @@ def study(
 ) -> None:
     """Compare band-limited drive signals for a drive-frequency limit (Part II's question)."""
     from calc.evaluation import check_q
-    from calc.motor import MAX_HARMONICS
     from calc.motorfile import load_motor
     from calc.study import check_max_frequency, render_study_csv, render_study_table
     from calc.study import study as run
 
     check_q(q, "--q")
-    most = (MAX_HARMONICS, f"at most {MAX_HARMONICS} harmonics")
-    _check_count(max_harmonics, "--max-harmonics", 1, "at least 1 harmonic", most=most)
+    _check_count(max_harmonics, "--max-harmonics", _harmonics_broken)
     _check_plot(plot, motor, force)
     limit = _si(quantity_option(max_frequency, "frequency", "--max-frequency"))
     loaded = load_motor(motor)
