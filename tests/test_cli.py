@@ -39,6 +39,34 @@ def test_modes_json_is_the_evaluation() -> None:
     )
 
 
+@pytest.mark.parametrize(
+    ("args", "same_as"),
+    [
+        (["modes", MOTOR, "--format", "JSON"], ["modes", MOTOR, "--format", "json"]),
+        (["modes", MOTOR, "--rank-by", "Startup", "--direction", "NEGATIVE",
+          "--startup-criterion", "Exact"],
+         ["modes", MOTOR, "--rank-by", "startup", "--direction", "negative",
+          "--startup-criterion", "exact"]),
+        (["sweep", MOTOR, "--kappa", "0.5:2:3", "--format", "Json"],
+         ["sweep", MOTOR, "--kappa", "0.5:2:3", "--format", "json"]),
+        (["size", MOTOR, "--target-velocity", "5mm/s", "--vary", "Kappa", "--mode", "ALL",
+          "--format", "JSON"],
+         ["size", MOTOR, "--target-velocity", "5mm/s", "--vary", "kappa", "--mode", "all",
+          "--format", "json"]),
+        (["simulate", MOTOR, "--mode", "Discrete-Stick-Slip", "--signal", "Ideal", "--format",
+          "JSON"],
+         ["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "ideal", "--format",
+          "json"]),
+        (["check", MOTOR, "--format", "JSON"], ["check", MOTOR, "--format", "json"]),
+    ],
+)  # fmt: skip
+def test_choices_take_any_case(args: list[str], same_as: list[str]) -> None:
+    """A choice is taken in any case, as datasheet --format takes HTML: JSON is json."""
+    result, expected = invoke(*args), invoke(*same_as)
+    assert (result.exit_code, result.stdout) == (expected.exit_code, expected.stdout)
+    assert expected.exit_code in (0, 1), expected.output  # a result, not a refusal
+
+
 def _rows(table: str) -> dict[str, list[str]]:
     """The table's rows by their title; the two header lines as 'motion' and 'propulsion'."""
     rows: dict[str, list[str]] = {}

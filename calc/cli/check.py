@@ -48,7 +48,10 @@ PathsArgument = typer.Argument(
     readable=False,  # an unreadable file is INVALID, and the others are still checked
 )
 CheckFormatOption = typer.Option(
-    CheckFormat.text, "--format", help="text, json (SI units), junit (XML) or github."
+    CheckFormat.text,
+    "--format",
+    case_sensitive=False,
+    help="text, json (SI units), junit (XML) or github.",
 )
 
 

@@ -228,20 +228,28 @@ Q = typer.Option(
     help="Start-up threshold: p_q is the first period reaching q·v̄∞.",
 )
 DirectionOption = typer.Option(
-    DirectionChoice.positive, "--direction", help="Direction of travel (negative: gamma -> -gamma)."
+    DirectionChoice.positive,
+    "--direction",
+    case_sensitive=False,
+    help="Direction of travel (negative: gamma -> -gamma).",
 )
 CriterionOption = typer.Option(
     CriterionChoice.paper,
     "--startup-criterion",
+    case_sensitive=False,
     help="Mean velocity of a period for p_q: 'paper' (v_max+v_min)/2 as eq. (60), "
     "'exact' displacement/T.",
 )
 
 RankByOption = typer.Option(
-    RankChoice.velocity, "--rank-by", help="Criterion that orders the table."
+    RankChoice.velocity, "--rank-by", case_sensitive=False, help="Criterion that orders the table."
 )
-ModesFormatOption = typer.Option(ModesFormat.table, "--format", help="Output format.")
-SweepFormatOption = typer.Option(SweepFormat.csv, "--format", help="Output format.")
+ModesFormatOption = typer.Option(
+    ModesFormat.table, "--format", case_sensitive=False, help="Output format."
+)
+SweepFormatOption = typer.Option(
+    SweepFormat.csv, "--format", case_sensitive=False, help="Output format."
+)
 
 MODES_EPILOG = """Examples:
 

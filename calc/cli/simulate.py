@@ -72,12 +72,21 @@ PlotForce = typer.Option(
     help="Replace the --plot file even if inertia-calc did not draw it (a link is "
     "replaced, not the file it points to); refused without --plot.",
 )
-FormatOption = typer.Option(SimulateFormat.table, "--format", help="Output format.")
+FormatOption = typer.Option(
+    SimulateFormat.table, "--format", case_sensitive=False, help="Output format."
+)
 ModeOption = typer.Option(
-    ..., "--mode", help="The mode of operation whose signal drives the rod.", show_default=False
+    ...,
+    "--mode",
+    case_sensitive=False,
+    help="The mode of operation whose signal drives the rod.",
+    show_default=False,
 )
 SignalOption = typer.Option(
-    None, "--signal", help="Drive signal (default: the file's drive.signal, else ideal)."
+    None,
+    "--signal",
+    case_sensitive=False,
+    help="Drive signal (default: the file's drive.signal, else ideal).",
 )
 
 SIMULATE_EPILOG = """Examples:

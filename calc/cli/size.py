@@ -85,9 +85,15 @@ MinSmoothness = typer.Option(
     help="Least smoothness ς∞, a plain number.",
     show_default=False,
 )
-VaryOption = typer.Option(VaryChoice.kappa, "--vary", help="The parameter to size.")
-ModeOption = typer.Option(ModeChoice.all, "--mode", help="The mode to size, or all.")
-SizeFormatOption = typer.Option(SizeFormat.table, "--format", help="Output format.")
+VaryOption = typer.Option(
+    VaryChoice.kappa, "--vary", case_sensitive=False, help="The parameter to size."
+)
+ModeOption = typer.Option(
+    ModeChoice.all, "--mode", case_sensitive=False, help="The mode to size, or all."
+)
+SizeFormatOption = typer.Option(
+    SizeFormat.table, "--format", case_sensitive=False, help="Output format."
+)
 
 
 @app.command(epilog=SIZE_EPILOG)
