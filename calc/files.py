@@ -14,6 +14,8 @@ from contextlib import suppress
 from pathlib import Path
 from typing import Any
 
+from calc import interrupts
+
 MOTOR_SUFFIXES = (".yaml", ".yml")
 """The names of motor files that a directory given to a command stands for."""
 
@@ -73,15 +75,18 @@ def write_atomic(path: str | Path, data: bytes) -> None:
 def write_all_atomic(files: Sequence[tuple[str | Path, bytes]]) -> None:
     """Write several files as :func:`write_atomic` does, all or none: every temporary
     file is written before any is renamed, so a write that fails (a full disk) leaves
-    none of them new."""
+    none of them new. Ctrl-C, SIGTERM and SIGHUP take effect when the files are written:
+    where a termination is not handled it kills the process at once, which left the
+    temporary file behind, and an interrupt between two renames left one file new."""
     staged: list[tuple[str, Path]] = []
     target = Path()
     try:
-        for path, data in files:
-            target = Path(path)
-            staged.append((_staged(target, data), target))
-        for temporary, target in staged:
-            os.replace(temporary, target)
+        with interrupts.held_back(*interrupts.STOPPING):
+            for path, data in files:
+                target = Path(path)
+                staged.append((_staged(target, data), target))
+            for temporary, target in staged:
+                os.replace(temporary, target)
     except OSError as exc:  # named by the file it was to write, not by a temporary one
         _unstage(staged)
         raise OSError(exc.errno, exc.strerror, str(target)) from exc

@@ -12,6 +12,18 @@ from contextlib import contextmanager
 from types import FrameType
 from typing import Any
 
+# (SIGHUP: where there is one; not on Windows)
+STOPPING: tuple[int, ...] = (
+    signal.SIGINT,
+    signal.SIGTERM,
+    *([signal.SIGHUP] if hasattr(signal, "SIGHUP") else []),
+)
+"""The signals that stop a command: Ctrl-C, and a termination or a hang-up (the terminal
+closed, the ssh session lost). A signal ignored when the command starts (``nohup``)
+stays ignored."""
+TERMINATING = STOPPING[1:]
+"""The signals of :data:`STOPPING` that end a command as SIGTERM does."""
+
 
 class Terminated(SystemExit):
     """The end of a command by a termination or a hang-up (SIGTERM, SIGHUP), which it

@@ -11,6 +11,7 @@ import pty
 import re
 import signal
 import subprocess
+import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -381,6 +382,49 @@ def test_atomic_write_keeps_the_old_file_on_failure(tmp_path: Path, monkeypatch)
         write_atomic(target, b"new")
     assert target.read_bytes() == b"older"
     assert files_in(tmp_path) == ["sheet.pdf"]  # no temporary file left
+
+
+def test_ctrl_c_between_two_renames_takes_effect_when_both_are_written(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """All or none: Ctrl-C after the first rename, which stopped the write there with one
+    file new, is raised when the second is written too."""
+    from calc.files import write_all_atomic
+
+    renamed = os.replace
+
+    def rename_then_interrupt(source: str, destination: str) -> None:
+        renamed(source, destination)
+        os.kill(os.getpid(), signal.SIGINT)  # Python runs the handler before the next line
+
+    monkeypatch.setattr(os, "replace", rename_then_interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        write_all_atomic([(tmp_path / "a.html", b"a"), (tmp_path / "a.pdf", b"b")])
+    assert files_in(tmp_path) == ["a.html", "a.pdf"]
+
+
+def test_a_termination_while_a_file_is_written_leaves_no_temporary_file(
+    tmp_path: Path,
+) -> None:
+    """SIGTERM left to its default (inertia new, simulate --plot) killed the process in
+    the middle of the write, with the temporary file left behind; it now kills it once
+    the file is written."""
+    script = f"""
+import os, signal
+from calc import files
+renamed = os.replace
+def rename(source, destination):
+    os.kill(os.getpid(), signal.SIGTERM)  # at its default, it kills the process at once
+    renamed(source, destination)
+os.replace = rename
+files.write_atomic({str(tmp_path / "motor.yaml")!r}, b"new")
+print("not reached")
+"""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.returncode == -signal.SIGTERM, done.stderr
+    assert done.stdout == ""  # killed after the write, as the signal asked
+    assert files_in(tmp_path) == ["motor.yaml"]
+    assert (tmp_path / "motor.yaml").read_bytes() == b"new"
 
 
 def _umask() -> int:

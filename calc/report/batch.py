@@ -57,6 +57,7 @@ from calc.files import (
     write_all_atomic,
     write_atomic,
 )
+from calc.interrupts import STOPPING, TERMINATING
 
 if TYPE_CHECKING:
     from calc.report.context import IndexEntry
@@ -64,17 +65,6 @@ if TYPE_CHECKING:
 FORMATS = ("html", "pdf")
 RESERVED = frozenset({"index"})
 SLUG_LENGTH = 80
-# (SIGHUP: where there is one; not on Windows)
-STOPPING: tuple[int, ...] = (
-    signal.SIGINT,
-    signal.SIGTERM,
-    *([signal.SIGHUP] if hasattr(signal, "SIGHUP") else []),
-)
-"""The signals that stop a batch: Ctrl-C, and a termination or a hang-up (the terminal
-closed, the ssh session lost), which end it as an error. A signal ignored when the
-command starts (``nohup``) stays ignored."""
-TERMINATING = STOPPING[1:]
-"""The signals of :data:`STOPPING` that end a batch as SIGTERM does."""
 
 
 def default_jobs() -> int:
@@ -278,8 +268,7 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     except Exception as exc:  # not an interrupt, nor a worker told to stop: those end the batch
         return _bug(exc, job.file)
     try:  # all or none: a full disk at the PDF leaves no new HTML either
-        with interrupts.held_back(*STOPPING):  # nor an interrupt between the renames
-            write_all_atomic([(path, data) for _, path, data in made])
+        write_all_atomic([(path, data) for _, path, data in made])
     except OSError as exc:  # a full disk, a quota, a file system that refuses
         return Outcome(problems=(_unwritable(exc.filename, exc, job.file),))
     outcome = Outcome(entry=entry)
@@ -817,7 +806,4 @@ def _write_index(
     from calc.report.render import render_index
 
     html = render_index(entries, problems, Stamp.of(date))
-    # held back, as for the datasheets: a termination here (past _terminate_as_exit)
-    # killed the process at once and left the temporary file behind
-    with interrupts.held_back(*STOPPING):
-        write_atomic(_inside(out, "index.html"), html.encode("utf-8"))
+    write_atomic(_inside(out, "index.html"), html.encode("utf-8"))
