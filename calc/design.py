@@ -83,7 +83,7 @@ from calc.sizing import (
     size_mode,
 )
 from calc.startup import Criterion
-from calc.tables import CRITERION_TEXT
+from calc.tables import CRITERION_TEXT, other_direction
 from calc.templating import significant
 from calc.units import Measured, pretty_unit
 
@@ -1410,6 +1410,7 @@ def _header(sizing: Sizing) -> list[str]:
         f"sizing {_NAMES[sizing.vary]} for {', '.join(wanted)}{at}",
         f"{sizing.direction} direction; start-up to {q}·v̄∞ by "
         f"{CRITERION_TEXT[sizing.startup_criterion]}",
+        *other_direction(motor, sizing.direction),
     ]
 
 

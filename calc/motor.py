@@ -647,6 +647,13 @@ class Motor(_Model):
             self.gravity, gamma,
         )  # fmt: skip
 
+    @property
+    def symmetric(self) -> bool:
+        """True where travel in the negative direction mirrors the positive one: g
+        sin(gamma) is zero, up to the rounding of sin (gamma = 180 deg gives 1e-16)."""
+        pairs = zip(self.accelerations("positive"), self.accelerations("negative"), strict=True)
+        return all(math.isclose(p, n, rel_tol=1e-12, abs_tol=0.0) for p, n in pairs)
+
     def replace(self, **changes: Any) -> Motor:
         """A validated copy with some fields changed (quantities as text or Measured);
         :class:`~calc.errors.InputError` for a change that is not valid.

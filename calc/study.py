@@ -85,7 +85,7 @@ from calc.simulation import (
     simulate,
 )
 from calc.startup import Criterion
-from calc.tables import CRITERION_TEXT
+from calc.tables import CRITERION_TEXT, other_direction
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 # What the simulator resolves: a two-sine fundamental from 1 uHz to 1 GHz (the motor
@@ -1017,6 +1017,7 @@ def render_simulation_table(report: SimulationReport) -> str:
         f"{report.motor.name}" + (f" ({source.file})" if source else ""),
         f"{report.mode.label}, κ = {kappa_text(report.kappa)}, {report.direction} direction; "
         f"{describe_signal(signal)}",
+        *other_direction(report.motor, report.direction),
         f"T = {_number(sim.period, 1e6)} µs ({_number(1.0 / sim.period)} Hz), highest "
         f"harmonic {'unbounded' if math.isinf(highest) else _number(highest) + ' Hz'}, "
         f"peak rod acceleration {_number(signal.peak_acceleration())} m/s²"
@@ -1123,6 +1124,7 @@ def render_study_table(result: Study) -> str:
         f"highest harmonic at most F = {_number(result.max_frequency)} Hz, so N harmonics at F/N;",
         f"{result.direction} direction; start-up to {q}·v̄∞ by "
         f"{CRITERION_TEXT[result.startup_criterion]};",
+        *(f"{line};" for line in other_direction(result.motor, result.direction)),
         "ideal: v̄∞ [mm/s] of the ideal signal of the same period (table 2), to compare;",
         "it bounds v̄∞ only while the motion keeps the ideal signal's mode",
     ]

@@ -10,12 +10,15 @@ import csv
 import io
 import itertools
 from collections.abc import Callable, Iterable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from calc.evaluation import Evaluation, ModeResult, Sweep
 from calc.modes import exact_number, kappa_text
 from calc.ranking import HIGHER_IS_BETTER, RANK_BY, RankBy
 from calc.templating import significant as _significant
+
+if TYPE_CHECKING:
+    from calc.motor import Motor
 
 SI_COLUMNS = (
     "mode", "kappa", "rod_acceleration", "period", "frequency", "step", "velocity",
@@ -88,6 +91,15 @@ CRITERION_TEXT: dict[str, str] = {
 }
 
 
+def other_direction(motor: Motor, direction: str) -> list[str]:
+    """For a motor whose directions differ (an inclined rod), the line that says so and
+    how to see the other one; else none."""
+    if motor.symmetric:
+        return []
+    other = "negative" if direction == "positive" else "positive"
+    return [f"inclined at {motor.orientation}: the {other} direction differs (--direction {other})"]
+
+
 def _header_lines(evaluation: Evaluation) -> list[str]:
     acc = evaluation.accelerations
     source = evaluation.motor.source
@@ -101,6 +113,7 @@ def _header_lines(evaluation: Evaluation) -> list[str]:
         f"{evaluation.direction} direction; start-up to {exact_number(evaluation.q)}·v̄∞ by "
         f"{CRITERION_TEXT[evaluation.startup_criterion]}"
     )
+    lines += other_direction(evaluation.motor, evaluation.direction)
     if _limited(evaluation):
         lines.append(_limits_line(evaluation))
     return lines

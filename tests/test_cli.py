@@ -67,6 +67,34 @@ def test_choices_take_any_case(args: list[str], same_as: list[str]) -> None:
     assert expected.exit_code in (0, 1), expected.output  # a result, not a refusal
 
 
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["modes"],
+        ["size", "--target-velocity", "5mm/s"],
+        ["study", "--max-frequency", "2kHz", "--max-harmonics", "1"],
+        ["simulate", "--mode", "discrete-stick-slip"],
+    ],
+)
+def test_a_table_of_an_inclined_motor_says_the_other_direction_differs(args: list[str]) -> None:
+    """Every table is of one direction: on an inclined rod the other one differs, which the
+    table says, with the option that shows it; on a level rod the two are the same."""
+    command, *options = args
+    inclined = invoke(command, str(ROOT / "motors" / "vertical-lift.yaml"), *options)
+    assert inclined.exit_code == 0, inclined.output
+    other = "inclined at 90 deg: the negative direction differs (--direction negative)"
+    assert other in inclined.stdout
+    down = invoke(command, str(ROOT / "motors" / "vertical-lift.yaml"), *options,
+                  "--direction", "negative")  # fmt: skip
+    assert "inclined at 90 deg: the positive direction differs (--direction positive)" in (
+        down.stdout
+    )
+    level = invoke(command, MOTOR, *options)
+    assert level.exit_code == 0, level.output
+    assert "inclined" not in level.stdout
+    assert "direction differs" not in level.stdout
+
+
 def _rows(table: str) -> dict[str, list[str]]:
     """The table's rows by their title; the two header lines as 'motion' and 'propulsion'."""
     rows: dict[str, list[str]] = {}

@@ -670,7 +670,9 @@ def test_a_signal_that_moves_the_slider_the_wrong_way_or_not_at_all_is_said_so(
     args = ("--mode", "continuous-slip-slip", "--signal", "fourier", "--harmonics", "1")
     down = invoke("simulate", str(inclined), *args)
     assert down.exit_code == 0, down.output
-    assert down.stdout.splitlines()[4] == (
+    lines = down.stdout.splitlines()
+    assert lines[2] == "inclined at 30 deg: the negative direction differs (--direction negative)"
+    assert lines[5] == (
         "v̄∞ < 0: this signal drives the slider backwards, against the positive direction of travel"
     )
     level = invoke("simulate", MOTOR, *args).stdout.splitlines()

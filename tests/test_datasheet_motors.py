@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 from calc.motorfile import parse_motor
-from calc.report.context import is_symmetric
 
 # A name and a description that would be markup, a script and a file request if any
 # output took them for HTML.
@@ -61,9 +60,9 @@ def write(folder: Path, file: str, text: str) -> Path:
 def test_the_motors_are_what_the_tests_assume() -> None:
     hostile = parse_motor(HOSTILE)
     assert hostile.name == HOSTILE_NAME
-    assert is_symmetric(hostile)
+    assert hostile.symmetric
     inclined = parse_motor(INCLINED)
-    assert not is_symmetric(inclined)
+    assert not inclined.symmetric
     assert inclined.requirements is not None
     assert inclined.requirements.direction == "both"
     assert parse_motor(motor_text("Other", "30 um")).stroke == 30e-6

@@ -18,7 +18,7 @@ from calc.errors import InputError
 from calc.evaluation import evaluate
 from calc.modes import Mode
 from calc.motorfile import parse_motor
-from calc.report.context import build_datasheet, build_date, index_entry, is_symmetric
+from calc.report.context import build_datasheet, build_date, index_entry
 from calc.report.render import render_html
 from calc.requirements import check_requirements
 
@@ -139,9 +139,9 @@ def test_negative_direction_for_an_inclined_rod(inclined) -> None:  # type: igno
 def test_no_gravity_along_the_rod_is_symmetric() -> None:
     flat = parse_motor(INCLINED.replace("orientation: 30 deg", "orientation: 0 deg"))
     weightless = parse_motor(INCLINED + "gravity: 0 m/s^2\n")
-    assert is_symmetric(flat)
-    assert is_symmetric(weightless)
-    assert not is_symmetric(parse_motor(INCLINED))
+    assert flat.symmetric
+    assert weightless.symmetric
+    assert not parse_motor(INCLINED).symmetric
 
 
 def test_checks_are_those_of_check_requirements(inclined) -> None:  # type: ignore[no-untyped-def]

@@ -674,7 +674,7 @@ def _margin(fastest: float, runner: float) -> str:
 
 def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     """The recommended mode and why (see the module docstring). A ``symmetric`` motor
-    (see :func:`is_symmetric`) is the same in both directions, so its sentence names
+    (see :attr:`Motor.symmetric`) is the same in both directions, so its sentence names
     neither and its failures are those of one."""
     required = len(verdict.directions) > 1
     both = required and not symmetric
@@ -783,13 +783,6 @@ def _highlights(result: ModeResult, q: float) -> tuple[Highlight, ...]:
     )
 
 
-def is_symmetric(motor: Motor) -> bool:
-    """True where travel in the negative direction mirrors the positive one: g sin(gamma)
-    is zero, up to the rounding of sin (gamma = 180 deg gives 1e-16)."""
-    positive, negative = motor.accelerations("positive"), motor.accelerations("negative")
-    return bool(np.allclose(positive, negative, rtol=1e-12, atol=0.0))
-
-
 def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
     """Everything the datasheet of ``motor`` shows.
 
@@ -806,7 +799,7 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
     """
     date = build_date() if date is None else date
     verdict = check_requirements(motor)
-    symmetric = is_symmetric(motor)
+    symmetric = motor.symmetric
     # a mirror-symmetric motor has one set of values: that of the direction checked first
     directions: tuple[Direction, ...] = (
         (verdict.directions[0],) if symmetric else ("positive", "negative")
