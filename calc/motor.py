@@ -377,13 +377,22 @@ Harmonics = Annotated[
         integer=True,
     ),
 ]
+_RATIO_RULE = "must be positive, at most 1e6"
+
+
+def ratio_broken(ratio: float) -> str | None:
+    """The rule that an amplitude ratio A_2/A_1 breaks, for a message; None where
+    0 < ratio <= MAX_RATIO."""
+    return None if 0.0 < ratio <= MAX_RATIO else _RATIO_RULE
+
+
 AmplitudeRatio = Annotated[
     float,
     Number(
         "the amplitude ratio A_2/A_1",
         "0.5",
         Interval(0.0, MAX_RATIO, high_inclusive=True),
-        "must be positive, at most 1e6",
+        _RATIO_RULE,
     ),
 ]
 # Whole turns are taken off as the phase is read, exactly: 1e20 deg is -80 deg.

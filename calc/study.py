@@ -62,6 +62,7 @@ from calc.motor import (
     Direction,
     Motor,
     SignalType,
+    ratio_broken,
 )
 from calc.signals import (
     MAX_PULLBACK_RATIO,
@@ -202,11 +203,8 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
             f"{spec.harmonics} is out of range; the Fourier series needs at least 1 harmonic, "
             f"and at most {MAX_HARMONICS}",
         )
-    if spec.ratio is not None and not (0.0 < spec.ratio <= MAX_RATIO):
-        raise spec.fail(
-            "ratio",
-            f"{on_its_side(spec.ratio, MAX_RATIO)} is out of range: must be positive, at most 1e6",
-        )
+    if spec.ratio is not None and (rule := ratio_broken(spec.ratio)) is not None:
+        raise spec.fail("ratio", f"{on_its_side(spec.ratio, MAX_RATIO)} is out of range: {rule}")
     if spec.frequency is not None and not (
         MIN_SIGNAL_FREQUENCY <= spec.frequency <= MAX_SIGNAL_FREQUENCY
     ):

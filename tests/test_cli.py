@@ -450,6 +450,14 @@ def test_sweep_csv_and_json() -> None:
          "--max-harmonics: expected a whole number in decimal, such as 200, not '1_000'; "
          "write 1000 (a number has no underscores), though 1000 is out of range: at most 100 "
          "harmonics (see"),
+        (["size", MOTOR, "--target-velocity", "5mm/s", "--min-smoothness", "\uff10"],
+         "--min-smoothness: expected a number in decimal, such as 0.99, not '\uff10'; write 0 "
+         "(a number is written in the digits 0-9), though 0 is out of range: it must be "
+         "positive (see"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "two-sine",
+          "--ratio", "2_000_000"], "--ratio: '2_000_000' is not a number; write 2000000 (a "
+         "number has no underscores), though 2000000 is out of range: must be positive, at "
+         "most 1e6 (see"),
         (["--versio", "modes", MOTOR],  # the root's
          "inertia: --versio: no such option; did you mean --version?"),
         (["modes", MOTOR, "--q x"],  # a space within the option's name

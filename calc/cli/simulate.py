@@ -25,6 +25,7 @@ from calc.cli.query import (
     DirectionOption,
     MotorArgument,
     Q,
+    number_within,
     plain_number,
     quantity_option,
     whole_number_within,
@@ -141,6 +142,12 @@ def _harmonics_broken(count: float, fewest: str = "at least 1 harmonic") -> str 
 
 def _fourier_harmonics_broken(count: float) -> str | None:
     return _harmonics_broken(count, "the Fourier series needs at least 1 harmonic")
+
+
+def _ratio_broken(ratio: float) -> str | None:
+    from calc.motor import ratio_broken
+
+    return ratio_broken(ratio)
 
 
 def _periods_broken(count: float) -> str | None:
@@ -295,7 +302,11 @@ def simulate(
         None, "--pullback-time", metavar="TIME", help="pullback: its duration, e.g. 20us."
     ),
     ratio: float | None = typer.Option(
-        None, "--ratio", parser=plain_number, metavar="RATIO", help="two-sine: A_2/A_1 > 0."
+        None,
+        "--ratio",
+        parser=number_within(_ratio_broken),
+        metavar="RATIO",
+        help="two-sine: A_2/A_1 > 0.",
     ),
     phase: str | None = typer.Option(
         None, "--phase", metavar="ANGLE", help="two-sine: phi, e.g. 180deg."

@@ -17,7 +17,7 @@ from calc.cli.query import (
     Q,
     SlipKappa,
     StickKappa,
-    plain_number,
+    number_within,
     quantity_option,
 )
 from calc.errors import InputError
@@ -77,10 +77,16 @@ MaxStartupTime = typer.Option(
     help="Longest start-up time T·p_q, e.g. '2 ms'.",
     show_default=False,
 )
+
+
+def _smoothness_broken(smoothness: float) -> str | None:
+    return None if smoothness > 0 else "it must be positive"
+
+
 MinSmoothness = typer.Option(
     None,
     "--min-smoothness",
-    parser=plain_number,
+    parser=number_within(_smoothness_broken),
     metavar="S",
     help="Least smoothness ς∞, a plain number.",
     show_default=False,
@@ -121,9 +127,9 @@ def size(
     velocity = quantity_option(target_velocity, "velocity", "--target-velocity")
     assert velocity is not None
     startup = quantity_option(max_startup_time, "time", "--max-startup-time")
-    if min_smoothness is not None and not min_smoothness > 0:
+    if min_smoothness is not None and (rule := _smoothness_broken(min_smoothness)) is not None:
         raise InputError.single(
-            f"{min_smoothness:g} is out of range: it must be positive", field="--min-smoothness"
+            f"{min_smoothness:g} is out of range: {rule}", field="--min-smoothness"
         )
     check_q(q, "--q")
     for kappa, option, family in (
