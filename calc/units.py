@@ -85,6 +85,16 @@ _MEANT_OTHERWISE = {
     ("G", "mass"): "the gauss, a magnetic flux density; a gram is '{number} g'",
     ("ms", "velocity"): "a time, in milliseconds; metres per second are '{number} m/s'",
 }
+# Units of the kind asked for that pint reads otherwise than a motor file may well mean:
+# 'gr', a gram in much of Europe, is the grain (64.8 mg), so that '1.4 gr' would be a
+# slider 15 times lighter than meant; 'kgr' and 'mgr' are kilo- and milligrains.
+_SAME_KIND_MEANT_OTHERWISE = {
+    (f"{prefix}gr", "mass"): (
+        f"{name}grains (a grain is 64.8 mg), not {name}grams; write '{{number}} {prefix}g'"
+        + (", or '{number} grain' for grains" if not prefix else "")
+    )
+    for prefix, name in (("", ""), ("k", "kilo"), ("m", "milli"), ("u", "micro"), ("µ", "micro"))
+}
 _RECIPROCAL = re.compile(r"1\s*/\s*([^\W\d]+)")  # '1/s', which reads as 1 and '/s'
 
 
@@ -332,6 +342,12 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
             raise ValueError(f"'{value}' is {meant.format(number=shown)}")
         found = KINDS[facts.kind].noun if facts.kind else f"of dimension {facts.dimension}"
         raise ValueError(f"'{value}' is {found}; {hint}")
+    meant = _SAME_KIND_MEANT_OTHERWISE.get((unit_text, kind_name))
+    if meant is not None:  # '1.4 gr': the grain, where a gram is as likely meant
+        shown = in_ascii or number
+        if not _positive(shown):  # with a number the field takes: a mass is positive
+            shown = kind.example.split(" ", 1)[0]
+        raise ValueError(f"'{value}' reads as {meant.format(number=shown)}")
     scale = facts.scale
     # Decimal arithmetic keeps '2.6 g' at 0.0026 kg rather than 0.0026000000000000003.
     try:

@@ -147,6 +147,15 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "'1 thou'"),
         ("1.4 G", "mass", "'1.4 G' is the gauss, a magnetic flux density; a gram is '1.4 g'"),
         ("30 ms", "velocity", "'30 ms' is a time, in milliseconds; metres per second are '30 m/s'"),
+        # the grain, of the kind asked for, where a gram is as likely meant
+        ("1.4 gr", "mass", "'1.4 gr' reads as grains (a grain is 64.8 mg), not grams; write "
+         "'1.4 g', or '1.4 grain' for grains"),
+        ("2.6 kgr", "mass", "'2.6 kgr' reads as kilograins (a grain is 64.8 mg), not kilograms; "
+         "write '2.6 kg'"),
+        ("3 mgr", "mass", "'3 mgr' reads as milligrains (a grain is 64.8 mg), not milligrams; "
+         "write '3 mg'"),
+        ("-1 gr", "mass", "'-1 gr' reads as grains (a grain is 64.8 mg), not grams; write "
+         "'1.4 g', or '1.4 grain' for grains"),
         ("1000 1/s", "frequency", "'1000 1/s': cannot read the unit '1/s'; write it as a power, "
          "'s^-1'; expected a frequency such as '5 kHz'"),
         # in 0-9 the number would be refused too: what else is wrong is said, not "write '25 g'"
@@ -173,6 +182,10 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
 def test_refuse(value: object, kind: str, message: str) -> None:
     with pytest.raises(ValueError, match="^.*" + __import__("re").escape(message)):
         parse_quantity(value, kind)
+
+
+def test_a_grain_written_out_is_taken() -> None:
+    assert float(parse_quantity("1.4 grain", "mass")) == pytest.approx(1.4 * 64.79891e-6)
 
 
 def test_measured_is_a_float_that_remembers_its_unit() -> None:
