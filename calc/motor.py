@@ -437,23 +437,38 @@ class Friction(_Model):
 
     @model_validator(mode="after")
     def _stiction_not_below_sliding(self) -> Friction:
+        # with the digits that tell them apart: not 'mu_0 = 0.16 is below mu_d = 0.16'
+        static, dynamic = exact_number(self.static), exact_number(self.dynamic)
         if self.static < self.dynamic:
             raise _fail(
-                f"mu_0 = {short_number(self.static)} is below mu_d = "
-                f"{short_number(self.dynamic)}; static friction "
+                f"mu_0 = {static} is below mu_d = {dynamic}; static friction "
                 f"is at least the sliding friction (mu_0 >= mu_d)",
                 field="static",
             )
         if self.static > MAX_FRICTION_RATIO * self.dynamic:
-            ratio = short_number(self.static / self.dynamic, 3)
+            ratio = _beyond_digits(self.static / self.dynamic, MAX_FRICTION_RATIO)
             raise _fail(
-                f"mu_0 = {short_number(self.static)} is {ratio} times mu_d = "
-                f"{short_number(self.dynamic)}; this tool takes static friction of at most "
+                f"mu_0 = {static} is {ratio} times mu_d = "
+                f"{dynamic}; this tool takes static friction of at most "
                 f"{short_number(MAX_FRICTION_RATIO)} times the sliding friction (real "
                 "contacts: 1 to about 2), beyond which start-up times lose their digits",
                 field="static",
             )
         return self
+
+
+def _beyond_digits(value: float, limit: float) -> str:
+    """``value``, above ``limit``, to 3 digits or as many more as show it above: 1e12, and
+    100.00001 rather than 100.
+
+    >>> _beyond_digits(1e12, 100.0), _beyond_digits(100.00000625, 100.0)
+    ('1e12', '100.00001')
+    """
+    for digits in range(3, 18):
+        text = short_number(value, digits)
+        if float(text) > limit:
+            return text
+    return f"more than {short_number(limit)}"
 
 
 SignalType = Literal["ideal", "pullback", "fourier", "two-sine"]
