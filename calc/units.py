@@ -564,6 +564,23 @@ def _as_power(unit_text: str, kind_name: str) -> str | None:
     return power if kind == kind_name else None
 
 
+_BARE_POWER = re.compile(r"(?<![\w^*])([^\W\d_]+)(-?[0-9]+)(?![\w.])")
+"""A name with a power after it but no '^': 's-1' and 's2' of 'm s-1', 'm/s2'."""
+
+
+def _with_caret(unit_text: str, kind_name: str) -> str | None:
+    """'m s^-2' for 'm s-2' (powers as SI documents write them, raised), 'm/s^2' for
+    'm/s2', where that is a unit of ``kind_name``; else None."""
+    raised = _BARE_POWER.sub(r"\1^\2", unit_text)
+    if raised == unit_text or _flaw(raised) is not None:
+        return None
+    try:
+        kind = _memo.facts(raised).kind
+    except Exception:  # pint raises many types for text it cannot read
+        return None
+    return raised if kind == kind_name else None
+
+
 def _unit_facts(unit_text: str, value: str, hint: str, kind_name: str) -> UnitFacts:
     flaw = _flaw(unit_text)
     power = _as_power(unit_text, kind_name) if flaw == "" else None
@@ -572,6 +589,9 @@ def _unit_facts(unit_text: str, value: str, hint: str, kind_name: str) -> UnitFa
             f"'{value}': cannot read the unit '{unit_text}'; write it as a power, '{power}'; {hint}"
         )
     if flaw == "":
+        raised = _with_caret(unit_text, kind_name)
+        if raised is not None:  # 'm s-2'
+            hint = f"write a power with '^', '{raised}'; {hint}"
         raise ValueError(f"'{value}': cannot read the unit '{unit_text}'; {hint}")
     if flaw is not None:
         raise ValueError(f"'{value}': the unit '{unit_text}' has {flaw}; {hint}")
@@ -583,6 +603,9 @@ def _unit_facts(unit_text: str, value: str, hint: str, kind_name: str) -> UnitFa
         if not isinstance(name, str):
             raise ValueError(f"'{value}': cannot read the unit '{unit_text}'; {hint}") from None
         inside = "" if name == unit_text else f" in '{unit_text}'"
+        raised = _with_caret(unit_text, kind_name)
+        if raised is not None:  # 'm/s2'
+            hint = f"write a power with '^', '{raised}'; {hint}"
         raise ValueError(f"'{value}': unknown unit '{name}'{inside}; {hint}") from None
 
 

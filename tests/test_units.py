@@ -175,6 +175,16 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "as '5 kHz'"),
         ("30 1/min", "frequency", "'30 1/min': cannot read the unit '1/min'; write it as a power, "
          "'min^-1'; expected a frequency such as '5 kHz'"),
+        # a power as SI documents write it, without '^': told to raise it
+        ("9.81 m s-2", "acceleration", "'9.81 m s-2': cannot read the unit 'm s-2'; write a "
+         "power with '^', 'm s^-2'; expected an acceleration such as '9.81 m/s^2'"),
+        ("9.81 m/s2", "acceleration", "'9.81 m/s2': unknown unit 's2' in 'm/s2'; write a power "
+         "with '^', 'm/s^2'; expected an acceleration such as '9.81 m/s^2'"),
+        ("50 mm s-1", "velocity", "'50 mm s-1': cannot read the unit 'mm s-1'; write a power "
+         "with '^', 'mm s^-1'; expected a velocity such as '30 mm/s'"),
+        # only where the power written so is of the kind asked for: m s^-2 is no velocity
+        ("9.81 m s-2", "velocity", "'9.81 m s-2': cannot read the unit 'm s-2'; expected a "
+         "velocity such as '30 mm/s'"),
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
     ],
