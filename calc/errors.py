@@ -111,18 +111,22 @@ def shortened(text: str) -> str:
 
 
 def beyond_range(numbers: list[str], admits: Callable[[float], bool], rule: str) -> str:
-    """', though 10 is out of range: RULE' where a hint would write only ``numbers`` that
-    ``admits`` refuses, so that the hint is not followed only to be refused next; else ''.
+    """', though 10 is out of range: RULE' for those of the ``numbers`` a hint would write
+    that ``admits`` refuses, so that the hint is not followed only to be refused next --
+    where it writes two readings, the one refused (1,000 for kappa > 1: 1.000); else ''.
 
     >>> beyond_range(["1.5"], lambda x: x <= 1, "kappa <= 1")
     ', though 1.5 is out of range: kappa <= 1'
     >>> beyond_range(["1.500", "1500"], lambda x: x > 1, "kappa > 1")
     ''
+    >>> beyond_range(["1.000", "1000"], lambda x: x > 1, "kappa > 1")
+    ', though 1.000 is out of range: kappa > 1'
     """
-    if any(admits(float(number)) for number in numbers):
+    refused = [number for number in numbers if not admits(float(number))]
+    if not refused:
         return ""
-    shown = " and ".join(map(shortened, numbers))
-    return f", though {shown} {'is' if len(numbers) == 1 else 'are'} out of range: {rule}"
+    shown = " and ".join(map(shortened, refused))
+    return f", though {shown} {'is' if len(refused) == 1 else 'are'} out of range: {rule}"
 
 
 def abridged(message: str) -> str:

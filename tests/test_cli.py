@@ -429,6 +429,15 @@ def test_sweep_csv_and_json() -> None:
          "expected a number in decimal, such as 0.99, not '0,5'; write 0.5 (a decimal point, "
          "not a comma), though 0.5 is out of range: slip-slip modes need 1 < kappa <= 1e12 "
          "(see"),
+        # of two readings, the one the range refuses is said to be out of range
+        (["modes", MOTOR, "--slip-kappa", "1,000"], "--slip-kappa: expected a number in "
+         "decimal, such as 0.99, not '1,000'; write 1.000 or 1000 (a decimal point, not a "
+         "comma, and none between thousands), though 1.000 is out of range: slip-slip modes "
+         "need 1 < kappa <= 1e12 (see"),
+        (["modes", MOTOR, "--stick-kappa", "1,000"], "--stick-kappa: expected a number in "
+         "decimal, such as 0.99, not '1,000'; write 1.000 or 1000 (a decimal point, not a "
+         "comma, and none between thousands), though 1000 is out of range: stick-slip modes "
+         "need 1e-12 < kappa <= 1 (see"),
         (["modes", MOTOR, "--q", "\uff15"], "--q: expected a number in decimal, such as 0.99, "
          "not '\uff15'; write 5 (a number is written in the digits 0-9), though 5 is out of "
          "range: the start-up threshold needs 0 < q < 1 (e.g. 0.99), since continuous "

@@ -106,8 +106,8 @@ def _beyond(numbers: list[str], broken: Broken | None) -> str:
     ``broken`` refuses; else ''."""
     if broken is None:
         return ""
-    rule = broken(float(numbers[0]))
-    return "" if rule is None else beyond_range(numbers, lambda x: broken(x) is None, rule)
+    rules = [rule for rule in (broken(float(number)) for number in numbers) if rule is not None]
+    return beyond_range(numbers, lambda x: broken(x) is None, rules[0]) if rules else ""
 
 
 def number_within(broken: Broken) -> Callable[[str], float]:
