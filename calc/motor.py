@@ -38,6 +38,7 @@ from calc.modes import (
     Mode,
     exact_number,
     numbers_apart,
+    on_its_side,
     short_number,
 )
 from calc.units import (
@@ -446,7 +447,7 @@ class Friction(_Model):
                 field="static",
             )
         if self.static > MAX_FRICTION_RATIO * self.dynamic:
-            ratio = _beyond_digits(self.static / self.dynamic, MAX_FRICTION_RATIO)
+            ratio = on_its_side(self.static / self.dynamic, MAX_FRICTION_RATIO, digits=3)
             raise _fail(
                 f"mu_0 = {static} is {ratio} times mu_d = "
                 f"{dynamic}; this tool takes static friction of at most "
@@ -455,20 +456,6 @@ class Friction(_Model):
                 field="static",
             )
         return self
-
-
-def _beyond_digits(value: float, limit: float) -> str:
-    """``value``, above ``limit``, to 3 digits or as many more as show it above: 1e12, and
-    100.00001 rather than 100.
-
-    >>> _beyond_digits(1e12, 100.0), _beyond_digits(100.00000625, 100.0)
-    ('1e12', '100.00001')
-    """
-    for digits in range(3, 18):
-        text = short_number(value, digits)
-        if float(text) > limit:
-            return text
-    return f"more than {short_number(limit)}"
 
 
 SignalType = Literal["ideal", "pullback", "fourier", "two-sine"]
