@@ -96,6 +96,19 @@ _SAME_KIND_MEANT_OTHERWISE = {
     for prefix, name in (("", ""), ("k", "kilo"), ("m", "milli"), ("u", "micro"), ("µ", "micro"))
 }
 _RECIPROCAL = re.compile(r"1\s*/\s*([^\W\d]+)")  # '1/s', which reads as 1 and '/s'
+# The units of each kind a motor file commonly writes, by which one written in another
+# case is told the unit to write ('5 KHz', '5000 hz', '2 mS', a millisiemens for a time):
+# in order of preference where two differ only in case (ms, not Ms; MHz, as no mHz).
+_COMMON_UNITS: dict[str, tuple[str, ...]] = {
+    "length": ("m", "mm", "um", "µm", "nm", "cm", "km"),
+    "mass": ("kg", "g", "mg", "ug", "µg"),
+    "force": ("N", "mN", "uN", "µN", "kN"),
+    "acceleration": ("m/s^2", "mm/s^2"),
+    "angle": ("deg", "rad", "mrad"),
+    "frequency": ("Hz", "kHz", "MHz", "GHz"),
+    "time": ("s", "ms", "us", "µs", "ns"),
+    "velocity": ("m/s", "mm/s", "um/s", "µm/s"),
+}
 
 
 class Measured(float):
@@ -330,8 +343,14 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(
             f"'{value}' has no unit; write it with one, such as {_readings(number, kind)}"
         )
-    facts = _unit_facts(unit_text, value, hint, kind_name)
+    try:
+        facts = _unit_facts(unit_text, value, hint, kind_name)
+    except ValueError:
+        _refuse_case_slip(value, in_ascii or number, unit_text, kind_name)
+        raise
     if facts.kind != kind_name:
+        if (unit_text, kind_name) not in _MEANT_OTHERWISE:  # 'G' for a mass: the gauss
+            _refuse_case_slip(value, in_ascii or number, unit_text, kind_name)
         if kind_name == "angle":
             raise ValueError(f"'{value}' is not an angle; {hint}")
         meant = _MEANT_OTHERWISE.get((unit_text, kind_name))
@@ -374,6 +393,23 @@ class OverflowingError(ValueError):
 
 # what documents write for a minus: the minus sign, dashes, non-ASCII hyphens
 _DASHES = re.compile("[\u2212\u2010\u2011\u2012\u2013\u2014\ufe63\uff0d]")
+
+
+def _refuse_case_slip(value: str, number: str, unit_text: str, kind_name: str) -> None:
+    """Raise where ``unit_text``, not a unit of ``kind_name`` as written, is a common one
+    of it in another case: '5 KHz' is told to write '5 kHz', '2 mS' '2 ms'."""
+    folded = unit_text.casefold()
+    cased = next((u for u in _COMMON_UNITS[kind_name] if u.casefold() == folded), None)
+    if cased is None:
+        return
+    kind = KINDS[kind_name]
+    # with a number the field takes: every quantity but an angle is positive
+    taken = _positive(number) or kind_name == "angle"
+    shown = number if taken else kind.example.split(" ", 1)[0]
+    raise ValueError(
+        f"'{value}' is not {kind.noun} as its unit is written; write '{shown} {cased}' (a "
+        "unit's case matters)"
+    )
 
 
 def _refuse_dashes(value: str, dash: str, kind_name: str) -> None:

@@ -185,6 +185,21 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         # only where the power written so is of the kind asked for: m s^-2 is no velocity
         ("9.81 m s-2", "velocity", "'9.81 m s-2': cannot read the unit 'm s-2'; expected a "
          "velocity such as '30 mm/s'"),
+        # a common unit of the kind in another case: told the unit, not only refused
+        ("5 KHz", "frequency", "'5 KHz' is not a frequency as its unit is written; write "
+         "'5 kHz' (a unit's case matters)"),
+        ("5000 hz", "frequency", "write '5000 Hz' (a unit's case matters)"),
+        ("5 MHZ", "frequency", "write '5 MHz'"),  # not the millihertz
+        ("2 mS", "time", "'2 mS' is not a time as its unit is written; write '2 ms'"),  # siemens
+        ("2 MS", "time", "write '2 ms'"),  # not the megasecond
+        ("50 mm/S", "velocity", "write '50 mm/s'"),
+        ("9.81 M/S^2", "acceleration", "write '9.81 m/s^2'"),
+        ("1 kn", "force", "'1 kn' is not a force as its unit is written; write '1 kN'"),  # knots
+        ("25 UM", "length", "write '25 um'"),
+        ("25 \u039cM", "length", "write '25 µm'"),  # a capital mu
+        ("3 KG", "mass", "write '3 kg'"),
+        ("-3 KG", "mass", "write '1.4 kg'"),  # with a number the field takes
+        ("-30 DEG", "angle", "write '-30 deg'"),  # which an angle may be
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
     ],
@@ -192,6 +207,18 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
 def test_refuse(value: object, kind: str, message: str) -> None:
     with pytest.raises(ValueError, match="^.*" + __import__("re").escape(message)):
         parse_quantity(value, kind)
+
+
+def test_every_unit_a_case_slip_is_told_to_write_is_taken() -> None:
+    """The fix is followed, not refused next: each common unit is of its kind, and one that
+    is another unit in another case (Ms, mHz) is still taken as written."""
+    from calc.units import _COMMON_UNITS
+
+    for kind, common in _COMMON_UNITS.items():
+        for unit in common:
+            assert parse_quantity(f"2 {unit}", kind).unit == unit
+    assert float(parse_quantity("2 Ms", "time")) == 2e6
+    assert float(parse_quantity("5 mHz", "frequency")) == 5e-3
 
 
 def test_a_grain_written_out_is_taken() -> None:
