@@ -39,6 +39,10 @@ HINTS = {
 }  # fmt: skip
 
 
+# Words of a key that another word in the file's keys names: requirements.min_speed
+_SYNONYMS = (("speed", "velocity"),)
+
+
 def load_motor(path: str | os.PathLike[str], *, shown: str | None = None) -> Motor:
     """Read, parse and validate a motor file.
 
@@ -213,6 +217,10 @@ def _unknown_key(path: Path_) -> str:
     same = [name for name in known if name.lower() == key.lower()]
     if same:  # ROD_MASS
         return f"unknown key; did you mean '{same[0]}'?"
+    for word, meant in _SYNONYMS:  # min_speed, which difflib takes for min_step
+        named = key.lower().replace(word, meant)
+        if named != key.lower() and named in known:
+            return f"unknown key; did you mean '{named}'?"
     homes = {
         where: name
         for where, names in _sections().items()

@@ -351,7 +351,8 @@ def test_sweep_csv_and_json() -> None:
         (["sweep", MOTOR, "--kappa", "1::2"], "inertia sweep: --kappa: '1::2' is not START:STOP:N"),
         (
             ["sweep", MOTOR, "--kappa", "0:2:5"],
-            "inertia sweep: --kappa: '0:2:5': kappa must be positive",
+            "inertia sweep: --kappa: '0:2:5': kappa must be positive (stick-slip 1e-12 < "
+            "kappa <= 1, slip-slip 1 < kappa <= 1e12)",
         ),
         (
             ["sweep", MOTOR, "--kappa", "0.1:2:100000000000"],

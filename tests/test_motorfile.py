@@ -535,6 +535,9 @@ def test_an_angle_in_radians_just_beyond_pi_is_pi_rounded(angle: str, hint: str)
         ("stroke: 25 um", "drive", "unknown key under 'drive'; 'stroke' goes at the top level"),
         ("Slip_Slip_Kappa: 2.0", "drive", "unknown key; did you mean 'slip_slip_kappa'?"),
         ("mu_0: 0.2", None, "unknown key; this value goes under 'friction.static'"),
+        # speed for velocity: not 'did you mean min_step', which it looks more like
+        ("min_speed: 30 mm/s", "requirements", "unknown key; did you mean 'min_velocity'?"),
+        ("Min_Speed: 30 mm/s", "requirements", "unknown key; did you mean 'min_velocity'?"),
     ],
 )  # fmt: skip
 def test_a_key_of_another_section_is_told_where_it_goes(

@@ -402,7 +402,13 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
             "sweep a narrower range, or call calc.sweep from Python",
             field="--kappa",
         )
-    from calc.modes import MAX_KAPPA, MIN_KAPPA, short_number
+    from calc.modes import (
+        MAX_KAPPA,
+        MIN_KAPPA,
+        SLIP_SLIP_KAPPA_INPUT,
+        STICK_SLIP_KAPPA_INPUT,
+        short_number,
+    )
 
     if max(start, stop) > MAX_KAPPA:
         raise InputError.single(
@@ -412,7 +418,8 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
         )
     if min(start, stop) <= 0:
         raise InputError.single(
-            f"{given}: kappa must be positive (stick-slip 0 < kappa <= 1, slip-slip kappa > 1)",
+            f"{given}: kappa must be positive (stick-slip {STICK_SLIP_KAPPA_INPUT.describe()}, "
+            f"slip-slip {SLIP_SLIP_KAPPA_INPUT.describe()})",
             field="--kappa",
         )
     if min(start, stop) <= MIN_KAPPA:
