@@ -156,10 +156,10 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
                 "(m/s, s), or a calc.units.Measured",
                 field=named.get(name, name),
             )
-        if not (math.isfinite(number) and number > 0):  # an int past float, 10**400, reads as inf
+        rule = target_broken(number)  # an int past float, 10**400, reads as inf
+        if rule is not None:
             raise InputError.single(
-                f"{short_number(number)} is out of range: a target must be positive and finite",
-                field=named.get(name, name),
+                f"{short_number(number)} is out of range: {rule}", field=named.get(name, name)
             )
     low, high = STARTUP_TARGETS
     if targets.startup_time is not None and not low <= targets.startup_time <= high:
@@ -169,6 +169,13 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
             field=named.get("startup_time", "startup_time"),
         )
     return targets
+
+
+def target_broken(target: float) -> str | None:
+    """The rule that a target breaks, for a message; None where it is positive and finite."""
+    if math.isfinite(target) and target > 0:
+        return None
+    return "a target must be positive and finite"
 
 
 def check_vary(motor: Motor, vary: str, field: str = "vary") -> Vary:

@@ -462,8 +462,8 @@ def test_sweep_csv_and_json() -> None:
          "harmonics (see"),
         (["size", MOTOR, "--target-velocity", "5mm/s", "--min-smoothness", "\uff10"],
          "--min-smoothness: expected a number in decimal, such as 0.99, not '\uff10'; write 0 "
-         "(a number is written in the digits 0-9), though 0 is out of range: it must be "
-         "positive (see"),
+         "(a number is written in the digits 0-9), though 0 is out of range: a target must be "
+         "positive and finite (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "two-sine",
           "--ratio", "2_000_000"], "--ratio: '2_000_000' is not a number; write 2000000 (a "
          "number has no underscores), though 2000000 is out of range: must be positive, at "

@@ -265,6 +265,11 @@ def test_table_header_names_every_target() -> None:
             ["--target-velocity", "5 mm/s", "--min-smoothness", "0"],
             "inertia size: --min-smoothness: 0",
         ),
+        (  # nan is told as inf is, not 'it must be positive'
+            ["--target-velocity", "5 mm/s", "--min-smoothness", "nan"],
+            "inertia size: --min-smoothness: nan is out of range: a target must be positive "
+            "and finite",
+        ),
         (  # inf is positive: what it is not is finite
             ["--target-velocity", "5 mm/s", "--min-smoothness", "inf"],
             "inertia size: --min-smoothness: inf is out of range: a target must be positive "

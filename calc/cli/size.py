@@ -80,7 +80,9 @@ MaxStartupTime = typer.Option(
 
 
 def _smoothness_broken(smoothness: float) -> str | None:
-    return None if smoothness > 0 else "it must be positive"
+    from calc.design import target_broken
+
+    return target_broken(smoothness)
 
 
 MinSmoothness = typer.Option(
