@@ -45,6 +45,7 @@ from calc.units import (
     KINDS,
     Measured,
     OverflowingError,
+    comment_unspaced,
     number_meant,
     parse_quantity,
     within_a_turn,
@@ -237,6 +238,11 @@ class Number:
             if number != older[0]:  # too long to quote: 1e400
                 return f"; write it with an exponent ({older[1]})"
             return f"; write {number} ({older[1]}){self._beyond([number])}"
+        unspaced = comment_unspaced(value)
+        if unspaced is not None and YAML_NUMBER.fullmatch(unspaced[0]):  # 0.16#mu_d
+            number, comment = unspaced
+            beyond = self._beyond([number])
+            return f"; a comment needs a space before its '#': write '{number} {comment}'{beyond}"
         meant = number_meant(value, whole=self.integer)
         if meant is not None:  # 0,16 and ２
             fix = " or ".join(map(shortened, meant[0]))

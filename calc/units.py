@@ -84,6 +84,7 @@ _MEANT_OTHERWISE = {
     ("mil", "length"): "an angle, the angular mil; a thousandth of an inch is '{number} thou'",
     ("G", "mass"): "the gauss, a magnetic flux density; a gram is '{number} g'",
     ("ms", "velocity"): "a time, in milliseconds; metres per second are '{number} m/s'",
+    ("g", "acceleration"): "a mass, in grams; the standard gravity is '{number} g0'",
 }
 # Units of the kind asked for that pint reads otherwise than a motor file may well mean:
 # 'gr', a gram in much of Europe, is the grain (64.8 mg), so that '1.4 gr' would be a
@@ -307,6 +308,12 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(no_unit(value, kind_name))
     if len(value) > MAX_LENGTH:
         raise ValueError(f"{len(value)} characters is too long for a quantity; {hint}")
+    unspaced = comment_unspaced(value)
+    if unspaced is not None and _reads(unspaced[0], kind_name):  # '25 um#x_R'
+        raise ValueError(
+            f"'{value}': a comment needs a space before its '#'; write "
+            f"'{unspaced[0]} {unspaced[1]}'"
+        )
     dash = _DASHES.search(value)
     if dash:  # '−30 deg' pasted from a document
         _refuse_dashes(value, dash[0], kind_name)
@@ -439,6 +446,19 @@ def _miswritten(value: str, why: str, numbers: list[str], unit: str, kind: Kind)
 
 
 ASCII_DIGITS = "a number is written in the digits 0-9"
+
+
+def comment_unspaced(text: str) -> tuple[str, str] | None:
+    """For a value with a comment after it but no space before its '#', which YAML reads
+    as part of the value ('0.16#mu_d'): the value and the comment; else None.
+
+    >>> comment_unspaced("0.16#mu_d"), comment_unspaced("a #b"), comment_unspaced("#b")
+    (('0.16', '#mu_d'), None, None)
+    """
+    hash_ = text.find("#")
+    if hash_ < 1 or text[hash_ - 1].isspace():
+        return None
+    return text[:hash_].strip(), text[hash_:]
 
 
 def ascii_digits(text: str) -> str | None:

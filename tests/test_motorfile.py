@@ -348,6 +348,27 @@ def test_the_number_for_a_long_one_with_a_comma_is_shortened() -> None:
     assert problem.message.endswith("1111111111 (5002 characters) (a decimal point, not a comma)")
 
 
+def test_a_comment_without_a_space_before_it_is_told_so() -> None:
+    """YAML reads '0.16#mu_d' as one piece of text, not 0.16 and a comment: said so, with
+    the line to write, where the value before the '#' is one the key takes."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    text = text.replace("dynamic: 0.16", "dynamic: 0.16#mu_d")
+    text = text.replace("stroke: 25 um", "stroke: 25 um#x_R")
+    text = text.replace("slip_slip_kappa: 2.0", "slip_slip_kappa: 0.5#kappa")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    assert sorted(p.message for p in caught.value.problems) == [
+        "'25 um#x_R': a comment needs a space before its '#'; write '25 um #x_R'",
+        "a friction coefficient is a plain number such as 0.16, not '0.16#mu_d'; a comment "
+        "needs a space before its '#': write '0.16 #mu_d'",
+        "kappa is a plain number such as 2.0, not '0.5#kappa'; a comment needs a space before "
+        "its '#': write '0.5 #kappa', though 0.5 is out of range: slip-slip modes need 1 < "
+        "kappa <= 1e12",
+    ]
+    fixed = text.replace("#", " #").replace("0.5 #kappa", "2.0")  # the fix is taken
+    assert parse_motor(fixed).stroke == parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).stroke
+
+
 def test_a_whole_number_is_not_told_a_decimal_one() -> None:
     """harmonics: 1,5 is no whole number either way; 1,000 is a thousand."""
     signal = "drive:\n  signal:\n    type: fourier\n    harmonics: {}\n"

@@ -147,6 +147,10 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "'1 thou'"),
         ("1.4 G", "mass", "'1.4 G' is the gauss, a magnetic flux density; a gram is '1.4 g'"),
         ("30 ms", "velocity", "'30 ms' is a time, in milliseconds; metres per second are '30 m/s'"),
+        ("1 g", "acceleration", "'1 g' is a mass, in grams; the standard gravity is '1 g0'"),
+        ("25 um#x_R", "length", "'25 um#x_R': a comment needs a space before its '#'; write "
+         "'25 um #x_R'"),
+        ("25 g#x_R", "length", "cannot read the unit 'g#x_R'"),  # 25 g is no length either
         # the grain, of the kind asked for, where a gram is as likely meant
         ("1.4 gr", "mass", "'1.4 gr' reads as grains (a grain is 64.8 mg), not grams; write "
          "'1.4 g', or '1.4 grain' for grains"),
