@@ -393,6 +393,12 @@ def _root(
     """Design calculator for piezoelectric inertia motors (stick-slip drives)."""
 
 
+def choice(default: Any, flag: str, help: str, **options: Any) -> Any:
+    """An option of choices (an enum's values), taken in any case: --format JSON is json,
+    as datasheet --format takes HTML."""
+    return typer.Option(default, flag, case_sensitive=False, help=help, **options)
+
+
 def print_json(data: Any) -> None:
     """Write a JSON document to stdout (UTF-8, indented, finite numbers only)."""
     emit(json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False) + "\n")

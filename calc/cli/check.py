@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from calc.cli.app import app, emit, print_json
+from calc.cli.app import app, choice, emit, print_json
 
 PANEL = "Motor files kept in a repository"
 
@@ -47,11 +47,8 @@ PathsArgument = typer.Argument(
     metavar="PATHS",
     readable=False,  # an unreadable file is INVALID, and the others are still checked
 )
-CheckFormatOption = typer.Option(
-    CheckFormat.text,
-    "--format",
-    case_sensitive=False,
-    help="text, json (SI units), junit (XML) or github.",
+CheckFormatOption = choice(
+    CheckFormat.text, "--format", help="text, json (SI units), junit (XML) or github."
 )
 
 

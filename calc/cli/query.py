@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 
 import typer
 
-from calc.cli.app import app, emit, print_json
+from calc.cli.app import app, choice, emit, print_json
 from calc.errors import InputError, beyond_range, describe, shortened
 
 if TYPE_CHECKING:
@@ -227,29 +227,19 @@ Q = typer.Option(
     metavar="Q",
     help="Start-up threshold: p_q is the first period reaching q·v̄∞.",
 )
-DirectionOption = typer.Option(
-    DirectionChoice.positive,
-    "--direction",
-    case_sensitive=False,
-    help="Direction of travel (negative: gamma -> -gamma).",
+DirectionOption = choice(
+    DirectionChoice.positive, "--direction", help="Direction of travel (negative: gamma -> -gamma)."
 )
-CriterionOption = typer.Option(
+CriterionOption = choice(
     CriterionChoice.paper,
     "--startup-criterion",
-    case_sensitive=False,
     help="Mean velocity of a period for p_q: 'paper' (v_max+v_min)/2 as eq. (60), "
     "'exact' displacement/T.",
 )
 
-RankByOption = typer.Option(
-    RankChoice.velocity, "--rank-by", case_sensitive=False, help="Criterion that orders the table."
-)
-ModesFormatOption = typer.Option(
-    ModesFormat.table, "--format", case_sensitive=False, help="Output format."
-)
-SweepFormatOption = typer.Option(
-    SweepFormat.csv, "--format", case_sensitive=False, help="Output format."
-)
+RankByOption = choice(RankChoice.velocity, "--rank-by", help="Criterion that orders the table.")
+ModesFormatOption = choice(ModesFormat.table, "--format", help="Output format.")
+SweepFormatOption = choice(SweepFormat.csv, "--format", help="Output format.")
 
 MODES_EPILOG = """Examples:
 

@@ -16,7 +16,7 @@ from typing import Any
 import typer
 
 from calc import __version__
-from calc.cli.app import app, emit, print_json
+from calc.cli.app import app, choice, emit, print_json
 from calc.cli.query import (
     Broken,
     CriterionChoice,
@@ -73,21 +73,12 @@ PlotForce = typer.Option(
     help="Replace the --plot file even if inertia-calc did not draw it (a link is "
     "replaced, not the file it points to); refused without --plot.",
 )
-FormatOption = typer.Option(
-    SimulateFormat.table, "--format", case_sensitive=False, help="Output format."
+FormatOption = choice(SimulateFormat.table, "--format", help="Output format.")
+ModeOption = choice(
+    ..., "--mode", help="The mode of operation whose signal drives the rod.", show_default=False
 )
-ModeOption = typer.Option(
-    ...,
-    "--mode",
-    case_sensitive=False,
-    help="The mode of operation whose signal drives the rod.",
-    show_default=False,
-)
-SignalOption = typer.Option(
-    None,
-    "--signal",
-    case_sensitive=False,
-    help="Drive signal (default: the file's drive.signal, else ideal).",
+SignalOption = choice(
+    None, "--signal", help="Drive signal (default: the file's drive.signal, else ideal)."
 )
 
 SIMULATE_EPILOG = """Examples:

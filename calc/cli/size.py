@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from calc.cli.app import app, emit, print_json
+from calc.cli.app import app, choice, emit, print_json
 from calc.cli.query import (
     CriterionChoice,
     CriterionOption,
@@ -93,15 +93,9 @@ MinSmoothness = typer.Option(
     help="Least smoothness ς∞, a plain number.",
     show_default=False,
 )
-VaryOption = typer.Option(
-    VaryChoice.kappa, "--vary", case_sensitive=False, help="The parameter to size."
-)
-ModeOption = typer.Option(
-    ModeChoice.all, "--mode", case_sensitive=False, help="The mode to size, or all."
-)
-SizeFormatOption = typer.Option(
-    SizeFormat.table, "--format", case_sensitive=False, help="Output format."
-)
+VaryOption = choice(VaryChoice.kappa, "--vary", help="The parameter to size.")
+ModeOption = choice(ModeChoice.all, "--mode", help="The mode to size, or all.")
+SizeFormatOption = choice(SizeFormat.table, "--format", help="Output format.")
 
 
 @app.command(epilog=SIZE_EPILOG)
