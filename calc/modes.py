@@ -180,14 +180,20 @@ def kappa_text(kappa: float, digits: int = 6) -> str:
     ('0.61', '1', '1.000001', '0.99999999')
     >>> kappa_text(1.23456789), kappa_text(2e-7), kappa_text(1e9), kappa_text(1 + 2**-52)
     ('1.23457', '2e-7', '1e9', '1.0000000000000002')
+
+    So too on its side of the least kappa taken, MIN_KAPPA (exclusive): a kappa just
+    above it is not shown as one that would be refused.
+
+    >>> kappa_text(1.0000001e-12)
+    '1.0000001e-12'
     """
-    return on_its_side(kappa, 1.0, digits)
+    return on_its_side(kappa, (1.0, MIN_KAPPA), digits)
 
 
-def on_its_side(value: float, border: float, digits: int = 6) -> str:
+def on_its_side(value: float, border: float | tuple[float, ...], digits: int = 6) -> str:
     """``value`` as :func:`short_number` writes it, or with as many more digits as keep it
-    on its side of ``border``: for a kappa beside 1 (:func:`kappa_text`), or a value in a
-    message that says it lies beyond a limit.
+    on its side of ``border`` (of each, where several are given): for a kappa beside 1
+    (:func:`kappa_text`), or a value in a message that says it lies beyond a limit.
 
     Examples
     --------
@@ -195,8 +201,10 @@ def on_its_side(value: float, border: float, digits: int = 6) -> str:
     ('1e9', '1.0000001e9', '2e9')
     """
 
-    def side(number: float) -> int:
-        return (number > border) - (number < border)
+    borders = border if isinstance(border, tuple) else (border,)
+
+    def side(number: float) -> list[int]:
+        return [(number > b) - (number < b) for b in borders]
 
     text = f"{value:.{digits}g}"
     while digits < 17 and side(float(text)) != side(value):

@@ -16,6 +16,7 @@ from reference_sim import simulate
 from strategies import motors, qs, slip_kappas, stick_kappas
 
 from calc.modes import (
+    MIN_KAPPA,
     MODE_FUNCTIONS,
     SLIP_SLIP_KAPPA,
     STICK_SLIP_KAPPA,
@@ -240,21 +241,31 @@ def test_mode_names(mode: Mode) -> None:
     assert set(mode.equations) == {"period", "step", "startup_time", "velocity", "smoothness"}
 
 
-@given(st.floats(1e-12, 1e12) | st.floats(1 - 1e-9, 1 + 1e-9))
-def test_kappa_text_stays_on_its_side_of_one(kappa: float) -> None:
+@given(
+    st.floats(1e-12, 1e12)
+    | st.floats(1 - 1e-9, 1 + 1e-9)
+    | st.floats(MIN_KAPPA, MIN_KAPPA * (1 + 1e-9), exclude_min=True)
+)
+def test_kappa_text_stays_on_its_side_of_one_and_of_the_least_kappa(kappa: float) -> None:
+    """On its side of 1 (stick-slip or slip-slip) and above MIN_KAPPA (taken), with no
+    digit more than that needs."""
+
+    def sides(number: float) -> tuple[bool, ...]:
+        return (number > 1, number < 1, number > MIN_KAPPA)
+
     text = kappa_text(kappa)
     shown = float(text)
-    assert (shown > 1, shown < 1) == (kappa > 1, kappa < 1)
+    assert sides(shown) == sides(kappa)
     # no digit more than that needs: as in messages (%g, 1e9) where that stays on its side
     plain = short_number(kappa)
-    if (float(plain) > 1, float(plain) < 1) == (kappa > 1, kappa < 1):
+    if sides(float(plain)) == sides(kappa):
         assert text == plain
     else:
         assert len(text) > len(plain)
         assert abs(shown - kappa) <= abs(float(plain) - kappa)
         # one digit fewer would not do
-        fewer = f"{kappa:.{len(text.replace('.', '').lstrip('0')) - 1}g}"  # no exponent near 1
-        assert (float(fewer) > 1, float(fewer) < 1) != (kappa > 1, kappa < 1)
+        mantissa = text.partition("e")[0].replace(".", "").lstrip("0")
+        assert sides(float(f"{kappa:.{len(mantissa) - 1}g}")) != sides(kappa)
 
 
 @given(st.floats(-1e300, 1e300), st.sampled_from([1e-12, 2e-6, 1.0, 1e6, 1e9, -3.5]))
