@@ -190,6 +190,21 @@ def kappa_text(kappa: float, digits: int = 6) -> str:
     return on_its_side(kappa, (1.0, MIN_KAPPA), digits)
 
 
+def nearest_taken(value: float, admits: Callable[[float], bool]) -> float | None:
+    """The float beside ``value`` that ``admits`` takes, where ``value``, which it refuses,
+    lies on the border of what it takes: for a number written beyond the border that
+    double precision rounds onto it (1.00000000000000001 is 1, no kappa > 1); else None.
+
+    >>> nearest_taken(1.0, lambda k: k > 1), nearest_taken(0.5, lambda k: k > 1)
+    (1.0000000000000002, None)
+    """
+    for toward in (math.inf, -math.inf):
+        beside = math.nextafter(value, toward)
+        if admits(beside):
+            return beside
+    return None
+
+
 def on_its_side(value: float, border: float | tuple[float, ...], digits: int = 6) -> str:
     """``value`` as :func:`short_number` writes it, or with as many more digits as keep it
     on its side of ``border`` (of each, where several are given): for a kappa beside 1

@@ -37,6 +37,7 @@ from calc.modes import (
     Interval,
     Mode,
     exact_number,
+    nearest_taken,
     numbers_apart,
     on_its_side,
     short_number,
@@ -217,7 +218,18 @@ class Number:
                 str(value),
             )
         if not bool(self.admissible.contains(float(value))):
-            raise _number_fail(f"{{number}} is out of range: {self.rule}", shown)
+            template = f"{{number}} is out of range: {self.rule}"
+            nearest = nearest_taken(float(value), lambda x: bool(self.admissible.contains(x)))
+            if nearest is None or self.integer:
+                raise _number_fail(template, shown)
+            # where the file writes a number beyond the border, which its float is not; the
+            # float beside 0 (5e-324) is no number to write
+            rounded = (
+                f"{{number}} is {shown} in double precision, which is out of range: {self.rule}"
+            )
+            if value != 0.0:
+                rounded += f"; the nearest number taken is {exact_number(nearest)}"
+            raise _fail(template.replace("{number}", shown), number=template, rounded=rounded)
         return value if self.integer else float(value)
 
     def _hint(self, value: object) -> str:

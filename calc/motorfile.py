@@ -12,6 +12,7 @@ import re
 import types
 import typing
 import unicodedata
+from decimal import Decimal
 from pathlib import Path
 from typing import Any
 
@@ -19,6 +20,7 @@ from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
 from calc.errors import BIDI_CONTROLS, InputError, Problem, describe, one_line, shortened
+from calc.modes import exact_number
 from calc.motor import Motor, Number, Quantity, Source
 from calc.units import no_unit
 from calc.yamlfile import (
@@ -109,6 +111,16 @@ def validated_variant(data: dict[str, Any]) -> Motor:
         raise InputError([Problem(p.message, field=p.field) for p in problems]) from None
 
 
+def _rounded(written: str, value: float) -> bool:
+    """Whether the number ``written`` is another than the float ``value`` it was read as,
+    in the digits a message writes that float with ('1.00000000000000001' is 1; '0.1e-11'
+    is the 1e-12 of a rule)."""
+    try:
+        return Decimal(written) != Decimal(exact_number(float(value)))
+    except (ArithmeticError, TypeError, ValueError):  # not a number as written
+        return False
+
+
 def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     path: Path_ = tuple(error["loc"])
     context = error.get("ctx") or {}
@@ -120,8 +132,11 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
             written = document.numbers[path]
             return document.problem(path, no_unit(error["input"], context["no_unit"], written))
         if "number" in context and path in document.numbers:
-            written = shortened(document.numbers[path])
-            return document.problem(path, context["number"].replace("{number}", written))
+            written = document.numbers[path]
+            template = context["number"]
+            if "rounded" in context and _rounded(written, error["input"]):  # 1.00000000000000001
+                template = context["rounded"]
+            return document.problem(path, template.replace("{number}", shortened(written)))
         return document.problem(path, context["reason"])
     if kind == "missing":
         example = _example(path)

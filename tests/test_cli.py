@@ -468,6 +468,16 @@ def test_sweep_csv_and_json() -> None:
           "--ratio", "2_000_000"], "--ratio: '2_000_000' is not a number; write 2000000 (a "
          "number has no underscores), though 2000000 is out of range: must be positive, at "
          "most 1e6 (see"),
+        # beyond a border that double precision rounds onto: not '1 is out of range'
+        (["modes", MOTOR, "--slip-kappa", "1.00000000000000001"], "--slip-kappa: "
+         "1.00000000000000001 is 1 in double precision, which is out of range: slip-slip modes "
+         "need 1 < kappa <= 1e12; the nearest number taken is 1.0000000000000002 (see"),
+        (["modes", MOTOR, "--q", "0.99999999999999999"], "--q: 0.99999999999999999 is 1 in "
+         "double precision, which is out of range: the start-up threshold needs 0 < q < 1 "
+         "(e.g. 0.99), since continuous slip-slip only approaches its steady velocity; the "
+         "nearest number taken is 0.9999999999999999 (see"),
+        (["modes", MOTOR, "--slip-kappa", "1.0"],  # as written: said as before
+         "inertia modes: --slip-kappa: 1 is out of range; slip-slip modes need 1 < kappa"),
         (["--versio", "modes", MOTOR],  # the root's
          "inertia: --versio: no such option; did you mean --version?"),
         (["modes", MOTOR, "--q x"],  # a space within the option's name

@@ -307,8 +307,8 @@ def test_a_decimal_comma_is_told_the_number_to_write(line: str, message: str) ->
     [
         ("  dynamic: 0.16", "  dynamic: 1e400", "friction.dynamic: a friction coefficient must "
          "be a finite number such as 0.16, not 1e400"),  # the float is inf
-        ("  dynamic: 0.16", "  dynamic: 1e-400", "friction.dynamic: 1e-400 is out of range: "
-         "must be positive"),  # the float is 0
+        ("  dynamic: 0.16", "  dynamic: 1e-400", "friction.dynamic: 1e-400 is 0 in double "
+         "precision, which is out of range: must be positive"),  # the float is 0
         ("drive:", "drive: {stick_slip_kappa: 0.1e-11}\nx:", "drive.stick_slip_kappa: 0.1e-11 "
          "is out of range: stick-slip modes need 1e-12 < kappa <= 1"),
         ("drive:", "drive: {signal: {type: fourier, harmonics: 1e1}}\nx:",
@@ -367,6 +367,27 @@ def test_a_comment_without_a_space_before_it_is_told_so() -> None:
     ]
     fixed = text.replace("#", " #").replace("0.5 #kappa", "2.0")  # the fix is taken
     assert parse_motor(fixed).stroke == parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).stroke
+
+
+@pytest.mark.parametrize(
+    ("written", "message"),
+    [
+        ("1.00000000000000001", "1.00000000000000001 is 1 in double precision, which is out of "
+         "range: slip-slip modes need 1 < kappa <= 1e12; the nearest number taken is "
+         "1.0000000000000002"),
+        ("1.0", "1.0 is out of range: slip-slip modes need 1 < kappa <= 1e12"),  # as written
+        ("0.5", "0.5 is out of range: slip-slip modes need 1 < kappa <= 1e12"),  # far from it
+    ],
+)  # fmt: skip
+def test_a_number_beyond_a_border_that_rounds_onto_it_is_told_so(
+    written: str, message: str
+) -> None:
+    """slip_slip_kappa: 1.00000000000000001 was '1.00000000000000001 is out of range: ...
+    need 1 < kappa', which it seems to meet: its float is 1."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text.replace("slip_slip_kappa: 2.0", f"slip_slip_kappa: {written}"))
+    assert [p.message for p in caught.value.problems] == [message]
 
 
 def test_a_whole_number_is_not_told_a_decimal_one() -> None:

@@ -98,7 +98,25 @@ def plain_number(text: str, broken: Broken | None = None) -> float:
         raise typer.BadParameter(f"{describe(text)} is too large to compute with (it is inf)")
     if value == 0.0 and Decimal(written) != 0:
         raise typer.BadParameter(f"{describe(text)} is too small to compute with (it is 0)")
+    if broken is not None:
+        _refuse_rounded_out(written, value, broken)
     return value
+
+
+def _refuse_rounded_out(written: str, value: float, broken: Broken) -> None:
+    """Raise where ``written`` is beyond a border of the range that its float, rounded onto
+    the border, is not (1.00000000000000001 is 1, no kappa > 1): said so, with the nearest
+    number taken, not as '1 is out of range'."""
+    from calc.modes import exact_number, nearest_taken
+
+    rule = broken(value)
+    if rule is not None and Decimal(written) != Decimal(exact_number(value)):
+        nearest = nearest_taken(value, lambda x: broken(x) is None)
+        if nearest is not None:
+            raise typer.BadParameter(
+                f"{shortened(written)} is {exact_number(value)} in double precision, which is "
+                f"out of range: {rule}; the nearest number taken is {exact_number(nearest)}"
+            )
 
 
 def _beyond(numbers: list[str], broken: Broken | None) -> str:
