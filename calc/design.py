@@ -417,7 +417,7 @@ def size(
     InputError
         For an option out of range.
     ValueError
-        For a name in ``modes`` that is no mode.
+        For a name in ``modes`` that is no mode, or a mode given twice.
     """
     direction_ = check_direction(direction)
     q = check_q(q)

@@ -232,10 +232,15 @@ def kappa_broken(mode: Mode, kappa: float) -> str | None:
 def check_modes(modes: Iterable[Mode | str]) -> tuple[Mode, ...]:
     """The modes as :class:`Mode`, given as such or by their ids ('continuous-slip-slip');
     ValueError for a name that is no mode, as :func:`calc.modes.of_mode`, and for one mode
-    given alone (a str, as a Mode is, would be read letter by letter)."""
+    given alone (a str, as a Mode is, would be read letter by letter), and for a mode
+    given twice (it would be ranked against itself, and the others a rank lower)."""
     if isinstance(modes, str):
         raise ValueError(f"modes is a sequence of modes; for one, give [{str(modes)!r}]")
-    return tuple(Mode(mode) for mode in modes)
+    chosen = tuple(Mode(mode) for mode in modes)
+    for index, mode in enumerate(chosen):
+        if mode in chosen[:index]:
+            raise ValueError(f"modes names {mode} twice; give each mode once")
+    return chosen
 
 
 def _limits(motor: Motor, rod_acceleration: float, period: float) -> LimitCheck | None:
@@ -289,7 +294,7 @@ def evaluate(
     InputError
         For q, kappa, direction or criterion out of range.
     ValueError
-        For a name in ``modes`` that is no mode.
+        For a name in ``modes`` that is no mode, or a mode given twice.
     """
     direction = check_direction(direction)
     q = check_q(q)
@@ -434,7 +439,7 @@ def sweep(
         For q, direction or criterion out of range, or a finite kappa above 1e12 or a
         positive one at most 1e-12.
     ValueError
-        For a name in ``modes`` that is no mode.
+        For a name in ``modes`` that is no mode, or a mode given twice.
     """
     direction = check_direction(direction)
     q = check_q(q)

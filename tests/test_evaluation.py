@@ -216,6 +216,17 @@ def test_a_truth_value_is_no_kappa(
         evaluate(paper_motor, **options)  # type: ignore[arg-type]
 
 
+def test_a_mode_given_twice_is_refused(paper_motor: Motor) -> None:
+    """A mode given twice was evaluated twice and ranked against itself, so that the
+    other modes were ranked one lower than they are (discrete stick-slip 3rd of two)."""
+    twice = ["continuous-slip-slip", Mode.CONTINUOUS_SLIP_SLIP, "discrete-stick-slip"]
+    message = r"^modes names continuous-slip-slip twice; give each mode once$"
+    with pytest.raises(ValueError, match=message):
+        evaluate(paper_motor, modes=twice)
+    with pytest.raises(ValueError, match=message):
+        sweep(paper_motor, [0.5, 2.0], modes=twice)
+
+
 def test_one_mode_not_in_a_sequence_is_said_so(paper_motor: Motor) -> None:
     """modes='continuous-slip-slip' (or a Mode, which is a str) was read letter by letter:
     "'c' is not a valid Mode", which names no mode the caller gave."""
