@@ -404,6 +404,25 @@ class Sweep:
         }
 
 
+def _kappa_array(kappas: ArrayLike) -> NDArray[np.float64]:
+    """The kappas of :func:`sweep` as a flat array of floats; InputError for one that is no
+    real number, as :func:`evaluate` says of its kappa (numpy would read the text '2' as
+    2.0 and None as nan, left out in silence, and fail on 'abc' and 1+1j with its own
+    ValueError and TypeError)."""
+    given = np.asarray(kappas)
+    if given.dtype.kind in "iuf":
+        return given.astype(float).ravel()
+    flat = given.ravel().tolist()  # numpy's scalars as Python's, as the caller wrote them
+    numbers_read = [real_number(value) for value in flat]
+    for value, number in zip(flat, numbers_read, strict=True):
+        if number is None:
+            raise InputError.single(
+                f"{_flaw(value, number)}; a kappa is a real number, such as 2.0",
+                field="kappas",
+            )
+    return np.array(numbers_read, dtype=float)
+
+
 def sweep(
     motor: Motor,
     kappas: ArrayLike,
@@ -436,8 +455,9 @@ def sweep(
     Raises
     ------
     InputError
-        For q, direction or criterion out of range, or a finite kappa above 1e12 or a
-        positive one at most 1e-12.
+        For q, direction or criterion out of range, a kappa that is no real number (text,
+        None, a truth value, a complex number), or a finite kappa above 1e12 or a positive
+        one at most 1e-12.
     ValueError
         For a name in ``modes`` that is no mode, or a mode given twice.
     """
@@ -445,7 +465,7 @@ def sweep(
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
     chosen = check_modes(modes)
-    k = np.asarray(kappas, dtype=float).ravel()
+    k = _kappa_array(kappas)
     beyond = k[np.isfinite(k) & (k > MAX_KAPPA)]
     if beyond.size:
         raise InputError.single(

@@ -227,6 +227,27 @@ def test_a_mode_given_twice_is_refused(paper_motor: Motor) -> None:
         sweep(paper_motor, [0.5, 2.0], modes=twice)
 
 
+@pytest.mark.parametrize(
+    ("kappas", "shown"),
+    [(["0.5", "2"], "'0.5'"), (["abc"], "'abc'"), ([1 + 1j], r"\(1\+1j\)"), (None, "None"),
+     (np.array([True, False]), "True"), (np.array([2.0, None], dtype=object), "None")],
+)  # fmt: skip
+def test_a_sweep_kappa_that_is_no_number_is_an_input_error(
+    paper_motor: Motor, kappas: object, shown: str
+) -> None:
+    """numpy read the text '0.5' as 0.5 where evaluate refuses it, None as nan, left out in
+    silence (an empty sweep), and failed on 'abc' and 1+1j with ValueError and TypeError."""
+    with pytest.raises(InputError, match=f"^kappas: {shown} is not a number; a kappa is a real"):
+        sweep(paper_motor, kappas)  # type: ignore[arg-type]
+
+
+def test_a_sweep_takes_decimals_and_fractions(paper_motor: Motor) -> None:
+    from fractions import Fraction
+
+    got = sweep(paper_motor, np.array([Decimal("0.5"), Fraction(3)], dtype=object))
+    assert got.to_dict() == sweep(paper_motor, [0.5, 3.0]).to_dict()
+
+
 def test_one_mode_not_in_a_sequence_is_said_so(paper_motor: Motor) -> None:
     """modes='continuous-slip-slip' (or a Mode, which is a str) was read letter by letter:
     "'c' is not a valid Mode", which names no mode the caller gave."""
