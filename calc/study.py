@@ -14,6 +14,7 @@ two-sine signal) is fastest, starts quickest and runs smoothest. Results are fro
 from __future__ import annotations
 
 import csv
+import difflib
 import io
 import math
 import numbers
@@ -105,6 +106,7 @@ ROUNDING_NOTE = (  # two lines, within 80 columns as the study's table
     "κ above 1e6: rounding grows with κ; for the bundled motors the simulation",
     "differs from table 2 by up to 1e-9 at κ = 1e7, 1.3e-7 at 1e9 and 2.4e-4 at 1e12",
 )
+HARMONICS_RULE = f"the Fourier series needs at least 1 harmonic, and at most {MAX_HARMONICS}"
 # Option names of the signal parameters, for messages.
 OPTIONS = {
     "harmonics": "--harmonics",
@@ -176,8 +178,21 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
                     else Problem("", field="drive.signal." + key)
                 )
     for key, value in options.items():
+        if key not in OPTIONS:  # a typo: next() below found no signal with it
+            near = difflib.get_close_matches(key, OPTIONS, n=1)
+            hint = f"did you mean {near[0]!r}? " if near else ""
+            raise TypeError(
+                f"signal_spec() got an unexpected keyword argument {key!r}; {hint}"
+                f"the options are {', '.join(OPTIONS)}"
+            )
         if value is None:
             continue
+        if key == "harmonics":
+            value = check_count(value, OPTIONS[key], 1, MAX_HARMONICS, HARMONICS_RULE)
+        elif (number := real_number(value)) is None:
+            raise InputError.single(f"{shortened(repr(value))} is not a number", field=OPTIONS[key])
+        else:
+            value = number
         if key not in SIGNAL_KEYS[chosen]:
             owner = next(t for t, keys in SIGNAL_KEYS.items() if key in keys)
             raise InputError.single(
@@ -200,8 +215,7 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
     if spec.harmonics is not None and not 1 <= spec.harmonics <= MAX_HARMONICS:
         raise spec.fail(
             "harmonics",
-            f"{spec.harmonics} is out of range; the Fourier series needs at least 1 harmonic, "
-            f"and at most {MAX_HARMONICS}",
+            f"{spec.harmonics} is out of range; {HARMONICS_RULE}",
         )
     if spec.ratio is not None and (rule := ratio_broken(spec.ratio)) is not None:
         raise spec.fail("ratio", f"{on_its_side(spec.ratio, MAX_RATIO)} is out of range: {rule}")

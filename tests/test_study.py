@@ -15,6 +15,7 @@ from conftest import PAPER_MOTOR
 from calc.errors import InputError
 from calc.evaluation import evaluate
 from calc.modes import Mode, indicators, kappa_text
+from calc.motor import Motor
 from calc.motorfile import load_motor, parse_motor
 from calc.signals import ideal_signal, shortest_pullback, two_sine_signal
 from calc.simulation import periodic_motion
@@ -546,3 +547,34 @@ def test_large_smoothness_is_written_as_kappa_is(paper_study) -> None:  # type: 
     table = render_study_table(dataclasses.replace(paper_study, two_sine=pair))
     assert "2.102e4" in table.split()
     assert "e+" not in table
+
+
+def test_a_signal_option_of_no_signal_is_a_type_error(paper_motor: Motor) -> None:
+    """A misspelt option (harmonic=3) ended in a bare StopIteration, with no message: the
+    search for the signal the option belongs to found none."""
+    with pytest.raises(TypeError, match=r"argument 'harmonic'; did you mean 'harmonics'\?"):
+        signal_spec(paper_motor, "fourier", harmonic=3)
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [({"harmonics": 3.0}, "--harmonics: 3.0 is not a whole number; the Fourier series needs"),
+     ({"harmonics": "3"}, "--harmonics: '3' is not a whole number"),
+     ({"harmonics": True}, "--harmonics: True is not a whole number"),
+     ({"harmonics": 3, "ratio": "x"}, "--ratio: 'x' is not a number")],
+)  # fmt: skip
+def test_a_signal_option_that_is_no_number_is_an_input_error(
+    paper_motor: Motor, options: dict[str, object], message: str
+) -> None:
+    """harmonics=3.0 was taken, to fail in the simulation with numpy's TypeError ('expected
+    a sequence of integers'), and harmonics='3' failed with '<=' not supported."""
+    with pytest.raises(InputError, match=f"^{re.escape(message)}"):
+        signal_spec(paper_motor, "fourier", **options)  # type: ignore[arg-type]
+
+
+def test_a_signal_option_of_numpy_or_decimal_is_taken(paper_motor: Motor) -> None:
+    from decimal import Decimal
+
+    spec = signal_spec(paper_motor, "two-sine", ratio=Decimal("0.25"), phase=np.float64(3.0))
+    assert (spec.ratio, spec.phase) == (0.25, 3.0)
+    assert signal_spec(paper_motor, "fourier", harmonics=np.int64(3)).harmonics == 3
