@@ -386,13 +386,14 @@ Smoothness = Annotated[float, Number("a smoothness", "1.0", POSITIVE, "must be p
 # cost grows faster than their number), and the largest two-sine amplitude ratio (far
 # beyond, A_1 is lost in the rounding of A_2).
 MAX_HARMONICS, MAX_RATIO = 100, 1e6
+HARMONICS_RULE = f"the Fourier series needs at least 1 harmonic, and at most {MAX_HARMONICS}"
 Harmonics = Annotated[
     int,
     Number(
         "the number of harmonics",
         "5",
         Interval(0.0, MAX_HARMONICS, high_inclusive=True),
-        f"the Fourier series needs at least 1 harmonic, and at most {MAX_HARMONICS}",
+        HARMONICS_RULE,
         integer=True,
     ),
 ]

@@ -51,6 +51,7 @@ from calc.modes import (
     short_number,
 )
 from calc.motor import (
+    HARMONICS_RULE,
     LENGTH_RULE,
     MAX_HARMONICS,
     MAX_RATIO,
@@ -106,7 +107,6 @@ ROUNDING_NOTE = (  # two lines, within 80 columns as the study's table
     "κ above 1e6: rounding grows with κ; for the bundled motors the simulation",
     "differs from table 2 by up to 1e-9 at κ = 1e7, 1.3e-7 at 1e9 and 2.4e-4 at 1e12",
 )
-HARMONICS_RULE = f"the Fourier series needs at least 1 harmonic, and at most {MAX_HARMONICS}"
 # Option names of the signal parameters, for messages.
 OPTIONS = {
     "harmonics": "--harmonics",
@@ -211,11 +211,6 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
         raise InputError.single(
             "the pullback signal needs the pull-back time, e.g. --pullback-time 20us",
             field="--pullback-time",
-        )
-    if spec.harmonics is not None and not 1 <= spec.harmonics <= MAX_HARMONICS:
-        raise spec.fail(
-            "harmonics",
-            f"{spec.harmonics} is out of range; {HARMONICS_RULE}",
         )
     if spec.ratio is not None and (rule := ratio_broken(spec.ratio)) is not None:
         raise spec.fail("ratio", f"{on_its_side(spec.ratio, MAX_RATIO)} is out of range: {rule}")
