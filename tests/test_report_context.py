@@ -275,8 +275,17 @@ def _with(extra: str) -> str:
         ("requirements:\n  mode: discrete-slip-slip\n", Mode.DISCRETE_SLIP_SLIP, "requires"),
         ("requirements:\n  min_velocity: 1 m/s\n", Mode.CONTINUOUS_SLIP_SLIP, "No mode meets"),
         ("requirements:\n  min_velocity: 10 mm/s\n", Mode.CONTINUOUS_SLIP_SLIP, "All four"),
+        # what is checked, as the file states it: no actuator limits where it has none
+        ("actuator:\n  max_frequency: 2 kHz\n", Mode.CONTINUOUS_STICK_SLIP,
+         "of the three modes that meet every actuator limit:"),
+        ("requirements:\n  min_velocity: 50 mm/s\n", Mode.CONTINUOUS_SLIP_SLIP,
+         "of the two modes that meet every requirement:"),
+        ("requirements:\n  mode: discrete-slip-slip\n", Mode.DISCRETE_SLIP_SLIP,
+         "it meets every requirement."),
+        ("requirements:\n  min_velocity: 1 m/s\nactuator:\n  max_frequency: 2 kHz\n",
+         Mode.CONTINUOUS_STICK_SLIP, "No mode meets every requirement and actuator limit;"),
     ],
-)
+)  # fmt: skip
 def test_recommendation(extra: str, mode: Mode, phrase: str) -> None:
     sheet = build_datasheet(parse_motor(_with(extra)), date=DATE)
     assert sheet.recommendation.mode == str(mode)

@@ -679,6 +679,7 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     required = len(verdict.directions) > 1
     both = required and not symmetric
     where = " in both directions" if required else ""
+    meeting = f"{_checked_against(verdict)}{where}"
 
     def failures(mode: Mode) -> str:
         failed = [
@@ -694,8 +695,7 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
         mode = verdict.required_mode
         if mode in verdict.meeting:
             return mode, (
-                f"The motor file requires {mode.label} (requirements.mode); it meets "
-                f"every requirement and actuator limit{where}."
+                f"The motor file requires {mode.label} (requirements.mode); it meets {meeting}."
             )
         return mode, (
             f"The motor file requires {mode.label} (requirements.mode), but it "
@@ -705,8 +705,7 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     if not candidates:
         mode = verdict.closest
         return mode, (
-            f"No mode meets every requirement and actuator limit{where}; "
-            f"{mode.label} comes closest, failing {failures(mode)}."
+            f"No mode meets {meeting}; {mode.label} comes closest, failing {failures(mode)}."
         )
     ordered = sorted(
         candidates, key=lambda m: -slowest(verdict, m)[0].velocity
@@ -716,7 +715,6 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     speed = f"v̄∞{NBSP}={NBSP}{_sig(best.velocity * 1e3)}{NBSP}mm/s" + (
         f" (in the slower, {direction} direction)" if both else ""
     )
-    meeting = f"every requirement and actuator limit{where}"
     if not verdict.has_requirements:
         reason = f"The fastest of the four modes: {speed}"
     elif len(candidates) == 1:
@@ -735,6 +733,17 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
         f"period{plural} (T·p{NBSP}={NBSP}{_sig(best.startup_time * 1e6)}{NBSP}µs) at "
         f"f{NBSP}={NBSP}{_sig(best.frequency)}{NBSP}Hz."
     )
+
+
+def _checked_against(verdict: Verdict) -> str:
+    """What a mode is checked against, as the recommendation names it: 'every requirement
+    and actuator limit', or of the two only what the file states."""
+    sections = {c.field.partition(".")[0] for v in verdict.verdicts for c in v.checks}
+    if sections == {"actuator"}:
+        return "every actuator limit"
+    if "actuator" in sections:
+        return "every requirement and actuator limit"
+    return "every requirement"
 
 
 def _requirements(verdict: Verdict) -> Requirements:
