@@ -361,18 +361,14 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         if kind_name == "angle":
             raise ValueError(f"'{value}' is not an angle; {hint}")
         meant = _MEANT_OTHERWISE.get((unit_text, kind_name))
-        if meant is not None:  # with a number the field takes: they are positive
-            shown = in_ascii or number
-            if not _positive(shown):
-                shown = kind.example.split(" ", 1)[0]
+        if meant is not None:
+            shown = _taken_number(in_ascii or number, kind_name)
             raise ValueError(f"'{value}' is {meant.format(number=shown)}")
         found = KINDS[facts.kind].noun if facts.kind else f"of dimension {facts.dimension}"
         raise ValueError(f"'{value}' is {found}; {hint}")
     meant = _SAME_KIND_MEANT_OTHERWISE.get((unit_text, kind_name))
     if meant is not None:  # '1.4 gr': the grain, where a gram is as likely meant
-        shown = in_ascii or number
-        if not _positive(shown):  # with a number the field takes: a mass is positive
-            shown = kind.example.split(" ", 1)[0]
+        shown = _taken_number(in_ascii or number, kind_name)
         raise ValueError(f"'{value}' reads as {meant.format(number=shown)}")
     scale = facts.scale
     # Decimal arithmetic keeps '2.6 g' at 0.0026 kg rather than 0.0026000000000000003.
@@ -409,12 +405,10 @@ def _refuse_case_slip(value: str, number: str, unit_text: str, kind_name: str) -
     cased = next((u for u in _COMMON_UNITS[kind_name] if u.casefold() == folded), None)
     if cased is None:
         return
-    kind = KINDS[kind_name]
-    # with a number the field takes: every quantity but an angle is positive
-    taken = _positive(number) or kind_name == "angle"
-    shown = number if taken else kind.example.split(" ", 1)[0]
+    shown = _taken_number(number, kind_name)
     raise ValueError(
-        f"'{value}' is not {kind.noun} as its unit is written; write '{shown} {cased}' (a "
+        f"'{value}' is not {KINDS[kind_name].noun} as its unit is written; write "
+        f"'{shown} {cased}' (a "
         "unit's case matters)"
     )
 
@@ -599,6 +593,15 @@ def _reads(text: str, kind_name: str) -> bool:
     except ValueError:
         return False
     return True
+
+
+def _taken_number(number: str, kind_name: str) -> str:
+    """``number`` for a fix to write where a field of ``kind_name`` takes it (every
+    quantity but an angle is positive: not '-5 m/s'), else the number of the kind's
+    example."""
+    if _positive(number) or kind_name == "angle":
+        return number
+    return KINDS[kind_name].example.split(" ", 1)[0]
 
 
 def _positive(number: str) -> bool:

@@ -107,10 +107,12 @@ def _refuse_rounded_out(written: str, value: float, broken: Broken) -> None:
     """Raise where ``written`` is beyond a border of the range that its float, rounded onto
     the border, is not (1.00000000000000001 is 1, no kappa > 1): said so, with the nearest
     number taken, not as '1 is out of range'."""
+    rule = broken(value)
+    if rule is None:
+        return
     from calc.modes import exact_number, nearest_taken
 
-    rule = broken(value)
-    if rule is not None and Decimal(written) != Decimal(exact_number(value)):
+    if Decimal(written) != Decimal(exact_number(value)):
         nearest = nearest_taken(value, lambda x: broken(x) is None)
         if nearest is not None:
             raise typer.BadParameter(
