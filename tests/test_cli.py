@@ -455,7 +455,7 @@ def test_sweep_csv_and_json() -> None:
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "fourier",
           "--harmonics", "\uff10"], "--harmonics: expected a whole number in decimal, such as "
          "200, not '\uff10'; write 0 (a number is written in the digits 0-9), though 0 is out "
-         "of range: the Fourier series needs at least 1 harmonic (see"),
+         "of range: the Fourier series needs at least 1 harmonic, and at most 100 (see"),
         (["study", MOTOR, "--max-frequency", "2kHz", "--max-harmonics", "1_000"],
          "--max-harmonics: expected a whole number in decimal, such as 200, not '1_000'; "
          "write 1000 (a number has no underscores), though 1000 is out of range: at most 100 "

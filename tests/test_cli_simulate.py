@@ -387,7 +387,8 @@ def test_table_output() -> None:
         ),
         (  # far beyond what the simulation resolves or memory holds: refused, not run
             ["--mode", "continuous-slip-slip", "--signal", "fourier", "--harmonics", "5000"],
-            "inertia simulate: --harmonics: 5000 is out of range; at most 100 harmonics",
+            "inertia simulate: --harmonics: 5000 is out of range; the Fourier series needs at "
+            "least 1 harmonic, and at most 100",
         ),
         (
             ["--mode", "continuous-slip-slip", "--format", "csv", "--samples", "1000000"],

@@ -124,15 +124,17 @@ def _count_broken(count: float, least: tuple[int, str], most: tuple[int, str]) -
     return most[1] if count > most[0] else None
 
 
-def _harmonics_broken(count: float, fewest: str = "at least 1 harmonic") -> str | None:
+def _harmonics_broken(count: float) -> str | None:
     from calc.motor import MAX_HARMONICS
 
     too_many = (MAX_HARMONICS, f"at most {MAX_HARMONICS} harmonics")
-    return _count_broken(count, (1, fewest), too_many)
+    return _count_broken(count, (1, "at least 1 harmonic"), too_many)
 
 
 def _fourier_harmonics_broken(count: float) -> str | None:
-    return _harmonics_broken(count, "the Fourier series needs at least 1 harmonic")
+    from calc.motor import HARMONICS_RULE, MAX_HARMONICS
+
+    return None if 1 <= count <= MAX_HARMONICS else HARMONICS_RULE
 
 
 def _ratio_broken(ratio: float) -> str | None:
