@@ -328,6 +328,18 @@ def test_table_output() -> None:
             "inertia simulate: --kappa: "
             "0.5 is out of range; slip-slip modes need 1 < kappa <= 1e12",
         ),
+        (  # read once the mode is known: its hint knows the mode's range
+            ["--mode", "discrete-stick-slip", "--kappa", "1,5"],
+            "inertia simulate: --kappa: expected a number in decimal, such as 0.99, not '1,5'; "
+            "write 1.5 (a decimal point, not a comma), though 1.5 is out of range: stick-slip "
+            "modes need 1e-12 < kappa <= 1",
+        ),
+        (
+            ["--mode", "discrete-slip-slip", "--kappa", "1.00000000000000001"],
+            "inertia simulate: --kappa: 1.00000000000000001 is 1 in double precision, which is "
+            "out of range: slip-slip modes need 1 < kappa <= 1e12; the nearest number taken is "
+            "1.0000000000000002",
+        ),
         (
             ["--mode", "discrete-slip-slip", "--signal", "fourier", "--harmonics", "0"],
             "inertia simulate: --harmonics: "

@@ -11,7 +11,7 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from enum import StrEnum
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import typer
 
@@ -32,6 +32,9 @@ from calc.cli.query import (
 )
 from calc.errors import InputError, describe, shortened
 from calc.files import CREATOR, check_writable, is_folder
+
+if TYPE_CHECKING:
+    from calc.modes import Mode
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
 MAX_SAMPLES = 10_000  # per period of --format csv
@@ -151,6 +154,18 @@ def _periods_broken(count: float) -> str | None:
 def _samples_broken(count: float) -> str | None:
     too_many = (MAX_SAMPLES, f"at most {MAX_SAMPLES} samples per period")
     return _count_broken(count, (2, "at least 2 samples per period"), too_many)
+
+
+def _kappa_option(text: str, mode: Mode) -> float:
+    """--kappa, read once --mode is known, so that its hints know the mode's range
+    (--kappa 1,5 for a stick-slip mode: 1.5 is out of range)."""
+    from calc.evaluation import check_kappa, kappa_broken
+
+    try:
+        value = plain_number(text, lambda k: kappa_broken(mode, k))
+    except typer.BadParameter as exc:
+        raise InputError.single(exc.message, field="--kappa") from None
+    return check_kappa(mode, value, "--kappa")
 
 
 def _check_rows(samples: int, periods: int | None) -> None:
@@ -276,12 +291,12 @@ def _save(figure: Any, plot: Path) -> None:
 def simulate(
     motor: Path = MotorArgument,
     mode: ModeChoice = ModeOption,
-    kappa: float | None = typer.Option(
+    kappa: str | None = typer.Option(
         None,
         "--kappa",
-        parser=plain_number,
         metavar="K",
         help="a_R/a_0^+ of the mode's ideal signal (default: the file's).",
+        show_default=False,
     ),
     signal: SignalChoice | None = SignalOption,
     harmonics: int | None = typer.Option(
@@ -333,7 +348,7 @@ def simulate(
     force: bool = PlotForce,
 ) -> None:
     """Simulate the motor driven by a mode's signal, ideal or real, exactly."""
-    from calc.evaluation import check_kappa, check_q
+    from calc.evaluation import check_q
     from calc.modes import Mode
     from calc.motorfile import load_motor
     from calc.study import render_simulation_table, render_timeseries_csv, signal_spec
@@ -341,8 +356,7 @@ def simulate(
 
     chosen = Mode(mode.value)
     check_q(q, "--q")
-    if kappa is not None:
-        check_kappa(chosen, kappa, "--kappa")
+    stated = None if kappa is None else _kappa_option(kappa, chosen)
     _check_count(harmonics, "--harmonics", _fourier_harmonics_broken)
     _check_count(periods, "--periods", _periods_broken)
     _check_count(samples, "--samples", _samples_broken)
@@ -371,7 +385,7 @@ def simulate(
         report = run(
             loaded,
             chosen,
-            kappa=kappa,
+            kappa=stated,
             signal=spec,
             direction=direction.value,
             q=q,
