@@ -205,6 +205,25 @@ def nearest_taken(value: float, admits: Callable[[float], bool]) -> float | None
     return None
 
 
+def rounded_out(written: str, value: float, nearest: float) -> bool:
+    """Whether the number ``written``, which double precision reads as the refused
+    ``value``, lies beyond ``value`` toward ``nearest``, the float beside it that is taken
+    (see :func:`nearest_taken`): taken as written, refused only as rounded. Not so where
+    ``written`` is ``value`` in the digits a message writes it with, nor where it lies
+    beyond it the other way (0.99999999999999999 for kappa > 1: refused as written too).
+
+    >>> rounded_out("1.00000000000000001", 1.0, 1.0000000000000002)
+    True
+    >>> rounded_out("0.99999999999999999", 1.0, 1.0000000000000002), rounded_out("1.0", 1.0, 1.1)
+    (False, False)
+    """
+    try:
+        given, read = Decimal(written), Decimal(exact_number(value))
+        return (given - read) * (Decimal(exact_number(nearest)) - read) > 0
+    except (ArithmeticError, ValueError):  # not a number as written, or not finite
+        return False
+
+
 def on_its_side(value: float, border: float | tuple[float, ...], digits: int = 6) -> str:
     """``value`` as :func:`short_number` writes it, or with as many more digits as keep it
     on its side of ``border`` (of each, where several are given): for a kappa beside 1

@@ -229,7 +229,12 @@ class Number:
             )
             if value != 0.0:
                 rounded += f"; the nearest number taken is {exact_number(nearest)}"
-            raise _fail(template.replace("{number}", shown), number=template, rounded=rounded)
+            raise _fail(
+                template.replace("{number}", shown),
+                number=template,
+                rounded=rounded,
+                nearest=exact_number(nearest),
+            )
         return value if self.integer else float(value)
 
     def _hint(self, value: object) -> str:

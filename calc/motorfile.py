@@ -12,7 +12,6 @@ import re
 import types
 import typing
 import unicodedata
-from decimal import Decimal
 from pathlib import Path
 from typing import Any
 
@@ -20,7 +19,7 @@ from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
 from calc.errors import BIDI_CONTROLS, InputError, Problem, describe, one_line, shortened
-from calc.modes import exact_number
+from calc.modes import rounded_out
 from calc.motor import Motor, Number, Quantity, Source
 from calc.units import no_unit
 from calc.yamlfile import (
@@ -111,13 +110,14 @@ def validated_variant(data: dict[str, Any]) -> Motor:
         raise InputError([Problem(p.message, field=p.field) for p in problems]) from None
 
 
-def _rounded(written: str, value: float) -> bool:
-    """Whether the number ``written`` is another than the float ``value`` it was read as,
-    in the digits a message writes that float with ('1.00000000000000001' is 1; '0.1e-11'
-    is the 1e-12 of a rule)."""
+def _rounded(written: str, value: float, nearest: str) -> bool:
+    """Whether the number ``written`` is taken as written but refused as the float
+    ``value`` it was read as: beyond it toward ``nearest``, the float beside it that is
+    taken ('1.00000000000000001' is 1, no kappa > 1; '0.1e-11' is the 1e-12 of a rule,
+    and '0.99999999999999999' is out of range as written too)."""
     try:
-        return Decimal(written) != Decimal(exact_number(float(value)))
-    except (ArithmeticError, TypeError, ValueError):  # not a number as written
+        return rounded_out(written, float(value), float(nearest))
+    except (TypeError, ValueError):  # not a number as written
         return False
 
 
@@ -134,7 +134,7 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         if "number" in context and path in document.numbers:
             written = document.numbers[path]
             template = context["number"]
-            if "rounded" in context and _rounded(written, error["input"]):  # 1.00000000000000001
+            if "rounded" in context and _rounded(written, error["input"], context["nearest"]):
                 template = context["rounded"]
             return document.problem(path, template.replace("{number}", shortened(written)))
         return document.problem(path, context["reason"])

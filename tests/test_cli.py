@@ -476,6 +476,11 @@ def test_sweep_csv_and_json() -> None:
          "double precision, which is out of range: the start-up threshold needs 0 < q < 1 "
          "(e.g. 0.99), since continuous slip-slip only approaches its steady velocity; the "
          "nearest number taken is 0.9999999999999999 (see"),
+        # beside the border on the side refused, as written too: not 'is 1 in double precision'
+        (["modes", MOTOR, "--q", "1.00000000000000001"], "inertia modes: --q: 1 is out of "
+         "range; the start-up threshold needs 0 < q < 1"),
+        (["modes", MOTOR, "--stick-kappa", "0.99999999999999999e-12"], "inertia modes: "
+         "--stick-kappa: 1e-12 is out of range; stick-slip modes need 1e-12 < kappa <= 1"),
         (["modes", MOTOR, "--slip-kappa", "1.0"],  # as written: said as before
          "inertia modes: --slip-kappa: 1 is out of range; slip-slip modes need 1 < kappa"),
         (["--versio", "modes", MOTOR],  # the root's

@@ -377,6 +377,9 @@ def test_a_comment_without_a_space_before_it_is_told_so() -> None:
          "1.0000000000000002"),
         ("1.0", "1.0 is out of range: slip-slip modes need 1 < kappa <= 1e12"),  # as written
         ("0.5", "0.5 is out of range: slip-slip modes need 1 < kappa <= 1e12"),  # far from it
+        # beside the border on the side refused, as written too: no rounding to blame
+        ("0.99999999999999999", "0.99999999999999999 is out of range: slip-slip modes need 1 "
+         "< kappa <= 1e12"),
     ],
 )  # fmt: skip
 def test_a_number_beyond_a_border_that_rounds_onto_it_is_told_so(
