@@ -86,6 +86,9 @@ _MEANT_OTHERWISE = {
     ("ms", "velocity"): "a time, in milliseconds; metres per second are '{number} m/s'",
     ("g", "acceleration"): "a mass, in grams; the standard gravity is '{number} g0'",
 }
+# The number such a fix writes where the one given is not taken, for a unit unlike that
+# of the kind's example: '-1 g' is told '1 g0', the standard gravity, not '9.81 g0'.
+_MEANT_EXAMPLE = {("g", "acceleration"): "1"}
 # Units of the kind asked for that pint reads otherwise than a motor file may well mean:
 # 'gr', a gram in much of Europe, is the grain (64.8 mg), so that '1.4 gr' would be a
 # slider 15 times lighter than meant; 'kgr' and 'mgr' are kilo- and milligrains.
@@ -362,7 +365,8 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
             raise ValueError(f"'{value}' is not an angle; {hint}")
         meant = _MEANT_OTHERWISE.get((unit_text, kind_name))
         if meant is not None:
-            shown = _taken_number(in_ascii or number, kind_name)
+            example = _MEANT_EXAMPLE.get((unit_text, kind_name))
+            shown = _taken_number(in_ascii or number, kind_name, example)
             raise ValueError(f"'{value}' is {meant.format(number=shown)}")
         found = KINDS[facts.kind].noun if facts.kind else f"of dimension {facts.dimension}"
         raise ValueError(f"'{value}' is {found}; {hint}")
@@ -595,13 +599,21 @@ def _reads(text: str, kind_name: str) -> bool:
     return True
 
 
-def _taken_number(number: str, kind_name: str) -> str:
+def _taken_number(number: str, kind_name: str, example: str | None = None) -> str:
     """``number`` for a fix to write where a field of ``kind_name`` takes it (every
-    quantity but an angle is positive: not '-5 m/s'), else the number of the kind's
-    example."""
+    quantity but an angle is positive: not '-5 m/s'; an acceleration may be 0, as the
+    gravity of a weightless motor is), else ``example``, by default the number of the
+    kind's example (in a unit of its own, as the standard gravity g0: 1, not 9.81)."""
     if _positive(number) or kind_name == "angle":
         return number
-    return KINDS[kind_name].example.split(" ", 1)[0]
+    if kind_name == "acceleration" and _zero(number):  # gravity: 0 g
+        return number
+    return example or KINDS[kind_name].example.split(" ", 1)[0]
+
+
+def _zero(number: str) -> bool:
+    """Whether ``number``, in decimal as :data:`_DECIMAL` reads it, is 0."""
+    return re.split("[eE]", number, maxsplit=1)[0].strip("+-0.") == ""
 
 
 def _positive(number: str) -> bool:

@@ -148,6 +148,10 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("1.4 G", "mass", "'1.4 G' is the gauss, a magnetic flux density; a gram is '1.4 g'"),
         ("30 ms", "velocity", "'30 ms' is a time, in milliseconds; metres per second are '30 m/s'"),
         ("1 g", "acceleration", "'1 g' is a mass, in grams; the standard gravity is '1 g0'"),
+        # with a number a gravity takes: 0 (weightless), else 1 g0, not the 9.81 of m/s^2
+        ("0 g", "acceleration", "'0 g' is a mass, in grams; the standard gravity is '0 g0'"),
+        ("-1 g", "acceleration", "'-1 g' is a mass, in grams; the standard gravity is '1 g0'"),
+        ("0 M/S^2", "acceleration", "write '0 m/s^2' (a unit's case matters)"),
         ("25 um#x_R", "length", "'25 um#x_R': a comment needs a space before its '#'; write "
          "'25 um #x_R'"),
         ("25 g#x_R", "length", "cannot read the unit 'g#x_R'"),  # 25 g is no length either
@@ -223,6 +227,13 @@ def test_every_unit_a_case_slip_is_told_to_write_is_taken() -> None:
             assert parse_quantity(f"2 {unit}", kind).unit == unit
     assert float(parse_quantity("2 Ms", "time")) == 2e6
     assert float(parse_quantity("5 mHz", "frequency")) == 5e-3
+
+
+def test_the_gravity_a_gram_is_told_to_write_is_taken() -> None:
+    """'0 g' is told '0 g0', a gravity a file takes (weightless), and '-1 g' the standard
+    gravity '1 g0': not '9.81 g0', which is 96 m/s^2."""
+    assert float(parse_quantity("0 g0", "acceleration")) == 0.0
+    assert float(parse_quantity("1 g0", "acceleration")) == pytest.approx(9.80665)
 
 
 def test_a_grain_written_out_is_taken() -> None:
