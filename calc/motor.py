@@ -470,7 +470,8 @@ class Friction(_Model):
                 f"is at least the sliding friction (mu_0 >= mu_d)",
                 field="static",
             )
-        if self.static > MAX_FRICTION_RATIO * self.dynamic:
+        # by the ratio the message writes: not refused as "100 times" where the product rounds
+        if self.static / self.dynamic > MAX_FRICTION_RATIO:
             ratio = on_its_side(self.static / self.dynamic, MAX_FRICTION_RATIO, digits=3)
             raise _fail(
                 f"mu_0 = {static} is {ratio} times mu_d = "

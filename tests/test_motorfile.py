@@ -604,3 +604,21 @@ def test_a_number_beyond_a_float_without_a_unit_is_refused(written: str) -> None
         parse_motor(text, "m.yaml")
     (problem,) = caught.value.problems
     assert " has no unit; write " in problem.message
+
+
+@pytest.mark.parametrize(
+    ("dynamic", "static"),
+    [("0.29137883496110456", "29.137883496110458"), ("4.495461156822593", "449.5461156822593")],
+)
+def test_static_friction_100_times_the_sliding_as_its_ratio_rounds_is_taken(
+    dynamic: str, static: str
+) -> None:
+    """mu_0 one float above 100 * mu_d, as the product rounds, is 100 times mu_d as the
+    quotient rounds: it was refused as 'mu_0 = ... is 100 times mu_d', of a limit of 'at
+    most 100 times'. The ratio the message writes is the one the check compares."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    text = text.replace("dynamic: 0.16", f"dynamic: {dynamic}")
+    text = text.replace("static: 0.176", f"static: {static}")
+    assert float(static) / float(dynamic) == 100.0
+    motor = parse_motor(text)
+    assert (motor.friction.dynamic, motor.friction.static) == (float(dynamic), float(static))
