@@ -148,7 +148,24 @@ class Quantity:
             if isinstance(value, (int, float)) and not isinstance(value, bool):
                 # the loader says it again with the number as the file writes it
                 raise _fail(str(exc), no_unit=self.kind_name) from None
-            raise _fail(str(exc)) from None
+            raise _fail(str(exc) + self._beyond(value)) from None
+
+    def _beyond(self, value: object) -> str:
+        """ ", though '-25 um' is out of range: RULE" where ``value`` is one with a comment
+        but no space before its '#' ('-25 um#x_R') whose fix, the quantity before it, is
+        out of range, so that the fix is not followed only to be refused next; else ''."""
+        unspaced = comment_unspaced(value) if isinstance(value, str) else None
+        if unspaced is None:
+            return ""
+        try:
+            measured = parse_quantity(unspaced[0], self.kind_name)
+        except ValueError:  # not the fix the message writes
+            return ""
+        try:
+            self.validate(measured)
+        except PydanticCustomError:
+            return f", though '{unspaced[0]}' is out of range: {self.rule}"
+        return ""
 
 
 def _half_last_digit(number: str) -> float:

@@ -369,6 +369,18 @@ def test_a_comment_without_a_space_before_it_is_told_so() -> None:
     assert parse_motor(fixed).stroke == parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).stroke
 
 
+def test_a_comment_without_a_space_after_a_quantity_out_of_range_says_so() -> None:
+    """'-25 um#x_R' was told "write '-25 um #x_R'", refused next as out of range: said so
+    at once, as of a plain number ('-1#mu_d': "though -1 is out of range")."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("stroke: 25 um", "stroke: -25 um#x")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    assert [p.message for p in caught.value.problems] == [
+        "'-25 um#x': a comment needs a space before its '#'; write '-25 um #x', though '-25 um' "
+        "is out of range: must be at least 1 pm (1e-12 m), at most 1 m"
+    ]
+
+
 @pytest.mark.parametrize(
     ("written", "message"),
     [
