@@ -369,6 +369,26 @@ def test_a_comment_without_a_space_before_it_is_told_so() -> None:
     assert parse_motor(fixed).stroke == parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).stroke
 
 
+@pytest.mark.parametrize(
+    ("harmonics", "fix"),
+    [("5.0#x", "; a comment needs a space before its '#': write '5 #x'"),
+     ("1e1#x", "; a comment needs a space before its '#': write '10 #x'"),
+     ("5.5#x", "")],
+)  # fmt: skip
+def test_a_comment_without_a_space_after_a_count_writes_a_whole_number(
+    harmonics: str, fix: str
+) -> None:
+    """harmonics: 5.0#x was told "write '5.0 #x'", which is refused next (5.0 is no whole
+    number); 5.5#x has no whole number to write."""
+    signal = "drive:\n  signal:\n    type: fourier\n    harmonics: {}\n"
+    text = PAPER_MOTOR.read_text(encoding="utf-8").split("drive:")[0] + signal.format(harmonics)
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    assert [p.message for p in caught.value.problems] == [
+        f"the number of harmonics is a whole number such as 5, not '{harmonics}'{fix}"
+    ]
+
+
 def test_a_comment_without_a_space_after_a_quantity_out_of_range_says_so() -> None:
     """'-25 um#x_R' was told "write '-25 um #x_R'", refused next as out of range: said so
     at once, as of a plain number ('-1#mu_d': "though -1 is out of range")."""
