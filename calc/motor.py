@@ -49,6 +49,7 @@ from calc.units import (
     comment_unspaced,
     number_meant,
     parse_quantity,
+    whole_written,
     within_a_turn,
 )
 from calc.yamlfile import YamlDocument, yaml11_number
@@ -276,7 +277,7 @@ class Number:
         if unspaced is not None and YAML_NUMBER.fullmatch(unspaced[0]):  # 0.16#mu_d
             comment = unspaced[1]
             # harmonics: 5.0#x is told '5 #x', which is taken; 5.5#x has no fix
-            meant_number = _whole(unspaced[0]) if self.integer else unspaced[0]
+            meant_number = whole_written(unspaced[0]) if self.integer else unspaced[0]
             if meant_number is not None:
                 beyond = self._beyond([meant_number])
                 fix = f"'{meant_number} {comment}'{beyond}"
@@ -294,15 +295,6 @@ class Number:
         """', though 10 is out of range: RULE' where every number a hint would have written
         is out of range, so that it is not followed only to be refused next."""
         return beyond_range(numbers, lambda x: bool(self.admissible.contains(x)), self.rule)
-
-
-def _whole(number: str) -> str | None:
-    """The whole number ``number`` (in decimal, as a motor file writes one) is, in the
-    digits 0-9 alone: '5' for '5.0' and '1e1'; None for '5.5', or one of 20 digits or more."""
-    value = Decimal(number)
-    if value != value.to_integral_value() or value.adjusted() >= 20:
-        return None
-    return str(int(value))
 
 
 def _number_fail(template: str, number: str) -> PydanticCustomError:

@@ -494,6 +494,19 @@ def number_meant(text: str, *, whole: bool = False) -> tuple[list[str], str] | N
     return None
 
 
+def whole_written(number: str) -> str | None:
+    """The whole number that ``number`` (in decimal, as a motor file writes one) is, in the
+    digits 0-9 alone: '5' for '5.0' and '1e1'; None for '5.5', or one of 20 digits or more.
+
+    >>> whole_written("5.0"), whole_written("1e1"), whole_written("5.5")
+    ('5', '10', None)
+    """
+    value = Decimal(number)
+    if value != value.to_integral_value() or value.adjusted() >= 20:
+        return None
+    return str(int(value))
+
+
 def comma_readings(text: str, *, whole: bool = False) -> tuple[list[str], str] | None:
     """For a number written with a comma, a decimal one (0,16) or one between thousands
     (1,000): the numbers it may have been meant as, written as a motor file writes them,

@@ -183,7 +183,7 @@ def whole_number_meant(written: str, broken: Broken | None = None) -> str | None
     the rule it breaks where ``broken`` refuses it: '4_0' -> '40 (a number has no
     underscores)', '2.0' -> '2', '1e3' -> '1000'."""
     from calc.motor import YAML_NUMBER
-    from calc.units import number_meant
+    from calc.units import number_meant, whole_written
 
     joined = written.replace("_", "")
     if "_" in written and _WHOLE_NUMBER.fullmatch(joined):
@@ -193,11 +193,8 @@ def whole_number_meant(written: str, broken: Broken | None = None) -> str | None
     if meant is not None:  # 1,000 and ５
         fix = " or ".join(map(shortened, meant[0]))
         return f"{fix} ({meant[1]}){_beyond(meant[0], broken)}"
-    if YAML_NUMBER.fullmatch(written):
-        value = Decimal(written)
-        if value == value.to_integral_value() and value.adjusted() < 20:
-            return f"{int(value)}{_beyond([str(int(value))], broken)}"
-    return None
+    whole = whole_written(written) if YAML_NUMBER.fullmatch(written) else None
+    return None if whole is None else f"{whole}{_beyond([whole], broken)}"
 
 
 def _q_broken(q: float) -> str | None:
