@@ -80,19 +80,19 @@ def write_all_atomic(files: Sequence[tuple[str | Path, bytes]]) -> None:
     temporary file behind, and an interrupt between two renames left one file new."""
     staged: list[tuple[str, Path]] = []
     target = Path()
-    try:
-        with interrupts.held_back(*interrupts.STOPPING):
+    with interrupts.held_back(*interrupts.STOPPING):  # the temporary files removed, too
+        try:
             for path, data in files:
                 target = Path(path)
                 staged.append((_staged(target, data), target))
             for temporary, target in staged:
                 os.replace(temporary, target)
-    except OSError as exc:  # named by the file it was to write, not by a temporary one
-        _unstage(staged)
-        raise OSError(exc.errno, exc.strerror, str(target)) from exc
-    except BaseException:
-        _unstage(staged)
-        raise
+        except OSError as exc:  # named by the file it was to write, not by a temporary one
+            _unstage(staged)
+            raise OSError(exc.errno, exc.strerror, str(target)) from exc
+        except BaseException:
+            _unstage(staged)
+            raise
 
 
 def check_writable(folder: str | Path) -> None:

@@ -67,7 +67,8 @@ def _interrupt_once(signum: int, frame: FrameType | None) -> None:
 def held_back(*signums: int) -> Iterator[None]:
     """Ctrl-C (or each of ``signums``, by default SIGINT alone) during the block takes
     effect when it ends, through the handler there was (KeyboardInterrupt as usual;
-    nothing where SIGINT is ignored).
+    nothing where SIGINT is ignored), also where the block ends by an exception, which
+    what the handler raises then replaces.
 
     Python raises KeyboardInterrupt wherever the main thread happens to be, and some
     places cannot take it: in a weak reference's callback, as the import system has, it
@@ -89,8 +90,9 @@ def held_back(*signums: int) -> Iterator[None]:
     finally:  # None: a handler not set from Python, which cannot be set back
         for signum, handler in previous.items():
             signal.signal(signum, signal.SIG_DFL if handler is None else handler)
-    for signum in dict.fromkeys(held):
-        signal.raise_signal(signum)
+        # taken where the block raised too: a termination is not lost to a full disk
+        for signum in dict.fromkeys(held):
+            signal.raise_signal(signum)
 
 
 @contextmanager

@@ -52,6 +52,21 @@ def test_outside_the_main_thread_the_block_just_runs() -> None:
     assert outcome == [signal.default_int_handler]
 
 
+def test_a_signal_held_back_is_taken_where_the_block_raises() -> None:
+    """A Ctrl-C during a write that then fails (a full disk) was lost with the block's
+    exception; it is taken, and replaces it."""
+
+    def full_disk_while_interrupted() -> None:
+        with interrupts.held_back():
+            os.kill(os.getpid(), signal.SIGINT)
+            raise OSError(28, "No space left on device")
+
+    with pytest.raises(KeyboardInterrupt) as caught:
+        full_disk_while_interrupted()
+    assert isinstance(caught.value.__context__, OSError)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
 def test_several_signals_are_held_back_and_each_taken_once() -> None:
     seen: list[int] = []
     previous = signal.signal(signal.SIGTERM, lambda signum, frame: seen.append(signum))
