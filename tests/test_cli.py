@@ -168,6 +168,12 @@ SWEEP_APOSTROPHE = ["sweep", MOTOR, "--kappa", "the rod's " + "1" * 5000]
         (["simulate", MOTOR, "--mode", "discrete-slip-slip", "--periods", "1" + "0" * 5000],
          "inertia simulate: --periods: a whole number of thousands of digits is out of range",
          "(see 'inertia simulate --help')"),
+        (["modes", MOTOR, "--q", "1_" + "0" * 500], "inertia modes: --q: '1_000",  # its fix too
+         "write 10000000000000000000000000000000000000000…0000000000 (501 digits) (a number "
+         "has no underscores), though 10000000000000000000000000000000000000000…0000000000 "
+         "(501 digits) is out of range: the start-up threshold needs 0 < q < 1 (e.g. 0.99), "
+         "since continuous slip-slip only approaches its steady velocity (see 'inertia modes "
+         "--help')"),
         (SWEEP_APOSTROPHE, "inertia sweep: --kappa: 'the rod's 111",
          "' (5010 characters) is not START:STOP:N; write e.g. 0.1:4:200"),
     ],

@@ -78,7 +78,7 @@ def plain_number(text: str, broken: Broken | None = None) -> float:
         joined = written.replace("_", "")
         if "_" in written and YAML_NUMBER.fullmatch(joined):
             raise typer.BadParameter(
-                f"{describe(text)} is not a number; write {joined} (a number has no "
+                f"{describe(text)} is not a number; write {shortened(joined)} (a number has no "
                 f"underscores){_beyond([joined], broken)}"
             )
         from calc.units import number_meant
