@@ -168,12 +168,6 @@ SWEEP_APOSTROPHE = ["sweep", MOTOR, "--kappa", "the rod's " + "1" * 5000]
         (["simulate", MOTOR, "--mode", "discrete-slip-slip", "--periods", "1" + "0" * 5000],
          "inertia simulate: --periods: a whole number of thousands of digits is out of range",
          "(see 'inertia simulate --help')"),
-        (["modes", MOTOR, "--q", "1_" + "0" * 500], "inertia modes: --q: '1_000",  # its fix too
-         "write 10000000000000000000000000000000000000000…0000000000 (501 digits) (a number "
-         "has no underscores), though 10000000000000000000000000000000000000000…0000000000 "
-         "(501 digits) is out of range: the start-up threshold needs 0 < q < 1 (e.g. 0.99), "
-         "since continuous slip-slip only approaches its steady velocity (see 'inertia modes "
-         "--help')"),
         (SWEEP_APOSTROPHE, "inertia sweep: --kappa: 'the rod's 111",
          "' (5010 characters) is not START:STOP:N; write e.g. 0.1:4:200"),
     ],
@@ -185,6 +179,15 @@ def test_a_huge_value_is_abridged_in_its_message(args: list[str], start: str, en
     assert line.startswith(start)
     assert line.endswith(end)
     assert len(line) < 250
+
+
+def test_the_fix_of_a_huge_value_is_abridged_too() -> None:
+    """--q 1_000… (500 zeros) was told to write all 501 digits back."""
+    result = invoke("modes", MOTOR, "--q", "1_" + "0" * 500)
+    assert result.exit_code == 2
+    (line,) = result.stderr.splitlines()
+    assert "; write 10000000000000000000000000000000000000000…0000000000 (501 digits) (a " in line
+    assert "0" * 100 not in line
 
 
 def test_rank_by_orders_the_table() -> None:
