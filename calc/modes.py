@@ -224,6 +224,22 @@ def rounded_out(written: str, value: float, nearest: float) -> bool:
         return False
 
 
+def rounded_onto(value: float, rule: str, nearest: float) -> str:
+    """What to say of a number written beyond a border of its range that double
+    precision rounds onto it, ``value`` (see :func:`rounded_out`), after the number as
+    written; ``nearest`` is not offered beside 0, where it is a subnormal, no number to
+    write.
+
+    >>> said = rounded_onto(1.0, "kappa > 1", 1.0000000000000002)
+    >>> said.startswith("is 1 in double precision, which is out of range: kappa > 1; the")
+    True
+    >>> said.endswith("nearest number taken is 1.0000000000000002")
+    True
+    """
+    said = f"is {exact_number(value)} in double precision, which is out of range: {rule}"
+    return said if value == 0.0 else f"{said}; the nearest number taken is {exact_number(nearest)}"
+
+
 def on_its_side(value: float, border: float | tuple[float, ...], digits: int = 6) -> str:
     """``value`` as :func:`short_number` writes it, or with as many more digits as keep it
     on its side of ``border`` (of each, where several are given): for a kappa beside 1

@@ -40,6 +40,7 @@ from calc.modes import (
     nearest_taken,
     numbers_apart,
     on_its_side,
+    rounded_onto,
     short_number,
 )
 from calc.units import (
@@ -240,13 +241,8 @@ class Number:
             nearest = nearest_taken(float(value), lambda x: bool(self.admissible.contains(x)))
             if nearest is None or self.integer:
                 raise _number_fail(template, shown)
-            # where the file writes a number beyond the border, which its float is not; the
-            # float beside 0 (5e-324) is no number to write
-            rounded = (
-                f"{{number}} is {shown} in double precision, which is out of range: {self.rule}"
-            )
-            if value != 0.0:
-                rounded += f"; the nearest number taken is {exact_number(nearest)}"
+            # where the file writes a number beyond the border, which its float is not
+            rounded = f"{{number}} {rounded_onto(float(value), self.rule, nearest)}"
             raise _fail(
                 template.replace("{number}", shown),
                 number=template,

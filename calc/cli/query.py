@@ -110,14 +110,11 @@ def _refuse_rounded_out(written: str, value: float, broken: Broken) -> None:
     rule = broken(value)
     if rule is None:
         return
-    from calc.modes import exact_number, nearest_taken, rounded_out
+    from calc.modes import nearest_taken, rounded_onto, rounded_out
 
     nearest = nearest_taken(value, lambda x: broken(x) is None)
     if nearest is not None and rounded_out(written, value, nearest):
-        raise typer.BadParameter(
-            f"{shortened(written)} is {exact_number(value)} in double precision, which is "
-            f"out of range: {rule}; the nearest number taken is {exact_number(nearest)}"
-        )
+        raise typer.BadParameter(f"{shortened(written)} {rounded_onto(value, rule, nearest)}")
 
 
 def _beyond(numbers: list[str], broken: Broken | None) -> str:
