@@ -412,8 +412,7 @@ def _refuse_case_slip(value: str, number: str, unit_text: str, kind_name: str) -
     shown = _taken_number(number, kind_name)
     raise ValueError(
         f"'{value}' is not {KINDS[kind_name].noun} as its unit is written; write "
-        f"'{shown} {cased}' (a "
-        "unit's case matters)"
+        f"'{shown} {cased}' (a unit's case matters)"
     )
 
 
@@ -641,11 +640,15 @@ def _as_power(unit_text: str, kind_name: str) -> str | None:
     if reciprocal is None:
         return None
     power = f"{reciprocal[1]}^-1"
+    return power if _of_kind(power, kind_name) else None
+
+
+def _of_kind(unit_text: str, kind_name: str) -> bool:
+    """Whether ``unit_text``, a fix to suggest, is a unit of ``kind_name``."""
     try:
-        kind = _memo.facts(power).kind
+        return _memo.facts(unit_text).kind == kind_name
     except Exception:  # pint raises many types for text it cannot read
-        return None
-    return power if kind == kind_name else None
+        return False
 
 
 _BARE_POWER = re.compile(r"(?<![\w^*])([^\W\d_]+)(-?[0-9]+)(?![\w.])")
@@ -658,11 +661,7 @@ def _with_caret(unit_text: str, kind_name: str) -> str | None:
     raised = _BARE_POWER.sub(r"\1^\2", unit_text)
     if raised == unit_text or _flaw(raised) is not None:
         return None
-    try:
-        kind = _memo.facts(raised).kind
-    except Exception:  # pint raises many types for text it cannot read
-        return None
-    return raised if kind == kind_name else None
+    return raised if _of_kind(raised, kind_name) else None
 
 
 def _unit_facts(unit_text: str, value: str, hint: str, kind_name: str) -> UnitFacts:
