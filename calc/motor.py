@@ -47,6 +47,7 @@ from calc.units import (
     KINDS,
     Measured,
     OverflowingError,
+    comment_slip,
     comment_unspaced,
     number_meant,
     parse_quantity,
@@ -150,13 +151,16 @@ class Quantity:
             if isinstance(value, (int, float)) and not isinstance(value, bool):
                 # the loader says it again with the number as the file writes it
                 raise _fail(str(exc), no_unit=self.kind_name) from None
-            raise _fail(str(exc) + self._beyond(value)) from None
+            if not isinstance(value, str) or (slip := comment_slip(value, self.kind_name)) is None:
+                raise _fail(str(exc)) from None
+            # said where the file writes the value as a plain scalar (motorfile)
+            raise _fail(str(exc), comment=slip + self._beyond(value)) from None
 
-    def _beyond(self, value: object) -> str:
+    def _beyond(self, value: str) -> str:
         """ ", though '-25 um' is out of range: RULE" where ``value`` is one with a comment
         but no space before its '#' ('-25 um#x_R') whose fix, the quantity before it, is
         out of range, so that the fix is not followed only to be refused next; else ''."""
-        unspaced = comment_unspaced(value) if isinstance(value, str) else None
+        unspaced = comment_unspaced(value)
         if unspaced is None:
             return ""
         try:
@@ -223,7 +227,12 @@ class Number:
             message = f"{self.noun} is {kind} such as {self.example}, not "
             if isinstance(value, float):  # where a whole number is asked for
                 raise _number_fail(message + "the number {number}" + self._hint(value), repr(value))
-            raise _fail(message + describe(value) + self._hint(value))
+            message += describe(value)
+            comment = self._comment_hint(value)
+            if not comment:
+                raise _fail(message + self._hint(value))
+            # said where the file writes the value as a plain scalar (motorfile)
+            raise _fail(message + self._hint(value), comment=message + comment)
         shown = str(value) if isinstance(value, int) else exact_number(value)
         if isinstance(value, int) and abs(value) > 1e300:  # beyond a float
             huge = f"a number of {len(shown.lstrip('-'))} digits"
@@ -269,15 +278,6 @@ class Number:
             if number != older[0]:  # too long to quote: 1e400
                 return f"; write it with an exponent ({older[1]})"
             return f"; write {number} ({older[1]}){self._beyond([number])}"
-        unspaced = comment_unspaced(value)
-        if unspaced is not None and YAML_NUMBER.fullmatch(unspaced[0]):  # 0.16#mu_d
-            comment = unspaced[1]
-            # harmonics: 5.0#x is told '5 #x', which is taken; 5.5#x has no fix
-            meant_number = whole_written(unspaced[0]) if self.integer else unspaced[0]
-            if meant_number is not None:
-                beyond = self._beyond([meant_number])
-                fix = f"'{meant_number} {comment}'{beyond}"
-                return f"; a comment needs a space before its '#': write {fix}"
         meant = number_meant(value, whole=self.integer)
         if meant is not None:  # 0,16 and ２
             fix = " or ".join(map(shortened, meant[0]))
@@ -286,6 +286,20 @@ class Number:
         if percent is not None and not self.integer:  # 16 %
             return _percent_hint(percent[1], percent[0].strip())
         return ""
+
+    def _comment_hint(self, value: object) -> str:
+        """For a number with a comment after it but no space before its '#' ('0.16#mu_d',
+        which a plain YAML scalar reads as one piece of text): '; a comment needs ...';
+        else ''."""
+        unspaced = comment_unspaced(value) if isinstance(value, str) else None
+        if unspaced is None or not YAML_NUMBER.fullmatch(unspaced[0]):
+            return ""
+        # harmonics: 5.0#x is told '5 #x', which is taken; 5.5#x has no fix
+        number = whole_written(unspaced[0]) if self.integer else unspaced[0]
+        if number is None:
+            return ""
+        fix = f"'{number} {unspaced[1]}'{self._beyond([number])}"
+        return f"; a comment needs a space before its '#': write {fix}"
 
     def _beyond(self, numbers: list[str]) -> str:
         """', though 10 is out of range: RULE' where every number a hint would have written

@@ -311,12 +311,6 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(no_unit(value, kind_name))
     if len(value) > MAX_LENGTH:
         raise ValueError(f"{len(value)} characters is too long for a quantity; {hint}")
-    unspaced = comment_unspaced(value)
-    if unspaced is not None and _reads(unspaced[0], kind_name):  # '25 um#x_R'
-        raise ValueError(
-            f"'{value}': a comment needs a space before its '#'; write "
-            f"'{unspaced[0]} {unspaced[1]}'"
-        )
     dash = _DASHES.search(value)
     if dash:  # '−30 deg' pasted from a document
         _refuse_dashes(value, dash[0], kind_name)
@@ -456,6 +450,23 @@ def comment_unspaced(text: str) -> tuple[str, str] | None:
     if hash_ < 1 or text[hash_ - 1].isspace():
         return None
     return text[:hash_].strip(), text[hash_:]
+
+
+def comment_slip(value: str, kind_name: str) -> str | None:
+    """For a quantity with a comment after it but no space before its '#' ('25 um#x_R',
+    which a plain YAML scalar reads as one piece of text), where what comes before the
+    '#' is a quantity of the kind asked for: what to say instead of
+    :func:`parse_quantity`'s message; else None. Only a motor file's loader knows whether
+    the value was such a scalar: a quoted one, or an option's, holds its '#'.
+
+    >>> comment_slip("25 um#x_R", "length"), comment_slip("25 g#x_R", "length")
+    ("'25 um#x_R': a comment needs a space before its '#'; write '25 um #x_R'", None)
+    """
+    unspaced = comment_unspaced(value)
+    if unspaced is None or not _reads(unspaced[0], kind_name):
+        return None
+    fix = f"{unspaced[0]} {unspaced[1]}"
+    return f"'{value}': a comment needs a space before its '#'; write '{fix}'"
 
 
 def ascii_digits(text: str) -> str | None:

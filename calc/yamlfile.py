@@ -53,6 +53,11 @@ class YamlDocument:
     number too large): their problem is said, not also that they are empty."""
     numbers: dict[Path_, str] = field(default_factory=dict)
     """The text of each number as the file writes it: 25e-6 where the value is 2.5e-05."""
+    commentable: set[Path_] = field(default_factory=set)
+    """The values in which a '#' may be a comment written without a space before it
+    ('stroke: 25 um#x'): plain scalars outside flow collections. Not quoted ones or block
+    scalars, which hold their '#', nor those in a flow collection ('{harmonics: 5#x}',
+    where a comment would swallow the '}')."""
 
     def locate(self, path: Path_, *, key: bool = False) -> Location:
         """Where to point for ``path``: its value (or its key), else the nearest parent."""
@@ -229,13 +234,14 @@ def _yaml() -> Any:
 
 
 class _Frame:
-    __slots__ = ("container", "discard", "path", "pending")
+    __slots__ = ("container", "discard", "flow", "path", "pending")
 
     def __init__(self, container: dict[str, Any] | list[Any], path: Path_, discard: bool) -> None:
         self.container = container
         self.path = path
         self.pending: str | None = None
         self.discard = discard
+        self.flow = False  # a flow collection ({...}, [...]) or inside one
 
 
 def parse_document(text: str, shown: str) -> YamlDocument:
@@ -271,9 +277,12 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         elif top.pending is not None and not top.pending.startswith("\0"):  # not a key
             document.unread.add(dotted((*top.path, top.pending)))
 
-    def place(value: Any, mark: Any, *, container: bool, written: str = "") -> _Frame | None:
+    def place(
+        value: Any, mark: Any, *, container: bool, written: str = "", commentable: bool = False
+    ) -> _Frame | None:
         """Put a value (scalar or new container) where the parser is; None if discarded.
-        ``written``: the text of a number, as the file writes it."""
+        ``written``: the text of a number, as the file writes it; ``commentable``: see
+        :attr:`YamlDocument.commentable`."""
         nonlocal root
         if stack and stack[-1].discard:  # inside a refused key: keep only the nesting
             return _Frame(_empty_like(value), stack[-1].path, True) if container else None
@@ -310,6 +319,8 @@ def parse_document(text: str, shown: str) -> YamlDocument:
             document.values[path] = Location(*at(mark))
         if written and not discard:
             document.numbers[path] = written
+        if commentable and not discard:
+            document.commentable.add(path)
         return _Frame(value, path, discard) if container else None
 
     try:
@@ -358,14 +369,16 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     value = None
                 number = isinstance(value, (int, float)) and not isinstance(value, bool)
                 written = event.value if number else ""
-                place(value, event.start_mark, container=False, written=written)
-            elif isinstance(event, events.MappingStartEvent):
-                frame = place({}, event.start_mark, container=True)
+                commentable = (
+                    "#" in event.value and not event.style and not (stack and stack[-1].flow)
+                )  # the C parser's plain style is '', the Python one's None
+                place(value, event.start_mark, container=False, written=written,
+                      commentable=commentable)  # fmt: skip
+            elif isinstance(event, events.CollectionStartEvent):
+                mapping = isinstance(event, events.MappingStartEvent)
+                frame = place({} if mapping else [], event.start_mark, container=True)
                 if frame is not None:
-                    stack.append(frame)
-            elif isinstance(event, events.SequenceStartEvent):
-                frame = place([], event.start_mark, container=True)
-                if frame is not None:
+                    frame.flow = bool(event.flow_style) or bool(stack and stack[-1].flow)
                     stack.append(frame)
             elif isinstance(event, events.CollectionEndEvent):
                 stack.pop()

@@ -254,6 +254,11 @@ def test_table_header_names_every_target() -> None:
     [
         (["--target-velocity", "50"], "inertia size: --target-velocity: '50' has no unit"),
         (["--target-velocity", "50 g"], "inertia size: --target-velocity: '50 g' is a mass"),
+        (  # an option's '#' is no comment: "write '50 mm/s #x'" would be refused next
+            ["--target-velocity", "50 mm/s#x"],
+            "inertia size: --target-velocity: '50 mm/s#x': cannot read the unit 'mm/s#x'; "
+            "expected a velocity such as '30 mm/s'",
+        ),
         (["--target-velocity", "-5 mm/s"], "inertia size: --target-velocity: '-5 mm/s' is out of"),
         (["--target-velocity", "5 mm/s", "--max-startup-time", "2"], "--max-startup-time: '2'"),
         (  # no unit makes 0 positive: not 'write it with one, such as 0 m/s'

@@ -370,6 +370,41 @@ def test_a_comment_without_a_space_before_it_is_told_so() -> None:
 
 
 @pytest.mark.parametrize(
+    ("old", "new"),
+    [("stroke: 25 um ", 'stroke: "25 um#x_R" '),  # quoted: the '#' is the value's
+     ("stroke: 25 um ", "stroke: '25 um#x_R' "),
+     ("stroke: 25 um              # x_R,max", "stroke: |-\n  25 um#x_R"),  # a block scalar
+     ("friction:\n  dynamic: 0.16            # mu_d\n  static: 0.176 ",
+      "friction: {dynamic: 0.16#x, static: 0.176} ")],
+)  # fmt: skip
+def test_a_hash_that_can_be_no_comment_gets_no_comment_hint(old: str, new: str) -> None:
+    """Inside quotes or a block scalar a '#' is text, and in a flow collection the comment
+    the hint wrote would swallow the '}' after it: such a value is refused as written,
+    with no "a comment needs a space before its '#'"."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    assert old in text
+    with pytest.raises(InputError) as caught:
+        parse_motor(text.replace(old, new))
+    [problem] = caught.value.problems
+    assert "comment" not in problem.message
+    assert problem.message in (
+        "'25 um#x_R': cannot read the unit 'um#x_R'; expected a length such as '25 um'",
+        "a friction coefficient is a plain number such as 0.16, not '0.16#x'",
+    )
+
+
+def test_a_comment_without_a_space_is_told_so_in_a_block_mapping_inside_a_flow_one() -> None:
+    """Only a flow collection keeps the hint back: a block mapping under a plain key, in a
+    file that writes flow collections elsewhere, is told of its comment."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    text = text.replace("dynamic: 0.16", "dynamic: 0.16#x") + "points: [{kappa: 0.5}]\n"
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    assert any("a comment needs a space before its '#': write '0.16 #x'" in p.message
+               for p in caught.value.problems)  # fmt: skip
+
+
+@pytest.mark.parametrize(
     ("harmonics", "fix"),
     [("5.0#x", "; a comment needs a space before its '#': write '5 #x'"),
      ("1e1#x", "; a comment needs a space before its '#': write '10 #x'"),

@@ -152,8 +152,8 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("0 g", "acceleration", "'0 g' is a mass, in grams; the standard gravity is '0 g0'"),
         ("-1 g", "acceleration", "'-1 g' is a mass, in grams; the standard gravity is '1 g0'"),
         ("0 M/S^2", "acceleration", "write '0 m/s^2' (a unit's case matters)"),
-        ("25 um#x_R", "length", "'25 um#x_R': a comment needs a space before its '#'; write "
-         "'25 um #x_R'"),
+        # a '#' in text that is no plain YAML scalar (an option, a quoted value) is no comment
+        ("25 um#x_R", "length", "cannot read the unit 'um#x_R'"),
         ("25 g#x_R", "length", "cannot read the unit 'g#x_R'"),  # 25 g is no length either
         # the grain, of the kind asked for, where a gram is as likely meant
         ("1.4 gr", "mass", "'1.4 gr' reads as grains (a grain is 64.8 mg), not grams; write "
