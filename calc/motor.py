@@ -504,7 +504,12 @@ class Friction(_Model):
             )
         # by the ratio the message writes: not refused as "100 times" where the product rounds
         if self.static / self.dynamic > MAX_FRICTION_RATIO:
-            ratio = on_its_side(self.static / self.dynamic, MAX_FRICTION_RATIO, digits=3)
+            quotient = self.static / self.dynamic  # inf beyond 1.8e308 (mu_d = 1e-310)
+            ratio = (
+                on_its_side(quotient, MAX_FRICTION_RATIO, digits=3)
+                if math.isfinite(quotient)
+                else "more than 1e308"
+            )
             raise _fail(
                 f"mu_0 = {static} is {ratio} times mu_d = "
                 f"{dynamic}; this tool takes static friction of at most "

@@ -689,3 +689,18 @@ def test_static_friction_100_times_the_sliding_as_its_ratio_rounds_is_taken(
     assert float(static) / float(dynamic) == 100.0
     motor = parse_motor(text)
     assert (motor.friction.dynamic, motor.friction.static) == (float(dynamic), float(static))
+
+
+@pytest.mark.parametrize(
+    ("dynamic", "ratio"),
+    [("4.9e-324", "more than 1e308"), ("1e-300", "1.76e299"), ("0.001", "176")],
+)
+def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
+    dynamic: str, ratio: str
+) -> None:
+    """mu_d = 4.9e-324 made the ratio overflow, said as 'mu_0 = 0.176 is inf times mu_d'."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("dynamic: 0.16", f"dynamic: {dynamic}")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    messages = [p.message for p in caught.value.problems]
+    assert any(m.startswith(f"mu_0 = 0.176 is {ratio} times mu_d = ") for m in messages), messages
