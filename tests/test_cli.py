@@ -344,7 +344,7 @@ def test_sweep_csv_and_json() -> None:
         ),
         (
             ["size", MOTOR, "--target-velocity", "50 mm/s", "--min-smoothness", "0x10"],
-            "inertia size: --min-smoothness: expected a number in decimal, such as 0.99, not "
+            "inertia size: --min-smoothness: expected a number in decimal, such as 1.5, not "
             "'0x10'",
         ),
         (
@@ -401,51 +401,51 @@ def test_sweep_csv_and_json() -> None:
         (["simulate", MOTOR], "inertia simulate: --mode: is required; one of "
          "discrete-stick-slip, continuous-stick-slip, discrete-slip-slip, continuous-slip-slip"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "x"],
-         "inertia simulate: --periods: expected a whole number in decimal, such as 200, not 'x'"),
+         "inertia simulate: --periods: expected a whole number in decimal, such as 20, not 'x'"),
         # whole numbers read as a file reads them, not as Python's int (10, 40) and typer (2)
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1_0"],
-         "--periods: expected a whole number in decimal, such as 200, not '1_0'; write 10 (a "
+         "--periods: expected a whole number in decimal, such as 20, not '1_0'; write 10 (a "
          "number has no underscores)"),
         (["datasheet", MOTOR, "--jobs", "0_2"], "--jobs: expected a whole number in decimal, "
-         "such as 200, not '0_2'; write 2 (a number has no underscores)"),
+         "such as 2, not '0_2'; write 2 (a number has no underscores)"),
         # a comma, as a file is told of it
         (["modes", MOTOR, "--q", "0,99"], "inertia modes: --q: expected a number in decimal, "
          "such as 0.99, not '0,99'; write 0.99 (a decimal point, not a comma) (see"),
         (["modes", MOTOR, "--slip-kappa", "1,500"], "--slip-kappa: expected a number in "
-         "decimal, such as 0.99, not '1,500'; write 1.500 or 1500 (a decimal point, not a "
+         "decimal, such as 2.0, not '1,500'; write 1.500 or 1500 (a decimal point, not a "
          "comma, and none between thousands) (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1,000"],
-         "--periods: expected a whole number in decimal, such as 200, not '1,000'; write 1000 "
+         "--periods: expected a whole number in decimal, such as 20, not '1,000'; write 1000 "
          "(no commas between thousands) (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1,5"],
-         "--periods: expected a whole number in decimal, such as 200, not '1,5' (see"),
+         "--periods: expected a whole number in decimal, such as 20, not '1,5' (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--samples", "2.0"],
          "--samples: expected a whole number in decimal, such as 200, not '2.0'; write 2 (see"),
         (["study", MOTOR, "--max-frequency", "2kHz", "--max-harmonics", "1e1"],
-         "--max-harmonics: expected a whole number in decimal, such as 200, not '1e1'; write 10 "),
+         "--max-harmonics: expected a whole number in decimal, such as 10, not '1e1'; write 10 "),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "fourier",
           "--harmonics", "\u0665"],
-         "--harmonics: expected a whole number in decimal, such as 200, not '\u0665'; write 5 "
+         "--harmonics: expected a whole number in decimal, such as 5, not '\u0665'; write 5 "
          "(a number is written in the digits 0-9) (see"),
         (["modes", MOTOR, "--slip-kappa", "\uff12.\uff15"], "--slip-kappa: expected a number "
-         "in decimal, such as 0.99, not '\uff12.\uff15'; write 2.5 (a number is written in the "
+         "in decimal, such as 2.0, not '\uff12.\uff15'; write 2.5 (a number is written in the "
          "digits 0-9) (see"),  # full-width digits
         # a number meant that the option's range refuses is said to be out of range, as a
         # file's is, not written as the fix only to be refused next
         (["modes", MOTOR, "--stick-kappa", "1,5"], "--stick-kappa: expected a number in "
-         "decimal, such as 0.99, not '1,5'; write 1.5 (a decimal point, not a comma), though "
+         "decimal, such as 1.0, not '1,5'; write 1.5 (a decimal point, not a comma), though "
          "1.5 is out of range: stick-slip modes need 1e-12 < kappa <= 1 (see"),
         (["size", MOTOR, "--target-velocity", "5mm/s", "--slip-kappa", "0,5"], "--slip-kappa: "
-         "expected a number in decimal, such as 0.99, not '0,5'; write 0.5 (a decimal point, "
+         "expected a number in decimal, such as 2.0, not '0,5'; write 0.5 (a decimal point, "
          "not a comma), though 0.5 is out of range: slip-slip modes need 1 < kappa <= 1e12 "
          "(see"),
         # of two readings, the one the range refuses is said to be out of range
         (["modes", MOTOR, "--slip-kappa", "1,000"], "--slip-kappa: expected a number in "
-         "decimal, such as 0.99, not '1,000'; write 1.000 or 1000 (a decimal point, not a "
+         "decimal, such as 2.0, not '1,000'; write 1.000 or 1000 (a decimal point, not a "
          "comma, and none between thousands), though 1.000 is out of range: slip-slip modes "
          "need 1 < kappa <= 1e12 (see"),
         (["modes", MOTOR, "--stick-kappa", "1,000"], "--stick-kappa: expected a number in "
-         "decimal, such as 0.99, not '1,000'; write 1.000 or 1000 (a decimal point, not a "
+         "decimal, such as 1.0, not '1,000'; write 1.000 or 1000 (a decimal point, not a "
          "comma, and none between thousands), though 1000 is out of range: stick-slip modes "
          "need 1e-12 < kappa <= 1 (see"),
         (["modes", MOTOR, "--q", "\uff15"], "--q: expected a number in decimal, such as 0.99, "
@@ -455,7 +455,7 @@ def test_sweep_csv_and_json() -> None:
         (["modes", MOTOR, "--q", "9_9"], "--q: '9_9' is not a number; write 99 (a number has "
          "no underscores), though 99 is out of range: the start-up threshold needs 0 < q < 1"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1e6"],
-         "--periods: expected a whole number in decimal, such as 200, not '1e6'; write "
+         "--periods: expected a whole number in decimal, such as 20, not '1e6'; write "
          "1000000, though 1000000 is out of range: at most 100000 periods are simulated (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--samples", "1,000,000"],
          "--samples: expected a whole number in decimal, such as 200, not '1,000,000'; write "
@@ -463,14 +463,14 @@ def test_sweep_csv_and_json() -> None:
          "10000 samples per period (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "fourier",
           "--harmonics", "\uff10"], "--harmonics: expected a whole number in decimal, such as "
-         "200, not '\uff10'; write 0 (a number is written in the digits 0-9), though 0 is out "
+         "5, not '\uff10'; write 0 (a number is written in the digits 0-9), though 0 is out "
          "of range: the Fourier series needs at least 1 harmonic, and at most 100 (see"),
         (["study", MOTOR, "--max-frequency", "2kHz", "--max-harmonics", "1_000"],
-         "--max-harmonics: expected a whole number in decimal, such as 200, not '1_000'; "
+         "--max-harmonics: expected a whole number in decimal, such as 10, not '1_000'; "
          "write 1000 (a number has no underscores), though 1000 is out of range: at most 100 "
          "harmonics (see"),
         (["size", MOTOR, "--target-velocity", "5mm/s", "--min-smoothness", "\uff10"],
-         "--min-smoothness: expected a number in decimal, such as 0.99, not '\uff10'; write 0 "
+         "--min-smoothness: expected a number in decimal, such as 1.5, not '\uff10'; write 0 "
          "(a number is written in the digits 0-9), though 0 is out of range: a target must be "
          "positive and finite (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "two-sine",
@@ -502,9 +502,9 @@ def test_sweep_csv_and_json() -> None:
         (["modes", MOTOR, "--q", "\x1b[31m1"], "inertia modes: --q: expected a number in "
          "decimal, such as 0.99, not '\\x1b[31m1' (see 'inertia modes --help')"),
         (["modes", MOTOR, "--stick-kappa", "1\n2"], "--stick-kappa: expected a number in "
-         "decimal, such as 0.99, not '1\\n2' (see"),
+         "decimal, such as 1.0, not '1\\n2' (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "3\u202e"],
-         "--periods: expected a whole number in decimal, such as 200, not '3\\u202e' (see"),
+         "--periods: expected a whole number in decimal, such as 20, not '3\\u202e' (see"),
         (["datasheet", MOTOR, "--format", ","],
          "inertia datasheet: --format: ',' names no format; give html, pdf or html,pdf"),
         # an option given twice: click kept the last alone, in silence (only the PDF, 60 mm/s)
@@ -843,3 +843,34 @@ def test_a_value_that_looks_like_an_option_is_no_repeat(
         result = invoke("new", "Lab", "-o", value)
         assert result.exit_code == 0, (value, result.stderr)
         assert (tmp_path / value).is_file()
+
+
+@pytest.mark.parametrize(
+    "args",
+    [["modes", MOTOR, "--stick-kappa", "{}"], ["modes", MOTOR, "--slip-kappa", "{}"],
+     ["modes", MOTOR, "--q", "{}"],
+     ["size", MOTOR, "--target-velocity", "5 mm/s", "--min-smoothness", "{}"],
+     ["simulate", MOTOR, "--mode", "discrete-stick-slip", "--kappa", "{}"],
+     ["simulate", MOTOR, "--mode", "discrete-slip-slip", "--kappa", "{}"],
+     ["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "{}"],
+     ["simulate", MOTOR, "--mode", "discrete-stick-slip", "--format", "csv", "--samples", "{}"],
+     ["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "fourier",
+      "--harmonics", "{}"],
+     ["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "two-sine",
+      "--ratio", "{}"],
+     ["study", MOTOR, "--max-frequency", "2kHz", "--max-harmonics", "{}"],
+     ["sweep", MOTOR, "--kappa", "{}:2:3"], ["datasheet", MOTOR, "--jobs", "{}"]],
+)  # fmt: skip
+def test_the_example_a_number_option_is_told_of_is_taken(
+    args: list[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """'--slip-kappa x' was told "such as 0.99", and --harmonics "such as 200": numbers the
+    option refuses. The example is now one it takes: given in place of 'x', the option is
+    not refused (the command may still refuse something else, or run)."""
+    monkeypatch.chdir(tmp_path)  # where a datasheet without -o would go
+    option = args[-2]
+    refused = invoke(*args[:-1], args[-1].format("x")).stderr
+    found = re.search(r"such as (\S+), not 'x'", refused)
+    assert found, refused
+    result = invoke(*args[:-1], args[-1].format(found[1]))
+    assert f"{option}:" not in result.stderr, result.stderr

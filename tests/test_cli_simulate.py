@@ -330,7 +330,7 @@ def test_table_output() -> None:
         ),
         (  # read once the mode is known: its hint knows the mode's range
             ["--mode", "discrete-stick-slip", "--kappa", "1,5"],
-            "inertia simulate: --kappa: expected a number in decimal, such as 0.99, not '1,5'; "
+            "inertia simulate: --kappa: expected a number in decimal, such as 1.0, not '1,5'; "
             "write 1.5 (a decimal point, not a comma), though 1.5 is out of range: stick-slip "
             "modes need 1e-12 < kappa <= 1",
         ),

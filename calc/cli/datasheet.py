@@ -53,7 +53,7 @@ Jobs = typer.Option(
     "-j",
     help="Worker processes (default: one per core).",
     show_default=False,
-    parser=whole_number,
+    parser=lambda text: whole_number(text, example="2"),
     metavar="N",
 )
 

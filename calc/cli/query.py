@@ -54,13 +54,14 @@ Broken = Callable[[float], str | None]
 """The rule an option's number breaks, for a message; None where it is in range."""
 
 
-def plain_number(text: str, broken: Broken | None = None) -> float:
+def plain_number(text: str, broken: Broken | None = None, example: str = "0.99") -> float:
     """An option's plain number ('0.99', '2e3'), read as a motor file reads one: ``1_0``
     and digits other than 0-9 are refused, where Python's float takes them; a number
     that double precision cannot hold is refused, rather than taken as the 0 or inf it
     rounds to ('1e-1000'). inf and nan are read, to be refused by the option's range.
     A refusal that tells the number meant (0,99: write 0.99) tells too where that is
-    beyond the option's range, as ``broken`` has it.
+    beyond the option's range, as ``broken`` has it; ``example`` is a number the option
+    takes, for the message.
 
     Examples
     --------
@@ -91,7 +92,7 @@ def plain_number(text: str, broken: Broken | None = None) -> float:
             + _beyond(meant[0], broken)
         )
         raise typer.BadParameter(
-            f"expected a number in decimal, such as 0.99, not {describe(text)}{fix}"
+            f"expected a number in decimal, such as {example}, not {describe(text)}{fix}"
         )
     value = float(written)
     if math.isinf(value):
@@ -126,11 +127,12 @@ def _beyond(numbers: list[str], broken: Broken | None) -> str:
     return beyond_range(numbers, lambda x: broken(x) is None, rules[0]) if rules else ""
 
 
-def number_within(broken: Broken) -> Callable[[str], float]:
-    """The parser of a plain-number option whose range ``broken`` tells."""
+def number_within(broken: Broken, example: str) -> Callable[[str], float]:
+    """The parser of a plain-number option whose range ``broken`` tells, and which takes
+    ``example``."""
 
     def parse(text: str) -> float:
-        return plain_number(text, broken)
+        return plain_number(text, broken, example)
 
     return parse
 
@@ -138,20 +140,21 @@ def number_within(broken: Broken) -> Callable[[str], float]:
 _WHOLE_NUMBER = re.compile(r"[-+]?[0-9]+")
 
 
-def whole_number_within(broken: Broken) -> Callable[[str], int]:
-    """The parser of a whole-number option whose range ``broken`` tells."""
+def whole_number_within(broken: Broken, example: str) -> Callable[[str], int]:
+    """The parser of a whole-number option whose range ``broken`` tells, and which takes
+    ``example``."""
 
     def parse(text: str) -> int:
-        return whole_number(text, broken)
+        return whole_number(text, broken, example)
 
     return parse
 
 
-def whole_number(text: str, broken: Broken | None = None) -> int:
+def whole_number(text: str, broken: Broken | None = None, example: str = "200") -> int:
     """An option's whole number ('200'), read as a motor file reads one: ``1_0``, ``2.0``
     and digits other than 0-9 are refused with the number to write, where Python's int
     and typer take them (as 10 and 2); that number, where ``broken`` refuses it, with
-    the rule it breaks.
+    the rule it breaks; ``example`` is a number the option takes, for the message.
 
     Examples
     --------
@@ -170,7 +173,7 @@ def whole_number(text: str, broken: Broken | None = None) -> int:
             ) from None
     meant = whole_number_meant(written, broken)
     raise typer.BadParameter(
-        f"expected a whole number in decimal, such as 200, not {describe(text)}"
+        f"expected a whole number in decimal, such as {example}, not {describe(text)}"
         + ("" if meant is None else f"; write {meant}")
     )
 
@@ -222,21 +225,21 @@ MotorArgument = typer.Argument(
 StickKappa = typer.Option(
     None,
     "--stick-kappa",
-    parser=number_within(_stick_kappa_broken),
+    parser=number_within(_stick_kappa_broken, "1.0"),
     metavar="K",
     help="kappa of the stick-slip modes, 1e-12 < K <= 1 (default: the file's).",
 )
 SlipKappa = typer.Option(
     None,
     "--slip-kappa",
-    parser=number_within(_slip_kappa_broken),
+    parser=number_within(_slip_kappa_broken, "2.0"),
     metavar="K",
     help="kappa of the slip-slip modes, 1 < K <= 1e12 (default: the file's).",
 )
 Q = typer.Option(
     0.99,
     "--q",
-    parser=number_within(_q_broken),
+    parser=number_within(_q_broken, "0.99"),
     metavar="Q",
     help="Start-up threshold: p_q is the first period reaching q·v̄∞.",
 )
@@ -377,7 +380,7 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
             f"{given} is not START:STOP:N; write e.g. 0.1:4:200", field="--kappa"
         )
     try:
-        start, stop = plain_number(parts[0]), plain_number(parts[1])
+        start, stop = (plain_number(part, example="0.1") for part in parts[:2])
     except typer.BadParameter as exc:
         raise InputError.single(f"{given}: {exc.message}", field="--kappa") from None
     written = parts[2].strip()

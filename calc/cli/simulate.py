@@ -162,7 +162,8 @@ def _kappa_option(text: str, mode: Mode) -> float:
     from calc.evaluation import check_kappa, kappa_broken
 
     try:
-        value = plain_number(text, lambda k: kappa_broken(mode, k))
+        example = "2.0" if mode.slip_slip else "1.0"  # as a motor file's kappas
+        value = plain_number(text, lambda k: kappa_broken(mode, k), example)
     except typer.BadParameter as exc:
         raise InputError.single(exc.message, field="--kappa") from None
     return check_kappa(mode, value, "--kappa")
@@ -302,7 +303,7 @@ def simulate(
     harmonics: int | None = typer.Option(
         None,
         "--harmonics",
-        parser=whole_number_within(_fourier_harmonics_broken),
+        parser=whole_number_within(_fourier_harmonics_broken, "5"),
         metavar="N",
         help="fourier: N >= 1 terms.",
     ),
@@ -312,7 +313,7 @@ def simulate(
     ratio: float | None = typer.Option(
         None,
         "--ratio",
-        parser=number_within(_ratio_broken),
+        parser=number_within(_ratio_broken, "0.5"),
         metavar="RATIO",
         help="two-sine: A_2/A_1 > 0.",
     ),
@@ -328,14 +329,14 @@ def simulate(
     periods: int | None = typer.Option(
         None,
         "--periods",
-        parser=whole_number_within(_periods_broken),
+        parser=whole_number_within(_periods_broken, "20"),
         metavar="N",
         help=f"Periods to show, at most {MAX_PERIODS} (default: until converged, at least 3).",
     ),
     samples: int | None = typer.Option(
         None,
         "--samples",
-        parser=whole_number_within(_samples_broken),
+        parser=whole_number_within(_samples_broken, str(DEFAULT_SAMPLES)),
         metavar="N",
         help=f"Samples per period of --format csv (default: {DEFAULT_SAMPLES}).",
         show_default=False,
@@ -434,7 +435,7 @@ def study(
     max_harmonics: int = typer.Option(
         10,
         "--max-harmonics",
-        parser=whole_number_within(_harmonics_broken),
+        parser=whole_number_within(_harmonics_broken, "10"),
         metavar="N",
         help="The most harmonics tried.",
     ),

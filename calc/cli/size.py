@@ -88,7 +88,7 @@ def _smoothness_broken(smoothness: float) -> str | None:
 MinSmoothness = typer.Option(
     None,
     "--min-smoothness",
-    parser=number_within(_smoothness_broken),
+    parser=number_within(_smoothness_broken, "1.5"),
     metavar="S",
     help="Least smoothness ς∞, a plain number.",
     show_default=False,
