@@ -9,6 +9,7 @@ registry costs more than the rest of a query.
 from __future__ import annotations
 
 import functools
+import hashlib
 import importlib.util
 import json
 import math
@@ -197,8 +198,9 @@ def facts_from_pint(unit_text: str) -> UnitFacts:
 class _UnitMemo:
     """pint's answers for the unit expressions seen before, kept between runs.
 
-    Stored in ``$XDG_CACHE_HOME/inertia-calc/units.json`` (default ``~/.cache``) and
-    stamped with the installed pint, so that another pint version asks again. A missing,
+    Stored in ``$XDG_CACHE_HOME/inertia-calc/units-HASH.json`` (default ``~/.cache``),
+    HASH of the installed pint (its path, size and time) and of :data:`MEMO_VERSION`, so
+    that another pint asks again and installs sharing a cache keep theirs. A missing,
     unreadable or stale memo only means asking pint; an unwritable one is not written.
     """
 
@@ -218,20 +220,30 @@ class _UnitMemo:
             self._save()
         return found
 
-    def _load(self) -> None:
-        self.loaded = True
+    def locate(self) -> bool:
+        """Find the installed pint, to stamp the memo with, and the memo's file; False
+        where either cannot be found."""
         spec = importlib.util.find_spec("pint")
         if spec is None or spec.origin is None:
-            return
+            return False
         try:
             info = os.stat(spec.origin)
             given = os.environ.get("XDG_CACHE_HOME", "")
             # a relative one is invalid (the XDG spec): it would put the memo in any cwd
             base = Path(given) if os.path.isabs(given) else Path.home() / ".cache"
         except (OSError, RuntimeError):
-            return
+            return False
         self.stamp = f"{MEMO_VERSION}:{spec.origin}:{info.st_mtime_ns}:{info.st_size}"
-        self.path = base / "inertia-calc" / "units.json"
+        # a file for each install of pint: installs that share a home (two virtual
+        # environments, pipx) keep their memos, rather than each finding the other's stale
+        digest = hashlib.sha256(self.stamp.encode()).hexdigest()[:16]
+        self.path = base / "inertia-calc" / f"units-{digest}.json"
+        return True
+
+    def _load(self) -> None:
+        self.loaded = True
+        if not self.locate() or self.path is None:
+            return
         try:
             # a regular file of a memo's size only: a FIFO would wait for a writer for ever
             info = os.stat(self.path)

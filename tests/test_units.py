@@ -251,13 +251,22 @@ def test_measured_is_a_float_that_remembers_its_unit() -> None:
     assert str(clone) == "30 mm/s"
 
 
+def memo_file(cache: Path) -> Path:
+    """The memo file of this pint under the cache folder ``cache`` ($XDG_CACHE_HOME)."""
+    memo = units._UnitMemo()
+    assert memo.locate()
+    assert memo.path is not None
+    assert memo.path.parent == cache / "inertia-calc"
+    return memo.path
+
+
 def test_unit_memo_round_trip(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     memo = units._UnitMemo()
     monkeypatch.setattr(units, "_memo", memo)
     first = float(parse_quantity("3 furlong", "length"))
     assert first == pytest.approx(3 * 201.168, rel=1e-5)  # pint's survey furlong
-    stored = json.loads((tmp_path / "inertia-calc" / "units.json").read_text())
+    stored = json.loads(memo_file(tmp_path).read_text())
     assert stored["units"]["furlong"][0] == "length"
     # a fresh process reads it back and does not need pint for it
     again = units._UnitMemo()
@@ -266,10 +275,32 @@ def test_unit_memo_round_trip(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -
     assert float(parse_quantity("3 furlong", "length")) == first
 
 
+def test_installs_that_share_a_cache_keep_their_memos(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Two installs of pint (virtual environments sharing a home) stamp their memos
+    differently. With one file for both, each run found the other's memo stale, asked pint
+    again and wrote over it; each now keeps a file of its own."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    first = memo_file(tmp_path)
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    parse_quantity("3 furlong", "length")
+    monkeypatch.setattr(units, "MEMO_VERSION", units.MEMO_VERSION + 1000)  # another stamp
+    second = memo_file(tmp_path)
+    assert second != first
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    parse_quantity("3 furlong", "length")
+    assert sorted(tmp_path.joinpath("inertia-calc").iterdir()) == sorted([first, second])
+    monkeypatch.setattr(units, "MEMO_VERSION", units.MEMO_VERSION - 1000)  # the first again
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    monkeypatch.setattr(units, "facts_from_pint", lambda text: pytest.fail("pint was asked"))
+    assert float(parse_quantity("3 furlong", "length")) == pytest.approx(603.5, rel=1e-4)
+
+
 def test_unit_memo_survives_garbage(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     (tmp_path / "inertia-calc").mkdir()
-    (tmp_path / "inertia-calc" / "units.json").write_text("{not json")
+    memo_file(tmp_path).write_text("{not json")
     monkeypatch.setattr(units, "_memo", units._UnitMemo())
     assert float(parse_quantity("25 um", "length")) == 25e-6
 
@@ -283,10 +314,12 @@ def test_a_damaged_memo_with_the_right_stamp_is_not_used(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, units_entry: object
 ) -> None:
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    stamp = units._UnitMemo().stamp
+    located = units._UnitMemo()
+    assert located.locate()
+    stamp = located.stamp  # that of this pint: the memo would be used if it were sound
     (tmp_path / "inertia-calc").mkdir()
     memo = {"stamp": stamp, "units": units_entry}
-    (tmp_path / "inertia-calc" / "units.json").write_text(json.dumps(memo))
+    memo_file(tmp_path).write_text(json.dumps(memo))
     monkeypatch.setattr(units, "_memo", units._UnitMemo())
     assert float(parse_quantity("2.6 g", "mass")) == 0.0026
 
@@ -303,7 +336,7 @@ def test_a_deeply_nested_memo_is_not_a_bad_unit(
     then unused, not the first unit of the file refused ("cannot read the unit 'g'")."""
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     (tmp_path / "inertia-calc").mkdir()
-    (tmp_path / "inertia-calc" / "units.json").write_text(content)
+    memo_file(tmp_path).write_text(content)
     monkeypatch.setattr(units, "_memo", units._UnitMemo())
     assert float(parse_quantity("2.6 g", "mass")) == 0.0026
 
@@ -315,7 +348,7 @@ def test_a_memo_that_is_a_pipe_is_not_waited_for(
     """Reading a FIFO would wait for a writer for ever: only a regular file is read."""
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     (tmp_path / "inertia-calc").mkdir()
-    os.mkfifo(tmp_path / "inertia-calc" / "units.json")
+    os.mkfifo(memo_file(tmp_path))
     monkeypatch.setattr(units, "_memo", units._UnitMemo())
     found: list[float] = []
     reading = threading.Thread(
@@ -403,4 +436,4 @@ def test_a_relative_cache_home_is_ignored(tmp_path: Path, monkeypatch: pytest.Mo
     monkeypatch.setattr(units, "_memo", units._UnitMemo())
     assert float(parse_quantity("3 furlong", "length")) == pytest.approx(603.5, rel=1e-4)
     assert list(work.iterdir()) == []
-    assert (home / ".cache" / "inertia-calc" / "units.json").is_file()
+    assert len(list((home / ".cache" / "inertia-calc").glob("units-*.json"))) == 1
