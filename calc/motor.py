@@ -151,10 +151,9 @@ class Quantity:
             if isinstance(value, (int, float)) and not isinstance(value, bool):
                 # the loader says it again with the number as the file writes it
                 raise _fail(str(exc), no_unit=self.kind_name) from None
-            if not isinstance(value, str) or (slip := comment_slip(value, self.kind_name)) is None:
-                raise _fail(str(exc)) from None
-            # said where the file writes the value as a plain scalar (motorfile)
-            raise _fail(str(exc), comment=slip + self._beyond(value)) from None
+            slip = comment_slip(value, self.kind_name) if isinstance(value, str) else None
+            comment = "" if slip is None else slip + self._beyond(str(value))
+            raise _fail(str(exc), comment=comment) from None  # said of a plain scalar only
 
     def _beyond(self, value: str) -> str:
         """ ", though '-25 um' is out of range: RULE" where ``value`` is one with a comment
@@ -228,11 +227,8 @@ class Number:
             if isinstance(value, float):  # where a whole number is asked for
                 raise _number_fail(message + "the number {number}" + self._hint(value), repr(value))
             message += describe(value)
-            comment = self._comment_hint(value)
-            if not comment:
-                raise _fail(message + self._hint(value))
-            # said where the file writes the value as a plain scalar (motorfile)
-            raise _fail(message + self._hint(value), comment=message + comment)
+            comment = self._comment_hint(value)  # said of a plain scalar only (motorfile)
+            raise _fail(message + self._hint(value), comment=message + comment if comment else "")
         shown = str(value) if isinstance(value, int) else exact_number(value)
         if isinstance(value, int) and abs(value) > 1e300:  # beyond a float
             huge = f"a number of {len(shown.lstrip('-'))} digits"
@@ -503,8 +499,8 @@ class Friction(_Model):
                 field="static",
             )
         # by the ratio the message writes: not refused as "100 times" where the product rounds
-        if self.static / self.dynamic > MAX_FRICTION_RATIO:
-            quotient = self.static / self.dynamic  # inf beyond 1.8e308 (mu_d = 1e-310)
+        quotient = self.static / self.dynamic  # inf beyond 1.8e308 (mu_d = 1e-310)
+        if quotient > MAX_FRICTION_RATIO:
             ratio = (
                 on_its_side(quotient, MAX_FRICTION_RATIO, digits=3)
                 if math.isfinite(quotient)

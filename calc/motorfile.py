@@ -137,7 +137,7 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
             if "rounded" in context and _rounded(written, error["input"], context["nearest"]):
                 template = context["rounded"]
             return document.problem(path, template.replace("{number}", shortened(written)))
-        if "comment" in context and path in document.commentable:
+        if context.get("comment") and path in document.commentable:
             return document.problem(path, context["comment"])
         return document.problem(path, context["reason"])
     if kind == "missing":
