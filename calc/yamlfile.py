@@ -499,6 +499,12 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
             return Problem(_other_version(one_line(words[1])), shown, mark.line + 1, 1)
         if line[mark.column : mark.column + 1] == "\t" and not line[: mark.column].strip():
             message = "a tab indents this line; YAML indents with spaces only"
+        else:
+            start = getattr(exc, "context_mark", None)
+            explained = _explained(str(problem or ""), context, mark, start, lines)
+            if explained is not None:
+                message, (line_number, column) = explained[0], explained[1]
+                return Problem(f"invalid YAML: {message}", shown, line_number, column)
         return Problem(f"invalid YAML: {message}", shown, mark.line + 1, mark.column + 1)
     position = getattr(exc, "position", None)
     if isinstance(position, int):
@@ -507,3 +513,185 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
         reason = getattr(exc, "reason", None) or message
         return Problem(f"invalid YAML: {reason}", shown, line, column)
     return Problem(f"invalid YAML: {message}", shown)
+
+
+# A line that starts with a key: 'stroke:' followed by a space, or ending the line.
+_KEY_LINE = re.compile(r"\s*(?:- +)?[^\s#:'\"\[{][^#:]*:(?:\s|$)")
+# A line whose first ':' has no space after it: 'stroke:25 um'.
+_KEY_UNSPACED = re.compile(r"(\s*)([^\s#:'\"\[{][^#:\s]*):(\S.*)")
+
+
+def _explained(
+    problem: str, context: str | None, mark: Any, start: Any, lines: list[str]
+) -> tuple[str, tuple[int, int]] | None:
+    """The syntax errors a hand-written motor file is most often refused for, said in its
+    terms with the fix, and the line and column (1-based) to point at: the ':' of a value
+    read on from the line above, a list or quote not closed, a line indented to no level
+    above it. None for the others, which are said in the parser's words."""
+    line = _line(lines, mark.line)
+    here = (mark.line + 1, mark.column + 1)
+    indent = _indent(line)
+    if problem.startswith("did not find expected ',' or ") and start is not None:
+        closing = problem[-2]
+        opening, kind = ("[", "list") if closing == "]" else ("{", "mapping")
+        if start.line != mark.line:  # read on to the next line: the bracket is not closed
+            return (
+                f"the {kind} begun with '{opening}' here is not closed; end it with "
+                f"'{closing}', or quote the value if the '{opening}' is part of its text",
+                (start.line + 1, start.column + 1),
+            )
+        return (
+            f"a ',' or '{closing}' is missing here, in the {kind} begun with '{opening}' at "
+            f"column {start.column + 1}; separate its items with ', '",
+            here,
+        )
+    if context == "while scanning a quoted scalar" and start is not None:
+        quote = _line(lines, start.line)[start.column : start.column + 1] or '"'
+        return (
+            f"the value quoted with {quote} here is not closed; end it with {quote}",
+            (start.line + 1, start.column + 1),
+        )
+    if problem.startswith("mapping values are not allowed"):
+        return _colon_in_value(line, mark, lines)
+    if problem == "did not find expected key" and context == "while parsing a block mapping":
+        text = line[mark.column :]
+        if mark.column == indent and (text.startswith("- ") or text.rstrip() == "-"):
+            return (
+                "a list item where a key is expected; a list belongs under a key "
+                "('points:', then '  - kappa: 0.5')",
+                here,
+            )
+        if mark.column > indent:  # more on the line after a quoted or bracketed value
+            end = line[: mark.column].rstrip()[-1:]
+            if end in ("'", '"'):
+                return (
+                    f"more text after the value's closing {end}; write it within the quotes",
+                    here,
+                )
+            if end not in ("]", "}"):
+                return None
+            key, _, value = line.strip().partition(": ")
+            value = value.split(" #", 1)[0].rstrip()
+            example = f": write '{key}: \"{value}\"'" if '"' not in value else ""
+            return f"more text after the closing {end}; quote the whole value{example}", here
+        above = _content_above(lines, mark.line)
+        if above is not None and indent > _indent(lines[above]) and _KEY_LINE.match(lines[above]):
+            return (  # a comment ended the value above: 'contact_force: 2 N  # F_Mfriction:'
+                f"this line is indented deeper than line {above + 1}, whose key has a value, "
+                f"not keys under it; indent it as line {above + 1}",
+                (mark.line + 1, indent + 1),
+            )
+        levels = _key_indents(lines[: mark.line])
+        if levels and indent not in levels:
+            shown = " or ".join(map(str, levels))
+            spaces = "1 space" if indent == 1 else f"{indent} spaces"
+            return (
+                f"this line is indented by {spaces}, as no key above it is (they are "
+                f"indented by {shown}); indent it as the other keys of its mapping",
+                here,
+            )
+        return None
+    if problem == "block sequence entries are not allowed in this context":
+        key = line[: mark.column].strip().rstrip(":")
+        item = line[mark.column + 1 :].split(" #", 1)[0].strip()
+        example = f"write '{key}: {item}', or " if key and item else ""
+        return (
+            f"a list item ('- ') cannot start on the line of its key; {example}put the items "
+            "on the lines below the key",
+            here,
+        )
+    if problem == "could not find expected ':'" and start is not None:
+        words = _line(lines, start.line)[start.column :].split(None, 1)
+        if not words or ":" in words[0]:  # not a key without its ':' ('!stroke: 25 um')
+            return None
+        fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""
+        return (
+            f"this line has no ': ' after its key{fix}",
+            (start.line + 1, start.column + 1),
+        )
+    if problem == "found character that cannot start any token":
+        character = line[mark.column : mark.column + 1]
+        if character in ("@", "`", "%"):
+            before = line[: mark.column].strip()
+            if not before.endswith(":"):  # where a key starts
+                return f"'{character}' cannot start a key, as YAML reserves it; remove it", here
+            value = line[mark.column :].split(" #", 1)[0].rstrip()
+            example = f": write '{before} \"{value}\"'" if '"' not in value else ""
+            return (
+                f"a value cannot start with '{character}', which YAML reserves; quote it{example}",
+                here,
+            )
+        return None
+    if problem == "did not find expected '-' indicator" and start is not None:
+        return (
+            f"this line is indented as the items of the list begun at line {start.line + 1}, "
+            "but is no item; start it with '- ', or indent it as the keys of the item above",
+            here,
+        )
+    return None
+
+
+def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[int, int]] | None:
+    """For a ':' and a space that YAML finds within a value: a second one on a line
+    ('name: a: b'), or the key of a line read as part of the value above it (a key of that
+    line without its ': ', or this line indented deeper than that one)."""
+    here = (mark.line + 1, mark.column + 1)
+    key, colon, value = line.strip().partition(": ")
+    value = value.split(" #", 1)[0].rstrip()
+    if colon and (": " in value or value.endswith(":")):
+        example = f": write '{key}: \"{value}\"'" if '"' not in value else ""
+        return f"a ': ' within a value; quote the value{example}", here
+    above = _content_above(lines, mark.line)
+    if above is None:
+        return None
+    previous = lines[above]
+    if previous.lstrip()[:1] in ("'", '"', "[", "{"):  # a quoted key, a flow collection
+        return None
+    where = (above + 1, _indent(previous) + 1)
+    unspaced = _KEY_UNSPACED.fullmatch(previous.rstrip())
+    if unspaced is not None:
+        fix = f"{unspaced[2]}: {unspaced[3]}"
+        return (
+            f"a key needs a space after its ':', or this line and the next are read as one "
+            f"value; write '{fix}'",
+            where,
+        )
+    if not _KEY_LINE.match(previous):
+        words = previous.split(None, 1)
+        fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""
+        return (
+            f"this line has no ': ' after its key, and the next is read as part of it{fix}",
+            where,
+        )
+    indent = _indent(line)
+    if indent > where[1] - 1:
+        return (
+            f"this line is indented deeper than line {above + 1}, which has a value, and is "
+            f"read as part of that value; indent it as line {above + 1}, or quote the value "
+            "if this line continues it",
+            (mark.line + 1, indent + 1),
+        )
+    return None
+
+
+def _line(lines: list[str], number: int) -> str:
+    """Line ``number`` (0-based) of ``lines``; '' past the last (the end of the file)."""
+    return lines[number] if 0 <= number < len(lines) else ""
+
+
+def _content_above(lines: list[str], number: int) -> int | None:
+    """The line (0-based) nearest above line ``number`` that is neither blank nor a
+    comment; None where there is none."""
+    for above in range(min(number, len(lines)) - 1, -1, -1):
+        if lines[above].strip()[:1] not in ("", "#"):
+            return above
+    return None
+
+
+def _indent(line: str) -> int:
+    return len(line) - len(line.lstrip(" "))
+
+
+def _key_indents(lines: list[str]) -> list[int]:
+    """The indentations of the keys in ``lines``, smallest first."""
+    return sorted({_indent(text) for text in lines if _KEY_LINE.match(text)})

@@ -704,3 +704,71 @@ def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
         parse_motor(text)
     messages = [p.message for p in caught.value.problems]
     assert any(m.startswith(f"mu_0 = 0.176 is {ratio} times mu_d = ") for m in messages), messages
+
+
+@pytest.mark.parametrize(
+    ("text", "problem"),
+    [
+        ("name: x\nstroke 25 um\n",
+         "m.yaml:2:1: invalid YAML: this line has no ': ' after its key; write 'stroke: 25 um'"),
+        ("name x\nstroke: 25 um\n",  # the next line is read on as part of line 1
+         "m.yaml:1:1: invalid YAML: this line has no ': ' after its key, and the next is read "
+         "as part of it; write 'name: x'"),
+        ("name:x\nstroke: 25 um\n",
+         "m.yaml:1:1: invalid YAML: a key needs a space after its ':', or this line and the next "
+         "are read as one value; write 'name: x'"),
+        ("name: a: b\n",
+         "m.yaml:1:8: invalid YAML: a ': ' within a value; quote the value: write "
+         "'name: \"a: b\"'"),
+        ("name: x\n  stroke: 25 um\n",
+         "m.yaml:2:3: invalid YAML: this line is indented deeper than line 1, which has a value, "
+         "and is read as part of that value; indent it as line 1, or quote the value if this "
+         "line continues it"),
+        ("friction:\n  dynamic: 0.16\n static: 0.176\n",
+         "m.yaml:3:2: invalid YAML: this line is indented by 1 space, as no key above it is "
+         "(they are indented by 0 or 2); indent it as the other keys of its mapping"),
+        ("contact_force: 1 N  # F_Mfriction:\n  dynamic: 0.16\n",  # a line break lost
+         "m.yaml:2:3: invalid YAML: this line is indented deeper than line 1, whose key has a "
+         "value, not keys under it; indent it as line 1"),
+        ("name: x\nstroke: [25 um\nslider_mass: 1 g\n",
+         "m.yaml:2:9: invalid YAML: the list begun with '[' here is not closed; end it with "
+         "']', or quote the value if the '[' is part of its text"),
+        ("friction: {dynamic: 0.16 static: 0.176}\n",
+         "m.yaml:1:32: invalid YAML: a ',' or '}' is missing here, in the mapping begun with "
+         "'{' at column 11; separate its items with ', '"),
+        ('name: "x\nstroke: 25 um\n',
+         "m.yaml:1:7: invalid YAML: the value quoted with \" here is not closed; end it with \""),
+        ('name: "x" y\n',
+         "m.yaml:1:11: invalid YAML: more text after the value's closing \"; write it within "
+         "the quotes"),
+        ("name: [x] y\n",
+         "m.yaml:1:11: invalid YAML: more text after the closing ]; quote the whole value: "
+         "write 'name: \"[x] y\"'"),
+        ("name: x\n- kappa: 0.5\n",
+         "m.yaml:2:1: invalid YAML: a list item where a key is expected; a list belongs under a "
+         "key ('points:', then '  - kappa: 0.5')"),
+        ("drive:\n  slip_slip_kappa: - 2.0\n",
+         "m.yaml:2:20: invalid YAML: a list item ('- ') cannot start on the line of its key; "
+         "write 'slip_slip_kappa: 2.0', or put the items on the lines below the key"),
+        ("points:\n  - kappa: 0.5\n  kappa: 2\n",
+         "m.yaml:3:3: invalid YAML: this line is indented as the items of the list begun at "
+         "line 2, but is no item; start it with '- ', or indent it as the keys of the item "
+         "above"),
+        ("name: @x\n",
+         "m.yaml:1:7: invalid YAML: a value cannot start with '@', which YAML reserves; quote "
+         "it: write 'name: \"@x\"'"),
+        ("name: x\n`stroke: 25 um\n",
+         "m.yaml:2:1: invalid YAML: '`' cannot start a key, as YAML reserves it; remove it"),
+        # what has no better words keeps the parser's
+        ("name: x\n!stroke: 25 um\n", "m.yaml:3:1: invalid YAML: could not find expected ':' "
+         "(while scanning a simple key)"),
+    ],
+)  # fmt: skip
+def test_a_syntax_error_is_said_with_its_fix(text: str, problem: str) -> None:
+    """The parser's words ('mapping values are not allowed in this context', 'did not find
+    expected key (while parsing a block mapping)') said neither what was wrong in the
+    file's terms nor what to write, and pointed at the ':' or token where the parser
+    stopped, often a line below the one to mend."""
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    assert [str(p) for p in caught.value.problems] == [problem]
