@@ -575,10 +575,14 @@ def _explained(
             example = f": write '{key}: \"{value}\"'" if '"' not in value else ""
             return f"more text after the closing {end}; quote the whole value{example}", here
         above = _content_above(lines, mark.line)
-        if above is not None and indent > _indent(lines[above]) and _KEY_LINE.match(lines[above]):
+        if (
+            above is not None
+            and indent > _key_column(lines[above])
+            and _KEY_LINE.match(lines[above])
+        ):
             return (  # a comment ended the value above: 'contact_force: 2 N  # F_Mfriction:'
-                f"this line is indented deeper than line {above + 1}, whose key has a value, "
-                f"not keys under it; indent it as line {above + 1}",
+                f"this line is indented deeper than the key of line {above + 1}, which has a "
+                f"value, not keys under it; indent it as that key",
                 (mark.line + 1, indent + 1),
             )
         levels = _key_indents(lines[: mark.line])
@@ -647,7 +651,7 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
     previous = lines[above]
     if previous.lstrip()[:1] in ("'", '"', "[", "{"):  # a quoted key, a flow collection
         return None
-    where = (above + 1, _indent(previous) + 1)
+    where = (above + 1, _key_column(previous) + 1)
     unspaced = _KEY_UNSPACED.fullmatch(previous.rstrip())
     if unspaced is not None:
         fix = f"{unspaced[2]}: {unspaced[3]}"
@@ -657,7 +661,7 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
             where,
         )
     if not _KEY_LINE.match(previous):
-        words = previous.split(None, 1)
+        words = previous[where[1] - 1 :].split(None, 1)
         fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""
         return (
             f"this line has no ': ' after its key, and the next is read as part of it{fix}",
@@ -666,9 +670,9 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
     indent = _indent(line)
     if indent > where[1] - 1:
         return (
-            f"this line is indented deeper than line {above + 1}, which has a value, and is "
-            f"read as part of that value; indent it as line {above + 1}, or quote the value "
-            "if this line continues it",
+            f"this line is indented deeper than the key of line {above + 1}, which has a "
+            "value, and is read as part of that value; indent it as that key, or quote the "
+            "value if this line continues it",
             (mark.line + 1, indent + 1),
         )
     return None
@@ -690,6 +694,13 @@ def _content_above(lines: list[str], number: int) -> int | None:
 
 def _indent(line: str) -> int:
     return len(line) - len(line.lstrip(" "))
+
+
+def _key_column(line: str) -> int:
+    """The column (0-based) where the key of ``line`` starts: after its indentation and
+    the '- ' of a list item."""
+    found = re.match(r"(?: *- +)* *", line)
+    return found.end() if found else 0
 
 
 def _key_indents(lines: list[str]) -> list[int]:

@@ -721,15 +721,22 @@ def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
          "m.yaml:1:8: invalid YAML: a ': ' within a value; quote the value: write "
          "'name: \"a: b\"'"),
         ("name: x\n  stroke: 25 um\n",
-         "m.yaml:2:3: invalid YAML: this line is indented deeper than line 1, which has a value, "
-         "and is read as part of that value; indent it as line 1, or quote the value if this "
-         "line continues it"),
+         "m.yaml:2:3: invalid YAML: this line is indented deeper than the key of line 1, which "
+         "has a value, and is read as part of that value; indent it as that key, or quote the "
+         "value if this line continues it"),
+        ("points:\n  - kappa: 0.5\n      stick: 1\n",  # the key of a list item
+         "m.yaml:3:7: invalid YAML: this line is indented deeper than the key of line 2, which "
+         "has a value, and is read as part of that value; indent it as that key, or quote the "
+         "value if this line continues it"),
+        ("points:\n  - kappa 0.5\n    mode: x\n",
+         "m.yaml:2:5: invalid YAML: this line has no ': ' after its key, and the next is read "
+         "as part of it; write 'kappa: 0.5'"),
         ("friction:\n  dynamic: 0.16\n static: 0.176\n",
          "m.yaml:3:2: invalid YAML: this line is indented by 1 space, as no key above it is "
          "(they are indented by 0 or 2); indent it as the other keys of its mapping"),
         ("contact_force: 1 N  # F_Mfriction:\n  dynamic: 0.16\n",  # a line break lost
-         "m.yaml:2:3: invalid YAML: this line is indented deeper than line 1, whose key has a "
-         "value, not keys under it; indent it as line 1"),
+         "m.yaml:2:3: invalid YAML: this line is indented deeper than the key of line 1, which "
+         "has a value, not keys under it; indent it as that key"),
         ("name: x\nstroke: [25 um\nslider_mass: 1 g\n",
          "m.yaml:2:9: invalid YAML: the list begun with '[' here is not closed; end it with "
          "']', or quote the value if the '[' is part of its text"),
