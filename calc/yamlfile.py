@@ -628,8 +628,8 @@ def _explained(
         return None
     if problem == "did not find expected '-' indicator" and start is not None:
         return (
-            f"this line is indented as the items of the list begun at line {start.line + 1}, "
-            "but is no item; start it with '- ', or indent it as the keys of the item above",
+            f"this line, within the list begun at line {start.line + 1}, is no item of it; "
+            "start it with '- ' as the items are, or indent it as the keys of the item above",
             here,
         )
     return None
@@ -704,5 +704,7 @@ def _key_column(line: str) -> int:
 
 
 def _key_indents(lines: list[str]) -> list[int]:
-    """The indentations of the keys in ``lines``, smallest first."""
-    return sorted({_indent(text) for text in lines if _KEY_LINE.match(text)})
+    """The indentations of the keys in ``lines``, smallest first: of a list item's key,
+    that of its '- ' too."""
+    keys = [text for text in lines if _KEY_LINE.match(text)]
+    return sorted({_indent(text) for text in keys} | {_key_column(text) for text in keys})

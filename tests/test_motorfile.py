@@ -734,6 +734,9 @@ def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
         ("friction:\n  dynamic: 0.16\n static: 0.176\n",
          "m.yaml:3:2: invalid YAML: this line is indented by 1 space, as no key above it is "
          "(they are indented by 0 or 2); indent it as the other keys of its mapping"),
+        ("points:\n  - kappa: 0.5\n mode: x\n",  # neither the '- ' nor the key of line 2
+         "m.yaml:3:2: invalid YAML: this line is indented by 1 space, as no key above it is "
+         "(they are indented by 0 or 2 or 4); indent it as the other keys of its mapping"),
         ("contact_force: 1 N  # F_Mfriction:\n  dynamic: 0.16\n",  # a line break lost
          "m.yaml:2:3: invalid YAML: this line is indented deeper than the key of line 1, which "
          "has a value, not keys under it; indent it as that key"),
@@ -758,9 +761,8 @@ def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
          "m.yaml:2:20: invalid YAML: a list item ('- ') cannot start on the line of its key; "
          "write 'slip_slip_kappa: 2.0', or put the items on the lines below the key"),
         ("points:\n  - kappa: 0.5\n  kappa: 2\n",
-         "m.yaml:3:3: invalid YAML: this line is indented as the items of the list begun at "
-         "line 2, but is no item; start it with '- ', or indent it as the keys of the item "
-         "above"),
+         "m.yaml:3:3: invalid YAML: this line, within the list begun at line 2, is no item of "
+         "it; start it with '- ' as the items are, or indent it as the keys of the item above"),
         ("name: @x\n",
          "m.yaml:1:7: invalid YAML: a value cannot start with '@', which YAML reserves; quote "
          "it: write 'name: \"@x\"'"),
