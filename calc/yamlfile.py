@@ -534,15 +534,19 @@ def _explained(
     if problem.startswith("did not find expected ',' or ") and start is not None:
         closing = problem[-2]
         opening, kind = ("[", "list") if closing == "]" else ("{", "mapping")
-        if start.line != mark.line:  # read on to the next line: the bracket is not closed
+        opener = _line(lines, start.line)
+        if start.line != mark.line and (  # read on to a key of the file, or to its end
+            not line.strip() or (_KEY_LINE.match(line) and _indent(line) <= _indent(opener))
+        ):
             return (
                 f"the {kind} begun with '{opening}' here is not closed; end it with "
                 f"'{closing}', or quote the value if the '{opening}' is part of its text",
                 (start.line + 1, start.column + 1),
             )
+        begun = f"line {start.line + 1}, " if start.line != mark.line else ""
         return (
             f"a ',' or '{closing}' is missing here, in the {kind} begun with '{opening}' at "
-            f"column {start.column + 1}; separate its items with ', '",
+            f"{begun}column {start.column + 1}; separate its items with ', '",
             here,
         )
     if context == "while scanning a quoted scalar" and start is not None:

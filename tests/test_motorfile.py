@@ -746,6 +746,12 @@ def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
         ("friction: {dynamic: 0.16 static: 0.176}\n",
          "m.yaml:1:32: invalid YAML: a ',' or '}' is missing here, in the mapping begun with "
          "'{' at column 11; separate its items with ', '"),
+        ("points: [\n  {kappa: 0.5}\n  {kappa: 2}\n]\n",  # a list over lines, a ',' missing
+         "m.yaml:3:3: invalid YAML: a ',' or ']' is missing here, in the list begun with '[' at "
+         "line 1, column 9; separate its items with ', '"),
+        ("name: x\nstroke: [25 um\n",  # to the end of the file
+         "m.yaml:2:9: invalid YAML: the list begun with '[' here is not closed; end it with "
+         "']', or quote the value if the '[' is part of its text"),
         ('name: "x\nstroke: 25 um\n',
          "m.yaml:1:7: invalid YAML: the value quoted with \" here is not closed; end it with \""),
         ('name: "x" y\n',
