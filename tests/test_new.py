@@ -363,3 +363,15 @@ def test_a_file_where_the_folder_should_be_is_said_so(
     assert (result.exit_code, result.stderr) == (2, message + "\n")
     assert (tmp_path / "afile").read_text() == "mine"
     assert [p.name for p in tmp_path.iterdir()] == ["afile"]
+
+
+def test_the_name_argument_is_named_as_the_help_names_it() -> None:
+    """The help says 'NAME.yaml' and other commands name their arguments in capitals
+    (MOTOR.yaml); the argument was shown as '{name}' and told 'name: is required'."""
+    result = CliRunner().invoke(app, ["new"])
+    assert result.exit_code == 2
+    assert result.stderr.startswith("inertia new: NAME: is required")
+    usage = next(line for line in CliRunner().invoke(app, ["new", "--help"]).stdout.splitlines()
+                 if "Usage:" in line)  # fmt: skip
+    assert "NAME" in usage
+    assert "name" not in usage

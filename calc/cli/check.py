@@ -108,7 +108,7 @@ one, its first lines say how to write it."""
 
 @app.command(epilog=NEW_EPILOG, rich_help_panel=PANEL)
 def new(
-    name: str = typer.Argument(..., help="The motor's name.", show_default=False),
+    name: str = typer.Argument(..., help="The motor's name.", show_default=False, metavar="NAME"),
     output: str | None = typer.Option(
         None, "-o", "--output", show_default=False,
         help="File to write, a directory to write NAME.yaml into, or - for stdout "
