@@ -1319,7 +1319,7 @@ def _conclusion(answers: Sequence[ModeAnswer], targets: Targets) -> str | None:
     if not all(math.isfinite(tops[m].value) for m in stick):
         return None  # pragma: no cover - stick-slip kappa is at most 1
     fastest = max(stick, key=lambda m: tops[m].value)
-    shown = _in_unit(tops[fastest].value, targets.velocity, "mm/s", 1e-3)
+    shown = _velocity_beside(tops[fastest].value, targets.velocity)
     text = (
         f"Stick-slip velocity is limited in principle, here to {shown} ({fastest.label} at "
         f"kappa = {_sig(tops[fastest].at)}); continuous slip-slip velocity is not: it grows "
@@ -1329,9 +1329,29 @@ def _conclusion(answers: Sequence[ModeAnswer], targets: Targets) -> str | None:
     if discrete is not None:
         text += (
             " Discrete slip-slip velocity is limited too, to "
-            f"{_in_unit(discrete.value, targets.velocity, 'mm/s', 1e-3)} just above kappa = 1."
+            f"{_velocity_beside(discrete.value, targets.velocity)} just above kappa = 1."
         )
     return text
+
+
+def _velocity_beside(value: float, target: Any) -> str:
+    """A velocity limit in the unit of the velocity target, with as many more digits
+    than three as tell it from the target and keep it on its side, as a mode's sentence
+    gives it (:meth:`_Words.apart`): 59.99 mm/s beside a target of 60 mm/s, not 60.0."""
+
+    def number(text: str) -> float:
+        return float(text.split()[0])
+
+    shown = _in_unit(value, target, "mm/s", 1e-3)
+    if value == float(target):
+        return shown
+    wanted = number(_in_unit(float(target), target, "mm/s", 1e-3))
+    below = value < float(target)
+    for digits in range(3, 18):
+        shown = _in_unit(value, target, "mm/s", 1e-3, digits)
+        if number(shown) != wanted and (number(shown) < wanted) == below:
+            break
+    return shown
 
 
 # -- the table -------------------------------------------------------------------------------

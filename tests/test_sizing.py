@@ -633,3 +633,24 @@ def test_a_target_beyond_double_precision_is_an_input_error(paper_motor: Motor) 
     OverflowError from math.isfinite, where a kappa or q of it is 'inf is out of range'."""
     with pytest.raises(InputError, match=r"^velocity: inf is out of range: a target must be"):
         size(paper_motor, Targets(velocity=10**400))
+
+
+def test_conclusion_tells_the_limit_from_the_target(paper_motor: Motor) -> None:
+    """The closing paragraph gives the stick-slip limit with the digits that tell it from
+    the velocity target, as the mode's own sentence does: not 'limited to 60.0 mm/s'
+    beneath 'limited to 59.99 mm/s; no kappa <= 1 reaches 60 mm/s'."""
+    target = Targets(velocity=Measured(0.06, "mm/s", 1e-3, "60"))
+    sizing = size(paper_motor, target)
+    assert "limited to 59.99 mm/s" in sizing.answer("continuous-stick-slip").statement
+    assert sizing.conclusion is not None
+    assert sizing.conclusion.startswith(
+        "Stick-slip velocity is limited in principle, here to 59.99 mm/s (continuous "
+        "stick-slip at kappa = 1)"
+    )
+    # discrete slip-slip, limited to 35.8 mm/s, beside a target of 35.8 mm/s
+    close = size(paper_motor, Targets(velocity=Measured(0.0358, "mm/s", 1e-3, "35.8")))
+    assert close.conclusion is not None
+    limit = close.answer("discrete-slip-slip").sizing.max_velocity.value
+    shown = close.conclusion.split("limited too, to ")[1].split(" mm/s")[0]
+    assert float(shown) != 35.8
+    assert (float(shown) < 35.8) == (limit < 0.0358)
