@@ -1027,16 +1027,9 @@ class _Words:
         from the target or limit ``level`` (as given) and on its side: not 'limited to
         60.0 mm/s; no kappa reaches 59.98949 mm/s' where the limit is 59.98947 mm/s."""
 
-        def number(text: str) -> float:
-            return float(text.split()[0])
-
         wanted = self.target_level(indicator, level)
-        below = number(self.quantity(indicator, best, 17)) < number(wanted)
-        for digits in range(3, 18):
-            shown = self.quantity(indicator, best, digits)
-            if number(shown) != number(wanted) and (number(shown) < number(wanted)) == below:
-                break
-        return shown, wanted
+        below = _number(self.quantity(indicator, best, 17)) < _number(wanted)
+        return _apart(lambda digits: self.quantity(indicator, best, digits), wanted, below), wanted
 
     def beside_level(self, indicator: str, value: float) -> str:
         """``value`` as a quantity, with the digits that show it on its side of the
@@ -1338,20 +1331,27 @@ def _velocity_beside(value: float, target: Any) -> str:
     """A velocity limit in the unit of the velocity target, with as many more digits
     than three as tell it from the target and keep it on its side, as a mode's sentence
     gives it (:meth:`_Words.apart`): 59.99 mm/s beside a target of 60 mm/s, not 60.0."""
-
-    def number(text: str) -> float:
-        return float(text.split()[0])
-
-    shown = _in_unit(value, target, "mm/s", 1e-3)
     if value == float(target):
-        return shown
-    wanted = number(_in_unit(float(target), target, "mm/s", 1e-3))
-    below = value < float(target)
+        return _in_unit(value, target, "mm/s", 1e-3)
+    wanted = _in_unit(float(target), target, "mm/s", 1e-3)
+    shown = functools.partial(_in_unit, value, target, "mm/s", 1e-3)
+    return _apart(shown, wanted, value < float(target))
+
+
+def _apart(shown: Callable[[int], str], wanted: str, below: bool) -> str:
+    """The first of ``shown(3)``, ``shown(4)``, ... (a quantity with that many digits)
+    that differs from the quantity ``wanted`` as a number and lies below it where
+    ``below``, above it where not; ``shown(17)`` where none before does."""
     for digits in range(3, 18):
-        shown = _in_unit(value, target, "mm/s", 1e-3, digits)
-        if number(shown) != wanted and (number(shown) < wanted) == below:
+        text = shown(digits)
+        if _number(text) != _number(wanted) and (_number(text) < _number(wanted)) == below:
             break
-    return shown
+    return text
+
+
+def _number(quantity: str) -> float:
+    """The number of a quantity as a message writes it: 59.99 of '59.99 mm/s'."""
+    return float(quantity.split()[0])
 
 
 # -- the table -------------------------------------------------------------------------------
