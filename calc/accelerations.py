@@ -70,8 +70,43 @@ def contact_force(
     """
     f_m = np.asarray(additional_force, dtype=float)
     m_s = np.asarray(slider_mass, dtype=float)
-    f_c: FloatArray = f_m - m_s * np.asarray(gravity, dtype=float) * np.cos(orientation)  # sec. 2.2
+    cos = incline(orientation)[1]
+    f_c: FloatArray = f_m - m_s * np.asarray(gravity, dtype=float) * cos  # sec. 2.2
     return f_c
+
+
+def incline(orientation: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    r"""sin(gamma) and cos(gamma) of the rod's orientation, exact at the quarter turns.
+
+    An angle within 4 ulp of pi (1.8e-15 rad, 1e-13 deg) of a multiple of 90 deg is
+    taken as that multiple, whose sine and cosine are 0 and +-1: the rounding of pi makes
+    numpy's sin(180 deg) 1.2e-16 and cos(100 grad) -1.6e-16, which would tell a
+    horizontal rod's two directions apart and give a vertical rod's slider a weight
+    across the rod.
+
+    Parameters
+    ----------
+    orientation : array_like
+        Angle of rod orientation gamma [rad].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        sin(gamma) and cos(gamma) [-].
+
+    Examples
+    --------
+    >>> [float(x) for x in incline(np.pi)], [float(x) for x in incline(np.pi / 6)]
+    ([0.0, -1.0], [0.49999999999999994, 0.8660254037844387])
+    """
+    gamma = np.asarray(orientation, dtype=float)
+    with np.errstate(invalid="ignore"):  # an infinite angle is no quarter turn
+        quarters = np.rint(gamma / (np.pi / 2))
+        on = np.abs(gamma - quarters * (np.pi / 2)) <= 4 * np.spacing(np.pi)
+    turn = (np.where(on, quarters, 0.0) % 4).astype(int)  # 0, 1, 2, 3: 0, 90, 180, -90 deg
+    sin = np.where(on, np.choose(turn, (0.0, 1.0, 0.0, -1.0)), np.sin(gamma))
+    cos = np.where(on, np.choose(turn, (1.0, 0.0, -1.0, 0.0)), np.cos(gamma))
+    return sin, cos
 
 
 def characteristic_accelerations(
@@ -122,12 +157,12 @@ def characteristic_accelerations(
     """
     m_s = np.asarray(slider_mass, dtype=float)
     f_c = np.asarray(contact_force, dtype=float)
-    incline = -np.asarray(gravity, dtype=float) * np.sin(orientation)
+    along = -np.asarray(gravity, dtype=float) * incline(orientation)[0]
     stiction = np.asarray(static_friction, dtype=float) * f_c / m_s
     sliding = np.asarray(dynamic_friction, dtype=float) * f_c / m_s
     return Accelerations(
-        a0_plus=incline + stiction,  # eq. (6)
-        a0_minus=incline - stiction,  # eq. (7)
-        ad_plus=incline + sliding,  # eq. (8)
-        ad_minus=incline - sliding,  # eq. (9)
+        a0_plus=along + stiction,  # eq. (6)
+        a0_minus=along - stiction,  # eq. (7)
+        ad_plus=along + sliding,  # eq. (8)
+        ad_minus=along - sliding,  # eq. (9)
     )

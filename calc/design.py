@@ -27,6 +27,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
+from calc.accelerations import incline
 from calc.errors import InputError, shortened
 from calc.evaluation import (
     DEFAULT_Q,
@@ -553,7 +554,7 @@ class _Context:
             return None if high else (MIN_KAPPA, False)
         if self.vary == "stroke":
             return (MAX_LENGTH, True) if high else (MIN_LENGTH, True)
-        across = motor.gravity * math.cos(motor.orientation)
+        across = motor.gravity * float(incline(motor.orientation)[1])
         least_w = MIN_SPECIFIC_FRICTION / motor.dynamic_friction  # F_c / m_S at least
         most_w = MAX_SPECIFIC_FRICTION / motor.static_friction  # and at most
         if self.vary == "contact_force":  # F_M = m_S (w + g cos(gamma))

@@ -29,7 +29,12 @@ from pydantic import (
 from pydantic.json_schema import JsonSchemaValue
 from pydantic_core import PydanticCustomError, core_schema
 
-from calc.accelerations import Accelerations, characteristic_accelerations, contact_force
+from calc.accelerations import (
+    Accelerations,
+    characteristic_accelerations,
+    contact_force,
+    incline,
+)
 from calc.errors import BIDI_CONTROLS, beyond_range, describe, shortened
 from calc.modes import (
     SLIP_SLIP_KAPPA_INPUT,
@@ -719,7 +724,8 @@ class Motor(_Model):
     @property
     def symmetric(self) -> bool:
         """True where travel in the negative direction mirrors the positive one: g
-        sin(gamma) is zero, up to the rounding of sin (gamma = 180 deg gives 1e-16)."""
+        sin(gamma) is zero (exactly at 0 and 180 deg: :func:`calc.accelerations.incline`),
+        or too small to tell the accelerations of the two directions apart."""
         pairs = zip(self.accelerations("positive"), self.accelerations("negative"), strict=True)
         return all(math.isclose(p, n, rel_tol=1e-12, abs_tol=0.0) for p, n in pairs)
 
@@ -737,11 +743,12 @@ class Motor(_Model):
 
     @model_validator(mode="after")
     def _physically_possible(self) -> Motor:
-        weight = self.slider_mass * self.gravity * math.cos(self.orientation)
+        sin, cos = (float(x) for x in incline(self.orientation))
+        weight = self.slider_mass * self.gravity * cos
         pressed = float(self.contact_force)
         rounding = 1e-12 * max(abs(weight), pressed, self.slider_mass * self.gravity)
         if abs(self.normal_force) <= rounding:  # F_c = 0 but for rounding, of either sign
-            balanced = 0.0 if abs(weight) <= rounding else weight  # cos(90 deg) is 6e-17
+            balanced = 0.0 if abs(weight) <= rounding else weight  # a weight of rounding
             raise _fail(
                 f"the slider does not press on the rod: F_M = {pressed:.6g} N balances "
                 f"m_S g cos(gamma) = {short_number(balanced)} N, so F_c = 0; F_M must be larger",
@@ -754,7 +761,7 @@ class Motor(_Model):
                 f"{short_number(self.normal_force, 4)} N; F_M must exceed {least} N",
                 field="contact_force",
             )
-        along = self.gravity * math.sin(self.orientation)
+        along = self.gravity * sin
         hold = self.friction.static * self.normal_force / self.slider_mass
         drive = self.friction.dynamic * self.normal_force / self.slider_mass
         where = "orientation"

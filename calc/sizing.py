@@ -79,7 +79,7 @@ from typing import Literal, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from calc.accelerations import Accelerations, characteristic_accelerations
+from calc.accelerations import Accelerations, characteristic_accelerations, incline
 from calc.modes import Indicators, Mode, indicators, kappa_range
 from calc.startup import Criterion
 
@@ -214,7 +214,8 @@ class MotorParameters:
     @property
     def specific_force(self) -> float:
         """w = F_c / m_S = F_M / m_S - g cos(gamma) [m/s^2]."""
-        return self.contact_force / self.slider_mass - self.gravity * math.cos(self.orientation)
+        cos = float(incline(self.orientation)[1])
+        return self.contact_force / self.slider_mass - self.gravity * cos
 
     def accelerations(self) -> Accelerations:
         """a0+-, ad+- of eqs. (6)-(9), which depend on F_c and m_S only through w."""
@@ -434,8 +435,8 @@ class _LoadFamily(_Family):
         super().__init__(mode, motor, q, criterion)
         self.vary = vary
         self.mu0, self.mud = motor.static_friction, motor.dynamic_friction
-        self.along = motor.gravity * math.sin(motor.orientation)
-        self.across = motor.gravity * math.cos(motor.orientation)
+        sin, cos = (float(x) for x in incline(motor.orientation))
+        self.along, self.across = motor.gravity * sin, motor.gravity * cos
         # the motor must drive the slider both ways, mu_d w > |g sin(gamma)| (section 2.3);
         # F_M >= 0 (contact force) or m_S finite (slider mass) needs w >= -g cos(gamma)
         drives = abs(self.along) / self.mud
