@@ -13,6 +13,7 @@ References
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -100,13 +101,24 @@ def incline(orientation: ArrayLike) -> tuple[FloatArray, FloatArray]:
     ([0.0, -1.0], [0.49999999999999994, 0.8660254037844387])
     """
     gamma = np.asarray(orientation, dtype=float)
+    if gamma.ndim == 0:  # a motor's angle: in math, 0.3 us where numpy takes 15
+        angle = float(gamma)
+        if math.isfinite(angle) and abs(angle - (n := round(angle / _QUARTER)) * _QUARTER) <= _NEAR:
+            return np.asarray(_QUARTER_SIN[n % 4]), np.asarray(_QUARTER_COS[n % 4])
+        return np.asarray(math.sin(angle)), np.asarray(math.cos(angle))
     with np.errstate(invalid="ignore"):  # an infinite angle is no quarter turn
-        quarters = np.rint(gamma / (np.pi / 2))
-        on = np.abs(gamma - quarters * (np.pi / 2)) <= 4 * np.spacing(np.pi)
-    turn = (np.where(on, quarters, 0.0) % 4).astype(int)  # 0, 1, 2, 3: 0, 90, 180, -90 deg
-    sin = np.where(on, np.choose(turn, (0.0, 1.0, 0.0, -1.0)), np.sin(gamma))
-    cos = np.where(on, np.choose(turn, (1.0, 0.0, -1.0, 0.0)), np.cos(gamma))
+        quarters = np.rint(gamma / _QUARTER)
+        on = np.abs(gamma - quarters * _QUARTER) <= _NEAR
+    turn = (np.where(on, quarters, 0.0) % 4).astype(int)
+    sin = np.where(on, np.choose(turn, _QUARTER_SIN), np.sin(gamma))
+    cos = np.where(on, np.choose(turn, _QUARTER_COS), np.cos(gamma))
     return sin, cos
+
+
+# sin and cos of the quarter turns 0, 90, 180 and 270 (-90) deg, and how near an angle is
+# one of them to be taken as it
+_QUARTER, _NEAR = math.pi / 2, 4 * math.ulp(math.pi)
+_QUARTER_SIN, _QUARTER_COS = (0.0, 1.0, 0.0, -1.0), (1.0, 0.0, -1.0, 0.0)
 
 
 def characteristic_accelerations(

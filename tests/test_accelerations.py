@@ -45,6 +45,17 @@ def test_the_incline_is_numpys_sin_and_cos_but_for_their_rounding(gamma: float) 
         assert (float(sin), float(cos)) == (math.sin(gamma), math.cos(gamma))
 
 
+quarter_turns = st.sampled_from([k * math.pi / 2 for k in range(-2, 3)])
+
+
+@given(st.lists(st.floats(-4.0, 4.0) | quarter_turns | st.just(math.pi + 2 * math.ulp(math.pi))))
+def test_an_array_of_angles_has_the_inclines_of_each(angles: list[float]) -> None:
+    """numpy's path for arrays and math's for one angle take the same quarter turns."""
+    sin, cos = incline(np.array(angles))
+    each = [tuple(float(x) for x in incline(angle)) for angle in angles]
+    assert [(float(a), float(b)) for a, b in zip(sin, cos, strict=True)] == each
+
+
 def test_arrays_and_angles_that_are_no_number() -> None:
     sin, cos = incline(np.array([np.pi, np.pi / 6, np.nan]))
     assert sin[0] == 0.0
