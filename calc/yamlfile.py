@@ -575,8 +575,8 @@ def _explained(
             if end not in ("]", "}"):
                 return None
             key, _, value = line.strip().partition(": ")
-            value = value.split(" #", 1)[0].rstrip()
-            example = f": write '{key}: \"{value}\"'" if '"' not in value else ""
+            quoted = _double_quoted(value.split(" #", 1)[0].rstrip())
+            example = f": write '{key}: {quoted}'" if quoted else ""
             return f"more text after the closing {end}; quote the whole value{example}", here
         above = _content_above(lines, mark.line)
         if (
@@ -623,8 +623,8 @@ def _explained(
             before = line[: mark.column].strip()
             if not before.endswith(":"):  # where a key starts
                 return f"'{character}' cannot start a key, as YAML reserves it; remove it", here
-            value = line[mark.column :].split(" #", 1)[0].rstrip()
-            example = f": write '{before} \"{value}\"'" if '"' not in value else ""
+            quoted = _double_quoted(line[mark.column :].split(" #", 1)[0].rstrip())
+            example = f": write '{before} {quoted}'" if quoted else ""
             return (
                 f"a value cannot start with '{character}', which YAML reserves; quote it{example}",
                 here,
@@ -647,7 +647,8 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
     key, colon, value = line.strip().partition(": ")
     value = value.split(" #", 1)[0].rstrip()
     if colon and (": " in value or value.endswith(":")):
-        example = f": write '{key}: \"{value}\"'" if '"' not in value else ""
+        quoted = _double_quoted(value)
+        example = f": write '{key}: {quoted}'" if quoted else ""
         return f"a ': ' within a value; quote the value{example}", here
     above = _content_above(lines, mark.line)
     if above is None:
@@ -680,6 +681,13 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
             (mark.line + 1, indent + 1),
         )
     return None
+
+
+def _double_quoted(value: str) -> str | None:
+    """``value`` in double quotes, as a fix writes it: its '\\' doubled, as in double
+    quotes a backslash starts an escape ('"C:\\motors"' is refused, '"a\\tb"' holds a
+    tab); None where it holds a '"'."""
+    return None if '"' in value else '"' + value.replace("\\", "\\\\") + '"'
 
 
 def _line(lines: list[str], number: int) -> str:

@@ -15,7 +15,7 @@ from calc.errors import InputError
 from calc.motor import Motor
 from calc.motorfile import load_motor, parse_motor
 from calc.units import Measured
-from calc.yamlfile import MAX_BYTES
+from calc.yamlfile import MAX_BYTES, parse_document
 
 CORPUS = sorted((DATA / "invalid").glob("*.yaml"))
 
@@ -787,3 +787,28 @@ def test_a_syntax_error_is_said_with_its_fix(text: str, problem: str) -> None:
     with pytest.raises(InputError) as caught:
         parse_motor(text, "m.yaml")
     assert [str(p) for p in caught.value.problems] == [problem]
+
+
+def _written_fix(message: str) -> str:
+    """The text a syntax message says to write: what its last "write '...'" quotes."""
+    return message.rsplit("write '", 1)[1].rsplit("'", 1)[0]
+
+
+@pytest.mark.parametrize(
+    ("text", "line"),
+    [("description: stored in C:\\motors: test\n", 1),  # '\m' is no escape in "..."
+     ("description: a\\tb: c\n", 1),  # '\t' would read as a tab
+     ("name: x\nstroke: @25 um\\x\n", 2)],
+)  # fmt: skip
+def test_a_syntax_fix_that_quotes_a_backslash_keeps_it(text: str, line: int) -> None:
+    """A value quoted in double quotes for its fix has its '\\' written '\\\\': in double
+    quotes a backslash starts an escape ('C:\\motors' is refused, 'a\\tb' holds a tab)."""
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    [problem] = [p for p in caught.value.problems if "invalid YAML" in p.message]
+    fix = _written_fix(problem.message)
+    lines = text.splitlines()
+    lines[line - 1] = fix
+    document = parse_document("\n".join(lines) + "\n", "m.yaml")
+    key, _, value = text.splitlines()[line - 1].partition(": ")
+    assert document.data[key] == value
