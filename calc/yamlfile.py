@@ -621,14 +621,29 @@ def _explained(
         character = line[mark.column : mark.column + 1]
         if character in ("@", "`", "%"):
             before = line[: mark.column].strip()
-            if not before.endswith(":"):  # where a key starts
+            if not before:  # where a key starts
                 return f"'{character}' cannot start a key, as YAML reserves it; remove it", here
-            quoted = _double_quoted(line[mark.column :].split(" #", 1)[0].rstrip())
-            example = f": write '{before} {quoted}'" if quoted else ""
-            return (
-                f"a value cannot start with '{character}', which YAML reserves; quote it{example}",
-                here,
-            )
+            text = line[mark.column :].split(" #", 1)[0].rstrip()
+            flow = "[" in before or "{" in before  # the item only, up to its ',' or end
+            if flow:
+                text = re.split(r",|\]|\}|: ", text, maxsplit=1)[0].rstrip()
+            quoted = _double_quoted(text)
+            if before.endswith(":"):
+                example = ""
+                if quoted is not None:
+                    example = f": write '{quoted}'" if flow else f": write '{before} {quoted}'"
+                return (
+                    f"a value cannot start with '{character}', which YAML reserves; quote "
+                    f"it{example}",
+                    here,
+                )
+            if flow and before.endswith(("[", "{", ",")):
+                example = f": write '{quoted}'" if quoted else ""
+                return (
+                    f"'{character}' cannot start a key or value, as YAML reserves it; quote "
+                    f"it{example}",
+                    here,
+                )
         return None
     if problem == "did not find expected '-' indicator" and start is not None:
         return (

@@ -812,3 +812,23 @@ def test_a_syntax_fix_that_quotes_a_backslash_keeps_it(text: str, line: int) -> 
     document = parse_document("\n".join(lines) + "\n", "m.yaml")
     key, _, value = text.splitlines()[line - 1].partition(": ")
     assert document.data[key] == value
+
+
+@pytest.mark.parametrize(
+    ("text", "problem"),
+    [("name: x\nfriction: {dynamic: @1, static: 2}\n",  # the fix quoted the rest of the line
+      "m.yaml:2:21: invalid YAML: a value cannot start with '@', which YAML reserves; quote "
+      "it: write '\"@1\"'"),
+     ("name: x\nfriction: [0.16, @b]\n",  # no key: an item of a flow list
+      "m.yaml:2:18: invalid YAML: '@' cannot start a key or value, as YAML reserves it; quote "
+      "it: write '\"@b\"'"),
+     ('name: x\nstroke: "25 um" @\n',  # no key: text after a quoted value
+      "m.yaml:2:17: invalid YAML: found character that cannot start any token (while "
+      "scanning for the next token)")],
+)  # fmt: skip
+def test_a_reserved_character_in_a_flow_collection_or_after_a_value(
+    text: str, problem: str
+) -> None:
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    assert [str(p) for p in caught.value.problems] == [problem]
