@@ -681,6 +681,13 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
             where,
         )
     if not _KEY_LINE.match(previous):
+        owner = _continued(lines, above)
+        if owner is not None:  # 'description: a long' / '  text that' / '  goes on: x'
+            return (
+                f"a ': ' within the value of line {owner + 1}, which runs on to this line; "
+                "quote the value",
+                here,
+            )
         words = previous[where[1] - 1 :].split(None, 1)
         fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""
         return (
@@ -695,6 +702,22 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
             "value if this line continues it",
             (mark.line + 1, indent + 1),
         )
+    return None
+
+
+def _continued(lines: list[str], number: int) -> int | None:
+    """The line (0-based) of the key whose value line ``number`` continues: the nearest
+    key above it, past other lines that continue the value, where that key is less
+    indented and has a value on its own line; None where there is none."""
+    indent = _indent(lines[number])
+    above = _content_above(lines, number)
+    while above is not None:
+        found = _KEY_LINE.match(lines[above])
+        if found is not None:
+            value = lines[above][found.end() :].strip()
+            has_value = value[:1] not in ("", "#")
+            return above if has_value and _key_column(lines[above]) < indent else None
+        above = _content_above(lines, above)
     return None
 
 

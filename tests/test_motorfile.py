@@ -832,3 +832,15 @@ def test_a_reserved_character_in_a_flow_collection_or_after_a_value(
     with pytest.raises(InputError) as caught:
         parse_motor(text, "m.yaml")
     assert [str(p) for p in caught.value.problems] == [problem]
+
+
+def test_a_colon_in_a_value_over_three_lines_is_no_key_without_its_colon() -> None:
+    """The second line of a value that runs over lines is no key: it was told 'this line
+    has no ': ' after its key; write 'text: that'', which would make it one."""
+    text = "description: a long\n  text that\n  goes on: and on\n"
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    assert [str(p) for p in caught.value.problems] == [
+        "m.yaml:3:10: invalid YAML: a ': ' within the value of line 1, which runs on to this "
+        "line; quote the value"
+    ]
