@@ -561,8 +561,7 @@ def _explained(
         text = line[mark.column :]
         if mark.column == indent and (text.startswith("- ") or text.rstrip() == "-"):
             return (
-                "a list item where a key is expected; a list belongs under a key "
-                "('points:', then '  - kappa: 0.5')",
+                "a list item where a key is expected; a motor file holds no lists: remove the '-'",
                 here,
             )
         if mark.column > indent:  # more on the line after a quoted or bracketed value
@@ -602,12 +601,21 @@ def _explained(
     if problem == "block sequence entries are not allowed in this context":
         key = line[: mark.column].strip().rstrip(":")
         item = line[mark.column + 1 :].split(" #", 1)[0].strip()
-        example = f"write '{key}: {item}', or " if key and item else ""
-        return (
-            f"a list item ('- ') cannot start on the line of its key; {example}put the items "
-            "on the lines below the key",
-            here,
+        said = (
+            "a list item ('- ') cannot start on the line of its key, and a motor file holds "
+            "no lists"
         )
+        if not key or not item:
+            return f"{said}; remove the '-'", here
+        if ": " in item or item.endswith(":"):  # 'friction: - dynamic: 0.16'
+            return f"{said}; write '{item}' on a line of its own below '{key}:', indented", here
+        if item[:1].isdigit() or item[:1] == ".":  # 'orientation: - 30 deg'
+            return (
+                f"{said}; write '{key}: {item}', or '{key}: -{item}' for a negative number "
+                "(no space after its '-')",
+                here,
+            )
+        return f"{said}; write '{key}: {item}'", here
     if problem == "could not find expected ':'" and start is not None:
         words = _line(lines, start.line)[start.column :].split(None, 1)
         if not words or ":" in words[0]:  # not a key without its ':' ('!stroke: 25 um')

@@ -760,12 +760,13 @@ def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
         ("name: [x] y\n",
          "m.yaml:1:11: invalid YAML: more text after the closing ]; quote the whole value: "
          "write 'name: \"[x] y\"'"),
-        ("name: x\n- kappa: 0.5\n",
-         "m.yaml:2:1: invalid YAML: a list item where a key is expected; a list belongs under a "
-         "key ('points:', then '  - kappa: 0.5')"),
+        ("name: x\n- kappa: 0.5\n",  # 'points:', which it once suggested, is no key
+         "m.yaml:2:1: invalid YAML: a list item where a key is expected; a motor file holds no "
+         "lists: remove the '-'"),
         ("drive:\n  slip_slip_kappa: - 2.0\n",
-         "m.yaml:2:20: invalid YAML: a list item ('- ') cannot start on the line of its key; "
-         "write 'slip_slip_kappa: 2.0', or put the items on the lines below the key"),
+         "m.yaml:2:20: invalid YAML: a list item ('- ') cannot start on the line of its key, and "
+         "a motor file holds no lists; write 'slip_slip_kappa: 2.0', or 'slip_slip_kappa: "
+         "-2.0' for a negative number (no space after its '-')"),
         ("points:\n  - kappa: 0.5\n  kappa: 2\n",
          "m.yaml:3:3: invalid YAML: this line, within the list begun at line 2, is no item of "
          "it; start it with '- ' as the items are, or indent it as the keys of the item above"),
@@ -844,3 +845,20 @@ def test_a_colon_in_a_value_over_three_lines_is_no_key_without_its_colon() -> No
         "m.yaml:3:10: invalid YAML: a ': ' within the value of line 1, which runs on to this "
         "line; quote the value"
     ]
+
+
+@pytest.mark.parametrize(
+    ("text", "problem"),
+    [("friction: - dynamic: 0.16\n",  # 'friction: dynamic: 0.16' is refused in turn
+      "m.yaml:1:11: invalid YAML: a list item ('- ') cannot start on the line of its key, and "
+      "a motor file holds no lists; write 'dynamic: 0.16' on a line of its own below "
+      "'friction:', indented"),
+     ("orientation: - 30 deg\n",  # '30 deg' would turn the angle round
+      "m.yaml:1:14: invalid YAML: a list item ('- ') cannot start on the line of its key, and "
+      "a motor file holds no lists; write 'orientation: 30 deg', or 'orientation: -30 deg' "
+      "for a negative number (no space after its '-')")],
+)  # fmt: skip
+def test_a_list_item_is_told_that_a_motor_file_has_no_lists(text: str, problem: str) -> None:
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    assert [str(p) for p in caught.value.problems if "invalid YAML" in p.message] == [problem]
