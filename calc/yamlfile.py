@@ -567,6 +567,19 @@ def _explained(
         if mark.column > indent:  # more on the line after a quoted or bracketed value
             end = line[: mark.column].rstrip()[-1:]
             if end in ("'", '"'):
+                key, _, value = line.strip().partition(": ")
+                value = value.split(" #", 1)[0].rstrip()
+                if len(value) > 2 and value[0] == end == value[-1]:  # 'it's': its ' ends it
+                    inner = value[1:-1]
+                    if end == "'":
+                        fixed, how = inner.replace("'", "''"), "twice"
+                    else:
+                        fixed, how = re.sub(r'(?<!\\)"', r'\\"', inner), '\\"'
+                    return (
+                        f"a {end} within a value quoted with {end} ends it; write it {how}: "
+                        f"write '{key}: {end}{fixed}{end}'",
+                        here,
+                    )
                 return (
                     f"more text after the value's closing {end}; write it within the quotes",
                     here,

@@ -862,3 +862,25 @@ def test_a_list_item_is_told_that_a_motor_file_has_no_lists(text: str, problem: 
     with pytest.raises(InputError) as caught:
         parse_motor(text, "m.yaml")
     assert [str(p) for p in caught.value.problems if "invalid YAML" in p.message] == [problem]
+
+
+@pytest.mark.parametrize(
+    ("text", "problem"),
+    [("name: 'it's fine'\n",
+      "m.yaml:1:11: invalid YAML: a ' within a value quoted with ' ends it; write it twice: "
+      "write 'name: 'it''s fine''"),
+     ('name: "say "hi" now"  # c\n',
+      "m.yaml:1:13: invalid YAML: a \" within a value quoted with \" ends it; write it \\\": "
+      "write 'name: \"say \\\"hi\\\" now\"'")],
+)  # fmt: skip
+def test_a_quote_within_a_value_of_its_quotes_is_told_so(text: str, problem: str) -> None:
+    """'more text after the value's closing '; write it within the quotes' said of
+    'it's fine', whose text is within them: its apostrophe ended the value."""
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    [found] = caught.value.problems
+    assert str(found) == problem
+    assert parse_document(f"name: {_written_fix(found.message)[6:]}\n", "m").data["name"] in (
+        "it's fine",
+        'say "hi" now',
+    )
