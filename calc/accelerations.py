@@ -79,11 +79,11 @@ def contact_force(
 def incline(orientation: ArrayLike) -> tuple[FloatArray, FloatArray]:
     r"""sin(gamma) and cos(gamma) of the rod's orientation, exact at the quarter turns.
 
-    An angle within 4 ulp of pi (1.8e-15 rad, 1e-13 deg) of a multiple of 90 deg is
-    taken as that multiple, whose sine and cosine are 0 and +-1: the rounding of pi makes
-    numpy's sin(180 deg) 1.2e-16 and cos(100 grad) -1.6e-16, which would tell a
-    horizontal rod's two directions apart and give a vertical rod's slider a weight
-    across the rod.
+    An angle within 4 ulp of pi (1.8e-15 rad, 1e-13 deg) of a multiple of 90 deg, up to
+    two turns either way, is taken as that multiple, whose sine and cosine are 0 and
+    +-1: the rounding of pi makes numpy's sin(180 deg) 1.2e-16 and cos(100 grad)
+    -1.6e-16, which would tell a horizontal rod's two directions apart and give a
+    vertical rod's slider a weight across the rod.
 
     Parameters
     ----------
@@ -103,12 +103,14 @@ def incline(orientation: ArrayLike) -> tuple[FloatArray, FloatArray]:
     gamma = np.asarray(orientation, dtype=float)
     if gamma.ndim == 0:  # a motor's angle: in math, 0.3 us where numpy takes 15
         angle = float(gamma)
-        if math.isfinite(angle) and abs(angle - (n := round(angle / _QUARTER)) * _QUARTER) <= _NEAR:
+        if not abs(angle) <= _TURNS:  # beyond, or nan: numpy's (nan for inf, as numpy)
+            return np.sin(gamma), np.cos(gamma)
+        if abs(angle - (n := round(angle / _QUARTER)) * _QUARTER) <= _NEAR:
             return np.asarray(_QUARTER_SIN[n % 4]), np.asarray(_QUARTER_COS[n % 4])
         return np.asarray(math.sin(angle)), np.asarray(math.cos(angle))
-    with np.errstate(invalid="ignore"):  # an infinite angle is no quarter turn
+    with np.errstate(invalid="ignore"):  # nan and inf are no quarter turn
         quarters = np.rint(gamma / _QUARTER)
-        on = np.abs(gamma - quarters * _QUARTER) <= _NEAR
+        on = (np.abs(gamma - quarters * _QUARTER) <= _NEAR) & (np.abs(gamma) <= _TURNS)
     turn = (np.where(on, quarters, 0.0) % 4).astype(int)
     sin = np.where(on, np.choose(turn, _QUARTER_SIN), np.sin(gamma))
     cos = np.where(on, np.choose(turn, _QUARTER_COS), np.cos(gamma))
@@ -116,8 +118,9 @@ def incline(orientation: ArrayLike) -> tuple[FloatArray, FloatArray]:
 
 
 # sin and cos of the quarter turns 0, 90, 180 and 270 (-90) deg, and how near an angle is
-# one of them to be taken as it
-_QUARTER, _NEAR = math.pi / 2, 4 * math.ulp(math.pi)
+# one of them to be taken as it; within two turns either way only: beyond, the rounding of
+# k pi/2 outgrows that nearness (an angle of 1e308 would be a quarter turn at random)
+_QUARTER, _NEAR, _TURNS = math.pi / 2, 4 * math.ulp(math.pi), 4 * math.pi
 _QUARTER_SIN, _QUARTER_COS = (0.0, 1.0, 0.0, -1.0), (1.0, 0.0, -1.0, 0.0)
 
 

@@ -56,6 +56,20 @@ def test_an_array_of_angles_has_the_inclines_of_each(angles: list[float]) -> Non
     assert [(float(a), float(b)) for a, b in zip(sin, cos, strict=True)] == each
 
 
+@pytest.mark.parametrize("angle", [1e308, -1e20, 3 * math.pi, math.inf, -math.inf, math.nan])
+def test_an_angle_far_beyond_a_turn_or_no_number_is_numpys(angle: float) -> None:
+    """Far beyond a turn the rounding of k pi/2 outgrows the nearness taken as a quarter
+    turn (1e308 was one, at random); inf gave math's ValueError where numpy gives nan."""
+    with np.errstate(invalid="ignore"):  # numpy warns of sin(inf)
+        expected = (float(np.sin(angle)), float(np.cos(angle)))
+        got = tuple(float(x) for x in incline(angle))
+        array = tuple(float(x[0]) for x in incline(np.array([angle])))
+    if abs(angle) == 3 * math.pi:  # within two turns: exact
+        expected = (0.0, -1.0)
+    assert np.array_equal(got, expected, equal_nan=True)
+    assert np.array_equal(array, expected, equal_nan=True)
+
+
 def test_arrays_and_angles_that_are_no_number() -> None:
     sin, cos = incline(np.array([np.pi, np.pi / 6, np.nan]))
     assert sin[0] == 0.0
