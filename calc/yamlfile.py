@@ -568,7 +568,7 @@ def _explained(
             end = line[: mark.column].rstrip()[-1:]
             if end in ("'", '"'):
                 key, _, value = line.strip().partition(": ")
-                value = value.split(" #", 1)[0].rstrip()
+                value = _uncommented(value)
                 if len(value) > 2 and value[0] == end == value[-1]:  # 'it's': its ' ends it
                     inner = value[1:-1]
                     if end == "'":
@@ -587,7 +587,7 @@ def _explained(
             if end not in ("]", "}"):
                 return None
             key, _, value = line.strip().partition(": ")
-            quoted = _double_quoted(value.split(" #", 1)[0].rstrip())
+            quoted = _double_quoted(_uncommented(value))
             example = f": write '{key}: {quoted}'" if quoted else ""
             return f"more text after the closing {end}; quote the whole value{example}", here
         above = _content_above(lines, mark.line)
@@ -613,7 +613,7 @@ def _explained(
         return None
     if problem == "block sequence entries are not allowed in this context":
         key = line[: mark.column].strip().rstrip(":")
-        item = line[mark.column + 1 :].split(" #", 1)[0].strip()
+        item = _uncommented(line[mark.column + 1 :]).strip()
         said = (
             "a list item ('- ') cannot start on the line of its key, and a motor file holds "
             "no lists"
@@ -644,7 +644,7 @@ def _explained(
             before = line[: mark.column].strip()
             if not before:  # where a key starts
                 return f"'{character}' cannot start a key, as YAML reserves it; remove it", here
-            text = line[mark.column :].split(" #", 1)[0].rstrip()
+            text = _uncommented(line[mark.column :])
             flow = "[" in before or "{" in before  # the item only, up to its ',' or end
             if flow:
                 text = re.split(r",|\]|\}|: ", text, maxsplit=1)[0].rstrip()
@@ -681,7 +681,7 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
     line without its ': ', or this line indented deeper than that one)."""
     here = (mark.line + 1, mark.column + 1)
     key, colon, value = line.strip().partition(": ")
-    value = value.split(" #", 1)[0].rstrip()
+    value = _uncommented(value)
     if colon and (": " in value or value.endswith(":")):
         quoted = _double_quoted(value)
         example = f": write '{key}: {quoted}'" if quoted else ""
@@ -740,6 +740,11 @@ def _continued(lines: list[str], number: int) -> int | None:
             return above if has_value and _key_column(lines[above]) < indent else None
         above = _content_above(lines, above)
     return None
+
+
+def _uncommented(text: str) -> str:
+    """``text`` without the comment after it ('25 um  # x_R' -> '25 um')."""
+    return text.split(" #", 1)[0].rstrip()
 
 
 def _double_quoted(value: str) -> str | None:
