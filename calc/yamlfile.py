@@ -630,7 +630,14 @@ def _explained(
             )
         return f"{said}; write '{key}: {item}'", here
     if problem == "could not find expected ':'" and start is not None:
-        words = _line(lines, start.line)[start.column :].split(None, 1)
+        opener = _line(lines, start.line)
+        unspaced = _KEY_UNSPACED.fullmatch(_uncommented(opener))
+        if unspaced is not None:  # 'stroke:25 um', read as one piece of text
+            return (
+                f"a key needs a space after its ':'; write '{unspaced[2]}: {unspaced[3]}'",
+                (start.line + 1, start.column + 1),
+            )
+        words = opener[start.column :].split(None, 1)
         if not words or ":" in words[0]:  # not a key without its ':' ('!stroke: 25 um')
             return None
         fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""

@@ -717,6 +717,10 @@ def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
         ("name:x\nstroke: 25 um\n",
          "m.yaml:1:1: invalid YAML: a key needs a space after its ':', or this line and the next "
          "are read as one value; write 'name: x'"),
+        ("name: x\nstroke:25 um\nrod_mass: 1 g\n",  # read as a key 'stroke:25 um rod_mass'
+         "m.yaml:2:1: invalid YAML: a key needs a space after its ':'; write 'stroke: 25 um'"),
+        ("name: x\nstroke:25 um  # x_R\n",  # the last line
+         "m.yaml:2:1: invalid YAML: a key needs a space after its ':'; write 'stroke: 25 um'"),
         ("name: a: b\n",
          "m.yaml:1:8: invalid YAML: a ': ' within a value; quote the value: write "
          "'name: \"a: b\"'"),
