@@ -4,6 +4,8 @@ numpy's elsewhere; and what that exactness gives a horizontal and a vertical rod
 from __future__ import annotations
 
 import math
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -100,3 +102,19 @@ def test_sizing_a_rod_at_180_deg_finds_no_bound_of_rounding() -> None:
     [answer] = sizing.answers
     assert answer.sizing.value == 0.0  # every contact force, down to none
     assert "the targets hold for every contact force" in answer.statement
+
+
+def test_no_module_takes_the_sine_of_an_angle_but_through_incline() -> None:
+    """docs/development.md: the orientation's sine and cosine come from incline; a direct
+    math.sin or np.sin of it would bring back the rounding of pi at 180 deg (as it did in
+    motor.py, sizing.py and design.py)."""
+    root = Path(__file__).resolve().parents[1] / "calc"
+    direct = re.compile(r"\b(?:math|np|numpy)\.(?:sin|cos)\([^)]*(?:orientation|gamma)")
+    found = [
+        f"{path.relative_to(root)}:{number}"
+        for path in sorted(root.rglob("*.py"))
+        if path.name != "accelerations.py"
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+        if direct.search(line)
+    ]
+    assert found == []
