@@ -527,28 +527,12 @@ def _explained(
     """The syntax errors a hand-written motor file is most often refused for, said in its
     terms with the fix, and the line and column (1-based) to point at: the ':' of a value
     read on from the line above, a list or quote not closed, a line indented to no level
-    above it. None for the others, which are said in the parser's words."""
+    above it. None for the others, which are said in the parser's words (as are all of
+    them, should ruamel reword its messages)."""
     line = _line(lines, mark.line)
     here = (mark.line + 1, mark.column + 1)
-    indent = _indent(line)
     if problem.startswith("did not find expected ',' or ") and start is not None:
-        closing = problem[-2]
-        opening, kind = ("[", "list") if closing == "]" else ("{", "mapping")
-        opener = _line(lines, start.line)
-        if start.line != mark.line and (  # read on to a key of the file, or to its end
-            not line.strip() or (_KEY_LINE.match(line) and _indent(line) <= _indent(opener))
-        ):
-            return (
-                f"the {kind} begun with '{opening}' here is not closed; end it with "
-                f"'{closing}', or quote the value if the '{opening}' is part of its text",
-                (start.line + 1, start.column + 1),
-            )
-        begun = f"line {start.line + 1}, " if start.line != mark.line else ""
-        return (
-            f"a ',' or '{closing}' is missing here, in the {kind} begun with '{opening}' at "
-            f"{begun}column {start.column + 1}; separate its items with ', '",
-            here,
-        )
+        return _flow_not_ended(problem[-2], line, mark, start, lines)
     if context == "while scanning a quoted scalar" and start is not None:
         quote = _line(lines, start.line)[start.column : start.column + 1] or '"'
         return (
@@ -558,125 +542,160 @@ def _explained(
     if problem.startswith("mapping values are not allowed"):
         return _colon_in_value(line, mark, lines)
     if problem == "did not find expected key" and context == "while parsing a block mapping":
-        text = line[mark.column :]
-        if mark.column == indent and (text.startswith("- ") or text.rstrip() == "-"):
-            return (
-                "a list item where a key is expected; a motor file holds no lists: remove the '-'",
-                here,
-            )
-        if mark.column > indent:  # more on the line after a quoted or bracketed value
-            end = line[: mark.column].rstrip()[-1:]
-            if end in ("'", '"'):
-                key, _, value = line.strip().partition(": ")
-                value = _uncommented(value)
-                if len(value) > 2 and value[0] == end == value[-1]:  # 'it's': its ' ends it
-                    inner = value[1:-1]
-                    if end == "'":
-                        fixed, how = inner.replace("'", "''"), "twice"
-                    else:
-                        fixed, how = re.sub(r'(?<!\\)"', r'\\"', inner), '\\"'
-                    return (
-                        f"a {end} within a value quoted with {end} ends it; write it {how}: "
-                        f"write '{key}: {end}{fixed}{end}'",
-                        here,
-                    )
-                return (
-                    f"more text after the value's closing {end}; write it within the quotes",
-                    here,
-                )
-            if end not in ("]", "}"):
-                return None
-            key, _, value = line.strip().partition(": ")
-            quoted = _double_quoted(_uncommented(value))
-            example = f": write '{key}: {quoted}'" if quoted else ""
-            return f"more text after the closing {end}; quote the whole value{example}", here
-        above = _content_above(lines, mark.line)
-        if (
-            above is not None
-            and indent > _key_column(lines[above])
-            and _KEY_LINE.match(lines[above])
-        ):
-            return (  # a comment ended the value above: 'contact_force: 2 N  # F_Mfriction:'
-                f"this line is indented deeper than the key of line {above + 1}, which has a "
-                f"value, not keys under it; indent it as that key",
-                (mark.line + 1, indent + 1),
-            )
-        levels = _key_indents(lines[: mark.line])
-        if levels and indent not in levels:
-            shown = " or ".join(map(str, levels))
-            spaces = "1 space" if indent == 1 else f"{indent} spaces"
-            return (
-                f"this line is indented by {spaces}, as no key above it is (they are "
-                f"indented by {shown}); indent it as the other keys of its mapping",
-                here,
-            )
-        return None
+        return _no_key_here(line, mark, lines)
     if problem == "block sequence entries are not allowed in this context":
-        key = line[: mark.column].strip().rstrip(":")
-        item = _uncommented(line[mark.column + 1 :]).strip()
-        said = (
-            "a list item ('- ') cannot start on the line of its key, and a motor file holds "
-            "no lists"
-        )
-        if not key or not item:
-            return f"{said}; remove the '-'", here
-        if ": " in item or item.endswith(":"):  # 'friction: - dynamic: 0.16'
-            return f"{said}; write '{item}' on a line of its own below '{key}:', indented", here
-        if item[:1].isdigit() or item[:1] == ".":  # 'orientation: - 30 deg'
-            return (
-                f"{said}; write '{key}: {item}', or '{key}: -{item}' for a negative number "
-                "(no space after its '-')",
-                here,
-            )
-        return f"{said}; write '{key}: {item}'", here
+        return _item_on_key_line(line, mark)
     if problem == "could not find expected ':'" and start is not None:
-        opener = _line(lines, start.line)
-        unspaced = _KEY_UNSPACED.fullmatch(_uncommented(opener))
-        if unspaced is not None:  # 'stroke:25 um', read as one piece of text
-            return (
-                f"a key needs a space after its ':'; write '{unspaced[2]}: {unspaced[3]}'",
-                (start.line + 1, start.column + 1),
-            )
-        words = opener[start.column :].split(None, 1)
-        if not words or ":" in words[0]:  # not a key without its ':' ('!stroke: 25 um')
-            return None
-        fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""
-        return (
-            f"this line has no ': ' after its key{fix}",
-            (start.line + 1, start.column + 1),
-        )
+        return _key_without_colon(_line(lines, start.line), start)
     if problem == "found character that cannot start any token":
-        character = line[mark.column : mark.column + 1]
-        if character in ("@", "`", "%"):
-            before = line[: mark.column].strip()
-            if not before:  # where a key starts
-                return f"'{character}' cannot start a key, as YAML reserves it; remove it", here
-            text = _uncommented(line[mark.column :])
-            flow = "[" in before or "{" in before  # the item only, up to its ',' or end
-            if flow:
-                text = re.split(r",|\]|\}|: ", text, maxsplit=1)[0].rstrip()
-            quoted = _double_quoted(text)
-            if before.endswith(":"):
-                example = ""
-                if quoted is not None:
-                    example = f": write '{quoted}'" if flow else f": write '{before} {quoted}'"
-                return (
-                    f"a value cannot start with '{character}', which YAML reserves; quote "
-                    f"it{example}",
-                    here,
-                )
-            if flow and before.endswith(("[", "{", ",")):
-                example = f": write '{quoted}'" if quoted else ""
-                return (
-                    f"'{character}' cannot start a key or value, as YAML reserves it; quote "
-                    f"it{example}",
-                    here,
-                )
-        return None
+        return _reserved_first(line, mark)
     if problem == "did not find expected '-' indicator" and start is not None:
         return (
             f"this line, within the list begun at line {start.line + 1}, is no item of it; "
             "start it with '- ' as the items are, or indent it as the keys of the item above",
+            here,
+        )
+    return None
+
+
+def _flow_not_ended(
+    closing: str, line: str, mark: Any, start: Any, lines: list[str]
+) -> tuple[str, tuple[int, int]]:
+    """A flow list or mapping ('[', '{') not closed, or lacking a ',' between items."""
+    opening, kind = ("[", "list") if closing == "]" else ("{", "mapping")
+    opener = _line(lines, start.line)
+    if start.line != mark.line and (  # read on to a key of the file, or to its end
+        not line.strip() or (_KEY_LINE.match(line) and _indent(line) <= _indent(opener))
+    ):
+        return (
+            f"the {kind} begun with '{opening}' here is not closed; end it with "
+            f"'{closing}', or quote the value if the '{opening}' is part of its text",
+            (start.line + 1, start.column + 1),
+        )
+    begun = f"line {start.line + 1}, " if start.line != mark.line else ""
+    return (
+        f"a ',' or '{closing}' is missing here, in the {kind} begun with '{opening}' at "
+        f"{begun}column {start.column + 1}; separate its items with ', '",
+        (mark.line + 1, mark.column + 1),
+    )
+
+
+def _no_key_here(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[int, int]] | None:
+    """Where a block mapping expects a key: a list item, more text after a quoted or
+    bracketed value, or a line indented deeper than a key with a value, or to no level."""
+    here = (mark.line + 1, mark.column + 1)
+    indent = _indent(line)
+    text = line[mark.column :]
+    if mark.column == indent and (text.startswith("- ") or text.rstrip() == "-"):
+        return (
+            "a list item where a key is expected; a motor file holds no lists: remove the '-'",
+            here,
+        )
+    if mark.column > indent:  # more on the line after a quoted or bracketed value
+        return _after_value(line, mark)
+    above = _content_above(lines, mark.line)
+    if above is not None and indent > _key_column(lines[above]) and _KEY_LINE.match(lines[above]):
+        return (  # a comment ended the value above: 'contact_force: 2 N  # F_Mfriction:'
+            f"this line is indented deeper than the key of line {above + 1}, which has a "
+            f"value, not keys under it; indent it as that key",
+            (mark.line + 1, indent + 1),
+        )
+    levels = _key_indents(lines[: mark.line])
+    if levels and indent not in levels:
+        shown = " or ".join(map(str, levels))
+        spaces = "1 space" if indent == 1 else f"{indent} spaces"
+        return (
+            f"this line is indented by {spaces}, as no key above it is (they are "
+            f"indented by {shown}); indent it as the other keys of its mapping",
+            here,
+        )
+    return None
+
+
+def _after_value(line: str, mark: Any) -> tuple[str, tuple[int, int]] | None:
+    """More text on the line after a value's closing quote or bracket."""
+    here = (mark.line + 1, mark.column + 1)
+    end = line[: mark.column].rstrip()[-1:]
+    key, _, value = line.strip().partition(": ")
+    value = _uncommented(value)
+    if end in ("'", '"'):
+        if len(value) > 2 and value[0] == end == value[-1]:  # 'it's': its ' ends it
+            inner = value[1:-1]
+            if end == "'":
+                fixed, how = inner.replace("'", "''"), "twice"
+            else:
+                fixed, how = re.sub(r'(?<!\\)"', r'\\"', inner), '\\"'
+            return (
+                f"a {end} within a value quoted with {end} ends it; write it {how}: "
+                f"write '{key}: {end}{fixed}{end}'",
+                here,
+            )
+        return f"more text after the value's closing {end}; write it within the quotes", here
+    if end not in ("]", "}"):
+        return None
+    quoted = _double_quoted(value)
+    example = f": write '{key}: {quoted}'" if quoted else ""
+    return f"more text after the closing {end}; quote the whole value{example}", here
+
+
+def _item_on_key_line(line: str, mark: Any) -> tuple[str, tuple[int, int]]:
+    """A list item begun on the line of its key ('slip_slip_kappa: - 2.0')."""
+    here = (mark.line + 1, mark.column + 1)
+    key = line[: mark.column].strip().rstrip(":")
+    item = _uncommented(line[mark.column + 1 :]).strip()
+    said = "a list item ('- ') cannot start on the line of its key, and a motor file holds no lists"
+    if not key or not item:
+        return f"{said}; remove the '-'", here
+    if ": " in item or item.endswith(":"):  # 'friction: - dynamic: 0.16'
+        return f"{said}; write '{item}' on a line of its own below '{key}:', indented", here
+    if item[:1].isdigit() or item[:1] == ".":  # 'orientation: - 30 deg'
+        return (
+            f"{said}; write '{key}: {item}', or '{key}: -{item}' for a negative number "
+            "(no space after its '-')",
+            here,
+        )
+    return f"{said}; write '{key}: {item}'", here
+
+
+def _key_without_colon(opener: str, start: Any) -> tuple[str, tuple[int, int]] | None:
+    """A key without its ': ' ('stroke 25 um'), or with no space after it ('stroke:25 um')."""
+    at = (start.line + 1, start.column + 1)
+    unspaced = _KEY_UNSPACED.fullmatch(_uncommented(opener))
+    if unspaced is not None:  # 'stroke:25 um', read as one piece of text
+        return f"a key needs a space after its ':'; write '{unspaced[2]}: {unspaced[3]}'", at
+    words = opener[start.column :].split(None, 1)
+    if not words or ":" in words[0]:  # not a key without its ':' ('!stroke: 25 um')
+        return None
+    fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""
+    return f"this line has no ': ' after its key{fix}", at
+
+
+def _reserved_first(line: str, mark: Any) -> tuple[str, tuple[int, int]] | None:
+    """A key or value that starts with a character YAML reserves ('@', '`', '%')."""
+    here = (mark.line + 1, mark.column + 1)
+    character = line[mark.column : mark.column + 1]
+    if character not in ("@", "`", "%"):
+        return None
+    before = line[: mark.column].strip()
+    if not before:  # where a key starts
+        return f"'{character}' cannot start a key, as YAML reserves it; remove it", here
+    text = _uncommented(line[mark.column :])
+    flow = "[" in before or "{" in before  # the item only, up to its ',' or end
+    if flow:
+        text = re.split(r",|\]|\}|: ", text, maxsplit=1)[0].rstrip()
+    quoted = _double_quoted(text)
+    if before.endswith(":"):
+        example = ""
+        if quoted is not None:
+            example = f": write '{quoted}'" if flow else f": write '{before} {quoted}'"
+        return (
+            f"a value cannot start with '{character}', which YAML reserves; quote it{example}",
+            here,
+        )
+    if flow and before.endswith(("[", "{", ",")):
+        example = f": write '{quoted}'" if quoted else ""
+        return (
+            f"'{character}' cannot start a key or value, as YAML reserves it; quote it{example}",
             here,
         )
     return None
