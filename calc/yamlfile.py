@@ -546,7 +546,11 @@ def _explained(
     if problem == "block sequence entries are not allowed in this context":
         return _item_on_key_line(line, mark)
     if problem == "could not find expected ':'" and start is not None:
-        return _key_without_colon(_line(lines, start.line), start)
+        return _key_without_colon(_line(lines, start.line), start.line, start.column)
+    above = _content_above(lines, mark.line)
+    if problem == "did not find expected <document start>" and above is not None:
+        # the file began as one text ('name x # comment'), which a key cannot follow
+        return _key_without_colon(lines[above], above, _key_column(lines[above]))
     if problem == "found character that cannot start any token":
         return _reserved_first(line, mark)
     if problem == "did not find expected '-' indicator" and start is not None:
@@ -657,13 +661,14 @@ def _item_on_key_line(line: str, mark: Any) -> tuple[str, tuple[int, int]]:
     return f"{said}; write '{key}: {item}'", here
 
 
-def _key_without_colon(opener: str, start: Any) -> tuple[str, tuple[int, int]] | None:
-    """A key without its ': ' ('stroke 25 um'), or with no space after it ('stroke:25 um')."""
-    at = (start.line + 1, start.column + 1)
+def _key_without_colon(opener: str, number: int, column: int) -> tuple[str, tuple[int, int]] | None:
+    """A key without its ': ' ('stroke 25 um'), or with no space after it ('stroke:25 um'),
+    on line ``number`` from ``column`` (both 0-based)."""
+    at = (number + 1, column + 1)
     unspaced = _KEY_UNSPACED.fullmatch(_uncommented(opener))
     if unspaced is not None:  # 'stroke:25 um', read as one piece of text
         return f"a key needs a space after its ':'; write '{unspaced[2]}: {unspaced[3]}'", at
-    words = opener[start.column :].split(None, 1)
+    words = opener[column:].split(None, 1)
     if not words or ":" in words[0]:  # not a key without its ':' ('!stroke: 25 um')
         return None
     fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""

@@ -721,6 +721,11 @@ def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
          "m.yaml:2:1: invalid YAML: a key needs a space after its ':'; write 'stroke: 25 um'"),
         ("name: x\nstroke:25 um  # x_R\n",  # the last line
          "m.yaml:2:1: invalid YAML: a key needs a space after its ':'; write 'stroke: 25 um'"),
+        ("name x  # the motor\nstroke: 25 um\n",  # a file begun as one text
+         "m.yaml:1:1: invalid YAML: this line has no ': ' after its key; write 'name: x  # the "
+         "motor'"),
+        ("name:x  # the motor\nstroke: 25 um\n",
+         "m.yaml:1:1: invalid YAML: a key needs a space after its ':'; write 'name: x'"),
         ("name: a: b\n",
          "m.yaml:1:8: invalid YAML: a ': ' within a value; quote the value: write "
          "'name: \"a: b\"'"),
