@@ -517,6 +517,8 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
 
 # A line that starts with a key: 'stroke:' followed by a space, or ending the line.
 _KEY_LINE = re.compile(r"\s*(?:- +)?[^\s#:'\"\[{][^#:]*:(?:\s|$)")
+# A key as motor files write them: 'stroke', 'max_frequency'.
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*")
 # A line whose first ':' has no space after it: 'stroke:25 um'.
 _KEY_UNSPACED = re.compile(r"(\s*)([^\s#:'\"\[{][^#:\s]*):(\S.*)")
 
@@ -669,7 +671,7 @@ def _key_without_colon(opener: str, number: int, column: int) -> tuple[str, tupl
     if unspaced is not None:  # 'stroke:25 um', read as one piece of text
         return f"a key needs a space after its ':'; write '{unspaced[2]}: {unspaced[3]}'", at
     words = opener[column:].split(None, 1)
-    if not words or ":" in words[0]:  # not a key without its ':' ('!stroke: 25 um')
+    if not words or not _NAME.fullmatch(words[0]):  # no key before ('!stroke: 25', '|#')
         return None
     fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""
     return f"this line has no ': ' after its key{fix}", at
