@@ -743,7 +743,8 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
                 here,
             )
         words = previous[where[1] - 1 :].split(None, 1)
-        fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""
+        named = len(words) == 2 and _NAME.fullmatch(words[0])  # not 'name?: x' for 'name? x'
+        fix = f"; write '{words[0]}: {words[1]}'" if named else ""
         return (
             f"this line has no ': ' after its key, and the next is read as part of it{fix}",
             where,

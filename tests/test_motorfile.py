@@ -729,6 +729,9 @@ def test_static_friction_far_beyond_100_times_the_sliding_is_told_a_number(
         # no key before the text ('0.16 g'): no fix such as '0.16: g', the parser's words
         ("name: x\n0.16 g\nstroke: 1 um\n",
          "m.yaml:3:1: invalid YAML: could not find expected ':' (while scanning a simple key)"),
+        ("name? x\nstroke: 25 um\n",  # not 'name?: x', a key no motor file has
+         "m.yaml:1:1: invalid YAML: this line has no ': ' after its key, and the next is read "
+         "as part of it"),
         ("name: a: b\n",
          "m.yaml:1:8: invalid YAML: a ': ' within a value; quote the value: write "
          "'name: \"a: b\"'"),
