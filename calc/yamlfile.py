@@ -55,9 +55,10 @@ class YamlDocument:
     """The text of each number as the file writes it: 25e-6 where the value is 2.5e-05."""
     commentable: set[Path_] = field(default_factory=set)
     """The values in which a '#' may be a comment written without a space before it
-    ('stroke: 25 um#x'): plain scalars outside flow collections. Not quoted ones or block
-    scalars, which hold their '#', nor those in a flow collection ('{harmonics: 5#x}',
-    where a comment would swallow the '}')."""
+    ('stroke: 25 um#x'): plain scalars on one line, outside flow collections. Not quoted
+    ones or block scalars, which hold their '#', nor those in a flow collection
+    ('{harmonics: 5#x}', where a comment would swallow the '}'), nor a value run on over
+    lines, whose next line the comment would leave without a key."""
 
     def locate(self, path: Path_, *, key: bool = False) -> Location:
         """Where to point for ``path``: its value (or its key), else the nearest parent."""
@@ -369,9 +370,12 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     value = None
                 number = isinstance(value, (int, float)) and not isinstance(value, bool)
                 written = event.value if number else ""
-                commentable = (
-                    "#" in event.value and not event.style and not (stack and stack[-1].flow)
-                )  # the C parser's plain style is '', the Python one's None
+                commentable = (  # the C parser's plain style is '', the Python one's None
+                    "#" in event.value
+                    and not event.style
+                    and not (stack and stack[-1].flow)
+                    and event.start_mark.line == event.end_mark.line  # not run on over lines
+                )
                 place(value, event.start_mark, container=False, written=written,
                       commentable=commentable)  # fmt: skip
             elif isinstance(event, events.CollectionStartEvent):

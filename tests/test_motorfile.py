@@ -375,12 +375,14 @@ def test_a_comment_without_a_space_before_it_is_told_so() -> None:
      ("stroke: 25 um ", "stroke: '25 um#x_R' "),
      ("stroke: 25 um              # x_R,max", "stroke: |-\n  25 um#x_R"),  # a block scalar
      ("friction:\n  dynamic: 0.16            # mu_d\n  static: 0.176 ",
-      "friction: {dynamic: 0.16#x, static: 0.176} ")],
+      "friction: {dynamic: 0.16#x, static: 0.176} "),
+     ("  dynamic: 0.16            # mu_d\n", "  dynamic: 0.16#x\n    more\n")],  # over lines
 )  # fmt: skip
 def test_a_hash_that_can_be_no_comment_gets_no_comment_hint(old: str, new: str) -> None:
-    """Inside quotes or a block scalar a '#' is text, and in a flow collection the comment
-    the hint wrote would swallow the '}' after it: such a value is refused as written,
-    with no "a comment needs a space before its '#'"."""
+    """Inside quotes or a block scalar a '#' is text, in a flow collection the comment the
+    hint wrote would swallow the '}' after it, and in a value run on over lines it would
+    leave the next line without a key: such a value is refused as written, with no "a
+    comment needs a space before its '#'"."""
     text = PAPER_MOTOR.read_text(encoding="utf-8")
     assert old in text
     with pytest.raises(InputError) as caught:
@@ -390,6 +392,7 @@ def test_a_hash_that_can_be_no_comment_gets_no_comment_hint(old: str, new: str) 
     assert problem.message in (
         "'25 um#x_R': cannot read the unit 'um#x_R'; expected a length such as '25 um'",
         "a friction coefficient is a plain number such as 0.16, not '0.16#x'",
+        "a friction coefficient is a plain number such as 0.16, not '0.16#x more'",
     )
 
 
