@@ -825,7 +825,8 @@ class Simulation:
     @property
     def observed_mode(self) -> Mode | None:
         """The mode of operation of the steady motion: continuous if the slider never
-        stops or turns back in a period, stick-slip if it sticks for part of it; None
+        stops or turns back in a period (in the direction it goes, backwards where
+        v̄∞ < 0), stick-slip if it sticks for part of it; None
         where it gets nowhere, which is no mode of operation: it sticks all period,
         moving with the rod, or slips back as far as forward (one harmonic, a pure sine).
         A slider that slips for the least part of a period and steps (discrete
@@ -833,7 +834,12 @@ class Simulation:
         if not self.moves:
             return None
         peak = max(abs(self.steady.v_min), abs(self.steady.v_max), 1e-300)
-        continuous = self.steady.v_min > CONVERGENCE * peak
+        # never stopping or turning in the direction the slider goes, which is backwards
+        # where v̄∞ < 0 (a sine on an inclined rod slides down all period)
+        if self.steady.velocity > 0.0:
+            continuous = self.steady.v_min > CONVERGENCE * peak
+        else:
+            continuous = self.steady.v_max < -CONVERGENCE * peak
         sticks = self.steady.stick_fraction > CONVERGENCE
         return {
             (False, True): Mode.DISCRETE_STICK_SLIP,

@@ -1187,3 +1187,16 @@ def test_a_start_up_beyond_the_periods_simulated_is_said_so() -> None:
     still = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", "--signal", "fourier",
                    "--harmonics", "1").stdout  # fmt: skip
     assert "p_0.99 (paper)                              -" in still  # no headway: no p_q
+
+
+def test_a_slider_sliding_backwards_all_period_is_continuous() -> None:
+    """A sine on the vertical lift: the slider slides down all period, never stopping or
+    turning (v_max < 0), so its motion is continuous slip-slip, backwards; it was said
+    to be discrete slip-slip, which judged the stops against the positive direction."""
+    args = ("simulate", str(MOTORS / "vertical-lift.yaml"), "--mode", "continuous-slip-slip",
+            "--signal", "fourier", "--harmonics", "1", "--format", "json")  # fmt: skip
+    data = json.loads(invoke(*args).stdout)
+    assert data["velocity"] < 0.0
+    assert data["steady"]["v_max"] < 0.0
+    assert data["steady"]["stick_fraction"] == 0.0
+    assert data["observed_mode"] == "continuous-slip-slip"
