@@ -384,7 +384,9 @@ def study_figure(result: Study) -> Figure:
             lw=1.2,
             label="fastest",
         )
-    axes.set_xlabel(f"number of harmonics N (fundamental F/N, F = {result.max_frequency:g} Hz)")
+    axes.set_xlabel(
+        f"number of harmonics N (fundamental F/N, F = {short_number(result.max_frequency)} Hz)"
+    )
     axes.set_ylabel("v̄∞ [mm/s]")
     axes.set_xticks(range(1, max((c.harmonics for c in result.candidates), default=1) + 1))
     if all(c.velocity >= 0.0 for c in result.candidates):
@@ -394,7 +396,8 @@ def study_figure(result: Study) -> Figure:
     axes.grid(True, color="#eeeeee", lw=0.6)
     axes.legend(fontsize=8, loc="upper right", framealpha=0.9)
     figure.suptitle(
-        f"{result.motor.name}: drive signals with no harmonic above {result.max_frequency:g} Hz",
+        f"{result.motor.name}: drive signals with no harmonic above "
+        f"{short_number(result.max_frequency)} Hz",
         fontsize=10,
     )
     return figure

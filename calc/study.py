@@ -530,7 +530,7 @@ class Candidate:
     def label(self) -> str:
         """'Fourier series of continuous slip-slip, N = 2' or 'two-sine'."""
         if self.mode is None:
-            return f"two-sine at {self.frequency:g} Hz"
+            return f"two-sine at {short_number(self.frequency)} Hz"
         return f"Fourier series of {self.mode.label}, N = {self.harmonics}"
 
     def to_dict(self) -> dict[str, Any]:

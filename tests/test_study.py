@@ -578,3 +578,18 @@ def test_a_signal_option_of_numpy_or_decimal_is_taken(paper_motor: Motor) -> Non
     spec = signal_spec(paper_motor, "two-sine", ratio=Decimal("0.25"), phase=np.float64(3.0))
     assert (spec.ratio, spec.phase) == (0.25, 3.0)
     assert signal_spec(paper_motor, "fourier", harmonics=np.int64(3)).harmonics == 3
+
+
+def test_a_limit_of_megahertz_is_written_as_the_table_writes_numbers() -> None:
+    """'1e9 Hz', not Python's '1e+09 Hz': the figure's title and axis, and the table's
+    line of the fastest two-sine ('two-sine at 5e+08 Hz')."""
+    from calc.simulation_plots import study_figure
+
+    motor = parse_motor(PAPER_TEXT.replace("contact_force: 1 N", "contact_force: 0.0138 N"))
+    fast = study(motor, 1e9, max_harmonics=1)
+    figure = study_figure(fast)
+    texts = [figure.get_suptitle(), figure.axes[0].get_xlabel()]
+    assert "above 1e9 Hz" in texts[0]
+    assert "F = 1e9 Hz" in texts[1]
+    assert "two-sine at 5e8 Hz" in render_study_table(fast)
+    assert not any("e+" in text for text in [*texts, render_study_table(fast)])
