@@ -241,13 +241,14 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
 
 
 def _legend_above(axes: Axes, handles: list[Any]) -> None:
-    """The legend in one row above ``axes``, outside it: inside, wherever it went, it
-    covered curves (the converged periods of a start-up from above, a rod's peak)."""
+    """The legend in one row (two past four entries) above ``axes``, outside it: inside,
+    wherever it went, it covered curves (the converged periods of a start-up from above,
+    a rod's peak)."""
     axes.legend(
         handles=handles,
         loc="lower left",
         bbox_to_anchor=(0.0, 1.0),
-        ncols=len(handles),
+        ncols=len(handles) if len(handles) <= 4 else math.ceil(len(handles) / 2),
         fontsize=8,
         frameon=False,
         borderaxespad=0.2,
@@ -297,6 +298,17 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
         ls="--",
         label=f"{exact_number(report.q)}·v̄∞",
     )
+    paper_mean = sim.steady.paper_mean
+    if report.startup_criterion == "paper" and abs(paper_mean - sim.velocity) > 1e-9 * abs(
+        sim.velocity
+    ):  # criterion (60) compares with q times its own steady value, not q·v̄∞
+        axes.axhline(
+            report.q * paper_mean / factor,
+            color="#777777",
+            lw=0.9,
+            ls=":",
+            label=f"{exact_number(report.q)}·(v_max + v_min)/2 steady",
+        )
     start = sim.startup_periods(report.startup_criterion)
     if start is not None and start <= shown:
         axes.axvline(start, color="#555555", lw=0.8, ls="-.")

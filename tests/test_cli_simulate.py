@@ -1200,3 +1200,28 @@ def test_a_slider_sliding_backwards_all_period_is_continuous() -> None:
     assert data["steady"]["v_max"] < 0.0
     assert data["steady"]["stick_fraction"] == 0.0
     assert data["observed_mode"] == "continuous-slip-slip"
+
+
+def test_the_period_panel_draws_the_threshold_of_the_paper_criterion() -> None:
+    """Criterion (60) compares (v_max + v_min)/2 with q times its own steady value, which
+    for a real signal is not v̄∞: under a two-sine in discrete stick-slip the squares
+    settle at 10.35 mm/s, below the 0.99·v̄∞ line drawn (10.60), while p_0.99 = 1 said
+    they had all reached the threshold. The threshold used is drawn where it differs."""
+    from calc.simulation_plots import simulation_figure
+    from calc.study import signal_spec, simulate_drive
+
+    motor = load_motor(MOTOR)
+    report = simulate_drive(motor, "discrete-stick-slip", signal=signal_spec(motor, "two-sine"))
+    steady = report.simulation.steady
+    assert steady.paper_mean < report.q * steady.velocity
+    panel = simulation_figure(report).axes[-1]
+    labels = panel.get_legend_handles_labels()[1]
+    assert "0.99·(v_max + v_min)/2 steady" in labels
+    line = panel.get_lines()[labels.index("0.99·(v_max + v_min)/2 steady")]
+    assert line.get_ydata()[0] == pytest.approx(0.99 * steady.paper_mean * 1e3)
+    # the ideal signals' (v_max + v_min)/2 settles at v̄∞: one threshold, as before
+    ideal = simulation_figure(simulate_drive(motor, "continuous-slip-slip")).axes[-1]
+    assert len(ideal.get_legend_handles_labels()[1]) == 4
+    exact = simulate_drive(motor, "discrete-stick-slip", signal=signal_spec(motor, "two-sine"),
+                           startup_criterion="exact")  # fmt: skip
+    assert len(simulation_figure(exact).axes[-1].get_legend_handles_labels()[1]) == 4
