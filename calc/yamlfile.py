@@ -553,9 +553,11 @@ def _explained(
         return _item_on_key_line(line, mark)
     if problem == "could not find expected ':'" and start is not None:
         return _key_without_colon(_line(lines, start.line), start.line, start.column)
-    above = _content_above(lines, mark.line)
-    if problem == "did not find expected <document start>" and above is not None:
+    if problem == "did not find expected <document start>":
         # the file began as one text ('name x # comment'), which a key cannot follow
+        above = _content_above(lines, mark.line)
+        if above is None:
+            return None
         return _key_without_colon(lines[above], above, _key_column(lines[above]))
     if problem == "found character that cannot start any token":
         return _reserved_first(line, mark)
