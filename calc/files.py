@@ -58,6 +58,15 @@ def is_folder(path: str | Path) -> bool:
         raise
 
 
+def file_in_the_way(folder: str | Path) -> Path | None:
+    """The file that stands where ``folder`` or a folder above it should be, if one does:
+    the nearest of them that exists, where it is no folder ('afile' for 'afile/sub');
+    None where each that exists is a folder, or none does."""
+    folder = Path(folder)
+    nearest = next((p for p in (folder, *folder.parents) if os.path.exists(p)), None)
+    return nearest if nearest is not None and not is_folder(nearest) else None
+
+
 @functools.cache
 def _file_mode() -> int:
     mask = os.umask(0)

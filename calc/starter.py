@@ -14,7 +14,7 @@ import shlex
 from pathlib import Path
 
 from calc.errors import InputError, Problem, describe, one_line
-from calc.files import is_folder
+from calc.files import file_in_the_way, is_folder
 from calc.motorfile import parse_motor
 from calc.schema import STORED
 
@@ -114,10 +114,10 @@ def write_starter(
 def _write_starter(name: str, output: str | None, *, force: bool, schema: str | None) -> Path:
     path = Path(output) if output is not None else None
     if output is not None and output.endswith(("/", os.sep)) and not is_folder(output):
-        named = output.rstrip("/" + os.sep)
-        if os.path.exists(named):
+        blocking = file_in_the_way(output.rstrip("/" + os.sep))
+        if blocking is not None:
             raise InputError.single(
-                f"'{named}' is a file, not a folder; give -o a folder or a file name",
+                f"'{blocking}' is a file, not a folder; give -o a folder or a file name",
                 field="-o",
             )
         raise InputError.single(
@@ -134,9 +134,10 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
     shown = str(path)
     # said as for 'newdir/' above, not as the OS's 'No such file or directory'
     if not is_folder(path.parent):
-        if os.path.exists(path.parent):
+        blocking = file_in_the_way(path.parent)
+        if blocking is not None:
             raise InputError.single(
-                f"'{path.parent}' is a file, not a folder; give -o a file in a folder",
+                f"'{blocking}' is a file, not a folder; give -o a file in a folder",
                 field="-o",
             )
         raise InputError.single(

@@ -814,6 +814,32 @@ def test_force_without_a_plot_is_refused(command: list[str]) -> None:
     )
 
 
+@pytest.mark.parametrize(
+    ("plot", "message"),
+    [
+        (".png", "'.png' is a file type with no name; give the plot a name, such as 'plot.png'"),
+        ("out/.SVG", "'out/.SVG' is a file type with no name; give the plot a name, such as "
+         "'out/plot.SVG'"),  # was told it "must end in .svg, .png or .pdf"
+        ("afile/x.png", "cannot write 'afile/x.png': 'afile' is a file, not a folder"),
+        ("afile/sub/x.png", "cannot write 'afile/sub/x.png': 'afile' is a file, not a folder"),
+        ("out/sub/x.png", "cannot write 'out/sub/x.png': no folder 'out/sub'"),
+    ],
+)  # fmt: skip
+def test_a_plot_named_by_its_type_or_below_a_file_is_said_so(
+    plot: str, message: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A file where a folder of the plot's path should be was called "no folder
+    'afile/sub'"; '.png' was told to end in .png."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_text("mine")
+    (tmp_path / "out").mkdir()
+    result = invoke("simulate", str(PAPER_MOTOR), "--mode", "discrete-slip-slip", "--plot", plot)
+    assert (result.exit_code, result.stderr) == (2, f"inertia simulate: --plot: {message}\n")
+    assert result.stdout == ""
+    assert (tmp_path / "afile").read_text() == "mine"
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["afile", "out"]
+
+
 def test_the_plot_does_not_replace_the_motor_file(tmp_path: Path) -> None:
     motor = tmp_path / "m.svg"  # a motor file with an unusual name
     motor.write_bytes(Path(MOTOR).read_bytes())

@@ -351,6 +351,10 @@ def test_is_folder_says_what_is_there_now(tmp_path: Path) -> None:
          "in a folder"),
         ("afile/", "inertia new: -o: 'afile' is a file, not a folder; give -o a folder or a "
          "file name"),
+        ("afile/sub/m.yaml", "inertia new: -o: 'afile' is a file, not a folder; give -o a "
+         "file in a folder"),  # was "there is no folder 'afile/sub'"
+        ("afile/sub/", "inertia new: -o: 'afile' is a file, not a folder; give -o a folder or "
+         "a file name"),
     ],
 )  # fmt: skip
 def test_a_file_where_the_folder_should_be_is_said_so(

@@ -31,7 +31,7 @@ from calc.cli.query import (
     whole_number_within,
 )
 from calc.errors import InputError, describe, shortened
-from calc.files import CREATOR, check_writable, is_folder
+from calc.files import CREATOR, check_writable, file_in_the_way, is_folder
 
 if TYPE_CHECKING:
     from calc.modes import Mode
@@ -194,6 +194,12 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
         raise InputError.single(
             f"{describe(plot)} is the motor file; give the plot another name", field="--plot"
         )
+    if plot.name.lower() in PLOT_FORMATS:  # '.png' is a name of its own, with no suffix
+        raise InputError.single(
+            f"{describe(plot)} is a file type with no name; give the plot a name, such as "
+            f"{describe(plot.with_name('plot' + plot.name))}",
+            field="--plot",
+        )
     if plot.suffix.lower() not in PLOT_FORMATS:
         raise InputError.single(
             f"{describe(plot)}: the file name must end in .svg, .png or .pdf", field="--plot"
@@ -203,9 +209,13 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
     except OSError as exc:  # a folder on the way one may not enter, a name too long
         raise _cannot_write(plot, exc) from None
     if not folder:
-        raise InputError.single(
-            f"cannot write {describe(plot)}: no folder {describe(plot.parent)}", field="--plot"
+        blocking = file_in_the_way(plot.parent)
+        why = (
+            f"{describe(str(blocking))} is a file, not a folder"
+            if blocking is not None
+            else f"no folder {describe(plot.parent)}"
         )
+        raise InputError.single(f"cannot write {describe(plot)}: {why}", field="--plot")
     if os.path.isdir(plot):
         raise InputError.single(
             f"cannot write {describe(plot)}: it is a folder; give the plot another name",
