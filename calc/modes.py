@@ -123,6 +123,35 @@ def plain_exponent(text: str) -> str:
     return f"{mantissa}e{int(exponent)}" if e else text
 
 
+SI_PREFIXES = {-15: "f", -12: "p", -9: "n", -6: "µ", -3: "m", 0: ""}
+_SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def si_scale(largest: float, unit: str) -> tuple[float, str]:
+    """The factor and name of the unit in which ``largest`` (SI, in ``unit``) reads
+    1-999: ``unit`` with an SI prefix (µm, mm/s, ns), beyond them 10ⁿ times it (10³ m/s²,
+    10⁶ s). The simulation's axes are labelled in it, so that matplotlib never puts a
+    multiplier such as 1e6 at the top of an axis, away from its label, where a reader
+    misses it."""
+    if not math.isfinite(largest) or largest == 0.0:
+        return 1.0, unit
+    exponent = 3 * math.floor(math.log10(abs(largest)) / 3)
+    if exponent in SI_PREFIXES:
+        return 10.0**exponent, SI_PREFIXES[exponent] + unit
+    return 10.0**exponent, f"10{str(exponent).translate(_SUPERSCRIPTS)} {unit}"
+
+
+def si_quantity(value: float, unit: str, factor: float | None = None) -> str:
+    """``value`` (SI, in ``unit``) to four digits in the unit of ``factor`` (as
+    :func:`si_scale` gives it; by default the one in which ``value`` reads 1-999), in SI
+    with an exponent where that unit is no prefixed one, written as in a figure's title or
+    a signal's description: 449 µs, -2447 mm/s on an axis in mm/s, -2.61e5 m/s²."""
+    factor, name = si_scale(abs(value) if factor is None else factor, unit)
+    if name.startswith("10"):
+        return f"{short_number(value, 4)} {unit}"
+    return f"{short_number(value / factor, 4)} {name}"
+
+
 def exact_number(value: float) -> str:
     """A number as in a message or a label, as short as '%g' makes it where that reads back
     as the same number, else with the digits that do, as '%g' writes them (an exponent

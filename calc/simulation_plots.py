@@ -12,12 +12,13 @@ open once it is written.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from calc.modes import Mode, exact_number, kappa_text, short_number
+from calc.modes import Mode, exact_number, kappa_text, short_number, si_quantity, si_scale
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -82,34 +83,6 @@ def _ordinary(path: Trajectory, signal: DriveSignal) -> NDArray[np.bool_]:
     return ~np.isclose(np.abs(path.rod_acceleration), braking, rtol=1e-9, atol=0.0)
 
 
-PREFIXES = {-15: "f", -12: "p", -9: "n", -6: "µ", -3: "m", 0: ""}
-SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
-
-
-def _unit(largest: float, unit: str) -> tuple[float, str]:
-    """The factor and name of the unit in which ``largest`` (SI, in ``unit``) reads
-    1-999: ``unit`` with an SI prefix (µm, mm/s, ns), beyond them 10ⁿ times it (10³ m/s²,
-    10⁶ s). The axes are labelled in it, so that matplotlib never puts a multiplier such
-    as 1e6 at the top of an axis, away from its label, where a reader misses it."""
-    if not math.isfinite(largest) or largest == 0.0:
-        return 1.0, unit
-    exponent = 3 * math.floor(math.log10(abs(largest)) / 3)
-    if exponent in PREFIXES:
-        return 10.0**exponent, PREFIXES[exponent] + unit
-    return 10.0**exponent, f"10{str(exponent).translate(SUPERSCRIPTS)} {unit}"
-
-
-def _quantity(value: float, unit: str, factor: float | None = None) -> str:
-    """``value`` (SI, in ``unit``) to four digits in the unit of ``factor`` (as
-    :func:`_unit` gives it; by default the one in which ``value`` reads 1-999), in SI
-    with an exponent where that unit is no prefixed one, written as in the figure's
-    title: 449 µs, -2447 mm/s on an axis in mm/s, -2.61e5 m/s²."""
-    factor, name = _unit(abs(value) if factor is None else factor, unit)
-    if name.startswith("10"):
-        return f"{short_number(value, 4)} {unit}"
-    return f"{short_number(value / factor, 4)} {name}"
-
-
 def _largest(*values: NDArray[np.float64]) -> float:
     """The largest magnitude among the finite ``values``; 0 where there are none."""
     finite = np.concatenate([np.abs(v[np.isfinite(v)]) for v in values])
@@ -162,7 +135,7 @@ def _mark_spikes(
         )
         if k == 0:
             axes.annotate(
-                f"rod to {_quantity(float(rod[peak]) * factor, unit, factor)}",
+                f"rod to {si_quantity(float(rod[peak]) * factor, unit, factor)}",
                 xy=(time[peak], tail),
                 xycoords=where,
                 xytext=(4, 0),  # clear of the arrow, on a ground that hides the lines
@@ -190,7 +163,7 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
     count = periods or min(sim.shown_periods, TIME_PERIODS)
     path = sim.trajectory(count, samples_per_period=400)
     span = count * path.period
-    scale, unit = _unit(0.999 * span, "s")
+    scale, unit = si_scale(0.999 * span, "s")
     figure = Figure(figsize=(8.0, 10.0), layout="constrained")
     grid = figure.add_gridspec(4, 1, height_ratios=(1.0, 1.0, 1.0, 0.9))
     top = figure.add_subplot(grid[0])
@@ -206,7 +179,7 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
     for axes, (symbol, si, rod, slider, arrows) in zip(panels, quantities, strict=True):
         limits = _bulk(rod, slider, ordinary) if arrows else None
         largest = _largest(np.array(limits)) if limits else _largest(rod, slider)
-        factor, units = _unit(largest, si)
+        factor, units = si_scale(largest, si)
         for start, end in _stick_spans(t, path.stuck):
             axes.axvspan(start, end, color=STUCK, lw=0, zorder=0)
         if arrows and len(pull):
@@ -273,7 +246,7 @@ def _title(report: SimulationReport) -> str:
     return (
         f"{report.motor.name}: {report.mode.label}, κ = {kappa_text(report.kappa)}, "
         f"{report.direction} direction\n{describe_signal(report.signal)}, "
-        f"T = {_quantity(report.simulation.period, 's')}"
+        f"T = {si_quantity(report.simulation.period, 's')}"
     )
 
 

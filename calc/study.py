@@ -49,6 +49,7 @@ from calc.modes import (
     outside,
     rounded_toward,
     short_number,
+    si_quantity,
 )
 from calc.motor import (
     HARMONICS_RULE,
@@ -921,11 +922,11 @@ def describe_signal(signal: DriveSignal) -> str:
         text += f", {p['harmonics']} harmonic{'s' if p['harmonics'] > 1 else ''}"
     elif signal.kind == "pullback":
         text += (
-            f", pull-back in {short_number(p['pullback_time'] * 1e6, 4)} µs at "
+            f", pull-back in {si_quantity(p['pullback_time'], 's')} at "
             f"±{short_number(p['pullback_acceleration'], 4)} m/s²"
-        )
+        )  # in the unit that reads 1-999, as T in the plot's title: 49.45 ms, not 4.945e4 µs
         if p["dwell"]:
-            text += f", rest {short_number(p['dwell'] * 1e6, 4)} µs"
+            text += f", rest {si_quantity(p['dwell'], 's')}"
     elif signal.kind == "two-sine":
         text += (
             f", A_1 = {short_number(p['amplitude'] * 1e6, 4)} µm, A_2/A_1 = "

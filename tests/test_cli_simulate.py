@@ -1035,6 +1035,24 @@ def test_time_series_columns_are_those_the_readme_lists() -> None:
     assert {r[-1] for r in rows[1:]} == {"0", "1"}
 
 
+@pytest.mark.parametrize(("pullback", "unit", "factor"), [(2e-3, "ms", 1e-3), (20e-6, "µs", 1e-6)])
+def test_a_signal_says_its_times_in_the_unit_that_reads_them(
+    pullback: float, unit: str, factor: float
+) -> None:
+    """A 2 kg slider on a 1 mm stroke rests 49 ms between its pull-backs: said as
+    'rest 4.945e4 µs' and 'pull-back in 2000 µs', it is now in ms, as T beside it."""
+    from calc.study import describe_signal, signal_spec, simulate_drive
+
+    heavy = load_motor(MOTOR).replace(slider_mass="2 kg", stroke="1 mm", contact_force="30 N")
+    spec = signal_spec(heavy, "pullback", pullback_time=pullback)
+    signal = simulate_drive(heavy, "discrete-stick-slip", signal=spec).signal
+    text = describe_signal(signal)
+    rest = signal.parameters["dwell"]
+    assert 1e-3 <= rest < 1  # in ms, whatever the pull-back
+    assert f"pull-back in {pullback / factor:.4g} {unit} at" in text
+    assert text.endswith(f", rest {rest * 1e3:.4g} ms")
+
+
 def test_a_pullback_longer_than_a_fiftieth_of_the_period_is_kept_off_the_scale() -> None:
     """A 20 µs pull-back takes 4 % of the continuous slip-slip period: its -2.4 m/s and
     ±2.6e5 m/s² were inside the percentiles that set the scale, and the slider's 80 mm/s
