@@ -256,16 +256,18 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
     shown = sim.shown_periods
     p = np.arange(1, shown + 1)
     exact, paper = sim.mean_velocity[:shown], sim.paper_mean_velocity[:shown]
-    factor, unit = _unit(_largest(exact, paper, np.array([sim.velocity])), "m/s")
+    factor, unit = si_scale(_largest(exact, paper, np.array([sim.velocity])), "m/s")
     exact, paper = exact / factor, paper / factor
     size = 4 if shown <= 60 else 2
     axes.plot(p, exact, "o-", color=SLIDER, ms=size, lw=0.8, label="v̄_p = displacement / T")
     axes.plot(
         p, paper, "s:", color="#777777", ms=size, lw=0.8, mfc="none", label="(v_max + v_min)/2"
     )
-    axes.axhline(sim.velocity / factor, color="black", lw=0.9, label="v̄∞")
+    steady = sim.velocity / factor
+    levels = [steady, report.q * steady]
+    axes.axhline(steady, color="black", lw=0.9, label="v̄∞")
     axes.axhline(
-        report.q * sim.velocity / factor,
+        levels[1],
         color="black",
         lw=0.7,
         ls="--",
@@ -275,34 +277,82 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
     if report.startup_criterion == "paper" and abs(paper_mean - sim.velocity) > 1e-9 * abs(
         sim.velocity
     ):  # criterion (60) compares with q times its own steady value, not q·v̄∞
+        levels.append(report.q * paper_mean / factor)
         axes.axhline(
-            report.q * paper_mean / factor,
+            levels[-1],
             color="#777777",
             lw=0.9,
             ls=":",
             label=f"{exact_number(report.q)}·(v_max + v_min)/2 steady",
         )
-    start = sim.startup_periods(report.startup_criterion)
-    if start is not None and start <= shown:
-        axes.axvline(start, color="#555555", lw=0.8, ls="-.")
-        low, high = axes.get_ylim()
-        steady_at = (sim.velocity / factor - low) / (high - low) if high > low else 1.0
-        height, align = (0.05, "bottom") if steady_at > 0.5 else (0.95, "top")
-        axes.annotate(
-            f"p_{exact_number(report.q)} = {start}",
-            (start, height),
-            xycoords=("data", "axes fraction"),
-            xytext=(4, 0),
-            textcoords="offset points",
-            fontsize=8,
-            va=align,
-        )  # on the side away from v̄∞, which a start-up from above nears from the top
     axes.set_xlabel("period p")
     axes.set_ylabel(f"mean velocity [{unit}]")
     _plain_ticks(axes)
     axes.grid(True, color="#eeeeee", lw=0.6)
     _legend_above(axes, axes.get_legend_handles_labels()[0])
     _period_axis(axes, shown)
+    start = sim.startup_periods(report.startup_criterion)
+    if start is not None and start <= shown:
+        axes.axvline(start, color="#555555", lw=0.8, ls="-.")
+        label = f"p_{exact_number(report.q)} = {start}"
+        _startup_label(axes, start, label, (exact, paper), levels)
+
+
+# The period panel as drawn, in points (8 × 10 in figure): what puts the label of p_q
+# where it covers no marker; test_the_start_up_label_covers_no_marker draws it to check.
+PANEL_WIDTH, PANEL_HEIGHT, MARKER_RADIUS = 520.0, 127.0, 2.0
+LABEL_FONT, LABEL_OFFSET = 8.0, 4.0
+
+
+def _startup_label(
+    axes: Axes,
+    start: int,
+    text: str,
+    velocities: Sequence[NDArray[np.float64]],
+    levels: Sequence[float],
+) -> None:
+    """``text`` right of p_q's line, at the height where it covers none of the
+    ``velocities``' markers (one per period) and crosses neither the lines joining them
+    nor the horizontal lines at ``levels``, v̄∞ the first: at the bottom or the top of
+    the panel, away from v̄∞, if free there, else the free height nearest that edge;
+    where none is free, the one furthest from the markers. Put on the side away from v̄∞
+    alone, it covered the first period of a start-up from above that p_q reaches at once
+    and the line to the next."""
+    axes.get_xlim(), axes.get_ylim()  # the limits autoscaling gives, before they are read
+    to_axes = axes.transScale + axes.transLimits  # data -> 0..1 of the panel
+    left = float(to_axes.transform((start, 0.0))[0])
+    right = left + (LABEL_OFFSET + 0.56 * LABEL_FONT * len(text)) / PANEL_WIDTH
+    reach = MARKER_RADIUS / PANEL_WIDTH
+    marks, lines = [], [float(to_axes.transform((start, level))[1]) for level in levels]
+    under = np.linspace(left, right, 25)
+    for values in velocities:
+        p = np.arange(1, len(values) + 1, dtype=float)
+        points = to_axes.transform(np.column_stack([p, values]))
+        points = points[np.isfinite(points).all(axis=1)]
+        x, y = points[:, 0], points[:, 1]
+        marks.extend(y[(x >= left - reach) & (x <= right + reach)].tolist())
+        drawn = (under >= x[0]) & (under <= x[-1]) if len(x) else under < 0
+        lines.extend(np.interp(under[drawn], x, y).tolist())  # the line joining them
+    height = 1.1 * LABEL_FONT / PANEL_HEIGHT
+    low, high = 0.05, 0.95 - height  # the band's lower edge, at the bottom or the top
+    steps = np.linspace(low, high, 17)
+    order = steps if lines[0] > 0.5 else steps[::-1]  # from the edge away from v̄∞
+
+    def clearance(base: float, ys: Sequence[float]) -> float:
+        return min((max(base - y, y - base - height, 0.0) for y in ys), default=1.0)
+
+    free = [b for b in order if clearance(b, marks) > 1.5 * MARKER_RADIUS / PANEL_HEIGHT]
+    clear = [b for b in free if clearance(b, lines) > 0.0]
+    base = float((clear or free or [max(order, key=lambda b: clearance(b, marks))])[0])
+    axes.annotate(
+        text,
+        (start, base),
+        xycoords=("data", "axes fraction"),
+        xytext=(LABEL_OFFSET, 0),
+        textcoords="offset points",
+        fontsize=LABEL_FONT,
+        va="bottom",
+    )
 
 
 def _period_axis(axes: Axes, shown: int) -> None:

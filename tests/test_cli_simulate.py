@@ -14,6 +14,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 from conftest import MOTORS, PAPER_MOTOR, read_terminal
 from typer.testing import CliRunner
@@ -1157,6 +1158,55 @@ def test_a_start_up_is_legible_among_many_periods() -> None:
     assert 0.2 < at < 0.5
     few = simulation_figure(simulate_drive(load_motor(MOTOR), "continuous-slip-slip", periods=200))
     assert few.axes[-1].get_xscale() == "linear"
+
+
+@pytest.mark.parametrize(
+    ("mode", "options"),
+    [
+        ("discrete-slip-slip", {"signal": "two-sine"}),  # from above, p_q = 1
+        ("discrete-stick-slip", {"signal": "two-sine"}),  # from above, p_q = 1, 3 periods
+        ("continuous-stick-slip", {"signal": "two-sine"}),  # from below, p_q = 2
+        ("discrete-slip-slip", {"harmonics": 5}),
+        ("continuous-slip-slip", {"kappa": 2.0}),  # 30 periods and more
+        ("continuous-slip-slip", {"kappa": 2.0, "periods": 300}),  # logarithmic
+        ("discrete-stick-slip", {}),  # ideal: every period the same
+    ],
+)
+def test_the_start_up_label_covers_no_marker(mode: str, options: dict[str, Any]) -> None:
+    """The label of p_q was put on the side of the panel away from v̄∞; where p_q = 1 in a
+    start-up from above, that is where the first period's marker is, and the label
+    covered it, and the line from it to the next. Drawn, its box now keeps clear of every
+    marker (its disc of ms/2) and of the lines joining them, and stays inside the panel."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from calc.simulation_plots import simulation_figure
+    from calc.study import signal_spec, simulate_drive
+
+    motor = load_motor(MOTOR)
+    if "signal" in options:
+        options["signal"] = signal_spec(motor, options.pop("signal"))
+    elif "harmonics" in options:
+        options["signal"] = signal_spec(motor, "fourier", harmonics=options.pop("harmonics"))
+    figure = simulation_figure(simulate_drive(motor, mode, **options))
+    renderer = FigureCanvasAgg(figure).get_renderer()
+    figure.draw(renderer)
+    panel = figure.axes[-1]
+    (label,) = [t for t in panel.texts if t.get_text().startswith("p_0.99 = ")]
+    box, frame = label.get_window_extent(renderer), panel.get_window_extent(renderer)
+    assert frame.x0 <= box.x0 <= box.x1 <= frame.x1
+    assert frame.y0 <= box.y0 <= box.y1 <= frame.y1
+    for line in panel.lines:
+        if line.get_marker() in ("None", None, ""):
+            continue
+        radius = line.get_markersize() / 2 * figure.dpi / 72
+        points = panel.transData.transform(line.get_xydata())
+        for x, y in points:
+            nearest_x, nearest_y = min(max(x, box.x0), box.x1), min(max(y, box.y0), box.y1)
+            assert (x - nearest_x) ** 2 + (y - nearest_y) ** 2 > radius**2, (x, y, box)
+        across = np.linspace(box.x0, box.x1, 50)  # the joining line, where it runs under it
+        drawn = (across >= points[0, 0]) & (across <= points[-1, 0])
+        heights = np.interp(across[drawn], points[:, 0], points[:, 1])
+        assert not ((heights > box.y0) & (heights < box.y1)).any(), (line.get_label(), box)
 
 
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs a /proc file system")
