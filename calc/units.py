@@ -8,6 +8,7 @@ registry costs more than the rest of a query.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import importlib.util
@@ -265,11 +266,50 @@ class _UnitMemo:
         text = json.dumps({"stamp": self.stamp, "units": units})
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
+            first = not os.path.lexists(self.path)
             temporary = self.path.with_name(f".units.{os.getpid()}.json")
             temporary.write_text(text, encoding="utf-8")
             os.replace(temporary, self.path)
         except OSError:
-            pass
+            return
+        if first:  # a new pint, perhaps an upgrade: its predecessor's memo is dead
+            self._prune()
+
+    def _prune(self) -> None:
+        """Delete the memos beside this one that no install can use again: those whose
+        stamp names a pint that is gone or was replaced (upgraded: another size or time).
+        A memo of a pint that is still there is kept, whatever its version, and so is
+        anything that is not a memo as this class writes them (its name the hash of its
+        stamp)."""
+        assert self.path is not None
+        for other in self.path.parent.glob("units-*.json"):
+            if other != self.path and _stale(other):
+                with contextlib.suppress(OSError):  # gone meanwhile, or not ours to delete
+                    other.unlink()
+
+
+def _stale(memo: Path) -> bool:
+    """Whether the memo file ``memo`` is one of :class:`_UnitMemo`'s whose pint is gone
+    or replaced; False where that cannot be told (unreadable, not such a memo)."""
+    try:
+        info = os.stat(memo)
+        if not stat.S_ISREG(info.st_mode) or info.st_size > MEMO_BYTES:
+            return False
+        stamp = json.loads(memo.read_text(encoding="utf-8"))["stamp"]
+        if memo.name != f"units-{hashlib.sha256(stamp.encode()).hexdigest()[:16]}.json":
+            return False
+        head, mtime, size = stamp.rsplit(":", 2)
+        origin = head.split(":", 1)[1]  # "VERSION:ORIGIN", the origin a path with ':'s
+        stamped = int(mtime), int(size)
+    except (OSError, ValueError, TypeError, KeyError, AttributeError, IndexError, RecursionError):
+        return False
+    try:
+        found = os.stat(origin)
+    except (FileNotFoundError, NotADirectoryError):
+        return True
+    except (OSError, ValueError):  # cannot be told: a folder on the way one may not enter
+        return False
+    return (found.st_mtime_ns, found.st_size) != stamped
 
 
 def _plausible(facts: UnitFacts) -> bool:

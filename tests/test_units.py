@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
@@ -295,6 +296,53 @@ def test_installs_that_share_a_cache_keep_their_memos(
     monkeypatch.setattr(units, "_memo", units._UnitMemo())
     monkeypatch.setattr(units, "facts_from_pint", lambda text: pytest.fail("pint was asked"))
     assert float(parse_quantity("3 furlong", "length")) == pytest.approx(603.5, rel=1e-4)
+
+
+def test_the_memo_of_a_pint_upgraded_or_gone_is_deleted(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Each upgrade of pint left its memo behind for good. When the memo of a new pint is
+    first written, those of a pint that is gone or replaced are deleted; those of a pint
+    still there, damaged ones and files not written as memos are kept."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    folder = tmp_path / "inertia-calc"
+    folder.mkdir()
+    kept_pint, gone_pint = tmp_path / "kept" / "pint.py", tmp_path / "gone" / "pint.py"
+    for origin in (kept_pint, gone_pint):
+        origin.parent.mkdir()
+        origin.write_text("x = 1\n")
+    upgraded = tmp_path / "C:upgraded" / "pint.py"  # a ':' in the path, as on Windows
+    upgraded.parent.mkdir()
+    upgraded.write_text("x = 1\n")
+
+    def memo_of(origin: Path, version: int = units.MEMO_VERSION) -> Path:
+        info = origin.stat()
+        stamp = f"{version}:{origin}:{info.st_mtime_ns}:{info.st_size}"
+        path = folder / f"units-{hashlib.sha256(stamp.encode()).hexdigest()[:16]}.json"
+        path.write_text(json.dumps({"stamp": stamp, "units": {}}))
+        return path
+
+    kept, old_version, gone, replaced = (
+        memo_of(kept_pint), memo_of(kept_pint, 1), memo_of(gone_pint), memo_of(upgraded)
+    )  # fmt: skip
+    gone_pint.unlink()
+    upgraded.write_text("x = 2  # a new release\n")
+    damaged = folder / "units-0123456789abcdef.json"
+    damaged.write_text("{not json")
+    named = folder / "units-mine.json"  # no memo's name: the hash of its stamp
+    named.write_text(gone.read_text())
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    parse_quantity("3 furlong", "length")
+    assert sorted(folder.iterdir()) == sorted(
+        [kept, old_version, damaged, named, memo_file(tmp_path)]
+    )
+    assert not replaced.exists()
+    gone_pint.write_text("x = 1\n")
+    later = memo_of(gone_pint)  # looked for only when a new pint's memo is first written
+    gone_pint.unlink()
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    parse_quantity("3 fathom", "length")
+    assert later.exists()
 
 
 def test_unit_memo_survives_garbage(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
