@@ -177,14 +177,21 @@ def _best_lines(evaluation: Evaluation) -> list[str]:
         best = [m.label for m in evaluation.ranking.order[criterion] if ranks[m] == 1]
         tied = " (tied)" if len(best) > 1 else ""
         lines.append(f"{_BEST[criterion]:<19}{', '.join(best)}{tied}")
-    if _limited(evaluation):  # where the fastest is not, the fastest that is
-        order = evaluation.ranking.order["velocity"]
-        within = [m for m in order if _within(evaluation.mode(m))]
-        if not within:
-            lines.append("no mode is within the actuator limits")
-        elif within[0] is not order[0]:
-            lines.append(f"fastest within the actuator limits: {within[0].label}")
-    return lines
+    return lines + _fastest_within_limits(evaluation)
+
+
+def _fastest_within_limits(evaluation: Evaluation) -> list[str]:
+    """Where the file sets actuator limits and the fastest mode is beyond them, the line
+    that names the fastest mode within them (or says there is none); else none."""
+    if not _limited(evaluation):
+        return []
+    order = evaluation.ranking.order["velocity"]
+    within = [m for m in order if _within(evaluation.mode(m))]
+    if not within:
+        return ["no mode is within the actuator limits"]
+    if within[0] is not order[0]:
+        return [f"fastest within the actuator limits: {within[0].label}"]
+    return []
 
 
 def render_markdown(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str:
@@ -205,6 +212,7 @@ def render_markdown(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str
         titles=[title for title, _ in columns] + ["rank v/t/ς"],
         rows=rows,
         ranking=_ranking_lines(evaluation),
+        limits=_fastest_within_limits(evaluation),
     )
 
 

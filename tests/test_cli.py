@@ -255,6 +255,24 @@ def test_modes_table_holds_the_modes_to_the_actuator_limits(tmp_path: Path) -> N
     assert re.search(r"within limits( +yes){4}\n", full)
 
 
+def test_modes_markdown_names_the_fastest_mode_within_the_actuator_limits(tmp_path: Path) -> None:
+    """The Markdown marked the modes beyond the actuator limits, but, unlike the table,
+    never named the fastest mode within them, nor said that none is."""
+    text = (ROOT / "motors" / "vertical-lift.yaml").read_text(encoding="utf-8")
+    motor = tmp_path / "lift.yaml"
+    # continuous slip-slip runs at 1446 Hz, the other modes at 915 Hz and below
+    motor.write_text(text.replace("max_frequency: 2 kHz", "max_frequency: 1200 Hz"))
+    md = invoke("modes", str(motor), "--format", "markdown").stdout
+    assert md.endswith("\n\nfastest within the actuator limits: continuous stick-slip\n"), md
+    motor.write_text(text.replace("max_frequency: 2 kHz", "max_frequency: 100 Hz"))
+    md = invoke("modes", str(motor), "--format", "markdown").stdout
+    assert md.endswith("\n\nno mode is within the actuator limits\n"), md
+    # within them all, or without limits, the ranking ends it, as in the table
+    for within in (ROOT / "motors" / "vertical-lift.yaml", PAPER_MOTOR):
+        md = invoke("modes", str(within), "--format", "markdown").stdout
+        assert md.splitlines()[-1].startswith("- smoothness "), md
+
+
 def test_csv_and_markdown() -> None:
     rows = list(csv.DictReader(io.StringIO(invoke("modes", MOTOR, "--format", "csv").stdout)))
     assert rows[0]["mode"] == "continuous-slip-slip"
