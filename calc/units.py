@@ -87,10 +87,12 @@ _MEANT_OTHERWISE = {
     ("G", "mass"): "the gauss, a magnetic flux density; a gram is '{number} g'",
     ("ms", "velocity"): "a time, in milliseconds; metres per second are '{number} m/s'",
     ("g", "acceleration"): "a mass, in grams; the standard gravity is '{number} g0'",
+    ("G", "acceleration"): "the gauss, a magnetic flux density; the standard gravity is "
+    "'{number} g0'",
 }
 # The number such a fix writes where the one given is not taken, for a unit unlike that
 # of the kind's example: '-1 g' is told '1 g0', the standard gravity, not '9.81 g0'.
-_MEANT_EXAMPLE = {("g", "acceleration"): "1"}
+_MEANT_EXAMPLE = {("g", "acceleration"): "1", ("G", "acceleration"): "1"}
 # Units of the kind asked for that pint reads otherwise than a motor file may well mean:
 # 'gr', a gram in much of Europe, is the grain (64.8 mg), so that '1.4 gr' would be a
 # slider 15 times lighter than meant; 'kgr' and 'mgr' are kilo- and milligrains.

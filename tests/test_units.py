@@ -152,6 +152,11 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         # with a number a gravity takes: 0 (weightless), else 1 g0, not the 9.81 of m/s^2
         ("0 g", "acceleration", "'0 g' is a mass, in grams; the standard gravity is '0 g0'"),
         ("-1 g", "acceleration", "'-1 g' is a mass, in grams; the standard gravity is '1 g0'"),
+        # 'G', as g-forces are written, is the gauss: not "of dimension [mass] ** 0.5 / ..."
+        ("1 G", "acceleration", "'1 G' is the gauss, a magnetic flux density; the standard "
+         "gravity is '1 g0'"),
+        ("-1 G", "acceleration", "'-1 G' is the gauss, a magnetic flux density; the standard "
+         "gravity is '1 g0'"),
         ("0 M/S^2", "acceleration", "write '0 m/s^2' (a unit's case matters)"),
         # a '#' in text that is no plain YAML scalar (an option, a quoted value) is no comment
         ("25 um#x_R", "length", "cannot read the unit 'um#x_R'"),
