@@ -409,6 +409,13 @@ def test_sweep_csv_and_json() -> None:
             "inertia sweep: --kappa: '1e-1000:1:2': '1e-1000' is too small to compute with (it "
             "is 0)",
         ),
+        (  # read as 1e-12, which is refused: said so, not "kappa must be more than 1e-12"
+            ["sweep", MOTOR, "--kappa", "1.00000000000000000001e-12:1:2"],
+            "inertia sweep: --kappa: '1.00000000000000000001e-12:1:2': "
+            "1.00000000000000000001e-12 is 1e-12 in double precision, which is out of range: "
+            "a swept kappa needs 1e-12 < kappa <= 1e12; the nearest number taken is "
+            "1.0000000000000002e-12",
+        ),
         (["mdoes", MOTOR], "inertia: mdoes: no such command; did you mean 'modes'?"),
         (["bogus"], "inertia: bogus: no such command (see 'inertia --help')"),
         ([""], "inertia: COMMAND: is empty; give a value"),  # an unset "$CMD"

@@ -369,6 +369,15 @@ def _written_positive(number: str) -> bool:
         return False
 
 
+def _swept_kappa_broken(kappa: float) -> str | None:
+    """The rule a kappa of a sweep breaks, for a message: 1.00000000000000001e-12, which
+    double precision reads as 1e-12, is said to be so, not that it is not above 1e-12."""
+    from calc.modes import MAX_KAPPA, MIN_KAPPA, Interval
+
+    swept = Interval(MIN_KAPPA, MAX_KAPPA, high_inclusive=True)
+    return None if swept.contains(kappa) else f"a swept kappa needs {swept.describe()}"
+
+
 def parse_kappa_range(text: str) -> tuple[float, float, int]:
     """'0.1:4:200' -> (0.1, 4.0, 200). START and STOP are read as :func:`plain_number`
     reads a number, N as a whole number in decimal: '1_0' and digits other than 0-9 are
@@ -380,7 +389,7 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
             f"{given} is not START:STOP:N; write e.g. 0.1:4:200", field="--kappa"
         )
     try:
-        start, stop = (plain_number(part, example="0.1") for part in parts[:2])
+        start, stop = (plain_number(part, _swept_kappa_broken, "0.1") for part in parts[:2])
     except typer.BadParameter as exc:
         raise InputError.single(f"{given}: {exc.message}", field="--kappa") from None
     written = parts[2].strip()
