@@ -609,6 +609,18 @@ def test_version_and_help() -> None:
         assert "Examples" in result.stdout
 
 
+def test_the_help_says_what_the_options_of_modes_and_sweep_take() -> None:
+    """`sweep --help` showed --kappa as taking '<str>', --q no range, and --rank-by said it
+    orders the table, where it orders the Markdown and the CSV too, and not the JSON."""
+    modes = " ".join(invoke("modes", "--help").stdout.replace("│", " ").split())
+    sweep = " ".join(invoke("sweep", "--help").stdout.replace("│", " ").split())
+    assert "--kappa START:STOP:N" in sweep
+    assert "<str>" not in sweep
+    assert "Start-up threshold, 0 < Q < 1:" in modes
+    assert "Start-up threshold, 0 < Q < 1:" in sweep
+    assert "the table, the Markdown and the CSV (JSON keeps the paper's order" in modes
+
+
 def test_the_help_shows_no_type_for_a_switch() -> None:
     """`--force` takes no value; typer would show it as `--force <bool>`."""
     import typer

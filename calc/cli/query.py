@@ -241,7 +241,7 @@ Q = typer.Option(
     "--q",
     parser=number_within(_q_broken, "0.99"),
     metavar="Q",
-    help="Start-up threshold: p_q is the first period reaching q·v̄∞.",
+    help="Start-up threshold, 0 < Q < 1: p_q is the first period reaching q·v̄∞.",
 )
 DirectionOption = choice(
     DirectionChoice.positive, "--direction", help="Direction of travel (negative: gamma -> -gamma)."
@@ -253,7 +253,12 @@ CriterionOption = choice(
     "'exact' displacement/T.",
 )
 
-RankByOption = choice(RankChoice.velocity, "--rank-by", help="Criterion that orders the table.")
+RankByOption = choice(
+    RankChoice.velocity,
+    "--rank-by",
+    help="Criterion that orders the modes of the table, the Markdown and the CSV (JSON keeps "
+    "the paper's order and gives every ranking).",
+)
 ModesFormatOption = choice(ModesFormat.table, "--format", help="Output format.")
 SweepFormatOption = choice(SweepFormat.csv, "--format", help="Output format.")
 
@@ -452,7 +457,8 @@ def sweep(
     kappa: str = typer.Option(
         ...,
         "--kappa",
-        help="START:STOP:N, N kappas evenly spaced from START to STOP; rows in ascending kappa.",
+        metavar="START:STOP:N",
+        help="N kappas evenly spaced from START to STOP; rows in ascending kappa.",
         show_default=False,
     ),
     q: float = Q,
