@@ -93,6 +93,10 @@ def read_bytes(path: Path, shown: str) -> bytes:
             raise InputError.single(
                 f"broken symbolic link to '{one_line(os.readlink(path))}'", file=shown
             ) from None
+        if str(path) == "-":  # as many tools take it; a file of that name is read
+            raise InputError.single(
+                "standard input is not read; give the motor file's path", file=shown
+            ) from None
         raise InputError.single("no such file; check the path", file=shown) from None
     except OSError as exc:
         raise InputError.single(f"cannot read: {exc.strerror}", file=shown) from None

@@ -373,6 +373,8 @@ def test_sweep_csv_and_json() -> None:
         (["modes", MOTOR, "--direction", "up"], "inertia modes: --direction: 'up' is not one of"),
         (["modes", MOTOR, "--format", "xml"], "inertia modes: --format: 'xml' is not one of"),
         (["modes", "missing.yaml"], "missing.yaml: no such file; check the path"),
+        (["modes", "-"], "-: standard input is not read; give the motor file's path"),
+        (["datasheet", "-"], "-: standard input is not read; give the motor file's path"),
         (["modes"], "inertia modes: MOTOR.yaml: is required"),
         (["sweep", MOTOR, "--kappa", "1:2"], "inertia sweep: --kappa: '1:2' is not START:STOP:N"),
         (["sweep", MOTOR, "--kappa", "1::2"], "inertia sweep: --kappa: '1::2' is not START:STOP:N"),
