@@ -913,3 +913,18 @@ def test_the_example_a_number_option_is_told_of_is_taken(
     assert found, refused
     result = invoke(*args[:-1], args[-1].format(found[1]))
     assert f"{option}:" not in result.stderr, result.stderr
+
+
+def test_the_json_names_the_file_as_messages_do(tmp_path: Path) -> None:
+    """The README says what `motor.file` holds for a name with a line break, an escape
+    or bytes that are no UTF-8: what every message calls the file."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert "`motor.file` is the file as messages name it" in readme
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    for name, shown in [("a\nb\x1b.yaml", "a\\nb\\x1b.yaml"), ("c\udcff.yaml", "c\ufffd.yaml")]:
+        path = tmp_path / name
+        path.write_text(text, encoding="utf-8")
+        data = json.loads(invoke("modes", str(path), "--format", "json").stdout)
+        assert data["motor"]["file"] == f"{tmp_path}/{shown}"
+        table = invoke("modes", str(path)).stdout.splitlines()[0]
+        assert table.endswith(f"({tmp_path}/{shown})")
