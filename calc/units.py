@@ -146,8 +146,9 @@ class Measured(float):
         return f"Measured({float(self)!r}, {self.unit!r}, {self.scale!r}, {self.number!r})"
 
     def __str__(self) -> str:
-        """As written in the file: '25 um'."""
-        return f"{self.number} {self.unit}"
+        """As written in the file: '25 um'; '90°' with no space, as the sign is written
+        (also where the file had one)."""
+        return f"{self.number}{'' if self.unit == '°' else ' '}{self.unit}"
 
 
 @functools.cache

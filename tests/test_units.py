@@ -490,3 +490,13 @@ def test_a_relative_cache_home_is_ignored(tmp_path: Path, monkeypatch: pytest.Mo
     assert float(parse_quantity("3 furlong", "length")) == pytest.approx(603.5, rel=1e-4)
     assert list(work.iterdir()) == []
     assert len(list((home / ".cache" / "inertia-calc").glob("units-*.json"))) == 1
+
+
+@pytest.mark.parametrize(
+    ("written", "shown"),
+    [("90°", "90°"), ("90 °", "90°"), ("30 deg", "30 deg"), ("25 um", "25 um")],
+)
+def test_a_quantity_is_shown_as_written_the_degree_sign_unspaced(written: str, shown: str) -> None:
+    """'orientation: 90°' was shown back as 'inclined at 90 °'."""
+    kind = "length" if written.endswith("um") else "angle"
+    assert str(parse_quantity(written, kind)) == shown
