@@ -418,6 +418,9 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
             shown = _taken_number(in_ascii or number, kind_name, example)
             raise ValueError(f"'{value}' is {meant.format(number=shown)}")
         found = KINDS[facts.kind].noun if facts.kind else f"of dimension {facts.dimension}"
+        weight = f"{_taken_number(in_ascii or number, kind_name)} {unit_text}f"
+        if (facts.kind, kind_name) == ("mass", "force") and _reads(weight, "force"):
+            hint += f", or '{weight}' for a weight in {unit_text}f"  # '1 kg' meant as kgf
         raise ValueError(f"'{value}' is {found}; {hint}")
     meant = _SAME_KIND_MEANT_OTHERWISE.get((unit_text, kind_name))
     if meant is not None:  # '1.4 gr': the grain, where a gram is as likely meant

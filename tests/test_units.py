@@ -158,6 +158,12 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("-1 G", "acceleration", "'-1 G' is the gauss, a magnetic flux density; the standard "
          "gravity is '1 g0'"),
         ("0 M/S^2", "acceleration", "write '0 m/s^2' (a unit's case matters)"),
+        # a mass for a force, as a weight is often written: its force unit offered
+        ("1 kg", "force", "'1 kg' is a mass; expected a force such as '1 N', or '1 kgf' for a "
+         "weight in kgf"),
+        ("-2 lb", "force", "'-2 lb' is a mass; expected a force such as '1 N', or '1 lbf' for a "
+         "weight in lbf"),
+        ("1 grain", "force", "'1 grain' is a mass; expected a force such as '1 N'"),  # no grainf
         # a '#' in text that is no plain YAML scalar (an option, a quoted value) is no comment
         ("25 um#x_R", "length", "cannot read the unit 'um#x_R'"),
         ("25 g#x_R", "length", "cannot read the unit 'g#x_R'"),  # 25 g is no length either
