@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import csv
 import io
-import itertools
 from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING, Any
 
@@ -120,14 +119,14 @@ def _header_lines(evaluation: Evaluation) -> list[str]:
 
 
 def _ranking_lines(evaluation: Evaluation) -> list[str]:
+    """'start-up (shortest first): 1. discrete-slip-slip, 2. ...': each ranking of the
+    Markdown, the modes with their ranks (tied modes share one). A '>' between them read
+    as 'longer than' in the ranking of start-up times, shortest first."""
     lines = []
-    names = {"velocity": "velocity  ", "startup": "start-up  ", "smoothness": "smoothness"}
+    names = {"velocity": "velocity", "startup": "start-up", "smoothness": "smoothness"}
     for criterion in RANK_BY:
-        order = evaluation.ranking.order[criterion]
         ranks = evaluation.ranking.ranks[criterion]
-        text = str(order[0])
-        for before, mode in itertools.pairwise(order):
-            text += (" = " if ranks[mode] == ranks[before] else " > ") + str(mode)
+        text = ", ".join(f"{ranks[m]}. {m}" for m in evaluation.ranking.order[criterion])
         best = "highest" if HIGHER_IS_BETTER[criterion] else "shortest"
         lines.append(f"{names[criterion]} ({best} first): {text}")
     return lines

@@ -928,3 +928,21 @@ def test_the_json_names_the_file_as_messages_do(tmp_path: Path) -> None:
         assert data["motor"]["file"] == f"{tmp_path}/{shown}"
         table = invoke("modes", str(path)).stdout.splitlines()[0]
         assert table.endswith(f"({tmp_path}/{shown})")
+
+
+def test_the_markdown_rankings_give_each_mode_its_rank() -> None:
+    """They joined the modes with '>' and '=': 'start-up (shortest first): a > b' read as
+    a start-up longer than b's. Each mode now has its rank, as the JSON gives it."""
+    data = json.loads(invoke("modes", MOTOR, "--format", "json").stdout)
+    markdown = invoke("modes", MOTOR, "--format", "markdown").stdout
+    for criterion, title in [("velocity", "velocity (highest first)"),
+                             ("startup", "start-up (shortest first)"),
+                             ("smoothness", "smoothness (highest first)")]:  # fmt: skip
+        (line,) = [x for x in markdown.splitlines() if x.startswith(f"- {title}: ")]
+        listed = [item.split(". ") for item in line.split(": ", 1)[1].split(", ")]
+        assert [mode for _, mode in listed] == data["ranking"][criterion]
+        ranks = {m["mode"]: m["ranks"][criterion] for m in data["modes"]}
+        assert [(int(rank), mode) for rank, mode in listed] == [
+            (ranks[mode], mode) for mode in data["ranking"][criterion]
+        ]
+    assert "3. discrete-stick-slip, 3. discrete-slip-slip" in markdown  # ς∞ 0.5 both
