@@ -280,20 +280,33 @@ class _UnitMemo:
 
     def _prune(self) -> None:
         """Delete the memos beside this one that no install can use again: those whose
-        stamp names a pint that is gone or was replaced (upgraded: another size or time).
-        A memo of a pint that is still there is kept, whatever its version, and so is
-        anything that is not a memo as this class writes them (its name the hash of its
-        stamp)."""
+        stamp names a pint that is gone or was replaced (upgraded: another size or time)
+        and is older than this one. A memo of a pint that is still there is kept, whatever
+        its version, and so is anything that is not a memo as this class writes them (its
+        name the hash of its stamp). Only an older one goes, as another machine or
+        container that shares the cache folder may see a pint this one cannot, or another
+        at the same path: of two such memos, each would delete the other's in turn, and
+        every run after one on the other machine would ask pint again."""
         assert self.path is not None
+        ours = _stamped(self.stamp)[1]
         for other in self.path.parent.glob("units-*.json"):
-            if other != self.path and _stale(other):
+            if other != self.path and _stale(other, ours):
                 with contextlib.suppress(OSError):  # gone meanwhile, or not ours to delete
                     other.unlink()
 
 
-def _stale(memo: Path) -> bool:
+def _stamped(stamp: str) -> tuple[str, int, int]:
+    """The origin, time [ns] and size of the pint that a memo's ``stamp`` names; raises
+    ValueError or IndexError for no such stamp."""
+    head, mtime, size = stamp.rsplit(":", 2)
+    origin = head.split(":", 1)[1]  # "VERSION:ORIGIN", the origin a path with ':'s
+    return origin, int(mtime), int(size)
+
+
+def _stale(memo: Path, before: int) -> bool:
     """Whether the memo file ``memo`` is one of :class:`_UnitMemo`'s whose pint is gone
-    or replaced; False where that cannot be told (unreadable, not such a memo)."""
+    or replaced, and had a time before ``before`` [ns]; False where that cannot be told
+    (unreadable, not such a memo)."""
     try:
         info = os.stat(memo)
         if not stat.S_ISREG(info.st_mode) or info.st_size > MEMO_BYTES:
@@ -301,10 +314,10 @@ def _stale(memo: Path) -> bool:
         stamp = json.loads(memo.read_text(encoding="utf-8"))["stamp"]
         if memo.name != f"units-{hashlib.sha256(stamp.encode()).hexdigest()[:16]}.json":
             return False
-        head, mtime, size = stamp.rsplit(":", 2)
-        origin = head.split(":", 1)[1]  # "VERSION:ORIGIN", the origin a path with ':'s
-        stamped = int(mtime), int(size)
+        origin, mtime, size = _stamped(stamp)
     except (OSError, ValueError, TypeError, KeyError, AttributeError, IndexError, RecursionError):
+        return False
+    if mtime >= before:  # perhaps a pint that another machine sees and this one does not
         return False
     try:
         found = os.stat(origin)
@@ -312,7 +325,7 @@ def _stale(memo: Path) -> bool:
         return True
     except (OSError, ValueError):  # cannot be told: a folder on the way one may not enter
         return False
-    return (found.st_mtime_ns, found.st_size) != stamped
+    return (found.st_mtime_ns, found.st_size) != (mtime, size)
 
 
 def _plausible(facts: UnitFacts) -> bool:

@@ -8,6 +8,7 @@ import math
 import os
 import re
 import threading
+import types
 from pathlib import Path
 
 import pytest
@@ -327,6 +328,7 @@ def test_the_memo_of_a_pint_upgraded_or_gone_is_deleted(
     upgraded.write_text("x = 1\n")
 
     def memo_of(origin: Path, version: int = units.MEMO_VERSION) -> Path:
+        os.utime(origin, ns=(10**18, 10**18))  # 2001: older than the pint installed
         info = origin.stat()
         stamp = f"{version}:{origin}:{info.st_mtime_ns}:{info.st_size}"
         path = folder / f"units-{hashlib.sha256(stamp.encode()).hexdigest()[:16]}.json"
@@ -354,6 +356,45 @@ def test_the_memo_of_a_pint_upgraded_or_gone_is_deleted(
     monkeypatch.setattr(units, "_memo", units._UnitMemo())
     parse_quantity("3 fathom", "length")
     assert later.exists()
+
+
+@pytest.mark.parametrize("shared", [True, False])
+def test_machines_that_share_a_cache_do_not_delete_each_others_memos(
+    shared: bool, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Two machines or containers sharing a home, each with a pint of its own: at the same
+    path with another time (``shared``), or at a path the other cannot see. Each found the
+    other's memo replaced or gone when it first wrote its own, and deleted it: every run
+    after one on the other machine asked pint again, for good. Of two such memos only the
+    one of the older pint may go now, once."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    asked: list[str] = []
+    ask = units.facts_from_pint
+    monkeypatch.setattr(units, "facts_from_pint", lambda text: asked.append(text) or ask(text))
+    find_spec = units.importlib.util.find_spec
+
+    def run_on(machine: str, time: int) -> int:
+        """A query on ``machine``, whose pint has the time ``time``; how often pint was asked."""
+        origin = tmp_path / ("pint" if shared else machine) / "__init__.py"
+        origin.parent.mkdir(exist_ok=True)
+        origin.write_text("x = 1\n")
+        os.utime(origin, ns=(time, time))
+        spec = types.SimpleNamespace(origin=str(origin))
+        monkeypatch.setattr(
+            units.importlib.util,
+            "find_spec",
+            lambda name: spec if name == "pint" else find_spec(name),
+        )
+        monkeypatch.setattr(units, "_memo", units._UnitMemo())
+        before = len(asked)
+        parse_quantity("3 furlong", "length")
+        if not shared:  # not there for the other machine
+            origin.unlink()
+        return len(asked) - before
+
+    older, newer = ("a", 1_600_000_000 * 10**9), ("b", 1_700_000_000 * 10**9)
+    runs = [older, newer, older, newer, older, newer]
+    assert [run_on(*run) for run in runs] == [1, 1, 1, 0, 0, 0]
 
 
 def test_unit_memo_survives_garbage(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
