@@ -311,7 +311,8 @@ def _startup_label(
     velocities: Sequence[NDArray[np.float64]],
     levels: Sequence[float],
 ) -> None:
-    """``text`` right of p_q's line, at the height where it covers none of the
+    """``text`` right of p_q's line (left of it where the panel ends before the text
+    would, as when p_q is the last period shown), at the height where it covers none of the
     ``velocities``' markers (one per period) and crosses neither the lines joining them
     nor the horizontal lines at ``levels``, v̄∞ the first: at the bottom or the top of
     the panel, away from v̄∞, if free there, else the free height nearest that edge;
@@ -320,8 +321,10 @@ def _startup_label(
     and the line to the next."""
     axes.get_xlim(), axes.get_ylim()  # the limits autoscaling gives, before they are read
     to_axes = axes.transScale + axes.transLimits  # data -> 0..1 of the panel
-    left = float(to_axes.transform((start, 0.0))[0])
-    right = left + (LABEL_OFFSET + 0.56 * LABEL_FONT * len(text)) / PANEL_WIDTH
+    at = float(to_axes.transform((start, 0.0))[0])
+    width = (LABEL_OFFSET + 0.56 * LABEL_FONT * len(text)) / PANEL_WIDTH
+    leftward = at + width > 1.0 and at > 0.5  # past the right edge, more room on the left
+    left, right = (at - width, at) if leftward else (at, at + width)
     reach = MARKER_RADIUS / PANEL_WIDTH
     marks, lines = [], [float(to_axes.transform((start, level))[1]) for level in levels]
     under = np.linspace(left, right, 25)
@@ -348,9 +351,10 @@ def _startup_label(
         text,
         (start, base),
         xycoords=("data", "axes fraction"),
-        xytext=(LABEL_OFFSET, 0),
+        xytext=(-LABEL_OFFSET if leftward else LABEL_OFFSET, 0),
         textcoords="offset points",
         fontsize=LABEL_FONT,
+        ha="right" if leftward else "left",
         va="bottom",
     )
 

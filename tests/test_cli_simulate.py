@@ -1169,6 +1169,7 @@ def test_a_start_up_is_legible_among_many_periods() -> None:
         ("discrete-slip-slip", {"harmonics": 5}),
         ("continuous-slip-slip", {"kappa": 2.0}),  # 30 periods and more
         ("continuous-slip-slip", {"kappa": 2.0, "periods": 300}),  # logarithmic
+        ("continuous-slip-slip", {"kappa": 2.0, "periods": 6}),  # p_q = 6, the last shown
         ("discrete-stick-slip", {}),  # ideal: every period the same
     ],
 )
