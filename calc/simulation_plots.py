@@ -333,8 +333,10 @@ def _startup_label(
         points = to_axes.transform(np.column_stack([p, values]))
         points = points[np.isfinite(points).all(axis=1)]
         x, y = points[:, 0], points[:, 1]
+        if not len(x):  # nothing finite: no marker, no line
+            continue
         marks.extend(y[(x >= left - reach) & (x <= right + reach)].tolist())
-        drawn = (under >= x[0]) & (under <= x[-1]) if len(x) else under < 0
+        drawn = (under >= x[0]) & (under <= x[-1])
         lines.extend(np.interp(under[drawn], x, y).tolist())  # the line joining them
     height = 1.1 * LABEL_FONT / PANEL_HEIGHT
     low, high = 0.05, 0.95 - height  # the band's lower edge, at the bottom or the top

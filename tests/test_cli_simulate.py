@@ -1210,6 +1210,20 @@ def test_the_start_up_label_covers_no_marker(mode: str, options: dict[str, Any])
         assert not ((heights > box.y0) & (heights < box.y1)).any(), (line.get_label(), box)
 
 
+def test_the_start_up_label_is_placed_beside_a_series_with_no_finite_value() -> None:
+    """A series of mean velocities none of which is finite draws no line to keep clear of;
+    np.interp, given no points to join, raised ValueError and no plot was written."""
+    from matplotlib.figure import Figure
+
+    from calc.simulation_plots import _startup_label
+
+    axes = Figure().add_subplot()
+    exact, paper = np.array([1.0, 2.0, 2.0]), np.full(3, np.nan)
+    axes.plot([1, 2, 3], exact, "o-")
+    _startup_label(axes, 2, "p_0.99 = 2", (exact, paper), [2.0, 1.98])
+    assert [t.get_text() for t in axes.texts] == ["p_0.99 = 2"]
+
+
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs a /proc file system")
 @pytest.mark.parametrize("command", [["simulate", "--mode", "discrete-slip-slip"],
                                      ["study", "--max-frequency", "5kHz"]])  # fmt: skip
