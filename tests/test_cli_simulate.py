@@ -1177,7 +1177,8 @@ def test_the_start_up_label_covers_no_marker(mode: str, options: dict[str, Any])
     """The label of p_q was put on the side of the panel away from v̄∞; where p_q = 1 in a
     start-up from above, that is where the first period's marker is, and the label
     covered it, and the line from it to the next. Drawn, its box now keeps clear of every
-    marker (its disc of ms/2) and of the lines joining them, and stays inside the panel."""
+    marker (its disc of ms/2), of the lines joining them and of the horizontal lines, and
+    stays inside the panel."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     from calc.simulation_plots import simulation_figure
@@ -1197,7 +1198,9 @@ def test_the_start_up_label_covers_no_marker(mode: str, options: dict[str, Any])
     assert frame.x0 <= box.x0 <= box.x1 <= frame.x1
     assert frame.y0 <= box.y0 <= box.y1 <= frame.y1
     for line in panel.lines:
-        if line.get_marker() in ("None", None, ""):
+        if line.get_marker() in ("None", None, ""):  # v̄∞, q·v̄∞ and the like; p_q's own
+            y0, y1 = panel.transData.transform(np.column_stack([[1.0, 1.0], line.get_ydata()]))
+            assert not (box.y0 < y0[1] == y1[1] < box.y1), (line.get_label(), box)
             continue
         radius = line.get_markersize() / 2 * figure.dpi / 72
         points = panel.transData.transform(line.get_xydata())
