@@ -146,7 +146,9 @@ def si_quantity(value: float, unit: str, factor: float | None = None) -> str:
     :func:`si_scale` gives it; by default the one in which ``value`` reads 1-999), in SI
     with an exponent where that unit is no prefixed one, written as in a figure's title or
     a signal's description: 449 µs, -2447 mm/s on an axis in mm/s, -2.61e5 m/s²."""
-    factor, name = si_scale(abs(value) if factor is None else factor, unit)
+    if factor is None:  # of the value as written: 999.96 µs is 1 ms, not 1000 µs
+        factor = abs(float(f"{value:.4g}"))
+    factor, name = si_scale(factor, unit)
     if name.startswith("10"):
         return f"{short_number(value, 4)} {unit}"
     return f"{short_number(value / factor, 4)} {name}"

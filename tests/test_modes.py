@@ -28,6 +28,7 @@ from calc.modes import (
     kappa_text,
     on_its_side,
     short_number,
+    si_quantity,
 )
 
 
@@ -320,6 +321,22 @@ def test_kappa_text_near_one() -> None:
     assert [kappa_text(k) for k in (1.0, 1.000001, 0.9999999, 1 + 2**-52, 1 - 2**-53)] == [
         "1", "1.000001", "0.9999999", "1.0000000000000002", "0.9999999999999999",
     ]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("seconds", "said"),
+    [
+        (449e-6, "449 µs"),
+        (0.04945, "49.45 ms"),
+        (999.96e-6, "1 ms"),  # rounded to four digits, it was '1000 µs'
+        (1e-3 - 1e-12, "1 ms"),  # a hair below 1 ms, as a computed time may be
+        (999.94e-6, "999.9 µs"),
+        (-999.96e-6, "-1 ms"),
+        (2000.0, "2000 s"),  # no prefix beyond s: in SI, with no 10³
+    ],
+)
+def test_a_quantity_is_said_in_the_unit_that_reads_it_1_to_999(seconds: float, said: str) -> None:
+    assert si_quantity(seconds, "s") == said
 
 
 @pytest.mark.parametrize("mode", list(Mode))
