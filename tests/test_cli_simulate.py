@@ -821,9 +821,12 @@ def test_force_without_a_plot_is_refused(command: list[str]) -> None:
         (".png", "'.png' is a file type with no name; give the plot a name, such as 'plot.png'"),
         ("out/.SVG", "'out/.SVG' is a file type with no name; give the plot a name, such as "
          "'out/plot.SVG'"),  # was told it "must end in .svg, .png or .pdf"
-        ("afile/x.png", "cannot write 'afile/x.png': 'afile' is a file, not a folder"),
-        ("afile/sub/x.png", "cannot write 'afile/sub/x.png': 'afile' is a file, not a folder"),
-        ("out/sub/x.png", "cannot write 'out/sub/x.png': no folder 'out/sub'"),
+        ("afile/x.png", "cannot write 'afile/x.png': 'afile' is a file, not a folder; give "
+         "the plot a path in a folder"),
+        ("afile/sub/x.png", "cannot write 'afile/sub/x.png': 'afile' is a file, not a folder; "
+         "give the plot a path in a folder"),
+        ("out/sub/x.png", "cannot write 'out/sub/x.png': no folder 'out/sub'; create it first, "
+         "or give the plot a path in a folder that exists"),
     ],
 )  # fmt: skip
 def test_a_plot_named_by_its_type_or_below_a_file_is_said_so(
