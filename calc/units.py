@@ -289,8 +289,12 @@ class _UnitMemo:
         every run after one on the other machine would ask pint again."""
         assert self.path is not None
         ours = _stamped(self.stamp)[1]
-        for other in self.path.parent.glob("units-*.json"):
-            if other != self.path and _stale(other, ours):
+        try:  # the folder read: gone meanwhile, or on a file system that fails
+            others = [p for p in self.path.parent.glob("units-*.json") if p != self.path]
+        except OSError:
+            return
+        for other in others:
+            if _stale(other, ours):
                 with contextlib.suppress(OSError):  # gone meanwhile, or not ours to delete
                     other.unlink()
 
