@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import errno
 import functools
+import itertools
 import os
 import re
 import stat
@@ -15,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from calc import interrupts
+from calc.errors import describe
 
 MOTOR_SUFFIXES = (".yaml", ".yml")
 """The names of motor files that a directory given to a command stands for."""
@@ -58,13 +60,24 @@ def is_folder(path: str | Path) -> bool:
         raise
 
 
-def file_in_the_way(folder: str | Path) -> Path | None:
-    """The file that stands where ``folder`` or a folder above it should be, if one does:
-    the nearest of them that exists, where it is no folder ('afile' for 'afile/sub');
-    None where each that exists is a folder, or none does."""
+def missing_folders(path: Path) -> list[Path]:
+    """``path`` and the folders above it that do not exist, the deepest first, up to the
+    first that does (a link counts, even one to nothing)."""
+    return list(itertools.takewhile(lambda p: not os.path.lexists(p), (path, *path.parents)))
+
+
+def file_in_the_way(folder: str | Path) -> str | None:
+    """What stands where ``folder`` or a folder above it should be, if anything does, as a
+    message says it: "'afile' is a file, not a folder" (for 'afile/sub' too), "'dl' is a
+    link to nothing, not a folder"; None where the nearest that exists is a folder."""
     folder = Path(folder)
-    nearest = next((p for p in (folder, *folder.parents) if os.path.exists(p)), None)
-    return nearest if nearest is not None and not is_folder(nearest) else None
+    gone = missing_folders(folder)
+    nearest = gone[-1].parent if gone else folder
+    with suppress(OSError):  # where the system cannot say (a link into a closed folder): None
+        if not is_folder(nearest):
+            what = "a link to nothing" if not os.path.exists(nearest) else "a file"
+            return f"{describe(str(nearest))} is {what}, not a folder"
+    return None
 
 
 @functools.cache

@@ -117,7 +117,7 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
         blocking = file_in_the_way(output.rstrip("/" + os.sep))
         if blocking is not None:
             raise InputError.single(
-                f"'{blocking}' is a file, not a folder; give -o a folder or a file name",
+                f"{blocking}; give -o a folder or a file name",
                 field="-o",
             )
         raise InputError.single(
@@ -137,7 +137,7 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
         blocking = file_in_the_way(path.parent)
         if blocking is not None:
             raise InputError.single(
-                f"'{blocking}' is a file, not a folder; give -o a file in a folder",
+                f"{blocking}; give -o a file in a folder",
                 field="-o",
             )
         raise InputError.single(

@@ -827,6 +827,8 @@ def test_force_without_a_plot_is_refused(command: list[str]) -> None:
          "give the plot a path in a folder"),
         ("out/sub/x.png", "cannot write 'out/sub/x.png': no folder 'out/sub'; create it first, "
          "or give the plot a path in a folder that exists"),
+        ("dl/sub/x.png", "cannot write 'dl/sub/x.png': 'dl' is a link to nothing, not a "
+         "folder; give the plot a path in a folder"),  # was told to create it
     ],
 )  # fmt: skip
 def test_a_plot_named_by_its_type_or_below_a_file_is_said_so(
@@ -837,11 +839,12 @@ def test_a_plot_named_by_its_type_or_below_a_file_is_said_so(
     monkeypatch.chdir(tmp_path)
     (tmp_path / "afile").write_text("mine")
     (tmp_path / "out").mkdir()
+    (tmp_path / "dl").symlink_to("nowhere")
     result = invoke("simulate", str(PAPER_MOTOR), "--mode", "discrete-slip-slip", "--plot", plot)
     assert (result.exit_code, result.stderr) == (2, f"inertia simulate: --plot: {message}\n")
     assert result.stdout == ""
     assert (tmp_path / "afile").read_text() == "mine"
-    assert sorted(p.name for p in tmp_path.rglob("*")) == ["afile", "out"]
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["afile", "dl", "out"]
 
 
 def test_the_plot_does_not_replace_the_motor_file(tmp_path: Path) -> None:

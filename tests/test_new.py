@@ -355,6 +355,8 @@ def test_is_folder_says_what_is_there_now(tmp_path: Path) -> None:
          "file in a folder"),  # was "there is no folder 'afile/sub'"
         ("afile/sub/", "inertia new: -o: 'afile' is a file, not a folder; give -o a folder or "
          "a file name"),
+        ("dl/m.yaml", "inertia new: -o: 'dl' is a link to nothing, not a folder; give -o a "
+         "file in a folder"),  # was "there is no folder 'dl'; create it first"
     ],
 )  # fmt: skip
 def test_a_file_where_the_folder_should_be_is_said_so(
@@ -363,10 +365,11 @@ def test_a_file_where_the_folder_should_be_is_said_so(
     """It said "there is no folder 'afile'", where there is a file of that name."""
     monkeypatch.chdir(tmp_path)
     (tmp_path / "afile").write_text("mine")
+    (tmp_path / "dl").symlink_to("nowhere")
     result = runner.invoke(app, ["new", "M", "-o", output])
     assert (result.exit_code, result.stderr) == (2, message + "\n")
     assert (tmp_path / "afile").read_text() == "mine"
-    assert [p.name for p in tmp_path.iterdir()] == ["afile"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["afile", "dl"]
 
 
 def test_the_name_argument_is_named_as_the_help_names_it() -> None:

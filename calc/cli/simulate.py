@@ -211,7 +211,7 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
     if not folder:
         blocking = file_in_the_way(plot.parent)
         why = (
-            f"{describe(str(blocking))} is a file, not a folder; give the plot a path in a folder"
+            f"{blocking}; give the plot a path in a folder"
             if blocking is not None
             else f"no folder {describe(plot.parent)}; create it first, or give the plot a "
             "path in a folder that exists"

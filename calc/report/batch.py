@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import datetime as dt
 import gc
-import itertools
 import os
 import re
 import signal
@@ -54,6 +53,7 @@ from calc.files import (
     identity,
     is_folder,
     made_here,
+    missing_folders,
     write_all_atomic,
     write_atomic,
 )
@@ -561,7 +561,7 @@ def make_datasheets(
 def _usable_directory(path: Path) -> Path:
     """``path``, checked to be a directory this process can write in, or to be one it
     can create (the nearest existing parent is a writable directory)."""
-    missing = _missing(path)
+    missing = missing_folders(path)
     existing = missing[-1].parent if missing else path
     try:
         folder = is_folder(existing)
@@ -586,16 +586,10 @@ def _usable_directory(path: Path) -> Path:
     return path
 
 
-def _missing(path: Path) -> list[Path]:
-    """``path`` and the folders above it that do not exist, the deepest first, up to the
-    first that does."""
-    return list(itertools.takewhile(lambda p: not os.path.lexists(p), (path, *path.parents)))
-
-
 def _create(path: Path) -> list[Path]:
     """Create the directory ``path`` and those above it that are missing; those it made,
     the deepest first."""
-    missing = _missing(path)
+    missing = missing_folders(path)
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
