@@ -312,13 +312,13 @@ def _startup_label(
     levels: Sequence[float],
 ) -> None:
     """``text`` right of p_q's line (left of it where the panel ends before the text
-    would, as when p_q is the last period shown), at the height where it covers none of the
-    ``velocities``' markers (one per period) and crosses neither the lines joining them
-    nor the horizontal lines at ``levels``, v̄∞ the first: at the bottom or the top of
-    the panel, away from v̄∞, if free there, else the free height nearest that edge;
-    where none is free, the one furthest from the markers. Put on the side away from v̄∞
-    alone, it covered the first period of a start-up from above that p_q reaches at once
-    and the line to the next."""
+    would, as when p_q is the last period shown), at the height where it covers none of
+    the ``velocities``' markers (one per period) and crosses neither the lines joining
+    them nor the horizontal lines at ``levels``, v̄∞ the first: at the edge of the panel
+    away from v̄∞ if free there, else at the other edge, else at the free height nearest
+    the first edge; where none is free, the one furthest from the markers. Put on the
+    side away from v̄∞ alone, it covered the first period of a start-up from above that
+    p_q reaches at once, and the line to the next."""
     axes.get_xlim(), axes.get_ylim()  # the limits autoscaling gives, before they are read
     to_axes = axes.transScale + axes.transLimits  # data -> 0..1 of the panel
     at = float(to_axes.transform((start, 0.0))[0])
@@ -340,8 +340,9 @@ def _startup_label(
         lines.extend(np.interp(under[drawn], x, y).tolist())  # the line joining them
     height = 1.1 * LABEL_FONT / PANEL_HEIGHT
     low, high = 0.05, 0.95 - height  # the band's lower edge, at the bottom or the top
-    steps = np.linspace(low, high, 17)
-    order = steps if lines[0] > 0.5 else steps[::-1]  # from the edge away from v̄∞
+    steps = list(np.linspace(low, high, 17))
+    away = steps if lines[0] > 0.5 else steps[::-1]  # from the edge away from v̄∞
+    order = [away[0], away[-1], *away[1:-1]]  # the edges first, then the heights between
 
     def clearance(base: float, ys: Sequence[float]) -> float:
         return min((max(base - y, y - base - height, 0.0) for y in ys), default=1.0)
