@@ -1233,6 +1233,26 @@ def test_the_start_up_label_is_placed_beside_a_series_with_no_finite_value() -> 
     assert [t.get_text() for t in axes.texts] == ["p_0.99 = 2"]
 
 
+def test_the_start_up_label_takes_an_empty_edge_before_a_gap() -> None:
+    """In discrete stick-slip under five harmonics the label squeezed between two lines
+    near v̄∞, while the panel's other edge was empty; it goes there now."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from calc.simulation_plots import simulation_figure
+    from calc.study import signal_spec, simulate_drive
+
+    motor = load_motor(MOTOR)
+    spec = signal_spec(motor, "fourier", harmonics=5)
+    figure = simulation_figure(simulate_drive(motor, "discrete-stick-slip", signal=spec))
+    renderer = FigureCanvasAgg(figure).get_renderer()
+    figure.draw(renderer)
+    panel = figure.axes[-1]
+    (label,) = [t for t in panel.texts if t.get_text().startswith("p_0.99 = ")]
+    box, frame = label.get_window_extent(renderer), panel.get_window_extent(renderer)
+    low, high = (box.y0 - frame.y0) / frame.height, (box.y1 - frame.y0) / frame.height
+    assert low < 0.1 or high > 0.9, (low, high)
+
+
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs a /proc file system")
 @pytest.mark.parametrize("command", [["simulate", "--mode", "discrete-slip-slip"],
                                      ["study", "--max-frequency", "5kHz"]])  # fmt: skip
