@@ -238,10 +238,7 @@ class _UnitMemo:
         except (OSError, RuntimeError):
             return False
         self.stamp = f"{MEMO_VERSION}:{spec.origin}:{info.st_mtime_ns}:{info.st_size}"
-        # a file for each install of pint: installs that share a home (two virtual
-        # environments, pipx) keep their memos, rather than each finding the other's stale
-        digest = hashlib.sha256(self.stamp.encode()).hexdigest()[:16]
-        self.path = base / "inertia-calc" / f"units-{digest}.json"
+        self.path = base / "inertia-calc" / _memo_name(self.stamp)  # one for each pint
         return True
 
     def _load(self) -> None:
@@ -249,17 +246,12 @@ class _UnitMemo:
         if not self.locate() or self.path is None:
             return
         try:
-            # a regular file of a memo's size only: a FIFO would wait for a writer for ever
-            info = os.stat(self.path)
-            if not stat.S_ISREG(info.st_mode) or info.st_size > MEMO_BYTES:
-                return
-            stored = json.loads(self.path.read_text(encoding="utf-8"))
-            if stored["stamp"] == self.stamp:
+            stored = _read_memo(self.path)
+            if stored is not None and stored["stamp"] == self.stamp:
                 entries = {k: UnitFacts(*v) for k, v in stored["units"].items()}
                 if all(map(_plausible, entries.values())):  # else edited or damaged: unused
                     self.entries = entries
-        # RecursionError: json's on nesting too deep, which is no ValueError
-        except (OSError, ValueError, TypeError, KeyError, AttributeError, RecursionError):
+        except _MEMO_ERRORS:
             self.entries = {}
 
     def _save(self) -> None:
@@ -299,6 +291,35 @@ class _UnitMemo:
                     other.unlink()
 
 
+# what reading a memo that is damaged or no memo raises; RecursionError: json's on nesting
+# too deep, which is no ValueError
+_MEMO_ERRORS = (
+    OSError,
+    ValueError,
+    TypeError,
+    KeyError,
+    AttributeError,
+    IndexError,
+    RecursionError,
+)
+
+
+def _read_memo(path: Path) -> Any:
+    """The JSON in the memo file ``path``; None where it is no regular file of a memo's
+    size (a FIFO would wait for a writer for ever). Raises as reading and parsing do."""
+    info = os.stat(path)
+    if not stat.S_ISREG(info.st_mode) or info.st_size > MEMO_BYTES:
+        return None
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def _memo_name(stamp: str) -> str:
+    """The file name of the memo stamped ``stamp``: installs that share a home (two
+    virtual environments, pipx) keep their memos, rather than each finding the other's
+    stale."""
+    return f"units-{hashlib.sha256(stamp.encode()).hexdigest()[:16]}.json"
+
+
 def _stamped(stamp: str) -> tuple[str, int, int]:
     """The origin, time [ns] and size of the pint that a memo's ``stamp`` names; raises
     ValueError or IndexError for no such stamp."""
@@ -312,14 +333,11 @@ def _stale(memo: Path, before: int) -> bool:
     or replaced, and had a time before ``before`` [ns]; False where that cannot be told
     (unreadable, not such a memo)."""
     try:
-        info = os.stat(memo)
-        if not stat.S_ISREG(info.st_mode) or info.st_size > MEMO_BYTES:
+        stored = _read_memo(memo)
+        if stored is None or memo.name != _memo_name(stored["stamp"]):
             return False
-        stamp = json.loads(memo.read_text(encoding="utf-8"))["stamp"]
-        if memo.name != f"units-{hashlib.sha256(stamp.encode()).hexdigest()[:16]}.json":
-            return False
-        origin, mtime, size = _stamped(stamp)
-    except (OSError, ValueError, TypeError, KeyError, AttributeError, IndexError, RecursionError):
+        origin, mtime, size = _stamped(stored["stamp"])
+    except _MEMO_ERRORS:
         return False
     if mtime >= before:  # perhaps a pint that another machine sees and this one does not
         return False
