@@ -138,7 +138,12 @@ def si_scale(largest: float, unit: str) -> tuple[float, str]:
     exponent = 3 * math.floor(math.log10(abs(largest)) / 3)
     if exponent in SI_PREFIXES:
         return 10.0**exponent, SI_PREFIXES[exponent] + unit
-    return 10.0**exponent, f"10{str(exponent).translate(_SUPERSCRIPTS)} {unit}"
+    return 10.0**exponent, f"{power_of_ten(exponent)} {unit}"
+
+
+def power_of_ten(exponent: int) -> str:
+    """10 to ``exponent`` as text, the exponent raised: 10⁶, 10⁻⁹."""
+    return "10" + str(exponent).translate(_SUPERSCRIPTS)
 
 
 def si_quantity(value: float, unit: str, factor: float | None = None) -> str:

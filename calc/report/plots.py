@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from calc.evaluation import Evaluation, Sweep
-from calc.modes import exact_number
+from calc.modes import exact_number, power_of_ten
 from calc.trajectory import Trajectory
 
 if TYPE_CHECKING:
@@ -52,7 +52,6 @@ PULLBACK = "#9e9e9e"
 FAMILY_COLOURS = {False: "#1565c0", True: "#d84315"}  # discrete, continuous
 STICK_REGION = "#eef2f7"
 DIRECTION_STYLE: dict[str, Any] = {"positive": "-", "negative": (0, (4, 2))}
-SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 REGION_LABELS = ("stick-slip (κ ≤ 1)", "slip-slip (κ > 1)")
 REGION_LABEL_WIDTH = 0.14  # of the plot width of figures 10-12; the labels take 0.135 and 0.146
 STYLE: dict[str, Any] = {
@@ -519,12 +518,7 @@ def _acceleration_scale(largest: float) -> _Scale:
     if abs(largest) < 1e4:
         return _Scale(1.0, "m/s²")
     exponent = 3 * math.floor(math.log10(abs(largest)) / 3)
-    return _Scale(10.0**exponent, f"{_power_of_ten(exponent)} m/s²")
-
-
-def _power_of_ten(exponent: int) -> str:
-    """10 to ``exponent`` as text, the exponent raised: 10⁶, 10⁻⁹."""
-    return "10" + str(exponent).translate(SUPERSCRIPTS)
+    return _Scale(10.0**exponent, f"{power_of_ten(exponent)} m/s²")
 
 
 def _time_scale(span: float) -> _Scale:
@@ -569,7 +563,7 @@ def _decade(value: float, position: Any = None) -> str:
     exponent = round(math.log10(value))
     if -2 <= exponent <= 3:
         return f"{10.0**exponent:g}"
-    return _power_of_ten(exponent)
+    return power_of_ten(exponent)
 
 
 def kappa_plot(sweeps: Sequence[Sweep], evaluations: Sequence[Evaluation], alt: str) -> Plot:
