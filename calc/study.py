@@ -929,7 +929,7 @@ def describe_signal(signal: DriveSignal) -> str:
             text += f", rest {si_quantity(p['dwell'], 's')}"
     elif signal.kind == "two-sine":
         text += (
-            f", A_1 = {short_number(p['amplitude'] * 1e6, 4)} µm, A_2/A_1 = "
+            f", A_1 = {si_quantity(p['amplitude'], 'm')}, A_2/A_1 = "
             f"{short_number(p['ratio'], 4)}, φ = {short_number(math.degrees(p['phase']), 4)}°"
         )
     return text

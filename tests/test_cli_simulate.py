@@ -1060,6 +1060,17 @@ def test_a_signal_says_its_times_in_the_unit_that_reads_them(
     assert text.endswith(f", rest {rest * 1e3:.4g} ms")
 
 
+def test_a_two_sine_says_its_amplitude_in_the_unit_that_reads_it() -> None:
+    """On a stroke of 0.5 m, A_1 read '1.925e5 µm'."""
+    from calc.study import describe_signal, signal_spec, simulate_drive
+
+    long = load_motor(MOTOR).replace(stroke="0.5 m")
+    signal = simulate_drive(long, "discrete-slip-slip", signal=signal_spec(long, "two-sine")).signal
+    amplitude = signal.parameters["amplitude"]
+    assert 0.001 <= amplitude < 1
+    assert f", A_1 = {amplitude * 1e3:.4g} mm, A_2/A_1 = " in describe_signal(signal)
+
+
 def test_a_pullback_longer_than_a_fiftieth_of_the_period_is_kept_off_the_scale() -> None:
     """A 20 µs pull-back takes 4 % of the continuous slip-slip period: its -2.4 m/s and
     ±2.6e5 m/s² were inside the percentiles that set the scale, and the slider's 80 mm/s
