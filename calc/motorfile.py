@@ -165,7 +165,9 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     if kind in ("enum", "literal_error"):
         expected = str(context.get("expected", "")).replace("'", "")
         choices = expected.replace(" or ", ", ").split(", ")
-        guess = difflib.get_close_matches(value, choices, 1) if isinstance(value, str) else []
+        # the choices are lower case: 'BOTH', as unlike 'both' to difflib as 'up', means it
+        lowered = value.lower() if isinstance(value, str) else None
+        guess = difflib.get_close_matches(lowered, choices, 1) if lowered is not None else []
         hint = f"; did you mean '{guess[0]}'?" if guess else ""
         return document.problem(path, f"{described} is not one of {expected}{hint}")
     return document.problem(path, error["msg"])

@@ -902,3 +902,26 @@ def test_a_quote_within_a_value_of_its_quotes_is_told_so(text: str, problem: str
         "it's fine",
         'say "hi" now',
     )
+
+
+@pytest.mark.parametrize(
+    ("line", "section", "hint"),
+    [
+        ("mode: CONTINUOUS-SLIP-SLIP", "requirements", "did you mean 'continuous-slip-slip'?"),
+        ("mode: Discrete-Stick-Slip", "requirements", "did you mean 'discrete-stick-slip'?"),
+        ("direction: BOTH", "requirements", "did you mean 'both'?"),
+        ("direction: POSITIVE", "requirements", "did you mean 'positive'?"),
+        ("signal: {type: FOURIER, harmonics: 5}", "drive", "did you mean 'fourier'?"),
+    ],
+)
+def test_a_choice_in_another_case_is_told_the_one_to_write(
+    line: str, section: str, hint: str
+) -> None:
+    """A file's choices are taken as written, but one in capitals got no guess where a key
+    in capitals did ('STROKE' -> 'stroke'): 'BOTH' was told only the list of choices."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").split("drive:")[0]  # its last section
+    text += f"{section}:\n  {line}\n"
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    (problem,) = caught.value.problems
+    assert problem.message.endswith(f"; {hint}")
