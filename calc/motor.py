@@ -63,8 +63,13 @@ from calc.yamlfile import YamlDocument, yaml11_number
 
 Direction = Literal["positive", "negative"]
 DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
-# a number, then a unit; the look-ahead keeps '25' from reading as the number 2, unit '5'
-QUANTITY_PATTERN = r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(?![\d.]|[eE][-+]?\d)\s*\S.*$"
+# a number in the digits 0-9 (a validator in Python reads \d as any digit, '２５'), then a
+# unit, which starts with no digit, comma or point ('1,4 g', '25 000 nm' are no number and
+# unit); the look-ahead keeps '25' from reading as the number 2, unit '5'
+QUANTITY_PATTERN = (
+    r"^\s*[-+]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][-+]?[0-9]+)?(?![0-9.]|[eE][-+]?[0-9])"
+    r"\s*[^\s0-9.,].*$"
+)
 
 
 def _fail(reason: str, field: str | None = None, **more: str) -> PydanticCustomError:

@@ -183,3 +183,42 @@ def test_schema_and_loader_agree_on_an_empty_section(
     except InputError:
         loads = False
     assert loads is valid
+
+
+@pytest.mark.parametrize(
+    "stroke",
+    [
+        "２５ um",  # full-width digits: Python's \d, as jsonschema reads a pattern, took them
+        "٢٥ um",  # Arabic-Indic digits
+        "1,4 um",  # a decimal comma: the number 1 and a 'unit' ',4 um'
+        "25 000 nm",  # a space between thousands: 25 and '000 nm'
+        "25 .5 um",
+    ],
+)
+def test_schema_and_loader_agree_that_a_quantity_is_no_number_and_unit(
+    validator: jsonschema.Draft7Validator, stroke: str
+) -> None:
+    """Each was taken by the schema as a number and a unit and refused by the loader; a
+    unit starts with none of the digits 0-9, a comma or a point."""
+    from calc.errors import InputError
+    from calc.motorfile import parse_motor
+
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
+    text = text.replace("stroke: 25 um", f"stroke: {stroke}")
+    assert list(validator.iter_errors(read_document_text(text)))
+    with pytest.raises(InputError):
+        parse_motor(text)
+
+
+@pytest.mark.parametrize(
+    "stroke", ["25 um", "25um", ".5 mm", "5. um", "+2.5e-5 m", "1E-2 mm", "25 (um)", "25 µm"]
+)
+def test_schema_takes_a_number_and_a_unit_as_the_loader_does(
+    validator: jsonschema.Draft7Validator, stroke: str
+) -> None:
+    from calc.motorfile import parse_motor
+
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
+    text = text.replace("stroke: 25 um", f"stroke: {stroke}")
+    assert list(validator.iter_errors(read_document_text(text))) == []
+    parse_motor(text)
