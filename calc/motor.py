@@ -541,8 +541,31 @@ SIGNAL_NEEDS: dict[str, tuple[str, ...]] = {
 }
 
 
+def _signal_keys_schema(schema: dict[str, Any]) -> None:
+    """The JSON Schema of the keys each type of signal takes and needs, as
+    :meth:`Signal._keys_of_the_type` checks them: a key of another type is null (written
+    with nothing, it is not set), and a key the type needs is written and not null."""
+    keys = [key for keys in SIGNAL_KEYS.values() for key in keys]
+    schema["allOf"] = []
+    for kind, own in SIGNAL_KEYS.items():
+        needs = SIGNAL_NEEDS.get(kind, ())
+        then: dict[str, Any] = {
+            "properties": {
+                **{key: {"type": "null"} for key in keys if key not in own},
+                **{key: {"not": {"type": "null"}} for key in needs},
+            }
+        }
+        if needs:
+            then["required"] = list(needs)
+        schema["allOf"].append(
+            {"if": {"properties": {"type": {"const": kind}}, "required": ["type"]}, "then": then}
+        )
+
+
 class Signal(_Model):
     """The drive signal `inertia simulate` uses: the mode's ideal signal or a real one."""
+
+    model_config = ConfigDict(json_schema_extra=_signal_keys_schema)
 
     type: SignalType = Field(
         description="ideal (section 4 of the paper), pullback (the same with a finite "

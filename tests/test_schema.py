@@ -222,3 +222,39 @@ def test_schema_takes_a_number_and_a_unit_as_the_loader_does(
     text = text.replace("stroke: 25 um", f"stroke: {stroke}")
     assert list(validator.iter_errors(read_document_text(text))) == []
     parse_motor(text)
+
+
+@pytest.mark.parametrize(
+    ("signal", "valid"),
+    [
+        ("{type: ideal}", True),
+        ("{type: pullback, pullback_time: 20 us}", True),
+        ("{type: fourier, harmonics: 5}", True),
+        ("{type: two-sine}", True),
+        ("{type: two-sine, ratio: 0.5, phase: 180 deg, frequency: 2 kHz, amplitude: 5 um}", True),
+        ("{type: fourier, harmonics: 5, ratio: }", True),  # a key with nothing is not set
+        ("{type: ideal, harmonics: 3}", False),  # a key of another type of signal
+        ("{type: fourier, harmonics: 5, ratio: 0.5}", False),
+        ("{type: two-sine, pullback_time: 20 us}", False),
+        ("{type: pullback}", False),  # the key the type needs
+        ("{type: fourier}", False),
+        ("{type: fourier, harmonics: }", False),
+    ],
+)
+def test_schema_and_loader_agree_on_the_keys_of_a_signal(
+    validator: jsonschema.Draft7Validator, signal: str, valid: bool
+) -> None:
+    """The keys of one type of signal, and those it needs: the schema took any of them
+    with any type, which the loader refuses."""
+    from calc.errors import InputError
+    from calc.motorfile import parse_motor
+
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
+    text += f"  signal: {signal}\n"  # under drive, the file's last section
+    assert (list(validator.iter_errors(read_document_text(text))) == []) is valid
+    loads = True
+    try:
+        parse_motor(text)
+    except InputError:
+        loads = False
+    assert loads is valid
