@@ -117,6 +117,14 @@ OPTIONS = {
     "frequency": "--frequency",
     "amplitude": "--amplitude",
 }
+# What a number given to signal_spec is in, for messages.
+OPTION_UNITS = {
+    "pullback_time": "seconds, such as 2e-05",
+    "ratio": "A_2/A_1, such as 0.5",
+    "phase": "radians, such as 3.14159",
+    "frequency": "hertz, such as 2000.0",
+    "amplitude": "metres, such as 1e-05",
+}
 
 
 @dataclass(frozen=True)
@@ -156,7 +164,8 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
     Raises
     ------
     InputError
-        With the option as the field (``--harmonics``) or the place in the file.
+        With the option as the field (``--harmonics``) or the place in the file; also for
+        an option that is no number or not a finite one (nan, inf).
     """
     written = motor.drive.signal
     chosen = kind if kind is not None else (written.type if written else "ideal")
@@ -192,6 +201,11 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
             value = check_count(value, OPTIONS[key], 1, MAX_HARMONICS, HARMONICS_RULE)
         elif (number := real_number(value)) is None:
             raise InputError.single(f"{shortened(repr(value))} is not a number", field=OPTIONS[key])
+        elif not math.isfinite(number):  # a nan pull-back or phase failed deep in the simulation
+            raise InputError.single(
+                f"{number} is not a finite number; give one in {OPTION_UNITS[key]}",
+                field=OPTIONS[key],
+            )
         else:
             value = number
         if key not in SIGNAL_KEYS[chosen]:

@@ -7,6 +7,7 @@ import dataclasses
 import json
 import math
 import re
+from decimal import Decimal
 
 import numpy as np
 import pytest
@@ -570,6 +571,24 @@ def test_a_signal_option_that_is_no_number_is_an_input_error(
     a sequence of integers'), and harmonics='3' failed with '<=' not supported."""
     with pytest.raises(InputError, match=f"^{re.escape(message)}"):
         signal_spec(paper_motor, "fourier", **options)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    ("kind", "options", "message"),
+    [("pullback", {"pullback_time": math.nan}, "--pullback-time: nan is not a finite number; give"),
+     ("two-sine", {"phase": math.inf}, "--phase: inf is not a finite number; give one in radians"),
+     ("two-sine", {"phase": np.float64(math.nan)}, "--phase: nan is not a finite number"),
+     ("two-sine", {"amplitude": math.nan}, "--amplitude: nan is not a finite number"),
+     ("two-sine", {"frequency": -math.inf}, "--frequency: -inf is not a finite number"),
+     ("two-sine", {"ratio": Decimal("NaN")}, "--ratio: nan is not a finite number")],
+)  # fmt: skip
+def test_a_signal_option_that_is_not_finite_is_an_input_error(
+    paper_motor: Motor, kind: str, options: dict[str, object], message: str
+) -> None:
+    """A nan pull-back time was taken and ended the simulation in an IndexError, and a
+    nan or infinite phase or a nan amplitude sampled the signal until memory ran out."""
+    with pytest.raises(InputError, match=f"^{re.escape(message)}"):
+        signal_spec(paper_motor, kind, **options)  # type: ignore[arg-type]
 
 
 def test_a_signal_option_of_numpy_or_decimal_is_taken(paper_motor: Motor) -> None:
