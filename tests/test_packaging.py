@@ -6,6 +6,7 @@ import subprocess
 import sys
 import sysconfig
 import venv
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -54,3 +55,18 @@ def test_wheel_in_a_fresh_venv_finds_its_templates(tmp_path: Path) -> None:
     )
     assert done.returncode == 0, done.stderr
     assert "| continuous-slip-slip | 2 | 247.975 | 449.035 |" in done.stdout  # from modes.md.j2
+
+
+@pytest.mark.slow
+def test_wheel_marks_the_package_as_typed(tmp_path: Path) -> None:
+    """PEP 561: without calc/py.typed a user's mypy skipped the package ('module is
+    installed, but missing library stubs or py.typed marker'), and every result of the
+    API was Any to it."""
+    subprocess.run(
+        [sys.executable, "-m", "build", "--wheel", "--outdir", str(tmp_path), str(ROOT)],
+        check=True,
+        capture_output=True,
+    )
+    wheel = next(tmp_path.glob("inertia_calc-*.whl"))
+    with zipfile.ZipFile(wheel) as archive:
+        assert "calc/py.typed" in archive.namelist()
