@@ -10,11 +10,14 @@ both ways (a0+ > 0 > a0-, ad+ > 0 > ad-, section 2.3 of the paper).
 from __future__ import annotations
 
 import math
+import numbers
 import re
 from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation, localcontext
+from fractions import Fraction
 from typing import Annotated, Any, Literal
 
+import numpy as np
 from pydantic import (
     AfterValidator,
     BaseModel,
@@ -230,6 +233,7 @@ class Number:
         }
 
     def validate(self, value: object) -> float:
+        value = _as_python_number(value)
         accepted = (int,) if self.integer else (int, float)
         if isinstance(value, bool) or not isinstance(value, accepted):
             kind = "a whole number" if self.integer else "a plain number"
@@ -311,6 +315,30 @@ class Number:
         """', though 10 is out of range: RULE' where every number a hint would have written
         is out of range, so that it is not followed only to be refused next."""
         return beyond_range(numbers, lambda x: bool(self.admissible.contains(x)), self.rule)
+
+
+def _as_python_number(value: object) -> object:
+    """A number of numpy's or of the standard library's other kinds (np.int64, np.float32,
+    Decimal, Fraction), as given in Python (:meth:`Motor.replace`), as the int or float a
+    motor file's YAML gives, so that it is checked as one; anything else as it is.
+
+    >>> _as_python_number(np.int64(5)), _as_python_number(Decimal("0.16"))
+    (5, 0.16)
+    """
+    if isinstance(value, np.bool_):
+        return bool(value)  # a truth value, refused as the file's true is
+    if isinstance(value, (bool, int, float)) or not isinstance(value, (numbers.Real, Decimal)):
+        return value
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    if isinstance(value, Decimal) and value.is_snan():  # which float() refuses
+        return math.nan
+    try:
+        return float(value)
+    except OverflowError:  # Fraction(10**400)
+        if isinstance(value, Fraction):
+            return math.inf if value.numerator > 0 else -math.inf
+        return value
 
 
 def _number_fail(template: str, number: str) -> PydanticCustomError:

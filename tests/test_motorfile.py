@@ -6,8 +6,11 @@ from __future__ import annotations
 import math
 import os
 import re
+from decimal import Decimal
+from fractions import Fraction
 from pathlib import Path
 
+import numpy as np
 import pytest
 from conftest import DATA, MOTORS, PAPER_MOTOR
 
@@ -113,6 +116,40 @@ def test_replace_revalidates(paper_motor: Motor) -> None:
         "colour: unknown key; expected one of: name, description, rod_mass, slider_mass, "
         "stroke, contact_force, friction, orientation, gravity, drive, actuator, requirements",
     ]  # the fields, as in a motor file, but no place in one
+
+
+@pytest.mark.parametrize(
+    "number",
+    [np.float32(0.25), np.int64(1), Decimal("0.25"), Fraction(1, 4)],
+    ids=["float32", "int64", "Decimal", "Fraction"],
+)
+def test_replace_takes_a_plain_number_of_numpy_or_the_standard_library(
+    paper_motor: Motor, number: object
+) -> None:
+    """np.float32(0.25) was refused as "not '0.25'", which reads as text in quotes, and so
+    were np.int64, Decimal and Fraction, which evaluate() takes for a kappa."""
+    varied = paper_motor.replace(
+        friction={"dynamic": number, "static": 1.0},
+        drive={"stick_slip_kappa": number, "slip_slip_kappa": number * 8},  # type: ignore[operator]
+    )
+    assert varied.friction.dynamic == varied.drive.stick_slip_kappa == float(number)  # type: ignore[arg-type]
+    assert type(varied.friction.dynamic) is float
+    signal = {"type": "fourier", "harmonics": np.int64(3)}
+    assert paper_motor.replace(drive={"signal": signal}).drive.signal.harmonics == 3  # type: ignore[union-attr]
+
+
+def test_replace_refuses_numpy_truth_values_and_fractional_counts(paper_motor: Motor) -> None:
+    with pytest.raises(InputError) as caught:
+        paper_motor.replace(
+            friction={"dynamic": np.True_, "static": 1.0},
+            drive={"signal": {"type": "fourier", "harmonics": np.float32(3.0)}},
+        )
+    assert [str(p) for p in caught.value.problems] == [
+        "friction.dynamic: a friction coefficient is a plain number such as 0.16, not the "
+        "boolean true",
+        "drive.signal.harmonics: the number of harmonics is a whole number such as 5, not the "
+        "number 3.0; write 3, without a decimal point or an exponent",
+    ]
 
 
 def test_non_utf8(tmp_path: Path) -> None:
