@@ -786,8 +786,10 @@ class Motor(_Model):
         return all(math.isclose(p, n, rel_tol=1e-12, abs_tol=0.0) for p, n in pairs)
 
     def replace(self, **changes: Any) -> Motor:
-        """A validated copy with some fields changed (quantities as text or Measured);
-        :class:`~calc.errors.InputError` for a change that is not valid.
+        """A validated copy with some fields changed (quantities as text, Measured or a
+        pint Quantity, which is read as its text: '50 micrometer'); plain numbers as int,
+        float, a numpy number, Decimal or Fraction; :class:`~calc.errors.InputError` for a
+        change that is not valid.
 
         The copy keeps the source of the original: it describes the same file.
         """

@@ -20,6 +20,7 @@ import stat
 import unicodedata
 from dataclasses import dataclass
 from decimal import Decimal, localcontext
+from numbers import Integral, Real
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -395,10 +396,12 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     """
     kind = KINDS[kind_name]
     hint = f"expected {kind.noun} such as '{kind.example}'"
-    if isinstance(value, bool) or not isinstance(value, (str, int, float)):
-        raise ValueError(f"{hint}, got {describe(value)}")
+    value = _pint_text(value)
+    if not isinstance(value, (bool, str)) and isinstance(value, (Real, Decimal)):
+        bare, digits = _plain_number(value)
+        raise ValueError(no_unit(bare, kind_name, digits))
     if not isinstance(value, str):
-        raise ValueError(no_unit(value, kind_name))
+        raise ValueError(f"{hint}, got {describe(value)}")
     if len(value) > MAX_LENGTH:
         raise ValueError(f"{len(value)} characters is too long for a quantity; {hint}")
     dash = _DASHES.search(value)
@@ -672,6 +675,29 @@ def _decimal(prefixed: str) -> str | None:
         return str(int(prefixed, 0))
     except ValueError:
         return None
+
+
+def _pint_text(value: object) -> object:
+    """A pint quantity given in Python as the text of its number and unit, in pint's
+    names ('50 micrometer'), to be read as a motor file's quantity is; anything else as
+    it is."""
+    magnitude, units = getattr(value, "magnitude", None), getattr(value, "units", None)
+    if isinstance(value, str) or magnitude is None or units is None:
+        return value
+    return f"{magnitude} {units:D}"
+
+
+def _plain_number(value: Real | Decimal) -> tuple[float, str]:
+    """A number given without a unit, as a float and as its digits (for a message that
+    writes it): np.float64(5e-05) as 5e-05, not its repr; Decimal('0.00005') as written."""
+    if isinstance(value, Decimal):
+        return (math.nan if value.is_nan() else float(value)), str(value)
+    if isinstance(value, Integral):
+        return float(int(value)) if abs(int(value)) < 1e300 else math.inf, str(int(value))
+    try:
+        return float(value), repr(float(value))
+    except OverflowError:  # Fraction(10**400)
+        return math.inf, "inf"
 
 
 def no_unit(value: float, kind_name: str, written: str = "") -> str:

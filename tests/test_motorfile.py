@@ -152,6 +152,33 @@ def test_replace_refuses_numpy_truth_values_and_fractional_counts(paper_motor: M
     ]
 
 
+def test_replace_reads_a_pint_quantity_as_its_text(paper_motor: Motor) -> None:
+    """A pint quantity was refused with "expected a length such as '25 um', got '50
+    micrometer'", which names a length it would take as text."""
+    import pint
+
+    assert paper_motor.replace(stroke=pint.Quantity(50, "um")).stroke == 5e-5
+    with pytest.raises(InputError) as caught:
+        paper_motor.replace(stroke=pint.Quantity(50, "g"))
+    assert str(caught.value) == "stroke: '50 gram' is a mass; expected a length such as '25 um'"
+
+
+@pytest.mark.parametrize(
+    ("number", "written"),
+    [(np.float64(5e-5), "5e-05"), (Decimal("0.00005"), "0.00005"), (np.int64(25), "25")],
+)
+def test_replace_says_a_number_without_unit_in_its_digits(
+    paper_motor: Motor, number: object, written: str
+) -> None:
+    """np.float64(5e-05) was told to write 'np.float64(5e-05) m', and Decimal('0.00005')
+    "expected a length such as '25 um', got '0.00005'", not that it has no unit."""
+    with pytest.raises(InputError) as caught:
+        paper_motor.replace(stroke=number)
+    assert str(caught.value) == (
+        f"stroke: {written} has no unit; write it with one, such as '{written} m' or '{written} um'"
+    )
+
+
 def test_non_utf8(tmp_path: Path) -> None:
     path = tmp_path / "latin1.yaml"
     path.write_bytes(b"name: caf\xe9\n")
