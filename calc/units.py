@@ -681,10 +681,10 @@ def _pint_text(value: object) -> object:
     """A pint quantity given in Python as the text of its number and unit, in pint's
     names ('50 micrometer'), to be read as a motor file's quantity is; anything else as
     it is."""
-    magnitude, units = getattr(value, "magnitude", None), getattr(value, "units", None)
-    if isinstance(value, str) or magnitude is None or units is None:
+    if isinstance(value, str):  # as a file gives it: at once
         return value
-    return f"{magnitude} {units:D}"
+    magnitude, units = getattr(value, "magnitude", None), getattr(value, "units", None)
+    return value if magnitude is None or units is None else f"{magnitude} {units:D}"
 
 
 def _plain_number(value: Real | Decimal) -> tuple[float, str]:
