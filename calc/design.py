@@ -40,7 +40,6 @@ from calc.evaluation import (
     check_q,
     evaluate,
     motor_summary,
-    real_number,
 )
 from calc.modes import (
     MAX_KAPPA,
@@ -52,6 +51,7 @@ from calc.modes import (
     of_mode,
     outside,
     plain_exponent,
+    real_number,
     rounded_toward,
     short_number,
 )

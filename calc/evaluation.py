@@ -33,6 +33,7 @@ from calc.modes import (
     input_kappa_range,
     kappa_range,
     of_mode,
+    real_number,
 )
 from calc.motor import DIRECTIONS, Direction, Motor
 from calc.ranking import Ranking, rank
@@ -144,27 +145,6 @@ def motor_summary(motor: Motor) -> dict[str, str | None]:
 def accelerations_dict(acc: Accelerations) -> dict[str, float]:
     """The characteristic accelerations as JSON floats."""
     return {name: float(value) for name, value in acc._asdict().items()}
-
-
-def real_number(value: object) -> float | None:
-    """``value`` as a float where it is one real number (int, float, a numpy scalar or
-    0-d array, Fraction, Decimal), else None (text, a sequence, a complex number, and a
-    truth value: True is no kappa of 1, as it is no count for :func:`calc.study.study`)."""
-    if isinstance(value, (bool, np.bool_)):
-        return None
-    if isinstance(value, numbers.Integral):
-        whole = int(value)
-        try:
-            return float(whole)
-        except OverflowError:  # beyond double precision: 10**400
-            return math.inf if whole > 0 else -math.inf
-    if isinstance(value, Decimal) and value.is_snan():  # which float() refuses
-        return math.nan
-    if isinstance(value, (numbers.Real, Decimal)):
-        return float(value)
-    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
-        return float(value)
-    return None
 
 
 def _flaw(given: object, number: float | None) -> str:
@@ -420,7 +400,21 @@ def _kappa_array(kappas: ArrayLike) -> NDArray[np.float64]:
                 f"{_flaw(value, number)}; a kappa is a real number, such as 2.0",
                 field="kappas",
             )
+        if number == math.inf and _finite_as_given(value):  # 10**400: not an inf left out
+            raise InputError.single(
+                f"{shortened(str(value))} is out of range; kappa is at most "
+                f"{exact_number(MAX_KAPPA)}",
+                field="kappas",
+            )
     return np.array(numbers_read, dtype=float)
+
+
+def _finite_as_given(value: object) -> bool:
+    """Whether ``value`` is a finite number as given, though its float may be inf: an int,
+    a Fraction, or a finite Decimal (10**400, Decimal('1e400'))."""
+    if isinstance(value, Decimal):
+        return value.is_finite()
+    return isinstance(value, numbers.Rational)
 
 
 def sweep(

@@ -15,6 +15,7 @@ References
 from __future__ import annotations
 
 import math
+import numbers
 import sys
 from collections.abc import Callable, Iterable
 from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
@@ -109,6 +110,31 @@ EQUATIONS = {
         "smoothness": "59",
     },
 }  # fmt: skip
+
+
+def real_number(value: object) -> float | None:
+    """``value`` as a float where it is one real number (int, float, a numpy scalar or
+    0-d array, Fraction, Decimal), else None (text, a sequence, a complex number, and a
+    truth value: True is no kappa of 1, as it is no count for :func:`calc.study.study`)."""
+    if isinstance(value, (bool, np.bool_)):
+        return None
+    if isinstance(value, numbers.Integral):
+        whole = int(value)
+        try:
+            return float(whole)
+        except OverflowError:  # beyond double precision: 10**400
+            return math.inf if whole > 0 else -math.inf
+    if isinstance(value, Decimal) and value.is_snan():  # which float() refuses
+        return math.nan
+    if isinstance(value, (numbers.Real, Decimal)):
+        try:
+            return float(value)
+        except OverflowError:  # a Fraction beyond double precision: Fraction(10**400)
+            below = isinstance(value, numbers.Rational) and int(value.numerator) < 0
+            return -math.inf if below else math.inf
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        return float(value)
+    return None
 
 
 def short_number(value: float, digits: int = 6) -> str:

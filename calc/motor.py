@@ -14,7 +14,6 @@ import numbers
 import re
 from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation, localcontext
-from fractions import Fraction
 from typing import Annotated, Any, Literal
 
 import numpy as np
@@ -48,6 +47,7 @@ from calc.modes import (
     nearest_taken,
     numbers_apart,
     on_its_side,
+    real_number,
     rounded_onto,
     short_number,
 )
@@ -331,14 +331,7 @@ def _as_python_number(value: object) -> object:
         return value
     if isinstance(value, numbers.Integral):
         return int(value)
-    if isinstance(value, Decimal) and value.is_snan():  # which float() refuses
-        return math.nan
-    try:
-        return float(value)
-    except OverflowError:  # Fraction(10**400)
-        if isinstance(value, Fraction):
-            return math.inf if value.numerator > 0 else -math.inf
-        return value
+    return real_number(value)  # a float: Decimal('snan') nan, Fraction(10**400) inf
 
 
 def _number_fail(template: str, number: str) -> PydanticCustomError:

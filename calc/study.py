@@ -36,7 +36,6 @@ from calc.evaluation import (
     check_q,
     evaluate,
     motor_summary,
-    real_number,
 )
 from calc.modes import (
     MAX_KAPPA,
@@ -47,6 +46,7 @@ from calc.modes import (
     kappa_text,
     on_its_side,
     outside,
+    real_number,
     rounded_toward,
     short_number,
     si_quantity,

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 from decimal import Decimal
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -176,6 +177,9 @@ def test_modes_are_taken_by_their_ids_too(paper_motor: Motor) -> None:
      ({"slip_slip_kappa": [4.0]}, r"slip_slip_kappa: \[4.0\] is not a number; slip-slip"),
      ({"slip_slip_kappa": 4 + 0j}, r"slip_slip_kappa: \(4\+0j\) is not a number; slip-slip"),
      ({"slip_slip_kappa": 10**400}, "slip_slip_kappa: inf is out of range; slip-slip"),
+     # a Fraction beyond double precision: float() raised OverflowError
+     ({"slip_slip_kappa": Fraction(10**400)}, "slip_slip_kappa: inf is out of range; slip-"),
+     ({"q": Fraction(-(10**400), 3)}, "q: -inf is out of range; the start-up threshold"),
      ({"q": 10**400}, "q: inf is out of range; the start-up threshold"),
      ({"q": np.int64(1)}, "q: 1 is out of range; the start-up threshold")],
 )  # fmt: skip
@@ -186,6 +190,21 @@ def test_a_kappa_or_q_that_is_no_real_number_is_an_input_error(
     was read as 4; an int beyond double precision was an OverflowError."""
     with pytest.raises(InputError, match=f"^{message}"):
         evaluate(paper_motor, **options)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("kappa", [10**400, Fraction(10**400), Decimal("1e400")])
+def test_a_swept_kappa_beyond_double_precision_is_out_of_range(
+    paper_motor: Motor, kappa: object
+) -> None:
+    """10**400, finite as given, became inf and was left out in silence, as an inf is;
+    the docstring says a finite kappa above 1e12 is an InputError, and a Fraction of it
+    raised OverflowError."""
+    with pytest.raises(
+        InputError, match=r"^kappas: 1\d*(e\+?400)?\.*.* is out of range; kappa is at most 1e12"
+    ):
+        sweep(paper_motor, [kappa, 2.0])
+    left_out = sweep(paper_motor, [math.inf, -(10**400), 2.0])  # as before
+    assert [len(c.kappa) for c in left_out.curves] == [0, 0, 1, 1]
 
 
 def test_a_q_of_any_real_type_is_taken(paper_motor: Motor) -> None:
