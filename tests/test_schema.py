@@ -129,6 +129,19 @@ def read_document_text(text: str) -> object:
     return parse_document(text, "<starter>").data
 
 
+def verdicts(validator: jsonschema.Draft7Validator, text: str) -> tuple[bool, bool]:
+    """Whether the schema takes the motor file ``text``, and whether the loader does."""
+    from calc.errors import InputError
+    from calc.motorfile import parse_motor
+
+    schema_takes = list(validator.iter_errors(read_document_text(text))) == []
+    try:
+        parse_motor(text)
+    except InputError:
+        return schema_takes, False
+    return schema_takes, True
+
+
 @pytest.mark.parametrize(
     "name",
     [
@@ -171,18 +184,9 @@ def test_units_and_physics_are_left_to_the_check(
 def test_schema_and_loader_agree_on_an_empty_section(
     validator: jsonschema.Draft7Validator, section: str, written: str, valid: bool
 ) -> None:
-    from calc.errors import InputError
-    from calc.motorfile import parse_motor
-
     text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8").split("drive:")[0]
     text += f"{section}: {written}\n"
-    assert (list(validator.iter_errors(read_document_text(text))) == []) is valid
-    loads = True
-    try:
-        parse_motor(text)
-    except InputError:
-        loads = False
-    assert loads is valid
+    assert verdicts(validator, text) == (valid, valid)
 
 
 @pytest.mark.parametrize(
@@ -200,14 +204,9 @@ def test_schema_and_loader_agree_that_a_quantity_is_no_number_and_unit(
 ) -> None:
     """Each was taken by the schema as a number and a unit and refused by the loader; a
     unit starts with none of the digits 0-9, a comma or a point."""
-    from calc.errors import InputError
-    from calc.motorfile import parse_motor
-
     text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
     text = text.replace("stroke: 25 um", f"stroke: {stroke}")
-    assert list(validator.iter_errors(read_document_text(text)))
-    with pytest.raises(InputError):
-        parse_motor(text)
+    assert verdicts(validator, text) == (False, False)
 
 
 @pytest.mark.parametrize(
@@ -216,12 +215,9 @@ def test_schema_and_loader_agree_that_a_quantity_is_no_number_and_unit(
 def test_schema_takes_a_number_and_a_unit_as_the_loader_does(
     validator: jsonschema.Draft7Validator, stroke: str
 ) -> None:
-    from calc.motorfile import parse_motor
-
     text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
     text = text.replace("stroke: 25 um", f"stroke: {stroke}")
-    assert list(validator.iter_errors(read_document_text(text))) == []
-    parse_motor(text)
+    assert verdicts(validator, text) == (True, True)
 
 
 @pytest.mark.parametrize(
@@ -246,15 +242,6 @@ def test_schema_and_loader_agree_on_the_keys_of_a_signal(
 ) -> None:
     """The keys of one type of signal, and those it needs: the schema took any of them
     with any type, which the loader refuses."""
-    from calc.errors import InputError
-    from calc.motorfile import parse_motor
-
     text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
     text += f"  signal: {signal}\n"  # under drive, the file's last section
-    assert (list(validator.iter_errors(read_document_text(text))) == []) is valid
-    loads = True
-    try:
-        parse_motor(text)
-    except InputError:
-        loads = False
-    assert loads is valid
+    assert verdicts(validator, text) == (valid, valid)
