@@ -690,14 +690,11 @@ def _pint_text(value: object) -> object:
 def _plain_number(value: Real | Decimal) -> tuple[float, str]:
     """A number given without a unit, as a float and as its digits (for a message that
     writes it): np.float64(5e-05) as 5e-05, not its repr; Decimal('0.00005') as written."""
-    if isinstance(value, Decimal):
-        return (math.nan if value.is_nan() else float(value)), str(value)
-    if isinstance(value, Integral):
-        return float(int(value)) if abs(int(value)) < 1e300 else math.inf, str(int(value))
-    try:
-        return float(value), repr(float(value))
-    except OverflowError:  # Fraction(10**400)
-        return math.inf, "inf"
+    from calc.modes import real_number  # numbers given in Python only: not on a file's path
+
+    number = real_number(value)
+    assert number is not None  # a Real or a Decimal, no truth value
+    return number, str(value) if isinstance(value, (Decimal, Integral)) else repr(number)
 
 
 def no_unit(value: float, kind_name: str, written: str = "") -> str:
