@@ -66,13 +66,18 @@ def missing_folders(path: Path) -> list[Path]:
     return list(itertools.takewhile(lambda p: not os.path.lexists(p), (path, *path.parents)))
 
 
+def nearest_existing(path: Path) -> Path:
+    """``path`` where it exists (a link counts, even one to nothing), else the nearest
+    folder above it that does."""
+    missing = missing_folders(path)
+    return missing[-1].parent if missing else path
+
+
 def file_in_the_way(folder: str | Path) -> str | None:
     """What stands where ``folder`` or a folder above it should be, if anything does, as a
     message says it: "'afile' is a file, not a folder" (for 'afile/sub' too), "'dl' is a
     link to nothing, not a folder"; None where the nearest that exists is a folder."""
-    folder = Path(folder)
-    gone = missing_folders(folder)
-    nearest = gone[-1].parent if gone else folder
+    nearest = nearest_existing(Path(folder))
     with suppress(OSError):  # where the system cannot say (a link into a closed folder): None
         if not is_folder(nearest):
             what = "a link to nothing" if not os.path.exists(nearest) else "a file"

@@ -54,6 +54,7 @@ from calc.files import (
     is_folder,
     made_here,
     missing_folders,
+    nearest_existing,
     write_all_atomic,
     write_atomic,
 )
@@ -561,8 +562,7 @@ def make_datasheets(
 def _usable_directory(path: Path) -> Path:
     """``path``, checked to be a directory this process can write in, or to be one it
     can create (the nearest existing parent is a writable directory)."""
-    missing = missing_folders(path)
-    existing = missing[-1].parent if missing else path
+    existing = nearest_existing(path)
     try:
         folder = is_folder(existing)
     except OSError as exc:  # a link into a folder one may not enter, a target's name too long
