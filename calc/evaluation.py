@@ -335,6 +335,17 @@ class Curve:
     rod_acceleration: NDArray[np.float64]
     indicators: Indicators
 
+    def __eq__(self, other: object) -> bool:
+        """Same mode and equal arrays, NaN equal to NaN (``==`` of the arrays themselves
+        gives an array, which no ``if`` can read)."""
+        if not isinstance(other, Curve):
+            return NotImplemented
+        mine = (self.kappa, self.rod_acceleration, *self.indicators)
+        theirs = (other.kappa, other.rod_acceleration, *other.indicators)
+        return self.mode == other.mode and all(
+            np.array_equal(a, b, equal_nan=True) for a, b in zip(mine, theirs, strict=True)
+        )
+
 
 @dataclass(frozen=True)
 class Sweep:
@@ -482,5 +493,7 @@ def sweep(
         valid = k[kappa_range(mode).contains(k)]
         a_r = valid * float(acc.a0_plus)
         ind = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, startup_criterion)
+        for array in (valid, a_r, *ind):  # as frozen as the Sweep that holds them
+            array.setflags(write=False)
         curves.append(Curve(mode, valid, a_r, ind))
     return Sweep(motor, direction, q, startup_criterion, tuple(curves))

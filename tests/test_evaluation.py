@@ -273,3 +273,25 @@ def test_one_mode_not_in_a_sequence_is_said_so(paper_motor: Motor) -> None:
     for one in ("continuous-slip-slip", Mode.CONTINUOUS_SLIP_SLIP):
         with pytest.raises(ValueError, match=r"^modes is a sequence of modes; for one, give \["):
             evaluate(paper_motor, modes=one)
+
+
+def test_sweeps_compare_by_their_values(paper_motor: Motor) -> None:
+    """== of two sweeps compared their arrays with ==, whose array of truth values no
+    ``if`` can read: ValueError for any sweep of more than one kappa."""
+    kappas = [0.5, 1.0, 2.0, 4.0]
+    assert sweep(paper_motor, kappas) == sweep(paper_motor, np.array(kappas))
+    assert sweep(paper_motor, kappas) != sweep(paper_motor, [0.5, 1.0, 2.0, 4.5])
+    assert sweep(paper_motor, kappas) != sweep(paper_motor, kappas, q=0.9)
+    one = sweep(paper_motor, kappas).curves
+    assert one[0] != one[1]  # same kappas, other mode and values
+    assert one[0] != "not a curve"
+    assert evaluate(paper_motor) == evaluate(paper_motor)  # as the README says of both
+
+
+def test_a_sweep_is_frozen_down_to_its_arrays(paper_motor: Motor) -> None:
+    """The Sweep is a frozen dataclass, but its arrays took writes, so that a caller's
+    edit changed the sweep for all who hold it."""
+    curve = sweep(paper_motor, [0.5, 2.0, 4.0]).curve("continuous-slip-slip")
+    for array in (curve.kappa, curve.rod_acceleration, *curve.indicators):
+        with pytest.raises(ValueError, match="read-only"):
+            array[0] = 0
