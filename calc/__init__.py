@@ -72,3 +72,10 @@ def __getattr__(name: str) -> Any:
     if name in _EXPORTS:
         return getattr(importlib.import_module(_EXPORTS[name]), name)
     raise AttributeError(f"module 'calc' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    """The API above and the module's own dunders, for dir() and completion: the names
+    the imports leave behind (Any, importlib) are none of it, and the exports are not yet
+    imported."""
+    return sorted({*__all__, *(name for name in globals() if name.startswith("__"))})
