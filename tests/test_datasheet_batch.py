@@ -683,7 +683,10 @@ def run(inertia: str, *args: str, **env: str) -> subprocess.CompletedProcess[str
         (["--format", "docx"], "inertia datasheet: --format: 'docx' is not a datasheet format; "
          "give html, pdf or html,pdf"),
         (["--jobs", "0"], "inertia datasheet: --jobs: 0 is not a number of worker processes"),
-        (["-o", str(PAPER_MOTOR)], f"inertia datasheet: -o: '{PAPER_MOTOR}' is not a directory"),
+        (["-o", str(PAPER_MOTOR)], f"inertia datasheet: -o: '{PAPER_MOTOR}' is a file, not a "
+         "directory; give a directory"),
+        (["-o", f"{PAPER_MOTOR}/sub"], f"inertia datasheet: -o: '{PAPER_MOTOR}' is a file, not a "
+         "directory"),
     ],
 )  # fmt: skip
 def test_option_errors_are_one_line(inertia_command: str, args: list[str], message: str) -> None:
@@ -692,6 +695,21 @@ def test_option_errors_are_one_line(inertia_command: str, args: list[str], messa
     assert done.stdout == ""
     assert done.stderr.startswith(message)
     assert len(done.stderr.splitlines()) == 1
+
+
+def test_an_outdir_that_is_a_link_to_nothing_is_said_so(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """It was "'out' is not a directory", which a look at 'out' (a link) seems to deny."""
+    (tmp_path / "out").symlink_to("gone")
+    for outdir in ("out", "out/sub"):
+        done = run(inertia_command, str(PAPER_MOTOR), "-o", str(tmp_path / outdir))
+        assert done.returncode == 2
+        assert done.stderr == (
+            f"inertia datasheet: -o: '{tmp_path / 'out'}' is a link to nothing, not a "
+            "directory; give a directory for the datasheets (a new one is made)\n"
+        )
+    assert os.listdir(tmp_path) == ["out"]
 
 
 def test_an_outdir_that_cannot_be_written_says_why(inertia_command: str, tmp_path: Path) -> None:

@@ -570,10 +570,10 @@ def _usable_directory(path: Path) -> Path:
             f"cannot use '{existing}': {exc.strerror}; give another directory", field="-o"
         ) from None
     if not folder:
-        shown = path if existing == path else existing
+        what = "a file" if os.path.exists(existing) else "a link to nothing"
         raise InputError.single(
-            f"'{shown}' is not a directory; give a directory for the datasheets (a new one "
-            "is made)",
+            f"'{existing}' is {what}, not a directory; give a directory for the datasheets "
+            "(a new one is made)",
             field="-o",
         )
     if not os.access(existing, os.W_OK | os.X_OK):
