@@ -296,7 +296,8 @@ def test_nothing_is_created_when_no_file_is_good(tmp_path: Path) -> None:
 
 
 def test_an_outdir_under_a_file_is_refused(tmp_path: Path) -> None:
-    with pytest.raises(InputError, match=rf"-o: '{re.escape(str(PAPER_MOTOR))}' is not a dir"):
+    shown = re.escape(str(PAPER_MOTOR))
+    with pytest.raises(InputError, match=rf"-o: '{shown}' is a file, not a dir"):
         make_datasheets([str(PAPER_MOTOR)], PAPER_MOTOR / "out")
 
 
