@@ -160,8 +160,12 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
         raise InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
     from calc.files import write_atomic
 
+    target = os.path.realpath(path)  # a link is kept, and the file it leads to written
     try:  # a file replaced is the old one or the new one, never a part (a full disk)
-        write_atomic(os.path.realpath(path), text.encode("utf-8"))
+        write_atomic(target, text.encode("utf-8"))
     except OSError as exc:
-        raise InputError.single(f"cannot write: {exc.strerror}; not written", file=shown) from None
+        what = f" {describe(target)}, the file it links to" if os.path.islink(path) else ""
+        raise InputError.single(
+            f"cannot write{what}: {exc.strerror}; not written", file=shown
+        ) from None
     return path

@@ -106,6 +106,22 @@ def test_broken_link_in_the_way_is_not_followed(
     assert not (tmp_path / "elsewhere.yaml").exists()
 
 
+def test_a_forced_write_through_a_link_into_no_folder_names_the_link_target(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """It was "m.yaml: cannot write: No such file or directory", of a file that is there
+    (a link) and whose folder is there too."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "m.yaml").symlink_to("gone/m.yaml")
+    result = runner.invoke(app, ["new", "M", "--force"])
+    assert result.exit_code == 2
+    assert result.stderr == (
+        f"m.yaml: cannot write '{(tmp_path / 'gone').resolve() / 'm.yaml'}', the file it links "
+        "to: No such file or directory; not written\n"
+    )
+    assert [p.name for p in tmp_path.iterdir()] == ["m.yaml"]
+
+
 @pytest.mark.parametrize("force", [[], ["--force"]])
 def test_what_is_no_regular_file_is_not_replaced(tmp_path: Path, force: list[str]) -> None:
     """A pipe (or /dev/null) named by -o is left as it is, even with --force: a starter
