@@ -165,12 +165,28 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     if kind in ("enum", "literal_error"):
         expected = str(context.get("expected", "")).replace("'", "")
         choices = expected.replace(" or ", ", ").split(", ")
-        # the choices are lower case: 'BOTH', as unlike 'both' to difflib as 'up', means it
-        lowered = value.lower() if isinstance(value, str) else None
-        guess = difflib.get_close_matches(lowered, choices, 1) if lowered is not None else []
-        hint = f"; did you mean '{guess[0]}'?" if guess else ""
+        hint = _choice_hint(value, choices)
         return document.problem(path, f"{described} is not one of {expected}{hint}")
     return document.problem(path, error["msg"])
+
+
+def _choice_hint(value: object, choices: list[str]) -> str:
+    """'; did you mean ...?' for a value not one of ``choices``, where one is near. A value
+    naming two choices at once ('positive, negative', a list of both) means 'both' where
+    that is one; a list of one choice means the choice itself."""
+    texts = value if isinstance(value, list) else [value]
+    words = {
+        w for text in texts if isinstance(text, str) for w in re.findall(r"[\w-]+", text.lower())
+    }
+    named = [choice for choice in choices if choice in words]
+    if len(named) > 1 and "both" in choices:
+        return "; for both directions write 'both'"
+    if isinstance(value, list):
+        return f"; write one value, '{named[0]}', not a list" if len(named) == 1 else ""
+    # the choices are lower case: 'BOTH', as unlike 'both' to difflib as 'up', means it
+    lowered = value.lower() if isinstance(value, str) else None
+    guess = difflib.get_close_matches(lowered, choices, 1) if lowered is not None else []
+    return f"; did you mean '{guess[0]}'?" if guess else ""
 
 
 def _model_at(path: Path_) -> type[BaseModel] | None:

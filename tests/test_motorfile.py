@@ -989,3 +989,23 @@ def test_a_choice_in_another_case_is_told_the_one_to_write(
         parse_motor(text, "m.yaml")
     (problem,) = caught.value.problems
     assert problem.message.endswith(f"; {hint}")
+
+
+@pytest.mark.parametrize(
+    ("line", "hint"),
+    [
+        ("direction: positive, negative", "for both directions write 'both'"),
+        ("direction: [positive, negative]", "for both directions write 'both'"),
+        ("direction: negative and positive", "for both directions write 'both'"),
+        ("direction: [negative]", "write one value, 'negative', not a list"),
+        ("mode: [continuous-slip-slip]", "write one value, 'continuous-slip-slip', not a list"),
+    ],
+)
+def test_two_choices_at_once_are_told_the_one_that_means_them(line: str, hint: str) -> None:
+    """'positive, negative' was told "did you mean 'positive'?", which drops the one the
+    user also wanted, and a list of one choice got no hint at all."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").split("drive:")[0]
+    with pytest.raises(InputError) as caught:
+        parse_motor(f"{text}requirements:\n  {line}\n", "m.yaml")
+    (problem,) = caught.value.problems
+    assert problem.message.endswith(f"; {hint}")
