@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 import sysconfig
@@ -12,16 +13,29 @@ from pathlib import Path
 import pytest
 from conftest import PAPER_MOTOR, ROOT
 
+# what a checkout holds besides its files: setuptools takes a build/ it finds as it is, so
+# that a module deleted from calc/ but still in build/lib would be in the wheel
+NOT_THE_TREE = shutil.ignore_patterns(
+    ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", ".*cache", ".hypothesis", "out"
+)
 
-@pytest.mark.slow
-def test_wheel_in_a_fresh_venv_finds_its_templates(tmp_path: Path) -> None:
-    dist = tmp_path / "dist"
+
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The wheel built from a copy of the tree's own files, as from a clean clone."""
+    tree = tmp_path_factory.mktemp("tree") / "inertia-calc"
+    shutil.copytree(ROOT, tree, ignore=NOT_THE_TREE)
+    dist = tree / "dist"
     subprocess.run(
-        [sys.executable, "-m", "build", "--wheel", "--outdir", str(dist), str(ROOT)],
+        [sys.executable, "-m", "build", "--wheel", "--outdir", str(dist), str(tree)],
         check=True,
         capture_output=True,
     )
-    wheel = next(dist.glob("inertia_calc-*.whl"))
+    return next(dist.glob("inertia_calc-*.whl"))
+
+
+@pytest.mark.slow
+def test_wheel_in_a_fresh_venv_finds_its_templates(wheel: Path, tmp_path: Path) -> None:
     fresh = tmp_path / "fresh"
     venv.create(fresh, with_pip=True)
     python = fresh / "bin" / "python"
@@ -58,15 +72,20 @@ def test_wheel_in_a_fresh_venv_finds_its_templates(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
-def test_wheel_marks_the_package_as_typed(tmp_path: Path) -> None:
+def test_wheel_marks_the_package_as_typed(wheel: Path) -> None:
     """PEP 561: without calc/py.typed a user's mypy skipped the package ('module is
     installed, but missing library stubs or py.typed marker'), and every result of the
     API was Any to it."""
-    subprocess.run(
-        [sys.executable, "-m", "build", "--wheel", "--outdir", str(tmp_path), str(ROOT)],
-        check=True,
-        capture_output=True,
-    )
-    wheel = next(tmp_path.glob("inertia_calc-*.whl"))
     with zipfile.ZipFile(wheel) as archive:
         assert "calc/py.typed" in archive.namelist()
+
+
+@pytest.mark.slow
+def test_the_wheel_holds_no_module_of_an_old_build(wheel: Path) -> None:
+    """The wheel was built in the checkout, whose build/lib keeps every module it ever
+    copied: one deleted from calc/ was still shipped, and imports of it still passed."""
+    with zipfile.ZipFile(wheel) as archive:
+        shipped = {name for name in archive.namelist() if name.startswith("calc/")}
+    tree = {path.relative_to(ROOT).as_posix() for path in (ROOT / "calc").rglob("*.py")}
+    tree.add("calc/templates/__init__.py")  # templates/ is shipped as calc.templates
+    assert {name for name in shipped if name.endswith(".py")} == tree
