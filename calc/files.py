@@ -60,6 +60,23 @@ def is_folder(path: str | Path) -> bool:
         raise
 
 
+def redirected_folder(stream: Any) -> Path | None:
+    """The folder of the file ``stream`` writes to, where it is a file the shell opened
+    (`> motors/x.yaml`) and the system can say its name (Linux's /proc); None for a
+    terminal, a pipe, or where the name cannot be told."""
+    try:
+        descriptor = stream.fileno()
+        opened = os.fstat(descriptor)
+        if not stat.S_ISREG(opened.st_mode):
+            return None
+        name = os.readlink(f"/proc/self/fd/{descriptor}")
+        if not os.path.isabs(name) or not os.path.samestat(os.stat(name), opened):
+            return None  # "/x (deleted)", or a file since renamed: not where it is now
+    except (OSError, ValueError, AttributeError):  # no descriptor behind it (a buffer)
+        return None
+    return Path(name).parent
+
+
 def missing_folders(path: Path) -> list[Path]:
     """``path`` and the folders above it that do not exist, the deepest first, up to the
     first that does (a link counts, even one to nothing)."""

@@ -106,6 +106,30 @@ def test_broken_link_in_the_way_is_not_followed(
     assert not (tmp_path / "elsewhere.yaml").exists()
 
 
+def test_stdout_redirected_to_a_file_points_at_the_schema_from_that_file(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """`new -o - > motors/x.yaml` pointed at the schema as seen from the current folder
+    ('schema/motor.schema.json'), which is no file as seen from motors/; a pipe still
+    gets the current folder's view."""
+    (tmp_path / "schema").mkdir()
+    (tmp_path / "schema" / "motor.schema.json").write_text("{}", encoding="utf-8")
+    (tmp_path / "motors").mkdir()
+    target = tmp_path / "motors" / "lab.yaml"
+    with target.open("w", encoding="utf-8") as redirected:
+        subprocess.run(
+            [inertia_command, "new", "Lab", "-o", "-"], stdout=redirected, cwd=tmp_path,
+            check=True,
+        )  # fmt: skip
+    first = target.read_text(encoding="utf-8").splitlines()[0]
+    assert first == "# yaml-language-server: $schema=../schema/motor.schema.json"
+    piped = subprocess.run(
+        [inertia_command, "new", "Lab", "-o", "-"], capture_output=True, text=True,
+        cwd=tmp_path, check=True,
+    )  # fmt: skip
+    assert piped.stdout.startswith("# yaml-language-server: $schema=schema/motor.schema.json\n")
+
+
 def test_a_forced_write_through_a_link_into_no_folder_names_the_link_target(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

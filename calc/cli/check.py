@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shlex
+import sys
 from enum import StrEnum
 from pathlib import Path
 
@@ -103,7 +104,8 @@ The first writes lab-stage.yaml, the second motors/lab-stage.yaml. The file hold
 paper's test motor with a comment on every key, and requirements it \
 meets: it passes `inertia check` as written. Its first line points editors at the \
 nearest schema/motor.schema.json in its folder or above (or at --schema); without \
-one, its first lines say how to write it."""
+one, its first lines say how to write it. With -o -, its folder is that of the file \
+stdout is redirected to, where the system can tell (Linux), else the current one."""
 
 
 @app.command(epilog=NEW_EPILOG, rich_help_panel=PANEL)
@@ -124,8 +126,10 @@ def new(
     """Write a commented starter motor file that passes `inertia check`."""
     from calc.starter import schema_reference, starter_text, write_starter
 
-    if output == "-":
-        schema_ref = schema_ref or schema_reference(Path.cwd())
+    if output == "-":  # `-o - > motors/x.yaml`: the schema as seen from motors/
+        from calc.files import redirected_folder
+
+        schema_ref = schema_ref or schema_reference(redirected_folder(sys.stdout) or Path.cwd())
         emit(starter_text(name, schema=schema_ref, file="FILE"))
         return
     path = write_starter(name, output, force=force, schema=schema_ref)
