@@ -7,17 +7,21 @@ RUNTIME_PACKAGES := libpango-1.0-0 libpangoft2-1.0-0 libharfbuzz-subset0 fonts-d
 # The tests also open datasheets in a real browser and look at PDF pages.
 TEST_PACKAGES := $(RUNTIME_PACKAGES) chromium poppler-utils git
 
-.PHONY: demo test lint system-packages-runtime system-packages-test
+.PHONY: demo test lint constraints system-packages-runtime system-packages-test
+
+# the versions the tests last passed with (see its header)
+CONSTRAINTS := .ci/constraints.txt
+PIP_INSTALL := $(BIN)/python -m pip install --quiet --constraint $(CONSTRAINTS)
 
 # inertia-calc alone for the demo; its test and lint tools besides for the tests
-$(BIN)/.installed: pyproject.toml
+$(BIN)/.installed: pyproject.toml $(CONSTRAINTS)
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e .
+	$(PIP_INSTALL) -e .
 	touch $@
 
 $(BIN)/.installed-test: $(BIN)/.installed
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(PIP_INSTALL) -e '.[test]'
 	touch $@
 
 system-packages-runtime:
@@ -36,3 +40,10 @@ lint: $(BIN)/.installed-test
 
 test: system-packages-test lint
 	$(BIN)/python -m pytest --cov --cov-report=term
+
+# the newest releases the ranges in pyproject.toml allow, in a venv of their own
+constraints:
+	set -e; new=$$(mktemp -d); $(PYTHON) -m venv $$new; \
+	$$new/bin/python -m pip install --quiet -e '.[test]'; \
+	{ grep '^#' $(CONSTRAINTS); $$new/bin/python -m pip freeze --exclude-editable; } > $$new/c.txt; \
+	mv $$new/c.txt $(CONSTRAINTS); rm -rf $$new
