@@ -1427,8 +1427,8 @@ def _header(sizing: Sizing) -> list[str]:
         wanted.append(
             f"T·p_{q} ≤ {_in_unit(targets.startup_time, targets.startup_time, 'ms', 1e-3)}"
         )
-    if targets.smoothness is not None:
-        wanted.append(f"ς∞ ≥ {short_number(targets.smoothness)}")
+    if targets.smoothness is not None:  # with the digits the sentences give it (1.6000001)
+        wanted.append(f"ς∞ ≥ {exact_number(targets.smoothness)}")
     at = ""
     if sizing.vary != "kappa":
         stick, slip = sizing.stick_slip_kappa, sizing.slip_slip_kappa

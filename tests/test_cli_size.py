@@ -249,6 +249,14 @@ def test_table_header_names_every_target() -> None:
     assert "sizing kappa for v̄∞ ≥ 50 mm/s, T·p_0.99 ≤ 2 ms, ς∞ ≥ 1.5" in out
 
 
+def test_table_header_gives_the_smoothness_target_in_full() -> None:
+    """A target the paper's motor just misses in continuous stick-slip (1.5999999999999999
+    at kappa = 1) is not said as the 1.6 it is not."""
+    out = invoke(MOTOR, "--target-velocity", "1 mm/s", "--min-smoothness", "1.6000001").stdout
+    assert "sizing kappa for v̄∞ ≥ 1 mm/s, ς∞ ≥ 1.6000001\n" in out
+    assert "no kappa <= 1 reaches 1.6000001" in " ".join(out.split())
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
