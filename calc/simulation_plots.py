@@ -412,7 +412,10 @@ def study_figure(result: Study) -> Figure:
     axes.plot([], [], "--", color="#777777", lw=0.9, label="ideal signal of the same period")
     pair = result.two_sine
     if pair is not None:
-        label = f"two-sine, A₂/A₁ = {pair.ratio:.3g}, φ = {math.degrees(pair.phase or 0):.0f}°"
+        from calc.study import phase_degrees
+
+        # as the table gives them: a half turn as 180°, not -180°
+        label = f"two-sine, A₂/A₁ = {pair.ratio:.4g}, φ = {phase_degrees(pair.phase or 0.0)}°"
         axes.plot([pair.harmonics], [pair.velocity * 1e3], "*", color="black", ms=13, label=label)
     winner = result.best("velocity")
     if winner is not None:

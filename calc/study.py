@@ -1136,6 +1136,14 @@ def _past_precise(result: Study) -> bool:
     return signal.peak_acceleration() > PRECISE_KAPPA * a0_plus
 
 
+def phase_degrees(phase: float) -> str:
+    """φ [rad] in degrees as the table and the figure show it, to 4 digits: a half turn as
+    180 (-180° is the same phase, and rounding picks either as it falls), and a phase that
+    rounds to 0 from below as 0, not -0."""
+    text = f"{math.degrees(phase):.4g}"
+    return {"-180": "180", "-0": "0"}.get(text, text)
+
+
 def render_study_table(result: Study) -> str:
     """The terminal output of `inertia study`: the candidates by the ideal signal they
     derive from, then the best of them."""
@@ -1173,11 +1181,9 @@ def render_study_table(result: Study) -> str:
             )
     pair = result.two_sine
     if pair is not None and pair.ratio is not None and pair.phase is not None:
-        phase = f"{math.degrees(pair.phase):.4g}"
-        if phase == "-180":  # one phase with 180°, which rounding picks as it falls
-            phase = "180"
         groups[len(rows)] = (
-            f"two-sine signal at F/2, A_2/A_1 = {pair.ratio:.4g}, φ = {phase}°, the fastest found:"
+            f"two-sine signal at F/2, A_2/A_1 = {pair.ratio:.4g}, "
+            f"φ = {phase_degrees(pair.phase)}°, the fastest found:"
         )
         rows.append(
             [

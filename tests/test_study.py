@@ -541,6 +541,25 @@ def test_the_phase_of_a_half_turn_reads_180_degrees(paper_study, phase: float) -
     assert "φ = 180°, the fastest found:" in table
 
 
+@pytest.mark.parametrize(
+    ("phase", "shown"), [(-math.pi, "180"), (math.radians(-0.04539), "-0.04539"), (-0.0, "0")]
+)
+def test_the_figure_gives_the_two_sine_as_the_table_does(
+    paper_study, phase: float, shown: str
+) -> None:  # type: ignore[no-untyped-def]
+    """The figure's legend rounded φ to whole degrees on its own: -180° for the half turn
+    the table gives as 180°, and -0° for the -0.045° of a steep rod's two-sine."""
+    from calc.simulation_plots import study_figure
+
+    pair = dataclasses.replace(paper_study.two_sine, phase=phase)
+    result = dataclasses.replace(paper_study, two_sine=pair)
+    table = render_study_table(result)
+    labels = study_figure(result).axes[0].get_legend_handles_labels()[1]
+    said = f"A₂/A₁ = {pair.ratio:.4g}, φ = {shown}°"
+    assert f"two-sine, {said}" in labels
+    assert f"A_2/A_1 = {pair.ratio:.4g}, φ = {shown}°, the fastest found:" in table
+
+
 def test_large_smoothness_is_written_as_kappa_is(paper_study) -> None:  # type: ignore[no-untyped-def]
     """ς∞ of 2e4 (slip-slip far above the motor's frequencies) reads 2.102e4 like the κ
     beside it, not 2.102e+04: two columns fewer in a table that grows past 80 at 1 MHz."""
