@@ -360,15 +360,35 @@ def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str
     (('9.6', '9.81'), ('8.9624', '8.9621'), ('2', '2'))
     >>> numbers_apart(91079.6, 1e5), numbers_apart(91079.6, 1e5, whole=True)
     (('9.108e4', '1e5'), ('91080', '100000'))
+
+    Neither gets more digits than its own shortest form: 1.6 next to the float just
+    below it stays 1.6, not the 1.6000000000000001 of its binary value at 17 digits.
+
+    >>> numbers_apart(1.5999999999999999, 1.6)
+    ('1.5999999999999999', '1.6')
     """
 
     def shown(value: float, digits: int) -> str:
+        digits = min(digits, _own_digits(value))  # the shortest text that reads back as it
         return in_full(value, digits) if whole else short_number(value, digits)
 
     digits = 4
     while first != second and digits < 17 and shown(first, digits) == shown(second, digits):
         digits += 1
     return shown(first, digits), shown(second, digits)
+
+
+def _own_digits(value: float) -> int:
+    """The fewest significant digits, at least 4, at which '%g' reads back as ``value``:
+    4 for 1.6 and for 1e5, 17 for 0.1 + 0.2. They are repr's, but for a value halfway
+    between two of repr's length (2**-24), which '%g' rounds to the even one, which reads
+    back as another value, and repr to the other."""
+    if not math.isfinite(value):
+        return 4
+    digits = max(4, len(Decimal(repr(value)).normalize().as_tuple().digits))
+    while digits < 17 and float(f"{value:.{digits}g}") != value:
+        digits += 1
+    return digits
 
 
 class Interval(NamedTuple):

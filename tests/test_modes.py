@@ -4,6 +4,7 @@ independent simulation of eqs. (2)-(3), and properties over random motors."""
 from __future__ import annotations
 
 import csv
+import math
 import re
 from fractions import Fraction
 
@@ -26,6 +27,7 @@ from calc.modes import (
     indicators,
     kappa_range,
     kappa_text,
+    numbers_apart,
     on_its_side,
     short_number,
     si_quantity,
@@ -358,3 +360,40 @@ def test_every_indicator_has_the_broadcast_shape_of_the_inputs(mode: Mode, varie
         assert [float(getattr(swept, f)[i]) for f in swept._fields] == [
             float(getattr(single, f)) for f in single._fields
         ]
+
+
+finite = st.floats(allow_nan=False, allow_infinity=False, min_value=-1e300, max_value=1e300)
+# numbers as files write them, whose float may lie just below its short decimal (1e-188)
+decimals = st.one_of(finite, finite.map(lambda value: float(f"{value:.2g}")))
+
+
+@given(decimals, st.integers(-3, 3), st.booleans())
+@settings(max_examples=400, deadline=None)
+def test_numbers_apart_tell_any_two_numbers_apart_in_the_fewest_digits(
+    value: float, ulps: int, whole: bool
+) -> None:
+    """A limit of 1.6 next to the float just below it read 'min 1.6000000000000001', the
+    digits of its binary value, though the file says 1.6 and that is the float: each
+    number now gets as many digits as tell the two apart and no more than its own."""
+    other = value
+    for _ in range(abs(ulps)):
+        other = math.nextafter(other, math.inf if ulps > 0 else -math.inf)
+    first, second = numbers_apart(value, other, whole)
+    assert (first == second) == (value == other)
+    for number, text in ((value, first), (other, second)):
+        # repr's digits; one more for a number halfway between two of them (2**-24), which
+        # '%g' rounds to the even one, which reads back as another number
+        assert _significant(text) <= max(4, _significant(repr(number)) + 1)
+    assert numbers_apart(1.5999999999999999, 1.6) == ("1.5999999999999999", "1.6")
+    above = math.nextafter(1e-188, 1.0)  # 1e-188 is 9.999999999999999e-189 at 16 digits
+    assert numbers_apart(1e-188, above) == ("1e-188", "1.0000000000000001e-188")
+    tie = -(2.0**-24)  # -5.960464477539063e-08, a tie at 16 digits
+    assert numbers_apart(tie, math.nextafter(tie, 0.0)) == (
+        "-5.9604644775390625e-8",
+        "-5.960464477539062e-8",
+    )
+
+
+def _significant(text: str) -> int:
+    """The digits of a number's text from its first non-zero to its last: '-1.50e3': 2."""
+    return len(re.sub(r"e.*|[-.]", "", text).strip("0")) or 1
