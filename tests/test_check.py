@@ -187,6 +187,20 @@ def test_a_large_number_is_written_in_full_as_the_datasheet_writes_it(tmp_path: 
     assert f"text='{said[1]}'" in repr(sheet)  # the same figure in its checks table
 
 
+def test_a_limit_a_rounding_above_the_value_fails_and_says_both_as_written(
+    tmp_path: Path,
+) -> None:
+    """As the README says: ς∞ of continuous stick-slip at κ = 1 is 1.6 in decimal and
+    1.5999999999999999 in binary (μ0/μd = 0.176/0.16). It is held to 1.6 exactly, and the
+    limit keeps its own digits: it read 'min 1.6000000000000001', its binary value."""
+    path = write(tmp_path, "m.yaml", BASE + "requirements: {mode: continuous-stick-slip, "
+                 "min_smoothness: 1.6}\n")  # fmt: skip
+    (result,) = check([path])
+    assert result.status is Status.FAIL
+    first = render_text([result]).splitlines()[0]
+    assert first.endswith("requirements.min_smoothness: smoothness 1.5999999999999999 < min 1.6")
+
+
 def test_ok_names_the_fastest_mode_that_meets_them(tmp_path: Path) -> None:
     # table 2 at the default kappas: 68.3 (cont. slip-slip), 60.0 (cont. stick-slip),
     # 39.4, 25.3 mm/s; start-up 2.69, 1.27, 1.33, 0.90 ms
