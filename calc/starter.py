@@ -59,6 +59,20 @@ def schema_reference(folder: Path) -> str | None:
     return None
 
 
+def check_command(file: str) -> str:
+    """The command that checks ``file``, as it can be pasted into a shell whatever the
+    name: quoted where it holds a space or a quote, and with './' where it starts with a
+    '-', which the check would take for an option.
+
+    Examples
+    --------
+    >>> check_command("my motors/lab-stage.yaml"), check_command("-x.yaml")
+    ("inertia check 'my motors/lab-stage.yaml'", 'inertia check ./-x.yaml')
+    """
+    shown = f"./{file}" if file.startswith("-") else file
+    return f"inertia check {shlex.quote(shown)}"
+
+
 def starter_text(name: str, *, schema: str | None, file: str) -> str:
     """The starter file of a motor called ``name``; an InputError (field NAME) when the
     name is not one a motor file can have."""
@@ -82,7 +96,8 @@ def starter_text(name: str, *, schema: str | None, file: str) -> str:
             f"-o, e.g. inertia new {example} -o {shlex.quote(given)}",
             field="NAME",
         )
-    text = render("motor.yaml.j2", name=yaml_text(name), schema=schema, file=one_line(file))
+    command = check_command(one_line(file))  # the file's comment says it, to be pasted
+    text = render("motor.yaml.j2", name=yaml_text(name), schema=schema, check=command)
     try:
         parse_motor(text, "<new>")
     except InputError as exc:

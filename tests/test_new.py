@@ -72,6 +72,26 @@ def test_the_command_it_suggests_runs_in_a_shell(
     assert checked.stdout.startswith("OK      ")
 
 
+@pytest.mark.parametrize(
+    ("output", "suggested"),
+    [("my motors/", "'my motors/lab-stage.yaml'"), ("-stage.yaml", "./-stage.yaml")],
+)
+def test_the_file_gives_the_command_to_paste(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, output: str, suggested: str
+) -> None:
+    """The file's own comment gives the command that checks it, as the message does: it
+    gave 'inertia check my motors/lab-stage.yaml', two paths, neither a motor file."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "my motors").mkdir()
+    result = runner.invoke(app, ["new", "Lab stage", "-o", output])
+    assert result.exit_code == 0, result.output
+    written = tmp_path / shlex.split(suggested)[0]
+    comment = "Check the file with:  inertia check "
+    line = next(line for line in written.read_text().splitlines() if comment in line)
+    assert line.partition(comment)[2] == suggested
+    assert result.stderr.endswith(f"check it with: inertia check {suggested}\n")
+
+
 def test_starter_states_requirements_and_limits() -> None:
     motor = parse_motor(starter_text("x", schema=None, file="x.yaml"))
     assert motor.requirements is not None

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import shlex
 import sys
 from enum import StrEnum
 from pathlib import Path
@@ -124,7 +123,7 @@ def new(
     ),
 ) -> None:  # fmt: skip
     """Write a commented starter motor file that passes `inertia check`."""
-    from calc.starter import schema_reference, starter_text, write_starter
+    from calc.starter import check_command, schema_reference, starter_text, write_starter
 
     if output == "-":  # `-o - > motors/x.yaml`: the schema as seen from motors/
         from calc.files import redirected_folder
@@ -133,7 +132,4 @@ def new(
         emit(starter_text(name, schema=schema_ref, file="FILE"))
         return
     path = write_starter(name, output, force=force, schema=schema_ref)
-    # the command as it can be pasted into a shell, whatever the name ('my motors/a.yaml',
-    # ./-a.yaml, which is no option)
-    shown = f"./{path}" if str(path).startswith("-") else str(path)
-    typer.echo(f"wrote {path}; check it with: inertia check {shlex.quote(shown)}", err=True)
+    typer.echo(f"wrote {path}; check it with: {check_command(str(path))}", err=True)
