@@ -370,9 +370,25 @@ def test_help_says_what_the_first_lines_are_without_a_schema(
     monkeypatch.chdir(tmp_path)
     text = starter_text("M", schema=schema_reference(tmp_path), file="m.yaml")
     assert not text.startswith("# yaml-language-server:")
-    assert "inertia schema > motor.schema.json" in text.splitlines()[1]
+    assert "inertia schema > schema/motor.schema.json" in text.splitlines()[2]
     help_text = " ".join(runner.invoke(app, ["new", "--help"]).stdout.split())
     assert "without one, its first lines say how to write it" in help_text
+
+
+def test_the_schema_written_as_the_file_says_is_the_one_the_next_file_points_at(
+    tmp_path: Path,
+) -> None:
+    """Without a schema in reach, the first lines say where to write one and what first
+    line points at it: a schema written so is the one the next `inertia new` finds. They
+    said motor.schema.json beside the file, which it does not look for."""
+    text = starter_text("M", schema=None, file="m.yaml")
+    command = next(line for line in text.splitlines() if "inertia schema > " in line)
+    written = tmp_path / command.partition("inertia schema > ")[2].strip("` ")
+    written.parent.mkdir(parents=True, exist_ok=True)
+    written.write_text("{}")
+    modeline = "#   # yaml-language-server: $schema="
+    advised = next(line for line in text.splitlines() if line.startswith(modeline))
+    assert schema_reference(tmp_path) == advised.removeprefix(modeline)
 
 
 LONG = "x" * 300  # longer than any file system takes for one name (255 bytes)
