@@ -56,6 +56,12 @@ KINDS: dict[str, Kind] = {
 }
 
 MAX_LENGTH = 100
+# The SI value of one unit a quantity may be written in. Results are shown back in the
+# file's unit, value / scale: a unit of 1e-312 Hz (`(ym/Ym)^6 yHz`) made 1 kHz inf in
+# it, which the JSON of `inertia check` cannot hold, and one that underflows to 0
+# (`(ym/Ym)^7 m/s`) made every number written in it 0, refused as not positive. Units
+# of any motor file, prefixes and powers included, are within 1e-30 to 1e30.
+UNIT_SCALES = (1e-100, 1e100)
 _DECIMAL = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
 _NUMBER = re.compile(rf"\s*({_DECIMAL.pattern})\s*(.*?)\s*\Z", re.S)  # and the unit after it
 _GROUPED_DIGITS = re.compile(r"_[0-9_]*(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?\s*")
@@ -465,6 +471,13 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         shown = _taken_number(in_ascii or number, kind_name)
         raise ValueError(f"'{value}' reads as {meant.format(number=shown)}")
     scale = facts.scale
+    if not UNIT_SCALES[0] <= scale <= UNIT_SCALES[1]:
+        bound, side = (UNIT_SCALES[0], "less") if scale < 1 else (UNIT_SCALES[1], "more")
+        shown = f"{bound:.0e}".replace("e+", "e")  # 1e100, as the README writes it
+        raise ValueError(
+            f"'{value}': the unit '{unit_text}' is {side} than {shown} {kind.si_unit}, beyond "
+            f"the units this tool computes in; {hint}"
+        )
     # Decimal arithmetic keeps '2.6 g' at 0.0026 kg rather than 0.0026000000000000003.
     try:
         si_value = float(Decimal(number) * Decimal(repr(scale)))

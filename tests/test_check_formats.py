@@ -225,3 +225,16 @@ def test_a_limit_in_its_unit_is_the_number_written(tmp_path) -> None:  # type: i
     (limit, *_) = entry["checks"]
     assert (limit["limit"], limit["limit_in_unit"], limit["unit"]) == (98.0665, 10.0, "g0")
     assert limit["message"].endswith(" 10 g0")
+
+
+def test_a_limit_in_a_unit_too_small_to_show_the_value_in_is_invalid(tmp_path: Path) -> None:
+    """1e307 (ym/Ym)^6 yHz is 1e-5 Hz, a limit in range; but in that unit of 1e-312 Hz
+    the mode's frequency is inf, which the JSON cannot hold (a ValueError, a traceback)."""
+    spec = tmp_path / "m.yaml"
+    text = SLOW_LIFT.read_text(encoding="utf-8")
+    spec.write_text(text.replace("min_velocity: 60 mm/s", "max_frequency: 1e307 (ym/Ym)^6 yHz"))
+    result = runner.invoke(app, ["check", str(spec), "--format", "json"])
+    assert result.exit_code == 2, result.output
+    (problem,) = json.loads(result.stdout)["files"][0]["problems"]
+    assert problem["field"] == "requirements.max_frequency"
+    assert "is less than 1e-100 Hz" in problem["message"]

@@ -547,3 +547,18 @@ def test_a_quantity_is_shown_as_written_the_degree_sign_unspaced(written: str, s
     """'orientation: 90°' was shown back as 'inclined at 90 °'."""
     kind = "length" if written.endswith("um") else "angle"
     assert str(parse_quantity(written, kind)) == shown
+
+
+@pytest.mark.parametrize(
+    ("value", "kind", "message"),
+    [("1e307 (ym/Ym)^6 yHz", "frequency", "less than 1e-100 Hz"),  # 1e-312 Hz
+     ("1 (ym/Ym)^7 m/s", "velocity", "less than 1e-100 m/s"),  # 1e-336 m/s: 0 in doubles
+     ("1e-300 (Ym/ym)^6 m/s", "velocity", "more than 1e100 m/s")],
+)  # fmt: skip
+def test_a_unit_too_small_or_large_to_show_numbers_in_is_refused(
+    value: str, kind: str, message: str
+) -> None:
+    """Results are shown in the unit written: in the first, 1 kHz was inf; the second
+    was refused as 'out of range: must be positive', the unit having underflowed to 0."""
+    with pytest.raises(ValueError, match=f"the unit '[^']+' is {re.escape(message)}, beyond"):
+        parse_quantity(value, kind)
