@@ -14,7 +14,7 @@ import shlex
 from pathlib import Path
 
 from calc.errors import InputError, Problem, describe, one_line
-from calc.files import file_in_the_way, is_folder
+from calc.files import MOTOR_SUFFIXES, file_in_the_way, is_folder
 from calc.motorfile import parse_motor
 from calc.schema import STORED
 
@@ -170,6 +170,12 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
             "is not a regular file (a device, a pipe, a socket); choose -o FILE, "
             "or -o - for stdout",
             file=shown,
+        )
+    if not path.name.lower().endswith(MOTOR_SUFFIXES):  # -o motors/lab
+        raise InputError.single(
+            f"'{shown}' does not end in .yaml or .yml, so that `inertia check` of its "
+            f"folder would pass it over; give -o {shlex.quote(shown + '.yaml')}",
+            field="-o",
         )
     if os.path.lexists(path) and not force:
         raise InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)

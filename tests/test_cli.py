@@ -873,15 +873,16 @@ def test_a_value_that_looks_like_an_option_is_no_repeat(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """The word after an option that takes a value is that value, whatever it looks like:
-    '-o --output' names a file '--output', and is no second --output."""
+    '-o --output.yaml' names a file '--output.yaml', and is no second --output; '-o -o'
+    names a file '-o' (refused as a name `inertia check` passes over)."""
     monkeypatch.chdir(tmp_path)
-    result = invoke("new", "Lab", "-o", "--output")
+    result = invoke("new", "Lab", "-o", "--output.yaml")
     assert result.exit_code == 0, result.stderr
-    assert [p.name for p in tmp_path.iterdir()] == ["--output"]
-    for value in ("-oa", "--", "-o"):  # joined to nothing: a value, not -o given again
+    assert [p.name for p in tmp_path.iterdir()] == ["--output.yaml"]
+    for value in ("--output", "-oa", "--", "-o"):  # joined to nothing: a value, not -o again
         result = invoke("new", "Lab", "-o", value)
-        assert result.exit_code == 0, (value, result.stderr)
-        assert (tmp_path / value).is_file()
+        assert result.exit_code == 2
+        assert result.stderr.startswith(f"inertia new: -o: '{value}' does not end in .yaml")
 
 
 @pytest.mark.parametrize(

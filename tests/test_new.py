@@ -150,6 +150,24 @@ def test_stdout_redirected_to_a_file_points_at_the_schema_from_that_file(
     assert piped.stdout.startswith("# yaml-language-server: $schema=schema/motor.schema.json\n")
 
 
+@pytest.mark.parametrize("force", [[], ["--force"]])
+def test_a_file_name_the_check_of_its_folder_would_pass_over_is_refused(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, force: list[str]
+) -> None:
+    """-o motors/lab wrote a motor file named 'lab', which `inertia check motors/` never
+    looks at: the file CI was to hold to its requirements went unchecked."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "motors").mkdir()
+    result = runner.invoke(app, ["new", "Lab", "-o", "motors/lab", *force])
+    assert result.exit_code == 2
+    assert result.stderr == (
+        "inertia new: -o: 'motors/lab' does not end in .yaml or .yml, so that `inertia "
+        "check` of its folder would pass it over; give -o motors/lab.yaml\n"
+    )
+    assert list((tmp_path / "motors").iterdir()) == []
+    assert runner.invoke(app, ["new", "Lab", "-o", "motors/Lab.YML"]).exit_code == 0
+
+
 def test_a_forced_write_through_a_link_into_no_folder_names_the_link_target(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
