@@ -366,11 +366,22 @@ def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str
 
     >>> numbers_apart(1.5999999999999999, 1.6)
     ('1.5999999999999999', '1.6')
+
+    A number with fewer digits of its own is written as the other's digits write it:
+    20000 beside 20000.5, not 2e4, which '%g' gives at 4 digits.
+
+    >>> numbers_apart(20000.0, 20000.5)
+    ('20000', '20000.5')
     """
 
     def shown(value: float, digits: int) -> str:
-        digits = min(digits, _own_digits(value))  # the shortest text that reads back as it
-        return in_full(value, digits) if whole else short_number(value, digits)
+        own = min(digits, _own_digits(value))  # the shortest text that reads back as it
+        if whole:
+            return in_full(value, own)
+        text = short_number(value, own)
+        if "e" in text and "e" not in f"{value:.{digits}g}":  # '2e4' where 5 digits write 20000
+            text = format(Decimal(text), "f")
+        return text
 
     digits = 4
     while first != second and digits < 17 and shown(first, digits) == shown(second, digits):

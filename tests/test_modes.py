@@ -380,11 +380,14 @@ def test_numbers_apart_tell_any_two_numbers_apart_in_the_fewest_digits(
         other = math.nextafter(other, math.inf if ulps > 0 else -math.inf)
     first, second = numbers_apart(value, other, whole)
     assert (first == second) == (value == other)
+    assert (float(first) == float(second)) == (value == other)  # not 2e4 beside 20000
     for number, text in ((value, first), (other, second)):
         # repr's digits; one more for a number halfway between two of them (2**-24), which
         # '%g' rounds to the even one, which reads back as another number
         assert _significant(text) <= max(4, _significant(repr(number)) + 1)
     assert numbers_apart(1.5999999999999999, 1.6) == ("1.5999999999999999", "1.6")
+    # 20000 at its own 4 digits is '2e4', which read as 20000, as 20000.5 does at 5
+    assert numbers_apart(20000.0, 20000.5) == ("20000", "20000.5")
     above = math.nextafter(1e-188, 1.0)  # 1e-188 is 9.999999999999999e-189 at 16 digits
     assert numbers_apart(1e-188, above) == ("1e-188", "1.0000000000000001e-188")
     tie = -(2.0**-24)  # -5.960464477539063e-08, a tie at 16 digits
