@@ -346,6 +346,13 @@ class Curve:
             np.array_equal(a, b, equal_nan=True) for a, b in zip(mine, theirs, strict=True)
         )
 
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        """A curve unpickled (from a process pool, by copy.deepcopy) is read-only as the
+        one pickled: pickle's default protocol makes its arrays anew, writable."""
+        self.__dict__.update(state)
+        for array in (self.kappa, self.rod_acceleration, *self.indicators):
+            array.setflags(write=False)
+
 
 @dataclass(frozen=True)
 class Sweep:

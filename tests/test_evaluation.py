@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import copy
 import json
 import math
+import pickle
 from decimal import Decimal
 from fractions import Fraction
 
@@ -295,3 +297,15 @@ def test_a_sweep_is_frozen_down_to_its_arrays(paper_motor: Motor) -> None:
     for array in (curve.kappa, curve.rod_acceleration, *curve.indicators):
         with pytest.raises(ValueError, match="read-only"):
             array[0] = 0
+
+
+def test_a_sweep_unpickled_or_copied_is_frozen_too(paper_motor: Motor) -> None:
+    """Pickle's default protocol, that of a process pool and of copy.deepcopy, made the
+    arrays anew and writable: a sweep from a worker took writes again."""
+    original = sweep(paper_motor, [0.5, 2.0, 4.0])
+    for copied in (pickle.loads(pickle.dumps(original)), copy.deepcopy(original)):
+        assert copied == original
+        curve = copied.curve("continuous-slip-slip")
+        for array in (curve.kappa, curve.rod_acceleration, *curve.indicators):
+            with pytest.raises(ValueError, match="read-only"):
+                array[0] = 0
