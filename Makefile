@@ -9,14 +9,17 @@ TEST_PACKAGES := $(RUNTIME_PACKAGES) chromium poppler-utils git
 
 .PHONY: demo test lint constraints system-packages-runtime system-packages-test
 
-# the versions the tests last passed with (see its header)
-CONSTRAINTS := .ci/constraints.txt
-PIP_INSTALL := $(BIN)/python -m pip install --quiet --constraint $(CONSTRAINTS)
+# the versions the tests last passed with (see its header), for what is installed and for
+# what builds the package, here and in the tests (`python -m build`, pre-commit)
+CONSTRAINTS := $(abspath .ci/constraints.txt)
+export PIP_CONSTRAINT := $(CONSTRAINTS)
+export PIP_BUILD_CONSTRAINT := $(CONSTRAINTS)
+PIP_INSTALL := $(BIN)/python -m pip install --quiet
 
 # inertia-calc alone for the demo; its test and lint tools besides for the tests
 $(BIN)/.installed: pyproject.toml $(CONSTRAINTS)
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(PIP_INSTALL) --upgrade pip
 	$(PIP_INSTALL) -e .
 	touch $@
 
@@ -42,8 +45,12 @@ test: system-packages-test lint
 	$(BIN)/python -m pytest --cov --cov-report=term
 
 # the newest releases the ranges in pyproject.toml allow, in a venv of their own
+constraints: export PIP_CONSTRAINT :=
+constraints: export PIP_BUILD_CONSTRAINT :=
 constraints:
 	set -e; new=$$(mktemp -d); $(PYTHON) -m venv $$new; \
+	$$new/bin/python -m pip install --quiet --upgrade pip setuptools; \
 	$$new/bin/python -m pip install --quiet -e '.[test]'; \
-	{ grep '^#' $(CONSTRAINTS); $$new/bin/python -m pip freeze --exclude-editable; } > $$new/c.txt; \
+	{ grep '^#' $(CONSTRAINTS); $$new/bin/python -m pip freeze --all --exclude-editable; } \
+		> $$new/c.txt; \
 	mv $$new/c.txt $(CONSTRAINTS); rm -rf $$new
