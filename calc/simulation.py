@@ -850,10 +850,12 @@ class Simulation:
 
     @property
     def shown_periods(self) -> int:
-        """The periods outputs show: those asked for, else up to convergence (>= 3)."""
+        """The periods outputs show: those asked for, else up to convergence (>= 3), and
+        all of them where they do not converge (a slow start-up, followed to 10 p_q: three
+        of them left p_q out of every output)."""
         if self.requested_periods is not None:
             return self.requested_periods
-        return min(self.simulated_periods, max(3, self.converged_period or 3))
+        return min(self.simulated_periods, max(3, self.converged_period or self.simulated_periods))
 
     def sample(self, time: ArrayLike) -> Trajectory:
         """Rod and slider at absolute times ``time`` (sorted, within the simulated span).

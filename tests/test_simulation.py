@@ -476,6 +476,16 @@ def test_a_slow_start_up_is_not_followed_for_ever() -> None:
     assert result.velocity == pytest.approx(float(table.velocity), rel=REL)
 
 
+def test_a_start_up_that_does_not_converge_is_shown_whole() -> None:
+    """Not converged after max(1000, 10 p_q) periods (q = 0.5 at kappa = 200): every
+    simulated period is shown, p_q among them, as a converged run shows its start-up."""
+    mode, (a0p, _, adp, adm) = Mode.CONTINUOUS_SLIP_SLIP, PAPER
+    result = simulate(ideal_signal(mode, 25e-6, 200 * a0p, adp, adm), PAPER, q=0.5)
+    assert result.converged_period is None
+    assert result.shown_periods == result.simulated_periods
+    assert (result.startup_periods() or 0) <= result.shown_periods
+
+
 def test_progress_is_told_after_each_chunk() -> None:
     """Chunks double from 8 to MAX_CHUNK periods, then stay: a start-up of some 1200
     periods (kappa = 1000), followed to 10 p_q, is told of at 8, 24, 56, ..., 2040,

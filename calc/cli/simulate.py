@@ -342,7 +342,8 @@ def simulate(
         "--periods",
         parser=whole_number_within(_periods_broken, "20"),
         metavar="N",
-        help=f"Periods to show, at most {MAX_PERIODS} (default: until converged, at least 3).",
+        help=f"Periods to show, at most {MAX_PERIODS} (default: until converged, at least 3; "
+        "all simulated if they do not converge).",
     ),
     samples: int | None = typer.Option(
         None,
