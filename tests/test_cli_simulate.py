@@ -33,6 +33,20 @@ def invoke(*args: str):  # type: ignore[no-untyped-def]
     return runner.invoke(app, list(args))
 
 
+def test_the_csv_rows_are_counted_over_the_periods_it_writes(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Continuous slip-slip at kappa = 4 converges in period 46 of the 56 simulated: the
+    CSV holds 46 periods, and 200 samples of them fit a limit of 10 000 rows."""
+    monkeypatch.setattr("calc.cli.simulate.MAX_ROWS", 10_000)
+    result = invoke(
+        "simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "4", "--format", "csv"
+    )
+    assert result.exit_code == 0, result.output
+    periods = {row["period"] for row in csv.DictReader(io.StringIO(result.stdout))}
+    assert len(periods) == 46
+
+
 def test_json_of_an_ideal_signal_holds_the_closed_form() -> None:
     result = invoke(
         "simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "4", "--format", "json"

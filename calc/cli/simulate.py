@@ -413,7 +413,7 @@ def simulate(
     if output_format is SimulateFormat.json:
         print_json(report.to_dict())
     elif output_format is SimulateFormat.csv:
-        _check_rows(samples, report.simulation.simulated_periods)
+        _check_rows(samples, report.simulation.shown_periods)  # the periods it writes
         emit(render_timeseries_csv(report, samples))
     else:
         emit(render_simulation_table(report))
