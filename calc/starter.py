@@ -177,6 +177,15 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
             f"folder would pass it over; give -o {shlex.quote(shown + '.yaml')}",
             field="-o",
         )
+    if path.name.startswith("."):  # -o motors/.lab.yaml: hidden from the check as well
+        stripped = path.name.lstrip(".")  # '.yaml' is all suffix: name it after the motor
+        named = stripped.lower().endswith(MOTOR_SUFFIXES)
+        visible = path.with_name(stripped if named else f"{file_stem(name) or 'motor'}.yaml")
+        raise InputError.single(
+            f"'{shown}' starts with a dot, so that `inertia check` of its folder would pass "
+            f"it over; give -o {shlex.quote(str(visible))}",
+            field="-o",
+        )
     if os.path.lexists(path) and not force:
         raise InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
     from calc.files import write_atomic

@@ -60,7 +60,8 @@ MAX_LENGTH = 100
 # file's unit, value / scale: a unit of 1e-312 Hz (`(ym/Ym)^6 yHz`) made 1 kHz inf in
 # it, which the JSON of `inertia check` cannot hold, and one that underflows to 0
 # (`(ym/Ym)^7 m/s`) made every number written in it 0, refused as not positive. Units
-# of any motor file, prefixes and powers included, are within 1e-30 to 1e30.
+# of motor files, prefixes and powers included, are far inside it: the Planck length
+# is 1.6e-35 m, a quectometre 1e-30 m.
 UNIT_SCALES = (1e-100, 1e100)
 _DECIMAL = re.compile(r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?")
 _NUMBER = re.compile(rf"\s*({_DECIMAL.pattern})\s*(.*?)\s*\Z", re.S)  # and the unit after it

@@ -126,6 +126,7 @@ def test_broken_link_in_the_way_is_not_followed(
     assert not (tmp_path / "elsewhere.yaml").exists()
 
 
+@pytest.mark.skipif(not Path("/proc/self/fd").is_dir(), reason="Linux's /proc names the file")
 def test_stdout_redirected_to_a_file_points_at_the_schema_from_that_file(
     inertia_command: str, tmp_path: Path
 ) -> None:
@@ -148,6 +149,27 @@ def test_stdout_redirected_to_a_file_points_at_the_schema_from_that_file(
         cwd=tmp_path, check=True,
     )  # fmt: skip
     assert piped.stdout.startswith("# yaml-language-server: $schema=schema/motor.schema.json\n")
+
+
+@pytest.mark.parametrize(
+    ("output", "instead"),
+    [("motors/.lab.yaml", "motors/lab.yaml"), ("motors/.yaml", "motors/lab.yaml"),
+     ("motors/..x.YML", "motors/x.YML")],
+)  # fmt: skip
+def test_a_hidden_file_name_is_refused(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, output: str, instead: str
+) -> None:
+    """-o motors/.lab.yaml was written, and `inertia check motors/` skips names with a dot
+    in front: the file went unchecked, as one without .yaml did."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "motors").mkdir()
+    result = runner.invoke(app, ["new", "Lab", "-o", output, "--force"])
+    assert result.exit_code == 2
+    assert result.stderr == (
+        f"inertia new: -o: '{output}' starts with a dot, so that `inertia check` of its "
+        f"folder would pass it over; give -o {instead}\n"
+    )
+    assert list((tmp_path / "motors").iterdir()) == []
 
 
 @pytest.mark.parametrize("force", [[], ["--force"]])
