@@ -374,19 +374,20 @@ def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str
     ('20000', '20000.5')
     """
 
-    def shown(value: float, digits: int) -> str:
-        own = min(digits, _own_digits(value))  # the shortest text that reads back as it
+    def shown(value: float, own: int, digits: int) -> str:
+        fewest = min(digits, own)  # own: the digits of the shortest text that reads back as it
         if whole:
-            return in_full(value, own)
-        text = short_number(value, own)
+            return in_full(value, fewest)
+        text = short_number(value, fewest)
         if "e" in text and "e" not in f"{value:.{digits}g}":  # '2e4' where 5 digits write 20000
             text = format(Decimal(text), "f")
         return text
 
+    one, other = (first, _own_digits(first)), (second, _own_digits(second))
     digits = 4
-    while first != second and digits < 17 and shown(first, digits) == shown(second, digits):
+    while first != second and digits < 17 and shown(*one, digits) == shown(*other, digits):
         digits += 1
-    return shown(first, digits), shown(second, digits)
+    return shown(*one, digits), shown(*other, digits)
 
 
 def _own_digits(value: float) -> int:
