@@ -280,8 +280,11 @@ def _with(extra: str) -> str:
          "of the three modes that meet every actuator limit:"),
         ("requirements:\n  min_velocity: 50 mm/s\n", Mode.CONTINUOUS_SLIP_SLIP,
          "of the two modes that meet every requirement:"),
+        # a mode alone has nothing to meet: the reason does not say it meets anything
         ("requirements:\n  mode: discrete-slip-slip\n", Mode.DISCRETE_SLIP_SLIP,
-         "it meets every requirement."),
+         "and states no requirements or actuator limits to hold it to."),
+        ("requirements:\n  mode: discrete-slip-slip\n  max_frequency: 2 kHz\n",
+         Mode.DISCRETE_SLIP_SLIP, "it meets every requirement."),
         ("requirements:\n  min_velocity: 1 m/s\nactuator:\n  max_frequency: 2 kHz\n",
          Mode.CONTINUOUS_STICK_SLIP, "No mode meets every requirement and actuator limit;"),
     ],

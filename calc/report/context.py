@@ -693,6 +693,11 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
 
     if verdict.required_mode is not None:
         mode = verdict.required_mode
+        if not verdict.has_requirements:  # nothing it could meet or fail
+            return mode, (
+                f"The motor file requires {mode.label} (requirements.mode), and states no "
+                "requirements or actuator limits to hold it to."
+            )
         if mode in verdict.meeting:
             return mode, (
                 f"The motor file requires {mode.label} (requirements.mode); it meets {meeting}."
