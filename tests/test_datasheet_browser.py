@@ -201,3 +201,30 @@ def test_an_index_of_extreme_motors_fits_the_sheet(browser: Any, tmp_path: Path)
     )
     assert table <= sheet + 0.5  # within the sheet's margins, as the masthead's rule
     visit.page.close()
+
+
+def test_the_index_marks_a_motor_whose_requirements_are_not_met(
+    browser: Any, tmp_path: Path
+) -> None:
+    """'not met' in the requirements column stands out in the colour of a failing check,
+    as on the datasheets; 'met' and 'none stated' are in ink."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    files = [
+        PAPER_MOTOR,
+        write(tmp_path, "fast.yaml", text.replace("Hunstig 2013", "Fast")
+              + "requirements:\n  min_velocity: 1 m/s\n"),
+        write(tmp_path, "slow.yaml", text.replace("Hunstig 2013", "Slow")
+              + "requirements:\n  min_velocity: 1 mm/s\n"),
+    ]  # fmt: skip
+    batch = tmp_path / "batch"
+    assert make_datasheets([str(f) for f in files], batch, formats=("html",), progress=False) == 0
+    visit = Visit(browser, batch / "index.html")
+    colours = visit.page.evaluate(
+        """() => Object.fromEntries([...document.querySelectorAll('table.index tbody tr')]
+             .map(r => r.cells[6]).map(c => [c.textContent, getComputedStyle(c).color]))"""
+    )
+    ink = visit.page.evaluate("getComputedStyle(document.querySelector('td.name')).color")
+    assert set(colours) == {"none stated", "not met", "met"}
+    assert colours["none stated"] == colours["met"] == ink
+    assert colours["not met"] == "rgb(179, 38, 30)"  # --fail
+    visit.page.close()
