@@ -200,6 +200,22 @@ def test_a_check_that_fails_never_shows_its_limit() -> None:
     ]
 
 
+def test_a_failure_of_the_reason_has_the_digits_of_the_checks_table() -> None:
+    """The lens focus drive against 90 m/s²: a_R of continuous stick-slip is 96.1994
+    m/s² in the negative direction, 96.20 in the table and so in the sentence above it,
+    not 96.2 (4 significant digits, as the sentence gives its other values)."""
+    text = (ROOT / "motors" / "focus-drive.yaml").read_text(encoding="utf-8")
+    text = text.partition("actuator:")[0] + (
+        "actuator:\n  max_acceleration: 90 m/s^2\nrequirements:\n  direction: both\n"
+    )
+    sheet = build_datasheet(parse_motor(text), date=DATE)
+    reason = sheet.recommendation.reason.replace(NBSP, " ")
+    negative = {d.direction: d for d in sheet.sheets}["negative"]
+    cell = negative.checks[0].cells[1]  # continuous stick-slip
+    assert (cell.text, cell.passed) == ("96.20", False)
+    assert "(negative: actuator: maximum rod acceleration: 96.20 m/s² > 90 m/s²)" in reason, reason
+
+
 def test_large_numbers_of_the_reason_and_the_checks_have_no_exponent() -> None:
     """A 1 mm stroke: T·p of 17 ms and a frequency limit in rpm. The sentence and the
     checks table write 17040 µs and 21127 rpm, as the box beside them does, not

@@ -652,8 +652,9 @@ def slowest(verdict: Verdict, mode: Mode) -> tuple[ModeResult, Direction]:
 
 def _failure(check: Check) -> str:
     """'minimum velocity: 68.33 mm/s < 100 mm/s', in the file's unit, as the checks table
-    names the check and writes the unit."""
-    shown, relation, bound = check.compared(whole=True)
+    names the check and writes the unit, and the value as the table does (96.20, not 96.2)."""
+    _, relation, bound = check.compared(whole=True)
+    shown = _checked(check)
     unit = f"{NBSP}{pretty_unit(check.unit)}" if check.unit else ""
     return f"{CHECK_NAMES.get(check.field, check.field)}: {shown}{unit} {relation} {bound}{unit}"
 
