@@ -220,6 +220,37 @@ def test_the_checks_heading_is_not_left_at_the_foot_of_a_page() -> None:
     assert heading == table
 
 
+def test_the_notes_of_the_checks_stay_with_their_table() -> None:
+    """A steep rod, the positive direction required: its checks table ends near the foot
+    of a page, and the notes under it ("Negative direction: not checked", "Values in the
+    unit of the limit.") go with it rather than open the next page alone."""
+    text = (
+        INCLINED.replace("direction: both", "direction: positive")
+        .replace("orientation: 30 deg", "orientation: 89 deg")
+        .replace("rod_mass: 3 g", "rod_mass: 2.6 g")
+        .replace("slider_mass: 2 g", "slider_mass: 1.4 g")
+        .replace("stroke: 20 um", "stroke: 25 um")
+        .replace("contact_force: 1.5 N", "contact_force: 0.09 N")
+        .replace("dynamic: 0.2", "dynamic: 0.16")
+        .replace("static: 0.24", "static: 0.176")
+        .replace("stick_slip_kappa: 0.8", "stick_slip_kappa: 0.5")
+        .replace("actuator:\n  max_frequency: 3 kHz\n  max_acceleration: 500 m/s^2\n", "")
+        .replace("  max_startup_time: 3 ms\n", "")
+        .replace("min_velocity: 40 mm/s", "min_velocity: 5 mm/s")
+    )
+    html = render_html(build_datasheet(parse_motor(text, "steep.yaml"), date=DATE))
+    assert "Negative direction: not checked" in html
+    pages = pdf_text(render_pdf(html))
+
+    def page_of(text: str) -> int:
+        (page,) = [n for n, page in enumerate(pages) if text in page]
+        return page
+
+    table = page_of("requirements.min_velocity")
+    assert page_of("Negative direction: not checked") == table
+    assert page_of("Values in the unit of the limit.") == table
+
+
 @pytest.mark.parametrize("lines", [29, 32])
 def test_the_parameter_tables_are_not_split_from_their_headings(paper_motor, lines: int) -> None:  # type: ignore[no-untyped-def]
     """A description of a list of lines pushes the two tables side by side to the foot
