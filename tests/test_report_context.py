@@ -216,6 +216,25 @@ def test_a_failure_of_the_reason_has_the_digits_of_the_checks_table() -> None:
     assert "(negative: actuator: maximum rod acceleration: 96.20 m/s² > 90 m/s²)" in reason, reason
 
 
+def test_a_required_mode_failing_one_way_is_said_to_fail_that_way() -> None:
+    """The lens focus drive at 33 mm/s both ways, in continuous stick-slip: it makes 34.54
+    mm/s down the rod and 31.51 up it, so the verdict names the positive direction as the
+    one it fails in, not both that were checked."""
+    text = (ROOT / "motors" / "focus-drive.yaml").read_text(encoding="utf-8")
+    text = text.partition("requirements:")[0] + (
+        "requirements:\n  min_velocity: 33 mm/s\n  mode: continuous-stick-slip\n  direction: both\n"
+    )
+    sheet = build_datasheet(parse_motor(text), date=DATE)
+    assert sheet.requirements.summary == (
+        "Not met: the required mode, continuous stick-slip, fails at least one check "
+        "(positive direction)."
+    )
+    reason = sheet.recommendation.reason.replace(NBSP, " ")
+    assert "(positive: minimum velocity: 31.51 mm/s < 33 mm/s)" in reason
+    both = build_datasheet(parse_motor(text.replace("33 mm/s", "40 mm/s")), date=DATE)
+    assert both.requirements.summary.endswith("(positive and negative direction).")
+
+
 def test_large_numbers_of_the_reason_and_the_checks_have_no_exponent() -> None:
     """A 1 mm stroke: T·p of 17 ms and a frequency limit in rpm. The sentence and the
     checks table write 17040 µs and 21127 rpm, as the box beside them does, not

@@ -765,10 +765,14 @@ def _requirements(verdict: Verdict) -> Requirements:
     meeting = ", ".join(m.label for m in verdict.meeting)
     if verdict.required_mode is not None:
         subject = f"the required mode, {verdict.required_mode.label},"
+        # where it fails: of two directions required, perhaps one only
+        failing = " and ".join(
+            v.direction for v in verdict.of(verdict.required_mode) if not v.passed
+        )
         summary = (
             f"Met: {subject} passes every check ({directions} direction)."
             if verdict.passed
-            else f"Not met: {subject} fails at least one check ({directions} direction)."
+            else f"Not met: {subject} fails at least one check ({failing} direction)."
         )
     elif verdict.passed:
         summary = f"Met by {meeting} ({directions} direction)."
