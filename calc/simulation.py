@@ -21,9 +21,12 @@ relative velocity is monotone, so a sign check at the grid points cannot miss a 
 however short the phase, and the zero is refined by safeguarded Newton steps on the
 closed-form expressions, to rounding; where x_R'' is constant between two grid points (the
 piecewise signals) the relative velocity is linear there and its zero is one division.
-At the zero the slider carries on with its own velocity x_S' + a_s Δt, exact to
-rounding; the rod's x_R' at the rounded time would be off by x_R'' times the rounding of
-t, which on a steep pull-back is far more.
+At the zero the velocities of slider and rod are one, but t is rounded, and each
+velocity taken at the rounded t is off by its own acceleration times that rounding. So
+the slider carries on with the nearer one: its own x_S' + a_s Δt where |x_R''| > |a_s|
+(on a steep pull-back the rod's would be far off), else the rod's x_R' (on a rod at rest
+exactly 0, where a_s times the rounding of a long period would leave the slider creeping
+backwards).
 
 The slider's velocity at the start of a period is the whole state that matters (friction
 depends on the relative velocity only, and the rod repeats every period), so the
@@ -557,6 +560,8 @@ class Simulator:
                     end, j_end = tau_grid[stop], stop
                 dt = end - tau
                 v_end = v + a_s * dt
+                if hit and abs(a_rod) < abs(a_s):  # the rod's velocity is the nearer one
+                    v_end = motion(end, piece_of[jj - 1])[0]
                 if rows is not None:
                     rows.extend((number, tau, end, x, v, a_s, math.nan))
                 dx = v * dt + 0.5 * a_s * dt * dt

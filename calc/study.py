@@ -900,15 +900,16 @@ def _smoothness(value: float) -> str:
 
 def _extremes(low: float, high: float, scale: float) -> str:
     """'v_min … v_max' as shown: an extreme within rounding of 0 beside the other (the
-    slider at rest, -1.4e-17 m/s beside 0.079 m/s) is shown as 0; JSON keeps it."""
+    slider coming to rest as the period ends, 1.4e-17 m/s beside 0.055 m/s) is shown as 0;
+    JSON keeps it."""
     tiny = ROUNDING * max(abs(low), abs(high))
     low, high = (0.0 if abs(v) < tiny else v for v in (low, high))
     return f"{_number(low, scale)} … {_number(high, scale)}"
 
 
 def _percent(fraction: float) -> str:
-    """A fraction of a period in per cent as shown: within rounding of 0 (discrete
-    slip-slip at rest for an instant, 2.1e-16 of T) it is 0; JSON keeps it."""
+    """A fraction of a period in per cent as shown: within rounding of 0 (a stop an ulp
+    of T before the period ends, 2e-16 of T) it is 0; JSON keeps it."""
     return f"{100 * (0.0 if fraction < ROUNDING else fraction):.4g}"
 
 

@@ -898,12 +898,13 @@ def test_beyond_a_kappa_of_1e6_the_table_says_that_rounding_grows() -> None:
 
 
 def test_an_extreme_within_rounding_of_zero_is_shown_as_zero() -> None:
-    """Discrete stick-slip: the slider comes to rest each period; v_min is computed as
-    -1.4e-17 m/s beside v_max = 0.0787 m/s, which the table shows as 0 (JSON as computed)."""
-    args = ("simulate", MOTOR, "--mode", "discrete-stick-slip")
+    """Discrete stick-slip on the lift: the slider comes to rest as each period ends, T
+    rounded a hair before it stops: v_min is computed as 1.4e-17 m/s beside v_max = 0.0549
+    m/s, which the table shows as 0 (JSON as computed)."""
+    args = ("simulate", str(MOTORS / "vertical-lift.yaml"), "--mode", "discrete-stick-slip")
     steady = json.loads(invoke(*args, "--format", "json").stdout)["steady"]
-    assert abs(steady["v_min"]) < 1e-12 * steady["v_max"]
-    assert "0.00000 … 78.7362" in invoke(*args).stdout
+    assert 0 < steady["v_min"] < 1e-12 * steady["v_max"]
+    assert "0.00000 … 54.8762" in invoke(*args).stdout
 
 
 def test_a_slider_that_gets_nowhere_is_at_rest_in_table_and_json() -> None:
@@ -921,14 +922,20 @@ def test_a_slider_that_gets_nowhere_is_at_rest_in_table_and_json() -> None:
     assert rows["ς∞"][-1] == "0"
 
 
-def test_a_stick_within_rounding_of_none_is_shown_as_none() -> None:
-    """Discrete slip-slip on the lift: the slider is at rest for an instant at the end of
-    each period, computed as 2.1e-16 of T, which the table showed as 2.055e-14 % stuck
-    beside 0 in period 1 (JSON keeps it)."""
+def test_a_slider_that_stops_as_the_period_ends_does_not_stick() -> None:
+    """Discrete slip-slip on the lift: the slider comes to rest just as each period ends,
+    and sticks for no time. Its velocity there, taken as a step of a_d^- from its peak,
+    came out at -3.5e-18 m/s, and each period carried it into the next until, in period 3,
+    the slider stopped 2.2e-19 s before T: a CSV row said `stuck = 1` there, and the JSON
+    gave a stick fraction of 2.1e-16 in steady state but 0 in periods 1 and 2."""
     args = ("simulate", str(MOTORS / "vertical-lift.yaml"), "--mode", "discrete-slip-slip",
             "--kappa", "3")  # fmt: skip
-    steady = json.loads(invoke(*args, "--format", "json").stdout)["steady"]
-    assert 0 < steady["stick_fraction"] < 1e-12
+    data = json.loads(invoke(*args, "--format", "json").stdout)
+    assert data["steady"]["stick_fraction"] == 0.0
+    assert data["steady"]["v_min"] == 0.0
+    assert all(period["stick_fraction"] == 0.0 for period in data["periods"])
+    rows = list(csv.DictReader(io.StringIO(invoke(*args, "--format", "csv").stdout)))
+    assert {row["stuck"] for row in rows} == {"0"}
     stuck = next(row for row in invoke(*args).stdout.splitlines() if "stuck [% of T]" in row)
     assert stuck.split()[-2:] == ["0", "-"]
 

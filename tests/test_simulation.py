@@ -577,6 +577,33 @@ def test_a_discrete_dwell_cut_short_leaves_the_slider_moving() -> None:
     assert Simulator(short, PAPER).run(1)[2][0] > 0.0
 
 
+@pytest.mark.parametrize(("acc", "stroke", "kappa"), [(PAPER, 25e-6, 1e-6), (PAPER, 25e-6, 1e-11)])
+def test_a_slider_stopped_by_a_rod_at_rest_does_not_creep_back(acc, stroke, kappa) -> None:  # type: ignore[no-untyped-def]
+    """Discrete stick-slip at a tiny kappa: the slider slides to rest on the resting rod
+    at the period's end, where |a_d^-| times the rounding of a long T (0.6 s at 1e-6, 200 s
+    at 1e-11) is 1e-14 m/s and more; its velocity there is the rod's, 0, not a step of
+    a_d^- past it (-5.2e-15 m/s, carried into every later period)."""
+    mode = Mode.DISCRETE_STICK_SLIP
+    signal = ideal_signal(mode, stroke, kappa * acc[0], *acc[2:])
+    result = simulate(signal, acc)
+    assert np.all(result.stats.v_min == 0.0)
+    assert np.all(result.stats.start_velocity == 0.0)
+    assert result.steady.v_min == 0.0
+
+
+@pytest.mark.parametrize("kappa", [1e-6, 1e-9, 1e-11])
+def test_the_slowest_speed_at_a_tiny_kappa_is_exact(kappa: float) -> None:
+    """Continuous stick-slip: the slider sticks at v_min = rho V_max, rho = a_R/(a_R - a_d^-)
+    (eq. (55)), 2.7e-15 m/s at kappa = 1e-9; taken as a_d^- steps from V_max it is off by
+    a_d^- times the rounding of t (5e-8 of it there, 5e-6 at 1e-11), as the rod's a_R t it
+    is exact to rounding."""
+    a0p, _, adp, adm = PAPER
+    a_r = kappa * a0p
+    result = simulate(ideal_signal(Mode.CONTINUOUS_STICK_SLIP, 25e-6, a_r, adp, adm), PAPER)
+    rho = a_r / (a_r - adm)
+    assert result.steady.v_min == pytest.approx(rho * result.steady.v_max, rel=1e-14, abs=0.0)
+
+
 def test_negative_direction_is_the_mirror_image(paper_motor) -> None:  # type: ignore[no-untyped-def]
     tilted = paper_motor.replace(orientation="20 deg")
     signal = ideal_signal(Mode.CONTINUOUS_STICK_SLIP, 25e-6, 60.0, 50.0, -100.0)
