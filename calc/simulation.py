@@ -502,6 +502,7 @@ class Simulator:
                 # sliding: the first grid point where w = h_s - c has changed sign
                 stop = next_stop[j]
                 jj = j + 2 if contact else j + 1
+                searched = jj <= stop
                 if mode > 0:
                     rising, a_s, h = True, ad_plus, h_plus
                     c = v - a_s * tau
@@ -513,6 +514,15 @@ class Simulator:
                     while jj <= stop and h[jj] < c:
                         jj += 1
                 hit = jj <= stop
+                if hit:
+                    w_hi = h[jj] - c
+                elif searched:
+                    # h_s and c are as large as |a_s| tau, which at a tiny kappa dwarfs the
+                    # velocities: the sign of their difference at the stop may be rounding's,
+                    # so there the relative velocity is taken directly
+                    w_hi = v_left[stop] - v - a_s * (tau_grid[stop] - tau)
+                    hit = w_hi <= 0.0 if rising else w_hi >= 0.0
+                    jj = stop
                 if hit:
                     lo, hi = tau_grid[jj - 1], tau_grid[jj]
                     if lo <= tau:
@@ -527,7 +537,6 @@ class Simulator:
                     else:
                         v_lo, a_lo, q_lo = v_right[jj - 1], a_right[jj - 1], jerk[jj - 1]
                         w_lo = v_lo - v - a_s * (lo - tau)
-                    w_hi = h[jj] - c
                     if (w_lo > 0.0) != rising:  # already there at lo (rounding)
                         end, a_rod = lo, motion(lo, piece_of[jj - 1])[1]
                     elif w_hi == 0.0:

@@ -577,12 +577,21 @@ def test_a_discrete_dwell_cut_short_leaves_the_slider_moving() -> None:
     assert Simulator(short, PAPER).run(1)[2][0] > 0.0
 
 
-@pytest.mark.parametrize(("acc", "stroke", "kappa"), [(PAPER, 25e-6, 1e-6), (PAPER, 25e-6, 1e-11)])
+# (a0+, a0-, ad+, ad-) of motors/vertical-lift.yaml in the negative direction (stroke 30 um)
+LIFT_DOWN = (69.81, -50.19, 59.81, -40.19)
+
+
+@pytest.mark.parametrize(
+    ("acc", "stroke", "kappa"),
+    [(PAPER, 25e-6, 1e-6), (PAPER, 25e-6, 1e-11), (LIFT_DOWN, 30e-6, 2.7454517811945436e-08)],
+)
 def test_a_slider_stopped_by_a_rod_at_rest_does_not_creep_back(acc, stroke, kappa) -> None:  # type: ignore[no-untyped-def]
     """Discrete stick-slip at a tiny kappa: the slider slides to rest on the resting rod
     at the period's end, where |a_d^-| times the rounding of a long T (0.6 s at 1e-6, 200 s
     at 1e-11) is 1e-14 m/s and more; its velocity there is the rod's, 0, not a step of
-    a_d^- past it (-5.2e-15 m/s, carried into every later period)."""
+    a_d^- past it (-5.2e-15 m/s, carried into every later period). On the lift, at T = 5.6
+    s, the relative velocity at T tested as h_s - c, two numbers of 225 m/s, said the
+    slider had not reached the rod yet, and it slid on to -1.5e-15 m/s."""
     mode = Mode.DISCRETE_STICK_SLIP
     signal = ideal_signal(mode, stroke, kappa * acc[0], *acc[2:])
     result = simulate(signal, acc)
