@@ -264,27 +264,29 @@ def _period_panel(axes: Axes, report: SimulationReport) -> None:
         p, paper, "s:", color="#777777", ms=size, lw=0.8, mfc="none", label="(v_max + v_min)/2"
     )
     steady = sim.velocity / factor
-    levels = [steady, report.q * steady]
+    levels = [steady]
     axes.axhline(steady, color="black", lw=0.9, label="v̄∞")
-    axes.axhline(
-        levels[1],
-        color="black",
-        lw=0.7,
-        ls="--",
-        label=f"{exact_number(report.q)}·v̄∞",
-    )
-    paper_mean = sim.steady.paper_mean
-    if report.startup_criterion == "paper" and abs(paper_mean - sim.velocity) > 1e-9 * abs(
-        sim.velocity
-    ):  # criterion (60) compares with q times its own steady value, not q·v̄∞
-        levels.append(report.q * paper_mean / factor)
+    if sim.moves:  # the thresholds of p_q, which a slider that makes no headway has not
+        levels.append(report.q * steady)
         axes.axhline(
-            levels[-1],
-            color="#777777",
-            lw=0.9,
-            ls=":",
-            label=f"{exact_number(report.q)}·(v_max + v_min)/2 steady",
+            levels[1],
+            color="black",
+            lw=0.7,
+            ls="--",
+            label=f"{exact_number(report.q)}·v̄∞",
         )
+        paper_mean = sim.steady.paper_mean
+        if report.startup_criterion == "paper" and abs(paper_mean - sim.velocity) > 1e-9 * abs(
+            sim.velocity
+        ):  # criterion (60) compares with q times its own steady value, not q·v̄∞
+            levels.append(report.q * paper_mean / factor)
+            axes.axhline(
+                levels[-1],
+                color="#777777",
+                lw=0.9,
+                ls=":",
+                label=f"{exact_number(report.q)}·(v_max + v_min)/2 steady",
+            )
     axes.set_xlabel("period p")
     axes.set_ylabel(f"mean velocity [{unit}]")
     _plain_ticks(axes)

@@ -1395,3 +1395,19 @@ def test_the_period_panel_draws_the_threshold_of_the_paper_criterion() -> None:
     exact = simulate_drive(motor, "discrete-stick-slip", signal=signal_spec(motor, "two-sine"),
                            startup_criterion="exact")  # fmt: skip
     assert len(simulation_figure(exact).axes[-1].get_legend_handles_labels()[1]) == 4
+
+
+def test_the_period_panel_of_a_slider_that_gets_nowhere_draws_no_threshold() -> None:
+    """A two-sine at 1 µHz moves the slider nowhere (v̄∞ = 0, no p_q): the panel drew the
+    threshold 0.99·(v_max + v_min)/2 of a start-up there is none of, at -26 pm/s, and
+    0.99·v̄∞ on top of v̄∞."""
+    from calc.simulation_plots import simulation_figure
+    from calc.study import signal_spec, simulate_drive
+
+    motor = load_motor(MOTOR)
+    spec = signal_spec(motor, "two-sine", frequency=1e-6)
+    report = simulate_drive(motor, "continuous-slip-slip", signal=spec)
+    assert not report.simulation.moves
+    assert report.simulation.steady.paper_mean < 0.0
+    labels = simulation_figure(report).axes[-1].get_legend_handles_labels()[1]
+    assert labels == ["v̄_p = displacement / T", "(v_max + v_min)/2", "v̄∞"]
