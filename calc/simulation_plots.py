@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from calc.modes import Mode, exact_number, kappa_text, short_number, si_quantity, si_scale
+from calc.modes import Mode, exact_number, short_number, si_quantity, si_scale
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -244,8 +244,7 @@ def _title(report: SimulationReport) -> str:
     from calc.study import describe_signal
 
     return (
-        f"{report.motor.name}: {report.mode.label}, κ = {kappa_text(report.kappa)}, "
-        f"{report.direction} direction\n{describe_signal(report.signal)}, "
+        f"{report.motor.name}: {report.operating_point()}\n{describe_signal(report.signal)}, "
         f"T = {si_quantity(report.simulation.period, 's')}"
     )
 

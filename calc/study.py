@@ -344,6 +344,17 @@ class SimulationReport:
     def signal(self) -> DriveSignal:
         return self.simulation.signal
 
+    @property
+    def kappa_applies(self) -> bool:
+        """Whether kappa shapes the signal: its a_R, or a two-sine's period; not for a
+        two-sine of a frequency of its own."""
+        return not (self.spec.kind == "two-sine" and self.spec.frequency is not None)
+
+    def operating_point(self) -> str:
+        """'continuous slip-slip, κ = 4, positive direction', κ where it applies."""
+        kappa = f", κ = {kappa_text(self.kappa)}" if self.kappa_applies else ""
+        return f"{self.mode.label}{kappa}, {self.direction} direction"
+
     def periods(self) -> list[dict[str, Any]]:
         """The shown periods: index, mean velocity (displacement/T), extremes, sticking."""
         sim, count = self.simulation, self.simulation.shown_periods
@@ -1038,8 +1049,7 @@ def render_simulation_table(report: SimulationReport) -> str:
     titles = ["", "simulated"] + (["table 2"] if report.closed_form else [])
     lines = [
         f"{report.motor.name}" + (f" ({source.file})" if source else ""),
-        f"{report.mode.label}, κ = {kappa_text(report.kappa)}, {report.direction} direction; "
-        f"{describe_signal(signal)}",
+        f"{report.operating_point()}; {describe_signal(signal)}",
         *other_direction(report.motor, report.direction),
         f"T = {_number(sim.period, 1e6)} µs ({_number(1.0 / sim.period)} Hz), highest "
         f"harmonic {'unbounded' if math.isinf(highest) else _number(highest) + ' Hz'}, "
@@ -1052,7 +1062,7 @@ def render_simulation_table(report: SimulationReport) -> str:
             else f"not yet within 1e-9 of it after {sim.simulated_periods} periods"
         ),
         *_backwards(report),
-        *(ROUNDING_NOTE if report.kappa > PRECISE_KAPPA else ()),
+        *(ROUNDING_NOTE if report.kappa_applies and report.kappa > PRECISE_KAPPA else ()),
         "",
         _rich_table(titles, _indicator_rows(report)),
         "",

@@ -1411,3 +1411,25 @@ def test_the_period_panel_of_a_slider_that_gets_nowhere_draws_no_threshold() -> 
     assert report.simulation.steady.paper_mean < 0.0
     labels = simulation_figure(report).axes[-1].get_legend_handles_labels()[1]
     assert labels == ["v̄_p = displacement / T", "(v_max + v_min)/2", "v̄∞"]
+
+
+def test_a_two_sine_of_its_own_frequency_says_no_kappa() -> None:
+    """κ sets a two-sine's period only where it has no frequency of its own: with
+    --frequency 2kHz the header and the plot's title said 'κ = 2' (and at --kappa 1e7 that
+    rounding grows with it), though any κ gives the same motion."""
+    from calc.simulation_plots import simulation_figure
+    from calc.study import signal_spec, simulate_drive
+
+    own = invoke("simulate", MOTOR, *TWO_SINE, "--frequency", "2kHz").stdout.splitlines()
+    assert own[1].startswith("continuous slip-slip, positive direction; two-sine signal")
+    far = invoke("simulate", MOTOR, *TWO_SINE, "--frequency", "2kHz", "--kappa", "1e7").stdout
+    assert far.splitlines()[1:4] == own[1:4]
+    assert "κ" not in far
+    derived = invoke("simulate", MOTOR, *TWO_SINE).stdout.splitlines()
+    assert derived[1].startswith("continuous slip-slip, κ = 2, positive direction; two-sine")
+    motor = load_motor(MOTOR)
+    spec = signal_spec(motor, "two-sine", frequency=2000.0)
+    title = simulation_figure(simulate_drive(motor, "continuous-slip-slip", signal=spec))
+    assert title.get_suptitle().startswith(
+        "Hunstig 2013 test motor: continuous slip-slip, positive direction\ntwo-sine signal"
+    )
