@@ -689,7 +689,9 @@ class Requirements(_Model):
             and self.min_step > self.max_step
         ):
             raise _fail(
-                f"min_step '{self.min_step}' exceeds max_step '{self.max_step}'", field="max_step"
+                f"min_step '{self.min_step}' exceeds max_step '{self.max_step}', so that no step "
+                "meets both; make max_step at least min_step (or swap them)",
+                field="max_step",
             )
         return self
 
