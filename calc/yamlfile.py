@@ -305,7 +305,10 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 path = (*top.path, value)
                 if value in top.container:
                     first = document.keys[path]
-                    complain(mark, f"duplicate key (first written at line {first.line})", path)
+                    where = f"line {first.line}"
+                    if first.line == at(mark)[0]:  # {a: 1, a: 2}: the same line
+                        where = f"column {first.column} of this line"
+                    complain(mark, f"duplicate key (first written at {where})", path)
                     top.pending = f"\0{value}"  # dropped, but its name kept for messages
                 else:
                     top.pending = value

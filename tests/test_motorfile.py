@@ -345,6 +345,20 @@ def test_a_problem_inside_a_duplicate_key_is_named_by_that_key() -> None:
     ]
 
 
+def test_a_duplicate_key_on_the_line_of_the_first_says_its_column() -> None:
+    """'first written at line 7', said on line 7, points nowhere new."""
+    text = re.sub(
+        r"friction:\n.*\n.*\n",
+        "friction: {dynamic: 0.16, dynamic: 0.2, static: 0.176}\n",
+        PAPER_MOTOR.read_text(encoding="utf-8"),
+    )
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    (problem,) = caught.value.problems
+    assert (problem.field, problem.column) == ("friction.dynamic", 27)
+    assert problem.message == "duplicate key (first written at column 12 of this line)"
+
+
 @pytest.mark.parametrize(
     ("line", "message"),
     [
