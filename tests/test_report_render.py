@@ -66,6 +66,12 @@ def pdf_text(pdf: bytes) -> list[str]:
     return [page.extract_text() for page in PdfReader(io.BytesIO(pdf)).pages]
 
 
+def page_of(pages: list[str], text: str) -> int:
+    """The number of the one page that holds ``text`` (an error where none or several do)."""
+    (page,) = [n for n, page in enumerate(pages) if text in page]
+    return page
+
+
 def test_the_html_is_self_contained(paper_html: str) -> None:
     parsed = elements(paper_html)
     tags = {tag for tag, _ in parsed.tags}
@@ -215,9 +221,9 @@ def test_the_checks_heading_is_not_left_at_the_foot_of_a_page() -> None:
     html = render_html(build_datasheet(parse_motor(text, "climber.yaml"), date=DATE))
     assert "Positive direction: not checked" in html
     pages = pdf_text(render_pdf(html))
-    (heading,) = [n for n, page in enumerate(pages) if "Actuator limits and requirements" in page]
-    (table,) = [n for n, page in enumerate(pages) if "requirements.min_velocity" in page]
-    assert heading == table
+    assert page_of(pages, "Actuator limits and requirements") == page_of(
+        pages, "requirements.min_velocity"
+    )
 
 
 def test_the_notes_of_the_checks_stay_with_their_table() -> None:
@@ -242,13 +248,9 @@ def test_the_notes_of_the_checks_stay_with_their_table() -> None:
     assert "Negative direction: not checked" in html
     pages = pdf_text(render_pdf(html))
 
-    def page_of(text: str) -> int:
-        (page,) = [n for n, page in enumerate(pages) if text in page]
-        return page
-
-    table = page_of("requirements.min_velocity")
-    assert page_of("Negative direction: not checked") == table
-    assert page_of("Values in the unit of the limit.") == table
+    table = page_of(pages, "requirements.min_velocity")
+    assert page_of(pages, "Negative direction: not checked") == table
+    assert page_of(pages, "Values in the unit of the limit.") == table
 
 
 @pytest.mark.parametrize("lines", [29, 32])
@@ -269,12 +271,8 @@ def test_the_parameter_tables_are_not_split_from_their_headings(paper_motor, lin
     html = render_html(build_datasheet(parse_motor(text, "listed.yaml"), date=DATE))
     pages = pdf_text(render_pdf(html))
 
-    def page_of(text: str) -> int:
-        (page,) = [n for n, page in enumerate(pages) if text in page]
-        return page
-
-    heading = page_of("Motor parameters")
-    assert page_of("coefficient of static friction") == heading
-    assert page_of("Derived quantities") == heading
-    assert page_of("Operating points") == heading
-    assert page_of("slip-slip modes (") == heading
+    heading = page_of(pages, "Motor parameters")
+    assert page_of(pages, "coefficient of static friction") == heading
+    assert page_of(pages, "Derived quantities") == heading
+    assert page_of(pages, "Operating points") == heading
+    assert page_of(pages, "slip-slip modes (") == heading
