@@ -97,9 +97,14 @@ def file_in_the_way(folder: str | Path) -> str | None:
     nearest = nearest_existing(Path(folder))
     with suppress(OSError):  # where the system cannot say (a link into a closed folder): None
         if not is_folder(nearest):
-            what = "a link to nothing" if not os.path.exists(nearest) else "a file"
-            return f"{describe(str(nearest))} is {what}, not a folder"
+            return f"{describe(str(nearest))} is {no_folder(nearest)}, not a folder"
     return None
+
+
+def no_folder(path: Path) -> str:
+    """What ``path``, which is there and no folder, is, as a message says it: 'a file',
+    or 'a link to nothing'."""
+    return "a file" if os.path.exists(path) else "a link to nothing"
 
 
 @functools.cache

@@ -55,6 +55,7 @@ from calc.files import (
     made_here,
     missing_folders,
     nearest_existing,
+    no_folder,
     write_all_atomic,
     write_atomic,
 )
@@ -570,10 +571,9 @@ def _usable_directory(path: Path) -> Path:
             f"cannot use '{existing}': {exc.strerror}; give another directory", field="-o"
         ) from None
     if not folder:
-        what = "a file" if os.path.exists(existing) else "a link to nothing"
         raise InputError.single(
-            f"'{existing}' is {what}, not a directory; give a directory for the datasheets "
-            "(a new one is made)",
+            f"'{existing}' is {no_folder(existing)}, not a directory; give a directory for the "
+            "datasheets (a new one is made)",
             field="-o",
         )
     if not os.access(existing, os.W_OK | os.X_OK):
