@@ -335,23 +335,31 @@ class Curve:
     rod_acceleration: NDArray[np.float64]
     indicators: Indicators
 
+    def __post_init__(self) -> None:
+        """The arrays are made read-only, as frozen as the curve that holds them."""
+        for array in self.arrays():
+            array.setflags(write=False)
+
+    def arrays(self) -> tuple[NDArray[Any], ...]:
+        """kappa, rod_acceleration and the indicators, in that order."""
+        return (self.kappa, self.rod_acceleration, *self.indicators)
+
     def __eq__(self, other: object) -> bool:
         """Same mode and equal arrays, NaN equal to NaN (``==`` of the arrays themselves
         gives an array, which no ``if`` can read)."""
         if not isinstance(other, Curve):
             return NotImplemented
-        mine = (self.kappa, self.rod_acceleration, *self.indicators)
-        theirs = (other.kappa, other.rod_acceleration, *other.indicators)
         return self.mode == other.mode and all(
-            np.array_equal(a, b, equal_nan=True) for a, b in zip(mine, theirs, strict=True)
+            np.array_equal(a, b, equal_nan=True)
+            for a, b in zip(self.arrays(), other.arrays(), strict=True)
         )
 
     def __setstate__(self, state: dict[str, Any]) -> None:
         """A curve unpickled (from a process pool, by copy.deepcopy) is read-only as the
-        one pickled: pickle's default protocol makes its arrays anew, writable."""
+        one pickled: pickle's default protocol makes its arrays anew, writable, and calls
+        no __post_init__."""
         self.__dict__.update(state)
-        for array in (self.kappa, self.rod_acceleration, *self.indicators):
-            array.setflags(write=False)
+        self.__post_init__()
 
 
 @dataclass(frozen=True)
@@ -500,7 +508,5 @@ def sweep(
         valid = k[kappa_range(mode).contains(k)]
         a_r = valid * float(acc.a0_plus)
         ind = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, startup_criterion)
-        for array in (valid, a_r, *ind):  # as frozen as the Sweep that holds them
-            array.setflags(write=False)
         curves.append(Curve(mode, valid, a_r, ind))
     return Sweep(motor, direction, q, startup_criterion, tuple(curves))
