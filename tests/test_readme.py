@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import json
 import re
 import subprocess
 import sys
+from decimal import Decimal
 from pathlib import Path
 
 import pytest
@@ -91,3 +93,97 @@ def test_console_example_shows_what_the_command_prints(
         for expected in (text.rstrip() for text in shown if text.strip() not in ("", "...")):
             assert expected in printed[at:], f"{line}: the README shows {expected!r}"
             at = printed.index(expected, at) + 1
+
+
+# The JSON examples, in the order the README shows them, and the commands that print
+# them. In an example, `...` (bare, a key, or a list's last item) stands for what is left
+# out, a number is the output rounded to the digits shown, and a text with `...` (or
+# `(...)`) in it is the output's text with a part left out there.
+JSON_EXAMPLES = [
+    ["modes", "motors/hunstig2013.yaml", "--format", "json"],
+    ["size", "motors/hunstig2013.yaml", "--target-velocity", "50mm/s", "--format", "json"],
+    ["simulate", "motors/hunstig2013.yaml", "--mode", "continuous-slip-slip", "--kappa", "4",
+     "--signal", "fourier", "--harmonics", "5", "--format", "json"],
+]  # fmt: skip
+JSON_BLOCKS = re.findall(r"```json\n(.*?)```", README, re.S)
+LEFT_OUT = "<left out>"
+
+
+def test_every_json_example_has_its_command() -> None:
+    assert len(JSON_BLOCKS) == len(JSON_EXAMPLES)
+
+
+def _example(text: str) -> object:
+    """A JSON example as data: a bare `...` is :data:`LEFT_OUT`, numbers are Decimals
+    (their digits say how far they are rounded)."""
+    bare = re.sub(
+        r'"(?:[^"\\]|\\.)*"|\.\.\.',  # a text as it is, a bare ... as a placeholder
+        lambda m: m[0] if m[0] != "..." else json.dumps(LEFT_OUT),
+        text,
+    )
+    return json.loads(bare, parse_float=Decimal)
+
+
+def _mismatch(shown: object, printed: object, where: str = "") -> str | None:
+    """Where ``shown`` (an example) is not what was ``printed``, or None."""
+    if shown == LEFT_OUT:
+        return None
+    if isinstance(shown, dict):
+        if not isinstance(printed, dict):
+            return f"{where}: {printed!r} is not an object"
+        keys = [key for key in shown if key != "..."]
+        if "..." not in shown and keys != list(printed):
+            return f"{where}: the keys are {list(printed)}, not {keys}"
+        for key in keys:
+            if key not in printed:
+                return f"{where}: no key {key!r}"
+            found = _mismatch(shown[key], printed[key], f"{where}.{key}")
+            if found:
+                return found
+        return None
+    if isinstance(shown, list):
+        if not isinstance(printed, list):
+            return f"{where}: {printed!r} is not a list"
+        items = shown
+        if shown and isinstance(shown[-1], str) and shown[-1].startswith("..."):
+            items = shown[:-1]
+            if len(printed) < len(items):
+                return f"{where}: {len(printed)} items, fewer than {len(items)}"
+        elif len(printed) != len(items):
+            return f"{where}: {len(printed)} items, not {len(items)}"
+        for index, item in enumerate(items):
+            found = _mismatch(item, printed[index], f"{where}[{index}]")
+            if found:
+                return found
+        return None
+    if isinstance(shown, Decimal):
+        digits = len(shown.as_tuple().digits)
+        if isinstance(printed, bool) or not isinstance(printed, (int, float)):
+            return f"{where}: {printed!r} is not a number"
+        rounded = Decimal(f"{printed:.{digits}g}")
+        return None if rounded == shown else f"{where}: {printed!r}, not {shown}"
+    if isinstance(shown, str) and "..." in shown:
+        parts = shown.replace("(...)", "...").split("...")  # '(...)' too, as prose writes it
+        pattern = ".*".join(re.escape(part) for part in parts)
+        if isinstance(printed, str) and re.fullmatch(pattern, printed, re.S):
+            return None
+        return f"{where}: {printed!r} is not {shown!r}"
+    if shown != printed or type(shown) is not type(printed):
+        return f"{where}: {printed!r}, not {shown!r}"
+    return None
+
+
+@pytest.mark.parametrize(
+    ("block", "command"),
+    list(zip(JSON_BLOCKS, JSON_EXAMPLES, strict=False)),
+    ids=[words[0] for words in JSON_EXAMPLES],
+)
+def test_json_example_is_what_the_command_prints(block: str, command: list[str]) -> None:
+    """Keys, their order and the values shown, to the digits shown: the modes example
+    is said to be a contract, and its numbers are those of the table above it."""
+    printed = subprocess.run(
+        [sys.executable, "-m", "calc", *command], cwd=ROOT, capture_output=True, text=True,
+        check=True,
+    ).stdout  # fmt: skip
+    found = _mismatch(_example(block), json.loads(printed))
+    assert found is None, f"inertia {' '.join(command)}: the README shows {found}"
