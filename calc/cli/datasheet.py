@@ -20,7 +20,7 @@ DATASHEET_EPILOG = """Examples:
 Each motor gives OUTDIR/<slug of its name>.html (self-contained: styles and plots \
 inline, nothing fetched) and .pdf (A4). A directory stands for the *.yaml and *.yml \
 files directly in it (not those whose names start with a dot). With more than one \
-motor file, OUTDIR/index.html compares them \
+motor file, or a directory (even of one), OUTDIR/index.html compares them \
 and links their datasheets. A bad file is reported and skipped; the exit code is then \
 2 (1 if a bug of inertia-calc stopped a datasheet: reported with its traceback). \
 Files are written atomically (temporary file, then rename). A file in OUTDIR \
