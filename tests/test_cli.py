@@ -397,6 +397,16 @@ def test_sweep_csv_and_json() -> None:
             "inertia sweep: --kappa: '0.5:2:4_0': N is a whole number in decimal, such as 200, "
             "not '4_0'; write 40",
         ),
+        # the N meant that the sweep refuses is said to be out of range, as an option's
+        # number meant is, not written as the fix only to be refused next
+        (["sweep", MOTOR, "--kappa", "0.1:4:1e6"], "inertia sweep: --kappa: '0.1:4:1e6': N is "
+         "a whole number in decimal, such as 200, not '1e6'; write 1000000, though 1000000 is "
+         "out of range: N is at most 100000"),
+        (["sweep", MOTOR, "--kappa", "0.1:4:0.0"], "not '0.0'; write 0, though 0 is out of "
+         "range: N is at least 1"),
+        (["sweep", MOTOR, "--kappa", "0.5:2:\uff11"], "not '\uff11'; write 1 (a number is "
+         "written in the digits 0-9), though 1 is out of range: one kappa cannot span START "
+         "to STOP, so N is at least 2"),
         (  # numpy would sweep START alone
             ["sweep", MOTOR, "--kappa", "0.5:2:1"],
             "inertia sweep: --kappa: '0.5:2:1': one kappa cannot span START to STOP; give N >= "

@@ -383,6 +383,22 @@ def _swept_kappa_broken(kappa: float) -> str | None:
     return None if swept.contains(kappa) else f"a swept kappa needs {swept.describe()}"
 
 
+def _count_broken(start: float, stop: float) -> Broken:
+    """The rule an N of START:STOP:N breaks, for the hint that writes the N meant ('1e6':
+    write 1000000, though it is out of range), as the checks below refuse it."""
+
+    def broken(count: float) -> str | None:
+        if count < 1:
+            return "N is at least 1"
+        if count == 1 and start != stop:
+            return "one kappa cannot span START to STOP, so N is at least 2"
+        if count > MAX_SWEEP_KAPPAS:
+            return f"N is at most {MAX_SWEEP_KAPPAS}"
+        return None
+
+    return broken
+
+
 def parse_kappa_range(text: str) -> tuple[float, float, int]:
     """'0.1:4:200' -> (0.1, 4.0, 200). START and STOP are read as :func:`plain_number`
     reads a number, N as a whole number in decimal: '1_0' and digits other than 0-9 are
@@ -399,7 +415,7 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
         raise InputError.single(f"{given}: {exc.message}", field="--kappa") from None
     written = parts[2].strip()
     if not _WHOLE_NUMBER.fullmatch(written):
-        meant = whole_number_meant(written)
+        meant = whole_number_meant(written, _count_broken(start, stop))
         hint = "" if meant is None else f"; write {meant}"
         raise InputError.single(
             f"{given}: N is a whole number in decimal, such as 200, not {describe(parts[2])}{hint}",
