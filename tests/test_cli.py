@@ -319,6 +319,19 @@ def test_sweep_csv_and_json() -> None:
     assert [(r["kappa"], r["mode"]) for r in down] == [(r["kappa"], r["mode"]) for r in rows]
 
 
+@pytest.mark.parametrize("kappa", ["0.2:1.1:10", "1.1:0.2:10"])
+def test_sweep_kappas_are_the_doubles_nearest_to_the_even_steps(kappa: str) -> None:
+    """numpy's linspace, in floating point, swept 0.2:1.1:10 through 0.30000000000000004
+    and 1.0000000000000002, where 0.3 and 1 are meant: the stick-slip modes lacked their
+    kappa = 1, which fell to the slip-slip modes."""
+    data = json.loads(invoke("sweep", MOTOR, "--kappa", kappa, "--format", "json").stdout)
+    points = [(p["kappa"], p["mode"]) for p in data["points"]]
+    tenths = [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1]
+    assert sorted({k for k, _ in points}) == tenths
+    at_one = [mode for k, mode in points if k == 1.0]
+    assert at_one == ["discrete-stick-slip", "continuous-stick-slip"]
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Callable
-from decimal import Decimal
+from decimal import Decimal, localcontext
 from enum import StrEnum
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -426,7 +426,7 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
         raise InputError.single(
             f"{given}: START and STOP must be finite and N >= 1", field="--kappa"
         )
-    if count == 1 and start != stop:  # numpy's linspace would give START alone
+    if count == 1 and start != stop:  # it would be START alone
         raise InputError.single(
             f"{given}: one kappa cannot span START to STOP; give N >= 2, or "
             f"{parts[0].strip()}:{parts[0].strip()}:1 for START alone",
@@ -467,6 +467,26 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
     return start, stop, int(count)
 
 
+def evenly_spaced(start: str, stop: str, count: int) -> list[float]:
+    """``count`` kappas evenly spaced from ``start`` to ``stop`` as written (numbers as
+    :func:`parse_kappa_range` takes them), each the double nearest to its exact value:
+    numpy's linspace, in floating point from the doubles of START and STOP, swept
+    0.2:1.1:10 through 1.0000000000000002 where 1 is meant, a kappa of the slip-slip
+    modes, and the stick-slip modes lacked their kappa = 1.
+
+    Examples
+    --------
+    >>> evenly_spaced("0.2", "1.1", 10)[7:]
+    [0.9, 1.0, 1.1]
+    """
+    with localcontext() as context:
+        context.prec = 60  # far beyond the 17 digits of a double: each is rounded once
+        first, last = Decimal(start), Decimal(stop)
+        span, steps = last - first, count - 1
+        inner = [float(first + span * i / steps) for i in range(1, steps)]
+    return [float(first), *inner, float(last)] if count > 1 else [float(first)]
+
+
 @app.command(epilog=SWEEP_EPILOG)
 def sweep(
     motor: Path = MotorArgument,
@@ -490,11 +510,12 @@ def sweep(
     from calc.motorfile import load_motor
     from calc.tables import render_sweep_csv
 
-    start, stop, count = parse_kappa_range(kappa)
+    _, _, count = parse_kappa_range(kappa)
+    start, stop = kappa.split(":")[:2]
     check_q(q, "--q")
     result = run_sweep(
         load_motor(motor),
-        np.linspace(start, stop, count),
+        np.asarray(evenly_spaced(start.strip(), stop.strip(), count)),
         direction=direction.value,
         q=q,
         startup_criterion=startup_criterion.value,
