@@ -41,8 +41,13 @@ def _columns(q: float) -> list[tuple[str, Callable[[ModeResult], str]]]:
 
 
 def _limited(evaluation: Evaluation) -> bool:
-    """Whether the motor file sets actuator limits to hold the modes to."""
-    return evaluation.motor.actuator is not None
+    """Whether the motor file sets actuator limits to hold the modes to: an actuator
+    section that sets none (``actuator: {}``) holds them to nothing, as `inertia check`
+    says of it."""
+    actuator = evaluation.motor.actuator
+    return actuator is not None and (
+        actuator.max_frequency is not None or actuator.max_acceleration is not None
+    )
 
 
 def _within(result: ModeResult) -> bool:
@@ -73,7 +78,8 @@ def _limits_line(evaluation: Evaluation) -> str:
         for symbol, value in (("f", actuator.max_frequency), ("a_R", actuator.max_acceleration))
         if value is not None
     ]
-    return f"actuator limits: {', '.join(limits)} (a_R: of the acceleration phase)"
+    phase = " (a_R: of the acceleration phase)" if actuator.max_acceleration is not None else ""
+    return f"actuator limits: {', '.join(limits)}{phase}"
 
 
 def _ordered(evaluation: Evaluation, rank_by: RankBy) -> list[ModeResult]:

@@ -255,6 +255,24 @@ def test_modes_table_holds_the_modes_to_the_actuator_limits(tmp_path: Path) -> N
     assert re.search(r"within limits( +yes){4}\n", full)
 
 
+def test_modes_table_of_an_actuator_section_that_sets_no_limit(tmp_path: Path) -> None:
+    """An actuator section that sets no limit (``actuator: {}``), of which `inertia check`
+    says the file states none, was said to hold the modes to limits: 'actuator limits:  (a_R:
+    of the acceleration phase)', with nothing before the note, and a row of 'yes'. A limit
+    of the frequency alone has no note on a_R."""
+    text = (ROOT / "motors" / "vertical-lift.yaml").read_text(encoding="utf-8")
+    start, end = text.index("actuator:"), text.index("requirements:")
+    motor = tmp_path / "lift.yaml"
+    motor.write_text(text[:start] + "actuator: {}\n" + text[end:])
+    for output_format in ("table", "markdown"):
+        out = invoke("modes", str(motor), "--format", output_format).stdout
+        assert "limits" not in out, out
+    motor.write_text(text[:start] + "actuator:\n  max_frequency: 2 kHz\n" + text[end:])
+    table = invoke("modes", str(motor)).stdout
+    assert "\nactuator limits: f ≤ 2 kHz\n" in table
+    assert re.search(r"within limits( +yes){4}\n", table)
+
+
 def test_modes_markdown_names_the_fastest_mode_within_the_actuator_limits(tmp_path: Path) -> None:
     """The Markdown marked the modes beyond the actuator limits, but, unlike the table,
     never named the fastest mode within them, nor said that none is."""
