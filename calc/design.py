@@ -1385,7 +1385,7 @@ def render_table(sizing: Sizing) -> str:
         ("F_A,max [N]", lambda a: significant(a.figures.actuator_force)),
         ("F_A,min [N]", lambda a: significant(a.figures.actuator_force_min)),
     ]
-    if sizing.motor.actuator is not None:
+    if _limit_bounds(sizing.motor):  # not for `actuator: {}`, which sets no limit
         rows.append(("within limits", lambda a: _within_cell(a.result.limits)))
     for title, cell in rows:
         cells = [Text("—" if a.result is None else cell(a)) for a in sizing.answers]

@@ -34,6 +34,18 @@ def _json(*args: str):  # type: ignore[no-untyped-def]
     return json.loads(result.stdout)
 
 
+def test_table_of_an_actuator_section_that_sets_no_limit(tmp_path: Path) -> None:
+    """``actuator: {}`` sets no limit, as `inertia check` says of it; the table had a row
+    'within limits' of 'yes' in every mode. A limit of the frequency alone keeps it."""
+    motor = tmp_path / "m.yaml"
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    motor.write_text(text + "actuator: {}\n", encoding="utf-8")
+    table = invoke(str(motor), "--target-velocity", "50 mm/s").stdout
+    assert "within limits" not in table, table
+    motor.write_text(text + "actuator:\n  max_frequency: 5 kHz\n", encoding="utf-8")
+    assert "within limits" in invoke(str(motor), "--target-velocity", "50 mm/s").stdout
+
+
 def test_json_contract() -> None:
     data = _json(MOTOR, "--target-velocity", "50 mm/s")
     assert {"motor", "targets", "vary", "modes"} <= set(data)
