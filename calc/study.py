@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from calc.errors import InputError, Problem, shortened
+from calc.errors import InputError, Problem, describe, shortened
 from calc.evaluation import (
     DEFAULT_Q,
     ModeResult,
@@ -597,7 +597,17 @@ def _key(candidate: Candidate, criterion: str) -> float:
 
 def best(candidates: Sequence[Candidate], criterion: str) -> Candidate | None:
     """The best candidate by ``criterion`` (velocity, startup, smoothness) among those that
-    drive the slider forward; ties (1e-9 relative) go to the next criteria in turn."""
+    drive the slider forward; ties (1e-9 relative) go to the next criteria in turn.
+
+    Raises
+    ------
+    InputError
+        For a criterion that is none of these (a misspelt one ranked by start-up time).
+    """
+    if criterion not in CRITERIA:
+        raise InputError.single(
+            f"{describe(criterion)} is not one of {', '.join(CRITERIA)}", field="criterion"
+        )
     moving = [c for c in candidates if c.velocity > 0.0]
     order = [criterion] + [c for c in CRITERIA if c != criterion]
     for name in order:

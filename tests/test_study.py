@@ -333,6 +333,18 @@ def test_best_breaks_ties_by_the_next_criteria() -> None:
     assert best([_candidate(0.0, None, 0.0)], "velocity") is None  # no headway, no winner
 
 
+@pytest.mark.parametrize("criterion", ["speed", "Velocity", "start-up", ""])
+def test_best_refuses_a_criterion_it_does_not_know(paper_study, criterion: str) -> None:  # type: ignore[no-untyped-def]
+    """A misspelt criterion fell through to the start-up time: best("speed") named the
+    quickest start-up (continuous stick-slip, N = 6), not the fastest (the two-sine)."""
+    with pytest.raises(
+        InputError, match=r"^criterion: '.*' is not one of velocity, startup, smoothness$"
+    ):
+        paper_study.best(criterion)
+    with pytest.raises(InputError, match="is not one of velocity, startup, smoothness"):
+        best(paper_study.candidates, criterion)
+
+
 def test_study_json_csv_and_table(paper_study) -> None:  # type: ignore[no-untyped-def]
     data = json.loads(json.dumps(paper_study.to_dict()))
     assert data["max_frequency"] == 5000.0
