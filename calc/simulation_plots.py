@@ -402,15 +402,16 @@ def study_figure(result: Study) -> Figure:
             lw=1.6,
             label=f"Fourier series of {mode.label}",
         )
-        axes.plot(
+        axes.plot(  # marked, so that a mode of one N (a dashed line of one point) shows it
             n,
             [(c.ideal_velocity or math.nan) * 1e3 for c in points],
-            "--",
+            "_--",
             color=colour,
             lw=0.9,
+            ms=8,
             alpha=0.7,
         )
-    axes.plot([], [], "--", color="#777777", lw=0.9, label="ideal signal of the same period")
+    axes.plot([], [], "_--", color="#777777", lw=0.9, ms=8, label="ideal signal of the same period")
     pair = result.two_sine
     if pair is not None:
         from calc.study import phase_degrees

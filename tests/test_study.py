@@ -572,6 +572,25 @@ def test_the_figure_gives_the_two_sine_as_the_table_does(
     assert f"A_2/A_1 = {pair.ratio:.4g}, φ = {shown}°, the fastest found:" in table
 
 
+def test_the_figure_shows_the_ideal_value_of_a_mode_of_one_n() -> None:
+    """The ideal signals were dashed lines with no marker: of a mode with one N (the
+    focus drive's continuous slip-slip at 4 kHz, N = 1 only, ideal 42.2 mm/s) the figure
+    drew nothing, though it set the axis to hold the value."""
+    from calc.simulation_plots import study_figure
+
+    result = study(load_motor(PAPER_MOTOR.parent / "focus-drive.yaml"), 4000.0, max_harmonics=1)
+    alone = [c for c in result.fourier if c.mode is Mode.CONTINUOUS_SLIP_SLIP]
+    assert len(alone) == 1
+    ideal = alone[0].ideal_velocity * 1e3
+    drawn = [
+        line
+        for line in study_figure(result).axes[0].get_lines()
+        if list(line.get_xdata()) == [1] and list(line.get_ydata()) == [ideal]
+    ]
+    assert len(drawn) == 1
+    assert drawn[0].get_marker() not in ("None", None, "", " ")
+
+
 def test_large_smoothness_is_written_as_kappa_is(paper_study) -> None:  # type: ignore[no-untyped-def]
     """ς∞ of 2e4 (slip-slip far above the motor's frequencies) reads 2.102e4 like the κ
     beside it, not 2.102e+04: two columns fewer in a table that grows past 80 at 1 MHz."""
