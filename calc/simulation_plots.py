@@ -381,6 +381,10 @@ def _period_axis(axes: Axes, shown: int) -> None:
         axes.xaxis.set_major_locator(MaxNLocator(integer=True))
 
 
+MAX_TICKS = 20
+"""The most numbers of harmonics the study figure's axis labels one by one."""
+
+
 def study_figure(result: Study) -> Figure:
     """v̄∞ against the number of harmonics, one line per mode, with the ideal signals of
     the same periods (dashed) and the fastest two-sine signal."""
@@ -435,7 +439,13 @@ def study_figure(result: Study) -> Figure:
         f"number of harmonics N (fundamental F/N, F = {short_number(result.max_frequency)} Hz)"
     )
     axes.set_ylabel("v̄∞ [mm/s]")
-    axes.set_xticks(range(1, max((c.harmonics for c in result.candidates), default=1) + 1))
+    most = max((c.harmonics for c in result.candidates), default=1)
+    if most <= MAX_TICKS:
+        axes.set_xticks(range(1, most + 1))
+    else:  # a tick at every N ran the labels together at 40 already ("10111213…")
+        from matplotlib.ticker import MaxNLocator
+
+        axes.xaxis.set_major_locator(MaxNLocator(MAX_TICKS, integer=True))
     if all(c.velocity >= 0.0 for c in result.candidates):
         axes.set_ylim(bottom=0.0)
     else:  # a signal that drives the slider backwards (a sine on an inclined rod): shown

@@ -591,6 +591,24 @@ def test_the_figure_shows_the_ideal_value_of_a_mode_of_one_n() -> None:
     assert drawn[0].get_marker() not in ("None", None, "", " ")
 
 
+def test_the_figure_labels_many_harmonics_legibly(paper_study) -> None:  # type: ignore[no-untyped-def]
+    """--max-harmonics takes up to 100, and the figure put a tick at every N: at 40 already
+    their labels ran together on the 8-inch axis ("10111213…")."""
+    from calc.simulation_plots import study_figure
+
+    last = max(paper_study.fourier, key=lambda c: c.harmonics)
+    more = tuple(dataclasses.replace(last, harmonics=n) for n in range(9, 101))
+    many = dataclasses.replace(paper_study, fourier=paper_study.fourier + more)
+    figure = study_figure(many)
+    figure.canvas.draw()
+    axes = figure.axes[0]
+    shown = [t for t in axes.get_xticks() if axes.get_xlim()[0] <= t <= axes.get_xlim()[1]]
+    assert 5 <= len(shown) <= 21  # 100 before
+    assert all(float(t).is_integer() for t in shown)
+    few = study_figure(paper_study).axes[0]
+    assert list(few.get_xticks()) == list(range(1, 9))  # up to 20: every N
+
+
 def test_large_smoothness_is_written_as_kappa_is(paper_study) -> None:  # type: ignore[no-untyped-def]
     """ς∞ of 2e4 (slip-slip far above the motor's frequencies) reads 2.102e4 like the κ
     beside it, not 2.102e+04: two columns fewer in a table that grows past 80 at 1 MHz."""
