@@ -640,7 +640,9 @@ class Study:
     def best(self, criterion: str = "velocity") -> Candidate | None:
         return best(self.candidates, criterion)
 
-    def of(self, mode: Mode) -> tuple[Candidate, ...]:
+    def of(self, mode: Mode | str) -> tuple[Candidate, ...]:
+        """The Fourier candidates of ``mode`` (a Mode or its name, as the JSON writes it)."""
+        mode = Mode(mode)  # a name, which 'is' below finds in no candidate
         return tuple(c for c in self.fourier if c.mode is mode)
 
     def to_dict(self) -> dict[str, Any]:

@@ -169,6 +169,16 @@ def test_each_fourier_candidate_derives_from_an_ideal_signal_of_period_n_over_f(
         assert len(continuous) == 1
 
 
+def test_the_candidates_of_a_mode_by_its_name(paper_study) -> None:  # type: ignore[no-untyped-def]
+    """Study.of("continuous-slip-slip"), the mode as the JSON names it, found no
+    candidate: it compared the name with the Mode by identity."""
+    by_mode = paper_study.of(Mode.CONTINUOUS_SLIP_SLIP)
+    assert by_mode
+    assert paper_study.of("continuous-slip-slip") == by_mode
+    with pytest.raises(ValueError, match="continuous-slipslip"):
+        paper_study.of("continuous-slipslip")
+
+
 def test_progress_names_each_candidate_before_it_is_simulated(paper_study) -> None:  # type: ignore[no-untyped-def]
     told: list[str] = []
     again = study(paper_study.motor, 5000.0, max_harmonics=8, progress=told.append)
