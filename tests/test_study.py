@@ -209,6 +209,23 @@ def test_the_part_ii_findings_for_the_paper_motor(paper_study) -> None:  # type:
     assert all(c.velocity == 0.0 for c in paper_study.fourier if c.harmonics == 1)
 
 
+def test_a_pure_sine_on_a_level_rod_gets_nowhere_at_any_limit(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    """Both N = 1 candidates are the same sine, which on a level rod makes no headway by
+    symmetry (the mirrored motion, half a period on, is as much a solution). At 70 kHz
+    the one of discrete slip-slip came out at 1.4e-12 m/s, rounding beside the rod's
+    5.5 m/s, with a start-up of 1 period and a mode observed; the study named it the
+    fastest of the two and, in the whole study, the quickest start-up."""
+    result = study(paper_motor, 70e3, max_harmonics=1, two_sine=False)
+    assert [c.mode for c in result.fourier] == [Mode.DISCRETE_SLIP_SLIP, Mode.CONTINUOUS_SLIP_SLIP]
+    for c in result.fourier:
+        assert (c.velocity, c.smoothness, c.observed_mode) == (0.0, 0.0, None)
+        assert (c.startup_periods, c.startup_time) == (None, None)
+    assert all(result.best(criterion) is None for criterion in ("velocity", "startup"))
+    rows = [line for line in render_study_table(result).splitlines() if line.startswith("1 ")]
+    assert len(rows) == 2
+    assert all(row.endswith("none: it gets nowhere") for row in rows)
+
+
 def test_no_candidate_reports_a_harmonic_above_the_limit() -> None:
     # 2 kHz / 5 as 1 / (5 / 2 kHz) is 400.00000000000006 Hz, and its fifth harmonic
     # 2000.0000000000002 Hz, above the limit the study was asked to keep
