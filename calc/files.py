@@ -10,7 +10,7 @@ import os
 import re
 import stat
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from contextlib import suppress
 from pathlib import Path
 from typing import Any
@@ -151,6 +151,24 @@ def check_writable(folder: str | Path) -> None:
     handle, temporary = tempfile.mkstemp(dir=folder, prefix=".inertia-calc-", suffix=".tmp")
     os.close(handle)
     os.unlink(temporary)
+
+
+def remove_staged(targets: Iterable[str | Path]) -> None:
+    """Remove the temporary files that :func:`write_all_atomic` left beside ``targets``
+    where the process writing them was killed (kill -9, the kernel short of memory)
+    between making them and renaming them; call it once that process has ended."""
+    wanted: dict[Path, set[str]] = {}
+    for target in map(Path, targets):
+        wanted.setdefault(target.parent, set()).add(target.name)
+    for folder, names in wanted.items():
+        staging = re.compile(
+            rf"\.({'|'.join(map(re.escape, names))})\.[a-z0-9_]+\.tmp"  # as _staged names them
+        )
+        with suppress(OSError):  # a folder gone or unreadable: nothing of ours to remove
+            for entry in os.scandir(folder):
+                if staging.fullmatch(entry.name) and entry.is_file(follow_symlinks=False):
+                    with suppress(FileNotFoundError):
+                        os.unlink(entry.path)
 
 
 def _unstage(staged: Sequence[tuple[str, Path]]) -> None:

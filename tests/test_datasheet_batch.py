@@ -574,6 +574,37 @@ def test_a_worker_killed_is_reported_not_a_traceback(tmp_path: Path, monkeypatch
     _only_whole_files(out)
 
 
+def test_a_worker_killed_while_it_writes_leaves_no_temporary_file(  # type: ignore[no-untyped-def]
+    tmp_path: Path, monkeypatch
+) -> None:
+    """A worker killed between writing a motor's temporary files and renaming them (kill
+    -9 and the kernel's OOM killer cannot be held back) leaves them; the parent, which
+    outlives it, removes them once the pool has ended. They were left in OUTDIR."""
+    import multiprocessing
+
+    from calc import files
+
+    if multiprocessing.get_start_method() != "fork":
+        pytest.skip("the workers would not see the patched write_all_atomic")
+    write_all = batch.write_all_atomic
+
+    def killed_before_renaming(staged):  # type: ignore[no-untyped-def]
+        if any("doomed" in str(path) for path, _ in staged):
+            for path, data in staged:
+                files._staged(Path(path), data)
+            os.kill(os.getpid(), signal.SIGKILL)
+        write_all(staged)
+
+    monkeypatch.setattr(batch, "write_all_atomic", killed_before_renaming)
+    folder = _motors(tmp_path, "a", "doomed")
+    out = tmp_path / "out"
+    err = io.StringIO()
+    assert make_datasheets([str(folder)], out, jobs=2, stderr=err) == 2
+    assert f"{folder / 'doomed.yaml'}: {batch.WORKER_LOST}" in err.getvalue().splitlines()
+    assert not [p for p in files_in(out) if "doomed" in p]
+    _only_whole_files(out)
+
+
 def _a_bug_at(name: str, message: str, monkeypatch, jobs: int) -> None:  # type: ignore[no-untyped-def]
     """build_datasheet fails, as a bug would, for the motor ``name`` (in workers too)."""
     import multiprocessing

@@ -56,6 +56,7 @@ from calc.files import (
     missing_folders,
     nearest_existing,
     no_folder,
+    remove_staged,
     write_all_atomic,
     write_atomic,
 )
@@ -678,6 +679,9 @@ def _run(
                     if not future.cancelled() and future.exception() is None:
                         outcomes[index] = outcome = future.result()
                         advance(outcome)
+                lost = [job for index, job in enumerate(todo) if outcomes[index] is None]
+                # a worker killed between writing its temporary files and renaming them
+                remove_staged(path for job in lost for _, path in job.outputs)
                 for index, job in enumerate(todo):  # the pool takes no more
                     if outcomes[index] is None:
                         outcomes[index] = outcome = Outcome(
