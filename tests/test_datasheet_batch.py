@@ -744,6 +744,18 @@ def test_an_outdir_that_is_a_link_to_nothing_is_said_so(
     assert os.listdir(tmp_path) == ["out"]
 
 
+def test_an_outdir_that_cannot_be_created_leaves_nothing(tmp_path: Path) -> None:
+    """An OUTDIR whose last name is longer than the system takes: the folders above it
+    that were made on the way to it are removed again, and the message says what to
+    do. They were left, empty, and the message ended at the system's reason."""
+    motor = write(tmp_path, "m.yaml", motor_text("Motor"))
+    out = tmp_path / "new" / "deeper" / ("x" * 300)
+    with pytest.raises(InputError) as raised:
+        make_datasheets([str(motor)], out, formats=("html",), jobs=1)
+    assert str(raised.value).endswith("File name too long; give another directory")
+    assert files_in(tmp_path) == ["m.yaml"]
+
+
 def test_an_outdir_that_cannot_be_written_says_why(inertia_command: str, tmp_path: Path) -> None:
     """Real permissions (see conftest.unprivileged): a read-only OUTDIR, or one that cannot
     be made in a read-only parent, is refused before any datasheet is made, with the

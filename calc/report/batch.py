@@ -593,8 +593,11 @@ def _create(path: Path) -> list[Path]:
     missing = missing_folders(path)
     try:
         path.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError.single(f"cannot create '{path}': {exc.strerror}", field="-o") from None
+    except OSError as exc:  # a name too long, no inode left: none of those it made is left
+        _remove_empty([folder for folder in missing if os.path.lexists(folder)])
+        raise InputError.single(
+            f"cannot create '{path}': {exc.strerror}; give another directory", field="-o"
+        ) from None
     return missing
 
 
