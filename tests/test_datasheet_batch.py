@@ -337,6 +337,15 @@ def test_names_are_made_unique_and_stay_inside_outdir(tmp_path: Path) -> None:
             assert Path(path).parent == tmp_path
 
 
+def test_names_windows_takes_for_devices_are_not_used(tmp_path: Path) -> None:
+    """'nul.html' is the null device on Windows (before 11), and cannot be copied to it;
+    such a datasheet was written as con.html, nul.html, com1.html."""
+    named = [("a.yaml", "CON"), ("b.yaml", "Nul"), ("c.yaml", "COM¹"), ("d.yaml", "LPT 1"),
+             ("e.yaml", "Aux 2"), ("prn.yaml", "压电"), ("g.yaml", "com10")]  # fmt: skip
+    stems = [job.stem for job in plan(named, tmp_path, ("html",))]
+    assert stems == ["con-2", "nul-2", "com1-2", "lpt-1", "aux-2", "prn-2", "com10"]
+
+
 def test_a_suffix_keeps_a_long_name_within_the_slug_length(tmp_path: Path) -> None:
     named = [(f"{i}.yaml", "W" * 190) for i in range(12)]
     stems = [job.stem for job in plan(named, tmp_path, ("html",))]

@@ -12,7 +12,8 @@
 - Output names are slugs of the motor names (``Hunstig 2013 test motor`` ->
   ``hunstig-2013-test-motor.html``): letters, digits and hyphens only, so nothing taken
   from a motor file can name a path outside OUTDIR. Names that collide get ``-2``,
-  ``-3`` in input order; ``index`` is kept for the index.
+  ``-3`` in input order; ``index`` is kept for the index, and the names Windows takes
+  for devices (``con``, ``nul``, ``com1``, ...) get ``-2`` too.
 - Every file is written atomically: to a temporary file in OUTDIR, then renamed, so an
   interrupted run leaves no partial file. A motor's formats are all made before any is
   written.
@@ -66,7 +67,13 @@ if TYPE_CHECKING:
     from calc.report.context import IndexEntry
 
 FORMATS = ("html", "pdf")
-RESERVED = frozenset({"index"})
+WINDOWS_DEVICES = frozenset(
+    {"con", "prn", "aux", "nul", *(f"{port}{n}" for port in ("com", "lpt") for n in range(10))}
+)
+"""Names that Windows takes for a device with any extension (``nul.html`` is the null
+device, not a file in OUTDIR): not the name of a datasheet there, nor on a share or a
+copy that Windows reads."""
+RESERVED = frozenset({"index"}) | WINDOWS_DEVICES
 SLUG_LENGTH = 80
 
 
