@@ -166,6 +166,46 @@ def test_files_it_did_not_make_are_kept(tmp_path: Path) -> None:
     assert (out / "motor-d.pdf" / "kept.txt").read_text() == "mine"
 
 
+@pytest.mark.parametrize("force", [False, True])
+def test_a_file_put_in_the_way_during_the_run_is_kept(  # type: ignore[no-untyped-def]
+    tmp_path: Path, monkeypatch, force: bool
+) -> None:
+    """A file of the user's that comes where a datasheet or the index will go while the
+    datasheets are made (a batch takes minutes) is kept, its motor reported, unless
+    --force: it was looked for once, before, and was overwritten."""
+    from calc.report import context
+
+    folder = _motors(tmp_path, "a", "b")
+    out = tmp_path / "out"
+    build = context.build_datasheet
+
+    def user_writes_meanwhile(motor, **kwargs):  # type: ignore[no-untyped-def]
+        if motor.name == "Motor b":
+            out.joinpath("motor-b.html").write_text("mine", encoding="utf-8")
+            out.joinpath("index.html").write_text("my index", encoding="utf-8")
+        return build(motor, **kwargs)
+
+    monkeypatch.setattr(context, "build_datasheet", user_writes_meanwhile)
+    err = io.StringIO()
+    code = make_datasheets([str(folder)], out, formats=("html",), jobs=1, stderr=err, force=force)
+    if force:
+        assert (code, err.getvalue()) == (0, "")
+        assert "mine" not in out.joinpath("motor-b.html").read_text(encoding="utf-8")
+        return
+    assert code == 2
+    assert err.getvalue().splitlines() == [
+        f"{folder / 'b.yaml'}: '{out / 'motor-b.html'}' was put there while the datasheets "
+        "were made, not by inertia-calc; not replaced (move it away, choose another -o, or "
+        "give --force to replace it)",
+        f"{out / 'index.html'}: was put there while the datasheets were made, not by "
+        "inertia-calc; not replaced (move it away, choose another -o, or give --force to "
+        "replace it)",
+    ]
+    assert out.joinpath("motor-b.html").read_text(encoding="utf-8") == "mine"
+    assert out.joinpath("index.html").read_text(encoding="utf-8") == "my index"
+    assert files_in(out) == ["index.html", "motor-a.html", "motor-b.html"]
+
+
 def test_a_motor_file_is_never_replaced_by_a_datasheet(tmp_path: Path) -> None:
     """A motor file called motor.html (or index.html) where its own datasheet, or the
     index, is to go: --force replaced the file being read with what it made of it."""

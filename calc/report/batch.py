@@ -21,14 +21,16 @@
   one stops them at once (see :func:`_stoppable`).
 - A file in OUTDIR is replaced only if inertia-calc made it (an HTML page that says so
   in its generator meta tag, a PDF whose Creator says so), or with ``force``; otherwise
-  its motor is reported and skipped. OUTDIR is created only when there is something to
-  write in it.
+  its motor is reported and skipped; so is one put there while the datasheets are made,
+  looked for again just before they are written. OUTDIR is created only when there is
+  something to write in it.
 - ``index.html`` compares the motors and links their datasheets; it is written when the
   inputs name more than one motor file or a directory.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as dt
 import gc
 import os
@@ -147,6 +149,41 @@ def slugify(text: str) -> str:
     return slug
 
 
+Seen = tuple[int, int, int, int] | None
+"""A file as :func:`_seen` tells it from another, or from the same file changed."""
+
+
+def _seen(path: str | Path) -> Seen:
+    """What stands at ``path`` (not through a link): its device, inode, size and time of
+    change; None where nothing does."""
+    try:
+        found = os.lstat(path)
+    except OSError:
+        return None
+    return found.st_dev, found.st_ino, found.st_size, found.st_mtime_ns
+
+
+def _appeared(
+    paths: Iterable[str], seen: Sequence[Seen] | None, owner: str | None = None
+) -> list[Problem]:
+    """A problem for each of ``paths`` where a file that inertia-calc did not make has
+    come since the run looked (``seen``, see :func:`_seen`): put there while the
+    datasheets were made, it is not replaced either."""
+    if seen is None:
+        return []
+    problems = []
+    for path, before in zip(paths, seen, strict=True):
+        now = _seen(path)
+        if now is None or now == before or made_here(path):
+            continue
+        reason = (
+            "was put there while the datasheets were made, not by inertia-calc; not "
+            "replaced (move it away, choose another -o, or give --force to replace it)"
+        )
+        problems.append(Problem(f"'{path}' {reason}", owner) if owner else Problem(reason, path))
+    return problems
+
+
 @dataclass(frozen=True)
 class Job:
     """One motor file to make datasheets of, and where they go."""
@@ -156,6 +193,9 @@ class Job:
     stem: str
     outputs: tuple[tuple[str, str], ...]
     """(format, path) of each file to write."""
+    seen: tuple[Seen, ...] | None = None
+    """What stood at each path when the run looked (see :func:`_seen`), each checked
+    again just before the files are written; None: anything may be replaced (--force)."""
 
 
 @dataclass(frozen=True)
@@ -277,6 +317,9 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         return Outcome(problems=exc.problems)
     except Exception as exc:  # not an interrupt, nor a worker told to stop: those end the batch
         return _bug(exc, job.file)
+    appeared = _appeared((path for _, path, _ in made), job.seen, job.file)
+    if appeared:
+        return Outcome(problems=tuple(appeared))
     try:  # all or none: a full disk at the PDF leaves no new HTML either
         write_all_atomic([(path, data) for _, path, data in made])
     except OSError as exc:  # a full disk, a quota, a file system that refuses
@@ -533,13 +576,15 @@ def make_datasheets(
             refuse(found.problems, found.bug)
     read = {identity(file) for file in files}  # never replaced, not even with force
     todo = [
-        job
+        job if force else dataclasses.replace(job, seen=tuple(_seen(p) for _, p in job.outputs))
         for job in plan(named, out, formats)
         if not refuse(_in_the_way((path for _, path in job.outputs), force, read, job.file))
     ]
+    index = str(_inside(out, "index.html"))
     indexed = len(files) > 1 or any(os.path.isdir(given) for given in inputs)
-    if indexed and refuse(_in_the_way([str(_inside(out, "index.html"))], force, read)):
+    if indexed and refuse(_in_the_way([index], force, read)):
         indexed = False
+    index_seen = None if force else (_seen(index),)
     made = _create(out) if todo else []
     try:
         with _terminate_as_exit():
@@ -553,7 +598,7 @@ def make_datasheets(
         bugs = bugs or outcome.bug is not None
         if outcome.entry is not None:
             entries.append(outcome.entry)
-    if indexed and todo:
+    if indexed and todo and not refuse(_appeared([index], index_seen)):
         try:
             _write_index(out, entries, problems, date)
         except OSError as exc:
