@@ -58,7 +58,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from calc.accelerations import Accelerations
 from calc.modes import Mode
-from calc.signals import JUMP_TOLERANCE, DriveSignal, pullback_signal
+from calc.signals import JUMP_TOLERANCE, DriveSignal, TrigSignal, pullback_signal
 from calc.startup import Criterion
 from calc.trajectory import Trajectory
 
@@ -740,6 +740,17 @@ def brent(
     return b
 
 
+def headway_by_symmetry(signal: DriveSignal, friction: Friction) -> bool:
+    """False where symmetry rules out headway: a sine (a series of one harmonic, or of
+    odd harmonics only) on a rod that pulls the slider alike both ways (level, or upside
+    down). The motion mirrored and half a period on is then as much a steady state; from
+    rest the slider goes to one of no headway (simulated for mu_0/mu_d from 1 to 10, 300 Hz
+    to 200 kHz, every phase: within 2e-12 of the rod's speed, the rounding)."""
+    level = friction.a0_minus == -friction.a0_plus and friction.ad_minus == -friction.ad_plus
+    odd = isinstance(signal, TrigSignal) and not np.any(signal.coefficients[1::2])
+    return not (level and odd)
+
+
 @dataclass(frozen=True)
 class Simulation:
     """A drive signal simulated from rest, period by period, and its steady state (SI)."""
@@ -799,7 +810,12 @@ class Simulation:
 
     @property
     def moves(self) -> bool:
-        """False where the slider makes no headway in steady state."""
+        """False where the slider makes no headway in steady state, and for a pure sine
+        on a level rod (:func:`headway_by_symmetry`), whose simulation came out at a
+        rounding of the rod's speed (1.4e-12 m/s at 70 kHz, beside 5.5 m/s), which the
+        slider's own swing (0.4 mm/s) took for headway."""
+        if not headway_by_symmetry(self.signal, self.friction):
+            return False
         peak = max(abs(self.steady.v_min), abs(self.steady.v_max))
         return abs(self.steady.velocity) > CONVERGENCE * max(peak, 1e-300)
 

@@ -663,15 +663,6 @@ class Study:
         }
 
 
-def _level(acc: Any) -> bool:
-    """Whether the slider is pulled alike both ways (a level rod, or one upside down).
-    There a pure sine, the Fourier series of one harmonic, makes no headway, by symmetry:
-    its motion mirrored and half a period on is as much a steady state. Simulated, it came
-    out at a rounding of the rod's speed (the paper's motor at 70 kHz: 1.4e-12 m/s, beside
-    5.5 m/s), with a start-up of 1 period, the study's quickest."""
-    return bool(acc.a0_minus == -acc.a0_plus and acc.ad_minus == -acc.ad_plus)
-
-
 def _candidate(
     drive: DriveSignal,
     acc: Any,
@@ -682,7 +673,6 @@ def _candidate(
 ) -> Candidate:
     result = simulate(drive, acc, q=q, record=False)  # figures only: no trajectory
     harmonics = round(drive.highest_frequency * drive.period)
-    moves = not (harmonics == 1 and _level(acc))
     # F/N and F as designed: 1/T of a period N/F is F/N only to rounding, and N times
     # it came out above F (2 kHz, N = 5: 2000.0000000000002 Hz)
     return Candidate(
@@ -690,12 +680,12 @@ def _candidate(
         frequency=max_frequency / harmonics,
         highest_frequency=max_frequency,
         simulated_periods=result.simulated_periods,
-        velocity=result.velocity if moves else 0.0,
-        startup_periods=result.startup_periods(criterion) if moves else None,
-        startup_time=result.startup_time(criterion) if moves else None,
-        smoothness=result.smoothness if moves else 0.0,
+        velocity=result.velocity,
+        startup_periods=result.startup_periods(criterion),
+        startup_time=result.startup_time(criterion),
+        smoothness=result.smoothness,
         stick_fraction=result.steady.stick_fraction,
-        observed_mode=result.observed_mode if moves else None,
+        observed_mode=result.observed_mode,
         **known,
     )
 

@@ -632,6 +632,30 @@ def test_a_symmetric_signal_makes_no_headway() -> None:
     assert result.smoothness == 0.0
 
 
+def test_a_sine_on_a_level_rod_makes_no_headway_whatever_its_rounding() -> None:
+    """At 70 kHz the paper motor's slider swings by 0.4 mm/s under a sine of the 25 um
+    stroke, whose rod moves at 5.5 m/s: the simulation's v̄∞ of 1.4e-12 m/s, a rounding of
+    the rod's speed, was above 1e-9 of the slider's swing, and `inertia simulate` gave it
+    as headway with p_0.99 = 1 and a mode observed (the study alone said it gets
+    nowhere). By symmetry it makes none; nor does a series of odd harmonics only. On a
+    rod inclined at all the same sine drives the slider downhill, as computed."""
+    period = 1.0 / 70e3  # the study's N = 1 candidate of discrete slip-slip at 70 kHz
+    ideal = ideal_signal(Mode.DISCRETE_SLIP_SLIP, 25e-6, 980000.0000000001, *PAPER[2:])
+    sine = fourier_signal(ideal, 1, 25e-6)
+    odd = TrigSignal(period, sine.offset, np.array([sine.coefficients[0], 0j, 1e-7]))
+    for signal in (sine, odd):
+        result = simulate(signal, PAPER)
+        assert result.steady.velocity != 0.0  # the rounding, else this tests nothing
+        assert not result.moves
+        assert (result.velocity, result.step, result.smoothness) == (0.0, 0.0, 0.0)
+        assert result.startup_periods() is None
+        assert result.observed_mode is None
+    tilt = 9.81 * math.sin(math.radians(1e-3))  # downhill, in the positive direction
+    inclined = simulate(sine, tuple(a + tilt for a in PAPER))
+    assert inclined.moves
+    assert inclined.velocity > 1e-6
+
+
 def test_friction_must_be_ordered() -> None:
     with pytest.raises(ValueError, match="a0\\+ >= ad\\+ > 0"):
         Friction.of((1.0, -1.0, 2.0, -1.0))
