@@ -350,6 +350,32 @@ def test_sweep_kappas_are_the_doubles_nearest_to_the_even_steps(kappa: str) -> N
     assert at_one == ["discrete-stick-slip", "continuous-stick-slip"]
 
 
+# 1 + 2**-53, written out: the midpoint between the doubles 1 and 1.0000000000000002
+MIDPOINT = "1.00000000000000011102230246251565404236316680908203125"
+
+
+@pytest.mark.parametrize(
+    ("start", "stop", "count"),
+    [
+        ("0.2", "1.1", 10),
+        ("+.5", "1.", 7),
+        ("4E0", "1e-1", 13),
+        ("1e-12", "1e12", 7),
+        # the middle step is 1.5e-70 past the midpoint, so the nearest double is the upper
+        # one; rounded to 60 digits first, it fell on the midpoint, and then to the even 1
+        (MIDPOINT, MIDPOINT + "0" * 15 + "3", 3),
+    ],
+)
+def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, count: int) -> None:
+    from fractions import Fraction
+
+    from calc.cli.query import evenly_spaced
+
+    first, last = Fraction(start), Fraction(stop)
+    exact = [first + (last - first) * Fraction(i, count - 1) for i in range(count)]
+    assert evenly_spaced(start, stop, count) == [float(x) for x in exact]
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [

@@ -5,8 +5,9 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Callable
-from decimal import Decimal, localcontext
+from decimal import Decimal
 from enum import StrEnum
+from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -479,12 +480,18 @@ def evenly_spaced(start: str, stop: str, count: int) -> list[float]:
     >>> evenly_spaced("0.2", "1.1", 10)[7:]
     [0.9, 1.0, 1.1]
     """
-    with localcontext() as context:
-        context.prec = 60  # far beyond the 17 digits of a double: each is rounded once
-        first, last = Decimal(start), Decimal(stop)
-        span, steps = last - first, count - 1
-        inner = [float(first + span * i / steps) for i in range(1, steps)]
-    return [float(first), *inner, float(last)] if count > 1 else [float(first)]
+    # exact, in integers: (first (steps - i) + last i) / steps, rounded once by Python's
+    # true division; decimals rounded to 60 digits first fell on the midpoint between two
+    # doubles where the exact step was just past it (1 + 2**-53 and 3e-70 beyond it)
+    first, last = Fraction(Decimal(start)), Fraction(Decimal(stop))
+    if count == 1:
+        return [float(first)]
+    steps = count - 1
+    low = first.numerator * last.denominator
+    high = last.numerator * first.denominator
+    below = first.denominator * last.denominator * steps
+    inner = [(low * (steps - i) + high * i) / below for i in range(1, steps)]
+    return [float(first), *inner, float(last)]
 
 
 @app.command(epilog=SWEEP_EPILOG)
