@@ -121,19 +121,20 @@ def write_atomic(path: str | Path, data: bytes) -> None:
     write_all_atomic([(path, data)])
 
 
-def write_all_atomic(files: Sequence[tuple[str | Path, bytes]]) -> None:
+def write_all_atomic(files: Sequence[tuple[str | Path, bytes]], tag: str = "") -> None:
     """Write several files as :func:`write_atomic` does, all or none: every temporary
     file is written before any is renamed, so a write that fails (a full disk) leaves
     none of them new. Ctrl-C, SIGTERM and SIGHUP take effect when the files are written:
     where a termination is not handled it kills the process at once, which left the
-    temporary file behind, and an interrupt between two renames left one file new."""
+    temporary file behind, and an interrupt between two renames left one file new.
+    ``tag`` goes into the names of the temporary files, for :func:`remove_staged`."""
     staged: list[tuple[str, Path]] = []
     target = Path()
     with interrupts.held_back(*interrupts.STOPPING):  # the temporary files removed, too
         try:
             for path, data in files:
                 target = Path(path)
-                staged.append((_staged(target, data), target))
+                staged.append((_staged(target, data, tag), target))
             for temporary, target in staged:
                 os.replace(temporary, target)
         except OSError as exc:  # named by the file it was to write, not by a temporary one
@@ -153,16 +154,20 @@ def check_writable(folder: str | Path) -> None:
     os.unlink(temporary)
 
 
-def remove_staged(targets: Iterable[str | Path]) -> None:
+def remove_staged(targets: Iterable[str | Path], tag: str) -> None:
     """Remove the temporary files that :func:`write_all_atomic` left beside ``targets``
     where the process writing them was killed (kill -9, the kernel short of memory)
-    between making them and renaming them; call it once that process has ended."""
+    between making them and renaming them; call it once that process has ended. Only
+    those named with ``tag`` (not empty): a file of the user's named like one
+    (``.x.html.bak.tmp``), or one another run is writing at the time, is left alone."""
+    if not tag:
+        raise ValueError("remove_staged needs the tag the files were written with")
     wanted: dict[Path, set[str]] = {}
     for target in map(Path, targets):
         wanted.setdefault(target.parent, set()).add(target.name)
     for folder, names in wanted.items():
         staging = re.compile(
-            rf"\.({'|'.join(map(re.escape, names))})\.[a-z0-9_]+\.tmp"  # as _staged names them
+            rf"\.({'|'.join(map(re.escape, names))})\.{re.escape(tag)}\.[a-z0-9_]+\.tmp"
         )
         with suppress(OSError):  # a folder gone or unreadable: nothing of ours to remove
             for entry in os.scandir(folder):
@@ -177,16 +182,18 @@ def _unstage(staged: Sequence[tuple[str, Path]]) -> None:
             os.unlink(temporary)
 
 
-def _staged(target: Path, data: bytes) -> str:
+def _staged(target: Path, data: bytes, tag: str = "") -> str:
     """A temporary file beside ``target`` holding ``data``, with the mode ``target`` is to
-    have (that of the file it replaces, or the umask's)."""
+    have (that of the file it replaces, or the umask's): ``.<name>.[<tag>.]<random>.tmp``."""
     try:
         found = os.lstat(target).st_mode
         mode = stat.S_IMODE(found) if stat.S_ISREG(found) else _file_mode()
     except OSError:  # nothing there yet
         mode = _file_mode()
     handle, temporary = tempfile.mkstemp(
-        dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"
+        dir=target.parent,
+        prefix=f".{target.name}.{tag}." if tag else f".{target.name}.",
+        suffix=".tmp",
     )
     try:
         with os.fdopen(handle, "wb") as stream:

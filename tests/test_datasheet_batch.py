@@ -281,10 +281,10 @@ def test_a_motor_is_written_whole_or_not_at_all(
         Path(path).write_bytes(b"old")
     staged = files._staged
 
-    def full_at_the_pdf(target: Path, data: bytes) -> str:
+    def full_at_the_pdf(target: Path, data: bytes, tag: str = "") -> str:
         if target.suffix == ".pdf":
             raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
-        return staged(target, data)
+        return staged(target, data, tag)
 
     monkeypatch.setattr(files, "_staged", full_at_the_pdf)
     outcome = make_job(job, dt.date(2023, 11, 14))
@@ -637,20 +637,28 @@ def test_a_worker_killed_while_it_writes_leaves_no_temporary_file(  # type: igno
         pytest.skip("the workers would not see the patched write_all_atomic")
     write_all = batch.write_all_atomic
 
-    def killed_before_renaming(staged):  # type: ignore[no-untyped-def]
+    def killed_before_renaming(staged, *tag):  # type: ignore[no-untyped-def]
         if any("doomed" in str(path) for path, _ in staged):
             for path, data in staged:
-                files._staged(Path(path), data)
+                files._staged(Path(path), data, *tag)
             os.kill(os.getpid(), signal.SIGKILL)
-        write_all(staged)
+        write_all(staged, *tag)
 
     monkeypatch.setattr(batch, "write_all_atomic", killed_before_renaming)
     folder = _motors(tmp_path, "a", "doomed")
     out = tmp_path / "out"
+    out.mkdir()
+    # named as the temporary files were, but a file of the user's, and one that another
+    # run into OUTDIR is writing: they were removed as well
+    others = [".motor-doomed.html.bak.tmp", ".motor-doomed.pdf.x1y2z3_4.tmp"]
+    for name in others:
+        (out / name).write_bytes(b"not this run's")
     err = io.StringIO()
     assert make_datasheets([str(folder)], out, jobs=2, stderr=err) == 2
     assert f"{folder / 'doomed.yaml'}: {batch.WORKER_LOST}" in err.getvalue().splitlines()
-    assert not [p for p in files_in(out) if "doomed" in p]
+    assert [p for p in files_in(out) if "doomed" in p] == sorted(others)
+    for name in others:
+        (out / name).unlink()
     _only_whole_files(out)
 
 

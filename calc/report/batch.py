@@ -196,6 +196,8 @@ class Job:
     seen: tuple[Seen, ...] | None = None
     """What stood at each path when the run looked (see :func:`_seen`), each checked
     again just before the files are written; None: anything may be replaced (--force)."""
+    tag: str = ""
+    """The run's mark in the names of its temporary files (see :func:`_run_tag`)."""
 
 
 @dataclass(frozen=True)
@@ -321,7 +323,7 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     if appeared:
         return Outcome(problems=tuple(appeared))
     try:  # all or none: a full disk at the PDF leaves no new HTML either
-        write_all_atomic([(path, data) for _, path, data in made])
+        write_all_atomic([(path, data) for _, path, data in made], job.tag)
     except OSError as exc:  # a full disk, a quota, a file system that refuses
         return Outcome(problems=(_unwritable(exc.filename, exc, job.file),))
     outcome = Outcome(entry=entry)
@@ -576,7 +578,9 @@ def make_datasheets(
             refuse(found.problems, found.bug)
     read = {identity(file) for file in files}  # never replaced, not even with force
     todo = [
-        job if force else dataclasses.replace(job, seen=tuple(_seen(p) for _, p in job.outputs))
+        dataclasses.replace(
+            job, tag=_run_tag(), seen=None if force else tuple(_seen(p) for _, p in job.outputs)
+        )
         for job in plan(named, out, formats)
         if not refuse(_in_the_way((path for _, path in job.outputs), force, read, job.file))
     ]
@@ -688,6 +692,13 @@ def _in_the_way(
     return problems
 
 
+def _run_tag() -> str:
+    """What the temporary files of this run's datasheets are named with, so that those a
+    killed worker left are told from a file of the user's named like them, or from those
+    of another run into the same OUTDIR: the process that runs the batch."""
+    return f"inertia-{os.getpid()}"
+
+
 def _run(
     todo: Sequence[Job], date: dt.date, workers: int, show: bool, err: TextIO
 ) -> list[Outcome]:
@@ -736,7 +747,7 @@ def _run(
                         advance(outcome)
                 lost = [job for index, job in enumerate(todo) if outcomes[index] is None]
                 # a worker killed between writing its temporary files and renaming them
-                remove_staged(path for job in lost for _, path in job.outputs)
+                remove_staged((path for job in lost for _, path in job.outputs), _run_tag())
                 for index, job in enumerate(todo):  # the pool takes no more
                     if outcomes[index] is None:
                         outcomes[index] = outcome = Outcome(
