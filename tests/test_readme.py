@@ -137,6 +137,10 @@ def _mismatch(shown: object, printed: object, where: str = "") -> str | None:
         for key in keys:
             if key not in printed:
                 return f"{where}: no key {key!r}"
+        ordered = [key for key in printed if key in keys]  # with keys left out, too
+        if ordered != keys:
+            return f"{where}: the keys are in the order {ordered}, not {keys}"
+        for key in keys:
             found = _mismatch(shown[key], printed[key], f"{where}.{key}")
             if found:
                 return found
@@ -187,3 +191,14 @@ def test_json_example_is_what_the_command_prints(block: str, command: list[str])
     ).stdout  # fmt: skip
     found = _mismatch(_example(block), json.loads(printed))
     assert found is None, f"inertia {' '.join(command)}: the README shows {found}"
+
+
+def test_an_example_with_keys_left_out_keeps_the_order_of_those_shown() -> None:
+    """`"...": ...` leaves keys out, not their order: an example that showed "kappa"
+    before "mode" where those are left out matched all the same."""
+    printed = {"mode": "m", "kappa": 1.0, "velocity": 2.0}
+    assert _mismatch(_example('{"mode": "m", "kappa": 1.0, "...": ...}'), printed) is None
+    assert _mismatch(_example('{"mode": "m", "...": ..., "velocity": 2.0}'), printed) is None
+    assert _mismatch(_example('{"kappa": 1.0, "mode": "m", "...": ...}'), printed) == (
+        ": the keys are in the order ['mode', 'kappa'], not ['kappa', 'mode']"
+    )
