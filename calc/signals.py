@@ -29,6 +29,7 @@ References
 from __future__ import annotations
 
 import cmath
+import functools
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Callable
@@ -306,14 +307,17 @@ class TrigSignal(DriveSignal):
 
     def derivative(self, tau: ArrayLike, order: int) -> FloatArray:
         """The ``order``-th derivative (0..4) at ``tau``."""
-        t = np.asarray(tau, dtype=float)
-        k = np.arange(1, self.harmonics + 1)
-        phase = np.exp(1j * (2.0 * math.pi / self.period) * np.multiply.outer(t, k))
-        value: FloatArray = (phase @ self._derived[order]).real
+        return self._from_phases(_phases(self.period, self.harmonics, tau), order)
+
+    def _from_phases(self, phases: ComplexArray, order: int) -> FloatArray:
+        """The ``order``-th derivative from exp(i k omega tau) (:func:`_phases`)."""
+        value: FloatArray = (phases @ self._derived[order]).real
         return value + self.offset if order == 0 else value
 
     def evaluate(self, tau: ArrayLike) -> State:
-        return self.derivative(tau, 0), self.derivative(tau, 1), self.derivative(tau, 2)
+        phases = _phases(self.period, self.harmonics, tau)  # once for all three
+        at = self._from_phases
+        return at(phases, 0), at(phases, 1), at(phases, 2)
 
     def jerk(self, tau: ArrayLike) -> FloatArray:
         return self.derivative(tau, 3)
@@ -354,12 +358,24 @@ class TrigSignal(DriveSignal):
         """Times in (0, T) where the ``order``-th derivative crosses ``level``."""
         for n in (order, order + 1):  # on the root grid, shared by every level
             if n not in self._on_grid:
-                self._on_grid[n] = self.derivative(self._root_grid, n)
+                grid = _root_grid_phases(self.period, self.harmonics)
+                self._on_grid[n] = self._from_phases(grid, n)
         k = np.arange(1, self.harmonics + 1) * (2.0 * math.pi / self.period)
         curvature = float(np.sum(np.abs(self.coefficients) * k ** (order + 2)))
+        # the search asks for the derivative and its slope at the same times: the
+        # exponentials (most of the cost) are computed once for both
+        last: list[Any] = [None, None]
+
+        def phases(t: FloatArray) -> ComplexArray:
+            key = (t.shape, t.tobytes())
+            if last[0] != key:
+                last[:] = key, _phases(self.period, self.harmonics, t)
+            result: ComplexArray = last[1]
+            return result
+
         return find_crossings(
-            lambda t: self.derivative(t, order) - level,
-            lambda t: self.derivative(t, order + 1),
+            lambda t: self._from_phases(phases(t), order) - level,
+            lambda t: self._from_phases(phases(t), order + 1),
             self._root_grid,
             curvature * (1.0 + 1e-12),
             (self._on_grid[order] - level, self._on_grid[order + 1]),
@@ -372,6 +388,26 @@ class TrigSignal(DriveSignal):
     @property
     def highest_frequency(self) -> float:
         return self.harmonics / self.period
+
+
+def _phases(period: float, harmonics: int, tau: ArrayLike) -> ComplexArray:
+    """exp(i k omega tau), k = 1..N, omega = 2 pi / T: one row for each time in ``tau``."""
+    t = np.asarray(tau, dtype=float)
+    k = np.arange(1, harmonics + 1)
+    result: ComplexArray = np.exp(1j * (2.0 * math.pi / period) * np.multiply.outer(t, k))
+    return result
+
+
+@functools.lru_cache(maxsize=2)
+def _root_grid_phases(period: float, harmonics: int) -> ComplexArray:
+    """:func:`_phases` on the root grid of a trigonometric signal of N harmonics and period
+    T (:data:`ROOT_POINTS_PER_HARMONIC` intervals a harmonic), which depends on T and N
+    alone: a Fourier series and the draft it is fitted from (:func:`_fit_to_stroke`) share
+    it, and with it the most costly part of their root searches. Read-only."""
+    grid = np.linspace(0.0, period, ROOT_POINTS_PER_HARMONIC * harmonics + 1)
+    result = _phases(period, harmonics, grid)
+    result.flags.writeable = False
+    return result
 
 
 def find_crossings(
