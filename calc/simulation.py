@@ -1001,6 +1001,50 @@ def simulate(
     >>> round(result.velocity * 1e3, 4), result.startup_periods(), round(result.smoothness, 3)
     (87.6835, 11, 4.9)
     """
+    return _simulate(signal, accelerations, q, periods, max_periods, record, progress, None)
+
+
+def simulate_startup(
+    signal: DriveSignal,
+    accelerations: Accelerations | tuple[float, float, float, float],
+    *,
+    q: float = 0.99,
+    criterion: Criterion = "paper",
+    max_periods: int = MAX_PERIODS,
+) -> Simulation:
+    """Simulate a drive signal from rest until its start-up by ``criterion`` is reached:
+    what a comparison of signals needs.
+
+    The steady state and p_q by ``criterion`` are those of :func:`simulate`, which goes on
+    to the other criterion's p_q and to convergence, up to ten times p_q (in the 1 MHz
+    study of the paper's motor, more than half of the periods it simulated came after
+    p_q). This stops at the end of the chunk of periods in which p_q falls, after the
+    first chunk where the slider makes no headway (it has no p_q), and at ``max_periods``
+    where the start-up takes longer. The segments are not kept (``record=False``).
+
+    Examples
+    --------
+    >>> from calc.signals import ideal_signal
+    >>> acc = (123.9877257142857, -123.9877257142857, 112.7161142857143, -112.7161142857143)
+    >>> signal = ideal_signal(Mode.CONTINUOUS_SLIP_SLIP, 25e-6, 4 * acc[0], *acc[2:])
+    >>> result = simulate_startup(signal, acc)
+    >>> round(result.velocity * 1e3, 4), result.startup_periods(), result.simulated_periods
+    (87.6835, 11, 24)
+    """
+    return _simulate(signal, accelerations, q, None, max_periods, False, None, criterion)
+
+
+def _simulate(
+    signal: DriveSignal,
+    accelerations: Accelerations | tuple[float, float, float, float],
+    q: float,
+    periods: int | None,
+    max_periods: int,
+    record: bool,
+    progress: Callable[[int, float], None] | None,
+    until: Criterion | None,
+) -> Simulation:
+    """:func:`simulate`, or with ``until`` :func:`simulate_startup` by that criterion."""
     simulator = Simulator(signal, accelerations)
     wanted = max(periods or 0, 1)
     chunk = max(wanted, 8)
@@ -1032,6 +1076,8 @@ def simulate(
         )
         if progress is not None:
             progress(done, float(stats.displacement[-1]) / signal.period)
+        if until is not None and (not result.moves or result.startup_periods(until) is not None):
+            break
         started = [result.startup_periods(c) for c in ("paper", "exact")]
         if not result.moves or None not in started:
             # a slow approach is not followed to 1e-9 for ever: converged_period says

@@ -87,6 +87,7 @@ from calc.simulation import (
     discrete_dwell,
     periodic_motion,
     simulate,
+    simulate_startup,
 )
 from calc.startup import Criterion
 from calc.tables import CRITERION_TEXT, other_direction
@@ -550,7 +551,8 @@ class Candidate:
     highest_frequency: float | None = None
     """The highest harmonic [Hz], the limit it was designed to; None: harmonics/T."""
     simulated_periods: int | None = None
-    """The periods simulated from rest: a start-up they do not reach is longer."""
+    """The periods simulated from rest, up to the start-up
+    (:func:`calc.simulation.simulate_startup`): a start-up they do not reach is longer."""
 
     @property
     def label(self) -> str:
@@ -671,7 +673,8 @@ def _candidate(
     max_frequency: float,
     **known: Any,
 ) -> Candidate:
-    result = simulate(drive, acc, q=q, record=False)  # figures only: no trajectory
+    # figures only, to the start-up: no trajectory, nor the periods after p_q
+    result = simulate_startup(drive, acc, q=q, criterion=criterion)
     harmonics = round(drive.highest_frequency * drive.period)
     # F/N and F as designed: 1/T of a period N/F is F/N only to rounding, and N times
     # it came out above F (2 kHz, N = 5: 2000.0000000000002 Hz)

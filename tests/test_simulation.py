@@ -30,8 +30,9 @@ from calc.simulation import (
     discrete_dwell,
     periodic_motion,
     simulate,
+    simulate_startup,
 )
-from calc.startup import continuous_cycle, mean_velocities, velocity_sequences
+from calc.startup import Criterion, continuous_cycle, mean_velocities, velocity_sequences
 from calc.trajectory import ideal_trajectory
 
 # The simulation is exact to rounding (1e-15); the contract is 1e-9 relative, far above
@@ -70,18 +71,18 @@ def test_ideal_signals_give_table_2(mode: Mode, direction: str, motor, stick, sl
     acc, a_r, signal = _setup(motor, mode, stick, slip, direction)
     result = simulate(signal, acc, q=q)
     for criterion in ("paper", "exact"):
-        table = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, criterion)  # type: ignore[arg-type]
+        table = indicators(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, q, criterion)
         assert result.period == pytest.approx(float(table.period), rel=1e-12)
         assert result.velocity == pytest.approx(float(table.velocity), rel=REL)
         assert result.steady.step == pytest.approx(float(table.step), rel=REL)
         assert result.smoothness == pytest.approx(float(table.smoothness), rel=REL)
-        simulated = result.startup_periods(criterion)  # type: ignore[arg-type]
+        simulated = result.startup_periods(criterion)
         assert simulated is not None
         if _clear_of_the_threshold(
             mode, motor, a_r, acc, q, max(simulated, int(table.startup_periods))
         ):
             assert simulated == int(table.startup_periods), criterion
-            assert result.startup_time(criterion) == pytest.approx(float(table.startup_time))  # type: ignore[arg-type]
+            assert result.startup_time(criterion) == pytest.approx(float(table.startup_time))
     assert result.observed_mode is mode
 
 
@@ -521,6 +522,41 @@ def test_the_segments_of_every_chunk_are_kept_or_none() -> None:
     for kept, recorded in zip(figures.stats, result.stats, strict=True):
         np.testing.assert_array_equal(kept, recorded)
     assert figures.steady == result.steady
+
+
+STARTUPS: dict[str, tuple[Mode | None, float, float, Criterion]] = {
+    # p_0.5 about 80 at kappa = 200, where simulate follows the periods to 1000
+    "slow": (Mode.CONTINUOUS_SLIP_SLIP, 200.0, 0.5, "paper"),
+    "slower": (Mode.CONTINUOUS_SLIP_SLIP, 1000.0, 0.99, "exact"),
+    "fourier": (Mode.DISCRETE_STICK_SLIP, 0.5, 0.99, "paper"),
+    "no headway": (None, 0.0, 0.99, "paper"),
+}
+
+
+@pytest.mark.parametrize("case", list(STARTUPS))
+def test_a_simulation_to_the_start_up_is_the_start_of_the_whole_one(case: str) -> None:
+    """simulate_startup stops where the study has what it needs: its periods are the
+    first of simulate's, to the bit, with the same steady state and p_q."""
+    mode, kappa, q, criterion = STARTUPS[case]
+    acc = PAPER
+    if mode is None:  # a pure sine on a level rod
+        signal: PiecewiseSignal | TrigSignal = TrigSignal(1e-3, 12.5e-6, np.array([-12.5e-6 + 0j]))
+        acc = (500.0, -500.0, 400.0, -400.0)
+    else:
+        signal = ideal_signal(mode, 25e-6, kappa * PAPER[0], *PAPER[2:])
+    if case == "fourier":
+        signal = fourier_signal(signal, 6, 25e-6)
+    whole = simulate(signal, acc, q=q, record=False)
+    short = simulate_startup(signal, acc, q=q, criterion=criterion)
+    assert short.steady == whole.steady
+    p = short.startup_periods(criterion)
+    assert p == whole.startup_periods(criterion)
+    assert short.simulated_periods <= whole.simulated_periods
+    if case.startswith("slow"):
+        assert p is not None
+        assert p <= short.simulated_periods < whole.simulated_periods
+    for part, full in zip(short.stats, whole.stats, strict=True):
+        np.testing.assert_array_equal(part, full[: short.simulated_periods])
 
 
 def test_a_simulation_without_segments_says_it_has_no_trajectory() -> None:

@@ -404,9 +404,9 @@ def test_a_start_up_longer_than_the_periods_simulated_is_said_so(  # type: ignor
     from calc import simulation
 
     def brief(*args, **kwargs):  # type: ignore[no-untyped-def]
-        return simulation.simulate(*args, **kwargs, max_periods=8)
+        return simulation.simulate_startup(*args, **kwargs, max_periods=8)
 
-    monkeypatch.setattr("calc.study.simulate", brief)
+    monkeypatch.setattr("calc.study.simulate_startup", brief)
     short = study(paper_motor, 5000.0, max_harmonics=6)
     whole = {(c.signal, c.mode, c.harmonics): c for c in paper_study.candidates}
     table = render_study_table(short).splitlines()
