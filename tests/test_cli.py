@@ -464,7 +464,7 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         (["sweep", MOTOR, "--kappa", "0.5:2:\uff11"], "not '\uff11'; write 1 (a number is "
          "written in the digits 0-9), though 1 is out of range: one kappa cannot span START "
          "to STOP, so N is at least 2"),
-        (  # numpy would sweep START alone
+        (  # it would sweep START alone
             ["sweep", MOTOR, "--kappa", "0.5:2:1"],
             "inertia sweep: --kappa: '0.5:2:1': one kappa cannot span START to STOP; give N >= "
             "2, or 0.5:0.5:1 for START alone",
