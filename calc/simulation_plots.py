@@ -446,6 +446,7 @@ def study_figure(result: Study) -> Figure:
         from matplotlib.ticker import MaxNLocator
 
         axes.xaxis.set_major_locator(MaxNLocator(MAX_TICKS, integer=True))
+        axes.set_xlim(0.5, most + 0.5)  # from N = 1: the margins showed a tick at N = 0
     if all(c.velocity >= 0.0 for c in result.candidates):
         axes.set_ylim(bottom=0.0)
     else:  # a signal that drives the slider backwards (a sine on an inclined rod): shown

@@ -632,6 +632,7 @@ def test_the_figure_labels_many_harmonics_legibly(paper_study) -> None:  # type:
     shown = [t for t in axes.get_xticks() if axes.get_xlim()[0] <= t <= axes.get_xlim()[1]]
     assert 5 <= len(shown) <= 21  # 100 before
     assert all(float(t).is_integer() for t in shown)
+    assert min(shown) >= 1  # no N = 0 on the axis, which starts at N = 1
     few = study_figure(paper_study).axes[0]
     assert list(few.get_xticks()) == list(range(1, 9))  # up to 20: every N
 
