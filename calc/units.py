@@ -447,6 +447,12 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(
             f"'{value}' has no unit; write it with one, such as {_readings(number, kind)}"
         )
+    per = _as_power("1" + unit_text.lstrip(), kind_name) if unit_text.startswith("/") else None
+    if per is not None:  # '1/s', '1000 /s': a number over a unit, told as '1000 1/s' is
+        raise ValueError(
+            f"'{value}': the unit '{unit_text}' has '/' without a unit before it; write "
+            f"'{number} {per}'; {hint}"
+        )
     try:
         facts = _unit_facts(unit_text, value, hint, kind_name)
     except ValueError:

@@ -196,6 +196,13 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "as '5 kHz'"),
         ("30 1/min", "frequency", "'30 1/min': cannot read the unit '1/min'; write it as a power, "
          "'min^-1'; expected a frequency such as '5 kHz'"),
+        # a number over a unit reads as the number and '/s': told the power too
+        ("1/s", "frequency", "'1/s': the unit '/s' has '/' without a unit before it; write "
+         "'1 s^-1'; expected a frequency such as '5 kHz'"),
+        ("1000 /min", "frequency", "'1000 /min': the unit '/min' has '/' without a unit before "
+         "it; write '1000 min^-1'; expected a frequency such as '5 kHz'"),
+        ("1/m", "frequency", "'1/m': the unit '/m' has '/' without a unit before it; expected "
+         "a frequency such as '5 kHz'"),
         # a power as SI documents write it, without '^': told to raise it
         ("9.81 m s-2", "acceleration", "'9.81 m s-2': cannot read the unit 'm s-2'; write a "
          "power with '^', 'm s^-2'; expected an acceleration such as '9.81 m/s^2'"),
