@@ -149,6 +149,15 @@ def slugify(text: str) -> str:
     return slug
 
 
+NOT_REPLACED = "not replaced (move it away, choose another -o, or give --force to replace it)"
+
+
+def _kept(path: str, reason: str, owner: str | None) -> Problem:
+    """The problem of a file in the way at ``path``: reported for ``owner``, the motor
+    file, if given ('motor.yaml: 'out/m.html' exists ...'), else for the path itself."""
+    return Problem(f"'{path}' {reason}", owner) if owner else Problem(reason, path)
+
+
 Seen = tuple[int, int, int, int] | None
 """A file as :func:`_seen` tells it from another, or from the same file changed."""
 
@@ -177,10 +186,9 @@ def _appeared(
         if now is None or now == before or made_here(path):
             continue
         reason = (
-            "was put there while the datasheets were made, not by inertia-calc; not "
-            "replaced (move it away, choose another -o, or give --force to replace it)"
+            f"was put there while the datasheets were made, not by inertia-calc; {NOT_REPLACED}"
         )
-        problems.append(Problem(f"'{path}' {reason}", owner) if owner else Problem(reason, path))
+        problems.append(_kept(path, reason, owner))
     return problems
 
 
@@ -684,11 +692,8 @@ def _in_the_way(
         elif force or not os.path.lexists(path) or made_here(path):
             continue
         else:
-            reason = (
-                "exists and was not made by inertia-calc; not replaced (move it away, choose "
-                "another -o, or give --force to replace it)"
-            )
-        problems.append(Problem(f"'{path}' {reason}", owner) if owner else Problem(reason, path))
+            reason = f"exists and was not made by inertia-calc; {NOT_REPLACED}"
+        problems.append(_kept(path, reason, owner))
     return problems
 
 
