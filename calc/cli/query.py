@@ -494,6 +494,20 @@ def evenly_spaced(start: str, stop: str, count: int) -> list[float]:
     return [float(first), *inner, float(last)]
 
 
+def swept_kappas(text: str) -> list[float]:
+    """The kappas of ``--kappa START:STOP:N``, as :func:`parse_kappa_range` checks it,
+    from START and STOP as written (:func:`evenly_spaced`).
+
+    Examples
+    --------
+    >>> swept_kappas(" 0.2 : 1.1 : 10")[7:]
+    [0.9, 1.0, 1.1]
+    """
+    _, _, count = parse_kappa_range(text)
+    start, stop = (part.strip() for part in text.split(":")[:2])
+    return evenly_spaced(start, stop, count)
+
+
 @app.command(epilog=SWEEP_EPILOG)
 def sweep(
     motor: Path = MotorArgument,
@@ -517,12 +531,11 @@ def sweep(
     from calc.motorfile import load_motor
     from calc.tables import render_sweep_csv
 
-    _, _, count = parse_kappa_range(kappa)
-    start, stop = kappa.split(":")[:2]
+    kappas = swept_kappas(kappa)
     check_q(q, "--q")
     result = run_sweep(
         load_motor(motor),
-        np.asarray(evenly_spaced(start.strip(), stop.strip(), count)),
+        np.asarray(kappas),
         direction=direction.value,
         q=q,
         startup_criterion=startup_criterion.value,
