@@ -292,8 +292,7 @@ class TrigSignal(DriveSignal):
         object.__setattr__(self, "_phases", 1j * omega * k if many else None)
         object.__setattr__(self, "_columns", np.stack(derived[:3], axis=1))
         object.__setattr__(self, "_motion_columns", np.stack(derived[1:3], axis=1))
-        points = ROOT_POINTS_PER_HARMONIC * len(self.coefficients)
-        object.__setattr__(self, "_root_grid", np.linspace(0.0, self.period, points + 1))
+        object.__setattr__(self, "_root_grid", root_grid(self.period, len(self.coefficients)))
         object.__setattr__(self, "_on_grid", {})  # derivatives there, as they are asked for
 
     @property
@@ -398,14 +397,20 @@ def _phases(period: float, harmonics: int, tau: ArrayLike) -> ComplexArray:
     return result
 
 
+def root_grid(period: float, harmonics: int) -> FloatArray:
+    """The times at which a trigonometric signal's root searches start: 0 to T in
+    :data:`ROOT_POINTS_PER_HARMONIC` intervals a harmonic. One definition for the grid
+    and for its exponentials (:func:`_root_grid_phases`), which must be the same times."""
+    return np.linspace(0.0, period, ROOT_POINTS_PER_HARMONIC * harmonics + 1)
+
+
 @functools.lru_cache(maxsize=2)
 def _root_grid_phases(period: float, harmonics: int) -> ComplexArray:
     """:func:`_phases` on the root grid of a trigonometric signal of N harmonics and period
     T (:data:`ROOT_POINTS_PER_HARMONIC` intervals a harmonic), which depends on T and N
     alone: a Fourier series and the draft it is fitted from (:func:`_fit_to_stroke`) share
     it, and with it the most costly part of their root searches. Read-only."""
-    grid = np.linspace(0.0, period, ROOT_POINTS_PER_HARMONIC * harmonics + 1)
-    result = _phases(period, harmonics, grid)
+    result = _phases(period, harmonics, root_grid(period, harmonics))
     result.flags.writeable = False
     return result
 
