@@ -708,3 +708,15 @@ def test_a_limit_of_megahertz_is_written_as_the_table_writes_numbers() -> None:
     assert "F = 1e9 Hz" in texts[1]
     assert "two-sine at 5e8 Hz" in render_study_table(fast)
     assert not any("e+" in text for text in [*texts, render_study_table(fast)])
+
+
+def test_a_two_sine_that_moves_nothing_is_not_called_the_fastest() -> None:
+    """The vertical lift upward at 300 Hz: no two-sine searched lifts the slider (v̄∞ = 0
+    at every ratio and phase), and the table's header still said "the fastest found"
+    above a row that gets nowhere."""
+    result = study(load_motor(PAPER_MOTOR.parent / "vertical-lift.yaml"), 300.0, max_harmonics=1)
+    assert result.two_sine is not None
+    assert result.two_sine.velocity <= 0.0
+    table = render_study_table(result)
+    assert "the fastest found" not in table
+    assert "°; none found drives the slider:\n2 " in table
