@@ -528,8 +528,10 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
 
 # A line that starts with a key: 'stroke:' followed by a space, or ending the line.
 _KEY_LINE = re.compile(r"\s*(?:- +)?[^\s#:'\"\[{][^#:]*:(?:\s|$)")
-# A key as motor files write them: 'stroke', 'max_frequency'.
-_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*")
+# A key as motor files write them ('stroke', 'max_frequency'); what was written for its
+# ': ' -- a space ('stroke 25 um'), a ':' misplaced or doubled ('stroke :25 um',
+# 'stroke::25 um'), the '=' or ';' of other formats ('stroke = 25 um'); and its value.
+_KEY_SEPARATED = re.compile(r"([A-Za-z_][A-Za-z0-9_-]*)(?:(\s*(?:::+|:|=+|;)\s*|\s+)(\S.*)?)?")
 # A line whose first ':' has no space after it: 'stroke:25 um'.
 _KEY_UNSPACED = re.compile(r"(\s*)([^\s#:'\"\[{][^#:\s]*):(\S.*)")
 
@@ -681,13 +683,21 @@ def _key_without_colon(opener: str, number: int, column: int) -> tuple[str, tupl
     on line ``number`` from ``column`` (both 0-based)."""
     at = (number + 1, column + 1)
     unspaced = _KEY_UNSPACED.fullmatch(_uncommented(opener))
-    if unspaced is not None:  # 'stroke:25 um', read as one piece of text
+    if unspaced is not None and not unspaced[3].startswith(":"):  # 'stroke:25 um'
         return f"a key needs a space after its ':'; write '{unspaced[2]}: {unspaced[3]}'", at
-    words = opener[column:].split(None, 1)
-    if not words or not _NAME.fullmatch(words[0]):  # no key before ('!stroke: 25', '|#')
+    found = _KEY_SEPARATED.fullmatch(opener[column:])
+    if found is None:  # no key before ('!stroke: 25', '|#')
         return None
-    fix = f"; write '{words[0]}: {words[1]}'" if len(words) == 2 else ""
+    fix = _key_fix(found)
+    if found[2] is not None and found[2].strip():  # 'stroke :25 um', 'stroke = 25 um'
+        return f"a key is followed by ': ', not '{found[2].rstrip()}'{fix}", at
     return f"this line has no ': ' after its key{fix}", at
+
+
+def _key_fix(found: re.Match[str]) -> str:
+    """The fix a message names for a :data:`_KEY_SEPARATED` match: "; write 'stroke: 25 um'",
+    or '' where the key has no value."""
+    return f"; write '{found[1]}: {found[3].rstrip()}'" if found[3] is not None else ""
 
 
 def _reserved_first(line: str, mark: Any) -> tuple[str, tuple[int, int]] | None:
@@ -740,7 +750,7 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
         return None
     where = (above + 1, _key_column(previous) + 1)
     unspaced = _KEY_UNSPACED.fullmatch(previous.rstrip())
-    if unspaced is not None:
+    if unspaced is not None and not unspaced[3].startswith(":"):  # not 'stroke::25 um'
         fix = f"{unspaced[2]}: {unspaced[3]}"
         return (
             f"a key needs a space after its ':', or this line and the next are read as one "
@@ -755,9 +765,14 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
                 "quote the value",
                 here,
             )
-        words = previous[where[1] - 1 :].split(None, 1)
-        named = len(words) == 2 and _NAME.fullmatch(words[0])  # not 'name?: x' for 'name? x'
-        fix = f"; write '{words[0]}: {words[1]}'" if named else ""
+        found = _KEY_SEPARATED.fullmatch(previous[where[1] - 1 :])  # not 'name?' of 'name? x'
+        fix = _key_fix(found) if found is not None else ""
+        if found is not None and found[2] is not None and found[2].strip():  # 'stroke = 25 um'
+            return (
+                f"a key is followed by ': ', not '{found[2].rstrip()}', or the next line is "
+                f"read as part of this one{fix}",
+                where,
+            )
         return (
             f"this line has no ': ' after its key, and the next is read as part of it{fix}",
             where,

@@ -1023,3 +1023,41 @@ def test_two_choices_at_once_are_told_the_one_that_means_them(line: str, hint: s
         parse_motor(f"{text}requirements:\n  {line}\n", "m.yaml")
     (problem,) = caught.value.problems
     assert problem.message.endswith(f"; {hint}")
+
+
+@pytest.mark.parametrize(
+    ("written", "problem"),
+    [
+        ("stroke :25 um", "6:1: invalid YAML: a key is followed by ': ', not ' :'; write "
+         "'stroke: 25 um'"),
+        ("stroke::25 um", "6:1: invalid YAML: a key is followed by ': ', not '::'; write "
+         "'stroke: 25 um'"),
+        ("stroke = 25 um", "6:1: invalid YAML: a key is followed by ': ', not ' ='; write "
+         "'stroke: 25 um'"),
+        ("stroke=25 um", "6:1: invalid YAML: a key is followed by ': ', not '='; write "
+         "'stroke: 25 um'"),  # was pointed at line 7, in the parser's words
+        ("stroke; 25 um", "6:1: invalid YAML: a key is followed by ': ', not ';'; write "
+         "'stroke: 25 um'"),
+        ("  dynamic :0.16", "9:3: invalid YAML: a key is followed by ': ', not ' :', or the "
+         "next line is read as part of this one; write 'dynamic: 0.16'"),
+        ("  dynamic = 0.16", "9:3: invalid YAML: a key is followed by ': ', not ' =', or the "
+         "next line is read as part of this one; write 'dynamic: 0.16'"),
+    ],
+)  # fmt: skip
+def test_a_key_followed_by_other_than_its_colon_and_space_is_told_the_line_to_write(
+    written: str, problem: str
+) -> None:
+    """'stroke :25 um' and 'stroke::25 um' were told to write 'stroke: :25 um', which
+    moves the ':' into the value, and 'stroke = 25 um' (the '=' of INI and TOML) 'stroke:
+    = 25 um'; the fix named is the line that loads."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    original = next(line for line in text.splitlines() if line.startswith(written[:6]))
+    bad = text.replace(original, written)
+    with pytest.raises(InputError) as caught:
+        parse_motor(bad, "m.yaml")
+    assert [str(p) for p in caught.value.problems] == [f"m.yaml:{problem}"]
+    parse_motor(bad.replace(written, " " * _indent_of(written) + _written_fix(problem)))
+
+
+def _indent_of(line: str) -> int:
+    return len(line) - len(line.lstrip(" "))
