@@ -27,6 +27,7 @@ from calc.yamlfile import (
     YamlDocument,
     decode,
     dotted,
+    lookalike,
     parse_document,
     read_bytes,
 )
@@ -249,6 +250,16 @@ def _unknown_key(path: Path_) -> str:
     key = str(path[-1])
     section = path[:-1]
     known = _fields_at(section)
+    odd = lookalike(key)
+    if odd is not None:  # pasted from a web page: '\u00a0\u00a0static', 'stroke\u00a0'
+        clean = " ".join("".join(" " if lookalike(c) else c for c in key).split())
+        said = f"unknown key; it {{}} {odd[1]}, which YAML does not read as a space"
+        if key[: odd[0]].strip(" "):
+            fix = f"; write '{clean}'" if clean in known else ""
+            return said.format("holds") + fix
+        if not section and clean in known:
+            return said.format("starts with") + f"; write '{clean}' at the start of the line"
+        return said.format("is indented with") + "; indent with plain spaces only"
     same = [name for name in known if name.lower() == key.lower()]
     if same:  # ROD_MASS
         return f"unknown key; did you mean '{same[0]}'?"

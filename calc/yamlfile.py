@@ -16,6 +16,7 @@ import os
 import re
 import stat
 import threading
+import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -512,7 +513,9 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
             message = "a tab indents this line; YAML indents with spaces only"
         else:
             start = getattr(exc, "context_mark", None)
-            explained = _explained(str(problem or ""), context, mark, start, lines)
+            explained = _lookalike(lines, mark) or _explained(
+                str(problem or ""), context, mark, start, lines
+            )
             if explained is not None:
                 message, (line_number, column) = explained[0], explained[1]
                 return Problem(f"invalid YAML: {message}", shown, line_number, column)
@@ -524,6 +527,58 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
         reason = getattr(exc, "reason", None) or message
         return Problem(f"invalid YAML: {reason}", shown, line, column)
     return Problem(f"invalid YAML: {message}", shown)
+
+
+# What text pasted from a web page, a word processor or an input method holds in place of
+# a space or a ':', and YAML reads as neither: the spaces of Unicode but the ASCII one
+# (U+00A0 NO-BREAK SPACE above all), the zero-width ones, and the full-width colon.
+_SPACE_LIKE = "\u00a0\u1680\u2000-\u200a\u202f\u205f\u3000"
+_ZERO_WIDTH = "\u200b\u2060\ufeff"
+# Where one of them breaks the syntax: in the indentation, or just after a key or its ':'
+# ('stroke:\u00a025 um', 'stroke\uff1a 25 um'); within a value it is text, and no error.
+_LOOKALIKE = re.compile(f"[{_SPACE_LIKE}{_ZERO_WIDTH}\uff1a]")
+_LOOKALIKE_AT = re.compile(rf" *(?:- +)*(?:[A-Za-z_][A-Za-z0-9_-]*:?)?({_LOOKALIKE.pattern})")
+
+
+def lookalike(text: str) -> tuple[int, str] | None:
+    """The index and name of the first character of ``text`` that looks like a space or a
+    ':' and is neither to YAML (U+00A0 NO-BREAK SPACE, ...); None where it has none.
+
+    >>> lookalike("\u00a0 static"), lookalike("stroke")
+    ((0, 'U+00A0 NO-BREAK SPACE'), None)
+    """
+    found = _LOOKALIKE.search(text)
+    if found is None:
+        return None
+    return found.start(), f"U+{ord(found[0]):04X} {unicodedata.name(found[0], 'SPACE')}"
+
+
+def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | None:
+    """A character that looks like a space or a ':' but is neither to YAML, where it
+    breaks the syntax on the line the parser stopped at or the one above it: what it is,
+    and the line to write. The parser's own words point at the line below, or at a line
+    it made the key of no mapping, and do not name the character, which cannot be seen."""
+    above = _content_above(lines, mark.line)
+    for number in range(mark.line if above is None else above, mark.line + 1):
+        line = _line(lines, number)
+        found = _LOOKALIKE_AT.match(line)
+        if found is None:
+            continue
+        character, column = found[1], found.start(1)
+        name = f"U+{ord(character):04X} {unicodedata.name(character, 'SPACE')}"
+        where = (number + 1, column + 1)
+        unseen = ", which cannot be seen," if character in _ZERO_WIDTH else ""
+        if not line[:column].strip():  # in the indentation
+            if unseen:
+                return f"{name} here{unseen} is no space to YAML; remove it", where
+            return f"{name} indents this line; YAML indents with spaces only", where
+        what = "no ':'" if character == "\uff1a" else "no space"
+        fixed = line[:column].rstrip(":") + ": " + line[column + 1 :].lstrip()
+        return (
+            f"{name} here{unseen} is {what} to YAML; write '{_uncommented(fixed.strip())}'",
+            where,
+        )
+    return None
 
 
 # A line that starts with a key: 'stroke:' followed by a space, or ending the line.

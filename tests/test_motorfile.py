@@ -1061,3 +1061,56 @@ def test_a_key_followed_by_other_than_its_colon_and_space_is_told_the_line_to_wr
 
 def _indent_of(line: str) -> int:
     return len(line) - len(line.lstrip(" "))
+
+
+@pytest.mark.parametrize(
+    ("original", "written", "problem"),
+    [
+        ("stroke: 25 um", "stroke:\u00a025 um", "6:8: invalid YAML: U+00A0 NO-BREAK SPACE here "
+         "is no space to YAML; write 'stroke: 25 um'"),  # was 7:1, "could not find ':'"
+        ("stroke: 25 um", "stroke\uff1a 25 um", "6:7: invalid YAML: U+FF1A FULLWIDTH COLON "
+         "here is no ':' to YAML; write 'stroke: 25 um'"),
+        ("stroke: 25 um", "stroke:\u3000 25 um", "6:8: invalid YAML: U+3000 IDEOGRAPHIC SPACE "
+         "here is no space to YAML; write 'stroke: 25 um'"),
+        ("stroke: 25 um", "stroke:\u200b25 um", "6:8: invalid YAML: U+200B ZERO WIDTH SPACE "
+         "here, which cannot be seen, is no space to YAML; write 'stroke: 25 um'"),
+        ("  static: 0.176", "  static:\u00a00.176", "10:10: invalid YAML: U+00A0 NO-BREAK "
+         "SPACE here is no space to YAML; write 'static: 0.176'"),
+        # was 'line 10 is indented deeper than the key of line 9', where the space is
+        ("  dynamic: 0.16", "\u00a0\u00a0dynamic: 0.16", "9:1: invalid YAML: U+00A0 NO-BREAK "
+         "SPACE indents this line; YAML indents with spaces only"),
+        ("  dynamic: 0.16", "  dynamic:\u00a00.16", "9:11: invalid YAML: U+00A0 NO-BREAK "
+         "SPACE here is no space to YAML; write 'dynamic: 0.16'"),
+        # parsed, as keys no motor file has: named by the character, which cannot be told
+        # from a space in the message
+        ("stroke: 25 um", "stroke\u00a0: 25 um", "6:1: stroke\u00a0: unknown key; it holds "
+         "U+00A0 NO-BREAK SPACE, which YAML does not read as a space; write 'stroke'"),
+        ("stroke: 25 um", "\u00a0stroke: 25 um", "6:1: \u00a0stroke: unknown key; it starts "
+         "with U+00A0 NO-BREAK SPACE, which YAML does not read as a space; write 'stroke' at "
+         "the start of the line"),
+        ("  static: 0.176", "\u00a0\u00a0static: 0.176", "10:1: \u00a0\u00a0static: unknown "
+         "key; it is indented with U+00A0 NO-BREAK SPACE, which YAML does not read as a space; "
+         "indent with plain spaces only"),
+    ],
+)  # fmt: skip
+def test_a_space_or_colon_that_yaml_does_not_read_as_one_is_named(
+    original: str, written: str, problem: str
+) -> None:
+    """A no-break space, as text copied from a web page holds, an ideographic space or a
+    full-width colon of an input method: the parser said 'could not find expected ':''
+    at the line below, or blamed the indentation of the next line, and named no
+    character; a key holding one was offered the key it looks like."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    line = next(line for line in text.splitlines() if line.startswith(original))
+    with pytest.raises(InputError) as caught:
+        parse_motor(text.replace(line, written), "m.yaml")
+    problems = [str(p) for p in caught.value.problems]
+    assert f"m.yaml:{problem}" in problems
+    assert len(problems) == (1 if "invalid YAML" in problem else 2)  # and the key missing
+    if "write '" not in problem:
+        return
+    fixed = _written_fix(problem).removesuffix("' at the start of the line")
+    if "invalid YAML" in problem:  # the line to write
+        parse_motor(text.replace(line, " " * _indent_of(original) + fixed))
+    else:  # the key to write
+        parse_motor(text.replace(line, fixed + written[written.index(":") :]))
