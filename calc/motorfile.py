@@ -41,6 +41,10 @@ HINTS = {
 }  # fmt: skip
 
 
+# A key that holds a known key and a value, with other than ': ' between them: in a flow
+# mapping ('{dynamic 0.16}', '{dynamic=0.16}') what YAML reads as one key.
+_KEY_RUN_ON = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)(\s*(?:=+|;)\s*|\s+)(\S.*)")
+
 # Words of a key that another word in the file's keys names: requirements.min_speed
 _SYNONYMS = (("speed", "velocity"),)
 
@@ -260,6 +264,12 @@ def _unknown_key(path: Path_) -> str:
         if not section and clean in known:
             return said.format("starts with") + f"; write '{clean}' at the start of the line"
         return said.format("is indented with") + "; indent with plain spaces only"
+    run_on = _KEY_RUN_ON.fullmatch(key)
+    if run_on is not None and run_on[1] in known:  # '{dynamic 0.16}', '{dynamic=0.16}'
+        fix = f"write '{run_on[1]}: {run_on[3]}'"
+        if not run_on[2].strip():
+            return f"unknown key; '{run_on[1]}' has no ': ' after it; {fix}"
+        return f"unknown key; a key is followed by ': ', not '{run_on[2].strip()}'; {fix}"
     same = [name for name in known if name.lower() == key.lower()]
     if same:  # ROD_MASS
         return f"unknown key; did you mean '{same[0]}'?"

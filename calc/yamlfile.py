@@ -623,6 +623,8 @@ def _explained(
         if above is None:
             return None
         return _key_without_colon(lines[above], above, _key_column(lines[above]))
+    if problem == "found unexpected ':'" and context == "while scanning a plain scalar":
+        return _flow_key_unspaced(line, mark)
     if problem == "found character that cannot start any token":
         return _reserved_first(line, mark)
     if problem == "did not find expected '-' indicator" and start is not None:
@@ -653,6 +655,19 @@ def _flow_not_ended(
         f"a ',' or '{closing}' is missing here, in the {kind} begun with '{opening}' at "
         f"{begun}column {start.column + 1}; separate its items with ', '",
         (mark.line + 1, mark.column + 1),
+    )
+
+
+def _flow_key_unspaced(line: str, mark: Any) -> tuple[str, tuple[int, int]] | None:
+    """A key of a flow mapping with no space after its ':' ('{dynamic:0.16}', as JSON
+    writes it), where the ':' ends no plain text."""
+    key = re.search(r"[A-Za-z_][A-Za-z0-9_-]*$", line[: mark.column])
+    value = re.match(r"[^,\]}#]*", line[mark.column + 1 :])
+    if key is None or value is None or not value[0].strip():
+        return None
+    return (
+        f"a key needs a space after its ':'; write '{key[0]}: {value[0].strip()}'",
+        (mark.line + 1, key.start() + 1),
     )
 
 

@@ -1114,3 +1114,36 @@ def test_a_space_or_colon_that_yaml_does_not_read_as_one_is_named(
         parse_motor(text.replace(line, " " * _indent_of(original) + fixed))
     else:  # the key to write
         parse_motor(text.replace(line, fixed + written[written.index(":") :]))
+
+
+@pytest.mark.parametrize(
+    ("written", "problem"),
+    [
+        ("friction: {dynamic:0.16, static: 0.176}", "8:12: invalid YAML: a key needs a space "
+         "after its ':'; write 'dynamic: 0.16'"),  # was "found unexpected ':'"
+        ("friction: {dynamic: 0.16, static:0.176}", "8:27: invalid YAML: a key needs a space "
+         "after its ':'; write 'static: 0.176'"),
+        ("friction: {dynamic 0.16, static: 0.176}", "8:12: friction.dynamic 0.16: unknown key; "
+         "'dynamic' has no ': ' after it; write 'dynamic: 0.16'"),  # was "did you mean 'dynamic'?"
+        ("friction: {dynamic=0.16, static: 0.176}", "8:12: friction.dynamic=0.16: unknown key; "
+         "a key is followed by ': ', not '='; write 'dynamic: 0.16'"),
+    ],
+)  # fmt: skip
+def test_a_key_of_a_flow_mapping_without_its_colon_and_space_is_told_the_item_to_write(
+    written: str, problem: str
+) -> None:
+    """As JSON writes it ('{dynamic:0.16}'), or without its ':' at all: the fix named is
+    the item that loads."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    block = (
+        "friction:\n  dynamic: 0.16            # mu_d\n  static: 0.176            # mu_0 = 1.1 mu_d"
+    )
+    assert block in text
+    bad = text.replace(block, written)
+    with pytest.raises(InputError) as caught:
+        parse_motor(bad, "m.yaml")
+    assert f"m.yaml:{problem}" in [str(p) for p in caught.value.problems]
+    fix = _written_fix(problem)
+    item = re.search(rf"{fix.split(':')[0]}\W[^,}}]*", written)
+    assert item is not None
+    parse_motor(bad.replace(item[0], fix))
