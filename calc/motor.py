@@ -55,6 +55,7 @@ from calc.units import (
     KINDS,
     Measured,
     OverflowingError,
+    comment_needs_space,
     comment_slip,
     comment_unspaced,
     number_meant,
@@ -309,7 +310,7 @@ class Number:
         if number is None:
             return ""
         fix = f"'{number} {unspaced[1]}'{self._beyond([number])}"
-        return f"; a comment needs a space before its '#': write {fix}"
+        return f"; {comment_needs_space(str(value))}: write {fix}"
 
     def _beyond(self, numbers: list[str]) -> str:
         """', though 10 is out of range: RULE' where every number a hint would have written

@@ -563,9 +563,26 @@ def comment_unspaced(text: str) -> tuple[str, str] | None:
     (('0.16', '#mu_d'), None, None)
     """
     hash_ = text.find("#")
-    if hash_ < 1 or text[hash_ - 1].isspace():
+    if hash_ < 1 or text[hash_ - 1] in " \t":  # YAML's spaces; not U+00A0 NO-BREAK SPACE
         return None
     return text[:hash_].strip(), text[hash_:]
+
+
+def comment_needs_space(value: str) -> str:
+    """What a value with a '#' after no space (:func:`comment_unspaced`) is told: the
+    character before its '#' where that looks like a space and is none to YAML (a
+    no-break space, which text pasted from a web page holds).
+
+    >>> comment_needs_space("25 um#x")
+    "a comment needs a space before its '#'"
+    >>> comment_needs_space("25 um\u00a0#x")
+    "a comment needs a space before its '#', and U+00A0 NO-BREAK SPACE is none to YAML"
+    """
+    said = "a comment needs a space before its '#'"
+    before = value[value.find("#") - 1]
+    if not before.isspace():
+        return said
+    return said + f", and U+{ord(before):04X} {unicodedata.name(before, 'SPACE')} is none to YAML"
 
 
 def comment_slip(value: str, kind_name: str) -> str | None:
@@ -582,7 +599,7 @@ def comment_slip(value: str, kind_name: str) -> str | None:
     if unspaced is None or not _reads(unspaced[0], kind_name):
         return None
     fix = f"{unspaced[0]} {unspaced[1]}"
-    return f"'{value}': a comment needs a space before its '#'; write '{fix}'"
+    return f"'{value}': {comment_needs_space(value)}; write '{fix}'"
 
 
 def ascii_digits(text: str) -> str | None:

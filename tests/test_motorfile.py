@@ -447,6 +447,25 @@ def test_a_comment_without_a_space_before_it_is_told_so() -> None:
     assert parse_motor(fixed).stroke == parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).stroke
 
 
+def test_a_no_break_space_before_a_comment_is_named() -> None:
+    """A no-break space (text pasted from a web page) before a '#' is no space to YAML, so
+    the comment is part of the value: '25 um\u00a0# x' was told "cannot read the unit 'um #
+    x'", and a number its plain "not '0.16 # x'", which look like a value and a comment."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    text = text.replace("dynamic: 0.16", "dynamic: 0.16\u00a0#mu_d")
+    text = text.replace("stroke: 25 um", "stroke: 25 um\u00a0#x_R")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    named = "a comment needs a space before its '#', and U+00A0 NO-BREAK SPACE is none to YAML"
+    assert sorted(p.message for p in caught.value.problems) == [
+        f"'25 um\u00a0#x_R': {named}; write '25 um #x_R'",
+        "a friction coefficient is a plain number such as 0.16, not '0.16\u00a0#mu_d'; "
+        f"{named}: write '0.16 #mu_d'",
+    ]
+    fixed = text.replace("\u00a0#", " #")  # the fix is taken
+    assert parse_motor(fixed).stroke == parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).stroke
+
+
 @pytest.mark.parametrize(
     ("old", "new"),
     [("stroke: 25 um ", 'stroke: "25 um#x_R" '),  # quoted: the '#' is the value's
