@@ -109,6 +109,23 @@ def test_opens_cleanly_at_a4_width(browser: Any, pages: dict[str, Path], key: st
 
 
 @pytest.mark.parametrize("key", ["paper", "inclined"])
+def test_a_narrow_window_stacks_the_two_tables(
+    browser: Any, pages: dict[str, Path], key: str
+) -> None:
+    """In a window narrower than the sheet (a phone's, 500 px) the parameters and the
+    derived quantities stand one above the other, each as wide as the window, rather
+    than side by side with the derived ones cut off at its edge."""
+    visit = Visit(browser, pages[key], width=500)
+    assert visit.overflow() == []
+    assert visit.page.evaluate("document.documentElement.scrollWidth") <= 500
+    floats = visit.page.evaluate(
+        "[...document.querySelectorAll('.columns > section')].map(s => getComputedStyle(s).float)"
+    )
+    assert floats == ["none", "none"]
+    visit.page.close()
+
+
+@pytest.mark.parametrize("key", ["paper", "inclined"])
 def test_every_plot_is_drawn(browser: Any, pages: dict[str, Path], key: str) -> None:
     visit = Visit(browser, pages[key])
     plots = visit.page.locator("img.plot")
