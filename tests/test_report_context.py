@@ -434,6 +434,9 @@ def test_a_symmetric_motor_checked_in_the_negative_direction_only() -> None:
     assert sheet.direction == "negative"
     assert sheet.checked
     assert [row.field for row in sheet.checks] == ["requirements.min_velocity"]
+    # figures 6-9 are of that direction, as their caption says: so is their alt text
+    assert "negative direction" in sheet.motion.alt
+    assert "positive" not in sheet.motion.alt
 
 
 @pytest.mark.parametrize("gamma", ["30 deg", "-30 deg"])

@@ -582,7 +582,7 @@ def _kappas(motor: Motor) -> np.ndarray:
 
 
 def _sheet(
-    evaluation: Evaluation, verdict: Verdict, motor: Motor, recommended: Mode, both: bool
+    evaluation: Evaluation, verdict: Verdict, motor: Motor, recommended: Mode
 ) -> DirectionSheet:
     direction = evaluation.direction
     columns = tuple(
@@ -596,10 +596,9 @@ def _sheet(
         for r in evaluation.modes
     )
     trajectories, titles, apart, figures_apart = _motion(evaluation, motor)
-    where = f"{direction} direction" if both else "positive direction"
     alt = (
         f"Displacement, velocity and acceleration of rod and slider over time in the four "
-        f"modes at their operating points, {where}, from rest."
+        f"modes at their operating points, {direction} direction, from rest."
     )
     checked = direction in verdict.directions
     return DirectionSheet(
@@ -830,7 +829,6 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
     shown, shown_direction = slowest(verdict, mode)
     kappas = _kappas(motor)
     sweeps = [sweep(motor, kappas, direction=d) for d in directions]
-    both = not symmetric
     source = motor.source
     return Datasheet(
         name=motor.name,
@@ -841,7 +839,7 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
         derived_directions=directions,
         derived=_derived(evaluations),
         symmetric=symmetric,
-        sheets=tuple(_sheet(e, verdict, motor, mode, both) for e in evaluations),
+        sheets=tuple(_sheet(e, verdict, motor, mode) for e in evaluations),
         kappa=kappa_plot(
             sweeps,
             evaluations,
