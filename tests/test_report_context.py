@@ -144,6 +144,40 @@ def test_no_gravity_along_the_rod_is_symmetric() -> None:
     assert not parse_motor(INCLINED).symmetric
 
 
+@pytest.mark.parametrize(
+    ("direction", "why"),
+    [
+        ("  direction: positive\n", "the requirements name the other direction only"),
+        ("", "the file sets no requirements.direction, which is positive by default"),
+    ],
+)
+@pytest.mark.parametrize("section", ["requirements", "actuator"])
+def test_the_direction_not_checked_is_said_why(section: str, direction: str, why: str) -> None:
+    """An inclined rod checked in the positive direction only: the note under its checks
+    says whether the file asked for that or left requirements.direction at its default;
+    a file that names no direction (or states actuator limits only) does not 'name the
+    other direction only'."""
+    checks = (
+        "requirements:\n  min_velocity: 30 mm/s\n"
+        if section == "requirements"
+        else "actuator:\n  max_frequency: 3 kHz\n"
+    )
+    if section == "actuator" and direction:
+        checks += "requirements:\n" + direction
+    elif section == "requirements":
+        checks += direction
+    text = INCLINED.split("actuator:")[0] + checks
+    sheet = build_datasheet(parse_motor(text, "one-way.yaml"), date=DATE)
+    positive, negative = sheet.sheets
+    assert positive.checked
+    assert positive.unchecked == ""
+    assert not negative.checked
+    assert negative.unchecked == f"Negative direction: not checked; {why}" + (
+        " (direction: both checks both)." if "default" in why else "."
+    )
+    assert negative.unchecked in render_html(sheet)
+
+
 def test_checks_are_those_of_check_requirements(inclined) -> None:  # type: ignore[no-untyped-def]
     sheet = build_datasheet(inclined, date=DATE)
     verdict = check_requirements(inclined)

@@ -164,6 +164,9 @@ class DirectionSheet:
     """True where each row of figures 6-9 has scales of its own (see ``_motion``)."""
     motion_figures_apart: bool = False
     """True where, moreover, each of figures 6-9 has a time axis of its own."""
+    unchecked: str = ""
+    """Why this direction was not checked ('Negative direction: not checked; …'); '' where
+    it was."""
 
 
 @dataclass(frozen=True)
@@ -609,6 +612,7 @@ def _sheet(
         ranks=_ranks(evaluation),
         checks=_checks(verdict, direction),
         checked=checked,
+        unchecked="" if checked else _unchecked(motor, direction),
         meeting=tuple(
             v.mode.label for v in verdict.verdicts if v.direction == direction and v.passed
         ),
@@ -623,6 +627,22 @@ def _sheet(
         motion_rows_apart=apart,
         motion_figures_apart=figures_apart,
     )
+
+
+def _unchecked(motor: Motor, direction: Direction) -> str:
+    """Why ``direction`` was not checked: the file names the other one, or it names none
+    and requirements.direction is positive by default."""
+    keys = motor.source.document.keys if motor.source else {}
+    defaulted = motor.requirements is None or (
+        motor.source is not None and ("requirements", "direction") not in keys
+    )
+    why = (
+        "the file sets no requirements.direction, which is positive by default "
+        "(direction: both checks both)"
+        if defaulted
+        else "the requirements name the other direction only"
+    )
+    return f"{direction.capitalize()} direction: not checked; {why}."
 
 
 NBSP = "\u00a0"
