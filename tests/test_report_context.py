@@ -266,7 +266,7 @@ def test_a_required_mode_failing_one_way_is_said_to_fail_that_way() -> None:
     reason = sheet.recommendation.reason.replace(NBSP, " ")
     assert "(positive: minimum velocity: 31.51 mm/s < 33 mm/s)" in reason
     both = build_datasheet(parse_motor(text.replace("33 mm/s", "40 mm/s")), date=DATE)
-    assert both.requirements.summary.endswith("(positive and negative direction).")
+    assert both.requirements.summary.endswith("(positive and negative directions).")
 
 
 def test_large_numbers_of_the_reason_and_the_checks_have_no_exponent() -> None:

@@ -780,24 +780,29 @@ def _requirements(verdict: Verdict) -> Requirements:
             "The motor file states no requirements and no actuator limits"
             + (f" to hold {named.label} (requirements.mode) to." if named else "."),
         )
-    directions = " and ".join(verdict.directions)
+    directions = _in_directions(verdict.directions)
     meeting = ", ".join(m.label for m in verdict.meeting)
     if verdict.required_mode is not None:
         subject = f"the required mode, {verdict.required_mode.label},"
         # where it fails: of two directions required, perhaps one only
-        failing = " and ".join(
-            v.direction for v in verdict.of(verdict.required_mode) if not v.passed
+        failing = _in_directions(
+            [v.direction for v in verdict.of(verdict.required_mode) if not v.passed]
         )
         summary = (
-            f"Met: {subject} passes every check ({directions} direction)."
+            f"Met: {subject} passes every check ({directions})."
             if verdict.passed
-            else f"Not met: {subject} fails at least one check ({failing} direction)."
+            else f"Not met: {subject} fails at least one check ({failing})."
         )
     elif verdict.passed:
-        summary = f"Met by {meeting} ({directions} direction)."
+        summary = f"Met by {meeting} ({directions})."
     else:
-        summary = f"Not met: no mode passes every check ({directions} direction)."
+        summary = f"Not met: no mode passes every check ({directions})."
     return Requirements(True, verdict.passed, summary)
+
+
+def _in_directions(directions: Sequence[str]) -> str:
+    """'positive direction', or 'positive and negative directions'."""
+    return " and ".join(directions) + (" directions" if len(directions) > 1 else " direction")
 
 
 def _where(direction: Direction, symmetric: bool, both_required: bool) -> str:
