@@ -787,11 +787,14 @@ class Motor(_Model):
         float, a numpy number, Decimal or Fraction; :class:`~calc.errors.InputError` for a
         change that is not valid.
 
-        The copy keeps the source of the original: it describes the same file.
+        The copy keeps the source of the original: it describes the same file. A field
+        neither changed nor given to the original keeps its default as one (the datasheet
+        marks it so).
         """
         from calc.motorfile import validated_variant
 
-        copy = validated_variant({**dict(self), **changes})
+        given = {name: getattr(self, name) for name in self.model_fields_set}
+        copy = validated_variant({**given, **changes})
         copy._source = self._source
         return copy
 

@@ -120,6 +120,26 @@ def test_defaults_are_marked() -> None:
     assert notes["angle of rod orientation"].startswith("default")
 
 
+def test_a_value_given_to_replace_is_not_marked_default() -> None:
+    """A variant's values are those given to Motor.replace, not defaults, though its
+    source (the file it varies) does not write them; a value the variant takes from a
+    default is still marked."""
+    motor = parse_motor(INCLINED, "x.yaml")  # no gravity
+    variant = motor.replace(gravity="1.62 m/s^2", drive={"stick_slip_kappa": 0.5})
+    sheet = build_datasheet(variant, date=DATE)
+    notes = {p.name: (p.value, p.note) for p in sheet.parameters}
+    assert notes["gravitational acceleration"] == ("1.62 m/s²", "")
+    assert notes["angle of rod orientation"] == ("30°", "0°: horizontal")
+    # the drive given anew: its stick-slip kappa as given, its slip-slip kappa Drive's
+    assert [(p.value, p.note) for p in sheet.operating_points] == [
+        ("0.5", "0 < κ ≤ 1"),
+        ("2", "default; κ > 1"),
+    ]
+    # a variant that changes something else keeps the file's defaults marked
+    notes = {p.name: p.note for p in build_datasheet(motor.replace(stroke="30 um")).parameters}
+    assert notes["gravitational acceleration"] == "default"
+
+
 def test_negative_direction_for_an_inclined_rod(inclined) -> None:  # type: ignore[no-untyped-def]
     sheet = build_datasheet(inclined, date=DATE)
     assert not sheet.symmetric

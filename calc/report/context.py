@@ -315,10 +315,12 @@ def _written(value: Measured) -> str:
 
 
 def _parameters(motor: Motor) -> tuple[Parameter, ...]:
-    keys = motor.source.document.keys if motor.source else {}
+    # given: written in the file, or given to Motor.replace (a variant's source is the
+    # file it varies, which need not write what the variant was given)
+    given = motor.model_fields_set
 
     def note(key: str, text: str = "") -> str:
-        default = "default" if motor.source and (key,) not in keys else ""
+        default = "default" if key not in given else ""
         return "; ".join(part for part in (default, text) if part)
 
     return (
@@ -352,10 +354,10 @@ def _parameters(motor: Motor) -> tuple[Parameter, ...]:
 
 
 def _operating_points(motor: Motor) -> tuple[Parameter, ...]:
-    keys = motor.source.document.keys if motor.source else {}
+    given = motor.drive.model_fields_set  # as in _parameters
 
     def note(key: str, rule: str) -> str:
-        default = motor.source is not None and ("drive", key) not in keys
+        default = key not in given
         return f"default; {rule}" if default else rule
 
     return (
