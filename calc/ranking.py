@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Literal
+from types import MappingProxyType
+from typing import Any, Literal
 
 from calc.modes import Mode
 
@@ -27,6 +28,19 @@ class Ranking:
 
     order: Mapping[RankBy, tuple[Mode, ...]]
     ranks: Mapping[RankBy, Mapping[Mode, int]]
+
+    def __post_init__(self) -> None:
+        """The mappings are made read-only, as frozen as the result that holds them."""
+        order = MappingProxyType(dict(self.order))
+        ranks = MappingProxyType({c: MappingProxyType(dict(r)) for c, r in self.ranks.items()})
+        object.__setattr__(self, "order", order)
+        object.__setattr__(self, "ranks", ranks)
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Pickled (a process pool, copy.deepcopy) as plain dicts, which a read-only
+        mapping cannot be; read-only again once rebuilt."""
+        ranks = {c: dict(r) for c, r in self.ranks.items()}
+        return (Ranking, (dict(self.order), ranks))
 
     def to_dict(self) -> dict[str, list[str]]:
         """{"velocity": ["continuous-slip-slip", ...], ...}"""

@@ -2,8 +2,13 @@
 
 from __future__ import annotations
 
+import copy
+import pickle
+
+import pytest
+
 from calc.modes import Mode
-from calc.ranking import TIE_TOLERANCE, rank
+from calc.ranking import RANK_BY, TIE_TOLERANCE, rank
 
 MODES = list(Mode)
 
@@ -30,3 +35,21 @@ def test_values_apart_by_more_than_the_tolerance_are_ranked() -> None:
     ranking = rank(values, MODES)  # type: ignore[arg-type]
     assert [ranking.ranks["velocity"][m] for m in MODES] == [2, 1, 3, 4]
     assert [ranking.ranks["startup"][m] for m in MODES] == [3, 4, 2, 1]
+
+
+def test_a_ranking_is_read_only_and_pickles_as_it_is() -> None:
+    """The ranking of a frozen result cannot be edited through its mappings (they are
+    typed Mapping), and it survives pickling and deepcopy (a process pool, copy) as equal
+    and as read-only."""
+    modes = list(Mode)
+    ranking = rank({c: dict(zip(modes, [1.0, 3.0, 2.0, 4.0], strict=True)) for c in RANK_BY}, modes)
+    for copied in (ranking, pickle.loads(pickle.dumps(ranking)), copy.deepcopy(ranking)):
+        assert copied == ranking
+        assert copied.to_dict() == ranking.to_dict()
+        with pytest.raises(TypeError):
+            copied.order["velocity"] = ()  # type: ignore[index]
+        with pytest.raises(TypeError):
+            copied.ranks["velocity"][Mode.DISCRETE_STICK_SLIP] = 1  # type: ignore[index]
+        with pytest.raises(TypeError):
+            copied.ranks["startup"] = {}  # type: ignore[index]
+    assert ranking.ranks["velocity"][Mode.CONTINUOUS_SLIP_SLIP] == 1
