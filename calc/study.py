@@ -14,6 +14,7 @@ two-sine signal) is fastest, starts quickest and runs smoothest. Results are fro
 from __future__ import annotations
 
 import csv
+import dataclasses
 import difflib
 import io
 import math
@@ -169,11 +170,7 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
         an option that is no number or not a finite one (nan, inf).
     """
     written = motor.drive.signal
-    chosen = kind if kind is not None else (written.type if written else "ideal")
-    if chosen not in SIGNAL_TYPES:
-        raise InputError.single(
-            f"'{chosen}' is not one of {', '.join(SIGNAL_TYPES)}", field="--signal"
-        )
+    chosen = _checked_kind(kind if kind is not None else (written.type if written else "ideal"))
     values: dict[str, Any] = {}
     origins: dict[str, Problem] = {}
     if written is not None and written.type == chosen:
@@ -198,32 +195,63 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
             )
         if value is None:
             continue
-        if key == "harmonics":
-            value = check_count(value, OPTIONS[key], 1, MAX_HARMONICS, HARMONICS_RULE)
-        elif (number := real_number(value)) is None:
-            raise InputError.single(f"{shortened(repr(value))} is not a number", field=OPTIONS[key])
-        elif not math.isfinite(number):  # a nan pull-back or phase failed deep in the simulation
-            raise InputError.single(
-                f"{number} is not a finite number; give one in {OPTION_UNITS[key]}",
-                field=OPTIONS[key],
-            )
-        else:
-            value = number
-        if key not in SIGNAL_KEYS[chosen]:
-            owner = next(t for t, keys in SIGNAL_KEYS.items() if key in keys)
-            raise InputError.single(
-                f"applies to the {owner} signal, not to {chosen}; add --signal {owner}",
-                field=OPTIONS[key],
-            )
-        values[key] = value
+        values[key] = _option_value(key, value, chosen)
         origins[key] = Problem("", field=OPTIONS[key])
-    spec = SignalSpec(chosen, origins=origins, **values)
-    if chosen == "fourier" and spec.harmonics is None:
+    return _checked(motor, SignalSpec(chosen, origins=origins, **values))
+
+
+def _option_value(key: str, value: object, kind: str) -> Any:
+    """The option ``key`` of a signal of ``kind``, given as ``value``: a whole number of
+    harmonics, or a finite float; InputError naming the option if it is none, or if it
+    belongs to another kind of signal."""
+    if key == "harmonics":
+        value = check_count(value, OPTIONS[key], 1, MAX_HARMONICS, HARMONICS_RULE)
+    elif (number := real_number(value)) is None:
+        raise InputError.single(f"{shortened(repr(value))} is not a number", field=OPTIONS[key])
+    elif not math.isfinite(number):  # a nan pull-back or phase failed deep in the simulation
+        raise InputError.single(
+            f"{number} is not a finite number; give one in {OPTION_UNITS[key]}",
+            field=OPTIONS[key],
+        )
+    else:
+        value = number
+    if key not in SIGNAL_KEYS[kind]:
+        owner = next(t for t, keys in SIGNAL_KEYS.items() if key in keys)
+        raise InputError.single(
+            f"applies to the {owner} signal, not to {kind}; add --signal {owner}",
+            field=OPTIONS[key],
+        )
+    return value
+
+
+def _checked_kind(kind: str) -> SignalType:
+    """``kind`` if it is a type of signal; else InputError."""
+    for known in SIGNAL_TYPES:
+        if kind == known:
+            return known
+    raise InputError.single(f"'{kind}' is not one of {', '.join(SIGNAL_TYPES)}", field="--signal")
+
+
+def check_signal(motor: Motor, spec: SignalSpec) -> SignalSpec:
+    """``spec`` checked as :func:`signal_spec` checks its options, for one built by hand
+    (``SignalSpec("fourier", harmonics=5)``): InputError, naming the option, for a type
+    that is none, a parameter of another type or out of range, or one the type needs
+    and lacks. A spec of :func:`signal_spec` comes back as it is."""
+    kind = _checked_kind(spec.kind)
+    values = {key: getattr(spec, key) for key in OPTIONS if getattr(spec, key) is not None}
+    checked = {key: _option_value(key, value, kind) for key, value in values.items()}
+    return _checked(motor, dataclasses.replace(spec, **checked))
+
+
+def _checked(motor: Motor, spec: SignalSpec) -> SignalSpec:
+    """``spec`` if the type has what it needs and its parameters are within range (the
+    amplitude within the stroke); else InputError, at the place a parameter was given."""
+    if spec.kind == "fourier" and spec.harmonics is None:
         raise InputError.single(
             "the fourier signal needs the number of harmonics, e.g. --harmonics 5",
             field="--harmonics",
         )
-    if chosen == "pullback" and spec.pullback_time is None:
+    if spec.kind == "pullback" and spec.pullback_time is None:
         raise InputError.single(
             "the pullback signal needs the pull-back time, e.g. --pullback-time 20us",
             field="--pullback-time",
@@ -462,7 +490,8 @@ def simulate_drive(
     kappa : float, optional
         a_R / a_0^+ of the mode's ideal signal; default: the file's operating point.
     signal : SignalSpec, optional
-        From :func:`signal_spec`; default: the motor file's ``drive.signal``.
+        From :func:`signal_spec` (one built by hand is checked as it checks its options:
+        :func:`check_signal`); default: the motor file's ``drive.signal``.
     direction, q, startup_criterion
         As for :func:`calc.evaluation.evaluate`.
     periods : int, optional
@@ -478,7 +507,8 @@ def simulate_drive(
     Raises
     ------
     InputError
-        For kappa, q, direction, criterion or periods out of range.
+        For kappa, q, direction, criterion or periods out of range, or a signal that is
+        not valid.
     ValueError
         For a mode name that is no mode.
 
@@ -498,7 +528,7 @@ def simulate_drive(
         periods = check_count(
             periods, "periods", 1, MAX_PERIODS, f"at least 1 and at most {MAX_PERIODS:,} periods"
         )
-    spec = signal if signal is not None else signal_spec(motor)
+    spec = check_signal(motor, signal) if signal is not None else signal_spec(motor)
     result = simulate(
         drive_signal(motor, mode, kappa, spec, direction),
         motor.accelerations(direction),

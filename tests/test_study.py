@@ -720,3 +720,53 @@ def test_a_two_sine_that_moves_nothing_is_not_called_the_fastest() -> None:
     table = render_study_table(result)
     assert "the fastest found" not in table
     assert "°; none found drives the slider:\n2 " in table
+
+
+@pytest.mark.parametrize(
+    ("spec", "message"),
+    [
+        (SignalSpec("fourier"), "--harmonics: the fourier signal needs the number of harmonics"),
+        (SignalSpec("fourier", harmonics=0), "--harmonics: 0 is out of range"),
+        (SignalSpec("fourier", harmonics=101), "--harmonics: 101 is out of range"),
+        (SignalSpec("pullback"), "--pullback-time: the pullback signal needs the pull-back"),
+        (SignalSpec("two-sine", ratio=-1.0), "--ratio: -1 is out of range"),
+        (SignalSpec("two-sine", phase=math.nan), "--phase: nan is not a finite number"),
+        (SignalSpec("ideal", harmonics=5), "--harmonics: applies to the fourier signal"),
+        (SignalSpec("square"), "--signal: 'square' is not one of ideal, pullback"),  # type: ignore[arg-type]
+    ],
+    ids=[
+        "no-harmonics",
+        "0-harmonics",
+        "101-harmonics",
+        "no-pullback",
+        "negative-ratio",
+        "nan-phase",
+        "harmonics-of-ideal",
+        "unknown-type",
+    ],
+)
+def test_a_signal_built_by_hand_is_checked_as_signal_spec_checks_one(
+    spec: SignalSpec, message: str
+) -> None:
+    """simulate_drive takes a SignalSpec built by hand; one that signal_spec refuses is
+    refused with its message (it failed on an assertion, simulated 101 harmonics or a
+    negative ratio, and took an unknown type for the two-sine signal)."""
+    motor = load_motor(PAPER_MOTOR)
+    with pytest.raises(InputError) as raised:
+        simulate_drive(motor, "discrete-stick-slip", signal=spec, periods=1)
+    assert str(raised.value).startswith(message)
+
+
+def test_a_signal_spec_is_simulated_as_it_was_made() -> None:
+    """A spec of signal_spec, or the same built by hand, is simulated as given."""
+    motor = load_motor(PAPER_MOTOR)
+    made = signal_spec(motor, "fourier", harmonics=np.int64(3))
+    for spec in (made, SignalSpec("fourier", harmonics=3)):
+        report = simulate_drive(motor, "discrete-stick-slip", signal=spec)
+        assert report.spec == made
+        assert (
+            report.simulation.signal.describe()
+            == simulate_drive(
+                motor, "discrete-stick-slip", signal=made
+            ).simulation.signal.describe()
+        )
