@@ -408,6 +408,7 @@ def size(
         Start-up threshold and criterion of T p_q, as for :func:`calc.evaluate`.
     stick_slip_kappa, slip_slip_kappa : float, optional
         Operating points where kappa is not varied; default: the motor's ``drive``.
+        Given with ``vary="kappa"``, which sizes kappa itself, an InputError.
 
     Returns
     -------
@@ -416,7 +417,7 @@ def size(
     Raises
     ------
     InputError
-        For an option out of range.
+        For an option out of range, or an operating point given with ``vary="kappa"``.
     ValueError
         For a name in ``modes`` that is no mode, or a mode given twice.
     """
@@ -424,6 +425,16 @@ def size(
     q = check_q(q)
     criterion = check_criterion(startup_criterion)
     vary_ = check_vary(motor, vary)
+    for given, name in (
+        (stick_slip_kappa, "stick_slip_kappa"),
+        (slip_slip_kappa, "slip_slip_kappa"),
+    ):
+        if given is not None and vary_ == "kappa":  # as the CLI refuses --stick-kappa
+            raise InputError.single(
+                "has no effect with vary='kappa', which sizes kappa itself; use it with "
+                "vary='stroke', 'contact_force' or 'slider_mass'",
+                field=name,
+            )
     check_targets(targets)
     chosen = check_modes(modes)
     stick = check_kappa(

@@ -654,3 +654,19 @@ def test_conclusion_tells_the_limit_from_the_target(paper_motor: Motor) -> None:
     shown = close.conclusion.split("limited too, to ")[1].split(" mm/s")[0]
     assert float(shown) != 35.8
     assert (float(shown) < 35.8) == (limit < 0.0358)
+
+
+@pytest.mark.parametrize("name", ["stick_slip_kappa", "slip_slip_kappa"])
+def test_an_operating_point_given_with_kappa_varied_is_refused(name: str) -> None:
+    """size(..., vary="kappa") sizes kappa itself, so a kappa given with it was ignored in
+    silence, where `inertia size` refuses --stick-kappa and --slip-kappa with --vary kappa;
+    with another parameter varied it is the operating point, as documented."""
+    from calc.motorfile import load_motor
+
+    motor = load_motor(MOTORS / "hunstig2013.yaml")
+    targets = Targets(velocity=0.05)
+    kappa = {"stick_slip_kappa": 0.5, "slip_slip_kappa": 3.0}[name]
+    with pytest.raises(InputError, match=rf"^{name}: has no effect with vary='kappa'"):
+        size(motor, targets, **{name: kappa})  # type: ignore[arg-type]
+    stroke = size(motor, targets, vary="stroke", **{name: kappa})  # type: ignore[arg-type]
+    assert getattr(stroke, name) == kappa
