@@ -1267,8 +1267,8 @@ def render_study_table(result: Study) -> str:
         ("startup", "quickest start-up:"),
         ("smoothness", "smoothest:"),
     ):
-        found = result.best(criterion)
-        lines.append(f"{title:<19}{found.label if found else 'none drives the slider'}")
+        found = result.best(criterion)  # of the signals that drive the slider forward
+        lines.append(f"{title:<19}{found.label if found else 'none drives the slider forward'}")
     return "\n".join(lines) + "\n"
 
 

@@ -226,6 +226,24 @@ def test_a_pure_sine_on_a_level_rod_gets_nowhere_at_any_limit(paper_motor) -> No
     assert all(row.endswith("none: it gets nowhere") for row in rows)
 
 
+def test_signals_that_all_drive_the_slider_down_the_rod_are_not_said_to_drive_none() -> None:
+    """A vertical rod whose sliding friction barely exceeds the slider's weight (a_d+ =
+    0.001 m/s² up): the sine at F drives the slider down at 157 mm/s, so no signal
+    climbs and none is best. The summary said 'none drives the slider' of signals
+    that drive it fast, the wrong way."""
+    lift = parse_motor(
+        "name: barely climbs\nrod_mass: 2 g\nslider_mass: 5 g\nstroke: 25 um\n"
+        "contact_force: 0.245275 N\nfriction: {dynamic: 0.2, static: 0.3}\n"
+        "orientation: 90 deg\n"
+    )
+    result = study(lift, 2000.0, max_harmonics=1, two_sine=False)
+    assert result.fourier
+    assert all(c.velocity < -0.1 for c in result.fourier)
+    table = render_study_table(result)
+    for title in ("fastest:", "quickest start-up:", "smoothest:"):
+        assert f"{title:<19}none drives the slider forward" in table.splitlines()
+
+
 def test_no_candidate_reports_a_harmonic_above_the_limit() -> None:
     # 2 kHz / 5 as 1 / (5 / 2 kHz) is 400.00000000000006 Hz, and its fifth harmonic
     # 2000.0000000000002 Hz, above the limit the study was asked to keep
