@@ -1238,7 +1238,9 @@ def render_study_table(result: Study) -> str:
     pair = result.two_sine
     if pair is not None and pair.ratio is not None and pair.phase is not None:
         heading = (
-            ", the fastest found:" if pair.velocity > 0.0 else "; none found drives the slider:"
+            ", the fastest found:"
+            if pair.velocity > 0.0
+            else "; none found drives the slider forward:"
         )
         groups[len(rows)] = (
             f"two-sine signal at F/2, A_2/A_1 = {pair.ratio:.4g}, "

@@ -737,7 +737,7 @@ def test_a_two_sine_that_moves_nothing_is_not_called_the_fastest() -> None:
     assert result.two_sine.velocity <= 0.0
     table = render_study_table(result)
     assert "the fastest found" not in table
-    assert "°; none found drives the slider:\n2 " in table
+    assert "°; none found drives the slider forward:\n2 " in table
 
 
 @pytest.mark.parametrize(
