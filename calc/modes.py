@@ -17,9 +17,10 @@ from __future__ import annotations
 import math
 import numbers
 import sys
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
 from enum import StrEnum
+from types import MappingProxyType
 from typing import Literal, NamedTuple, Protocol, TypeVar
 
 import numpy as np
@@ -63,8 +64,9 @@ class Mode(StrEnum):
         return SECTIONS[self]
 
     @property
-    def equations(self) -> dict[str, str]:
-        """Equation numbers of [1] behind each indicator, as in table 2."""
+    def equations(self) -> Mapping[str, str]:
+        """Equation numbers of [1] behind each indicator, as in table 2 (read-only: the
+        datasheets and `inertia size` read them)."""
         return EQUATIONS[self]
 
 
@@ -95,20 +97,20 @@ SECTIONS = {
     Mode.CONTINUOUS_SLIP_SLIP: "4.5",
 }
 
-EQUATIONS = {
-    Mode.DISCRETE_STICK_SLIP: {
+EQUATIONS: Mapping[Mode, Mapping[str, str]] = {
+    Mode.DISCRETE_STICK_SLIP: MappingProxyType({
         "period": "19", "step": "18", "startup_time": "21", "velocity": "20", "smoothness": "22",
-    },
-    Mode.CONTINUOUS_STICK_SLIP: {
+    }),
+    Mode.CONTINUOUS_STICK_SLIP: MappingProxyType({
         "period": "28", "step": "30", "startup_time": "31", "velocity": "29", "smoothness": "32",
-    },
-    Mode.DISCRETE_SLIP_SLIP: {
+    }),
+    Mode.DISCRETE_SLIP_SLIP: MappingProxyType({
         "period": "42", "step": "41", "startup_time": "44", "velocity": "43", "smoothness": "45",
-    },
-    Mode.CONTINUOUS_SLIP_SLIP: {
+    }),
+    Mode.CONTINUOUS_SLIP_SLIP: MappingProxyType({
         "period": "46", "step": "58", "startup_time": "55-56, 60", "velocity": "57",
         "smoothness": "59",
-    },
+    }),
 }  # fmt: skip
 
 

@@ -244,6 +244,14 @@ def test_mode_names(mode: Mode) -> None:
     assert set(mode.equations) == {"period", "step", "startup_time", "velocity", "smoothness"}
 
 
+def test_the_equations_of_a_mode_are_read_only() -> None:
+    """Mode.equations handed out the module's own dict: an edit by one caller changed the
+    equation numbers of every later datasheet and `inertia size` table."""
+    with pytest.raises(TypeError):
+        Mode.CONTINUOUS_SLIP_SLIP.equations["velocity"] = "99"  # type: ignore[index]
+    assert Mode.CONTINUOUS_SLIP_SLIP.equations["velocity"] == "57"
+
+
 @given(
     st.floats(1e-12, 1e12)
     | st.floats(1 - 1e-9, 1 + 1e-9)
