@@ -748,11 +748,18 @@ class Motor(_Model):
     actuator: Actuator | None = None
     requirements: Requirements | None = None
     _source: Source | None = PrivateAttr(None)
+    _varied: tuple[str, ...] = PrivateAttr(())
 
     @property
     def source(self) -> Source | None:
         """The file the motor was read from (set by the loader), or None."""
         return self._source
+
+    @property
+    def varied(self) -> tuple[str, ...]:
+        """The fields :meth:`replace` changed since the motor was read or built, in the
+        order given: ``("gravity",)``; a field given its own value again is none."""
+        return self._varied
 
     @property
     def normal_force(self) -> float:
@@ -787,15 +794,18 @@ class Motor(_Model):
         float, a numpy number, Decimal or Fraction; :class:`~calc.errors.InputError` for a
         change that is not valid.
 
-        The copy keeps the source of the original: it describes the same file. A field
-        neither changed nor given to the original keeps its default as one (the datasheet
-        marks it so).
+        The copy keeps the source of the original: it describes the same file, and
+        :attr:`varied` names the fields changed since (a datasheet's provenance says
+        them). A field neither changed nor given to the original keeps its default as
+        one (the datasheet marks it so).
         """
         from calc.motorfile import validated_variant
 
         given = {name: getattr(self, name) for name in self.model_fields_set}
         copy = validated_variant({**given, **changes})
         copy._source = self._source
+        changed = (name for name in changes if getattr(copy, name) != getattr(self, name))
+        copy._varied = tuple(dict.fromkeys((*self._varied, *changed)))
         return copy
 
     @model_validator(mode="after")

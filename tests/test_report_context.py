@@ -140,6 +140,23 @@ def test_a_value_given_to_replace_is_not_marked_default() -> None:
     assert notes["gravitational acceleration"] == "default"
 
 
+def test_the_provenance_of_a_variant_names_what_was_changed() -> None:
+    """A variant's datasheet gave the file it varies and that file's SHA-256 as its input,
+    as if its values were the file's; it now says which were changed, and a value given
+    again as it was is no change."""
+    from calc.report.render import render_html
+
+    motor = parse_motor(INCLINED, "x.yaml")
+    assert build_datasheet(motor, date=DATE).provenance.varied == ""
+    assert motor.replace(stroke=motor.stroke).varied == ()
+    variant = motor.replace(gravity="1.62 m/s^2").replace(slider_mass="3 g", stroke="30 um")
+    assert variant.varied == ("gravity", "slider_mass", "stroke")
+    sheet = build_datasheet(variant, date=DATE)
+    said = ", with gravity, slider mass and stroke changed in Python (Motor.replace)"
+    assert sheet.provenance.varied == said
+    assert f"<code>x.yaml</code>{said}</td>" in render_html(sheet)
+
+
 def test_negative_direction_for_an_inclined_rod(inclined) -> None:  # type: ignore[no-untyped-def]
     sheet = build_datasheet(inclined, date=DATE)
     assert not sheet.symmetric

@@ -226,6 +226,9 @@ class Provenance:
     file: str
     sha256: str
     date: str
+    varied: str
+    """', with gravity and stroke changed in Python (Motor.replace)' for a variant of the
+    file; '' for the file as read."""
     q: float
     criterion: str
     """The start-up criterion of p_q: 'paper' (criterion (60)) or 'exact'."""
@@ -631,6 +634,16 @@ def _sheet(
     )
 
 
+def _varied(motor: Motor) -> str:
+    """What the provenance adds to the input file of a variant (:meth:`Motor.replace`),
+    whose values are not all the file's: ', with gravity and stroke changed ...'."""
+    names = [name.replace("_", " ") for name in motor.varied]
+    if not names:
+        return ""
+    listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+    return f"{', with ' if motor.source else ''}{listed} changed in Python (Motor.replace)"
+
+
 def _unchecked(motor: Motor, direction: Direction) -> str:
     """Why ``direction`` was not checked: the file names the other one, or it names none
     and requirements.direction is positive by default."""
@@ -888,6 +901,7 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
             file=source.file if source else "",
             sha256=source.sha256 if source else "",
             date=date.isoformat(),
+            varied=_varied(motor),
             q=primary.q,
             criterion=primary.startup_criterion,
         ),
