@@ -62,15 +62,36 @@ def schema_reference(folder: Path) -> str | None:
 def check_command(file: str) -> str:
     """The command that checks ``file``, as it can be pasted into a shell whatever the
     name: quoted where it holds a space or a quote, and with './' where it starts with a
-    '-', which the check would take for an option.
+    '-', which the check would take for an option. A name that holds what no message
+    line can (a line break, a control character, a byte that is no UTF-8: see
+    :func:`calc.errors.one_line`) is written with escapes, as ``$'...'`` of bash and
+    zsh, so that the command stays one line and still names the file.
 
     Examples
     --------
     >>> check_command("my motors/lab-stage.yaml"), check_command("-x.yaml")
     ("inertia check 'my motors/lab-stage.yaml'", 'inertia check ./-x.yaml')
+    >>> print(check_command("a\\nb's.yaml"))
+    inertia check $'a\\nb\\'s.yaml'
     """
     shown = f"./{file}" if file.startswith("-") else file
-    return f"inertia check {shlex.quote(shown)}"
+    if one_line(shown) == shown:
+        return f"inertia check {shlex.quote(shown)}"
+    return f"inertia check $'{''.join(map(_ansi_c, shown))}'"
+
+
+def _ansi_c(char: str) -> str:
+    """``char`` within ``$'...'``: as it is where a message line can hold it, else its
+    escape (a byte that is no UTF-8, read by Python as a lone surrogate, as that byte)."""
+    if char in "'\\":
+        return "\\" + char
+    if one_line(char) == char:
+        return char
+    code = ord(char)
+    if 0xDC80 <= code <= 0xDCFF:  # surrogateescape: the byte itself
+        return f"\\x{code - 0xDC00:02x}"
+    # '\\n', '\\x1b' as in messages; '\\u0085', as '\\x85' would be a byte to bash
+    return repr(char)[1:-1] if code < 0x80 else f"\\u{code:04x}"
 
 
 def starter_text(name: str, *, schema: str | None, file: str) -> str:

@@ -73,6 +73,37 @@ def test_the_command_it_suggests_runs_in_a_shell(
 
 
 @pytest.mark.parametrize(
+    ("output", "wrote", "suggested"),
+    [
+        ("a\nb.yaml", "a\\nb.yaml", "$'a\\nb.yaml'"),
+        ("red\x1b[31m.yaml", "red\\x1b[31m.yaml", "$'red\\x1b[31m.yaml'"),
+        ("it's\u202e.yaml", "it's\\u202e.yaml", "$'it\\'s\\u202e.yaml'"),
+        (os.fsdecode(b"caf\xe9.yaml"), "caf\ufffd.yaml", "$'caf\\xe9.yaml'"),  # latin-1
+    ],
+)
+def test_a_name_no_line_can_hold_is_said_in_one_line_and_its_command_still_runs(
+    inertia_command: str, tmp_path: Path, output: str, wrote: str, suggested: str
+) -> None:
+    """-o with a line break, an escape sequence, a bidirectional override or a byte that
+    is no UTF-8: the line printed them as they were, a line break in the middle of the
+    message and an escape sequence that turned the terminal red; now the file is named
+    as in every message, and the command in bash's $'...', which names the file."""
+    done = subprocess.run(
+        [inertia_command, "new", "Lab stage", "-o", output], capture_output=True,
+        check=False, cwd=tmp_path,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    line = done.stderr.decode("utf-8")
+    assert line == f"wrote {wrote}; check it with: inertia check {suggested}\n"
+    command = shlex.quote(inertia_command) + " check " + suggested
+    checked = subprocess.run(
+        ["bash", "-c", command], capture_output=True, check=False, cwd=tmp_path
+    )
+    assert checked.returncode == 0, checked.stdout + checked.stderr
+    assert checked.stdout.startswith(b"OK      ")
+
+
+@pytest.mark.parametrize(
     ("output", "suggested"),
     [("my motors/", "'my motors/lab-stage.yaml'"), ("-stage.yaml", "./-stage.yaml")],
 )

@@ -9,6 +9,7 @@ from pathlib import Path
 import typer
 
 from calc.cli.app import app, choice, emit, print_json
+from calc.errors import one_line
 
 PANEL = "Motor files kept in a repository"
 
@@ -132,4 +133,4 @@ def new(
         emit(starter_text(name, schema=schema_ref, file="FILE"))
         return
     path = write_starter(name, output, force=force, schema=schema_ref)
-    typer.echo(f"wrote {path}; check it with: {check_command(str(path))}", err=True)
+    typer.echo(f"wrote {one_line(str(path))}; check it with: {check_command(str(path))}", err=True)
