@@ -9,6 +9,7 @@ import itertools
 import os
 import re
 import stat
+import sys
 import tempfile
 from collections.abc import Iterable, Sequence
 from contextlib import suppress
@@ -242,3 +243,65 @@ def _pdf_metadata(path: str) -> Any:
             return PdfReader(path).metadata
     finally:
         pypdf_log.setLevel(level)
+
+
+def matplotlib_folder() -> None:
+    """Give matplotlib a folder it can write, quietly, before it is first imported.
+
+    matplotlib keeps its settings and its list of fonts in ``~/.config/matplotlib`` and
+    ``~/.cache/matplotlib`` (``$XDG_CONFIG_HOME``, ``$XDG_CACHE_HOME``), or in
+    ``$MPLCONFIGDIR``. Where the home cannot be written (a read-only home, a container's
+    ``/``, no home at all) it made a temporary folder in each process, said so in two
+    lines of warnings from each, left the workers' folders behind (a worker does not run
+    the handlers that remove them at exit), and where no temporary folder could be made
+    either, failed on import with a traceback. Here one temporary folder is made for the
+    process and the workers it starts (``MPLCONFIGDIR``, which they inherit), and removed
+    at exit; where none can be made, the user is told to set ``MPLCONFIGDIR`` (an
+    :class:`~calc.errors.InputError`), before anything is drawn. A ``MPLCONFIGDIR`` that
+    is set is left as it is, and so is a home matplotlib can write.
+    """
+    if "matplotlib" in sys.modules or os.environ.get("MPLCONFIGDIR"):
+        return
+    if not sys.platform.startswith(("linux", "freebsd")):  # its folders are found otherwise
+        return
+    home = _matplotlib_home()
+    unwritable = next((f for f in home if not _writable_folder(f)), None) if home else None
+    if home is not None and unwritable is None:
+        return
+    try:
+        folder = tempfile.mkdtemp(prefix="matplotlib-")
+    except OSError:
+        from calc.errors import InputError
+
+        where = f"'{unwritable}'" if unwritable else "a home folder"
+        raise InputError.single(
+            f"is not set, and matplotlib, which draws the figures, can write neither {where} "
+            "nor a temporary folder; set MPLCONFIGDIR to a folder that can be written",
+            field="MPLCONFIGDIR",
+        ) from None
+    import atexit
+    import shutil
+
+    os.environ["MPLCONFIGDIR"] = folder
+    atexit.register(shutil.rmtree, folder, ignore_errors=True)
+
+
+def _matplotlib_home() -> tuple[Path, Path] | None:
+    """The folders matplotlib keeps its settings and its cache in on Linux without
+    MPLCONFIGDIR, as it finds them; None where there is no home."""
+    try:
+        config = os.environ.get("XDG_CONFIG_HOME") or str(Path.home() / ".config")
+        cache = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    except RuntimeError:  # no home to be found
+        return None
+    return Path(config, "matplotlib"), Path(cache, "matplotlib")
+
+
+def _writable_folder(folder: Path) -> bool:
+    """Whether ``folder`` is, or can be made, a folder this process can write."""
+    try:
+        folder = folder.resolve()
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return False
+    return folder.is_dir() and os.access(folder, os.W_OK)

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from calc.files import matplotlib_folder
 from calc.modes import Mode, exact_number, short_number, si_quantity, si_scale
 
 if TYPE_CHECKING:
@@ -157,6 +158,7 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
     periods : int, optional
         Periods drawn over time; default: those shown, at most five.
     """
+    matplotlib_folder()
     from matplotlib.figure import Figure
 
     sim = report.simulation
@@ -388,6 +390,7 @@ MAX_TICKS = 20
 def study_figure(result: Study) -> Figure:
     """v̄∞ against the number of harmonics, one line per mode, with the ideal signals of
     the same periods (dashed) and the fastest two-sine signal."""
+    matplotlib_folder()
     from matplotlib.figure import Figure
 
     figure = Figure(figsize=(8.0, 5.0), layout="constrained")

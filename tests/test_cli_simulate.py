@@ -10,6 +10,7 @@ import os
 import pty
 import re
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -1433,3 +1434,44 @@ def test_a_two_sine_of_its_own_frequency_says_no_kappa() -> None:
     assert title.get_suptitle().startswith(
         "Hunstig 2013 test motor: continuous slip-slip, positive direction\ntwo-sine signal"
     )
+
+
+@pytest.mark.parametrize("command", ["simulate", "study"])
+def test_a_figure_without_a_folder_for_matplotlib_is_one_line_and_none_is_left(
+    inertia_command: str, tmp_path: Path, command: str
+) -> None:
+    """--plot where the home cannot be written: matplotlib said so in two lines of
+    warnings (one line where a temporary folder could be made, and a traceback where
+    none could); now the first is quiet, its folder removed at the end, and the second
+    one line naming what to set, with nothing written."""
+    (tmp_path / "home").write_text("a file where the home would be\n", encoding="utf-8")
+    (tmp_path / "tmp").mkdir()
+    env = {
+        **{k: v for k, v in os.environ.items() if not k.startswith(("MPL", "XDG_"))},
+        "HOME": str(tmp_path / "home"),
+        "TMPDIR": str(tmp_path / "tmp"),
+    }
+    options = (
+        ["--mode", "continuous-slip-slip"] if command == "simulate"
+        else ["--max-frequency", "5kHz", "--max-harmonics", "3"]
+    )  # fmt: skip
+    figure = tmp_path / "figure.svg"
+    done = subprocess.run(
+        [inertia_command, command, MOTOR, *options, "--plot", str(figure)],
+        capture_output=True, text=True, check=False, env=env,
+    )  # fmt: skip
+    assert (done.returncode, done.stderr) == (0, "")
+    assert figure.is_file()
+    assert list((tmp_path / "tmp").iterdir()) == []
+    figure.unlink()
+    done = subprocess.run(
+        [sys.executable, "-c",
+         "import sys, tempfile; tempfile.tempdir = sys.argv.pop(1); "
+         "from calc.__main__ import main; main()",
+         str(tmp_path / "missing"), command, MOTOR, *options, "--plot", str(figure)],
+        capture_output=True, text=True, check=False, env=env,
+    )  # fmt: skip
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr.startswith(f"inertia {command}: MPLCONFIGDIR: is not set, and ")
+    assert done.stderr.count("\n") == 1
+    assert not figure.exists()

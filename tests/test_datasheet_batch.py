@@ -1313,3 +1313,67 @@ def test_an_interrupted_run_leaves_no_empty_outdir(
         make_datasheets([str(PAPER_MOTOR)], kept / "out", jobs=1)
     assert [p.name for p in tmp_path.iterdir()] == ["kept"]
     assert list(kept.iterdir()) == []
+
+
+def _without_a_home(tmp_path: Path) -> dict[str, str]:
+    """An environment whose home cannot be written (a file stands where it would be, which
+    stops root as well as anyone: a read-only home, a container's '/'), and whose
+    temporary folder is ``tmp_path / 'tmp'``, to see what is left in it."""
+    (tmp_path / "home").write_text("not a folder\n", encoding="utf-8")
+    (tmp_path / "tmp").mkdir()
+    env = {
+        k: v for k, v in os.environ.items()
+        if k not in {"MPLCONFIGDIR", "XDG_CONFIG_HOME", "XDG_CACHE_HOME"}
+    }  # fmt: skip
+    return {**env, "HOME": str(tmp_path / "home"), "TMPDIR": str(tmp_path / "tmp")}
+
+
+def test_a_home_that_cannot_be_written_costs_no_warnings_and_leaves_no_folders(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """matplotlib, finding no folder of its own to write, made a temporary one in each
+    worker and said so in two lines of warnings from each (four lines on stderr for two
+    workers), and the workers left their folders behind in $TMPDIR (they do not run the
+    handlers that remove them at exit). Now one folder serves the run, quietly, and is
+    removed at its end."""
+    env = _without_a_home(tmp_path)
+    done = subprocess.run(
+        [inertia_command, "datasheet", str(MOTORS), "-o", str(tmp_path / "out"), "-j", "2",
+         "--format", "html"],
+        capture_output=True, text=True, check=False, env=env,
+    )  # fmt: skip
+    assert (done.returncode, done.stderr) == (0, "")
+    assert len(list((tmp_path / "out").glob("*.html"))) == len(list(MOTORS.glob("*.yaml"))) + 1
+    assert list((tmp_path / "tmp").iterdir()) == []
+
+
+def test_no_folder_matplotlib_can_write_is_one_line_before_anything_is_made(
+    tmp_path: Path,
+) -> None:
+    """Neither the home nor a temporary folder can be written (a read-only container with
+    a volume for the output): matplotlib failed on import, in each worker, and each
+    motor was reported as stopped by a bug with matplotlib's traceback. Now the command
+    says in one line what to set, before it makes anything."""
+    env = _without_a_home(tmp_path)
+    # tempfile.tempdir: the temporary folder Python makes folders in, here one that is not
+    # there, which a test cannot arrange for /tmp through the environment alone
+    command = [
+        sys.executable, "-c",
+        "import sys, tempfile; tempfile.tempdir = sys.argv.pop(1); "
+        "from calc.__main__ import main; main()",
+        str(tmp_path / "missing"),
+    ]  # fmt: skip
+    out = tmp_path / "out"
+    for jobs in ("1", "2"):
+        done = subprocess.run(
+            [*command, "datasheet", str(MOTORS), "-o", str(out), "-j", jobs,
+             "--format", "html"],
+            capture_output=True, text=True, check=False, env=env,
+        )  # fmt: skip
+        assert done.returncode == 2, done.stderr
+        assert done.stderr == (
+            "inertia datasheet: MPLCONFIGDIR: is not set, and matplotlib, which draws the "
+            f"figures, can write neither '{tmp_path / 'home' / '.config' / 'matplotlib'}' "
+            "nor a temporary folder; set MPLCONFIGDIR to a folder that can be written\n"
+        )
+        assert not out.exists()

@@ -56,6 +56,7 @@ from calc.files import (
     identity,
     is_folder,
     made_here,
+    matplotlib_folder,
     missing_folders,
     nearest_existing,
     no_folder,
@@ -718,6 +719,7 @@ def _run(
                     advance(outcome)
             return [o for o in outcomes if o is not None]
         size = min(workers, len(todo))
+        matplotlib_folder()  # one for every worker, which would each leave their own
         setup = (formats, os.getpid(), _ignored())  # before held_back() handles them all
         with interrupts.held_back(*STOPPING):
             pool = ProcessPoolExecutor(size, initializer=_worker_setup, initargs=setup)

@@ -101,7 +101,11 @@ class Plot:
 
 
 def import_matplotlib() -> None:
-    """Import the parts of matplotlib the figures use (ahead of the first figure)."""
+    """Import the parts of matplotlib the figures use (ahead of the first figure), with
+    a folder it can write (:func:`calc.files.matplotlib_folder`)."""
+    from calc.files import matplotlib_folder
+
+    matplotlib_folder()
     import matplotlib.backends.backend_svg
     import matplotlib.figure  # noqa: F401
 
