@@ -1014,3 +1014,60 @@ def test_the_markdown_rankings_give_each_mode_its_rank() -> None:
             (ranks[mode], mode) for mode in data["ranking"][criterion]
         ]
     assert "3. discrete-stick-slip, 3. discrete-slip-slip" in markdown  # ς∞ 0.5 both
+
+
+@pytest.mark.parametrize(
+    ("args", "word"),
+    [
+        (["modes", "-m.yaml"], "-m.yaml"),
+        (["check", "motors", "-m.yaml"], "-m.yaml"),
+        (["sweep", "-m.yaml", "--kappa=1:2:2"], "-m.yaml"),
+        (["datasheet", "-o", "out", "-Motor.YML"], "-Motor.YML"),  # not there: by its name
+        (["modes", "-x"], "-x"),  # no motor file by its name, but a file that is there
+    ],
+)
+def test_a_file_named_with_a_leading_dash_is_told_how_to_give_it(
+    inertia_command: str, tmp_path: Path, args: list[str], word: str
+) -> None:
+    """click read '-m.yaml' as the short options '-m', '-.', ...: 'inertia modes: -m: no
+    such option', naming an option the user did not write; now the word is named, with
+    the two ways to give it, and the second is a command that reads the file."""
+    (tmp_path / "motors").mkdir()
+    for name in ("-m.yaml", "-x"):
+        (tmp_path / name).write_bytes(PAPER_MOTOR.read_bytes())
+    done = subprocess.run(
+        [inertia_command, *args], capture_output=True, text=True, check=False, cwd=tmp_path
+    )
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr == (
+        f"inertia {args[0]}: {word}: is read as options, as a word that starts with '-' is; "
+        f"give the file as ./{word}, or after '--' (inertia {args[0]} -- {word})\n"
+    )
+    if args[0] == "modes":
+        followed = subprocess.run(
+            [inertia_command, "modes", "--", word], capture_output=True, text=True,
+            check=False, cwd=tmp_path,
+        )  # fmt: skip
+        assert followed.returncode == 0, followed.stderr
+        assert followed.stdout.startswith(f"Hunstig 2013 test motor ({word})\n")
+
+
+def test_words_with_a_leading_dash_that_are_options_or_values_are_taken_as_before(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """Where a file named like an option is there ('-h'), the option is still the option;
+    an option's value that starts with '-' is a value; '-' stays standard input."""
+    (tmp_path / "-h").write_text("x\n", encoding="utf-8")
+    (tmp_path / "-m.yaml").write_bytes(PAPER_MOTOR.read_bytes())
+
+    def run(*args: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(
+            [inertia_command, *args], capture_output=True, text=True, check=False,
+            cwd=tmp_path,
+        )  # fmt: skip
+
+    assert run("modes", "-h").stdout.lstrip().startswith("Usage: inertia modes")
+    assert run("new", "Lab", "-o", "-n.yaml").returncode == 0
+    assert (tmp_path / "-n.yaml").is_file()
+    assert run("modes", "./-m.yaml", "--format=json").returncode == 0
+    assert run("modes", "-").stderr == "-: standard input is not read; give the motor file's path\n"

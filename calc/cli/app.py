@@ -211,6 +211,13 @@ def _untyped_flags(params: list[Any]) -> list[Any]:
     return params
 
 
+def _file_like(word: str) -> bool:
+    """Whether ``word``, which starts with '-' and names no option, names a file: one
+    there is, or a motor file by its name ('-m.yaml', which click would refuse as the
+    option '-m', which the user did not write)."""
+    return word.lower().endswith((".yaml", ".yml")) or os.path.lexists(word)
+
+
 class Group(TyperGroup):
     """The top-level group: one line per error, exit 2, never a traceback for users."""
 
@@ -232,6 +239,10 @@ class Group(TyperGroup):
             for name in p.opts
         }
         valued = set(long_names)
+        named = {  # every name of an option, switches and the help too
+            name for p in command.params if p.param_type_name == "option"
+            for name in (*p.opts, *p.secondary_opts)
+        } | {"-h", "--help"}  # fmt: skip
         positional = next(  # its one argument, as its help names it: 'MOTOR.yaml|DIR ...'
             (p.metavar or (p.name or "").upper() for p in command.params
              if p.param_type_name == "argument"), "argument",
@@ -258,6 +269,16 @@ class Group(TyperGroup):
                     f"({describe('=' + value)}); write {option} {shlex.quote(value)} or "
                     f"{long_names[option]}={shlex.quote(value)}",
                     field=option,
+                )
+            if (
+                word.startswith("-") and word != "-"  # '-': standard input, said so later
+                and option not in named and word[:2] not in valued and _file_like(word)
+            ):  # fmt: skip
+                raise InputError.single(
+                    "is read as options, as a word that starts with '-' is; give the file "
+                    f"as {shlex.quote('./' + word)}, or after '--' "
+                    f"({PROGRAM} {args[0]} -- {shlex.quote(word)})",
+                    field=word,
                 )
             if option not in valued and not word.startswith("--") and word[:2] in valued:
                 option = word[:2]  # '-j2': a short option joined to its value
