@@ -15,6 +15,7 @@ import functools
 import os
 import re
 import stat
+import string
 import threading
 import unicodedata
 from dataclasses import dataclass, field
@@ -661,14 +662,21 @@ def _flow_not_ended(
 def _flow_key_unspaced(line: str, mark: Any) -> tuple[str, tuple[int, int]] | None:
     """A key of a flow mapping with no space after its ':' ('{dynamic:0.16}', as JSON
     writes it), where the ':' ends no plain text."""
-    key = re.search(r"[A-Za-z_][A-Za-z0-9_-]*$", line[: mark.column])
+    before = line[: mark.column]
+    # the name just before the ':', taken from its end: a regex search anchored at the end
+    # tries each start in a run of letters, in time the square of the run's length
+    key = before[len(before.rstrip(_NAME_CHARACTERS)) :].lstrip("0123456789-")
     value = re.match(r"[^,\]}#]*", line[mark.column + 1 :])
-    if key is None or value is None or not value[0].strip():
+    if not key or value is None or not value[0].strip():
         return None
     return (
-        f"a key needs a space after its ':'; write '{key[0]}: {value[0].strip()}'",
-        (mark.line + 1, key.start() + 1),
+        f"a key needs a space after its ':'; write '{key}: {value[0].strip()}'",
+        (mark.line + 1, len(before) - len(key) + 1),
     )
+
+
+# The characters of a key as motor files write them; a digit or '-' cannot start one.
+_NAME_CHARACTERS = string.ascii_letters + "_0123456789-"
 
 
 def _no_key_here(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[int, int]] | None:

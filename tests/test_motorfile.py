@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import time
 from decimal import Decimal
 from fractions import Fraction
 from pathlib import Path
@@ -1166,3 +1167,17 @@ def test_a_key_of_a_flow_mapping_without_its_colon_and_space_is_told_the_item_to
     item = re.search(rf"{fix.split(':')[0]}\W[^,}}]*", written)
     assert item is not None
     parse_motor(bad.replace(item[0], fix))
+
+
+def test_a_long_flow_mapping_item_before_a_colon_is_explained_in_linear_time() -> None:
+    """The key before a ':' that ends no text of a flow mapping was searched for with a
+    regex anchored at the line's end, which tried every start in a run of letters: 40 000
+    of them ending in a character no key holds took 4 s, a line of a 1 MiB file most of an
+    hour. The parser itself reads such a line in milliseconds."""
+    bad = "name: x\nfriction: {" + "a" * 100_000 + "é:0.16}\n"
+    started = time.perf_counter()
+    with pytest.raises(InputError) as caught:
+        parse_motor(bad, "m.yaml")
+    assert time.perf_counter() - started < 5  # it took 27 s
+    (problem,) = caught.value.problems
+    assert (problem.line, problem.column) == (2, 100_013)
