@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
-from types import MappingProxyType
-from typing import Any, Literal
+from typing import Any, Literal, TypeVar
 
 from calc.modes import Mode
 
@@ -16,6 +15,35 @@ HIGHER_IS_BETTER: dict[RankBy, bool] = {"velocity": True, "startup": False, "smo
 # Values closer than this (relative) count as equal and share a rank: far below the
 # precision of any motor parameter, far above the rounding of the formulas.
 TIE_TOLERANCE = 1e-9
+
+K = TypeVar("K")
+V = TypeVar("V")
+
+
+class ReadOnlyMapping(Mapping[K, V]):
+    """A read-only copy of a mapping, as a MappingProxyType of one is, but one that
+    pickles and deep-copies (a process pool, copy.deepcopy, dataclasses.asdict and
+    astuple), which a MappingProxyType cannot."""
+
+    __slots__ = ("_items",)
+
+    def __init__(self, items: Mapping[K, V]) -> None:
+        self._items = dict(items)
+
+    def __getitem__(self, key: K) -> V:
+        return self._items[key]
+
+    def __iter__(self) -> Iterator[K]:
+        return iter(self._items)
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self._items!r})"
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (type(self), (self._items,))
 
 
 @dataclass(frozen=True)
@@ -31,16 +59,9 @@ class Ranking:
 
     def __post_init__(self) -> None:
         """The mappings are made read-only, as frozen as the result that holds them."""
-        order = MappingProxyType(dict(self.order))
-        ranks = MappingProxyType({c: MappingProxyType(dict(r)) for c, r in self.ranks.items()})
-        object.__setattr__(self, "order", order)
+        ranks = ReadOnlyMapping({c: ReadOnlyMapping(r) for c, r in self.ranks.items()})
+        object.__setattr__(self, "order", ReadOnlyMapping(self.order))
         object.__setattr__(self, "ranks", ranks)
-
-    def __reduce__(self) -> tuple[Any, ...]:
-        """Pickled (a process pool, copy.deepcopy) as plain dicts, which a read-only
-        mapping cannot be; read-only again once rebuilt."""
-        ranks = {c: dict(r) for c, r in self.ranks.items()}
-        return (Ranking, (dict(self.order), ranks))
 
     def to_dict(self) -> dict[str, list[str]]:
         """{"velocity": ["continuous-slip-slip", ...], ...}"""

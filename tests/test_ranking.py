@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import copy
+import dataclasses
 import pickle
 
 import pytest
+from conftest import PAPER_MOTOR
 
+from calc import check_requirements, evaluate, load_motor
 from calc.modes import Mode
 from calc.ranking import RANK_BY, TIE_TOLERANCE, rank
 
@@ -53,3 +56,21 @@ def test_a_ranking_is_read_only_and_pickles_as_it_is() -> None:
         with pytest.raises(TypeError):
             copied.ranks["startup"] = {}  # type: ignore[index]
     assert ranking.ranks["velocity"][Mode.CONTINUOUS_SLIP_SLIP] == 1
+
+
+def test_a_result_holding_a_ranking_converts_with_asdict() -> None:
+    """dataclasses.asdict and astuple deep-copy what is no dataclass, list or dict; a
+    ranking's read-only mappings were MappingProxyType, which cannot be copied, so that
+    asdict(evaluate(motor)) (and of a check's verdict) failed with "cannot pickle
+    'mappingproxy' object", as it did not before they were made read-only."""
+    motor = load_motor(PAPER_MOTOR)
+    result = evaluate(motor)
+    converted = dataclasses.asdict(result)["ranking"]
+    assert converted == {"order": result.ranking.order, "ranks": result.ranking.ranks}
+    assert converted["ranks"]["velocity"][Mode.CONTINUOUS_SLIP_SLIP] == 1
+    assert dataclasses.astuple(result.ranking) == (result.ranking.order, result.ranking.ranks)
+    dataclasses.asdict(check_requirements(motor))
+    copied = copy.deepcopy(result.ranking.ranks)
+    assert copied == result.ranking.ranks
+    with pytest.raises(TypeError):  # read-only still
+        copied["velocity"][Mode.DISCRETE_STICK_SLIP] = 1  # type: ignore[index]
