@@ -17,6 +17,7 @@ from calc import __version__
 from calc.errors import InputError
 from calc.evaluation import evaluate
 from calc.modes import Mode
+from calc.motor import Motor
 from calc.motorfile import parse_motor
 from calc.report.context import build_datasheet, build_date, index_entry
 from calc.report.render import render_html
@@ -213,6 +214,45 @@ def test_the_direction_not_checked_is_said_why(section: str, direction: str, why
         " (direction: both checks both)." if "default" in why else "."
     )
     assert negative.unchecked in render_html(sheet)
+
+
+DEFAULTED = "the file sets no requirements.direction, which is positive by default"
+NAMED = "the requirements name the other direction only"
+
+
+@pytest.mark.parametrize(
+    ("written", "given", "unchecked", "why"),
+    [
+        ("  direction: both\n", {"min_velocity": "30 mm/s"}, "negative", DEFAULTED),
+        ("", {"min_velocity": "30 mm/s", "direction": "negative"}, "positive", NAMED),
+        ("", {"min_velocity": "30 mm/s", "direction": "positive"}, "negative", NAMED),
+    ],
+)
+def test_the_direction_not_checked_of_a_variant_is_said_why_by_its_own_requirements(
+    written: str, given: dict[str, str], unchecked: str, why: str
+) -> None:
+    """A variant given requirements of its own (Motor.replace) is not checked in one
+    direction for its requirements' reason, not its file's: requirements without a
+    direction, from a file whose requirements say 'both', were said to 'name the other
+    direction only'; a negative direction given to a variant of a file that names none
+    was said to be the positive default."""
+    text = INCLINED.split("actuator:")[0] + "requirements:\n  min_velocity: 30 mm/s\n" + written
+    variant = parse_motor(text, "m.yaml").replace(requirements=given)
+    sheets = {s.direction: s for s in build_datasheet(variant, date=DATE).sheets}
+    expected = f"{unchecked.capitalize()} direction: not checked; {why}"
+    assert sheets[unchecked].unchecked.startswith(expected)
+    assert sheets["negative" if unchecked == "positive" else "positive"].unchecked == ""
+
+
+def test_the_direction_not_checked_of_a_motor_built_in_python_is_said_why() -> None:
+    """A motor with no file whose requirements name no direction is checked in the
+    positive direction by default, not because its requirements 'name the other
+    direction only'."""
+    read = parse_motor(INCLINED.split("actuator:")[0] + "requirements:\n  min_velocity: 30 mm/s\n")
+    built = Motor(**{name: getattr(read, name) for name in read.model_fields_set})
+    assert built.source is None
+    negative = build_datasheet(built, date=DATE).sheets[1]
+    assert negative.unchecked.startswith(f"Negative direction: not checked; {DEFAULTED}")
 
 
 def test_checks_are_those_of_check_requirements(inclined) -> None:  # type: ignore[no-untyped-def]

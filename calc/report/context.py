@@ -646,11 +646,11 @@ def _varied(motor: Motor) -> str:
 
 def _unchecked(motor: Motor, direction: Direction) -> str:
     """Why ``direction`` was not checked: the file names the other one, or it names none
-    and requirements.direction is positive by default."""
-    keys = motor.source.document.keys if motor.source else {}
-    defaulted = motor.requirements is None or (
-        motor.source is not None and ("requirements", "direction") not in keys
-    )
+    and requirements.direction is positive by default. What the motor was given, as for
+    the parameters' default marks: a variant's requirements (:meth:`Motor.replace`) are
+    not its file's, and a motor built in Python has no file."""
+    requirements = motor.requirements
+    defaulted = requirements is None or "direction" not in requirements.model_fields_set
     why = (
         "the file sets no requirements.direction, which is positive by default "
         "(direction: both checks both)"
