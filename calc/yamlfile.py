@@ -699,6 +699,13 @@ def _no_key_here(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[int
             f"value, not keys under it; indent it as that key",
             (mark.line + 1, indent + 1),
         )
+    if above is not None and _indent(lines[above]) == indent and not _KEY_LINE.match(lines[above]):
+        # 'friction:' / '  dynamic=0.16  # mu_d' / '  static: 0.176': the line above, a
+        # key without its ': ', was read as the value of the section, which this line
+        # cannot follow; its indentation is not what is wrong
+        explained = _key_without_colon(lines[above], above, indent)
+        if explained is not None:
+            return explained
     levels = _key_indents(lines[: mark.line])
     if levels and indent not in levels:
         shown = " or ".join(map(str, levels))

@@ -1208,3 +1208,32 @@ def test_a_key_followed_by_the_assignment_of_other_languages_is_told_the_line_to
         parse_motor(bad, "m.yaml")
     assert [str(p) for p in caught.value.problems] == [f"m.yaml:{problem}"]
     parse_motor(bad.replace(written, " " * _indent_of(written) + _written_fix(problem)))
+
+
+@pytest.mark.parametrize(
+    ("original", "written", "problem"),
+    [
+        ("  dynamic: 0.16            # mu_d", "  dynamic=0.16  # mu_d", "9:3: invalid YAML: a "
+         "key is followed by ': ', not '='; write 'dynamic: 0.16  # mu_d'"),
+        ("  dynamic: 0.16            # mu_d", "  dynamic 0.16  # mu_d", "9:3: invalid YAML: this "
+         "line has no ': ' after its key; write 'dynamic: 0.16  # mu_d'"),
+        ("  stick_slip_kappa: 1.0    # stick-slip modes need 0 < kappa <= 1",
+         "  stick_slip_kappa=1.0  # x", "14:3: invalid YAML: a key is followed by ': ', not "
+         "'='; write 'stick_slip_kappa: 1.0  # x'"),  # was 'did not find expected key' at 15
+    ],
+)  # fmt: skip
+def test_the_first_key_of_a_section_without_its_colon_is_told_the_line_to_write(
+    original: str, written: str, problem: str
+) -> None:
+    """The first key of a section, without its ': ', is read as the section's value, and
+    the key below it is refused: it was blamed on that key ('this line is indented by 2
+    spaces, as no key above it is ... indent it as the other keys', a fix that breaks the
+    file more) or said in the parser's words at it ('did not find expected key'), where
+    the same key elsewhere is told the line to write."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    assert original in text
+    bad = text.replace(original, written)
+    with pytest.raises(InputError) as caught:
+        parse_motor(bad, "m.yaml")
+    assert [str(p) for p in caught.value.problems] == [f"m.yaml:{problem}"]
+    parse_motor(bad.replace(written, "  " + _written_fix(problem)))
