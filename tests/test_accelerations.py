@@ -118,3 +118,27 @@ def test_no_module_takes_the_sine_of_an_angle_but_through_incline() -> None:
         if direct.search(line)
     ]
     assert found == []
+
+
+@pytest.mark.parametrize("turns", [-2, -1, 1, 2])
+@pytest.mark.parametrize("quarter", [-1, 0, 1, 2])
+def test_the_nearness_taken_as_a_quarter_turn_is_4_ulp_of_pi_within_two_turns(
+    quarter: int, turns: int
+) -> None:
+    """incline's contract at its edges: an angle 4 ulp of pi (2**-49 rad) off a quarter
+    turn is taken as it, the next float beyond is numpy's; and two turns either way
+    (+-4 pi, 720 deg) are still within reach, for one angle and for an array alike."""
+    exact = ((0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0))[quarter % 4]
+    near = quarter * (math.pi / 2) + 4 * math.ulp(math.pi)
+    beyond = math.nextafter(near, math.inf)
+    # 4 ulp of pi is 8 ulp of pi/2 and 2 of pi: near - quarter * pi/2 is 2**-49 exactly
+    assert near - quarter * (math.pi / 2) == 2.0**-49
+    assert tuple(float(x) for x in incline(near)) == exact
+    assert tuple(float(x) for x in incline(beyond)) == (math.sin(beyond), math.cos(beyond))
+    assert tuple(float(x) for x in incline(beyond)) != exact
+    whole = turns * 2 * math.pi  # 4 pi as the float 4 * math.pi: the reach itself
+    assert tuple(float(x) for x in incline(whole)) == (0.0, 1.0)
+    sin, cos = incline(np.array([near, beyond, whole]))
+    assert [(float(s), float(c)) for s, c in zip(sin, cos, strict=True)] == [
+        tuple(float(x) for x in incline(angle)) for angle in (near, beyond, whole)
+    ]
