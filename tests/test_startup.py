@@ -205,3 +205,66 @@ def test_kappa_beyond_exact_start_up_is_refused(args: list[str], message: str) -
     result = CliRunner().invoke(app, [args[0], str(PAPER_MOTOR), *args[1:]])
     assert result.exit_code == 2
     assert message in result.stderr
+
+
+@pytest.mark.parametrize("slip", [True, False], ids=["slip-slip", "stick-slip"])
+def test_the_mean_of_criterion_60_is_that_of_the_sequences(slip: bool) -> None:
+    """mean_velocities(..., "paper") is (v_S,max,p + v_S,min,p)/2 of eqs. (55)-(56)."""
+    stroke, rod, slider, ad_minus, _ = _random_continuous_motors(slip)
+    v_min, v_max = velocity_sequences(PERIODS, stroke, rod, slider, ad_minus)
+    cycle = continuous_cycle(stroke, rod, slider, ad_minus)
+    p = np.arange(1, PERIODS + 1)[:, None]
+    # as test_closed_form_equals_sequences_55_56: a few hundred ulp at most
+    np.testing.assert_allclose(
+        mean_velocities(p, cycle, "paper"), 0.5 * (v_min + v_max), rtol=1e-12, atol=0
+    )
+
+
+@pytest.mark.parametrize("kappa", [1e3, 1e6, 1e8, 1e10, 1e12])
+def test_peak_velocities_keep_their_digits_where_r_is_close_to_1(kappa: float) -> None:
+    """V_p = V∞ (1 - r^p) for the first periods of continuous slip-slip at a large kappa,
+    against the iterated eqs. (51), (55), (56). There the iteration is free of
+    cancellation (v_min = V a_R/(a_R - a_d^-), and Delta t_2 << Delta t_1), so 50 steps
+    round to 50 ulp at most: 1e-13. 1 - r^p taken as 1 - exp(p ln r) rather than
+    -expm1(p ln r) is off by 1e-11 at kappa = 1e6 and 2e-5 at 1e12."""
+    from calc.accelerations import characteristic_accelerations
+
+    acc = characteristic_accelerations(1.4e-3, 0.986266, 0.176, 0.16, 9.81, 0.0)  # table 1
+    args = (25e-6, kappa * float(acc.a0_plus), float(acc.ad_plus), float(acc.ad_minus))
+    v_min, v_max = velocity_sequences(50, *args)
+    cycle = continuous_cycle(*args)
+    p = np.arange(1, 51)
+    np.testing.assert_allclose(peak_velocities(p, cycle), v_max, rtol=1e-13, atol=0)
+    np.testing.assert_allclose(trough_velocities(p, cycle), v_min, rtol=1e-13, atol=0)
+    assert float(peak_velocities(1, cycle)) == pytest.approx(float(cycle.first_peak), rel=1e-15)
+
+
+def test_periods_to_reach_at_exact_ties_and_an_ulp_either_side() -> None:
+    """p_q where the deficit delta_1 r^(p-1) of some period is exactly 1 - q, and where
+    q is one ulp either side of that. With r and delta_1 dyadic (r = k/2^m, delta_1 =
+    1/2 or 1/4) every power, product and 1 - q is exact in double precision, so the
+    expected period, the first with delta_1 r^(p-1) <= 1 - q in exact arithmetic, is
+    what the code must give. The logarithms guess a period too many at many of the ties,
+    and the deficit at the guess and the period before it decides (the test says that
+    this happens)."""
+    import math
+    from fractions import Fraction
+
+    over = 0
+    for k, m in [(1, 1), (1, 3), (3, 2), (5, 3), (7, 3), (9, 4), (15, 4)]:
+        r = Fraction(k, 2**m)
+        for d1 in (Fraction(1, 2), Fraction(1, 4)):
+            for n in range(1, 40):
+                if (d1 * r**n).denominator > 2**52 or k**n > 2**53:
+                    break
+                tie = float(1 - d1 * r**n)
+                assert Fraction(tie) == 1 - d1 * r**n  # the tie itself, exactly
+                for q in (math.nextafter(tie, 0.0), tie, math.nextafter(tie, 1.0)):
+                    slack = Fraction(1.0 - q)  # exact: q >= 1/2
+                    expected = next(p for p in range(1, 200) if d1 * r ** (p - 1) <= slack)
+                    got = int(periods_to_reach(q, float(d1), float(r)))
+                    assert got == expected, (k, m, d1, n, q)
+                    more = math.ceil(math.log((1.0 - q) / float(d1)) / math.log(float(r)))
+                    guess = 1 + max(1, more)
+                    over += guess > expected
+    assert over > 0
