@@ -408,3 +408,20 @@ def test_numbers_apart_tell_any_two_numbers_apart_in_the_fewest_digits(
 def _significant(text: str) -> int:
     """The digits of a number's text from its first non-zero to its last: '-1.50e3': 2."""
     return len(re.sub(r"e.*|[-.]", "", text).strip("0")) or 1
+
+
+def test_sections_and_equations_are_those_of_the_paper() -> None:
+    """The datasheet cites these: section 4.1, 4.2, 4.4 and 4.5 of [1] derive the four
+    modes, and table 2 numbers the equation of each indicator (T, x̄∞, T p_0.99, v̄∞,
+    ς∞ in its rows); continuous slip-slip has no closed start-up, sequences (55)-(56)
+    with criterion (60) instead."""
+    table_2 = {  # mode: (section, T, x̄∞, T p_0.99, v̄∞, ς∞)
+        Mode.DISCRETE_STICK_SLIP: ("4.1", "19", "18", "21", "20", "22"),
+        Mode.CONTINUOUS_STICK_SLIP: ("4.2", "28", "30", "31", "29", "32"),
+        Mode.DISCRETE_SLIP_SLIP: ("4.4", "42", "41", "44", "43", "45"),
+        Mode.CONTINUOUS_SLIP_SLIP: ("4.5", "46", "58", "55-56, 60", "57", "59"),
+    }
+    for mode, (section, *numbers) in table_2.items():
+        assert mode.section == section
+        fields = ["period", "step", "startup_time", "velocity", "smoothness"]
+        assert mode.equations == dict(zip(fields, numbers, strict=True))
