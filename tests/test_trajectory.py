@@ -69,3 +69,19 @@ def test_jumps_are_sampled_on_both_sides(mode: Mode, paper_motor) -> None:  # ty
     for jumped in jumps:
         assert jumped.sum() >= 3  # every period has them (the last pull-back may end it)
         assert gaps[jumped].max() <= 2e-12, gaps[jumped].max()
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+def test_each_period_holds_the_samples_asked_for(mode: Mode, paper_motor) -> None:  # type: ignore[no-untyped-def]
+    """samples_per_period: each period is sampled at k T/N, k = 0..N-1, besides its phase
+    boundaries; and the trajectory names the mode it is of."""
+    acc = paper_motor.accelerations()
+    a_r = (2.0 if mode.slip_slip else 1.0) * float(acc.a0_plus)
+    path = ideal_trajectory(mode, 25e-6, a_r, acc.ad_plus, acc.ad_minus, 3, samples_per_period=50)
+    assert path.mode is mode
+    for index in range(3):
+        grid = index * path.period + np.linspace(0.0, path.period, 51)[:-1]
+        # the same float arithmetic as the samples (p T + tau): equal to the bit
+        assert np.isin(grid, path.time).all()
+    # the rest are the boundaries: at most the pull-back or catch-up and the jumps' sides
+    assert len(path.time) <= 3 * (50 + 3)
