@@ -339,3 +339,55 @@ def test_a_two_sine_with_a_flat_minimum_spans_the_stroke(phase: float) -> None:
     position, velocity, _ = signal.evaluate(0.0)
     assert abs(float(position)) <= 1e-15 * stroke
     assert abs(float(velocity)) <= 1e-12 * 2 * math.pi * frequency * stroke  # at rest
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+def test_a_fourier_signal_is_the_ideal_series_shifted_and_scaled(mode: Mode) -> None:
+    """fourier_signal moves t = 0 and scales the series into the stroke, nothing else:
+    C_k e^{-ik arg C_1}/|C_1| is blind to both, so it is that of the ideal signal's own
+    series 2 c_k. A series run backwards in time (conj c_k: a quick rise and a slow
+    fall, which drives the slider the other way) has its complex conjugate."""
+    ideal = _ideal(mode, 2.0 if mode.slip_slip else 1.0)
+    signal = fourier_signal(ideal, 12, STROKE)
+
+    def shape(c: np.ndarray) -> np.ndarray:
+        k = np.arange(1, len(c) + 1)
+        return np.asarray(c * np.exp(-1j * k * np.angle(c[0])) / abs(c[0]))
+
+    expected = shape(2.0 * ideal.fourier_coefficients(12)[1])
+    # the shift's phase e^{ik w t0} is rounded in k w t0 (< 2 pi k): 1e-13 at k = 12
+    np.testing.assert_allclose(shape(signal.coefficients), expected, rtol=0, atol=1e-12)
+    assert np.max(np.abs(expected.imag)) > 0.1  # conjugation would show
+
+
+@pytest.mark.parametrize("mode", [Mode.CONTINUOUS_STICK_SLIP, Mode.CONTINUOUS_SLIP_SLIP])
+def test_a_continuous_pullback_signal_has_no_dwell(mode: Mode) -> None:
+    """pullback_signal: the dwell is 'ignored in the continuous modes' (the next period
+    starts at once), in the signal and in what it reports."""
+    without = pullback_signal(mode, STROKE, PAPER[0], 20e-6)
+    given_one = pullback_signal(mode, STROKE, PAPER[0], 20e-6, dwell=100e-6)
+    assert given_one.period == without.period
+    assert given_one.breakpoints.tolist() == without.breakpoints.tolist()
+    assert given_one.parameters["dwell"] == 0.0
+
+
+def test_the_period_at_kappa_one_gives_back_a0_in_the_continuous_modes() -> None:
+    """T = sqrt(2 x_R,max/a_0^+) (kappa = 1, eqs. 28, 46) inverted, a_R = 2 x_R,max/T^2:
+    continuous stick-slip gets it, and a_0^+ itself where it rounds a little above a_0^+
+    (within EDGE); the slip-slip modes, which need kappa > 1, get none unless it rounds
+    above a_0^+, also none where it rounds onto a_0^+."""
+    rng = np.random.default_rng(28)
+    above = equal = 0
+    strokes, a0s = 10 ** rng.uniform(-7, -3, 300), 10 ** rng.uniform(0, 5, 300)
+    for stroke, a0p in zip(strokes, a0s, strict=True):
+        period = math.sqrt(2.0 * stroke / a0p)
+        back = 2.0 * stroke / (period * period)
+        above, equal = above + (back > a0p), equal + (back == a0p)
+        stick = ideal_rod_acceleration(
+            Mode.CONTINUOUS_STICK_SLIP, period, stroke, a0p, 0.9 * a0p, -a0p
+        )
+        assert stick == min(back, a0p)
+        slip = ideal_rod_acceleration(Mode.CONTINUOUS_SLIP_SLIP, period, stroke, a0p, a0p, -a0p)
+        assert math.isnan(slip) if back <= a0p else slip == back
+    assert above > 0  # the rounding this is about
+    assert equal > 0
