@@ -23,6 +23,8 @@ class Period:
     displacement: float
     v_min: float
     v_max: float
+    stuck: float
+    """Time the slider sticks to the rod [s]."""
 
     @property
     def mean(self) -> float:
@@ -42,6 +44,7 @@ class _Slider:
         self.v = 0.0
         self.sliding = 0  # 0: stuck to the rod; +1/-1: the sign of v_rod - v_slider
         self.travel = 0.0
+        self.stuck = 0.0
         self.low = self.high = 0.0
 
     def run(self, duration: float, rod_a: float) -> float:
@@ -69,6 +72,8 @@ class _Slider:
             if math.isinf(end):
                 raise RuntimeError("the slider never stops")
             dt = end - t
+            if self.sliding == 0:
+                self.stuck += dt
             self.travel += self.v * dt + 0.5 * a * dt * dt
             self.v = rod_a * end if grips else self.v + a * dt
             t = end
@@ -90,11 +95,11 @@ def simulate(
     dt1 = math.sqrt(2.0 * stroke / rod_acceleration)
     result = []
     for _ in range(periods):
-        slider.travel = 0.0
+        slider.travel = slider.stuck = 0.0
         slider.low = slider.high = slider.v
         time = slider.run(dt1, rod_acceleration)
         slider.pull_back()
         if mode.startswith("discrete"):
             time += slider.run(math.inf, 0.0)
-        result.append(Period(time, slider.travel, slider.low, slider.high))
+        result.append(Period(time, slider.travel, slider.low, slider.high, slider.stuck))
     return result

@@ -113,6 +113,11 @@ def test_periods_follow_the_reference_simulation(mode: Mode, motor, stick, slip)
         assert result.stats.v_max[i] == pytest.approx(period.v_max, rel=REL)
         assert result.stats.v_min[i] == pytest.approx(period.v_min, abs=REL * scale)
         assert result.period == pytest.approx(period.duration, rel=1e-12)
+        # a fraction of the period: the event times agree to REL of it
+        assert result.stick_fraction[i] == pytest.approx(period.stuck / period.duration, abs=REL)
+    if not mode.continuous:  # each period starts from rest: the first is the steady one
+        first = periods[0]
+        assert result.steady.stick_fraction == pytest.approx(first.stuck / first.duration, abs=REL)
 
 
 @pytest.mark.parametrize("mode", list(Mode))
