@@ -1062,6 +1062,15 @@ def test_two_choices_at_once_are_told_the_one_that_means_them(line: str, hint: s
          "next line is read as part of this one; write 'dynamic: 0.16'"),
         ("  dynamic = 0.16", "9:3: invalid YAML: a key is followed by ': ', not ' =', or the "
          "next line is read as part of this one; write 'dynamic: 0.16'"),
+        # ':=' of Make, Pascal, Go: was told to write 'stroke: = 25 um'
+        ("stroke:= 25 um", "6:1: invalid YAML: a key is followed by ': ', not ':='; write "
+         "'stroke: 25 um'"),
+        ("stroke:=25 um", "6:1: invalid YAML: a key is followed by ': ', not ':='; write "
+         "'stroke: 25 um'"),
+        ("stroke := 25 um", "6:1: invalid YAML: a key is followed by ': ', not ' :='; write "
+         "'stroke: 25 um'"),
+        ("  dynamic:= 0.16", "9:3: invalid YAML: a key is followed by ': ', not ':=', or the "
+         "next line is read as part of this one; write 'dynamic: 0.16'"),
     ],
 )  # fmt: skip
 def test_a_key_followed_by_other_than_its_colon_and_space_is_told_the_line_to_write(
@@ -1181,33 +1190,6 @@ def test_a_long_flow_mapping_item_before_a_colon_is_explained_in_linear_time() -
     assert time.perf_counter() - started < 5  # it took 27 s
     (problem,) = caught.value.problems
     assert (problem.line, problem.column) == (2, 100_013)
-
-
-@pytest.mark.parametrize(
-    ("written", "problem"),
-    [
-        ("stroke:= 25 um", "6:1: invalid YAML: a key is followed by ': ', not ':='; write "
-         "'stroke: 25 um'"),  # was told to write 'stroke: = 25 um'
-        ("stroke:=25 um", "6:1: invalid YAML: a key is followed by ': ', not ':='; write "
-         "'stroke: 25 um'"),
-        ("stroke := 25 um", "6:1: invalid YAML: a key is followed by ': ', not ' :='; write "
-         "'stroke: 25 um'"),
-        ("  dynamic:= 0.16", "9:3: invalid YAML: a key is followed by ': ', not ':=', or the "
-         "next line is read as part of this one; write 'dynamic: 0.16'"),
-    ],
-)  # fmt: skip
-def test_a_key_followed_by_the_assignment_of_other_languages_is_told_the_line_to_write(
-    written: str, problem: str
-) -> None:
-    """':=' (of Make, Pascal, Go) for ': ' was told to write 'stroke: = 25 um', which
-    moves the '=' into the value, where 'stroke = 25 um' is told 'stroke: 25 um'."""
-    text = PAPER_MOTOR.read_text(encoding="utf-8")
-    original = next(line for line in text.splitlines() if line.startswith(written[:6]))
-    bad = text.replace(original, written)
-    with pytest.raises(InputError) as caught:
-        parse_motor(bad, "m.yaml")
-    assert [str(p) for p in caught.value.problems] == [f"m.yaml:{problem}"]
-    parse_motor(bad.replace(written, " " * _indent_of(written) + _written_fix(problem)))
 
 
 @pytest.mark.parametrize(
