@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+import unicodedata
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
@@ -108,6 +109,16 @@ def shortened(text: str) -> str:
     if len(text) <= ABRIDGE_AT:
         return text
     return f"{_ends(text)} ({len(text)} {'digits' if text.isdigit() else 'characters'})"
+
+
+def character_name(char: str) -> str:
+    """How messages name a character that cannot be seen or told from another: its code
+    point and Unicode name (a control character, which has none, by its code point).
+
+    >>> character_name("\u00a0"), character_name("\u2212"), character_name("\x85")
+    ('U+00A0 NO-BREAK SPACE', 'U+2212 MINUS SIGN', 'U+0085')
+    """
+    return f"U+{ord(char):04X} {unicodedata.name(char, '')}".rstrip()
 
 
 def beyond_range(numbers: list[str], admits: Callable[[float], bool], rule: str) -> str:

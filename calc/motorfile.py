@@ -18,7 +18,15 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from calc.errors import BIDI_CONTROLS, InputError, Problem, describe, one_line, shortened
+from calc.errors import (
+    BIDI_CONTROLS,
+    InputError,
+    Problem,
+    character_name,
+    describe,
+    one_line,
+    shortened,
+)
 from calc.modes import rounded_out
 from calc.motor import Motor, Number, Quantity, Source
 from calc.units import no_unit
@@ -232,9 +240,8 @@ def _not_one_line(value: object) -> str:
     bidi = _REORDERING.search(text)
     if bidi is not None:
         return (
-            f"must be one line of printable text; it holds U+{ord(bidi.group()):04X} "
-            f"{unicodedata.name(bidi.group())}, which would reorder the text shown after it "
-            "(leave it out)"
+            f"must be one line of printable text; it holds {character_name(bidi.group())}, "
+            "which would reorder the text shown after it (leave it out)"
         )
     return "must be one line of text, not empty" if not text else "must not be blank"
 

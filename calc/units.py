@@ -24,7 +24,7 @@ from numbers import Integral, Real
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from calc.errors import describe, shortened
+from calc.errors import character_name, describe, shortened
 
 if TYPE_CHECKING:
     import pint
@@ -529,16 +529,14 @@ def _refuse_case_slip(value: str, number: str, unit_text: str, kind_name: str) -
 def _refuse_dashes(value: str, dash: str, kind_name: str) -> None:
     """The ValueError for ``value`` where its dashes are what keeps it from reading:
     "'−30 deg': a minus is the ASCII '-', not '−' (U+2212 MINUS SIGN); write '-30 deg'"."""
-    import unicodedata
-
     fixed = _DASHES.sub("-", value)
     try:
         parse_quantity(fixed, kind_name)
     except ValueError:
         return  # wrong besides: said as it is
     raise ValueError(
-        f"'{value}': a minus is the ASCII '-', not '{dash}' (U+{ord(dash):04X} "
-        f"{unicodedata.name(dash)}); write '{fixed}'"
+        f"'{value}': a minus is the ASCII '-', not '{dash}' ({character_name(dash)}); "
+        f"write '{fixed}'"
     )
 
 
@@ -582,7 +580,7 @@ def comment_needs_space(value: str) -> str:
     before = value[value.find("#") - 1]
     if not before.isspace():
         return said
-    return said + f", and U+{ord(before):04X} {unicodedata.name(before, 'SPACE')} is none to YAML"
+    return said + f", and {character_name(before)} is none to YAML"
 
 
 def comment_slip(value: str, kind_name: str) -> str | None:

@@ -17,12 +17,11 @@ import re
 import stat
 import string
 import threading
-import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from calc.errors import InputError, Problem, describe, one_line
+from calc.errors import InputError, Problem, character_name, describe, one_line
 
 MAX_BYTES = 1 << 20
 MAX_DEPTH = 32
@@ -551,7 +550,7 @@ def lookalike(text: str) -> tuple[int, str] | None:
     found = _LOOKALIKE.search(text)
     if found is None:
         return None
-    return found.start(), f"U+{ord(found[0]):04X} {unicodedata.name(found[0], 'SPACE')}"
+    return found.start(), character_name(found[0])
 
 
 def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | None:
@@ -566,7 +565,7 @@ def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | Non
         if found is None:
             continue
         character, column = found[1], found.start(1)
-        name = f"U+{ord(character):04X} {unicodedata.name(character, 'SPACE')}"
+        name = character_name(character)
         where = (number + 1, column + 1)
         unseen = ", which cannot be seen," if character in _ZERO_WIDTH else ""
         if not line[:column].strip():  # in the indentation
