@@ -587,8 +587,9 @@ _KEY_LINE = re.compile(r"\s*(?:- +)?[^\s#:'\"\[{][^#:]*:(?:\s|$)")
 # ': ' -- a space ('stroke 25 um'), a ':' misplaced or doubled ('stroke :25 um',
 # 'stroke::25 um'), the '=', ':=' or ';' of other formats ('stroke = 25 um'); and its value.
 _KEY_SEPARATED = re.compile(r"([A-Za-z_][A-Za-z0-9_-]*)(?:(\s*(?::*=+|::+|:|;)\s*|\s+)(\S.*)?)?")
-# A line whose first ':' has no space after it: 'stroke:25 um'.
-_KEY_UNSPACED = re.compile(r"(\s*)([^\s#:'\"\[{][^#:\s]*):(\S.*)")
+# A line whose first ':' has no space after it: 'stroke:25 um' (not 'stroke::25 um' nor
+# 'stroke:=25 um', a separator miswritten, which _KEY_SEPARATED reads).
+_KEY_UNSPACED = re.compile(r"(\s*)([^\s#:'\"\[{][^#:\s]*):([^\s:=].*)")
 
 
 def _explained(
@@ -767,7 +768,7 @@ def _key_without_colon(opener: str, number: int, column: int) -> tuple[str, tupl
     on line ``number`` from ``column`` (both 0-based)."""
     at = (number + 1, column + 1)
     unspaced = _KEY_UNSPACED.fullmatch(_uncommented(opener))
-    if unspaced is not None and not unspaced[3].startswith((":", "=")):  # 'stroke:25 um'
+    if unspaced is not None:  # 'stroke:25 um', read as one piece of text
         return f"a key needs a space after its ':'; write '{unspaced[2]}: {unspaced[3]}'", at
     found = _KEY_SEPARATED.fullmatch(opener[column:])
     if found is None:  # no key before ('!stroke: 25', '|#')
@@ -834,7 +835,7 @@ def _colon_in_value(line: str, mark: Any, lines: list[str]) -> tuple[str, tuple[
         return None
     where = (above + 1, _key_column(previous) + 1)
     unspaced = _KEY_UNSPACED.fullmatch(previous.rstrip())
-    if unspaced is not None and not unspaced[3].startswith((":", "=")):  # not 'stroke:=25''
+    if unspaced is not None:
         fix = f"{unspaced[2]}: {unspaced[3]}"
         return (
             f"a key needs a space after its ':', or this line and the next are read as one "
