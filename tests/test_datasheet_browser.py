@@ -75,12 +75,17 @@ class Visit:
         self.page.goto(self.url, wait_until="load")
 
     def overflow(self) -> list[str]:
-        """Elements whose right edge is beyond the window's."""
+        """Elements whose right edge is beyond the window's, but for those within a box that
+        scrolls sideways (as the wide tables' sections in a phone's window)."""
         return list(
             self.page.evaluate(
                 """() => { const width = document.documentElement.clientWidth;
+                   const scrolled = e => { for (let a = e.parentElement; a; a = a.parentElement)
+                       if (getComputedStyle(a).overflowX === 'auto') return true;
+                     return false; };
                    return [...document.querySelectorAll('body *')]
                      .filter(e => e.getBoundingClientRect().right > width + 0.5)
+                     .filter(e => !scrolled(e))
                      .map(e => e.tagName + '.' + e.className); }"""
             )
         )
@@ -105,6 +110,10 @@ def test_opens_cleanly_at_a4_width(browser: Any, pages: dict[str, Path], key: st
     width = visit.page.evaluate("document.documentElement.scrollWidth")
     assert width <= A4_WIDTH
     assert visit.overflow() == []
+    # and nothing is left to scroll sideways within the sheet, as in a phone's window
+    assert visit.page.evaluate(
+        "[...document.querySelectorAll('body *')].every(e => e.scrollWidth <= e.clientWidth)"
+    )
     visit.page.close()
 
 
@@ -122,6 +131,45 @@ def test_a_narrow_window_stacks_the_two_tables(
         "[...document.querySelectorAll('.columns > section')].map(s => getComputedStyle(s).float)"
     )
     assert floats == ["none", "none"]
+    visit.page.close()
+
+
+# The lines a cell's text takes, counted from the tops of its letters' boxes.
+LINES = """cell => { const tops = new Set();
+  const walker = document.createTreeWalker(cell, NodeFilter.SHOW_TEXT);
+  for (let n = walker.nextNode(); n; n = walker.nextNode())
+    for (let i = 0; i < n.length; i++) {
+      const range = document.createRange(); range.setStart(n, i); range.setEnd(n, i + 1);
+      for (const box of range.getClientRects()) tops.add(Math.round(box.top)); }
+  return tops.size; }"""
+
+
+@pytest.mark.parametrize("key", ["paper", "inclined", "index"])
+def test_a_phone_scrolls_the_wide_tables_and_breaks_no_word(
+    browser: Any, pages: dict[str, Path], key: str
+) -> None:
+    """In a phone's window (390 px) the tables of the modes, the checks and the motors keep
+    their words whole ('continuous' used to go over three lines, a motor's name over six,
+    letter by letter) and scroll sideways within their section; the page itself does not
+    (the index's was 557 px wide)."""
+    visit = Visit(browser, pages[key], width=390)
+    assert visit.page.evaluate("document.documentElement.scrollWidth") <= 390
+    assert visit.overflow() == []
+    tables = visit.page.evaluate(
+        """() => [...document.querySelectorAll('table.modes, table.checks, table.index')].map(t =>
+             [t.className, getComputedStyle(t.parentElement).overflowX,
+              t.parentElement.scrollWidth > t.parentElement.clientWidth])"""
+    )
+    expected = {"paper": {"modes"}, "inclined": {"modes", "checks"}, "index": {"index"}}[key]
+    assert {name for name, _, _ in tables} == expected
+    assert all(scroll == "auto" and wider for _, scroll, wider in tables), tables
+    # a mode's heading is its two words on two lines; a motor's name breaks between words
+    headings = visit.page.evaluate(f"[...document.querySelectorAll('th.mode')].map({LINES})")
+    assert headings == [2] * len(headings)
+    for name in visit.page.evaluate(
+        f"[...document.querySelectorAll('td.name a')].map(a => [a.textContent, ({LINES})(a)])"
+    ):
+        assert name[1] <= len(name[0].split()), name
     visit.page.close()
 
 
