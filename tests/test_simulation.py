@@ -27,6 +27,7 @@ from calc.signals import (
 from calc.simulation import (
     Friction,
     Simulator,
+    Steady,
     discrete_dwell,
     periodic_motion,
     simulate,
@@ -664,6 +665,38 @@ def test_negative_direction_is_the_mirror_image(paper_motor) -> None:  # type: i
     assert down.velocity > up.velocity > 0  # downhill is faster, in the frame of travel
 
 
+def _mirrored(signal: PiecewiseSignal) -> PiecewiseSignal:
+    """The signal driving the other way: x_R -> -x_R."""
+    return PiecewiseSignal(
+        signal.period, signal.starts, -signal.position, -signal.velocity, -signal.acceleration
+    )
+
+
+@pytest.mark.parametrize("mode", list(Mode))
+@pytest.mark.parametrize(
+    "friction", [PAPER, (60.0, -100.0, 50.0, -90.0)], ids=["level", "inclined"]
+)
+def test_a_mirrored_signal_moves_the_slider_back(
+    mode: Mode, friction: tuple[float, float, float, float]
+) -> None:
+    """x_R -> -x_R with the friction mirrored (a0+ <-> -a0-, ad+ <-> -ad-) is the same
+    motion the other way. At kappa = 1 the continuous stick-slip rod meets the slider at
+    exactly a_R = a0+, or mirrored a0-: the bound of sticking itself, reached on either
+    side. The two runs take the same steps with the signs changed, so they agree to the
+    last bit but for rounding where a sign enters asymmetrically (1e-14: a few ulps over a
+    hundred periods)."""
+    a0p, a0m, adp, adm = friction
+    kappa = 2.0 if mode.slip_slip else 1.0
+    signal = ideal_signal(mode, 25e-6, kappa * a0p, adp, adm)
+    forward = simulate(signal, friction)
+    back = simulate(_mirrored(signal), (-a0m, -a0p, -adm, -adp))
+    assert forward.velocity > 0
+    assert back.velocity == pytest.approx(-forward.velocity, rel=1e-14)
+    assert back.smoothness == pytest.approx(forward.smoothness, rel=1e-14)
+    assert back.startup_periods() == forward.startup_periods()
+    assert back.steady.stick_fraction == pytest.approx(forward.steady.stick_fraction, abs=1e-14)
+
+
 def test_a_symmetric_signal_makes_no_headway() -> None:
     signal = TrigSignal(1e-3, 12.5e-6, np.array([-12.5e-6 + 0j]))
     result = simulate(signal, (500.0, -500.0, 400.0, -400.0))
@@ -697,9 +730,38 @@ def test_a_sine_on_a_level_rod_makes_no_headway_whatever_its_rounding() -> None:
     assert inclined.velocity > 1e-6
 
 
-def test_friction_must_be_ordered() -> None:
-    with pytest.raises(ValueError, match="a0\\+ >= ad\\+ > 0"):
-        Friction.of((1.0, -1.0, 2.0, -1.0))
+@pytest.mark.parametrize(
+    "accelerations",
+    [
+        (1.0, -1.0, 2.0, -1.0),  # ad+ > a0+
+        (1.0, -1.0, 1.0, -2.0),  # ad- < a0-
+        (1.0, -1.0, 0.0, -1.0),  # ad+ = 0
+        (1.0, -1.0, 1.0, 0.0),  # ad- = 0
+        (1.0, -1.0, math.nan, -1.0),
+    ],
+)
+def test_friction_must_be_ordered(accelerations: tuple[float, ...]) -> None:
+    with pytest.raises(ValueError, match="a0\\+ >= ad\\+ > 0 > ad- >= a0-"):
+        Friction.of(accelerations)
+
+
+@pytest.mark.parametrize(
+    ("velocity", "v_min", "v_max", "smoothness"),
+    [
+        (1.0, 0.0, 2.0, 0.5),  # eq. (11): |v̄∞| / (v_max - v_min)
+        (-1.0, -2.0, 0.0, 0.5),  # backwards as smooth as forwards
+        (1.0, 1.0, 1.0, 0.0),  # no spread (a slider carried along, or at rest): 0, not 1/0
+        (0.0, 0.0, 0.0, 0.0),
+    ],
+)
+def test_steady_smoothness(velocity: float, v_min: float, v_max: float, smoothness: float) -> None:
+    steady = Steady(0.0, velocity * 1e-3, velocity, v_min, v_max, 0.5)
+    assert steady.smoothness == smoothness
+
+
+def test_friction_may_be_as_great_sliding_as_sticking() -> None:
+    """mu_d = mu_0 (the bounds' equalities) is a motor: a0+- = ad+-."""
+    assert Friction.of((2.0, -1.0, 2.0, -1.0)) == (2.0, -1.0, 2.0, -1.0)
 
 
 def test_trajectory_draws_both_sides_of_every_event() -> None:
