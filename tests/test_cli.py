@@ -10,6 +10,7 @@ import re
 import signal
 import subprocess
 import sys
+import unicodedata
 import weakref
 from pathlib import Path
 
@@ -812,6 +813,22 @@ def test_output_is_utf8_whatever_stdout_is_set_up_for(
         env={**os.environ, **env},
     )  # fmt: skip
     assert "v̄∞ [mm/s]" in done.stdout.decode("utf-8")
+
+
+@pytest.mark.parametrize("columns", ["0", "00", ""])
+def test_help_of_a_window_of_unknown_width(inertia_command: str, columns: str) -> None:
+    """COLUMNS=0 is a width unknown, as to `shutil.get_terminal_size`: the help is 80
+    columns wide, as where COLUMNS is unset (it was empty: rich took 0 for the width)."""
+    env = {**os.environ, "COLUMNS": columns}
+    done = subprocess.run(
+        [inertia_command, "modes", "--help"], capture_output=True, text=True, check=False, env=env
+    )
+    assert done.returncode == 0
+    lines = done.stdout.splitlines()
+    assert "Usage: inertia modes [OPTIONS]" in done.stdout
+    assert "--format" in done.stdout
+    # the width in columns: a combining mark (the bar of v̄) takes none
+    assert max(sum(not unicodedata.combining(c) for c in line) for line in lines) == 80
 
 
 def test_a_reader_that_goes_during_a_large_output_ends_the_run_quietly(
