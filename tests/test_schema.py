@@ -4,6 +4,7 @@ what it accepts and refuses compared with the loader."""
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 from pathlib import Path
 
@@ -245,3 +246,16 @@ def test_schema_and_loader_agree_on_the_keys_of_a_signal(
     text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
     text += f"  signal: {signal}\n"  # under drive, the file's last section
     assert verdicts(validator, text) == (valid, valid)
+
+
+@pytest.mark.parametrize("block", ["|\n  25 um", ">\n  25 um", "|+\n  25 um\n", ">+\n  25 um\n\n"])
+def test_schema_takes_a_quantity_in_a_block_scalar_as_the_loader_does(
+    validator: jsonschema.Draft7Validator, block: str
+) -> None:
+    """A block scalar ends in its line breaks ('25 um\\n', '|+' keeps the blank lines too),
+    which the loader reads as spaces after the unit; the schema's '.*$' refused them: an
+    editor's regex (ECMA) took no line break at all, and Python's '$' only one."""
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
+    text = re.sub(r"^stroke: .*$", lambda _: f"stroke: {block}", text, count=1, flags=re.M)
+    assert read_document_text(text)["stroke"].startswith("25 um\n")  # type: ignore[index]
+    assert verdicts(validator, text) == (True, True)
