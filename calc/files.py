@@ -122,6 +122,36 @@ def write_atomic(path: str | Path, data: bytes) -> None:
     write_all_atomic([(path, data)])
 
 
+# what link(2) says where the file system has no hard links (FAT, some network and FUSE
+# file systems)
+_NO_HARD_LINKS = frozenset({errno.EPERM, errno.EOPNOTSUPP, errno.ENOTSUP})
+
+
+def write_new(path: str | Path, data: bytes) -> None:
+    """Write ``data`` to ``path``, where there is no file, as :func:`write_atomic` does;
+    but the temporary file is linked to ``path``, which link(2) refuses where a file is
+    there, rather than renamed over it: a file another writer made meanwhile is not
+    replaced. Raises FileExistsError where one is. On a file system without hard links,
+    the rename follows one more look."""
+    target = Path(path)
+    with interrupts.held_back(*interrupts.STOPPING):
+        temporary = _staged(target, data)
+        try:
+            try:
+                os.link(temporary, target)
+            except OSError as exc:
+                if exc.errno not in _NO_HARD_LINKS:
+                    raise
+                if os.path.lexists(target):
+                    raise FileExistsError(errno.EEXIST, os.strerror(errno.EEXIST)) from None
+                os.replace(temporary, target)
+        except OSError as exc:  # named by the file it was to write, not the temporary one
+            raise OSError(exc.errno, exc.strerror, str(target)) from exc
+        finally:
+            with suppress(FileNotFoundError):
+                os.unlink(temporary)
+
+
 def write_all_atomic(files: Sequence[tuple[str | Path, bytes]], tag: str = "") -> None:
     """Write several files as :func:`write_atomic` does, all or none: every temporary
     file is written before any is renamed, so a write that fails (a full disk) leaves

@@ -207,13 +207,19 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
             f"it over; give -o {shlex.quote(str(visible))}",
             field="-o",
         )
+    exists = InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
     if os.path.lexists(path) and not force:
-        raise InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
-    from calc.files import write_atomic
+        raise exists
+    from calc.files import write_atomic, write_new
 
     target = os.path.realpath(path)  # a link is kept, and the file it leads to written
     try:  # a file replaced is the old one or the new one, never a part (a full disk)
-        write_atomic(target, text.encode("utf-8"))
+        if force:
+            write_atomic(target, text.encode("utf-8"))
+        else:  # nor one made since the look above, by another writer
+            write_new(target, text.encode("utf-8"))
+    except FileExistsError:
+        raise exists from None
     except OSError as exc:
         what = f" {describe(target)}, the file it links to" if os.path.islink(path) else ""
         raise InputError.single(

@@ -806,6 +806,46 @@ def test_a_plot_keeps_what_it_did_not_draw_unless_forced(tmp_path: Path, kind: s
         assert not notes.exists()
 
 
+@pytest.mark.parametrize("drawn_meanwhile", [False, True], ids=["the user's", "a figure of ours"])
+def test_a_plot_made_while_it_ran_is_kept(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, drawn_meanwhile: bool
+) -> None:
+    """A file made at the --plot path while the simulation ran (it was looked for at the
+    start, which may be hours before the end) is kept, and the run refused, as one that
+    was there at the start; one that inertia-calc drew is replaced, as ever."""
+    from calc import simulation_plots
+
+    plot, ours = tmp_path / "motion.svg", tmp_path / "earlier" / "motion.svg"
+    ours.parent.mkdir()
+    args = ("simulate", MOTOR, "--mode", "continuous-slip-slip", "--plot", str(ours))
+    assert invoke(*args).exit_code == 0
+    draw = simulation_plots.simulation_figure
+
+    def meanwhile(report: object) -> object:
+        if drawn_meanwhile:
+            plot.write_bytes(ours.read_bytes())
+        else:
+            plot.write_text("my figure")
+        return draw(report)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(simulation_plots, "simulation_figure", meanwhile)
+    result = invoke("simulate", MOTOR, "--mode", "discrete-slip-slip", "--plot", str(plot))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["earlier", "motion.svg"]
+    if drawn_meanwhile:
+        assert result.exit_code == 0, result.output
+        assert made_here(plot)
+        assert plot.read_bytes() != ours.read_bytes()  # the discrete slip-slip run's
+        return
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr == (
+        f"inertia simulate: --plot: '{plot}' exists and is not marked as drawn by "
+        "inertia-calc; not replaced (move it away, give the plot another name, or give "
+        "--force to replace it)\n"
+    )
+    assert plot.read_text() == "my figure"
+
+
 def test_study_keeps_a_plot_it_did_not_draw(tmp_path: Path) -> None:
     plot = tmp_path / "study.png"
     plot.write_bytes(b"my picture")

@@ -21,7 +21,7 @@ from conftest import MOTORS, PAPER_MOTOR, read_terminal, unprivileged
 from test_datasheet_motors import INCLINED, motor_text, write
 
 from calc.errors import InputError, Problem
-from calc.files import write_atomic
+from calc.files import write_atomic, write_new
 from calc.interrupts import Terminated
 from calc.report import batch
 from calc.report.batch import make_datasheets, plan, slugify
@@ -432,6 +432,36 @@ def test_atomic_write_keeps_the_old_file_on_failure(tmp_path: Path, monkeypatch)
         write_atomic(target, b"new")
     assert target.read_bytes() == b"older"
     assert files_in(tmp_path) == ["sheet.pdf"]  # no temporary file left
+
+
+@pytest.mark.parametrize("hard_links", [True, False], ids=["linked", "renamed"])
+def test_a_new_file_never_replaces_one_made_meanwhile(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, hard_links: bool
+) -> None:
+    """write_new writes a file of the umask's mode where there is none, and refuses one
+    that is there (made since the caller looked) with FileExistsError, keeping it and
+    leaving no temporary file; on a file system without hard links (link(2) says EPERM,
+    as FAT does) as well."""
+    if not hard_links:
+
+        def no_link(source: str, destination: str) -> None:
+            raise PermissionError(1, "Operation not permitted")
+
+        monkeypatch.setattr(os, "link", no_link)
+    target = tmp_path / "motor.yaml"
+    write_new(target, b"new")
+    assert target.read_bytes() == b"new"
+    assert oct(target.stat().st_mode & 0o777) == oct(0o666 & ~_umask())
+    target.write_bytes(b"the user's")
+    with pytest.raises(FileExistsError) as refused:
+        write_new(target, b"newer")
+    assert refused.value.filename == str(target)
+    link = tmp_path / "link.yaml"
+    link.symlink_to(tmp_path / "nowhere.yaml")
+    with pytest.raises(FileExistsError):
+        write_new(link, b"newer")  # a link to nothing is there too, and not followed
+    assert target.read_bytes() == b"the user's"
+    assert files_in(tmp_path) == ["link.yaml", "motor.yaml"]
 
 
 def test_ctrl_c_between_two_renames_takes_effect_when_both_are_written(

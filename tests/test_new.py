@@ -146,6 +146,28 @@ def test_existing_file_is_kept_unless_forced(
     assert check_file("m.yaml").status is Status.OK
 
 
+def test_a_file_made_while_the_starter_is_written_is_kept(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Another writer makes m.yaml after `inertia new` has looked for it, before it is
+    written: it is kept, and the command says it exists (it was replaced)."""
+    from calc import files
+
+    staged = files._staged
+
+    def and_a_rival(target: Path, data: bytes, tag: str = "") -> str:
+        target.write_text("mine\n")
+        return staged(target, data, tag)
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(files, "_staged", and_a_rival)
+    result = runner.invoke(app, ["new", "M"])
+    assert result.exit_code == 2
+    assert result.stderr == "m.yaml: exists; overwrite it with --force, or choose -o FILE\n"
+    assert (tmp_path / "m.yaml").read_text() == "mine\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.yaml"]
+
+
 def test_broken_link_in_the_way_is_not_followed(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

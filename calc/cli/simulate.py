@@ -227,12 +227,16 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
     except OSError as exc:
         raise _cannot_write(plot, exc) from None
     if not force and os.path.lexists(plot) and not _drawn_here(plot):
-        raise InputError.single(
-            f"{describe(plot)} exists and is not marked as drawn by inertia-calc; not "
-            "replaced (move it away, give the plot another name, or give --force to "
-            "replace it)",
-            field="--plot",
-        )
+        raise _not_drawn_here(plot)
+
+
+def _not_drawn_here(plot: Path) -> InputError:
+    return InputError.single(
+        f"{describe(plot)} exists and is not marked as drawn by inertia-calc; not "
+        "replaced (move it away, give the plot another name, or give --force to "
+        "replace it)",
+        field="--plot",
+    )
 
 
 def _cannot_write(plot: Path, exc: OSError) -> InputError:
@@ -283,18 +287,26 @@ def _periods_done(done: int, velocity: float) -> str:
     return f"{done:,} periods, the last one at {velocity * 1e3:.6g} mm/s"
 
 
-def _save(figure: Any, plot: Path) -> None:
+def _save(figure: Any, plot: Path, force: bool) -> None:
     """Draw into memory, then write the file atomically: it is replaced whole or not at
     all. A link to a figure inertia-calc drew is followed, one to anything else (which
-    only --force lets through) is replaced itself."""
-    from calc.files import write_atomic
+    only --force lets through) is replaced itself. Without --force, a file made there
+    while the command ran (the look at its start was seconds or hours before) is not
+    replaced either, unless inertia-calc drew it."""
+    from calc.files import write_atomic, write_new
 
     kind = plot.suffix.lower().lstrip(".")
     buffer = io.BytesIO()
     figure.savefig(buffer, format=kind, metadata=PLOT_METADATA[kind])
-    target = os.path.realpath(plot) if _drawn_here(plot) else plot
+    drawn_here = _drawn_here(plot)
+    target = os.path.realpath(plot) if drawn_here else plot
     try:
-        write_atomic(target, buffer.getvalue())
+        if force or drawn_here:
+            write_atomic(target, buffer.getvalue())
+        else:
+            write_new(target, buffer.getvalue())
+    except FileExistsError:
+        raise _not_drawn_here(plot) from None
     except OSError as exc:
         raise _cannot_write(plot, exc) from None
 
@@ -409,7 +421,7 @@ def simulate(
     if plot is not None:
         from calc.simulation_plots import simulation_figure
 
-        _save(simulation_figure(report), plot)
+        _save(simulation_figure(report), plot, force)
     if output_format is SimulateFormat.json:
         print_json(report.to_dict())
     elif output_format is SimulateFormat.csv:
@@ -500,7 +512,7 @@ def study(
     if plot is not None:
         from calc.simulation_plots import study_figure
 
-        _save(study_figure(result), plot)
+        _save(study_figure(result), plot, force)
     if output_format is SimulateFormat.json:
         print_json(result.to_dict())
     elif output_format is SimulateFormat.csv:
