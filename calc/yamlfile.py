@@ -133,6 +133,38 @@ def _encoding_marked(data: bytes) -> str | None:
     return None
 
 
+def _encoding_unmarked(data: bytes) -> str | None:
+    """'UTF-16 (little-endian, ...)' and the like for ``data`` without a byte-order mark
+    that starts as text of those encodings does: its first character ASCII, and so its
+    other bytes NUL (section 5.2 of the YAML 1.2.2 specification); None otherwise."""
+    head = data[:4]
+    if len(head) == 4 and head[:3] == b"\0\0\0" and head[3]:
+        order = "big"
+    elif len(head) == 4 and head[0] and head[1:] == b"\0\0\0":
+        order = "little"
+    else:
+        order = ""
+    if order:
+        return f"UTF-32 ({order}-endian, without a byte-order mark)"
+    if len(head) >= 2 and not head[0] and head[1]:
+        order = "big"
+    elif len(head) >= 2 and head[0] and not head[1]:
+        order = "little"
+    return f"UTF-16 ({order}-endian, without a byte-order mark)" if order else None
+
+
+def _other_encodings(byte: int) -> str:
+    """' (it is 'µ' in Latin-1 and Windows-1252, ...)' for a byte that is not UTF-8: the
+    character it is in the encodings older editors save in; '' where it is none."""
+    try:
+        char = bytes([byte]).decode("cp1252")
+    except UnicodeDecodeError:  # 0x81, 0x8d, 0x8f, 0x90, 0x9d
+        return ""
+    named = f"'{char}'" if char.isprintable() and not char.isspace() else character_name(char)
+    encodings = "Latin-1 and Windows-1252" if byte >= 0xA0 else "Windows-1252"
+    return f" (it is {named} in {encodings}, which the file may be saved in)"
+
+
 def decode(data: bytes, shown: str) -> str:
     """UTF-8 text (a byte-order mark is allowed), or an error at the first bad byte."""
     try:
@@ -146,17 +178,30 @@ def decode(data: bytes, shown: str) -> str:
                 line=1,
                 column=1,
             ) from None
+        _refuse_unmarked(data, shown)
         # counted in characters and line breaks as the parser counts them (an editor's
         # column, after a 'ü' or a byte-order mark; lines ended by CR alone)
         before = _lines(data[: exc.start].decode("utf-8").removeprefix("\ufeff"))
         line, column = len(before), len(before[-1]) + 1
+        bad = data[exc.start]
         raise InputError.single(
-            f"byte 0x{data[exc.start]:02x} is not UTF-8; save the file as UTF-8",
+            f"byte 0x{bad:02x} is not UTF-8{_other_encodings(bad)}; save the file as UTF-8",
             file=shown,
             line=line,
             column=column,
         ) from None
+    if "\0" in text:  # no motor file holds a NUL: ASCII text in UTF-16 is half NULs
+        _refuse_unmarked(data, shown)
     return text.removeprefix("\ufeff")
+
+
+def _refuse_unmarked(data: bytes, shown: str) -> None:
+    """An error for a file in UTF-16 or UTF-32 without a byte-order mark, else nothing."""
+    encoding = _encoding_unmarked(data)
+    if encoding is not None:
+        raise InputError.single(
+            f"the file is {encoding}; save it as UTF-8", file=shown, line=1, column=1
+        )
 
 
 _readers = threading.local()

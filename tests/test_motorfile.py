@@ -183,7 +183,58 @@ def test_replace_says_a_number_without_unit_in_its_digits(
 def test_non_utf8(tmp_path: Path) -> None:
     path = tmp_path / "latin1.yaml"
     path.write_bytes(b"name: caf\xe9\n")
-    assert _problems(path) == ["latin1.yaml:1:10: byte 0xe9 is not UTF-8; save the file as UTF-8"]
+    assert _problems(path) == [
+        "latin1.yaml:1:10: byte 0xe9 is not UTF-8 (it is 'é' in Latin-1 and Windows-1252, "
+        "which the file may be saved in); save the file as UTF-8"
+    ]
+
+
+@pytest.mark.parametrize(
+    ("byte", "named"),
+    [
+        (b"\xb5", "'µ' in Latin-1 and Windows-1252"),  # 'µm'
+        (b"\xb0", "'°' in Latin-1 and Windows-1252"),  # '30 °'
+        (b"\x96", "'–' in Windows-1252"),  # a dash, a C1 control in Latin-1
+        (b"\xa0", "U+00A0 NO-BREAK SPACE in Latin-1 and Windows-1252"),  # not shown as ' '
+        (b"\x81", None),  # no character in either
+    ],
+)
+def test_a_byte_that_is_not_utf8_is_named_in_latin1(
+    tmp_path: Path, byte: bytes, named: str | None
+) -> None:
+    """A file saved in Latin-1 or Windows-1252 ('25 \xb5m') was told its byte is not UTF-8,
+    not what the byte is in the encoding it is most likely saved in."""
+    path = tmp_path / "m.yaml"
+    path.write_bytes(PAPER_MOTOR.read_bytes().replace(b"25 um", b"25 " + byte + b"m"))
+    said = f" (it is {named}, which the file may be saved in)" if named else ""
+    assert _problems(path) == [
+        f"m.yaml:6:12: byte 0x{byte[0]:02x} is not UTF-8{said}; save the file as UTF-8"
+    ]
+
+
+@pytest.mark.parametrize(
+    ("encoding", "named"),
+    [
+        ("utf-16-le", "UTF-16 (little-endian"),
+        ("utf-16-be", "UTF-16 (big-endian"),
+        ("utf-32-le", "UTF-32 (little-endian"),
+        ("utf-32-be", "UTF-32 (big-endian"),
+    ],
+)
+@pytest.mark.parametrize("text", ["ascii", "micro"])
+def test_a_utf16_file_without_byte_order_mark_is_said_to_be_one(
+    tmp_path: Path, encoding: str, named: str, text: str
+) -> None:
+    """Saved without a byte-order mark, UTF-16 was 'invalid YAML: control characters are
+    not allowed' at 1:2 (its NUL bytes), or, holding a 'µ', 'byte 0xb5 is not UTF-8'."""
+    motor = PAPER_MOTOR.read_text(encoding="utf-8")
+    if text == "micro":
+        motor = motor.replace("25 um", "25 µm")
+    path = tmp_path / "m.yaml"
+    path.write_bytes(motor.encode(encoding))
+    assert _problems(path) == [
+        f"m.yaml:1:1: the file is {named}, without a byte-order mark); save it as UTF-8"
+    ]
 
 
 @pytest.mark.parametrize(
