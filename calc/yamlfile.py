@@ -179,10 +179,10 @@ def decode(data: bytes, shown: str) -> str:
                 column=1,
             ) from None
         _refuse_unmarked(data, shown)
-        # counted in characters and line breaks as the parser counts them (an editor's
-        # column, after a 'ü' or a byte-order mark; lines ended by CR alone)
-        before = _lines(data[: exc.start].decode("utf-8").removeprefix("\ufeff"))
-        line, column = len(before), len(before[-1]) + 1
+        # counted in characters and line breaks as an editor counts them (its column,
+        # after a 'ü' or a byte-order mark; lines ended by CR alone)
+        before = data[: exc.start].decode("utf-8").removeprefix("\ufeff")
+        line, column = _editor_position(before, len(before))
         bad = data[exc.start]
         raise InputError.single(
             f"byte 0x{bad:02x} is not UTF-8{_other_encodings(bad)}; save the file as UTF-8",
@@ -202,6 +202,37 @@ def _refuse_unmarked(data: bytes, shown: str) -> None:
         raise InputError.single(
             f"the file is {encoding}; save it as UTF-8", file=shown, line=1, column=1
         )
+
+
+# The line breaks of YAML 1.1, which ruamel keeps, that YAML 1.2 and editors read as text:
+# a line of the parser that one of them begins is no line an editor shows.
+_UNSHOWN_BREAK = re.compile("[\x85\u2028\u2029]")
+_EDITOR_BREAK = re.compile("\r\n|[\r\n]")
+
+
+def _editor_position(text: str, index: int) -> tuple[int, int]:
+    """The line and column (1-based) of ``text[index]`` as an editor shows them."""
+    before = _EDITOR_BREAK.split(text[:index])
+    return len(before), len(before[-1]) + 1
+
+
+def _refuse_unshown_breaks(text: str, shown: str) -> None:
+    """An error at the first U+2028, U+2029 or U+0085 of ``text``: the parser would end a
+    line there that an editor shows going on (a key after it in a comment would be read,
+    and the lines below numbered one more than an editor numbers them)."""
+    found = _UNSHOWN_BREAK.search(text)
+    if found is None:
+        return
+    char = found[0]
+    name = "U+0085 NEXT LINE" if char == "\x85" else character_name(char)
+    line, column = _editor_position(text, found.start())
+    raise InputError.single(
+        f"{name} here is a line break to the YAML reader, though not to editors (nor to "
+        "YAML 1.2); remove it, or break the line with a plain line break",
+        file=shown,
+        line=line,
+        column=column,
+    )
 
 
 _readers = threading.local()
@@ -302,6 +333,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     from ruamel.yaml import events
     from ruamel.yaml.error import YAMLError
 
+    _refuse_unshown_breaks(text, shown)
     yaml = _yaml()
     document = YamlDocument({}, shown)
     problems: list[Problem] = []

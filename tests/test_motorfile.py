@@ -697,10 +697,11 @@ def test_a_name_is_one_line_of_printable_text(paper_motor: Motor, name: str, mes
     assert paper_motor.replace(name="מנוע \u200fא").name == "מנוע \u200fא"
 
 
-@pytest.mark.parametrize("newline", ["\n", "\r\n", "\r", "\u2028"])
+@pytest.mark.parametrize("newline", ["\n", "\r\n", "\r"])
 def test_messages_that_read_the_line_find_it_with_any_line_break(newline: str) -> None:
-    """The parser counts CR, CRLF, NEL and the Unicode separators as line breaks; the
-    messages that look at the line (a tab indent, a %YAML directive) count alike."""
+    """The parser counts CR and CRLF as line breaks, as editors do; the messages that look
+    at the line (a tab indent, a %YAML directive) count alike. (NEL and the Unicode
+    separators, which it counts too and editors do not, are refused: see below.)"""
     cases = {
         ("%YAML 2.0", "---", "name: x"): "m.yaml:1:1: %YAML 2.0: motor files are read as YAML 1.2",
         ("name: x", "friction:", "\tdynamic: 0.1"): "m.yaml:3:1: invalid YAML: a tab indents",
@@ -709,6 +710,47 @@ def test_messages_that_read_the_line_find_it_with_any_line_break(newline: str) -
         with pytest.raises(InputError) as caught:
             parse_motor(newline.join(lines) + newline, "m.yaml")
         assert str(caught.value.problems[0]).startswith(expected)
+
+
+@pytest.mark.parametrize("char", ["\u2028", "\u2029", "\x85"])
+@pytest.mark.parametrize(
+    ("original", "written", "where"),
+    [
+        # a key after it in a comment was read: gravity 20 m/s^2, shown as a comment
+        ("orientation: 0 deg         # gamma", "orientation: 0 deg  # gamma{}gravity: 20 m/s^2",
+         "11:28"),
+        # the lines below were numbered one more than an editor numbers them
+        ("stroke: 25 um              # x_R,max", "stroke: 25 um  # x_R,max{}", "6:25"),
+        ("description: Fixed", "description: Fix{}ed", "3:17"),  # was 4:1, 'no ': ''
+        ("name: Hunstig 2013 test motor", 'name: "Hunstig{}2013"', "2:15"),
+    ],
+)  # fmt: skip
+def test_a_line_break_that_editors_do_not_show_is_refused_where_they_show_it(
+    char: str, original: str, written: str, where: str
+) -> None:
+    """U+2028, U+2029 and NEL, which the parser reads as line breaks (as YAML 1.1 does)
+    and editors and YAML 1.2 read as text: the parser's lines were not an editor's."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    line = next(line for line in text.splitlines() if line.startswith(original))
+    bad = text.replace(line, written.format(char) + line[len(original) :])
+    hidden = "gravity: 20" in bad
+    if hidden:
+        bad = bad.replace("gravity: 9.81 m/s^2\n", "")
+    with pytest.raises(InputError) as caught:
+        parse_motor(bad, "m.yaml")
+    name = {"\u2028": "U+2028 LINE SEPARATOR", "\u2029": "U+2029 PARAGRAPH SEPARATOR",
+            "\x85": "U+0085 NEXT LINE"}[char]  # fmt: skip
+    assert [str(p) for p in caught.value.problems] == [
+        f"m.yaml:{where}: {name} here is a line break to the YAML reader, though not to "
+        "editors (nor to YAML 1.2); remove it, or break the line with a plain line break"
+    ]
+    parse_motor(bad.replace(char, "\n" if hidden else ""))  # nothing else is wrong
+
+
+def test_a_file_of_lines_separated_by_u2028_is_one_line_to_an_editor() -> None:
+    with pytest.raises(InputError) as caught:
+        parse_motor("name: x\u2028friction:\u2028\tdynamic: 0.1\u2028", "m.yaml")
+    assert str(caught.value.problems[0]).startswith("m.yaml:1:8: U+2028 LINE SEPARATOR here")
 
 
 @pytest.mark.parametrize(("angle", "gamma"), [("200 grad", math.pi), ("-200 grad", -math.pi),
