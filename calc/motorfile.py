@@ -31,13 +31,16 @@ from calc.modes import rounded_out
 from calc.motor import Motor, Number, Quantity, Source
 from calc.units import no_unit
 from calc.yamlfile import (
+    _CORE_NUMBER,
     Path_,
     YamlDocument,
     decode,
     dotted,
     lookalike,
+    lookalike_names,
     parse_document,
     read_bytes,
+    without_lookalikes,
 )
 
 # Names a user may reach for, from the paper's symbols, and where the value goes instead.
@@ -152,7 +155,8 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
             return document.problem(path, template.replace("{number}", shortened(written)))
         if context.get("comment") and path in document.commentable:
             return document.problem(path, context["comment"])
-        return document.problem(path, context["reason"])
+        unseen = _unseen_in_value(error["input"])
+        return document.problem(path, unseen or context["reason"])
     if kind == "missing":
         example = _example(path)
         return document.problem(
@@ -181,6 +185,31 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         hint = _choice_hint(value, choices)
         return document.problem(path, f"{described} is not one of {expected}{hint}")
     return document.problem(path, error["msg"])
+
+
+_ZERO_WIDTH = re.compile("[\u200b\u2060\ufeff]")
+
+
+def _unseen_in_value(value: object) -> str | None:
+    """For a refused value that holds a character one cannot see ('\u200b25 um'), or that
+    would be a number but for the no-break spaces before it: what they are, and the fix;
+    else None. (A no-break space before a quantity, or within one, is read as a space.)"""
+    if not isinstance(value, str):
+        return None
+    zero_width = _ZERO_WIDTH.findall(value)
+    if zero_width:
+        names = lookalike_names(zero_width)
+        them = "them" if " and " in names or len(zero_width) > 1 else "it"
+        return f"{describe(value)} holds {names}, which cannot be seen; remove {them}"
+    odd = lookalike(value)
+    clean = without_lookalikes(value)
+    if odd is not None and not value[: odd[0]].strip() and _CORE_NUMBER.fullmatch(clean):
+        spaces = "spaces" if " and " in odd[1] else "a space"
+        return (
+            f"{describe(value)} starts with {odd[1]}, which YAML does not read as {spaces}, "
+            f"and so is text; write {clean}"
+        )
+    return None
 
 
 def _choice_hint(value: object, choices: list[str]) -> str:
@@ -263,8 +292,9 @@ def _unknown_key(path: Path_) -> str:
     known = _fields_at(section)
     odd = lookalike(key)
     if odd is not None:  # pasted from a web page: '\u00a0\u00a0static', 'stroke\u00a0'
-        clean = " ".join("".join(" " if lookalike(c) else c for c in key).split())
-        said = f"unknown key; it {{}} {odd[1]}, which YAML does not read as a space"
+        clean = without_lookalikes(key)  # a zero-width space left out, not read as one
+        spaces = "spaces" if " and " in odd[1] else "a space"  # two of them named
+        said = f"unknown key; it {{}} {odd[1]}, which YAML does not read as {spaces}"
         if key[: odd[0]].strip(" "):
             fix = f"; write '{clean}'" if clean in known else ""
             return said.format("holds") + fix

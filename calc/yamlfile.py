@@ -618,44 +618,80 @@ _LOOKALIKE_AT = re.compile(rf" *(?:- +)*(?:[A-Za-z_][A-Za-z0-9_-]*:?)?({_LOOKALI
 
 
 def lookalike(text: str) -> tuple[int, str] | None:
-    """The index and name of the first character of ``text`` that looks like a space or a
-    ':' and is neither to YAML (U+00A0 NO-BREAK SPACE, ...); None where it has none.
+    """The index of the first character of ``text`` that looks like a space or a ':' and
+    is neither to YAML (U+00A0 NO-BREAK SPACE, ...), and the name of each such character
+    in ``text`` (once each, in order); None where it has none.
 
     >>> lookalike("\u00a0 static"), lookalike("stroke")
     ((0, 'U+00A0 NO-BREAK SPACE'), None)
+    >>> lookalike("\u200b\u00a0static\u00a0")
+    (0, 'U+200B ZERO WIDTH SPACE and U+00A0 NO-BREAK SPACE')
     """
     found = _LOOKALIKE.search(text)
     if found is None:
         return None
-    return found.start(), character_name(found[0])
+    return found.start(), lookalike_names(_LOOKALIKE.findall(text, found.start()))
+
+
+def lookalike_names(characters: list[str], *, unseen: bool = False) -> str:
+    """'U+200B ZERO WIDTH SPACE and U+00A0 NO-BREAK SPACE': each of ``characters`` once;
+    ``unseen``: each zero-width one followed by ', which cannot be seen,'."""
+    distinct = list(dict.fromkeys(characters))
+    told = ", which cannot be seen," if unseen else ""
+    return " and ".join(character_name(c) + (told if c in _ZERO_WIDTH else "") for c in distinct)
+
+
+def without_lookalikes(text: str) -> str:
+    """``text`` with its zero-width characters left out and the other look-alikes of
+    :func:`lookalike` read as spaces, its spaces then collapsed: what it looks like."""
+    visible = "".join("" if c in _ZERO_WIDTH else " " if _LOOKALIKE.match(c) else c for c in text)
+    return " ".join(visible.split())
 
 
 def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | None:
     """A character that looks like a space or a ':' but is neither to YAML, where it
     breaks the syntax on the line the parser stopped at or the one above it: what it is,
     and the line to write. The parser's own words point at the line below, or at a line
-    it made the key of no mapping, and do not name the character, which cannot be seen."""
+    it made the key of no mapping, and do not name the character, which cannot be seen.
+    Those beside it are named with it (two no-break spaces, a zero-width space and a
+    no-break space), and left out of the line to write, which holds no other."""
     above = _content_above(lines, mark.line)
     for number in range(mark.line if above is None else above, mark.line + 1):
         line = _line(lines, number)
         found = _LOOKALIKE_AT.match(line)
         if found is None:
             continue
-        character, column = found[1], found.start(1)
-        name = character_name(character)
+        column = found.start(1)
+        run = _LOOKALIKE_RUN.match(line, column)
+        characters = _LOOKALIKE.findall(run[0]) if run else [found[1]]
+        distinct = set(characters)
+        several = len(distinct) > 1
         where = (number + 1, column + 1)
-        unseen = ", which cannot be seen," if character in _ZERO_WIDTH else ""
+        zero_width = distinct <= set(_ZERO_WIDTH)
         if not line[:column].strip():  # in the indentation
-            if unseen:
-                return f"{name} here{unseen} is no space to YAML; remove it", where
-            return f"{name} indents this line; YAML indents with spaces only", where
-        what = "no ':'" if character == "\uff1a" else "no space"
-        fixed = line[:column].rstrip(":") + ": " + line[column + 1 :].lstrip()
-        return (
-            f"{name} here{unseen} is {what} to YAML; write '{_uncommented(fixed.strip())}'",
-            where,
-        )
+            if zero_width:
+                verb, them = ("are no spaces", "them") if several else ("is no space", "it")
+                names = lookalike_names(characters)
+                return f"{names} here, which cannot be seen, {verb} to YAML; remove {them}", where
+            verb = "indent" if several else "indents"
+            names = lookalike_names(characters, unseen=True).rstrip(",")
+            return f"{names} {verb} this line; YAML indents with spaces only", where
+        colons = "\uff1a" in distinct
+        what = "no ':'" if distinct == {"\uff1a"} else "no ':' or space" if colons else "no space"
+        rest = line[column + (len(run[0]) if run else 1) :]  # the run left out whole
+        fixed = line[:column].rstrip(":") + ": " + rest
+        fix = f"write '{_uncommented(fixed.strip())}'"
+        if several:
+            named = lookalike_names(characters, unseen=True)
+            plural = what.replace("space", "spaces")  # no ':' or spaces
+            return f"{named} here are {plural} to YAML; {fix}", where
+        unseen = ", which cannot be seen," if characters[0] in _ZERO_WIDTH else ""
+        return f"{lookalike_names(characters)} here{unseen} is {what} to YAML; {fix}", where
     return None
+
+
+# A run of look-alikes and the spaces between them: what a line to write leaves out.
+_LOOKALIKE_RUN = re.compile(f"(?:{_LOOKALIKE.pattern}| )+")
 
 
 # A line that starts with a key: 'stroke:' followed by a space, or ending the line.

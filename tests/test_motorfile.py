@@ -1239,6 +1239,53 @@ def test_a_space_or_colon_that_yaml_does_not_read_as_one_is_named(
 
 
 @pytest.mark.parametrize(
+    ("original", "written", "problem"),
+    [
+        # the fix held the zero-width space, which was then a value '\u200b25 um'
+        ("stroke: 25 um", "stroke:\u00a0\u200b25 um", "6:8: invalid YAML: U+00A0 NO-BREAK "
+         "SPACE and U+200B ZERO WIDTH SPACE, which cannot be seen, here are no spaces to "
+         "YAML; write 'stroke: 25 um'"),
+        ("stroke: 25 um", "stroke:\u200b\u00a025 um", "6:8: invalid YAML: U+200B ZERO WIDTH "
+         "SPACE, which cannot be seen, and U+00A0 NO-BREAK SPACE here are no spaces to YAML; "
+         "write 'stroke: 25 um'"),
+        # only the first was named: removing it left the second to be told of next
+        ("  static: 0.176", " \u200b\u00a0static: 0.176", "10:2: invalid YAML: U+200B ZERO "
+         "WIDTH SPACE, which cannot be seen, and U+00A0 NO-BREAK SPACE indent this line; YAML "
+         "indents with spaces only"),
+        ("stroke: 25 um", "\u200b\u00a0stroke: 25 um", "6:1: \u200b\u00a0stroke: unknown "
+         "key; it starts with U+200B ZERO WIDTH SPACE and U+00A0 NO-BREAK SPACE, which YAML "
+         "does not read as spaces; write 'stroke' at the start of the line"),
+        # the zero-width space was read as a space: 'stro ke', no key, and no fix
+        ("stroke: 25 um", "stro\u200bke: 25 um", "6:1: stro\u200bke: unknown key; it holds "
+         "U+200B ZERO WIDTH SPACE, which YAML does not read as a space; write 'stroke'"),
+        # before a value: "'\u200b 25 um' does not start with a number", shown as ' 25 um'
+        ("stroke: 25 um", "stroke: \u200b\u00a025 um", "6:9: stroke: '\u200b\u00a025 um' "
+         "holds U+200B ZERO WIDTH SPACE, which cannot be seen; remove it"),
+        ("stroke: 25 um", "stroke: 25\u200b um", "6:9: stroke: '25\u200b um' holds U+200B "
+         "ZERO WIDTH SPACE, which cannot be seen; remove it"),
+        # "a friction coefficient is a plain number such as 0.16, not '  0.16'"
+        ("  dynamic: 0.16", "  dynamic: \u00a0\u00a00.16", "9:12: friction.dynamic: "
+         "'\u00a0\u00a00.16' starts with U+00A0 NO-BREAK SPACE, which YAML does not read as a "
+         "space, and so is text; write 0.16"),
+    ],
+)  # fmt: skip
+def test_invisible_characters_side_by_side_are_named_together(
+    original: str, written: str, problem: str
+) -> None:
+    """Two characters that look like spaces, or cannot be seen, in a row: in a key, in
+    the indentation, after a key or before a value."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    line = next(line for line in text.splitlines() if line.startswith(original))
+    with pytest.raises(InputError) as caught:
+        parse_motor(text.replace(line, written + line[len(original) :]), "m.yaml")
+    shown = [str(p) for p in caught.value.problems]
+    if "unknown key" in problem:  # and the key it is not is said to be missing
+        assert shown[0].startswith("m.yaml:1:1: stroke: required")
+        shown = shown[1:]
+    assert shown == [f"m.yaml:{problem}"]
+
+
+@pytest.mark.parametrize(
     ("written", "problem"),
     [
         ("friction: {dynamic:0.16, static: 0.176}", "8:12: invalid YAML: a key needs a space "
