@@ -18,6 +18,11 @@ ABRIDGE_AT = 240
 longer than any path a message names whole, far shorter than a value pasted by mistake."""
 
 
+FIELD_ABRIDGE_AT = 80
+"""A field longer than this is shortened where a problem is printed: longer than any
+field a motor file has, or a did-you-mean names; the field itself is kept whole."""
+
+
 def one_line(text: str) -> str:
     """``text`` with line breaks, control characters and bidirectional controls escaped,
     so that a message stays one line, shown in the order it is written.
@@ -69,8 +74,11 @@ class Problem:
                 if self.column is not None:
                     where += f":{self.column}"
             parts.append(where)
-        if self.field:
-            parts.append(self.field)
+        if self.field:  # a key pasted by mistake: its start and end, the line readable
+            long = len(self.field) > FIELD_ABRIDGE_AT
+            parts.append(
+                f"{_ends(self.field)} ({len(self.field)} characters)" if long else self.field
+            )
         parts.append(self.message)
         return ": ".join(parts)
 

@@ -73,3 +73,14 @@ def test_a_huge_number_is_described_shortly() -> None:
         "the number 10000000000000000000000000000000000000000…0000000000 (401 digits)"
     )
     assert describe(10**5000) == "a number of thousands of digits"  # repr() would raise
+
+
+def test_a_long_field_is_shortened_where_printed() -> None:
+    """A 300-character key was printed whole before its message."""
+    key = "stroke" + "e" * 294
+    problem = Problem("unknown key; did you mean 'stroke'?", "m.yaml", 6, 1, key)
+    assert problem.field == key  # kept whole for the API and JSON
+    assert str(problem) == (
+        f"m.yaml:6:1: {key[:41]}…{key[-10:]} (300 characters): unknown key; did you mean 'stroke'?"
+    )
+    assert str(Problem("x", field="friction." + "a" * 71)) == "friction." + "a" * 71 + ": x"
