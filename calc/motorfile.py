@@ -31,7 +31,8 @@ from calc.modes import rounded_out
 from calc.motor import Motor, Number, Quantity, Source
 from calc.units import no_unit
 from calc.yamlfile import (
-    _CORE_NUMBER,
+    CORE_NUMBER,
+    ZERO_WIDTH,
     Path_,
     YamlDocument,
     decode,
@@ -187,23 +188,20 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
     return document.problem(path, error["msg"])
 
 
-_ZERO_WIDTH = re.compile("[\u200b\u2060\ufeff]")
-
-
 def _unseen_in_value(value: object) -> str | None:
     """For a refused value that holds a character one cannot see ('\u200b25 um'), or that
     would be a number but for the no-break spaces before it: what they are, and the fix;
     else None. (A no-break space before a quantity, or within one, is read as a space.)"""
     if not isinstance(value, str):
         return None
-    zero_width = _ZERO_WIDTH.findall(value)
+    zero_width = [c for c in value if c in ZERO_WIDTH]
     if zero_width:
         names = lookalike_names(zero_width)
         them = "them" if " and " in names or len(zero_width) > 1 else "it"
         return f"{describe(value)} holds {names}, which cannot be seen; remove {them}"
     odd = lookalike(value)
     clean = without_lookalikes(value)
-    if odd is not None and not value[: odd[0]].strip() and _CORE_NUMBER.fullmatch(clean):
+    if odd is not None and not value[: odd[0]].strip() and CORE_NUMBER.fullmatch(clean):
         spaces = "spaces" if " and " in odd[1] else "a space"
         return (
             f"{describe(value)} starts with {odd[1]}, which YAML does not read as {spaces}, "

@@ -271,7 +271,8 @@ def _core_schema_resolver() -> type:
     return CoreSchemaResolver
 
 
-_CORE_NUMBER = re.compile("|".join(pattern for _, pattern, _ in CORE_SCHEMA[2:]))
+CORE_NUMBER = re.compile("|".join(pattern for _, pattern, _ in CORE_SCHEMA[2:]))
+"""A plain scalar the core schema reads as a number (an int or a float, .inf and .nan)."""
 _PREFIXED = re.compile(r"([-+]?)0([box])([0-9a-fA-F]+)")
 _BASES = {"b": 2, "o": 8, "x": 16}
 
@@ -288,7 +289,7 @@ def yaml11_number(text: str) -> tuple[str, str] | None:
     (('3', 'YAML 1.2 has no binary numbers'), ('-31', 'YAML 1.2 writes 0x and 0o without a sign'))
     """
     digits = text.replace("_", "")
-    if "_" in text and _CORE_NUMBER.fullmatch(digits) and text.lstrip("+-.")[:1].isdigit():
+    if "_" in text and CORE_NUMBER.fullmatch(digits) and text.lstrip("+-.")[:1].isdigit():
         return digits, "a YAML 1.2 number has no underscores"
     prefixed = _PREFIXED.fullmatch(digits)
     if prefixed is None or not (prefixed[1] or prefixed[2] == "b"):
@@ -610,10 +611,10 @@ def _yaml_problem(exc: Exception, text: str, shown: str) -> Problem:
 # a space or a ':', and YAML reads as neither: the spaces of Unicode but the ASCII one
 # (U+00A0 NO-BREAK SPACE above all), the zero-width ones, and the full-width colon.
 _SPACE_LIKE = "\u00a0\u1680\u2000-\u200a\u202f\u205f\u3000"
-_ZERO_WIDTH = "\u200b\u2060\ufeff"
+ZERO_WIDTH = "\u200b\u2060\ufeff"  # those of them that cannot be seen at all
 # Where one of them breaks the syntax: in the indentation, or just after a key or its ':'
 # ('stroke:\u00a025 um', 'stroke\uff1a 25 um'); within a value it is text, and no error.
-_LOOKALIKE = re.compile(f"[{_SPACE_LIKE}{_ZERO_WIDTH}\uff1a]")
+_LOOKALIKE = re.compile(f"[{_SPACE_LIKE}{ZERO_WIDTH}\uff1a]")
 _LOOKALIKE_AT = re.compile(rf" *(?:- +)*(?:[A-Za-z_][A-Za-z0-9_-]*:?)?({_LOOKALIKE.pattern})")
 
 
@@ -638,13 +639,13 @@ def lookalike_names(characters: list[str], *, unseen: bool = False) -> str:
     ``unseen``: each zero-width one followed by ', which cannot be seen,'."""
     distinct = list(dict.fromkeys(characters))
     told = ", which cannot be seen," if unseen else ""
-    return " and ".join(character_name(c) + (told if c in _ZERO_WIDTH else "") for c in distinct)
+    return " and ".join(character_name(c) + (told if c in ZERO_WIDTH else "") for c in distinct)
 
 
 def without_lookalikes(text: str) -> str:
     """``text`` with its zero-width characters left out and the other look-alikes of
     :func:`lookalike` read as spaces, its spaces then collapsed: what it looks like."""
-    visible = "".join("" if c in _ZERO_WIDTH else " " if _LOOKALIKE.match(c) else c for c in text)
+    visible = "".join("" if c in ZERO_WIDTH else " " if _LOOKALIKE.match(c) else c for c in text)
     return " ".join(visible.split())
 
 
@@ -667,7 +668,7 @@ def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | Non
         distinct = set(characters)
         several = len(distinct) > 1
         where = (number + 1, column + 1)
-        zero_width = distinct <= set(_ZERO_WIDTH)
+        zero_width = distinct <= set(ZERO_WIDTH)
         if not line[:column].strip():  # in the indentation
             if zero_width:
                 verb, them = ("are no spaces", "them") if several else ("is no space", "it")
@@ -685,7 +686,7 @@ def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | Non
             named = lookalike_names(characters, unseen=True)
             plural = what.replace("space", "spaces")  # no ':' or spaces
             return f"{named} here are {plural} to YAML; {fix}", where
-        unseen = ", which cannot be seen," if characters[0] in _ZERO_WIDTH else ""
+        unseen = ", which cannot be seen," if characters[0] in ZERO_WIDTH else ""
         return f"{lookalike_names(characters)} here{unseen} is {what} to YAML; {fix}", where
     return None
 
