@@ -297,9 +297,10 @@ class Number:
         if meant is not None:  # 0,16 and ２
             fix = " or ".join(map(shortened, meant[0]))
             return f"; write {fix} ({meant[1]}){self._beyond(meant[0])}"
-        percent = _PERCENT.fullmatch(value)
-        if percent is not None and not self.integer:  # 16 %
-            return _percent_hint(percent[1], percent[0].strip())
+        fraction = None if self.integer else percent_meant(value)
+        if fraction is not None:  # 16 %
+            fix = f"{shortened(fraction)} for {shortened(value.strip())}"
+            return f"; write {fix}{self._beyond([fraction])}"
         return ""
 
     def _comment_hint(self, value: object) -> str:
@@ -353,16 +354,23 @@ YAML_NUMBER = re.compile(r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9
 _PERCENT = re.compile(rf"\s*({YAML_NUMBER.pattern})\s*(?:%|percent)\s*")
 
 
-def _percent_hint(number: str, written: str) -> str:
-    """'; write 0.16 for 16 %', every digit kept; nothing for a percentage far beyond any
-    coefficient (1e999999 %)."""
-    percentage = Decimal(number)
+def percent_meant(text: str) -> str | None:
+    """The fraction a percentage means ('0.16' for '16 %'), every digit kept; None for
+    text that is no percentage, or one far beyond any fraction asked for (1e999999 %).
+
+    >>> percent_meant("16 %"), percent_meant("17.6percent"), percent_meant("0.16")
+    ('0.16', '0.176', None)
+    """
+    percent = _PERCENT.fullmatch(text)
+    if percent is None:
+        return None
+    percentage = Decimal(percent[1])
     if abs(percentage.adjusted()) > 30:
-        return ""
+        return None
     with localcontext() as context:
-        context.prec = len(number) + 2  # exact: only the exponent changes
+        context.prec = len(percent[1]) + 2  # exact: only the exponent changes
         fraction = percentage.scaleb(-2).normalize()
-    return f"; write {shortened(f'{fraction:f}')} for {written}"
+    return f"{fraction:f}"
 
 
 def _quoted_number(value: object) -> bool:

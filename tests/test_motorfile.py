@@ -469,6 +469,28 @@ def test_a_percentage_is_told_the_fraction_to_write(written: str, hint: str) -> 
     ]
 
 
+def test_a_percentage_beyond_the_range_is_told_so_with_its_fraction() -> None:
+    """As the hints of a decimal comma do: 'write 1.5 for 150 %' alone would be followed
+    only to be refused next."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text.replace("stick_slip_kappa: 1.0", "stick_slip_kappa: 150 %"))
+    assert [p.message for p in caught.value.problems] == [
+        "kappa is a plain number such as 1.0, not '150 %'; write 1.5 for 150 %, though 1.5 "
+        "is out of range: stick-slip modes need 1e-12 < kappa <= 1"
+    ]
+
+
+def test_the_percentage_of_a_long_one_is_shortened() -> None:
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text.replace("dynamic: 0.16", "dynamic: 16." + "1" * 5000 + " %"))
+    [problem] = caught.value.problems
+    assert len(str(problem)) < 400  # each of the three quotes of it shortened
+    assert problem.message.startswith("a friction coefficient is a plain number such as 0.16")
+    assert problem.message.endswith("1111 % (5005 characters)")
+
+
 def test_the_number_for_a_long_one_with_a_comma_is_shortened() -> None:
     text = PAPER_MOTOR.read_text(encoding="utf-8")
     with pytest.raises(InputError) as caught:
