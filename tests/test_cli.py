@@ -525,6 +525,12 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         (["modes", MOTOR, "--slip-kappa", "\uff12.\uff15"], "--slip-kappa: expected a number "
          "in decimal, such as 2.0, not '\uff12.\uff15'; write 2.5 (a number is written in the "
          "digits 0-9) (see"),  # full-width digits
+        # a percentage, as a file is told of it
+        (["modes", MOTOR, "--q", "99%"], "inertia modes: --q: expected a number in decimal, "
+         "such as 0.99, not '99%'; write 0.99 for 99% (see"),
+        (["size", MOTOR, "--target-velocity", "5mm/s", "--min-smoothness", "150 percent"],
+         "--min-smoothness: expected a number in decimal, such as 1.5, not '150 percent'; "
+         "write 1.5 for 150 percent (see"),
         # a number meant that the option's range refuses is said to be out of range, as a
         # file's is, not written as the fix only to be refused next
         (["modes", MOTOR, "--stick-kappa", "1,5"], "--stick-kappa: expected a number in "
@@ -543,6 +549,9 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "decimal, such as 1.0, not '1,000'; write 1.000 or 1000 (a decimal point, not a "
          "comma, and none between thousands), though 1000 is out of range: stick-slip modes "
          "need 1e-12 < kappa <= 1 (see"),
+        (["modes", MOTOR, "--stick-kappa", "150%"], "--stick-kappa: expected a number in "
+         "decimal, such as 1.0, not '150%'; write 1.5 for 150%, though 1.5 is out of range: "
+         "stick-slip modes need 1e-12 < kappa <= 1 (see"),
         (["modes", MOTOR, "--q", "\uff15"], "--q: expected a number in decimal, such as 0.99, "
          "not '\uff15'; write 5 (a number is written in the digits 0-9), though 5 is out of "
          "range: the start-up threshold needs 0 < q < 1 (e.g. 0.99), since continuous "
