@@ -619,18 +619,27 @@ WHOLE_NUMBER = re.compile(r"[-+]?[0-9]+")
 def number_meant(text: str, *, whole: bool = False) -> tuple[list[str], str] | None:
     """For ``text``, not a number as a motor file writes one: the numbers it may have been
     meant as and what it lacks, those of :func:`comma_readings` (0,16) or ``text`` in the
-    digits 0-9 (２); else None. With ``whole``, where a whole number is asked for.
+    digits 0-9 (２), or with a minus that is no ASCII '-' (−0.5); else None. With ``whole``,
+    where a whole number is asked for.
 
     >>> number_meant("0,16")
     (['0.16'], 'a decimal point, not a comma')
     >>> number_meant("\uff12"), number_meant("\uff12.5", whole=True)
     ((['2'], 'a number is written in the digits 0-9'), None)
+    >>> number_meant("\u22120.5")
+    (['-0.5'], "a minus is the ASCII '-', not U+2212 MINUS SIGN")
     """
     comma = comma_readings(text, whole=whole)
     if comma is not None:
         return comma
+    number = WHOLE_NUMBER if whole else _DECIMAL
+    dash = _DASHES.search(text)
+    if dash is not None:  # as a quantity is told (_refuse_dashes)
+        fixed = _DASHES.sub("-", text.strip())
+        if fixed.isascii() and number.fullmatch(fixed):
+            return [fixed], f"a minus is the ASCII '-', not {character_name(dash[0])}"
     in_ascii = ascii_digits(text.strip())  # '٢٫٥' stays unread: its point is no '.'
-    if in_ascii is not None and (WHOLE_NUMBER if whole else _DECIMAL).fullmatch(in_ascii):
+    if in_ascii is not None and number.fullmatch(in_ascii):
         return [in_ascii], ASCII_DIGITS
     return None
 

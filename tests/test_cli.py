@@ -525,6 +525,13 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         (["modes", MOTOR, "--slip-kappa", "\uff12.\uff15"], "--slip-kappa: expected a number "
          "in decimal, such as 2.0, not '\uff12.\uff15'; write 2.5 (a number is written in the "
          "digits 0-9) (see"),  # full-width digits
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "\u20135"],
+         "--periods: expected a whole number in decimal, such as 20, not '\u20135'; write -5 "
+         "(a minus is the ASCII '-', not U+2013 EN DASH), though -5 is out of range: at least "
+         "1 period (see"),
+        (["modes", MOTOR, "--q", "\u22120.99"], "--q: expected a number in decimal, such as "
+         "0.99, not '\u22120.99'; write -0.99 (a minus is the ASCII '-', not U+2212 MINUS "
+         "SIGN), though -0.99 is out of range"),
         # a percentage, as a file is told of it
         (["modes", MOTOR, "--q", "99%"], "inertia modes: --q: expected a number in decimal, "
          "such as 0.99, not '99%'; write 0.99 for 99% (see"),

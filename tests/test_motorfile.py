@@ -423,6 +423,10 @@ def test_a_duplicate_key_on_the_line_of_the_first_says_its_column() -> None:
         ("  dynamic: \uff10.\uff11\uff16", "friction.dynamic: a friction coefficient is a "
          "plain number such as 0.16, not '\uff10.\uff11\uff16'; write 0.16 (a number is "
          "written in the digits 0-9)"),
+        # a minus as typeset (U+2212), as a quantity's is told
+        ("  dynamic: \u22120.16", "friction.dynamic: a friction coefficient is a plain "
+         "number such as 0.16, not '\u22120.16'; write -0.16 (a minus is the ASCII '-', not "
+         "U+2212 MINUS SIGN), though -0.16 is out of range: must be positive"),
     ],
 )  # fmt: skip
 def test_a_decimal_comma_is_told_the_number_to_write(line: str, message: str) -> None:
