@@ -761,6 +761,8 @@ class Motor(_Model):
     requirements: Requirements | None = None
     _source: Source | None = PrivateAttr(None)
     _varied: tuple[str, ...] = PrivateAttr(())
+    _read: dict[str, Any] = PrivateAttr(default_factory=dict)
+    """The values the fields of :attr:`varied` had as the motor was read or built."""
 
     @property
     def source(self) -> Source | None:
@@ -770,7 +772,9 @@ class Motor(_Model):
     @property
     def varied(self) -> tuple[str, ...]:
         """The fields :meth:`replace` changed since the motor was read or built, in the
-        order given: ``("gravity",)``; a field given its own value again is none."""
+        order given: ``("gravity",)``. A field whose value is the one read again, given
+        again or changed back, in any unit ('0.025 mm' for '25 um': the same SI value,
+        exactly), is none."""
         return self._varied
 
     @property
@@ -816,8 +820,10 @@ class Motor(_Model):
         given = {name: getattr(self, name) for name in self.model_fields_set}
         copy = validated_variant({**given, **changes})
         copy._source = self._source
-        changed = (name for name in changes if getattr(copy, name) != getattr(self, name))
-        copy._varied = tuple(dict.fromkeys((*self._varied, *changed)))
+        read = {**{name: getattr(self, name) for name in changes}, **self._read}
+        names = dict.fromkeys((*self._varied, *changes))
+        copy._varied = tuple(name for name in names if getattr(copy, name) != read[name])
+        copy._read = {name: read[name] for name in copy._varied}
         return copy
 
     @model_validator(mode="after")

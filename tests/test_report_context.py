@@ -158,6 +158,32 @@ def test_the_provenance_of_a_variant_names_what_was_changed() -> None:
     assert f"<code>x.yaml</code>{said}</td>" in render_html(sheet)
 
 
+def test_a_field_changed_back_is_no_longer_varied() -> None:
+    """A field changed and then changed back, or given the file's value in another unit,
+    stayed in Motor.varied, so that the datasheet said it was changed; a variant is now
+    compared with the motor as read, field by field, exactly in SI."""
+    motor = parse_motor(INCLINED, "x.yaml")
+    back = motor.replace(stroke="30 um").replace(stroke="20 um")
+    assert back.varied == ()
+    assert build_datasheet(back, date=DATE).provenance.varied == ""
+    assert back == motor  # equal in every field and in what was varied
+    assert motor.replace(stroke="30 um").replace(stroke="0.02 mm").varied == ()
+    # the value of the file, not the one before: changed twice, it is still changed
+    twice = motor.replace(stroke="30 um").replace(stroke="40 um")
+    assert twice.varied == ("stroke",)
+    assert twice == motor.replace(stroke="40 um")
+    # one field changed back leaves the others, in the order they were first changed
+    mixed = motor.replace(gravity="1.62 m/s^2", stroke="30 um").replace(gravity="9.81 m/s^2")
+    assert mixed.varied == ("stroke",)
+    assert mixed.replace(stroke="20.0 um", gravity="1 g0").varied == ("gravity",)
+    # a section given again with the file's values is no change; one value off is
+    friction = {"dynamic": motor.friction.dynamic, "static": motor.friction.static}
+    assert motor.replace(friction=friction).varied == ()
+    assert motor.replace(friction={**friction, "static": 0.2}).varied == ("friction",)
+    # no rounding is forgiven: the float after 20 um is another stroke
+    assert motor.replace(stroke="20.000000000000004 um").varied == ("stroke",)
+
+
 def test_negative_direction_for_an_inclined_rod(inclined) -> None:  # type: ignore[no-untyped-def]
     sheet = build_datasheet(inclined, date=DATE)
     assert not sheet.symmetric
