@@ -93,10 +93,15 @@ class FileResult:
         """Every check of the reported mode, in each direction checked."""
         if self.verdict is None or self.mode is None:
             return ()
-        source = self.verdict.motor.source
-        keys = source.document.keys if source else {}
+        motor = self.verdict.motor
+        keys = motor.source.document.keys if motor.source else {}
         return tuple(
-            Finding(v.direction, c, keys.get(tuple(c.field.split("."))))
+            # a limit changed in Python (Motor.replace) is not where the file writes its own
+            Finding(
+                v.direction,
+                c,
+                None if motor.varies(c.field) else keys.get(tuple(c.field.split("."))),
+            )
             for v in self.verdict.of(self.mode)
             for c in v.checks
         )

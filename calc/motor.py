@@ -730,6 +730,11 @@ Name = Annotated[
 ]
 
 
+CHANGED_IN_PYTHON = "its value was changed in Python (Motor.replace)"
+"""What a problem about a field :meth:`Motor.replace` changed says, in place of the line
+of the file, which holds another value."""
+
+
 class Motor(_Model):
     """An inertia motor of the fixed-actuator type (table 1 of the paper), in SI units."""
 
@@ -825,6 +830,18 @@ class Motor(_Model):
         copy._varied = tuple(name for name in names if getattr(copy, name) != read[name])
         copy._read = {name: read[name] for name in copy._varied}
         return copy
+
+    def varies(self, field: str) -> bool:
+        """Whether the value at ``field`` ('stroke', 'drive.signal.pullback_time') is not
+        the one read or built: :meth:`replace` changed it, so that the file's place of
+        it, if any, holds another value (or none)."""
+        head, *rest = field.split(".")
+        if head not in self._read:
+            return False
+        read, value = self._read[head], getattr(self, head)
+        for part in rest:
+            read, value = getattr(read, part, None), getattr(value, part, None)
+        return bool(read != value)
 
     @model_validator(mode="after")
     def _physically_possible(self) -> Motor:

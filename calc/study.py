@@ -53,6 +53,7 @@ from calc.modes import (
     si_quantity,
 )
 from calc.motor import (
+    CHANGED_IN_PYTHON,
     HARMONICS_RULE,
     LENGTH_RULE,
     MAX_HARMONICS,
@@ -144,9 +145,11 @@ class SignalSpec:
     """Where each parameter was given: a problem at that place, for messages."""
 
     def fail(self, key: str, message: str) -> InputError:
-        """An error about parameter ``key``, pointing where it was given."""
+        """An error about parameter ``key``, pointing where it was given (an origin's
+        message, if any, is added: "its value was changed in Python (Motor.replace)")."""
         where = self.origins.get(key, Problem("", field=OPTIONS.get(key, key)))
-        return InputError([Problem(message, where.file, where.line, where.column, where.field)])
+        said = f"{message}; {where.message}" if where.message else message
+        return InputError([Problem(said, where.file, where.line, where.column, where.field)])
 
 
 def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | None) -> SignalSpec:
@@ -180,11 +183,13 @@ def signal_spec(motor: Motor, kind: str | None = None, **options: float | int | 
             if value is not None:
                 values[key] = float(value) if key != "harmonics" else int(value)
                 path = ("drive", "signal", key)
-                origins[key] = (
-                    document.problem(path, "")
-                    if document
-                    else Problem("", field="drive.signal." + key)
-                )
+                name = "drive.signal." + key
+                if motor.varies(name):  # the file's place holds another value, or none
+                    origins[key] = Problem(CHANGED_IN_PYTHON, field=name)
+                elif document:
+                    origins[key] = document.problem(path, "")
+                else:
+                    origins[key] = Problem("", field=name)
     for key, value in options.items():
         if key not in OPTIONS:  # a typo: next() below found no signal with it
             near = difflib.get_close_matches(key, OPTIONS, n=1)

@@ -32,6 +32,7 @@ from calc.cli import app
 from calc.evaluation import evaluate
 from calc.modes import Mode
 from calc.motorfile import load_motor, parse_motor
+from calc.requirements import check_requirements
 
 CORPUS = sorted((DATA / "invalid").glob("*.yaml"))
 SLOW_LIFT = DATA / "check" / "slow-lift.yaml"
@@ -582,3 +583,24 @@ def test_extreme_motors_never_break_the_check(  # type: ignore[no-untyped-def]
         results = [_check_text(text)]
         json.dumps(to_dict(results), allow_nan=False)
         render_text(results), render_junit(results), render_github(results)
+
+
+def test_a_limit_changed_in_python_is_not_located_at_the_files_line() -> None:
+    """A check of a variant's requirement (Motor.replace) was located at the line of the
+    file's own limit, which the variant does not have; it now has none, while a
+    limit the variant keeps has the file's."""
+    text = BASE + "requirements:\n  min_velocity: 300 mm/s\n  max_frequency: 1 Hz\n"
+    motor = parse_motor(text, "lab.yaml")
+    variant = motor.replace(requirements={"min_velocity": "400 mm/s", "max_frequency": "1 Hz"})
+    located = {}
+    for checked in (motor, variant):
+        result = FileResult("lab.yaml", Status.FAIL, 0.0, check_requirements(checked))
+        located[checked is variant] = {f.check.field: f.location for f in result.failures}
+    assert {field: (where.line, where.column) for field, where in located[False].items()} == {  # type: ignore[union-attr]
+        "requirements.min_velocity": (8, 3),
+        "requirements.max_frequency": (9, 3),
+    }
+    assert located[True] == {
+        "requirements.min_velocity": None,
+        "requirements.max_frequency": located[False]["requirements.max_frequency"],
+    }

@@ -788,3 +788,30 @@ def test_a_signal_spec_is_simulated_as_it_was_made() -> None:
                 motor, "discrete-stick-slip", signal=made
             ).simulation.signal.describe()
         )
+
+
+def test_a_signal_value_changed_in_python_is_not_told_at_the_files_line() -> None:
+    """A pull-back time changed by Motor.replace was told at the line of the file's own
+    value (10 ns), which the variant does not have, or, where the file has no signal, at
+    its drive section; it is now told as changed in Python, without a line, while a
+    value of the file the variant keeps is still told at its line."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace(
+        "  slip_slip_kappa: 2.0",
+        "  slip_slip_kappa: 2.0\n  signal: {type: pullback, pullback_time: 10 ns}",
+    )
+    motor = parse_motor(text, "lab.yaml")
+    line = next(n for n, row in enumerate(text.splitlines(), 1) if "pullback_time" in row)
+    column = text.splitlines()[line - 1].index("10 ns") + 1
+    kept = f"lab.yaml:{line}:{column}: drive.signal.pullback_time: 1e-8 s is too short for "
+    for variant in (motor, motor.replace(rod_mass="3 g")):  # the file's 10 ns, at its place
+        with pytest.raises(InputError) as raised:
+            simulate_drive(variant, Mode.CONTINUOUS_SLIP_SLIP, kappa=4.0)
+        assert str(raised.value).startswith(kept)
+    drive = {"signal": {"type": "pullback", "pullback_time": "1 ns"}}
+    no_signal = parse_motor(PAPER_MOTOR.read_text(encoding="utf-8"), "lab.yaml")
+    for variant in (motor.replace(drive=drive), no_signal.replace(drive=drive)):
+        with pytest.raises(InputError) as raised:
+            simulate_drive(variant, Mode.CONTINUOUS_SLIP_SLIP, kappa=4.0)
+        message = str(raised.value)
+        assert message.startswith("drive.signal.pullback_time: 1e-9 s is too short for "), message
+        assert message.endswith("; its value was changed in Python (Motor.replace)")
