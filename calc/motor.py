@@ -58,6 +58,7 @@ from calc.units import (
     comment_needs_space,
     comment_slip,
     comment_unspaced,
+    measured_of_kind,
     number_meant,
     parse_quantity,
     whole_written,
@@ -126,7 +127,11 @@ class Quantity:
         }
 
     def validate(self, value: object) -> Measured:
-        measured = value if isinstance(value, Measured) else self._parse(value)
+        if isinstance(value, Measured):  # of another kind or not finite: read as its text
+            ok = measured_of_kind(value, self.kind_name)
+            measured = value if ok else self._parse(str(value))
+        else:
+            measured = self._parse(value)
         low, high = self.minimum, self.maximum
         # a value beyond an inclusive bound by the rounding of its unit's scale is the
         # bound: '200 grad' is pi + 1 ulp, which is 180 deg
@@ -811,7 +816,8 @@ class Motor(_Model):
 
     def replace(self, **changes: Any) -> Motor:
         """A validated copy with some fields changed (quantities as text, Measured or a
-        pint Quantity, which is read as its text: '50 micrometer'); plain numbers as int,
+        pint Quantity, which is read as its text: '50 micrometer', as is a Measured of
+        another kind or not finite); plain numbers as int,
         float, a numpy number, Decimal or Fraction; :class:`~calc.errors.InputError` for a
         change that is not valid.
 

@@ -814,6 +814,25 @@ def _as_power(unit_text: str, kind_name: str) -> str | None:
     return power if _of_kind(power, kind_name) else None
 
 
+def measured_of_kind(measured: Measured, kind_name: str) -> bool:
+    """Whether ``measured``, given as one (:meth:`calc.motor.Motor.replace` passes the
+    motor's own), is what :func:`parse_quantity` makes of a quantity of ``kind_name``: a
+    finite value in a unit of that kind, at the unit's own scale, within
+    :data:`UNIT_SCALES`."""
+    if not math.isfinite(measured):
+        return False
+    try:
+        facts = _memo.facts(measured.unit)  # a dictionary's look-up for a unit parsed
+    except Exception:  # pint raises many types for text it cannot read
+        return False
+    scale = measured.scale
+    return (
+        facts.kind == kind_name
+        and facts.scale == scale
+        and UNIT_SCALES[0] <= scale <= UNIT_SCALES[1]
+    )
+
+
 def _of_kind(unit_text: str, kind_name: str) -> bool:
     """Whether ``unit_text``, a fix to suggest, is a unit of ``kind_name``."""
     try:

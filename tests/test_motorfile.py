@@ -164,6 +164,39 @@ def test_replace_reads_a_pint_quantity_as_its_text(paper_motor: Motor) -> None:
     assert str(caught.value) == "stroke: '50 gram' is a mass; expected a length such as '25 um'"
 
 
+def test_replace_checks_a_measured_value_as_its_text(paper_motor: Motor) -> None:
+    """A Measured was taken as it was, whatever its kind: the slider mass given for the
+    stroke made a stroke of 1.4 mm shown as '1.4 g', and a NaN stroke evaluated to NaN.
+    One of another kind, not finite or not at its unit's scale is read as its text now,
+    and refused as that text would be; the motor's own Measured are taken as they are."""
+    cases = {
+        "stroke": (paper_motor.slider_mass, "'1.4 g' is a mass; expected a length such as '25 um'"),
+        "orientation": (
+            paper_motor.stroke,
+            "'25 um' is not an angle; expected an angle such as '0 deg'",
+        ),
+        "gravity": (
+            Measured(math.nan, "m/s^2", 1.0, "nan"),
+            "'nan m/s^2' does not start with a number; expected an acceleration such as "
+            "'9.81 m/s^2'",
+        ),
+        "contact_force": (
+            Measured(math.inf, "N", 1.0, "inf"),
+            "'inf N' does not start with a number; expected a force such as '1 N'",
+        ),
+    }
+    for name, (value, said) in cases.items():
+        with pytest.raises(InputError) as caught:
+            paper_motor.replace(**{name: value})
+        assert str(caught.value) == f"{name}: {said}"
+    # at a scale that is not its unit's, it is the value its text says: 30 um
+    off = paper_motor.replace(stroke=Measured(3e-5, "um", 1.0, "30"))
+    assert (float(off.stroke), off.stroke.scale) == (3e-5, 1e-6)
+    kept = paper_motor.replace(stroke=paper_motor.stroke, gravity=Measured(1.62, "m/s^2", 1.0))
+    assert kept.stroke is paper_motor.stroke
+    assert float(kept.gravity) == 1.62
+
+
 @pytest.mark.parametrize(
     ("number", "written"),
     [(np.float64(5e-5), "5e-05"), (Decimal("0.00005"), "0.00005"), (np.int64(25), "25")],
