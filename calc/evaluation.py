@@ -137,9 +137,17 @@ class Evaluation:
         }
 
 
-def motor_summary(motor: Motor) -> dict[str, str | None]:
-    """{"name": ..., "file": ...}, the motor's entry in every JSON output."""
-    return {"name": motor.name, "file": motor.source.file if motor.source else None}
+def motor_summary(motor: Motor) -> dict[str, Any]:
+    """{"name": ..., "file": ...}, the motor's entry in every JSON output; for a variant
+    (:meth:`Motor.replace`), also "varied": the fields changed, which the file does not
+    hold."""
+    summary: dict[str, Any] = {
+        "name": motor.name,
+        "file": motor.source.file if motor.source else None,
+    }
+    if motor.varied:
+        summary["varied"] = list(motor.varied)
+    return summary
 
 
 def accelerations_dict(acc: Accelerations) -> dict[str, float]:

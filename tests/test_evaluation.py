@@ -35,6 +35,27 @@ MODE_KEYS = [
 ]
 
 
+def test_the_json_of_a_variant_names_what_was_changed(paper_motor: Motor) -> None:
+    """A variant's "file" holds other values for the fields Motor.replace changed: its
+    entry names them, as the datasheet's provenance does; in every JSON output."""
+    from calc.design import Targets, size
+    from calc.study import study
+
+    variant = paper_motor.replace(stroke="30 um", gravity="1.62 m/s^2")
+    outputs = [
+        evaluate(variant).to_dict(),
+        sweep(variant, [0.5, 2.0]).to_dict(),
+        size(variant, Targets(velocity=0.01)).to_dict(),
+        study(variant, 5000.0, max_harmonics=1, two_sine=False).to_dict(),
+    ]
+    for data in outputs:
+        assert data["motor"] == {"name": "Hunstig 2013 test motor",
+                                 "file": str(paper_motor.source.file),  # type: ignore[union-attr]
+                                 "varied": ["stroke", "gravity"]}  # fmt: skip
+    changed_back = variant.replace(stroke="25 um", gravity="9.81 m/s^2")
+    assert "varied" not in evaluate(changed_back).to_dict()["motor"]
+
+
 def test_json_contract(paper_motor: Motor) -> None:
     data = json.loads(json.dumps(evaluate(paper_motor).to_dict()))
     assert data["motor"] == {
