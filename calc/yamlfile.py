@@ -327,6 +327,21 @@ class _Frame:
         self.flow = False  # a flow collection ({...}, [...]) or inside one
 
 
+@dataclass(frozen=True)
+class _Anchor:
+    """Where an anchor was written, and whether of a mapping."""
+
+    where: Location
+    mapping: bool
+
+
+def _anchor_position(anchor: _Anchor, mark: Any) -> str:
+    """'line 2', or 'column 5 of this line' where the anchor is on the line of ``mark``."""
+    if anchor.where.line == mark.line + 1:
+        return f"column {anchor.where.column} of this line"
+    return f"line {anchor.where.line}"
+
+
 def parse_document(text: str, shown: str) -> YamlDocument:
     """Parse YAML text into a :class:`YamlDocument`. Problems that leave the rest unread
     raise one InputError; the others are in ``problems``, for the caller to report with
@@ -343,6 +358,8 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     fatal = False  # the rest of the file cannot be read (syntax, depth, YAML version)
     documents = 0
     version = None
+    anchors: dict[str, _Anchor] = {}  # the last of each name, as an alias refers to it
+    anchored: list[tuple[_Frame, str, Location]] = []  # the anchored mappings being read
 
     def at(mark: Any) -> tuple[int, int]:
         return mark.line + 1, mark.column + 1
@@ -426,11 +443,17 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     break
                 continue
             if isinstance(event, events.AliasEvent):
-                complain(event.start_mark, f"aliases (*{event.anchor}) are not allowed; "
-                         "write the value out", _current_path(stack))  # fmt: skip
-                unread(stack)
                 top = stack[-1] if stack else None
-                if top is not None and isinstance(top.container, dict) and top.pending is None:
+                key = top is not None and isinstance(top.container, dict) and top.pending is None
+                anchor = anchors.get(event.anchor)
+                fix = "write the value out"
+                if anchor is not None and anchor.mapping and not key:
+                    position = _anchor_position(anchor, event.start_mark)
+                    fix = f"write the value of &{event.anchor} ({position}) out here"
+                complain(event.start_mark, f"aliases (*{event.anchor}) are not allowed; {fix}",
+                         _current_path(stack))  # fmt: skip
+                unread(stack)
+                if top is not None and key:
                     top.pending = "\0discard"  # an alias as a key: said, and its value dropped
                 else:
                     place(None, event.start_mark, container=False)
@@ -439,6 +462,12 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 if event.anchor is not None:
                     complain(event.start_mark, f"anchors (&{event.anchor}) are not allowed; "
                              "write the value out", _current_path(stack))  # fmt: skip
+                    # a mapping's is registered at its end, as an alias within it is no
+                    # alias of what it holds whole
+                    anchors.pop(event.anchor, None)
+                    if not isinstance(event, events.MappingStartEvent):
+                        written_at = Location(*at(event.start_mark))
+                        anchors[event.anchor] = _Anchor(written_at, False)
                 if event.tag is not None:
                     complain(event.start_mark, f"tags ({event.tag}) are not allowed; "
                              "write the plain value", _current_path(stack))  # fmt: skip
@@ -469,9 +498,14 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 frame = place({} if mapping else [], event.start_mark, container=True)
                 if frame is not None:
                     frame.flow = bool(event.flow_style) or bool(stack and stack[-1].flow)
+                    if mapping and event.anchor is not None:  # registered at its end
+                        anchored.append((frame, event.anchor, Location(*at(event.start_mark))))
                     stack.append(frame)
             elif isinstance(event, events.CollectionEndEvent):
-                stack.pop()
+                frame = stack.pop()
+                if anchored and anchored[-1][0] is frame:
+                    _, name, written_at = anchored.pop()
+                    anchors[name] = _Anchor(written_at, True)
             if len(stack) > MAX_DEPTH:
                 complain(event.start_mark, f"nested deeper than {MAX_DEPTH} levels")
                 fatal = True

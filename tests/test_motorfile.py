@@ -1418,3 +1418,41 @@ def test_the_first_key_of_a_section_without_its_colon_is_told_the_line_to_write(
         parse_motor(bad, "m.yaml")
     assert [str(p) for p in caught.value.problems] == [f"m.yaml:{problem}"]
     parse_motor(bad.replace(written, "  " + _written_fix(problem)))
+
+
+_HEAD = "name: x\nrod_mass: 2.6 g\nslider_mass: 1.4 g\nstroke: 25 um\ncontact_force: 1 N\n"
+_TOP_KEYS = (
+    "name, description, rod_mass, slider_mass, stroke, contact_force, friction, orientation, "
+    "gravity, drive, actuator, requirements"
+)
+
+
+@pytest.mark.parametrize(
+    ("written", "expected"),
+    [
+        # an alias of a mapping on the anchor's line: its column
+        ("friction: {dynamic: 0.16, static: 0.176}\nx: [&f {dynamic: 1}, *f]\n",
+         ["7:1: x: unknown key; expected one of: " + _TOP_KEYS,
+          "7:5: x: anchors (&f) are not allowed; write the value out",
+          "7:22: x: aliases (*f) are not allowed; write the value of &f (column 5 of this "
+          "line) out here"]),
+        # an alias within the mapping it names, which is not written out yet: as before
+        ("friction: &f {dynamic: *f, static: 0.1}\n",
+         ["6:11: friction: anchors (&f) are not allowed; write the value out",
+          "6:24: friction.dynamic: aliases (*f) are not allowed; write the value out"]),
+        # the anchor named again, of a number: the alias is of the last, as before
+        ("a: &f {dynamic: 1}\nb: &f 3\nfriction: *f\n",
+         ["6:1: a: unknown key; expected one of: " + _TOP_KEYS,
+          "6:4: a: anchors (&f) are not allowed; write the value out",
+          "7:1: b: unknown key; expected one of: " + _TOP_KEYS,
+          "7:4: b: anchors (&f) are not allowed; write the value out",
+          "8:11: friction: aliases (*f) are not allowed; write the value out"]),
+    ],
+)  # fmt: skip
+def test_an_alias_of_a_mapping_names_the_anchors_line(written: str, expected: list[str]) -> None:
+    """An alias of a mapping is told the anchor's line (or column, on its line), to copy
+    the mapping from; it is not read: the file is refused. An alias within the mapping it
+    names, or of an anchor named again for a number, is told as before."""
+    with pytest.raises(InputError) as caught:
+        parse_motor(_HEAD + written, "m.yaml")
+    assert [str(p) for p in caught.value.problems] == [f"m.yaml:{e}" for e in expected]
