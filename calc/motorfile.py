@@ -96,7 +96,9 @@ def _validated(document: YamlDocument, data: bytes) -> Motor:
     try:
         motor = Motor.model_validate(document.data)
     except ValidationError as exc:
-        found = [_problem(error, document) for error in exc.errors()]
+        found = [
+            _problem(error, document) for error in exc.errors() if not _merged(error, document)
+        ]
         # an alias or a number too large was read as no value: said once, not twice
         problems = [*read, *(p for p in found if not _under(p.field, document.unread))]
     else:
@@ -106,6 +108,12 @@ def _validated(document: YamlDocument, data: bytes) -> Motor:
             motor._source = Source(document.file, hashlib.sha256(data).hexdigest(), document)
             return motor
     raise InputError(sorted(problems, key=lambda p: (p.line or 0, p.column or 0))) from None
+
+
+def _merged(error: ErrorDetails, document: YamlDocument) -> bool:
+    """Whether ``error`` is a key missing that a refused '<<' merge key would supply: a
+    consequence of the merge, which is said."""
+    return error["type"] == "missing" and dotted(tuple(error["loc"])) in document.merged
 
 
 def _under(field: str | None, fields: set[str]) -> bool:

@@ -52,6 +52,9 @@ class YamlDocument:
     unread: set[str] = field(default_factory=set)
     """The dotted fields read as no value because of one of ``problems`` (an alias, a
     number too large): their problem is said, not also that they are empty."""
+    merged: set[str] = field(default_factory=set)
+    """The dotted fields a '<<' merge key (refused, in ``problems``) would have supplied
+    from the mapping it names: that they are missing follows from it, and is not said."""
     numbers: dict[Path_, str] = field(default_factory=dict)
     """The text of each number as the file writes it: 25e-6 where the value is 2.5e-05."""
     commentable: set[Path_] = field(default_factory=set)
@@ -329,10 +332,32 @@ class _Frame:
 
 @dataclass(frozen=True)
 class _Anchor:
-    """Where an anchor was written, and whether of a mapping."""
+    """Where an anchor was written, and the keys of its mapping (None where it anchors
+    no mapping, or one whose keys were not read)."""
 
     where: Location
     mapping: bool
+    keys: frozenset[str] | None
+
+
+@dataclass
+class _Merge:
+    """A '<<' merge key of YAML 1.1 (not read) whose value is an alias or a list of them:
+    what it names, and the keys that would have been merged (None where some are
+    unknown)."""
+
+    mark: Any
+    named: list[str] = field(default_factory=list)
+    keys: set[str] | None = field(default_factory=set)
+    aliases: bool = False  # a list of mappings written in place is a key '<<', as before
+
+    def add(self, named: str, keys: frozenset[str] | None, *, alias: bool = True) -> None:
+        self.named.append(named)
+        self.aliases = self.aliases or alias
+        if self.keys is not None and keys is not None:
+            self.keys.update(keys)
+        else:
+            self.keys = None
 
 
 def _anchor_position(anchor: _Anchor, mark: Any) -> str:
@@ -359,7 +384,11 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     documents = 0
     version = None
     anchors: dict[str, _Anchor] = {}  # the last of each name, as an alias refers to it
+    merges: dict[Path_, _Merge] = {}  # by the path of a '<<' key's value, being read
+    merged_keys: dict[Path_, set[str]] = {}  # by a mapping's path: what merges would add
     anchored: list[tuple[_Frame, str, Location]] = []  # the anchored mappings being read
+    merge_key: Any = None  # the mark of a '<<' key just read, whose value comes next
+    mergeable = "<<" in text  # else no key is looked at for one: most files have none
 
     def at(mark: Any) -> tuple[int, int]:
         return mark.line + 1, mark.column + 1
@@ -367,6 +396,26 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     def complain(mark: Any, message: str, path: Path_ = ()) -> None:
         line, column = at(mark)
         problems.append(Problem(message, shown, line, column, dotted(_named(path)) or None))
+
+    def merge_refused(merge: _Merge, path: Path_) -> None:
+        """A '<<' key at ``path`` and what it names: one problem, at the key."""
+        if not merge.aliases:  # '<<: []', '<<: [{...}]': an unknown key, as '<<: {...}' is
+            return
+        named = merge.named
+        said = named[0] if len(named) == 1 else ", ".join(named[:-1]) + " and " + named[-1]
+        complain(merge.mark, "merge keys are not read (YAML 1.2 has none); write the "
+                 f"keys of {said} out here", path)  # fmt: skip
+        document.unread.add(dotted(path))
+        if merge.keys:
+            merged_keys.setdefault(path[:-1], set()).update(merge.keys)
+            document.merged.update(dotted((*path[:-1], key)) for key in merge.keys)
+
+    def alias_named(name: str, mark: Any) -> tuple[str, frozenset[str] | None]:
+        """'&base (line 2)' for an alias of a mapping, '&base' for another; its keys."""
+        anchor = anchors.get(name)
+        if anchor is None or not anchor.mapping:
+            return f"&{name}", None
+        return f"&{name} ({_anchor_position(anchor, mark)})", anchor.keys
 
     def unread(stack: list[_Frame]) -> None:
         """The value about to be placed was not read as written: its problem is said."""
@@ -446,6 +495,23 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 top = stack[-1] if stack else None
                 key = top is not None and isinstance(top.container, dict) and top.pending is None
                 anchor = anchors.get(event.anchor)
+                merging = anchor is None or anchor.mapping  # not '<<: *mass' of '&mass 2.6 g'
+                merge_mark, merge_key = merge_key, None
+                if top is not None and merge_mark is not None and merging:  # '<<: *base'
+                    merge = _Merge(merge_mark)
+                    merge.add(*alias_named(event.anchor, event.start_mark))
+                    merge_refused(merge, (*top.path, "<<"))
+                    place(None, event.start_mark, container=False)
+                    continue
+                if (  # an item of '<<: [*a, *b]'
+                    merging
+                    and top is not None
+                    and isinstance(top.container, list)
+                    and top.path in merges
+                ):
+                    merges[top.path].add(*alias_named(event.anchor, event.start_mark))
+                    place(None, event.start_mark, container=False)
+                    continue
                 fix = "write the value out"
                 if anchor is not None and anchor.mapping and not key:
                     position = _anchor_position(anchor, event.start_mark)
@@ -467,7 +533,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     anchors.pop(event.anchor, None)
                     if not isinstance(event, events.MappingStartEvent):
                         written_at = Location(*at(event.start_mark))
-                        anchors[event.anchor] = _Anchor(written_at, False)
+                        anchors[event.anchor] = _Anchor(written_at, False, None)
                 if event.tag is not None:
                     complain(event.start_mark, f"tags ({event.tag}) are not allowed; "
                              "write the plain value", _current_path(stack))  # fmt: skip
@@ -493,6 +559,16 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                 )
                 place(value, event.start_mark, container=False, written=written,
                       commentable=commentable)  # fmt: skip
+                if mergeable:
+                    merge_key = None  # a '<<' before it ('<<: 3') is no merge
+                    if (
+                        event.value == "<<"
+                        and not event.style  # plain: a quoted '<<' is a key of that name
+                        and event.tag is None
+                        and stack
+                        and stack[-1].pending == "<<"  # a key, not a duplicate nor discarded
+                    ):
+                        merge_key = event.start_mark
             elif isinstance(event, events.CollectionStartEvent):
                 mapping = isinstance(event, events.MappingStartEvent)
                 frame = place({} if mapping else [], event.start_mark, container=True)
@@ -500,12 +576,30 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     frame.flow = bool(event.flow_style) or bool(stack and stack[-1].flow)
                     if mapping and event.anchor is not None:  # registered at its end
                         anchored.append((frame, event.anchor, Location(*at(event.start_mark))))
+                    if merge_key is not None and not mapping:  # '<<: [*a, *b]'
+                        merges[frame.path] = _Merge(merge_key)
                     stack.append(frame)
+                merge_key = None
             elif isinstance(event, events.CollectionEndEvent):
                 frame = stack.pop()
                 if anchored and anchored[-1][0] is frame:
                     _, name, written_at = anchored.pop()
-                    anchors[name] = _Anchor(written_at, True)
+                    keys = None
+                    if not frame.discard:
+                        keys = frozenset(frame.container) | merged_keys.get(frame.path, set())
+                    anchors[name] = _Anchor(written_at, True, keys)
+                if merges:
+                    if frame.path in merges:  # the list of a '<<' key, read
+                        merge_refused(merges.pop(frame.path), frame.path)
+                    elif (  # a mapping in the list of a '<<' key ('<<: [*a, {...}]')
+                        frame.path
+                        and isinstance(frame.path[-1], int)
+                        and frame.path[:-1] in merges
+                        and isinstance(frame.container, dict)
+                    ):
+                        named = f"the mapping of line {document.values[frame.path].line}"
+                        keys = frozenset(frame.container)
+                        merges[frame.path[:-1]].add(named, keys, alias=False)
             if len(stack) > MAX_DEPTH:
                 complain(event.start_mark, f"nested deeper than {MAX_DEPTH} levels")
                 fatal = True

@@ -1456,3 +1456,76 @@ def test_an_alias_of_a_mapping_names_the_anchors_line(written: str, expected: li
     with pytest.raises(InputError) as caught:
         parse_motor(_HEAD + written, "m.yaml")
     assert [str(p) for p in caught.value.problems] == [f"m.yaml:{e}" for e in expected]
+
+
+_MERGE = "merge keys are not read (YAML 1.2 has none); write the keys of"
+
+
+@pytest.mark.parametrize(
+    ("written", "expected"),
+    [
+        # a list of aliases: one message at the '<<', naming each anchor's line; the keys
+        # they hold are not also said to be missing
+        ("a: &a {dynamic: 0.16}\nb: &b {static: 0.176}\nfriction:\n  <<: [*a, *b]\n",
+         ["6:1: a: unknown key; expected one of: " + _TOP_KEYS,
+          "6:4: a: anchors (&a) are not allowed; write the value out",
+          "7:1: b: unknown key; expected one of: " + _TOP_KEYS,
+          "7:4: b: anchors (&b) are not allowed; write the value out",
+          f"9:3: friction.<<: {_MERGE} &a (line 6) and &b (line 7) out here"]),
+        # a mapping in the list, written in place, named by its line
+        ("a: &a {dynamic: 0.16}\nfriction:\n  <<: [*a, {static: 0.176}]\n",
+         ["6:1: a: unknown key; expected one of: " + _TOP_KEYS,
+          "6:4: a: anchors (&a) are not allowed; write the value out",
+          f"8:3: friction.<<: {_MERGE} &a (line 6) and the mapping of line 8 out here"]),
+        # in a flow mapping; the key written besides is read, the one merged not missing
+        ("a: &a {dynamic: 0.16}\nfriction: {<<: *a, static: 0.176}\n",
+         ["6:1: a: unknown key; expected one of: " + _TOP_KEYS,
+          "6:4: a: anchors (&a) are not allowed; write the value out",
+          f"7:12: friction.<<: {_MERGE} &a (line 6) out here"]),
+        # a merge within the anchored mapping: its keys are those it would merge
+        ("a: &a {dynamic: 0.16}\nb: &b {<<: *a, static: 0.176}\nfriction:\n  <<: *b\n",
+         ["6:1: a: unknown key; expected one of: " + _TOP_KEYS,
+          "6:4: a: anchors (&a) are not allowed; write the value out",
+          "7:1: b: unknown key; expected one of: " + _TOP_KEYS,
+          "7:4: b: anchors (&b) are not allowed; write the value out",
+          f"7:8: b.<<: {_MERGE} &a (line 6) out here",
+          f"9:3: friction.<<: {_MERGE} &b (line 7) out here"]),
+        # an anchor the file does not define: its keys unknown, the missing ones are said
+        ("friction:\n  <<: *nothing\n",
+         ["6:1: friction.dynamic: required; add it, e.g. 'dynamic: 0.16'",
+          "6:1: friction.static: required; add it, e.g. 'static: 0.176'",
+          f"7:3: friction.<<: {_MERGE} &nothing out here"]),
+        # an anchor of no mapping is no merge: the alias is said, as before
+        ("m: &m 3\nfriction:\n  <<: *m\n",
+         ["6:1: m: unknown key; expected one of: " + _TOP_KEYS,
+          "6:4: m: anchors (&m) are not allowed; write the value out",
+          "7:1: friction.dynamic: required; add it, e.g. 'dynamic: 0.16'",
+          "7:1: friction.static: required; add it, e.g. 'static: 0.176'",
+          "8:7: friction.<<: aliases (*m) are not allowed; write the value out"]),
+        # a quoted '<<' is a key of that name, not a merge key: its alias is said
+        ("b: &b {dynamic: 0.16, static: 0.176}\nfriction:\n  '<<': *b\n",
+         ["6:1: b: unknown key; expected one of: " + _TOP_KEYS,
+          "6:4: b: anchors (&b) are not allowed; write the value out",
+          "7:1: friction.dynamic: required; add it, e.g. 'dynamic: 0.16'",
+          "7:1: friction.static: required; add it, e.g. 'static: 0.176'",
+          "8:9: friction.<<: aliases (*b) are not allowed; write the value of &b (line 6) out "
+          "here"]),
+        # an alias as a key, after a merge key: as before, and not taken for a merge
+        ("b: &b {x: 1}\nfriction:\n  <<: *b\n  *b : 3\n",
+         ["6:1: b: unknown key; expected one of: " + _TOP_KEYS,
+          "6:4: b: anchors (&b) are not allowed; write the value out",
+          "7:1: friction.dynamic: required; add it, e.g. 'dynamic: 0.16'",
+          "7:1: friction.static: required; add it, e.g. 'static: 0.176'",
+          f"8:3: friction.<<: {_MERGE} &b (line 6) out here",
+          "9:3: friction: aliases (*b) are not allowed; write the value out"]),
+    ],
+)  # fmt: skip
+def test_a_merge_key_is_told_so_with_the_anchors_it_names(
+    written: str, expected: list[str]
+) -> None:
+    """YAML 1.1's '<<' merge key, which YAML 1.2 has not: said once, at the key, with the
+    line of each anchor it names; the keys it would merge are not said to be missing (the
+    others are). It is not read: the file is refused."""
+    with pytest.raises(InputError) as caught:
+        parse_motor(_HEAD + written, "m.yaml")
+    assert [str(p) for p in caught.value.problems] == [f"m.yaml:{e}" for e in expected]
