@@ -174,6 +174,25 @@ def test_a_phone_scrolls_the_wide_tables_and_breaks_no_word(
 
 
 @pytest.mark.parametrize("key", ["paper", "inclined"])
+def test_every_cell_holds_its_text_at_any_width(
+    browser: Any, pages: dict[str, Path], key: str
+) -> None:
+    """From a phone's window to an A4-wide one, no symbol, unit, limit or number runs out
+    of its cell into the next: T·p₀.₉₉ ran 2 px into its unit in a 600 px window, and a
+    limit of '≤ 1000 m/s²' 5 px out of its column at 700 px."""
+    for width in (360, 390, 500, 600, 700, 756, A4_WIDTH):
+        visit = Visit(browser, pages[key], width=width)
+        spilling = visit.page.evaluate(
+            """() => [...document.querySelectorAll('table td, table th')]
+                 .filter(c => c.scrollWidth > c.clientWidth + 1)
+                 .map(c => c.textContent.trim())"""
+        )
+        assert spilling == [], (width, spilling)
+        assert visit.page.evaluate("document.documentElement.scrollWidth") <= width
+        visit.page.close()
+
+
+@pytest.mark.parametrize("key", ["paper", "inclined"])
 def test_every_plot_is_drawn(browser: Any, pages: dict[str, Path], key: str) -> None:
     visit = Visit(browser, pages[key])
     plots = visit.page.locator("img.plot")
