@@ -122,9 +122,10 @@ def write_atomic(path: str | Path, data: bytes) -> None:
     write_all_atomic([(path, data)])
 
 
-# what link(2) says where the file system has no hard links (FAT, some network and FUSE
-# file systems)
-_NO_HARD_LINKS = frozenset({errno.EPERM, errno.EOPNOTSUPP, errno.ENOTSUP})
+# what link(2) says where the file system has no hard links: EPERM (FAT), EOPNOTSUPP (some
+# network file systems), ENOSYS (a FUSE file system that does not implement it: rclone,
+# LTFS)
+_NO_HARD_LINKS = frozenset({errno.EPERM, errno.EOPNOTSUPP, errno.ENOTSUP, errno.ENOSYS})
 
 
 def write_new(path: str | Path, data: bytes) -> None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import datetime as dt
+import errno
 import gc
 import io
 import os
@@ -434,18 +435,24 @@ def test_atomic_write_keeps_the_old_file_on_failure(tmp_path: Path, monkeypatch)
     assert files_in(tmp_path) == ["sheet.pdf"]  # no temporary file left
 
 
-@pytest.mark.parametrize("hard_links", [True, False], ids=["linked", "renamed"])
+# what link(2) says on a file system without hard links: EPERM on FAT, ENOSYS where a
+# FUSE file system does not implement it (rclone, LTFS), EOPNOTSUPP on some shares
+@pytest.mark.parametrize(
+    "no_hard_links",
+    [None, errno.EPERM, errno.ENOSYS, errno.EOPNOTSUPP],
+    ids=["linked", "renamed (EPERM)", "renamed (ENOSYS)", "renamed (EOPNOTSUPP)"],
+)
 def test_a_new_file_never_replaces_one_made_meanwhile(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, hard_links: bool
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, no_hard_links: int | None
 ) -> None:
     """write_new writes a file of the umask's mode where there is none, and refuses one
     that is there (made since the caller looked) with FileExistsError, keeping it and
-    leaving no temporary file; on a file system without hard links (link(2) says EPERM,
-    as FAT does) as well."""
-    if not hard_links:
+    leaving no temporary file; on a file system without hard links as well."""
+    if no_hard_links is not None:
+        said = no_hard_links
 
         def no_link(source: str, destination: str) -> None:
-            raise PermissionError(1, "Operation not permitted")
+            raise OSError(said, os.strerror(said))
 
         monkeypatch.setattr(os, "link", no_link)
     target = tmp_path / "motor.yaml"
