@@ -428,7 +428,7 @@ def render_github(results: Sequence[FileResult]) -> str:
     for result in results:
         if result.status is Status.INVALID:
             for p in result.problems:
-                message = f"{p.field}: {p.message}" if p.field else p.message
+                message = f"{p.field_shown}: {p.message}" if p.field else p.message
                 lines.append(
                     _annotation("invalid motor file", message, p.file or result.file,
                                 p.line, p.column)

@@ -74,13 +74,21 @@ class Problem:
                 if self.column is not None:
                     where += f":{self.column}"
             parts.append(where)
-        if self.field:  # a key pasted by mistake: its start and end, the line readable
-            long = len(self.field) > FIELD_ABRIDGE_AT
-            parts.append(
-                f"{_ends(self.field)} ({len(self.field)} characters)" if long else self.field
-            )
+        if self.field:
+            parts.append(self.field_shown)
         parts.append(self.message)
         return ": ".join(parts)
+
+    @property
+    def field_shown(self) -> str:
+        """The field as a problem is printed with it: one longer than
+        :data:`FIELD_ABRIDGE_AT` (a key pasted by mistake) as its start and end and its
+        length, that the line stays readable; '' where there is none."""
+        if not self.field:
+            return ""
+        if len(self.field) > FIELD_ABRIDGE_AT:
+            return f"{_ends(self.field)} ({len(self.field)} characters)"
+        return self.field
 
 
 # a quoted value: quotes with no letter or digit outside them (not the apostrophe of

@@ -196,6 +196,23 @@ def test_github_escapes_properties_and_data(tmp_path: Path) -> None:
     assert line.endswith("::no motor files (*.yaml, *.yml) below this folder")
 
 
+def test_a_long_key_is_shortened_in_every_format_but_json(tmp_path: Path) -> None:
+    """A key pasted by mistake (301 characters) is printed as its start and end and its
+    length in an annotation, as in the text and JUnit reports; JSON's field keeps it."""
+    key = "k" * 300 + "x"
+    path = tmp_path / "m.yaml"
+    path.write_text((MOTORS / "hunstig2013.yaml").read_text() + f"{key}: 1\n")
+    results = check([path])
+    shown = f"{'k' * 41}…{'k' * 9}x (301 characters): unknown key; expected one of: "
+    (annotation, _) = render_github(results).splitlines()
+    assert annotation.startswith(
+        f"::error file={path},line=16,col=1,title=invalid motor file::{shown}"
+    )
+    (error,) = ET.fromstring(render_junit(results)).iter("error")
+    assert error.get("message", "").startswith(f"{path}:16:1: {shown}")
+    assert to_dict(results)["files"][0]["problems"][0]["field"] == key
+
+
 def test_github_without_position(tmp_path: Path) -> None:
     (line, _) = render_github(check([tmp_path / "gone.yaml"])).splitlines()
     title = "title=invalid motor file"
