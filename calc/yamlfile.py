@@ -1023,8 +1023,13 @@ def _key_without_colon(opener: str, number: int, column: int) -> tuple[str, tupl
 
 def _key_fix(found: re.Match[str]) -> str:
     """The fix a message names for a :data:`_KEY_SEPARATED` match: "; write 'stroke: 25 um'",
-    or '' where the key has no value."""
-    return f"; write '{found[1]}: {found[3].rstrip()}'" if found[3] is not None else ""
+    or '' where the key has no value. Look-alikes of spaces and ':' that start the value
+    ('stroke \uff1a25 um') are left out of it, as of the line a look-alike breaks."""
+    if found[3] is None:
+        return ""
+    lookalikes = _LOOKALIKE_RUN.match(found[3])  # 'stroke \u200b25 um': left out
+    value = found[3][lookalikes.end() if lookalikes else 0 :]
+    return f"; write '{found[1]}: {value.rstrip()}'"
 
 
 def _reserved_first(line: str, mark: Any) -> tuple[str, tuple[int, int]] | None:

@@ -1345,6 +1345,28 @@ def test_invisible_characters_side_by_side_are_named_together(
 
 
 @pytest.mark.parametrize(
+    "written",
+    [
+        "stroke \u200b25 um",  # the line to write held the zero-width space
+        "stroke \ufeff 25 um",
+        "stroke \u00a0\u206025 um",
+        "stroke \uff1a25 um",  # a full-width colon after a space: "write 'stroke: ：25 um'"
+        "stroke \u3000\uff1a 25 um",
+    ],
+)
+def test_a_key_without_its_colon_is_told_a_line_without_look_alikes(written: str) -> None:
+    """A key, a space, then characters that look like spaces or a ':' before the value:
+    the line to write leaves them out: it is the bundled motor's line, which loads."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    line = next(line for line in text.splitlines() if line.startswith("stroke: 25 um"))
+    with pytest.raises(InputError) as caught:
+        parse_motor(text.replace(line, written), "m.yaml")
+    assert [str(p) for p in caught.value.problems] == [
+        "m.yaml:6:1: invalid YAML: this line has no ': ' after its key; write 'stroke: 25 um'"
+    ]
+
+
+@pytest.mark.parametrize(
     ("written", "problem"),
     [
         ("friction: {dynamic:0.16, static: 0.176}", "8:12: invalid YAML: a key needs a space "
