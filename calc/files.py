@@ -122,27 +122,23 @@ def write_atomic(path: str | Path, data: bytes) -> None:
     write_all_atomic([(path, data)])
 
 
-# what link(2) says where the file system has no hard links: EPERM (FAT), EOPNOTSUPP (some
-# network file systems), ENOSYS (a FUSE file system that does not implement it: rclone,
-# LTFS)
-_NO_HARD_LINKS = frozenset({errno.EPERM, errno.EOPNOTSUPP, errno.ENOTSUP, errno.ENOSYS})
-
-
 def write_new(path: str | Path, data: bytes) -> None:
     """Write ``data`` to ``path``, where there is no file, as :func:`write_atomic` does;
     but the temporary file is linked to ``path``, which link(2) refuses where a file is
     there, rather than renamed over it: a file another writer made meanwhile is not
-    replaced. Raises FileExistsError where one is. On a file system without hard links,
-    the rename follows one more look."""
+    replaced. Raises FileExistsError where one is. Where link(2) fails otherwise, as on a
+    file system without hard links (EPERM on FAT, ENOSYS on FUSE ones such as rclone's,
+    EOPNOTSUPP on some network ones), the rename follows one more look; an error that
+    is not of the links (a full disk) is then the rename's."""
     target = Path(path)
     with interrupts.held_back(*interrupts.STOPPING):
         temporary = _staged(target, data)
         try:
             try:
                 os.link(temporary, target)
-            except OSError as exc:
-                if exc.errno not in _NO_HARD_LINKS:
-                    raise
+            except FileExistsError:
+                raise
+            except OSError:
                 if os.path.lexists(target):
                     raise FileExistsError(errno.EEXIST, os.strerror(errno.EEXIST)) from None
                 os.replace(temporary, target)

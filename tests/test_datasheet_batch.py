@@ -436,11 +436,18 @@ def test_atomic_write_keeps_the_old_file_on_failure(tmp_path: Path, monkeypatch)
 
 
 # what link(2) says on a file system without hard links: EPERM on FAT, ENOSYS where a
-# FUSE file system does not implement it (rclone, LTFS), EOPNOTSUPP on some shares
+# FUSE file system does not implement it (rclone, LTFS), EOPNOTSUPP on some shares; and
+# any other error but a file there
 @pytest.mark.parametrize(
     "no_hard_links",
-    [None, errno.EPERM, errno.ENOSYS, errno.EOPNOTSUPP],
-    ids=["linked", "renamed (EPERM)", "renamed (ENOSYS)", "renamed (EOPNOTSUPP)"],
+    [None, errno.EPERM, errno.ENOSYS, errno.EOPNOTSUPP, errno.EINVAL],
+    ids=[
+        "linked",
+        "renamed (EPERM)",
+        "renamed (ENOSYS)",
+        "renamed (EOPNOTSUPP)",
+        "renamed (any other: EINVAL)",
+    ],
 )
 def test_a_new_file_never_replaces_one_made_meanwhile(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, no_hard_links: int | None
