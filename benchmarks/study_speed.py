@@ -11,8 +11,9 @@
 
 Each case runs N times (default 3), the cases in turn, so that the machine's load
 affects all alike; the figures are medians, with the fastest and slowest run, and the
-CPU seconds of the process (numpy's BLAS may use a second core). The JSON of every run
-is compared with the first of its case: a run that differs is reported.
+CPU seconds of the process (numpy's BLAS runs on one thread, as the command asks unless
+OPENBLAS_NUM_THREADS says otherwise; code before that may use a second core). The JSON of
+every run is compared with the first of its case: a run that differs is reported.
 
 With ``--code``, each DIR holding a ``calc`` package (another checkout of it, say the
 code before a change) runs in turn with this one, and the JSON of each is compared with

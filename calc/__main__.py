@@ -9,14 +9,28 @@ does as it ends, nor make it say so twice.
 
 from __future__ import annotations
 
+import os
 import sys
 
 from calc import interrupts
 
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as typer and the shells have it
 
+# numpy's matrix products here are small (a trigonometric signal's derivatives at up to a
+# few thousand times, of up to a few hundred harmonics), too small to share: OpenBLAS's
+# threads wait on each other, the more so where the machine is busy. With two, `inertia
+# study motors/hunstig2013.yaml --max-frequency 5kHz --max-harmonics 100` took 62-69 s
+# and 32-34 CPU s on a machine of two cores loaded by other work, 6.9 s and 12.2 CPU s
+# idle; with one, 8.6 s and 6.3 CPU s loaded, 6.9 s and 6.7 CPU s idle. Each time's sum
+# is the same with any number of threads, and so are the results, to the bit. OpenBLAS
+# reads the variable as it loads, with numpy: here, before that. A value the environment
+# gives is kept.
+BLAS_THREADS = {"OPENBLAS_NUM_THREADS": "1"}
+
 
 def main() -> None:
+    for name, value in BLAS_THREADS.items():
+        os.environ.setdefault(name, value)
     interrupts.only_once()
     try:
         with interrupts.held_back():

@@ -969,6 +969,29 @@ def test_ctrl_c_while_the_command_loads_is_one_line(
     assert ran == []
 
 
+@pytest.mark.parametrize("given", [None, "3"])
+def test_the_command_runs_blas_on_one_thread_unless_told(
+    given: str | None, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """OpenBLAS's threads only wait on each other over the command's small products (a
+    signal's derivatives): with two, the study of 100 harmonics took five times the CPU
+    seconds on a loaded machine. The command asks for one, as OpenBLAS reads it, before
+    numpy loads (the entry point's imports load no numpy), and keeps a number given."""
+    import calc.__main__
+
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "0")  # to restore what the test found
+    if given is None:
+        monkeypatch.delenv("OPENBLAS_NUM_THREADS")
+    else:
+        monkeypatch.setenv("OPENBLAS_NUM_THREADS", given)
+    monkeypatch.setattr(sys.modules["calc.cli"], "main", lambda: None)  # what main imports
+    calc.__main__.main()
+    assert os.environ["OPENBLAS_NUM_THREADS"] == ("1" if given is None else given)
+    code = "import sys, calc.__main__; print('numpy' in sys.modules)"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout == "False\n"
+
+
 def test_a_value_that_looks_like_an_option_is_no_repeat(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
