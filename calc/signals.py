@@ -305,8 +305,27 @@ class TrigSignal(DriveSignal):
         return np.zeros(1)
 
     def derivative(self, tau: ArrayLike, order: int) -> FloatArray:
-        """The ``order``-th derivative (0..4) at ``tau``."""
-        return self._from_phases(_phases(self.period, self.harmonics, tau), order)
+        """The ``order``-th derivative (0..4) at ``tau``.
+
+        At times on the root grid whose derivative a root search has computed already
+        (the simulator's search grid is on it: its point i is the root grid's 4i, to the
+        bit), that is taken: it is the same sum of the same exponentials, and every time
+        is summed on its own, so the values are those computed afresh, to the bit.
+        """
+        t = np.asarray(tau, dtype=float)
+        known = self._on_grid.get(order)
+        if known is None or t.ndim != 1:
+            return self._from_phases(_phases(self.period, self.harmonics, t), order)
+        grid = self._root_grid
+        nearest = np.rint(t * ((len(grid) - 1) / self.period))
+        on = (nearest >= 0) & (nearest < len(grid))  # not nan, nor past the grid
+        index = np.where(on, nearest, 0).astype(np.intp)
+        on &= grid[index] == t
+        value: FloatArray = known[index]
+        off = ~on
+        if np.any(off):
+            value[off] = self._from_phases(_phases(self.period, self.harmonics, t[off]), order)
+        return value
 
     def _from_phases(self, phases: ComplexArray, order: int) -> FloatArray:
         """The ``order``-th derivative from exp(i k omega tau) (:func:`_phases`)."""
@@ -437,7 +456,7 @@ def find_crossings(
     lo, hi = grid[:-1], grid[1:]
     f_lo, f_hi, d_lo, d_hi = values[:-1], values[1:], slopes[:-1], slopes[1:]
     span = float(grid[-1] - grid[0])
-    brackets: list[tuple[FloatArray, FloatArray, FloatArray]] = []
+    brackets: list[tuple[FloatArray, FloatArray, FloatArray, FloatArray]] = []
     exact = [lo[f_lo == 0.0]]
     for _ in range(64):
         if not len(lo):
@@ -453,7 +472,7 @@ def find_crossings(
         change = f_lo * f_hi < 0.0
         done = empty | single
         take = done & change & ~empty
-        brackets.append((lo[take], hi[take], f_lo[take]))
+        brackets.append((lo[take], hi[take], f_lo[take], f_hi[take]))
         open_ = ~done
         lo, hi, f_lo, f_hi, d_lo, d_hi = (v[open_] for v in (lo, hi, f_lo, f_hi, d_lo, d_hi))
         middle = 0.5 * (lo + hi)
@@ -462,8 +481,8 @@ def find_crossings(
         lo, hi = np.concatenate([lo, middle]), np.concatenate([middle, hi])
         f_lo, f_hi = np.concatenate([f_lo, f_mid]), np.concatenate([f_mid, f_hi])
         d_lo, d_hi = np.concatenate([d_lo, d_mid]), np.concatenate([d_mid, d_hi])
-    lo, hi, f_lo = (np.concatenate(parts) for parts in zip(*brackets, strict=True))
-    f_hi = f(hi)
+    # f at both ends is known: on the grid, or where an interval was halved
+    lo, hi, f_lo, f_hi = (np.concatenate(parts) for parts in zip(*brackets, strict=True))
     t = lo - f_lo * (hi - lo) / (f_hi - f_lo)
     active = np.arange(len(t))
     resolution = 4e-16 * span

@@ -309,6 +309,59 @@ def test_crossings_close_to_a_touch_are_found() -> None:
     assert len(find_crossings(lambda t: np.cos(t) - 1.01, lambda t: -np.sin(t), grid, 1.0)) == 0
 
 
+def test_the_crossing_search_asks_for_no_time_twice() -> None:
+    """f at the ends of each bracket is known (on the grid, or where an interval was
+    halved): the refinement starts from those, and asks f only at new times."""
+    asked: list[float] = []
+
+    def f(t: np.ndarray) -> np.ndarray:  # type: ignore[type-arg]
+        asked.extend(t.tolist())
+        return np.asarray(np.cos(t) - 0.3)
+
+    found = find_crossings(f, lambda t: -np.sin(t), np.linspace(0.0, 20.0, 41), 1.0)
+    root = math.acos(0.3)
+    expected = sorted(r for n in range(4) for r in (root + 2 * n * math.pi, 2 * n * math.pi - root))
+    # refined by Newton to rounding: the roots to a few ulps
+    np.testing.assert_allclose(found, [r for r in expected if 0 < r < 20], rtol=1e-15)
+    assert len(asked) == len(set(asked))
+
+
+def test_derivatives_on_the_root_grid_are_those_of_the_root_search(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """The simulator asks for x_R''' on its search grid, whose points are the root grid's
+    (point i is its 4i), where acceleration_crossings computed x_R''' already: that is
+    taken, and only the times between are summed. Each time is summed on its own, so the
+    values are those of a signal that computed nothing before, to the bit."""
+    import calc.signals
+
+    signal = fourier_signal(_ideal(Mode.CONTINUOUS_SLIP_SLIP), 60, STROKE)
+    crossings = signal.acceleration_crossings(0.3 * signal.peak_acceleration())
+    step = signal.period / signal.grid_points  # as the simulator makes its grid
+    grid = np.array([i * step for i in range(signal.grid_points)] + [signal.period])
+    times = np.sort(np.concatenate([grid, crossings]))
+    fresh = TrigSignal(signal.period, signal.offset, signal.coefficients)
+    summed: list[int] = []
+    phases = calc.signals._phases
+
+    def counted(period: float, harmonics: int, tau: np.ndarray) -> np.ndarray:  # type: ignore[type-arg]
+        summed.append(np.size(tau))
+        return phases(period, harmonics, tau)
+
+    monkeypatch.setattr(calc.signals, "_phases", counted)
+    expected = fresh.jerk(times)
+    assert summed == [len(times)]
+    assert len(crossings) >= 2
+    np.testing.assert_array_equal(signal.jerk(times), expected)
+    assert summed[1:] == [len(crossings)]
+    np.testing.assert_array_equal(signal.jerk(grid), fresh.jerk(grid))
+    assert summed[2:] == [len(grid)]  # the fresh signal's sum, none for the known
+    # times off the grid, before it, past it, or not a number are summed as before
+    odd = np.array([np.nan, -signal.period, 2 * signal.period, np.inf, signal.period])
+    with np.errstate(invalid="ignore"):
+        np.testing.assert_array_equal(signal.jerk(odd), fresh.jerk(odd))
+
+
 def test_peak_acceleration_and_crossings_of_a_trig_signal() -> None:
     signal = TrigSignal(1.0, 1.0, np.array([-1.0 + 0j, 0.1j]))  # 1 - cos(wt) - 0.1 sin(2wt)
     t = np.linspace(0.0, 1.0, 200001)
