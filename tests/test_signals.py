@@ -309,6 +309,20 @@ def test_crossings_close_to_a_touch_are_found() -> None:
     assert len(find_crossings(lambda t: np.cos(t) - 1.01, lambda t: -np.sin(t), grid, 1.0)) == 0
 
 
+def test_the_exponentials_are_those_of_numpy() -> None:
+    """exp(i k omega t), made as cos + i sin: numpy's complex exp to rounding (1 ulp of
+    a number of modulus 1 is 2.2e-16; 2 allowed, as cos and sin may be another libm's)."""
+    from calc.signals import _phases
+
+    period, harmonics = 1.7e-3, 100
+    t = np.random.default_rng(5).uniform(0.0, period, 500)
+    theta = (2.0 * math.pi / period) * np.multiply.outer(t, np.arange(1, harmonics + 1))
+    np.testing.assert_allclose(
+        _phases(period, harmonics, t), np.exp(1j * theta), rtol=0, atol=4.5e-16
+    )
+    assert _phases(period, harmonics, t[0]).shape == (harmonics,)
+
+
 def test_the_crossing_search_asks_for_no_time_twice() -> None:
     """f at the ends of each bracket is known (on the grid, or where an interval was
     halved): the refinement starts from those, and asks f only at new times."""
