@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 BIDI_CONTROLS = r"\u202a-\u202e\u2066-\u2069"
@@ -135,6 +135,15 @@ def character_name(char: str) -> str:
     ('U+00A0 NO-BREAK SPACE', 'U+2212 MINUS SIGN', 'U+0085')
     """
     return f"U+{ord(char):04X} {unicodedata.name(char, '')}".rstrip()
+
+
+def listed(words: Sequence[str]) -> str:
+    """``words`` as a sentence lists them: 'a', 'a and b', 'a, b and c'.
+
+    >>> listed(["stroke"]), listed(["gravity", "stroke", "slider mass"])
+    ('stroke', 'gravity, stroke and slider mass')
+    """
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
 
 
 def beyond_range(numbers: list[str], admits: Callable[[float], bool], rule: str) -> str:

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from calc.errors import InputError, Problem, character_name, describe, one_line
+from calc.errors import InputError, Problem, character_name, describe, listed, one_line
 
 MAX_BYTES = 1 << 20
 MAX_DEPTH = 32
@@ -401,10 +401,8 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         """A '<<' key at ``path`` and what it names: one problem, at the key."""
         if not merge.aliases:  # '<<: []', '<<: [{...}]': an unknown key, as '<<: {...}' is
             return
-        named = merge.named
-        said = named[0] if len(named) == 1 else ", ".join(named[:-1]) + " and " + named[-1]
         complain(merge.mark, "merge keys are not read (YAML 1.2 has none); write the "
-                 f"keys of {said} out here", path)  # fmt: skip
+                 f"keys of {listed(merge.named)} out here", path)  # fmt: skip
         document.unread.add(dotted(path))
         if merge.keys:
             merged_keys.setdefault(path[:-1], set()).update(merge.keys)

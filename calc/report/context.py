@@ -27,7 +27,7 @@ from typing import Literal
 import numpy as np
 
 from calc import __version__
-from calc.errors import InputError
+from calc.errors import InputError, listed
 from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
 from calc.modes import (
     MAX_KAPPA,
@@ -640,8 +640,7 @@ def _varied(motor: Motor) -> str:
     names = [name.replace("_", " ") for name in motor.varied]
     if not names:
         return ""
-    listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
-    return f"{', with ' if motor.source else ''}{listed} changed in Python (Motor.replace)"
+    return f"{', with ' if motor.source else ''}{listed(names)} changed in Python (Motor.replace)"
 
 
 def _unchecked(motor: Motor, direction: Direction) -> str:
@@ -723,8 +722,8 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
             if both or v.direction == verdict.directions[0]
             for c in v.failures
         ]
-        listed = "; ".join(f"{d}: {_failure(c)}" if both else _failure(c) for d, c in failed)
-        return f"{len(failed)} check{'s' if len(failed) != 1 else ''} ({listed})"
+        said = "; ".join(f"{d}: {_failure(c)}" if both else _failure(c) for d, c in failed)
+        return f"{len(failed)} check{'s' if len(failed) != 1 else ''} ({said})"
 
     if verdict.required_mode is not None:
         mode = verdict.required_mode
