@@ -742,6 +742,8 @@ ZERO_WIDTH = "\u200b\u2060\ufeff"  # those of them that cannot be seen at all
 # ('stroke:\u00a025 um', 'stroke\uff1a 25 um'); within a value it is text, and no error.
 _LOOKALIKE = re.compile(f"[{_SPACE_LIKE}{ZERO_WIDTH}\uff1a]")
 _LOOKALIKE_AT = re.compile(rf" *(?:- +)*(?:[A-Za-z_][A-Za-z0-9_-]*:?)?({_LOOKALIKE.pattern})")
+# A run of look-alikes and the spaces between them: what a line to write leaves out.
+_LOOKALIKE_RUN = re.compile(f"(?:{_LOOKALIKE.pattern}| )+")
 
 
 def lookalike(text: str) -> tuple[int, str] | None:
@@ -790,7 +792,8 @@ def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | Non
             continue
         column = found.start(1)
         run = _LOOKALIKE_RUN.match(line, column)
-        characters = _LOOKALIKE.findall(run[0]) if run else [found[1]]
+        assert run is not None  # found[1] starts it
+        characters = _LOOKALIKE.findall(run[0])
         distinct = set(characters)
         several = len(distinct) > 1
         where = (number + 1, column + 1)
@@ -805,7 +808,7 @@ def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | Non
             return f"{names} {verb} this line; YAML indents with spaces only", where
         colons = "\uff1a" in distinct
         what = "no ':'" if distinct == {"\uff1a"} else "no ':' or space" if colons else "no space"
-        rest = line[column + (len(run[0]) if run else 1) :]  # the run left out whole
+        rest = line[run.end() :]  # the run left out whole
         fixed = line[:column].rstrip(":") + ": " + rest
         fix = f"write '{_uncommented(fixed.strip())}'"
         if several:
@@ -815,10 +818,6 @@ def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | Non
         unseen = ", which cannot be seen," if characters[0] in ZERO_WIDTH else ""
         return f"{lookalike_names(characters)} here{unseen} is {what} to YAML; {fix}", where
     return None
-
-
-# A run of look-alikes and the spaces between them: what a line to write leaves out.
-_LOOKALIKE_RUN = re.compile(f"(?:{_LOOKALIKE.pattern}| )+")
 
 
 # A line that starts with a key: 'stroke:' followed by a space, or ending the line.
