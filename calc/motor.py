@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import numbers
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation, localcontext
 from typing import Annotated, Any, Literal
@@ -298,15 +299,7 @@ class Number:
             if number != older[0]:  # too long to quote: 1e400
                 return f"; write it with an exponent ({older[1]})"
             return f"; write {number} ({older[1]}){self._beyond([number])}"
-        meant = number_meant(value, whole=self.integer)
-        if meant is not None:  # 0,16 and ２
-            fix = " or ".join(map(shortened, meant[0]))
-            return f"; write {fix} ({meant[1]}){self._beyond(meant[0])}"
-        fraction = None if self.integer else percent_meant(value)
-        if fraction is not None:  # 16 %
-            fix = f"{shortened(fraction)} for {shortened(value.strip())}"
-            return f"; write {fix}{self._beyond([fraction])}"
-        return ""
+        return meant_fix(value, self._beyond, whole=self.integer)
 
     def _comment_hint(self, value: object) -> str:
         """For a number with a comment after it but no space before its '#' ('0.16#mu_d',
@@ -357,6 +350,25 @@ def _number_fail(template: str, number: str) -> PydanticCustomError:
 YAML_NUMBER = re.compile(r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?")
 # A percentage, where a fraction is asked for: 16 % is 0.16.
 _PERCENT = re.compile(rf"\s*({YAML_NUMBER.pattern})\s*(?:%|percent)\s*")
+
+
+def meant_fix(text: str, beyond: Callable[[list[str]], str], *, whole: bool = False) -> str:
+    """'; write 0.16 (a decimal point, not a comma)' or '; write 0.99 for 99 %' for text
+    meant as a number (:func:`calc.units.number_meant`, :func:`percent_meant`; with
+    ``whole``, where a whole number is asked for, no percentage), followed by what
+    ``beyond`` says of the numbers written (', though 1.5 is out of range: ...'); '' where
+    no number is seen. A file's numbers and the options' are told alike.
+
+    >>> meant_fix("0,16", lambda numbers: ""), meant_fix("150 %", lambda n: ", though ...")
+    ('; write 0.16 (a decimal point, not a comma)', '; write 1.5 for 150 %, though ...')
+    """
+    meant = number_meant(text, whole=whole)
+    if meant is not None:  # 0,16 and ２
+        return f"; write {' or '.join(map(shortened, meant[0]))} ({meant[1]}){beyond(meant[0])}"
+    fraction = None if whole else percent_meant(text)
+    if fraction is not None:  # 16 %
+        return f"; write {shortened(fraction)} for {shortened(text.strip())}{beyond([fraction])}"
+    return ""
 
 
 def percent_meant(text: str) -> str | None:

@@ -83,18 +83,9 @@ def plain_number(text: str, broken: Broken | None = None, example: str = "0.99")
                 f"{describe(text)} is not a number; write {shortened(joined)} (a number has no "
                 f"underscores){_beyond([joined], broken)}"
             )
-        from calc.motor import percent_meant
-        from calc.units import number_meant
+        from calc.motor import meant_fix
 
-        meant = number_meant(written)  # 0,99 and ２: as a file is told
-        fraction = percent_meant(written)  # 99 %: likewise
-        fix = ""
-        if meant is not None:
-            fix = f"; write {' or '.join(map(shortened, meant[0]))} ({meant[1]})"
-            fix += _beyond(meant[0], broken)
-        elif fraction is not None:
-            fix = f"; write {shortened(fraction)} for {shortened(written)}"
-            fix += _beyond([fraction], broken)
+        fix = meant_fix(written, lambda numbers: _beyond(numbers, broken))  # as a file's
         raise typer.BadParameter(
             f"expected a number in decimal, such as {example}, not {describe(text)}{fix}"
         )
