@@ -771,6 +771,15 @@ def test_a_plot_it_drew_is_replaced_without_being_asked(tmp_path: Path, suffix: 
     assert sorted(p.name for p in tmp_path.iterdir()) == [plot.name]
 
 
+def kept(plot: Path) -> str:
+    """What `inertia simulate` says of a --plot file it did not draw, and keeps."""
+    return (
+        f"inertia simulate: --plot: '{plot}' exists and is not marked as drawn by "
+        "inertia-calc; not replaced (move it away, give the plot another name, or give "
+        "--force to replace it)\n"
+    )
+
+
 @pytest.mark.parametrize("kind", ["file", "link", "dangling link"])
 def test_a_plot_keeps_what_it_did_not_draw_unless_forced(tmp_path: Path, kind: str) -> None:
     """A file of the user's (a figure drawn otherwise, notes), or a link to one, or a
@@ -788,11 +797,7 @@ def test_a_plot_keeps_what_it_did_not_draw_unless_forced(tmp_path: Path, kind: s
     refused = invoke(*args)
     assert refused.exit_code == 2
     assert refused.stdout == ""
-    assert refused.stderr == (
-        f"inertia simulate: --plot: '{plot}' exists and is not marked as drawn by "
-        "inertia-calc; not replaced (move it away, give the plot another name, or give "
-        "--force to replace it)\n"
-    )
+    assert refused.stderr == kept(plot)
     assert sorted(p.name for p in tmp_path.iterdir()) == before
     if kind == "file":
         assert plot.read_text() == "my figure"
@@ -838,11 +843,7 @@ def test_a_plot_made_while_it_ran_is_kept(
         return
     assert result.exit_code == 2
     assert result.stdout == ""
-    assert result.stderr == (
-        f"inertia simulate: --plot: '{plot}' exists and is not marked as drawn by "
-        "inertia-calc; not replaced (move it away, give the plot another name, or give "
-        "--force to replace it)\n"
-    )
+    assert result.stderr == kept(plot)
     assert plot.read_text() == "my figure"
 
 
