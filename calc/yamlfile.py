@@ -342,18 +342,16 @@ class _Anchor:
 
 @dataclass
 class _Merge:
-    """A '<<' merge key of YAML 1.1 (not read) whose value is an alias or a list of them:
-    what it names, and the keys that would have been merged (None where some are
-    unknown)."""
+    """A '<<' merge key of YAML 1.1 (not read) whose value is an alias, a mapping or a
+    list of them: what it names, and the keys that would have been merged (None where
+    some are unknown)."""
 
     mark: Any
     named: list[str] = field(default_factory=list)
     keys: set[str] | None = field(default_factory=set)
-    aliases: bool = False  # a list of mappings written in place is a key '<<', as before
 
-    def add(self, named: str, keys: frozenset[str] | None, *, alias: bool = True) -> None:
+    def add(self, named: str, keys: frozenset[str] | None) -> None:
         self.named.append(named)
-        self.aliases = self.aliases or alias
         if self.keys is not None and keys is not None:
             self.keys.update(keys)
         else:
@@ -399,7 +397,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
 
     def merge_refused(merge: _Merge, path: Path_) -> None:
         """A '<<' key at ``path`` and what it names: one problem, at the key."""
-        if not merge.aliases:  # '<<: []', '<<: [{...}]': an unknown key, as '<<: {...}' is
+        if not merge.named:  # '<<: []' merges nothing: an unknown key, as '<<: 3' is
             return
         complain(merge.mark, "merge keys are not read (YAML 1.2 has none); write the "
                  f"keys of {listed(merge.named)} out here", path)  # fmt: skip
@@ -574,7 +572,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     frame.flow = bool(event.flow_style) or bool(stack and stack[-1].flow)
                     if mapping and event.anchor is not None:  # registered at its end
                         anchored.append((frame, event.anchor, Location(*at(event.start_mark))))
-                    if merge_key is not None and not mapping:  # '<<: [*a, *b]'
+                    if merge_key is not None:  # '<<: [*a, *b]', '<<: {...}'
                         merges[frame.path] = _Merge(merge_key)
                     stack.append(frame)
                 merge_key = None
@@ -586,18 +584,18 @@ def parse_document(text: str, shown: str) -> YamlDocument:
                     if not frame.discard:
                         keys = frozenset(frame.container) | merged_keys.get(frame.path, set())
                     anchors[name] = _Anchor(written_at, True, keys)
-                if merges:
-                    if frame.path in merges:  # the list of a '<<' key, read
-                        merge_refused(merges.pop(frame.path), frame.path)
-                    elif (  # a mapping in the list of a '<<' key ('<<: [*a, {...}]')
-                        frame.path
-                        and isinstance(frame.path[-1], int)
-                        and frame.path[:-1] in merges
-                        and isinstance(frame.container, dict)
-                    ):
+                if merges and isinstance(frame.container, dict):
+                    # a mapping written in place, as the value of a '<<' key or an item of
+                    # its list ('<<: [*a, {...}]'), merges its keys
+                    into = merges.get(frame.path)
+                    if into is None and frame.path and isinstance(frame.path[-1], int):
+                        into = merges.get(frame.path[:-1])
+                    if into is not None:
                         named = f"the mapping of line {document.values[frame.path].line}"
-                        keys = frozenset(frame.container)
-                        merges[frame.path[:-1]].add(named, keys, alias=False)
+                        keys = frozenset(frame.container) | merged_keys.get(frame.path, set())
+                        into.add(named, None if frame.discard else keys)
+                if merges and frame.path in merges:  # the value of a '<<' key, read
+                    merge_refused(merges.pop(frame.path), frame.path)
             if len(stack) > MAX_DEPTH:
                 complain(event.start_mark, f"nested deeper than {MAX_DEPTH} levels")
                 fatal = True

@@ -1499,6 +1499,18 @@ _MERGE = "merge keys are not read (YAML 1.2 has none); write the keys of"
          ["6:1: a: unknown key; expected one of: " + _TOP_KEYS,
           "6:4: a: anchors (&a) are not allowed; write the value out",
           f"8:3: friction.<<: {_MERGE} &a (line 6) and the mapping of line 8 out here"]),
+        # a mapping written in place, in flow or block style, or in a list: named by its
+        # line; its keys are not said to be missing, the others are
+        ("friction:\n  <<: {dynamic: 0.16}\n  static: 0.176\n",
+         [f"7:3: friction.<<: {_MERGE} the mapping of line 7 out here"]),
+        ("friction:\n  <<:\n    dynamic: 0.16\n    static: 0.176\n",
+         [f"7:3: friction.<<: {_MERGE} the mapping of line 8 out here"]),
+        ("friction:\n  <<: [{dynamic: 0.16}]\n",
+         ["6:1: friction.static: required; add it, e.g. 'static: 0.176'",
+          f"7:3: friction.<<: {_MERGE} the mapping of line 7 out here"]),
+        # a merge of nothing is an unknown key
+        ("friction:\n  <<: []\n  dynamic: 0.16\n  static: 0.176\n",
+         ["7:3: friction.<<: unknown key; expected one of: dynamic, static"]),
         # in a flow mapping; the key written besides is read, the one merged not missing
         ("a: &a {dynamic: 0.16}\nfriction: {<<: *a, static: 0.176}\n",
          ["6:1: a: unknown key; expected one of: " + _TOP_KEYS,
