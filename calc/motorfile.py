@@ -37,8 +37,10 @@ from calc.yamlfile import (
     YamlDocument,
     decode,
     dotted,
+    leading_lookalikes,
     lookalike,
     lookalike_names,
+    lookalikes_read_as,
     parse_document,
     read_bytes,
     without_lookalikes,
@@ -208,13 +210,16 @@ def _unseen_in_value(value: object) -> str | None:
         them = "them" if " and " in names or len(zero_width) > 1 else "it"
         return f"{describe(value)} holds {names}, which cannot be seen; remove {them}"
     odd = lookalike(value)
+    if odd is None or value[: odd[0]].strip():
+        return None
     clean = without_lookalikes(value)
-    if odd is not None and not value[: odd[0]].strip() and CORE_NUMBER.fullmatch(clean):
-        spaces = "spaces" if " and " in odd[1] else "a space"
-        return (
-            f"{describe(value)} starts with {odd[1]}, which YAML does not read as {spaces}, "
-            f"and so is text; write {clean}"
-        )
+    starts = f"{describe(value)} starts with {lookalike_names(odd[1])}, which YAML does not "
+    if CORE_NUMBER.fullmatch(clean):
+        return f"{starts}read as {lookalikes_read_as(odd[1])}, and so is text; write {clean}"
+    leading = leading_lookalikes(value)
+    if "\uff1a" in leading:  # '\uff1a25 um': a quantity reads the spaces, not the colon
+        them = "them" if len(leading) > 1 else "it"
+        return f"{starts}read as {lookalikes_read_as(leading)}; remove {them}"
     return None
 
 
@@ -299,8 +304,8 @@ def _unknown_key(path: Path_) -> str:
     odd = lookalike(key)
     if odd is not None:  # pasted from a web page: '\u00a0\u00a0static', 'stroke\u00a0'
         clean = without_lookalikes(key)  # a zero-width space left out, not read as one
-        spaces = "spaces" if " and " in odd[1] else "a space"  # two of them named
-        said = f"unknown key; it {{}} {odd[1]}, which YAML does not read as {spaces}"
+        named, read_as = lookalike_names(odd[1]), lookalikes_read_as(odd[1])
+        said = f"unknown key; it {{}} {named}, which YAML does not read as {read_as}"
         if key[: odd[0]].strip(" "):
             fix = f"; write '{clean}'" if clean in known else ""
             return said.format("holds") + fix

@@ -17,6 +17,7 @@ import re
 import stat
 import string
 import threading
+from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -744,28 +745,58 @@ _LOOKALIKE_AT = re.compile(rf" *(?:- +)*(?:[A-Za-z_][A-Za-z0-9_-]*:?)?({_LOOKALI
 _LOOKALIKE_RUN = re.compile(f"(?:{_LOOKALIKE.pattern}| )+")
 
 
-def lookalike(text: str) -> tuple[int, str] | None:
+def lookalike(text: str) -> tuple[int, list[str]] | None:
     """The index of the first character of ``text`` that looks like a space or a ':' and
-    is neither to YAML (U+00A0 NO-BREAK SPACE, ...), and the name of each such character
-    in ``text`` (once each, in order); None where it has none.
+    is neither to YAML (U+00A0 NO-BREAK SPACE, ...), and every such character in ``text``,
+    in order; None where it has none.
 
     >>> lookalike("\u00a0 static"), lookalike("stroke")
-    ((0, 'U+00A0 NO-BREAK SPACE'), None)
-    >>> lookalike("\u200b\u00a0static\u00a0")
-    (0, 'U+200B ZERO WIDTH SPACE and U+00A0 NO-BREAK SPACE')
+    ((0, ['\xa0']), None)
     """
     found = _LOOKALIKE.search(text)
     if found is None:
         return None
-    return found.start(), lookalike_names(_LOOKALIKE.findall(text, found.start()))
+    return found.start(), _LOOKALIKE.findall(text, found.start())
+
+
+_HOW_MANY = ("two", "three", "four", "five", "six", "seven", "eight", "nine")
 
 
 def lookalike_names(characters: list[str], *, unseen: bool = False) -> str:
-    """'U+200B ZERO WIDTH SPACE and U+00A0 NO-BREAK SPACE': each of ``characters`` once;
-    ``unseen``: each zero-width one followed by ', which cannot be seen,'."""
-    distinct = list(dict.fromkeys(characters))
+    """Each of ``characters`` named once, with how often it is there; ``unseen``: each
+    zero-width one followed by ', which cannot be seen,'.
+
+    >>> lookalike_names(["\u200b", "\u00a0", "\u00a0"])
+    'U+200B ZERO WIDTH SPACE and two U+00A0 NO-BREAK SPACE characters'
+    """
     told = ", which cannot be seen," if unseen else ""
-    return " and ".join(character_name(c) + (told if c in ZERO_WIDTH else "") for c in distinct)
+
+    def named(character: str, count: int) -> str:
+        name = character_name(character)
+        if count > 1:
+            many = _HOW_MANY[count - 2] if count - 2 < len(_HOW_MANY) else str(count)
+            name = f"{many} {name} characters"
+        return name + (told if character in ZERO_WIDTH else "")
+
+    return " and ".join(named(c, n) for c, n in Counter(characters).items())
+
+
+def leading_lookalikes(text: str) -> list[str]:
+    """The look-alikes of :func:`lookalike` that ``text`` starts with, spaces between them
+    left out: ['\uff1a'] of '\uff1a 25 um'."""
+    run = _LOOKALIKE_RUN.match(text)
+    return _LOOKALIKE.findall(run[0]) if run else []
+
+
+def lookalikes_read_as(characters: list[str]) -> str:
+    """What YAML does not read ``characters`` (look-alikes) as: 'a space', 'spaces',
+    "a ':'", "':'", "':' or spaces"."""
+    colons = characters.count("\uff1a")
+    if colons == len(characters):
+        return "a ':'" if colons == 1 else "':'"
+    if colons:
+        return "':' or spaces"
+    return "a space" if len(characters) == 1 else "spaces"
 
 
 def without_lookalikes(text: str) -> str:
@@ -793,7 +824,7 @@ def _lookalike(lines: list[str], mark: Any) -> tuple[str, tuple[int, int]] | Non
         assert run is not None  # found[1] starts it
         characters = _LOOKALIKE.findall(run[0])
         distinct = set(characters)
-        several = len(distinct) > 1
+        several = len(characters) > 1
         where = (number + 1, column + 1)
         zero_width = distinct <= set(ZERO_WIDTH)
         if not line[:column].strip():  # in the indentation

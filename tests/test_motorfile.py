@@ -1258,8 +1258,8 @@ def _indent_of(line: str) -> int:
         ("  static: 0.176", "  static:\u00a00.176", "10:10: invalid YAML: U+00A0 NO-BREAK "
          "SPACE here is no space to YAML; write 'static: 0.176'"),
         # was 'line 10 is indented deeper than the key of line 9', where the space is
-        ("  dynamic: 0.16", "\u00a0\u00a0dynamic: 0.16", "9:1: invalid YAML: U+00A0 NO-BREAK "
-         "SPACE indents this line; YAML indents with spaces only"),
+        ("  dynamic: 0.16", "\u00a0\u00a0dynamic: 0.16", "9:1: invalid YAML: two U+00A0 "
+         "NO-BREAK SPACE characters indent this line; YAML indents with spaces only"),
         ("  dynamic: 0.16", "  dynamic:\u00a00.16", "9:11: invalid YAML: U+00A0 NO-BREAK "
          "SPACE here is no space to YAML; write 'dynamic: 0.16'"),
         # parsed, as keys no motor file has: named by the character, which cannot be told
@@ -1270,8 +1270,8 @@ def _indent_of(line: str) -> int:
          "with U+00A0 NO-BREAK SPACE, which YAML does not read as a space; write 'stroke' at "
          "the start of the line"),
         ("  static: 0.176", "\u00a0\u00a0static: 0.176", "10:1: \u00a0\u00a0static: unknown "
-         "key; it is indented with U+00A0 NO-BREAK SPACE, which YAML does not read as a space; "
-         "indent with plain spaces only"),
+         "key; it is indented with two U+00A0 NO-BREAK SPACE characters, which YAML does not "
+         "read as spaces; indent with plain spaces only"),
     ],
 )  # fmt: skip
 def test_a_space_or_colon_that_yaml_does_not_read_as_one_is_named(
@@ -1324,8 +1324,23 @@ def test_a_space_or_colon_that_yaml_does_not_read_as_one_is_named(
          "ZERO WIDTH SPACE, which cannot be seen; remove it"),
         # "a friction coefficient is a plain number such as 0.16, not '  0.16'"
         ("  dynamic: 0.16", "  dynamic: \u00a0\u00a00.16", "9:12: friction.dynamic: "
-         "'\u00a0\u00a00.16' starts with U+00A0 NO-BREAK SPACE, which YAML does not read as a "
-         "space, and so is text; write 0.16"),
+         "'\u00a0\u00a00.16' starts with two U+00A0 NO-BREAK SPACE characters, which YAML "
+         "does not read as spaces, and so is text; write 0.16"),
+        # the same character twice is counted, and said so ('holds U+200B ..., remove them')
+        ("stroke: 25 um", "stroke: 25\u200b\u200b um", "6:9: stroke: '25\u200b\u200b um' "
+         "holds two U+200B ZERO WIDTH SPACE characters, which cannot be seen; remove them"),
+        ("stroke: 25 um", "stroke:\u00a0\u00a025 um", "6:8: invalid YAML: two U+00A0 NO-BREAK "
+         "SPACE characters here are no spaces to YAML; write 'stroke: 25 um'"),
+        # a full-width colon after the ':' was "'\uff1a25 um' does not start with a number"
+        ("stroke: 25 um", "stroke: \uff1a25 um", "6:9: stroke: '\uff1a25 um' starts with "
+         "U+FF1A FULLWIDTH COLON, which YAML does not read as a ':'; remove it"),
+        ("stroke: 25 um", "stroke: \uff1a\uff1a 25 um", "6:9: stroke: '\uff1a\uff1a 25 um' "
+         "starts with two U+FF1A FULLWIDTH COLON characters, which YAML does not read as ':'; "
+         "remove them"),
+        # and before a number it is no space either
+        ("  dynamic: 0.16", "  dynamic: \uff1a0.16", "9:12: friction.dynamic: '\uff1a0.16' "
+         "starts with U+FF1A FULLWIDTH COLON, which YAML does not read as a ':', and so is "
+         "text; write 0.16"),
     ],
 )  # fmt: skip
 def test_invisible_characters_side_by_side_are_named_together(
