@@ -1,4 +1,5 @@
-"""The README's Python examples run as written (from the project folder)."""
+"""The README's examples run as written (from the project folder), and it names the options
+that each command's --help lists."""
 
 from __future__ import annotations
 
@@ -202,3 +203,95 @@ def test_an_example_with_keys_left_out_keeps_the_order_of_those_shown() -> None:
     assert _mismatch(_example('{"kappa": 1.0, "mode": "m", "...": ...}'), printed) == (
         ": the keys are in the order ['mode', 'kappa'], not ['kappa', 'mode']"
     )
+
+
+# Each command's section of the README: from its heading to the next heading of its rank
+# or above. The options it names are those of `inertia COMMAND --help`, both ways.
+SECTIONS = {
+    "modes": "### `inertia modes MOTOR.yaml`",
+    "sweep": "### `inertia sweep MOTOR.yaml --kappa START:STOP:N`",
+    "datasheet": "### `inertia datasheet MOTOR.yaml|DIR ...",
+    "size": "## Sizing",
+    "check": "### `inertia check [PATHS...]`",
+    "schema": "### Editor completion: `inertia schema`",
+    "new": "### A new motor file: `inertia new NAME [-o FILE]`",
+    "simulate": "### `inertia simulate MOTOR.yaml --mode MODE`",
+    "study": "### `inertia study MOTOR.yaml --max-frequency F`",
+}
+
+
+def _section(heading: str) -> str:
+    start = README.index(heading)
+    rank = len(heading.split(" ", 1)[0])
+    below = README.index("\n", start)
+    ends = [
+        below + found.start()
+        for found in re.finditer(r"^(#+) ", README[below:], re.M)
+        if len(found[1]) <= rank
+    ]
+    return README[start : ends[0]] if ends else README[start:]
+
+
+def _help(command: str) -> str:
+    """The options panel of `inertia COMMAND --help` (`inertia --help` for ""), wide and
+    flattened to words."""
+    from typer.testing import CliRunner
+
+    from calc.cli import app
+
+    words = [command, "--help"] if command else ["--help"]
+    shown = CliRunner().invoke(app, words, env={"COLUMNS": "250"}).stdout
+    panel = shown[shown.index("─ Options ─") :].split("Examples:")[0]
+    if not command:
+        panel = panel.split("─ Commands ─")[0]
+    return " ".join(panel.replace("│", " ").split())
+
+
+def _options(help_text: str) -> list[list[str]]:
+    """The options a help lists, each as its names (`--output`, `-o`)."""
+    rows = re.findall(r"(?:^|\s)(?:\* )?(--[a-z][\w-]*)(?: (-[a-zA-Z]))?(?=\s)", help_text)
+    return [[long, *([short] if short else [])] for long, short in rows if long != "--help"]
+
+
+def test_every_command_has_its_section() -> None:
+    import typer
+
+    from calc.cli import app
+
+    assert set(typer.main.get_command(app).commands) == set(SECTIONS)  # type: ignore[attr-defined]
+
+
+def _names(text: str, name: str) -> bool:
+    """Whether ``text`` names the option ``name`` (`--q`, not a part of `--quiet`)."""
+    return re.search(rf"(?<![\w-]){re.escape(name)}(?![\w-])", text) is not None
+
+
+def test_the_readme_names_the_options_of_inertia_itself() -> None:
+    """`inertia --version` and --show-completion were in no line of the README."""
+    commands = _section("## Commands").split("\n### ")[0]
+    for names in _options(_help("")):
+        assert any(_names(commands, name) for name in names), names
+
+
+@pytest.mark.parametrize("command", list(SECTIONS))
+def test_the_readme_names_the_options_of_each_command(command: str) -> None:
+    """Every option of `inertia COMMAND --help` is named in the command's section, and
+    every option its table lists is one of them, taking what --help shows: `study`'s
+    section named none of --q, --direction and --startup-criterion, and `size`'s table
+    wrote `--target-velocity V` where --help showed `<str>`."""
+    section = _section(SECTIONS[command])
+    help_text = _help(command)
+    options = _options(help_text)
+    missing = [names[0] for names in options if not any(_names(section, n) for n in names)]
+    assert not missing, f"the README's section of inertia {command} does not name {missing}"
+    every = {name for names in options for name in names}
+    for row in re.findall(r"^\| (`-.*?) \|", section, re.M):
+        for written in re.findall(r"`(-[^`]+)`", row):
+            name, _, metavar = written.replace("\\|", "|").partition(" ")  # a table's \|
+            assert name in every, f"{command}: the README lists {name}, which is no option"
+            if not metavar[:1].isupper():
+                continue  # the choices, as written, or no value
+            takes = re.search(rf"{re.escape(name)}(?: -[a-zA-Z])? (\S+)", help_text)
+            assert takes, f"{command} {name}: not in --help"
+            if not (takes[1].startswith("<") and "|" in takes[1]):  # else --help lists choices
+                assert takes[1] == metavar, f"{command} {name}: README {metavar}, --help {takes[1]}"

@@ -112,13 +112,13 @@ stdout is redirected to, where the system can tell (Linux), else the current one
 def new(
     name: str = typer.Argument(..., help="The motor's name.", show_default=False, metavar="NAME"),
     output: str | None = typer.Option(
-        None, "-o", "--output", show_default=False,
+        None, "-o", "--output", metavar="FILE", show_default=False,
         help="File to write, a directory to write NAME.yaml into, or - for stdout "
         "(default: NAME.yaml here, the name in lower case with dashes).",
     ),
     force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
     schema_ref: str | None = typer.Option(
-        None, "--schema", show_default=False,
+        None, "--schema", metavar="PATH-OR-URL", show_default=False,
         help="Path or URL of the schema for the first line (default: the nearest "
         "schema/motor.schema.json).",
     ),

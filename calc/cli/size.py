@@ -68,12 +68,14 @@ units as in motor files ('50 mm/s', '2 ms'); JSON is in SI units."""
 TargetVelocity = typer.Option(
     ...,
     "--target-velocity",
+    metavar="V",
     help="Least steady-state velocity v̄∞, e.g. '50 mm/s'.",
     show_default=False,
 )
 MaxStartupTime = typer.Option(
     None,
     "--max-startup-time",
+    metavar="T",
     help="Longest start-up time T·p_q, e.g. '2 ms'.",
     show_default=False,
 )
