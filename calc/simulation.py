@@ -1102,8 +1102,9 @@ def discrete_dwell(
     The discrete modes wait for the slider to come to rest before the next acceleration
     phase (sections 4.1 and 4.4 of [1]); with a finite pull-back the time it needs is
     not in closed form, so one period is simulated with a rest long enough for any
-    slider (its speed never exceeds the rod's peak velocity v_a, and a_d^- stops it
-    within v_a/|a_d^-|), and the rest is cut where it stops.
+    slider (its speed never exceeds the rod's peak velocity v_a; a_d^- stops it within
+    v_a/|a_d^-| going forwards, and a_d^+ within v_a/a_d^+ going backwards, as a long
+    pull-back can leave it), and the rest is cut where it stops.
 
     Returns
     -------
@@ -1113,7 +1114,7 @@ def discrete_dwell(
     f = Friction.of(accelerations)
     draft = pullback_signal(mode, stroke, rod_acceleration, pullback_time)
     v_a = float(np.max(np.abs(draft.velocity)))
-    longest = 2.0 * (v_a / -f.ad_minus + pullback_time)
+    longest = 2.0 * (v_a / min(f.ad_plus, -f.ad_minus) + pullback_time)
     trial = pullback_signal(mode, stroke, rod_acceleration, pullback_time, dwell=longest)
     segments = Simulator(trial, f).run(1)[1]
     active = draft.period

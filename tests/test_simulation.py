@@ -619,6 +619,34 @@ def test_a_discrete_dwell_cut_short_leaves_the_slider_moving() -> None:
     assert Simulator(short, PAPER).run(1)[2][0] > 0.0
 
 
+# (a0+, a0-, ad+, ad-) of motors/vertical-lift.yaml with F_M = 0.45 N, climbing (stroke
+# 30 um): a_d+ = 0.15 * 0.45 N / 6 g - 9.81 m/s^2 is 1/15 of |a_d-|
+STEEP_UP = (3.69, -23.31, 1.44, -21.06)
+
+
+@pytest.mark.parametrize(
+    ("mode", "kappa", "pullback"),
+    [(Mode.DISCRETE_SLIP_SLIP, 2.5, 1e-3), (Mode.DISCRETE_STICK_SLIP, 1.0, 2e-3)],
+)
+def test_a_slider_pulled_back_past_rest_is_waited_for(mode: Mode, kappa, pullback) -> None:  # type: ignore[no-untyped-def]
+    """A long pull-back leaves the slider moving backwards, which a_d+, not a_d-, stops;
+    climbing a slope a_d+ is the smaller, and the rest that was enough for a_d- ended
+    before the slider stopped ('does not come to rest')."""
+    acc = STEEP_UP
+    a_r = kappa * acc[0]
+    dwell = discrete_dwell(mode, 30e-6, a_r, pullback, acc)
+    draft = pullback_signal(mode, 30e-6, a_r, pullback)
+    signal = pullback_signal(mode, 30e-6, a_r, pullback, dwell)
+    run = Simulator(signal, acc).run(1)
+    # each period ends at rest, and the rest is no longer than that: cut at 0.99 of it,
+    # the slider still moves at the period's end (by a_d+ times 1 % of the dwell, 1e-5
+    # m/s and more, far above rounding)
+    assert run[2][0] == 0.0
+    assert dwell > 0.1 * draft.period
+    short = pullback_signal(mode, 30e-6, a_r, pullback, 0.99 * dwell)
+    assert abs(Simulator(short, acc).run(1)[2][0]) > 1e-6
+
+
 # (a0+, a0-, ad+, ad-) of motors/vertical-lift.yaml in the negative direction (stroke 30 um)
 LIFT_DOWN = (69.81, -50.19, 59.81, -40.19)
 
