@@ -48,6 +48,24 @@ def test_the_csv_rows_are_counted_over_the_periods_it_writes(
     assert len(periods) == 46
 
 
+def test_csv_rows_beyond_the_limit_leave_no_plot(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    """The periods a CSV writes are known once the run is over, and are counted then:
+    a refusal there (exit code 2) left the --plot file drawn, a command that failed
+    with a file of its making behind it."""
+    monkeypatch.setattr("calc.cli.simulate.MAX_ROWS", 1_000)  # 46 periods of 200 rows
+    plot = tmp_path / "motion.svg"
+    result = invoke(
+        "simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "4", "--format", "csv",
+        "--plot", str(plot),
+    )  # fmt: skip
+    assert result.exit_code == 2
+    assert result.stderr.startswith("inertia simulate: --samples: 200 samples per period")
+    assert not plot.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_json_of_an_ideal_signal_holds_the_closed_form() -> None:
     result = invoke(
         "simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "4", "--format", "json"

@@ -418,6 +418,8 @@ def simulate(
             periods=periods,
             progress=_told(say, _periods_done),
         )
+    if output_format is SimulateFormat.csv:  # the periods it writes, before any file
+        _check_rows(samples, report.simulation.shown_periods)
     if plot is not None:
         from calc.simulation_plots import simulation_figure
 
@@ -425,7 +427,6 @@ def simulate(
     if output_format is SimulateFormat.json:
         print_json(report.to_dict())
     elif output_format is SimulateFormat.csv:
-        _check_rows(samples, report.simulation.shown_periods)  # the periods it writes
         emit(render_timeseries_csv(report, samples))
     else:
         emit(render_simulation_table(report))
