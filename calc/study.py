@@ -970,8 +970,16 @@ def _extremes(low: float, high: float, scale: float) -> str:
 
 def _percent(fraction: float) -> str:
     """A fraction of a period in per cent as shown: within rounding of 0 (a stop an ulp
-    of T before the period ends, 2e-16 of T) it is 0; JSON keeps it."""
-    return f"{100 * (0.0 if fraction < ROUNDING else fraction):.4g}"
+    of T before the period ends, 2e-16 of T) it is 0; short of 1 by more than rounding,
+    with the digits that tell it from 100 (a slip of 7e-6 of T is 99.999, not '100');
+    JSON keeps it."""
+    fraction = 0.0 if fraction < ROUNDING else fraction
+    digits = 4
+    text = f"{100 * fraction:.{digits}g}"
+    while text == "100" and 1.0 - fraction >= ROUNDING:
+        digits += 1
+        text = f"{100 * fraction:.{digits}g}"
+    return text
 
 
 def _rich_table(titles: Sequence[str], rows: Iterable[Sequence[str]]) -> str:

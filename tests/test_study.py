@@ -815,3 +815,19 @@ def test_a_signal_value_changed_in_python_is_not_told_at_the_files_line() -> Non
         message = str(raised.value)
         assert message.startswith("drive.signal.pullback_time: 1e-9 s is too short for "), message
         assert message.endswith("; its value was changed in Python (Motor.replace)")
+
+
+def test_a_slider_that_slips_is_not_shown_stuck_for_100_percent() -> None:
+    """A pull-back of 0.4 s in discrete slip-slip (T = 0.9 ms ideal): the slider slips in
+    the first 2.7 µs only and sticks for 99.9993 % of the period, which four digits showed
+    as '100' beside the mode observed, stick-slip; it is shown with the digits that tell it
+    from 100, in the steady line and each period's."""
+    motor = load_motor(PAPER_MOTOR)
+    spec = signal_spec(motor, "pullback", pullback_time=0.4)
+    report = simulate_drive(motor, Mode.DISCRETE_SLIP_SLIP, signal=spec, periods=3)
+    stuck = report.simulation.steady.stick_fraction
+    assert 0.99999 < stuck < 0.999995
+    table = render_simulation_table(report)
+    assert re.search(r"stuck \[% of T\] +99\.999\n", table)
+    assert re.search(r"\n 1 .* 99\.999\n", table)
+    assert " 100\n" not in table
