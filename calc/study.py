@@ -1099,6 +1099,17 @@ def _backwards(report: SimulationReport) -> list[str]:
     return []
 
 
+def _simulation_past_precise(report: SimulationReport) -> bool:
+    """Whether the rod is driven past :data:`PRECISE_KAPPA`: by kappa where it shapes the
+    signal, and a two-sine (of its own frequency too, which has no kappa) by its peak
+    rod acceleration over a0+, as the study counts it (:func:`_past_precise`)."""
+    if report.kappa_applies and report.kappa > PRECISE_KAPPA:
+        return True
+    a0_plus = float(report.motor.accelerations(report.direction).a0_plus)
+    two_sine = report.signal.kind == "two-sine"
+    return two_sine and report.signal.peak_acceleration() > PRECISE_KAPPA * a0_plus
+
+
 def render_simulation_table(report: SimulationReport) -> str:
     """The terminal output of `inertia simulate`: the indicators, simulated and (for the
     ideal signal) from table 2, and the periods from rest."""
@@ -1120,7 +1131,7 @@ def render_simulation_table(report: SimulationReport) -> str:
             else f"not yet within 1e-9 of it after {sim.simulated_periods} periods"
         ),
         *_backwards(report),
-        *(ROUNDING_NOTE if report.kappa_applies and report.kappa > PRECISE_KAPPA else ()),
+        *(ROUNDING_NOTE if _simulation_past_precise(report) else ()),
         "",
         _rich_table(titles, _indicator_rows(report)),
         "",

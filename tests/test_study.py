@@ -288,6 +288,23 @@ def test_the_study_table_says_so_where_the_two_sine_alone_is_past_it() -> None:
     assert _holds_the_rounding_note(render_study_table(fast))
 
 
+def test_simulate_says_so_where_a_two_sine_of_its_own_frequency_is_past_it(
+    paper_motor: Motor,
+) -> None:
+    """A two-sine of a frequency of its own has no kappa, and simulate's table left the
+    note out however fast the rod: at 500 kHz (ratio 1e6) its peak rod acceleration is
+    4e6 times a0+, and at 1 GHz, 8.4e12, where v̄∞ was 2.6e-5 from the median of the
+    rod's velocity it must equal (a_d+ = -a_d-, and the slider's swing of a_d+ T is
+    1e-12 of the rod's). As the study does, the two-sine's kappa is its peak rod
+    acceleration over a0+; a slower one has no note."""
+    a0_plus = float(paper_motor.accelerations().a0_plus)
+    for frequency, past in ((5e5, True), (2500.0, False)):
+        spec = signal_spec(paper_motor, "two-sine", ratio=1e6, frequency=frequency)
+        report = simulate_drive(paper_motor, Mode.CONTINUOUS_SLIP_SLIP, signal=spec)
+        assert (report.signal.peak_acceleration() > PRECISE_KAPPA * a0_plus) is past
+        assert _holds_the_rounding_note(render_simulation_table(report)) is past
+
+
 def test_the_two_sine_found_is_a_local_optimum(paper_motor) -> None:  # type: ignore[no-untyped-def]
     acc = paper_motor.accelerations()
     ratio, phase, speed = best_two_sine(25e-6, 2500.0, acc)
