@@ -1110,6 +1110,24 @@ def _simulation_past_precise(report: SimulationReport) -> bool:
     return two_sine and report.signal.peak_acceleration() > PRECISE_KAPPA * a0_plus
 
 
+def _off_table_2(report: SimulationReport) -> list[str]:
+    """A line where the simulated v̄∞ of an ideal signal is off table 2's by more than
+    rounding: by more than 1e-6 of it, or 1e-14 times kappa (some 40 times what the
+    bundled motors show, 2.4e-4 at kappa = 1e12). Seen where the slider's speeds come
+    near the CONTACT fraction of the rod's (mu0 = 10 mu_d at kappa = 1e12: half of
+    table 2's), or a_d+ is all but zero."""
+    closed = report.closed_form
+    if closed is None or closed.velocity == 0.0:
+        return []
+    off = abs(report.simulation.velocity - closed.velocity) / abs(closed.velocity)
+    if off <= max(1e-6, 1e-14 * report.kappa):
+        return []
+    return [
+        f"the simulated v̄∞ is {100 * off:.2g} % off table 2's, past rounding: the slider's",
+        "speeds are too near those the simulation takes for contact; table 2 holds here",
+    ]
+
+
 def render_simulation_table(report: SimulationReport) -> str:
     """The terminal output of `inertia simulate`: the indicators, simulated and (for the
     ideal signal) from table 2, and the periods from rest."""
@@ -1132,6 +1150,7 @@ def render_simulation_table(report: SimulationReport) -> str:
         ),
         *_backwards(report),
         *(ROUNDING_NOTE if _simulation_past_precise(report) else ()),
+        *_off_table_2(report),
         "",
         _rich_table(titles, _indicator_rows(report)),
         "",

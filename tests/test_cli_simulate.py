@@ -957,6 +957,42 @@ def test_beyond_a_kappa_of_1e6_the_table_says_that_rounding_grows() -> None:
     assert note not in invoke(*args, "1e6").stdout
 
 
+@pytest.mark.parametrize(
+    ("contact_force", "mode", "kappa", "off"),
+    [
+        # a_d+ = 1e-9 m/s^2 on the vertical lift: 0.059 % off, and observed as continuous
+        ("0.39240000004 N", "discrete-slip-slip", "1.5", "0.059"),
+        # mu0 = 10 mu_d: the slider's speeds span 1e-13 of the rod's; half of table 2's
+        (None, "discrete-slip-slip", "1e12", "50"),
+    ],
+)
+def test_a_simulation_off_table_2_past_rounding_says_so(
+    tmp_path: Path, contact_force: str | None, mode: str, kappa: str, off: str
+) -> None:
+    """Where the slider's speeds come near those the simulator takes for contact, the
+    ideal signal's v̄∞ is off table 2's by more than rounding: the table says so, under
+    the header. The paper's motor at kappa = 1e12 (3e-5 off, the rounding the kappa
+    note tells) and at 4 are not."""
+    if contact_force is None:
+        text = PAPER_MOTOR.read_text(encoding="utf-8").replace("static: 0.176", "static: 1.6")
+    else:
+        text = (MOTORS / "vertical-lift.yaml").read_text(encoding="utf-8")
+        text = re.sub(r"(?m)^contact_force: .*$", f"contact_force: {contact_force}", text)
+    motor = tmp_path / "m.yaml"
+    motor.write_text(text, encoding="utf-8")
+    note = (
+        f"the simulated v̄∞ is {off} % off table 2's, past rounding: the slider's\n"
+        "speeds are too near those the simulation takes for contact; table 2 holds here\n"
+    )
+    shown = invoke("simulate", str(motor), "--mode", mode, "--kappa", kappa).stdout
+    assert note in shown
+    table = shown[: shown.index("\n\n")]  # the header, where the note stands
+    assert note in table + "\n"
+    for kappa in ("1e12", "4"):
+        args = ("simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", kappa)
+        assert "past rounding" not in invoke(*args).stdout
+
+
 def test_an_extreme_within_rounding_of_zero_is_shown_as_zero() -> None:
     """Discrete stick-slip on the lift: the slider comes to rest as each period ends, T
     rounded a hair before it stops: v_min is computed as 1.4e-17 m/s beside v_max = 0.0549
