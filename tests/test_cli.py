@@ -605,6 +605,13 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "inertia modes: --slip-kappa: 1 is out of range; slip-slip modes need 1 < kappa"),
         (["--versio", "modes", MOTOR],  # the root's
          "inertia: --versio: no such option; did you mean --version?"),
+        # an option of other commands: they are named, where click offered the nearest of
+        # this one's by spelling ('did you mean --force?')
+        (["study", MOTOR, "--mode", "x"], "inertia study: --mode: no such option of inertia "
+         "study; it is an option of inertia simulate and inertia size (see 'inertia study "
+         "--help')"),
+        (["check", MOTOR, "--jobs", "2"], "inertia check: --jobs: no such option of inertia "
+         "check; it is an option of inertia datasheet (see"),
         (["modes", MOTOR, "--q x"],  # a space within the option's name
          "inertia modes: --q x: no such option; did you mean --q?"),
         (["modes", MOTOR, "--- x"], "inertia modes: --- x: no such option (see 'inertia"),

@@ -27,7 +27,7 @@ import typer
 from typer.core import TyperGroup
 
 from calc import __version__
-from calc.errors import InputError, abridged, describe, shortened
+from calc.errors import InputError, abridged, describe, listed, shortened
 from calc.interrupts import Terminated
 
 try:  # newer typer vendors click
@@ -310,6 +310,26 @@ class Group(TyperGroup):
         with _closed_pipe_as_own():
             return super().invoke(ctx)
 
+    def _elsewhere(self, exc: ClickException, path: str) -> str | None:
+        """For an option no such of the command but one of others ('inertia study
+        --mode'): '--mode: no such option of inertia study; it is an option of inertia
+        simulate and inertia size'. click offered the nearest of its own by spelling
+        ('did you mean --force?'), which a user who means the other command's does not
+        want. None for another error, or an option of no command."""
+        name = getattr(exc, "option_name", None)
+        if type(exc).__name__ != "NoSuchOption" or not isinstance(name, str):
+            return None
+        here = path.removeprefix(f"{PROGRAM} ")
+        others = [
+            f"{PROGRAM} {command_name}"
+            for command_name, command in self.commands.items()
+            if command_name != here and not command.hidden
+            and any(name in p.opts for p in command.params)
+        ]  # fmt: skip
+        if not others:
+            return None
+        return f"{name}: no such option of {path}; it is an option of {listed(others)}"
+
     def _command_named(self, args: Sequence[str]) -> str:
         """'inertia modes' for the arguments of `inertia modes ...`, as click names the
         command in its own errors; 'inertia' where the arguments do not start with a
@@ -358,7 +378,7 @@ class Group(TyperGroup):
             path = _command_path(exc)
             if path == PROGRAM:  # an error in a command's arguments before its context
                 path = self._command_named(given)
-            message = _one_line_message(exc.format_message())
+            message = self._elsewhere(exc, path) or _one_line_message(exc.format_message())
             if message:  # empty when the help was shown for a bare `inertia`
                 print(f"{path}: {message} (see '{path} --help')", file=sys.stderr)
             code = exc.exit_code
