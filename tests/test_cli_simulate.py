@@ -903,6 +903,11 @@ def test_force_without_a_plot_is_refused(command: list[str]) -> None:
          "or give the plot a path in a folder that exists"),
         ("dl/sub/x.png", "cannot write 'dl/sub/x.png': 'dl' is a link to nothing, not a "
          "folder; give the plot a path in a folder"),  # was told to create it
+        # a name ending in '/', a folder's: 'out.svg/' wrote the file out.svg
+        ("x.svg/", "'x.svg/' ends in '/', as a folder does; give the plot a file name, such "
+         "as 'x.svg'"),
+        ("out/", "'out/' ends in '/', as a folder does; give the plot a file name, such as "
+         "'out/plot.svg'"),
     ],
 )  # fmt: skip
 def test_a_plot_named_by_its_type_or_below_a_file_is_said_so(

@@ -179,17 +179,25 @@ def _check_rows(samples: int, periods: int | None) -> None:
         )
 
 
-def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
-    """InputError where ``--plot`` names a file that cannot or must not be replaced, or
-    where ``--force`` comes without a plot to replace."""
-    if plot is None:
+def _check_plot(written: str | None, motor: Path, force: bool) -> Path | None:
+    """The ``--plot`` file; InputError where it names a file that cannot or must not be
+    replaced, or where ``--force`` comes without a plot to replace."""
+    if written is None:
         if force:  # as --samples without --format csv: an option that would do nothing
             raise InputError.single(
                 "applies to the --plot file, and no --plot is given; add --plot FILE or "
                 "leave --force out",
                 field="--force",
             )
-        return
+        return None
+    plot = Path(written)
+    if written.endswith(("/", os.sep)):  # a Path drops the '/' the user wrote
+        meant = plot if plot.suffix.lower() in PLOT_FORMATS else plot / "plot.svg"
+        raise InputError.single(
+            f"{describe(written)} ends in '/', as a folder does; give the plot a file name, "
+            f"such as {describe(str(meant))}",
+            field="--plot",
+        )
     if os.path.exists(plot) and os.path.exists(motor) and os.path.samefile(plot, motor):
         raise InputError.single(
             f"{describe(plot)} is the motor file; give the plot another name", field="--plot"
@@ -228,6 +236,7 @@ def _check_plot(plot: Path | None, motor: Path, force: bool) -> None:
         raise _cannot_write(plot, exc) from None
     if not force and os.path.lexists(plot) and not _drawn_here(plot):
         raise _not_drawn_here(plot)
+    return plot
 
 
 def _not_drawn_here(plot: Path) -> InputError:
@@ -369,7 +378,7 @@ def simulate(
     direction: DirectionChoice = DirectionOption,
     startup_criterion: CriterionChoice = CriterionOption,
     output_format: SimulateFormat = FormatOption,
-    plot: Path | None = PlotOption,
+    plot: str | None = PlotOption,
     force: bool = PlotForce,
 ) -> None:
     """Simulate the motor driven by a mode's signal, ideal or real, exactly."""
@@ -395,7 +404,7 @@ def simulate(
         samples = DEFAULT_SAMPLES
     if output_format is SimulateFormat.csv:
         _check_rows(samples, periods)
-    _check_plot(plot, motor, force)
+    plot_file = _check_plot(plot, motor, force)
     values = {
         "harmonics": harmonics,
         "pullback_time": _si(quantity_option(pullback_time, "time", "--pullback-time")),
@@ -420,10 +429,10 @@ def simulate(
         )
     if output_format is SimulateFormat.csv:  # the periods it writes, before any file
         _check_rows(samples, report.simulation.shown_periods)
-    if plot is not None:
+    if plot_file is not None:
         from calc.simulation_plots import simulation_figure
 
-        _save(simulation_figure(report), plot, force)
+        _save(simulation_figure(report), plot_file, force)
     if output_format is SimulateFormat.json:
         print_json(report.to_dict())
     elif output_format is SimulateFormat.csv:
@@ -468,7 +477,7 @@ def study(
     direction: DirectionChoice = DirectionOption,
     startup_criterion: CriterionChoice = CriterionOption,
     output_format: SimulateFormat = FormatOption,
-    plot: Path | None = PlotOption,
+    plot: str | None = PlotOption,
     force: bool = PlotForce,
 ) -> None:
     """Compare band-limited drive signals for a drive-frequency limit (Part II's question)."""
@@ -479,7 +488,7 @@ def study(
 
     check_q(q, "--q")
     _check_count(max_harmonics, "--max-harmonics", _harmonics_broken)
-    _check_plot(plot, motor, force)
+    plot_file = _check_plot(plot, motor, force)
     limit = _si(quantity_option(max_frequency, "frequency", "--max-frequency"))
     loaded = load_motor(motor)
     if limit is None:
@@ -510,10 +519,10 @@ def study(
             max_harmonics=max_harmonics,
             progress=_told(say, str),
         )
-    if plot is not None:
+    if plot_file is not None:
         from calc.simulation_plots import study_figure
 
-        _save(study_figure(result), plot, force)
+        _save(study_figure(result), plot_file, force)
     if output_format is SimulateFormat.json:
         print_json(result.to_dict())
     elif output_format is SimulateFormat.csv:
