@@ -26,16 +26,16 @@ from calc.requirements import check_requirements
 DATE = dt.date(2023, 11, 14)
 NBSP = "\u00a0"
 DIRECTIONS = ("positive", "negative")
-# display unit of each row (the table of `inertia modes`): value shown = SI / scale
+# display unit of each row (the table of `inertia modes`): value shown = SI * factor
 ROWS = {
     "rod acceleration factor": ("kappa", 1.0),
     "rod acceleration": ("rod_acceleration", 1.0),
-    "period": ("period", 1e-6),
+    "period": ("period", 1e6),
     "drive frequency": ("frequency", 1.0),
-    "steady-state step": ("step", 1e-6),
-    "steady-state velocity": ("velocity", 1e-3),
+    "steady-state step": ("step", 1e6),
+    "steady-state velocity": ("velocity", 1e3),
     "start-up periods": ("startup_periods", 1.0),
-    "start-up time": ("startup_time", 1e-6),
+    "start-up time": ("startup_time", 1e6),
     "smoothness": ("smoothness", 1.0),
 }
 
@@ -56,10 +56,10 @@ def test_table_two_values_are_the_evaluation(paper_motor, paper_sheet) -> None: 
     assert [c.mode for c in sheet.columns] == [str(m) for m in Mode]  # the paper's order
     assert {row.name for row in sheet.rows} == set(ROWS)
     for row in sheet.rows:
-        field, scale = ROWS[row.name]
+        field, factor = ROWS[row.name]
         for cell, result in zip(row.cells, expected.modes, strict=True):
-            # the same float divided by the display unit: exact but for the division
-            assert cell.value == pytest.approx(getattr(result, field) / scale, rel=1e-15)
+            # the same float times the display unit, as `inertia modes` computes it
+            assert cell.value == getattr(result, field) * factor
             # a range of equations with an en dash, as the sheet's 'figures 6–9'
             assert cell.equation == result.mode.equations.get(field, "").replace("-", "–")
     # table 2 of the paper: every indicator of every mode carries its equation number
@@ -71,6 +71,31 @@ def test_table_two_values_are_the_evaluation(paper_motor, paper_sheet) -> None: 
     assert next(r.mode for r in expected.modes) is Mode.DISCRETE_STICK_SLIP
     ranks = {row.name: [c.value for c in row.cells] for row in sheet.ranks}
     assert ranks["rank by velocity"] == [expected.ranking.ranks["velocity"][m] for m in Mode]
+
+
+def test_table_two_has_the_digits_of_inertia_modes_at_a_tie() -> None:
+    """mu_0 = 1.5 mu_d at kappa = 2 makes continuous slip-slip's step 7/6 of the stroke:
+    7152.845 µm for 6131.01 µm, a tie at 6 digits. The float of that step, 0.007152845 m,
+    lies below it (7152.8449999999997 µm), and `inertia modes` writes 7152.84; the
+    datasheet, which divided by 1e-6, wrote 7152.85."""
+    from decimal import Decimal
+
+    from calc.tables import render_table
+
+    text = (
+        PAPER_MOTOR.read_text(encoding="utf-8")
+        .replace("stroke: 25 um", "stroke: 6131.01 um")
+        .replace("dynamic: 0.16", "dynamic: 0.0232")
+        .replace("static: 0.176", "static: 0.0348")
+    )
+    motor = parse_motor(text)
+    step = evaluate(motor).mode("continuous-slip-slip").step
+    exact = Decimal(step) * 10**6  # the float's own value, in µm, without rounding
+    assert f"{exact:.6g}" == "7152.84"
+    modes = render_html(build_datasheet(motor, date=DATE)).partition('<table class="modes">')[2]
+    assert ">7152.84 <" in modes
+    assert "7152.85" not in modes
+    assert "7152.84" in render_table(evaluate(motor))
 
 
 def test_best_cells_and_recommended_column(paper_sheet) -> None:  # type: ignore[no-untyped-def]

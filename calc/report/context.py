@@ -432,13 +432,16 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
         symbol: Symbol,
         unit: str,
         field: str,
-        scale: float = 1.0,
+        factor: float = 1.0,
         fmt: Format = "sig",
         rank: RankBy | None = None,
     ) -> Row:
+        # SI times the display unit's exact power of ten, as `inertia modes` and the box
+        # write it: dividing by the inexact 1e-6 rounded 0.007152845 m, 7152.8449999... µm,
+        # to the 7152.845 that the table showed as 7152.85 where they show 7152.84
         cells = tuple(
             Cell(
-                getattr(r, field) / scale if scale != 1.0 else getattr(r, field),
+                getattr(r, field) * factor if factor != 1.0 else getattr(r, field),
                 r.mode.equations.get(field, "").replace("-", "\u2013"),  # 55–56, as 6–9
                 rank is not None and ranks[rank][r.mode] == 1,
             )
@@ -449,12 +452,12 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
     return (
         row("rod acceleration factor", Symbol("κ"), "", "kappa", fmt="kappa"),
         row("rod acceleration", Symbol("a", "R"), "m/s²", "rod_acceleration"),
-        row("period", Symbol("T"), "µs", "period", 1e-6),
+        row("period", Symbol("T"), "µs", "period", 1e6),
         row("drive frequency", Symbol("f"), "Hz", "frequency"),
-        row("steady-state step", Symbol("x̄", "∞"), "µm", "step", 1e-6),
-        row("steady-state velocity", Symbol("v̄", "∞"), "mm/s", "velocity", 1e-3, rank="velocity"),
+        row("steady-state step", Symbol("x̄", "∞"), "µm", "step", 1e6),
+        row("steady-state velocity", Symbol("v̄", "∞"), "mm/s", "velocity", 1e3, rank="velocity"),
         row("start-up periods", Symbol("p", q), "", "startup_periods", fmt="count"),
-        row("start-up time", Symbol("T·p", q), "µs", "startup_time", 1e-6, rank="startup"),
+        row("start-up time", Symbol("T·p", q), "µs", "startup_time", 1e6, rank="startup"),
         row("smoothness", Symbol("ς", "∞"), "", "smoothness", fmt="trim", rank="smoothness"),
     )
 
