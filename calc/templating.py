@@ -35,6 +35,83 @@ def significant(value: float, digits: int = 6, trim: bool = False) -> str:
     return whole_digits(value) if "e+" in text else text
 
 
+# Advance widths in em of DejaVu Sans, the datasheet's font, regular and bold, for the
+# characters of numbers, limits and units; any other counts as 1 em, as wide as its
+# widest letters (m: 0.974 em).
+_DIGITS = "0123456789"
+_ADVANCE = {
+    **dict.fromkeys(_DIGITS, 0.636), ".": 0.318, ",": 0.318, " ": 0.318, "\u00a0": 0.318,
+    "-": 0.361, "−": 0.838, "+": 0.838, "e": 0.615, "≤": 0.838, "≥": 0.838, "/": 0.337,
+    "²": 0.401, "³": 0.401, "µ": 0.636, "°": 0.5, "·": 0.318, "(": 0.39, ")": 0.39,
+    "k": 0.579, "m": 0.974, "M": 0.863, "G": 0.775, "H": 0.752, "z": 0.525, "s": 0.521,
+    "N": 0.748, "g": 0.635, "n": 0.634, "p": 0.635, "i": 0.278, "l": 0.278, "f": 0.352,
+    "r": 0.411, "t": 0.392, "u": 0.634, "h": 0.634, "o": 0.612, "a": 0.613, "c": 0.55,
+}  # fmt: skip
+_BOLD_ADVANCE = {**_ADVANCE, **dict.fromkeys(_DIGITS, 0.696), ".": 0.38, "-": 0.415, "e": 0.678}
+
+
+def _room(share: float) -> float:
+    """The room, in em of the tables' 8.5 pt, of a fixed column taking ``share`` of the
+    182 mm between the A4 page's margins (and of the sheet on screen), less its cells'
+    2.8 mm of padding (templates/datasheet.css)."""
+    return (share * 182.0 - 2.8) / 25.4 * 72.0 / 8.5
+
+
+FIT_ROOM = {"mode": _room(0.1625), "check": _room(0.15), "limit": _room(0.12)}
+"""The columns of the datasheet's fixed tables that hold numbers: a mode's in table 2, a
+mode's and the limit's in the checks."""
+FIT_SIZES = (8.5, 7.0, 6.0, 5.0, 4.5)
+"""The sizes, in pt, a number is set at to stay within its column: the tables' own, then
+those of the classes fit-1 to fit-4 (templates/datasheet.css)."""
+
+
+def text_width(text: str, bold: bool = False) -> float:
+    """The width of ``text`` in DejaVu Sans, in em.
+
+    >>> round(text_width("1333.57"), 3), round(text_width("≤ 1000 m/s²"), 3)
+    (4.134, 6.251)
+    """
+    advance = _BOLD_ADVANCE if bold else _ADVANCE
+    return sum(advance.get(c, 1.0) for c in text)
+
+
+def fitted(parts: str | tuple[str, ...], column: str, bold: bool = False) -> str:
+    """The classes that keep a number whole within its ``column`` of :data:`FIT_ROOM`.
+    ``parts`` are pieces that may stand one under the other where the whole is too wide
+    for one line (a limit and its unit). In order: on one line at the tables' size (''),
+    on one line at 7 pt (' fit-1'), then the pieces on lines of their own (' wrap'), at
+    the first of :data:`FIT_SIZES` at which the widest fits (' wrap fit-N'; the last
+    where none does).
+
+    A datasheet's tables have fixed columns, so that their layout does not depend on the
+    numbers; a number wider than its column broke across lines ('99019118925201' over
+    '4') or ran into the next cell ('≥ 68.33 mm/s' by 7 pt).
+
+    >>> fitted("1333.57", "mode"), fitted("998999999990190000", "mode")
+    ('', ' fit-2')
+    >>> fitted(("≤ 1000", "m/s²"), "limit"), fitted(("≥ 68.33", "mm/s"), "limit")
+    ('', ' fit-1')
+    >>> fitted(("≤ 3000000", "rpm"), "limit"), fitted(("≤ 0.13297781", "kHz"), "limit")
+    (' wrap', ' wrap fit-1')
+    """
+    pieces = (parts,) if isinstance(parts, str) else tuple(p for p in parts if p)
+    room = 0.99 * FIT_ROOM[column] * FIT_SIZES[0]  # in pt; 1 % for the rounding of advances
+    whole = text_width(" ".join(pieces), bold)
+    widest = max(text_width(piece, bold) for piece in pieces)
+    ways: list[tuple[str, float, tuple[float, ...]]]
+    if len(pieces) == 1:
+        ways = [("", whole, FIT_SIZES)]
+    else:  # on one line at the tables' size or at 7 pt, else a piece a line
+        ways = [("", whole, FIT_SIZES[:2]), (" wrap", widest, FIT_SIZES)]
+    for wrap, width, sizes in ways:
+        for size in sizes:
+            if width * size <= room:
+                step = FIT_SIZES.index(size)
+                return f"{wrap}{f' fit-{step}' if step else ''}"
+    wrap = ways[-1][0]
+    return f"{wrap} fit-{len(FIT_SIZES) - 1}"
+
+
 @functools.cache
 def environment() -> jinja2.Environment:
     """The shared template environment."""
@@ -51,6 +128,7 @@ def environment() -> jinja2.Environment:
     )
     env.filters["sig"] = significant
     env.filters["kappa"] = kappa_text
+    env.filters["fit"] = fitted
     env.filters["md"] = markdown_text
     return env
 

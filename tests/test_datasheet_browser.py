@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 import pytest
 from conftest import PAPER_MOTOR, require_tool
-from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED, write
+from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED, LONG_LIMITS, WIDEST, write
 
 from calc.motorfile import load_motor
 from calc.report.batch import make_datasheets
@@ -48,7 +48,12 @@ def pages(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     folder = tmp_path_factory.mktemp("html")
     date = dt.date(2023, 11, 14)
     out = {}
-    for key, text in (("inclined", INCLINED), ("hostile", HOSTILE)):
+    for key, text in (
+        ("inclined", INCLINED),
+        ("hostile", HOSTILE),
+        ("long-limits", LONG_LIMITS),
+        ("widest", WIDEST),
+    ):
         motor = load_motor(write(folder, f"{key}.yaml", text))
         out[key] = write(folder, f"{key}.html", render_html(build_datasheet(motor, date=date)))
     batch = folder / "batch"
@@ -101,7 +106,7 @@ def not_blank(png: bytes) -> tuple[float, int]:
     return inked / (image.width * image.height), len(colours)
 
 
-@pytest.mark.parametrize("key", ["paper", "inclined", "hostile", "index"])
+@pytest.mark.parametrize("key", ["paper", "inclined", "hostile", "index", "long-limits", "widest"])
 def test_opens_cleanly_at_a4_width(browser: Any, pages: dict[str, Path], key: str) -> None:
     visit = Visit(browser, pages[key])
     assert visit.messages == []  # no console errors, no policy violations, no page errors
@@ -173,13 +178,15 @@ def test_a_phone_scrolls_the_wide_tables_and_breaks_no_word(
     visit.page.close()
 
 
-@pytest.mark.parametrize("key", ["paper", "inclined"])
+@pytest.mark.parametrize("key", ["paper", "inclined", "long-limits", "widest"])
 def test_every_cell_holds_its_text_at_any_width(
     browser: Any, pages: dict[str, Path], key: str
 ) -> None:
     """From a phone's window to an A4-wide one, no symbol, unit, limit or number runs out
-    of its cell into the next: T·p₀.₉₉ ran 2 px into its unit in a 600 px window, and a
-    limit of '≤ 1000 m/s²' 5 px out of its column at 700 px."""
+    of its cell into the next: T·p₀.₉₉ ran 2 px into its unit in a 600 px window, a
+    limit of '≤ 1000 m/s²' 5 px out of its column at 700 px, and one of '≤ 0.13297781
+    kHz' 21-30 px at every width. Nor is a number broken across lines, as a rod
+    acceleration of 24 digits was, and '1.85982e-10' after its '-' in a phone's window."""
     for width in (360, 390, 500, 600, 700, 756, A4_WIDTH):
         visit = Visit(browser, pages[key], width=width)
         spilling = visit.page.evaluate(
@@ -188,6 +195,12 @@ def test_every_cell_holds_its_text_at_any_width(
                  .map(c => c.textContent.trim())"""
         )
         assert spilling == [], (width, spilling)
+        # a number of table 2 (before its equation) or a limit (before its unit)
+        broken = visit.page.evaluate(
+            f"""() => [...document.querySelectorAll('table.modes .value, table.checks .value')]
+                 .filter(v => ({LINES})(v) > 1).map(v => v.textContent)"""
+        )
+        assert broken == [], (width, broken)
         assert visit.page.evaluate("document.documentElement.scrollWidth") <= width
         visit.page.close()
 

@@ -45,6 +45,35 @@ requirements:
   direction: both
 """
 
+# Limits written to 8 digits, as a data sheet of an amplifier may give them: wider than
+# the limit column of the checks table at the tables' size.
+LONG_LIMITS = INCLINED.replace("max_frequency: 3 kHz", "max_frequency: 0.13297781 kHz").replace(
+    "max_acceleration: 500 m/s^2", "max_acceleration: 9.4231027 g0"
+)
+
+# The widest numbers the tool computes: a0+ near its 1e12 m/s^2 and kappa at 1e12 give a
+# rod acceleration of 24 whole digits; a stroke of 1 pm, a drive frequency of 18.
+WIDEST = """\
+name: Widest numbers
+rod_mass: 1 ug
+slider_mass: 1 ug
+stroke: 1 pm
+contact_force: 999.99 N
+friction:
+  dynamic: 0.01
+  static: 1
+drive:
+  stick_slip_kappa: 1
+  slip_slip_kappa: 1e12
+actuator:
+  max_frequency: 123456.78901 kHz
+  max_acceleration: 0.000123456789 km/s^2
+requirements:
+  min_velocity: 0.00000123456789 km/s
+  max_startup_time: 1.23456789e-7 ms
+  min_smoothness: 1.5
+"""
+
 
 def motor_text(name: str, stroke: str = "25 um") -> str:
     """The paper's motor under another name (and stroke)."""
@@ -66,3 +95,7 @@ def test_the_motors_are_what_the_tests_assume() -> None:
     assert inclined.requirements is not None
     assert inclined.requirements.direction == "both"
     assert parse_motor(motor_text("Other", "30 um")).stroke == 30e-6
+    assert parse_motor(LONG_LIMITS).actuator is not None
+    widest = parse_motor(WIDEST)
+    assert widest.drive.slip_slip_kappa == 1e12
+    assert widest.stroke == 1e-12

@@ -93,7 +93,7 @@ def test_table_two_has_the_digits_of_inertia_modes_at_a_tie() -> None:
     exact = Decimal(step) * 10**6  # the float's own value, in µm, without rounding
     assert f"{exact:.6g}" == "7152.84"
     modes = render_html(build_datasheet(motor, date=DATE)).partition('<table class="modes">')[2]
-    assert ">7152.84 <" in modes
+    assert ">7152.84</span>" in modes
     assert "7152.85" not in modes
     assert "7152.84" in render_table(evaluate(motor))
 
@@ -340,14 +340,17 @@ def test_a_check_that_fails_never_shows_its_limit() -> None:
     assert len(rows) == 3
     cells = []
     for row in rows:
-        relation, limit = re.findall(r'<td class="num">([≥≤]) ([\d.]+) ', row)[0]
+        relation, limit = re.findall(
+            r'<td class="num[^"]*"><span class="value">([≥≤]) ([\d.]+)<', row
+        )[0]
         for shown, mark in re.findall(r'>([\d.]+)<br><span class="mark">(pass|fail)<', row):
             met = float(shown) >= float(limit) if relation == "≥" else float(shown) <= float(limit)
             assert met == (mark == "pass"), (relation, limit, shown, mark)
             cells.append(shown)
     assert len(cells) == 3 * 4
-    assert '<td class="num">≥ 68.33 mm/s</td>' in html
-    assert '<td class="num">≤ 2694.2 µs</td>' in html
+    # a little too wide for the limit column at 8.5 pt, and set at 7 pt
+    assert '<td class="num fit-1"><span class="value">≥ 68.33</span> mm/s</td>' in html
+    assert '<td class="num"><span class="value">≤ 2694.2</span> µs</td>' in html
     assert "68.328<br>" in html  # continuous slip-slip, 68.3283 mm/s
     # and far from the limit, 4 significant digits with their trailing zeros
     assert "1334<br>" in html  # discrete stick-slip, 1333.57 µs
@@ -415,7 +418,7 @@ def test_large_numbers_of_the_reason_and_the_checks_have_no_exponent() -> None:
     table = html.partition('<table class="checks">')[2].partition("</table>")[0]
     assert table
     assert not re.search(r"\de[+-]?\d", table), table
-    assert "≤ 3000000 rpm" in table
+    assert "≤ 3000000</span> rpm" in table
     frequency = {row.field: row for row in sheet.sheets[0].checks}["actuator.max_frequency"]
     assert [c.text for c in frequency.cells] == [f"{c.value:.0f}" for c in frequency.cells]
     sheet = build_datasheet(parse_motor(text.replace("  min_velocity: 1 m/s\n", "")), date=DATE)
@@ -437,7 +440,7 @@ def test_large_numbers_of_the_tables_and_the_box_have_no_exponent() -> None:
     modes = html.partition('<table class="modes">')[2].partition("</table>")[0]
     box = html.partition('<dl class="highlights"')[2].partition("</dl>")[0]
     period = 2008148  # µs, the discrete stick-slip period: 635.032 µs at kappa = 1, ∝ 1/√κ
-    assert f">{period} <" in modes
+    assert f">{period}</span> <" in modes
     assert f">{period} <" in box  # its start-up time, in one period
     for part in (modes, box):
         assert "e+" not in part, part
@@ -666,8 +669,22 @@ def test_kappas_near_one_are_shown_on_their_side_of_one() -> None:
     assert row.format == "kappa"
     html = render_html(sheet)
     # the operating point, and the two stick-slip modes of table 2 in each direction
-    assert len(re.findall(r'<td class="num[^"]*">0.99999999</td>', html)) == 1 + 2 * 2
-    assert len(re.findall(r'<td class="num[^"]*">1.0000001</td>', html)) == 1 + 2 * 2
+    assert (
+        len(
+            re.findall(
+                r'<td class="num[^"]*">(<span class="value">)?0.99999999(</span>)?</td>', html
+            )
+        )
+        == 1 + 2 * 2
+    )
+    assert (
+        len(
+            re.findall(
+                r'<td class="num[^"]*">(<span class="value">)?1.0000001(</span>)?</td>', html
+            )
+        )
+        == 1 + 2 * 2
+    )
     svg = base64.b64decode(sheet.sheets[0].motion.src.partition(",")[2]).decode()
     assert "Figure 6 · discrete stick-slip, κ = 0.99999999" in svg
     assert "Figure 9 · continuous slip-slip, κ = 1.0000001" in svg

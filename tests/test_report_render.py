@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 from pypdf import PdfReader
-from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED
+from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED, LONG_LIMITS, WIDEST
 
 from calc.motorfile import parse_motor
 from calc.report import render
@@ -189,6 +189,74 @@ def test_an_inclined_motor_shows_both_directions() -> None:
     assert "Not met" not in html  # continuous stick-slip meets them both ways
     assert html.count(">fail<") > 0
     assert html.count(">pass<") > 0
+
+
+def _laid_out_cells(html: str) -> list[tuple[str, str, list[tuple[float, float, float, str]]]]:
+    """Every number cell of the mode and checks tables as WeasyPrint lays out the PDF: the
+    table's class, the cell's, and the text boxes of its number (those of its '.value' where
+    it has one, else all but the equation and the pass/fail mark) as (left, right, top,
+    text), with the cell's content box as the first."""
+    from weasyprint import HTML
+    from weasyprint.formatting_structure import boxes
+
+    inlined, stylesheet, fonts = render._print_setup()
+    document = HTML(string=html.replace(inlined, "", 1), url_fetcher=data_only_fetcher()).render(
+        stylesheets=[stylesheet], font_config=fonts
+    )
+
+    def walk(box, inside=()):  # type: ignore[no-untyped-def]
+        yield box, inside
+        for child in getattr(box, "children", ()):
+            yield from walk(child, (*inside, box))
+
+    def classes(box) -> str:  # type: ignore[no-untyped-def]
+        element = getattr(box, "element", None)
+        return (element.get("class") or "") if element is not None else ""
+
+    cells = []
+    for page in document.pages:
+        for cell, inside in walk(page._page_box):
+            if not isinstance(cell, boxes.TableCellBox) or "num" not in classes(cell).split():
+                continue
+            table = classes(next(b for b in reversed(inside) if isinstance(b, boxes.TableBox)))
+            if table not in ("modes", "checks"):
+                continue
+            texts = [
+                (b, {classes(a) for a in above})
+                for b, above in walk(cell)
+                if isinstance(b, boxes.TextBox)
+            ]
+            valued = any("value" in above for _, above in texts)
+
+            def of_number(above: set[str], valued: bool = valued) -> bool:
+                return "value" in above if valued else not {"eq", "mark"} & above
+
+            number = [
+                (b.position_x, b.position_x + b.width, b.position_y, b.text)
+                for b, above in texts
+                if of_number(above)
+            ]
+            left = cell.content_box_x()
+            cells.append((table, classes(cell), [(left, left + cell.width, 0.0, ""), *number]))
+    return cells
+
+
+@pytest.mark.parametrize("text", [WIDEST, LONG_LIMITS], ids=["widest", "long-limits"])
+def test_every_number_is_whole_within_its_cell_of_the_pdf(text: str) -> None:
+    """The tables have fixed columns. A rod acceleration of 24 whole digits broke into
+    '99998999999018' over '9900000000', and limits written to 8 digits ('≤ 0.13297781
+    kHz', '≤ 9.4231027 g0') ran 15-26 pt into the next cell; a number too wide is now set
+    smaller, and a limit's unit may go below it."""
+    html = render_html(build_datasheet(parse_motor(text, "wide.yaml"), date=DATE))
+    cells = _laid_out_cells(html)
+    assert {t for t, _, _ in cells} == {"modes", "checks"}
+    for table, kind, ((left, right, _, _), *number) in cells:
+        assert number, (table, kind)
+        # 0.01 px: the rounding of WeasyPrint's positions; a spill was 20 px and more
+        for start, end, _, piece in number:
+            assert start >= left - 0.01, (table, kind, piece)
+            assert end <= right + 0.01, (table, kind, piece)
+        assert len({round(top, 2) for _, _, top, _ in number}) == 1, (table, kind, number)
 
 
 def test_the_shared_stylesheet_and_fonts_change_nothing(
