@@ -647,6 +647,18 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "twice"),
         (["datasheet", MOTOR, "-oa", "--output=b"], "inertia datasheet: --output: is given "
          "twice"),
+        # a value left out before another long option of the command: click took that
+        # option for the value, then refused '3' as "more arguments than the command takes"
+        (["simulate", MOTOR, "--mode", "continuous-slip-slip", "--kappa", "--periods", "3"],
+         "inertia simulate: --kappa: needs a value, and --periods after it is an option of "
+         "its own; give the value before --periods (or write --kappa=--periods, should that "
+         "be the value)"),
+        (["datasheet", MOTOR, "-o", "--force"], "inertia datasheet: -o: needs a value, and "
+         "--force after it is an option of its own; give the value before --force (or write "
+         "--output=--force, should that be the value)"),
+        # --help after it is read as the value, as before, to be told the choices
+        (["simulate", MOTOR, "--mode", "--help"], "inertia simulate: --mode: '--help' is not "
+         "one of"),
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(
@@ -1009,10 +1021,13 @@ def test_a_value_that_looks_like_an_option_is_no_repeat(
     result = invoke("new", "Lab", "-o", "--output.yaml")
     assert result.exit_code == 0, result.stderr
     assert [p.name for p in tmp_path.iterdir()] == ["--output.yaml"]
-    for value in ("--output", "-oa", "--", "-o"):  # joined to nothing: a value, not -o again
+    for value in ("-oa", "--", "-o"):  # joined to nothing: a value, not -o again
         result = invoke("new", "Lab", "-o", value)
         assert result.exit_code == 2
         assert result.stderr.startswith(f"inertia new: -o: '{value}' does not end in .yaml")
+    result = invoke("new", "Lab", "-o", "--output")  # an option's name: the value left out
+    assert result.exit_code == 2
+    assert result.stderr.startswith("inertia new: -o: needs a value, and --output after it")
 
 
 @pytest.mark.parametrize(

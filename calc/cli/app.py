@@ -254,6 +254,13 @@ class Group(TyperGroup):
             if pending:  # '-o -j2', '-o --', '-o -o': a value, not an option or the end
                 if word == "":
                     raise InputError.single(EMPTY_VALUE, field=pending)
+                if word.startswith("--") and word in named and word != "--help":
+                    raise InputError.single(  # '--kappa --periods 3': a value left out
+                        f"needs a value, and {word} after it is an option of its own; give "
+                        f"the value before {word} (or write {long_names[pending]}={word}, "
+                        "should that be the value)",
+                        field=pending,
+                    )
                 pending = ""
                 continue
             if word == "--":  # only arguments follow, whatever they look like
