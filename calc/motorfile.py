@@ -213,10 +213,10 @@ def _unseen_in_value(value: object) -> str | None:
     if odd is None or value[: odd[0]].strip():
         return None
     clean = without_lookalikes(value)
-    starts = f"{describe(value)} starts with {lookalike_names(odd[1])}, which YAML does not "
+    leading = leading_lookalikes(value)  # those it starts with, not one after the number
+    starts = f"{describe(value)} starts with {lookalike_names(leading)}, which YAML does not "
     if CORE_NUMBER.fullmatch(clean):
-        return f"{starts}read as {lookalikes_read_as(odd[1])}, and so is text; write {clean}"
-    leading = leading_lookalikes(value)
+        return f"{starts}read as {lookalikes_read_as(leading)}, and so is text; write {clean}"
     if "\uff1a" in leading:  # '\uff1a25 um': a quantity reads the spaces, not the colon
         them = "them" if len(leading) > 1 else "it"
         return f"{starts}read as {lookalikes_read_as(leading)}; remove {them}"
@@ -304,9 +304,11 @@ def _unknown_key(path: Path_) -> str:
     odd = lookalike(key)
     if odd is not None:  # pasted from a web page: '\u00a0\u00a0static', 'stroke\u00a0'
         clean = without_lookalikes(key)  # a zero-width space left out, not read as one
-        named, read_as = lookalike_names(odd[1]), lookalikes_read_as(odd[1])
+        inside = bool(key[: odd[0]].strip(" "))
+        told = odd[1] if inside else leading_lookalikes(key)  # not one after the name
+        named, read_as = lookalike_names(told), lookalikes_read_as(told)
         said = f"unknown key; it {{}} {named}, which YAML does not read as {read_as}"
-        if key[: odd[0]].strip(" "):
+        if inside:
             fix = f"; write '{clean}'" if clean in known else ""
             return said.format("holds") + fix
         if not section and clean in known:

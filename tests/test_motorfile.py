@@ -1341,6 +1341,16 @@ def test_a_space_or_colon_that_yaml_does_not_read_as_one_is_named(
         ("  dynamic: 0.16", "  dynamic: \uff1a0.16", "9:12: friction.dynamic: '\uff1a0.16' "
          "starts with U+FF1A FULLWIDTH COLON, which YAML does not read as a ':', and so is "
          "text; write 0.16"),
+        # only those it starts with are said to start it, not one after the number or key
+        ("stroke: 25 um", "stroke: \uff1a25\u00a0um\uff1a", "6:9: stroke: '\uff1a25\u00a0um"
+         "\uff1a' starts with U+FF1A FULLWIDTH COLON, which YAML does not read as a ':'; "
+         "remove it"),
+        ("  dynamic: 0.16", "  dynamic: \u00a00.16\u00a0", "9:12: friction.dynamic: "
+         "'\u00a00.16\u00a0' starts with U+00A0 NO-BREAK SPACE, which YAML does not read as "
+         "a space, and so is text; write 0.16"),
+        ("stroke: 25 um", "\u00a0stroke\u00a0: 25 um", "6:1: \u00a0stroke\u00a0: unknown "
+         "key; it starts with U+00A0 NO-BREAK SPACE, which YAML does not read as a space; "
+         "write 'stroke' at the start of the line"),
     ],
 )  # fmt: skip
 def test_invisible_characters_side_by_side_are_named_together(
