@@ -400,8 +400,15 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         """A '<<' key at ``path`` and what it names: one problem, at the key."""
         if not merge.named:  # '<<: []' merges nothing: an unknown key, as '<<: 3' is
             return
+        # each once: two mappings of one line are 'the mappings of line 7', not the same
+        # words twice ('<<: [{dynamic: 0.16}, {static: 0.176}]')
+        counted = Counter(merge.named)
+        named = [
+            name.replace("the mapping ", "the mappings ", 1) if counted[name] > 1 else name
+            for name in counted
+        ]
         complain(merge.mark, "merge keys are not read (YAML 1.2 has none); write the "
-                 f"keys of {listed(merge.named)} out here", path)  # fmt: skip
+                 f"keys of {listed(named)} out here", path)  # fmt: skip
         document.unread.add(dotted(path))
         if merge.keys:
             merged_keys.setdefault(path[:-1], set()).update(merge.keys)

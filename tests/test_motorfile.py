@@ -1533,6 +1533,13 @@ _MERGE = "merge keys are not read (YAML 1.2 has none); write the keys of"
         ("friction:\n  <<: [{dynamic: 0.16}]\n",
          ["6:1: friction.static: required; add it, e.g. 'static: 0.176'",
           f"7:3: friction.<<: {_MERGE} the mapping of line 7 out here"]),
+        # two on one line are named once, as is an alias named twice
+        ("friction:\n  <<: [{dynamic: 0.16}, {static: 0.176}]\n",
+         [f"7:3: friction.<<: {_MERGE} the mappings of line 7 out here"]),
+        ("a: &a {dynamic: 0.16}\nfriction:\n  <<: [*a, *a]\n  static: 0.176\n",
+         ["6:1: a: unknown key; expected one of: " + _TOP_KEYS,
+          "6:4: a: anchors (&a) are not allowed; write the value out",
+          f"8:3: friction.<<: {_MERGE} &a (line 6) out here"]),
         # a merge of nothing is an unknown key
         ("friction:\n  <<: []\n  dynamic: 0.16\n  static: 0.176\n",
          ["7:3: friction.<<: unknown key; expected one of: dynamic, static"]),
