@@ -612,6 +612,12 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "--help')"),
         (["check", MOTOR, "--jobs", "2"], "inertia check: --jobs: no such option of inertia "
          "check; it is an option of inertia datasheet (see"),
+        # named as --help lists them (datasheet before new); one of the root's, where to go
+        (["modes", MOTOR, "-o", "x"], "inertia modes: -o: no such option of inertia modes; "
+         "it is an option of inertia datasheet and inertia new (see"),
+        (["study", MOTOR, "--version"], "inertia study: --version: no such option of "
+         "inertia study; it is an option of inertia itself, written before the command "
+         "('inertia --version') (see"),
         (["modes", MOTOR, "--q x"],  # a space within the option's name
          "inertia modes: --q x: no such option; did you mean --q?"),
         (["modes", MOTOR, "--- x"], "inertia modes: --- x: no such option (see 'inertia"),

@@ -322,17 +322,29 @@ class Group(TyperGroup):
         --mode'): '--mode: no such option of inertia study; it is an option of inertia
         simulate and inertia size'. click offered the nearest of its own by spelling
         ('did you mean --force?'), which a user who means the other command's does not
-        want. None for another error, or an option of no command."""
+        want. One of ``inertia`` itself ('inertia study --version') is told where to go.
+        None for another error, or an option of no command."""
         name = getattr(exc, "option_name", None)
         if type(exc).__name__ != "NoSuchOption" or not isinstance(name, str):
             return None
         here = path.removeprefix(f"{PROGRAM} ")
-        others = [
+
+        def has(params: Sequence[Any]) -> bool:
+            return any(name in (*p.opts, *p.secondary_opts) for p in params)
+
+        if path != PROGRAM and has(self.params):  # '--version', '--show-completion'
+            return (
+                f"{name}: no such option of {path}; it is an option of {PROGRAM} itself, "
+                f"written before the command ('{PROGRAM} {name}')"
+            )
+        others = [  # in the order --help lists them: its main panel first
             f"{PROGRAM} {command_name}"
-            for command_name, command in self.commands.items()
-            if command_name != here and not command.hidden
-            and any(name in p.opts for p in command.params)
-        ]  # fmt: skip
+            for command_name, command in sorted(
+                self.commands.items(),
+                key=lambda item: isinstance(getattr(item[1], "rich_help_panel", None), str),
+            )
+            if command_name != here and not command.hidden and has(command.params)
+        ]
         if not others:
             return None
         return f"{name}: no such option of {path}; it is an option of {listed(others)}"
