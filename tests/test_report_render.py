@@ -344,3 +344,24 @@ def test_the_parameter_tables_are_not_split_from_their_headings(paper_motor, lin
     assert page_of(pages, "Derived quantities") == heading
     assert page_of(pages, "Operating points") == heading
     assert page_of(pages, "slip-slip modes (") == heading
+
+
+@pytest.mark.parametrize(
+    ("font", "bold"), [("DejaVuSans.ttf", False), ("DejaVuSans-Bold.ttf", True)]
+)
+def test_the_widths_fitted_are_the_fonts(font: str, bold: bool) -> None:
+    """calc.templating.fitted sizes a number by the advances of DejaVu Sans: each is the
+    font file's, to the 0.001 em they are written to; the bold ones of table 2's best
+    cells too, whose spaces, units and brackets were the regular's (0.1 em short on µ)."""
+    from fontTools.ttLib import TTFont
+
+    from calc.templating import _ADVANCE, text_width
+
+    path = Path("/usr/share/fonts/truetype/dejavu") / font
+    if not path.exists():
+        pytest.skip(f"{font} is not installed")
+    ttf = TTFont(path)
+    cmap, metrics, per_em = ttf.getBestCmap(), ttf["hmtx"], ttf["head"].unitsPerEm
+    for character in _ADVANCE:
+        advance = metrics[cmap[ord(character)]][0] / per_em
+        assert text_width(character, bold) == pytest.approx(advance, abs=5e-4), character
