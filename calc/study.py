@@ -1110,6 +1110,17 @@ def _simulation_past_precise(report: SimulationReport) -> bool:
     return two_sine and report.signal.peak_acceleration() > PRECISE_KAPPA * a0_plus
 
 
+def _off_percent(off: float) -> str:
+    """A fraction off, in per cent: to 2 digits, and whole from 10 % up ('370', not
+    '3.7e+02'; '99.99' is '100', not '1e+02').
+
+    >>> _off_percent(0.000593), _off_percent(0.5), _off_percent(3.7), _off_percent(0.9999)
+    ('0.059', '50', '370', '100')
+    """
+    percent = 100 * off
+    return f"{percent:.2g}" if percent < 9.95 else f"{percent:.0f}"
+
+
 def _off_table_2(report: SimulationReport) -> list[str]:
     """A line where the simulated v̄∞ of an ideal signal is off table 2's by more than
     rounding: by more than 1e-6 of it, or 1e-14 times kappa (some 40 times what the
@@ -1123,7 +1134,7 @@ def _off_table_2(report: SimulationReport) -> list[str]:
     if off <= max(1e-6, 1e-14 * report.kappa):
         return []
     return [
-        f"the simulated v̄∞ is {100 * off:.2g} % off table 2's, past rounding: the slider's",
+        f"the simulated v̄∞ is {_off_percent(off)} % off table 2's, past rounding: the slider's",
         "speeds are too near those the simulation takes for contact; table 2 holds here",
     ]
 

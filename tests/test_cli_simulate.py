@@ -969,6 +969,8 @@ def test_beyond_a_kappa_of_1e6_the_table_says_that_rounding_grows() -> None:
         ("0.39240000004 N", "discrete-slip-slip", "1.5", "0.059"),
         # mu0 = 10 mu_d: the slider's speeds span 1e-13 of the rod's; half of table 2's
         (None, "discrete-slip-slip", "1e12", "50"),
+        # a_d+ within 1e-12 of zero: 4.7 times table 2's, whole per cent (was '3.7e+02')
+        ("0.392400000000012 N", "continuous-slip-slip", "10", "370"),
     ],
 )
 def test_a_simulation_off_table_2_past_rounding_says_so(
