@@ -313,7 +313,10 @@ def _unknown_key(path: Path_) -> str:
             return said.format("holds") + fix
         if not section and clean in known:
             return said.format("starts with") + f"; write '{clean}' at the start of the line"
-        return said.format("is indented with") + "; indent with plain spaces only"
+        fix = "; indent with plain spaces only"
+        if len(told) < len(odd[1]):  # '\u00a0static\u00a0': another one after the name
+            fix += f", and write the key as '{clean}'"
+        return said.format("is indented with") + fix
     run_on = _KEY_RUN_ON.fullmatch(key)
     if run_on is not None and run_on[1] in known:  # '{dynamic 0.16}', '{dynamic=0.16}'
         fix = f"write '{run_on[1]}: {run_on[3]}'"

@@ -1272,6 +1272,11 @@ def _indent_of(line: str) -> int:
         ("  static: 0.176", "\u00a0\u00a0static: 0.176", "10:1: \u00a0\u00a0static: unknown "
          "key; it is indented with two U+00A0 NO-BREAK SPACE characters, which YAML does not "
          "read as spaces; indent with plain spaces only"),
+        # one after the name too: mending the indentation alone left it to be told next
+        ("  static: 0.176", "\u00a0\u00a0static\u00a0: 0.176", "10:1: \u00a0\u00a0static\u00a0: "
+         "unknown key; it is indented with two U+00A0 NO-BREAK SPACE characters, which YAML "
+         "does not read as spaces; indent with plain spaces only, and write the key as "
+         "'static'"),
     ],
 )  # fmt: skip
 def test_a_space_or_colon_that_yaml_does_not_read_as_one_is_named(
