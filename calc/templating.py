@@ -100,11 +100,13 @@ def fitted(parts: str | tuple[str, ...], column: str, bold: bool = False) -> str
     ('', ' fit-1')
     >>> fitted(("≤ 3000000", "rpm"), "limit"), fitted(("≤ 0.13297781", "kHz"), "limit")
     (' wrap', ' wrap fit-1')
+    >>> fitted(("", ""), "limit")
+    ''
     """
     pieces = (parts,) if isinstance(parts, str) else tuple(p for p in parts if p)
     room = 0.99 * FIT_ROOM[column] * FIT_SIZES[0]  # in pt; 1 % for the rounding of advances
     whole = text_width(" ".join(pieces), bold)
-    widest = max(text_width(piece, bold) for piece in pieces)
+    widest = max((text_width(piece, bold) for piece in pieces), default=0.0)  # none: ''
     ways: list[tuple[str, float, tuple[float, ...]]]
     if len(pieces) == 1:
         ways = [("", whole, FIT_SIZES)]
