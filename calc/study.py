@@ -1099,15 +1099,22 @@ def _backwards(report: SimulationReport) -> list[str]:
     return []
 
 
+def _accelerated_past_precise(signal: DriveSignal, motor: Motor, direction: Direction) -> bool:
+    """Whether ``signal``'s peak rod acceleration is past :data:`PRECISE_KAPPA` times a0+
+    (the kappa of an ideal signal with that acceleration): how a two-sine is counted."""
+    a0_plus = float(motor.accelerations(direction).a0_plus)
+    return signal.peak_acceleration() > PRECISE_KAPPA * a0_plus
+
+
 def _simulation_past_precise(report: SimulationReport) -> bool:
     """Whether the rod is driven past :data:`PRECISE_KAPPA`: by kappa where it shapes the
     signal, and a two-sine (of its own frequency too, which has no kappa) by its peak
-    rod acceleration over a0+, as the study counts it (:func:`_past_precise`)."""
+    rod acceleration, as the study counts it (:func:`_past_precise`)."""
     if report.kappa_applies and report.kappa > PRECISE_KAPPA:
         return True
-    a0_plus = float(report.motor.accelerations(report.direction).a0_plus)
-    two_sine = report.signal.kind == "two-sine"
-    return two_sine and report.signal.peak_acceleration() > PRECISE_KAPPA * a0_plus
+    return report.signal.kind == "two-sine" and _accelerated_past_precise(
+        report.signal, report.motor, report.direction
+    )
 
 
 def _off_percent(off: float) -> str:
@@ -1242,8 +1249,7 @@ def _past_precise(result: Study) -> bool:
     if pair is None or pair.ratio is None or pair.phase is None:
         return False
     signal = two_sine_signal(float(result.motor.stroke), pair.frequency, pair.ratio, pair.phase)
-    a0_plus = float(result.motor.accelerations(result.direction).a0_plus)
-    return signal.peak_acceleration() > PRECISE_KAPPA * a0_plus
+    return _accelerated_past_precise(signal, result.motor, result.direction)
 
 
 def phase_degrees(phase: float) -> str:
