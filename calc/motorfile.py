@@ -207,13 +207,12 @@ def _unseen_in_value(value: object) -> str | None:
     zero_width = [c for c in value if c in ZERO_WIDTH]
     if zero_width:
         names = lookalike_names(zero_width)
-        them = "them" if " and " in names or len(zero_width) > 1 else "it"
+        them = "them" if len(zero_width) > 1 else "it"
         return f"{describe(value)} holds {names}, which cannot be seen; remove {them}"
-    odd = lookalike(value)
-    if odd is None or value[: odd[0]].strip():
+    leading = leading_lookalikes(value)  # those it starts with, not one after the number
+    if not leading:
         return None
     clean = without_lookalikes(value)
-    leading = leading_lookalikes(value)  # those it starts with, not one after the number
     starts = f"{describe(value)} starts with {lookalike_names(leading)}, which YAML does not "
     if CORE_NUMBER.fullmatch(clean):
         return f"{starts}read as {lookalikes_read_as(leading)}, and so is text; write {clean}"
