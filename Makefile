@@ -42,7 +42,7 @@ lint: $(BIN)/.installed-test
 	$(BIN)/mypy
 
 test: system-packages-test lint
-	$(BIN)/python -m pytest --cov --cov-report=term
+	$(BIN)/python -m pytest -n auto --maxprocesses=4 --cov --cov-report=term
 
 # the newest releases the ranges in pyproject.toml allow, in a venv of their own
 constraints: export PIP_CONSTRAINT :=
