@@ -407,7 +407,7 @@ class SimulationReport:
         return {
             "motor": motor_summary(self.motor),
             "mode": str(self.mode),
-            "kappa": self.kappa,
+            "kappa": self.kappa if self.kappa_applies else None,
             "direction": self.direction,
             "q": self.q,
             "startup_criterion": self.startup_criterion,
@@ -474,6 +474,24 @@ def check_count(value: object, field: str, least: int, most: int, rule: str) -> 
     raise InputError.single(f"{shortened(repr(value))} {flaw}; {rule}", field=field)
 
 
+def check_kappa_applies(spec: SignalSpec, field: str) -> None:
+    """Raise InputError (at ``field``) for a kappa given with a two-sine signal of a
+    frequency of its own, on which it has no effect: the mode's kappa sets the period of
+    the others, or their a_R."""
+    if spec.kind != "two-sine" or spec.frequency is None:
+        return
+    origin = spec.origins.get("frequency", Problem("", field=OPTIONS["frequency"]))
+    if origin.line is not None:
+        where = f"{origin.field} at line {origin.line}"
+    else:
+        where = origin.field or OPTIONS["frequency"]
+    raise InputError.single(
+        f"has no effect on a two-sine signal with a frequency of its own ({where}); "
+        "leave it out, or leave out the frequency to have kappa set the period",
+        field=field,
+    )
+
+
 def simulate_drive(
     motor: Motor,
     mode: Mode | str,
@@ -493,7 +511,9 @@ def simulate_drive(
     motor : Motor
     mode : Mode or str
     kappa : float, optional
-        a_R / a_0^+ of the mode's ideal signal; default: the file's operating point.
+        a_R / a_0^+ of the mode's ideal signal; default: the file's operating point. An
+        InputError with a two-sine signal of a frequency of its own, which it would not
+        change (the report's ``kappa`` is then the file's, unused).
     signal : SignalSpec, optional
         From :func:`signal_spec` (one built by hand is checked as it checks its options:
         :func:`check_signal`); default: the motor file's ``drive.signal``.
@@ -528,12 +548,15 @@ def simulate_drive(
     direction = check_direction(direction)
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
+    given = kappa is not None
     kappa = check_kappa(mode, motor.drive.kappa(mode) if kappa is None else kappa, "kappa")
     if periods is not None:
         periods = check_count(
             periods, "periods", 1, MAX_PERIODS, f"at least 1 and at most {MAX_PERIODS:,} periods"
         )
     spec = check_signal(motor, signal) if signal is not None else signal_spec(motor)
+    if given:
+        check_kappa_applies(spec, "kappa")
     result = simulate(
         drive_signal(motor, mode, kappa, spec, direction),
         motor.accelerations(direction),

@@ -21,6 +21,7 @@ from conftest import MOTORS, PAPER_MOTOR, read_terminal
 from typer.testing import CliRunner
 
 from calc.cli import app
+from calc.errors import InputError
 from calc.evaluation import evaluate
 from calc.files import made_here
 from calc.motorfile import load_motor
@@ -1519,17 +1520,26 @@ def test_the_period_panel_of_a_slider_that_gets_nowhere_draws_no_threshold() -> 
 def test_a_two_sine_of_its_own_frequency_says_no_kappa() -> None:
     """κ sets a two-sine's period only where it has no frequency of its own: with
     --frequency 2kHz the header and the plot's title said 'κ = 2' (and at --kappa 1e7 that
-    rounding grows with it), though any κ gives the same motion."""
+    rounding grows with it), though any κ gives the same motion. Its JSON said
+    '"kappa": 2.0' (now null, as the study's two-sine), and a --kappa given with it was
+    taken and had no effect (now refused)."""
     from calc.simulation_plots import simulation_figure
     from calc.study import signal_spec, simulate_drive
 
     own = invoke("simulate", MOTOR, *TWO_SINE, "--frequency", "2kHz").stdout.splitlines()
     assert own[1].startswith("continuous slip-slip, positive direction; two-sine signal")
-    far = invoke("simulate", MOTOR, *TWO_SINE, "--frequency", "2kHz", "--kappa", "1e7").stdout
-    assert far.splitlines()[1:4] == own[1:4]
-    assert "κ" not in far
+    assert "κ" not in "\n".join(own)
+    assert (
+        json.loads(
+            invoke("simulate", MOTOR, *TWO_SINE, "--frequency", "2kHz", "--format", "json").stdout
+        )["kappa"]
+        is None
+    )
     derived = invoke("simulate", MOTOR, *TWO_SINE).stdout.splitlines()
     assert derived[1].startswith("continuous slip-slip, κ = 2, positive direction; two-sine")
+    assert (
+        json.loads(invoke("simulate", MOTOR, *TWO_SINE, "--format", "json").stdout)["kappa"] == 2.0
+    )
     motor = load_motor(MOTOR)
     spec = signal_spec(motor, "two-sine", frequency=2000.0)
     title = simulation_figure(simulate_drive(motor, "continuous-slip-slip", signal=spec))
@@ -1577,3 +1587,38 @@ def test_a_figure_without_a_folder_for_matplotlib_is_one_line_and_none_is_left(
     assert done.stderr.startswith(f"inertia {command}: MPLCONFIGDIR: is not set, and ")
     assert done.stderr.count("\n") == 1
     assert not figure.exists()
+
+
+def test_a_kappa_that_would_not_change_a_two_sine_of_its_own_frequency_is_refused(
+    tmp_path: Path,
+) -> None:
+    """--kappa 1e7 with --frequency 2kHz was taken and changed nothing; refused now,
+    naming where the frequency was given, as in the Python API."""
+    from calc.study import signal_spec, simulate_drive
+
+    given = invoke("simulate", MOTOR, *TWO_SINE, "--frequency", "2kHz", "--kappa", "1e7")
+    assert (given.exit_code, given.stdout) == (2, "")
+    assert given.stderr == (
+        "inertia simulate: --kappa: has no effect on a two-sine signal with a frequency of "
+        "its own (--frequency); leave it out, or leave out the frequency to have kappa set "
+        "the period\n"
+    )
+    text = (
+        Path(MOTOR)
+        .read_text()
+        .replace("drive:\n", "drive:\n  signal: {type: two-sine, frequency: 2 kHz}\n", 1)
+    )
+    line = text.splitlines().index("  signal: {type: two-sine, frequency: 2 kHz}") + 1
+    (tmp_path / "m.yaml").write_text(text)
+    written = invoke("simulate", str(tmp_path / "m.yaml"), "--mode", "continuous-slip-slip",
+                     "--kappa", "3")  # fmt: skip
+    assert written.exit_code == 2
+    assert f"(drive.signal.frequency at line {line});" in written.stderr
+    # without --kappa the file's frequency is simulated
+    assert invoke("simulate", str(tmp_path / "m.yaml"), "--mode", "continuous-slip-slip")\
+        .exit_code == 0  # fmt: skip
+    motor = load_motor(MOTOR)
+    spec = signal_spec(motor, "two-sine", frequency=2000.0)
+    with pytest.raises(InputError, match=r"^kappa: has no effect .* \(--frequency\);"):
+        simulate_drive(motor, "continuous-slip-slip", kappa=3.0, signal=spec)
+    assert simulate_drive(motor, "continuous-slip-slip", signal=spec).to_dict()["kappa"] is None

@@ -385,7 +385,12 @@ def simulate(
     from calc.evaluation import check_q
     from calc.modes import Mode
     from calc.motorfile import load_motor
-    from calc.study import render_simulation_table, render_timeseries_csv, signal_spec
+    from calc.study import (
+        check_kappa_applies,
+        render_simulation_table,
+        render_timeseries_csv,
+        signal_spec,
+    )
     from calc.study import simulate_drive as run
 
     chosen = Mode(mode.value)
@@ -415,6 +420,8 @@ def simulate(
     }
     loaded = load_motor(motor)
     spec = signal_spec(loaded, signal.value if signal else None, **values)
+    if stated is not None:
+        check_kappa_applies(spec, "--kappa")
     with _status_line() as say:
         report = run(
             loaded,
