@@ -618,6 +618,17 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         (["study", MOTOR, "--version"], "inertia study: --version: no such option of "
          "inertia study; it is an option of inertia itself, written before the command "
          "('inertia --version') (see"),
+        # misspelt, where the command has none near it: the nearest of the others' (click
+        # said only 'no such option'), or of the root's
+        (["study", MOTOR, "--mod", "x"], "inertia study: --mod: no such option of inertia "
+         "study; did you mean --mode, an option of inertia simulate and inertia size? (see "
+         "'inertia study --help')"),
+        (["modes", MOTOR, "--versio"], "inertia modes: --versio: no such option of inertia "
+         "modes; did you mean --version, an option of inertia itself, written before the "
+         "command ('inertia --version')? (see"),
+        # near one of its own: click's own suggestion, not another command's
+        (["simulate", MOTOR, "--mod", "x"], "inertia simulate: --mod: no such option; did "
+         "you mean --mode? (see"),
         (["modes", MOTOR, "--q x"],  # a space within the option's name
          "inertia modes: --q x: no such option; did you mean --q?"),
         (["modes", MOTOR, "--- x"], "inertia modes: --- x: no such option (see 'inertia"),

@@ -12,6 +12,7 @@ caught.
 from __future__ import annotations
 
 import codecs
+import difflib
 import errno
 import io
 import json
@@ -323,31 +324,53 @@ class Group(TyperGroup):
         simulate and inertia size'. click offered the nearest of its own by spelling
         ('did you mean --force?'), which a user who means the other command's does not
         want. One of ``inertia`` itself ('inertia study --version') is told where to go.
-        None for another error, or an option of no command."""
+        Where the command has none near it by spelling, the nearest of the others' is
+        named ('inertia study --mod': 'did you mean --mode, an option of inertia
+        simulate and inertia size?'). None for another error, or an option of no
+        command near it."""
         name = getattr(exc, "option_name", None)
         if type(exc).__name__ != "NoSuchOption" or not isinstance(name, str):
             return None
         here = path.removeprefix(f"{PROGRAM} ")
 
-        def has(params: Sequence[Any]) -> bool:
-            return any(name in (*p.opts, *p.secondary_opts) for p in params)
+        def names(params: Sequence[Any]) -> list[str]:
+            return [o for p in params for o in (*p.opts, *p.secondary_opts)]
 
-        if path != PROGRAM and has(self.params):  # '--version', '--show-completion'
+        if path != PROGRAM and name in names(self.params):  # '--version'
             return (
                 f"{name}: no such option of {path}; it is an option of {PROGRAM} itself, "
                 f"written before the command ('{PROGRAM} {name}')"
             )
-        others = [  # in the order --help lists them: its main panel first
-            f"{PROGRAM} {command_name}"
+        commands = [  # in the order --help lists them: its main panel first
+            (f"{PROGRAM} {command_name}", names(command.params))
             for command_name, command in sorted(
                 self.commands.items(),
                 key=lambda item: isinstance(getattr(item[1], "rich_help_panel", None), str),
             )
-            if command_name != here and not command.hidden and has(command.params)
+            if command_name != here and not command.hidden
         ]
-        if not others:
+        others = [command for command, options in commands if name in options]
+        if others:
+            return f"{name}: no such option of {path}; it is an option of {listed(others)}"
+        if getattr(exc, "possibilities", None):  # click's 'did you mean' of this command
             return None
-        return f"{name}: no such option of {path}; it is an option of {listed(others)}"
+        # as click finds its own: difflib's nearest, by its default cutoff
+        root = names(self.params) if path != PROGRAM else []
+        near = difflib.get_close_matches(
+            name, [*root, *(o for _, opts in commands for o in opts)], n=1
+        )
+        if not near:
+            return None
+        if near[0] in root:
+            return (
+                f"{name}: no such option of {path}; did you mean {near[0]}, an option of "
+                f"{PROGRAM} itself, written before the command ('{PROGRAM} {near[0]}')?"
+            )
+        having = [command for command, options in commands if near[0] in options]
+        return (
+            f"{name}: no such option of {path}; did you mean {near[0]}, an option of "
+            f"{listed(having)}?"
+        )
 
     def _command_named(self, args: Sequence[str]) -> str:
         """'inertia modes' for the arguments of `inertia modes ...`, as click names the
