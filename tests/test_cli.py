@@ -436,6 +436,13 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         (["modes"], "inertia modes: MOTOR.yaml: is required"),
         (["sweep", MOTOR, "--kappa", "1:2"], "inertia sweep: --kappa: '1:2' is not START:STOP:N"),
         (["sweep", MOTOR, "--kappa", "1::2"], "inertia sweep: --kappa: '1::2' is not START:STOP:N"),
+        # which part is wrong, where it said 'START and STOP must be finite and N >= 1'
+        (["sweep", MOTOR, "--kappa", "1:nan:5"], "inertia sweep: --kappa: '1:nan:5': STOP "
+         "'nan' is not a finite number; kappas are finite, e.g. 0.1:4:200"),
+        (["sweep", MOTOR, "--kappa", "-inf:2:5"], "inertia sweep: --kappa: '-inf:2:5': START "
+         "'-inf' is not a finite number"),
+        (["sweep", MOTOR, "--kappa", "1:2:0"], "inertia sweep: --kappa: '1:2:0': N is at "
+         "least 1 (kappas swept from START to STOP), not 0"),
         (
             ["sweep", MOTOR, "--kappa", "0:2:5"],
             "inertia sweep: --kappa: '0:2:5': kappa must be positive (stick-slip 1e-12 < "

@@ -417,9 +417,17 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
             field="--kappa",
         )
     count = Decimal(written)  # int() refuses more than 4300 digits
-    if not (math.isfinite(start) and math.isfinite(stop)) or count < 1:
+    for name, part, value in (("START", parts[0], start), ("STOP", parts[1], stop)):
+        if not math.isfinite(value):
+            raise InputError.single(
+                f"{given}: {name} {describe(part.strip())} is not a finite number; "
+                "kappas are finite, e.g. 0.1:4:200",
+                field="--kappa",
+            )
+    if count < 1:
         raise InputError.single(
-            f"{given}: START and STOP must be finite and N >= 1", field="--kappa"
+            f"{given}: N is at least 1 (kappas swept from START to STOP), not {written}",
+            field="--kappa",
         )
     if count == 1 and start != stop:  # it would be START alone
         raise InputError.single(
