@@ -444,9 +444,7 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         unit = unit_text[spaced.end() :]
         raise _miswritten(value, "a number has no spaces between thousands", [fixed], unit, kind)
     if not unit_text:
-        raise ValueError(
-            f"'{value}' has no unit; write it with one, such as {_readings(number, kind)}"
-        )
+        raise ValueError(f"'{value}' has no unit; {_with_a_unit(number, kind_name)}")
     per = _as_power("1" + unit_text.lstrip(), kind_name) if unit_text.startswith("/") else None
     if per is not None:  # '1/s', '1000 /s': a number over a unit, told as '1000 1/s' is
         raise ValueError(
@@ -755,6 +753,8 @@ def no_unit(value: float, kind_name: str, written: str = "") -> str:
     "90 has no unit; write it with one, such as '90 rad' or '90 deg'"
     >>> no_unit(1, "force")
     "1 has no unit; write it with one, such as '1 N'"
+    >>> no_unit(-1, "length")
+    "-1 has no unit; write a length above 0 with one, such as '25 um'"
     """
     kind = KINDS[kind_name]
     number = written if _DECIMAL.fullmatch(written) else repr(value)
@@ -764,7 +764,19 @@ def no_unit(value: float, kind_name: str, written: str = "") -> str:
         return f"{shown} has no unit; write a finite number with one, such as '{kind.example}'"
     if shown != number:  # thousands of digits: no number to write it with
         return f"{shown} has no unit; write a number with one, such as '{kind.example}'"
-    return f"{shown} has no unit; write it with one, such as {_readings(number, kind)}"
+    return f"{shown} has no unit; {_with_a_unit(number, kind_name)}"
+
+
+def _with_a_unit(number: str, kind_name: str) -> str:
+    """What to write for ``number`` given without a unit: "write it with one, such as
+    '25 m' or '25 um'", in the SI unit of the kind and in its usual unit; for a number
+    that no unit would make a valid value of the kind (-1 for a length, as
+    :func:`_taken_number` tells), the kind's example instead."""
+    kind = KINDS[kind_name]
+    if _taken_number(number, kind_name) != number:  # the kind's example instead
+        taken = "of 0 or more" if kind_name == "acceleration" else "above 0"
+        return f"write {kind.noun} {taken} with one, such as '{kind.example}'"
+    return f"write it with one, such as {_readings(number, kind)}"
 
 
 def _readings(number: str, kind: Kind) -> str:

@@ -213,6 +213,37 @@ def test_replace_says_a_number_without_unit_in_its_digits(
     )
 
 
+@pytest.mark.parametrize(
+    ("field", "written", "told"),
+    [
+        ("stroke: 25 um", "stroke: -1", "stroke: -1 has no unit; write a length above 0 with "
+         "one, such as '25 um'"),
+        ("stroke: 25 um", "stroke: 0", "stroke: 0 has no unit; write a length above 0"),
+        ("gravity: 9.81 m/s^2", "gravity: -9.81", "gravity: -9.81 has no unit; write an "
+         "acceleration of 0 or more with one, such as '9.81 m/s^2'"),
+        # taken with a unit: the readings as before
+        ("gravity: 9.81 m/s^2", "gravity: 0", "gravity: 0 has no unit; write it with one, "
+         "such as '0 m/s^2'"),
+        ("orientation: 0 deg", "orientation: -30", "orientation: -30 has no unit; write it "
+         "with one, such as '-30 rad' or '-30 deg'"),
+    ],
+)  # fmt: skip
+def test_a_number_without_unit_that_no_unit_makes_valid_is_given_the_example(
+    tmp_path: Path, field: str, written: str, told: str
+) -> None:
+    """'stroke: -1' was told to write '-1 m' or '-1 um', which are out of range too."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    assert field in text
+    path = tmp_path / "m.yaml"
+    path.write_text(text.replace(field, written, 1), encoding="utf-8")
+    (problem,) = _problems(path)
+    assert told in problem
+    if "above 0" in told or "0 or more" in told:  # the fix it offers is taken
+        fix = problem.split("such as ")[1].strip("'")
+        path.write_text(text.replace(field, f"{written.split(':')[0]}: {fix}", 1))
+        load_motor(path)
+
+
 def test_non_utf8(tmp_path: Path) -> None:
     path = tmp_path / "latin1.yaml"
     path.write_bytes(b"name: caf\xe9\n")
