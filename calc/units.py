@@ -267,13 +267,15 @@ class _UnitMemo:
             return
         units = {k: [v.kind, v.dimension, v.scale] for k, v in self.entries.items()}
         text = json.dumps({"stamp": self.stamp, "units": units})
+        temporary = self.path.with_name(f".units.{os.getpid()}.json")
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             first = not os.path.lexists(self.path)
-            temporary = self.path.with_name(f".units.{os.getpid()}.json")
             temporary.write_text(text, encoding="utf-8")
             os.replace(temporary, self.path)
-        except OSError:
+        except OSError:  # a full disk, a quota: what was written of it is no memo
+            with contextlib.suppress(OSError):
+                temporary.unlink()
             return
         if first:  # a new pint, perhaps an upgrade: its predecessor's memo is dead
             self._prune()

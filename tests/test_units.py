@@ -476,6 +476,36 @@ def test_unit_memo_is_optional_on_a_read_only_home(
     assert float(parse_quantity("25 um", "length")) == 25e-6
 
 
+def test_a_memo_that_cannot_be_put_in_place_leaves_no_temporary_file(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A folder where the memo would go: the memo written beside it could not replace it,
+    and stayed, as '.units.PID.json', for each run."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    memo_file(tmp_path).mkdir(parents=True)
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    assert float(parse_quantity("25 um", "length")) == 25e-6
+    assert [p.name for p in (tmp_path / "inertia-calc").iterdir()] == [memo_file(tmp_path).name]
+
+
+def test_a_memo_cut_short_by_a_full_disk_leaves_no_temporary_file(tmp_path: Path) -> None:
+    """A file size limit of 64 bytes, as a full disk or a quota: the part of the memo that
+    was written stayed behind, as '.units.PID.json', a new one for each run."""
+    import subprocess
+    import sys
+
+    script = (
+        "import resource; resource.setrlimit(resource.RLIMIT_FSIZE, (64, 64)); "
+        "from calc.units import parse_quantity; print(float(parse_quantity('25 um', 'length')))"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, check=False,
+        env={**os.environ, "XDG_CACHE_HOME": str(tmp_path)},
+    )  # fmt: skip
+    assert (done.returncode, done.stdout, done.stderr) == (0, "2.5e-05\n", "")
+    assert list((tmp_path / "inertia-calc").iterdir()) == []
+
+
 @pytest.mark.parametrize(
     ("value", "message"),
     [
