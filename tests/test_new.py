@@ -360,20 +360,28 @@ def test_a_folder_that_is_not_there_is_not_made_a_file(
     assert list(tmp_path.iterdir()) == []
 
 
-def test_a_forced_write_that_fails_keeps_the_file(inertia_command: str, tmp_path: Path) -> None:
+def test_a_forced_write_that_fails_keeps_the_file(
+    inertia_command: str, tmp_path: Path, tmp_path_factory: pytest.TempPathFactory
+) -> None:
     """--force under a file size limit of 1 kB (the starter is about 2 kB; a full disk):
-    the file it would replace is kept whole, and no temporary file is left."""
+    the file it would replace is kept whole, and no temporary file is left.
+
+    The command's caches are the test's own: under the limit, where this run was the
+    first to ask pint (a fresh machine; run in parallel, any test may be the first), it
+    cut pint's 135 kB cache short in the user's folder, and every later run that asked
+    pint then built its registry afresh, some 0.5 s each."""
     import resource
 
     kept = tmp_path / "keep.yaml"
     kept.write_bytes((MOTORS / "vertical-lift.yaml").read_bytes())
+    caches = {"XDG_CACHE_HOME": str(tmp_path_factory.mktemp("cache"))}
 
     def small_files() -> None:
         resource.setrlimit(resource.RLIMIT_FSIZE, (1024, 1024))
 
     done = subprocess.run(
         [inertia_command, "new", "X", "-o", str(kept), "--force"], capture_output=True,
-        text=True, check=False, preexec_fn=small_files,
+        text=True, check=False, preexec_fn=small_files, env={**os.environ, **caches},
     )  # fmt: skip
     assert (done.returncode, done.stdout) == (2, "")
     assert done.stderr == f"{kept}: cannot write: File too large; not written\n"
