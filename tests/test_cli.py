@@ -1002,6 +1002,13 @@ def test_ctrl_c_while_the_command_loads_is_one_line(
         assert ref() is None
 
     ran: list[str] = []
+    # What the entry point changes for the rest of the process, set back after the test:
+    # the BLAS threads it asks for (in every later test's subprocesses, else), and the
+    # package's attribute `calc.cli`, which the import below, where it goes on, binds to a
+    # second module, not the one in sys.modules that the later tests patch.
+    for name, value in calc.__main__.BLAS_THREADS.items():
+        monkeypatch.setenv(name, os.environ.get(name, value))
+    monkeypatch.setattr(calc, "cli", sys.modules["calc.cli"])
     monkeypatch.setattr("calc.cli.main", lambda: ran.append("the command"))
     monkeypatch.delitem(sys.modules, "calc.cli")
     monkeypatch.setattr(sys, "meta_path", [Interrupted(), *sys.meta_path])
