@@ -14,10 +14,12 @@ import pytest
 from conftest import PAPER_MOTOR, ROOT
 
 # what a checkout holds besides its files: setuptools takes a build/ it finds as it is, so
-# that a module deleted from calc/ but still in build/lib would be in the wheel
+# that a module deleted from calc/ but still in build/lib would be in the wheel; and the
+# coverage data that the test run's workers (pytest-xdist) write into it as they end
 NOT_THE_TREE = shutil.ignore_patterns(
-    ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", ".*cache", ".hypothesis", "out"
-)
+    ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", ".*cache", ".hypothesis", "out",
+    ".coverage", ".coverage.*", "htmlcov",
+)  # fmt: skip
 
 
 @pytest.fixture(scope="module")
