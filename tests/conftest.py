@@ -23,11 +23,15 @@ os.environ.update(COLUMNS="80", LINES="25", TERM="xterm-256color")
 import pytest  # noqa: E402
 from hypothesis import settings  # noqa: E402
 
-# CI runs the same examples every time (a failure there is reproducible, never chance);
+# No example has a deadline: its time is that of a loaded machine (make test runs a
+# worker per core, each with its subprocesses), and one example stalled past 200 ms
+# failed the test as 'Unreliable test timings' where its repetition was quick. CI runs
+# the same examples every time (a failure there is reproducible, never chance);
 # elsewhere every run explores new ones.
-settings.register_profile("ci", derandomize=True, print_blob=True)
-if os.environ.get("CI"):
-    settings.load_profile("ci")
+settings.register_profile("untimed", deadline=None)
+settings.register_profile("ci", parent=settings.get_profile("untimed"), derandomize=True,
+                          print_blob=True)  # fmt: skip
+settings.load_profile("ci" if os.environ.get("CI") else "untimed")
 
 ROOT = Path(__file__).resolve().parent.parent
 MOTORS = ROOT / "motors"
