@@ -51,7 +51,9 @@ class Ranking:
     """The modes in order of each criterion, best first, and each mode's rank.
 
     Ranks are competition ranks: modes with equal values share a rank and the next
-    rank is skipped (1, 1, 3, 4). Equal modes keep the paper's order in the lists.
+    rank is skipped (1, 1, 3, 4). Values count as equal within :data:`TIE_TOLERANCE`,
+    and so do values linked by a chain of such ties. Equal modes keep the paper's order
+    in the lists.
     """
 
     order: Mapping[RankBy, tuple[Mode, ...]]
@@ -103,9 +105,18 @@ def rank(values: Mapping[RankBy, Mapping[Mode, float]], modes: Sequence[Mode]) -
     for criterion in RANK_BY:
         higher = HIGHER_IS_BETTER[criterion]
         of = values[criterion]
-        ranks[criterion] = {
-            mode: 1 + sum(_better(of[other], of[mode], higher) for other in modes) for mode in modes
-        }
+        # best first; a mode that ties with the one before it shares its rank, so that
+        # ties are passed along: of 0.5 + 8e-10, 0.5 + 4e-10 and 0.5, the last ties the
+        # second, which ties the first, and all share rank 1. Counting the modes better
+        # than each gave 1, 1, 2: the last tied the second without sharing its rank, and
+        # a 2 followed two modes of rank 1, no competition rank.
+        best_first = sorted(modes, key=lambda mode: -of[mode] if higher else of[mode])
+        rank_of: dict[Mode, int] = {}
+        for place, mode in enumerate(best_first):
+            before = best_first[place - 1]
+            tied = place > 0 and not _better(of[before], of[mode], higher)
+            rank_of[mode] = rank_of[before] if tied else place + 1
+        ranks[criterion] = rank_of
         order[criterion] = tuple(
             sorted(modes, key=lambda mode: (ranks[criterion][mode], modes.index(mode)))
         )

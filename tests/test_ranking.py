@@ -74,3 +74,28 @@ def test_a_result_holding_a_ranking_converts_with_asdict() -> None:
     assert copied == result.ranking.ranks
     with pytest.raises(TypeError):  # read-only still
         copied["velocity"][Mode.DISCRETE_STICK_SLIP] = 1  # type: ignore[index]
+
+
+def test_a_tie_passed_along_is_shared_as_a_competition_rank() -> None:
+    """Smoothness of a lift that barely climbs (a0+ ~ 1.6e-8 m/s^2, |ad-| ~ 19.6 m/s^2):
+    the discrete modes have 1/2 exactly, the continuous ones 1/2 - a_R/ad- (eq. 32, 59),
+    here 4e-10 and 8e-10 above it. Each neighbour is within 1e-9 of the next (4e-10 apart,
+    against 1e-9 * 0.5 = 5e-10), so all four share rank 1; the outer two are not
+    (8e-10 apart), which ranked the discrete modes 2 below two modes of rank 1, and the
+    middle one tied with them without sharing their rank."""
+    values = {
+        c: dict(zip(MODES, [0.5, 0.5 + 4e-10, 0.5, 0.5 + 8e-10], strict=True))
+        for c in ("velocity", "smoothness")
+    }
+    # start-up times, shortest first: 1.6e-9 apart, against 1e-9 * 2 s
+    values["startup"] = dict(zip(MODES, [2.0, 2.0 + 3.2e-9, 2.0 + 1.6e-9, 2.0], strict=True))
+    ranking = rank(values, MODES)  # type: ignore[arg-type]
+    for criterion in RANK_BY:
+        assert [ranking.ranks[criterion][m] for m in MODES] == [1, 1, 1, 1], criterion
+        assert ranking.order[criterion] == tuple(MODES)  # tied: the paper's order
+    # a chain broken by a gap wider than the tolerance starts a new rank, counted as
+    # competition ranks count: the two below a pair tied for first are 3
+    apart = {c: dict(zip(MODES, [0.5, 0.5 + 4e-10, 0.4, 0.4], strict=True)) for c in RANK_BY}
+    ranking = rank(apart, MODES)  # type: ignore[arg-type]
+    assert [ranking.ranks["smoothness"][m] for m in MODES] == [1, 1, 3, 3]
+    assert [ranking.ranks["startup"][m] for m in MODES] == [3, 3, 1, 1]
