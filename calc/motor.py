@@ -561,7 +561,7 @@ class Friction(_Model):
             )
         # by the ratio the message writes: not refused as "100 times" where the product rounds
         quotient = self.static / self.dynamic  # inf beyond 1.8e308 (mu_d = 1e-310)
-        if quotient > MAX_FRICTION_RATIO:
+        if quotient > MAX_FRICTION_RATIO and not _within_ratio_as_written(static, dynamic):
             ratio = (
                 on_its_side(quotient, MAX_FRICTION_RATIO, digits=3)
                 if math.isfinite(quotient)
@@ -575,6 +575,16 @@ class Friction(_Model):
                 field="static",
             )
         return self
+
+
+def _within_ratio_as_written(static: str, dynamic: str) -> bool:
+    """Whether mu_0 <= 100 mu_d as the numbers are written (their shortest decimals), where
+    the quotient of the floats may round above: 36.21 and 0.3621, 100 times in decimal,
+    make 100.00000000000001 in double precision, which refused 15 % of the mu_d of four
+    decimals with mu_0 = 100 mu_d, a limit the README and the schema say is taken."""
+    with localcontext() as context:
+        context.prec = 60  # 2 x 17 digits and more: the product is exact
+        return Decimal(static) <= Decimal(MAX_FRICTION_RATIO) * Decimal(dynamic)
 
 
 SignalType = Literal["ideal", "pullback", "fourier", "two-sine"]

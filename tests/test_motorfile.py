@@ -975,6 +975,23 @@ def test_static_friction_100_times_the_sliding_as_its_ratio_rounds_is_taken(
     assert (motor.friction.dynamic, motor.friction.static) == (float(dynamic), float(static))
 
 
+@pytest.mark.parametrize(("dynamic", "static"), [("0.3621", "36.21"), ("0.0007", "0.07")])
+def test_static_friction_100_times_the_sliding_as_written_is_taken(
+    dynamic: str, static: str
+) -> None:
+    """mu_0 = 100 mu_d in the decimals written, whose floats' quotient rounds above 100
+    (100.00000000000001), was refused as 'mu_0 = 36.21 is 100.00000000000001 times mu_d
+    = 0.3621'; one digit more is still refused."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("dynamic: 0.16", f"dynamic: {dynamic}")
+    assert float(static) / float(dynamic) > 100.0
+    motor = parse_motor(text.replace("static: 0.176", f"static: {static}"))
+    assert (motor.friction.dynamic, motor.friction.static) == (float(dynamic), float(static))
+    with pytest.raises(InputError) as caught:
+        parse_motor(text.replace("static: 0.176", f"static: {static}01"))
+    (problem,) = caught.value.problems
+    assert problem.message.startswith(f"mu_0 = {static}01 is 100.")
+
+
 @pytest.mark.parametrize(
     ("dynamic", "ratio"),
     [("4.9e-324", "more than 1e308"), ("1e-300", "1.76e299"), ("0.001", "176")],
