@@ -768,7 +768,13 @@ class _Context:
         actuator = self.motor.actuator
         if actuator is None or not bounds:
             return None
-        best = fastest_within(mode, self.parameters, bounds, q=self.q, criterion=self.criterion)
+        # over the kappas a motor file takes: a limit met only below 1e-12, or a fastest
+        # point above 1e12, was evaluated there and refused ('stick_slip_kappa:
+        # 9.99998e-13 is out of range'), a value the user never wrote, with exit code 2
+        taken = Span(MIN_KAPPA, MAX_KAPPA, False, True)
+        best = fastest_within(
+            mode, self.parameters, bounds, q=self.q, criterion=self.criterion, within=taken
+        )
         fastest = None
         if best is not None and math.isfinite(best.at):
             point = best.at if best.attained else best.at * (1.0 + 1e-9)

@@ -931,6 +931,7 @@ def fastest_within(
     *,
     q: float = 0.99,
     criterion: Criterion = "paper",
+    within: Span | None = None,
 ) -> Extreme | None:
     """The highest-velocity operating point over kappa that keeps within ``limits``.
 
@@ -942,6 +943,9 @@ def fastest_within(
         E.g. ``Bound("period", "min", 1 / f_max)``, ``Bound("rod_acceleration", "max", a)``.
     q, criterion
         As for :func:`size_mode`.
+    within : Span, optional
+        The kappas searched, where fewer than the mode's range (stick-slip 0 < kappa
+        <= 1, slip-slip kappa > 1): a motor file's, 1e-12 < kappa <= 1e12.
 
     Returns
     -------
@@ -956,7 +960,7 @@ def fastest_within(
     (10.0816, 130.64)
     """
     family = _KappaFamily(mode, motor, q, criterion)
-    spans = [family.domain]
+    spans = [family.domain if within is None else family.domain.intersect(within)]
     for bound in limits:
         spans = intersect_spans(spans, _bound_spans(family, bound, family.domain))
     if not spans:

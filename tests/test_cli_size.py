@@ -989,3 +989,35 @@ def test_a_large_kappa_and_smoothness_are_written_as_modes_writes_them() -> None
     assert rows["κ"] == ["1.03236e6"]
     assert rows["ς∞"] == ["1135596"]
     assert "e+" not in out
+
+
+def test_fastest_within_limits_is_among_the_kappas_a_file_takes(tmp_path: Path) -> None:
+    """The fastest point within the limits is sought over 1e-12 < kappa <= 1e12, where it
+    was sought over every kappa and then evaluated, and refused, outside: a frequency
+    limit of 1 mHz, below the 1.57 mHz the paper's motor is driven at in stick-slip at
+    kappa = 1e-12, exited 2 with 'stick_slip_kappa: 4.03e-13 is out of range', and a
+    stroke of 0.5 m with f <= 1 GHz with 'slip_slip_kappa: 8065314483664095 is out of
+    range', values the user never wrote."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    motor = tmp_path / "slow.yaml"
+    motor.write_text(text + "actuator:\n  max_frequency: 1 mHz\n", encoding="utf-8")
+    # the least stick-slip frequency taken, at kappa = 1e-12: eqs. (19) and (28)
+    x, a_r, ad_minus = 25e-6, 1e-12 * A0, -0.16 * 0.986266 / 1.4e-3
+    assert 1 / (math.sqrt(2 * x) * (1 / math.sqrt(a_r) - math.sqrt(a_r) / ad_minus)) > 1e-3
+    assert math.sqrt(a_r / (2 * x)) > 1e-3
+    data = _json(str(motor), "--target-velocity", "50 mm/s")
+    for entry in data["modes"]:
+        assert entry["limits"]["fastest"] is None, entry["mode"]
+    table = " ".join(invoke(str(motor), "--target-velocity", "50 mm/s").stdout.split())
+    assert table.count("no kappa keeps within the actuator limits") == 4
+    # the far end: v̄∞ of continuous slip-slip grows with kappa on a level rod (eq. 57),
+    # and f = 1/T (eq. 46) stays below 1 GHz up to kappa = 1e12, the largest taken
+    motor = tmp_path / "long.yaml"
+    text = text.replace("stroke: 25 um ", "stroke: 0.5 m ") + "actuator:\n  max_frequency: 1 GHz\n"
+    motor.write_text(text, encoding="utf-8")
+    x, a_r, ad_plus = 0.5, 1e12 * A0, -ad_minus
+    assert math.sqrt(a_r / (2 * x)) < 1e9
+    velocity = ad_plus * (ad_minus - 2 * a_r) / (ad_minus - ad_plus) * math.sqrt(x / (2 * a_r))
+    fastest = _json(str(motor), "--target-velocity", "1 m/s")["modes"][3]["limits"]["fastest"]
+    assert (fastest["kappa"], fastest["attained"]) == (1e12, True)
+    assert fastest["velocity"] == pytest.approx(velocity, rel=1e-12)  # rounding: ~1e-15
