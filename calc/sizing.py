@@ -80,6 +80,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from calc.accelerations import Accelerations, characteristic_accelerations, incline
+from calc.accelerations import contact_force as normal_force
 from calc.modes import Indicators, Mode, indicators, kappa_range
 from calc.startup import Criterion
 
@@ -218,9 +219,14 @@ class MotorParameters:
         return self.contact_force / self.slider_mass - self.gravity * cos
 
     def accelerations(self) -> Accelerations:
-        """a0+-, ad+- of eqs. (6)-(9), which depend on F_c and m_S only through w."""
+        """a0+-, ad+- of eqs. (6)-(9), in the core's arithmetic (:meth:`Motor.accelerations`,
+        from F_c and m_S, not through w), so that a kappa or a stroke sized here is where
+        the core's evaluation puts it: where g sin(gamma) nearly cancels mu_d w, w = F_M /
+        m_S - g cos(gamma) made a_d+ ~ 5e-9 m/s^2 differ by 1e-7 (relative), more than
+        an answer is moved to meet its target or limit."""
+        f_c = normal_force(self.contact_force, self.slider_mass, self.gravity, self.orientation)
         return characteristic_accelerations(
-            1.0, self.specific_force, self.static_friction, self.dynamic_friction,
+            self.slider_mass, f_c, self.static_friction, self.dynamic_friction,
             self.gravity, self.orientation,
         )  # fmt: skip
 

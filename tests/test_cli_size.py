@@ -1021,3 +1021,36 @@ def test_fastest_within_limits_is_among_the_kappas_a_file_takes(tmp_path: Path) 
     fastest = _json(str(motor), "--target-velocity", "1 m/s")["modes"][3]["limits"]["fastest"]
     assert (fastest["kappa"], fastest["attained"]) == (1e12, True)
     assert fastest["velocity"] == pytest.approx(velocity, rel=1e-12)  # rounding: ~1e-15
+
+
+def test_fastest_within_limits_keeps_within_them_where_a_d_plus_nearly_cancels(
+    tmp_path: Path,
+) -> None:
+    """A slider that barely climbs a 30 deg rod: a_d+ = 4.9e-9 m/s^2, the difference of
+    mu_d F_c / m_S and g sin(gamma), both 4.9 m/s^2. The sizing computed the accelerations
+    through w = F_M / m_S - g cos(gamma), the core from F_c, 1e-7 apart there; the fastest
+    point within f <= 1.34645 mHz was put at 1.3464500609 mHz by the core's evaluation,
+    outside the limit, where `inertia modes` says 'frequency: false'."""
+    motor = tmp_path / "climb.yaml"
+    motor.write_text(
+        "name: barely climbing\nrod_mass: 0.193 g\nslider_mass: 20.2501 g\nstroke: 338.419 um\n"
+        "contact_force: 0.49812806352341465 N\nfriction:\n  dynamic: 0.3046\n"
+        "  static: 0.304600000305\norientation: 30 deg\n"
+        "actuator:\n  max_frequency: 0.00134645 Hz\n  max_acceleration: 4.90822e-09 m/s^2\n",
+        encoding="utf-8",
+    )
+    accelerations = load_motor(motor).accelerations()
+    assert 0 < accelerations.ad_plus < 5e-9
+    data = _json(str(motor), "--target-velocity", "1e-6 m/s")
+    for entry in data["modes"][:2]:  # stick-slip; slip-slip keeps within no limit here
+        fastest = entry["limits"]["fastest"]
+        check = _json_of("modes", str(motor), "--stick-kappa", repr(fastest["kappa"]))
+        (evaluated,) = (m for m in check["modes"] if m["mode"] == entry["mode"])
+        assert evaluated["within_limits"] == {"frequency": True, "acceleration": True}
+        assert evaluated["frequency"] == fastest["frequency"] <= 0.00134645
+
+
+def _json_of(command: str, *args: str):  # type: ignore[no-untyped-def]
+    result = runner.invoke(app, [command, *args, "--format", "json"])
+    assert result.exit_code == 0, result.stderr
+    return json.loads(result.stdout)
