@@ -336,11 +336,12 @@ class Group(TyperGroup):
         def names(params: Sequence[Any]) -> list[str]:
             return [o for p in params for o in (*p.opts, *p.secondary_opts)]
 
-        if path != PROGRAM and name in names(self.params):  # '--version'
-            return (
-                f"{name}: no such option of {path}; it is an option of {PROGRAM} itself, "
-                f"written before the command ('{PROGRAM} {name}')"
-            )
+        def of_the_root(option: str) -> str:
+            return f"{PROGRAM} itself, written before the command ('{PROGRAM} {option}')"
+
+        root = names(self.params) if path != PROGRAM else []
+        if name in root:  # '--version'
+            return f"{name}: no such option of {path}; it is an option of {of_the_root(name)}"
         commands = [  # in the order --help lists them: its main panel first
             (f"{PROGRAM} {command_name}", names(command.params))
             for command_name, command in sorted(
@@ -355,22 +356,18 @@ class Group(TyperGroup):
         if getattr(exc, "possibilities", None):  # click's 'did you mean' of this command
             return None
         # as click finds its own: difflib's nearest, by its default cutoff
-        root = names(self.params) if path != PROGRAM else []
         near = difflib.get_close_matches(
             name, [*root, *(o for _, opts in commands for o in opts)], n=1
         )
         if not near:
             return None
-        if near[0] in root:
-            return (
-                f"{name}: no such option of {path}; did you mean {near[0]}, an option of "
-                f"{PROGRAM} itself, written before the command ('{PROGRAM} {near[0]}')?"
-            )
-        having = [command for command, options in commands if near[0] in options]
-        return (
-            f"{name}: no such option of {path}; did you mean {near[0]}, an option of "
-            f"{listed(having)}?"
+        (option,) = near
+        owner = (
+            of_the_root(option)
+            if option in root
+            else listed([command for command, options in commands if option in options])
         )
+        return f"{name}: no such option of {path}; did you mean {option}, an option of {owner}?"
 
     def _command_named(self, args: Sequence[str]) -> str:
         """'inertia modes' for the arguments of `inertia modes ...`, as click names the
