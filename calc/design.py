@@ -47,6 +47,7 @@ from calc.modes import (
     Mode,
     Toward,
     exact_number,
+    input_kappa_range,
     kappa_text,
     of_mode,
     outside,
@@ -771,7 +772,7 @@ class _Context:
         # over the kappas a motor file takes: a limit met only below 1e-12, or a fastest
         # point above 1e12, was evaluated there and refused ('stick_slip_kappa:
         # 9.99998e-13 is out of range'), a value the user never wrote, with exit code 2
-        taken = Span(MIN_KAPPA, MAX_KAPPA, False, True)
+        taken = Span.of_kappas(input_kappa_range(mode))
         best = fastest_within(
             mode, self.parameters, bounds, q=self.q, criterion=self.criterion, within=taken
         )

@@ -81,7 +81,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from calc.accelerations import Accelerations, characteristic_accelerations, incline
 from calc.accelerations import contact_force as normal_force
-from calc.modes import Indicators, Mode, indicators, kappa_range
+from calc.modes import Indicators, Interval, Mode, indicators, kappa_range
 from calc.startup import Criterion
 
 FloatArray = NDArray[np.float64]
@@ -113,6 +113,11 @@ class Span:
         return self.low > self.high or (
             self.low == self.high and not (self.low_closed and self.high_closed)
         )
+
+    @classmethod
+    def of_kappas(cls, interval: Interval) -> Span:
+        """The kappas of a mode's :class:`~calc.modes.Interval`, low < kappa (<=) high."""
+        return cls(interval.low, interval.high, False, interval.high_inclusive)
 
     def contains(self, z: float) -> bool:
         above = z > self.low or (z == self.low and self.low_closed)
@@ -341,8 +346,7 @@ class _KappaFamily(_Family):
         acc = motor.accelerations()
         self.a0, self.ad_p, self.ad_m = float(acc.a0_plus), float(acc.ad_plus), float(acc.ad_minus)
         self.c = -self.ad_m
-        admissible = kappa_range(mode)
-        self.domain = Span(admissible.low, admissible.high, False, admissible.high_inclusive)
+        self.domain = Span.of_kappas(kappa_range(mode))
         self.reference = self.kappa
         self.constant_periods = not mode.continuous
         self.x = motor.stroke
