@@ -14,10 +14,13 @@ import tempfile
 from collections.abc import Iterable, Sequence
 from contextlib import suppress
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from calc import interrupts
 from calc.errors import describe
+
+if TYPE_CHECKING:
+    import logging
 
 MOTOR_SUFFIXES = (".yaml", ".yml")
 """The names of motor files that a directory given to a command stands for."""
@@ -307,10 +310,21 @@ def matplotlib_folder() -> None:
             field="MPLCONFIGDIR",
         ) from None
     import atexit
+    import logging
     import shutil
 
     os.environ["MPLCONFIGDIR"] = folder
     atexit.register(shutil.rmtree, folder, ignore_errors=True)
+    # the logger that matplotlib takes on import, in this process and the workers it forks
+    logging.getLogger("matplotlib.font_manager").addFilter(_not_the_font_list_notice)
+
+
+def _not_the_font_list_notice(record: logging.LogRecord) -> bool:
+    """False for matplotlib's notice that it is building its font list (where that takes
+    over 5 s: thousands of fonts, a loaded machine), which a new temporary folder makes it
+    do in every run: a line in each worker that the user could act on only by setting
+    MPLCONFIGDIR, which the README says. matplotlib's other messages pass."""
+    return not str(record.msg).startswith("Matplotlib is building the font cache")
 
 
 def _matplotlib_home() -> tuple[Path, Path] | None:

@@ -1391,6 +1391,56 @@ def test_a_home_that_cannot_be_written_costs_no_warnings_and_leaves_no_folders(
     assert list((tmp_path / "tmp").iterdir()) == []
 
 
+# Loaded ahead of the command (PYTHONPATH): matplotlib's notice that it is building its
+# font list comes after 5 s of building (threading.Timer(5, ...)), which takes 0.2 s here;
+# this one comes at once, as on a machine with thousands of fonts.
+PROMPT_FONT_NOTICE = """\
+import threading
+
+
+class _Prompt(threading.Timer):
+    def __init__(self, interval, function, *args, **kwargs):
+        super().__init__(0 if interval == 5 else interval, function, *args, **kwargs)
+
+
+threading.Timer = _Prompt
+"""
+
+
+@pytest.mark.parametrize("home", ["unwritable", "new"])
+def test_the_font_list_notice_is_quiet_only_for_a_folder_of_the_run(
+    inertia_command: str, tmp_path: Path, home: str
+) -> None:
+    """The temporary folder a home that cannot be written gets has no font list, so
+    every such run builds it, and where that took over 5 s each worker said 'Matplotlib
+    is building the font cache; this may take a moment.' on stderr, a line the user
+    could only act on by setting MPLCONFIGDIR. Now the run is quiet; a home that can be
+    written builds its list once, and matplotlib's notice is left to say so."""
+    (tmp_path / "site").mkdir()
+    (tmp_path / "site" / "sitecustomize.py").write_text(PROMPT_FONT_NOTICE, encoding="utf-8")
+    if home == "unwritable":
+        env = _without_a_home(tmp_path)
+    else:
+        env = {
+            k: v for k, v in os.environ.items()
+            if k not in {"MPLCONFIGDIR", "XDG_CONFIG_HOME", "XDG_CACHE_HOME"}
+        }  # fmt: skip
+        env["HOME"] = str(tmp_path / "home")
+    env["PYTHONPATH"] = str(tmp_path / "site")
+    done = subprocess.run(
+        [inertia_command, "datasheet", str(MOTORS), "-o", str(tmp_path / "out"), "-j", "2",
+         "--format", "html"],
+        capture_output=True, text=True, check=False, env=env,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    if home == "unwritable":
+        assert done.stderr == ""
+    else:  # each worker that built the list, one or both
+        assert set(done.stderr.splitlines()) == {
+            "Matplotlib is building the font cache; this may take a moment."
+        }
+
+
 def test_no_folder_matplotlib_can_write_is_one_line_before_anything_is_made(
     tmp_path: Path,
 ) -> None:
