@@ -161,13 +161,45 @@ class Measured(float):
 
 @functools.cache
 def registry() -> pint.UnitRegistry[Any]:
-    """The unit registry, with pint's definition cache where the user's cache is writable."""
-    import pint
+    """The unit registry, with pint's definition cache where the user's cache is writable.
 
+    pint writes a file of that cache in place, and one cut short (a run stopped while it
+    wrote, a full disk) made pint fail on every later run, which then did without the
+    cache (0.9 s instead of 0.45 here, with no word said). Such files are removed now,
+    for pint to write them anew; an unwritable or otherwise unusable cache only costs
+    time, as before.
+    """
+    import pint
+    import platformdirs
+
+    folder = platformdirs.user_cache_path(appname="pint", appauthor=False)  # its ":auto:"
     try:
-        return pint.UnitRegistry(cache_folder=":auto:")
-    except Exception:  # an unwritable or corrupt cache only costs time
+        return pint.UnitRegistry(cache_folder=folder)
+    except Exception:
+        if _remove_cut_short(folder):
+            with contextlib.suppress(Exception):
+                return pint.UnitRegistry(cache_folder=folder)
         return pint.UnitRegistry()
+
+
+def _remove_cut_short(folder: Path) -> bool:
+    """Remove the files of pint's cache ``folder`` whose pickled data ends early or is not
+    pickled data at all, which no pint can use (one of another pint, that this one cannot
+    load, is left to it); whether there were any."""
+    import pickle
+
+    removed = False
+    for path in folder.glob("*.pickle"):
+        try:
+            with path.open("rb") as file:
+                pickle.load(file)
+        except (EOFError, pickle.UnpicklingError):
+            with contextlib.suppress(OSError):
+                path.unlink()
+                removed = True
+        except Exception:  # unreadable, or of another pint: not for us to judge
+            continue
+    return removed
 
 
 @dataclass(frozen=True)

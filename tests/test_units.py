@@ -6,7 +6,10 @@ import hashlib
 import json
 import math
 import os
+import pickle
 import re
+import subprocess
+import sys
 import threading
 import types
 from pathlib import Path
@@ -599,3 +602,27 @@ def test_a_unit_too_small_or_large_to_show_numbers_in_is_refused(
     was refused as 'out of range: must be positive', the unit having underflowed to 0."""
     with pytest.raises(ValueError, match=f"the unit '[^']+' is {re.escape(message)}, beyond"):
         parse_quantity(value, kind)
+
+
+def test_a_pint_cache_file_cut_short_is_written_anew(tmp_path: Path) -> None:
+    """A file of pint's definition cache cut short (a run stopped while pint wrote it, a
+    full disk) made pint fail on every later run, which then did without the cache; the
+    file stayed as it was. Now it is removed, and pint writes it whole again."""
+    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path)}
+    build = [sys.executable, "-c", "from calc import units; units.registry()"]
+    subprocess.run(build, check=True, env=env)
+    pickles = sorted((tmp_path / "pint").glob("*.pickle"), key=lambda p: p.stat().st_size)
+    assert pickles, "pint kept no cache"
+    whole = {p: p.read_bytes() for p in pickles}
+    biggest = pickles[-1]
+    biggest.write_bytes(whole[biggest][:1000])  # as a run stopped while writing leaves it
+    (tmp_path / "pint" / "nonsense.pickle").write_bytes(b"not pickled")
+    other = tmp_path / "pint" / "of-another-pint.pickle"  # loads, but is not ours: kept
+    other.write_bytes(pickle.dumps({"kept": True}))
+    subprocess.run(build, check=True, env=env)
+    # written whole once more: it loads, at its first length (the bytes may differ in
+    # the order of a set's strings, which hash differently in each process)
+    assert {p: p.stat().st_size for p in pickles} == {p: len(b) for p, b in whole.items()}
+    assert pickle.loads(biggest.read_bytes()) is not None
+    assert not (tmp_path / "pint" / "nonsense.pickle").exists()
+    assert pickle.loads(other.read_bytes()) == {"kept": True}
