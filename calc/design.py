@@ -149,6 +149,12 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
     named = fields or {}
     for name in TARGETS:
         level = getattr(targets, name)
+        if level is None and name == "velocity":  # the one target every sizing needs
+            raise InputError.single(
+                "is required; a target is in SI units (m/s, s), or a calc.units.Measured, "
+                "such as Targets(velocity=0.05)",
+                field=named.get(name, name),
+            )
         if level is None:
             continue
         number = real_number(level)

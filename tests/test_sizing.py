@@ -628,6 +628,15 @@ def test_a_target_that_is_no_number_is_an_input_error(paper_motor: Motor) -> Non
         size(paper_motor, Targets(velocity="50 mm/s"))  # type: ignore[arg-type]
 
 
+@pytest.mark.parametrize("vary", ["kappa", "stroke"])
+def test_a_velocity_target_of_none_is_an_input_error(paper_motor: Motor, vary: str) -> None:
+    """Targets(velocity=None) was taken as no target at all: varying the stroke, the least
+    stroke that meets none was 0 m, and varying kappa the closing paragraph was a
+    TypeError from float(None)."""
+    with pytest.raises(InputError, match=r"^velocity: is required; a target is in SI units"):
+        size(paper_motor, Targets(velocity=None), vary=vary)  # type: ignore[arg-type]
+
+
 def test_a_target_beyond_double_precision_is_an_input_error(paper_motor: Motor) -> None:
     """An int such as 10**400 is a real number that no float holds: it was an
     OverflowError from math.isfinite, where a kappa or q of it is 'inf is out of range'."""
