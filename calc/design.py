@@ -65,6 +65,7 @@ from calc.motor import (
     MIN_SPECIFIC_FRICTION,
     Direction,
     Motor,
+    check_motor,
 )
 from calc.sizing import (
     NUDGE,
@@ -427,7 +428,15 @@ def size(
         For an option out of range, or an operating point given with ``vary="kappa"``.
     ValueError
         For a name in ``modes`` that is no mode, or a mode given twice.
+    TypeError
+        For a ``motor`` that is no Motor, or ``targets`` that are no Targets.
     """
+    motor = check_motor(motor)
+    if not isinstance(targets, Targets):
+        raise TypeError(
+            f"targets: expected a calc.Targets, not a {type(targets).__name__}; "
+            "such as Targets(velocity=0.05), in SI units"
+        )
     direction_ = check_direction(direction)
     q = check_q(q)
     criterion = check_criterion(startup_criterion)

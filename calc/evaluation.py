@@ -35,7 +35,7 @@ from calc.modes import (
     of_mode,
     real_number,
 )
-from calc.motor import DIRECTIONS, Direction, Motor
+from calc.motor import DIRECTIONS, Direction, Motor, check_motor
 from calc.ranking import Ranking, rank
 from calc.startup import CRITERIA, Criterion
 
@@ -283,7 +283,10 @@ def evaluate(
         For q, kappa, direction or criterion out of range.
     ValueError
         For a name in ``modes`` that is no mode, or a mode given twice.
+    TypeError
+        For a ``motor`` that is no Motor (a path: read it with :func:`calc.load_motor`).
     """
+    motor = check_motor(motor)
     direction = check_direction(direction)
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
@@ -488,7 +491,10 @@ def sweep(
         one at most 1e-12.
     ValueError
         For a name in ``modes`` that is no mode, or a mode given twice.
+    TypeError
+        For a ``motor`` that is no Motor (a path: read it with :func:`calc.load_motor`).
     """
+    motor = check_motor(motor)
     direction = check_direction(direction)
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)

@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation, localcontext
 from typing import Annotated, Any, Literal
@@ -942,3 +943,35 @@ class Motor(_Model):
             if misfit is not None:
                 raise _fail(misfit, field="drive.signal.amplitude")
         return self
+
+
+def check_motor(motor: object) -> Motor:
+    """``motor`` itself where it is a :class:`Motor`; a TypeError that says how to get
+    one otherwise (a path or a file's text for ``motor`` would fail at its first
+    attribute read, an AttributeError that names neither)."""
+    if isinstance(motor, Motor):
+        return motor
+    if isinstance(motor, (str, os.PathLike)):
+        hint = f"read the file with calc.load_motor({shortened(repr(str(motor)))})"
+        if isinstance(motor, str) and "\n" in motor:
+            hint = "read a motor file's YAML text with calc.parse_motor(text)"
+    elif isinstance(motor, Mapping):
+        hint = (
+            "read a motor file's YAML text with calc.parse_motor(text), or vary a motor's "
+            "fields with Motor.replace(...)"
+        )
+    else:
+        hint = "such as calc.load_motor('motors/x.yaml') gives"
+    raise TypeError(f"motor: expected a calc.Motor, not {_a(motor)}; {hint}")
+
+
+def _a(value: object) -> str:
+    """'the str ...', 'a dict', 'None': what was given instead of a Motor."""
+    if value is None:
+        return "None"
+    if isinstance(value, str):
+        return f"the str {shortened(repr(value))}"
+    if isinstance(value, os.PathLike):
+        return f"the path {shortened(repr(str(value)))}"
+    name = type(value).__name__
+    return f"{'an' if name[:1].lower() in 'aeiou' else 'a'} {name}"

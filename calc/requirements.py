@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 from calc.evaluation import Evaluation, ModeResult, evaluate
 from calc.modes import Mode, numbers_apart
-from calc.motor import Direction, Motor
+from calc.motor import Direction, Motor, check_motor
 from calc.units import Measured
 
 
@@ -185,7 +185,13 @@ def check_requirements(motor: Motor, *, q: float = 0.99) -> Verdict:
     Returns
     -------
     Verdict
+
+    Raises
+    ------
+    TypeError
+        For a ``motor`` that is no Motor (a path: read it with :func:`calc.load_motor`).
     """
+    motor = check_motor(motor)
     wanted = motor.requirements.direction if motor.requirements else "positive"
     directions: tuple[Direction, ...] = ("positive", "negative") if wanted == "both" else (wanted,)
     evaluations = tuple(evaluate(motor, direction=d, q=q) for d in directions)

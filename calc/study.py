@@ -67,6 +67,7 @@ from calc.motor import (
     Direction,
     Motor,
     SignalType,
+    check_motor,
     ratio_broken,
 )
 from calc.signals import (
@@ -536,6 +537,8 @@ def simulate_drive(
         not valid.
     ValueError
         For a mode name that is no mode.
+    TypeError
+        For a ``motor`` that is no Motor (a path: read it with :func:`calc.load_motor`).
 
     Examples
     --------
@@ -544,6 +547,7 @@ def simulate_drive(
     >>> round(report.simulation.velocity * 1e3, 4), round(report.closed_form.velocity * 1e3, 4)
     (39.3681, 39.3681)
     """
+    motor = check_motor(motor)
     mode = Mode(mode)
     direction = check_direction(direction)
     q = check_q(q)
@@ -870,7 +874,10 @@ def study(
     ------
     InputError
         For max_frequency, max_harmonics, q, direction or criterion out of range.
+    TypeError
+        For a ``motor`` that is no Motor (a path: read it with :func:`calc.load_motor`).
     """
+    motor = check_motor(motor)
     direction = check_direction(direction)
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)

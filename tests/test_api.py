@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from collections.abc import Callable
+from pathlib import Path
 
 import pytest
 
@@ -35,3 +37,47 @@ def test_importing_the_formulas_leaves_pydantic_unimported() -> None:
     code = "import sys, calc.modes; print(sorted({'pydantic', 'pint', 'ruamel'} & {*sys.modules}))"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "[]"
+
+
+def _entry_points() -> list[tuple[str, Callable[[object], object]]]:
+    from calc.study import study
+
+    return [
+        ("evaluate", lambda motor: calc.evaluate(motor)),
+        ("sweep", lambda motor: calc.sweep(motor, [2.0])),
+        ("size", lambda motor: calc.size(motor, calc.Targets(0.05))),
+        ("simulate_drive", lambda motor: calc.simulate_drive(motor, "discrete-stick-slip")),
+        ("study", lambda motor: study(motor, 5000.0)),
+        ("check_requirements", lambda motor: calc.check_requirements(motor)),
+        ("build_datasheet", lambda motor: calc.build_datasheet(motor)),
+    ]
+
+
+LOAD = r"read the file with calc\.load_motor"
+PARSE = r"read a motor file's YAML text with calc\.parse_motor"
+
+
+@pytest.mark.parametrize(
+    ("given", "told"),
+    [
+        ("motors/x.yaml", r"not the str 'motors/x\.yaml'; " + LOAD + r"\('motors/x\.yaml'\)$"),
+        (Path("motors/x.yaml"), r"not the path 'motors/x\.yaml'; " + LOAD),
+        ("name: x\nstroke: 25 um\n", r"not the str 'name: x\\nstroke: 25 um\\n'; " + PARSE),
+        ({"name": "x"}, r"not a dict; " + PARSE),
+        (None, r"not None; such as calc\.load_motor\('motors/x\.yaml'\) gives$"),
+    ],
+)
+@pytest.mark.parametrize(("name", "call"), _entry_points(), ids=[n for n, _ in _entry_points()])
+def test_an_entry_point_given_no_motor_says_how_to_get_one(
+    name: str, call: Callable[[object], object], given: object, told: str
+) -> None:
+    """A path or a file's text where a Motor belongs was an AttributeError from deep
+    inside ("'str' object has no attribute 'drive'"), which named neither."""
+    with pytest.raises(TypeError, match=r"^motor: expected a calc\.Motor, " + told):
+        call(given)
+
+
+def test_size_given_no_targets_says_what_they_are(paper_motor: calc.Motor) -> None:
+    """size(motor, {"velocity": 0.05}) was "'dict' object has no attribute 'velocity'"."""
+    with pytest.raises(TypeError, match=r"^targets: expected a calc\.Targets, not a dict; such as"):
+        calc.size(paper_motor, {"velocity": 0.05})  # type: ignore[arg-type]
