@@ -29,6 +29,7 @@ References
 from __future__ import annotations
 
 import cmath
+import dataclasses
 import functools
 import math
 from abc import ABC, abstractmethod
@@ -142,6 +143,19 @@ class DriveSignal(ABC):
         """Times inside the pieces where |x_R''| may peak (none for parabolas)."""
         return np.empty(0)
 
+    def __eq__(self, other: object) -> bool:
+        """Signals of one class and one definition (the fields given to it, arrays equal
+        element by element) are equal: one unpickled, or made again from the same spec,
+        equals the one it copies, where each was equal to itself alone."""
+        if type(other) is not type(self):
+            return NotImplemented
+        names = [f.name for f in dataclasses.fields(self) if f.init]  # type: ignore[arg-type]
+        return all(_same(getattr(self, name), getattr(other, name)) for name in names)
+
+    def __hash__(self) -> int:
+        """Of what equal signals share; a signal is immutable, its definition frozen."""
+        return hash((type(self).__name__, self.kind, self.period))
+
     def describe(self) -> dict[str, Any]:
         """The signal for reports and JSON: kind, period, frequencies, parameters (SI)."""
         highest = self.highest_frequency
@@ -153,6 +167,14 @@ class DriveSignal(ABC):
             "peak_acceleration": self.peak_acceleration(),
             **self.parameters,
         }
+
+
+def _same(a: object, b: object) -> bool:
+    """Whether two values of a signal's definition are equal: arrays element by element,
+    NaN equal to NaN (``==`` of arrays gives an array, which no ``if`` can read)."""
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return bool(np.array_equal(a, b, equal_nan=True))  # type: ignore[arg-type]
+    return bool(a == b)
 
 
 @dataclass(frozen=True, eq=False)

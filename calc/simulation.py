@@ -51,7 +51,7 @@ import bisect
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -765,6 +765,37 @@ class Simulation:
     steady: Steady
     requested_periods: int | None
     """The number of periods asked for (None: until converged)."""
+
+    def __post_init__(self) -> None:
+        """The arrays are made read-only, as frozen as the simulation that holds them
+        (as a sweep's are): no caller's edit changes what others read of it."""
+        for array in self._arrays():
+            array.setflags(write=False)
+
+    def _arrays(self) -> tuple[NDArray[Any], ...]:
+        return (*self.stats, *self.segments)
+
+    def __eq__(self, other: object) -> bool:
+        """Same signal, accelerations, q and steady state, and equal arrays, NaN equal to
+        NaN (a stuck phase's acceleration): two runs of one drive are equal, and so is a
+        simulation unpickled or copied, where ``==`` of the arrays themselves gives an
+        array, which no ``if`` can read."""
+        if not isinstance(other, Simulation):
+            return NotImplemented
+        return (
+            (self.signal, self.friction, self.q, self.steady, self.requested_periods)
+            == (other.signal, other.friction, other.q, other.steady, other.requested_periods)
+        ) and all(
+            np.array_equal(a, b, equal_nan=True)
+            for a, b in zip(self._arrays(), other._arrays(), strict=True)
+        )
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        """A simulation unpickled (from a process pool, by copy.deepcopy) is read-only as
+        the one pickled: pickle makes its arrays anew, writable, and calls no
+        __post_init__."""
+        self.__dict__.update(state)
+        self.__post_init__()
 
     @property
     def period(self) -> float:

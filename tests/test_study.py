@@ -3,9 +3,11 @@ and the comparison of band-limited signals under a frequency limit."""
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import json
 import math
+import pickle
 import re
 from decimal import Decimal
 
@@ -848,3 +850,36 @@ def test_a_slider_that_slips_is_not_shown_stuck_for_100_percent() -> None:
     assert re.search(r"stuck \[% of T\] +99\.999\n", table)
     assert re.search(r"\n 1 .* 99\.999\n", table)
     assert " 100\n" not in table
+
+
+@pytest.mark.parametrize(
+    ("mode", "options"),
+    [
+        ("continuous-slip-slip", {}),
+        ("discrete-stick-slip", {"kind": "fourier", "harmonics": 5}),
+        ("continuous-stick-slip", {"kind": "pullback", "pullback_time": 2e-5}),
+    ],
+)
+def test_a_simulation_compares_by_value_and_stays_frozen_when_copied(
+    paper_motor: Motor,
+    mode: str,
+    options: dict,  # type: ignore[type-arg]
+) -> None:
+    """A report equalled itself alone: two runs of one drive, and one unpickled (from a
+    process pool) or deep-copied, were unequal, as its signal compared by identity; and
+    its arrays took writes, which changed what its to_dict() said to every holder."""
+    spec = signal_spec(paper_motor, **options) if options else None
+    report = simulate_drive(paper_motor, mode, signal=spec)
+    again = simulate_drive(paper_motor, mode, signal=spec)
+    assert again == report
+    assert hash(again.signal) == hash(report.signal)
+    for copied in (pickle.loads(pickle.dumps(report)), copy.deepcopy(report)):
+        assert copied == report
+        assert copied.to_dict() == report.to_dict()
+        sim = copied.simulation
+        for array in (*sim.stats, *sim.segments):
+            with pytest.raises(ValueError, match="read-only"):
+                array[0] = 0
+    other = simulate_drive(paper_motor, mode, signal=spec, q=0.9)
+    assert other != report  # the same run but for q, which is part of the simulation
+    assert dataclasses.replace(report.simulation, q=0.9) != report.simulation
