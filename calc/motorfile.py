@@ -89,7 +89,16 @@ def load_motor(path: str | os.PathLike[str], *, shown: str | None = None) -> Mot
 
 
 def parse_motor(text: str, shown: str = "<motor>") -> Motor:
-    """Validate a motor definition given as YAML text; see :func:`load_motor`."""
+    """Validate a motor definition given as YAML text; see :func:`load_motor`. A TypeError
+    for ``text`` that is no str (bytes, a dict, a path object), which says what to give."""
+    if not isinstance(text, str):
+        given = type(text).__name__
+        hint = (
+            "decode it first (data.decode('utf-8')), or read a file with calc.load_motor"
+            if isinstance(text, (bytes, bytearray))
+            else "read a file with calc.load_motor"
+        )
+        raise TypeError(f"text: expected a motor file's YAML as a str, not {given}; {hint}")
     return _validated(parse_document(text, one_line(shown)), text.encode("utf-8"))
 
 

@@ -1648,3 +1648,18 @@ def test_a_merge_key_is_told_so_with_the_anchors_it_names(
     with pytest.raises(InputError) as caught:
         parse_motor(_HEAD + written, "m.yaml")
     assert [str(p) for p in caught.value.problems] == [f"m.yaml:{e}" for e in expected]
+
+
+@pytest.mark.parametrize(
+    ("given", "told"),
+    [
+        (PAPER_MOTOR.read_bytes(), r"not bytes; decode it first \(data\.decode\('utf-8'\)\)"),
+        ({"name": "x"}, r"not dict; read a file with calc\.load_motor$"),
+        (PAPER_MOTOR, r"not \w*Path; read a file with calc\.load_motor$"),
+    ],
+)
+def test_parse_motor_given_no_text_says_what_to_give(given: object, told: str) -> None:
+    """A file's bytes, as open(path, 'rb').read() or a download gives them, were "cannot
+    use a string pattern on a bytes-like object" from the YAML reader's inside."""
+    with pytest.raises(TypeError, match=r"^text: expected a motor file's YAML as a str, " + told):
+        parse_motor(given)  # type: ignore[arg-type]
