@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from decimal import Decimal
 from typing import Any
@@ -425,10 +426,26 @@ def _kappa_array(kappas: ArrayLike) -> NDArray[np.float64]:
     """The kappas of :func:`sweep` as a flat array of floats; InputError for one that is no
     real number, as :func:`evaluate` says of its kappa (numpy would read the text '2' as
     2.0 and None as nan, left out in silence, and fail on 'abc' and 1+1j with its own
-    ValueError and TypeError)."""
-    given = np.asarray(kappas)
+    ValueError and TypeError). A generator or another iterator is read to its end, where
+    numpy took it for one object, no number; a set (in no order) or a dict (keys or
+    values?), which numpy takes the same way, is refused with what to give."""
+    if isinstance(kappas, Iterator):
+        kappas = list(kappas)
+    elif isinstance(kappas, (AbstractSet, Mapping)):
+        name = type(kappas).__name__
+        such = "sorted(...)" if isinstance(kappas, AbstractSet) else "list(....values())"
+        raise InputError.single(
+            f"a {name} is not read as kappas; give a list or an array of them, such as {such}",
+            field="kappas",
+        )
+    try:
+        given = np.asarray(kappas)
+    except ValueError:  # ragged, [0.5, [2.0]]: no array of numbers
+        given = np.asarray(kappas, dtype=object)
     if given.dtype.kind in "iuf":
         return given.astype(float).ravel()
+    if not isinstance(kappas, np.ndarray):  # [0.5, 'x'] is read as the texts '0.5' and 'x'
+        given = np.asarray(kappas, dtype=object)
     flat = given.ravel().tolist()  # numpy's scalars as Python's, as the caller wrote them
     numbers_read = [real_number(value) for value in flat]
     for value, number in zip(flat, numbers_read, strict=True):
@@ -473,7 +490,7 @@ def sweep(
     motor : Motor
     kappas : array_like
         Rod acceleration factors a_R/a_0^+ [-], from 1e-12 (exclusive) to 1e12; any shape,
-        read flat.
+        read flat, or an iterator (a generator), read to its end.
     direction, q, startup_criterion
         As for :func:`evaluate`.
     modes : sequence of Mode or str

@@ -283,6 +283,41 @@ def test_a_sweep_kappa_that_is_no_number_is_an_input_error(
         sweep(paper_motor, kappas)  # type: ignore[arg-type]
 
 
+def test_a_sweep_reads_a_generator_of_kappas(paper_motor: Motor) -> None:
+    """numpy took a generator for one object: "kappas: <generator object ...> is not a
+    number", for kappas that are numbers all."""
+    wanted = sweep(paper_motor, [0.5, 2.0]).to_dict()
+    assert sweep(paper_motor, (k for k in (0.5, 2.0))).to_dict() == wanted
+    assert sweep(paper_motor, iter([0.5, 2.0])).to_dict() == wanted
+    with pytest.raises(InputError, match=r"^kappas: 'x' is not a number"):
+        sweep(paper_motor, (k for k in (0.5, "x")))  # type: ignore[arg-type]
+
+
+def test_the_kappa_that_is_no_number_is_named_among_numbers(paper_motor: Motor) -> None:
+    """numpy reads [0.5, 'x'] as the texts '0.5' and 'x', and the message named the first:
+    "kappas: '0.5' is not a number", of a number the caller gave as one."""
+    with pytest.raises(InputError, match=r"^kappas: 'x' is not a number"):
+        sweep(paper_motor, [0.5, "x"])
+    with pytest.raises(InputError, match=r"^kappas: \[2.0\] is not a number"):
+        sweep(paper_motor, [0.5, [2.0]])  # ragged
+
+
+@pytest.mark.parametrize(
+    ("kappas", "such"), [({0.5, 2.0}, "sorted(...)"), ({"a": 0.5}, "list(....values())")]
+)
+def test_a_set_or_dict_of_kappas_is_said_what_to_give(
+    paper_motor: Motor, kappas: object, such: str
+) -> None:
+    """numpy took a set or a dict for one object, said to be no number; a set has no
+    order for the sweep's rows, and of a dict one cannot tell keys from values."""
+    name = type(kappas).__name__
+    with pytest.raises(InputError) as caught:
+        sweep(paper_motor, kappas)  # type: ignore[arg-type]
+    assert str(caught.value) == (
+        f"kappas: a {name} is not read as kappas; give a list or an array of them, such as {such}"
+    )
+
+
 def test_a_sweep_takes_decimals_and_fractions(paper_motor: Motor) -> None:
     from fractions import Fraction
 
