@@ -428,9 +428,14 @@ def _kappa_array(kappas: ArrayLike) -> NDArray[np.float64]:
     2.0 and None as nan, left out in silence, and fail on 'abc' and 1+1j with its own
     ValueError and TypeError). A generator or another iterator is read to its end, where
     numpy took it for one object, no number; a set (in no order) or a dict (keys or
-    values?), which numpy takes the same way, is refused with what to give."""
+    values?), which numpy takes the same way, is refused with what to give, and so is a
+    masked array with a kappa masked."""
     if isinstance(kappas, Iterator):
         kappas = list(kappas)
+    elif isinstance(kappas, np.ma.MaskedArray) and np.ma.is_masked(kappas):
+        raise InputError.single(  # np.asarray drops the mask: the masked would be swept
+            "some are masked; give those that are not, kappas.compressed()", field="kappas"
+        )
     elif isinstance(kappas, (AbstractSet, Mapping)):
         name = type(kappas).__name__
         such = "sorted(...)" if isinstance(kappas, AbstractSet) else "list(....values())"

@@ -293,6 +293,15 @@ def test_a_sweep_reads_a_generator_of_kappas(paper_motor: Motor) -> None:
         sweep(paper_motor, (k for k in (0.5, "x")))  # type: ignore[arg-type]
 
 
+def test_masked_kappas_are_not_swept(paper_motor: Motor) -> None:
+    """np.asarray drops a masked array's mask: the kappas masked out were swept."""
+    kappas = np.ma.masked_array([0.5, 2.0, 4.0], mask=[False, True, False])
+    with pytest.raises(InputError, match=r"^kappas: some are masked; give those that are not"):
+        sweep(paper_motor, kappas)
+    unmasked = np.ma.masked_array([0.5, 2.0], mask=False)
+    assert sweep(paper_motor, unmasked).to_dict() == sweep(paper_motor, [0.5, 2.0]).to_dict()
+
+
 def test_the_kappa_that_is_no_number_is_named_among_numbers(paper_motor: Motor) -> None:
     """numpy reads [0.5, 'x'] as the texts '0.5' and 'x', and the message named the first:
     "kappas: '0.5' is not a number", of a number the caller gave as one."""
