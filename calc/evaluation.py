@@ -158,9 +158,12 @@ def accelerations_dict(acc: Accelerations) -> dict[str, float]:
 
 def _flaw(given: object, number: float | None) -> str:
     """What is wrong with ``given``, read by :func:`real_number` as ``number``: "'abc' is
-    not a number", or "1.5 is out of range"."""
+    not a number", or "1.5 is out of range"; a number no float holds (10**400) as given,
+    not as the inf it became."""
     if number is None:
         return f"{shortened(repr(given))} is not a number"
+    if math.isinf(number) and _finite_as_given(given):
+        return f"{shortened(str(given))} is out of range"
     return f"{exact_number(number)} is out of range"
 
 
@@ -461,8 +464,7 @@ def _kappa_array(kappas: ArrayLike) -> NDArray[np.float64]:
             )
         if number == math.inf and _finite_as_given(value):  # 10**400: not an inf left out
             raise InputError.single(
-                f"{shortened(str(value))} is out of range; kappa is at most "
-                f"{exact_number(MAX_KAPPA)}",
+                f"{_flaw(value, number)}; kappa is at most {exact_number(MAX_KAPPA)}",
                 field="kappas",
             )
     return np.array(numbers_read, dtype=float)

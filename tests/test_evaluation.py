@@ -199,18 +199,20 @@ def test_modes_are_taken_by_their_ids_too(paper_motor: Motor) -> None:
      ({"slip_slip_kappa": "4"}, "slip_slip_kappa: '4' is not a number; slip-slip modes"),
      ({"slip_slip_kappa": [4.0]}, r"slip_slip_kappa: \[4.0\] is not a number; slip-slip"),
      ({"slip_slip_kappa": 4 + 0j}, r"slip_slip_kappa: \(4\+0j\) is not a number; slip-slip"),
-     ({"slip_slip_kappa": 10**400}, "slip_slip_kappa: inf is out of range; slip-slip"),
+     ({"slip_slip_kappa": 10**400}, r"slip_slip_kappa: 10+…0+ \(401 digits\) is out "),
      # a Fraction beyond double precision: float() raised OverflowError
-     ({"slip_slip_kappa": Fraction(10**400)}, "slip_slip_kappa: inf is out of range; slip-"),
-     ({"q": Fraction(-(10**400), 3)}, "q: -inf is out of range; the start-up threshold"),
-     ({"q": 10**400}, "q: inf is out of range; the start-up threshold"),
+     ({"slip_slip_kappa": Fraction(10**400)}, r"slip_slip_kappa: 10+…0+ \(401 dig"),
+     ({"q": Fraction(-(10**400), 3)}, r"q: -10+…0+/3 \(404 characters\) is out of"),
+     ({"q": 10**400}, r"q: 10+…0+ \(401 digits\) is out of range; the start-up"),
+     ({"q": math.inf}, "q: inf is out of range; the start-up threshold"),  # an inf, as given
      ({"q": np.int64(1)}, "q: 1 is out of range; the start-up threshold")],
 )  # fmt: skip
 def test_a_kappa_or_q_that_is_no_real_number_is_an_input_error(
     paper_motor: Motor, options: dict[str, object], message: str
 ) -> None:
     """A kappa of 'abc' was a ValueError from numpy, [4.0] and 4+0j TypeErrors, while '4'
-    was read as 4; an int beyond double precision was an OverflowError."""
+    was read as 4; an int beyond double precision was an OverflowError, then said to be
+    inf, which the caller did not write (as a sweep says it)."""
     with pytest.raises(InputError, match=f"^{message}"):
         evaluate(paper_motor, **options)  # type: ignore[arg-type]
 
