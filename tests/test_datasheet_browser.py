@@ -325,3 +325,36 @@ def test_the_index_marks_a_motor_whose_requirements_are_not_met(
     assert colours["none stated"] == colours["met"] == ink
     assert colours["not met"] == "rgb(179, 38, 30)"  # --fail
     visit.page.close()
+
+
+@pytest.mark.parametrize("width", [390, 420, 600])
+def test_a_phone_breaks_no_word_of_an_index_that_links_html_and_pdf(
+    browser: Any, tmp_path: Path, width: int
+) -> None:
+    """The index of a default run (HTML and PDF, both linked) of a heavy lift, in a
+    phone's window: the links' column took the few letters of the table's 150 mm that
+    the motors' names had, and 'Heavy vertical lift' went over five lines ('Heav', 'y',
+    'vertic', 'al lift'), 'lift.yaml' over two ('lift.y', 'aml'). Each word whole now,
+    as the table scrolls sideways within its section; the page itself does not."""
+    from calc.report.context import IndexEntry, Stamp
+    from calc.report.render import render_index
+
+    def entry(name: str, file: str, mode: str, requirements: str) -> IndexEntry:
+        slug = file.removesuffix(".yaml")
+        return IndexEntry(name, file, f"{slug}.html", f"{slug}.pdf", mode, "positive",
+                          455.7137259288993, 0.07603696252371885, 0.017554880498043556,
+                          2.5866616428033153, requirements)  # fmt: skip
+
+    entries = [
+        entry("Heavy vertical lift", "lift.yaml", "continuous slip-slip", "met"),
+        entry("Heavy vertical lift", "lift-fail.yaml", "continuous stick-slip", "not met"),
+    ]
+    page = write(tmp_path, "index.html", render_index(entries, [], Stamp("0.1.0", "2023-11-14")))
+    visit = Visit(browser, page, width=width)
+    assert visit.page.evaluate("document.documentElement.scrollWidth") <= width
+    assert visit.overflow() == []
+    cells = "[...document.querySelectorAll('td.name a, td.name .file')]"
+    for text, lines in visit.page.evaluate(f"{cells}.map(e => [e.textContent, ({LINES})(e)])"):
+        # a name breaks between words only; a file's name at its hyphen at most
+        assert lines <= len(text.replace("-", "- ").split()), (width, text, lines)
+    visit.page.close()
