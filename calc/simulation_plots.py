@@ -215,15 +215,17 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
     return figure
 
 
-def _legend_above(axes: Axes, handles: list[Any]) -> None:
-    """The legend in one row (two past four entries) above ``axes``, outside it: inside,
-    wherever it went, it covered curves (the converged periods of a start-up from above,
-    a rod's peak)."""
+def _legend_above(axes: Axes, handles: list[Any], ncols: int | None = None) -> None:
+    """The legend in one row (two past four entries; or in ``ncols`` columns) above
+    ``axes``, outside it: inside, wherever it went, it covered curves (the converged
+    periods of a start-up from above, a rod's peak)."""
+    if ncols is None:
+        ncols = len(handles) if len(handles) <= 4 else math.ceil(len(handles) / 2)
     axes.legend(
         handles=handles,
         loc="lower left",
         bbox_to_anchor=(0.0, 1.0),
-        ncols=len(handles) if len(handles) <= 4 else math.ceil(len(handles) / 2),
+        ncols=ncols,
         fontsize=8,
         frameon=False,
         borderaxespad=0.2,
@@ -455,7 +457,9 @@ def study_figure(result: Study) -> Figure:
     else:  # a signal that drives the slider backwards (a sine on an inclined rod): shown
         axes.axhline(0.0, color="#444444", lw=0.8)
     axes.grid(True, color="#eeeeee", lw=0.6)
-    axes.legend(fontsize=8, loc="upper right", framealpha=0.9)
+    # in the upper right the legend hid curves (the ideal values of N = 7 to 9 on a
+    # vertical lift); above, in two columns, as its labels are long
+    _legend_above(axes, axes.get_legend_handles_labels()[0], ncols=2)
     figure.suptitle(
         f"{result.motor.name}: drive signals with no harmonic above "
         f"{short_number(result.max_frequency)} Hz",

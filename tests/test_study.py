@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import itertools
 import json
 import math
 import pickle
@@ -883,3 +884,48 @@ def test_a_simulation_compares_by_value_and_stays_frozen_when_copied(
     other = simulate_drive(paper_motor, mode, signal=spec, q=0.9)
     assert other != report  # the same run but for q, which is part of the simulation
     assert dataclasses.replace(report.simulation, q=0.9) != report.simulation
+
+
+def test_the_figure_s_legend_hides_no_curve_and_fits_the_figure() -> None:
+    """A 200 g slider on a vertical rod (F = 2 kHz): the legend, in the upper right inside
+    the axes, hid the ideal values of continuous stick-slip at N = 8 to 9 and of
+    continuous slip-slip at N = 7. It stands above the axes now, whole within the
+    figure. Each line is checked at 50 points a segment, in display pixels."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from calc.simulation_plots import study_figure
+
+    lift = """name: Heavy vertical lift
+rod_mass: 15 g
+slider_mass: 200 g
+stroke: 0.2 mm
+contact_force: 30 N
+friction: {dynamic: 0.2, static: 0.25}
+orientation: 90 deg
+"""
+    result = study(parse_motor(lift, "lift.yaml"), 2000.0, max_harmonics=10)
+    figure = study_figure(result)
+    FigureCanvasAgg(figure).draw()
+    axes = figure.axes[0]
+    legend = axes.get_legend().get_window_extent()
+    assert figure.bbox.x0 <= legend.x0
+    assert legend.x1 <= figure.bbox.x1
+    assert figure.bbox.y0 <= legend.y0
+    assert legend.y1 <= figure.bbox.y1
+    hidden = []
+    for line in axes.get_lines():
+        xy = np.column_stack([line.get_xdata(), line.get_ydata()]).astype(float)
+        xy = xy[np.isfinite(xy).all(axis=1)]
+        steps = np.linspace(0.0, 1.0, 50)[:, None]
+        segments = [a + (b - a) * steps for a, b in itertools.pairwise(xy)]
+        points = np.concatenate([xy[:1], *segments])
+        shown = axes.transData.transform(points)
+        inside = (
+            (legend.x0 < shown[:, 0])
+            & (shown[:, 0] < legend.x1)
+            & (legend.y0 < shown[:, 1])
+            & (shown[:, 1] < legend.y1)
+        )
+        if inside.any():
+            hidden.append((line.get_label(), points[inside][0].round(2).tolist()))
+    assert hidden == []
