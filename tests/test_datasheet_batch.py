@@ -353,6 +353,10 @@ def test_an_outdir_under_a_file_is_refused(tmp_path: Path) -> None:
         # micro as in units, not dropped ('25 µm' gave '25-m', metres)
         ("Ångström µ-drive №5", "angstrom-u-drive-no5"),
         ("Stage 25 \u00b5m, 40 \u03bcm", "stage-25-um-40-um"),  # micro sign, Greek mu
+        # but a Greek word's mu is one of its letters: 'βαθμίδα' gave 'u', and a name of
+        # Greek words alone the slug 'u' where it takes the file's name
+        ("Γωνιακή βαθμίδα", ""),
+        ("Μικρομετρική βαθμίδα 5 μm — Präzisions-Tisch", "5-um-prazisions-tisch"),
         ("压电马达", ""),
         ("x" * 300, "x" * 80),
         ("word " * 40, ("word-" * 16).rstrip("-")),

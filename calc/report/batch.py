@@ -125,6 +125,10 @@ _SPELT_OUT = str.maketrans(
         "µ": "u", "μ": "u",  # micro sign, Greek mu: micro as in '25 um' (dropped, 25 m)
     }
 )  # fmt: skip
+_GREEK = "[\u0370-\u03bb\u03bd-\u03ff\u1f00-\u1fff]"  # Greek letters, accented too, but mu
+_GREEK_WORD_MU = re.compile(f"(?<={_GREEK})[µμ]|[µμ](?={_GREEK})")
+"""A mu beside another Greek letter: a letter of a Greek word, dropped with the others,
+not micro ('Γωνιακή βαθμίδα' gave the slug 'u')."""
 
 
 def slugify(text: str) -> str:
@@ -140,8 +144,13 @@ def slugify(text: str) -> str:
 
     >>> slugify("Straße Øresund Æther Łódź Þór"), slugify("Stage 25 µm")
     ('strasse-oresund-aether-lodz-thor', 'stage-25-um')
+
+    but not the mu of a Greek word, which is dropped as its other letters are:
+
+    >>> slugify("Γωνιακή βαθμίδα"), slugify("βαθμίδα 5 μm")
+    ('', '5-um')
     """
-    spelt = text.translate(_SPELT_OUT)
+    spelt = _GREEK_WORD_MU.sub("", text).translate(_SPELT_OUT)
     ascii_text = unicodedata.normalize("NFKD", spelt).encode("ascii", "ignore").decode()
     slug = re.sub(r"[^a-z0-9]+", "-", ascii_text.lower()).strip("-")
     if len(slug) > SLUG_LENGTH:
