@@ -743,6 +743,45 @@ def test_the_caption_says_where_each_figure_has_a_time_axis_of_its_own() -> None
     assert "stick-slip and slip-slip are too far apart" not in html
 
 
+def _startup_periods_by_eq_60(motor: Motor, kappa: float, q: float = 0.99) -> int:
+    """p_q of continuous slip-slip from the sequences (55)-(56) of the paper, criterion
+    (60), and v̄∞ of eq. (57): written out here, apart from calc.startup's closed form."""
+    acc = evaluate(motor).accelerations
+    ad_plus, ad_minus = float(acc.ad_plus), float(acc.ad_minus)
+    a_r = kappa * float(acc.a0_plus)
+    dt1 = (2 * motor.stroke / a_r) ** 0.5
+    steady = (
+        ad_plus * (ad_minus - 2 * a_r) / (ad_minus - ad_plus) * (motor.stroke / (2 * a_r)) ** 0.5
+    )
+    v_min, v_max, p = 0.0, ad_plus * dt1, 1
+    while (v_max + v_min) / 2 < q * steady:
+        dt2 = v_max / (a_r - ad_minus)  # the rod, from rest, meets the slider
+        v_min = v_max + ad_minus * dt2  # eq. (55)
+        v_max = v_min + ad_plus * (dt1 - dt2)  # eq. (56)
+        p += 1
+    return p
+
+
+def test_the_caption_says_where_a_start_up_goes_on_beyond_its_figure() -> None:
+    """Figures 6-9 show at most 40 periods of the fastest mode; at kappa = 50 the paper's
+    motor needs 128 periods of continuous slip-slip, its fastest, to reach 0.99 v̄∞: figure 9
+    ends with the slider at about 80 % of it, which the caption must say."""
+    paper = parse_motor(PAPER_MOTOR.read_text(encoding="utf-8"))
+    motor = paper.replace(drive={"slip_slip_kappa": 50.0})
+    periods = _startup_periods_by_eq_60(motor, 50.0)
+    assert periods == 128
+    datasheet = build_datasheet(motor, date=DATE)
+    (sheet,) = datasheet.sheets
+    assert sheet.motion_cut == (
+        f"Figure 9 shows 40 of the {periods} periods its start-up to 0.99·v̄∞ takes "
+        "(T·p\u00a0=\u00a011495\u00a0µs, figure 11)."
+    )
+    assert sheet.motion_cut in render_html(datasheet)
+    # at kappa = 2 it takes 6 periods, and figure 9 shows 8.9
+    assert _startup_periods_by_eq_60(paper, 2.0) == 6
+    assert build_datasheet(paper, date=DATE).sheets[0].motion_cut == ""
+
+
 @pytest.mark.parametrize("drive", [{"slip_slip_kappa": 1e12}, {"stick_slip_kappa": 1.1e-12}])
 def test_a_datasheet_at_the_extreme_kappas(drive: dict[str, float]) -> None:
     """Figures 10-12 sweep from half the stick-slip operating point to 1.25 times the

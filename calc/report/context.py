@@ -40,7 +40,7 @@ from calc.modes import (
 )
 from calc.motor import Direction, Motor
 from calc.ranking import TIE_TOLERANCE, RankBy
-from calc.report.plots import Plot, kappa_plot, log_kappa, motion_plot
+from calc.report.plots import Plot, kappa_plot, log_kappa, motion_plot, motion_spans
 from calc.requirements import Check, Verdict, check_requirements
 from calc.trajectory import Trajectory, ideal_trajectory
 from calc.units import Measured, pretty_unit
@@ -164,6 +164,9 @@ class DirectionSheet:
     """True where each row of figures 6-9 has scales of its own (see ``_motion``)."""
     motion_figures_apart: bool = False
     """True where, moreover, each of figures 6-9 has a time axis of its own."""
+    motion_cut: str = ""
+    """Which of figures 6-9 end before the start-up of their mode does, and where
+    ('Figure 9 shows 40 of the 128 periods …'); '' where each shows it whole."""
     unchecked: str = ""
     """Why this direction was not checked ('Negative direction: not checked; …'); '' where
     it was."""
@@ -579,6 +582,24 @@ def _motion(evaluation: Evaluation, motor: Motor) -> tuple[list[Trajectory], lis
     return trajectories, titles, rows_apart, figures_apart
 
 
+def _startup_cut(results: Sequence[ModeResult], spans: Sequence[float], q: float) -> str:
+    """Sentences for the continuous modes whose figure (6-9) ends before their start-up
+    to q·v̄∞ does: a span of at most MOTION_PERIODS_MAX periods of the fastest mode shows
+    only the beginning of a start-up of more periods (slip-slip at a kappa above some 15
+    on the paper's motor)."""
+    sentences = []
+    for result, span in zip(results, spans, strict=True):
+        periods = result.startup_periods
+        if result.mode.continuous and span < periods * result.period * (1 - 1e-9):
+            shown = math.floor(span / result.period + 1e-9)
+            sentences.append(
+                f"{FIGURE_OF_MODE[result.mode]} shows {shown} of the {periods} periods its "
+                f"start-up to {exact_number(q)}·v̄∞ takes (T·p{NBSP}={NBSP}"
+                f"{_sig(result.startup_time * 1e6)}{NBSP}µs, figure 11)."
+            )
+    return " ".join(sentences)
+
+
 def _kappas(motor: Motor) -> np.ndarray:
     """The kappas of figures 10-12: from near 0 to beyond the slip-slip operating point,
     evenly spaced on the axis they are drawn on (linear or log, see
@@ -634,6 +655,11 @@ def _sheet(
         ),
         motion_rows_apart=apart,
         motion_figures_apart=figures_apart,
+        motion_cut=_startup_cut(
+            evaluation.modes,
+            motion_spans(trajectories, rows_apart=apart, figures_apart=figures_apart),
+            evaluation.q,
+        ),
     )
 
 

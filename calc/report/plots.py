@@ -1030,11 +1030,7 @@ def draw_motion_blocks(
     with ``figures_apart``, each block has a time axis of its own as well.
     """
     rows_apart = rows_apart or figures_apart
-    rows = (
-        [trajectories[i : i + 2] for i in range(0, len(trajectories), 2)]
-        if rows_apart
-        else [trajectories]
-    )
+    rows = _motion_rows(trajectories, rows_apart)
     each = [s for row in rows for s in _motion_scales(row, own_time=figures_apart)]
     if figures_apart:  # the displacement of each block on a scale of its own
         each = [
@@ -1063,6 +1059,24 @@ def draw_motion_blocks(
             axes[-1].set_xlabel(f"time t [{scales.time.unit}]")
         if index == 0:
             axes[0].legend(loc="upper left", ncols=2, handlelength=1.6, borderaxespad=0.2)
+
+
+def _motion_rows(
+    trajectories: Sequence[Trajectory], rows_apart: bool
+) -> list[Sequence[Trajectory]]:
+    """The trajectories that share scales: each row of two blocks, or all of them."""
+    if not rows_apart:
+        return [trajectories]
+    return [trajectories[i : i + 2] for i in range(0, len(trajectories), 2)]
+
+
+def motion_spans(
+    trajectories: Sequence[Trajectory], *, rows_apart: bool = False, figures_apart: bool = False
+) -> list[float]:
+    """The time [s] each block of :func:`motion_plot` shows, from 0: where its time axis
+    ends (see :func:`_motion_scales`), for the same ``rows_apart`` and ``figures_apart``."""
+    rows = _motion_rows(trajectories, rows_apart or figures_apart)
+    return [s.span for row in rows for s in _motion_scales(row, own_time=figures_apart)]
 
 
 def _own_displacement(shared: _MotionScales, alone: _MotionScales) -> _MotionScales:
