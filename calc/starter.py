@@ -113,7 +113,7 @@ def starter_text(name: str, *, schema: str | None, file: str) -> str:
         stem = Path(given).stem
         example = shlex.quote(stem if not stem.startswith(".") else "Lab stage")
         raise InputError.single(
-            f"{given!r} is a file name, but NAME is the motor's name; name the file with "
+            f"{describe(given)} is a file name, but NAME is the motor's name; name the file with "
             f"-o, e.g. inertia new {example} -o {shlex.quote(given)}",
             field="NAME",
         )
@@ -164,7 +164,7 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
         stem = file_stem(name)
         if not stem:
             raise InputError.single(
-                f"{name!r} makes no file name; name the file with -o FILE", field="NAME"
+                f"{describe(name)} makes no file name; name the file with -o FILE", field="NAME"
             )
         path = (path or Path()) / f"{stem}.yaml"
     shown = str(path)

@@ -286,6 +286,10 @@ def test_a_folder_where_the_file_would_go_is_said_at_once(tmp_path: Path) -> Non
     [
         ("***", "inertia new: NAME: '***' makes no file name; name the file with -o FILE"),
         ("../..", "inertia new: NAME: '../..' makes no file name; name the file with -o FILE"),
+        (  # quoted as every message quotes what was written, not as repr() (which gave '\\\\*')
+            "\\*",
+            "inertia new: NAME: '\\*' makes no file name; name the file with -o FILE",
+        ),
         ("   ", "inertia new: NAME: must not be blank"),
         (
             "a\nb",
@@ -301,6 +305,12 @@ def test_a_folder_where_the_file_would_go_is_said_at_once(tmp_path: Path) -> Non
             "motors/Lab stage.YML ",
             "inertia new: NAME: 'motors/Lab stage.YML' is a file name, but NAME is the motor's "
             "name; name the file with -o, e.g. inertia new 'Lab stage' -o 'motors/Lab stage.YML'",
+        ),
+        (  # a Windows path: its backslashes as written, where repr() doubled them
+            "C:\\motors\\lab.yaml",
+            "inertia new: NAME: 'C:\\motors\\lab.yaml' is a file name, but NAME is the "
+            "motor's name; name the file with -o, e.g. inertia new 'C:\\motors\\lab' -o "
+            "'C:\\motors\\lab.yaml'",
         ),
         (
             ".yaml",
