@@ -890,6 +890,33 @@ def test_help_of_a_window_of_unknown_width(inertia_command: str, columns: str) -
     assert max(sum(not unicodedata.combining(c) for c in line) for line in lines) == 80
 
 
+@pytest.mark.parametrize(
+    ("variables", "width"),
+    [  # rich pads each line to the width: 10**20 failed with an OverflowError, past a C
+        # index, and 10**7 took 20 s and 0.5 GB; both are cut to 10000 columns
+        ({"COLUMNS": "1" + "0" * 20}, 10_000),
+        ({"COLUMNS": "10000000"}, 10_000),
+        # digits to str.isdigit, which rich asks, but no number to int: a ValueError
+        ({"COLUMNS": "\u00b2"}, 80),
+        ({"LINES": "\u00b2"}, 80),
+    ],
+)
+def test_help_of_a_width_no_terminal_has(
+    inertia_command: str, variables: dict[str, str], width: int
+) -> None:
+    """A COLUMNS or LINES that rich cannot lay the help out in gives a help of a width it
+    can, rather than a traceback (exit code 1) or a run that fills the memory."""
+    env = {**os.environ, **variables}
+    done = subprocess.run(
+        [inertia_command, "modes", "--help"], capture_output=True, text=True, check=False,
+        env=env, timeout=60,
+    )  # fmt: skip
+    assert (done.returncode, done.stderr) == (0, "")
+    assert "Usage: inertia modes [OPTIONS]" in done.stdout
+    lines = done.stdout.splitlines()
+    assert max(sum(not unicodedata.combining(c) for c in line) for line in lines) == width
+
+
 def test_a_reader_that_goes_during_a_large_output_ends_the_run_quietly(
     inertia_command: str,
 ) -> None:

@@ -19,6 +19,7 @@ __all__ = ["app", "main"]
 def main() -> None:
     """The command, run: what `calc.__main__.main`, its entry point, calls."""
     _unknown_width_unset()
+    _terminal_size_bounded()
     typer.main.get_command(app).main(prog_name=PROGRAM)
 
 
@@ -29,3 +30,28 @@ def _unknown_width_unset() -> None:
     columns = os.environ.get("COLUMNS")
     if columns is not None and columns.strip("0") == "":
         del os.environ["COLUMNS"]
+
+
+# The widest help rich is asked for: it pads each line of the help to the width, so that
+# COLUMNS=10000000 (a script's "never wrap") took 20 s and 0.5 GB to write 370 MB of
+# spaces, 10**8 ran out of memory after minutes, and 10**20, past a C index, failed with
+# an OverflowError. No terminal is this wide.
+MAX_COLUMNS = 10_000
+
+
+def _terminal_size_bounded() -> None:
+    """COLUMNS and LINES as rich can use them: a width above :data:`MAX_COLUMNS` is that
+    width, and a value that is digits to ``str.isdigit`` but no number to ``int`` ('²'),
+    which rich took for one and failed on with a ValueError, is unset, as `shutil`
+    ignores it; rich then asks the terminal, or takes 80 columns."""
+    for name in ("COLUMNS", "LINES"):
+        value = os.environ.get(name)
+        if value is None or not value.isdigit():  # rich, like shutil, ignores it
+            continue
+        try:
+            number = int(value)
+        except ValueError:
+            del os.environ[name]
+            continue
+        if name == "COLUMNS" and number > MAX_COLUMNS:
+            os.environ[name] = str(MAX_COLUMNS)
