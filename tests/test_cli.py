@@ -899,6 +899,9 @@ def test_help_of_a_window_of_unknown_width(inertia_command: str, columns: str) -
         # digits to str.isdigit, which rich asks, but no number to int: a ValueError
         ({"COLUMNS": "\u00b2"}, 80),
         ({"LINES": "\u00b2"}, 80),
+        # typer's own most columns, read by int() whatever it holds
+        ({"TERMINAL_WIDTH": "abc"}, 80),
+        ({"TERMINAL_WIDTH": "1" + "0" * 20, "COLUMNS": "1" + "0" * 20}, 10_000),
     ],
 )
 def test_help_of_a_width_no_terminal_has(

@@ -43,15 +43,17 @@ def _terminal_size_bounded() -> None:
     """COLUMNS and LINES as rich can use them: a width above :data:`MAX_COLUMNS` is that
     width, and a value that is digits to ``str.isdigit`` but no number to ``int`` ('²'),
     which rich took for one and failed on with a ValueError, is unset, as `shutil`
-    ignores it; rich then asks the terminal, or takes 80 columns."""
-    for name in ("COLUMNS", "LINES"):
+    ignores it; rich then asks the terminal, or takes 80 columns. So is typer's own
+    TERMINAL_WIDTH, the most columns of its help, which it reads with ``int`` whatever
+    it holds: 'abc' failed with a ValueError, where it is now as if unset."""
+    for name in ("COLUMNS", "LINES", "TERMINAL_WIDTH"):
         value = os.environ.get(name)
-        if value is None or not value.isdigit():  # rich, like shutil, ignores it
-            continue
+        if not value or (name != "TERMINAL_WIDTH" and not value.isdigit()):
+            continue  # rich, like shutil, ignores it
         try:
             number = int(value)
         except ValueError:
             del os.environ[name]
             continue
-        if name == "COLUMNS" and number > MAX_COLUMNS:
+        if name != "LINES" and number > MAX_COLUMNS:
             os.environ[name] = str(MAX_COLUMNS)
