@@ -495,6 +495,18 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         ),
         (["mdoes", MOTOR], "inertia: mdoes: no such command; did you mean 'modes'?"),
         (["bogus"], "inertia: bogus: no such command (see 'inertia --help')"),
+        # the value as written, not as click's repr() quotes it ('a\\b', "it's", '\udcff')
+        (["mo\\des"], "inertia: mo\\des: no such command; did you mean 'modes'? (see"),
+        (["it's"], "inertia: it's: no such command (see 'inertia --help')"),
+        (["mo\udcffdes"], "inertia: mo\ufffddes: no such command; did you mean 'modes'?"),
+        (["modes", MOTOR, "--format", "a\\b"], "inertia modes: --format: 'a\\b' is not one of "
+         "'table', 'json', 'csv', 'markdown' (see 'inertia modes --help')"),
+        (["modes", MOTOR, "--direction", "it's"], "inertia modes: --direction: 'it's' is not "
+         "one of 'positive', 'negative' (see"),
+        (["modes", MOTOR, "--format", "js\udcffon"], "inertia modes: --format: 'js\ufffdon' is "
+         "not one of"),
+        (["modes", MOTOR, "--format", "\x1b[2J"], "inertia modes: --format: '\\x1b[2J' is not "
+         "one of"),
         ([""], "inertia: COMMAND: is empty; give a value"),  # an unset "$CMD"
         (["modes", MOTOR, "a", "b"], "inertia modes: a b: more arguments than the command takes"),
         (["datasheet", MOTOR, "--force=yes"], "inertia datasheet: --force: takes no value"),

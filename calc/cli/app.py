@@ -11,6 +11,7 @@ caught.
 
 from __future__ import annotations
 
+import ast
 import codecs
 import difflib
 import errno
@@ -28,7 +29,7 @@ import typer
 from typer.core import TyperGroup
 
 from calc import __version__
-from calc.errors import InputError, abridged, describe, listed, shortened
+from calc.errors import InputError, abridged, describe, listed, one_line, shortened
 from calc.interrupts import Terminated
 
 try:  # newer typer vendors click
@@ -180,18 +181,42 @@ _CLICK_FORMS = [
             r"\1: more arguments than the command takes",
         ),
         (
-            r"^No such command '([^']+)'\. Did you mean (.*)\?$",
+            r"^No such command '(.+)'\. Did you mean (.*)\?$",
             r"\1: no such command; did you mean \2?",
         ),
-        (r"^No such command '([^']+)'$", r"\1: no such command"),
+        (r"^No such command '(.+)'$", r"\1: no such command"),
     )
 ]
+
+# The value click quotes with repr(), which no other message does: 'a\\b' for the a\b
+# written, 'js\udcffon' for a byte that is no UTF-8, "it's" in double quotes
+_REPR = r"'(?:[^'\\\n]|\\.)*'" + "|" + r'"(?:[^"\\\n]|\\.)*"'
+_NAMES = r"'[^']+'(?: / '[^']+')*"
+_CLICK_REPRS = (
+    re.compile(rf"^(Invalid value for {_NAMES}: (?:Value error, )?)({_REPR})( is not one of )"),
+    re.compile(rf"^(No such command )({_REPR})(\.|$)"),
+)
+
+
+def _as_written(text: str) -> str:
+    """click's message with the value it quotes by repr() quoted as the tool's messages
+    quote what was written (:func:`calc.errors.describe`): its backslashes single, a byte
+    that is no UTF-8 as U+FFFD, a control character escaped; a command's name bare, as
+    the form of its message puts it before the colon."""
+    for pattern in _CLICK_REPRS:
+        found = pattern.match(text)
+        if found is None:
+            continue
+        value = ast.literal_eval(found.group(2))
+        quoted = describe(value) if "Invalid" in found.group(1) else f"'{one_line(value)}'"
+        return f"{found.group(1)}{quoted}{found.group(3)}{text[found.end() :]}"
+    return text
 
 
 def _one_line_message(text: str) -> str:
     """click's message in one line ('Choose from:' lists come one choice a line), in
     the tool's words and form ('--q: expected a number')."""
-    message = " ".join(text.split()).removesuffix(".").replace("Value error, ", "")
+    message = " ".join(_as_written(text).split()).removesuffix(".").replace("Value error, ", "")
     for pattern, form in _CLICK_FORMS:
         message = pattern.sub(form, message)
     name, colon, rest = message.partition(": ")  # a name the forms took out of its quotes
