@@ -813,8 +813,7 @@ def _motion_scales(
     with ``own_time``, that of each block where its trajectory ends, the other scales
     holding all of every trajectory.
     """
-    ends = [float(t.time[-1]) for t in trajectories]
-    spans = ends if own_time else [min(ends)] * len(ends)
+    spans = _time_spans(trajectories, own_time=own_time)
     span = min(spans)
     shown = [t.time <= end for t, end in zip(trajectories, spans, strict=True)]
 
@@ -847,6 +846,13 @@ def _motion_scales(
         data=data,
     )
     return [replace(shared, span=end, time=_time_scale(end)) for end in spans]
+
+
+def _time_spans(trajectories: Sequence[Trajectory], *, own_time: bool = False) -> list[float]:
+    """Where the time axis of each block ends (see :func:`_motion_scales`): where the
+    shortest trajectory ends, or with ``own_time`` where its own does."""
+    ends = [float(t.time[-1]) for t in trajectories]
+    return ends if own_time else [min(ends)] * len(ends)
 
 
 def _jumps(trajectory: Trajectory) -> NDArray[np.intp]:
@@ -1074,9 +1080,9 @@ def motion_spans(
     trajectories: Sequence[Trajectory], *, rows_apart: bool = False, figures_apart: bool = False
 ) -> list[float]:
     """The time [s] each block of :func:`motion_plot` shows, from 0: where its time axis
-    ends (see :func:`_motion_scales`), for the same ``rows_apart`` and ``figures_apart``."""
+    ends (see :func:`_time_spans`), for the same ``rows_apart`` and ``figures_apart``."""
     rows = _motion_rows(trajectories, rows_apart or figures_apart)
-    return [s.span for row in rows for s in _motion_scales(row, own_time=figures_apart)]
+    return [end for row in rows for end in _time_spans(row, own_time=figures_apart)]
 
 
 def _own_displacement(shared: _MotionScales, alone: _MotionScales) -> _MotionScales:
