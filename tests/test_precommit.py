@@ -3,7 +3,7 @@
 `pre-commit try-repo` installs inertia-calc from a git repository of this working tree
 (tracked files and new ones, as they are now) into an environment of its own and runs
 the hook `inertia-check` on the staged files of a temporary repository of motor files.
-That install takes most of a minute, every time (try-repo keeps no store), so it is done
+That install takes 15-20 s, every time (try-repo keeps no store), so it is done
 once, on staged files of every kind. The README's .pre-commit-config.yaml is checked by
 pre-commit's own validator; the README's GitHub Actions workflow is read as YAML and the
 commands of its steps are run as a runner runs them, in bash with -eo pipefail.
@@ -82,6 +82,10 @@ def environment(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     """pre-commit's own store in a temporary folder, shared by the tests of this module."""
     env = {**os.environ, "PRE_COMMIT_HOME": str(tmp_path_factory.mktemp("pre-commit-home"))}
     env.pop("PRE_COMMIT", None)
+    # the hook's environment is used once: compiling its 300 MB of packages to bytecode
+    # as pip installs them took 20 of its 40 s, for modules that are never imported
+    # (pip's --no-compile; PIP_NO_COMPILE=1 would mean the opposite, pip issue 5735)
+    env["PIP_COMPILE"] = "0"
     env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
     return env
 
