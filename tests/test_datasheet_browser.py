@@ -186,9 +186,12 @@ def test_every_cell_holds_its_text_at_any_width(
     of its cell into the next: T·p₀.₉₉ ran 2 px into its unit in a 600 px window, a
     limit of '≤ 1000 m/s²' 5 px out of its column at 700 px, and one of '≤ 0.13297781
     kHz' 21-30 px at every width. Nor is a number broken across lines, as a rod
-    acceleration of 24 digits was, and '1.85982e-10' after its '-' in a phone's window."""
+    acceleration of 24 digits was, and '1.85982e-10' after its '-' in a phone's window.
+    One page, its window resized as a user drags it: laid out anew at each width."""
+    visit = Visit(browser, pages[key], width=360)
     for width in (360, 390, 500, 600, 700, 756, A4_WIDTH):
-        visit = Visit(browser, pages[key], width=width)
+        visit.page.set_viewport_size({"width": width, "height": 1123})
+        assert visit.page.evaluate("window.innerWidth") == width
         spilling = visit.page.evaluate(
             """() => [...document.querySelectorAll('table td, table th')]
                  .filter(c => c.scrollWidth > c.clientWidth + 1)
@@ -202,7 +205,7 @@ def test_every_cell_holds_its_text_at_any_width(
         )
         assert broken == [], (width, broken)
         assert visit.page.evaluate("document.documentElement.scrollWidth") <= width
-        visit.page.close()
+    visit.page.close()
 
 
 @pytest.mark.parametrize("key", ["paper", "inclined"])
