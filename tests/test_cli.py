@@ -935,10 +935,11 @@ def test_help_of_a_width_no_terminal_has(
 def test_a_reader_that_goes_during_a_large_output_ends_the_run_quietly(
     inertia_command: str,
 ) -> None:
-    """`inertia sweep ... | head -c 100` of 35 MB of CSV: the reader goes while the output
-    is being written, which cut one large write short without an error (exit 0)."""
+    """`inertia sweep ... | head -c 100` of 3.5 MB of CSV (50 pipe buffers): the reader
+    goes while the output is being written, which cut one large write short without an
+    error (exit 0)."""
     buffered = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
-    args = ["sweep", MOTOR, "--kappa", "0.1:4:100000", "--format", "csv"]
+    args = ["sweep", MOTOR, "--kappa", "0.1:4:10000", "--format", "csv"]
     # unbuffered, Python's text stream writes through and passes over a short write
     for env in (buffered, {**buffered, "PYTHONUNBUFFERED": "1"}):
         with subprocess.Popen(
