@@ -137,6 +137,21 @@ def character_name(char: str) -> str:
     return f"U+{ord(char):04X} {unicodedata.name(char, '')}".rstrip()
 
 
+def characters(chars: Sequence[str], at_most: int = 12) -> str:
+    """Characters as a message names them: quoted, then their code points, which tell
+    apart those that cannot be seen; the first ``at_most`` of them.
+
+    >>> print(characters(["焦", "\U000f0041"]))
+    '焦󰁁' (U+7126, U+F0041)
+    >>> print(characters(list("abcde"), at_most=2))
+    'ab' (U+0061, U+0062) and 3 more
+    """
+    shown = chars[:at_most]
+    more = f" and {len(chars) - at_most} more" if len(chars) > at_most else ""
+    codes = ", ".join(f"U+{ord(char):04X}" for char in shown)
+    return f"{describe(''.join(shown))} ({codes}){more}"
+
+
 def listed(words: Sequence[str]) -> str:
     """``words`` as a sentence lists them: 'a', 'a and b', 'a, b and c'.
 

@@ -1622,3 +1622,49 @@ def test_a_kappa_that_would_not_change_a_two_sine_of_its_own_frequency_is_refuse
     with pytest.raises(InputError, match=r"^kappa: has no effect .* \(--frequency\);"):
         simulate_drive(motor, "continuous-slip-slip", kappa=3.0, signal=spec)
     assert simulate_drive(motor, "continuous-slip-slip", signal=spec).to_dict()["kappa"] is None
+
+
+def test_characters_its_font_lacks_are_said_in_one_line(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """--plot of a motor named in characters DejaVu Sans lacks (a name in Chinese; here
+    of the private use area, which no font has): matplotlib warned twice per character
+    and figure, two lines each with a line of the tool's source; now one line names them,
+    once the figure is written, and the command ends as it would (0)."""
+    from test_datasheet_batch import NO_GLYPHS
+
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    named = re.sub(r"(?m)^name: .*$", f'name: "Motor {NO_GLYPHS}"', text, count=1)
+    motor = tmp_path / "boxed.yaml"
+    motor.write_text(named, encoding="utf-8")
+    figure = tmp_path / "figure.png"
+    done = subprocess.run(
+        [inertia_command, "simulate", str(motor), "--mode", "continuous-slip-slip",
+         "--plot", str(figure), "--format", "json"],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["motor"]["name"] == f"Motor {NO_GLYPHS}"
+    assert figure.read_bytes().startswith(b"\x89PNG")
+    assert done.stderr == (
+        f"inertia simulate: --plot: '{figure}': DejaVu Sans has no '{NO_GLYPHS}' (U+F0041, "
+        "U+F0042), drawn as boxes (the figure's font has Latin, Greek, Cyrillic, Hebrew "
+        "and Arabic letters)\n"
+    )
+
+
+def test_other_warnings_of_drawing_are_not_lost() -> None:
+    import warnings
+
+    from calc.cli.simulate import _missing_glyphs
+
+    def draw() -> list[tuple[str, str]]:
+        with _missing_glyphs() as missing:
+            warnings.warn("Glyph 28966 (\\N{CJK UNIFIED IDEOGRAPH-7126}) missing from font(s) "
+                          "DejaVu Sans.", UserWarning, stacklevel=1)  # fmt: skip
+            warnings.warn("something else", RuntimeWarning, stacklevel=1)
+        return missing
+
+    with pytest.warns(RuntimeWarning, match="something else"):
+        missing = draw()
+    assert missing == [("焦", "DejaVu Sans")]

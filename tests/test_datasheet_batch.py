@@ -1475,3 +1475,33 @@ def test_no_folder_matplotlib_can_write_is_one_line_before_anything_is_made(
             "nor a temporary folder; set MPLCONFIGDIR to a folder that can be written\n"
         )
         assert not out.exists()
+
+
+# Characters of the supplementary private use area, which no font of a machine that
+# runs the tests has (a CJK font may be installed): a name in Chinese where only DejaVu is
+NO_GLYPHS = "\U000f0041\U000f0042"
+
+
+def test_characters_no_font_has_are_said_once_per_pdf(inertia_command: str, tmp_path: Path) -> None:
+    """A motor named in characters no installed font has: WeasyPrint draws boxes in the
+    PDF and logs a warning for each, which nothing showed, so the user learnt of it only
+    by looking. Now one line per PDF names them; the datasheets are made (exit code 0),
+    and a motor whose characters a font has, or an HTML alone, says nothing."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    boxed = write(motors, "boxed.yaml", motor_text(f"Motor {NO_GLYPHS} {NO_GLYPHS[::-1]}"))
+    write(motors, "plain.yaml", motor_text("Motor μ-Ω"))  # DejaVu has Greek letters
+    out = tmp_path / "out"
+    done = run(inertia_command, str(motors), "-o", str(out), "-j", "2")
+    assert (done.returncode, done.stdout) == (0, ""), done.stderr
+    assert files_in(out) == ["index.html", "motor-u.html", "motor-u.pdf", "motor.html",
+                             "motor.pdf"]  # fmt: skip
+    assert done.stderr == (
+        f"{boxed}: '{out / 'motor.pdf'}': no installed font has '{NO_GLYPHS}' (U+F0041, U+F0042), "
+        "drawn as boxes in the PDF (the HTML shows them in the reader's fonts); install a "
+        "font that has them (Chinese, Japanese, Korean: Debian's fonts-noto-cjk) and make "
+        "it again\n"
+    )
+    err = io.StringIO()
+    assert make_datasheets([str(boxed)], tmp_path / "html", formats=("html",), stderr=err) == 0
+    assert err.getvalue() == ""

@@ -22,7 +22,8 @@ inline, nothing fetched) and .pdf (A4). A directory stands for the *.yaml and *.
 files directly in it (not those whose names start with a dot). With more than one \
 motor file, or a directory (even of one), OUTDIR/index.html compares them \
 and links their datasheets. A bad file is reported and skipped; the exit code is then \
-2 (1 if a bug of inertia-calc stopped a datasheet: reported with its traceback). \
+2 (1 if a bug of inertia-calc stopped a datasheet: reported with its traceback). A \
+PDF with characters no installed font has is made with boxes for them, and said so. \
 Files are written atomically (temporary file, then rename). A file in OUTDIR \
 is replaced only if inertia-calc made it (or with --force); OUTDIR is created only \
 when there is a datasheet to write. The date printed is \

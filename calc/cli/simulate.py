@@ -6,7 +6,9 @@ from __future__ import annotations
 
 import io
 import os
+import re
 import sys
+import warnings
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from enum import StrEnum
@@ -16,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 import typer
 
 from calc import __version__
-from calc.cli.app import app, choice, emit, print_json
+from calc.cli.app import PROGRAM, app, choice, emit, print_json
 from calc.cli.query import (
     Broken,
     CriterionChoice,
@@ -30,7 +32,7 @@ from calc.cli.query import (
     quantity_option,
     whole_number_within,
 )
-from calc.errors import InputError, describe, shortened
+from calc.errors import InputError, characters, describe, shortened
 from calc.files import CREATOR, check_writable, file_in_the_way, is_folder
 
 if TYPE_CHECKING:
@@ -296,17 +298,20 @@ def _periods_done(done: int, velocity: float) -> str:
     return f"{done:,} periods, the last one at {velocity * 1e3:.6g} mm/s"
 
 
-def _save(figure: Any, plot: Path, force: bool) -> None:
+def _save(figure: Any, plot: Path, force: bool, command: str) -> None:
     """Draw into memory, then write the file atomically: it is replaced whole or not at
     all. A link to a figure inertia-calc drew is followed, one to anything else (which
     only --force lets through) is replaced itself. Without --force, a file made there
     while the command ran (the look at its start was seconds or hours before) is not
-    replaced either, unless inertia-calc drew it."""
+    replaced either, unless inertia-calc drew it. Characters its font lacks (a motor
+    named in Chinese) are said in one line once it is written, not in matplotlib's two
+    lines of warning for each."""
     from calc.files import write_atomic, write_new
 
     kind = plot.suffix.lower().lstrip(".")
     buffer = io.BytesIO()
-    figure.savefig(buffer, format=kind, metadata=PLOT_METADATA[kind])
+    with _missing_glyphs() as missing:
+        figure.savefig(buffer, format=kind, metadata=PLOT_METADATA[kind])
     drawn_here = _drawn_here(plot)
     target = os.path.realpath(plot) if drawn_here else plot
     try:
@@ -318,6 +323,36 @@ def _save(figure: Any, plot: Path, force: bool) -> None:
         raise _not_drawn_here(plot) from None
     except OSError as exc:
         raise _cannot_write(plot, exc) from None
+    if missing:
+        fonts = " and ".join(dict.fromkeys(font for _, font in missing))
+        print(
+            f"{PROGRAM} {command}: --plot: '{plot}': {fonts} has no "
+            f"{characters([char for char, _ in missing])}, drawn as boxes (the figure's "
+            "font has Latin, Greek, Cyrillic, Hebrew and Arabic letters)",
+            file=sys.stderr,
+        )
+
+
+# matplotlib's warning for each character its font lacks (matplotlib/_text_helpers.py)
+MISSING_GLYPH = re.compile(r"Glyph (\d+) \(.*\) missing from font\(s\) (.+)\.")
+
+
+@contextmanager
+def _missing_glyphs() -> Iterator[list[tuple[str, str]]]:
+    """The characters, each once with its font's name, that matplotlib warns it has no
+    glyph for while it draws in the block; its other warnings are warned on."""
+    found: list[tuple[str, str]] = []
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        yield found
+    for warning in caught:
+        matched = MISSING_GLYPH.fullmatch(str(warning.message))
+        if matched is None:
+            warnings.warn_explicit(
+                warning.message, warning.category, warning.filename, warning.lineno
+            )
+        elif (char := chr(int(matched[1]))) not in (seen[0] for seen in found):
+            found.append((char, matched[2]))
 
 
 @app.command(epilog=SIMULATE_EPILOG)
@@ -439,7 +474,7 @@ def simulate(
     if plot_file is not None:
         from calc.simulation_plots import simulation_figure
 
-        _save(simulation_figure(report), plot_file, force)
+        _save(simulation_figure(report), plot_file, force, "simulate")
     if output_format is SimulateFormat.json:
         print_json(report.to_dict())
     elif output_format is SimulateFormat.csv:
@@ -529,7 +564,7 @@ def study(
     if plot_file is not None:
         from calc.simulation_plots import study_figure
 
-        _save(study_figure(result), plot_file, force)
+        _save(study_figure(result), plot_file, force, "study")
     if output_format is SimulateFormat.json:
         print_json(result.to_dict())
     elif output_format is SimulateFormat.csv:

@@ -50,7 +50,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from calc import heap, interrupts
-from calc.errors import InputError, Problem
+from calc.errors import InputError, Problem, characters
 from calc.files import (
     MOTOR_SUFFIXES,
     identity,
@@ -226,6 +226,8 @@ class Outcome:
     problems: tuple[Problem, ...] = ()
     bug: str | None = None
     """The traceback of an error of inertia-calc's own that stopped the job (see BUG)."""
+    notes: tuple[str, ...] = ()
+    """What the user should know of datasheets made all the same (see :func:`_boxes`)."""
 
 
 BUG = (
@@ -312,7 +314,7 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     """Make the datasheets of one motor file (in a worker process or not)."""
     from calc.motorfile import load_motor
     from calc.report.context import build_datasheet, index_entry
-    from calc.report.render import render_html, render_pdf
+    from calc.report.render import drawn_as_boxes, render_html, render_pdf
 
     try:
         motor = load_motor(job.file)
@@ -322,7 +324,7 @@ def make_job(job: Job, date: dt.date) -> Outcome:
     # the rest of it), or that is lost in a finalizer, is raised again before anything
     # is written: not a PDF with a figure missing, and a batch that ends as it was told.
     try:
-        with interrupts.not_swallowed(*STOPPING):
+        with interrupts.not_swallowed(*STOPPING), drawn_as_boxes() as boxes:
             sheet = build_datasheet(motor, date=date)
             html = render_html(sheet)
             # Every format is made before any is written: an interrupt while the PDF is
@@ -344,7 +346,8 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         write_all_atomic([(path, data) for _, path, data in made], job.tag)
     except OSError as exc:  # a full disk, a quota, a file system that refuses
         return Outcome(problems=(_unwritable(exc.filename, exc, job.file),))
-    outcome = Outcome(entry=entry)
+    pdf = next((str(path) for fmt, path, _ in made if fmt == "pdf"), None)
+    outcome = Outcome(entry=entry, notes=(_boxes(job.file, pdf, boxes),) if boxes and pdf else ())
     with interrupts.not_swallowed(*STOPPING):  # their finalizers run here
         gc.collect()  # the datasheet's reference cycles, now: memory stays that of one datasheet
     if _Worker.active and not _Worker.settled:
@@ -355,6 +358,17 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         gc.freeze()
         _Worker.settled = True
     return outcome
+
+
+def _boxes(file: str, pdf: str, chars: Sequence[str]) -> str:
+    """The note of a PDF with characters drawn as boxes, for no installed font has them
+    (a motor named in Chinese where only DejaVu is installed): the PDF is made, but the
+    user would not know that it shows boxes until they look."""
+    return (
+        f"{file}: '{pdf}': no installed font has {characters(chars)}, drawn as boxes in the "
+        "PDF (the HTML shows them in the reader's fonts); install a font that has them "
+        "(Chinese, Japanese, Korean: Debian's fonts-noto-cjk) and make it again"
+    )
 
 
 def _bug(exc: Exception, file: str) -> Outcome:
@@ -512,12 +526,17 @@ def _terminate_as_exit() -> Iterator[None]:
 
 
 def _report(
-    problems: Sequence[Problem], say: Callable[[str], None], bug: str | None = None
+    problems: Sequence[Problem],
+    say: Callable[[str], None],
+    bug: str | None = None,
+    notes: Sequence[str] = (),
 ) -> None:
     for problem in problems:
         say(str(problem))
     if bug is not None:
         say(bug.rstrip("\n"))
+    for note in notes:
+        say(note)
 
 
 def make_datasheets(
@@ -857,7 +876,7 @@ def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome
     ``show``, advances a progress bar on ``err`` (rich), above which they print."""
     if not show or total == 0:
         yield lambda outcome: _report(
-            outcome.problems, lambda line: print(line, file=err), outcome.bug
+            outcome.problems, lambda line: print(line, file=err), outcome.bug, outcome.notes
         )
         return
     from rich.console import Console
@@ -873,7 +892,7 @@ def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome
             console.print(line, markup=False, emoji=False, soft_wrap=True)
 
         def advance(outcome: Outcome) -> None:
-            _report(outcome.problems, say, outcome.bug)
+            _report(outcome.problems, say, outcome.bug, outcome.notes)
             bar.advance(task)
 
         yield advance

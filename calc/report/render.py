@@ -9,7 +9,9 @@ else, so no text of a motor file can make it read a local file or the network.
 from __future__ import annotations
 
 import functools
-from collections.abc import Sequence
+import logging
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from importlib import resources
 from typing import Any
 
@@ -50,6 +52,43 @@ def _fetcher_class() -> type[Any]:
 def data_only_fetcher() -> Any:
     """A new :class:`DataOnlyFetcher` (a ``weasyprint.urls.URLFetcher``)."""
     return _fetcher_class()()
+
+
+# WeasyPrint's warning for each character it finds in no font (weasyprint/draw/text.py)
+NO_FONT_WARNING = ".notdef glyph rendered for Unicode string unsupported by fonts"
+
+
+@contextmanager
+def drawn_as_boxes() -> Iterator[list[str]]:
+    """The characters that no installed font has, each once, in the order met, of the PDFs
+    made in the block: WeasyPrint draws each as a box (.notdef) and says so in a logged
+    warning, which no handler of the tool's would show.
+
+    >>> with drawn_as_boxes() as boxes:
+    ...     logging.getLogger("weasyprint").warning(NO_FONT_WARNING + ': "%s"', "焦")
+    >>> boxes
+    ['焦']
+    """
+    found: list[str] = []
+
+    class Collect(logging.Handler):
+        def emit(self, record: logging.LogRecord) -> None:
+            if str(record.msg).startswith(NO_FONT_WARNING) and record.args:
+                char = str(record.args[0])  # type: ignore[index]
+                if char not in found:
+                    found.append(char)
+
+    logger = logging.getLogger("weasyprint")
+    handler = Collect(logging.WARNING)
+    level = logger.level
+    if logger.getEffectiveLevel() > logging.WARNING:  # else no such record is made
+        logger.setLevel(logging.WARNING)
+    logger.addHandler(handler)
+    try:
+        yield found
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(level)
 
 
 def import_weasyprint() -> None:
