@@ -33,7 +33,7 @@ import dataclasses
 import functools
 import math
 from abc import ABC, abstractmethod
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
@@ -41,6 +41,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from calc.modes import Mode, rounded_toward, short_number
+from calc.ranking import ReadOnlyMapping
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -77,8 +78,8 @@ class DriveSignal(ABC):
     """'ideal', 'pullback', 'fourier' or 'two-sine'."""
     mode: Mode | None
     """The ideal mode the signal is derived from (None for the two-sine signal)."""
-    parameters: dict[str, Any]
-    """What defines the signal, for reports (SI)."""
+    parameters: Mapping[str, Any]
+    """What defines the signal, for reports (SI); read-only."""
     parabolic: ClassVar[bool] = False
     """Whether x_R'' is constant in every piece."""
 
@@ -149,12 +150,31 @@ class DriveSignal(ABC):
         equals the one it copies, where each was equal to itself alone."""
         if type(other) is not type(self):
             return NotImplemented
-        names = [f.name for f in dataclasses.fields(self) if f.init]  # type: ignore[arg-type]
-        return all(_same(getattr(self, name), getattr(other, name)) for name in names)
+        return all(_same(getattr(self, name), getattr(other, name)) for name in _definition(self))
 
     def __hash__(self) -> int:
         """Of what equal signals share; a signal is immutable, its definition frozen."""
         return hash((type(self).__name__, self.kind, self.period))
+
+    def _freeze(self, arrays: Mapping[str, type]) -> None:
+        """Take the definition as read-only copies: the ``arrays`` named (of their dtype)
+        and :attr:`parameters`, so that no edit of what was given, nor of what the signal
+        holds, makes it say one thing (==, describe()) and simulate another (the pieces
+        and coefficients precomputed from them)."""
+        for name, dtype in arrays.items():
+            array: NDArray[Any] = np.array(getattr(self, name), dtype=dtype)
+            array.setflags(write=False)
+            object.__setattr__(self, name, array)
+        object.__setattr__(self, "parameters", ReadOnlyMapping(self.parameters))
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        """A signal unpickled (from a process pool, by copy.deepcopy) is read-only as the
+        one pickled: pickle makes its arrays anew, writable, and calls no __post_init__."""
+        self.__dict__.update(state)
+        for name in _definition(self):
+            value = getattr(self, name)
+            if isinstance(value, np.ndarray):
+                value.setflags(write=False)
 
     def describe(self) -> dict[str, Any]:
         """The signal for reports and JSON: kind, period, frequencies, parameters (SI)."""
@@ -167,6 +187,11 @@ class DriveSignal(ABC):
             "peak_acceleration": self.peak_acceleration(),
             **self.parameters,
         }
+
+
+def _definition(signal: DriveSignal) -> list[str]:
+    """The names of the fields that define a signal: those given to it."""
+    return [f.name for f in dataclasses.fields(signal) if f.init]  # type: ignore[arg-type]
 
 
 def _same(a: object, b: object) -> bool:
@@ -192,11 +217,12 @@ class PiecewiseSignal(DriveSignal):
     """a_i [m/s^2]."""
     kind: str = "ideal"
     mode: Mode | None = None
-    parameters: dict[str, Any] = field(default_factory=dict)
+    parameters: Mapping[str, Any] = field(default_factory=dict)
     parabolic: ClassVar[bool] = True
     _pieces: list[tuple[float, float, float, float]] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        self._freeze(dict.fromkeys(("starts", "position", "velocity", "acceleration"), float))
         pieces = list(
             zip(
                 *(
@@ -291,7 +317,7 @@ class TrigSignal(DriveSignal):
     """C_k, k = 1..N [m]."""
     kind: str = "fourier"
     mode: Mode | None = None
-    parameters: dict[str, Any] = field(default_factory=dict)
+    parameters: Mapping[str, Any] = field(default_factory=dict)
     _derived: list[ComplexArray] = field(init=False, repr=False)
     _horner: list[tuple[complex, complex, complex]] = field(init=False, repr=False)
     _phases: ComplexArray | None = field(init=False, repr=False)
@@ -301,6 +327,7 @@ class TrigSignal(DriveSignal):
     _on_grid: dict[int, FloatArray] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        self._freeze({"coefficients": complex})
         omega = 2.0 * math.pi / self.period
         k = np.arange(1, len(self.coefficients) + 1)
         # C_k (i k omega)^n: the coefficients of the n-th derivative; as Python complexes,

@@ -3,7 +3,10 @@ their own definitions (stroke, rest at the start, pull-back time, two-sine form)
 
 from __future__ import annotations
 
+import copy
+import json
 import math
+import pickle
 import re
 
 import numpy as np
@@ -16,6 +19,7 @@ from strategies import motors, slip_kappas, stick_kappas
 from calc.modes import Mode, indicators
 from calc.signals import (
     DriveSignal,
+    PiecewiseSignal,
     TrigSignal,
     find_crossings,
     fourier_signal,
@@ -458,3 +462,52 @@ def test_the_period_at_kappa_one_gives_back_a0_in_the_continuous_modes() -> None
         assert math.isnan(slip) if back <= a0p else slip == back
     assert above > 0  # the rounding this is about
     assert equal > 0
+
+
+DEFINITION = {PiecewiseSignal: ("starts", "position", "velocity", "acceleration"),
+              TrigSignal: ("coefficients",)}  # fmt: skip
+
+
+@pytest.mark.parametrize("name", list(SIGNALS))
+def test_a_signal_s_definition_is_read_only_and_pickles_as_it_is(name: str) -> None:
+    """A signal's arrays and parameters took writes: signal.starts[1] = ... changed ==
+    and describe() while the pieces precomputed from them, which the simulator reads
+    (state_in), stayed as they were, so that it said one thing and simulated another.
+    They are read-only, unpickled (a process pool) or deep-copied too, and those copies
+    equal the signal and describe it alike."""
+    signal = SIGNALS[name]()
+    described = signal.describe()
+    for copied in (signal, pickle.loads(pickle.dumps(signal)), copy.deepcopy(signal)):
+        assert copied == signal
+        assert copied.describe() == described
+        json.dumps(copied.describe())  # the mapping of parameters is written as a dict's
+        for field in DEFINITION[type(signal)]:
+            with pytest.raises(ValueError, match="read-only"):
+                getattr(copied, field)[0] = 1.0
+        with pytest.raises(TypeError):
+            copied.parameters["period"] = 1.0  # type: ignore[index]
+    assert signal.describe() == described
+    # what the simulator reads is what the signal says, to rounding (its scalar sums
+    # against the vectorized ones, as test_derivatives_are_those_of_the_position finds)
+    tau = 0.3 * signal.period
+    piece = int(np.searchsorted(signal.breakpoints, tau, side="right")) - 1
+    x, v, a = (float(value[0]) for value in signal.evaluate(np.array([tau])))
+    assert signal.state_in(tau, piece) == pytest.approx((x, v, a), rel=1e-12, abs=1e-18)
+
+
+def test_a_signal_keeps_its_own_copy_of_the_arrays_it_is_given() -> None:
+    """The arrays given to a signal are copied: an edit of the caller's own, after, does
+    not reach the signal's, which the simulator's pieces were computed from."""
+    starts, zeros, acceleration = np.array([0.0, 1e-4]), np.zeros(2), np.array([100.0, 0.0])
+    signal = PiecewiseSignal(2e-4, starts, zeros, zeros, acceleration, parameters={"a": 1.0})
+    again = PiecewiseSignal(2e-4, starts.copy(), zeros, zeros, acceleration.copy())
+    starts[1] = 5e-5
+    acceleration[0] = 1.0
+    assert signal.starts.tolist() == [0.0, 1e-4]
+    assert signal.acceleration.tolist() == [100.0, 0.0]
+    assert signal.state_in(1e-4, 0) == again.state_in(1e-4, 0)
+    assert starts.flags.writeable  # the caller's arrays are left as they were
+    coefficients = np.array([1e-6j, 2e-7])
+    trig = TrigSignal(1e-3, 1e-6, coefficients)
+    coefficients[0] = 0.0
+    assert trig.coefficients[0] == 1e-6j

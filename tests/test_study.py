@@ -881,6 +881,14 @@ def test_a_simulation_compares_by_value_and_stays_frozen_when_copied(
         for array in (*sim.stats, *sim.segments):
             with pytest.raises(ValueError, match="read-only"):
                 array[0] = 0
+        # and so is the signal it simulated, whose edit changed ==, but not the pieces run
+        signal = copied.signal
+        defined = [getattr(signal, f.name) for f in dataclasses.fields(signal) if f.init]
+        for array in (value for value in defined if isinstance(value, np.ndarray)):
+            with pytest.raises(ValueError, match="read-only"):
+                array[0] = 0
+        with pytest.raises(TypeError):
+            signal.parameters["kappa"] = 0  # type: ignore[index]
     other = simulate_drive(paper_motor, mode, signal=spec, q=0.9)
     assert other != report  # the same run but for q, which is part of the simulation
     assert dataclasses.replace(report.simulation, q=0.9) != report.simulation
