@@ -324,7 +324,7 @@ def _file_dict(result: FileResult) -> dict[str, Any]:
                 "value_in_unit": f.check.value / f.check.scale,
                 "limit_in_unit": f.check.limit_in_unit,
                 "passed": f.check.passed,
-                "message": f.check.describe(),
+                "message": f.check.describe(as_written=True),  # JSON: the file's unit
             }
             for f in result.findings
         ],

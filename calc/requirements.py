@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import operator
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from decimal import Decimal
 
 from calc.evaluation import Evaluation, ModeResult, evaluate
 from calc.modes import Mode, numbers_apart
 from calc.motor import Direction, Motor, check_motor
-from calc.units import Measured
+from calc.units import Measured, readable_unit
 
 
 @dataclass(frozen=True)
@@ -43,31 +44,54 @@ class Check:
     written: float | None = None
     """The limit as the file writes it, in ``unit`` ('10 g0': 10, where limit / scale
     gives 10.000000000000002); None for plain numbers."""
+    shown_unit: str | None = None
+    """The unit a person is shown value and limit in, where ``unit`` would read badly
+    (0.0003531 mm shown as 0.3531 um: :func:`calc.units.readable_unit`); None: ``unit``."""
+    shown_scale: float | None = None
+    """SI value of one ``shown_unit``."""
 
     @property
     def limit_in_unit(self) -> float:
         return self.written if self.written is not None else self.limit / self.scale
 
-    def compared(self, whole: bool = False) -> tuple[str, str, str]:
+    def in_shown_unit(self, as_written: bool = False) -> tuple[str, float, float]:
+        """The unit value and limit are shown in, its scale, and the limit in it."""
+        if as_written or self.shown_unit is None or self.shown_scale is None:
+            return self.unit, self.scale, self.limit_in_unit
+        if self.written is None:
+            return self.shown_unit, self.shown_scale, self.limit / self.shown_scale
+        # the limit's digits as written, the decimal point moved (0.0001 mm: 0.1 um)
+        ratio = Decimal(repr(self.scale)) / Decimal(repr(self.shown_scale))
+        return self.shown_unit, self.shown_scale, float(Decimal(repr(self.written)) * ratio)
+
+    def compared(self, whole: bool = False, as_written: bool = False) -> tuple[str, str, str]:
         """('39.37', '<', '50'): the value, how it compares and the limit, in the file's
-        unit; a failing value never reads as its limit. With ``whole``, large numbers are
-        written in full, without an exponent (:func:`calc.modes.in_full`)."""
+        unit (or, unless ``as_written``, in ``shown_unit`` where it has one); a failing
+        value never reads as its limit. With ``whole``, large numbers are written in
+        full, without an exponent (:func:`calc.modes.in_full`)."""
         relation = (
             ("≥" if self.bound == "min" else "≤")
             if self.passed
             else ("<" if self.bound == "min" else ">")
         )
-        value, limit = self.value / self.scale, self.limit_in_unit
+        _, scale, limit = self.in_shown_unit(as_written)
+        value = self.value / scale
         if value == limit and self.value != self.limit:  # apart in SI, equal in the unit
-            limit = self.limit / self.scale  # divided alike, so that digits can tell them
+            limit = self.limit / scale  # divided alike, so that digits can tell them
         shown, bound = numbers_apart(value, limit, whole)
         return shown, relation, bound
 
-    def describe(self) -> str:
-        """'velocity 39.37 mm/s < min 50 mm/s', in the file's units; a large number in
-        full, as the datasheet writes it ('frequency 133617 rpm > max 120000 rpm')."""
-        shown, relation, bound = self.compared(whole=True)
-        unit = f" {self.unit}" if self.unit else ""
+    def unit_shown(self, as_written: bool = False) -> str:
+        """The unit :meth:`compared` writes value and limit in."""
+        return self.in_shown_unit(as_written)[0]
+
+    def describe(self, as_written: bool = False) -> str:
+        """'velocity 39.37 mm/s < min 50 mm/s', in the file's units (or in ``shown_unit``,
+        unless ``as_written``); a large number in full, as the datasheet writes it
+        ('frequency 133617 rpm > max 120000 rpm')."""
+        shown, relation, bound = self.compared(whole=True, as_written=as_written)
+        unit = self.unit_shown(as_written)
+        unit = f" {unit}" if unit else ""
         return f"{self.quantity} {shown}{unit} {relation} {self.bound} {bound}{unit}"
 
 
@@ -201,4 +225,32 @@ def check_requirements(motor: Motor, *, q: float = 0.99) -> Verdict:
         for result in evaluation.modes
     )
     required = motor.requirements.mode if motor.requirements else None
-    return Verdict(motor, directions, required, verdicts, evaluations)
+    return Verdict(motor, directions, required, _readable(verdicts), evaluations)
+
+
+def _readable(verdicts: tuple[ModeVerdict, ...]) -> tuple[ModeVerdict, ...]:
+    """The verdicts with each check's ``shown_unit``: one per field, for its limit and
+    every mode's value in every direction, so that a check reads in one unit in the
+    FAIL line and in the datasheet's row, limit and values alike."""
+    by_field: dict[str, list[Check]] = {}
+    for verdict in verdicts:
+        for check in verdict.checks:
+            by_field.setdefault(check.field, []).append(check)
+    shown = {}
+    for field, checks in by_field.items():
+        first = checks[0]
+        if first.unit:
+            values = [first.limit, *(c.value for c in checks)]
+            unit, scale = readable_unit(first.unit, first.scale, values)
+            if unit != first.unit:
+                shown[field] = (unit, scale)
+    if not shown:
+        return verdicts
+    return tuple(
+        replace(v, checks=tuple(
+            replace(c, shown_unit=shown[c.field][0], shown_scale=shown[c.field][1])
+            if c.field in shown else c
+            for c in v.checks
+        ))
+        for v in verdicts
+    )  # fmt: skip

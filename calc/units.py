@@ -18,6 +18,7 @@ import os
 import re
 import stat
 import unicodedata
+from collections.abc import Iterable
 from dataclasses import dataclass
 from decimal import Decimal, localcontext
 from numbers import Integral, Real
@@ -995,3 +996,69 @@ def pretty_unit(unit: str) -> str:
     text = re.sub(r"\bu(?=[a-zA-Z]+\b)", "µ", text)
     text = re.sub(r"\s*\*\s*", "·", text)
     return "°" if text.strip() in ("deg", "degree", "degrees") else text
+
+
+# The units a result is shown in where the file's unit reads badly (readable_unit): a
+# base unit, the SI value of one of it, and the powers of ten of the prefixes it takes
+# in a datasheet or a calculator (no ks, no Mg: a time beyond seconds, a mass beyond
+# kilograms, stay as written).
+_PREFIX_FAMILIES: dict[str, tuple[float, tuple[int, ...]]] = {
+    "m": (1.0, (-12, -9, -6, -3, 0, 3)),
+    "m/s": (1.0, (-9, -6, -3, 0, 3)),
+    "g": (1e-3, (-9, -6, -3, 0, 3)),
+    "N": (1.0, (-9, -6, -3, 0, 3, 6)),
+    "s": (1.0, (-12, -9, -6, -3, 0)),
+    "Hz": (1.0, (-3, 0, 3, 6, 9)),
+}
+_PREFIX_POWERS = {
+    "p": -12, "n": -9, "u": -6, "µ": -6, "μ": -6, "m": -3, "c": -2, "d": -1, "": 0,
+    "k": 3, "M": 6, "G": 9,
+}  # fmt: skip
+_PREFIX_OF_POWER = {-12: "p", -9: "n", -6: "u", -3: "m", 0: "", 3: "k", 6: "M", 9: "G"}
+# a number reads well with at most two zeros after the decimal point (0.00353, not
+# 0.0003531) and at most six whole digits (352119, not 3521190): as 'in full' writes it
+READABLE = (1e-3, 1e6)
+
+
+def reads_well(number: float) -> bool:
+    """Whether ``number`` (in the unit it is shown in) reads at a glance: 0 or 1e-3 <=
+    |number| < 1e6; an infinity or a NaN, which no unit mends, counts as read."""
+    return not math.isfinite(number) or number == 0 or READABLE[0] <= abs(number) < READABLE[1]
+
+
+def readable_unit(unit: str, scale: float, values: Iterable[float]) -> tuple[str, float]:
+    """The unit and its SI scale to show ``values`` (SI) in together: ``unit`` (of SI
+    value ``scale``, as a file wrote it) where each reads well in it (:func:`reads_well`),
+    else the same unit with the prefix nearest to the written one in which the fewest
+    read badly ('mm' -> 'um' for 0.0003531 mm; 'Hz' -> 'MHz' for 35211900 Hz). A unit
+    without such prefixes ('rpm', 'm/s^2', 'deg', 'min') is kept whatever the values.
+
+    Examples
+    --------
+    >>> readable_unit("mm", 1e-3, [3.531e-7])
+    ('um', 1e-06)
+    >>> readable_unit("mm", 1e-3, [3.531e-6, 1e-3]), readable_unit("Hz", 1.0, [3.52e9])
+    (('mm', 0.001), ('MHz', 1000000.0))
+    >>> readable_unit("m/s^2", 1.0, [1e18]), readable_unit("um", 1e-6, [1.5e-15])
+    (('m/s^2', 1.0), ('pm', 1e-12))
+    """
+    numbers = [float(v) for v in values]
+
+    def badly(one: float) -> int:
+        return sum(not reads_well(n / one) for n in numbers)
+
+    if not badly(scale):
+        return unit, scale
+    for base, (base_scale, powers) in _PREFIX_FAMILIES.items():
+        prefix = unit[: len(unit) - len(base)] if unit.endswith(base) else None
+        if prefix is None or prefix not in _PREFIX_POWERS:
+            continue
+        written = _PREFIX_POWERS[prefix]
+        if not math.isclose(scale, base_scale * 10.0**written, rel_tol=1e-12):
+            continue  # another unit spelt alike
+        scales = {p: float(Decimal(repr(base_scale)).scaleb(p)) for p in powers}
+        best = min(powers, key=lambda p: (badly(scales[p]), abs(p - written)))
+        if badly(scales[best]) < badly(scale):
+            return _PREFIX_OF_POWER[best] + base, scales[best]
+        return unit, scale
+    return unit, scale

@@ -255,3 +255,29 @@ def test_a_limit_in_a_unit_too_small_to_show_the_value_in_is_invalid(tmp_path: P
     (problem,) = json.loads(result.stdout)["files"][0]["problems"]
     assert problem["field"] == "requirements.max_frequency"
     assert "is less than 1e-100 Hz" in problem["message"]
+
+
+def test_a_value_that_reads_badly_in_the_file_unit_is_said_with_another_prefix(
+    tmp_path: Path,
+) -> None:
+    """A 0.5 µm stroke and a 2 µm step written in mm: FAIL says 'step 0.6136 um < min 2
+    um', not 0.0006136 mm < 0.002 mm; the JSON keeps the file's unit, message too. The
+    step is that of the paper's motor over 50 (each closed form is proportional to the
+    stroke at a fixed kappa): 30.68 µm / 50."""
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
+    spec = tmp_path / "m.yaml"
+    spec.write_text(
+        text.replace("stroke: 25 um ", "stroke: 0.0005 mm")
+        + "requirements: {min_step: 0.002 mm, mode: continuous-slip-slip}\n",
+        encoding="utf-8",
+    )
+    result = runner.invoke(app, ["check", str(spec)])
+    assert result.exit_code == 1, result.output
+    assert "requirements.min_step: step 0.6136 um < min 2 um" in result.stdout
+    github = runner.invoke(app, ["check", str(spec), "--format", "github"]).stdout
+    assert "step 0.6136 um < min 2 um" in github
+    done = runner.invoke(app, ["check", str(spec), "--format", "json"])
+    (entry,) = json.loads(done.stdout)["files"][0]["checks"]
+    assert (entry["unit"], entry["limit_in_unit"]) == ("mm", 0.002)
+    assert entry["value_in_unit"] == pytest.approx(30.68e-3 / 50, rel=2e-4)  # 4 digits
+    assert entry["message"] == "step 0.0006136 mm < min 0.002 mm"

@@ -357,12 +357,28 @@ def test_a_check_that_fails_never_shows_its_limit() -> None:
     steps = build_datasheet(parse_motor(_with("requirements:\n  min_step: 20 um\n")), date=DATE)
     assert [c.text for c in steps.sheets[0].checks[0].cells] == ["52.50", "38.10", "22.73", "30.68"]
     metres = build_datasheet(parse_motor(_with("requirements:\n  min_step: 1 m\n")), date=DATE)
-    assert [c.text for c in metres.sheets[0].checks[0].cells] == [
-        "5.250e-5",
-        "3.810e-5",
-        "2.273e-5",
-        "3.068e-5",
-    ]
+    # 0.0000525 m reads badly, and 1 m in µm (1000000) too: mm is where both read
+    (row,) = metres.sheets[0].checks
+    assert (row.limit_text, row.unit) == ("1000", "mm")
+    assert [c.text for c in row.cells] == ["0.05250", "0.03810", "0.02273", "0.03068"]
+
+
+def test_a_check_that_reads_badly_in_the_file_unit_is_shown_with_another_prefix(  # type: ignore[no-untyped-def]
+    paper_motor,
+) -> None:
+    """A 0.5 µm stroke and a 2 µm step written in mm: the row, limit and values, is in
+    µm (0.0006136 mm would be three zeros to count), and so is the failure the reason
+    names. Each step is the paper motor's over 50: at a fixed kappa every closed form is
+    proportional to the stroke."""
+    text = _with("requirements:\n  min_step: 0.002 mm\n").replace(
+        "stroke: 25 um ", "stroke: 0.0005 mm"
+    )
+    (row,) = build_datasheet(parse_motor(text), date=DATE).sheets[0].checks
+    paper = evaluate(paper_motor).modes
+    assert (row.relation, row.limit_text, row.unit) == ("≥", "2", "µm")
+    assert [c.text for c in row.cells] == [f"{r.step / 50 * 1e6:#.4g}" for r in paper]
+    sheet = build_datasheet(parse_motor(text), date=DATE)
+    assert f"minimum step: 0.6136{NBSP}µm < 2{NBSP}µm" in sheet.recommendation.reason
 
 
 def test_a_failure_of_the_reason_has_the_digits_of_the_checks_table() -> None:

@@ -112,3 +112,56 @@ def test_a_failing_check_never_reads_as_equal() -> None:
     passing = Check("requirements.x", "rod_acceleration", 2 * limit, limit, "min", True, "g0",
                     9.80665, 10.0)  # fmt: skip
     assert passing.describe() == "rod_acceleration 20 g0 ≥ min 10 g0"
+
+
+def _small_stroke_step(limit: str):  # type: ignore[no-untyped-def]
+    """A 0.5 µm stroke written in mm, with a step requirement ``limit``."""
+    base = BASE.replace("stroke: 25 um", "stroke: 0.0005 mm")
+    return check_requirements(parse_motor(base + f"requirements: {{min_step: {limit}}}\n"))
+
+
+def test_a_value_that_reads_badly_in_the_file_unit_is_shown_with_another_prefix() -> None:
+    """A step of 0.6136 µm in mm is 0.0006136 mm, three zeros to count; it is said in µm,
+    and the limit too, with its digits as written (0.002 mm: 2 um). The reference: every
+    closed form is proportional to the stroke at a fixed kappa, so the step is that of
+    the paper's 25 µm motor over 50 (4 digits shown: the value is exact to 1e-15)."""
+    from calc.evaluation import evaluate
+
+    paper = evaluate(parse_motor(BASE)).mode(Mode.CONTINUOUS_SLIP_SLIP).step
+    check = _small_stroke_step("0.002 mm").of(Mode.CONTINUOUS_SLIP_SLIP)[0].failures[0]
+    assert check.describe() == f"step {paper / 50 * 1e6:.4g} um < min 2 um"
+    assert check.in_shown_unit() == ("um", 1e-6, 2.0)
+    # the file's unit where asked for (the JSON of inertia check), and kept in the API
+    assert check.describe(as_written=True) == f"step {paper / 50 * 1e3:.4g} mm < min 0.002 mm"
+    assert (check.unit, check.scale, check.limit_in_unit) == ("mm", 1e-3, 0.002)
+
+
+def test_a_check_is_shown_in_one_unit_in_every_mode() -> None:
+    """The discrete stick-slip step, 1.05 µm, would read well in mm (0.00105); the
+    continuous slip-slip one does not: the field is shown in µm in every mode."""
+    verdict = _small_stroke_step("0.002 mm")
+    units = {c.unit_shown() for v in verdict.verdicts for c in v.checks}
+    assert units == {"um"}
+
+
+@pytest.mark.parametrize(
+    ("limit", "unit"),
+    [
+        ("0.0005 mm", "um"),  # the limit itself reads badly: 0.5 um
+        ("2 um", "um"),  # as written: it reads well (0.6136 um beside 2 um)
+        ("0.002 mm", "um"),
+        ("2000 nm", "nm"),  # 613.6 nm beside 2000 nm
+        ("2e-9 km", "um"),  # in m and mm values read badly (0.0006136 mm); um is nearest
+    ],
+)
+def test_the_unit_shown_is_the_nearest_prefix_that_reads(limit: str, unit: str) -> None:
+    check = _small_stroke_step(limit).of(Mode.CONTINUOUS_SLIP_SLIP)[0].checks[0]
+    assert check.unit_shown() == unit
+
+
+def test_a_unit_without_prefixes_is_kept() -> None:
+    """10 million g0 would read better in no other unit: 'Mg0' is none."""
+    verdict = _verdict("actuator: {max_acceleration: 1e-5 g0}\n")
+    check = verdict.of(Mode.DISCRETE_STICK_SLIP)[0].failures[0]
+    assert check.unit_shown() == "g0"
+    assert check.describe().endswith("> max 1e-5 g0")

@@ -514,15 +514,18 @@ def _checks(verdict: Verdict, direction: Direction) -> tuple[CheckRow, ...]:
     rows = []
     for index, first in enumerate(per_mode[0]):
         checks: list[Check] = [checks[index] for checks in per_mode]
+        # the unit the file wrote, or the one check_requirements gave the field where that
+        # would read badly (0.0003531 mm: 0.3531 um), the limit's digits as written
+        unit, scale, limit = first.in_shown_unit()
         rows.append(
             CheckRow(
                 field=first.field,
                 name=CHECK_NAMES.get(first.field, first.field),
                 relation="≥" if first.bound == "min" else "≤",
-                limit=first.limit / first.scale,
-                limit_text=_limit_text(first.limit_in_unit),
-                unit=pretty_unit(first.unit),
-                cells=tuple(CheckCell(c.value / c.scale, c.passed, _checked(c)) for c in checks),
+                limit=first.limit / scale,
+                limit_text=_limit_text(limit),
+                unit=pretty_unit(unit),
+                cells=tuple(CheckCell(c.value / scale, c.passed, _checked(c)) for c in checks),
             )
         )
     return tuple(rows)
@@ -717,7 +720,7 @@ def _failure(check: Check) -> str:
     names the check and writes the unit, and the value as the table does (96.20, not 96.2)."""
     _, relation, bound = check.compared(whole=True)
     shown = _checked(check)
-    unit = f"{NBSP}{pretty_unit(check.unit)}" if check.unit else ""
+    unit = f"{NBSP}{pretty_unit(check.unit_shown())}" if check.unit else ""
     return f"{CHECK_NAMES.get(check.field, check.field)}: {shown}{unit} {relation} {bound}{unit}"
 
 
