@@ -88,7 +88,7 @@ from calc.sizing import (
 from calc.startup import Criterion
 from calc.tables import CRITERION_TEXT, other_direction
 from calc.templating import significant
-from calc.units import Measured, pretty_unit
+from calc.units import Measured, pretty_unit, readable_unit
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
@@ -339,6 +339,12 @@ class Sizing:
     answers: tuple[ModeAnswer, ...]
     conclusion: str | None
     """What the velocity limits over kappa say (the paper's central result), or None."""
+    shown_unit: tuple[str, float] | None = None
+    """The unit (and its SI value) the table shows the varied parameter in where the
+    file's would read badly (0.0003531 mm: 0.3531 um; :func:`calc.units.readable_unit`),
+    or None; the JSON keeps SI units and its sentences the file's unit."""
+    shown_answers: tuple[ModeAnswer, ...] = ()
+    """``answers`` with their sentences in ``shown_unit``, where it is given."""
 
     def answer(self, mode: Mode | str) -> ModeAnswer:
         """The answer of one mode (:func:`calc.modes.of_mode`)."""
@@ -469,7 +475,26 @@ def size(
     )  # fmt: skip
     answers = tuple(context.answer(mode) for mode in chosen)
     conclusion = _conclusion(answers, targets) if vary_ == "kappa" else None
-    return Sizing(motor, targets, vary_, direction_, q, criterion, stick, slip, answers, conclusion)
+    shown_unit: tuple[str, float] | None = None
+    shown_answers: tuple[ModeAnswer, ...] = ()
+    if vary_ != "kappa":
+        written = getattr(motor, vary_)
+        # the answers a motor file takes: one beyond them (1.737e7 um) is said with an
+        # exponent, beside the largest value taken (1e6 um), whatever the unit
+        values = [
+            v for a in answers
+            for v in (a.sizing.value if a.feasible else None,
+                      a.limits.fit.value if a.limits is not None and a.limits.fits else None)
+            if v is not None
+        ]  # fmt: skip
+        unit = readable_unit(written.unit, written.scale, values)
+        if unit[0] != written.unit:  # the sentences again, in that unit
+            shown_unit = unit
+            shown_answers = tuple(replace(context, shown=unit).answer(m) for m in chosen)
+    return Sizing(
+        motor, targets, vary_, direction_, q, criterion, stick, slip, answers, conclusion,
+        shown_unit, shown_answers,
+    )  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -485,6 +510,17 @@ class _Context:
     stick: float
     slip: float
     parameters: MotorParameters
+    shown: tuple[str, float] | None = None
+    """The unit (and SI scale) sentences write the varied parameter in; None: the file's."""
+
+    def unit(self) -> tuple[str, float] | None:
+        """The unit and SI scale the varied parameter is written in; None for kappa."""
+        if self.vary == "kappa":
+            return None
+        if self.shown is not None:
+            return self.shown
+        written = getattr(self.motor, self.vary)
+        return written.unit, float(written.scale)
 
     def answer(self, mode: Mode) -> ModeAnswer:
         sizing = size_mode(
@@ -991,12 +1027,11 @@ class _Words:
     def value(self, value: float, toward: Toward | None = None, digits: int = 4) -> str:
         """A value of the varied parameter in the file's unit: '40.33 um', '0.7612';
         rounded ``toward`` up or down where it is an end of a range."""
-        vary = self.context.vary
-        written = None if vary == "kappa" else getattr(self.context.motor, vary)
-        shown = value if written is None else value / written.scale
+        unit = None if self.context.vary == "kappa" else self.context.unit()
+        shown = value if unit is None else value / unit[1]
         if toward is not None:
             shown = rounded_toward(shown, digits, toward)
-        return _sig(shown, digits) if written is None else f"{_sig(shown, digits)} {written.unit}"
+        return _sig(shown, digits) if unit is None else f"{_sig(shown, digits)} {unit[0]}"
 
     def least(self, value: float, within: Span | None = None) -> str:
         """The least demanding value, rounded towards the range it ends (the heaviest
@@ -1009,8 +1044,8 @@ class _Words:
     @property
     def scale(self) -> float:
         """The SI value of one unit of the parameter as the file writes it."""
-        vary = self.context.vary
-        return 1.0 if vary == "kappa" else float(getattr(self.context.motor, vary).scale)
+        unit = None if self.context.vary == "kappa" else self.context.unit()
+        return 1.0 if unit is None else unit[1]
 
     def fastest_kappa(self, kappa: float) -> str:
         """The kappa of the fastest point within the actuator limits, rounded to the
@@ -1224,9 +1259,9 @@ class _Words:
         extreme = "largest" if high else "smallest"
         if vary == "slider_mass":
             extreme = "heaviest" if high else "lightest"
-        written = None if vary == "kappa" else getattr(self.context.motor, vary)
+        unit = None if self.context.vary == "kappa" else self.context.unit()
         value = short_number(end / self.scale, 4)
-        value += "" if written is None else f" {written.unit}"
+        value += "" if unit is None else f" {unit[0]}"
         shown = self.quantity(indicator, getattr(result, indicator))
         return f"{shown} at the {extreme} {self.name} this tool takes ({value})"
 
@@ -1426,9 +1461,10 @@ def render_table(sizing: Sizing) -> str:
     buffer = io.StringIO()
     Console(file=buffer, width=200, color_system=None, legacy_windows=False).print(table)
     lines = [*_header(sizing), *(line.rstrip() for line in buffer.getvalue().splitlines())]
-    for answer in sizing.answers:
+    said = sizing.shown_answers or sizing.answers  # the sentences in the table's unit
+    for answer in said:
         lines += _wrap(_labelled(answer.mode, answer.statement))
-    limited = [a for a in sizing.answers if a.limits is not None]
+    limited = [a for a in said if a.limits is not None]
     if limited:
         lines += ["", *_wrap(_limits_title(sizing.motor), indent="")]
         for answer in limited:
@@ -1490,7 +1526,8 @@ def _value_title(sizing: Sizing) -> str:
     if sizing.vary == "kappa":
         return "κ"
     symbol = {"stroke": "x_R,max", "contact_force": "F_M", "slider_mass": "m_S"}[sizing.vary]
-    return f"{symbol} [{pretty_unit(getattr(sizing.motor, sizing.vary).unit)}]"
+    unit = sizing.shown_unit or (getattr(sizing.motor, sizing.vary).unit, 1.0)
+    return f"{symbol} [{pretty_unit(unit[0])}]"
 
 
 def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
@@ -1499,6 +1536,8 @@ def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
     if math.isinf(value):
         return "any"
     scale = 1.0 if sizing.vary == "kappa" else float(getattr(sizing.motor, sizing.vary).scale)
+    if sizing.shown_unit is not None:
+        scale = sizing.shown_unit[1]
     spans = answer.sizing.spans
     toward = _least_toward(sizing.vary)
     if value == 0.0 and not answer.sizing.attained:

@@ -1054,3 +1054,30 @@ def _json_of(command: str, *args: str):  # type: ignore[no-untyped-def]
     result = runner.invoke(app, [command, *args, "--format", "json"])
     assert result.exit_code == 0, result.stderr
     return json.loads(result.stdout)
+
+
+def test_a_stroke_that_reads_badly_in_the_file_unit_is_said_in_another_prefix(
+    tmp_path: Path,
+) -> None:
+    """A 1.5 µm stroke written in mm: the stroke the targets need is 0.4033 µm, not
+    0.0004033 mm, in the table's row and in the sentences alike; the JSON is unchanged
+    (SI values, and the sentences in the file's unit). The reference is eq. (20) solved
+    for the stroke, x_R,max = 2·v̄∞²/a0+ at kappa = 1, 4.0327e-7 m, rounded up."""
+    spec = tmp_path / "tiny.yaml"
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("stroke: 25 um ", "stroke: 0.0015 mm")
+    spec.write_text(text, encoding="utf-8")
+    args = ["size", str(spec), "--target-velocity", "5 mm/s", "--vary", "stroke"]
+    least = 2 * 5e-3**2 / A0
+    assert least == pytest.approx(4.0327e-7, rel=1e-4)
+    table = runner.invoke(app, [*args, "--mode", "discrete-stick-slip"])
+    assert table.exit_code == 0, table.output
+    (row,) = [line.split() for line in table.stdout.splitlines() if "x_R,max" in line]
+    assert row == ["x_R,max", "[µm]", significant(math.ceil(least * 1e12) / 1e6)]  # 0.403266
+    assert "least stroke: 0.4033 um; the targets hold for" in table.stdout
+    assert " mm" not in table.stdout.replace("mm/s", "")
+    done = runner.invoke(app, [*args, "--mode", "discrete-stick-slip", "--format", "json"])
+    (mode,) = json.loads(done.stdout)["modes"]
+    assert mode["unit"] == "m"
+    # eq. (20) inverted in closed form, then moved inward a few units in the last place
+    assert mode["value"] == pytest.approx(least, rel=1e-12)
+    assert mode["statement"].startswith("least stroke: 0.0004033 mm;")
