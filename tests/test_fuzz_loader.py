@@ -150,8 +150,15 @@ NESTINGS = {
 }
 
 
-@pytest.mark.parametrize("depth", [31, 32, 33, 1000, 20000])
-@pytest.mark.parametrize("shape", sorted(NESTINGS))
+# far past Python's recursion limit (1000); a block style's text grows with the square of
+# its depth (its indentation), so that 20000 levels were 400 MB of text and 6 s to scan
+DEEPEST = {"block lists": 5000, "block mappings": 5000}
+
+
+@pytest.mark.parametrize(
+    ("shape", "depth"),
+    [(s, d) for s in sorted(NESTINGS) for d in (31, 32, 33, 1000, DEEPEST.get(s, 20000))],
+)
 def test_deep_nesting(shape: str, depth: int) -> None:
     loads_or_refuses(NESTINGS[shape](depth))
 
