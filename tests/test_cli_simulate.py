@@ -1668,3 +1668,14 @@ def test_other_warnings_of_drawing_are_not_lost() -> None:
     with pytest.warns(RuntimeWarning, match="something else"):
         missing = draw()
     assert missing == [("焦", "DejaVu Sans")]
+
+    def fail() -> None:
+        with _missing_glyphs():
+            warnings.warn("before it failed", RuntimeWarning, stacklevel=1)
+            raise OSError("disk full")
+
+    with (
+        pytest.warns(RuntimeWarning, match="before it failed"),
+        pytest.raises(OSError, match="disk full"),
+    ):
+        fail()

@@ -342,17 +342,20 @@ def _missing_glyphs() -> Iterator[list[tuple[str, str]]]:
     """The characters, each once with its font's name, that matplotlib warns it has no
     glyph for while it draws in the block; its other warnings are warned on."""
     found: list[tuple[str, str]] = []
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        yield found
-    for warning in caught:
-        matched = MISSING_GLYPH.fullmatch(str(warning.message))
-        if matched is None:
-            warnings.warn_explicit(
-                warning.message, warning.category, warning.filename, warning.lineno
-            )
-        elif (char := chr(int(matched[1]))) not in (seen[0] for seen in found):
-            found.append((char, matched[2]))
+    caught: list[warnings.WarningMessage] = []
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            yield found
+    finally:  # also where drawing failed: its other warnings are not lost
+        for warning in caught:
+            matched = MISSING_GLYPH.fullmatch(str(warning.message))
+            if matched is None:
+                warnings.warn_explicit(
+                    warning.message, warning.category, warning.filename, warning.lineno
+                )
+            elif (char := chr(int(matched[1]))) not in (seen[0] for seen in found):
+                found.append((char, matched[2]))
 
 
 @app.command(epilog=SIMULATE_EPILOG)
