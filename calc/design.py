@@ -515,12 +515,7 @@ class _Context:
 
     def unit(self) -> tuple[str, float] | None:
         """The unit and SI scale the varied parameter is written in; None for kappa."""
-        if self.vary == "kappa":
-            return None
-        if self.shown is not None:
-            return self.shown
-        written = getattr(self.motor, self.vary)
-        return written.unit, float(written.scale)
+        return _unit_of(self.motor, self.vary, self.shown)
 
     def answer(self, mode: Mode) -> ModeAnswer:
         sizing = size_mode(
@@ -1522,11 +1517,22 @@ def _limits_title(motor: Motor) -> str:
     return f"actuator limits ({', '.join(named)}), over kappa for the motor as written:"
 
 
+def _unit_of(motor: Motor, vary: Vary, shown: tuple[str, float] | None) -> tuple[str, float] | None:
+    """The unit and SI scale the varied parameter is shown in: ``shown`` where given (see
+    :attr:`Sizing.shown_unit`), else the file's; None for kappa."""
+    if vary == "kappa":
+        return None
+    if shown is not None:
+        return shown
+    written = getattr(motor, vary)
+    return written.unit, float(written.scale)
+
+
 def _value_title(sizing: Sizing) -> str:
-    if sizing.vary == "kappa":
+    unit = _unit_of(sizing.motor, sizing.vary, sizing.shown_unit)
+    if unit is None:
         return "κ"
     symbol = {"stroke": "x_R,max", "contact_force": "F_M", "slider_mass": "m_S"}[sizing.vary]
-    unit = sizing.shown_unit or (getattr(sizing.motor, sizing.vary).unit, 1.0)
     return f"{symbol} [{pretty_unit(unit[0])}]"
 
 
@@ -1535,9 +1541,8 @@ def _value_cell(sizing: Sizing, answer: ModeAnswer) -> str:
     assert value is not None
     if math.isinf(value):
         return "any"
-    scale = 1.0 if sizing.vary == "kappa" else float(getattr(sizing.motor, sizing.vary).scale)
-    if sizing.shown_unit is not None:
-        scale = sizing.shown_unit[1]
+    unit = _unit_of(sizing.motor, sizing.vary, sizing.shown_unit)
+    scale = 1.0 if unit is None else unit[1]
     spans = answer.sizing.spans
     toward = _least_toward(sizing.vary)
     if value == 0.0 and not answer.sizing.attained:
