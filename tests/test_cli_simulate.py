@@ -1548,39 +1548,54 @@ def test_a_two_sine_of_its_own_frequency_says_no_kappa() -> None:
     )
 
 
-@pytest.mark.parametrize("command", ["simulate", "study"])
-def test_a_figure_without_a_folder_for_matplotlib_is_one_line_and_none_is_left(
-    inertia_command: str, tmp_path: Path, command: str
-) -> None:
-    """--plot where the home cannot be written: matplotlib said so in two lines of
-    warnings (one line where a temporary folder could be made, and a traceback where
-    none could); now the first is quiet, its folder removed at the end, and the second
-    one line naming what to set, with nothing written."""
+def _without_a_home(tmp_path: Path) -> dict[str, str]:
+    """The environment of a home that cannot be written (a file is in its place), with a
+    temporary folder of the test's own."""
     (tmp_path / "home").write_text("a file where the home would be\n", encoding="utf-8")
     (tmp_path / "tmp").mkdir()
-    env = {
+    return {
         **{k: v for k, v in os.environ.items() if not k.startswith(("MPL", "XDG_"))},
         "HOME": str(tmp_path / "home"),
         "TMPDIR": str(tmp_path / "tmp"),
     }
-    options = (
-        ["--mode", "continuous-slip-slip"] if command == "simulate"
-        else ["--max-frequency", "5kHz", "--max-harmonics", "3"]
-    )  # fmt: skip
+
+
+def test_a_figure_without_a_folder_for_matplotlib_is_drawn_quietly_and_none_is_left(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """--plot where the home cannot be written: matplotlib said so in two lines of
+    warnings, where a temporary folder could be made; now it is quiet, its folder removed
+    at the end. (study takes the same folder, in the --plot check both commands share.)"""
+    env = _without_a_home(tmp_path)
     figure = tmp_path / "figure.svg"
     done = subprocess.run(
-        [inertia_command, command, MOTOR, *options, "--plot", str(figure)],
+        [inertia_command, "simulate", MOTOR, "--mode", "continuous-slip-slip",
+         "--plot", str(figure)],
         capture_output=True, text=True, check=False, env=env,
     )  # fmt: skip
     assert (done.returncode, done.stderr) == (0, "")
     assert figure.is_file()
     assert list((tmp_path / "tmp").iterdir()) == []
-    figure.unlink()
+
+
+@pytest.mark.parametrize("command", ["simulate", "study"])
+def test_a_figure_matplotlib_could_not_start_for_is_one_line_before_the_run(
+    tmp_path: Path, command: str
+) -> None:
+    """Where no temporary folder can be made either, matplotlib failed on import with a
+    traceback; now that is one line naming what to set, with nothing written, and it is
+    said with the other --plot checks, before the motor is read and the run begun (a
+    study's search took seconds first, and a motor file that is not there was said
+    first, so that the user met the second error only after mending the first)."""
+    env = _without_a_home(tmp_path)
+    figure = tmp_path / "figure.svg"
     done = subprocess.run(
         [sys.executable, "-c",
          "import sys, tempfile; tempfile.tempdir = sys.argv.pop(1); "
          "from calc.__main__ import main; main()",
-         str(tmp_path / "missing"), command, MOTOR, *options, "--plot", str(figure)],
+         str(tmp_path / "missing"), command, str(tmp_path / "no-motor.yaml"),
+         *(["--mode", "continuous-slip-slip"] if command == "simulate" else []),
+         "--plot", str(figure)],
         capture_output=True, text=True, check=False, env=env,
     )  # fmt: skip
     assert (done.returncode, done.stdout) == (2, "")

@@ -33,7 +33,7 @@ from calc.cli.query import (
     whole_number_within,
 )
 from calc.errors import InputError, characters, describe, shortened
-from calc.files import CREATOR, check_writable, file_in_the_way, is_folder
+from calc.files import CREATOR, check_writable, file_in_the_way, is_folder, matplotlib_folder
 
 if TYPE_CHECKING:
     from calc.modes import Mode
@@ -238,6 +238,7 @@ def _check_plot(written: str | None, motor: Path, force: bool) -> Path | None:
         raise _cannot_write(plot, exc) from None
     if not force and os.path.lexists(plot) and not _drawn_here(plot):
         raise _not_drawn_here(plot)
+    matplotlib_folder()  # a matplotlib that could not start is said before the run too
     return plot
 
 
