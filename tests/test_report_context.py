@@ -50,6 +50,13 @@ def inclined():  # type: ignore[no-untyped-def]
     return parse_motor(INCLINED, "inclined.yaml")
 
 
+@pytest.fixture(scope="module")
+def inclined_sheet(inclined):  # type: ignore[no-untyped-def]
+    """The inclined motor's datasheet, built once for the tests that read it (a
+    frozen object: none can change it for the next)."""
+    return build_datasheet(inclined, date=DATE)
+
+
 def test_table_two_values_are_the_evaluation(paper_motor, paper_sheet) -> None:  # type: ignore[no-untyped-def]
     (sheet,) = paper_sheet.sheets  # gamma = 0: one direction
     expected = evaluate(paper_motor)
@@ -209,8 +216,8 @@ def test_a_field_changed_back_is_no_longer_varied() -> None:
     assert motor.replace(stroke="20.000000000000004 um").varied == ("stroke",)
 
 
-def test_negative_direction_for_an_inclined_rod(inclined) -> None:  # type: ignore[no-untyped-def]
-    sheet = build_datasheet(inclined, date=DATE)
+def test_negative_direction_for_an_inclined_rod(inclined, inclined_sheet) -> None:  # type: ignore[no-untyped-def]
+    sheet = inclined_sheet
     assert not sheet.symmetric
     assert [s.direction for s in sheet.sheets] == ["positive", "negative"]
     negative = evaluate(inclined, direction="negative")
@@ -306,8 +313,8 @@ def test_the_direction_not_checked_of_a_motor_built_in_python_is_said_why() -> N
     assert negative.unchecked.startswith(f"Negative direction: not checked; {DEFAULTED}")
 
 
-def test_checks_are_those_of_check_requirements(inclined) -> None:  # type: ignore[no-untyped-def]
-    sheet = build_datasheet(inclined, date=DATE)
+def test_checks_are_those_of_check_requirements(inclined, inclined_sheet) -> None:  # type: ignore[no-untyped-def]
+    sheet = inclined_sheet
     verdict = check_requirements(inclined)
     for direction_sheet in sheet.sheets:
         expected = [v for v in verdict.verdicts if v.direction == direction_sheet.direction]
@@ -462,11 +469,11 @@ def test_large_numbers_of_the_tables_and_the_box_have_no_exponent() -> None:
         assert "e+" not in part, part
 
 
-def test_the_pull_back_is_explained_where_the_acceleration_is_checked() -> None:
+def test_the_pull_back_is_explained_where_the_acceleration_is_checked(inclined_sheet) -> None:  # type: ignore[no-untyped-def]
     """The note on the acceleration compared with the actuator's stood under tables
     that compare none."""
     note = "The acceleration compared with the actuator's is a<sub>R</sub> of the acceleration"
-    both = build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE)
+    both = inclined_sheet
     assert both.checks_acceleration
     assert note in render_html(both)
     text = INCLINED.replace("  max_acceleration: 500 m/s^2\n", "")
@@ -511,10 +518,10 @@ def test_recommendation(extra: str, mode: Mode, phrase: str) -> None:
     assert phrase in sheet.recommendation.reason
 
 
-def test_no_line_break_inside_a_quantity_of_the_reason(inclined) -> None:  # type: ignore[no-untyped-def]
+def test_no_line_break_inside_a_quantity_of_the_reason(inclined_sheet) -> None:  # type: ignore[no-untyped-def]
     """'962.3 µs', 'f = 2078 Hz' and '21.93 mm/s < 40 mm/s' keep number and unit (and
     symbol and '=') on one line: the reason's spaces there do not break."""
-    reason = build_datasheet(inclined, date=DATE).recommendation.reason
+    reason = inclined_sheet.recommendation.reason
     quantities = re.findall(r"(?:v̄∞|T·p|f)\W+=\W+[\d.]+\W+(?:mm/s|µs|Hz)", reason)
     assert len(quantities) == 3, reason
     for quantity in quantities:
@@ -732,13 +739,13 @@ def test_the_drive_signal_is_shown_as_written(signal: str, shown: str) -> None:
     assert f"for <code>inertia simulate</code>: {shown}. Table 2" in html or not shown
 
 
-def test_the_caption_says_where_rows_have_scales_of_their_own() -> None:
+def test_the_caption_says_where_rows_have_scales_of_their_own(inclined_sheet) -> None:  # type: ignore[no-untyped-def]
     far = INCLINED.replace("slip_slip_kappa: 3", "slip_slip_kappa: 1e6")
     sheet = build_datasheet(parse_motor(far, "far.yaml"), date=DATE)
     assert [s.motion_rows_apart for s in sheet.sheets] == [True, True]
     html = render_html(sheet)
     assert html.count("the two rows have scales of their own") == 2
-    near = build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE)
+    near = inclined_sheet
     assert [s.motion_rows_apart for s in near.sheets] == [False, False]
     assert render_html(near).count("with equal scales throughout") == 2
 
