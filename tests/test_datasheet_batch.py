@@ -127,7 +127,8 @@ def test_files_it_did_not_make_are_kept(tmp_path: Path) -> None:
     for name in ("A", "B", "C", "D"):
         write(motors, f"{name.lower()}.yaml", motor_text(f"Motor {name}"))
     out = tmp_path / "out"
-    assert make_datasheets([str(motors / "b.yaml")], out, jobs=1) == 0
+    # B's page only: a PDF made here would be replaced by one of the user's at once
+    assert make_datasheets([str(motors / "b.yaml")], out, formats=("html",), jobs=1) == 0
     made = {name: (out / name).read_bytes() for name in files_in(out)}
     (out / "motor-b.yaml").write_text("a note")  # not a name the datasheets take
     theirs = {
