@@ -1298,8 +1298,14 @@ def test_a_hang_up_ends_the_batch_unless_ignored(
     it ends the batch as a termination does (129), leaving only whole files and no
     process; it killed the workers in the middle of a rename before, their temporary
     files left. Under nohup, which ignores it, the batch runs to the end (the workers
-    took it as a termination, as they are forked while the parent holds it back)."""
-    process, out = _batch_of(inertia_command, tmp_path, 6, session=True, nohup=nohup)
+    took it as a termination, as they are forked while the parent holds it back).
+
+    Three motors for two workers: the hang-up comes within 50 ms of the first PDF, when
+    the third datasheet has just been taken up and has the whole of its second or more
+    to go (the imports done, a datasheet takes that with its PDF), so it is in hand
+    whichever worker has it: cut short (fewer than 3) without nohup, finished (3) with
+    it. Six made the same point with three datasheets more to wait for under nohup."""
+    process, out = _batch_of(inertia_command, tmp_path, 3, session=True, nohup=nohup)
     try:
         deadline = time.monotonic() + 120  # the first datasheet, on a slow machine
         while not (out.exists() and any(out.glob("*.pdf"))) and time.monotonic() < deadline:
@@ -1318,12 +1324,12 @@ def test_a_hang_up_ends_the_batch_unless_ignored(
     made = sorted(p.stem for p in out.glob("*.pdf"))
     if nohup:
         assert process.returncode == 0, stderr
-        assert len(made) == 6
+        assert len(made) == 3
         assert (out / "index.html").exists()
     else:
         assert process.returncode == 128 + signal.SIGHUP, stderr
         assert stderr == "inertia: hung up (SIGHUP)\n"
-        assert 0 < len(made) < 6
+        assert 0 < len(made) < 3
 
 
 def test_an_outdir_through_a_link_the_system_refuses_says_why(
@@ -1364,6 +1370,13 @@ def test_an_interrupted_run_leaves_no_empty_outdir(
     assert list(kept.iterdir()) == []
 
 
+# A motor for each of the two workers, both on a level rod (one direction to draw each):
+# a worker that has one to make imports matplotlib, as one with more does, and each of
+# the defects below was there in every worker that did (the whole motors folder, two
+# of them inclined, took twice as long to say the same).
+TWO_LEVEL_MOTORS = (str(PAPER_MOTOR), str(MOTORS / "positioning-stage.yaml"))
+
+
 def _without_a_home(tmp_path: Path) -> dict[str, str]:
     """An environment whose home cannot be written (a file stands where it would be, which
     stops root as well as anyone: a read-only home, a container's '/'), and whose
@@ -1387,12 +1400,12 @@ def test_a_home_that_cannot_be_written_costs_no_warnings_and_leaves_no_folders(
     removed at its end."""
     env = _without_a_home(tmp_path)
     done = subprocess.run(
-        [inertia_command, "datasheet", str(MOTORS), "-o", str(tmp_path / "out"), "-j", "2",
-         "--format", "html"],
+        [inertia_command, "datasheet", *TWO_LEVEL_MOTORS, "-o", str(tmp_path / "out"), "-j",
+         "2", "--format", "html"],
         capture_output=True, text=True, check=False, env=env,
     )  # fmt: skip
     assert (done.returncode, done.stderr) == (0, "")
-    assert len(list((tmp_path / "out").glob("*.html"))) == len(list(MOTORS.glob("*.yaml"))) + 1
+    assert len(list((tmp_path / "out").glob("*.html"))) == len(TWO_LEVEL_MOTORS) + 1
     assert list((tmp_path / "tmp").iterdir()) == []
 
 
@@ -1433,8 +1446,8 @@ def test_the_font_list_notice_is_quiet_only_for_a_folder_of_the_run(
         env["HOME"] = str(tmp_path / "home")
     env["PYTHONPATH"] = str(tmp_path / "site")
     done = subprocess.run(
-        [inertia_command, "datasheet", str(MOTORS), "-o", str(tmp_path / "out"), "-j", "2",
-         "--format", "html"],
+        [inertia_command, "datasheet", *TWO_LEVEL_MOTORS, "-o", str(tmp_path / "out"), "-j",
+         "2", "--format", "html"],
         capture_output=True, text=True, check=False, env=env,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr
