@@ -872,6 +872,7 @@ def test_output_is_utf8_whatever_stdout_is_set_up_for(
 ) -> None:
     """κ, v̄∞ and µs are written as UTF-8 where Python would encode stdout otherwise (a
     UnicodeEncodeError), in the tables, the help and the messages."""
+    shown = {}
     for args in (["modes", MOTOR], ["modes", "--help"], ["modes", MOTOR, "--q", "2"]):
         done = subprocess.run(
             [inertia_command, *args], capture_output=True, check=False,
@@ -879,11 +880,8 @@ def test_output_is_utf8_whatever_stdout_is_set_up_for(
         )  # fmt: skip
         assert b"Traceback" not in done.stderr, done.stderr.decode("utf-8", "replace")
         assert done.returncode == (2 if "--q" in args else 0)
-    done = subprocess.run(
-        [inertia_command, "modes", MOTOR], capture_output=True, check=False,
-        env={**os.environ, **env},
-    )  # fmt: skip
-    assert "v̄∞ [mm/s]" in done.stdout.decode("utf-8")
+        shown[tuple(args)] = done.stdout
+    assert "v̄∞ [mm/s]" in shown["modes", MOTOR].decode("utf-8")  # the table, not run again
 
 
 @pytest.mark.parametrize("columns", ["0", "00", ""])
