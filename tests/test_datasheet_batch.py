@@ -247,8 +247,8 @@ def test_a_failed_write_is_one_line_and_keeps_the_file(
     temporary file is left."""
     import resource
 
-    first = run(inertia_command, str(PAPER_MOTOR), "-o", str(tmp_path), "--format", "html")
-    assert first.returncode == 0, first.stderr
+    # the datasheet to be replaced, made in this process: the command's own run is the next
+    assert make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("html",), jobs=1) == 0
     page = tmp_path / "hunstig-2013-test-motor.html"
     before = page.read_bytes()
 
