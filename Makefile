@@ -4,8 +4,9 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 # WeasyPrint's libraries (HarfBuzz subsetting makes PDFs fast and reproducible), a font.
 RUNTIME_PACKAGES := libpango-1.0-0 libpangoft2-1.0-0 libharfbuzz-subset0 fonts-dejavu-core
-# The tests also open datasheets in a real browser and look at PDF pages.
-TEST_PACKAGES := $(RUNTIME_PACKAGES) chromium poppler-utils git
+# The tests also open datasheets in a real browser and look at PDF pages, and draw
+# figures of a motor named in Chinese (a small font that has its characters, fc-list).
+TEST_PACKAGES := $(RUNTIME_PACKAGES) chromium poppler-utils git fonts-wqy-microhei fontconfig
 
 .PHONY: demo test lint constraints system-packages-runtime system-packages-test
 

@@ -6,7 +6,9 @@ velocity and acceleration of an ideal pull-back as arrows, and the mean velocity
 period over the period number as figure 5 does. :func:`study_figure` draws the velocity
 of each mode's Fourier signals against their number of harmonics. Both return a
 :class:`matplotlib.figure.Figure` that is not registered with pyplot, so nothing stays
-open once it is written.
+open once it is written. Their text is in matplotlib's font (DejaVu Sans), and a
+character it lacks (a motor named in Chinese) in an installed font that has it
+(:func:`calc.fallback_fonts.add_fallback_fonts`).
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from calc.fallback_fonts import add_fallback_fonts
 from calc.files import matplotlib_folder
 from calc.modes import Mode, exact_number, short_number, si_quantity, si_scale
 
@@ -212,6 +215,7 @@ def simulation_figure(report: SimulationReport, periods: int | None = None) -> F
         axes.tick_params(labelbottom=False)
     _period_panel(figure.add_subplot(grid[3]), report)
     figure.suptitle(_title(report), fontsize=10)
+    add_fallback_fonts(figure)
     return figure
 
 
@@ -465,4 +469,5 @@ def study_figure(result: Study) -> Figure:
         f"{short_number(result.max_frequency)} Hz",
         fontsize=10,
     )
+    add_fallback_fonts(figure)
     return figure

@@ -77,6 +77,25 @@ def require_tool(name: str) -> str:
     return found
 
 
+# A font with Chinese characters, small enough for the test machine (1.6 MB to download):
+# the figures of --plot draw what DejaVu Sans lacks in it (calc.fallback_fonts).
+CJK_FONT, CJK_FONT_PACKAGE = "WenQuanYi Micro Hei", "fonts-wqy-microhei"
+
+
+def require_font(family: str = CJK_FONT, package: str = CJK_FONT_PACKAGE) -> Path:
+    """The file of the installed font of ``family``, as fontconfig's fc-list finds it;
+    skip without it, but fail under CI=1."""
+    listed = subprocess.run([require_tool("fc-list"), f":family={family}", "file"],
+                            capture_output=True, text=True, check=True)  # fmt: skip
+    files = sorted(line.strip().rstrip(":") for line in listed.stdout.splitlines() if line)
+    if not files:
+        message = f"the font {family} is not installed (make test installs {package})"
+        if os.environ.get("CI"):
+            pytest.fail(message)
+        pytest.skip(message)
+    return Path(files[0])
+
+
 def unprivileged(command: list[str]) -> list[str]:
     """``command`` run so that file modes hold: as root (CI), without the capabilities
     that let root read and write any file (setpriv, util-linux); skip where that cannot

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import MOTORS, PAPER_MOTOR, read_terminal
+from conftest import MOTORS, PAPER_MOTOR, read_terminal, require_font
 from typer.testing import CliRunner
 
 from calc.cli import app
@@ -1663,8 +1663,72 @@ def test_characters_its_font_lacks_are_said_in_one_line(
     assert figure.read_bytes().startswith(b"\x89PNG")
     assert done.stderr == (
         f"inertia simulate: --plot: '{figure}': DejaVu Sans has no '{NO_GLYPHS}' (U+F0041, "
-        "U+F0042), drawn as boxes (the figure's font has Latin, Greek, Cyrillic, Hebrew "
-        "and Arabic letters)\n"
+        "U+F0042), nor has any other installed font that matplotlib draws: drawn as boxes; "
+        "install a font that has them (Chinese, Japanese, Korean: Debian's fonts-noto-cjk) "
+        "and draw it again\n"
+    )
+
+
+def _named(tmp_path: Path, name: str) -> Path:
+    """The paper's motor under another name, in a file of ``tmp_path``."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    motor = tmp_path / "named.yaml"
+    motor.write_text(re.sub(r"(?m)^name: .*$", f'name: "{name}"', text, count=1), "utf-8")
+    return motor
+
+
+def _fonts_of(pdf: Path) -> list[str]:
+    """The fonts a PDF's page draws in, without the subset's prefix (ABCDEF+)."""
+    from pypdf import PdfReader
+
+    fonts = PdfReader(pdf).pages[0]["/Resources"]["/Font"].values()
+    return sorted({str(font.get_object()["/BaseFont"]).split("+")[-1] for font in fonts})
+
+
+@pytest.mark.parametrize("kind", ["png", "svg", "pdf"])
+def test_a_name_in_chinese_is_drawn_in_an_installed_font_that_has_it(
+    inertia_command: str, tmp_path: Path, kind: str
+) -> None:
+    """The figures named only DejaVu Sans, so a motor named in Chinese was drawn with
+    boxes, and said so, even with a Chinese font installed (which the datasheet's PDF
+    found); now its characters are drawn in that font, and nothing is said."""
+    require_font()
+    motor = _named(tmp_path, "焦点驱动")
+    for command in (
+        ["simulate", "--mode", "continuous-slip-slip"],
+        ["study", "--max-frequency", "5kHz", "--max-harmonics", "3"],
+    ):
+        figure = tmp_path / f"{command[0]}.{kind}"
+        done = subprocess.run(
+            [inertia_command, command[0], str(motor), *command[1:], "--plot", str(figure)],
+            capture_output=True, text=True, check=False,
+        )  # fmt: skip
+        assert (done.returncode, done.stderr) == (0, "")
+        assert figure.stat().st_size > 0
+        if kind == "pdf":  # the characters' outlines, in the font that has them
+            assert _fonts_of(figure) == ["DejaVuSans", "WenQuanYiMicroHei"]
+
+
+def test_what_no_installed_font_has_is_said_with_the_fonts_tried(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """A name of Chinese and a character no font has (of the private use area): the
+    Chinese is drawn in the installed font that has it, and the line about the box
+    names both fonts the character was looked for in."""
+    require_font()
+    motor = _named(tmp_path, "焦点 \U000f0041")
+    figure = tmp_path / "figure.png"
+    done = subprocess.run(
+        [inertia_command, "simulate", str(motor), "--mode", "continuous-slip-slip",
+         "--plot", str(figure)],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0
+    assert done.stderr == (
+        f"inertia simulate: --plot: '{figure}': DejaVu Sans and WenQuanYi Micro Hei have no "
+        "'\U000f0041' (U+F0041), nor has any other installed font that matplotlib draws: "
+        "drawn as boxes; install a font that has them (Chinese, Japanese, Korean: Debian's "
+        "fonts-noto-cjk) and draw it again\n"
     )
 
 

@@ -32,7 +32,7 @@ from calc.cli.query import (
     quantity_option,
     whole_number_within,
 )
-from calc.errors import InputError, characters, describe, shortened
+from calc.errors import InputError, characters, describe, listed, shortened
 from calc.files import CREATOR, check_writable, file_in_the_way, is_folder, matplotlib_folder
 
 if TYPE_CHECKING:
@@ -304,9 +304,9 @@ def _save(figure: Any, plot: Path, force: bool, command: str) -> None:
     all. A link to a figure inertia-calc drew is followed, one to anything else (which
     only --force lets through) is replaced itself. Without --force, a file made there
     while the command ran (the look at its start was seconds or hours before) is not
-    replaced either, unless inertia-calc drew it. Characters its font lacks (a motor
-    named in Chinese) are said in one line once it is written, not in matplotlib's two
-    lines of warning for each."""
+    replaced either, unless inertia-calc drew it. Characters that no installed font has
+    (neither the figure's, DejaVu Sans, nor one it falls back on) are said in one line
+    once it is written, not in matplotlib's two lines of warning for each."""
     from calc.files import write_atomic, write_new
 
     kind = plot.suffix.lower().lstrip(".")
@@ -325,13 +325,30 @@ def _save(figure: Any, plot: Path, force: bool, command: str) -> None:
     except OSError as exc:
         raise _cannot_write(plot, exc) from None
     if missing:
-        fonts = " and ".join(dict.fromkeys(font for _, font in missing))
-        print(
-            f"{PROGRAM} {command}: --plot: '{plot}': {fonts} has no "
-            f"{characters([char for char, _ in missing])}, drawn as boxes (the figure's "
-            "font has Latin, Greek, Cyrillic, Hebrew and Arabic letters)",
-            file=sys.stderr,
+        print(f"{PROGRAM} {command}: --plot: '{plot}': {_boxes(missing)}", file=sys.stderr)
+
+
+def _boxes(missing: list[tuple[str, str]]) -> str:
+    """What is said of the characters that were drawn as boxes, each with the fonts it
+    was looked for in (as matplotlib names them, joined by commas): those fonts, the
+    figure's first, and that no other installed font has them either."""
+    from calc.fallback_fonts import figure_font, fontconfig
+
+    tried = dict.fromkeys(name for _, fonts in missing for name in fonts.split(", "))
+    first = figure_font()
+    names = sorted(tried, key=lambda name: (name != first, name))
+    chars = characters([char for char, _ in missing])
+    lacking = f"{listed(names)} {'have' if len(names) > 1 else 'has'} no {chars}"
+    if fontconfig() is None:
+        return (
+            f"{lacking}, drawn as boxes (other installed fonts are found through "
+            "fontconfig, which could not be loaded)"
         )
+    return (
+        f"{lacking}, nor has any other installed font that matplotlib draws: drawn as "
+        "boxes; install a font that has them (Chinese, Japanese, Korean: Debian's "
+        "fonts-noto-cjk) and draw it again"
+    )
 
 
 # matplotlib's warning for each character its font lacks (matplotlib/_text_helpers.py)
@@ -340,8 +357,9 @@ MISSING_GLYPH = re.compile(r"Glyph (\d+) \(.*\) missing from font\(s\) (.+)\.")
 
 @contextmanager
 def _missing_glyphs() -> Iterator[list[tuple[str, str]]]:
-    """The characters, each once with its font's name, that matplotlib warns it has no
-    glyph for while it draws in the block; its other warnings are warned on."""
+    """The characters, each once with the names of the fonts it was looked for in (as
+    matplotlib joins them: 'WenQuanYi Micro Hei, DejaVu Sans'), that matplotlib warns it
+    has no glyph for while it draws in the block; its other warnings are warned on."""
     found: list[tuple[str, str]] = []
     caught: list[warnings.WarningMessage] = []
     try:
