@@ -319,6 +319,35 @@ def matplotlib_folder() -> None:
     logging.getLogger("matplotlib.font_manager").addFilter(_not_the_font_list_notice)
 
 
+# The settings of matplotlib's that are no part of a figure's looks, which
+# matplotlib.style.use leaves as they are (its docstring lists them), and so does
+# matplotlib_defaults.
+NOT_STYLE = frozenset({
+    "backend", "backend_fallback", "date.epoch", "docstring.hardcopy",
+    "figure.max_open_warning", "figure.raise_window", "interactive", "savefig.directory",
+    "timezone", "tk.window_focus", "toolbar", "webagg.address", "webagg.open_in_browser",
+    "webagg.port", "webagg.port_retries",
+})  # fmt: skip
+
+
+def matplotlib_defaults() -> dict[str, Any]:
+    """matplotlib's own defaults for the settings in which this process differs from
+    them, for ``matplotlib.rc_context``: a figure of inertia-calc's is drawn the same
+    whatever the user's ``matplotlibrc`` says (in the working folder, in
+    ``$MATPLOTLIBRC`` or ``$MPLCONFIGDIR``, in ``~/.config/matplotlib``) or a script has
+    set. With ``text.usetex: True`` in it, every figure failed where LaTeX is not
+    installed, and a dark ``axes.facecolor`` hid the black lines. Empty where nothing
+    differs, as without a ``matplotlibrc``: then it costs only the look (0.2 ms)."""
+    import matplotlib
+
+    current = matplotlib.rcParams
+    return {
+        key: value
+        for key, value in dict.items(matplotlib.rcParamsDefault)
+        if key not in NOT_STYLE and dict.__getitem__(current, key) != value
+    }
+
+
 def _not_the_font_list_notice(record: logging.LogRecord) -> bool:
     """False for matplotlib's notice that it is building its font list (where that takes
     over 5 s: thousands of fonts, a loaded machine), which a new temporary folder makes it

@@ -1604,6 +1604,33 @@ def test_a_figure_matplotlib_could_not_start_for_is_one_line_before_the_run(
     assert not figure.exists()
 
 
+def test_a_figure_is_the_same_bytes_in_every_run_whatever_a_matplotlibrc_says(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """--plot drew in the settings of the user's matplotlibrc: `text.usetex: True` (a
+    paper writer's) made it fail with a traceback where LaTeX is not installed, and a
+    dark axes.facecolor hid the black lines; and an SVG's ids were new in every run. Now
+    the figure drawn with such a file is the same bytes as one drawn without it, in
+    another run. (study draws through the same function, simulate._save.)"""
+    settings = tmp_path / "settings"
+    settings.mkdir()
+    (settings / "matplotlibrc").write_text(
+        "text.usetex: True\naxes.facecolor: black\nlines.linewidth: 5\nfont.family: serif\n",
+        encoding="utf-8",
+    )
+    figures = []
+    for name, env in (("theirs", {"MPLCONFIGDIR": str(settings)}), ("plain", {})):
+        figure = tmp_path / f"{name}.svg"
+        done = subprocess.run(
+            [inertia_command, "simulate", MOTOR, "--mode", "continuous-slip-slip",
+             "--plot", str(figure)],
+            capture_output=True, text=True, check=False, env={**os.environ, **env},
+        )  # fmt: skip
+        assert (done.returncode, done.stderr) == (0, "")
+        figures.append(figure.read_bytes())
+    assert figures[0] == figures[1]
+
+
 def test_a_kappa_that_would_not_change_a_two_sine_of_its_own_frequency_is_refused(
     tmp_path: Path,
 ) -> None:

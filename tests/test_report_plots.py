@@ -50,6 +50,41 @@ def test_svg_is_reproducible_and_undated(paper_motor, motion) -> None:  # type: 
     )
 
 
+# What a user's matplotlibrc may say, each changing the datasheet's figures before:
+# usetex made them fail where LaTeX is not installed (RuntimeError, a "bug" of the
+# datasheet), a dark face hid the black lines, and the others changed lines and text.
+USERS_SETTINGS = {
+    "text.usetex": True,
+    "axes.facecolor": "black",
+    "lines.linewidth": 5.0,
+    "font.family": ["serif"],
+    "svg.fonttype": "path",
+    "svg.hashsalt": "mine",
+}
+
+
+def test_the_figures_are_the_same_whatever_matplotlib_is_set_to(paper_motor, motion) -> None:  # type: ignore[no-untyped-def]
+    """A datasheet's figures are drawn over matplotlib's own defaults, not over the
+    settings of the process (a matplotlibrc, or a script's): the same SVG either way, and
+    the settings are left as they were."""
+    import matplotlib
+
+    trajectories, titles = motion
+    evaluation = evaluate(paper_motor)
+    sweeps = [sweep(paper_motor, _kappas(paper_motor))]
+    plain = (
+        plots.motion_plot(trajectories, titles, "alt"),
+        plots.kappa_plot(sweeps, [evaluation], "k"),
+    )
+    with matplotlib.rc_context(USERS_SETTINGS):
+        theirs = (
+            plots.motion_plot(trajectories, titles, "alt"),
+            plots.kappa_plot(sweeps, [evaluation], "k"),
+        )
+        assert {k: matplotlib.rcParams[k] for k in USERS_SETTINGS} == USERS_SETTINGS
+    assert [p.src for p in theirs] == [p.src for p in plain]
+
+
 def test_no_figure_is_left_open(paper_motor) -> None:  # type: ignore[no-untyped-def]
     import matplotlib.pyplot as plt
 

@@ -33,7 +33,14 @@ from calc.cli.query import (
     whole_number_within,
 )
 from calc.errors import InputError, characters, describe, listed, shortened
-from calc.files import CREATOR, check_writable, file_in_the_way, is_folder, matplotlib_folder
+from calc.files import (
+    CREATOR,
+    check_writable,
+    file_in_the_way,
+    is_folder,
+    matplotlib_defaults,
+    matplotlib_folder,
+)
 
 if TYPE_CHECKING:
     from calc.modes import Mode
@@ -299,20 +306,33 @@ def _periods_done(done: int, velocity: float) -> str:
     return f"{done:,} periods, the last one at {velocity * 1e3:.6g} mm/s"
 
 
-def _save(figure: Any, plot: Path, force: bool, command: str) -> None:
-    """Draw into memory, then write the file atomically: it is replaced whole or not at
-    all. A link to a figure inertia-calc drew is followed, one to anything else (which
-    only --force lets through) is replaced itself. Without --force, a file made there
-    while the command ran (the look at its start was seconds or hours before) is not
-    replaced either, unless inertia-calc drew it. Characters that no installed font has
-    (neither the figure's, DejaVu Sans, nor one it falls back on) are said in one line
-    once it is written, not in matplotlib's two lines of warning for each."""
+@contextmanager
+def _figure_settings(command: str) -> Iterator[None]:
+    """matplotlib's own defaults while the figure is drawn and written, not those of a
+    ``matplotlibrc`` (:func:`calc.files.matplotlib_defaults`), and a fixed salt for the
+    ids of an SVG, which were new in every run: a figure is the same bytes each time."""
+    import matplotlib
+
+    settings: Any = {**matplotlib_defaults(), "svg.hashsalt": f"{CREATOR}:{command}"}
+    with matplotlib.rc_context(settings):
+        yield
+
+
+def _save(draw: Callable[[], Any], plot: Path, force: bool, command: str) -> None:
+    """Draw the figure ``draw`` makes into memory, in matplotlib's own settings
+    (:func:`_figure_settings`), then write the file atomically: it is replaced whole or
+    not at all. A link to a figure inertia-calc drew is followed, one to anything else
+    (which only --force lets through) is replaced itself. Without --force, a file made
+    there while the command ran (the look at its start was seconds or hours before) is
+    not replaced either, unless inertia-calc drew it. Characters that no installed font
+    has (neither the figure's, DejaVu Sans, nor one it falls back on) are said in one
+    line once it is written, not in matplotlib's two lines of warning for each."""
     from calc.files import write_atomic, write_new
 
     kind = plot.suffix.lower().lstrip(".")
     buffer = io.BytesIO()
-    with _missing_glyphs() as missing:
-        figure.savefig(buffer, format=kind, metadata=PLOT_METADATA[kind])
+    with _figure_settings(command), _missing_glyphs() as missing:
+        draw().savefig(buffer, format=kind, metadata=PLOT_METADATA[kind])
     drawn_here = _drawn_here(plot)
     target = os.path.realpath(plot) if drawn_here else plot
     try:
@@ -496,7 +516,7 @@ def simulate(
     if plot_file is not None:
         from calc.simulation_plots import simulation_figure
 
-        _save(simulation_figure(report), plot_file, force, "simulate")
+        _save(lambda: simulation_figure(report), plot_file, force, "simulate")
     if output_format is SimulateFormat.json:
         print_json(report.to_dict())
     elif output_format is SimulateFormat.csv:
@@ -586,7 +606,7 @@ def study(
     if plot_file is not None:
         from calc.simulation_plots import study_figure
 
-        _save(study_figure(result), plot_file, force, "study")
+        _save(lambda: study_figure(result), plot_file, force, "study")
     if output_format is SimulateFormat.json:
         print_json(result.to_dict())
     elif output_format is SimulateFormat.csv:

@@ -119,8 +119,9 @@ _DRAWN: dict[tuple[Any, ...], Figure] = {}
 def _figure(
     width_mm: float, height_mm: float, salt: str, layout: tuple[Any, ...] = (), **extra: Any
 ) -> Iterator[Figure]:
-    """A figure in the datasheet's style (and the rc settings ``extra``), for the
-    duration of the block.
+    """A figure in the datasheet's style (and the rc settings ``extra``), over
+    matplotlib's own defaults whatever a ``matplotlibrc`` says
+    (:func:`calc.files.matplotlib_defaults`), for the duration of the block.
 
     It is not registered with pyplot, so there is nothing global to close. A figure with
     a ``layout`` (a key naming its axes) is kept when the block ends and given out again
@@ -132,7 +133,10 @@ def _figure(
     from cycler import cycler
     from matplotlib.figure import Figure
 
+    from calc.files import matplotlib_defaults
+
     style: Any = {
+        **matplotlib_defaults(),  # not the user's matplotlibrc
         **STYLE,
         **extra,
         # every line has its colour set: a cycle of one costs each new axes less
