@@ -26,11 +26,18 @@ EXIT_INTERRUPTED = 130  # 128 + SIGINT, as typer and the shells have it
 # reads the variable as it loads, with numpy: here, before that. A value the environment
 # gives is kept.
 BLAS_THREADS = {"OPENBLAS_NUM_THREADS": "1"}
+# The commands draw their figures into files, never in a window, so matplotlib's backend
+# is not theirs to use; but matplotlib checks MPLBACKEND as it is imported, and a value it
+# does not know (a typo, a backend of another machine's) failed every figure with a
+# traceback. It is left out of the command's environment (and its workers').
+UNUSED = ("MPLBACKEND",)
 
 
 def main() -> None:
     for name, value in BLAS_THREADS.items():
         os.environ.setdefault(name, value)
+    for name in UNUSED:
+        os.environ.pop(name, None)
     interrupts.only_once()
     try:
         with interrupts.held_back():

@@ -1611,7 +1611,9 @@ def test_a_figure_is_the_same_bytes_in_every_run_whatever_a_matplotlibrc_says(
     paper writer's) made it fail with a traceback where LaTeX is not installed, and a
     dark axes.facecolor hid the black lines; and an SVG's ids were new in every run. Now
     the figure drawn with such a file is the same bytes as one drawn without it, in
-    another run. (study draws through the same function, simulate._save.)"""
+    another run. (study draws through the same function, simulate._save.) An MPLBACKEND
+    matplotlib does not know, which failed it on import, is not read: no window is
+    drawn."""
     settings = tmp_path / "settings"
     settings.mkdir()
     (settings / "matplotlibrc").write_text(
@@ -1619,7 +1621,8 @@ def test_a_figure_is_the_same_bytes_in_every_run_whatever_a_matplotlibrc_says(
         encoding="utf-8",
     )
     figures = []
-    for name, env in (("theirs", {"MPLCONFIGDIR": str(settings)}), ("plain", {})):
+    theirs = {"MPLCONFIGDIR": str(settings), "MPLBACKEND": "no-such-backend"}
+    for name, env in (("theirs", theirs), ("plain", {})):
         figure = tmp_path / f"{name}.svg"
         done = subprocess.run(
             [inertia_command, "simulate", MOTOR, "--mode", "continuous-slip-slip",

@@ -1519,3 +1519,25 @@ def test_characters_no_font_has_are_said_once_per_pdf(inertia_command: str, tmp_
     err = io.StringIO()
     assert make_datasheets([str(boxed)], tmp_path / "html", formats=("html",), stderr=err) == 0
     assert err.getvalue() == ""
+
+
+def test_a_datasheet_is_the_same_whatever_matplotlib_is_set_up_to_do(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """A matplotlibrc of the user's with text.usetex (LaTeX is not installed here) made
+    every datasheet 'a bug in inertia-calc' (exit code 1), a dark axes.facecolor hid its
+    black lines, and an MPLBACKEND matplotlib does not know failed the command on
+    import: the page is now the same bytes as without them."""
+    settings = tmp_path / "settings"
+    settings.mkdir()
+    (settings / "matplotlibrc").write_text(
+        "text.usetex: True\naxes.facecolor: black\nlines.linewidth: 5\n", encoding="utf-8"
+    )
+    theirs = {"MPLCONFIGDIR": str(settings), "MPLBACKEND": "no-such-backend"}
+    pages = []
+    for name, env in (("theirs", theirs), ("plain", {})):
+        done = run(inertia_command, str(PAPER_MOTOR), "-o", str(tmp_path / name),
+                   "--format", "html", **EPOCH, **env)  # fmt: skip
+        assert (done.returncode, done.stderr) == (0, ""), done.stderr
+        pages.append((tmp_path / name / "hunstig-2013-test-motor.html").read_bytes())
+    assert pages[0] == pages[1]
