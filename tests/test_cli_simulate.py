@@ -1721,13 +1721,15 @@ def test_a_name_in_chinese_is_drawn_in_an_installed_font_that_has_it(
 ) -> None:
     """The figures named only DejaVu Sans, so a motor named in Chinese was drawn with
     boxes, and said so, even with a Chinese font installed (which the datasheet's PDF
-    found); now its characters are drawn in that font, and nothing is said."""
+    found); now its characters are drawn in that font, and nothing is said. (study, whose
+    search takes seconds, only in the PDF, whose fonts are looked at: it draws through
+    the same functions, simulate._save and fallback_fonts.add_fallback_fonts.)"""
     require_font()
     motor = _named(tmp_path, "焦点驱动")
-    for command in (
-        ["simulate", "--mode", "continuous-slip-slip"],
-        ["study", "--max-frequency", "5kHz", "--max-harmonics", "3"],
-    ):
+    commands = [["simulate", "--mode", "continuous-slip-slip"]]
+    if kind == "pdf":
+        commands.append(["study", "--max-frequency", "5kHz", "--max-harmonics", "3"])
+    for command in commands:
         figure = tmp_path / f"{command[0]}.{kind}"
         done = subprocess.run(
             [inertia_command, command[0], str(motor), *command[1:], "--plot", str(figure)],
