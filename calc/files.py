@@ -288,14 +288,28 @@ def matplotlib_folder() -> None:
     process and the workers it starts (``MPLCONFIGDIR``, which they inherit), and removed
     at exit; where none can be made, the user is told to set ``MPLCONFIGDIR`` (an
     :class:`~calc.errors.InputError`), before anything is drawn. A ``MPLCONFIGDIR`` that
-    is set is left as it is, and so is a home matplotlib can write.
+    is set is left as it is, and so is a home matplotlib can write; one set to a folder
+    that cannot be written (a file, a read-only folder), which matplotlib passed over for
+    a temporary folder in each process, with two lines of warning from each and the
+    workers' folders left behind, is an InputError too.
     """
-    if "matplotlib" in sys.modules or os.environ.get("MPLCONFIGDIR"):
+    if "matplotlib" in sys.modules:
+        return
+    if given := os.environ.get("MPLCONFIGDIR"):
+        if (why := _why_unwritable(Path(given))) is not None:
+            from calc.errors import InputError
+
+            raise InputError.single(
+                f"{describe(given)} cannot be written: {why}; matplotlib, which draws the "
+                "figures, keeps its settings and font list there; set MPLCONFIGDIR to a "
+                "folder that can be written, or unset it",
+                field="MPLCONFIGDIR",
+            )
         return
     if not sys.platform.startswith(("linux", "freebsd")):  # its folders are found otherwise
         return
     home = _matplotlib_home()
-    unwritable = next((f for f in home if not _writable_folder(f)), None) if home else None
+    unwritable = next((f for f in home if _why_unwritable(f)), None) if home else None
     if home is not None and unwritable is None:
         return
     try:
@@ -367,11 +381,14 @@ def _matplotlib_home() -> tuple[Path, Path] | None:
     return Path(config, "matplotlib"), Path(cache, "matplotlib")
 
 
-def _writable_folder(folder: Path) -> bool:
-    """Whether ``folder`` is, or can be made, a folder this process can write."""
+def _why_unwritable(folder: Path) -> str | None:
+    """Why ``folder`` is not, and cannot be made, a folder this process can write; None
+    where it is or can be."""
     try:
         folder = folder.resolve()
+        if folder.exists() and not folder.is_dir():
+            return "it is not a folder"
         folder.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        return False
-    return folder.is_dir() and os.access(folder, os.W_OK)
+    except OSError as exc:
+        return str(exc.strerror)
+    return None if os.access(folder, os.W_OK) else "Permission denied"

@@ -1604,6 +1604,31 @@ def test_a_figure_matplotlib_could_not_start_for_is_one_line_before_the_run(
     assert not figure.exists()
 
 
+@pytest.mark.parametrize("command", ["simulate", "study"])
+def test_a_matplotlib_folder_that_cannot_be_written_is_one_line_before_the_run(
+    inertia_command: str, tmp_path: Path, command: str
+) -> None:
+    """MPLCONFIGDIR set to a file: matplotlib warned in two lines and drew with a
+    temporary folder it left behind; now one line says what to set, before the motor is
+    read (one that is not there is not said first) and the run begun."""
+    (tmp_path / "file").write_text("not a folder\n", encoding="utf-8")
+    figure = tmp_path / "figure.svg"
+    done = subprocess.run(
+        [inertia_command, command, str(tmp_path / "no-motor.yaml"),
+         *(["--mode", "continuous-slip-slip"] if command == "simulate" else []),
+         "--plot", str(figure)],
+        capture_output=True, text=True, check=False,
+        env={**os.environ, "MPLCONFIGDIR": str(tmp_path / "file")},
+    )  # fmt: skip
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr == (
+        f"inertia {command}: MPLCONFIGDIR: '{tmp_path / 'file'}' cannot be written: it is "
+        "not a folder; matplotlib, which draws the figures, keeps its settings and font list "
+        "there; set MPLCONFIGDIR to a folder that can be written, or unset it\n"
+    )
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]
+
+
 def test_a_figure_is_the_same_bytes_in_every_run_whatever_a_matplotlibrc_says(
     inertia_command: str, tmp_path: Path
 ) -> None:

@@ -1541,3 +1541,20 @@ def test_a_datasheet_is_the_same_whatever_matplotlib_is_set_up_to_do(
         assert (done.returncode, done.stderr) == (0, ""), done.stderr
         pages.append((tmp_path / name / "hunstig-2013-test-motor.html").read_bytes())
     assert pages[0] == pages[1]
+
+
+def test_a_matplotlib_folder_that_cannot_be_written_is_one_line_before_anything_is_made(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """MPLCONFIGDIR below a file: matplotlib warned in two lines from each worker and
+    left their temporary folders behind; now one line, exit code 2, and no OUTDIR."""
+    (tmp_path / "file").write_text("not a folder\n", encoding="utf-8")
+    done = run(inertia_command, str(MOTORS), "-o", str(tmp_path / "out"), "-j", "2",
+               MPLCONFIGDIR=str(tmp_path / "file" / "matplotlib"))  # fmt: skip
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr.startswith(
+        f"inertia datasheet: MPLCONFIGDIR: '{tmp_path / 'file' / 'matplotlib'}' cannot be "
+        "written: Not a directory; "
+    )
+    assert done.stderr.count("\n") == 1
+    assert not (tmp_path / "out").exists()
