@@ -8,7 +8,7 @@ RUNTIME_PACKAGES := libpango-1.0-0 libpangoft2-1.0-0 libharfbuzz-subset0 fonts-d
 # figures of a motor named in Chinese (a small font that has its characters, fc-list).
 TEST_PACKAGES := $(RUNTIME_PACKAGES) chromium poppler-utils git fonts-wqy-microhei fontconfig
 
-.PHONY: demo test lint constraints system-packages-runtime system-packages-test
+.PHONY: demo test coverage lint constraints system-packages-runtime system-packages-test
 
 # the versions the tests last passed with (see its header), for what is installed and for
 # what builds the package, here and in the tests (`python -m build`, pre-commit)
@@ -43,6 +43,11 @@ lint: $(BIN)/.installed-test
 	$(BIN)/mypy
 
 test: system-packages-test lint
+	$(BIN)/python -m pytest -n auto --maxprocesses=4
+
+# the same tests, measuring the lines and branches of calc/ they run: coverage's tracer
+# makes them take about half as long again, so make test leaves it out
+coverage: system-packages-test $(BIN)/.installed-test
 	$(BIN)/python -m pytest -n auto --maxprocesses=4 --cov --cov-report=term
 
 # the newest releases the ranges in pyproject.toml allow, in a venv of their own
