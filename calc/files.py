@@ -362,6 +362,14 @@ def matplotlib_defaults() -> dict[str, Any]:
     }
 
 
+def figure_settings(salt: str, style: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The settings, for ``matplotlib.rc_context``, that a figure of inertia-calc's is
+    drawn and written in: ``style`` over matplotlib's own defaults
+    (:func:`matplotlib_defaults`), and the ids of an SVG drawn from ``salt`` (the same in
+    every run)."""
+    return {**matplotlib_defaults(), **(style or {}), "svg.hashsalt": f"{CREATOR}:{salt}"}
+
+
 def _not_the_font_list_notice(record: logging.LogRecord) -> bool:
     """False for matplotlib's notice that it is building its font list (where that takes
     over 5 s: thousands of fonts, a loaded machine), which a new temporary folder makes it

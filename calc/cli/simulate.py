@@ -36,9 +36,9 @@ from calc.errors import InputError, characters, describe, listed, shortened
 from calc.files import (
     CREATOR,
     check_writable,
+    figure_settings,
     file_in_the_way,
     is_folder,
-    matplotlib_defaults,
     matplotlib_folder,
 )
 
@@ -309,11 +309,11 @@ def _periods_done(done: int, velocity: float) -> str:
 @contextmanager
 def _figure_settings(command: str) -> Iterator[None]:
     """matplotlib's own defaults while the figure is drawn and written, not those of a
-    ``matplotlibrc`` (:func:`calc.files.matplotlib_defaults`), and a fixed salt for the
-    ids of an SVG, which were new in every run: a figure is the same bytes each time."""
+    ``matplotlibrc``, and a fixed salt for the ids of an SVG, which were new in every
+    run (:func:`calc.files.figure_settings`): a figure is the same bytes each time."""
     import matplotlib
 
-    settings: Any = {**matplotlib_defaults(), "svg.hashsalt": f"{CREATOR}:{command}"}
+    settings: Any = figure_settings(command)
     with matplotlib.rc_context(settings):
         yield
 

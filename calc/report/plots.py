@@ -121,7 +121,7 @@ def _figure(
 ) -> Iterator[Figure]:
     """A figure in the datasheet's style (and the rc settings ``extra``), over
     matplotlib's own defaults whatever a ``matplotlibrc`` says
-    (:func:`calc.files.matplotlib_defaults`), for the duration of the block.
+    (:func:`calc.files.figure_settings`), for the duration of the block.
 
     It is not registered with pyplot, so there is nothing global to close. A figure with
     a ``layout`` (a key naming its axes) is kept when the block ends and given out again
@@ -133,16 +133,14 @@ def _figure(
     from cycler import cycler
     from matplotlib.figure import Figure
 
-    from calc.files import matplotlib_defaults
+    from calc.files import figure_settings
 
-    style: Any = {
-        **matplotlib_defaults(),  # not the user's matplotlibrc
+    style: Any = figure_settings(salt, {
         **STYLE,
         **extra,
         # every line has its colour set: a cycle of one costs each new axes less
         "axes.prop_cycle": cycler(color=[SLIDER]),
-        "svg.hashsalt": f"inertia-calc:{salt}",
-    }
+    })  # fmt: skip
     key = (width_mm, height_mm, *layout, *sorted(extra.items()))
     with matplotlib.rc_context(style):
         figure = _DRAWN.pop(key, None) if layout else None
