@@ -137,6 +137,10 @@ def character_name(char: str) -> str:
     return f"U+{ord(char):04X} {unicodedata.name(char, '')}".rstrip()
 
 
+INSTALL_A_FONT = "install a font that has them (Chinese, Japanese, Korean: Debian's fonts-noto-cjk)"
+"""What to do for characters that were drawn as boxes, for no installed font has them."""
+
+
 def characters(chars: Sequence[str], at_most: int = 12) -> str:
     """Characters as a message names them: quoted, then their code points, which tell
     apart those that cannot be seen; the first ``at_most`` of them.

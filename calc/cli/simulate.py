@@ -32,7 +32,7 @@ from calc.cli.query import (
     quantity_option,
     whole_number_within,
 )
-from calc.errors import InputError, characters, describe, listed, shortened
+from calc.errors import INSTALL_A_FONT, InputError, characters, describe, listed, shortened
 from calc.files import (
     CREATOR,
     check_writable,
@@ -366,8 +366,7 @@ def _boxes(missing: list[tuple[str, str]]) -> str:
         )
     return (
         f"{lacking}, nor has any other installed font that matplotlib draws: drawn as "
-        "boxes; install a font that has them (Chinese, Japanese, Korean: Debian's "
-        "fonts-noto-cjk) and draw it again"
+        f"boxes; {INSTALL_A_FONT} and draw it again"
     )
 
 

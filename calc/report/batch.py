@@ -50,7 +50,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from calc import heap, interrupts
-from calc.errors import InputError, Problem, characters
+from calc.errors import INSTALL_A_FONT, InputError, Problem, characters
 from calc.files import (
     MOTOR_SUFFIXES,
     identity,
@@ -366,8 +366,7 @@ def _boxes(file: str, pdf: str, chars: Sequence[str]) -> str:
     user would not know that it shows boxes until they look."""
     return (
         f"{file}: '{pdf}': no installed font has {characters(chars)}, drawn as boxes in the "
-        "PDF (the HTML shows them in the reader's fonts); install a font that has them "
-        "(Chinese, Japanese, Korean: Debian's fonts-noto-cjk) and make it again"
+        f"PDF (the HTML shows them in the reader's fonts); {INSTALL_A_FONT} and make it again"
     )
 
 
