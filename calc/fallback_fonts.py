@@ -212,16 +212,21 @@ def _matplotlib_family(file: str, index: int) -> str | None:
 
     manager = font_manager.fontManager
     real = os.path.realpath(file)
-    for attempt in range(2):
-        for entry in manager.ttflist:
-            if getattr(entry, "index", 0) == index and os.path.realpath(entry.fname) == real:
-                return str(entry.name)
-        if attempt == 0:
-            try:
-                manager.addfont(file)
-            except (OSError, RuntimeError, ValueError):
-                return None
-    return None
+
+    def listed() -> str | None:
+        return next(
+            (str(entry.name) for entry in manager.ttflist
+             if getattr(entry, "index", 0) == index and os.path.realpath(entry.fname) == real),
+            None,
+        )  # fmt: skip
+
+    if (name := listed()) is not None:
+        return name
+    try:
+        manager.addfont(file)
+    except (OSError, RuntimeError, ValueError):
+        return None
+    return listed()
 
 
 def figure_font() -> str:
