@@ -42,13 +42,16 @@ lint: $(BIN)/.installed-test
 	$(BIN)/ruff check .
 	$(BIN)/mypy
 
+# a worker process per core, at most four
+PYTEST := $(BIN)/python -m pytest -n auto --maxprocesses=4
+
 test: system-packages-test lint
-	$(BIN)/python -m pytest -n auto --maxprocesses=4
+	$(PYTEST)
 
 # the same tests, measuring the lines and branches of calc/ they run: coverage's tracer
 # makes them take about half as long again, so make test leaves it out
 coverage: system-packages-test $(BIN)/.installed-test
-	$(BIN)/python -m pytest -n auto --maxprocesses=4 --cov --cov-report=term
+	$(PYTEST) --cov --cov-report=term
 
 # the newest releases the ranges in pyproject.toml allow, in a venv of their own
 constraints: export PIP_CONSTRAINT :=
