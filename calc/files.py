@@ -292,9 +292,23 @@ def matplotlib_folder() -> None:
     that cannot be written (a file, a read-only folder), which matplotlib passed over for
     a temporary folder in each process, with two lines of warning from each and the
     workers' folders left behind, is an InputError too.
+
+    So is a ``matplotlibrc`` that matplotlib would fail to read as it is imported
+    (:func:`_readable_matplotlibrc`); and for the command (:func:`unsaid_matplotlibrc`),
+    matplotlib's warnings about the lines of one go unsaid.
     """
     if "matplotlib" in sys.modules:
         return
+    _writable_folder()
+    _readable_matplotlibrc()
+    if _MATPLOTLIBRC_UNSAID:
+        import logging
+
+        logging.getLogger("matplotlib").addFilter(_not_of_a_matplotlibrc)
+
+
+def _writable_folder() -> None:
+    """The folder part of :func:`matplotlib_folder`."""
     if given := os.environ.get("MPLCONFIGDIR"):
         if (why := _why_unwritable(Path(given))) is not None:
             from calc.errors import InputError
@@ -331,6 +345,84 @@ def matplotlib_folder() -> None:
     atexit.register(shutil.rmtree, folder, ignore_errors=True)
     # the logger that matplotlib takes on import, in this process and the workers it forks
     logging.getLogger("matplotlib.font_manager").addFilter(_not_the_font_list_notice)
+
+
+def _matplotlibrc() -> str | None:
+    """The ``matplotlibrc`` file of the user's that matplotlib reads as it is imported,
+    the first of those its ``matplotlib_fname`` looks for that is there and no folder:
+    in the working folder, at ``$MATPLOTLIBRC`` or in it, in matplotlib's folder of
+    settings (as :func:`_writable_folder` leaves it: ``$MPLCONFIGDIR``, else
+    ``~/.config/matplotlib`` on Linux, ``~/.matplotlib`` elsewhere); None where there is
+    none, and matplotlib reads only its own."""
+    candidates = ["matplotlibrc"]
+    if (given := os.environ.get("MATPLOTLIBRC")) is not None:
+        candidates += [given, os.path.join(given, "matplotlibrc")]
+    if folder := os.environ.get("MPLCONFIGDIR"):
+        candidates.append(os.path.join(folder, "matplotlibrc"))
+    elif sys.platform.startswith(("linux", "freebsd")):
+        if (home := _matplotlib_home()) is not None:
+            candidates.append(str(home[0] / "matplotlibrc"))
+    else:
+        with suppress(RuntimeError):  # no home to be found
+            candidates.append(str(Path.home() / ".matplotlib" / "matplotlibrc"))
+    return next((c for c in candidates if os.path.exists(c) and not os.path.isdir(c)), None)
+
+
+def _readable_matplotlibrc() -> None:
+    """An :class:`~calc.errors.InputError` where matplotlib would fail to read the user's
+    ``matplotlibrc`` (:func:`_matplotlibrc`) as it is imported: text that is not UTF-8
+    (a comment with an 'é' saved in Latin-1), or a file it may not open. matplotlib
+    then stopped with a traceback, so that every figure of a command failed, though
+    they are drawn over its own defaults, not the file's. A pipe, which matplotlib
+    waited on for ever, is refused too."""
+    from calc.errors import InputError
+
+    if (path := _matplotlibrc()) is None:
+        return
+    cannot = "matplotlib, which draws the figures, cannot read its settings here"
+    try:
+        if stat.S_ISFIFO(os.stat(path).st_mode):
+            raise InputError.single(
+                f"{cannot}: it is a pipe, read as it starts; move it away", file=path
+            )
+        with open(path, "rb") as stream:
+            data = stream.read()
+    except OSError as exc:
+        raise InputError.single(
+            f"{cannot}: {exc.strerror}; move it away or make it readable", file=path
+        ) from None
+    from calc.yamlfile import decode
+
+    try:
+        decode(data, path)
+    except InputError as exc:
+        (problem,) = exc.problems
+        raise InputError.single(
+            f"{cannot}: {problem.message}", file=path, line=problem.line, column=problem.column
+        ) from None
+
+
+# Whether matplotlib's warnings about the lines of a ``matplotlibrc`` go unsaid
+# (:func:`unsaid_matplotlibrc`).
+_MATPLOTLIBRC_UNSAID = False
+
+
+def unsaid_matplotlibrc() -> None:
+    """Leave unsaid, in this process and the workers it forks, what matplotlib warns of
+    the lines of a ``matplotlibrc`` as it is imported (a bad value, a key it does not
+    know or that is written twice): the command's figures are drawn over matplotlib's
+    own defaults (:func:`figure_settings`), not the file's, and its few lines of warning
+    for each line came from each process of a batch, 15 lines for two bad lines in a
+    batch on two workers. A script's own figures use the file: there matplotlib's
+    warnings stand, as the command alone calls this."""
+    global _MATPLOTLIBRC_UNSAID
+    _MATPLOTLIBRC_UNSAID = True
+
+
+def _not_of_a_matplotlibrc(record: logging.LogRecord) -> bool:
+    """False for matplotlib's warnings about the lines of a ``matplotlibrc``: those of
+    the function that reads one."""
+    return record.funcName != "_rc_params_in_file"
 
 
 # The settings of matplotlib's that are no part of a figure's looks, which

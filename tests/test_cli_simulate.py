@@ -1659,6 +1659,120 @@ def test_a_figure_is_the_same_bytes_in_every_run_whatever_a_matplotlibrc_says(
     assert figures[0] == figures[1]
 
 
+def test_a_matplotlibrc_matplotlib_cannot_read_is_one_line_before_the_run(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """A matplotlibrc in the working folder with a comment in Latin-1 ('# café'):
+    matplotlib stopped on it with a traceback as it was imported, after the run (exit
+    code 1), though the figures do not use its settings. Now one line says where, before
+    the motor is read, and nothing is written."""
+    (tmp_path / "matplotlibrc").write_bytes(b"lines.linewidth: 2\n# caf\xe9\n")
+    done = subprocess.run(
+        [inertia_command, "simulate", str(tmp_path / "no-motor.yaml"), "--mode",
+         "continuous-slip-slip", "--plot", "figure.svg"],
+        capture_output=True, text=True, check=False, cwd=tmp_path,
+    )  # fmt: skip
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr == (
+        "matplotlibrc:2:6: matplotlib, which draws the figures, cannot read its settings "
+        "here: byte 0xe9 is not UTF-8 (it is 'é' in Latin-1 and Windows-1252, which the "
+        "file may be saved in); save the file as UTF-8\n"
+    )
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["matplotlibrc"]
+
+
+def test_the_matplotlibrc_found_is_the_one_matplotlib_reads(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """files._matplotlibrc looks where matplotlib's matplotlib_fname does, in its order:
+    the working folder's, then $MATPLOTLIBRC as a file or a folder holding one, then the
+    folder of settings (here the test process's, which has none), else none of the
+    user's (matplotlib's own)."""
+    import itertools
+
+    import matplotlib
+
+    from calc.files import _matplotlibrc
+
+    monkeypatch.setenv("MPLCONFIGDIR", matplotlib.get_configdir())  # as matplotlib took it
+    assert not os.path.exists(os.path.join(matplotlib.get_configdir(), "matplotlibrc"))
+    for here, given in itertools.product((False, True), ("", "file", "folder", "empty")):
+        case = tmp_path / f"{here}-{given}"
+        (case / "folder").mkdir(parents=True)
+        (case / "empty").mkdir()
+        for place in [case / "file", case / "folder" / "matplotlibrc"] + here * [
+            case / "matplotlibrc"
+        ]:
+            place.write_text("lines.linewidth: 2\n", encoding="utf-8")
+        monkeypatch.chdir(case)
+        if given:
+            monkeypatch.setenv("MATPLOTLIBRC", str(case / given))
+        else:
+            monkeypatch.delenv("MATPLOTLIBRC", raising=False)
+        theirs = matplotlib.matplotlib_fname()
+        ours = _matplotlibrc()
+        expected = (
+            None if theirs == str(Path(matplotlib.get_data_path(), "matplotlibrc")) else theirs
+        )
+        assert ours == expected, (here, given)
+        assert (ours is None) == (not here and given in {"", "empty"}), (here, given)
+
+
+def test_a_matplotlibrc_matplotlib_would_wait_on_or_not_open_is_refused(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A pipe as the matplotlibrc: matplotlib waited on it for ever as it was imported;
+    a socket it cannot open, and stopped with a traceback. Each is one line now."""
+    import socket
+
+    from calc.files import _readable_matplotlibrc
+
+    monkeypatch.delenv("MATPLOTLIBRC", raising=False)
+    monkeypatch.chdir(tmp_path)
+    os.mkfifo("matplotlibrc")
+    with pytest.raises(InputError) as raised:
+        _readable_matplotlibrc()  # returns at once: the pipe is not opened
+    assert str(raised.value) == (
+        "matplotlibrc: matplotlib, which draws the figures, cannot read its settings here: "
+        "it is a pipe, read as it starts; move it away"
+    )
+    os.remove("matplotlibrc")
+    with socket.socket(socket.AF_UNIX) as listening:
+        listening.bind("matplotlibrc")  # relative: a socket's path is short
+        with pytest.raises(InputError) as raised:
+            _readable_matplotlibrc()
+    assert str(raised.value) == (
+        "matplotlibrc: matplotlib, which draws the figures, cannot read its settings here: "
+        "No such device or address; move it away or make it readable"
+    )
+
+
+def test_matplotlibs_warnings_of_a_matplotlibrc_go_unsaid_by_the_command_alone(
+    tmp_path: Path,
+) -> None:
+    """A matplotlibrc with a bad value, a key matplotlib does not know and one written
+    twice: matplotlib warns of each line as it is imported, in each process of a batch,
+    though the command's figures do not use the file. The command leaves them unsaid; a
+    script's own figures use the file, so for it the warnings stand."""
+    (tmp_path / "matplotlibrc").write_text(
+        "lines.linewidth: wide\nno.such.key: 1\naxes.grid: True\naxes.grid: False\n",
+        encoding="utf-8",
+    )
+    said = []
+    for command in ("", "unsaid_matplotlibrc(); "):
+        done = subprocess.run(
+            [sys.executable, "-c",
+             f"from calc.files import matplotlib_folder, unsaid_matplotlibrc; {command}"
+             "matplotlib_folder(); import matplotlib"],
+            capture_output=True, text=True, check=True, cwd=tmp_path,
+        )  # fmt: skip
+        said.append(done.stderr)
+    assert "Bad value in file 'matplotlibrc', line 1" in said[0]
+    assert "Bad key no.such.key in file matplotlibrc, line 2" in said[0]
+    assert "Duplicate key in file 'matplotlibrc', line 4" in said[0]
+    assert said[1] == ""
+
+
 def test_a_kappa_that_would_not_change_a_two_sine_of_its_own_frequency_is_refused(
     tmp_path: Path,
 ) -> None:

@@ -1543,6 +1543,38 @@ def test_a_datasheet_is_the_same_whatever_matplotlib_is_set_up_to_do(
     assert pages[0] == pages[1]
 
 
+def test_a_matplotlibrc_is_neither_warned_of_by_each_worker_nor_a_traceback(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """A matplotlibrc of the user's with bad lines: matplotlib warned of each line, as it
+    was imported, in each of the three processes of a batch on two workers (15 lines for
+    two bad lines), though the figures do not use the file; now nothing is said. One it
+    cannot read (a comment in Latin-1) stopped it in each worker, every motor reported
+    as 'a bug in inertia-calc' with a traceback; now it is one line, and no OUTDIR."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("one", "two"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    settings = tmp_path / "settings"
+    settings.mkdir()
+    rc = settings / "matplotlibrc"
+    rc.write_text("lines.linewidth: wide\nno.such.key: 1\n", encoding="utf-8")
+    done = run(inertia_command, str(motors), "-o", str(tmp_path / "out"), "-j", "2",
+               "--format", "html", MPLCONFIGDIR=str(settings))  # fmt: skip
+    assert (done.returncode, done.stdout, done.stderr) == (0, "", "")
+    assert files_in(tmp_path / "out") == ["index.html", "motor-one.html", "motor-two.html"]
+    rc.write_bytes(b"# caf\xe9\n")
+    done = run(inertia_command, str(motors), "-o", str(tmp_path / "again"), "-j", "2",
+               "--format", "html", MPLCONFIGDIR=str(settings))  # fmt: skip
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr == (
+        f"{rc}:1:6: matplotlib, which draws the figures, cannot read its settings here: "
+        "byte 0xe9 is not UTF-8 (it is 'é' in Latin-1 and Windows-1252, which the file may "
+        "be saved in); save the file as UTF-8\n"
+    )
+    assert not (tmp_path / "again").exists()
+
+
 def test_a_matplotlib_folder_that_cannot_be_written_is_one_line_before_anything_is_made(
     inertia_command: str, tmp_path: Path
 ) -> None:

@@ -12,6 +12,7 @@ from calc.cli import query as query
 from calc.cli import simulate as simulate
 from calc.cli import size as size
 from calc.cli.app import PROGRAM, app
+from calc.files import unsaid_matplotlibrc
 
 __all__ = ["app", "main"]
 
@@ -20,6 +21,7 @@ def main() -> None:
     """The command, run: what `calc.__main__.main`, its entry point, calls."""
     _unknown_width_unset()
     _terminal_size_bounded()
+    unsaid_matplotlibrc()
     typer.main.get_command(app).main(prog_name=PROGRAM)
 
 
