@@ -56,6 +56,7 @@ def fontconfig() -> Any | None:
         signatures: dict[str, tuple[Any, list[Any]]] = {
             "FcInitLoadConfigAndFonts": (pointer, []),
             "FcConfigDestroy": (None, [pointer]),
+            "FcConfigGetFonts": (ctypes.POINTER(_FontSet), [pointer, number]),
             "FcNameParse": (pointer, [text]),
             "FcPatternDestroy": (None, [pointer]),
             "FcConfigSubstitute": (number, [pointer, pointer, number]),
@@ -79,6 +80,25 @@ def fontconfig() -> Any | None:
             continue
         return library
     return None
+
+
+FC_SET_SYSTEM = 0
+
+
+def installed_font_count() -> int | None:
+    """How many fonts fontconfig finds, as WeasyPrint asks it (its system set, about
+    8 ms); None where fontconfig cannot be loaded."""
+    library = fontconfig()
+    if library is None:
+        return None
+    config = library.FcInitLoadConfigAndFonts()
+    if not config:
+        return None
+    try:
+        fonts = library.FcConfigGetFonts(config, FC_SET_SYSTEM)
+        return fonts.contents.nfont if fonts else 0
+    finally:
+        library.FcConfigDestroy(config)
 
 
 def installed_fonts_having(characters: str) -> list[tuple[str, int, str]]:

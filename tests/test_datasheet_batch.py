@@ -1543,6 +1543,49 @@ def test_a_datasheet_is_the_same_whatever_matplotlib_is_set_up_to_do(
     assert pages[0] == pages[1]
 
 
+def test_no_font_for_the_pdf_is_one_line_before_anything_is_made(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """fontconfig finding no font (a container without one, a FONTCONFIG_FILE that names
+    none; here a folder of fonts that is empty): Pango crashed the process on a PDF's
+    first text, a segmentation fault with no word but WeasyPrint's warning to 'expect
+    ugly output', alone (exit code -11) or in a worker. Now one line says so, before
+    anything is made; the HTML alone is made as before, and the Python API raises the
+    same InputError."""
+    (tmp_path / "fonts").mkdir()
+    conf = tmp_path / "fonts.conf"
+    conf.write_text(
+        f"<fontconfig><dir>{tmp_path / 'fonts'}</dir>"
+        f"<cachedir>{tmp_path / 'cache'}</cachedir></fontconfig>\n",
+        encoding="utf-8",
+    )
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("one", "two"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    said = (
+        "inertia datasheet: no font for the PDF: fontconfig, through which WeasyPrint "
+        f"finds its fonts, finds none (with FONTCONFIG_FILE='{conf}'); install one (Debian: "
+        "fonts-dejavu-core), or make the HTML alone (--format html)\n"
+    )
+    out = tmp_path / "out"
+    for given in ([str(motors / "one.yaml")], [str(motors), "-j", "2"]):
+        done = run(inertia_command, *given, "-o", str(out), FONTCONFIG_FILE=str(conf))
+        assert (done.returncode, done.stdout, done.stderr) == (2, "", said), given
+        assert not out.exists()
+    done = run(inertia_command, str(motors / "one.yaml"), "-o", str(out), "--format", "html",
+               FONTCONFIG_FILE=str(conf))  # fmt: skip
+    assert (done.returncode, done.stderr) == (0, "")
+    assert files_in(out) == ["motor-one.html"]
+    api = subprocess.run(
+        [sys.executable, "-c", "from calc.report.render import render_pdf; render_pdf('<p>x')"],
+        capture_output=True, text=True, check=False,
+        env={**os.environ, "FONTCONFIG_FILE": str(conf)},
+    )  # fmt: skip
+    assert api.returncode == 1
+    assert api.stderr.endswith(f"calc.errors.InputError: {said.split(': ', 1)[1]}")
+
+
 def test_a_matplotlibrc_is_neither_warned_of_by_each_worker_nor_a_traceback(
     inertia_command: str, tmp_path: Path
 ) -> None:

@@ -738,6 +738,10 @@ def _run(
     """Make every job, in parallel where there is more than one; outcomes in job order."""
     outcomes: list[Outcome | None] = [None] * len(todo)
     formats = frozenset(f for job in todo for f, _ in job.outputs)
+    if "pdf" in formats:
+        from calc.report.render import fonts_found
+
+        fonts_found()  # before anything is made, and once for the workers
     with _progress(len(todo), show, err) as advance:
         if workers == 1 or len(todo) <= 1:
             with _fewer_collections(formats) if todo else nullcontext():  # nothing to import

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import logging
+import os
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from importlib import resources
@@ -97,14 +98,41 @@ def import_weasyprint() -> None:
 
 
 @functools.cache
+def fonts_found() -> int | None:
+    """How many fonts fontconfig finds for WeasyPrint (None where it cannot be loaded,
+    and WeasyPrint cannot start either); an :class:`~calc.errors.InputError` where it
+    finds none: no font installed (a container without fonts-dejavu-core), or a
+    ``FONTCONFIG_FILE`` that names none. Pango then crashed the process on the first
+    text of a PDF (a segmentation fault, exit code 139; a batch's worker killed) after
+    WeasyPrint's warning to 'expect ugly output'. Asked once a process: a batch asks
+    before it makes anything, and its workers inherit the answer."""
+    from calc.fallback_fonts import installed_font_count
+
+    count = installed_font_count()
+    if count == 0:
+        from calc.errors import InputError, describe
+
+        given = os.environ.get("FONTCONFIG_FILE")
+        where = f" (with FONTCONFIG_FILE={describe(given)})" if given else ""
+        raise InputError.single(
+            "no font for the PDF: fontconfig, through which WeasyPrint finds its fonts, "
+            f"finds none{where}; install one (Debian: fonts-dejavu-core), or make the HTML "
+            "alone (--format html)"
+        )
+    return count
+
+
+@functools.cache
 def _print_setup() -> tuple[str, Any, Any]:
     """What every PDF of this process shares: the inlined stylesheet as it appears in the
-    HTML, that stylesheet parsed, and the font configuration (fonts found and loaded).
+    HTML, that stylesheet parsed, and the font configuration (fonts found and loaded),
+    once there are fonts to find (:func:`fonts_found`).
 
     Parsing the stylesheet and setting up the fonts cost WeasyPrint about a fifth of a
     datasheet's PDF when done afresh for each. The figures' texts are drawn whole from
     here on (:mod:`calc.report.svgtext`).
     """
+    fonts_found()
     from weasyprint import CSS  # type: ignore[import-untyped]
     from weasyprint.text.fonts import FontConfiguration  # type: ignore[import-untyped]
 
