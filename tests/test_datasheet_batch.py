@@ -1543,6 +1543,33 @@ def test_a_datasheet_is_the_same_whatever_matplotlib_is_set_up_to_do(
     assert pages[0] == pages[1]
 
 
+def test_a_machine_without_worker_processes_makes_the_datasheets_one_at_a_time(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Where multiprocessing cannot make a pool's locks (POSIX semaphores: /dev/shm
+    read-only or missing, as in AWS Lambda or `docker run --ipc=none`; here the pool
+    refuses as it does there, with EROFS), a batch failed with a traceback, having made
+    nothing. Now it says so in one line and makes the datasheets in this process."""
+
+    def no_semaphores(*args: object, **kwargs: object) -> None:
+        raise OSError(errno.EROFS, os.strerror(errno.EROFS))
+
+    monkeypatch.setattr(batch, "ProcessPoolExecutor", no_semaphores)
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("one", "two"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    err = io.StringIO()
+    code = make_datasheets([str(motors)], tmp_path / "out", formats=("html",), jobs=2, stderr=err)
+    assert (code, err.getvalue()) == (
+        0,
+        "worker processes cannot be started here: multiprocessing cannot make their locks "
+        "(Read-only file system; on Linux they are kept in /dev/shm); the datasheets are "
+        "made one at a time\n",
+    )
+    assert files_in(tmp_path / "out") == ["index.html", "motor-one.html", "motor-two.html"]
+
+
 def test_no_font_for_the_pdf_is_one_line_before_anything_is_made(
     inertia_command: str, tmp_path: Path
 ) -> None:

@@ -742,18 +742,17 @@ def _run(
         from calc.report.render import fonts_found
 
         fonts_found()  # before anything is made, and once for the workers
+    size, pool = min(workers, len(todo)), None
+    if size > 1:
+        matplotlib_folder()  # one for every worker, which would each leave their own
+        pool = _pool(size, formats, err)
     with _progress(len(todo), show, err) as advance:
-        if workers == 1 or len(todo) <= 1:
+        if pool is None:
             with _fewer_collections(formats) if todo else nullcontext():  # nothing to import
                 for index, job in enumerate(todo):
                     outcomes[index] = outcome = make_job(job, date)
                     advance(outcome)
             return [o for o in outcomes if o is not None]
-        size = min(workers, len(todo))
-        matplotlib_folder()  # one for every worker, which would each leave their own
-        setup = (formats, os.getpid(), _ignored())  # before held_back() handles them all
-        with interrupts.held_back(*STOPPING):
-            pool = ProcessPoolExecutor(size, initializer=_worker_setup, initargs=setup)
         # one job in flight per worker: the pool queues what it is given ahead of the
         # workers, and an interrupt would still make every queued datasheet
         waiting = iter(enumerate(todo))
@@ -799,6 +798,26 @@ def _run(
             with interrupts.held_back(*STOPPING):
                 pool.shutdown()
     return [o for o in outcomes if o is not None]
+
+
+def _pool(size: int, formats: frozenset[str], err: TextIO) -> ProcessPoolExecutor | None:
+    """A pool of ``size`` worker processes; None, said in one line on ``err``, where this
+    machine gives none: multiprocessing makes the pool's locks as POSIX semaphores, in
+    ``/dev/shm`` on Linux, which is missing or read-only in some sandboxes and containers
+    (AWS Lambda, ``docker run --ipc=none``). The batch then failed with a traceback;
+    the datasheets are now made one at a time in this process, as with one job."""
+    setup = (formats, os.getpid(), _ignored())  # before held_back() handles them all
+    try:
+        with interrupts.held_back(*STOPPING):
+            return ProcessPoolExecutor(size, initializer=_worker_setup, initargs=setup)
+    except OSError as exc:
+        print(
+            f"worker processes cannot be started here: multiprocessing cannot make their "
+            f"locks ({exc.strerror or exc}; on Linux they are kept in /dev/shm); the "
+            "datasheets are made one at a time",
+            file=err,
+        )
+        return None
 
 
 WORKER_LOST = (
