@@ -1570,6 +1570,36 @@ def test_a_machine_without_worker_processes_makes_the_datasheets_one_at_a_time(
     assert files_in(tmp_path / "out") == ["index.html", "motor-one.html", "motor-two.html"]
 
 
+def test_a_batch_runs_in_a_thread_that_is_not_the_main_one(tmp_path: Path) -> None:
+    """make_datasheets called from a thread of a program (a web server's, Streamlit's, a
+    script's thread pool) failed with a ValueError, before anything was made: it set
+    signal handlers, which Python lets the main thread alone set. There it now leaves
+    the signals to the program, and makes the datasheets in its workers."""
+    import threading
+
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("one", "two"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    ended: list[object] = []
+
+    def batch_in_thread() -> None:
+        err = io.StringIO()
+        try:
+            code = make_datasheets([str(motors)], tmp_path / "out", formats=("html",),
+                                   jobs=2, stderr=err)  # fmt: skip
+        except Exception as exc:  # what the thread met, for the assertion
+            ended.append(exc)
+        else:
+            ended.append((code, err.getvalue()))
+
+    thread = threading.Thread(target=batch_in_thread)
+    thread.start()
+    thread.join()
+    assert ended == [(0, "")]
+    assert files_in(tmp_path / "out") == ["index.html", "motor-one.html", "motor-two.html"]
+
+
 def test_no_font_for_the_pdf_is_one_line_before_anything_is_made(
     inertia_command: str, tmp_path: Path
 ) -> None:

@@ -512,7 +512,12 @@ def _exit_on_signal(signum: int, frame: Any) -> None:
 @contextmanager
 def _terminate_as_exit() -> Iterator[None]:
     """SIGTERM and SIGHUP raise :class:`~calc.interrupts.Terminated` (exit code 143,
-    129) during the block, unless ignored."""
+    129) during the block, unless ignored. Signal handlers can be set in the main thread
+    only: in another (a web server's, Streamlit's, a script's thread pool), where every
+    batch failed with a ValueError, the signals are left to the program's main thread."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
     previous = {signum: signal.getsignal(signum) for signum in TERMINATING}
     for signum, handler in previous.items():
         if handler is not signal.SIG_IGN:
@@ -837,7 +842,11 @@ def _stoppable(pool: ProcessPoolExecutor) -> Iterator[Callable[[], None]]:
     :data:`TERMINATION_INTERVAL` until the pool is shut down. Nothing is raised any more:
     an exception in the middle of the pool's shutdown leaves its threads and workers
     waiting for each other for ever. An ignored signal stays ignored; the handlers there
-    were (or those they set in their place) are set back at the end."""
+    were (or those they set in their place) are set back at the end. Outside the main
+    thread, which alone can set them, the handlers are left as they are."""
+    if threading.current_thread() is not threading.main_thread():
+        yield lambda: None
+        return
     ended = threading.Event()
     terminating = threading.Thread(target=_terminate_until, args=(pool, ended), daemon=True)
 
