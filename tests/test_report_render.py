@@ -5,11 +5,15 @@ from __future__ import annotations
 import datetime as dt
 import io
 import logging
+import os
 import re
+import subprocess
+import sys
 from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
+from conftest import MOTORS
 from pypdf import PdfReader
 from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED, LONG_LIMITS, WIDEST
 
@@ -365,3 +369,46 @@ def test_the_widths_fitted_are_the_fonts(font: str, bold: bool) -> None:
     for character in _ADVANCE:
         advance = metrics[cmap[ord(character)]][0] / per_em
         assert text_width(character, bold) == pytest.approx(advance, abs=5e-4), character
+
+
+# Datasheets built by threads at once (a web server's, a script's thread pool), a thread
+# for each motor given; then their PDFs made by three threads at once, each making all;
+# beside those made one by one: how many of each differ, of how many
+THREADED = """
+import sys, threading
+from calc.motorfile import load_motor
+from calc.report.context import build_datasheet
+from calc.report.render import render_html, render_pdf
+
+def at_once(count, make):
+    made = {}
+    threads = [threading.Thread(target=lambda k=k: made.update({k: make(k)})) for k in range(count)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return made
+
+files = sys.argv[1:]
+pages = [render_html(build_datasheet(load_motor(f))) for f in files]
+pdfs = [render_pdf(page) for page in pages]
+built = at_once(len(files), lambda i: render_html(build_datasheet(load_motor(files[i]))))
+printed = at_once(3, lambda k: [render_pdf(page) for page in pages])
+print(sum(built[i] != pages[i] for i in built), len(built),
+      sum(made != pdfs for made in printed.values()), len(printed))
+"""
+
+
+def test_datasheets_made_in_threads_at_once_are_those_made_one_by_one() -> None:
+    """Datasheets built by two threads at once drew into each other's figures (the
+    figures kept for the next, and matplotlib's settings, are the process's): both
+    differed from those made one by one, in every trial. PDFs made by three threads at
+    once corrupted the process's memory, which GLib said on stderr ('corrupted
+    double-linked list detected'). Now each is the same, and nothing is said."""
+    motors = sorted(str(p) for p in MOTORS.glob("*.yaml"))[:2]
+    done = subprocess.run(
+        [sys.executable, "-c", THREADED, *motors],
+        capture_output=True, text=True, check=False,
+        env={**os.environ, "SOURCE_DATE_EPOCH": "1700000000"},
+    )  # fmt: skip
+    assert (done.returncode, done.stdout, done.stderr) == (0, "0 2 0 3\n", "")

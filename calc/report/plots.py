@@ -26,6 +26,7 @@ import base64
 import io
 import math
 import re
+import threading
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, replace
@@ -111,8 +112,12 @@ def import_matplotlib() -> None:
 
 
 # Figures drawn before, by layout, ready to be drawn again (see _figure); one process
-# draws one figure at a time.
+# draws one figure at a time (_DRAWING).
 _DRAWN: dict[tuple[Any, ...], Figure] = {}
+# Held while a figure is drawn: the figures kept in _DRAWN, and the settings that
+# rc_context sets, are the process's, so that datasheets built at once in threads (a web
+# server's, a script's thread pool) drew into each other's figures.
+_DRAWING = threading.Lock()
 
 
 @contextmanager
@@ -123,6 +128,7 @@ def _figure(
     matplotlib's own defaults whatever a ``matplotlibrc`` says
     (:func:`calc.files.figure_settings`), for the duration of the block.
 
+    One figure is drawn at a time in a process, whatever the thread (:data:`_DRAWING`).
     It is not registered with pyplot, so there is nothing global to close. A figure with
     a ``layout`` (a key naming its axes) is kept when the block ends and given out again
     for the same layout, its axes emptied by :func:`_emptied`: making the axes and their
@@ -142,13 +148,13 @@ def _figure(
         "axes.prop_cycle": cycler(color=[SLIDER]),
     })  # fmt: skip
     key = (width_mm, height_mm, *layout, *sorted(extra.items()))
-    with matplotlib.rc_context(style):
+    with _DRAWING, matplotlib.rc_context(style):
         figure = _DRAWN.pop(key, None) if layout else None
         if figure is None:
             figure = Figure(figsize=(width_mm * MM, height_mm * MM))
         yield figure
-    if layout:
-        _DRAWN[key] = figure
+        if layout:
+            _DRAWN[key] = figure
 
 
 def _emptied(figure: Figure) -> list[Axes]:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import functools
 import logging
 import os
+import threading
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from importlib import resources
@@ -153,14 +154,24 @@ def render_pdf(html: str) -> bytes:
 
     Reproducible: WeasyPrint adds no timestamp of its own; the creation date is the
     document's ``dcterms.created``, the datasheet's date (SOURCE_DATE_EPOCH where set).
-    """
-    from weasyprint import HTML
 
-    inlined, stylesheet, fonts = _print_setup()
-    stylesheets = []
-    if inlined in html:
-        html = html.replace(inlined, "", 1)
-        stylesheets.append(stylesheet)
-    document = HTML(string=html, url_fetcher=data_only_fetcher())
-    pdf: bytes = document.write_pdf(stylesheets=stylesheets, font_config=fonts)
-    return pdf
+    One PDF is made at a time in a process, whatever the thread (:data:`_PRINTING`).
+    """
+    with _PRINTING:
+        from weasyprint import HTML
+
+        inlined, stylesheet, fonts = _print_setup()
+        stylesheets = []
+        if inlined in html:
+            html = html.replace(inlined, "", 1)
+            stylesheets.append(stylesheet)
+        document = HTML(string=html, url_fetcher=data_only_fetcher())
+        pdf: bytes = document.write_pdf(stylesheets=stylesheets, font_config=fonts)
+        return pdf
+
+
+# Held while a PDF is made: every PDF of a process shares one font configuration
+# (_print_setup), whose Pango font map is not safe to use from two threads at once; PDFs
+# made at once in threads (a web server's) corrupted the memory of the process, which
+# GLib noticed ('corrupted double-linked list detected').
+_PRINTING = threading.Lock()
