@@ -1570,6 +1570,26 @@ def test_a_machine_without_worker_processes_makes_the_datasheets_one_at_a_time(
     assert files_in(tmp_path / "out") == ["index.html", "motor-one.html", "motor-two.html"]
 
 
+def test_the_workers_are_forked_whatever_pythons_default(tmp_path: Path) -> None:
+    """Python 3.14 starts a pool's workers from a fork server by default, on Linux too:
+    each worker, a child of that server, took its parent for gone and ended at once, so
+    that every datasheet of a batch was lost ('a worker process ended abruptly'). Here
+    that default is set as 3.14 has it; the workers are forked all the same."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("one", "two"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    done = subprocess.run(
+        [sys.executable, "-c",
+         "import multiprocessing, sys; multiprocessing.set_start_method('forkserver'); "
+         "from calc.__main__ import main; main()",
+         "datasheet", str(motors), "-o", str(tmp_path / "out"), "-j", "2", "--format", "html"],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert (done.returncode, done.stdout, done.stderr) == (0, "", "")
+    assert files_in(tmp_path / "out") == ["index.html", "motor-one.html", "motor-two.html"]
+
+
 def test_a_batch_runs_in_a_thread_that_is_not_the_main_one(tmp_path: Path) -> None:
     """make_datasheets called from a thread of a program (a web server's, Streamlit's, a
     script's thread pool) failed with a ValueError, before anything was made: it set

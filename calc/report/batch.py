@@ -33,6 +33,8 @@ from __future__ import annotations
 import dataclasses
 import datetime as dt
 import gc
+import multiprocessing
+import multiprocessing.context
 import os
 import re
 import signal
@@ -810,11 +812,15 @@ def _pool(size: int, formats: frozenset[str], err: TextIO) -> ProcessPoolExecuto
     machine gives none: multiprocessing makes the pool's locks as POSIX semaphores, in
     ``/dev/shm`` on Linux, which is missing or read-only in some sandboxes and containers
     (AWS Lambda, ``docker run --ipc=none``). The batch then failed with a traceback;
-    the datasheets are now made one at a time in this process, as with one job."""
+    the datasheets are now made one at a time in this process, as with one job.
+
+    The workers are forked (:func:`_start_method`)."""
     setup = (formats, os.getpid(), _ignored())  # before held_back() handles them all
     try:
         with interrupts.held_back(*STOPPING):
-            return ProcessPoolExecutor(size, initializer=_worker_setup, initargs=setup)
+            return ProcessPoolExecutor(
+                size, mp_context=_start_method(), initializer=_worker_setup, initargs=setup
+            )
     except OSError as exc:
         print(
             f"worker processes cannot be started here: multiprocessing cannot make their "
@@ -823,6 +829,20 @@ def _pool(size: int, formats: frozenset[str], err: TextIO) -> ProcessPoolExecuto
             file=err,
         )
         return None
+
+
+def _start_method() -> multiprocessing.context.BaseContext | None:
+    """How the workers are started: forked, on Linux and the BSDs, whatever Python's
+    default. They are made for it: they take this process's state as it is (the
+    libraries it has imported, its matplotlib folder and settings, the signals it
+    ignores), and a worker ends when its parent, the process that runs the batch, is
+    gone (:func:`_watch_parent`). Python 3.14 starts them from a fork server by default,
+    whose child every worker then is: each ended at once, and every datasheet of a batch
+    was lost. Elsewhere (macOS) Python's default, spawn, whose workers are this process's
+    children too."""
+    if sys.platform.startswith(("linux", "freebsd")):
+        return multiprocessing.get_context("fork")
+    return None
 
 
 WORKER_LOST = (
