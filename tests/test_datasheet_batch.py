@@ -808,6 +808,46 @@ def test_options_are_checked() -> None:
     assert batch.default_jobs() >= 1
 
 
+def test_the_default_jobs_hold_to_a_containers_cpu_quota(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A container given 2 CPUs of a machine's 64 (docker run --cpus 2, a Kubernetes
+    CI runner) took 64 for the default --jobs: a batch of 50 motors started 50 workers
+    of about 130 MB each on 2 cores. The quota of the process's control group now bounds
+    them: cgroup v2's cpu.max of its group and of those above it, or v1's quota over
+    period; rounded up, as a quota of 1.5 CPUs lets two workers run."""
+    root = tmp_path / "cgroup"
+    own = tmp_path / "self-cgroup"
+    assert batch.cpu_quota(root, own) is None  # no cgroup file system: no quota
+
+    def written(path: Path, text: str) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="ascii")
+
+    own.write_text("0::/ci/job\n", encoding="ascii")
+    written(root / "ci" / "job" / "cpu.max", "max 100000\n")  # none in its own group
+    assert batch.cpu_quota(root, own) is None
+    written(root / "ci" / "cpu.max", "300000 100000\n")  # 3 CPUs for the group above
+    assert batch.cpu_quota(root, own) == 3
+    written(root / "ci" / "job" / "cpu.max", "150000 100000\n")
+    assert batch.cpu_quota(root, own) == 2
+    written(root / "ci" / "job" / "cpu.max", "garbled\n")
+    assert batch.cpu_quota(root, own) == 3
+    # cgroup v1, where /proc/self/cgroup names no v2 group
+    own.write_text("4:cpu,cpuacct:/\n", encoding="ascii")
+    written(root / "cpu" / "cpu.cfs_period_us", "100000\n")
+    written(root / "cpu" / "cpu.cfs_quota_us", "-1\n")  # none
+    assert batch.cpu_quota(root, own) is None
+    written(root / "cpu" / "cpu.cfs_quota_us", "250000\n")
+    assert batch.cpu_quota(root, own) == 3
+    # the default: the least of the cores it may run on and the quota
+    cores = batch.default_jobs()
+    monkeypatch.setattr(batch, "cpu_quota", lambda: 1)
+    assert batch.default_jobs() == 1
+    monkeypatch.setattr(batch, "cpu_quota", lambda: cores + 5)
+    assert batch.default_jobs() == cores
+
+
 def run(inertia: str, *args: str, **env: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
         [inertia, "datasheet", *args], capture_output=True, text=True, check=False,

@@ -52,7 +52,7 @@ Jobs = typer.Option(
     None,
     "--jobs",
     "-j",
-    help="Worker processes (default: one per core).",
+    help="Worker processes (default: one per core it may use, within a container's CPU quota).",
     show_default=False,
     parser=lambda text: whole_number(text, example="2"),
     metavar="N",

@@ -83,12 +83,62 @@ SLUG_LENGTH = 80
 
 
 def default_jobs() -> int:
-    """The number of cores this process may use."""
+    """The number of cores this process may use: those it may run on, and no more than
+    the CPU quota of its control group allows (:func:`cpu_quota`). A container limited
+    to 2 CPUs on a machine of 64 (``docker run --cpus 2``, a Kubernetes CI runner's
+    limit) saw 64, and a batch of 50 motors started 50 workers of about 130 MB each,
+    which took turns on 2 cores where memory lasted and were killed where it did not."""
     if hasattr(os, "process_cpu_count"):  # Python >= 3.13
-        return os.process_cpu_count() or 1
-    if hasattr(os, "sched_getaffinity"):
-        return len(os.sched_getaffinity(0)) or 1
-    return os.cpu_count() or 1
+        cores = os.process_cpu_count() or 1
+    elif hasattr(os, "sched_getaffinity"):
+        cores = len(os.sched_getaffinity(0)) or 1
+    else:
+        cores = os.cpu_count() or 1
+    quota = cpu_quota()
+    return cores if quota is None else max(1, min(cores, quota))
+
+
+def cpu_quota(
+    root: Path = Path("/sys/fs/cgroup"), membership: Path = Path("/proc/self/cgroup")
+) -> int | None:
+    """The CPUs that the CPU quota of this process's control group allows, rounded up
+    (quota / period); None where none is set, or none can be read (no Linux).
+
+    cgroup v2: the least of ``cpu.max`` in the process's group (``0::/path`` of
+    ``membership``) and each group above it, the limits of all of which hold. cgroup v1:
+    ``cpu.cfs_quota_us`` over ``cpu.cfs_period_us`` of the ``cpu`` hierarchy's group as
+    mounted, which in a container is the container's own.
+    """
+    limits = []
+    try:
+        groups = membership.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError):
+        groups = []
+    for line in groups:
+        if line.startswith("0::/"):
+            group = root / line[4:].strip()
+            for folder in (group, *group.parents):
+                limits.append(_quota_over_period(folder / "cpu.max"))
+                if folder == root:
+                    break
+    cpu = root / "cpu"
+    limits.append(_quota_over_period(cpu / "cpu.cfs_quota_us", cpu / "cpu.cfs_period_us"))
+    found = [limit for limit in limits if limit is not None]
+    return min(found) if found else None
+
+
+def _quota_over_period(quota: Path, period: Path | None = None) -> int | None:
+    """The CPUs of a quota and its period, rounded up: both in ``quota`` (cgroup v2's
+    'QUOTA PERIOD', or 'max PERIOD' for none) or each in its own file (v1: a quota of -1
+    for none); None where there is none, or no file."""
+    try:
+        words = quota.read_text(encoding="ascii").split()
+        if period is not None:
+            words += period.read_text(encoding="ascii").split()
+        allowed, per = (int(word) for word in words)
+    except (OSError, UnicodeDecodeError, ValueError):  # none there, 'max', not two numbers
+        return None
+    return -(-allowed // per) if allowed > 0 and per > 0 else None
 
 
 def parse_formats(text: str, field: str = "--format") -> tuple[str, ...]:
