@@ -815,7 +815,7 @@ def test_the_default_jobs_hold_to_a_containers_cpu_quota(
     CI runner) took 64 for the default --jobs: a batch of 50 motors started 50 workers
     of about 130 MB each on 2 cores. The quota of the process's control group now bounds
     them: cgroup v2's cpu.max of its group and of those above it, or v1's quota over
-    period; rounded up, as a quota of 1.5 CPUs lets two workers run."""
+    period likewise; rounded up, as a quota of 1.5 CPUs lets two workers run."""
     root = tmp_path / "cgroup"
     own = tmp_path / "self-cgroup"
     assert batch.cpu_quota(root, own) is None  # no cgroup file system: no quota
@@ -833,13 +833,17 @@ def test_the_default_jobs_hold_to_a_containers_cpu_quota(
     assert batch.cpu_quota(root, own) == 2
     written(root / "ci" / "job" / "cpu.max", "garbled\n")
     assert batch.cpu_quota(root, own) == 3
-    # cgroup v1, where /proc/self/cgroup names no v2 group
-    own.write_text("4:cpu,cpuacct:/\n", encoding="ascii")
+    # cgroup v1: in a container, whose group's path (the host's) is not there, its top
+    own.write_text("5:memory:/docker/abc\n4:cpu,cpuacct:/docker/abc\n", encoding="ascii")
     written(root / "cpu" / "cpu.cfs_period_us", "100000\n")
     written(root / "cpu" / "cpu.cfs_quota_us", "-1\n")  # none
     assert batch.cpu_quota(root, own) is None
     written(root / "cpu" / "cpu.cfs_quota_us", "250000\n")
     assert batch.cpu_quota(root, own) == 3
+    # and on a host, the group the process is in (a systemd unit with CPUQuota=)
+    written(root / "cpu" / "docker" / "abc" / "cpu.cfs_period_us", "100000\n")
+    written(root / "cpu" / "docker" / "abc" / "cpu.cfs_quota_us", "100000\n")
+    assert batch.cpu_quota(root, own) == 1
     # the default: the least of the cores it may run on and the quota
     cores = batch.default_jobs()
     monkeypatch.setattr(batch, "cpu_quota", lambda: 1)

@@ -104,25 +104,31 @@ def cpu_quota(
     """The CPUs that the CPU quota of this process's control group allows, rounded up
     (quota / period); None where none is set, or none can be read (no Linux).
 
-    cgroup v2: the least of ``cpu.max`` in the process's group (``0::/path`` of
-    ``membership``) and each group above it, the limits of all of which hold. cgroup v1:
-    ``cpu.cfs_quota_us`` over ``cpu.cfs_period_us`` of the ``cpu`` hierarchy's group as
-    mounted, which in a container is the container's own.
+    The least of the quotas of the process's group (as ``membership`` names it) and of
+    each group above it, whose limits all hold: cgroup v2's ``cpu.max``, v1's
+    ``cpu.cfs_quota_us`` over ``cpu.cfs_period_us`` in the ``cpu`` hierarchy. In a
+    container the group's path is the host's, and the file system's top is the
+    container's own group, which is read where the path is not there.
     """
-    limits = []
     try:
         groups = membership.read_text(encoding="utf-8").splitlines()
     except (OSError, UnicodeDecodeError):
-        groups = []
+        return None
+    limits = []
     for line in groups:
-        if line.startswith("0::/"):
-            group = root / line[4:].strip()
-            for folder in (group, *group.parents):
+        controllers, _, path = line.partition(":")[2].partition(":")
+        if controllers and "cpu" not in controllers.split(","):
+            continue
+        top = root if not controllers else root / "cpu"
+        group = top / path.strip().lstrip("/")
+        for folder in (group, *group.parents):
+            if controllers:  # v1
+                quota = folder / "cpu.cfs_quota_us", folder / "cpu.cfs_period_us"
+                limits.append(_quota_over_period(*quota))
+            else:
                 limits.append(_quota_over_period(folder / "cpu.max"))
-                if folder == root:
-                    break
-    cpu = root / "cpu"
-    limits.append(_quota_over_period(cpu / "cpu.cfs_quota_us", cpu / "cpu.cfs_period_us"))
+            if folder == top:
+                break
     found = [limit for limit in limits if limit is not None]
     return min(found) if found else None
 
