@@ -996,6 +996,11 @@ def _has_children(pid: int) -> bool:
     return any(fields[1] == str(pid) for _, fields in _processes())
 
 
+def _children(pid: int) -> list[str]:
+    """The processes that process ``pid`` has started."""
+    return [child for child, fields in _processes() if fields[1] == str(pid)]
+
+
 def _in_session(sid: int) -> list[str]:
     """The processes of session ``sid``."""
     return [pid for pid, fields in _processes() if fields[3] == str(sid)]
@@ -1329,6 +1334,34 @@ def test_the_workers_end_with_a_killed_parent(inertia_command: str, tmp_path: Pa
     finally:
         with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
+    assert left == []
+    _only_whole_files(out)
+
+
+@pytest.mark.slow
+def test_a_worker_killed_from_outside_ends_the_batch(inertia_command: str, tmp_path: Path) -> None:
+    """A worker killed with kill -9 (as the kernel's OOM killer does) while the other
+    waits for a job: the command reports the motors lost with it, one line each, and
+    ends with exit code 2, no process of it left. From Python 3.12 on, the pool no longer
+    tells a worker waiting for a job that none will come, and waits for it to end: the
+    command hung for ever, with its other worker."""
+    process, out = _batch_of(inertia_command, tmp_path, 4, session=True)
+    try:
+        deadline = time.monotonic() + 120
+        while len(workers := _children(process.pid)) < 2 and time.monotonic() < deadline:
+            time.sleep(0.01)
+        os.kill(int(workers[0]), signal.SIGKILL)  # before either has made a datasheet
+        # it ends within a second or so; a minute only tells a hang from a slow machine
+        stdout, stderr = process.communicate(timeout=60)
+        left = _in_session(process.pid)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
+        process.wait()
+    assert (process.returncode, stdout) == (2, ""), stderr
+    lost = [line.removesuffix(f": {batch.WORKER_LOST}") for line in stderr.splitlines()]
+    assert lost, stderr
+    assert set(lost) <= {str(tmp_path / "motors" / f"m{index}.yaml") for index in range(4)}
     assert left == []
     _only_whole_files(out)
 

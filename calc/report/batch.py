@@ -30,6 +30,7 @@
 
 from __future__ import annotations
 
+import ctypes
 import dataclasses
 import datetime as dt
 import gc
@@ -447,33 +448,41 @@ class _Worker:
 
 
 def _worker_setup(
-    formats: frozenset[str], parent: int, ignored: frozenset[int] = frozenset()
+    formats: frozenset[str],
+    parent: int,
+    ignored: frozenset[int] = frozenset(),
+    broken: ctypes.c_bool | None = None,
 ) -> None:
     """Workers leave Ctrl-C to the parent, which lets them finish the datasheet in hand
     or, at a second Ctrl-C, terminates them (see :func:`_stop_worker`); a hang-up is a
     termination too, unless the command ignores it (``ignored``: ``nohup``; a worker
     cannot tell, as it is forked while the parent holds such signals back). They end
-    when the parent is gone (see :func:`_watch_parent`). They collect garbage less often
-    (see :func:`_collect_less`) for as long as they live."""
+    when the parent is gone or sets ``broken``, shared with it, once another worker has
+    died (see :func:`_watch_parent`). They collect garbage less often (see
+    :func:`_collect_less`) for as long as they live."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     for signum in TERMINATING:
         signal.signal(signum, signal.SIG_IGN if signum in ignored else _stop_worker)
     sys.unraisablehook = _unraisable_unless_stopped
-    threading.Thread(target=_watch_parent, args=(parent,), daemon=True).start()
+    threading.Thread(target=_watch_parent, args=(parent, broken), daemon=True).start()
     _collect_less(formats)
     gc.freeze()  # the libraries' objects, for as long as the worker lives
     _Worker.active = True
 
 
-# How often a worker looks whether its parent is still there [s].
+# How often a worker looks whether its parent is still there, and its pool whole [s].
 PARENT_POLL = 0.5
 
 
-def _watch_parent(parent: int) -> None:
+def _watch_parent(parent: int, broken: ctypes.c_bool | None = None) -> None:
     """A worker's thread: once the parent process is gone (kill -9: no job will come,
-    and no result be taken), the worker stops the datasheet in hand as at a termination,
-    which leaves no temporary file, and ends. Before, it waited for jobs for ever."""
-    while os.getppid() == parent:
+    and no result be taken), or has set ``broken`` (another worker died, and the pool
+    takes nothing more from this one), the worker stops the datasheet in hand as at a
+    termination, which leaves no temporary file, and ends. Before, it waited for jobs
+    for ever; in a broken pool so did the parent, from Python 3.12 on, as it waits for
+    every worker to end and no longer tells those waiting for a job that none will
+    come (the termination it sends them only stops a datasheet, see :func:`_stop_worker`)."""
+    while os.getppid() == parent and not (broken is not None and broken.value):
         time.sleep(PARENT_POLL)
     os.kill(os.getpid(), signal.SIGTERM)  # _stop_worker, in the main thread
     while _Worker.busy:
@@ -805,17 +814,18 @@ def _run(
         from calc.report.render import fonts_found
 
         fonts_found()  # before anything is made, and once for the workers
-    size, pool = min(workers, len(todo)), None
+    size, started = min(workers, len(todo)), None
     if size > 1:
         matplotlib_folder()  # one for every worker, which would each leave their own
-        pool = _pool(size, formats, err)
+        started = _pool(size, formats, err)
     with _progress(len(todo), show, err) as advance:
-        if pool is None:
+        if started is None:
             with _fewer_collections(formats) if todo else nullcontext():  # nothing to import
                 for index, job in enumerate(todo):
                     outcomes[index] = outcome = make_job(job, date)
                     advance(outcome)
             return [o for o in outcomes if o is not None]
+        pool, broken = started
         # one job in flight per worker: the pool queues what it is given ahead of the
         # workers, and an interrupt would still make every queued datasheet
         waiting = iter(enumerate(todo))
@@ -839,6 +849,7 @@ def _run(
                         submit_next()
                         advance(outcome)
             except BrokenProcessPool:  # a worker killed: by the kernel short of memory, kill -9
+                broken.value = True  # the other workers end too (see _watch_parent)
                 with interrupts.held_back(*STOPPING):
                     pool.shutdown(wait=True, cancel_futures=True)
                 for future, index in running.items():  # those that ended with it
@@ -863,18 +874,22 @@ def _run(
     return [o for o in outcomes if o is not None]
 
 
-def _pool(size: int, formats: frozenset[str], err: TextIO) -> ProcessPoolExecutor | None:
-    """A pool of ``size`` worker processes; None, said in one line on ``err``, where this
+def _pool(
+    size: int, formats: frozenset[str], err: TextIO
+) -> tuple[ProcessPoolExecutor, ctypes.c_bool] | None:
+    """A pool of ``size`` worker processes, and the flag in memory shared with them that
+    says it is broken (see :func:`_watch_parent`); None, said in one line on ``err``, where this
     machine gives none: multiprocessing makes the pool's locks as POSIX semaphores, in
     ``/dev/shm`` on Linux, which is missing or read-only in some sandboxes and containers
     (AWS Lambda, ``docker run --ipc=none``). The batch then failed with a traceback;
     the datasheets are now made one at a time in this process, as with one job.
 
     The workers are forked (:func:`_start_method`)."""
-    setup = (formats, os.getpid(), _ignored())  # before held_back() handles them all
     try:
+        broken = multiprocessing.RawValue(ctypes.c_bool, False)  # a worker has died
+        setup = (formats, os.getpid(), _ignored(), broken)  # before held_back() handles them
         with interrupts.held_back(*STOPPING):
-            return ProcessPoolExecutor(
+            pool = ProcessPoolExecutor(
                 size, mp_context=_start_method(), initializer=_worker_setup, initargs=setup
             )
     except OSError as exc:
@@ -885,6 +900,7 @@ def _pool(size: int, formats: frozenset[str], err: TextIO) -> ProcessPoolExecuto
             file=err,
         )
         return None
+    return pool, broken
 
 
 def _start_method() -> multiprocessing.context.BaseContext | None:
