@@ -1295,9 +1295,13 @@ def test_a_worker_freezes_what_its_first_datasheet_leaves(
     freeze = gc.freeze
     monkeypatch.setattr(gc, "freeze", lambda: freezes.append(freeze()))
     gc.unfreeze()
+    gc.collect()
+    # what no freeze put there: nothing, but on Python 3.12 the immortal objects, which
+    # its collections move among the frozen ones (and gc.unfreeze() out again)
+    unfrozen = gc.get_freeze_count()
     try:
         assert batch.make_job(first, date).entry is not None
-        assert (freezes, gc.get_freeze_count()) == ([], 0)  # not in a worker
+        assert (freezes, gc.get_freeze_count()) == ([], unfrozen)  # not in a worker
         monkeypatch.setattr(batch._Worker, "active", True)
         monkeypatch.setattr(batch._Worker, "settled", False)
         batch.make_job(first, date)
