@@ -13,6 +13,7 @@ import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -951,12 +952,16 @@ def test_quiet_when_not_a_terminal(inertia_command: str, tmp_path: Path) -> None
 
 @pytest.mark.slow
 def test_progress_on_a_terminal(inertia_command: str, tmp_path: Path) -> None:
+    """The bar, with its count; its thread is started after the workers are forked:
+    Python 3.12 on warns of a fork in a process with threads (the child can deadlock on
+    a lock one of them held), and did at every batch on a terminal."""
     leader, follower = pty.openpty()
     inclined = write(tmp_path, "inclined.yaml", INCLINED)
     process = subprocess.Popen(
         [inertia_command, "datasheet", str(PAPER_MOTOR), str(inclined), "-o",
-         str(tmp_path / "out"), "--format", "html"],
+         str(tmp_path / "out"), "--format", "html", "--jobs", "2"],
         stdin=follower, stdout=follower, stderr=follower, close_fds=True,
+        env={**os.environ, "PYTHONWARNINGS": "default::DeprecationWarning"},
     )  # fmt: skip
     os.close(follower)
     shown = read_terminal(leader)
@@ -965,6 +970,34 @@ def test_progress_on_a_terminal(inertia_command: str, tmp_path: Path) -> None:
     text = shown.decode("utf-8", "replace")
     assert "2 of 2 motor files made into datasheets" in text
     assert re.search(r"datasheets .*[0-2]/2", text)  # the bar, with its count
+    assert "fork()" not in text
+
+
+def test_the_workers_are_forked_before_the_bar_has_its_thread(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The bar's thread, which redraws it, ran when the workers were forked: a worker
+    could deadlock on a lock that thread held (Python 3.12 on warns of it). Each fork of
+    a batch with a bar is now made with no such thread running."""
+    from rich.live import _RefreshThread
+
+    forking = os.fork
+    redrawing: list[bool] = []
+
+    def fork() -> int:
+        redrawing.append(any(isinstance(t, _RefreshThread) for t in threading.enumerate()))
+        return forking()
+
+    monkeypatch.setattr(os, "fork", fork)
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("one", "two", "three"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    err = io.StringIO()
+    code = make_datasheets([str(motors)], tmp_path / "out", formats=("html",), jobs=2,
+                           progress=True, stderr=err)  # fmt: skip
+    assert code == 0, err.getvalue()
+    assert redrawing == [False, False]  # the two workers
 
 
 def _interruptible() -> None:
@@ -1676,8 +1709,6 @@ def test_a_batch_runs_in_a_thread_that_is_not_the_main_one(tmp_path: Path) -> No
     script's thread pool) failed with a ValueError, before anything was made: it set
     signal handlers, which Python lets the main thread alone set. There it now leaves
     the signals to the program, and makes the datasheets in its workers."""
-    import threading
-
     motors = tmp_path / "motors"
     motors.mkdir()
     for name in ("one", "two"):

@@ -47,7 +47,7 @@ import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence, Set
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from contextlib import contextmanager, nullcontext
+from contextlib import AbstractContextManager, ExitStack, contextmanager, nullcontext
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
@@ -818,60 +818,88 @@ def _run(
     if size > 1:
         matplotlib_folder()  # one for every worker, which would each leave their own
         started = _pool(size, formats, err)
-    with _progress(len(todo), show, err) as advance:
-        if started is None:
-            with _fewer_collections(formats) if todo else nullcontext():  # nothing to import
-                for index, job in enumerate(todo):
-                    outcomes[index] = outcome = make_job(job, date)
-                    advance(outcome)
-            return [o for o in outcomes if o is not None]
-        pool, broken = started
-        # one job in flight per worker: the pool queues what it is given ahead of the
-        # workers, and an interrupt would still make every queued datasheet
-        waiting = iter(enumerate(todo))
-        running: dict[Future[Outcome], int] = {}
-
-        def submit_next() -> None:
-            following = next(waiting, None)
-            if following is not None:
-                index, job = following
-                with interrupts.held_back(*STOPPING):  # the first submit starts the pool
-                    running[pool.submit(_make_in_worker, job, date)] = index
-
-        with _stoppable(pool) as winding_down:
-            try:
-                for _ in range(size):
-                    submit_next()
-                while running:
-                    done, _ = wait(running, return_when=FIRST_COMPLETED)
-                    for future in done:
-                        outcomes[running.pop(future)] = outcome = future.result()
-                        submit_next()
-                        advance(outcome)
-            except BrokenProcessPool:  # a worker killed: by the kernel short of memory, kill -9
-                broken.value = True  # the other workers end too (see _watch_parent)
-                with interrupts.held_back(*STOPPING):
-                    pool.shutdown(wait=True, cancel_futures=True)
-                for future, index in running.items():  # those that ended with it
-                    if not future.cancelled() and future.exception() is None:
-                        outcomes[index] = outcome = future.result()
-                        advance(outcome)
-                lost = [job for index, job in enumerate(todo) if outcomes[index] is None]
-                # a worker killed between writing its temporary files and renaming them
-                remove_staged((path for job in lost for _, path in job.outputs), _run_tag())
-                for index, job in enumerate(todo):  # the pool takes no more
-                    if outcomes[index] is None:
-                        outcomes[index] = outcome = Outcome(
-                            problems=(Problem(WORKER_LOST, job.file),)
-                        )
-                        advance(outcome)
-            except BaseException:
-                winding_down()
-                pool.shutdown(wait=True, cancel_futures=True)  # the running ones finish
-                raise
-            with interrupts.held_back(*STOPPING):
-                pool.shutdown()
+    if started is None:
+        with (
+            _progress(len(todo), show, err) as advance,
+            _fewer_collections(formats) if todo else nullcontext(),  # nothing to import
+        ):
+            for index, job in enumerate(todo):
+                outcomes[index] = outcome = make_job(job, date)
+                advance(outcome)
+    else:
+        _in_pool(*started, size, todo, date, outcomes, lambda: _progress(len(todo), show, err))
     return [o for o in outcomes if o is not None]
+
+
+def _in_pool(
+    pool: ProcessPoolExecutor,
+    broken: ctypes.c_bool,
+    size: int,
+    todo: Sequence[Job],
+    date: dt.date,
+    outcomes: list[Outcome | None],
+    progress: Callable[[], AbstractContextManager[Callable[[Outcome], None]]],
+) -> None:
+    """Make the jobs in ``pool``'s ``size`` workers, each outcome put in ``outcomes`` at
+    its job's place and reported through the bar ``progress`` makes (see
+    :func:`_progress`).
+
+    The bar, and the thread that redraws it, are made once the workers are started
+    (forked at the first job): a process forked from one with threads can deadlock on a
+    lock one of them held, and Python 3.12 on warns of it (a DeprecationWarning at every
+    batch on a terminal).
+    """
+    # one job in flight per worker: the pool queues what it is given ahead of the
+    # workers, and an interrupt would still make every queued datasheet
+    waiting = iter(enumerate(todo))
+    running: dict[Future[Outcome], int] = {}
+
+    def submit_next() -> None:
+        following = next(waiting, None)
+        if following is not None:
+            index, job = following
+            with interrupts.held_back(*STOPPING):  # the first submit starts the pool
+                running[pool.submit(_make_in_worker, job, date)] = index
+
+    with _stoppable(pool) as winding_down, ExitStack() as shown:
+        bar: list[Callable[[Outcome], None]] = []
+
+        def advance(outcome: Outcome) -> None:
+            if not bar:  # a worker lost before the first datasheet came
+                bar.append(shown.enter_context(progress()))
+            bar[0](outcome)
+
+        try:
+            for _ in range(size):
+                submit_next()
+            bar.append(shown.enter_context(progress()))
+            while running:
+                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                for future in done:
+                    outcomes[running.pop(future)] = outcome = future.result()
+                    submit_next()
+                    advance(outcome)
+        except BrokenProcessPool:  # a worker killed: by the kernel short of memory, kill -9
+            broken.value = True  # the other workers end too (see _watch_parent)
+            with interrupts.held_back(*STOPPING):
+                pool.shutdown(wait=True, cancel_futures=True)
+            for future, index in running.items():  # those that ended with it
+                if not future.cancelled() and future.exception() is None:
+                    outcomes[index] = outcome = future.result()
+                    advance(outcome)
+            lost = [job for index, job in enumerate(todo) if outcomes[index] is None]
+            # a worker killed between writing its temporary files and renaming them
+            remove_staged((path for job in lost for _, path in job.outputs), _run_tag())
+            for index, job in enumerate(todo):  # the pool takes no more
+                if outcomes[index] is None:
+                    outcomes[index] = outcome = Outcome(problems=(Problem(WORKER_LOST, job.file),))
+                    advance(outcome)
+        except BaseException:
+            winding_down()
+            pool.shutdown(wait=True, cancel_futures=True)  # the running ones finish
+            raise
+        with interrupts.held_back(*STOPPING):
+            pool.shutdown()
 
 
 def _pool(
