@@ -22,6 +22,7 @@ import pytest
 from conftest import MOTORS, PAPER_MOTOR, read_terminal, unprivileged
 from test_datasheet_motors import INCLINED, motor_text, write
 
+from calc import heap
 from calc.errors import InputError, Problem
 from calc.files import write_atomic, write_new
 from calc.interrupts import Terminated
@@ -1247,7 +1248,7 @@ def test_the_garbage_collector_is_set_back() -> None:
     before = gc.get_threshold()
     with batch._fewer_collections(frozenset({"html"})):
         assert gc.get_threshold() == batch.COLLECTION_THRESHOLDS
-        assert gc.get_freeze_count() > 0
+        assert (gc.get_freeze_count() > 0) == heap.FREEZE_COUNT_TELLS
     assert (gc.get_threshold(), gc.get_freeze_count()) == (before, 0)
     gc.freeze()
     frozen = gc.get_freeze_count()
