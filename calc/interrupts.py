@@ -39,6 +39,13 @@ class Terminated(SystemExit):
         return f"{'hung up' if self.signal == hangup else 'terminated'} ({self.signal.name})"
 
 
+def handlers_settable() -> bool:
+    """Whether this thread may set signal handlers: Python lets the main thread alone
+    set them (elsewhere ``signal.signal`` raises a ValueError), and delivers every
+    signal there."""
+    return threading.current_thread() is threading.main_thread()
+
+
 def only_once() -> None:
     """From now on Ctrl-C raises KeyboardInterrupt the first time only; from then on
     SIGINT is ignored, for the rest of the process.
@@ -51,7 +58,7 @@ def only_once() -> None:
     ignored (nohup, a background job) or handled otherwise it is left so, and outside
     the main thread nothing is changed.
     """
-    if threading.current_thread() is not threading.main_thread():
+    if not handlers_settable():
         return
     if signal.getsignal(signal.SIGINT) is not signal.default_int_handler:
         return
@@ -77,7 +84,7 @@ def held_back(*signums: int) -> Iterator[None]:
     a pool that cannot be shut down. Signal handlers can be set in the main thread only;
     elsewhere the block runs as it is.
     """
-    if threading.current_thread() is not threading.main_thread():
+    if not handlers_settable():
         yield
         return
     held: list[int] = []
@@ -110,7 +117,7 @@ def not_swallowed(*signums: int) -> Iterator[None]:
     (:func:`only_once`: ignored); signal handlers can be set in the main thread only,
     elsewhere the block runs as it is.
     """
-    if threading.current_thread() is not threading.main_thread():
+    if not handlers_settable():
         yield
         return
     raised: list[BaseException] = []

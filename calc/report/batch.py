@@ -582,7 +582,7 @@ def _terminate_as_exit() -> Iterator[None]:
     129) during the block, unless ignored. Signal handlers can be set in the main thread
     only: in another (a web server's, Streamlit's, a script's thread pool), where every
     batch failed with a ValueError, the signals are left to the program's main thread."""
-    if threading.current_thread() is not threading.main_thread():
+    if not interrupts.handlers_settable():
         yield
         return
     previous = {signum: signal.getsignal(signum) for signum in TERMINATING}
@@ -964,7 +964,7 @@ def _stoppable(pool: ProcessPoolExecutor) -> Iterator[Callable[[], None]]:
     waiting for each other for ever. An ignored signal stays ignored; the handlers there
     were (or those they set in their place) are set back at the end. Outside the main
     thread, which alone can set them, the handlers are left as they are."""
-    if threading.current_thread() is not threading.main_thread():
+    if not interrupts.handlers_settable():
         yield lambda: None
         return
     ended = threading.Event()
