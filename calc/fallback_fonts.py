@@ -21,6 +21,7 @@ from __future__ import annotations
 import ctypes
 import os
 from collections.abc import Iterator
+from contextlib import contextmanager
 from functools import cache
 from typing import TYPE_CHECKING, Any
 
@@ -85,20 +86,30 @@ def fontconfig() -> Any | None:
 FC_SET_SYSTEM = 0
 
 
+@contextmanager
+def _configuration() -> Iterator[tuple[Any, Any] | None]:
+    """The fontconfig library and its configuration, with the installed fonts (read from
+    its cache), for the block, destroyed after it; None where either cannot be loaded."""
+    library = fontconfig()
+    config = library.FcInitLoadConfigAndFonts() if library is not None else None
+    if library is None or not config:
+        yield None
+        return
+    try:
+        yield library, config
+    finally:
+        library.FcConfigDestroy(config)
+
+
 def installed_font_count() -> int | None:
     """How many fonts fontconfig finds, as WeasyPrint asks it (its system set, about
     8 ms); None where fontconfig cannot be loaded."""
-    library = fontconfig()
-    if library is None:
-        return None
-    config = library.FcInitLoadConfigAndFonts()
-    if not config:
-        return None
-    try:
+    with _configuration() as loaded:
+        if loaded is None:
+            return None
+        library, config = loaded
         fonts = library.FcConfigGetFonts(config, FC_SET_SYSTEM)
         return fonts.contents.nfont if fonts else 0
-    finally:
-        library.FcConfigDestroy(config)
 
 
 def installed_fonts_having(characters: str) -> list[tuple[str, int, str]]:
@@ -110,12 +121,14 @@ def installed_fonts_having(characters: str) -> list[tuple[str, int, str]]:
     Only fonts that matplotlib draws are given: outlines in a TrueType or OpenType file,
     no colour fonts (a bitmap emoji font fails matplotlib's drawing).
     """
-    library = fontconfig()
-    if library is None or not characters:
+    if not characters:
         return []
-    config = library.FcInitLoadConfigAndFonts()
-    if not config:
-        return []
+    with _configuration() as loaded:
+        return [] if loaded is None else _having(*loaded, characters)
+
+
+def _having(library: Any, config: Any, characters: str) -> list[tuple[str, int, str]]:
+    """:func:`installed_fonts_having`, in fontconfig's loaded configuration ``config``."""
     pattern = library.FcNameParse(b"sans-serif")
     library.FcConfigSubstitute(config, pattern, 0)  # FcMatchPattern
     library.FcDefaultSubstitute(pattern)
@@ -137,7 +150,6 @@ def installed_fonts_having(characters: str) -> list[tuple[str, int, str]]:
         if fonts:
             library.FcFontSetDestroy(fonts)
         library.FcPatternDestroy(pattern)
-        library.FcConfigDestroy(config)
     return found
 
 
