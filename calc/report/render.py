@@ -146,6 +146,13 @@ def _print_setup() -> tuple[str, Any, Any]:
     return f"<style>\n{text}</style>", CSS(string=text, font_config=fonts), fonts
 
 
+# Held while a PDF is made: every PDF of a process shares one font configuration
+# (_print_setup), whose Pango font map is not safe to use from two threads at once; PDFs
+# made at once in threads (a web server's) corrupted the memory of the process, which
+# GLib noticed ('corrupted double-linked list detected').
+_PRINTING = threading.Lock()
+
+
 def render_pdf(html: str) -> bytes:
     """The PDF of an HTML datasheet (A4, as laid out by the print rules of its CSS).
 
@@ -168,10 +175,3 @@ def render_pdf(html: str) -> bytes:
         document = HTML(string=html, url_fetcher=data_only_fetcher())
         pdf: bytes = document.write_pdf(stylesheets=stylesheets, font_config=fonts)
         return pdf
-
-
-# Held while a PDF is made: every PDF of a process shares one font configuration
-# (_print_setup), whose Pango font map is not safe to use from two threads at once; PDFs
-# made at once in threads (a web server's) corrupted the memory of the process, which
-# GLib noticed ('corrupted double-linked list detected').
-_PRINTING = threading.Lock()
