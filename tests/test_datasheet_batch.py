@@ -1060,6 +1060,30 @@ def _batch_of(
     return process, out
 
 
+@contextlib.contextmanager
+def _session_batch(
+    inertia: str, tmp_path: Path, count: int, *, nohup: bool = False
+) -> Iterator[tuple[subprocess.Popen[str], Path]]:
+    """:func:`_batch_of` in a session of its own, as a terminal has it; every process of
+    the session is killed when the block ends (what a failure would leave), and waited
+    for."""
+    process, out = _batch_of(inertia, tmp_path, count, session=True, nohup=nohup)
+    try:
+        yield process, out
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+
+
+def _first_made(out: Path, suffix: str = ".pdf") -> None:
+    """Wait until OUTDIR ``out`` holds a first file of ``suffix``: the first datasheet,
+    which takes seconds (at most 120 on a slow machine)."""
+    deadline = time.monotonic() + 120
+    while not (out.exists() and any(out.glob(f"*{suffix}"))) and time.monotonic() < deadline:
+        time.sleep(0.05)
+
+
 def _only_whole_files(out: Path) -> None:
     for path in out.iterdir() if out.exists() else ():
         assert not path.name.startswith("."), path  # no temporary file left behind
@@ -1080,9 +1104,7 @@ def test_ctrl_c_or_a_termination_leaves_only_whole_files_and_says_so(
     inertia_command: str, tmp_path: Path, signum: int, said: str
 ) -> None:
     process, out = _batch_of(inertia_command, tmp_path, 8)
-    deadline = time.monotonic() + 120
-    while not (out.exists() and any(out.glob("*.html"))) and time.monotonic() < deadline:
-        time.sleep(0.05)
+    _first_made(out, ".html")
     process.send_signal(signum)
     stdout, stderr = process.communicate(timeout=120)
     assert process.returncode in (128 + signum, 0), stderr  # 0: it was done before the signal
@@ -1120,11 +1142,8 @@ def test_ctrl_c_pressed_again_ends_the_batch(
     the datasheets in hand, the next stops them. Exit code 130, one line, no process of
     the command left, only whole files, each motor's HTML with its PDF. The second used
     to hang the command, the third to leave its workers behind, blocked for ever."""
-    process, out = _batch_of(inertia_command, tmp_path, 12, session=True)
-    try:
-        deadline = time.monotonic() + 120  # the first datasheet, on a slow machine
-        while not (out.exists() and any(out.glob("*.pdf"))) and time.monotonic() < deadline:
-            time.sleep(0.05)
+    with _session_batch(inertia_command, tmp_path, 12) as (process, out):
+        _first_made(out)
         time.sleep(0.5)  # into the next datasheets, which take seconds (elsewhere: as good)
         for _ in range(presses):
             with contextlib.suppress(ProcessLookupError):  # ended already: as good
@@ -1134,10 +1153,6 @@ def test_ctrl_c_pressed_again_ends_the_batch(
         # datasheet at once); a minute only tells a hang from a slow machine.
         stdout, stderr = process.communicate(timeout=60)
         left = _in_session(process.pid)
-    finally:
-        with contextlib.suppress(ProcessLookupError):
-            os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
-        process.wait()
     assert (process.returncode, stdout, stderr) == (130, "", "inertia: interrupted\n")
     assert left == []
     _only_whole_files(out)
@@ -1355,11 +1370,8 @@ def test_the_workers_end_with_a_killed_parent(inertia_command: str, tmp_path: Pa
     """The command killed with kill -9 (nothing it can catch): its workers stop the
     datasheets in hand and end within a second or so, leaving only whole files. They
     used to wait for jobs for ever, with the memory of two datasheets."""
-    process, out = _batch_of(inertia_command, tmp_path, 12, session=True)
-    try:
-        deadline = time.monotonic() + 120  # the first datasheet, on a slow machine
-        while not (out.exists() and any(out.glob("*.pdf"))) and time.monotonic() < deadline:
-            time.sleep(0.05)
+    with _session_batch(inertia_command, tmp_path, 12) as (process, out):
+        _first_made(out)
         workers = [pid for pid, fields in _processes() if fields[1] == str(process.pid)]
         assert len(workers) == 2, workers
         process.kill()
@@ -1369,9 +1381,6 @@ def test_the_workers_end_with_a_killed_parent(inertia_command: str, tmp_path: Pa
         while _in_session(process.pid) and time.monotonic() < deadline:
             time.sleep(0.05)
         left = _in_session(process.pid)
-    finally:
-        with contextlib.suppress(ProcessLookupError):
-            os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
     assert left == []
     _only_whole_files(out)
 
@@ -1383,8 +1392,7 @@ def test_a_worker_killed_from_outside_ends_the_batch(inertia_command: str, tmp_p
     ends with exit code 2, no process of it left. From Python 3.12 on, the pool no longer
     tells a worker waiting for a job that none will come, and waits for it to end: the
     command hung for ever, with its other worker."""
-    process, out = _batch_of(inertia_command, tmp_path, 4, session=True)
-    try:
+    with _session_batch(inertia_command, tmp_path, 4) as (process, out):
         deadline = time.monotonic() + 120
         while len(workers := _children(process.pid)) < 2 and time.monotonic() < deadline:
             time.sleep(0.01)
@@ -1392,10 +1400,6 @@ def test_a_worker_killed_from_outside_ends_the_batch(inertia_command: str, tmp_p
         # it ends within a second or so; a minute only tells a hang from a slow machine
         stdout, stderr = process.communicate(timeout=60)
         left = _in_session(process.pid)
-    finally:
-        with contextlib.suppress(ProcessLookupError):
-            os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
-        process.wait()
     assert (process.returncode, stdout) == (2, ""), stderr
     lost = [line.removesuffix(f": {batch.WORKER_LOST}") for line in stderr.splitlines()]
     assert lost, stderr
@@ -1420,19 +1424,12 @@ def test_a_hang_up_ends_the_batch_unless_ignored(
     to go (the imports done, a datasheet takes that with its PDF), so it is in hand
     whichever worker has it: cut short (fewer than 3) without nohup, finished (3) with
     it. Six made the same point with three datasheets more to wait for under nohup."""
-    process, out = _batch_of(inertia_command, tmp_path, 3, session=True, nohup=nohup)
-    try:
-        deadline = time.monotonic() + 120  # the first datasheet, on a slow machine
-        while not (out.exists() and any(out.glob("*.pdf"))) and time.monotonic() < deadline:
-            time.sleep(0.05)
+    with _session_batch(inertia_command, tmp_path, 3, nohup=nohup) as (process, out):
+        _first_made(out)
         os.killpg(process.pid, signal.SIGHUP)
         stdout, stderr = process.communicate(timeout=120)
         assert stdout == ""
         left = _in_session(process.pid)
-    finally:
-        with contextlib.suppress(ProcessLookupError):
-            os.killpg(process.pid, signal.SIGKILL)  # what a failure would leave
-        process.wait()
     assert "Traceback" not in stderr
     assert left == []
     _only_whole_files(out)
