@@ -412,3 +412,68 @@ def test_datasheets_made_in_threads_at_once_are_those_made_one_by_one() -> None:
         env={**os.environ, "SOURCE_DATE_EPOCH": "1700000000"},
     )  # fmt: skip
     assert (done.returncode, done.stdout, done.stderr) == (0, "0 2 0 3\n", "")
+
+
+# WeasyPrint imported as a datasheet imports it, in a fresh process: the processes it
+# started on the way (subprocess.Popen, as Python's audit events tell them)
+STARTED_BY_IMPORT = """
+import sys
+started = []
+def note(event, args):
+    if event == "subprocess.Popen":
+        started.append(args[0])
+sys.addaudithook(note)
+from calc.report import render
+render.import_weasyprint()
+print(started)
+"""
+
+
+def test_weasyprint_is_imported_without_starting_a_process() -> None:
+    """cffi gave each library name that dlopen did not know, of those WeasyPrint tries for
+    Pango, HarfBuzz and fontconfig, to ctypes.util.find_library, which on Linux runs
+    ldconfig and gcc (which starts ld) for it: 86 processes at each import, taking
+    0.2-0.4 s of a datasheet command and of each worker of a batch; an import that
+    waited for ever where gcc could not start its own (a limit on processes). Now none."""
+    done = subprocess.run(
+        [sys.executable, "-c", STARTED_BY_IMPORT], capture_output=True, text=True, check=False
+    )
+    assert (done.returncode, done.stdout, done.stderr) == (0, "[]\n", "")
+
+
+def test_the_search_for_libraries_finds_nothing_in_the_importing_thread_only() -> None:
+    """While WeasyPrint is imported, find_library answers None in that thread; another
+    thread of the program (a web server's) still gets its answer, and so does this one
+    after the block."""
+    import ctypes.util
+    import threading
+
+    elsewhere: list[str | None] = []
+    with render._no_library_search():
+        here = ctypes.util.find_library("c")
+        other = threading.Thread(target=lambda: elsewhere.append(ctypes.util.find_library("c")))
+        other.start()
+        other.join()
+    assert (here, elsewhere, ctypes.util.find_library("c")) == (None, ["libc.so.6"], "libc.so.6")
+
+
+def test_a_weasyprint_that_needs_the_search_is_imported_with_it(tmp_path: Path) -> None:
+    """Should a WeasyPrint to come name no library by its soname, its import fails where
+    the search finds nothing: it is then imported again, with the search. Here a stand-in
+    WeasyPrint loads the C library only through find_library."""
+    stand_in = tmp_path / "weasyprint"
+    stand_in.mkdir()
+    (stand_in / "__init__.py").write_text(
+        "import ctypes.util\n"
+        "found = ctypes.util.find_library('c')\n"
+        "if found is None:\n"
+        "    raise OSError('cannot load library: c')\n",
+        encoding="utf-8",
+    )
+    done = subprocess.run(
+        [sys.executable, "-c",
+         "from calc.report import render; print(render._weasyprint().found)"],
+        capture_output=True, text=True, check=False,
+        env={**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), *sys.path])},
+    )  # fmt: skip
+    assert (done.returncode, done.stdout, done.stderr) == (0, "libc.so.6\n", "")

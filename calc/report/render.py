@@ -11,6 +11,7 @@ from __future__ import annotations
 import functools
 import logging
 import os
+import sys
 import threading
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -34,7 +35,54 @@ def render_index(entries: Sequence[IndexEntry], problems: Sequence[Problem], sta
 
 
 @functools.cache
+def _weasyprint() -> Any:
+    """WeasyPrint, imported once, without a search for its libraries by name.
+
+    WeasyPrint loads Pango, HarfBuzz and fontconfig through cffi by a list of names for
+    each, Windows' and macOS' first; cffi gives each name dlopen does not know to
+    ``ctypes.util.find_library``, which on Linux runs ``ldconfig -p`` and, where a
+    compiler is installed, gcc and ld for it: 86 processes at each import, which took
+    0.4 s of a datasheet command's second or so of importing, in each worker of a batch
+    again; and under a limit on processes (``ulimit -u``, a container's pids limit) a
+    gcc that could not start its own left the import waiting for ever. On Linux what
+    find_library finds is a library's soname, which dlopen finds by itself: each list
+    also names the soname, and the libraries loaded are the same. So there, while this
+    thread imports WeasyPrint, the search finds nothing; should a WeasyPrint to come
+    name no soname, it is imported again with the search.
+    """
+    if not sys.platform.startswith("linux"):  # macOS' find_library runs no process
+        import weasyprint  # type: ignore[import-untyped]
+
+        return weasyprint
+    try:
+        with _no_library_search():
+            import weasyprint  # type: ignore[import-untyped]
+    except OSError:
+        import weasyprint
+    return weasyprint
+
+
+@contextmanager
+def _no_library_search() -> Iterator[None]:
+    """``ctypes.util.find_library`` finds nothing, for this thread, within the block."""
+    import ctypes.util
+
+    search = ctypes.util.find_library
+    importing = threading.get_ident()
+
+    def find_library(name: str) -> str | None:
+        return None if threading.get_ident() == importing else search(name)
+
+    ctypes.util.find_library = find_library
+    try:
+        yield
+    finally:
+        ctypes.util.find_library = search
+
+
+@functools.cache
 def _fetcher_class() -> type[Any]:
+    _weasyprint()
     from weasyprint.urls import URLFetcher  # type: ignore[import-untyped]
 
     class DataOnlyFetcher(URLFetcher):  # type: ignore[misc]
@@ -134,7 +182,8 @@ def _print_setup() -> tuple[str, Any, Any]:
     here on (:mod:`calc.report.svgtext`).
     """
     fonts_found()
-    from weasyprint import CSS  # type: ignore[import-untyped]
+    _weasyprint()
+    from weasyprint import CSS
     from weasyprint.text.fonts import FontConfiguration  # type: ignore[import-untyped]
 
     from calc.report import svgtext
@@ -165,9 +214,9 @@ def render_pdf(html: str) -> bytes:
     One PDF is made at a time in a process, whatever the thread (:data:`_PRINTING`).
     """
     with _PRINTING:
+        inlined, stylesheet, fonts = _print_setup()
         from weasyprint import HTML
 
-        inlined, stylesheet, fonts = _print_setup()
         stylesheets = []
         if inlined in html:
             html = html.replace(inlined, "", 1)
