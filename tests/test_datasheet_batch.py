@@ -1682,6 +1682,95 @@ def test_a_machine_without_worker_processes_makes_the_datasheets_one_at_a_time(
     assert files_in(tmp_path / "out") == ["index.html", "motor-one.html", "motor-two.html"]
 
 
+# What the system refuses at a limit on processes or threads (`ulimit -u`, a container's
+# pids limit), made to refuse it here; each set before `inertia datasheet` runs
+FORK_REFUSED = """
+import errno, os
+fork, forks = os.fork, []
+def refused():
+    forks.append(None)
+    if len(forks) == 2:  # the second worker
+        raise BlockingIOError(errno.EAGAIN, os.strerror(errno.EAGAIN))
+    return fork()
+os.fork = refused
+"""
+POOL_THREAD_REFUSED = """
+from concurrent.futures import process
+def refused(self):
+    raise RuntimeError("can't start new thread")
+process._ExecutorManagerThread.start = refused
+"""
+WORKER_THREAD_REFUSED = """
+import os, threading
+from calc.report import batch
+parent, start = os.getpid(), threading.Thread.start
+def refused(self):
+    if os.getpid() != parent and self._target is batch._watch_parent:
+        raise RuntimeError("can't start new thread")
+    return start(self)
+threading.Thread.start = refused
+"""
+
+
+def _batch_refused(refusal: str, tmp_path: Path) -> tuple[int, str, list[str]]:
+    """`inertia datasheet` of two motors on 2 workers, in a session of its own, after
+    ``refusal``: its exit code, its stderr and the files it made. Every process of the
+    session is killed at the end, or after 120 s (what a batch waiting for ever leaves)."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("one", "two"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    process = subprocess.Popen(
+        [sys.executable, "-c", refusal + "from calc.__main__ import main; main()",
+         "datasheet", str(motors), "-o", str(tmp_path / "out"), "-j", "2", "--format", "html"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
+    )  # fmt: skip
+    try:
+        _, stderr = process.communicate(timeout=120)  # a batch takes a few seconds
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+    return process.returncode, stderr, files_in(tmp_path / "out")
+
+
+@pytest.mark.parametrize(
+    ("refusal", "refused"),
+    [(FORK_REFUSED, "Resource temporarily unavailable"),
+     (POOL_THREAD_REFUSED, "can't start new thread")],
+)  # fmt: skip
+def test_a_batch_refused_its_workers_makes_the_datasheets_one_at_a_time(
+    refusal: str, refused: str, tmp_path: Path
+) -> None:
+    """At a limit on processes or threads the system refuses a fork (EAGAIN) or a thread.
+    Refused its second worker, or the pool's thread that hands out the jobs, a batch
+    printed a traceback and then waited for ever for the worker already forked (both
+    timed out here). Now it kills that worker, says so in one line, and makes the
+    datasheets in this process."""
+    assert _batch_refused(refusal, tmp_path) == (
+        0,
+        f"worker processes cannot be started here: the system refuses a new process or "
+        f"thread ({refused}; at a limit on them, as ulimit -u or a container's pids limit "
+        "sets); the datasheets are made one at a time\n",
+        ["index.html", "motor-one.html", "motor-two.html"],
+    )
+
+
+def test_a_worker_refused_its_thread_is_reported_lost_without_a_traceback(
+    tmp_path: Path,
+) -> None:
+    """A worker refused the thread that ends it once the batch is gone printed a
+    traceback ('Exception in initializer'); it now ends at once, and the pool, broken,
+    reports each motor lost, as when a worker is killed."""
+    code, stderr, made = _batch_refused(WORKER_THREAD_REFUSED, tmp_path)
+    motors = tmp_path / "motors"
+    assert (code, stderr.splitlines(), made) == (
+        2,
+        [f"{motors / name}: {batch.WORKER_LOST}" for name in ("one.yaml", "two.yaml")],
+        ["index.html"],
+    )
+
+
 def test_the_workers_are_forked_whatever_pythons_default(tmp_path: Path) -> None:
     """Python 3.14 starts a pool's workers from a fork server by default, on Linux too:
     each worker, a child of that server, took its parent for gone and ended at once, so

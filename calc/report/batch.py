@@ -464,7 +464,10 @@ def _worker_setup(
     for signum in TERMINATING:
         signal.signal(signum, signal.SIG_IGN if signum in ignored else _stop_worker)
     sys.unraisablehook = _unraisable_unless_stopped
-    threading.Thread(target=_watch_parent, args=(parent, broken), daemon=True).start()
+    try:
+        threading.Thread(target=_watch_parent, args=(parent, broken), daemon=True).start()
+    except RuntimeError:  # "can't start new thread": at a limit on processes or threads
+        os._exit(1)  # unwatched, it could outlive the batch; the pool reports it lost
     _collect_less(formats)
     gc.freeze()  # the libraries' objects, for as long as the worker lives
     _Worker.active = True
@@ -845,7 +848,7 @@ def _in_pool(
     :func:`_progress`).
 
     The bar, and the thread that redraws it, are made once the workers are started
-    (forked at the first job): a process forked from one with threads can deadlock on a
+    (forked by :func:`_pool`): a process forked from one with threads can deadlock on a
     lock one of them held, and Python 3.12 on warns of it (a DeprecationWarning at every
     batch on a terminal).
     """
@@ -858,7 +861,7 @@ def _in_pool(
         following = next(waiting, None)
         if following is not None:
             index, job = following
-            with interrupts.held_back(*STOPPING):  # the first submit starts the pool
+            with interrupts.held_back(*STOPPING):
                 running[pool.submit(_make_in_worker, job, date)] = index
 
     with _stoppable(pool) as winding_down, ExitStack() as shown:
@@ -912,7 +915,11 @@ def _pool(
     (AWS Lambda, ``docker run --ipc=none``). The batch then failed with a traceback;
     the datasheets are now made one at a time in this process, as with one job.
 
-    The workers are forked (:func:`_start_method`)."""
+    The workers are forked (:func:`_start_method`), here, with the pool's thread that
+    hands them their jobs: where the system refuses a process or a thread (at a limit on
+    them, as ``ulimit -u`` or a container's pids limit sets), the batch printed a
+    traceback and then waited for ever for the workers already forked. Those are killed,
+    and the datasheets made one at a time likewise."""
     try:
         broken = multiprocessing.RawValue(ctypes.c_bool, False)  # a worker has died
         setup = (formats, os.getpid(), _ignored(), broken)  # before held_back() handles them
@@ -925,6 +932,21 @@ def _pool(
             f"worker processes cannot be started here: multiprocessing cannot make their "
             f"locks ({exc.strerror or exc}; on Linux they are kept in /dev/shm); the "
             "datasheets are made one at a time",
+            file=err,
+        )
+        return None
+    try:
+        with interrupts.held_back(*STOPPING):
+            pool.submit(int)  # forks every worker (a fork pool starts them all at once)
+    except (OSError, RuntimeError) as exc:  # RuntimeError: "can't start new thread"
+        for process in list((pool._processes or {}).values()):  # idle: nothing made yet
+            process.kill()
+            process.join()
+        refused = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+        print(
+            f"worker processes cannot be started here: the system refuses a new process or "
+            f"thread ({refused}; at a limit on them, as ulimit -u or a container's pids "
+            "limit sets); the datasheets are made one at a time",
             file=err,
         )
         return None
@@ -946,8 +968,9 @@ def _start_method() -> multiprocessing.context.BaseContext | None:
 
 
 WORKER_LOST = (
-    "a worker process ended abruptly (out of memory, or killed), so this datasheet may not "
-    "have been made; make it again, with fewer --jobs if memory is short"
+    "a worker process ended abruptly (out of memory, killed, or short of processes or "
+    "threads), so this datasheet may not have been made; make it again, with fewer --jobs "
+    "if memory is short"
 )
 """The problem of each motor a broken pool took with it (those that were still to come
 too: a pool takes no job once a worker has died)."""
