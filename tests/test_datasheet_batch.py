@@ -7,6 +7,7 @@ import datetime as dt
 import errno
 import gc
 import io
+import multiprocessing
 import os
 import pty
 import re
@@ -1700,6 +1701,15 @@ def refused(self):
     raise RuntimeError("can't start new thread")
 process._ExecutorManagerThread.start = refused
 """
+FEEDER_REFUSED = """
+import os, threading
+parent, start = os.getpid(), threading.Thread.start
+def refused(self):
+    if os.getpid() == parent and self.name == "QueueFeederThread":
+        raise RuntimeError("can't start new thread")
+    return start(self)
+threading.Thread.start = refused
+"""
 WORKER_THREAD_REFUSED = """
 import os, threading
 from calc.report import batch
@@ -1737,7 +1747,8 @@ def _batch_refused(refusal: str, tmp_path: Path) -> tuple[int, str, list[str]]:
 @pytest.mark.parametrize(
     ("refusal", "refused"),
     [(FORK_REFUSED, "Resource temporarily unavailable"),
-     (POOL_THREAD_REFUSED, "can't start new thread")],
+     (POOL_THREAD_REFUSED, "can't start new thread"),
+     (FEEDER_REFUSED, "can't start new thread")],
 )  # fmt: skip
 def test_a_batch_refused_its_workers_makes_the_datasheets_one_at_a_time(
     refusal: str, refused: str, tmp_path: Path
@@ -1746,7 +1757,9 @@ def test_a_batch_refused_its_workers_makes_the_datasheets_one_at_a_time(
     Refused its second worker, or the pool's thread that hands out the jobs, a batch
     printed a traceback and then waited for ever for the worker already forked (both
     timed out here). Now it kills that worker, says so in one line, and makes the
-    datasheets in this process."""
+    datasheets in this process. So too where the thread that feeds the workers is
+    refused, which the pool's thread started at the first job (a pids limit of 5 with
+    two workers): that thread printed a traceback and died, and the batch waited."""
     assert _batch_refused(refusal, tmp_path) == (
         0,
         f"worker processes cannot be started here: the system refuses a new process or "
@@ -1754,6 +1767,31 @@ def test_a_batch_refused_its_workers_makes_the_datasheets_one_at_a_time(
         "sets); the datasheets are made one at a time\n",
         ["index.html", "motor-one.html", "motor-two.html"],
     )
+
+
+def test_ctrl_c_as_the_workers_are_forked_leaves_no_worker(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Ctrl-C while the pool forks its workers is held back until they are forked, and
+    then raised from make_datasheets: the workers were left running, idle, for as long as
+    the traceback was kept (an interactive session keeps the last one). Now they are
+    gone before it is raised, as they were when the first job forked them."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("one", "two"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    fork, forks = os.fork, []
+
+    def interrupted() -> int:
+        forks.append(None)
+        if len(forks) == 2:  # as the second worker is forked
+            signal.raise_signal(signal.SIGINT)
+        return fork()
+
+    monkeypatch.setattr(os, "fork", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        batch.make_datasheets([str(motors)], tmp_path / "out", formats=["html"], jobs=2)
+    assert (len(forks), multiprocessing.active_children()) == (2, [])
 
 
 def test_a_worker_refused_its_thread_is_reported_lost_without_a_traceback(

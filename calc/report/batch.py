@@ -937,11 +937,9 @@ def _pool(
         return None
     try:
         with interrupts.held_back(*STOPPING):
-            pool.submit(int)  # forks every worker (a fork pool starts them all at once)
+            _start(pool)
     except (OSError, RuntimeError) as exc:  # RuntimeError: "can't start new thread"
-        for process in list((pool._processes or {}).values()):  # idle: nothing made yet
-            process.kill()
-            process.join()
+        _discard(pool)
         refused = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
         print(
             f"worker processes cannot be started here: the system refuses a new process or "
@@ -950,7 +948,40 @@ def _pool(
             file=err,
         )
         return None
+    except BaseException:  # Ctrl-C, a termination, held back while the workers were forked
+        _discard(pool)
+        raise
     return pool, broken
+
+
+def _start(pool: ProcessPoolExecutor) -> None:
+    """Fork ``pool``'s workers and start its two threads here, where a refusal can be
+    caught: the thread that feeds the workers their jobs is otherwise started by the
+    pool's own thread that hands them out, at the first job, and where the system
+    refused it there (at a limit of 5 processes and threads, with two workers) that
+    thread printed a traceback and died, and the batch waited for ever. The feeder is
+    started once the workers are forked: a process forked from one with threads can
+    deadlock on a lock one of them held."""
+    pool._launch_processes()  # type: ignore[attr-defined]  # every worker of a fork pool
+    calls = pool._call_queue  # type: ignore[attr-defined]
+    with calls._notempty:  # as its put() starts it
+        if calls._thread is None:
+            calls._start_thread()
+    pool.submit(int)  # the pool's thread
+
+
+def _discard(pool: ProcessPoolExecutor) -> None:
+    """End a pool :func:`_start` started (wholly or in part) that has made nothing: its
+    workers killed and waited for, its threads ended."""
+    for process in list((pool._processes or {}).values()):
+        process.kill()
+        process.join()
+    manager: threading.Thread | None = getattr(pool, "_executor_manager_thread", None)
+    if manager is not None and manager.is_alive():
+        pool.shutdown(wait=True, cancel_futures=True)  # it finds the workers gone
+    else:  # the feeder, if it was started, is told to end, and waited for
+        pool._call_queue.close()  # type: ignore[attr-defined]
+        pool._call_queue.join_thread()  # type: ignore[attr-defined]
 
 
 def _start_method() -> multiprocessing.context.BaseContext | None:
