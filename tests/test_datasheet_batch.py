@@ -1769,6 +1769,23 @@ def test_a_batch_refused_its_workers_makes_the_datasheets_one_at_a_time(
     )
 
 
+def test_a_pool_without_the_private_parts_is_started_by_its_first_job() -> None:
+    """The workers and the feeding thread are started ahead through the pool's private
+    parts (Python 3.9 to 3.13); a pool without them (a Python to come) is given the
+    first job only, which starts them as such a pool does by itself."""
+
+    class Pool:
+        def __init__(self) -> None:
+            self.submitted: list[object] = []
+
+        def submit(self, fn: object) -> None:
+            self.submitted.append(fn)
+
+    pool = Pool()
+    batch._start(pool)  # type: ignore[arg-type]
+    assert pool.submitted == [int]
+
+
 def test_ctrl_c_as_the_workers_are_forked_leaves_no_worker(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

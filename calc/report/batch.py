@@ -961,13 +961,18 @@ def _start(pool: ProcessPoolExecutor) -> None:
     refused it there (at a limit of 5 processes and threads, with two workers) that
     thread printed a traceback and died, and the batch waited for ever. The feeder is
     started once the workers are forked: a process forked from one with threads can
-    deadlock on a lock one of them held."""
-    pool._launch_processes()  # type: ignore[attr-defined]  # every worker of a fork pool
-    calls = pool._call_queue  # type: ignore[attr-defined]
-    with calls._notempty:  # as its put() starts it
-        if calls._thread is None:
-            calls._start_thread()
-    pool.submit(int)  # the pool's thread
+    deadlock on a lock one of them held. These are the pool's private parts (as in
+    Python 3.9 to 3.13); a Python without them has its first job do it all."""
+    launch = getattr(pool, "_launch_processes", None)
+    calls: Any = getattr(pool, "_call_queue", None)
+    if launch is not None and all(
+        hasattr(calls, name) for name in ("_notempty", "_thread", "_start_thread")
+    ):
+        launch()  # every worker of a fork pool
+        with calls._notempty:  # as its put() starts it
+            if calls._thread is None:
+                calls._start_thread()
+    pool.submit(int)  # the pool's thread (and, without the above, the rest)
 
 
 def _discard(pool: ProcessPoolExecutor) -> None:
@@ -979,9 +984,9 @@ def _discard(pool: ProcessPoolExecutor) -> None:
     manager: threading.Thread | None = getattr(pool, "_executor_manager_thread", None)
     if manager is not None and manager.is_alive():
         pool.shutdown(wait=True, cancel_futures=True)  # it finds the workers gone
-    else:  # the feeder, if it was started, is told to end, and waited for
-        pool._call_queue.close()  # type: ignore[attr-defined]
-        pool._call_queue.join_thread()  # type: ignore[attr-defined]
+    elif (calls := getattr(pool, "_call_queue", None)) is not None:
+        calls.close()  # the feeder, if it was started, is told to end, and waited for
+        calls.join_thread()
 
 
 def _start_method() -> multiprocessing.context.BaseContext | None:
