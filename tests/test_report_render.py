@@ -459,11 +459,15 @@ def test_the_search_for_libraries_finds_nothing_in_the_importing_thread_only() -
 
 def test_a_weasyprint_that_needs_the_search_is_imported_with_it(tmp_path: Path) -> None:
     """Should a WeasyPrint to come name no library by its soname, its import fails where
-    the search finds nothing: it is then imported again, with the search. Here a stand-in
-    WeasyPrint loads the C library only through find_library."""
+    the search finds nothing: it is then imported again, with the search, and whole: its
+    submodules imported before the failure are its attributes again (they were left
+    out, the first try's modules still there). Here a stand-in WeasyPrint imports one
+    submodule, then loads the C library only through find_library."""
     stand_in = tmp_path / "weasyprint"
     stand_in.mkdir()
+    (stand_in / "urls.py").write_text("fetch = None\n", encoding="utf-8")
     (stand_in / "__init__.py").write_text(
+        "from .urls import fetch\n"
         "import ctypes.util\n"
         "found = ctypes.util.find_library('c')\n"
         "if found is None:\n"
@@ -472,8 +476,9 @@ def test_a_weasyprint_that_needs_the_search_is_imported_with_it(tmp_path: Path) 
     )
     done = subprocess.run(
         [sys.executable, "-c",
-         "from calc.report import render; print(render._weasyprint().found)"],
+         "from calc.report import render; weasyprint = render._weasyprint(); "
+         "print(weasyprint.found, weasyprint.urls.__name__)"],
         capture_output=True, text=True, check=False,
         env={**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), *sys.path])},
     )  # fmt: skip
-    assert (done.returncode, done.stdout, done.stderr) == (0, "libc.so.6\n", "")
+    assert (done.returncode, done.stdout, done.stderr) == (0, "libc.so.6 weasyprint.urls\n", "")

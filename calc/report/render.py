@@ -48,17 +48,21 @@ def _weasyprint() -> Any:
     find_library finds is a library's soname, which dlopen finds by itself: each list
     also names the soname, and the libraries loaded are the same. So there, while this
     thread imports WeasyPrint, the search finds nothing; should a WeasyPrint to come
-    name no soname, it is imported again with the search.
+    name no soname, it is imported again with the search, afresh: the modules of the
+    first try that did import are forgotten, which the package would otherwise lack as
+    attributes (``weasyprint.urls``), and its error is not chained to the second's.
     """
-    if not sys.platform.startswith("linux"):  # macOS' find_library runs no process
-        import weasyprint  # type: ignore[import-untyped]
+    if sys.platform.startswith("linux"):  # macOS' find_library runs no process
+        try:
+            with _no_library_search():
+                import weasyprint  # type: ignore[import-untyped]
 
-        return weasyprint
-    try:
-        with _no_library_search():
-            import weasyprint  # type: ignore[import-untyped]
-    except OSError:
-        import weasyprint
+            return weasyprint
+        except OSError:
+            for name in [m for m in sys.modules if m.partition(".")[0] == "weasyprint"]:
+                del sys.modules[name]
+    import weasyprint
+
     return weasyprint
 
 
