@@ -457,6 +457,35 @@ def test_the_search_for_libraries_finds_nothing_in_the_importing_thread_only() -
     assert (here, elsewhere, ctypes.util.find_library("c")) == (None, ["libc.so.6"], "libc.so.6")
 
 
+def test_two_threads_searching_nothing_at_once_leave_the_search_as_it_was() -> None:
+    """Two threads in the block at once (two first imports) each put back what they
+    found: the second, the first's stand-in, which then answered None for good to any
+    thread of the first's ident. The second now waits for the first to leave."""
+    import ctypes.util
+    import threading
+    import time
+
+    search = ctypes.util.find_library
+    inside = threading.Event()
+
+    def first() -> None:
+        with render._no_library_search():
+            inside.set()
+            time.sleep(0.2)  # the second thread's turn to enter, were it let in
+
+    def second() -> None:
+        inside.wait()
+        with render._no_library_search():
+            time.sleep(0.4)  # to leave after the first, were it let in at once
+
+    threads = [threading.Thread(target=first), threading.Thread(target=second)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert ctypes.util.find_library is search
+
+
 def test_a_weasyprint_that_needs_the_search_is_imported_with_it(tmp_path: Path) -> None:
     """Should a WeasyPrint to come name no library by its soname, its import fails where
     the search finds nothing: it is then imported again, with the search, and whole: its

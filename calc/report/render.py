@@ -42,7 +42,7 @@ def _weasyprint() -> Any:
     each, Windows' and macOS' first; cffi gives each name dlopen does not know to
     ``ctypes.util.find_library``, which on Linux runs ``ldconfig -p`` and, where a
     compiler is installed, gcc and ld for it: 86 processes at each import, which took
-    0.4 s of a datasheet command's second or so of importing, in each worker of a batch
+    0.3 s of the 1.7 s a datasheet command took to import it, in each worker of a batch
     again; and under a limit on processes (``ulimit -u``, a container's pids limit) a
     gcc that could not start its own left the import waiting for ever. On Linux what
     find_library finds is a library's soname, which dlopen finds by itself: each list
@@ -66,22 +66,29 @@ def _weasyprint() -> Any:
     return weasyprint
 
 
+# Held within _no_library_search: two threads in it at once (two first imports, as a
+# web server's threads may make) would each put back what they found, one of them the
+# other's stand-in, which would then answer None for good to a thread of its ident.
+_SEARCH_REPLACED = threading.Lock()
+
+
 @contextmanager
 def _no_library_search() -> Iterator[None]:
     """``ctypes.util.find_library`` finds nothing, for this thread, within the block."""
     import ctypes.util
 
-    search = ctypes.util.find_library
-    importing = threading.get_ident()
+    with _SEARCH_REPLACED:
+        search = ctypes.util.find_library
+        importing = threading.get_ident()
 
-    def find_library(name: str) -> str | None:
-        return None if threading.get_ident() == importing else search(name)
+        def find_library(name: str) -> str | None:
+            return None if threading.get_ident() == importing else search(name)
 
-    ctypes.util.find_library = find_library
-    try:
-        yield
-    finally:
-        ctypes.util.find_library = search
+        ctypes.util.find_library = find_library
+        try:
+            yield
+        finally:
+            ctypes.util.find_library = search
 
 
 @functools.cache
