@@ -1221,3 +1221,29 @@ def test_words_with_a_leading_dash_that_are_options_or_values_are_taken_as_befor
     assert (tmp_path / "-n.yaml").is_file()
     assert run("modes", "./-m.yaml", "--format=json").returncode == 0
     assert run("modes", "-").stderr == "-: standard input is not read; give the motor file's path\n"
+
+
+@pytest.mark.parametrize(
+    "args",
+    [["check", "motor.yaml"], ["check"], ["datasheet", str(PAPER_MOTOR), "--format", "html"]],
+)
+def test_a_deleted_current_directory_is_said_in_one_line(
+    inertia_command: str, tmp_path: Path, args: list[str]
+) -> None:
+    """The command run where the current directory has been deleted (by another shell, a
+    `git checkout`): `inertia check` failed with a traceback, a FileNotFoundError of
+    os.getcwd, and `inertia datasheet` made the datasheet before it found it could not
+    write it ('No such file or directory'). Now one line says why, exit code 2."""
+    gone = tmp_path / "gone"
+    gone.mkdir()
+    done = subprocess.run(
+        ["sh", "-c", 'cd "$1" && rmdir "$1" && shift && exec "$@"', "sh", str(gone),
+         inertia_command, *args],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert (done.returncode, done.stdout, done.stderr) == (
+        2,
+        "",
+        "inertia: the current directory has been deleted; change to one that exists\n",
+    )
+    assert not gone.exists()

@@ -909,6 +909,28 @@ def test_an_outdir_that_cannot_be_created_leaves_nothing(tmp_path: Path) -> None
     assert files_in(tmp_path) == ["m.yaml"]
 
 
+def test_an_outdir_in_a_deleted_current_directory_is_refused_at_once(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The default OUTDIR '.' where the current directory has been deleted (by another
+    shell, a `git checkout`, a rebuilt build folder): it still looks like a directory,
+    so every datasheet was made and then reported unwritable, each in a line that did not
+    say why ('No such file or directory'). Now one line says why, before anything."""
+    motor = write(tmp_path, "m.yaml", motor_text("Motor"))
+    gone = tmp_path / "gone"
+    gone.mkdir()
+    monkeypatch.chdir(gone)
+    gone.rmdir()
+    for outdir in (".", "new"):
+        with pytest.raises(InputError) as raised:
+            make_datasheets([str(motor)], Path(outdir), formats=("html",), jobs=1)
+        assert str(raised.value) == (
+            f"-o: cannot use '{outdir}': the current directory has been deleted; change to "
+            "one that exists, or give -o a full path"
+        )
+    assert files_in(tmp_path) == ["m.yaml"]
+
+
 def test_an_outdir_that_cannot_be_written_says_why(inertia_command: str, tmp_path: Path) -> None:
     """Real permissions (see conftest.unprivileged): a read-only OUTDIR, or one that cannot
     be made in a read-only parent, is refused before any datasheet is made, with the

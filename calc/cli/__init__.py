@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import sys
 
 import typer
 
@@ -19,10 +20,27 @@ __all__ = ["app", "main"]
 
 def main() -> None:
     """The command, run: what `calc.__main__.main`, its entry point, calls."""
+    _current_directory_there()
     _unknown_width_unset()
     _terminal_size_bounded()
     unsaid_matplotlibrc()
     typer.main.get_command(app).main(prog_name=PROGRAM)
+
+
+def _current_directory_there() -> None:
+    """Where the current directory has been deleted (by another shell, a `git checkout`,
+    a build folder made afresh), every relative path fails, and some in Python's own
+    path functions: `inertia check` failed with a traceback (a FileNotFoundError from
+    `os.getcwd`), and `inertia datasheet` made each datasheet, then found it could not
+    write it. The command now says so in one line, exit code 2, before anything."""
+    try:
+        os.getcwd()
+    except FileNotFoundError:
+        print(
+            f"{PROGRAM}: the current directory has been deleted; change to one that exists",
+            file=sys.stderr,
+        )
+        raise SystemExit(2) from None
 
 
 def _unknown_width_unset() -> None:

@@ -731,6 +731,15 @@ def make_datasheets(
 def _usable_directory(path: Path) -> Path:
     """``path``, checked to be a directory this process can write in, or to be one it
     can create (the nearest existing parent is a writable directory)."""
+    if not path.is_absolute():
+        try:
+            os.getcwd()
+        except FileNotFoundError:  # removed while the shell stood in it: '.' still passes
+            raise InputError.single(
+                f"cannot use '{path}': the current directory has been deleted; change to one "
+                "that exists, or give -o a full path",
+                field="-o",
+            ) from None
     existing = nearest_existing(path)
     try:
         folder = is_folder(existing)
