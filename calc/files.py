@@ -105,6 +105,17 @@ def file_in_the_way(folder: str | Path) -> str | None:
     return None
 
 
+def current_folder_deleted() -> bool:
+    """Whether the current directory has been deleted (by another shell, a `git
+    checkout`): ``.`` still looks like a folder, but every relative path fails, and
+    ``os.getcwd`` with them."""
+    try:
+        os.getcwd()
+    except FileNotFoundError:
+        return True
+    return False
+
+
 def no_folder(path: Path) -> str:
     """What ``path``, which is there and no folder, is, as a message says it: 'a file',
     or 'a link to nothing'."""

@@ -13,7 +13,7 @@ from calc.cli import query as query
 from calc.cli import simulate as simulate
 from calc.cli import size as size
 from calc.cli.app import PROGRAM, app
-from calc.files import unsaid_matplotlibrc
+from calc.files import current_folder_deleted, unsaid_matplotlibrc
 
 __all__ = ["app", "main"]
 
@@ -33,14 +33,12 @@ def _current_directory_there() -> None:
     path functions: `inertia check` failed with a traceback (a FileNotFoundError from
     `os.getcwd`), and `inertia datasheet` made each datasheet, then found it could not
     write it. The command now says so in one line, exit code 2, before anything."""
-    try:
-        os.getcwd()
-    except FileNotFoundError:
+    if current_folder_deleted():
         print(
             f"{PROGRAM}: the current directory has been deleted; change to one that exists",
             file=sys.stderr,
         )
-        raise SystemExit(2) from None
+        raise SystemExit(2)
 
 
 def _unknown_width_unset() -> None:

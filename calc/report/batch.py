@@ -56,6 +56,7 @@ from calc import heap, interrupts
 from calc.errors import INSTALL_A_FONT, InputError, Problem, characters
 from calc.files import (
     MOTOR_SUFFIXES,
+    current_folder_deleted,
     identity,
     is_folder,
     made_here,
@@ -731,15 +732,12 @@ def make_datasheets(
 def _usable_directory(path: Path) -> Path:
     """``path``, checked to be a directory this process can write in, or to be one it
     can create (the nearest existing parent is a writable directory)."""
-    if not path.is_absolute():
-        try:
-            os.getcwd()
-        except FileNotFoundError:  # removed while the shell stood in it: '.' still passes
-            raise InputError.single(
-                f"cannot use '{path}': the current directory has been deleted; change to one "
-                "that exists, or give -o a full path",
-                field="-o",
-            ) from None
+    if not path.is_absolute() and current_folder_deleted():  # '.' passes the rest
+        raise InputError.single(
+            f"cannot use '{path}': the current directory has been deleted; change to one "
+            "that exists, or give -o a full path",
+            field="-o",
+        )
     existing = nearest_existing(path)
     try:
         folder = is_folder(existing)
