@@ -935,11 +935,10 @@ def _pool(
                 size, mp_context=_start_method(), initializer=_worker_setup, initargs=setup
             )
     except OSError as exc:
-        print(
-            f"worker processes cannot be started here: multiprocessing cannot make their "
-            f"locks ({exc.strerror or exc}; on Linux they are kept in /dev/shm); the "
-            "datasheets are made one at a time",
-            file=err,
+        _one_at_a_time(
+            f"multiprocessing cannot make their locks ({exc.strerror or exc}; on Linux they "
+            "are kept in /dev/shm)",
+            err,
         )
         return None
     try:
@@ -948,17 +947,25 @@ def _pool(
     except (OSError, RuntimeError) as exc:  # RuntimeError: "can't start new thread"
         _discard(pool)
         refused = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
-        print(
-            f"worker processes cannot be started here: the system refuses a new process or "
-            f"thread ({refused}; at a limit on them, as ulimit -u or a container's pids "
-            "limit sets); the datasheets are made one at a time",
-            file=err,
+        _one_at_a_time(
+            f"the system refuses a new process or thread ({refused}; at a limit on them, as "
+            "ulimit -u or a container's pids limit sets)",
+            err,
         )
         return None
     except BaseException:  # Ctrl-C, a termination, held back while the workers were forked
         _discard(pool)
         raise
     return pool, broken
+
+
+def _one_at_a_time(why: str, err: TextIO) -> None:
+    """Say on ``err`` that no worker can be started here, and ``why``: the datasheets
+    are made one at a time (:func:`_pool` gives None)."""
+    print(
+        f"worker processes cannot be started here: {why}; the datasheets are made one at a time",
+        file=err,
+    )
 
 
 def _start(pool: ProcessPoolExecutor) -> None:
