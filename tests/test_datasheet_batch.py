@@ -1678,6 +1678,16 @@ def test_a_datasheet_is_the_same_whatever_matplotlib_is_set_up_to_do(
     assert pages[0] == pages[1]
 
 
+def _two_motors(tmp_path: Path) -> Path:
+    """A folder ``motors`` of two motor files, one.yaml and two.yaml ('Motor one', 'Motor
+    two', whose datasheets are motor-one.* and motor-two.*)."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("one", "two"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    return motors
+
+
 def test_a_machine_without_worker_processes_makes_the_datasheets_one_at_a_time(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -1690,10 +1700,7 @@ def test_a_machine_without_worker_processes_makes_the_datasheets_one_at_a_time(
         raise OSError(errno.EROFS, os.strerror(errno.EROFS))
 
     monkeypatch.setattr(batch, "ProcessPoolExecutor", no_semaphores)
-    motors = tmp_path / "motors"
-    motors.mkdir()
-    for name in ("one", "two"):
-        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    motors = _two_motors(tmp_path)
     err = io.StringIO()
     code = make_datasheets([str(motors)], tmp_path / "out", formats=("html",), jobs=2, stderr=err)
     assert (code, err.getvalue()) == (
@@ -1748,10 +1755,7 @@ def _batch_refused(refusal: str, tmp_path: Path) -> tuple[int, str, list[str]]:
     """`inertia datasheet` of two motors on 2 workers, in a session of its own, after
     ``refusal``: its exit code, its stderr and the files it made. Every process of the
     session is killed at the end, or after 120 s (what a batch waiting for ever leaves)."""
-    motors = tmp_path / "motors"
-    motors.mkdir()
-    for name in ("one", "two"):
-        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    motors = _two_motors(tmp_path)
     process = subprocess.Popen(
         [sys.executable, "-c", refusal + "from calc.__main__ import main; main()",
          "datasheet", str(motors), "-o", str(tmp_path / "out"), "-j", "2", "--format", "html"],
@@ -1815,10 +1819,7 @@ def test_ctrl_c_as_the_workers_are_forked_leaves_no_worker(
     then raised from make_datasheets: the workers were left running, idle, for as long as
     the traceback was kept (an interactive session keeps the last one). Now they are
     gone before it is raised, as they were when the first job forked them."""
-    motors = tmp_path / "motors"
-    motors.mkdir()
-    for name in ("one", "two"):
-        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    motors = _two_motors(tmp_path)
     fork, forks = os.fork, []
 
     def interrupted() -> int:
@@ -1853,10 +1854,7 @@ def test_the_workers_are_forked_whatever_pythons_default(tmp_path: Path) -> None
     each worker, a child of that server, took its parent for gone and ended at once, so
     that every datasheet of a batch was lost ('a worker process ended abruptly'). Here
     that default is set as 3.14 has it; the workers are forked all the same."""
-    motors = tmp_path / "motors"
-    motors.mkdir()
-    for name in ("one", "two"):
-        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    motors = _two_motors(tmp_path)
     done = subprocess.run(
         [sys.executable, "-c",
          "import multiprocessing, sys; multiprocessing.set_start_method('forkserver'); "
@@ -1873,10 +1871,7 @@ def test_a_batch_runs_in_a_thread_that_is_not_the_main_one(tmp_path: Path) -> No
     script's thread pool) failed with a ValueError, before anything was made: it set
     signal handlers, which Python lets the main thread alone set. There it now leaves
     the signals to the program, and makes the datasheets in its workers."""
-    motors = tmp_path / "motors"
-    motors.mkdir()
-    for name in ("one", "two"):
-        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    motors = _two_motors(tmp_path)
     ended: list[object] = []
 
     def batch_in_thread() -> None:
@@ -1912,10 +1907,7 @@ def test_no_font_for_the_pdf_is_one_line_before_anything_is_made(
         f"<cachedir>{tmp_path / 'cache'}</cachedir></fontconfig>\n",
         encoding="utf-8",
     )
-    motors = tmp_path / "motors"
-    motors.mkdir()
-    for name in ("one", "two"):
-        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    motors = _two_motors(tmp_path)
     said = (
         "inertia datasheet: no font for the PDF: fontconfig, through which WeasyPrint "
         f"finds its fonts, finds none (with FONTCONFIG_FILE='{conf}'); install one (Debian: "
@@ -1947,10 +1939,7 @@ def test_a_matplotlibrc_is_neither_warned_of_by_each_worker_nor_a_traceback(
     two bad lines), though the figures do not use the file; now nothing is said. One it
     cannot read (a comment in Latin-1) stopped it in each worker, every motor reported
     as 'a bug in inertia-calc' with a traceback; now it is one line, and no OUTDIR."""
-    motors = tmp_path / "motors"
-    motors.mkdir()
-    for name in ("one", "two"):
-        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    motors = _two_motors(tmp_path)
     settings = tmp_path / "settings"
     settings.mkdir()
     rc = settings / "matplotlibrc"
