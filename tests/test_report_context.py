@@ -6,22 +6,34 @@ import base64
 import datetime as dt
 import hashlib
 import re
+from unittest import mock
 
+import numpy as np
 import pytest
 from conftest import PAPER_MOTOR, ROOT
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.optimize import brentq
 from test_datasheet_motors import INCLINED
 
-from calc import __version__
+from calc import __version__, load_motor
 from calc.errors import InputError
-from calc.evaluation import evaluate
+from calc.evaluation import evaluate, sweep
 from calc.modes import Mode
 from calc.motor import Motor
 from calc.motorfile import parse_motor
-from calc.report.context import build_datasheet, build_date, index_entry
+from calc.report.context import (
+    JUMP_RESOLUTION,
+    JUMP_STEPS_MAX,
+    _figure_sweep,
+    _kappas,
+    build_datasheet,
+    build_date,
+    index_entry,
+)
 from calc.report.render import render_html
 from calc.requirements import check_requirements
+from calc.startup import continuous_cycle, mean_velocities
 
 DATE = dt.date(2023, 11, 14)
 NBSP = "\u00a0"
@@ -811,3 +823,76 @@ def test_a_datasheet_at_the_extreme_kappas(drive: dict[str, float]) -> None:
     slip-slip one, but no further than the 1e-12 < kappa <= 1e12 that calc.sweep takes."""
     motor = parse_motor(PAPER_MOTOR.read_text(encoding="utf-8")).replace(drive=drive)
     assert build_datasheet(motor, date=DATE).name == "Hunstig 2013 test motor"
+
+
+# Figure 11: T·p jumps where p_q steps by one. A step left between two kappas of the
+# grid (0.019 apart on the paper's motor) was drawn as a slant over that kappa step, which
+# showed start-up times no kappa has.
+EXAMPLES = sorted((ROOT / "motors").glob("*.yaml"))
+
+
+def _wide_steps(drawn) -> list[tuple[str, float, float, int]]:  # type: ignore[no-untyped-def]
+    """Steps of p_q between neighbouring kappas of ``drawn``'s curves further apart than
+    JUMP_RESOLUTION, and by at most JUMP_STEPS_MAX: those the figure would slant."""
+    wide = []
+    for curve in drawn.curves:
+        p, kappa = curve.indicators.startup_periods, curve.kappa
+        for i in np.flatnonzero(np.diff(p)):
+            steps = abs(int(p[i + 1] - p[i]))
+            if kappa[i + 1] - kappa[i] > JUMP_RESOLUTION * kappa[i + 1] and steps <= JUMP_STEPS_MAX:
+                wide.append((str(curve.mode), float(kappa[i]), float(kappa[i + 1]), steps))
+    return wide
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
+def test_the_jumps_of_figure_11_are_drawn_at_their_kappa(path) -> None:  # type: ignore[no-untyped-def]
+    motor = load_motor(path)
+    shown = []
+    with mock.patch("calc.report.context.kappa_plot", side_effect=lambda s, e, a: shown.extend(s)):
+        build_datasheet(motor, date=DATE)
+    assert [s.direction for s in shown] == (["positive"] if motor.symmetric else list(DIRECTIONS))
+    for drawn in shown:
+        grid = sweep(motor, _kappas(motor), direction=drawn.direction)
+        assert _wide_steps(grid)  # the grid alone slants (a test that can fail)
+        assert _wide_steps(drawn) == []
+        # every kappa of the grid is still drawn, with the same values
+        for curve, on_grid in zip(drawn.curves, grid.curves, strict=True):
+            kept = np.isin(curve.kappa, on_grid.kappa)
+            assert np.array_equal(curve.kappa[kept], on_grid.kappa)
+            for ours, theirs in zip(curve.indicators, on_grid.indicators, strict=True):
+                assert np.array_equal(ours[kept], theirs, equal_nan=True)
+
+
+@pytest.mark.parametrize("slip", [2.0, 50.0])  # figure 11 on a linear and on a log axis
+def test_a_jump_is_where_the_start_up_criterion_is_met_exactly(slip: float) -> None:
+    """Each jump of continuous slip-slip's p_q is where the mean velocity (60) of the period
+    before it meets q·v̄∞ exactly: a root of that smooth function of kappa, found by
+    brentq between the two kappas of the grid around the jump, independently of the
+    integer p_q the bisection steps by."""
+    motor = parse_motor(
+        PAPER_MOTOR.read_text().replace("slip_slip_kappa: 2.0", f"slip_slip_kappa: {slip}")
+    )
+    kappas = _kappas(motor)
+    acc = motor.accelerations("positive")
+    q = 0.99
+
+    def excess(kappa: float, period: int) -> float:
+        a_r = kappa * float(acc.a0_plus)
+        cycle = continuous_cycle(motor.stroke, a_r, acc.ad_plus, acc.ad_minus)
+        mean = float(mean_velocities(period, cycle, "paper"))
+        return mean / float(cycle.steady_mean) - q
+
+    grid = sweep(motor, kappas).curve("continuous-slip-slip")
+    curve = _figure_sweep(motor, kappas, "positive").curve("continuous-slip-slip")
+    p = curve.indicators.startup_periods
+    checked = 0
+    for i in np.flatnonzero(np.diff(p) == 1):
+        low, high = float(curve.kappa[i]), float(curve.kappa[i + 1])
+        outer = np.searchsorted(grid.kappa, high)  # the grid's kappas either side
+        a, b = float(grid.kappa[outer - 1]), float(grid.kappa[outer])
+        root = brentq(excess, a, b, args=(int(p[i]),), xtol=1e-15, rtol=1e-15)
+        # the bisection's bracket holds the root, up to the rounding of the root's own
+        # function (its mean meets q·v̄∞ to some 1e-15 relative, a few 1e-14 of kappa)
+        assert low - 1e-13 * high <= root <= high + 1e-13 * high
+        checked += 1
+    assert checked >= 8  # the paper's motor has 8 jumps from kappa 1 to 4

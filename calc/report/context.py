@@ -28,13 +28,14 @@ import numpy as np
 
 from calc import __version__
 from calc.errors import InputError, listed
-from calc.evaluation import Evaluation, ModeResult, evaluate, sweep
+from calc.evaluation import Evaluation, ModeResult, Sweep, evaluate, sweep
 from calc.modes import (
     MAX_KAPPA,
     MIN_KAPPA,
     Mode,
     exact_number,
     in_full,
+    indicators,
     kappa_text,
     plain_exponent,
 )
@@ -616,6 +617,65 @@ def _kappas(motor: Motor) -> np.ndarray:
     return np.concatenate([stick, slip])
 
 
+JUMP_RESOLUTION = 1e-6
+"""Figure 11's jumps, where p_q steps by one, are drawn at their kappa to this part of
+it: a thousandth of a pixel of the figure at 200 dpi, on a linear or a log kappa axis."""
+JUMP_STEPS_MAX = 8
+"""Between two neighbouring kappas of :func:`_kappas` over which p_q steps more often than
+this (on a log kappa axis only, from a kappa of some 35 on, where p_q is above 90), each
+tooth of figure 11 is narrower than an eighth of their distance and its jump about a
+percent of T·p or less: those teeth are drawn as sampled."""
+
+
+def _figure_sweep(motor: Motor, kappas: np.ndarray, direction: Direction) -> Sweep:
+    """The sweep of figures 10-12 over ``kappas``, with two kappas added either side of
+    each jump of T·p (:func:`_jumps`): its line then jumps at the jump's kappa, where it
+    ran a slant over the kappa step holding it (as in the paper's figure 11), which
+    showed start-up times no kappa has."""
+    drawn = sweep(motor, kappas, direction=direction)
+    jumps = _jumps(drawn)
+    return sweep(motor, np.union1d(kappas, jumps), direction=direction) if jumps.size else drawn
+
+
+def _jumps(drawn: Sweep) -> np.ndarray:
+    """For each step of p_q between two neighbouring kappas of a curve of ``drawn`` (up to
+    :data:`JUMP_STEPS_MAX` of them), two kappas at most :data:`JUMP_RESOLUTION` apart
+    (relative) with p_q below the step at one and at or above it at the other: found by
+    bisection, one for each step at once (p_q >= n either side of where it changes)."""
+    motor, acc = drawn.motor, drawn.motor.accelerations(drawn.direction)
+    found = []
+    for curve in drawn.curves:
+        p = curve.indicators.startup_periods
+        steps = np.abs(np.diff(p))
+        at = np.flatnonzero((steps > 0) & (steps <= JUMP_STEPS_MAX))
+        if not at.size:
+            continue
+        count = steps[at]
+        first = np.repeat(np.minimum(p[at], p[at + 1]), count)
+        at = np.repeat(at, count)
+        level = first + 1 + np.arange(at.size) - np.repeat(np.cumsum(count) - count, count)
+        low, high = curve.kappa[at], curve.kappa[at + 1]
+        low_reaches = p[at] >= level  # and high's does not, or the other way round
+        while (wide := high - low > JUMP_RESOLUTION * high).any():
+            middle = 0.5 * (low + high)
+            reaches = (
+                indicators(
+                    curve.mode,
+                    motor.stroke,
+                    middle * float(acc.a0_plus),
+                    acc.ad_plus,
+                    acc.ad_minus,
+                    drawn.q,
+                    drawn.startup_criterion,
+                ).startup_periods
+                >= level
+            )
+            low = np.where(wide & (reaches == low_reaches), middle, low)
+            high = np.where(wide & (reaches != low_reaches), middle, high)
+        found += [low, high]
+    return np.concatenate(found) if found else np.empty(0)
+
+
 def _sheet(
     evaluation: Evaluation, verdict: Verdict, motor: Motor, recommended: Mode
 ) -> DirectionSheet:
@@ -899,7 +959,7 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
     primary = checked[verdict.directions[0]]
     shown, shown_direction = slowest(verdict, mode)
     kappas = _kappas(motor)
-    sweeps = [sweep(motor, kappas, direction=d) for d in directions]
+    sweeps = [_figure_sweep(motor, kappas, d) for d in directions]
     source = motor.source
     return Datasheet(
         name=motor.name,
