@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import datetime as dt
 import hashlib
+import math
 import re
 from unittest import mock
 
@@ -896,3 +897,26 @@ def test_a_jump_is_where_the_start_up_criterion_is_met_exactly(slip: float) -> N
         assert low - 1e-13 * high <= root <= high + 1e-13 * high
         checked += 1
     assert checked >= 8  # the paper's motor has 8 jumps from kappa 1 to 4
+
+
+def test_the_curves_of_figures_10_to_12_meet_at_kappa_1(paper_motor) -> None:  # type: ignore[no-untyped-def]
+    """The stick-slip curves end at kappa = 1 and the slip-slip ones begin at the double next
+    above it, where the values jump (discrete: v̄∞ 39.37 mm/s at 1, 35.79 just above);
+    the slip-slip curves began at the grid's next kappa, 1.01875."""
+    shown = []
+    with mock.patch("calc.report.context.kappa_plot", side_effect=lambda s, e, a: shown.extend(s)):
+        build_datasheet(paper_motor, date=DATE)
+    (drawn,) = shown
+    for curve in drawn.curves:
+        end = curve.kappa[0] if curve.mode.slip_slip else curve.kappa[-1]
+        assert end == (np.nextafter(1.0, 2.0) if curve.mode.slip_slip else 1.0)
+    stick = drawn.curve("discrete-stick-slip").indicators.velocity[-1]
+    slip = drawn.curve("discrete-slip-slip").indicators.velocity[0]
+    # the jump at kappa = 1, from eqs. (20) and (43) of the paper with a_R = a0+: sqrt(x a0+/2)
+    # and a_d+ sqrt(x/(2 a0+)); rel 1e-12: the slip-slip value is at 1 + 2.2e-16, a few
+    # roundings of the formula
+    acc = paper_motor.accelerations("positive")
+    x, a0, ad = paper_motor.stroke, float(acc.a0_plus), float(acc.ad_plus)
+    assert stick == pytest.approx(math.sqrt(x * a0 / 2), rel=1e-12)
+    assert slip == pytest.approx(ad * math.sqrt(x / (2 * a0)), rel=1e-12)
+    assert stick * 1e3 == pytest.approx(39.3681, abs=1e-4)  # table 2, kappa = 1

@@ -234,8 +234,11 @@ def test_a_log_kappa_axis_where_kappas_span_decades(
     kappas = _kappas(motor)
     assert kappas.min() <= min(motor.drive.stick_slip_kappa, 0.05)
     assert kappas.max() >= motor.drive.slip_slip_kappa
-    steps = np.diff(np.log(kappas) if log else kappas)
-    stick = kappas[1:] <= 1.0  # evenly spaced on the axis drawn, in each region
+    border = np.nextafter(1.0, 2.0)  # where the slip-slip curves begin
+    assert border in kappas
+    grid = kappas[kappas != border]
+    steps = np.diff(np.log(grid) if log else grid)
+    stick = grid[1:] <= 1.0  # evenly spaced on the axis drawn, in each region
     np.testing.assert_allclose(steps[stick], steps[stick][0], rtol=1e-9)
     np.testing.assert_allclose(steps[~stick], steps[~stick][-1], rtol=1e-9)
     figure = Figure(figsize=(7, 6))

@@ -607,14 +607,17 @@ def _startup_cut(results: Sequence[ModeResult], spans: Sequence[float], q: float
 def _kappas(motor: Motor) -> np.ndarray:
     """The kappas of figures 10-12: from near 0 to beyond the slip-slip operating point,
     evenly spaced on the axis they are drawn on (linear or log, see
-    :func:`calc.report.plots.log_kappa`)."""
+    :func:`calc.report.plots.log_kappa`), and the double next above 1, where the
+    slip-slip curves begin: the values jump at 1 (the slider, which sticks to the rod up
+    to it, slips just above it, under the smaller dynamic friction), and those curves
+    began a kappa step beyond it."""
     # within what calc.sweep takes: operating points of 1e-12 and 1e12 are the end kappas
     low = max(min(0.05, motor.drive.stick_slip_kappa / 2), MIN_KAPPA * (1 + 1e-9))
     high = min(max(4.0, math.ceil(1.25 * motor.drive.slip_slip_kappa)), MAX_KAPPA)
     space = np.geomspace if log_kappa(low, high) else np.linspace
     stick = space(low, 1.0, KAPPA_POINTS // 3)
     slip = space(1.0, high, KAPPA_POINTS - KAPPA_POINTS // 3)[1:]
-    return np.concatenate([stick, slip])
+    return np.concatenate([stick, [np.nextafter(1.0, 2.0)], slip])
 
 
 JUMP_RESOLUTION = 1e-6
