@@ -8,6 +8,7 @@ import errno
 import gc
 import io
 import multiprocessing
+import multiprocessing.connection
 import os
 import pty
 import re
@@ -18,6 +19,7 @@ import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 from conftest import MOTORS, PAPER_MOTOR, read_terminal, unprivileged
@@ -1409,26 +1411,44 @@ def test_the_workers_end_with_a_killed_parent(inertia_command: str, tmp_path: Pa
 
 
 @pytest.mark.slow
-def test_a_worker_killed_from_outside_ends_the_batch(inertia_command: str, tmp_path: Path) -> None:
-    """A worker killed with kill -9 (as the kernel's OOM killer does) while the other
-    waits for a job: the command reports the motors lost with it, one line each, and
-    ends with exit code 2, no process of it left. From Python 3.12 on, the pool no longer
+@pytest.mark.parametrize("set_up", [False, True])
+def test_a_worker_killed_from_outside_ends_the_batch(
+    inertia_command: str, tmp_path: Path, set_up: bool
+) -> None:
+    """A worker killed with kill -9 (as the kernel's OOM killer does) once the workers
+    are set up: the command reports the motors lost with it, one line each, and ends
+    with exit code 2, no process of it left. From Python 3.12 on, the pool no longer
     tells a worker waiting for a job that none will come, and waits for it to end: the
-    command hung for ever, with its other worker."""
-    with _session_batch(inertia_command, tmp_path, 4) as (process, out):
+    command hung for ever, with its other worker. Killed before it is set up (its imports
+    take more than half a second), before any datasheet is given out, it is not waited
+    for either: the datasheets are made one at a time."""
+    with _session_batch(inertia_command, tmp_path, 6) as (process, out):
         deadline = time.monotonic() + 120
         while len(workers := _children(process.pid)) < 2 and time.monotonic() < deadline:
             time.sleep(0.01)
-        os.kill(int(workers[0]), signal.SIGKILL)  # before either has made a datasheet
+        if set_up:
+            _first_made(out, ".html")  # the others take seconds more
+        os.kill(int(workers[0]), signal.SIGKILL)
         # it ends within a second or so; a minute only tells a hang from a slow machine
         stdout, stderr = process.communicate(timeout=60)
         left = _in_session(process.pid)
+    assert left == []
+    _only_whole_files(out)
+    if not set_up:
+        assert (process.returncode, stdout, stderr) == (
+            0,
+            "",
+            MADE_ONE_AT_A_TIME.format(
+                "a worker process ended as it was set up (short of processes or threads, at "
+                "a limit on them as ulimit -u or a container's pids limit sets, or of memory)"
+            ),
+        )
+        assert len(list(out.glob("*.pdf"))) == 6
+        return
     assert (process.returncode, stdout) == (2, ""), stderr
     lost = [line.removesuffix(f": {batch.WORKER_LOST}") for line in stderr.splitlines()]
     assert lost, stderr
-    assert set(lost) <= {str(tmp_path / "motors" / f"m{index}.yaml") for index in range(4)}
-    assert left == []
-    _only_whole_files(out)
+    assert set(lost) <= {str(tmp_path / "motors" / f"m{index}.yaml") for index in range(6)}
 
 
 @pytest.mark.slow
@@ -1749,12 +1769,37 @@ def refused(self):
     return start(self)
 threading.Thread.start = refused
 """
+# GLib ends a process whose Pango it cannot give a thread (SIGTRAP: 'GLib-ERROR **:
+# creating thread '[pango] FcInit''), as a worker loads the fonts; no core file is left
+WORKER_ENDED_IN_SETUP = """
+import os, resource, signal
+from calc.report import batch
+parent, collect_less = os.getpid(), batch._collect_less
+resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+def ended(formats):
+    if os.getpid() != parent:
+        os.kill(os.getpid(), signal.SIGTRAP)
+    return collect_less(formats)
+batch._collect_less = ended
+"""
+WORKER_STUCK_IN_SETUP = """
+import os, time
+from calc.report import batch
+parent, collect_less = os.getpid(), batch._collect_less
+batch.SETUP_TIMEOUT = 1.0
+def stuck(formats):
+    if os.getpid() != parent:
+        time.sleep(3600)
+    return collect_less(formats)
+batch._collect_less = stuck
+"""
 
 
 def _batch_refused(refusal: str, tmp_path: Path) -> tuple[int, str, list[str]]:
     """`inertia datasheet` of two motors on 2 workers, in a session of its own, after
-    ``refusal``: its exit code, its stderr and the files it made. Every process of the
-    session is killed at the end, or after 120 s (what a batch waiting for ever leaves)."""
+    ``refusal``: its exit code, its stderr and the files it made; checked to leave no
+    process of its session once it has ended. Every process of the session is killed at
+    the end, or after 120 s (what a batch waiting for ever leaves)."""
     motors = _two_motors(tmp_path)
     process = subprocess.Popen(
         [sys.executable, "-c", refusal + "from calc.__main__ import main; main()",
@@ -1763,6 +1808,7 @@ def _batch_refused(refusal: str, tmp_path: Path) -> tuple[int, str, list[str]]:
     )  # fmt: skip
     try:
         _, stderr = process.communicate(timeout=120)  # a batch takes a few seconds
+        assert _in_session(process.pid) == []
     finally:
         with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
@@ -1834,19 +1880,76 @@ def test_ctrl_c_as_the_workers_are_forked_leaves_no_worker(
     assert (len(forks), multiprocessing.active_children()) == (2, [])
 
 
-def test_a_worker_refused_its_thread_is_reported_lost_without_a_traceback(
+MADE_ONE_AT_A_TIME = (
+    "worker processes cannot be started here: {}; the datasheets are made one at a time\n"
+)
+
+
+def test_a_worker_refused_its_thread_makes_the_datasheets_one_at_a_time(
     tmp_path: Path,
 ) -> None:
-    """A worker refused the thread that ends it once the batch is gone printed a
-    traceback ('Exception in initializer'); it now ends at once, and the pool, broken,
-    reports each motor lost, as when a worker is killed."""
-    code, stderr, made = _batch_refused(WORKER_THREAD_REFUSED, tmp_path)
-    motors = tmp_path / "motors"
-    assert (code, stderr.splitlines(), made) == (
-        2,
-        [f"{motors / name}: {batch.WORKER_LOST}" for name in ("one.yaml", "two.yaml")],
-        ["index.html"],
+    """A worker refused the thread that ends it once the batch is gone (at a pids limit of
+    6 with two workers) ended, and the pool, broken, reported every motor lost, where
+    one process alone would have made them. The worker now says why before it
+    ends, before any datasheet is given out, and the batch makes them one at a time."""
+    assert _batch_refused(WORKER_THREAD_REFUSED, tmp_path) == (
+        0,
+        MADE_ONE_AT_A_TIME.format(
+            "the system refuses a new process or thread (can't start new thread; at a limit "
+            "on them, as ulimit -u or a container's pids limit sets)"
+        ),
+        ["index.html", "motor-one.html", "motor-two.html"],
     )
+
+
+def test_a_worker_ended_as_it_is_set_up_makes_the_datasheets_one_at_a_time(
+    tmp_path: Path,
+) -> None:
+    """A worker that ends without a word before it is set up (GLib's abort where Pango is
+    refused its first thread, at a pids limit of 7 or 8 with two workers; a kill) broke
+    the pool, which reported every motor lost. The parent sees it end, waits no longer
+    for it, and makes the datasheets one at a time."""
+    assert _batch_refused(WORKER_ENDED_IN_SETUP, tmp_path) == (
+        0,
+        MADE_ONE_AT_A_TIME.format(
+            "a worker process ended as it was set up (short of processes or threads, at a "
+            "limit on them as ulimit -u or a container's pids limit sets, or of memory)"
+        ),
+        ["index.html", "motor-one.html", "motor-two.html"],
+    )
+
+
+def test_workers_stuck_as_they_are_set_up_are_waited_for_a_bounded_time(
+    tmp_path: Path,
+) -> None:
+    """Workers that never end their setup (here within batch.SETUP_TIMEOUT, made 1 s)
+    left the batch waiting for ever; they are killed, and the datasheets are made one at
+    a time."""
+    assert _batch_refused(WORKER_STUCK_IN_SETUP, tmp_path) == (
+        0,
+        MADE_ONE_AT_A_TIME.format("a worker process was not set up within 1 s"),
+        ["index.html", "motor-one.html", "motor-two.html"],
+    )
+
+
+def test_ctrl_c_as_the_workers_are_set_up_leaves_no_worker(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Ctrl-C while the parent waits for its workers to be set up is raised there and
+    then, no datasheet being in hand; the workers are gone before it is."""
+    motors = _two_motors(tmp_path)
+    wait, pressed = multiprocessing.connection.wait, []
+
+    def interrupted(*args: Any, **kwargs: Any) -> Any:
+        if threading.current_thread() is threading.main_thread() and not pressed:
+            pressed.append(None)  # the parent's wait; the pool's thread waits here too
+            signal.raise_signal(signal.SIGINT)
+        return wait(*args, **kwargs)
+
+    monkeypatch.setattr(multiprocessing.connection, "wait", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        batch.make_datasheets([str(motors)], tmp_path / "out", formats=["html"], jobs=2)
+    assert (pressed, multiprocessing.active_children()) == ([None], [])
 
 
 def test_the_workers_are_forked_whatever_pythons_default(tmp_path: Path) -> None:

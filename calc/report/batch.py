@@ -35,6 +35,7 @@ import dataclasses
 import datetime as dt
 import gc
 import multiprocessing
+import multiprocessing.connection
 import multiprocessing.context
 import os
 import re
@@ -47,7 +48,7 @@ import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence, Set
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from contextlib import AbstractContextManager, ExitStack, contextmanager, nullcontext
+from contextlib import AbstractContextManager, ExitStack, contextmanager, nullcontext, suppress
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
@@ -453,6 +454,7 @@ def _worker_setup(
     parent: int,
     ignored: frozenset[int] = frozenset(),
     broken: ctypes.c_bool | None = None,
+    ready: multiprocessing.connection.Connection | None = None,
 ) -> None:
     """Workers leave Ctrl-C to the parent, which lets them finish the datasheet in hand
     or, at a second Ctrl-C, terminates them (see :func:`_stop_worker`); a hang-up is a
@@ -460,18 +462,29 @@ def _worker_setup(
     cannot tell, as it is forked while the parent holds such signals back). They end
     when the parent is gone or sets ``broken``, shared with it, once another worker has
     died (see :func:`_watch_parent`). They collect garbage less often (see
-    :func:`_collect_less`) for as long as they live."""
+    :func:`_collect_less`) for as long as they live. Each says on ``ready`` that it is
+    set up, or why it cannot be, before it takes a job (see :func:`_settle`)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     for signum in TERMINATING:
         signal.signal(signum, signal.SIG_IGN if signum in ignored else _stop_worker)
     sys.unraisablehook = _unraisable_unless_stopped
     try:
         threading.Thread(target=_watch_parent, args=(parent, broken), daemon=True).start()
-    except RuntimeError:  # "can't start new thread": at a limit on processes or threads
-        os._exit(1)  # unwatched, it could outlive the batch; the pool reports it lost
-    _collect_less(formats)
+    except RuntimeError as exc:  # "can't start new thread": at a limit on processes or threads
+        _say(ready, str(exc) or "can't start new thread")
+        os._exit(1)  # unwatched, it could outlive the batch; the parent makes them alone
+    _collect_less(formats)  # where PDFs are made, Pango's first thread ('[pango] FcInit')
     gc.freeze()  # the libraries' objects, for as long as the worker lives
     _Worker.active = True
+    _say(ready, "")
+
+
+def _say(ready: multiprocessing.connection.Connection | None, word: str) -> None:
+    """Tell the parent on ``ready`` that this worker is set up (``word`` empty) or why it
+    cannot be: one write, which a pipe keeps whole beside the other workers' words."""
+    if ready is not None:
+        with suppress(OSError):  # the parent no longer listens
+            ready.send_bytes(word.encode("utf-8", "replace"))
 
 
 # How often a worker looks whether its parent is still there, and its pool whole [s].
@@ -926,10 +939,13 @@ def _pool(
     hands them their jobs: where the system refuses a process or a thread (at a limit on
     them, as ``ulimit -u`` or a container's pids limit sets), the batch printed a
     traceback and then waited for ever for the workers already forked. Those are killed,
-    and the datasheets made one at a time likewise."""
+    and the datasheets made one at a time likewise. So too where a worker cannot be set
+    up (:func:`_settle`), refused its own thread or ended by GLib as Pango is refused
+    one: the pool, broken, reported every motor lost."""
     try:
         broken = multiprocessing.RawValue(ctypes.c_bool, False)  # a worker has died
-        setup = (formats, os.getpid(), _ignored(), broken)  # before held_back() handles them
+        heard, ready = multiprocessing.Pipe(duplex=False)  # each worker's word: set up
+        setup = (formats, os.getpid(), _ignored(), broken, ready)  # before held_back() does
         with interrupts.held_back(*STOPPING):
             pool = ProcessPoolExecutor(
                 size, mp_context=_start_method(), initializer=_worker_setup, initargs=setup
@@ -944,6 +960,7 @@ def _pool(
     try:
         with interrupts.held_back(*STOPPING):
             _start(pool)
+        unsettled = _settle(pool, heard)
     except (OSError, RuntimeError) as exc:  # RuntimeError: "can't start new thread"
         _discard(pool)
         refused = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
@@ -953,10 +970,57 @@ def _pool(
             err,
         )
         return None
-    except BaseException:  # Ctrl-C, a termination, held back while the workers were forked
-        _discard(pool)
+    except BaseException:  # Ctrl-C, a termination: held back while the workers were forked
+        with interrupts.held_back(*STOPPING):  # and while they are ended: none is left
+            _discard(pool)
         raise
+    finally:  # the pool keeps ``ready`` for the workers it starts later (spawn)
+        heard.close()
+    if unsettled is not None:
+        _discard(pool)
+        _one_at_a_time(unsettled, err)
+        return None
     return pool, broken
+
+
+# How long the parent waits for its workers to be set up (:func:`_settle`) [s]: each
+# takes 0.7 s of CPU (matplotlib and WeasyPrint imported, the fonts loaded), so that two
+# cores set up a hundred and fifty in this time; one that takes longer is stuck.
+SETUP_TIMEOUT = 60.0
+
+
+def _settle(pool: ProcessPoolExecutor, heard: multiprocessing.connection.Connection) -> str | None:
+    """Wait, at most :data:`SETUP_TIMEOUT`, until each worker :func:`_start` started
+    (every worker of a fork pool) has said on ``heard`` that it is set up (see
+    :func:`_worker_setup`), before any datasheet is given out; None then, else why one is
+    not, to say before the datasheets are made one at a time.
+
+    At a limit on processes or threads a worker was refused the thread that watches its
+    parent, or GLib ended it (``GLib-ERROR **: creating thread '[pango] FcInit'``) as it
+    loaded the fonts: the pool, broken, took every motor with it, reported lost, where one
+    process alone would have made them. A worker refused its thread says so, which raises
+    the RuntimeError the parent's own refusal does; a worker that ends without a word
+    (GLib's abort, a kill) is seen as it ends, not waited for."""
+    workers = [process.sentinel for process in (getattr(pool, "_processes", None) or {}).values()]
+    deadline = time.monotonic() + SETUP_TIMEOUT
+    settled = 0
+    while settled < len(workers):
+        left = deadline - time.monotonic()
+        found = multiprocessing.connection.wait([heard, *workers], max(left, 0))
+        ended = any(sentinel in found for sentinel in workers)
+        while heard.poll():  # every word said, those of a worker that has just ended too
+            word = heard.recv_bytes().decode("utf-8", "replace")
+            if word:
+                raise RuntimeError(word)
+            settled += 1
+        if ended and settled < len(workers):
+            return (
+                "a worker process ended as it was set up (short of processes or threads, at "
+                "a limit on them as ulimit -u or a container's pids limit sets, or of memory)"
+            )
+        if not found and settled < len(workers):
+            return f"a worker process was not set up within {SETUP_TIMEOUT:g} s"
+    return None
 
 
 def _one_at_a_time(why: str, err: TextIO) -> None:
