@@ -1793,6 +1793,24 @@ def stuck(formats):
     return collect_less(formats)
 batch._collect_less = stuck
 """
+# Workers set up one after the other, as many on few cores are: the first after 2 s, the
+# second 2 s later, each within SETUP_TIMEOUT (made 3 s) of the one before, not of the
+# start (margins of 1 s either way, for a loaded machine)
+WORKERS_SET_UP_IN_TURN = """
+import os, time
+from calc.report import batch
+parent, collect_less = os.getpid(), batch._collect_less
+batch.SETUP_TIMEOUT = 3.0
+def slow(formats):
+    if os.getpid() != parent:
+        try:
+            os.close(os.open(os.environ["FIRST_SET_UP"], os.O_CREAT | os.O_EXCL))
+            time.sleep(2.0)
+        except FileExistsError:
+            time.sleep(4.0)
+    return collect_less(formats)
+batch._collect_less = slow
+"""
 
 
 def _batch_refused(refusal: str, tmp_path: Path) -> tuple[int, str, list[str]]:
@@ -1928,6 +1946,19 @@ def test_workers_stuck_as_they_are_set_up_are_waited_for_a_bounded_time(
     assert _batch_refused(WORKER_STUCK_IN_SETUP, tmp_path) == (
         0,
         MADE_ONE_AT_A_TIME.format("a worker process was not set up within 1 s"),
+        ["index.html", "motor-one.html", "motor-two.html"],
+    )
+
+
+def test_workers_set_up_in_turn_are_waited_for(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The time a worker is waited for runs from the last one set up: a thousand workers
+    on two cores take more than a minute in all, and are not taken for stuck."""
+    monkeypatch.setenv("FIRST_SET_UP", str(tmp_path / "first"))
+    assert _batch_refused(WORKERS_SET_UP_IN_TURN, tmp_path) == (
+        0,
+        "",
         ["index.html", "motor-one.html", "motor-two.html"],
     )
 

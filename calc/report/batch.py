@@ -983,17 +983,18 @@ def _pool(
     return pool, broken
 
 
-# How long the parent waits for its workers to be set up (:func:`_settle`) [s]: each
-# takes 0.7 s of CPU (matplotlib and WeasyPrint imported, the fonts loaded), so that two
-# cores set up a hundred and fifty in this time; one that takes longer is stuck.
+# How long the parent waits for the next of its workers to be set up (:func:`_settle`)
+# [s]: each takes 0.7 s of CPU (matplotlib and WeasyPrint imported, the fonts loaded),
+# so a worker set up every second or so, two cores setting up many more workers than
+# they are; one that takes a minute with none set up meanwhile is stuck.
 SETUP_TIMEOUT = 60.0
 
 
 def _settle(pool: ProcessPoolExecutor, heard: multiprocessing.connection.Connection) -> str | None:
-    """Wait, at most :data:`SETUP_TIMEOUT`, until each worker :func:`_start` started
-    (every worker of a fork pool) has said on ``heard`` that it is set up (see
-    :func:`_worker_setup`), before any datasheet is given out; None then, else why one is
-    not, to say before the datasheets are made one at a time.
+    """Wait until each worker :func:`_start` started (every worker of a fork pool) has
+    said on ``heard`` that it is set up (see :func:`_worker_setup`), before any datasheet
+    is given out, at most :data:`SETUP_TIMEOUT` from the last one set up; None then,
+    else why one is not, to say before the datasheets are made one at a time.
 
     At a limit on processes or threads a worker was refused the thread that watches its
     parent, or GLib ended it (``GLib-ERROR **: creating thread '[pango] FcInit'``) as it
@@ -1013,6 +1014,7 @@ def _settle(pool: ProcessPoolExecutor, heard: multiprocessing.connection.Connect
             if word:
                 raise RuntimeError(word)
             settled += 1
+            deadline = time.monotonic() + SETUP_TIMEOUT  # a thousand workers on 2 cores
         if ended and settled < len(workers):
             return (
                 "a worker process ended as it was set up (short of processes or threads, at "
