@@ -17,6 +17,7 @@ import subprocess
 import sys
 import threading
 import time
+import types
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -1948,6 +1949,81 @@ def test_workers_stuck_as_they_are_set_up_are_waited_for_a_bounded_time(
         MADE_ONE_AT_A_TIME.format("a worker process was not set up within 1 s"),
         ["index.html", "motor-one.html", "motor-two.html"],
     )
+
+
+def _setting_up(ready: Any, word: bytes | None, delay: float) -> None:
+    """A stand-in worker for :func:`batch._settle`: after ``delay``, ``word`` on ``ready``,
+    then it waits for jobs (until killed); None: it ends without a word, as GLib's abort
+    ends a worker."""
+    time.sleep(delay)
+    if word is not None:
+        ready.send_bytes(word)
+        time.sleep(60)
+
+
+@pytest.mark.parametrize(
+    ("words", "said"),
+    [
+        ([(b"", 0.0), (b"", 0.3)], None),  # both set up: the datasheets go out
+        ([(b"", 0.0), (None, 0.0)], "a worker process ended as it was set up"),
+        ([(b"", 0.0), (None, 30.0)], "a worker process was not set up within 1 s"),
+    ],
+    ids=["set-up", "ended", "stuck"],
+)
+def test_the_workers_setup_is_waited_for_in_process(
+    words: list[tuple[bytes | None, float]], said: str | None, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """:func:`batch._settle` on real processes, in this process (the commands' runs above
+    make the same cases in a subprocess, where coverage is not counted)."""
+    monkeypatch.setattr(batch, "SETUP_TIMEOUT", 1.0)
+    fork = multiprocessing.get_context("fork")
+    heard, ready = fork.Pipe(duplex=False)
+    workers = [fork.Process(target=_setting_up, args=(ready, *w), daemon=True) for w in words]
+    for worker in workers:
+        worker.start()
+    pool: Any = types.SimpleNamespace(_processes={w.pid: w for w in workers})
+    try:
+        answer = batch._settle(pool, heard)
+    finally:
+        for worker in workers:
+            worker.kill()
+            worker.join()
+    assert (answer is None) == (said is None), answer
+    assert (answer or "").startswith(said or ""), answer
+
+
+def test_a_worker_refused_its_thread_is_the_parents_refusal() -> None:
+    """A worker's word is why it cannot be set up: raised as the RuntimeError a thread the
+    parent is refused raises, which :func:`batch._pool` says in one line."""
+    fork = multiprocessing.get_context("fork")
+    heard, ready = fork.Pipe(duplex=False)
+    worker = fork.Process(target=_setting_up, args=(ready, b"can't start new thread", 0.0))
+    worker.start()
+    pool: Any = types.SimpleNamespace(_processes={worker.pid: worker})
+    try:
+        with pytest.raises(RuntimeError, match=r"^can't start new thread$"):
+            batch._settle(pool, heard)
+    finally:
+        worker.kill()
+        worker.join()
+
+
+def test_a_pool_not_set_up_makes_the_datasheets_in_process(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Where :func:`batch._settle` says a worker cannot be set up, the pool is discarded
+    (no worker left) and the datasheets are made one at a time, after the one line."""
+    monkeypatch.setattr(batch, "_settle", lambda pool, heard: "a worker process ended")
+    err = io.StringIO()
+    motors = _two_motors(tmp_path)
+    code = make_datasheets([str(motors)], tmp_path / "out", formats=["html"], jobs=2, stderr=err)
+    assert (code, err.getvalue()) == (0, MADE_ONE_AT_A_TIME.format("a worker process ended"))
+    assert multiprocessing.active_children() == []
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
+        "index.html",
+        "motor-one.html",
+        "motor-two.html",
+    ]
 
 
 def test_workers_set_up_in_turn_are_waited_for(
