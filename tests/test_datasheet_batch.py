@@ -1839,7 +1839,8 @@ def _batch_refused(refusal: str, tmp_path: Path) -> tuple[int, str, list[str]]:
     ("refusal", "refused"),
     [(FORK_REFUSED, "Resource temporarily unavailable"),
      (POOL_THREAD_REFUSED, "can't start new thread"),
-     (FEEDER_REFUSED, "can't start new thread")],
+     (FEEDER_REFUSED, "can't start new thread"),
+     (WORKER_THREAD_REFUSED, "can't start new thread")],
 )  # fmt: skip
 def test_a_batch_refused_its_workers_makes_the_datasheets_one_at_a_time(
     refusal: str, refused: str, tmp_path: Path
@@ -1850,7 +1851,11 @@ def test_a_batch_refused_its_workers_makes_the_datasheets_one_at_a_time(
     timed out here). Now it kills that worker, says so in one line, and makes the
     datasheets in this process. So too where the thread that feeds the workers is
     refused, which the pool's thread started at the first job (a pids limit of 5 with
-    two workers): that thread printed a traceback and died, and the batch waited."""
+    two workers): that thread printed a traceback and died, and the batch waited. And
+    where a worker is refused the thread that ends it once the batch is gone (a pids
+    limit of 6 with two workers): it ended, and the pool, broken, reported every motor
+    lost, where one process alone would have made them; the worker now says why before
+    it ends, before any datasheet is given out."""
     assert _batch_refused(refusal, tmp_path) == (
         0,
         f"worker processes cannot be started here: the system refuses a new process or "
@@ -1904,49 +1909,26 @@ MADE_ONE_AT_A_TIME = (
 )
 
 
-def test_a_worker_refused_its_thread_makes_the_datasheets_one_at_a_time(
-    tmp_path: Path,
-) -> None:
-    """A worker refused the thread that ends it once the batch is gone (at a pids limit of
-    6 with two workers) ended, and the pool, broken, reported every motor lost, where
-    one process alone would have made them. The worker now says why before it
-    ends, before any datasheet is given out, and the batch makes them one at a time."""
-    assert _batch_refused(WORKER_THREAD_REFUSED, tmp_path) == (
-        0,
-        MADE_ONE_AT_A_TIME.format(
-            "the system refuses a new process or thread (can't start new thread; at a limit "
-            "on them, as ulimit -u or a container's pids limit sets)"
-        ),
-        ["index.html", "motor-one.html", "motor-two.html"],
-    )
-
-
-def test_a_worker_ended_as_it_is_set_up_makes_the_datasheets_one_at_a_time(
-    tmp_path: Path,
+@pytest.mark.parametrize(
+    ("setup", "why"),
+    [(WORKER_ENDED_IN_SETUP,
+      "a worker process ended as it was set up (short of processes or threads, at a "
+      "limit on them as ulimit -u or a container's pids limit sets, or of memory)"),
+     (WORKER_STUCK_IN_SETUP, "a worker process was not set up within 1 s")],
+    ids=["ended", "stuck"],
+)  # fmt: skip
+def test_workers_not_set_up_make_the_datasheets_one_at_a_time(
+    setup: str, why: str, tmp_path: Path
 ) -> None:
     """A worker that ends without a word before it is set up (GLib's abort where Pango is
     refused its first thread, at a pids limit of 7 or 8 with two workers; a kill) broke
-    the pool, which reported every motor lost. The parent sees it end, waits no longer
-    for it, and makes the datasheets one at a time."""
-    assert _batch_refused(WORKER_ENDED_IN_SETUP, tmp_path) == (
+    the pool, which reported every motor lost: the parent now sees it end and waits no
+    longer for it. Workers that never end their setup (here within batch.SETUP_TIMEOUT,
+    made 1 s) left the batch waiting for ever: they are killed. Either way the datasheets
+    are made one at a time."""
+    assert _batch_refused(setup, tmp_path) == (
         0,
-        MADE_ONE_AT_A_TIME.format(
-            "a worker process ended as it was set up (short of processes or threads, at a "
-            "limit on them as ulimit -u or a container's pids limit sets, or of memory)"
-        ),
-        ["index.html", "motor-one.html", "motor-two.html"],
-    )
-
-
-def test_workers_stuck_as_they_are_set_up_are_waited_for_a_bounded_time(
-    tmp_path: Path,
-) -> None:
-    """Workers that never end their setup (here within batch.SETUP_TIMEOUT, made 1 s)
-    left the batch waiting for ever; they are killed, and the datasheets are made one at
-    a time."""
-    assert _batch_refused(WORKER_STUCK_IN_SETUP, tmp_path) == (
-        0,
-        MADE_ONE_AT_A_TIME.format("a worker process was not set up within 1 s"),
+        MADE_ONE_AT_A_TIME.format(why),
         ["index.html", "motor-one.html", "motor-two.html"],
     )
 
