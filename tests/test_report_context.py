@@ -19,7 +19,7 @@ from test_datasheet_motors import INCLINED
 
 from calc import __version__, load_motor
 from calc.errors import InputError
-from calc.evaluation import evaluate, sweep
+from calc.evaluation import Sweep, evaluate, sweep
 from calc.modes import Mode
 from calc.motor import Motor
 from calc.motorfile import parse_motor
@@ -845,12 +845,18 @@ def _wide_steps(drawn) -> list[tuple[str, float, float, int]]:  # type: ignore[n
     return wide
 
 
+def _drawn_sweeps(motor: Motor) -> list[Sweep]:
+    """The sweeps figures 10-12 of ``motor``'s datasheet are drawn from, one per direction."""
+    shown: list[Sweep] = []
+    with mock.patch("calc.report.context.kappa_plot", side_effect=lambda s, e, a: shown.extend(s)):
+        build_datasheet(motor, date=DATE)
+    return shown
+
+
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
 def test_the_jumps_of_figure_11_are_drawn_at_their_kappa(path) -> None:  # type: ignore[no-untyped-def]
     motor = load_motor(path)
-    shown = []
-    with mock.patch("calc.report.context.kappa_plot", side_effect=lambda s, e, a: shown.extend(s)):
-        build_datasheet(motor, date=DATE)
+    shown = _drawn_sweeps(motor)
     assert [s.direction for s in shown] == (["positive"] if motor.symmetric else list(DIRECTIONS))
     for drawn in shown:
         grid = sweep(motor, _kappas(motor), direction=drawn.direction)
@@ -903,10 +909,7 @@ def test_the_curves_of_figures_10_to_12_meet_at_kappa_1(paper_motor) -> None:  #
     """The stick-slip curves end at kappa = 1 and the slip-slip ones begin at the double next
     above it, where the values jump (discrete: v̄∞ 39.37 mm/s at 1, 35.79 just above);
     the slip-slip curves began at the grid's next kappa, 1.01875."""
-    shown = []
-    with mock.patch("calc.report.context.kappa_plot", side_effect=lambda s, e, a: shown.extend(s)):
-        build_datasheet(paper_motor, date=DATE)
-    (drawn,) = shown
+    (drawn,) = _drawn_sweeps(paper_motor)
     for curve in drawn.curves:
         end = curve.kappa[0] if curve.mode.slip_slip else curve.kappa[-1]
         assert end == (np.nextafter(1.0, 2.0) if curve.mode.slip_slip else 1.0)
