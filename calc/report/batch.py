@@ -962,14 +962,11 @@ def _pool(
             _start(pool)
         unsettled = _settle(pool, heard)
     except (OSError, RuntimeError) as exc:  # RuntimeError: "can't start new thread"
-        _discard(pool)
         refused = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
-        _one_at_a_time(
+        unsettled = (
             f"the system refuses a new process or thread ({refused}; at a limit on them, as "
-            "ulimit -u or a container's pids limit sets)",
-            err,
+            "ulimit -u or a container's pids limit sets)"
         )
-        return None
     except BaseException:  # Ctrl-C, a termination: held back while the workers were forked
         with interrupts.held_back(*STOPPING):  # and while they are ended: none is left
             _discard(pool)
