@@ -37,6 +37,7 @@ from calc.yamlfile import (
     YamlDocument,
     decode,
     dotted,
+    encode,
     leading_lookalikes,
     lookalike,
     lookalike_names,
@@ -99,7 +100,9 @@ def parse_motor(text: str, shown: str = "<motor>") -> Motor:
             else "read a file with calc.load_motor"
         )
         raise TypeError(f"text: expected a motor file's YAML as a str, not {given}; {hint}")
-    return _validated(parse_document(text, one_line(shown)), text.encode("utf-8"))
+    shown = one_line(shown)
+    data = encode(text, shown)
+    return _validated(parse_document(text, shown), data)
 
 
 def _validated(document: YamlDocument, data: bytes) -> Motor:

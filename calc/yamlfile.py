@@ -199,6 +199,34 @@ def decode(data: bytes, shown: str) -> str:
     return text.removeprefix("\ufeff")
 
 
+def encode(text: str, shown: str) -> bytes:
+    """``text`` as a motor file holds it, in UTF-8, or the error its file would be: larger
+    than :data:`MAX_BYTES`, or a lone surrogate (which no UTF-8 holds) at its line and
+    column, where ``errors='surrogateescape'`` kept a byte that is not UTF-8, say."""
+    try:
+        data = text.encode("utf-8")
+    except UnicodeEncodeError as exc:
+        before = text[: exc.start].removeprefix("\ufeff")  # counted as :func:`decode` does
+        line, column = _editor_position(before, len(before))
+        point = ord(text[exc.start])
+        raise InputError.single(
+            f"byte 0x{point - 0xDC00:02x} is not UTF-8{_other_encodings(point - 0xDC00)}, "
+            f"kept as U+{point:04X} by errors='surrogateescape'; save the file as UTF-8"
+            if 0xDC80 <= point <= 0xDCFF
+            else f"U+{point:04X} is a lone surrogate, half of a UTF-16 pair and no character; "
+            "remove it",
+            file=shown,
+            line=line,
+            column=column,
+        ) from None
+    if len(data) > MAX_BYTES:
+        raise InputError.single(
+            f"is {len(data)} bytes as UTF-8; motor files are limited to {MAX_BYTES} bytes (1 MiB)",
+            file=shown,
+        )
+    return data
+
+
 def _refuse_unmarked(data: bytes, shown: str) -> None:
     """An error for a file in UTF-16 or UTF-32 without a byte-order mark, else nothing."""
     encoding = _encoding_unmarked(data)

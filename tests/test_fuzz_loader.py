@@ -101,8 +101,13 @@ def test_a_valid_motor_with_random_values(changes: dict[str, Any], section: str 
         assert motor.normal_force > 0
 
 
+# Any code point, lone surrogates too (hypothesis' text() leaves them out): a str read with
+# errors='surrogateescape' holds them; the second strategy makes them common.
+ANY_CHARACTER = st.characters(exclude_categories=()) | st.characters(categories=["Cs"])
+
+
 @SETTINGS
-@given(text=st.text(max_size=300))
+@given(text=st.text(ANY_CHARACTER, max_size=300))
 def test_random_unicode(text: str) -> None:
     loads_or_refuses(text)
 
@@ -110,7 +115,9 @@ def test_random_unicode(text: str) -> None:
 @SETTINGS
 @given(
     edits=st.lists(
-        st.tuples(st.integers(0, len(VALID)), st.integers(0, 3), st.text(max_size=3)),
+        st.tuples(
+            st.integers(0, len(VALID)), st.integers(0, 3), st.text(ANY_CHARACTER, max_size=3)
+        ),
         min_size=1, max_size=6,
     )
 )  # fmt: skip

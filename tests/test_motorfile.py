@@ -348,6 +348,53 @@ def test_too_large(tmp_path: Path) -> None:
     ]
 
 
+def test_text_too_large_is_refused_as_its_file_is(tmp_path: Path) -> None:
+    """calc.parse_motor took any text, where the file of the same text is refused; the
+    limit counts UTF-8 bytes, as the file's size does: 2**19 + 1 'µ' are fewer characters
+    than the limit, twice as many bytes."""
+    text = "# " + "\u00b5" * (MAX_BYTES // 2 + 1) + "\n"
+    path = tmp_path / "big.yaml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "big.yaml")
+    told = [str(p) for p in caught.value.problems]
+    assert told == [p.replace("bytes;", "bytes as UTF-8;") for p in _problems(path)]
+    assert told == [f"big.yaml: is {MAX_BYTES + 5} bytes as UTF-8; motor files are limited to "
+                    f"{MAX_BYTES} bytes (1 MiB)"]  # fmt: skip
+    parse_motor(PAPER_MOTOR.read_text(encoding="utf-8") + "# " + "x" * (MAX_BYTES // 2) + "\n")
+
+
+@pytest.mark.parametrize("where", ["25 um", "# mu_d"])  # in a value, in a comment
+def test_text_read_with_surrogateescape_is_told_at_its_byte(tmp_path: Path, where: str) -> None:
+    """A Latin-1 file read with errors='surrogateescape' holds U+DCB5 for its 'µ' byte:
+    calc.parse_motor raised UnicodeEncodeError, a traceback where the file itself is one
+    line. It is now told at the byte's line and column, as the file is."""
+    data = PAPER_MOTOR.read_bytes()
+    assert where.encode() in data
+    path = tmp_path / "m.yaml"
+    path.write_bytes(data.replace(where.encode(), where.encode().replace(b"u", b"\xb5", 1)))
+    text = path.read_bytes().decode("utf-8", "surrogateescape")
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    (told,) = (str(p) for p in caught.value.problems)
+    (file_told,) = _problems(path)
+    kept = ", kept as U+DCB5 by errors='surrogateescape'; "
+    assert told == file_told.replace("; ", kept, 1)
+    assert told.startswith("m.yaml:")
+
+
+def test_a_lone_surrogate_is_told_at_its_place() -> None:
+    """A surrogate no decoding made (half of a UTF-16 pair) cannot be encoded either."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    with pytest.raises(InputError) as caught:
+        parse_motor("\ufeff" + text + "#  \ud83d\n", "m.yaml")  # the BOM is not counted
+    lines = text.count("\n")
+    assert [str(p) for p in caught.value.problems] == [
+        f"m.yaml:{lines + 1}:4: U+D83D is a lone surrogate, half of a UTF-16 pair and no "
+        "character; remove it"
+    ]
+
+
 def test_unreadable_paths(tmp_path: Path) -> None:
     assert _problems(tmp_path / "nope.yaml") == ["nope.yaml: no such file; check the path"]
     folder = tmp_path / "folder.yaml"
