@@ -12,6 +12,8 @@ BIDI_CONTROLS = r"\u202a-\u202e\u2066-\u2069"
 expression's character class: each reorders the text shown after it."""
 # line breaks, control characters, and the bidirectional controls that would reorder the
 # rest of the line on a terminal
+# The lone surrogates that no surrogateescape decoding makes (it keeps bytes 0x80-0xff).
+_UNESCAPED_SURROGATE = re.compile("[\ud800-\udc7f\udd00-\udfff]")
 _ESCAPED = re.compile(rf"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029{BIDI_CONTROLS}]")
 ABRIDGE_AT = 240
 """Quoted values longer than this are shortened in messages (see :func:`abridged`):
@@ -33,11 +35,13 @@ def one_line(text: str) -> str:
     25\\n um
 
     Bytes of a file name that are not UTF-8 (``surrogateescape``, as Python reads them
-    from the command line) become U+FFFD, so that the text can be written as UTF-8.
+    from the command line) become U+FFFD, so that the text can be written as UTF-8; so
+    does any other lone surrogate (half of a UTF-16 pair, given from Python).
     """
     try:
         text.encode("utf-8")
     except UnicodeEncodeError:
+        text = _UNESCAPED_SURROGATE.sub("\ufffd", text)
         text = text.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
     return _ESCAPED.sub(lambda found: repr(found.group())[1:-1], text)
 
