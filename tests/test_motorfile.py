@@ -119,6 +119,20 @@ def test_replace_revalidates(paper_motor: Motor) -> None:
     ]  # the fields, as in a motor file, but no place in one
 
 
+def test_replace_refuses_lone_surrogates_in_one_line_each(paper_motor: Motor) -> None:
+    """Text that UTF-8 cannot hold: pydantic's "unable to parse raw data as a unicode
+    string" named no fix, and a surrogate no decoding makes raised UnicodeEncodeError
+    as the message quoted it."""
+    with pytest.raises(InputError) as caught:
+        paper_motor.replace(name="motor \udcb5m", description="b\ud800c")
+    assert [str(p) for p in caught.value.problems] == [
+        "name: holds U+DCB5, the byte 0xb5 that is not UTF-8 as errors='surrogateescape' "
+        "keeps it; decode the text's bytes as UTF-8",
+        "description: holds U+D800, a lone surrogate, half of a UTF-16 pair and no "
+        "character; remove it",
+    ]
+
+
 @pytest.mark.parametrize(
     "number",
     [np.float32(0.25), np.int64(1), Decimal("0.25"), Fraction(1, 4)],
