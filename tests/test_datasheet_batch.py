@@ -1770,6 +1770,19 @@ def refused(self):
     return start(self)
 threading.Thread.start = refused
 """
+# A worker given its own thread and no other, as at a pids limit of 9 to 14 with two
+# workers: room for their own threads, not for those each holds for Pango's
+WORKER_GIVEN_ONE_THREAD = """
+import os, threading
+parent, start, started = os.getpid(), threading.Thread.start, []
+def refused(self):
+    if os.getpid() != parent:
+        started.append(None)
+        if len(started) > 1:
+            raise RuntimeError("can't start new thread")
+    return start(self)
+threading.Thread.start = refused
+"""
 # GLib ends a process whose Pango it cannot give a thread (SIGTRAP: 'GLib-ERROR **:
 # creating thread '[pango] FcInit''), as a worker loads the fonts; no core file is left
 WORKER_ENDED_IN_SETUP = """
@@ -1814,15 +1827,18 @@ batch._collect_less = slow
 """
 
 
-def _batch_refused(refusal: str, tmp_path: Path) -> tuple[int, str, list[str]]:
-    """`inertia datasheet` of two motors on 2 workers, in a session of its own, after
-    ``refusal``: its exit code, its stderr and the files it made; checked to leave no
-    process of its session once it has ended. Every process of the session is killed at
-    the end, or after 120 s (what a batch waiting for ever leaves)."""
+def _batch_refused(
+    refusal: str, tmp_path: Path, formats: str = "html"
+) -> tuple[int, str, list[str]]:
+    """`inertia datasheet` of two motors on 2 workers (``formats``: HTML alone unless
+    told), in a session of its own, after ``refusal``: its exit code, its stderr and the
+    files it made; checked to leave no process of its session once it has ended. Every
+    process of the session is killed at the end, or after 120 s (what a batch waiting
+    for ever leaves)."""
     motors = _two_motors(tmp_path)
     process = subprocess.Popen(
         [sys.executable, "-c", refusal + "from calc.__main__ import main; main()",
-         "datasheet", str(motors), "-o", str(tmp_path / "out"), "-j", "2", "--format", "html"],
+         "datasheet", str(motors), "-o", str(tmp_path / "out"), "-j", "2", "--format", formats],
         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
     )  # fmt: skip
     try:
@@ -1863,6 +1879,71 @@ def test_a_batch_refused_its_workers_makes_the_datasheets_one_at_a_time(
         "sets); the datasheets are made one at a time\n",
         ["index.html", "motor-one.html", "motor-two.html"],
     )
+
+
+@pytest.mark.parametrize(
+    ("formats", "said", "made"),
+    [("html,pdf",
+      "worker processes cannot be started here: the system refuses a new process or "
+      "thread (can't start new thread; at a limit on them, as ulimit -u or a container's "
+      "pids limit sets); the datasheets are made one at a time\n",
+      ["index.html", "motor-one.html", "motor-one.pdf", "motor-two.html", "motor-two.pdf"]),
+     ("html", "", ["index.html", "motor-one.html", "motor-two.html"])],
+    ids=["pdf", "html"],
+)  # fmt: skip
+def test_a_worker_refused_the_threads_of_its_first_pdf_makes_the_datasheets_one_at_a_time(
+    formats: str, said: str, made: list[str], tmp_path: Path
+) -> None:
+    """Pango starts threads again as a worker lays out its first PDF, up to four at once,
+    and at a pids limit that left two workers room for their own threads but not for
+    those (9 to 13 or so), GLib ended a worker there: the pool, broken, reported every
+    motor lost. Each worker now holds as many threads as it is set up, until its first
+    datasheet: refused one, it says so before any datasheet is given out, and the
+    datasheets are made one at a time. A worker that makes no PDF holds none."""
+    assert _batch_refused(WORKER_GIVEN_ONE_THREAD, tmp_path, formats) == (0, said, made)
+
+
+def test_the_threads_held_for_pango_end_when_let_go(monkeypatch: pytest.MonkeyPatch) -> None:
+    """:func:`batch._hold_threads` starts its threads, which wait until the event is set;
+    refused one, it lets go of those it started and raises the refusal."""
+    before = threading.active_count()
+    release = batch._hold_threads(batch.PANGO_THREADS)
+    assert threading.active_count() == before + batch.PANGO_THREADS
+    release.set()
+    _until(lambda: threading.active_count() == before)
+    start, starts = threading.Thread.start, []
+
+    def refused(self: threading.Thread) -> None:
+        starts.append(None)
+        if len(starts) == 3:
+            raise RuntimeError("can't start new thread")
+        start(self)
+
+    monkeypatch.setattr(threading.Thread, "start", refused)
+    with pytest.raises(RuntimeError, match="can't start new thread"):
+        batch._hold_threads(batch.PANGO_THREADS)
+    assert len(starts) == 3
+    _until(lambda: threading.active_count() == before)
+
+
+def test_a_worker_lets_the_held_threads_go_at_its_first_datasheet(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """The threads a worker holds for Pango end as its first datasheet begins, before
+    Pango would start its own."""
+    release = threading.Event()
+    monkeypatch.setattr(batch._Worker, "held", release)
+    monkeypatch.setattr(batch, "make_job", lambda job, date: release.is_set())
+    assert batch._make_in_worker(None, None) is True  # type: ignore[arg-type]
+
+
+def _until(condition: Any, timeout: float = 10.0) -> None:
+    """Wait until ``condition()`` is true, at most ``timeout`` seconds (threads end soon
+    after they are let go, not at once)."""
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert time.monotonic() < deadline, "not within the timeout"
+        time.sleep(0.01)
 
 
 def test_a_pool_without_the_private_parts_is_started_by_its_first_job() -> None:

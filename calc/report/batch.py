@@ -51,7 +51,7 @@ from concurrent.futures.process import BrokenProcessPool
 from contextlib import AbstractContextManager, ExitStack, contextmanager, nullcontext, suppress
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TextIO
+from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 from calc import heap, interrupts
 from calc.errors import INSTALL_A_FONT, InputError, Problem, characters
@@ -440,11 +440,13 @@ def _bug(exc: Exception, file: str) -> Outcome:
 
 class _Worker:
     """What a worker process knows of itself (set by :func:`_worker_setup`): its heap is
-    its own, to freeze for as long as it lives; whether it is making a datasheet, and
-    whether it has been told to stop."""
+    its own, to freeze for as long as it lives; the threads it holds for Pango until its
+    first datasheet; whether it is making a datasheet, and whether it has been told to
+    stop."""
 
     active = False
     settled = False  # what its first datasheet left alive is frozen
+    held: threading.Event | None = None  # set: the threads held (_hold_threads) end
     busy = False
     stopped = False
 
@@ -463,7 +465,14 @@ def _worker_setup(
     when the parent is gone or sets ``broken``, shared with it, once another worker has
     died (see :func:`_watch_parent`). They collect garbage less often (see
     :func:`_collect_less`) for as long as they live. Each says on ``ready`` that it is
-    set up, or why it cannot be, before it takes a job (see :func:`_settle`)."""
+    set up, or why it cannot be, before it takes a job (see :func:`_settle`).
+
+    Where PDFs are made a worker then holds as many threads as Pango starts at once as
+    it lays out the first one (:data:`PANGO_THREADS`, see :func:`_hold_threads`), until
+    it is given its first datasheet: at a limit on processes or threads that leaves room
+    for the workers but not for those, the worker is refused one here, and says so,
+    where GLib ended it in its first datasheet, and the pool, broken, reported every
+    motor lost."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     for signum in TERMINATING:
         signal.signal(signum, signal.SIG_IGN if signum in ignored else _stop_worker)
@@ -471,12 +480,52 @@ def _worker_setup(
     try:
         threading.Thread(target=_watch_parent, args=(parent, broken), daemon=True).start()
     except RuntimeError as exc:  # "can't start new thread": at a limit on processes or threads
-        _say(ready, str(exc) or "can't start new thread")
-        os._exit(1)  # unwatched, it could outlive the batch; the parent makes them alone
+        _refused(ready, exc)  # unwatched, it could outlive the batch
     _collect_less(formats)  # where PDFs are made, Pango's first thread ('[pango] FcInit')
     gc.freeze()  # the libraries' objects, for as long as the worker lives
+    try:
+        _Worker.held = _hold_threads(PANGO_THREADS if "pdf" in formats else 0)
+    except RuntimeError as exc:
+        _refused(ready, exc)
     _Worker.active = True
     _say(ready, "")
+
+
+# The threads Pango 1.50 (Debian 12's) runs at once, at most, as a worker lays out its
+# first PDF: two for each font it looks up for the first time ('[pango] FcFontSetMatch',
+# '[pango] FcFontSetSort'), each ending once it has its answer; some 70 look-ups in a
+# first datasheet, none to three in a later one, with 4 threads at once at most (each
+# worker's counted as GLib started and ended them, in batches of motors/ on 2 workers).
+PANGO_THREADS = 4
+
+
+def _hold_threads(count: int) -> threading.Event:
+    """Start ``count`` threads that wait until the event returned is set, then end; a
+    worker holds them while it says it is set up (:func:`_worker_setup`), and lets them
+    go at its first datasheet (:func:`_make_in_worker`). No datasheet is given out
+    before every worker is set up (:func:`_settle`): the threads the workers' first PDFs
+    need at once are all there at once by then. RuntimeError where the system refuses
+    one (those started are let go).
+
+    A warm-up in the setup that had Pango look fonts up itself would check less, for
+    more: a page of one paragraph cost a worker 30 to 55 ms, and the first datasheet
+    still started 130 of its 145 threads; a whole datasheet (0.8 s) left it 10. Nor do
+    the workers' warm-ups meet in time, as their first datasheets, given out at once, do."""
+    release = threading.Event()
+    try:
+        for _ in range(count):
+            threading.Thread(target=release.wait, name="held for Pango", daemon=True).start()
+    except RuntimeError:
+        release.set()
+        raise
+    return release
+
+
+def _refused(ready: multiprocessing.connection.Connection | None, exc: RuntimeError) -> NoReturn:
+    """End a worker refused a thread in its setup, having said why on ``ready``: the
+    parent makes the datasheets alone (see :func:`_settle`)."""
+    _say(ready, str(exc) or "can't start new thread")
+    os._exit(1)
 
 
 def _say(ready: multiprocessing.connection.Connection | None, word: str) -> None:
@@ -537,7 +586,10 @@ def _unraisable_unless_stopped(unraisable: Any) -> None:
 
 
 def _make_in_worker(job: Job, date: dt.date) -> Outcome:
-    """:func:`make_job` in a worker process, unless it has been told to stop."""
+    """:func:`make_job` in a worker process, unless it has been told to stop; the
+    threads held for Pango (see :func:`_hold_threads`) let go at the first."""
+    if _Worker.held is not None:
+        _Worker.held.set()
     _Worker.busy = True
     try:
         if _Worker.stopped:
@@ -940,8 +992,9 @@ def _pool(
     them, as ``ulimit -u`` or a container's pids limit sets), the batch printed a
     traceback and then waited for ever for the workers already forked. Those are killed,
     and the datasheets made one at a time likewise. So too where a worker cannot be set
-    up (:func:`_settle`), refused its own thread or ended by GLib as Pango is refused
-    one: the pool, broken, reported every motor lost."""
+    up (:func:`_settle`): refused its own thread or those it holds for the threads
+    Pango starts in its first PDF (:func:`_hold_threads`), or ended by GLib as Pango is
+    refused one as it loads the fonts; the pool, broken, reported every motor lost."""
     try:
         broken = multiprocessing.RawValue(ctypes.c_bool, False)  # a worker has died
         heard, ready = multiprocessing.Pipe(duplex=False)  # each worker's word: set up
@@ -995,9 +1048,14 @@ def _settle(pool: ProcessPoolExecutor, heard: multiprocessing.connection.Connect
 
     At a limit on processes or threads a worker was refused the thread that watches its
     parent, or GLib ended it (``GLib-ERROR **: creating thread '[pango] FcInit'``) as it
-    loaded the fonts: the pool, broken, took every motor with it, reported lost, where one
-    process alone would have made them. A worker refused its thread says so, which raises
-    the RuntimeError the parent's own refusal does; a worker that ends without a word
+    loaded the fonts, or, where there was room for those, as Pango was refused a thread
+    in its first PDF (``'[pango] FcFontSetSort'``; a pids limit of 9 to 13 with two
+    workers): the pool, broken, took every motor with it, reported lost, where one
+    process alone would have made them. A worker now holds the threads its first PDF
+    will need while it is set up (:func:`_hold_threads`), until it is given that
+    datasheet: once every worker has said it is set up, the threads of all their first
+    PDFs have been there at once. A worker refused a thread says so, which raises the
+    RuntimeError the parent's own refusal does; a worker that ends without a word
     (GLib's abort, a kill) is seen as it ends, not waited for."""
     workers = [process.sentinel for process in (getattr(pool, "_processes", None) or {}).values()]
     deadline = time.monotonic() + SETUP_TIMEOUT
