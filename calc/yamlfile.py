@@ -103,6 +103,12 @@ def read_bytes(path: Path, shown: str) -> bytes:
                 "standard input is not read; give the motor file's path", file=shown
             ) from None
         raise InputError.single("no such file; check the path", file=shown) from None
+    except ValueError:  # from Python: os.fsencode cannot give such a name to the system
+        raise InputError.single(
+            "is no file name this system can have (it holds a NUL character or a lone "
+            "surrogate); check the path",
+            file=shown,
+        ) from None
     except OSError as exc:
         raise InputError.single(f"cannot read: {exc.strerror}", file=shown) from None
     if stat.S_ISDIR(info.st_mode):

@@ -409,6 +409,16 @@ def test_a_lone_surrogate_is_told_at_its_place() -> None:
     ]
 
 
+@pytest.mark.parametrize("name", ["m\x00.yaml", "m\ud800.yaml"], ids=["NUL", "surrogate"])
+def test_a_path_no_file_can_have_is_one_line(tmp_path: Path, name: str) -> None:
+    """calc.load_motor raised the ValueError (UnicodeEncodeError) of os.stat for a path
+    given from Python that no file name can be, where its docstring promises InputError."""
+    assert _problems(tmp_path / name, shown="m.yaml") == [
+        "m.yaml: is no file name this system can have (it holds a NUL character or a lone "
+        "surrogate); check the path"
+    ]
+
+
 def test_unreadable_paths(tmp_path: Path) -> None:
     assert _problems(tmp_path / "nope.yaml") == ["nope.yaml: no such file; check the path"]
     folder = tmp_path / "folder.yaml"
