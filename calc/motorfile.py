@@ -84,9 +84,21 @@ def load_motor(path: str | os.PathLike[str], *, shown: str | None = None) -> Mot
     InputError
         With one :class:`~calc.errors.Problem` per thing wrong in the file.
     """
+    if not isinstance(path, (str, os.PathLike)) or isinstance(os.fspath(path), bytes):
+        raise TypeError(f"path: expected a motor file's path, not {_what_to_give(path)}")
     shown = one_line(str(path) if shown is None else shown)
     data = read_bytes(Path(path), shown)
     return _validated(parse_document(decode(data, shown), shown), data)
+
+
+def _what_to_give(path: object) -> str:
+    """What ``path``, given to :func:`load_motor` as no path, is, and what to give."""
+    given = type(path).__name__
+    if isinstance(path, (bytes, os.PathLike)):  # a path of bytes
+        return f"{given}; give os.fsdecode(path)"
+    if hasattr(path, "read"):
+        return f"an open file ({given}); give its path, or its text to calc.parse_motor(f.read())"
+    return f"{given}; give a str or a pathlib.Path"
 
 
 def parse_motor(text: str, shown: str = "<motor>") -> Motor:

@@ -1734,3 +1734,21 @@ def test_parse_motor_given_no_text_says_what_to_give(given: object, told: str) -
     use a string pattern on a bytes-like object" from the YAML reader's inside."""
     with pytest.raises(TypeError, match=r"^text: expected a motor file's YAML as a str, " + told):
         parse_motor(given)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    ("given", "told"),
+    [
+        (str(PAPER_MOTOR).encode(), r"not bytes; give os\.fsdecode\(path\)$"),
+        (None, r"not NoneType; give a str or a pathlib\.Path$"),
+        ("open", r"not an open file \(TextIOWrapper\); give its path, or its text to "
+                 r"calc\.parse_motor\(f\.read\(\)\)$"),
+    ],
+    ids=["bytes", "None", "open file"],
+)  # fmt: skip
+def test_load_motor_given_no_path_says_what_to_give(given: object, told: str) -> None:
+    """A path of bytes and an open file were pathlib's "argument should be a str object
+    or an os.PathLike object returning str", which named no way on."""
+    told = r"^path: expected a motor file's path, " + told
+    with PAPER_MOTOR.open(encoding="utf-8") as stream, pytest.raises(TypeError, match=told):
+        load_motor(stream if given == "open" else given)  # type: ignore[arg-type]
