@@ -10,10 +10,10 @@ from dataclasses import dataclass
 BIDI_CONTROLS = r"\u202a-\u202e\u2066-\u2069"
 """The bidirectional embeddings, overrides and isolates, as ranges of a regular
 expression's character class: each reorders the text shown after it."""
+# the lone surrogates that no surrogateescape decoding makes (it keeps bytes 0x80-0xff)
+_UNESCAPED_SURROGATE = re.compile("[\ud800-\udc7f\udd00-\udfff]")
 # line breaks, control characters, and the bidirectional controls that would reorder the
 # rest of the line on a terminal
-# The lone surrogates that no surrogateescape decoding makes (it keeps bytes 0x80-0xff).
-_UNESCAPED_SURROGATE = re.compile("[\ud800-\udc7f\udd00-\udfff]")
 _ESCAPED = re.compile(rf"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029{BIDI_CONTROLS}]")
 ABRIDGE_AT = 240
 """Quoted values longer than this are shortened in messages (see :func:`abridged`):
