@@ -39,6 +39,7 @@ from calc.yamlfile import (
     dotted,
     encode,
     leading_lookalikes,
+    lone_surrogate,
     lookalike,
     lookalike_names,
     lookalikes_read_as,
@@ -210,7 +211,8 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         quote = "; quote it" if isinstance(value, (int, float)) else ""
         return document.problem(path, f"must be text, not {described}{quote}")
     if kind == "string_unicode":  # Motor.replace(name=...): a file's text holds none
-        return document.problem(path, _lone_surrogate(value))
+        found = next(char for char in value if "\ud800" <= char <= "\udfff")
+        return document.problem(path, lone_surrogate(found))
     if kind in ("string_too_short", "string_pattern_mismatch"):
         return document.problem(path, _not_one_line(value))
     if kind == "string_too_long":
@@ -222,21 +224,6 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         hint = _choice_hint(value, choices)
         return document.problem(path, f"{described} is not one of {expected}{hint}")
     return document.problem(path, error["msg"])
-
-
-def _lone_surrogate(value: str) -> str:
-    """What is wrong with text that holds a lone surrogate (which UTF-8 cannot hold), and
-    the fix: where ``errors='surrogateescape'`` kept a byte that is not UTF-8 in it, the
-    byte's decoding; else its removal."""
-    point = next(ord(c) for c in value if 0xD800 <= ord(c) <= 0xDFFF)
-    if 0xDC80 <= point <= 0xDCFF:
-        return (
-            f"holds U+{point:04X}, the byte 0x{point - 0xDC00:02x} that is not UTF-8 as "
-            "errors='surrogateescape' keeps it; decode the text's bytes as UTF-8"
-        )
-    return (
-        f"holds U+{point:04X}, a lone surrogate, half of a UTF-16 pair and no character; remove it"
-    )
 
 
 def _unseen_in_value(value: object) -> str | None:

@@ -214,13 +214,8 @@ def encode(text: str, shown: str) -> bytes:
     except UnicodeEncodeError as exc:
         before = text[: exc.start].removeprefix("\ufeff")  # counted as :func:`decode` does
         line, column = _editor_position(before, len(before))
-        point = ord(text[exc.start])
         raise InputError.single(
-            f"byte 0x{point - 0xDC00:02x} is not UTF-8{_other_encodings(point - 0xDC00)}, "
-            f"kept as U+{point:04X} by errors='surrogateescape'; save the file as UTF-8"
-            if 0xDC80 <= point <= 0xDCFF
-            else f"U+{point:04X} is a lone surrogate, half of a UTF-16 pair and no character; "
-            "remove it",
+            lone_surrogate(text[exc.start]),
             file=shown,
             line=line,
             column=column,
@@ -231,6 +226,20 @@ def encode(text: str, shown: str) -> bytes:
             file=shown,
         )
     return data
+
+
+def lone_surrogate(char: str) -> str:
+    """What is wrong with the lone surrogate ``char`` in a text (UTF-8 holds none), and the
+    fix: a byte that is not UTF-8, where ``errors='surrogateescape'`` kept one (U+DC80 to
+    U+DCFF); else half of a UTF-16 pair."""
+    point = ord(char)
+    if 0xDC80 <= point <= 0xDCFF:
+        byte = point - 0xDC00
+        return (
+            f"byte 0x{byte:02x} is not UTF-8{_other_encodings(byte)}, kept as U+{point:04X} "
+            "by errors='surrogateescape'; save the file as UTF-8"
+        )
+    return f"U+{point:04X} is a lone surrogate, half of a UTF-16 pair and no character; remove it"
 
 
 def _refuse_unmarked(data: bytes, shown: str) -> None:

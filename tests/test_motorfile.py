@@ -122,14 +122,15 @@ def test_replace_revalidates(paper_motor: Motor) -> None:
 def test_replace_refuses_lone_surrogates_in_one_line_each(paper_motor: Motor) -> None:
     """Text that UTF-8 cannot hold: pydantic's "unable to parse raw data as a unicode
     string" named no fix, and a surrogate no decoding makes raised UnicodeEncodeError
-    as the message quoted it."""
+    as the message quoted it. Each is said as in a file's text (calc.parse_motor)."""
     with pytest.raises(InputError) as caught:
         paper_motor.replace(name="motor \udcb5m", description="b\ud800c")
     assert [str(p) for p in caught.value.problems] == [
-        "name: holds U+DCB5, the byte 0xb5 that is not UTF-8 as errors='surrogateescape' "
-        "keeps it; decode the text's bytes as UTF-8",
-        "description: holds U+D800, a lone surrogate, half of a UTF-16 pair and no "
-        "character; remove it",
+        "name: byte 0xb5 is not UTF-8 (it is 'µ' in Latin-1 and Windows-1252, which the "
+        "file may be saved in), kept as U+DCB5 by errors='surrogateescape'; save the file "
+        "as UTF-8",
+        "description: U+D800 is a lone surrogate, half of a UTF-16 pair and no character; "
+        "remove it",
     ]
 
 
