@@ -27,7 +27,7 @@ def test_a_problem_is_shown_in_the_order_it_is_written() -> None:
 def test_a_problem_holding_lone_surrogates_is_text() -> None:
     """A byte that is not UTF-8 in a file name (read with surrogateescape) and a lone half
     of a UTF-16 pair (given from Python) are each one U+FFFD: one_line raised
-    UnicodeEncodeError for the second, as Motor.replace(name='b\ud800c') quoted it."""
+    UnicodeEncodeError for the second, as Motor.replace(name='b\\ud800c') quoted it."""
     problem = Problem("'b\ud800c\udfff' is bad", "m\udcff.yaml", field="name")
     assert str(problem) == "m\ufffd.yaml: name: 'b\ufffdc\ufffd' is bad"
     str(problem).encode("utf-8")
