@@ -120,10 +120,7 @@ def read_bytes(path: Path, shown: str) -> bytes:
             file=shown,
         )
     if info.st_size > MAX_BYTES:
-        raise InputError.single(
-            f"is {info.st_size} bytes; motor files are limited to {MAX_BYTES} bytes (1 MiB)",
-            file=shown,
-        )
+        raise InputError.single(_too_large(f"{info.st_size} bytes"), file=shown)
     try:
         with path.open("rb") as stream:
             data = stream.read(MAX_BYTES + 1)
@@ -132,6 +129,11 @@ def read_bytes(path: Path, shown: str) -> bytes:
     if len(data) > MAX_BYTES:
         raise InputError.single(f"is larger than {MAX_BYTES} bytes (1 MiB)", file=shown)
     return data
+
+
+def _too_large(size: str) -> str:
+    """What a motor file or text of ``size`` ('2000000 bytes') over :data:`MAX_BYTES` is told."""
+    return f"is {size}; motor files are limited to {MAX_BYTES} bytes (1 MiB)"
 
 
 def _encoding_marked(data: bytes) -> str | None:
@@ -221,10 +223,7 @@ def encode(text: str, shown: str) -> bytes:
             column=column,
         ) from None
     if len(data) > MAX_BYTES:
-        raise InputError.single(
-            f"is {len(data)} bytes as UTF-8; motor files are limited to {MAX_BYTES} bytes (1 MiB)",
-            file=shown,
-        )
+        raise InputError.single(_too_large(f"{len(data)} bytes as UTF-8"), file=shown)
     return data
 
 
