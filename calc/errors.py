@@ -131,6 +131,13 @@ def shortened(text: str) -> str:
     return f"{_ends(text)} ({len(text)} {'digits' if text.isdigit() else 'characters'})"
 
 
+def escaped_byte(char: str) -> int | None:
+    """The byte that is not UTF-8 which ``errors='surrogateescape'`` kept as ``char``
+    (U+DC80 to U+DCFF), or None for any other character."""
+    point = ord(char)
+    return point - 0xDC00 if 0xDC80 <= point <= 0xDCFF else None
+
+
 def character_name(char: str) -> str:
     """How messages name a character that cannot be seen or told from another: its code
     point and Unicode name (a control character, which has none, by its code point).

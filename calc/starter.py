@@ -13,7 +13,7 @@ import re
 import shlex
 from pathlib import Path
 
-from calc.errors import InputError, Problem, describe, one_line
+from calc.errors import InputError, Problem, describe, escaped_byte, one_line
 from calc.files import MOTOR_SUFFIXES, file_in_the_way, is_folder
 from calc.motorfile import parse_motor
 from calc.schema import STORED
@@ -87,9 +87,10 @@ def _ansi_c(char: str) -> str:
         return "\\" + char
     if one_line(char) == char:
         return char
+    byte = escaped_byte(char)
+    if byte is not None:  # surrogateescape: the byte itself
+        return f"\\x{byte:02x}"
     code = ord(char)
-    if 0xDC80 <= code <= 0xDCFF:  # surrogateescape: the byte itself
-        return f"\\x{code - 0xDC00:02x}"
     # '\\n', '\\x1b' as in messages; '\\u0085', as '\\x85' would be a byte to bash
     return repr(char)[1:-1] if code < 0x80 else f"\\u{code:04x}"
 

@@ -22,7 +22,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from calc.errors import InputError, Problem, character_name, describe, listed, one_line
+from calc.errors import (
+    InputError,
+    Problem,
+    character_name,
+    describe,
+    escaped_byte,
+    listed,
+    one_line,
+)
 
 MAX_BYTES = 1 << 20
 MAX_DEPTH = 32
@@ -231,9 +239,8 @@ def lone_surrogate(char: str) -> str:
     """What is wrong with the lone surrogate ``char`` in a text (UTF-8 holds none), and the
     fix: a byte that is not UTF-8, where ``errors='surrogateescape'`` kept one (U+DC80 to
     U+DCFF); else half of a UTF-16 pair."""
-    point = ord(char)
-    if 0xDC80 <= point <= 0xDCFF:
-        byte = point - 0xDC00
+    point, byte = ord(char), escaped_byte(char)
+    if byte is not None:
         return (
             f"byte 0x{byte:02x} is not UTF-8{_other_encodings(byte)}, kept as U+{point:04X} "
             "by errors='surrogateescape'; save the file as UTF-8"
