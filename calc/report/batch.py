@@ -1048,15 +1048,12 @@ def _settle(pool: ProcessPoolExecutor, heard: multiprocessing.connection.Connect
 
     At a limit on processes or threads a worker was refused the thread that watches its
     parent, or GLib ended it (``GLib-ERROR **: creating thread '[pango] FcInit'``) as it
-    loaded the fonts, or, where there was room for those, as Pango was refused a thread
-    in its first PDF (``'[pango] FcFontSetSort'``; a pids limit of 9 to 13 with two
-    workers): the pool, broken, took every motor with it, reported lost, where one
-    process alone would have made them. A worker now holds the threads its first PDF
-    will need while it is set up (:func:`_hold_threads`), until it is given that
-    datasheet: once every worker has said it is set up, the threads of all their first
-    PDFs have been there at once. A worker refused a thread says so, which raises the
-    RuntimeError the parent's own refusal does; a worker that ends without a word
-    (GLib's abort, a kill) is seen as it ends, not waited for."""
+    loaded the fonts, or in its first PDF (the threads it now holds while it is set up,
+    :func:`_hold_threads`, stand for those): the pool, broken, took every motor with it,
+    reported lost, where one process alone would have made them. A worker refused a
+    thread says so, which raises the RuntimeError the parent's own refusal does; a
+    worker that ends without a word (GLib's abort, a kill) is seen as it ends, not
+    waited for."""
     workers = [process.sentinel for process in (getattr(pool, "_processes", None) or {}).values()]
     deadline = time.monotonic() + SETUP_TIMEOUT
     settled = 0
