@@ -776,6 +776,31 @@ def test_the_help_shows_no_type_for_a_switch() -> None:
     assert re.search(r"--force +Replace files", invoke("datasheet", "--help").stdout)
 
 
+@pytest.mark.parametrize(
+    ("command", "description"),
+    [
+        ([], "new        Write a commented starter motor file"),
+        (["modes"], "The four ideal modes of a motor (table 2 of the paper), ranked."),
+        (["new"], "Write a commented starter motor file that passes `inertia check`."),
+    ],
+)
+def test_the_help_is_whole_under_python_optimize(
+    inertia_command: str, command: list[str], description: str
+) -> None:
+    """PYTHONOPTIMIZE=2 (`python -OO`) drops docstrings: the commands' one-line
+    descriptions, written as their docstrings, were gone from `inertia --help` and from the
+    top of each command's own help."""
+    shown = [
+        subprocess.run(
+            [inertia_command, *command, "--help"], capture_output=True, text=True, check=True,
+            env={**os.environ, "PYTHONOPTIMIZE": level},
+        ).stdout
+        for level in ("", "2")
+    ]  # fmt: skip
+    assert shown[1] == shown[0]
+    assert description in shown[0]
+
+
 def test_installed_command_runs(inertia_command: str) -> None:
     done = subprocess.run(
         [inertia_command, "modes", MOTOR, "--format", "json"],

@@ -53,11 +53,14 @@ CheckFormatOption = choice(
 )
 
 
-@app.command(epilog=CHECK_EPILOG, rich_help_panel=PANEL)
+@app.command(
+    help="Validate motor files and check the requirements written in them (a CI gate).",
+    epilog=CHECK_EPILOG,
+    rich_help_panel=PANEL,
+)
 def check(
     paths: list[Path] | None = PathsArgument, output_format: CheckFormat = CheckFormatOption
 ) -> None:
-    """Validate motor files and check the requirements written in them (a CI gate)."""
     from calc import check as checking
 
     results = checking.check([str(p) for p in paths] if paths else checking.DEFAULT_PATHS)
@@ -84,9 +87,12 @@ that use the YAML language server (VS Code's YAML extension, Neovim, Helix, \
 quantities carry a unit; units and physics are checked by `inertia check`."""
 
 
-@app.command(epilog=SCHEMA_EPILOG, rich_help_panel=PANEL)
+@app.command(
+    help="Print the JSON Schema (draft-07) of the motor file.",
+    epilog=SCHEMA_EPILOG,
+    rich_help_panel=PANEL,
+)
 def schema() -> None:
-    """Print the JSON Schema (draft-07) of the motor file."""
     from calc.schema import schema_text
 
     emit(schema_text())
@@ -108,7 +114,11 @@ one, its first lines say how to write it. With -o -, its folder is that of the f
 stdout is redirected to, where the system can tell (Linux), else the current one."""
 
 
-@app.command(epilog=NEW_EPILOG, rich_help_panel=PANEL)
+@app.command(
+    help="Write a commented starter motor file that passes `inertia check`.",
+    epilog=NEW_EPILOG,
+    rich_help_panel=PANEL,
+)
 def new(
     name: str = typer.Argument(..., help="The motor's name.", show_default=False, metavar="NAME"),
     output: str | None = typer.Option(
@@ -123,7 +133,6 @@ def new(
         "schema/motor.schema.json).",
     ),
 ) -> None:  # fmt: skip
-    """Write a commented starter motor file that passes `inertia check`."""
     from calc.starter import check_command, schema_reference, starter_text, write_starter
 
     if output == "-":  # `-o - > motors/x.yaml`: the schema as seen from motors/

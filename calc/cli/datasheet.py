@@ -67,7 +67,10 @@ Force = typer.Option(
 )
 
 
-@app.command(epilog=DATASHEET_EPILOG)
+@app.command(
+    help="Datasheets of motors: parameters, table-2 values, ranking, recommendation, plots.",
+    epilog=DATASHEET_EPILOG,
+)
 def datasheet(
     inputs: list[Path] = Inputs,
     outdir: Path = OutDir,
@@ -75,7 +78,6 @@ def datasheet(
     jobs: int | None = Jobs,
     force: bool = Force,
 ) -> None:
-    """Datasheets of motors: parameters, table-2 values, ranking, recommendation, plots."""
     from calc.report.batch import check_jobs, make_datasheets, parse_formats
 
     wanted = parse_formats(formats)

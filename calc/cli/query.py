@@ -269,7 +269,9 @@ Tables are in µs, µm and mm/s; JSON and CSV in SI base units. Ranks are shared
 modes whose values agree to 1e-9 (relative)."""
 
 
-@app.command(epilog=MODES_EPILOG)
+@app.command(
+    help="The four ideal modes of a motor (table 2 of the paper), ranked.", epilog=MODES_EPILOG
+)
 def modes(
     motor: Path = MotorArgument,
     stick_kappa: float | None = StickKappa,
@@ -280,7 +282,6 @@ def modes(
     rank_by: RankChoice = RankByOption,
     output_format: ModesFormat = ModesFormatOption,
 ) -> None:
-    """The four ideal modes of a motor (table 2 of the paper), ranked."""
     from calc.evaluation import check_kappa, check_q, evaluate
     from calc.modes import Mode
     from calc.motorfile import load_motor
@@ -510,7 +511,7 @@ def swept_kappas(text: str) -> list[float]:
     return evenly_spaced(start, stop, count)
 
 
-@app.command(epilog=SWEEP_EPILOG)
+@app.command(help="The indicators of every mode over a range of kappa.", epilog=SWEEP_EPILOG)
 def sweep(
     motor: Path = MotorArgument,
     kappa: str = typer.Option(
@@ -525,7 +526,6 @@ def sweep(
     startup_criterion: CriterionChoice = CriterionOption,
     output_format: SweepFormat = SweepFormatOption,
 ) -> None:
-    """The indicators of every mode over a range of kappa."""
     import numpy as np
 
     from calc.evaluation import check_q

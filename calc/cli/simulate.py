@@ -396,7 +396,10 @@ def _missing_glyphs() -> Iterator[list[tuple[str, str]]]:
                 found.append((char, matched[2]))
 
 
-@app.command(epilog=SIMULATE_EPILOG)
+@app.command(
+    help="Simulate the motor driven by a mode's signal, ideal or real, exactly.",
+    epilog=SIMULATE_EPILOG,
+)
 def simulate(
     motor: Path = MotorArgument,
     mode: ModeChoice = ModeOption,
@@ -457,7 +460,6 @@ def simulate(
     plot: str | None = PlotOption,
     force: bool = PlotForce,
 ) -> None:
-    """Simulate the motor driven by a mode's signal, ideal or real, exactly."""
     from calc.evaluation import check_q
     from calc.modes import Mode
     from calc.motorfile import load_motor
@@ -540,7 +542,10 @@ likewise the quickest start-up and the smoothest. Default F: \
 actuator.max_frequency of the motor file."""
 
 
-@app.command(epilog=STUDY_EPILOG)
+@app.command(
+    help="Compare band-limited drive signals for a drive-frequency limit (Part II's question).",
+    epilog=STUDY_EPILOG,
+)
 def study(
     motor: Path = MotorArgument,
     max_frequency: str | None = typer.Option(
@@ -563,7 +568,6 @@ def study(
     plot: str | None = PlotOption,
     force: bool = PlotForce,
 ) -> None:
-    """Compare band-limited drive signals for a drive-frequency limit (Part II's question)."""
     from calc.evaluation import check_q
     from calc.motorfile import load_motor
     from calc.study import check_max_frequency, render_study_csv, render_study_table

@@ -100,7 +100,10 @@ ModeOption = choice(ModeChoice.all, "--mode", help="The mode to size, or all.")
 SizeFormatOption = choice(SizeFormat.table, "--format", help="Output format.")
 
 
-@app.command(epilog=SIZE_EPILOG)
+@app.command(
+    help="Size the drive or the motor for targets: the least demanding value in each mode.",
+    epilog=SIZE_EPILOG,
+)
 def size(
     motor: Path = MotorArgument,
     target_velocity: str = TargetVelocity,
@@ -115,7 +118,6 @@ def size(
     slip_kappa: float | None = SlipKappa,
     output_format: SizeFormat = SizeFormatOption,
 ) -> None:
-    """Size the drive or the motor for targets: the least demanding value in each mode."""
     from calc.design import MODES, Targets, check_targets, check_vary, render_table
     from calc.design import size as run_size
     from calc.evaluation import check_kappa, check_q
