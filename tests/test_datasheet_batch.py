@@ -1783,6 +1783,13 @@ def refused(self):
     return start(self)
 threading.Thread.start = refused
 """
+# Workers spawned, as Python's default is on macOS: each a new interpreter, which imports
+# calc itself and is handed the setup's shared flag and pipe as it starts
+WORKERS_SPAWNED = """
+import multiprocessing
+from calc.report import batch
+batch._start_method = lambda: multiprocessing.get_context("spawn")
+"""
 # GLib ends a process whose Pango it cannot give a thread (SIGTRAP: 'GLib-ERROR **:
 # creating thread '[pango] FcInit''), as a worker loads the fonts; no core file is left
 WORKER_ENDED_IN_SETUP = """
@@ -1901,6 +1908,14 @@ def test_a_worker_refused_the_threads_of_its_first_pdf_makes_the_datasheets_one_
     datasheet: refused one, it says so before any datasheet is given out, and the
     datasheets are made one at a time. A worker that makes no PDF holds none."""
     assert _batch_refused(WORKER_GIVEN_ONE_THREAD, tmp_path, formats) == (0, said, made)
+
+
+def test_spawned_workers_are_set_up_and_make_the_datasheets(tmp_path: Path) -> None:
+    """Where workers are spawned rather than forked (macOS), each sets itself up as a
+    forked one does, holding its threads for Pango, and says so on the pipe it is handed:
+    the batch makes the datasheets on its workers, with no line, as on Linux."""
+    made = ["index.html", "motor-one.html", "motor-one.pdf", "motor-two.html", "motor-two.pdf"]
+    assert _batch_refused(WORKERS_SPAWNED, tmp_path, "html,pdf") == (0, "", made)
 
 
 def test_the_threads_held_for_pango_end_when_let_go(monkeypatch: pytest.MonkeyPatch) -> None:
