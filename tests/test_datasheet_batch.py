@@ -1000,6 +1000,43 @@ def test_progress_on_a_terminal(inertia_command: str, tmp_path: Path) -> None:
     assert "fork()" not in text
 
 
+# The progress bar refused the thread that redraws it, as at a pids limit
+BAR_THREAD_REFUSED = """
+import threading
+start = threading.Thread.start
+def refused(self):
+    if type(self).__name__ == "_RefreshThread":
+        raise RuntimeError("can't start new thread")
+    return start(self)
+threading.Thread.start = refused
+"""
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_a_bar_refused_its_thread_is_drawn_as_each_datasheet_is_made(
+    jobs: str, tmp_path: Path
+) -> None:
+    """On a terminal, where the system refused the bar the thread that redraws it as
+    its clock ticks, the batch ended in a traceback with nothing made (exit code 1). The
+    bar is now drawn as each datasheet is made."""
+    leader, follower = pty.openpty()
+    process = subprocess.Popen(
+        [sys.executable, "-c", BAR_THREAD_REFUSED + "from calc.__main__ import main; main()",
+         "datasheet", str(_two_motors(tmp_path)), "-o", str(tmp_path / "out"), "--format",
+         "html", "--jobs", jobs],
+        stdin=follower, stdout=follower, stderr=follower, close_fds=True,
+    )  # fmt: skip
+    os.close(follower)
+    shown = read_terminal(leader)
+    assert process.wait(timeout=120) == 0
+    os.close(leader)
+    text = shown.decode("utf-8", "replace")
+    assert "Traceback" not in text
+    assert re.search(r"datasheets .*[0-2]/2", text)  # the bar, with its count
+    assert "2 of 2 motor files made into datasheets" in text
+    assert files_in(tmp_path / "out") == ["index.html", "motor-one.html", "motor-two.html"]
+
+
 def test_the_workers_are_forked_before_the_bar_has_its_thread(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

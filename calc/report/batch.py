@@ -1215,7 +1215,11 @@ def _terminate_until(pool: ProcessPoolExecutor, ended: threading.Event) -> None:
 @contextmanager
 def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome], None]]:
     """A function to call as each job ends: it reports the job's problems and, when
-    ``show``, advances a progress bar on ``err`` (rich), above which they print."""
+    ``show``, advances a progress bar on ``err`` (rich), above which they print.
+
+    The bar's thread redraws it as its clock ticks. Where the system refuses that thread
+    (at a limit on processes or threads, as a container's pids limit sets) the batch
+    ended in a traceback with nothing made; the bar is then drawn as each job ends."""
     if not show or total == 0:
         yield lambda outcome: _report(
             outcome.problems, lambda line: print(line, file=err), outcome.bug, outcome.notes
@@ -1226,7 +1230,14 @@ def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome
 
     console = Console(file=err, highlight=False)
     columns = ("datasheets", BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with Progress(*columns, console=console, transient=True) as bar:
+    bar = Progress(*columns, console=console, transient=True)
+    try:
+        bar.start()
+    except RuntimeError:  # "can't start new thread"
+        bar.stop()  # the console as it was
+        bar = Progress(*columns, console=console, transient=True, auto_refresh=False)
+        bar.start()
+    with bar:
         task = bar.add_task("datasheets", total=total)
 
         def say(line: str) -> None:
@@ -1235,7 +1246,7 @@ def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome
 
         def advance(outcome: Outcome) -> None:
             _report(outcome.problems, say, outcome.bug, outcome.notes)
-            bar.advance(task)
+            bar.update(task, advance=1, refresh=not bar.live.auto_refresh)
 
         yield advance
 
