@@ -34,6 +34,8 @@ from calc.report import batch
 from calc.report.batch import make_datasheets, plan, slugify
 
 EPOCH = {"SOURCE_DATE_EPOCH": "1700000000"}
+# The command, run by `python -c` after code that sets up a test's case
+MAIN = "from calc.__main__ import main; main()"
 
 
 def files_in(folder: Path) -> list[str]:
@@ -1021,7 +1023,7 @@ def test_a_bar_refused_its_thread_is_drawn_as_each_datasheet_is_made(
     bar is now drawn as each datasheet is made."""
     leader, follower = pty.openpty()
     process = subprocess.Popen(
-        [sys.executable, "-c", BAR_THREAD_REFUSED + "from calc.__main__ import main; main()",
+        [sys.executable, "-c", BAR_THREAD_REFUSED + MAIN,
          "datasheet", str(_two_motors(tmp_path)), "-o", str(tmp_path / "out"), "--format",
          "html", "--jobs", jobs],
         stdin=follower, stdout=follower, stderr=follower, close_fds=True,
@@ -1104,18 +1106,25 @@ def _in_session(sid: int) -> list[str]:
 
 
 def _batch_of(
-    inertia: str, tmp_path: Path, count: int, *, session: bool = False, nohup: bool = False
+    inertia: str,
+    tmp_path: Path,
+    count: int,
+    *,
+    session: bool = False,
+    nohup: bool = False,
+    injected: str = "",
 ) -> tuple[subprocess.Popen[str], Path]:
     """`inertia datasheet` of ``count`` motors with 2 workers, started (in a session of
-    its own if ``session``, as a terminal has it; with SIGHUP ignored if ``nohup``); and
-    its OUTDIR."""
+    its own if ``session``, as a terminal has it; with SIGHUP ignored if ``nohup``; after
+    the code ``injected``, if any, run by this Python); and its OUTDIR."""
     motors = tmp_path / "motors"
     motors.mkdir()
     for index in range(count):
         write(motors, f"m{index}.yaml", motor_text(f"Motor {index}", f"{20 + index} um"))
     out = tmp_path / "out"
+    command = [sys.executable, "-c", injected + MAIN] if injected else [inertia]
     process = subprocess.Popen(
-        [inertia, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
+        [*command, "datasheet", str(motors), "-o", str(out), "--jobs", "2"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         preexec_fn=_interruptible_ignoring_hangups if nohup else _interruptible,
         start_new_session=session,
@@ -1125,12 +1134,12 @@ def _batch_of(
 
 @contextlib.contextmanager
 def _session_batch(
-    inertia: str, tmp_path: Path, count: int, *, nohup: bool = False
+    inertia: str, tmp_path: Path, count: int, *, nohup: bool = False, injected: str = ""
 ) -> Iterator[tuple[subprocess.Popen[str], Path]]:
     """:func:`_batch_of` in a session of its own, as a terminal has it; every process of
     the session is killed when the block ends (what a failure would leave), and waited
     for."""
-    process, out = _batch_of(inertia, tmp_path, count, session=True, nohup=nohup)
+    process, out = _batch_of(inertia, tmp_path, count, session=True, nohup=nohup, injected=injected)
     try:
         yield process, out
     finally:
@@ -1195,17 +1204,35 @@ def test_ctrl_c_finishes_only_the_datasheets_in_hand(inertia_command: str, tmp_p
     assert len(made) <= 2, made
 
 
+# The thread that terminates the workers at a second Ctrl-C refused, as at a pids limit
+TERMINATING_REFUSED = """
+import threading
+from calc.report import batch
+start = threading.Thread.start
+def refused(self):
+    if getattr(self, "_target", None) is batch._terminate_until:
+        raise RuntimeError("can't start new thread")
+    return start(self)
+threading.Thread.start = refused
+"""
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("presses", [2, 3])
+@pytest.mark.parametrize(
+    ("presses", "injected"), [(2, ""), (3, ""), (2, TERMINATING_REFUSED)], ids=["2", "3", "refused"]
+)
 def test_ctrl_c_pressed_again_ends_the_batch(
-    inertia_command: str, tmp_path: Path, presses: int
+    inertia_command: str, tmp_path: Path, presses: int, injected: str
 ) -> None:
     """Ctrl-C two or three times, to the process group as a terminal sends it (the
     workers too), while datasheets are being made: the first lets the workers finish
     the datasheets in hand, the next stops them. Exit code 130, one line, no process of
     the command left, only whole files, each motor's HTML with its PDF. The second used
-    to hang the command, the third to leave its workers behind, blocked for ever."""
-    with _session_batch(inertia_command, tmp_path, 12) as (process, out):
+    to hang the command, the third to leave its workers behind, blocked for ever. Where
+    the system refused the thread that terminates the workers, the second raised its
+    RuntimeError in the pool's shutdown, which then hung; the signal's handler now
+    terminates them itself."""
+    with _session_batch(inertia_command, tmp_path, 12, injected=injected) as (process, out):
         _first_made(out)
         time.sleep(0.5)  # into the next datasheets, which take seconds (elsewhere: as good)
         for _ in range(presses):
@@ -1881,7 +1908,7 @@ def _batch_refused(
     for ever leaves)."""
     motors = _two_motors(tmp_path)
     process = subprocess.Popen(
-        [sys.executable, "-c", refusal + "from calc.__main__ import main; main()",
+        [sys.executable, "-c", refusal + MAIN,
          "datasheet", str(motors), "-o", str(tmp_path / "out"), "-j", "2", "--format", formats],
         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
     )  # fmt: skip

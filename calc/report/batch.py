@@ -1150,7 +1150,8 @@ def _stoppable(pool: ProcessPoolExecutor) -> Iterator[Callable[[], None]]:
     (KeyboardInterrupt, SystemExit); from then on, and once the function given has been
     called (the pool winds down after another error), each terminates the workers, which
     stop the datasheet in hand (see :func:`_stop_worker`), again every
-    :data:`TERMINATION_INTERVAL` until the pool is shut down. Nothing is raised any more:
+    :data:`TERMINATION_INTERVAL` until the pool is shut down (once at each signal where
+    the system refuses the thread that does it). Nothing is raised any more:
     an exception in the middle of the pool's shutdown leaves its threads and workers
     waiting for each other for ever. An ignored signal stays ignored; the handlers there
     were (or those they set in their place) are set back at the end. Outside the main
@@ -1163,7 +1164,10 @@ def _stoppable(pool: ProcessPoolExecutor) -> Iterator[Callable[[], None]]:
 
     def stop(signum: int, frame: Any) -> None:
         if terminating.ident is None:  # not started yet
-            terminating.start()
+            try:
+                terminating.start()
+            except RuntimeError:  # "can't start new thread": here, once at each press
+                _terminate(pool)
 
     previous = {signum: signal.getsignal(signum) for signum in STOPPING}
     handled = [signum for signum, handler in previous.items() if callable(handler)]
@@ -1206,10 +1210,15 @@ def _terminate_until(pool: ProcessPoolExecutor, ended: threading.Event) -> None:
     """Terminate the workers of ``pool``, every :data:`TERMINATION_INTERVAL`, until
     ``ended`` is set."""
     while True:
-        for process in list((pool._processes or {}).values()):  # the pool's own workers
-            process.terminate()  # nothing once it has ended
+        _terminate(pool)
         if ended.wait(TERMINATION_INTERVAL):
             return
+
+
+def _terminate(pool: ProcessPoolExecutor) -> None:
+    """Terminate the workers of ``pool`` that have not ended."""
+    for process in list((pool._processes or {}).values()):  # the pool's own workers
+        process.terminate()  # nothing once it has ended
 
 
 @contextmanager
