@@ -1014,6 +1014,53 @@ threading.Thread.start = refused
 """
 
 
+# Room for four threads beside the main one, as at a pids limit of 5; the kinds of those
+# started are written at the end to the file STARTED names
+FOUR_THREADS_MORE = """
+import atexit, os, threading
+start, started = threading.Thread.start, []
+def limited(self):
+    if threading.active_count() >= 5:
+        raise RuntimeError("can't start new thread")
+    started.append(type(self).__name__)
+    return start(self)
+threading.Thread.start = limited
+atexit.register(lambda: open(os.environ["STARTED"], "w").write(" ".join(started)))
+"""
+
+
+@pytest.mark.parametrize(
+    ("formats", "started"),
+    [("html,pdf", "Thread Thread Thread Thread"),
+     ("html", "_RefreshThread")],
+    ids=["pdf", "html"],
+)  # fmt: skip
+def test_the_bar_leaves_room_for_the_threads_of_a_first_pdf(
+    formats: str, started: str, tmp_path: Path
+) -> None:
+    """Made in this process, a first PDF has Pango start four threads at once, which
+    GLib cannot be refused. On a terminal the bar's thread took one of them: at a pids
+    limit of 5, where the same batch with no terminal was made, GLib ended the process,
+    nothing made. The bar's thread now starts only where four more could start
+    beside it (those held then let go, ``Thread``), else the bar is drawn as each
+    datasheet is made; with no PDF to make it starts as before."""
+    leader, follower = pty.openpty()
+    process = subprocess.Popen(
+        [sys.executable, "-c", FOUR_THREADS_MORE + MAIN, "datasheet",
+         str(_two_motors(tmp_path)), "-o", str(tmp_path / "out"), "--format", formats,
+         "--jobs", "1"],
+        stdin=follower, stdout=follower, stderr=follower, close_fds=True,
+        env={**os.environ, "STARTED": str(tmp_path / "started")},
+    )  # fmt: skip
+    os.close(follower)
+    shown = read_terminal(leader)
+    assert process.wait(timeout=120) == 0
+    os.close(leader)
+    assert (tmp_path / "started").read_text() == started
+    assert re.search(r"datasheets .*[0-2]/2", shown.decode("utf-8", "replace"))
+    assert len(files_in(tmp_path / "out")) == 3 + formats.count("pdf") * 2
+
+
 @pytest.mark.parametrize("jobs", ["1", "2"])
 def test_a_bar_refused_its_thread_is_drawn_as_each_datasheet_is_made(
     jobs: str, tmp_path: Path

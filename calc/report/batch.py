@@ -895,7 +895,7 @@ def _run(
         started = _pool(size, formats, err)
     if started is None:
         with (
-            _progress(len(todo), show, err) as advance,
+            _progress(len(todo), show, err, PANGO_THREADS if "pdf" in formats else 0) as advance,
             _fewer_collections(formats) if todo else nullcontext(),  # nothing to import
         ):
             for index, job in enumerate(todo):
@@ -1222,13 +1222,19 @@ def _terminate(pool: ProcessPoolExecutor) -> None:
 
 
 @contextmanager
-def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome], None]]:
+def _progress(
+    total: int, show: bool, err: TextIO, spared: int = 0
+) -> Iterator[Callable[[Outcome], None]]:
     """A function to call as each job ends: it reports the job's problems and, when
     ``show``, advances a progress bar on ``err`` (rich), above which they print.
 
     The bar's thread redraws it as its clock ticks. Where the system refuses that thread
     (at a limit on processes or threads, as a container's pids limit sets) the batch
-    ended in a traceback with nothing made; the bar is then drawn as each job ends."""
+    ended in a traceback with nothing made; the bar is then drawn as each job ends. So
+    too where it would leave no room for ``spared`` threads more, those Pango starts at
+    once in this process's first PDF (:data:`PANGO_THREADS`, where it makes them): held
+    while the bar's thread starts (:func:`_hold_threads`). At a pids limit of 5 the
+    bar took the thread GLib then could not give Pango, and GLib ended the process."""
     if not show or total == 0:
         yield lambda outcome: _report(
             outcome.problems, lambda line: print(line, file=err), outcome.bug, outcome.notes
@@ -1241,7 +1247,11 @@ def _progress(total: int, show: bool, err: TextIO) -> Iterator[Callable[[Outcome
     columns = ("datasheets", BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     bar = Progress(*columns, console=console, transient=True)
     try:
-        bar.start()
+        held = _hold_threads(spared)
+        try:
+            bar.start()
+        finally:
+            held.set()
     except RuntimeError:  # "can't start new thread"
         bar.stop()  # the console as it was
         bar = Progress(*columns, console=console, transient=True, auto_refresh=False)
