@@ -325,14 +325,15 @@ class TrigSignal(DriveSignal):
     _motion_columns: ComplexArray = field(init=False, repr=False)
     _root_grid: FloatArray = field(init=False, repr=False)
     _on_grid: dict[int, FloatArray] = field(init=False, repr=False)
+    _curvature: dict[int, float] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         self._freeze({"coefficients": complex})
         omega = 2.0 * math.pi / self.period
-        k = np.arange(1, len(self.coefficients) + 1)
+        k = _harmonic_numbers(len(self.coefficients))
         # C_k (i k omega)^n: the coefficients of the n-th derivative; as Python complexes,
         # highest harmonic first, for Horner's scheme in the simulator's inner loop
-        derived = [self.coefficients * (1j * k * omega) ** n for n in range(5)]
+        derived = [self.coefficients * f for f in _derivative_factors(self.period, self.harmonics)]
         object.__setattr__(self, "_derived", derived)
         horner = list(zip(*(d.tolist()[::-1] for d in derived[:3]), strict=True))
         object.__setattr__(self, "_horner", horner)
@@ -343,6 +344,7 @@ class TrigSignal(DriveSignal):
         object.__setattr__(self, "_motion_columns", np.stack(derived[1:3], axis=1))
         object.__setattr__(self, "_root_grid", root_grid(self.period, len(self.coefficients)))
         object.__setattr__(self, "_on_grid", {})  # derivatives there, as they are asked for
+        object.__setattr__(self, "_curvature", {})  # of the root searches, by order
 
     @property
     def harmonics(self) -> int:
@@ -427,8 +429,11 @@ class TrigSignal(DriveSignal):
             if n not in self._on_grid:
                 grid = _root_grid_phases(self.period, self.harmonics)
                 self._on_grid[n] = self._from_phases(grid, n)
-        k = np.arange(1, self.harmonics + 1) * (2.0 * math.pi / self.period)
-        curvature = float(np.sum(np.abs(self.coefficients) * k ** (order + 2)))
+        curvature = self._curvature.get(order)
+        if curvature is None:  # the same for every level
+            k = _harmonic_numbers(self.harmonics) * (2.0 * math.pi / self.period)
+            curvature = float(np.sum(np.abs(self.coefficients) * k ** (order + 2)))
+            self._curvature[order] = curvature
         # the search asks for the derivative and its slope at the same times: the
         # exponentials (most of the cost) are computed once for both
         last: list[Any] = [None, None]
@@ -460,7 +465,7 @@ class TrigSignal(DriveSignal):
 def _phases(period: float, harmonics: int, tau: ArrayLike) -> ComplexArray:
     """exp(i k omega tau), k = 1..N, omega = 2 pi / T: one row for each time in ``tau``."""
     t = np.asarray(tau, dtype=float)
-    k = np.arange(1, harmonics + 1)
+    k = _harmonic_numbers(harmonics)
     # exp(i theta) as cos theta + i sin theta, each written in place: np.exp of the
     # imaginary array is exp(0) (cos theta + i sin theta), the same numbers (to the bit
     # here), in 75-88 % of the time, without the complex array of i theta
@@ -471,11 +476,36 @@ def _phases(period: float, harmonics: int, tau: ArrayLike) -> ComplexArray:
     return result
 
 
+@functools.lru_cache(maxsize=16)
+def _harmonic_numbers(harmonics: int) -> FloatArray:
+    """k = 1..N as floats (what numpy makes of the integers in a product with floats, to
+    the bit), made once for each N: read-only."""
+    result = np.arange(1, harmonics + 1, dtype=float)
+    result.flags.writeable = False
+    return result
+
+
+@functools.lru_cache(maxsize=16)
+def _derivative_factors(period: float, harmonics: int) -> tuple[ComplexArray, ...]:
+    """(i k omega)^n for n = 0..4, k = 1..N, omega = 2 pi / T: C_k times these are the
+    coefficients of the n-th derivative. The same for the many signals of one period and
+    N (the two-sine search's, a Fourier series and its draft): made once. Read-only."""
+    factor = 1j * np.arange(1, harmonics + 1) * (2.0 * math.pi / period)
+    powers = tuple(np.asarray(factor**n, dtype=complex) for n in range(5))
+    for power in powers:
+        power.flags.writeable = False
+    return powers
+
+
+@functools.lru_cache(maxsize=16)
 def root_grid(period: float, harmonics: int) -> FloatArray:
     """The times at which a trigonometric signal's root searches start: 0 to T in
     :data:`ROOT_POINTS_PER_HARMONIC` intervals a harmonic. One definition for the grid
-    and for its exponentials (:func:`_root_grid_phases`), which must be the same times."""
-    return np.linspace(0.0, period, ROOT_POINTS_PER_HARMONIC * harmonics + 1)
+    and for its exponentials (:func:`_root_grid_phases`), which must be the same times.
+    Made once for each T and N (the signals of the two-sine search share one): read-only."""
+    result = np.linspace(0.0, period, ROOT_POINTS_PER_HARMONIC * harmonics + 1)
+    result.flags.writeable = False
+    return result
 
 
 @functools.lru_cache(maxsize=2)
