@@ -55,6 +55,11 @@ ROOT_POINTS_PER_HARMONIC = 64
 # (which also holds every crossing, so that no phase can be missed): a cubic through the
 # ends of such an interval starts the root refinement within about 1e-5 of the root.
 SEARCH_POINTS_PER_HARMONIC = 16
+# Up to this many intervals or brackets, a crossing search works on Python floats rather
+# than numpy arrays (:func:`find_crossings`): the same arithmetic, but an operation of
+# numpy costs about a microsecond however few the numbers, and a search has some 25 a
+# step; a float's costs some 50 ns.
+FEW_CROSSINGS = 16
 # From this many harmonics on, a trigonometric signal's value at one time is summed by
 # numpy (N complex exponentials, one product); below it Horner's scheme in Python costs
 # less: about 0.12 us a harmonic, against 2.3 us + 0.02 us a harmonic (3x less at 100).
@@ -519,6 +524,20 @@ def _root_grid_phases(period: float, harmonics: int) -> ComplexArray:
     return result
 
 
+def _settled(
+    lo: Any, hi: Any, f_lo: Any, f_hi: Any, d_lo: Any, d_hi: Any, curvature: float, shortest: float
+) -> tuple[Any, Any]:
+    """Whether intervals hold no crossing, and whether at most one (:func:`find_crossings`);
+    of floats or of arrays alike, the same numbers to the bit. ``d_lo`` and ``d_hi`` are
+    |f'| at the ends."""
+    h = hi - lo
+    bend = curvature * h
+    reach = bend * h / 2.0
+    empty = (abs(f_lo) > d_lo * h + reach) | (abs(f_hi) > d_hi * h + reach)
+    single = (d_lo > bend) | (d_hi > bend) | (h < shortest)
+    return empty, single
+
+
 def find_crossings(
     f: Callable[[FloatArray], FloatArray],
     df: Callable[[FloatArray], FloatArray],
@@ -535,62 +554,128 @@ def find_crossings(
     so the grid is refined where f comes close to zero, down to 1e-13 of the span: a
     crossing that close to a touch is found if f changes sign across it. The single
     zeros are then refined by Newton steps kept inside their bracket by bisection.
-    ``on_grid`` are f and f' on the grid, if known.
+    ``on_grid`` are f and f' on the grid, if known. f and f' are asked at the times of a
+    step at once (f' at those of f), never at no time.
+
+    Up to :data:`FEW_CROSSINGS` intervals or brackets are worked on as Python floats, more
+    as numpy arrays: the same operations on the same numbers, the results the same to the
+    bit, but numpy's overhead of about a microsecond an operation is most of the cost of
+    a few.
     """
     values, slopes = (f(grid), df(grid)) if on_grid is None else on_grid
-    lo, hi = grid[:-1], grid[1:]
-    f_lo, f_hi, d_lo, d_hi = values[:-1], values[1:], slopes[:-1], slopes[1:]
     span = float(grid[-1] - grid[0])
-    brackets: list[tuple[FloatArray, FloatArray, FloatArray, FloatArray]] = []
-    exact = [lo[f_lo == 0.0]]
+    shortest = 1e-13 * span
+    magnitude = np.abs(slopes)  # f' enters as |f'| alone
+    # the intervals not yet settled: lo, hi, f_lo, f_hi, |f'_lo|, |f'_hi|
+    rows: list[Any] = [grid[:-1], grid[1:], values[:-1], values[1:], magnitude[:-1], magnitude[1:]]
+    # lo, hi, f_lo, f_hi of the intervals holding one crossing
+    brackets: list[Any] = [[grid[:0]] * 4]
+    exact: list[Any] = [grid[:-1][values[:-1] == 0.0]]
     for _ in range(64):
-        if not len(lo):
-            break
-        h = hi - lo
-        reach = curvature * h * h / 2.0
-        empty = (np.abs(f_lo) > np.abs(d_lo) * h + reach) | (
-            np.abs(f_hi) > np.abs(d_hi) * h + reach
-        )
-        single = (
-            (np.abs(d_lo) > curvature * h) | (np.abs(d_hi) > curvature * h) | (h < 1e-13 * span)
-        )
-        change = f_lo * f_hi < 0.0
-        done = empty | single
-        take = done & change & ~empty
-        brackets.append((lo[take], hi[take], f_lo[take], f_hi[take]))
-        open_ = ~done
-        lo, hi, f_lo, f_hi, d_lo, d_hi = (v[open_] for v in (lo, hi, f_lo, f_hi, d_lo, d_hi))
-        middle = 0.5 * (lo + hi)
-        f_mid, d_mid = f(middle), df(middle)
-        exact.append(middle[f_mid == 0.0])
-        lo, hi = np.concatenate([lo, middle]), np.concatenate([middle, hi])
-        f_lo, f_hi = np.concatenate([f_lo, f_mid]), np.concatenate([f_mid, f_hi])
-        d_lo, d_hi = np.concatenate([d_lo, d_mid]), np.concatenate([d_mid, d_hi])
+        if len(rows[0]) > FEW_CROSSINGS:
+            lo, hi, f_lo, f_hi, d_lo, d_hi = (np.asarray(v) for v in rows)
+            empty, single = _settled(lo, hi, f_lo, f_hi, d_lo, d_hi, curvature, shortest)
+            take = single & ~empty & (f_lo * f_hi < 0.0)
+            brackets.append([v[take] for v in (lo, hi, f_lo, f_hi)])
+            open_ = ~(empty | single)
+            if not open_.any():
+                break
+            lo, hi, f_lo, f_hi, d_lo, d_hi = (v[open_] for v in (lo, hi, f_lo, f_hi, d_lo, d_hi))
+            middle = 0.5 * (lo + hi)
+            f_mid, d_mid = f(middle), np.abs(df(middle))
+            exact.append(middle[f_mid == 0.0])
+            # the left halves, then the right ones
+            rows = [
+                np.concatenate(pair)
+                for pair in (
+                    (lo, middle),
+                    (middle, hi),
+                    (f_lo, f_mid),
+                    (f_mid, f_hi),
+                    (d_lo, d_mid),
+                    (d_mid, d_hi),
+                )
+            ]
+        else:  # the same, on floats
+            still = []
+            floats = (v.tolist() if isinstance(v, np.ndarray) else v for v in rows)
+            for a, b, f_a, f_b, d_a, d_b in zip(*floats, strict=True):
+                empty, single = _settled(a, b, f_a, f_b, d_a, d_b, curvature, shortest)
+                if single and not empty and f_a * f_b < 0.0:
+                    brackets.append([[a], [b], [f_a], [f_b]])
+                elif not (empty or single):
+                    still.append((a, b, f_a, f_b, d_a, d_b))
+            if not still:
+                break
+            a, b, f_a, f_b, d_a, d_b = (list(v) for v in zip(*still, strict=True))
+            times = [0.5 * (start + end) for start, end in zip(a, b, strict=True)]
+            middle = np.array(times)
+            f_m, d_m = f(middle).tolist(), np.abs(df(middle)).tolist()
+            exact.append([t for t, value in zip(times, f_m, strict=True) if value == 0.0])
+            rows = [a + times, times + b, f_a + f_m, f_m + f_b, d_a + d_m, d_m + d_b]
     # f at both ends is known: on the grid, or where an interval was halved
     lo, hi, f_lo, f_hi = (np.concatenate(parts) for parts in zip(*brackets, strict=True))
     t = lo - f_lo * (hi - lo) / (f_hi - f_lo)
-    active = np.arange(len(t))
+    side = np.sign(f_lo)
     resolution = 4e-16 * span
-    for _ in range(100):
-        if not len(active):
-            break
-        now = t[active]
-        value = f(now)
-        same = np.sign(value) == np.sign(f_lo[active])
-        lo[active] = np.where(same, now, lo[active])
-        hi[active] = np.where(same, hi[active], now)
+    refined: list[Any] = []
+    steps = 0
+    while len(t) > FEW_CROSSINGS and steps < 100:
+        steps += 1
+        value = f(t)
+        same = np.sign(value) == side
+        lo, hi = np.where(same, t, lo), np.where(same, hi, t)
         with np.errstate(divide="ignore", invalid="ignore"):
-            newton = now - value / df(now)
-        low, high = lo[active], hi[active]
+            newton = t - value / df(t)
         # converged before the bracket is asked: near the root, rounding puts the step
         # on either side
-        settled = np.abs(newton - now) <= resolution
-        step = np.where((newton > low) & (newton < high) | settled, newton, 0.5 * (low + high))
-        finished = (value == 0.0) | settled
-        t[active] = np.where(value == 0.0, now, step)
-        active = active[~finished]
-    inside = np.concatenate([t, *exact])
-    return np.unique(inside[(inside > grid[0]) & (inside < grid[-1])])
+        settled = np.abs(newton - t) <= resolution
+        step = np.where((newton > lo) & (newton < hi) | settled, newton, 0.5 * (lo + hi))
+        zero = value == 0.0
+        finished = zero | settled
+        t = np.where(zero, t, step)
+        refined.append(t[finished])
+        going = ~finished
+        t, lo, hi, side = t[going], lo[going], hi[going], side[going]
+    now = list(zip(t.tolist(), lo.tolist(), hi.tolist(), (side > 0.0).tolist(), strict=True))
+    while now and steps < 100:  # the same steps, on floats
+        steps += 1
+        times_now = np.array([n[0] for n in now])
+        unfinished = []
+        for (t_0, low, high, rising), value, slope in zip(
+            now, f(times_now).tolist(), df(times_now).tolist(), strict=True
+        ):
+            if value > 0.0 if rising else value < 0.0:
+                low = t_0
+            else:
+                high = t_0
+            newton = _newton(t_0, value, slope)
+            settled = abs(newton - t_0) <= resolution
+            step = newton if (low < newton < high) or settled else 0.5 * (low + high)
+            if value == 0.0:
+                refined.append([t_0])
+            elif settled:
+                refined.append([step])
+            else:
+                unfinished.append((step, low, high, rising))
+        now = unfinished
+    refined.append([n[0] for n in now])  # those unfinished after 100 steps, where they are
+    found = np.concatenate([*refined, *exact])
+    inside = found[(found > grid[0]) & (found < grid[-1])]
+    # np.unique's sort and comparison of neighbours, without its overhead (90 us a call)
+    inside.sort()
+    later = inside[1:]
+    distinct: FloatArray = np.concatenate([inside[:1], later[later != inside[:-1]]])
+    return distinct
+
+
+def _newton(t: float, value: float, slope: float) -> float:
+    """The Newton step t - value/slope, of floats as numpy takes it: inf or nan where the
+    slope is 0, where Python raises."""
+    if slope != 0.0:
+        return t - value / slope
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return float(t - np.float64(value) / slope)
 
 
 def ideal_signal(

@@ -344,6 +344,59 @@ def test_the_crossing_search_asks_for_no_time_twice() -> None:
     assert len(asked) == len(set(asked))
 
 
+@pytest.mark.parametrize(
+    "signal",
+    [
+        two_sine_signal(STROKE, 2500.0, 0.25, math.pi),  # a minimum as flat as t^4
+        two_sine_signal(STROKE, 2500.0, 0.3, 2.0),
+        fourier_signal(_ideal(Mode.CONTINUOUS_SLIP_SLIP), 7, STROKE),
+        fourier_signal(_ideal(Mode.DISCRETE_STICK_SLIP), 40, STROKE),
+    ],
+    ids=["two-sine flat", "two-sine", "fourier 7", "fourier 40"],
+)
+def test_the_crossing_search_on_floats_is_that_on_arrays(
+    monkeypatch: pytest.MonkeyPatch, signal: TrigSignal
+) -> None:
+    """A search works on few intervals and brackets as Python floats, on many as numpy
+    arrays (FEW_CROSSINGS): the same steps, so the crossings are the same to the bit
+    whichever way each step is taken, and f is asked at the same times."""
+    import calc.signals
+
+    levels = [0.0, 0.3 * signal.peak_acceleration(), -0.9 * signal.peak_acceleration()]
+
+    def search(few: int) -> list[tuple[bytes, list[float]]]:
+        monkeypatch.setattr(calc.signals, "FEW_CROSSINGS", few)
+        fresh = TrigSignal(signal.period, signal.offset, signal.coefficients)
+        asked: list[float] = []
+        phases = calc.signals._phases
+
+        def counted(period: float, harmonics: int, tau: np.ndarray) -> np.ndarray:  # type: ignore[type-arg]
+            asked.extend(np.ravel(tau).tolist())
+            return phases(period, harmonics, tau)
+
+        monkeypatch.setattr(calc.signals, "_phases", counted)
+        found = [fresh.acceleration_crossings(level).tobytes() for level in levels]
+        found += [fresh._peaks().tobytes(), fresh._roots(1, 0.0).tobytes()]
+        monkeypatch.setattr(calc.signals, "_phases", phases)
+        return [(roots, asked) for roots in found]
+
+    on_floats, on_arrays = search(10**9), search(0)
+    assert on_floats == on_arrays
+    assert any(len(roots) for roots, _ in on_floats)
+
+
+def test_a_newton_step_of_floats_divides_as_numpy() -> None:
+    """Where f' is 0 the step is numpy's inf or nan (the bracket then halves), where
+    Python's division raises."""
+    from calc.signals import _newton
+
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for value, slope in [(2.0, 0.0), (2.0, -0.0), (-2.0, 0.0), (0.0, 0.0), (1.0, 4.0)]:
+            expected = np.float64(1.0) - np.float64(value) / np.float64(slope)
+            assert _newton(1.0, value, slope) == pytest.approx(expected, nan_ok=True, rel=0)
+            assert math.copysign(1.0, _newton(1.0, value, slope)) == np.copysign(1.0, expected)
+
+
 def test_derivatives_on_the_root_grid_are_those_of_the_root_search(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
