@@ -597,14 +597,15 @@ def find_crossings(
                 )
             ]
         else:  # the same, on floats
-            still = []
-            floats = (v.tolist() if isinstance(v, np.ndarray) else v for v in rows)
-            for a, b, f_a, f_b, d_a, d_b in zip(*floats, strict=True):
+            still, taken = [], []
+            for a, b, f_a, f_b, d_a, d_b in zip(*map(_floats, rows), strict=True):
                 empty, single = _settled(a, b, f_a, f_b, d_a, d_b, curvature, shortest)
                 if single and not empty and f_a * f_b < 0.0:
-                    brackets.append([[a], [b], [f_a], [f_b]])
+                    taken.append((a, b, f_a, f_b))
                 elif not (empty or single):
                     still.append((a, b, f_a, f_b, d_a, d_b))
+            if taken:
+                brackets.append([list(v) for v in zip(*taken, strict=True)])
             if not still:
                 break
             a, b, f_a, f_b, d_a, d_b = (list(v) for v in zip(*still, strict=True))
@@ -614,30 +615,37 @@ def find_crossings(
             exact.append([t for t, value in zip(times, f_m, strict=True) if value == 0.0])
             rows = [a + times, times + b, f_a + f_m, f_m + f_b, d_a + d_m, d_m + d_b]
     # f at both ends is known: on the grid, or where an interval was halved
-    lo, hi, f_lo, f_hi = (np.concatenate(parts) for parts in zip(*brackets, strict=True))
-    t = lo - f_lo * (hi - lo) / (f_hi - f_lo)
-    side = np.sign(f_lo)
     resolution = 4e-16 * span
     refined: list[Any] = []
     steps = 0
-    while len(t) > FEW_CROSSINGS and steps < 100:
-        steps += 1
-        value = f(t)
-        same = np.sign(value) == side
-        lo, hi = np.where(same, t, lo), np.where(same, hi, t)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            newton = t - value / df(t)
-        # converged before the bracket is asked: near the root, rounding puts the step
-        # on either side
-        settled = np.abs(newton - t) <= resolution
-        step = np.where((newton > lo) & (newton < hi) | settled, newton, 0.5 * (lo + hi))
-        zero = value == 0.0
-        finished = zero | settled
-        t = np.where(zero, t, step)
-        refined.append(t[finished])
-        going = ~finished
-        t, lo, hi, side = t[going], lo[going], hi[going], side[going]
-    now = list(zip(t.tolist(), lo.tolist(), hi.tolist(), (side > 0.0).tolist(), strict=True))
+    if sum(len(parts[0]) for parts in brackets) > FEW_CROSSINGS:
+        lo, hi, f_lo, f_hi = (np.concatenate(parts) for parts in zip(*brackets, strict=True))
+        t = lo - f_lo * (hi - lo) / (f_hi - f_lo)
+        side = np.sign(f_lo)
+        while len(t) > FEW_CROSSINGS and steps < 100:
+            steps += 1
+            value = f(t)
+            same = np.sign(value) == side
+            lo, hi = np.where(same, t, lo), np.where(same, hi, t)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                newton = t - value / df(t)
+            # converged before the bracket is asked: near the root, rounding puts the step
+            # on either side
+            settled = np.abs(newton - t) <= resolution
+            step = np.where((newton > lo) & (newton < hi) | settled, newton, 0.5 * (lo + hi))
+            zero = value == 0.0
+            finished = zero | settled
+            t = np.where(zero, t, step)
+            refined.append(t[finished])
+            going = ~finished
+            t, lo, hi, side = t[going], lo[going], hi[going], side[going]
+        now = list(zip(t.tolist(), lo.tolist(), hi.tolist(), (side > 0.0).tolist(), strict=True))
+    else:  # the same start, on floats: (t, lo, hi, whether f rises from lo)
+        now = [
+            (a - f_a * (b - a) / (f_b - f_a), a, b, f_a > 0.0)
+            for parts in brackets
+            for a, b, f_a, f_b in zip(*map(_floats, parts), strict=True)
+        ]
     while now and steps < 100:  # the same steps, on floats
         steps += 1
         times_now = np.array([n[0] for n in now])
@@ -660,13 +668,17 @@ def find_crossings(
                 unfinished.append((step, low, high, rising))
         now = unfinished
     refined.append([n[0] for n in now])  # those unfinished after 100 steps, where they are
-    found = np.concatenate([*refined, *exact])
-    inside = found[(found > grid[0]) & (found < grid[-1])]
-    # np.unique's sort and comparison of neighbours, without its overhead (90 us a call)
-    inside.sort()
-    later = inside[1:]
-    distinct: FloatArray = np.concatenate([inside[:1], later[later != inside[:-1]]])
-    return distinct
+    # each once, in order: np.unique's answer, without its 90 us a call
+    first, last = float(grid[0]), float(grid[-1])
+    inside = sorted(t for part in (*refined, *exact) for t in _floats(part) if first < t < last)
+    distinct = [t for i, t in enumerate(inside) if not i or t != inside[i - 1]]
+    return np.array(distinct, dtype=float)
+
+
+def _floats(values: Any) -> list[float]:
+    """An array's numbers as Python floats; a list of them as it is."""
+    floats: list[float] = values.tolist() if isinstance(values, np.ndarray) else values
+    return floats
 
 
 def _newton(t: float, value: float, slope: float) -> float:
