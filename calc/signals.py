@@ -668,7 +668,7 @@ def find_crossings(
                 unfinished.append((step, low, high, rising))
         now = unfinished
     refined.append([n[0] for n in now])  # those unfinished after 100 steps, where they are
-    # each once, in order: np.unique's answer, without its 90 us a call
+    # each once, in order, as np.unique gives them (whose call costs some 18 us)
     first, last = float(grid[0]), float(grid[-1])
     inside = sorted(t for part in (*refined, *exact) for t in _floats(part) if first < t < last)
     distinct = [t for i, t in enumerate(inside) if not i or t != inside[i - 1]]
