@@ -984,22 +984,29 @@ def test_progress_on_a_terminal(inertia_command: str, tmp_path: Path) -> None:
     """The bar, with its count; its thread is started after the workers are forked:
     Python 3.12 on warns of a fork in a process with threads (the child can deadlock on
     a lock one of them held), and did at every batch on a terminal."""
-    leader, follower = pty.openpty()
     inclined = write(tmp_path, "inclined.yaml", INCLINED)
-    process = subprocess.Popen(
+    text = _shown_on_a_terminal(
         [inertia_command, "datasheet", str(PAPER_MOTOR), str(inclined), "-o",
          str(tmp_path / "out"), "--format", "html", "--jobs", "2"],
-        stdin=follower, stdout=follower, stderr=follower, close_fds=True,
-        env={**os.environ, "PYTHONWARNINGS": "default::DeprecationWarning"},
+        {**os.environ, "PYTHONWARNINGS": "default::DeprecationWarning"},
     )  # fmt: skip
+    assert "2 of 2 motor files made into datasheets" in text
+    assert re.search(r"datasheets .*[0-2]/2", text)  # the bar, with its count
+    assert "fork()" not in text
+
+
+def _shown_on_a_terminal(command: list[str], env: dict[str, str] | None = None) -> str:
+    """What ``command`` shows on a terminal (a pty), its stdin, stdout and stderr there;
+    checked to end with exit code 0."""
+    leader, follower = pty.openpty()
+    process = subprocess.Popen(
+        command, stdin=follower, stdout=follower, stderr=follower, close_fds=True, env=env
+    )
     os.close(follower)
     shown = read_terminal(leader)
     assert process.wait(timeout=120) == 0
     os.close(leader)
-    text = shown.decode("utf-8", "replace")
-    assert "2 of 2 motor files made into datasheets" in text
-    assert re.search(r"datasheets .*[0-2]/2", text)  # the bar, with its count
-    assert "fork()" not in text
+    return shown.decode("utf-8", "replace")
 
 
 # The progress bar refused the thread that redraws it, as at a pids limit
@@ -1044,20 +1051,14 @@ def test_the_bar_leaves_room_for_the_threads_of_a_first_pdf(
     nothing made. The bar's thread now starts only where four more could start
     beside it (those held then let go, ``Thread``), else the bar is drawn as each
     datasheet is made; with no PDF to make it starts as before."""
-    leader, follower = pty.openpty()
-    process = subprocess.Popen(
+    shown = _shown_on_a_terminal(
         [sys.executable, "-c", FOUR_THREADS_MORE + MAIN, "datasheet",
          str(_two_motors(tmp_path)), "-o", str(tmp_path / "out"), "--format", formats,
          "--jobs", "1"],
-        stdin=follower, stdout=follower, stderr=follower, close_fds=True,
-        env={**os.environ, "STARTED": str(tmp_path / "started")},
+        {**os.environ, "STARTED": str(tmp_path / "started")},
     )  # fmt: skip
-    os.close(follower)
-    shown = read_terminal(leader)
-    assert process.wait(timeout=120) == 0
-    os.close(leader)
     assert (tmp_path / "started").read_text() == started
-    assert re.search(r"datasheets .*[0-2]/2", shown.decode("utf-8", "replace"))
+    assert re.search(r"datasheets .*[0-2]/2", shown)
     assert len(files_in(tmp_path / "out")) == 3 + formats.count("pdf") * 2
 
 
@@ -1068,18 +1069,11 @@ def test_a_bar_refused_its_thread_is_drawn_as_each_datasheet_is_made(
     """On a terminal, where the system refused the bar the thread that redraws it as
     its clock ticks, the batch ended in a traceback with nothing made (exit code 1). The
     bar is now drawn as each datasheet is made."""
-    leader, follower = pty.openpty()
-    process = subprocess.Popen(
+    text = _shown_on_a_terminal(
         [sys.executable, "-c", BAR_THREAD_REFUSED + MAIN,
          "datasheet", str(_two_motors(tmp_path)), "-o", str(tmp_path / "out"), "--format",
-         "html", "--jobs", jobs],
-        stdin=follower, stdout=follower, stderr=follower, close_fds=True,
+         "html", "--jobs", jobs]
     )  # fmt: skip
-    os.close(follower)
-    shown = read_terminal(leader)
-    assert process.wait(timeout=120) == 0
-    os.close(leader)
-    text = shown.decode("utf-8", "replace")
     assert "Traceback" not in text
     assert re.search(r"datasheets .*[0-2]/2", text)  # the bar, with its count
     assert "2 of 2 motor files made into datasheets" in text
