@@ -484,7 +484,7 @@ def _worker_setup(
     _collect_less(formats)  # where PDFs are made, Pango's first thread ('[pango] FcInit')
     gc.freeze()  # the libraries' objects, for as long as the worker lives
     try:
-        _Worker.held = _hold_threads(PANGO_THREADS if "pdf" in formats else 0)
+        _Worker.held = _hold_threads(_pango_threads(formats))
     except RuntimeError as exc:
         _refused(ready, exc)
     _Worker.active = True
@@ -497,6 +497,12 @@ def _worker_setup(
 # first datasheet, none to three in a later one, with 4 threads at once at most (each
 # worker's counted as GLib started and ended them, in batches of motors/ on 2 workers).
 PANGO_THREADS = 4
+
+
+def _pango_threads(formats: frozenset[str]) -> int:
+    """The threads Pango starts at once in a process's first PDF, of ``formats``: none
+    where it makes no PDF."""
+    return PANGO_THREADS if "pdf" in formats else 0
 
 
 def _hold_threads(count: int) -> threading.Event:
@@ -895,7 +901,7 @@ def _run(
         started = _pool(size, formats, err)
     if started is None:
         with (
-            _progress(len(todo), show, err, PANGO_THREADS if "pdf" in formats else 0) as advance,
+            _progress(len(todo), show, err, _pango_threads(formats)) as advance,
             _fewer_collections(formats) if todo else nullcontext(),  # nothing to import
         ):
             for index, job in enumerate(todo):
