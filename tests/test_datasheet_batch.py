@@ -1010,15 +1010,23 @@ def _shown_on_a_terminal(command: list[str], env: dict[str, str] | None = None) 
 
 
 # The progress bar refused the thread that redraws it, as at a pids limit
-BAR_THREAD_REFUSED = """
-import threading
-start = threading.Thread.start
+def _threads_refused(which: str) -> str:
+    """Code for `python -c`, before the command, that has the system refuse every thread
+    for which ``which`` holds, as at a limit on them: an expression of the thread
+    ``self``, ``parent`` (the command's pid, not a worker's) and ``batch``."""
+    return f"""
+import os, threading
+from calc.report import batch
+parent, start = os.getpid(), threading.Thread.start
 def refused(self):
-    if type(self).__name__ == "_RefreshThread":
+    if {which}:
         raise RuntimeError("can't start new thread")
     return start(self)
 threading.Thread.start = refused
 """
+
+
+BAR_THREAD_REFUSED = _threads_refused('type(self).__name__ == "_RefreshThread"')
 
 
 # Room for four threads beside the main one, as at a pids limit of 5; the kinds of those
@@ -1246,16 +1254,7 @@ def test_ctrl_c_finishes_only_the_datasheets_in_hand(inertia_command: str, tmp_p
 
 
 # The thread that terminates the workers at a second Ctrl-C refused, as at a pids limit
-TERMINATING_REFUSED = """
-import threading
-from calc.report import batch
-start = threading.Thread.start
-def refused(self):
-    if getattr(self, "_target", None) is batch._terminate_until:
-        raise RuntimeError("can't start new thread")
-    return start(self)
-threading.Thread.start = refused
-"""
+TERMINATING_REFUSED = _threads_refused('getattr(self, "_target", None) is batch._terminate_until')
 
 
 @pytest.mark.slow
@@ -1856,25 +1855,10 @@ def refused(self):
     raise RuntimeError("can't start new thread")
 process._ExecutorManagerThread.start = refused
 """
-FEEDER_REFUSED = """
-import os, threading
-parent, start = os.getpid(), threading.Thread.start
-def refused(self):
-    if os.getpid() == parent and self.name == "QueueFeederThread":
-        raise RuntimeError("can't start new thread")
-    return start(self)
-threading.Thread.start = refused
-"""
-WORKER_THREAD_REFUSED = """
-import os, threading
-from calc.report import batch
-parent, start = os.getpid(), threading.Thread.start
-def refused(self):
-    if os.getpid() != parent and self._target is batch._watch_parent:
-        raise RuntimeError("can't start new thread")
-    return start(self)
-threading.Thread.start = refused
-"""
+FEEDER_REFUSED = _threads_refused('os.getpid() == parent and self.name == "QueueFeederThread"')
+WORKER_THREAD_REFUSED = _threads_refused(
+    "os.getpid() != parent and self._target is batch._watch_parent"
+)
 # A worker given its own thread and no other, as at a pids limit of 9 to 14 with two
 # workers: room for their own threads, not for those each holds for Pango's
 WORKER_GIVEN_ONE_THREAD = """
