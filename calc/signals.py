@@ -495,7 +495,7 @@ def _derivative_factors(period: float, harmonics: int) -> tuple[ComplexArray, ..
     """(i k omega)^n for n = 0..4, k = 1..N, omega = 2 pi / T: C_k times these are the
     coefficients of the n-th derivative. The same for the many signals of one period and
     N (the two-sine search's, a Fourier series and its draft): made once. Read-only."""
-    factor = 1j * np.arange(1, harmonics + 1) * (2.0 * math.pi / period)
+    factor = 1j * _harmonic_numbers(harmonics) * (2.0 * math.pi / period)
     powers = tuple(np.asarray(factor**n, dtype=complex) for n in range(5))
     for power in powers:
         power.flags.writeable = False
