@@ -1435,10 +1435,14 @@ def render_table(sizing: Sizing) -> str:
         motion, propulsion = answer.mode.label.split(" ")
         table.add_column(Text(f"{motion}\n{propulsion}"), justify="right", no_wrap=True)
     q = exact_number(sizing.q)
+    # beyond an actuator limit, f and a_R read beyond it, as `inertia modes` writes them
+    actuator = sizing.motor.actuator
+    max_f = None if actuator is None else actuator.max_frequency
+    max_a = None if actuator is None else actuator.max_acceleration
     rows: list[tuple[str, Any]] = [
         (_value_title(sizing), lambda a: _value_cell(sizing, a)),
-        ("a_R [m/s²]", lambda a: significant(a.result.rod_acceleration)),
-        ("f [Hz]", lambda a: significant(a.result.frequency)),
+        ("a_R [m/s²]", lambda a: significant(a.result.rod_acceleration, limit=max_a)),
+        ("f [Hz]", lambda a: significant(a.result.frequency, limit=max_f)),
         ("v̄∞ [mm/s]", lambda a: significant(a.result.velocity * 1e3)),
         ("x̄∞ [µm]", lambda a: significant(a.result.step * 1e6)),
         (f"p_{q}", lambda a: str(a.result.startup_periods)),

@@ -25,13 +25,20 @@ SI_COLUMNS = (
 )  # fmt: skip
 
 
-def _columns(q: float) -> list[tuple[str, Callable[[ModeResult], str]]]:
+def _columns(evaluation: Evaluation) -> list[tuple[str, Callable[[ModeResult], str]]]:
+    """The columns of the table and the Markdown: a drive frequency or rod acceleration
+    beyond the actuator's limit reads beyond it, not as the limit rounded (a frequency
+    of 1574.7236 Hz over a limit of 1574.72 Hz is 1574.724, where 'no: f' says it fails)."""
+    q = evaluation.q
+    actuator = evaluation.motor.actuator
+    max_f = None if actuator is None else actuator.max_frequency
+    max_a = None if actuator is None else actuator.max_acceleration
     return [
         ("mode", lambda r: str(r.mode)),
         ("κ", lambda r: kappa_text(r.kappa)),
-        ("a_R [m/s²]", lambda r: _significant(r.rod_acceleration)),
+        ("a_R [m/s²]", lambda r: _significant(r.rod_acceleration, limit=max_a)),
         ("T [µs]", lambda r: _significant(r.period * 1e6)),
-        ("f [Hz]", lambda r: _significant(r.frequency)),
+        ("f [Hz]", lambda r: _significant(r.frequency, limit=max_f)),
         ("x̄∞ [µm]", lambda r: _significant(r.step * 1e6)),
         ("v̄∞ [mm/s]", lambda r: _significant(r.velocity * 1e3)),
         (f"p_{exact_number(q)}", lambda r: str(r.startup_periods)),
@@ -153,7 +160,7 @@ def render_table(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str:
     for result in ordered:
         motion, propulsion = result.mode.label.split(" ")
         table.add_column(Text(f"{motion}\n{propulsion}"), justify="right", no_wrap=True)
-    for title, cell in _columns(evaluation.q)[1:]:
+    for title, cell in _columns(evaluation)[1:]:
         table.add_row(Text(title), *(Text(cell(r)) for r in ordered))
     if _limited(evaluation):
         table.add_row(Text("within limits"), *(Text(_limits_cell(r)) for r in ordered))
@@ -203,7 +210,7 @@ def render_markdown(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str
     """A GitHub-flavoured Markdown table of `inertia modes` (templates/modes.md.j2)."""
     from calc.templating import render
 
-    columns = _columns(evaluation.q)
+    columns = _columns(evaluation)
     if _limited(evaluation):
         columns.append(("within limits", _limits_cell))
     rows = [

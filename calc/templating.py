@@ -6,6 +6,7 @@ number-formatting filter.
 from __future__ import annotations
 
 import functools
+import math
 import re
 from importlib import resources
 from typing import TYPE_CHECKING, Any
@@ -16,11 +17,17 @@ if TYPE_CHECKING:
     import jinja2
 
 
-def significant(value: float, digits: int = 6, trim: bool = False) -> str:
+def significant(
+    value: float, digits: int = 6, trim: bool = False, limit: float | None = None
+) -> str:
     """A number to ``digits`` significant digits, trailing zeros kept: 52.5000, 1333.57;
     with ``trim``, trailing zeros dropped as by ``:g`` (0.5, 4.9). A number with more
     whole digits than that is written in full, as the sentences write it
-    (:func:`calc.modes.in_full`): 1244928, not 1.24493e+06.
+    (:func:`calc.modes.in_full`): 1244928, not 1.24493e+06. Given the upper ``limit`` it
+    is held to (an actuator's, in the same unit), a value is written with as many more
+    digits as it takes to read above the limit where it is above it, and not where it is
+    not: a drive frequency of 1574.7236 Hz beyond a limit of 1574.72 Hz is 1574.724, not
+    the limit.
 
     Examples
     --------
@@ -30,9 +37,22 @@ def significant(value: float, digits: int = 6, trim: bool = False) -> str:
     ('1244928', '-25000000', '4.00000e-05')
     >>> significant(1.2345678e22)
     '12345678000000000000000'
+    >>> significant(1574.7236, limit=1574.72), significant(1574.7251, limit=1574.7252)
+    ('1574.724', '1574.725')
+    >>> significant(1574.7236, limit=1574.725), significant(2227.0, limit=1574.72)
+    ('1574.72', '2227.00')
     """
-    text = f"{value:.{digits}g}" if trim else f"{value:#.{digits}g}".rstrip(".")
-    return whole_digits(value) if "e+" in text else text
+
+    def written(digits: int) -> str:
+        text = f"{value:.{digits}g}" if trim else f"{value:#.{digits}g}".rstrip(".")
+        return whole_digits(value) if "e+" in text else text
+
+    text = written(digits)
+    if limit is not None and math.isfinite(value):
+        while digits < 17 and (float(text) > limit) != (value > limit):
+            digits += 1
+            text = written(digits)
+    return text
 
 
 # Advance widths in em of DejaVu Sans, the datasheet's font, regular and bold, for the

@@ -256,6 +256,43 @@ def test_modes_table_holds_the_modes_to_the_actuator_limits(tmp_path: Path) -> N
     assert re.search(r"within limits( +yes){4}\n", full)
 
 
+def _limited_to_its_own_frequency(tmp_path: Path) -> tuple[Path, float, float]:
+    """The paper's motor limited to its continuous stick-slip frequency and rod
+    acceleration at kappa = 1 written to 6 and 8 digits, each a little below the value:
+    1574.7236... Hz against 1574.72 Hz, 123.987725... m/s^2 against 123.98772 m/s^2."""
+    from calc.evaluation import evaluate
+    from calc.motorfile import load_motor
+
+    result = evaluate(load_motor(MOTOR)).mode("continuous-stick-slip")
+    motor = tmp_path / "lim.yaml"
+    motor.write_text(
+        PAPER_MOTOR.read_text(encoding="utf-8")
+        + "actuator:\n  max_frequency: 1574.72 Hz\n  max_acceleration: 123.98772 m/s^2\n",
+        encoding="utf-8",
+    )
+    return motor, result.frequency, result.rod_acceleration
+
+
+def test_modes_table_writes_a_value_beyond_its_actuator_limit_beyond_it(tmp_path: Path) -> None:
+    """A drive frequency of 1574.7236 Hz beyond a max_frequency of 1574.72 Hz was shown
+    as 1574.72, the limit, beside 'no: f': it reads beyond it now, in the table and the
+    Markdown; values within a limit, or without one, keep their 6 digits."""
+    motor, frequency, acceleration = _limited_to_its_own_frequency(tmp_path)
+    assert frequency > 1574.72  # the case at hand: beyond the limit, and 6 digits of it
+    assert f"{frequency:.6g}" == "1574.72"
+    assert acceleration > 123.98772  # beyond too, and its 6 digits read so already
+    assert f"{acceleration:.6g}" == "123.988"
+    table = invoke("modes", str(motor)).stdout
+    assert re.search(r"\n f \[Hz\] +2227\.00 +1574\.724 +749\.868 +1113\.50\n", table), table
+    assert re.search(r"\n a_R \[m/s²\] +247\.975 +123\.988 +123\.988 +247\.975\n", table)
+    assert re.search(r"\n within limits +no: f, a_R +no: f, a_R +no: a_R +no: a_R\n", table)
+    md = invoke("modes", str(motor), "--format", "markdown").stdout
+    assert "| 635.032 | 1574.724 | 38.0952 |" in md, md
+    assert "| 1574.72 |" not in md
+    # without the limits, the same motor's table is as before
+    assert re.search(r"\n f \[Hz\] +2227\.00 +1574\.72 +749\.868", invoke("modes", MOTOR).stdout)
+
+
 def test_modes_table_of_an_actuator_section_that_sets_no_limit(tmp_path: Path) -> None:
     """An actuator section that sets no limit (``actuator: {}``), of which `inertia check`
     says the file states none, was said to hold the modes to limits: 'actuator limits:  (a_R:

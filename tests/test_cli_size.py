@@ -34,6 +34,25 @@ def _json(*args: str):  # type: ignore[no-untyped-def]
     return json.loads(result.stdout)
 
 
+def test_table_writes_a_value_beyond_its_actuator_limit_beyond_it(tmp_path: Path) -> None:
+    """Just above kappa = 1 continuous slip-slip runs at 1574.7236 Hz; against a
+    max_frequency of 1574.72 Hz the table showed 1574.72, the limit, over 'no: f, a_R'.
+    It reads beyond it, as `inertia modes` writes it."""
+    motor = tmp_path / "lim.yaml"
+    motor.write_text(
+        PAPER_MOTOR.read_text(encoding="utf-8")
+        + "actuator:\n  max_frequency: 1574.72 Hz\n  max_acceleration: 123.98772 m/s^2\n",
+        encoding="utf-8",
+    )
+    args = (str(motor), "--target-velocity", "50mm/s", "--mode", "continuous-slip-slip")
+    frequency = _json(*args)["modes"][0]["indicators"]["frequency"]
+    assert frequency > 1574.72  # the case at hand: beyond the limit, and 6 digits of it
+    assert f"{frequency:.6g}" == "1574.72"
+    table = invoke(*args).stdout
+    assert "\n f [Hz]             1574.724\n" in table, table
+    assert "\n within limits    no: f, a_R\n" in table
+
+
 def test_table_of_an_actuator_section_that_sets_no_limit(tmp_path: Path) -> None:
     """``actuator: {}`` sets no limit, as `inertia check` says of it; the table had a row
     'within limits' of 'yes' in every mode. A limit of the frequency alone keeps it."""

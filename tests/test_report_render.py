@@ -120,6 +120,19 @@ def test_user_text_stays_text_in_the_pdf(hostile: tuple[str, bytes]) -> None:
         assert all(x.get_object().get("/Subtype") != "/Image" for x in xobjects.values())
 
 
+def test_the_mode_table_writes_a_value_beyond_its_actuator_limit_beyond_it() -> None:
+    """The table-2 values are those of `inertia modes`, in its digits: a drive frequency
+    of 1574.7236 Hz beyond a max_frequency of 1574.72 Hz was 1574.72, the limit, there as
+    in `inertia modes`; it reads beyond it in both now."""
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
+    motor = parse_motor(text + "actuator:\n  max_frequency: 1574.72 Hz\n", "lim.yaml")
+    html = render_html(build_datasheet(motor, date=DATE))
+    row = re.search(r"drive frequency.*?</tr>", html[html.index("table 2 of the paper") :], re.S)
+    assert row is not None
+    values = re.findall(r'<span class="value">([^<]*)</span>', row.group(0))
+    assert values == ["749.868", "1574.724", "1113.50", "2227.00"], values
+
+
 def test_the_fetcher_fetches_data_urls_only(tmp_path: Path) -> None:
     fetcher = data_only_fetcher()
     assert fetcher.fetch("data:text/plain,inert").read() == b"inert"

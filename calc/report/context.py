@@ -97,6 +97,9 @@ class Cell:
     value: float
     equation: str = ""
     best: bool = False
+    limit: float | None = None
+    """The actuator's upper limit of the value, where it has one: a value beyond it is
+    written with the digits that show it is beyond (as `inertia modes` writes it)."""
 
 
 @dataclass(frozen=True)
@@ -439,6 +442,7 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
         factor: float = 1.0,
         fmt: Format = "sig",
         rank: RankBy | None = None,
+        limit: float | None = None,
     ) -> Row:
         # SI times the display unit's exact power of ten, as `inertia modes` and the box
         # write it: dividing by the inexact 1e-6 rounded 0.007152845 m, 7152.8449999... µm,
@@ -448,16 +452,20 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
                 getattr(r, field) * factor if factor != 1.0 else getattr(r, field),
                 r.mode.equations.get(field, "").replace("-", "\u2013"),  # 55–56, as 6–9
                 rank is not None and ranks[rank][r.mode] == 1,
+                limit,
             )
             for r in results
         )
         return Row(name, symbol, unit, fmt, cells)
 
+    actuator = evaluation.motor.actuator
+    max_f = None if actuator is None else actuator.max_frequency
+    max_a = None if actuator is None else actuator.max_acceleration
     return (
         row("rod acceleration factor", Symbol("κ"), "", "kappa", fmt="kappa"),
-        row("rod acceleration", Symbol("a", "R"), "m/s²", "rod_acceleration"),
+        row("rod acceleration", Symbol("a", "R"), "m/s²", "rod_acceleration", limit=max_a),
         row("period", Symbol("T"), "µs", "period", 1e6),
-        row("drive frequency", Symbol("f"), "Hz", "frequency"),
+        row("drive frequency", Symbol("f"), "Hz", "frequency", limit=max_f),
         row("steady-state step", Symbol("x̄", "∞"), "µm", "step", 1e6),
         row("steady-state velocity", Symbol("v̄", "∞"), "mm/s", "velocity", 1e3, rank="velocity"),
         row("start-up periods", Symbol("p", q), "", "startup_periods", fmt="count"),
