@@ -28,7 +28,7 @@ from calc.errors import (
     shortened,
 )
 from calc.modes import rounded_out
-from calc.motor import Motor, Number, Quantity, Source
+from calc.motor import Friction, Motor, Number, Quantity, Requirements, Source
 from calc.units import no_unit
 from calc.yamlfile import (
     CORE_NUMBER,
@@ -123,9 +123,8 @@ def _validated(document: YamlDocument, data: bytes) -> Motor:
     try:
         motor = Motor.model_validate(document.data)
     except ValidationError as exc:
-        found = [
-            _problem(error, document) for error in exc.errors() if not _merged(error, document)
-        ]
+        errors = [*exc.errors(), *_section_checks(exc.errors(), document.data)]
+        found = [_problem(error, document) for error in errors if not _merged(error, document)]
         # an alias or a number too large was read as no value: said once, not twice
         problems = [*read, *(p for p in found if not _under(p.field, document.unread))]
     else:
@@ -135,6 +134,42 @@ def _validated(document: YamlDocument, data: bytes) -> Motor:
             motor._source = Source(document.file, hashlib.sha256(data).hexdigest(), document)
             return motor
     raise InputError(sorted(problems, key=lambda p: (p.line or 0, p.column or 0))) from None
+
+
+# The sections whose values are checked against each other once each is valid (mu_0 >=
+# mu_d, min_step <= max_step), which pydantic checks only where every value of the
+# section is valid.
+_CHECKED_SECTIONS: dict[tuple[str, ...], type[BaseModel]] = {
+    ("friction",): Friction,
+    ("requirements",): Requirements,
+}
+
+
+def _section_checks(errors: list[ErrorDetails], data: object) -> list[ErrorDetails]:
+    """The checks of a section between its values, of the values that are valid, where
+    another value of the section (or an unknown key in it) is not, so that they are said
+    with it rather than only once it is mended: 'friction.colour: unknown key' and 'mu_0 =
+    0.1 is below mu_d = 0.16' at once."""
+    found: list[ErrorDetails] = []
+    for loc, model in _CHECKED_SECTIONS.items():
+        section = data
+        for key in loc:
+            section = section.get(key) if isinstance(section, dict) else None
+        if not isinstance(section, dict):
+            continue
+        failed = {
+            e["loc"][len(loc)]
+            for e in errors
+            if e["loc"][: len(loc)] == loc and len(e["loc"]) > len(loc)
+        }
+        if not failed:
+            continue  # every value valid: pydantic checked them, or a check failed at loc
+        valid = {key: value for key, value in section.items() if key not in failed}
+        try:
+            model.model_validate(valid)
+        except ValidationError as exc:
+            found += [{**e, "loc": (*loc, *e["loc"])} for e in exc.errors() if e["type"] == "motor"]
+    return found
 
 
 def _merged(error: ErrorDetails, document: YamlDocument) -> bool:
@@ -158,7 +193,8 @@ def validated_variant(data: dict[str, Any]) -> Motor:
         return Motor.model_validate(data)
     except ValidationError as exc:
         document = YamlDocument(data, "")
-        problems = [_problem(error, document) for error in exc.errors()]
+        errors = [*exc.errors(), *_section_checks(exc.errors(), data)]
+        problems = [_problem(error, document) for error in errors]
         raise InputError([Problem(p.message, field=p.field) for p in problems]) from None
 
 
