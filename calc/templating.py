@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import functools
 import math
+import operator
 import re
 from importlib import resources
 from typing import TYPE_CHECKING, Any
@@ -18,16 +19,20 @@ if TYPE_CHECKING:
 
 
 def significant(
-    value: float, digits: int = 6, trim: bool = False, limit: float | None = None
+    value: float,
+    digits: int = 6,
+    trim: bool = False,
+    limit: float | None = None,
+    bound: str = "max",
 ) -> str:
     """A number to ``digits`` significant digits, trailing zeros kept: 52.5000, 1333.57;
     with ``trim``, trailing zeros dropped as by ``:g`` (0.5, 4.9). A number with more
     whole digits than that is written in full, as the sentences write it
-    (:func:`calc.modes.in_full`): 1244928, not 1.24493e+06. Given the upper ``limit`` it
-    is held to (an actuator's, in the same unit), a value is written with as many more
-    digits as it takes to read above the limit where it is above it, and not where it is
-    not: a drive frequency of 1574.7236 Hz beyond a limit of 1574.72 Hz is 1574.724, not
-    the limit.
+    (:func:`calc.modes.in_full`): 1244928, not 1.24493e+06. Given the ``limit`` it is
+    held to (in the same unit; an upper one, or a lower one with ``bound="min"``), a value
+    is written with as many more digits as it takes to read beyond the limit where it is
+    beyond it, and not where it is not: a drive frequency of 1574.7236 Hz beyond a limit of
+    1574.72 Hz is 1574.724, not the limit.
 
     Examples
     --------
@@ -41,6 +46,10 @@ def significant(
     ('1574.724', '1574.725')
     >>> significant(1574.7236, limit=1574.725), significant(2227.0, limit=1574.72)
     ('1574.72', '2227.00')
+    >>> significant(59.989472, limit=59.9895, bound="min")
+    '59.98947'
+    >>> significant(1.5999999999999999, 6, True, 1.6, "min")
+    '1.5999999999999999'
     """
 
     def written(digits: int) -> str:
@@ -49,7 +58,8 @@ def significant(
 
     text = written(digits)
     if limit is not None and math.isfinite(value):
-        while digits < 17 and (float(text) > limit) != (value > limit):
+        beyond = operator.gt if bound == "max" else operator.lt
+        while digits < 17 and beyond(float(text), limit) != beyond(value, limit):
             digits += 1
             text = written(digits)
     return text

@@ -133,6 +133,32 @@ def test_the_mode_table_writes_a_value_beyond_its_actuator_limit_beyond_it() -> 
     assert values == ["749.868", "1574.724", "1113.50", "2227.00"], values
 
 
+def test_the_recommended_figures_read_beyond_the_limits_they_fail() -> None:
+    """A required mode that fails min_velocity 0.0599895 m/s (v̄∞ = 0.0599894716 m/s) and
+    min_smoothness 1.6 (ς∞ = 1.5999999999999999) was shown in the box and the index's row
+    as 59.9895 mm/s and 1.6, its limits, under the sentence that said it fails them; they
+    read beyond them now, as the checks table and `inertia check` write them. Figures it
+    does not fail keep their 6 digits."""
+    from calc.report.context import Stamp, index_entry
+    from calc.report.render import render_index
+
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
+    limits = (
+        "requirements:\n  mode: continuous-stick-slip\n  min_velocity: 0.0599895 m/s\n"
+        "  min_smoothness: 1.6\n"
+    )
+    sheet = build_datasheet(parse_motor(text + limits, "s16.yaml"), date=DATE)
+    shown = re.findall(r"<dd>([^< ]*)", render_html(sheet).split('class="highlights"')[1])
+    assert shown[:4] == ["59.98947", "1270.06", "1.5999999999999999", "1574.72"], shown
+    row = render_index([index_entry(sheet, "s16.html", None)], [], Stamp("0.1.0", "2023-11-14"))
+    cells = re.findall(r'<td class="num">([^<]*)</td>', row)
+    assert cells == ["59.98947", "1270.06", "1.5999999999999999", "1574.72"], cells
+    # a mode that meets them, as the file's own motor does, is shown in its 6 digits
+    plain = build_datasheet(parse_motor(text, "paper.yaml"), date=DATE)
+    shown = re.findall(r"<dd>([^< ]*)", render_html(plain).split('class="highlights"')[1])
+    assert shown[:4] == ["68.3283", "2694.21", "2.7", "2227.00"], shown
+
+
 def test_the_fetcher_fetches_data_urls_only(tmp_path: Path) -> None:
     fetcher = data_only_fetcher()
     assert fetcher.fetch("data:text/plain,inert").read() == b"inert"

@@ -177,6 +177,16 @@ class DirectionSheet:
 
 
 @dataclass(frozen=True)
+class Limit:
+    """A limit that a shown value fails, in the unit it is shown in: the value is written
+    with the digits that show it is beyond it, not as the limit rounded."""
+
+    value: float
+    bound: str
+    """'min' or 'max'."""
+
+
+@dataclass(frozen=True)
 class Highlight:
     """A key number of the recommended mode."""
 
@@ -185,6 +195,8 @@ class Highlight:
     value: float
     unit: str
     format: Format
+    limit: Limit | None = None
+    """The requirement or actuator limit the mode fails in it, where it fails one."""
 
 
 @dataclass(frozen=True)
@@ -283,6 +295,11 @@ class IndexEntry:
     startup_time: float
     smoothness: float
     requirements: str
+    frequency_limit: Limit | None = None
+    """Those the recommended mode fails, as its highlights have them."""
+    velocity_limit: Limit | None = None
+    startup_time_limit: Limit | None = None
+    smoothness_limit: Limit | None = None
 
 
 # --- dates ----------------------------------------------------------------------------
@@ -932,15 +949,40 @@ def _where(direction: Direction, symmetric: bool, both_required: bool) -> str:
     return f"{direction} direction"
 
 
-def _highlights(result: ModeResult, q: float) -> tuple[Highlight, ...]:
+def _highlights(
+    result: ModeResult, q: float, checks: Sequence[Check] = ()
+) -> tuple[Highlight, ...]:
+    """The key numbers of the recommended mode, each with the limit it fails (of
+    ``checks``, those of the mode in the direction shown) where it fails one, so that a
+    failing value does not read as its limit (v̄∞ = 59.98947 mm/s against a min_velocity
+    of 0.0599895 m/s, not 59.9895)."""
+
+    def failed(quantity: str, factor: float) -> Limit | None:
+        beyond = [c for c in checks if c.quantity == quantity and not c.passed]
+        if not beyond:
+            return None
+        bound = beyond[0].bound  # a quantity is held to no lower and upper limit at once
+        limits = [c.limit * factor for c in beyond if c.bound == bound]
+        return Limit(min(limits) if bound == "min" else max(limits), bound)
+
     return (
-        Highlight("steady-state velocity", Symbol("v̄", "∞"), result.velocity * 1e3, "mm/s", "sig"),
         Highlight(
-            "start-up time", Symbol("T·p", exact_number(q)), result.startup_time * 1e6, "µs", "sig"
+            "steady-state velocity", Symbol("v̄", "∞"), result.velocity * 1e3, "mm/s", "sig",
+            failed("velocity", 1e3),
         ),
-        Highlight("smoothness", Symbol("ς", "∞"), result.smoothness, "", "trim"),
-        Highlight("drive frequency", Symbol("f"), result.frequency, "Hz", "sig"),
-    )
+        Highlight(
+            "start-up time", Symbol("T·p", exact_number(q)), result.startup_time * 1e6, "µs",
+            "sig", failed("startup_time", 1e6),
+        ),
+        Highlight(
+            "smoothness", Symbol("ς", "∞"), result.smoothness, "", "trim",
+            failed("smoothness", 1.0),
+        ),
+        Highlight(
+            "drive frequency", Symbol("f"), result.frequency, "Hz", "sig",
+            failed("frequency", 1.0),
+        ),
+    )  # fmt: skip
 
 
 def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
@@ -993,7 +1035,11 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
             str(mode),
             mode.label,
             reason,
-            _highlights(shown, primary.q),
+            _highlights(
+                shown,
+                primary.q,
+                [c for v in verdict.of(mode) if v.direction == shown_direction for c in v.checks],
+            ),
             shown_direction,
             _where(shown_direction, symmetric, len(verdict.directions) > 1),
         ),
@@ -1014,6 +1060,7 @@ def index_entry(sheet: Datasheet, html: str | None, pdf: str | None) -> IndexEnt
     """The datasheet's row of the batch index, linking its files."""
     mode = sheet.recommendation
     values = {h.name: h.value for h in mode.highlights}
+    limits = {h.name: h.limit for h in mode.highlights}
     if not sheet.requirements.stated:
         status = "none stated"
     else:
@@ -1030,4 +1077,8 @@ def index_entry(sheet: Datasheet, html: str | None, pdf: str | None) -> IndexEnt
         startup_time=values["start-up time"],
         smoothness=values["smoothness"],
         requirements=status,
+        frequency_limit=limits["drive frequency"],
+        velocity_limit=limits["steady-state velocity"],
+        startup_time_limit=limits["start-up time"],
+        smoothness_limit=limits["smoothness"],
     )
