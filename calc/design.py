@@ -1066,15 +1066,14 @@ class _Words:
     def quantity(self, indicator: str, value: float, digits: int = 3) -> str:
         """A value of an indicator, in the unit its target or limit is written in, to
         three digits (or ``digits``)."""
-        actuator, targets = self.context.motor.actuator, self.context.targets
+        targets = self.context.targets
+        max_f, max_a = self.context.motor.actuator_limits
         if indicator == "smoothness":
             return _sig(value, digits)
         if indicator == "period":  # a bound on T is a limit on the frequency 1/T
-            like = None if actuator is None else actuator.max_frequency
-            return _in_unit(1.0 / value, like, "kHz", 1e3, digits)
+            return _in_unit(1.0 / value, max_f, "kHz", 1e3, digits)
         if indicator == "rod_acceleration":
-            like = None if actuator is None else actuator.max_acceleration
-            return _in_unit(value, like, "m/s^2", 1.0, digits)
+            return _in_unit(value, max_a, "m/s^2", 1.0, digits)
         if indicator == "velocity":
             return _in_unit(value, targets.velocity, "mm/s", 1e-3, digits)
         return _in_unit(value, targets.startup_time, "ms", 1e-3, digits)
@@ -1436,9 +1435,7 @@ def render_table(sizing: Sizing) -> str:
         table.add_column(Text(f"{motion}\n{propulsion}"), justify="right", no_wrap=True)
     q = exact_number(sizing.q)
     # beyond an actuator limit, f and a_R read beyond it, as `inertia modes` writes them
-    actuator = sizing.motor.actuator
-    max_f = None if actuator is None else actuator.max_frequency
-    max_a = None if actuator is None else actuator.max_acceleration
+    max_f, max_a = sizing.motor.actuator_limits
     rows: list[tuple[str, Any]] = [
         (_value_title(sizing), lambda a: _value_cell(sizing, a)),
         ("a_R [m/s²]", lambda a: significant(a.result.rod_acceleration, limit=max_a)),

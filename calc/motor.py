@@ -811,6 +811,14 @@ class Motor(_Model):
         return self._varied
 
     @property
+    def actuator_limits(self) -> tuple[Measured | None, Measured | None]:
+        """The actuator's highest drive frequency [Hz] and rod acceleration [m/s^2], with
+        the units they are written in; each None where the file states none."""
+        if self.actuator is None:
+            return None, None
+        return self.actuator.max_frequency, self.actuator.max_acceleration
+
+    @property
     def normal_force(self) -> float:
         """Normal contact force F_C = F_M - m_S g cos(gamma) [N]."""
         return float(

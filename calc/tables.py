@@ -30,9 +30,7 @@ def _columns(evaluation: Evaluation) -> list[tuple[str, Callable[[ModeResult], s
     beyond the actuator's limit reads beyond it, not as the limit rounded (a frequency
     of 1574.7236 Hz over a limit of 1574.72 Hz is 1574.724, where 'no: f' says it fails)."""
     q = evaluation.q
-    actuator = evaluation.motor.actuator
-    max_f = None if actuator is None else actuator.max_frequency
-    max_a = None if actuator is None else actuator.max_acceleration
+    max_f, max_a = evaluation.motor.actuator_limits
     return [
         ("mode", lambda r: str(r.mode)),
         ("κ", lambda r: kappa_text(r.kappa)),

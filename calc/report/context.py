@@ -475,9 +475,7 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
         )
         return Row(name, symbol, unit, fmt, cells)
 
-    actuator = evaluation.motor.actuator
-    max_f = None if actuator is None else actuator.max_frequency
-    max_a = None if actuator is None else actuator.max_acceleration
+    max_f, max_a = evaluation.motor.actuator_limits
     return (
         row("rod acceleration factor", Symbol("κ"), "", "kappa", fmt="kappa"),
         row("rod acceleration", Symbol("a", "R"), "m/s²", "rod_acceleration", limit=max_a),
