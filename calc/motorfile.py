@@ -244,13 +244,13 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
         fields = ", ".join(_fields_at(path))
         return document.problem(path, f"must be a mapping with keys {fields}, not {described}")
     if kind == "string_type":
-        quote = "; quote it" if isinstance(value, (int, float)) else ""
-        return document.problem(path, f"must be text, not {described}{quote}")
+        fix = "; quote it" if isinstance(value, (int, float)) else _for_example(path, value)
+        return document.problem(path, f"must be text, not {described}{fix}")
     if kind == "string_unicode":  # Motor.replace(name=...): a file's text holds none
         found = next(char for char in value if "\ud800" <= char <= "\udfff")
         return document.problem(path, lone_surrogate(found))
     if kind in ("string_too_short", "string_pattern_mismatch"):
-        return document.problem(path, _not_one_line(value))
+        return document.problem(path, _not_one_line(value) + _for_example(path, value))
     if kind == "string_too_long":
         limit = context.get("max_length")
         return document.problem(path, f"is longer than {limit} characters; shorten it to {limit}")
@@ -347,6 +347,15 @@ def _not_one_line(value: object) -> str:
             "which would reorder the text shown after it (leave it out)"
         )
     return "must be one line of text, not empty" if not text else "must not be blank"
+
+
+def _for_example(path: Path_, value: object) -> str:
+    """ "; e.g. 'name: My motor'" after what is wrong with a text that is empty or blank
+    (or no value at all), where the field has an example; '' otherwise."""
+    example = _example(path)
+    if example is None or (isinstance(value, str) and value.strip()):
+        return ""
+    return f"; e.g. '{path[-1]}: {example}'"
 
 
 @functools.cache  # asked once for every unknown key of a file

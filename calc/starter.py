@@ -118,6 +118,11 @@ def starter_text(name: str, *, schema: str | None, file: str) -> str:
             f"-o, e.g. inertia new {example} -o {shlex.quote(given)}",
             field="NAME",
         )
+    if not name.strip():  # the file's message would give the example of a file's line
+        raise InputError.single(
+            "must not be blank; give the motor's name, e.g. inertia new 'Lab stage'",
+            field="NAME",
+        )
     command = check_command(one_line(file))  # the file's comment says it, to be pasted
     text = render("motor.yaml.j2", name=yaml_text(name), schema=schema, check=command)
     try:

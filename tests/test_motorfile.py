@@ -845,7 +845,7 @@ def test_a_number_in_quotes_is_told_to_lose_them(written: str, hint: bool) -> No
             "must be one line of printable text; it holds U+2067 RIGHT-TO-LEFT "
             "ISOLATE, which would reorder the text shown after it (leave it out)",
         ),
-        ("  ", "must not be blank"),
+        ("  ", "must not be blank; e.g. 'name: My motor'"),
     ],
 )
 def test_a_name_is_one_line_of_printable_text(paper_motor: Motor, name: str, message: str) -> None:

@@ -290,7 +290,11 @@ def test_a_folder_where_the_file_would_go_is_said_at_once(tmp_path: Path) -> Non
             "\\*",
             "inertia new: NAME: '\\*' makes no file name; name the file with -o FILE",
         ),
-        ("   ", "inertia new: NAME: must not be blank"),
+        (
+            "   ",
+            "inertia new: NAME: must not be blank; give the motor's name, e.g. inertia new "
+            "'Lab stage'",
+        ),
         (
             "a\nb",
             "inertia new: NAME: must be one line of text; it holds a line break (join the lines)",

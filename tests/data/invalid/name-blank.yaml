@@ -1,4 +1,4 @@
-# expect: 2:7: name: must not be blank
+# expect: 2:7: name: must not be blank; e.g. 'name: My motor'
 name: "   "
 rod_mass: 2.6 g
 slider_mass: 1.4 g

@@ -1,4 +1,4 @@
-# expect: 2:7: name: must be one line of text, not empty
+# expect: 2:7: name: must be one line of text, not empty; e.g. 'name: My motor'
 name: ""
 rod_mass: 2.6 g
 slider_mass: 1.4 g
