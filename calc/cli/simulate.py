@@ -559,7 +559,8 @@ def study(
         "--max-harmonics",
         parser=whole_number_within(_harmonics_broken, "10"),
         metavar="N",
-        help="The most harmonics tried.",
+        help="The Fourier signals tried have 1 to N harmonics; the two-sine signal "
+        "at F/2 is searched whatever N.",
     ),
     q: float = Q,
     direction: DirectionChoice = DirectionOption,
