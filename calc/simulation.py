@@ -459,6 +459,15 @@ class Simulator:
                 mode = cone_start if touch else (1 if w > 0.0 else -1)
             elif mode == STUCK:  # it breaks away if x_R'' starts outside [a_0^-, a_0^+]
                 mode = cone_start
+            if touch and not jump_start and v != 0.0:
+                # the slider has reached the rod's velocity at the boundary: it has the
+                # rod's velocity, as at any zero of the relative velocity. The rounding by
+                # which it missed it (a discrete mode's dwell ends a hair short of rest) was
+                # kept as the slider slid on as though it had none, and grew by as much in
+                # every period, up to the contact limit. (After a jump, a slider as slow as
+                # that has a speed of its own, which it keeps; one at rest, as at a start
+                # from rest, keeps its 0 beside a rod whose velocity is a rounded 0.)
+                v = v_start
             if repeat:
                 first = seen.setdefault((v, mode), k)
                 if first < k:

@@ -990,9 +990,9 @@ def _smoothness(value: float) -> str:
 
 
 def _extremes(low: float, high: float, scale: float) -> str:
-    """'v_min … v_max' as shown: an extreme within rounding of 0 beside the other (the
-    slider coming to rest as the period ends, 1.4e-17 m/s beside 0.055 m/s) is shown as 0;
-    JSON keeps it."""
+    """'v_min … v_max' as shown: an extreme within rounding of 0 beside the other (a
+    slider at rest to rounding, 1.4e-17 m/s beside 0.055 m/s) is shown as 0; JSON keeps
+    it."""
     tiny = ROUNDING * max(abs(low), abs(high))
     low, high = (0.0 if abs(v) < tiny else v for v in (low, high))
     return f"{_number(low, scale)} … {_number(high, scale)}"

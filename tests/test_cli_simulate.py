@@ -966,8 +966,6 @@ def test_beyond_a_kappa_of_1e6_the_table_says_that_rounding_grows() -> None:
 @pytest.mark.parametrize(
     ("contact_force", "mode", "kappa", "off"),
     [
-        # a_d+ = 1e-9 m/s^2 on the vertical lift: 0.059 % off, and observed as continuous
-        ("0.39240000004 N", "discrete-slip-slip", "1.5", "0.059"),
         # mu0 = 10 mu_d: the slider's speeds span 1e-13 of the rod's; half of table 2's
         (None, "discrete-slip-slip", "1e12", "50"),
         # a_d+ within 1e-12 of zero: 4.7 times table 2's, whole per cent (was '3.7e+02')
@@ -1001,14 +999,39 @@ def test_a_simulation_off_table_2_past_rounding_says_so(
         assert "past rounding" not in invoke(*args).stdout
 
 
+def test_a_slider_that_can_just_climb_is_simulated_to_rounding(tmp_path: Path) -> None:
+    """Discrete slip-slip on the lift with a_d+ = 1e-9 m/s^2 (F_M = 0.39240000004 N): the
+    slider, whose speeds are some 1000 times the contact limit, comes to rest within
+    rounding of each period's end. That rounding was carried into the next period and grew
+    in every one, up to the contact limit: v̄∞ was 0.059 % off eq. (43), said so under the
+    header, and the mode was observed as continuous slip-slip."""
+    text = (MOTORS / "vertical-lift.yaml").read_text(encoding="utf-8")
+    text = re.sub(r"(?m)^contact_force: .*$", "contact_force: 0.39240000004 N", text)
+    motor = tmp_path / "m.yaml"
+    motor.write_text(text, encoding="utf-8")
+    args = ("simulate", str(motor), "--mode", "discrete-slip-slip", "--kappa", "1.5")
+    assert "past rounding" not in invoke(*args).stdout
+    data = json.loads(invoke(*args, "--format", "json").stdout)
+    assert data["observed_mode"] == "discrete-slip-slip"
+    assert data["steady"]["v_min"] == 0.0
+    # the few periods simulated round to 1e-15; the closed form is eq. (43)
+    assert data["velocity"] == pytest.approx(data["closed_form"]["velocity"], rel=1e-12)
+
+
 def test_an_extreme_within_rounding_of_zero_is_shown_as_zero() -> None:
     """Discrete stick-slip on the lift: the slider comes to rest as each period ends, T
-    rounded a hair before it stops: v_min is computed as 1.4e-17 m/s beside v_max = 0.0549
-    m/s, which the table shows as 0 (JSON as computed)."""
+    rounded a hair before it stops. v_min was computed as 1.4e-17 m/s beside v_max =
+    0.0549 m/s; it is the rod's 0 now that a slider in contact starts the next period at
+    the rod's velocity, and an extreme as small beside the other is still shown as 0
+    (JSON as computed)."""
+    from calc.study import _extremes
+
     args = ("simulate", str(MOTORS / "vertical-lift.yaml"), "--mode", "discrete-stick-slip")
     steady = json.loads(invoke(*args, "--format", "json").stdout)["steady"]
-    assert 0 < steady["v_min"] < 1e-12 * steady["v_max"]
+    assert steady["v_min"] == 0.0
     assert "0.00000 … 54.8762" in invoke(*args).stdout
+    assert _extremes(1.4e-17, steady["v_max"], 1e3) == "0.00000 … 54.8762"
+    assert _extremes(-steady["v_max"], -1.4e-17, 1e3) == "-54.8762 … 0.00000"
 
 
 def test_a_slider_that_gets_nowhere_is_at_rest_in_table_and_json() -> None:

@@ -670,6 +670,26 @@ def test_a_slider_stopped_by_a_rod_at_rest_does_not_creep_back(acc, stroke, kapp
     assert result.steady.v_min == 0.0
 
 
+@pytest.mark.parametrize(("ad_plus", "kappa"), [(1e-3, 2.5), (1e-7, 3.0)])
+def test_a_discrete_slip_slip_slider_starts_every_period_from_rest(
+    ad_plus: float, kappa: float
+) -> None:
+    """Discrete slip-slip with a_d+ far below a_0+ (a slider that can just climb): the
+    dwell ends with the slider at rest, or within rounding of it (1e-17 m/s), where the
+    rod starts again. Taken for contact but kept, that rounding was carried into the next
+    period and grew by as much in every one: v_min 1.1e-17 m/s and v̄∞ 1.6e-11 off eq. (43)
+    at a_d+ = 1e-3; at 1e-7, 1.3e-7 off and observed as continuous slip-slip."""
+    acc = (10.0, -30.0, ad_plus, -20.0)
+    mode = Mode.DISCRETE_SLIP_SLIP
+    a_r = kappa * acc[0]
+    result = simulate(ideal_signal(mode, 25e-6, a_r, *acc[2:]), acc)
+    assert np.all(result.stats.start_velocity == 0.0)
+    assert result.steady.v_min == 0.0
+    assert result.observed_mode == mode
+    # eq. (43), v̄∞ = a_d+ sqrt(x_R,max/(2 a_R)): the few periods simulated round to 1e-15
+    assert result.velocity == pytest.approx(ad_plus * math.sqrt(25e-6 / (2 * a_r)), rel=1e-12)
+
+
 @pytest.mark.parametrize("kappa", [1e-6, 1e-9, 1e-11])
 def test_the_slowest_speed_at_a_tiny_kappa_is_exact(kappa: float) -> None:
     """Continuous stick-slip: the slider sticks at v_min = rho V_max, rho = a_R/(a_R - a_d^-)
