@@ -531,6 +531,33 @@ def test_recommendation(extra: str, mode: Mode, phrase: str) -> None:
     assert phrase in sheet.recommendation.reason
 
 
+@pytest.mark.parametrize(
+    ("extra", "said"),
+    [
+        # every mode is above 100 Hz and 10 m/s^2: all four fail both limits
+        ("actuator:\n  max_frequency: 100 Hz\n  max_acceleration: 10 m/s^2\n",
+         "all four fail as many checks, and continuous slip-slip, the fastest, fails 2 checks ("),
+        # the discrete modes are under 50 mm/s, all but discrete stick-slip's 52.5 um step
+        # under 40 um: discrete slip-slip fails 2, the three others 1
+        ("requirements:\n  min_velocity: 50 mm/s\n  min_step: 40 um\n",
+         "continuous slip-slip, discrete stick-slip and continuous stick-slip fail the fewest "
+         "checks, and continuous slip-slip, the fastest, fails 1 check (minimum step: "),
+        # continuous slip-slip (2.7) fails the velocity alone, the others (1.6, 0.5) ς∞ too
+        ("requirements:\n  min_velocity: 1 m/s\n  min_smoothness: 2\n",
+         "continuous slip-slip comes closest, failing 1 check (minimum velocity: "),
+    ],
+)  # fmt: skip
+def test_the_closest_mode_is_said_to_come_closest_only_where_it_fails_fewest(
+    extra: str, said: str
+) -> None:
+    """Where no mode meets every check, the mode named is the one failing the fewest; where
+    others fail as many, it is the fastest of them, and the reason says so: 'comes
+    closest' was said of continuous slip-slip when all four failed both actuator limits."""
+    reason = build_datasheet(parse_motor(_with(extra)), date=DATE).recommendation.reason
+    assert said in reason, reason
+    assert ("comes closest" in reason) == ("comes closest" in said), reason
+
+
 def test_no_line_break_inside_a_quantity_of_the_reason(inclined_sheet) -> None:  # type: ignore[no-untyped-def]
     """'962.3 µs', 'f = 2078 Hz' and '21.93 mm/s < 40 mm/s' keep number and unit (and
     symbol and '=') on one line: the reason's spaces there do not break."""
@@ -686,7 +713,10 @@ def test_a_symmetric_motor_required_both_ways_is_described_once() -> None:
     assert check_requirements(motor).directions == ("positive", "negative")
     sheet = build_datasheet(motor, date=DATE)
     reason = sheet.recommendation.reason.replace(NBSP, " ")
-    assert "failing 2 checks (minimum velocity: 0.06833 m/s < 1 m/s; actuator: maximum " in reason
+    assert (
+        "the fastest, fails 2 checks (minimum velocity: 0.06833 m/s < 1 m/s; actuator: maximum "
+        in reason
+    )
     assert "positive" not in reason
     assert "negative" not in reason
     assert (sheet.recommendation.where, index_entry(sheet, None, None).direction) == ("", "")

@@ -861,9 +861,7 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     candidates = verdict.meeting
     if not candidates:
         mode = verdict.closest
-        return mode, (
-            f"No mode meets {meeting}; {mode.label} comes closest, failing {failures(mode)}."
-        )
+        return mode, f"No mode meets {meeting}; {_closest(verdict, mode, both)}{failures(mode)}."
     ordered = sorted(
         candidates, key=lambda m: -slowest(verdict, m)[0].velocity
     )  # stable: paper order
@@ -890,6 +888,26 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
         f"period{plural} (T·p{NBSP}={NBSP}{_sig(best.startup_time * 1e6)}{NBSP}µs) at "
         f"f{NBSP}={NBSP}{_sig(best.frequency)}{NBSP}Hz."
     )
+
+
+def _closest(verdict: Verdict, mode: Mode, both: bool) -> str:
+    """How ``mode``, the closest of modes that all fail, was chosen, up to its failures:
+    'X comes closest, failing ' where it fails the fewest checks alone; where others fail
+    as many, that it is the fastest of them ('X and Y fail the fewest checks, and X, the
+    faster, fails '), where 'comes closest' read as if the others had failed more."""
+
+    def count(m: Mode) -> int:
+        return sum(len(v.failures) for v in verdict.of(m))
+
+    tied = [m for m in Mode if count(m) == count(mode)]
+    if len(tied) == 1:
+        return f"{mode.label} comes closest, failing "
+    faster = "faster" if len(tied) == 2 else "fastest"
+    slower = " in its slower direction" if both else ""
+    if len(tied) == len(Mode):
+        return f"all four fail as many checks, and {mode.label}, the {faster}{slower}, fails "
+    names = listed([mode.label] + [m.label for m in tied if m is not mode])
+    return f"{names} fail the fewest checks, and {mode.label}, the {faster}{slower}, fails "
 
 
 def _checked_against(verdict: Verdict) -> str:
