@@ -774,12 +774,16 @@ def test_kappas_near_one_are_shown_on_their_side_of_one() -> None:
     ],
 )
 def test_the_drive_signal_is_shown_as_written(signal: str, shown: str) -> None:
+    """As written, and, as the reason's quantities, with no line break between a number
+    and its unit or around an '=' (the PDF's note broke 'pull-back in 20' from 'µs')."""
     text = INCLINED.replace("drive:\n", "drive:\n" + signal)
     sheet = build_datasheet(parse_motor(text, "signal.yaml"), date=DATE)
-    assert sheet.signal == shown
+    assert sheet.signal.replace(NBSP, " ") == shown
+    assert not re.search(r"\d [^\W\d]| = ", sheet.signal), sheet.signal
     html = render_html(sheet)
     assert ("Drive signal of the file" in html) == bool(shown)
-    assert f"for <code>inertia simulate</code>: {shown}. Table 2" in html or not shown
+    said = f"for <code>inertia simulate</code>: {sheet.signal}. Table 2"
+    assert said in html or not shown
 
 
 def test_the_caption_says_where_rows_have_scales_of_their_own(inclined_sheet) -> None:  # type: ignore[no-untyped-def]

@@ -416,7 +416,9 @@ SIGNAL_LABELS = {
 
 def _signal(motor: Motor) -> str:
     """The file's drive signal as written ('fourier (N = 5)'); '' where it has none. It is
-    that of `inertia simulate`: the datasheet's modes have their ideal signals."""
+    that of `inertia simulate`: the datasheet's modes have their ideal signals. As in the
+    reason, a number keeps its unit, and a symbol its '=' and value, on one line (NBSP):
+    the PDF's note broke 'pull-back in 20' from its 'µs'."""
     signal = motor.drive.signal
     if signal is None:
         return ""
@@ -425,7 +427,10 @@ def _signal(motor: Motor) -> str:
         value = getattr(signal, key)
         if value is not None:
             shown = _written(value) if isinstance(value, Measured) else exact_number(value)
-            parts.append(f"{label} {shown}" if key == "pullback_time" else f"{label} = {shown}")
+            shown = shown.replace(" ", NBSP)
+            parts.append(
+                f"{label} {shown}" if key == "pullback_time" else f"{label}{NBSP}={NBSP}{shown}"
+            )
     return f"{signal.type} ({', '.join(parts)})" if parts else signal.type
 
 
