@@ -234,6 +234,22 @@ def test_an_inclined_motor_shows_both_directions() -> None:
     assert html.count(">pass<") > 0
 
 
+def test_the_two_directions_figures_6_to_9_are_headed_by_their_direction(paper_html: str) -> None:
+    """Each direction's figures 6-9 have the same titles ('Figure 6 · discrete stick-slip,
+    κ = 1'), and stood on pages of their own told apart only by the caption under them:
+    each is headed by its direction, as its checks are, on the page of the figure."""
+    html = render_html(build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE))
+    headed = re.findall(r'<h3 class="figures">([^<]*)</h3>\s*<figure class="plot">', html)
+    assert headed == ["Positive direction", "Negative direction"]
+    pages = pdf_text(render_pdf(html))
+    for direction in ("positive", "negative"):
+        caption = f"at its operating point, {direction} direction"
+        page = pages[page_of(pages, caption)]
+        assert page.startswith(f"{direction.capitalize()} direction\nMotion of rod"), page[:80]
+    # one direction, no heading: the figures are the motor's
+    assert 'class="figures"' not in paper_html
+
+
 def _laid_out_cells(html: str) -> list[tuple[str, str, list[tuple[float, float, float, str]]]]:
     """Every number cell of the mode and checks tables as WeasyPrint lays out the PDF: the
     table's class, the cell's, and the text boxes of its number (those of its '.value' where
