@@ -93,6 +93,25 @@ def test_table_two_values_are_the_evaluation(paper_motor, paper_sheet) -> None: 
     assert ranks["rank by velocity"] == [expected.ranking.ranks["velocity"][m] for m in Mode]
 
 
+@pytest.mark.parametrize(("kappa", "periods"), [(1.0, 2), (0.001, 1)])
+def test_a_start_up_time_cites_the_closed_form_only_where_it_is_that(
+    kappa: float, periods: int
+) -> None:
+    """Eq. (31) is continuous stick-slip's T·p = 2T, for its p_0.99 = 2 of 'all relevant
+    systems'; at a stick-slip kappa of 0.001 the first period already reaches 0.99·v̄∞,
+    T·p = T, and the table cited (31) beside a value half of it."""
+    text = _with("").replace("stick_slip_kappa: 1.0", f"stick_slip_kappa: {kappa}")
+    (sheet,) = build_datasheet(parse_motor(text), date=DATE).sheets
+    rows = {row.name: row for row in sheet.rows}
+    continuous = 1  # continuous stick-slip, in the paper's order of the columns
+    period = rows["period"].cells[continuous].value
+    startup = rows["start-up time"].cells[continuous]
+    assert rows["start-up periods"].cells[continuous].value == periods
+    # T·p and T are each an SI float times 1e6: p·T within a few units in the last place
+    assert startup.value == pytest.approx(periods * period, rel=1e-15)
+    assert startup.equation == ("31" if periods == 2 else "")
+
+
 def test_table_two_has_the_digits_of_inertia_modes_at_a_tie() -> None:
     """mu_0 = 1.5 mu_d at kappa = 2 makes continuous slip-slip's step 7/6 of the stroke:
     7152.845 µm for 6131.01 µm, a tie at 6 digits. The float of that step, 0.007152845 m,
