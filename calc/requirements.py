@@ -148,10 +148,11 @@ class Verdict:
         the recommendation counts a mode)."""
         if self.required_mode is not None:
             return self.required_mode
-        return min(
-            Mode,
-            key=lambda m: (sum(len(v.failures) for v in self.of(m)), -self.slower_velocity(m)),
-        )
+        return min(Mode, key=lambda m: (self.failure_count(m), -self.slower_velocity(m)))
+
+    def failure_count(self, mode: Mode) -> int:
+        """The checks ``mode`` fails, in every direction checked."""
+        return sum(len(v.failures) for v in self.of(mode))
 
     def slower_velocity(self, mode: Mode) -> float:
         """The velocity of ``mode`` in the slower of the directions checked, with which a

@@ -919,11 +919,8 @@ def _closest(verdict: Verdict, mode: Mode, both: bool) -> str:
     'X comes closest, failing ' where it fails the fewest checks alone; where others fail
     as many, that it is the fastest of them ('X and Y fail the fewest checks, and X, the
     faster, fails '), where 'comes closest' read as if the others had failed more."""
-
-    def count(m: Mode) -> int:
-        return sum(len(v.failures) for v in verdict.of(m))
-
-    tied = [m for m in Mode if count(m) == count(mode)]
+    fewest = verdict.failure_count(mode)
+    tied = [m for m in Mode if verdict.failure_count(m) == fewest]
     if len(tied) == 1:
         return f"{mode.label} comes closest, failing "
     faster = "faster" if len(tied) == 2 else "fastest"
