@@ -970,11 +970,12 @@ def check_motor(motor: object) -> Motor:
         )
     else:
         hint = "such as calc.load_motor('motors/x.yaml') gives"
-    raise TypeError(f"motor: expected a calc.Motor, not {_a(motor)}; {hint}")
+    raise TypeError(f"motor: expected a calc.Motor, not {given_instead(motor)}; {hint}")
 
 
-def _a(value: object) -> str:
-    """'the str ...', 'a dict', 'None': what was given instead of a Motor."""
+def given_instead(value: object) -> str:
+    """'the str ...', 'a dict', 'None': what was given instead of the object a function
+    takes (a Motor, a SignalSpec), for its TypeError."""
     if value is None:
         return "None"
     if isinstance(value, str):

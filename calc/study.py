@@ -68,6 +68,7 @@ from calc.motor import (
     Motor,
     SignalType,
     check_motor,
+    given_instead,
     ratio_broken,
 )
 from calc.signals import (
@@ -242,7 +243,16 @@ def check_signal(motor: Motor, spec: SignalSpec) -> SignalSpec:
     """``spec`` checked as :func:`signal_spec` checks its options, for one built by hand
     (``SignalSpec("fourier", harmonics=5)``): InputError, naming the option, for a type
     that is none, a parameter of another type or out of range, or one the type needs
-    and lacks. A spec of :func:`signal_spec` comes back as it is."""
+    and lacks. A spec of :func:`signal_spec` comes back as it is. A TypeError for
+    ``spec`` that is no SignalSpec, which says how to make one (a type's name or a dict
+    of options failed at its first attribute read, an AttributeError that named neither)."""
+    if not isinstance(spec, SignalSpec):
+        kind = shortened(repr(spec)) if isinstance(spec, str) else "'fourier'"
+        raise TypeError(
+            f"signal: expected a calc.study.SignalSpec, not {given_instead(spec)}; make one "
+            f"with calc.study.signal_spec(motor, {kind}), its options as keywords "
+            "(harmonics=5)"
+        )
     kind = _checked_kind(spec.kind)
     values = {key: getattr(spec, key) for key in OPTIONS if getattr(spec, key) is not None}
     checked = {key: _option_value(key, value, kind) for key, value in values.items()}
@@ -538,7 +548,8 @@ def simulate_drive(
     ValueError
         For a mode name that is no mode.
     TypeError
-        For a ``motor`` that is no Motor (a path: read it with :func:`calc.load_motor`).
+        For a ``motor`` that is no Motor (a path: read it with :func:`calc.load_motor`),
+        or a ``signal`` that is no SignalSpec (a type's name: :func:`signal_spec`).
 
     Examples
     --------

@@ -97,6 +97,29 @@ def test_a_two_sine_leaving_the_stroke_is_an_error_where_its_amplitude_is() -> N
         simulate_drive(motor, "continuous-slip-slip", signal=spec)
 
 
+@pytest.mark.parametrize(
+    ("given", "told"),
+    [
+        (
+            "fourier",
+            r"not the str 'fourier'; make one with calc\.study\.signal_spec\(motor, 'fourier'",
+        ),
+        (
+            {"kind": "fourier", "harmonics": 5},
+            r"not a dict; make one with calc\.study\.signal_spec\(motor, ",
+        ),
+    ],
+)
+def test_a_signal_that_is_no_spec_says_how_to_make_one(
+    paper_motor: Motor, given: object, told: str
+) -> None:
+    """simulate_drive(motor, mode, signal="fourier") was "'str' object has no attribute
+    'kind'", an AttributeError from deep inside that named neither the argument nor what
+    it takes."""
+    with pytest.raises(TypeError, match=r"^signal: expected a calc\.study\.SignalSpec, " + told):
+        simulate_drive(paper_motor, "discrete-stick-slip", signal=given)  # type: ignore[arg-type]
+
+
 @pytest.mark.parametrize("mode", list(Mode))
 def test_the_ideal_report_carries_table_2(paper_motor, mode: Mode) -> None:  # type: ignore[no-untyped-def]
     kappa = 3.0 if mode.slip_slip else 0.6
