@@ -425,7 +425,7 @@ class Sweep:
         }
 
 
-def _kappa_array(kappas: ArrayLike) -> NDArray[np.float64]:
+def _kappa_array(kappas: ArrayLike | Iterator[float]) -> NDArray[np.float64]:
     """The kappas of :func:`sweep` as a flat array of floats; InputError for one that is no
     real number, as :func:`evaluate` says of its kappa (numpy would read the text '2' as
     2.0 and None as nan, left out in silence, and fail on 'abc' and 1+1j with its own
@@ -480,7 +480,7 @@ def _finite_as_given(value: object) -> bool:
 
 def sweep(
     motor: Motor,
-    kappas: ArrayLike,
+    kappas: ArrayLike | Iterator[float],
     *,
     direction: Direction = "positive",
     q: float = DEFAULT_Q,

@@ -8,6 +8,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from conftest import ROOT
 
 import calc
 
@@ -81,3 +82,30 @@ def test_size_given_no_targets_says_what_they_are(paper_motor: calc.Motor) -> No
     """size(motor, {"velocity": 0.05}) was "'dict' object has no attribute 'velocity'"."""
     with pytest.raises(TypeError, match=r"^targets: expected a calc\.Targets, not a dict; such as"):
         calc.size(paper_motor, {"velocity": 0.05})  # type: ignore[arg-type]
+
+
+@pytest.mark.slow
+def test_a_users_script_of_the_documented_calls_passes_mypy_strict(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """sweep takes "any array or iterator" of kappas (README), and reads a generator to its
+    end, but its hint was numpy's ArrayLike alone, which a user's mypy --strict refused a
+    generator. Errors inside calc are left to `make lint` (a user's mypy is silent on an
+    installed package's): only the script's own are looked at."""
+    from mypy import api
+
+    monkeypatch.chdir(ROOT)  # where mypy finds calc: not through the editable install's hook
+    script = tmp_path / "user.py"
+    script.write_text(
+        "from calc import load_motor, sweep\n"
+        "motor = load_motor('motors/hunstig2013.yaml')\n"
+        "sweep(motor, (0.5 * k for k in range(1, 9)))\n"
+        "sweep(motor, iter([0.5, 2.0]))\n"
+        "sweep(motor, [0.5, 1.0, 2.0, 4.0])\n",
+        encoding="utf-8",
+    )
+    out, err, _ = api.run(
+        ["--strict", "--follow-imports=silent", "--cache-dir", str(tmp_path / "cache"),
+         str(script)]
+    )  # fmt: skip
+    assert [line for line in out.splitlines() if line.startswith(str(script))] == [], err
