@@ -232,6 +232,12 @@ class InputError(Exception):
         self.problems: tuple[Problem, ...] = tuple(problems)
         super().__init__("\n".join(str(p) for p in self.problems))
 
+    def __reduce__(self) -> tuple[type[InputError], tuple[tuple[Problem, ...]]]:
+        """Made again of its problems, as pickle (a process pool's worker) and copy make
+        it: Exception's own reduction gives the message, which ``__init__`` read as the
+        problems, a letter each."""
+        return type(self), (self.problems,)
+
     @classmethod
     def single(
         cls,

@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import copy
+import pickle
+from typing import Any
+
 import pytest
 
 from calc.errors import ABRIDGE_AT, InputError, Problem, abridged, describe
@@ -93,3 +97,26 @@ def test_a_long_field_is_shortened_where_printed() -> None:
         f"m.yaml:6:1: {key[:41]}…{key[-10:]} (300 characters): unknown key; did you mean 'stroke'?"
     )
     assert str(Problem("x", field="friction." + "a" * 71)) == "friction." + "a" * 71 + ": x"
+
+
+@pytest.mark.parametrize(
+    "passed",
+    [
+        lambda error: pickle.loads(pickle.dumps(error)),
+        copy.copy,
+        copy.deepcopy,
+    ],
+    ids=["pickled", "copied", "deep-copied"],
+)
+def test_an_input_error_pickled_or_copied_says_the_same(passed: Any) -> None:
+    """An InputError raised in a worker of a process pool comes to the caller pickled: it
+    was made again of its message alone, read as its problems, so that it said
+    'm\\n.\\ny\\na...', a letter a line."""
+    error = InputError(
+        [Problem("unknown key", "m.yaml", 3, 1, "strok"), Problem("required", field="stroke")]
+    )
+    again = passed(error)
+    assert type(again) is InputError
+    assert again.problems == error.problems
+    assert str(again) == str(error) == "m.yaml:3:1: strok: unknown key\nstroke: required"
+    assert again.args == error.args
