@@ -17,6 +17,7 @@ import math
 import os
 import re
 import stat
+import threading
 import unicodedata
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -247,6 +248,11 @@ class _UnitMemo:
     HASH of the installed pint (its path, size and time) and of :data:`MEMO_VERSION`, so
     that another pint asks again and installs sharing a cache keep theirs. A missing,
     unreadable or stale memo only means asking pint; an unwritable one is not written.
+
+    One thread at a time loads, adds to and writes it (any thread may read a motor): a
+    unit added while another thread wrote the entries out failed that write with
+    'dictionary changed size during iteration', and two threads wrote the one temporary
+    file of the process at once.
     """
 
     def __init__(self) -> None:
@@ -254,15 +260,20 @@ class _UnitMemo:
         self.path: Path | None = None
         self.stamp = ""
         self.loaded = False
+        self._lock = threading.Lock()
 
     def facts(self, unit_text: str) -> UnitFacts:
-        if not self.loaded:
-            self._load()
-        found = self.entries.get(unit_text)
-        if found is None:
-            found = facts_from_pint(unit_text)
-            self.entries[unit_text] = found
-            self._save()
+        found = self.entries.get(unit_text) if self.loaded else None
+        if found is not None:  # a unit seen before: a look-up, without waiting
+            return found
+        with self._lock:
+            if not self.loaded:
+                self._load()
+            found = self.entries.get(unit_text)
+            if found is None:
+                found = facts_from_pint(unit_text)
+                self.entries[unit_text] = found
+                self._save()
         return found
 
     def locate(self) -> bool:
@@ -408,6 +419,16 @@ MEMO_SIZE = 2000
 MEMO_BYTES = 1 << 20
 """A memo file larger than this is damaged (MEMO_SIZE entries take some 200 kB): unread."""
 _memo = _UnitMemo()
+
+
+def _unlocked_in_child() -> None:
+    """A forked process (a datasheet batch's worker) has the memo's lock anew: one held by
+    another thread at the fork would be held for ever in the child, which has no such
+    thread, and its first new unit would wait for it."""
+    _memo._lock = threading.Lock()
+
+
+os.register_at_fork(after_in_child=_unlocked_in_child)
 
 
 def parse_quantity(value: object, kind_name: str) -> Measured:

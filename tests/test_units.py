@@ -626,3 +626,66 @@ def test_a_pint_cache_file_cut_short_is_written_anew(tmp_path: Path) -> None:
     assert pickle.loads(biggest.read_bytes()) is not None
     assert not (tmp_path / "pint" / "nonsense.pickle").exists()
     assert pickle.loads(other.read_bytes()) == {"kept": True}
+
+
+def test_threads_asking_the_memo_at_once_each_get_their_answer(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A thread that put its unit in the memo while another wrote the memo to its file
+    made the writer fail with 'dictionary changed size during iteration', a RuntimeError
+    from Motor.replace or load_motor in a thread pool (the README's promise: any thread
+    may call them). Here the writer is held mid-write, at an entry it reads, until the
+    other thread has asked for its unit or one second has passed: the memo's lock makes
+    it wait."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    memo = units._UnitMemo()
+    assert memo.facts("um").kind == "length"
+    failed: list[BaseException] = []
+
+    def ask(unit: str) -> None:
+        try:
+            memo.facts(unit)
+        except BaseException as exc:  # the test's own thread: told in its assertion
+            failed.append(exc)
+
+    other = threading.Thread(target=ask, args=("mm",))
+
+    class HeldEntry:
+        dimension, scale, asked = "[length]", 1.0, False
+
+        @property
+        def kind(self) -> str:
+            if not self.asked:
+                self.asked = True
+                other.start()
+                other.join(timeout=1.0)
+            return "length"
+
+    memo.entries["held"] = HeldEntry()  # type: ignore[assignment]
+    memo.entries["after"] = memo.entries["um"]
+    ask("nm")  # written to the file with the held entry
+    other.join()
+    assert failed == []
+    assert {"um", "mm", "nm"} <= set(memo.entries)
+    assert memo.facts("mm").kind == "length"
+
+
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="no fork on this system")
+def test_a_process_forked_while_a_thread_holds_the_memo_asks_it_anew(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A datasheet batch forks its workers: one forked while another thread held the
+    memo's lock would wait for ever at its first new unit (here: killed after 5 s)."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    memo = units._UnitMemo()
+    monkeypatch.setattr(units, "_memo", memo)
+    memo.facts("um")
+    with memo._lock:  # as another thread's facts() holds it
+        pid = os.fork()
+        if pid == 0:  # pragma: no cover - the child, which coverage does not follow
+            import signal
+
+            signal.alarm(5)
+            os._exit(0 if memo.facts("furlong").kind == "length" else 1)
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0
