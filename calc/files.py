@@ -11,6 +11,7 @@ import re
 import stat
 import sys
 import tempfile
+import threading
 from collections.abc import Iterable, Sequence
 from contextlib import suppress
 from pathlib import Path
@@ -124,9 +125,27 @@ def no_folder(path: Path) -> str:
 
 @functools.cache
 def _file_mode() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return 0o666 & ~mask
+    """The mode of a new file: 0o666 less the process's umask."""
+    return 0o666 & ~_umask()
+
+
+_UMASK_SET = threading.Lock()
+
+
+def _umask() -> int:
+    """The process's umask, as Linux states it (/proc/self/status, since 4.7); elsewhere
+    set to 0 and back, one thread at a time. A thread that read it between the two (two
+    batches at their first file) read 0, or put 0 back after it was restored, for every
+    file of the process after; and a file another thread makes meanwhile has no umask,
+    which reading it spares where it can be read."""
+    with suppress(OSError, ValueError), open("/proc/self/status", encoding="ascii") as status:
+        for line in status:
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    with _UMASK_SET:
+        mask = os.umask(0)
+        os.umask(mask)
+        return mask
 
 
 def write_atomic(path: str | Path, data: bytes) -> None:

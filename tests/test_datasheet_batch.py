@@ -20,7 +20,7 @@ import time
 import types
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import pytest
 from conftest import MOTORS, PAPER_MOTOR, read_terminal, unprivileged
@@ -538,6 +538,47 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+@pytest.mark.parametrize("proc", [True, False], ids=["proc", "no-proc"])
+def test_threads_that_write_their_first_file_at_once_keep_the_umask(
+    proc: bool, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The mode of a new file was found by setting the umask to 0 and back: a thread that
+    asked between the two (make_datasheets in two threads, each at its first file) read
+    0 and made its files 0o666, or put 0 back after the first restored it, which left the
+    process's umask 0 for every file after. Here the second asks in that window, or as
+    soon as it may (one second later at the latest); with /proc/self/status unreadable
+    too, as on macOS, where the umask is set and put back."""
+    from calc import files
+
+    if not proc:
+        monkeypatch.setattr(files, "open", _unreadable, raising=False)
+
+    mask = _umask()
+    real_umask = os.umask
+    asked: list[int] = []
+    other = threading.Thread(target=lambda: asked.append(files._file_mode.__wrapped__()))
+
+    def umask(value: int) -> int:
+        given = real_umask(value)
+        if value == 0 and not other.is_alive() and not asked:
+            other.start()
+            other.join(timeout=1.0)
+        return given
+
+    monkeypatch.setattr(os, "umask", umask)
+    first = files._file_mode.__wrapped__()
+    if other.ident is None:  # the umask read, not set: no window to ask in
+        other.start()
+    other.join()
+    monkeypatch.setattr(os, "umask", real_umask)
+    assert _umask() == mask
+    assert [oct(first), *map(oct, asked)] == [oct(0o666 & ~mask)] * 2
+
+
+def _unreadable(*args: object, **kwargs: object) -> NoReturn:
+    raise FileNotFoundError(errno.ENOENT, "No such file or directory")
 
 
 def test_an_interrupted_datasheet_leaves_no_file(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
