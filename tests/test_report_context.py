@@ -58,6 +58,19 @@ def paper_sheet(paper_motor):  # type: ignore[no-untyped-def]
     return build_datasheet(paper_motor, date=DATE)
 
 
+def test_a_datasheets_date_is_a_date(paper_motor: Motor) -> None:
+    """date="2024-05-01" was "'str' object has no attribute 'isoformat'" from deep inside,
+    and a datetime printed its time of day beside the date, '2024-05-01T13:45:00'."""
+    with pytest.raises(
+        TypeError,
+        match=r"^date: expected a datetime\.date, not the str '2024-05-01'; such as "
+        r"datetime\.date\.fromisoformat\('2024-05-01'\)$",
+    ):
+        build_datasheet(paper_motor, date="2024-05-01")  # type: ignore[arg-type]
+    sheet = build_datasheet(paper_motor, date=dt.datetime(2024, 5, 1, 13, 45))
+    assert sheet.provenance.date == "2024-05-01"
+
+
 @pytest.fixture(scope="module")
 def inclined():  # type: ignore[no-untyped-def]
     return parse_motor(INCLINED, "inclined.yaml")

@@ -27,7 +27,7 @@ from typing import Literal
 import numpy as np
 
 from calc import __version__
-from calc.errors import InputError, listed
+from calc.errors import InputError, listed, shortened
 from calc.evaluation import Evaluation, ModeResult, Sweep, evaluate, sweep
 from calc.modes import (
     MAX_KAPPA,
@@ -39,7 +39,7 @@ from calc.modes import (
     kappa_text,
     plain_exponent,
 )
-from calc.motor import Direction, Motor
+from calc.motor import Direction, Motor, given_instead
 from calc.ranking import TIE_TOLERANCE, RankBy
 from calc.report.plots import Plot, kappa_plot, log_kappa, motion_plot, motion_spans
 from calc.requirements import Check, Verdict, check_requirements
@@ -1030,13 +1030,20 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
     motor : Motor
         From :func:`calc.load_motor` (the provenance needs its source).
     date : datetime.date, optional
-        The date printed; default :func:`build_date` (SOURCE_DATE_EPOCH or today).
+        The date printed; default :func:`build_date` (SOURCE_DATE_EPOCH or today). A
+        datetime is printed as its date.
 
     Returns
     -------
     Datasheet
+
+    Raises
+    ------
+    TypeError
+        For a ``motor`` that is no Motor, or a ``date`` that is no datetime.date (the text
+        '2024-05-01': ``datetime.date.fromisoformat``).
     """
-    date = build_date() if date is None else date
+    date = build_date() if date is None else _date_of(date)
     verdict = check_requirements(motor)
     symmetric = motor.symmetric
     # a mirror-symmetric motor has one set of values: that of the direction checked first
@@ -1091,6 +1098,20 @@ def build_datasheet(motor: Motor, *, date: dt.date | None = None) -> Datasheet:
             criterion=primary.startup_criterion,
         ),
     )
+
+
+def _date_of(date: object) -> dt.date:
+    """``date`` as a date: a datetime's own (not its time of day, which isoformat printed
+    beside it); a TypeError that says what to give for anything else, where a date
+    given as text failed at its isoformat, an AttributeError that named neither."""
+    if isinstance(date, dt.datetime):
+        return date.date()
+    if isinstance(date, dt.date):
+        return date
+    hint = "such as datetime.date(2024, 5, 1)"
+    if isinstance(date, str):
+        hint = f"such as datetime.date.fromisoformat({shortened(repr(date))})"
+    raise TypeError(f"date: expected a datetime.date, not {given_instead(date)}; {hint}")
 
 
 def index_entry(sheet: Datasheet, html: str | None, pdf: str | None) -> IndexEntry:
