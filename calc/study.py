@@ -884,7 +884,8 @@ def study(
     Raises
     ------
     InputError
-        For max_frequency, max_harmonics, q, direction or criterion out of range.
+        For max_frequency, max_harmonics, q, direction or criterion out of range, or a
+        two_sine that is no truth value.
     TypeError
         For a ``motor`` that is no Motor (a path: read it with :func:`calc.load_motor`).
     """
@@ -893,6 +894,11 @@ def study(
     q = check_q(q)
     startup_criterion = check_criterion(startup_criterion)
     max_frequency = check_max_frequency(max_frequency)
+    if not isinstance(two_sine, (bool, np.bool_)):  # "no" and "false" are true
+        raise InputError.single(
+            f"{shortened(repr(two_sine))} is not a truth value; give True or False",
+            field="two_sine",
+        )
     max_harmonics = check_count(
         max_harmonics, "max_harmonics", 1, MAX_HARMONICS,
         f"at least 1 and at most {MAX_HARMONICS} harmonics",

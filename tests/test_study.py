@@ -960,3 +960,11 @@ orientation: 90 deg
         if inside.any():
             hidden.append((line.get_label(), points[inside][0].round(2).tolist()))
     assert hidden == []
+
+
+@pytest.mark.parametrize("given", ["no", "false", 0, None])
+def test_a_two_sine_that_is_no_truth_value_is_refused(paper_motor: Motor, given: object) -> None:
+    """two_sine="no" is true to Python: the two-sine search the caller meant to leave out
+    was run, and its signal ranked with the others, with no word said."""
+    with pytest.raises(InputError, match=r"^two_sine: .* is not a truth value; give True or"):
+        study(paper_motor, 5000.0, max_harmonics=1, two_sine=given)  # type: ignore[arg-type]
