@@ -28,7 +28,7 @@ from calc.errors import (
     shortened,
 )
 from calc.modes import rounded_out
-from calc.motor import Friction, Motor, Number, Quantity, Requirements, Source
+from calc.motor import Friction, Motor, Number, Quantity, Requirements, Source, given_instead
 from calc.units import no_unit
 from calc.yamlfile import (
     CORE_NUMBER,
@@ -102,9 +102,10 @@ def _what_to_give(path: object) -> str:
     return f"{given}; give a str or a pathlib.Path"
 
 
-def parse_motor(text: str, shown: str = "<motor>") -> Motor:
+def parse_motor(text: str, shown: str | os.PathLike[str] = "<motor>") -> Motor:
     """Validate a motor definition given as YAML text; see :func:`load_motor`. A TypeError
-    for ``text`` that is no str (bytes, a dict, a path object), which says what to give."""
+    for ``text`` that is no str (bytes, a dict, a path object), which says what to give.
+    ``shown`` names the text in messages: a str, or a path (the file it was read from)."""
     if not isinstance(text, str):
         given = type(text).__name__
         hint = (
@@ -113,6 +114,13 @@ def parse_motor(text: str, shown: str = "<motor>") -> Motor:
             else "read a file with calc.load_motor"
         )
         raise TypeError(f"text: expected a motor file's YAML as a str, not {given}; {hint}")
+    if isinstance(shown, os.PathLike):
+        shown = os.fsdecode(shown)
+    if not isinstance(shown, str):  # one_line's "'NoneType' object has no attribute 'encode'"
+        raise TypeError(
+            "shown: expected the name of the text in messages, a str, not "
+            f"{given_instead(shown)}; such as 'lab.yaml'"
+        )
     shown = one_line(shown)
     data = encode(text, shown)
     return _validated(parse_document(text, shown), data)

@@ -1737,6 +1737,17 @@ def test_parse_motor_given_no_text_says_what_to_give(given: object, told: str) -
         parse_motor(given)  # type: ignore[arg-type]
 
 
+def test_parse_motor_names_the_text_by_a_path_too() -> None:
+    """parse_motor(text, Path('lab.yaml')), a name as a path, was "'PosixPath' object has
+    no attribute 'encode'", and None or a number likewise."""
+    with pytest.raises(InputError, match=r"^lab\.yaml:1:1: rod_mass: required"):
+        parse_motor("name: x\n", Path("lab.yaml"))
+    assert parse_motor(PAPER_MOTOR.read_text(encoding="utf-8"), PAPER_MOTOR).source is not None
+    with pytest.raises(TypeError, match=r"^shown: expected the name of the text in messages, a "
+                       r"str, not None; such as 'lab\.yaml'$"):  # fmt: skip
+        parse_motor("name: x\n", None)  # type: ignore[arg-type]
+
+
 @pytest.mark.parametrize(
     ("given", "told"),
     [
