@@ -213,6 +213,8 @@ def check_requirements(motor: Motor, *, q: float = 0.99) -> Verdict:
 
     Raises
     ------
+    InputError
+        For a ``q`` out of range, as :func:`calc.evaluation.evaluate` says of it.
     TypeError
         For a ``motor`` that is no Motor (a path: read it with :func:`calc.load_motor`).
     """
