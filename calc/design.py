@@ -1188,7 +1188,8 @@ class _Words:
         """'velocity is limited to 39.4 mm/s at kappa = 1 (eq. 20); no kappa <= 1 reaches
         50 mm/s'."""
         indicator = bound.indicator
-        equation = self.mode.equations.get(indicator)
+        periods = self.periods_at(best) if indicator == "startup_time" else None
+        equation = self.mode.equation(indicator, periods)
         cite = ""
         if equation:
             cite = f" (eq{'s' if any(c in equation for c in ',-') else ''}. {equation})"
@@ -1211,6 +1212,16 @@ class _Words:
         if best.trend is not None and upward == (best.trend == "falls"):
             trend = f"{best.trend} as {self.name} rises: it "
         return f"{what} {trend}{limited} {shown} {self.where(best)}{cite}; {tail}"
+
+    def periods_at(self, best: Extreme) -> int | None:
+        """p_q where ``best`` is reached, where that is a value a motor takes; None at a
+        limit only approached."""
+        if not best.attained or not math.isfinite(best.at) or best.at <= 0.0:
+            return None
+        try:
+            return self.context.evaluate(self.mode, best.at, self.context.vary)[1].startup_periods
+        except InputError:  # pragma: no cover - a value the sizing reached
+            return None
 
     def unbounded(self, bound: Bound, best: Extreme, cite: str) -> str:
         """'velocity grows without bound as kappa rises (eq. 57), but is 4.4e4 m/s at the

@@ -69,6 +69,16 @@ class Mode(StrEnum):
         datasheets and `inertia size` read them)."""
         return EQUATIONS[self]
 
+    def equation(self, field: str, startup_periods: int | None = None) -> str:
+        """The equation of [1] behind ``field`` ('' where none is); for a start-up time in
+        closed form, only where p_q is the paper's (``startup_periods``, where known): at
+        q = 0.5, or at a stick-slip kappa of 0.001, continuous stick-slip starts up in one
+        period, T·p = T, which eq. (31), 2T, is not."""
+        paper = PAPER_STARTUP_PERIODS.get(self)
+        if field == "startup_time" and paper is not None and startup_periods not in (None, paper):
+            return ""
+        return EQUATIONS[self].get(field, "")
+
 
 class _OfMode(Protocol):
     @property
@@ -96,6 +106,14 @@ SECTIONS = {
     Mode.DISCRETE_SLIP_SLIP: "4.4",
     Mode.CONTINUOUS_SLIP_SLIP: "4.5",
 }
+
+# the p_0.99 of the paper's closed start-up times: T·p = T, eqs. (21) and (44), and 2T,
+# eq. (31); continuous slip-slip's comes from its sequences, eqs. (55)-(56), for any p
+PAPER_STARTUP_PERIODS: Mapping[Mode, int] = MappingProxyType({
+    Mode.DISCRETE_STICK_SLIP: 1,
+    Mode.CONTINUOUS_STICK_SLIP: 2,
+    Mode.DISCRETE_SLIP_SLIP: 1,
+})  # fmt: skip
 
 EQUATIONS: Mapping[Mode, Mapping[str, str]] = {
     Mode.DISCRETE_STICK_SLIP: MappingProxyType({

@@ -902,6 +902,18 @@ def test_a_missed_target_is_said_apart_from_the_best_value(options: list[str], s
     assert answer["statement"].endswith(said)
 
 
+@pytest.mark.parametrize(("q", "cite"), [("0.99", " (eq. 31)"), ("0.5", "")])
+def test_a_missed_start_up_cites_eq_31_only_where_p_is_the_papers(q: str, cite: str) -> None:
+    """Continuous stick-slip starts up at best at kappa = 1, in p = 2 periods at q = 0.99:
+    eq. (31), T·p = 2T. At q = 0.5 it starts up in one, T·p = T, which eq. (31) is not:
+    the sentence cited it all the same, as table 2 of the datasheet did."""
+    options = ["--target-velocity", "1mm/s", "--max-startup-time", "0.1ms", "--q", q]
+    (answer,) = _json(MOTOR, *options, "--mode", "continuous-stick-slip")["modes"]
+    at_one = evaluate(load_motor(MOTOR), q=float(q)).mode("continuous-stick-slip")
+    assert (at_one.kappa, at_one.startup_periods) == (1.0, 2 if q == "0.99" else 1)
+    assert f"at kappa = 1{cite}; no kappa <= 1 starts up within 0.1 ms" in answer["statement"]
+
+
 @pytest.mark.parametrize("mode", ["discrete-stick-slip", "continuous-stick-slip"])
 def test_a_target_at_the_velocity_limit_is_told_the_limit(mode: str) -> None:
     """The highest v̄∞ of a stick-slip mode, at kappa = 1, is the core's: a target copied

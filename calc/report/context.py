@@ -472,7 +472,7 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
         cells = tuple(
             Cell(
                 getattr(r, field) * factor if factor != 1.0 else getattr(r, field),
-                _equation(r, field).replace("-", "\u2013"),  # 55–56, as 6–9
+                r.mode.equation(field, r.startup_periods).replace("-", "\u2013"),  # 55–56, as 6–9
                 rank is not None and ranks[rank][r.mode] == 1,
                 limit,
             )
@@ -492,25 +492,6 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
         row("start-up time", Symbol("T·p", q), "µs", "startup_time", 1e6, rank="startup"),
         row("smoothness", Symbol("ς", "∞"), "", "smoothness", fmt="trim", rank="smoothness"),
     )
-
-
-# the p_0.99 of the paper's closed start-up times: T·p = T, eqs. (21) and (44), and 2T,
-# eq. (31); continuous slip-slip's comes from its sequences, eqs. (55)-(56), for any p
-PAPER_STARTUP_PERIODS = {
-    Mode.DISCRETE_STICK_SLIP: 1,
-    Mode.CONTINUOUS_STICK_SLIP: 2,
-    Mode.DISCRETE_SLIP_SLIP: 1,
-}
-
-
-def _equation(result: ModeResult, field: str) -> str:
-    """The equation of the paper behind ``result``'s ``field``; for a start-up time given
-    in closed form, only where p_q is the paper's: continuous stick-slip at a stick-slip
-    kappa of 0.001 starts up in one period, T·p = T, which eq. (31), 2T, is not."""
-    paper = PAPER_STARTUP_PERIODS.get(result.mode)
-    if field == "startup_time" and paper is not None and result.startup_periods != paper:
-        return ""
-    return result.mode.equations.get(field, "")
 
 
 def _ranks(evaluation: Evaluation) -> tuple[Row, ...]:
