@@ -131,7 +131,7 @@ def _validated(document: YamlDocument, data: bytes) -> Motor:
     try:
         motor = Motor.model_validate(document.data)
     except ValidationError as exc:
-        errors = [*exc.errors(), *_section_checks(exc.errors(), document.data)]
+        errors = _with_section_checks(exc, document.data)
         found = [_problem(error, document) for error in errors if not _merged(error, document)]
         # an alias or a number too large was read as no value: said once, not twice
         problems = [*read, *(p for p in found if not _under(p.field, document.unread))]
@@ -153,12 +153,13 @@ _CHECKED_SECTIONS: dict[tuple[str, ...], type[BaseModel]] = {
 }
 
 
-def _section_checks(errors: list[ErrorDetails], data: object) -> list[ErrorDetails]:
-    """The checks of a section between its values, of the values that are valid, where
-    another value of the section (or an unknown key in it) is not, so that they are said
-    with it rather than only once it is mended: 'friction.colour: unknown key' and 'mu_0 =
-    0.1 is below mu_d = 0.16' at once."""
-    found: list[ErrorDetails] = []
+def _with_section_checks(exc: ValidationError, data: object) -> list[ErrorDetails]:
+    """The errors of ``exc``, and after them the checks of a section between its values,
+    of the values that are valid, where another value of the section (or an unknown key in
+    it) is not, so that they are said with it rather than only once it is mended:
+    'friction.colour: unknown key' and 'mu_0 = 0.1 is below mu_d = 0.16' at once."""
+    errors = exc.errors()
+    found: list[ErrorDetails] = list(errors)
     for loc, model in _CHECKED_SECTIONS.items():
         section = data
         for key in loc:
@@ -175,8 +176,10 @@ def _section_checks(errors: list[ErrorDetails], data: object) -> list[ErrorDetai
         valid = {key: value for key, value in section.items() if key not in failed}
         try:
             model.model_validate(valid)
-        except ValidationError as exc:
-            found += [{**e, "loc": (*loc, *e["loc"])} for e in exc.errors() if e["type"] == "motor"]
+        except ValidationError as checked:
+            found += [
+                {**e, "loc": (*loc, *e["loc"])} for e in checked.errors() if e["type"] == "motor"
+            ]
     return found
 
 
@@ -201,8 +204,7 @@ def validated_variant(data: dict[str, Any]) -> Motor:
         return Motor.model_validate(data)
     except ValidationError as exc:
         document = YamlDocument(data, "")
-        errors = [*exc.errors(), *_section_checks(exc.errors(), data)]
-        problems = [_problem(error, document) for error in errors]
+        problems = [_problem(error, document) for error in _with_section_checks(exc, data)]
         raise InputError([Problem(p.message, field=p.field) for p in problems]) from None
 
 
