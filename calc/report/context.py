@@ -91,13 +91,23 @@ class Derived:
 
 
 @dataclass(frozen=True)
+class Limit:
+    """A limit a shown value is held to, in the unit it is shown in: a value beyond it is
+    written with the digits that show it is beyond, not as the limit rounded."""
+
+    value: float
+    bound: str
+    """'min' or 'max'."""
+
+
+@dataclass(frozen=True)
 class Cell:
     """One mode's value in a row; ``best`` where it ranks first."""
 
     value: float
     equation: str = ""
     best: bool = False
-    limit: float | None = None
+    limit: Limit | None = None
     """The actuator's upper limit of the value, where it has one: a value beyond it is
     written with the digits that show it is beyond (as `inertia modes` writes it)."""
 
@@ -174,16 +184,6 @@ class DirectionSheet:
     unchecked: str = ""
     """Why this direction was not checked ('Negative direction: not checked; …'); '' where
     it was."""
-
-
-@dataclass(frozen=True)
-class Limit:
-    """A limit that a shown value fails, in the unit it is shown in: the value is written
-    with the digits that show it is beyond it, not as the limit rounded."""
-
-    value: float
-    bound: str
-    """'min' or 'max'."""
 
 
 @dataclass(frozen=True)
@@ -474,7 +474,7 @@ def _rows(evaluation: Evaluation) -> tuple[Row, ...]:
                 getattr(r, field) * factor if factor != 1.0 else getattr(r, field),
                 r.mode.equation(field, r.startup_periods).replace("-", "\u2013"),  # 55–56, as 6–9
                 rank is not None and ranks[rank][r.mode] == 1,
-                limit,
+                None if limit is None else Limit(limit, "max"),
             )
             for r in results
         )
