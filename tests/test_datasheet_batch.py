@@ -1195,6 +1195,14 @@ def _in_session(sid: int) -> list[str]:
     return [pid for pid, fields in _processes() if fields[3] == str(sid)]
 
 
+def _left_in_session(sid: int, within: float) -> list[str]:
+    """The processes of session ``sid`` that have not ended ``within`` seconds."""
+    deadline = time.monotonic() + within
+    while _in_session(sid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return _in_session(sid)
+
+
 def _batch_of(
     inertia: str,
     tmp_path: Path,
@@ -1548,10 +1556,7 @@ def test_the_workers_end_with_a_killed_parent(inertia_command: str, tmp_path: Pa
         process.kill()
         process.wait()
         # each stops its datasheet at once; a minute only tells a hang from a slow machine
-        deadline = time.monotonic() + 60
-        while _in_session(process.pid) and time.monotonic() < deadline:
-            time.sleep(0.05)
-        left = _in_session(process.pid)
+        left = _left_in_session(process.pid, 60)
     assert left == []
     _only_whole_files(out)
 
@@ -1980,7 +1985,10 @@ def _batch_refused(
     )  # fmt: skip
     try:
         _, stderr = process.communicate(timeout=120)  # a batch takes a few seconds
-        assert _in_session(process.pid) == []
+        # spawned workers have a resource tracker, which ends when it reads on its pipe
+        # that the batch has: just after it. Ten seconds only tell a leftover from a slow
+        # machine (it was found still running in one run of six).
+        assert _left_in_session(process.pid, 10) == []
     finally:
         with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
