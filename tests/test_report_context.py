@@ -604,15 +604,24 @@ def test_no_line_break_inside_a_quantity_of_the_reason(inclined_sheet) -> None: 
     assert f"0.06833{NBSP}m/s < 1{NBSP}m/s" in failing
 
 
-def test_a_narrow_lead_is_not_called_zero_percent() -> None:
+def test_a_lead_reads_as_a_percent_or_a_ratio() -> None:
     """Continuous slip-slip at kappa = 1.253 is 0.1 % faster than continuous stick-slip:
-    the reason says so, rather than '0% above'."""
+    the reason says so, rather than '0% above'; from twice as fast on, a lead is a ratio,
+    rather than '65525% above'."""
     text = _with("").replace("slip_slip_kappa: 2.0", "slip_slip_kappa: 1.253")
     reason = build_datasheet(parse_motor(text), date=DATE).recommendation.reason
     assert ", 0.1% above continuous stick-slip." in reason
+    # at kappa = 1e6 continuous slip-slip is 39368 / 59.99 mm/s = 656 times as fast
+    text = _with("").replace("slip_slip_kappa: 2.0", "slip_slip_kappa: 1e6")
+    reason = build_datasheet(parse_motor(text), date=DATE).recommendation.reason
+    assert ", 656 times as fast as continuous stick-slip." in reason
     from calc.report.context import _margin
 
     assert _margin(68.33, 59.99) == "14% above"
+    assert _margin(1.99, 1.0) == "99% above"
+    assert _margin(2.0, 1.0) == "2 times as fast as"
+    assert _margin(2.54, 1.0) == "2.5 times as fast as"
+    assert _margin(953361.87, 1.0) == "953362 times as fast as"  # written in full
     assert _margin(31.51, 31.25) == "0.8% above"
     assert _margin(1.0001, 1.0) == "less than 0.1% above"
     assert _margin(1.0 + 1e-12, 1.0) == "as fast as"

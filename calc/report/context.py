@@ -816,11 +816,14 @@ def _failure(check: Check) -> str:
 
 
 def _margin(fastest: float, runner: float) -> str:
-    """How much faster ``fastest`` is than ``runner``, the next: '14% above', '0.8% above'
-    (a whole percent only from 1 % on, so that no margin reads as 0 %), 'less than 0.1%
-    above', or 'as fast as' where the two tie (share a velocity rank)."""
+    """How much faster ``fastest`` is than ``runner``, the next: '2.5 times as fast as'
+    from twice as fast on (not '95336087% above' at kappa = 1e6), '14% above', '0.8%
+    above' (a whole percent only from 1 % on, so that no margin reads as 0 %), 'less
+    than 0.1% above', or 'as fast as' where the two tie (share a velocity rank)."""
     if fastest - runner <= TIE_TOLERANCE * max(abs(fastest), abs(runner)):
         return "as fast as"
+    if fastest >= 2.0 * runner:
+        return f"{_sig(fastest / runner, 2)} times as fast as"
     excess = fastest / runner - 1.0
     if excess >= 0.0095:  # 1% and more
         return f"{excess:.0%} above"
