@@ -819,8 +819,9 @@ def test_the_drive_signal_is_shown_as_written(signal: str, shown: str) -> None:
     and its unit or around an '=' (the PDF's note broke 'pull-back in 20' from 'µs')."""
     text = INCLINED.replace("drive:\n", "drive:\n" + signal)
     sheet = build_datasheet(parse_motor(text, "signal.yaml"), date=DATE)
-    assert sheet.signal.replace(NBSP, " ") == shown
-    assert not re.search(r"\d [^\W\d]| = ", sheet.signal), sheet.signal
+    assert sheet.signal.replace(NBSP, " ").replace("\u2060", "") == shown
+    # nor at the slash of A₂/A₁ (word joiners), which the PDF's note broke after it
+    assert not re.search(r"\d [^\W\d]| = |\w/\w", sheet.signal), sheet.signal
     html = render_html(sheet)
     assert ("Drive signal of the file" in html) == bool(shown)
     said = f"for <code>inertia simulate</code>: {sheet.signal}. Table 2"

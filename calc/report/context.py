@@ -408,7 +408,7 @@ SIGNAL_LABELS = {
     "harmonics": "N",
     "pullback_time": "pull-back in",
     "amplitude": "A₁",
-    "ratio": "A₂/A₁",
+    "ratio": "A₂\u2060/\u2060A₁",  # word joiners: the PDF broke it after the slash
     "phase": "φ",
     "frequency": "f",
 }
