@@ -334,6 +334,26 @@ def test_table_header_gives_the_smoothness_target_in_full() -> None:
         ),
         (["--target-velocity", "5 mm/s", "--q", "1"], "inertia size: --q: 1 is out of range"),
         (["--target-velocity", "5 mm/s", "--stick-kappa", "0.5"], "--stick-kappa: has no effect"),
+        (  # the one mode sized is slip-slip: the stick-slip kappa was ignored in silence
+            [
+                "--target-velocity=5 mm/s",
+                "--vary=stroke",
+                "--mode=continuous-slip-slip",
+                "--stick-kappa=0.5",
+            ],
+            "inertia size: --stick-kappa: has no effect with --mode continuous-slip-slip, which "
+            "runs at --slip-kappa; leave it out, or give --slip-kappa",
+        ),
+        (
+            [
+                "--target-velocity=5 mm/s",
+                "--vary=stroke",
+                "--mode=discrete-stick-slip",
+                "--slip-kappa=3",
+            ],
+            "inertia size: --slip-kappa: has no effect with --mode discrete-stick-slip, which "
+            "runs at --stick-kappa; leave it out, or give --stick-kappa",
+        ),
         (
             ["--target-velocity", "5 mm/s", "--vary", "stroke", "--slip-kappa", "1"],
             "inertia size: --slip-kappa: 1 is out of range; slip-slip modes need 1 < kappa <= 1e12",

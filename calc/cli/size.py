@@ -55,7 +55,8 @@ For each mode: the least demanding value of the varied parameter that meets ever
 -- the smallest kappa (drive acceleration), stroke or contact force, or the heaviest \
 slider -- and the motor's indicators there, or a plain statement why no value can. \
 kappa is sized within each mode's range (stick-slip 0 < kappa <= 1, slip-slip \
-kappa > 1); the other parameters at the file's kappas (or --stick-kappa, --slip-kappa). \
+kappa > 1); the other parameters at the file's kappas (or --stick-kappa, --slip-kappa, \
+each for the modes of its family). \
 Targets met over a whole range say so; an answer at an open end (just above kappa = 1) \
 is shown as '> 1'. A least demanding value a motor file does not take (kappa <= 1e-12, \
 a stroke below 1 pm, mu_d F_c / m_S below 1e-6 m/s^2, a slider over 1000 kg) gives way to \
@@ -132,9 +133,9 @@ def size(
             f"{min_smoothness:g} is out of range: {rule}", field="--min-smoothness"
         )
     check_q(q, "--q")
-    for kappa, option, family in (
-        (stick_kappa, "--stick-kappa", Mode.DISCRETE_STICK_SLIP),
-        (slip_kappa, "--slip-kappa", Mode.DISCRETE_SLIP_SLIP),
+    for kappa, option, family, other in (
+        (stick_kappa, "--stick-kappa", Mode.DISCRETE_STICK_SLIP, "--slip-kappa"),
+        (slip_kappa, "--slip-kappa", Mode.DISCRETE_SLIP_SLIP, "--stick-kappa"),
     ):
         if kappa is None:
             continue
@@ -142,6 +143,12 @@ def size(
             raise InputError.single(
                 "has no effect with --vary kappa, which sizes kappa itself; use it with "
                 "--vary stroke, contact_force or slider_mass",
+                field=option,
+            )
+        if mode is not ModeChoice.all and Mode(mode.value).slip_slip != family.slip_slip:
+            raise InputError.single(  # the one mode sized is of the other family
+                f"has no effect with --mode {mode.value}, which runs at {other}; leave it "
+                f"out, or give {other}",
                 field=option,
             )
         check_kappa(family, kappa, option)
