@@ -427,6 +427,17 @@ def test_schema_line_points_at_the_nearest_schema(tmp_path: Path) -> None:
     )
 
 
+def test_force_with_stdout_is_refused() -> None:
+    # stdout overwrites nothing: --force was taken in silence
+    result = runner.invoke(app, ["new", "m", "-o", "-", "--force"])
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr == (
+        "inertia new: --force: applies to a file written, and -o - writes to stdout; "
+        "leave --force out\n"
+    )
+
+
 def test_schema_reference_must_be_one_line() -> None:
     result = runner.invoke(app, ["new", "m", "-o", "-", "--schema", "a.json\nname: other"])
     assert result.exit_code == 2

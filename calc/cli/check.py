@@ -9,7 +9,7 @@ from pathlib import Path
 import typer
 
 from calc.cli.app import app, choice, emit, print_json
-from calc.errors import one_line
+from calc.errors import InputError, one_line
 
 PANEL = "Motor files kept in a repository"
 
@@ -126,7 +126,9 @@ def new(
         help="File to write, a directory to write NAME.yaml into, or - for stdout "
         "(default: NAME.yaml here, the name in lower case with dashes).",
     ),
-    force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
+    force: bool = typer.Option(
+        False, "--force", help="Overwrite an existing file (not with -o -, which writes none)."
+    ),
     schema_ref: str | None = typer.Option(
         None, "--schema", metavar="PATH-OR-URL", show_default=False,
         help="Path or URL of the schema for the first line (default: the nearest "
@@ -136,6 +138,11 @@ def new(
     from calc.starter import check_command, schema_reference, starter_text, write_starter
 
     if output == "-":  # `-o - > motors/x.yaml`: the schema as seen from motors/
+        if force:  # as simulate's --force without --plot: an option that would do nothing
+            raise InputError.single(
+                "applies to a file written, and -o - writes to stdout; leave --force out",
+                field="--force",
+            )
         from calc.files import redirected_folder
 
         schema_ref = schema_ref or schema_reference(redirected_folder(sys.stdout) or Path.cwd())
