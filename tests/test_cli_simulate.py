@@ -595,6 +595,29 @@ def test_study_table_takes_the_actuator_limit_by_default(tmp_path) -> None:  # t
     assert "fastest:" in result.stdout
 
 
+def test_the_help_states_the_ranges_of_harmonics_and_ratio() -> None:
+    """--harmonics said 'N >= 1' and --ratio '> 0', where 101 and 2e6 are refused; the
+    help's bounds are kept apart from calc.motor's, which --help does not import."""
+    from calc.cli import simulate
+    from calc.motor import MAX_HARMONICS, MAX_RATIO
+
+    assert (simulate.MAX_HARMONICS, float(simulate.MAX_RATIO)) == (MAX_HARMONICS, MAX_RATIO)
+    shown = {
+        command: " ".join(invoke(command, "--help").stdout.replace("│", " ").split())
+        for command in ("simulate", "study")
+    }
+    assert "fourier: N terms, 1 <= N <= 100." in shown["simulate"]
+    assert "two-sine: 0 < A_2/A_1 <= 1e6." in shown["simulate"]
+    assert "1 to N harmonics, N <= 100;" in shown["study"]
+    for args, message in (
+        (["--signal", "fourier", "--harmonics", "101"], "--harmonics: 101 is out of range"),
+        (["--signal", "two-sine", "--ratio", "2e6"], "--ratio: 2e6 is out of range"),
+    ):
+        result = invoke("simulate", MOTOR, "--mode", "continuous-slip-slip", *args)
+        assert result.exit_code == 2
+        assert message in result.stderr
+
+
 def test_help_has_examples() -> None:
     for command in ("simulate", "study"):
         result = invoke(command, "--help")

@@ -46,6 +46,7 @@ if TYPE_CHECKING:
     from calc.modes import Mode
 
 MAX_PERIODS = 100_000  # calc.simulation.MAX_PERIODS, without importing numpy for --help
+MAX_HARMONICS, MAX_RATIO = 100, "1e6"  # calc.motor's, without importing pydantic for --help
 MAX_SAMPLES = 10_000  # per period of --format csv
 DEFAULT_SAMPLES = 200
 MAX_ROWS = 10_000_000  # of --format csv, about 1 GB
@@ -137,14 +138,12 @@ def _count_broken(count: float, least: tuple[int, str], most: tuple[int, str]) -
 
 
 def _harmonics_broken(count: float) -> str | None:
-    from calc.motor import MAX_HARMONICS
-
     too_many = (MAX_HARMONICS, f"at most {MAX_HARMONICS} harmonics")
     return _count_broken(count, (1, "at least 1 harmonic"), too_many)
 
 
 def _fourier_harmonics_broken(count: float) -> str | None:
-    from calc.motor import HARMONICS_RULE, MAX_HARMONICS
+    from calc.motor import HARMONICS_RULE
 
     return None if 1 <= count <= MAX_HARMONICS else HARMONICS_RULE
 
@@ -416,7 +415,7 @@ def simulate(
         "--harmonics",
         parser=whole_number_within(_fourier_harmonics_broken, "5"),
         metavar="N",
-        help="fourier: N >= 1 terms.",
+        help=f"fourier: N terms, 1 <= N <= {MAX_HARMONICS}.",
     ),
     pullback_time: str | None = typer.Option(
         None, "--pullback-time", metavar="TIME", help="pullback: its duration, e.g. 20us."
@@ -426,7 +425,7 @@ def simulate(
         "--ratio",
         parser=number_within(_ratio_broken, "0.5"),
         metavar="RATIO",
-        help="two-sine: A_2/A_1 > 0.",
+        help=f"two-sine: 0 < A_2/A_1 <= {MAX_RATIO}.",
     ),
     phase: str | None = typer.Option(
         None, "--phase", metavar="ANGLE", help="two-sine: phi, e.g. 180deg."
@@ -559,8 +558,8 @@ def study(
         "--max-harmonics",
         parser=whole_number_within(_harmonics_broken, "10"),
         metavar="N",
-        help="The Fourier signals tried have 1 to N harmonics; the two-sine signal "
-        "at F/2 is searched whatever N.",
+        help=f"The Fourier signals tried have 1 to N harmonics, N <= {MAX_HARMONICS}; the "
+        "two-sine signal at F/2 is searched whatever N.",
     ),
     q: float = Q,
     direction: DirectionChoice = DirectionOption,
