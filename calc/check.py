@@ -16,6 +16,7 @@ each, and renders the results as text, JSON, JUnit XML or GitHub workflow annota
 from __future__ import annotations
 
 import functools
+import itertools
 import os
 import time
 from collections.abc import Iterable, Sequence
@@ -124,13 +125,17 @@ def discover(path: str, unreadable: list[OSError] | None = None) -> list[str]:
     if not os.path.isdir(path):
         return [path]
     found = []
-    for folder, folders, files in os.walk(
-        path, onerror=None if unreadable is None else unreadable.append
-    ):
-        folders[:] = sorted(f for f in folders if not f.startswith("."))
-        for name in sorted([*files, *folders]):
-            if not name.startswith(".") and name.lower().endswith(MOTOR_SUFFIXES):
-                found.append(os.path.join(folder, name))
+    onerror = None if unreadable is None else unreadable.append
+    below = [path]
+    while below:
+        # os.walk one folder at a time, those below it on a stack: Python 3.11's os.walk
+        # recurses a level deeper for each folder, a RecursionError below some 990 of them
+        for folder, folders, files in itertools.islice(os.walk(below.pop(), onerror=onerror), 1):
+            for name in sorted([*files, *folders]):
+                if not name.startswith(".") and name.lower().endswith(MOTOR_SUFFIXES):
+                    found.append(os.path.join(folder, name))
+            inner = (os.path.join(folder, f) for f in folders if not f.startswith("."))
+            below.extend(sorted((f for f in inner if not os.path.islink(f)), reverse=True))
     return found
 
 

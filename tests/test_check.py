@@ -7,6 +7,7 @@ import os
 import re
 import stat
 import subprocess
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -64,6 +65,29 @@ def test_discover_finds_yaml_below_a_folder_in_order(tmp_path: Path) -> None:
     (tmp_path / "broken.yaml").symlink_to(tmp_path / "gone.yaml")
     found = [Path(f).relative_to(tmp_path).as_posix() for f in discover(str(tmp_path))]
     assert found == ["a.yml", "b.yaml", "broken.yaml", "dir.yaml", "sub/c.YAML"]
+
+
+def test_discover_goes_below_more_folders_than_python_recurses(tmp_path: Path) -> None:
+    # Python 3.11's os.walk (and os.makedirs) recurse once per level: past the recursion
+    # limit they failed with a RecursionError, a traceback of `inertia check`
+    # (at a limit of 300, so that the path stays far below PATH_MAX under pytest-xdist too)
+    folder = tmp_path
+    for _ in range(400):
+        folder = folder / "d"
+        folder.mkdir()
+    motor = write(folder, "m.yaml", BASE)
+    write(tmp_path, "z.yaml", BASE)
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(300)
+    try:
+        assert discover(str(tmp_path)) == [str(tmp_path / "z.yaml"), str(motor)]
+    finally:  # shutil.rmtree, with which pytest removes old tmp_paths, recurses too
+        sys.setrecursionlimit(limit)
+        motor.unlink()
+        for inner in (folder, *folder.parents):
+            if inner == tmp_path:
+                break
+            inner.rmdir()
 
 
 def test_discover_takes_a_file_whatever_its_name(tmp_path: Path) -> None:
