@@ -26,10 +26,10 @@ from pathlib import Path
 from typing import Any
 
 from calc import heap
-from calc.errors import InputError, Problem, one_line
+from calc.errors import InputError, Problem, one_line, shortened
 from calc.files import MOTOR_SUFFIXES, identity
 from calc.modes import Mode
-from calc.motor import Direction, Motor
+from calc.motor import Direction, Motor, given_instead
 from calc.motorfile import load_motor
 from calc.requirements import Check, Verdict, check_requirements
 from calc.yamlfile import Location
@@ -174,6 +174,11 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
     """Check every motor file below ``paths``, each once, and each directory once. A
     directory without one is INVALID, as are a directory that cannot be read and a path
     that does not exist (a pattern such as ``*.yaml`` among them: none is expanded)."""
+    if isinstance(paths, (str, os.PathLike)):  # a str is a sequence of its letters
+        raise TypeError(
+            f"paths: expected a sequence of paths, not {given_instead(paths)}; "
+            f"give a list of them, [{shortened(repr(os.fspath(paths)))}]"
+        )
     # The libraries' objects from start-up (pydantic's schemas, numpy, ruamel) never
     # become garbage; frozen, the cyclic collector stops walking them again and again,
     # which cost a fifth of the time of a large check.

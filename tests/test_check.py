@@ -531,6 +531,16 @@ def test_readme_example_is_what_the_command_prints(monkeypatch: pytest.MonkeyPat
     assert result.exit_code == 2
 
 
+@pytest.mark.parametrize(
+    ("given", "said"), [("motors", "the str 'motors'"), (Path("motors"), "the path 'motors'")]
+)
+def test_one_path_for_the_list_of_paths_is_a_type_error(given: str | Path, said: str) -> None:
+    # a str is a sequence of its letters: check("motors") checked 'm', 'o', 't', 'r'
+    # and 's', five INVALID files; a Path failed with "'PosixPath' object is not iterable"
+    with pytest.raises(TypeError, match=re.escape(f"{said}; give a list of them, ['motors']")):
+        check(given)  # type: ignore[arg-type]
+
+
 def test_default_path_is_motors(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(tmp_path)
     result = runner.invoke(app, ["check"])
