@@ -1949,21 +1949,24 @@ def stuck(formats):
     return collect_less(formats)
 batch._collect_less = stuck
 """
-# Workers set up one after the other, as many on few cores are: the first after 2 s, the
-# second 2 s later, each within SETUP_TIMEOUT (made 3 s) of the one before, not of the
-# start (margins of 1 s either way, for a loaded machine)
+# Workers set up one after the other, as many on few cores are: the first after 3 s, the
+# second 4 s later, each within SETUP_TIMEOUT (made 6 s) of the one before, not of the
+# start (7 s). Margins of 3 s for the first, 2 s for the second and 1 s the other way,
+# for a loaded machine: with 1 s for the second (2 s, 4 s, 3 s), a worker that took a
+# second longer to set up than the first, on both cores shared with other work, was
+# taken for stuck.
 WORKERS_SET_UP_IN_TURN = """
 import os, time
 from calc.report import batch
 parent, collect_less = os.getpid(), batch._collect_less
-batch.SETUP_TIMEOUT = 3.0
+batch.SETUP_TIMEOUT = 6.0
 def slow(formats):
     if os.getpid() != parent:
         try:
             os.close(os.open(os.environ["FIRST_SET_UP"], os.O_CREAT | os.O_EXCL))
-            time.sleep(2.0)
+            time.sleep(3.0)
         except FileExistsError:
-            time.sleep(4.0)
+            time.sleep(7.0)
     return collect_less(formats)
 batch._collect_less = slow
 """
