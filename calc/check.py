@@ -213,7 +213,12 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
             if not files and not unreadable:
                 suffixes = ", ".join("*" + s for s in MOTOR_SUFFIXES)
                 results.append(_invalid(given, f"no motor files ({suffixes}) below this folder"))
+            # a file and a symbolic link to it, both found here: the file under its own
+            # name, which a change to it shows, as do the annotations at its lines
+            own = {identity(f) for f in files if not os.path.islink(f)}
             for file in files:
+                if os.path.islink(file) and identity(file) in own:
+                    continue
                 if first_time(file):  # a file below two of the paths, or linked to, once
                     results.append(check_file(file))
         return results

@@ -109,7 +109,11 @@ def test_a_file_reached_twice_is_checked_once(tmp_path: Path) -> None:
     results = check([tmp_path, path, tmp_path / "." / "m.yaml"])
     assert [r.file for r in results] == [str(path)]
     (tmp_path / "link.yaml").symlink_to("m.yaml")  # as datasheet does: one file, one result
-    assert len(check([tmp_path])) == 1
+    # under its own name, though the link's sorts first: annotations at the file's lines
+    assert [r.file for r in check([tmp_path])] == [str(path)]
+    assert [r.file for r in check([tmp_path / "link.yaml", tmp_path])] == [
+        str(tmp_path / "link.yaml")  # a link named on the command line is taken as named
+    ]
     os.link(path, tmp_path / "hard.yaml")  # another name of the same file: once as well
     assert [r.file for r in check([tmp_path / "hard.yaml", tmp_path])] == [
         str(tmp_path / "hard.yaml")
