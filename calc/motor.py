@@ -71,15 +71,16 @@ from calc.yamlfile import YamlDocument, yaml11_number
 Direction = Literal["positive", "negative"]
 DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
 # a number in the digits 0-9 (a validator in Python reads \d as any digit, '２５'), then a
-# unit, which starts with no digit, comma or point ('1,4 g', '25 000 nm' are no number and
-# unit); the look-ahead keeps '25' from reading as the number 2, unit '5'. The line breaks
-# that end a block scalar ('stroke: >' on its own line) are spaces after the unit, as the
-# loader reads them: '.' matches none of them, in an editor's (ECMA) regex as in Python's,
-# so they follow it, a line break first: no two parts of the pattern can take the same
-# spaces, which would make a long run of spaces before a stray letter quadratic to refuse
+# unit, which starts with no digit, comma, point or underscore ('1,4 g', '25 000 nm' and
+# '25_000 nm' are no number and unit); the look-ahead keeps '25' from reading as the
+# number 2, unit '5'. The line breaks that end a block scalar ('stroke: >' on its own
+# line) are spaces after the unit, as the loader reads them: '.' matches none of them, in
+# an editor's (ECMA) regex as in Python's, so they follow it, a line break first: no two
+# parts of the pattern can take the same spaces, which would make a long run of spaces
+# before a stray letter quadratic to refuse
 QUANTITY_PATTERN = (
     r"^\s*[-+]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][-+]?[0-9]+)?(?![0-9.]|[eE][-+]?[0-9])"
-    r"\s*[^\s0-9.,].*(\n\s*)?$"
+    r"\s*[^\s0-9.,_].*(\n\s*)?$"
 )
 
 

@@ -198,13 +198,16 @@ def test_schema_and_loader_agree_on_an_empty_section(
         "1,4 um",  # a decimal comma: the number 1 and a 'unit' ',4 um'
         "25 000 nm",  # a space between thousands: 25 and '000 nm'
         "25 .5 um",
+        "25_000 nm",  # underscores between digits, as YAML 1.1 and Python write them
+        "2_5 um",
+        "25 _um",
     ],
 )
 def test_schema_and_loader_agree_that_a_quantity_is_no_number_and_unit(
     validator: jsonschema.Draft7Validator, stroke: str
 ) -> None:
     """Each was taken by the schema as a number and a unit and refused by the loader; a
-    unit starts with none of the digits 0-9, a comma or a point."""
+    unit starts with none of the digits 0-9, a comma, a point or an underscore."""
     text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
     text = text.replace("stroke: 25 um", f"stroke: {stroke}")
     assert verdicts(validator, text) == (False, False)
