@@ -77,9 +77,11 @@ DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
 # line) are spaces after the unit, as the loader reads them: '.' matches none of them, in
 # an editor's (ECMA) regex as in Python's, so they follow it, a line break first: no two
 # parts of the pattern can take the same spaces, which would make a long run of spaces
-# before a stray letter quadratic to refuse
+# before a stray letter quadratic to refuse. A number in another base ('0x1F um', '0o17um',
+# '0b1 um') is no 0 followed by a unit 'x1F um'.
 QUANTITY_PATTERN = (
-    r"^\s*[-+]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][-+]?[0-9]+)?(?![0-9.]|[eE][-+]?[0-9])"
+    r"^(?!\s*[-+]?0(?:[xX][0-9a-fA-F_]|[oO][0-7_]|[bB][01_]))"
+    r"\s*[-+]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][-+]?[0-9]+)?(?![0-9.]|[eE][-+]?[0-9])"
     r"\s*[^\s0-9.,_].*(\n\s*)?$"
 )
 

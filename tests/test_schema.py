@@ -201,13 +201,17 @@ def test_schema_and_loader_agree_on_an_empty_section(
         "25_000 nm",  # underscores between digits, as YAML 1.1 and Python write them
         "2_5 um",
         "25 _um",
+        "0x1F um",  # another base than ten: the number 0 and a 'unit' 'x1F um'
+        "0o17um",
+        "0b1 um",
     ],
 )
 def test_schema_and_loader_agree_that_a_quantity_is_no_number_and_unit(
     validator: jsonschema.Draft7Validator, stroke: str
 ) -> None:
     """Each was taken by the schema as a number and a unit and refused by the loader; a
-    unit starts with none of the digits 0-9, a comma, a point or an underscore."""
+    unit starts with none of the digits 0-9, a comma, a point or an underscore, and a
+    number is decimal."""
     text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
     text = text.replace("stroke: 25 um", f"stroke: {stroke}")
     assert verdicts(validator, text) == (False, False)
