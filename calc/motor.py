@@ -13,6 +13,7 @@ import math
 import numbers
 import os
 import re
+import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation, localcontext
@@ -239,6 +240,8 @@ class Number:
         if math.isfinite(self.admissible.high):
             key = "maximum" if self.admissible.high_inclusive else "exclusiveMaximum"
             bounds[key] = self.admissible.high
+        else:  # finite: JSON has no inf, but YAML's .inf and 1e400 are one to an editor too
+            bounds["maximum"] = sys.float_info.max
         kind = "a whole number" if self.integer else "a plain number"
         return {
             "type": "integer" if self.integer else "number",

@@ -218,6 +218,23 @@ def test_schema_and_loader_agree_that_a_quantity_is_no_number_and_unit(
 
 
 @pytest.mark.parametrize(
+    ("old", "new"),
+    [
+        ("dynamic: 0.16", "dynamic: .inf"),
+        ("static: 0.176", "static: 1e400"),  # beyond a float: inf, to YAML as to the editor
+        ("drive:", "requirements: {min_smoothness: .inf}\ndrive:"),
+    ],
+)
+def test_schema_and_loader_agree_that_a_plain_number_is_finite(
+    validator: jsonschema.Draft7Validator, old: str, new: str
+) -> None:
+    """A plain number with no bound above (a friction coefficient, a smoothness) was taken
+    as .inf by the schema and refused by the loader ('must be a finite number')."""
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8").replace(old, new)
+    assert verdicts(validator, text) == (False, False)
+
+
+@pytest.mark.parametrize(
     "stroke", ["25 um", "25um", ".5 mm", "5. um", "+2.5e-5 m", "1E-2 mm", "25 (um)", "25 µm"]
 )
 def test_schema_takes_a_number_and_a_unit_as_the_loader_does(
