@@ -19,7 +19,8 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from pydantic.json_schema import GenerateJsonSchema
+from pydantic.json_schema import GenerateJsonSchema, JsonSchemaValue
+from pydantic_core import core_schema
 
 from calc.motor import Motor
 from calc.units import Measured
@@ -43,12 +44,19 @@ SCHEMA_MAPS = ("properties", "patternProperties", "$defs", "definitions")
 
 
 class _Generator(GenerateJsonSchema):
-    """pydantic's generator, with quantity defaults written as in a file: '0 deg'."""
+    """pydantic's generator, with quantity defaults written as in a file: '0 deg', and
+    none of null: an editor completes a key with its default ('actuator: null')."""
 
     def encode_default(self, dft: Any) -> Any:
         if isinstance(dft, Measured):
             return str(dft)
         return super().encode_default(dft)
+
+    def default_schema(self, schema: core_schema.WithDefaultSchema) -> JsonSchemaValue:
+        json_schema = super().default_schema(schema)
+        if "default" in json_schema and json_schema["default"] is None:
+            del json_schema["default"]
+        return json_schema
 
 
 def to_draft7(schema: dict[str, Any]) -> dict[str, Any]:

@@ -69,6 +69,14 @@ def test_quantity_defaults_are_written_as_in_a_file() -> None:
     assert properties["gravity"]["default"] == "9.81 m/s^2"
 
 
+def test_no_key_has_a_default_of_null() -> None:
+    """An editor completes a key with its default: 'actuator: null', 'min_velocity: null',
+    where a key left out or left empty is what null means."""
+    text = schema_text()
+    assert '"default": "0 deg"' in text  # the defaults that are values are kept
+    assert '"default": null' not in text
+
+
 def test_to_draft7_conversions() -> None:
     converted = to_draft7(
         {
