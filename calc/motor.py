@@ -795,9 +795,19 @@ class Motor(_Model):
     )
     drive: Annotated[
         Drive, BeforeValidator(_defaults_if_empty, json_schema_input_type=Drive | None)
-    ] = Field(default_factory=Drive)
-    actuator: Actuator | None = None
-    requirements: Requirements | None = None
+    ] = Field(
+        default_factory=Drive,
+        description="Operating points (optional): kappa of each family of modes, and the "
+        "drive signal of `inertia simulate`.",
+    )
+    actuator: Actuator | None = Field(
+        None,
+        description="Limits of the actuator (optional), which the operating points are reported "
+        "against.",
+    )
+    requirements: Requirements | None = Field(
+        None, description="What the motor must achieve (optional); checked by `inertia check`."
+    )
     _source: Source | None = PrivateAttr(None)
     _varied: tuple[str, ...] = PrivateAttr(())
     _read: dict[str, Any] = PrivateAttr(default_factory=dict)

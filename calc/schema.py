@@ -101,6 +101,10 @@ def motor_schema() -> dict[str, Any]:
         **to_draft7(generated),
     }
     schema["title"] = "inertia-calc motor file"
+    schema["description"] = (  # the model's own says it is in SI units, which a file is not
+        "An inertia motor of the fixed-actuator type (table 1 of the paper); each quantity "
+        "is a number with a unit, such as '25 um'."
+    )
     return schema
 
 

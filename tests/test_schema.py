@@ -77,6 +77,17 @@ def test_no_key_has_a_default_of_null() -> None:
     assert '"default": null' not in text
 
 
+def test_every_key_has_a_description() -> None:
+    """An editor shows a key's description as it completes the key: drive, actuator and
+    requirements had none, and the file's own said 'in SI units', which the model is and
+    the file is not."""
+    schema = motor_schema()
+    assert "with a unit" in schema["description"]
+    for model in [schema, *schema["definitions"].values()]:
+        for key, value in model.get("properties", {}).items():
+            assert value.get("description") or "$ref" in value, key  # a $ref: the model's
+
+
 def test_to_draft7_conversions() -> None:
     converted = to_draft7(
         {
