@@ -708,7 +708,9 @@ class Actuator(_Model):
 
     max_frequency: Frequency | None = Field(None, description="Highest drive frequency.")
     max_acceleration: Acceleration | None = Field(
-        None, description="Highest rod acceleration a_R in the acceleration phase."
+        None,
+        description="Highest rod acceleration a_R in the acceleration phase.",
+        examples=["3000 m/s^2"],  # an actuator's, not the acceleration's '9.81 m/s^2'
     )
 
 

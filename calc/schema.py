@@ -52,6 +52,15 @@ class _Generator(GenerateJsonSchema):
             return str(dft)
         return super().encode_default(dft)
 
+    def nullable_schema(self, schema: core_schema.NullableSchema) -> JsonSchemaValue:
+        """An optional value of one type is one schema of two types, not an anyOf: an
+        editor showed the anyOf's first schema as a key's hover text, that of its kind
+        ('frequency with a unit'), not the key's own ('Highest drive frequency.')."""
+        inner = self.generate_inner(schema["schema"])
+        if isinstance(inner.get("type"), str) and "$ref" not in inner:
+            return {**inner, "type": [inner["type"], "null"]}
+        return self.get_union_of_schemas([inner, {"type": "null"}])
+
     def default_schema(self, schema: core_schema.WithDefaultSchema) -> JsonSchemaValue:
         json_schema = super().default_schema(schema)
         if "default" in json_schema and json_schema["default"] is None:

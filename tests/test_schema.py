@@ -88,6 +88,32 @@ def test_every_key_has_a_description() -> None:
             assert value.get("description") or "$ref" in value, key  # a $ref: the model's
 
 
+def test_an_optional_key_is_one_schema_with_its_own_description(
+    validator: jsonschema.Draft7Validator,
+) -> None:
+    """An editor showed the first schema of an optional key's anyOf as its hover text,
+    that of its kind: 'frequency with a unit, e.g. '5 kHz'' for both max_frequency keys,
+    and offered an actuator's max_acceleration the gravity's '9.81 m/s^2'. A value of one
+    type or null is now one schema of two types, with the key's own description."""
+    definitions = motor_schema()["definitions"]
+    frequency = definitions["Actuator"]["properties"]["max_frequency"]
+    assert frequency["description"] == "Highest drive frequency."
+    assert frequency["type"] == ["string", "null"]
+    assert "anyOf" not in frequency
+    assert definitions["Actuator"]["properties"]["max_acceleration"]["examples"] == ["3000 m/s^2"]
+    smoothness = definitions["Requirements"]["properties"]["min_smoothness"]
+    assert (smoothness["description"], smoothness["type"]) == (
+        "Lowest smoothness.",
+        ["number", "null"],
+    )
+    # the same files pass and fail: null or a value of the kind's form, nothing else
+    for value, valid in [(None, True), ("5 kHz", True), (5000, False), ("5000", False)]:
+        motor = {"name": "m", "rod_mass": "2.6 g", "slider_mass": "1.4 g", "stroke": "25 um",
+                 "contact_force": "1 N", "friction": {"dynamic": 0.16, "static": 0.176},
+                 "actuator": {"max_frequency": value}}  # fmt: skip
+        assert validator.is_valid(motor) is valid, value
+
+
 def test_to_draft7_conversions() -> None:
     converted = to_draft7(
         {
