@@ -401,6 +401,8 @@ def study_figure(result: Study) -> Figure:
 
     figure = Figure(figsize=(8.0, 5.0), layout="constrained")
     axes = figure.add_subplot()
+    speeds = [s for c in result.candidates for s in (c.velocity, c.ideal_velocity) if s]
+    factor, unit = si_scale(_largest(np.array(speeds, dtype=float)), "m/s")
     for mode in Mode:
         points = result.of(mode)
         if not points:
@@ -409,7 +411,7 @@ def study_figure(result: Study) -> Figure:
         colour = MODE_COLOURS[mode]
         axes.plot(
             n,
-            [c.velocity * 1e3 for c in points],
+            [c.velocity / factor for c in points],
             "o-",
             color=colour,
             lw=1.6,
@@ -417,7 +419,7 @@ def study_figure(result: Study) -> Figure:
         )
         axes.plot(  # marked, so that a mode of one N (a dashed line of one point) shows it
             n,
-            [(c.ideal_velocity or math.nan) * 1e3 for c in points],
+            [(c.ideal_velocity or math.nan) / factor for c in points],
             "_--",
             color=colour,
             lw=0.9,
@@ -431,12 +433,14 @@ def study_figure(result: Study) -> Figure:
 
         # as the table gives them: a half turn as 180°, not -180°
         label = f"two-sine, A₂/A₁ = {pair.ratio:.4g}, φ = {phase_degrees(pair.phase or 0.0)}°"
-        axes.plot([pair.harmonics], [pair.velocity * 1e3], "*", color="black", ms=13, label=label)
+        axes.plot(
+            [pair.harmonics], [pair.velocity / factor], "*", color="black", ms=13, label=label
+        )
     winner = result.best("velocity")
     if winner is not None:
         axes.plot(
             [winner.harmonics],
-            [winner.velocity * 1e3],
+            [winner.velocity / factor],
             "o",
             ms=16,
             mfc="none",
@@ -447,7 +451,8 @@ def study_figure(result: Study) -> Figure:
     axes.set_xlabel(
         f"number of harmonics N (fundamental F/N, F = {short_number(result.max_frequency)} Hz)"
     )
-    axes.set_ylabel("v̄∞ [mm/s]")
+    axes.set_ylabel(f"v̄∞ [{unit}]")
+    _plain_ticks(axes)
     most = max((c.harmonics for c in result.candidates), default=1)
     if most <= MAX_TICKS:
         axes.set_xticks(range(1, most + 1))

@@ -698,6 +698,31 @@ def test_the_figure_labels_many_harmonics_legibly(paper_study) -> None:  # type:
     assert list(few.get_xticks()) == list(range(1, 9))  # up to 20: every N
 
 
+@pytest.mark.parametrize(
+    ("slider_mass", "contact_force", "frequency", "unit"),
+    [("1e-9 kg", "1 N", 5e6, "m/s"),  # v̄∞ up to 78.5 m/s, which read 78500 mm/s
+     ("6 g", "0.0589 N", 20.0, "µm/s")],  # 513 µm/s at most, which read 0.513 mm/s
+)  # fmt: skip
+def test_the_figure_gives_velocities_in_the_unit_they_read_1_to_999_in(
+    slider_mass: str, contact_force: str, frequency: float, unit: str
+) -> None:
+    """The velocity axis was in mm/s whatever the motor: a 1e-9 kg slider's ticks read 0
+    to 120000, where the simulation's figure of the same motor reads m/s."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from calc.simulation_plots import study_figure
+
+    text = PAPER_TEXT.replace("slider_mass: 1.4 g", f"slider_mass: {slider_mass}")
+    motor = parse_motor(text.replace("contact_force: 1 N", f"contact_force: {contact_force}"))
+    figure = study_figure(study(motor, frequency, max_harmonics=2, two_sine=False))
+    FigureCanvasAgg(figure).draw()
+    axes = figure.axes[0]
+    assert axes.get_ylabel() == f"v̄∞ [{unit}]"
+    low, high = axes.get_ylim()
+    ticks = [t for t in axes.get_yticks() if low <= t <= high]
+    assert 1.0 <= max(abs(t) for t in ticks) < 1000.0
+
+
 def test_large_smoothness_is_written_as_kappa_is(paper_study) -> None:  # type: ignore[no-untyped-def]
     """ς∞ of 2e4 (slip-slip far above the motor's frequencies) reads 2.102e4 like the κ
     beside it, not 2.102e+04: two columns fewer in a table that grows past 80 at 1 MHz."""
