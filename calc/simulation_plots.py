@@ -471,7 +471,7 @@ def study_figure(result: Study) -> Figure:
     _legend_above(axes, axes.get_legend_handles_labels()[0], ncols=2)
     figure.suptitle(
         f"{result.motor.name}: drive signals with no harmonic above "
-        f"{short_number(result.max_frequency)} Hz",
+        f"{short_number(result.max_frequency)} Hz, {result.direction} direction",
         fontsize=10,
     )
     add_fallback_fonts(figure)

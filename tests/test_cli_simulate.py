@@ -730,6 +730,20 @@ def test_the_study_figure_shows_a_signal_that_drives_backwards() -> None:
     assert level.axes[0].get_ylim()[0] == 0.0  # nothing below 0: the axis starts there
 
 
+def test_the_study_figure_names_its_direction() -> None:
+    """On an inclined rod the two directions give different figures, and their titles were
+    the same ('drive signals with no harmonic above 5000 Hz'), as the table's header and
+    the simulation's title are not."""
+    from calc.simulation_plots import study_figure
+    from calc.study import study
+
+    motor = load_motor(MOTOR).replace(orientation="30 deg")
+    for direction in ("positive", "negative"):
+        result = study(motor, 5000.0, max_harmonics=1, two_sine=False, direction=direction)
+        title = study_figure(result).get_suptitle()
+        assert title.endswith(f"above 5000 Hz, {direction} direction")
+
+
 def test_a_signal_that_moves_the_slider_the_wrong_way_or_not_at_all_is_said_so(
     tmp_path: Path,
 ) -> None:
