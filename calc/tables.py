@@ -114,10 +114,10 @@ def _header_lines(evaluation: Evaluation) -> list[str]:
     acc = evaluation.accelerations
     source = evaluation.motor.source
     lines = [f"{evaluation.motor.name}" + (f" ({source.file})" if source else "")]
+    a0_plus, a0_minus, ad_plus, ad_minus = (_significant(float(a), trim=True) for a in acc)
     lines.append(
-        f"F_c = {evaluation.contact_force:.6g} N   "
-        f"a0± = {float(acc.a0_plus):.6g} / {float(acc.a0_minus):.6g} m/s²   "
-        f"ad± = {float(acc.ad_plus):.6g} / {float(acc.ad_minus):.6g} m/s²"
+        f"F_c = {_significant(evaluation.contact_force, trim=True)} N   "
+        f"a0± = {a0_plus} / {a0_minus} m/s²   ad± = {ad_plus} / {ad_minus} m/s²"
     )
     lines.append(
         f"{evaluation.direction} direction; start-up to {exact_number(evaluation.q)}·v̄∞ by "

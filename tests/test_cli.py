@@ -142,6 +142,24 @@ def test_modes_table_writes_a_large_smoothness_in_full_as_the_datasheet_does() -
     assert "e+" not in markdown
 
 
+def test_modes_header_writes_large_accelerations_in_full_as_the_rows_do(tmp_path: Path) -> None:
+    """A 1 mg slider pressed with 1 kN has a0+ = 6.00000006e8 m/s²: the header of the table
+    and the Markdown wrote '6e+08', where the row a_R below it, at kappa = 1 the same
+    number, reads 600000006."""
+    motor = tmp_path / "stiff.yaml"
+    motor.write_text(
+        "name: stiff\nrod_mass: 1 g\nslider_mass: 1 mg\nstroke: 1 um\ncontact_force: 1 kN\n"
+        "friction: {dynamic: 0.5, static: 0.6}\norientation: 180 deg\n",
+        encoding="utf-8",
+    )
+    header = "a0± = 600000006 / -600000006 m/s²   ad± = 500000005 / -500000005 m/s²"
+    for output_format in ("table", "markdown"):
+        out = invoke("modes", str(motor), "--format", output_format).stdout
+        assert f"F_c = 1000 N   {header}" in out, out
+        assert "e+" not in out
+    assert _rows(invoke("modes", str(motor)).stdout)["a_R [m/s²]"][1] == "600000006"
+
+
 SWEEP_HUGE = ["sweep", MOTOR, "--kappa", "0.1:" + "1" * 5000 + ":10"]
 MODES_HUGE = ["modes", MOTOR, "--format", "t" * 5000]
 # an apostrophe inside: a value the message pattern of abridged() would leave whole
