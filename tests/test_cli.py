@@ -375,6 +375,20 @@ def test_markdown_shows_the_name_as_written(tmp_path) -> None:  # type: ignore[n
     assert "<table>" in html  # the table is still a table
 
 
+@pytest.mark.parametrize("name", [" Stage A", "Stage A ", "\u3000Stage A\u2003"])
+def test_markdown_bolds_a_name_with_space_at_an_end(tmp_path: Path, name: str) -> None:
+    """A name that starts or ends with a space (quoted in the file) was written as
+    '**Stage A **', which CommonMark does not read as bold: the asterisks were shown."""
+    from markdown_it import MarkdownIt
+
+    motor = tmp_path / "m.yaml"
+    text = Path(MOTOR).read_text(encoding="utf-8")
+    motor.write_text(text.replace("name: Hunstig 2013 test motor", f"name: {json.dumps(name)}"))
+    markdown = invoke("modes", str(motor), "--format", "markdown").stdout
+    html = MarkdownIt("commonmark").enable("table").render(markdown)
+    assert html.split("\n", 1)[0] == "<p><strong>Stage A</strong></p>", html
+
+
 def test_sweep_csv_and_json() -> None:
     rows = list(csv.DictReader(io.StringIO(invoke("sweep", MOTOR, "--kappa", "0.5:2:4").stdout)))
     assert [(r["kappa"], r["mode"]) for r in rows][:2] == [
