@@ -74,12 +74,13 @@ def _limits_cell(result: ModeResult) -> str:
     return "no: " + ", ".join(beyond)
 
 
-def _limits_line(evaluation: Evaluation) -> str:
-    """'actuator limits: f <= 4 kHz, a_R <= 1000 m/s^2 ...', as the file writes them."""
+def _limits_line(evaluation: Evaluation, quote: Callable[[str], str] = str) -> str:
+    """'actuator limits: f <= 4 kHz, a_R <= 1000 m/s^2 ...', as the file writes them (each
+    as ``quote`` gives it: in Markdown, escaped)."""
     actuator = evaluation.motor.actuator
     assert actuator is not None
     limits = [
-        f"{symbol} ≤ {value}"
+        f"{symbol} ≤ {quote(str(value))}"
         for symbol, value in (("f", actuator.max_frequency), ("a_R", actuator.max_acceleration))
         if value is not None
     ]
@@ -101,16 +102,19 @@ CRITERION_TEXT: dict[str, str] = {
 }
 
 
-def other_direction(motor: Motor, direction: str) -> list[str]:
+def other_direction(motor: Motor, direction: str, quote: Callable[[str], str] = str) -> list[str]:
     """For a motor whose directions differ (an inclined rod), the line that says so and
-    how to see the other one; else none."""
+    how to see the other one, the angle as the file writes it and ``quote`` gives it (in
+    Markdown, escaped); else none."""
     if motor.symmetric:
         return []
     other = "negative" if direction == "positive" else "positive"
-    return [f"inclined at {motor.orientation}: the {other} direction differs (--direction {other})"]
+    angle = quote(str(motor.orientation))
+    return [f"inclined at {angle}: the {other} direction differs (--direction {other})"]
 
 
-def _header_lines(evaluation: Evaluation) -> list[str]:
+def _header_lines(evaluation: Evaluation, quote: Callable[[str], str] = str) -> list[str]:
+    """The lines above the table; the values the file writes as ``quote`` gives them."""
     acc = evaluation.accelerations
     source = evaluation.motor.source
     lines = [f"{evaluation.motor.name}" + (f" ({source.file})" if source else "")]
@@ -123,9 +127,9 @@ def _header_lines(evaluation: Evaluation) -> list[str]:
         f"{evaluation.direction} direction; start-up to {exact_number(evaluation.q)}·v̄∞ by "
         f"{CRITERION_TEXT[evaluation.startup_criterion]}"
     )
-    lines += other_direction(evaluation.motor, evaluation.direction)
+    lines += other_direction(evaluation.motor, evaluation.direction, quote)
     if _limited(evaluation):
-        lines.append(_limits_line(evaluation))
+        lines.append(_limits_line(evaluation, quote))
     return lines
 
 
@@ -206,7 +210,7 @@ def _fastest_within_limits(evaluation: Evaluation) -> list[str]:
 
 def render_markdown(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str:
     """A GitHub-flavoured Markdown table of `inertia modes` (templates/modes.md.j2)."""
-    from calc.templating import render
+    from calc.templating import markdown_text, render
 
     columns = _columns(evaluation)
     if _limited(evaluation):
@@ -218,7 +222,7 @@ def render_markdown(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str
     return render(
         "modes.md.j2",
         name=evaluation.motor.name,
-        header=_header_lines(evaluation)[1:],
+        header=_header_lines(evaluation, markdown_text)[1:],
         titles=[title for title, _ in columns] + ["rank v/t/ς"],
         rows=rows,
         ranking=_ranking_lines(evaluation),

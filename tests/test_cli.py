@@ -375,6 +375,23 @@ def test_markdown_shows_the_name_as_written(tmp_path) -> None:  # type: ignore[n
     assert "<table>" in html  # the table is still a table
 
 
+def test_markdown_shows_the_limits_as_written(tmp_path: Path) -> None:
+    """The actuator limits of the header are the file's text, in which a unit may hold '*':
+    'a_R ≤ 3000 m*s^-1*s^-1' was rendered as 'm<em>s^-1</em>s^-1'. The table keeps them."""
+    from markdown_it import MarkdownIt
+
+    text = (ROOT / "motors" / "focus-drive.yaml").read_text(encoding="utf-8")
+    motor = tmp_path / "m.yaml"
+    motor.write_text(text.replace("1000 m/s^2", "3000 m*s^-1*s^-1"), encoding="utf-8")
+    markdown = invoke("modes", str(motor), "--format", "markdown").stdout
+    html = MarkdownIt("commonmark").enable("table").render(markdown)
+    assert "<em>" not in html
+    assert "a_R ≤ 3000 m*s^-1*s^-1 (a_R: of the acceleration phase)" in html
+    assert "inclined at 30 deg: the negative direction differs" in html
+    table = invoke("modes", str(motor)).stdout
+    assert "actuator limits: f ≤ 4 kHz, a_R ≤ 3000 m*s^-1*s^-1 (a_R" in table
+
+
 @pytest.mark.parametrize("name", [" Stage A", "Stage A ", "\u3000Stage A\u2003"])
 def test_markdown_bolds_a_name_with_space_at_an_end(tmp_path: Path, name: str) -> None:
     """A name that starts or ends with a space (quoted in the file) was written as
