@@ -88,7 +88,7 @@ from calc.sizing import (
 from calc.startup import Criterion
 from calc.tables import CRITERION_TEXT, other_direction
 from calc.templating import significant
-from calc.units import Measured, pretty_unit, readable_unit
+from calc.units import Measured, parse_quantity, pretty_unit, readable_unit
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
@@ -122,7 +122,8 @@ _LEAST: dict[Vary, str] = {
 
 @dataclass(frozen=True)
 class Targets:
-    """What a mode must achieve (SI units; a :class:`Measured` keeps the unit written)."""
+    """What a mode must achieve (SI units; a :class:`Measured` of the target's kind keeps
+    the unit written)."""
 
     velocity: float
     """v̄∞ at least [m/s]."""
@@ -144,9 +145,9 @@ class Targets:
 
 
 def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Targets:
-    """Raise InputError unless every target is a positive finite number, and a start-up
-    time one that can be sized; ``fields`` names the targets in messages (default: as
-    :class:`Targets` does)."""
+    """Raise InputError unless every target is a positive finite number (a
+    :class:`Measured` one of the target's kind), and a start-up time one that can be
+    sized; ``fields`` names the targets in messages (default: as :class:`Targets` does)."""
     named = fields or {}
     for name in TARGETS:
         level = getattr(targets, name)
@@ -165,6 +166,9 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
                 "(m/s, s), or a calc.units.Measured",
                 field=named.get(name, name),
             )
+        wrong = _of_another_kind(level, _TARGET_KINDS[name])
+        if wrong is not None:
+            raise InputError.single(wrong, field=named.get(name, name))
         rule = target_broken(number)  # an int past float, 10**400, reads as inf
         if rule is not None:
             raise InputError.single(
@@ -178,6 +182,30 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
             field=named.get("startup_time", "startup_time"),
         )
     return targets
+
+
+_TARGET_KINDS: dict[str, str | None] = {
+    "velocity": "velocity",
+    "startup_time": "time",
+    "smoothness": None,
+}
+"""The kind of quantity (a key of :data:`calc.units.KINDS`) of each target; None for a
+plain number."""
+
+
+def _of_another_kind(level: object, kind_name: str | None) -> str | None:
+    """What is wrong with ``level`` where it is a :class:`Measured` of another kind than
+    ``kind_name`` ('50 um' for a velocity), or one with a unit for a plain number; else
+    None. It is a float, so it was taken at its SI value, whatever it measured."""
+    if not isinstance(level, Measured) or not level.unit:
+        return None
+    if kind_name is None:
+        return f"'{level}' has a unit; a smoothness target is a plain number, such as 1.6"
+    try:
+        parse_quantity(str(level), kind_name)
+    except ValueError as error:
+        return str(error)
+    return None
 
 
 def target_broken(target: float) -> str | None:

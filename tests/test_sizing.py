@@ -5,6 +5,7 @@ momentum balance of the phase equations."""
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import replace
 
 import numpy as np
@@ -626,6 +627,32 @@ def test_a_target_that_is_no_number_is_an_input_error(paper_motor: Motor) -> Non
     """Targets(velocity='50 mm/s') was a TypeError from math.isfinite."""
     with pytest.raises(InputError, match=r"^velocity: '50 mm/s' is not a number; a target is in"):
         size(paper_motor, Targets(velocity="50 mm/s"))  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    ("targets", "message"),
+    [
+        (
+            Targets(velocity=Measured(5e-5, "um", 1e-6, "50")),
+            "velocity: '50 um' is a length; expected a velocity such as '30 mm/s'",
+        ),
+        (
+            Targets(velocity=0.05, startup_time=Measured(3e3, "kHz", 1e3, "3")),
+            "startup_time: '3 kHz' is a frequency; expected a time such as '2 ms'",
+        ),
+        (
+            Targets(velocity=0.05, smoothness=Measured(2e-3, "mm", 1e-3, "2")),
+            "smoothness: '2 mm' has a unit; a smoothness target is a plain number, such as 1.6",
+        ),
+    ],
+)
+def test_a_target_of_another_kind_is_an_input_error(
+    paper_motor: Motor, targets: Targets, message: str
+) -> None:
+    """A Measured is a float, so a length given as the velocity target was sized for at
+    its SI value, 50 um as 5e-5 m/s, and a frequency as a start-up time in seconds."""
+    with pytest.raises(InputError, match=f"^{re.escape(message)}$"):
+        size(paper_motor, targets)
 
 
 @pytest.mark.parametrize("vary", ["kappa", "stroke"])
