@@ -1012,8 +1012,11 @@ def pretty_unit(unit: str) -> str:
     --------
     >>> pretty_unit("um"), pretty_unit("m/s^2"), pretty_unit("m/s**2"), pretty_unit("deg")
     ('µm', 'm/s²', 'm/s²', '°')
+    >>> pretty_unit("meter / second ** 2")  # as pint writes a quantity given from Python
+    'meter / second²'
     """
-    text = re.sub(r"(\*\*|\^)\(?(-?\d+)\)?", lambda m: m.group(2).translate(_SUPERSCRIPTS), unit)
+    power = r"\s*(?:\*\*|\^)\s*\(?\s*(-?\d+)\s*\)?"  # spaced too: 's ** 2', 's ^ -2'
+    text = re.sub(power, lambda m: m.group(1).translate(_SUPERSCRIPTS), unit)
     text = re.sub(r"\bu(?=[a-zA-Z]+\b)", "µ", text)
     text = re.sub(r"\s*\*\s*", "·", text)
     return "°" if text.strip() in ("deg", "degree", "degrees") else text

@@ -590,6 +590,24 @@ def test_a_quantity_is_shown_as_written_the_degree_sign_unspaced(written: str, s
 
 
 @pytest.mark.parametrize(
+    ("unit", "shown"),
+    [
+        ("meter / second ** 2", "meter / second²"),  # pint's, of pint.Quantity(9.81, "m/s**2")
+        ("kilogram * meter / second ** 2", "kilogram·meter / second²"),
+        ("m s ^ -2", "m s⁻²"),
+        ("m/s **2", "m/s²"),
+        ("m/s^2", "m/s²"),
+        ("m s^(-2)", "m s⁻²"),
+    ],
+)
+def test_a_power_is_typeset_with_spaces_around_its_operator(unit: str, shown: str) -> None:
+    """A power written with spaces around '**' or '^', as pint writes the unit of a
+    quantity given to Motor.replace, was typeset in the datasheet as '9.81 meter /
+    second··2' (each '*' a dot), and 'm s ^ -2' was left as it was."""
+    assert units.pretty_unit(unit) == shown
+
+
+@pytest.mark.parametrize(
     ("value", "kind", "message"),
     [("1e307 (ym/Ym)^6 yHz", "frequency", "less than 1e-100 Hz"),  # 1e-312 Hz
      ("1 (ym/Ym)^7 m/s", "velocity", "less than 1e-100 m/s"),  # 1e-336 m/s: 0 in doubles
