@@ -42,6 +42,12 @@ class ReadOnlyMapping(Mapping[K, V]):
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self._items!r})"
 
+    def __hash__(self) -> int:
+        """Of its items, as read-only as they are: the frozen results that hold one
+        (Ranking, Evaluation, Verdict) hash by value, as the others do (Mapping's own is
+        None, for the mutable mappings)."""
+        return hash(frozenset(self._items.items()))
+
     def __reduce__(self) -> tuple[Any, ...]:
         return (type(self), (self._items,))
 

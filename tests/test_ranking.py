@@ -76,6 +76,19 @@ def test_a_result_holding_a_ranking_converts_with_asdict() -> None:
         copied["velocity"][Mode.DISCRETE_STICK_SLIP] = 1  # type: ignore[index]
 
 
+def test_a_result_holding_a_ranking_hashes_by_value() -> None:
+    """A ranking, and the evaluation and verdict that hold one, are frozen and compare by
+    value, as a sizing or a datasheet does, but hash() of them failed with "unhashable
+    type: 'ReadOnlyMapping'", so that none could be kept in a set or as a dict's key."""
+    motor = load_motor(PAPER_MOTOR)
+    for make in (evaluate, check_requirements, lambda m: evaluate(m).ranking):
+        one, other = make(motor), make(motor)
+        assert one == other
+        assert hash(one) == hash(other) == hash(pickle.loads(pickle.dumps(one)))
+    faster = evaluate(motor, slip_slip_kappa=4.0)
+    assert len({evaluate(motor), evaluate(motor), faster}) == 2
+
+
 def test_a_tie_passed_along_is_shared_as_a_competition_rank() -> None:
     """Smoothness of a lift that barely climbs (a0+ ~ 1.6e-8 m/s^2, |ad-| ~ 19.6 m/s^2):
     the discrete modes have 1/2 exactly, the continuous ones 1/2 - a_R/ad- (eq. 32, 59),
