@@ -88,7 +88,7 @@ from calc.sizing import (
 from calc.startup import Criterion
 from calc.tables import CRITERION_TEXT, other_direction
 from calc.templating import significant
-from calc.units import Measured, parse_quantity, pretty_unit, readable_unit
+from calc.units import Measured, of_another_kind, pretty_unit, readable_unit
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 CONFIRM_STEPS = 64
@@ -166,7 +166,7 @@ def check_targets(targets: Targets, fields: dict[str, str] | None = None) -> Tar
                 "(m/s, s), or a calc.units.Measured",
                 field=named.get(name, name),
             )
-        wrong = _of_another_kind(level, _TARGET_KINDS[name])
+        wrong = of_another_kind(level, _TARGET_KINDS[name], SMOOTHNESS_TARGET)
         if wrong is not None:
             raise InputError.single(wrong, field=named.get(name, name))
         rule = target_broken(number)  # an int past float, 10**400, reads as inf
@@ -191,21 +191,7 @@ _TARGET_KINDS: dict[str, str | None] = {
 }
 """The kind of quantity (a key of :data:`calc.units.KINDS`) of each target; None for a
 plain number."""
-
-
-def _of_another_kind(level: object, kind_name: str | None) -> str | None:
-    """What is wrong with ``level`` where it is a :class:`Measured` of another kind than
-    ``kind_name`` ('50 um' for a velocity), or one with a unit for a plain number; else
-    None. It is a float, so it was taken at its SI value, whatever it measured."""
-    if not isinstance(level, Measured) or not level.unit:
-        return None
-    if kind_name is None:
-        return f"'{level}' has a unit; a smoothness target is a plain number, such as 1.6"
-    try:
-        parse_quantity(str(level), kind_name)
-    except ValueError as error:
-        return str(error)
-    return None
+SMOOTHNESS_TARGET = "a smoothness target is a plain number, such as 1.6"
 
 
 def target_broken(target: float) -> str | None:

@@ -95,6 +95,7 @@ from calc.simulation import (
 )
 from calc.startup import Criterion
 from calc.tables import CRITERION_TEXT, other_direction
+from calc.units import of_another_kind
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 # What the simulator resolves: a two-sine fundamental from 1 uHz to 1 GHz (the motor
@@ -129,6 +130,15 @@ OPTION_UNITS = {
     "phase": "radians, such as 3.14159",
     "frequency": "hertz, such as 2000.0",
     "amplitude": "metres, such as 1e-05",
+}
+# The kind of quantity of each option given as a float (calc.units.KINDS; None: a plain
+# number), which a calc.units.Measured given for it must be.
+OPTION_KINDS: dict[str, str | None] = {
+    "pullback_time": "time",
+    "ratio": None,
+    "phase": "angle",
+    "frequency": "frequency",
+    "amplitude": "length",
 }
 
 
@@ -215,6 +225,8 @@ def _option_value(key: str, value: object, kind: str) -> Any:
         value = check_count(value, OPTIONS[key], 1, MAX_HARMONICS, HARMONICS_RULE)
     elif (number := real_number(value)) is None:
         raise InputError.single(f"{shortened(repr(value))} is not a number", field=OPTIONS[key])
+    elif wrong := of_another_kind(value, OPTION_KINDS[key], f"give {OPTION_UNITS[key]}"):
+        raise InputError.single(wrong, field=OPTIONS[key])
     elif not math.isfinite(number):  # a nan pull-back or phase failed deep in the simulation
         raise InputError.single(
             f"{number} is not a finite number; give one in {OPTION_UNITS[key]}",
@@ -457,6 +469,9 @@ def check_max_frequency(value: float, field: str = "max_frequency") -> float:
             f"{shortened(repr(value))} is not a number; give the limit in Hz, e.g. 5000.0",
             field=field,
         )
+    wrong = of_another_kind(value, "frequency", "")
+    if wrong is not None:  # study(motor, motor.actuator.max_acceleration)
+        raise InputError.single(wrong, field=field)
     value = number
     if math.isnan(value) or value <= 0.0:
         raise InputError.single(f"{short_number(value)} Hz: must be positive", field=field)

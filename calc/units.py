@@ -901,6 +901,24 @@ def measured_of_kind(measured: Measured, kind_name: str) -> bool:
     )
 
 
+def of_another_kind(value: object, kind_name: str | None, plain: str) -> str | None:
+    """What is wrong with ``value``, given in Python where a quantity of ``kind_name`` (a
+    key of :data:`KINDS`) is taken in SI units, if it is a :class:`Measured` of another
+    kind ('50 um' for a velocity) -- a float, so taken at its SI value, whatever it
+    measured -- or one with a unit where a plain number belongs (``kind_name`` None;
+    ``plain`` says what that is: 'a smoothness target is a plain number, such as 1.6');
+    else None."""
+    if not isinstance(value, Measured) or not value.unit:
+        return None
+    if kind_name is None:
+        return f"'{value}' has a unit; {plain}"
+    try:
+        parse_quantity(str(value), kind_name)
+    except ValueError as error:
+        return str(error)
+    return None
+
+
 def _of_kind(unit_text: str, kind_name: str) -> bool:
     """Whether ``unit_text``, a fix to suggest, is a unit of ``kind_name``."""
     try:

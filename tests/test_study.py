@@ -40,6 +40,7 @@ from calc.study import (
     study,
 )
 from calc.templating import significant
+from calc.units import Measured
 
 PAPER_TEXT = PAPER_MOTOR.read_text(encoding="utf-8")
 
@@ -771,6 +772,38 @@ def test_a_signal_option_that_is_not_finite_is_an_input_error(
     nan or infinite phase or a nan amplitude sampled the signal until memory ran out."""
     with pytest.raises(InputError, match=f"^{re.escape(message)}"):
         signal_spec(paper_motor, kind, **options)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    ("kind", "options", "message"),
+    [("pullback", {"pullback_time": Measured(5e3, "kHz", 1e3, "5")},
+      "--pullback-time: '5 kHz' is a frequency; expected a time such as '2 ms'"),
+     ("two-sine", {"amplitude": Measured(0.01, "g", 1e-3, "10")},
+      "--amplitude: '10 g' is a mass; expected a length such as '25 um'"),
+     ("two-sine", {"phase": Measured(0.09, "mm", 1e-3, "90")},
+      "--phase: '90 mm' is not an angle; expected an angle such as '0 deg'"),
+     ("two-sine", {"ratio": Measured(2.5e-4, "mm", 1e-3, "0.25")},
+      "--ratio: '0.25 mm' has a unit; give A_2/A_1, such as 0.5")],
+)  # fmt: skip
+def test_a_signal_option_of_another_kind_is_an_input_error(
+    paper_motor: Motor, kind: str, options: dict[str, object], message: str
+) -> None:
+    """A calc.units.Measured is a float, so one of another kind was taken at its SI value:
+    a pull-back time of '5 kHz' as 5000 s, an amplitude of '10 g' as 10 m."""
+    with pytest.raises(InputError, match=f"^{re.escape(message)}$"):
+        signal_spec(paper_motor, kind, **options)  # type: ignore[arg-type]
+    phase = signal_spec(
+        paper_motor, "two-sine", ratio=0.25, phase=Measured(math.pi / 2, "deg", math.pi / 180, "90")
+    )
+    assert phase.phase == math.pi / 2  # one of its kind, at its SI value
+
+
+def test_a_frequency_limit_of_another_kind_is_an_input_error(paper_motor: Motor) -> None:
+    """study(motor, motor.actuator.max_acceleration) simulated for a limit of 3000 Hz."""
+    acceleration = Measured(3000.0, "m/s^2", 1.0, "3000")
+    message = "max_frequency: '3000 m/s^2' is an acceleration; expected a frequency such as '5 kHz'"
+    with pytest.raises(InputError, match=f"^{re.escape(message)}$"):
+        study(paper_motor, acceleration)
 
 
 def test_a_signal_option_of_numpy_or_decimal_is_taken(paper_motor: Motor) -> None:
