@@ -22,7 +22,7 @@ import unicodedata
 from collections.abc import Iterable
 from dataclasses import dataclass
 from decimal import Decimal, localcontext
-from numbers import Integral, Real
+from numbers import Integral, Rational, Real
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -778,10 +778,13 @@ def _decimal(prefixed: str) -> str | None:
 def _pint_text(value: object) -> object:
     """A pint quantity given in Python as the text of its number and unit, in pint's
     names ('50 micrometer'), to be read as a motor file's quantity is; anything else as
-    it is."""
+    it is. A magnitude that is a fraction is written as the float it is (1/40 as 0.025):
+    '1/40 millimeter' is the number 1 and a unit '/40 millimeter'."""
     if isinstance(value, str):  # as a file gives it: at once
         return value
     magnitude, units = getattr(value, "magnitude", None), getattr(value, "units", None)
+    if isinstance(magnitude, Rational) and not isinstance(magnitude, Integral):
+        magnitude = repr(float(magnitude))
     return value if magnitude is None or units is None else f"{magnitude} {units:D}"
 
 

@@ -179,6 +179,20 @@ def test_replace_reads_a_pint_quantity_as_its_text(paper_motor: Motor) -> None:
     assert str(caught.value) == "stroke: '50 gram' is a mass; expected a length such as '25 um'"
 
 
+def test_replace_reads_a_pint_quantity_of_a_fraction_as_its_float(paper_motor: Motor) -> None:
+    """pint.Quantity(Fraction(1, 40), "mm") was read as the text '1/40 millimeter', the
+    number 1 and a unit '/40 millimeter': "the unit '/40 millimeter' has '/' without a
+    unit before it", where a Fraction is taken as a friction coefficient or a kappa."""
+    from fractions import Fraction
+
+    import pint
+
+    assert paper_motor.replace(stroke=pint.Quantity(Fraction(1, 40), "mm")).stroke == 2.5e-5
+    with pytest.raises(InputError) as caught:
+        paper_motor.replace(stroke=pint.Quantity(Fraction(1, 40), "g"))
+    assert str(caught.value) == "stroke: '0.025 gram' is a mass; expected a length such as '25 um'"
+
+
 def test_replace_checks_a_measured_value_as_its_text(paper_motor: Motor) -> None:
     """A Measured was taken as it was, whatever its kind: the slider mass given for the
     stroke made a stroke of 1.4 mm shown as '1.4 g', and a NaN stroke evaluated to NaN.
