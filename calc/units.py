@@ -470,6 +470,9 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     dash = _DASHES.search(value)
     if dash:  # '−30 deg' pasted from a document
         _refuse_dashes(value, dash[0], kind_name)
+    degree = _DEGREE_LOOKALIKES.search(value)
+    if degree:  # '30 º', as a Spanish or Portuguese keyboard types it
+        _refuse_degree_lookalike(value, degree[0], kind_name)
     prefixed = _PREFIXED.match(value)
     decimal = _decimal(prefixed[1]) if prefixed else None
     if prefixed and decimal is not None:  # 0x1F um, 0b1, 0o17um
@@ -590,6 +593,25 @@ def _refuse_dashes(value: str, dash: str, kind_name: str) -> None:
         return  # wrong besides: said as it is
     raise ValueError(
         f"'{value}': a minus is the ASCII '-', not '{dash}' ({character_name(dash)}); "
+        f"write '{fixed}'"
+    )
+
+
+_DEGREE_LOOKALIKES = re.compile("[\u00ba\u02da]")
+"""º and ˚, which look like the degree sign and are none to pint."""
+
+
+def _refuse_degree_lookalike(value: str, lookalike: str, kind_name: str) -> None:
+    """The ValueError for ``value`` where a character that looks like the degree sign is
+    what keeps it from reading: "'30 º': the degree sign is '°', not 'º' (U+00BA
+    MASCULINE ORDINAL INDICATOR); write '30°'"."""
+    fixed = re.sub(rf"\s*{_DEGREE_LOOKALIKES.pattern}", "°", value)
+    try:
+        parse_quantity(fixed, kind_name)
+    except ValueError:
+        return  # wrong besides: said as it is
+    raise ValueError(
+        f"'{value}': the degree sign is '°', not '{lookalike}' ({character_name(lookalike)}); "
         f"write '{fixed}'"
     )
 

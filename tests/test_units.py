@@ -143,6 +143,12 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "(U+2013 EN DASH); write '2.5e-5 m'"),
         ("\u2212\u221230 deg", "angle", "'\u2212\u221230 deg' does not start with a number"),
         ("30 m\u2212s", "length", "cannot read the unit 'm\u2212s'"),  # no minus makes it
+        # a sign that looks like the degree's: the ordinal of a Spanish keyboard, a ring
+        ("30 \u00ba", "angle", "'30 \u00ba': the degree sign is '\u00b0', not '\u00ba' "
+         "(U+00BA MASCULINE ORDINAL INDICATOR); write '30\u00b0'"),
+        ("-30\u02da", "angle", "'-30\u02da': the degree sign is '\u00b0', not '\u02da' "
+         "(U+02DA RING ABOVE); write '-30\u00b0'"),
+        ("30 \u00ba", "length", "'30 \u00ba': unknown unit '\u00ba'; expected a length"),
         ("\uff12\uff15 um", "length", "'\uff12\uff15 um': a number is written in the digits "
          "0-9; write '25 um'"),  # full-width digits, which Decimal reads
         ("\u0662\u0660us", "time", "'\u0662\u0660us': a number is written in the digits 0-9; "
