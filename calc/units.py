@@ -525,7 +525,7 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
             example = _MEANT_EXAMPLE.get((unit_text, kind_name))
             shown = _taken_number(in_ascii or number, kind_name, example)
             raise ValueError(f"'{value}' is {meant.format(number=shown)}")
-        found = KINDS[facts.kind].noun if facts.kind else f"of dimension {facts.dimension}"
+        found = KINDS[facts.kind].noun if facts.kind else _dimension_noun(facts.dimension)
         weight = f"{_taken_number(in_ascii or number, kind_name)} {unit_text}f"
         if (facts.kind, kind_name) == ("mass", "force") and _reads(weight, "force"):
             hint += f", or '{weight}' for a weight in {unit_text}f"  # '1 kg' meant as kgf
@@ -554,6 +554,13 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
             si_value,
         )
     return Measured(si_value, unit_text, scale, number)
+
+
+def _dimension_noun(dimension: str) -> str:
+    """How a message says what a quantity of no kind of :data:`KINDS` is: 'dimensionless'
+    ('25 %', '2 m/m'), not 'of dimension dimensionless'; else 'of dimension [length] *
+    [time]'."""
+    return "dimensionless" if dimension == "dimensionless" else f"of dimension {dimension}"
 
 
 class OverflowingError(ValueError):

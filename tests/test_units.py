@@ -82,6 +82,8 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("5 %", "angle", "'5 %' is not an angle"),
         ("3 s", "velocity", "'3 s' is a time; expected a velocity"),
         ("3 m*s", "velocity", "'3 m*s' is of dimension [length] * [time]"),
+        ("25 %", "length", "'25 %' is dimensionless; expected a length such as '25 um'"),
+        ("2 mm/m", "velocity", "'2 mm/m' is dimensionless; expected a velocity such as"),
         ("5 rad/s^2", "frequency", "'5 rad/s^2' is of dimension 1 / [time] ** 2 times an angle"),
         ("5 deg*m/s", "velocity", "'5 deg*m/s' is of dimension [length] / [time] times an angle"),
         ("5 rpm", "time", "'5 rpm' is a frequency; expected a time"),
