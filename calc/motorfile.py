@@ -65,14 +65,16 @@ _KEY_RUN_ON = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)(\s*(?:=+|;)\s*|\s+)(\S.*)")
 _SYNONYMS = (("speed", "velocity"),)
 
 
-def load_motor(path: str | os.PathLike[str], *, shown: str | None = None) -> Motor:
+def load_motor(
+    path: str | os.PathLike[str], *, shown: str | os.PathLike[str] | None = None
+) -> Motor:
     """Read, parse and validate a motor file.
 
     Parameters
     ----------
     path : str or os.PathLike
         The YAML file.
-    shown : str, optional
+    shown : str or os.PathLike, optional
         The name messages use for the file; default: ``path`` as given.
 
     Returns
@@ -87,9 +89,9 @@ def load_motor(path: str | os.PathLike[str], *, shown: str | None = None) -> Mot
     """
     if not isinstance(path, (str, os.PathLike)) or isinstance(os.fspath(path), bytes):
         raise TypeError(f"path: expected a motor file's path, not {_what_to_give(path)}")
-    shown = one_line(str(path) if shown is None else shown)
-    data = read_bytes(Path(path), shown)
-    return _validated(parse_document(decode(data, shown), shown), data)
+    name = _shown_name(str(path) if shown is None else shown)
+    data = read_bytes(Path(path), name)
+    return _validated(parse_document(decode(data, name), name), data)
 
 
 def _what_to_give(path: object) -> str:
@@ -114,16 +116,23 @@ def parse_motor(text: str, shown: str | os.PathLike[str] = "<motor>") -> Motor:
             else "read a file with calc.load_motor"
         )
         raise TypeError(f"text: expected a motor file's YAML as a str, not {given}; {hint}")
+    name = _shown_name(shown)
+    data = encode(text, name)
+    return _validated(parse_document(text, name), data)
+
+
+def _shown_name(shown: object) -> str:
+    """``shown``, the name messages give a motor's text or file, as one line: a str, or a
+    path (the file it was read from); a TypeError that says what to give for anything
+    else (one_line's was "'int' object has no attribute 'encode'")."""
     if isinstance(shown, os.PathLike):
         shown = os.fsdecode(shown)
-    if not isinstance(shown, str):  # one_line's "'NoneType' object has no attribute 'encode'"
+    if not isinstance(shown, str):
         raise TypeError(
             "shown: expected the name of the text in messages, a str, not "
             f"{given_instead(shown)}; such as 'lab.yaml'"
         )
-    shown = one_line(shown)
-    data = encode(text, shown)
-    return _validated(parse_document(text, shown), data)
+    return one_line(shown)
 
 
 def _validated(document: YamlDocument, data: bytes) -> Motor:

@@ -1762,6 +1762,19 @@ def test_parse_motor_names_the_text_by_a_path_too() -> None:
         parse_motor("name: x\n", None)  # type: ignore[arg-type]
 
 
+def test_load_motor_names_the_file_by_a_path_too(tmp_path: Path) -> None:
+    """load_motor(path, shown=Path('lab.yaml')) was "'PosixPath' object has no attribute
+    'encode'", and shown=5 likewise, where parse_motor takes a path as its name and says
+    what to give for a number."""
+    path = tmp_path / "x.yaml"
+    path.write_text("name: x\n", encoding="utf-8")
+    with pytest.raises(InputError, match=r"^lab\.yaml:1:1: rod_mass: required"):
+        load_motor(path, shown=Path("lab.yaml"))
+    with pytest.raises(TypeError, match=r"^shown: expected the name of the text in messages, a "
+                       r"str, not an int; such as 'lab\.yaml'$"):  # fmt: skip
+        load_motor(path, shown=5)  # type: ignore[arg-type]
+
+
 @pytest.mark.parametrize(
     ("given", "told"),
     [
