@@ -85,10 +85,13 @@ def load_motor(
     Raises
     ------
     InputError
-        With one :class:`~calc.errors.Problem` per thing wrong in the file.
+        With one :class:`~calc.errors.Problem` per thing wrong in the file; for an empty
+        ``path``, one that says so.
     """
     if not isinstance(path, (str, os.PathLike)) or isinstance(os.fspath(path), bytes):
         raise TypeError(f"path: expected a motor file's path, not {_what_to_give(path)}")
+    if not os.fspath(path):  # Path('') is '.', which was told ": is a directory"
+        raise InputError.single("is empty; give a motor file's path", field="path")
     name = _shown_name(str(path) if shown is None else shown)
     data = read_bytes(Path(path), name)
     return _validated(parse_document(decode(data, name), name), data)

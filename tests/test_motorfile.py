@@ -1762,6 +1762,15 @@ def test_parse_motor_names_the_text_by_a_path_too() -> None:
         parse_motor("name: x\n", None)  # type: ignore[arg-type]
 
 
+def test_load_motor_given_an_empty_path_says_so() -> None:
+    """load_motor('') read Path(''), which is '.', and was told ": is a directory, not a
+    motor file", a message with no file before its colon; `inertia modes ''` says that
+    the argument is empty."""
+    with pytest.raises(InputError) as caught:
+        load_motor("")
+    assert str(caught.value) == "path: is empty; give a motor file's path"
+
+
 def test_load_motor_names_the_file_by_a_path_too(tmp_path: Path) -> None:
     """load_motor(path, shown=Path('lab.yaml')) was "'PosixPath' object has no attribute
     'encode'", and shown=5 likewise, where parse_motor takes a path as its name and says
