@@ -251,6 +251,8 @@ class Number:
         }
 
     def validate(self, value: object) -> float:
+        if isinstance(value, Measured) and value.unit:  # another motor's quantity: a float
+            value = str(value)  # refused as its text is, '0.16 m'
         value = _as_python_number(value)
         accepted = (int,) if self.integer else (int, float)
         if isinstance(value, bool) or not isinstance(value, accepted):

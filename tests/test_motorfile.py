@@ -193,6 +193,25 @@ def test_replace_reads_a_pint_quantity_of_a_fraction_as_its_float(paper_motor: M
     assert str(caught.value) == "stroke: '0.025 gram' is a mass; expected a length such as '25 um'"
 
 
+def test_replace_refuses_a_measured_value_for_a_plain_number(paper_motor: Motor) -> None:
+    """A Measured is a float, so one given where a plain number belongs was taken at its
+    SI value: another motor's stroke as a friction coefficient, a length as kappa, where
+    the file's '0.16 m' and a pint quantity of one are refused."""
+    length = Measured(3.0, "m", 1.0, "3")
+    with pytest.raises(InputError) as caught:
+        paper_motor.replace(friction={"dynamic": Measured(0.16, "m", 1.0, "0.16"), "static": 0.2})
+    assert str(caught.value) == (
+        "friction.dynamic: a friction coefficient is a plain number such as 0.16, not '0.16 m'"
+    )
+    with pytest.raises(InputError) as caught:
+        paper_motor.replace(drive={"slip_slip_kappa": length})
+    assert (
+        str(caught.value) == "drive.slip_slip_kappa: kappa is a plain number such as 2.0, not '3 m'"
+    )
+    with pytest.raises(InputError, match=r"^drive\.signal\.harmonics: .* not '3 m'$"):
+        paper_motor.replace(drive={"signal": {"type": "fourier", "harmonics": length}})
+
+
 def test_replace_checks_a_measured_value_as_its_text(paper_motor: Motor) -> None:
     """A Measured was taken as it was, whatever its kind: the slider mass given for the
     stroke made a stroke of 1.4 mm shown as '1.4 g', and a NaN stroke evaluated to NaN.
