@@ -114,6 +114,13 @@ _SAME_KIND_MEANT_OTHERWISE = {
     for prefix, name in (("", ""), ("k", "kilo"), ("m", "milli"), ("u", "micro"), ("µ", "micro"))
 }
 _RECIPROCAL = re.compile(r"1\s*/\s*([^\W\d]+)")  # '1/s', which reads as 1 and '/s'
+# Metres per second run together, 'ms^-1' and 'ms-2' as documents write them, are per
+# millisecond to pint (and to SI), where a velocity or an acceleration is asked for.
+_RUN_TOGETHER = {
+    (f"ms{power}", kind): f"metres per second{squared} are '{{number}} m s^-{n}'"
+    for kind, n, squared in (("velocity", 1, ""), ("acceleration", 2, " squared"))
+    for power in (f"^-{n}", f"-{n}", "\u207b" + "\u00b9\u00b2"[n - 1])
+}
 # The units of each kind a motor file commonly writes, by which one written in another
 # case is told the unit to write ('5 KHz', '5000 hz', '2 mS', a millisiemens for a time):
 # in order of preference where two differ only in case (ms, not Ms; MHz, as no mHz).
@@ -510,6 +517,10 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
             f"'{value}': the unit '{unit_text}' has '/' without a unit before it; write "
             f"'{number} {per}'; {hint}"
         )
+    together = _RUN_TOGETHER.get((unit_text, kind_name))
+    if together is not None:  # '9.81 ms^-2': not 9.81 per square millisecond
+        shown = _taken_number(in_ascii or number, kind_name)
+        raise ValueError(f"'{value}': 'ms' is the millisecond; {together.format(number=shown)}")
     try:
         facts = _unit_facts(unit_text, value, hint, kind_name)
     except ValueError:

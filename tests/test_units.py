@@ -160,6 +160,13 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "'1 thou'"),
         ("1.4 G", "mass", "'1.4 G' is the gauss, a magnetic flux density; a gram is '1.4 g'"),
         ("30 ms", "velocity", "'30 ms' is a time, in milliseconds; metres per second are '30 m/s'"),
+        # metres per second run together, as SI documents write m s^-2 unspaced: per ms
+        ("9.81 ms^-2", "acceleration", "'9.81 ms^-2': 'ms' is the millisecond; metres per "
+         "second squared are '9.81 m s^-2'"),  # was "of dimension 1 / [time] ** 2"
+        ("9.81 ms-2", "acceleration", "'9.81 ms-2': 'ms' is the millisecond; metres per "
+         "second squared are '9.81 m s^-2'"),  # was "cannot read the unit 'ms-2'"
+        ("30 ms\u207b\u00b9", "velocity", "'30 ms\u207b\u00b9': 'ms' is the millisecond; "
+         "metres per second are '30 m s^-1'"),  # was "is a frequency"
         ("1 g", "acceleration", "'1 g' is a mass, in grams; the standard gravity is '1 g0'"),
         # with a number a gravity takes: 0 (weightless), else 1 g0, not the 9.81 of m/s^2
         ("0 g", "acceleration", "'0 g' is a mass, in grams; the standard gravity is '0 g0'"),
