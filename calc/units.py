@@ -114,6 +114,10 @@ _SAME_KIND_MEANT_OTHERWISE = {
     for prefix, name in (("", ""), ("k", "kilo"), ("m", "milli"), ("u", "micro"), ("µ", "micro"))
 }
 _RECIPROCAL = re.compile(r"1\s*/\s*([^\W\d]+)")  # '1/s', which reads as 1 and '/s'
+# A power of ten as documents write one, after the number: '2.5×10⁻⁵ m', '25 x 10^-6 m'.
+_TIMES_TEN = re.compile(
+    r"[x×·*]\s*10\s*(?:(?:\^|\*\*)\s*\(?\s*([-+]?[0-9]+)\s*\)?|([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))\s*"
+)
 # Metres per second run together, 'ms^-1' and 'ms-2' as documents write them, are per
 # millisecond to pint (and to SI), where a velocity or an acceleration is asked for.
 _RUN_TOGETHER = {
@@ -499,6 +503,12 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     # 0-9 would be refused too ('２５ g' for a length), what else is wrong is said first
     if in_ascii is not None and (not unit_text or _reads(f"{in_ascii} {unit_text}", kind_name)):
         raise _miswritten(value, ASCII_DIGITS, [in_ascii], unit_text, kind)
+    times_ten = _TIMES_TEN.match(unit_text) if "e" not in number.lower() else None
+    if times_ten:  # 2.5×10⁻⁵ m: not 2.5 and a unit '×10⁻⁵ m'
+        power = (times_ten[1] or times_ten[2].translate(_SUPERSCRIPT_DIGITS)).lstrip("+⁺")
+        unit = unit_text[times_ten.end() :]
+        why = "a power of ten is written with an 'e'"
+        raise _miswritten(value, why, [f"{number}e{power}"], unit, kind)
     grouped = _GROUPED_DIGITS.match(unit_text)
     if grouped:  # 25_000 nm
         fixed = f"{number}{grouped[0]}".replace("_", "").rstrip()

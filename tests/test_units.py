@@ -138,6 +138,11 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ("25 000", "length", "'25 000': a number has no spaces between thousands; write "
          "25000 with a unit, such as '25000 m' or '25000 um'"),
         ("25 00 nm", "length", "cannot read the unit '00 nm'"),  # no thousands
+        # a power of ten as documents write it: not the number and a unit '×10⁻⁵ m'
+        ("2.5\u00d710\u207b\u2075 m", "length", "'2.5\u00d710\u207b\u2075 m': a power of ten "
+         "is written with an 'e'; write '2.5e-5 m'"),
+        ("25 x 10^-6 m", "length", "write '25e-6 m'"),
+        ("5 \u00b7 10^(3) Hz", "frequency", "write '5e3 Hz'"),
         # a minus as documents write it, pasted: said as such, not as "no number"
         ("\u221230 deg", "angle", "'\u221230 deg': a minus is the ASCII '-', not '\u2212' "
          "(U+2212 MINUS SIGN); write '-30 deg'"),
