@@ -14,6 +14,7 @@ References
 
 from __future__ import annotations
 
+import difflib
 import math
 import numbers
 import sys
@@ -68,6 +69,20 @@ class Mode(StrEnum):
         """Equation numbers of [1] behind each indicator, as in table 2 (read-only: the
         datasheets and `inertia size` read them)."""
         return EQUATIONS[self]
+
+    @classmethod
+    def _missing_(cls, value: object) -> Mode:
+        """A ValueError for ``value``, no mode's id, that lists the ids, and names the one
+        meant where it is near ('Continuous_Slip_Slip'): Enum's own named none."""
+        ids = [mode.value for mode in cls]
+        near = ""
+        if isinstance(value, str):
+            guess = difflib.get_close_matches(value.lower().replace("_", "-"), ids, 1, 0.8)
+            near = f"; did you mean '{guess[0]}'?" if guess else ""
+        raise ValueError(
+            f"{value!r} is not a valid Mode; the modes are {', '.join(ids[:-1])} and "
+            f"{ids[-1]}{near}"
+        )
 
     def equation(self, field: str, startup_periods: int | None = None) -> str:
         """The equation of [1] behind ``field`` ('' where none is); for a start-up time in

@@ -425,3 +425,19 @@ def test_sections_and_equations_are_those_of_the_paper() -> None:
         assert mode.section == section
         fields = ["period", "step", "startup_time", "velocity", "smoothness"]
         assert mode.equations == dict(zip(fields, numbers, strict=True))
+
+
+@pytest.mark.parametrize(
+    ("given", "meant"),
+    [("fast", ""), ("Continuous_Slip_Slip", "; did you mean 'continuous-slip-slip'?"),
+     ("continous-slip-slip", "; did you mean 'continuous-slip-slip'?"), (3, "")],
+)  # fmt: skip
+def test_a_name_that_is_no_mode_is_told_the_modes(given: object, meant: str) -> None:
+    """Mode('fast'), and so evaluate(...).mode('fast') and modes=['fast'], was Enum's
+    "'fast' is not a valid Mode", which names no mode to give instead."""
+    told = (
+        f"{given!r} is not a valid Mode; the modes are discrete-stick-slip, "
+        f"continuous-stick-slip, discrete-slip-slip and continuous-slip-slip{meant}"
+    )
+    with pytest.raises(ValueError, match=f"^{re.escape(told)}$"):
+        Mode(given)
