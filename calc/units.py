@@ -1012,7 +1012,8 @@ def _unit_facts(unit_text: str, value: str, hint: str, kind_name: str) -> UnitFa
     except Exception as exc:  # pint raises many types for text it cannot read
         names = getattr(exc, "unit_names", None)  # of pint's UndefinedUnitError
         name = names[0] if isinstance(names, (tuple, list)) and names else names
-        if not isinstance(name, str):
+        # a name not in the text is pint's spelling of it ('°m' as 'degreem'): not said
+        if not isinstance(name, str) or name not in unit_text:
             raise ValueError(f"'{value}': cannot read the unit '{unit_text}'; {hint}") from None
         inside = "" if name == unit_text else f" in '{unit_text}'"
         raised = _with_caret(unit_text, kind_name)

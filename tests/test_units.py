@@ -99,6 +99,9 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         ([1], "mass", "got a list"),
         ("abc", "length", "'abc' does not start with a number"),
         ("1 2 m", "length", "cannot read the unit '2 m'"),
+        # not "unknown unit 'degdegree' in 'deg°'", as pint spells '°' before it reads
+        ("30 deg\u00b0", "angle", "'30 deg\u00b0': cannot read the unit 'deg\u00b0'; expected"),
+        ("25 \u00b0m", "length", "'25 \u00b0m': cannot read the unit '\u00b0m'; expected a"),
         ("1 m**9**9**9", "length", "the unit 'm**9**9**9' has a power of a power"),
         ("1 m^01", "length", "the unit 'm^01' has the power '^01' with a leading zero; write "
          "the power as 1"),
