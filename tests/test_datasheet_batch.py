@@ -19,6 +19,7 @@ import threading
 import time
 import types
 from collections.abc import Iterator
+from html import unescape
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -70,6 +71,35 @@ def test_files_and_directories_in_any_mix(tmp_path: Path) -> None:
         assert f'href="{name}"' in index
     assert "is a mass" in index  # the skipped files, with why
     assert index.index("Motor A") < index.index("Motor B") < index.index("Hunstig")
+
+
+def test_what_is_skipped_is_reported_in_the_order_of_the_inputs(tmp_path: Path) -> None:
+    """A file in the way, a directory without motor files, a bad file, a missing one:
+    said on stderr and listed in the index in the order they were given, as `inertia
+    check` says them, where every directory's problem came first, then every bad file,
+    then every file in the way."""
+    kept = write(tmp_path, "a.yaml", motor_text("Motor A"))
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    bad = write(tmp_path, "bad.yaml", motor_text("Bad").replace("25 um", "25 g"))
+    missing = tmp_path / "missing.yaml"
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "motor-a.html").write_text("mine", encoding="utf-8")
+    err = io.StringIO()
+    inputs = [str(kept), str(empty), str(bad), str(PAPER_MOTOR), str(missing)]
+    assert make_datasheets(inputs, out, formats=("html",), jobs=1, stderr=err) == 2
+    expected = [
+        f"{kept}: '{out / 'motor-a.html'}' exists and was not made by inertia-calc; "
+        f"{batch.NOT_REPLACED}",
+        f"{empty}: no motor files (*.yaml, *.yml) in this directory",
+        f"{bad}:5:9: stroke: '25 g' is a mass; expected a length such as '25 um'",
+        f"{missing}: no such file; check the path",
+    ]
+    assert err.getvalue().splitlines() == expected
+    index = (out / "index.html").read_text(encoding="utf-8")
+    listed = re.findall(r"<li><code>(.*?)</code></li>", index)
+    assert [unescape(line) for line in listed] == expected
 
 
 def test_a_file_named_twice_is_made_once(tmp_path: Path) -> None:

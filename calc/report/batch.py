@@ -299,23 +299,23 @@ BUG = (
 one such motor no longer ends a batch of fifty, and the traceback is still shown."""
 
 
-def motor_files(inputs: Sequence[str]) -> tuple[list[str], list[Problem]]:
-    """The motor files the inputs name, in order, each once; problems of directories.
+def motor_files(inputs: Sequence[str]) -> list[str | Problem]:
+    """The motor files the inputs name, each once, and the problems of directories, in
+    the order of the inputs (a directory's problem where its files would be).
 
     A path that does not exist or is not a regular file is passed on, so that reading
     it reports why; in a directory, so is every entry named *.yaml or *.yml (a directory,
     a broken link), as `inertia check` reports them. Names starting with a dot (editor
     lock files) are skipped.
     """
-    files: list[str] = []
-    problems: list[Problem] = []
+    found: list[str | Problem] = []
     seen: set[tuple[int, int] | str] = set()
 
     def add(shown: str) -> None:
         key = identity(shown)
         if key not in seen:
             seen.add(key)
-            files.append(shown)
+            found.append(shown)
 
     for given in inputs:
         if os.path.isdir(given):
@@ -326,15 +326,54 @@ def motor_files(inputs: Sequence[str]) -> tuple[list[str], list[Problem]]:
                     if entry.name.lower().endswith(MOTOR_SUFFIXES) and entry.name[0] != "."
                 )
             except OSError as exc:
-                problems.append(Problem(f"cannot read the directory: {exc.strerror}", given))
+                found.append(Problem(f"cannot read the directory: {exc.strerror}", given))
                 continue
             if not names:
-                problems.append(Problem("no motor files (*.yaml, *.yml) in this directory", given))
+                found.append(Problem("no motor files (*.yaml, *.yml) in this directory", given))
             for name in names:
                 add(os.path.join(given, name))
         else:
             add(given)
-    return files, problems
+    return found
+
+
+def _read_and_plan(
+    found: Sequence[str | Problem],
+    out: Path,
+    formats: Sequence[str],
+    force: bool,
+    read: Set[tuple[int, int] | str],
+) -> tuple[list[Job], list[Outcome]]:
+    """The jobs of the motor files ``found`` (see :func:`motor_files`) that can be made,
+    and what stops the others -- a directory's problem, a bad file, a file in the way
+    (see :func:`_in_the_way`, of ``force`` and ``read``) -- in the order of the inputs,
+    as `inertia check` reports them, where every directory's problem came first, then
+    every bad file, then every file in the way."""
+    from calc.motorfile import load_motor
+
+    stopped: dict[str, Outcome] = {}
+    named: list[tuple[str, str]] = []
+    for file in (item for item in found if isinstance(item, str)):
+        try:
+            named.append((file, load_motor(file).name))
+        except InputError as exc:
+            stopped[file] = Outcome(problems=exc.problems)
+        except Exception as exc:  # a bug in reading it: this file alone is skipped
+            stopped[file] = _bug(exc, file)
+    todo = []
+    for job in plan(named, out, formats):
+        in_the_way = _in_the_way((path for _, path in job.outputs), force, read, job.file)
+        if in_the_way:
+            stopped[job.file] = Outcome(problems=tuple(in_the_way))
+            continue
+        seen = None if force else tuple(_seen(p) for _, p in job.outputs)
+        todo.append(dataclasses.replace(job, tag=_run_tag(), seen=seen))
+    early = [
+        Outcome(problems=(item,)) if isinstance(item, Problem) else stopped[item]
+        for item in found
+        if isinstance(item, Problem) or item in stopped
+    ]
+    return todo, early
 
 
 def plan(named: Sequence[tuple[str, str]], outdir: Path, formats: Sequence[str]) -> list[Job]:
@@ -728,7 +767,6 @@ def make_datasheets(
     KeyboardInterrupt
         At Ctrl-C; no partial file is left.
     """
-    from calc.motorfile import load_motor
     from calc.report.context import build_date
 
     err = sys.stderr if stderr is None else stderr
@@ -748,25 +786,12 @@ def make_datasheets(
         bugs = bugs or bug is not None
         return bool(found)
 
-    files, unread = motor_files(inputs)
-    refuse(unread)
-    named: list[tuple[str, str]] = []
-    for file in files:
-        try:
-            named.append((file, load_motor(file).name))
-        except InputError as exc:
-            refuse(exc.problems)
-        except Exception as exc:  # a bug in reading it: this file alone is skipped
-            found = _bug(exc, file)
-            refuse(found.problems, found.bug)
+    found = motor_files(inputs)
+    files = [item for item in found if isinstance(item, str)]
     read = {identity(file) for file in files}  # never replaced, not even with force
-    todo = [
-        dataclasses.replace(
-            job, tag=_run_tag(), seen=None if force else tuple(_seen(p) for _, p in job.outputs)
-        )
-        for job in plan(named, out, formats)
-        if not refuse(_in_the_way((path for _, path in job.outputs), force, read, job.file))
-    ]
+    todo, early = _read_and_plan(found, out, formats, force, read)
+    for outcome in early:
+        refuse(outcome.problems, outcome.bug)
     index = str(_inside(out, "index.html"))
     indexed = len(files) > 1 or any(os.path.isdir(given) for given in inputs)
     if indexed and refuse(_in_the_way([index], force, read)):
