@@ -159,6 +159,21 @@ def test_the_recommended_figures_read_beyond_the_limits_they_fail() -> None:
     assert shown[:4] == ["68.3283", "2694.21", "2.7", "2227.00"], shown
 
 
+def test_the_index_names_the_q_of_its_start_up_time() -> None:
+    """The index's column of start-up times is T·p_0.99, as the datasheets' box and
+    table 2, `inertia modes` and `inertia size` write it; it was 'T·p [µs]', which says
+    not to what fraction of v̄∞."""
+    from calc.report.context import Stamp, index_entry
+    from calc.report.render import render_index
+
+    sheet = build_datasheet(
+        parse_motor((MOTORS / "hunstig2013.yaml").read_text("utf-8")), date=DATE
+    )
+    page = render_index([index_entry(sheet, "a.html", None)], [], Stamp("0.1.0", "2023-11-14"))
+    header = re.findall(r'<th scope="col"[^>]*>(.*?)</th>', page)
+    assert "<var>T·p</var><sub>0.99</sub> [µs]" in header, header
+
+
 def test_the_fetcher_fetches_data_urls_only(tmp_path: Path) -> None:
     fetcher = data_only_fetcher()
     assert fetcher.fetch("data:text/plain,inert").read() == b"inert"

@@ -300,6 +300,8 @@ class IndexEntry:
     velocity_limit: Limit | None = None
     startup_time_limit: Limit | None = None
     smoothness_limit: Limit | None = None
+    q: str = ""
+    """The q of the start-up time T·p_q, as its highlight writes it ('0.99')."""
 
 
 # --- dates ----------------------------------------------------------------------------
@@ -1103,6 +1105,7 @@ def index_entry(sheet: Datasheet, html: str | None, pdf: str | None) -> IndexEnt
     mode = sheet.recommendation
     values = {h.name: h.value for h in mode.highlights}
     limits = {h.name: h.limit for h in mode.highlights}
+    startup = next(h for h in mode.highlights if h.name == "start-up time")
     if not sheet.requirements.stated:
         status = "none stated"
     else:
@@ -1123,4 +1126,5 @@ def index_entry(sheet: Datasheet, html: str | None, pdf: str | None) -> IndexEnt
         velocity_limit=limits["steady-state velocity"],
         startup_time_limit=limits["start-up time"],
         smoothness_limit=limits["smoothness"],
+        q=startup.symbol.sub,
     )
