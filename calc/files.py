@@ -119,8 +119,17 @@ def current_folder_deleted() -> bool:
 
 def no_folder(path: Path) -> str:
     """What ``path``, which is there and no folder, is, as a message says it: 'a file',
-    or 'a link to nothing'."""
-    return "a file" if os.path.exists(path) else "a link to nothing"
+    'a device' (``-o /dev/null``, which was said to be a file), 'a pipe', 'a socket', or
+    'a link to nothing'."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return "a link to nothing"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    if stat.S_ISFIFO(mode):
+        return "a pipe"
+    return "a socket" if stat.S_ISSOCK(mode) else "a file"
 
 
 @functools.cache

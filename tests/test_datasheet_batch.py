@@ -381,6 +381,17 @@ def test_an_outdir_under_a_file_is_refused(tmp_path: Path) -> None:
         make_datasheets([str(PAPER_MOTOR)], PAPER_MOTOR / "out")
 
 
+def test_an_outdir_that_is_a_device_or_a_pipe_is_said_so(tmp_path: Path) -> None:
+    """`-o /dev/null` was told "'/dev/null' is a file, not a directory"."""
+    pipe = tmp_path / "pipe"
+    os.mkfifo(pipe)
+    for outdir, kind in ((Path(os.devnull), "a device"), (pipe, "a pipe")):
+        with pytest.raises(InputError, match=rf"-o: '{re.escape(str(outdir))}' is {kind}, not"):
+            make_datasheets([str(PAPER_MOTOR)], outdir)
+        with pytest.raises(InputError, match=rf"'{re.escape(str(outdir))}' is {kind}, not"):
+            make_datasheets([str(PAPER_MOTOR)], outdir / "sub")
+
+
 @pytest.mark.parametrize(
     ("name", "slug"),
     [
