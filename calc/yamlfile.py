@@ -136,7 +136,33 @@ def read_bytes(path: Path, shown: str) -> bytes:
         raise InputError.single(f"cannot read: {exc.strerror}", file=shown) from None
     if len(data) > MAX_BYTES:
         raise InputError.single(f"is larger than {MAX_BYTES} bytes (1 MiB)", file=shown)
+    _refuse_other_kinds(data, shown)
     return data
+
+
+# What a file that is no text of YAML starts with, and what it is: the datasheets,
+# index and figures of inertia-calc, given back as motor files ('inertia datasheet out/*')
+_OTHER_KINDS = (
+    (re.compile(rb"%PDF-"), "a PDF"),
+    (re.compile(rb"(\xef\xbb\xbf)?\s*<(!doctype html|html)\b", re.IGNORECASE), "an HTML page"),
+    (re.compile(rb"(\xef\xbb\xbf)?\s*<(\?xml[^>]*>\s*)?<svg\b"), "an SVG image"),
+    (re.compile(rb"\x89PNG\r\n"), "a PNG image"),
+)
+
+
+def _refuse_other_kinds(data: bytes, shown: str) -> None:
+    """An :class:`InputError` for a PDF, an HTML page or an image: a datasheet of
+    `inertia datasheet` given back for its motor file was told to save the file as UTF-8
+    (a PDF: "byte 0xe2 is not UTF-8 ...") or to quote a value of its stylesheet (a
+    page: "invalid YAML: a ': ' within a value; quote the value"). None of them is a
+    motor file, whose text starts with neither."""
+    for start, kind in _OTHER_KINDS:
+        if start.match(data):
+            raise InputError.single(
+                f"is {kind}, not a motor file (YAML text such as 'name: My motor'); give "
+                "the motor file, not a datasheet made from it",
+                file=shown,
+            )
 
 
 def _too_large(size: str) -> str:

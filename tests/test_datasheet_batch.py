@@ -102,6 +102,24 @@ def test_what_is_skipped_is_reported_in_the_order_of_the_inputs(tmp_path: Path) 
     assert [unescape(line) for line in listed] == expected
 
 
+def test_datasheets_given_back_as_motor_files_are_said_to_be_so(tmp_path: Path) -> None:
+    """`inertia datasheet out/*`: a PDF was told "byte 0xe2 is not UTF-8 ...; save the
+    file as UTF-8", a page "invalid YAML: a ': ' within a value; quote the value"."""
+    made = tmp_path / "made"
+    a = write(tmp_path, "a.yaml", motor_text("Motor A"))
+    assert make_datasheets([str(a), str(PAPER_MOTOR)], made, jobs=1) == 0
+    given = sorted(str(path) for path in made.iterdir())
+    err = io.StringIO()
+    assert make_datasheets(given, tmp_path / "out", jobs=1, stderr=err) == 2
+    kinds = {".html": "an HTML page", ".pdf": "a PDF"}
+    assert err.getvalue().splitlines() == [
+        f"{path}: is {kinds[Path(path).suffix]}, not a motor file (YAML text such as 'name: "
+        "My motor'); give the motor file, not a datasheet made from it"
+        for path in given
+    ]
+    assert not (tmp_path / "out").exists()
+
+
 def test_a_file_named_twice_is_made_once(tmp_path: Path) -> None:
     """Two names of one file (a symbolic link, a hard link) make one datasheet, not a
     second one named motor-a-2."""
