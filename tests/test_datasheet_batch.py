@@ -1459,6 +1459,16 @@ def test_the_progress_bar_reports_problems_above_it(tmp_path: Path) -> None:
                     stderr=err)  # fmt: skip
     assert err.getvalue().splitlines()[-1].endswith(f"1 of 2 motor files made into datasheets "
                                                     f"in {out}; 1 skipped")  # fmt: skip
+    # one motor file is one, and where none is made none is said to be in OUTDIR, which
+    # is then not created: '0 of 1 motor files made into datasheets in out3; 1 skipped'
+    err = io.StringIO()
+    out = tmp_path / "out3"
+    make_datasheets([str(bad)], out, formats=("html",), progress=True, stderr=err)
+    assert err.getvalue().splitlines()[-1] == "0 of 1 motor file made into datasheets; 1 skipped"
+    assert not out.exists()
+    err = io.StringIO()
+    make_datasheets([str(good)], out, formats=("html",), progress=True, stderr=err)
+    assert err.getvalue().splitlines()[-1] == f"1 of 1 motor file made into datasheets in {out}"
 
 
 def test_the_command_in_process(tmp_path: Path) -> None:

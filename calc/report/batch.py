@@ -816,13 +816,18 @@ def make_datasheets(
         except OSError as exc:
             refuse([_unwritable(_inside(out, "index.html"), exc)])
     if show_progress:
-        skipped = len(files) - len(entries)
-        print(
-            f"{len(entries)} of {len(files)} motor files made into datasheets in {out}"
-            + (f"; {skipped} skipped" if skipped else ""),
-            file=err,
-        )
+        print(_summary(len(entries), len(files), out), file=err)
     return 1 if bugs else 2 if problems else 0
+
+
+def _summary(made: int, total: int, out: Path) -> str:
+    """The line that sums a batch up on a terminal: '4 of 4 motor files made into
+    datasheets in out', '1 of 1 motor file ...' (as `inertia check` counts '1 file'), and
+    where none was made, which leaves OUTDIR as it was (not created), not where they are."""
+    files = "motor file" if total == 1 else "motor files"
+    where = f" in {out}" if made else ""
+    skipped = f"; {total - made} skipped" if total > made else ""
+    return f"{made} of {total} {files} made into datasheets{where}{skipped}"
 
 
 def _usable_directory(path: Path) -> Path:
