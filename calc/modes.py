@@ -19,7 +19,7 @@ import math
 import numbers
 import sys
 from collections.abc import Callable, Iterable, Mapping
-from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal
+from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal, InvalidOperation
 from enum import StrEnum
 from types import MappingProxyType
 from typing import Literal, NamedTuple, Protocol, TypeVar
@@ -387,9 +387,13 @@ def whole_digits(value: float) -> str:
     return format(Decimal(repr(float(value))), ".0f")
 
 
-def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str, str]:
+def numbers_apart(
+    first: float, second: float, whole: bool = False, written: bool = False
+) -> tuple[str, str]:
     """Two numbers to 4 significant digits, or to as many more as tell them apart, as
-    :func:`short_number` writes them; with ``whole``, as :func:`in_full` does.
+    :func:`short_number` writes them; with ``whole``, as :func:`in_full` does. With
+    ``written``, ``second`` is a number as a person wrote it (a limit in a motor file),
+    shown with every digit of its own, and ``first`` with as many as put it on its side.
 
     >>> numbers_apart(9.6, 9.81), numbers_apart(8.96241, 8.96212), numbers_apart(2.0, 2.0)
     (('9.6', '9.81'), ('8.9624', '8.9621'), ('2', '2'))
@@ -407,6 +411,14 @@ def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str
 
     >>> numbers_apart(20000.0, 20000.5)
     ('20000', '20000.5')
+
+    A limit written 2226.995 is not shown rounded to 2226.99, nor a value below it as
+    2227, above it.
+
+    >>> numbers_apart(2226.9983, 2226.995, written=True)
+    ('2227', '2226.995')
+    >>> numbers_apart(2226.9949, 2226.995, written=True)
+    ('2226.99', '2226.995')
     """
 
     def shown(value: float, own: int, digits: int) -> str:
@@ -419,10 +431,25 @@ def numbers_apart(first: float, second: float, whole: bool = False) -> tuple[str
         return text
 
     one, other = (first, _own_digits(first)), (second, _own_digits(second))
+
+    def texts(digits: int) -> tuple[str, str]:
+        return shown(*one, digits), shown(*other, 17 if written else digits)
+
     digits = 4
-    while first != second and digits < 17 and shown(*one, digits) == shown(*other, digits):
+    while first != second and digits < 17 and not _in_order(*texts(digits), first < second):
         digits += 1
-    return shown(*one, digits), shown(*other, digits)
+    return texts(digits)
+
+
+def _in_order(first: str, second: str, less: bool) -> bool:
+    """Whether two texts of numbers differ, the first less than the second if ``less``,
+    else greater: so two numbers apart read, rounded."""
+    if first == second:
+        return False
+    try:
+        return (Decimal(first) < Decimal(second)) == less
+    except InvalidOperation:  # 'inf', 'nan' where the two differ anyway
+        return True
 
 
 def _own_digits(value: float) -> int:

@@ -67,8 +67,9 @@ class Check:
     def compared(self, whole: bool = False, as_written: bool = False) -> tuple[str, str, str]:
         """('39.37', '<', '50'): the value, how it compares and the limit, in the file's
         unit (or, unless ``as_written``, in ``shown_unit`` where it has one); a failing
-        value never reads as its limit. With ``whole``, large numbers are written in
-        full, without an exponent (:func:`calc.modes.in_full`)."""
+        value never reads as its limit, nor on its other side, and a limit the file writes
+        is shown with all its digits ('2226.995', not '2226.99'). With ``whole``, large
+        numbers are written in full, without an exponent (:func:`calc.modes.in_full`)."""
         relation = (
             ("≥" if self.bound == "min" else "≤")
             if self.passed
@@ -76,9 +77,11 @@ class Check:
         )
         _, scale, limit = self.in_shown_unit(as_written)
         value = self.value / scale
+        written = self.written is not None  # the limit's digits as the file writes them
         if value == limit and self.value != self.limit:  # apart in SI, equal in the unit
             limit = self.limit / scale  # divided alike, so that digits can tell them
-        shown, bound = numbers_apart(value, limit, whole)
+            written = False
+        shown, bound = numbers_apart(value, limit, whole, written)
         return shown, relation, bound
 
     def unit_shown(self, as_written: bool = False) -> str:

@@ -165,3 +165,29 @@ def test_a_unit_without_prefixes_is_kept() -> None:
     check = verdict.of(Mode.DISCRETE_STICK_SLIP)[0].failures[0]
     assert check.unit_shown() == "g0"
     assert check.describe().endswith("> max 1e-5 g0")
+
+
+@pytest.mark.parametrize(
+    ("limit", "described"),
+    [
+        # f of continuous slip-slip is 2226.9955 Hz: 2226.995 rounds to 2226.99 at the six
+        # digits that tell it from 2227, which misstated the limit the file writes
+        ("2226.995 Hz", "frequency 2227 Hz > max 2226.995 Hz"),
+        ("2.226995 kHz", "frequency 2.227 kHz > max 2.226995 kHz"),
+        ("2226.9955 Hz", "frequency 2227 Hz > max 2226.9955 Hz"),
+        ("3 kHz", "frequency 2.227 kHz ≤ max 3 kHz"),  # as before
+    ],
+)
+def test_a_limit_is_described_with_the_digits_the_file_writes(limit: str, described: str) -> None:
+    verdict = _verdict(f"requirements: {{min_velocity: 1 mm/s, max_frequency: {limit}}}\n")
+    check = verdict.of(Mode.CONTINUOUS_SLIP_SLIP)[0].checks[-1]
+    assert check.describe() == described
+
+
+def test_a_value_is_never_shown_beyond_a_limit_it_is_within() -> None:
+    """2226.9955 Hz below a limit of 2226.9956 Hz: to 4-7 digits it reads 2227 or
+    2226.996, above the limit shown with all its digits."""
+    verdict = _verdict("requirements: {min_velocity: 1 mm/s, max_frequency: 2226.9956 Hz}\n")
+    check = verdict.of(Mode.CONTINUOUS_SLIP_SLIP)[0].checks[-1]
+    assert check.passed
+    assert check.describe() == "frequency 2226.9955 Hz ≤ max 2226.9956 Hz"
