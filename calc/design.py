@@ -555,12 +555,9 @@ class _Context:
                 motor, result = self.evaluate(mode, finite, self.vary)
             except InputError as exc:  # beyond what a motor file takes (1000 kg, 1 MN, 1 m)
                 refused = exc.problems[0].message
-                heaviest = self.accepted_limit(mode, high=True)
-                every = sizing.value is not None and math.isinf(sizing.value)
-                if every and heaviest is not None and sizing.spans[-1].contains(heaviest[0]):
-                    # any value: the heaviest slider a motor file takes
-                    sizing = replace(sizing, evaluation_point=heaviest[0])
-                    motor, result = self.evaluate(mode, heaviest[0], self.vary)
+                if (heaviest := self.heaviest_for_any(mode, sizing)) is not None:
+                    sizing = replace(sizing, evaluation_point=heaviest)
+                    motor, result = self.evaluate(mode, heaviest, self.vary)
                     refused = None
             if result is not None:
                 figures = _figures(mode, motor, result, self.direction)
@@ -642,6 +639,16 @@ class _Context:
             end = motor.contact_force / (most_w + across)
         inward = 0.0 if high else math.inf
         return _nudged(end, functools.partial(self.takes, mode), [inward]), True
+
+    def heaviest_for_any(self, mode: Mode, sizing: ModeSizing) -> float | None:
+        """The heaviest slider a motor file takes, where any slider mass meets the targets
+        of ``sizing`` (value inf) and that one lies in its last range: the value that
+        stands for them; else None."""
+        heaviest = self.accepted_limit(mode, high=True)
+        every = sizing.value is not None and math.isinf(sizing.value)
+        if every and heaviest is not None and sizing.spans[-1].contains(heaviest[0]):
+            return heaviest[0]
+        return None
 
     def accepted(self, mode: Mode, sizing: ModeSizing) -> tuple[ModeSizing, bool]:
         """``sizing`` with its ranges cut where the least demanding values are ones a
@@ -852,6 +859,8 @@ class _Context:
         reason = None if fit.feasible else words.reason(fit)
         at = fit.evaluation_point
         beyond = at is not None and math.isfinite(at) and not self.takes(mode, at)
+        if beyond and (heaviest := self.heaviest_for_any(mode, fit)) is not None:
+            fit, beyond = replace(fit, evaluation_point=heaviest), False  # as the answer
         if reason is None and beyond:  # said as the answer without the limits says it
             assert fit.value is not None
             reason = words.not_taken(fit.value)
@@ -1380,8 +1389,11 @@ class _Words:
         first = fit.spans[-1] if heaviest else fit.spans[0]
         if first.low == first.high:  # one value: not a range from or up to it
             return f"{text}; the targets fit only at {self.span(first)}"
-        shown = self.least(fit.value, first if fit.attained else None)
-        text = f"{text}; the targets fit, {reach} {near}{self.name} = {shown}"
+        if math.isinf(fit.value):  # no heaviest slider: any mass meets them
+            text = f"{text}; the targets fit, up to any {self.name}"
+        else:
+            shown = self.least(fit.value, first if fit.attained else None)
+            text = f"{text}; the targets fit, {reach} {near}{self.name} = {shown}"
         if fit.spans == free.spans:
             return text
         # the limits cut the ranges where the targets hold: where they still do

@@ -612,6 +612,33 @@ def test_a_slider_mass_under_the_limits_fits_up_to_the_heaviest(tmp_path: Path) 
     assert "the targets fit, from slider mass" not in flat
 
 
+def test_a_slider_on_top_fits_the_limits_at_any_mass(tmp_path: Path) -> None:
+    """A slider resting on a level rod (gamma = 180 deg) that meets 5 mm/s at any mass
+    meets it within a_R <= 300 m/s^2 too, from the mass at which a_R = 300 m/s^2
+    (F_M / m_S = 300 / (kappa mu_0) - g, eq. (6)): the limits once said the targets
+    did not fit, as they 'need slider mass = inf g', with 'within limits: yes' above."""
+    motor = tmp_path / "m.yaml"
+    text = Path(MOTOR).read_text(encoding="utf-8")
+    text = text.replace("orientation: 0 deg", "orientation: 180 deg")
+    motor.write_text(text + "actuator: {max_acceleration: 300 m/s^2}\n", encoding="utf-8")
+    args = (str(motor), "--target-velocity", "5mm/s", "--vary", "slider_mass")
+    answer = _json(*args, "--mode", "continuous-slip-slip")["modes"][0]
+    assert answer["feasible"]
+    assert answer["value"] is None  # any mass, evaluated at 1000 kg
+    assert answer["limits"]["within_limits"]["acceleration"]
+    limits = answer["limits"]
+    assert (limits["targets_fit"], limits["value"], limits["reason"]) == (True, None, None)
+    (span,) = limits["ranges"]
+    assert span["high"] is None
+    assert span["low"] == pytest.approx(1.0 / (300.0 / (2.0 * 0.176) - 9.81), rel=1e-9)
+    flat = " ".join(invoke(*args).stdout.split())
+    assert "inf g" not in flat
+    assert (
+        "the targets fit, up to any slider mass (within the limits they hold for slider "
+        "mass >= 1.187 g)" in flat
+    )
+
+
 def test_a_two_sine_signal_in_the_file_does_not_bound_the_stroke(tmp_path: Path) -> None:
     """Sizing uses the ideal signals: a two-sine amplitude that fits the file's 25 um does
     not make the smaller strokes sized for 10 mm/s invalid."""
