@@ -94,6 +94,7 @@ _WALK = 8.0  # factor per step when looking for a bracket towards 0 or infinity
 _WALK_STEPS = 40  # 8^40 ~ 1e36: beyond that a crossing is taken not to exist
 NUDGE = 1e-9  # relative step inside an open end, where its limit is not attained
 _MAX_NODES = 20000  # start-up search: spans visited at most
+_MAX_ROD_ACCELERATION = 1e300  # m/s^2: the start-up search ends below where a_R overflows
 
 
 # -- spans --------------------------------------------------------------------------
@@ -411,6 +412,9 @@ class _KappaFamily(_Family):
         # (on the rising branch of eq. 57) the start-up time does too.
         rising = Span(max([self.domain.low, *self.turning_points("velocity")]), math.inf)
         cap = self.inverse("velocity", limit * self.ad_p / self.q, rising)
+        if cap is not None and not math.isfinite(cap):
+            # a tiny q puts that kappa beyond the floats: end where the arithmetic does
+            cap = _MAX_ROD_ACCELERATION / a0
         return within.intersect(Span(0.0, rising.low if cap is None else max(cap, rising.low)))
 
 

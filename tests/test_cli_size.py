@@ -462,6 +462,22 @@ def test_a_startup_limit_met_far_out_is_an_answer_not_a_traceback() -> None:
     ]
 
 
+@pytest.mark.parametrize(("limit", "said"), [
+    ("5ms", "the targets hold for 1 < kappa <= 1e12 (the largest this tool takes)"),
+    ("1e-12s", "the targets need kappa >= 4.033e17, beyond the largest kappa this tool takes"),
+])  # fmt: skip
+def test_a_tiny_q_with_a_startup_limit_is_an_answer(limit: str, said: str) -> None:
+    """--q 1e-300: p_q = 1 far beyond any kappa (the first period's mean is ~ v̄∞ / kappa),
+    and the kappa where even the fastest possible start, q v̄∞ / a_d^+, exceeds the limit
+    overflows: the search had no upper end and stopped in a NotImplementedError's
+    traceback. At 1e-12 s, T = sqrt(2 x_R,max / a_R) <= 1e-12 s needs kappa >= 4.033e17
+    (eq. 46)."""
+    args = ("--target-velocity", "30mm/s", "--max-startup-time", limit, "--q", "1e-300")
+    result = invoke(MOTOR, *args, "--mode", "continuous-slip-slip")
+    assert result.exit_code == 0, result.output
+    assert said in " ".join(result.stdout.split())
+
+
 def test_ranges_end_where_a_motor_file_stops_taking_values() -> None:
     """A 1 mm/s target with 10 s to start up holds, by the closed forms, for strokes up
     to 1405 m in discrete stick-slip; a motor file takes strokes up to 1 m, so the range
