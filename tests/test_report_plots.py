@@ -712,6 +712,46 @@ def test_displacement_is_shown_in_a_unit_of_its_size(stroke: str, unit: str) -> 
         assert ax.yaxis.get_offset_text().get_text() == ""
 
 
+FEMTO_MOTOR = """name: Femto drive
+rod_mass: 1 mg
+slider_mass: 1 mg
+stroke: 1 pm
+contact_force: 10 N
+friction: {dynamic: 0.5, static: 0.5}
+drive: {stick_slip_kappa: 0.999999, slip_slip_kappa: 1e12}
+"""
+GLACIAL_MOTOR = """name: Glacial drive
+rod_mass: 100 g
+slider_mass: 1000 kg
+stroke: 1 m
+contact_force: 0.01 N
+friction: {dynamic: 0.1, static: 0.1}
+gravity: 0 m/s^2
+drive: {stick_slip_kappa: 1.1e-12, slip_slip_kappa: 1.0001}
+"""
+
+
+@pytest.mark.parametrize("text", [FEMTO_MOTOR, GLACIAL_MOTOR], ids=["femto", "glacial"])
+def test_motion_axes_need_no_multiplier_beyond_ns_and_s(text: str) -> None:
+    """A period of attoseconds (a 1 pm stroke at kappa = 1e12) or of months (a 1 m stroke
+    at kappa = 1.1e-12): in ns or s the time axis had a multiplier (1e-5, 1e7) beside
+    it, and the slowest slider's velocity and acceleration axes too, that the unit in
+    the label does not show."""
+    from calc.motorfile import parse_motor
+
+    motor = parse_motor(text, "m.yaml")
+    trajectories, titles, apart, figures_apart = _motion(evaluate(motor), motor)
+    with plots._figure(*plots.MOTION_SIZE, "test") as figure:
+        plots.draw_motion_blocks(
+            figure, trajectories, titles, rows_apart=apart, figures_apart=figures_apart
+        )
+        figure.canvas.draw()
+    for ax in figure.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.get_ticklabels()  # formats the ticks, and so sets the multiplier
+            assert axis.get_major_formatter().get_offset() == "", axis.get_label_text()
+
+
 @pytest.fixture(scope="module")
 def sliding_long():  # type: ignore[no-untyped-def]
     """The paper's motor with mu_0 = 100 mu_d: discrete stick-slip's slider slides for

@@ -36,7 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from calc.evaluation import Evaluation, Sweep
-from calc.modes import exact_number, power_of_ten
+from calc.modes import exact_number, power_of_ten, si_scale
 from calc.trajectory import Trajectory
 
 if TYPE_CHECKING:
@@ -498,11 +498,13 @@ class _Scale:
 
 
 def _scale(largest: float, units: Sequence[_Scale]) -> _Scale:
-    """The first of ``units`` (smallest first) in which ``largest`` is below 1000."""
-    for unit in units:
-        if abs(largest) / unit.factor < 1000:
-            return unit
-    return units[-1]
+    """The first of ``units`` (smallest first) in which ``largest`` is below 1000; beyond
+    them, as :func:`calc.modes.si_scale` names it (fs, 10⁶ s), so that ticks need no
+    multiplier (a 1 pm stroke at kappa = 1e12 moves in attoseconds: 1e-5 beside 'ns')."""
+    if units[0].factor <= abs(largest) < 1000 * units[-1].factor:
+        return next(unit for unit in units if abs(largest) / unit.factor < 1000)
+    si = next(unit.unit for unit in units if unit.factor == 1.0)
+    return _Scale(*si_scale(largest, si))
 
 
 TIME_UNITS = (_Scale(1e-9, "ns"), _Scale(1e-6, "µs"), _Scale(1e-3, "ms"), _Scale(1.0, "s"))
@@ -527,6 +529,8 @@ def _acceleration_scale(largest: float) -> _Scale:
     ... so that ticks read 0-999: six-digit ticks push the axis label out of the figure,
     and from 10⁶ matplotlib would put a multiplier at the top of the axis, away from the
     unit."""
+    if abs(largest) < 1e-3:  # a slider that friction barely moves: µm/s², 10⁻¹⁸ m/s²
+        return _Scale(*si_scale(largest, "m/s²"))
     if abs(largest) < 1e4:
         return _Scale(1.0, "m/s²")
     exponent = 3 * math.floor(math.log10(abs(largest)) / 3)
