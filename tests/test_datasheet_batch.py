@@ -428,6 +428,12 @@ def test_an_outdir_that_is_a_device_or_a_pipe_is_said_so(tmp_path: Path) -> None
         ("压电马达", ""),
         ("x" * 300, "x" * 80),
         ("word " * 40, ("word-" * 16).rstrip("-")),
+        # cut at a word only where that keeps half the length: 'X ' and 100 letters gave
+        # 'x', and a last word ending at the limit was dropped
+        ("X " + "a" * 100, "x-" + "a" * 78),
+        ("Stage " + "b" * 100, "stage-" + "b" * 74),
+        ("a" * 39 + " " + "b" * 40 + " c", "a" * 39 + "-" + "b" * 40),
+        ("a" * 50 + " " + "b" * 40, "a" * 50),
         ("Straße Øresund Æther Łódź", "strasse-oresund-aether-lodz"),  # no decomposition
         ("Ünïcødé Motör", "unicode-motor"),
     ],

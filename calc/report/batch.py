@@ -210,13 +210,19 @@ def slugify(text: str) -> str:
 
     >>> slugify("Γωνιακή βαθμίδα"), slugify("βαθμίδα 5 μm")
     ('', '5-um')
+
+    A slug longer than ``SLUG_LENGTH`` is cut at the last word end within it where that
+    keeps at least half of it, else at the limit (a name 'X ' and 100 letters gave 'x'):
+
+    >>> slugify("X " + "a" * 100) == "x-" + "a" * 78
+    True
     """
     spelt = _GREEK_WORD_MU.sub("", text).translate(_SPELT_OUT)
     ascii_text = unicodedata.normalize("NFKD", spelt).encode("ascii", "ignore").decode()
     slug = re.sub(r"[^a-z0-9]+", "-", ascii_text.lower()).strip("-")
     if len(slug) > SLUG_LENGTH:
-        cut = slug[:SLUG_LENGTH]
-        slug = cut.rsplit("-", 1)[0] if "-" in cut else cut
+        word_end = slug.rfind("-", 0, SLUG_LENGTH + 1)
+        slug = slug[:word_end] if word_end >= SLUG_LENGTH // 2 else slug[:SLUG_LENGTH].rstrip("-")
     return slug
 
 
