@@ -693,7 +693,7 @@ def parse_document(text: str, shown: str) -> YamlDocument:
     document.problems = problems
     if root is None:
         raise InputError.single(
-            "the file is empty; a motor file is a mapping such as 'name: My motor'",
+            f"{_nothing_written(text)}; a motor file is a mapping such as 'name: My motor'",
             file=shown, line=1, column=1,
         )  # fmt: skip
     if not isinstance(root, dict):
@@ -704,6 +704,16 @@ def parse_document(text: str, shown: str) -> YamlDocument:
         )  # fmt: skip
     document.data = root
     return document
+
+
+def _nothing_written(text: str) -> str:
+    """What a file that gives no value holds: 'the file is empty', or, where each of its
+    lines that is not blank is a comment, that it holds only comments (a file of comments
+    was told it is empty)."""
+    lines = [line.strip(" \t") for line in _lines(text.removeprefix("\ufeff"))]
+    if any(lines) and all(line.startswith("#") for line in lines if line):
+        return "the file holds only comments (lines that start with '#')"
+    return "the file is empty"
 
 
 def _named(path: Path_) -> Path_:

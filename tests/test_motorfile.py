@@ -1781,6 +1781,23 @@ def test_parse_motor_names_the_text_by_a_path_too() -> None:
         parse_motor("name: x\n", None)  # type: ignore[arg-type]
 
 
+@pytest.mark.parametrize(
+    ("text", "holds"),
+    [
+        ("", "the file is empty"),
+        (" \n\n  \n", "the file is empty"),
+        ("# a motor, to be written\n\n   # stroke: 25 um\n", "the file holds only comments"),
+        ("\ufeff# c\r\n\r\n# d", "the file holds only comments"),
+    ],
+)
+def test_a_file_of_comments_is_not_called_empty(text: str, holds: str) -> None:
+    """A file holding only comments was told 'the file is empty'."""
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    assert str(caught.value).startswith(f"m.yaml:1:1: {holds}")
+    assert str(caught.value).endswith("; a motor file is a mapping such as 'name: My motor'")
+
+
 def test_load_motor_given_an_empty_path_says_so() -> None:
     """load_motor('') read Path(''), which is '.', and was told ": is a directory, not a
     motor file", a message with no file before its colon; `inertia modes ''` says that
