@@ -1367,6 +1367,71 @@ def test_ctrl_c_finishes_only_the_datasheets_in_hand(inertia_command: str, tmp_p
     assert len(made) <= 2, made
 
 
+def _stopped(made: int, total: int, out: Path) -> str:
+    where = f" in {out}" if made else ""
+    return f"{made} of {total} motor files made into datasheets{where} before the stop; " \
+        "index.html not written\n"  # fmt: skip
+
+
+@pytest.mark.parametrize("raised", [KeyboardInterrupt, Terminated])
+def test_an_interrupted_batch_says_how_many_datasheets_it_wrote(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, raised: type[BaseException]
+) -> None:
+    """Stopped by Ctrl-C or SIGTERM at the second of three motors, one at a time, the
+    batch said nothing of the datasheet it had written (nor, off a terminal, anything
+    at all); it now says, on a terminal or not, how many it wrote before the stop."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    for name in ("a", "b", "c"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    make_job, calls = batch.make_job, []
+
+    def stopped_at_the_second(job: batch.Job, date: dt.date) -> batch.Outcome:
+        calls.append(job)
+        if len(calls) == 2:
+            raise raised(signal.SIGTERM) if raised is Terminated else raised()
+        return make_job(job, date)
+
+    monkeypatch.setattr(batch, "make_job", stopped_at_the_second)
+    out, err = tmp_path / "out", io.StringIO()
+    with pytest.raises(raised):
+        make_datasheets([str(motors)], out, formats=("html",), jobs=1, stderr=err)
+    assert err.getvalue() == _stopped(1, 3, out)
+    assert files_in(out) == ["motor-a.html"]
+
+
+def test_ctrl_c_says_the_notes_of_the_datasheets_in_hand_and_how_many_were_written(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Ctrl-C while two workers make their datasheets: they finish them and they are
+    written, but the batch said nothing of them, not even a PDF's characters drawn as
+    boxes; it now says their notes, and how many datasheets it wrote."""
+    motors = tmp_path / "motors"
+    motors.mkdir()
+    boxed = write(motors, "a.yaml", motor_text(f"Motor {NO_GLYPHS}"))
+    for name in ("b", "c"):
+        write(motors, f"{name}.yaml", motor_text(f"Motor {name}"))
+    waited = batch.wait
+
+    def interrupted(running: Any, *args: Any, **kwargs: Any) -> Any:
+        while not all(future.running() or future.done() for future in running):
+            time.sleep(0.01)  # given out to the workers, not only to the pool
+        signal.raise_signal(signal.SIGINT)  # both workers have a datasheet in hand
+        return waited(running, *args, **kwargs)
+
+    monkeypatch.setattr(batch, "wait", interrupted)
+    out, err = tmp_path / "out", io.StringIO()
+    with pytest.raises(KeyboardInterrupt):
+        make_datasheets([str(motors)], out, jobs=2, stderr=err)
+    assert err.getvalue() == (
+        f"{boxed}: '{out / 'motor.pdf'}': no installed font has '{NO_GLYPHS}' (U+F0041, U+F0042), "
+        "drawn as boxes in the PDF (the HTML shows them in the reader's fonts); install a "
+        "font that has them (Chinese, Japanese, Korean: Debian's fonts-noto-cjk) and make "
+        f"it again\n{_stopped(2, 3, out)}"
+    )
+    assert files_in(out) == ["motor-b.html", "motor-b.pdf", "motor.html", "motor.pdf"]
+
+
 # The thread that terminates the workers at a second Ctrl-C refused, as at a pids limit
 TERMINATING_REFUSED = _threads_refused('getattr(self, "_target", None) is batch._terminate_until')
 
@@ -1397,10 +1462,11 @@ def test_ctrl_c_pressed_again_ends_the_batch(
         # datasheet at once); a minute only tells a hang from a slow machine.
         stdout, stderr = process.communicate(timeout=60)
         left = _in_session(process.pid)
-    assert (process.returncode, stdout, stderr) == (130, "", "inertia: interrupted\n")
+    made = sorted(p.stem for p in out.glob("*.pdf"))
+    said = f"{_stopped(len(made), 12, out)}inertia: interrupted\n"
+    assert (process.returncode, stdout, stderr) == (130, "", said)
     assert left == []
     _only_whole_files(out)
-    made = sorted(p.stem for p in out.glob("*.pdf"))
     assert sorted(p.stem for p in out.glob("*.html")) == made
     assert 0 < len(made) < 12  # cut short, not done before the signals
 
@@ -1709,7 +1775,7 @@ def test_a_hang_up_ends_the_batch_unless_ignored(
         assert (out / "index.html").exists()
     else:
         assert process.returncode == 128 + signal.SIGHUP, stderr
-        assert stderr == "inertia: hung up (SIGHUP)\n"
+        assert stderr == f"{_stopped(len(made), 3, out)}inertia: hung up (SIGHUP)\n"
         assert 0 < len(made) < 3
 
 

@@ -18,7 +18,8 @@
   interrupted run leaves no partial file. A motor's formats are all made before any is
   written.
 - Ctrl-C lets the workers finish the datasheets in hand and starts no other; a second
-  one stops them at once (see :func:`_stoppable`).
+  one stops them at once (see :func:`_stoppable`). Stopped, the batch says how many
+  motors' datasheets it wrote (see :func:`_stopped`).
 - A file in OUTDIR is replaced only if inertia-calc made it (an HTML page that says so
   in its generator meta tag, a PDF whose Creator says so), or with ``force``; otherwise
   its motor is reported and skipped; so is one put there while the datasheets are made,
@@ -804,11 +805,14 @@ def make_datasheets(
         indexed = False
     index_seen = None if force else (_seen(index),)
     made = _create(out) if todo else []
+    before = [_outputs_seen(job) for job in todo]
     try:
         with _terminate_as_exit():
             outcomes = _run(todo, date, workers, show_progress, err)
-    except BaseException:  # interrupted before any datasheet: no empty OUTDIR is left
+    except BaseException as exc:  # interrupted before any datasheet: no empty OUTDIR is left
         _remove_empty(made)
+        if todo and isinstance(exc, (KeyboardInterrupt, interrupts.Terminated)):
+            print(_stopped(_written(todo, before), len(files), out, indexed), file=err)
         raise
     entries = []
     for outcome in outcomes:
@@ -830,10 +834,38 @@ def _summary(made: int, total: int, out: Path) -> str:
     """The line that sums a batch up on a terminal: '4 of 4 motor files made into
     datasheets in out', '1 of 1 motor file ...' (as `inertia check` counts '1 file'), and
     where none was made, which leaves OUTDIR as it was (not created), not where they are."""
+    skipped = f"; {total - made} skipped" if total > made else ""
+    return f"{_made(made, total, out)}{skipped}"
+
+
+def _stopped(made: int, total: int, out: Path, indexed: bool) -> str:
+    """The line a batch stopped by Ctrl-C, SIGTERM or SIGHUP says, on a terminal or not,
+    before the command's own ('inertia: interrupted'): '2 of 6 motor files made into
+    datasheets in out before the stop; index.html not written'. It said nothing of what
+    it had written."""
+    index = "; index.html not written" if indexed else ""
+    return f"{_made(made, total, out)} before the stop{index}"
+
+
+def _outputs_seen(job: Job) -> tuple[Seen, ...]:
+    return tuple(_seen(path) for _, path in job.outputs)
+
+
+def _written(todo: Sequence[Job], before: Sequence[tuple[Seen, ...]]) -> int:
+    """How many of the jobs ``todo`` have had each of their files written since
+    ``before`` (what stood at each, see :func:`_seen`), as the files tell: a worker
+    stopped at once (SIGTERM to the process group) may have written its datasheet and
+    not sent back its outcome."""
+    return sum(
+        all(now not in (None, was) for now, was in zip(_outputs_seen(job), seen, strict=True))
+        for job, seen in zip(todo, before, strict=True)
+    )
+
+
+def _made(made: int, total: int, out: Path) -> str:
     files = "motor file" if total == 1 else "motor files"
     where = f" in {out}" if made else ""
-    skipped = f"; {total - made} skipped" if total > made else ""
-    return f"{made} of {total} {files} made into datasheets{where}{skipped}"
+    return f"{made} of {total} {files} made into datasheets{where}"
 
 
 def _usable_directory(path: Path) -> Path:
@@ -993,9 +1025,10 @@ def _in_pool(
             while running:
                 done, _ = wait(running, return_when=FIRST_COMPLETED)
                 for future in done:
-                    outcomes[running.pop(future)] = outcome = future.result()
+                    with interrupts.held_back(*STOPPING):  # kept and said whole
+                        outcomes[running.pop(future)] = outcome = future.result()
+                        advance(outcome)
                     submit_next()
-                    advance(outcome)
         except BrokenProcessPool:  # a worker killed: by the kernel short of memory, kill -9
             broken.value = True  # the other workers end too (see _watch_parent)
             with interrupts.held_back(*STOPPING):
@@ -1014,6 +1047,10 @@ def _in_pool(
         except BaseException:
             winding_down()
             pool.shutdown(wait=True, cancel_futures=True)  # the running ones finish
+            for future, index in running.items():  # and are written: kept, their notes said
+                if not future.cancelled() and future.exception() is None:
+                    outcomes[index] = outcome = future.result()
+                    advance(outcome)
             raise
         with interrupts.held_back(*STOPPING):
             pool.shutdown()
