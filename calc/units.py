@@ -614,15 +614,8 @@ def _refuse_case_slip(value: str, number: str, unit_text: str, kind_name: str) -
 def _refuse_dashes(value: str, dash: str, kind_name: str) -> None:
     """The ValueError for ``value`` where its dashes are what keeps it from reading:
     "'−30 deg': a minus is the ASCII '-', not '−' (U+2212 MINUS SIGN); write '-30 deg'"."""
-    fixed = _DASHES.sub("-", value)
-    try:
-        parse_quantity(fixed, kind_name)
-    except ValueError:
-        return  # wrong besides: said as it is
-    raise ValueError(
-        f"'{value}': a minus is the ASCII '-', not '{dash}' ({character_name(dash)}); "
-        f"write '{fixed}'"
-    )
+    why = f"a minus is the ASCII '-', not '{dash}' ({character_name(dash)})"
+    _refuse_fixable(value, _DASHES.sub("-", value), kind_name, why)
 
 
 _DEGREE_LOOKALIKES = re.compile("[\u00ba\u02da]")
@@ -634,14 +627,19 @@ def _refuse_degree_lookalike(value: str, lookalike: str, kind_name: str) -> None
     what keeps it from reading: "'30 º': the degree sign is '°', not 'º' (U+00BA
     MASCULINE ORDINAL INDICATOR); write '30°'"."""
     fixed = re.sub(rf"\s*{_DEGREE_LOOKALIKES.pattern}", "°", value)
+    why = f"the degree sign is '°', not '{lookalike}' ({character_name(lookalike)})"
+    _refuse_fixable(value, fixed, kind_name, why)
+
+
+def _refuse_fixable(value: str, fixed: str, kind_name: str, why: str) -> None:
+    """The ValueError "'VALUE': WHY; write 'FIXED'" where ``fixed``, ``value`` with what
+    ``why`` names put right, reads as a quantity of ``kind_name``; else none, and what else
+    is wrong is said as it is."""
     try:
         parse_quantity(fixed, kind_name)
     except ValueError:
-        return  # wrong besides: said as it is
-    raise ValueError(
-        f"'{value}': the degree sign is '°', not '{lookalike}' ({character_name(lookalike)}); "
-        f"write '{fixed}'"
-    )
+        return
+    raise ValueError(f"'{value}': {why}; write '{fixed}'")
 
 
 def _miswritten(value: str, why: str, numbers: list[str], unit: str, kind: Kind) -> ValueError:
