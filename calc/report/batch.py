@@ -373,7 +373,7 @@ def _read_and_plan(
         if in_the_way:
             stopped[job.file] = Outcome(problems=tuple(in_the_way))
             continue
-        seen = None if force else tuple(_seen(p) for _, p in job.outputs)
+        seen = None if force else _outputs_seen(job)
         todo.append(dataclasses.replace(job, tag=_run_tag(), seen=seen))
     early = [
         Outcome(problems=(item,)) if isinstance(item, Problem) else stopped[item]
@@ -848,6 +848,7 @@ def _stopped(made: int, total: int, out: Path, indexed: bool) -> str:
 
 
 def _outputs_seen(job: Job) -> tuple[Seen, ...]:
+    """What stands at each of the files ``job`` writes (see :func:`_seen`)."""
     return tuple(_seen(path) for _, path in job.outputs)
 
 
@@ -863,6 +864,7 @@ def _written(todo: Sequence[Job], before: Sequence[tuple[Seen, ...]]) -> int:
 
 
 def _made(made: int, total: int, out: Path) -> str:
+    """'2 of 6 motor files made into datasheets in out'; OUTDIR named only where one was."""
     files = "motor file" if total == 1 else "motor files"
     where = f" in {out}" if made else ""
     return f"{made} of {total} {files} made into datasheets{where}"
