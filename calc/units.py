@@ -963,6 +963,8 @@ def of_another_kind(value: object, kind_name: str | None, plain: str) -> str | N
         return None
     if kind_name is None:
         return f"'{value}' has a unit; {plain}"
+    if measured_of_kind(value, kind_name):  # as Motor.replace takes one: no text read
+        return None
     try:
         parse_quantity(str(value), kind_name)
     except ValueError as error:
