@@ -169,7 +169,30 @@ def environment() -> jinja2.Environment:
     env.filters["kappa"] = kappa_text
     env.filters["fit"] = fitted
     env.filters["md"] = markdown_text
+    env.filters["cut_at_word"] = cut_at_word
     return env
+
+
+def cut_at_word(text: str, width: int, *, end: str = "", sep: str = " ") -> str:
+    """``text`` in at most ``width`` characters, ``end`` added where it is cut: cut at the
+    last ``sep`` within them where that keeps at least half of them, else at the limit.
+
+    jinja's ``truncate`` cut at the last space whatever it kept: a name 'X ' and 100
+    letters became 'X…'.
+
+    >>> cut_at_word("Piezo stage with a long name", 16, end="…")
+    'Piezo stage…'
+    >>> cut_at_word("X " + "a" * 100, 12, end="…")
+    'X aaaaaaaaa…'
+    >>> cut_at_word("short", 12, end="…")
+    'short'
+    """
+    if len(text) <= width:
+        return text
+    room = width - len(end)
+    word_end = text.rfind(sep, 0, room + 1)
+    kept = text[:word_end] if word_end >= room // 2 else text[:room]
+    return kept.rstrip(sep) + end
 
 
 _MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]<>()#+!|~&$])")  # $: GitHub's math

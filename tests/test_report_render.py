@@ -236,6 +236,15 @@ def test_a_long_name_is_cut_in_the_running_header_only() -> None:
         assert "Inertia motor datasheet" in text
 
 
+def test_a_long_word_after_a_short_one_is_cut_at_the_limit_in_the_running_header() -> None:
+    """Cut at the last space whatever that kept, a name 'X ' and 120 letters ran 'X…'."""
+    name = "X " + "a" * 120
+    motor = parse_motor(INCLINED.replace("Inclined prototype P-2", name), "long.yaml")
+    html = render_html(build_datasheet(motor, date=DATE))
+    running = "X " + "a" * 93 + "…"  # 96 characters, the limit
+    assert f'<h1 data-running="{running}">{name}</h1>' in html
+
+
 def test_an_inclined_motor_shows_both_directions() -> None:
     html = render_html(build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE))
     assert "The four ideal modes, positive direction" in html

@@ -71,6 +71,7 @@ from calc.files import (
     write_atomic,
 )
 from calc.interrupts import STOPPING, TERMINATING
+from calc.templating import cut_at_word
 
 if TYPE_CHECKING:
     from calc.report.context import IndexEntry
@@ -221,10 +222,7 @@ def slugify(text: str) -> str:
     spelt = _GREEK_WORD_MU.sub("", text).translate(_SPELT_OUT)
     ascii_text = unicodedata.normalize("NFKD", spelt).encode("ascii", "ignore").decode()
     slug = re.sub(r"[^a-z0-9]+", "-", ascii_text.lower()).strip("-")
-    if len(slug) > SLUG_LENGTH:
-        word_end = slug.rfind("-", 0, SLUG_LENGTH + 1)
-        slug = slug[:word_end] if word_end >= SLUG_LENGTH // 2 else slug[:SLUG_LENGTH].rstrip("-")
-    return slug
+    return cut_at_word(slug, SLUG_LENGTH, sep="-")
 
 
 NOT_REPLACED = "not replaced (move it away, choose another -o, or give --force to replace it)"
