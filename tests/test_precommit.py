@@ -150,7 +150,9 @@ def test_hooks_file_and_readme_config_are_what_pre_commit_accepts(
     taken = ["motors/a.yaml", "motors/sub/b.yml", "specs/motors/c.yaml", "motors/D.YAML"]
     for name in taken:
         assert files.search(name), name
-    for name in ["a.yaml", "config/motors.yaml", "motors/notes.txt", "mymotors/a.yaml"]:
+    # nor names that start with a dot, which `inertia check motors/` passes over
+    hidden = ["motors/.draft.yaml", "motors/.old/a.yaml", "motors/sub/.b.yml"]
+    for name in ["a.yaml", "config/motors.yaml", "motors/notes.txt", "mymotors/a.yaml", *hidden]:
         assert not files.search(name), name
     done = pre_commit("validate-manifest", str(ROOT / ".pre-commit-hooks.yaml"), cwd=tmp_path,
                       env=environment)  # fmt: skip
