@@ -563,6 +563,15 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
             "inertia sweep: --kappa: '0.5:2:1': one kappa cannot span START to STOP; give N >= "
             "2, or 0.5:0.5:1 for START alone",
         ),
+        (  # it swept 5 three times over: each mode's row of kappa = 5 given thrice
+            ["sweep", MOTOR, "--kappa", "5:5:3"],
+            "inertia sweep: --kappa: '5:5:3': START and STOP are both 5, so all 3 kappas would "
+            "be 5, each row given 3 times; give 5:5:1 for START alone, or a STOP other than START",
+        ),
+        (["sweep", MOTOR, "--kappa", "1:1.00000000000000001:2"], "START and STOP are both 1 "
+         "in double precision, so all 2 kappas would be 1"),
+        (["sweep", MOTOR, "--kappa", "0.5:0.5:2.0"], "not '2.0'; write 2, though 2 is out of "
+         "range: START and STOP are one kappa, so N is 1"),
         (  # Arabic-Indic digits, which float() and int() take
             ["sweep", MOTOR, "--kappa", "\u0661:2:\u0664"],
             "inertia sweep: --kappa: '\u0661:2:\u0664': expected a number in decimal",

@@ -388,6 +388,8 @@ def _count_broken(start: float, stop: float) -> Broken:
             return "N is at least 1"
         if count == 1 and start != stop:
             return "one kappa cannot span START to STOP, so N is at least 2"
+        if count > 1 and start == stop:
+            return "START and STOP are one kappa, so N is 1"
         if count > MAX_SWEEP_KAPPAS:
             return f"N is at most {MAX_SWEEP_KAPPAS}"
         return None
@@ -447,6 +449,7 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
         MIN_KAPPA,
         SLIP_SLIP_KAPPA_INPUT,
         STICK_SLIP_KAPPA_INPUT,
+        exact_number,
         short_number,
     )
 
@@ -466,6 +469,15 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
         raise InputError.single(
             f"{given}: kappa must be more than {short_number(MIN_KAPPA)} (far below, the period "
             "and the start-up time overflow)",
+            field="--kappa",
+        )
+    if count > 1 and start == stop:  # every kappa would be START, its rows repeated
+        rounded = "" if Decimal(parts[0]) == Decimal(parts[1]) else " in double precision"
+        one = exact_number(start)
+        raise InputError.single(
+            f"{given}: START and STOP are both {one}{rounded}, so all {count} kappas would be "
+            f"{one}, each row given {count} times; give {parts[0].strip()}:{parts[0].strip()}:1 "
+            "for START alone, or a STOP other than START",
             field="--kappa",
         )
     return start, stop, int(count)
