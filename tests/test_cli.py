@@ -531,9 +531,14 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "least 1 (kappas swept from START to STOP), not 0"),
         (
             ["sweep", MOTOR, "--kappa", "0:2:5"],
-            "inertia sweep: --kappa: '0:2:5': kappa must be positive (stick-slip 1e-12 < "
-            "kappa <= 1, slip-slip 1 < kappa <= 1e12)",
+            "inertia sweep: --kappa: '0:2:5': START '0' is out of range; kappa must be positive "
+            "(stick-slip 1e-12 < kappa <= 1, slip-slip 1 < kappa <= 1e12)",
         ),
+        # which of START and STOP is out of range, as a kappa that is not finite is named
+        (["sweep", MOTOR, "--kappa", "0.5:1e-13:5"], "inertia sweep: --kappa: '0.5:1e-13:5': "
+         "STOP '1e-13' is out of range; kappa must be more than 1e-12"),
+        (["sweep", MOTOR, "--kappa", "0.5:-2:5"], "'0.5:-2:5': STOP '-2' is out of range; "
+         "kappa must be positive"),
         (
             ["sweep", MOTOR, "--kappa", "0.1:2:100000000000"],
             "inertia sweep: --kappa: '0.1:2:100000000000': N is at most 100000",

@@ -191,9 +191,10 @@ def test_q_within_rounding_of_one(kappa: float, criterion: str) -> None:
     [
         (["modes", "--slip-kappa", "1e13"], "--slip-kappa: 1e13 is out of range; slip-slip "
          "modes need 1 < kappa <= 1e12"),
-        (["sweep", "--kappa", "1:1e13:5"], "--kappa: '1:1e13:5': kappa must be at most 1e12"),
-        (["sweep", "--kappa", "1e-13:1:5"], "--kappa: '1e-13:1:5': kappa must be more than "
-         "1e-12"),
+        (["sweep", "--kappa", "1:1e13:5"], "--kappa: '1:1e13:5': STOP '1e13' is out of "
+         "range; kappa must be at most 1e12"),
+        (["sweep", "--kappa", "1e-13:1:5"], "--kappa: '1e-13:1:5': START '1e-13' is out of "
+         "range; kappa must be more than 1e-12"),
     ],
 )  # fmt: skip
 def test_kappa_beyond_exact_start_up_is_refused(args: list[str], message: str) -> None:

@@ -379,6 +379,35 @@ def _swept_kappa_broken(kappa: float) -> str | None:
     return None if swept.contains(kappa) else f"a swept kappa needs {swept.describe()}"
 
 
+def _swept_kappa_rule(kappa: float) -> str | None:
+    """What a swept kappa out of range must be, and why, for a message; None where it is
+    in range."""
+    from calc.modes import (
+        MAX_KAPPA,
+        MIN_KAPPA,
+        SLIP_SLIP_KAPPA_INPUT,
+        STICK_SLIP_KAPPA_INPUT,
+        short_number,
+    )
+
+    if kappa > MAX_KAPPA:
+        return (
+            f"kappa must be at most {short_number(MAX_KAPPA)} (far beyond, p_q is no longer "
+            "exact in double precision)"
+        )
+    if kappa <= 0:
+        return (
+            f"kappa must be positive (stick-slip {STICK_SLIP_KAPPA_INPUT.describe()}, "
+            f"slip-slip {SLIP_SLIP_KAPPA_INPUT.describe()})"
+        )
+    if kappa <= MIN_KAPPA:
+        return (
+            f"kappa must be more than {short_number(MIN_KAPPA)} (far below, the period and the "
+            "start-up time overflow)"
+        )
+    return None
+
+
 def _count_broken(start: float, stop: float) -> Broken:
     """The rule an N of START:STOP:N breaks, for the hint that writes the N meant ('1e6':
     write 1000000, though it is out of range), as the checks below refuse it."""
@@ -444,33 +473,15 @@ def parse_kappa_range(text: str) -> tuple[float, float, int]:
             "sweep a narrower range, or call calc.sweep from Python",
             field="--kappa",
         )
-    from calc.modes import (
-        MAX_KAPPA,
-        MIN_KAPPA,
-        SLIP_SLIP_KAPPA_INPUT,
-        STICK_SLIP_KAPPA_INPUT,
-        exact_number,
-        short_number,
-    )
+    for name, part, value in (("START", parts[0], start), ("STOP", parts[1], stop)):
+        rule = _swept_kappa_rule(value)
+        if rule is not None:
+            raise InputError.single(
+                f"{given}: {name} {describe(part.strip())} is out of range; {rule}",
+                field="--kappa",
+            )
+    from calc.modes import exact_number
 
-    if max(start, stop) > MAX_KAPPA:
-        raise InputError.single(
-            f"{given}: kappa must be at most {short_number(MAX_KAPPA)} (far beyond, p_q is no "
-            "longer exact in double precision)",
-            field="--kappa",
-        )
-    if min(start, stop) <= 0:
-        raise InputError.single(
-            f"{given}: kappa must be positive (stick-slip {STICK_SLIP_KAPPA_INPUT.describe()}, "
-            f"slip-slip {SLIP_SLIP_KAPPA_INPUT.describe()})",
-            field="--kappa",
-        )
-    if min(start, stop) <= MIN_KAPPA:
-        raise InputError.single(
-            f"{given}: kappa must be more than {short_number(MIN_KAPPA)} (far below, the period "
-            "and the start-up time overflow)",
-            field="--kappa",
-        )
     if count > 1 and start == stop:  # every kappa would be START, its rows repeated
         rounded = "" if Decimal(parts[0]) == Decimal(parts[1]) else " in double precision"
         one = exact_number(start)
