@@ -577,6 +577,11 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "in double precision, so all 2 kappas would be 1"),
         (["sweep", MOTOR, "--kappa", "0.5:0.5:2.0"], "not '2.0'; write 2, though 2 is out of "
          "range: START and STOP are one kappa, so N is 1"),
+        # the middle step, 1 + 2**-53, is the double 1, as START is: its rows came twice
+        (["sweep", MOTOR, "--kappa", "1:1.0000000000000002:3"], "inertia sweep: --kappa: "
+         "'1:1.0000000000000002:3': the 3 kappas from START to STOP are closer together than "
+         "double precision tells apart, so kappa = 1 would come twice, and its rows with it; "
+         "give a smaller N"),
         (  # Arabic-Indic digits, which float() and int() take
             ["sweep", MOTOR, "--kappa", "\u0661:2:\u0664"],
             "inertia sweep: --kappa: '\u0661:2:\u0664': expected a number in decimal",

@@ -8,6 +8,7 @@ from collections.abc import Callable
 from decimal import Decimal
 from enum import StrEnum
 from fractions import Fraction
+from itertools import pairwise
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -531,7 +532,18 @@ def swept_kappas(text: str) -> list[float]:
     """
     _, _, count = parse_kappa_range(text)
     start, stop = (part.strip() for part in text.split(":")[:2])
-    return evenly_spaced(start, stop, count)
+    kappas = evenly_spaced(start, stop, count)
+    twice = next((a for a, b in pairwise(kappas) if a == b), None)
+    if twice is not None:  # steps finer than the doubles there: its rows would repeat
+        from calc.modes import exact_number
+
+        raise InputError.single(
+            f"{describe(text)}: the {count} kappas from START to STOP are closer together than "
+            f"double precision tells apart, so kappa = {exact_number(twice)} would come twice, "
+            "and its rows with it; give a smaller N",
+            field="--kappa",
+        )
+    return kappas
 
 
 @app.command(help="The indicators of every mode over a range of kappa.", epilog=SWEEP_EPILOG)
