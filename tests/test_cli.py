@@ -437,6 +437,55 @@ def test_sweep_kappas_are_the_doubles_nearest_to_the_even_steps(kappa: str) -> N
     assert at_one == ["discrete-stick-slip", "continuous-stick-slip"]
 
 
+@pytest.mark.parametrize("kappa", ["1e-3:1e3:7", "1e3:1e-3:7"])
+def test_a_log_sweep_steps_through_the_powers_of_ten(kappa: str) -> None:
+    """Over decades, --spacing log gives each decade its point, and kappa = 1 goes to the
+    stick-slip modes alone; evenly spaced, 1e-3:1e3:7 had a single stick-slip kappa."""
+    args = ("sweep", MOTOR, "--kappa", kappa, "--format", "json", "--spacing", "log")
+    points = [(p["kappa"], p["mode"]) for p in json.loads(invoke(*args).stdout)["points"]]
+    assert sorted({k for k, _ in points}) == [1e-3, 1e-2, 0.1, 1.0, 10.0, 100.0, 1e3]
+    assert [mode for k, mode in points if k == 1.0] == [
+        "discrete-stick-slip",
+        "continuous-stick-slip",
+    ]
+
+
+@pytest.mark.parametrize(
+    ("start", "stop", "count"),
+    [
+        ("1e-3", "1e3", 7),
+        ("0.05", "4", 80),
+        ("4", "0.05", 9),
+        ("1e-12", "1e12", 101),
+        ("2", "3", 2),
+    ],
+)
+def test_log_swept_kappas_are_the_doubles_nearest_to_the_geometric_steps(
+    start: str, stop: str, count: int
+) -> None:
+    """Against the same steps by another formula, exp((1 - t) ln START + t ln STOP), in 120
+    digits: equal to the last bit (doubles lie 1e-16 apart, and the 60 digits of
+    log_spaced miss the exact step by 1e-59 relative, so only a step within 1e-59 of a
+    midpoint between two doubles could round apart: none of these). And numpy's
+    geomspace, in floating point: it takes powers of logs of kappa rounded over the range,
+    so its error grows as the range's largest |ln kappa| ulp (27 at 1e12 and at 1e-12,
+    13 at kappa = 1 between them); within twice that and 1 more."""
+    import decimal
+
+    import numpy as np
+
+    from calc.cli.query import log_spaced
+
+    with decimal.localcontext(prec=120):
+        low, high = decimal.Decimal(start).ln(), decimal.Decimal(stop).ln()
+        exact = [((low * (count - 1 - i) + high * i) / (count - 1)).exp() for i in range(count)]
+    kappas = np.array(log_spaced(start, stop, count))
+    assert list(kappas) == [float(x) for x in exact]
+    geometric = np.geomspace(float(start), float(stop), count)
+    ulps = np.abs(geometric - kappas) / kappas / 2**-52
+    assert ulps.max() <= 2 * np.abs(np.log(kappas)).max() + 1
+
+
 # 1 + 2**-53, written out: the midpoint between the doubles 1 and 1.0000000000000002
 MIDPOINT = "1.00000000000000011102230246251565404236316680908203125"
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Callable
-from decimal import Decimal
+from decimal import Decimal, localcontext
 from enum import StrEnum
 from fractions import Fraction
 from itertools import pairwise
@@ -47,6 +47,11 @@ class ModesFormat(StrEnum):
 class SweepFormat(StrEnum):
     json = "json"
     csv = "csv"
+
+
+class Spacing(StrEnum):
+    linear = "linear"
+    log = "log"
 
 
 _NOT_FINITE = re.compile(r"[-+]?(?:inf|infinity|nan)", re.IGNORECASE)
@@ -257,6 +262,12 @@ RankByOption = choice(
 )
 ModesFormatOption = choice(ModesFormat.table, "--format", help="Output format.")
 SweepFormatOption = choice(SweepFormat.csv, "--format", help="Output format.")
+SpacingOption = choice(
+    Spacing.linear,
+    "--spacing",
+    help="linear: kappas evenly spaced; log: evenly spaced in log(kappa), each a fixed "
+    "multiple of the one before, for a sweep over decades.",
+)
 
 MODES_EPILOG = """Examples:
 
@@ -318,6 +329,8 @@ SWEEP_EPILOG = """Examples:
   inertia sweep motors/hunstig2013.yaml --kappa 0.05:4:80 > sweep.csv
 
   inertia sweep motors/hunstig2013.yaml --kappa 1:10:10 --format json
+
+  inertia sweep motors/hunstig2013.yaml --kappa 1e-3:1e3:7 --spacing log
 
 Each kappa gives a row for every mode valid at it: the stick-slip modes for \
 0 < kappa <= 1, the slip-slip modes for kappa > 1 (the data of figures 10-12)."""
@@ -521,18 +534,45 @@ def evenly_spaced(start: str, stop: str, count: int) -> list[float]:
     return [float(first), *inner, float(last)]
 
 
-def swept_kappas(text: str) -> list[float]:
+def log_spaced(start: str, stop: str, count: int) -> list[float]:
+    """``count`` kappas from ``start`` to ``stop`` as written, evenly spaced in log kappa:
+    START^(1 - i/(N - 1)) STOP^(i/(N - 1)), in 60 digits and then rounded to the double
+    nearest, so that the powers of ten of a sweep over decades are those powers exactly.
+
+    Examples
+    --------
+    >>> log_spaced("1e-3", "1e3", 7)
+    [0.001, 0.01, 0.1, 1.0, 10.0, 100.0, 1000.0]
+    >>> log_spaced("1", "4", 3)
+    [1.0, 2.0, 4.0]
+    """
+    first, last = Decimal(start), Decimal(stop)
+    if count == 1:
+        return [float(first)]
+    steps = count - 1
+    with localcontext(prec=60):
+        inner = [
+            first ** (1 - Decimal(i) / steps) * last ** (Decimal(i) / steps)
+            for i in range(1, steps)
+        ]
+    return [float(first), *map(float, inner), float(last)]
+
+
+def swept_kappas(text: str, spacing: Spacing = Spacing.linear) -> list[float]:
     """The kappas of ``--kappa START:STOP:N``, as :func:`parse_kappa_range` checks it,
-    from START and STOP as written (:func:`evenly_spaced`).
+    from START and STOP as written (:func:`evenly_spaced`, or :func:`log_spaced`).
 
     Examples
     --------
     >>> swept_kappas(" 0.2 : 1.1 : 10")[7:]
     [0.9, 1.0, 1.1]
+    >>> swept_kappas("0.01:100:5", Spacing.log)
+    [0.01, 0.1, 1.0, 10.0, 100.0]
     """
     _, _, count = parse_kappa_range(text)
     start, stop = (part.strip() for part in text.split(":")[:2])
-    kappas = evenly_spaced(start, stop, count)
+    spaced = log_spaced if spacing is Spacing.log else evenly_spaced
+    kappas = spaced(start, stop, count)
     twice = next((a for a, b in pairwise(kappas) if a == b), None)
     if twice is not None:  # steps finer than the doubles there: its rows would repeat
         from calc.modes import exact_number
@@ -553,13 +593,14 @@ def sweep(
         ...,
         "--kappa",
         metavar="START:STOP:N",
-        help="N kappas evenly spaced from START to STOP; rows in ascending kappa.",
+        help="N kappas from START to STOP (spaced as --spacing says); rows in ascending kappa.",
         show_default=False,
     ),
     q: float = Q,
     direction: DirectionChoice = DirectionOption,
     startup_criterion: CriterionChoice = CriterionOption,
     output_format: SweepFormat = SweepFormatOption,
+    spacing: Spacing = SpacingOption,
 ) -> None:
     import numpy as np
 
@@ -568,7 +609,7 @@ def sweep(
     from calc.motorfile import load_motor
     from calc.tables import render_sweep_csv
 
-    kappas = swept_kappas(kappa)
+    kappas = swept_kappas(kappa, spacing)
     check_q(q, "--q")
     result = run_sweep(
         load_motor(motor),
