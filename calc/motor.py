@@ -295,11 +295,12 @@ class Number:
         '; write ...', or '' where there is nothing to tell."""
         if _quoted_number(value):
             return "; write it without quotes"
-        if isinstance(value, float):
-            integral = value.is_integer()  # 5.0, 1e1
-            return (
-                f"; write {int(value)}, without a decimal point or an exponent" if integral else ""
-            )
+        if isinstance(value, float):  # 5.0, 1e1; not 1e300, of hundreds of digits
+            number = whole_written(repr(value)) if value.is_integer() else None
+            if number is None:
+                return ""
+            fix = f"; write {number}, without a decimal point or an exponent"
+            return fix + self._beyond([number])
         if not isinstance(value, str):
             return ""
         older = yaml11_number(value)

@@ -1836,3 +1836,25 @@ def test_load_motor_given_no_path_says_what_to_give(given: object, told: str) ->
     told = r"^path: expected a motor file's path, " + told
     with PAPER_MOTOR.open(encoding="utf-8") as stream, pytest.raises(TypeError, match=told):
         load_motor(stream if given == "open" else given)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    ("written", "hint"),
+    [("1e3", "; write 1000, without a decimal point or an exponent, though 1000 is out of "
+      "range: the Fourier series needs at least 1 harmonic, and at most 100"),
+     ("0.0", "; write 0, without a decimal point or an exponent, though 0 is out of range: "
+      "the Fourier series needs at least 1 harmonic, and at most 100"),
+     ("1e300", "")],
+)  # fmt: skip
+def test_a_count_written_as_a_float_is_told_a_whole_number_within_range(
+    written: str, hint: str
+) -> None:
+    """harmonics: 1e3 was told "write 1000", refused next as out of range, where '1,000'
+    says so at once; 1e300 was told to write its float's 301 digits."""
+    signal = "drive:\n  signal:\n    type: fourier\n    harmonics: {}\n"
+    text = PAPER_MOTOR.read_text(encoding="utf-8").split("drive:")[0] + signal.format(written)
+    with pytest.raises(InputError) as caught:
+        parse_motor(text)
+    assert [p.message for p in caught.value.problems] == [
+        f"the number of harmonics is a whole number such as 5, not the number {written}{hint}"
+    ]
