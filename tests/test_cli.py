@@ -741,6 +741,10 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1e6"],
          "--periods: expected a whole number in decimal, such as 20, not '1e6'; write "
          "1000000, though 1000000 is out of range: at most 100000 periods are simulated (see"),
+        # of 20 digits or more, no number to write, but the range is said
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "1e20"],
+         "--periods: expected a whole number in decimal, such as 20, not '1e20', and 1e20 is "
+         "out of range: at most 100000 periods are simulated (see"),
         (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--samples", "1,000,000"],
          "--samples: expected a whole number in decimal, such as 200, not '1,000,000'; write "
          "1000000 (no commas between thousands), though 1000000 is out of range: at most "

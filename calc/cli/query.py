@@ -175,8 +175,22 @@ def whole_number(text: str, broken: Broken | None = None, example: str = "200") 
     meant = whole_number_meant(written, broken)
     raise typer.BadParameter(
         f"expected a whole number in decimal, such as {example}, not {describe(text)}"
-        + ("" if meant is None else f"; write {meant}")
+        + (_beyond_as_written(written, broken) if meant is None else f"; write {meant}")
     )
+
+
+def _beyond_as_written(written: str, broken: Broken | None) -> str:
+    """', and 1e20 is out of range: RULE' for a whole number of 20 digits or more written
+    with an exponent, which no hint writes out, where ``broken`` refuses it; else ''."""
+    from calc.motor import YAML_NUMBER
+
+    if broken is None or not YAML_NUMBER.fullmatch(written):
+        return ""
+    value = Decimal(written)
+    if not value.is_finite() or value != value.to_integral_value():
+        return ""
+    rule = broken(float(value))
+    return "" if rule is None else f", and {shortened(written)} is out of range: {rule}"
 
 
 def whole_number_meant(written: str, broken: Broken | None = None) -> str | None:
