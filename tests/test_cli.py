@@ -1385,6 +1385,38 @@ def test_a_file_named_with_a_leading_dash_is_told_how_to_give_it(
         assert followed.stdout.startswith(f"Hunstig 2013 test motor ({word})\n")
 
 
+def test_a_name_with_a_leading_dash_is_told_how_to_give_it(
+    inertia_command: str, tmp_path: Path
+) -> None:
+    """`inertia new '-5V stage'` was told '-5: no such option', an option the user did
+    not write; a word with a space in it is no option. Given after '--', it is the name,
+    and an option after it there is named, as it is no option there either: it was told
+    'more arguments than the command takes'."""
+
+    def run(*args: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(
+            [inertia_command, "new", *args], capture_output=True, text=True, check=False,
+            cwd=tmp_path,
+        )  # fmt: skip
+
+    told = run("-5V stage", "-o", "m.yaml")
+    assert (told.returncode, told.stdout) == (2, "")
+    assert told.stderr == (
+        "inertia new: -5V stage: is read as options, as a word that starts with '-' is; "
+        "give it after '--', the options before it (inertia new [OPTIONS] -- '-5V stage')\n"
+    )
+    late = run("--", "-5V stage", "-o", "m.yaml")
+    assert (late.returncode, late.stdout) == (2, "")
+    assert late.stderr == (
+        "inertia new: -o: after '--' is read as NAME, not as the option; give the options "
+        "before '--'\n"
+    )
+    assert list(tmp_path.iterdir()) == []
+    done = run("-o", "m.yaml", "--", "-5V stage")
+    assert done.returncode == 0, done.stderr
+    assert '\nname: "-5V stage"\n' in (tmp_path / "m.yaml").read_text(encoding="utf-8")
+
+
 def test_words_with_a_leading_dash_that_are_options_or_values_are_taken_as_before(
     inertia_command: str, tmp_path: Path
 ) -> None:

@@ -244,6 +244,25 @@ def _file_like(word: str) -> bool:
     return word.lower().endswith((".yaml", ".yml")) or os.path.lexists(word)
 
 
+def _misread_argument(word: str, command: str, positional: str) -> str | None:
+    """Why ``word``, which starts with '-' and names no option, is taken for options
+    where it is the command's argument, and how to give it: a file ('-m.yaml'), or a
+    word with a space in it, which no option is (`inertia new '-5V stage'` was told
+    '-5: no such option'). None for a word that may be a mistyped option ('-5V')."""
+    if _file_like(word):
+        return (
+            "is read as options, as a word that starts with '-' is; give the file as "
+            f"{shlex.quote('./' + word)}, or after '--' ({PROGRAM} {command} -- "
+            f"{shlex.quote(word)})"
+        )
+    if not word.startswith("--") and any(char.isspace() for char in word):
+        return (
+            "is read as options, as a word that starts with '-' is; give it after '--', "
+            f"the options before it ({PROGRAM} {command} [OPTIONS] -- {shlex.quote(word)})"
+        )
+    return None
+
+
 class Group(TyperGroup):
     """The top-level group: one line per error, exit 2, never a traceback for users."""
 
@@ -290,8 +309,16 @@ class Group(TyperGroup):
                 pending = ""
                 continue
             if word == "--":  # only arguments follow, whatever they look like
-                if "" in words:
+                rest = list(words)
+                if "" in rest:
                     raise InputError.single(EMPTY_VALUE, field=positional)
+                late = next((w for w in rest if w in named and not os.path.lexists(w)), None)
+                if late is not None:  # 'new -- "-5V stage" -o m.yaml': -o is an argument
+                    raise InputError.single(
+                        f"after '--' is read as {positional}, not as the option; give the "
+                        "options before '--'",
+                        field=late,
+                    )
                 return
             option, equals, value = word.partition("=")
             if word == "" or (equals and not value and option in valued):
@@ -303,16 +330,14 @@ class Group(TyperGroup):
                     f"{long_names[option]}={shlex.quote(value)}",
                     field=option,
                 )
-            if (
-                word.startswith("-") and word != "-"  # '-': standard input, said so later
-                and option not in named and word[:2] not in valued and _file_like(word)
-            ):  # fmt: skip
-                raise InputError.single(
-                    "is read as options, as a word that starts with '-' is; give the file "
-                    f"as {shlex.quote('./' + word)}, or after '--' "
-                    f"({PROGRAM} {args[0]} -- {shlex.quote(word)})",
-                    field=word,
-                )
+            misread = (
+                _misread_argument(word, args[0], positional)
+                if word.startswith("-") and word != "-"  # '-': standard input, said later
+                and option not in named and word[:2] not in valued
+                else None
+            )  # fmt: skip
+            if misread is not None:
+                raise InputError.single(misread, field=word)
             if option not in valued and not word.startswith("--") and word[:2] in valued:
                 option = word[:2]  # '-j2': a short option joined to its value
             elif option in valued and not equals:
