@@ -456,6 +456,11 @@ def test_table_output() -> None:
             "inertia simulate: --samples: 5000 samples per period for 5000 periods is more than "
             "10,000,000 rows of CSV",
         ),
+        (  # --periods alone: told of it, not of --samples, which was not given
+            ["--mode", "continuous-slip-slip", "--format", "csv", "--periods", "60000"],
+            "inertia simulate: --periods: 200 samples per period (the default) for 60000 "
+            "periods is more than 10,000,000 rows of CSV",
+        ),
         (  # the table and JSON have no samples: not silently ignored
             ["--mode", "continuous-slip-slip", "--samples", "50"],
             "inertia simulate: --samples: applies to --format csv, the time series, not to "
@@ -1989,3 +1994,20 @@ def test_other_warnings_of_drawing_are_not_lost() -> None:
         pytest.raises(OSError, match="disk full"),
     ):
         fail()
+
+
+def test_the_rows_of_periods_simulated_to_converge_are_told_of_samples() -> None:
+    """Periods not given, the rows are of those simulated until they converged: the
+    option to change is --samples, or --periods to show fewer."""
+    from calc.cli.simulate import _check_rows
+    from calc.errors import InputError
+
+    with pytest.raises(InputError) as told:
+        _check_rows(200, 60_000, samples_given=False, periods_given=False)
+    (problem,) = told.value.problems
+    assert (problem.field, problem.message) == (
+        "--samples",
+        "200 samples per period (the default) for 60000 periods (those simulated to converge) "
+        "is more than 10,000,000 rows of CSV (about 1 GB); give fewer --samples or --periods",
+    )
+    _check_rows(200, 50_000, samples_given=False, periods_given=False)  # 10^7 rows: taken

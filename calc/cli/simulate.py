@@ -177,14 +177,21 @@ def _kappa_option(text: str, mode: Mode) -> float:
     return check_kappa(mode, value, "--kappa")
 
 
-def _check_rows(samples: int, periods: int | None) -> None:
-    """InputError where --format csv would write more than MAX_ROWS rows."""
-    if periods is not None and samples * periods > MAX_ROWS:
-        raise InputError.single(
-            f"{samples} samples per period for {periods} periods is more than {MAX_ROWS:,} "
-            "rows of CSV (about 1 GB); give fewer --samples or --periods",
-            field="--samples",
-        )
+def _check_rows(
+    samples: int, periods: int | None, *, samples_given: bool, periods_given: bool
+) -> None:
+    """InputError where --format csv would write more than MAX_ROWS rows, told of the
+    option the user gave (`--periods 60000` alone was told of --samples, not given)."""
+    if periods is None or samples * periods <= MAX_ROWS:
+        return
+    field = "--periods" if periods_given and not samples_given else "--samples"
+    default = "" if samples_given else " (the default)"
+    shown = "" if periods_given else " (those simulated to converge)"
+    raise InputError.single(
+        f"{samples} samples per period{default} for {periods} periods{shown} is more than "
+        f"{MAX_ROWS:,} rows of CSV (about 1 GB); give fewer --samples or --periods",
+        field=field,
+    )
 
 
 def _check_plot(written: str | None, motor: Path, force: bool) -> Path | None:
@@ -482,10 +489,11 @@ def simulate(
             "--format csv",
             field="--samples",
         )
+    samples_given = samples is not None
     if samples is None:
         samples = DEFAULT_SAMPLES
     if output_format is SimulateFormat.csv:
-        _check_rows(samples, periods)
+        _check_rows(samples, periods, samples_given=samples_given, periods_given=True)
     plot_file = _check_plot(plot, motor, force)
     values = {
         "harmonics": harmonics,
@@ -512,7 +520,8 @@ def simulate(
             progress=_told(say, _periods_done),
         )
     if output_format is SimulateFormat.csv:  # the periods it writes, before any file
-        _check_rows(samples, report.simulation.shown_periods)
+        shown = report.simulation.shown_periods
+        _check_rows(samples, shown, samples_given=samples_given, periods_given=periods is not None)
     if plot_file is not None:
         from calc.simulation_plots import simulation_figure
 
