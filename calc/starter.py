@@ -102,6 +102,12 @@ def starter_text(name: str, *, schema: str | None, file: str) -> str:
 
     if schema is not None and (not schema.strip() or one_line(schema) != schema):
         raise InputError.single("must be one line: a path or URL of the schema", field="--schema")
+    if schema is not None and any(char.isspace() for char in schema):  # the editor stops there
+        raise InputError.single(
+            f"{describe(schema)} holds a space, where an editor ends the path of the first "
+            "line; give a path without spaces, or a file: URL with %20 for each",
+            field="--schema",
+        )
     try:
         name.encode("utf-8")
     except UnicodeEncodeError:  # bytes of the command line that are not UTF-8

@@ -445,6 +445,23 @@ def test_schema_reference_must_be_one_line() -> None:
     assert result.stderr == "inertia new: --schema: must be one line: a path or URL of the schema\n"
 
 
+@pytest.mark.parametrize("schema", ["../my schemas/motor.schema.json", " schema.json", "a\tb.json"])
+def test_schema_reference_with_a_space_is_refused(tmp_path: Path, schema: str) -> None:
+    """The YAML language server reads the first line's path up to the first space
+    ('$schema=../my schemas/...' pointed at '../my'): the file was written with a first
+    line no editor could follow."""
+    result = runner.invoke(app, ["new", "m", "-o", str(tmp_path / "m.yaml"), "--schema", schema])
+    assert result.exit_code == 2
+    assert result.stderr.startswith("inertia new: --schema: '")
+    assert result.stderr.endswith(
+        "' holds a space, where an editor ends the path of the first line; give a path "
+        "without spaces, or a file: URL with %20 for each\n"
+    )
+    assert list(tmp_path.iterdir()) == []
+    result = runner.invoke(app, ["new", "m", "-o", "-", "--schema", "file:///my%20schemas/s.json"])
+    assert result.stdout.startswith("# yaml-language-server: $schema=file:///my%20schemas/s.json\n")
+
+
 @pytest.mark.parametrize(
     ("name", "stem"),
     [("Lab stage #2", "lab-stage-2"), ("Motor für Tests", "motor-für-tests"), ("__a__", "a"),
