@@ -101,13 +101,59 @@ def to_draft7(schema: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+def inline_optional_models(schema: dict[str, Any]) -> dict[str, Any]:
+    """``schema`` with each key whose value is a model or null (``anyOf: [{$ref}, null]``)
+    written as that model's schema with the type null added and the key's own description,
+    and the definitions no longer referred to left out.
+
+    An editor takes a key's hover text from the first schema that matches its value, and
+    the branch of an anyOf matches before the key's own schema: ``requirements.mode``
+    showed the Mode's 'Mode of operation, named by ...', not 'The mode that must meet
+    them; default: any one mode.', as the nullable keys of one type did (see
+    :meth:`_Generator.nullable_schema`).
+
+    >>> inline_optional_models({"definitions": {"M": {"type": "string", "enum": ["a"]}},
+    ...     "properties": {"m": {"anyOf": [{"$ref": "#/definitions/M"}, {"type": "null"}],
+    ...     "description": "the m"}}})
+    {'properties': {'m': {'type': ['string', 'null'], 'enum': ['a', None], 'description': 'the m'}}}
+    """
+    definitions: dict[str, Any] = schema.get("definitions", {})
+
+    def inlined(model: dict[str, Any]) -> dict[str, Any]:
+        properties = model.get("properties")
+        if not properties:
+            return model
+        return {**model, "properties": {key: optional(value) for key, value in properties.items()}}
+
+    def optional(value: dict[str, Any]) -> dict[str, Any]:
+        branches = value.get("anyOf", [])
+        refs = [branch["$ref"] for branch in branches if set(branch) == {"$ref"}]
+        if len(branches) != 2 or {"type": "null"} not in branches or len(refs) != 1:
+            return value
+        target = inlined(definitions[refs[0].removeprefix("#/definitions/")])
+        own = {key: item for key, item in value.items() if key != "anyOf"}
+        merged = {**target, "type": [target["type"], "null"], **own}
+        if "enum" in target:
+            merged["enum"] = [*target["enum"], None]
+        return merged
+
+    out = inlined(schema)
+    out["definitions"] = {name: inlined(model) for name, model in definitions.items()}
+    text = json.dumps({key: value for key, value in out.items() if key != "definitions"})
+    used = {name for name in out["definitions"] if f'"#/definitions/{name}"' in text}
+    out["definitions"] = {name: out["definitions"][name] for name in sorted(used)}
+    if not out["definitions"]:
+        del out["definitions"]
+    return out
+
+
 def motor_schema() -> dict[str, Any]:
     """The draft-07 JSON Schema of a motor file."""
     generated = Motor.model_json_schema(schema_generator=_Generator)
     schema = {
         "$schema": DRAFT_07,
         "$comment": f"Generated from inertia-calc's motor model; regenerate with `{REGENERATE}`.",
-        **to_draft7(generated),
+        **inline_optional_models(to_draft7(generated)),
     }
     schema["title"] = "inertia-calc motor file"
     schema["description"] = (  # the model's own says it is in SI units, which a file is not

@@ -95,13 +95,13 @@ def test_an_optional_key_is_one_schema_with_its_own_description(
     that of its kind: 'frequency with a unit, e.g. '5 kHz'' for both max_frequency keys,
     and offered an actuator's max_acceleration the gravity's '9.81 m/s^2'. A value of one
     type or null is now one schema of two types, with the key's own description."""
-    definitions = motor_schema()["definitions"]
-    frequency = definitions["Actuator"]["properties"]["max_frequency"]
+    properties = motor_schema()["properties"]
+    frequency = properties["actuator"]["properties"]["max_frequency"]
     assert frequency["description"] == "Highest drive frequency."
     assert frequency["type"] == ["string", "null"]
     assert "anyOf" not in frequency
-    assert definitions["Actuator"]["properties"]["max_acceleration"]["examples"] == ["3000 m/s^2"]
-    smoothness = definitions["Requirements"]["properties"]["min_smoothness"]
+    assert properties["actuator"]["properties"]["max_acceleration"]["examples"] == ["3000 m/s^2"]
+    smoothness = properties["requirements"]["properties"]["min_smoothness"]
     assert (smoothness["description"], smoothness["type"]) == (
         "Lowest smoothness.",
         ["number", "null"],
@@ -112,6 +112,48 @@ def test_an_optional_key_is_one_schema_with_its_own_description(
                  "contact_force": "1 N", "friction": {"dynamic": 0.16, "static": 0.176},
                  "actuator": {"max_frequency": value}}  # fmt: skip
         assert validator.is_valid(motor) is valid, value
+
+
+@pytest.mark.parametrize(
+    ("path", "description"),
+    [
+        (["drive"], "Operating points (optional): kappa of each family of modes, and the "
+                    "drive signal of `inertia simulate`."),
+        (["actuator"], "Limits of the actuator (optional), which the operating points are "
+                       "reported against."),
+        (["requirements"], "What the motor must achieve (optional); checked by `inertia check`."),
+        (["drive", "signal"], "The drive signal of `inertia simulate`; default: ideal."),
+        (["requirements", "mode"], "The mode that must meet them; default: any one mode."),
+    ],
+)  # fmt: skip
+def test_an_optional_model_is_one_schema_with_the_key_s_description(
+    path: list[str], description: str
+) -> None:
+    """An editor takes a key's hover text from the first schema its value matches, and the
+    branch of an anyOf matches before the key's own: 'requirements.mode' showed 'Mode of
+    operation, named by motion ...', 'drive.signal' lost 'default: ideal'. A key of a
+    model or null is now that model's schema with null added, and its own description."""
+    schema = motor_schema()
+    node = schema["properties"][path[0]]
+    for key in path[1:]:
+        node = node["properties"][key]
+    assert "anyOf" not in node
+    assert "$ref" not in node
+    assert node["description"] == description
+    assert "null" in node["type"]
+    assert "definitions" not in json.dumps(node)
+
+
+@pytest.mark.parametrize(
+    ("mode", "valid"),
+    [("", True), ("continuous-slip-slip", True), ("continuous_slip_slip", False), ("[]", False)],
+)
+def test_schema_and_loader_agree_on_a_required_mode(
+    validator: jsonschema.Draft7Validator, mode: str, valid: bool
+) -> None:
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8").split("drive:")[0]
+    text += f"requirements:\n  mode: {mode}\n"
+    assert verdicts(validator, text) == (valid, valid)
 
 
 def test_to_draft7_conversions() -> None:
