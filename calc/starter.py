@@ -51,12 +51,30 @@ def file_stem(name: str) -> str:
 
 
 def schema_reference(folder: Path) -> str | None:
-    """The relative path from ``folder`` to the nearest schema/motor.schema.json, or None."""
-    start = folder.resolve()
+    """The relative path from ``folder`` to the nearest schema/motor.schema.json, or None.
+
+    ``folder`` is taken as it is named, its links not followed: an editor resolves the
+    first line's '..' from the folder it opened the file in (``motors/``, a link to a
+    shared folder, is still in the project, beside its ``schema/``)."""
+    start = _as_named(folder)
     for candidate in (start, *start.parents):
         if os.path.isfile(candidate / STORED):  # False where it cannot be read, too
             return Path(os.path.relpath(candidate / STORED, start)).as_posix()
     return None
+
+
+def _as_named(folder: Path) -> Path:
+    """``folder`` absolute, without following links: a relative one from the shell's
+    current folder ($PWD, which keeps the links it was reached through) where that is the
+    current folder, else from the system's."""
+    base = os.getcwd()
+    shell = os.environ.get("PWD", "")
+    try:
+        if os.path.isabs(shell) and os.path.samefile(shell, base):
+            base = shell
+    except OSError:  # $PWD is gone
+        pass
+    return Path(os.path.normpath(os.path.join(base, folder)))
 
 
 def check_command(file: str) -> str:

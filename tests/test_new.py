@@ -427,6 +427,29 @@ def test_schema_line_points_at_the_nearest_schema(tmp_path: Path) -> None:
     )
 
 
+def test_schema_line_is_read_from_the_folder_as_named_not_where_its_link_leads(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """An editor resolves the first line's '..' from the folder it opened the file in. With
+    motors/ a link to a shared folder, the schema beside it in the project was not found
+    (the search started where the link leads), and the file said to write one."""
+    (tmp_path / "project" / "schema").mkdir(parents=True)
+    (tmp_path / "project" / "schema" / "motor.schema.json").write_text("{}")
+    (tmp_path / "shared" / "motors").mkdir(parents=True)
+    (tmp_path / "project" / "motors").symlink_to(tmp_path / "shared" / "motors")
+    monkeypatch.chdir(tmp_path / "project")
+    monkeypatch.setenv("PWD", str(tmp_path / "project"))
+    modeline = "# yaml-language-server: $schema=../schema/motor.schema.json"
+    result = runner.invoke(app, ["new", "m", "-o", "motors/"])
+    assert result.exit_code == 0
+    assert (tmp_path / "shared" / "motors" / "m.yaml").read_text().splitlines()[0] == modeline
+    monkeypatch.chdir(tmp_path / "project" / "motors")  # the shell's cd keeps the link
+    monkeypatch.setenv("PWD", str(tmp_path / "project" / "motors"))
+    result = runner.invoke(app, ["new", "n", "-o", "-"])
+    assert result.stdout.splitlines()[0] == modeline
+    assert schema_reference(Path("..") / "motors") == modeline.partition("=")[2]
+
+
 def test_force_with_stdout_is_refused() -> None:
     # stdout overwrites nothing: --force was taken in silence
     result = runner.invoke(app, ["new", "m", "-o", "-", "--force"])

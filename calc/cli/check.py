@@ -145,7 +145,7 @@ def new(
             )
         from calc.files import redirected_folder
 
-        schema_ref = schema_ref or schema_reference(redirected_folder(sys.stdout) or Path.cwd())
+        schema_ref = schema_ref or schema_reference(redirected_folder(sys.stdout) or Path())
         emit(starter_text(name, schema=schema_ref, file="FILE"))
         return
     path = write_starter(name, output, force=force, schema=schema_ref)
