@@ -644,13 +644,15 @@ class Signal(_Model):
         examples=["fourier"],
     )
     harmonics: Harmonics | None = Field(
-        None, description="fourier: the number of harmonics N >= 1.", examples=[5]
+        None, description=f"fourier: the number of harmonics N, 1 to {MAX_HARMONICS}.", examples=[5]
     )
     pullback_time: Time | None = Field(
         None, description="pullback: the duration of the pull-back.", examples=["20 us"]
     )
     ratio: AmplitudeRatio | None = Field(
-        None, description="two-sine: A_2/A_1 (default 0.5).", examples=[0.5]
+        None,
+        description="two-sine: A_2/A_1, above 0 and at most 1e6 (default 0.5).",
+        examples=[0.5],
     )
     phase: Phase | None = Field(
         None,
@@ -724,8 +726,12 @@ class Requirements(_Model):
     max_startup_time: Time | None = Field(None, description="Longest start-up time T p_q.")
     min_smoothness: Smoothness | None = Field(None, description="Lowest smoothness.")
     max_frequency: Frequency | None = Field(None, description="Highest drive frequency.")
-    min_step: Length | None = Field(None, description="Smallest step per period.")
-    max_step: Length | None = Field(None, description="Largest step per period.")
+    min_step: Length | None = Field(
+        None, description="Smallest step per period.", examples=["10 um"]
+    )
+    max_step: Length | None = Field(
+        None, description="Largest step per period.", examples=["60 um"]
+    )
     mode: Mode | None = Field(
         None, description="The mode that must meet them; default: any one mode."
     )

@@ -204,6 +204,25 @@ def test_every_motor_file_points_at_the_schema() -> None:
         assert target == SCHEMA_FILE.resolve(), path.name
 
 
+def test_the_ranges_an_editor_shows_are_those_of_the_schema() -> None:
+    """The hover text of harmonics and ratio said 'N >= 1' and nothing of a limit, where
+    the schema (and the loader) holds them to 1..100 and (0, 1e6]; the two step limits
+    gave one example, 25 um, for both, where the starter file has 10 and 60 um."""
+    schema = motor_schema()
+    signal = schema["properties"]["drive"]["properties"]["signal"]["properties"]
+    harmonics, ratio = signal["harmonics"], signal["ratio"]
+    assert f"{harmonics['minimum']} to {harmonics['maximum']}." in harmonics["description"]
+    assert ratio["exclusiveMinimum"] == 0.0
+    assert (
+        f"above 0 and at most {ratio['maximum']:.0e}".replace("e+0", "e") in (ratio["description"])
+    )
+    requirements = schema["properties"]["requirements"]["properties"]
+    starter = starter_text("Any motor", schema=None, file="x.yaml")
+    for key in ("min_step", "max_step"):
+        (example,) = requirements[key]["examples"]
+        assert f"{key}: {example}" in starter
+
+
 def test_valid_files_pass_the_schema(validator: jsonschema.Draft7Validator) -> None:
     for path in [*MOTORS.glob("*.yaml"), *(DATA / "check").glob("*.yaml")]:
         assert _errors(validator, path) == [], path.name
