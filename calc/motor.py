@@ -761,6 +761,10 @@ def _defaults_if_empty(value: object) -> object:
 
 
 _NOT_IN_NAMES = r"\x00-\x1f\x7f-\x9f\u2028\u2029" + BIDI_CONTROLS
+UNSEEN = r"\u00ad\u200b-\u200d\u2060\ufeff"
+"""The characters that are not blank but cannot be seen on their own (soft hyphen, zero
+width space, joiners, word joiner, BOM), as ranges of a character class: a name of them
+alone printed blank."""
 Name = Annotated[
     str,
     Field(
@@ -769,8 +773,8 @@ Name = Annotated[
         # one line of printable text, not blank: no control characters (C0, DEL, NEL),
         # no Unicode line or paragraph separator and no bidirectional embedding, override
         # or isolate (which would reorder what is printed after the name) anywhere,
-        # something not blank once
-        pattern=rf"^[^{_NOT_IN_NAMES}]*[^\s{_NOT_IN_NAMES}][^{_NOT_IN_NAMES}]*$",
+        # something not blank and to be seen once
+        pattern=rf"^[^{_NOT_IN_NAMES}]*[^\s{_NOT_IN_NAMES}{UNSEEN}][^{_NOT_IN_NAMES}]*$",
     ),
 ]
 

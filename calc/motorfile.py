@@ -368,7 +368,13 @@ def _not_one_line(value: object) -> str:
             f"must be one line of printable text; it holds {character_name(bidi.group())}, "
             "which would reorder the text shown after it (leave it out)"
         )
-    return "must be one line of text, not empty" if not text else "must not be blank"
+    if not text:
+        return "must be one line of text, not empty"
+    unseen = [char for char in text if not char.isspace()]  # none of them to be seen
+    if unseen:  # a name of U+200B alone printed blank
+        names = lookalike_names(unseen)
+        return f"must not be blank; it holds only {names}, which cannot be seen; write a name"
+    return "must not be blank"
 
 
 def _for_example(path: Path_, value: object) -> str:

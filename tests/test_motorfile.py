@@ -879,6 +879,16 @@ def test_a_number_in_quotes_is_told_to_lose_them(written: str, hint: bool) -> No
             "ISOLATE, which would reorder the text shown after it (leave it out)",
         ),
         ("  ", "must not be blank; e.g. 'name: My motor'"),
+        (  # printed blank, as a name of spaces does
+            "\u200b \u2060",
+            "must not be blank; it holds only U+200B ZERO WIDTH SPACE and U+2060 WORD JOINER, "
+            "which cannot be seen; write a name",
+        ),
+        (
+            "\ufeff",
+            "must not be blank; it holds only U+FEFF ZERO WIDTH NO-BREAK SPACE, which "
+            "cannot be seen; write a name",
+        ),
     ],
 )
 def test_a_name_is_one_line_of_printable_text(paper_motor: Motor, name: str, message: str) -> None:
@@ -890,6 +900,8 @@ def test_a_name_is_one_line_of_printable_text(paper_motor: Motor, name: str, mes
     assert paper_motor.replace(name="Ångström µ-drive №5 压电").name == "Ångström µ-drive №5 压电"
     # right-to-left letters and the marks that go with them are text like any other
     assert paper_motor.replace(name="מנוע \u200fא").name == "מנוע \u200fא"
+    # beside letters, those that cannot be seen are text too (the joiner of an emoji)
+    assert paper_motor.replace(name="Stage \U0001f468\u200d\U0001f52c").name.startswith("Stage")
 
 
 @pytest.mark.parametrize("newline", ["\n", "\r\n", "\r"])
