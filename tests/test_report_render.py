@@ -11,6 +11,7 @@ import subprocess
 import sys
 from html.parser import HTMLParser
 from pathlib import Path
+from typing import Any
 
 import pytest
 from conftest import MOTORS
@@ -263,7 +264,7 @@ def test_the_two_directions_figures_6_to_9_are_headed_by_their_direction(paper_h
     κ = 1'), and stood on pages of their own told apart only by the caption under them:
     each is headed by its direction, as its checks are, on the page of the figure."""
     html = render_html(build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE))
-    headed = re.findall(r'<h3 class="figures">([^<]*)</h3>\s*<figure class="plot">', html)
+    headed = re.findall(r'<h3 class="figures">([^<]*)</h3>\s*<figure class="plot"[ >]', html)
     assert headed == ["Positive direction", "Negative direction"]
     pages = pdf_text(render_pdf(html))
     for direction in ("positive", "negative"):
@@ -354,6 +355,53 @@ def test_the_shared_stylesheet_and_fonts_change_nothing(
     assert paper_html.count(inlined) == 1  # what render_pdf takes out
     alone = HTML(string=paper_html, url_fetcher=data_only_fetcher()).write_pdf()
     assert render_pdf(paper_html) == alone
+
+
+def outline(pdf: bytes) -> list[tuple[int, str, int]]:
+    """The PDF's bookmarks: (depth, title, page number from 1), in order."""
+    reader = PdfReader(io.BytesIO(pdf))
+    found: list[tuple[int, str, int]] = []
+
+    def walk(items: list[Any], depth: int) -> None:
+        for item in items:
+            if isinstance(item, list):
+                walk(item, depth + 1)
+            else:
+                found.append((depth, item.title, reader.get_destination_page_number(item) + 1))
+
+    walk(reader.outline, 0)
+    return found
+
+
+def test_the_pdf_outline_names_the_sections_and_the_figures() -> None:
+    """The bookmarks were the headings' whole text, subtitles run in ('The four ideal
+    modes table 2 of the paper at the operating points', 'Operating points κ = aR/a0+'),
+    and the figures had none: figures 10-12 not in the outline, the directions'
+    figures 6-9 as 'Positive direction' under 'Provenance'."""
+    html = render_html(build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE))
+    pdf = render_pdf(html)
+    marks = outline(pdf)
+    assert [(depth, title) for depth, title, _ in marks] == [
+        (0, "Inclined prototype P-2"),
+        (1, "Recommended mode: continuous stick-slip"),
+        (1, "Motor parameters"),
+        (1, "Derived quantities"),
+        (1, "Operating points"),
+        (1, "The four ideal modes, positive direction"),
+        (1, "The four ideal modes, negative direction"),
+        (1, "Actuator limits and requirements"),
+        (2, "Positive direction"),
+        (2, "Negative direction"),
+        (1, "Provenance"),
+        (1, "Figures 10–12 · v̄∞, T·p and ς∞ against κ"),
+        (1, "Figures 6–9 · motion from rest, positive direction"),
+        (1, "Figures 6–9 · motion from rest, negative direction"),
+    ]
+    pages = pdf_text(pdf)
+    for _, title, page in marks:
+        if title.startswith("Figures 6–9"):  # each leads to its own direction's figures
+            direction = title.rpartition(", ")[2]
+            assert f"at its operating point, {direction}" in pages[page - 1]
 
 
 def test_the_checks_heading_is_not_left_at_the_foot_of_a_page() -> None:
