@@ -223,6 +223,26 @@ def test_pdf_pages(paper_html: str, caplog: pytest.LogCaptureFixture) -> None:
     assert reader.metadata["/Title"].startswith("Hunstig 2013 test motor")
 
 
+def test_the_pdf_subject_is_the_motor_description() -> None:
+    """The PDF had a Title and a Creator, but no Subject: the file's description, which
+    the page shows under the name, is that (on one line), in the HTML's description too."""
+    text = INCLINED.replace(
+        "description: Rod at 30 deg, slider climbing in the positive direction.",
+        'description: "Rod at 30 deg,\\nslider climbing \\"up\\" <fast>"',
+    )
+    html = render_html(build_datasheet(parse_motor(text, "inclined.yaml"), date=DATE))
+    assert '<meta name="description" content="Rod at 30 deg, slider climbing' in html
+    metadata = PdfReader(io.BytesIO(render_pdf(html))).metadata
+    assert metadata["/Subject"] == 'Rod at 30 deg, slider climbing "up" <fast>'
+    # without a description, no Subject
+    bare = INCLINED.replace(
+        "description: Rod at 30 deg, slider climbing in the positive direction.\n", ""
+    )
+    html = render_html(build_datasheet(parse_motor(bare, "bare.yaml"), date=DATE))
+    assert 'name="description"' not in html
+    assert "/Subject" not in PdfReader(io.BytesIO(render_pdf(html))).metadata
+
+
 def test_a_long_name_is_cut_in_the_running_header_only() -> None:
     name = " ".join(["Piezoelectric inertia drive prototype"] * 5)  # 194 letters
     motor = parse_motor(INCLINED.replace("Inclined prototype P-2", name), "long.yaml")
