@@ -9,6 +9,7 @@ import functools
 import math
 import operator
 import re
+import unicodedata
 from importlib import resources
 from typing import TYPE_CHECKING, Any
 
@@ -170,7 +171,42 @@ def environment() -> jinja2.Environment:
     env.filters["fit"] = fitted
     env.filters["md"] = markdown_text
     env.filters["cut_at_word"] = cut_at_word
+    env.filters["direction"] = text_direction
+    env.filters["isolated"] = isolated
     return env
+
+
+def text_direction(text: str) -> str:
+    """``"rtl"`` for a text whose first letter with a direction of its own is of a
+    right-to-left script (Hebrew, Arabic, ...), else ``"ltr"``: the direction that
+    ``dir="auto"`` finds (rule P2 of the Unicode bidirectional algorithm), written out
+    for WeasyPrint, which reads no ``dir="auto"``. A name written right to left and set in
+    the left-to-right page had its neutral characters in the wrong place ("!" of
+    'מנוע בדיקה!' at its start, the brackets of '(v2)' turned about).
+
+    >>> text_direction("מנוע בדיקה!"), text_direction("3 محرك"), text_direction("Motor מנוע")
+    ('rtl', 'rtl', 'ltr')
+    >>> text_direction("42 (2)")
+    'ltr'
+    """
+    for char in text:
+        kind = unicodedata.bidirectional(char)
+        if kind in ("R", "AL"):
+            return "rtl"
+        if kind == "L":
+            return "ltr"
+    return "ltr"
+
+
+def isolated(text: str) -> str:
+    """``text`` for a place that takes no markup (the PDF's running header): a
+    right-to-left one between the Unicode marks that isolate it as such (RLI ... PDI), as
+    ``<bdi dir="rtl">`` does in the page; any other as it is.
+
+    >>> isolated("מנוע!") == "\u2067מנוע!\u2069", isolated("Motor")
+    (True, 'Motor')
+    """
+    return f"\u2067{text}\u2069" if text_direction(text) == "rtl" else text
 
 
 def cut_at_word(text: str, width: int, *, end: str = "", sep: str = " ") -> str:

@@ -361,3 +361,25 @@ def test_a_phone_breaks_no_word_of_an_index_that_links_html_and_pdf(
         # a name breaks between words only; a file's name at its hyphen at most
         assert lines <= len(text.replace("-", "- ").split()), (width, text, lines)
     visit.page.close()
+
+
+def test_a_name_written_right_to_left_reads_so(browser: Any, tmp_path: Path) -> None:
+    """'מנוע בדיקה!', set in the left-to-right page as it was, had its '!' at its start,
+    right of its first letter, in the heading and the index (and the description its
+    brackets turned about); each reads right to left now, its '!' at its left end."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace("Hunstig 2013 test motor", "מנוע בדיקה!")
+    text = text.replace("Fixed-actuator inertia motor, table 1 of the paper", "תיאור (גרסה 2)!")
+    files = [write(tmp_path, "rtl.yaml", text), PAPER_MOTOR]
+    batch = tmp_path / "batch"
+    assert make_datasheets([str(f) for f in files], batch, formats=("html",), progress=False) == 0
+    ends = """e => { const node = document.createTreeWalker(e, NodeFilter.SHOW_TEXT).nextNode();
+                 const x = i => { const r = document.createRange();
+                   r.setStart(node, i); r.setEnd(node, i + 1);
+                   return r.getBoundingClientRect().left; };
+                 return [x(0), x(node.length - 1)]; }"""
+    for page, selector in ((batch / "index.html", "td.name a"), (batch / "rtl.html", "h1"),
+                           (batch / "rtl.html", "p.description")):  # fmt: skip
+        visit = Visit(browser, page)
+        first, last = visit.page.locator(selector).first.evaluate(ends)
+        assert last < first, selector  # the last letter, '!', left of the first
+        visit.page.close()

@@ -103,7 +103,7 @@ def test_user_text_stays_text_in_the_html(hostile: tuple[str, bytes]) -> None:
     assert "script" not in tags
     assert "a" not in tags
     assert [a["src"][:5] for tag, a in parsed.tags if tag == "img"] == ["data:"] * 2  # type: ignore[index]
-    assert parsed.text["h1"] == HOSTILE_NAME
+    assert parsed.text["bdi"] == HOSTILE_NAME  # the heading's, isolated in its direction
     assert parsed.text["title"].startswith(HOSTILE_NAME)
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in html
     assert "</style><script>" not in html
@@ -249,7 +249,7 @@ def test_a_long_name_is_cut_in_the_running_header_only() -> None:
     html = render_html(build_datasheet(motor, date=DATE))
     running = "Piezoelectric inertia drive prototype " * 2 + "Piezoelectric…"  # cut at a word
     assert f'data-running="{running}"' in html
-    assert f'<h1 data-running="{running}">{name}</h1>' in html  # the page shows it whole
+    assert f'<h1 data-running="{running}"><bdi dir="ltr">{name}</bdi></h1>' in html  # whole
     pages = pdf_text(render_pdf(html))
     for text in pages:
         assert running in text
@@ -263,7 +263,26 @@ def test_a_long_word_after_a_short_one_is_cut_at_the_limit_in_the_running_header
     motor = parse_motor(INCLINED.replace("Inclined prototype P-2", name), "long.yaml")
     html = render_html(build_datasheet(motor, date=DATE))
     running = "X " + "a" * 93 + "…"  # 96 characters, the limit
-    assert f'<h1 data-running="{running}">{name}</h1>' in html
+    assert f'<h1 data-running="{running}"><bdi dir="ltr">{name}</bdi></h1>' in html
+
+
+def test_a_name_written_right_to_left_keeps_its_order() -> None:
+    """Set in the left-to-right page as it was, 'מנוע בדיקה!' had its '!' at its start,
+    in the page, the running header of the PDF and the index, and so did the description
+    its brackets turned about: each is in its own direction now, isolated."""
+    from calc.report.context import Stamp, index_entry
+    from calc.report.render import render_index
+
+    name, description = "מנוע בדיקה!", "תיאור המנוע (גרסה 2)!"
+    text = INCLINED.replace("Inclined prototype P-2", name).replace(
+        "Rod at 30 deg, slider climbing in the positive direction.", description
+    )
+    sheet = build_datasheet(parse_motor(text, "rtl.yaml"), date=DATE)
+    html = render_html(sheet)
+    assert f'<h1 data-running="\u2067{name}\u2069"><bdi dir="rtl">{name}</bdi></h1>' in html
+    assert f'<p class="description" dir="rtl">{description}</p>' in html
+    page = render_index([index_entry(sheet, "a.html", None)], [], Stamp("0.1.0", "2023-11-14"))
+    assert f'<a href="a.html"><bdi dir="rtl">{name}</bdi></a>' in page
 
 
 def test_an_inclined_motor_shows_both_directions() -> None:
