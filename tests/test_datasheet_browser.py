@@ -172,7 +172,7 @@ def test_a_phone_scrolls_the_wide_tables_and_breaks_no_word(
     headings = visit.page.evaluate(f"[...document.querySelectorAll('th.mode')].map({LINES})")
     assert headings == [2] * len(headings)
     for name in visit.page.evaluate(
-        f"[...document.querySelectorAll('td.name a')].map(a => [a.textContent, ({LINES})(a)])"
+        f"[...document.querySelectorAll('th.name a')].map(a => [a.textContent, ({LINES})(a)])"
     ):
         assert name[1] <= len(name[0].split()), name
     visit.page.close()
@@ -250,6 +250,24 @@ def test_index_links_the_datasheets(browser: Any, pages: dict[str, Path]) -> Non
     visit.page.close()
 
 
+def test_each_row_of_the_index_is_headed_by_its_motor(browser: Any, pages: dict[str, Path]) -> None:
+    """A reader of the index's numbers, as a screen reader goes down a column, is told
+    the motor of each, as the datasheets' tables head their rows; the index's name was a
+    cell like the numbers, no header."""
+    visit = Visit(browser, pages["index"])
+    headers = visit.page.get_by_role("rowheader").evaluate_all(
+        "hs => hs.map(h => h.querySelector('a').textContent)"
+    )
+    assert headers == [
+        "Hunstig 2013 test motor", "Inclined prototype P-2"
+    ]  # fmt: skip
+    assert visit.page.evaluate(
+        "[...document.querySelectorAll('table.index tbody tr')].every(r =>"
+        " r.cells[0].tagName === 'TH' && r.cells[0].scope === 'row')"
+    )
+    visit.page.close()
+
+
 def test_chromium_draws_the_lean_svg_alike(browser: Any) -> None:
     """Figures 6-9 as matplotlib wrote them and as the datasheet has them
     (calc.report.plots.lean_svg), in Chromium at twice the resolution: the same but
@@ -323,7 +341,7 @@ def test_the_index_marks_a_motor_whose_requirements_are_not_met(
         """() => Object.fromEntries([...document.querySelectorAll('table.index tbody tr')]
              .map(r => r.cells[6]).map(c => [c.textContent, getComputedStyle(c).color]))"""
     )
-    ink = visit.page.evaluate("getComputedStyle(document.querySelector('td.name')).color")
+    ink = visit.page.evaluate("getComputedStyle(document.querySelector('th.name')).color")
     assert set(colours) == {"none stated", "not met", "met"}
     assert colours["none stated"] == colours["met"] == ink
     assert colours["not met"] == "rgb(179, 38, 30)"  # --fail
@@ -356,7 +374,7 @@ def test_a_phone_breaks_no_word_of_an_index_that_links_html_and_pdf(
     visit = Visit(browser, page, width=width)
     assert visit.page.evaluate("document.documentElement.scrollWidth") <= width
     assert visit.overflow() == []
-    cells = "[...document.querySelectorAll('td.name a, td.name .file')]"
+    cells = "[...document.querySelectorAll('th.name a, th.name .file')]"
     for text, lines in visit.page.evaluate(f"{cells}.map(e => [e.textContent, ({LINES})(e)])"):
         # a name breaks between words only; a file's name at its hyphen at most
         assert lines <= len(text.replace("-", "- ").split()), (width, text, lines)
@@ -377,7 +395,7 @@ def test_a_name_written_right_to_left_reads_so(browser: Any, tmp_path: Path) -> 
                    r.setStart(node, i); r.setEnd(node, i + 1);
                    return r.getBoundingClientRect().left; };
                  return [x(0), x(node.length - 1)]; }"""
-    for page, selector in ((batch / "index.html", "td.name a"), (batch / "rtl.html", "h1"),
+    for page, selector in ((batch / "index.html", "th.name a"), (batch / "rtl.html", "h1"),
                            (batch / "rtl.html", "p.description")):  # fmt: skip
         visit = Visit(browser, page)
         first, last = visit.page.locator(selector).first.evaluate(ends)
