@@ -298,6 +298,19 @@ def test_an_inclined_motor_shows_both_directions() -> None:
     assert html.count(">pass<") > 0
 
 
+def test_the_figures_are_a_section_of_their_own() -> None:
+    """The figures followed the provenance with no heading of their own: a reader going
+    by the headings found figures 6-9's 'Positive direction' and 'Negative direction'
+    (h3) under 'Provenance' (h2). They are a section, headed 'Figures', now."""
+    html = render_html(build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE))
+    section = re.search(r'<section class="plots"[^>]*>(.*?)</section>', html, re.S)
+    assert section is not None
+    assert section.group(1).lstrip().startswith('<h2 id="figures" data-bookmark="Figures">Figures ')
+    assert html.count("<figure ") == section.group(1).count("<figure ") == 3
+    for h3 in re.finditer(r'<h3 class="figures">', html):
+        assert re.findall(r'<h2 id="([^"]*)"', html[: h3.start()])[-1] == "figures"
+
+
 def test_the_two_directions_figures_6_to_9_are_headed_by_their_direction(paper_html: str) -> None:
     """Each direction's figures 6-9 have the same titles ('Figure 6 · discrete stick-slip,
     κ = 1'), and stood on pages of their own told apart only by the caption under them:
@@ -416,7 +429,8 @@ def test_the_pdf_outline_names_the_sections_and_the_figures() -> None:
     """The bookmarks were the headings' whole text, subtitles run in ('The four ideal
     modes table 2 of the paper at the operating points', 'Operating points κ = aR/a0+'),
     and the figures had none: figures 10-12 not in the outline, the directions'
-    figures 6-9 as 'Positive direction' under 'Provenance'."""
+    figures 6-9 as 'Positive direction' under 'Provenance'. Each figure is now under
+    the figures' section."""
     html = render_html(build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE))
     pdf = render_pdf(html)
     marks = outline(pdf)
@@ -432,9 +446,10 @@ def test_the_pdf_outline_names_the_sections_and_the_figures() -> None:
         (2, "Positive direction"),
         (2, "Negative direction"),
         (1, "Provenance"),
-        (1, "Figures 10–12 · v̄∞, T·p and ς∞ against κ"),
-        (1, "Figures 6–9 · motion from rest, positive direction"),
-        (1, "Figures 6–9 · motion from rest, negative direction"),
+        (1, "Figures"),
+        (2, "Figures 10–12 · v̄∞, T·p and ς∞ against κ"),
+        (2, "Figures 6–9 · motion from rest, positive direction"),
+        (2, "Figures 6–9 · motion from rest, negative direction"),
     ]
     pages = pdf_text(pdf)
     for _, title, page in marks:
