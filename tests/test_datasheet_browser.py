@@ -268,6 +268,21 @@ def test_each_row_of_the_index_is_headed_by_its_motor(browser: Any, pages: dict[
     visit.page.close()
 
 
+def test_a_printed_index_is_headed_as_the_index(browser: Any, pages: dict[str, Path]) -> None:
+    """Printed from the browser, each page of the index was headed 'Inertia motor
+    datasheet', as a motor's datasheet is; it is headed as its title now."""
+    from pypdf import PdfReader
+
+    for key, header in (
+        ("index", "Inertia motor datasheets"),
+        ("paper", "Inertia motor datasheet"),
+    ):
+        visit = Visit(browser, pages[key])
+        pdf = PdfReader(io.BytesIO(visit.page.pdf(prefer_css_page_size=True)))
+        assert pdf.pages[0].extract_text().splitlines()[0] == header, key
+        visit.page.close()
+
+
 def test_chromium_draws_the_lean_svg_alike(browser: Any) -> None:
     """Figures 6-9 as matplotlib wrote them and as the datasheet has them
     (calc.report.plots.lean_svg), in Chromium at twice the resolution: the same but
