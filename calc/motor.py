@@ -67,7 +67,7 @@ from calc.units import (
     whole_written,
     within_a_turn,
 )
-from calc.yamlfile import YamlDocument, yaml11_number
+from calc.yamlfile import ZERO_WIDTH, YamlDocument, yaml11_number
 
 Direction = Literal["positive", "negative"]
 DIRECTIONS: tuple[Direction, ...] = ("positive", "negative")
@@ -761,10 +761,10 @@ def _defaults_if_empty(value: object) -> object:
 
 
 _NOT_IN_NAMES = r"\x00-\x1f\x7f-\x9f\u2028\u2029" + BIDI_CONTROLS
-UNSEEN = r"\u00ad\u200b-\u200d\u2060\ufeff"
-"""The characters that are not blank but cannot be seen on their own (soft hyphen, zero
-width space, joiners, word joiner, BOM), as ranges of a character class: a name of them
-alone printed blank."""
+UNSEEN = "".join(f"\\u{ord(char):04x}" for char in ZERO_WIDTH + "\u00ad\u200c\u200d")
+"""The characters that are not blank but cannot be seen on their own, as escapes of a
+character class: those that cannot be seen at all (:data:`calc.yamlfile.ZERO_WIDTH`), a
+soft hyphen and the joiners. A name of them alone printed blank."""
 Name = Annotated[
     str,
     Field(
