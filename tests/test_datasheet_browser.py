@@ -133,7 +133,7 @@ def test_a_narrow_window_stacks_the_two_tables(
     assert visit.overflow() == []
     assert visit.page.evaluate("document.documentElement.scrollWidth") <= 500
     floats = visit.page.evaluate(
-        "[...document.querySelectorAll('.columns > section')].map(s => getComputedStyle(s).float)"
+        "[...document.querySelectorAll('.columns > *')].map(s => getComputedStyle(s).float)"
     )
     assert floats == ["none", "none"]
     visit.page.close()

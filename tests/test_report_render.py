@@ -311,6 +311,21 @@ def test_the_figures_are_a_section_of_their_own() -> None:
         assert re.findall(r'<h2 id="([^"]*)"', html[: h3.start()])[-1] == "figures"
 
 
+def test_each_heading_heads_a_section_of_its_own(paper_html: str) -> None:
+    """The operating points (h2) stood inside the section labelled 'Derived quantities',
+    so a screen reader's list of landmarks had no section of theirs and read them as
+    part of the derived quantities. Every h2 now heads a section labelled by it."""
+    section = re.compile(r'<section[^>]*aria-labelledby="([^"]*)"[^>]*>(.*?)</section>', re.S)
+    heading = re.compile(r'<h2 id="([^"]*)"')
+    inclined = render_html(build_datasheet(parse_motor(INCLINED, "inclined.yaml"), date=DATE))
+    for html in paper_html, inclined:
+        sections = dict(section.findall(html))
+        for label, body in sections.items():
+            assert heading.findall(body) == [label]
+        assert sorted(sections) == sorted(heading.findall(html))
+        assert "operating-points" in sections
+
+
 def test_the_two_directions_figures_6_to_9_are_headed_by_their_direction(paper_html: str) -> None:
     """Each direction's figures 6-9 have the same titles ('Figure 6 · discrete stick-slip,
     κ = 1'), and stood on pages of their own told apart only by the caption under them:
