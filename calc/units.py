@@ -102,6 +102,7 @@ _MEANT_OTHERWISE = {
 }
 # The number such a fix writes where the one given is not taken, for a unit unlike that
 # of the kind's example: '-1 g' is told '1 g0', the standard gravity, not '9.81 g0'.
+_MIL = re.compile(r"(?<!\w)mil(?!\w)")  # the angular mil, within a unit: 'mil/s'
 _MEANT_EXAMPLE = {("g", "acceleration"): "1", ("G", "acceleration"): "1"}
 # Units of the kind asked for that pint reads otherwise than a motor file may well mean:
 # 'gr', a gram in much of Europe, is the grain (64.8 mg), so that '1.4 gr' would be a
@@ -537,6 +538,7 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         _refuse_case_slip(value, in_ascii or number, unit_text, kind_name)
         raise
     if facts.kind != kind_name:
+        _refuse_angular_mil(value, in_ascii or number, unit_text, kind_name)
         if (unit_text, kind_name) not in _MEANT_OTHERWISE:  # 'G' for a mass: the gauss
             _refuse_case_slip(value, in_ascii or number, unit_text, kind_name)
         if kind_name == "angle":
@@ -890,6 +892,19 @@ def _readings(number: str, kind: Kind) -> str:
     """'25 m' or '25 um': ``number`` in the SI unit of ``kind`` and in its usual unit."""
     units = dict.fromkeys([kind.si_unit, kind.example.split(" ", 1)[1]])
     return " or ".join(f"'{number} {unit}'" for unit in units)
+
+
+def _refuse_angular_mil(value: str, number: str, unit_text: str, kind_name: str) -> None:
+    """Refuse a unit with the angular mil in it that would be of ``kind_name`` with the
+    thousandth of an inch instead: '1 mil/s' for a velocity (a frequency to pint). A lone
+    'mil' for a length is told so by :data:`_MEANT_OTHERWISE`."""
+    thou = _MIL.sub("thou", unit_text)
+    shown = _taken_number(number, kind_name)
+    if thou != unit_text and unit_text != "mil" and _reads(f"{shown} {thou}", kind_name):
+        raise ValueError(
+            f"'{value}': 'mil' is the angular mil; a thousandth of an inch is 'thou': "
+            f"write '{shown} {thou}'"
+        )
 
 
 def _reads(text: str, kind_name: str) -> bool:

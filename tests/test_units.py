@@ -166,6 +166,14 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         # units that pint reads as another than the one a motor file may well mean
         ("1 mil", "length", "'1 mil' is an angle, the angular mil; a thousandth of an inch is "
          "'1 thou'"),
+        # within a unit too: '1 mil/s' had read "is a frequency", with no word of the inch
+        ("1 mil/s", "velocity", "'1 mil/s': 'mil' is the angular mil; a thousandth of an inch "
+         "is 'thou': write '1 thou/s'"),
+        ("2 mil s^-2", "acceleration", "'2 mil s^-2': 'mil' is the angular mil; a thousandth of "
+         "an inch is 'thou': write '2 thou s^-2'"),
+        ("-3 mil/s", "velocity", "write '30 thou/s'"),
+        ("5 mil", "velocity", "'5 mil' is an angle; expected a velocity"),  # no thou reads
+        ("1 mils/s", "velocity", "'1 mils/s' is a frequency"),  # pint's plural: no 'thous'
         ("1.4 G", "mass", "'1.4 G' is the gauss, a magnetic flux density; a gram is '1.4 g'"),
         ("30 ms", "velocity", "'30 ms' is a time, in milliseconds; metres per second are '30 m/s'"),
         # metres per second run together, as SI documents write m s^-2 unspaced: per ms
