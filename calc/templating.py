@@ -17,6 +17,7 @@ from calc.modes import kappa_text, whole_digits
 
 if TYPE_CHECKING:
     import jinja2
+    from markupsafe import Markup
 
 
 def significant(
@@ -173,6 +174,7 @@ def environment() -> jinja2.Environment:
     env.filters["cut_at_word"] = cut_at_word
     env.filters["direction"] = text_direction
     env.filters["isolated"] = isolated
+    env.filters["css_string"] = css_string
     return env
 
 
@@ -207,6 +209,23 @@ def isolated(text: str) -> str:
     (True, 'Motor')
     """
     return f"\u2067{text}\u2069" if text_direction(text) == "rtl" else text
+
+
+def css_string(text: str) -> Markup:
+    r"""``text`` as a quoted CSS string, for a ``<style>`` element: each character but an
+    ASCII letter or digit as a six-digit escape, so that nothing in it can end the
+    string, the rule or the element (``</style>``), and no escape takes the character
+    after it. Markup (a block of the template) is read as the text it shows.
+
+    >>> print(css_string("A&B </style>"))
+    "A\000026B\000020\00003c\00002fstyle\00003e"
+    """
+    from markupsafe import Markup
+
+    if isinstance(text, Markup):
+        text = text.unescape()
+    plain = (c if c.isascii() and c.isalnum() else f"\\{ord(c):06x}" for c in text)
+    return Markup(f'"{"".join(plain)}"')  # safe: only letters, digits and escapes
 
 
 def cut_at_word(text: str, width: int, *, end: str = "", sep: str = " ") -> str:

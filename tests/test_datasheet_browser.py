@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import datetime as dt
 import io
+import re
+import unicodedata
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -275,11 +277,32 @@ def test_a_printed_index_is_headed_as_the_index(browser: Any, pages: dict[str, P
 
     for key, header in (
         ("index", "Inertia motor datasheets"),
-        ("paper", "Inertia motor datasheet"),
+        ("paper", "Hunstig 2013 test motor Inertia motor datasheet"),
     ):
         visit = Visit(browser, pages[key])
         pdf = PdfReader(io.BytesIO(visit.page.pdf(prefer_css_page_size=True)))
         assert pdf.pages[0].extract_text().splitlines()[0] == header, key
+        visit.page.close()
+
+
+def test_a_printed_datasheet_is_headed_by_its_motor(browser: Any, pages: dict[str, Path]) -> None:
+    """Printed from the browser, a datasheet's pages had no motor name atop them and no
+    version and date at their foot: the PDF's running texts are CSS string()s, which
+    Chromium does not know. They are also given as texts now, the name as its user wrote
+    it (a hostile one too: as text, not as markup or CSS)."""
+    from pypdf import PdfReader
+
+    from calc import __version__
+
+    for key, name in (("paper", "Hunstig 2013 test motor"), ("hostile", HOSTILE_NAME)):
+        visit = Visit(browser, pages[key])
+        pdf = PdfReader(io.BytesIO(visit.page.pdf(prefer_css_page_size=True)))
+        assert len(pdf.pages) >= 3, key
+        for page in pdf.pages:
+            # NFKC: Chromium sets the 'fi' of 'file:' as a ligature
+            lines = unicodedata.normalize("NFKC", page.extract_text()).splitlines()
+            assert lines[0] == f"{name} Inertia motor datasheet", key
+            assert re.search(rf"inertia-calc {__version__} · \d{{4}}-\d\d-\d\d", lines[1]), key
         visit.page.close()
 
 

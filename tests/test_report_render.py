@@ -15,6 +15,8 @@ from typing import Any
 
 import pytest
 from conftest import MOTORS
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from pypdf import PdfReader
 from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED, LONG_LIMITS, WIDEST
 
@@ -22,6 +24,7 @@ from calc.motorfile import parse_motor
 from calc.report import render
 from calc.report.context import build_datasheet
 from calc.report.render import data_only_fetcher, render_html, render_pdf
+from calc.templating import css_string
 
 DATE = dt.date(2023, 11, 14)
 A4 = (210 / 25.4 * 72, 297 / 25.4 * 72)  # 210 mm x 297 mm in pt
@@ -173,6 +176,25 @@ def test_the_index_names_the_q_of_its_start_up_time() -> None:
     page = render_index([index_entry(sheet, "a.html", None)], [], Stamp("0.1.0", "2023-11-14"))
     header = re.findall(r'<th scope="col"[^>]*>(.*?)</th>', page)
     assert "<var>T·p</var><sub>0.99</sub> [µs]" in header, header
+
+
+@settings(max_examples=300)
+@given(st.text(st.characters(exclude_characters="\x00", exclude_categories=["Cs"])))
+def test_a_css_string_reads_back_as_its_text(text: str) -> None:
+    """The running texts given to a browser's print (templates/base.html.j2) are CSS
+    strings in a <style>: read by a CSS parser, each is its text, whatever the text, and
+    holds nothing that could end the string or the element. (U+0000 reads back as U+FFFD
+    in CSS; a motor file cannot hold it.)"""
+    import tinycss2
+    from markupsafe import escape
+
+    quoted = css_string(text)
+    assert quoted.isascii()
+    assert not set("<>&\n") & set(quoted)
+    for written in quoted, css_string(escape(text)):  # a template's block is Markup
+        token = tinycss2.parse_one_component_value(str(written))
+        assert token.type == "string"
+        assert token.value == text
 
 
 def test_the_fetcher_fetches_data_urls_only(tmp_path: Path) -> None:
