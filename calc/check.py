@@ -185,6 +185,7 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
     with heap.frozen():
         results = []
         seen: set[tuple[int, int] | str] = set()
+        unread: set[tuple[int, int] | str] = set()  # folders reported as unreadable
 
         def first_time(path: str) -> bool:
             """Whether the file or folder ``path`` names is met for the first time."""
@@ -208,6 +209,10 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
             unreadable: list[OSError] = []
             files = discover(given, unreadable)
             for exc in unreadable:
+                key = identity(str(exc.filename))
+                if key in unread:  # found below one path and named as another: said once
+                    continue
+                unread.add(key)
                 message = f"cannot read the directory: {exc.strerror}"
                 results.append(_invalid(str(exc.filename), message))
             if not files and not unreadable:

@@ -447,6 +447,32 @@ def test_permission_denied_is_invalid_and_the_check_goes_on(
     assert str(results[0].problems[0]) == f"{secret}: cannot read: Permission denied"
 
 
+def test_a_folder_that_cannot_be_read_is_reported_once(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Found below one path and named as another, in either order, an unreadable folder
+    is one INVALID line, as a file reached twice is one result."""
+    locked = tmp_path / "tree" / "locked"
+    write(locked, "hidden.yaml", BASE)
+    write(tmp_path / "tree", "seen.yaml", BASE)
+    real_scandir = os.scandir
+
+    def refuse(path: Any = ".") -> Any:
+        if os.path.samefile(path, locked):
+            raise PermissionError(13, "Permission denied", str(path))
+        return real_scandir(path)
+
+    # CI runs as root, which reads every folder whatever its mode: refuse the listing
+    monkeypatch.setattr(os, "scandir", refuse)
+    for paths in ([tmp_path / "tree", locked], [locked, tmp_path / "tree"]):
+        assert render_text(check(paths)).splitlines() == [
+            f"INVALID {locked}: cannot read the directory: Permission denied",
+            f"OK      {tmp_path}/tree/seen.yaml: valid; it states no requirements or actuator "
+            "limits",
+            "2 files: 1 OK, 0 FAIL, 1 INVALID",
+        ]
+
+
 def test_files_and_folders_named_or_found_that_cannot_be_read(
     tmp_path: Path, inertia_command: str
 ) -> None:
