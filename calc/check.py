@@ -204,7 +204,8 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
                     continue
             elif not os.path.lexists(given) and any(c in given for c in "*?["):
                 # a pattern no shell expanded: cmd.exe's, one in quotes or in a CI job's list
-                results.append(_invalid(given, _UNEXPANDED))
+                if first_time(given):  # said once, as a missing file named twice is
+                    results.append(_invalid(given, _UNEXPANDED))
                 continue
             unreadable: list[OSError] = []
             files = discover(given, unreadable)

@@ -159,6 +159,8 @@ def test_a_pattern_no_shell_expanded_is_said_so(tmp_path: Path) -> None:
         f"{tmp_path / '*.yaml'}: no such file; a pattern such as *.yaml is not expanded here: "
         "name the folder, and every motor file below it is checked"
     )
+    pattern = tmp_path / "*.yaml"
+    assert len(check([pattern, pattern, tmp_path / "." / "*.yaml"])) == 1  # named twice: once
     write(tmp_path, "[m].yaml", BASE)  # a file of that name is checked
     assert [r.status for r in check([tmp_path / "[m].yaml"])] == [Status.OK]
 
