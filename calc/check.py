@@ -183,51 +183,69 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
     # become garbage; frozen, the cyclic collector stops walking them again and again,
     # which cost a fifth of the time of a large check.
     with heap.frozen():
+        seen: set[tuple[int, int] | str] = set()  # files checked, folders searched
+        found = _found([os.fspath(p) for p in paths], paths is DEFAULT_PATHS, seen)
+        # a file and a symbolic link to it, both found below the paths (in one folder or
+        # two): the file under its own name, which a change to it shows, as do the
+        # annotations at its lines; a link named as a path is taken as named
+        own = {identity(f) for _, files in found for f in files if not os.path.islink(f)}
         results = []
-        seen: set[tuple[int, int] | str] = set()
-        unread: set[tuple[int, int] | str] = set()  # folders reported as unreadable
-
-        def first_time(path: str) -> bool:
-            """Whether the file or folder ``path`` names is met for the first time."""
-            key = identity(path)
-            met = key in seen
-            seen.add(key)
-            return not met
-
-        defaulted = paths is DEFAULT_PATHS  # no path given: 'motors' is the tool's guess
-        for given in (os.fspath(p) for p in paths):
-            if defaulted and not os.path.lexists(given):
-                results.append(_invalid(given, _NO_DEFAULT_FOLDER))
-                continue
-            if os.path.isdir(given):
-                if not first_time(given):  # a folder given twice ('motors motors/') is one
-                    continue
-            elif not os.path.lexists(given) and any(c in given for c in "*?["):
-                # a pattern no shell expanded: cmd.exe's, one in quotes or in a CI job's list
-                if first_time(given):  # said once, as a missing file named twice is
-                    results.append(_invalid(given, _UNEXPANDED))
-                continue
-            unreadable: list[OSError] = []
-            files = discover(given, unreadable)
-            for exc in unreadable:
-                key = identity(str(exc.filename))
-                if key in unread:  # found below one path and named as another: said once
-                    continue
-                unread.add(key)
-                message = f"cannot read the directory: {exc.strerror}"
-                results.append(_invalid(str(exc.filename), message))
-            if not files and not unreadable:
-                suffixes = ", ".join("*" + s for s in MOTOR_SUFFIXES)
-                results.append(_invalid(given, f"no motor files ({suffixes}) below this folder"))
-            # a file and a symbolic link to it, both found here: the file under its own
-            # name, which a change to it shows, as do the annotations at its lines
-            own = {identity(f) for f in files if not os.path.islink(f)}
+        for entry, files in found:
+            if isinstance(entry, FileResult):
+                results.append(entry)
             for file in files:
-                if os.path.islink(file) and identity(file) in own:
+                if file != entry and os.path.islink(file) and identity(file) in own:
                     continue
-                if first_time(file):  # a file below two of the paths, or linked to, once
+                key = identity(file)
+                if key not in seen:  # a file below two of the paths, or linked to, once
+                    seen.add(key)
                     results.append(check_file(file))
         return results
+
+
+def _found(
+    paths: list[str], defaulted: bool, seen: set[tuple[int, int] | str]
+) -> list[tuple[FileResult | str, list[str]]]:
+    """Each path with the motor files found below it, or a path INVALID as a whole (a
+    pattern, a folder without motor files or that cannot be read) with none: each folder
+    searched once and each such path said once, the folders and patterns met added to
+    ``seen``. ``defaulted``: the paths are the tool's guess, no path having been given."""
+    found: list[tuple[FileResult | str, list[str]]] = []
+    unread: set[tuple[int, int] | str] = set()  # folders reported as unreadable
+
+    def first_time(path: str) -> bool:
+        """Whether the folder or pattern ``path`` names is met for the first time."""
+        key = identity(path)
+        met = key in seen
+        seen.add(key)
+        return not met
+
+    for given in paths:
+        if defaulted and not os.path.lexists(given):
+            found.append((_invalid(given, _NO_DEFAULT_FOLDER), []))
+            continue
+        if os.path.isdir(given):
+            if not first_time(given):  # a folder given twice ('motors motors/') is one
+                continue
+        elif not os.path.lexists(given) and any(c in given for c in "*?["):
+            # a pattern no shell expanded: cmd.exe's, one in quotes or in a CI job's list
+            if first_time(given):  # said once, as a missing file named twice is
+                found.append((_invalid(given, _UNEXPANDED), []))
+            continue
+        unreadable: list[OSError] = []
+        files = discover(given, unreadable)
+        for exc in unreadable:
+            key = identity(str(exc.filename))
+            if key in unread:  # found below one path and named as another: said once
+                continue
+            unread.add(key)
+            message = f"cannot read the directory: {exc.strerror}"
+            found.append((_invalid(str(exc.filename), message), []))
+        if not files and not unreadable:
+            suffixes = ", ".join("*" + s for s in MOTOR_SUFFIXES)
+            found.append((_invalid(given, f"no motor files ({suffixes}) below this folder"), []))
+        found.append((given, files))
+    return found
 
 
 def exit_code(results: Iterable[FileResult]) -> int:

@@ -120,6 +120,25 @@ def test_a_file_reached_twice_is_checked_once(tmp_path: Path) -> None:
     ]
 
 
+def test_a_file_and_a_link_to_it_below_two_paths_is_checked_under_its_own_name(
+    tmp_path: Path,
+) -> None:
+    """The link in one folder, the file in another: the file's name whichever folder is
+    named first, as where both are in one folder, so that GitHub's annotations are at
+    the file's lines and not at those of a link."""
+    path = write(tmp_path / "motors", "m.yaml", BASE)
+    (tmp_path / "links").mkdir()
+    (tmp_path / "links" / "m.yaml").symlink_to(path)
+    for paths in (
+        [tmp_path / "links", tmp_path / "motors"],
+        [tmp_path / "motors", tmp_path / "links"],
+    ):
+        assert [r.file for r in check(paths)] == [str(path)]
+    assert [r.file for r in check([tmp_path / "links" / "m.yaml", tmp_path / "motors"])] == [
+        str(tmp_path / "links" / "m.yaml")  # a link named as a path is taken as named
+    ]
+
+
 def test_files_without_an_inode_number_are_told_apart_by_path(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
