@@ -158,6 +158,22 @@ def test_an_empty_directory_is_reported(tmp_path: Path) -> None:
     assert err.getvalue() == f"{tmp_path}: no motor files (*.yaml, *.yml) in this directory\n"
 
 
+def test_a_directory_named_twice_is_reported_once(tmp_path: Path) -> None:
+    """`inertia datasheet motors motors/ a.yaml`: an empty directory named twice is said
+    once, on stderr and in the index, as `inertia check` says it, not twice."""
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    a = write(tmp_path, "a.yaml", motor_text("Motor A"))
+    out = tmp_path / "out"
+    err = io.StringIO()
+    inputs = [str(empty), f"{empty}{os.sep}", str(a)]
+    assert make_datasheets(inputs, out, formats=("html",), jobs=1, stderr=err) == 2
+    expected = [f"{empty}: no motor files (*.yaml, *.yml) in this directory"]
+    assert err.getvalue().splitlines() == expected
+    listed = re.findall(r"<li><code>(.*?)</code></li>", (out / "index.html").read_text("utf-8"))
+    assert [unescape(line) for line in listed] == expected
+
+
 def test_one_motor_file_writes_no_index(tmp_path: Path) -> None:
     assert make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("html",), jobs=1) == 0
     assert files_in(tmp_path) == ["hunstig-2013-test-motor.html"]

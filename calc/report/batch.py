@@ -305,8 +305,8 @@ one such motor no longer ends a batch of fifty, and the traceback is still shown
 
 
 def motor_files(inputs: Sequence[str]) -> list[str | Problem]:
-    """The motor files the inputs name, each once, and the problems of directories, in
-    the order of the inputs (a directory's problem where its files would be).
+    """The motor files the inputs name, each once, and the problems of directories, each
+    once too, in the order of the inputs (a directory's problem where its files would be).
 
     A path that does not exist or is not a regular file is passed on, so that reading
     it reports why; in a directory, so is every entry named *.yaml or *.yml (a directory,
@@ -315,6 +315,7 @@ def motor_files(inputs: Sequence[str]) -> list[str | Problem]:
     """
     found: list[str | Problem] = []
     seen: set[tuple[int, int] | str] = set()
+    folders: set[tuple[int, int] | str] = set()
 
     def add(shown: str) -> None:
         key = identity(shown)
@@ -324,6 +325,9 @@ def motor_files(inputs: Sequence[str]) -> list[str | Problem]:
 
     for given in inputs:
         if os.path.isdir(given):
+            if identity(given) in folders:  # named twice ('motors motors/'): said once
+                continue
+            folders.add(identity(given))
             try:
                 names = sorted(  # a directory or broken link so named too, to be reported
                     entry.name
