@@ -145,9 +145,12 @@ class Measured(float):
     """A value in SI units that remembers the unit the user wrote it in.
 
     It is a float, so physics code uses it as one; ``unit`` and ``scale`` (the SI value
-    of one ``unit``) let reports show a result back in the user's unit.
+    of one ``unit``) let reports show a result back in the user's unit. It is as
+    immutable as a float: a motor's value, and a default that every motor not stating
+    it shares, cannot be made to print one thing while it computes with another.
     """
 
+    __slots__ = ("number", "scale", "unit")
     unit: str
     scale: float
     number: str
@@ -156,10 +159,19 @@ class Measured(float):
         cls, si_value: float, unit: str, scale: float, number: str | None = None
     ) -> Measured:
         obj = super().__new__(cls, si_value)
-        obj.unit = unit
-        obj.scale = scale
-        obj.number = repr(si_value / scale) if number is None else number
+        written = repr(si_value / scale) if number is None else number
+        for name, value in (("unit", unit), ("scale", scale), ("number", written)):
+            object.__setattr__(obj, name, value)
         return obj
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(
+            f"a Measured is read-only, as a float is: {name!r} cannot be set; make another "
+            "Measured, or change a motor's value with Motor.replace"
+        )
+
+    def __delattr__(self, name: str) -> None:
+        self.__setattr__(name, None)
 
     def __reduce__(self) -> tuple[Any, ...]:
         return (Measured, (float(self), self.unit, self.scale, self.number))

@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 from calc import units
+from calc.motorfile import parse_motor
 from calc.units import Measured, parse_quantity
 
 
@@ -303,6 +304,21 @@ def test_measured_is_a_float_that_remembers_its_unit() -> None:
     assert isinstance(clone, Measured)
     assert clone.unit == "mm/s"
     assert str(clone) == "30 mm/s"
+
+
+def test_a_measured_is_read_only_as_a_float_is() -> None:
+    """Its unit and number took writes, and a default (gravity '9.81 m/s^2') is one object
+    shared by every motor that states none: one motor's edit made another print
+    '1.62 m/s^2' while it computed with 9.81."""
+    text = "name: x\nrod_mass: 2 g\nslider_mass: 1 g\nstroke: 25 um\ncontact_force: 1 N\n"
+    text += "friction: {dynamic: 0.16, static: 0.176}\n"
+    motor = parse_motor(text)
+    for name in ("unit", "scale", "number", "other"):
+        with pytest.raises(AttributeError, match=rf"^a Measured is read-only.*'{name}' cannot"):
+            setattr(motor.gravity, name, "1.62")
+        with pytest.raises(AttributeError, match="read-only"):
+            delattr(motor.gravity, name)
+    assert str(parse_motor(text).gravity) == "9.81 m/s^2"
 
 
 def memo_file(cache: Path) -> Path:
