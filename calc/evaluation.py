@@ -39,9 +39,12 @@ from calc.modes import (
 from calc.motor import DIRECTIONS, Direction, Motor, check_motor
 from calc.ranking import Ranking, rank
 from calc.startup import CRITERIA, Criterion
+from calc.units import of_another_kind
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 DEFAULT_Q = 0.99
+KAPPA_PLAIN = "kappa is a plain number, such as 2.0"
+Q_PLAIN = "the start-up threshold q is a plain number, such as 0.99"
 
 
 @dataclass(frozen=True)
@@ -168,7 +171,10 @@ def _flaw(given: object, number: float | None) -> str:
 
 
 def check_q(q: float, field: str = "q") -> float:
-    """Raise InputError unless 0 < q < 1."""
+    """Raise InputError unless 0 < q < 1, and for a :class:`~calc.units.Measured` with a
+    unit, a float that would be taken at its SI value (a motor's '25 um' as 2.5e-05)."""
+    if wrong := of_another_kind(q, None, Q_PLAIN):
+        raise InputError.single(wrong, field=field)
     number = real_number(q)
     rule = q_broken(math.nan if number is None else number)
     if number is None or rule is not None:
@@ -203,7 +209,10 @@ def check_criterion(criterion: str, field: str = "startup_criterion") -> Criteri
 
 
 def check_kappa(mode: Mode, kappa: float, field: str) -> float:
-    """Raise InputError unless kappa is admissible for ``mode``."""
+    """Raise InputError unless kappa is admissible for ``mode`` (and for a
+    :class:`~calc.units.Measured` with a unit, as :func:`check_q`)."""
+    if wrong := of_another_kind(kappa, None, KAPPA_PLAIN):
+        raise InputError.single(wrong, field=field)
     number = real_number(kappa)
     rule = kappa_broken(mode, math.nan if number is None else number)
     if number is None or rule is not None:
@@ -284,7 +293,8 @@ def evaluate(
     Raises
     ------
     InputError
-        For q, kappa, direction or criterion out of range.
+        For q, kappa, direction or criterion out of range, or a q or kappa with a unit (a
+        motor's value, :class:`~calc.units.Measured`).
     ValueError
         For a name in ``modes`` that is no mode, or a mode given twice.
     TypeError
@@ -450,6 +460,10 @@ def _kappa_array(kappas: ArrayLike | Iterator[float]) -> NDArray[np.float64]:
         given = np.asarray(kappas)
     except ValueError:  # ragged, [0.5, [2.0]]: no array of numbers
         given = np.asarray(kappas, dtype=object)
+    if not isinstance(kappas, np.ndarray):  # a Measured, a float, is lost in an array of them
+        for value in np.asarray(kappas, dtype=object).ravel().tolist():
+            if wrong := of_another_kind(value, None, KAPPA_PLAIN):
+                raise InputError.single(wrong, field="kappas")
     if given.dtype.kind in "iuf":
         return given.astype(float).ravel()
     if not isinstance(kappas, np.ndarray):  # [0.5, 'x'] is read as the texts '0.5' and 'x'
@@ -511,8 +525,8 @@ def sweep(
     ------
     InputError
         For q, direction or criterion out of range, a kappa that is no real number (text,
-        None, a truth value, a complex number), or a finite kappa above 1e12 or a positive
-        one at most 1e-12.
+        None, a truth value, a complex number, one with a unit), or a finite kappa above
+        1e12 or a positive one at most 1e-12.
     ValueError
         For a name in ``modes`` that is no mode, or a mode given twice.
     TypeError

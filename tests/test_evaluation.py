@@ -217,6 +217,29 @@ def test_a_kappa_or_q_that_is_no_real_number_is_an_input_error(
         evaluate(paper_motor, **options)  # type: ignore[arg-type]
 
 
+def test_a_kappa_or_q_with_a_unit_is_an_input_error(paper_motor: Motor) -> None:
+    """A motor's value where a plain number belongs, a Measured and so a float, was taken
+    at its SI value: q=motor.stroke as q = 2.5e-05, and a kappa of '1.4 g' as 0.0014, where
+    Motor.replace refuses a kappa with a unit and size a smoothness target with one."""
+    import calc
+
+    motor, has = paper_motor, r"'25 um' has a unit; "
+    calls = [
+        ("q", lambda: evaluate(motor, q=motor.stroke), "the start-up threshold q is a plain"),
+        ("stick_slip_kappa", lambda: evaluate(motor, stick_slip_kappa=motor.stroke), "kappa"),
+        ("kappas", lambda: sweep(motor, [[0.5, motor.stroke]]), "kappa is a plain number"),
+        ("kappas", lambda: sweep(motor, iter([motor.stroke])), "kappa is a plain number"),
+        ("kappa", lambda: calc.simulate_drive(motor, "discrete-stick-slip", kappa=motor.stroke),
+         "kappa"),
+        ("q", lambda: calc.check_requirements(motor, q=motor.stroke), "the start-up"),
+    ]  # fmt: skip
+    for field, call, rule in calls:
+        with pytest.raises(InputError, match=f"^{field}: {has}{rule}"):
+            call()
+    unitless = Measured(0.5, "", 1.0, "0.5")  # a plain number, as a file's kappa is read
+    assert evaluate(motor, q=unitless, stick_slip_kappa=unitless).q == 0.5
+
+
 @pytest.mark.parametrize("kappa", [10**400, Fraction(10**400), Decimal("1e400")])
 def test_a_swept_kappa_beyond_double_precision_is_out_of_range(
     paper_motor: Motor, kappa: object
