@@ -212,7 +212,8 @@ def check_vary(motor: Motor, vary: str, field: str = "vary") -> Vary:
                     field=field,
                 )
             return known
-    raise InputError.single(f"'{vary}' is not one of {', '.join(VARIES)}", field=field)
+    given = shortened(repr(vary))
+    raise InputError.single(f"{given} is not one of {', '.join(VARIES)}", field=field)
 
 
 @dataclass(frozen=True)

@@ -197,7 +197,8 @@ def check_direction(direction: str, field: str = "direction") -> Direction:
     for known in DIRECTIONS:
         if direction == known:
             return known
-    raise InputError.single(f"'{direction}' is not one of positive, negative", field=field)
+    given = shortened(repr(direction))  # None as None, not as the text 'None'
+    raise InputError.single(f"{given} is not one of positive, negative", field=field)
 
 
 def check_criterion(criterion: str, field: str = "startup_criterion") -> Criterion:
@@ -205,7 +206,8 @@ def check_criterion(criterion: str, field: str = "startup_criterion") -> Criteri
     for known in CRITERIA:
         if criterion == known:
             return known
-    raise InputError.single(f"'{criterion}' is not one of paper, exact", field=field)
+    given = shortened(repr(criterion))
+    raise InputError.single(f"{given} is not one of paper, exact", field=field)
 
 
 def check_kappa(mode: Mode, kappa: float, field: str) -> float:

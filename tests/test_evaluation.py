@@ -217,6 +217,22 @@ def test_a_kappa_or_q_that_is_no_real_number_is_an_input_error(
         evaluate(paper_motor, **options)  # type: ignore[arg-type]
 
 
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [({"direction": None}, "direction: None is not one of positive, negative$"),
+     ({"direction": True}, "direction: True is not one of"),
+     ({"startup_criterion": 1}, "startup_criterion: 1 is not one of paper, exact$"),
+     ({"direction": "up"}, "direction: 'up' is not one of")],
+)  # fmt: skip
+def test_a_direction_or_criterion_that_is_no_text_is_named_as_given(
+    paper_motor: Motor, options: dict[str, object], message: str
+) -> None:
+    """direction=None was "'None' is not one of positive, negative", quoted as the text
+    'None', which the caller did not write (q=None is "None is not a number")."""
+    with pytest.raises(InputError, match=f"^{message}"):
+        evaluate(paper_motor, **options)  # type: ignore[arg-type]
+
+
 def test_a_kappa_or_q_with_a_unit_is_an_input_error(paper_motor: Motor) -> None:
     """A motor's value where a plain number belongs, a Measured and so a float, was taken
     at its SI value: q=motor.stroke as q = 2.5e-05, and a kappa of '1.4 g' as 0.0014, where
