@@ -226,7 +226,18 @@ def describe(value: object) -> str:
 
 
 class InputError(Exception):
-    """A user error: bad input file, bad option. Carries every problem found at once."""
+    """A user error: bad input file, bad option. Carries every problem found at once.
+
+    ``problems`` holds them in order, each a :class:`Problem` (``file``, ``line``,
+    ``column``, ``field``, ``message``; None where unknown); ``str()`` of the error is
+    their lines, one a problem, as the commands print them::
+
+        try:
+            motor = calc.load_motor("lab.yaml")
+        except calc.InputError as error:
+            for problem in error.problems:
+                print(problem.line, problem.field, problem.message)
+    """
 
     def __init__(self, problems: Iterable[Problem]) -> None:
         self.problems: tuple[Problem, ...] = tuple(problems)

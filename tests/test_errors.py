@@ -12,6 +12,18 @@ from calc.errors import ABRIDGE_AT, InputError, Problem, abridged, describe
 from calc.motorfile import parse_motor
 
 
+def test_input_error_says_how_its_problems_are_read() -> None:
+    """help(calc.InputError) said it "carries every problem found at once", and neither it
+    nor the README said where: a caller had to read the source to find ``problems``."""
+    doc = InputError.__doc__ or ""
+    for name in ("problems", "file", "line", "column", "field", "message"):
+        assert f"``{name}``" in doc
+    with pytest.raises(InputError) as raised:
+        parse_motor("name: x\nstroke: 25\n", "lab.yaml")
+    assert [p.line for p in raised.value.problems if p.field == "stroke"] == [2]
+    assert str(raised.value) == "\n".join(map(str, raised.value.problems))
+
+
 def test_problem_is_one_line_whatever_it_holds() -> None:
     problem = Problem("value 'a\rb' is bad", "dir\nname.yaml", 3, 4, "key\u2028x")
     assert str(problem) == "dir\\nname.yaml:3:4: key\\u2028x: value 'a\\rb' is bad"
