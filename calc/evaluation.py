@@ -39,7 +39,7 @@ from calc.modes import (
 from calc.motor import DIRECTIONS, Direction, Motor, check_motor
 from calc.ranking import Ranking, rank
 from calc.startup import CRITERIA, Criterion
-from calc.units import of_another_kind
+from calc.units import Measured, of_another_kind
 
 MODES: tuple[Mode, ...] = tuple(Mode)
 DEFAULT_Q = 0.99
@@ -462,10 +462,9 @@ def _kappa_array(kappas: ArrayLike | Iterator[float]) -> NDArray[np.float64]:
         given = np.asarray(kappas)
     except ValueError:  # ragged, [0.5, [2.0]]: no array of numbers
         given = np.asarray(kappas, dtype=object)
-    if not isinstance(kappas, np.ndarray):  # a Measured, a float, is lost in an array of them
-        for value in np.asarray(kappas, dtype=object).ravel().tolist():
-            if wrong := of_another_kind(value, None, KAPPA_PLAIN):
-                raise InputError.single(wrong, field="kappas")
+    measured = _with_a_unit(kappas)  # a Measured, a float, is lost in an array of them
+    if measured is not None and (wrong := of_another_kind(measured, None, KAPPA_PLAIN)):
+        raise InputError.single(wrong, field="kappas")
     if given.dtype.kind in "iuf":
         return given.astype(float).ravel()
     if not isinstance(kappas, np.ndarray):  # [0.5, 'x'] is read as the texts '0.5' and 'x'
@@ -484,6 +483,24 @@ def _kappa_array(kappas: ArrayLike | Iterator[float]) -> NDArray[np.float64]:
                 field="kappas",
             )
     return np.array(numbers_read, dtype=float)
+
+
+def _with_a_unit(values: object) -> Measured | None:
+    """The first :class:`~calc.units.Measured` with a unit in ``values``, within its lists
+    and tuples (an array holds floats, no Measured), else None. The types are looked at
+    first, at C speed: a list of a million floats costs 20 ms, not 150."""
+    if isinstance(values, Measured):
+        return values if values.unit else None
+    if isinstance(values, (list, tuple)):
+        kinds = set(map(type, values))
+        if not any(issubclass(kind, (Measured, list, tuple)) for kind in kinds):
+            return None
+        for value in values:
+            if isinstance(value, (Measured, list, tuple)):
+                found = _with_a_unit(value)
+                if found is not None:
+                    return found
+    return None
 
 
 def _finite_as_given(value: object) -> bool:

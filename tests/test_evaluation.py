@@ -245,6 +245,7 @@ def test_a_kappa_or_q_with_a_unit_is_an_input_error(paper_motor: Motor) -> None:
         ("stick_slip_kappa", lambda: evaluate(motor, stick_slip_kappa=motor.stroke), "kappa"),
         ("kappas", lambda: sweep(motor, [[0.5, motor.stroke]]), "kappa is a plain number"),
         ("kappas", lambda: sweep(motor, iter([motor.stroke])), "kappa is a plain number"),
+        ("kappas", lambda: sweep(motor, (2.0, (3.0, motor.stroke))), "kappa is a plain"),
         ("kappa", lambda: calc.simulate_drive(motor, "discrete-stick-slip", kappa=motor.stroke),
          "kappa"),
         ("q", lambda: calc.check_requirements(motor, q=motor.stroke), "the start-up"),
@@ -254,6 +255,7 @@ def test_a_kappa_or_q_with_a_unit_is_an_input_error(paper_motor: Motor) -> None:
             call()
     unitless = Measured(0.5, "", 1.0, "0.5")  # a plain number, as a file's kappa is read
     assert evaluate(motor, q=unitless, stick_slip_kappa=unitless).q == 0.5
+    assert sweep(motor, [unitless, 2.0]) == sweep(motor, [0.5, 2.0])
 
 
 @pytest.mark.parametrize("kappa", [10**400, Fraction(10**400), Decimal("1e400")])
