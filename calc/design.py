@@ -225,7 +225,7 @@ class Figures:
     peak_rod_velocity: float
     """sqrt(2 x_R,max a_R) at the end of the acceleration phase [m/s]."""
     actuator_force: float
-    """Largest force on the rod in the acceleration phase [N]
+    """Largest force on the rod over a period, but for the pull-back [N]
     (:func:`calc.sizing.actuator_force`)."""
     actuator_force_min: float
     """Smallest force there, steady state [N]; negative: the actuator must pull."""

@@ -1018,12 +1018,13 @@ def peak_rod_velocity(stroke: ArrayLike, rod_acceleration: ArrayLike) -> FloatAr
 
 
 class ActuatorForce(NamedTuple):
-    """The force the actuator exerts on the rod during the acceleration phase [N]."""
+    """The force the actuator exerts on the rod over a period, but for the pull-back [N]."""
 
     peak: FloatArray
     """The largest, which the actuator must be able to deliver."""
     least: FloatArray
-    """The smallest (negative: the actuator must pull), in steady state."""
+    """The smallest (negative: the actuator must pull), in steady state: in the phase
+    after the pull-back, where the slider drags the rod forward."""
 
 
 def actuator_force(
@@ -1034,7 +1035,7 @@ def actuator_force(
     ad_plus: ArrayLike,
     ad_minus: ArrayLike,
 ) -> ActuatorForce:
-    r"""Force of the actuator on the rod during the acceleration phase, from Newton's law.
+    r"""Force of the actuator on the rod over a period, from Newton's law.
 
     The paper prescribes the rod's motion and does not need this force; it follows from
     the forces on the rod along its axis (x, the direction of travel). The actuator pushes
@@ -1056,13 +1057,17 @@ def actuator_force(
       on the rod, F_A = m_R (a_R + g sin(gamma)) + mu_d F_c;
     - slider ahead of the rod (continuous modes, the catch-up of Delta t_2 after each
       pull-back, ẍ_S = a_d^-): F_f = -mu_d F_c, the slider pushes the rod forward,
-      F_A = m_R (a_R + g sin(gamma)) - mu_d F_c.
+      F_A = m_R (a_R + g sin(gamma)) - mu_d F_c;
+    - rod at rest, slider sliding on (discrete modes, the deceleration phase of eq. 15,
+      a_R = 0, ẍ_S = a_d^-): F_f = -mu_d F_c, the actuator holds the rod against the
+      slider's drag, F_A = m_R g sin(gamma) - mu_d F_c.
 
     In the characteristic accelerations (eqs. 8-9), g sin(gamma) = -(a_d^+ + a_d^-)/2 and
     mu_d F_c = m_S (a_d^+ - a_d^-)/2, so the frame of travel needs nothing else. The stuck
     force is the larger of the two in stick-slip (their difference is m_S (a_R - a_d^-)
-    > 0). Discrete modes have one phase only: peak and least agree. The ideal pull-back
-    needs an infinite force and is not included.
+    > 0). The least is that of the phase after the pull-back: the catch-up of a
+    continuous mode, the rest of a discrete one (m_R a_R below the catch-up's). The ideal
+    pull-back needs an infinite force and is not included.
 
     Parameters
     ----------
@@ -1079,7 +1084,7 @@ def actuator_force(
     Returns
     -------
     ActuatorForce
-        peak and least F_A [N] during the acceleration phase (steady state).
+        peak and least F_A [N] over a steady-state period, but for the pull-back.
 
     Examples
     --------
@@ -1087,8 +1092,8 @@ def actuator_force(
 
     >>> ad = (112.71611, -112.71611)
     >>> stuck = actuator_force(Mode.DISCRETE_STICK_SLIP, 2.6e-3, 1.4e-3, 123.98773, *ad)
-    >>> round(float(stuck.peak), 4)
-    0.496
+    >>> round(float(stuck.peak), 4), round(float(stuck.least), 4)
+    (0.496, -0.1578)
     >>> sliding = actuator_force(Mode.CONTINUOUS_SLIP_SLIP, 2.6e-3, 1.4e-3, 247.97546, *ad)
     >>> round(float(sliding.peak), 4), round(float(sliding.least), 4)
     (0.8025, 0.4869)
@@ -1103,6 +1108,6 @@ def actuator_force(
     rod = m_r * (a_r + incline)
     # stuck (stick-slip) or with the rod ahead (slip-slip): the larger force
     peak = rod + (sliding if mode.slip_slip else m_s * (a_r + incline))
-    # the catch-up after each pull-back of a continuous mode: the slider ahead
-    least = rod - sliding if mode.continuous else peak
+    # after each pull-back the slider is ahead: the rod catches up (continuous) or rests
+    least = (rod if mode.continuous else m_r * incline) - sliding
     return ActuatorForce(np.asarray(peak, dtype=float), np.asarray(least, dtype=float))

@@ -441,12 +441,12 @@ def test_actuator_force_is_the_momentum_balance(mode: Mode, motor, stick, slip) 
     path = ideal_trajectory(mode, motor.stroke, a_r, acc.ad_plus, acc.ad_minus, 4, 400)
     m_r, m_s = float(motor.rod_mass), float(motor.slider_mass)
     momentum = m_r * path.rod_velocity + m_s * path.slider_velocity
-    # pairs of samples in the acceleration phase after the first period: the rod speeds
-    # up, no pull-back between; and not the phase boundaries the sampling inserts right
-    # next to a sample (a difference over 1e-6 T rounds to ~1e-10 of the slope)
+    # pairs of samples after the first period with no pull-back between: the rod speeds
+    # up, or rests (discrete modes); and not the phase boundaries the sampling inserts
+    # right next to a sample (a difference over 1e-6 T rounds to ~1e-10 of the slope)
     dt = np.diff(path.time)
     pushing = (
-        (np.diff(path.rod_velocity) > 0)
+        (np.diff(path.rod_velocity) >= 0)
         & (path.time[:-1] >= path.period)
         & (dt > 1e-6 * path.period)
     )
@@ -462,12 +462,16 @@ def test_actuator_force_is_the_momentum_balance(mode: Mode, motor, stick, slip) 
 
 
 def test_actuator_force_of_the_paper_motor() -> None:
-    """Stuck, the actuator drives the whole assembly: (m_R + m_S) a_R at kappa = 1."""
+    """Stuck, the actuator drives the whole assembly: (m_R + m_S) a_R at kappa = 1; at
+    rest under the sliding slider (discrete modes) it holds the rod against mu_d F_c."""
+    friction = 0.16 * 0.986266
     force = actuator_force(Mode.DISCRETE_STICK_SLIP, 2.6e-3, 1.4e-3, A0, AD, -AD)
-    assert float(force.peak) == float(force.least) == pytest.approx(4.0e-3 * A0, rel=1e-15)
+    assert float(force.peak) == pytest.approx(4.0e-3 * A0, rel=1e-15)
+    assert float(force.least) == pytest.approx(-friction, rel=1e-14)
+    force = actuator_force(Mode.DISCRETE_SLIP_SLIP, 2.6e-3, 1.4e-3, 2 * A0, AD, -AD)
+    assert float(force.least) == pytest.approx(-friction, rel=1e-14)
     # sliding, the rod and the friction mu_d F_c; pushed forward by it in the catch-up
     force = actuator_force(Mode.CONTINUOUS_SLIP_SLIP, 2.6e-3, 1.4e-3, 2 * A0, AD, -AD)
-    friction = 0.16 * 0.986266
     assert float(force.peak) == pytest.approx(2.6e-3 * 2 * A0 + friction, rel=1e-14)
     assert float(force.least) == pytest.approx(2.6e-3 * 2 * A0 - friction, rel=1e-14)
 
