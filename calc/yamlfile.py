@@ -11,6 +11,7 @@ duplicate keys, keys that are not names, files over 1 MiB and text that is not U
 from __future__ import annotations
 
 import codecs
+import errno
 import functools
 import os
 import re
@@ -104,7 +105,9 @@ def read_bytes(path: Path, shown: str) -> bytes:
     except FileNotFoundError:
         if path.is_symlink():
             raise InputError.single(
-                f"broken symbolic link to '{one_line(os.readlink(path))}'", file=shown
+                f"broken symbolic link to '{one_line(os.readlink(path))}'; point it at the "
+                "motor file, or give the file's own path",
+                file=shown,
             ) from None
         if str(path) == "-":  # as many tools take it; a file of that name is read
             raise InputError.single(
@@ -118,6 +121,12 @@ def read_bytes(path: Path, shown: str) -> bytes:
             file=shown,
         ) from None
     except OSError as exc:
+        if exc.errno == errno.ELOOP:  # 'Too many levels of symbolic links'
+            raise InputError.single(
+                "symbolic links that lead back to themselves (or a chain of more than 40); "
+                "give the motor file's own path",
+                file=shown,
+            ) from None
         raise InputError.single(f"cannot read: {exc.strerror}", file=shown) from None
     if stat.S_ISDIR(info.st_mode):
         raise InputError.single("is a directory, not a motor file", file=shown)
@@ -713,6 +722,10 @@ def _nothing_written(text: str) -> str:
     lines = [line.strip(" \t") for line in _lines(text.removeprefix("\ufeff"))]
     if any(lines) and all(line.startswith("#") for line in lines if line):
         return "the file holds only comments (lines that start with '#')"
+    values = [line.split(" #", 1)[0].removeprefix("---").strip() for line in lines]
+    values = [value for value in values if value and value[0] != "#" and value != "..."]
+    if values:  # '~' or 'null': a value, no mapping
+        return f"the file holds only a null ('{one_line(values[0])}'), no keys"
     return "the file is empty"
 
 

@@ -445,6 +445,7 @@ def test_unreadable_files_are_invalid_and_the_check_goes_on(tmp_path: Path) -> N
     assert lines[1] == f"INVALID {tmp_path}/b-folder.yaml: is a directory, not a motor file"
     assert lines[2] == (
         f"INVALID {tmp_path}/c-broken.yaml: broken symbolic link to '{tmp_path}/gone.yaml'"
+        "; point it at the motor file, or give the file's own path"
     )
     assert lines[4] == "4 files: 2 OK, 0 FAIL, 2 INVALID"
 

@@ -147,7 +147,8 @@ def test_in_a_directory_what_check_reports_is_reported(tmp_path: Path) -> None:
     assert code == 2
     assert err.getvalue().splitlines() == [
         f"{motors / 'folder.yaml'}: is a directory, not a motor file",
-        f"{motors / 'gone.yaml'}: broken symbolic link to '{tmp_path / 'nowhere.yaml'}'",
+        f"{motors / 'gone.yaml'}: broken symbolic link to '{tmp_path / 'nowhere.yaml'}'; point "
+        "it at the motor file, or give the file's own path",
     ]
     assert files_in(tmp_path / "out") == ["index.html", "motor-a.html"]
 

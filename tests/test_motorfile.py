@@ -460,7 +460,16 @@ def test_unreadable_paths(tmp_path: Path) -> None:
     assert _problems(folder) == ["folder.yaml: is a directory, not a motor file"]
     link = tmp_path / "link.yaml"
     link.symlink_to(tmp_path / "gone.yaml")
-    assert _problems(link) == [f"link.yaml: broken symbolic link to '{tmp_path / 'gone.yaml'}'"]
+    assert _problems(link) == [  # what is wrong, and what would be right
+        f"link.yaml: broken symbolic link to '{tmp_path / 'gone.yaml'}'; point it at the motor "
+        "file, or give the file's own path"
+    ]
+    loop = tmp_path / "loop.yaml"
+    loop.symlink_to(loop)  # was "cannot read: Too many levels of symbolic links"
+    assert _problems(loop) == [
+        "loop.yaml: symbolic links that lead back to themselves (or a chain of more than 40); "
+        "give the motor file's own path"
+    ]
     fifo = tmp_path / "pipe.yaml"
     os.mkfifo(fifo)
     assert _problems(fifo) == [  # what `inertia modes <(...)` is given
@@ -1800,6 +1809,10 @@ def test_parse_motor_names_the_text_by_a_path_too() -> None:
         (" \n\n  \n", "the file is empty"),
         ("# a motor, to be written\n\n   # stroke: 25 um\n", "the file holds only comments"),
         ("\ufeff# c\r\n\r\n# d", "the file holds only comments"),
+        ("---\n...\n", "the file is empty"),  # a document's markers only
+        # a null, as YAML reads it, and no mapping: it had been told 'the file is empty'
+        ("~\n", "the file holds only a null ('~'), no keys"),
+        ("# motor\n--- null  # to do\n", "the file holds only a null ('null'), no keys"),
     ],
 )
 def test_a_file_of_comments_is_not_called_empty(text: str, holds: str) -> None:
