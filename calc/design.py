@@ -1533,9 +1533,17 @@ def _header(sizing: Sizing) -> list[str]:
     if targets.smoothness is not None:  # with the digits the sentences give it (1.6000001)
         wanted.append(f"ς∞ ≥ {exact_number(targets.smoothness)}")
     at = ""
-    if sizing.vary != "kappa":
-        stick, slip = sizing.stick_slip_kappa, sizing.slip_slip_kappa
-        at = f" at κ = {kappa_text(stick)} (stick-slip), {kappa_text(slip)} (slip-slip)"
+    if sizing.vary != "kappa":  # the kappas of the families sized (--mode): not of the other
+        families = {answer.mode.slip_slip for answer in sizing.answers}
+        kappas = [
+            f"{kappa_text(kappa)} ({name})"
+            for slip_slip, kappa, name in (
+                (False, sizing.stick_slip_kappa, "stick-slip"),
+                (True, sizing.slip_slip_kappa, "slip-slip"),
+            )
+            if slip_slip in families
+        ]
+        at = f" at κ = {', '.join(kappas)}"
     return [
         motor.name + (f" ({motor.source.file})" if motor.source else ""),
         f"sizing {_NAMES[sizing.vary]} for {', '.join(wanted)}{at}",

@@ -137,6 +137,15 @@ def test_other_parameters() -> None:
     table = invoke(MOTOR, "--target-velocity", "50 mm/s", "--vary", "contact_force").stdout
     assert "sizing contact force for v̄∞ ≥ 50 mm/s at κ = 1 (stick-slip), 2 (slip-slip)" in table
     assert "F_M [N]" in table
+    # one mode sized: the kappa of its family only, not that of the other, unused
+    for mode, at in (
+        ("continuous-slip-slip", "2 (slip-slip)"),
+        ("discrete-stick-slip", "1 (stick-slip)"),
+    ):
+        table = invoke(
+            MOTOR, "--target-velocity", "50 mm/s", "--vary", "stroke", "--mode", mode
+        ).stdout
+        assert table.splitlines()[1] == f"sizing stroke for v̄∞ ≥ 50 mm/s at κ = {at}"
 
 
 def test_mode_direction_and_startup_options() -> None:
