@@ -139,13 +139,14 @@ def main() -> None:
         summary = subprocess.run(command, capture_output=True, text=True, check=False)
         parts = in_process(folder)
     median, floor_median = statistics.median(checks), statistics.median(floors)
+    goal = GOAL * args.files / 1000  # the goal's rate, start-up included
     load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     print(f"files: {args.files}; runs: {args.runs}; exit code {code}; load average {load}")
     print(f"report: {summary.stdout.splitlines()[-1]}")
     print(
         f"`inertia check` whole process: median {median:.2f} s (min {min(checks):.2f}, "
         f"max {max(checks):.2f}); {median / args.files * 1e3:.2f} ms a file; "
-        f"goal <= {GOAL * args.files / 1000:.1f} s: {'met' if median <= GOAL else 'MISSED'}"
+        f"goal <= {goal:.3g} s: {'met' if median <= goal else 'MISSED'}"
     )
     print(f"  CPU time (user + system): median {statistics.median(cpus):.2f} s")
     print(f"import floor `import typer, pydantic, ruamel.yaml, numpy`: median {floor_median:.2f} s")
