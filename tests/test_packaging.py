@@ -1,4 +1,5 @@
-"""The wheel: built from the tree, installed into a fresh venv, templates included."""
+"""The wheel: built from the tree, installed into a fresh venv, templates included; and
+what `make` sets up before it (.ci/system-packages, the venv)."""
 
 from __future__ import annotations
 
@@ -91,3 +92,37 @@ def test_the_wheel_holds_no_module_of_an_old_build(wheel: Path) -> None:
     tree = {path.relative_to(ROOT).as_posix() for path in (ROOT / "calc").rglob("*.py")}
     tree.add("calc/templates/__init__.py")  # templates/ is shipped as calc.templates
     assert {name for name in shipped if name.endswith(".py")} == tree
+
+
+def _stub_commands(folder: Path, stubs: dict[str, str]) -> dict[str, str]:
+    """An environment whose PATH finds the shell scripts ``stubs`` first."""
+    folder.mkdir()
+    for name, body in stubs.items():
+        (folder / name).write_text(f"#!/bin/sh\n{body}\n", encoding="utf-8")
+        (folder / name).chmod(0o755)
+    return {"PATH": f"{folder}:/usr/bin:/bin", "HOME": str(folder)}
+
+
+@pytest.mark.parametrize("user", ["0", "1000"])
+def test_system_packages_installs_without_questions_as_root_and_through_sudo(
+    tmp_path: Path, user: str
+) -> None:
+    """DEBIAN_FRONTEND=noninteractive was set in front of sudo, which resets the
+    environment (env_reset, its default): apt-get never saw it, and debconf could stop
+    `make test` with a question at the terminal."""
+    log = tmp_path / "apt-get.log"
+    env = _stub_commands(tmp_path / "bin", {
+        "id": f"echo {user}",
+        "sudo": 'exec env -i PATH="$PATH" "$@"',  # what env_reset keeps of the caller's
+        "dpkg-query": "exit 1",  # nothing installed
+        "apt-get": f'echo "$* DEBIAN_FRONTEND=${{DEBIAN_FRONTEND:-}}" >> {log}',
+    })  # fmt: skip
+    done = subprocess.run(
+        ["sh", str(ROOT / ".ci" / "system-packages"), "fonts-dejavu-core"],
+        capture_output=True, text=True, env=env, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    calls = log.read_text(encoding="utf-8").splitlines()
+    assert calls[0].startswith("update -qq")
+    assert calls[1].startswith("install -y -qq --no-install-recommends fonts-dejavu-core")
+    assert calls[1].endswith("DEBIAN_FRONTEND=noninteractive")
