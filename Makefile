@@ -17,10 +17,12 @@ export PIP_CONSTRAINT := $(CONSTRAINTS)
 export PIP_BUILD_CONSTRAINT := $(CONSTRAINTS)
 PIP_INSTALL := $(BIN)/python -m pip install --quiet
 
-# inertia-calc alone for the demo; its test and lint tools besides for the tests
+# inertia-calc alone for the demo; its test and lint tools besides for the tests;
+# setuptools as well as pip, as `make constraints` has them: venv's own is that of the
+# Python's release
 $(BIN)/.installed: pyproject.toml $(CONSTRAINTS)
 	$(PYTHON) -m venv $(VENV)
-	$(PIP_INSTALL) --upgrade pip
+	$(PIP_INSTALL) --upgrade pip setuptools
 	$(PIP_INSTALL) -e .
 	touch $@
 

@@ -12,7 +12,7 @@ import zipfile
 from pathlib import Path
 
 import pytest
-from conftest import PAPER_MOTOR, ROOT
+from conftest import PAPER_MOTOR, ROOT, require_tool
 
 # what a checkout holds besides its files: setuptools takes a build/ it finds as it is, so
 # that a module deleted from calc/ but still in build/lib would be in the wheel; and the
@@ -126,3 +126,25 @@ def test_system_packages_installs_without_questions_as_root_and_through_sudo(
     assert calls[0].startswith("update -qq")
     assert calls[1].startswith("install -y -qq --no-install-recommends fonts-dejavu-core")
     assert calls[1].endswith("DEBIAN_FRONTEND=noninteractive")
+
+
+@pytest.mark.slow
+def test_the_venv_make_sets_up_holds_the_constrained_versions(tmp_path: Path) -> None:
+    """`make constraints` upgrades pip and setuptools before it freezes them, the venv of
+    `make demo` and `make test` only pip: it kept the setuptools of the Python's own
+    release (65.5.0 with 3.11), not the one constrained."""
+    make = require_tool("make")
+    tree = tmp_path / "inertia-calc"
+    shutil.copytree(ROOT, tree, ignore=NOT_THE_TREE)
+    venv_folder = tmp_path / "venv"
+    subprocess.run(
+        [make, f"VENV={venv_folder}", f"PYTHON={sys.executable}", f"{venv_folder}/bin/.installed"],
+        cwd=tree, check=True, capture_output=True,
+    )  # fmt: skip
+    frozen = subprocess.run(
+        [str(venv_folder / "bin" / "python"), "-m", "pip", "freeze", "--all", "--exclude-editable"],
+        check=True, capture_output=True, text=True,
+    ).stdout.split()  # fmt: skip
+    constraints = (ROOT / ".ci" / "constraints.txt").read_text(encoding="utf-8").splitlines()
+    assert {"pip", "setuptools"} <= {line.split("==")[0] for line in frozen}
+    assert set(frozen) - set(constraints) == set()
