@@ -19,8 +19,12 @@ PIP_INSTALL := $(BIN)/python -m pip install --quiet
 
 # inertia-calc alone for the demo; its test and lint tools besides for the tests;
 # setuptools as well as pip, as `make constraints` has them: venv's own is that of the
-# Python's release
+# Python's release. Debian ships venv's ensurepip apart (python3.11-venv for its Python
+# 3.11), installed here where it is missing.
 $(BIN)/.installed: pyproject.toml $(CONSTRAINTS)
+	@version=$$($(PYTHON) -c 'import sysconfig; print(sysconfig.get_python_version())') && \
+		{ $(PYTHON) -c 'import ensurepip' 2>/dev/null || \
+		  sh .ci/system-packages "python$$version-venv"; }
 	$(PYTHON) -m venv $(VENV)
 	$(PIP_INSTALL) --upgrade pip setuptools
 	$(PIP_INSTALL) -e .

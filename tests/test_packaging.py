@@ -148,3 +148,32 @@ def test_the_venv_make_sets_up_holds_the_constrained_versions(tmp_path: Path) ->
     constraints = (ROOT / ".ci" / "constraints.txt").read_text(encoding="utf-8").splitlines()
     assert {"pip", "setuptools"} <= {line.split("==")[0] for line in frozen}
     assert set(frozen) - set(constraints) == set()
+
+
+def test_make_installs_venvs_ensurepip_where_debian_left_it_out(tmp_path: Path) -> None:
+    """Debian's python3 comes without ensurepip (python3.11-venv has it): on a fresh
+    machine `python3 -m venv` failed, and `make demo` and `make test` with it, though
+    the README has `make` install the Debian packages it needs."""
+    make = require_tool("make")
+    log = tmp_path / "apt-get.log"
+    env = _stub_commands(tmp_path / "bin", {
+        "python3": f"""case "$*" in
+            *ensurepip*) exit 1 ;;  # as without python3.X-venv
+            "-m venv"*) echo venv >> {log}; exit 3 ;;  # stop there
+            *) exec {sys.executable} "$@" ;;
+        esac""",
+        "id": "echo 0",
+        "dpkg-query": "exit 1",
+        "apt-get": f'echo "$*" >> {log}',
+    })  # fmt: skip
+    venv_folder = tmp_path / "venv"
+    done = subprocess.run(
+        [make, f"VENV={venv_folder}", "PYTHON=python3", f"{venv_folder}/bin/.installed"],
+        cwd=ROOT, capture_output=True, text=True, env=env, check=False,
+    )  # fmt: skip
+    assert done.returncode != 0  # the venv stub stops it
+    calls = log.read_text(encoding="utf-8").splitlines()
+    package = f"python{sysconfig.get_python_version()}-venv"
+    assert calls[1].startswith("install -y"), calls
+    assert calls[1].endswith(f" {package}"), calls
+    assert calls[2].startswith("venv"), calls
