@@ -123,6 +123,9 @@ def main() -> None:
     parser.add_argument("--files", type=int, default=1000)
     parser.add_argument("--runs", type=int, default=5)
     args = parser.parse_args()
+    for option in ("files", "runs"):
+        if getattr(args, option) < 1:
+            parser.error(f"--{option} must be 1 or more")
     inertia = shutil.which("inertia", path=str(Path(sys.executable).parent)) or "inertia"
     with tempfile.TemporaryDirectory() as temporary:
         folder = Path(temporary)

@@ -177,8 +177,9 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=1, help="runs of each batch (median shown)")
     parser.add_argument("--without-harfbuzz-subset", action="store_true")
     args = parser.parse_args()
-    if args.runs < 1:
-        parser.error("--runs must be 1 or more")
+    for option in ("motors", "runs"):
+        if getattr(args, option) < 1:
+            parser.error(f"--{option} must be 1 or more")
     os.environ.setdefault("SOURCE_DATE_EPOCH", "1700000000")
     from calc.report.batch import default_jobs
 

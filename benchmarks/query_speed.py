@@ -31,6 +31,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=21)
     args = parser.parse_args()
+    if args.runs < 1:
+        parser.error("--runs must be 1 or more")
     inertia = shutil.which("inertia", path=str(Path(sys.executable).parent)) or "inertia"
     query = [inertia, "modes", str(MOTOR), "--format", "json"]
     floor = [sys.executable, "-c", "import typer, pydantic, ruamel.yaml, pint"]

@@ -178,6 +178,9 @@ def main() -> None:
     parser.add_argument("--periods", type=int, default=60)
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
+    for option in ("periods", "repeat"):
+        if getattr(args, option) < 1:
+            parser.error(f"--{option} must be 1 or more")
     motor = load_motor(MOTOR)
     acc = motor.accelerations()
     stroke = float(motor.stroke)

@@ -63,7 +63,12 @@ def main() -> None:
     parser.add_argument("--cases", default=",".join(CASES))
     parser.add_argument("--code", type=Path, nargs="*", default=[], metavar="DIR")
     args = parser.parse_args()
+    if args.runs < 1:
+        parser.error("--runs must be 1 or more")
     names = args.cases.split(",")
+    for name in names:
+        if name not in CASES:
+            parser.error(f"--cases: no case {name!r}; the cases are {', '.join(CASES)}")
     codes = [ROOT, *(path.resolve() for path in args.code)]
     walls: dict[tuple[str, Path], list[float]] = {(n, c): [] for n in names for c in codes}
     cpus: dict[tuple[str, Path], list[float]] = {(n, c): [] for n in names for c in codes}

@@ -82,6 +82,9 @@ def main() -> None:
     parser.add_argument("--kappas", type=int, default=1_000_000)
     parser.add_argument("--loop-kappas", type=int, default=100_000)
     args = parser.parse_args()
+    for option in ("kappas", "loop_kappas"):
+        if getattr(args, option) < 1:
+            parser.error(f"--{option.replace('_', '-')} must be 1 or more")
     motor = load_motor(MOTOR)
     acc = motor.accelerations()
     kappas = np.linspace(0.01, 10.0, args.kappas)

@@ -68,6 +68,9 @@ def main() -> None:
     parser.add_argument("--phases", type=int, default=48, help="reference grid: phases")
     parser.add_argument("--limits", type=int, default=9, help="limits F from 300 Hz to 50 kHz")
     args = parser.parse_args()
+    for option in ("ratios", "phases", "limits"):
+        if getattr(args, option) < 1:
+            parser.error(f"--{option} must be 1 or more")
 
     shortfalls = []
     for path in sorted((ROOT / "motors").glob("*.yaml")):
