@@ -63,9 +63,9 @@ coverage: system-packages-test $(BIN)/.installed-test
 constraints: export PIP_CONSTRAINT :=
 constraints: export PIP_BUILD_CONSTRAINT :=
 constraints:
-	set -e; new=$$(mktemp -d); $(PYTHON) -m venv $$new; \
+	set -e; new=$$(mktemp -d); trap 'rm -rf "$$new"' EXIT; $(PYTHON) -m venv $$new; \
 	$$new/bin/python -m pip install --quiet --upgrade pip setuptools; \
 	$$new/bin/python -m pip install --quiet -e '.[test]'; \
 	{ grep '^#' $(CONSTRAINTS); $$new/bin/python -m pip freeze --all --exclude-editable; } \
 		> $$new/c.txt; \
-	mv $$new/c.txt $(CONSTRAINTS); rm -rf $$new
+	mv $$new/c.txt $(CONSTRAINTS)

@@ -3,6 +3,7 @@ what `make` sets up before it (.ci/system-packages, the venv)."""
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -177,3 +178,26 @@ def test_make_installs_venvs_ensurepip_where_debian_left_it_out(tmp_path: Path) 
     assert calls[1].startswith("install -y"), calls
     assert calls[1].endswith(f" {package}"), calls
     assert calls[2].startswith("venv"), calls
+
+
+def test_make_constraints_that_fails_leaves_no_venv_behind(tmp_path: Path) -> None:
+    """The venv of `make constraints` (some 700 MB) was removed only after it had
+    succeeded: each failed install left one in the temporary folder."""
+    make = require_tool("make")
+    tree = tmp_path / "inertia-calc"
+    shutil.copytree(ROOT, tree, ignore=NOT_THE_TREE)
+    temporary = tmp_path / "tmp"
+    temporary.mkdir()
+    failing = tmp_path / "python"  # makes the venv without pip, whose install then fails
+    failing.write_text(f'#!/bin/sh\nexec {sys.executable} "$@" --without-pip\n')
+    failing.chmod(0o755)
+    done = subprocess.run(
+        [make, "constraints", f"PYTHON={failing}"],
+        cwd=tree, capture_output=True, text=True, check=False,
+        env={**os.environ, "TMPDIR": str(temporary)},
+    )  # fmt: skip
+    assert done.returncode != 0
+    assert list(temporary.iterdir()) == []
+    assert (tree / ".ci" / "constraints.txt").read_bytes() == (
+        ROOT / ".ci" / "constraints.txt"
+    ).read_bytes()
