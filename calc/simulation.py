@@ -31,10 +31,13 @@ backwards).
 The slider's velocity at the start of a period is the whole state that matters (friction
 depends on the relative velocity only, and the rod repeats every period), so the
 periodic steady state is the fixed point of the period map v_S(start) -> v_S(end).
-This map is monotone and never expanding (two sliders driven by the same rod can meet
-but not cross), so the fixed point is found reliably by Brent's method on a bracket
-from the periods simulated from rest (extrapolated by Aitken's method): v̄∞ is the mean
-velocity of that periodic motion, to rounding.
+This map is monotone (two sliders driven by the same rod can meet but not cross). It
+does not expand while the slider slides, or where mu_0 = mu_d, but where a stick begins
+it can, and jump: a slider that just reaches the rod's velocity takes the rod's
+acceleration, up to a0+ (down to a0-), one that just misses slides on at ad+ (ad-); so
+there may be more than one fixed point. The fixed point is found by Brent's method on a
+bracket from the periods simulated from rest (extrapolated by Aitken's method), beyond
+the last of them: v̄∞ is the mean velocity of that periodic motion, to rounding.
 
 Results are in the frame of travel: for the negative direction pass the accelerations
 of the mirrored motor (``motor.accelerations("negative")``, gamma -> -gamma).
@@ -675,7 +678,7 @@ def steady_state(simulator: Simulator, starts: ArrayLike, end: float) -> Steady:
             reach *= 2.0
             far = v_n + reach
             g_far = gain(far)
-        else:  # pragma: no cover - the map is never expanding, so this cannot be reached
+        else:  # pragma: no cover - beyond the rod's speeds the gain changes sign
             raise RuntimeError("no periodic steady state found")
         fixed = far if abs(g_far) <= tolerance else brent(gain, v_n, far, g_n, g_far, 1e-15 * scale)
     stats = simulator.run(1, fixed, record=False)[0]

@@ -596,6 +596,24 @@ def test_the_fixed_point_is_where_the_periods_go(mode: Mode) -> None:
     assert stats.start_velocity[-1] == pytest.approx(steady.start_velocity, abs=REL * 0.1)
 
 
+def test_the_period_map_jumps_where_a_stick_begins() -> None:
+    """The period map is monotone but can expand, which the README denied: where a
+    stick first appears (the fastest two-sine of the paper's motor at 5 kHz) a start
+    3.7e-15 m/s faster ends 1.3e-6 m/s faster, the slider sticking to the rod at up to
+    a0+ instead of sliding at ad+; the fixed point is that of the motion that sticks."""
+    signal = two_sine_signal(25e-6, 2500.0, 0.24948659986712068, -3.024184817741421)
+    simulator = Simulator(signal, PAPER)
+    stats = simulator.run(190, record=False)[0]
+    starts = stats.start_velocity
+    before, after = starts[182] - starts[181], starts[183] - starts[182]  # periods 182-184
+    assert 0.0 < before < 1e-14 < 1e-6 < after
+    assert stats.stuck_time[181] == 0.0 < stats.stuck_time[182]
+    assert simulator.period_map(starts[182]) - simulator.period_map(starts[181]) > 1e8 * before
+    steady = periodic_motion(signal, PAPER)
+    assert steady.stick_fraction > 0.0
+    assert steady.start_velocity == pytest.approx(starts[-1], abs=1e-15)
+
+
 def test_a_finite_pullback_approaches_the_ideal_signal() -> None:
     mode = Mode.DISCRETE_STICK_SLIP
     ideal = simulate(ideal_signal(mode, 25e-6, PAPER[0], *PAPER[2:]), PAPER)
