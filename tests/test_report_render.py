@@ -222,6 +222,14 @@ def test_the_fetcher_fetches_data_urls_only(tmp_path: Path) -> None:
     assert images(render_pdf(html)) == 0
 
 
+def test_the_upper_bound_cites_the_section_that_states_it(paper_html: str) -> None:
+    """The paper says the ideal modes bound real motors in section 4.6 (and its abstract);
+    the note cited section 4.7, its limitations, which does not say so."""
+    note = "upper bounds for a real motor in the same mode (section 4.6)."
+    assert note in paper_html
+    assert "(section 4.7)" not in paper_html
+
+
 def test_the_same_input_gives_the_same_html(paper_motor, paper_html: str) -> None:  # type: ignore[no-untyped-def]
     again = render_html(build_datasheet(paper_motor, date=DATE))
     assert again == paper_html
