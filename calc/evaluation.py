@@ -247,8 +247,10 @@ def check_modes(modes: Iterable[Mode | str]) -> tuple[Mode, ...]:
 
 
 def _limits(motor: Motor, rod_acceleration: float, period: float) -> LimitCheck | None:
+    """The operating point against the actuator's limits; None where the file sets none:
+    no section, ``actuator:`` with nothing under it, or ``actuator: {}`` alike."""
     actuator = motor.actuator
-    if actuator is None:
+    if actuator is None or (actuator.max_frequency is None and actuator.max_acceleration is None):
         return None
     return LimitCheck(
         frequency_ok=None

@@ -329,6 +329,21 @@ def test_modes_table_of_an_actuator_section_that_sets_no_limit(tmp_path: Path) -
     assert re.search(r"within limits( +yes){4}\n", table)
 
 
+def test_modes_json_of_an_actuator_section_that_sets_no_limit(tmp_path: Path) -> None:
+    """``actuator: {}`` and ``actuator:`` with nothing under it both set no limit, as a file
+    without the section does, and give the same JSON: each mode of ``actuator: {}`` had
+    "within_limits" with two nulls, where the other two had no such key."""
+    text = (ROOT / "motors" / "vertical-lift.yaml").read_text(encoding="utf-8")
+    start, end = text.index("actuator:"), text.index("requirements:")
+    motor = tmp_path / "lift.yaml"
+    outputs = []
+    for section in ("", "actuator:\n", "actuator: {}\n"):
+        motor.write_text(text[:start] + section + text[end:])
+        outputs.append(json.loads(invoke("modes", str(motor), "--format", "json").stdout))
+    assert all("within_limits" not in mode for mode in outputs[2]["modes"]), outputs[2]
+    assert outputs[0] == outputs[1] == outputs[2]
+
+
 def test_modes_markdown_names_the_fastest_mode_within_the_actuator_limits(tmp_path: Path) -> None:
     """The Markdown marked the modes beyond the actuator limits, but, unlike the table,
     never named the fastest mode within them, nor said that none is."""
