@@ -935,6 +935,29 @@ def test_the_help_says_what_the_options_of_modes_and_sweep_take() -> None:
     assert "the table, the Markdown and the CSV (JSON keeps the paper's order" in modes
 
 
+@pytest.mark.parametrize("columns", ["80", "120"])
+def test_the_examples_of_the_help_are_not_broken_by_the_width(columns: str) -> None:
+    """An example longer than the help was wrapped at its width with nothing to mark it,
+    so that `--plot` and `steps.png` came on two lines: copied, the first ran without the
+    file's name. Long ones are continued with a backslash, within 80 columns."""
+    import typer
+
+    for command in typer.main.get_command(app).commands:  # type: ignore[attr-defined]
+        result = runner.invoke(app, [command, "--help"], env={"COLUMNS": columns})
+        assert result.exit_code == 0
+        examples = 0
+        previous = ""  # the line above: an example's, or blank
+        for line in result.stdout.partition("Examples:")[2].splitlines():
+            line = line.rstrip()
+            if re.match(r"   \S", line) and not previous:
+                examples += 1  # an example, below a blank line
+            elif previous and line:  # the line after one of an example's
+                assert previous.endswith(" \\"), (command, previous, line)
+                assert line.startswith("     "), (command, line)
+            previous = line if line.startswith("   ") else ""
+        assert examples, command
+
+
 def test_the_help_shows_no_type_for_a_switch() -> None:
     """`--force` takes no value; typer would show it as `--force <bool>`."""
     import typer

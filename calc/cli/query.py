@@ -289,7 +289,8 @@ MODES_EPILOG = """Examples:
 
   inertia modes motors/hunstig2013.yaml --slip-kappa 4 --rank-by startup
 
-  inertia modes motors/hunstig2013.yaml --format json | jq '.modes[0].velocity'
+  inertia modes motors/hunstig2013.yaml --format json \\
+    | jq '.modes[0].velocity'
 
 Tables are in µs, µm and mm/s; JSON and CSV in SI base units. Ranks are shared by \
 modes whose values agree to 1e-9 (relative)."""

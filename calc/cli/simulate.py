@@ -96,16 +96,18 @@ SignalOption = choice(
 
 SIMULATE_EPILOG = """Examples:
 
-  inertia simulate motors/hunstig2013.yaml --mode continuous-slip-slip --kappa 4
+  inertia simulate motors/hunstig2013.yaml --mode continuous-slip-slip \\
+    --kappa 4
 
-  inertia simulate motors/hunstig2013.yaml --mode discrete-stick-slip --signal pullback \
---pullback-time 20us --plot steps.png
+  inertia simulate motors/hunstig2013.yaml --mode discrete-stick-slip \\
+    --signal pullback --pullback-time 20us --plot steps.png
 
-  inertia simulate motors/hunstig2013.yaml --mode continuous-slip-slip --signal fourier \
---harmonics 5 --format json
+  inertia simulate motors/hunstig2013.yaml --mode continuous-slip-slip \\
+    --signal fourier --harmonics 5 --format json
 
-  inertia simulate motors/hunstig2013.yaml --mode continuous-slip-slip --signal two-sine \
---frequency 2.5kHz --ratio 0.25 --phase -175deg --format csv > motion.csv
+  inertia simulate motors/hunstig2013.yaml --mode continuous-slip-slip \\
+    --signal two-sine --frequency 2.5kHz --ratio 0.25 --phase -175deg \\
+    --format csv > motion.csv
 
 Signals: 'ideal' is the mode's signal of section 4 (parabola, instantaneous pull-back, \
 the discrete modes' rest) and is compared with table 2; 'pullback' returns the rod in \
@@ -538,7 +540,8 @@ STUDY_EPILOG = """Examples:
 
   inertia study motors/hunstig2013.yaml --max-frequency 5kHz
 
-  inertia study motors/hunstig2013.yaml --max-frequency 5kHz --plot study.svg --format json
+  inertia study motors/hunstig2013.yaml --max-frequency 5kHz \\
+    --plot study.svg --format json
 
 With a limit F on the highest harmonic, a signal of N harmonics has its fundamental at \
 F/N. For each mode and N the Fourier series of the mode's ideal signal of period N/F \

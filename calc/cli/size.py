@@ -47,9 +47,11 @@ SIZE_EPILOG = """Examples:
 
   inertia size motors/hunstig2013.yaml --target-velocity 50mm/s
 
-  inertia size motors/hunstig2013.yaml --target-velocity 100mm/s --max-startup-time 2ms
+  inertia size motors/hunstig2013.yaml --target-velocity 100mm/s \\
+    --max-startup-time 2ms
 
-  inertia size motors/hunstig2013.yaml --target-velocity 50mm/s --vary stroke --format json
+  inertia size motors/hunstig2013.yaml --target-velocity 50mm/s \\
+    --vary stroke --format json
 
 For each mode: the least demanding value of the varied parameter that meets every target \
 -- the smallest kappa (drive acceleration), stroke or contact force, or the heaviest \
