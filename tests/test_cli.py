@@ -972,6 +972,18 @@ def test_the_help_shows_no_type_for_a_switch() -> None:
     assert re.search(r"--force +Replace files", invoke("datasheet", "--help").stdout)
 
 
+def test_the_help_shows_no_python_type_for_an_argument() -> None:
+    """An argument's name says what it takes; typer added Python's type beside it:
+    `MOTOR.yaml|DIR ... <list[Path]>`, `MOTOR.yaml <path>`, `NAME <str>`."""
+    import typer
+
+    for command in typer.main.get_command(app).commands:  # type: ignore[attr-defined]
+        shown = invoke(command, "--help").stdout
+        assert not re.search(r"<(path|str|list\[\w+\])>", shown), command
+    assert re.search(r"\* +MOTOR\.yaml\|DIR \.\.\. +Motor files", invoke("datasheet", "-h").stdout)
+    assert re.search(r"\* +NAME +The motor's name", invoke("new", "-h").stdout)
+
+
 @pytest.mark.parametrize(
     ("command", "description"),
     [

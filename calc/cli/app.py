@@ -230,10 +230,13 @@ EMPTY_VALUE = "is empty; give a value (an empty text is no file, folder or numbe
 
 def _untyped_flags(params: list[Any]) -> list[Any]:
     """``params``, with no type shown in the help for a flag (typer shows ``<bool>``, as
-    if it took a value: ``--force <bool>``)."""
+    if it took a value: ``--force <bool>``), nor for an argument, which its name says
+    (typer showed Python's: ``MOTOR.yaml|DIR ... <list[Path]>``, ``NAME <str>``)."""
     for param in params:
         if getattr(param, "is_flag", False) and param.metavar is None:
             param.metavar = ""
+        if param.param_type_name == "argument" and param.metavar is not None:
+            param.display_type_rich = lambda ctx: None
     return params
 
 
