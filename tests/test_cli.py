@@ -972,6 +972,17 @@ def test_the_help_shows_no_type_for_a_switch() -> None:
     assert re.search(r"--force +Replace files", invoke("datasheet", "--help").stdout)
 
 
+def test_the_help_of_schema_says_what_its_example_is_for() -> None:
+    """It said 'The stored copy in schema/ is regenerated so after a change', which does
+    not read as a sentence."""
+    shown = " ".join(invoke("schema", "--help").stdout.split())
+    assert "regenerated so" not in shown
+    assert (
+        "This regenerates the stored copy in schema/, as is done after any change of the "
+        "file format." in shown
+    )
+
+
 def test_the_help_shows_no_python_type_for_an_argument() -> None:
     """An argument's name says what it takes; typer added Python's type beside it:
     `MOTOR.yaml|DIR ... <list[Path]>`, `MOTOR.yaml <path>`, `NAME <str>`."""

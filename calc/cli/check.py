@@ -80,7 +80,8 @@ SCHEMA_EPILOG = """Examples:
 
   inertia schema > schema/motor.schema.json
 
-The stored copy in schema/ is regenerated so after a change of the file format. Editors \
+This regenerates the stored copy in schema/, as is done after any change of the file \
+format. Editors \
 that use the YAML language server (VS Code's YAML extension, Neovim, Helix, \
 ...) read it when a motor file starts with the line \
 '# yaml-language-server: $schema=PATH-OR-URL'. The schema checks keys, types and that \
