@@ -958,6 +958,46 @@ def test_the_examples_of_the_help_are_not_broken_by_the_width(columns: str) -> N
         assert examples, command
 
 
+def _choice_cells(help_text: str) -> dict[str, str]:
+    """The cell of choices ('<a | b>') of each option in a help's panel, its lines joined
+    by a space: the text between the choices' column and the help's, line by line."""
+    lines = help_text.splitlines()
+    cells = {}
+    for number, line in enumerate(lines):
+        option = re.match(r"│\s*\*?\s*(--[\w-]+)[^<│]*<", line)
+        if option is None:
+            continue
+        start = option.end() - 1
+        after = re.search(r"[>|]\s{2,}\S", line[start:])  # the help's column, past it
+        end = start + (after.end() - 1 if after else len(line) - start - 1)
+        parts = [line[start:end].strip()]
+        for below in lines[number + 1 :]:
+            if below[:start].strip("│ ") or not below[start:end].strip():
+                break
+            parts.append(below[start:end].strip())
+        cells[option[1]] = " ".join(parts)
+    return cells
+
+
+@pytest.mark.parametrize("columns", ["100", "120"])
+def test_the_choices_of_an_option_wrap_between_choices(columns: str) -> None:
+    """The choices of an option were one word to the help's layout, and wrapped within a
+    choice: '<table|json|csv|markdo' 'wn>' at 80 columns, '--mode's at 120. Spaced, they
+    wrap between choices and each stands whole (at 80 columns, one longer than the
+    column, 'continuous-stick-slip', still cannot)."""
+    import typer
+
+    for name, command in typer.main.get_command(app).commands.items():  # type: ignore[attr-defined]
+        result = runner.invoke(app, [name, "--help"], env={"COLUMNS": columns})
+        assert result.exit_code == 0
+        cells = _choice_cells(result.stdout)
+        for param in command.params:
+            descriptor = getattr(param, "type_descriptor", None)
+            if param.metavar is None and getattr(descriptor, "is_choice", False):
+                choices = " | ".join(str(choice.value) for choice in descriptor.choices)
+                assert cells[max(param.opts, key=len)] == f"<{choices}>", name
+
+
 def test_the_help_shows_no_type_for_a_switch() -> None:
     """`--force` takes no value; typer would show it as `--force <bool>`."""
     import typer

@@ -291,7 +291,7 @@ def test_the_readme_names_the_options_of_each_command(command: str) -> None:
             assert name in every, f"{command}: the README lists {name}, which is no option"
             if not metavar[:1].isupper():
                 continue  # the choices, as written, or no value
-            takes = re.search(rf"{re.escape(name)}(?: -[a-zA-Z])? (\S+)", help_text)
+            takes = re.search(rf"{re.escape(name)}(?: -[a-zA-Z])? (<[^<>]*>|\S+)", help_text)
             assert takes, f"{command} {name}: not in --help"
             if not (takes[1].startswith("<") and "|" in takes[1]):  # else --help lists choices
                 assert takes[1] == metavar, f"{command} {name}: README {metavar}, --help {takes[1]}"

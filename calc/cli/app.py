@@ -231,13 +231,25 @@ EMPTY_VALUE = "is empty; give a value (an empty text is no file, folder or numbe
 def _untyped_flags(params: list[Any]) -> list[Any]:
     """``params``, with no type shown in the help for a flag (typer shows ``<bool>``, as
     if it took a value: ``--force <bool>``), nor for an argument, which its name says
-    (typer showed Python's: ``MOTOR.yaml|DIR ... <list[Path]>``, ``NAME <str>``)."""
+    (typer showed Python's: ``MOTOR.yaml|DIR ... <list[Path]>``, ``NAME <str>``); and
+    with the choices of an option spaced, ``<table | json | csv | markdown>``, so that a
+    narrow help wraps them between choices, not within one (``<table|json|csv|markdo``,
+    ``wn>`` at 80 columns)."""
     for param in params:
         if getattr(param, "is_flag", False) and param.metavar is None:
             param.metavar = ""
         if param.param_type_name == "argument" and param.metavar is not None:
             param.display_type_rich = lambda ctx: None
+        choices = getattr(getattr(param, "type_descriptor", None), "is_choice", False)
+        if param.param_type_name == "option" and param.metavar is None and choices:
+            typed = param.display_type_rich
+            param.display_type_rich = lambda ctx, typed=typed: _spaced(typed(ctx))
     return params
+
+
+def _spaced(choices: str | None) -> str | None:
+    """'<a|b>' as '<a | b>': choices that wrap between them."""
+    return None if choices is None else choices.replace("|", " | ")
 
 
 def _file_like(word: str) -> bool:
