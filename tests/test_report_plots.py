@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import io
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -183,7 +184,8 @@ def test_kappa_figure_regions_and_operating_points(paper_motor) -> None:  # type
     assert region.get_x() == 0
     assert region.get_width() == 1
     points = [line for line in velocity_axes.lines if line.get_marker() == "o"]
-    shown = sorted((float(p.get_xdata()[0]), float(p.get_ydata()[0])) for p in points)
+    rings = [p for p in points if p.get_markerfacecolor() == "none"]
+    shown = sorted((float(p.get_xdata()[0]), float(p.get_ydata()[0])) for p in rings)
     expected = sorted((r.kappa, r.velocity / 1e-3) for e in (positive, negative) for r in e.modes)
     np.testing.assert_allclose(shown, expected)
     dashed = [line for line in velocity_axes.lines if line.get_linestyle() == "--"]
@@ -191,6 +193,28 @@ def test_kappa_figure_regions_and_operating_points(paper_motor) -> None:  # type
     texts = [t.get_text() for ax in figure.axes for t in ax.texts]
     assert "stick-slip (κ ≤ 1)" in texts
     assert "slip-slip (κ > 1)" in texts
+
+
+def test_close_operating_points_show_each() -> None:
+    """The vertical lift's four stick-slip points of figure 11 lie within 0.7 ms, their
+    circles overlapping: every ring is drawn over every circle's white, none hidden."""
+    from matplotlib.figure import Figure
+
+    from calc import load_motor
+
+    lift = load_motor(Path(__file__).parent.parent / "motors" / "vertical-lift.yaml")
+    evaluations = [evaluate(lift), evaluate(lift, direction="negative")]
+    kappas = np.linspace(0.05, 4, 50)
+    sweeps = [sweep(lift, kappas), sweep(lift, kappas, direction="negative")]
+    figure = Figure(figsize=(7, 6))
+    plots.draw_kappa(figure, sweeps, evaluations)
+    startup_axes = figure.axes[1]
+    points = [line for line in startup_axes.lines if line.get_marker() == "o"]
+    drawn = [p for _, p in sorted(enumerate(points), key=lambda ip: (ip[1].get_zorder(), ip[0]))]
+    rings = [i for i, p in enumerate(drawn) if p.get_markerfacecolor() == "none"]
+    whites = [i for i, p in enumerate(drawn) if p.get_markerfacecolor() != "none"]
+    assert len(rings) == 8  # four modes, two directions
+    assert max(whites) < min(rings)
 
 
 def test_decades_hold_the_border_of_the_families() -> None:
@@ -506,6 +530,14 @@ def test_a_run_of_marks_ends_where_the_drawing_could_change(between: str, merged
 def test_marks_are_not_merged_where_they_could_draw_otherwise(case: dict[str, str]) -> None:
     lean = two_marks(**case)
     assert MERGED.split(" fill=")[0] not in lean
+
+
+def test_unfilled_marks_are_merged_too() -> None:
+    """The rings of the operating points (a face of "none", fill-opacity 0) paint
+    nothing inside: they are merged as the opaque marks are."""
+    lean = two_marks(use='fill="#000" fill-opacity="0"')
+    assert "<use" not in lean
+    assert '<path d="M 1 2 L -1.5 2.5 M 20 2 L 17.5 2.5" fill="#000" fill-opacity="0"' in lean
 
 
 def test_the_markers_attributes_win_over_the_uses() -> None:

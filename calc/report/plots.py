@@ -286,7 +286,7 @@ def _styles_as_attributes(root: Any, svg_ns: str) -> None:
 
 # What a <use> of a marker may carry to be merged with others: x, y and attributes that
 # are inherited by the marker and paint it opaquely (no transform, clip, opacity, dash,
-# fill rule).
+# fill rule), or, as an unfilled marker's fill-opacity of 0, not at all.
 _MERGEABLE = frozenset(
     {"x", "y", "fill", "stroke", "stroke-width", "stroke-linejoin", "stroke-linecap",
      "stroke-miterlimit"}
@@ -401,7 +401,10 @@ def _markers_as_paths(root: Any, svg_ns: str) -> None:
     def mark(use: Any) -> tuple[tuple[Any, ...], str, Box, dict[str, str]] | None:
         """(what a run shares, the marker placed, its box, the path's attributes)."""
         attrib = {k: v for k, v in use.attrib.items() if k != href}
-        if use.tag != f"{svg_ns}use" or use.get(href) not in markers or attrib.keys() - _MERGEABLE:
+        others = attrib.keys() - _MERGEABLE
+        if attrib.get("fill-opacity") == "0":  # unfilled (matplotlib's face "none")
+            others -= {"fill-opacity"}  # paints nothing inside, wherever the marks lie
+        if use.tag != f"{svg_ns}use" or use.get(href) not in markers or others:
             return None
         outline, own = markers[use.get(href)]
         merged = attrib | own
@@ -671,17 +674,8 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
                     zorder=3,
                 )
             for result in evaluation.modes:
-                ax.plot(
-                    result.kappa,
-                    getattr(result, field) / factor,
-                    ls="none",
-                    marker="o",
-                    ms=4.5,
-                    mfc="white",
-                    mew=1.2,
-                    mec=FAMILY_COLOURS[result.mode.continuous],
-                    zorder=4,
-                )
+                colour = FAMILY_COLOURS[result.mode.continuous]
+                _operating_point(ax, result.kappa, getattr(result, field) / factor, colour)
         ax.set_ylabel(label)
         _title(ax, title)
         if log:
@@ -718,6 +712,15 @@ def draw_kappa(figure: Figure, sweeps: Sequence[Sweep], evaluations: Sequence[Ev
         columnspacing=1.6,
         borderaxespad=0,
     )
+
+
+def _operating_point(axes: Axes, kappa: float, value: float, colour: str) -> None:
+    """A circle at an operating point: white inside, over the curves, and its ring over
+    every circle's white, so that circles of close points (both directions' at kappa 1
+    in figure 11) show each, where the white of the one drawn later hid the other."""
+    for face, edge, zorder in (("white", "white", 4), ("none", colour, 5)):
+        axes.plot(kappa, value, ls="none", marker="o", ms=4.5, mfc=face, mec=edge, mew=1.2,
+                  zorder=zorder)  # fmt: skip
 
 
 def _spans_decades(series: Sequence[FloatArray]) -> bool:
