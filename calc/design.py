@@ -28,7 +28,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from calc.accelerations import incline
-from calc.errors import InputError, shortened
+from calc.errors import InputError, not_one_of, shortened
 from calc.evaluation import (
     DEFAULT_Q,
     LimitCheck,
@@ -212,8 +212,7 @@ def check_vary(motor: Motor, vary: str, field: str = "vary") -> Vary:
                     field=field,
                 )
             return known
-    given = shortened(repr(vary))
-    raise InputError.single(f"{given} is not one of {', '.join(VARIES)}", field=field)
+    raise not_one_of(vary, VARIES, field)
 
 
 @dataclass(frozen=True)

@@ -261,3 +261,12 @@ class InputError(Exception):
     ) -> InputError:
         """An error of one problem."""
         return cls([Problem(message, file, line, column, field)])
+
+
+def not_one_of(value: object, choices: Iterable[str], field: str) -> InputError:
+    """The error for ``value``, given in Python, that is none of ``choices``: named as
+    given, a text quoted and None as None (not as the text 'None', which the caller did
+    not write)."""
+    return InputError.single(
+        f"{shortened(repr(value))} is not one of {', '.join(choices)}", field=field
+    )

@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from calc.accelerations import Accelerations
-from calc.errors import InputError, shortened
+from calc.errors import InputError, not_one_of, shortened
 from calc.modes import (
     MAX_KAPPA,
     MIN_KAPPA,
@@ -197,8 +197,7 @@ def check_direction(direction: str, field: str = "direction") -> Direction:
     for known in DIRECTIONS:
         if direction == known:
             return known
-    given = shortened(repr(direction))  # None as None, not as the text 'None'
-    raise InputError.single(f"{given} is not one of positive, negative", field=field)
+    raise not_one_of(direction, DIRECTIONS, field)
 
 
 def check_criterion(criterion: str, field: str = "startup_criterion") -> Criterion:
@@ -206,8 +205,7 @@ def check_criterion(criterion: str, field: str = "startup_criterion") -> Criteri
     for known in CRITERIA:
         if criterion == known:
             return known
-    given = shortened(repr(criterion))
-    raise InputError.single(f"{given} is not one of paper, exact", field=field)
+    raise not_one_of(criterion, CRITERIA, field)
 
 
 def check_kappa(mode: Mode, kappa: float, field: str) -> float:
