@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from calc.errors import InputError, Problem, describe, shortened
+from calc.errors import InputError, Problem, describe, not_one_of, shortened
 from calc.evaluation import (
     DEFAULT_Q,
     ModeResult,
@@ -248,7 +248,7 @@ def _checked_kind(kind: str) -> SignalType:
     for known in SIGNAL_TYPES:
         if kind == known:
             return known
-    raise InputError.single(f"'{kind}' is not one of {', '.join(SIGNAL_TYPES)}", field="--signal")
+    raise not_one_of(kind, SIGNAL_TYPES, "--signal")
 
 
 def check_signal(motor: Motor, spec: SignalSpec) -> SignalSpec:

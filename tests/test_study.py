@@ -852,6 +852,9 @@ def test_a_two_sine_that_moves_nothing_is_not_called_the_fastest() -> None:
         (SignalSpec("two-sine", phase=math.nan), "--phase: nan is not a finite number"),
         (SignalSpec("ideal", harmonics=5), "--harmonics: applies to the fourier signal"),
         (SignalSpec("square"), "--signal: 'square' is not one of ideal, pullback"),  # type: ignore[arg-type]
+        # named as given: not the text '5', nor 'x'y' quoted about its own quote
+        (SignalSpec(5), "--signal: 5 is not one of ideal, pullback"),  # type: ignore[arg-type]
+        (SignalSpec("x'y"), '--signal: "x\'y" is not one of ideal, pullback'),  # type: ignore[arg-type]
     ],
     ids=[
         "no-harmonics",
@@ -862,6 +865,8 @@ def test_a_two_sine_that_moves_nothing_is_not_called_the_fastest() -> None:
         "nan-phase",
         "harmonics-of-ideal",
         "unknown-type",
+        "number-type",
+        "quoted-type",
     ],
 )
 def test_a_signal_built_by_hand_is_checked_as_signal_spec_checks_one(
