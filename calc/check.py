@@ -196,9 +196,7 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
             for file in files:
                 if file != entry and os.path.islink(file) and identity(file) in own:
                     continue
-                key = identity(file)
-                if key not in seen:  # a file below two of the paths, or linked to, once
-                    seen.add(key)
+                if _first_time(seen, file):  # a file below two of the paths, or linked to, once
                     results.append(check_file(file))
         return results
 
@@ -212,33 +210,23 @@ def _found(
     ``seen``. ``defaulted``: the paths are the tool's guess, no path having been given."""
     found: list[tuple[FileResult | str, list[str]]] = []
     unread: set[tuple[int, int] | str] = set()  # folders reported as unreadable
-
-    def first_time(path: str) -> bool:
-        """Whether the folder or pattern ``path`` names is met for the first time."""
-        key = identity(path)
-        met = key in seen
-        seen.add(key)
-        return not met
-
     for given in paths:
         if defaulted and not os.path.lexists(given):
             found.append((_invalid(given, _NO_DEFAULT_FOLDER), []))
             continue
         if os.path.isdir(given):
-            if not first_time(given):  # a folder given twice ('motors motors/') is one
+            if not _first_time(seen, given):  # a folder given twice ('motors motors/') is one
                 continue
         elif not os.path.lexists(given) and any(c in given for c in "*?["):
             # a pattern no shell expanded: cmd.exe's, one in quotes or in a CI job's list
-            if first_time(given):  # said once, as a missing file named twice is
+            if _first_time(seen, given):  # said once, as a missing file named twice is
                 found.append((_invalid(given, _UNEXPANDED), []))
             continue
         unreadable: list[OSError] = []
         files = discover(given, unreadable)
         for exc in unreadable:
-            key = identity(str(exc.filename))
-            if key in unread:  # found below one path and named as another: said once
+            if not _first_time(unread, str(exc.filename)):  # below one path, named as another
                 continue
-            unread.add(key)
             message = f"cannot read the directory: {exc.strerror}"
             found.append((_invalid(str(exc.filename), message), []))
         if not files and not unreadable:
@@ -246,6 +234,15 @@ def _found(
             found.append((_invalid(given, f"no motor files ({suffixes}) below this folder"), []))
         found.append((given, files))
     return found
+
+
+def _first_time(seen: set[tuple[int, int] | str], path: str) -> bool:
+    """Whether the file, folder or pattern ``path`` names is met for the first time:
+    not in ``seen``, to which it is added."""
+    key = identity(path)
+    met = key in seen
+    seen.add(key)
+    return not met
 
 
 def exit_code(results: Iterable[FileResult]) -> int:
