@@ -27,7 +27,7 @@ from typing import Any
 
 from calc import heap
 from calc.errors import InputError, Problem, one_line, shortened
-from calc.files import MOTOR_SUFFIXES, identity
+from calc.files import MOTOR_SUFFIXES, first_time, identity
 from calc.modes import Mode
 from calc.motor import Direction, Motor, given_instead
 from calc.motorfile import load_motor
@@ -196,7 +196,7 @@ def check(paths: Sequence[str | os.PathLike[str]] = DEFAULT_PATHS) -> list[FileR
             for file in files:
                 if file != entry and os.path.islink(file) and identity(file) in own:
                     continue
-                if _first_time(seen, file):  # a file below two of the paths, or linked to, once
+                if first_time(seen, file):  # a file below two of the paths, or linked to, once
                     results.append(check_file(file))
         return results
 
@@ -215,17 +215,17 @@ def _found(
             found.append((_invalid(given, _NO_DEFAULT_FOLDER), []))
             continue
         if os.path.isdir(given):
-            if not _first_time(seen, given):  # a folder given twice ('motors motors/') is one
+            if not first_time(seen, given):  # a folder given twice ('motors motors/') is one
                 continue
         elif not os.path.lexists(given) and any(c in given for c in "*?["):
             # a pattern no shell expanded: cmd.exe's, one in quotes or in a CI job's list
-            if _first_time(seen, given):  # said once, as a missing file named twice is
+            if first_time(seen, given):  # said once, as a missing file named twice is
                 found.append((_invalid(given, _UNEXPANDED), []))
             continue
         unreadable: list[OSError] = []
         files = discover(given, unreadable)
         for exc in unreadable:
-            if not _first_time(unread, str(exc.filename)):  # below one path, named as another
+            if not first_time(unread, str(exc.filename)):  # below one path, named as another
                 continue
             message = f"cannot read the directory: {exc.strerror}"
             found.append((_invalid(str(exc.filename), message), []))
@@ -234,15 +234,6 @@ def _found(
             found.append((_invalid(given, f"no motor files ({suffixes}) below this folder"), []))
         found.append((given, files))
     return found
-
-
-def _first_time(seen: set[tuple[int, int] | str], path: str) -> bool:
-    """Whether the file, folder or pattern ``path`` names is met for the first time:
-    not in ``seen``, to which it is added."""
-    key = identity(path)
-    met = key in seen
-    seen.add(key)
-    return not met
 
 
 def exit_code(results: Iterable[FileResult]) -> int:

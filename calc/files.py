@@ -51,6 +51,16 @@ def identity(path: str) -> tuple[int, int] | str:
     return found.st_dev, found.st_ino
 
 
+def first_time(seen: set[tuple[int, int] | str], path: str) -> bool:
+    """Whether the file or folder ``path`` names (its :func:`identity`) is met for the
+    first time: not in ``seen``, to which it is added. A pattern no shell expanded, which
+    names nothing, is met by its resolved path."""
+    key = identity(path)
+    met = key in seen
+    seen.add(key)
+    return not met
+
+
 def is_folder(path: str | Path) -> bool:
     """Whether ``path`` is a directory (through links), as Path.is_dir() says: False where
     nothing is there, a file stands on the way to it, or links go round in a loop. Raises

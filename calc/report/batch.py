@@ -59,6 +59,7 @@ from calc.errors import INSTALL_A_FONT, InputError, Problem, characters
 from calc.files import (
     MOTOR_SUFFIXES,
     current_folder_deleted,
+    first_time,
     identity,
     is_folder,
     made_here,
@@ -318,16 +319,13 @@ def motor_files(inputs: Sequence[str]) -> list[str | Problem]:
     folders: set[tuple[int, int] | str] = set()
 
     def add(shown: str) -> None:
-        key = identity(shown)
-        if key not in seen:
-            seen.add(key)
+        if first_time(seen, shown):
             found.append(shown)
 
     for given in inputs:
         if os.path.isdir(given):
-            if identity(given) in folders:  # named twice ('motors motors/'): said once
+            if not first_time(folders, given):  # named twice ('motors motors/'): said once
                 continue
-            folders.add(identity(given))
             try:
                 names = sorted(  # a directory or broken link so named too, to be reported
                     entry.name
