@@ -3,17 +3,22 @@ what `make` sets up before it (.ci/system-packages, the venv)."""
 
 from __future__ import annotations
 
+import ast
+import importlib.metadata
 import os
 import shutil
 import subprocess
 import sys
 import sysconfig
+import tomllib
 import venv
 import zipfile
 from pathlib import Path
 
 import pytest
 from conftest import PAPER_MOTOR, ROOT, require_tool
+from packaging.requirements import Requirement
+from packaging.utils import canonicalize_name
 
 # what a checkout holds besides its files: setuptools takes a build/ it finds as it is, so
 # that a module deleted from calc/ but still in build/lib would be in the wheel; and the
@@ -201,3 +206,57 @@ def test_make_constraints_that_fails_leaves_no_venv_behind(tmp_path: Path) -> No
     assert (tree / ".ci" / "constraints.txt").read_bytes() == (
         ROOT / ".ci" / "constraints.txt"
     ).read_bytes()
+
+
+def _imported_names(folder: Path) -> set[str]:
+    """The top-level names that the modules under ``folder`` import, leaving out an import
+    made only where another failed (``except ImportError``: a fallback for older versions)
+    and the relative ones."""
+    names: set[str] = set()
+    for path in folder.rglob("*.py"):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        fallbacks = {
+            id(node)
+            for handler in ast.walk(tree)
+            if isinstance(handler, ast.ExceptHandler)
+            for node in ast.walk(handler)
+        }
+        for node in ast.walk(tree):
+            if id(node) in fallbacks:
+                continue
+            if isinstance(node, ast.Import):
+                names.update(alias.name.partition(".")[0] for alias in node.names)
+            elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+                names.add(node.module.partition(".")[0])
+    return names
+
+
+def _distributions_of(names: set[str], local: set[str]) -> set[str]:
+    """The installed distributions (normalised names) that provide ``names``, leaving out
+    the standard library's and the ``local`` modules."""
+    providers = importlib.metadata.packages_distributions()
+    foreign = names - set(sys.stdlib_module_names) - local - {"__future__"}
+    unknown = sorted(name for name in foreign if name not in providers)
+    assert not unknown, f"imported but installed by no distribution: {unknown}"
+    return {canonicalize_name(dist) for name in foreign for dist in providers[name]}
+
+
+def _declared(*groups: str) -> set[str]:
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+    lines = [*project["dependencies"]]
+    for group in groups:
+        lines += project["optional-dependencies"][group]
+    return {canonicalize_name(Requirement(line).name) for line in lines}
+
+
+def test_every_distribution_the_package_imports_is_a_declared_dependency() -> None:
+    # one that is only a dependency's dependency (markupsafe of jinja2, cycler of
+    # matplotlib) may be dropped by it in any release, and the import then fails
+    imported = _distributions_of(_imported_names(ROOT / "calc"), local={"calc"})
+    assert imported - _declared() == set()
+
+
+def test_every_distribution_the_tests_import_is_declared_for_them() -> None:
+    local = {path.stem for path in (ROOT / "tests").glob("*.py")} | {"calc"}
+    imported = _distributions_of(_imported_names(ROOT / "tests"), local=local)
+    assert imported - _declared("test") == set()
