@@ -134,6 +134,32 @@ def test_system_packages_installs_without_questions_as_root_and_through_sudo(
     assert calls[1].endswith("DEBIAN_FRONTEND=noninteractive")
 
 
+def test_system_packages_installs_the_others_when_apt_get_cannot_install_one(
+    tmp_path: Path,
+) -> None:
+    """One package apt-get could not install (a release without it; Ubuntu's chromium, a
+    snap) failed the install of the whole list, and `make test` stopped: without the
+    fonts and WeasyPrint's libraries, where only the browser's tests needed the one."""
+    log = tmp_path / "apt-get.log"
+    env = _stub_commands(tmp_path / "bin", {
+        "id": "echo 0",
+        "dpkg-query": "exit 1",  # nothing installed
+        "apt-get": f'echo "$*" >> {log}; case " $* " in *" chromium "*) exit 100;; esac',
+    })  # fmt: skip
+    done = subprocess.run(
+        ["sh", str(ROOT / ".ci" / "system-packages"), "fonts-dejavu-core", "chromium", "git"],
+        capture_output=True, text=True, env=env, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    installs = [call.split()[4:] for call in log.read_text(encoding="utf-8").splitlines()[1:]]
+    assert installs == [["fonts-dejavu-core", "chromium", "git"], ["fonts-dejavu-core"],
+                        ["chromium"], ["git"]]  # fmt: skip
+    assert done.stderr.splitlines()[-1] == (
+        "note: could not install: chromium (the README's System packages says what works"
+        " without them)"
+    )
+
+
 @pytest.mark.slow
 def test_the_venv_make_sets_up_holds_the_constrained_versions(tmp_path: Path) -> None:
     """`make constraints` upgrades pip and setuptools before it freezes them, the venv of
