@@ -17,7 +17,7 @@ import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation, localcontext
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, Self
 
 import numpy as np
 from pydantic import (
@@ -827,6 +827,13 @@ class Motor(_Model):
     _varied: tuple[str, ...] = PrivateAttr(())
     _read: dict[str, Any] = PrivateAttr(default_factory=dict)
     """The values the fields of :attr:`varied` had as the motor was read or built."""
+
+    def model_copy(self, *, update: Mapping[str, Any] | None = None, deep: bool = False) -> Self:
+        """A copy; with ``update``, the validated one of :meth:`replace` (pydantic's own
+        takes the new values as they are: a stroke of 'abc' or of -1)."""
+        if update:
+            return self.replace(**update)  # type: ignore[return-value]
+        return super().model_copy(deep=deep)
 
     @property
     def source(self) -> Source | None:

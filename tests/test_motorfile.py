@@ -108,6 +108,18 @@ def test_python_api_checks_physics_too() -> None:
         )  # type: ignore[arg-type]
 
 
+def test_a_copy_with_an_update_is_validated_as_replace_is(paper_motor: Motor) -> None:
+    """pydantic's model_copy(update=...) took the new values unchecked: a stroke of 'abc',
+    which evaluate then failed on far from its cause."""
+    with pytest.raises(InputError, match=r"^stroke: 'abc' does not start with a number"):
+        paper_motor.model_copy(update={"stroke": "abc"})
+    copy = paper_motor.model_copy(update={"stroke": "50 um"})
+    assert copy == paper_motor.replace(stroke="50 um")
+    assert copy.varied == ("stroke",)
+    assert copy.source == paper_motor.source
+    assert paper_motor.model_copy() == paper_motor
+
+
 def test_replace_revalidates(paper_motor: Motor) -> None:
     assert paper_motor.replace(stroke="50 um").stroke == 5e-5
     with pytest.raises(InputError) as caught:
