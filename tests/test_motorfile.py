@@ -120,6 +120,18 @@ def test_a_copy_with_an_update_is_validated_as_replace_is(paper_motor: Motor) ->
     assert paper_motor.model_copy() == paper_motor
 
 
+def test_a_section_given_to_replace_replaces_the_whole_section() -> None:
+    """As the README says: a key left out of the section takes its default."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8").replace(
+        "stick_slip_kappa: 1.0", "stick_slip_kappa: 0.5"
+    )
+    motor = parse_motor(text)
+    assert motor.drive.stick_slip_kappa == 0.5
+    variant = motor.replace(drive={"slip_slip_kappa": 3})
+    assert (variant.drive.stick_slip_kappa, variant.drive.slip_slip_kappa) == (1.0, 3.0)
+    assert variant.varied == ("drive",)
+
+
 def test_replace_revalidates(paper_motor: Motor) -> None:
     assert paper_motor.replace(stroke="50 um").stroke == 5e-5
     with pytest.raises(InputError) as caught:
