@@ -25,6 +25,8 @@ from numpy.typing import ArrayLike, NDArray
 from calc.accelerations import Accelerations
 from calc.errors import InputError, not_one_of, shortened
 from calc.modes import (
+    BELOW_MIN_KAPPA,
+    BEYOND_MAX_KAPPA,
     MAX_KAPPA,
     MIN_KAPPA,
     Indicators,
@@ -561,16 +563,14 @@ def sweep(
     if beyond.size:
         raise InputError.single(
             f"{exact_number(float(beyond.max()))} is out of range; kappa is at most "
-            f"{exact_number(MAX_KAPPA)} (far beyond, p_q is no longer exact in double "
-            "precision, and from about 3e18 on it no longer fits a 64-bit integer)",
+            f"{exact_number(MAX_KAPPA)} ({BEYOND_MAX_KAPPA})",
             field="kappas",
         )
     below = k[(k > 0.0) & (k <= MIN_KAPPA)]
     if below.size:
         raise InputError.single(
             f"{exact_number(float(below.min()))} is out of range; a positive kappa is more "
-            f"than {exact_number(MIN_KAPPA)} (far below, the period and the start-up time "
-            "overflow)",
+            f"than {exact_number(MIN_KAPPA)} ({BELOW_MIN_KAPPA})",
             field="kappas",
         )
     acc = motor.accelerations(direction)

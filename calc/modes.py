@@ -498,6 +498,12 @@ STICK_SLIP_KAPPA_INPUT = Interval(MIN_KAPPA, 1.0, high_inclusive=True)
 # (it is then ~2.5e14 periods for the paper's motor), and from ~3e18 on it no longer
 # fits an int64; a real drive stays far below either.
 MAX_KAPPA = 1e12
+# Why a kappa past either limit is refused, for the messages that refuse it
+BELOW_MIN_KAPPA = "far below, the period and the start-up time overflow"
+BEYOND_MAX_KAPPA = (
+    "far beyond, p_q is no longer exact in double precision, and from about 3e18 on it no "
+    "longer fits a 64-bit integer"
+)
 SLIP_SLIP_KAPPA_INPUT = Interval(1.0, MAX_KAPPA, high_inclusive=True)
 
 

@@ -603,6 +603,11 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "STOP '1e-13' is out of range; kappa must be more than 1e-12"),
         (["sweep", MOTOR, "--kappa", "0.5:-2:5"], "'0.5:-2:5': STOP '-2' is out of range; "
          "kappa must be positive"),
+        # why, in the words of calc.sweep, which said more of it
+        (["sweep", MOTOR, "--kappa", "1:2e12:5"], "inertia sweep: --kappa: '1:2e12:5': STOP "
+         "'2e12' is out of range; kappa must be at most 1e12 (far beyond, p_q is no longer "
+         "exact in double precision, and from about 3e18 on it no longer fits a 64-bit "
+         "integer)"),
         (
             ["sweep", MOTOR, "--kappa", "0.1:2:100000000000"],
             "inertia sweep: --kappa: '0.1:2:100000000000': N is at most 100000",

@@ -412,6 +412,8 @@ def _swept_kappa_rule(kappa: float) -> str | None:
     """What a swept kappa out of range must be, and why, for a message; None where it is
     in range."""
     from calc.modes import (
+        BELOW_MIN_KAPPA,
+        BEYOND_MAX_KAPPA,
         MAX_KAPPA,
         MIN_KAPPA,
         SLIP_SLIP_KAPPA_INPUT,
@@ -420,20 +422,14 @@ def _swept_kappa_rule(kappa: float) -> str | None:
     )
 
     if kappa > MAX_KAPPA:
-        return (
-            f"kappa must be at most {short_number(MAX_KAPPA)} (far beyond, p_q is no longer "
-            "exact in double precision)"
-        )
+        return f"kappa must be at most {short_number(MAX_KAPPA)} ({BEYOND_MAX_KAPPA})"
     if kappa <= 0:
         return (
             f"kappa must be positive (stick-slip {STICK_SLIP_KAPPA_INPUT.describe()}, "
             f"slip-slip {SLIP_SLIP_KAPPA_INPUT.describe()})"
         )
     if kappa <= MIN_KAPPA:
-        return (
-            f"kappa must be more than {short_number(MIN_KAPPA)} (far below, the period and the "
-            "start-up time overflow)"
-        )
+        return f"kappa must be more than {short_number(MIN_KAPPA)} ({BELOW_MIN_KAPPA})"
     return None
 
 
