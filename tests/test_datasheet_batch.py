@@ -930,6 +930,7 @@ def test_same_bytes_with_one_or_two_workers(tmp_path: Path, monkeypatch) -> None
 
 def test_options_are_checked() -> None:
     assert batch.parse_formats("pdf, HTML") == ("html", "pdf")
+    assert batch.parse_formats("PDF, html,") == ("html", "pdf")  # as the README says
     with pytest.raises(InputError, match=r"--format: 'docx' is not a datasheet format"):
         batch.parse_formats("html,docx")
     with pytest.raises(InputError, match=r"--format: ',' names no format; give html, pdf or"):
