@@ -18,6 +18,7 @@ from typer.testing import CliRunner
 from calc.check import Status, check_file
 from calc.cli import app
 from calc.motorfile import parse_motor
+from calc.requirements import check_requirements
 from calc.starter import file_stem, schema_reference, starter_text, yaml_text
 
 runner = CliRunner()
@@ -129,6 +130,18 @@ def test_starter_states_requirements_and_limits() -> None:
     assert motor.requirements.min_velocity is not None
     assert motor.actuator is not None
     assert motor.actuator.max_frequency is not None
+
+
+@pytest.mark.parametrize("key", ["min_smoothness", "max_frequency", "min_step", "max_step", "mode"])
+def test_each_requirement_the_starter_offers_in_a_comment_is_met(key: str) -> None:
+    """A requirement of the starter's comments, its '# ' taken away, still passes: the
+    file says it states requirements it meets. `mode: continuous-slip-slip` failed, as
+    that mode starts up in 2.69 ms, beyond the file's own max_startup_time of 2 ms."""
+    text = starter_text("x", schema=None, file="x.yaml")
+    prefix = f"  # {key}: "
+    assert prefix in text
+    verdict = check_requirements(parse_motor(text.replace(prefix, f"  {key}: ")))
+    assert verdict.passed, [c.describe() for v in verdict.verdicts for c in v.failures]
 
 
 def test_existing_file_is_kept_unless_forced(
