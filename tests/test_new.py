@@ -4,6 +4,7 @@ names or are refused, existing files are kept, the schema line points at the sch
 from __future__ import annotations
 
 import os
+import re
 import shlex
 import stat
 import subprocess
@@ -17,6 +18,7 @@ from typer.testing import CliRunner
 
 from calc.check import Status, check_file
 from calc.cli import app
+from calc.motor import UNSEEN
 from calc.motorfile import parse_motor
 from calc.requirements import check_requirements
 from calc.starter import file_stem, schema_reference, starter_text, yaml_text
@@ -516,7 +518,8 @@ NAMES = st.text(
         *range(0x2066, 0x206A)])))
     | st.sampled_from(":#'\"-?{}[],&*!|>%@`\\ "),
     min_size=1, max_size=60,
-).filter(lambda s: s.strip() and not s.strip().lower().endswith((".yaml", ".yml")))  # fmt: skip
+).filter(lambda s: re.search(rf"[^\s{UNSEEN}]", s)  # not blank, nor only unseen ('\xad')
+          and not s.strip().lower().endswith((".yaml", ".yml")))  # fmt: skip
 
 
 @settings(max_examples=300, deadline=None)
