@@ -19,6 +19,10 @@ from calc.motorfile import parse_motor
 from calc.schema import STORED
 
 MAX_SLUG = 64
+# in UTF-8, as many bytes as 64 Chinese characters: '<stem>.yaml' and the file it is
+# written through, '.<stem>.yaml.<8 random>.tmp', within the 255 bytes of a file name
+# (ext4, XFS, Btrfs); 64 letters of four bytes each ('𝐀', CJK Extension B) went beyond
+MAX_SLUG_BYTES = 3 * MAX_SLUG
 # A name that YAML reads back as the same text without quotes: starts with a letter,
 # holds no ':', '#', quotes or brackets that YAML gives a meaning; not true/false/null.
 _PLAIN = re.compile(r"[^\W\d_][\w .,()/+-]*", re.UNICODE)
@@ -45,9 +49,11 @@ def yaml_text(text: str) -> str:
 def file_stem(name: str) -> str:
     """The file name a motor name gives, without '.yaml': 'Lab stage #2' -> 'lab-stage-2'.
 
-    Empty where the name has no letter or digit to make one of.
+    Empty where the name has no letter or digit to make one of. At most MAX_SLUG
+    characters and MAX_SLUG_BYTES bytes of UTF-8, cut between characters.
     """
-    return re.sub(r"\W+", "-", name.casefold()).strip("-_")[:MAX_SLUG].rstrip("-_")
+    stem = re.sub(r"\W+", "-", name.casefold()).strip("-_")[:MAX_SLUG]
+    return stem.encode()[:MAX_SLUG_BYTES].decode(errors="ignore").rstrip("-_")
 
 
 def schema_reference(folder: Path) -> str | None:

@@ -503,7 +503,7 @@ def test_schema_reference_with_a_space_is_refused(tmp_path: Path, schema: str) -
 @pytest.mark.parametrize(
     ("name", "stem"),
     [("Lab stage #2", "lab-stage-2"), ("Motor für Tests", "motor-für-tests"), ("__a__", "a"),
-     ("Ω-drive", "ω-drive"), ("x" * 100, "x" * 64)],
+     ("Ω-drive", "ω-drive"), ("x" * 100, "x" * 64), ("𝐀" * 70, "𝐀" * 48)],
 )  # fmt: skip
 def test_file_stem(name: str, stem: str) -> None:
     assert file_stem(name) == stem
