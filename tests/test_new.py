@@ -9,6 +9,7 @@ import shlex
 import stat
 import subprocess
 from pathlib import Path
+from typing import Any
 
 import pytest
 from conftest import MOTORS, ROOT
@@ -21,6 +22,7 @@ from calc.cli import app
 from calc.motor import UNSEEN
 from calc.motorfile import parse_motor
 from calc.requirements import check_requirements
+from calc.schema import motor_schema
 from calc.starter import file_stem, schema_reference, starter_text, yaml_text
 
 runner = CliRunner()
@@ -132,6 +134,23 @@ def test_starter_states_requirements_and_limits() -> None:
     assert motor.requirements.min_velocity is not None
     assert motor.actuator is not None
     assert motor.actuator.max_frequency is not None
+
+
+def test_starter_names_every_key_of_the_format() -> None:
+    """Each key of the schema is in the starter, written as a key (in a comment where it
+    is optional), those of drive.signal by name: drive.signal and its seven were in none."""
+    text = starter_text("x", schema=None, file="x.yaml")
+    schema = motor_schema()
+
+    def keys(node: dict[str, Any], depth: int) -> list[tuple[str, int]]:
+        if "$ref" in node:  # '#/definitions/Friction'
+            node = schema["definitions"][node["$ref"].rpartition("/")[2]]
+        properties = node.get("properties", {}).items()
+        return [k for key, sub in properties for k in [(key, depth), *keys(sub, depth + 1)]]
+
+    missing = [key for key, depth in keys(schema, 0)
+               if not re.search(rf"\b{key}:" if depth < 2 else rf"\b{key}\b", text)]  # fmt: skip
+    assert not missing
 
 
 @pytest.mark.parametrize("key", ["min_smoothness", "max_frequency", "min_step", "max_step", "mode"])
