@@ -19,6 +19,7 @@ from typer.testing import CliRunner
 
 from calc.check import Status, check_file
 from calc.cli import app
+from calc.errors import InputError
 from calc.motor import UNSEEN
 from calc.motorfile import parse_motor
 from calc.requirements import check_requirements
@@ -151,6 +152,24 @@ def test_starter_names_every_key_of_the_format() -> None:
     missing = [key for key, depth in keys(schema, 0)
                if not re.search(rf"\b{key}:" if depth < 2 else rf"\b{key}\b", text)]  # fmt: skip
     assert not missing
+
+
+@pytest.mark.parametrize(
+    ("line", "out_of_range"),
+    [("stick_slip_kappa: 1.0", "stick_slip_kappa: 2.0"),
+     ("slip_slip_kappa: 2.0", "slip_slip_kappa: 0.5")],
+)  # fmt: skip
+def test_starter_gives_the_range_of_kappa_the_loader_holds_it_to(
+    line: str, out_of_range: str
+) -> None:
+    """The comment beside each kappa states the range the loader's message states: it
+    said '0 < kappa <= 1' and 'kappa > 1', where 1e-13 and 1e13 are refused."""
+    text = starter_text("x", schema=None, file="x.yaml")
+    with pytest.raises(InputError) as refused:
+        parse_motor(text.replace(line, out_of_range))
+    (problem,) = refused.value.problems
+    comment = next(row for row in text.splitlines() if row.strip().startswith(line))
+    assert problem.message.endswith(comment.rpartition(", ")[2])
 
 
 @pytest.mark.parametrize("key", ["min_smoothness", "max_frequency", "min_step", "max_step", "mode"])
