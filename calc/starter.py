@@ -153,7 +153,7 @@ def starter_text(name: str, *, schema: str | None, file: str) -> str:
             "must not be blank; give the motor's name, e.g. inertia new 'Lab stage'",
             field="NAME",
         )
-    command = check_command(one_line(file))  # the file's comment says it, to be pasted
+    command = check_command(file)  # the file's comment says it, to be pasted, as the message
     text = render("motor.yaml.j2", name=yaml_text(name), schema=schema, check=command)
     try:
         parse_motor(text, "<new>")

@@ -93,7 +93,8 @@ def test_a_name_no_line_can_hold_is_said_in_one_line_and_its_command_still_runs(
     """-o with a line break, an escape sequence, a bidirectional override or a byte that
     is no UTF-8: the line printed them as they were, a line break in the middle of the
     message and an escape sequence that turned the terminal red; now the file is named
-    as in every message, and the command in bash's $'...', which names the file."""
+    as in every message, and the command in bash's $'...', which names the file, in the
+    message and in the file's own comment."""
     done = subprocess.run(
         [inertia_command, "new", "Lab stage", "-o", output], capture_output=True,
         check=False, cwd=tmp_path,
@@ -101,6 +102,10 @@ def test_a_name_no_line_can_hold_is_said_in_one_line_and_its_command_still_runs(
     assert done.returncode == 0, done.stderr
     line = done.stderr.decode("utf-8")
     assert line == f"wrote {wrote}; check it with: inertia check {suggested}\n"
+    # the file's comment gives the same command: it gave 'a\nb.yaml' and 'caf\ufffd.yaml',
+    # quoted, which name no file there
+    text = (tmp_path / output).read_bytes().decode("utf-8")
+    assert f"Check the file with:  inertia check {suggested}\n" in text
     command = shlex.quote(inertia_command) + " check " + suggested
     checked = subprocess.run(
         ["bash", "-c", command], capture_output=True, check=False, cwd=tmp_path
