@@ -1105,18 +1105,22 @@ _SUPERSCRIPTS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 
 
 def pretty_unit(unit: str) -> str:
-    """A unit as typeset: 'um' -> 'µm', 'm/s^2' -> 'm/s²', 'deg' -> '°', 'g*cm' -> 'g·cm'.
+    """A unit as typeset: 'um' -> 'µm', 'm/s^2' -> 'm/s²', 'deg' -> '°', 'g*cm' -> 'g·cm';
+    micro as the micro sign µ (U+00B5) that the tool's own units are written with, also
+    where the file wrote the Greek letter μ (U+03BC).
 
     Examples
     --------
     >>> pretty_unit("um"), pretty_unit("m/s^2"), pretty_unit("m/s**2"), pretty_unit("deg")
     ('µm', 'm/s²', 'm/s²', '°')
+    >>> pretty_unit("\u03bcs") == "\u00b5s"
+    True
     >>> pretty_unit("meter / second ** 2")  # as pint writes a quantity given from Python
     'meter / second²'
     """
     power = r"\s*(?:\*\*|\^)\s*\(?\s*(-?\d+)\s*\)?"  # spaced too: 's ** 2', 's ^ -2'
     text = re.sub(power, lambda m: m.group(1).translate(_SUPERSCRIPTS), unit)
-    text = re.sub(r"\bu(?=[a-zA-Z]+\b)", "µ", text)
+    text = re.sub(r"\bu(?=[a-zA-Z]+\b)", "µ", text).replace("\u03bc", "\u00b5")
     text = re.sub(r"\s*\*\s*", "·", text)
     return "°" if text.strip() in ("deg", "degree", "degrees") else text
 

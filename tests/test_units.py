@@ -655,6 +655,18 @@ def test_a_power_is_typeset_with_spaces_around_its_operator(unit: str, shown: st
 
 
 @pytest.mark.parametrize(
+    ("unit", "shown"),
+    [("\u03bcm", "\u00b5m"), ("\u03bcg", "\u00b5g"), ("mm/\u03bcs", "mm/\u00b5s"),
+     ("um", "\u00b5m"), ("\u00b5s", "\u00b5s")],
+)  # fmt: skip
+def test_micro_is_typeset_as_the_micro_sign_however_written(unit: str, shown: str) -> None:
+    """A file's 'slider_mass: 1400000 \u03bcg' with the Greek letter mu (U+03BC) was shown
+    so in the datasheet, beside the micro sign (U+00B5) of 'max_startup_time: 2000 us'
+    and of the tool's own units (T [\u00b5s]) in the same table."""
+    assert units.pretty_unit(unit) == shown
+
+
+@pytest.mark.parametrize(
     ("value", "kind", "message"),
     [("1e307 (ym/Ym)^6 yHz", "frequency", "less than 1e-100 Hz"),  # 1e-312 Hz
      ("1 (ym/Ym)^7 m/s", "velocity", "less than 1e-100 m/s"),  # 1e-336 m/s: 0 in doubles
