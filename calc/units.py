@@ -94,6 +94,7 @@ _SUPERSCRIPT_DIGITS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "012345678
 # what pint reads them as, and what to write.
 _MEANT_OTHERWISE = {
     ("mil", "length"): "an angle, the angular mil; a thousandth of an inch is '{number} thou'",
+    ("mils", "length"): "an angle, in angular mils; a thousandth of an inch is '{number} thou'",
     ("G", "mass"): "the gauss, a magnetic flux density; a gram is '{number} g'",
     ("ms", "velocity"): "a time, in milliseconds; metres per second are '{number} m/s'",
     ("g", "acceleration"): "a mass, in grams; the standard gravity is '{number} g0'",

@@ -167,6 +167,9 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
         # units that pint reads as another than the one a motor file may well mean
         ("1 mil", "length", "'1 mil' is an angle, the angular mil; a thousandth of an inch is "
          "'1 thou'"),
+        # its plural, as '5 mils' is as often written: was "is an angle; expected a length"
+        ("5 mils", "length", "'5 mils' is an angle, in angular mils; a thousandth of an inch "
+         "is '5 thou'"),
         # within a unit too: '1 mil/s' had read "is a frequency", with no word of the inch
         ("1 mil/s", "velocity", "'1 mil/s': 'mil' is the angular mil; a thousandth of an inch "
          "is 'thou': write '1 thou/s'"),
