@@ -248,6 +248,7 @@ class Number:
             "description": f"{self.noun}, {kind}; {self.rule}",
             "examples": [int(self.example) if self.integer else float(self.example)],
             **bounds,
+            **({} if self.integer else {"not": NOT_A_NUMBER}),
         }
 
     def validate(self, value: object) -> float:
@@ -329,6 +330,18 @@ class Number:
         """', though 10 is out of range: RULE' where every number a hint would have written
         is out of range, so that it is not followed only to be refused next."""
         return beyond_range(numbers, lambda x: bool(self.admissible.contains(x)), self.rule)
+
+
+NOT_A_NUMBER: JsonSchemaValue = {
+    "description": "not .nan: a number is at least 0 or below it, NaN neither",
+    "type": "number",
+    "minimum": 0,
+    "exclusiveMaximum": 0,
+}
+"""What a plain number's JSON Schema refuses beside its bounds: YAML's .nan, which passes
+every bound of a schema (each refuses a number that compares beyond it, and NaN compares
+with none), as it passed the schema of kappa, a friction coefficient, a smoothness and an
+amplitude ratio, which the loader refuses ('must be a finite number')."""
 
 
 def _as_python_number(value: object) -> object:

@@ -329,15 +329,37 @@ def test_schema_and_loader_agree_that_a_quantity_is_no_number_and_unit(
         ("dynamic: 0.16", "dynamic: .inf"),
         ("static: 0.176", "static: 1e400"),  # beyond a float: inf, to YAML as to the editor
         ("drive:", "requirements: {min_smoothness: .inf}\ndrive:"),
+        # NaN, which compares with no bound: every plain number took it
+        ("dynamic: 0.16", "dynamic: .nan"),
+        ("stick_slip_kappa: 1.0", "stick_slip_kappa: .NaN"),
+        ("slip_slip_kappa: 2.0", "slip_slip_kappa: .nan"),
+        ("drive:", "requirements: {min_smoothness: .nan}\ndrive:"),
+        ("slip_slip_kappa: 2.0", "slip_slip_kappa: 2.0\n  signal: {type: two-sine, ratio: .nan}"),
     ],
 )
 def test_schema_and_loader_agree_that_a_plain_number_is_finite(
     validator: jsonschema.Draft7Validator, old: str, new: str
 ) -> None:
     """A plain number with no bound above (a friction coefficient, a smoothness) was taken
-    as .inf by the schema and refused by the loader ('must be a finite number')."""
+    as .inf by the schema and refused by the loader ('must be a finite number'); any plain
+    number was taken as .nan."""
     text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8").replace(old, new)
     assert verdicts(validator, text) == (False, False)
+
+
+@pytest.mark.parametrize(
+    ("harmonics", "valid"), [("5", (True, True)), ("5.0", (True, False)), ("1e1", (True, False))]
+)
+def test_a_count_with_a_point_passes_the_schema_as_the_readme_says(
+    validator: jsonschema.Draft7Validator, harmonics: str, valid: tuple[bool, bool]
+) -> None:
+    """JSON has one kind of number, and JSON Schema's integer is one without a fraction:
+    5.0 is one, which the loader refuses ('write 5'); the README says so."""
+    text = (MOTORS / "hunstig2013.yaml").read_text(encoding="utf-8")
+    text += f"  signal: {{type: fourier, harmonics: {harmonics}}}\n"  # under drive
+    assert verdicts(validator, text) == valid
+    readme = " ".join((ROOT / "README.md").read_text(encoding="utf-8").split())
+    assert "`harmonics: 5.0` or `1e1`, passes the schema" in readme
 
 
 @pytest.mark.parametrize(
