@@ -120,6 +120,9 @@ _RECIPROCAL = re.compile(r"1\s*/\s*([^\W\d]+)")  # '1/s', which reads as 1 and '
 _TIMES_TEN = re.compile(
     r"[x×·*]\s*10\s*(?:(?:\^|\*\*)\s*\(?\s*([-+]?[0-9]+)\s*\)?|([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))\s*"
 )
+_NUMBER_TIMES_TEN = re.compile(rf"([-+]?(?:\d+(?:\.\d*)?|\.\d+))\s*{_TIMES_TEN.pattern}")
+"""A plain number with a power of ten as documents write one: '1.6×10^-1', '1 x 10⁻³'
+(not after an exponent: '1e-1×10^0')."""
 # Metres per second run together, 'ms^-1' and 'ms-2' as documents write them, are per
 # millisecond to pint (and to SI), where a velocity or an acceleration is asked for.
 _RUN_TOGETHER = {
@@ -745,10 +748,16 @@ def number_meant(text: str, *, whole: bool = False) -> tuple[list[str], str] | N
     ((['2'], 'a number is written in the digits 0-9'), None)
     >>> number_meant("\u22120.5")
     (['-0.5'], "a minus is the ASCII '-', not U+2212 MINUS SIGN")
+    >>> number_meant("1.6×10^-1"), number_meant("1 x 10⁻³")[0]
+    ((['1.6e-1'], "a power of ten is written with an 'e'"), ['1e-3'])
     """
     comma = comma_readings(text, whole=whole)
     if comma is not None:
         return comma
+    times_ten = None if whole else _NUMBER_TIMES_TEN.fullmatch(text.strip())
+    if times_ten is not None:  # 1.6×10^-1, as a quantity's 2.5×10⁻⁵ m is told
+        power = (times_ten[2] or times_ten[3].translate(_SUPERSCRIPT_DIGITS)).lstrip("+⁺")
+        return [f"{times_ten[1]}e{power}"], "a power of ten is written with an 'e'"
     number = WHOLE_NUMBER if whole else _DECIMAL
     dash = _DASHES.search(text)
     if dash is not None:  # as a quantity is told (_refuse_dashes)

@@ -629,6 +629,15 @@ def test_a_duplicate_key_on_the_line_of_the_first_says_its_column() -> None:
         ("  dynamic: \u22120.16", "friction.dynamic: a friction coefficient is a plain "
          "number such as 0.16, not '\u22120.16'; write -0.16 (a minus is the ASCII '-', not "
          "U+2212 MINUS SIGN), though -0.16 is out of range: must be positive"),
+        # a power of ten as documents write it, as a quantity's '2.5×10⁻⁵ m' is told
+        ("  dynamic: 1.6\u00d710^-1", "friction.dynamic: a friction coefficient is a plain "
+         "number such as 0.16, not '1.6\u00d710^-1'; write 1.6e-1 (a power of ten is written "
+         "with an 'e')"),
+        ("  dynamic: 16 x 10\u207b\u00b2", "friction.dynamic: a friction coefficient is a "
+         "plain number such as 0.16, not '16 x 10\u207b\u00b2'; write 16e-2 (a power of ten is "
+         "written with an 'e')"),
+        ("  dynamic: 1.6e-1*10**0", "friction.dynamic: a friction coefficient is a plain "
+         "number such as 0.16, not '1.6e-1*10**0'"),  # an exponent already: no number read
     ],
 )  # fmt: skip
 def test_a_decimal_comma_is_told_the_number_to_write(line: str, message: str) -> None:
