@@ -544,6 +544,12 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
             f"'{value}': the unit '{unit_text}' has '/' without a unit before it; write "
             f"'{number} {per}'; {hint}"
         )
+    times = re.match(r"[*·⋅]\s*", unit_text)
+    if times and _reads(f"{number} {unit_text[times.end() :]}", kind_name):  # '5 · mN'
+        raise ValueError(
+            f"'{value}': the unit '{unit_text}' has '{times[0].strip()}' without a unit before "
+            f"it; write '{number} {unit_text[times.end() :]}'; {hint}"
+        )
     together = _RUN_TOGETHER.get((unit_text, kind_name))
     if together is not None:  # '9.81 ms^-2': not 9.81 per square millisecond
         shown = _taken_number(in_ascii or number, kind_name)

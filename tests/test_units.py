@@ -241,6 +241,13 @@ def test_derived_units_to_the_last_digit_pint_gives() -> None:
          "it; write '1000 min^-1'; expected a frequency such as '5 kHz'"),
         ("1/m", "frequency", "'1/m': the unit '/m' has '/' without a unit before it; expected "
          "a frequency such as '5 kHz'"),
+        # a product sign between the number and its unit, as in '5 · mN': the unit to write
+        ("5 \u00b7 mN", "force", "'5 \u00b7 mN': the unit '\u00b7 mN' has '\u00b7' without a "
+         "unit before it; write '5 mN'; expected a force such as '1 N'"),
+        ("25*um", "length", "'25*um': the unit '*um' has '*' without a unit before it; write "
+         "'25 um'; expected a length such as '25 um'"),
+        ("25 * g", "length", "'25 * g': the unit '* g' has '*' without a unit before it; "
+         "expected a length such as '25 um'"),  # '25 g' no length either: no fix to give
         # a power as SI documents write it, without '^': told to raise it
         ("9.81 m s-2", "acceleration", "'9.81 m s-2': cannot read the unit 'm s-2'; write a "
          "power with '^', 'm s^-2'; expected an acceleration such as '9.81 m/s^2'"),
