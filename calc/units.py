@@ -260,7 +260,8 @@ def facts_from_pint(unit_text: str) -> UnitFacts:
     radians = dict(quantity.to_root_units().unit_items()).get("radian", 0)
     if radians:
         if radians == 1 and dimension == reg.get_dimensionality("[frequency]"):
-            turns = float(quantity.to("radian/second").magnitude) / (2.0 * math.pi)
+            # in turns at once: by way of rad/s, 1 kcycle/s was 999.9999999999999 Hz
+            turns = float(quantity.to("turn/second").magnitude)
             return UnitFacts("frequency", str(dimension), turns)
         return UnitFacts(None, f"{dimension} times an angle", math.nan)
     for name, kind in KINDS.items():
@@ -442,7 +443,7 @@ def _plausible(facts: UnitFacts) -> bool:
     return facts.kind in KINDS and math.isfinite(facts.scale) and facts.scale > 0
 
 
-MEMO_VERSION = 2  # 2: rotational rates are frequencies of turns
+MEMO_VERSION = 3  # 2: rotational rates are frequencies of turns; 3: converted to turns exactly
 MEMO_SIZE = 2000
 MEMO_BYTES = 1 << 20
 """A memo file larger than this is damaged (MEMO_SIZE entries take some 200 kB): unread."""

@@ -70,6 +70,17 @@ def test_rotational_rates_are_frequencies_of_whole_turns(text: str, hertz: float
     assert float(parse_quantity(text, "frequency")) == pytest.approx(hertz, rel=1e-15)
 
 
+@pytest.mark.parametrize(
+    ("text", "hertz"),
+    [("2 kcycle/s", 2000.0), ("2 turn/ms", 2000.0), ("1 kcycle/s", 1000.0),
+     ("3 Mcycle/s", 3e6), ("120000 rpm", 2000.0), ("7200 deg/s", 20.0)],
+)  # fmt: skip
+def test_a_prefixed_rotational_rate_is_exact(text: str, hertz: float) -> None:
+    """Converted by way of rad/s and divided by 2 pi, '2 kcycle/s' and '2 turn/ms' were
+    1999.9999999999998 Hz, where '2 kHz' is 2000 Hz: 2000 Hz was above a limit of 2 kcycle/s."""
+    assert float(parse_quantity(text, "frequency")) == hertz
+
+
 def test_derived_units_to_the_last_digit_pint_gives() -> None:
     # pint's own factor for lbf is 0.45359237 kg * 9.80665 m/s^2 rounded once
     assert float(parse_quantity("1 lbf", "force")) == pytest.approx(4.4482216152605, rel=1e-15)
