@@ -76,11 +76,12 @@ class FileResult:
     @functools.cached_property
     def meeting(self) -> tuple[Mode, ...]:
         """The modes that meet every check, fastest first, each counted with its slower
-        direction where both are checked (as the datasheet recommends a mode)."""
+        direction where both are checked (as the datasheet recommends a mode), modes
+        that tie in the ranking's order."""
         verdict = self.verdict
         if verdict is None:
             return ()
-        return tuple(sorted(verdict.meeting, key=lambda m: -verdict.slower_velocity(m)))
+        return verdict.fastest_first(verdict.meeting)
 
     @functools.cached_property
     def mode(self) -> Mode | None:

@@ -109,21 +109,42 @@ def rank(values: Mapping[RankBy, Mapping[Mode, float]], modes: Sequence[Mode]) -
     order: dict[RankBy, tuple[Mode, ...]] = {}
     ranks: dict[RankBy, dict[Mode, int]] = {}
     for criterion in RANK_BY:
-        higher = HIGHER_IS_BETTER[criterion]
-        of = values[criterion]
-        # best first; a mode that ties with the one before it shares its rank, so that
-        # ties are passed along: of 0.5 + 8e-10, 0.5 + 4e-10 and 0.5, the last ties the
-        # second, which ties the first, and all share rank 1. Counting the modes better
-        # than each gave 1, 1, 2: the last tied the second without sharing its rank, and
-        # a 2 followed two modes of rank 1, no competition rank.
-        best_first = sorted(modes, key=lambda mode: -of[mode] if higher else of[mode])
-        rank_of: dict[Mode, int] = {}
-        for place, mode in enumerate(best_first):
-            before = best_first[place - 1]
-            tied = place > 0 and not _better(of[before], of[mode], higher)
-            rank_of[mode] = rank_of[before] if tied else place + 1
-        ranks[criterion] = rank_of
-        order[criterion] = tuple(
-            sorted(modes, key=lambda mode: (ranks[criterion][mode], modes.index(mode)))
-        )
+        ranks[criterion] = _competition_ranks(values[criterion], modes, HIGHER_IS_BETTER[criterion])
+        order[criterion] = _in_rank_order(ranks[criterion], modes)
     return Ranking(order, ranks)
+
+
+def best_first(
+    values: Mapping[Mode, float], modes: Sequence[Mode], higher: bool = True
+) -> tuple[Mode, ...]:
+    """``modes`` best first by ``values`` (the highest, or with ``higher=False`` the
+    lowest), modes that tie as :func:`rank` ties them in the order of ``modes``: the
+    order of a ranking's lists, where a unit in the last place between two equal
+    velocities does not decide which is named first.
+
+    >>> m = list(Mode)
+    >>> [str(x) for x in best_first({m[0]: 0.032, m[2]: 0.032 * (1 + 1e-15)}, [m[0], m[2]])]
+    ['discrete-stick-slip', 'discrete-slip-slip']
+    """
+    return _in_rank_order(_competition_ranks(values, modes, higher), modes)
+
+
+def _competition_ranks(
+    of: Mapping[Mode, float], modes: Sequence[Mode], higher: bool
+) -> dict[Mode, int]:
+    # best first; a mode that ties with the one before it shares its rank, so that
+    # ties are passed along: of 0.5 + 8e-10, 0.5 + 4e-10 and 0.5, the last ties the
+    # second, which ties the first, and all share rank 1. Counting the modes better
+    # than each gave 1, 1, 2: the last tied the second without sharing its rank, and
+    # a 2 followed two modes of rank 1, no competition rank.
+    best = sorted(modes, key=lambda mode: -of[mode] if higher else of[mode])
+    rank_of: dict[Mode, int] = {}
+    for place, mode in enumerate(best):
+        before = best[place - 1]
+        tied = place > 0 and not _better(of[before], of[mode], higher)
+        rank_of[mode] = rank_of[before] if tied else place + 1
+    return rank_of
+
+
+def _in_rank_order(ranks: Mapping[Mode, int], modes: Sequence[Mode]) -> tuple[Mode, ...]:
+    return tuple(sorted(modes, key=lambda mode: (ranks[mode], modes.index(mode))))

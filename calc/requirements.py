@@ -12,13 +12,14 @@ them, or, without one, when at least one mode does.
 from __future__ import annotations
 
 import operator
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from decimal import Decimal
 
 from calc.evaluation import Evaluation, ModeResult, evaluate
 from calc.modes import Mode, numbers_apart
 from calc.motor import Direction, Motor, check_motor
+from calc.ranking import best_first
 from calc.units import Measured, readable_unit
 
 
@@ -151,11 +152,19 @@ class Verdict:
         the recommendation counts a mode)."""
         if self.required_mode is not None:
             return self.required_mode
-        return min(Mode, key=lambda m: (self.failure_count(m), -self.slower_velocity(m)))
+        fewest = min(self.failure_count(m) for m in Mode)
+        return self.fastest_first(m for m in Mode if self.failure_count(m) == fewest)[0]
 
     def failure_count(self, mode: Mode) -> int:
         """The checks ``mode`` fails, in every direction checked."""
         return sum(len(v.failures) for v in self.of(mode))
+
+    def fastest_first(self, modes: Iterable[Mode]) -> tuple[Mode, ...]:
+        """``modes`` fastest first, each counted with its slower direction; modes whose
+        velocities tie, as the ranking ties them, in the paper's order, as the ranking
+        lists them (not by a unit in the last place)."""
+        modes = list(modes)
+        return best_first({m: self.slower_velocity(m) for m in modes}, modes)
 
     def slower_velocity(self, mode: Mode) -> float:
         """The velocity of ``mode`` in the slower of the directions checked, with which a

@@ -287,6 +287,30 @@ def test_ok_names_the_mode_fastest_in_its_slower_direction(tmp_path: Path) -> No
     assert to_dict([result])["files"][0]["mode"] == "continuous-stick-slip"
 
 
+def test_modes_that_tie_in_velocity_are_named_in_the_rankings_order(tmp_path: Path) -> None:
+    """At kappa 0.66116 and 1.25 the discrete modes run at 32.0108 mm/s both, a unit in
+    the last place apart, and share a velocity rank; within 1 kHz they alone are left.
+    OK named the one a unit faster, discrete slip-slip, where `inertia modes` names the
+    fastest within the limits in the ranking's order, discrete stick-slip."""
+    from calc.report.context import build_datasheet
+    from calc.tables import render_table
+
+    path = write(tmp_path, "m.yaml", BASE + (
+        "drive: {stick_slip_kappa: 0.6611570247933884, slip_slip_kappa: 1.25}\n"
+        "actuator: {max_frequency: 1 kHz}\nrequirements: {min_velocity: 1 mm/s}\n"
+    ))  # fmt: skip
+    motor = load_motor(path)
+    evaluation = evaluate(motor)
+    tied = (Mode.DISCRETE_STICK_SLIP, Mode.DISCRETE_SLIP_SLIP)
+    assert evaluation.ranking.ranks["velocity"][tied[0]] == 3
+    assert evaluation.ranking.ranks["velocity"][tied[1]] == 3
+    result = check_file(str(path))
+    assert result.meeting == tied
+    assert result.mode is Mode.DISCRETE_STICK_SLIP
+    assert "fastest within the actuator limits: discrete stick-slip" in render_table(evaluation)
+    assert build_datasheet(motor).recommendation.mode == str(result.mode)
+
+
 def test_no_requirements_is_ok_and_says_so(tmp_path: Path) -> None:
     result = check_file(str(write(tmp_path, "m.yaml", BASE)))
     assert result.status is Status.OK

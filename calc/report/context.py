@@ -872,9 +872,7 @@ def _recommend(verdict: Verdict, symmetric: bool = False) -> tuple[Mode, str]:
     if not candidates:
         mode = verdict.closest
         return mode, f"No mode meets {meeting}; {_closest(verdict, mode, both)}{failures(mode)}."
-    ordered = sorted(
-        candidates, key=lambda m: -slowest(verdict, m)[0].velocity
-    )  # stable: paper order
+    ordered = verdict.fastest_first(candidates)  # ties in the paper's order
     mode = ordered[0]
     best, direction = slowest(verdict, mode)
     speed = f"v̄∞{NBSP}={NBSP}{_sig(best.velocity * 1e3)}{NBSP}mm/s" + (
