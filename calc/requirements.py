@@ -17,7 +17,7 @@ from dataclasses import dataclass, replace
 from decimal import Decimal
 
 from calc.evaluation import Evaluation, ModeResult, evaluate
-from calc.modes import Mode, numbers_apart
+from calc.modes import Mode, numbers_apart, plain_exponent
 from calc.motor import Direction, Motor, check_motor
 from calc.ranking import best_first
 from calc.units import Measured, readable_unit
@@ -85,15 +85,26 @@ class Check:
         shown, bound = numbers_apart(value, limit, whole, written)
         return shown, relation, bound
 
+    def value_text(self, as_written: bool = False) -> str:
+        """The value as :meth:`compared` writes it (large numbers in full), with at least
+        4 significant digits, trailing zeros kept as in the tables: 96.20, not 96.2."""
+        text = self.compared(whole=True, as_written=as_written)[0]
+        padded = f"{float(text):#.4g}"
+        if "e+" in padded or float(padded) != float(text):  # a whole number; more digits
+            return text
+        return plain_exponent(padded.replace(".e", "e").rstrip("."))
+
     def unit_shown(self, as_written: bool = False) -> str:
         """The unit :meth:`compared` writes value and limit in."""
         return self.in_shown_unit(as_written)[0]
 
     def describe(self, as_written: bool = False) -> str:
         """'velocity 39.37 mm/s < min 50 mm/s', in the file's units (or in ``shown_unit``,
-        unless ``as_written``); a large number in full, as the datasheet writes it
-        ('frequency 133617 rpm > max 120000 rpm')."""
-        shown, relation, bound = self.compared(whole=True, as_written=as_written)
+        unless ``as_written``); the value with the digits of the datasheet's checks table
+        (:meth:`value_text`: 'rod_acceleration 96.20 m/s^2', not 96.2), a large number
+        in full, as the datasheet writes it ('frequency 133617 rpm > max 120000 rpm')."""
+        _, relation, bound = self.compared(whole=True, as_written=as_written)
+        shown = self.value_text(as_written)
         unit = self.unit_shown(as_written)
         unit = f" {unit}" if unit else ""
         return f"{self.quantity} {shown}{unit} {relation} {self.bound} {bound}{unit}"

@@ -311,6 +311,23 @@ def test_modes_that_tie_in_velocity_are_named_in_the_rankings_order(tmp_path: Pa
     assert build_datasheet(motor).recommendation.mode == str(result.mode)
 
 
+def test_a_failing_value_has_the_digits_of_the_datasheets_checks_table(tmp_path: Path) -> None:
+    """a_R of continuous slip-slip at kappa = 3 is 371.96 m/s² (372.0 to 4 digits), as
+    the datasheet's table and reason write it; FAIL said 372, as '%g' drops the zero."""
+    from calc.report.context import build_datasheet
+
+    path = write(tmp_path, "m.yaml", BASE + (
+        "drive: {slip_slip_kappa: 3}\nactuator: {max_acceleration: 100 m/s^2}\n"
+        "requirements: {mode: continuous-slip-slip}\n"
+    ))  # fmt: skip
+    result = check_file(str(path))
+    assert result.status is Status.FAIL
+    line = render_text([result]).splitlines()[0]
+    assert line.endswith("rod_acceleration 372.0 m/s^2 > max 100 m/s^2"), line
+    reason = build_datasheet(load_motor(path)).recommendation.reason.replace("\u00a0", " ")
+    assert "372.0 m/s² > 100 m/s²" in reason, reason
+
+
 def test_no_requirements_is_ok_and_says_so(tmp_path: Path) -> None:
     result = check_file(str(write(tmp_path, "m.yaml", BASE)))
     assert result.status is Status.OK

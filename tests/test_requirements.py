@@ -111,7 +111,7 @@ def test_a_failing_check_never_reads_as_equal() -> None:
     assert shown != bound
     passing = Check("requirements.x", "rod_acceleration", 2 * limit, limit, "min", True, "g0",
                     9.80665, 10.0)  # fmt: skip
-    assert passing.describe() == "rod_acceleration 20 g0 ≥ min 10 g0"
+    assert passing.describe() == "rod_acceleration 20.00 g0 ≥ min 10 g0"  # as the datasheet
 
 
 def _small_stroke_step(limit: str):  # type: ignore[no-untyped-def]

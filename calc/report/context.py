@@ -37,7 +37,6 @@ from calc.modes import (
     in_full,
     indicators,
     kappa_text,
-    plain_exponent,
 )
 from calc.motor import Direction, Motor, given_instead
 from calc.ranking import TIE_TOLERANCE, RankBy
@@ -530,12 +529,8 @@ CHECK_NAMES = {
 def _checked(check: Check) -> str:
     """A value of the checks table: to the digits that tell it from its limit
     (:meth:`calc.requirements.Check.compared`), at least 4 significant ones, trailing
-    zeros kept as in the other tables (77.10, not 77.1)."""
-    text = check.compared(whole=True)[0]
-    padded = f"{float(text):#.4g}"
-    if "e+" in padded or float(padded) != float(text):  # a whole number; more digits
-        return text
-    return plain_exponent(padded.replace(".e", "e").rstrip("."))
+    zeros kept as in the other tables (77.10, not 77.1), as `inertia check` writes it."""
+    return check.value_text()
 
 
 def _checks(verdict: Verdict, direction: Direction) -> tuple[CheckRow, ...]:
