@@ -118,9 +118,11 @@ def _header_lines(evaluation: Evaluation, quote: Callable[[str], str] = str) -> 
     acc = evaluation.accelerations
     source = evaluation.motor.source
     lines = [f"{evaluation.motor.name}" + (f" ({source.file})" if source else "")]
-    a0_plus, a0_minus, ad_plus, ad_minus = (_significant(float(a), trim=True) for a in acc)
+    # 6 digits, trailing zeros kept, as the rows and the datasheet write them: at kappa = 1
+    # a0+ is the a_R below it, 50.1900, not 50.19
+    a0_plus, a0_minus, ad_plus, ad_minus = (_significant(float(a)) for a in acc)
     lines.append(
-        f"F_c = {_significant(evaluation.contact_force, trim=True)} N   "
+        f"F_c = {_significant(evaluation.contact_force)} N   "
         f"a0± = {a0_plus} / {a0_minus} m/s²   ad± = {ad_plus} / {ad_minus} m/s²"
     )
     lines.append(

@@ -155,9 +155,26 @@ def test_modes_header_writes_large_accelerations_in_full_as_the_rows_do(tmp_path
     header = "a0± = 600000006 / -600000006 m/s²   ad± = 500000005 / -500000005 m/s²"
     for output_format in ("table", "markdown"):
         out = invoke("modes", str(motor), "--format", output_format).stdout
-        assert f"F_c = 1000 N   {header}" in out, out
+        assert f"F_c = 1000.00 N   {header}" in out, out
         assert "e+" not in out
     assert _rows(invoke("modes", str(motor)).stdout)["a_R [m/s²]"][1] == "600000006"
+
+
+def test_modes_header_keeps_trailing_zeros_as_the_rows_and_the_datasheet_do() -> None:
+    """The vertical lift at kappa = 1: a0+ = 50.19 m/s² is the a_R of the stick-slip
+    columns, 50.1900 there and in the datasheet's derived quantities; the header above
+    the table dropped the zeros (F_c = 2 N, a0± = 50.19 / -69.81 m/s²)."""
+    from calc import load_motor
+    from calc.report.context import build_datasheet
+    from calc.report.render import render_html
+
+    lift = str(ROOT / "motors" / "vertical-lift.yaml")
+    header = "F_c = 2.00000 N   a0± = 50.1900 / -69.8100 m/s²   ad± = 40.1900 / -59.8100 m/s²"
+    for output_format in ("table", "markdown"):
+        out = invoke("modes", lift, "--format", output_format).stdout
+        assert header in out, out
+    assert "50.1900" in _rows(invoke("modes", lift).stdout)["a_R [m/s²]"]
+    assert '<td class="num">50.1900</td>' in render_html(build_datasheet(load_motor(lift)))
 
 
 SWEEP_HUGE = ["sweep", MOTOR, "--kappa", "0.1:" + "1" * 5000 + ":10"]
