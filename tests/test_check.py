@@ -221,6 +221,25 @@ def test_a_required_mode_without_requirements_is_named(tmp_path: Path) -> None:
     )
 
 
+def test_the_datasheet_names_the_modes_meeting_the_requirements_as_check_does(
+    tmp_path: Path,
+) -> None:
+    """Fastest first, as check's line: the datasheet named them in the paper's order, the
+    slowest of the three first, where check named the fastest as the one that meets."""
+    from calc.report.context import build_datasheet
+
+    path = write(tmp_path, "m.yaml", BASE + "requirements: {min_velocity: 30 mm/s}\n")
+    (result,) = check([path])
+    assert render_text([result]).splitlines()[0] == (
+        f"OK      {path}: continuous-slip-slip meets the requirements (also met by "
+        "continuous-stick-slip, discrete-stick-slip)"
+    )
+    assert build_datasheet(load_motor(path)).requirements.summary == (
+        "Met by continuous slip-slip, continuous stick-slip, discrete stick-slip (positive "
+        "direction)."
+    )
+
+
 def test_a_large_number_is_written_in_full_as_the_datasheet_writes_it(tmp_path: Path) -> None:
     """A limit of 120000 rpm (2 kHz): the message wrote 'frequency 1.336e+05 rpm > max
     1.2e+05 rpm', where the datasheet's checks table writes both in full."""

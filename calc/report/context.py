@@ -931,7 +931,7 @@ def _requirements(verdict: Verdict) -> Requirements:
             + (f" to hold {named.label} (requirements.mode) to." if named else "."),
         )
     directions = _in_directions(verdict.directions)
-    meeting = ", ".join(m.label for m in verdict.meeting)
+    meeting = ", ".join(m.label for m in verdict.fastest_first(verdict.meeting))  # as check
     if verdict.required_mode is not None:
         subject = f"the required mode, {verdict.required_mode.label},"
         # where it fails: of two directions required, perhaps one only
