@@ -916,6 +916,25 @@ def test_the_progress_bar_prints_problems_as_written() -> None:
     assert err.getvalue().splitlines()[0] == str(problem)
 
 
+class _Terminal(io.StringIO):
+    """stderr that says it is a terminal, as a pty does."""
+
+    def isatty(self) -> bool:
+        return True
+
+
+def test_no_progress_bar_on_a_dumb_terminal(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """A dumb terminal (TERM=dumb, an editor's shell) cannot redraw a line: rich drew no
+    bar there, but left an empty line above the summary. Its problems are still said."""
+    problem = Problem("stroke: is not written", "m.yaml")
+    monkeypatch.setenv("TERM", "dumb")
+    err = _Terminal()
+    with batch._progress(2, True, err) as advance:
+        advance(batch.Outcome(problems=(problem,)))
+        advance(batch.Outcome())
+    assert err.getvalue() == f"{problem}\n"
+
+
 def test_same_bytes_with_one_or_two_workers(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH["SOURCE_DATE_EPOCH"])
     inclined = write(tmp_path, "inclined.yaml", INCLINED)

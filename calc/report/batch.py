@@ -1315,16 +1315,23 @@ def _progress(
     too where it would leave no room for ``spared`` threads more, those Pango starts at
     once in this process's first PDF (:data:`PANGO_THREADS`, where it makes them): held
     while the bar's thread starts (:func:`_hold_threads`). At a pids limit of 5 the
-    bar took the thread GLib then could not give Pango, and GLib ended the process."""
+    bar took the thread GLib then could not give Pango, and GLib ended the process.
+    A dumb terminal (TERM=dumb, an editor's shell) cannot redraw a line: rich draws no
+    bar there, and left an empty line above the summary; its lines are printed plainly."""
+
+    def plain(outcome: Outcome) -> None:
+        _report(outcome.problems, lambda line: print(line, file=err), outcome.bug, outcome.notes)
+
     if not show or total == 0:
-        yield lambda outcome: _report(
-            outcome.problems, lambda line: print(line, file=err), outcome.bug, outcome.notes
-        )
+        yield plain
         return
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
     console = Console(file=err, highlight=False)
+    if console.is_dumb_terminal:
+        yield plain
+        return
     columns = ("datasheets", BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     bar = Progress(*columns, console=console, transient=True)
     try:
