@@ -1217,6 +1217,9 @@ def test_help_of_a_window_of_unknown_width(inertia_command: str, columns: str) -
         ({"LINES": "\u00b2"}, 80),
         # typer's own most columns, read by int() whatever it holds
         ({"TERMINAL_WIDTH": "abc"}, 80),
+        # a most of 0 or fewer columns, which rich took for the width: an empty help
+        ({"TERMINAL_WIDTH": "0"}, 80),
+        ({"TERMINAL_WIDTH": "-1"}, 80),
         ({"TERMINAL_WIDTH": "1" + "0" * 20, "COLUMNS": "1" + "0" * 20}, 10_000),
     ],
 )

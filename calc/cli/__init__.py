@@ -63,7 +63,8 @@ def _terminal_size_bounded() -> None:
     which rich took for one and failed on with a ValueError, is unset, as `shutil`
     ignores it; rich then asks the terminal, or takes 80 columns. So is typer's own
     TERMINAL_WIDTH, the most columns of its help, which it reads with ``int`` whatever
-    it holds: 'abc' failed with a ValueError, where it is now as if unset."""
+    it holds: 'abc' failed with a ValueError, and 0 or '-1', which rich took for the
+    width, gave a help with nothing in it; it is now as if unset."""
     for name in ("COLUMNS", "LINES", "TERMINAL_WIDTH"):
         value = os.environ.get(name)
         if not value or (name != "TERMINAL_WIDTH" and not value.isdigit()):
@@ -71,6 +72,9 @@ def _terminal_size_bounded() -> None:
         try:
             number = int(value)
         except ValueError:
+            del os.environ[name]
+            continue
+        if name == "TERMINAL_WIDTH" and number < 1:
             del os.environ[name]
             continue
         if name != "LINES" and number > MAX_COLUMNS:
