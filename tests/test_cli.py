@@ -937,6 +937,22 @@ def test_bad_file_prints_every_problem() -> None:
     assert all(line.startswith(f"{bad}:") for line in result.stderr.splitlines())
 
 
+def test_a_completion_that_cannot_be_installed_is_one_line(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """`inertia --install-completion` where the home cannot be written (read-only, or
+    below a file) failed with typer's traceback, exit code 1."""
+    import typer._completion_shared
+
+    monkeypatch.setattr(typer._completion_shared, "_get_shell_name", lambda: "bash")
+    (tmp_path / "file").write_text("")
+    home = tmp_path / "file" / "home"
+    result = runner.invoke(app, ["--install-completion"], env={"HOME": str(home)})
+    assert (result.exit_code, result.stdout) == (2, "")
+    assert result.stderr == (
+        f"inertia: --install-completion: cannot write '{home}': Not a directory; the "
+        "completion is not installed (--show-completion prints it, to install by hand)\n"
+    )
+
+
 def test_version_and_help() -> None:
     assert invoke("--version").stdout == f"inertia-calc {__version__}\n"
     for command in ("modes", "sweep"):

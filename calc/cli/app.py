@@ -61,6 +61,24 @@ def _closed_pipe_as_own() -> Iterator[None]:
         raise _ClosedPipeError from exc
 
 
+@contextmanager
+def _completion_not_written() -> Iterator[None]:
+    """An --install-completion that cannot write its script or the shell's settings (a
+    home that is read-only, or below a file) is one line, exit code 2, where typer's
+    install failed with a traceback."""
+    try:
+        yield
+    except OSError as exc:
+        if exc.filename is None:  # stdout, as it says what it installed
+            raise
+        where = describe(os.fsdecode(exc.filename))
+        raise InputError.single(
+            f"cannot write {where}: {exc.strerror}; the completion is not installed "
+            "(--show-completion prints it, to install by hand)",
+            field="--install-completion",
+        ) from exc
+
+
 class _ClosedStdout(io.TextIOBase):
     """stdout of a process started without one (``inertia modes M.yaml >&-``): writing
     to it fails as writing to a closed descriptor does; writing nothing is fine."""
@@ -376,7 +394,8 @@ class Group(TyperGroup):
         return command
 
     def make_context(self, *args: Any, **kwargs: Any) -> Any:
-        with _closed_pipe_as_own():  # --version prints here
+        # --version prints here, and --install-completion writes its files
+        with _closed_pipe_as_own(), _completion_not_written():
             return super().make_context(*args, **kwargs)
 
     def invoke(self, ctx: Any) -> Any:
