@@ -196,9 +196,10 @@ def _best_lines(evaluation: Evaluation) -> list[str]:
     return lines + _fastest_within_limits(evaluation)
 
 
-def _fastest_within_limits(evaluation: Evaluation) -> list[str]:
+def _fastest_within_limits(evaluation: Evaluation, by_id: bool = False) -> list[str]:
     """Where the file sets actuator limits and the fastest mode is beyond them, the line
-    that names the fastest mode within them (or says there is none); else none."""
+    that names the fastest mode within them (or says there is none); else none. The mode
+    by its label, or ``by_id`` as the Markdown's rows and ranking name it."""
     if not _limited(evaluation):
         return []
     order = evaluation.ranking.order["velocity"]
@@ -206,7 +207,8 @@ def _fastest_within_limits(evaluation: Evaluation) -> list[str]:
     if not within:
         return ["no mode is within the actuator limits"]
     if within[0] is not order[0]:
-        return [f"fastest within the actuator limits: {within[0].label}"]
+        named = str(within[0]) if by_id else within[0].label
+        return [f"fastest within the actuator limits: {named}"]
     return []
 
 
@@ -228,7 +230,7 @@ def render_markdown(evaluation: Evaluation, rank_by: RankBy = "velocity") -> str
         titles=[title for title, _ in columns] + ["rank v/t/ς"],
         rows=rows,
         ranking=_ranking_lines(evaluation),
-        limits=_fastest_within_limits(evaluation),
+        limits=_fastest_within_limits(evaluation, by_id=True),
     )
 
 

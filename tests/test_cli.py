@@ -369,7 +369,8 @@ def test_modes_markdown_names_the_fastest_mode_within_the_actuator_limits(tmp_pa
     # continuous slip-slip runs at 1446 Hz, the other modes at 915 Hz and below
     motor.write_text(text.replace("max_frequency: 2 kHz", "max_frequency: 1200 Hz"))
     md = invoke("modes", str(motor), "--format", "markdown").stdout
-    assert md.endswith("\n\nfastest within the actuator limits: continuous stick-slip\n"), md
+    # by its id, as the rows and the ranking of the Markdown name it, not by its label
+    assert md.endswith("\n\nfastest within the actuator limits: continuous-stick-slip\n"), md
     motor.write_text(text.replace("max_frequency: 2 kHz", "max_frequency: 100 Hz"))
     md = invoke("modes", str(motor), "--format", "markdown").stdout
     assert md.endswith("\n\nno mode is within the actuator limits\n"), md
