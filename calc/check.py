@@ -309,6 +309,9 @@ def render_text(results: Sequence[FileResult]) -> str:
         else:
             required = result.verdict is not None and result.verdict.required_mode is not None
             who = f"{mode} (required)" if required else f"no mode meets them; closest {mode}"
+            if not required and result.verdict is not None:
+                tied = [str(m) for m in result.verdict.closest_modes[1:]]
+                who += f" (as close: {', '.join(tied)})" if tied else ""
             text = f"{who}: " + "; ".join(text for _, text in _failure_texts(result))
         lines.append(f"{tag}{result.file}: {text}")
     lines.append(summary(results))

@@ -163,8 +163,13 @@ class Verdict:
         the recommendation counts a mode)."""
         if self.required_mode is not None:
             return self.required_mode
+        return self.closest_modes[0]
+
+    @property
+    def closest_modes(self) -> tuple[Mode, ...]:
+        """The modes failing the fewest checks, fastest first (:attr:`closest` first)."""
         fewest = min(self.failure_count(m) for m in Mode)
-        return self.fastest_first(m for m in Mode if self.failure_count(m) == fewest)[0]
+        return self.fastest_first(m for m in Mode if self.failure_count(m) == fewest)
 
     def failure_count(self, mode: Mode) -> int:
         """The checks ``mode`` fails, in every direction checked."""

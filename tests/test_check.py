@@ -364,8 +364,23 @@ def test_fail_lists_each_failing_requirement_in_the_files_units(tmp_path: Path) 
     assert result.mode is Mode.CONTINUOUS_SLIP_SLIP
     line = render_text([result]).splitlines()[0]
     assert line == (
-        f"FAIL    {result.file}: no mode meets them; closest continuous-slip-slip: "
-        "actuator.max_frequency: frequency 2.227 kHz > max 1 kHz"
+        f"FAIL    {result.file}: no mode meets them; closest continuous-slip-slip (as close: "
+        "continuous-stick-slip, discrete-stick-slip): actuator.max_frequency: frequency "
+        "2.227 kHz > max 1 kHz"
+    )
+
+
+def test_fail_names_the_modes_as_close_as_the_closest(tmp_path: Path) -> None:
+    """A step limit that continuous stick-slip fails (22.4 um) ties it with continuous
+    slip-slip, which fails the start-up time, each in both directions: the line named the
+    faster alone, so that who lowered max_step read only of a start-up time."""
+    text = (MOTORS / "positioning-stage.yaml").read_text(encoding="utf-8")
+    path = write(tmp_path, "stage.yaml", re.sub(r"max_step: .*", "max_step: 20 um", text))
+    (result,) = check([path])
+    assert render_text([result]).splitlines()[0] == (
+        f"FAIL    {path}: no mode meets them; closest continuous-slip-slip (as close: "
+        "continuous-stick-slip, discrete-slip-slip): requirements.max_startup_time (both "
+        "directions): startup_time 3.915 ms > max 2 ms"
     )
 
 
@@ -399,7 +414,9 @@ def test_a_failure_alike_in_both_directions_is_listed_once(tmp_path: Path) -> No
     (result,) = check([level])
     assert [f.direction for f in result.failures] == ["positive", "negative"]
     once = "requirements.min_velocity (both directions): velocity 68.33 mm/s < min 300 mm/s"
-    assert render_text([result]).splitlines()[0].endswith(f"closest continuous-slip-slip: {once}")
+    tied = "continuous-stick-slip, discrete-stick-slip, discrete-slip-slip"  # all fail it
+    line = render_text([result]).splitlines()[0]
+    assert line.endswith(f"closest continuous-slip-slip (as close: {tied}): {once}")
     (annotation,) = render_github([result]).splitlines()[:-1]
     assert annotation.endswith(f"::continuous-slip-slip: {once}")
     assert render_junit([result]).count("(both directions)") == 2  # message and text
