@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import errno
 import functools
+import hashlib
 import itertools
 import os
 import re
@@ -244,11 +245,9 @@ def remove_staged(targets: Iterable[str | Path], tag: str) -> None:
         raise ValueError("remove_staged needs the tag the files were written with")
     wanted: dict[Path, set[str]] = {}
     for target in map(Path, targets):
-        wanted.setdefault(target.parent, set()).add(target.name)
-    for folder, names in wanted.items():
-        staging = re.compile(
-            rf"\.({'|'.join(map(re.escape, names))})\.{re.escape(tag)}\.[a-z0-9_]+\.tmp"
-        )
+        wanted.setdefault(target.parent, set()).add(_staged_prefix(target, tag))
+    for folder, prefixes in wanted.items():
+        staging = re.compile(rf"({'|'.join(map(re.escape, prefixes))})[a-z0-9_]+\.tmp")
         with suppress(OSError):  # a folder gone or unreadable: nothing of ours to remove
             for entry in os.scandir(folder):
                 if staging.fullmatch(entry.name) and entry.is_file(follow_symlinks=False):
@@ -264,16 +263,15 @@ def _unstage(staged: Sequence[tuple[str, Path]]) -> None:
 
 def _staged(target: Path, data: bytes, tag: str = "") -> str:
     """A temporary file beside ``target`` holding ``data``, with the mode ``target`` is to
-    have (that of the file it replaces, or the umask's): ``.<name>.[<tag>.]<random>.tmp``."""
+    have (that of the file it replaces, or the umask's): ``.<name>.[<tag>.]<random>.tmp``,
+    the name cut where that would be too long (:func:`_staged_prefix`)."""
     try:
         found = os.lstat(target).st_mode
         mode = stat.S_IMODE(found) if stat.S_ISREG(found) else _file_mode()
     except OSError:  # nothing there yet
         mode = _file_mode()
     handle, temporary = tempfile.mkstemp(
-        dir=target.parent,
-        prefix=f".{target.name}.{tag}." if tag else f".{target.name}.",
-        suffix=".tmp",
+        dir=target.parent, prefix=_staged_prefix(target, tag), suffix=".tmp"
     )
     try:
         with os.fdopen(handle, "wb") as stream:
@@ -284,6 +282,39 @@ def _staged(target: Path, data: bytes, tag: str = "") -> str:
             os.unlink(temporary)
         raise
     return temporary
+
+
+NAME_MAX = 255
+"""The most bytes a file name may have on the file systems of Linux, macOS and Windows."""
+_RANDOM = 8  # the characters tempfile.mkstemp puts between the prefix and the suffix
+_HASH = 12  # the hexadecimal digits of the hash that stands for the rest of a long name
+
+
+def _staged_prefix(target: Path, tag: str) -> str:
+    """How the name of a temporary file for ``target`` begins: ``.<name>.[<tag>.]``, the
+    random part and ``.tmp`` to follow. Where that would make it longer than the folder
+    takes (NAME_MAX bytes, or fewer where the file system says so), which refused a
+    target's name of 242 bytes or more, the name is cut at a character and followed by
+    ``~`` and a hash of it whole: ``.<cut name>~<hash>.[<tag>.]``."""
+    tagged = f".{tag}." if tag else "."
+    room = _name_max(target.parent) - len(os.fsencode(f".{tagged}.tmp")) - _RANDOM
+    name = os.fsencode(target.name)
+    if len(name) <= room:
+        return f".{target.name}{tagged}"
+    digest = hashlib.sha256(name).hexdigest()[:_HASH]
+    sizes = itertools.accumulate(len(os.fsencode(c)) for c in target.name)
+    kept = sum(1 for size in sizes if size <= room - 1 - _HASH)
+    return f".{target.name[:kept]}~{digest}{tagged}"
+
+
+def _name_max(folder: Path) -> int:
+    """The most bytes a file name in ``folder`` may have: NAME_MAX, or fewer where its
+    file system says so (eCryptfs takes 143)."""
+    try:
+        said = os.pathconf(folder, "PC_NAME_MAX")
+    except (OSError, ValueError, AttributeError):  # no such folder; no pathconf (Windows)
+        return NAME_MAX
+    return min(said, NAME_MAX) if said > 0 else NAME_MAX
 
 
 def made_here(path: str | Path) -> bool:

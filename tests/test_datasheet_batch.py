@@ -573,6 +573,55 @@ def test_a_new_file_never_replaces_one_made_meanwhile(
     assert files_in(tmp_path) == ["link.yaml", "motor.yaml"]
 
 
+# names of 241 to 255 bytes, of characters of 1 to 4 bytes in UTF-8, and of bytes that
+# are not UTF-8 (a name as the system gives it, with surrogateescape)
+LONG_NAMES = {
+    "241 bytes": "a" * 236 + ".yaml",
+    "255 bytes": "a" * 250 + ".yaml",
+    "2-byte characters": "é" * 125 + ".yaml",
+    "3-byte characters": "€" * 83 + "a.yaml",
+    "4-byte characters": "😀" * 62 + "aa.yaml",
+    "not UTF-8": os.fsdecode(b"\xff" * 245 + b".yaml"),
+}
+
+
+@pytest.mark.parametrize("name", LONG_NAMES.values(), ids=LONG_NAMES.keys())
+def test_a_name_the_system_takes_is_written_however_long(tmp_path: Path, name: str) -> None:
+    """The temporary file a file is written through is named after it, with 14 bytes or
+    more added: a name of 242 bytes or more failed with 'File name too long'. A name
+    too long for it is cut at a character and followed by a hash of it whole."""
+    from calc.files import write_all_atomic
+
+    target = tmp_path / name
+    write_atomic(target, b"a")
+    write_atomic(target, b"b")  # over the file there
+    assert target.read_bytes() == b"b"
+    target.unlink()
+    write_new(target, b"c")
+    assert target.read_bytes() == b"c"
+    write_all_atomic([(target, b"d"), (tmp_path / "short.pdf", b"e")], "inertia-1")
+    assert target.read_bytes() == b"d"
+    assert sorted(files_in(tmp_path)) == sorted([name, "short.pdf"])
+
+
+@pytest.mark.parametrize("name", LONG_NAMES.values(), ids=LONG_NAMES.keys())
+def test_the_temporary_files_of_a_long_name_are_found_to_be_removed(
+    tmp_path: Path, name: str
+) -> None:
+    """remove_staged finds the temporary files a killed worker left for a long name, as
+    for a short one, for each of two names cut alike, and only those of its tag."""
+    from calc import files
+
+    target = tmp_path / name
+    other = tmp_path / (name[:-6] + "b.yaml")  # another last character, cut alike
+    left = [files._staged(t, b"x", "inertia-12") for t in (target, other, tmp_path / "a.pdf")]
+    kept = [files._staged(target, b"x", "inertia-123"), files._staged(target, b"x")]
+    assert all(len(os.fsencode(Path(p).name)) <= files.NAME_MAX for p in left + kept)
+    files.remove_staged([target, other, tmp_path / "a.pdf"], "inertia-12")
+    assert not any(map(os.path.exists, left))
+    assert all(map(os.path.exists, kept))
+
+
 def test_ctrl_c_between_two_renames_takes_effect_when_both_are_written(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

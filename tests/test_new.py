@@ -631,6 +631,16 @@ def test_a_path_the_system_refuses_is_said_so(tmp_path: Path, where: str) -> Non
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.parametrize("name", ["a" * 250 + ".yaml", "é" * 125 + ".yaml"])
+def test_a_name_of_255_bytes_is_written(tmp_path: Path, name: str) -> None:
+    """The longest name the system takes; its temporary file, named after it with 14
+    bytes more, failed with 'File name too long' from 242 bytes on."""
+    result = runner.invoke(app, ["new", "M", "-o", str(tmp_path / name)])
+    assert result.exit_code == 0, result.stderr
+    assert [p.name for p in tmp_path.iterdir()] == [name]
+    assert check_file(str(tmp_path / name)).motor.name == "M"  # type: ignore[union-attr]
+
+
 def test_is_folder_says_what_is_there_now(tmp_path: Path) -> None:
     """Asked again after the folder is made, or after a file took its place."""
     from calc.files import is_folder
