@@ -56,6 +56,24 @@ def file_stem(name: str) -> str:
     return stem.encode()[:MAX_SLUG_BYTES].decode(errors="ignore").rstrip("-_")
 
 
+def _checkable(path: Path, name: str) -> str:
+    """``path`` named as `inertia check` of its folder would read it: without the spaces
+    and dots after its .yaml (`-o 'lab.yaml '`, `-o lab.yaml.`), with .yaml added where
+    it has none (`-o motors/lab`), without the dots it starts with (`-o .lab.yaml`), and
+    after the motor ``name`` where nothing else is left (`-o .yaml`, `-o ...`). The
+    first two were told to give 'lab.yaml .yaml' and lab.yaml..yaml, and `-o .lab` and
+    `-o ...` to give .lab.yaml and ....yaml, which start with a dot and were refused."""
+    trimmed = path.name.rstrip(TRAILING)
+    if not trimmed.lower().endswith(MOTOR_SUFFIXES):
+        trimmed += ".yaml"
+    stem, _, suffix = trimmed.rpartition(".")
+    return str(path.with_name(f"{stem.lstrip('.') or file_stem(name) or 'motor'}.{suffix}"))
+
+
+TRAILING = ". \t"
+"""What may follow a name's .yaml unseen: dots, spaces and tabs."""
+
+
 def schema_reference(folder: Path) -> str | None:
     """The relative path from ``folder`` to the nearest schema/motor.schema.json, or None.
 
@@ -231,16 +249,13 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
     if not path.name.lower().endswith(MOTOR_SUFFIXES):  # -o motors/lab
         raise InputError.single(
             f"'{shown}' does not end in .yaml or .yml, so that `inertia check` of its "
-            f"folder would pass it over; give -o {shlex.quote(shown + '.yaml')}",
+            f"folder would pass it over; give -o {shlex.quote(_checkable(path, name))}",
             field="-o",
         )
     if path.name.startswith("."):  # -o motors/.lab.yaml: hidden from the check as well
-        stripped = path.name.lstrip(".")  # '.yaml' is all suffix: name it after the motor
-        named = stripped.lower().endswith(MOTOR_SUFFIXES)
-        visible = path.with_name(stripped if named else f"{file_stem(name) or 'motor'}.yaml")
         raise InputError.single(
             f"'{shown}' starts with a dot, so that `inertia check` of its folder would pass "
-            f"it over; give -o {shlex.quote(str(visible))}",
+            f"it over; give -o {shlex.quote(_checkable(path, name))}",
             field="-o",
         )
     exists = InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)

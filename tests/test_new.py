@@ -301,6 +301,29 @@ def test_a_file_name_the_check_of_its_folder_would_pass_over_is_refused(
     assert runner.invoke(app, ["new", "Lab", "-o", "motors/Lab.YML"]).exit_code == 0
 
 
+@pytest.mark.parametrize(
+    ("output", "given"),
+    [
+        ("motors/lab.yaml ", "motors/lab.yaml"),  # was 'motors/lab.yaml .yaml'
+        ("motors/lab.yml.", "motors/lab.yml"),  # was motors/lab.yml..yaml
+        ("motors/lab.YAML. \t", "motors/lab.YAML"),
+        ("motors/.lab", "motors/lab.yaml"),  # was motors/.lab.yaml, refused in turn
+        ("motors/...", "motors/lab.yaml"),  # was motors/....yaml, refused in turn
+        ("motors/..yaml", "motors/lab.yaml"),
+    ],
+)
+def test_the_name_given_for_one_the_check_would_pass_over_is_one_it_reads(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, output: str, given: str
+) -> None:
+    """The -o that the message gives is taken, and the file it writes checked."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "motors").mkdir()
+    result = runner.invoke(app, ["new", "Lab", "-o", output])
+    assert result.exit_code == 2
+    assert result.stderr.endswith(f"; give -o {given}\n"), result.stderr
+    assert runner.invoke(app, ["new", "Lab", "-o", given]).exit_code == 0
+
+
 def test_a_forced_write_through_a_link_into_no_folder_names_the_link_target(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
