@@ -116,10 +116,16 @@ def check_command(file: str) -> str:
     >>> print(check_command("a\\nb's.yaml"))
     inertia check $'a\\nb\\'s.yaml'
     """
-    shown = f"./{file}" if file.startswith("-") else file
-    if one_line(shown) == shown:
-        return f"inertia check {shlex.quote(shown)}"
-    return f"inertia check $'{''.join(map(_ansi_c, shown))}'"
+    return f"inertia check {shell_word(f'./{file}' if file.startswith('-') else file)}"
+
+
+def shell_word(text: str) -> str:
+    """``text`` as a shell takes it for one word, in one line: quoted where it holds a
+    space or a quote, written with escapes as ``$'...'`` where it holds what no message
+    line can (see :func:`check_command`)."""
+    if one_line(text) == text:
+        return shlex.quote(text)
+    return f"$'{''.join(map(_ansi_c, text))}'"
 
 
 def _ansi_c(char: str) -> str:
@@ -249,13 +255,13 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
     if not path.name.lower().endswith(MOTOR_SUFFIXES):  # -o motors/lab
         raise InputError.single(
             f"'{shown}' does not end in .yaml or .yml, so that `inertia check` of its "
-            f"folder would pass it over; give -o {shlex.quote(_checkable(path, name))}",
+            f"folder would pass it over; give -o {shell_word(_checkable(path, name))}",
             field="-o",
         )
     if path.name.startswith("."):  # -o motors/.lab.yaml: hidden from the check as well
         raise InputError.single(
             f"'{shown}' starts with a dot, so that `inertia check` of its folder would pass "
-            f"it over; give -o {shlex.quote(_checkable(path, name))}",
+            f"it over; give -o {shell_word(_checkable(path, name))}",
             field="-o",
         )
     exists = InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)

@@ -324,6 +324,27 @@ def test_the_name_given_for_one_the_check_would_pass_over_is_one_it_reads(
     assert runner.invoke(app, ["new", "Lab", "-o", given]).exit_code == 0
 
 
+@pytest.mark.parametrize(
+    ("output", "given", "name"),
+    [  # were 'motors/a\nb.yaml', with a backslash, and 'motors/a\ufffdb.yaml'
+        ("motors/a\nb", "$'motors/a\\nb.yaml'", b"motors/a\nb.yaml"),
+        (os.fsdecode(b"motors/.a\xffb.yaml"), "$'motors/a\\xffb.yaml'", b"motors/a\xffb.yaml"),
+    ],
+)
+def test_the_name_given_for_one_the_check_would_pass_over_can_be_pasted(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, output: str, given: str, name: bytes
+) -> None:
+    """With a line break or a byte that is no UTF-8, written as the check command the
+    file's message gives is: what the message line showed in quotes was not the name."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "motors").mkdir()
+    result = runner.invoke(app, ["new", "Lab", "-o", output])
+    assert result.exit_code == 2
+    assert result.stderr.endswith(f"; give -o {given}\n"), result.stderr
+    pasted = subprocess.run(["bash", "-c", f"printf %s {given}"], capture_output=True, check=True)
+    assert pasted.stdout == name
+
+
 def test_a_forced_write_through_a_link_into_no_folder_names_the_link_target(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
