@@ -1327,11 +1327,19 @@ def render_study_table(result: Study) -> str:
     derive from, then the best of them."""
     source = result.motor.source
     q = exact_number(result.q)
+    if result.startup_criterion == "paper":  # q times its own steady value, as simulate's
+        startup = [  # plot draws it: a band-limited signal's is not v̄∞
+            f"{result.direction} direction; start-up to {q} times the steady (v_max + v_min)/2 by",
+            "a period's (v_max + v_min)/2, eq. (60); that steady value is not v̄∞ here;",
+        ]
+    else:
+        startup = [
+            f"{result.direction} direction; start-up to {q}·v̄∞ by {CRITERION_TEXT['exact']};"
+        ]
     lines = [
         f"{result.motor.name}" + (f" ({source.file})" if source else ""),
         f"highest harmonic at most F = {_number(result.max_frequency)} Hz, so N harmonics at F/N;",
-        f"{result.direction} direction; start-up to {q}·v̄∞ by "
-        f"{CRITERION_TEXT[result.startup_criterion]};",
+        *startup,
         *(f"{line};" for line in other_direction(result.motor, result.direction)),
         "ideal: v̄∞ [mm/s] of the ideal signal of the same period (table 2), to compare;",
         "it bounds v̄∞ only while the motion keeps the ideal signal's mode",

@@ -452,6 +452,26 @@ def test_study_json_csv_and_table(paper_study) -> None:  # type: ignore[no-untyp
     assert max(len(line) for line in table.splitlines()[1:]) <= 80
 
 
+def test_the_header_says_the_paper_start_up_is_against_its_own_steady_value(  # type: ignore[no-untyped-def]
+    paper_study,
+) -> None:
+    # continuous slip-slip, N = 2: its steady (v_max + v_min)/2 is 0.85 % above v̄∞, so a
+    # period's reaches 0.99·v̄∞ at period 15 but 0.99 of that steady value at 17, which
+    # the table shows; the header said "start-up to 0.99·v̄∞ by (v_max + v_min)/2"
+    (c,) = [c for c in paper_study.of("continuous-slip-slip") if c.harmonics == 2]
+    spec = signal_spec(paper_study.motor, "fourier", harmonics=2)
+    sim = simulate_drive(
+        paper_study.motor, "continuous-slip-slip", kappa=c.kappa, signal=spec
+    ).simulation
+    by_velocity = int(np.argmax(sim.paper_mean_velocity >= 0.99 * sim.velocity)) + 1
+    assert (by_velocity, c.startup_periods) == (15, 17)
+    header = render_study_table(paper_study).split("\n\n")[0]
+    assert "0.99·v̄∞ by (v_max + v_min)/2" not in header
+    assert "start-up to 0.99 times the steady (v_max + v_min)/2" in header
+    exact = dataclasses.replace(paper_study, startup_criterion="exact")
+    assert "start-up to 0.99·v̄∞ by displacement / T;" in render_study_table(exact)
+
+
 def _kappa_velocity(c: Candidate) -> list[str]:
     """The table's κ and v̄∞ cells of a candidate."""
     return ["-" if c.kappa is None else kappa_text(c.kappa, 4), significant(c.velocity * 1e3)]
