@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import PAPER_MOTOR, require_tool
+from conftest import MOTORS, PAPER_MOTOR, require_tool
 from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED, LONG_LIMITS, WIDEST, write
 
 from calc.motorfile import load_motor
@@ -177,6 +177,24 @@ def test_a_phone_scrolls_the_wide_tables_and_breaks_no_word(
         f"[...document.querySelectorAll('th.name a')].map(a => [a.textContent, ({LINES})(a)])"
     ):
         assert name[1] <= len(name[0].split()), name
+    visit.page.close()
+
+
+@pytest.mark.parametrize("file", sorted(p.name for p in MOTORS.glob("*.yaml")))
+def test_the_smallest_phone_scrolls_no_page_sideways(
+    browser: Any, tmp_path: Path, file: str
+) -> None:
+    """In a 320 px window (a small phone's; 1280 px at 400 % zoom) the page of every stored
+    motor is as wide as the window: a table wider than it scrolls within its section. The
+    focus drive's derived quantities (two directions' values) pushed the page 6 px out
+    and cut the column of their units at its edge."""
+    motor = load_motor(MOTORS / file)
+    page = write(
+        tmp_path, "sheet.html", render_html(build_datasheet(motor, date=dt.date(2023, 11, 14)))
+    )
+    visit = Visit(browser, page, width=320)
+    assert visit.page.evaluate("document.documentElement.scrollWidth") <= 320
+    assert visit.overflow() == []
     visit.page.close()
 
 
