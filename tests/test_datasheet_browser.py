@@ -270,6 +270,28 @@ def test_index_links_the_datasheets(browser: Any, pages: dict[str, Path]) -> Non
     visit.page.close()
 
 
+def test_each_link_of_the_index_is_named_for_its_motor(browser: Any, tmp_path: Path) -> None:
+    """A screen reader's list of the links reads 'HTML datasheet of Focus drive', not
+    'HTML', 'PDF', 'HTML', 'PDF', ..., one alike the other (their visible text is still
+    'HTML' and 'PDF', which the names begin with)."""
+    from calc.report.context import IndexEntry, Stamp
+    from calc.report.render import render_index
+
+    def entry(name: str, slug: str) -> IndexEntry:
+        return IndexEntry(name, f"{slug}.yaml", f"{slug}.html", f"{slug}.pdf",
+                          "continuous slip-slip", "", 1000.0, 0.07, 0.002, 2.5, "met")  # fmt: skip
+
+    entries = [entry("Focus drive", "focus"), entry("Lift", "lift")]
+    page = write(tmp_path, "index.html", render_index(entries, [], Stamp("0.1.0", "2023-11-14")))
+    visit = Visit(browser, page)
+    names = re.findall(r'- link "([^"]*)"', visit.page.locator("table.index").aria_snapshot())
+    assert names == [
+        "Focus drive", "HTML datasheet of Focus drive", "PDF datasheet of Focus drive",
+        "Lift", "HTML datasheet of Lift", "PDF datasheet of Lift",
+    ]  # fmt: skip
+    visit.page.close()
+
+
 def test_each_row_of_the_index_is_headed_by_its_motor(browser: Any, pages: dict[str, Path]) -> None:
     """A reader of the index's numbers, as a screen reader goes down a column, is told
     the motor of each, as the datasheets' tables head their rows; the index's name was a
