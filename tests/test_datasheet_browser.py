@@ -325,6 +325,36 @@ def test_a_printed_index_is_headed_as_the_index(browser: Any, pages: dict[str, P
         visit.page.close()
 
 
+def test_a_printed_index_of_many_motors_breaks_between_its_rows(
+    browser: Any, tmp_path: Path
+) -> None:
+    """Printed from the browser, an index of more motors than a page holds, kept whole as
+    a datasheet's tables are, went to the second page: the first held only the heading,
+    broken in two before 'requires both)'. The table begins below the heading now, and
+    each motor's row (its name, its file and its values) is on one page."""
+    from pypdf import PdfReader
+
+    from calc.report.context import IndexEntry, Stamp
+    from calc.report.render import render_index
+
+    def entry(i: int) -> IndexEntry:
+        return IndexEntry(f"Motor {i:02d}", f"motor-{i:02d}.yaml", f"motor-{i:02d}.html", None,
+                          "continuous slip-slip", "", 1000.0, 0.07, 0.002, 2.5, "met")  # fmt: skip
+
+    entries = [entry(i) for i in range(60)]
+    page = write(tmp_path, "index.html", render_index(entries, [], Stamp("0.1.0", "2023-11-14")))
+    visit = Visit(browser, page)
+    pdf = PdfReader(io.BytesIO(visit.page.pdf(format="A4")))
+    texts = [p.extract_text() for p in pdf.pages]
+    assert len(texts) > 1
+    assert "requires both)" in texts[0]
+    assert "Motor 00" in texts[0]
+    for i in range(60):
+        (where,) = [n for n, text in enumerate(texts) if f"Motor {i:02d}" in text]
+        assert f"motor-{i:02d}.yaml" in texts[where], i
+    visit.page.close()
+
+
 def test_a_printed_datasheet_is_headed_by_its_motor(browser: Any, pages: dict[str, Path]) -> None:
     """Printed from the browser, a datasheet's pages had no motor name atop them and no
     version and date at their foot: the PDF's running texts are CSS string()s, which
