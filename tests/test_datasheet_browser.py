@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import MOTORS, PAPER_MOTOR, require_tool
+from conftest import MOTORS, PAPER_MOTOR, rasterised, require_tool
 from test_datasheet_motors import HOSTILE, HOSTILE_NAME, INCLINED, LONG_LIMITS, WIDEST, write
 
 from calc.motorfile import load_motor
@@ -352,6 +352,21 @@ def test_a_printed_index_of_many_motors_breaks_between_its_rows(
     for i in range(60):
         (where,) = [n for n, text in enumerate(texts) if f"Motor {i:02d}" in text]
         assert f"motor-{i:02d}.yaml" in texts[where], i
+    visit.page.close()
+
+
+def test_a_printed_datasheet_keeps_its_shading(
+    browser: Any, pages: dict[str, Path], tmp_path: Path
+) -> None:
+    """Printed from the browser as its print dialog has it by default (no backgrounds), the
+    recommendation's box and the recommended mode's column of table 2, 'shaded' in the
+    note below it, were white; they are shaded (--accent-soft) as on screen and in the
+    PDF."""
+    visit = Visit(browser, pages["paper"])
+    first = rasterised(visit.page.pdf(format="A4"), tmp_path, "printed", 50)[0]
+    colours = np.asarray(first).reshape(-1, 3).astype(int)
+    shaded = np.all(np.abs(colours - (0xE8, 0xF0, 0xF8)) <= 2, axis=1)
+    assert shaded.mean() > 0.03, shaded.mean()
     visit.page.close()
 
 
