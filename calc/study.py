@@ -1394,6 +1394,7 @@ def render_study_table(result: Study) -> str:
             lines.append(groups[at])
         lines.append(line)
     lines.append("")
+    lines += _backwards_note(result)
     for criterion, title in (
         ("velocity", "fastest:"),
         ("startup", "quickest start-up:"),
@@ -1402,6 +1403,20 @@ def render_study_table(result: Study) -> str:
         found = result.best(criterion)  # of the signals that drive the slider forward
         lines.append(f"{title:<19}{found.label if found else 'none drives the slider forward'}")
     return "\n".join(lines) + "\n"
+
+
+def _backwards_note(result: Study) -> list[str]:
+    """The lines that say how many signals do not drive the slider forward (v̄∞ <= 0),
+    which the best below leave out, as simulate says of one; none where all do."""
+    still = sum(c.velocity <= 0.0 for c in result.candidates)
+    if not still:
+        return []
+    which = "1 of the signals above does" if still == 1 else f"{still} of the signals above do"
+    return [
+        f"v̄∞ ≤ 0: {which} not drive the slider in the {result.direction}",
+        "direction; the best below are of those that do",
+        "",
+    ]
 
 
 def render_study_csv(result: Study) -> str:

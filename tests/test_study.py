@@ -472,6 +472,25 @@ def test_the_header_says_the_paper_start_up_is_against_its_own_steady_value(  # 
     assert "start-up to 0.99·v̄∞ by displacement / T;" in render_study_table(exact)
 
 
+def test_the_table_says_how_many_signals_do_not_drive_the_slider_forward(  # type: ignore[no-untyped-def]
+    paper_study,
+) -> None:
+    """The best leave out the signals of v̄∞ <= 0, as simulate says of one, but the table
+    said nothing of it: a pure sine that gets nowhere (0) and, on the vertical lift, the
+    slip-slip signals of N = 1 that run it down at 57 mm/s beside a 'smoothest' of ς 0.93
+    where theirs is 4.755."""
+    still = [c for c in paper_study.candidates if c.velocity <= 0.0]
+    assert len(still) == 2  # the pure sines, N = 1, of both slip-slip modes
+    table = render_study_table(paper_study)
+    note = (
+        "v̄∞ ≤ 0: 2 of the signals above do not drive the slider in the positive\n"
+        "direction; the best below are of those that do\n\nfastest:"
+    )
+    assert note in table
+    moving = dataclasses.replace(paper_study, fourier=paper_study.fourier[1:2])
+    assert "v̄∞ ≤ 0" not in render_study_table(moving)
+
+
 def _kappa_velocity(c: Candidate) -> list[str]:
     """The table's κ and v̄∞ cells of a candidate."""
     return ["-" if c.kappa is None else kappa_text(c.kappa, 4), significant(c.velocity * 1e3)]
