@@ -847,6 +847,30 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         (["modes", MOTOR, "--q x"],  # a space within the option's name
          "inertia modes: --q x: no such option; did you mean --q?"),
         (["modes", MOTOR, "--- x"], "inertia modes: --- x: no such option (see 'inertia"),
+        # near by spelling without the dashes, which every long option shares: '--bogus'
+        # was offered datasheet's --jobs, '--x' and '--f' --q; and in any case
+        (["modes", MOTOR, "--bogus"], "inertia modes: --bogus: no such option (see 'inertia "
+         "modes --help')"),
+        (["modes", MOTOR, "--x", "1"], "inertia modes: --x: no such option (see"),
+        (["modes", MOTOR, "--sk", "1"], "inertia modes: --sk: no such option (see"),
+        (["modes", MOTOR, "--FORMAT", "json"], "inertia modes: --FORMAT: no such option; did "
+         "you mean --format? (see"),
+        # a short name that is a long one of the command's: not 'did you mean --q, an option
+        # of inertia sweep, ...', which modes has too
+        (["modes", MOTOR, "-q", "0.9"], "inertia modes: -q: no such option; did you mean "
+         "--q? (see"),
+        # nearest first (click sorted them by name), one name of an option ('--help', not
+        # '-h' too), and an abbreviation of one or of several
+        (["modes", MOTOR, "--stick_kappa", "1"], "inertia modes: --stick_kappa: no such "
+         "option; did you mean --stick-kappa, --slip-kappa? (see"),
+        (["modes", MOTOR, "--he"], "inertia modes: --he: no such option; did you mean --help? "
+         "(see"),
+        (["modes", MOTOR, "--dir", "negative"], "inertia modes: --dir: no such option; did "
+         "you mean --direction? (see"),
+        (["study", MOTOR, "--max", "1"], "inertia study: --max: no such option; did you mean "
+         "--max-frequency, --max-harmonics? (see"),
+        (["modes", MOTOR, "--out", "x"], "inertia modes: --out: no such option of inertia "
+         "modes; did you mean --output, an option of inertia datasheet and inertia new? (see"),
         # what the user wrote is shown escaped, as in every message: an escape sequence
         # would colour the terminal, U+202E reverse the line, a line break split it
         (["modes", MOTOR, "--q", "\x1b[31m1"], "inertia modes: --q: expected a number in "

@@ -296,6 +296,37 @@ def _misread_argument(word: str, command: str, positional: str) -> str | None:
     return None
 
 
+def _bare(name: str) -> str:
+    """An option's name as :func:`_near` compares it: without its dashes, in lower case,
+    and up to a space ('--format json', quoted as one word, names --format)."""
+    words = name.lstrip("-").lower().split()
+    return words[0] if words else ""
+
+
+def _near(name: str, options: Sequence[Sequence[str]]) -> list[str]:
+    """The options, each given by its names, that ``name``, which is none of them, most
+    likely means, nearest first, three at most (as click offers), each by the name that
+    is near: those it abbreviates ('--dir' for --direction, '--st' for --stick-kappa and
+    --startup-criterion), then those near it by difflib's ratio and default cutoff, as
+    click finds its own. Names are compared without their dashes and case: with them,
+    '--x' was near '--q' and '--bogus' near '--jobs' by their dashes alone, and
+    '--FORMAT' near no option; a short name is compared too, so that '-q' is offered
+    '--q'."""
+    key = _bare(name)
+    owner: dict[str, tuple[int, str]] = {}  # each name as compared, whose it is first
+    for index, names in enumerate(options):
+        for option in names:
+            owner.setdefault(_bare(option), (index, option))
+    abbreviated = [bare for bare in owner if len(key) > 1 and bare.startswith(key)]
+    close = difflib.get_close_matches(key, list(owner), n=len(owner)) if key else []
+    chosen: dict[int, str] = {}  # one name of each option, '--help' and not '-h' too
+    for bare in (*abbreviated, *close):
+        index, option = owner[bare]
+        if index not in chosen and option not in chosen.values():
+            chosen[index] = option
+    return list(chosen.values())[:3]
+
+
 class Group(TyperGroup):
     """The top-level group: one line per error, exit 2, never a traceback for users."""
 
@@ -408,50 +439,53 @@ class Group(TyperGroup):
         simulate and inertia size'. click offered the nearest of its own by spelling
         ('did you mean --force?'), which a user who means the other command's does not
         want. One of ``inertia`` itself ('inertia study --version') is told where to go.
-        Where the command has none near it by spelling, the nearest of the others' is
-        named ('inertia study --mod': 'did you mean --mode, an option of inertia
-        simulate and inertia size?'). None for another error, or an option of no
-        command near it."""
+        A misspelt one is offered the command's own nearest (:func:`_near`); where the
+        command has none near it, the nearest of the others' is named ('inertia study
+        --mod': 'did you mean --mode, an option of inertia simulate and inertia size?').
+        None for another error."""
         name = getattr(exc, "option_name", None)
         if type(exc).__name__ != "NoSuchOption" or not isinstance(name, str):
             return None
         here = path.removeprefix(f"{PROGRAM} ")
+        shown = shortened(one_line(name))  # as click's message showed it, one line
 
         def names(params: Sequence[Any]) -> list[str]:
             return [o for p in params for o in (*p.opts, *p.secondary_opts)]
 
+        def options(params: Sequence[Any]) -> list[list[str]]:  # one list an option
+            return [[*p.opts, *p.secondary_opts] for p in params]
+
         def of_the_root(option: str) -> str:
             return f"{PROGRAM} itself, written before the command ('{PROGRAM} {option}')"
 
-        root = names(self.params) if path != PROGRAM else []
-        if name in root:  # '--version'
-            return f"{name}: no such option of {path}; it is an option of {of_the_root(name)}"
+        root = self.params if path != PROGRAM else []
+        if name in names(root):  # '--version'
+            return f"{shown}: no such option of {path}; it is an option of {of_the_root(name)}"
         commands = [  # in the order --help lists them: its main panel first
-            (f"{PROGRAM} {command_name}", names(command.params))
+            (f"{PROGRAM} {command_name}", command.params)
             for command_name, command in sorted(
                 self.commands.items(),
                 key=lambda item: isinstance(getattr(item[1], "rich_help_panel", None), str),
             )
             if command_name != here and not command.hidden
         ]
-        others = [command for command, options in commands if name in options]
+        others = [command for command, params in commands if name in names(params)]
         if others:
-            return f"{name}: no such option of {path}; it is an option of {listed(others)}"
-        if getattr(exc, "possibilities", None):  # click's 'did you mean' of this command
-            return None
-        # as click finds its own: difflib's nearest, by its default cutoff
-        near = difflib.get_close_matches(
-            name, [*root, *(o for _, opts in commands for o in opts)], n=1
-        )
+            return f"{shown}: no such option of {path}; it is an option of {listed(others)}"
+        ctx = getattr(exc, "ctx", None)
+        own = _near(name, options(ctx.command.get_params(ctx)) if ctx is not None else [])
+        if own:  # click's were sorted by name, and near by their dashes ('--x': '--q')
+            return f"{shown}: no such option; did you mean {', '.join(own)}?"
+        near = _near(name, [*options(root), *(o for _, p in commands for o in options(p))])[:1]
         if not near:
-            return None
+            return f"{shown}: no such option"
         (option,) = near
         owner = (
             of_the_root(option)
-            if option in root
-            else listed([command for command, options in commands if option in options])
+            if option in names(root)
+            else listed([command for command, params in commands if option in names(params)])
         )
-        return f"{name}: no such option of {path}; did you mean {option}, an option of {owner}?"
+        return f"{shown}: no such option of {path}; did you mean {option}, an option of {owner}?"
 
     def _command_named(self, args: Sequence[str]) -> str:
         """'inertia modes' for the arguments of `inertia modes ...`, as click names the
