@@ -1042,12 +1042,12 @@ def _choice_cells(help_text: str) -> dict[str, str]:
     return cells
 
 
-@pytest.mark.parametrize("columns", ["100", "120"])
+@pytest.mark.parametrize("columns", ["80", "100", "120"])
 def test_the_choices_of_an_option_wrap_between_choices(columns: str) -> None:
     """The choices of an option were one word to the help's layout, and wrapped within a
     choice: '<table|json|csv|markdo' 'wn>' at 80 columns, '--mode's at 120. Spaced, they
-    wrap between choices and each stands whole (at 80 columns, one longer than the
-    column, 'continuous-stick-slip', still cannot)."""
+    wrap between choices and each stands whole (those of --mode, longer than the column
+    at 80, are in its help: see the test below)."""
     import typer
 
     for name, command in typer.main.get_command(app).commands.items():  # type: ignore[attr-defined]
@@ -1059,6 +1059,27 @@ def test_the_choices_of_an_option_wrap_between_choices(columns: str) -> None:
             if param.metavar is None and getattr(descriptor, "is_choice", False):
                 choices = " | ".join(str(choice.value) for choice in descriptor.choices)
                 assert cells[max(param.opts, key=len)] == f"<{choices}>", name
+
+
+@pytest.mark.parametrize("columns", ["80", "100"])
+def test_the_modes_of_mode_are_whole_in_its_help(columns: str) -> None:
+    """simulate's and size's --mode showed their choices in the column of choices, which
+    rich squeezed below the width of 'continuous-stick-slip' at 80 columns: it broke them
+    within a word ('continuous-stick-sli', 'p |'). They are in the help, which wraps at
+    spaces, each whole, and nothing in any help is cut short with '…'."""
+    import typer
+
+    for name, command in typer.main.get_command(app).commands.items():  # type: ignore[attr-defined]
+        result = runner.invoke(app, [name, "--help"], env={"COLUMNS": columns})
+        assert result.exit_code == 0
+        assert "…" not in result.stdout, name
+        words = " ".join(result.stdout.replace("│", " ").split())
+        for param in command.params:
+            descriptor = getattr(param, "type_descriptor", None)
+            if param.metavar is not None and getattr(descriptor, "is_choice", False):
+                choices = " | ".join(str(choice.value) for choice in descriptor.choices)
+                assert f"{param.metavar} " in words, name
+                assert choices in words, (name, param.opts)
 
 
 def test_the_help_shows_no_type_for_a_switch() -> None:

@@ -87,8 +87,13 @@ PlotForce = typer.Option(
     "replaced, not the file it points to); refused without --plot.",
 )
 FormatOption = choice(SimulateFormat.table, "--format", help="Output format.")
-ModeOption = choice(
-    ..., "--mode", help="The mode of operation whose signal drives the rod.", show_default=False
+ModeOption = choice(  # the choices in the help, which wraps between them (a column of
+    # "<discrete-stick-slip | ...>" broke them within a word at 80 columns), spaced as there
+    ...,
+    "--mode",
+    help="The mode of operation whose signal drives the rod: " + " | ".join(ModeChoice),
+    metavar="MODE",
+    show_default=False,
 )
 SignalOption = choice(
     None, "--signal", help="Drive signal (default: the file's drive.signal, else ideal)."

@@ -99,7 +99,12 @@ MinSmoothness = typer.Option(
     show_default=False,
 )
 VaryOption = choice(VaryChoice.kappa, "--vary", help="The parameter to size.")
-ModeOption = choice(ModeChoice.all, "--mode", help="The mode to size, or all.")
+ModeOption = choice(  # the choices in the help, as simulate's --mode
+    ModeChoice.all,
+    "--mode",
+    help="The mode to size, or all four: " + " | ".join(ModeChoice),
+    metavar="MODE",
+)
 SizeFormatOption = choice(SizeFormat.table, "--format", help="Output format.")
 
 
