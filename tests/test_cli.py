@@ -893,6 +893,17 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "inertia simulate: --mode: is given twice"),
         # a short option joined to its value, once or both times
         (["datasheet", MOTOR, "-j2", "-j1"], "inertia datasheet: --jobs: is given twice"),
+        # a long option written with one '-': click refused '-f', which was not written,
+        # and took '-output out' for -o with the value 'utput', and wrote a folder 'utput'
+        (["modes", MOTOR, "-format", "json"], "inertia modes: -format: is read as short "
+         "options (-f first), as a word with one '-' is; a long option has two: write "
+         "--format"),
+        (["simulate", MOTOR, "-mode=discrete-stick-slip"], "inertia simulate: -mode: is read "
+         "as short options (-m first), as a word with one '-' is; a long option has two: "
+         "write --mode=discrete-stick-slip"),
+        (["datasheet", MOTOR, "-output", "out"], "inertia datasheet: -output: is read as -o "
+         "with the value 'utput', as a word with one '-' is; a long option has two: write "
+         "--output (or -o utput, should that be the value)"),
         # after a value that looks like an option or like '--' ('-o -o' names a folder
         # '-o', '-o --' one named '--'), what follows is read as options again
         (["datasheet", MOTOR, "-o", "-o", "-j2", "-j1"], "inertia datasheet: --jobs: is "

@@ -296,6 +296,23 @@ def _misread_argument(word: str, command: str, positional: str) -> str | None:
     return None
 
 
+def _one_dash(word: str, valued: bool) -> str:
+    """Why ``word``, a long option written with one '-' ('-format json', '-output out'),
+    is not read as that option: click said '-f: no such option', which the user did not
+    write, or took '-output' for -o with the value 'utput', and wrote a folder of that
+    name."""
+    if valued:
+        return (
+            f"is read as {word[:2]} with the value {describe(word[2:])}, as a word with one "
+            f"'-' is; a long option has two: write -{shlex.quote(word)} (or "
+            f"{word[:2]} {shlex.quote(word[2:])}, should that be the value)"
+        )
+    return (
+        f"is read as short options ({word[:2]} first), as a word with one '-' is; a long "
+        f"option has two: write -{shlex.quote(word)}"
+    )
+
+
 def _bare(name: str) -> str:
     """An option's name as :func:`_near` compares it: without its dashes, in lower case,
     and up to a space ('--format json', quoted as one word, names --format)."""
@@ -402,6 +419,8 @@ class Group(TyperGroup):
             )  # fmt: skip
             if misread is not None:
                 raise InputError.single(misread, field=word)
+            if len(option) > 2 and f"-{option}" in named and word[:2] not in named - valued:
+                raise InputError.single(_one_dash(word, word[:2] in valued), field=option)
             if option not in valued and not word.startswith("--") and word[:2] in valued:
                 option = word[:2]  # '-j2': a short option joined to its value
             elif option in valued and not equals:
