@@ -687,6 +687,11 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         ),
         (["mdoes", MOTOR], "inertia: mdoes: no such command; did you mean 'modes'?"),
         (["bogus"], "inertia: bogus: no such command (see 'inertia --help')"),
+        # near as an option is near: in any case, and what it abbreviates (typer's were
+        # near by their case alone, and offered none for 'MODES', 'sim' or 'st')
+        (["MODES", MOTOR], "inertia: MODES: no such command; did you mean 'modes'? (see"),
+        (["sim", MOTOR], "inertia: sim: no such command; did you mean 'simulate'? (see"),
+        (["st", MOTOR], "inertia: st: no such command; did you mean 'study'? (see"),
         # the value as written, not as click's repr() quotes it ('a\\b', "it's", '\udcff')
         (["mo\\des"], "inertia: mo\\des: no such command; did you mean 'modes'? (see"),
         (["it's"], "inertia: it's: no such command (see 'inertia --help')"),

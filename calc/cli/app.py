@@ -443,6 +443,20 @@ class Group(TyperGroup):
             _untyped_flags(command.get_params(ctx))  # its --help is made here, once
         return command
 
+    def resolve_command(self, ctx: Any, args: list[str]) -> Any:
+        """A command no such is offered the commands near it as an option is its options
+        (:func:`_near`): typer's were near by their case alone ('MODES' near none) and
+        offered none it abbreviates ('sim')."""
+        try:
+            return super().resolve_command(ctx, args)
+        except ClickException as exc:
+            if args and exc.message.startswith("No such command"):
+                names = [[name] for name, command in self.commands.items() if not command.hidden]
+                near = ", ".join(repr(name) for name in _near(args[0], names))
+                message = exc.message.partition(". Did you mean")[0].rstrip(".")
+                exc.message = f"{message}. Did you mean {near}?" if near else message
+            raise
+
     def make_context(self, *args: Any, **kwargs: Any) -> Any:
         # --version prints here, and --install-completion writes its files
         with _closed_pipe_as_own(), _completion_not_written():
