@@ -909,6 +909,14 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         (["datasheet", MOTOR, "-output", "out"], "inertia datasheet: -output: is read as -o "
          "with the value 'utput', as a word with one '-' is; a long option has two: write "
          "--output (or -o utput, should that be the value)"),
+        # '-help' too, which starts with a short switch, -h: click said '-e: no such option'
+        (["modes", MOTOR, "-help"], "inertia modes: -help: is read as short options (-h "
+         "first), as a word with one '-' is; a long option has two: write --help"),
+        # and inertia's own, before the command: click said '-v: no such option'
+        (["-version"], "inertia: -version: is read as short options (-v first), as a word "
+         "with one '-' is; a long option has two: write --version"),
+        (["-help", "modes"], "inertia: -help: is read as short options (-h first), as a word "
+         "with one '-' is; a long option has two: write --help"),
         # after a value that looks like an option or like '--' ('-o -o' names a folder
         # '-o', '-o --' one named '--'), what follows is read as options again
         (["datasheet", MOTOR, "-o", "-o", "-j2", "-j1"], "inertia datasheet: --jobs: is "

@@ -16,6 +16,7 @@ import codecs
 import difflib
 import errno
 import io
+import itertools
 import json
 import os
 import re
@@ -313,6 +314,12 @@ def _one_dash(word: str, valued: bool) -> str:
     )
 
 
+def _all_flags(word: str, flags: set[str]) -> bool:
+    """Whether each letter of ``word`` ('-hv') is a short switch in ``flags``, as click
+    reads it without an error; '-help' is not: '-h' is, but not '-e'."""
+    return all(f"-{letter}" in flags for letter in word[1:])
+
+
 def _bare(name: str) -> str:
     """An option's name as :func:`_near` compares it: without its dashes, in lower case,
     and up to a space ('--format json', quoted as one word, names --format)."""
@@ -355,6 +362,13 @@ class Group(TyperGroup):
         keep the last alone, in silence."""
         if args and args[0] == "":  # click: "No such command ''"
             raise InputError.single(EMPTY_VALUE, field="COMMAND")
+        own = {name for p in self.params for name in p.opts} | {"-h", "--help"}
+        short = {name for name in own if not name.startswith("--")}
+        leading = itertools.takewhile(lambda w: w.startswith("-") and w != "--", args)
+        for word in leading:  # inertia's own options, before the command
+            option = word.partition("=")[0]  # '-version': its switches take no value
+            if len(option) > 2 and f"-{option}" in own and not _all_flags(option, short):
+                raise InputError.single(_one_dash(word, valued=False), field=option)
         command = self.commands.get(args[0]) if args else None
         if command is None:
             return
@@ -419,7 +433,7 @@ class Group(TyperGroup):
             )  # fmt: skip
             if misread is not None:
                 raise InputError.single(misread, field=word)
-            if len(option) > 2 and f"-{option}" in named and word[:2] not in named - valued:
+            if len(option) > 2 and f"-{option}" in named and not _all_flags(option, named - valued):
                 raise InputError.single(_one_dash(word, word[:2] in valued), field=option)
             if option not in valued and not word.startswith("--") and word[:2] in valued:
                 option = word[:2]  # '-j2': a short option joined to its value
