@@ -1407,10 +1407,17 @@ def render_study_table(result: Study) -> str:
 
 def _backwards_note(result: Study) -> list[str]:
     """The lines that say how many signals do not drive the slider forward (v̄∞ <= 0),
-    which the best below leave out, as simulate says of one; none where all do."""
+    which the best below leave out, as simulate says of one; none where all do. Where
+    none does, that, without 'the best below are of those that do'."""
     still = sum(c.velocity <= 0.0 for c in result.candidates)
     if not still:
         return []
+    if still == len(result.candidates):
+        return [
+            f"v̄∞ ≤ 0: none of the signals above drives the slider in the {result.direction}",
+            "direction",
+            "",
+        ]
     which = "1 of the signals above does" if still == 1 else f"{still} of the signals above do"
     return [
         f"v̄∞ ≤ 0: {which} not drive the slider in the {result.direction}",

@@ -489,6 +489,12 @@ def test_the_table_says_how_many_signals_do_not_drive_the_slider_forward(  # typ
     assert note in table
     moving = dataclasses.replace(paper_study, fourier=paper_study.fourier[1:2])
     assert "v̄∞ ≤ 0" not in render_study_table(moving)
+    # where none does, not that the best are of those that do, above three 'none drives'
+    none = dataclasses.replace(paper_study, fourier=tuple(still), two_sine=None)
+    assert (
+        "v̄∞ ≤ 0: none of the signals above drives the slider in the positive\n"
+        "direction\n\nfastest:           none drives the slider forward\n"
+    ) in render_study_table(none)
 
 
 def _kappa_velocity(c: Candidate) -> list[str]:
