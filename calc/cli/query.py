@@ -256,7 +256,8 @@ Q = typer.Option(
     "--q",
     parser=number_within(_q_broken, "0.99"),
     metavar="Q",
-    help="Start-up threshold, 0 < Q < 1: p_q is the first period reaching q·v̄∞.",
+    help="Start-up threshold, 0 < Q < 1: p_q is the first period reaching q times the steady "
+    "velocity (v̄∞ of an ideal signal; see --startup-criterion).",
 )
 DirectionOption = choice(
     DirectionChoice.positive, "--direction", help="Direction of travel (negative: gamma -> -gamma)."
