@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import difflib
 import re
 import unicodedata
 from collections.abc import Callable, Iterable, Sequence
@@ -261,6 +262,54 @@ class InputError(Exception):
     ) -> InputError:
         """An error of one problem."""
         return cls([Problem(message, file, line, column, field)])
+
+
+def _bare(name: str) -> str:
+    """A name as :func:`nearest` compares it: without its dashes, in lower case, and up
+    to a space ('--format json', quoted as one word, names --format)."""
+    words = name.lstrip("-").lower().split()
+    return words[0] if words else ""
+
+
+def nearest(name: str, options: Sequence[Sequence[str]]) -> list[str]:
+    """The options, each given by its names, that ``name``, which is none of them, most
+    likely means, nearest first, three at most (as click offers), each by the name that
+    is near: those it abbreviates ('--dir' for --direction, '--st' for --stick-kappa and
+    --startup-criterion), then those near it by difflib's ratio and default cutoff, as
+    click finds its own. Names are compared without their dashes and case: with them,
+    '--x' was near '--q' and '--bogus' near '--jobs' by their dashes alone, and
+    '--FORMAT' near no option; a short name is compared too, so that '-q' is offered
+    '--q'. The same finds the commands and the choices of an option near a misspelt one
+    (:func:`did_you_mean`)."""
+    key = _bare(name)
+    owner: dict[str, tuple[int, str]] = {}  # each name as compared, whose it is first
+    for index, names in enumerate(options):
+        for option in names:
+            owner.setdefault(_bare(option), (index, option))
+    abbreviated = [bare for bare in owner if len(key) > 1 and bare.startswith(key)]
+    close = difflib.get_close_matches(key, list(owner), n=len(owner)) if key else []
+    chosen: dict[int, str] = {}  # one name of each option, '--help' and not '-h' too
+    for bare in (*abbreviated, *close):
+        index, option = owner[bare]
+        if index not in chosen and option not in chosen.values():
+            chosen[index] = option
+    return list(chosen.values())[:3]
+
+
+def did_you_mean(value: object, choices: Iterable[str]) -> str:
+    """The offer "; did you mean 'json'?" for ``value``, which is none of ``choices``, offering
+    those near it as :func:`nearest` finds them (in any case, what it abbreviates); ''
+    where none is, or for a value that is no text.
+
+    >>> did_you_mean("JSN", ["table", "json"]), did_you_mean("cont", ["cont-a", "cont-b"])
+    ("; did you mean 'json'?", "; did you mean 'cont-a', 'cont-b'?")
+    >>> did_you_mean("xml", ["table", "json"]), did_you_mean(None, ["table"])
+    ('', '')
+    """
+    if not isinstance(value, str):
+        return ""
+    offered = nearest(value, [[choice] for choice in choices])
+    return f"; did you mean {', '.join(map(_short, offered))}?" if offered else ""
 
 
 def not_one_of(value: object, choices: Iterable[str], field: str) -> InputError:

@@ -939,6 +939,41 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         # --help after it is read as the value, as before, to be told the choices
         (["simulate", MOTOR, "--mode", "--help"], "inertia simulate: --mode: '--help' is not "
          "one of"),
+        # a misspelt choice is offered those near it as a misspelt option is: in any case,
+        # what it abbreviates, nearest first; none where none is near ('speed')
+        (["modes", MOTOR, "--format", "jsn"], "inertia modes: --format: 'jsn' is not one of "
+         "'table', 'json', 'csv', 'markdown'; did you mean 'json'? (see 'inertia modes --help')"),
+        (["modes", MOTOR, "--direction", "neg"], "inertia modes: --direction: 'neg' is not one "
+         "of 'positive', 'negative'; did you mean 'negative'? (see"),
+        (["modes", MOTOR, "--rank-by", "smooth"], "'velocity', 'startup', 'smoothness'; did you "
+         "mean 'smoothness'? (see"),
+        (["modes", MOTOR, "--rank-by", "speed"], "'velocity', 'startup', 'smoothness' (see"),
+        (["modes", MOTOR, "--startup-criterion", "EXAC"], "inertia modes: --startup-criterion: "
+         "'EXAC' is not one of 'paper', 'exact'; did you mean 'exact'? (see"),
+        (["simulate", MOTOR, "--mode", "cont"], "inertia simulate: --mode: 'cont' is not one of "
+         "'discrete-stick-slip', 'continuous-stick-slip', 'discrete-slip-slip', "
+         "'continuous-slip-slip'; did you mean 'continuous-stick-slip', 'continuous-slip-slip'? "
+         "(see 'inertia simulate --help')"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--signal", "two_sine"],
+         "'fourier', 'two-sine'; did you mean 'two-sine'? (see"),
+        (["simulate", MOTOR, "--mode", "discrete-stick-slip", "--format", "JSN"],
+         "inertia simulate: --format: 'JSN' is not one of 'table', 'json', 'csv'; did you mean "
+         "'json'? (see"),
+        (["study", MOTOR, "--format", "cvs"], "inertia study: --format: 'cvs' is not one of "
+         "'table', 'json', 'csv'; did you mean 'csv'? (see"),
+        (["sweep", MOTOR, "--spacing", "lin"], "inertia sweep: --spacing: 'lin' is not one of "
+         "'linear', 'log'; did you mean 'linear'? (see"),
+        (["sweep", MOTOR, "--format", "jsno"], "inertia sweep: --format: 'jsno' is not one of "
+         "'json', 'csv'; did you mean 'json'? (see"),
+        (["size", MOTOR, "--target-velocity", "5mm/s", "--vary", "contact-force"], "inertia "
+         "size: --vary: 'contact-force' is not one of 'kappa', 'stroke', 'contact_force', "
+         "'slider_mass'; did you mean 'contact_force'? (see"),
+        (["size", MOTOR, "--target-velocity", "5mm/s", "--mode", "al"], "'continuous-slip-slip'"
+         "; did you mean 'all'? (see"),
+        (["size", MOTOR, "--target-velocity", "5mm/s", "--format", "jso"], "'table', 'json'; "
+         "did you mean 'json'? (see"),
+        (["check", MOTOR, "--format", "junt"], "inertia check: --format: 'junt' is not one of "
+         "'text', 'json', 'junit', 'github'; did you mean 'junit'? (see 'inertia check --help')"),
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(
@@ -975,6 +1010,38 @@ def test_a_short_option_joined_by_equals_is_refused(
     result = invoke(*args)
     assert (result.exit_code, result.stdout, result.stderr) == (2, "", message + "\n")
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["modes", MOTOR, "--format", "JSN"],
+        ["modes", MOTOR, "--direction", "neg"],
+        ["modes", MOTOR, "--format", "json x"],  # offered 'json', which it names first
+        ["modes", MOTOR, "--format", "-json"],
+        ["sweep", MOTOR, "--kappa", "1:2:2", "--spacing", "lin"],
+        ["simulate", MOTOR, "--periods", "2", "--mode", "cont"],
+        ["simulate", MOTOR, "--mode", "discrete-stick-slip", "--periods", "2", "--signal",
+         "two_sine"],
+        ["size", MOTOR, "--target-velocity", "5mm/s", "--vary", "contact-force"],
+        ["size", MOTOR, "--target-velocity", "5mm/s", "--mode", "al"],
+        ["check", MOTOR, "--format", "JUNT"],
+    ],
+)  # fmt: skip
+def test_a_choice_offered_for_a_misspelt_one_is_taken(
+    args: list[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Each choice offered runs: the command with it in place of the misspelt one (the
+    last of ``args``)."""
+    monkeypatch.chdir(tmp_path)
+    result = invoke(*args)
+    assert result.exit_code == 2
+    offered = re.search(r"; did you mean (.*)\? \(see", result.stderr)
+    assert offered is not None, result.stderr
+    for choice in re.findall(r"'([^']+)'", offered.group(1)):
+        run = invoke(*args[:-1], choice)
+        assert run.exit_code in (0, 1), (choice, run.stderr)  # check: 1 for a requirement
+        assert run.stderr == "" or "Traceback" not in run.stderr
 
 
 def test_bad_file_prints_every_problem() -> None:

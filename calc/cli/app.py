@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import ast
 import codecs
-import difflib
 import errno
 import io
 import itertools
@@ -30,7 +29,16 @@ import typer
 from typer.core import TyperGroup
 
 from calc import __version__
-from calc.errors import InputError, abridged, describe, listed, one_line, shortened
+from calc.errors import (
+    InputError,
+    abridged,
+    describe,
+    did_you_mean,
+    listed,
+    nearest,
+    one_line,
+    shortened,
+)
 from calc.interrupts import Terminated
 
 try:  # newer typer vendors click
@@ -232,10 +240,28 @@ def _as_written(text: str) -> str:
     return text
 
 
+def _choices_offered(text: str) -> str:
+    """The offer "; did you mean 'json'?" for click's message of a value that is none of an
+    option's choices, where some are near it (:func:`did_you_mean`), as a misspelt option
+    is offered those near it; '' for any other message. The choices are those the
+    message lists, as the option takes them."""
+    found = _CLICK_REPRS[0].match(text)
+    if found is None:
+        return ""
+    listed_choices = text[found.end() :].strip().removesuffix(".")
+    try:
+        choices = ast.literal_eval(f"[{listed_choices}]")
+    except (SyntaxError, ValueError):  # pragma: no cover - a form of click's not known
+        return ""
+    return did_you_mean(ast.literal_eval(found.group(2)), choices)
+
+
 def _one_line_message(text: str) -> str:
     """click's message in one line ('Choose from:' lists come one choice a line), in
-    the tool's words and form ('--q: expected a number')."""
+    the tool's words and form ('--q: expected a number'); a misspelt choice is offered
+    those near it."""
     message = " ".join(_as_written(text).split()).removesuffix(".").replace("Value error, ", "")
+    message += _choices_offered(text)
     for pattern, form in _CLICK_FORMS:
         message = pattern.sub(form, message)
     name, colon, rest = message.partition(": ")  # a name the forms took out of its quotes
@@ -318,37 +344,6 @@ def _all_flags(word: str, flags: set[str]) -> bool:
     """Whether each letter of ``word`` ('-hv') is a short switch in ``flags``, as click
     reads it without an error; '-help' is not: '-h' is, but not '-e'."""
     return all(f"-{letter}" in flags for letter in word[1:])
-
-
-def _bare(name: str) -> str:
-    """An option's name as :func:`_near` compares it: without its dashes, in lower case,
-    and up to a space ('--format json', quoted as one word, names --format)."""
-    words = name.lstrip("-").lower().split()
-    return words[0] if words else ""
-
-
-def _near(name: str, options: Sequence[Sequence[str]]) -> list[str]:
-    """The options, each given by its names, that ``name``, which is none of them, most
-    likely means, nearest first, three at most (as click offers), each by the name that
-    is near: those it abbreviates ('--dir' for --direction, '--st' for --stick-kappa and
-    --startup-criterion), then those near it by difflib's ratio and default cutoff, as
-    click finds its own. Names are compared without their dashes and case: with them,
-    '--x' was near '--q' and '--bogus' near '--jobs' by their dashes alone, and
-    '--FORMAT' near no option; a short name is compared too, so that '-q' is offered
-    '--q'."""
-    key = _bare(name)
-    owner: dict[str, tuple[int, str]] = {}  # each name as compared, whose it is first
-    for index, names in enumerate(options):
-        for option in names:
-            owner.setdefault(_bare(option), (index, option))
-    abbreviated = [bare for bare in owner if len(key) > 1 and bare.startswith(key)]
-    close = difflib.get_close_matches(key, list(owner), n=len(owner)) if key else []
-    chosen: dict[int, str] = {}  # one name of each option, '--help' and not '-h' too
-    for bare in (*abbreviated, *close):
-        index, option = owner[bare]
-        if index not in chosen and option not in chosen.values():
-            chosen[index] = option
-    return list(chosen.values())[:3]
 
 
 class Group(TyperGroup):
@@ -459,14 +454,14 @@ class Group(TyperGroup):
 
     def resolve_command(self, ctx: Any, args: list[str]) -> Any:
         """A command no such is offered the commands near it as an option is its options
-        (:func:`_near`): typer's were near by their case alone ('MODES' near none) and
+        (:func:`nearest`): typer's were near by their case alone ('MODES' near none) and
         offered none it abbreviates ('sim')."""
         try:
             return super().resolve_command(ctx, args)
         except ClickException as exc:
             if args and exc.message.startswith("No such command"):
                 names = [[name] for name, command in self.commands.items() if not command.hidden]
-                near = ", ".join(repr(name) for name in _near(args[0], names))
+                near = ", ".join(repr(name) for name in nearest(args[0], names))
                 message = exc.message.partition(". Did you mean")[0].rstrip(".")
                 exc.message = f"{message}. Did you mean {near}?" if near else message
             raise
@@ -486,7 +481,7 @@ class Group(TyperGroup):
         simulate and inertia size'. click offered the nearest of its own by spelling
         ('did you mean --force?'), which a user who means the other command's does not
         want. One of ``inertia`` itself ('inertia study --version') is told where to go.
-        A misspelt one is offered the command's own nearest (:func:`_near`); where the
+        A misspelt one is offered the command's own nearest (:func:`nearest`); where the
         command has none near it, the nearest of the others' is named ('inertia study
         --mod': 'did you mean --mode, an option of inertia simulate and inertia size?').
         None for another error."""
@@ -520,10 +515,10 @@ class Group(TyperGroup):
         if others:
             return f"{shown}: no such option of {path}; it is an option of {listed(others)}"
         ctx = getattr(exc, "ctx", None)
-        own = _near(name, options(ctx.command.get_params(ctx)) if ctx is not None else [])
+        own = nearest(name, options(ctx.command.get_params(ctx)) if ctx is not None else [])
         if own:  # click's were sorted by name, and near by their dashes ('--x': '--q')
             return f"{shown}: no such option; did you mean {', '.join(own)}?"
-        near = _near(name, [*options(root), *(o for _, p in commands for o in options(p))])[:1]
+        near = nearest(name, [*options(root), *(o for _, p in commands for o in options(p))])[:1]
         if not near:
             return f"{shown}: no such option"
         (option,) = near
