@@ -974,6 +974,11 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "did you mean 'json'? (see"),
         (["check", MOTOR, "--format", "junt"], "inertia check: --format: 'junt' is not one of "
          "'text', 'json', 'junit', 'github'; did you mean 'junit'? (see 'inertia check --help')"),
+        # datasheet's list of formats likewise, offered whole: the list it means
+        (["datasheet", MOTOR, "--format", "htm"], "inertia datasheet: --format: 'htm' is not "
+         "a datasheet format; give html, pdf or html,pdf; did you mean 'html'?"),
+        (["datasheet", MOTOR, "--format", "htm,pdf"], "inertia datasheet: --format: 'htm' is "
+         "not a datasheet format; give html, pdf or html,pdf; did you mean 'html,pdf'?"),
     ],
 )  # fmt: skip
 def test_bad_input_is_one_line_exit_2(

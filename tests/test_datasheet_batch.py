@@ -1001,6 +1001,8 @@ def test_options_are_checked() -> None:
     assert batch.parse_formats("PDF, html,") == ("html", "pdf")  # as the README says
     with pytest.raises(InputError, match=r"--format: 'docx' is not a datasheet format"):
         batch.parse_formats("html,docx")
+    with pytest.raises(InputError, match=r"html,pdf; did you mean 'html,pdf'\?$"):
+        batch.parse_formats("htm, PDF")  # the list meant, as it is taken
     with pytest.raises(InputError, match=r"--format: ',' names no format; give html, pdf or"):
         batch.parse_formats(",")
     with pytest.raises(InputError, match=r"--jobs: 0 is not a number of worker processes"):

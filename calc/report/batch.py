@@ -55,7 +55,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 from calc import heap, interrupts
-from calc.errors import INSTALL_A_FONT, InputError, Problem, characters
+from calc.errors import INSTALL_A_FONT, InputError, Problem, characters, nearest
 from calc.files import (
     MOTOR_SUFFIXES,
     current_folder_deleted,
@@ -164,9 +164,22 @@ def parse_formats(text: str, field: str = "--format") -> tuple[str, ...]:
     if unknown:
         shown = ", ".join(f"'{u}'" for u in unknown)
         raise InputError.single(
-            f"{shown} is not a datasheet format; give html, pdf or html,pdf", field=field
+            f"{shown} is not a datasheet format; give html, pdf or html,pdf"
+            f"{_formats_offered(wanted)}",
+            field=field,
         )
     return tuple(f for f in FORMATS if f in wanted)
+
+
+def _formats_offered(wanted: list[str]) -> str:
+    """The offer "; did you mean 'html,pdf'?" for formats of which some are misspelt ('htm,pdf'):
+    the list with each misspelt one as the format nearest it (:func:`nearest`), as a
+    misspelt choice of another option is offered; '' where one is near no format."""
+    choices = [[format_] for format_ in FORMATS]
+    offers = [[part] if part in FORMATS else nearest(part, choices) for part in wanted]
+    if not all(offers):
+        return ""
+    return f"; did you mean '{','.join(offer[0] for offer in offers)}'?"
 
 
 def check_jobs(jobs: int, field: str = "--jobs") -> int:
