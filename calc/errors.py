@@ -315,7 +315,10 @@ def did_you_mean(value: object, choices: Iterable[str]) -> str:
 def not_one_of(value: object, choices: Iterable[str], field: str) -> InputError:
     """The error for ``value``, given in Python, that is none of ``choices``: named as
     given, a text quoted and None as None (not as the text 'None', which the caller did
-    not write)."""
+    not write); the choices near it offered (:func:`did_you_mean`)."""
+    choices = tuple(choices)
     return InputError.single(
-        f"{shortened(repr(value))} is not one of {', '.join(choices)}", field=field
+        f"{shortened(repr(value))} is not one of {', '.join(choices)}"
+        f"{did_you_mean(value, choices)}",
+        field=field,
     )

@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from calc.errors import InputError, Problem, describe, not_one_of, shortened
+from calc.errors import InputError, Problem, describe, did_you_mean, not_one_of, shortened
 from calc.evaluation import (
     DEFAULT_Q,
     ModeResult,
@@ -696,7 +696,9 @@ def best(candidates: Sequence[Candidate], criterion: str) -> Candidate | None:
     """
     if criterion not in CRITERIA:
         raise InputError.single(
-            f"{describe(criterion)} is not one of {', '.join(CRITERIA)}", field="criterion"
+            f"{describe(criterion)} is not one of {', '.join(CRITERIA)}"
+            f"{did_you_mean(criterion, CRITERIA)}",
+            field="criterion",
         )
     moving = [c for c in candidates if c.velocity > 0.0]
     order = [criterion] + [c for c in CRITERIA if c != criterion]

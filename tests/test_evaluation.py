@@ -222,7 +222,12 @@ def test_a_kappa_or_q_that_is_no_real_number_is_an_input_error(
     [({"direction": None}, "direction: None is not one of positive, negative$"),
      ({"direction": True}, "direction: True is not one of"),
      ({"startup_criterion": 1}, "startup_criterion: 1 is not one of paper, exact$"),
-     ({"direction": "up"}, "direction: 'up' is not one of")],
+     ({"direction": "up"}, "direction: 'up' is not one of positive, negative$"),
+     # offered the choices near it, as `inertia modes --direction neg` is
+     ({"direction": "neg"}, "direction: 'neg' is not one of positive, negative; did you mean "
+      "'negative'\\?$"),
+     ({"startup_criterion": "Exact"}, "startup_criterion: 'Exact' is not one of paper, exact; "
+      "did you mean 'exact'\\?$")],
 )  # fmt: skip
 def test_a_direction_or_criterion_that_is_no_text_is_named_as_given(
     paper_motor: Motor, options: dict[str, object], message: str

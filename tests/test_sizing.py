@@ -532,6 +532,8 @@ def test_options_are_checked(paper_motor: Motor) -> None:
         size(paper_motor, Targets(0.05), vary="mass")
     with pytest.raises(InputError, match=r"^vary: None is not one of kappa"):  # not 'None'
         size(paper_motor, Targets(0.05), vary=None)  # type: ignore[arg-type]
+    with pytest.raises(InputError, match=r"slider_mass; did you mean 'contact_force'\?$"):
+        size(paper_motor, Targets(0.05), vary="contact-force")
     with pytest.raises(InputError, match="velocity: -1 is out of range"):
         size(paper_motor, Targets(-1.0))
     free = paper_motor.replace(contact_force="0 N", orientation="180 deg")

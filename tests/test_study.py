@@ -422,12 +422,21 @@ def test_best_breaks_ties_by_the_next_criteria() -> None:
     assert best([_candidate(0.0, None, 0.0)], "velocity") is None  # no headway, no winner
 
 
-@pytest.mark.parametrize("criterion", ["speed", "Velocity", "start-up", ""])
-def test_best_refuses_a_criterion_it_does_not_know(paper_study, criterion: str) -> None:  # type: ignore[no-untyped-def]
+@pytest.mark.parametrize(
+    ("criterion", "offer"),
+    [
+        ("speed", ""),
+        ("Velocity", "; did you mean 'velocity'\\?"),  # offered the criterion it means
+        ("start-up", "; did you mean 'startup'\\?"),
+        ("smooth", "; did you mean 'smoothness'\\?"),
+        ("", ""),
+    ],
+)
+def test_best_refuses_a_criterion_it_does_not_know(paper_study, criterion: str, offer: str) -> None:  # type: ignore[no-untyped-def]
     """A misspelt criterion fell through to the start-up time: best("speed") named the
     quickest start-up (continuous stick-slip, N = 6), not the fastest (the two-sine)."""
     with pytest.raises(
-        InputError, match=r"^criterion: '.*' is not one of velocity, startup, smoothness$"
+        InputError, match=rf"^criterion: '.*' is not one of velocity, startup, smoothness{offer}$"
     ):
         paper_study.best(criterion)
     with pytest.raises(InputError, match="is not one of velocity, startup, smoothness"):
@@ -900,6 +909,12 @@ def test_a_two_sine_that_moves_nothing_is_not_called_the_fastest() -> None:
         # named as given: not the text '5', nor 'x'y' quoted about its own quote
         (SignalSpec(5), "--signal: 5 is not one of ideal, pullback"),  # type: ignore[arg-type]
         (SignalSpec("x'y"), '--signal: "x\'y" is not one of ideal, pullback'),  # type: ignore[arg-type]
+        # offered the type near it, as `inertia simulate --signal two_sine` is
+        (
+            SignalSpec("two_sine"),  # type: ignore[arg-type]
+            "--signal: 'two_sine' is not one of ideal, pullback, fourier, two-sine; did you mean "
+            "'two-sine'?",
+        ),
     ],
     ids=[
         "no-harmonics",
@@ -912,6 +927,7 @@ def test_a_two_sine_that_moves_nothing_is_not_called_the_fastest() -> None:
         "unknown-type",
         "number-type",
         "quoted-type",
+        "misspelt-type",
     ],
 )
 def test_a_signal_built_by_hand_is_checked_as_signal_spec_checks_one(
