@@ -190,8 +190,9 @@ class Measured(float):
 
 
 @functools.cache
-def registry() -> pint.UnitRegistry[Any]:
-    """The unit registry, with pint's definition cache where the user's cache is writable.
+def registry(magnitudes: type = float) -> pint.UnitRegistry[Any]:
+    """The unit registry, with pint's definition cache where the user's cache is writable;
+    its definitions' numbers are of type ``magnitudes`` (float or Decimal).
 
     pint writes a file of that cache in place, and one cut short (a run stopped while it
     wrote, a full disk) made pint fail on every later run, which then did without the
@@ -204,12 +205,12 @@ def registry() -> pint.UnitRegistry[Any]:
 
     folder = platformdirs.user_cache_path(appname="pint", appauthor=False)  # its ":auto:"
     try:
-        return pint.UnitRegistry(cache_folder=folder)
+        return pint.UnitRegistry(cache_folder=folder, non_int_type=magnitudes)
     except Exception:
         if _remove_cut_short(folder):
             with contextlib.suppress(Exception):
-                return pint.UnitRegistry(cache_folder=folder)
-        return pint.UnitRegistry()
+                return pint.UnitRegistry(cache_folder=folder, non_int_type=magnitudes)
+        return pint.UnitRegistry(non_int_type=magnitudes)
 
 
 def _remove_cut_short(folder: Path) -> bool:
@@ -245,9 +246,20 @@ class UnitFacts:
 
 
 def facts_from_pint(unit_text: str) -> UnitFacts:
-    """Ask pint what ``unit_text`` is; raises whatever pint raises for bad text."""
-    reg = registry()
-    quantity = reg.Quantity(1.0, reg.parse_units(unit_text))
+    """Ask pint what ``unit_text`` is; raises whatever pint raises for bad text.
+
+    pint's definitions are worked out in decimal, and the scale is the float nearest
+    the exact result: in floats 1 thou was 2.5399999999999997e-05 m, not 2.54e-05, and
+    1 lbf 4.4482216152605005 N, not 4.4482216152605 (47 of pint's units of length, mass,
+    force, time and velocity were a bit or two off)."""
+    try:
+        return _facts(registry(Decimal), unit_text)
+    except TypeError:  # its logarithmic units (dB, octave, neper) work in floats alone
+        return _facts(registry(), unit_text)
+
+
+def _facts(reg: pint.UnitRegistry[Any], unit_text: str) -> UnitFacts:
+    quantity = reg.Quantity(reg.non_int_type(1), reg.parse_units(unit_text))
     dimension = quantity.dimensionality
     if not dimension:
         root = quantity.to_root_units()
@@ -443,7 +455,8 @@ def _plausible(facts: UnitFacts) -> bool:
     return facts.kind in KINDS and math.isfinite(facts.scale) and facts.scale > 0
 
 
-MEMO_VERSION = 3  # 2: rotational rates are frequencies of turns; 3: converted to turns exactly
+MEMO_VERSION = 4  # 2: rotational rates are frequencies of turns; 3: converted to turns exactly;
+# 4: scales worked out in decimal
 MEMO_SIZE = 2000
 MEMO_BYTES = 1 << 20
 """A memo file larger than this is damaged (MEMO_SIZE entries take some 200 kB): unread."""

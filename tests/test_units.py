@@ -81,9 +81,35 @@ def test_a_prefixed_rotational_rate_is_exact(text: str, hertz: float) -> None:
     assert float(parse_quantity(text, "frequency")) == hertz
 
 
-def test_derived_units_to_the_last_digit_pint_gives() -> None:
-    # pint's own factor for lbf is 0.45359237 kg * 9.80665 m/s^2 rounded once
-    assert float(parse_quantity("1 lbf", "force")) == pytest.approx(4.4482216152605, rel=1e-15)
+@pytest.mark.parametrize(
+    ("text", "kind", "si"),
+    [
+        ("1 thou", "length", 2.54e-05),  # the inch of 1959 is 25.4 mm exactly
+        ("5 thou", "length", 0.000127),
+        ("1 ft", "length", 0.3048),
+        ("1 ft/s", "velocity", 0.3048),
+        ("1 lb", "mass", 0.45359237),
+        ("1 oz", "mass", 0.028349523125),  # a sixteenth of a pound
+        ("1 grain", "mass", 6.479891e-05),
+        ("1 lbf", "force", 4.4482216152605),  # 0.45359237 kg * 9.80665 m/s^2
+        ("2 ozf", "force", 0.5560277019075625),  # 2/16 of that
+        ("1 kip", "force", 4448.2216152605),
+        ("1 ft/s**2", "acceleration", 0.3048),
+        ("1 synodic_month", "time", 2551442.8896),  # 29.530589 days
+    ],
+)
+def test_units_defined_in_decimals_are_those_decimals(text: str, kind: str, si: float) -> None:
+    """Each scale is the float nearest the unit's exact value, as a decimal literal of it
+    is: pint's float arithmetic on its definitions made 1 thou 2.5399999999999997e-05 m
+    and 1 lbf 4.4482216152605005 N, and 5 thou then 0.00012699999999999997 m."""
+    assert float(parse_quantity(text, kind)) == si
+
+
+def test_logarithmic_units_are_told_as_before() -> None:
+    """pint works out its logarithmic units in floats alone (decimal ones raise
+    TypeError): they are still dimensionless, not unknown."""
+    with pytest.raises(ValueError, match="'3 dB' is dimensionless; expected a length"):
+        parse_quantity("3 dB", "length")
 
 
 @pytest.mark.parametrize(
