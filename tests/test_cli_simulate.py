@@ -93,6 +93,7 @@ def test_json_of_an_ideal_signal_holds_the_closed_form() -> None:
 
 
 README = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8")
+README_WORDS = " ".join(README.split())  # its phrases wherever its lines break
 
 
 SIGNAL_KEYS = ["type", "period", "frequency", "highest_frequency", "peak_acceleration"]
@@ -121,17 +122,17 @@ def test_json_signal_keys_are_those_the_readme_lists(
     )  # fmt: skip
     assert list(data["signal"]) == SIGNAL_KEYS + own
     start = README.index("`signal` holds")
-    said = README[start : README.index("\n\n", start)]
+    said = " ".join(README[start : README.index("\n\n", start)].split())
     assert all(f"`{key}`" in said for key in SIGNAL_KEYS + own)
     if signal == "two-sine":
-        assert "two-sine `ratio`, `phase` (in\nrad), `amplitude` and `second_amplitude`" in said
+        assert "two-sine `ratio`, `phase` (in rad), `amplitude` and `second_amplitude`" in said
         assert "and no `rod_acceleration`" in said
 
 
 def test_closed_form_has_the_keys_of_a_sweep_point() -> None:
     """The README called it the mode's entry of `inertia modes`, which has ranks and, with
     an actuator section, within_limits."""
-    assert "without its `ranks` and `within_limits` (the keys of a point of" in README
+    assert "without its `ranks` and `within_limits` (the keys of a point of" in README_WORDS
     args = ("--mode", "continuous-stick-slip", "--format", "json")
     data = json.loads(invoke("simulate", str(MOTORS / "focus-drive.yaml"), *args).stdout)
     point = json.loads(
@@ -1202,7 +1203,10 @@ def test_nulls_of_simulate_and_study_are_those_the_readme_names() -> None:
     nulls = {k for k, v in data.items() if v is None}
     assert nulls == {"startup_periods", "startup_time", "closed_form", "observed_mode"}
     assert data["startup"] == {c: {"periods": None, "time": None} for c in ("paper", "exact")}
-    assert "`startup_periods` and `startup_time`, and those under\n`startup`, are `null`" in README
+    assert (
+        "`startup_periods` and `startup_time`, and those under `startup`, are `null`"
+        in README_WORDS
+    )
     study = json.loads(
         invoke(
             "study", MOTOR, "--max-frequency", "5kHz", "--max-harmonics", "2", "--format", "json"
@@ -1214,8 +1218,8 @@ def test_nulls_of_simulate_and_study_are_those_the_readme_names() -> None:
         "startup_periods", "startup_time", "observed_mode",
     }  # fmt: skip
     assert {k for k, v in two_sine.items() if v is None} == {"mode", "kappa", "ideal_velocity"}
-    assert "`mode`, `kappa` and `ideal_velocity` are `null` for the two-sine" in README
-    assert "its `startup_periods` and `startup_time`, as in\n`inertia simulate`" in README
+    assert "`mode`, `kappa` and `ideal_velocity` are `null` for the two-sine" in README_WORDS
+    assert "its `startup_periods` and `startup_time`, as in `inertia simulate`" in README_WORDS
 
 
 def test_time_series_columns_are_those_the_readme_lists() -> None:
@@ -1225,8 +1229,8 @@ def test_time_series_columns_are_those_the_readme_lists() -> None:
         "--format", "csv",
     ).stdout  # fmt: skip
     rows = list(csv.reader(io.StringIO(text)))
-    start = README.index("SI base units, the columns `time`")
-    listed = re.findall(r"`([a-z_]+)`", README[start : README.index("|", start)])
+    start = README_WORDS.index("SI base units, the columns `time`")
+    listed = re.findall(r"`([a-z_]+)`", README_WORDS[start : README_WORDS.index("|", start)])
     assert rows[0] == listed
     assert {r[1] for r in rows[1:]} == {"1", "2"}
     assert {r[-1] for r in rows[1:]} == {"0", "1"}
