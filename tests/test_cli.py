@@ -963,6 +963,10 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "'table', 'json', 'csv'; did you mean 'csv'? (see"),
         (["sweep", MOTOR, "--spacing", "lin"], "inertia sweep: --spacing: 'lin' is not one of "
          "'linear', 'log'; did you mean 'linear'? (see"),
+        # a choice it spells out: difflib finds 'log' too far from 'logarithmic'
+        (["sweep", MOTOR, "--spacing", "logarithmic"], "inertia sweep: --spacing: "
+         "'logarithmic' is not one of 'linear', 'log'; did you mean 'log'? (see"),
+        (["modes", MOTOR, "--format", "jsonl"], "'markdown'; did you mean 'json'? (see"),
         (["sweep", MOTOR, "--format", "jsno"], "inertia sweep: --format: 'jsno' is not one of "
          "'json', 'csv'; did you mean 'json'? (see"),
         (["size", MOTOR, "--target-velocity", "5mm/s", "--vary", "contact-force"], "inertia "
