@@ -917,6 +917,16 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "with one '-' is; a long option has two: write --version"),
         (["-help", "modes"], "inertia: -help: is read as short options (-h first), as a word "
          "with one '-' is; a long option has two: write --help"),
+        # one of another command, or of inertia itself: click said '-m: no such option'
+        (["study", MOTOR, "-mode", "x"], "inertia study: -mode: no such option of inertia "
+         "study, and a long option has two '-': --mode is an option of inertia simulate and "
+         "inertia size"),
+        (["modes", MOTOR, "-jobs=2"], "inertia modes: -jobs: no such option of inertia modes, "
+         "and a long option has two '-': --jobs is an option of inertia datasheet"),
+        (["study", MOTOR, "-version"], "inertia study: -version: no such option of inertia "
+         "study, and a long option has two '-': --version is an option of inertia itself, "
+         "written before the command ('inertia --version')"),
+        (["study", MOTOR, "-bogus"], "inertia study: -b: no such option (see"),
         # after a value that looks like an option or like '--' ('-o -o' names a folder
         # '-o', '-o --' one named '--'), what follows is read as options again
         (["datasheet", MOTOR, "-o", "-o", "-j2", "-j1"], "inertia datasheet: --jobs: is "

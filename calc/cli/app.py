@@ -340,6 +340,11 @@ def _one_dash(word: str, valued: bool) -> str:
     )
 
 
+def _names(params: Sequence[Any]) -> list[str]:
+    """Every name of the options among ``params``: '--help', '-h', '--no-color'."""
+    return [name for p in params for name in (*p.opts, *p.secondary_opts)]
+
+
 def _all_flags(word: str, flags: set[str]) -> bool:
     """Whether each letter of ``word`` ('-hv') is a short switch in ``flags``, as click
     reads it without an error; '-help' is not: '-h' is, but not '-e'."""
@@ -430,6 +435,14 @@ class Group(TyperGroup):
                 raise InputError.single(misread, field=word)
             if len(option) > 2 and f"-{option}" in named and not _all_flags(option, named - valued):
                 raise InputError.single(_one_dash(word, word[:2] in valued), field=option)
+            if len(option) > 2 and not option.startswith("-", 1) and word[:2] not in named:
+                owner = self._owner(f"-{option}", args[0])  # 'study -mode': '-m: no such option'
+                if owner is not None:
+                    raise InputError.single(
+                        f"no such option of {PROGRAM} {args[0]}, and a long option has two "
+                        f"'-': -{option} is an option of {owner}",
+                        field=option,
+                    )
             if option not in valued and not word.startswith("--") and word[:2] in valued:
                 option = word[:2]  # '-j2': a short option joined to its value
             elif option in valued and not equals:
@@ -475,6 +488,27 @@ class Group(TyperGroup):
         with _closed_pipe_as_own():
             return super().invoke(ctx)
 
+    def _other_commands(self, here: str) -> list[tuple[str, list[Any]]]:
+        """Each command but ``here`` ('study'), by its path ('inertia simulate') with its
+        parameters, in the order --help lists them: its main panel first."""
+        return [
+            (f"{PROGRAM} {command_name}", command.params)
+            for command_name, command in sorted(
+                self.commands.items(),
+                key=lambda item: isinstance(getattr(item[1], "rich_help_panel", None), str),
+            )
+            if command_name != here and not command.hidden
+        ]
+
+    def _owner(self, option: str, here: str, root: bool = True) -> str | None:
+        """Whose option ``option`` is, which command ``here`` has not: "inertia itself,
+        written before the command ('inertia --version')" (where ``root``), or the
+        commands that have it ('inertia simulate and inertia size'); None for none's."""
+        if root and option in _names(self.params):
+            return f"{PROGRAM} itself, written before the command ('{PROGRAM} {option}')"
+        others = [c for c, params in self._other_commands(here) if option in _names(params)]
+        return listed(others) if others else None
+
     def _elsewhere(self, exc: ClickException, path: str) -> str | None:
         """For an option no such of the command but one of others ('inertia study
         --mode'): '--mode: no such option of inertia study; it is an option of inertia
@@ -491,43 +525,23 @@ class Group(TyperGroup):
         here = path.removeprefix(f"{PROGRAM} ")
         shown = shortened(one_line(name))  # as click's message showed it, one line
 
-        def names(params: Sequence[Any]) -> list[str]:
-            return [o for p in params for o in (*p.opts, *p.secondary_opts)]
-
         def options(params: Sequence[Any]) -> list[list[str]]:  # one list an option
             return [[*p.opts, *p.secondary_opts] for p in params]
 
-        def of_the_root(option: str) -> str:
-            return f"{PROGRAM} itself, written before the command ('{PROGRAM} {option}')"
-
         root = self.params if path != PROGRAM else []
-        if name in names(root):  # '--version'
-            return f"{shown}: no such option of {path}; it is an option of {of_the_root(name)}"
-        commands = [  # in the order --help lists them: its main panel first
-            (f"{PROGRAM} {command_name}", command.params)
-            for command_name, command in sorted(
-                self.commands.items(),
-                key=lambda item: isinstance(getattr(item[1], "rich_help_panel", None), str),
-            )
-            if command_name != here and not command.hidden
-        ]
-        others = [command for command, params in commands if name in names(params)]
-        if others:
-            return f"{shown}: no such option of {path}; it is an option of {listed(others)}"
+        owner = self._owner(name, here, root=bool(root))
+        if owner is not None:  # '--version', '--mode'
+            return f"{shown}: no such option of {path}; it is an option of {owner}"
         ctx = getattr(exc, "ctx", None)
         own = nearest(name, options(ctx.command.get_params(ctx)) if ctx is not None else [])
         if own:  # click's were sorted by name, and near by their dashes ('--x': '--q')
             return f"{shown}: no such option; did you mean {', '.join(own)}?"
-        near = nearest(name, [*options(root), *(o for _, p in commands for o in options(p))])[:1]
-        if not near:
+        others = [options(params) for _, params in self._other_commands(here)]
+        near = nearest(name, [*options(root), *itertools.chain(*others)])[:1]
+        owner = self._owner(near[0], here, root=bool(root)) if near else None
+        if owner is None:
             return f"{shown}: no such option"
-        (option,) = near
-        owner = (
-            of_the_root(option)
-            if option in names(root)
-            else listed([command for command, params in commands if option in names(params)])
-        )
-        return f"{shown}: no such option of {path}; did you mean {option}, an option of {owner}?"
+        return f"{shown}: no such option of {path}; did you mean {near[0]}, an option of {owner}?"
 
     def _command_named(self, args: Sequence[str]) -> str:
         """'inertia modes' for the arguments of `inertia modes ...`, as click names the
