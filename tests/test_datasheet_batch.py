@@ -1001,6 +1001,11 @@ def test_options_are_checked() -> None:
     assert batch.parse_formats("PDF, html,") == ("html", "pdf")  # as the README says
     with pytest.raises(InputError, match=r"--format: 'docx' is not a datasheet format"):
         batch.parse_formats("html,docx")
+    # as written, and in the plural for two: it said "'xml', 'docx' is not a datasheet format"
+    with pytest.raises(InputError, match=r"--format: 'XML' is not a datasheet format; give"):
+        batch.parse_formats("HTML,XML")
+    with pytest.raises(InputError, match=r"--format: 'xml', 'Docx' are not datasheet formats;"):
+        batch.parse_formats("xml,Docx")
     with pytest.raises(InputError, match=r"html,pdf; did you mean 'html,pdf'\?$"):
         batch.parse_formats("htm, PDF")  # the list meant, as it is taken
     with pytest.raises(InputError, match=r"--format: ',' names no format; give html, pdf or"):

@@ -154,18 +154,20 @@ def _quota_over_period(quota: Path, period: Path | None = None) -> int | None:
 
 
 def parse_formats(text: str, field: str = "--format") -> tuple[str, ...]:
-    """'html,pdf' -> ('html', 'pdf'); InputError for anything else."""
-    wanted = [part.strip().lower() for part in text.split(",") if part.strip()]
-    unknown = [part for part in wanted if part not in FORMATS]
+    """'html,pdf' -> ('html', 'pdf'), in any case and order; InputError for anything else,
+    which names the formats it does not know as they were written ('XML', not 'xml')."""
+    written = [part.strip() for part in text.split(",") if part.strip()]
+    wanted = [part.lower() for part in written]
+    unknown = [part for part in written if part.lower() not in FORMATS]
     if not wanted:
         raise InputError.single(
             f"'{text}' names no format; give html, pdf or html,pdf", field=field
         )
     if unknown:
         shown = ", ".join(f"'{u}'" for u in unknown)
+        what = "is not a datasheet format" if len(unknown) == 1 else "are not datasheet formats"
         raise InputError.single(
-            f"{shown} is not a datasheet format; give html, pdf or html,pdf"
-            f"{_formats_offered(wanted)}",
+            f"{shown} {what}; give html, pdf or html,pdf{_formats_offered(wanted)}",
             field=field,
         )
     return tuple(f for f in FORMATS if f in wanted)
