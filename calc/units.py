@@ -274,12 +274,23 @@ def _facts(reg: pint.UnitRegistry[Any], unit_text: str) -> UnitFacts:
         if radians == 1 and dimension == reg.get_dimensionality("[frequency]"):
             # in turns at once: by way of rad/s, 1 kcycle/s was 999.9999999999999 Hz
             turns = float(quantity.to("turn/second").magnitude)
-            return UnitFacts("frequency", str(dimension), turns)
-        return UnitFacts(None, f"{dimension} times an angle", math.nan)
+            return UnitFacts("frequency", _dimension_text(dimension), turns)
+        return UnitFacts(None, f"{_dimension_text(dimension)} times an angle", math.nan)
     for name, kind in KINDS.items():
         if kind.dimension != "angle" and dimension == reg.get_dimensionality(kind.dimension):
-            return UnitFacts(name, str(dimension), float(quantity.to(kind.si_unit).magnitude))
-    return UnitFacts(None, str(dimension), math.nan)
+            text = _dimension_text(dimension)
+            return UnitFacts(name, text, float(quantity.to(kind.si_unit).magnitude))
+    return UnitFacts(None, _dimension_text(dimension), math.nan)
+
+
+def _dimension_text(dimension: Any) -> str:
+    """``dimension``, a pint dimensionality, as a message writes it: '[time] ** 3'. pint
+    writes a whole power that is a float as a whole number, not one that is a Decimal: a
+    power reached by way of a square root, as the vacuum permittivity's are (by the
+    fine-structure constant), is Decimal('3.0') in decimal, written '** 3.0'."""
+    from pint.util import UnitsContainer
+
+    return str(UnitsContainer({name: float(power) for name, power in dimension.items()}))
 
 
 class _UnitMemo:
@@ -455,8 +466,8 @@ def _plausible(facts: UnitFacts) -> bool:
     return facts.kind in KINDS and math.isfinite(facts.scale) and facts.scale > 0
 
 
-MEMO_VERSION = 4  # 2: rotational rates are frequencies of turns; 3: converted to turns exactly;
-# 4: scales worked out in decimal
+MEMO_VERSION = 5  # 2: rotational rates are frequencies of turns; 3: converted to turns exactly;
+# 4: scales worked out in decimal; 5: a dimension's whole powers written whole ('** 3')
 MEMO_SIZE = 2000
 MEMO_BYTES = 1 << 20
 """A memo file larger than this is damaged (MEMO_SIZE entries take some 200 kB): unread."""

@@ -113,6 +113,28 @@ def test_logarithmic_units_are_told_as_before() -> None:
 
 
 @pytest.mark.parametrize(
+    ("text", "kind", "dimension"),
+    [
+        ("1 eps0", "length", "[current] ** 2 * [time] ** 4 / [mass] / [length] ** 3"),
+        ("1 Z_0", "force", "[mass] * [length] ** 2 / [time] ** 3 / [current] ** 2"),
+        ("1 a_u_intensity", "time", "[mass] / [time] ** 3"),
+    ],
+)
+def test_whole_powers_of_a_dimension_are_written_whole(
+    text: str, kind: str, dimension: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """These units' powers pass through the square root of the fine-structure constant:
+    in decimal they are Decimal('3.0'), which pint wrote '[time] ** 3.0'; the dimensions
+    expected are pint's own in floats, as the message wrote them before. A memo of its
+    own, so that one an older version wrote cannot answer for pint."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    message = f"'{text}' is of dimension {dimension}; expected"
+    with pytest.raises(ValueError, match=re.escape(message)):
+        parse_quantity(text, kind)
+
+
+@pytest.mark.parametrize(
     ("value", "kind", "message"),
     [
         ("25 g", "length", "'25 g' is a mass; expected a length such as '25 um'"),
