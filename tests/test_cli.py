@@ -927,6 +927,11 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
          "study, and a long option has two '-': --version is an option of inertia itself, "
          "written before the command ('inertia --version')"),
         (["study", MOTOR, "-bogus"], "inertia study: -b: no such option (see"),
+        # one that begins with the letter of a switch of the command, -h: click read -h,
+        # then said '-a: no such option'
+        (["study", MOTOR, "-harmonics", "5"], "inertia study: -harmonics: no such option of "
+         "inertia study, and a long option has two '-': --harmonics is an option of inertia "
+         "simulate"),
         # after a value that looks like an option or like '--' ('-o -o' names a folder
         # '-o', '-o --' one named '--'), what follows is read as options again
         (["datasheet", MOTOR, "-o", "-o", "-j2", "-j1"], "inertia datasheet: --jobs: is "

@@ -435,8 +435,12 @@ class Group(TyperGroup):
                 raise InputError.single(misread, field=word)
             if len(option) > 2 and f"-{option}" in named and not _all_flags(option, named - valued):
                 raise InputError.single(_one_dash(word, word[:2] in valued), field=option)
-            if len(option) > 2 and not option.startswith("-", 1) and word[:2] not in named:
-                owner = self._owner(f"-{option}", args[0])  # 'study -mode': '-m: no such option'
+            # another command's long option with one '-' ('study -mode'): click said '-m: no
+            # such option', and '-a' for '-harmonics', after the switch -h; not a word click
+            # reads as this command's short options alone ('-j2', a value joined to -j)
+            own_short = word[:2] in valued or _all_flags(option, named - valued)
+            if len(option) > 2 and not option.startswith("-", 1) and not own_short:
+                owner = self._owner(f"-{option}", args[0])
                 if owner is not None:
                     raise InputError.single(
                         f"no such option of {PROGRAM} {args[0]}, and a long option has two "
