@@ -932,6 +932,11 @@ def test_swept_kappas_are_the_nearest_doubles_exactly(start: str, stop: str, cou
         (["study", MOTOR, "-harmonics", "5"], "inertia study: -harmonics: no such option of "
          "inertia study, and a long option has two '-': --harmonics is an option of inertia "
          "simulate"),
+        # and before the command, where click said '-m: no such option of inertia'
+        (["-mode", "modes", MOTOR], "inertia: -mode: no such option of inertia, and a long "
+         "option has two '-': --mode is an option of inertia simulate and inertia size"),
+        (["-harmonics"], "inertia: -harmonics: no such option of inertia, and a long option "
+         "has two '-': --harmonics is an option of inertia simulate"),
         # after a value that looks like an option or like '--' ('-o -o' names a folder
         # '-o', '-o --' one named '--'), what follows is read as options again
         (["datasheet", MOTOR, "-o", "-o", "-j2", "-j1"], "inertia datasheet: --jobs: is "

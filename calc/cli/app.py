@@ -340,6 +340,14 @@ def _one_dash(word: str, valued: bool) -> str:
     )
 
 
+def _of_others(path: str, word: str, owner: str) -> str:
+    """Why ``word``, a long option of others (``owner``: 'inertia simulate and inertia
+    size') written with one '-' ('-mode'), is none of the command ``path``'s."""
+    return (
+        f"no such option of {path}, and a long option has two '-': -{word} is an option of {owner}"
+    )
+
+
 def _names(params: Sequence[Any]) -> list[str]:
     """Every name of the options among ``params``: '--help', '-h', '--no-color'."""
     return [name for p in params for name in (*p.opts, *p.secondary_opts)]
@@ -369,6 +377,10 @@ class Group(TyperGroup):
             option = word.partition("=")[0]  # '-version': its switches take no value
             if len(option) > 2 and f"-{option}" in own and not _all_flags(option, short):
                 raise InputError.single(_one_dash(word, valued=False), field=option)
+            if len(option) > 2 and not option.startswith("-", 1) and not _all_flags(option, short):
+                owner = self._owner(f"-{option}", "", root=False)  # 'inertia -mode': '-m: ...'
+                if owner is not None:
+                    raise InputError.single(_of_others(PROGRAM, option, owner), field=option)
         command = self.commands.get(args[0]) if args else None
         if command is None:
             return
@@ -442,11 +454,8 @@ class Group(TyperGroup):
             if len(option) > 2 and not option.startswith("-", 1) and not own_short:
                 owner = self._owner(f"-{option}", args[0])
                 if owner is not None:
-                    raise InputError.single(
-                        f"no such option of {PROGRAM} {args[0]}, and a long option has two "
-                        f"'-': -{option} is an option of {owner}",
-                        field=option,
-                    )
+                    path = f"{PROGRAM} {args[0]}"
+                    raise InputError.single(_of_others(path, option, owner), field=option)
             if option not in valued and not word.startswith("--") and word[:2] in valued:
                 option = word[:2]  # '-j2': a short option joined to its value
             elif option in valued and not equals:
