@@ -275,10 +275,10 @@ def nearest(name: str, options: Sequence[Sequence[str]]) -> list[str]:
     """The options, each given by its names, that ``name``, which is none of them, most
     likely means, nearest first, three at most (as click offers), each by the name that
     is near: those it abbreviates ('--dir' for --direction, '--st' for --stick-kappa and
-    --startup-criterion), then those of three or more letters it spells out ('log' for
-    'logarithmic', which difflib finds too far), then those near it by difflib's ratio and
-    default cutoff, as click finds its own. Names are compared without their dashes and
-    case: with them, '--x' was near '--q' and '--bogus' near '--jobs' by their dashes
+    --startup-criterion), then those near it by difflib's ratio and default cutoff, as
+    click finds its own, then those of three or more letters it begins with ('log' for
+    'logarithmic', which difflib finds too far). Names are compared without their dashes
+    and case: with them, '--x' was near '--q' and '--bogus' near '--jobs' by their dashes
     alone, and '--FORMAT' near no option; a short name is compared too, so that '-q' is
     offered '--q'. The same finds the commands and the choices of an option near a
     misspelt one (:func:`did_you_mean`)."""
@@ -288,10 +288,10 @@ def nearest(name: str, options: Sequence[Sequence[str]]) -> list[str]:
         for option in names:
             owner.setdefault(_bare(option), (index, option))
     abbreviated = [bare for bare in owner if len(key) > 1 and bare.startswith(key)]
-    spelt_out = [bare for bare in owner if len(bare) > 2 and key.startswith(bare)]
     close = difflib.get_close_matches(key, list(owner), n=len(owner)) if key else []
+    spelt_out = [bare for bare in owner if len(bare) > 2 and key.startswith(bare)]
     chosen: dict[int, str] = {}  # one name of each option, '--help' and not '-h' too
-    for bare in (*abbreviated, *spelt_out, *close):
+    for bare in (*abbreviated, *close, *spelt_out):
         index, option = owner[bare]
         if index not in chosen and option not in chosen.values():
             chosen[index] = option

@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 
-from calc.errors import ABRIDGE_AT, InputError, Problem, abridged, describe
+from calc.errors import ABRIDGE_AT, InputError, Problem, abridged, describe, nearest
 from calc.motorfile import parse_motor
 
 
@@ -132,3 +132,12 @@ def test_an_input_error_pickled_or_copied_says_the_same(passed: Any) -> None:
     assert again.problems == error.problems
     assert str(again) == str(error) == "m.yaml:3:1: strok: unknown key\nstroke: required"
     assert again.args == error.args
+
+
+def test_nearest_offers_a_name_the_word_begins_with_after_the_near_ones() -> None:
+    """A name of three or more letters that the word begins with is offered where difflib
+    finds it too far ('logarithmic': 'log'), and after the names difflib finds nearer:
+    'loggs' means 'logs' before 'log'. Shorter ones are not: '--quiet' is not offered '--q'."""
+    assert nearest("logarithmic", [["linear"], ["log"]]) == ["log"]
+    assert nearest("loggs", [["log"], ["logs"]]) == ["logs", "log"]
+    assert nearest("--quiet", [["--q"], ["--jobs"]]) == []
