@@ -367,20 +367,14 @@ class Group(TyperGroup):
         '' for a path as the current directory, which the user did not write. So is a
         short option joined to its value by '=' ('-o=out'): click would take '=out'. So is
         an option given twice ('--format html --format pdf', '-j2 --jobs 3'): click would
-        keep the last alone, in silence."""
+        keep the last alone, in silence. So is a long option written with one '-', before
+        the command or after it (:meth:`_refuse_one_dash`)."""
         if args and args[0] == "":  # click: "No such command ''"
             raise InputError.single(EMPTY_VALUE, field="COMMAND")
         own = {name for p in self.params for name in p.opts} | {"-h", "--help"}
-        short = {name for name in own if not name.startswith("--")}
         leading = itertools.takewhile(lambda w: w.startswith("-") and w != "--", args)
-        for word in leading:  # inertia's own options, before the command
-            option = word.partition("=")[0]  # '-version': its switches take no value
-            if len(option) > 2 and f"-{option}" in own and not _all_flags(option, short):
-                raise InputError.single(_one_dash(word, valued=False), field=option)
-            if len(option) > 2 and not option.startswith("-", 1) and not _all_flags(option, short):
-                owner = self._owner(f"-{option}", "", root=False)  # 'inertia -mode': '-m: ...'
-                if owner is not None:
-                    raise InputError.single(_of_others(PROGRAM, option, owner), field=option)
+        for word in leading:  # inertia's own options, before the command: switches alone
+            self._refuse_one_dash(word, own, valued=set(), here="")
         command = self.commands.get(args[0]) if args else None
         if command is None:
             return
@@ -445,17 +439,7 @@ class Group(TyperGroup):
             )  # fmt: skip
             if misread is not None:
                 raise InputError.single(misread, field=word)
-            if len(option) > 2 and f"-{option}" in named and not _all_flags(option, named - valued):
-                raise InputError.single(_one_dash(word, word[:2] in valued), field=option)
-            # another command's long option with one '-' ('study -mode'): click said '-m: no
-            # such option', and '-a' for '-harmonics', after the switch -h; not a word click
-            # reads as this command's short options alone ('-j2', a value joined to -j)
-            own_short = word[:2] in valued or _all_flags(option, named - valued)
-            if len(option) > 2 and not option.startswith("-", 1) and not own_short:
-                owner = self._owner(f"-{option}", args[0])
-                if owner is not None:
-                    path = f"{PROGRAM} {args[0]}"
-                    raise InputError.single(_of_others(path, option, owner), field=option)
+            self._refuse_one_dash(word, named, valued, here=args[0])
             if option not in valued and not word.startswith("--") and word[:2] in valued:
                 option = word[:2]  # '-j2': a short option joined to its value
             elif option in valued and not equals:
@@ -468,6 +452,27 @@ class Group(TyperGroup):
                         field=long_names[option],
                     )
                 given.add(long_names[option])
+
+    def _refuse_one_dash(self, word: str, names: set[str], valued: set[str], here: str) -> None:
+        """Refuse ``word`` where it is a long option written with one '-', which click
+        reads as short options: one of the command ``here`` (of inertia itself where
+        ``here`` is ''), among whose option ``names`` those ``valued`` take a value, is told
+        to write it with two (:func:`_one_dash`); another command's ('study -mode') or
+        inertia's own after a command is told whose it is (:func:`_of_others`), where
+        click said '-m: no such option', or '-a' for '-harmonics' after the switch -h.
+        A word click reads as the command's own short options alone passes: switches
+        ('-hv'), or a value joined to a short option ('-j2')."""
+        option = word.partition("=")[0]
+        if len(option) <= 2 or _all_flags(option, names - valued):
+            return
+        if f"-{option}" in names:  # '-format json', '-help'
+            raise InputError.single(_one_dash(word, word[:2] in valued), field=option)
+        if option.startswith("-", 1) or word[:2] in valued:
+            return
+        owner = self._owner(f"-{option}", here, root=bool(here))
+        if owner is not None:  # 'study -mode', 'inertia -mode'
+            path = f"{PROGRAM} {here}" if here else PROGRAM
+            raise InputError.single(_of_others(path, option, owner), field=option)
 
     def get_params(self, ctx: Any) -> Any:
         return _untyped_flags(super().get_params(ctx))
