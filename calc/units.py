@@ -116,13 +116,16 @@ _SAME_KIND_MEANT_OTHERWISE = {
     for prefix, name in (("", ""), ("k", "kilo"), ("m", "milli"), ("u", "micro"), ("µ", "micro"))
 }
 _RECIPROCAL = re.compile(r"1\s*/\s*([^\W\d]+)")  # '1/s', which reads as 1 and '/s'
-# A power of ten as documents write one, after the number: '2.5×10⁻⁵ m', '25 x 10^-6 m'.
+# A power of ten as documents write one, after the number: '2.5×10⁻⁵ m', '25 x 10^-6 m';
+# its exponent is the group 'power' ('^-6') or 'superscript' ('⁻⁵').
 _TIMES_TEN = re.compile(
-    r"[x×·*]\s*10\s*(?:(?:\^|\*\*)\s*\(?\s*([-+]?[0-9]+)\s*\)?|([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))\s*"
+    r"[x×·*]\s*10\s*(?:(?:\^|\*\*)\s*\(?\s*(?P<power>[-+]?[0-9]+)\s*\)?"
+    r"|(?P<superscript>[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))\s*"
 )
-_NUMBER_TIMES_TEN = re.compile(rf"([-+]?(?:\d+(?:\.\d*)?|\.\d+))\s*{_TIMES_TEN.pattern}")
+_NUMBER_TIMES_TEN = re.compile(rf"(?P<number>[-+]?(?:\d+(?:\.\d*)?|\.\d+))\s*{_TIMES_TEN.pattern}")
 """A plain number with a power of ten as documents write one: '1.6×10^-1', '1 x 10⁻³'
 (not after an exponent: '1e-1×10^0')."""
+_WITH_AN_E = "a power of ten is written with an 'e'"
 # Metres per second run together, 'ms^-1' and 'ms-2' as documents write them, are per
 # millisecond to pint (and to SI), where a velocity or an acceleration is asked for.
 _RUN_TOGETHER = {
@@ -547,10 +550,8 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise _miswritten(value, ASCII_DIGITS, [in_ascii], unit_text, kind)
     times_ten = _TIMES_TEN.match(unit_text) if "e" not in number.lower() else None
     if times_ten:  # 2.5×10⁻⁵ m: not 2.5 and a unit '×10⁻⁵ m'
-        power = (times_ten[1] or times_ten[2].translate(_SUPERSCRIPT_DIGITS)).lstrip("+⁺")
         unit = unit_text[times_ten.end() :]
-        why = "a power of ten is written with an 'e'"
-        raise _miswritten(value, why, [f"{number}e{power}"], unit, kind)
+        raise _miswritten(value, _WITH_AN_E, [_with_e(number, times_ten)], unit, kind)
     grouped = _GROUPED_DIGITS.match(unit_text)
     if grouped:  # 25_000 nm
         fixed = f"{number}{grouped[0]}".replace("_", "").rstrip()
@@ -763,15 +764,23 @@ def ascii_digits(text: str) -> str | None:
     return "".join(str(unicodedata.decimal(c)) if c.isdecimal() else c for c in text)
 
 
+def _with_e(number: str, times_ten: re.Match[str]) -> str:
+    """``number`` with the power of ten of ``times_ten`` (a match of :data:`_TIMES_TEN`)
+    written with an 'e', as a motor file writes it: '2.5' and '×10⁻⁵' -> '2.5e-5'."""
+    power = times_ten["power"] or times_ten["superscript"].translate(_SUPERSCRIPT_DIGITS)
+    return f"{number}e{power.lstrip('+⁺')}"
+
+
 WHOLE_NUMBER = re.compile(r"[-+]?[0-9]+")
 """A whole number in decimal, as motor files and whole-number options write one."""
 
 
 def number_meant(text: str, *, whole: bool = False) -> tuple[list[str], str] | None:
     """For ``text``, not a number as a motor file writes one: the numbers it may have been
-    meant as and what it lacks, those of :func:`comma_readings` (0,16) or ``text`` in the
-    digits 0-9 (２), or with a minus that is no ASCII '-' (−0.5); else None. With ``whole``,
-    where a whole number is asked for.
+    meant as and what it lacks, those of :func:`comma_readings` (0,16), ``text`` with its
+    power of ten written with an 'e' (1.6×10^-1, where a whole number is not asked for),
+    or in the digits 0-9 (２), or with a minus that is no ASCII '-' (−0.5); else None.
+    With ``whole``, where a whole number is asked for.
 
     >>> number_meant("0,16")
     (['0.16'], 'a decimal point, not a comma')
@@ -787,8 +796,7 @@ def number_meant(text: str, *, whole: bool = False) -> tuple[list[str], str] | N
         return comma
     times_ten = None if whole else _NUMBER_TIMES_TEN.fullmatch(text.strip())
     if times_ten is not None:  # 1.6×10^-1, as a quantity's 2.5×10⁻⁵ m is told
-        power = (times_ten[2] or times_ten[3].translate(_SUPERSCRIPT_DIGITS)).lstrip("+⁺")
-        return [f"{times_ten[1]}e{power}"], "a power of ten is written with an 'e'"
+        return [_with_e(times_ten["number"], times_ten)], _WITH_AN_E
     number = WHOLE_NUMBER if whole else _DECIMAL
     dash = _DASHES.search(text)
     if dash is not None:  # as a quantity is told (_refuse_dashes)
