@@ -1329,19 +1329,10 @@ def render_study_table(result: Study) -> str:
     derive from, then the best of them."""
     source = result.motor.source
     q = exact_number(result.q)
-    if result.startup_criterion == "paper":  # q times its own steady value, as simulate's
-        startup = [  # plot draws it: a band-limited signal's is not v̄∞
-            f"{result.direction} direction; start-up to {q} times the steady (v_max + v_min)/2 by",
-            "a period's (v_max + v_min)/2, eq. (60); that steady value is not v̄∞ here;",
-        ]
-    else:
-        startup = [
-            f"{result.direction} direction; start-up to {q}·v̄∞ by {CRITERION_TEXT['exact']};"
-        ]
     lines = [
         f"{result.motor.name}" + (f" ({source.file})" if source else ""),
         f"highest harmonic at most F = {_number(result.max_frequency)} Hz, so N harmonics at F/N;",
-        *startup,
+        *_startup_lines(result, q),
         *(f"{line};" for line in other_direction(result.motor, result.direction)),
         "ideal: v̄∞ [mm/s] of the ideal signal of the same period (table 2), to compare;",
         "it bounds v̄∞ only while the motion keeps the ideal signal's mode",
@@ -1405,6 +1396,18 @@ def render_study_table(result: Study) -> str:
         found = result.best(criterion)  # of the signals that drive the slider forward
         lines.append(f"{title:<19}{found.label if found else 'none drives the slider forward'}")
     return "\n".join(lines) + "\n"
+
+
+def _startup_lines(result: Study, q: str) -> list[str]:
+    """The header's lines on the start-up to ``q``: by the exact criterion to q·v̄∞; by
+    the paper's to q times the signal's own steady (v_max + v_min)/2, as simulate's plot
+    draws it, which for a band-limited signal is not v̄∞."""
+    if result.startup_criterion == "paper":
+        return [
+            f"{result.direction} direction; start-up to {q} times the steady (v_max + v_min)/2 by",
+            f"a period's {CRITERION_TEXT['paper']}; that steady value is not v̄∞ here;",
+        ]
+    return [f"{result.direction} direction; start-up to {q}·v̄∞ by {CRITERION_TEXT['exact']};"]
 
 
 def _backwards_note(result: Study) -> list[str]:
