@@ -74,6 +74,17 @@ TRAILING = ". \t"
 """What may follow a name's .yaml unseen: dots, spaces and tabs."""
 
 
+def _unchecked(path: Path) -> str | None:
+    """Why `inertia check` of its folder would pass over the file ``path``: its name does
+    not end in .yaml or .yml (-o motors/lab), or starts with a dot (-o motors/.lab.yaml,
+    hidden); None where the check would read it."""
+    if not path.name.lower().endswith(MOTOR_SUFFIXES):
+        return "does not end in .yaml or .yml"
+    if path.name.startswith("."):
+        return "starts with a dot"
+    return None
+
+
 def schema_reference(folder: Path) -> str | None:
     """The relative path from ``folder`` to the nearest schema/motor.schema.json, or None.
 
@@ -252,16 +263,11 @@ def _write_starter(name: str, output: str | None, *, force: bool, schema: str | 
             "or -o - for stdout",
             file=shown,
         )
-    if not path.name.lower().endswith(MOTOR_SUFFIXES):  # -o motors/lab
+    unchecked = _unchecked(path)
+    if unchecked is not None:
         raise InputError.single(
-            f"'{shown}' does not end in .yaml or .yml, so that `inertia check` of its "
-            f"folder would pass it over; give -o {shell_word(_checkable(path, name))}",
-            field="-o",
-        )
-    if path.name.startswith("."):  # -o motors/.lab.yaml: hidden from the check as well
-        raise InputError.single(
-            f"'{shown}' starts with a dot, so that `inertia check` of its folder would pass "
-            f"it over; give -o {shell_word(_checkable(path, name))}",
+            f"'{shown}' {unchecked}, so that `inertia check` of its folder would pass it "
+            f"over; give -o {shell_word(_checkable(path, name))}",
             field="-o",
         )
     exists = InputError.single("exists; overwrite it with --force, or choose -o FILE", file=shown)
