@@ -28,7 +28,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from calc.accelerations import incline
-from calc.errors import InputError, not_one_of, shortened
+from calc.errors import InputError, one_of, shortened
 from calc.evaluation import (
     DEFAULT_Q,
     LimitCheck,
@@ -203,16 +203,14 @@ def target_broken(target: float) -> str | None:
 
 def check_vary(motor: Motor, vary: str, field: str = "vary") -> Vary:
     """Raise InputError unless ``vary`` names a parameter that can be sized for ``motor``."""
-    for known in VARIES:
-        if vary == known:
-            if known == "slider_mass" and motor.contact_force == 0.0:
-                raise InputError.single(
-                    "with contact_force 0 N the slider mass cancels out of every acceleration "
-                    "(F_c / m_S = -g cos(gamma)); vary kappa, stroke or contact_force",
-                    field=field,
-                )
-            return known
-    raise not_one_of(vary, VARIES, field)
+    known = one_of(vary, VARIES, field)
+    if known == "slider_mass" and motor.contact_force == 0.0:
+        raise InputError.single(
+            "with contact_force 0 N the slider mass cancels out of every acceleration "
+            "(F_c / m_S = -g cos(gamma)); vary kappa, stroke or contact_force",
+            field=field,
+        )
+    return known
 
 
 @dataclass(frozen=True)

@@ -7,6 +7,7 @@ import re
 import unicodedata
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from typing import TypeVar
 
 BIDI_CONTROLS = r"\u202a-\u202e\u2066-\u2069"
 """The bidirectional embeddings, overrides and isolates, as ranges of a regular
@@ -16,6 +17,7 @@ _UNESCAPED_SURROGATE = re.compile("[\ud800-\udc7f\udd00-\udfff]")
 # line breaks, control characters, and the bidirectional controls that would reorder the
 # rest of the line on a terminal
 _ESCAPED = re.compile(rf"[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029{BIDI_CONTROLS}]")
+Choice = TypeVar("Choice", bound=str)
 ABRIDGE_AT = 240
 """Quoted values longer than this are shortened in messages (see :func:`abridged`):
 longer than any path a message names whole, far shorter than a value pasted by mistake."""
@@ -312,6 +314,15 @@ def did_you_mean(value: object, choices: Iterable[str]) -> str:
         return ""
     offered = nearest(value, [[choice] for choice in choices])
     return f"; did you mean {', '.join(map(_short, offered))}?" if offered else ""
+
+
+def one_of(value: object, choices: Sequence[Choice], field: str) -> Choice:
+    """``value`` as the one of ``choices`` it equals, typed as they are (a Literal); else
+    the error of :func:`not_one_of` is raised."""
+    for known in choices:
+        if value == known:
+            return known
+    raise not_one_of(value, choices, field)
 
 
 def not_one_of(value: object, choices: Iterable[str], field: str) -> InputError:

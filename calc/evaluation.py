@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from calc.accelerations import Accelerations
-from calc.errors import InputError, not_one_of, shortened
+from calc.errors import InputError, one_of, shortened
 from calc.modes import (
     BELOW_MIN_KAPPA,
     BEYOND_MAX_KAPPA,
@@ -196,18 +196,12 @@ def q_broken(q: float) -> str | None:
 
 def check_direction(direction: str, field: str = "direction") -> Direction:
     """Raise InputError unless direction is 'positive' or 'negative'."""
-    for known in DIRECTIONS:
-        if direction == known:
-            return known
-    raise not_one_of(direction, DIRECTIONS, field)
+    return one_of(direction, DIRECTIONS, field)
 
 
 def check_criterion(criterion: str, field: str = "startup_criterion") -> Criterion:
     """Raise InputError unless criterion is 'paper' or 'exact'."""
-    for known in CRITERIA:
-        if criterion == known:
-            return known
-    raise not_one_of(criterion, CRITERIA, field)
+    return one_of(criterion, CRITERIA, field)
 
 
 def check_kappa(mode: Mode, kappa: float, field: str) -> float:

@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from calc.errors import InputError, Problem, describe, did_you_mean, not_one_of, shortened
+from calc.errors import InputError, Problem, describe, did_you_mean, one_of, shortened
 from calc.evaluation import (
     DEFAULT_Q,
     ModeResult,
@@ -245,10 +245,7 @@ def _option_value(key: str, value: object, kind: str) -> Any:
 
 def _checked_kind(kind: str) -> SignalType:
     """``kind`` if it is a type of signal; else InputError."""
-    for known in SIGNAL_TYPES:
-        if kind == known:
-            return known
-    raise not_one_of(kind, SIGNAL_TYPES, "--signal")
+    return one_of(kind, SIGNAL_TYPES, "--signal")
 
 
 def check_signal(motor: Motor, spec: SignalSpec) -> SignalSpec:
