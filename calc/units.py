@@ -566,16 +566,11 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
         raise ValueError(f"'{value}' has no unit; {_with_a_unit(number, kind_name)}")
     per = _as_power("1" + unit_text.lstrip(), kind_name) if unit_text.startswith("/") else None
     if per is not None:  # '1/s', '1000 /s': a number over a unit, told as '1000 1/s' is
-        raise ValueError(
-            f"'{value}': the unit '{unit_text}' has '/' without a unit before it; write "
-            f"'{number} {per}'; {hint}"
-        )
+        raise _nothing_before(value, unit_text, "/", f"{number} {per}", hint)
     times = re.match(r"[*·⋅]\s*", unit_text)
-    if times and _reads(f"{number} {unit_text[times.end() :]}", kind_name):  # '5 · mN'
-        raise ValueError(
-            f"'{value}': the unit '{unit_text}' has '{times[0].strip()}' without a unit before "
-            f"it; write '{number} {unit_text[times.end() :]}'; {hint}"
-        )
+    after = unit_text[times.end() :] if times else ""
+    if times and _reads(f"{number} {after}", kind_name):  # '5 · mN'
+        raise _nothing_before(value, unit_text, times[0].strip(), f"{number} {after}", hint)
     together = _RUN_TOGETHER.get((unit_text, kind_name))
     if together is not None:  # '9.81 ms^-2': not 9.81 per square millisecond
         shown = _taken_number(in_ascii or number, kind_name)
@@ -762,6 +757,15 @@ def ascii_digits(text: str) -> str | None:
     if text.isascii():
         return None
     return "".join(str(unicodedata.decimal(c)) if c.isdecimal() else c for c in text)
+
+
+def _nothing_before(value: object, unit_text: str, sign: str, fixed: str, hint: str) -> ValueError:
+    """The error for ``value`` whose unit starts with the sign ``sign`` ('/', '·') with no
+    unit before it, and the quantity ``fixed`` to write instead."""
+    return ValueError(
+        f"'{value}': the unit '{unit_text}' has '{sign}' without a unit before it; write "
+        f"'{fixed}'; {hint}"
+    )
 
 
 def _with_e(number: str, times_ten: re.Match[str]) -> str:
