@@ -7,6 +7,8 @@ import datetime as dt
 import hashlib
 import math
 import re
+from collections.abc import Iterator, Sequence
+from typing import Any
 from unittest import mock
 
 import numpy as np
@@ -32,6 +34,7 @@ from calc.report.context import (
     build_date,
     index_entry,
 )
+from calc.report.plots import Plot, svg_data_url
 from calc.report.render import render_html
 from calc.requirements import check_requirements
 from calc.startup import continuous_cycle, mean_velocities
@@ -51,6 +54,41 @@ ROWS = {
     "start-up time": ("startup_time", 1e6),
     "smoothness": ("smoothness", 1.0),
 }
+
+
+def _undrawn(alt: str) -> Plot:
+    """A figure of nothing, with the text alternative given."""
+    svg = b'<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"/>'
+    return Plot(svg_data_url(svg), alt, 10.0, 10.0)
+
+
+def _kappa_undrawn(sweeps: Sequence[Sweep], evaluations: Sequence[Any], alt: str) -> Plot:
+    assert len(sweeps) == len(evaluations)  # one of each per direction, as kappa_plot takes
+    return _undrawn(alt)
+
+
+def _motion_undrawn(
+    trajectories: Sequence[Any], titles: Sequence[str], alt: str, salt: str = "motion",
+    **apart: bool,
+) -> Plot:  # fmt: skip
+    assert len(trajectories) == len(titles)  # as motion_plot takes them
+    return _undrawn(alt)
+
+
+@pytest.fixture(autouse=True)
+def _figures_drawn_only_where_read(request: pytest.FixtureRequest) -> Iterator[None]:
+    """The figures are drawn for the tests marked ``drawn`` (and the module's shared
+    datasheets) only: the others read the datasheet's numbers and words, while drawing
+    its figures takes nearly all of the time a datasheet takes to build (plots 0.55 s,
+    evaluation 0.016 s, in benchmarks/datasheet_speed.py). test_report_plots.py and
+    the rendering tests draw them, from these same contexts."""
+    if request.node.get_closest_marker("drawn"):
+        yield
+        return
+    with mock.patch.multiple(
+        "calc.report.context", kappa_plot=_kappa_undrawn, motion_plot=_motion_undrawn
+    ):
+        yield
 
 
 @pytest.fixture(scope="module")
@@ -765,6 +803,7 @@ def test_a_symmetric_motor_required_both_ways_is_described_once() -> None:
     assert "slower" not in free.recommendation.reason
 
 
+@pytest.mark.drawn
 def test_kappas_near_one_are_shown_on_their_side_of_one() -> None:
     near = INCLINED.replace("stick_slip_kappa: 0.8", "stick_slip_kappa: 0.99999999").replace(
         "slip_slip_kappa: 3", "slip_slip_kappa: 1.0000001"
