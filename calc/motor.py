@@ -58,10 +58,12 @@ from calc.units import (
     KINDS,
     Measured,
     OverflowingError,
+    bare_number_units,
     comment_needs_space,
     comment_slip,
     comment_unspaced,
     measured_of_kind,
+    no_unit,
     number_meant,
     parse_quantity,
     whole_written,
@@ -179,10 +181,33 @@ class Quantity:
         except ValueError as exc:
             if isinstance(value, (int, float)) and not isinstance(value, bool):
                 # the loader says it again with the number as the file writes it
-                raise _fail(str(exc), no_unit=self.kind_name) from None
+                beyond = self.rule if self._offered_out_of_range(value) else ""
+                reason = str(exc)
+                if beyond:
+                    number = value if isinstance(value, int) else float(value)
+                    reason = no_unit(number, self.kind_name, beyond=beyond)
+                raise _fail(reason, no_unit=self.kind_name, beyond=beyond) from None
             slip = comment_slip(value, self.kind_name) if isinstance(value, str) else None
             comment = "" if slip is None else slip + self._beyond(str(value))
             raise _fail(str(exc), comment=comment) from None  # said of a plain scalar only
+
+    def _offered_out_of_range(self, number: float) -> bool:
+        """Whether ``number``, given without a unit, is out of range in each unit the
+        message offers it in (``orientation: 200``: 200 rad and 200 deg, where 30 deg is
+        in range though 30 rad is not)."""
+        try:
+            amount = float(number)
+        except OverflowError:  # 401 digits: told to write a number, no reading offered
+            return False
+        if not math.isfinite(amount):
+            return False
+        for unit in bare_number_units(self.kind_name):
+            try:
+                self.validate(parse_quantity(f"{amount!r} {unit}", self.kind_name))
+            except (ValueError, PydanticCustomError):
+                continue
+            return False
+        return True
 
     def _beyond(self, value: str) -> str:
         """ ", though '-25 um' is out of range: RULE" where ``value`` is one with a comment

@@ -240,7 +240,8 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
             path = (*path, *context["field"].split("."))
         if "no_unit" in context and path in document.numbers:
             written = document.numbers[path]
-            return document.problem(path, no_unit(error["input"], context["no_unit"], written))
+            told = no_unit(error["input"], context["no_unit"], written, context.get("beyond", ""))
+            return document.problem(path, told)
         if "number" in context and path in document.numbers:
             written = document.numbers[path]
             template = context["number"]

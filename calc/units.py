@@ -913,11 +913,14 @@ def _plain_number(value: Real | Decimal) -> tuple[float, str]:
     return number, str(value) if isinstance(value, (Decimal, Integral)) else repr(number)
 
 
-def no_unit(value: float, kind_name: str, written: str = "") -> str:
+def no_unit(value: float, kind_name: str, written: str = "", beyond: str = "") -> str:
     """What to say of a plain number where a quantity of ``kind_name`` belongs: the number
     as written (``written``, else its repr) with the SI unit and with the kind's usual
     unit, the readings it most likely had -- not one unit guessed, which is as likely
     wrong by orders of magnitude as right: 25e-6 meant in metres, 25 in micrometres.
+    ``beyond`` is the rule of a field that none of these readings is within (an
+    orientation of 200: 200 rad and 200 deg), said after them, so that the fix is not
+    followed only to be refused next.
 
     Examples
     --------
@@ -929,6 +932,8 @@ def no_unit(value: float, kind_name: str, written: str = "") -> str:
     "1 has no unit; write it with one, such as '1 N'"
     >>> no_unit(-1, "length")
     "-1 has no unit; write a length above 0 with one, such as '25 um'"
+    >>> no_unit(200, "angle", beyond="RULE").split("; ", 1)[1]
+    "write it with one, such as '200 rad' or '200 deg', though both are out of range: RULE"
     """
     kind = KINDS[kind_name]
     number = written if _DECIMAL.fullmatch(written) else repr(value)
@@ -938,7 +943,17 @@ def no_unit(value: float, kind_name: str, written: str = "") -> str:
         return f"{shown} has no unit; write a finite number with one, such as '{kind.example}'"
     if shown != number:  # thousands of digits: no number to write it with
         return f"{shown} has no unit; write a number with one, such as '{kind.example}'"
-    return f"{shown} has no unit; {_with_a_unit(number, kind_name)}"
+    said = _with_a_unit(number, kind_name)
+    if beyond and said.startswith("write it with one"):  # the readings, not the example
+        units = bare_number_units(kind_name)
+        said += f", though {'both are' if len(units) == 2 else 'it is'} out of range: {beyond}"
+    return f"{shown} has no unit; {said}"
+
+
+def bare_number_units(kind_name: str) -> list[str]:
+    """The units in which :func:`no_unit` offers a number given without one: the SI
+    unit of the kind and its usual unit (['rad', 'deg'] for an angle; ['N'] for a force)."""
+    return _offered_units(KINDS[kind_name])
 
 
 def _with_a_unit(number: str, kind_name: str) -> str:
@@ -955,8 +970,12 @@ def _with_a_unit(number: str, kind_name: str) -> str:
 
 def _readings(number: str, kind: Kind) -> str:
     """'25 m' or '25 um': ``number`` in the SI unit of ``kind`` and in its usual unit."""
-    units = dict.fromkeys([kind.si_unit, kind.example.split(" ", 1)[1]])
-    return " or ".join(f"'{number} {unit}'" for unit in units)
+    return " or ".join(f"'{number} {unit}'" for unit in _offered_units(kind))
+
+
+def _offered_units(kind: Kind) -> list[str]:
+    """The SI unit of ``kind`` and its usual unit, once each."""
+    return list(dict.fromkeys([kind.si_unit, kind.example.split(" ", 1)[1]]))
 
 
 def _refuse_angular_mil(value: str, number: str, unit_text: str, kind_name: str) -> None:

@@ -316,6 +316,36 @@ def test_a_number_without_unit_that_no_unit_makes_valid_is_given_the_example(
         load_motor(path)
 
 
+@pytest.mark.parametrize(
+    ("field", "written", "told"),
+    [
+        ("orientation: 0 deg", "orientation: 200", "orientation: 200 has no unit; write it "
+         "with one, such as '200 rad' or '200 deg', though both are out of range: the rod "
+         "angle gamma lies within -180 deg .. 180 deg"),
+        ("orientation: 0 deg", "orientation: -360", "though both are out of range: the rod "
+         "angle gamma lies within -180 deg .. 180 deg"),
+        ("stroke: 25 um", "stroke: 2e6", "stroke: 2e6 has no unit; write it with one, such "
+         "as '2e6 m' or '2e6 um', though both are out of range: must be at least 1 pm"),
+    ],
+)  # fmt: skip
+def test_a_number_without_unit_out_of_range_in_each_unit_offered_says_so(
+    tmp_path: Path, paper_motor: Motor, field: str, written: str, told: str
+) -> None:
+    """'orientation: 200' was told to write '200 rad' or '200 deg', both refused next.
+    One that a unit offered makes valid ('orientation: -30', as '-30 deg') is told as before
+    (test_a_number_without_unit_that_no_unit_makes_valid_is_given_the_example)."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    assert field in text
+    path = tmp_path / "m.yaml"
+    path.write_text(text.replace(field, written, 1), encoding="utf-8")
+    (problem,) = _problems(path)
+    assert told in problem
+    key, number = written.split(": ")
+    with pytest.raises(InputError) as caught:  # from Python, in the same words
+        paper_motor.replace(**{key: float(number)})
+    assert told[told.index("though") :] in str(caught.value)  # 200.0 there: a float
+
+
 def test_non_utf8(tmp_path: Path) -> None:
     path = tmp_path / "latin1.yaml"
     path.write_bytes(b"name: caf\xe9\n")
