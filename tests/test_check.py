@@ -225,8 +225,11 @@ def test_the_datasheet_names_the_modes_meeting_the_requirements_as_check_does(
     tmp_path: Path,
 ) -> None:
     """Fastest first, as check's line: the datasheet named them in the paper's order, the
-    slowest of the three first, where check named the fastest as the one that meets."""
+    slowest of the three first, where check named the fastest as the one that meets; and
+    its note under the checks table did still, below the box that named them fastest
+    first."""
     from calc.report.context import build_datasheet
+    from calc.report.render import render_html
 
     path = write(tmp_path, "m.yaml", BASE + "requirements: {min_velocity: 30 mm/s}\n")
     (result,) = check([path])
@@ -234,9 +237,14 @@ def test_the_datasheet_names_the_modes_meeting_the_requirements_as_check_does(
         f"OK      {path}: continuous-slip-slip meets the requirements (also met by "
         "continuous-stick-slip, discrete-stick-slip)"
     )
-    assert build_datasheet(load_motor(path)).requirements.summary == (
+    sheet = build_datasheet(load_motor(path))
+    assert sheet.requirements.summary == (
         "Met by continuous slip-slip, continuous stick-slip, discrete stick-slip (positive "
         "direction)."
+    )
+    assert (
+        "Meeting every check: continuous slip-slip, continuous stick-slip, discrete "
+        "stick-slip." in render_html(sheet)
     )
 
 

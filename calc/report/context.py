@@ -39,7 +39,7 @@ from calc.modes import (
     kappa_text,
 )
 from calc.motor import Direction, Motor, given_instead
-from calc.ranking import TIE_TOLERANCE, RankBy
+from calc.ranking import TIE_TOLERANCE, RankBy, best_first
 from calc.report.plots import Plot, kappa_plot, log_kappa, motion_plot, motion_spans
 from calc.requirements import Check, Verdict, check_requirements
 from calc.trajectory import Trajectory, ideal_trajectory
@@ -171,7 +171,7 @@ class DirectionSheet:
     checked: bool
     """True where the file's requirements and limits were checked in this direction."""
     meeting: tuple[str, ...]
-    """Labels of the modes that pass every check in this direction."""
+    """Labels of the modes that pass every check in this direction, fastest first there."""
     motion: Plot
     motion_rows_apart: bool
     """True where each row of figures 6-9 has scales of its own (see ``_motion``)."""
@@ -733,8 +733,12 @@ def _sheet(
         checks=_checks(verdict, direction),
         checked=checked,
         unchecked="" if checked else _unchecked(motor, direction),
-        meeting=tuple(
-            v.mode.label for v in verdict.verdicts if v.direction == direction and v.passed
+        meeting=tuple(  # fastest first here; the summary counts each mode's slower way
+            m.label
+            for m in best_first(
+                {e.mode: e.velocity for e in evaluation.modes},
+                [v.mode for v in verdict.verdicts if v.direction == direction and v.passed],
+            )
         ),
         motion=motion_plot(
             trajectories,
