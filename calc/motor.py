@@ -58,13 +58,13 @@ from calc.units import (
     KINDS,
     Measured,
     OverflowingError,
-    bare_number_units,
     comment_needs_space,
     comment_slip,
     comment_unspaced,
     measured_of_kind,
     no_unit,
     number_meant,
+    offered_units,
     parse_quantity,
     whole_written,
     within_a_turn,
@@ -201,7 +201,7 @@ class Quantity:
             return False
         if not math.isfinite(amount):
             return False
-        for unit in bare_number_units(self.kind_name):
+        for unit in offered_units(self.kind):
             try:
                 self.validate(parse_quantity(f"{amount!r} {unit}", self.kind_name))
             except (ValueError, PydanticCustomError):

@@ -944,16 +944,10 @@ def no_unit(value: float, kind_name: str, written: str = "", beyond: str = "") -
     if shown != number:  # thousands of digits: no number to write it with
         return f"{shown} has no unit; write a number with one, such as '{kind.example}'"
     said = _with_a_unit(number, kind_name)
-    if beyond and said.startswith("write it with one"):  # the readings, not the example
-        units = bare_number_units(kind_name)
+    if beyond and _taken_number(number, kind_name) == number:  # readings, not the example
+        units = offered_units(kind)
         said += f", though {'both are' if len(units) == 2 else 'it is'} out of range: {beyond}"
     return f"{shown} has no unit; {said}"
-
-
-def bare_number_units(kind_name: str) -> list[str]:
-    """The units in which :func:`no_unit` offers a number given without one: the SI
-    unit of the kind and its usual unit (['rad', 'deg'] for an angle; ['N'] for a force)."""
-    return _offered_units(KINDS[kind_name])
 
 
 def _with_a_unit(number: str, kind_name: str) -> str:
@@ -970,11 +964,13 @@ def _with_a_unit(number: str, kind_name: str) -> str:
 
 def _readings(number: str, kind: Kind) -> str:
     """'25 m' or '25 um': ``number`` in the SI unit of ``kind`` and in its usual unit."""
-    return " or ".join(f"'{number} {unit}'" for unit in _offered_units(kind))
+    return " or ".join(f"'{number} {unit}'" for unit in offered_units(kind))
 
 
-def _offered_units(kind: Kind) -> list[str]:
-    """The SI unit of ``kind`` and its usual unit, once each."""
+def offered_units(kind: Kind) -> list[str]:
+    """The units in which a number given without one is offered (:func:`no_unit`): the
+    SI unit of ``kind`` and its usual unit, once each (['rad', 'deg'] for an angle; ['N']
+    for a force)."""
     return list(dict.fromkeys([kind.si_unit, kind.example.split(" ", 1)[1]]))
 
 

@@ -40,6 +40,16 @@ def _problems(path: Path, shown: str | None = None) -> list[str]:
     return [str(p) for p in caught.value.problems]
 
 
+def _paper_motor_with(tmp_path: Path, field: str, written: str) -> tuple[Path, str]:
+    """The paper's motor written to m.yaml with the line ``field`` as ``written``; its
+    path and the text it was made from."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    assert field in text
+    path = tmp_path / "m.yaml"
+    path.write_text(text.replace(field, written, 1), encoding="utf-8")
+    return path, text
+
+
 def test_the_corpus_is_large_enough() -> None:
     assert len(CORPUS) >= 35
 
@@ -304,10 +314,7 @@ def test_a_number_without_unit_that_no_unit_makes_valid_is_given_the_example(
     tmp_path: Path, field: str, written: str, told: str
 ) -> None:
     """'stroke: -1' was told to write '-1 m' or '-1 um', which are out of range too."""
-    text = PAPER_MOTOR.read_text(encoding="utf-8")
-    assert field in text
-    path = tmp_path / "m.yaml"
-    path.write_text(text.replace(field, written, 1), encoding="utf-8")
+    path, text = _paper_motor_with(tmp_path, field, written)
     (problem,) = _problems(path)
     assert told in problem
     if "above 0" in told or "0 or more" in told:  # the fix it offers is taken
@@ -334,10 +341,7 @@ def test_a_number_without_unit_out_of_range_in_each_unit_offered_says_so(
     """'orientation: 200' was told to write '200 rad' or '200 deg', both refused next.
     One that a unit offered makes valid ('orientation: -30', as '-30 deg') is told as before
     (test_a_number_without_unit_that_no_unit_makes_valid_is_given_the_example)."""
-    text = PAPER_MOTOR.read_text(encoding="utf-8")
-    assert field in text
-    path = tmp_path / "m.yaml"
-    path.write_text(text.replace(field, written, 1), encoding="utf-8")
+    path, _ = _paper_motor_with(tmp_path, field, written)
     (problem,) = _problems(path)
     assert told in problem
     key, number = written.split(": ")
