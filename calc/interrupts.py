@@ -106,13 +106,16 @@ def held_back(*signums: int) -> Iterator[None]:
 def not_swallowed(*signums: int) -> Iterator[None]:
     """What the handler of Ctrl-C (or of each of ``signums``, by default SIGINT alone)
     raises during the block is raised again when the block ends, should the block have
-    caught it and gone on.
+    caught it and gone on, or raised an error of its own in its place.
 
     WeasyPrint catches every exception while it draws an SVG image, KeyboardInterrupt
     and SystemExit too, logs an error and goes on without the rest of the figure; where a
     weak reference's callback or a finalizer runs, Python prints the exception and goes
     on. Either way the interrupt is lost, and what the block made is not whole; one that
-    is to be raised again is not printed as lost. A signal that is ignored or not handled
+    is to be raised again is not printed as lost. matplotlib's C code, where a Python call
+    it makes raises (an interrupt among them), raises a ValueError of its own in its place
+    ("Invalid affine transformation matrix"): that error is the interrupt's doing, not a
+    bug, and is raised as the interrupt's cause. A signal that is ignored or not handled
     from Python is left as it is, and so is a handler that the handler sets in its place
     (:func:`only_once`: ignored); signal handlers can be set in the main thread only,
     elsewhere the block runs as it is.
@@ -142,6 +145,10 @@ def not_swallowed(*signums: int) -> Iterator[None]:
     printing, sys.unraisablehook = sys.unraisablehook, unless_raised_again
     try:
         yield
+    except BaseException as exc:
+        if raised and not any(exc is interrupt for interrupt in raised):
+            raise raised[0] from exc
+        raise
     finally:
         sys.unraisablehook = printing
         for signum, handler in previous.items():

@@ -756,6 +756,36 @@ def test_an_interrupt_weasyprint_catches_is_not_lost(  # type: ignore[no-untyped
     assert files_in(tmp_path) == []
 
 
+@pytest.mark.parametrize(
+    ("signum", "raised"), [(signal.SIGINT, KeyboardInterrupt), (signal.SIGTERM, Terminated)]
+)
+def test_an_interrupt_matplotlib_turns_into_its_own_error_is_not_a_bug(  # type: ignore[no-untyped-def]
+    tmp_path: Path, monkeypatch, signum: int, raised: type[BaseException]
+) -> None:
+    """An interrupt while matplotlib's C code asks a transform for its matrix comes out
+    of it as "ValueError: Invalid affine transformation matrix" (as a second Ctrl-C once
+    came in CI, to a worker): it used to be reported as a bug in that motor's datasheet,
+    with its traceback; it is the interrupt, and the batch ends as it was told."""
+    from matplotlib import transforms
+
+    matrix = transforms.Affine2DBase.__array__
+    sent: list[int] = []
+
+    def interrupted(self, *args, **kwargs):  # type: ignore[no-untyped-def]
+        # Path.cleaned calls the C code, which calls this: the path CI's traceback showed.
+        if not sent and sys._getframe(1).f_code.co_name == "cleaned":
+            sent.append(signum)
+            os.kill(os.getpid(), signum)  # Python runs the handler before the next line
+        return matrix(self, *args, **kwargs)
+
+    monkeypatch.setattr(transforms.Affine2DBase, "__array__", interrupted)
+    with pytest.raises(raised) as stopped:
+        make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("html",), jobs=1)
+    assert sent == [signum]
+    assert "Invalid affine transformation matrix" in str(stopped.value.__cause__)
+    assert files_in(tmp_path) == []
+
+
 # A batch whose signal comes while the index is written: right after its temporary
 # file is made, the one moment at which an interrupt could leave that file behind.
 SIGNAL_AT_THE_INDEX = """

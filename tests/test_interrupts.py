@@ -131,6 +131,32 @@ def test_an_interrupt_a_block_does_not_swallow_is_raised_once() -> None:
     assert reached == ["quiet"]
 
 
+def test_an_interrupt_a_block_turns_into_its_own_error_is_raised_in_its_place() -> None:
+    """matplotlib's C code, where a Python call it makes raises (an interrupt among
+    them), raises its own ValueError and drops the interrupt: that error, coming from
+    the interrupt, is not a bug but the interrupt, raised with the error as its cause."""
+    reached: list[str] = []
+
+    def block() -> None:
+        with interrupts.not_swallowed():
+            try:
+                os.kill(os.getpid(), signal.SIGINT)  # Python runs the handler before the next line
+            except BaseException:
+                raise ValueError("Invalid affine transformation matrix") from None
+            reached.append("end of the block")
+
+    with pytest.raises(KeyboardInterrupt) as raised:
+        block()
+    assert reached == []
+    assert isinstance(raised.value.__cause__, ValueError)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_an_error_in_a_block_not_interrupted_is_raised_as_it_is() -> None:
+    with pytest.raises(ValueError, match="its own"), interrupts.not_swallowed():
+        raise ValueError("its own")
+
+
 def test_a_signal_not_swallowed_keeps_what_its_handler_does() -> None:
     seen: list[int] = []
     previous = signal.signal(signal.SIGTERM, lambda signum, frame: seen.append(signum))

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 import typer
 
-from calc import __version__
+from calc import __version__, interrupts
 from calc.cli.app import PROGRAM, app, choice, emit, print_json
 from calc.cli.query import (
     Broken,
@@ -339,12 +339,14 @@ def _save(draw: Callable[[], Any], plot: Path, force: bool, command: str) -> Non
     there while the command ran (the look at its start was seconds or hours before) is
     not replaced either, unless inertia-calc drew it. Characters that no installed font
     has (neither the figure's, DejaVu Sans, nor one it falls back on) are said in one
-    line once it is written, not in matplotlib's two lines of warning for each."""
+    line once it is written, not in matplotlib's two lines of warning for each. Ctrl-C
+    while it draws is an interrupt, not the ValueError matplotlib's C code would make of
+    it (see :func:`calc.interrupts.not_swallowed`)."""
     from calc.files import write_atomic, write_new
 
     kind = plot.suffix.lower().lstrip(".")
     buffer = io.BytesIO()
-    with _figure_settings(command), _missing_glyphs() as missing:
+    with interrupts.not_swallowed(), _figure_settings(command), _missing_glyphs() as missing:
         draw().savefig(buffer, format=kind, metadata=PLOT_METADATA[kind])
     drawn_here = _drawn_here(plot)
     target = os.path.realpath(plot) if drawn_here else plot

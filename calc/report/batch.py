@@ -444,7 +444,8 @@ def make_job(job: Job, date: dt.date) -> Outcome:
         return Outcome(problems=exc.problems)
     # An interrupt that WeasyPrint catches while it draws a figure (it goes on without
     # the rest of it), or that is lost in a finalizer, is raised again before anything
-    # is written: not a PDF with a figure missing, and a batch that ends as it was told.
+    # is written: not a PDF with a figure missing, and a batch that ends as it was told;
+    # one that matplotlib's C code turns into a ValueError of its own is not a bug.
     try:
         with interrupts.not_swallowed(*STOPPING), drawn_as_boxes() as boxes:
             sheet = build_datasheet(motor, date=date)
