@@ -4,7 +4,8 @@ The command's modules (typer, click, rich) are imported here, with Ctrl-C held b
 until they are loaded (see :func:`calc.interrupts.held_back`): interrupted that early,
 the command says so in one line, as it does later. Only the first Ctrl-C interrupts
 (:func:`calc.interrupts.only_once`): later ones do not cut short what the command
-does as it ends, nor make it say so twice.
+does as it ends, nor make it say so twice. Nor does one cut a compiled module's set-up
+short (:func:`calc.interrupts.whole_extension_imports`).
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ def main() -> None:
     for name in UNUSED:
         os.environ.pop(name, None)
     interrupts.only_once()
+    interrupts.whole_extension_imports()
     try:
         with interrupts.held_back():
             from calc.cli import main as run

@@ -4,11 +4,13 @@ ends."""
 
 from __future__ import annotations
 
+import functools
 import signal
 import sys
 import threading
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
+from importlib.machinery import ExtensionFileLoader
 from types import FrameType
 from typing import Any
 
@@ -100,6 +102,54 @@ def held_back(*signums: int) -> Iterator[None]:
         # taken where the block raised too: a termination is not lost to a full disk
         for signum in dict.fromkeys(held):
             signal.raise_signal(signum)
+
+
+def whole_extension_imports() -> None:
+    """From now on a signal that stops the command (:data:`STOPPING`) while a compiled
+    module is loaded takes effect once it is loaded (see :func:`held_back`): from its
+    making (the loader's ``create_module``) to the end of its set-up (``exec_module``),
+    which the import system runs next.
+
+    pybind11's modules (matplotlib's ft2font, _path, _image) call Python code as they
+    are set up, to make their enums: a KeyboardInterrupt raised there, or between the
+    module's making and its set-up, left it half made, and Python's shutdown then
+    aborted ("Fatal Python error: PyThreadState_Get", exit code 134), one Ctrl-C in 70
+    pressed as `inertia simulate --plot` imported matplotlib. Loading a module takes
+    milliseconds at most.
+    """
+    if getattr(ExtensionFileLoader.create_module, "held_back", False):
+        return
+    make, set_up = ExtensionFileLoader.create_module, ExtensionFileLoader.exec_module
+
+    @functools.wraps(make)
+    def create_module(loader: Any, spec: Any) -> Any:
+        holding = ExitStack()
+        holding.enter_context(held_back(*STOPPING))
+        try:
+            module = make(loader, spec)
+        except BaseException:
+            holding.close()
+            raise
+        _LOADING[id(module)] = holding
+        return module
+
+    @functools.wraps(set_up)
+    def exec_module(loader: Any, module: Any) -> None:
+        holding = _LOADING.pop(id(module), None)
+        try:
+            set_up(loader, module)
+        finally:
+            if holding is not None:
+                holding.close()
+
+    create_module.held_back = True  # type: ignore[attr-defined]
+    ExtensionFileLoader.create_module = create_module  # type: ignore[method-assign,assignment]
+    ExtensionFileLoader.exec_module = exec_module  # type: ignore[method-assign,assignment]
+
+
+# The compiled modules made and not yet set up (by id), each with the block holding the
+# signals back until it is (see whole_extension_imports).
+_LOADING: dict[int, ExitStack] = {}
 
 
 @contextmanager

@@ -695,38 +695,6 @@ def test_installed_command_draws_and_prints(inertia_command: str, tmp_path) -> N
     )
 
 
-# The command, with Ctrl-C sent once matplotlib's C code asks a transform for its matrix
-# (Path.cleaned calls it, which calls this), as a hand may press it at any moment.
-INTERRUPTED_WHILE_DRAWING = """
-import os, signal, sys
-from matplotlib import transforms
-from calc.__main__ import main
-matrix = transforms.Affine2DBase.__array__
-def interrupted(self, *args, **kwargs):
-    if sys._getframe(1).f_code.co_name == "cleaned":
-        transforms.Affine2DBase.__array__ = matrix
-        os.kill(os.getpid(), signal.SIGINT)
-    return matrix(self, *args, **kwargs)
-transforms.Affine2DBase.__array__ = interrupted
-sys.argv = ["inertia", *sys.argv[1:]]
-main()
-"""
-
-
-@pytest.mark.parametrize("suffix", ["svg", "pdf"])
-def test_ctrl_c_while_the_plot_is_drawn_is_an_interrupt(tmp_path: Path, suffix: str) -> None:
-    """matplotlib's C code made a ValueError of it ("Invalid affine transformation
-    matrix"), and the command ended in its traceback; it ends as at any Ctrl-C."""
-    plot = tmp_path / f"motion.{suffix}"
-    done = subprocess.run(
-        [sys.executable, "-c", INTERRUPTED_WHILE_DRAWING, "simulate", MOTOR,
-         "--mode", "discrete-slip-slip", "--plot", str(plot)],
-        capture_output=True, text=True, check=False,
-    )  # fmt: skip
-    assert (done.returncode, done.stderr) == (130, "inertia: interrupted\n")
-    assert list(tmp_path.iterdir()) == []
-
-
 def test_the_figures_show_what_they_say() -> None:
     from calc.simulation_plots import simulation_figure, study_figure
     from calc.study import signal_spec, simulate_drive, study

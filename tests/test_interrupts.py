@@ -6,10 +6,13 @@ from __future__ import annotations
 
 import os
 import signal
+import subprocess
 import sys
 import threading
+from pathlib import Path
 
 import pytest
+from conftest import PAPER_MOTOR
 
 from calc import interrupts
 
@@ -209,3 +212,85 @@ def test_an_interrupt_lost_in_a_finalizer_is_raised_at_the_end_of_the_block(
     assert reached == ["end of the block"]
     assert printed == []
     assert sys.unraisablehook == printed.append
+
+
+# A script's start: Ctrl-C the first time the function CALLER calls OWNER.METHOD (of
+# MODULE), once the script goes on to run the command.
+CTRL_C_ONCE = """
+import importlib, os, signal, sys
+owner = getattr(importlib.import_module({module!r}), {owner!r})
+method = getattr(owner, {method!r})
+def interrupted(*args, **kwargs):
+    if sys._getframe(1).f_code.co_name == {caller!r}:
+        setattr(owner, {method!r}, method)
+        os.kill(os.getpid(), signal.SIGINT)
+    return method(*args, **kwargs)
+setattr(owner, {method!r}, interrupted)
+"""
+# Ctrl-C while a compiled module is set up: matplotlib's ft2font (pybind11) makes its
+# enums by calling Python's enum module from its C++ code, which the import system runs
+# through _call_with_frames_removed ...
+IN_ITS_SET_UP = CTRL_C_ONCE.format(
+    module="enum", owner="EnumType", method="__call__", caller="_call_with_frames_removed"
+)
+# ... or once ft2font is made, before it is set up (the import system names it there) ...
+BEFORE_ITS_SET_UP = """
+import os, signal
+import _frozen_importlib as bootstrap
+named = bootstrap._init_module_attrs
+def interrupted(spec, module, *args, **kwargs):
+    module = named(spec, module, *args, **kwargs)
+    if spec.name == "matplotlib.ft2font":
+        os.kill(os.getpid(), signal.SIGINT)
+    return module
+bootstrap._init_module_attrs = interrupted
+"""
+# ... or once matplotlib's C code asks a transform for its matrix as it draws
+# (Path.cleaned calls it, which calls this): the C code made a ValueError of it.
+WHILE_IT_DRAWS = CTRL_C_ONCE.format(
+    module="matplotlib.transforms", owner="Affine2DBase", method="__array__", caller="cleaned"
+)
+THE_COMMAND = """
+import sys
+from calc.__main__ import main
+sys.argv = ["inertia", *sys.argv[1:]]
+main()
+"""
+
+
+@pytest.mark.parametrize(
+    ("where", "suffix"),
+    [(IN_ITS_SET_UP, "png"), (BEFORE_ITS_SET_UP, "png"), (WHILE_IT_DRAWS, "svg"),
+     (WHILE_IT_DRAWS, "pdf")],
+    ids=["in a module's set-up", "before it", "drawing svg", "drawing pdf"],
+)  # fmt: skip
+def test_ctrl_c_in_the_c_code_of_a_library_is_an_interrupt(
+    tmp_path: Path, where: str, suffix: str
+) -> None:
+    """Ctrl-C as `inertia simulate --plot` imports matplotlib or draws. A KeyboardInterrupt
+    raised in the Python code that a pybind11 module's set-up calls, or before the
+    set-up, left the module half made, and Python's shutdown then aborted ("Fatal Python
+    error: PyThreadState_Get", exit code 134), one Ctrl-C in 70; one raised where
+    matplotlib's C code calls Python as it draws came out as its ValueError, and the
+    command ended in a traceback. Each is an interrupt like any other, the plot unwritten."""
+    plot = tmp_path / f"motion.{suffix}"
+    done = subprocess.run(
+        [sys.executable, "-c", where + THE_COMMAND, "simulate", str(PAPER_MOTOR),
+         "--mode", "continuous-stick-slip", "--plot", str(plot)],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert (done.returncode, done.stderr) == (130, "inertia: interrupted\n")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_compiled_modules_are_held_back_once(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Set up again (a second `main` in one process, as the tests run it), the loader's
+    methods are not wrapped twice."""
+    from importlib.machinery import ExtensionFileLoader
+
+    for name in ("create_module", "exec_module"):  # as they were, after the test
+        monkeypatch.setattr(ExtensionFileLoader, name, getattr(ExtensionFileLoader, name))
+    interrupts.whole_extension_imports()
+    wrapped = (ExtensionFileLoader.create_module, ExtensionFileLoader.exec_module)
+    interrupts.whole_extension_imports()
+    assert (ExtensionFileLoader.create_module, ExtensionFileLoader.exec_module) == wrapped

@@ -534,8 +534,11 @@ def _worker_setup(
     it is given its first datasheet: at a limit on processes or threads that leaves room
     for the workers but not for those, the worker is refused one here, and says so,
     where GLib ended it in its first datasheet, and the pool, broken, reported every
-    motor lost."""
+    motor lost. A termination while a compiled module is loaded waits until it is
+    loaded (:func:`calc.interrupts.whole_extension_imports`: set here too, for a spawned
+    worker does not inherit it from the command)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    interrupts.whole_extension_imports()
     for signum in TERMINATING:
         signal.signal(signum, signal.SIG_IGN if signum in ignored else _stop_worker)
     sys.unraisablehook = _unraisable_unless_stopped
