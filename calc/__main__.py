@@ -5,7 +5,8 @@ until they are loaded (see :func:`calc.interrupts.held_back`): interrupted that 
 the command says so in one line, as it does later. Only the first Ctrl-C interrupts
 (:func:`calc.interrupts.only_once`): later ones do not cut short what the command
 does as it ends, nor make it say so twice. Nor does one cut a compiled module's set-up
-short (:func:`calc.interrupts.whole_extension_imports`).
+short (:func:`calc.interrupts.whole_extension_imports`), nor Python's shutdown once the
+command is done (:func:`calc.interrupts.ignored_from_now_on`).
 """
 
 from __future__ import annotations
@@ -48,6 +49,8 @@ def main() -> None:
     except KeyboardInterrupt:
         print("inertia: interrupted", file=sys.stderr)
         sys.exit(EXIT_INTERRUPTED)
+    finally:
+        interrupts.ignored_from_now_on()
 
 
 if __name__ == "__main__":

@@ -67,6 +67,16 @@ def only_once() -> None:
     signal.signal(signal.SIGINT, _interrupt_once)
 
 
+def ignored_from_now_on() -> None:
+    """Ctrl-C is ignored for the rest of the process: the command has done its work, and
+    what is left is Python's shutdown (a third of a second, once matplotlib and pint are
+    loaded), which a KeyboardInterrupt would litter with a traceback and, at its very
+    end, where a handler set from Python is no more, Ctrl-C would kill (a status of 130
+    after a run that had succeeded). Outside the main thread nothing is changed."""
+    if handlers_settable():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _interrupt_once(signum: int, frame: FrameType | None) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     raise KeyboardInterrupt

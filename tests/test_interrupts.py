@@ -283,6 +283,28 @@ def test_ctrl_c_in_the_c_code_of_a_library_is_an_interrupt(
     assert list(tmp_path.iterdir()) == []
 
 
+# The command, with Ctrl-C as Python shuts down once it is done (atexit runs then).
+CTRL_C_AT_ITS_END = """
+import atexit, os, signal, sys
+atexit.register(lambda: os.kill(os.getpid(), signal.SIGINT))
+from calc.__main__ import main
+sys.argv = ["inertia", "--version"]
+main()
+"""
+
+
+def test_ctrl_c_once_the_command_is_done_is_ignored() -> None:
+    """Its output written, the command takes a third of a second more to shut Python
+    down: a Ctrl-C there printed a KeyboardInterrupt's traceback, or later in the
+    shutdown killed the command (a status of 130 after a run that had succeeded, and
+    nothing said). It is ignored: the command has done what it was asked."""
+    done = subprocess.run(
+        [sys.executable, "-c", CTRL_C_AT_ITS_END], capture_output=True, text=True, check=False
+    )
+    assert (done.returncode, done.stderr) == (0, "")
+    assert done.stdout.startswith("inertia-calc ")
+
+
 def test_compiled_modules_are_held_back_once(monkeypatch: pytest.MonkeyPatch) -> None:
     """Set up again (a second `main` in one process, as the tests run it), the loader's
     methods are not wrapped twice."""
