@@ -729,6 +729,24 @@ def test_an_interrupted_datasheet_leaves_no_file(tmp_path: Path, monkeypatch) ->
     assert files_in(tmp_path) == []
 
 
+def _signal_once(  # type: ignore[no-untyped-def]
+    monkeypatch, owner: type, name: str, signum: int, caller: str | None = None
+) -> list[int]:
+    """Send ``signum`` to this process the first time ``owner.name`` is called (from the
+    function ``caller``, where one is named); the signals sent, for the test to read."""
+    method = getattr(owner, name)
+    sent: list[int] = []
+
+    def interrupted(*args, **kwargs):  # type: ignore[no-untyped-def]
+        if not sent and (caller is None or sys._getframe(1).f_code.co_name == caller):
+            sent.append(signum)
+            os.kill(os.getpid(), signum)  # Python runs the handler before the next line
+        return method(*args, **kwargs)
+
+    monkeypatch.setattr(owner, name, interrupted)
+    return sent
+
+
 @pytest.mark.parametrize(
     ("signum", "raised"), [(signal.SIGINT, KeyboardInterrupt), (signal.SIGTERM, Terminated)]
 )
@@ -740,16 +758,7 @@ def test_an_interrupt_weasyprint_catches_is_not_lost(  # type: ignore[no-untyped
     used to be lost, the batch ending with 0 and a PDF whose figures were missing."""
     from weasyprint import svg  # type: ignore[import-untyped]
 
-    draw_markers = svg.SVG.draw_markers
-    sent: list[int] = []
-
-    def interrupted(self, *args):  # type: ignore[no-untyped-def]
-        if not sent:
-            sent.append(signum)
-            os.kill(os.getpid(), signum)  # Python runs the handler before the next line
-        return draw_markers(self, *args)
-
-    monkeypatch.setattr(svg.SVG, "draw_markers", interrupted)
+    sent = _signal_once(monkeypatch, svg.SVG, "draw_markers", signum)
     with pytest.raises(raised):
         make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("pdf",), jobs=1)
     assert sent == [signum]
@@ -768,17 +777,8 @@ def test_an_interrupt_matplotlib_turns_into_its_own_error_is_not_a_bug(  # type:
     with its traceback; it is the interrupt, and the batch ends as it was told."""
     from matplotlib import transforms
 
-    matrix = transforms.Affine2DBase.__array__
-    sent: list[int] = []
-
-    def interrupted(self, *args, **kwargs):  # type: ignore[no-untyped-def]
-        # Path.cleaned calls the C code, which calls this: the path CI's traceback showed.
-        if not sent and sys._getframe(1).f_code.co_name == "cleaned":
-            sent.append(signum)
-            os.kill(os.getpid(), signum)  # Python runs the handler before the next line
-        return matrix(self, *args, **kwargs)
-
-    monkeypatch.setattr(transforms.Affine2DBase, "__array__", interrupted)
+    # Path.cleaned calls the C code, which calls this: the path CI's traceback showed.
+    sent = _signal_once(monkeypatch, transforms.Affine2DBase, "__array__", signum, "cleaned")
     with pytest.raises(raised) as stopped:
         make_datasheets([str(PAPER_MOTOR)], tmp_path, formats=("html",), jobs=1)
     assert sent == [signum]
