@@ -46,7 +46,7 @@ def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.mark.slow
 def test_wheel_in_a_fresh_venv_finds_its_templates(wheel: Path, tmp_path: Path) -> None:
     fresh = tmp_path / "fresh"
-    venv.create(fresh, with_pip=True)
+    venv.create(fresh)  # without pip: this one installs into it (--python), 6 s less
     python = fresh / "bin" / "python"
     # the dependencies come from this environment; calc itself only from the wheel
     site = subprocess.run(
@@ -57,10 +57,10 @@ def test_wheel_in_a_fresh_venv_finds_its_templates(wheel: Path, tmp_path: Path) 
     ).stdout.strip()
     (Path(site) / "outer.pth").write_text(sysconfig.get_path("purelib") + "\n")
     subprocess.run(
-        [str(python), "-m", "pip", "install", "--no-deps", "--no-index", "--quiet", str(wheel)],
-        check=True,
-        capture_output=True,
-    )
+        [sys.executable, "-m", "pip", "--python", str(python), "install", "--no-deps",
+         "--no-index", "--quiet", str(wheel)],
+        check=True, capture_output=True,
+    )  # fmt: skip
     where = subprocess.run(
         [str(python), "-c", "import calc.templates; print(calc.templates.__file__)"],
         check=True,
@@ -160,21 +160,21 @@ def test_system_packages_installs_the_others_when_apt_get_cannot_install_one(
     )
 
 
-@pytest.mark.slow
-def test_the_venv_make_sets_up_holds_the_constrained_versions(tmp_path: Path) -> None:
+def test_the_venv_make_sets_up_holds_the_constrained_versions() -> None:
     """`make constraints` upgrades pip and setuptools before it freezes them, the venv of
     `make demo` and `make test` only pip: it kept the setuptools of the Python's own
-    release (65.5.0 with 3.11), not the one constrained."""
-    make = require_tool("make")
-    tree = tmp_path / "inertia-calc"
-    shutil.copytree(ROOT, tree, ignore=NOT_THE_TREE)
-    venv_folder = tmp_path / "venv"
-    subprocess.run(
-        [make, f"VENV={venv_folder}", f"PYTHON={sys.executable}", f"{venv_folder}/bin/.installed"],
-        cwd=tree, check=True, capture_output=True,
-    )  # fmt: skip
+    release (65.5.0 with 3.11), not the one constrained. Looked at in the venv these
+    tests run in, which `make test` made (``bin/.installed``, as on a fresh clone and in
+    CI) with the recipe `make demo` runs, and the test tools besides: making another
+    took a minute of the suite."""
+    made = Path(sys.prefix) / "bin" / ".installed"
+    if not made.exists():
+        message = f"{sys.prefix} was not made by make (no {made.name})"
+        if os.environ.get("CI"):
+            pytest.fail(message)
+        pytest.skip(message)
     frozen = subprocess.run(
-        [str(venv_folder / "bin" / "python"), "-m", "pip", "freeze", "--all", "--exclude-editable"],
+        [sys.executable, "-m", "pip", "freeze", "--all", "--exclude-editable"],
         check=True, capture_output=True, text=True,
     ).stdout.split()  # fmt: skip
     constraints = (ROOT / ".ci" / "constraints.txt").read_text(encoding="utf-8").splitlines()
