@@ -264,6 +264,9 @@ def facts_from_pint(unit_text: str) -> UnitFacts:
 def _facts(reg: pint.UnitRegistry[Any], unit_text: str) -> UnitFacts:
     quantity = reg.Quantity(reg.non_int_type(1), reg.parse_units(unit_text))
     dimension = quantity.dimensionality
+    pure = _pure_numbers(reg, quantity)
+    if pure and (dimension or quantity.to_root_units().units != reg.dimensionless):
+        return UnitFacts(None, PURE_NUMBER + pure, math.nan)  # '25 um %', not '25 %'
     if not dimension:
         root = quantity.to_root_units()
         if root.units == reg.radian:
@@ -284,6 +287,25 @@ def _facts(reg: pint.UnitRegistry[Any], unit_text: str) -> UnitFacts:
             text = _dimension_text(dimension)
             return UnitFacts(name, text, float(quantity.to(kind.si_unit).magnitude))
     return UnitFacts(None, _dimension_text(dimension), math.nan)
+
+
+# UnitFacts.dimension of a unit with pint's pure numbers in it ('um %', 'deg %'), followed
+# by what they are ('percent (0.01)'): :func:`parse_quantity` says so
+PURE_NUMBER = "pure number: "
+
+
+def _pure_numbers(reg: pint.UnitRegistry[Any], quantity: Any) -> str:
+    """The pure numbers among the units of ``quantity`` (pint's 'percent', 'ppm', 'pi',
+    'count', 'bit': dimensionless, and no angle), each with its value, as a message
+    writes them: 'percent (0.01) and ppm (1e-06)'; '' where there is none. pint
+    multiplies them in: '25 um %' would be 0.25 um."""
+    found = []
+    for name, _ in quantity.unit_items():
+        if not reg.get_dimensionality(name):
+            factor, root = reg.get_root_units(name)
+            if root != reg.radian:
+                found.append(f"{name} ({float(str(factor)):g})")  # a Decimal, or a float
+    return " and ".join(found)
 
 
 def _dimension_text(dimension: Any) -> str:
@@ -469,8 +491,9 @@ def _plausible(facts: UnitFacts) -> bool:
     return facts.kind in KINDS and math.isfinite(facts.scale) and facts.scale > 0
 
 
-MEMO_VERSION = 5  # 2: rotational rates are frequencies of turns; 3: converted to turns exactly;
-# 4: scales worked out in decimal; 5: a dimension's whole powers written whole ('** 3')
+MEMO_VERSION = 6  # 2: rotational rates are frequencies of turns; 3: converted to turns exactly;
+# 4: scales worked out in decimal; 5: a dimension's whole powers written whole ('** 3');
+# 6: pure numbers in a unit ('um %') told apart
 MEMO_SIZE = 2000
 MEMO_BYTES = 1 << 20
 """A memo file larger than this is damaged (MEMO_SIZE entries take some 200 kB): unread."""
@@ -580,6 +603,10 @@ def parse_quantity(value: object, kind_name: str) -> Measured:
     except ValueError:
         _refuse_case_slip(value, in_ascii or number, unit_text, kind_name)
         raise
+    if facts.dimension.startswith(PURE_NUMBER):
+        named = facts.dimension.removeprefix(PURE_NUMBER)
+        some = "pure numbers" if " and " in named else "a pure number"
+        raise ValueError(f"'{value}' has {some} in its unit, {named}; {hint}")
     if facts.kind != kind_name:
         _refuse_angular_mil(value, in_ascii or number, unit_text, kind_name)
         if (unit_text, kind_name) not in _MEANT_OTHERWISE:  # 'G' for a mass: the gauss

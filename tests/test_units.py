@@ -341,6 +341,59 @@ def test_refuse(value: object, kind: str, message: str) -> None:
         parse_quantity(value, kind)
 
 
+@pytest.mark.parametrize(
+    ("value", "kind", "message"),
+    [
+        ("25 um %", "length", "'25 um %' has a pure number in its unit, percent (0.01); "
+         "expected a length such as '25 um'"),
+        ("25 um/%", "length", "'25 um/%' has a pure number in its unit, percent (0.01)"),
+        ("25 um % %", "length", "'25 um % %' has a pure number in its unit, percent (0.01)"),
+        ("25 um percent", "length", "has a pure number in its unit, percent (0.01)"),
+        ("25 um ppm", "length", "has a pure number in its unit, ppm (1e-06)"),
+        ("25 um permille", "length", "has a pure number in its unit, permille (0.001)"),
+        ("25 um pi", "length", "has a pure number in its unit, pi (3.14159)"),
+        ("25 um count", "length", "has a pure number in its unit, count (1)"),
+        ("25 um bit", "length", "has a pure number in its unit, bit (1)"),
+        ("25 um % ppm", "length", "has pure numbers in its unit, percent (0.01) and ppm (1e-06)"),
+        ("60 mm/s%", "velocity", "'60 mm/s%' has a pure number in its unit, percent (0.01); "
+         "expected a velocity"),
+        ("10kHz%", "frequency", "'10kHz%' has a pure number in its unit, percent (0.01)"),
+        ("10 rpm %", "frequency", "'10 rpm %' has a pure number in its unit, percent (0.01)"),
+        ("30 deg %", "angle", "'30 deg %' has a pure number in its unit, percent (0.01); "
+         "expected an angle"),
+        ("1 rad pi", "angle", "has a pure number in its unit, pi (3.14159)"),
+    ],
+)  # fmt: skip
+def test_a_pure_number_in_a_unit_is_refused(
+    value: str, kind: str, message: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """pint multiplies in its pure numbers, as units: '25 um%' was taken as 0.25 um,
+    '60 mm/s%' as a limit of 0.6 mm/s (which a slow motor then met), '10kHz%' as
+    100 Hz, where a plain number with a '%' is refused. A memo of its own, so that one
+    an older version wrote cannot answer for pint."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    with pytest.raises(ValueError, match=re.escape(message)):
+        parse_quantity(value, kind)
+
+
+@pytest.mark.parametrize(
+    ("value", "kind", "si"),
+    [("30 deg", "angle", math.radians(30)), ("1 turn", "angle", 2 * math.pi),
+     ("2 rad/s", "frequency", 1 / math.pi), ("60 rpm", "frequency", 1.0),
+     ("3 mm/m", "velocity", None)],
+)  # fmt: skip
+def test_angles_are_no_pure_numbers(value: str, kind: str, si: float | None) -> None:
+    """pint's angles are dimensionless as its pure numbers are: they are still units of
+    an angle, and of a frequency of turns (a ratio of lengths is what it was: no
+    velocity)."""
+    if si is None:
+        with pytest.raises(ValueError, match=re.escape(f"'{value}' is dimensionless")):
+            parse_quantity(value, kind)
+    else:
+        assert parse_quantity(value, kind) == pytest.approx(si, rel=1e-15)  # float rounding
+
+
 def test_every_unit_a_case_slip_is_told_to_write_is_taken() -> None:
     """The fix is followed, not refused next: each common unit is of its kind, and one that
     is another unit in another case (Ms, mHz) is still taken as written."""
