@@ -181,33 +181,39 @@ class Quantity:
         except ValueError as exc:
             if isinstance(value, (int, float)) and not isinstance(value, bool):
                 # the loader says it again with the number as the file writes it
-                beyond = self.rule if self._offered_out_of_range(value) else ""
+                taken = self._units_in_range(value)
+                beyond = self.rule if taken == [] else ""
+                units = taken if taken and taken != offered_units(self.kind) else []
                 reason = str(exc)
-                if beyond:
+                if beyond or units:
                     number = value if isinstance(value, int) else float(value)
-                    reason = no_unit(number, self.kind_name, beyond=beyond)
-                raise _fail(reason, no_unit=self.kind_name, beyond=beyond) from None
+                    reason = no_unit(number, self.kind_name, beyond=beyond, units=units)
+                raise _fail(
+                    reason, no_unit=self.kind_name, beyond=beyond, units=" ".join(units)
+                ) from None
             slip = comment_slip(value, self.kind_name) if isinstance(value, str) else None
             comment = "" if slip is None else slip + self._beyond(str(value))
             raise _fail(str(exc), comment=comment) from None  # said of a plain scalar only
 
-    def _offered_out_of_range(self, number: float) -> bool:
-        """Whether ``number``, given without a unit, is out of range in each unit the
-        message offers it in (``orientation: 200``: 200 rad and 200 deg, where 30 deg is
-        in range though 30 rad is not)."""
+    def _units_in_range(self, number: float) -> list[str] | None:
+        """The units the message offers ``number``, given without a unit, in (see
+        :func:`calc.units.offered_units`) in which it is in range: none for
+        ``orientation: 200`` (200 rad and 200 deg), 'deg' alone for ``orientation: 30``
+        (30 rad is beyond 180 deg); None where no reading is offered (401 digits, inf)."""
         try:
             amount = float(number)
         except OverflowError:  # 401 digits: told to write a number, no reading offered
-            return False
+            return None
         if not math.isfinite(amount):
-            return False
+            return None
+        taken = []
         for unit in offered_units(self.kind):
             try:
                 self.validate(parse_quantity(f"{amount!r} {unit}", self.kind_name))
             except (ValueError, PydanticCustomError):
                 continue
-            return False
-        return True
+            taken.append(unit)
+        return taken
 
     def _beyond(self, value: str) -> str:
         """ ", though '-25 um' is out of range: RULE" where ``value`` is one with a comment

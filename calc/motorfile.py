@@ -240,7 +240,10 @@ def _problem(error: ErrorDetails, document: YamlDocument) -> Problem:
             path = (*path, *context["field"].split("."))
         if "no_unit" in context and path in document.numbers:
             written = document.numbers[path]
-            told = no_unit(error["input"], context["no_unit"], written, context.get("beyond", ""))
+            units = context.get("units", "").split()
+            told = no_unit(
+                error["input"], context["no_unit"], written, context.get("beyond", ""), units
+            )
             return document.problem(path, told)
         if "number" in context and path in document.numbers:
             written = document.numbers[path]

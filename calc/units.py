@@ -19,7 +19,7 @@ import re
 import stat
 import threading
 import unicodedata
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from decimal import Decimal, localcontext
 from numbers import Integral, Rational, Real
@@ -940,14 +940,17 @@ def _plain_number(value: Real | Decimal) -> tuple[float, str]:
     return number, str(value) if isinstance(value, (Decimal, Integral)) else repr(number)
 
 
-def no_unit(value: float, kind_name: str, written: str = "", beyond: str = "") -> str:
+def no_unit(
+    value: float, kind_name: str, written: str = "", beyond: str = "", units: Sequence[str] = ()
+) -> str:
     """What to say of a plain number where a quantity of ``kind_name`` belongs: the number
     as written (``written``, else its repr) with the SI unit and with the kind's usual
     unit, the readings it most likely had -- not one unit guessed, which is as likely
     wrong by orders of magnitude as right: 25e-6 meant in metres, 25 in micrometres.
     ``beyond`` is the rule of a field that none of these readings is within (an
     orientation of 200: 200 rad and 200 deg), said after them, so that the fix is not
-    followed only to be refused next.
+    followed only to be refused next. ``units``, where given, are those of these readings
+    the field takes (30 deg, not 30 rad, for an orientation of 30): only they are offered.
 
     Examples
     --------
@@ -961,6 +964,8 @@ def no_unit(value: float, kind_name: str, written: str = "", beyond: str = "") -
     "-1 has no unit; write a length above 0 with one, such as '25 um'"
     >>> no_unit(200, "angle", beyond="RULE").split("; ", 1)[1]
     "write it with one, such as '200 rad' or '200 deg', though both are out of range: RULE"
+    >>> no_unit(30, "angle", units=["deg"])
+    "30 has no unit; write it with one, such as '30 deg'"
     """
     kind = KINDS[kind_name]
     number = written if _DECIMAL.fullmatch(written) else repr(value)
@@ -970,14 +975,14 @@ def no_unit(value: float, kind_name: str, written: str = "", beyond: str = "") -
         return f"{shown} has no unit; write a finite number with one, such as '{kind.example}'"
     if shown != number:  # thousands of digits: no number to write it with
         return f"{shown} has no unit; write a number with one, such as '{kind.example}'"
-    said = _with_a_unit(number, kind_name)
+    said = _with_a_unit(number, kind_name, units)
     if beyond and _taken_number(number, kind_name) == number:  # readings, not the example
         units = offered_units(kind)
         said += f", though {'both are' if len(units) == 2 else 'it is'} out of range: {beyond}"
     return f"{shown} has no unit; {said}"
 
 
-def _with_a_unit(number: str, kind_name: str) -> str:
+def _with_a_unit(number: str, kind_name: str, units: Sequence[str] = ()) -> str:
     """What to write for ``number`` given without a unit: "write it with one, such as
     '25 m' or '25 um'", in the SI unit of the kind and in its usual unit; for a number
     that no unit would make a valid value of the kind (-1 for a length, as
@@ -986,12 +991,13 @@ def _with_a_unit(number: str, kind_name: str) -> str:
     if _taken_number(number, kind_name) != number:  # the kind's example instead
         taken = "of 0 or more" if kind_name == "acceleration" else "above 0"
         return f"write {kind.noun} {taken} with one, such as '{kind.example}'"
-    return f"write it with one, such as {_readings(number, kind)}"
+    return f"write it with one, such as {_readings(number, kind, units)}"
 
 
-def _readings(number: str, kind: Kind) -> str:
-    """'25 m' or '25 um': ``number`` in the SI unit of ``kind`` and in its usual unit."""
-    return " or ".join(f"'{number} {unit}'" for unit in offered_units(kind))
+def _readings(number: str, kind: Kind, units: Sequence[str] = ()) -> str:
+    """'25 m' or '25 um': ``number`` in the SI unit of ``kind`` and in its usual unit (or
+    in ``units``, where given)."""
+    return " or ".join(f"'{number} {unit}'" for unit in units or offered_units(kind))
 
 
 def offered_units(kind: Kind) -> list[str]:

@@ -306,8 +306,8 @@ def test_replace_says_a_number_without_unit_in_its_digits(
         # taken with a unit: the readings as before
         ("gravity: 9.81 m/s^2", "gravity: 0", "gravity: 0 has no unit; write it with one, "
          "such as '0 m/s^2'"),
-        ("orientation: 0 deg", "orientation: -30", "orientation: -30 has no unit; write it "
-         "with one, such as '-30 rad' or '-30 deg'"),
+        ("orientation: 0 deg", "orientation: -3", "orientation: -3 has no unit; write it "
+         "with one, such as '-3 rad' or '-3 deg'"),
     ],
 )  # fmt: skip
 def test_a_number_without_unit_that_no_unit_makes_valid_is_given_the_example(
@@ -321,6 +321,33 @@ def test_a_number_without_unit_that_no_unit_makes_valid_is_given_the_example(
         fix = problem.split("such as ")[1].strip("'")
         path.write_text(text.replace(field, f"{written.split(':')[0]}: {fix}", 1))
         load_motor(path)
+
+
+@pytest.mark.parametrize(
+    ("field", "written", "told"),
+    [
+        ("orientation: 0 deg", "orientation: 30", "orientation: 30 has no unit; write it with "
+         "one, such as '30 deg'"),
+        ("orientation: 0 deg", "orientation: -30", "orientation: -30 has no unit; write it "
+         "with one, such as '-30 deg'"),
+        ("stroke: 25 um", "stroke: 2000", "stroke: 2000 has no unit; write it with one, such "
+         "as '2000 um'"),
+        ("rod_mass: 2.6 g", "rod_mass: 2000", "rod_mass: 2000 has no unit; write it with "
+         "one, such as '2000 g'"),
+    ],
+)  # fmt: skip
+def test_a_number_without_unit_is_offered_in_the_units_that_make_it_valid(
+    tmp_path: Path, field: str, written: str, told: str
+) -> None:
+    """'orientation: 30' was told to write '30 rad' or '30 deg', and '30 rad' was then
+    refused as beyond 180 deg; 'stroke: 2000' offered '2000 m', beyond 1 m. A reading
+    out of range is no longer offered, and the one offered is taken."""
+    path, text = _paper_motor_with(tmp_path, field, written)
+    (problem,) = _problems(path)
+    assert problem.endswith(told)
+    fix = problem.split("such as ")[1].strip("'")
+    path.write_text(text.replace(field, f"{written.split(':')[0]}: {fix}", 1), encoding="utf-8")
+    load_motor(path)
 
 
 @pytest.mark.parametrize(
