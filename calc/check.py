@@ -27,7 +27,7 @@ from typing import Any
 
 from calc import heap
 from calc.errors import InputError, Problem, one_line, shortened
-from calc.files import MOTOR_SUFFIXES, first_time, identity
+from calc.files import MOTOR_SUFFIXES, first_time, identity, joined
 from calc.modes import Mode
 from calc.motor import Direction, Motor, given_instead
 from calc.motorfile import load_motor
@@ -134,8 +134,8 @@ def discover(path: str, unreadable: list[OSError] | None = None) -> list[str]:
         for folder, folders, files in itertools.islice(os.walk(below.pop(), onerror=onerror), 1):
             for name in sorted([*files, *folders]):
                 if not name.startswith(".") and name.lower().endswith(MOTOR_SUFFIXES):
-                    found.append(os.path.join(folder, name))
-            inner = (os.path.join(folder, f) for f in folders if not f.startswith("."))
+                    found.append(joined(folder, name))
+            inner = (joined(folder, f) for f in folders if not f.startswith("."))
             below.extend(sorted((f for f in inner if not os.path.islink(f)), reverse=True))
     return found
 

@@ -52,6 +52,16 @@ def identity(path: str) -> tuple[int, int] | str:
     return found.st_dev, found.st_ino
 
 
+def joined(folder: str, name: str) -> str:
+    """``name`` in ``folder``, as a path given on the command line is named (a shell's,
+    and pathlib's, './a.yaml' is 'a.yaml'): without './' where ``folder`` is '.'.
+
+    >>> joined(".", "a.yaml"), joined("motors", "a.yaml")
+    ('a.yaml', 'motors/a.yaml')
+    """
+    return name if folder == os.curdir else os.path.join(folder, name)
+
+
 def first_time(seen: set[tuple[int, int] | str], path: str) -> bool:
     """Whether the file or folder ``path`` names (its :func:`identity`) is met for the
     first time: not in ``seen``, to which it is added. A pattern no shell expanded, which

@@ -67,6 +67,21 @@ def test_discover_finds_yaml_below_a_folder_in_order(tmp_path: Path) -> None:
     assert found == ["a.yml", "b.yaml", "broken.yaml", "dir.yaml", "sub/c.YAML"]
 
 
+def test_the_files_below_the_current_folder_are_named_as_given_alone(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """`inertia check .` named them './a.yaml' and './sub/b.yaml' (in GitHub annotations
+    too), where `inertia check ./a.yaml` names 'a.yaml'; so did `inertia datasheet .`."""
+    from calc.report.batch import motor_files
+
+    for name in ("a.yaml", "sub/b.yaml"):
+        write(tmp_path, name, BASE)
+    monkeypatch.chdir(tmp_path)
+    assert discover(".") == ["a.yaml", "sub/b.yaml"]
+    assert motor_files(["."]) == ["a.yaml"]
+    assert discover("sub") == ["sub/b.yaml"]  # as before
+
+
 def test_discover_goes_below_more_folders_than_python_recurses(tmp_path: Path) -> None:
     # Python 3.11's os.walk (and os.makedirs) recurse once per level: past the recursion
     # limit they failed with a RecursionError, a traceback of `inertia check`

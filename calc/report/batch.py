@@ -62,6 +62,7 @@ from calc.files import (
     first_time,
     identity,
     is_folder,
+    joined,
     made_here,
     matplotlib_folder,
     missing_folders,
@@ -353,7 +354,7 @@ def motor_files(inputs: Sequence[str]) -> list[str | Problem]:
             if not names:
                 found.append(Problem("no motor files (*.yaml, *.yml) in this directory", given))
             for name in names:
-                add(os.path.join(given, name))
+                add(joined(given, name))
         else:
             add(given)
     return found
