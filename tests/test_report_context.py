@@ -20,7 +20,7 @@ from scipy.optimize import brentq
 from test_datasheet_motors import INCLINED
 
 from calc import __version__, load_motor
-from calc.errors import InputError
+from calc.errors import InputError, shortened
 from calc.evaluation import Sweep, evaluate, sweep
 from calc.modes import Mode
 from calc.motor import Motor
@@ -725,6 +725,20 @@ def test_build_date_honours_source_date_epoch() -> None:
     ):
         with pytest.raises(InputError, match="is not a date"):
             build_date({"SOURCE_DATE_EPOCH": odd})
+
+
+@pytest.mark.parametrize("seconds", ["99999999999999", "-99999999999999", "1" + "0" * 400])
+def test_a_source_date_epoch_beyond_the_calendar_is_said_so(seconds: str) -> None:
+    """A whole number of seconds beyond year 9999 was said to be "not a date", as 'soon'
+    was; it is one, out of range."""
+    message = (
+        f"SOURCE_DATE_EPOCH: '{shortened(seconds)}' is out of range: a date of years 1 to 9999, "
+        "from -62135596800 to 253402300799 seconds since 1970-01-01 00:00 UTC"
+    )
+    with pytest.raises(InputError, match="^" + re.escape(message) + "$"):
+        build_date({"SOURCE_DATE_EPOCH": seconds})
+    assert build_date({"SOURCE_DATE_EPOCH": "253402300799"}) == dt.date(9999, 12, 31)
+    assert build_date({"SOURCE_DATE_EPOCH": "-62135596800"}) == dt.date(1, 1, 1)
 
 
 def test_index_entry(paper_sheet) -> None:  # type: ignore[no-untyped-def]

@@ -317,18 +317,29 @@ def build_date(environ: dict[str, str] | None = None) -> dt.date:
     value = (os.environ if environ is None else environ).get("SOURCE_DATE_EPOCH")
     if value is None or value == "":
         return dt.datetime.now(dt.UTC).date()
-    try:
-        text = value.strip()
-        digits = text.removeprefix("-")  # as `date +%s` writes it; int() takes '1_7', '１７'
-        if not (digits.isascii() and digits.isdigit()):
-            raise ValueError(text)
-        return dt.datetime.fromtimestamp(int(text), dt.UTC).date()
-    except (ValueError, OverflowError, OSError):
+    text = value.strip()
+    digits = text.removeprefix("-")  # as `date +%s` writes it; int() takes '1_7', '１７'
+    if not (digits.isascii() and digits.isdigit()):
         raise InputError.single(
             f"'{value}' is not a date; SOURCE_DATE_EPOCH is a whole number of seconds since "
             "1970-01-01 00:00 UTC, e.g. 1700000000",
             field="SOURCE_DATE_EPOCH",
-        ) from None
+        )
+    # int() reads 4300 digits at most: more than 20 are beyond the calendar anyway
+    seconds = int(text) if len(digits) <= 20 else None
+    if seconds is None or not _FIRST_SECOND <= seconds <= _LAST_SECOND:
+        raise InputError.single(
+            f"'{shortened(text)}' is out of range: a date of years 1 to 9999, from "
+            f"{_FIRST_SECOND} to {_LAST_SECOND} seconds since 1970-01-01 00:00 UTC",
+            field="SOURCE_DATE_EPOCH",
+        )
+    return (_EPOCH + dt.timedelta(seconds=seconds)).date()
+
+
+_EPOCH = dt.datetime(1970, 1, 1, tzinfo=dt.UTC)
+# the first and the last second of Python's calendar, 0001-01-01 00:00:00 and 9999-12-31
+# 23:59:59 UTC, in seconds since the epoch
+_FIRST_SECOND, _LAST_SECOND = -62135596800, 253402300799
 
 
 # --- units as the datasheet shows them ------------------------------------------------
