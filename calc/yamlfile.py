@@ -91,10 +91,19 @@ class YamlDocument:
 
 
 def dotted(path: Path_) -> str:
-    """('friction', 'static') -> 'friction.static'; list items as 'points[2]'."""
+    """('friction', 'static') -> 'friction.static'; list items as 'points[2]'; a key that
+    is empty or has spaces at its ends in quotes, where they would not be seen.
+
+    >>> dotted(("friction", "static ")), dotted(("",))
+    ("friction.'static '", "''")
+    """
     text = ""
     for part in path:
-        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else part)
+        if isinstance(part, int):
+            text += f"[{part}]"
+            continue
+        key = f"'{part}'" if part == "" or part != part.strip() else part
+        text += f".{key}" if text else key
     return one_line(text)
 
 

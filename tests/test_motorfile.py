@@ -1168,6 +1168,26 @@ def test_a_key_of_another_section_is_told_where_it_goes(
     assert message in [p.message for p in caught.value.problems]
 
 
+@pytest.mark.parametrize(
+    ("key", "field"),
+    [('"stroke ": 25 um', "'stroke '"), ('" stroke": 25 um', "' stroke'"), ('"": 1', "''"),
+     ('friction: {"static ": 0.176, dynamic: 0.16}', "friction.'static '")],
+)  # fmt: skip
+def test_a_key_with_spaces_at_its_ends_is_quoted(key: str, field: str) -> None:
+    """'"stroke ": 25 um' was told 'stroke : unknown key; did you mean 'stroke'?', the
+    space hard to see and the key seemingly the one it should be."""
+    text = PAPER_MOTOR.read_text(encoding="utf-8")
+    line = "stroke: 25 um" if "stroke" in key else "friction:"
+    text = "\n".join(
+        key if row.startswith(line) else row
+        for row in text.splitlines()
+        if not (line == "friction:" and row.startswith("  "))
+    )
+    with pytest.raises(InputError) as caught:
+        parse_motor(text, "m.yaml")
+    assert field in [p.field for p in caught.value.problems], caught.value.problems
+
+
 @pytest.mark.parametrize("written", ["1" + "0" * 400, ".nan", "-.inf"])
 def test_a_number_beyond_a_float_without_a_unit_is_refused(written: str) -> None:
     text = PAPER_MOTOR.read_text(encoding="utf-8").replace("stroke: 25 um", f"stroke: {written}")
