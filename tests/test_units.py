@@ -112,6 +112,14 @@ def test_logarithmic_units_are_told_as_before() -> None:
         parse_quantity("3 dB", "length")
 
 
+@pytest.fixture
+def own_memo(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A unit memo of the test's own, so that one an older version wrote cannot answer
+    for pint."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+
+
 @pytest.mark.parametrize(
     ("text", "kind", "dimension"),
     [
@@ -120,15 +128,13 @@ def test_logarithmic_units_are_told_as_before() -> None:
         ("1 a_u_intensity", "time", "[mass] / [time] ** 3"),
     ],
 )
+@pytest.mark.usefixtures("own_memo")
 def test_whole_powers_of_a_dimension_are_written_whole(
-    text: str, kind: str, dimension: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+    text: str, kind: str, dimension: str
 ) -> None:
     """These units' powers pass through the square root of the fine-structure constant:
     in decimal they are Decimal('3.0'), which pint wrote '[time] ** 3.0'; the dimensions
-    expected are pint's own in floats, as the message wrote them before. A memo of its
-    own, so that one an older version wrote cannot answer for pint."""
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    monkeypatch.setattr(units, "_memo", units._UnitMemo())
+    expected are pint's own in floats, as the message wrote them before."""
     message = f"'{text}' is of dimension {dimension}; expected"
     with pytest.raises(ValueError, match=re.escape(message)):
         parse_quantity(text, kind)
@@ -334,16 +340,9 @@ def test_whole_powers_of_a_dimension_are_written_whole(
         ("-30 DEG", "angle", "write '-30 deg'"),  # which an angle may be
         (10**400, "length", "10000000000000000000000000000000000000000…0000000000 (401 "
          "digits) has no unit; write a number with one, such as '25 um'"),
-    ],
-)  # fmt: skip
-def test_refuse(value: object, kind: str, message: str) -> None:
-    with pytest.raises(ValueError, match="^.*" + __import__("re").escape(message)):
-        parse_quantity(value, kind)
-
-
-@pytest.mark.parametrize(
-    ("value", "kind", "message"),
-    [
+        # pint multiplies in its pure numbers, as units: '25 um%' was taken as 0.25 um,
+        # '60 mm/s%' as a limit of 0.6 mm/s (which a slow motor then met), '10kHz%' as
+        # 100 Hz, where a plain number with a '%' is refused
         ("25 um %", "length", "'25 um %' has a pure number in its unit, percent (0.01); "
          "expected a length such as '25 um'"),
         ("25 um/%", "length", "'25 um/%' has a pure number in its unit, percent (0.01)"),
@@ -364,16 +363,8 @@ def test_refuse(value: object, kind: str, message: str) -> None:
         ("1 rad pi", "angle", "has a pure number in its unit, pi (3.14159)"),
     ],
 )  # fmt: skip
-def test_a_pure_number_in_a_unit_is_refused(
-    value: str, kind: str, message: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    """pint multiplies in its pure numbers, as units: '25 um%' was taken as 0.25 um,
-    '60 mm/s%' as a limit of 0.6 mm/s (which a slow motor then met), '10kHz%' as
-    100 Hz, where a plain number with a '%' is refused. A memo of its own, so that one
-    an older version wrote cannot answer for pint."""
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    monkeypatch.setattr(units, "_memo", units._UnitMemo())
-    with pytest.raises(ValueError, match=re.escape(message)):
+def test_refuse(value: object, kind: str, message: str) -> None:
+    with pytest.raises(ValueError, match="^.*" + __import__("re").escape(message)):
         parse_quantity(value, kind)
 
 
