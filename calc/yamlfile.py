@@ -92,7 +92,8 @@ class YamlDocument:
 
 def dotted(path: Path_) -> str:
     """('friction', 'static') -> 'friction.static'; list items as 'points[2]'; a key that
-    is empty or has spaces at its ends in quotes, where they would not be seen.
+    is empty or has spaces at its ends in quotes, where they would not be seen (other
+    characters YAML does not read as spaces, a no-break space, are named in the message).
 
     >>> dotted(("friction", "static ")), dotted(("",))
     ("friction.'static '", "''")
@@ -102,7 +103,7 @@ def dotted(path: Path_) -> str:
         if isinstance(part, int):
             text += f"[{part}]"
             continue
-        key = f"'{part}'" if part == "" or part != part.strip() else part
+        key = f"'{part}'" if part == "" or part != part.strip(" ") else part
         text += f".{key}" if text else key
     return one_line(text)
 
