@@ -264,18 +264,18 @@ def facts_from_pint(unit_text: str) -> UnitFacts:
 def _facts(reg: pint.UnitRegistry[Any], unit_text: str) -> UnitFacts:
     quantity = reg.Quantity(reg.non_int_type(1), reg.parse_units(unit_text))
     dimension = quantity.dimensionality
+    root = quantity.to_root_units()
     pure = _pure_numbers(reg, quantity)
-    if pure and (dimension or quantity.to_root_units().units != reg.dimensionless):
+    if pure and (dimension or root.units != reg.dimensionless):
         return UnitFacts(None, PURE_NUMBER + pure, math.nan)  # '25 um %', not '25 %'
     if not dimension:
-        root = quantity.to_root_units()
         if root.units == reg.radian:
             return UnitFacts("angle", "angle", float(root.magnitude))
         return UnitFacts(None, "dimensionless", math.nan)
     # pint counts radians as dimensionless, so 'rpm' would be 2*pi/60 Hz and 'rad/s' 1 Hz.
     # A rotational rate is a frequency of whole turns: 60 rpm = 1 rps = 1 Hz, and an
     # angular frequency omega in rad/s is 2*pi*f. An angle in any other unit is refused.
-    radians = dict(quantity.to_root_units().unit_items()).get("radian", 0)
+    radians = dict(root.unit_items()).get("radian", 0)
     if radians:
         if radians == 1 and dimension == reg.get_dimensionality("[frequency]"):
             # in turns at once: by way of rad/s, 1 kcycle/s was 999.9999999999999 Hz
@@ -977,8 +977,8 @@ def no_unit(
         return f"{shown} has no unit; write a number with one, such as '{kind.example}'"
     said = _with_a_unit(number, kind_name, units)
     if beyond and _taken_number(number, kind_name) == number:  # readings, not the example
-        units = offered_units(kind)
-        said += f", though {'both are' if len(units) == 2 else 'it is'} out of range: {beyond}"
+        offered = offered_units(kind)
+        said += f", though {'both are' if len(offered) == 2 else 'it is'} out of range: {beyond}"
     return f"{shown} has no unit; {said}"
 
 

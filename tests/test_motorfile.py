@@ -40,6 +40,14 @@ def _problems(path: Path, shown: str | None = None) -> list[str]:
     return [str(p) for p in caught.value.problems]
 
 
+def _follow(problem: str, path: Path, text: str, field: str, written: str) -> None:
+    """Write the fix ``problem`` offers ("such as '2000 um'") for the line ``written`` in
+    place of ``field`` of ``text`` into ``path``: the motor loads."""
+    fix = problem.split("such as ")[1].strip("'")
+    path.write_text(text.replace(field, f"{written.split(':')[0]}: {fix}", 1), encoding="utf-8")
+    load_motor(path)
+
+
 def _paper_motor_with(tmp_path: Path, field: str, written: str) -> tuple[Path, str]:
     """The paper's motor written to m.yaml with the line ``field`` as ``written``; its
     path and the text it was made from."""
@@ -318,9 +326,7 @@ def test_a_number_without_unit_that_no_unit_makes_valid_is_given_the_example(
     (problem,) = _problems(path)
     assert told in problem
     if "above 0" in told or "0 or more" in told:  # the fix it offers is taken
-        fix = problem.split("such as ")[1].strip("'")
-        path.write_text(text.replace(field, f"{written.split(':')[0]}: {fix}", 1))
-        load_motor(path)
+        _follow(problem, path, text, field, written)
 
 
 @pytest.mark.parametrize(
@@ -345,9 +351,7 @@ def test_a_number_without_unit_is_offered_in_the_units_that_make_it_valid(
     path, text = _paper_motor_with(tmp_path, field, written)
     (problem,) = _problems(path)
     assert problem.endswith(told)
-    fix = problem.split("such as ")[1].strip("'")
-    path.write_text(text.replace(field, f"{written.split(':')[0]}: {fix}", 1), encoding="utf-8")
-    load_motor(path)
+    _follow(problem, path, text, field, written)
 
 
 @pytest.mark.parametrize(
